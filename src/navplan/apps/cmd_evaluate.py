@@ -1,0 +1,115 @@
+"""`navplan evaluate`: score plans with the papers' metrics.
+
+Mode A, files: ``--gold FILE.answer --pred FILE`` scores a predictions file (one plan a line,
+``node behavior ... node`` or behaviors only) against a gold ``.answer`` file. Prediction lines
+that do not parse are reported (``file:line: problem (token ...)``) and scored as empty
+predictions, so a broken line lowers the score instead of vanishing from the denominator.
+Exit code: 0 if every line parsed, 1 if some did not (metrics are still printed), 2 on errors.
+
+Mode B, a model: ``--model CKPT --split NAME`` decodes a split and scores it; implemented in
+:func:`navplan.evaluate.evaluate_command`.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ..data.dataset import SPLITS, _read_lines, parse_answer
+from ..errors import NavplanError
+from .common import add_data_arg
+
+MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
+
+
+def register(sub) -> None:
+    p = sub.add_parser("evaluate", help="score plans: F1, M@0/1/2, ED (and goal reached)",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    files = p.add_argument_group("mode A: score a predictions file")
+    files.add_argument("--gold", metavar="FILE", help="gold plans, a .answer file")
+    files.add_argument("--pred", metavar="FILE",
+                       help="predicted plans, one a line (node behavior ... node, or behaviors only)")
+    model = p.add_argument_group("mode B: decode a split with a model and score it")
+    model.add_argument("--model", metavar="CKPT", help="model checkpoint")
+    model.add_argument("--split", choices=SPLITS, help="split to decode")
+    add_data_arg(model)
+    model.add_argument("--decoder", choices=("greedy", "masked", "beam"), default="masked",
+                       help="decoding strategy (default: masked)")
+    model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
+    p.add_argument("--json", action="store_true", help="print the scores as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    file_mode = args.gold is not None or args.pred is not None
+    model_mode = args.model is not None or args.split is not None
+    if file_mode and model_mode:
+        raise NavplanError("give either --gold/--pred or --model/--split, not both")
+    if model_mode:
+        if args.model is None or args.split is None:
+            raise NavplanError("mode B needs both --model CKPT and --split NAME")
+        from navplan.evaluate import evaluate_command
+        return evaluate_command(args)
+    if args.gold is None or args.pred is None:
+        raise NavplanError("give --gold FILE --pred FILE (score a file) or --model CKPT "
+                           "--split NAME (score a model)")
+    return evaluate_files(args.gold, args.pred, as_json=args.json)
+
+
+def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> int:
+    from ..metrics import plan_behaviors, score
+
+    # Gold is ground truth: a bad gold line is fatal, not a scoring failure.
+    gold = [parse_answer(l, file=gold_path, lineno=i) for i, l in
+            enumerate(_read_lines(Path(gold_path)), 1)]
+    pred_lines = _read_lines(Path(pred_path))
+    if len(pred_lines) != len(gold):
+        raise NavplanError(f"{pred_path} has {len(pred_lines)} lines but {gold_path} has "
+                           f"{len(gold)} plans; they must be line-aligned")
+
+    preds, nodes, problems = [], [], []
+    formats = set()  # "nodes" / "behaviors" among lines that parsed and are not empty
+    for i, line in enumerate(pred_lines, 1):
+        try:
+            b, n = plan_behaviors(line, file=pred_path, line=i)
+        except NavplanError as e:
+            problems.append(e)
+            b, n = [], None  # scored as an empty prediction (and as not reaching the goal)
+        else:
+            if line.strip():
+                formats.add("behaviors" if n is None else "nodes")
+        preds.append(b)
+        nodes.append(n)
+
+    # Goal reached needs predicted nodes on every line; with behaviors-only lines mixed in,
+    # a rate would silently count them as failures, so we report it as not computable.
+    goal = None
+    if formats == {"nodes"}:
+        goal = [n is not None and n[-1] == g[-1] for n, g in zip(nodes, gold)]
+    scores = score(preds, [g[1::2] for g in gold], goal)
+
+    for e in problems[:MAX_REPORTED]:
+        print(f"{e}", file=sys.stderr)
+    if len(problems) > MAX_REPORTED:
+        print(f"... and {len(problems) - MAX_REPORTED} more unparsable lines", file=sys.stderr)
+
+    if as_json:
+        out = {**scores, "goal": scores.get("goal"), "gold": gold_path, "pred": pred_path,
+               "failed": len(problems),
+               "failures": [{"line": e.line, "message": e.message, "token": e.token}
+                            for e in problems]}
+        print(json.dumps(out, indent=2))
+    else:
+        bad = (f"{len(problems)} unparsable line(s), scored as empty predictions" if problems
+               else "all lines parsed")
+        print(f"gold {gold_path}: {scores['n']} plans; pred {pred_path}: {bad}")
+        for k in ("F1", "M@0", "M@1", "M@2"):
+            print(f"{k:<5} {scores[k]:6.2f}")
+        print(f"{'ED':<5} {scores['ED']:6.2f}")
+        if goal is None:
+            print("goal reached: not computable (predictions carry no nodes; "
+                  "write plans as node behavior ... node)")
+        else:
+            print(f"goal reached: {scores['goal']:.2f}% (last predicted node == gold goal)")
+    return 1 if problems else 0

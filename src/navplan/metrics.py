@@ -1,0 +1,83 @@
+"""The papers' metrics, on behavior sequences only (start and goal nodes left out).
+
+F1 is SQuAD's bag-of-tokens F1; ED is Levenshtein distance (insert, delete, substitute, each
+cost 1); M@k is the share of examples with ED <= k, so M@0 is exact match. Corpus scores are
+reported as the papers do: F1, M@k and goal in percent, ED as a plain mean.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from typing import Sequence
+
+from .data.dataset import parse_answer
+from .data.graph import BEHAVIOR_SET
+from .errors import NavplanError
+
+
+def edit_distance(a: Sequence[str], b: Sequence[str]) -> int:
+    """Levenshtein distance between two token sequences."""
+    # One rolling row of the DP table: plans are short, but memory stays O(len(b)) regardless.
+    prev = list(range(len(b) + 1))
+    for i, x in enumerate(a, 1):
+        cur = [i]
+        for j, y in enumerate(b, 1):
+            cur.append(min(prev[j] + 1,              # delete x
+                           cur[j - 1] + 1,           # insert y
+                           prev[j - 1] + (x != y)))  # substitute (free if equal)
+        prev = cur
+    return prev[-1]
+
+
+def f1(pred: Sequence[str], gold: Sequence[str]) -> float:
+    """Bag-of-tokens F1 (SQuAD): overlap counts each token at most as often as both have it."""
+    if not pred and not gold:
+        return 1.0  # predicting "nothing to do" when there is nothing to do is right
+    same = sum((Counter(pred) & Counter(gold)).values())
+    if same == 0:  # also covers exactly one side empty
+        return 0.0
+    precision, recall = same / len(pred), same / len(gold)
+    return 2 * precision * recall / (precision + recall)
+
+
+def score(preds: Sequence[Sequence[str]], golds: Sequence[Sequence[str]],
+          goal_reached: Sequence[bool] | None = None) -> dict:
+    """Corpus means: F1, M@0/1/2 and goal in percent, ED plain; ``n`` examples."""
+    if len(preds) != len(golds):
+        raise NavplanError(f"{len(preds)} predictions for {len(golds)} gold plans")
+    if not golds:
+        raise NavplanError("nothing to score: no gold plans")
+    if goal_reached is not None and len(goal_reached) != len(golds):
+        raise NavplanError(f"{len(goal_reached)} goal flags for {len(golds)} gold plans")
+    n = len(golds)
+    eds = [edit_distance(p, g) for p, g in zip(preds, golds)]
+    out = {
+        "F1": 100.0 * sum(f1(p, g) for p, g in zip(preds, golds)) / n,
+        **{f"M@{k}": 100.0 * sum(e <= k for e in eds) / n for k in (0, 1, 2)},
+        "ED": sum(eds) / n,
+        "n": n,
+    }
+    if goal_reached is not None:
+        out["goal"] = 100.0 * sum(bool(r) for r in goal_reached) / n
+    return out
+
+
+def plan_behaviors(tokens: str | Sequence[str], *, file: str | None = None,
+                   line: int | None = None) -> tuple[list[str], list[str] | None]:
+    """A predicted plan -> (behaviors, nodes or None).
+
+    Two formats are accepted, told apart by the first token: ``node behavior ... node`` (as in
+    ``.answer`` files; nodes are returned) or behaviors only (nodes are None). An empty plan is
+    a valid behaviors-only plan with no behaviors. Unknown tokens raise :class:`NavplanError`.
+    """
+    toks = tokens.split() if isinstance(tokens, str) else list(tokens)
+    if not toks:
+        return [], None
+    if toks[0] in BEHAVIOR_SET:
+        for tok in toks:
+            if tok not in BEHAVIOR_SET:
+                raise NavplanError("unknown behavior in a behaviors-only plan", file=file,
+                                   line=line, token=tok)
+        return toks, None
+    # Starts with a node: it must be the full alternating form; parse_answer checks that.
+    plan = parse_answer(" ".join(toks), file=file, lineno=line)
+    return plan[1::2], plan[0::2]

@@ -1,0 +1,138 @@
+"""Fuzz every parser with random and mutated lines: each either succeeds or raises NavplanError
+with a location (line not None). Any other exception type is a bug: the CLI would show a
+traceback for bad input."""
+import os
+import tempfile
+from pathlib import Path
+from unittest import mock
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
+from navplan.data.graph import BEHAVIORS, parse_graph_line
+from navplan.errors import NavplanError
+from navplan.metrics import plan_behaviors
+
+FUZZ = settings(max_examples=120, deadline=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+
+VALID = {
+    "graph": "O-3 ool C-2 ( window bike ) ; C-2 door cf C-3 ; C-3 ior R-0 ;",
+    "answer": "O-3 ool C-2 cf C-3 ior R-0",
+    "behaviors": "ool cf cf ior",
+    "mapname": "map83_O-3_R-0_huge.png",
+    "instruction": "Go out of office-3, turn left; Room-0 is on the right.",
+}
+# Tokens the parsers care about, plus junk: mutations built from these reach the error branches.
+PIECES = list(BEHAVIORS) + ["O-3", "C-2", "R-0", "(", ")", ";", "_", "map83", ".png", "", " ",
+                            "\t", "\r", "\x0b", "\x1c", "\u00a0", "\u2028", "é", "0", "-"]
+# No surrogates: they cannot be written to a UTF-8 file (that is the test's limit, not navplan's).
+text = st.text(st.characters(blacklist_categories=("Cs",)), max_size=40)
+piece = st.sampled_from(PIECES) | text
+
+
+@st.composite
+def mutated(draw, base):
+    """``base`` split into tokens, then a few deletions, insertions, duplicates and swaps."""
+    toks = base.split(" ")
+    for _ in range(draw(st.integers(0, 4))):
+        op = draw(st.sampled_from(["del", "ins", "dup", "swap", "chars"]))
+        i = draw(st.integers(0, max(len(toks) - 1, 0)))
+        if op == "del" and toks:
+            del toks[i]
+        elif op == "ins":
+            toks.insert(i, draw(piece))
+        elif op == "dup" and toks:
+            toks.insert(i, toks[i])
+        elif op == "swap" and len(toks) > 1:
+            j = draw(st.integers(0, len(toks) - 1))
+            toks[i], toks[j] = toks[j], toks[i]
+        elif op == "chars" and toks:
+            toks[i] = toks[i] + draw(piece)
+    return " ".join(toks)
+
+
+def line_for(kind):
+    return mutated(VALID[kind]) | text | st.lists(piece, max_size=12).map(" ".join)
+
+
+def assert_located(fn, *args, **kw):
+    try:
+        return fn(*args, **kw)
+    except NavplanError as e:
+        assert e.line is not None, f"{fn.__name__}: error without a line: {e}"
+        return None
+
+
+@FUZZ
+@given(line_for("graph"))
+def test_parse_graph_line(line):
+    m = assert_located(parse_graph_line, line, file="g.graph", lineno=3)
+    if m is not None:
+        assert m.triplets and all(t.behavior in BEHAVIORS for t in m.triplets)
+        # what we parsed we can write and read back
+        assert parse_graph_line(m.to_line()).triplets == m.triplets
+
+
+@FUZZ
+@given(line_for("answer"))
+def test_parse_answer(line):
+    plan = assert_located(parse_answer, line, file="a.answer", lineno=3)
+    if plan is not None:
+        assert len(plan) % 2 == 1 and all(b in BEHAVIORS for b in plan[1::2])
+
+
+@FUZZ
+@given(line_for("mapname"))
+def test_parse_mapname(line):
+    r = assert_located(parse_mapname, line, file="m.mapname", lineno=3)
+    if r is not None:
+        assert len(r) == 3 and all(r)
+
+
+@FUZZ
+@given(line_for("answer") | line_for("behaviors"))
+def test_plan_behaviors(line):
+    r = assert_located(plan_behaviors, line, file="p.txt", line=3)
+    if r is not None:
+        bs, nodes = r
+        assert all(b in BEHAVIORS for b in bs)
+        assert nodes is None or len(nodes) == len(bs) + 1
+
+
+ROWS = [("Go out, turn left.", "O-3 ool C-2 cf C-3 ior R-0", "map1_O-3_R-0_huge.png"),
+        ("Leave office-3 and go straight.", "O-3 ool C-2 ior R-0", "map1_O-3_R-0_huge.png"),
+        ("Exit and enter the room across.", "R-1 oio O-4", "map2_R-1_O-4_huge.png")]
+GRAPHS = {"map1": "O-3 ool C-2 ; C-2 cf C-3 ; C-3 ior R-0 ; C-2 ior R-0", "map2": "R-1 oio O-4"}
+COLUMNS = {"instruction": 0, "answer": 1, "mapname": 2}
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(ext=st.sampled_from(["instruction", "answer", "mapname", "graph"]),
+       row=st.integers(0, len(ROWS) - 1), data=st.data(),
+       edit=st.sampled_from(["replace", "replace", "replace", "delete", "insert"]))
+def test_load_split_and_dataset_on_mutated_files(ext, row, data, edit):
+    new = data.draw(line_for(ext))
+    with tempfile.TemporaryDirectory() as d:
+        root = Path(d, "data")
+        root.mkdir()
+        files = {}
+        for e, col in COLUMNS.items():
+            files[e] = [r[col] for r in ROWS]
+        files["graph"] = [GRAPHS[r[2].split("_")[0]] for r in ROWS]
+        lines = files[ext]
+        if edit == "replace":
+            lines[row] = new
+        elif edit == "delete":
+            del lines[row]
+        else:
+            lines.insert(row, new)
+        for e, ls in files.items():
+            Path(root, f"train.{e}").write_text("".join(l + "\n" for l in ls), encoding="utf-8")
+        r = assert_located(load_split, root, "train")
+        with mock.patch.dict(os.environ, {"NAVPLAN_CACHE": str(Path(d, "cache"))}):
+            ds = assert_located(load_dataset, root)
+        if r is not None and ds is not None:
+            assert len(ds.examples["train"]) == len(r[0])

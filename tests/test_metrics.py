@@ -1,0 +1,85 @@
+"""Metrics on hand-worked cases (behavior sequences; start and goal nodes excluded)."""
+import pytest
+
+from navplan.errors import NavplanError
+from navplan.metrics import edit_distance, f1, plan_behaviors, score
+
+
+@pytest.mark.parametrize("a, b, d", [
+    ([], [], 0),
+    (["cf"], [], 1),
+    ([], ["cf", "lt"], 2),
+    (["cf", "lt"], ["cf", "lt"], 0),
+    (["cf", "lt"], ["cf", "rt", "lt"], 1),           # one insertion
+    (["cf", "lt", "rt"], ["cf", "rt"], 1),           # one deletion
+    (["ool", "cf", "lt"], ["oor", "cf", "lt"], 1),   # one substitution
+    (["lt", "rt"], ["rt", "lt"], 2),                 # no transpositions in Levenshtein
+    (list("kitten"), list("sitting"), 3),
+])
+def test_edit_distance(a, b, d):
+    assert edit_distance(a, b) == d
+    assert edit_distance(b, a) == d
+
+
+def test_f1_hand_worked():
+    # overlap: cf once, lt once -> 2; precision 2/3, recall 2/4; F1 = 2PR/(P+R) = 4/7
+    assert f1(["cf", "cf", "lt"], ["cf", "lt", "lt", "rt"]) == pytest.approx(4 / 7)
+    assert f1(["cf", "lt"], ["lt", "cf"]) == 1.0                 # a bag: order does not matter
+    assert f1(["cf"], ["lt"]) == 0.0
+    assert f1(["cf", "cf"], ["cf"]) == pytest.approx(2 / 3)      # P 1/2, R 1
+
+
+def test_f1_empty():
+    assert f1([], []) == 1.0
+    assert f1([], ["cf"]) == 0.0
+    assert f1(["cf"], []) == 0.0
+
+
+def test_score_corpus_percentages():
+    preds = [["ool", "cf", "ior"], [], ["cf", "lt", "rt"], ["sp"]]
+    golds = [["ool", "cf", "ior"], ["rt"], ["cf", "rt"], []]
+    # EDs 0, 1, 1, 1; F1s 1, 0, 0.8, 0
+    s = score(preds, golds, goal_reached=[True, False, True, False])
+    assert s["n"] == 4
+    assert s["F1"] == pytest.approx(100 * 1.8 / 4)
+    assert (s["M@0"], s["M@1"], s["M@2"]) == (25.0, 100.0, 100.0)
+    assert s["ED"] == pytest.approx(0.75)
+    assert s["goal"] == 50.0
+    assert "goal" not in score(preds, golds)
+
+
+def test_score_empty_predictions_and_gold():
+    s = score([[], []], [[], ["cf", "lt", "rt"]])
+    assert s["F1"] == 50.0 and s["M@0"] == 50.0 and s["M@2"] == 50.0
+    assert s["ED"] == pytest.approx(1.5)
+
+
+def test_score_rejects_misaligned_and_empty():
+    with pytest.raises(NavplanError):
+        score([["cf"]], [])
+    with pytest.raises(NavplanError):
+        score([], [])
+    with pytest.raises(NavplanError):
+        score([["cf"]], [["cf"]], goal_reached=[True, False])
+
+
+def test_plan_behaviors_formats():
+    assert plan_behaviors("O-3 ool C-2 cf R-0") == (["ool", "cf"], ["O-3", "C-2", "R-0"])
+    assert plan_behaviors(["O-3", "ool", "C-2"]) == (["ool"], ["O-3", "C-2"])
+    assert plan_behaviors("R-0") == ([], ["R-0"])
+    assert plan_behaviors("ool cf  ior\n") == (["ool", "cf", "ior"], None)
+    assert plan_behaviors("") == ([], None)
+    assert plan_behaviors("   ") == ([], None)
+
+
+@pytest.mark.parametrize("line, token", [
+    ("ool xyz cf", "xyz"),           # behaviors-only with an unknown token
+    ("ool C-2", "C-2"),              # starts like behaviors-only, then a node
+    ("O-3 ool", "ool"),              # node format with even length
+    ("O-3 xyz C-2", "xyz"),          # node format, unknown behavior
+    ("O-3 ool cf", "cf"),            # node format, behavior where the goal node goes
+])
+def test_plan_behaviors_errors(line, token):
+    with pytest.raises(NavplanError) as ei:
+        plan_behaviors(line, file="p.txt", line=4)
+    assert (ei.value.file, ei.value.line, ei.value.token) == ("p.txt", 4, token)
