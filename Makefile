@@ -1,0 +1,32 @@
+# Two entry points on a fresh machine: `make demo` (the main job) and `make test`.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: demo test install reproduce bench clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	# torch==2.13.0 is pinned in pyproject; pip takes the CPU wheel from the machine's local file.
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/navplan demo
+
+test: $(STAMP)
+	$(PY) -m pytest
+
+reproduce: $(STAMP)
+	$(VENV)/bin/navplan reproduce
+
+bench: $(STAMP)
+	$(VENV)/bin/navplan bench train --json results/bench-train.json
+	$(VENV)/bin/navplan bench translate --json results/bench-translate.json
+
+clean:
+	rm -rf $(VENV) .navplan-cache

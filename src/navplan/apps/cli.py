@@ -1,0 +1,50 @@
+"""The `navplan` command. Each sub-command lives in its own ``cmd_*`` module with a
+``register(subparsers)`` function; this file only wires them and turns :class:`NavplanError`
+into a one-line message and exit code 2 (never a traceback for bad input).
+
+Heavy imports (torch, matplotlib) happen inside the handlers so `navplan --help` stays instant.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ..errors import NavplanError
+
+# One module per command family; add yours here.
+COMMAND_MODULES = [
+    "navplan.apps.cmd_data",
+    "navplan.apps.cmd_evaluate",
+    "navplan.apps.cmd_train",
+]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="navplan",
+        description="Translate navigation instructions into behavior plans on a topological map.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except NavplanError as e:
+        print(f"navplan: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("navplan: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,9 @@
+"""Arguments and helpers shared by several commands."""
+from __future__ import annotations
+
+import argparse
+
+
+def add_data_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", metavar="DIR", default=None,
+                   help="dataset directory (default: $NAVPLAN_DATA, then ../shared/zang2018)")

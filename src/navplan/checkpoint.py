@@ -1,0 +1,47 @@
+"""Checkpoints hold everything needed to use or resume a model: weights, config, vocabularies,
+the data manifest (original or rebuilt graphs) and, for resuming, optimizer and RNG state.
+Writes are atomic (temp file + rename) so a killed run never leaves a torn checkpoint."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import torch
+
+from .config import Config
+from .data.batch import Vocabs
+from .errors import NavplanError
+from .model.translator import Translator
+
+
+def save_atomic(obj, path: str | Path) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def model_state(model: Translator, manifest: dict, **extra) -> dict:
+    return {"format": "navplan-1", "weights": model.state_dict(), "config": model.config.to_dict(),
+            "vocabs": model.vocabs.to_dict(), "manifest": manifest, **extra}
+
+
+def load_checkpoint(path: str | Path, map_location="cpu") -> tuple[Translator, dict]:
+    path = Path(path)
+    if not path.is_file():
+        raise NavplanError("model checkpoint not found", file=str(path))
+    try:
+        ckpt = torch.load(path, map_location=map_location, weights_only=False)
+    except Exception as e:  # a torn or foreign file: say so instead of a pickle traceback
+        raise NavplanError(f"not a navplan checkpoint ({type(e).__name__})", file=str(path)) from None
+    if not isinstance(ckpt, dict) or ckpt.get("format") != "navplan-1":
+        raise NavplanError("not a navplan checkpoint", file=str(path))
+    config = Config.from_dict(ckpt["config"])
+    vocabs = Vocabs.from_dict(ckpt["vocabs"])
+    glove = ckpt["weights"]["instruction_encoder.glove"]
+    model = Translator(config, vocabs, torch.zeros_like(glove),
+                       torch.zeros(glove.shape[0]))
+    model.load_state_dict(ckpt["weights"])
+    model.eval()
+    return model, ckpt

@@ -1,0 +1,1 @@
+"""Data stage: files on disk -> tokens, maps, examples, vocabularies, word vectors."""

@@ -1,0 +1,125 @@
+"""Examples -> tensors. The one place where strings become indices (the collate function).
+
+Every example of a batch shares the batch's *unique* maps: a graph's encoding depends only on its
+map, so the graph encoder runs once per distinct map (about 90 of them in a batch of 256) and
+each example points at its map with ``graph_of``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import torch
+
+from .graph import BEHAVIORS, Map
+from .vocab import EOS, PAD, UNK, Vocab
+
+
+@dataclass
+class Vocabs:
+    words: Vocab
+    nodes: Vocab
+    behaviors: Vocab      # <pad>, <eos>, then the 12 behaviors in BEHAVIORS order
+    attributes: Vocab     # landmark / node-extra tokens of real graphs; just specials if rebuilt
+
+    def to_dict(self):
+        return {k: getattr(self, k).to_dict() for k in ("words", "nodes", "behaviors", "attributes")}
+
+    @classmethod
+    def from_dict(cls, d):
+        return cls(**{k: Vocab.from_dict(v) for k, v in d.items()})
+
+    @classmethod
+    def build(cls, token_lists: Sequence[Sequence[str]], maps: Sequence[Map]) -> "Vocabs":
+        words = Vocab.build(t for toks in token_lists for t in toks)
+        nodes = Vocab.build(n for m in maps for n in m.nodes)
+        attrs = Vocab.build(a for m in maps for t in m.triplets for a in t.attributes)
+        behaviors = Vocab([PAD, EOS, *BEHAVIORS], unk=None)
+        return cls(words, nodes, behaviors, attrs)
+
+    @property
+    def eos(self) -> int:
+        return self.behaviors.stoi[EOS]
+
+
+@dataclass
+class Batch:
+    words: torch.Tensor          # (B, T) word ids, 0-padded
+    word_lens: torch.Tensor      # (B,)
+    triplets: torch.Tensor       # (G, M, 3) src/behavior/dst ids of the batch's distinct maps
+    triplet_lens: torch.Tensor   # (G,)
+    attributes: torch.Tensor     # (G, M, A) attribute ids, 0-padded (A may be 0)
+    graph_of: torch.Tensor       # (B,) which of the G maps each example is on
+    start: torch.Tensor          # (B,) start node ids
+    targets: torch.Tensor | None  # (B, L) behavior ids ending in <eos>, 0-padded
+    maps: list[Map]              # per example, for masked decoding
+    start_nodes: list[str]       # per example
+
+    def __len__(self):
+        return self.words.shape[0]
+
+    def to(self, device):
+        for name in ("words", "word_lens", "triplets", "triplet_lens", "attributes", "graph_of",
+                     "start", "targets"):
+            t = getattr(self, name)
+            if t is not None:
+                setattr(self, name, t.to(device))
+        return self
+
+
+class MapEncoding:
+    """A map's triplets as index tensors; cached per map object so each is built once."""
+
+    def __init__(self, m: Map, vocabs: Vocabs):
+        self.triplets = torch.tensor(
+            [[vocabs.nodes.index(t.src), vocabs.behaviors.index(t.behavior),
+              vocabs.nodes.index(t.dst)] for t in m.triplets], dtype=torch.long)
+        self.attributes = [vocabs.attributes.encode(t.attributes) for t in m.triplets]
+
+
+def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | None]],
+               vocabs: Vocabs, cache: dict | None = None) -> Batch:
+    """``items``: (tokens, map, start node, behaviors or None). ``cache`` maps id(map) -> encoding."""
+    cache = {} if cache is None else cache
+    B = len(items)
+    T = max(len(it[0]) for it in items)
+    words = torch.zeros(B, T, dtype=torch.long)
+    word_lens = torch.zeros(B, dtype=torch.long)
+    graph_index: dict[int, int] = {}
+    encodings: list[MapEncoding] = []
+    graph_of = torch.zeros(B, dtype=torch.long)
+    start = torch.zeros(B, dtype=torch.long)
+    has_targets = all(it[3] is not None for it in items)
+    L = max(len(it[3]) for it in items) + 1 if has_targets else 0
+    targets = torch.zeros(B, L, dtype=torch.long) if has_targets else None
+    for i, (tokens, m, s, behaviors) in enumerate(items):
+        ids = vocabs.words.encode(tokens)
+        words[i, :len(ids)] = torch.tensor(ids)
+        word_lens[i] = len(ids)
+        key = id(m)
+        if key not in graph_index:
+            if key not in cache:
+                cache[key] = (m, MapEncoding(m, vocabs))  # keep m alive so id() stays unique
+            graph_index[key] = len(encodings)
+            encodings.append(cache[key][1])
+        graph_of[i] = graph_index[key]
+        start[i] = vocabs.nodes.index(s)
+        if has_targets:
+            t = vocabs.behaviors.encode(behaviors) + [vocabs.eos]
+            targets[i, :len(t)] = torch.tensor(t)
+    G = len(encodings)
+    M = max(e.triplets.shape[0] for e in encodings)
+    A = max((len(a) for e in encodings for a in e.attributes), default=0)
+    triplets = torch.zeros(G, M, 3, dtype=torch.long)
+    triplet_lens = torch.zeros(G, dtype=torch.long)
+    attributes = torch.zeros(G, M, A, dtype=torch.long)
+    for g, e in enumerate(encodings):
+        n = e.triplets.shape[0]
+        triplets[g, :n] = e.triplets
+        triplet_lens[g] = n
+        if A:
+            for j, a in enumerate(e.attributes):
+                if a:
+                    attributes[g, j, :len(a)] = torch.tensor(a)
+    return Batch(words, word_lens, triplets, triplet_lens, attributes, graph_of, start, targets,
+                 [it[1] for it in items], [it[2] for it in items])

@@ -1,0 +1,214 @@
+"""Splits on disk -> :class:`Example` objects and one :class:`Map` per map id.
+
+Zang et al.'s layout: for each split, line-aligned ``.instruction``, ``.answer``, ``.mapname``
+and (in the original release) ``.graph`` files. When ``.graph`` is missing, each map's graph is
+rebuilt from the plans of all four splits (:func:`navplan.data.graph.rebuild_maps`), written in
+the original format to a cache directory, and the manifest says ``rebuilt`` — a label every
+result carries, since rebuilt graphs are not the papers' experiment.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import NavplanError
+from .graph import BEHAVIOR_SET, Map, parse_graph_line, rebuild_maps
+from .tokenize import tokenize
+
+SPLITS = ("train", "dev", "test", "test_diff_maps")
+SPLIT_TITLES = {"train": "train", "dev": "dev", "test": "Test-Repeated",
+                "test_diff_maps": "Test-New"}
+DEFAULT_DATA = Path("../shared/zang2018")
+WHERE_TO_GET = ("Zang et al.'s dataset (EMNLP 2018): the zip linked from the GitHub repository "
+                "StanfordVL/behavioral_navigation_nlp, or the data/ folder of "
+                "amarsdd/R-NET-Behavioral-Navigation. Point navplan at it with --data DIR or "
+                "NAVPLAN_DATA=DIR.")
+GRAPH_LABEL = {"original": "original graphs",
+               "rebuilt": "REBUILT graphs (union of plan triplets; not the papers' graphs)"}
+
+
+@dataclass
+class Example:
+    split: str
+    index: int            # 0-based line in the split's files
+    instruction: str
+    tokens: list[str]
+    map_id: str
+    start: str
+    goal: str
+    plan: list[str]       # n0 b1 n1 ... bk nk, as in the .answer file
+
+    @property
+    def behaviors(self) -> list[str]:
+        return self.plan[1::2]
+
+
+@dataclass
+class Dataset:
+    root: Path
+    examples: dict[str, list[Example]]
+    maps: dict[str, Map]
+    manifest: dict = field(default_factory=dict)
+
+    @property
+    def graph_source(self) -> str:
+        return self.manifest.get("graphs", "rebuilt")
+
+    @property
+    def graph_label(self) -> str:
+        return GRAPH_LABEL[self.graph_source]
+
+
+def find_data_dir(explicit: str | os.PathLike | None = None) -> Path:
+    """--data, then $NAVPLAN_DATA, then ../shared/zang2018; else say where to get the data."""
+    candidates = []
+    if explicit:
+        candidates.append(("--data", Path(explicit)))
+    elif os.environ.get("NAVPLAN_DATA"):
+        candidates.append(("NAVPLAN_DATA", Path(os.environ["NAVPLAN_DATA"])))
+    else:
+        candidates.append(("default", DEFAULT_DATA))
+    for how, path in candidates:
+        if (path / "train.answer").is_file() or any((path / f"{s}.answer").is_file() for s in SPLITS):
+            return path
+        raise NavplanError(f"no dataset found at {path} (from {how}). Get {WHERE_TO_GET}")
+    raise AssertionError("unreachable")
+
+
+def _read_lines(path: Path) -> list[str]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise NavplanError(f"not UTF-8 text (byte {e.start})", file=str(path)) from None
+    except OSError as e:
+        raise NavplanError(f"cannot read: {e.strerror}", file=str(path)) from None
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    return lines
+
+
+def parse_answer(line: str, *, file: str | None = None, lineno: int | None = None) -> list[str]:
+    """``n0 b1 n1 ... bk nk`` -> tokens; checks the alternation and the behaviors."""
+    toks = line.split()
+    if not toks:
+        raise NavplanError("empty plan", file=file, line=lineno, token="<empty>")
+    if len(toks) % 2 == 0:
+        raise NavplanError(f"plan has {len(toks)} tokens; it must alternate node behavior ... node "
+                           "(an odd count)", file=file, line=lineno, token=toks[-1])
+    for i, tok in enumerate(toks):
+        if i % 2 and tok not in BEHAVIOR_SET:
+            raise NavplanError("unknown behavior", file=file, line=lineno, token=tok)
+        if not i % 2 and tok in BEHAVIOR_SET:
+            raise NavplanError("expected a node, found a behavior", file=file, line=lineno, token=tok)
+    return toks
+
+
+def parse_mapname(line: str, *, file: str | None = None, lineno: int | None = None):
+    """``map83_O-3_R-0_huge.png`` -> ('map83', 'O-3', 'R-0')."""
+    parts = line.strip().split("_")
+    if len(parts) < 3 or not parts[0] or not parts[1] or not parts[2]:
+        raise NavplanError("map name must look like map83_O-3_R-0_huge.png", file=file,
+                           line=lineno, token=line.strip() or "<empty>")
+    return parts[0], parts[1], parts[2]
+
+
+def load_split(root: Path, split: str) -> tuple[list[Example], list[str] | None]:
+    """Examples of one split, and its raw ``.graph`` lines if the file exists."""
+    files = {ext: root / f"{split}.{ext}" for ext in ("instruction", "answer", "mapname")}
+    missing = [str(p) for p in files.values() if not p.is_file()]
+    if missing:
+        raise NavplanError(f"split {split!r} is missing {', '.join(missing)}")
+    lines = {ext: _read_lines(p) for ext, p in files.items()}
+    gpath = root / f"{split}.graph"
+    graph_lines = _read_lines(gpath) if gpath.is_file() else None
+    if graph_lines is not None:
+        lines["graph"] = graph_lines
+        files["graph"] = gpath
+    counts = {ext: len(v) for ext, v in lines.items()}
+    if len(set(counts.values())) > 1:
+        ref = len(lines["answer"])
+        ext = next(e for e, c in counts.items() if c != ref)
+        raise NavplanError(f"line count mismatch: {counts['answer']} plans but {counts[ext]} lines "
+                           f"in the .{ext} file (files must be line-aligned)",
+                           file=str(files[ext]), line=min(counts[ext], ref) + 1)
+    examples = []
+    for i, (instr, ans, mname) in enumerate(zip(lines["instruction"], lines["answer"],
+                                                 lines["mapname"])):
+        tokens = tokenize(instr)
+        if not tokens:
+            raise NavplanError("empty instruction", file=str(files["instruction"]), line=i + 1,
+                               token=instr or "<empty>")
+        plan = parse_answer(ans, file=str(files["answer"]), lineno=i + 1)
+        map_id, start, goal = parse_mapname(mname, file=str(files["mapname"]), lineno=i + 1)
+        if plan[0] != start:
+            raise NavplanError(f"plan starts at {plan[0]} but the map name says {start}",
+                               file=str(files["answer"]), line=i + 1, token=plan[0])
+        examples.append(Example(split, i, instr, tokens, map_id, start, goal, plan))
+    return examples, graph_lines
+
+
+def _digest(root: Path, splits) -> str:
+    h = hashlib.sha256()
+    for s in splits:
+        for ext in ("answer", "mapname"):
+            p = root / f"{s}.{ext}"
+            if p.is_file():
+                h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("NAVPLAN_CACHE", Path.home() / ".cache" / "navplan"))
+
+
+def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
+                 write_cache: bool = True) -> Dataset:
+    root = find_data_dir(data)
+    present = [s for s in splits if (root / f"{s}.answer").is_file()]
+    if not present:
+        raise NavplanError(f"no split files in {root}")
+    examples: dict[str, list[Example]] = {}
+    originals: dict[str, Map] = {}
+    for s in present:
+        exs, glines = load_split(root, s)
+        examples[s] = exs
+        if glines is not None:
+            gfile = str(root / f"{s}.graph")
+            for ex, gl in zip(exs, glines):
+                if ex.map_id not in originals:
+                    originals[ex.map_id] = parse_graph_line(gl, file=gfile, lineno=ex.index + 1,
+                                                            name=ex.map_id)
+    all_maps = {ex.map_id for exs in examples.values() for ex in exs}
+    if all_maps <= set(originals):
+        maps = originals
+        manifest = {"graphs": "original", "data_dir": str(root.resolve()), "splits": present}
+    else:
+        # Rebuild from every plan we have; real graph lines, where some exist, take precedence.
+        rebuilt = rebuild_maps((ex.map_id, ex.plan) for exs in examples.values() for ex in exs)
+        maps = {**rebuilt, **originals}
+        manifest = {"graphs": "rebuilt", "data_dir": str(root.resolve()), "splits": present,
+                    "maps_original": sorted(originals), "rule": "union over all splits of the "
+                    "triplets (n_i, b_i, n_i+1) that each plan traverses, sorted"}
+        if write_cache:
+            manifest["cache"] = str(_write_rebuilt(root, present, examples, maps, manifest))
+    return Dataset(root, examples, maps, manifest)
+
+
+def _write_rebuilt(root, present, examples, maps, manifest) -> Path:
+    """Write rebuilt graphs as ``{split}.graph`` files (the original format) plus a manifest."""
+    out = cache_dir() / "graphs" / _digest(root, present)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        for s in present:
+            tmp = out / f"{s}.graph.tmp"
+            tmp.write_text("".join(maps[ex.map_id].to_line() + "\n" for ex in examples[s]))
+            tmp.replace(out / f"{s}.graph")
+        (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+    except OSError as e:
+        raise NavplanError(f"cannot write the graph cache ({e.strerror}); set NAVPLAN_CACHE to a "
+                           "writable directory", file=str(out)) from None
+    return out

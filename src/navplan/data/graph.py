@@ -1,0 +1,212 @@
+"""The map: a behavioral navigation graph of ``(node, behavior, node)`` triplets.
+
+A :class:`Map` answers the questions the decoders and metrics ask: which behaviors leave a node,
+where a behavior leads, and whether a behavior sequence is executable from a start node.
+
+Rebuilt graphs (see :func:`rebuild_maps`) are coarse: a corridor is one node, so ``C-2 cf C-2``
+and ``C-2 cf C-3`` both exist and "follow the corridor" from C-2 is *ambiguous*. Walks therefore
+track a *frontier* — the set of nodes the robot may be at — instead of guessing one successor.
+
+The ``.graph`` line format (Zang et al.): triplets ``node behavior node`` separated by ``;``. A
+node may carry extra tokens after its name (``C-2 door``) and a triplet may carry a parenthesised
+attribute list (``O-3 ool C-2 ( window bike )``). We take a node's identity from its first token
+and keep its extra tokens, together with the parenthesised ones, as the triplet's attributes, so
+the graph encoder can still see them.
+"""
+from __future__ import annotations
+
+import re
+from collections import defaultdict
+from dataclasses import dataclass, field
+from typing import Iterable, Sequence
+
+from ..errors import NavplanError
+
+BEHAVIORS: tuple[str, ...] = (
+    "ool", "oor", "iol", "ior", "oio", "cf", "lt", "rt", "sp", "chl", "chr", "chs",
+)
+BEHAVIOR_SET = frozenset(BEHAVIORS)
+
+NODE_KINDS = {"O": "office", "R": "room", "K": "kitchen", "B": "bathroom", "C": "corridor",
+              "H": "hall", "L": "lab"}
+# Places a plan may sensibly end in (not corridors or halls); used by beam search's option.
+ROOM_KINDS = frozenset({"office", "room", "kitchen", "bathroom", "lab"})
+
+
+def node_kind(node: str) -> str:
+    """'O-3' -> 'office'. Unknown prefixes give 'unknown' (user maps may name nodes freely)."""
+    return NODE_KINDS.get(node.split("-", 1)[0], "unknown")
+
+
+def natural_key(node: str):
+    """Sort 'C-10' after 'C-2'."""
+    return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", node)]
+
+
+@dataclass(frozen=True)
+class Triplet:
+    src: str
+    behavior: str
+    dst: str
+    attributes: tuple[str, ...] = ()
+
+    def key(self):
+        return (natural_key(self.src), BEHAVIORS.index(self.behavior) if self.behavior in BEHAVIOR_SET else 99,
+                natural_key(self.dst))
+
+
+@dataclass
+class Walk:
+    """The result of executing behaviors from a start node on a map.
+
+    ``frontiers[i]`` is the set of nodes the robot may be at after ``i`` behaviors. If a behavior
+    cannot be executed from any frontier node, ``failed_at`` is its index and the walk stops.
+    """
+    frontiers: list[frozenset[str]]
+    failed_at: int | None = None
+
+    @property
+    def executable(self) -> bool:
+        return self.failed_at is None
+
+    @property
+    def end_nodes(self) -> frozenset[str]:
+        return self.frontiers[-1] if self.executable else frozenset()
+
+    @property
+    def ambiguous(self) -> bool:
+        return any(len(f) > 1 for f in self.frontiers)
+
+
+@dataclass
+class Map:
+    """A topological map. Build one from triplets; the adjacency is derived once."""
+    triplets: list[Triplet]
+    name: str = ""
+    _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
+
+    def __post_init__(self):
+        out: dict[str, dict[str, list[str]]] = defaultdict(dict)
+        for t in self.triplets:
+            if t.behavior not in BEHAVIOR_SET:
+                raise NavplanError(f"unknown behavior in map {self.name or '?'}", token=t.behavior)
+            dsts = out[t.src].setdefault(t.behavior, [])
+            if t.dst not in dsts:
+                dsts.append(t.dst)
+        self._out = dict(out)
+
+    @property
+    def nodes(self) -> list[str]:
+        seen: dict[str, None] = {}
+        for t in self.triplets:
+            seen.setdefault(t.src)
+            seen.setdefault(t.dst)
+        return list(seen)
+
+    def outgoing(self, node: str) -> dict[str, list[str]]:
+        """Behavior -> possible next nodes (more than one where the step is ambiguous)."""
+        return self._out.get(node, {})
+
+    def allowed_behaviors(self, frontier: Iterable[str]) -> set[str]:
+        allowed: set[str] = set()
+        for n in frontier:
+            allowed.update(self.outgoing(n))
+        return allowed
+
+    def step(self, frontier: Iterable[str], behavior: str) -> frozenset[str]:
+        nxt: set[str] = set()
+        for n in frontier:
+            nxt.update(self.outgoing(n).get(behavior, ()))
+        return frozenset(nxt)
+
+    def walk(self, start: str, behaviors: Sequence[str]) -> Walk:
+        frontier = frozenset([start])
+        frontiers = [frontier]
+        for i, b in enumerate(behaviors):
+            frontier = self.step(frontier, b)
+            if not frontier:
+                return Walk(frontiers, failed_at=i)
+            frontiers.append(frontier)
+        return Walk(frontiers)
+
+    def ambiguous_steps(self) -> list[tuple[str, str, list[str]]]:
+        return [(n, b, d) for n, bs in self._out.items() for b, d in bs.items() if len(d) > 1]
+
+    def to_line(self) -> str:
+        return format_graph_line(self.triplets)
+
+
+# ---------------------------------------------------------------------------------- the format
+
+def parse_graph_line(line: str, *, file: str | None = None, lineno: int | None = None,
+                     name: str = "") -> Map:
+    """Parse one ``.graph`` line into a :class:`Map`; errors name the file, line and token."""
+    def fail(msg, token=None):
+        raise NavplanError(msg, file=file, line=lineno, token=token)
+
+    triplets: list[Triplet] = []
+    for chunk in line.split(";"):
+        tokens = chunk.split()
+        if not tokens:
+            continue  # tolerate a trailing ';' and blank separators
+        attrs: list[str] = []
+        plain: list[str] = []
+        depth = 0
+        for tok in tokens:
+            if tok == "(":
+                if depth:
+                    fail("nested '(' in a triplet's attribute list", tok)
+                depth = 1
+            elif tok == ")":
+                if not depth:
+                    fail("')' without a matching '('", tok)
+                depth = 0
+            elif depth:
+                attrs.append(tok)
+            else:
+                plain.append(tok)
+        if depth:
+            fail("attribute list '(' is not closed", chunk.strip())
+        where = [i for i, tok in enumerate(plain) if tok in BEHAVIOR_SET]
+        if not where:
+            bad = plain[1] if len(plain) > 1 else chunk.strip()
+            fail("triplet has no known behavior (expected one of " + " ".join(BEHAVIORS) + ")", bad)
+        if len(where) > 1:
+            fail("triplet has more than one behavior", plain[where[1]])
+        b = where[0]
+        if b == 0 or b == len(plain) - 1:
+            fail("triplet needs a node on each side of its behavior", chunk.strip())
+        src, dst = plain[:b], plain[b + 1:]
+        # A node's extra tokens describe it; keep them as attributes so nothing is lost.
+        extra = tuple(src[1:]) + tuple(dst[1:])
+        triplets.append(Triplet(src[0], plain[b], dst[0], extra + tuple(attrs)))
+    if not triplets:
+        fail("graph line has no triplets", line.strip()[:40] or "<empty>")
+    return Map(triplets, name=name)
+
+
+def format_graph_line(triplets: Iterable[Triplet]) -> str:
+    parts = []
+    for t in triplets:
+        s = f"{t.src} {t.behavior} {t.dst}"
+        if t.attributes:
+            s += " ( " + " ".join(t.attributes) + " )"
+        parts.append(s)
+    return " ; ".join(parts)
+
+
+def rebuild_maps(plans: Iterable[tuple[str, Sequence[str]]]) -> dict[str, Map]:
+    """Rebuild each map's graph as the union of the triplets its plans traverse.
+
+    ``plans`` yields ``(map_id, [n0, b1, n1, b2, ..., nk])``. Triplets are sorted (natural node
+    order, then behavior order) so the same data always gives the same graph.
+    """
+    seen: dict[str, set[tuple[str, str, str]]] = defaultdict(set)
+    for map_id, plan in plans:
+        for i in range(0, len(plan) - 2, 2):
+            seen[map_id].add((plan[i], plan[i + 1], plan[i + 2]))
+    maps = {}
+    for map_id in sorted(seen, key=natural_key):
+        trips = sorted((Triplet(*t) for t in seen[map_id]), key=Triplet.key)
+        maps[map_id] = Map(trips, name=map_id)
+    return maps

@@ -1,0 +1,115 @@
+"""The two encoders: a Bi-GRU over the instruction's GloVe vectors and a Bi-GRU over the map's
+triplets. Padding never changes what they compute (see BiGRU)."""
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from .layers import Dropout
+
+
+def reverse_padded(x: torch.Tensor, lens: torch.Tensor) -> torch.Tensor:
+    """Reverse each sequence of ``x`` (B, T, d) within its own length; padding stays at the end.
+    Applying it twice gives ``x`` back."""
+    T = x.shape[1]
+    t = torch.arange(T, device=x.device)[None, :]
+    idx = torch.where(t < lens[:, None], lens[:, None] - 1 - t, t)       # (B, T)
+    return x.gather(1, idx.unsqueeze(-1).expand_as(x))
+
+
+class BiGRU(nn.Module):
+    """A bidirectional GRU over right-padded sequences that padding cannot influence.
+
+    Packed sequences give the same guarantee but run step by step in Python-sized pieces and
+    were ~10x slower on CPU here. Instead both directions are forward GRUs over the whole padded
+    tensor (one fused kernel): the backward one reads each sequence reversed *within its
+    length*, so for both, the padding comes after every valid step and never reaches it.
+    """
+
+    def __init__(self, input_size: int, hidden: int):
+        super().__init__()
+        self.forward_gru = nn.GRU(input_size, hidden, batch_first=True)
+        self.backward_gru = nn.GRU(input_size, hidden, batch_first=True)
+
+    def forward(self, x: torch.Tensor, lens: torch.Tensor, chunk: int = 64):
+        """Outputs (B, T, 2h), zero at padding, and both directions' final states (B, 2h).
+
+        Sequences are run in chunks of similar length (each trimmed to its own longest), so a
+        batch whose lengths vary wildly does not pay for its longest sequence everywhere.
+        """
+        B, T = x.shape[:2]
+        if B <= chunk:
+            return self._run(x[:, :int(lens.max())], lens, T)
+        order = torch.argsort(lens)
+        outs, finals = [], []
+        for i in range(0, B, chunk):
+            idx = order[i:i + chunk]
+            sub_lens = lens[idx]
+            out, final = self._run(x[idx, :int(sub_lens.max())], sub_lens, T)
+            outs.append(out)
+            finals.append(final)
+        inverse = torch.argsort(order)
+        return torch.cat(outs)[inverse], torch.cat(finals)[inverse]
+
+    def _run(self, x, lens, total_length):
+        fwd, _ = self.forward_gru(x)
+        bwd, _ = self.backward_gru(reverse_padded(x, lens))
+        bwd = reverse_padded(bwd, lens)
+        T = x.shape[1]
+        valid = (torch.arange(T, device=x.device)[None, :] < lens[:, None]).unsqueeze(-1)
+        out = torch.cat([fwd, bwd], dim=-1) * valid
+        if total_length > T:
+            out = nn.functional.pad(out, (0, 0, 0, total_length - T))
+        last = (lens - 1).clamp(min=0)[:, None, None].expand(-1, 1, fwd.shape[-1])
+        final = torch.cat([fwd.gather(1, last).squeeze(1), bwd[:, 0]], dim=-1)
+        return out, final
+
+
+class InstructionEncoder(nn.Module):
+    """GloVe -> Bi-GRU. Words GloVe knows keep their vectors (frozen by default, so the model
+    generalises to phrasings seen with other words); words it lacks get trained vectors."""
+
+    def __init__(self, glove: torch.Tensor, found: torch.Tensor, hidden: int, dropout: float,
+                 freeze_glove: bool = True):
+        super().__init__()
+        vocab, dim = glove.shape
+        if freeze_glove:
+            self.register_buffer("glove", glove.clone())
+        else:
+            self.glove = nn.Parameter(glove.clone())
+        self.register_buffer("found", found.clone().bool().unsqueeze(1))
+        self.oov = nn.Parameter(torch.randn(vocab, dim) * 0.1)
+        self.dropout = Dropout(dropout)
+        self.gru = BiGRU(dim, hidden)
+
+    def embedding_table(self) -> torch.Tensor:
+        return torch.where(self.found, self.glove, self.oov)
+
+    def forward(self, words, lens):
+        x = self.dropout(nn.functional.embedding(words, self.embedding_table()))
+        return self.gru(x, lens)
+
+
+class GraphEncoder(nn.Module):
+    """Triplets -> Bi-GRU. The paper one-hot encodes (node, behavior, node); a linear layer on a
+    one-hot vector is an embedding lookup, so we look up node and behavior embeddings and
+    concatenate them (the same function, without multiplying by mostly-zero vectors). A real
+    graph's landmark attributes are added as the mean of their embeddings."""
+
+    def __init__(self, n_nodes: int, n_behaviors: int, n_attributes: int, hidden: int,
+                 dropout: float):
+        super().__init__()
+        self.node = nn.Embedding(n_nodes, hidden, padding_idx=0)
+        self.behavior = nn.Embedding(n_behaviors, hidden, padding_idx=0)
+        self.attribute = nn.Embedding(max(n_attributes, 1), 3 * hidden, padding_idx=0)
+        self.dropout = Dropout(dropout)
+        self.gru = BiGRU(3 * hidden, hidden)
+
+    def forward(self, triplets, lens, attributes):
+        x = torch.cat([self.node(triplets[..., 0]), self.behavior(triplets[..., 1]),
+                       self.node(triplets[..., 2])], dim=-1)
+        if attributes.shape[-1]:
+            a = self.attribute(attributes)                         # (G, M, A, 3h)
+            n = (attributes > 0).sum(-1, keepdim=True).clamp(min=1)
+            x = x + a.sum(-2) / n
+        return self.gru(self.dropout(x), lens)

@@ -1,0 +1,74 @@
+"""Fusion layers: how each graph triplet reads the instruction.
+
+This is the only part where Zang's baseline and the seed paper's model differ. Both take the
+graph encoding per *map* (G, M, 2h) — queries that depend only on the map are computed once per
+distinct map, not once per example — plus ``graph_of`` (B,) to pair examples with maps, and the
+instruction encoding U (B, T, 2h). Both return what each triplet read, (B, M, 2h), and the
+attention weights (B, heads, M, T) for analysis and pictures. The translator then concatenates
+the graph encoding with the read and reduces it with the FC layer.
+"""
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+
+
+class SoftAttention(nn.Module):
+    """Zang et al.: one dot-product attention from each triplet over the instruction words."""
+
+    heads = 1
+
+    def __init__(self, dim: int, heads: int = 1, dropout: float = 0.0):
+        super().__init__()
+
+    def forward(self, graph_maps, graph_of, instruction, instruction_mask):
+        graph = graph_maps[graph_of]                                     # (B, M, 2h)
+        scores = torch.bmm(graph, instruction.transpose(1, 2))           # (B, M, T)
+        scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
+        weights = torch.softmax(scores, dim=-1)
+        return torch.bmm(weights, instruction), weights.unsqueeze(1)
+
+
+class MultiHeadFusion(nn.Module):
+    """Cerda-Mardini et al.: multi-head attention (Vaswani et al. 2017) with the triplets as
+    queries and the instruction words as keys and values, so that each head can fuse a
+    different pattern between the two. Written out (rather than nn.MultiheadAttention) so the
+    query projection runs per map and the per-head weights are at hand."""
+
+    def __init__(self, dim: int, heads: int = 4, dropout: float = 0.0):
+        super().__init__()
+        if dim % heads:
+            raise ValueError(f"{heads} heads do not divide the encoding size {dim}")
+        self.heads, self.head_dim = heads, dim // heads
+        self.query = nn.Linear(dim, dim)
+        self.key_value = nn.Linear(dim, 2 * dim)
+        self.out = nn.Linear(dim, dim)
+        self.dropout = nn.Dropout(dropout)
+
+    def _split(self, x):                        # (N, L, dim) -> (N, heads, L, head_dim)
+        n, l, _ = x.shape
+        return x.view(n, l, self.heads, self.head_dim).transpose(1, 2)
+
+    def forward(self, graph_maps, graph_of, instruction, instruction_mask):
+        q = self._split(self.query(graph_maps))[graph_of]                # (B, H, M, d)
+        k, v = self.key_value(instruction).chunk(2, dim=-1)
+        k, v = self._split(k), self._split(v)                            # (B, H, T, d)
+        scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)      # (B, H, M, T)
+        scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
+        weights = torch.softmax(scores, dim=-1)
+        read = self.dropout(weights) @ v                                 # (B, H, M, d)
+        b, h, m, d = read.shape
+        read = read.transpose(1, 2).reshape(b, m, h * d)
+        return self.out(read), weights
+
+
+def make_fusion(model: str, dim: int, heads: int, dropout: float) -> nn.Module:
+    if model == "baseline":
+        return SoftAttention(dim)
+    if model == "multihead":
+        # No dropout on the attention weights (nn.MultiheadAttention's default); the paper's
+        # dropout 0.5 applies to the encoders' inputs and the fused representation.
+        return MultiHeadFusion(dim, heads, dropout=0.0)
+    raise ValueError(f"unknown model {model!r} (baseline or multihead)")

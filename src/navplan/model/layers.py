@@ -1,0 +1,23 @@
+"""Small building blocks shared by the model files."""
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+
+class Dropout(nn.Module):
+    """Inverted dropout drawn with ``rand`` instead of ``bernoulli_``.
+
+    The same distribution as nn.Dropout; on this project's 2-core CPUs ``bernoulli_`` took
+    ~170 ms for a (256, 132, 256) tensor and ``rand`` ~65 ms (see `navplan bench train`).
+    """
+
+    def __init__(self, p: float):
+        super().__init__()
+        self.p = p
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        if not self.training or self.p == 0:
+            return x
+        keep = torch.rand_like(x) >= self.p
+        return x * keep / (1.0 - self.p)

@@ -1,0 +1,90 @@
+"""The translator: instruction + map + start node -> behavior logits.
+
+    words ──GloVe──▶ Bi-GRU ──▶ U (B,T,2h) ─┐
+                                            ├─ fusion (soft / multi-head) ─▶ FC ─▶ C (B,M,h)
+    triplets ──emb──▶ Bi-GRU ──▶ G (B,M,2h) ─┘                                    │
+    start node ──emb──▶ GRU decoder, attending C at each step ──▶ behaviors ◀─────┘
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+from .layers import Dropout
+
+from ..config import Config
+from ..data.batch import Batch, Vocabs
+from .decoder import Decoder
+from .encoders import GraphEncoder, InstructionEncoder
+from .fusion import make_fusion
+
+
+@dataclass
+class Memory:
+    """What the decoder reads: the context C, its mask, the initial state, and the fusion's
+    attention weights (B, heads, M, T) kept for analysis and pictures."""
+    context: torch.Tensor
+    context_mask: torch.Tensor
+    state: tuple[torch.Tensor, torch.Tensor]
+    start: torch.Tensor
+    fusion_weights: torch.Tensor
+
+
+class Translator(nn.Module):
+    def __init__(self, config: Config, vocabs: Vocabs, glove: torch.Tensor, glove_found: torch.Tensor):
+        super().__init__()
+        h = config.hidden
+        self.config = config
+        self.vocabs = vocabs
+        self.instruction_encoder = InstructionEncoder(glove, glove_found, h, config.dropout,
+                                                      config.freeze_glove)
+        self.graph_encoder = GraphEncoder(len(vocabs.nodes), len(vocabs.behaviors),
+                                          len(vocabs.attributes), h, config.dropout)
+        self.fusion = make_fusion(config.model, 2 * h, config.heads, config.dropout)
+        # The FC layer, fused [G; read] (4h) -> context C (h), held as its two halves so the
+        # graph half runs once per map: W [G; r] + b = W_g G + (W_r r + b).
+        self.reduce_graph = nn.Linear(2 * h, h, bias=False)
+        self.reduce_read = nn.Linear(2 * h, h)
+        self.init_state = nn.Linear(2 * h, h)        # instruction summary -> decoder's first state
+        self.dropout = Dropout(config.dropout)
+        self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
+
+    def encode(self, batch: Batch) -> Memory:
+        U, u_final = self.instruction_encoder(batch.words, batch.word_lens)
+        U = self.dropout(U)
+        T = batch.words.shape[1]
+        word_mask = torch.arange(T, device=U.device)[None, :] < batch.word_lens[:, None]
+        G_maps, _ = self.graph_encoder(batch.triplets, batch.triplet_lens, batch.attributes)
+        G_maps = self.dropout(G_maps)
+        M = G_maps.shape[1]
+        lens = batch.triplet_lens[batch.graph_of]
+        graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
+        read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask)
+        context = torch.tanh(self.reduce_graph(G_maps)[batch.graph_of]
+                             + self.reduce_read(read))
+        h0 = torch.tanh(self.init_state(u_final))
+        start = self.graph_encoder.node(batch.start)                 # the decoder's first input
+        return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
+
+    def step(self, memory: Memory, x, state):
+        return self.decoder.step(x, state, memory.context, memory.context_mask)
+
+    def embed_behaviors(self, ids):
+        return self.decoder.behavior(ids)
+
+    def forward(self, batch: Batch) -> torch.Tensor:
+        """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``."""
+        memory = self.encode(batch)
+        targets = batch.targets
+        inputs = self.embed_behaviors(targets[:, :-1])               # previous gold behaviors
+        state = memory.state
+        x = memory.start
+        logits = []
+        for t in range(targets.shape[1]):
+            step_logits, state, _ = self.step(memory, x, state)
+            logits.append(step_logits)
+            if t + 1 < targets.shape[1]:
+                x = inputs[:, t]
+        return torch.stack(logits, dim=1)
