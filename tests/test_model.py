@@ -1,0 +1,326 @@
+"""The translator's parts on hand-made tiny data: shapes, padding invariance, the two fusion
+layers on hand-made inputs, overfitting a handful of examples, and masked decoding staying on
+the map. Nothing here reads the real dataset or the big GloVe table.
+
+``tiny_dataset`` / ``tiny_config`` are imported by test_train.py and test_ddp.py too.
+"""
+from __future__ import annotations
+
+import math
+import random
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from navplan.config import Config
+from navplan.data.batch import make_batch
+from navplan.data.dataset import Dataset, Example
+from navplan.data.graph import BEHAVIORS, Map, Triplet
+from navplan.data.tokenize import tokenize
+from navplan.decode.greedy import greedy_decode
+from navplan.model.fusion import MultiHeadFusion, SoftAttention
+from navplan.train import batch_items, build_vocabs, new_model
+
+# ------------------------------------------------------------------------- the tiny world
+
+# Two maps; the second is larger, so it pads the first in a shared batch.
+MAP_A = [("O-1", "ool", "C-1"), ("O-1", "oor", "C-2"), ("C-1", "cf", "C-2"),
+         ("C-2", "cf", "C-1"), ("C-2", "rt", "C-3"), ("C-1", "lt", "C-3"), ("C-3", "ior", "R-1"),
+         ("C-3", "iol", "K-1"), ("R-1", "oor", "C-3"), ("K-1", "ool", "C-3")]
+MAP_B = [("O-2", "ool", "C-1"), ("C-1", "cf", "C-2"), ("C-2", "cf", "C-3"), ("C-3", "lt", "H-1"),
+         ("H-1", "chl", "C-4"), ("H-1", "chr", "C-5"), ("H-1", "chs", "C-6"),
+         ("C-4", "iol", "B-1"), ("C-5", "ior", "L-1"), ("C-6", "oio", "R-2"),
+         ("C-2", "sp", "C-7"), ("C-7", "ior", "O-3"), ("O-3", "ool", "C-7"),
+         ("B-1", "oor", "C-4"), ("L-1", "ool", "C-5"), ("R-2", "oio", "C-6")]
+
+# (map, instruction, plan); behaviors follow the instruction's words, so they are learnable.
+RAW = [
+    ("mapA", "exit the office and turn left then follow the corridor",
+     "O-1 ool C-1 cf C-2"),
+    ("mapA", "exit to the right , turn right and enter the room on the right",
+     "O-1 oor C-2 rt C-3 ior R-1"),
+    ("mapA", "go out left , turn left and go into the kitchen on your left",
+     "O-1 ool C-1 lt C-3 iol K-1"),
+    ("mapB", "leave the office left , walk down the hall twice and turn left into the big hall "
+             "then cross it to the left and enter the bathroom on the left",
+     "O-2 ool C-1 cf C-2 cf C-3 lt H-1 chl C-4 iol B-1"),
+    ("mapB", "leave left , go down the corridor , go straight and enter the office on the right",
+     "O-2 ool C-1 cf C-2 sp C-7 ior O-3"),
+    ("mapB", "leave the office left , follow the corridor two times , turn left at the hall , "
+             "cross it straight and enter the room across",
+     "O-2 ool C-1 cf C-2 cf C-3 lt H-1 chs C-6 oio R-2"),
+]
+
+GLOVE_WORDS = sorted({t for _, instr, _ in RAW for t in tokenize(instr)} - {"kitchen", "twice"})
+
+
+def tiny_maps() -> dict[str, Map]:
+    return {name: Map([Triplet(*t) for t in trips], name=name)
+            for name, trips in (("mapA", MAP_A), ("mapB", MAP_B))}
+
+
+def tiny_dataset(dev: bool = True) -> Dataset:
+    """The six examples above as train (and as dev, for selection)."""
+    maps = tiny_maps()
+    splits = ("train", "dev") if dev else ("train",)
+    examples = {}
+    for split in splits:
+        exs = []
+        for i, (map_id, instr, answer) in enumerate(RAW):
+            plan = answer.split()
+            exs.append(Example(split, i, instr, tokenize(instr), map_id, plan[0], plan[-1], plan))
+        examples[split] = exs
+    return Dataset(Path("tiny"), examples, maps, {"graphs": "rebuilt", "tiny": True})
+
+
+def write_glove(path: Path, dim: int = 8) -> Path:
+    """A GloVe .txt for most words of the tiny instructions (a few stay out: trained vectors)."""
+    rng = np.random.default_rng(0)
+    lines = [w + " " + " ".join(f"{x:.4f}" for x in rng.normal(size=dim)) for w in GLOVE_WORDS]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def tiny_config(glove: Path, **kw) -> Config:
+    base = dict(hidden=16, heads=2, dropout=0.0, batch_size=4, epochs=2, glove=str(glove),
+                lr=1e-2, threads=1)
+    base.update(kw)
+    return Config(**base)
+
+
+@pytest.fixture(scope="module")
+def glove(tmp_path_factory):
+    return write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")
+
+
+def build(glove, model="multihead", **kw):
+    ds = tiny_dataset()
+    cfg = tiny_config(glove, model=model, **kw)
+    vocabs = build_vocabs(ds)
+    return ds, new_model(cfg, vocabs, quiet=True)
+
+
+def batch_of(ds, model, idx, with_targets=True):
+    exs = ds.examples["train"]
+    return make_batch(batch_items(exs, ds.maps, idx, with_targets), model.vocabs)
+
+
+MODELS = ("baseline", "multihead")
+
+
+@pytest.fixture(autouse=True)
+def _one_thread():
+    old = torch.get_num_threads()
+    torch.set_num_threads(1)  # keep CPU use modest; the tiny models do not need more
+    yield
+    torch.set_num_threads(old)
+
+
+# ------------------------------------------------------------------------------ shapes
+
+@pytest.mark.parametrize("kind", MODELS)
+def test_shapes(glove, kind):
+    ds, model = build(glove, kind, hidden=16, heads=2)
+    batch = batch_of(ds, model, range(6))
+    B, T = batch.words.shape
+    G, M, _ = batch.triplets.shape
+    assert (B, G) == (6, 2) and M == len(MAP_B)
+    memory = model.encode(batch)
+    assert memory.context.shape == (B, M, 16)
+    assert memory.context_mask.shape == (B, M)
+    assert memory.state[0].shape == memory.state[1].shape == (B, 16)
+    assert memory.start.shape == (B, 16)
+    heads = 1 if kind == "baseline" else 2
+    assert memory.fusion_weights.shape == (B, heads, M, T)
+    logits = model(batch)
+    L = batch.targets.shape[1]
+    assert logits.shape == (B, L, len(model.vocabs.behaviors))
+    assert torch.isinf(logits[..., 0]).all()          # <pad> is never predicted
+    assert torch.isfinite(logits[..., 1:]).all()
+
+
+def test_glove_rows_are_kept_and_missing_words_are_trained(glove):
+    ds, model = build(glove)
+    enc = model.instruction_encoder
+    itos = model.vocabs.words.itos
+    assert not enc.found[itos.index("kitchen")] and enc.found[itos.index("office")]
+    assert "glove" in dict(enc.named_buffers())          # frozen by default
+    table = enc.embedding_table()
+    row = np.array(Path(glove).read_text().split("\n")[GLOVE_WORDS.index("office")].split()[1:],
+                   dtype=np.float32)
+    assert torch.allclose(table[itos.index("office")], torch.from_numpy(row))
+
+
+# ------------------------------------------------------------------ padding invariance
+
+@pytest.mark.parametrize("kind", MODELS)
+def test_padding_never_changes_the_output(glove, kind):
+    """Example 0 (short, on the small map) alone vs. in a batch with longer instructions and a
+    larger map: the same encodings, attention and logits (dropout on but model.eval())."""
+    ds, model = build(glove, kind, dropout=0.5)
+    model.eval()
+    alone = batch_of(ds, model, [0])
+    mixed = batch_of(ds, model, [3, 0, 5, 1])
+    assert mixed.words.shape[1] > alone.words.shape[1]
+    assert mixed.triplets.shape[1] > alone.triplets.shape[1]
+    T, M = alone.words.shape[1], alone.triplets.shape[1]
+    with torch.no_grad():
+        m1, m2 = model.encode(alone), model.encode(mixed)
+        l1, l2 = model(alone), model(mixed)
+        U1, _ = model.instruction_encoder(alone.words, alone.word_lens)
+        U2, _ = model.instruction_encoder(mixed.words, mixed.word_lens)
+    close = dict(atol=1e-6, rtol=1e-5)
+    assert torch.allclose(U1[0], U2[1, :T], **close)
+    assert (U2[1, T:] == 0).all()                                # zero at padding
+    assert torch.allclose(m1.context[0], m2.context[1, :M], **close)
+    assert torch.allclose(m1.state[0][0], m2.state[0][1], **close)
+    w1, w2 = m1.fusion_weights[0], m2.fusion_weights[1]
+    assert torch.allclose(w1, w2[:, :M, :T], **close)
+    assert (w2[:, :M, T:] == 0).all()                            # padded words get no weight
+    L = alone.targets.shape[1]
+    assert torch.allclose(l1[0], l2[1, :L], **close)
+
+
+def test_bigru_chunked_run_matches_unchunked(glove):
+    """BiGRU runs long batches in length-sorted chunks; the result must not depend on that."""
+    from navplan.model.encoders import BiGRU
+    torch.manual_seed(0)
+    gru = BiGRU(5, 4).eval()
+    lens = torch.tensor([random.Random(i).randint(1, 12) for i in range(20)])
+    x = torch.randn(20, 12, 5) * (torch.arange(12)[None, :, None] < lens[:, None, None])
+    with torch.no_grad():
+        out_a, fin_a = gru(x, lens, chunk=64)
+        out_b, fin_b = gru(x, lens, chunk=3)
+    assert torch.allclose(out_a, out_b, atol=1e-6) and torch.allclose(fin_a, fin_b, atol=1e-6)
+
+
+# --------------------------------------------------------------- fusion on hand-made inputs
+
+def hand_made_inputs():
+    """One map of 3 triplets, two examples of 4 words (the second has only 2 valid words).
+    Triplet j is aligned with word j (same direction, large norm); triplet 2 with word 3."""
+    dim = 8
+    keys = torch.eye(dim)[:4] * 5.0                                   # (4, dim), orthogonal words
+    instruction = torch.stack([keys, keys])                           # (B=2, T=4, dim)
+    graph = torch.stack([keys[0], keys[1], keys[3]])[None]            # (G=1, M=3, dim)
+    mask = torch.tensor([[True, True, True, True], [True, True, False, False]])
+    graph_of = torch.tensor([0, 0])
+    return graph, graph_of, instruction, mask
+
+
+def identity_multihead(dim):
+    f = MultiHeadFusion(dim, heads=1)
+    with torch.no_grad():
+        for lin in (f.query, f.out):
+            lin.weight.copy_(torch.eye(dim))
+            lin.bias.zero_()
+        f.key_value.weight.copy_(torch.cat([torch.eye(dim), torch.eye(dim)]))
+        f.key_value.bias.zero_()
+    return f.eval()
+
+
+@pytest.mark.parametrize("make", [lambda d: SoftAttention(d), identity_multihead],
+                         ids=["soft", "multihead-1"])
+def test_fusion_attends_sensibly(make):
+    graph, graph_of, instruction, mask = hand_made_inputs()
+    fusion = make(graph.shape[-1])
+    read, weights = fusion(graph, graph_of, instruction, mask)
+    assert read.shape == (2, 3, 8) and weights.shape == (2, 1, 3, 4)
+    assert torch.allclose(weights.sum(-1), torch.ones(2, 1, 3))        # a distribution per query
+    assert (weights[1, :, :, 2:] == 0).all()                           # masked words: zero weight
+    # Example 0: triplet j attends (almost only) to the word it is aligned with.
+    best = weights[0, 0].argmax(-1)
+    assert best.tolist() == [0, 1, 3]
+    assert (weights[0, 0].max(-1).values > 0.9).all()
+    # ... and so reads (about) that word's vector.
+    assert torch.allclose(read[0, 0], instruction[0, 0], atol=0.2)
+    # Example 1: triplet 2's word is masked, so it spreads over the valid words only.
+    assert torch.allclose(weights[1, 0, 2, :2], torch.full((2,), 0.5), atol=1e-5)
+
+
+def test_multihead_heads_split_and_per_map_queries():
+    torch.manual_seed(0)
+    f = MultiHeadFusion(8, heads=4).eval()
+    graph = torch.randn(2, 5, 8)
+    graph_of = torch.tensor([1, 0, 1])
+    instruction = torch.randn(3, 6, 8)
+    mask = torch.ones(3, 6, dtype=torch.bool)
+    read, weights = f(graph, graph_of, instruction, mask)
+    assert read.shape == (3, 5, 8) and weights.shape == (3, 4, 5, 6)
+    assert torch.allclose(weights.sum(-1), torch.ones(3, 4, 5), atol=1e-6)
+    # Per-map queries then indexing == indexing then queries (what nn.MultiheadAttention does).
+    ref = torch.nn.MultiheadAttention(8, 4, batch_first=True).eval()
+    with torch.no_grad():
+        ref.in_proj_weight.copy_(torch.cat([f.query.weight, f.key_value.weight]))
+        ref.in_proj_bias.copy_(torch.cat([f.query.bias, f.key_value.bias]))
+        ref.out_proj.weight.copy_(f.out.weight)
+        ref.out_proj.bias.copy_(f.out.bias)
+        out, w = ref(graph[graph_of], instruction, instruction, average_attn_weights=False)
+    assert torch.allclose(out, read, atol=1e-5) and torch.allclose(w, weights, atol=1e-5)
+    with pytest.raises(ValueError):
+        MultiHeadFusion(8, heads=3)
+
+
+# ------------------------------------------------------------------------------ overfit
+
+@pytest.mark.parametrize("kind", MODELS)
+def test_tiny_model_overfits_to_exact_match(glove, kind):
+    ds, model = build(glove, kind, hidden=32, heads=2)
+    batch = batch_of(ds, model, range(6))
+    opt = torch.optim.Adam(model.parameters(), lr=1e-2)
+    model.train()
+    for step in range(300):
+        logits = model(batch)
+        loss = torch.nn.functional.cross_entropy(logits.reshape(-1, logits.shape[-1]),
+                                                 batch.targets.reshape(-1), ignore_index=0)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step % 25 == 24 and loss.item() < 0.01:
+            break
+    gold = [ex.behaviors for ex in ds.examples["train"]]
+    for masked in (False, True):
+        plans = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False),
+                              masked=masked)
+        assert [p.behaviors for p in plans] == gold, (kind, masked, loss.item())
+    assert all(0.5 < p.confidence <= 1.0 for p in plans)
+
+
+# ------------------------------------------------------------------ masked decoding on map
+
+def random_map(rng: random.Random, n_nodes: int) -> Map:
+    nodes = [f"{rng.choice('ORCHKBL')}-{i}" for i in range(n_nodes)]
+    trips = {(rng.choice(nodes), rng.choice(BEHAVIORS), rng.choice(nodes))
+             for _ in range(rng.randint(1, 3 * n_nodes))}
+    return Map([Triplet(*t) for t in sorted(trips)], name="rand")
+
+
+@pytest.mark.parametrize("kind", MODELS)
+def test_masked_decoding_stays_on_the_map(glove, kind):
+    """Untrained models (several seeds) on random maps, dead ends and ambiguous steps included:
+    every masked plan is executable from its start; a plan only stops early where allowed."""
+    ds = tiny_dataset()
+    vocabs = build_vocabs(ds)
+    rng = random.Random(7)
+    for seed in range(3):
+        model = new_model(tiny_config(glove, model=kind, seed=seed), vocabs, quiet=True)
+        items = []
+        for _ in range(12):
+            m = random_map(rng, rng.randint(2, 8))
+            start = rng.choice(m.nodes)
+            tokens = tokenize(rng.choice(RAW)[1])[:rng.randint(1, 20)]
+            items.append((tokens, m, start, None))
+        batch = make_batch(items, model.vocabs)
+        plans = greedy_decode(model, batch, masked=True, max_len=12)
+        for (tokens, m, start, _), p in zip(items, plans):
+            walk = m.walk(start, p.behaviors)
+            assert walk.executable, (start, p.behaviors, m.to_line())
+            assert len(p.behaviors) <= 12
+            if not m.outgoing(start):
+                assert p.behaviors == []
+            assert all(math.isfinite(x) and 0 < x <= 1 for x in p.step_probs)
+        # Unmasked decoding on the same batch may wander off the map; masked never does.
+        unmasked = greedy_decode(model, batch, masked=False, max_len=12)
+        assert len(unmasked) == len(plans)
