@@ -1,0 +1,239 @@
+"""Using the translator from Python.
+
+    from navplan.api import Navigator
+    nav = Navigator.load("runs/multihead-s1/best.pt")          # the model is loaded once
+    r = nav.translate("go out of the office and turn left ...", "floor.json", "O-1")
+    r.behaviors, r.nodes, r.executable, r.end_nodes, r.confidence
+
+``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
+node, an empty or overlong instruction, a map without triplets, a broken map file) raises
+:class:`~navplan.errors.NavplanError` with a message that says what to fix.
+"""
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Sequence
+
+from .data.graph import Map
+from .data.tokenize import tokenize
+from .errors import NavplanError
+
+BUNDLED_MODEL = Path(__file__).resolve().parent / "bundled" / "multihead.pt"
+MAX_TOKENS = 300
+DECODERS = ("masked", "greedy", "beam")
+
+
+def default_model_path() -> Path:
+    if not BUNDLED_MODEL.is_file():
+        raise NavplanError(f"no bundled model at {BUNDLED_MODEL}; pass --model CKPT (a "
+                           "checkpoint written by `navplan train`)")
+    return BUNDLED_MODEL
+
+
+@dataclass
+class Result:
+    instruction: str
+    start: str
+    behaviors: list[str]
+    nodes: list[Any]            # per step: the node, or a sorted list where the step is ambiguous
+    executable: bool
+    failed_at: int | None       # index of the first behavior that cannot be executed
+    end_nodes: list[str]
+    confidence: float           # probability of the plan under the model (<eos> included)
+    log_prob: float
+    decoder: str
+    tokens: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
+
+    @property
+    def ambiguous(self) -> bool:
+        return any(isinstance(n, list) for n in self.nodes)
+
+    @property
+    def end(self) -> str | None:
+        return self.end_nodes[0] if len(self.end_nodes) == 1 else None
+
+    def to_dict(self) -> dict:
+        d = {k: getattr(self, k) for k in ("instruction", "start", "behaviors", "nodes",
+                                           "executable", "failed_at", "end_nodes", "confidence",
+                                           "log_prob", "decoder", "tokens", "warnings")}
+        d["ambiguous"] = self.ambiguous
+        if self.attention is not None:
+            d["attention"] = self.attention
+        return d
+
+    def plan_line(self) -> str:
+        """``O-1 ool C-1 ...`` with ambiguous steps written {C-1|C-2}, '?' after a failure."""
+        parts = [self.start]
+        for i, b in enumerate(self.behaviors):
+            parts += [b, _node_str(self.nodes[i + 1]) if i + 1 < len(self.nodes) else "?"]
+        return " ".join(parts)
+
+
+def _node_str(n) -> str:
+    return n if isinstance(n, str) else "{" + "|".join(n) + "}"
+
+
+@dataclass
+class Prepared:
+    """One validated request: tokens, the map and the start node."""
+    instruction: str
+    tokens: list[str]
+    map: Map
+    start: str
+    warnings: list[str]
+
+
+def as_map(m) -> Map:
+    """A Map, a path to a map file, or an inline map document (dict) -> Map."""
+    if isinstance(m, Map):
+        return m
+    from .data.mapfile import load_map, map_from_obj
+    if isinstance(m, dict):
+        return map_from_obj(m, source="<map>")
+    if isinstance(m, (str, Path)):
+        return load_map(m)
+    raise NavplanError(f"a map must be a Map, a map file path or a map object, not "
+                       f"{type(m).__name__}")
+
+
+class Navigator:
+    """A loaded model ready to translate. Thread-safe: decoding runs under a lock."""
+
+    def __init__(self, model, ckpt: dict | None = None, path: str | None = None):
+        self.model = model
+        self.ckpt = ckpt or {}
+        self.path = path
+        self.vocabs = model.vocabs
+        self._lock = threading.Lock()
+
+    @classmethod
+    def load(cls, path: str | Path | None = None, threads: int | None = None) -> "Navigator":
+        """Load a checkpoint (default: the bundled model) once."""
+        import torch
+        from .checkpoint import load_checkpoint
+        if threads:
+            torch.set_num_threads(threads)
+        path = Path(path) if path else default_model_path()
+        model, ckpt = load_checkpoint(path)
+        return cls(model, ckpt, str(path))
+
+    @property
+    def info(self) -> dict:
+        c = self.model.config
+        return {"model": c.model, "hidden": c.hidden, "heads": c.heads if c.model == "multihead"
+                else 1, "path": self.path, "graphs": self.ckpt.get("manifest", {}).get("graphs"),
+                "epoch": self.ckpt.get("epoch")}
+
+    # ------------------------------------------------------------------ validation
+
+    def prepare(self, instruction: str, map, start: str) -> Prepared:
+        if not isinstance(instruction, str):
+            raise NavplanError("the instruction must be text")
+        tokens = tokenize(instruction)
+        if not tokens:
+            raise NavplanError("the instruction is empty: nothing to translate")
+        if len(tokens) > MAX_TOKENS:
+            raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
+                               f"{MAX_TOKENS})")
+        m = as_map(map)
+        if not m.triplets:
+            raise NavplanError(f"map {m.name or '?'} has no triplets: the model cannot encode "
+                               "an empty map")
+        if not isinstance(start, str) or not start:
+            raise NavplanError("the start node is missing")
+        nodes = m.nodes
+        if start not in nodes:
+            shown = ", ".join(nodes[:12]) + (" ..." if len(nodes) > 12 else "")
+            raise NavplanError(f"start node is not in map {m.name or '?'} (its nodes: {shown})",
+                               token=start)
+        warnings = []
+        unknown = [n for n in nodes if n not in self.vocabs.nodes]
+        if unknown:
+            warnings.append("node(s) unknown to the model, treated as <unk>: "
+                            + ", ".join(unknown[:10]) + (" ..." if len(unknown) > 10 else ""))
+        unk_words = sorted({t for t in tokens if t not in self.vocabs.words})
+        if unk_words:
+            warnings.append("word(s) unknown to the model: " + ", ".join(unk_words[:10])
+                            + (" ..." if len(unk_words) > 10 else ""))
+        return Prepared(instruction, tokens, m, start, warnings)
+
+    # ------------------------------------------------------------------ decoding
+
+    def translate(self, instruction: str, map, start: str, decoder: str = "masked",
+                  attention: bool = False, **opts) -> Result:
+        return self.translate_many([(instruction, map, start)], decoder, attention, **opts)[0]
+
+    def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder: str = "masked",
+                       attention: bool = False, batch_size: int = 64, **opts) -> list[Result]:
+        """Translate ``(instruction, map, start)`` triples as batches; maps given as paths or
+        objects are loaded once each."""
+        loaded: dict = {}
+        prepared = []
+        for i, (instruction, m, start) in enumerate(items):
+            key = id(m) if not isinstance(m, (str, Path)) else str(m)
+            if key not in loaded:
+                loaded[key] = as_map(m)
+            try:
+                prepared.append(self.prepare(instruction, loaded[key], start))
+            except NavplanError as e:
+                if len(items) > 1 and e.line is None:
+                    e.line = i + 1
+                raise
+        return self.run(prepared, decoder, attention, batch_size=batch_size, **opts)
+
+    def run(self, prepared: Sequence[Prepared], decoder: str = "masked", attention: bool = False,
+            batch_size: int = 64, **opts) -> list[Result]:
+        if decoder not in DECODERS:
+            raise NavplanError(f"unknown decoder (expected one of {', '.join(DECODERS)})",
+                               token=str(decoder))
+        out: list[Result] = []
+        for k in range(0, len(prepared), batch_size):
+            out.extend(self._run_batch(prepared[k:k + batch_size], decoder, attention, opts))
+        return out
+
+    def _decode(self, batch, decoder, opts):
+        from .decode.greedy import greedy_decode
+        memory = self.model.encode(batch)
+        if decoder == "beam":
+            try:
+                from .decode.beam import beam_decode
+            except ImportError:
+                raise NavplanError("the beam decoder is not available in this installation; "
+                                   "use decoder 'masked'") from None
+            plans = beam_decode(self.model, batch, **opts)
+            plans = [p[0] if isinstance(p, (list, tuple)) else p for p in plans]
+        else:
+            plans = greedy_decode(self.model, batch, masked=(decoder == "masked"),
+                                  memory=memory)
+        return plans, memory
+
+    def _run_batch(self, prepared, decoder, attention, opts) -> list[Result]:
+        import torch
+        from .data.batch import make_batch
+        batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs, {})
+        with self._lock, torch.inference_mode():
+            plans, memory = self._decode(batch, decoder, opts)
+            weights = memory.fusion_weights.float().cpu() if attention else None
+        results = []
+        for i, (p, plan) in enumerate(zip(prepared, plans)):
+            walk = p.map.walk(p.start, plan.behaviors)
+            nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
+            att = None
+            if weights is not None:
+                n_trip, n_words = len(p.map.triplets), len(p.tokens)
+                w = weights[i, :, :n_trip, :n_words]
+                att = {"heads": [[[round(float(x), 5) for x in row] for row in head]
+                                 for head in w.tolist()],
+                       "words": list(p.tokens),
+                       "triplets": [f"{t.src} {t.behavior} {t.dst}" for t in p.map.triplets]}
+            results.append(Result(
+                instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
+                nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
+                end_nodes=sorted(walk.end_nodes), confidence=float(plan.confidence),
+                log_prob=float(plan.log_prob), decoder=decoder, tokens=list(p.tokens),
+                warnings=list(p.warnings), attention=att))
+        return results

@@ -1,0 +1,490 @@
+"""Readable map files: JSON or YAML documents describing one topological map.
+
+    {"name": "my-floor",
+     "nodes": [{"id": "O-1", "kind": "office"}, {"id": "C-1", "kind": "corridor"}, ...],
+     "edges": [{"from": "O-1", "behavior": "ool", "to": "C-1", "landmarks": ["window"]}, ...]}
+
+``kind`` is one of :data:`KINDS` (it may be left out where the id's prefix says it: ``O-`` office,
+``C-`` corridor, ...). ``landmarks`` is optional; landmarks become the triplet's attributes, as
+the parenthesised tokens of Zang et al.'s ``.graph`` lines do. ``.graph`` files (one map a line,
+``node behavior node ; ...``) are read too: their first line is the map.
+
+:func:`load_map` is strict: anything :func:`check_map` calls an *error* raises
+:class:`~navplan.errors.NavplanError`, naming the file, the line where it can be found and the
+JSON path (``edges[3].behavior``). Warnings (ambiguous steps, isolated or unreachable nodes,
+nodes a model does not know) never stop a load.
+"""
+from __future__ import annotations
+
+import json
+import re
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import NavplanError
+from .graph import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, Map, Triplet, node_kind, parse_graph_line
+
+KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
+FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph"}
+_BAD_TOKEN = re.compile(r"[\s;()]")
+
+
+@dataclass
+class Problem:
+    severity: str                # "error" or "warning"
+    message: str
+    path: str = ""               # JSON path inside the document, e.g. edges[3].behavior
+    file: str | None = None
+    line: int | None = None
+    token: str | None = None
+
+    def __str__(self) -> str:
+        where = ""
+        if self.file:
+            where = self.file + (f":{self.line}" if self.line else "") + ": "
+        elif self.line:
+            where = f"line {self.line}: "
+        at = f"{self.path}: " if self.path else ""
+        tok = f" (token {self.token!r})" if self.token is not None else ""
+        return f"{where}{self.severity}: {at}{self.message}{tok}"
+
+    def to_dict(self) -> dict:
+        return {"severity": self.severity, "message": self.message, "path": self.path,
+                "file": self.file, "line": self.line, "token": self.token}
+
+    def to_error(self) -> NavplanError:
+        msg = f"{self.path}: {self.message}" if self.path else self.message
+        return NavplanError(msg, file=self.file, line=self.line, token=self.token)
+
+
+@dataclass
+class MapDoc:
+    """A map file's content: declared nodes (with kinds, isolated ones included) and edges."""
+    name: str = ""
+    nodes: dict[str, str] = field(default_factory=dict)        # id -> kind, in file order
+    edges: list[Triplet] = field(default_factory=list)
+
+    def to_map(self) -> Map:
+        return Map(list(self.edges), name=self.name)
+
+    def to_obj(self) -> dict:
+        return {"name": self.name,
+                "nodes": [{"id": n, "kind": k} for n, k in self.nodes.items()],
+                "edges": [{"from": t.src, "behavior": t.behavior, "to": t.dst,
+                           **({"landmarks": list(t.attributes)} if t.attributes else {})}
+                          for t in self.edges]}
+
+    @classmethod
+    def from_map(cls, m: Map) -> "MapDoc":
+        return cls(m.name, {n: node_kind(n) for n in m.nodes}, list(m.triplets))
+
+
+# ------------------------------------------------------------------------------ reading
+
+def _format_of(path: Path, fmt: str | None = None) -> str:
+    if fmt:
+        return fmt
+    f = FORMATS.get(path.suffix.lower())
+    if f is None:
+        raise NavplanError("unknown map file format (use .json, .yaml, .yml or .graph)",
+                           file=str(path))
+    return f
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise NavplanError("map file not found", file=str(path)) from None
+    except UnicodeDecodeError:
+        raise NavplanError("map file is not UTF-8 text", file=str(path)) from None
+    except OSError as e:
+        raise NavplanError(f"cannot read map file: {e.strerror}", file=str(path)) from None
+
+
+def _parse_text(text: str, fmt: str, file: str | None):
+    """Text -> (python object, line finder). Syntax errors raise with the line."""
+    if fmt == "json":
+        try:
+            obj = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise NavplanError(f"not valid JSON: {e.msg}", file=file, line=e.lineno) from None
+    else:
+        import yaml
+        try:
+            obj = yaml.safe_load(text)
+        except yaml.YAMLError as e:
+            mark = getattr(e, "problem_mark", None)
+            raise NavplanError(f"not valid YAML: {getattr(e, 'problem', None) or e}", file=file,
+                               line=mark.line + 1 if mark else None) from None
+    return obj, _line_finder(text)
+
+
+def _line_finder(text: str):
+    """A function from a JSON path (tuple of keys/indices) to a 1-based line, or None.
+
+    YAML is (nearly) a superset of JSON, so PyYAML's composer gives every node of either format
+    a position; where it cannot parse the text (e.g. tab-indented JSON) lines are left out."""
+    import yaml
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except Exception:
+        root = None
+
+    def find(path: tuple) -> int | None:
+        node = root
+        line = None
+        for key in path:
+            if node is None:
+                break
+            if isinstance(node, yaml.MappingNode) and isinstance(key, str):
+                nxt = None
+                for k, v in node.value:
+                    if getattr(k, "value", None) == key:
+                        nxt = v
+                        line = k.start_mark.line + 1
+                        break
+                node = nxt
+            elif isinstance(node, yaml.SequenceNode) and isinstance(key, int):
+                if key >= len(node.value):
+                    break
+                node = node.value[key]
+                line = node.start_mark.line + 1
+            else:
+                break
+        if node is not None and path and not isinstance(node, (yaml.MappingNode,
+                                                               yaml.SequenceNode)):
+            line = node.start_mark.line + 1
+        return line
+    return find
+
+
+def _path_str(path: tuple) -> str:
+    s = ""
+    for p in path:
+        s += f"[{p}]" if isinstance(p, int) else (f".{p}" if s else p)
+    return s
+
+
+class _Checker:
+    def __init__(self, file: str | None, find_line=None):
+        self.file = file
+        self.find_line = find_line or (lambda path: None)
+        self.problems: list[Problem] = []
+
+    def add(self, severity, message, path=(), token=None, line=None):
+        if line is None and path:
+            line = self.find_line(tuple(path))
+        self.problems.append(Problem(severity, message, _path_str(tuple(path)), self.file,
+                                     line, token))
+
+    def error(self, *a, **k):
+        self.add("error", *a, **k)
+
+    def warning(self, *a, **k):
+        self.add("warning", *a, **k)
+
+
+def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
+    """Validate the document's shape; collect errors into ``ck`` and return what is usable."""
+    doc = MapDoc()
+    if not isinstance(obj, dict):
+        ck.error("a map file must be an object with 'nodes' and 'edges'")
+        return doc
+    for key in obj:
+        if key not in ("name", "nodes", "edges"):
+            ck.warning("unknown key ignored", (key,), token=str(key))
+    name = obj.get("name", "")
+    if not isinstance(name, (str, int)):
+        ck.error("name must be a string", ("name",))
+    else:
+        doc.name = str(name)
+    nodes = obj.get("nodes")
+    if nodes is None:
+        ck.error("missing 'nodes' (a list of {id, kind})")
+        nodes = []
+    elif not isinstance(nodes, list):
+        ck.error("'nodes' must be a list of {id, kind}", ("nodes",))
+        nodes = []
+    for i, n in enumerate(nodes):
+        where = ("nodes", i)
+        if isinstance(n, str):            # shorthand: just the id
+            n = {"id": n}
+        if not isinstance(n, dict):
+            ck.error("a node must be an object {id, kind}", where)
+            continue
+        nid = n.get("id")
+        if not isinstance(nid, str) or not nid:
+            ck.error("node needs an 'id' (a non-empty string)", where + ("id",))
+            continue
+        if _BAD_TOKEN.search(nid) or nid in BEHAVIOR_SET:
+            ck.error("node id must be one word without ';', '(' or ')' and not a behavior name",
+                     where + ("id",), token=nid)
+            continue
+        if nid in doc.nodes:
+            ck.error("node declared twice", where + ("id",), token=nid)
+            continue
+        kind = n.get("kind")
+        if kind is None:
+            kind = node_kind(nid)
+            if kind == "unknown":
+                ck.error("node needs a 'kind' (one of " + ", ".join(KINDS) + ")", where, token=nid)
+                continue
+        elif kind not in KINDS:
+            ck.error("unknown node kind (expected one of " + ", ".join(KINDS) + ")",
+                     where + ("kind",), token=str(kind))
+            continue
+        elif node_kind(nid) not in ("unknown", kind):
+            ck.warning(f"id prefix suggests a {node_kind(nid)}, but kind is {kind}",
+                       where + ("kind",), token=nid)
+        for key in n:
+            if key not in ("id", "kind"):
+                ck.warning("unknown key ignored", where + (key,), token=str(key))
+        doc.nodes[nid] = kind
+    edges = obj.get("edges")
+    if edges is None:
+        ck.error("missing 'edges' (a list of {from, behavior, to})")
+        edges = []
+    elif not isinstance(edges, list):
+        ck.error("'edges' must be a list of {from, behavior, to}", ("edges",))
+        edges = []
+    for i, e in enumerate(edges):
+        where = ("edges", i)
+        if not isinstance(e, dict):
+            ck.error("an edge must be an object {from, behavior, to, landmarks?}", where)
+            continue
+        ok = True
+        for key in ("from", "to"):
+            v = e.get(key)
+            if not isinstance(v, str) or not v:
+                ck.error(f"edge needs '{key}' (a node id)", where + ((key,) if key in e else ()))
+                ok = False
+            elif v not in doc.nodes:
+                ck.error("edge refers to an undeclared node", where + (key,), token=v)
+                ok = False
+        b = e.get("behavior")
+        if not isinstance(b, str):
+            ck.error("edge needs a 'behavior' (one of " + " ".join(BEHAVIORS) + ")",
+                     where + (("behavior",) if "behavior" in e else ()))
+            ok = False
+        elif b not in BEHAVIOR_SET:
+            ck.error("unknown behavior (expected one of " + " ".join(BEHAVIORS) + ")",
+                     where + ("behavior",), token=b)
+            ok = False
+        lms = e.get("landmarks", [])
+        if lms is None:
+            lms = []
+        if not isinstance(lms, list):
+            ck.error("'landmarks' must be a list of words", where + ("landmarks",))
+            ok = False
+            lms = []
+        for j, lm in enumerate(lms):
+            if not isinstance(lm, str) or not lm or _BAD_TOKEN.search(lm):
+                ck.error("a landmark must be one word without ';', '(' or ')'",
+                         where + ("landmarks", j), token=str(lm))
+                ok = False
+        for key in e:
+            if key not in ("from", "to", "behavior", "landmarks"):
+                ck.warning("unknown key ignored", where + (key,), token=str(key))
+        if ok:
+            doc.edges.append(Triplet(e["from"], b, e["to"], tuple(lms)))
+    return doc
+
+
+def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vocabs=None):
+    """Checks on a well-formed document: ambiguity, reachability, vocabulary."""
+    def epath(k):
+        return ("edges", edge_index[k]) if edge_index is not None else ()
+
+    if not doc.edges and not any(p.severity == "error" for p in ck.problems):
+        ck.error("the map has no edges: a model cannot encode a map without triplets")
+    seen: dict[tuple, int] = {}
+    targets: dict[tuple, list[str]] = {}
+    for k, t in enumerate(doc.edges):
+        key3 = (t.src, t.behavior, t.dst)
+        if key3 in seen:
+            ck.warning(f"duplicate edge {t.src} {t.behavior} {t.dst}", epath(k))
+        seen.setdefault(key3, k)
+        dsts = targets.setdefault((t.src, t.behavior), [])
+        if t.dst not in dsts:
+            dsts.append(t.dst)
+            if len(dsts) == 2:
+                ck.warning(f"ambiguous: '{t.behavior}' from {t.src} leads to {dsts[0]} and "
+                           f"{dsts[1]} (allowed; plans through it track both)", epath(k),
+                           token=t.behavior)
+    touched = {n for t in doc.edges for n in (t.src, t.dst)}
+    for n in doc.nodes:
+        if n not in touched:
+            ck.warning("isolated node: no edge leads to or from it", _node_path(doc, n, ck),
+                       token=n)
+    if doc.nodes and doc.edges:
+        first = next(iter(doc.nodes))
+        out: dict[str, set[str]] = {}
+        for t in doc.edges:
+            out.setdefault(t.src, set()).add(t.dst)
+        reach = {first}
+        queue = deque([first])
+        while queue:
+            for m in out.get(queue.popleft(), ()):
+                if m not in reach:
+                    reach.add(m)
+                    queue.append(m)
+        for n in doc.nodes:
+            if n not in reach and n in touched:
+                ck.warning(f"unreachable from the first node {first}", _node_path(doc, n, ck),
+                           token=n)
+    if vocabs is not None:
+        for n in doc.nodes:
+            if n not in vocabs.nodes:
+                ck.warning("node name unknown to the model's vocabulary: the model will treat "
+                           "it as <unk>", _node_path(doc, n, ck), token=n)
+        unknown_lm = sorted({a for t in doc.edges for a in t.attributes
+                             if a not in vocabs.attributes})
+        for a in unknown_lm:
+            ck.warning("landmark unknown to the model's vocabulary: the model will treat it as "
+                       "<unk>", token=a)
+
+
+def _node_path(doc: MapDoc, n: str, ck: _Checker) -> tuple:
+    idx = getattr(doc, "_node_index", None)
+    if idx and n in idx:
+        return ("nodes", idx[n], "id")
+    return ()
+
+
+def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[MapDoc | None,
+                                                                              list[Problem]]:
+    if fmt == "graph":
+        ck = _Checker(file)
+        first = text.splitlines()[0] if text.strip() else ""
+        try:
+            m = parse_graph_line(first, file=file, lineno=1, name=Path(file).stem if file else "")
+        except NavplanError as e:
+            ck.problems.append(Problem("error", e.message, "", file, e.line, e.token))
+            return None, ck.problems
+        doc = MapDoc.from_map(m)   # kinds from the id prefixes
+        _semantic_checks(doc, ck, None, vocabs)
+        for p in ck.problems:
+            p.line = p.line or 1
+        return doc, ck.problems
+    try:
+        obj, find = _parse_text(text, fmt, file)
+    except NavplanError as e:
+        return None, [Problem("error", e.message, "", e.file, e.line, e.token)]
+    return check_obj(obj, file=file, find_line=find, vocabs=vocabs)
+
+
+def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
+              ) -> tuple[MapDoc, list[Problem]]:
+    """Check a map document already parsed (e.g. a request body): (document, problems)."""
+    ck = _Checker(file, find_line)
+    doc = _doc_from_obj(obj, ck)
+    doc._node_index = {}
+    if isinstance(obj, dict) and isinstance(obj.get("nodes"), list):
+        for i, n in enumerate(obj["nodes"]):
+            nid = n.get("id") if isinstance(n, dict) else n
+            if isinstance(nid, str):
+                doc._node_index.setdefault(nid, i)
+    # index of each kept edge in the document, for locations
+    edge_index = []
+    if isinstance(obj, dict) and isinstance(obj.get("edges"), list):
+        kept = iter(doc.edges)
+        nxt = next(kept, None)
+        for i, e in enumerate(obj["edges"]):
+            if nxt is not None and isinstance(e, dict) and e.get("from") == nxt.src and \
+                    e.get("to") == nxt.dst and e.get("behavior") == nxt.behavior:
+                edge_index.append(i)
+                nxt = next(kept, None)
+    if len(edge_index) != len(doc.edges):
+        edge_index = None
+    _semantic_checks(doc, ck, edge_index, vocabs)
+    return doc, ck.problems
+
+
+def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Problem]:
+    """Every problem of a map file, errors and warnings, each with its location.
+
+    ``vocabs`` (a model's :class:`~navplan.data.batch.Vocabs`) adds warnings for node names the
+    model does not know. A file that cannot be read at all raises NavplanError."""
+    path = Path(path)
+    fmt = _format_of(path, fmt)
+    _, problems = _check_text(_read_text(path), fmt, str(path), vocabs)
+    return problems
+
+
+def errors_of(problems: list[Problem]) -> list[Problem]:
+    return [p for p in problems if p.severity == "error"]
+
+
+def _raise_first(problems: list[Problem]):
+    errs = errors_of(problems)
+    if errs:
+        e = errs[0].to_error()
+        if len(errs) > 1:
+            e.message += f" (and {len(errs) - 1} more error(s); run `navplan map check`)"
+        raise e
+
+
+def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
+    path = Path(path)
+    fmt = _format_of(path, fmt)
+    doc, problems = _check_text(_read_text(path), fmt, str(path))
+    _raise_first(problems)
+    if not doc.name:
+        doc.name = path.stem
+    return doc
+
+
+def load_map(path: str | Path, fmt: str | None = None) -> Map:
+    """A map file (.json, .yaml/.yml, or .graph: its first line) -> :class:`Map`."""
+    return load_doc(path, fmt).to_map()
+
+
+def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
+    """An inline map document (the map-file JSON shape) -> :class:`Map`; errors raise."""
+    doc, problems = check_obj(obj, file=source)
+    _raise_first(problems)
+    return doc.to_map()
+
+
+def dump_doc(doc: MapDoc, fmt: str) -> str:
+    if fmt == "json":
+        obj = doc.to_obj()
+        # one node / edge a line: readable and diff-friendly
+        lines = ["{", f'  "name": {json.dumps(obj["name"])},', '  "nodes": [']
+        lines += [f"    {json.dumps(n)}," for n in obj["nodes"]]
+        if obj["nodes"]:
+            lines[-1] = lines[-1].rstrip(",")
+        lines += ["  ],", '  "edges": [']
+        lines += [f"    {json.dumps(e)}," for e in obj["edges"]]
+        if obj["edges"]:
+            lines[-1] = lines[-1].rstrip(",")
+        lines += ["  ]", "}"]
+        return "\n".join(lines) + "\n"
+    if fmt == "yaml":
+        import yaml
+        return yaml.safe_dump(doc.to_obj(), sort_keys=False, default_flow_style=None)
+    if fmt == "graph":
+        if not doc.edges:
+            raise NavplanError("a .graph file cannot hold a map without edges")
+        return Map(list(doc.edges), name=doc.name).to_line() + "\n"
+    raise NavplanError(f"unknown map format {fmt!r}")
+
+
+def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
+    """Write a map as .json, .yaml/.yml or .graph (by extension unless ``fmt`` is given).
+    A .graph file keeps only the edges (kinds come back from the id prefixes)."""
+    path = Path(path)
+    fmt = _format_of(path, fmt)
+    doc = m if isinstance(m, MapDoc) else MapDoc.from_map(m)
+    text = dump_doc(doc, fmt)
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise NavplanError(f"cannot write map file: {e.strerror}", file=str(path)) from None
+
+
+__all__ = ["KINDS", "Problem", "MapDoc", "check_map", "check_obj", "load_map", "load_doc",
+           "map_from_obj", "save_map", "dump_doc", "errors_of", "NODE_KINDS"]
