@@ -97,7 +97,9 @@ def init_distributed() -> DistInfo:
     if "RANK" not in os.environ or int(os.environ.get("WORLD_SIZE", "1")) < 2:
         return DistInfo()
     if not dist.is_initialized():
-        dist.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+        # Tensors on the CPU (the model, as train() runs it today) go through gloo; CUDA
+        # tensors, where a caller puts them there, through nccl.
+        dist.init_process_group("cpu:gloo,cuda:nccl" if torch.cuda.is_available() else "gloo")
     return DistInfo(dist.get_rank(), dist.get_world_size())
 
 
@@ -125,6 +127,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     """Train and return the path of the best checkpoint (by dev M@0)."""
     from .evaluate import evaluate_examples  # evaluation imports the decoders; keep train light
 
+    owns_group = not dist.is_initialized()
     dist_info = init_distributed()
     out = Path(out_dir)
     if config.threads:
@@ -150,7 +153,9 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         log(f"--resume: no {last_path} yet, starting fresh")
     ddp_model = model
     if dist_info.world > 1:
-        ddp_model = nn.parallel.DistributedDataParallel(model)
+        # find_unused_parameters: the attribute embedding gets no gradient on maps without
+        # landmark attributes (all rebuilt graphs), and DDP would fail on the second step.
+        ddp_model = nn.parallel.DistributedDataParallel(model, find_unused_parameters=True)
     if dist_info.main:
         out.mkdir(parents=True, exist_ok=True)
     cache: dict = {}
@@ -200,12 +205,20 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
             log("epoch {epoch}: loss {train_loss} ({epoch_seconds}s)".format(**row)
                 + (f", dev M@0 {row['dev_M@0']:.2f}" if "dev_M@0" in row else "")
                 + (" *" if improved else ""))
+        if dist_info.world > 1:
+            # Only rank 0 selects on dev: every rank must follow its early-stop decision, or
+            # the others wait forever in the next epoch's all-reduce.
+            flag = torch.tensor([stale])
+            dist.broadcast(flag, src=0)
+            stale = int(flag)
         if max_steps and steps >= max_steps:
             break
         if config.patience and stale >= config.patience:
             if dist_info.main:
                 log(f"early stop: no better dev M@0 for {config.patience} epochs")
             break
+    if owns_group and dist.is_initialized():
+        dist.destroy_process_group()
     return best_path
 
 
