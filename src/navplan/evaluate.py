@@ -19,15 +19,18 @@ def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 25
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
     cache = {} if cache is None else cache
+    vocabs = (model[0] if isinstance(model, (list, tuple)) else model).vocabs  # an ensemble: shared
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
         items = [(examples[i].tokens, maps[examples[i].map_id], examples[i].start, None)
                  for i in idx]
-        batch = make_batch(items, model.vocabs, cache)
+        batch = make_batch(items, vocabs, cache)
         with torch.inference_mode():
             if decoder == "beam":
                 from .decode.beam import beam_decode
                 out = beam_decode(model, batch, **decode_opts)
+            elif isinstance(model, (list, tuple)):
+                raise ValueError("an ensemble decodes with decoder='beam' (beam=1 is greedy)")
             else:
                 out = greedy_decode(model, batch, masked=(decoder == "masked"))
         for i, p in zip(idx, out):

@@ -146,7 +146,10 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         torch.set_rng_state(ckpt["rng"])
         start_epoch, best, history, stale = (ckpt["epoch"] + 1, ckpt["best"], ckpt["history"],
                                              ckpt["stale"])
-        config = model.config
+        # The run keeps its own hyper-parameters; only how long it may go on can change.
+        config = model.config.replace(epochs=config.epochs, patience=config.patience,
+                                      threads=config.threads)
+        model.config = config
         if dist_info.main:
             log(f"resuming {last_path} after epoch {ckpt['epoch']}")
     elif resume and dist_info.main:
@@ -162,6 +165,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     maps = dataset.maps
     steps = 0
     for epoch in range(start_epoch, config.epochs + 1):
+        if config.patience and stale >= config.patience:
+            break  # a resumed run that had already stopped early
         t0 = time.time()
         batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch)
         bar = _progress(len(batches), f"epoch {epoch}/{config.epochs}",

@@ -1,0 +1,47 @@
+"""`navplan reproduce`: train both models, evaluate every decoder on both test sets, write results/."""
+from __future__ import annotations
+
+import shlex
+import sys
+
+from .cmd_train import add_config_args, config_from_args
+from .common import add_data_arg
+
+
+def register(sub) -> None:
+    p = sub.add_parser("reproduce", help="reproduce Table 1 (baseline vs multi-head)",
+                       description="Train the baseline and the multi-head model with the same "
+                       "seeds and data, evaluate greedy, map-masked and beam decoding on "
+                       "Test-Repeated and Test-New, and write results/ (table.md, results.json, "
+                       "predictions, PNG plots). Interrupted runs resume.")
+    p.add_argument("--seeds", type=int, nargs="+", default=[1], help="seeds (default: 1)")
+    p.add_argument("--models", nargs="+", choices=("baseline", "multihead"),
+                   default=["baseline", "multihead"])
+    p.add_argument("--decoders", nargs="+", choices=("greedy", "masked", "beam"),
+                   default=["greedy", "masked", "beam"])
+    p.add_argument("--no-ensemble", action="store_true", help="skip the ensemble of the seeds")
+    p.add_argument("--out", default="results", metavar="DIR")
+    p.add_argument("--runs", default="runs/reproduce", metavar="DIR",
+                   help="run directories (checkpoints, logs); existing runs are resumed")
+    p.add_argument("--quick", action="store_true",
+                   help="a look in minutes: 600 training examples, 3 epochs, 100 dev/test examples")
+    p.add_argument("--train-limit", type=int)
+    p.add_argument("--dev-limit", type=int)
+    p.add_argument("--test-limit", type=int)
+    add_config_args(p)
+    add_data_arg(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..reproduce import run_reproduction
+    config = config_from_args(args)
+    limits = dict(train_limit=args.train_limit, dev_limit=args.dev_limit, test_limit=args.test_limit)
+    if args.quick:
+        config = config.replace(epochs=args.epochs or 3)
+        limits = {k: v or d for (k, v), d in zip(limits.items(), (600, 100, 100))}
+    command = "navplan " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    run_reproduction(args.data, args.out, args.runs, tuple(args.models), tuple(args.seeds),
+                     config, tuple(args.decoders), not args.no_ensemble, command=command, **limits)
+    print(f"wrote {args.out}/table.md")
+    return 0

@@ -1,0 +1,144 @@
+"""Beam search whose hypotheses are walks on the map, for one model or an ensemble.
+
+Every hypothesis carries its frontier (the nodes the robot may be at) and is extended only with
+behaviors executable from it, so every plan it returns is executable. Options:
+
+- ``beam``: width; ``alpha``: length normalisation, finished plans are ranked by
+  log p / len**alpha (0: raw log-probability);
+- ``require_room``: a plan may only end where the robot can be in a room, office, kitchen,
+  bathroom or lab, never in a corridor or hall (every plan in the dataset ends at one);
+- an ensemble (several models with the same vocabularies) averages the models' step
+  probabilities: p(b | prefix) = mean_k p_k(b | prefix).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import torch
+
+from ..data.batch import Batch
+from ..data.graph import ROOM_KINDS, node_kind
+from .greedy import Plan
+
+
+@dataclass
+class _ModelState:
+    memory: object
+    x: torch.Tensor
+    state: tuple
+
+
+class Scorer:
+    """Step log-probabilities from one model or the mean of several (an ensemble)."""
+
+    def __init__(self, models):
+        self.models = list(models) if isinstance(models, (list, tuple)) else [models]
+        first = self.models[0].vocabs.to_dict()
+        for m in self.models[1:]:
+            if m.vocabs.to_dict() != first:
+                raise ValueError("ensemble members must share vocabularies (same training data)")
+        self.vocabs = self.models[0].vocabs
+
+    def start(self, batch: Batch, repeat: int):
+        """Encode once per model, then repeat each example ``repeat`` times (the beam)."""
+        states = []
+        for m in self.models:
+            m.eval()
+            mem = m.encode(batch)
+            idx = torch.arange(len(batch)).repeat_interleave(repeat)
+            mem = type(mem)(mem.context[idx], mem.context_mask[idx],
+                            tuple(s[idx] for s in mem.state), mem.start[idx],
+                            mem.fusion_weights[:0])
+            states.append(_ModelState(mem, mem.start, mem.state))
+        return states
+
+    def step(self, states):
+        probs = []
+        for m, s in zip(self.models, states):
+            logits, s.state, _ = m.step(s.memory, s.x, s.state)
+            probs.append(torch.softmax(logits, dim=-1))
+        p = probs[0] if len(probs) == 1 else torch.stack(probs).mean(0)
+        return torch.log(p.clamp(min=1e-30))
+
+    def advance(self, states, origin: torch.Tensor, chosen: torch.Tensor):
+        """Reorder every model's state to the surviving hypotheses and feed their choices."""
+        for m, s in zip(self.models, states):
+            s.state = tuple(t[origin] for t in s.state)
+            s.x = m.embed_behaviors(chosen)
+
+
+def _can_end(frontier, require_room: bool) -> bool:
+    return not require_room or any(node_kind(n) in ROOM_KINDS for n in frontier)
+
+
+@torch.inference_mode()
+def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
+                require_room: bool = False, max_len: int | None = None) -> list[Plan]:
+    scorer = Scorer(models)
+    vocabs = scorer.vocabs
+    eos, beh = vocabs.eos, vocabs.behaviors
+    max_len = max_len or scorer.models[0].config.max_decode_len
+    B, K, V = len(batch), beam, len(beh)
+    states = scorer.start(batch, K)
+    # Per example: K live hypotheses (behaviors, frontier, log p); only the first is real at t=0.
+    hyps = [[([], frozenset([s]), 0.0 if k == 0 else -math.inf) for k in range(K)]
+            for s in batch.start_nodes]
+    finished: list[list[tuple[float, list[str], float]]] = [[] for _ in range(B)]
+    for t in range(max_len):
+        logp = scorer.step(states).view(B, K, V)
+        mask = torch.zeros(B, K, V, dtype=torch.bool)
+        base = torch.full((B, K), -math.inf)
+        for i in range(B):
+            m = batch.maps[i]
+            for k, (bs, frontier, lp) in enumerate(hyps[i]):
+                if lp == -math.inf:
+                    continue
+                base[i, k] = lp
+                for b in m.allowed_behaviors(frontier):
+                    mask[i, k, beh.stoi[b]] = True
+                if t > 0 and _can_end(frontier, require_room):
+                    mask[i, k, eos] = True
+        total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
+        # Take 2K so that K live hypotheses survive even if many candidates end here.
+        top_lp, top_idx = total.topk(min(2 * K, K * V), dim=-1)
+        origin = torch.zeros(B, K, dtype=torch.long)
+        chosen = torch.zeros(B, K, dtype=torch.long)
+        any_live = False
+        for i in range(B):
+            live = []
+            for lp, idx in zip(top_lp[i].tolist(), top_idx[i].tolist()):
+                if lp == -math.inf or len(live) == K:
+                    break
+                k, v = divmod(idx, V)
+                bs, frontier, _ = hyps[i][k]
+                if v == eos:
+                    n = len(bs) + 1
+                    finished[i].append((lp / (n ** alpha) if alpha else lp, bs, lp))
+                    continue
+                b = beh.itos[v]
+                live.append((k, v, (bs + [b], batch.maps[i].step(frontier, b), lp)))
+            # Stop exploring an example once its best finished plan beats every live one.
+            best_done = max((f[0] for f in finished[i]), default=-math.inf)
+            if live and alpha == 0 and best_done >= live[0][2][2]:
+                live = []
+            new = [h for _, _, h in live] + [([], frozenset(), -math.inf)] * (K - len(live))
+            for j, (k, v, _) in enumerate(live):
+                origin[i, j] = i * K + k
+                chosen[i, j] = v
+            for j in range(len(live), K):
+                origin[i, j] = i * K
+            hyps[i] = new
+            any_live |= bool(live)
+        if not any_live:
+            break
+        scorer.advance(states, origin.view(-1), chosen.view(-1))
+    plans = []
+    for i in range(B):
+        if not finished[i]:  # max_len reached: the best live walk, unfinished
+            bs, _, lp = max(hyps[i], key=lambda h: h[2])
+            plans.append(Plan(bs, lp if lp > -math.inf else 0.0))
+            continue
+        _, bs, lp = max(finished[i], key=lambda f: f[0])
+        plans.append(Plan(list(bs), lp))
+    return plans
