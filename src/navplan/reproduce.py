@@ -129,6 +129,9 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                     write_predictions(out / "predictions" / f"{sys_name}-{decoder}-{split}.txt", plans)
                     log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
     results["summary"] = summarize(results, models, seeds, decoders)
+    if "multihead" in trained:
+        results["attention"] = write_attention_analysis(trained["multihead"][0], dataset, tests, out,
+                                                        results["graphs"])
     results["wall_seconds"] = round(time.time() - t_start, 1)
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     (out / "table.md").write_text(render_table(results, models, seeds, decoders))
@@ -136,6 +139,23 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
     plot_bars(results, out / "bars.png")
     log(f"wrote {out}/table.md, results.json, predictions/, curves.png, bars.png")
     return results
+
+
+def write_attention_analysis(seed_model, dataset, tests, out: Path, graphs: str) -> dict:
+    """Per-head statistics of the first multi-head seed on both test sets -> attention.md, PNGs."""
+    from .analysis import attention_statistics, plot_attention_classes, render_attention
+    seed, model = seed_model
+    parts, stats_all = [f"# Attention analysis: multi-head model, seed {seed} ({graphs})", ""], {}
+    for split, examples in tests.items():
+        stats = attention_statistics(model, examples, dataset.maps)
+        stats_all[split] = stats
+        title = f"{SPLIT_TITLES[split]}, multihead-s{seed}"
+        parts.append(render_attention(stats, title))
+        png = f"attention-classes-{split}.png"
+        plot_attention_classes(stats, out / png, f"attention mass by word class, {title}")
+        parts += [f"![attention mass by word class]({png})", ""]
+    (out / "attention.md").write_text("\n".join(parts) + "\n")
+    return stats_all
 
 
 def summarize(results, models, seeds, decoders):
