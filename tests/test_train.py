@@ -151,3 +151,21 @@ def test_foreign_and_torn_checkpoints_are_navplan_errors(glove, tmp_path):
     torn.write_bytes(data[: len(data) // 2])
     with pytest.raises(NavplanError):
         load_checkpoint(torn)
+
+
+def test_bench_functions_on_tiny_data(glove):
+    """`navplan bench`'s measuring functions run and report sane figures (tiny data/model)."""
+    from navplan.bench import bench_train, bench_translate, machine_info, percentile
+    from navplan.train import build_vocabs, new_model
+    ds = tiny_dataset()
+    r = bench_train(ds, tiny_config(glove, batch_size=2), steps=2)
+    assert r["steps"] == 2 and r["examples"] == 4 and r["batches_per_epoch"] == 3
+    assert r["examples_per_s"] > 0 and r["seconds_per_epoch"] > 0
+    assert r["gflop_per_step_fwd_bwd"] > 0 and r["achieved_gflops"] > 0
+    model = new_model(tiny_config(glove), build_vocabs(ds), quiet=True)
+    t = bench_translate(ds, model, split="dev", n_single=4, warmup=1)
+    assert t["single_n"] == 4 and t["batched_n"] == 6
+    assert 0 < t["latency_ms_p50"] <= t["latency_ms_p99"]
+    assert machine_info()["cores"] >= 1
+    assert percentile([1.0, 2.0, 3.0, 4.0, 5.0], 50) == 3.0
+    assert percentile([1.0, 2.0], 100) == 2.0 and percentile([7.0], 99) == 7.0

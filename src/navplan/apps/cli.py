@@ -17,6 +17,7 @@ COMMAND_MODULES = [
     "navplan.apps.cmd_data",
     "navplan.apps.cmd_evaluate",
     "navplan.apps.cmd_train",
+    "navplan.apps.cmd_bench",
     "navplan.apps.cmd_translate",
     "navplan.apps.cmd_map",
     "navplan.apps.cmd_serve",

@@ -1,0 +1,150 @@
+"""`navplan bench train|translate`: training speed (examples/s, seconds per epoch, GFLOP/s beside
+the machine's matmul peak) and translation latency / throughput, on the real data.
+
+    navplan bench train [--model baseline|multihead|both] [--steps N] [--threads K] [--json FILE]
+    navplan bench translate [--model CKPT] [--threads K] [--json FILE]
+
+Each prints the machine (cores, torch threads, torch version, load average), the config and the
+figures. Timings taken while other processes load the CPUs are flagged as disturbed.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from .common import add_data_arg
+
+
+def register(sub) -> None:
+    p = sub.add_parser("bench", help="measure training and translation speed",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    bsub = p.add_subparsers(dest="bench_command", metavar="WHAT")
+    bsub.required = True
+
+    t = bsub.add_parser("train", help="examples/s, s/epoch, GFLOP/s of training steps")
+    t.add_argument("--model", choices=("baseline", "multihead", "both"), default="both")
+    t.add_argument("--steps", type=int, default=5, help="timed steps per model (default 5)")
+    t.add_argument("--batch-size", type=int, dest="batch_size", help="default: the paper's 256")
+    t.add_argument("--hidden", type=int, help="default: the paper's 128")
+    t.add_argument("--no-flops", action="store_true", help="skip the FLOP count (faster)")
+    _common(t)
+    t.set_defaults(func=run_train)
+
+    r = bsub.add_parser("translate", help="single-instruction latency, batched throughput")
+    r.add_argument("--model", metavar="CKPT",
+                   help="trained checkpoint (default: an untrained model of the paper's config; "
+                        "timings do not depend on the weights)")
+    r.add_argument("--arch", choices=("baseline", "multihead"), default="multihead",
+                   help="architecture of the untrained model when no --model is given")
+    r.add_argument("--n", type=int, default=200, help="single instructions timed (default 200)")
+    r.add_argument("--split", default="test", help="examples to translate (default test)")
+    _common(r)
+    r.set_defaults(func=run_translate)
+
+
+def _common(p) -> None:
+    p.add_argument("--threads", type=int, help="torch threads (default: torch's choice)")
+    p.add_argument("--glove", help="'kumo' (default) or a GloVe .txt")
+    p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
+    add_data_arg(p)
+
+
+def _start(args):
+    import torch
+    from ..bench import load_warning, machine_info
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    info = machine_info()
+    print(f"machine: {info['cpu']}, {info['cores']} cores ({info['usable_cores']} usable), "
+          f"torch {info['torch']} with {info['torch_threads']} threads, python {info['python']}, "
+          f"load average {info['load_avg_1min']}")
+    warning = load_warning(info)
+    if warning:
+        print(warning)
+    return info, warning
+
+
+def _write_json(path, result) -> None:
+    if path:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        Path(path).write_text(json.dumps(result, indent=2) + "\n")
+        print(f"results: {path}")
+
+
+def run_train(args) -> int:
+    from ..bench import bench_train, matmul_peak
+    from ..config import Config
+    from ..data.dataset import load_dataset
+    from ..errors import NavplanError
+    if args.steps < 1:
+        raise NavplanError("--steps must be at least 1")
+    info, warning = _start(args)
+    dataset = load_dataset(args.data)
+    print(f"data: {dataset.root} ({dataset.graph_label}), "
+          f"{len(dataset.examples['train'])} training examples")
+    peak = matmul_peak()
+    print(f"float32 matmul peak (1024x1024, {info['torch_threads']} threads): {peak:.1f} GFLOP/s")
+    models = ("baseline", "multihead") if args.model == "both" else (args.model,)
+    results = []
+    for name in models:
+        config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
+                                            glove=args.glove, threads=args.threads)
+        print(f"\n{name}: hidden {config.hidden}, heads {config.heads if name == 'multihead' else '-'}"
+              f", batch {config.batch_size}, dropout {config.dropout}, glove {config.glove}; "
+              f"{args.steps} timed steps after 1 warm-up")
+        r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops)
+        r["config"] = config.to_dict()
+        results.append(r)
+        print(f"  {r['examples_per_s']:.1f} examples/s, {r['seconds_per_step_mean']:.2f} s/step "
+              f"(median {r['seconds_per_step_median']:.2f}), batching "
+              f"{100 * r['make_batch_share']:.1f}% of it")
+        print(f"  => {r['seconds_per_epoch']:.1f} s/epoch ({r['train_examples']} examples, "
+              f"{r['batches_per_epoch']} batches), "
+              f"{r['seconds_per_epoch'] * config.epochs / 3600:.1f} h for {config.epochs} epochs")
+        if "achieved_gflops" in r:
+            print(f"  {r['gflop_per_step_fwd_bwd']:.1f} GFLOP per step (fwd+bwd matmuls) -> "
+                  f"{r['achieved_gflops']:.2f} GFLOP/s achieved = "
+                  f"{100 * r['achieved_gflops'] / peak:.1f}% of the {peak:.1f} GFLOP/s matmul peak")
+        print(f"  {r['params']:,} trained parameters")
+    _write_json(args.json, {"bench": "train", "machine": info, "disturbed": warning,
+                            "matmul_peak_gflops": peak, "data": str(dataset.root),
+                            "graphs": dataset.graph_source, "results": results})
+    return 0
+
+
+def run_translate(args) -> int:
+    from ..bench import bench_translate
+    from ..config import Config
+    from ..data.dataset import load_dataset
+    from ..errors import NavplanError
+    from ..train import build_vocabs, new_model
+    info, warning = _start(args)
+    dataset = load_dataset(args.data)
+    if args.split not in dataset.examples:
+        raise NavplanError(f"split {args.split!r} is not in {dataset.root}")
+    if args.model:
+        from ..checkpoint import load_checkpoint
+        model, _ = load_checkpoint(args.model)
+        source = f"checkpoint {args.model}"
+    else:
+        config = Config(model=args.arch).replace(glove=args.glove)
+        model = new_model(config, build_vocabs(dataset), quiet=True)
+        source = ("UNTRAINED model of the paper's config (no --model given; latency does not "
+                  "depend on the weights, but an untrained model's plans may run to the length "
+                  "limit more often than a trained one's)")
+    c = model.config
+    print(f"model: {source}\n  {c.model}, hidden {c.hidden}, heads "
+          f"{c.heads if c.model == 'multihead' else '-'}, max decode length {c.max_decode_len}")
+    print(f"data: {dataset.root} ({dataset.graph_label}), split {args.split}")
+    r = bench_translate(dataset, model, split=args.split, n_single=args.n)
+    print(f"  single instruction ({r['single_n']} examples, masked greedy, inference_mode): "
+          f"p50 {r['latency_ms_p50']:.1f} ms, p99 {r['latency_ms_p99']:.1f} ms, "
+          f"mean {r['latency_ms_mean']:.1f} ms")
+    print(f"  batched (batch {r['batch_size']}, {r['batched_n']} instructions): "
+          f"{r['batched_instructions_per_s']:.0f} instructions/s ({r['batched_seconds']:.2f} s); "
+          f"mean plan length {r['mean_plan_length']:.1f} behaviors")
+    _write_json(args.json, {"bench": "translate", "machine": info, "disturbed": warning,
+                            "model": source, "config": c.to_dict(), "data": str(dataset.root),
+                            "graphs": dataset.graph_source, "results": r})
+    return 0
