@@ -17,6 +17,8 @@ COMMAND_MODULES = [
     "navplan.apps.cmd_data",
     "navplan.apps.cmd_evaluate",
     "navplan.apps.cmd_train",
+    "navplan.apps.cmd_demo",
+    "navplan.apps.cmd_show",
     "navplan.apps.cmd_bench",
     "navplan.apps.cmd_translate",
     "navplan.apps.cmd_map",

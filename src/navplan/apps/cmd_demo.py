@@ -1,0 +1,56 @@
+"""`navplan demo`: translate the bundled example instructions on the bundled example map
+(navplan/examples) and draw each plan; needs no dataset."""
+from __future__ import annotations
+
+from pathlib import Path
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def register(sub) -> None:
+    p = sub.add_parser("demo", help="translate the bundled examples and draw their plans",
+                       description="Translate navplan/examples/instructions.txt on "
+                                   "navplan/examples/floor.json and write pictures.")
+    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+    p.add_argument("--out", default="demo-output", metavar="DIR")
+    p.add_argument("--no-pictures", action="store_true", help="only print the plans")
+    p.add_argument("--threads", type=int, default=1)
+    p.set_defaults(func=run)
+
+
+def read_examples(path: Path = EXAMPLES / "instructions.txt") -> list[tuple[int, str, str]]:
+    """(line, start, instruction) for each ``START<TAB>instruction`` line; '#' lines skipped."""
+    from ..errors import NavplanError
+    out = []
+    for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        start, sep, text = line.partition("\t")
+        if not sep or not text.strip():
+            raise NavplanError("expected START<TAB>instruction", file=str(path), line=i)
+        out.append((i, start.strip(), text.strip()))
+    return out
+
+
+def run(args) -> int:
+    from ..api import Navigator
+    from ..data.mapfile import load_map
+    from .cmd_translate import format_result
+    m = load_map(EXAMPLES / "floor.json")
+    examples = read_examples()
+    nav = Navigator.load(args.model, threads=args.threads)
+    results = nav.translate_many([(text, m, start) for _, start, text in examples])
+    out = Path(args.out)
+    for k, ((_, start, text), r) in enumerate(zip(examples, results), 1):
+        print(f"[{k}] from {start}: {text}\n{format_result(r)}")
+        if not args.no_pictures:
+            from .show import draw_attention, draw_map
+            d = out / f"{k:02d}"
+            d.mkdir(parents=True, exist_ok=True)
+            draw_map(m, d / "map.png", start=start, predicted=r.behaviors,
+                     title=f"{text!r} from {start}")
+            att = nav.translate(text, m, start, attention=True).attention
+            draw_attention(att, d)
+            print(f"pictures: {d}/")
+        print()
+    return 0

@@ -1,0 +1,33 @@
+"""`navplan show`: translate one instruction and draw the map with the predicted (and gold)
+path, plus one attention heat map per head, as PNG files."""
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("show", help="draw a translation: map with paths, attention heat maps",
+                       description="Translate one instruction and write DIR/map.png (predicted "
+                                   "path red, gold blue) and DIR/attention_head<k>.png.")
+    p.add_argument("instruction")
+    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+    p.add_argument("--map", required=True, metavar="FILE")
+    p.add_argument("--start", required=True, metavar="NODE")
+    p.add_argument("--gold", metavar="BEHAVIORS", help='the true plan, e.g. "ool cf iol"')
+    p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default="masked")
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--threads", type=int, default=1)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..api import Navigator
+    from ..data.mapfile import load_map
+    from .cmd_translate import format_result
+    from .show import show
+    m = load_map(args.map)
+    nav = Navigator.load(args.model, threads=args.threads)
+    r, paths = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
+                    decoder=args.decoder)
+    print(format_result(r))
+    for p in paths:
+        print(f"wrote {p}")
+    return 0

@@ -1,0 +1,235 @@
+"""Pictures of a translation: the map with the predicted (red) and gold (blue) paths, like
+Figure 1(b) of Zang et al., and one heat map per attention head (instruction words x graph
+triplets). Matplotlib with the Agg backend; PNG files.
+
+The layout is our own deterministic force-directed one (Fruchterman-Reingold from fixed
+starting positions), so the same map always gives the same picture and no extra dependency is
+needed.
+"""
+from __future__ import annotations
+
+import math
+import textwrap
+from pathlib import Path
+
+import numpy as np
+
+KIND_COLORS = {"office": "#a6cee3", "room": "#b2df8a", "kitchen": "#fdbf6f",
+               "bathroom": "#cab2d6", "lab": "#ffff99", "corridor": "#dddddd",
+               "hall": "#bbbbbb", "unknown": "#ffffff"}
+PRED_COLOR, GOLD_COLOR = "#d62728", "#1f77b4"
+
+
+def layout(m, iterations: int = 300, seed: int = 0) -> dict[str, tuple[float, float]]:
+    """Node -> (x, y) in [0, 1]^2: corridors start in the middle, rooms around them, then a
+    fixed number of Fruchterman-Reingold steps. Deterministic in (map, seed)."""
+    from ..data.graph import natural_key, node_kind
+    nodes = sorted(m.nodes, key=lambda n: (node_kind(n) not in ("corridor", "hall"),
+                                           natural_key(n)))
+    n = len(nodes)
+    idx = {v: i for i, v in enumerate(nodes)}
+    edges = {tuple(sorted((idx[t.src], idx[t.dst]))) for t in m.triplets if t.src != t.dst}
+    if n == 1:
+        return {nodes[0]: (0.5, 0.5)}
+    rng = np.random.default_rng(seed)
+    pos = np.zeros((n, 2))
+    for i, v in enumerate(nodes):   # golden-angle spiral: hubs (corridors) first, near centre
+        r = math.sqrt((i + 0.5) / n)
+        a = i * 2.399963
+        pos[i] = (r * math.cos(a), r * math.sin(a))
+    pos += rng.normal(scale=1e-3, size=pos.shape)
+    k = math.sqrt(1.0 / n)
+    E = np.array(sorted(edges), dtype=int).reshape(-1, 2)
+    temp = 0.1
+    for it in range(iterations):
+        delta = pos[:, None, :] - pos[None, :, :]
+        dist = np.linalg.norm(delta, axis=-1) + 1e-9
+        disp = (delta / dist[..., None] * (k * k / dist)[..., None]).sum(axis=1)   # repulsion
+        if len(E):
+            d = pos[E[:, 0]] - pos[E[:, 1]]
+            dl = np.linalg.norm(d, axis=-1, keepdims=True) + 1e-9
+            f = d / dl * (dl * dl / k)
+            np.add.at(disp, E[:, 0], -f)
+            np.add.at(disp, E[:, 1], f)
+        disp -= pos * 0.05 * n * k      # gentle gravity keeps components together
+        length = np.linalg.norm(disp, axis=-1, keepdims=True) + 1e-9
+        pos += disp / length * np.minimum(length, temp)
+        temp = max(0.002, temp * 0.985)
+    pos -= pos.min(axis=0)
+    pos /= max(pos.max(), 1e-9)
+    return {v: (float(pos[i, 0]), float(pos[i, 1])) for i, v in enumerate(nodes)}
+
+
+def path_edges(m, start: str, behaviors) -> list[tuple[int, str, str, str]]:
+    """(step, src, behavior, dst) for every map edge a walk may have used (all of them where a
+    step is ambiguous); stops where the walk fails."""
+    walk = m.walk(start, behaviors)
+    out = []
+    for i, b in enumerate(behaviors[:len(walk.frontiers) - 1]):
+        for u in sorted(walk.frontiers[i]):
+            for v in m.outgoing(u).get(b, ()):
+                if v in walk.frontiers[i + 1]:
+                    out.append((i + 1, u, b, v))
+    return out
+
+
+def _short(behaviors, limit: int = 24) -> str:
+    s = " ".join(behaviors[:limit])
+    return s + (f" ... ({len(behaviors)} behaviors)" if len(behaviors) > limit else "")
+
+
+def _runs(steps: list[tuple[int, str]]) -> str:
+    """[(2,'cf'), (3,'cf'), (7,'cf')] -> '2-3:cf x2, 7:cf' (a self-loop's steps, compactly)."""
+    runs: list[list] = []
+    for step, b in steps:
+        if runs and runs[-1][2] == b and runs[-1][1] == step - 1:
+            runs[-1][1] = step
+        else:
+            runs.append([step, step, b])
+    parts = [f"{a}:{b}" if a == z else f"{a}-{z}:{b} x{z - a + 1}" for a, z, b in runs]
+    return "\n".join(", ".join(parts[i:i + 4]) for i in range(0, len(parts), 4))
+
+
+def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str = "") -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from ..data.graph import node_kind
+    pos = layout(m)
+    n = len(pos)
+    size = min(16.0, max(8.0, 0.45 * n + 4))
+    fig, ax = plt.subplots(figsize=(size, size * 0.8), dpi=100)
+    drawn = set()
+    for t in m.triplets:
+        if t.src == t.dst:
+            continue
+        key = tuple(sorted((t.src, t.dst)))
+        if key in drawn:
+            continue
+        drawn.add(key)
+        (x0, y0), (x1, y1) = pos[t.src], pos[t.dst]
+        ax.plot([x0, x1], [y0, y1], color="#999999", lw=1, zorder=1)
+
+    def draw_path(edges, color, lw, offset, label):
+        loops: dict[str, list[tuple[int, str]]] = {}
+        for step, u, b, v in edges:
+            if u == v:
+                loops.setdefault(u, []).append((step, b))
+                continue
+            (x0, y0), (x1, y1) = pos[u], pos[v]
+            dx, dy = x1 - x0, y1 - y0
+            L = math.hypot(dx, dy) or 1
+            ox, oy = -dy / L * offset, dx / L * offset
+            ax.annotate("", xy=(x1 + ox, y1 + oy), xytext=(x0 + ox, y0 + oy),
+                        arrowprops=dict(arrowstyle="-|>", color=color, lw=lw,
+                                        shrinkA=12, shrinkB=12), zorder=3)
+            ax.text((x0 + x1) / 2 + 2.5 * ox, (y0 + y1) / 2 + 2.5 * oy, f"{step}:{b}",
+                    color=color, fontsize=9, ha="center", va="center", zorder=5,
+                    bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8))
+        for u, labels in loops.items():
+            x, y = pos[u]
+            ax.text(x + offset * 3, y - 0.035 - offset * 2, _runs(labels), color=color,
+                    fontsize=8, ha="center", va="top", zorder=5,
+                    bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8))
+        return Line2D([0], [0], color=color, lw=lw, label=label)
+
+    handles = []
+    if gold is not None and start is not None:
+        handles.append(draw_path(path_edges(m, start, gold), GOLD_COLOR, 3.5, -0.008,
+                                 f"gold: {_short(gold)}"))
+    if predicted is not None and start is not None:
+        handles.append(draw_path(path_edges(m, start, predicted), PRED_COLOR, 2.0, 0.008,
+                                 f"predicted: {_short(predicted)}"))
+    on_pred = set()
+    if predicted is not None and start is not None:
+        for f in m.walk(start, predicted).frontiers:
+            on_pred.update(f)
+    for v, (x, y) in pos.items():
+        kind = node_kind(v)
+        ec = PRED_COLOR if v in on_pred else "#333333"
+        lw = 2.5 if v in on_pred else 1
+        shape = "s" if kind in ("corridor", "hall") else "o"
+        ax.scatter([x], [y], s=900, marker=shape, c=KIND_COLORS.get(kind, "#ffffff"),
+                   edgecolors=ec, linewidths=lw, zorder=4)
+        ax.text(x, y, v, fontsize=10, ha="center", va="center", zorder=6,
+                fontweight="bold" if v == start else "normal")
+    if start is not None and start in pos:
+        x, y = pos[start]
+        ax.text(x, y + 0.04, "start", fontsize=9, ha="center", va="bottom", color="#222222")
+    ax.set_xlim(-0.08, 1.08)
+    ax.set_ylim(-0.1, 1.08)
+    ax.set_axis_off()
+    if title:
+        ax.set_title("\n".join(textwrap.wrap(title, 110)), fontsize=11)
+    if handles:
+        ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, -0.06), fontsize=9,
+                  frameon=False, ncol=1)
+    fig.tight_layout()
+    out_path = Path(out_path)
+    fig.savefig(out_path)
+    plt.close(fig)
+    return out_path
+
+
+def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[Path]:
+    """One heat map per head: rows the map's triplets, columns the instruction's words."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    words, triplets = attention["words"], attention["triplets"]
+    heads = attention["heads"]
+    paths = []
+    T, M = len(words), len(triplets)
+    w_in = min(40.0, max(6.0, 0.22 * T + 3.0))
+    h_in = min(60.0, max(4.0, 0.18 * M + 2.0))
+    for h, W in enumerate(heads, 1):
+        fig, ax = plt.subplots(figsize=(w_in, h_in), dpi=100)
+        im = ax.imshow(np.asarray(W, dtype=float).reshape(M, T), aspect="auto",
+                       cmap="viridis", interpolation="nearest")
+        ax.set_xticks(range(T))
+        ax.set_xticklabels(words, rotation=90, fontsize=8)
+        ax.set_yticks(range(M))
+        ax.set_yticklabels(triplets, fontsize=7)
+        ax.set_xlabel("instruction words")
+        ax.set_ylabel("graph triplets")
+        name = f"head {h} of {len(heads)}" if len(heads) > 1 else "soft attention (one head)"
+        ax.set_title(f"fusion attention, {name}: each triplet's weights over the words",
+                     fontsize=10)
+        fig.colorbar(im, ax=ax, fraction=0.03, pad=0.01)
+        fig.tight_layout()
+        p = Path(out_dir) / f"{prefix}_head{h}.png"
+        fig.savefig(p)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
+         decoder: str = "masked") -> tuple:
+    """Translate and draw: (result, [png paths]). ``gold``: behaviors (list or a string)."""
+    from ..data.graph import BEHAVIOR_SET
+    from ..errors import NavplanError
+    if isinstance(gold, str):
+        gold = gold.split()
+    if gold is not None:
+        bad = [b for b in gold if b not in BEHAVIOR_SET]
+        if bad:
+            raise NavplanError("--gold must be behaviors only (e.g. 'ool cf iol')", token=bad[0])
+    out_dir = Path(out_dir)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise NavplanError(f"cannot create output folder: {e.strerror}", file=str(out_dir)) from None
+    r = navigator.translate(instruction, m, start, decoder=decoder, attention=True)
+    mp = navigator_map(m)
+    title = f"{instruction!r} from {start}"
+    paths = [draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors, gold=gold,
+                      title=title)]
+    paths += draw_attention(r.attention, out_dir)
+    return r, paths
+
+
+def navigator_map(m):
+    from ..api import as_map
+    return as_map(m)
