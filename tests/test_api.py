@@ -1,0 +1,147 @@
+"""Navigator API on a tiny model built here (no dataset needed)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import torch
+
+from navplan.api import MAX_TOKENS, Navigator, Result
+from navplan.errors import NavplanError
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
+WORDS = ("go out of the office and turn left right walk down corridor enter room on your "
+         "kitchen hall cross straight . , then first second").split()
+
+
+def tiny_checkpoint(path: Path, model: str = "multihead", seed: int = 0) -> Path:
+    """A random-weight checkpoint whose vocabulary knows the example map (fast; no GloVe)."""
+    from navplan.checkpoint import model_state, save_atomic
+    from navplan.config import Config
+    from navplan.data.batch import Vocabs
+    from navplan.data.mapfile import load_map
+    from navplan.model.translator import Translator
+    m = load_map(EXAMPLES / "floor.json")
+    vocabs = Vocabs.build([WORDS], [m])
+    torch.manual_seed(seed)
+    cfg = Config(model=model, hidden=8, heads=2, dropout=0.0, max_decode_len=6, epochs=1)
+    net = Translator(cfg, vocabs, torch.randn(len(vocabs.words), 10),
+                     torch.zeros(len(vocabs.words), dtype=torch.bool))
+    save_atomic(model_state(net, {"graphs": "rebuilt"}, epoch=0), path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def nav(tmp_path_factory):
+    return Navigator.load(tiny_checkpoint(tmp_path_factory.mktemp("m") / "tiny.pt"))
+
+
+@pytest.fixture(scope="module")
+def floor():
+    from navplan.data.mapfile import load_map
+    return load_map(EXAMPLES / "floor.json")
+
+
+def test_translate_masked_is_executable(nav, floor):
+    r = nav.translate("go out of the office and turn left", floor, "O-0")
+    assert isinstance(r, Result)
+    assert 1 <= len(r.behaviors) <= 6
+    assert r.executable and r.failed_at is None
+    walk = floor.walk("O-0", r.behaviors)
+    assert sorted(walk.end_nodes) == r.end_nodes
+    assert len(r.nodes) == len(r.behaviors) + 1 and r.nodes[0] == "O-0"
+    for n, f in zip(r.nodes, walk.frontiers):
+        assert (n == next(iter(f))) if len(f) == 1 else (n == sorted(f))
+    assert 0.0 < r.confidence <= 1.0
+    d = r.to_dict()
+    json.dumps(d)
+    assert "attention" not in d
+
+
+def test_translate_accepts_path_and_object(nav, floor):
+    obj = json.loads((EXAMPLES / "floor.json").read_text())
+    a = nav.translate("walk down the corridor", floor, "O-1")
+    b = nav.translate("walk down the corridor", EXAMPLES / "floor.json", "O-1")
+    c = nav.translate("walk down the corridor", obj, "O-1")
+    assert a.behaviors == b.behaviors == c.behaviors
+
+
+def test_translate_many_matches_single(nav, floor):
+    items = [("go out and turn right", floor, "O-0"), ("enter the kitchen", floor, "C-0"),
+             ("cross the hall then turn left first room on your right", floor, "R-2")]
+    many = nav.translate_many(items)
+    single = [nav.translate(*it) for it in items]
+    assert [r.behaviors for r in many] == [r.behaviors for r in single]
+    for r, s in zip(many, single):
+        assert r.confidence == pytest.approx(s.confidence, rel=1e-4)
+
+
+def test_attention_weights(nav, floor):
+    r = nav.translate("go out of the office", floor, "O-0", attention=True)
+    att = r.attention
+    assert len(att["heads"]) == 2
+    assert len(att["heads"][0]) == len(floor.triplets) == len(att["triplets"])
+    assert len(att["heads"][0][0]) == len(att["words"]) == 5
+    assert sum(att["heads"][0][0]) == pytest.approx(1.0, abs=1e-3)
+
+
+def test_unmasked_decoder_may_leave_the_map(nav, floor):
+    r = nav.translate("go", floor, "O-0", decoder="greedy")
+    assert r.decoder == "greedy"
+    assert r.executable == floor.walk("O-0", r.behaviors).executable
+
+
+@pytest.mark.parametrize("instruction,start,msg", [
+    ("go out", "X-9", "start node is not in map"),
+    ("", "O-0", "empty"),
+    ("  ... ", "O-0", None),
+    ("go " * (MAX_TOKENS + 1), "O-0", "too long"),
+])
+def test_bad_input(nav, floor, instruction, start, msg):
+    if msg is None:   # punctuation is a token: not empty
+        nav.translate(instruction, floor, start)
+        return
+    with pytest.raises(NavplanError, match=msg):
+        nav.translate(instruction, floor, start)
+
+
+def test_bad_maps(nav, tmp_path):
+    from navplan.data.graph import Map
+    with pytest.raises(NavplanError, match="no triplets"):
+        nav.translate("go", Map([], name="empty"), "O-0")
+    with pytest.raises(NavplanError, match="no edges"):
+        nav.translate("go", {"nodes": [{"id": "O-0"}], "edges": []}, "O-0")
+    with pytest.raises(NavplanError, match="unknown behavior"):
+        nav.translate("go", {"nodes": ["O-0", "C-0"],
+                             "edges": [{"from": "O-0", "behavior": "fly", "to": "C-0"}]}, "O-0")
+    with pytest.raises(NavplanError, match="not found"):
+        nav.translate("go", tmp_path / "nope.json", "O-0")
+    with pytest.raises(NavplanError, match="unknown decoder"):
+        nav.translate("go", EXAMPLES / "floor.json", "O-0", decoder="psychic")
+
+
+def test_unknown_nodes_are_warned(nav):
+    r = nav.translate("go", {"nodes": ["O-77", "C-55"],
+                             "edges": [{"from": "O-77", "behavior": "ool", "to": "C-55"}]}, "O-77")
+    assert any("<unk>" in w for w in r.warnings)
+    assert r.behaviors == ["ool"] and r.end_nodes == ["C-55"]
+
+
+def test_bad_checkpoint(tmp_path):
+    with pytest.raises(NavplanError, match="not found"):
+        Navigator.load(tmp_path / "none.pt")
+    (tmp_path / "junk.pt").write_bytes(b"junk")
+    with pytest.raises(NavplanError, match="not a navplan checkpoint"):
+        Navigator.load(tmp_path / "junk.pt")
+
+
+def test_beam_decoder_guarded(nav, floor):
+    try:
+        import navplan.decode.beam  # noqa: F401
+    except ImportError:
+        with pytest.raises(NavplanError, match="beam decoder is not available"):
+            nav.translate("go", floor, "O-0", decoder="beam")
+    else:
+        r = nav.translate("go", floor, "O-0", decoder="beam")
+        assert r.decoder == "beam"

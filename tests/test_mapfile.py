@@ -1,0 +1,160 @@
+"""Map files: load/save in JSON, YAML and .graph; check_map's problems and their locations."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from navplan.data.mapfile import check_map, load_doc, load_map, map_from_obj, save_map
+from navplan.errors import NavplanError
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
+
+GOOD = {"name": "t", "nodes": [{"id": "O-1", "kind": "office"}, {"id": "C-1", "kind": "corridor"},
+                               {"id": "K-1", "kind": "kitchen"}],
+        "edges": [{"from": "O-1", "behavior": "ool", "to": "C-1", "landmarks": ["window"]},
+                  {"from": "C-1", "behavior": "cf", "to": "C-1"},
+                  {"from": "C-1", "behavior": "ior", "to": "K-1"},
+                  {"from": "K-1", "behavior": "oor", "to": "C-1"}]}
+
+BAD_JSON = """{
+  "name": "bad",
+  "nodes": [
+    {"id": "O-1", "kind": "office"},
+    {"id": "C-1", "kind": "corridor"},
+    {"id": "C-2", "kind": "corridor"},
+    {"id": "R-5", "kind": "room"},
+    {"id": "O-3", "kind": "office"}
+  ],
+  "edges": [
+    {"from": "O-1", "behavior": "ool", "to": "C-1"},
+    {"from": "C-1", "behavior": "cf", "to": "C-1"},
+    {"from": "C-1", "behavior": "cf", "to": "C-2"},
+    {"from": "C-2", "behavior": "jump", "to": "C-1"},
+    {"from": "C-2", "behavior": "iol", "to": "O-9"},
+    {"from": "O-3", "behavior": "ool", "to": "C-2"}
+  ]
+}
+"""
+
+
+def write(tmp_path, name, obj):
+    p = tmp_path / name
+    p.write_text(json.dumps(obj) if name.endswith(".json") else obj)
+    return p
+
+
+@pytest.mark.parametrize("ext", [".json", ".yaml", ".yml", ".graph"])
+def test_roundtrip_formats(tmp_path, ext):
+    m = map_from_obj(GOOD)
+    out = tmp_path / f"m{ext}"
+    save_map(load_doc(write(tmp_path, "g.json", GOOD)), out)
+    back = load_map(out)
+    assert back.triplets == m.triplets
+    assert check_map(out) == [] or all(p.severity == "warning" for p in check_map(out))
+
+
+def test_example_map_is_clean():
+    m = load_map(EXAMPLES / "floor.json")
+    assert 15 <= len(m.nodes) <= 25
+    problems = check_map(EXAMPLES / "floor.json")
+    assert not [p for p in problems if p.severity == "error"]
+
+
+def test_problems_have_locations(tmp_path):
+    p = tmp_path / "bad.json"
+    p.write_text(BAD_JSON)
+    probs = check_map(p)
+    by = {(q.severity, q.path): q for q in probs}
+    e = by[("error", "edges[3].behavior")]
+    assert e.line == 14 and e.token == "jump" and "unknown behavior" in e.message
+    e = by[("error", "edges[4].to")]
+    assert e.line == 15 and e.token == "O-9" and "undeclared" in e.message
+    amb = [q for q in probs if "ambiguous" in q.message]
+    assert amb and amb[0].severity == "warning" and amb[0].line == 13
+    iso = [q for q in probs if "isolated" in q.message]
+    assert [q.token for q in iso] == ["R-5"] and iso[0].line == 7
+    unr = [q for q in probs if "unreachable" in q.message]
+    assert [q.token for q in unr] == ["O-3"]
+    assert str(e).startswith(f"{p}:15: error: edges[4].to:")
+    with pytest.raises(NavplanError) as ei:
+        load_map(p)
+    assert ei.value.line == 14 and "more error" in ei.value.message
+
+
+def test_yaml_lines(tmp_path):
+    import yaml
+    p = tmp_path / "bad.yaml"
+    p.write_text(yaml.safe_dump(json.loads(BAD_JSON), sort_keys=False))
+    probs = check_map(p)
+    e = next(q for q in probs if q.path == "edges[3].behavior")
+    assert e.line is not None and "jump" in p.read_text().splitlines()[e.line - 1]
+
+
+def test_vocab_warnings(tmp_path):
+    from navplan.data.batch import Vocabs
+    vocabs = Vocabs.build([["go"]], [map_from_obj(GOOD)])
+    obj = json.loads(json.dumps(GOOD))
+    obj["nodes"].append({"id": "O-42", "kind": "office"})
+    obj["edges"].append({"from": "C-1", "behavior": "iol", "to": "O-42"})
+    probs = check_map(write(tmp_path, "v.json", obj), vocabs)
+    unk = [q for q in probs if "<unk>" in q.message and q.token == "O-42"]
+    assert unk and unk[0].severity == "warning"
+
+
+@pytest.mark.parametrize("text,msg", [
+    ("{ not json", "not valid JSON"),
+    ("[1, 2]", "must be an object"),
+    ('{"nodes": [], "edges": []}', "no edges"),
+    ('{"nodes": [{"id": "O-1"}, {"id": "O-1"}], "edges": []}', "declared twice"),
+    ('{"nodes": [{"id": "Q-1"}], "edges": []}', "needs a 'kind'"),
+    ('{"nodes": [{"id": "O-1", "kind": "attic"}], "edges": []}', "unknown node kind"),
+    ('{"nodes": ["O-1", "C-1"], "edges": [{"from": "O-1", "to": "C-1"}]}', "needs a 'behavior'"),
+    ('{"nodes": ["O-1", "C-1"], "edges": [{"from": "O-1", "behavior": "ool", "to": "C-1", '
+     '"landmarks": "x"}]}', "landmarks"),
+    ('{"nodes": ["a b"], "edges": []}', "one word"),
+])
+def test_bad_documents_raise(tmp_path, text, msg):
+    p = tmp_path / "x.json"
+    p.write_text(text)
+    with pytest.raises(NavplanError, match=msg):
+        load_map(p)
+
+
+def test_bad_yaml_and_graph_and_ext(tmp_path):
+    (tmp_path / "x.yaml").write_text("nodes: [a\n  b: :\n")
+    with pytest.raises(NavplanError, match="not valid YAML") as e:
+        load_map(tmp_path / "x.yaml")
+    assert e.value.file.endswith("x.yaml")
+    (tmp_path / "x.graph").write_text("O-1 fly C-1\n")
+    with pytest.raises(NavplanError, match="no known behavior"):
+        load_map(tmp_path / "x.graph")
+    with pytest.raises(NavplanError, match="unknown map file format"):
+        load_map(tmp_path / "x.txt")
+    with pytest.raises(NavplanError, match="not found"):
+        load_map(tmp_path / "missing.json")
+    (tmp_path / "b.json").write_bytes(b"\xff\xfe\x00")
+    with pytest.raises(NavplanError, match="UTF-8"):
+        load_map(tmp_path / "b.json")
+
+
+def test_graph_file_first_line(tmp_path):
+    (tmp_path / "m.graph").write_text("O-1 ool C-1 ( window ) ; C-1 iol O-2\nC-9 cf C-9\n")
+    m = load_map(tmp_path / "m.graph")
+    assert [t.dst for t in m.triplets] == ["C-1", "O-2"] and m.triplets[0].attributes == ("window",)
+
+
+def test_cli_map_check_and_convert(tmp_path, capsys):
+    from navplan.apps.cli import main
+    p = tmp_path / "bad.json"
+    p.write_text(BAD_JSON)
+    assert main(["map", "check", str(p)]) == 1
+    out = capsys.readouterr().out
+    assert f"{p}:14: error: edges[3].behavior" in out and "2 error(s)" in out
+    assert main(["map", "check", str(EXAMPLES / "floor.json"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["errors"] == 0
+    assert main(["map", "convert", str(EXAMPLES / "floor.json"), str(tmp_path / "f.yml")]) == 0
+    assert main(["map", "convert", str(tmp_path / "f.yml"), str(tmp_path / "f.json")]) == 0
+    assert load_doc(tmp_path / "f.json").nodes == load_doc(EXAMPLES / "floor.json").nodes
+    assert main(["map", "convert", str(p), str(tmp_path / "o.json")]) == 2
