@@ -60,27 +60,35 @@ class BodyLimit:
                 if too_big:
                     return await self._refuse(send)
         seen = 0
-        sent_response = False
+        state = {"started": False, "refused": False}
 
         async def counting_receive():
             nonlocal seen
+            if state["refused"]:
+                return {"type": "http.disconnect"}
             msg = await receive()
             if msg["type"] == "http.request":
                 seen += len(msg.get("body", b""))
                 if seen > self.limit:
-                    raise _TooBig()
+                    # answer 413 now; the app sees the client go away and its replies are dropped
+                    state["refused"] = True
+                    if not state["started"]:
+                        state["started"] = True
+                        await self._refuse(send)
+                    return {"type": "http.disconnect"}
             return msg
 
         async def tracking_send(msg):
-            nonlocal sent_response
+            if state["refused"]:
+                return
             if msg["type"] == "http.response.start":
-                sent_response = True
+                state["started"] = True
             await send(msg)
         try:
             await self.app(scope, counting_receive, tracking_send)
-        except _TooBig:
-            if not sent_response:
-                await self._refuse(send)
+        except Exception:
+            if not state["refused"]:
+                raise
 
     async def _refuse(self, send):
         body = json.dumps({"detail": f"request body too large (limit {self.limit} bytes)"}).encode()
@@ -88,10 +96,6 @@ class BodyLimit:
                     "headers": [(b"content-type", b"application/json"),
                                 (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})
-
-
-class _TooBig(Exception):
-    pass
 
 
 class Batcher:

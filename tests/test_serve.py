@@ -1,0 +1,124 @@
+"""The real server: uvicorn in a subprocess on 127.0.0.1, a free port, httpx over HTTP."""
+from __future__ import annotations
+
+import json
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from test_api import EXAMPLES, tiny_checkpoint
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    ckpt = tiny_checkpoint(tmp_path_factory.mktemp("srv") / "tiny.pt")
+    port = free_port()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "navplan.apps.cli", "serve", "--model", str(ckpt), "--port",
+         str(port), "--map", f"floor={EXAMPLES / 'floor.json'}", "--max-body", "100000"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.time() + 60
+    while True:
+        if proc.poll() is not None:
+            pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
+        try:
+            if httpx.get(url + "/healthz", timeout=1).status_code == 200:
+                break
+        except httpx.HTTPError:
+            pass
+        if time.time() > deadline:
+            proc.kill()
+            pytest.fail("server did not start")
+        time.sleep(0.2)
+    yield url
+    proc.terminate()
+    try:
+        proc.wait(10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+def test_healthz_and_openapi(server):
+    h = httpx.get(server + "/healthz").json()
+    assert h["status"] == "ok" and h["maps"] == ["floor"] and h["model"]["model"] == "multihead"
+    spec = httpx.get(server + "/openapi.json").json()
+    assert "/translate" in spec["paths"]
+    assert httpx.get(server + "/docs").status_code == 200
+
+
+def test_translate_registered_and_inline(server):
+    body = {"instruction": "go out of the office and turn left", "map": "floor", "start": "O-0"}
+    r = httpx.post(server + "/translate", json=body)
+    assert r.status_code == 200, r.text
+    a = r.json()
+    assert a["executable"] and a["nodes"][0] == "O-0" and a["map"] == "example-floor"
+    body["map"] = json.loads((EXAMPLES / "floor.json").read_text())
+    b = httpx.post(server + "/translate", json=body).json()
+    assert b["behaviors"] == a["behaviors"]
+    body["attention"] = True
+    c = httpx.post(server + "/translate", json=body).json()
+    assert len(c["attention"]["heads"]) == 2
+
+
+def test_concurrent_requests_are_batched(server):
+    import asyncio
+
+    async def go():
+        async with httpx.AsyncClient() as client:
+            bodies = [{"instruction": f"walk down the corridor {'then turn left ' * (i % 3)}",
+                       "map": "floor", "start": "O-1"} for i in range(30)]
+            return await asyncio.gather(*(client.post(server + "/translate", json=b)
+                                          for b in bodies))
+    rs = asyncio.run(go())
+    assert all(r.status_code == 200 for r in rs)
+    h = httpx.get(server + "/healthz").json()
+    assert h["translated"] >= 30
+
+
+@pytest.mark.parametrize("body,status,msg", [
+    ({"instruction": "go", "map": "floor", "start": "Z-1"}, 422, "start node is not in map"),
+    ({"instruction": "", "map": "floor", "start": "O-0"}, 422, "empty"),
+    ({"instruction": "go " * 400, "map": "floor", "start": "O-0"}, 422, "too long"),
+    ({"map": "floor", "start": "O-0"}, 422, "body.instruction: Field required"),
+    ({"instruction": "go", "map": "floor", "start": "O-0", "decoder": "x"}, 422, "decoder"),
+    ({"instruction": "go", "map": "floor", "start": "O-0", "color": 1}, 422, "color"),
+    ({"instruction": "go", "map": "nowhere", "start": "O-0"}, 404, "no map named"),
+    ({"instruction": "go", "map": {"nodes": ["O-0", "C-0"], "edges": [
+        {"from": "O-0", "behavior": "fly", "to": "C-0"}]}, "start": "O-0"}, 422,
+     "edges[0].behavior: unknown behavior"),
+    ({"instruction": "go", "map": {"nodes": [], "edges": []}, "start": "O-0"}, 422, "no edges"),
+])
+def test_errors(server, body, status, msg):
+    r = httpx.post(server + "/translate", json=body)
+    assert r.status_code == status, r.text
+    assert msg in r.json()["detail"]
+
+
+def test_malformed_json_and_body_limit(server):
+    r = httpx.post(server + "/translate", content=b"{not json",
+                   headers={"content-type": "application/json"})
+    assert r.status_code == 422 and "invalid request" in r.json()["detail"]
+    big = {"instruction": "go " * 60000, "map": "floor", "start": "O-0"}
+    r = httpx.post(server + "/translate", json=big)
+    assert r.status_code == 413 and "too large" in r.json()["detail"]
+
+    def chunks():   # no Content-Length: the limit is counted as the body arrives
+        for _ in range(30):
+            yield b"x" * 10000
+    r = httpx.post(server + "/translate", content=chunks(),
+                   headers={"content-type": "application/json"})
+    assert r.status_code == 413
+    # the server is still fine afterwards
+    assert httpx.get(server + "/healthz").status_code == 200
