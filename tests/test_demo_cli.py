@@ -1,0 +1,63 @@
+"""`navplan demo`, `navplan translate` and `navplan serve`'s argument handling, end to end."""
+from __future__ import annotations
+
+import json
+
+from navplan.apps.cli import main
+from test_api import EXAMPLES, tiny_checkpoint
+
+
+def test_demo(tmp_path, capsys):
+    ck = tiny_checkpoint(tmp_path / "m.pt")
+    from navplan.apps.cmd_demo import read_examples
+    n = len(read_examples())
+    assert n >= 3
+    assert main(["demo", "--model", str(ck), "--out", str(tmp_path / "d")]) == 0
+    out = capsys.readouterr().out
+    assert out.count("executable:") == n
+    assert (tmp_path / "d" / "01" / "map.png").is_file()
+    assert (tmp_path / "d" / f"{n:02d}" / "attention_head1.png").is_file()
+
+
+def test_demo_without_bundled_model(tmp_path, capsys, monkeypatch):
+    import navplan.api
+    monkeypatch.setattr(navplan.api, "BUNDLED_MODEL", tmp_path / "none.pt")
+    assert main(["demo", "--no-pictures"]) == 2
+    assert "no bundled model" in capsys.readouterr().err
+
+
+def test_translate_cli(tmp_path, capsys, monkeypatch):
+    import io
+    ck = str(tiny_checkpoint(tmp_path / "m.pt"))
+    floor = str(EXAMPLES / "floor.json")
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0", "go out"]) == 0
+    out = capsys.readouterr().out
+    assert "plan:       O-0 " in out and "executable: yes" in out and "confidence:" in out
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0", "--json",
+                 "go out"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["start"] == "O-0" and d["executable"] is True
+    (tmp_path / "ins.txt").write_text("go out\n\nturn left then right\n")
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0", "--json",
+                 "--file", str(tmp_path / "ins.txt")]) == 0
+    lines = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
+    assert [x["line"] for x in lines] == [1, 3]
+    monkeypatch.setattr("sys.stdin", io.StringIO("go out\n"))
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0",
+                 "--file", "-"]) == 0
+    assert "[<stdin>:1]" in capsys.readouterr().out
+    # errors: one line, exit 2
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "X-1", "go"]) == 2
+    assert "start node is not in map" in capsys.readouterr().err
+    (tmp_path / "bad.txt").write_text("go\n" + "go " * 400 + "\n")
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0",
+                 "--file", str(tmp_path / "bad.txt")]) == 2
+    assert "bad.txt:2: the instruction is too long" in capsys.readouterr().err
+    assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0"]) == 2
+    capsys.readouterr()
+
+
+def test_serve_bad_map_arg(tmp_path, capsys):
+    ck = str(tiny_checkpoint(tmp_path / "m.pt"))
+    assert main(["serve", "--model", ck, "--map", "nonameequals"]) == 2
+    assert "NAME=FILE" in capsys.readouterr().err
