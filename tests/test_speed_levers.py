@@ -1,0 +1,44 @@
+"""The speed levers change how the model computes, not what: each is checked against the
+straightforward formulation it replaced."""
+import torch
+from torch import nn
+from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
+
+from navplan.model.encoders import BiGRU, reverse_padded
+from navplan.model.layers import Dropout
+
+
+def test_bigru_equals_packed_bidirectional_gru():
+    torch.manual_seed(0)
+    ours = BiGRU(5, 7)
+    ref = nn.GRU(5, 7, batch_first=True, bidirectional=True)
+    with torch.no_grad():  # the same weights: forward direction, then the reverse one
+        for name in ("weight_ih", "weight_hh", "bias_ih", "bias_hh"):
+            getattr(ref, f"{name}_l0").copy_(getattr(ours.forward_gru, f"{name}_l0"))
+            getattr(ref, f"{name}_l0_reverse").copy_(getattr(ours.backward_gru, f"{name}_l0"))
+    lens = torch.tensor([6, 1, 4, 6, 2])
+    x = torch.randn(5, 6, 5)
+    packed = pack_padded_sequence(x, lens, batch_first=True, enforce_sorted=False)
+    ref_out, ref_h = ref(packed)
+    ref_out, _ = pad_packed_sequence(ref_out, batch_first=True, total_length=6)
+    for chunk in (64, 2):  # one piece, and chunked by length
+        out, final = ours(x, lens, chunk=chunk)
+        assert torch.allclose(out, ref_out, atol=1e-6)
+        assert torch.allclose(final, torch.cat([ref_h[0], ref_h[1]], -1), atol=1e-6)
+
+
+def test_reverse_padded_is_its_own_inverse_and_keeps_padding():
+    x = torch.arange(12.).view(2, 6, 1)
+    lens = torch.tensor([4, 6])
+    r = reverse_padded(x, lens)
+    assert r[0, :, 0].tolist() == [3, 2, 1, 0, 4, 5]
+    assert torch.equal(reverse_padded(r, lens), x)
+
+
+def test_rand_dropout_keeps_the_expectation_and_rate():
+    torch.manual_seed(0)
+    d = Dropout(0.5).train()
+    y = d(torch.ones(200_000))
+    assert abs(float((y == 0).float().mean()) - 0.5) < 0.01
+    assert abs(float(y.mean()) - 1.0) < 0.02
+    assert torch.equal(d.eval()(torch.ones(3)), torch.ones(3))
