@@ -1,6 +1,8 @@
 """`navplan train`: train one model (baseline or multihead) on the train split, select on dev."""
 from __future__ import annotations
 
+import os
+
 from .common import add_data_arg
 
 
@@ -46,8 +48,11 @@ def run(args) -> int:
     config = config_from_args(args, model=args.model, seed=args.seed)
     out = args.out or f"runs/{config.model}-s{config.seed}"
     dataset = load_dataset(args.data)
-    log(f"data: {dataset.root} ({dataset.graph_label}); run directory {out}")
+    main_rank = os.environ.get("RANK", "0") == "0"  # under torchrun only rank 0 reports
+    if main_rank:
+        log(f"data: {dataset.root} ({dataset.graph_label}); run directory {out}")
     best = train(dataset, config, out, resume=args.resume, train_limit=args.train_limit,
                  dev_limit=args.dev_limit)
-    print(f"best checkpoint: {best}")
+    if main_rank:
+        print(f"best checkpoint: {best}")
     return 0

@@ -104,6 +104,10 @@ def parse_answer(line: str, *, file: str | None = None, lineno: int | None = Non
             raise NavplanError("unknown behavior", file=file, line=lineno, token=tok)
         if not i % 2 and tok in BEHAVIOR_SET:
             raise NavplanError("expected a node, found a behavior", file=file, line=lineno, token=tok)
+        if not i % 2 and tok in ("(", ")", ";"):
+            # These delimit the .graph format; a node named so could not be written back.
+            raise NavplanError("a node name cannot be '(', ')' or ';'", file=file, line=lineno,
+                               token=tok)
     return toks
 
 
@@ -204,7 +208,7 @@ def _write_rebuilt(root, present, examples, maps, manifest) -> Path:
     try:
         out.mkdir(parents=True, exist_ok=True)
         for s in present:
-            tmp = out / f"{s}.graph.tmp"
+            tmp = out / f"{s}.graph.{os.getpid()}.tmp"  # per process: DDP ranks share the cache
             tmp.write_text("".join(maps[ex.map_id].to_line() + "\n" for ex in examples[s]))
             tmp.replace(out / f"{s}.graph")
         (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
