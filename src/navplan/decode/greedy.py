@@ -6,6 +6,7 @@ from some frontier node. A plan that reaches a node with no way out must stop th
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import torch
@@ -22,22 +23,42 @@ class Plan:
     @property
     def confidence(self) -> float:
         """Probability of the whole plan (product of the step probabilities, <eos> included)."""
-        import math
         return math.exp(self.log_prob)
 
 
+def allowed_rows(batch: Batch, frontiers, vocabs, step: int) -> list[list[bool]]:
+    """Per example, a row of booleans over the behavior vocabulary: the behaviors executable
+    from its frontier; <eos> after the first step, or always where nothing is executable.
+    Rows are memoised per (map, frontier): decoding revisits the same few frontiers."""
+    beh, eos = vocabs.behaviors, vocabs.eos
+    rows = []
+    for m, frontier in zip(batch.maps, frontiers):
+        key = (id(m), frontier)
+        row = _ROW_CACHE.get(key)
+        if row is None or _ROW_CACHE_MAPS.get(id(m)) is not m:
+            row = [False] * len(beh)
+            for b in m.allowed_behaviors(frontier):
+                row[beh.stoi[b]] = True
+            _ROW_CACHE[key] = row
+            _ROW_CACHE_MAPS[id(m)] = m
+        if step > 0 or not any(row):
+            row = row.copy()
+            row[eos] = True
+        rows.append(row)
+    if len(_ROW_CACHE) > 100_000:  # bound the memo for long-running services
+        _ROW_CACHE.clear()
+        _ROW_CACHE_MAPS.clear()
+    return rows
+
+
+_ROW_CACHE: dict = {}
+_ROW_CACHE_MAPS: dict = {}  # id -> map, so a reused id of a freed map never hits a stale row
+
+
 def allowed_mask(batch: Batch, frontiers, vocabs, step: int, device) -> torch.Tensor:
-    """(B, n_behaviors) bool: behaviors executable from each example's frontier; <eos> after
-    the first step, or always where nothing is executable."""
-    beh = vocabs.behaviors
-    mask = torch.zeros(len(frontiers), len(beh), dtype=torch.bool)
-    for i, (m, frontier) in enumerate(zip(batch.maps, frontiers)):
-        allowed = m.allowed_behaviors(frontier)
-        for b in allowed:
-            mask[i, beh.stoi[b]] = True
-        if step > 0 or not allowed:
-            mask[i, vocabs.eos] = True
-    return mask.to(device)
+    """(B, n_behaviors) bool tensor of :func:`allowed_rows`."""
+    return torch.tensor(allowed_rows(batch, frontiers, vocabs, step), dtype=torch.bool,
+                        device=device)
 
 
 @torch.inference_mode()
@@ -51,29 +72,28 @@ def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None 
     device = memory.context.device
     frontiers = [frozenset([s]) for s in batch.start_nodes]
     plans = [Plan([]) for _ in range(B)]
-    done = torch.zeros(B, dtype=torch.bool)
+    done = [False] * B
     x, state = memory.start, memory.state
+    itos, eos = vocabs.behaviors.itos, vocabs.eos
     for t in range(max_len):
         logits, state, _ = model.step(memory, x, state)
         if masked:
             logits = logits.masked_fill(~allowed_mask(batch, frontiers, vocabs, t, device),
                                         float("-inf"))
-        logp = torch.log_softmax(logits, dim=-1)
-        best_lp, best = logp.max(dim=-1)
-        best_l, best_lp_l = best.tolist(), best_lp.tolist()
-        for i in range(B):
+        best_lp, best = torch.log_softmax(logits, dim=-1).max(dim=-1)
+        for i, (b_id, lp) in enumerate(zip(best.tolist(), best_lp.tolist())):
             if done[i]:
                 continue
-            plans[i].log_prob += best_lp_l[i]
-            plans[i].step_probs.append(float(torch.tensor(best_lp_l[i]).exp()))
-            if best_l[i] == vocabs.eos:
+            plans[i].log_prob += lp
+            plans[i].step_probs.append(math.exp(lp))
+            if b_id == eos:
                 done[i] = True
                 continue
-            b = vocabs.behaviors.itos[best_l[i]]
+            b = itos[b_id]
             plans[i].behaviors.append(b)
             if masked:
                 frontiers[i] = batch.maps[i].step(frontiers[i], b)
-        if bool(done.all()):
+        if all(done):
             break
         x = model.embed_behaviors(best)
     return plans
