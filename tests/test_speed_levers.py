@@ -42,3 +42,17 @@ def test_rand_dropout_keeps_the_expectation_and_rate():
     assert abs(float((y == 0).float().mean()) - 0.5) < 0.01
     assert abs(float(y.mean()) - 1.0) < 0.02
     assert torch.equal(d.eval()(torch.ones(3)), torch.ones(3))
+
+
+def test_folded_projection_equals_projecting_the_fusion_output():
+    from navplan.model.fusion import MultiHeadFusion, SoftAttention
+    torch.manual_seed(0)
+    graph_maps, graph_of = torch.randn(2, 5, 8), torch.tensor([0, 1, 1])
+    words = torch.randn(3, 4, 8)
+    mask = torch.tensor([[1, 1, 1, 0], [1, 1, 1, 1], [1, 0, 0, 0]], dtype=torch.bool)
+    project = nn.Linear(8, 3)
+    for fusion in (MultiHeadFusion(8, 2), SoftAttention(8)):
+        read, w = fusion(graph_maps, graph_of, words, mask)
+        folded, w2 = fusion(graph_maps, graph_of, words, mask, project=project)
+        assert torch.allclose(folded, project(read), atol=1e-6)
+        assert torch.equal(w, w2)

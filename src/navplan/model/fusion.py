@@ -23,12 +23,13 @@ class SoftAttention(nn.Module):
     def __init__(self, dim: int, heads: int = 1, dropout: float = 0.0):
         super().__init__()
 
-    def forward(self, graph_maps, graph_of, instruction, instruction_mask):
+    def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None):
         graph = graph_maps[graph_of]                                     # (B, M, 2h)
         scores = torch.bmm(graph, instruction.transpose(1, 2))           # (B, M, T)
         scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
         weights = torch.softmax(scores, dim=-1)
-        return torch.bmm(weights, instruction), weights.unsqueeze(1)
+        read = torch.bmm(weights, instruction)
+        return (read if project is None else project(read)), weights.unsqueeze(1)
 
 
 class MultiHeadFusion(nn.Module):
@@ -45,13 +46,17 @@ class MultiHeadFusion(nn.Module):
         self.query = nn.Linear(dim, dim)
         self.key_value = nn.Linear(dim, 2 * dim)
         self.out = nn.Linear(dim, dim)
-        self.dropout = nn.Dropout(dropout)
+        self.dropout = nn.Dropout(dropout) if dropout else nn.Identity()
 
     def _split(self, x):                        # (N, L, dim) -> (N, heads, L, head_dim)
         n, l, _ = x.shape
         return x.view(n, l, self.heads, self.head_dim).transpose(1, 2)
 
-    def forward(self, graph_maps, graph_of, instruction, instruction_mask):
+    def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None):
+        """``project``: an nn.Linear applied to the result. The output projection and it are
+        two linear maps in a row, so they are folded into one matrix before touching the
+        (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
+        gradients for a third of the work on the largest tensors of a training step."""
         q = self._split(self.query(graph_maps))[graph_of]                # (B, H, M, d)
         k, v = self.key_value(instruction).chunk(2, dim=-1)
         k, v = self._split(k), self._split(v)                            # (B, H, T, d)
@@ -61,7 +66,11 @@ class MultiHeadFusion(nn.Module):
         read = self.dropout(weights) @ v                                 # (B, H, M, d)
         b, h, m, d = read.shape
         read = read.transpose(1, 2).reshape(b, m, h * d)
-        return self.out(read), weights
+        if project is None:
+            return self.out(read), weights
+        weight = project.weight @ self.out.weight
+        bias = project.weight @ self.out.bias + (project.bias if project.bias is not None else 0)
+        return nn.functional.linear(read, weight, bias), weights
 
 
 def make_fusion(model: str, dim: int, heads: int, dropout: float) -> nn.Module:

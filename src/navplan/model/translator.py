@@ -61,9 +61,9 @@ class Translator(nn.Module):
         M = G_maps.shape[1]
         lens = batch.triplet_lens[batch.graph_of]
         graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
-        read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask)
-        context = torch.tanh(self.reduce_graph(G_maps)[batch.graph_of]
-                             + self.reduce_read(read))
+        reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
+                                            project=self.reduce_read)
+        context = torch.tanh(self.reduce_graph(G_maps)[batch.graph_of] + reduced_read)
         h0 = torch.tanh(self.init_state(u_final))
         start = self.graph_encoder.node(batch.start)                 # the decoder's first input
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
