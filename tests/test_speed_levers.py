@@ -56,3 +56,20 @@ def test_folded_projection_equals_projecting_the_fusion_output():
         folded, w2 = fusion(graph_maps, graph_of, words, mask, project=project)
         assert torch.allclose(folded, project(read), atol=1e-6)
         assert torch.equal(w, w2)
+
+
+def test_graph_cache_gives_the_same_encodings(tmp_path):
+    """A service's per-map cache of graph encodings changes nothing, on a miss or a hit, even
+    when the cached map is padded into a batch with a larger one."""
+    from test_model import batch_of, build, write_glove
+    glove = write_glove(tmp_path / "g.txt")
+    for kind in ("baseline", "multihead"):
+        ds, model = build(glove, kind)
+        model.eval()
+        cache = {}
+        with torch.inference_mode():
+            for idx in ([0], [0, 1, 2, 3, 4, 5], [5]):
+                batch = batch_of(ds, model, idx, with_targets=False)
+                plain, cached = model.encode(batch), model.encode(batch, graph_cache=cache)
+                assert torch.allclose(plain.context, cached.context, atol=1e-6)
+        assert len(cache) == 2

@@ -109,6 +109,8 @@ class Navigator:
         self.path = path
         self.vocabs = model.vocabs
         self._lock = threading.Lock()
+        self._graph_cache: dict = {}  # map -> graph encoding; maps are reused across requests
+        self._batch_cache: dict = {}  # map -> index tensors (make_batch's cache)
 
     @classmethod
     def load(cls, path: str | Path | None = None, threads: int | None = None) -> "Navigator":
@@ -197,7 +199,9 @@ class Navigator:
 
     def _decode(self, batch, decoder, opts):
         from .decode.greedy import greedy_decode
-        memory = self.model.encode(batch)
+        if len(self._graph_cache) > 1000:  # inline maps are new objects each request: bound it
+            self._graph_cache.clear()
+        memory = self.model.encode(batch, graph_cache=self._graph_cache)
         if decoder == "beam":
             try:
                 from .decode.beam import beam_decode
@@ -214,7 +218,10 @@ class Navigator:
     def _run_batch(self, prepared, decoder, attention, opts) -> list[Result]:
         import torch
         from .data.batch import make_batch
-        batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs, {})
+        if len(self._batch_cache) > 1000:
+            self._batch_cache.clear()
+        batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
+                           self._batch_cache)
         with self._lock, torch.inference_mode():
             plans, memory = self._decode(batch, decoder, opts)
             weights = memory.fusion_weights.float().cpu() if attention else None

@@ -54,6 +54,7 @@ class Batch:
     targets: torch.Tensor | None  # (B, L) behavior ids ending in <eos>, 0-padded
     maps: list[Map]              # per example, for masked decoding
     start_nodes: list[str]       # per example
+    graph_maps: list[Map] | None = None   # the G distinct maps, in the order of `triplets`
 
     def __len__(self):
         return self.words.shape[0]
@@ -87,6 +88,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     word_lens = torch.zeros(B, dtype=torch.long)
     graph_index: dict[int, int] = {}
     encodings: list[MapEncoding] = []
+    graph_maps: list[Map] = []
     graph_of = torch.zeros(B, dtype=torch.long)
     start = torch.zeros(B, dtype=torch.long)
     has_targets = all(it[3] is not None for it in items)
@@ -98,10 +100,11 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
         word_lens[i] = len(ids)
         key = id(m)
         if key not in graph_index:
-            if key not in cache:
+            if key not in cache or cache[key][0] is not m:  # not a freed map's reused id
                 cache[key] = (m, MapEncoding(m, vocabs))  # keep m alive so id() stays unique
             graph_index[key] = len(encodings)
             encodings.append(cache[key][1])
+            graph_maps.append(m)
         graph_of[i] = graph_index[key]
         start[i] = vocabs.nodes.index(s)
         if has_targets:
@@ -122,4 +125,4 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
                 if a:
                     attributes[g, j, :len(a)] = torch.tensor(a)
     return Batch(words, word_lens, triplets, triplet_lens, attributes, graph_of, start, targets,
-                 [it[1] for it in items], [it[2] for it in items])
+                 [it[1] for it in items], [it[2] for it in items], graph_maps)

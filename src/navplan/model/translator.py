@@ -51,12 +51,36 @@ class Translator(nn.Module):
         self.dropout = Dropout(config.dropout)
         self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
 
-    def encode(self, batch: Batch) -> Memory:
+    def encode_graphs(self, batch: Batch, cache: dict | None = None) -> torch.Tensor:
+        """Graph encodings (G, M, 2h) of the batch's distinct maps.
+
+        At inference a map's encoding depends only on the map, so ``cache`` (a dict the caller
+        owns, e.g. a service's) keeps it across calls: a request on a known map skips the graph
+        Bi-GRU. Padding cannot change an encoding (see BiGRU), so cached rows are exact."""
+        if cache is None or self.training or batch.graph_maps is None:
+            return self.graph_encoder(batch.triplets, batch.triplet_lens, batch.attributes)[0]
+        hit = lambda m: cache.get(id(m), (None,))[0] is m  # noqa: E731 (same object, not a reused id)
+        missing = [g for g, m in enumerate(batch.graph_maps) if not hit(m)]
+        if missing:
+            idx = torch.tensor(missing, device=batch.triplets.device)
+            lens = batch.triplet_lens[idx]
+            top = int(lens.max())
+            G, _ = self.graph_encoder(batch.triplets[idx, :top], lens, batch.attributes[idx, :top])
+            for j, g in enumerate(missing):
+                m = batch.graph_maps[g]
+                cache[id(m)] = (m, G[j, :int(lens[j])])
+        rows = [cache[id(m)][1] for m in batch.graph_maps]
+        out = rows[0].new_zeros(len(rows), batch.triplets.shape[1], rows[0].shape[-1])
+        for g, r in enumerate(rows):
+            out[g, :r.shape[0]] = r
+        return out
+
+    def encode(self, batch: Batch, graph_cache: dict | None = None) -> Memory:
         U, u_final = self.instruction_encoder(batch.words, batch.word_lens)
         U = self.dropout(U)
         T = batch.words.shape[1]
         word_mask = torch.arange(T, device=U.device)[None, :] < batch.word_lens[:, None]
-        G_maps, _ = self.graph_encoder(batch.triplets, batch.triplet_lens, batch.attributes)
+        G_maps = self.encode_graphs(batch, graph_cache)
         G_maps = self.dropout(G_maps)
         M = G_maps.shape[1]
         lens = batch.triplet_lens[batch.graph_of]
