@@ -97,13 +97,11 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
             best_path = train(dataset, cfg, runs / name, resume=True, train_limit=train_limit,
                               dev_limit=dev_limit)
             model, ckpt = load_checkpoint(best_path)
-            history = ckpt["history"]
             last = torch.load(runs / name / "last.pt", map_location="cpu", weights_only=False)
             results["runs"][name] = {"epochs_run": len(last["history"]), "best_epoch": ckpt["epoch"],
                                      "best_dev_M@0": ckpt["best"], "history": last["history"],
                                      "config": ckpt["config"], "checkpoint": str(best_path)}
             trained.setdefault(model_name, []).append((seed, model))
-            del history
     for model_name, members in trained.items():
         systems = [(f"{model_name}-s{seed}", m) for seed, m in members]
         if ensemble and len(members) > 1:

@@ -21,7 +21,7 @@ class BiGRU(nn.Module):
     """A bidirectional GRU over right-padded sequences that padding cannot influence.
 
     Packed sequences give the same guarantee but run step by step in Python-sized pieces and
-    were ~10x slower on CPU here. Instead both directions are forward GRUs over the whole padded
+    were several times slower on CPU here (development profiling). Instead both directions are forward GRUs over the whole padded
     tensor (one fused kernel): the backward one reads each sequence reversed *within its
     length*, so for both, the padding comes after every valid step and never reaches it.
     """

@@ -9,7 +9,7 @@ class Dropout(nn.Module):
     """Inverted dropout drawn with ``rand`` instead of ``bernoulli_``.
 
     The same distribution as nn.Dropout; on this project's 2-core CPUs ``bernoulli_`` took
-    ~170 ms for a (256, 132, 256) tensor and ``rand`` ~65 ms (see `navplan bench train`).
+    ~170 ms for a (256, 132, 256) tensor and ``rand`` ~65 ms (a development measurement).
     """
 
     def __init__(self, p: float):
