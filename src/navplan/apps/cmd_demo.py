@@ -2,6 +2,8 @@
 (navplan/examples) and draw each plan; needs no dataset."""
 from __future__ import annotations
 
+from .common import add_bundled_model_arg
+
 from pathlib import Path
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
@@ -11,7 +13,7 @@ def register(sub) -> None:
     p = sub.add_parser("demo", help="translate the bundled examples and draw their plans",
                        description="Translate navplan/examples/instructions.txt on "
                                    "navplan/examples/floor.json and write pictures.")
-    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+    add_bundled_model_arg(p)
     p.add_argument("--out", default="demo-output", metavar="DIR")
     p.add_argument("--no-pictures", action="store_true", help="only print the plans")
     p.add_argument("--threads", type=int, default=1)

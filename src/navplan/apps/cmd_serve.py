@@ -1,12 +1,14 @@
 """`navplan serve`: the HTTP service (navplan.apps.serve) with a model loaded once."""
 from __future__ import annotations
 
+from .common import add_bundled_model_arg
+
 
 def register(sub) -> None:
     p = sub.add_parser("serve", help="serve POST /translate over HTTP",
                        description="Serve the translator over HTTP (FastAPI + uvicorn): POST "
                                    "/translate, GET /healthz, docs at /docs.")
-    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+    add_bundled_model_arg(p)
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--map", action="append", default=[], metavar="NAME=FILE",

@@ -2,13 +2,15 @@
 path, plus one attention heat map per head, as PNG files."""
 from __future__ import annotations
 
+from .common import add_bundled_model_arg
+
 
 def register(sub) -> None:
     p = sub.add_parser("show", help="draw a translation: map with paths, attention heat maps",
                        description="Translate one instruction and write DIR/map.png (predicted "
                                    "path red, gold blue) and DIR/attention_head<k>.png.")
     p.add_argument("instruction")
-    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+    add_bundled_model_arg(p)
     p.add_argument("--map", required=True, metavar="FILE")
     p.add_argument("--start", required=True, metavar="NODE")
     p.add_argument("--gold", metavar="BEHAVIORS", help='the true plan, e.g. "ool cf iol"')

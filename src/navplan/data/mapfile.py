@@ -187,6 +187,18 @@ class _Checker:
         self.add("warning", *a, **k)
 
 
+def _list_field(ck, obj: dict, key: str, shape: str) -> list:
+    """obj[key] as a list, or [] after reporting it missing or not a list."""
+    value = obj.get(key)
+    if value is None:
+        ck.error(f"missing '{key}' (a list of {shape})")
+        return []
+    if not isinstance(value, list):
+        ck.error(f"'{key}' must be a list of {shape}", (key,))
+        return []
+    return value
+
+
 def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
     """Validate the document's shape; collect errors into ``ck`` and return what is usable."""
     doc = MapDoc()
@@ -201,13 +213,7 @@ def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
         ck.error("name must be a string", ("name",))
     else:
         doc.name = str(name)
-    nodes = obj.get("nodes")
-    if nodes is None:
-        ck.error("missing 'nodes' (a list of {id, kind})")
-        nodes = []
-    elif not isinstance(nodes, list):
-        ck.error("'nodes' must be a list of {id, kind}", ("nodes",))
-        nodes = []
+    nodes = _list_field(ck, obj, "nodes", "{id, kind}")
     for i, n in enumerate(nodes):
         where = ("nodes", i)
         if isinstance(n, str):            # shorthand: just the id
@@ -243,13 +249,7 @@ def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
             if key not in ("id", "kind"):
                 ck.warning("unknown key ignored", where + (key,), token=str(key))
         doc.nodes[nid] = kind
-    edges = obj.get("edges")
-    if edges is None:
-        ck.error("missing 'edges' (a list of {from, behavior, to})")
-        edges = []
-    elif not isinstance(edges, list):
-        ck.error("'edges' must be a list of {from, behavior, to}", ("edges",))
-        edges = []
+    edges = _list_field(ck, obj, "edges", "{from, behavior, to}")
     for i, e in enumerate(edges):
         where = ("edges", i)
         if not isinstance(e, dict):
