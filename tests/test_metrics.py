@@ -2,7 +2,7 @@
 import pytest
 
 from navplan.errors import NavplanError
-from navplan.metrics import edit_distance, f1, plan_behaviors, score
+from navplan.metrics import edit_distance, f1, paired_gap, plan_behaviors, score
 
 
 @pytest.mark.parametrize("a, b, d", [
@@ -83,3 +83,33 @@ def test_plan_behaviors_errors(line, token):
     with pytest.raises(NavplanError) as ei:
         plan_behaviors(line, file="p.txt", line=4)
     assert (ei.value.file, ei.value.line, ei.value.token) == ("p.txt", 4, token)
+
+
+def test_paired_gap_no_difference_is_not_significant():
+    same = [[1.0, 0.0, 1.0, 0.0] * 25]
+    t = paired_gap(same, same, rounds=2000)
+    assert t["gap"] == 0.0 and t["p"] == 1.0 and t["ci95"] == [0.0, 0.0] and t["n"] == 100
+
+
+def test_paired_gap_finds_a_real_difference_and_averages_seeds():
+    rng = [i % 10 for i in range(200)]
+    worse = [[float(r < 3) for r in rng], [float(r < 4) for r in rng]]   # 30% and 40% exact
+    better = [[float(r < 6) for r in rng], [float(r < 6) for r in rng]]  # 60% on both seeds
+    t = paired_gap(better, worse, rounds=2000)
+    assert t["gap"] == pytest.approx(25.0)  # 60 - mean(30, 40)
+    assert 0 < t["ci95"][0] < 25.0 < t["ci95"][1]
+    assert t["p"] < 0.01
+    # swapping the systems flips the sign, not the evidence
+    flipped = paired_gap(worse, better, rounds=2000)
+    assert flipped["gap"] == pytest.approx(-25.0) and flipped["p"] < 0.01
+
+
+def test_paired_gap_a_few_lucky_examples_are_noise():
+    worse = [[0.0] * 100]
+    better = [[1.0, 0.0] + [0.0] * 98]  # one example of a hundred
+    assert paired_gap(better, worse, rounds=2000)["p"] > 0.3
+
+
+def test_paired_gap_rejects_different_examples():
+    with pytest.raises(NavplanError, match="same examples"):
+        paired_gap([[1.0, 0.0]], [[1.0, 0.0, 1.0]])

@@ -27,6 +27,12 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     assert saved["runs"]["multihead-s1"]["epochs_run"] == 2
     # mean ± std over the two seeds
     assert saved["summary"]["multihead"]["masked"]["test"]["seeds"] == 2
+    # the paired multi-head vs baseline test, with both seeds' M@0 beside it
+    sig = saved["significance"]["masked"]["test"]
+    assert 0 < sig["p"] <= 1 and sig["ci95"][0] <= sig["gap"] <= sig["ci95"][1]
+    assert sig["multihead_M@0_per_seed"] == [saved["figures"][f"multihead-s{s}"]["masked"]["test"]["M@0"]
+                                             for s in (1, 2)]
+    assert "Multi-head minus baseline" in table
     # the committed predictions recompute the recorded figures
     pred = out / "predictions" / "multihead-s1-masked-test.txt"
     assert main(["evaluate", "--gold", str(data / "test.answer"), "--pred", str(pred),

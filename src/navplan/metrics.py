@@ -61,6 +61,35 @@ def score(preds: Sequence[Sequence[str]], golds: Sequence[Sequence[str]],
     return out
 
 
+def paired_gap(better: Sequence[Sequence[float]], worse: Sequence[Sequence[float]],
+               rounds: int = 10000, seed: int = 0) -> dict:
+    """Is system A's per-example score above system B's by more than noise?
+
+    ``better`` and ``worse`` are per-seed lists of per-example scores (e.g. 1.0 for an exact
+    match) on the same examples. Each system's score for an example is its mean over seeds, so
+    seed variance is averaged in; the examples are then the unit of resampling. Returns the gap
+    in points (percent), a 95% paired-bootstrap interval (Koehn 2004) and the two-sided p-value
+    of a paired sign-flip permutation test: under "no difference", each example's gap is as
+    likely negative as positive.
+    """
+    import numpy as np
+    a = np.asarray(better, dtype=float).reshape(len(better), -1).mean(axis=0)
+    b = np.asarray(worse, dtype=float).reshape(len(worse), -1).mean(axis=0)
+    if a.shape != b.shape or a.size == 0:
+        raise NavplanError(f"paired test needs the same examples: {a.size} vs {b.size}")
+    diff = a - b
+    rng = np.random.default_rng(seed)
+    boot = diff[rng.integers(0, diff.size, size=(rounds, diff.size))].mean(axis=1)
+    flips = rng.choice((-1.0, 1.0), size=(rounds, diff.size))
+    null = np.abs((flips * diff).mean(axis=1))
+    observed = abs(diff.mean())
+    # add-one so the estimate is never exactly zero for a finite number of rounds
+    p_value = (1 + int((null >= observed - 1e-12).sum())) / (rounds + 1)
+    return {"gap": 100.0 * float(diff.mean()),
+            "ci95": [100.0 * float(np.percentile(boot, 2.5)), 100.0 * float(np.percentile(boot, 97.5))],
+            "p": p_value, "n": int(diff.size), "rounds": rounds}
+
+
 def plan_behaviors(tokens: str | Sequence[str], *, file: str | None = None,
                    line: int | None = None) -> tuple[list[str], list[str] | None]:
     """A predicted plan -> (behaviors, nodes or None).

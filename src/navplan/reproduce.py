@@ -30,7 +30,7 @@ from .checkpoint import load_checkpoint
 from .config import Config
 from .data.dataset import SPLIT_TITLES, load_dataset
 from .evaluate import evaluate_examples, write_predictions
-from .metrics import score
+from .metrics import paired_gap, score
 from .train import log, train
 
 PUBLISHED = [  # Table 1 of the seed paper (original graphs, 100-d GloVe)
@@ -89,6 +89,7 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                "config": base_config.to_dict(), "seeds": list(seeds), "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
     trained: dict[str, list] = {}
+    exact: dict = {}  # system -> decoder -> split -> per-example exact match, for the paired test
     for model_name in models:
         for seed in seeds:
             name = f"{model_name}-s{seed}"
@@ -124,9 +125,13 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                 for split, examples in {"dev": dev, **tests}.items():
                     metrics, plans = evaluate_examples(model, examples, dataset.maps, dec, **opts)
                     results["figures"].setdefault(sys_name, {}).setdefault(decoder, {})[split] = metrics
+                    exact.setdefault(sys_name, {}).setdefault(decoder, {})[split] = [
+                        float(list(p.behaviors) == list(ex.behaviors)) for p, ex in zip(plans, examples)]
                     write_predictions(out / "predictions" / f"{sys_name}-{decoder}-{split}.txt", plans)
                     log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
     results["summary"] = summarize(results, models, seeds, decoders)
+    if {"baseline", "multihead"} <= set(trained):
+        results["significance"] = compare_models(exact, results, seeds, decoders)
     if "multihead" in trained:
         results["attention"] = write_attention_analysis(trained["multihead"][0], dataset, tests, out,
                                                         results["graphs"])
@@ -178,6 +183,26 @@ def summarize(results, models, seeds, decoders):
     return summary
 
 
+def compare_models(exact, results, seeds, decoders, better="multihead", worse="baseline"):
+    """M@0 of the multi-head model minus the baseline's, per decoder and test split: the paired
+    test over examples (seed means) and the per-seed ranges, so a gap can be told from noise."""
+    out = {}
+    for decoder in decoders:
+        for split in TEST_SPLITS:
+            runs = {m: [exact.get(f"{m}-s{s}", {}).get(decoder, {}).get(split) for s in seeds]
+                    for m in (better, worse)}
+            if not all(r is not None for rs in runs.values() for r in rs):
+                continue
+            test = paired_gap(runs[better], runs[worse])
+            for m in (better, worse):
+                per_seed = [results["figures"][f"{m}-s{s}"][decoder][split]["M@0"] for s in seeds]
+                test[f"{m}_M@0_per_seed"] = per_seed
+            test["every_seed_above"] = (min(test[f"{better}_M@0_per_seed"])
+                                        > max(test[f"{worse}_M@0_per_seed"]))
+            out.setdefault(decoder, {})[split] = test
+    return out
+
+
 def _fmt(cell, col, with_std):
     mean, std = cell[col]
     digits = 2
@@ -223,6 +248,19 @@ def render_table(results, models, seeds, decoders) -> str:
                 row = [f"{figs[decoder][s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
                 title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + f", ensemble of {len(seeds)} seeds"
                 lines.append(f"| {title} | {DECODER_TITLES[decoder]} | " + " | ".join(row) + " |")
+    if results.get("significance"):
+        lines += ["", f"Multi-head minus baseline, M@0 in points ({len(seeds)} seed(s) each): the gap of "
+                  "the seed-mean exact match, its 95% paired-bootstrap interval over test examples and "
+                  "the p-value of a paired sign-flip test; then each seed's M@0.", "",
+                  "| decoder | split | gap | 95% CI | p | baseline seeds | multi-head seeds |",
+                  "|---|---|---|---|---|---|---|"]
+        for decoder, splits in results["significance"].items():
+            for split, t in splits.items():
+                per_seed = {m: ", ".join(f"{v:.2f}" for v in t[f"{m}_M@0_per_seed"])
+                            for m in ("baseline", "multihead")}
+                lines.append(f"| {decoder} | {SPLIT_TITLES[split]} | {t['gap']:+.2f} | "
+                             f"[{t['ci95'][0]:+.2f}, {t['ci95'][1]:+.2f}] | {t['p']:.4f} | "
+                             f"{per_seed['baseline']} | {per_seed['multihead']} |")
     lines += ["", "Goal reached (the plan is executable and the goal is among the nodes it can end at):", ""]
     lines.append("| system | decoder | dev | Test-Repeated | Test-New |")
     lines.append("|---|---|---|---|---|")
@@ -232,6 +270,12 @@ def render_table(results, models, seeds, decoders) -> str:
             if all(s in cells and "goal" in cells[s] for s in ("dev", *TEST_SPLITS)):
                 lines.append(f"| {MODEL_TITLES[model_name]} | {decoder} | "
                              + " | ".join(_fmt(cells[s], "goal", with_std) for s in ("dev", *TEST_SPLITS)) + " |")
+    for name, figs in ens:
+        for decoder in ("masked", "beam"):
+            if decoder in figs and all(s in figs[decoder] for s in ("dev", *TEST_SPLITS)):
+                title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + ", ensemble"
+                lines.append(f"| {title} | {decoder} | " + " | ".join(
+                    f"{figs[decoder][s]['goal']:.2f}" for s in ("dev", *TEST_SPLITS)) + " |")
     lines += ["", "Training runs (dev M@0 selects the checkpoint; the paper trained 200 epochs):", "",
               "| run | epochs run | best epoch | best dev M@0 |", "|---|---|---|---|"]
     for name, r in results["runs"].items():
