@@ -46,8 +46,10 @@ TEST_SPLITS = ("test", "test_diff_maps")
 MODEL_TITLES = {"baseline": "Baseline (Zang et al.), ours", "multihead": "Multi-head (4 heads), ours"}
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "beam": "beam on the map (dev-tuned)"}
-BEAM_GRID = [dict(beam=b, alpha=a, require_room=r) for b in (3, 5) for a in (0.0, 1.0)
-             for r in (False, True)]
+# Ending in a room (require_room=True) left every dev M@0 unchanged for both seed-1 models (all
+# 8 settings of the first reproduction, results/ at commit addc91d), so the grid tunes width and
+# length normalisation only: half the dev decoding, most of which is the ensembles'.
+BEAM_GRID = [dict(beam=b, alpha=a, require_room=False) for b in (3, 5) for a in (0.0, 1.0)]
 
 
 def git_commit() -> str:
@@ -86,7 +88,8 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
     tests = {s: dataset.examples[s][:test_limit] for s in TEST_SPLITS}
     results = {"command": command, "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
                "commit": git_commit(), "graphs": dataset.graph_label, "data_manifest": dataset.manifest,
-               "config": base_config.to_dict(), "seeds": list(seeds), "runs": {}, "figures": {},
+               "config": base_config.to_dict(), "seeds": list(seeds), "beam_grid": BEAM_GRID,
+               "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
     trained: dict[str, list] = {}
     exact: dict = {}  # system -> decoder -> split -> per-example exact match, for the paired test
