@@ -10,7 +10,9 @@ from test_model import write_glove
 
 
 def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypatch, capsys):
+    import navplan.reproduce as rp
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(rp, "git_commit", lambda: "0" * 40)  # a clean tree: evaluations are cached
     data = write_tiny(tmp_path / "data")
     glove = write_glove(tmp_path / "glove.txt")
     cfg = Config(hidden=8, heads=2, epochs=2, batch_size=2, glove=str(glove), threads=1)
@@ -41,7 +43,51 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     recorded = saved["figures"]["multihead-s1"]["masked"]["test"]
     for key in ("F1", "M@0", "M@1", "M@2", "ED"):
         assert abs(scored[key] - recorded[key]) < 1e-6
-    # a second call resumes the finished runs instead of training again
+    # a second call resumes the finished runs instead of training again, and reads the
+    # evaluations it already made from the cache instead of decoding again
+    def no_decoding(*args, **kwargs):
+        raise AssertionError("decoded although the evaluation is cached")
+    monkeypatch.setattr(rp, "evaluate_examples", no_decoding)
     again = run_reproduction(data, out, tmp_path / "runs", seeds=(1,), base_config=cfg,
                              decoders=("masked",), command="test")
     assert again["runs"]["baseline-s1"]["epochs_run"] == 2
+    assert again["figures"]["multihead-s1"]["masked"] == saved["figures"]["multihead-s1"]["masked"]
+
+
+def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp_path, monkeypatch):
+    import navplan.reproduce as rp
+    from navplan.data.dataset import load_dataset
+    from navplan.decode.greedy import Plan
+
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    ds = load_dataset(write_tiny(tmp_path / "data"))
+    dev = ds.examples["dev"]
+    calls = []
+
+    def fake_evaluate(model, examples, maps, decoder, **opts):
+        calls.append((model, decoder, tuple(sorted(opts.items()))))
+        plans = [Plan(behaviors=list(ex.behaviors) if i == 0 else []) for i, ex in enumerate(examples)]
+        return {"M@0": 100.0 / len(examples), "n": len(examples)}, plans
+
+    monkeypatch.setattr(rp, "evaluate_examples", fake_evaluate)
+    ckpt = tmp_path / "a.pt"
+    ckpt.write_bytes(b"weights A")
+    cache = rp.EvaluationCache(tmp_path / "eval-cache", "abc123")
+    first = cache.evaluate("m", [ckpt], dev, ds.maps, "beam", beam=3, alpha=1.0)
+    again = rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate(
+        "m", [ckpt], dev, ds.maps, "beam", alpha=1.0, beam=3)
+    assert len(calls) == 1 and again[0] == first[0]
+    assert [p.behaviors for p in again[1]] == [p.behaviors for p in first[1]]
+    # anything the figures depend on misses: options, code, checkpoint bytes, examples
+    cache.evaluate("m", [ckpt], dev, ds.maps, "beam", beam=5, alpha=1.0)
+    rp.EvaluationCache(tmp_path / "eval-cache", "def456").evaluate("m", [ckpt], dev, ds.maps, "masked")
+    cache.evaluate("m", [ckpt], dev * 2, ds.maps, "beam", beam=3, alpha=1.0)
+    ckpt.write_bytes(b"weights B")
+    rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate(
+        "m", [ckpt], dev, ds.maps, "beam", beam=3, alpha=1.0)
+    assert len(calls) == 5
+    # uncommitted code is never cached
+    dirty = rp.EvaluationCache(tmp_path / "dirty-cache", "abc123-dirty")
+    dirty.evaluate("m", [ckpt], dev, ds.maps, "masked")
+    dirty.evaluate("m", [ckpt], dev, ds.maps, "masked")
+    assert len(calls) == 7 and not (tmp_path / "dirty-cache").exists()

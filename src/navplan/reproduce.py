@@ -11,11 +11,14 @@ Test-Repeated and Test-New, and writes into ``results/``:
   recomputes F1/M@k/ED);
 - ``curves.png`` (training loss and dev M@0 per epoch) and ``bars.png`` (M@0/M@1/M@2).
 
-Beam settings are tuned on dev only; the test splits are only ever evaluated.
+Beam settings are tuned on dev only; the test splits are only ever evaluated. Evaluations are
+cached under ``<runs>/eval-cache`` (keyed by commit, checkpoint and examples; clean trees only),
+so a reproduction run again, or split over processes with ``--models``, decodes nothing twice.
 """
 from __future__ import annotations
 
 import datetime as dt
+import hashlib
 import json
 import os
 import statistics
@@ -27,6 +30,7 @@ from pathlib import Path
 import torch
 
 from .checkpoint import load_checkpoint
+from .decode.greedy import Plan
 from .config import Config
 from .data.dataset import SPLIT_TITLES, load_dataset
 from .evaluate import evaluate_examples, write_predictions
@@ -47,8 +51,9 @@ MODEL_TITLES = {"baseline": "Baseline (Zang et al.), ours", "multihead": "Multi-
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "beam": "beam on the map (dev-tuned)"}
 # Ending in a room (require_room=True) left every dev M@0 unchanged for both seed-1 models (all
-# 8 settings of the first reproduction, results/ at commit addc91d), so the grid tunes width and
-# length normalisation only: half the dev decoding, most of which is the ensembles'.
+# 4 pairs in the log of the first reproduction, commit addc91d; reproduce logs every setting it
+# tries), so the grid tunes width and length normalisation only: half the dev decoding, most of
+# which is the ensembles'.
 BEAM_GRID = [dict(beam=b, alpha=a, require_room=False) for b in (3, 5) for a in (0.0, 1.0)]
 
 
@@ -64,11 +69,65 @@ def git_commit() -> str:
         return "unknown"
 
 
-def tune_beam(models, dev, maps, log_prefix=""):
-    """Pick the beam settings with the best dev M@0 (ties: smaller beam, first in the grid)."""
+class EvaluationCache:
+    """Evaluations this code has already made of these checkpoints, so that a reproduction run
+    again (after an interruption, or split over processes with --models) does not decode again.
+
+    One JSON file per evaluation under ``root``, named by a hash of everything the figures depend
+    on: the commit, the checkpoints' SHA-256, the decoder and its options, and the examples with
+    their maps. Only a clean commit is trusted (uncommitted code could decode differently), so
+    with a dirty or unknown tree nothing is read or written.
+    """
+
+    def __init__(self, root: Path, commit: str):
+        self.root = Path(root)
+        self.commit = commit
+        self.enabled = commit != "unknown" and not commit.endswith("-dirty")
+        self._file_sha: dict[str, str] = {}
+        self._examples_sha: dict[int, tuple] = {}
+
+    def _sha(self, path) -> str:
+        path = str(path)
+        if path not in self._file_sha:
+            self._file_sha[path] = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        return self._file_sha[path]
+
+    def _examples(self, examples, maps) -> str:
+        # memoised per list object; the list is kept alive so its id() cannot be reused
+        if id(examples) not in self._examples_sha:
+            h = hashlib.sha256()
+            for ex in examples:
+                h.update(repr((ex.map_id, ex.start, ex.goal, ex.tokens, ex.behaviors)).encode())
+            for name in sorted({ex.map_id for ex in examples}):
+                h.update(repr((name, maps[name].triplets)).encode())
+            self._examples_sha[id(examples)] = (examples, h.hexdigest())
+        return self._examples_sha[id(examples)][1]
+
+    def evaluate(self, model, checkpoints, examples, maps, decoder, **opts):
+        """evaluate_examples(model, examples, maps, decoder, **opts), from the cache if there."""
+        if not self.enabled:
+            return evaluate_examples(model, examples, maps, decoder, **opts)
+        key = json.dumps([self.commit, [self._sha(c) for c in checkpoints], decoder,
+                          sorted(opts.items()), self._examples(examples, maps)])
+        path = self.root / (hashlib.sha256(key.encode()).hexdigest()[:32] + ".json")
+        if path.is_file():
+            saved = json.loads(path.read_text())
+            return saved["metrics"], [Plan(behaviors=b) for b in saved["behaviors"]]
+        metrics, plans = evaluate_examples(model, examples, maps, decoder, **opts)
+        self.root.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")  # processes may share the cache
+        tmp.write_text(json.dumps({"key": json.loads(key), "metrics": metrics,
+                                   "behaviors": [list(p.behaviors) for p in plans]}))
+        os.replace(tmp, path)  # atomic: a killed run leaves no half-written entry
+        return metrics, plans
+
+
+def tune_beam(evaluate, dev, log_prefix=""):
+    """Pick the beam settings with the best dev M@0 (ties: smaller beam, first in the grid).
+    ``evaluate(examples, decoder, **opts)`` returns (metrics, plans)."""
     best, best_m0 = None, -1.0
     for opts in BEAM_GRID:
-        m0 = evaluate_examples(models, dev, maps, "beam", **opts)[0]["M@0"]
+        m0 = evaluate(dev, "beam", **opts)[0]["M@0"]
         log(f"{log_prefix}beam {opts}: dev M@0 {m0:.2f}")
         if m0 > best_m0:
             best, best_m0 = opts, m0
@@ -91,6 +150,7 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                "config": base_config.to_dict(), "seeds": list(seeds), "beam_grid": BEAM_GRID,
                "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
+    cache = EvaluationCache(runs / "eval-cache", results["commit"])
     trained: dict[str, list] = {}
     exact: dict = {}  # system -> decoder -> split -> per-example exact match, for the paired test
     for model_name in models:
@@ -105,12 +165,15 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
             results["runs"][name] = {"epochs_run": len(last["history"]), "best_epoch": ckpt["epoch"],
                                      "best_dev_M@0": ckpt["best"], "history": last["history"],
                                      "config": ckpt["config"], "checkpoint": str(best_path)}
-            trained.setdefault(model_name, []).append((seed, model))
+            trained.setdefault(model_name, []).append((seed, model, best_path))
     for model_name, members in trained.items():
-        systems = [(f"{model_name}-s{seed}", m) for seed, m in members]
+        systems = [(f"{model_name}-s{seed}", m, [path]) for seed, m, path in members]
         if ensemble and len(members) > 1:
-            systems.append((f"{model_name}-ensemble", [m for _, m in members]))
-        for sys_name, model in systems:
+            systems.append((f"{model_name}-ensemble", [m for _, m, _ in members],
+                            [path for _, _, path in members]))
+        for sys_name, model, checkpoints in systems:
+            def evaluate(examples, decoder, **opts):
+                return cache.evaluate(model, checkpoints, examples, dataset.maps, decoder, **opts)
             for decoder in decoders:
                 opts = {}
                 if decoder == "beam" or isinstance(model, list):
@@ -119,14 +182,14 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                     if decoder == "masked":
                         opts = dict(beam=1)
                     else:
-                        opts, dev_m0 = tune_beam(model, dev, dataset.maps, f"{sys_name} ")
+                        opts, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
                         results["figures"].setdefault(sys_name, {}).setdefault("beam_settings",
                                                                                {**opts, "dev_M@0": dev_m0})
                     dec = "beam"
                 else:
                     dec = decoder
                 for split, examples in {"dev": dev, **tests}.items():
-                    metrics, plans = evaluate_examples(model, examples, dataset.maps, dec, **opts)
+                    metrics, plans = evaluate(examples, dec, **opts)
                     results["figures"].setdefault(sys_name, {}).setdefault(decoder, {})[split] = metrics
                     exact.setdefault(sys_name, {}).setdefault(decoder, {})[split] = [
                         float(list(p.behaviors) == list(ex.behaviors)) for p, ex in zip(plans, examples)]
@@ -136,7 +199,7 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
     if {"baseline", "multihead"} <= set(trained):
         results["significance"] = compare_models(exact, results, seeds, decoders)
     if "multihead" in trained:
-        results["attention"] = write_attention_analysis(trained["multihead"][0], dataset, tests, out,
+        results["attention"] = write_attention_analysis(trained["multihead"][0][:2], dataset, tests, out,
                                                         results["graphs"])
     results["wall_seconds"] = round(time.time() - t_start, 1)
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
