@@ -16,6 +16,7 @@ from pathlib import Path
 import torch
 
 from .data.batch import make_batch
+from .data.dataset import example_graph
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",
@@ -59,11 +60,11 @@ def attention_statistics(model, examples, maps, batch_size: int = 128) -> dict:
     cache: dict = {}
     for b in range(0, len(examples), batch_size):
         exs = examples[b:b + batch_size]
-        batch = make_batch([(e.tokens, maps[e.map_id], e.start, None) for e in exs],
+        batch = make_batch([(e.tokens, example_graph(e, maps), e.start, None) for e in exs],
                            model.vocabs, cache)
         weights = model.encode(batch).fusion_weights          # (B, H, M, T)
         for i, e in enumerate(exs):
-            m = maps[e.map_id]
+            m = example_graph(e, maps)
             T, M = len(e.tokens), len(m.triplets)
             classes = [word_class(w) for w in e.tokens]
             class_index = torch.tensor([CLASSES.index(c) for c in classes])

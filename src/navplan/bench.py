@@ -29,7 +29,7 @@ import torch
 
 from .config import Config
 from .data.batch import make_batch
-from .data.dataset import Dataset
+from .data.dataset import Dataset, example_graph
 from .train import DistInfo, batch_items, bucketed_batches, build_vocabs, new_model, train_step
 
 
@@ -173,7 +173,8 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     singles = examples[:n_single]
 
     def translate_one(ex):
-        batch = make_batch([(ex.tokens, maps[ex.map_id], ex.start, None)], model.vocabs, cache)
+        batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], model.vocabs,
+                           cache)
         greedy_decode(model, batch, masked=True,
                       memory=model.encode(batch, graph_cache=graph_cache))
 

@@ -37,7 +37,8 @@ def load_checkpoint(path: str | Path, map_location="cpu") -> tuple[Translator, d
         raise NavplanError(f"not a navplan checkpoint ({type(e).__name__})", file=str(path)) from None
     if not isinstance(ckpt, dict) or ckpt.get("format") != "navplan-1":
         raise NavplanError("not a navplan checkpoint", file=str(path))
-    config = Config.from_dict(ckpt["config"])
+    # Checkpoints from before the layout graphs were trained on coarse, all-plans graphs.
+    config = Config.from_dict({"graphs": "coarse", "protocol": "all-plans", **ckpt["config"]})
     vocabs = Vocabs.from_dict(ckpt["vocabs"])
     glove = ckpt["weights"]["instruction_encoder.glove"]
     model = Translator(config, vocabs, torch.zeros_like(glove),

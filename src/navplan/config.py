@@ -30,6 +30,11 @@ class Config:
     max_decode_len: int = 30          # longest plan a decoder may emit (the data's longest is 22)
     eval_decoder: str = "masked"      # decoder used for dev selection
     threads: int = 0                  # torch threads (0: leave torch's default)
+    # The graphs a model trains and is evaluated on when the original .graph files are absent:
+    graphs: str = "layout"            # "layout" (corridor positions from plans) or "coarse"
+    protocol: str = "leak-free"       # "leak-free" (no eval example's graph from its own plan)
+                                      # or "all-plans"
+    start_first: bool = False         # start-node triplets first in each graph (Zang's reorganize)
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)

@@ -7,6 +7,7 @@ from pathlib import Path
 import torch
 
 from .data.batch import make_batch
+from .data.dataset import example_graph
 from .decode.greedy import Plan, greedy_decode
 from .metrics import score
 
@@ -22,7 +23,7 @@ def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 25
     vocabs = (model[0] if isinstance(model, (list, tuple)) else model).vocabs  # an ensemble: shared
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
-        items = [(examples[i].tokens, maps[examples[i].map_id], examples[i].start, None)
+        items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
                  for i in idx]
         batch = make_batch(items, vocabs, cache)
         with torch.inference_mode():
@@ -39,11 +40,12 @@ def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 25
 
 
 def goal_reached(plans, examples, maps) -> list[bool]:
-    """The plan is executable from the start and the goal is among the nodes it may end at."""
+    """The plan is executable from the start and ends at the goal and nowhere else. (A walk on a
+    coarse graph often may end at several doors; counting those as reached inflated the figure.)"""
     out = []
     for p, ex in zip(plans, examples):
-        walk = maps[ex.map_id].walk(ex.start, p.behaviors)
-        out.append(walk.executable and ex.goal in walk.end_nodes)
+        walk = example_graph(ex, maps).walk(ex.start, p.behaviors)
+        out.append(walk.executable and walk.end_nodes == frozenset([ex.goal]))
     return out
 
 

@@ -32,7 +32,7 @@ import torch
 from .checkpoint import load_checkpoint
 from .decode.greedy import Plan
 from .config import Config
-from .data.dataset import SPLIT_TITLES, load_dataset
+from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
 from .evaluate import evaluate_examples, write_predictions
 from .metrics import paired_gap, score
 from .train import log, train
@@ -98,8 +98,11 @@ class EvaluationCache:
             h = hashlib.sha256()
             for ex in examples:
                 h.update(repr((ex.map_id, ex.start, ex.goal, ex.tokens, ex.behaviors)).encode())
-            for name in sorted({ex.map_id for ex in examples}):
-                h.update(repr((name, maps[name].triplets)).encode())
+            graphs = {}
+            for ex in examples:
+                graphs.setdefault(id(example_graph(ex, maps)), example_graph(ex, maps))
+            for g in graphs.values():
+                h.update(g.to_line().encode())
             self._examples_sha[id(examples)] = (examples, h.hexdigest())
         return self._examples_sha[id(examples)][1]
 
@@ -140,13 +143,16 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                      command: str = "") -> dict:
     t_start = time.time()
     base_config = base_config or Config()
-    dataset = load_dataset(data)
-    out, runs = Path(out), Path(runs)
+    dataset = load_dataset(data, graphs=base_config.graphs, protocol=base_config.protocol,
+                           start_first=base_config.start_first)
+    tag = dataset.graph_tag          # in every run directory and prediction file name
+    out, runs = Path(out), Path(runs) / tag
     (out / "predictions").mkdir(parents=True, exist_ok=True)
     dev = dataset.examples["dev"][:dev_limit]
     tests = {s: dataset.examples[s][:test_limit] for s in TEST_SPLITS}
     results = {"command": command, "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
-               "commit": git_commit(), "graphs": dataset.graph_label, "data_manifest": dataset.manifest,
+               "commit": git_commit(), "graphs": dataset.graph_label, "graph_tag": tag,
+               "data_manifest": dataset.manifest,
                "config": base_config.to_dict(), "seeds": list(seeds), "beam_grid": BEAM_GRID,
                "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
@@ -193,7 +199,8 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                     results["figures"].setdefault(sys_name, {}).setdefault(decoder, {})[split] = metrics
                     exact.setdefault(sys_name, {}).setdefault(decoder, {})[split] = [
                         float(list(p.behaviors) == list(ex.behaviors)) for p, ex in zip(plans, examples)]
-                    write_predictions(out / "predictions" / f"{sys_name}-{decoder}-{split}.txt", plans)
+                    write_predictions(out / "predictions" / f"{tag}-{sys_name}-{decoder}-{split}.txt",
+                                      plans)
                     log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
     results["summary"] = summarize(results, models, seeds, decoders)
     if {"baseline", "multihead"} <= set(trained):

@@ -23,7 +23,7 @@ from torch import nn
 from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
 from .data.batch import Vocabs, make_batch
-from .data.dataset import Dataset, Example
+from .data.dataset import Dataset, Example, example_graph
 from .data.glove import load_glove
 from .errors import NavplanError
 from .model.translator import Translator
@@ -35,8 +35,8 @@ def log(msg: str) -> None:
 
 def build_vocabs(dataset: Dataset) -> Vocabs:
     train = dataset.examples["train"]
-    train_maps = [dataset.maps[m] for m in sorted({ex.map_id for ex in train})]
-    return Vocabs.build([ex.tokens for ex in train], train_maps)
+    graphs = list({id(g): g for g in (example_graph(ex, dataset.maps) for ex in train)}.values())
+    return Vocabs.build([ex.tokens for ex in train], graphs)
 
 
 def new_model(config: Config, vocabs: Vocabs, quiet: bool = False) -> Translator:
@@ -65,7 +65,7 @@ def bucketed_batches(examples: list[Example], maps, batch_size: int, seed: int, 
 
     def key(i):  # coarse map size first, then instruction length: both paddings stay small
         ex = examples[i]
-        return (len(maps[ex.map_id].triplets) // 32, len(ex.tokens))
+        return (len(example_graph(ex, maps).triplets) // 32, len(ex.tokens))
 
     window = batch_size * window_batches
     chunks = []
@@ -78,7 +78,7 @@ def bucketed_batches(examples: list[Example], maps, batch_size: int, seed: int, 
 
 
 def batch_items(examples, maps, idx, with_targets=True):
-    return [(examples[i].tokens, maps[examples[i].map_id], examples[i].start,
+    return [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start,
              examples[i].behaviors if with_targets else None) for i in idx]
 
 

@@ -11,14 +11,14 @@ from typing import Sequence
 
 import torch
 
-from .graph import BEHAVIORS, Map
+from .graph import BEHAVIORS, Map, node_parts
 from .vocab import EOS, PAD, UNK, Vocab
 
 
 @dataclass
 class Vocabs:
     words: Vocab
-    nodes: Vocab
+    nodes: Vocab          # node parts: names, the places a position is next to, headings
     behaviors: Vocab      # <pad>, <eos>, then the 12 behaviors in BEHAVIORS order
     attributes: Vocab     # landmark / node-extra tokens of real graphs; just specials if rebuilt
 
@@ -32,7 +32,7 @@ class Vocabs:
     @classmethod
     def build(cls, token_lists: Sequence[Sequence[str]], maps: Sequence[Map]) -> "Vocabs":
         words = Vocab.build(t for toks in token_lists for t in toks)
-        nodes = Vocab.build(n for m in maps for n in m.nodes)
+        nodes = Vocab.build(p for m in maps for n in m.nodes for p in node_parts(n))
         attrs = Vocab.build(a for m in maps for t in m.triplets for a in t.attributes)
         behaviors = Vocab([PAD, EOS, *BEHAVIORS], unk=None)
         return cls(words, nodes, behaviors, attrs)
@@ -48,6 +48,7 @@ class Batch:
     word_lens: torch.Tensor      # (B,)
     triplets: torch.Tensor       # (G, M, 3) src/behavior/dst ids of the batch's distinct maps
     triplet_lens: torch.Tensor   # (G,)
+    node_parts: torch.Tensor     # (G, M, 2, P) src/dst parts after the name, 0-padded (P may be 0)
     attributes: torch.Tensor     # (G, M, A) attribute ids, 0-padded (A may be 0)
     graph_of: torch.Tensor       # (B,) which of the G maps each example is on
     start: torch.Tensor          # (B,) start node ids
@@ -60,7 +61,8 @@ class Batch:
         return self.words.shape[0]
 
     def to(self, device):
-        for name in ("words", "word_lens", "triplets", "triplet_lens", "attributes", "graph_of",
+        for name in ("words", "word_lens", "triplets", "triplet_lens", "node_parts", "attributes",
+                     "graph_of",
                      "start", "targets"):
             t = getattr(self, name)
             if t is not None:
@@ -72,9 +74,13 @@ class MapEncoding:
     """A map's triplets as index tensors; cached per map object so each is built once."""
 
     def __init__(self, m: Map, vocabs: Vocabs):
+        parts = {n: vocabs.nodes.encode(node_parts(n)) for n in m.nodes}
         self.triplets = torch.tensor(
-            [[vocabs.nodes.index(t.src), vocabs.behaviors.index(t.behavior),
-              vocabs.nodes.index(t.dst)] for t in m.triplets], dtype=torch.long)
+            [[parts[t.src][0], vocabs.behaviors.index(t.behavior), parts[t.dst][0]]
+             for t in m.triplets], dtype=torch.long).reshape(-1, 3)
+        # A node is the sum of its parts' embeddings (Zang et al.'s multi-hot vector times a
+        # matrix); the name is the first part, the rest ride here.
+        self.extra = [(parts[t.src][1:], parts[t.dst][1:]) for t in m.triplets]
         self.attributes = [vocabs.attributes.encode(t.attributes) for t in m.triplets]
 
 
@@ -113,16 +119,27 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     G = len(encodings)
     M = max(e.triplets.shape[0] for e in encodings)
     A = max((len(a) for e in encodings for a in e.attributes), default=0)
+    P = max((len(p) for e in encodings for pair in e.extra for p in pair), default=0)
     triplets = torch.zeros(G, M, 3, dtype=torch.long)
     triplet_lens = torch.zeros(G, dtype=torch.long)
     attributes = torch.zeros(G, M, A, dtype=torch.long)
+    parts = torch.zeros(G, M, 2, P, dtype=torch.long)
     for g, e in enumerate(encodings):
         n = e.triplets.shape[0]
         triplets[g, :n] = e.triplets
         triplet_lens[g] = n
+        if P:
+            if not hasattr(e, "parts"):     # built once per map encoding, reused every batch
+                e.parts = torch.zeros(n, 2, P, dtype=torch.long)
+                for j, (sp, dp) in enumerate(e.extra):
+                    e.parts[j, 0, :len(sp)] = torch.tensor(sp, dtype=torch.long)
+                    e.parts[j, 1, :len(dp)] = torch.tensor(dp, dtype=torch.long)
+            p = e.parts.shape[-1]
+            parts[g, :n, :, :p] = e.parts
         if A:
             for j, a in enumerate(e.attributes):
                 if a:
                     attributes[g, j, :len(a)] = torch.tensor(a)
-    return Batch(words, word_lens, triplets, triplet_lens, attributes, graph_of, start, targets,
+    return Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
+                 targets,
                  [it[1] for it in items], [it[2] for it in items], graph_maps)

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..errors import NavplanError
 from .graph import BEHAVIOR_SET, Map, parse_graph_line, rebuild_maps
+from .rebuild import GRAPH_MODES, PROTOCOLS, VERSION as REBUILD_VERSION, rebuild_graphs
 from .tokenize import tokenize
 
 SPLITS = ("train", "dev", "test", "test_diff_maps")
@@ -27,7 +28,14 @@ WHERE_TO_GET = ("Zang et al.'s dataset (EMNLP 2018): the zip linked from the Git
                 "amarsdd/R-NET-Behavioral-Navigation. Point navplan at it with --data DIR or "
                 "NAVPLAN_DATA=DIR.")
 GRAPH_LABEL = {"original": "original graphs",
-               "rebuilt": "REBUILT graphs (union of plan triplets; not the papers' graphs)"}
+               ("coarse", "all-plans"): "COARSE REBUILT graphs, all plans (union of plan "
+                                        "triplets; not the papers' graphs)",
+               ("coarse", "leak-free"): "COARSE REBUILT graphs, leak-free (union of plan "
+                                        "triplets; not the papers' graphs)",
+               ("layout", "all-plans"): "LAYOUT REBUILT graphs, all plans (corridor positions "
+                                        "from plans; not the papers' graphs)",
+               ("layout", "leak-free"): "LAYOUT REBUILT graphs, leak-free (corridor positions "
+                                        "from plans; not the papers' graphs)"}
 
 
 @dataclass
@@ -40,6 +48,7 @@ class Example:
     start: str
     goal: str
     plan: list[str]       # n0 b1 n1 ... bk nk, as in the .answer file
+    graph: Map | None = None  # the graph this example is translated on (see load_dataset)
 
     @property
     def behaviors(self) -> list[str]:
@@ -59,7 +68,28 @@ class Dataset:
 
     @property
     def graph_label(self) -> str:
-        return GRAPH_LABEL[self.graph_source]
+        if self.graph_source == "original":
+            return GRAPH_LABEL["original"]
+        return GRAPH_LABEL[(self.manifest.get("rebuild", "coarse"),
+                            self.manifest.get("protocol", "all-plans"))]
+
+    @property
+    def graph_tag(self) -> str:
+        """A short name for file names: original, coarse, layout, coarse-all-plans, ..."""
+        if self.graph_source == "original":
+            return "original"
+        mode = self.manifest.get("rebuild", "coarse")
+        return mode if self.manifest.get("protocol") == "leak-free" else f"{mode}-all-plans"
+
+
+def example_graph(ex: Example, maps: dict[str, Map] | None = None) -> Map:
+    """The graph an example is translated on: its own (leak-free protocols give each evaluation
+    example a graph without its own plan), else its map's."""
+    if ex.graph is not None:
+        return ex.graph
+    if maps is None:
+        raise NavplanError(f"example {ex.split}:{ex.index + 1} has no graph")
+    return maps[ex.map_id]
 
 
 def find_data_dir(explicit: str | os.PathLike | None = None) -> Path:
@@ -170,49 +200,122 @@ def cache_dir() -> Path:
 
 
 def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
+                 graphs: str = "layout", protocol: str = "leak-free", start_first: bool = False,
                  write_cache: bool = True) -> Dataset:
+    """Examples of every split found, each with the graph it is translated on.
+
+    With the original ``.graph`` files, an example's graph is its own line. Without them the
+    graphs are rebuilt from the plans (``graphs``: ``coarse`` or ``layout``, see
+    :mod:`navplan.data.rebuild`) under ``protocol``: ``leak-free`` (no dev or test example's graph
+    carries its own plan) or ``all-plans``. ``start_first`` moves the triplets that touch the
+    start node to the front of each example's graph (Zang et al.'s ``reorganize``).
+    """
+    if graphs not in GRAPH_MODES:
+        raise NavplanError(f"unknown graph mode {graphs!r} (one of {', '.join(GRAPH_MODES)})")
+    if protocol not in PROTOCOLS:
+        raise NavplanError(f"unknown protocol {protocol!r} (one of {', '.join(PROTOCOLS)})")
     root = find_data_dir(data)
     present = [s for s in splits if (root / f"{s}.answer").is_file()]
     if not present:
         raise NavplanError(f"no split files in {root}")
     examples: dict[str, list[Example]] = {}
-    originals: dict[str, Map] = {}
+    graph_lines: dict[str, list[str]] = {}
     for s in present:
         exs, glines = load_split(root, s)
         examples[s] = exs
         if glines is not None:
+            graph_lines[s] = glines
+    if set(graph_lines) == set(present):
+        parsed: dict[str, Map] = {}       # identical lines share one Map
+        maps: dict[str, Map] = {}
+        for s in present:
             gfile = str(root / f"{s}.graph")
-            for ex, gl in zip(exs, glines):
-                if ex.map_id not in originals:
-                    originals[ex.map_id] = parse_graph_line(gl, file=gfile, lineno=ex.index + 1,
-                                                            name=ex.map_id)
-    all_maps = {ex.map_id for exs in examples.values() for ex in exs}
-    if all_maps <= set(originals):
-        maps = originals
+            for ex, gl in zip(examples[s], graph_lines[s]):
+                if gl not in parsed:
+                    parsed[gl] = parse_graph_line(gl, file=gfile, lineno=ex.index + 1,
+                                                  name=ex.map_id)
+                ex.graph = parsed[gl]
+                maps.setdefault(ex.map_id, ex.graph)
         manifest = {"graphs": "original", "data_dir": str(root.resolve()), "splits": present}
     else:
-        # Rebuild from every plan we have; real graph lines, where some exist, take precedence.
-        rebuilt = rebuild_maps((ex.map_id, ex.plan) for exs in examples.values() for ex in exs)
-        maps = {**rebuilt, **originals}
-        manifest = {"graphs": "rebuilt", "data_dir": str(root.resolve()), "splits": present,
-                    "maps_original": sorted(originals), "rule": "union over all splits of the "
-                    "triplets (n_i, b_i, n_i+1) that each plan traverses, sorted"}
-        if write_cache:
-            manifest["cache"] = str(_write_rebuilt(root, present, examples, maps, manifest))
+        # Every split's plans describe the maps; which of them build which example's graph is
+        # the protocol's business (rebuild.py). Rebuilt graphs are cached as .graph files.
+        out = _cache_path(root, present, graphs, protocol)
+        cached = _read_rebuilt(out, present, examples) if write_cache else None
+        if cached is not None:
+            maps, manifest = cached
+        else:
+            maps, info = rebuild_graphs(examples, graphs, protocol)
+            manifest = {"graphs": "rebuilt", "rebuild": graphs, "protocol": protocol,
+                        "data_dir": str(root.resolve()), "splits": present, **info}
+            if write_cache:
+                manifest["cache"] = str(out)
+                _write_rebuilt(out, present, examples, maps, manifest)
+    if start_first:
+        from .layout import start_first as reorganize
+        for exs in examples.values():
+            for ex in exs:
+                ex.graph = reorganize(example_graph(ex, maps), ex.start)
+        manifest["start_first"] = True
     return Dataset(root, examples, maps, manifest)
 
 
-def _write_rebuilt(root, present, examples, maps, manifest) -> Path:
-    """Write rebuilt graphs as ``{split}.graph`` files (the original format) plus a manifest."""
-    out = cache_dir() / "graphs" / _digest(root, present)
+def _cache_path(root: Path, present, graphs: str, protocol: str) -> Path:
+    return cache_dir() / "graphs" / f"{_digest(root, present)}-{graphs}-{protocol}-v{REBUILD_VERSION}"
+
+
+def _read_rebuilt(out: Path, present, examples) -> tuple[dict[str, Map], dict] | None:
+    """The graphs a previous load wrote, or None (then they are rebuilt)."""
+    try:
+        manifest = json.loads((out / "manifest.json").read_text())
+        parsed: dict[str, Map] = {}
+        for s in present + ["maps"]:
+            lines = _read_lines(out / f"{s}.graph")
+            names = None
+            if s == "maps":
+                names = _read_lines(out / "maps.names")
+            elif len(lines) != len(examples[s]):
+                return None
+            for i, line in enumerate(lines):
+                if line not in parsed:
+                    parsed[line] = parse_graph_line(line, file=str(out / f"{s}.graph"),
+                                                    lineno=i + 1)
+            if names is None:
+                for ex, line in zip(examples[s], lines):
+                    ex.graph = parsed[line]
+            else:
+                maps = {n: parsed[line] for n, line in zip(names, lines)}
+    except (OSError, ValueError, NavplanError):
+        return None
+    for exs in examples.values():
+        for ex in exs:
+            ex.graph.name = ex.map_id
+    return maps, manifest
+
+
+def _write_rebuilt(out: Path, present, examples, maps, manifest) -> None:
+    """Write rebuilt graphs as ``{split}.graph`` files (the original format, one line an example),
+    the per-map graphs as ``maps.graph`` with their names in ``maps.names``, and a manifest."""
     try:
         out.mkdir(parents=True, exist_ok=True)
-        for s in present:
-            tmp = out / f"{s}.graph.{os.getpid()}.tmp"  # per process: DDP ranks share the cache
-            tmp.write_text("".join(maps[ex.map_id].to_line() + "\n" for ex in examples[s]))
+        pid = os.getpid()  # per-process temp files: DDP ranks share the cache
+        lines: dict[int, str] = {}
+
+        def line(g):
+            if id(g) not in lines:
+                lines[id(g)] = g.to_line()
+            return lines[id(g)]
+
+        files = {s: [line(ex.graph) for ex in examples[s]] for s in present}
+        files["maps"] = [line(maps[n]) for n in maps]
+        for s, ls in files.items():
+            tmp = out / f"{s}.graph.{pid}.tmp"
+            tmp.write_text("".join(x + "\n" for x in ls))
             tmp.replace(out / f"{s}.graph")
-        (out / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+        (out / f"maps.names.{pid}.tmp").write_text("".join(n + "\n" for n in maps))
+        (out / f"maps.names.{pid}.tmp").replace(out / "maps.names")
+        (out / f"manifest.json.{pid}.tmp").write_text(json.dumps(manifest, indent=2) + "\n")
+        (out / f"manifest.json.{pid}.tmp").replace(out / "manifest.json")   # written last
     except OSError as e:
         raise NavplanError(f"cannot write the graph cache ({e.strerror}); set NAVPLAN_CACHE to a "
                            "writable directory", file=str(out)) from None
-    return out

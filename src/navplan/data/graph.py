@@ -8,10 +8,10 @@ and ``C-2 cf C-3`` both exist and "follow the corridor" from C-2 is *ambiguous*.
 track a *frontier* — the set of nodes the robot may be at — instead of guessing one successor.
 
 The ``.graph`` line format (Zang et al.): triplets ``node behavior node`` separated by ``;``. A
-node may carry extra tokens after its name (``C-2 door``) and a triplet may carry a parenthesised
-attribute list (``O-3 ool C-2 ( window bike )``). We take a node's identity from its first token
-and keep its extra tokens, together with the parenthesised ones, as the triplet's attributes, so
-the graph encoder can still see them.
+node may be a compound string: a corridor position is ``C-1 nt O-4 K-0 N`` (corridor, "next to",
+the places at that position, a heading), and its identity is the whole string, so ``cf`` moves
+from one position to the next. A triplet may carry a parenthesised landmark list
+(``O-3 ool C-2 ( 1shelf l )``), read as fused tokens (``1shelf-l``).
 """
 from __future__ import annotations
 
@@ -176,13 +176,36 @@ def parse_graph_line(line: str, *, file: str | None = None, lineno: int | None =
         b = where[0]
         if b == 0 or b == len(plain) - 1:
             fail("triplet needs a node on each side of its behavior", chunk.strip())
-        src, dst = plain[:b], plain[b + 1:]
-        # A node's extra tokens describe it; keep them as attributes so nothing is lost.
-        extra = tuple(src[1:]) + tuple(dst[1:])
-        triplets.append(Triplet(src[0], plain[b], dst[0], extra + tuple(attrs)))
+        # A node is its whole string (``C-1 nt O-4 K-0 N`` is one corridor position); the
+        # encoder reads its parts (node_parts).
+        triplets.append(Triplet(" ".join(plain[:b]), plain[b], " ".join(plain[b + 1:]),
+                                fuse_attributes(attrs)))
     if not triplets:
         fail("graph line has no triplets", line.strip()[:40] or "<empty>")
     return Map(triplets, name=name)
+
+
+def fuse_attributes(tokens: Sequence[str]) -> tuple[str, ...]:
+    """``1shelf l`` -> ``1shelf-l``: a landmark and the side it is on, read as one token (as Zang
+    et al.'s vocabulary does); other tokens stay as they are."""
+    out: list[str] = []
+    for tok in tokens:
+        if tok in ("l", "r") and out and not out[-1].endswith(("-l", "-r")):
+            out[-1] = f"{out[-1]}-{tok}"
+        else:
+            out.append(tok)
+    return tuple(out)
+
+
+def node_parts(node: str) -> list[str]:
+    """What the graph encoder sees of a node: its name, the places next to it and its heading
+    (``C-1 nt O-4 K-0 N`` -> C-1, O-4, K-0, N); ``nt`` only separates them."""
+    return [p for p in node.split() if p != "nt"]
+
+
+def node_name(node: str) -> str:
+    """The place a node is in: ``C-1 nt O-4 K-0 N`` -> ``C-1``."""
+    return node.split(" ", 1)[0]
 
 
 def format_graph_line(triplets: Iterable[Triplet]) -> str:

@@ -93,8 +93,9 @@ class InstructionEncoder(nn.Module):
 class GraphEncoder(nn.Module):
     """Triplets -> Bi-GRU. The paper one-hot encodes (node, behavior, node); a linear layer on a
     one-hot vector is an embedding lookup, so we look up node and behavior embeddings and
-    concatenate them (the same function, without multiplying by mostly-zero vectors). A real
-    graph's landmark attributes are added as the mean of their embeddings."""
+    concatenate them (the same function, without multiplying by mostly-zero vectors). A compound
+    node's parts are summed (a multi-hot vector times the same matrix). A real graph's landmark
+    attributes are added as the mean of their embeddings."""
 
     def __init__(self, n_nodes: int, n_behaviors: int, n_attributes: int, hidden: int,
                  dropout: float):
@@ -105,9 +106,14 @@ class GraphEncoder(nn.Module):
         self.dropout = Dropout(dropout)
         self.gru = BiGRU(3 * hidden, hidden)
 
-    def forward(self, triplets, lens, attributes):
-        x = torch.cat([self.node(triplets[..., 0]), self.behavior(triplets[..., 1]),
-                       self.node(triplets[..., 2])], dim=-1)
+    def forward(self, triplets, lens, attributes, node_parts=None):
+        src, dst = self.node(triplets[..., 0]), self.node(triplets[..., 2])
+        if node_parts is not None and node_parts.shape[-1]:
+            # A compound node (a corridor position) is the sum of its parts' embeddings: its
+            # name, the places next to it and its heading (padding rows are zero).
+            extra = self.node(node_parts).sum(-2)                   # (G, M, 2, h)
+            src, dst = src + extra[..., 0, :], dst + extra[..., 1, :]
+        x = torch.cat([src, self.behavior(triplets[..., 1]), dst], dim=-1)
         if attributes.shape[-1]:
             a = self.attribute(attributes)                         # (G, M, A, 3h)
             n = (attributes > 0).sum(-1, keepdim=True).clamp(min=1)

@@ -58,14 +58,16 @@ class Translator(nn.Module):
         owns, e.g. a service's) keeps it across calls: a request on a known map skips the graph
         Bi-GRU. Padding cannot change an encoding (see BiGRU), so cached rows are exact."""
         if cache is None or self.training or batch.graph_maps is None:
-            return self.graph_encoder(batch.triplets, batch.triplet_lens, batch.attributes)[0]
+            return self.graph_encoder(batch.triplets, batch.triplet_lens, batch.attributes,
+                                      batch.node_parts)[0]
         hit = lambda m: cache.get(id(m), (None,))[0] is m  # noqa: E731 (same object, not a reused id)
         missing = [g for g, m in enumerate(batch.graph_maps) if not hit(m)]
         if missing:
             idx = torch.tensor(missing, device=batch.triplets.device)
             lens = batch.triplet_lens[idx]
             top = int(lens.max())
-            G, _ = self.graph_encoder(batch.triplets[idx, :top], lens, batch.attributes[idx, :top])
+            G, _ = self.graph_encoder(batch.triplets[idx, :top], lens, batch.attributes[idx, :top],
+                                      batch.node_parts[idx, :top])
             for j, g in enumerate(missing):
                 m = batch.graph_maps[g]
                 cache[id(m)] = (m, G[j, :int(lens[j])])
