@@ -231,7 +231,8 @@ def _tiny(root):
 
 def test_data_report_json(tmp_path, monkeypatch):
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
-    rc, out, _ = run_cli(["data", "report", "--data", _tiny(tmp_path / "d"), "--json"])
+    rc, out, _ = run_cli(["data", "report", "--data", _tiny(tmp_path / "d"), "--json",
+                          "--graphs", "coarse", "--protocol", "all-plans"])
     assert rc == 0
     rep = json.loads(out)
     assert rep["graphs"] == "rebuilt" and rep["manifest"]["graphs"] == "rebuilt"
@@ -245,6 +246,32 @@ def test_data_report_json(tmp_path, monkeypatch):
     # map1's rebuilt graph: O-3 ool C-2, C-2 cf C-3, C-3 ior R-0, C-2 ior R-0
     assert s["dev"]["triplets_per_map"] == {"min": 4, "median": 4, "max": 4}
     assert rep["all"]["maps"] == 2 and rep["all"]["triplets_max"] == 4
+    assert s["train"]["executable"] == 1.0 and "layout" not in rep
+
+
+def test_data_report_layout_says_why_a_plan_does_not_run(tmp_path, monkeypatch):
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    walk = "O-1 ool C-1 cf C-1 iol O-2"
+    data = {"train": [("Go out left, second door left.", walk, "map1_O-1_O-2_huge.png")] * 2,
+            "dev": [("Out, left, the next left.", walk, "map1_O-1_O-2_huge.png")],
+            "test": [("Out right, the door on the left.", "O-1 oor C-1 iol O-3",
+                      "map1_O-1_O-3_huge.png")],
+            "test_diff_maps": [("Out left, left.", "O-5 ool C-2 ior O-6", "map9_O-5_O-6_huge.png")] * 2}
+    root = tmp_path / "d"
+    root.mkdir()
+    for split, rows in data.items():
+        for ext, col in (("instruction", 0), ("answer", 1), ("mapname", 2)):
+            (root / f"{split}.{ext}").write_text("".join(r[col] + "\n" for r in rows))
+    rc, out, _ = run_cli(["data", "report", "--data", root, "--json"])
+    assert rc == 0
+    rep = json.loads(out)
+    assert rep["manifest"]["rebuild"] == "layout" and rep["manifest"]["protocol"] == "leak-free"
+    assert rep["layout"]["conflicts"] == 0 and rep["layout"]["corridors"] == 2
+    s = rep["splits"]
+    assert s["dev"]["executable"] == 1.0 and s["test_diff_maps"]["executable"] == 1.0
+    # the test example is the only plan to O-3's door: leak-free, its graph cannot have it
+    assert s["test"]["executable"] == 0.0
+    assert s["test"]["not_executable_because"] == {"a door no other plan visits": 1}
 
 
 def test_data_report_text(tmp_path, monkeypatch):

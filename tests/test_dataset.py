@@ -21,6 +21,9 @@ TINY = {
 }
 
 
+COARSE = dict(graphs="coarse", protocol="all-plans")   # the one-node-a-corridor rebuild
+
+
 def write_tiny(root: Path, data=TINY, graphs: dict | None = None) -> Path:
     root.mkdir(parents=True, exist_ok=True)
     for split, rows in data.items():
@@ -38,7 +41,7 @@ def _cache(tmp_path, monkeypatch):
 
 
 def test_load_tiny_rebuilt(tmp_path):
-    ds = load_dataset(write_tiny(tmp_path / "data"))
+    ds = load_dataset(write_tiny(tmp_path / "data"), **COARSE)
     assert {s: len(v) for s, v in ds.examples.items()} == {"train": 3, "dev": 1, "test": 1,
                                                            "test_diff_maps": 1}
     ex = ds.examples["train"][1]
@@ -49,7 +52,9 @@ def test_load_tiny_rebuilt(tmp_path):
     assert ds.maps["map1"].to_line() == ("C-2 cf C-2 ; C-2 cf C-3 ; C-3 ior R-0 ; O-3 ool C-2")
     assert ds.graph_source == "rebuilt" and "REBUILT" in ds.graph_label
     m = ds.manifest
-    assert m["graphs"] == "rebuilt" and m["splits"] == list(SPLITS) and m["maps_original"] == []
+    assert m["graphs"] == "rebuilt" and m["splits"] == list(SPLITS)
+    assert (m["rebuild"], m["protocol"]) == ("coarse", "all-plans") and ds.graph_tag == "coarse-all-plans"
+    assert all(ex.graph is ds.maps[ex.map_id] for exs in ds.examples.values() for ex in exs)
     # the rebuilt graphs are written, in the original format, with the manifest
     cache = Path(m["cache"])
     assert cache.is_relative_to(tmp_path / "cache")
@@ -60,7 +65,7 @@ def test_load_tiny_rebuilt(tmp_path):
 
 def test_rebuilt_cache_roundtrips_as_original_graphs(tmp_path):
     data = write_tiny(tmp_path / "data")
-    ds = load_dataset(data)
+    ds = load_dataset(data, **COARSE)
     for s in SPLITS:   # copying the cache next to the splits makes them "original" graphs
         (data / f"{s}.graph").write_text((Path(ds.manifest["cache"]) / f"{s}.graph").read_text())
     ds2 = load_dataset(data)
@@ -77,10 +82,12 @@ def test_real_graph_files_give_original(tmp_path):
     assert "cache" not in ds.manifest
     assert ds.maps["map1"].triplets[0].attributes == ("window", "bike")
     assert ds.maps["map1"].outgoing("C-3") == {"ior": ["R-0"], "rt": ["C-9"]}  # not in any plan
+    assert ds.maps["map9"].outgoing("C-1") == {"rt": ["C-4 door"]}   # a node is its whole string
+    assert all(ex.graph is not None for exs in ds.examples.values() for ex in exs)
 
 
 def test_split_subset(tmp_path):
-    ds = load_dataset(write_tiny(tmp_path / "data"), splits=("dev",), write_cache=False)
+    ds = load_dataset(write_tiny(tmp_path / "data"), splits=("dev",), write_cache=False, **COARSE)
     assert list(ds.examples) == ["dev"] and list(ds.maps) == ["map1"]
     assert "cache" not in ds.manifest
 
@@ -188,7 +195,7 @@ def _real_data_dir():
 @pytest.mark.skipif(_real_data_dir() is None, reason="real dataset not present")
 def test_real_dataset_matches_readme():
     from navplan.apps.cmd_data import build_report
-    ds = load_dataset(_real_data_dir())
+    ds = load_dataset(_real_data_dir(), **COARSE)
     rep = build_report(ds)
     s = rep["splits"]
     assert {k: v["examples"] for k, v in s.items()} == {"train": 8094, "dev": 1011, "test": 1012,
@@ -205,3 +212,28 @@ def test_real_dataset_matches_readme():
         assert 59 <= a["triplets_median"] <= 62
     raw = s["train"]["words_per_instruction_raw"]
     assert raw["median"] == 29 and 85 <= raw["p99"] <= 95 and raw["max"] == 231
+
+
+def _executable_share(ds):
+    out = {}
+    for split, exs in ds.examples.items():
+        ok = sum(1 for ex in exs
+                 if (lambda w: w.executable and w.end_nodes == {ex.goal})(
+                     ex.graph.walk(ex.start, ex.behaviors)))
+        out[split] = ok / len(exs)
+    return out
+
+
+@pytest.mark.skipif(_real_data_dir() is None, reason="real dataset not present")
+def test_real_layout_graphs_leak_free():
+    """The layout rebuild on the whole dataset: no conflict, and (leak-free) at least 99% of the
+    gold plans of every split run on their example's graph and end at the goal, nowhere else."""
+    from navplan.apps.cmd_data import build_report
+    ds = load_dataset(_real_data_dir())
+    assert ds.graph_tag == "layout" and ds.manifest["conflicts"] == 0
+    share = _executable_share(ds)
+    assert share["train"] == 1.0 and min(share.values()) >= 0.99, share
+    rep = build_report(ds)
+    lay = rep["layout"]
+    assert lay["conflicts"] == 0 and lay["corridors"] == 390
+    assert all(rep["splits"][s]["executable"] >= 0.99 for s in SPLITS)

@@ -21,10 +21,13 @@ def test_attribute_lists_and_multi_token_nodes():
     m = parse_graph_line("O-3 ool C-2 ( window bike ) ; C-2 door cf C-3 wide ( plant )")
     t0, t1 = m.triplets
     assert (t0.src, t0.behavior, t0.dst, t0.attributes) == ("O-3", "ool", "C-2", ("window", "bike"))
-    # extra node tokens become attributes: the node's identity is its first token
-    assert (t1.src, t1.behavior, t1.dst) == ("C-2", "cf", "C-3")
-    assert t1.attributes == ("door", "wide", "plant")
-    assert m.outgoing("C-2") == {"cf": ["C-3"]}
+    # a node is its whole string (compound nodes are corridor positions); only ( ... ) holds
+    # attributes, a landmark and its side fused as Zang et al. read them
+    assert (t1.src, t1.behavior, t1.dst) == ("C-2 door", "cf", "C-3 wide")
+    assert t1.attributes == ("plant",)
+    assert m.outgoing("C-2 door") == {"cf": ["C-3 wide"]} and m.outgoing("C-2") == {}
+    assert parse_graph_line("O-1 ool C-1 ( 1shelf l 2plant r lamp )").triplets[0].attributes == (
+        "1shelf-l", "2plant-r", "lamp")
 
 
 def test_format_roundtrip():

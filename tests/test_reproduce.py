@@ -36,7 +36,9 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
                                              for s in (1, 2)]
     assert "Multi-head minus baseline" in table
     # the committed predictions recompute the recorded figures
-    pred = out / "predictions" / "multihead-s1-masked-test.txt"
+    # layout runs say so in every prediction file's name
+    assert saved["graph_tag"] == "layout" and "LAYOUT" in table
+    pred = out / "predictions" / "layout-multihead-s1-masked-test.txt"
     assert main(["evaluate", "--gold", str(data / "test.answer"), "--pred", str(pred),
                  "--json"]) == 0
     scored = json.loads(capsys.readouterr().out)

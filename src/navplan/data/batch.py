@@ -117,7 +117,9 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
             t = vocabs.behaviors.encode(behaviors) + [vocabs.eos]
             targets[i, :len(t)] = torch.tensor(t)
     G = len(encodings)
-    M = max(e.triplets.shape[0] for e in encodings)
+    # A graph with no triplets (leave-one-out on a map with one plan) keeps one padding row, so
+    # every tensor has a length; the model reads zeros there and the mask allows nothing.
+    M = max(1, max(e.triplets.shape[0] for e in encodings))
     A = max((len(a) for e in encodings for a in e.attributes), default=0)
     P = max((len(p) for e in encodings for pair in e.extra for p in pair), default=0)
     triplets = torch.zeros(G, M, 3, dtype=torch.long)
@@ -127,7 +129,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     for g, e in enumerate(encodings):
         n = e.triplets.shape[0]
         triplets[g, :n] = e.triplets
-        triplet_lens[g] = n
+        triplet_lens[g] = max(n, 1)
         if P:
             if not hasattr(e, "parts"):     # built once per map encoding, reused every batch
                 e.parts = torch.zeros(n, 2, P, dtype=torch.long)

@@ -51,7 +51,12 @@ def build(mode: str, map_id: str, plans: list[tuple[object, Sequence[str]]]) -> 
     if mode == "coarse":
         return rebuild_maps((map_id, p) for _, p in plans)[map_id], []
     layout = reconstruct(plans, map_id)
-    return position_graph(layout), layout.conflicts
+    graph = position_graph(layout)
+    if not graph.triplets:
+        # No plan of this pool walks a corridor from door to door (toy data: plans that stop
+        # in a corridor): there is no geometry to read, so the map keeps its coarse graph.
+        graph = rebuild_maps((map_id, p) for _, p in plans).get(map_id, graph)
+    return graph, layout.conflicts
 
 
 def rebuild_graphs(examples: dict, mode: str, protocol: str) -> tuple[dict[str, Map], dict]:
