@@ -17,8 +17,13 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     glove = write_glove(tmp_path / "glove.txt")
     cfg = Config(hidden=8, heads=2, epochs=2, batch_size=2, glove=str(glove), threads=1)
     out = tmp_path / "results"
+    earlier = tmp_path / "earlier.json"
+    earlier.write_text(json.dumps({"graphs": "COARSE REBUILT graphs, all plans (x)", "seeds": [1],
+                                   "summary": {"baseline": {"masked": {
+                                       s: {c: [12.5, 0.0] for c in ("F1", "M@0", "M@1", "M@2", "ED")}
+                                       for s in ("test", "test_diff_maps")}}}}))
     results = run_reproduction(data, out, tmp_path / "runs", seeds=(1, 2), base_config=cfg,
-                               command="test")
+                               command="test", compare=[earlier], all_plans_too=True)
     for name in ("table.md", "results.json", "curves.png", "bars.png", "attention.md"):
         assert (out / name).is_file(), name
     table = (out / "table.md").read_text()
@@ -38,6 +43,11 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     # the committed predictions recompute the recorded figures
     # layout runs say so in every prediction file's name
     assert saved["graph_tag"] == "layout" and "LAYOUT" in table
+    # the earlier coarse rows beside ours, and the all-plans variant of the same checkpoints
+    assert "Baseline (Zang et al.), ours, coarse, all plans, 1 seed(s) | greedy, masked to the map | 12.50" in table
+    assert "layout, all plans |" in table
+    assert (out / "predictions" / "layout-all-plans-multihead-s1-masked-test.txt").is_file()
+    assert saved["all_plans"]["multihead-s1"]["masked"]["test"]["n"] == 1
     pred = out / "predictions" / "layout-multihead-s1-masked-test.txt"
     assert main(["evaluate", "--gold", str(data / "test.answer"), "--pred", str(pred),
                  "--json"]) == 0

@@ -20,7 +20,11 @@ def register(sub) -> None:
     p.add_argument("--decoders", nargs="+", choices=("greedy", "masked", "beam"),
                    default=["greedy", "masked", "beam"])
     p.add_argument("--no-ensemble", action="store_true", help="skip the ensemble of the seeds")
-    p.add_argument("--out", default="results", metavar="DIR")
+    p.add_argument("--out", metavar="DIR", help="default results/<graphs>, e.g. results/layout")
+    p.add_argument("--compare", nargs="+", default=[], metavar="RESULTS_JSON",
+                   help="earlier results.json files whose rows the table shows beside these")
+    p.add_argument("--all-plans-too", action="store_true",
+                   help="with leak-free graphs, also evaluate each seed on the all-plans variant")
     p.add_argument("--runs", default="runs/reproduce", metavar="DIR",
                    help="run directories (checkpoints, logs); existing runs are resumed")
     p.add_argument("--quick", action="store_true",
@@ -42,6 +46,7 @@ def run(args) -> int:
         limits = {k: v or d for (k, v), d in zip(limits.items(), (600, 100, 100))}
     command = "navplan " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     run_reproduction(args.data, args.out, args.runs, tuple(args.models), tuple(args.seeds),
-                     config, tuple(args.decoders), not args.no_ensemble, command=command, **limits)
-    print(f"wrote {args.out}/table.md")
+                     config, tuple(args.decoders), not args.no_ensemble, command=command,
+                     compare=tuple(args.compare), all_plans_too=args.all_plans_too, **limits)
+    print("wrote table.md, results.json, predictions/ and plots")
     return 0
