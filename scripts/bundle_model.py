@@ -1,6 +1,6 @@
 """Ship a trained checkpoint with the package, with a model card beside it.
 
-    python scripts/bundle_model.py --run runs/reproduce/multihead-s1 --results results/results.json
+    python scripts/bundle_model.py --run runs/reproduce/layout/multihead-s1 --results results/layout/results.json
 
 Copies the run's best.pt (weights, config, vocabularies, data manifest; no optimizer state) to
 src/navplan/bundled/multihead.pt and writes MODEL_CARD.md from the figures that
@@ -22,7 +22,7 @@ KEEP = ("format", "weights", "config", "vocabs", "manifest", "epoch", "best", "h
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--run", required=True, help="run directory with best.pt")
-    ap.add_argument("--results", default="results/results.json")
+    ap.add_argument("--results", default="results/layout/results.json")
     ap.add_argument("--name", default="multihead")
     args = ap.parse_args()
     run = Path(args.run)
@@ -51,15 +51,18 @@ def main() -> int:
   FC -> context; GRU decoder. Hidden {cfg['hidden']}, dropout {cfg['dropout']}, Adam lr {cfg['lr']},
   clip {cfg['clip']}, batch {cfg['batch_size']}, seed {cfg['seed']}.
 - **Data**: Zang et al.'s dataset, train split; **{results['graphs']}**. The vocabulary holds
-  the words, node names and behaviors of the training data; other words and node names map to
-  `<unk>` (`navplan map check --model` lists them for a map).
+  the words of the training instructions and the node parts of the training graphs (room and
+  corridor names, `@<slot>` names of empty corridor slots, the headings N/W/S/E) and the
+  behaviors; other words and names map to `<unk>` (`navplan map check --model` lists them).
+  It reads maps best whose corridors are rows of positions, as the layout graphs are.
 - **Training**: `{results['command']}` at commit `{results['commit']}` ({results['date']}):
   {run_info['epochs_run']} epochs run (limit {run_info['config']['epochs']}, early-stopping
   patience {run_info['config']['patience']}); this checkpoint is epoch {run_info['best_epoch']},
   selected on dev M@0 ({run_info['best_dev_M@0']:.2f}, masked greedy).
 - **Size**: {out.stat().st_size / 1e6:.1f} MB.
 
-Measured by that `navplan reproduce` run (F1, M@k, goal in %; ED in behaviors; rebuilt graphs):
+Measured by that `navplan reproduce` run (F1, M@k, goal in %; ED in behaviors; the graphs named
+above; goal: the plan ends at the goal and nowhere else):
 
 | decoder | split | F1 | M@0 | M@1 | M@2 | ED | goal |
 |---|---|---|---|---|---|---|---|
