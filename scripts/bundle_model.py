@@ -26,7 +26,7 @@ def main() -> int:
     ap.add_argument("--name", default="multihead")
     args = ap.parse_args()
     run = Path(args.run)
-    ckpt = torch.load(run / "best.pt", map_location="cpu", weights_only=False)
+    ckpt = torch.load(run / "best.pt", map_location="cpu", weights_only=True)
     small = {k: ckpt[k] for k in KEEP if k in ckpt}
     BUNDLED.mkdir(parents=True, exist_ok=True)
     out = BUNDLED / f"{args.name}.pt"

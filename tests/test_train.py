@@ -169,3 +169,19 @@ def test_bench_functions_on_tiny_data(glove):
     assert machine_info()["cores"] >= 1
     assert percentile([1.0, 2.0, 3.0, 4.0, 5.0], 50) == 3.0
     assert percentile([1.0, 2.0], 100) == 2.0 and percentile([7.0], 99) == 7.0
+
+
+class _RunsCode:
+    """Unpickling this would call os.system: a checkpoint must never get that far."""
+    def __reduce__(self):
+        import os
+        return (os.system, ("touch pwned",))
+
+
+def test_checkpoint_that_carries_code_is_refused_unrun(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    evil = tmp_path / "evil.pt"
+    torch.save({"format": "navplan-1", "config": _RunsCode()}, evil)
+    with pytest.raises(NavplanError, match="not a navplan checkpoint"):
+        load_checkpoint(evil)
+    assert not (tmp_path / "pwned").exists()

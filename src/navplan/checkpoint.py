@@ -27,16 +27,23 @@ def model_state(model: Translator, manifest: dict, **extra) -> dict:
             "vocabs": model.vocabs.to_dict(), "manifest": manifest, **extra}
 
 
-def load_checkpoint(path: str | Path, map_location="cpu") -> tuple[Translator, dict]:
+def read_checkpoint(path: str | Path, map_location="cpu") -> dict:
+    """The checkpoint's contents. Only tensors and plain containers are unpickled
+    (``weights_only=True``): a model file from a stranger cannot run code."""
     path = Path(path)
     if not path.is_file():
         raise NavplanError("model checkpoint not found", file=str(path))
     try:
-        ckpt = torch.load(path, map_location=map_location, weights_only=False)
-    except Exception as e:  # a torn or foreign file: say so instead of a pickle traceback
+        ckpt = torch.load(path, map_location=map_location, weights_only=True)
+    except Exception as e:  # a torn, foreign or code-carrying file: say so, no pickle traceback
         raise NavplanError(f"not a navplan checkpoint ({type(e).__name__})", file=str(path)) from None
     if not isinstance(ckpt, dict) or ckpt.get("format") != "navplan-1":
         raise NavplanError("not a navplan checkpoint", file=str(path))
+    return ckpt
+
+
+def load_checkpoint(path: str | Path, map_location="cpu") -> tuple[Translator, dict]:
+    ckpt = read_checkpoint(path, map_location)
     # Checkpoints from before the layout graphs were trained on coarse, all-plans graphs.
     config = Config.from_dict({"graphs": "coarse", "protocol": "all-plans", **ckpt["config"]})
     vocabs = Vocabs.from_dict(ckpt["vocabs"])

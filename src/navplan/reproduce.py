@@ -29,7 +29,7 @@ from pathlib import Path
 
 import torch
 
-from .checkpoint import load_checkpoint
+from .checkpoint import load_checkpoint, read_checkpoint
 from .decode.greedy import Plan
 from .config import Config
 from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
@@ -170,7 +170,7 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
             best_path = train(dataset, cfg, runs / name, resume=True, train_limit=train_limit,
                               dev_limit=dev_limit)
             model, ckpt = load_checkpoint(best_path)
-            last = torch.load(runs / name / "last.pt", map_location="cpu", weights_only=False)
+            last = read_checkpoint(runs / name / "last.pt")
             results["runs"][name] = {"epochs_run": len(last["history"]), "best_epoch": ckpt["epoch"],
                                      "best_dev_M@0": ckpt["best"], "history": last["history"],
                                      "config": ckpt["config"], "checkpoint": str(best_path)}
