@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
-from .data.graph import Map
+from .data.graph import Map, node_parts
 from .data.tokenize import tokenize
 from .errors import NavplanError
 
@@ -153,9 +153,11 @@ class Navigator:
             raise NavplanError(f"start node is not in map {m.name or '?'} (its nodes: {shown})",
                                token=start)
         warnings = []
-        unknown = [n for n in nodes if n not in self.vocabs.nodes]
+        # The model reads a node as its parts (a corridor position: corridor, places, heading).
+        unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
+                                     if p not in self.vocabs.nodes))
         if unknown:
-            warnings.append("node(s) unknown to the model, treated as <unk>: "
+            warnings.append("node name(s) unknown to the model, treated as <unk>: "
                             + ", ".join(unknown[:10]) + (" ..." if len(unknown) > 10 else ""))
         unk_words = sorted({t for t in tokens if t not in self.vocabs.words})
         if unk_words:
