@@ -4,6 +4,7 @@
                       "O-1", "decoder": "masked", "attention": false}  ->  the plan as JSON
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
+    GET  /           a web page over these (navplan.apps.webui: the page and the JSON it reads)
     /openapi.json, /docs
 
 The model is loaded once, before the app is built. Requests that arrive together are decoded
@@ -213,6 +214,9 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     async def list_maps():
         return {"maps": [{"name": n, "nodes": len(m.nodes), "triplets": len(m.triplets)}
                          for n, m in sorted(maps.items())]}
+
+    from .webui import add_web_routes
+    add_web_routes(app, navigator, maps)
 
     @app.post("/translate")
     async def translate(req: TranslateRequest):

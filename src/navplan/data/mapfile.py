@@ -414,6 +414,12 @@ def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Pro
     return problems
 
 
+def check_text(text: str, filename: str, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
+    """Like :func:`check_map` for a file's text already in hand (an upload): the format comes
+    from ``filename``'s extension; (document or None where it cannot be parsed, problems)."""
+    return _check_text(text, _format_of(Path(filename)), filename, vocabs)
+
+
 def errors_of(problems: list[Problem]) -> list[Problem]:
     return [p for p in problems if p.severity == "error"]
 
@@ -487,4 +493,4 @@ def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
 
 
 __all__ = ["KINDS", "Problem", "MapDoc", "check_map", "check_obj", "load_map", "load_doc",
-           "map_from_obj", "save_map", "dump_doc", "errors_of", "NODE_KINDS"]
+           "map_from_obj", "check_text", "save_map", "dump_doc", "errors_of", "NODE_KINDS"]

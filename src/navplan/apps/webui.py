@@ -1,0 +1,126 @@
+"""The web page of `navplan serve`: the files under ``apps/web/`` and the JSON they read.
+
+    GET  /                     the page (web/index.html); its script and style under /web/
+    GET  /maps/{name}/drawing  a registered map to draw: nodes with kind and (x, y), edges
+    POST /maps/check           {"filename": "my-floor.yaml", "text": "..."} -> `navplan map
+                               check`'s problems (with file, line and JSON path) and, where the
+                               map has no errors, its drawing and the map object to translate on
+    GET  /examples             the bundled example instructions (examples/instructions.txt)
+
+The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
+fetched from elsewhere. The plan itself comes from POST /translate, like any other client's.
+
+Where nodes are drawn is decided by one function, :func:`node_xy`; the page only scales what
+it gets, so maps with corridor geometry change that function and nothing else.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+WEB_DIR = Path(__file__).resolve().parent / "web"
+
+# Kinds drawn as places one walks along (squares) rather than rooms one enters (labelled circles).
+PASSAGE_KINDS = ("corridor", "hall")
+EXAMPLE_MAP_NAME = "example-floor"     # the name inside examples/floor.json
+
+
+class CheckRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    filename: str = Field(..., max_length=300,
+                          description="the file's name; its extension gives the format "
+                                      "(.json, .yaml, .yml, .graph)")
+    text: str = Field(..., description="the file's content")
+
+
+def node_xy(m) -> dict[str, tuple[float, float]]:
+    """Node -> (x, y) where the page draws it: x grows to the east, y to the north (the page
+    flips y for the screen); any unit, the page scales the whole map to fit.
+
+    Today every map is a bare graph, so this is the deterministic force-directed layout of the
+    PNG pictures (:func:`navplan.apps.show.layout`). A map with corridor geometry (corridors as
+    straight rows of slots on a compass, doors on their sides) returns those coordinates here
+    instead: slot positions along each corridor's heading, each door a little off its slot on
+    its side."""
+    from .show import layout
+    return layout(m)
+
+
+def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
+    """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
+    to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
+    from ..data.graph import node_kind
+    kinds = kinds or {}
+    pos = node_xy(m)
+    nodes = []
+    for n in m.nodes:
+        kind = kinds.get(n) or node_kind(n)
+        x, y = pos[n]
+        nodes.append({"id": n, "kind": kind, "room": kind not in PASSAGE_KINDS,
+                      "x": round(float(x), 5), "y": round(float(y), 5)})
+    edges = [{"from": t.src, "behavior": t.behavior, "to": t.dst,
+              "landmarks": list(t.attributes)} for t in m.triplets]
+    return {"name": m.name, "nodes": nodes, "edges": edges}
+
+
+def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
+    """`navplan map check` on an uploaded file's text. ``map`` (the drawing) and ``doc`` (the
+    map object for POST /translate) are given only where the map has no errors."""
+    from ..data.mapfile import check_text, errors_of
+    from ..errors import NavplanError
+    name = Path(filename).name or "upload"
+    try:
+        doc, problems = check_text(text, name, vocabs)
+    except NavplanError as e:   # e.g. an extension that is no map format
+        return {"file": name, "errors": 1, "warnings": 0, "map": None, "doc": None,
+                "problems": [{"severity": "error", "message": e.message, "path": "",
+                              "file": name, "line": e.line, "token": e.token}]}
+    n_err = len(errors_of(problems))
+    out = {"file": name, "errors": n_err, "warnings": len(problems) - n_err,
+           "problems": [p.to_dict() for p in problems], "map": None, "doc": None}
+    if doc is not None and not n_err:
+        doc.name = doc.name or Path(name).stem
+        out["map"] = map_drawing(doc.to_map(), doc.nodes)
+        out["doc"] = doc.to_obj()
+    return out
+
+
+def read_examples(maps: dict) -> list[dict[str, Any]]:
+    """The bundled examples, each with the registered name of the example floor they are
+    written for (None where the server was not started with it)."""
+    from .cmd_demo import EXAMPLES, read_examples as read
+    floor = next((k for k, m in sorted(maps.items()) if m.name == EXAMPLE_MAP_NAME), None)
+    return [{"start": s, "instruction": t, "map": floor}
+            for _, s, t in read(EXAMPLES / "instructions.txt")]
+
+
+def add_web_routes(app, navigator, maps: dict) -> None:
+    """Add the page and its JSON endpoints to the service's FastAPI ``app``."""
+    from fastapi.responses import FileResponse, JSONResponse
+    from fastapi.staticfiles import StaticFiles
+
+    drawings: dict[str, dict] = {}     # registered maps never change: lay each out once
+    app.mount("/web", StaticFiles(directory=WEB_DIR), name="web")
+
+    @app.get("/", include_in_schema=False)
+    async def page():
+        return FileResponse(WEB_DIR / "index.html", media_type="text/html")
+
+    @app.get("/maps/{name}/drawing")
+    async def drawing(name: str):
+        if name not in maps:
+            return JSONResponse(status_code=404, content={
+                "detail": f"no map named {name!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
+        if name not in drawings:
+            drawings[name] = map_drawing(maps[name])
+        return drawings[name]
+
+    @app.post("/maps/check")
+    async def check(req: CheckRequest):
+        return check_upload(req.text, req.filename, navigator.vocabs)
+
+    @app.get("/examples")
+    async def examples():
+        return {"examples": read_examples(maps)}
