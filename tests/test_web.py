@@ -1,0 +1,498 @@
+"""The web page of `navplan serve`.
+
+First its JSON endpoints in-process (always run); then the page itself in a real headless
+Chromium driven by selenium, against the real server on a free loopback port. The browser tests
+check what the page shows against what POST /translate answers for the same request, and save a
+screenshot each under the test's tmp_path. Without Chromium they are skipped (one line says how
+to enable them).
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from test_api import EXAMPLES, tiny_checkpoint
+from test_serve import free_port
+
+WEB = Path(__file__).resolve().parent.parent / "src" / "navplan" / "apps" / "web"
+
+BROKEN_YAML = """\
+name: broken
+nodes: [O-0, C-0]
+edges:
+  - {from: O-0, behavior: ool, to: C-0}
+  - {from: C-0, behavior: fly, to: O-0}
+"""
+GOOD_YAML = """\
+name: little
+nodes:
+  - {id: O-0, kind: office}
+  - {id: O-1, kind: office}
+  - {id: C-0, kind: corridor}
+edges:
+  - {from: O-0, behavior: ool, to: C-0}
+  - {from: C-0, behavior: cf, to: C-0}
+  - {from: C-0, behavior: iol, to: O-1}
+  - {from: O-1, behavior: oor, to: C-0}
+  - {from: C-0, behavior: ior, to: O-0}
+"""
+INSTRUCTION = "go out of the office and turn left then walk down the corridor xylophone"
+
+
+# ------------------------------------------------------------------ the JSON, in-process
+
+@pytest.fixture(scope="module")
+def floor():
+    from navplan.data.mapfile import load_map
+    return load_map(EXAMPLES / "floor.json")
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory, floor):
+    from fastapi.testclient import TestClient
+
+    from navplan.api import Navigator
+    from navplan.apps.serve import create_app
+    nav = Navigator.load(tiny_checkpoint(tmp_path_factory.mktemp("web") / "tiny.pt"))
+    with TestClient(create_app(nav, {"floor": floor})) as c:
+        yield c
+
+
+def test_page_and_its_files_are_served_and_fetch_nothing_elsewhere(client):
+    r = client.get("/")
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/html")
+    assert '<script src="/web/app.js">' in r.text and 'href="/web/style.css"' in r.text
+    for name, kind in (("app.js", "javascript"), ("style.css", "text/css")):
+        a = client.get(f"/web/{name}")
+        assert a.status_code == 200 and kind in a.headers["content-type"]
+    assert client.get("/web/nothing.js").status_code == 404
+    for f in WEB.iterdir():   # only the SVG namespace may look like an address
+        text = f.read_text().replace("http://www.w3.org/2000/svg", "")
+        assert not re.search(r"(https?:)?//[a-z0-9.-]+\.[a-z]{2,}", text, re.I), f.name
+    assert "/" not in client.get("/openapi.json").json()["paths"]   # the page is no API
+
+
+def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
+    from navplan.apps.webui import node_xy
+    d = client.get("/maps/floor/drawing").json()
+    assert d["name"] == "example-floor"
+    assert [n["id"] for n in d["nodes"]] == floor.nodes
+    pos = node_xy(floor)
+    for n in d["nodes"]:
+        assert (n["x"], n["y"]) == pytest.approx(pos[n["id"]], abs=1e-4)
+        assert n["room"] == (n["kind"] not in ("corridor", "hall"))
+    kinds = {n["id"]: n["kind"] for n in d["nodes"]}
+    assert kinds["K-0"] == "kitchen" and kinds["C-2"] == "corridor"
+    assert [(e["from"], e["behavior"], e["to"]) for e in d["edges"]] == \
+        [(t.src, t.behavior, t.dst) for t in floor.triplets]
+    assert {"from": "C-0", "behavior": "iol", "to": "O-0", "landmarks": ["window"]} in d["edges"]
+    r = client.get("/maps/nowhere/drawing")
+    assert r.status_code == 404 and "no map named 'nowhere'" in r.json()["detail"]
+
+
+def test_map_check_reports_locations_and_gives_a_usable_map(client):
+    bad = client.post("/maps/check", json={"filename": "broken.yaml", "text": BROKEN_YAML}).json()
+    assert bad["errors"] == 1 and bad["map"] is None and bad["doc"] is None
+    err = [p for p in bad["problems"] if p["severity"] == "error"][0]
+    assert (err["file"], err["line"], err["path"], err["token"]) == \
+        ("broken.yaml", 5, "edges[1].behavior", "fly")
+    assert "unknown behavior" in err["message"]
+
+    good = client.post("/maps/check", json={"filename": "little.yaml", "text": GOOD_YAML}).json()
+    assert good["errors"] == 0 and good["map"]["name"] == "little"
+    assert {n["id"]: n["kind"] for n in good["map"]["nodes"]} == \
+        {"O-0": "office", "O-1": "office", "C-0": "corridor"}
+    # the map object it gives back is what /translate takes inline
+    r = client.post("/translate", json={"instruction": "go out", "map": good["doc"],
+                                        "start": "O-0"})
+    assert r.status_code == 200 and r.json()["map"] == "little"
+
+    js = client.post("/maps/check", json={"filename": "x.json", "text": "{\n  nope"}).json()
+    assert js["errors"] == 1 and js["problems"][0]["line"] == 2
+    assert "not valid JSON" in js["problems"][0]["message"]
+    ext = client.post("/maps/check", json={"filename": "floor.txt", "text": "x"}).json()
+    assert ext["errors"] == 1 and "unknown map file format" in ext["problems"][0]["message"]
+    assert client.post("/maps/check", json={"text": "x"}).status_code == 422
+
+
+def test_examples_are_the_bundled_ones_on_the_registered_floor(client):
+    from navplan.apps.cmd_demo import read_examples
+    ex = client.get("/examples").json()["examples"]
+    assert [(e["start"], e["instruction"]) for e in ex] == \
+        [(s, t) for _, s, t in read_examples()]
+    assert {e["map"] for e in ex} == {"floor"}
+
+
+# ------------------------------------------------------------------ the page, in Chromium
+
+def walking_checkpoint(path: Path) -> Path:
+    """The tiny model with <eos> made unlikely, so that its plans run to max_decode_len (6)
+    behaviors: something to step through, not a single step."""
+    import torch
+
+    from navplan.checkpoint import load_checkpoint, model_state, save_atomic
+    net, ckpt = load_checkpoint(tiny_checkpoint(path))
+    behaviors = net.vocabs.behaviors
+    eos = list(getattr(behaviors, "itos", behaviors)).index("<eos>")
+    with torch.no_grad():
+        net.decoder.out.bias[eos] -= 30.0
+    save_atomic(model_state(net, ckpt.get("manifest", {}), epoch=0), path)
+    return path
+
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+CHROMEDRIVER = shutil.which("chromedriver")
+try:
+    import selenium  # noqa: F401
+    HAVE_SELENIUM = True
+except ImportError:
+    HAVE_SELENIUM = False
+MISSING = None if (CHROMIUM and CHROMEDRIVER and HAVE_SELENIUM) else (
+    "browser tests need Chromium: apt-get install chromium chromium-driver, and selenium "
+    "(pip install -e '.[test]')")
+# .ci/run sets this: there a missing browser is a failure, not a skip
+REQUIRED = os.environ.get("NAVPLAN_BROWSER_TESTS") == "require"
+browser_only = pytest.mark.skipif(bool(MISSING) and not REQUIRED, reason=MISSING or "")
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    ckpt = walking_checkpoint(tmp_path_factory.mktemp("websrv") / "walker.pt")
+    port = free_port()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "navplan.apps.cli", "serve", "--model", str(ckpt), "--port",
+         str(port), "--map", f"floor={EXAMPLES / 'floor.json'}"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.time() + 60
+    while True:
+        if proc.poll() is not None:
+            pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
+        try:
+            if httpx.get(url + "/healthz", timeout=1).status_code == 200:
+                break
+        except httpx.HTTPError:
+            pass
+        if time.time() > deadline:
+            proc.kill()
+            pytest.fail("server did not start")
+        time.sleep(0.2)
+    yield url
+    proc.terminate()
+    try:
+        proc.wait(10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+@pytest.fixture(scope="module")
+def chrome():
+    if MISSING:
+        pytest.fail(f"NAVPLAN_BROWSER_TESTS=require, but {MISSING}")
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    # the network is closed: nothing may try to reach out (updates, sync, QUIC probes)
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--window-size=1400,1000"):
+        opts.add_argument(flag)
+    profile = tempfile.mkdtemp(prefix="navplan-chromium-")
+    opts.add_argument(f"--user-data-dir={profile}")
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
+    driver.set_page_load_timeout(30)
+    yield driver
+    driver.quit()
+    shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture
+def page(chrome, server):
+    """The page freshly loaded at 1400x1000, its map drawn."""
+    from selenium.webdriver.support.ui import WebDriverWait
+    chrome.set_window_size(1400, 1000)
+    chrome.get(server + "/")
+    WebDriverWait(chrome, 20).until(lambda d: d.execute_script(
+        "return document.querySelectorAll('#nodes .node').length"))
+    return chrome
+
+
+def by_css(d, css):
+    from selenium.webdriver.common.by import By
+    return d.find_elements(By.CSS_SELECTOR, css)
+
+
+def until(d, fn, timeout=20):
+    from selenium.webdriver.support.ui import WebDriverWait
+    return WebDriverWait(d, timeout).until(lambda _: fn())
+
+
+def settle(d, action):
+    """Run ``action`` (a click, a key) and wait until the page says it is done or failed."""
+    d.execute_script("document.getElementById('status').dataset.status = 'waiting'")
+    action()
+    until(d, lambda: d.find_element("id", "status").get_attribute("data-status")
+          in ("done", "error"))
+    return d.find_element("id", "status").get_attribute("data-status")
+
+
+def shot(d, tmp_path, name):
+    """A screenshot of the whole page (the window stretched to its height)."""
+    w = d.get_window_size()["width"]
+    for _ in range(3):   # a taller window lets the map grow (75vh): measure again
+        h = d.execute_script("return document.documentElement.scrollHeight")
+        d.set_window_size(w, min(h + 140, 4000))
+    d.execute_script("window.scrollTo(0, 0)")
+    path = tmp_path / f"{name}.png"
+    d.save_screenshot(str(path))
+    assert path.stat().st_size > 10_000
+    return path
+
+
+def api_translate(server, **body):
+    body = {"map": "floor", "attention": True, "decoder": "masked", **body}
+    r = httpx.post(server + "/translate", json=body, timeout=30)
+    assert r.status_code == 200, r.text
+    return r.json()
+
+
+def expected_steps(m, start, behaviors):
+    """(step, from, behavior, to) for every edge a plan may use: the PNG pictures' function."""
+    from navplan.apps.show import path_edges
+    return sorted((str(s), u, b, v) for s, u, b, v in path_edges(m, start, behaviors))
+
+
+def drawn_steps(d):
+    return sorted(tuple(g.get_attribute(f"data-{k}") for k in ("step", "from", "behavior", "to"))
+                  for g in by_css(d, "#path .step"))
+
+
+def ring_nodes(d):
+    return sorted(c.get_attribute("data-id") for c in by_css(d, "#here .ring"))
+
+
+def as_list(n):
+    return n if isinstance(n, list) else [n]
+
+
+def translate_in_page(d, start, instruction, decoder=None):
+    from selenium.webdriver.common.by import By
+    by_css(d, f'#nodes .node[data-id="{start}"]')[0].click()
+    box = d.find_element(By.ID, "instruction")
+    box.clear()
+    box.send_keys(instruction)
+    if decoder:
+        by_css(d, f'input[name="decoder"][value="{decoder}"]')[0].click()
+    return settle(d, d.find_element(By.ID, "translate").click)
+
+
+@browser_only
+def test_plan_drawn_and_shown_as_the_api_answers(page, server, floor, tmp_path):
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+    d = page
+    assert d.find_element("id", "map-select").get_attribute("value") == "floor"
+    assert len(by_css(d, "#nodes .node")) == len(floor.nodes)
+    assert translate_in_page(d, "O-0", INSTRUCTION) == "done"
+    # the click set the start: on the map and in the start list
+    assert by_css(d, '#nodes .node.start')[0].get_attribute("data-id") == "O-0"
+    assert d.find_element("id", "start-select").get_attribute("value") == "O-0"
+
+    a = api_translate(server, instruction=INSTRUCTION, start="O-0")
+    n = len(a["behaviors"])
+    assert n >= 3, "the walking model should give a plan to step through"
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        a["behaviors"]
+    line = [a["start"]] + [x for b, node in zip(a["behaviors"], a["nodes"][1:])
+                           for x in (b, node if isinstance(node, str)
+                                     else "{" + "|".join(node) + "}")]
+    assert d.find_element("id", "plan-line").text == " ".join(line)
+    assert float(d.find_element("id", "confidence").text) == \
+        pytest.approx(a["confidence"], rel=5e-3, abs=5e-4)
+    assert d.find_element("id", "end").get_attribute("data-nodes").split() == a["end_nodes"]
+    end_text = d.find_element("id", "end").text
+    assert all(e in end_text for e in a["end_nodes"])
+    assert [li.text for li in by_css(d, "#warnings li")] == a["warnings"]
+    assert any("xylophone" in w for w in a["warnings"])     # the tiny model's unknown word
+    # the path drawn is every map edge the plan may use, step by step
+    assert drawn_steps(d) == expected_steps(floor, "O-0", a["behaviors"])
+    assert drawn_steps(d), "no path drawn"
+
+    # stepping with the keyboard: the ring follows the API's nodes, the list its behaviors
+    d.find_element("id", "translate").send_keys("")  # focus off the text box
+    keys = ActionChains(d)
+    assert ring_nodes(d) == ["O-0"]
+    assert d.find_element("id", "step-label").text.startswith(f"Start (step 0 of {n})")
+    for k in (1, 2):
+        keys.send_keys(Keys.ARROW_RIGHT).perform()
+        assert ring_nodes(d) == sorted(as_list(a["nodes"][k]))
+        assert by_css(d, "#behaviors li.current")[0].get_attribute("data-step") == str(k)
+        assert {g.get_attribute("data-step") for g in by_css(d, "#path .step.current")} == {str(k)}
+        assert {g.get_attribute("data-step") for g in by_css(d, "#path .step.done")} == \
+            {str(j) for j in range(1, k)}
+    keys.send_keys(Keys.ARROW_LEFT).perform()
+    assert ring_nodes(d) == sorted(as_list(a["nodes"][1]))
+    keys.send_keys(Keys.END).perform()
+    assert d.find_element("id", "step-label").text.startswith(f"Step {n} of {n}")
+    if a["executable"]:
+        assert ring_nodes(d) == a["end_nodes"]
+    assert not by_css(d, "#path .step.todo")
+    keys.send_keys(Keys.HOME).perform()
+    assert ring_nodes(d) == ["O-0"] and len(by_css(d, "#path .step.todo")) == len(drawn_steps(d))
+    d.find_element("id", "step-next").click()                # and with the buttons
+    assert by_css(d, "#behaviors li.current")[0].get_attribute("data-step") == "1"
+
+    # the raw JSON link holds the API's answer
+    raw = d.execute_async_script(
+        "const done = arguments[0];"
+        "fetch(document.getElementById('raw-json').href).then(r => r.text()).then(done);")
+    raw = json.loads(raw)
+    for k in ("behaviors", "nodes", "end_nodes", "executable", "warnings", "decoder", "tokens"):
+        assert raw[k] == a[k], k
+    assert raw["confidence"] == pytest.approx(a["confidence"], rel=1e-4)
+    shot(d, tmp_path, "plan")
+
+
+@browser_only
+def test_attention_view_shows_each_steps_triplet_reads_per_head(page, server, floor, tmp_path):
+    from selenium.webdriver.support.ui import Select
+    d = page
+    assert translate_in_page(d, "O-1", INSTRUCTION) == "done"
+    a = api_translate(server, instruction=INSTRUCTION, start="O-1")
+    att = a["attention"]
+    heads = Select(d.find_element("id", "head-select"))
+    assert [o.text for o in heads.options] == ["head 1 of 2", "head 2 of 2"]
+    d.find_element("id", "step-next").click()
+    step1 = {f"{u} {b} {v}" for s, u, b, v in expected_steps(floor, "O-1", a["behaviors"])
+             if s == "1"}
+    for h in (0, 1):
+        heads.select_by_index(h)
+        rows = by_css(d, "#step-words .reads")
+        assert {r.get_attribute("data-triplet") for r in rows} == step1
+        for r in rows:
+            i = att["triplets"].index(r.get_attribute("data-triplet"))
+            spans = r.find_elements("css selector", ".word")
+            assert [s.text for s in spans] == att["words"]
+            got = [float(s.get_attribute("data-weight")) for s in spans]
+            assert got == pytest.approx(att["heads"][h][i], abs=1e-4)
+    # the triplet table: the plan's triplets, or all of them
+    on_path = {f"{u} {b} {v}" for _, u, b, v in expected_steps(floor, "O-1", a["behaviors"])}
+    rows = by_css(d, "#triplet-table tbody tr")
+    assert {r.get_attribute("data-triplet") for r in rows} == on_path
+    d.find_element("id", "only-path").click()
+    assert len(by_css(d, "#triplet-table tbody tr")) == len(att["triplets"])
+    shot(d, tmp_path, "attention")
+
+
+@browser_only
+def test_example_and_decoder_choice(page, server, tmp_path):
+    from selenium.webdriver.support.ui import Select
+    d = page
+    ex = httpx.get(server + "/examples").json()["examples"]
+    Select(d.find_element("id", "example-select")).select_by_index(2)   # 0 is the prompt
+    until(d, lambda: d.find_element("id", "start-select").get_attribute("value") == ex[1]["start"])
+    assert d.find_element("id", "instruction").get_attribute("value") == ex[1]["instruction"]
+    by_css(d, 'input[name="decoder"][value="beam"]')[0].click()
+    assert settle(d, d.find_element("id", "translate").click) == "done"
+    a = api_translate(server, instruction=ex[1]["instruction"], start=ex[1]["start"],
+                      decoder="beam")
+    assert d.find_element("id", "decoder-used").text == "beam"
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        a["behaviors"]
+    shot(d, tmp_path, "example-beam")
+
+
+@browser_only
+def test_broken_map_shows_its_errors_and_changes_nothing(page, server, tmp_path):
+    d = page
+    before = sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node"))
+    assert translate_in_page(d, "O-2", INSTRUCTION) == "done"
+    plan_before = [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")]
+    broken = tmp_path / "broken.yaml"
+    broken.write_text(BROKEN_YAML)
+    assert settle(d, lambda: d.find_element("id", "map-file").send_keys(str(broken))) == "error"
+    errors = [li.text for li in by_css(d, "#map-problems li.error")]
+    assert errors == ["broken.yaml:5: error: edges[1].behavior: unknown behavior (expected one "
+                      "of ool oor iol ior oio cf lt rt sp chl chr chs) (token 'fly')"]
+    assert "1 error(s)" in d.find_element("id", "map-problems").text
+    assert by_css(d, "#map-problems")[0].get_attribute("role") == "alert"
+    # nothing else changed: the map, its start, the plan
+    assert sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node")) == before
+    assert d.find_element("id", "map-select").get_attribute("value") == "floor"
+    assert d.find_element("id", "start-select").get_attribute("value") == "O-2"
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == plan_before
+    shot(d, tmp_path, "broken-map")
+
+    # a good file replaces the map, and the plan is made on it (sent inline)
+    good = tmp_path / "little.yaml"
+    good.write_text(GOOD_YAML)
+    assert settle(d, lambda: d.find_element("id", "map-file").send_keys(str(good))) == "done"
+    assert not by_css(d, "#map-problems li.error")
+    assert sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node")) == \
+        ["C-0", "O-0", "O-1"]
+    assert translate_in_page(d, "O-0", "go out of the office") == "done"
+    doc = httpx.post(server + "/maps/check",
+                     json={"filename": "little.yaml", "text": GOOD_YAML}).json()["doc"]
+    a = api_translate(server, instruction="go out of the office", start="O-0", map=doc)
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        a["behaviors"]
+    from navplan.data.mapfile import map_from_obj
+    assert drawn_steps(d) == expected_steps(map_from_obj(doc), "O-0", a["behaviors"])
+    shot(d, tmp_path, "uploaded-map")
+
+
+@browser_only
+def test_keyboard_alone_on_a_narrow_window(page, server, tmp_path):
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+    d = page
+    d.set_window_size(400, 900)
+    keys = ActionChains(d)
+
+    def tab_to(css, limit=80):
+        target = by_css(d, css)[0]
+        for _ in range(limit):
+            keys.send_keys(Keys.TAB).perform()
+            if d.switch_to.active_element == target:
+                return target
+        raise AssertionError(f"Tab never reached {css}")
+
+    d.execute_script("document.activeElement.blur()")
+    tab_to("#instruction")
+    keys.send_keys("go out of the office and turn left").perform()
+    tab_to('#nodes .node[data-id="O-3"]')
+    keys.send_keys(Keys.ENTER).perform()
+    assert d.find_element("id", "start-select").get_attribute("value") == "O-3"
+    tab_to("#translate")
+    assert settle(d, lambda: keys.send_keys(Keys.ENTER).perform()) == "done"
+    a = api_translate(server, instruction="go out of the office and turn left", start="O-3")
+    tab_to("#step-next")
+    keys.send_keys(Keys.ENTER).perform()
+    assert ring_nodes(d) == sorted(as_list(a["nodes"][1]))
+
+    # narrow: one column, nothing wider than the window
+    width = d.execute_script("return document.documentElement.clientWidth")
+    assert d.execute_script("return document.documentElement.scrollWidth") <= width + 1
+    assert d.execute_script("""
+        const c = document.getElementById('controls').getBoundingClientRect();
+        const m = document.getElementById('map-panel').getBoundingClientRect();
+        return m.top >= c.bottom && m.width <= innerWidth;""")
+    # every control has a name a screen reader can say
+    unnamed = d.execute_script("""
+        return [...document.querySelectorAll('input, select, textarea, button, [role=button]')]
+          .filter(e => !(e.labels && e.labels.length) && !e.getAttribute('aria-label')
+                       && !e.getAttribute('aria-labelledby') && !e.textContent.trim())
+          .map(e => e.outerHTML.slice(0, 80));""")
+    assert unnamed == []
+    shot(d, tmp_path, "narrow-keyboard")
