@@ -100,7 +100,7 @@ def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
     assert r.status_code == 404 and "no map named 'nowhere'" in r.json()["detail"]
 
 
-def test_map_check_reports_locations_and_gives_a_usable_map(client):
+def test_map_check_reports_locations_and_gives_a_usable_map(client, floor):
     bad = client.post("/maps/check", json={"filename": "broken.yaml", "text": BROKEN_YAML}).json()
     assert bad["errors"] == 1 and bad["map"] is None and bad["doc"] is None
     err = [p for p in bad["problems"] if p["severity"] == "error"][0]
@@ -116,6 +116,11 @@ def test_map_check_reports_locations_and_gives_a_usable_map(client):
     r = client.post("/translate", json={"instruction": "go out", "map": good["doc"],
                                         "start": "O-0"})
     assert r.status_code == 200 and r.json()["map"] == "little"
+
+    graph = client.post("/maps/check", json={"filename": "floor.graph",
+                                             "text": floor.to_line() + "\n"}).json()
+    assert graph["errors"] == 0 and len(graph["map"]["edges"]) == len(floor.triplets)
+    assert graph["map"]["name"] == "floor"
 
     js = client.post("/maps/check", json={"filename": "x.json", "text": "{\n  nope"}).json()
     assert js["errors"] == 1 and js["problems"][0]["line"] == 2
