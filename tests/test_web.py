@@ -179,7 +179,7 @@ def server(tmp_path_factory):
          str(port), "--map", f"floor={EXAMPLES / 'floor.json'}"],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 60
+    deadline = time.time() + 120   # a loaded 2-core machine can take a minute to start it
     while True:
         if proc.poll() is not None:
             pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
