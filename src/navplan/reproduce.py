@@ -207,7 +207,7 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                     log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
     if all_plans_too and dataset.manifest.get("protocol") == "leak-free":
         results["all_plans"] = evaluate_all_plans(data, base_config, trained, decoders, results,
-                                                  out, test_limit)
+                                                  out, test_limit, cache)
     results["compare"] = [load_comparison(p) for p in compare]
     results["summary"] = summarize(results, models, seeds, decoders)
     if {"baseline", "multihead"} <= set(trained):
@@ -224,7 +224,8 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
     return results
 
 
-def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path, test_limit):
+def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path, test_limit,
+                       cache: "EvaluationCache"):
     """The same checkpoints on the all-plans variant of their graphs (each test example's own
     plan helps build its graph): how much leave-one-out costs. Beam settings are the ones dev
     chose under the leak-free protocol; seeds only, no ensembles."""
@@ -233,7 +234,7 @@ def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path,
     tag = dataset.graph_tag
     figures: dict = {"graphs": dataset.graph_label, "tag": tag}
     for model_name, members in trained.items():
-        for seed, model, _ in members:
+        for seed, model, path in members:
             name = f"{model_name}-s{seed}"
             for decoder in decoders:
                 opts = {}
@@ -242,7 +243,8 @@ def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path,
                     opts = {k: s[k] for k in ("beam", "alpha", "require_room")}
                 for split in TEST_SPLITS:
                     examples = dataset.examples[split][:test_limit]
-                    metrics, plans = evaluate_examples(model, examples, dataset.maps, decoder, **opts)
+                    metrics, plans = cache.evaluate(model, [path], examples, dataset.maps,
+                                                    decoder, **opts)
                     figures.setdefault(name, {}).setdefault(decoder, {})[split] = metrics
                     write_predictions(out / "predictions" / f"{tag}-{name}-{decoder}-{split}.txt",
                                       plans)
