@@ -2,15 +2,42 @@
 
 Sources: Cerda-Mardini et al. (2020) give 200 epochs, batch 256 and 4 heads; "the rest as in
 Zang et al. (2018)": hidden 128, dropout 0.5, Adam lr 1e-3, gradient clipping 5.
+
+Every Config is validated when it is made (:meth:`Config.validate`, run by ``__post_init__``), so
+CLI flags, ``--config`` files, :meth:`Config.replace` and checkpoints all pass the same checks:
+a bad value raises :class:`NavplanError` naming the field, never a torch error deep in training.
 """
 from __future__ import annotations
 
 import dataclasses
 import json
-from dataclasses import dataclass, field
+import math
+from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import NavplanError
+
+MODELS = ("baseline", "multihead")
+DECODERS = ("greedy", "masked", "beam")
+
+# (type, lowest, highest) per numeric field; the bounds are what the code can run, not advice.
+# Upper bounds keep absurd values (hidden 10**9) from failing later as an allocation error.
+_INT_RANGES = {
+    "hidden": (1, 4096),
+    "heads": (1, 8192),
+    "batch_size": (1, 1_000_000),
+    "epochs": (1, 1_000_000),        # 0 epochs would write no checkpoint at all
+    "patience": (0, 1_000_000),      # 0: never stop early
+    "seed": (0, 2**32 - 1),          # what every RNG we seed accepts
+    "max_decode_len": (1, 1000),
+    "threads": (0, 1024),            # 0: torch's default
+}
+# (lowest, highest, lowest is allowed?) for floats: lr and clip must be positive, dropout < 1.
+_FLOAT_RANGES = {
+    "dropout": (0.0, 1.0, True, False),
+    "lr": (0.0, 10.0, False, True),
+    "clip": (0.0, 1e6, False, True),
+}
 
 
 @dataclass
@@ -31,6 +58,45 @@ class Config:
     eval_decoder: str = "masked"      # decoder used for dev selection
     threads: int = 0                  # torch threads (0: leave torch's default)
 
+    def __post_init__(self):
+        self.validate()
+
+    def validate(self) -> None:
+        """Check every field's type and range; raise NavplanError(token=<field>) on the first
+        bad one. Floats given as integers (``"lr": 1``) are converted."""
+        def bad(name, why):
+            raise NavplanError(f"invalid config value {name} = {getattr(self, name)!r}: {why}",
+                               token=name)
+
+        for name, (lo, hi) in _INT_RANGES.items():
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int):
+                bad(name, "must be an integer")
+            if not lo <= v <= hi:
+                bad(name, f"must be between {lo} and {hi}")
+        for name, (lo, hi, lo_ok, hi_ok) in _FLOAT_RANGES.items():
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                bad(name, "must be a number")
+            v = float(v)
+            if math.isnan(v) or v < lo or v > hi or (v == lo and not lo_ok) or \
+                    (v == hi and not hi_ok):
+                bad(name, f"must be {'>=' if lo_ok else '>'} {lo:g} and "
+                          f"{'<=' if hi_ok else '<'} {hi:g}")
+            setattr(self, name, v)
+        if self.model not in MODELS:
+            bad("model", f"must be one of {', '.join(MODELS)}")
+        if self.eval_decoder not in DECODERS:
+            bad("eval_decoder", f"must be one of {', '.join(DECODERS)}")
+        if not isinstance(self.glove, str) or not self.glove:
+            bad("glove", "must be 'kumo' or the path of a GloVe .txt file")
+        if not isinstance(self.freeze_glove, bool):
+            bad("freeze_glove", "must be true or false")
+        # The multi-head fusion splits the 2*hidden Bi-GRU encoding into `heads` equal parts.
+        if self.model == "multihead" and (2 * self.hidden) % self.heads:
+            bad("heads", f"must divide 2 * hidden = {2 * self.hidden} (the multi-head fusion "
+                         "splits the Bi-GRU encoding into equal heads)")
+
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
 
@@ -43,17 +109,41 @@ class Config:
         return cls(**d)
 
     @classmethod
-    def load(cls, path: str | Path) -> "Config":
+    def read_file(cls, path: str | Path) -> dict:
+        """A --config JSON file's fields, keys checked (values are checked by from_dict)."""
         try:
-            d = json.loads(Path(path).read_text())
+            d = json.loads(Path(path).read_text(encoding="utf-8"))
         except OSError as e:
             raise NavplanError(f"cannot read config: {e.strerror}", file=str(path)) from None
+        except UnicodeDecodeError:
+            raise NavplanError("config is not UTF-8 text", file=str(path)) from None
         except json.JSONDecodeError as e:
             raise NavplanError(f"config is not valid JSON: {e.msg}", file=str(path),
                                line=e.lineno) from None
+        except RecursionError:
+            raise NavplanError("config is nested too deeply", file=str(path)) from None
         if not isinstance(d, dict):
             raise NavplanError("config must be a JSON object", file=str(path))
-        return cls.from_dict(d)
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(d) - names)
+        if unknown:
+            raise NavplanError(f"unknown config key(s): {', '.join(unknown)}", file=str(path),
+                               token=unknown[0])
+        return d
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Config":
+        d = cls.read_file(path)
+        try:
+            return cls.from_dict(d)
+        except NavplanError as e:
+            e.file = str(path)
+            raise
 
     def replace(self, **kw) -> "Config":
         return dataclasses.replace(self, **{k: v for k, v in kw.items() if v is not None})
+
+    def differences(self, other: "Config", fields) -> list[str]:
+        """``field: self -> other`` for each of ``fields`` where the two differ."""
+        return [f"{f}: {getattr(self, f)!r} -> {getattr(other, f)!r}" for f in fields
+                if getattr(self, f) != getattr(other, f)]

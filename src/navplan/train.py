@@ -138,7 +138,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     vocabs = build_vocabs(dataset)
     model = new_model(config, vocabs, quiet=not dist_info.main)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-    start_epoch, best, history, stale = 1, -1.0, [], 0
+    # -inf, not -1: without dev examples the score is -train_loss, which may well be below -1
+    start_epoch, best, history, stale = 1, float("-inf"), [], 0
     if resume and last_path.is_file():
         model, ckpt = load_checkpoint(last_path)
         optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)

@@ -27,8 +27,16 @@ COMMAND_MODULES = [
 ]
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with the project's error style: one line on stderr, exit 2 (the usage block
+    is what --help is for). Sub-command parsers inherit the class."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="navplan",
         description="Translate navigation instructions into behavior plans on a topological map.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")

@@ -13,7 +13,7 @@ import argparse
 import json
 from pathlib import Path
 
-from .common import add_data_arg
+from .common import add_data_arg, positive_int, threads_int
 
 
 def register(sub) -> None:
@@ -24,7 +24,7 @@ def register(sub) -> None:
 
     t = bsub.add_parser("train", help="examples/s, s/epoch, GFLOP/s of training steps")
     t.add_argument("--model", choices=("baseline", "multihead", "both"), default="both")
-    t.add_argument("--steps", type=int, default=5, help="timed steps per model (default 5)")
+    t.add_argument("--steps", type=positive_int, default=5, help="timed steps per model (default 5)")
     t.add_argument("--batch-size", type=int, dest="batch_size", help="default: the paper's 256")
     t.add_argument("--hidden", type=int, help="default: the paper's 128")
     t.add_argument("--no-flops", action="store_true", help="skip the FLOP count (faster)")
@@ -37,14 +37,14 @@ def register(sub) -> None:
                         "timings do not depend on the weights)")
     r.add_argument("--arch", choices=("baseline", "multihead"), default="multihead",
                    help="architecture of the untrained model when no --model is given")
-    r.add_argument("--n", type=int, default=200, help="single instructions timed (default 200)")
+    r.add_argument("--n", type=positive_int, default=200, help="single instructions timed (default 200)")
     r.add_argument("--split", default="test", help="examples to translate (default test)")
     _common(r)
     r.set_defaults(func=run_translate)
 
 
 def _common(p) -> None:
-    p.add_argument("--threads", type=int, help="torch threads (default: torch's choice)")
+    p.add_argument("--threads", type=threads_int, help="torch threads (default: torch's choice)")
     p.add_argument("--glove", help="'kumo' (default) or a GloVe .txt")
     p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
     add_data_arg(p)

@@ -2,7 +2,7 @@
 (navplan/examples) and draw each plan; needs no dataset."""
 from __future__ import annotations
 
-from .common import add_bundled_model_arg
+from .common import add_bundled_model_arg, threads_int
 
 from pathlib import Path
 
@@ -16,7 +16,7 @@ def register(sub) -> None:
     add_bundled_model_arg(p)
     p.add_argument("--out", default="demo-output", metavar="DIR")
     p.add_argument("--no-pictures", action="store_true", help="only print the plans")
-    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--threads", type=threads_int, default=1)
     p.set_defaults(func=run)
 
 

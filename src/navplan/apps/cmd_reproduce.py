@@ -5,7 +5,7 @@ import shlex
 import sys
 
 from .cmd_train import add_config_args, config_from_args
-from .common import add_data_arg
+from .common import add_data_arg, positive_int, seed_int
 
 
 def register(sub) -> None:
@@ -14,7 +14,7 @@ def register(sub) -> None:
                        "seeds and data, evaluate greedy, map-masked and beam decoding on "
                        "Test-Repeated and Test-New, and write results/ (table.md, results.json, "
                        "predictions, PNG plots). Interrupted runs resume.")
-    p.add_argument("--seeds", type=int, nargs="+", default=[1], help="seeds (default: 1)")
+    p.add_argument("--seeds", type=seed_int, nargs="+", default=[1], help="seeds (default: 1)")
     p.add_argument("--models", nargs="+", choices=("baseline", "multihead"),
                    default=["baseline", "multihead"])
     p.add_argument("--decoders", nargs="+", choices=("greedy", "masked", "beam"),
@@ -25,9 +25,9 @@ def register(sub) -> None:
                    help="run directories (checkpoints, logs); existing runs are resumed")
     p.add_argument("--quick", action="store_true",
                    help="a look in minutes: 600 training examples, 3 epochs, 100 dev/test examples")
-    p.add_argument("--train-limit", type=int)
-    p.add_argument("--dev-limit", type=int)
-    p.add_argument("--test-limit", type=int)
+    p.add_argument("--train-limit", type=positive_int)
+    p.add_argument("--dev-limit", type=positive_int)
+    p.add_argument("--test-limit", type=positive_int)
     add_config_args(p)
     add_data_arg(p)
     p.set_defaults(func=run)

@@ -1,7 +1,7 @@
 """`navplan serve`: the HTTP service (navplan.apps.serve) with a model loaded once."""
 from __future__ import annotations
 
-from .common import add_bundled_model_arg
+from .common import add_bundled_model_arg, port_int, positive_int, threads_int
 
 
 def register(sub) -> None:
@@ -10,12 +10,12 @@ def register(sub) -> None:
                                    "/translate, GET /healthz, docs at /docs.")
     add_bundled_model_arg(p)
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
-    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--port", type=port_int, default=8000)
     p.add_argument("--map", action="append", default=[], metavar="NAME=FILE",
                    help="register a map file under a name (repeatable)")
-    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
-    p.add_argument("--max-batch", type=int, default=32, help="most requests decoded together")
-    p.add_argument("--max-body", type=int, default=1_000_000, help="body size limit in bytes")
+    p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    p.add_argument("--max-batch", type=positive_int, default=32, help="most requests decoded together")
+    p.add_argument("--max-body", type=positive_int, default=1_000_000, help="body size limit in bytes")
     p.add_argument("--log-level", default="warning")
     p.set_defaults(func=run)
 
@@ -34,6 +34,30 @@ def parse_map_args(specs):
     return maps
 
 
+def bind(host: str, port: int):
+    """A listening-ready socket on host:port, or a NavplanError saying why not (port in use,
+    unknown host). Binding ourselves, before "serving on" is printed, is what lets a taken port
+    be a one-line error with exit 2 instead of uvicorn's log line and exit 3 after the banner."""
+    import socket
+
+    from ..errors import NavplanError
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)
+    except (socket.gaierror, UnicodeError) as e:
+        raise NavplanError(f"cannot listen on {host}:{port}: unknown host ({e})",
+                           token=host) from None
+    family, _, _, _, addr = infos[0]
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind(addr)
+    except OSError as e:
+        sock.close()
+        raise NavplanError(f"cannot listen on {host}:{port}: {e.strerror or e}") from None
+    sock.set_inheritable(True)
+    return sock
+
+
 def run(args) -> int:
     import sys
 
@@ -42,10 +66,11 @@ def run(args) -> int:
     from ..api import Navigator
     from .serve import create_app
     maps = parse_map_args(args.map)
+    sock = bind(args.host, args.port)
     nav = Navigator.load(args.model, threads=args.threads)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch)
+    config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30)
     print(f"navplan: serving {nav.path} on http://{args.host}:{args.port} "
           f"(maps: {', '.join(maps) or 'none'}; docs at /docs)", file=sys.stderr, flush=True)
-    uvicorn.run(app, host=args.host, port=args.port, log_level=args.log_level,
-                timeout_keep_alive=30)
+    uvicorn.Server(config).run(sockets=[sock])
     return 0

@@ -4,6 +4,8 @@ from __future__ import annotations
 import json
 import sys
 
+from .common import threads_int
+
 
 def register(sub) -> None:
     p = sub.add_parser("translate", help="translate instructions into a behavior plan on a map",
@@ -18,7 +20,7 @@ def register(sub) -> None:
     p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default="masked")
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
-    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     p.set_defaults(func=run)
 
 

@@ -29,6 +29,7 @@ from .graph import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, Map, Triplet, node_kind,
 KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
 FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph"}
 _BAD_TOKEN = re.compile(r"[\s;()]")
+MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
 
 
 @dataclass
@@ -111,6 +112,9 @@ def _parse_text(text: str, fmt: str, file: str | None):
             obj = json.loads(text)
         except json.JSONDecodeError as e:
             raise NavplanError(f"not valid JSON: {e.msg}", file=file, line=e.lineno) from None
+        except RecursionError:   # e.g. 100,000 '[': the parser recurses once per level
+            raise NavplanError(f"not a map: nested more than Python can parse (a map file "
+                               f"needs {MAX_DEPTH} levels at most)", file=file) from None
     else:
         import yaml
         try:
@@ -119,6 +123,9 @@ def _parse_text(text: str, fmt: str, file: str | None):
             mark = getattr(e, "problem_mark", None)
             raise NavplanError(f"not valid YAML: {getattr(e, 'problem', None) or e}", file=file,
                                line=mark.line + 1 if mark else None) from None
+        except RecursionError:
+            raise NavplanError(f"not a map: nested more than Python can parse (a map file "
+                               f"needs {MAX_DEPTH} levels at most)", file=file) from None
     return obj, _line_finder(text)
 
 
