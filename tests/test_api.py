@@ -95,13 +95,13 @@ def test_unmasked_decoder_may_leave_the_map(nav, floor):
 @pytest.mark.parametrize("instruction,start,msg", [
     ("go out", "X-9", "start node is not in map"),
     ("", "O-0", "empty"),
-    ("  ... ", "O-0", None),
+    # punctuation and emoji are tokens, but no word the model knows: nothing to translate
+    ("  ... ", "O-0", "no word of the instruction is known"),
+    ("\U0001f600 \U0001f44b", "O-0", "no word of the instruction is known"),
+    ("go out \udcff", "O-0", "not UTF-8 text"),    # an undecodable byte of a command line
     ("go " * (MAX_TOKENS + 1), "O-0", "too long"),
 ])
 def test_bad_input(nav, floor, instruction, start, msg):
-    if msg is None:   # punctuation is a token: not empty
-        nav.translate(instruction, floor, start)
-        return
     with pytest.raises(NavplanError, match=msg):
         nav.translate(instruction, floor, start)
 

@@ -122,3 +122,54 @@ def test_malformed_json_and_body_limit(server):
     assert r.status_code == 413
     # the server is still fine afterwards
     assert httpx.get(server + "/healthz").status_code == 200
+
+
+def test_openapi_documents_the_answers(server):
+    """The schema says what the service answers: error bodies with a string detail for 400, 404,
+    413 and 422 (not FastAPI's default array), an inline map that needs nodes and edges."""
+    spec = httpx.get(server + "/openapi.json").json()
+    op = spec["paths"]["/translate"]["post"]
+    assert {"200", "400", "404", "413", "422"} <= set(op["responses"])
+    schemas = spec["components"]["schemas"]
+    for code in ("400", "404", "413", "422"):
+        ref = op["responses"][code]["content"]["application/json"]["schema"]["$ref"]
+        assert ref.endswith("/ErrorResponse")
+    assert schemas["ErrorResponse"]["properties"]["detail"]["type"] == "string"
+    assert "HTTPValidationError" not in schemas
+    inline = [s for s in schemas["TranslateRequest"]["properties"]["map"]["anyOf"]
+              if s.get("type") == "object"][0]
+    assert inline["required"] == ["nodes", "edges"]
+    # what the schema calls invalid, the service refuses, with the documented body
+    r = httpx.post(server + "/translate", json={"instruction": "go", "map": {}, "start": "O-0"})
+    assert r.status_code == 422 and isinstance(r.json()["detail"], str)
+    r = httpx.post(server + "/translate", json={"map": "floor", "start": "O-0"})
+    assert r.status_code == 422 and isinstance(r.json()["detail"], str)
+    assert r.json()["errors"][0]["loc"] == "body.instruction"
+
+
+def test_deep_body_is_400_with_a_detail(server):
+    deep = '{"instruction": "go", "start": "O-0", "map": ' + "[" * 100_000 + "]" * 100_000 + "}"
+    r = httpx.post(server + "/translate", content=deep.encode(),
+                   headers={"content-type": "application/json"})
+    assert r.status_code in (400, 413, 422) and isinstance(r.json()["detail"], str)
+
+
+def test_no_known_word_is_refused(server):
+    r = httpx.post(server + "/translate", json={"instruction": "\U0001f600 \U0001f680",
+                                                "map": "floor", "start": "O-0"})
+    assert r.status_code == 422 and "no word of the instruction is known" in r.json()["detail"]
+
+
+def test_schemathesis_over_live_server(server, tmp_path):
+    """Every check schemathesis has (schema conformance of each answer, status codes, content
+    types, negative data refused, ...), bounded to ~25 s of generated requests."""
+    pytest.importorskip("schemathesis")
+    code = "import sys; from schemathesis.cli import schemathesis; sys.exit(schemathesis())"
+    proc = subprocess.run(
+        [sys.executable, "-c", code, "--config-file", str(Path(__file__).with_name(
+            "schemathesis.toml")), "--no-color", "run", server + "/openapi.json", "--checks",
+         "all", "--max-time", "25", "--workers", "2", "--seed", "1"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=240)
+    # failing requests can be huge: show each line of the report cut to 300 characters
+    report = "\n".join(line[:300] for line in (proc.stdout + proc.stderr).splitlines())
+    assert proc.returncode == 0, report[-8000:]

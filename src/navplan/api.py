@@ -7,7 +7,8 @@
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
-:class:`~navplan.errors.NavplanError` with a message that says what to fix.
+:class:`~navplan.errors.NavplanError` with a message that says what to fix; so does an
+instruction that is not UTF-8 text or has no word the model knows (nothing to translate).
 """
 from __future__ import annotations
 
@@ -112,12 +113,19 @@ class Navigator:
         self._graph_cache: dict = {}  # map -> graph encoding; maps are reused across requests
         self._batch_cache: dict = {}  # map -> index tensors (make_batch's cache)
 
+    def fork(self) -> "Navigator":
+        """Another Navigator on the same (read-only) model with its own caches and lock, so
+        two threads can decode at once (the service's small- and large-request lanes)."""
+        return Navigator(self.model, self.ckpt, self.path)
+
     @classmethod
     def load(cls, path: str | Path | None = None, threads: int | None = None) -> "Navigator":
         """Load a checkpoint (default: the bundled model) once."""
         import torch
         from .checkpoint import load_checkpoint
-        if threads:
+        if threads is not None:
+            if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+                raise NavplanError(f"threads must be a positive integer, not {threads!r}")
             torch.set_num_threads(threads)
         path = Path(path) if path else default_model_path()
         model, ckpt = load_checkpoint(path)
@@ -135,9 +143,23 @@ class Navigator:
     def prepare(self, instruction: str, map, start: str) -> Prepared:
         if not isinstance(instruction, str):
             raise NavplanError("the instruction must be text")
+        try:
+            instruction.encode("utf-8")
+        except UnicodeEncodeError as e:
+            # Bytes that were not UTF-8 reach Python as lone surrogates (command-line
+            # arguments, a surrogateescape stdin, a JSON "\udc80"): refuse them as --file does
+            # rather than translate a replacement character.
+            raise NavplanError(f"the instruction is not UTF-8 text (undecodable character at "
+                               f"position {e.start + 1})") from None
         tokens = tokenize(instruction)
         if not tokens:
             raise NavplanError("the instruction is empty: nothing to translate")
+        # An instruction without one word the model knows (emoji, another language) would still
+        # decode to a confident-looking plan made from nothing: refuse it.
+        if not any(t in self.vocabs.words and any(c.isalnum() for c in t) for t in tokens):
+            shown = " ".join(tokens[:8]) + (" ..." if len(tokens) > 8 else "")
+            raise NavplanError(f"no word of the instruction is known to the model, so there is "
+                               f"nothing to translate (tokens: {shown})")
         if len(tokens) > MAX_TOKENS:
             raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
                                f"{MAX_TOKENS})")
@@ -188,13 +210,17 @@ class Navigator:
         return self.run(prepared, decoder, attention, batch_size=batch_size, **opts)
 
     def run(self, prepared: Sequence[Prepared], decoder: str = "masked", attention: bool = False,
-            batch_size: int = 64, **opts) -> list[Result]:
+            batch_size: int = 64, attention_limit: int | None = None, **opts) -> list[Result]:
+        """Decode prepared requests. ``attention_limit`` bounds the attention weights of one
+        result (heads x triplets x words): past it only the triplets attended to most are kept
+        (see :func:`attention_dict`)."""
         if decoder not in DECODERS:
             raise NavplanError(f"unknown decoder (expected one of {', '.join(DECODERS)})",
                                token=str(decoder))
         out: list[Result] = []
         for k in range(0, len(prepared), batch_size):
-            out.extend(self._run_batch(prepared[k:k + batch_size], decoder, attention, opts))
+            out.extend(self._run_batch(prepared[k:k + batch_size], decoder, attention, opts,
+                                       attention_limit))
         return out
 
     def _decode(self, batch, decoder, opts):
@@ -215,7 +241,8 @@ class Navigator:
                                   memory=memory)
         return plans, memory
 
-    def _run_batch(self, prepared, decoder, attention, opts) -> list[Result]:
+    def _run_batch(self, prepared, decoder, attention, opts, attention_limit=None
+                   ) -> list[Result]:
         import torch
         from .data.batch import make_batch
         if len(self._batch_cache) > 1000:
@@ -232,11 +259,8 @@ class Navigator:
             att = None
             if weights is not None:
                 n_trip, n_words = len(p.map.triplets), len(p.tokens)
-                w = weights[i, :, :n_trip, :n_words]
-                att = {"heads": [[[round(float(x), 5) for x in row] for row in head]
-                                 for head in w.tolist()],
-                       "words": list(p.tokens),
-                       "triplets": [f"{t.src} {t.behavior} {t.dst}" for t in p.map.triplets]}
+                att = attention_dict(weights[i, :, :n_trip, :n_words], p.tokens, p.map.triplets,
+                                     attention_limit)
             results.append(Result(
                 instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
@@ -244,3 +268,25 @@ class Navigator:
                 log_prob=float(plan.log_prob), decoder=decoder, tokens=list(p.tokens),
                 warnings=list(p.warnings), attention=att))
         return results
+
+
+def attention_dict(w, tokens, triplets, limit: int | None = None) -> dict:
+    """(heads, triplets, words) weights -> the JSON-ready attention of a Result.
+
+    With ``limit`` (weights in all), a map too big for it keeps only the triplets with the
+    highest weight in any head, in map order, and says so (``truncated``, ``triplet_index``):
+    a 5,000-triplet map would otherwise answer with megabytes of weights nobody reads."""
+    import torch
+    n_heads, n_trip, n_words = w.shape
+    index = None
+    if limit is not None and n_heads * n_trip * n_words > limit:
+        keep = max(1, limit // max(1, n_heads * n_words))
+        top = torch.topk(w.amax(dim=(0, 2)), keep).indices
+        index = sorted(int(k) for k in top)
+        w = w[:, index, :]
+    shown = range(n_trip) if index is None else index
+    return {"heads": torch.round(w.double(), decimals=5).tolist(), "words": list(tokens),
+            "triplets": [f"{triplets[k].src} {triplets[k].behavior} {triplets[k].dst}"
+                         for k in shown],
+            "total_triplets": n_trip, "truncated": index is not None,
+            **({"triplet_index": index} if index is not None else {})}

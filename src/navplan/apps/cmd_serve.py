@@ -16,6 +16,9 @@ def register(sub) -> None:
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     p.add_argument("--max-batch", type=positive_int, default=32, help="most requests decoded together")
     p.add_argument("--max-body", type=positive_int, default=1_000_000, help="body size limit in bytes")
+    p.add_argument("--max-attention", type=positive_int, default=50_000, metavar="N",
+                   help="most attention weights in one answer; bigger maps show the triplets "
+                        "attended to most (default 50000)")
     p.add_argument("--log-level", default="warning")
     p.set_defaults(func=run)
 
@@ -68,7 +71,8 @@ def run(args) -> int:
     maps = parse_map_args(args.map)
     sock = bind(args.host, args.port)
     nav = Navigator.load(args.model, threads=args.threads)
-    app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch)
+    app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
+                     max_attention=args.max_attention)
     config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30)
     print(f"navplan: serving {nav.path} on http://{args.host}:{args.port} "
           f"(maps: {', '.join(maps) or 'none'}; docs at /docs)", file=sys.stderr, flush=True)

@@ -1,8 +1,11 @@
-"""`navplan translate`: one instruction (or a file of them, one a line) -> behavior plans."""
+"""`navplan translate`: one instruction (or a file of them, one a line) -> behavior plans.
+
+See :func:`read_instruction_file` for the --file format (that of examples/instructions.txt)."""
 from __future__ import annotations
 
 import json
 import sys
+from dataclasses import dataclass
 
 from .common import threads_int
 
@@ -15,8 +18,11 @@ def register(sub) -> None:
     p.add_argument("--model", metavar="CKPT",
                    help="model checkpoint (default: the bundled model, if installed)")
     p.add_argument("--map", required=True, metavar="FILE", help="map file (.json, .yaml, .graph)")
-    p.add_argument("--start", required=True, metavar="NODE", help="start node, e.g. O-1")
-    p.add_argument("--file", metavar="F", help="instructions one a line ('-': standard input)")
+    p.add_argument("--start", metavar="NODE",
+                   help="start node, e.g. O-1 (with --file: for lines without their own)")
+    p.add_argument("--file", metavar="F",
+                   help="instructions one a line, '#' lines skipped, optionally "
+                        "START<TAB>instruction ('-': standard input)")
     p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default="masked")
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
@@ -40,17 +46,58 @@ def format_result(r) -> str:
     return "\n".join(lines)
 
 
-def _read_instructions(path: str) -> list[tuple[int, str]]:
+@dataclass
+class Line:
+    """One instruction line of a --file: its number, its own start node (or None), the text,
+    or why the line cannot be translated."""
+    lineno: int
+    start: str | None = None
+    text: str | None = None
+    error: str | None = None
+
+
+def read_instruction_file(path: str) -> list[Line]:
+    """The instruction-file format (the one of navplan/examples/instructions.txt):
+
+    - one instruction a line; blank lines and lines starting with ``#`` are skipped;
+    - a line may start with its own start node and a TAB: ``O-3<TAB>Leave the office ...``;
+      lines without one start at ``--start``;
+    - the file is UTF-8; a line that is not is reported, the others are still translated.
+    ``-`` reads standard input (the same rules)."""
     from ..errors import NavplanError
     try:
-        text = sys.stdin.read() if path == "-" else open(path, encoding="utf-8").read()
+        if path == "-":
+            stdin = getattr(sys.stdin, "buffer", None)
+            data = stdin.read() if stdin is not None else sys.stdin.read().encode(
+                "utf-8", "surrogateescape")
+        else:
+            with open(path, "rb") as f:
+                data = f.read()
     except FileNotFoundError:
         raise NavplanError("instructions file not found", file=path) from None
-    except UnicodeDecodeError:
-        raise NavplanError("instructions file is not UTF-8 text", file=path) from None
     except OSError as e:
         raise NavplanError(f"cannot read instructions: {e.strerror}", file=path) from None
-    return [(i, line.strip()) for i, line in enumerate(text.splitlines(), 1) if line.strip()]
+    out = []
+    for i, raw in enumerate(data.split(b"\n"), 1):
+        try:
+            line = raw.decode("utf-8").strip()
+        except UnicodeDecodeError as e:
+            out.append(Line(i, error=f"not UTF-8 text (byte {raw[e.start]:#04x} at column "
+                                     f"{e.start + 1})"))
+            continue
+        if not line or line.startswith("#"):
+            continue
+        start, tab, text = line.partition("\t")
+        if not tab:
+            out.append(Line(i, None, line))
+        elif not start.strip() or len(start.split()) > 1:
+            out.append(Line(i, error="expected START<TAB>instruction: the text before the TAB "
+                                     "must be one node id"))
+        elif not text.strip():
+            out.append(Line(i, error="no instruction after the start node"))
+        else:
+            out.append(Line(i, start.strip(), text.strip()))
+    return out
 
 
 def run(args) -> int:
@@ -59,6 +106,8 @@ def run(args) -> int:
     from ..errors import NavplanError
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
+    if args.file is None and args.start is None:
+        raise NavplanError("--start NODE is needed (where the instruction starts)")
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads)
     if args.file is None:
@@ -67,19 +116,38 @@ def run(args) -> int:
         print(json.dumps(r.to_dict()) if args.json else format_result(r))
         return 0
     src = "<stdin>" if args.file == "-" else args.file
-    lines = _read_instructions(args.file)
+    lines = read_instruction_file(args.file)
     if not lines:
         raise NavplanError("no instructions to translate", file=src)
-    prepared = []
-    for lineno, text in lines:
-        try:
-            prepared.append(nav.prepare(text, m, args.start))
-        except NavplanError as e:
-            raise NavplanError(e.message, file=src, line=lineno, token=e.token) from None
-    results = nav.run(prepared, decoder=args.decoder, attention=args.attention)
-    for (lineno, _), r in zip(lines, results):
+    # One bad line is reported with its number; the others are still translated.
+    prepared, good = [], []
+    for ln in lines:
+        if ln.error is None:
+            start = ln.start or args.start
+            if start is None:
+                ln.error = "no start node: write START<TAB>instruction or give --start"
+                continue
+            try:
+                prepared.append(nav.prepare(ln.text, m, start))
+                good.append(ln)
+            except NavplanError as e:
+                ln.error = str(NavplanError(e.message, token=e.token))
+    results = dict(zip((ln.lineno for ln in good),
+                       nav.run(prepared, decoder=args.decoder, attention=args.attention)))
+    bad = 0
+    for ln in lines:
+        if ln.error is not None:
+            bad += 1
+            print(f"navplan: error: {src}:{ln.lineno}: {ln.error}", file=sys.stderr)
+            if args.json:   # keep the output one object a line, in file order
+                print(json.dumps({"line": ln.lineno, "error": ln.error}))
+            continue
+        r = results[ln.lineno]
         if args.json:
-            print(json.dumps({"line": lineno, **r.to_dict()}))
+            print(json.dumps({"line": ln.lineno, **r.to_dict()}))
         else:
-            print(f"[{src}:{lineno}] {r.instruction}\n{format_result(r)}\n")
+            print(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n{format_result(r)}\n")
+    if bad:
+        print(f"navplan: {bad} of {len(lines)} line(s) of {src} not translated", file=sys.stderr)
+        return 2
     return 0

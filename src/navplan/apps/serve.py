@@ -11,35 +11,120 @@ together: a single worker task drains the queue into batches of up to ``max_batc
 and runs each batch in a thread, so the event loop keeps accepting requests while torch works
 and 200 concurrent clients cost a handful of forward passes, not 200.
 
-Errors: a body over ``max_body`` bytes -> 413; a malformed body -> 422 with the reason; a
-:class:`~navplan.errors.NavplanError` (unknown start node, empty instruction, bad map) -> 422
-with its message; an unknown registered map name -> 404.
+Errors, each a JSON body ``{"detail": "<one line>"}`` (422s from validation add ``errors``:
+``[{loc, msg, type}]``), all documented in the OpenAPI schema: a body that cannot be parsed at
+all (nested past the parser) -> 400; an unknown registered map name -> 404; a body over
+``max_body`` bytes -> 413; a body that breaks the schema, or a
+:class:`~navplan.errors.NavplanError` (unknown start node, an instruction with no word the
+model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422.
+
+Big maps: the attention part of an answer is bounded (``max_attention`` weights; the triplets
+the heads attend to most are kept, and the answer says so), and requests on maps of more than
+``large_triplets`` triplets are decoded in a lane of their own, so they never hold up the batches
+of small requests. Inline maps are checked off the event loop.
 """
 from __future__ import annotations
 
 import asyncio
 import json
-from typing import Any, Literal, Union
+from typing import Annotated, Any, Literal, Union
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
 
 from ..errors import NavplanError
 
 MAX_BODY = 1_000_000
+MAX_ATTENTION = 50_000     # attention weights in one answer (~0.4 MB of JSON)
+LARGE_TRIPLETS = 400       # maps above this are decoded in the large-request lane
+
+
+def _map_schema() -> dict:
+    """The inline map's JSON schema: what navplan.data.mapfile accepts, as far as a schema can
+    say it (that edges name declared nodes is checked by the server: 422)."""
+    from ..data.graph import BEHAVIORS
+    from ..data.mapfile import KINDS
+    word = {"type": "string", "minLength": 1, "pattern": r"^[^\s;()]+$"}
+    node = {"anyOf": [word, {"type": "object", "required": ["id"],
+                             "properties": {"id": word, "kind": {"enum": list(KINDS)}}}]}
+    edge = {"type": "object", "required": ["from", "behavior", "to"],
+            "properties": {"from": word, "to": word, "behavior": {"enum": list(BEHAVIORS)},
+                           "landmarks": {"type": "array", "items": word}}}
+    return {"type": "object", "title": "MapObject", "required": ["nodes", "edges"],
+            "description": "an inline map: nodes {id, kind} (kind may be left out where the id's "
+                           "prefix says it: O- office, C- corridor, ...) and edges {from, "
+                           "behavior, to, landmarks?} between declared nodes",
+            "properties": {"name": {"anyOf": [{"type": "string"}, {"type": "integer"}]},
+                           "nodes": {"type": "array", "items": node, "minItems": 1},
+                           "edges": {"type": "array", "items": edge, "minItems": 1}}}
+
+
+# The runtime type stays a plain object so that navplan's own map checker gives the error
+# messages (with JSON paths); the schema above documents the same shape.
+InlineMap = Annotated[dict[str, Any], WithJsonSchema(_map_schema())]
 
 
 class TranslateRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
     instruction: str = Field(..., max_length=20_000, description="the navigation instruction")
-    map: Union[str, dict[str, Any]] = Field(
+    map: Union[str, InlineMap] = Field(
         ..., description="a registered map name, or an inline map object "
                          "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}")
     start: str = Field(..., max_length=200, description="start node, e.g. O-1")
     decoder: Literal["masked", "greedy", "beam"] = "masked"
     attention: bool = Field(False, description="include the fusion's attention weights")
+
+
+class Issue(BaseModel):
+    loc: str
+    msg: str
+    type: str
+
+
+class ErrorResponse(BaseModel):
+    detail: str = Field(..., description="what is wrong, in one line")
+    errors: list[Issue] | None = Field(None, description="each schema violation (422 only)")
+
+
+class Attention(BaseModel):
+    heads: list[list[list[float]]] = Field(..., description="[head][triplet][word] weights")
+    words: list[str]
+    triplets: list[str] = Field(..., description="the triplets shown, 'node behavior node'")
+    total_triplets: int = Field(..., description="triplets of the map")
+    truncated: bool = Field(..., description="only the most attended triplets are shown")
+    triplet_index: list[int] | None = Field(
+        None, description="when truncated: the shown triplets' positions in the map")
+
+
+class TranslateResponse(BaseModel):
+    map: str
+    instruction: str
+    start: str
+    behaviors: list[str]
+    nodes: list[Union[str, list[str]]] = Field(
+        ..., description="per step the node, or the sorted candidates where the map is ambiguous")
+    executable: bool
+    failed_at: int | None
+    end_nodes: list[str]
+    confidence: float
+    log_prob: float
+    decoder: str
+    tokens: list[str]
+    warnings: list[str]
+    ambiguous: bool
+    attention: Attention | None = None
+
+
+ERROR_RESPONSES = {
+    400: {"model": ErrorResponse, "description": "the body could not be parsed at all"},
+    404: {"model": ErrorResponse, "description": "no registered map of that name"},
+    413: {"model": ErrorResponse, "description": "the body is over the size limit"},
+    422: {"model": ErrorResponse,
+          "description": "the body breaks the schema, or the request cannot be translated "
+                         "(unknown start node, no known word, a map with undeclared nodes, ...)"},
+}
 
 
 class BodyLimit:
@@ -99,51 +184,66 @@ class BodyLimit:
 
 
 class Batcher:
-    """Collects prepared requests and decodes them in batches, one batch at a time."""
+    """Collects prepared requests and decodes them in batches, one batch at a time per lane.
 
-    def __init__(self, navigator, max_batch: int = 32, gather_s: float = 0.005):
+    Two lanes, each a queue, a worker task and its own Navigator (same model, own caches and
+    lock): requests on maps of more than ``large_triplets`` triplets go to the "large" lane,
+    one at a time; all others to the "small" lane, batched. A 5,000-triplet map then costs the
+    small requests a share of the CPU, not a place in the queue behind it."""
+
+    def __init__(self, navigator, max_batch: int = 32, gather_s: float = 0.005,
+                 large_triplets: int = LARGE_TRIPLETS, max_attention: int | None = MAX_ATTENTION):
         self.navigator = navigator
         self.gather_s = gather_s
         self.max_batch = max_batch
-        self.queue: asyncio.Queue | None = None
-        self.task: asyncio.Task | None = None
+        self.large_triplets = large_triplets
+        self.max_attention = max_attention
+        self.lanes: dict = {}
+        self.tasks: list[asyncio.Task] = []
         self.batches = 0
         self.items = 0
 
     def start(self):
-        self.queue = asyncio.Queue()
-        self.task = asyncio.get_running_loop().create_task(self._worker())
+        fork = getattr(self.navigator, "fork", None)
+        for name, nav, size in (("small", self.navigator, self.max_batch),
+                                ("large", fork() if fork else self.navigator, 1)):
+            q: asyncio.Queue = asyncio.Queue()
+            self.lanes[name] = q
+            self.tasks.append(asyncio.get_running_loop().create_task(self._worker(q, nav, size)))
 
     async def stop(self):
-        if self.task:
-            self.task.cancel()
+        for task in self.tasks:
+            task.cancel()
             try:
-                await self.task
+                await task
             except (asyncio.CancelledError, Exception):
                 pass
 
+    def lane_of(self, prepared) -> str:
+        return "large" if len(prepared.map.triplets) > self.large_triplets else "small"
+
     async def submit(self, prepared, decoder: str, attention: bool):
-        if self.queue is None:
+        if not self.lanes:
             self.start()
         fut = asyncio.get_running_loop().create_future()
-        await self.queue.put((prepared, decoder, attention, fut))
+        await self.lanes[self.lane_of(prepared)].put((prepared, decoder, attention, fut))
         return await fut
 
-    async def _worker(self):
+    async def _worker(self, queue: asyncio.Queue, navigator, max_batch: int):
         while True:
-            first = await self.queue.get()
+            first = await queue.get()
             items = [first]
             # let requests that arrive together join, waiting at most ``gather_s``
             deadline = asyncio.get_running_loop().time() + self.gather_s
-            while len(items) < self.max_batch:
-                if not self.queue.empty():
-                    items.append(self.queue.get_nowait())
+            while len(items) < max_batch:
+                if not queue.empty():
+                    items.append(queue.get_nowait())
                     continue
                 left = deadline - asyncio.get_running_loop().time()
                 if left <= 0:
                     break
                 try:
-                    items.append(await asyncio.wait_for(self.queue.get(), left))
+                    items.append(await asyncio.wait_for(queue.get(), left))
                 except asyncio.TimeoutError:
                     break
             groups: dict = {}
@@ -155,7 +255,8 @@ class Batcher:
                     continue
                 try:
                     results = await asyncio.to_thread(
-                        self.navigator.run, [g[0] for g in live], decoder, attention)
+                        navigator.run, [g[0] for g in live], decoder, attention,
+                        attention_limit=self.max_attention)
                 except Exception as e:   # a NavplanError or a bug: every waiter hears it
                     for g in live:
                         if not g[3].done():
@@ -169,13 +270,15 @@ class Batcher:
 
 
 def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
-               max_batch: int = 32) -> FastAPI:
+               max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
+               large_triplets: int = LARGE_TRIPLETS) -> FastAPI:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
     from contextlib import asynccontextmanager
 
     from ..api import as_map
     maps = {name: as_map(m) for name, m in (maps or {}).items()}
-    batcher = Batcher(navigator, max_batch)
+    batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
+                      max_attention=max_attention)
 
     @asynccontextmanager
     async def lifespan(app):
@@ -214,20 +317,23 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
         return {"maps": [{"name": n, "nodes": len(m.nodes), "triplets": len(m.triplets)}
                          for n, m in sorted(maps.items())]}
 
-    @app.post("/translate")
+    @app.post("/translate", response_model=TranslateResponse, responses=ERROR_RESPONSES)
     async def translate(req: TranslateRequest):
         if isinstance(req.map, str):
             if req.map not in maps:
                 return JSONResponse(status_code=404, content={
                     "detail": f"no map named {req.map!r} (registered: "
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
-            m = maps[req.map]
+            prepared = navigator.prepare(req.instruction, maps[req.map], req.start)
         else:
             from ..data.mapfile import map_from_obj
-            m = map_from_obj(req.map, source="map")
-        prepared = navigator.prepare(req.instruction, m, req.start)
+
+            def prepare_inline():   # a big map takes a while to check: not on the event loop
+                return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),
+                                         req.start)
+            prepared = await asyncio.to_thread(prepare_inline)
         result = await batcher.submit(prepared, req.decoder, req.attention)
-        return {"map": m.name, **result.to_dict()}
+        return {"map": prepared.map.name, **result.to_dict()}
 
     return BodyLimit(app, max_body) if max_body else app
 
