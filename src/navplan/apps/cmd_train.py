@@ -46,7 +46,7 @@ def config_from_args(args, **fixed):
         return Config.from_dict(d)
     except NavplanError as e:
         flag = "--" + str(e.token).replace("_", "-")
-        if e.token in fixed or (e.token in CONFIG_FLAGS and getattr(args, e.token, None)
+        if fixed.get(e.token) is not None or (e.token in CONFIG_FLAGS and getattr(args, e.token, None)
                                 is not None):
             e.message += f" (given as {flag})"
             e.token = None
