@@ -280,3 +280,73 @@ def test_resume_with_contradicting_flags_refuses_and_lists_them(train_cli):
     listed = err.split("(run -> flags):")[1].split(". A resumed run")[0]
     assert "epochs" not in listed                    # how long it goes on may change
     assert epochs_logged(out) == [1]
+
+
+# ----------------------------------------------------------------- translate --file
+
+@pytest.fixture(scope="module")
+def tiny_ck(tmp_path_factory):
+    return str(tiny_checkpoint(tmp_path_factory.mktemp("ck") / "m.pt"))
+
+
+def translate(argv, stdin: bytes | None = None, monkeypatch=None):
+    out, err = io.StringIO(), io.StringIO()
+    if stdin is not None:
+        monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(stdin)))
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+        code = main(["translate", *argv])
+    return code, out.getvalue(), err.getvalue()
+
+
+def test_translate_file_reads_the_shipped_examples_format(tiny_ck):
+    """examples/instructions.txt: '#' comments skipped, each line's own START<TAB> used."""
+    from navplan.apps.cmd_demo import read_examples
+    shipped = read_examples()
+    code, out, err = translate(["--model", tiny_ck, "--map", FLOOR, "--json", "--file",
+                                str(EXAMPLES / "instructions.txt")])
+    assert code == 0, err
+    rows = [json.loads(l) for l in out.splitlines()]
+    assert [(r["line"], r["start"], r["instruction"]) for r in rows] == shipped
+    assert not any(r["instruction"].startswith("#") for r in rows)
+
+
+def test_translate_file_reports_bad_lines_and_translates_the_rest(tiny_ck, tmp_path):
+    f = tmp_path / "ins.txt"
+    f.write_bytes(b"# a comment\n"
+                  b"go out\n"                        # 2: starts at --start
+                  b"O-3\tturn left\n"                # 3: its own start
+                  + b"go " * 400 + b"\n"             # 4: too long
+                  b"Z-9\tgo out\n"                   # 5: start not in the map
+                  b"go \xff out\n"                   # 6: not UTF-8
+                  b"O 3\tgo\n"                       # 7: the start is not one word
+                  b"\xf0\x9f\x98\x80\n"              # 8: no known word (an emoji)
+                  b"\n"
+                  b"walk down the corridor\n")       # 10
+    code, out, err = translate(["--model", tiny_ck, "--map", FLOOR, "--start", "O-0", "--json",
+                                "--file", str(f)])
+    assert code == 2
+    rows = [json.loads(l) for l in out.splitlines()]
+    assert [r["line"] for r in rows] == [2, 3, 4, 5, 6, 7, 8, 10]
+    ok = {r["line"]: r for r in rows if "error" not in r}
+    assert set(ok) == {2, 3, 10} and ok[2]["start"] == "O-0" and ok[3]["start"] == "O-3"
+    bad = {r["line"]: r["error"] for r in rows if "error" in r}
+    assert "too long" in bad[4] and "start node is not in map" in bad[5]
+    assert "not UTF-8" in bad[6] and "one node id" in bad[7] and "no word" in bad[8]
+    for n in bad:
+        assert f"{f}:{n}: " in err
+    assert "5 of 8 line(s)" in err
+    # without --start, a line without its own start is the only one refused
+    code, out, err = translate(["--model", tiny_ck, "--map", FLOOR, "--json", "--file", str(f)])
+    rows = {r["line"]: r for r in map(json.loads, out.splitlines())}
+    assert "no start node" in rows[2]["error"] and "error" not in rows[3]
+
+
+def test_non_utf8_instruction_is_refused_alike(tiny_ck, monkeypatch):
+    """The same instruction with an undecodable byte, as an argument (which Python decodes
+    with surrogateescape), on standard input and in a file, is refused all three ways."""
+    code, _, err = translate(["--model", tiny_ck, "--map", FLOOR, "--start", "O-0",
+                              "go \udcff out"])
+    assert code == 2 and "not UTF-8 text" in err
+    code, out, err = translate(["--model", tiny_ck, "--map", FLOOR, "--start", "O-0", "--file",
+                                "-"], stdin=b"go \xff out\n", monkeypatch=monkeypatch)
+    assert code == 2 and "<stdin>:1: not UTF-8 text" in err and out == ""
