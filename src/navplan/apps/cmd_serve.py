@@ -19,7 +19,8 @@ def register(sub) -> None:
     p.add_argument("--max-attention", type=positive_int, default=50_000, metavar="N",
                    help="most attention weights in one answer; bigger maps show the triplets "
                         "attended to most (default 50000)")
-    p.add_argument("--log-level", default="warning")
+    p.add_argument("--log-level", default="warning",
+                   choices=("critical", "error", "warning", "info", "debug", "trace"))
     p.set_defaults(func=run)
 
 
