@@ -123,7 +123,7 @@ def test_random_numeric_option_values(bases, option, value):
      "argument --threads: 0 is out of range"),
     (["serve", "--port", "-5"], "argument --port: -5 is out of range"),
     (["serve", "--port", "65536"], "argument --port: 65536 is out of range"),
-    (["train", "--lr", "-1"], "lr = -1.0: must be > 0"),
+    (["train", "--lr", "-1"], "lr = -1.0: must be >= 0"),
     (["train", "--lr", "nan"], "lr = nan"),
     (["train", "--heads", "3"], "heads = 3: must divide 2 * hidden = 256"),
     (["train", "--heads", "3", "--hidden", "96"], None),      # 192 / 3: fine

@@ -29,7 +29,7 @@ def server(tmp_path_factory):
          str(port), "--map", f"floor={EXAMPLES / 'floor.json'}", "--max-body", "100000"],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 60
+    deadline = time.time() + 240   # a loaded 2-core machine takes a while to import torch
     while True:
         if proc.poll() is not None:
             pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
@@ -169,7 +169,7 @@ def test_schemathesis_over_live_server(server, tmp_path):
         [sys.executable, "-c", code, "--config-file", str(Path(__file__).with_name(
             "schemathesis.toml")), "--no-color", "run", server + "/openapi.json", "--checks",
          "all", "--max-time", "25", "--workers", "2", "--seed", "1"],
-        cwd=tmp_path, capture_output=True, text=True, timeout=240)
+        cwd=tmp_path, capture_output=True, text=True, timeout=600)  # generous: CI may be loaded
     # failing requests can be huge: show each line of the report cut to 300 characters
     report = "\n".join(line[:300] for line in (proc.stdout + proc.stderr).splitlines())
     assert proc.returncode == 0, report[-8000:]

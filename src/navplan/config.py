@@ -35,7 +35,7 @@ _INT_RANGES = {
 # (lowest, highest, lowest is allowed?) for floats: lr and clip must be positive, dropout < 1.
 _FLOAT_RANGES = {
     "dropout": (0.0, 1.0, True, False),
-    "lr": (0.0, 10.0, False, True),
+    "lr": (0.0, 10.0, True, True),      # 0 freezes the weights (tests use it), < 0 ascends
     "clip": (0.0, 1e6, False, True),
 }
 
