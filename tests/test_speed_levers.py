@@ -73,3 +73,85 @@ def test_graph_cache_gives_the_same_encodings(tmp_path):
                 plain, cached = model.encode(batch), model.encode(batch, graph_cache=cache)
                 assert torch.allclose(plain.context, cached.context, atol=1e-6)
         assert len(cache) == 2
+
+
+def _grads(module, inputs, out_fn):
+    """Values of ``out_fn()`` and the gradients of a random projection of them with respect to
+    the parameters of ``module`` and ``inputs``."""
+    for p in module.parameters():
+        p.grad = None
+    for x in inputs:
+        x.grad = None
+    outs = out_fn()
+    g = torch.Generator().manual_seed(5)
+    loss = sum((o * torch.randn(o.shape, generator=g, dtype=o.dtype)).sum() for o in outs)
+    loss.backward()
+    return ([o.detach().clone() for o in outs],
+            {n: p.grad.clone() for n, p in module.named_parameters() if p.grad is not None},
+            [x.grad.clone() for x in inputs])
+
+
+def _assert_same(a, b, atol=1e-5):
+    (va, ga, ia), (vb, gb, ib) = a, b
+    for x, y in zip(va, vb):
+        assert torch.allclose(x, y, atol=atol), (x - y).abs().max()
+    assert ga.keys() == gb.keys() and ga  # the fused path trains the same parameters
+    for n in ga:
+        assert torch.allclose(ga[n], gb[n], atol=atol), (n, (ga[n] - gb[n]).abs().max())
+    for x, y in zip(ia, ib):
+        assert torch.allclose(x, y, atol=atol), (x - y).abs().max()
+
+
+def test_fused_bigru_equals_nn_gru_values_and_gradients():
+    """GRULayer (hand-written backward, padding never computed) against nn.GRU on padded
+    chunks: the outputs, final states and every gradient agree."""
+    torch.manual_seed(0)
+    gru = BiGRU(5, 7)
+    lens = torch.tensor([6, 1, 4, 6, 2, 3])
+    x = torch.randn(6, 8, 5, requires_grad=True)        # padded beyond the longest, too
+    results = []
+    for fused in (False, True):
+        gru.fused = fused
+        results.append(_grads(gru, [x], lambda: gru(x, lens)))
+    _assert_same(*results)
+    out = results[1][0][0]
+    assert out.shape == (6, 8, 14) and torch.equal(out[1, 1:], torch.zeros(7, 14))
+
+
+def test_fused_decoder_equals_the_step_loop_values_and_gradients():
+    """Teacher forcing through AttentiveGRU + batched output layers against Decoder.step in a
+    loop (dropout off, as it is the only random part): logits and all gradients agree."""
+    from navplan.model.decoder import Decoder
+    torch.manual_seed(0)
+    dec = Decoder(6, 8, dropout=0.0).train()
+    B, L, M = 3, 4, 5
+    x0 = torch.randn(B, 8, requires_grad=True)
+    inputs = torch.randn(B, L - 1, 8, requires_grad=True)
+    h0 = torch.randn(B, 8, requires_grad=True)
+    context = torch.randn(B, M, 8, requires_grad=True)
+    mask = torch.tensor([[1, 1, 1, 0, 0], [1, 1, 1, 1, 1], [1, 0, 0, 0, 0]], dtype=torch.bool)
+
+    def run():
+        logits = dec(x0, inputs, (h0, torch.zeros(B, 8)), context, mask)
+        return [logits.masked_fill(torch.isinf(logits), 0.0)]
+    results = []
+    for fused in (False, True):
+        dec.fused = fused
+        results.append(_grads(dec, [x0, inputs, h0, context], run))
+    _assert_same(*results)
+    assert torch.isinf(dec(x0, inputs, (h0, torch.zeros(B, 8)), context, mask)[..., 0]).all()
+
+
+def test_fused_model_trains_like_the_reference(tmp_path):
+    """The whole translator, fused or not, gives the same loss and gradients (dropout 0)."""
+    from test_model import batch_of, build, write_glove
+    from navplan.model.translator import set_fused
+    glove = write_glove(tmp_path / "g.txt")
+    for kind in ("baseline", "multihead"):
+        ds, model = build(glove, kind, dropout=0.0)
+        batch = batch_of(ds, model, [0, 1, 2, 3, 4, 5])
+        results = []
+        for fused in (False, True):
+            set_fused(model.train(), fused)
+            results.append(_grads(model, [], lambda: [model(batch).clamp(min=-1e4)]))
+        _assert_same(*results)

@@ -30,6 +30,7 @@ import torch
 from .config import Config
 from .data.batch import make_batch
 from .data.dataset import Dataset
+from .model.translator import set_fused
 from .train import DistInfo, batch_items, bucketed_batches, build_vocabs, new_model, train_step
 
 
@@ -97,53 +98,68 @@ def _set_threads(threads: int | None) -> None:
 # -------------------------------------------------------------------------------- train
 
 def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops: bool = True,
-                warmup: int = 1) -> dict:
-    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches."""
+                warmup: int = 1, compare: bool = True, levers: bool = True) -> dict:
+    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches.
+
+    ``compare``: also time the reference path (every exact speed lever off, see
+    :func:`set_fused`) in the same run, a second model of the same seed, the two taking turns
+    on each batch (which goes first alternates), so both see the same batches and the same
+    machine load; ``speedup`` is the reference's time over the new one's."""
     _set_threads(config.threads)
     train_ex = dataset.examples["train"]
     maps = dataset.maps
     vocabs = build_vocabs(dataset)
-    model = new_model(config, vocabs, quiet=True)
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    variants = [True, False] if compare else [levers]
+    models = {f: set_fused(new_model(config, vocabs, quiet=True), f) for f in variants}
+    main = variants[0]
+    optimizers = {f: torch.optim.Adam(m.parameters(), lr=config.lr) for f, m in models.items()}
     all_batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = all_batches[:warmup + steps]
     if len(chosen) <= warmup:
         raise ValueError(f"only {len(all_batches)} batches; need more than {warmup}")
     cache: dict = {}
     single = DistInfo()
-    step_s, batch_s, n_examples, flops = [], [], [], []
+    step_s = {f: [] for f in variants}
+    batch_s, n_examples, flops = [], [], []
     for i, idx in enumerate(chosen):
         t0 = time.perf_counter()
         batch = make_batch(batch_items(train_ex, maps, idx), vocabs, cache)
         t1 = time.perf_counter()
         tokens = sum(len(train_ex[j].behaviors) + 1 for j in idx)
-        train_step(model, model, optimizer, batch, config, single, tokens)
-        t2 = time.perf_counter()
+        for f in (variants if i % 2 == 0 else variants[::-1]):
+            t2 = time.perf_counter()
+            train_step(models[f], models[f], optimizers[f], batch, config, single, tokens)
+            step_s[f].append(t1 - t0 + time.perf_counter() - t2)   # batching counts for both
         if i < warmup:
+            for f in variants:
+                step_s[f].pop()
             continue
         batch_s.append(t1 - t0)
-        step_s.append(t2 - t0)
         n_examples.append(len(idx))
         if count_flops:  # untimed: the counter's bookkeeping would distort the step's time
-            flops.append(count_step_flops(model, batch))
-    total = sum(step_s)
-    ex_per_s = sum(n_examples) / total
+            flops.append(count_step_flops(models[main], batch))
+
+    def figures(times):
+        total = sum(times)
+        ex_per_s = sum(n_examples) / total
+        return {"seconds_per_step_mean": total / len(times),
+                "seconds_per_step_median": statistics.median(times),
+                "make_batch_share": sum(batch_s) / total,
+                "examples_per_s": ex_per_s, "seconds_per_epoch": len(train_ex) / ex_per_s}
     result = {
-        "model": config.model, "steps": len(step_s), "batch_size": config.batch_size,
+        "model": config.model, "steps": len(step_s[main]), "batch_size": config.batch_size,
         "examples": sum(n_examples), "batches_per_epoch": len(all_batches),
-        "train_examples": len(train_ex),
-        "seconds_per_step_mean": total / len(step_s),
-        "seconds_per_step_median": statistics.median(step_s),
-        "make_batch_share": sum(batch_s) / total,
-        "examples_per_s": ex_per_s,
-        "seconds_per_epoch": len(train_ex) / ex_per_s,
-        "params": sum(p.numel() for p in model.parameters() if p.requires_grad),
+        "train_examples": len(train_ex), "levers": main, **figures(step_s[main]),
+        "params": sum(p.numel() for p in models[main].parameters() if p.requires_grad),
     }
+    if compare:
+        result["reference"] = figures(step_s[False])
+        result["speedup"] = sum(step_s[False]) / sum(step_s[main])
     if flops:
         result["gflop_per_step_fwd_bwd"] = sum(flops) / len(flops) / 1e9
         # achieved: counted fwd+bwd work over the whole step's wall time (batching and the
         # optimizer included, as training pays for them)
-        result["achieved_gflops"] = sum(flops) / total / 1e9
+        result["achieved_gflops"] = sum(flops) / sum(step_s[main]) / 1e9
     return result
 
 
@@ -201,3 +217,185 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
         # decoding time grows with plan length: an untrained model's plans may be longer
         "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans),
     }
+
+
+# ------------------------------------------------------------------------------ profile
+
+class _Timeline:
+    """Named timestamps of one training step, from perf_counter; the time between a mark and the
+    one before it is charged to the part the mark names."""
+
+    def __init__(self):
+        self.t0 = time.perf_counter()
+        self.marks: list[tuple[str, float]] = []
+
+    def __call__(self, name: str) -> None:
+        self.marks.append((name, time.perf_counter()))
+
+    def intervals(self) -> dict[str, float]:
+        out: dict[str, float] = {}
+        prev = self.t0
+        for name, t in self.marks:
+            out[name] = out.get(name, 0.0) + t - prev
+            prev = t
+        return out
+
+
+def _install_probes(model, timeline: _Timeline) -> list:
+    """Forward hooks that mark where each part of the forward pass ends, and tensor hooks that
+    mark when the backward pass has delivered the gradient of a part's output and input.
+
+    The autograd engine runs a CPU graph on the calling thread, newest node first, so the time
+    between the gradient reaching a part's output and reaching its input is that part's
+    backward. Every mark charges the time since the previous one; the decoder and fusion
+    boundaries come from tensor hooks on the context C and the encoders' outputs."""
+    handles = []
+
+    def grad_mark(tensor, name):
+        if tensor.requires_grad:
+            tensor.register_hook(lambda g: timeline(name))
+
+    def around(module, before, after, out_grad=None, in_grad=None):
+        def pre(mod, args):
+            timeline(before)
+            if in_grad:
+                grad_mark(args[0], in_grad)
+
+        def post(mod, args, output):
+            timeline(after)
+            if out_grad:
+                grad_mark(output[0] if isinstance(output, tuple) else output, out_grad)
+        handles.append(module.register_forward_pre_hook(pre))
+        handles.append(module.register_forward_hook(post))
+
+    around(model.instruction_encoder, "fwd: batch to model, masks", "fwd: instruction embedding, dropout")
+    around(model.instruction_encoder.gru, "fwd: instruction embedding, dropout",
+           "fwd: instruction Bi-GRU", out_grad="bwd: fusion, FC, dropout (to U)",
+           in_grad="bwd: instruction Bi-GRU")
+    around(model.graph_encoder, "fwd: masks, dropout", "fwd: graph embedding, dropout")
+    around(model.graph_encoder.gru, "fwd: graph embedding, dropout", "fwd: graph Bi-GRU",
+           out_grad="bwd: fusion, FC, dropout (to G)", in_grad="bwd: graph Bi-GRU")
+    around(model.fusion, "fwd: masks, dropout", "fwd: fusion (attention)")
+    real_encode = model.encode
+
+    def encode(batch, graph_cache=None):
+        memory = real_encode(batch, graph_cache)
+        timeline("fwd: FC, initial state")
+        grad_mark(memory.context, "bwd: decoder")
+        return memory
+    model.encode = encode
+    real_forward = model.forward
+
+    def forward(batch):
+        logits = real_forward(batch)
+        timeline("fwd: decoder")
+        grad_mark(logits, "bwd: loss")
+        return logits
+    model.forward = forward
+
+    def remove():
+        for h in handles:
+            h.remove()
+        del model.encode, model.forward
+    return [remove]
+
+
+# The rows of the printed profile, in step order: the timeline's marks fold into these parts.
+PROFILE_PARTS = [
+    ("batching (make_batch)", ("batching",)),
+    ("instruction embedding + dropout, fwd", ("fwd: instruction embedding, dropout",)),
+    ("instruction Bi-GRU, fwd", ("fwd: instruction Bi-GRU",)),
+    ("graph embedding + dropout, fwd", ("fwd: graph embedding, dropout",)),
+    ("graph Bi-GRU, fwd", ("fwd: graph Bi-GRU",)),
+    ("fusion (attention), fwd", ("fwd: fusion (attention)",)),
+    ("FC, masks, initial state, fwd", ("fwd: FC, initial state", "fwd: masks, dropout",
+                                       "fwd: batch to model, masks")),
+    ("decoder (teacher-forced), fwd", ("fwd: decoder", "forward")),
+    ("loss + zero_grad", ("loss",)),
+    ("loss + output layer, bwd", ("bwd: loss",)),
+    ("decoder, bwd", ("bwd: decoder",)),
+    ("fusion + FC + dropout, bwd", ("bwd: fusion, FC, dropout (to G)",
+                                    "bwd: fusion, FC, dropout (to U)")),
+    ("graph Bi-GRU, bwd", ("bwd: graph Bi-GRU",)),
+    ("instruction Bi-GRU, bwd", ("bwd: instruction Bi-GRU",)),
+    ("embeddings, bwd (and the rest of backward)", ("backward",)),
+    ("gradient clipping", ("clip",)),
+    ("optimizer (Adam)", ("optimizer",)),
+]
+
+
+def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: int = 1,
+                  fused: bool = True, ops: bool = True) -> dict:
+    """Where a training step's time goes: mean seconds per step of each part of
+    :data:`PROFILE_PARTS`, timed with perf_counter marks on the real batches of epoch 1 (the
+    same batches as :func:`bench_train`), plus, from one extra step under ``torch.profiler``,
+    how much of the step ran inside ATen kernels and how many operators it dispatched (the
+    rest is Python and autograd bookkeeping)."""
+    _set_threads(config.threads)
+    train_ex = dataset.examples["train"]
+    maps = dataset.maps
+    vocabs = build_vocabs(dataset)
+    model = new_model(config, vocabs, quiet=True)
+    set_fused(model, fused)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    chosen = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
+    chosen = chosen[:warmup + steps + (1 if ops else 0)]
+    cache: dict = {}
+    totals: dict[str, float] = {}
+    walls, n_examples = [], []
+    unclaimed = 0.0
+    kernel_share = n_ops = None
+    for i, idx in enumerate(chosen):
+        timeline = _Timeline()
+        batch = make_batch(batch_items(train_ex, maps, idx), vocabs, cache)
+        timeline("batching")
+        tokens = sum(len(train_ex[j].behaviors) + 1 for j in idx)
+        if i < warmup:
+            train_step(model, model, optimizer, batch, config, DistInfo(), tokens)
+            continue
+        if i == len(chosen) - 1 and ops:
+            kernel_share, n_ops = _kernel_share(model, optimizer, batch, config, tokens)
+            continue
+        remove = _install_probes(model, timeline)
+        try:
+            train_step(model, model, optimizer, batch, config, DistInfo(), tokens, mark=timeline)
+        finally:
+            for r in remove:
+                r()
+        walls.append(timeline.marks[-1][1] - timeline.t0)
+        n_examples.append(len(idx))
+        for name, dt in timeline.intervals().items():
+            part = next((p for p, names in PROFILE_PARTS if name in names), None)
+            if part is None:
+                unclaimed += dt
+            else:
+                totals[part] = totals.get(part, 0.0) + dt
+    n = len(walls)
+    parts = {p: totals.get(p, 0.0) / n for p, _ in PROFILE_PARTS}
+    if unclaimed:
+        parts["other"] = unclaimed / n
+    wall = sum(walls) / n
+    return {"model": config.model, "steps": n, "batch_size": config.batch_size, "fused": fused,
+            "seconds_per_step": wall, "parts_seconds": parts,
+            "examples_per_s": sum(n_examples) / sum(walls),
+            "seconds_per_epoch": len(train_ex) * sum(walls) / sum(n_examples),
+            "kernel_share": kernel_share, "ops_per_step": n_ops}
+
+
+def _kernel_share(model, optimizer, batch, config, tokens) -> tuple[float, int]:
+    """(share of one step's wall time spent inside ATen operators, operators dispatched), from
+    ``torch.profiler``: top-level operators only, so nested calls are not counted twice."""
+    from torch.profiler import ProfilerActivity, profile
+    t0 = time.perf_counter()
+    with profile(activities=[ProfilerActivity.CPU]) as prof:
+        train_step(model, model, optimizer, batch, config, DistInfo(), tokens)
+    wall_us = (time.perf_counter() - t0) * 1e6
+    events = [e for e in prof.events() if e.cpu_parent is None and e.name.startswith("aten::")]
+    inside = sum(e.time_range.elapsed_us() for e in events)
+    # backward operators run under autograd::engine nodes: count the kernels inside them too
+    for e in prof.events():
+        if e.cpu_parent is None and e.name.startswith("autograd::engine"):
+            inside += sum(c.time_range.elapsed_us() for c in e.cpu_children
+                          if c.name.startswith("aten::"))
+    n_ops = sum(1 for e in prof.events() if e.name.startswith("aten::"))
+    return min(1.0, inside / wall_us), n_ops

@@ -104,21 +104,34 @@ def init_distributed() -> DistInfo:
 
 
 def train_step(model, ddp_model, optimizer, batch, config, dist_info: DistInfo,
-               global_tokens: int) -> float:
+               global_tokens: int, mark=None) -> float:
     """One optimizer step. The loss is summed over this rank's tokens and divided by the GLOBAL
     token count, times the world size because DDP averages gradients: so N processes compute
-    exactly the gradient one process would on the whole batch."""
+    exactly the gradient one process would on the whole batch.
+
+    ``mark(name)``, where given, is called as each phase ends (`navplan bench train --profile`
+    times the phases with it)."""
+    mark = mark or _no_mark
     model.train()
     logits = ddp_model(batch)
+    mark("forward")
     loss_sum = nn.functional.cross_entropy(logits.reshape(-1, logits.shape[-1]),
                                            batch.targets.reshape(-1), ignore_index=0,
                                            reduction="sum")
     loss = loss_sum * (dist_info.world / global_tokens)
     optimizer.zero_grad(set_to_none=True)
+    mark("loss")
     loss.backward()
+    mark("backward")
     nn.utils.clip_grad_norm_(model.parameters(), config.clip)
+    mark("clip")
     optimizer.step()
+    mark("optimizer")
     return float(loss_sum.detach()) / max(1, int((batch.targets > 0).sum()))
+
+
+def _no_mark(name: str) -> None:
+    pass
 
 
 def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool = False,

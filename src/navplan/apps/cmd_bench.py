@@ -2,6 +2,7 @@
 the machine's matmul peak) and translation latency / throughput, on the real data.
 
     navplan bench train [--model baseline|multihead|both] [--steps N] [--threads K] [--json FILE]
+                        [--levers compare|on|off] [--profile]
     navplan bench translate [--model CKPT] [--threads K] [--json FILE]
 
 Each prints the machine (cores, torch threads, torch version, load average), the config and the
@@ -28,6 +29,13 @@ def register(sub) -> None:
     t.add_argument("--batch-size", type=int, dest="batch_size", help="default: the paper's 256")
     t.add_argument("--hidden", type=int, help="default: the paper's 128")
     t.add_argument("--no-flops", action="store_true", help="skip the FLOP count (faster)")
+    t.add_argument("--levers", choices=("compare", "on", "off"), default="compare",
+                   help="the exact speed levers: 'compare' (default) times the code with them "
+                        "and without them (the reference path) in the same run, taking turns "
+                        "on each batch, and prints the ratio; 'on' / 'off' time one path")
+    t.add_argument("--profile", action="store_true",
+                   help="instead: where a step's time goes, part by part (encoders, fusion, "
+                        "decoder, loss, backward of each, optimizer, batching, Python)")
     _common(t)
     t.set_defaults(func=run_train)
 
@@ -86,6 +94,8 @@ def run_train(args) -> int:
     peak = matmul_peak()
     print(f"float32 matmul peak (1024x1024, {info['torch_threads']} threads): {peak:.1f} GFLOP/s")
     models = ("baseline", "multihead") if args.model == "both" else (args.model,)
+    if args.profile:
+        return _run_profile(args, dataset, models, info, warning)
     results = []
     for name in models:
         config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
@@ -93,9 +103,19 @@ def run_train(args) -> int:
         print(f"\n{name}: hidden {config.hidden}, heads {config.heads if name == 'multihead' else '-'}"
               f", batch {config.batch_size}, dropout {config.dropout}, glove {config.glove}; "
               f"{args.steps} timed steps after 1 warm-up")
-        r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops)
+        r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops,
+                        compare=args.levers == "compare", levers=args.levers != "off")
         r["config"] = config.to_dict()
         results.append(r)
+        if "reference" in r:
+            ref = r["reference"]
+            print(f"  reference path (exact speed levers off), same run and batches: "
+                  f"{ref['examples_per_s']:.1f} examples/s, {ref['seconds_per_step_mean']:.2f} "
+                  f"s/step => {ref['seconds_per_epoch']:.1f} s/epoch")
+            print(f"  speed levers on: {r['speedup']:.2f}x the reference "
+                  f"(epoch time x{1 / r['speedup']:.2f}); below, the levers-on figures")
+        elif args.levers == "off":
+            print("  reference path only (exact speed levers off)")
         print(f"  {r['examples_per_s']:.1f} examples/s, {r['seconds_per_step_mean']:.2f} s/step "
               f"(median {r['seconds_per_step_median']:.2f}), batching "
               f"{100 * r['make_batch_share']:.1f}% of it")
@@ -110,6 +130,33 @@ def run_train(args) -> int:
     _write_json(args.json, {"bench": "train", "machine": info, "disturbed": warning,
                             "matmul_peak_gflops": peak, "data": str(dataset.root),
                             "graphs": dataset.graph_source, "results": results})
+    return 0
+
+
+def _run_profile(args, dataset, models, info, warning) -> int:
+    from ..bench import profile_train
+    from ..config import Config
+    results = []
+    for name in models:
+        config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
+                                            glove=args.glove, threads=args.threads)
+        r = profile_train(dataset, config, args.steps, fused=args.levers != "off")
+        r["config"] = config.to_dict()
+        results.append(r)
+        wall = r["seconds_per_step"]
+        print(f"\n{name}: batch {config.batch_size}, hidden {config.hidden}, exact speed levers "
+              f"{'on' if r['fused'] else 'off'}; mean of {r['steps']} steps after 1 warm-up: "
+              f"{wall:.3f} s/step => {r['seconds_per_epoch']:.1f} s/epoch")
+        print(f"  {'part':<44} {'ms/step':>8} {'share':>6}")
+        for part, sec in r["parts_seconds"].items():
+            print(f"  {part:<44} {1e3 * sec:8.1f} {100 * sec / wall:5.1f}%")
+        if r["kernel_share"] is not None:
+            print(f"  one more step under torch.profiler: {r['ops_per_step']:,} ATen operators "
+                  f"dispatched; {100 * r['kernel_share']:.0f}% of its wall time inside them, the "
+                  f"other {100 * (1 - r['kernel_share']):.0f}% Python, autograd and dispatch "
+                  f"overhead (the profiler adds some of it)")
+    _write_json(args.json, {"bench": "train-profile", "machine": info, "disturbed": warning,
+                            "data": str(dataset.root), "results": results})
     return 0
 
 

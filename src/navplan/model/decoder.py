@@ -17,6 +17,9 @@ class Decoder(nn.Module):
         self.combine = nn.Linear(2 * hidden, hidden)
         self.out = nn.Linear(hidden, n_behaviors)
         self.dropout = Dropout(dropout)
+        # True: teacher forcing with gradients runs the recurrence as one AttentiveGRU node
+        # (recurrence.py) and the rest over all steps at once; False: step() in a loop.
+        self.fused = True
 
     def step(self, x, state, context, context_mask):
         """One step. ``x`` (B, h) input embedding; ``state`` = (hidden, previous read) each (B, h).
@@ -33,3 +36,31 @@ class Decoder(nn.Module):
         logits = self.out(self.dropout(combined))
         logits[:, 0] = float("-inf")  # <pad> is never a prediction
         return logits, (h, read), weights
+
+    def forward(self, x0, inputs, state, context, context_mask):
+        """Teacher-forced logits (B, L, n_behaviors): ``x0`` (B, h) is the first input, ``inputs``
+        (B, L - 1, h) the embeddings of the gold behaviors fed at the later steps."""
+        if not (self.fused and torch.is_grad_enabled()):
+            logits, x = [], x0
+            for t in range(inputs.shape[1] + 1):
+                step_logits, state, _ = self.step(x, state, context, context_mask)
+                logits.append(step_logits)
+                if t < inputs.shape[1]:
+                    x = inputs[:, t]
+            return torch.stack(logits, dim=1)
+        from .recurrence import AttentiveGRU
+        hid = x0.shape[-1]
+        cell = self.cell
+        # Only the state and the read are fed back (input feeding), so the gold inputs' share
+        # of the cell's input projection, the combine layer and the output layer need no loop.
+        xs = torch.cat([x0.unsqueeze(1), inputs], dim=1)                          # (B, L, h)
+        xproj = nn.functional.linear(xs, cell.weight_ih[:, :hid], cell.bias_ih)
+        H, R = AttentiveGRU.apply(xproj, state[0], state[1], context, context_mask,
+                                  cell.weight_ih[:, hid:], cell.weight_hh, cell.bias_hh,
+                                  self.attn.weight)
+        combined = torch.tanh(self.combine(torch.cat([H, R], dim=-1)))
+        logits = self.out(self.dropout(combined))
+        # <pad> is never a prediction (out of place: a tensor hook on an in-place-modified
+        # output crashed torch 2.13 in `bench train --profile`)
+        return logits.index_fill(-1, torch.zeros(1, dtype=torch.long, device=logits.device),
+                                 float("-inf"))

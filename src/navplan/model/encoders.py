@@ -30,6 +30,9 @@ class BiGRU(nn.Module):
         super().__init__()
         self.forward_gru = nn.GRU(input_size, hidden, batch_first=True)
         self.backward_gru = nn.GRU(input_size, hidden, batch_first=True)
+        # True: when gradients are wanted, run the recurrences of recurrence.py (the same
+        # function with a hand-written backward); False: nn.GRU as below (the reference).
+        self.fused = True
 
     def forward(self, x: torch.Tensor, lens: torch.Tensor, chunk: int = 64):
         """Outputs (B, T, 2h), zero at padding, and both directions' final states (B, 2h).
@@ -37,6 +40,8 @@ class BiGRU(nn.Module):
         Sequences are run in chunks of similar length (each trimmed to its own longest), so a
         batch whose lengths vary wildly does not pay for its longest sequence everywhere.
         """
+        if self.fused and torch.is_grad_enabled():
+            return self._run_fused(x, lens)
         B, T = x.shape[:2]
         if B <= chunk:
             return self._run(x[:, :int(lens.max())], lens, T)
@@ -50,6 +55,23 @@ class BiGRU(nn.Module):
             finals.append(final)
         inverse = torch.argsort(order)
         return torch.cat(outs)[inverse], torch.cat(finals)[inverse]
+
+    def _run_fused(self, x, lens):
+        """Both directions as :class:`GRULayer` over the batch sorted longest first: at step t
+        only the sequences still running are computed (a prefix of the batch), so there is
+        no padding work and no need for chunks."""
+        from .recurrence import gru_layer
+        B, T = x.shape[:2]
+        order = torch.argsort(lens, descending=True, stable=True)
+        sorted_lens = lens[order].tolist()
+        xs = x[order, :sorted_lens[0]]
+        fwd, fwd_final = gru_layer(xs, sorted_lens, self.forward_gru, reverse=False)
+        bwd, bwd_final = gru_layer(xs, sorted_lens, self.backward_gru, reverse=True)
+        out = torch.cat([fwd, bwd], dim=-1)
+        if T > out.shape[1]:
+            out = nn.functional.pad(out, (0, 0, 0, T - out.shape[1]))
+        inverse = torch.argsort(order)
+        return out[inverse], torch.cat([fwd_final, bwd_final], dim=-1)[inverse]
 
     def _run(self, x, lens, total_length):
         fwd, _ = self.forward_gru(x)

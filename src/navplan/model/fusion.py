@@ -22,11 +22,17 @@ class SoftAttention(nn.Module):
 
     def __init__(self, dim: int, heads: int = 1, dropout: float = 0.0):
         super().__init__()
+        self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
 
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None):
-        graph = graph_maps[graph_of]                                     # (B, M, 2h)
-        scores = torch.bmm(graph, instruction.transpose(1, 2))           # (B, M, T)
-        scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
+        if self.fused:
+            graph = torch.index_select(graph_maps, 0, graph_of)         # (B, M, 2h)
+            scores = torch.baddbmm(mask_bias(instruction_mask, graph.dtype).unsqueeze(1), graph,
+                                   instruction.transpose(1, 2))          # (B, M, T)
+        else:
+            graph = graph_maps[graph_of]
+            scores = torch.bmm(graph, instruction.transpose(1, 2))
+            scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
         weights = torch.softmax(scores, dim=-1)
         read = torch.bmm(weights, instruction)
         return (read if project is None else project(read)), weights.unsqueeze(1)
@@ -47,6 +53,7 @@ class MultiHeadFusion(nn.Module):
         self.key_value = nn.Linear(dim, 2 * dim)
         self.out = nn.Linear(dim, dim)
         self.dropout = nn.Dropout(dropout) if dropout else nn.Identity()
+        self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
 
     def _split(self, x):                        # (N, L, dim) -> (N, heads, L, head_dim)
         n, l, _ = x.shape
@@ -57,11 +64,20 @@ class MultiHeadFusion(nn.Module):
         two linear maps in a row, so they are folded into one matrix before touching the
         (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
         gradients for a third of the work on the largest tensors of a training step."""
-        q = self._split(self.query(graph_maps))[graph_of]                # (B, H, M, d)
         k, v = self.key_value(instruction).chunk(2, dim=-1)
         k, v = self._split(k), self._split(v)                            # (B, H, T, d)
-        scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)      # (B, H, M, T)
-        scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
+        if self.fused:
+            # scaled once per map's queries, not per (example, triplet, word) score
+            q = self._split(self.query(graph_maps)) / math.sqrt(self.head_dim)
+            q = torch.index_select(q, 0, graph_of)                       # (B, H, M, d)
+            B, H, M, d = q.shape
+            bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
+            scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
+                                   k.reshape(B * H, -1, d).transpose(1, 2)).view(B, H, M, -1)
+        else:
+            q = self._split(self.query(graph_maps))[graph_of]
+            scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)  # (B, H, M, T)
+            scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
         weights = torch.softmax(scores, dim=-1)
         read = self.dropout(weights) @ v                                 # (B, H, M, d)
         b, h, m, d = read.shape
@@ -71,6 +87,15 @@ class MultiHeadFusion(nn.Module):
         weight = project.weight @ self.out.weight
         bias = project.weight @ self.out.bias + (project.bias if project.bias is not None else 0)
         return nn.functional.linear(read, weight, bias), weights
+
+
+def mask_bias(mask: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
+    """(B, T) bool mask -> additive bias, 0 where True and -inf where False. Added by the score
+    matrix product itself (baddbmm), it masks without another pass over the (B, ..., M, T)
+    scores; index_select's backward (index_add) is also far cheaper than advanced indexing's
+    (index_put with accumulation) on CPU."""
+    return torch.zeros(mask.shape, dtype=dtype, device=mask.device).masked_fill_(
+        ~mask, float("-inf"))
 
 
 def make_fusion(model: str, dim: int, heads: int, dropout: float) -> nn.Module:

@@ -19,5 +19,7 @@ class Dropout(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if not self.training or self.p == 0:
             return x
-        keep = torch.rand_like(x) >= self.p
-        return x * keep / (1.0 - self.p)
+        # one float mask already scaled by 1 / (1 - p): a single multiply forward and backward
+        # (x * keep / (1 - p) took two); the same draws, so the same masks as before
+        mask = torch.rand_like(x).ge_(self.p).mul_(1.0 / (1.0 - self.p))
+        return x * mask

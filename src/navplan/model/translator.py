@@ -50,6 +50,7 @@ class Translator(nn.Module):
         self.init_state = nn.Linear(2 * h, h)        # instruction summary -> decoder's first state
         self.dropout = Dropout(config.dropout)
         self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
+        self.fused = True  # exact speed levers on (see set_fused)
 
     def encode_graphs(self, batch: Batch, cache: dict | None = None) -> torch.Tensor:
         """Graph encodings (G, M, 2h) of the batch's distinct maps.
@@ -87,7 +88,11 @@ class Translator(nn.Module):
         graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
         reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
                                             project=self.reduce_read)
-        context = torch.tanh(self.reduce_graph(G_maps)[batch.graph_of] + reduced_read)
+        if self.fused:  # index_select: its backward is much cheaper than indexing's
+            reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
+        else:
+            reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
+        context = torch.tanh(reduced_graph + reduced_read)
         h0 = torch.tanh(self.init_state(u_final))
         start = self.graph_encoder.node(batch.start)                 # the decoder's first input
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
@@ -101,14 +106,16 @@ class Translator(nn.Module):
     def forward(self, batch: Batch) -> torch.Tensor:
         """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``."""
         memory = self.encode(batch)
-        targets = batch.targets
-        inputs = self.embed_behaviors(targets[:, :-1])               # previous gold behaviors
-        state = memory.state
-        x = memory.start
-        logits = []
-        for t in range(targets.shape[1]):
-            step_logits, state, _ = self.step(memory, x, state)
-            logits.append(step_logits)
-            if t + 1 < targets.shape[1]:
-                x = inputs[:, t]
-        return torch.stack(logits, dim=1)
+        inputs = self.embed_behaviors(batch.targets[:, :-1])         # previous gold behaviors
+        return self.decoder(memory.start, inputs, memory.state, memory.context,
+                            memory.context_mask)
+
+
+def set_fused(model: nn.Module, fused: bool) -> nn.Module:
+    """Switch the exact speed levers (fused recurrences, see encoders.py and decoder.py) on or
+    off in every part of ``model`` that has them; off is the straightforward formulation they
+    replaced, which `navplan bench train` times beside them and the tests compare them with."""
+    for m in model.modules():
+        if hasattr(m, "fused"):
+            m.fused = fused
+    return model

@@ -1,0 +1,183 @@
+"""Hand-written backward passes for the two recurrences of a training step: a GRU layer over
+variable-length sequences, and the decoder's GRU + attention loop (teacher forced).
+
+Why: autograd records a dozen small nodes per time step of a recurrence, and its backward
+computes every weight gradient and every context gradient once per step, accumulating
+(B, M, h)-sized tensors. Here each recurrence is one autograd node whose backward walks the
+steps in reverse doing only what is truly sequential (the state's gradient), and computes the
+weight and context gradients afterwards as one large matrix product over all steps. The math
+is the one of ``nn.GRU`` / ``nn.GRUCell`` (r, z, n gates, PyTorch's bias convention) and of the
+decoder's dot-product attention; ``tests/test_speed_levers.py`` checks values and gradients
+against the autograd formulation they replace.
+
+Both functions run the forward pass with autograd off (inside ``autograd.Function.forward``),
+so they are also cheaper to run forward.
+"""
+from __future__ import annotations
+
+import torch
+
+
+def active_counts(sorted_lens: list[int], steps: int) -> list[int]:
+    """For lengths sorted in descending order: how many sequences are still running at each
+    time step (a prefix of the batch, as in a packed sequence)."""
+    counts, n = [], len(sorted_lens)
+    for t in range(steps):
+        while n and sorted_lens[n - 1] <= t:
+            n -= 1
+        counts.append(n)
+    return counts
+
+
+def _gru_gates(gi, gh, h, hid):
+    """One GRU cell from its input and hidden projections (biases included)."""
+    rz = torch.sigmoid(gi[:, :2 * hid] + gh[:, :2 * hid])
+    r = rz[:, :hid]
+    ghn = gh[:, 2 * hid:]
+    n = torch.tanh(torch.addcmul(gi[:, 2 * hid:], r, ghn))
+    h_new = torch.lerp(n, h, rz[:, hid:])          # (1 - z) n + z h
+    return h_new, rz, n, ghn
+
+
+def _gru_gates_backward(dh, rz, n, ghn, hp, hid):
+    """Gradients of the gate pre-activations (input side, hidden side) and the part of the
+    previous state's gradient that does not go through W_hh."""
+    r, z = rz[:, :hid], rz[:, hid:]
+    dn = dh * (1 - z)
+    da_n = dn * (1 - n * n)
+    da_z = dh * (hp - n) * z * (1 - z)
+    da_r = da_n * ghn * r * (1 - r)
+    dgi = torch.cat([da_r, da_z, da_n], dim=1)
+    dgh = torch.cat([da_r, da_z, da_n * r], dim=1)
+    return dgi, dgh, dh * z
+
+
+class GRULayer(torch.autograd.Function):
+    """One direction of a GRU layer over a batch sorted by length, longest first.
+
+    ``gi`` (B, T, 3h) is the input projection x W_ih^T + b_ih of every step (one matrix product,
+    left to autograd); ``counts[t]`` sequences are running at step t (a prefix of the batch);
+    ``reverse`` runs each sequence from its last valid step to its first. Returns the outputs
+    (B, T, h), zero at padding, and each sequence's final state (B, h). Padding is never
+    computed, so it cannot influence anything."""
+
+    @staticmethod
+    def forward(ctx, gi, w_hh, b_hh, counts, reverse):
+        B, T, three_h = gi.shape
+        hid = three_h // 3
+        h = gi.new_zeros(B, hid)
+        out = gi.new_zeros(B, T, hid)
+        RZ, N, GHN, HP = (gi.new_zeros(B, T, 2 * hid), gi.new_zeros(B, T, hid),
+                          gi.new_zeros(B, T, hid), gi.new_zeros(B, T, hid))
+        w_t = w_hh.t()
+        for t in (reversed(range(T)) if reverse else range(T)):
+            n_t = counts[t]
+            hp = h[:n_t]
+            gh = torch.addmm(b_hh, hp, w_t)
+            h_new, rz, nn_, ghn = _gru_gates(gi[:n_t, t], gh, hp, hid)
+            HP[:n_t, t], RZ[:n_t, t], N[:n_t, t], GHN[:n_t, t] = hp, rz, nn_, ghn
+            out[:n_t, t] = h_new
+            h[:n_t] = h_new   # rows that have ended keep their final state
+        ctx.save_for_backward(w_hh, RZ, N, GHN, HP)
+        ctx.counts, ctx.reverse = counts, reverse
+        return out, h
+
+    @staticmethod
+    def backward(ctx, d_out, d_final):
+        w_hh, RZ, N, GHN, HP = ctx.saved_tensors
+        B, T, hid = N.shape
+        # A sequence's final state is its state after its last step: that gradient enters
+        # there and is carried, untouched, by the rows that are not running yet.
+        dh = d_final.clone() if d_final is not None else N.new_zeros(B, hid)
+        if d_out is None:
+            d_out = N.new_zeros(B, T, hid)
+        DGI = N.new_zeros(B, T, 3 * hid)
+        DGH = N.new_zeros(B, T, 3 * hid)
+        counts = ctx.counts
+        for t in (range(T) if ctx.reverse else reversed(range(T))):
+            n_t = counts[t]
+            g = dh[:n_t] + d_out[:n_t, t]
+            dgi, dgh, dh_direct = _gru_gates_backward(g, RZ[:n_t, t], N[:n_t, t],
+                                                      GHN[:n_t, t], HP[:n_t, t], hid)
+            DGI[:n_t, t], DGH[:n_t, t] = dgi, dgh
+            dh[:n_t] = torch.addmm(dh_direct, dgh, w_hh)
+        # the weight gradients of every step at once (padding rows of DGH are zero)
+        flat = DGH.reshape(-1, 3 * hid)
+        d_w_hh = flat.t() @ HP.reshape(-1, hid)
+        d_b_hh = flat.sum(0)
+        return DGI, d_w_hh, d_b_hh, None, None
+
+
+def gru_layer(x, lens_sorted: list[int], gru: torch.nn.GRU, reverse: bool):
+    """:class:`GRULayer` with ``gru``'s weights on ``x`` (B, T, d) sorted by length, longest
+    first; returns outputs (B, T, h) and final states (B, h)."""
+    gi = torch.nn.functional.linear(x, gru.weight_ih_l0, gru.bias_ih_l0)
+    counts = active_counts(lens_sorted, x.shape[1])
+    return GRULayer.apply(gi, gru.weight_hh_l0, gru.bias_hh_l0, counts, reverse)
+
+
+class AttentiveGRU(torch.autograd.Function):
+    """The decoder's sequential part for L teacher-forced steps: the GRU cell on [x_t; read_{t-1}]
+    (input feeding), then dot-product attention of W_a h_t over the context C.
+
+    ``xproj`` (B, L, 3h): the gold inputs' share of the cell's input projection, bias b_ih
+    included; ``w_read`` (3h, h): the previous read's share of W_ih. Returns the states H and
+    the reads R, each (B, L, h); everything after them (combine, output layer) has no
+    recurrence and is left to autograd over all steps at once."""
+
+    @staticmethod
+    def forward(ctx, xproj, h, read, context, context_mask, w_read, w_hh, b_hh, w_attn):
+        B, L, three_h = xproj.shape
+        hid = three_h // 3
+        M = context.shape[1]
+        masked = ~context_mask
+        H = xproj.new_empty(B, L + 1, hid)        # H[:, t]: state before step t
+        R = xproj.new_empty(B, L + 1, hid)        # R[:, t]: read fed into step t
+        H[:, 0], R[:, 0] = h, read
+        RZ, N, GHN = (xproj.new_empty(B, L, 2 * hid), xproj.new_empty(B, L, hid),
+                      xproj.new_empty(B, L, hid))
+        W, Q = xproj.new_empty(B, L, M), xproj.new_empty(B, L, hid)
+        w_read_t, w_hh_t, w_attn_t = w_read.t(), w_hh.t(), w_attn.t()
+        for t in range(L):
+            gi = torch.addmm(xproj[:, t], read, w_read_t)
+            gh = torch.addmm(b_hh, h, w_hh_t)
+            h, RZ[:, t], N[:, t], GHN[:, t] = _gru_gates(gi, gh, h, hid)
+            q = h @ w_attn_t
+            scores = torch.bmm(context, q.unsqueeze(-1)).squeeze(-1).masked_fill_(
+                masked, float("-inf"))
+            weights = torch.softmax(scores, dim=-1)
+            read = torch.bmm(weights.unsqueeze(1), context).squeeze(1)
+            H[:, t + 1], R[:, t + 1], W[:, t], Q[:, t] = h, read, weights, q
+        ctx.save_for_backward(context, w_read, w_hh, w_attn, H, R, RZ, N, GHN, W, Q)
+        return H[:, 1:].clone(), R[:, 1:].clone()   # (copies: outputs are not views)
+
+    @staticmethod
+    def backward(ctx, dH, dR):
+        context, w_read, w_hh, w_attn, H, R, RZ, N, GHN, W, Q = ctx.saved_tensors
+        B, L, hid = N.shape
+        zeros = N.new_zeros(B, L, hid)
+        dH = zeros if dH is None else dH
+        dR = zeros if dR is None else dR
+        dh, dread_next = N.new_zeros(B, hid), N.new_zeros(B, hid)
+        DGI, DGH = N.new_empty(B, L, 3 * hid), N.new_empty(B, L, 3 * hid)
+        DS, DREAD, DQ = N.new_empty(B, L, W.shape[-1]), N.new_empty(B, L, hid), N.new_empty(B, L, hid)
+        for t in reversed(range(L)):
+            dread = dR[:, t] + dread_next
+            w = W[:, t]
+            dw = torch.bmm(context, dread.unsqueeze(-1)).squeeze(-1)            # (B, M)
+            ds = w * (dw - (w * dw).sum(-1, keepdim=True))                      # softmax'
+            dq = torch.bmm(ds.unsqueeze(1), context).squeeze(1)                 # (B, h)
+            g = torch.addmm(dH[:, t] + dh, dq, w_attn)
+            dgi, dgh, dh_direct = _gru_gates_backward(g, RZ[:, t], N[:, t], GHN[:, t],
+                                                      H[:, t], hid)
+            DGI[:, t], DGH[:, t], DS[:, t], DREAD[:, t], DQ[:, t] = dgi, dgh, ds, dread, dq
+            dh = torch.addmm(dh_direct, dgh, w_hh)
+            dread_next = dgi @ w_read
+        # every step's contribution to the context and weight gradients at once
+        d_context = (torch.bmm(W.transpose(1, 2), DREAD) + torch.bmm(DS.transpose(1, 2), Q))
+        flat_gi, flat_gh = DGI.reshape(-1, 3 * hid), DGH.reshape(-1, 3 * hid)
+        d_w_read = flat_gi.t() @ R[:, :L].reshape(-1, hid)
+        d_w_hh = flat_gh.t() @ H[:, :L].reshape(-1, hid)
+        d_b_hh = flat_gh.sum(0)
+        d_w_attn = DQ.reshape(-1, hid).t() @ H[:, 1:].reshape(-1, hid)
+        return DGI, dh, dread_next, d_context, None, d_w_read, d_w_hh, d_b_hh, d_w_attn
