@@ -110,7 +110,10 @@ def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops
     maps = dataset.maps
     vocabs = build_vocabs(dataset)
     variants = [True, False] if compare else [levers]
-    models = {f: set_fused(new_model(config, vocabs, quiet=True), f) for f in variants}
+    # the reference is today's code: no exact lever, and none of the near-exact switches
+    reference = config.replace(bf16=False, max_words=0)
+    models = {f: set_fused(new_model(config if f else reference, vocabs, quiet=True), f)
+              for f in variants}
     main = variants[0]
     optimizers = {f: torch.optim.Adam(m.parameters(), lr=config.lr) for f, m in models.items()}
     all_batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)

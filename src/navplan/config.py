@@ -30,6 +30,9 @@ class Config:
     max_decode_len: int = 30          # longest plan a decoder may emit (the data's longest is 22)
     eval_decoder: str = "masked"      # decoder used for dev selection
     threads: int = 0                  # torch threads (0: leave torch's default)
+    # near-exact training speed levers (issue 12), off until dev evidence says they are harmless:
+    bf16: bool = False                # train the attention/FC/output matrix products in bfloat16
+    max_words: int = 0                # cut instructions to their first N tokens (Zang: 150; 0: never)
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)

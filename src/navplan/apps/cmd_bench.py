@@ -33,6 +33,10 @@ def register(sub) -> None:
                    help="the exact speed levers: 'compare' (default) times the code with them "
                         "and without them (the reference path) in the same run, taking turns "
                         "on each batch, and prints the ratio; 'on' / 'off' time one path")
+    t.add_argument("--bf16", action="store_true",
+                   help="Config.bf16: attention/FC/output products in bfloat16 (near-exact)")
+    t.add_argument("--max-words", type=int, dest="max_words",
+                   help="Config.max_words: cut instructions to N tokens (Zang: 150)")
     t.add_argument("--profile", action="store_true",
                    help="instead: where a step's time goes, part by part (encoders, fusion, "
                         "decoder, loss, backward of each, optimizer, batching, Python)")
@@ -99,9 +103,12 @@ def run_train(args) -> int:
     results = []
     for name in models:
         config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
-                                            glove=args.glove, threads=args.threads)
+                                            glove=args.glove, threads=args.threads,
+                                            bf16=args.bf16 or None, max_words=args.max_words)
         print(f"\n{name}: hidden {config.hidden}, heads {config.heads if name == 'multihead' else '-'}"
-              f", batch {config.batch_size}, dropout {config.dropout}, glove {config.glove}; "
+              f", batch {config.batch_size}, dropout {config.dropout}, glove {config.glove}"
+              f"{', bf16' if config.bf16 else ''}"
+              f"{f', max {config.max_words} words' if config.max_words else ''}; "
               f"{args.steps} timed steps after 1 warm-up")
         r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops,
                         compare=args.levers == "compare", levers=args.levers != "off")
@@ -139,7 +146,8 @@ def _run_profile(args, dataset, models, info, warning) -> int:
     results = []
     for name in models:
         config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
-                                            glove=args.glove, threads=args.threads)
+                                            glove=args.glove, threads=args.threads,
+                                            bf16=args.bf16 or None, max_words=args.max_words)
         r = profile_train(dataset, config, args.steps, fused=args.levers != "off")
         r["config"] = config.to_dict()
         results.append(r)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from .layers import Dropout
+from .layers import Dropout, bf16_autocast
 
 
 class Decoder(nn.Module):
@@ -20,6 +20,7 @@ class Decoder(nn.Module):
         # True: teacher forcing with gradients runs the recurrence as one AttentiveGRU node
         # (recurrence.py) and the rest over all steps at once; False: step() in a loop.
         self.fused = True
+        self.bf16 = False   # Config.bf16: combine and output layers in bfloat16 when training
 
     def step(self, x, state, context, context_mask):
         """One step. ``x`` (B, h) input embedding; ``state`` = (hidden, previous read) each (B, h).
@@ -58,8 +59,9 @@ class Decoder(nn.Module):
         H, R = AttentiveGRU.apply(xproj, state[0], state[1], context, context_mask,
                                   cell.weight_ih[:, hid:], cell.weight_hh, cell.bias_hh,
                                   self.attn.weight)
-        combined = torch.tanh(self.combine(torch.cat([H, R], dim=-1)))
-        logits = self.out(self.dropout(combined))
+        with bf16_autocast(self.bf16, H):
+            combined = torch.tanh(self.combine(torch.cat([H, R], dim=-1)))
+            logits = self.out(self.dropout(combined)).float()
         # <pad> is never a prediction (out of place: a tensor hook on an in-place-modified
         # output crashed torch 2.13 in `bench train --profile`)
         return logits.index_fill(-1, torch.zeros(1, dtype=torch.long, device=logits.device),

@@ -33,6 +33,7 @@ class BiGRU(nn.Module):
         # True: when gradients are wanted, run the recurrences of recurrence.py (the same
         # function with a hand-written backward); False: nn.GRU as below (the reference).
         self.fused = True
+        self.bf16 = False   # Config.bf16: the input projections in bfloat16 when training
 
     def forward(self, x: torch.Tensor, lens: torch.Tensor, chunk: int = 64):
         """Outputs (B, T, 2h), zero at padding, and both directions' final states (B, 2h).
@@ -65,8 +66,8 @@ class BiGRU(nn.Module):
         order = torch.argsort(lens, descending=True, stable=True)
         sorted_lens = lens[order].tolist()
         xs = x[order, :sorted_lens[0]]
-        fwd, fwd_final = gru_layer(xs, sorted_lens, self.forward_gru, reverse=False)
-        bwd, bwd_final = gru_layer(xs, sorted_lens, self.backward_gru, reverse=True)
+        fwd, fwd_final = gru_layer(xs, sorted_lens, self.forward_gru, False, self.bf16)
+        bwd, bwd_final = gru_layer(xs, sorted_lens, self.backward_gru, True, self.bf16)
         out = torch.cat([fwd, bwd], dim=-1)
         if T > out.shape[1]:
             out = nn.functional.pad(out, (0, 0, 0, T - out.shape[1]))

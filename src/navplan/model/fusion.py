@@ -33,7 +33,7 @@ class SoftAttention(nn.Module):
             graph = graph_maps[graph_of]
             scores = torch.bmm(graph, instruction.transpose(1, 2))
             scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
-        weights = torch.softmax(scores, dim=-1)
+        weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
         read = torch.bmm(weights, instruction)
         return (read if project is None else project(read)), weights.unsqueeze(1)
 
@@ -78,7 +78,7 @@ class MultiHeadFusion(nn.Module):
             q = self._split(self.query(graph_maps))[graph_of]
             scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)  # (B, H, M, T)
             scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
-        weights = torch.softmax(scores, dim=-1)
+        weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
         read = self.dropout(weights) @ v                                 # (B, H, M, d)
         b, h, m, d = read.shape
         read = read.transpose(1, 2).reshape(b, m, h * d)

@@ -23,3 +23,10 @@ class Dropout(nn.Module):
         # (x * keep / (1 - p) took two); the same draws, so the same masks as before
         mask = torch.rand_like(x).ge_(self.p).mul_(1.0 / (1.0 - self.p))
         return x * mask
+
+
+def bf16_autocast(enabled: bool, like: torch.Tensor):
+    """Matrix products inside run in bfloat16 where ``enabled`` (Config.bf16, training only):
+    on CPUs with AMX / AVX-512 BF16 they run several times the float32 rate. The recurrences
+    stay in float32: their inputs are cast back before they enter them."""
+    return torch.autocast(like.device.type, dtype=torch.bfloat16, enabled=enabled)

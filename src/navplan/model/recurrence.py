@@ -108,10 +108,12 @@ class GRULayer(torch.autograd.Function):
         return DGI, d_w_hh, d_b_hh, None, None
 
 
-def gru_layer(x, lens_sorted: list[int], gru: torch.nn.GRU, reverse: bool):
+def gru_layer(x, lens_sorted: list[int], gru: torch.nn.GRU, reverse: bool, bf16: bool = False):
     """:class:`GRULayer` with ``gru``'s weights on ``x`` (B, T, d) sorted by length, longest
-    first; returns outputs (B, T, h) and final states (B, h)."""
-    gi = torch.nn.functional.linear(x, gru.weight_ih_l0, gru.bias_ih_l0)
+    first; returns outputs (B, T, h) and final states (B, h). ``bf16``: the input projection
+    (one large product, outside the recurrence) in bfloat16."""
+    with torch.autocast(x.device.type, dtype=torch.bfloat16, enabled=bf16):
+        gi = torch.nn.functional.linear(x, gru.weight_ih_l0, gru.bias_ih_l0).float()
     counts = active_counts(lens_sorted, x.shape[1])
     return GRULayer.apply(gi, gru.weight_hh_l0, gru.bias_hh_l0, counts, reverse)
 
@@ -138,22 +140,26 @@ class AttentiveGRU(torch.autograd.Function):
                       xproj.new_empty(B, L, hid))
         W, Q = xproj.new_empty(B, L, M), xproj.new_empty(B, L, hid)
         w_read_t, w_hh_t, w_attn_t = w_read.t(), w_hh.t(), w_attn.t()
+        # Both layouts of C, so that every per-step product is a row vector times a matrix
+        # whose rows are contiguous: (1, h) @ (h, M) and (1, M) @ (M, h). The matrix-times-
+        # column form, (M, h) @ (h, 1), ran ~5x slower on this CPU (one thread).
+        context_t = context.transpose(1, 2).contiguous()                     # (B, h, M)
         for t in range(L):
             gi = torch.addmm(xproj[:, t], read, w_read_t)
             gh = torch.addmm(b_hh, h, w_hh_t)
             h, RZ[:, t], N[:, t], GHN[:, t] = _gru_gates(gi, gh, h, hid)
             q = h @ w_attn_t
-            scores = torch.bmm(context, q.unsqueeze(-1)).squeeze(-1).masked_fill_(
+            scores = torch.bmm(q.unsqueeze(1), context_t).squeeze(1).masked_fill_(
                 masked, float("-inf"))
             weights = torch.softmax(scores, dim=-1)
             read = torch.bmm(weights.unsqueeze(1), context).squeeze(1)
             H[:, t + 1], R[:, t + 1], W[:, t], Q[:, t] = h, read, weights, q
-        ctx.save_for_backward(context, w_read, w_hh, w_attn, H, R, RZ, N, GHN, W, Q)
+        ctx.save_for_backward(context, context_t, w_read, w_hh, w_attn, H, R, RZ, N, GHN, W, Q)
         return H[:, 1:].clone(), R[:, 1:].clone()   # (copies: outputs are not views)
 
     @staticmethod
     def backward(ctx, dH, dR):
-        context, w_read, w_hh, w_attn, H, R, RZ, N, GHN, W, Q = ctx.saved_tensors
+        context, context_t, w_read, w_hh, w_attn, H, R, RZ, N, GHN, W, Q = ctx.saved_tensors
         B, L, hid = N.shape
         zeros = N.new_zeros(B, L, hid)
         dH = zeros if dH is None else dH
@@ -164,7 +170,7 @@ class AttentiveGRU(torch.autograd.Function):
         for t in reversed(range(L)):
             dread = dR[:, t] + dread_next
             w = W[:, t]
-            dw = torch.bmm(context, dread.unsqueeze(-1)).squeeze(-1)            # (B, M)
+            dw = torch.bmm(dread.unsqueeze(1), context_t).squeeze(1)            # (B, M)
             ds = w * (dw - (w * dw).sum(-1, keepdim=True))                      # softmax'
             dq = torch.bmm(ds.unsqueeze(1), context).squeeze(1)                 # (B, h)
             g = torch.addmm(dH[:, t] + dh, dq, w_attn)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
-from .layers import Dropout
+from .layers import Dropout, bf16_autocast
 
 from ..config import Config
 from ..data.batch import Batch, Vocabs
@@ -51,6 +51,8 @@ class Translator(nn.Module):
         self.dropout = Dropout(config.dropout)
         self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
         self.fused = True  # exact speed levers on (see set_fused)
+        self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
+            config.bf16
 
     def encode_graphs(self, batch: Batch, cache: dict | None = None) -> torch.Tensor:
         """Graph encodings (G, M, 2h) of the batch's distinct maps.
@@ -77,22 +79,28 @@ class Translator(nn.Module):
         return out
 
     def encode(self, batch: Batch, graph_cache: dict | None = None) -> Memory:
-        U, u_final = self.instruction_encoder(batch.words, batch.word_lens)
+        words, word_lens = batch.words, batch.word_lens
+        if self.config.max_words and words.shape[1] > self.config.max_words:
+            # Zang et al.'s cut: only the first max_words tokens of an instruction are read
+            words = words[:, :self.config.max_words]
+            word_lens = word_lens.clamp(max=self.config.max_words)
+        U, u_final = self.instruction_encoder(words, word_lens)
         U = self.dropout(U)
-        T = batch.words.shape[1]
-        word_mask = torch.arange(T, device=U.device)[None, :] < batch.word_lens[:, None]
+        T = words.shape[1]
+        word_mask = torch.arange(T, device=U.device)[None, :] < word_lens[:, None]
         G_maps = self.encode_graphs(batch, graph_cache)
         G_maps = self.dropout(G_maps)
         M = G_maps.shape[1]
         lens = batch.triplet_lens[batch.graph_of]
         graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
-        reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
-                                            project=self.reduce_read)
-        if self.fused:  # index_select: its backward is much cheaper than indexing's
-            reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
-        else:
-            reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
-        context = torch.tanh(reduced_graph + reduced_read)
+        with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
+            reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
+                                                project=self.reduce_read)
+            if self.fused:  # index_select: its backward is much cheaper than indexing's
+                reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
+            else:
+                reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
+            context = torch.tanh(reduced_graph + reduced_read).float()
         h0 = torch.tanh(self.init_state(u_final))
         start = self.graph_encoder.node(batch.start)                 # the decoder's first input
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
