@@ -155,3 +155,48 @@ def test_fused_model_trains_like_the_reference(tmp_path):
             set_fused(model.train(), fused)
             results.append(_grads(model, [], lambda: [model(batch).clamp(min=-1e4)]))
         _assert_same(*results)
+
+
+def test_decoding_step_with_transposed_context_is_the_same():
+    """At decoding, Translator.step keeps C transposed and attends with row-vector products."""
+    from navplan.model.decoder import Decoder
+    torch.manual_seed(0)
+    dec = Decoder(6, 8, dropout=0.0).eval()
+    x, h, read = torch.randn(3, 8), torch.randn(3, 8), torch.randn(3, 8)
+    context = torch.randn(3, 5, 8)
+    mask = torch.tensor([[1, 1, 1, 0, 0], [1, 1, 1, 1, 1], [1, 0, 0, 0, 0]], dtype=torch.bool)
+    with torch.inference_mode():
+        a = dec.step(x, (h, read), context, mask)
+        b = dec.step(x, (h, read), context, mask, context.transpose(1, 2).contiguous())
+    assert torch.allclose(a[0], b[0], atol=1e-6) and torch.allclose(a[1][1], b[1][1], atol=1e-6)
+    assert torch.allclose(a[2], b[2], atol=1e-6)
+
+
+def test_max_words_cuts_instructions_and_bf16_stays_close(tmp_path):
+    """The near-exact switches: Config.max_words reads only the first N tokens (the same as
+    feeding the cut instructions), and Config.bf16 gives a loss close to float32's."""
+    from test_model import batch_of, build, write_glove
+    glove = write_glove(tmp_path / "g.txt")
+    ds, model = build(glove, "multihead")
+    batch = batch_of(ds, model, [0, 1, 2, 3])
+    n = int(batch.word_lens.min())
+    model.eval()
+    with torch.no_grad():
+        cut = model.config.replace(max_words=n)
+        plain = model.encode(batch).context
+        model.config = cut
+        a = model.encode(batch).context
+        batch.words, batch.word_lens = batch.words[:, :n], batch.word_lens.clamp(max=n)
+        model.config = cut.replace(max_words=0)
+        b = model.encode(batch).context
+    assert torch.allclose(a, b, atol=1e-6) and not torch.allclose(a, plain, atol=1e-3)
+
+    losses = []
+    for bf16 in (False, True):  # the same seed: the same weights
+        ds, model = build(glove, "multihead", bf16=bf16)
+        batch = batch_of(ds, model, [0, 1, 2, 3])
+        logits = model.train()(batch)
+        losses.append(float(nn.functional.cross_entropy(
+            logits.reshape(-1, logits.shape[-1]), batch.targets.reshape(-1),
+            ignore_index=0).detach()))
+    assert abs(losses[0] - losses[1]) < 0.02 * abs(losses[0]), losses

@@ -19,6 +19,7 @@ def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 25
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
     cache = {} if cache is None else cache
+    graph_cache: dict = {}  # each map's graph encoding, made once across batches (exact)
     vocabs = (model[0] if isinstance(model, (list, tuple)) else model).vocabs  # an ensemble: shared
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
@@ -32,7 +33,9 @@ def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 25
             elif isinstance(model, (list, tuple)):
                 raise ValueError("an ensemble decodes with decoder='beam' (beam=1 is greedy)")
             else:
-                out = greedy_decode(model, batch, masked=(decoder == "masked"))
+                model.eval()  # before encoding: no dropout, and the cache is for eval only
+                out = greedy_decode(model, batch, masked=(decoder == "masked"),
+                                    memory=model.encode(batch, graph_cache=graph_cache))
         for i, p in zip(idx, out):
             plans[i] = p
     return plans  # type: ignore[return-value]

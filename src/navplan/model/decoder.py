@@ -22,17 +22,25 @@ class Decoder(nn.Module):
         self.fused = True
         self.bf16 = False   # Config.bf16: combine and output layers in bfloat16 when training
 
-    def step(self, x, state, context, context_mask):
+    def step(self, x, state, context, context_mask, context_t=None):
         """One step. ``x`` (B, h) input embedding; ``state`` = (hidden, previous read) each (B, h).
-        Returns logits (B, n_behaviors), the new state and the attention over C (B, M)."""
+        Returns logits (B, n_behaviors), the new state and the attention over C (B, M).
+        ``context_t``: C transposed and contiguous (B, h, M), where the caller keeps one
+        (decoding); the attention then runs as row-vector products (see recurrence.py)."""
         h, prev_read = state
         h = self.cell(torch.cat([x, prev_read], dim=-1), h)
-        # Broadcast multiply-and-sum rather than bmm: with a length-1 dimension bmm's backward
-        # was the slowest op of a training step on CPU.
-        scores = (context * self.attn(h).unsqueeze(1)).sum(-1)                  # (B, M)
-        scores = scores.masked_fill(~context_mask, float("-inf"))
-        weights = torch.softmax(scores, dim=-1)
-        read = (weights.unsqueeze(-1) * context).sum(1)                         # (B, h)
+        if context_t is not None:
+            scores = torch.bmm(self.attn(h).unsqueeze(1), context_t).squeeze(1)
+            scores = scores.masked_fill(~context_mask, float("-inf"))
+            weights = torch.softmax(scores, dim=-1)
+            read = torch.bmm(weights.unsqueeze(1), context).squeeze(1)
+        else:
+            # Broadcast multiply-and-sum rather than bmm: with a length-1 dimension bmm's
+            # backward was the slowest op of a training step on CPU.
+            scores = (context * self.attn(h).unsqueeze(1)).sum(-1)              # (B, M)
+            scores = scores.masked_fill(~context_mask, float("-inf"))
+            weights = torch.softmax(scores, dim=-1)
+            read = (weights.unsqueeze(-1) * context).sum(1)                     # (B, h)
         combined = torch.tanh(self.combine(torch.cat([h, read], dim=-1)))
         logits = self.out(self.dropout(combined))
         logits[:, 0] = float("-inf")  # <pad> is never a prediction

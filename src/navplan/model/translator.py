@@ -30,6 +30,7 @@ class Memory:
     state: tuple[torch.Tensor, torch.Tensor]
     start: torch.Tensor
     fusion_weights: torch.Tensor
+    context_t: torch.Tensor | None = None   # C transposed (B, h, M), made at the first step
 
 
 class Translator(nn.Module):
@@ -106,7 +107,12 @@ class Translator(nn.Module):
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
 
     def step(self, memory: Memory, x, state):
-        return self.decoder.step(x, state, memory.context, memory.context_mask)
+        if torch.is_grad_enabled():
+            return self.decoder.step(x, state, memory.context, memory.context_mask)
+        if memory.context_t is None:  # decoding: once per plan, not once per step
+            memory.context_t = memory.context.transpose(1, 2).contiguous()
+        return self.decoder.step(x, state, memory.context, memory.context_mask,
+                                 memory.context_t)
 
     def embed_behaviors(self, ids):
         return self.decoder.behavior(ids)
