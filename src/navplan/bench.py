@@ -158,6 +158,10 @@ def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops
     if compare:
         result["reference"] = figures(step_s[False])
         result["speedup"] = sum(step_s[False]) / sum(step_s[main])
+        # per batch, the two paths ran back to back: the median of those ratios resists the
+        # bursts of other processes' load better than the ratio of the sums
+        result["speedup_median"] = statistics.median(
+            r / n for r, n in zip(step_s[False], step_s[main]))
     if flops:
         result["gflop_per_step_fwd_bwd"] = sum(flops) / len(flops) / 1e9
         # achieved: counted fwd+bwd work over the whole step's wall time (batching and the
@@ -387,18 +391,21 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
 
 def _kernel_share(model, optimizer, batch, config, tokens) -> tuple[float, int]:
     """(share of one step's wall time spent inside ATen operators, operators dispatched), from
-    ``torch.profiler``: top-level operators only, so nested calls are not counted twice."""
+    ``torch.profiler``: the outermost ATen operators only (wherever they sit: under Python,
+    under an autograd node, inside a custom Function), so nested calls count once."""
     from torch.profiler import ProfilerActivity, profile
     t0 = time.perf_counter()
     with profile(activities=[ProfilerActivity.CPU]) as prof:
         train_step(model, model, optimizer, batch, config, DistInfo(), tokens)
     wall_us = (time.perf_counter() - t0) * 1e6
-    events = [e for e in prof.events() if e.cpu_parent is None and e.name.startswith("aten::")]
-    inside = sum(e.time_range.elapsed_us() for e in events)
-    # backward operators run under autograd::engine nodes: count the kernels inside them too
+    inside, n_ops = 0.0, 0
     for e in prof.events():
-        if e.cpu_parent is None and e.name.startswith("autograd::engine"):
-            inside += sum(c.time_range.elapsed_us() for c in e.cpu_children
-                          if c.name.startswith("aten::"))
-    n_ops = sum(1 for e in prof.events() if e.name.startswith("aten::"))
+        if not e.name.startswith("aten::"):
+            continue
+        n_ops += 1
+        parent = e.cpu_parent
+        while parent is not None and not parent.name.startswith("aten::"):
+            parent = parent.cpu_parent
+        if parent is None:
+            inside += e.time_range.elapsed_us()
     return min(1.0, inside / wall_us), n_ops

@@ -119,8 +119,9 @@ def run_train(args) -> int:
             print(f"  reference path (exact speed levers off), same run and batches: "
                   f"{ref['examples_per_s']:.1f} examples/s, {ref['seconds_per_step_mean']:.2f} "
                   f"s/step => {ref['seconds_per_epoch']:.1f} s/epoch")
-            print(f"  speed levers on: {r['speedup']:.2f}x the reference "
-                  f"(epoch time x{1 / r['speedup']:.2f}); below, the levers-on figures")
+            print(f"  speed levers on: {r['speedup']:.2f}x the reference (epoch time "
+                  f"x{1 / r['speedup']:.2f}; median of the per-batch ratios "
+                  f"{r['speedup_median']:.2f}x); below, the levers-on figures")
         elif args.levers == "off":
             print("  reference path only (exact speed levers off)")
         print(f"  {r['examples_per_s']:.1f} examples/s, {r['seconds_per_step_mean']:.2f} s/step "
