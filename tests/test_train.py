@@ -162,6 +162,12 @@ def test_bench_functions_on_tiny_data(glove):
     assert r["steps"] == 2 and r["examples"] == 4 and r["batches_per_epoch"] == 3
     assert r["examples_per_s"] > 0 and r["seconds_per_epoch"] > 0
     assert r["gflop_per_step_fwd_bwd"] > 0 and r["achieved_gflops"] > 0
+    assert r["reference"]["seconds_per_step_mean"] > 0 and r["speedup"] > 0  # both paths ran
+    from navplan.bench import PROFILE_PARTS, profile_train
+    prof = profile_train(ds, tiny_config(glove, batch_size=2), steps=1)
+    assert set(prof["parts_seconds"]) >= {p for p, _ in PROFILE_PARTS}
+    assert 0 < sum(prof["parts_seconds"].values()) <= prof["seconds_per_step"] * 1.01
+    assert 0 < prof["kernel_share"] <= 1 and prof["ops_per_step"] > 0
     model = new_model(tiny_config(glove), build_vocabs(ds), quiet=True)
     t = bench_translate(ds, model, split="dev", n_single=4, warmup=1)
     assert t["single_n"] == 4 and t["batched_n"] == 6
