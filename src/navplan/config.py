@@ -33,6 +33,7 @@ _INT_RANGES = {
     "seed": (0, 2**32 - 1),          # what every RNG we seed accepts
     "max_decode_len": (1, 1000),
     "threads": (0, 1024),            # 0: torch's default
+    "max_words": (0, 1_000_000),     # 0: never cut
 }
 # (lowest, highest, lowest is allowed?) for floats: lr and clip must be positive, dropout < 1.
 _FLOAT_RANGES = {
@@ -64,6 +65,10 @@ class Config:
     protocol: str = "leak-free"       # "leak-free" (no eval example's graph from its own plan)
                                       # or "all-plans"
     start_first: bool = False         # start-node triplets first in each graph (Zang's reorganize)
+
+    # near-exact training speed levers (issue 12), off until dev evidence says they are harmless:
+    bf16: bool = False                # train the attention/FC/output matrix products in bfloat16
+    max_words: int = 0                # cut instructions to their first N tokens (Zang: 150; 0: never)
 
     def __post_init__(self):
         self.validate()
@@ -105,6 +110,8 @@ class Config:
             bad("protocol", f"must be one of {', '.join(PROTOCOLS)}")
         if not isinstance(self.start_first, bool):
             bad("start_first", "must be true or false")
+        if not isinstance(self.bf16, bool):
+            bad("bf16", "must be true or false")
         # The multi-head fusion splits the 2*hidden Bi-GRU encoding into `heads` equal parts.
         if self.model == "multihead" and (2 * self.hidden) % self.heads:
             bad("heads", f"must divide 2 * hidden = {2 * self.hidden} (the multi-head fusion "
