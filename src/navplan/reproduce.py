@@ -320,9 +320,11 @@ def compare_models(exact, results, seeds, decoders, better="multihead", worse="b
 
 
 def _short(label: str) -> str:
-    """'LAYOUT REBUILT graphs, leak-free (...)' -> 'layout, leak-free'."""
-    head = label.split(" (")[0].lower().replace(" rebuilt graphs", "").replace(" graphs", "")
-    return head
+    """'LAYOUT REBUILT graphs, leak-free (...)' -> 'layout, leak-free'. Results written before
+    the layout graphs say only 'REBUILT graphs (union of plan triplets; ...)': coarse, all plans."""
+    if label.startswith("REBUILT graphs (union"):
+        return "coarse, all plans"
+    return label.split(" (")[0].lower().replace(" rebuilt graphs", "").replace(" graphs", "")
 
 
 def _fmt(cell, col, with_std):
