@@ -3,7 +3,11 @@
     from navplan.api import Navigator
     nav = Navigator.load("runs/multihead-s1/best.pt")          # the model is loaded once
     r = nav.translate("go out of the office and turn left ...", "floor.json", "O-1")
-    r.behaviors, r.nodes, r.executable, r.end_nodes, r.confidence
+    r.behaviors, r.nodes, r.executable, r.end_nodes, r.end_room, r.confidence
+
+On a layout map (corridors as rows of doors, see docs/maps.md) every step leads to one node, so
+an executable plan ends at one room: ``r.end_room``. Only maps without geometry may leave a
+plan between several nodes (``r.end_nodes`` lists them, ``r.end_room`` is None).
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
@@ -16,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
-from .data.graph import Map
+from .data.graph import Map, node_name, node_parts
 from .data.tokenize import tokenize
 from .errors import NavplanError
 
@@ -56,11 +60,18 @@ class Result:
     def end(self) -> str | None:
         return self.end_nodes[0] if len(self.end_nodes) == 1 else None
 
+    @property
+    def end_room(self) -> str | None:
+        """The place the plan ends in: the room, or for a corridor position (``C-1 nt O-4 N``)
+        its corridor; None where the plan fails or the map cannot tell which node it reached."""
+        return node_name(self.end) if self.end is not None else None
+
     def to_dict(self) -> dict:
         d = {k: getattr(self, k) for k in ("instruction", "start", "behaviors", "nodes",
                                            "executable", "failed_at", "end_nodes", "confidence",
                                            "log_prob", "decoder", "tokens", "warnings")}
         d["ambiguous"] = self.ambiguous
+        d["end_room"] = self.end_room
         if self.attention is not None:
             d["attention"] = self.attention
         return d
@@ -74,7 +85,9 @@ class Result:
 
 
 def _node_str(n) -> str:
-    return n if isinstance(n, str) else "{" + "|".join(n) + "}"
+    if isinstance(n, str):
+        return f"[{n}]" if " " in n else n      # a corridor position: C-1 nt O-4 K-0 N
+    return "{" + "|".join(_node_str(x) for x in n) + "}"
 
 
 @dataclass
@@ -153,7 +166,9 @@ class Navigator:
             raise NavplanError(f"start node is not in map {m.name or '?'} (its nodes: {shown})",
                                token=start)
         warnings = []
-        unknown = [n for n in nodes if n not in self.vocabs.nodes]
+        # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
+        unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
+                                     if p not in self.vocabs.nodes))
         if unknown:
             warnings.append("node(s) unknown to the model, treated as <unk>: "
                             + ", ".join(unknown[:10]) + (" ..." if len(unknown) > 10 else ""))

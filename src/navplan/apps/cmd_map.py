@@ -1,26 +1,44 @@
-"""`navplan map check FILE [--model CKPT]` and `navplan map convert IN OUT`."""
+"""`navplan map check FILE [--model CKPT]`, `navplan map convert IN OUT` and
+`navplan map export --data DIR MAP [OUT]`."""
 from __future__ import annotations
 
 import json
 
 
 def register(sub) -> None:
-    p = sub.add_parser("map", help="check or convert map files (.json, .yaml, .graph)")
+    p = sub.add_parser("map", help="check, convert or export map files (.json, .yaml, .graph)")
     msub = p.add_subparsers(dest="map_command", metavar="ACTION")
     msub.required = True
     c = msub.add_parser("check", help="report a map file's errors and warnings",
-                        description="Errors (unknown behaviors, edges to undeclared nodes, ...) "
-                                    "and warnings (ambiguous steps, isolated or unreachable "
-                                    "nodes, names the model does not know). Exit 1 on errors.")
+                        description="Errors (layout maps: two doors on one side of a slot, a "
+                                    "room on two corridors, a junction slot outside its "
+                                    "corridor, corridors that cannot all be straight on one "
+                                    "compass; graph maps: unknown behaviors, edges to undeclared "
+                                    "nodes, ...) and warnings (unreachable rooms, ambiguous "
+                                    "steps, names the model does not know), each with its "
+                                    "file:line. Exit 1 on errors.")
     c.add_argument("file")
     c.add_argument("--model", metavar="CKPT", help="also check names against this model's vocabulary")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=run_check)
     v = msub.add_parser("convert", help="convert between .json, .yaml/.yml and .graph",
-                        description="Format by extension. A .graph keeps only the edges.")
+                        description="Format by extension. A layout map (.json/.yaml with "
+                                    "corridors) becomes the position-aware .graph line the "
+                                    "model reads, and such a .graph line becomes a layout map "
+                                    "again (lossless both ways). A graph map's .graph keeps "
+                                    "only the edges.")
     v.add_argument("input")
     v.add_argument("output")
     v.set_defaults(func=run_convert)
+    x = msub.add_parser("export", help="write a dataset map's rebuilt layout as a layout map",
+                        description="Rebuild MAP's corridor geometry from the plans of every "
+                                    "split (navplan.data.layout.reconstruct) and write it in the "
+                                    "layout map format: real examples of the format.")
+    x.add_argument("map_id", metavar="MAP", help="a map id of the dataset, e.g. map83")
+    x.add_argument("output", nargs="?", help="OUT.yaml or OUT.json (default: YAML on stdout)")
+    x.add_argument("--data", metavar="DIR", help="the dataset (default: $NAVPLAN_DATA, then "
+                                                 "../shared/zang2018)")
+    x.set_defaults(func=run_export)
 
 
 def run_check(args) -> int:
@@ -46,5 +64,53 @@ def run_convert(args) -> int:
     from ..data.mapfile import load_doc, save_map
     doc = load_doc(args.input)
     save_map(doc, args.output)
-    print(f"wrote {args.output} ({len(doc.nodes)} nodes, {len(doc.edges)} edges)")
+    what = "a layout map, " if doc.layout is not None else ""
+    print(f"wrote {args.output} ({what}{len(doc.nodes)} nodes, {len(doc.edges)} edges)")
+    return 0
+
+
+def export_layout(data, map_id: str):
+    """The layout document of a dataset map, rebuilt from the plans of every split."""
+    from ..data.dataset import SPLITS, find_data_dir, load_split
+    from ..data.graph import natural_key
+    from ..data.layout import reconstruct
+    from ..data.usermap import layout_doc_from_layout
+    from ..errors import NavplanError
+    root = find_data_dir(data)
+    plans, ids, used = [], set(), []
+    for split in SPLITS:
+        if not (root / f"{split}.answer").is_file():
+            continue
+        exs, _ = load_split(root, split)
+        mine = [ex for ex in exs if ex.map_id == map_id]
+        ids.update(ex.map_id for ex in exs)
+        plans += [(f"{split}:{ex.index + 1}", ex.plan) for ex in mine]
+        if mine:
+            used.append(split)
+    if not plans:
+        shown = ", ".join(sorted(ids, key=natural_key)[:8])
+        raise NavplanError(f"no plans of map {map_id!r} in {root} (its maps: {shown} ...)",
+                           token=map_id)
+    lay = reconstruct(plans, map_id)
+    note = (f"Rebuilt from the {len(plans)} plans of {map_id} ({', '.join(used)}) of Zang et "
+            f"al.'s dataset by navplan.data.layout.reconstruct: slots are the steps the plans "
+            f"count between doors and junctions, not metres.")
+    return layout_doc_from_layout(lay, [note])
+
+
+def run_export(args) -> int:
+    from pathlib import Path
+    from ..data.mapfile import MapDoc, _format_of, dump_doc, save_map
+    doc = MapDoc.from_layout(export_layout(args.data, args.map_id))
+    if args.output:
+        if _format_of(Path(args.output)) == "graph":
+            from ..errors import NavplanError
+            raise NavplanError("export writes a layout map: OUT must be .yaml, .yml or .json",
+                               file=args.output)
+        save_map(doc, args.output)
+        lay = doc.layout.layout
+        print(f"wrote {args.output} ({len(lay.corridors)} corridors, {len(lay.doors)} doors, "
+              f"{len(lay.junctions)} junctions)")
+    else:
+        print(dump_doc(doc, "yaml"), end="")
     return 0

@@ -25,10 +25,12 @@ def register(sub) -> None:
 def format_result(r) -> str:
     lines = [f"plan:       {r.plan_line()}",
              f"behaviors:  {' '.join(r.behaviors) or '(none)'}"]
-    if r.executable:
-        ends = ", ".join(r.end_nodes)
-        lines.append(f"executable: yes; ends at {ends}"
-                     + (" (ambiguous: the map does not tell which)" if len(r.end_nodes) > 1 else ""))
+    if r.executable and r.end_room is not None:
+        at = r.end_room if r.end == r.end_room else f"{r.end_room} (at [{r.end}])"
+        lines.append(f"executable: yes; ends at {at}")
+    elif r.executable:
+        lines.append(f"executable: yes; ends at one of {', '.join(r.end_nodes)} (ambiguous: "
+                     "a map without geometry does not tell which)")
     else:
         lines.append(f"executable: NO: behavior {r.failed_at + 1} ({r.behaviors[r.failed_at]}) "
                      f"cannot be executed from {', '.join(r.nodes[-1] if isinstance(r.nodes[-1], list) else [r.nodes[-1]])}")

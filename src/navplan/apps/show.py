@@ -2,7 +2,9 @@
 Figure 1(b) of Zang et al., and one heat map per attention head (instruction words x graph
 triplets). Matplotlib with the Agg backend; PNG files.
 
-The layout is our own deterministic force-directed one (Fruchterman-Reingold from fixed
+A map with geometry (a layout map, or any position graph) is drawn to scale as a floor plan by
+:mod:`navplan.apps.floorplan`. A map without geometry is drawn as a graph: the layout is our own
+deterministic force-directed one (Fruchterman-Reingold from fixed
 starting positions), so the same map always gives the same picture and no extra dependency is
 needed.
 """
@@ -91,6 +93,11 @@ def _runs(steps: list[tuple[int, str]]) -> str:
 
 
 def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str = "") -> Path:
+    from .floorplan import draw_floorplan, layout_of_map
+    doc = layout_of_map(m)
+    if doc is not None:
+        return draw_floorplan(doc, m, out_path, start=start, predicted=predicted, gold=gold,
+                              title=title)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -1,5 +1,10 @@
 """Readable map files: JSON or YAML documents describing one topological map.
 
+Two shapes, told apart by their keys. A document with ``corridors`` is a *layout* map (rooms,
+corridors as rows of slots with doors on their sides, junctions, a compass): see
+:mod:`navplan.data.usermap` and docs/maps.md; it becomes the position-aware graph the model reads,
+and walks on it end at one node. A document with ``nodes`` and ``edges`` is a bare graph:
+
     {"name": "my-floor",
      "nodes": [{"id": "O-1", "kind": "office"}, {"id": "C-1", "kind": "corridor"}, ...],
      "edges": [{"from": "O-1", "behavior": "ool", "to": "C-1", "landmarks": ["window"]}, ...]}
@@ -65,9 +70,17 @@ class MapDoc:
     name: str = ""
     nodes: dict[str, str] = field(default_factory=dict)        # id -> kind, in file order
     edges: list[Triplet] = field(default_factory=list)
+    layout: Any = None        # a usermap.LayoutDoc for maps with geometry (then edges derive)
 
     def to_map(self) -> Map:
         return Map(list(self.edges), name=self.name)
+
+    @classmethod
+    def from_layout(cls, ldoc) -> "MapDoc":
+        m = ldoc.to_map()
+        nodes = dict(ldoc.kinds)
+        nodes.update({n: "corridor" for n in m.nodes if n not in nodes})
+        return cls(ldoc.name, nodes, list(m.triplets), ldoc)
 
     def to_obj(self) -> dict:
         return {"name": self.name,
@@ -203,7 +216,8 @@ def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
     """Validate the document's shape; collect errors into ``ck`` and return what is usable."""
     doc = MapDoc()
     if not isinstance(obj, dict):
-        ck.error("a map file must be an object with 'nodes' and 'edges'")
+        ck.error("a map file must be an object with 'corridors' (a layout) or 'nodes' and "
+                 "'edges' (a graph)")
         return doc
     for key in obj:
         if key not in ("name", "nodes", "edges"):
@@ -364,6 +378,16 @@ def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[Map
         except NavplanError as e:
             ck.problems.append(Problem("error", e.message, "", file, e.line, e.token))
             return None, ck.problems
+        from .usermap import check_layout_doc, is_position_graph, layout_doc_from_map
+        if is_position_graph(m):
+            try:
+                ldoc = layout_doc_from_map(m)
+            except NavplanError as e:
+                ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
+            else:
+                ck.find_line = lambda path: 1
+                check_layout_doc(ldoc, ck, vocabs)
+                return MapDoc.from_layout(ldoc), ck.problems
         doc = MapDoc.from_map(m)   # kinds from the id prefixes
         _semantic_checks(doc, ck, None, vocabs)
         for p in ck.problems:
@@ -373,6 +397,13 @@ def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[Map
         obj, find = _parse_text(text, fmt, file)
     except NavplanError as e:
         return None, [Problem("error", e.message, "", e.file, e.line, e.token)]
+    from .usermap import duplicate_keys, is_layout_obj
+    if is_layout_obj(obj):
+        dups = [Problem("error", f"key {key!r} given twice in one object (a reader keeps only "
+                        "the last; a slot has at most one door a side)", "", file, line, key)
+                for line, key in duplicate_keys(text)]
+        doc, problems = check_obj(obj, file=file, find_line=find, vocabs=vocabs)
+        return (None if dups else doc), dups + problems
     return check_obj(obj, file=file, find_line=find, vocabs=vocabs)
 
 
@@ -380,6 +411,13 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
               ) -> tuple[MapDoc, list[Problem]]:
     """Check a map document already parsed (e.g. a request body): (document, problems)."""
     ck = _Checker(file, find_line)
+    from .usermap import check_layout_doc, is_layout_obj, parse_layout_obj
+    if is_layout_obj(obj):
+        ldoc = parse_layout_obj(obj, ck)
+        if ldoc is None:
+            return None, ck.problems
+        check_layout_doc(ldoc, ck, vocabs)
+        return MapDoc.from_layout(ldoc), ck.problems
     doc = _doc_from_obj(obj, ck)
     doc._node_index = {}
     if isinstance(obj, dict) and isinstance(obj.get("nodes"), list):
@@ -434,6 +472,8 @@ def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     _raise_first(problems)
     if not doc.name:
         doc.name = path.stem
+        if doc.layout is not None:
+            doc.layout.layout.name = doc.name
     return doc
 
 
@@ -450,6 +490,9 @@ def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:
+    if doc.layout is not None and fmt in ("json", "yaml"):
+        from .usermap import dump_layout
+        return dump_layout(doc.layout, fmt)
     if fmt == "json":
         obj = doc.to_obj()
         # one node / edge a line: readable and diff-friendly

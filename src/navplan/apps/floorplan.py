@@ -1,0 +1,282 @@
+"""A layout map drawn to scale: corridors as straight bars on the compass (north up), one grid
+unit a slot, doors as boxes on their walls with the room's name, junctions and hall crossings,
+the start, the plan as an arrowed path along the corridors, and the end.
+
+Slots are the steps between doors that plans count, not metres, so "to scale" means: every
+slot is one unit and every corridor keeps its compass direction. Where the junctions of a map do
+not fit together at those lengths (``place_corridors`` reports them), the corridor is drawn where
+its first junction puts it and the other junction as a dashed link.
+"""
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+UNIT = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2: (0.0, -1.0), 3: (1.0, 0.0)}   # HEADINGS index -> (dx, dy)
+ARROWS = {0: "↑", 1: "←", 2: "↓", 3: "→"}
+KIND_COLORS = {"office": "#a6cee3", "room": "#b2df8a", "kitchen": "#fdbf6f",
+               "bathroom": "#cab2d6", "lab": "#ffff99"}
+PRED_COLOR, GOLD_COLOR, START_COLOR = "#d62728", "#1f77b4", "#2ca02c"
+# Drawing units: a slot is SLOT apart, so that the rooms of a corridor and those of one leaving
+# it at a right angle do not overlap (a room box reaches DOOR_OFFSET + 0.25 from its corridor).
+SLOT = 1.5
+DOOR_OFFSET = 0.8        # room box centre from the corridor's centre line
+BAR = 0.36               # corridor half-width
+BOX = (0.9, 0.5)         # room box width, height
+
+
+class Plan:
+    """Where things are: slot points, door boxes, and a node -> point function for paths."""
+
+    def __init__(self, doc):
+        from ..data.layout import position_names
+        from ..data.usermap import place_corridors
+        self.doc = doc
+        lay = doc.layout
+        origin, group, self.misfits = place_corridors(lay)
+        # Connected groups that no junction ties together are laid side by side.
+        def raw(c, s):
+            dx, dy = UNIT[lay.corridors[c].direction]
+            return origin[c][0] + s * dx, origin[c][1] + s * dy
+
+        shift, x_end = {}, 0.0
+        for g in sorted(set(group.values())):
+            cs = [c for c in lay.corridors if group[c] == g]
+            pts = [raw(c, s) for c in cs for s in (0, lay.corridors[c].length)]
+            lo = min(p[0] for p in pts)
+            shift[g] = x_end - lo + (2.5 if g else 0.0)
+            x_end = shift[g] + max(p[0] for p in pts)
+        self.origin = {c: (SLOT * (origin[c][0] + shift[group[c]]), SLOT * origin[c][1])
+                       for c in lay.corridors}
+        self.where = {name: key for key, name in position_names(lay).items()}
+        self.doors = {d.room: d for d in lay.doors}
+        self.shift = self._clear_rooms()
+
+    def _bars(self):
+        out = []
+        for c, cor in self.doc.layout.corridors.items():
+            (ax, ay), (bx, by) = self.slot(c, 0), self.slot(c, cor.length)
+            out.append((c, min(ax, bx) - BAR, max(ax, bx) + BAR, min(ay, by) - BAR,
+                        max(ay, by) + BAR))
+        return out
+
+    def _clear_rooms(self) -> dict[str, tuple[float, float]]:
+        """Where a room box would sit on another room or across another corridor (doors at a
+        slot where corridors cross, two corridors ending at one point), move it along its own
+        corridor, away from the crossing, by up to a slot."""
+        bars = self._bars()
+        placed: list[tuple[float, float]] = []
+        shift: dict[str, tuple[float, float]] = {}
+        hw, hh = BOX[0] / 2 + 0.05, BOX[1] / 2 + 0.05
+
+        def clashes(x, y, own):
+            if any(abs(x - px) < 2 * hw and abs(y - py) < 2 * hh for px, py in placed):
+                return True
+            return any(c != own and x + hw > x0 and x - hw < x1 and y + hh > y0 and y - hh < y1
+                       for c, x0, x1, y0, y1 in bars)
+
+        lay = self.doc.layout
+        for d in sorted(lay.doors, key=lambda d: (d.corridor, d.slot, d.side)):
+            (x, y), (nx, ny) = self.slot(d.corridor, d.slot), self.normal(d.corridor, d.side)
+            cx, cy = x + DOOR_OFFSET * nx, y + DOOR_OFFSET * ny
+            dx, dy = UNIT[lay.corridors[d.corridor].direction]
+            inward = 1 if d.slot * 2 < lay.corridors[d.corridor].length else -1
+            best = (0.0, 0.0)
+            for f in (0.0, 0.45, -0.45, 0.7, -0.7):
+                ox, oy = inward * f * SLOT * dx, inward * f * SLOT * dy
+                if not clashes(cx + ox, cy + oy, d.corridor):
+                    best = (ox, oy)
+                    break
+            shift[d.room] = best
+            placed.append((cx + best[0], cy + best[1]))
+        return shift
+
+    def slot(self, c: str, s: int) -> tuple[float, float]:
+        dx, dy = UNIT[self.doc.layout.corridors[c].direction]
+        ox, oy = self.origin[c]
+        return ox + SLOT * s * dx, oy + SLOT * s * dy
+
+    def normal(self, c: str, side: int) -> tuple[float, float]:
+        """The unit vector from the centre line to the corridor's left (side 0) or right wall."""
+        d = self.doc.layout.corridors[c].direction
+        return UNIT[(d + 1) % 4] if side == 0 else UNIT[(d + 3) % 4]
+
+    def room(self, r: str) -> tuple[float, float]:
+        d = self.doors[r]
+        (x, y), (nx, ny) = self.slot(d.corridor, d.slot), self.normal(d.corridor, d.side)
+        sx, sy = self.shift.get(r, (0.0, 0.0)) if hasattr(self, "shift") else (0.0, 0.0)
+        return x + DOOR_OFFSET * nx + sx, y + DOOR_OFFSET * ny + sy
+
+    def point(self, node: str, lane: float = 0.0) -> tuple[float, float] | None:
+        """A node's point; a corridor position sits ``lane`` to the right of its heading, so
+        that the way there and the way back are two lines."""
+        if node in self.doors:
+            return self.room(node)
+        if node not in self.where:
+            return None
+        c, s, h = self.where[node]
+        (x, y), (dx, dy) = self.slot(c, s), UNIT[h]
+        return x + lane * dy, y - lane * dx           # right of (dx, dy) is (dy, -dx)
+
+    def extent(self):
+        xs, ys = [], []
+        for c, cor in self.doc.layout.corridors.items():
+            for s in (0, cor.length):
+                x, y = self.slot(c, s)
+                xs.append(x)
+                ys.append(y)
+        for r in self.doors:
+            x, y = self.room(r)
+            xs.append(x)
+            ys.append(y)
+        return min(xs) - 1.2, max(xs) + 1.2, min(ys) - 1.2, max(ys) + 1.2
+
+
+def _path_points(plan: Plan, m, start, behaviors, lane):
+    """[(point, behavior that led there, step)] along the walk, stopping where it fails."""
+    walk = m.walk(start, behaviors)
+    pts = []
+    for i, frontier in enumerate(walk.frontiers):
+        node = sorted(frontier)[0]
+        p = plan.point(node, lane)
+        if p is not None:
+            pts.append((p, behaviors[i - 1] if i else None, i))
+    return pts, walk
+
+
+def _mark(ax, plan, node, p, text, color, font):
+    """A ring round the node and its word on the far side of the room from the corridor."""
+    from matplotlib.patches import Ellipse
+    ax.add_patch(Ellipse(p, BOX[0] + 0.35, BOX[1] + 0.35, fc="none", ec=color, lw=2.5, zorder=8))
+    nx, ny = (0.0, -1.0)
+    if node in plan.doors:
+        d = plan.doors[node]
+        nx, ny = plan.normal(d.corridor, d.side)
+    ax.text(p[0] + 0.7 * nx, p[1] + 0.48 * ny, text,
+            fontsize=font, color=color, ha="center" if not nx else ("left" if nx > 0 else "right"),
+            va="center" if nx else ("bottom" if ny > 0 else "top"), fontweight="bold", zorder=8)
+
+
+def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
+                   title: str = "") -> Path:
+    """Draw the layout document ``doc`` (with its position graph ``m``) and the paths."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Circle, FancyArrowPatch, FancyBboxPatch, Polygon
+
+    plan = Plan(doc)
+    lay = doc.layout
+    x0, x1, y0, y1 = plan.extent()
+    w, h = x1 - x0, y1 - y0
+    scale = min(0.75, 20.0 / max(w, h))                  # inches a slot, at most 20 inches
+    fig_w, fig_h = max(7.0, w * scale), max(5.0, h * scale + 1.6)
+    fig, ax = plt.subplots(figsize=(fig_w, fig_h), dpi=100)
+    font = max(6.0, min(9.0, 11.0 * scale))
+
+    # Corridors: a bar from slot 0 to the last slot, its name and direction at slot 0.
+    for c in sorted(lay.corridors):
+        cor = lay.corridors[c]
+        (ax_, ay), (bx, by) = plan.slot(c, 0), plan.slot(c, cor.length)
+        dx, dy = UNIT[cor.direction]
+        nx, ny = -dy, dx
+        a = (ax_ - 0.45 * dx, ay - 0.45 * dy)
+        b = (bx + 0.45 * dx, by + 0.45 * dy)
+        ax.add_patch(Polygon([(a[0] + BAR * nx, a[1] + BAR * ny), (b[0] + BAR * nx, b[1] + BAR * ny),
+                              (b[0] - BAR * nx, b[1] - BAR * ny), (a[0] - BAR * nx, a[1] - BAR * ny)],
+                             closed=True, fc="#e4e4e4", ec="#888888", lw=0.8, zorder=1))
+        for s in range(cor.length + 1):
+            x, y = plan.slot(c, s)
+            ax.plot([x], [y], marker="o", ms=2, color="#999999", zorder=2)
+            if (c, s) in doc.landmarks:
+                ax.text(x + 0.2 * nx + 0.2 * dx, y + 0.2 * ny + 0.2 * dy,
+                        " ".join(doc.landmarks[(c, s)]), fontsize=font * 0.8, style="italic",
+                        color="#555555", zorder=3)
+        # The name inside the bar, between its first two slots (paths run over it).
+        k = 0.5 if cor.length else 0.0
+        ax.text(ax_ + SLOT * k * dx, ay + SLOT * k * dy, f"{c} {ARROWS[cor.direction]}",
+                fontsize=font * 0.85, ha="center", va="center", rotation=90 if dy else 0,
+                fontweight="bold", color="#555555", zorder=3)
+    # Junctions and hall crossings where the corridors meet; misfits as dashed links.
+    for j in lay.junctions:
+        pa, pb = plan.slot(j.a, j.a_slot), plan.slot(j.b, j.b_slot)
+        if j.kind == "hall":
+            ax.add_patch(Circle(pa, 0.55, fc="#cfcfcf", ec="#777777", lw=0.8, zorder=1.5))
+            ax.text(pa[0], pa[1], "hall", fontsize=font * 0.8, ha="center", va="center",
+                    color="#555555", zorder=3)
+        else:
+            ax.add_patch(Circle(pa, 0.12, fc="#777777", ec="none", zorder=2.5))
+        if j in plan.misfits:
+            ax.plot([pa[0], pb[0]], [pa[1], pb[1]], ls="--", color="#777777", lw=1, zorder=1.5)
+    # Doors: a box on the wall with the room's name.
+    for d in lay.doors:
+        (rx, ry), (nx, ny) = plan.room(d.room), plan.normal(d.corridor, d.side)
+        sx, sy = plan.slot(d.corridor, d.slot)
+        ax.plot([sx + BAR * nx, rx - 0.25 * nx], [sy + BAR * ny, ry - 0.25 * ny], color="#666666",
+                lw=1.2, zorder=2)
+        kind = doc.kinds.get(d.room, "room")
+        ax.add_patch(FancyBboxPatch((rx - BOX[0] / 2, ry - BOX[1] / 2), BOX[0], BOX[1],
+                                    boxstyle="round,pad=0.02", fc=KIND_COLORS.get(kind, "#ffffff"),
+                                    ec="#333333", lw=0.8, zorder=4))
+        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=5)
+
+    handles = []
+
+    def draw_path(behaviors, color, lane, lw, label):
+        pts, walk = _path_points(plan, m, start, behaviors, lane)
+        for (p, _, _), (q, b, step) in zip(pts, pts[1:]):
+            ax.add_patch(FancyArrowPatch(p, q, arrowstyle="-|>", mutation_scale=10 + 4 * lw,
+                                         color=color, lw=lw, shrinkA=2, shrinkB=2,
+                                         connectionstyle="arc3,rad=0.0", zorder=6, alpha=0.9))
+            if b != "cf":
+                # door steps are labelled near the corridor, clear of the room's name
+                f = 0.3 if b in ("iol", "ior") else 0.7 if b in ("ool", "oor") else 0.5
+                mx, my = p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1])
+                ax.text(mx, my, f"{step}:{b}", fontsize=font * 0.85, color=color, ha="center",
+                        va="center", zorder=7,
+                        bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.85))
+        handles.append(Line2D([0], [0], color=color, lw=lw, label=label))
+        return walk
+
+    if start is not None and start in plan.doors:
+        if gold is not None:
+            draw_path(gold, GOLD_COLOR, -0.14, 3.0, "gold: " + " ".join(gold))
+        if predicted is not None:
+            walk = draw_path(predicted, PRED_COLOR, 0.14, 1.8, "predicted: " + " ".join(predicted))
+            if walk.executable and len(walk.end_nodes) == 1:
+                end = next(iter(walk.end_nodes))
+                p = plan.point(end, 0.14)
+                if p is not None:
+                    _mark(ax, plan, end, p, "end", PRED_COLOR, font)
+        _mark(ax, plan, start, plan.room(start), "start", START_COLOR, font)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    ax.text(x1 - 0.3, y1 - 0.3, "N↑", fontsize=font * 1.2, ha="right", va="top", color="#444444")
+    if title:
+        ax.set_title("\n".join(textwrap.wrap(title, max(40, int(fig_w * 11)))), fontsize=10)
+    if handles:
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
+                  frameon=False, ncol=1)
+    fig.tight_layout()
+    out_path = Path(out_path)
+    fig.savefig(out_path)
+    plt.close(fig)
+    return out_path
+
+
+def layout_of_map(m):
+    """The layout document behind a position graph, or None for a map without geometry."""
+    from ..data.usermap import is_position_graph, layout_doc_from_map
+    from ..errors import NavplanError
+    if not is_position_graph(m):
+        return None
+    try:
+        return layout_doc_from_map(m)
+    except NavplanError:
+        return None
+
+
+__all__ = ["draw_floorplan", "layout_of_map", "Plan"]
