@@ -68,7 +68,7 @@ def test_translate_accepts_path_and_object(nav, floor):
 
 
 def test_translate_many_matches_single(nav, floor):
-    items = [("go out and turn right", floor, "O-0"), ("enter the kitchen", floor, "C-0"),
+    items = [("go out and turn right", floor, "O-0"), ("enter the kitchen", floor, "K-0"),
              ("cross the hall then turn left first room on your right", floor, "R-2")]
     many = nav.translate_many(items)
     single = [nav.translate(*it) for it in items]

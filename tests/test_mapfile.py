@@ -56,10 +56,18 @@ def test_roundtrip_formats(tmp_path, ext):
 
 
 def test_example_map_is_clean():
-    m = load_map(EXAMPLES / "floor.json")
-    assert 15 <= len(m.nodes) <= 25
+    doc = load_doc(EXAMPLES / "floor.json")
+    assert doc.layout is not None                       # the example floor has geometry
+    assert 15 <= len(doc.layout.layout.rooms) <= 25
+    m = doc.to_map()
+    assert not m.ambiguous_steps()
     problems = check_map(EXAMPLES / "floor.json")
-    assert not [p for p in problems if p.severity == "error"]
+    assert problems == []
+
+
+def test_graph_only_floor_still_loads():
+    m = load_map(Path(__file__).parent / "data" / "graph-floor.json")
+    assert 15 <= len(m.nodes) <= 25 and m.ambiguous_steps()   # a bare graph may be ambiguous
 
 
 def test_problems_have_locations(tmp_path):

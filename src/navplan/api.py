@@ -162,7 +162,9 @@ class Navigator:
             raise NavplanError("the start node is missing")
         nodes = m.nodes
         if start not in nodes:
-            shown = ", ".join(nodes[:12]) + (" ..." if len(nodes) > 12 else "")
+            # rooms first: on a layout map the corridor positions are long compound names
+            named = [n for n in nodes if " " not in n] + [n for n in nodes if " " in n]
+            shown = ", ".join(named[:12]) + (" ..." if len(named) > 12 else "")
             raise NavplanError(f"start node is not in map {m.name or '?'} (its nodes: {shown})",
                                token=start)
         warnings = []

@@ -624,7 +624,9 @@ def layout_obj(doc: LayoutDoc) -> dict:
                 row["landmarks"] = list(doc.landmarks[(c, s)])
             rows.append(row)
         corridors[c] = {"direction": HEADINGS[cor.direction], "slots": rows}
-    obj: dict = {"name": doc.name, "rooms": dict(doc.kinds), "corridors": corridors}
+    # rooms in natural order: a document's order is not part of the map (nor of its .graph)
+    rooms = {r: doc.kinds[r] for r in sorted(doc.kinds, key=natural_key)}
+    obj: dict = {"name": doc.name, "rooms": rooms, "corridors": corridors}
     for key, kind in (("junctions", "junction"), ("halls", "hall")):
         js = _grouped([j for j in lay.junctions if j.kind == kind])
         if js:
