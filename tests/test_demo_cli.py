@@ -15,6 +15,8 @@ def test_demo(tmp_path, capsys):
     assert main(["demo", "--model", str(ck), "--out", str(tmp_path / "d")]) == 0
     out = capsys.readouterr().out
     assert out.count("executable:") == n
+    # the example floor has geometry: an executable plan ends at one place, never "one of"
+    assert "ambiguous" not in out and "one of" not in out
     assert (tmp_path / "d" / "01" / "map.png").is_file()
     assert (tmp_path / "d" / f"{n:02d}" / "attention_head1.png").is_file()
 
@@ -37,6 +39,7 @@ def test_translate_cli(tmp_path, capsys, monkeypatch):
                  "go out"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["start"] == "O-0" and d["executable"] is True
+    assert len(d["end_nodes"]) == 1 and d["end_room"] == d["end_nodes"][0].split()[0]
     (tmp_path / "ins.txt").write_text("go out\n\nturn left then right\n")
     assert main(["translate", "--model", ck, "--map", floor, "--start", "O-0", "--json",
                  "--file", str(tmp_path / "ins.txt")]) == 0

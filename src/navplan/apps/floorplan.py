@@ -189,15 +189,26 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
         for s in range(cor.length + 1):
             x, y = plan.slot(c, s)
             ax.plot([x], [y], marker="o", ms=2, color="#999999", zorder=2)
-            if (c, s) in doc.landmarks:
-                ax.text(x + 0.2 * nx + 0.2 * dx, y + 0.2 * ny + 0.2 * dy,
-                        " ".join(doc.landmarks[(c, s)]), fontsize=font * 0.8, style="italic",
-                        color="#555555", zorder=3)
-        # The name inside the bar, between its first two slots (paths run over it).
-        k = 0.5 if cor.length else 0.0
-        ax.text(ax_ + SLOT * k * dx, ay + SLOT * k * dy, f"{c} {ARROWS[cor.direction]}",
-                fontsize=font * 0.85, ha="center", va="center", rotation=90 if dy else 0,
-                fontweight="bold", color="#555555", zorder=3)
+            if (c, s) in doc.landmarks:       # in the bar, just past the slot
+                ax.text(x + 0.33 * SLOT * dx, y + 0.33 * SLOT * dy,
+                        " ".join(doc.landmarks[(c, s)]), fontsize=font * 0.75, style="italic",
+                        color="#555555", ha="center", va="center", rotation=90 if dy else 0,
+                        zorder=3)
+        # The name past a free end of the bar (no corridor meets there), else inside it.
+        met = {j_s for j_c, j_s in ((j.a, j.a_slot) for j in lay.junctions) if j_c == c} | \
+              {j_s for j_c, j_s in ((j.b, j.b_slot) for j in lay.junctions) if j_c == c}
+        name = f"{c} {ARROWS[cor.direction]}"
+        if 0 not in met:
+            ax.text(ax_ - 0.85 * dx, ay - 0.85 * dy, name, fontsize=font * 0.85, ha="center",
+                    va="center", fontweight="bold", color="#444444", zorder=3)
+        elif cor.length not in met:
+            ax.text(bx + 0.85 * dx, by + 0.85 * dy, name, fontsize=font * 0.85, ha="center",
+                    va="center", fontweight="bold", color="#444444", zorder=3)
+        else:
+            k = SLOT * (cor.length // 2 + 0.5) if cor.length else 0.0
+            ax.text(ax_ + k * dx, ay + k * dy, name, fontsize=font * 0.85, ha="center",
+                    va="center", rotation=90 if dy else 0, fontweight="bold", color="#555555",
+                    zorder=3)
     # Junctions and hall crossings where the corridors meet; misfits as dashed links.
     for j in lay.junctions:
         pa, pb = plan.slot(j.a, j.a_slot), plan.slot(j.b, j.b_slot)
