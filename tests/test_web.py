@@ -92,7 +92,8 @@ def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
         assert (n["x"], n["y"]) == pytest.approx(pos[n["id"]], abs=1e-4)
         assert n["room"] == (n["kind"] not in ("corridor", "hall"))
     kinds = {n["id"]: n["kind"] for n in d["nodes"]}
-    assert kinds["K-0"] == "kitchen" and kinds["C-2"] == "corridor"
+    assert kinds["K-0"] == "kitchen"
+    assert all(k == "corridor" for n, k in kinds.items() if n.startswith("C-"))  # positions
     assert [(e["from"], e["behavior"], e["to"]) for e in d["edges"]] == \
         [(t.src, t.behavior, t.dst) for t in floor.triplets]
     assert {"from": "C-0", "behavior": "iol", "to": "O-0", "landmarks": ["window"]} in d["edges"]

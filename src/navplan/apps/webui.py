@@ -39,11 +39,19 @@ def node_xy(m) -> dict[str, tuple[float, float]]:
     """Node -> (x, y) where the page draws it: x grows to the east, y to the north (the page
     flips y for the screen); any unit, the page scales the whole map to fit.
 
-    Today every map is a bare graph, so this is the deterministic force-directed layout of the
-    PNG pictures (:func:`navplan.apps.show.layout`). A map with corridor geometry (corridors as
-    straight rows of slots on a compass, doors on their sides) returns those coordinates here
-    instead: slot positions along each corridor's heading, each door a little off its slot on
-    its side."""
+    A map with corridor geometry (a layout map, or a position graph) is drawn to scale as the
+    floor-plan pictures draw it (:class:`navplan.apps.floorplan.Plan`): corridors as straight
+    rows of slots on the compass, each door off its slot on its side, and a position's two
+    headings a little apart so that the way there and the way back are two lines. A bare
+    graph gets the deterministic force-directed layout of the PNG pictures
+    (:func:`navplan.apps.show.layout`)."""
+    from .floorplan import Plan, layout_of_map
+    doc = layout_of_map(m)
+    if doc is not None:
+        plan = Plan(doc)
+        pos = {n: plan.point(n, lane=0.15) for n in m.nodes}
+        if all(p is not None for p in pos.values()):
+            return pos
     from .show import layout
     return layout(m)
 
