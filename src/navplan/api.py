@@ -73,6 +73,11 @@ class Result:
         return " ".join(parts)
 
 
+def plan_json(map_name: str | None, result: Result) -> dict:
+    """The answer for one translation, as the HTTP service and the ROS 2 node both send it."""
+    return {"map": map_name, **result.to_dict()}
+
+
 def _node_str(n) -> str:
     return n if isinstance(n, str) else "{" + "|".join(n) + "}"
 

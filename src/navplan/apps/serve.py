@@ -173,7 +173,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
     from contextlib import asynccontextmanager
 
-    from ..api import as_map
+    from ..api import as_map, plan_json
     maps = {name: as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch)
 
@@ -227,7 +227,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             m = map_from_obj(req.map, source="map")
         prepared = navigator.prepare(req.instruction, m, req.start)
         result = await batcher.submit(prepared, req.decoder, req.attention)
-        return {"map": m.name, **result.to_dict()}
+        return plan_json(m.name, result)
 
     return BodyLimit(app, max_body) if max_body else app
 
