@@ -2,7 +2,10 @@
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
-STAMP  := $(VENV)/.installed
+# the package's optional extras to install; `make test EXTRAS=test,ros` adds the ROS 2 node's
+# (CI does), so its tests run instead of skipping
+EXTRAS ?= test
+STAMP  := $(VENV)/.installed-$(EXTRAS)
 
 .PHONY: demo test install reproduce bench clean
 
@@ -10,7 +13,7 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	# torch==2.13.0 is pinned in pyproject; pip takes the CPU wheel from the machine's local file.
-	$(PY) -m pip install --quiet -e '.[test]'
+	$(PY) -m pip install --quiet -e '.[$(EXTRAS)]'
 	touch $(STAMP)
 
 install: $(STAMP)
