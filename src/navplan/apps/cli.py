@@ -23,6 +23,7 @@ COMMAND_MODULES = [
     "navplan.apps.cmd_translate",
     "navplan.apps.cmd_map",
     "navplan.apps.cmd_serve",
+    "navplan.apps.cmd_ros",
     "navplan.apps.cmd_reproduce",
 ]
 

@@ -1,0 +1,42 @@
+"""`navplan ros`: the ROS 2 node (navplan.apps.ros_node); needs the `ros` extra."""
+from __future__ import annotations
+
+import argparse
+
+from .common import add_bundled_model_arg
+
+INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "ros", help="run the ROS 2 node (needs the 'ros' extra)",
+        description="Run the ROS 2 node `navplan`: instructions on ~/instruction, the robot's "
+                    "node on ~/start, plans as JSON on ~/plan, RViz markers on ~/plan_markers. "
+                    "The flags set the node's parameters; --ros-args -p NAME:=VALUE overrides "
+                    "them. Stop it with Ctrl-C or SIGTERM.")
+    add_bundled_model_arg(p)
+    p.add_argument("--map", metavar="FILE", help="map file (.json, .yaml, .graph); required "
+                                                 "unless given as -p map:=FILE")
+    p.add_argument("--start", metavar="NODE", help="the robot's node at start-up, e.g. O-0")
+    p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default=None,
+                   help="decoder (default masked)")
+    p.add_argument("--frame-id", default=None, help="frame of the markers (default map)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
+                   help="everything after it goes to ROS (-p name:=value, -r from:=to, ...)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..errors import NavplanError
+    try:
+        import rclpy  # noqa: F401
+        import std_msgs.msg  # noqa: F401
+        import visualization_msgs.msg  # noqa: F401
+    except ImportError as e:
+        raise NavplanError(f"ROS 2 is not installed ({e.name} is missing): {INSTALL_HINT}") \
+            from None
+    from .ros_node import run as run_node
+    return run_node(model=args.model, map=args.map, start=args.start, decoder=args.decoder,
+                    frame_id=args.frame_id, threads=args.threads, ros_args=args.ros_args)

@@ -1,0 +1,419 @@
+"""The ROS 2 node: navplan where a robot's stack already listens (``navplan ros``).
+
+Node ``navplan`` (rename or namespace it with ``--ros-args -r __node:=... -r __ns:=...``).
+
+Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`` overrides):
+    model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
+    map       the map file (.json, .yaml or .graph). Read-only; required.
+    start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
+    decoder   masked | greedy | beam (default masked).
+    frame_id  the frame of the markers (default ``map``).
+
+Topics (names relative to the node, so ``/navplan/...`` by default):
+    ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
+                                          {"instruction": "...", "start": "O-0", "id": ...}
+                                          (start and id optional; id is echoed back)
+    ~/start         in   std_msgs/String  the node where the robot is now (sets ``start``)
+    ~/plan          out  std_msgs/String  per instruction, the JSON of the HTTP service's
+                                          POST /translate answer; or {"error": reason, ...}
+    ~/plan_markers  out  visualization_msgs/MarkerArray  the map and the latest plan's path
+
+QoS: the two inputs and ~/plan are reliable, volatile, keep-last 10 (a volatile subscription
+accepts volatile and transient-local publishers alike). ~/plan_markers is reliable,
+transient-local, keep-last 1: every message is the whole scene, so an RViz started later still
+gets the map and the last plan.
+
+Threads: subscription callbacks only queue the message (with the start in force when it
+arrived); one worker thread translates, so the executor keeps serving ``~/start``, parameters
+and new instructions while torch works. Instructions that queue up while one is decoded are
+decoded together as a batch, like the HTTP service does. Bad input never stops the node: it
+gets an error object on ~/plan naming the problem.
+"""
+from __future__ import annotations
+
+import json
+import queue
+import sys
+import threading
+import traceback
+from dataclasses import dataclass
+from typing import Any
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.time import Time
+from std_msgs.msg import ColorRGBA, String
+from geometry_msgs.msg import Point
+from visualization_msgs.msg import Marker, MarkerArray
+
+from ..api import DECODERS, Navigator, plan_json
+from ..errors import NavplanError
+
+NODE_NAME = "navplan"
+MAP_SCALE_M = 20.0          # the drawing's unit square, in metres
+MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
+MAX_BATCH = 32              # most queued instructions decoded together
+REQUEST_KEYS = ("instruction", "start", "id")
+
+QOS_IN = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
+                    reliability=ReliabilityPolicy.RELIABLE,
+                    durability=DurabilityPolicy.VOLATILE)
+QOS_PLAN = QOS_IN
+QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
+                         reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def node_xy(m) -> dict[str, tuple[float, float]]:
+    """Where each node of map ``m`` stands in the marker frame, in metres.
+
+    Today these are the drawing positions of ``navplan show`` (its deterministic force-directed
+    layout in [0, 1]^2) scaled by MAP_SCALE_M: topological maps carry no geometry. This is the
+    one place that decides coordinates; when maps carry real positions, change only this."""
+    from .show import layout
+    return {n: (x * MAP_SCALE_M, y * MAP_SCALE_M) for n, (x, y) in layout(m).items()}
+
+
+# ---------------------------------------------------------------------------- requests
+
+@dataclass
+class Request:
+    instruction: str
+    start: str
+    id: Any = None
+    has_id: bool = False
+
+
+def parse_request(data: str, start: str | None) -> Request:
+    """A ~/instruction message -> Request. ``start`` is the node's current start; a JSON
+    message's own "start" wins. Raises NavplanError naming what is wrong."""
+    if len(data) > MAX_MESSAGE:
+        raise NavplanError(f"the message is too long: {len(data)} characters (at most "
+                           f"{MAX_MESSAGE})")
+    text = data.strip()
+    rid, has_id = None, False
+    if text.startswith("{"):
+        try:
+            obj = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise NavplanError(f"the message starts with '{{' but is not JSON: {e.msg} at "
+                               f"column {e.colno}") from None
+        unknown = sorted(set(obj) - set(REQUEST_KEYS))
+        if unknown:
+            raise NavplanError(f"unknown key(s) {', '.join(map(repr, unknown))} (expected "
+                               f"{', '.join(REQUEST_KEYS)})")
+        if not isinstance(obj.get("instruction"), str):
+            raise NavplanError('a JSON message needs "instruction": the instruction text')
+        if "start" in obj and not isinstance(obj["start"], str):
+            raise NavplanError('"start" must be a node name such as "O-0"')
+        instruction = obj["instruction"]
+        start = obj.get("start") or start
+        rid, has_id = obj.get("id"), "id" in obj
+    else:
+        instruction = data
+    if not start:
+        raise NavplanError("no start node: publish the robot's node on ~/start, set the "
+                           'start parameter, or send {"instruction": ..., "start": ...}')
+    return Request(instruction, start, rid, has_id)
+
+
+def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
+               ) -> dict:
+    """The answer on ~/plan for input that cannot be translated."""
+    out: dict[str, Any] = {"error": reason}
+    if req is not None:
+        out.update(instruction=req.instruction, start=req.start)
+        if req.has_id:
+            out["id"] = req.id
+    else:
+        out.update(instruction=data[:200], start=start or None)
+    return out
+
+
+# ---------------------------------------------------------------------------- markers
+
+def _color(hex_rgb: str, alpha: float = 1.0) -> ColorRGBA:
+    h = hex_rgb.lstrip("#")
+    r, g, b = (int(h[i:i + 2], 16) / 255.0 for i in (0, 2, 4))
+    return ColorRGBA(r=r, g=g, b=b, a=alpha)
+
+
+def _point(xy, z: float = 0.0) -> Point:
+    return Point(x=float(xy[0]), y=float(xy[1]), z=z)
+
+
+def _marker(ns: str, mtype: int, frame_id: str, stamp, mid: int = 0) -> Marker:
+    mk = Marker()
+    mk.header.frame_id = frame_id
+    mk.header.stamp = stamp
+    mk.ns, mk.id, mk.type, mk.action = ns, mid, mtype, Marker.ADD
+    mk.pose.orientation.w = 1.0
+    return mk
+
+
+def plan_markers(m, xy: dict, result=None, *, frame_id: str = "map", stamp=None) -> MarkerArray:
+    """The whole scene: a DELETEALL, then the map (namespaces map_edges, map_nodes, map_labels)
+    and, with a result, its path (plan_path: a LINE_LIST of every edge the walk may use,
+    plan_nodes: every node it may visit, plan_text: the behaviors above the start)."""
+    from ..data.graph import node_kind
+    from .show import KIND_COLORS, PRED_COLOR, path_edges
+    stamp = stamp if stamp is not None else Time().to_msg()
+    out = MarkerArray()
+    clear = Marker()
+    clear.header.frame_id, clear.action = frame_id, Marker.DELETEALL
+    out.markers.append(clear)
+
+    edges = _marker("map_edges", Marker.LINE_LIST, frame_id, stamp)
+    edges.scale.x = 0.08
+    edges.color = _color("#999999")
+    seen = set()
+    for t in m.triplets:
+        key = tuple(sorted((t.src, t.dst)))
+        if t.src != t.dst and key not in seen:
+            seen.add(key)
+            edges.points += [_point(xy[t.src]), _point(xy[t.dst])]
+    out.markers.append(edges)
+
+    nodes = _marker("map_nodes", Marker.SPHERE_LIST, frame_id, stamp)
+    nodes.scale.x = nodes.scale.y = nodes.scale.z = 0.6
+    nodes.color = _color("#ffffff")
+    for n in m.nodes:
+        nodes.points.append(_point(xy[n]))
+        nodes.colors.append(_color(KIND_COLORS.get(node_kind(n), "#ffffff")))
+    out.markers.append(nodes)
+
+    for i, n in enumerate(m.nodes):
+        label = _marker("map_labels", Marker.TEXT_VIEW_FACING, frame_id, stamp, i)
+        label.pose.position = _point(xy[n], 0.6)
+        label.scale.z = 0.4
+        label.color = _color("#222222")
+        label.text = n
+        out.markers.append(label)
+
+    if result is None:
+        return out
+    path = _marker("plan_path", Marker.LINE_LIST, frame_id, stamp)
+    path.scale.x = 0.2
+    path.color = _color(PRED_COLOR)
+    for _, u, _, v in path_edges(m, result.start, result.behaviors):
+        if u != v:   # a corridor's `cf` onto itself has no length to draw
+            path.points += [_point(xy[u], 0.05), _point(xy[v], 0.05)]
+    out.markers.append(path)
+
+    visited = _marker("plan_nodes", Marker.SPHERE_LIST, frame_id, stamp)
+    visited.scale.x = visited.scale.y = visited.scale.z = 0.9
+    visited.color = _color(PRED_COLOR, 0.6)
+    on_path = []
+    for step in result.nodes:
+        for n in ([step] if isinstance(step, str) else step):
+            if n not in on_path:
+                on_path.append(n)
+    visited.points = [_point(xy[n]) for n in on_path]
+    out.markers.append(visited)
+
+    text = _marker("plan_text", Marker.TEXT_VIEW_FACING, frame_id, stamp)
+    text.pose.position = _point(xy[result.start], 1.4)
+    text.scale.z = 0.5
+    text.color = _color(PRED_COLOR)
+    text.text = " ".join(result.behaviors) + ("" if result.executable else "  (NOT executable)")
+    out.markers.append(text)
+    return out
+
+
+# ---------------------------------------------------------------------------- the node
+
+@dataclass
+class _Job:
+    data: str
+    start: str
+    decoder: str
+
+
+class NavplanNode(Node):
+    """Loads the model and the map once, then answers ~/instruction on ~/plan."""
+
+    def __init__(self, *, model: str | None = None, map: str | None = None,
+                 start: str | None = None, decoder: str | None = None,
+                 frame_id: str | None = None, threads: int | None = 1, **node_kw):
+        super().__init__(NODE_NAME, **node_kw)
+        ro = dict(read_only=True)
+        self.declare_parameter("model", model or "", ParameterDescriptor(
+            description="checkpoint path; empty: the bundled model", **ro))
+        self.declare_parameter("map", map or "", ParameterDescriptor(
+            description="map file (.json, .yaml, .graph)", **ro))
+        self.declare_parameter("start", start or "", ParameterDescriptor(
+            description="the robot's current node; also set by ~/start"))
+        self.declare_parameter("decoder", decoder or "masked", ParameterDescriptor(
+            description="masked | greedy | beam"))
+        self.declare_parameter("frame_id", frame_id or "map", ParameterDescriptor(
+            description="frame of ~/plan_markers"))
+
+        map_path = self.get_parameter("map").value
+        if not map_path:
+            raise NavplanError("navplan ros needs a map: --map FILE (or --ros-args -p "
+                               "map:=FILE)")
+        from ..api import as_map
+        self.map = as_map(map_path)
+        self.xy = node_xy(self.map)
+        for name in ("start", "decoder"):
+            problem = self._problem(name, self.get_parameter(name).value)
+            if problem:
+                raise NavplanError(problem)
+        self.navigator = Navigator.load(self.get_parameter("model").value or None,
+                                        threads=threads)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
+        self.markers_pub = self.create_publisher(MarkerArray, "~/plan_markers", QOS_MARKERS)
+        # ~/start first: when both are waiting, the executor serves them in creation order
+        self.create_subscription(String, "~/start", self._on_start, QOS_IN)
+        self.create_subscription(String, "~/instruction", self._on_instruction, QOS_IN)
+
+        self.translated = 0
+        self._jobs: queue.Queue[_Job | None] = queue.Queue()
+        self._worker = threading.Thread(target=self._work, name="navplan-translate",
+                                        daemon=True)
+        self._worker.start()
+        self._publish_markers(None)
+        self.get_logger().info(
+            f"ready: model {self.navigator.path}, map {self.map.name or map_path} "
+            f"({len(self.map.nodes)} nodes), start {self.get_parameter('start').value or '-'}; "
+            f"publish on {self.resolve_topic_name('~/instruction')}, answers on "
+            f"{self.resolve_topic_name('~/plan')}")
+
+    # -------------------------------------------------------------- parameters, ~/start
+
+    def _problem(self, name: str, value) -> str | None:
+        if name == "start" and value and value not in self.map.nodes:
+            shown = ", ".join(self.map.nodes[:12]) + (" ..." if len(self.map.nodes) > 12 else "")
+            return (f"start node {value!r} is not in map {self.map.name or '?'} "
+                    f"(its nodes: {shown})")
+        if name == "decoder" and value not in DECODERS:
+            return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
+        return None
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            problem = self._problem(p.name, p.value)
+            if problem:
+                return SetParametersResult(successful=False, reason=problem)
+        return SetParametersResult(successful=True)
+
+    def _on_start(self, msg: String) -> None:
+        value = msg.data.strip()
+        result = self.set_parameters([Parameter("start", value=value)])[0]
+        if not result.successful:
+            self._publish_answer({"error": result.reason, "start": value})
+        else:
+            self.get_logger().info(f"start is now {value or '-'}")
+
+    # -------------------------------------------------------------- instructions
+
+    def _on_instruction(self, msg: String) -> None:
+        # the start and decoder in force when the instruction arrived, not when it is decoded
+        self._jobs.put(_Job(msg.data, self.get_parameter("start").value,
+                            self.get_parameter("decoder").value))
+
+    def _work(self) -> None:
+        while True:
+            job = self._jobs.get()
+            if job is None:
+                return
+            jobs = [job]
+            stop = False
+            while len(jobs) < MAX_BATCH:
+                try:
+                    nxt = self._jobs.get_nowait()
+                except queue.Empty:
+                    break
+                if nxt is None:
+                    stop = True
+                    break
+                jobs.append(nxt)
+            try:
+                answers, last = self.translate_jobs(jobs)
+                for a in answers:
+                    self._publish_answer(a)
+                if last is not None:
+                    self._publish_markers(last)
+            except Exception as e:   # the context went away under us (shutdown): stop quietly
+                if rclpy.ok(context=self.context):
+                    self.get_logger().error(f"could not publish: {e}")
+            if stop:
+                return
+
+    def translate_jobs(self, jobs: list[_Job]) -> tuple[list[dict], Any]:
+        """Answers in the order the instructions came, and the last plan (for the markers)."""
+        answers: list[dict | None] = [None] * len(jobs)
+        groups: dict[str, list] = {}
+        for i, job in enumerate(jobs):
+            req = None
+            try:
+                req = parse_request(job.data, job.start)
+                prepared = self.navigator.prepare(req.instruction, self.map, req.start)
+            except NavplanError as e:
+                answers[i] = error_json(str(e), job.data, req, job.start)
+                continue
+            groups.setdefault(job.decoder, []).append((i, req, prepared))
+        last = None
+        for decoder, group in groups.items():
+            try:
+                results = self.navigator.run([g[2] for g in group], decoder)
+            except Exception as e:   # a bug must not take the node down: say so, keep going
+                if not isinstance(e, NavplanError):
+                    self.get_logger().error("translation failed:\n" + traceback.format_exc())
+                for i, req, _ in group:
+                    answers[i] = error_json(f"translation failed: {e}", jobs[i].data, req)
+                continue
+            for (i, req, _), r in zip(group, results):
+                answers[i] = plan_json(self.map.name, r)
+                if req.has_id:
+                    answers[i]["id"] = req.id
+                last = r
+            self.translated += len(group)
+        return answers, last
+
+    # -------------------------------------------------------------- output
+
+    def _publish_answer(self, answer: dict) -> None:
+        self.plan_pub.publish(String(data=json.dumps(answer)))
+
+    def _publish_markers(self, result) -> None:
+        self.markers_pub.publish(plan_markers(
+            self.map, self.xy, result, frame_id=self.get_parameter("frame_id").value,
+            stamp=self.get_clock().now().to_msg()))
+
+    def close(self) -> None:
+        """Let the worker finish the instruction in hand, then leave the graph."""
+        self._jobs.put(None)
+        self._worker.join(timeout=30)
+        self.destroy_node()
+
+
+def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
+        ros_args=()) -> int:
+    """Start rclpy and spin the node until SIGINT or SIGTERM (rclpy's own handlers shut the
+    context down; spin then returns and the node closes cleanly)."""
+    rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
+    node = None
+    try:
+        node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
+                           frame_id=frame_id, threads=threads)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        try:
+            executor.spin()
+        except (KeyboardInterrupt, ExternalShutdownException):
+            pass
+        # the context is already shut down here, so not through the ROS logger (/rosout is gone)
+        print(f"navplan: stopped after {node.translated} translation(s)", file=sys.stderr,
+              flush=True)
+    finally:
+        if node is not None:
+            node.close()
+        rclpy.try_shutdown()
+    return 0

@@ -1,0 +1,391 @@
+"""The ROS 2 node, on localhost only: the node in-process (its own rclpy context, a random domain)
+and a second node that publishes instructions and reads ~/plan and ~/plan_markers; then the
+`python -m navplan.ros` process, stopped by SIGTERM and SIGINT.
+
+Every plan is compared with what navplan.api.Navigator answers for the same input (no plan is
+asserted by hand). Without rclpy the module is skipped."""
+from __future__ import annotations
+
+import json
+import os
+import queue
+import random
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip(
+    "rclpy", reason="ROS 2 tests need rclpy: pip install -e '.[test,ros]' (or make test "
+                    "EXTRAS=test,ros)")
+
+from rclpy.context import Context  # noqa: E402
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
+from visualization_msgs.msg import MarkerArray  # noqa: E402
+
+import rclpy  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from navplan.api import BUNDLED_MODEL, Navigator, as_map, plan_json  # noqa: E402
+from navplan.apps.ros_node import NavplanNode, node_xy  # noqa: E402
+from navplan.apps.show import path_edges  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"
+TEXT = "Exit the office and turn right. Walk down the corridor and go into the kitchen on your right."
+TIMEOUT = 30.0
+
+
+@pytest.fixture(scope="module")
+def ros_env(tmp_path_factory):
+    """Localhost-only discovery, logs in a temporary folder, and two random domains (one for
+    the in-process node, one for the process) so parallel runs and the two never meet."""
+    mp = pytest.MonkeyPatch()
+    a = random.SystemRandom().randint(1, 99)
+    mp.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    mp.delenv("ROS_STATIC_PEERS", raising=False)
+    mp.setenv("ROS_DOMAIN_ID", str(a))
+    mp.setenv("ROS_LOG_DIR", str(tmp_path_factory.mktemp("roslog")))
+    yield {"node": a, "process": a % 99 + 1}
+    mp.undo()
+
+
+@pytest.fixture(scope="module")
+def api():
+    return Navigator.load(BUNDLED_MODEL)
+
+
+def expected(api, text, start, decoder="masked"):
+    """The API's answer, through JSON as the node sends it."""
+    m = as_map(FLOOR)
+    return json.loads(json.dumps(plan_json(m.name, api.translate(text, m, start, decoder))))
+
+
+class Client:
+    """The robot's side: publishes on ~/instruction and ~/start, collects ~/plan and
+    ~/plan_markers."""
+
+    def __init__(self, context, prefix="/navplan"):
+        self.node = rclpy.create_node("navplan_test_client", context=context)
+        self.answers: queue.Queue = queue.Queue()
+        self.markers: list[MarkerArray] = []
+        self.node.create_subscription(String, f"{prefix}/plan",
+                                      lambda m: self.answers.put(json.loads(m.data)), 10)
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.node.create_subscription(MarkerArray, f"{prefix}/plan_markers",
+                                      self.markers.append, latched)
+        self.instruction = self.node.create_publisher(String, f"{prefix}/instruction", 10)
+        self.start = self.node.create_publisher(String, f"{prefix}/start", 10)
+        self.prefix = prefix
+
+    def wait_connected(self):
+        wait_for(lambda: self.instruction.get_subscription_count() > 0
+                 and self.start.get_subscription_count() > 0
+                 and self.node.count_publishers(f"{self.prefix}/plan") > 0
+                 and self.markers, "the node's topics to match")
+
+    def send(self, data: str) -> None:
+        self.instruction.publish(String(data=data))
+
+    def ask(self, data: str) -> dict:
+        self.send(data)
+        return self.answers.get(timeout=TIMEOUT)
+
+
+def wait_for(cond, what: str, timeout: float = TIMEOUT):
+    deadline = time.time() + timeout
+    while not cond():
+        if time.time() > deadline:
+            pytest.fail(f"timed out waiting for {what}")
+        time.sleep(0.02)
+
+
+def spin_in_thread(executor) -> threading.Thread:
+    def spin():
+        try:
+            executor.spin()
+        except ExternalShutdownException:
+            pass
+    t = threading.Thread(target=spin, daemon=True)
+    t.start()
+    return t
+
+
+@pytest.fixture(scope="module")
+def ros(ros_env):
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=ros_env["node"],
+               signal_handler_options=SignalHandlerOptions.NO)
+    node = NavplanNode(map=str(FLOOR), start="O-0", context=ctx)
+    client = Client(ctx)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    ex.add_node(client.node)
+    spinner = spin_in_thread(ex)
+    client.wait_connected()
+    yield node, client
+    ex.shutdown()
+    spinner.join(10)
+    node.close()
+    client.node.destroy_node()
+    rclpy.shutdown(context=ctx)
+
+
+@pytest.fixture
+def at_start(ros):
+    """Each test starts with start O-0 and no answer left over."""
+    node, client = ros
+    node.set_parameters([Parameter("start", value="O-0")])
+    while not client.answers.empty():
+        client.answers.get_nowait()
+    return node, client
+
+
+# ------------------------------------------------------------------------------ plans
+
+def test_plain_text_plan_is_the_apis(at_start, api):
+    node, client = at_start
+    assert node.navigator.path == str(BUNDLED_MODEL)
+    got = client.ask(TEXT)
+    assert "error" not in got
+    assert got == expected(api, TEXT, "O-0")
+    assert got["map"] == "example-floor" and got["start"] == "O-0"
+
+
+def test_json_instruction_with_start_and_id(at_start, api):
+    node, client = at_start
+    for line in (ROOT / "src" / "navplan" / "examples" / "instructions.txt").read_text(
+            ).splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        start, text = line.split("\t", 1)
+        got = client.ask(json.dumps({"instruction": text, "start": start, "id": [start, 1]}))
+        assert got.pop("id") == [start, 1]
+        assert got == expected(api, text, start)
+    # a JSON start is for that instruction only
+    assert node.get_parameter("start").value == "O-0"
+
+
+@pytest.mark.parametrize("data, reason", [
+    ("", "the instruction is empty"),
+    ("   ", "the instruction is empty"),
+    ('{"instruction": "go out", "start": "X-9"}', "start node is not in map example-floor"),
+    ('{"instruction": 5}', 'needs "instruction"'),
+    ('{"instruction": "go out", "goal": "K-0"}', "unknown key(s) 'goal'"),
+    ('{"instruction": "go out", "start": 3}', '"start" must be a node name'),
+    ('{"instruction": "go out"', "is not JSON"),
+    ("turn " * 400, "the instruction is too long: 400 tokens"),
+])
+def test_bad_instruction_gets_an_error_object_and_the_node_goes_on(at_start, api, data, reason):
+    node, client = at_start
+    got = client.ask(data)
+    assert set(got) >= {"error", "instruction", "start"} and "behaviors" not in got
+    assert reason in got["error"], got["error"]
+    assert client.ask(TEXT) == expected(api, TEXT, "O-0")
+
+
+def test_error_echoes_the_id(at_start):
+    got = at_start[1].ask('{"instruction": "", "id": "req-7"}')
+    assert got["id"] == "req-7" and "empty" in got["error"]
+
+
+def test_start_topic_changes_the_start(at_start, api):
+    node, client = at_start
+    client.start.publish(String(data="O-6"))
+    wait_for(lambda: node.get_parameter("start").value == "O-6", "start O-6")
+    text = "Leave the office, turn left and enter the second door on your left."
+    got = client.ask(text)
+    assert got["start"] == "O-6" and got == expected(api, text, "O-6")
+    # an unknown node is refused with a reason on ~/plan; the start stays
+    client.start.publish(String(data="X-9"))
+    err = client.answers.get(timeout=TIMEOUT)
+    assert err["start"] == "X-9" and "not in map example-floor" in err["error"]
+    assert node.get_parameter("start").value == "O-6"
+    # no start at all: the instruction is refused, the node says how to give one
+    client.start.publish(String(data=""))
+    wait_for(lambda: node.get_parameter("start").value == "", "start cleared")
+    assert "no start node" in client.ask(text)["error"]
+
+
+def test_parameters_are_checked(at_start):
+    node, _ = at_start
+    P = Parameter
+    bad = node.set_parameters([P("decoder", value="sampling")])[0]
+    assert not bad.successful and "unknown decoder 'sampling'" in bad.reason
+    assert not node.set_parameters([P("map", value="other.json")])[0].successful  # read-only
+    assert not node.set_parameters([P("start", value="Q-1")])[0].successful
+
+
+def test_decoder_parameter(at_start, api):
+    node, client = at_start
+    P = Parameter
+    try:
+        assert node.set_parameters([P("decoder", value="greedy")])[0].successful
+        got = client.ask(TEXT)
+        assert got["decoder"] == "greedy" and got == expected(api, TEXT, "O-0", "greedy")
+    finally:
+        node.set_parameters([P("decoder", value="masked")])
+
+
+@pytest.mark.parametrize("kw, reason", [
+    ({}, "navplan ros needs a map"),
+    ({"map": "no-such-floor.json"}, "map file not found"),
+    ({"map": str(FLOOR), "start": "Z-1"}, "start node 'Z-1' is not in map example-floor"),
+    ({"map": str(FLOOR), "decoder": "sampling"}, "unknown decoder 'sampling'"),
+])
+def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
+    from navplan.errors import NavplanError
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=ros_env["process"],
+               signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        with pytest.raises(NavplanError, match=reason.replace("(", r"\(")):
+            NavplanNode(context=ctx, **kw)
+    finally:
+        rclpy.shutdown(context=ctx)
+
+
+# ------------------------------------------------------------------------------ markers
+
+def _latest_markers(client, behaviors):
+    def found():
+        return client.markers and any(
+            mk.ns == "plan_text" and mk.text.startswith(" ".join(behaviors))
+            for mk in client.markers[-1].markers)
+    wait_for(found, "markers of the plan")
+    return {mk.ns: mk for mk in client.markers[-1].markers}
+
+
+def test_markers_hold_the_map_and_the_plan_path(at_start):
+    node, client = at_start
+    got = client.ask(TEXT)
+    m = as_map(FLOOR)
+    xy = node_xy(m)
+    by_ns = _latest_markers(client, got["behaviors"])
+    assert client.markers[-1].markers[0].action == 3          # DELETEALL: the whole scene
+    nodes = by_ns["map_nodes"]
+    assert nodes.header.frame_id == "map"
+    assert [(p.x, p.y) for p in nodes.points] == [xy[n] for n in m.nodes]
+
+    def segments(marker):
+        pts = [(p.x, p.y) for p in marker.points]
+        return {frozenset(pts[i:i + 2]) for i in range(0, len(pts), 2)}
+    want = {frozenset((xy[u], xy[v])) for _, u, _, v in path_edges(m, "O-0", got["behaviors"])
+            if u != v}
+    assert want and segments(by_ns["plan_path"]) == want
+    on_plan = {n for step in got["nodes"] for n in ([step] if isinstance(step, str) else step)}
+    assert {(p.x, p.y) for p in by_ns["plan_nodes"].points} == {xy[n] for n in on_plan}
+    assert segments(by_ns["plan_path"]) <= segments(by_ns["map_edges"])
+
+
+def test_node_xy_is_the_drawing_layout_in_metres():
+    from navplan.apps.ros_node import MAP_SCALE_M
+    from navplan.apps.show import layout
+    m = as_map(FLOOR)
+    xy = node_xy(m)
+    assert set(xy) == set(m.nodes)
+    assert all(xy[n] == pytest.approx((x * MAP_SCALE_M, y * MAP_SCALE_M))
+               for n, (x, y) in layout(m).items())
+
+
+# ------------------------------------------------------------------------------ threads
+
+def test_translation_runs_off_the_executor_thread(at_start, api):
+    """While a translation is blocked, the executor still serves ~/start; instructions that
+    queued up meanwhile are decoded together and answered in order."""
+    node, client = at_start
+    release, entered = threading.Event(), threading.Event()
+    real_run, calls = node.navigator.run, []
+
+    def slow_run(prepared, *a, **k):
+        calls.append((threading.current_thread().name, len(prepared)))
+        entered.set()
+        assert release.wait(TIMEOUT)
+        return real_run(prepared, *a, **k)
+    node.navigator.run = slow_run
+    try:
+        client.send(TEXT)
+        assert entered.wait(TIMEOUT)
+        client.start.publish(String(data="O-6"))       # served while the translation waits
+        wait_for(lambda: node.get_parameter("start").value == "O-6", "start O-6 while busy")
+        client.send("go out and turn left")
+        client.send('{"instruction": "go out and turn right", "start": "O-0"}')
+        time.sleep(0.5)   # let both reach the queue behind the blocked translation
+        release.set()
+        answers = [client.answers.get(timeout=TIMEOUT) for _ in range(3)]
+    finally:
+        release.set()
+        node.navigator.run = real_run
+    assert [a["instruction"] for a in answers] == [TEXT, "go out and turn left",
+                                                   "go out and turn right"]
+    assert [a["start"] for a in answers] == ["O-0", "O-6", "O-0"]
+    assert calls == [("navplan-translate", 1), ("navplan-translate", 2)]
+    assert answers[0] == expected(api, TEXT, "O-0")
+    for a in answers[1:]:   # batched: the same plan; the probability to float rounding
+        e = expected(api, a["instruction"], a["start"])
+        assert a.pop("confidence") == pytest.approx(e.pop("confidence"), rel=1e-4)
+        assert a.pop("log_prob") == pytest.approx(e.pop("log_prob"), rel=1e-4, abs=1e-6)
+        assert a == e
+
+
+# ------------------------------------------------------------------------------ the process
+
+def _start_process(ros_env, *extra):
+    env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]), PYTHONUNBUFFERED="1")
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.ros", "--map", str(FLOOR),
+                             "--start", "O-0", *extra], env=env, cwd=ROOT,
+                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    lines: list[str] = []
+    ready = threading.Event()
+
+    def read():
+        for line in proc.stderr:
+            lines.append(line)
+            if "ready:" in line:
+                ready.set()
+    threading.Thread(target=read, daemon=True).start()
+    deadline = time.time() + 60
+    while not ready.wait(0.1):
+        if proc.poll() is not None or time.time() > deadline:
+            proc.kill()
+            pytest.fail("navplan ros did not start:\n" + "".join(lines)[-3000:])
+    return proc, lines
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_process_answers_and_stops_cleanly_on_signal(ros_env, api, sig):
+    proc, lines = _start_process(ros_env, "--ros-args", "-p", "decoder:=greedy")
+    try:
+        if sig == signal.SIGTERM:   # once is enough for the round trip through the command
+            ctx = Context()
+            rclpy.init(context=ctx, domain_id=ros_env["process"],
+                       signal_handler_options=SignalHandlerOptions.NO)
+            client = Client(ctx)
+            ex = SingleThreadedExecutor(context=ctx)
+            ex.add_node(client.node)
+            spinner = spin_in_thread(ex)
+            try:
+                client.wait_connected()
+                assert client.ask(TEXT) == expected(api, TEXT, "O-0", "greedy")
+            finally:
+                ex.shutdown()
+                spinner.join(10)
+                client.node.destroy_node()
+                rclpy.shutdown(context=ctx)
+        proc.send_signal(sig)
+        rc = proc.wait(TIMEOUT)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    out = "".join(lines)
+    assert rc == 0, out[-3000:]
+    assert "navplan: stopped after" in out and "Traceback" not in out, out[-3000:]

@@ -1,0 +1,20 @@
+"""`navplan ros` without ROS: the command exists, parses ROS arguments, and says how to install
+ROS 2 in one line (exit 2) when rclpy is missing. Runs with or without the `ros` extra."""
+import sys
+
+from navplan.apps.cli import build_parser, main
+
+
+def test_ros_args_go_to_ros():
+    args = build_parser().parse_args(["ros", "--map", "floor.json", "--start", "O-0",
+                                      "--ros-args", "-p", "decoder:=greedy", "-r",
+                                      "__ns:=/robot1"])
+    assert (args.map, args.start, args.model) == ("floor.json", "O-0", None)
+    assert args.ros_args == ["-p", "decoder:=greedy", "-r", "__ns:=/robot1"]
+
+
+def test_without_rclpy_one_line_says_how_to_install(monkeypatch, capsys):
+    monkeypatch.setitem(sys.modules, "rclpy", None)   # makes `import rclpy` fail
+    assert main(["ros", "--map", "floor.json"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "rclpy is missing" in err and "pip install -e '.[ros]'" in err
