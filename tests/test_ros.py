@@ -247,7 +247,7 @@ def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
     rclpy.init(context=ctx, domain_id=ros_env["process"],
                signal_handler_options=SignalHandlerOptions.NO)
     try:
-        with pytest.raises(NavplanError, match=reason.replace("(", r"\(")):
+        with pytest.raises(NavplanError, match=re.escape(reason)):
             NavplanNode(context=ctx, **kw)
     finally:
         rclpy.shutdown(context=ctx)
@@ -389,3 +389,27 @@ def test_process_answers_and_stops_cleanly_on_signal(ros_env, api, sig):
     out = "".join(lines)
     assert rc == 0, out[-3000:]
     assert "navplan: stopped after" in out and "Traceback" not in out, out[-3000:]
+
+
+def test_readme_ros_section_runs_as_written(ros_env, api):
+    """The README's commands, verbatim, in the project's venv (as `make test EXTRAS=test,ros`
+    and CI run): its `make install` is then a no-op, and what it prints is the API's answer."""
+    if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve() \
+            or not (ROOT / ".venv" / ".installed-test,ros").exists():
+        pytest.skip("the README's ROS 2 commands run from the project's venv: make test "
+                    "EXTRAS=test,ros")
+    readme = (ROOT / "README.md").read_text()
+    section = readme.split("## With ROS 2\n", 1)[1].split("\n## ", 1)[0]
+    script = section.split("```sh\n", 1)[1].split("\n```", 1)[0]
+    env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]))
+    proc = subprocess.run(["bash", "-e", "-c", script], cwd=ROOT, env=env, capture_output=True,
+                          text=True, timeout=180, stdin=subprocess.DEVNULL)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    m = as_map(FLOOR)
+    want = []
+    for rid, text, start in [(None, "Exit the office and turn right. Go into the kitchen on your "
+                              "right.", "O-0"), (2, "Go out and turn left.", "O-6")]:
+        r = api.translate(text, m, start)
+        want.append(f"{rid} {start} {r.behaviors} {r.end_nodes} {r.executable} "
+                    f"{round(r.confidence, 3)}")
+    assert proc.stdout.splitlines()[-2:] == want, proc.stdout + proc.stderr[-2000:]
