@@ -40,7 +40,10 @@ from navplan.apps.show import path_edges  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"
 TEXT = "Exit the office and turn right. Walk down the corridor and go into the kitchen on your right."
-TIMEOUT = 30.0
+# upper bounds only (a run takes seconds): generous because a loaded 2-core machine starves
+# a niced test run by a factor of ten or more
+TIMEOUT = 60.0
+START_TIMEOUT = 180.0
 
 
 @pytest.fixture(scope="module")
@@ -353,7 +356,7 @@ def _start_process(ros_env, *extra):
             if "ready:" in line:
                 ready.set()
     threading.Thread(target=read, daemon=True).start()
-    deadline = time.time() + 60
+    deadline = time.time() + START_TIMEOUT
     while not ready.wait(0.1):
         if proc.poll() is not None or time.time() > deadline:
             proc.kill()
@@ -403,7 +406,7 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
     script = section.split("```sh\n", 1)[1].split("\n```", 1)[0]
     env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]))
     proc = subprocess.run(["bash", "-e", "-c", script], cwd=ROOT, env=env, capture_output=True,
-                          text=True, timeout=180, stdin=subprocess.DEVNULL)
+                          text=True, timeout=2 * START_TIMEOUT, stdin=subprocess.DEVNULL)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     m = as_map(FLOOR)
     want = []

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import json
 import queue
+import signal
 import sys
 import threading
 import traceback
@@ -394,10 +395,19 @@ class NavplanNode(Node):
         self.destroy_node()
 
 
+def _ignore(signum, frame) -> None:
+    pass
+
+
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
         ros_args=()) -> int:
-    """Start rclpy and spin the node until SIGINT or SIGTERM (rclpy's own handlers shut the
-    context down; spin then returns and the node closes cleanly)."""
+    """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
+    # rclpy.init installs handlers that shut the context down (spin then raises
+    # ExternalShutdownException) and afterwards call the handler that was there before. With
+    # Python's own SIGINT handler that would also raise KeyboardInterrupt at whatever line runs
+    # next, the cleanup included; with these no-ops both signals take the one path below.
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, _ignore)
     rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
     node = None
     try:
@@ -407,13 +417,17 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
         executor.add_node(node)
         try:
             executor.spin()
-        except (KeyboardInterrupt, ExternalShutdownException):
+        except ExternalShutdownException:
             pass
-        # the context is already shut down here, so not through the ROS logger (/rosout is gone)
-        print(f"navplan: stopped after {node.translated} translation(s)", file=sys.stderr,
-              flush=True)
+    except Exception:
+        if rclpy.ok():
+            raise       # a bad parameter (NavplanError: one line, exit 2) or a bug
+        # else: stopped by a signal while starting; rclpy calls on the dead context fail
     finally:
         if node is not None:
             node.close()
+            # the context is already shut down: not through the ROS logger (/rosout is gone)
+            print(f"navplan: stopped after {node.translated} translation(s)", file=sys.stderr,
+                  flush=True)
         rclpy.try_shutdown()
     return 0
