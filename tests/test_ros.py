@@ -127,7 +127,8 @@ def ros(ros_env):
     ctx = Context()
     rclpy.init(context=ctx, domain_id=ros_env["node"],
                signal_handler_options=SignalHandlerOptions.NO)
-    node = NavplanNode(map=str(FLOOR), start="O-0", context=ctx)
+    # threads=None: leave torch's thread count alone for the tests that run after these
+    node = NavplanNode(map=str(FLOOR), start="O-0", context=ctx, threads=None)
     client = Client(ctx)
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
@@ -243,6 +244,8 @@ def test_decoder_parameter(at_start, api):
     ({"map": "no-such-floor.json"}, "map file not found"),
     ({"map": str(FLOOR), "start": "Z-1"}, "start node 'Z-1' is not in map example-floor"),
     ({"map": str(FLOOR), "decoder": "sampling"}, "unknown decoder 'sampling'"),
+    ({"map": str(FLOOR), "parameter_overrides": [Parameter("start", value=3)]},
+     "parameter start must be text"),
 ])
 def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
     from navplan.errors import NavplanError

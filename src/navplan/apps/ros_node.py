@@ -42,6 +42,7 @@ from typing import Any
 
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.exceptions import InvalidParameterTypeException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -241,17 +242,11 @@ class NavplanNode(Node):
                  start: str | None = None, decoder: str | None = None,
                  frame_id: str | None = None, threads: int | None = 1, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
-        ro = dict(read_only=True)
-        self.declare_parameter("model", model or "", ParameterDescriptor(
-            description="checkpoint path; empty: the bundled model", **ro))
-        self.declare_parameter("map", map or "", ParameterDescriptor(
-            description="map file (.json, .yaml, .graph)", **ro))
-        self.declare_parameter("start", start or "", ParameterDescriptor(
-            description="the robot's current node; also set by ~/start"))
-        self.declare_parameter("decoder", decoder or "masked", ParameterDescriptor(
-            description="masked | greedy | beam"))
-        self.declare_parameter("frame_id", frame_id or "map", ParameterDescriptor(
-            description="frame of ~/plan_markers"))
+        self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
+        self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
+        self._declare("start", start or "", "the robot's current node; also set by ~/start")
+        self._declare("decoder", decoder or "masked", "masked | greedy | beam")
+        self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers")
 
         map_path = self.get_parameter("map").value
         if not map_path:
@@ -287,6 +282,14 @@ class NavplanNode(Node):
             f"{self.resolve_topic_name('~/plan')}")
 
     # -------------------------------------------------------------- parameters, ~/start
+
+    def _declare(self, name: str, default: str, description: str, read_only: bool = False):
+        try:
+            self.declare_parameter(name, default, ParameterDescriptor(
+                description=description, read_only=read_only))
+        except InvalidParameterTypeException:   # e.g. -p start:=3 reads as an integer
+            raise NavplanError(f"parameter {name} must be text (quote it: -p '{name}:=\"...\"')"
+                               ) from None
 
     def _problem(self, name: str, value) -> str | None:
         if name == "start" and value and value not in self.map.nodes:
