@@ -2,7 +2,11 @@
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
-STAMP  := $(VENV)/.installed
+# the package's optional extras to install: the test tools and the ROS 2 node's (rclpy and its
+# messages are wheels from the package index), so tests/test_ros.py runs instead of skipping;
+# `make test EXTRAS=test` leaves ROS 2 out
+EXTRAS ?= test,ros
+STAMP  := $(VENV)/.installed-$(EXTRAS)
 
 .PHONY: demo test install reproduce bench clean
 
@@ -10,7 +14,7 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	# torch==2.13.0 is pinned in pyproject; pip takes the CPU wheel from the machine's local file.
-	$(PY) -m pip install --quiet -e '.[test]'
+	$(PY) -m pip install --quiet -e '.[$(EXTRAS)]'
 	touch $(STAMP)
 
 install: $(STAMP)

@@ -85,6 +85,11 @@ class Result:
         return " ".join(parts)
 
 
+def plan_json(map_name: str | None, result: Result) -> dict:
+    """The answer for one translation, as the HTTP service and the ROS 2 node both send it."""
+    return {"map": map_name, **result.to_dict()}
+
+
 def _node_str(n) -> str:
     if isinstance(n, str):
         return f"[{n}]" if " " in n else n      # a corridor position: C-1 nt O-4 K-0 N

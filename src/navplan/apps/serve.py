@@ -276,7 +276,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
     from contextlib import asynccontextmanager
 
-    from ..api import as_map
+    from ..api import as_map, plan_json
     maps = {name: as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
@@ -337,7 +337,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                                          req.start)
             prepared = await asyncio.to_thread(prepare_inline)
         result = await batcher.submit(prepared, req.decoder, req.attention)
-        return {"map": prepared.map.name, **result.to_dict()}
+        return plan_json(prepared.map.name, result)
 
     return BodyLimit(app, max_body) if max_body else app
 
