@@ -94,6 +94,9 @@ def readme_dir(tmp_path):
     shim.chmod(0o755)
     env = dict(os.environ, PATH=f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}",
                PYTHONPATH=str(ROOT / "src"), MPLBACKEND="Agg")
+    # the dataset where it lies beside the repository (the default ../shared/zang2018 is
+    # relative to the root this scratch directory stands in for)
+    env.setdefault("NAVPLAN_DATA", str(ROOT.parent / "shared" / "zang2018"))
     return tmp_path, env
 
 

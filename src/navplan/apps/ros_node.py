@@ -56,6 +56,7 @@ from ..api import DECODERS, Navigator, plan_json
 from ..errors import NavplanError
 
 NODE_NAME = "navplan"
+SLOT_M = 2.0          # metres between two corridor slots of a layout map (a door's width and a bit)
 MAP_SCALE_M = 20.0          # the drawing's unit square, in metres
 MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
 MAX_BATCH = 32              # most queued instructions decoded together
@@ -73,11 +74,16 @@ QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
 def node_xy(m) -> dict[str, tuple[float, float]]:
     """Where each node of map ``m`` stands in the marker frame, in metres.
 
-    Today these are the drawing positions of ``navplan show`` (its deterministic force-directed
-    layout in [0, 1]^2) scaled by MAP_SCALE_M: topological maps carry no geometry. This is the
-    one place that decides coordinates; when maps carry real positions, change only this."""
-    from .show import layout
-    return {n: (x * MAP_SCALE_M, y * MAP_SCALE_M) for n, (x, y) in layout(m).items()}
+    A layout map (corridors as rows of slots on a compass) stands as its floor plan does, x east
+    and y north, in slots of SLOT_M metres; a bare topological map has no geometry, so it gets
+    the drawing positions of ``navplan show`` (a force-directed layout in [0, 1]^2) scaled by
+    MAP_SCALE_M. This is the one place that decides coordinates."""
+    from .floorplan import SLOT
+    from .webui import node_xy as page_xy
+    from .floorplan import layout_of_map
+    pos = page_xy(m)
+    scale = SLOT_M / SLOT if layout_of_map(m) is not None else MAP_SCALE_M
+    return {n: (x * scale, y * scale) for n, (x, y) in pos.items()}
 
 
 # ---------------------------------------------------------------------------- requests
