@@ -293,13 +293,19 @@ def test_markers_hold_the_map_and_the_plan_path(at_start):
 
 
 def test_node_xy_is_the_drawing_layout_in_metres():
-    from navplan.apps.ros_node import MAP_SCALE_M
+    from navplan.apps.floorplan import SLOT
+    from navplan.apps.ros_node import MAP_SCALE_M, SLOT_M
     from navplan.apps.show import layout
-    m = as_map(FLOOR)
+    from navplan.apps.webui import node_xy as page_xy
+    m = as_map(FLOOR)                       # a layout map: its floor plan, SLOT_M metres a slot
     xy = node_xy(m)
     assert set(xy) == set(m.nodes)
-    assert all(xy[n] == pytest.approx((x * MAP_SCALE_M, y * MAP_SCALE_M))
-               for n, (x, y) in layout(m).items())
+    assert all(xy[n] == pytest.approx((x * SLOT_M / SLOT, y * SLOT_M / SLOT))
+               for n, (x, y) in page_xy(m).items())
+    from navplan.data.graph import parse_graph_line
+    bare = parse_graph_line("O-1 ool C-1 ; C-1 iol O-2")     # no geometry: the drawing layout
+    assert all(node_xy(bare)[n] == pytest.approx((x * MAP_SCALE_M, y * MAP_SCALE_M))
+               for n, (x, y) in layout(bare).items())
 
 
 # ------------------------------------------------------------------------------ threads

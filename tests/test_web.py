@@ -96,7 +96,8 @@ def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
     assert all(k == "corridor" for n, k in kinds.items() if n.startswith("C-"))  # positions
     assert [(e["from"], e["behavior"], e["to"]) for e in d["edges"]] == \
         [(t.src, t.behavior, t.dst) for t in floor.triplets]
-    assert {"from": "C-0", "behavior": "iol", "to": "O-0", "landmarks": ["window"]} in d["edges"]
+    # a slot's landmarks ride on the cf steps into it (the example floor has some)
+    assert any(e["landmarks"] for e in d["edges"] if e["behavior"] == "cf")
     r = client.get("/maps/nowhere/drawing")
     assert r.status_code == 404 and "no map named 'nowhere'" in r.json()["detail"]
 

@@ -417,6 +417,14 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     # next, the cleanup included; with these no-ops both signals take the one path below.
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, _ignore)
+    # A signal during SingleThreadedExecutor() leaves a half-built executor whose __del__ then
+    # prints a traceback for an attribute it never set: drop that one, keep every other report.
+    default_hook = sys.unraisablehook
+
+    def quiet_half_built_executor(u):
+        if not (isinstance(u.exc_value, AttributeError) and "_sigint_gc" in str(u.exc_value)):
+            default_hook(u)
+    sys.unraisablehook = quiet_half_built_executor
     rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
     node = None
     try:
