@@ -157,3 +157,19 @@ def test_encoder_reads_a_compound_node_as_the_sum_of_its_parts():
     x = torch.cat([e[3] + e[5] + e[6], enc.behavior.weight[1], e[4] + e[7]])[None, None]
     ref, _ = enc.gru(x, torch.tensor([1]))
     assert torch.allclose(out, ref, atol=1e-6)
+
+
+def test_batches_of_graphs_with_different_part_counts_share_encodings():
+    """A map's part tensor is cached with its own width, so a later batch whose widest node
+    has fewer parts than an earlier batch's reuses it (it once failed there)."""
+    from navplan.data.batch import Vocabs, make_batch
+    wide = position_graph(layout_of(FLOOR))              # junction slots: 3 parts after the name
+    narrow = parse_graph_line("O-1 ool C-1 nt O-1 N ; C-1 nt O-1 N iol O-1")
+    vocabs = Vocabs.build([["go"]], [wide, narrow])
+    cache = {}
+    both = make_batch([(["go"], wide, "O-1", None), (["go"], narrow, "O-1", None)], vocabs, cache)
+    alone = make_batch([(["go"], narrow, "O-1", None)], vocabs, cache)
+    assert both.node_parts.shape[-1] > alone.node_parts.shape[-1] == 2
+    assert torch.equal(alone.node_parts[0, :2, :, :2], both.node_parts[1, :2, :, :2])
+    again = make_batch([(["go"], narrow, "O-1", None), (["go"], wide, "O-1", None)], vocabs, cache)
+    assert torch.equal(again.node_parts[1], both.node_parts[0])

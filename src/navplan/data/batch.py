@@ -132,7 +132,8 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
         triplet_lens[g] = max(n, 1)
         if P:
             if not hasattr(e, "parts"):     # built once per map encoding, reused every batch
-                e.parts = torch.zeros(n, 2, P, dtype=torch.long)
+                width = max((len(p) for pair in e.extra for p in pair), default=0)  # its own
+                e.parts = torch.zeros(n, 2, width, dtype=torch.long)
                 for j, (sp, dp) in enumerate(e.extra):
                     e.parts[j, 0, :len(sp)] = torch.tensor(sp, dtype=torch.long)
                     e.parts[j, 1, :len(dp)] = torch.tensor(dp, dtype=torch.long)
