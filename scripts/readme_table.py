@@ -1,7 +1,7 @@
-"""Copy results/coarse-all-plans/table.md into README.md between its two marker lines, so the README's table is
+"""Copy results/layout/table.md into README.md between its two marker lines, so the README's table is
 the one `navplan reproduce` wrote, never a hand copy.
 
-    python scripts/readme_table.py [--table results/coarse-all-plans/table.md] [--readme README.md] [--check]
+    python scripts/readme_table.py [--table results/layout/table.md] [--readme README.md] [--check]
 
 --check changes nothing and exits 1 when the README's copy differs from the table.
 """
@@ -11,8 +11,8 @@ import argparse
 import sys
 from pathlib import Path
 
-BEGIN = "<!-- begin results/coarse-all-plans/table.md (scripts/readme_table.py) -->"
-END = "<!-- end results/coarse-all-plans/table.md -->"
+BEGIN = "<!-- begin results/layout/table.md (scripts/readme_table.py) -->"
+END = "<!-- end results/layout/table.md -->"
 
 
 def splice(readme: str, table: str) -> str:
@@ -26,7 +26,7 @@ def splice(readme: str, table: str) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--table", default="results/coarse-all-plans/table.md")
+    ap.add_argument("--table", default="results/layout/table.md")
     ap.add_argument("--readme", default="README.md")
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args(argv)
