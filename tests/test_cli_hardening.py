@@ -91,6 +91,7 @@ def bases(tmp_path_factory):
         ("reproduce",): ["--data", str(empty), "--out", str(d / "res"), "--runs", str(d / "r")],
         ("translate",): ["--map", FLOOR, "--start", "O-0", "--model", missing, "go"],
         ("serve",): ["--map", "no-equals-sign", "--model", missing],
+        ("ros",): ["--map", str(d / "missing-map.json"), "--model", missing],
         ("demo",): ["--model", missing, "--no-pictures"],
         ("show",): ["--map", FLOOR, "--start", "O-0", "--out", str(d / "pics"),
                     "--model", missing, "go"],

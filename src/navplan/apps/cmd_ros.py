@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import add_bundled_model_arg
+from .common import add_bundled_model_arg, threads_int
 
 INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
 
@@ -22,7 +22,7 @@ def register(sub) -> None:
     p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default=None,
                    help="decoder (default masked)")
     p.add_argument("--frame-id", default=None, help="frame of the markers (default map)")
-    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
                    help="everything after it goes to ROS (-p name:=value, -r from:=to, ...)")
     p.set_defaults(func=run)

@@ -116,7 +116,9 @@ def add_web_routes(app, navigator, maps: dict) -> None:
     async def page():
         return FileResponse(WEB_DIR / "index.html", media_type="text/html")
 
-    @app.get("/maps/{name}/drawing")
+    # The page's own endpoints stay out of the API schema: the HTTP API is /translate, /maps and
+    # /healthz; these serve the page and may change with it.
+    @app.get("/maps/{name}/drawing", include_in_schema=False)
     async def drawing(name: str):
         if name not in maps:
             return JSONResponse(status_code=404, content={
@@ -125,10 +127,10 @@ def add_web_routes(app, navigator, maps: dict) -> None:
             drawings[name] = map_drawing(maps[name])
         return drawings[name]
 
-    @app.post("/maps/check")
+    @app.post("/maps/check", include_in_schema=False)
     async def check(req: CheckRequest):
         return check_upload(req.text, req.filename, navigator.vocabs)
 
-    @app.get("/examples")
+    @app.get("/examples", include_in_schema=False)
     async def examples():
         return {"examples": read_examples(maps)}
