@@ -220,10 +220,14 @@ function drawMap() {
                         transform: `translate(${x},${y})`, tabindex: "0", role: "button",
                         "data-id": n.id, "data-kind": n.kind,
                         "aria-label": `${n.kind} ${n.id}: start here`}, nodes);
+    // A corridor position of a layout map ("C-1 nt O-4 K-0 N": a slot and a heading) is a small
+    // mark on its corridor, named on hover: there are many, and the corridor is what a reader
+    // looks for. Other passages (a bare graph's corridors and halls) are boxes with their name.
+    const position = n.id.includes(" nt ");
+    const r = position ? R / 3 : R;
     if (n.room) svg("circle", {r: R}, g);
-    else svg("rect", {x: -R, y: -R, width: 2 * R, height: 2 * R, rx: 6}, g);
-    // long ids (a corridor slot such as "C-1 nt O-4 K-0 N") keep their first word on screen
-    const label = n.id.length > 8 ? n.id.split(" ")[0] : n.id;
+    else svg("rect", {x: -r, y: -r, width: 2 * r, height: 2 * r, rx: position ? 2 : 6}, g);
+    const label = position ? "" : n.id;
     svg("text", {class: "label", "text-anchor": "middle", dy: "0.35em"}, g).textContent = label;
     svg("title", {}, g).textContent = `${n.kind} ${n.id}`;
     g.addEventListener("click", () => setStart(n.id));
