@@ -20,16 +20,15 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    ckpt = tiny_checkpoint(tmp_path_factory.mktemp("srv") / "tiny.pt")
+def live_server(args: list[str], start_timeout: float):
+    """Run `navplan serve ARGS --port <free>` until the generator is closed; yield its URL once
+    /healthz answers. A loaded 2-core machine can take minutes to import torch, hence the
+    generous ``start_timeout`` (an upper bound, not a wait)."""
     port = free_port()
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "navplan.apps.cli", "serve", "--model", str(ckpt), "--port",
-         str(port), "--map", f"floor={EXAMPLES / 'floor.json'}", "--max-body", "100000"],
-        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.apps.cli", "serve", *args, "--port",
+                             str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 240   # a loaded 2-core machine takes a while to import torch
+    deadline = time.time() + start_timeout
     while True:
         if proc.poll() is not None:
             pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
@@ -48,6 +47,13 @@ def server(tmp_path_factory):
         proc.wait(10)
     except subprocess.TimeoutExpired:
         proc.kill()
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    ckpt = tiny_checkpoint(tmp_path_factory.mktemp("srv") / "tiny.pt")
+    yield from live_server(["--model", str(ckpt), "--map", f"floor={EXAMPLES / 'floor.json'}",
+                            "--max-body", "100000"], start_timeout=240)
 
 
 def test_healthz_and_openapi(server):

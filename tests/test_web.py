@@ -12,17 +12,14 @@ import json
 import os
 import re
 import shutil
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
 import httpx
 import pytest
 
 from test_api import EXAMPLES, tiny_checkpoint
-from test_serve import free_port
+from test_serve import live_server
 
 WEB = Path(__file__).resolve().parent.parent / "src" / "navplan" / "apps" / "web"
 
@@ -175,31 +172,8 @@ browser_only = pytest.mark.skipif(bool(MISSING) and not REQUIRED, reason=MISSING
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
     ckpt = walking_checkpoint(tmp_path_factory.mktemp("websrv") / "walker.pt")
-    port = free_port()
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "navplan.apps.cli", "serve", "--model", str(ckpt), "--port",
-         str(port), "--map", f"floor={EXAMPLES / 'floor.json'}"],
-        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 120   # a loaded 2-core machine can take a minute to start it
-    while True:
-        if proc.poll() is not None:
-            pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
-        try:
-            if httpx.get(url + "/healthz", timeout=1).status_code == 200:
-                break
-        except httpx.HTTPError:
-            pass
-        if time.time() > deadline:
-            proc.kill()
-            pytest.fail("server did not start")
-        time.sleep(0.2)
-    yield url
-    proc.terminate()
-    try:
-        proc.wait(10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    yield from live_server(["--model", str(ckpt), "--map", f"floor={EXAMPLES / 'floor.json'}"],
+                           start_timeout=120)
 
 
 @pytest.fixture(scope="module")

@@ -79,10 +79,9 @@ def node_xy(m) -> dict[str, tuple[float, float]]:
     the drawing positions of ``navplan show`` (a force-directed layout in [0, 1]^2) scaled by
     MAP_SCALE_M. This is the one place that decides coordinates."""
     from .floorplan import SLOT
-    from .webui import node_xy as page_xy
-    from .floorplan import layout_of_map
-    pos = page_xy(m)
-    scale = SLOT_M / SLOT if layout_of_map(m) is not None else MAP_SCALE_M
+    from .webui import placed_nodes
+    pos, to_scale = placed_nodes(m)
+    scale = SLOT_M / SLOT if to_scale else MAP_SCALE_M
     return {n: (x * scale, y * scale) for n, (x, y) in pos.items()}
 
 

@@ -45,15 +45,21 @@ def node_xy(m) -> dict[str, tuple[float, float]]:
     headings a little apart so that the way there and the way back are two lines. A bare
     graph gets the deterministic force-directed layout of the PNG pictures
     (:func:`navplan.apps.show.layout`)."""
+    return placed_nodes(m)[0]
+
+
+def placed_nodes(m) -> tuple[dict[str, tuple[float, float]], bool]:
+    """:func:`node_xy`'s positions, and whether they are a floor plan to scale (in floor-plan
+    units, ``floorplan.SLOT`` a slot) rather than a force-directed drawing in [0, 1]^2."""
     from .floorplan import Plan, layout_of_map
     doc = layout_of_map(m)
     if doc is not None:
         plan = Plan(doc)
         pos = {n: plan.point(n, lane=0.15) for n in m.nodes}
         if all(p is not None for p in pos.values()):
-            return pos
+            return pos, True
     from .show import layout
-    return layout(m)
+    return layout(m), False
 
 
 def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
