@@ -147,10 +147,12 @@ def test_glove_rows_are_kept_and_missing_words_are_trained(glove):
     itos = model.vocabs.words.itos
     assert not enc.found[itos.index("kitchen")] and enc.found[itos.index("office")]
     assert "glove" in dict(enc.named_buffers())          # frozen by default
-    table = enc.embedding_table()
+    ids = torch.tensor([[itos.index("office"), itos.index("kitchen")]])
+    vectors = enc.embed(ids)[0]
     row = np.array(Path(glove).read_text().split("\n")[GLOVE_WORDS.index("office")].split()[1:],
                    dtype=np.float32)
-    assert torch.allclose(table[itos.index("office")], torch.from_numpy(row))
+    assert torch.allclose(vectors[0], torch.from_numpy(row))
+    assert torch.equal(vectors[1], enc.oov[itos.index("kitchen")].detach())  # the trained row
 
 
 # ------------------------------------------------------------------ padding invariance

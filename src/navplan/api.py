@@ -174,7 +174,7 @@ class Navigator:
             raise NavplanError("the instruction is empty: nothing to translate")
         # An instruction without one word the model knows (emoji, another language) would still
         # decode to a confident-looking plan made from nothing: refuse it.
-        if not any(t in self.vocabs.words and any(c.isalnum() for c in t) for t in tokens):
+        if not any(self.vocabs.knows(t) and any(c.isalnum() for c in t) for t in tokens):
             shown = " ".join(tokens[:8]) + (" ..." if len(tokens) > 8 else "")
             raise NavplanError(f"no word of the instruction is known to the model, so there is "
                                f"nothing to translate (tokens: {shown})")
@@ -201,7 +201,7 @@ class Navigator:
         if unknown:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "
                             + ", ".join(unknown[:10]) + (" ..." if len(unknown) > 10 else ""))
-        unk_words = sorted({t for t in tokens if t not in self.vocabs.words})
+        unk_words = sorted({t for t in tokens if not self.vocabs.knows(t)})
         if unk_words:
             warnings.append("word(s) unknown to the model: " + ", ".join(unk_words[:10])
                             + (" ..." if len(unk_words) > 10 else ""))

@@ -108,7 +108,7 @@ def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops
     _set_threads(config.threads)
     train_ex = dataset.examples["train"]
     maps = dataset.maps
-    vocabs = build_vocabs(dataset)
+    vocabs = build_vocabs(dataset, config)
     variants = [True, False] if compare else [levers]
     # the reference is today's code: no exact lever, and none of the near-exact switches
     reference = config.replace(bf16=False, max_words=0)
@@ -342,7 +342,7 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     _set_threads(config.threads)
     train_ex = dataset.examples["train"]
     maps = dataset.maps
-    vocabs = build_vocabs(dataset)
+    vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=True)
     set_fused(model, fused)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)

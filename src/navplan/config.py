@@ -21,6 +21,12 @@ MODELS = ("baseline", "multihead")
 DECODERS = ("greedy", "masked", "beam")
 GRAPH_MODES = ("layout", "coarse")      # see navplan.data.rebuild
 PROTOCOLS = ("leak-free", "all-plans")
+# Fidelity switches (issue 14): ours first, then Zang et al.'s code (see docs/fidelity.md).
+VOCABS = ("train", "glove")              # instruction vocabulary: training words / all of GloVe
+ATTENTION_SCORES = ("dot", "bilinear")   # the baseline's fusion score: G U^T / G W U^T
+ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the context C
+DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
+INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
 
 # (type, lowest, highest) per numeric field; the bounds are what the code can run, not advice.
 # Upper bounds keep absurd values (hidden 10**9) from failing later as an allocation error.
@@ -70,6 +76,18 @@ class Config:
     bf16: bool = False                # train the attention/FC/output matrix products in bfloat16
     max_words: int = 0                # cut instructions to their first N tokens (Zang: 150; 0: never)
 
+    # Fidelity to Zang et al.'s code (issue 14; docs/fidelity.md). Defaults: this project's
+    # setting, which the dev ablation in results/ablation.md compares with theirs.
+    vocab: str = "train"              # "glove": every GloVe word in the vocabulary, so a word
+                                      # unseen in training keeps its vector instead of <unk>
+    lemmatize: bool = False           # noun lemmas of the tokens (theirs: WordNet; ours: lemminflect)
+    attention_score: str = "dot"      # baseline fusion: "bilinear" = G W U^T + dropout on the read
+    context_activation: str = "tanh"  # of the FC layer over [G; read] ("relu": theirs)
+    decoder: str = "luong"            # "zang": Bahdanau attention, dropout(prev token + prev
+                                      # attention) input, identity-initialised token embeddings
+    init_state: str = "final"         # "zang": relu(FC(last padded output)), theirs, nearly constant
+    scheduled_sampling: bool = False  # feed sampled tokens with probability 1 - 0.99^(step // 100)
+
     def __post_init__(self):
         self.validate()
 
@@ -110,8 +128,17 @@ class Config:
             bad("protocol", f"must be one of {', '.join(PROTOCOLS)}")
         if not isinstance(self.start_first, bool):
             bad("start_first", "must be true or false")
-        if not isinstance(self.bf16, bool):
-            bad("bf16", "must be true or false")
+        for name in ("bf16", "lemmatize", "scheduled_sampling"):
+            if not isinstance(getattr(self, name), bool):
+                bad(name, "must be true or false")
+        for name, choices in (("vocab", VOCABS), ("attention_score", ATTENTION_SCORES),
+                              ("context_activation", ACTIVATIONS), ("decoder", DECODER_KINDS),
+                              ("init_state", INIT_STATES)):
+            if getattr(self, name) not in choices:
+                bad(name, f"must be one of {', '.join(choices)}")
+        if self.attention_score != "dot" and self.model != "baseline":
+            bad("attention_score", "applies to the baseline's single soft attention only (the "
+                                   "multi-head fusion has its own projections)")
         # The multi-head fusion splits the 2*hidden Bi-GRU encoding into `heads` equal parts.
         if self.model == "multihead" and (2 * self.hidden) % self.heads:
             bad("heads", f"must divide 2 * hidden = {2 * self.hidden} (the multi-head fusion "

@@ -24,19 +24,24 @@ from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
 from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
-from .data.glove import load_glove
+from .data.glove import glove_words, load_glove
 from .errors import NavplanError
-from .model.translator import Translator
+from .model.translator import Translator, sampling_probability
 
 
 def log(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
 
 
-def build_vocabs(dataset: Dataset) -> Vocabs:
+def build_vocabs(dataset: Dataset, config: Config | None = None) -> Vocabs:
+    """Vocabularies from the training split; ``config`` says whether words are lemmatized and
+    whether every GloVe word joins them (Config.lemmatize, Config.vocab)."""
+    config = config or Config()
     train = dataset.examples["train"]
     graphs = list({id(g): g for g in (example_graph(ex, dataset.maps) for ex in train)}.values())
-    return Vocabs.build([ex.tokens for ex in train], graphs)
+    extra = glove_words(config.glove) if config.vocab == "glove" else ()
+    return Vocabs.build([ex.tokens for ex in train], graphs, lemmatize_words=config.lemmatize,
+                        extra_words=extra)
 
 
 def new_model(config: Config, vocabs: Vocabs, quiet: bool = False) -> Translator:
@@ -148,7 +153,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     last_path, best_path, log_path = out / "last.pt", out / "best.pt", out / "log.csv"
     train_ex = dataset.examples["train"][:train_limit]
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
-    vocabs = build_vocabs(dataset)
+    vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=not dist_info.main)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     # -inf, not -1: without dev examples the score is -train_loss, which may well be below -1
@@ -192,6 +197,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
             share = idx[dist_info.rank::dist_info.world]
             global_tokens = sum(len(train_ex[i].behaviors) + 1 for i in idx)
             batch = make_batch(batch_items(train_ex, maps, share), vocabs, cache)
+            # scheduled sampling's rate by optimizer steps so far (the same on resume)
+            model.sampling_prob = sampling_probability((epoch - 1) * len(batches) + n_batches)
             total_loss += train_step(model, ddp_model, optimizer, batch, config, dist_info,
                                      global_tokens)
             n_batches += 1

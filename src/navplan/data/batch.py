@@ -12,7 +12,10 @@ from typing import Sequence
 import torch
 
 from .graph import BEHAVIORS, Map, node_parts
+from .tokenize import lemmatize
 from .vocab import EOS, PAD, UNK, Vocab
+
+_VOCAB_FIELDS = ("words", "nodes", "behaviors", "attributes")
 
 
 @dataclass
@@ -21,21 +24,45 @@ class Vocabs:
     nodes: Vocab          # node parts: names, the places a position is next to, headings
     behaviors: Vocab      # <pad>, <eos>, then the 12 behaviors in BEHAVIORS order
     attributes: Vocab     # landmark / node-extra tokens of real graphs; just specials if rebuilt
+    lemmatize: bool = False   # Config.lemmatize: words are looked up by their noun lemmas
+    n_trained_words: int = 0  # words[:n] came from training; the rest only from GloVe (0: all)
 
     def to_dict(self):
-        return {k: getattr(self, k).to_dict() for k in ("words", "nodes", "behaviors", "attributes")}
+        d = {k: getattr(self, k).to_dict() for k in _VOCAB_FIELDS}
+        if self.lemmatize or self.n_trained_words:  # old checkpoints have neither key
+            d.update(lemmatize=self.lemmatize, n_trained_words=self.n_trained_words)
+        return d
 
     @classmethod
     def from_dict(cls, d):
-        return cls(**{k: Vocab.from_dict(v) for k, v in d.items()})
+        return cls(**{k: Vocab.from_dict(d[k]) for k in _VOCAB_FIELDS},
+                   lemmatize=bool(d.get("lemmatize", False)),
+                   n_trained_words=int(d.get("n_trained_words", 0)))
 
     @classmethod
-    def build(cls, token_lists: Sequence[Sequence[str]], maps: Sequence[Map]) -> "Vocabs":
+    def build(cls, token_lists: Sequence[Sequence[str]], maps: Sequence[Map],
+              lemmatize_words: bool = False, extra_words: Sequence[str] = ()) -> "Vocabs":
+        """``extra_words`` (Config.vocab = "glove": every GloVe word) follow the training words,
+        so the training words keep the ids they have without them."""
+        if lemmatize_words:
+            token_lists = [lemmatize(list(t)) for t in token_lists]
         words = Vocab.build(t for toks in token_lists for t in toks)
+        n_trained = 0
+        if extra_words:
+            n_trained = len(words)
+            words = Vocab(words.itos + [w for w in extra_words if w not in words.stoi])
         nodes = Vocab.build(p for m in maps for n in m.nodes for p in node_parts(n))
         attrs = Vocab.build(a for m in maps for t in m.triplets for a in t.attributes)
         behaviors = Vocab([PAD, EOS, *BEHAVIORS], unk=None)
-        return cls(words, nodes, behaviors, attrs)
+        return cls(words, nodes, behaviors, attrs, lemmatize_words, n_trained)
+
+    def knows(self, token: str) -> bool:
+        """Whether ``token`` has its own id (not <unk>)."""
+        return (lemmatize([token])[0] if self.lemmatize else token) in self.words
+
+    def word_ids(self, tokens: Sequence[str]) -> list[int]:
+        """An instruction's word ids, through the lemmatizer where the model was trained so."""
+        return self.words.encode(lemmatize(list(tokens)) if self.lemmatize else tokens)
 
     @property
     def eos(self) -> int:
@@ -101,7 +128,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     L = max(len(it[3]) for it in items) + 1 if has_targets else 0
     targets = torch.zeros(B, L, dtype=torch.long) if has_targets else None
     for i, (tokens, m, s, behaviors) in enumerate(items):
-        ids = vocabs.words.encode(tokens)
+        ids = vocabs.word_ids(tokens)
         words[i, :len(ids)] = torch.tensor(ids)
         word_lens[i] = len(ids)
         key = id(m)

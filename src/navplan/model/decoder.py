@@ -1,5 +1,14 @@
-"""GRU decoder: starts from the start node, soft-attends the context C at every step (Luong
-attention with input feeding), and emits a behavior or <eos>."""
+"""GRU decoders: each starts from the start node, attends the context C at every step and emits
+a behavior or <eos>.
+
+- :class:`Decoder` (Config.decoder = "luong", ours): Luong attention with input feeding.
+- :class:`ZangDecoder` ("zang"): Zang et al.'s code, TensorFlow's AttentionWrapper around a GRU
+  cell with Bahdanau (additive) attention.
+
+Both have the same interface: ``prepare(context, decoding)`` once per plan (what every step
+reuses), ``step(x, state, context, context_mask, prepared)``, ``forward`` (teacher forcing,
+or scheduled sampling where ``sample`` is given) and ``embed(ids)`` for behaviors.
+"""
 from __future__ import annotations
 
 import torch
@@ -22,11 +31,18 @@ class Decoder(nn.Module):
         self.fused = True
         self.bf16 = False   # Config.bf16: combine and output layers in bfloat16 when training
 
+    def embed(self, ids):
+        return self.behavior(ids)
+
+    def prepare(self, context, decoding: bool):
+        """Decoding: C transposed and contiguous (B, h, M), so the attention runs as row-vector
+        products (see recurrence.py); training: None (broadcast products, see step)."""
+        return context.transpose(1, 2).contiguous() if decoding else None
+
     def step(self, x, state, context, context_mask, context_t=None):
         """One step. ``x`` (B, h) input embedding; ``state`` = (hidden, previous read) each (B, h).
         Returns logits (B, n_behaviors), the new state and the attention over C (B, M).
-        ``context_t``: C transposed and contiguous (B, h, M), where the caller keeps one
-        (decoding); the attention then runs as row-vector products (see recurrence.py)."""
+        ``context_t``: what :meth:`prepare` made."""
         h, prev_read = state
         h = self.cell(torch.cat([x, prev_read], dim=-1), h)
         if context_t is not None:
@@ -46,17 +62,12 @@ class Decoder(nn.Module):
         logits[:, 0] = float("-inf")  # <pad> is never a prediction
         return logits, (h, read), weights
 
-    def forward(self, x0, inputs, state, context, context_mask):
+    def forward(self, x0, inputs, state, context, context_mask, sample=None):
         """Teacher-forced logits (B, L, n_behaviors): ``x0`` (B, h) is the first input, ``inputs``
-        (B, L - 1, h) the embeddings of the gold behaviors fed at the later steps."""
-        if not (self.fused and torch.is_grad_enabled()):
-            logits, x = [], x0
-            for t in range(inputs.shape[1] + 1):
-                step_logits, state, _ = self.step(x, state, context, context_mask)
-                logits.append(step_logits)
-                if t < inputs.shape[1]:
-                    x = inputs[:, t]
-            return torch.stack(logits, dim=1)
+        (B, L - 1, h) the embeddings of the gold behaviors fed at the later steps. ``sample``
+        (scheduled sampling, see :func:`step_loop`) replaces some of them by the model's own."""
+        if sample is not None or not (self.fused and torch.is_grad_enabled()):
+            return step_loop(self, x0, inputs, state, context, context_mask, sample)
         from .recurrence import AttentiveGRU
         hid = x0.shape[-1]
         cell = self.cell
@@ -74,3 +85,79 @@ class Decoder(nn.Module):
         # output crashed torch 2.13 in `bench train --profile`)
         return logits.index_fill(-1, torch.zeros(1, dtype=torch.long, device=logits.device),
                                  float("-inf"))
+
+
+def step_loop(decoder, x0, inputs, state, context, context_mask, sample=None):
+    """Logits (B, L, V) step by step. ``sample(t, logits) -> ids or None``: where it gives ids,
+    the next input is their embedding in the rows it chose (scheduled sampling) instead of the
+    gold one."""
+    prepared = decoder.prepare(context, decoding=False)
+    logits, x = [], x0
+    for t in range(inputs.shape[1] + 1):
+        step_logits, state, _ = decoder.step(x, state, context, context_mask, prepared)
+        logits.append(step_logits)
+        if t < inputs.shape[1]:
+            x = inputs[:, t]
+            if sample is not None:
+                use, ids = sample(t, step_logits)
+                if use is not None:
+                    x = torch.where(use.unsqueeze(-1), decoder.embed(ids), x)
+    return torch.stack(logits, dim=1)
+
+
+class ZangDecoder(nn.Module):
+    """Zang et al.'s decoder (their modules.py, RNNDecoder), written out in PyTorch.
+
+    TensorFlow's AttentionWrapper around a GRU cell (hidden 128), Bahdanau attention over C
+    with 128 units, attention layer size 128:
+
+        cell input  = dropout([embedding of the previous token; previous attention vector])
+        h_t         = GRU(cell input, h_{t-1})
+        alpha_t     = softmax_M(v^T tanh(W_mem C + W_query h_t))      (masked to the graph)
+        a_t         = W_attn [h_t; alpha_t C]        (no bias, no activation; fed back)
+        logits_t    = W_out a_t                      (no bias)
+
+    Token embeddings: one trainable matrix initialised to the identity over the behaviors and
+    the nodes, shared by the start node (its first input) and the behaviors (the later ones).
+    The first attention vector is zero (AttentionWrapper's zero state)."""
+
+    def __init__(self, n_behaviors: int, n_nodes: int, hidden: int, dropout: float):
+        super().__init__()
+        self.n_behaviors = n_behaviors
+        n_tokens = n_behaviors + n_nodes
+        self.tokens = nn.Embedding(n_tokens, n_tokens)
+        with torch.no_grad():
+            self.tokens.weight.copy_(torch.eye(n_tokens))
+        self.cell = nn.GRUCell(n_tokens + hidden, hidden)
+        self.memory_layer = nn.Linear(hidden, hidden, bias=False)
+        self.query_layer = nn.Linear(hidden, hidden, bias=False)
+        self.score = nn.Linear(hidden, 1, bias=False)
+        self.attention_layer = nn.Linear(2 * hidden, hidden, bias=False)
+        self.out = nn.Linear(hidden, n_behaviors, bias=False)
+        self.dropout = Dropout(dropout)
+        self.bf16 = False   # (no bfloat16 path: this decoder is for fidelity, not speed)
+
+    def embed(self, ids):
+        return self.tokens(ids)
+
+    def embed_node(self, node_ids):
+        return self.tokens(node_ids + self.n_behaviors)
+
+    def prepare(self, context, decoding: bool):
+        return self.memory_layer(context)          # W_mem C (B, M, h): the same every step
+
+    def step(self, x, state, context, context_mask, keys=None):
+        h, prev_attention = state
+        keys = self.memory_layer(context) if keys is None else keys
+        h = self.cell(self.dropout(torch.cat([x, prev_attention], dim=-1)), h)
+        scores = self.score(torch.tanh(keys + self.query_layer(h).unsqueeze(1))).squeeze(-1)
+        weights = torch.softmax(scores.masked_fill(~context_mask, float("-inf")), dim=-1)
+        read = torch.bmm(weights.unsqueeze(1), context).squeeze(1)
+        attention = self.attention_layer(torch.cat([h, read], dim=-1))
+        logits = self.out(attention)
+        logits = logits.index_fill(-1, torch.zeros(1, dtype=torch.long, device=logits.device),
+                                   float("-inf"))      # <pad> is never a prediction
+        return logits, (h, attention), weights
+
+    def forward(self, x0, inputs, state, context, context_mask, sample=None):
+        return step_loop(self, x0, inputs, state, context, context_mask, sample)

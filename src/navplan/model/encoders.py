@@ -90,10 +90,14 @@ class BiGRU(nn.Module):
 
 class InstructionEncoder(nn.Module):
     """GloVe -> Bi-GRU. Words GloVe knows keep their vectors (frozen by default, so the model
-    generalises to phrasings seen with other words); words it lacks get trained vectors."""
+    generalises to phrasings seen with other words); words it lacks get trained vectors.
+
+    ``n_trained``: only the first n words came from the training instructions (Config.vocab =
+    "glove" appends every other GloVe word, all of which have vectors), so only they need a
+    trainable row for the case GloVe lacks them."""
 
     def __init__(self, glove: torch.Tensor, found: torch.Tensor, hidden: int, dropout: float,
-                 freeze_glove: bool = True):
+                 freeze_glove: bool = True, n_trained: int = 0):
         super().__init__()
         vocab, dim = glove.shape
         if freeze_glove:
@@ -101,16 +105,20 @@ class InstructionEncoder(nn.Module):
         else:
             self.glove = nn.Parameter(glove.clone())
         self.register_buffer("found", found.clone().bool().unsqueeze(1))
-        self.oov = nn.Parameter(torch.randn(vocab, dim) * 0.1)
+        self.oov = nn.Parameter(torch.randn(n_trained or vocab, dim) * 0.1)
         self.dropout = Dropout(dropout)
         self.gru = BiGRU(dim, hidden)
 
-    def embedding_table(self) -> torch.Tensor:
-        return torch.where(self.found, self.glove, self.oov)
+    def embed(self, words: torch.Tensor) -> torch.Tensor:
+        """(B, T) ids -> (B, T, dim): the GloVe vector where there is one, else the trained one.
+        Looked up per token, so a 400k-word vocabulary costs nothing per step."""
+        f = nn.functional
+        glove = f.embedding(words, self.glove)
+        oov = f.embedding(words.clamp(max=self.oov.shape[0] - 1), self.oov)
+        return torch.where(f.embedding(words, self.found), glove, oov)
 
     def forward(self, words, lens):
-        x = self.dropout(nn.functional.embedding(words, self.embedding_table()))
-        return self.gru(x, lens)
+        return self.gru(self.dropout(self.embed(words)), lens)
 
 
 class GraphEncoder(nn.Module):

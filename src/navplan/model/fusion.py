@@ -14,17 +14,29 @@ import math
 import torch
 from torch import nn
 
+from .layers import Dropout
+
 
 class SoftAttention(nn.Module):
-    """Zang et al.: one dot-product attention from each triplet over the instruction words."""
+    """Zang et al.: one soft attention from each triplet over the instruction words.
+
+    ``bilinear`` (Config.attention_score = "bilinear", their code): the score is G W U^T with a
+    learned W (dim x dim) and the read passes through dropout; otherwise the plain dot product
+    G U^T (W = I) without dropout."""
 
     heads = 1
 
-    def __init__(self, dim: int, heads: int = 1, dropout: float = 0.0):
+    def __init__(self, dim: int, bilinear: bool = False, dropout: float = 0.0):
         super().__init__()
+        self.bilinear = nn.Linear(dim, dim, bias=False) if bilinear else None
+        if bilinear:   # TensorFlow's default initializer, as their tf.get_variable had
+            nn.init.xavier_uniform_(self.bilinear.weight)
+        self.read_dropout = Dropout(dropout if bilinear else 0.0)
         self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
 
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None):
+        if self.bilinear is not None:   # G W, once per map: (G W) U^T = G W U^T
+            graph_maps = nn.functional.linear(graph_maps, self.bilinear.weight.t())
         if self.fused:
             graph = torch.index_select(graph_maps, 0, graph_of)         # (B, M, 2h)
             scores = torch.baddbmm(mask_bias(instruction_mask, graph.dtype).unsqueeze(1), graph,
@@ -34,7 +46,7 @@ class SoftAttention(nn.Module):
             scores = torch.bmm(graph, instruction.transpose(1, 2))
             scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
-        read = torch.bmm(weights, instruction)
+        read = self.read_dropout(torch.bmm(weights, instruction))
         return (read if project is None else project(read)), weights.unsqueeze(1)
 
 
@@ -98,9 +110,10 @@ def mask_bias(mask: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
         ~mask, float("-inf"))
 
 
-def make_fusion(model: str, dim: int, heads: int, dropout: float) -> nn.Module:
+def make_fusion(model: str, dim: int, heads: int, dropout: float,
+                attention_score: str = "dot") -> nn.Module:
     if model == "baseline":
-        return SoftAttention(dim)
+        return SoftAttention(dim, bilinear=attention_score == "bilinear", dropout=dropout)
     if model == "multihead":
         # No dropout on the attention weights (nn.MultiheadAttention's default); the paper's
         # dropout 0.5 applies to the encoders' inputs and the fused representation.

@@ -16,7 +16,7 @@ from .layers import Dropout, bf16_autocast
 
 from ..config import Config
 from ..data.batch import Batch, Vocabs
-from .decoder import Decoder
+from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
 from .fusion import make_fusion
 
@@ -30,7 +30,7 @@ class Memory:
     state: tuple[torch.Tensor, torch.Tensor]
     start: torch.Tensor
     fusion_weights: torch.Tensor
-    context_t: torch.Tensor | None = None   # C transposed (B, h, M), made at the first step
+    prepared: tuple | None = None   # (grad enabled?, what decoder.prepare made) at the first step
 
 
 class Translator(nn.Module):
@@ -40,17 +40,22 @@ class Translator(nn.Module):
         self.config = config
         self.vocabs = vocabs
         self.instruction_encoder = InstructionEncoder(glove, glove_found, h, config.dropout,
-                                                      config.freeze_glove)
+                                                      config.freeze_glove, vocabs.n_trained_words)
         self.graph_encoder = GraphEncoder(len(vocabs.nodes), len(vocabs.behaviors),
                                           len(vocabs.attributes), h, config.dropout)
-        self.fusion = make_fusion(config.model, 2 * h, config.heads, config.dropout)
+        self.fusion = make_fusion(config.model, 2 * h, config.heads, config.dropout,
+                                  config.attention_score)
         # The FC layer, fused [G; read] (4h) -> context C (h), held as its two halves so the
         # graph half runs once per map: W [G; r] + b = W_g G + (W_r r + b).
         self.reduce_graph = nn.Linear(2 * h, h, bias=False)
         self.reduce_read = nn.Linear(2 * h, h)
         self.init_state = nn.Linear(2 * h, h)        # instruction summary -> decoder's first state
         self.dropout = Dropout(config.dropout)
-        self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
+        if config.decoder == "zang":
+            self.decoder = ZangDecoder(len(vocabs.behaviors), len(vocabs.nodes), h, config.dropout)
+        else:
+            self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
+        self.sampling_prob = 0.0   # scheduled sampling's rate now; the training loop sets it
         self.fused = True  # exact speed levers on (see set_fused)
         self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
             config.bf16
@@ -103,28 +108,60 @@ class Translator(nn.Module):
                 reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
             else:
                 reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
-            context = torch.tanh(reduced_graph + reduced_read).float()
-        h0 = torch.tanh(self.init_state(u_final))
-        start = self.graph_encoder.node(batch.start)                 # the decoder's first input
+            fused = reduced_graph + reduced_read
+            context = (torch.relu(fused) if self.config.context_activation == "relu"
+                       else torch.tanh(fused)).float()
+        if self.config.init_state == "zang":
+            # Their code: a ReLU layer on the encoder output at the LAST PADDED position, which
+            # is zero for every instruction shorter than the batch's longest (the bug their
+            # comment notes), so the first state is nearly constant.
+            h0 = torch.relu(self.init_state(U[:, -1]))
+        else:
+            h0 = torch.tanh(self.init_state(u_final))
+        if isinstance(self.decoder, ZangDecoder):   # the decoder's first input: the start node
+            start = self.decoder.embed_node(batch.start)
+        else:
+            start = self.graph_encoder.node(batch.start)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
 
     def step(self, memory: Memory, x, state):
-        if torch.is_grad_enabled():
-            return self.decoder.step(x, state, memory.context, memory.context_mask)
-        if memory.context_t is None:  # decoding: once per plan, not once per step
-            memory.context_t = memory.context.transpose(1, 2).contiguous()
+        grad = torch.is_grad_enabled()
+        if memory.prepared is None or memory.prepared[0] != grad:  # once per plan, not per step
+            memory.prepared = (grad, self.decoder.prepare(memory.context, decoding=not grad))
         return self.decoder.step(x, state, memory.context, memory.context_mask,
-                                 memory.context_t)
+                                 memory.prepared[1])
 
     def embed_behaviors(self, ids):
-        return self.decoder.behavior(ids)
+        return self.decoder.embed(ids)
 
     def forward(self, batch: Batch) -> torch.Tensor:
-        """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``."""
+        """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``; with scheduled
+        sampling (Config.scheduled_sampling, training), each later input is, with probability
+        ``self.sampling_prob``, a behavior drawn from the model's own distribution at the
+        step before instead of the gold one."""
         memory = self.encode(batch)
         inputs = self.embed_behaviors(batch.targets[:, :-1])         # previous gold behaviors
+        sample = None
+        if self.training and self.config.scheduled_sampling and self.sampling_prob > 0:
+            sample = self._sampler(len(batch), self.sampling_prob)
         return self.decoder(memory.start, inputs, memory.state, memory.context,
-                            memory.context_mask)
+                            memory.context_mask, sample=sample)
+
+    @staticmethod
+    def _sampler(batch_size: int, prob: float):
+        def sample(t, logits):
+            use = torch.rand(batch_size, device=logits.device) < prob
+            if not bool(use.any()):
+                return None, None
+            ids = torch.multinomial(torch.softmax(logits.detach().float(), dim=-1), 1)
+            return use, ids.squeeze(1)
+        return sample
+
+
+def sampling_probability(step: int) -> float:
+    """Zang et al.'s schedule: 1 - 0.99 ** (step // 100), ``step`` counting optimizer steps
+    from 0 (0 for the first 100 steps, 0.01 for the next 100, ... 0.5 after 6,900)."""
+    return 1.0 - 0.99 ** (step // 100)
 
 
 def set_fused(model: nn.Module, fused: bool) -> nn.Module:
