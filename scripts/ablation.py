@@ -70,7 +70,8 @@ def run(names, epochs: int, threads: int) -> int:
             continue
         cmd = command(name, epochs, threads, resume=(RUNS / name / "last.pt").is_file())
         print("$ " + " ".join(cmd), file=sys.stderr, flush=True)
-        rc = subprocess.call(cmd)
+        # this interpreter's navplan (the one on PYTHONPATH, e.g. a frozen checkout of the code)
+        rc = subprocess.call([sys.executable, "-m", "navplan.apps.cli", *cmd[1:]])
         if rc:
             print(f"{name}: navplan train exited with {rc}", file=sys.stderr)
             return rc
