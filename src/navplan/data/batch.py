@@ -106,8 +106,14 @@ class MapEncoding:
             [[parts[t.src][0], vocabs.behaviors.index(t.behavior), parts[t.dst][0]]
              for t in m.triplets], dtype=torch.long).reshape(-1, 3)
         # A node is the sum of its parts' embeddings (Zang et al.'s multi-hot vector times a
-        # matrix); the name is the first part, the rest ride here.
-        self.extra = [(parts[t.src][1:], parts[t.dst][1:]) for t in m.triplets]
+        # matrix); the name is the first part, the rest ride in ``parts`` (n, 2, width),
+        # 0-padded: made with one tensor call (a call per triplet was a third of the time of
+        # batched translation on graphs seen once)
+        extra = [(parts[t.src][1:], parts[t.dst][1:]) for t in m.triplets]
+        width = max((len(p) for pair in extra for p in pair), default=0)
+        self.parts = torch.tensor([[sp + [0] * (width - len(sp)), dp + [0] * (width - len(dp))]
+                                   for sp, dp in extra], dtype=torch.long
+                                  ).reshape(len(extra), 2, width)
         self.attributes = [vocabs.attributes.encode(t.attributes) for t in m.triplets]
 
 
@@ -117,8 +123,6 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     cache = {} if cache is None else cache
     B = len(items)
     T = max(len(it[0]) for it in items)
-    words = torch.zeros(B, T, dtype=torch.long)
-    word_lens = torch.zeros(B, dtype=torch.long)
     graph_index: dict[int, int] = {}
     encodings: list[MapEncoding] = []
     graph_maps: list[Map] = []
@@ -127,10 +131,11 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     has_targets = all(it[3] is not None for it in items)
     L = max(len(it[3]) for it in items) + 1 if has_targets else 0
     targets = torch.zeros(B, L, dtype=torch.long) if has_targets else None
+    word_ids = [vocabs.word_ids(it[0]) for it in items]
+    words = torch.tensor([ids + [0] * (T - len(ids)) for ids in word_ids], dtype=torch.long
+                         ).reshape(B, T)
+    word_lens = torch.tensor([len(ids) for ids in word_ids], dtype=torch.long)
     for i, (tokens, m, s, behaviors) in enumerate(items):
-        ids = vocabs.word_ids(tokens)
-        words[i, :len(ids)] = torch.tensor(ids)
-        word_lens[i] = len(ids)
         key = id(m)
         if key not in graph_index:
             if key not in cache or cache[key][0] is not m:  # not a freed map's reused id
@@ -148,7 +153,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
     # every tensor has a length; the model reads zeros there and the mask allows nothing.
     M = max(1, max(e.triplets.shape[0] for e in encodings))
     A = max((len(a) for e in encodings for a in e.attributes), default=0)
-    P = max((len(p) for e in encodings for pair in e.extra for p in pair), default=0)
+    P = max(e.parts.shape[-1] for e in encodings)
     triplets = torch.zeros(G, M, 3, dtype=torch.long)
     triplet_lens = torch.zeros(G, dtype=torch.long)
     attributes = torch.zeros(G, M, A, dtype=torch.long)
@@ -158,12 +163,6 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
         triplets[g, :n] = e.triplets
         triplet_lens[g] = max(n, 1)
         if P:
-            if not hasattr(e, "parts"):     # built once per map encoding, reused every batch
-                width = max((len(p) for pair in e.extra for p in pair), default=0)  # its own
-                e.parts = torch.zeros(n, 2, width, dtype=torch.long)
-                for j, (sp, dp) in enumerate(e.extra):
-                    e.parts[j, 0, :len(sp)] = torch.tensor(sp, dtype=torch.long)
-                    e.parts[j, 1, :len(dp)] = torch.tensor(dp, dtype=torch.long)
             p = e.parts.shape[-1]
             parts[g, :n, :, :p] = e.parts
         if A:

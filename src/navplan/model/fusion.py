@@ -75,7 +75,8 @@ class MultiHeadFusion(nn.Module):
         """``project``: an nn.Linear applied to the result. The output projection and it are
         two linear maps in a row, so they are folded into one matrix before touching the
         (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
-        gradients for a third of the work on the largest tensors of a training step."""
+        gradients for a third of the work on the largest tensors of a training step; with the
+        speed levers on, that matrix also moves inside the read (see below)."""
         k, v = self.key_value(instruction).chunk(2, dim=-1)
         k, v = self._split(k), self._split(v)                            # (B, H, T, d)
         if self.fused:
@@ -91,14 +92,24 @@ class MultiHeadFusion(nn.Module):
             scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)  # (B, H, M, T)
             scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
+        out_w, out_b = self.out.weight, self.out.bias
+        if project is not None:
+            out_w = project.weight @ out_w
+            out_b = project.weight @ out_b + (project.bias if project.bias is not None else 0)
+        if self.fused:
+            # Project the values before reading them: sum_h W_h (a_h V_h) = sum_h a_h (V_h W_h^T),
+            # i.e. one (M x H*T) @ (H*T x out) product per example. Per (example, triplet) that
+            # is H*T*out multiply-adds instead of H*T*d + dim*out: less wherever an
+            # instruction is shorter than dim*out / (H*(out - d)) tokens (128 at the paper's
+            # sizes; the values are projected per word, not per triplet).
+            B, H, M, T = weights.shape
+            vp = v @ out_w.view(out_w.shape[0], H, self.head_dim).permute(1, 2, 0)  # (B,H,T,o)
+            a = self.dropout(weights).to(vp.dtype).transpose(1, 2).reshape(B, M, H * T)
+            return torch.baddbmm(out_b, a, vp.reshape(B, H * T, -1)), weights
         read = self.dropout(weights) @ v                                 # (B, H, M, d)
         b, h, m, d = read.shape
         read = read.transpose(1, 2).reshape(b, m, h * d)
-        if project is None:
-            return self.out(read), weights
-        weight = project.weight @ self.out.weight
-        bias = project.weight @ self.out.bias + (project.bias if project.bias is not None else 0)
-        return nn.functional.linear(read, weight, bias), weights
+        return nn.functional.linear(read, out_w, out_b), weights
 
 
 def mask_bias(mask: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
