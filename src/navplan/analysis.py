@@ -15,6 +15,7 @@ from pathlib import Path
 
 import torch
 
+from .cache import IdentityCache
 from .data.batch import make_batch
 from .data.dataset import example_graph
 
@@ -57,7 +58,7 @@ def attention_statistics(model, examples, maps, batch_size: int = 128) -> dict:
     own_number = [0] * heads
     with_number = 0
     triplets_seen = 0
-    cache: dict = {}
+    cache = IdentityCache()
     for b in range(0, len(examples), batch_size):
         exs = examples[b:b + batch_size]
         batch = make_batch([(e.tokens, example_graph(e, maps), e.start, None) for e in exs],

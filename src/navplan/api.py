@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
+from .cache import IdentityCache
 from .data.graph import Map, node_name, node_parts
 from .data.tokenize import tokenize
 from .errors import NavplanError
@@ -128,8 +129,10 @@ class Navigator:
         self.path = path
         self.vocabs = model.vocabs
         self._lock = threading.Lock()
-        self._graph_cache: dict = {}  # map -> graph encoding; maps are reused across requests
-        self._batch_cache: dict = {}  # map -> index tensors (make_batch's cache)
+        # Per map, kept across requests (maps recur; inline ones are new objects each time,
+        # and the cache's bound drops the old ones): its graph encoding and its index tensors.
+        self._graph_cache = IdentityCache()
+        self._batch_cache = IdentityCache()
 
     def fork(self) -> "Navigator":
         """Another Navigator on the same (read-only) model with its own caches and lock, so
@@ -247,9 +250,7 @@ class Navigator:
 
     def _decode(self, batch, decoder, opts):
         from .decode.greedy import greedy_decode
-        if len(self._graph_cache) > 1000:  # inline maps are new objects each request: bound it
-            self._graph_cache.clear()
-        memory = self.model.encode(batch, graph_cache=self._graph_cache)
+        memory = self.model.encode(batch, graph_cache=self._graph_cache.by_id())
         if decoder == "beam":
             try:
                 from .decode.beam import beam_decode
@@ -267,8 +268,6 @@ class Navigator:
                    ) -> list[Result]:
         import torch
         from .data.batch import make_batch
-        if len(self._batch_cache) > 1000:
-            self._batch_cache.clear()
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache)
         with self._lock, torch.inference_mode():

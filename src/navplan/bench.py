@@ -27,6 +27,7 @@ import time
 
 import torch
 
+from .cache import IdentityCache
 from .config import Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, example_graph
@@ -120,7 +121,7 @@ def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops
     chosen = all_batches[:warmup + steps]
     if len(chosen) <= warmup:
         raise ValueError(f"only {len(all_batches)} batches; need more than {warmup}")
-    cache: dict = {}
+    cache = IdentityCache()
     single = DistInfo()
     step_s = {f: [] for f in variants}
     batch_s, n_examples, flops = [], [], []
@@ -191,15 +192,15 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     model.eval()
     examples = dataset.examples[split]
     maps = dataset.maps
-    cache: dict = {}
-    graph_cache: dict = {}  # per-map graph encodings, as the Navigator and the service keep them
+    cache = IdentityCache()
+    graph_cache = IdentityCache()  # per-map graph encodings, as the Navigator and the service keep them
     singles = examples[:n_single]
 
     def translate_one(ex):
         batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], model.vocabs,
                            cache)
         greedy_decode(model, batch, masked=True,
-                      memory=model.encode(batch, graph_cache=graph_cache))
+                      memory=model.encode(batch, graph_cache=graph_cache.by_id()))
 
     with torch.inference_mode():
         for ex in singles[:warmup]:
@@ -348,7 +349,7 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     chosen = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = chosen[:warmup + steps + (1 if ops else 0)]
-    cache: dict = {}
+    cache = IdentityCache()
     totals: dict[str, float] = {}
     walls, n_examples = [], []
     unclaimed = 0.0

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import torch
 
+from .cache import IdentityCache
 from .data.batch import make_batch
 from .data.dataset import example_graph
 from .decode.greedy import Plan, greedy_decode
@@ -15,12 +16,12 @@ DECODERS = ("greedy", "masked", "beam")
 
 
 def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 256,
-            cache: dict | None = None, **decode_opts) -> list[Plan]:
+            cache: IdentityCache | None = None, **decode_opts) -> list[Plan]:
     """Plans for ``examples``, decoded in batches sorted by length (less padding)."""
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
-    cache = {} if cache is None else cache
-    graph_cache: dict = {}  # each map's graph encoding, made once across batches (exact)
+    cache = IdentityCache() if cache is None else cache
+    graph_cache = IdentityCache()  # each map's graph encoding, made once across batches
     vocabs = (model[0] if isinstance(model, (list, tuple)) else model).vocabs  # an ensemble: shared
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
@@ -36,7 +37,7 @@ def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 25
             else:
                 model.eval()  # before encoding: no dropout, and the cache is for eval only
                 out = greedy_decode(model, batch, masked=(decoder == "masked"),
-                                    memory=model.encode(batch, graph_cache=graph_cache))
+                                    memory=model.encode(batch, graph_cache=graph_cache.by_id()))
         for i, p in zip(idx, out):
             plans[i] = p
     return plans  # type: ignore[return-value]

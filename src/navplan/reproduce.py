@@ -29,6 +29,7 @@ from pathlib import Path
 
 import torch
 
+from .cache import IdentityCache
 from .checkpoint import load_checkpoint, read_checkpoint
 from .decode.greedy import Plan
 from .config import Config
@@ -84,7 +85,7 @@ class EvaluationCache:
         self.commit = commit
         self.enabled = commit != "unknown" and not commit.endswith("-dirty")
         self._file_sha: dict[str, str] = {}
-        self._examples_sha: dict[int, tuple] = {}
+        self._examples_sha = IdentityCache()   # example list -> digest
 
     def _sha(self, path) -> str:
         path = str(path)
@@ -93,18 +94,7 @@ class EvaluationCache:
         return self._file_sha[path]
 
     def _examples(self, examples, maps) -> str:
-        # memoised per list object; the list is kept alive so its id() cannot be reused
-        if id(examples) not in self._examples_sha:
-            h = hashlib.sha256()
-            for ex in examples:
-                h.update(repr((ex.map_id, ex.start, ex.goal, ex.tokens, ex.behaviors)).encode())
-            graphs = {}
-            for ex in examples:
-                graphs.setdefault(id(example_graph(ex, maps)), example_graph(ex, maps))
-            for g in graphs.values():
-                h.update(g.to_line().encode())
-            self._examples_sha[id(examples)] = (examples, h.hexdigest())
-        return self._examples_sha[id(examples)][1]
+        return self._examples_sha.get_or_make(examples, lambda exs: _examples_digest(exs, maps))
 
     def evaluate(self, model, checkpoints, examples, maps, decoder, **opts):
         """evaluate_examples(model, examples, maps, decoder, **opts), from the cache if there."""
@@ -123,6 +113,18 @@ class EvaluationCache:
                                    "behaviors": [list(p.behaviors) for p in plans]}))
         os.replace(tmp, path)  # atomic: a killed run leaves no half-written entry
         return metrics, plans
+
+
+def _examples_digest(examples, maps) -> str:
+    h = hashlib.sha256()
+    for ex in examples:
+        h.update(repr((ex.map_id, ex.start, ex.goal, ex.tokens, ex.behaviors)).encode())
+    graphs = {}
+    for ex in examples:
+        graphs.setdefault(id(example_graph(ex, maps)), example_graph(ex, maps))
+    for g in graphs.values():
+        h.update(g.to_line().encode())
+    return h.hexdigest()
 
 
 def tune_beam(evaluate, dev, log_prefix=""):

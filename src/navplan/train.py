@@ -20,6 +20,7 @@ import torch
 import torch.distributed as dist
 from torch import nn
 
+from .cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
 from .data.batch import Vocabs, make_batch
@@ -175,7 +176,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         ddp_model = nn.parallel.DistributedDataParallel(model, find_unused_parameters=True)
     if dist_info.main:
         out.mkdir(parents=True, exist_ok=True)
-    cache: dict = {}
+    cache = IdentityCache()   # each train map's index tensors, made once
     maps = dataset.maps
     steps = 0
     for epoch in range(start_epoch, config.epochs + 1):

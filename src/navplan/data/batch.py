@@ -11,6 +11,7 @@ from typing import Sequence
 
 import torch
 
+from ..cache import IdentityCache
 from .graph import BEHAVIORS, Map, node_parts
 from .vocab import EOS, PAD, UNK, Vocab
 
@@ -85,9 +86,10 @@ class MapEncoding:
 
 
 def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | None]],
-               vocabs: Vocabs, cache: dict | None = None) -> Batch:
-    """``items``: (tokens, map, start node, behaviors or None). ``cache`` maps id(map) -> encoding."""
-    cache = {} if cache is None else cache
+               vocabs: Vocabs, cache: IdentityCache | None = None) -> Batch:
+    """``items``: (tokens, map, start node, behaviors or None). ``cache``: each map's
+    :class:`MapEncoding`, kept across batches by the caller (one vocabulary per cache)."""
+    cache = IdentityCache() if cache is None else cache
     B = len(items)
     T = max(len(it[0]) for it in items)
     words = torch.zeros(B, T, dtype=torch.long)
@@ -104,12 +106,10 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
         ids = vocabs.words.encode(tokens)
         words[i, :len(ids)] = torch.tensor(ids)
         word_lens[i] = len(ids)
-        key = id(m)
+        key = id(m)   # m is alive for the whole call: its id names it here
         if key not in graph_index:
-            if key not in cache or cache[key][0] is not m:  # not a freed map's reused id
-                cache[key] = (m, MapEncoding(m, vocabs))  # keep m alive so id() stays unique
             graph_index[key] = len(encodings)
-            encodings.append(cache[key][1])
+            encodings.append(cache.get_or_make(m, lambda m: MapEncoding(m, vocabs)))
             graph_maps.append(m)
         graph_of[i] = graph_index[key]
         start[i] = vocabs.nodes.index(s)

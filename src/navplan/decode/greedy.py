@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 import torch
 
+from ..cache import IdentityCache
 from ..data.batch import Batch
 
 
@@ -33,26 +34,21 @@ def allowed_rows(batch: Batch, frontiers, vocabs, step: int) -> list[list[bool]]
     beh, eos = vocabs.behaviors, vocabs.eos
     rows = []
     for m, frontier in zip(batch.maps, frontiers):
-        key = (id(m), frontier)
-        row = _ROW_CACHE.get(key)
-        if row is None or _ROW_CACHE_MAPS.get(id(m)) is not m:
+        per_frontier = _ROWS.get_or_make(m, lambda m: {})
+        row = per_frontier.get(frontier)
+        if row is None:
             row = [False] * len(beh)
             for b in m.allowed_behaviors(frontier):
                 row[beh.stoi[b]] = True
-            _ROW_CACHE[key] = row
-            _ROW_CACHE_MAPS[id(m)] = m
+            per_frontier[frontier] = row
         if step > 0 or not any(row):
             row = row.copy()
             row[eos] = True
         rows.append(row)
-    if len(_ROW_CACHE) > 100_000:  # bound the memo for long-running services
-        _ROW_CACHE.clear()
-        _ROW_CACHE_MAPS.clear()
     return rows
 
 
-_ROW_CACHE: dict = {}
-_ROW_CACHE_MAPS: dict = {}  # id -> map, so a reused id of a freed map never hits a stale row
+_ROWS = IdentityCache()  # map -> {frontier: row}; kept across calls (a service's maps recur)
 
 
 def allowed_mask(batch: Batch, frontiers, vocabs, step: int, device) -> torch.Tensor:
