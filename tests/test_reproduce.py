@@ -69,7 +69,7 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
 def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp_path, monkeypatch):
     import navplan.reproduce as rp
     from navplan.data.dataset import load_dataset
-    from navplan.decode.greedy import Plan
+    from navplan.decode.plan import Plan
 
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     ds = load_dataset(write_tiny(tmp_path / "data"))

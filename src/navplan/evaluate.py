@@ -9,7 +9,8 @@ import torch
 from .cache import IdentityCache
 from .data.batch import make_batch
 from .data.dataset import example_graph
-from .decode.greedy import Plan, greedy_decode
+from .decode.greedy import greedy_decode
+from .decode.plan import Plan
 from .metrics import score
 
 DECODERS = ("greedy", "masked", "beam")

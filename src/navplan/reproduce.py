@@ -31,7 +31,7 @@ import torch
 
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, read_checkpoint
-from .decode.greedy import Plan
+from .decode.plan import Plan
 from .config import Config
 from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
 from .evaluate import evaluate_examples, write_predictions

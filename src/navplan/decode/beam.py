@@ -7,6 +7,7 @@ behaviors executable from it, so every plan it returns is executable. Options:
   log p / len**alpha (0: raw log-probability);
 - ``require_room``: a plan may only end where the robot can be in a room, office, kitchen,
   bathroom or lab, never in a corridor or hall (every plan in the dataset ends at one);
+  otherwise <eos> is allowed as in every masked decoder (mask.py);
 - an ensemble (several models with the same vocabularies) averages the models' step
   probabilities: p(b | prefix) = mean_k p_k(b | prefix).
 """
@@ -18,8 +19,8 @@ from dataclasses import dataclass
 import torch
 
 from ..data.batch import Batch
-from ..data.graph import ROOM_KINDS, node_kind
-from .greedy import Plan
+from .mask import allowed_mask
+from .plan import Plan
 
 
 @dataclass
@@ -40,12 +41,15 @@ class Scorer:
                 raise ValueError("ensemble members must share vocabularies (same training data)")
         self.vocabs = self.models[0].vocabs
 
-    def start(self, batch: Batch, repeat: int):
-        """Encode once per model, then repeat each example ``repeat`` times (the beam)."""
+    def start(self, batch: Batch, repeat: int, memory=None):
+        """Encode once per model (or take the caller's ``memory`` of a single model), then
+        repeat each example ``repeat`` times (the beam)."""
+        if memory is not None and len(self.models) > 1:
+            raise ValueError("a memory is one model's encoding; an ensemble encodes itself")
         states = []
         for m in self.models:
             m.eval()
-            mem = m.encode(batch)
+            mem = m.encode(batch) if memory is None else memory
             idx = torch.arange(len(batch)).repeat_interleave(repeat)
             mem = type(mem)(mem.context[idx], mem.context_mask[idx],
                             tuple(s[idx] for s in mem.state), mem.start[idx],
@@ -68,37 +72,29 @@ class Scorer:
             s.x = m.embed_behaviors(chosen)
 
 
-def _can_end(frontier, require_room: bool) -> bool:
-    return not require_room or any(node_kind(n) in ROOM_KINDS for n in frontier)
-
-
 @torch.inference_mode()
 def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
-                require_room: bool = False, max_len: int | None = None) -> list[Plan]:
+                require_room: bool = False, max_len: int | None = None, memory=None) -> list[Plan]:
     scorer = Scorer(models)
     vocabs = scorer.vocabs
     eos, beh = vocabs.eos, vocabs.behaviors
     max_len = max_len or scorer.models[0].config.max_decode_len
     B, K, V = len(batch), beam, len(beh)
-    states = scorer.start(batch, K)
+    states = scorer.start(batch, K, memory)
     # Per example: K live hypotheses (behaviors, frontier, log p); only the first is real at t=0.
     hyps = [[([], frozenset([s]), 0.0 if k == 0 else -math.inf) for k in range(K)]
             for s in batch.start_nodes]
     finished: list[list[tuple[float, list[str], float]]] = [[] for _ in range(B)]
     for t in range(max_len):
         logp = scorer.step(states).view(B, K, V)
+        base = torch.tensor([[lp for _, _, lp in hyps[i]] for i in range(B)])  # -inf: no hyp
+        live = [(i, k) for i in range(B) for k in range(K) if hyps[i][k][2] > -math.inf]
         mask = torch.zeros(B, K, V, dtype=torch.bool)
-        base = torch.full((B, K), -math.inf)
-        for i in range(B):
-            m = batch.maps[i]
-            for k, (bs, frontier, lp) in enumerate(hyps[i]):
-                if lp == -math.inf:
-                    continue
-                base[i, k] = lp
-                for b in m.allowed_behaviors(frontier):
-                    mask[i, k, beh.stoi[b]] = True
-                if t > 0 and _can_end(frontier, require_room):
-                    mask[i, k, eos] = True
+        if live:
+            rows, cols = zip(*live)
+            mask[list(rows), list(cols)] = allowed_mask(
+                [batch.maps[i] for i, _ in live], [hyps[i][k][1] for i, k in live], vocabs, t,
+                require_room=require_room)
         total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
         # Take 2K so that K live hypotheses survive even if many candidates end here.
         top_lp, top_idx = total.topk(min(2 * K, K * V), dim=-1)

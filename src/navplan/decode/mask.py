@@ -1,0 +1,55 @@
+"""The map mask every masked decoder shares: which tokens may come next on a walk.
+
+A walk keeps its *frontier*, every node the robot may be at (more than one where a rebuilt
+graph's step is ambiguous). Allowed next: each behavior executable from some frontier node, and
+<eos> after the first step — or at any step where nothing is executable, so a plan that reaches
+a node with no way out (or starts at one) can stop there. With ``require_room`` <eos> is
+allowed only where the robot can be in a room, office, kitchen, bathroom or lab.
+"""
+from __future__ import annotations
+
+import torch
+
+from ..cache import IdentityCache
+from ..data.graph import ROOM_KINDS, node_kind
+
+
+def in_room(frontier) -> bool:
+    return any(node_kind(n) in ROOM_KINDS for n in frontier)
+
+
+def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False
+                 ) -> list[list[bool]]:
+    """Per walk (a map and its frontier), a row of booleans over the behavior vocabulary."""
+    beh, eos = vocabs.behaviors, vocabs.eos
+    rows = []
+    for m, frontier in zip(maps, frontiers):
+        row = _executable_row(m, frontier, beh)
+        if (step > 0 or not any(row)) and (not require_room or in_room(frontier)):
+            row = row.copy()
+            row[eos] = True
+        rows.append(row)
+    return rows
+
+
+def allowed_mask(maps, frontiers, vocabs, step: int, device=None,
+                 require_room: bool = False) -> torch.Tensor:
+    """(walks, n_behaviors) bool tensor of :func:`allowed_rows`."""
+    return torch.tensor(allowed_rows(maps, frontiers, vocabs, step, require_room),
+                        dtype=torch.bool, device=device).reshape(len(maps), len(vocabs.behaviors))
+
+
+def _executable_row(m, frontier, beh) -> list[bool]:
+    """Memoised per (map, frontier): decoding revisits the same few frontiers, and a service
+    the same maps (the caller copies a row before changing it)."""
+    per_frontier = _ROWS.get_or_make(m, lambda m: {})
+    row = per_frontier.get(frontier)
+    if row is None:
+        row = [False] * len(beh)
+        for b in m.allowed_behaviors(frontier):
+            row[beh.stoi[b]] = True
+        per_frontier[frontier] = row
+    return row
+
+
+_ROWS = IdentityCache()  # map -> {frontier: executable row}

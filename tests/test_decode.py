@@ -1,0 +1,66 @@
+"""The decoders' shared map mask, and what greedy and beam search make of it."""
+from __future__ import annotations
+
+import pytest
+import torch
+
+from navplan.data.batch import Vocabs, make_batch
+from navplan.data.graph import Map, Triplet
+from navplan.decode.beam import beam_decode
+from navplan.decode.greedy import greedy_decode
+from navplan.decode.mask import allowed_rows
+
+from test_model import build, write_glove
+
+# O-1 leaves to the corridor C-1, which leads into room R-1; C-9 is a dead end (no way out).
+MAP = Map([Triplet("O-1", "ool", "C-1"), Triplet("C-1", "ior", "R-1"),
+           Triplet("C-1", "cf", "C-9")], name="m")
+VOCABS = Vocabs.build([["go"]], [MAP])
+
+
+def allowed(frontier, step, require_room=False):
+    row = allowed_rows([MAP], [frozenset(frontier)], VOCABS, step, require_room)[0]
+    return {VOCABS.behaviors.itos[i] for i, ok in enumerate(row) if ok}
+
+
+def test_eos_after_the_first_step_or_where_nothing_is_executable():
+    assert allowed({"O-1"}, 0) == {"ool"}                  # a plan has at least one step...
+    assert allowed({"O-1"}, 1) == {"ool", "<eos>"}
+    assert allowed({"C-9"}, 0) == {"<eos>"}                # ...unless it cannot take one
+    assert allowed({"C-9"}, 3) == {"<eos>"}
+    assert allowed({"C-1", "C-9"}, 2) == {"ior", "cf", "<eos>"}
+
+
+def test_require_room_ends_only_where_the_robot_can_be_in_a_room():
+    assert allowed({"C-1"}, 2, require_room=True) == {"ior", "cf"}
+    assert allowed({"R-1"}, 2, require_room=True) == {"<eos>"}
+    assert allowed({"C-9"}, 2, require_room=True) == set()   # a dead end in a corridor: no plan
+
+
+@pytest.fixture(scope="module")
+def model(tmp_path_factory):
+    glove = write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")
+    return build(glove)
+
+
+def test_greedy_and_beam_agree_on_a_start_with_no_way_out(model):
+    ds, net = model
+    ex = ds.examples["train"][0]
+    dead_end = Map([Triplet("C-1", "ior", "O-1")], name="one-way")   # nothing leaves O-1
+    batch = make_batch([(ex.tokens, dead_end, "O-1", None)], net.vocabs)
+    greedy = greedy_decode(net, batch, masked=True)[0]
+    beam = beam_decode(net, batch, beam=3)[0]
+    assert greedy.behaviors == beam.behaviors == []
+    # both ended with <eos>, whose probability is the plan's (greedy renormalises over the
+    # one allowed token; beam scores it under the model)
+    assert greedy.step_probs == [1.0] and beam.log_prob < 0
+
+
+def test_beam_of_width_one_is_masked_greedy(model):
+    ds, net = model
+    exs = ds.examples["train"]
+    batch = make_batch([(e.tokens, ds.maps[e.map_id], e.start, None) for e in exs], net.vocabs)
+    with torch.inference_mode():
+        greedy = greedy_decode(net, batch, masked=True)
+        beam = beam_decode(net, batch, beam=1)
+    assert [p.behaviors for p in beam] == [p.behaviors for p in greedy]
