@@ -14,6 +14,8 @@ from pathlib import Path
 
 import torch
 
+from navplan.config import DECODERS
+
 ROOT = Path(__file__).resolve().parent.parent
 BUNDLED = ROOT / "src" / "navplan" / "bundled"
 KEEP = ("format", "weights", "config", "vocabs", "manifest", "epoch", "best", "history")
@@ -35,7 +37,7 @@ def main() -> int:
     figures = results["figures"][run.name]
     cfg = small["config"]
     rows = []
-    for decoder in ("greedy", "masked", "beam"):
+    for decoder in DECODERS:
         if decoder not in figures:
             continue
         for split, title in (("dev", "dev"), ("test", "Test-Repeated"), ("test_diff_maps", "Test-New")):

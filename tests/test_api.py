@@ -136,12 +136,23 @@ def test_bad_checkpoint(tmp_path):
         Navigator.load(tmp_path / "junk.pt")
 
 
-def test_beam_decoder_guarded(nav, floor):
-    try:
-        import navplan.decode.beam  # noqa: F401
-    except ImportError:
-        with pytest.raises(NavplanError, match="beam decoder is not available"):
-            nav.translate("go", floor, "O-0", decoder="beam")
-    else:
-        r = nav.translate("go", floor, "O-0", decoder="beam")
-        assert r.decoder == "beam"
+def test_beam_decodes_the_batch_the_api_encoded_once(nav, floor, monkeypatch):
+    """Beam through the API is beam_decode on the same batch, from the memory the API made for
+    the attention weights: the batch is encoded once, not again inside beam search."""
+    from navplan.data.batch import make_batch
+    from navplan.decode.beam import beam_decode
+    text = "go out of the office and turn left"
+    tokens = nav.prepare(text, floor, "O-0").tokens
+    with torch.inference_mode():
+        direct = beam_decode(nav.model, make_batch([(tokens, floor, "O-0", None)], nav.vocabs),
+                             beam=3, alpha=1.0)[0]
+    encodes = []
+    real_encode = nav.model.encode
+    monkeypatch.setattr(nav.model, "encode", lambda *a, **k: encodes.append(1) or real_encode(*a, **k))
+    r = nav.translate(text, floor, "O-0", decoder="beam", attention=True, beam=3, alpha=1.0)
+    assert len(encodes) == 1
+    assert r.decoder == "beam" and r.executable and r.attention is not None
+    assert r.behaviors == direct.behaviors
+    assert r.log_prob == pytest.approx(direct.log_prob, abs=1e-5)
+    with pytest.raises(NavplanError, match="beam width"):
+        nav.translate(text, floor, "O-0", decoder="beam", beam=0)

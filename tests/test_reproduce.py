@@ -69,15 +69,15 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
 def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp_path, monkeypatch):
     import navplan.reproduce as rp
     from navplan.data.dataset import load_dataset
-    from navplan.decode.plan import Plan
+    from navplan.decode import DecodeSpec, Plan
 
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     ds = load_dataset(write_tiny(tmp_path / "data"))
     dev = ds.examples["dev"]
     calls = []
 
-    def fake_evaluate(model, examples, maps, decoder, **opts):
-        calls.append((model, decoder, tuple(sorted(opts.items()))))
+    def fake_evaluate(model, examples, maps, spec):
+        calls.append((model, spec))
         plans = [Plan(behaviors=list(ex.behaviors) if i == 0 else []) for i, ex in enumerate(examples)]
         return {"M@0": 100.0 / len(examples), "n": len(examples)}, plans
 
@@ -85,21 +85,22 @@ def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp
     ckpt = tmp_path / "a.pt"
     ckpt.write_bytes(b"weights A")
     cache = rp.EvaluationCache(tmp_path / "eval-cache", "abc123")
-    first = cache.evaluate("m", [ckpt], dev, ds.maps, "beam", beam=3, alpha=1.0)
+    beam3 = DecodeSpec("beam", beam=3, alpha=1.0)
+    first = cache.evaluate("m", [ckpt], dev, ds.maps, beam3)
     again = rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate(
-        "m", [ckpt], dev, ds.maps, "beam", alpha=1.0, beam=3)
+        "m", [ckpt], dev, ds.maps, DecodeSpec("beam", alpha=1.0, beam=3))
     assert len(calls) == 1 and again[0] == first[0]
     assert [p.behaviors for p in again[1]] == [p.behaviors for p in first[1]]
     # anything the figures depend on misses: options, code, checkpoint bytes, examples
-    cache.evaluate("m", [ckpt], dev, ds.maps, "beam", beam=5, alpha=1.0)
-    rp.EvaluationCache(tmp_path / "eval-cache", "def456").evaluate("m", [ckpt], dev, ds.maps, "masked")
-    cache.evaluate("m", [ckpt], dev * 2, ds.maps, "beam", beam=3, alpha=1.0)
+    cache.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("beam", beam=5, alpha=1.0))
+    rp.EvaluationCache(tmp_path / "eval-cache", "def456").evaluate("m", [ckpt], dev, ds.maps,
+                                                                   DecodeSpec("masked"))
+    cache.evaluate("m", [ckpt], dev * 2, ds.maps, beam3)
     ckpt.write_bytes(b"weights B")
-    rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate(
-        "m", [ckpt], dev, ds.maps, "beam", beam=3, alpha=1.0)
+    rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate("m", [ckpt], dev, ds.maps, beam3)
     assert len(calls) == 5
     # uncommitted code is never cached
     dirty = rp.EvaluationCache(tmp_path / "dirty-cache", "abc123-dirty")
-    dirty.evaluate("m", [ckpt], dev, ds.maps, "masked")
-    dirty.evaluate("m", [ckpt], dev, ds.maps, "masked")
+    dirty.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("masked"))
+    dirty.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("masked"))
     assert len(calls) == 7 and not (tmp_path / "dirty-cache").exists()

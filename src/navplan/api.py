@@ -22,13 +22,13 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from .cache import IdentityCache
+from .config import DEFAULT_DECODER
 from .data.graph import Map, node_name, node_parts
 from .data.tokenize import tokenize
 from .errors import NavplanError
 
 BUNDLED_MODEL = Path(__file__).resolve().parent / "bundled" / "multihead.pt"
 MAX_TOKENS = 300
-DECODERS = ("masked", "greedy", "beam")
 
 
 def default_model_path() -> Path:
@@ -212,14 +212,17 @@ class Navigator:
 
     # ------------------------------------------------------------------ decoding
 
-    def translate(self, instruction: str, map, start: str, decoder: str = "masked",
-                  attention: bool = False, **opts) -> Result:
-        return self.translate_many([(instruction, map, start)], decoder, attention, **opts)[0]
+    def translate(self, instruction: str, map, start: str, decoder=DEFAULT_DECODER,
+                  attention: bool = False, **settings) -> Result:
+        return self.translate_many([(instruction, map, start)], decoder, attention,
+                                   **settings)[0]
 
-    def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder: str = "masked",
-                       attention: bool = False, batch_size: int = 64, **opts) -> list[Result]:
+    def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder=DEFAULT_DECODER,
+                       attention: bool = False, batch_size: int = 64, **settings
+                       ) -> list[Result]:
         """Translate ``(instruction, map, start)`` triples as batches; maps given as paths or
-        objects are loaded once each."""
+        objects are loaded once each. ``decoder``: a name (``config.DECODERS``) or a
+        :class:`~navplan.decode.DecodeSpec`; ``settings``: its fields (``beam=3``, ...)."""
         loaded: dict = {}
         prepared = []
         for i, (instruction, m, start) in enumerate(items):
@@ -232,46 +235,32 @@ class Navigator:
                 if len(items) > 1 and e.line is None:
                     e.line = i + 1
                 raise
-        return self.run(prepared, decoder, attention, batch_size=batch_size, **opts)
+        return self.run(prepared, decoder, attention, batch_size=batch_size, **settings)
 
-    def run(self, prepared: Sequence[Prepared], decoder: str = "masked", attention: bool = False,
-            batch_size: int = 64, attention_limit: int | None = None, **opts) -> list[Result]:
+    def run(self, prepared: Sequence[Prepared], decoder=DEFAULT_DECODER, attention: bool = False,
+            batch_size: int = 64, attention_limit: int | None = None, **settings
+            ) -> list[Result]:
         """Decode prepared requests. ``attention_limit`` bounds the attention weights of one
         result (heads x triplets x words): past it only the triplets attended to most are kept
         (see :func:`attention_dict`)."""
-        if decoder not in DECODERS:
-            raise NavplanError(f"unknown decoder (expected one of {', '.join(DECODERS)})",
-                               token=str(decoder))
+        from .decode import DecodeSpec
+        spec = DecodeSpec.of(decoder, **settings)   # an unknown decoder: NavplanError
         out: list[Result] = []
         for k in range(0, len(prepared), batch_size):
-            out.extend(self._run_batch(prepared[k:k + batch_size], decoder, attention, opts,
+            out.extend(self._run_batch(prepared[k:k + batch_size], spec, attention,
                                        attention_limit))
         return out
 
-    def _decode(self, batch, decoder, opts):
-        from .decode.greedy import greedy_decode
-        memory = self.model.encode(batch, graph_cache=self._graph_cache.by_id())
-        if decoder == "beam":
-            try:
-                from .decode.beam import beam_decode
-            except ImportError:
-                raise NavplanError("the beam decoder is not available in this installation; "
-                                   "use decoder 'masked'") from None
-            plans = beam_decode(self.model, batch, **opts)
-            plans = [p[0] if isinstance(p, (list, tuple)) else p for p in plans]
-        else:
-            plans = greedy_decode(self.model, batch, masked=(decoder == "masked"),
-                                  memory=memory)
-        return plans, memory
-
-    def _run_batch(self, prepared, decoder, attention, opts, attention_limit=None
-                   ) -> list[Result]:
+    def _run_batch(self, prepared, spec, attention, attention_limit=None) -> list[Result]:
         import torch
         from .data.batch import make_batch
+        from .decode import decode, encode
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache)
         with self._lock, torch.inference_mode():
-            plans, memory = self._decode(batch, decoder, opts)
+            # encoded once: the decoder reads this memory, the answer its attention weights
+            memory = encode(self.model, batch, self._graph_cache)
+            plans = decode(self.model, batch, spec, memory=memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
         for i, (p, plan) in enumerate(zip(prepared, plans)):
@@ -286,7 +275,7 @@ class Navigator:
                 instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
                 end_nodes=sorted(walk.end_nodes), confidence=float(plan.confidence),
-                log_prob=float(plan.log_prob), decoder=decoder, tokens=list(p.tokens),
+                log_prob=float(plan.log_prob), decoder=spec.name, tokens=list(p.tokens),
                 warnings=list(p.warnings), attention=att))
         return results
 

@@ -28,7 +28,7 @@ import time
 import torch
 
 from .cache import IdentityCache
-from .config import Config
+from .config import DEFAULT_DECODER, Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, example_graph
 from .model.translator import set_fused
@@ -186,9 +186,11 @@ def percentile(xs: list[float], q: float) -> float:
 
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,
                     batch_size: int = 256, warmup: int = 5) -> dict:
-    """Single-instruction latency (p50/p99) and batched throughput of masked greedy decoding."""
-    from .decode.greedy import greedy_decode
+    """Single-instruction latency (p50/p99) and batched throughput of the service's default
+    decoder (masked greedy)."""
+    from .decode import DecodeSpec, decode, encode
     from .evaluate import predict
+    spec = DecodeSpec(DEFAULT_DECODER)
     model.eval()
     examples = dataset.examples[split]
     maps = dataset.maps
@@ -199,8 +201,7 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     def translate_one(ex):
         batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], model.vocabs,
                            cache)
-        greedy_decode(model, batch, masked=True,
-                      memory=model.encode(batch, graph_cache=graph_cache.by_id()))
+        decode(model, batch, spec, memory=encode(model, batch, graph_cache))
 
     with torch.inference_mode():
         for ex in singles[:warmup]:
@@ -212,7 +213,7 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
             translate_one(ex)
         latencies.append(time.perf_counter() - t0)
     t0 = time.perf_counter()
-    plans = predict(model, examples, maps, "masked", batch_size=batch_size, cache=cache)
+    plans = predict(model, examples, maps, spec, batch_size=batch_size, cache=cache)
     batched_s = time.perf_counter() - t0
     return {
         "split": split, "decoder": "masked greedy", "single_n": len(latencies),

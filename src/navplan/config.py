@@ -18,7 +18,8 @@ from pathlib import Path
 from .errors import NavplanError
 
 MODELS = ("baseline", "multihead")
-DECODERS = ("greedy", "masked", "beam")
+DECODERS = ("greedy", "masked", "beam")     # every list of decoders reads this one
+DEFAULT_DECODER = "masked"
 GRAPH_MODES = ("layout", "coarse")      # see navplan.data.rebuild
 PROTOCOLS = ("leak-free", "all-plans")
 

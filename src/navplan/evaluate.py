@@ -4,42 +4,32 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import torch
-
 from .cache import IdentityCache
+from .config import DEFAULT_DECODER
 from .data.batch import make_batch
 from .data.dataset import example_graph
-from .decode.greedy import greedy_decode
-from .decode.plan import Plan
+from .decode import DecodeSpec, Plan, decode, encode
 from .metrics import score
 
-DECODERS = ("greedy", "masked", "beam")
 
-
-def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 256,
-            cache: IdentityCache | None = None, **decode_opts) -> list[Plan]:
-    """Plans for ``examples``, decoded in batches sorted by length (less padding)."""
+def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
+            cache: IdentityCache | None = None) -> list[Plan]:
+    """Plans for ``examples`` from a model or an ensemble (see :func:`navplan.decode.decode`),
+    decoded in batches sorted by length (less padding)."""
+    spec = DecodeSpec.of(spec)
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
     cache = IdentityCache() if cache is None else cache
     graph_cache = IdentityCache()  # each map's graph encoding, made once across batches
-    vocabs = (model[0] if isinstance(model, (list, tuple)) else model).vocabs  # an ensemble: shared
+    ensemble = isinstance(model, (list, tuple))
+    vocabs = (model[0] if ensemble else model).vocabs  # an ensemble's members share them
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
         items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
                  for i in idx]
         batch = make_batch(items, vocabs, cache)
-        with torch.inference_mode():
-            if decoder == "beam":
-                from .decode.beam import beam_decode
-                out = beam_decode(model, batch, **decode_opts)
-            elif isinstance(model, (list, tuple)):
-                raise ValueError("an ensemble decodes with decoder='beam' (beam=1 is greedy)")
-            else:
-                model.eval()  # before encoding: no dropout, and the cache is for eval only
-                out = greedy_decode(model, batch, masked=(decoder == "masked"),
-                                    memory=model.encode(batch, graph_cache=graph_cache.by_id()))
-        for i, p in zip(idx, out):
+        memory = None if ensemble else encode(model, batch, graph_cache)
+        for i, p in zip(idx, decode(model, batch, spec, memory=memory)):
             plans[i] = p
     return plans  # type: ignore[return-value]
 
@@ -54,8 +44,9 @@ def goal_reached(plans, examples, maps) -> list[bool]:
     return out
 
 
-def evaluate_examples(model, examples, maps, decoder="masked", **opts):
-    plans = predict(model, examples, maps, decoder, **opts)
+def evaluate_examples(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, **opts):
+    """(metrics, plans) of ``examples``; ``opts`` go to :func:`predict`."""
+    plans = predict(model, examples, maps, spec, **opts)
     metrics = score([p.behaviors for p in plans], [ex.behaviors for ex in examples],
                     goal_reached=goal_reached(plans, examples, maps))
     return metrics, plans

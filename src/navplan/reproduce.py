@@ -23,7 +23,6 @@ import json
 import os
 import statistics
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -31,11 +30,11 @@ import torch
 
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, read_checkpoint
-from .decode.plan import Plan
-from .config import Config
+from .config import DECODERS, Config
 from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
+from .decode import DecodeSpec, Plan
 from .evaluate import evaluate_examples, write_predictions
-from .metrics import paired_gap, score
+from .metrics import paired_gap
 from .train import log, train
 
 PUBLISHED = [  # Table 1 of the seed paper (original graphs, 100-d GloVe)
@@ -55,7 +54,12 @@ DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
 # 4 pairs in the log of the first reproduction, commit addc91d; reproduce logs every setting it
 # tries), so the grid tunes width and length normalisation only: half the dev decoding, most of
 # which is the ensembles'.
-BEAM_GRID = [dict(beam=b, alpha=a, require_room=False) for b in (3, 5) for a in (0.0, 1.0)]
+BEAM_GRID = [DecodeSpec("beam", beam=b, alpha=a) for b in (3, 5) for a in (0.0, 1.0)]
+# An ensemble decodes on the map only: its masked row is beam search of width 1 over the members'
+# mean probabilities (the walk masked greedy takes on that distribution), and it has no unmasked
+# row.
+ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked)
+ENSEMBLE_MASKED = DecodeSpec("beam", beam=1)
 
 
 def git_commit() -> str:
@@ -96,17 +100,17 @@ class EvaluationCache:
     def _examples(self, examples, maps) -> str:
         return self._examples_sha.get_or_make(examples, lambda exs: _examples_digest(exs, maps))
 
-    def evaluate(self, model, checkpoints, examples, maps, decoder, **opts):
-        """evaluate_examples(model, examples, maps, decoder, **opts), from the cache if there."""
+    def evaluate(self, model, checkpoints, examples, maps, spec: DecodeSpec):
+        """evaluate_examples(model, examples, maps, spec), from the cache if there."""
         if not self.enabled:
-            return evaluate_examples(model, examples, maps, decoder, **opts)
-        key = json.dumps([self.commit, [self._sha(c) for c in checkpoints], decoder,
-                          sorted(opts.items()), self._examples(examples, maps)])
+            return evaluate_examples(model, examples, maps, spec)
+        key = json.dumps([self.commit, [self._sha(c) for c in checkpoints], spec.name,
+                          sorted(spec.settings().items()), self._examples(examples, maps)])
         path = self.root / (hashlib.sha256(key.encode()).hexdigest()[:32] + ".json")
         if path.is_file():
             saved = json.loads(path.read_text())
             return saved["metrics"], [Plan(behaviors=b) for b in saved["behaviors"]]
-        metrics, plans = evaluate_examples(model, examples, maps, decoder, **opts)
+        metrics, plans = evaluate_examples(model, examples, maps, spec)
         self.root.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")  # processes may share the cache
         tmp.write_text(json.dumps({"key": json.loads(key), "metrics": metrics,
@@ -129,18 +133,18 @@ def _examples_digest(examples, maps) -> str:
 
 def tune_beam(evaluate, dev, log_prefix=""):
     """Pick the beam settings with the best dev M@0 (ties: smaller beam, first in the grid).
-    ``evaluate(examples, decoder, **opts)`` returns (metrics, plans)."""
+    ``evaluate(examples, spec)`` returns (metrics, plans)."""
     best, best_m0 = None, -1.0
-    for opts in BEAM_GRID:
-        m0 = evaluate(dev, "beam", **opts)[0]["M@0"]
-        log(f"{log_prefix}beam {opts}: dev M@0 {m0:.2f}")
+    for spec in BEAM_GRID:
+        m0 = evaluate(dev, spec)[0]["M@0"]
+        log(f"{log_prefix}beam {spec.settings()}: dev M@0 {m0:.2f}")
         if m0 > best_m0:
-            best, best_m0 = opts, m0
+            best, best_m0 = spec, m0
     return best, best_m0
 
 
 def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("baseline", "multihead"),
-                     seeds=(1,), base_config: Config | None = None, decoders=("greedy", "masked", "beam"),
+                     seeds=(1,), base_config: Config | None = None, decoders=DECODERS,
                      ensemble=True, train_limit=None, dev_limit=None, test_limit=None,
                      command: str = "", compare=(), all_plans_too: bool = False) -> dict:
     """``out`` None: results/<graph tag>. ``compare``: earlier results.json files whose rows the
@@ -158,7 +162,8 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
     results = {"command": command, "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
                "commit": git_commit(), "graphs": dataset.graph_label, "graph_tag": tag,
                "data_manifest": dataset.manifest,
-               "config": base_config.to_dict(), "seeds": list(seeds), "beam_grid": BEAM_GRID,
+               "config": base_config.to_dict(), "seeds": list(seeds),
+               "beam_grid": [spec.settings() for spec in BEAM_GRID],
                "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
     cache = EvaluationCache(runs / "eval-cache", results["commit"])
@@ -183,24 +188,21 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
             systems.append((f"{model_name}-ensemble", [m for _, m, _ in members],
                             [path for _, _, path in members]))
         for sys_name, model, checkpoints in systems:
-            def evaluate(examples, decoder, **opts):
-                return cache.evaluate(model, checkpoints, examples, dataset.maps, decoder, **opts)
+            def evaluate(examples, spec):
+                return cache.evaluate(model, checkpoints, examples, dataset.maps, spec)
             for decoder in decoders:
-                opts = {}
-                if decoder == "beam" or isinstance(model, list):
-                    if decoder == "greedy":
-                        continue  # an ensemble is always decoded on the map
-                    if decoder == "masked":
-                        opts = dict(beam=1)
-                    else:
-                        opts, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
-                        results["figures"].setdefault(sys_name, {}).setdefault("beam_settings",
-                                                                               {**opts, "dev_M@0": dev_m0})
-                    dec = "beam"
+                if decoder == "beam":
+                    spec, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
+                    results["figures"].setdefault(sys_name, {}).setdefault(
+                        "beam_settings", {**spec.settings(), "dev_M@0": dev_m0})
+                elif isinstance(model, list):
+                    if decoder not in ENSEMBLE_DECODERS:
+                        continue
+                    spec = ENSEMBLE_MASKED
                 else:
-                    dec = decoder
+                    spec = DecodeSpec(decoder)
                 for split, examples in {"dev": dev, **tests}.items():
-                    metrics, plans = evaluate(examples, dec, **opts)
+                    metrics, plans = evaluate(examples, spec)
                     results["figures"].setdefault(sys_name, {}).setdefault(decoder, {})[split] = metrics
                     exact.setdefault(sys_name, {}).setdefault(decoder, {})[split] = [
                         float(list(p.behaviors) == list(ex.behaviors)) for p, ex in zip(plans, examples)]
@@ -239,14 +241,13 @@ def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path,
         for seed, model, path in members:
             name = f"{model_name}-s{seed}"
             for decoder in decoders:
-                opts = {}
+                spec = DecodeSpec(decoder)
                 if decoder == "beam":
                     s = results["figures"][name]["beam_settings"]
-                    opts = {k: s[k] for k in ("beam", "alpha", "require_room")}
+                    spec = DecodeSpec.of(spec, **{k: s[k] for k in spec.settings()})
                 for split in TEST_SPLITS:
                     examples = dataset.examples[split][:test_limit]
-                    metrics, plans = cache.evaluate(model, [path], examples, dataset.maps,
-                                                    decoder, **opts)
+                    metrics, plans = cache.evaluate(model, [path], examples, dataset.maps, spec)
                     figures.setdefault(name, {}).setdefault(decoder, {})[split] = metrics
                     write_predictions(out / "predictions" / f"{tag}-{name}-{decoder}-{split}.txt",
                                       plans)
@@ -389,7 +390,7 @@ def render_table(results, models, seeds, decoders) -> str:
                              + " | ".join(row) + " |")
     ens = [(k, v) for k, v in results["figures"].items() if k.endswith("-ensemble")]
     for name, figs in ens:
-        for decoder in ("masked", "beam"):
+        for decoder in ENSEMBLE_DECODERS:
             if decoder in figs and all(s in figs[decoder] for s in TEST_SPLITS):
                 row = [f"{figs[decoder][s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
                 title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + f", ensemble of {len(seeds)} seeds"
@@ -418,7 +419,7 @@ def render_table(results, models, seeds, decoders) -> str:
                 lines.append(f"| {MODEL_TITLES[model_name]} | {decoder} | "
                              + " | ".join(_fmt(cells[s], "goal", with_std) for s in ("dev", *TEST_SPLITS)) + " |")
     for name, figs in ens:
-        for decoder in ("masked", "beam"):
+        for decoder in ENSEMBLE_DECODERS:
             if decoder in figs and all(s in figs[decoder] for s in ("dev", *TEST_SPLITS)):
                 title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + ", ensemble"
                 lines.append(f"| {title} | {decoder} | " + " | ".join(

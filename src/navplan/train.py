@@ -205,7 +205,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         row = {"epoch": epoch, "train_loss": round(total_loss / max(1, n_batches), 5),
                "epoch_seconds": round(train_time, 2)}
         if dev_ex and dist_info.main:
-            metrics = evaluate_examples(model, dev_ex, maps, decoder=config.eval_decoder)[0]
+            metrics = evaluate_examples(model, dev_ex, maps, config.eval_decoder)[0]
             row.update({f"dev_{k}": round(v, 3) for k, v in metrics.items() if k != "n"})
         history.append(row)
         if dist_info.main:

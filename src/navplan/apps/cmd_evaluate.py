@@ -16,6 +16,7 @@ import json
 import sys
 from pathlib import Path
 
+from ..config import DECODERS, DEFAULT_DECODER
 from ..data.dataset import SPLITS, _read_lines, parse_answer
 from ..errors import NavplanError
 from .common import add_data_arg
@@ -34,8 +35,8 @@ def register(sub) -> None:
     model.add_argument("--model", metavar="CKPT", help="model checkpoint")
     model.add_argument("--split", choices=SPLITS, help="split to decode")
     add_data_arg(model)
-    model.add_argument("--decoder", choices=("greedy", "masked", "beam"), default="masked",
-                       help="decoding strategy (default: masked)")
+    model.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
+                       help=f"decoding strategy (default: {DEFAULT_DECODER})")
     model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
     p.add_argument("--json", action="store_true", help="print the scores as JSON")
     p.set_defaults(func=run)

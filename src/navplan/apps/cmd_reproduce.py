@@ -4,6 +4,7 @@ from __future__ import annotations
 import shlex
 import sys
 
+from ..config import DECODERS, MODELS
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, positive_int, seed_int
 
@@ -15,10 +16,8 @@ def register(sub) -> None:
                        "Test-Repeated and Test-New, and write results/ (table.md, results.json, "
                        "predictions, PNG plots). Interrupted runs resume.")
     p.add_argument("--seeds", type=seed_int, nargs="+", default=[1], help="seeds (default: 1)")
-    p.add_argument("--models", nargs="+", choices=("baseline", "multihead"),
-                   default=["baseline", "multihead"])
-    p.add_argument("--decoders", nargs="+", choices=("greedy", "masked", "beam"),
-                   default=["greedy", "masked", "beam"])
+    p.add_argument("--models", nargs="+", choices=MODELS, default=list(MODELS))
+    p.add_argument("--decoders", nargs="+", choices=DECODERS, default=list(DECODERS))
     p.add_argument("--no-ensemble", action="store_true", help="skip the ensemble of the seeds")
     p.add_argument("--out", metavar="DIR", help="default results/<graphs>, e.g. results/layout")
     p.add_argument("--compare", nargs="+", default=[], metavar="RESULTS_JSON",

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..config import DECODERS, DEFAULT_DECODER
 from .common import add_bundled_model_arg, threads_int
 
 INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
@@ -19,8 +20,8 @@ def register(sub) -> None:
     p.add_argument("--map", metavar="FILE", help="map file (.json, .yaml, .graph); required "
                                                  "unless given as -p map:=FILE")
     p.add_argument("--start", metavar="NODE", help="the robot's node at start-up, e.g. O-0")
-    p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default=None,
-                   help="decoder (default masked)")
+    p.add_argument("--decoder", choices=DECODERS, default=None,
+                   help=f"decoder (default {DEFAULT_DECODER})")
     p.add_argument("--frame-id", default=None, help="frame of the markers (default map)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],

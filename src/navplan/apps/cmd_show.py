@@ -2,6 +2,7 @@
 path, plus one attention heat map per head, as PNG files."""
 from __future__ import annotations
 
+from ..config import DECODERS, DEFAULT_DECODER
 from .common import add_bundled_model_arg, threads_int
 
 
@@ -14,7 +15,7 @@ def register(sub) -> None:
     p.add_argument("--map", required=True, metavar="FILE")
     p.add_argument("--start", required=True, metavar="NODE")
     p.add_argument("--gold", metavar="BEHAVIORS", help='the true plan, e.g. "ool cf iol"')
-    p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default="masked")
+    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--threads", type=threads_int, default=1)
     p.set_defaults(func=run)

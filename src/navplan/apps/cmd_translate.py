@@ -7,6 +7,7 @@ import json
 import sys
 from dataclasses import dataclass
 
+from ..config import DECODERS, DEFAULT_DECODER
 from .common import threads_int
 
 
@@ -23,7 +24,7 @@ def register(sub) -> None:
     p.add_argument("--file", metavar="F",
                    help="instructions one a line, '#' lines skipped, optionally "
                         "START<TAB>instruction ('-': standard input)")
-    p.add_argument("--decoder", choices=("masked", "greedy", "beam"), default="masked")
+    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")

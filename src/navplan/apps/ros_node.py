@@ -52,7 +52,8 @@ from std_msgs.msg import ColorRGBA, String
 from geometry_msgs.msg import Point
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ..api import DECODERS, Navigator, plan_json
+from ..api import Navigator, plan_json
+from ..config import DECODERS, DEFAULT_DECODER
 from ..errors import NavplanError
 
 NODE_NAME = "navplan"
@@ -250,7 +251,7 @@ class NavplanNode(Node):
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
         self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
         self._declare("start", start or "", "the robot's current node; also set by ~/start")
-        self._declare("decoder", decoder or "masked", "masked | greedy | beam")
+        self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
         self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers")
 
         map_path = self.get_parameter("map").value

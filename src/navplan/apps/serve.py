@@ -35,6 +35,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
 
+from ..config import DECODERS, DEFAULT_DECODER
 from ..errors import NavplanError
 
 MAX_BODY = 1_000_000
@@ -74,7 +75,7 @@ class TranslateRequest(BaseModel):
         ..., description="a registered map name, or an inline map object "
                          "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}")
     start: str = Field(..., max_length=200, description="start node, e.g. O-1")
-    decoder: Literal["masked", "greedy", "beam"] = "masked"
+    decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
 
 

@@ -16,6 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..config import DEFAULT_DECODER
+
 KIND_COLORS = {"office": "#a6cee3", "room": "#b2df8a", "kitchen": "#fdbf6f",
                "bathroom": "#cab2d6", "lab": "#ffff99", "corridor": "#dddddd",
                "hall": "#bbbbbb", "unknown": "#ffffff"}
@@ -213,7 +215,7 @@ def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[
 
 
 def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
-         decoder: str = "masked") -> tuple:
+         decoder: str = DEFAULT_DECODER) -> tuple:
     """Translate and draw: (result, [png paths]). ``gold``: behaviors (list or a string)."""
     from ..data.graph import BEHAVIOR_SET
     from ..errors import NavplanError
