@@ -184,29 +184,42 @@ def test_mode_errors(argv, msg):
     assert rc == 2 and msg in err
 
 
-def test_model_mode_calls_hook(monkeypatch):
-    import sys
-    import types
+def test_model_mode_calls_evaluate_model(monkeypatch):
+    from navplan.apps import cmd_evaluate
     seen = {}
-    fake = types.ModuleType("navplan.evaluate")
-    fake.evaluate_command = lambda args: seen.setdefault("args", args) and 3
-    monkeypatch.setitem(sys.modules, "navplan.evaluate", fake)
+    monkeypatch.setattr(cmd_evaluate, "evaluate_model",
+                        lambda *a, **kw: seen.update(args=a, kw=kw) or 3)
     rc, _, _ = run_cli(["evaluate", "--model", "ck.pt", "--split", "test", "--data", "D",
                         "--decoder", "beam", "--out", "o"])
-    a = seen["args"]
-    assert rc == 3   # the hook's return value is the exit code
-    assert (a.model, a.split, a.data, a.decoder, a.out) == ("ck.pt", "test", "D", "beam", "o")
+    assert rc == 3   # its return value is the exit code
+    assert seen["args"] == ("ck.pt", "test")
+    assert seen["kw"] == dict(data="D", decoder="beam", out="o", as_json=False)
 
 
 def test_model_mode_defaults(monkeypatch):
-    import sys
-    import types
+    from navplan.apps import cmd_evaluate
     got = []
-    fake = types.ModuleType("navplan.evaluate")
-    fake.evaluate_command = lambda args: got.append(args) or 0
-    monkeypatch.setitem(sys.modules, "navplan.evaluate", fake)
+    monkeypatch.setattr(cmd_evaluate, "evaluate_model", lambda *a, **kw: got.append(kw) or 0)
     rc, _, _ = run_cli(["evaluate", "--model", "ck.pt", "--split", "dev"])
-    assert rc == 0 and got[0].decoder == "masked" and got[0].out is None and got[0].data is None
+    assert rc == 0 and got[0]["decoder"] == "masked" and got[0]["out"] is None
+    assert got[0]["data"] is None
+
+
+def test_model_mode_writes_plans_and_scores(tmp_path, monkeypatch):
+    from test_api import tiny_checkpoint
+    from test_dataset import write_tiny
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    data = write_tiny(tmp_path / "data")
+    ckpt = tiny_checkpoint(tmp_path / "tiny.pt")
+    rc, out, _ = run_cli(["evaluate", "--model", str(ckpt), "--split", "dev", "--data", str(data),
+                          "--out", str(tmp_path / "o"), "--json"])
+    assert rc == 0
+    printed = json.loads(out)
+    saved = json.loads((tmp_path / "o" / "multihead-masked-dev.json").read_text())
+    assert printed == saved and saved["split"] == "dev" and saved["decoder"] == "masked"
+    assert saved["metrics"]["n"] == 1 and "goal" in saved["metrics"]
+    plans = (tmp_path / "o" / "multihead-masked-dev.txt").read_text().splitlines()
+    assert len(plans) == 1
 
 
 # ------------------------------------------------------------------ data report

@@ -21,7 +21,8 @@ from navplan.data.graph import BEHAVIORS, Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.decode.greedy import greedy_decode
 from navplan.model.fusion import MultiHeadFusion, SoftAttention
-from navplan.train import batch_items, build_vocabs, new_model
+from navplan.model.factory import build_vocabs, new_model
+from navplan.train import batch_items
 
 # ------------------------------------------------------------------------- the tiny world
 

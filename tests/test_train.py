@@ -156,7 +156,7 @@ def test_foreign_and_torn_checkpoints_are_navplan_errors(glove, tmp_path):
 def test_bench_functions_on_tiny_data(glove):
     """`navplan bench`'s measuring functions run and report sane figures (tiny data/model)."""
     from navplan.bench import bench_train, bench_translate, machine_info, percentile
-    from navplan.train import build_vocabs, new_model
+    from navplan.model.factory import build_vocabs, new_model
     ds = tiny_dataset()
     r = bench_train(ds, tiny_config(glove, batch_size=2), steps=2)
     assert r["steps"] == 2 and r["examples"] == 4 and r["batches_per_epoch"] == 3

@@ -32,7 +32,8 @@ from .config import DEFAULT_DECODER, Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, example_graph
 from .model.translator import set_fused
-from .train import DistInfo, batch_items, bucketed_batches, build_vocabs, new_model, train_step
+from .model.factory import build_vocabs, new_model
+from .train import DistInfo, batch_items, bucketed_batches, train_step
 
 
 # ------------------------------------------------------------------------------ machine

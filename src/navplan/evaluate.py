@@ -1,7 +1,6 @@
 """Predictions and metrics for a list of examples or a whole split."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from .cache import IdentityCache
@@ -9,7 +8,7 @@ from .config import DEFAULT_DECODER
 from .data.batch import make_batch
 from .data.dataset import example_graph
 from .decode import DecodeSpec, Plan, decode, encode
-from .metrics import score
+from .metrics import goal_reached, score
 
 
 def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
@@ -34,16 +33,6 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
     return plans  # type: ignore[return-value]
 
 
-def goal_reached(plans, examples, maps) -> list[bool]:
-    """The plan is executable from the start and ends at the goal and nowhere else. (A walk on a
-    coarse graph often may end at several doors; counting those as reached inflated the figure.)"""
-    out = []
-    for p, ex in zip(plans, examples):
-        walk = example_graph(ex, maps).walk(ex.start, p.behaviors)
-        out.append(walk.executable and walk.end_nodes == frozenset([ex.goal]))
-    return out
-
-
 def evaluate_examples(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, **opts):
     """(metrics, plans) of ``examples``; ``opts`` go to :func:`predict`."""
     plans = predict(model, examples, maps, spec, **opts)
@@ -58,32 +47,3 @@ def write_predictions(path: str | Path, plans) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("".join(" ".join(p.behaviors) + "\n" for p in plans))
 
-
-def evaluate_command(args) -> int:
-    """`navplan evaluate --model CKPT --split NAME`: predictions and metrics for a split."""
-    from .checkpoint import load_checkpoint
-    from .data.dataset import SPLITS, load_dataset
-    from .errors import NavplanError
-
-    if args.split not in SPLITS:
-        raise NavplanError(f"unknown split {args.split!r} (one of {', '.join(SPLITS)})")
-    model, ckpt = load_checkpoint(args.model)
-    dataset = load_dataset(args.data)
-    if args.split not in dataset.examples:
-        raise NavplanError(f"split {args.split!r} is not in {dataset.root}")
-    examples = dataset.examples[args.split]
-    metrics, plans = evaluate_examples(model, examples, dataset.maps, args.decoder)
-    out = Path(args.out or "predictions")
-    name = f"{ckpt['config']['model']}-{args.decoder}-{args.split}"
-    write_predictions(out / f"{name}.txt", plans)
-    result = {"model": str(args.model), "split": args.split, "decoder": args.decoder,
-              "graphs": dataset.graph_label, "metrics": metrics}
-    (out / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
-    if getattr(args, "json", False):
-        print(json.dumps(result, indent=2))
-    else:
-        print(f"{args.split} ({dataset.graph_label}), decoder {args.decoder}: " +
-              "  ".join(f"{k} {v:.2f}" for k, v in metrics.items() if k != "n") +
-              f"  (n={metrics['n']})")
-        print(f"predictions: {out / (name + '.txt')}")
-    return 0

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Sequence
 
-from .data.dataset import parse_answer
+from .data.dataset import example_graph, parse_answer
 from .data.graph import BEHAVIOR_SET
 from .errors import NavplanError
 
@@ -58,6 +58,17 @@ def score(preds: Sequence[Sequence[str]], golds: Sequence[Sequence[str]],
     }
     if goal_reached is not None:
         out["goal"] = 100.0 * sum(bool(r) for r in goal_reached) / n
+    return out
+
+
+def goal_reached(plans, examples, maps) -> list[bool]:
+    """Per example: the plan is executable from the start and ends at the goal and nowhere else.
+    (A walk on a coarse graph often may end at several doors; counting those as reached
+    inflated the figure.)"""
+    out = []
+    for p, ex in zip(plans, examples):
+        walk = example_graph(ex, maps).walk(ex.start, p.behaviors)
+        out.append(walk.executable and walk.end_nodes == frozenset([ex.goal]))
     return out
 
 

@@ -1,14 +1,13 @@
 """The training loop: epochs of bucketed batches, dev selection on M@0, atomic checkpoints,
 exact resume, and data-parallel training on torch.distributed when started with torchrun.
 
-Read top to bottom: prepare() builds vocabularies, vectors and the model from the train split;
-train() runs epochs; each epoch shuffles length buckets with a generator seeded by (seed, epoch),
+Read top to bottom: train() builds the model from the train split (model/factory.py) and runs
+epochs; each epoch shuffles length buckets with a generator seeded by (seed, epoch),
 so a resumed run draws exactly the batches the uninterrupted one would have.
 """
 from __future__ import annotations
 
 import csv
-import math
 import os
 import random
 import sys
@@ -23,30 +22,13 @@ from torch import nn
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
-from .data.batch import Vocabs, make_batch
+from .data.batch import make_batch
 from .data.dataset import Dataset, Example, example_graph
-from .data.glove import load_glove
-from .errors import NavplanError
-from .model.translator import Translator
+from .model.factory import build_vocabs, new_model
 
 
 def log(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
-
-
-def build_vocabs(dataset: Dataset) -> Vocabs:
-    train = dataset.examples["train"]
-    graphs = list({id(g): g for g in (example_graph(ex, dataset.maps) for ex in train)}.values())
-    return Vocabs.build([ex.tokens for ex in train], graphs)
-
-
-def new_model(config: Config, vocabs: Vocabs, quiet: bool = False) -> Translator:
-    torch.manual_seed(config.seed)
-    vectors, found = load_glove(config.glove, vocabs.words.itos)
-    if not quiet:
-        log(f"glove: {int(found.sum())}/{len(found)} vocabulary words have GloVe vectors "
-            f"({vectors.shape[1]}-d); {int((~found).sum())} get trained vectors")
-    return Translator(config, vocabs, torch.from_numpy(vectors), torch.from_numpy(found))
 
 
 def bucketed_batches(examples: list[Example], maps, batch_size: int, seed: int, epoch: int,

@@ -174,7 +174,7 @@ def run_translate(args) -> int:
     from ..config import Config
     from ..data.dataset import load_dataset
     from ..errors import NavplanError
-    from ..train import build_vocabs, new_model
+    from ..model.factory import build_vocabs, new_model
     info, warning = _start(args)
     dataset = load_dataset(args.data)
     if args.split not in dataset.examples:

@@ -6,8 +6,8 @@ that do not parse are reported (``file:line: problem (token ...)``) and scored a
 predictions, so a broken line lowers the score instead of vanishing from the denominator.
 Exit code: 0 if every line parsed, 1 if some did not (metrics are still printed), 2 on errors.
 
-Mode B, a model: ``--model CKPT --split NAME`` decodes a split and scores it; implemented in
-:func:`navplan.evaluate.evaluate_command`.
+Mode B, a model: ``--model CKPT --split NAME`` decodes a split and scores it, writing the
+plans and the scores to ``--out`` (default ``predictions/``).
 """
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 from ..config import DECODERS, DEFAULT_DECODER
-from ..data.dataset import SPLITS, _read_lines, parse_answer
+from ..data.dataset import SPLITS, parse_answer, read_lines
 from ..errors import NavplanError
 from .common import add_data_arg
 
@@ -50,12 +50,43 @@ def run(args) -> int:
     if model_mode:
         if args.model is None or args.split is None:
             raise NavplanError("mode B needs both --model CKPT and --split NAME")
-        from navplan.evaluate import evaluate_command
-        return evaluate_command(args)
+        return evaluate_model(args.model, args.split, data=args.data, decoder=args.decoder,
+                              out=args.out, as_json=args.json)
     if args.gold is None or args.pred is None:
         raise NavplanError("give --gold FILE --pred FILE (score a file) or --model CKPT "
                            "--split NAME (score a model)")
     return evaluate_files(args.gold, args.pred, as_json=args.json)
+
+
+def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEFAULT_DECODER,
+                   out: str | None = None, as_json: bool = False) -> int:
+    """Mode B: decode ``split`` with the checkpoint, write ``<out>/<model>-<decoder>-<split>``
+    .txt (the plans) and .json (the scores), print the scores."""
+    from ..checkpoint import load_checkpoint
+    from ..data.dataset import load_dataset
+    from ..evaluate import evaluate_examples, write_predictions
+
+    if split not in SPLITS:
+        raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
+    model, ckpt = load_checkpoint(model_path)
+    dataset = load_dataset(data)
+    if split not in dataset.examples:
+        raise NavplanError(f"split {split!r} is not in {dataset.root}")
+    metrics, plans = evaluate_examples(model, dataset.examples[split], dataset.maps, decoder)
+    out_dir = Path(out or "predictions")
+    name = f"{ckpt['config']['model']}-{decoder}-{split}"
+    write_predictions(out_dir / f"{name}.txt", plans)
+    result = {"model": str(model_path), "split": split, "decoder": decoder,
+              "graphs": dataset.graph_label, "metrics": metrics}
+    (out_dir / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
+    if as_json:
+        print(json.dumps(result, indent=2))
+    else:
+        print(f"{split} ({dataset.graph_label}), decoder {decoder}: " +
+              "  ".join(f"{k} {v:.2f}" for k, v in metrics.items() if k != "n") +
+              f"  (n={metrics['n']})")
+        print(f"predictions: {out_dir / (name + '.txt')}")
+    return 0
 
 
 def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> int:
@@ -63,8 +94,8 @@ def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> 
 
     # Gold is ground truth: a bad gold line is fatal, not a scoring failure.
     gold = [parse_answer(l, file=gold_path, lineno=i) for i, l in
-            enumerate(_read_lines(Path(gold_path)), 1)]
-    pred_lines = _read_lines(Path(pred_path))
+            enumerate(read_lines(Path(gold_path)), 1)]
+    pred_lines = read_lines(Path(pred_path))
     if len(pred_lines) != len(gold):
         raise NavplanError(f"{pred_path} has {len(pred_lines)} lines but {gold_path} has "
                            f"{len(gold)} plans; they must be line-aligned")

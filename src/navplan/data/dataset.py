@@ -108,7 +108,8 @@ def find_data_dir(explicit: str | os.PathLike | None = None) -> Path:
     raise AssertionError("unreachable")
 
 
-def _read_lines(path: Path) -> list[str]:
+def read_lines(path: Path) -> list[str]:
+    """A UTF-8 text file's lines (no trailing empty line); NavplanError naming the file."""
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as e:
@@ -156,9 +157,9 @@ def load_split(root: Path, split: str) -> tuple[list[Example], list[str] | None]
     missing = [str(p) for p in files.values() if not p.is_file()]
     if missing:
         raise NavplanError(f"split {split!r} is missing {', '.join(missing)}")
-    lines = {ext: _read_lines(p) for ext, p in files.items()}
+    lines = {ext: read_lines(p) for ext, p in files.items()}
     gpath = root / f"{split}.graph"
-    graph_lines = _read_lines(gpath) if gpath.is_file() else None
+    graph_lines = read_lines(gpath) if gpath.is_file() else None
     if graph_lines is not None:
         lines["graph"] = graph_lines
         files["graph"] = gpath
@@ -270,10 +271,10 @@ def _read_rebuilt(out: Path, present, examples) -> tuple[dict[str, Map], dict] |
         manifest = json.loads((out / "manifest.json").read_text())
         parsed: dict[str, Map] = {}
         for s in present + ["maps"]:
-            lines = _read_lines(out / f"{s}.graph")
+            lines = read_lines(out / f"{s}.graph")
             names = None
             if s == "maps":
-                names = _read_lines(out / "maps.names")
+                names = read_lines(out / "maps.names")
             elif len(lines) != len(examples[s]):
                 return None
             for i, line in enumerate(lines):
