@@ -12,7 +12,7 @@ import os
 import random
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
@@ -117,111 +117,181 @@ def _no_mark(name: str) -> None:
     pass
 
 
+@dataclass
+class RunState:
+    """Where a run stands after an epoch: what resuming needs besides weights and optimizer."""
+    epoch: int = 0                      # the last finished epoch
+    # -inf, not -1: without dev examples the score is -train_loss, which may well be below -1
+    best: float = float("-inf")
+    history: list[dict] = field(default_factory=list)   # one row per epoch
+    stale: int = 0                      # epochs since the best
+
+
+@dataclass
+class RunFiles:
+    dir: Path
+
+    @property
+    def last(self) -> Path:             # every epoch, with optimizer and RNG state: resume
+        return self.dir / "last.pt"
+
+    @property
+    def best(self) -> Path:             # the best epoch by dev M@0: what train() returns
+        return self.dir / "best.pt"
+
+    @property
+    def log(self) -> Path:
+        return self.dir / "log.csv"
+
+
 def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool = False,
           train_limit: int | None = None, dev_limit: int | None = None, progress: bool = True,
           max_steps: int | None = None) -> Path:
     """Train and return the path of the best checkpoint (by dev M@0)."""
-    from .evaluate import evaluate_examples  # evaluation imports the decoders; keep train light
-
     owns_group = not dist.is_initialized()
     dist_info = init_distributed()
-    out = Path(out_dir)
+    files = RunFiles(Path(out_dir))
     if config.threads:
         torch.set_num_threads(config.threads)
-    last_path, best_path, log_path = out / "last.pt", out / "best.pt", out / "log.csv"
     train_ex = dataset.examples["train"][:train_limit]
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
     vocabs = build_vocabs(dataset)
     model = new_model(config, vocabs, quiet=not dist_info.main)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-    # -inf, not -1: without dev examples the score is -train_loss, which may well be below -1
-    start_epoch, best, history, stale = 1, float("-inf"), [], 0
-    if resume and last_path.is_file():
-        model, ckpt = load_checkpoint(last_path)
-        optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-        optimizer.load_state_dict(ckpt["optimizer"])
-        torch.set_rng_state(ckpt["rng"])
-        start_epoch, best, history, stale = (ckpt["epoch"] + 1, ckpt["best"], ckpt["history"],
-                                             ckpt["stale"])
-        # The run keeps its own hyper-parameters; only how long it may go on can change.
-        config = model.config.replace(epochs=config.epochs, patience=config.patience,
-                                      threads=config.threads)
-        model.config = config
-        if dist_info.main:
-            log(f"resuming {last_path} after epoch {ckpt['epoch']}")
+    run = RunState()
+    if resume and files.last.is_file():
+        model, optimizer, config, run = resume_run(files.last, config, dist_info)
     elif resume and dist_info.main:
-        log(f"--resume: no {last_path} yet, starting fresh")
-    ddp_model = model
-    if dist_info.world > 1:
-        # find_unused_parameters: the attribute embedding gets no gradient on maps without
-        # landmark attributes (all rebuilt graphs), and DDP would fail on the second step.
-        ddp_model = nn.parallel.DistributedDataParallel(model, find_unused_parameters=True)
+        log(f"--resume: no {files.last} yet, starting fresh")
+    ddp_model = wrap_for_ranks(model, dist_info)
     if dist_info.main:
-        out.mkdir(parents=True, exist_ok=True)
+        files.dir.mkdir(parents=True, exist_ok=True)
     cache = IdentityCache()   # each train map's index tensors, made once
     maps = dataset.maps
     steps = 0
-    for epoch in range(start_epoch, config.epochs + 1):
-        if config.patience and stale >= config.patience:
+    for epoch in range(run.epoch + 1, config.epochs + 1):
+        if config.patience and run.stale >= config.patience:
             break  # a resumed run that had already stopped early
-        t0 = time.time()
-        batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch)
-        bar = _progress(len(batches), f"epoch {epoch}/{config.epochs}",
-                        progress and dist_info.main)
-        total_loss, n_batches = 0.0, 0
-        for idx in batches:
-            # Each rank takes its contiguous share of the global batch (a distributed sampler
-            # over our length buckets): every example is seen once per epoch across ranks.
-            share = idx[dist_info.rank::dist_info.world]
-            global_tokens = sum(len(train_ex[i].behaviors) + 1 for i in idx)
-            batch = make_batch(batch_items(train_ex, maps, share), vocabs, cache)
-            total_loss += train_step(model, ddp_model, optimizer, batch, config, dist_info,
-                                     global_tokens)
-            n_batches += 1
-            steps += 1
-            bar.update(1)
-            if max_steps and steps >= max_steps:
-                break
-        bar.close()
-        train_time = time.time() - t0
-        row = {"epoch": epoch, "train_loss": round(total_loss / max(1, n_batches), 5),
-               "epoch_seconds": round(train_time, 2)}
+        row, steps = train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache,
+                                 config, dist_info, epoch, steps, max_steps, progress)
         if dev_ex and dist_info.main:
-            metrics = evaluate_examples(model, dev_ex, maps, config.eval_decoder)[0]
-            row.update({f"dev_{k}": round(v, 3) for k, v in metrics.items() if k != "n"})
-        history.append(row)
+            row.update(dev_scores(model, dev_ex, maps, config))
+        run.epoch = epoch
+        run.history.append(row)
         if dist_info.main:
-            score = row.get("dev_M@0", -row["train_loss"])
-            improved = score > best
-            if improved:
-                best, stale = score, 0
-            else:
-                stale += 1
-            state = model_state(model, dataset.manifest, epoch=epoch, best=best, history=history,
-                                stale=stale)
-            if improved:
-                save_atomic(state, best_path)
-            state.update(optimizer=optimizer.state_dict(), rng=torch.get_rng_state())
-            save_atomic(state, last_path)
-            _write_log(log_path, history)
-            log("epoch {epoch}: loss {train_loss} ({epoch_seconds}s)".format(**row)
-                + (f", dev M@0 {row['dev_M@0']:.2f}" if "dev_M@0" in row else "")
-                + (" *" if improved else ""))
-        if dist_info.world > 1:
-            # Only rank 0 selects on dev: every rank must follow its early-stop decision, or
-            # the others wait forever in the next epoch's all-reduce.
-            flag = torch.tensor([stale])
-            dist.broadcast(flag, src=0)
-            stale = int(flag)
+            improved = select(run, row)
+            save_epoch(files, run, model, optimizer, dataset.manifest, improved)
+        run.stale = follow_rank0(run.stale, dist_info)
         if max_steps and steps >= max_steps:
             break
-        if config.patience and stale >= config.patience:
+        if config.patience and run.stale >= config.patience:
             if dist_info.main:
                 log(f"early stop: no better dev M@0 for {config.patience} epochs")
             break
     if owns_group and dist.is_initialized():
         dist.destroy_process_group()
-    return best_path
+    return files.best
+
+
+def resume_run(last_path: Path, config: Config, dist_info: DistInfo):
+    """(model, optimizer, config, RunState) of a run's last.pt, torch's RNG as it was then."""
+    model, ckpt = load_checkpoint(last_path)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    optimizer.load_state_dict(ckpt["optimizer"])
+    torch.set_rng_state(ckpt["rng"])
+    run = RunState(ckpt["epoch"], ckpt["best"], ckpt["history"], ckpt["stale"])
+    # The run keeps its own hyper-parameters; only how long it may go on can change.
+    config = model.config.replace(epochs=config.epochs, patience=config.patience,
+                                  threads=config.threads)
+    model.config = config
+    if dist_info.main:
+        log(f"resuming {last_path} after epoch {ckpt['epoch']}")
+    return model, optimizer, config, run
+
+
+def wrap_for_ranks(model, dist_info: DistInfo):
+    """The module the steps run: the model, or DDP around it when there are several ranks."""
+    if dist_info.world == 1:
+        return model
+    # find_unused_parameters: the attribute embedding gets no gradient on maps without
+    # landmark attributes (all rebuilt graphs), and DDP would fail on the second step.
+    return nn.parallel.DistributedDataParallel(model, find_unused_parameters=True)
+
+
+def train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache, config: Config,
+                dist_info: DistInfo, epoch: int, steps: int, max_steps: int | None = None,
+                progress: bool = True) -> tuple[dict, int]:
+    """One epoch of optimizer steps: the epoch's log row (loss, seconds) and the run's step
+    count so far (``max_steps`` counts across epochs)."""
+    t0 = time.time()
+    batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch)
+    bar = _progress(len(batches), f"epoch {epoch}/{config.epochs}",
+                    progress and dist_info.main)
+    total_loss, n_batches = 0.0, 0
+    for idx in batches:
+        # Each rank takes its contiguous share of the global batch (a distributed sampler
+        # over our length buckets): every example is seen once per epoch across ranks.
+        share = idx[dist_info.rank::dist_info.world]
+        global_tokens = sum(len(train_ex[i].behaviors) + 1 for i in idx)
+        batch = make_batch(batch_items(train_ex, maps, share), vocabs, cache)
+        total_loss += train_step(model, ddp_model, optimizer, batch, config, dist_info,
+                                 global_tokens)
+        n_batches += 1
+        steps += 1
+        bar.update(1)
+        if max_steps and steps >= max_steps:
+            break
+    bar.close()
+    train_time = time.time() - t0
+    row = {"epoch": epoch, "train_loss": round(total_loss / max(1, n_batches), 5),
+           "epoch_seconds": round(train_time, 2)}
+    return row, steps
+
+
+def dev_scores(model, dev_ex, maps, config: Config) -> dict:
+    """The epoch's dev metrics with ``config.eval_decoder``, as log columns (dev_M@0, ...)."""
+    from .evaluate import evaluate_examples  # evaluation imports the decoders; keep train light
+    metrics = evaluate_examples(model, dev_ex, maps, config.eval_decoder)[0]
+    return {f"dev_{k}": round(v, 3) for k, v in metrics.items() if k != "n"}
+
+
+def select(run: RunState, row: dict) -> bool:
+    """Dev selection: is this epoch the best so far? By dev M@0, or without dev examples by
+    -train loss; keeps ``run.best`` and ``run.stale`` (rank 0 only)."""
+    score = row.get("dev_M@0", -row["train_loss"])
+    improved = score > run.best
+    if improved:
+        run.best, run.stale = score, 0
+    else:
+        run.stale += 1
+    return improved
+
+
+def save_epoch(files: RunFiles, run: RunState, model, optimizer, manifest: dict,
+               improved: bool) -> None:
+    """Checkpoints after an epoch (rank 0): best.pt when it improved, last.pt always (with
+    what resuming needs), log.csv, and the epoch's log line."""
+    row = run.history[-1]
+    state = model_state(model, manifest, epoch=run.epoch, best=run.best, history=run.history,
+                        stale=run.stale)
+    if improved:
+        save_atomic(state, files.best)
+    state.update(optimizer=optimizer.state_dict(), rng=torch.get_rng_state())
+    save_atomic(state, files.last)
+    _write_log(files.log, run.history)
+    log("epoch {epoch}: loss {train_loss} ({epoch_seconds}s)".format(**row)
+        + (f", dev M@0 {row['dev_M@0']:.2f}" if "dev_M@0" in row else "")
+        + (" *" if improved else ""))
+
+
+def follow_rank0(stale: int, dist_info: DistInfo) -> int:
+    """Only rank 0 selects on dev: every rank must follow its early-stop decision, or the
+    others wait forever in the next epoch's all-reduce."""
+    if dist_info.world == 1:
+        return stale
+    flag = torch.tensor([stale])
+    dist.broadcast(flag, src=0)
+    return int(flag)
 
 
 def _write_log(path: Path, history: list[dict]) -> None:
