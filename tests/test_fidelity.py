@@ -16,7 +16,8 @@ from navplan.errors import NavplanError
 from navplan.model.decoder import ZangDecoder
 from navplan.model.fusion import SoftAttention
 from navplan.model.translator import Translator, sampling_probability
-from navplan.train import build_vocabs, new_model, train
+from navplan.model.factory import build_vocabs, new_model
+from navplan.train import train
 
 from test_model import GLOVE_WORDS, batch_of, tiny_config, tiny_dataset
 

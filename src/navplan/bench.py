@@ -27,11 +27,13 @@ import time
 
 import torch
 
-from .config import Config
+from .cache import IdentityCache
+from .config import DEFAULT_DECODER, Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, example_graph
 from .model.translator import set_fused
-from .train import DistInfo, batch_items, bucketed_batches, build_vocabs, new_model, train_step
+from .model.factory import build_vocabs, new_model
+from .train import DistInfo, batch_items, bucketed_batches, train_step
 
 
 # ------------------------------------------------------------------------------ machine
@@ -120,7 +122,7 @@ def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops
     chosen = all_batches[:warmup + steps]
     if len(chosen) <= warmup:
         raise ValueError(f"only {len(all_batches)} batches; need more than {warmup}")
-    cache: dict = {}
+    cache = IdentityCache()
     single = DistInfo()
     step_s = {f: [] for f in variants}
     batch_s, n_examples, flops = [], [], []
@@ -185,21 +187,22 @@ def percentile(xs: list[float], q: float) -> float:
 
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,
                     batch_size: int = 256, warmup: int = 5) -> dict:
-    """Single-instruction latency (p50/p99) and batched throughput of masked greedy decoding."""
-    from .decode.greedy import greedy_decode
+    """Single-instruction latency (p50/p99) and batched throughput of the service's default
+    decoder (masked greedy)."""
+    from .decode import DecodeSpec, decode, encode
     from .evaluate import predict
+    spec = DecodeSpec(DEFAULT_DECODER)
     model.eval()
     examples = dataset.examples[split]
     maps = dataset.maps
-    cache: dict = {}
-    graph_cache: dict = {}  # per-map graph encodings, as the Navigator and the service keep them
+    cache = IdentityCache()
+    graph_cache = IdentityCache()  # per-map graph encodings, as the Navigator and the service keep them
     singles = examples[:n_single]
 
     def translate_one(ex):
         batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], model.vocabs,
                            cache)
-        greedy_decode(model, batch, masked=True,
-                      memory=model.encode(batch, graph_cache=graph_cache))
+        decode(model, batch, spec, memory=encode(model, batch, graph_cache))
 
     with torch.inference_mode():
         for ex in singles[:warmup]:
@@ -211,7 +214,7 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
             translate_one(ex)
         latencies.append(time.perf_counter() - t0)
     t0 = time.perf_counter()
-    plans = predict(model, examples, maps, "masked", batch_size=batch_size, cache=cache)
+    plans = predict(model, examples, maps, spec, batch_size=batch_size, cache=cache)
     batched_s = time.perf_counter() - t0
     return {
         "split": split, "decoder": "masked greedy", "single_n": len(latencies),
@@ -348,7 +351,7 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     chosen = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = chosen[:warmup + steps + (1 if ops else 0)]
-    cache: dict = {}
+    cache = IdentityCache()
     totals: dict[str, float] = {}
     walls, n_examples = [], []
     unclaimed = 0.0

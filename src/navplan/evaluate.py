@@ -1,59 +1,41 @@
 """Predictions and metrics for a list of examples or a whole split."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
-import torch
-
+from .cache import IdentityCache
+from .config import DEFAULT_DECODER
 from .data.batch import make_batch
 from .data.dataset import example_graph
-from .decode.greedy import Plan, greedy_decode
-from .metrics import score
-
-DECODERS = ("greedy", "masked", "beam")
+from .decode import DecodeSpec, Plan, decode, encode
+from .metrics import goal_reached, score
 
 
-def predict(model, examples, maps, decoder: str = "masked", batch_size: int = 256,
-            cache: dict | None = None, **decode_opts) -> list[Plan]:
-    """Plans for ``examples``, decoded in batches sorted by length (less padding)."""
+def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
+            cache: IdentityCache | None = None) -> list[Plan]:
+    """Plans for ``examples`` from a model or an ensemble (see :func:`navplan.decode.decode`),
+    decoded in batches sorted by length (less padding)."""
+    spec = DecodeSpec.of(spec)
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
-    cache = {} if cache is None else cache
-    graph_cache: dict = {}  # each map's graph encoding, made once across batches (exact)
-    vocabs = (model[0] if isinstance(model, (list, tuple)) else model).vocabs  # an ensemble: shared
+    cache = IdentityCache() if cache is None else cache
+    graph_cache = IdentityCache()  # each map's graph encoding, made once across batches
+    ensemble = isinstance(model, (list, tuple))
+    vocabs = (model[0] if ensemble else model).vocabs  # an ensemble's members share them
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
         items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
                  for i in idx]
         batch = make_batch(items, vocabs, cache)
-        with torch.inference_mode():
-            if decoder == "beam":
-                from .decode.beam import beam_decode
-                out = beam_decode(model, batch, **decode_opts)
-            elif isinstance(model, (list, tuple)):
-                raise ValueError("an ensemble decodes with decoder='beam' (beam=1 is greedy)")
-            else:
-                model.eval()  # before encoding: no dropout, and the cache is for eval only
-                out = greedy_decode(model, batch, masked=(decoder == "masked"),
-                                    memory=model.encode(batch, graph_cache=graph_cache))
-        for i, p in zip(idx, out):
+        memory = None if ensemble else encode(model, batch, graph_cache)
+        for i, p in zip(idx, decode(model, batch, spec, memory=memory)):
             plans[i] = p
     return plans  # type: ignore[return-value]
 
 
-def goal_reached(plans, examples, maps) -> list[bool]:
-    """The plan is executable from the start and ends at the goal and nowhere else. (A walk on a
-    coarse graph often may end at several doors; counting those as reached inflated the figure.)"""
-    out = []
-    for p, ex in zip(plans, examples):
-        walk = example_graph(ex, maps).walk(ex.start, p.behaviors)
-        out.append(walk.executable and walk.end_nodes == frozenset([ex.goal]))
-    return out
-
-
-def evaluate_examples(model, examples, maps, decoder="masked", **opts):
-    plans = predict(model, examples, maps, decoder, **opts)
+def evaluate_examples(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, **opts):
+    """(metrics, plans) of ``examples``; ``opts`` go to :func:`predict`."""
+    plans = predict(model, examples, maps, spec, **opts)
     metrics = score([p.behaviors for p in plans], [ex.behaviors for ex in examples],
                     goal_reached=goal_reached(plans, examples, maps))
     return metrics, plans
@@ -65,32 +47,3 @@ def write_predictions(path: str | Path, plans) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("".join(" ".join(p.behaviors) + "\n" for p in plans))
 
-
-def evaluate_command(args) -> int:
-    """`navplan evaluate --model CKPT --split NAME`: predictions and metrics for a split."""
-    from .checkpoint import load_checkpoint
-    from .data.dataset import SPLITS, load_dataset
-    from .errors import NavplanError
-
-    if args.split not in SPLITS:
-        raise NavplanError(f"unknown split {args.split!r} (one of {', '.join(SPLITS)})")
-    model, ckpt = load_checkpoint(args.model)
-    dataset = load_dataset(args.data)
-    if args.split not in dataset.examples:
-        raise NavplanError(f"split {args.split!r} is not in {dataset.root}")
-    examples = dataset.examples[args.split]
-    metrics, plans = evaluate_examples(model, examples, dataset.maps, args.decoder)
-    out = Path(args.out or "predictions")
-    name = f"{ckpt['config']['model']}-{args.decoder}-{args.split}"
-    write_predictions(out / f"{name}.txt", plans)
-    result = {"model": str(args.model), "split": args.split, "decoder": args.decoder,
-              "graphs": dataset.graph_label, "metrics": metrics}
-    (out / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
-    if getattr(args, "json", False):
-        print(json.dumps(result, indent=2))
-    else:
-        print(f"{args.split} ({dataset.graph_label}), decoder {args.decoder}: " +
-              "  ".join(f"{k} {v:.2f}" for k, v in metrics.items() if k != "n") +
-              f"  (n={metrics['n']})")
-        print(f"predictions: {out / (name + '.txt')}")
-    return 0

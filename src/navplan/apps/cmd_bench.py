@@ -174,7 +174,7 @@ def run_translate(args) -> int:
     from ..config import Config
     from ..data.dataset import load_dataset
     from ..errors import NavplanError
-    from ..train import build_vocabs, new_model
+    from ..model.factory import build_vocabs, new_model
     info, warning = _start(args)
     dataset = load_dataset(args.data)
     if args.split not in dataset.examples:
@@ -185,7 +185,7 @@ def run_translate(args) -> int:
         source = f"checkpoint {args.model}"
     else:
         config = Config(model=args.arch).replace(glove=args.glove)
-        model = new_model(config, build_vocabs(dataset), quiet=True)
+        model = new_model(config, build_vocabs(dataset, config), quiet=True)
         source = ("UNTRAINED model of the paper's config (no --model given; latency does not "
                   "depend on the weights, but an untrained model's plans may run to the length "
                   "limit more often than a trained one's)")

@@ -1,64 +1,17 @@
 """Greedy decoding, optionally masked to the behaviors the map allows (as Zang et al. did).
 
-Masked decoding walks the map as it goes: it keeps the *frontier*, every node the robot may be at
-(more than one where a rebuilt graph's step is ambiguous), and allows only behaviors executable
-from some frontier node. A plan that reaches a node with no way out must stop there.
+Masked decoding walks the map as it goes (see mask.py): only behaviors executable from the
+frontier are allowed, so every plan it returns is executable.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import torch
 
 from ..data.batch import Batch
-
-
-@dataclass
-class Plan:
-    behaviors: list[str]
-    log_prob: float = 0.0                  # sum of the chosen steps' log-probabilities
-    step_probs: list[float] = field(default_factory=list)
-
-    @property
-    def confidence(self) -> float:
-        """Probability of the whole plan (product of the step probabilities, <eos> included)."""
-        return math.exp(self.log_prob)
-
-
-def allowed_rows(batch: Batch, frontiers, vocabs, step: int) -> list[list[bool]]:
-    """Per example, a row of booleans over the behavior vocabulary: the behaviors executable
-    from its frontier; <eos> after the first step, or always where nothing is executable.
-    Rows are memoised per (map, frontier): decoding revisits the same few frontiers."""
-    beh, eos = vocabs.behaviors, vocabs.eos
-    rows = []
-    for m, frontier in zip(batch.maps, frontiers):
-        key = (id(m), frontier)
-        row = _ROW_CACHE.get(key)
-        if row is None or _ROW_CACHE_MAPS.get(id(m)) is not m:
-            row = [False] * len(beh)
-            for b in m.allowed_behaviors(frontier):
-                row[beh.stoi[b]] = True
-            _ROW_CACHE[key] = row
-            _ROW_CACHE_MAPS[id(m)] = m
-        if step > 0 or not any(row):
-            row = row.copy()
-            row[eos] = True
-        rows.append(row)
-    if len(_ROW_CACHE) > 100_000:  # bound the memo for long-running services
-        _ROW_CACHE.clear()
-        _ROW_CACHE_MAPS.clear()
-    return rows
-
-
-_ROW_CACHE: dict = {}
-_ROW_CACHE_MAPS: dict = {}  # id -> map, so a reused id of a freed map never hits a stale row
-
-
-def allowed_mask(batch: Batch, frontiers, vocabs, step: int, device) -> torch.Tensor:
-    """(B, n_behaviors) bool tensor of :func:`allowed_rows`."""
-    return torch.tensor(allowed_rows(batch, frontiers, vocabs, step), dtype=torch.bool,
-                        device=device)
+from .mask import allowed_mask
+from .plan import Plan
 
 
 @torch.inference_mode()
@@ -78,7 +31,7 @@ def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None 
     for t in range(max_len):
         logits, state, _ = model.step(memory, x, state)
         if masked:
-            logits = logits.masked_fill(~allowed_mask(batch, frontiers, vocabs, t, device),
+            logits = logits.masked_fill(~allowed_mask(batch.maps, frontiers, vocabs, t, device),
                                         float("-inf"))
         best_lp, best = torch.log_softmax(logits, dim=-1).max(dim=-1)
         for i, (b_id, lp) in enumerate(zip(best.tolist(), best_lp.tolist())):
