@@ -213,3 +213,68 @@ def test_training_sets_the_rate_by_optimizer_steps(glove, tmp_path, monkeypatch)
     train(ds, tiny_config(glove, scheduled_sampling=True, epochs=3, batch_size=2), tmp_path / "r",
           progress=False)
     assert seen == [i / 100 for i in range(9)]          # 3 batches an epoch, counted across epochs
+
+
+# ------------------------------------------------------------- 7. Zang's masked decoding
+
+class _ScriptedModel:
+    """Logits that depend on the token fed back, to see which one a decoder feeds: from O-1
+    the model prefers cf (not executable there), then ool; after reading cf it prefers lt,
+    after ool cf; then <eos>."""
+
+    def __init__(self, eos_first=False):
+        from test_model import tiny_maps
+        self.maps = tiny_maps()
+        ds = tiny_dataset()
+        self.vocabs = build_vocabs(ds)
+        self.config = Config(max_decode_len=5)
+        self.eos_first = eos_first
+
+    def eval(self):
+        return self
+
+    def embed_behaviors(self, ids):
+        return ids.clone()
+
+    def step(self, memory, x, state):
+        s = self.vocabs.behaviors.stoi
+        logits = torch.full((1, len(self.vocabs.behaviors)), -10.0)
+        t = state
+        if t == 0:
+            prefs = ["<eos>", "ool"] if self.eos_first else ["cf", "ool"]
+        elif t == 1:
+            prefs = ["lt", "cf"] if int(x[0]) == s["cf"] else ["cf", "lt"]
+        else:
+            prefs = ["<eos>"]
+        for rank, b in enumerate(prefs):
+            logits[0, s[b]] = 5.0 - rank
+        return logits, t + 1, None
+
+
+class _OneExample:
+    def __init__(self, m):
+        self.maps, self.start_nodes = [m], ["O-1"]
+
+    def __len__(self):
+        return 1
+
+
+def _memory():
+    from types import SimpleNamespace
+    return SimpleNamespace(start=torch.zeros(1, dtype=torch.long), state=0,
+                           context=torch.zeros(1))
+
+
+def test_masked_zang_feeds_the_unmasked_choice_and_may_end_at_once():
+    from navplan.decode import DecodeSpec, decode
+    model = _ScriptedModel()
+    batch = _OneExample(model.maps["mapA"])
+    ours = decode(model, batch, DecodeSpec("masked"), memory=_memory())[0].behaviors
+    theirs = decode(model, batch, DecodeSpec("masked-zang"), memory=_memory())[0].behaviors
+    unmasked = decode(model, batch, DecodeSpec("greedy"), memory=_memory())[0].behaviors
+    assert ours == ["ool", "cf"]          # fed ool, then prefers cf
+    assert theirs == ["ool", "lt"]        # fed its own cf, then prefers lt (executable at C-1)
+    assert unmasked == ["cf", "lt"]
+    model = _ScriptedModel(eos_first=True)
+    assert decode(model, batch, DecodeSpec("masked-zang"), memory=_memory())[0].behaviors == []
+    assert decode(model, batch, DecodeSpec("masked"), memory=_memory())[0].behaviors != []

@@ -18,7 +18,7 @@ from pathlib import Path
 from .errors import NavplanError
 
 MODELS = ("baseline", "multihead")
-DECODERS = ("greedy", "masked", "beam")     # every list of decoders reads this one
+DECODERS = ("greedy", "masked", "masked-zang", "beam")  # every list of decoders reads this one
 DEFAULT_DECODER = "masked"
 GRAPH_MODES = ("layout", "coarse")      # see navplan.data.rebuild
 PROTOCOLS = ("leak-free", "all-plans")

@@ -49,6 +49,7 @@ COLUMNS = ["F1", "M@0", "M@1", "M@2", "ED"]
 TEST_SPLITS = ("test", "test_diff_maps")
 MODEL_TITLES = {"baseline": "Baseline (Zang et al.), ours", "multihead": "Multi-head (4 heads), ours"}
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
+                  "masked-zang": "greedy, masked as Zang et al. (unmasked choice fed back)",
                   "beam": "beam on the map (dev-tuned)"}
 # Ending in a room (require_room=True) left every dev M@0 unchanged for both seed-1 models (all
 # 4 pairs in the log of the first reproduction, commit addc91d; reproduce logs every setting it
@@ -58,7 +59,8 @@ BEAM_GRID = [DecodeSpec("beam", beam=b, alpha=a) for b in (3, 5) for a in (0.0, 
 # An ensemble decodes on the map only: its masked row is beam search of width 1 over the members'
 # mean probabilities (the walk masked greedy takes on that distribution), and it has no unmasked
 # row.
-ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked)
+# (Zang's masked variant is one model's decoding: no ensemble row.)
+ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked and d != "masked-zang")
 ENSEMBLE_MASKED = DecodeSpec("beam", beam=1)
 
 

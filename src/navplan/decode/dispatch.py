@@ -78,4 +78,5 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     if ensemble:
         raise ValueError(f"an ensemble decodes by beam search, not {spec.name!r} (its masked "
                          "greedy is DecodeSpec('beam', beam=1))")
-    return greedy_decode(models, batch, masked=spec.masked, memory=memory)
+    return greedy_decode(models, batch, masked=spec.masked, memory=memory,
+                         feed_unmasked=spec.name == "masked-zang")

@@ -1,7 +1,10 @@
 """Greedy decoding, optionally masked to the behaviors the map allows (as Zang et al. did).
 
 Masked decoding walks the map as it goes (see mask.py): only behaviors executable from the
-frontier are allowed, so every plan it returns is executable.
+frontier are allowed, so every plan it returns is executable. The masked choice is what the
+decoder reads at the next step. ``feed_unmasked`` (decoder ``masked-zang``) is Zang et al.'s
+variant instead: the decoder runs on its own *unmasked* argmax, the mask only picks what the
+plan says at each step, and <eos> is allowed at any step.
 """
 from __future__ import annotations
 
@@ -16,7 +19,7 @@ from .plan import Plan
 
 @torch.inference_mode()
 def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None = None,
-                  memory=None) -> list[Plan]:
+                  memory=None, feed_unmasked: bool = False) -> list[Plan]:
     model.eval()
     vocabs = model.vocabs
     max_len = max_len or model.config.max_decode_len
@@ -30,9 +33,11 @@ def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None 
     itos, eos = vocabs.behaviors.itos, vocabs.eos
     for t in range(max_len):
         logits, state, _ = model.step(memory, x, state)
+        fed = logits.argmax(dim=-1) if feed_unmasked else None
         if masked:
-            logits = logits.masked_fill(~allowed_mask(batch.maps, frontiers, vocabs, t, device),
-                                        float("-inf"))
+            allowed = allowed_mask(batch.maps, frontiers, vocabs, t, device,
+                                   eos_any_step=feed_unmasked)
+            logits = logits.masked_fill(~allowed, float("-inf"))
         best_lp, best = torch.log_softmax(logits, dim=-1).max(dim=-1)
         for i, (b_id, lp) in enumerate(zip(best.tolist(), best_lp.tolist())):
             if done[i]:
@@ -48,5 +53,5 @@ def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None 
                 frontiers[i] = batch.maps[i].step(frontiers[i], b)
         if all(done):
             break
-        x = model.embed_behaviors(best)
+        x = model.embed_behaviors(best if fed is None else fed)
     return plans

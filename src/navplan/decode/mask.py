@@ -18,14 +18,16 @@ def in_room(frontier) -> bool:
     return any(node_kind(n) in ROOM_KINDS for n in frontier)
 
 
-def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False
-                 ) -> list[list[bool]]:
-    """Per walk (a map and its frontier), a row of booleans over the behavior vocabulary."""
+def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False,
+                 eos_any_step: bool = False) -> list[list[bool]]:
+    """Per walk (a map and its frontier), a row of booleans over the behavior vocabulary.
+    ``eos_any_step``: <eos> at the first step too (Zang et al.'s masking, decoder
+    ``masked-zang``)."""
     beh, eos = vocabs.behaviors, vocabs.eos
     rows = []
     for m, frontier in zip(maps, frontiers):
         row = _executable_row(m, frontier, beh)
-        if (step > 0 or not any(row)) and (not require_room or in_room(frontier)):
+        if (step > 0 or eos_any_step or not any(row)) and (not require_room or in_room(frontier)):
             row = row.copy()
             row[eos] = True
         rows.append(row)
@@ -33,9 +35,9 @@ def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False
 
 
 def allowed_mask(maps, frontiers, vocabs, step: int, device=None,
-                 require_room: bool = False) -> torch.Tensor:
+                 require_room: bool = False, eos_any_step: bool = False) -> torch.Tensor:
     """(walks, n_behaviors) bool tensor of :func:`allowed_rows`."""
-    return torch.tensor(allowed_rows(maps, frontiers, vocabs, step, require_room),
+    return torch.tensor(allowed_rows(maps, frontiers, vocabs, step, require_room, eos_any_step),
                         dtype=torch.bool, device=device).reshape(len(maps), len(vocabs.behaviors))
 
 
