@@ -1,6 +1,7 @@
 """The dev ablation of issue 14: each fidelity switch flipped alone from today's setting.
 
     python scripts/ablation.py run [NAME ...] [--epochs 20] [--threads 1]
+    python scripts/ablation.py decoders
     python scripts/ablation.py table [--epochs 20] [--out results/ablation.md]
 
 `run` trains one model per config in configs/ablation/ (all of them, or the NAMEs given), each
@@ -13,6 +14,11 @@ selection metric) over the N epochs and the mean of the last five epochs, each a
 reference (reference.json: today's setting; baseline-reference.json for the baseline's
 switch). Only dev is read: the ablation chooses settings, the test sets are for the final
 table. A reference with another seed (reference-seed2.json) shows how far seed noise alone goes.
+
+`decoders` scores difference 7, a decoding choice that needs no training: the layout
+reproduction's seed-1 checkpoints on dev with masked greedy and with Zang's masked variant
+(`navplan evaluate --model CKPT --split dev --decoder masked|masked-zang`), into
+runs/ablation/decoders/; `table` adds them.
 """
 from __future__ import annotations
 
@@ -78,6 +84,38 @@ def run(names, epochs: int, threads: int) -> int:
     return 0
 
 
+DECODER_CHECKPOINTS = {m: FALLBACKS[r] / "best.pt" for m, r in REFERENCES.items()}
+DECODER_ROWS = ("masked", "masked-zang")
+
+
+def decoder_command(model: str, decoder: str) -> list[str]:
+    return ["navplan", "evaluate", "--model", str(DECODER_CHECKPOINTS[model]), "--split", "dev",
+            "--decoder", decoder, "--out", str(RUNS / "decoders" / f"{model}-{decoder}")]
+
+
+def decoders() -> int:
+    for model in DECODER_CHECKPOINTS:
+        for decoder in DECODER_ROWS:
+            cmd = decoder_command(model, decoder)
+            print("$ " + " ".join(cmd), file=sys.stderr, flush=True)
+            rc = subprocess.call([sys.executable, "-m", "navplan.apps.cli", *cmd[1:]],
+                                 stdout=subprocess.DEVNULL)
+            if rc:
+                return rc
+    return 0
+
+
+def decoder_scores() -> dict:
+    out = {}
+    for model in DECODER_CHECKPOINTS:
+        for decoder in DECODER_ROWS:
+            path = RUNS / "decoders" / f"{model}-{decoder}" / f"{model}-{decoder}-dev.json"
+            if path.is_file():
+                d = json.loads(path.read_text())
+                out[(model, decoder)] = d.get("metrics", d)
+    return out
+
+
 def summary(rows: list[dict]) -> dict | None:
     scores = [float(r["dev_M@0"]) for r in rows if r.get("dev_M@0")]
     if not scores:
@@ -123,6 +161,20 @@ def table(epochs: int, out: Path) -> int:
         lines.append(f"| {name} | `{json.dumps(cfg)}` | {r['epochs']}{partial} | "
                      f"{r['best']:.2f} ({r['best_epoch']}) | {d_best} | {r['last5']:.2f} | "
                      f"{d_last} | {r['seconds']:.0f} |")
+    scores = decoder_scores()
+    if scores:
+        lines += [
+            "",
+            "Difference 7, decoding only (no training): the layout reproduction's seed-1",
+            "checkpoints (60 epochs) on dev, ours (the masked choice fed back, <eos> after the first",
+            "step) against Zang et al.'s (the decoder fed its own unmasked argmax, <eos> at any step).",
+            "",
+            "| model | decoder | dev M@0 | F1 | ED | command |",
+            "|---|---|---|---|---|---|",
+        ]
+        for (model, decoder), m in scores.items():
+            lines.append(f"| {model} | {decoder} | {m['M@0']:.2f} | {m['F1']:.2f} | "
+                         f"{m['ED']:.2f} | `{' '.join(decoder_command(model, decoder))}` |")
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     lines += [
@@ -145,12 +197,15 @@ def main(argv=None) -> int:
     r.add_argument("names", nargs="*")
     r.add_argument("--epochs", type=int, default=20)
     r.add_argument("--threads", type=int, default=1)
+    sub.add_parser("decoders")
     t = sub.add_parser("table")
     t.add_argument("--epochs", type=int, default=20)
     t.add_argument("--out", type=Path, default=Path("results/ablation.md"))
     a = p.parse_args(argv)
     if a.what == "run":
         return run(a.names, a.epochs, a.threads)
+    if a.what == "decoders":
+        return decoders()
     return table(a.epochs, a.out)
 
 
