@@ -30,7 +30,7 @@ import torch
 
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, read_checkpoint
-from .config import DECODERS, Config
+from .config import DECODERS, MODELS, Config
 from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
 from .decode import DecodeSpec, Plan
 from .evaluate import evaluate_examples, write_predictions
@@ -143,7 +143,7 @@ def tune_beam(evaluate, dev, log_prefix=""):
     return best, best_m0
 
 
-def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("baseline", "multihead"),
+def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MODELS,
                      seeds=(1,), base_config: Config | None = None, decoders=DECODERS,
                      ensemble=True, train_limit=None, dev_limit=None, test_limit=None,
                      command: str = "", compare=(), all_plans_too: bool = False) -> dict:
@@ -167,48 +167,24 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
                "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
     cache = EvaluationCache(runs / "eval-cache", results["commit"])
-    trained: dict[str, list] = {}
+    trained = train_runs(dataset, models, seeds, base_config, runs, results["runs"],
+                         train_limit=train_limit, dev_limit=dev_limit)
     exact: dict = {}  # system -> decoder -> split -> per-example exact match, for the paired test
-    for model_name in models:
-        for seed in seeds:
-            name = f"{model_name}-s{seed}"
-            cfg = base_config.replace(model=model_name, seed=seed)
-            log(f"== {name}: training (resumes if {runs / name} has a checkpoint)")
-            best_path = train(dataset, cfg, runs / name, resume=True, train_limit=train_limit,
-                              dev_limit=dev_limit)
-            model, ckpt = load_checkpoint(best_path)
-            last = read_checkpoint(runs / name / "last.pt")
-            results["runs"][name] = {"epochs_run": len(last["history"]), "best_epoch": ckpt["epoch"],
-                                     "best_dev_M@0": ckpt["best"], "history": last["history"],
-                                     "config": ckpt["config"], "checkpoint": str(best_path)}
-            trained.setdefault(model_name, []).append((seed, model, best_path))
-    for model_name, members in trained.items():
-        systems = [(f"{model_name}-s{seed}", m, [path]) for seed, m, path in members]
-        if ensemble and len(members) > 1:
-            systems.append((f"{model_name}-ensemble", [m for _, m, _ in members],
-                            [path for _, _, path in members]))
-        for sys_name, model, checkpoints in systems:
-            def evaluate(examples, spec):
-                return cache.evaluate(model, checkpoints, examples, dataset.maps, spec)
-            for decoder in decoders:
-                if decoder == "beam":
-                    spec, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
-                    results["figures"].setdefault(sys_name, {}).setdefault(
-                        "beam_settings", {**spec.settings(), "dev_M@0": dev_m0})
-                elif isinstance(model, list):
-                    if decoder not in ENSEMBLE_DECODERS:
-                        continue
-                    spec = ENSEMBLE_MASKED
-                else:
-                    spec = DecodeSpec(decoder)
-                for split, examples in {"dev": dev, **tests}.items():
-                    metrics, plans = evaluate(examples, spec)
-                    results["figures"].setdefault(sys_name, {}).setdefault(decoder, {})[split] = metrics
-                    exact.setdefault(sys_name, {}).setdefault(decoder, {})[split] = [
-                        float(list(p.behaviors) == list(ex.behaviors)) for p, ex in zip(plans, examples)]
-                    write_predictions(out / "predictions" / f"{tag}-{sys_name}-{decoder}-{split}.txt",
-                                      plans)
-                    log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
+    for sys_name, model, checkpoints in systems_of(trained, ensemble):
+        def evaluate(examples, spec):
+            return cache.evaluate(model, checkpoints, examples, dataset.maps, spec)
+        for decoder in decoders:
+            spec = system_spec(model, decoder, evaluate, dev, results["figures"], sys_name)
+            if spec is None:
+                continue
+            for split, examples in {"dev": dev, **tests}.items():
+                metrics, plans = evaluate(examples, spec)
+                results["figures"].setdefault(sys_name, {}).setdefault(decoder, {})[split] = metrics
+                exact.setdefault(sys_name, {}).setdefault(decoder, {})[split] = [
+                    float(list(p.behaviors) == list(ex.behaviors)) for p, ex in zip(plans, examples)]
+                write_predictions(out / "predictions" / f"{tag}-{sys_name}-{decoder}-{split}.txt",
+                                  plans)
+                log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
     if all_plans_too and dataset.manifest.get("protocol") == "leak-free":
         results["all_plans"] = evaluate_all_plans(data, base_config, trained, decoders, results,
                                                   out, test_limit, cache)
@@ -220,12 +196,63 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=("b
         results["attention"] = write_attention_analysis(trained["multihead"][0][:2], dataset, tests, out,
                                                         results["graphs"])
     results["wall_seconds"] = round(time.time() - t_start, 1)
+    write_outputs(results, out, models, seeds, decoders)
+    return results
+
+
+def train_runs(dataset, models, seeds, base_config: Config, runs: Path, run_info: dict,
+               **limits) -> dict[str, list]:
+    """Train (or resume) every model and seed; ``run_info`` gets each run's epochs, best epoch,
+    history and config. Returns {model: [(seed, best model, best.pt path)]}."""
+    trained: dict[str, list] = {}
+    for model_name in models:
+        for seed in seeds:
+            name = f"{model_name}-s{seed}"
+            cfg = base_config.replace(model=model_name, seed=seed)
+            log(f"== {name}: training (resumes if {runs / name} has a checkpoint)")
+            best_path = train(dataset, cfg, runs / name, resume=True, **limits)
+            model, ckpt = load_checkpoint(best_path)
+            last = read_checkpoint(runs / name / "last.pt")
+            run_info[name] = {"epochs_run": len(last["history"]), "best_epoch": ckpt["epoch"],
+                              "best_dev_M@0": ckpt["best"], "history": last["history"],
+                              "config": ckpt["config"], "checkpoint": str(best_path)}
+            trained.setdefault(model_name, []).append((seed, model, best_path))
+    return trained
+
+
+def systems_of(trained: dict[str, list], ensemble: bool) -> list[tuple]:
+    """What is evaluated: (name, model or list of models, checkpoint paths) for every seed and,
+    with ``ensemble`` and several seeds, each model's ensemble of its seeds."""
+    systems = []
+    for model_name, members in trained.items():
+        systems += [(f"{model_name}-s{seed}", m, [path]) for seed, m, path in members]
+        if ensemble and len(members) > 1:
+            systems.append((f"{model_name}-ensemble", [m for _, m, _ in members],
+                            [path for _, _, path in members]))
+    return systems
+
+
+def system_spec(model, decoder: str, evaluate, dev, figures: dict, sys_name: str
+                ) -> DecodeSpec | None:
+    """The spec a system's ``decoder`` row is decoded with: beam settings tuned on dev (and
+    recorded in ``figures[sys_name]``), an ensemble's explicit masked spec, or None where the
+    system has no such row."""
+    if decoder == "beam":
+        spec, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
+        figures.setdefault(sys_name, {}).setdefault("beam_settings",
+                                                    {**spec.settings(), "dev_M@0": dev_m0})
+        return spec
+    if isinstance(model, list):
+        return ENSEMBLE_MASKED if decoder in ENSEMBLE_DECODERS else None
+    return DecodeSpec(decoder)
+
+
+def write_outputs(results: dict, out: Path, models, seeds, decoders) -> None:
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     (out / "table.md").write_text(render_table(results, models, seeds, decoders))
     plot_curves(results, out / "curves.png")
     plot_bars(results, out / "bars.png")
     log(f"wrote {out}/table.md, results.json, predictions/, curves.png, bars.png")
-    return results
 
 
 def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path, test_limit,
@@ -337,11 +364,31 @@ def _fmt(cell, col, with_std):
 
 
 def render_table(results, models, seeds, decoders) -> str:
+    """table.md: Table 1 with the published rows beside ours, then the significance, goal,
+    training and beam-settings sections."""
     with_std = len(seeds) > 1
+    lines = _table_intro(results, seeds, with_std)
+    lines += _published_rows()
+    lines += _comparison_rows(results)
+    lines += _our_rows(results, models, decoders, with_std)
+    lines += _all_plans_rows(results)
+    lines += _ensemble_rows(results, seeds)
+    lines += _significance_section(results, seeds)
+    lines += _goal_section(results, models, decoders, with_std)
+    lines += _training_section(results)
+    lines += _beam_settings_section(results)
+    return "\n".join(lines) + "\n"
+
+
+def _row(title: str, decoder_title: str, cells) -> str:
+    return f"| {title} | {decoder_title} | " + " | ".join(cells) + " |"
+
+
+def _table_intro(results, seeds, with_std) -> list[str]:
     head = ("| Architecture | decoder | " + " | ".join(f"T-Rep {c}" for c in COLUMNS) + " | "
             + " | ".join(f"T-New {c}" for c in COLUMNS) + " |")
     sep = "|" + "---|" * (2 + 2 * len(COLUMNS))
-    lines = [
+    return [
         "# Table 1, reproduced",
         "",
         f"**Graphs: {results['graphs']}.** The published rows used the original map graphs "
@@ -359,81 +406,121 @@ def render_table(results, models, seeds, decoders) -> str:
         "",
         head, sep,
     ]
-    for title, rep, new in PUBLISHED:
-        lines.append(f"| {title} | greedy | " + " | ".join(f"{v:.2f}" for v in rep) + " | "
-                     + " | ".join(f"{v:.2f}" for v in new) + " |")
+
+
+def _published_rows() -> list[str]:
+    return [_row(title, "greedy", [f"{v:.2f}" for v in rep + new]) for title, rep, new in PUBLISHED]
+
+
+def _comparison_rows(results) -> list[str]:
+    """The rows of earlier reproductions (--compare), labelled with their graphs and seeds."""
+    lines = []
     for comp in results.get("compare", []):
         n = len(comp["seeds"])
         for model_name, decs in comp["summary"].items():
             for decoder, cells in decs.items():
                 if all(s in cells for s in TEST_SPLITS):
                     row = [_fmt(cells[s], c, n > 1) for s in TEST_SPLITS for c in COLUMNS]
-                    lines.append(f"| {MODEL_TITLES[model_name]}, {_short(comp['graphs'])}, {n} seed(s) "
-                                 f"| {DECODER_TITLES[decoder]} | " + " | ".join(row) + " |")
+                    lines.append(_row(f"{MODEL_TITLES[model_name]}, {_short(comp['graphs'])}, "
+                                      f"{n} seed(s)", DECODER_TITLES[decoder], row))
+    return lines
+
+
+def _our_rows(results, models, decoders, with_std) -> list[str]:
+    lines = []
     for model_name in models:
         for decoder in decoders:
             cells = results["summary"].get(model_name, {}).get(decoder, {})
             if not all(s in cells for s in TEST_SPLITS):
                 continue
             row = [_fmt(cells[s], c, with_std) for s in TEST_SPLITS for c in COLUMNS]
-            lines.append(f"| {MODEL_TITLES[model_name]}, {_short(results['graphs'])} | "
-                         f"{DECODER_TITLES[decoder]} | " + " | ".join(row) + " |")
+            lines.append(_row(f"{MODEL_TITLES[model_name]}, {_short(results['graphs'])}",
+                              DECODER_TITLES[decoder], row))
+    return lines
+
+
+def _all_plans_rows(results) -> list[str]:
+    """Each seed on the all-plans variant of the same graphs (--all-plans-too)."""
     ap = results.get("all_plans")
-    if ap:
-        for name, figs in ap.items():
-            if not isinstance(figs, dict) or name in ("graphs", "tag"):
-                continue
-            for decoder, cells in figs.items():
-                row = [f"{cells[s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
-                lines.append(f"| {MODEL_TITLES[name.split('-')[0]]} seed {name.split('-s')[-1]}, "
-                             f"{_short(ap['graphs'])} | {DECODER_TITLES[decoder]} | "
-                             + " | ".join(row) + " |")
-    ens = [(k, v) for k, v in results["figures"].items() if k.endswith("-ensemble")]
-    for name, figs in ens:
+    lines = []
+    for name, figs in (ap or {}).items():
+        if not isinstance(figs, dict) or name in ("graphs", "tag"):
+            continue
+        for decoder, cells in figs.items():
+            row = [f"{cells[s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
+            lines.append(_row(f"{MODEL_TITLES[name.split('-')[0]]} seed {name.split('-s')[-1]}, "
+                              f"{_short(ap['graphs'])}", DECODER_TITLES[decoder], row))
+    return lines
+
+
+def _ensembles(results) -> list[tuple[str, dict]]:
+    return [(k, v) for k, v in results["figures"].items() if k.endswith("-ensemble")]
+
+
+def _ensemble_rows(results, seeds) -> list[str]:
+    lines = []
+    for name, figs in _ensembles(results):
         for decoder in ENSEMBLE_DECODERS:
             if decoder in figs and all(s in figs[decoder] for s in TEST_SPLITS):
                 row = [f"{figs[decoder][s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
                 title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + f", ensemble of {len(seeds)} seeds"
-                lines.append(f"| {title} | {DECODER_TITLES[decoder]} | " + " | ".join(row) + " |")
-    if results.get("significance"):
-        lines += ["", f"Multi-head minus baseline, M@0 in points ({len(seeds)} seed(s) each): the gap of "
-                  "the seed-mean exact match, its 95% paired-bootstrap interval over test examples and "
-                  "the p-value of a paired sign-flip test; then each seed's M@0.", "",
-                  "| decoder | split | gap | 95% CI | p | baseline seeds | multi-head seeds |",
-                  "|---|---|---|---|---|---|---|"]
-        for decoder, splits in results["significance"].items():
-            for split, t in splits.items():
-                per_seed = {m: ", ".join(f"{v:.2f}" for v in t[f"{m}_M@0_per_seed"])
-                            for m in ("baseline", "multihead")}
-                lines.append(f"| {decoder} | {SPLIT_TITLES[split]} | {t['gap']:+.2f} | "
-                             f"[{t['ci95'][0]:+.2f}, {t['ci95'][1]:+.2f}] | {t['p']:.4f} | "
-                             f"{per_seed['baseline']} | {per_seed['multihead']} |")
-    lines += ["", "Goal reached (the plan is executable and ends at the goal and nowhere else; on "
-              "coarse graphs a walk may end at several doors, which no longer counts):", ""]
-    lines.append("| system | decoder | dev | Test-Repeated | Test-New |")
-    lines.append("|---|---|---|---|---|")
+                lines.append(_row(title, DECODER_TITLES[decoder], row))
+    return lines
+
+
+def _significance_section(results, seeds) -> list[str]:
+    if not results.get("significance"):
+        return []
+    lines = ["", f"Multi-head minus baseline, M@0 in points ({len(seeds)} seed(s) each): the gap of "
+             "the seed-mean exact match, its 95% paired-bootstrap interval over test examples and "
+             "the p-value of a paired sign-flip test; then each seed's M@0.", "",
+             "| decoder | split | gap | 95% CI | p | baseline seeds | multi-head seeds |",
+             "|---|---|---|---|---|---|---|"]
+    for decoder, splits in results["significance"].items():
+        for split, t in splits.items():
+            per_seed = {m: ", ".join(f"{v:.2f}" for v in t[f"{m}_M@0_per_seed"])
+                        for m in ("baseline", "multihead")}
+            lines.append(f"| {decoder} | {SPLIT_TITLES[split]} | {t['gap']:+.2f} | "
+                         f"[{t['ci95'][0]:+.2f}, {t['ci95'][1]:+.2f}] | {t['p']:.4f} | "
+                         f"{per_seed['baseline']} | {per_seed['multihead']} |")
+    return lines
+
+
+def _goal_section(results, models, decoders, with_std) -> list[str]:
+    splits = ("dev", *TEST_SPLITS)
+    lines = ["", "Goal reached (the plan is executable and ends at the goal and nowhere else; on "
+             "coarse graphs a walk may end at several doors, which no longer counts):", "",
+             "| system | decoder | dev | Test-Repeated | Test-New |", "|---|---|---|---|---|"]
     for model_name in models:
         for decoder in decoders:
             cells = results["summary"].get(model_name, {}).get(decoder, {})
-            if all(s in cells and "goal" in cells[s] for s in ("dev", *TEST_SPLITS)):
-                lines.append(f"| {MODEL_TITLES[model_name]} | {decoder} | "
-                             + " | ".join(_fmt(cells[s], "goal", with_std) for s in ("dev", *TEST_SPLITS)) + " |")
-    for name, figs in ens:
+            if all(s in cells and "goal" in cells[s] for s in splits):
+                lines.append(_row(MODEL_TITLES[model_name], decoder,
+                                  [_fmt(cells[s], "goal", with_std) for s in splits]))
+    for name, figs in _ensembles(results):
         for decoder in ENSEMBLE_DECODERS:
-            if decoder in figs and all(s in figs[decoder] for s in ("dev", *TEST_SPLITS)):
+            if decoder in figs and all(s in figs[decoder] for s in splits):
                 title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + ", ensemble"
-                lines.append(f"| {title} | {decoder} | " + " | ".join(
-                    f"{figs[decoder][s]['goal']:.2f}" for s in ("dev", *TEST_SPLITS)) + " |")
-    lines += ["", "Training runs (dev M@0 selects the checkpoint; the paper trained 200 epochs):", "",
-              "| run | epochs run | best epoch | best dev M@0 |", "|---|---|---|---|"]
+                lines.append(_row(title, decoder,
+                                  [f"{figs[decoder][s]['goal']:.2f}" for s in splits]))
+    return lines
+
+
+def _training_section(results) -> list[str]:
+    lines = ["", "Training runs (dev M@0 selects the checkpoint; the paper trained 200 epochs):", "",
+             "| run | epochs run | best epoch | best dev M@0 |", "|---|---|---|---|"]
     for name, r in results["runs"].items():
         lines.append(f"| {name} | {r['epochs_run']} | {r['best_epoch']} | {r['best_dev_M@0']:.2f} |")
+    return lines
+
+
+def _beam_settings_section(results) -> list[str]:
     beams = {k: v["beam_settings"] for k, v in results["figures"].items() if "beam_settings" in v}
-    if beams:
-        lines += ["", "Beam settings chosen on dev: " + "; ".join(
-            f"{k}: width {v['beam']}, alpha {v['alpha']}, end in a room {v['require_room']}"
-            for k, v in beams.items())]
-    return "\n".join(lines) + "\n"
+    if not beams:
+        return []
+    return ["", "Beam settings chosen on dev: " + "; ".join(
+        f"{k}: width {v['beam']}, alpha {v['alpha']}, end in a room {v['require_room']}"
+        for k, v in beams.items())]
 
 
 def plot_curves(results, path):

@@ -234,84 +234,101 @@ def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
         ck.error("name must be a string", ("name",))
     else:
         doc.name = str(name)
-    nodes = _list_field(ck, obj, "nodes", "{id, kind}")
-    for i, n in enumerate(nodes):
-        where = ("nodes", i)
-        if isinstance(n, str):            # shorthand: just the id
-            n = {"id": n}
-        if not isinstance(n, dict):
-            ck.error("a node must be an object {id, kind}", where)
-            continue
-        nid = n.get("id")
-        if not isinstance(nid, str) or not nid:
-            ck.error("node needs an 'id' (a non-empty string)", where + ("id",))
-            continue
-        if _BAD_TOKEN.search(nid) or nid in BEHAVIOR_SET:
-            ck.error("node id must be one word without ';', '(' or ')' and not a behavior name",
-                     where + ("id",), token=nid)
-            continue
-        if nid in doc.nodes:
-            ck.error("node declared twice", where + ("id",), token=nid)
-            continue
-        kind = n.get("kind")
-        if kind is None:
-            kind = node_kind(nid)
-            if kind == "unknown":
-                ck.error("node needs a 'kind' (one of " + ", ".join(KINDS) + ")", where, token=nid)
-                continue
-        elif kind not in KINDS:
-            ck.error("unknown node kind (expected one of " + ", ".join(KINDS) + ")",
-                     where + ("kind",), token=str(kind))
-            continue
-        elif node_kind(nid) not in ("unknown", kind):
-            ck.warning(f"id prefix suggests a {node_kind(nid)}, but kind is {kind}",
-                       where + ("kind",), token=nid)
-        for key in n:
-            if key not in ("id", "kind"):
-                ck.warning("unknown key ignored", where + (key,), token=str(key))
-        doc.nodes[nid] = kind
-    edges = _list_field(ck, obj, "edges", "{from, behavior, to}")
-    for i, e in enumerate(edges):
-        where = ("edges", i)
-        if not isinstance(e, dict):
-            ck.error("an edge must be an object {from, behavior, to, landmarks?}", where)
-            continue
-        ok = True
-        for key in ("from", "to"):
-            v = e.get(key)
-            if not isinstance(v, str) or not v:
-                ck.error(f"edge needs '{key}' (a node id)", where + ((key,) if key in e else ()))
-                ok = False
-            elif v not in doc.nodes:
-                ck.error("edge refers to an undeclared node", where + (key,), token=v)
-                ok = False
-        b = e.get("behavior")
-        if not isinstance(b, str):
-            ck.error("edge needs a 'behavior' (one of " + " ".join(BEHAVIORS) + ")",
-                     where + (("behavior",) if "behavior" in e else ()))
-            ok = False
-        elif b not in BEHAVIOR_SET:
-            ck.error("unknown behavior (expected one of " + " ".join(BEHAVIORS) + ")",
-                     where + ("behavior",), token=b)
-            ok = False
-        lms = e.get("landmarks", [])
-        if lms is None:
-            lms = []
-        if not isinstance(lms, list):
-            ck.error("'landmarks' must be a list of words", where + ("landmarks",))
-            ok = False
-            lms = []
-        for j, lm in enumerate(lms):
-            if not isinstance(lm, str) or not lm or _BAD_TOKEN.search(lm):
-                ck.error("a landmark must be one word without ';', '(' or ')'",
-                         where + ("landmarks", j), token=str(lm))
-                ok = False
-        for key in e:
-            if key not in ("from", "to", "behavior", "landmarks"):
-                ck.warning("unknown key ignored", where + (key,), token=str(key))
-        if ok:
-            doc.edges.append(Triplet(e["from"], b, e["to"], tuple(lms)))
+    for i, n in enumerate(_list_field(ck, obj, "nodes", "{id, kind}")):
+        node = _node_from_obj(n, ("nodes", i), doc.nodes, ck)
+        if node is not None:
+            doc.nodes[node[0]] = node[1]
+    for i, e in enumerate(_list_field(ck, obj, "edges", "{from, behavior, to}")):
+        edge = _edge_from_obj(e, ("edges", i), doc.nodes, ck)
+        if edge is not None:
+            doc.edges.append(edge)
     return doc
+
+
+def _node_from_obj(n: Any, where: tuple, declared: dict, ck: _Checker) -> tuple[str, str] | None:
+    """One entry of 'nodes' (an object, or just the id) -> (id, kind), or None after reporting
+    why it cannot be used."""
+    if isinstance(n, str):            # shorthand: just the id
+        n = {"id": n}
+    if not isinstance(n, dict):
+        ck.error("a node must be an object {id, kind}", where)
+        return None
+    nid = n.get("id")
+    if not isinstance(nid, str) or not nid:
+        ck.error("node needs an 'id' (a non-empty string)", where + ("id",))
+        return None
+    if _BAD_TOKEN.search(nid) or nid in BEHAVIOR_SET:
+        ck.error("node id must be one word without ';', '(' or ')' and not a behavior name",
+                 where + ("id",), token=nid)
+        return None
+    if nid in declared:
+        ck.error("node declared twice", where + ("id",), token=nid)
+        return None
+    kind = n.get("kind")
+    if kind is None:
+        kind = node_kind(nid)
+        if kind == "unknown":
+            ck.error("node needs a 'kind' (one of " + ", ".join(KINDS) + ")", where, token=nid)
+            return None
+    elif kind not in KINDS:
+        ck.error("unknown node kind (expected one of " + ", ".join(KINDS) + ")",
+                 where + ("kind",), token=str(kind))
+        return None
+    elif node_kind(nid) not in ("unknown", kind):
+        ck.warning(f"id prefix suggests a {node_kind(nid)}, but kind is {kind}",
+                   where + ("kind",), token=nid)
+    for key in n:
+        if key not in ("id", "kind"):
+            ck.warning("unknown key ignored", where + (key,), token=str(key))
+    return nid, kind
+
+
+def _edge_from_obj(e: Any, where: tuple, declared: dict, ck: _Checker) -> Triplet | None:
+    """One entry of 'edges' -> a Triplet between declared nodes, or None after reporting every
+    problem it has."""
+    if not isinstance(e, dict):
+        ck.error("an edge must be an object {from, behavior, to, landmarks?}", where)
+        return None
+    ok = True
+    for key in ("from", "to"):
+        v = e.get(key)
+        if not isinstance(v, str) or not v:
+            ck.error(f"edge needs '{key}' (a node id)", where + ((key,) if key in e else ()))
+            ok = False
+        elif v not in declared:
+            ck.error("edge refers to an undeclared node", where + (key,), token=v)
+            ok = False
+    b = e.get("behavior")
+    if not isinstance(b, str):
+        ck.error("edge needs a 'behavior' (one of " + " ".join(BEHAVIORS) + ")",
+                 where + (("behavior",) if "behavior" in e else ()))
+        ok = False
+    elif b not in BEHAVIOR_SET:
+        ck.error("unknown behavior (expected one of " + " ".join(BEHAVIORS) + ")",
+                 where + ("behavior",), token=b)
+        ok = False
+    lms, lms_ok = _landmarks_from_obj(e.get("landmarks", []), where, ck)
+    ok = ok and lms_ok
+    for key in e:
+        if key not in ("from", "to", "behavior", "landmarks"):
+            ck.warning("unknown key ignored", where + (key,), token=str(key))
+    return Triplet(e["from"], b, e["to"], tuple(lms)) if ok else None
+
+
+def _landmarks_from_obj(lms: Any, where: tuple, ck: _Checker) -> tuple[list, bool]:
+    """An edge's 'landmarks' (absent or null: none) -> (the list, whether it is usable)."""
+    if lms is None:
+        return [], True
+    if not isinstance(lms, list):
+        ck.error("'landmarks' must be a list of words", where + ("landmarks",))
+        return [], False
+    ok = True
+    for j, lm in enumerate(lms):
+        if not isinstance(lm, str) or not lm or _BAD_TOKEN.search(lm):
+            ck.error("a landmark must be one word without ';', '(' or ')'",
+                     where + ("landmarks", j), token=str(lm))
+            ok = False
+    return lms, ok
 
 
 def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vocabs=None):
