@@ -1,8 +1,7 @@
-"""Navigator API on a tiny model built here (no dataset needed)."""
+"""Navigator API on a tiny random-weight model (conftest.tiny_checkpoint; no dataset needed)."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
 import torch
@@ -10,27 +9,7 @@ import torch
 from navplan.api import MAX_TOKENS, Navigator, Result
 from navplan.errors import NavplanError
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
-WORDS = ("go out of the office and turn left right walk down corridor enter room on your "
-         "kitchen hall cross straight . , then first second").split()
-
-
-def tiny_checkpoint(path: Path, model: str = "multihead", seed: int = 0) -> Path:
-    """A random-weight checkpoint whose vocabulary knows the example map (fast; no GloVe)."""
-    from navplan.checkpoint import model_state, save_atomic
-    from navplan.config import Config
-    from navplan.data.batch import Vocabs
-    from navplan.data.mapfile import load_map
-    from navplan.model.translator import Translator
-    m = load_map(EXAMPLES / "floor.json")
-    vocabs = Vocabs.build([WORDS], [m])
-    torch.manual_seed(seed)
-    cfg = Config(model=model, hidden=8, heads=2, dropout=0.0, max_decode_len=6, epochs=1)
-    net = Translator(cfg, vocabs, torch.randn(len(vocabs.words), 10),
-                     torch.zeros(len(vocabs.words), dtype=torch.bool))
-    save_atomic(model_state(net, {"graphs": "rebuilt"}, epoch=0), path)
-    return path
-
+from conftest import EXAMPLES, tiny_checkpoint
 
 @pytest.fixture(scope="module")
 def nav(tmp_path_factory):
@@ -86,17 +65,29 @@ def test_attention_weights(nav, floor):
     assert sum(att["heads"][0][0]) == pytest.approx(1.0, abs=1e-3)
 
 
-def test_unmasked_decoder_may_leave_the_map(nav, floor):
-    r = nav.translate("go", floor, "O-0", decoder="greedy")
-    assert r.decoder == "greedy"
-    assert r.executable == floor.walk("O-0", r.behaviors).executable
+@pytest.fixture(scope="module")
+def corridor_minded(tmp_path_factory):
+    """A Navigator whose model always wants to follow a corridor ("cf"), which no office's
+    door allows."""
+    n = Navigator.load(tiny_checkpoint(tmp_path_factory.mktemp("cf") / "cf.pt"))
+    with torch.no_grad():
+        n.model.decoder.out.bias[n.vocabs.behaviors.stoi["cf"]] += 30.0
+    return n
+
+
+def test_unmasked_decoder_may_leave_the_map(corridor_minded, floor):
+    assert "cf" not in floor.allowed_behaviors(["O-0"])
+    r = corridor_minded.translate("go", floor, "O-0", decoder="greedy")
+    assert r.decoder == "greedy" and r.behaviors[0] == "cf"
+    assert not r.executable and r.failed_at == 0 and r.end_nodes == []
+    masked = corridor_minded.translate("go", floor, "O-0", decoder="masked")
+    assert masked.executable and masked.behaviors[0] in floor.allowed_behaviors(["O-0"])
 
 
 @pytest.mark.parametrize("instruction,start,msg", [
     ("go out", "X-9", "start node is not in map"),
     ("", "O-0", "empty"),
-    # punctuation and emoji are tokens, but no word the model knows: nothing to translate
-    ("  ... ", "O-0", "no word of the instruction is known"),
+    # emoji are tokens, but no word the model knows: nothing to translate
     ("\U0001f600 \U0001f44b", "O-0", "no word of the instruction is known"),
     ("go out \udcff", "O-0", "not UTF-8 text"),    # an undecodable byte of a command line
     ("go " * (MAX_TOKENS + 1), "O-0", "too long"),
@@ -104,6 +95,17 @@ def test_unmasked_decoder_may_leave_the_map(nav, floor):
 def test_bad_input(nav, floor, instruction, start, msg):
     with pytest.raises(NavplanError, match=msg):
         nav.translate(instruction, floor, start)
+
+
+def test_known_punctuation_alone_is_nothing_to_translate(nav, floor):
+    """"." is in the model's vocabulary, but a plan decoded from punctuation alone would be
+    made from nothing: an instruction needs one known word with a letter or digit."""
+    from navplan.data.tokenize import tokenize
+    tokens = tokenize("  ... ")
+    assert tokens and all(t in nav.vocabs.words for t in tokens)
+    with pytest.raises(NavplanError, match="no word of the instruction is known"):
+        nav.translate("  ... ", floor, "O-0")
+    assert nav.translate("go ...", floor, "O-0").behaviors   # with one word it translates
 
 
 def test_bad_maps(nav, tmp_path):

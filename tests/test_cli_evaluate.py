@@ -206,8 +206,7 @@ def test_model_mode_defaults(monkeypatch):
 
 
 def test_model_mode_writes_plans_and_scores(tmp_path, monkeypatch):
-    from test_api import tiny_checkpoint
-    from test_dataset import write_tiny
+    from conftest import tiny_checkpoint, write_tiny
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     data = write_tiny(tmp_path / "data")
     ckpt = tiny_checkpoint(tmp_path / "tiny.pt")

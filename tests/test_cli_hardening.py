@@ -20,8 +20,7 @@ from hypothesis import strategies as st
 from navplan.apps.cli import build_parser, main
 from navplan.config import Config
 from navplan.errors import NavplanError
-from test_api import EXAMPLES, tiny_checkpoint
-from test_model import tiny_dataset, write_glove
+from conftest import EXAMPLES, tiny_checkpoint, tiny_dataset, write_glove
 
 FLOOR = str(EXAMPLES / "floor.json")
 

@@ -9,30 +9,9 @@ from navplan.data import dataset as ds_mod
 from navplan.data.dataset import SPLITS, find_data_dir, load_dataset, parse_answer, parse_mapname
 from navplan.errors import NavplanError
 
-# Two maps; map1's plans overlap so its rebuilt graph has an ambiguous "cf" step from C-2.
-TINY = {
-    "train": [("Go out, turn left. Room-0 is on the right.", "O-3 ool C-2 cf C-3 ior R-0", "map1_O-3_R-0_huge.png"),
-              ("Leave office-3 and go straight.", "O-3 ool C-2 cf C-2 cf C-3 ior R-0", "map1_O-3_R-0_huge.png"),
-              ("Exit and enter the room across.", "R-1 oio O-4", "map2_R-1_O-4_huge.png")],
-    "dev": [("Go out and turn left.", "O-3 ool C-2", "map1_O-3_C-2_huge.png")],
-    "test": [("Exit the room and enter the office across.", "R-1 oio O-4", "map2_R-1_O-4_huge.png")],
-    "test_diff_maps": [("Turn right at the corridor then enter the lab.", "O-1 oor C-1 rt C-4 iol L-2",
-                        "map9_O-1_L-2_huge.png")],
-}
-
+from conftest import write_tiny
 
 COARSE = dict(graphs="coarse", protocol="all-plans")   # the one-node-a-corridor rebuild
-
-
-def write_tiny(root: Path, data=TINY, graphs: dict | None = None) -> Path:
-    root.mkdir(parents=True, exist_ok=True)
-    for split, rows in data.items():
-        for ext, col in (("instruction", 0), ("answer", 1), ("mapname", 2)):
-            (root / f"{split}.{ext}").write_text("".join(r[col] + "\n" for r in rows))
-        if graphs is not None:
-            (root / f"{split}.graph").write_text(
-                "".join(graphs[r[2].split("_")[0]] + "\n" for r in rows))
-    return root
 
 
 @pytest.fixture(autouse=True)

@@ -7,21 +7,13 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
-import socket
 import traceback
 
-import pytest
 import torch
 
-from test_model import tiny_config, tiny_dataset, write_glove
+from conftest import free_port, tiny_config, tiny_dataset
 
 TIMEOUT_S = 90   # a hang (ranks disagreeing on a collective) fails the test instead of blocking
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _worker(rank, world, port, cfg_dict, out_dirs, dump_dir, errors):
@@ -68,11 +60,6 @@ def run_ranks(world, cfg, out_dirs, dump_dir):
         msgs.append(errors.get())
     assert not hung, f"{len(hung)} rank(s) hung (a collective one rank never reached)"
     assert all(p.exitcode == 0 for p in procs), "\n".join(msgs)
-
-
-@pytest.fixture(scope="module")
-def glove(tmp_path_factory):
-    return write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")
 
 
 def test_two_ranks_match_one_process(glove, tmp_path, kind="multihead"):

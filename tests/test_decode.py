@@ -10,7 +10,7 @@ from navplan.decode.beam import beam_decode
 from navplan.decode.greedy import greedy_decode
 from navplan.decode.mask import allowed_rows
 
-from test_model import build, write_glove
+from conftest import build
 
 # O-1 leaves to the corridor C-1, which leads into room R-1; C-9 is a dead end (no way out).
 MAP = Map([Triplet("O-1", "ool", "C-1"), Triplet("C-1", "ior", "R-1"),
@@ -38,8 +38,7 @@ def test_require_room_ends_only_where_the_robot_can_be_in_a_room():
 
 
 @pytest.fixture(scope="module")
-def model(tmp_path_factory):
-    glove = write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")
+def model(glove):
     return build(glove)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 
 from navplan.apps.cli import main
-from test_api import EXAMPLES, tiny_checkpoint
+from conftest import EXAMPLES, tiny_checkpoint
 
 
 def test_demo(tmp_path, capsys):

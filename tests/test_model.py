@@ -1,9 +1,7 @@
 """The translator's parts on hand-made tiny data: shapes, padding invariance, the two fusion
 layers on hand-made inputs, overfitting a handful of examples, and masked decoding staying on
-the map. Nothing here reads the real dataset or the big GloVe table.
-
-``tiny_dataset`` / ``tiny_config`` are imported by test_train.py and test_ddp.py too.
-"""
+the map. Nothing here reads the real dataset or the big GloVe table; the tiny world is in
+conftest.py."""
 from __future__ import annotations
 
 import math
@@ -14,99 +12,14 @@ import numpy as np
 import pytest
 import torch
 
-from navplan.config import Config
 from navplan.data.batch import make_batch
-from navplan.data.dataset import Dataset, Example
 from navplan.data.graph import BEHAVIORS, Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.decode.greedy import greedy_decode
-from navplan.model.fusion import MultiHeadFusion, SoftAttention
 from navplan.model.factory import build_vocabs, new_model
-from navplan.train import batch_items
+from navplan.model.fusion import MultiHeadFusion, SoftAttention
 
-# ------------------------------------------------------------------------- the tiny world
-
-# Two maps; the second is larger, so it pads the first in a shared batch.
-MAP_A = [("O-1", "ool", "C-1"), ("O-1", "oor", "C-2"), ("C-1", "cf", "C-2"),
-         ("C-2", "cf", "C-1"), ("C-2", "rt", "C-3"), ("C-1", "lt", "C-3"), ("C-3", "ior", "R-1"),
-         ("C-3", "iol", "K-1"), ("R-1", "oor", "C-3"), ("K-1", "ool", "C-3")]
-MAP_B = [("O-2", "ool", "C-1"), ("C-1", "cf", "C-2"), ("C-2", "cf", "C-3"), ("C-3", "lt", "H-1"),
-         ("H-1", "chl", "C-4"), ("H-1", "chr", "C-5"), ("H-1", "chs", "C-6"),
-         ("C-4", "iol", "B-1"), ("C-5", "ior", "L-1"), ("C-6", "oio", "R-2"),
-         ("C-2", "sp", "C-7"), ("C-7", "ior", "O-3"), ("O-3", "ool", "C-7"),
-         ("B-1", "oor", "C-4"), ("L-1", "ool", "C-5"), ("R-2", "oio", "C-6")]
-
-# (map, instruction, plan); behaviors follow the instruction's words, so they are learnable.
-RAW = [
-    ("mapA", "exit the office and turn left then follow the corridor",
-     "O-1 ool C-1 cf C-2"),
-    ("mapA", "exit to the right , turn right and enter the room on the right",
-     "O-1 oor C-2 rt C-3 ior R-1"),
-    ("mapA", "go out left , turn left and go into the kitchen on your left",
-     "O-1 ool C-1 lt C-3 iol K-1"),
-    ("mapB", "leave the office left , walk down the hall twice and turn left into the big hall "
-             "then cross it to the left and enter the bathroom on the left",
-     "O-2 ool C-1 cf C-2 cf C-3 lt H-1 chl C-4 iol B-1"),
-    ("mapB", "leave left , go down the corridor , go straight and enter the office on the right",
-     "O-2 ool C-1 cf C-2 sp C-7 ior O-3"),
-    ("mapB", "leave the office left , follow the corridor two times , turn left at the hall , "
-             "cross it straight and enter the room across",
-     "O-2 ool C-1 cf C-2 cf C-3 lt H-1 chs C-6 oio R-2"),
-]
-
-GLOVE_WORDS = sorted({t for _, instr, _ in RAW for t in tokenize(instr)} - {"kitchen", "twice"})
-
-
-def tiny_maps() -> dict[str, Map]:
-    return {name: Map([Triplet(*t) for t in trips], name=name)
-            for name, trips in (("mapA", MAP_A), ("mapB", MAP_B))}
-
-
-def tiny_dataset(dev: bool = True) -> Dataset:
-    """The six examples above as train (and as dev, for selection)."""
-    maps = tiny_maps()
-    splits = ("train", "dev") if dev else ("train",)
-    examples = {}
-    for split in splits:
-        exs = []
-        for i, (map_id, instr, answer) in enumerate(RAW):
-            plan = answer.split()
-            exs.append(Example(split, i, instr, tokenize(instr), map_id, plan[0], plan[-1], plan))
-        examples[split] = exs
-    return Dataset(Path("tiny"), examples, maps, {"graphs": "rebuilt", "tiny": True})
-
-
-def write_glove(path: Path, dim: int = 8) -> Path:
-    """A GloVe .txt for most words of the tiny instructions (a few stay out: trained vectors)."""
-    rng = np.random.default_rng(0)
-    lines = [w + " " + " ".join(f"{x:.4f}" for x in rng.normal(size=dim)) for w in GLOVE_WORDS]
-    path.write_text("\n".join(lines) + "\n")
-    return path
-
-
-def tiny_config(glove: Path, **kw) -> Config:
-    base = dict(hidden=16, heads=2, dropout=0.0, batch_size=4, epochs=2, glove=str(glove),
-                lr=1e-2, threads=1)
-    base.update(kw)
-    return Config(**base)
-
-
-@pytest.fixture(scope="module")
-def glove(tmp_path_factory):
-    return write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")
-
-
-def build(glove, model="multihead", **kw):
-    ds = tiny_dataset()
-    cfg = tiny_config(glove, model=model, **kw)
-    vocabs = build_vocabs(ds)
-    return ds, new_model(cfg, vocabs, quiet=True)
-
-
-def batch_of(ds, model, idx, with_targets=True):
-    exs = ds.examples["train"]
-    return make_batch(batch_items(exs, ds.maps, idx, with_targets), model.vocabs)
-
+from conftest import GLOVE_WORDS, MAP_B, RAW, batch_of, build, tiny_config, tiny_dataset
 
 MODELS = ("baseline", "multihead")
 

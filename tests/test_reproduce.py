@@ -5,8 +5,7 @@ import json
 from navplan.apps.cli import main
 from navplan.config import Config
 from navplan.reproduce import run_reproduction
-from test_dataset import write_tiny
-from test_model import write_glove
+from conftest import write_glove, write_tiny
 
 
 def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypatch, capsys):

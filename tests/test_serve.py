@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import json
-import socket
 import subprocess
 import sys
 import time
@@ -11,42 +10,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from test_api import EXAMPLES, tiny_checkpoint
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def live_server(args: list[str], start_timeout: float):
-    """Run `navplan serve ARGS --port <free>` until the generator is closed; yield its URL once
-    /healthz answers. A loaded 2-core machine can take minutes to import torch, hence the
-    generous ``start_timeout`` (an upper bound, not a wait)."""
-    port = free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "navplan.apps.cli", "serve", *args, "--port",
-                             str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + start_timeout
-    while True:
-        if proc.poll() is not None:
-            pytest.fail("server exited: " + proc.stderr.read().decode()[-2000:])
-        try:
-            if httpx.get(url + "/healthz", timeout=1).status_code == 200:
-                break
-        except httpx.HTTPError:
-            pass
-        if time.time() > deadline:
-            proc.kill()
-            pytest.fail("server did not start")
-        time.sleep(0.2)
-    yield url
-    proc.terminate()
-    try:
-        proc.wait(10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+from conftest import EXAMPLES, live_server, tiny_checkpoint
 
 
 @pytest.fixture(scope="module")

@@ -11,7 +11,7 @@ import pytest
 from navplan.api import Navigator
 from navplan.apps.serve import Batcher
 from navplan.data.graph import Map, Triplet
-from test_api import tiny_checkpoint
+from conftest import tiny_checkpoint
 
 
 def corridor_map(n: int) -> Map:

@@ -7,7 +7,7 @@ from PIL import Image
 
 from navplan.api import Navigator
 from navplan.data.mapfile import load_map
-from test_api import EXAMPLES, tiny_checkpoint
+from conftest import EXAMPLES, tiny_checkpoint
 
 
 def not_blank(path, min_w=400, min_h=300):

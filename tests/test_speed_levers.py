@@ -61,7 +61,7 @@ def test_folded_projection_equals_projecting_the_fusion_output():
 def test_graph_cache_gives_the_same_encodings(tmp_path):
     """A service's per-map cache of graph encodings changes nothing, on a miss or a hit, even
     when the cached map is padded into a batch with a larger one."""
-    from test_model import batch_of, build, write_glove
+    from conftest import batch_of, build, write_glove
     glove = write_glove(tmp_path / "g.txt")
     for kind in ("baseline", "multihead"):
         ds, model = build(glove, kind)
@@ -144,7 +144,7 @@ def test_fused_decoder_equals_the_step_loop_values_and_gradients():
 
 def test_fused_model_trains_like_the_reference(tmp_path):
     """The whole translator, fused or not, gives the same loss and gradients (dropout 0)."""
-    from test_model import batch_of, build, write_glove
+    from conftest import batch_of, build, write_glove
     from navplan.model.translator import set_fused
     glove = write_glove(tmp_path / "g.txt")
     for kind in ("baseline", "multihead"):
@@ -175,7 +175,7 @@ def test_decoding_step_with_transposed_context_is_the_same():
 def test_max_words_cuts_instructions_and_bf16_stays_close(tmp_path):
     """The near-exact switches: Config.max_words reads only the first N tokens (the same as
     feeding the cut instructions), and Config.bf16 gives a loss close to float32's."""
-    from test_model import batch_of, build, write_glove
+    from conftest import batch_of, build, write_glove
     glove = write_glove(tmp_path / "g.txt")
     ds, model = build(glove, "multihead")
     batch = batch_of(ds, model, [0, 1, 2, 3])

@@ -1,4 +1,4 @@
-"""The training loop on the tiny hand-made dataset of test_model.py: exact resume after an
+"""The training loop on the tiny hand-made dataset of conftest.py: exact resume after an
 interruption, resume to more epochs, checkpoints round-trip, and bad checkpoints are
 NavplanErrors (never a pickle traceback)."""
 from __future__ import annotations
@@ -14,12 +14,7 @@ from navplan.errors import NavplanError
 from navplan.evaluate import evaluate_examples
 from navplan.train import bucketed_batches, train
 
-from test_model import tiny_config, tiny_dataset, write_glove
-
-
-@pytest.fixture(scope="module")
-def glove(tmp_path_factory):
-    return write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")
+from conftest import tiny_config, tiny_dataset
 
 
 def weights(path):

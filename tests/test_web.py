@@ -18,8 +18,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from test_api import EXAMPLES, tiny_checkpoint
-from test_serve import live_server
+from conftest import EXAMPLES, live_server, tiny_checkpoint
 
 WEB = Path(__file__).resolve().parent.parent / "src" / "navplan" / "apps" / "web"
 
