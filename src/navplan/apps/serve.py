@@ -341,8 +341,3 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
         return plan_json(prepared.map.name, result)
 
     return BodyLimit(app, max_body) if max_body else app
-
-
-def app_of(asgi):
-    """The FastAPI app inside the body-limit wrapper."""
-    return getattr(asgi, "app", asgi)

@@ -230,15 +230,11 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise NavplanError(f"cannot create output folder: {e.strerror}", file=str(out_dir)) from None
+    from ..api import as_map
     r = navigator.translate(instruction, m, start, decoder=decoder, attention=True)
-    mp = navigator_map(m)
+    mp = as_map(m)
     title = f"{instruction!r} from {start}"
     paths = [draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors, gold=gold,
                       title=title)]
     paths += draw_attention(r.attention, out_dir)
     return r, paths
-
-
-def navigator_map(m):
-    from ..api import as_map
-    return as_map(m)

@@ -13,7 +13,7 @@ import torch
 
 from ..cache import IdentityCache
 from .graph import BEHAVIORS, Map, node_parts
-from .vocab import EOS, PAD, UNK, Vocab
+from .vocab import EOS, PAD, Vocab
 
 
 @dataclass

@@ -93,19 +93,17 @@ def example_graph(ex: Example, maps: dict[str, Map] | None = None) -> Map:
 
 
 def find_data_dir(explicit: str | os.PathLike | None = None) -> Path:
-    """--data, then $NAVPLAN_DATA, then ../shared/zang2018; else say where to get the data."""
-    candidates = []
+    """--data, else $NAVPLAN_DATA, else ../shared/zang2018 (the first one given is the one
+    looked at); where it holds no split, say where to get the data."""
     if explicit:
-        candidates.append(("--data", Path(explicit)))
+        how, path = "--data", Path(explicit)
     elif os.environ.get("NAVPLAN_DATA"):
-        candidates.append(("NAVPLAN_DATA", Path(os.environ["NAVPLAN_DATA"])))
+        how, path = "NAVPLAN_DATA", Path(os.environ["NAVPLAN_DATA"])
     else:
-        candidates.append(("default", DEFAULT_DATA))
-    for how, path in candidates:
-        if (path / "train.answer").is_file() or any((path / f"{s}.answer").is_file() for s in SPLITS):
-            return path
-        raise NavplanError(f"no dataset found at {path} (from {how}). Get {WHERE_TO_GET}")
-    raise AssertionError("unreachable")
+        how, path = "default", DEFAULT_DATA
+    if (path / "train.answer").is_file() or any((path / f"{s}.answer").is_file() for s in SPLITS):
+        return path
+    raise NavplanError(f"no dataset found at {path} (from {how}). Get {WHERE_TO_GET}")
 
 
 def read_lines(path: Path) -> list[str]:

@@ -20,7 +20,7 @@ class SoftAttention(nn.Module):
 
     heads = 1
 
-    def __init__(self, dim: int, heads: int = 1, dropout: float = 0.0):
+    def __init__(self, dim: int):
         super().__init__()
         self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
 
