@@ -26,7 +26,9 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     for name in ("table.md", "results.json", "curves.png", "bars.png", "attention.md"):
         assert (out / name).is_file(), name
     table = (out / "table.md").read_text()
-    assert "REBUILT" in table and "Multi-head (4 heads), ours" in table and "ensemble" in table
+    # the multi-head rows say how many heads the runs trained with (cfg: 2)
+    assert "REBUILT" in table and "Multi-head (2 heads), ours" in table and "ensemble" in table
+    assert "4 heads), ours" not in table
     saved = json.loads((out / "results.json").read_text())
     assert saved["graphs"] == results["graphs"] and saved["commit"] and saved["date"]
     assert set(saved["runs"]) == {"baseline-s1", "baseline-s2", "multihead-s1", "multihead-s2"}

@@ -47,7 +47,6 @@ PUBLISHED = [  # Table 1 of the seed paper (original graphs, 100-d GloVe)
 ]
 COLUMNS = ["F1", "M@0", "M@1", "M@2", "ED"]
 TEST_SPLITS = ("test", "test_diff_maps")
-MODEL_TITLES = {"baseline": "Baseline (Zang et al.), ours", "multihead": "Multi-head (4 heads), ours"}
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "beam": "beam on the map (dev-tuned)"}
 # Ending in a room (require_room=True) left every dev M@0 unchanged for both seed-1 models (all
@@ -287,7 +286,7 @@ def load_comparison(path) -> dict:
     r = json.loads(Path(path).read_text())
     return {"file": str(path), "graphs": r["graphs"], "command": r.get("command", ""),
             "commit": r.get("commit", ""), "seeds": r.get("seeds", []),
-            "summary": r.get("summary", {})}
+            "summary": r.get("summary", {}), "heads": heads_of(r)}
 
 
 def write_attention_analysis(seed_model, dataset, tests, out: Path, graphs: str) -> dict:
@@ -380,6 +379,21 @@ def render_table(results, models, seeds, decoders) -> str:
     return "\n".join(lines) + "\n"
 
 
+def heads_of(results: dict) -> int:
+    """The multi-head model's number of heads in a reproduction: what its runs trained with (a
+    resumed run keeps its own), else the reproduction's config."""
+    for name, run in results.get("runs", {}).items():
+        if name.startswith("multihead-") and "config" in run:
+            return run["config"]["heads"]
+    return results.get("config", {}).get("heads", Config.heads)
+
+
+def model_title(model_name: str, heads: int) -> str:
+    if model_name == "multihead":
+        return f"Multi-head ({heads} heads), ours"
+    return "Baseline (Zang et al.), ours"
+
+
 def _row(title: str, decoder_title: str, cells) -> str:
     return f"| {title} | {decoder_title} | " + " | ".join(cells) + " |"
 
@@ -417,11 +431,12 @@ def _comparison_rows(results) -> list[str]:
     lines = []
     for comp in results.get("compare", []):
         n = len(comp["seeds"])
+        heads = comp.get("heads", heads_of(comp))
         for model_name, decs in comp["summary"].items():
             for decoder, cells in decs.items():
                 if all(s in cells for s in TEST_SPLITS):
                     row = [_fmt(cells[s], c, n > 1) for s in TEST_SPLITS for c in COLUMNS]
-                    lines.append(_row(f"{MODEL_TITLES[model_name]}, {_short(comp['graphs'])}, "
+                    lines.append(_row(f"{model_title(model_name, heads)}, {_short(comp['graphs'])}, "
                                       f"{n} seed(s)", DECODER_TITLES[decoder], row))
     return lines
 
@@ -434,7 +449,8 @@ def _our_rows(results, models, decoders, with_std) -> list[str]:
             if not all(s in cells for s in TEST_SPLITS):
                 continue
             row = [_fmt(cells[s], c, with_std) for s in TEST_SPLITS for c in COLUMNS]
-            lines.append(_row(f"{MODEL_TITLES[model_name]}, {_short(results['graphs'])}",
+            lines.append(_row(f"{model_title(model_name, heads_of(results))}, "
+                              f"{_short(results['graphs'])}",
                               DECODER_TITLES[decoder], row))
     return lines
 
@@ -448,7 +464,8 @@ def _all_plans_rows(results) -> list[str]:
             continue
         for decoder, cells in figs.items():
             row = [f"{cells[s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
-            lines.append(_row(f"{MODEL_TITLES[name.split('-')[0]]} seed {name.split('-s')[-1]}, "
+            lines.append(_row(f"{model_title(name.split('-')[0], heads_of(results))} seed "
+                              f"{name.split('-s')[-1]}, "
                               f"{_short(ap['graphs'])}", DECODER_TITLES[decoder], row))
     return lines
 
@@ -463,7 +480,8 @@ def _ensemble_rows(results, seeds) -> list[str]:
         for decoder in ENSEMBLE_DECODERS:
             if decoder in figs and all(s in figs[decoder] for s in TEST_SPLITS):
                 row = [f"{figs[decoder][s][c]:.2f}" for s in TEST_SPLITS for c in COLUMNS]
-                title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + f", ensemble of {len(seeds)} seeds"
+                title = (model_title(name.split("-")[0], heads_of(results)).replace(", ours", "")
+                         + f", ensemble of {len(seeds)} seeds")
                 lines.append(_row(title, DECODER_TITLES[decoder], row))
     return lines
 
@@ -495,12 +513,13 @@ def _goal_section(results, models, decoders, with_std) -> list[str]:
         for decoder in decoders:
             cells = results["summary"].get(model_name, {}).get(decoder, {})
             if all(s in cells and "goal" in cells[s] for s in splits):
-                lines.append(_row(MODEL_TITLES[model_name], decoder,
+                lines.append(_row(model_title(model_name, heads_of(results)), decoder,
                                   [_fmt(cells[s], "goal", with_std) for s in splits]))
     for name, figs in _ensembles(results):
         for decoder in ENSEMBLE_DECODERS:
             if decoder in figs and all(s in figs[decoder] for s in splits):
-                title = MODEL_TITLES[name.split("-")[0]].replace(", ours", "") + ", ensemble"
+                title = (model_title(name.split("-")[0], heads_of(results)).replace(", ours", "")
+                         + ", ensemble")
                 lines.append(_row(title, decoder,
                                   [f"{figs[decoder][s]['goal']:.2f}" for s in splits]))
     return lines
