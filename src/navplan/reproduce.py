@@ -49,10 +49,7 @@ COLUMNS = ["F1", "M@0", "M@1", "M@2", "ED"]
 TEST_SPLITS = ("test", "test_diff_maps")
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "beam": "beam on the map (dev-tuned)"}
-# Ending in a room (require_room=True) left every dev M@0 unchanged for both seed-1 models (all
-# 4 pairs in the log of the first reproduction, commit addc91d; reproduce logs every setting it
-# tries), so the grid tunes width and length normalisation only: half the dev decoding, most of
-# which is the ensembles'.
+# Width and length normalisation only, never require_room (why: results/NOTES.md).
 BEAM_GRID = [DecodeSpec("beam", beam=b, alpha=a) for b in (3, 5) for a in (0.0, 1.0)]
 # An ensemble decodes on the map only: its masked row is beam search of width 1 over the members'
 # mean probabilities (the walk masked greedy takes on that distribution), and it has no unmasked
