@@ -1,6 +1,6 @@
 """Issue 14's switches toward Zang et al.'s code: each changes what it says and nothing else.
 
-The tiny world of test_model.py; nothing reads the real dataset.
+The tiny world of tests/conftest.py; nothing reads the real dataset.
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from navplan.model.translator import Translator, sampling_probability
 from navplan.model.factory import build_vocabs, new_model
 from navplan.train import train
 
-from test_model import GLOVE_WORDS, batch_of, tiny_config, tiny_dataset
+from conftest import GLOVE_WORDS, batch_of, tiny_config, tiny_dataset
 
 EXTRA_WORD = "staircase"   # in the GloVe file, in no training instruction
 
@@ -223,7 +223,7 @@ class _ScriptedModel:
     after ool cf; then <eos>."""
 
     def __init__(self, eos_first=False):
-        from test_model import tiny_maps
+        from conftest import tiny_maps
         self.maps = tiny_maps()
         ds = tiny_dataset()
         self.vocabs = build_vocabs(ds)

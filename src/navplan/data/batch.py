@@ -14,7 +14,7 @@ import torch
 from ..cache import IdentityCache
 from .graph import BEHAVIORS, Map, node_parts
 from .tokenize import lemmatize
-from .vocab import EOS, PAD, UNK, Vocab
+from .vocab import EOS, PAD, Vocab
 
 _VOCAB_FIELDS = ("words", "nodes", "behaviors", "attributes")
 
