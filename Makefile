@@ -10,11 +10,12 @@ STAMP  := $(VENV)/.installed-$(EXTRAS)
 
 .PHONY: demo test install reproduce bench clean
 
-$(STAMP): pyproject.toml
+# pyproject.toml gives compatible ranges, constraints.txt the exact versions installed here
+# (torch==2.13.0: pip takes the CPU wheel from the machine's local file).
+$(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	# torch==2.13.0 is pinned in pyproject; pip takes the CPU wheel from the machine's local file.
-	$(PY) -m pip install --quiet -e '.[$(EXTRAS)]'
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[$(EXTRAS)]'
 	touch $(STAMP)
 
 install: $(STAMP)
