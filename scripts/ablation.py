@@ -26,6 +26,7 @@ import argparse
 import csv
 import datetime
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -38,7 +39,10 @@ REFERENCES = {"multihead": "reference", "baseline": "baseline-reference"}
 # 60-epoch run of the same config and seed: an epoch's batches depend only on (seed, epoch), and
 # one thread computes the same numbers, so its first N epochs ARE an N-epoch run.
 FALLBACKS = {"reference": Path("runs/reproduce/layout/multihead-s1"),
-             "baseline-reference": Path("runs/reproduce/layout/baseline-s1")}
+             "baseline-reference": Path("runs/reproduce/layout/baseline-s1"),
+             # the combination of the switches that won is the chosen setting: its seed-1
+             # multi-head run of the final reproduction (scripts/train_fidelity.sh)
+             "combined": Path("runs/fidelity/layout/multihead-s1")}
 
 
 def configs() -> dict[str, dict]:
@@ -127,9 +131,47 @@ def summary(rows: list[dict]) -> dict | None:
             "seconds": sum(float(r["epoch_seconds"]) for r in rows) / len(rows)}
 
 
+def previous_table(out: Path) -> tuple[dict, dict]:
+    """What an earlier `table` wrote to ``out``: {run: summary} and {(model, decoder): metrics},
+    each with the commit of the table that computed it (``carried_from``). Runs live in runs/, which a fresh checkout lacks; a run whose log is absent keeps
+    the figures the same command printed before, marked as carried over, instead of vanishing."""
+    if not out.is_file():
+        return {}, {}
+    text = out.read_text()
+    runs, decoders = {}, {}
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 8 and re.match(r"\d+ ", cells[2] + " ") and "(" in cells[3]:
+            best, best_epoch = re.match(r"([\d.]+) \((\d+)\)", cells[3]).groups()
+            runs[cells[0]] = {"epochs": int(cells[2].split()[0]), "best": float(best),
+                              "best_epoch": int(best_epoch), "last5": float(cells[5]),
+                              "seconds": float(cells[7]), "running": "running" in cells[2],
+                              "carried_from": carried_from(cells[2])}
+        elif len(cells) == 6 and cells[1].startswith("masked") and re.match(r"[\d.]+$", cells[2]):
+            decoders[(cells[0], cells[1].split()[0])] = {
+                "M@0": float(cells[2]), "F1": float(cells[3]), "ED": float(cells[4]),
+                "carried_from": carried_from(cells[1])}
+    made_at = re.search(r"at commit (\w+)", text)
+    made_at = made_at.group(1) if made_at else "?"
+    for row in [*runs.values(), *decoders.values()]:
+        row["carried_from"] = row["carried_from"] or made_at
+    return runs, decoders
+
+
+def carried_from(cell: str) -> str | None:
+    """The commit of a row an earlier table had itself carried over: its figures' origin."""
+    m = re.search(r"carried over from (\w+)", cell)
+    return m.group(1) if m else None
+
+
 def table(epochs: int, out: Path) -> int:
     known = configs()
     results = {n: summary(log_rows(n, epochs)) for n in known}
+    before, before_decoders = previous_table(out)
+    for name in known:
+        old = before.get(name)
+        if results[name] is None and old and not old["running"]:
+            results[name] = old
     lines = [
         "# Dev ablation of the fidelity switches (issue 14)",
         "",
@@ -156,12 +198,16 @@ def table(epochs: int, out: Path) -> int:
         d_best = "" if is_ref or ref is None else f"{r['best'] - ref['best']:+.2f}"
         d_last = "" if is_ref or ref is None else f"{r['last5'] - ref['last5']:+.2f}"
         partial = "" if r["epochs"] >= epochs else " (running)"
-        if run_dir(name) != RUNS / name:
+        if r.get("carried_from"):
+            partial += f" (carried over from {r['carried_from']} †)"
+        elif run_dir(name) != RUNS / name:
             partial += f" (first {epochs} of `{run_dir(name)}`)"
         lines.append(f"| {name} | `{json.dumps(cfg)}` | {r['epochs']}{partial} | "
                      f"{r['best']:.2f} ({r['best_epoch']}) | {d_best} | {r['last5']:.2f} | "
                      f"{d_last} | {r['seconds']:.0f} |")
     scores = decoder_scores()
+    for key, m in before_decoders.items():
+        scores.setdefault(key, m)
     if scores:
         lines += [
             "",
@@ -173,7 +219,8 @@ def table(epochs: int, out: Path) -> int:
             "|---|---|---|---|---|---|",
         ]
         for (model, decoder), m in scores.items():
-            lines.append(f"| {model} | {decoder} | {m['M@0']:.2f} | {m['F1']:.2f} | "
+            mark = f" (carried over from {m['carried_from']} †)" if m.get("carried_from") else ""
+            lines.append(f"| {model} | {decoder}{mark} | {m['M@0']:.2f} | {m['F1']:.2f} | "
                          f"{m['ED']:.2f} | `{' '.join(decoder_command(model, decoder))}` |")
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
@@ -185,6 +232,11 @@ def table(epochs: int, out: Path) -> int:
         f"(each: `{' '.join(command('NAME', epochs, 1, False))}`).",
         "Config files: configs/ablation/. Every field not in a config is the Config default.",
     ]
+    if "†" in "\n".join(lines):
+        lines += ["", "† carried over: the run is not on this machine (runs/ is not committed), so "
+                  "its row keeps the figures this command printed at the commit named; rerun the "
+                  "run (and `decoders`) to recompute them; its Δ columns are recomputed from the rounded "
+                  "figures, so they may differ from the first table by 0.01."]
     out.write_text("\n".join(lines) + "\n")
     print(f"wrote {out}", file=sys.stderr)
     return 0

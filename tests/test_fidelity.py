@@ -4,6 +4,9 @@ The tiny world of tests/conftest.py; nothing reads the real dataset.
 """
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
@@ -278,3 +281,32 @@ def test_masked_zang_feeds_the_unmasked_choice_and_may_end_at_once():
     model = _ScriptedModel(eos_first=True)
     assert decode(model, batch, DecodeSpec("masked-zang"), memory=_memory())[0].behaviors == []
     assert decode(model, batch, DecodeSpec("masked"), memory=_memory())[0].behaviors != []
+
+
+def test_ablation_table_keeps_a_row_whose_run_is_absent(tmp_path, monkeypatch):
+    """A fresh checkout has no runs/: `ablation.py table` keeps the earlier table's figures for
+    those runs, marked with the commit that computed them, and recomputes the deltas against a
+    reference that is carried over too."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "ablation", Path(__file__).parent.parent / "scripts" / "ablation.py")
+    ablation = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ablation)
+    (tmp_path / "configs").mkdir()
+    for name, cfg in {"reference": {}, "batch-128": {"batch_size": 128}}.items():
+        (tmp_path / "configs" / f"{name}.json").write_text(json.dumps(cfg))
+    monkeypatch.setattr(ablation, "CONFIGS", tmp_path / "configs")
+    monkeypatch.setattr(ablation, "RUNS", tmp_path / "runs")
+    monkeypatch.setattr(ablation, "FALLBACKS", {})
+    out = tmp_path / "ablation.md"
+    out.write_text(
+        "| reference | `{}` | 20 | 35.81 (16) |  | 34.52 |  | 105 |\n"
+        "| batch-128 | `{}` | 20 | 48.76 (20) | +12.95 | 44.04 | +9.52 | 77 |\n"
+        "Made by `x` at commit abc1234 on 2026-12-14\n")
+    assert ablation.table(20, out) == 0
+    text = out.read_text()
+    assert "| batch-128 |" in text and "carried over from abc1234" in text
+    assert "+12.95 | 44.04 | +9.52" in text
+    # carried twice, the origin stays the first table's commit
+    assert ablation.table(20, out) == 0
+    assert out.read_text().count("carried over from abc1234") == 2
