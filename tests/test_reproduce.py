@@ -105,3 +105,13 @@ def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp
     dirty.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("masked"))
     dirty.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("masked"))
     assert len(calls) == 7 and not (tmp_path / "dirty-cache").exists()
+
+
+def test_rows_name_the_settings_that_differ_from_the_defaults():
+    from navplan.reproduce import settings_label
+    assert settings_label(Config().to_dict()) == ""
+    # seeds, epochs and graphs are named elsewhere in a row or the table, not as settings
+    assert settings_label(Config(seed=3, epochs=30, graphs="coarse").to_dict()) == ""
+    chosen = Config(batch_size=128, freeze_glove=False, context_activation="relu").to_dict()
+    assert settings_label(chosen) == "batch 128, trainable GloVe, ReLU context"
+    assert settings_label({"max_words": 150, "unknown_old_field": 1}) == "cut at 150 words"

@@ -285,7 +285,7 @@ def load_comparison(path) -> dict:
     r = json.loads(Path(path).read_text())
     return {"file": str(path), "graphs": r["graphs"], "command": r.get("command", ""),
             "commit": r.get("commit", ""), "seeds": r.get("seeds", []),
-            "summary": r.get("summary", {}), "heads": heads_of(r)}
+            "summary": r.get("summary", {}), "heads": heads_of(r), "config": r.get("config", {})}
 
 
 def write_attention_analysis(seed_model, dataset, tests, out: Path, graphs: str) -> dict:
@@ -355,6 +355,35 @@ def _short(label: str) -> str:
     return label.split(" (")[0].lower().replace(" rebuilt graphs", "").replace(" graphs", "")
 
 
+# Config fields that do not change what a row's model is (or that its label names already)
+_NOT_SETTINGS = {"model", "seed", "epochs", "patience", "threads", "graphs", "protocol"}
+_SETTING_NAMES = {("freeze_glove", False): "trainable GloVe", ("freeze_glove", True): "frozen GloVe",
+                  ("batch_size", None): "batch {}", ("context_activation", "relu"): "ReLU context",
+                  ("context_activation", None): "{} context",
+                  ("max_words", None): "cut at {} words", ("vocab", "glove"): "GloVe vocabulary",
+                  ("lemmatize", True): "lemmatized", ("scheduled_sampling", True):
+                  "scheduled sampling", ("decoder", None): "{} decoder",
+                  ("init_state", None): "{} initial state", ("attention_score", None): "{} attention"}
+
+
+def settings_label(config: dict) -> str:
+    """What a reproduction's config changes from the Config defaults, for its rows' titles:
+    '' for the defaults, else e.g. 'batch 128, trainable GloVe, relu context'."""
+    default = Config().to_dict()
+    parts = []
+    for key, value in config.items():
+        if key in _NOT_SETTINGS or key not in default or value == default[key]:
+            continue
+        name = _SETTING_NAMES.get((key, value)) or _SETTING_NAMES.get((key, None), f"{key} {{}}")
+        parts.append(name.format(value))
+    return ", ".join(parts)
+
+
+def _with_settings(title: str, results: dict) -> str:
+    label = settings_label(results.get("config", {}))
+    return f"{title}, {label}" if label else title
+
+
 def _fmt(cell, col, with_std):
     mean, std = cell[col]
     digits = 2
@@ -415,6 +444,8 @@ def _table_intro(results, seeds, with_std) -> list[str]:
         f"Commit: `{results['commit']}`, date {results['date']}, wall time "
         f"{results.get('wall_seconds', 0) / 60:.0f} min, torch {results['torch']}.  ",
         f"Seeds: {', '.join(map(str, seeds))}" + (" (ours: mean ± std over seeds)" if with_std else "")
+        + f"; {results['config'].get('epochs')} epochs at most; settings: "
+        + (settings_label(results["config"]) or "the Config defaults")
         + ". Higher is better except ED.",
         "",
         head, sep,
@@ -435,8 +466,9 @@ def _comparison_rows(results) -> list[str]:
             for decoder, cells in decs.items():
                 if all(s in cells for s in TEST_SPLITS):
                     row = [_fmt(cells[s], c, n > 1) for s in TEST_SPLITS for c in COLUMNS]
-                    lines.append(_row(f"{model_title(model_name, heads)}, {_short(comp['graphs'])}, "
-                                      f"{n} seed(s)", DECODER_TITLES[decoder], row))
+                    title = _with_settings(f"{model_title(model_name, heads)}, "
+                                           f"{_short(comp['graphs'])}", comp)
+                    lines.append(_row(f"{title}, {n} seed(s)", DECODER_TITLES[decoder], row))
     return lines
 
 
@@ -448,8 +480,8 @@ def _our_rows(results, models, decoders, with_std) -> list[str]:
             if not all(s in cells for s in TEST_SPLITS):
                 continue
             row = [_fmt(cells[s], c, with_std) for s in TEST_SPLITS for c in COLUMNS]
-            lines.append(_row(f"{model_title(model_name, heads_of(results))}, "
-                              f"{_short(results['graphs'])}",
+            lines.append(_row(_with_settings(f"{model_title(model_name, heads_of(results))}, "
+                                             f"{_short(results['graphs'])}", results),
                               DECODER_TITLES[decoder], row))
     return lines
 
