@@ -1,47 +1,64 @@
-"""Copy results/layout/table.md into README.md between its two marker lines, so the README's table is
-the one `navplan reproduce` wrote, never a hand copy.
+"""Copy a results table (results/<graphs>/table.md) into README.md between the two marker lines
+that name it, so every results table in the README is the one `navplan reproduce` wrote, never a
+hand copy.
 
-    python scripts/readme_table.py [--table results/layout/table.md] [--readme README.md] [--check]
+    python scripts/readme_table.py [--table results/layout-dev-chosen/table.md] [--readme README.md]
+    python scripts/readme_table.py --check      # every table the README's markers name
 
---check changes nothing and exits 1 when the README's copy differs from the table.
+--check changes nothing and exits 1 when a README copy differs from its table.
 """
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
-BEGIN = "<!-- begin results/layout/table.md (scripts/readme_table.py) -->"
-END = "<!-- end results/layout/table.md -->"
+DEFAULT_TABLE = "results/layout-dev-chosen/table.md"
+MARKER = re.compile(r"^<!-- begin (?P<table>\S+) \(scripts/readme_table\.py\) -->$", re.M)
 
 
-def splice(readme: str, table: str) -> str:
-    if readme.count(BEGIN) != 1 or readme.count(END) != 1 or readme.index(BEGIN) > readme.index(END):
-        raise ValueError(f"README needs exactly one {BEGIN!r} line followed by one {END!r} line")
+def markers(table: str = "results/layout/table.md") -> tuple[str, str]:
+    return f"<!-- begin {table} (scripts/readme_table.py) -->", f"<!-- end {table} -->"
+
+
+BEGIN, END = markers()
+
+
+def splice(readme: str, table: str, table_path: str = "results/layout/table.md") -> str:
+    begin, end = markers(table_path)
+    if readme.count(begin) != 1 or readme.count(end) != 1 or readme.index(begin) > readme.index(end):
+        raise ValueError(f"README needs exactly one {begin!r} line followed by one {end!r} line")
     body = table.split("\n", 1)[1].strip("\n")  # the table's own '# Table 1' title is dropped
-    head, rest = readme.split(BEGIN, 1)
-    tail = rest.split(END, 1)[1]
-    return f"{head}{BEGIN}\n{body}\n{END}{tail}"
+    head, rest = readme.split(begin, 1)
+    tail = rest.split(end, 1)[1]
+    return f"{head}{begin}\n{body}\n{end}{tail}"
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--table", default="results/layout/table.md")
+    ap.add_argument("--table", help=f"the table to copy (default {DEFAULT_TABLE}; with --check: "
+                                    "every table the README names)")
     ap.add_argument("--readme", default="README.md")
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args(argv)
     readme_path = Path(args.readme)
     try:
-        new = splice(readme_path.read_text(), Path(args.table).read_text())
+        readme = readme_path.read_text()
+        tables = ([args.table] if args.table else MARKER.findall(readme) if args.check
+                  else [DEFAULT_TABLE])
+        new = readme
+        for table in tables:
+            new = splice(new, Path(table).read_text(), table)
     except (OSError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     if args.check:
-        same = new == readme_path.read_text()
-        print(f"{args.readme}: table {'matches' if same else 'DIFFERS from'} {args.table}")
+        same = new == readme
+        print(f"{args.readme}: tables {'match' if same else 'DIFFER from'} {', '.join(tables)}")
         return 0 if same else 1
     readme_path.write_text(new)
-    print(f"{args.readme}: table copied from {args.table}")
+    print(f"{args.readme}: table copied from {', '.join(tables)}")
     return 0
 
 

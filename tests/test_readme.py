@@ -26,6 +26,20 @@ def test_splice_replaces_only_between_markers_and_drops_the_title():
         splice("no markers", "# T\n| a |\n")
 
 
+def test_check_compares_every_table_the_readme_names(tmp_path):
+    from readme_table import main as readme_table, markers
+    (tmp_path / "a.md").write_text("# T\n| a |\n")
+    (tmp_path / "b.md").write_text("# T\n| b |\n")
+    (b1, e1), (b2, e2) = markers(str(tmp_path / "a.md")), markers(str(tmp_path / "b.md"))
+    readme = tmp_path / "README.md"
+    readme.write_text(f"{b1}\n| a |\n{e1}\ntext\n{b2}\n| b |\n{e2}\n")
+    assert readme_table(["--readme", str(readme), "--check"]) == 0
+    (tmp_path / "b.md").write_text("# T\n| b changed |\n")
+    assert readme_table(["--readme", str(readme), "--check"]) == 1
+    assert readme_table(["--readme", str(readme), "--table", str(tmp_path / "b.md")]) == 0
+    assert "| b changed |" in readme.read_text() and "| a |" in readme.read_text()
+
+
 # ------------------------------------------------------------------ the README's commands
 #
 # Every ```sh block runs as written (bash -e, from a directory that holds the repository's
