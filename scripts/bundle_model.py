@@ -1,6 +1,6 @@
 """Ship a trained checkpoint with the package, with a model card beside it.
 
-    python scripts/bundle_model.py --run runs/reproduce/layout/multihead-s1 --results results/layout/results.json
+    python scripts/bundle_model.py --run runs/fidelity/layout/multihead-s1 --results results/layout-dev-chosen/results.json
 
 Copies the run's best.pt (weights, config, vocabularies, data manifest; no optimizer state) to
 src/navplan/bundled/multihead.pt and writes MODEL_CARD.md from the figures that
@@ -15,6 +15,7 @@ from pathlib import Path
 import torch
 
 from navplan.config import DECODERS
+from navplan.reproduce import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent
 BUNDLED = ROOT / "src" / "navplan" / "bundled"
@@ -51,7 +52,7 @@ def main() -> int:
 - **Model**: {cfg['model']} translator (Cerda-Mardini et al. 2020 on Zang et al. 2018):
   GloVe ({cfg['glove']}, 50-d) -> Bi-GRU; triplets -> Bi-GRU; {cfg['heads']}-head attention fusion;
   FC -> context; GRU decoder. Hidden {cfg['hidden']}, dropout {cfg['dropout']}, Adam lr {cfg['lr']},
-  clip {cfg['clip']}, batch {cfg['batch_size']}, seed {cfg['seed']}.
+  clip {cfg['clip']}, batch {cfg['batch_size']}, seed {cfg['seed']}; changed from the Config defaults: {settings_label(cfg) or 'nothing'}.
 - **Data**: Zang et al.'s dataset, train split; **{results['graphs']}**. The vocabulary holds
   the words of the training instructions and the node parts of the training graphs (room and
   corridor names, `@<slot>` names of empty corridor slots, the headings N/W/S/E) and the
