@@ -404,8 +404,12 @@ class NavplanNode(Node):
         self.destroy_node()
 
 
-def _ignore(signum, frame) -> None:
-    pass
+_STOP = threading.Event()   # set by SIGINT / SIGTERM
+SPIN_TIMEOUT_S = 0.2        # how long a missed signal can go unnoticed
+
+
+def _stop(signum, frame) -> None:
+    _STOP.set()
 
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
@@ -414,9 +418,10 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
     # Python's own SIGINT handler that would also raise KeyboardInterrupt at whatever line runs
-    # next, the cleanup included; with these no-ops both signals take the one path below.
+    # next, the cleanup included; with these flag-setters both signals take the one path below.
+    _STOP.clear()
     for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, _ignore)
+        signal.signal(sig, _stop)
     # A signal during SingleThreadedExecutor() leaves a half-built executor whose __del__ then
     # prints a traceback for an attribute it never set: drop that one, keep every other report.
     default_hook = sys.unraisablehook
@@ -433,7 +438,11 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:
-            executor.spin()
+            # Not executor.spin(): a signal that lands between the node's start and the first
+            # wait can be missed by that wait, which then blocks for good (1 in 10 tries with
+            # SIGINT just after "ready:"). Short waits re-check the flag and the context.
+            while rclpy.ok() and not _STOP.is_set():
+                executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
         except ExternalShutdownException:
             pass
     except Exception:
