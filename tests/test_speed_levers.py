@@ -157,6 +157,25 @@ def test_fused_model_trains_like_the_reference(tmp_path):
         _assert_same(*results)
 
 
+def test_fusion_in_length_chunks_trains_like_the_whole_batch(tmp_path, monkeypatch):
+    """In training the fusion runs in chunks of similar length, each padded to its own longest
+    instruction: the same loss and gradients as the whole batch padded to its longest."""
+    from conftest import batch_of, build, write_glove
+    from navplan.model import translator
+    glove = write_glove(tmp_path / "g.txt")
+    for kind in ("baseline", "multihead"):
+        ds, model = build(glove, kind, dropout=0.0)
+        batch = batch_of(ds, model, [0, 1, 2, 3, 4, 5])
+        lens = batch.word_lens.tolist()
+        assert len(set(lens)) > 2 and max(lens) == batch.words.shape[1]
+        results = []
+        for chunk in (len(lens), 2):       # the whole batch; three chunks of two
+            monkeypatch.setattr(translator, "FUSION_CHUNK", chunk)
+            model.train()
+            results.append(_grads(model, [], lambda: [model(batch).clamp(min=-1e4)]))
+        _assert_same(*results)
+
+
 def test_decoding_step_with_transposed_context_is_the_same():
     """At decoding, Translator.step keeps C transposed and attends with row-vector products."""
     from navplan.model.decoder import Decoder

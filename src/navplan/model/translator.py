@@ -21,6 +21,9 @@ from .encoders import GraphEncoder, InstructionEncoder
 from .fusion import make_fusion
 
 
+FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
+
+
 @dataclass
 class Memory:
     """What the decoder reads: the context C, its mask, the initial state, and the fusion's
@@ -102,8 +105,13 @@ class Translator(nn.Module):
         lens = batch.triplet_lens[batch.graph_of]
         graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
         with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
-            reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
-                                                project=self.reduce_read)
+            if self.fused and self.training and torch.is_grad_enabled() \
+                    and U.shape[0] > FUSION_CHUNK:
+                reduced_read, weights = self._fuse_by_length(G_maps, batch.graph_of, U,
+                                                             word_lens, word_mask)
+            else:
+                reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
+                                                    project=self.reduce_read)
             if self.fused:  # index_select: its backward is much cheaper than indexing's
                 reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
             else:
@@ -123,6 +131,28 @@ class Translator(nn.Module):
         else:
             start = self.graph_encoder.node(batch.start)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
+
+    def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask):
+        """The fusion in chunks of FUSION_CHUNK examples of similar length, each over its own
+        longest instruction: the (examples x heads x triplets x words) tensors are padded to
+        a chunk's longest instruction, not the batch's (batches are grouped by map size first,
+        so one long instruction would pad 255 short ones). Padded words get exactly zero
+        weight, so this is the same function. Training only: the weights are not kept (None),
+        since nothing reads them there."""
+        order = torch.argsort(word_lens, descending=True, stable=True)
+        parts = []
+        for s in range(0, len(order), FUSION_CHUNK):
+            idx = order[s:s + FUSION_CHUNK]
+            t = int(word_lens[idx[0]])
+            # index_select, not indexing: its backward (index_add) is far cheaper on CPU
+            read, _ = self.fusion(G_maps, torch.index_select(graph_of, 0, idx),
+                                  torch.index_select(U, 0, idx)[:, :t],
+                                  torch.index_select(word_mask, 0, idx)[:, :t],
+                                  project=self.reduce_read)
+            parts.append(read)
+        inverse = torch.empty_like(order)
+        inverse[order] = torch.arange(len(order), device=order.device)
+        return torch.index_select(torch.cat(parts), 0, inverse), None
 
     def step(self, memory: Memory, x, state):
         grad = torch.is_grad_enabled()
