@@ -133,8 +133,9 @@ def summary(rows: list[dict]) -> dict | None:
 
 def previous_table(out: Path) -> tuple[dict, dict]:
     """What an earlier `table` wrote to ``out``: {run: summary} and {(model, decoder): metrics},
-    each with the commit of the table that computed it (``carried_from``). Runs live in runs/, which a fresh checkout lacks; a run whose log is absent keeps
-    the figures the same command printed before, marked as carried over, instead of vanishing."""
+    each with the commit of the table that computed it (``carried_from``). Runs live in runs/,
+    which a fresh checkout lacks: a run whose log is absent keeps the figures the same command
+    printed before, marked as carried over, instead of vanishing."""
     if not out.is_file():
         return {}, {}
     text = out.read_text()

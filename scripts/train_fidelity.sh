@@ -5,7 +5,7 @@
 # earlier 60 epochs at batch 256). Two `navplan train` chains of one thread each side by side
 # on the 2 cores, into the run directories that
 #   navplan reproduce --seeds 1 2 3 --config configs/dev-chosen.json --epochs 30 \
-#       --patience 20 --threads 1 --runs runs/fidelity --out results/<graphs>-dev-chosen
+#       --patience 20 --threads 2 --runs runs/fidelity --out results/<graphs>-dev-chosen [--graphs coarse]
 # then finds complete. Rerunning this script resumes whatever is unfinished.
 #   scripts/train_fidelity.sh [layout|coarse]     (default layout; both leak-free)
 cd "$(dirname "$0")/.."  # the repository root

@@ -32,7 +32,7 @@ class Memory:
     context_mask: torch.Tensor
     state: tuple[torch.Tensor, torch.Tensor]
     start: torch.Tensor
-    fusion_weights: torch.Tensor
+    fusion_weights: torch.Tensor | None   # None in training with the length-chunked fusion
     prepared: tuple | None = None   # (grad enabled?, what decoder.prepare made) at the first step
 
 
