@@ -422,12 +422,15 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     _STOP.clear()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, _stop)
-    # A signal during SingleThreadedExecutor() leaves a half-built executor whose __del__ then
-    # prints a traceback for an attribute it never set: drop that one, keep every other report.
+    # A signal during SingleThreadedExecutor() leaves a half-built executor (or its signal
+    # guard condition) whose __del__ then prints a traceback for an attribute it never set:
+    # drop those, keep every other report.
     default_hook = sys.unraisablehook
+    half_built = ("_sigint_gc", "_GuardCondition__gc")
 
     def quiet_half_built_executor(u):
-        if not (isinstance(u.exc_value, AttributeError) and "_sigint_gc" in str(u.exc_value)):
+        if not (isinstance(u.exc_value, AttributeError)
+                and any(name in str(u.exc_value) for name in half_built)):
             default_hook(u)
     sys.unraisablehook = quiet_half_built_executor
     rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
