@@ -271,6 +271,12 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
     if handles:
         ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
                   frameon=False, ncol=1)
+    return save_figure(fig, out_path)
+
+
+def save_figure(fig, out_path) -> Path:
+    """Lay out, write and close a figure (closing frees it: the service draws many)."""
+    import matplotlib.pyplot as plt
     fig.tight_layout()
     out_path = Path(out_path)
     fig.savefig(out_path)

@@ -17,11 +17,12 @@ from pathlib import Path
 import numpy as np
 
 from ..config import DEFAULT_DECODER
+from . import floorplan
+from .floorplan import GOLD_COLOR, PRED_COLOR, draw_floorplan, layout_of_map, save_figure
 
-KIND_COLORS = {"office": "#a6cee3", "room": "#b2df8a", "kitchen": "#fdbf6f",
-               "bathroom": "#cab2d6", "lab": "#ffff99", "corridor": "#dddddd",
-               "hall": "#bbbbbb", "unknown": "#ffffff"}
-PRED_COLOR, GOLD_COLOR = "#d62728", "#1f77b4"
+# The floor plan's room colours, plus the places a node-and-edge drawing also shows as nodes.
+KIND_COLORS = {**floorplan.KIND_COLORS, "corridor": "#dddddd", "hall": "#bbbbbb",
+               "unknown": "#ffffff"}
 
 
 def layout(m, iterations: int = 300, seed: int = 0) -> dict[str, tuple[float, float]]:
@@ -95,7 +96,6 @@ def _runs(steps: list[tuple[int, str]]) -> str:
 
 
 def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str = "") -> Path:
-    from .floorplan import draw_floorplan, layout_of_map
     doc = layout_of_map(m)
     if doc is not None:
         return draw_floorplan(doc, m, out_path, start=start, predicted=predicted, gold=gold,
@@ -174,11 +174,7 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
     if handles:
         ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, -0.06), fontsize=9,
                   frameon=False, ncol=1)
-    fig.tight_layout()
-    out_path = Path(out_path)
-    fig.savefig(out_path)
-    plt.close(fig)
-    return out_path
+    return save_figure(fig, out_path)
 
 
 def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[Path]:
@@ -206,11 +202,7 @@ def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[
         ax.set_title(f"fusion attention, {name}: each triplet's weights over the words",
                      fontsize=10)
         fig.colorbar(im, ax=ax, fraction=0.03, pad=0.01)
-        fig.tight_layout()
-        p = Path(out_dir) / f"{prefix}_head{h}.png"
-        fig.savefig(p)
-        plt.close(fig)
-        paths.append(p)
+        paths.append(save_figure(fig, Path(out_dir) / f"{prefix}_head{h}.png"))
     return paths
 
 
