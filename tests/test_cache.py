@@ -54,17 +54,3 @@ def test_get_or_make_makes_once():
     assert made == [a]
     c.clear()
     assert len(c) == 0 and a not in c
-
-
-def test_by_id_view_speaks_the_old_dict_protocol_within_the_bound():
-    c = IdentityCache(maxsize=2)
-    things = [Thing(str(i)) for i in range(3)]
-    view = c.by_id()
-    for t in things:                    # three stored through one view of a cache of two
-        assert view.get(id(t), (None,))[0] is None
-        view[id(t)] = (t, t.name)
-    assert [view[id(t)][1] for t in things] == ["0", "1", "2"]   # the call still reads all
-    assert len(c) == 2 and things[0] not in c                    # the cache kept its bound
-    assert c.by_id().get(id(things[2]))[1] == "2"
-    with pytest.raises(KeyError):
-        view[id(things[0]) + 1] = (things[0], "wrong key")

@@ -4,6 +4,7 @@ import torch
 from torch import nn
 from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
 
+from navplan.cache import IdentityCache
 from navplan.model.encoders import BiGRU, reverse_padded
 from navplan.model.layers import Dropout
 
@@ -60,19 +61,26 @@ def test_folded_projection_equals_projecting_the_fusion_output():
 
 def test_graph_cache_gives_the_same_encodings(tmp_path):
     """A service's per-map cache of graph encodings changes nothing, on a miss or a hit, even
-    when the cached map is padded into a batch with a larger one."""
+    when the cached map is padded into a batch with a larger one, or when a cache of one map
+    drops one of the batch's maps while storing the next."""
     from conftest import batch_of, build, write_glove
     glove = write_glove(tmp_path / "g.txt")
     for kind in ("baseline", "multihead"):
         ds, model = build(glove, kind)
         model.eval()
-        cache = {}
+        cache = IdentityCache()
         with torch.inference_mode():
             for idx in ([0], [0, 1, 2, 3, 4, 5], [5]):
                 batch = batch_of(ds, model, idx, with_targets=False)
                 plain, cached = model.encode(batch), model.encode(batch, graph_cache=cache)
                 assert torch.allclose(plain.context, cached.context, atol=1e-6)
         assert len(cache) == 2
+        tiny = IdentityCache(maxsize=1)
+        with torch.inference_mode():
+            batch = batch_of(ds, model, [0, 1, 2, 3, 4, 5], with_targets=False)
+            assert len(batch.graph_maps) == 2
+            plain, cached = model.encode(batch), model.encode(batch, graph_cache=tiny)
+            assert torch.allclose(plain.context, cached.context, atol=1e-6) and len(tiny) == 1
 
 
 def _grads(module, inputs, out_fn):

@@ -59,37 +59,3 @@ class IdentityCache:
 
     def clear(self) -> None:
         self._entries.clear()
-
-    def by_id(self) -> "_ByIdView":
-        """This cache as the plain dict ``id(obj) -> (obj, value)`` that
-        ``Translator.encode_graphs`` reads and fills (it predates this module and checks
-        identity itself). Make one view per call: it also holds what it stored during that call,
-        so an eviction cannot drop a row the same batch still reads."""
-        return _ByIdView(self)
-
-
-class _ByIdView:
-    def __init__(self, cache: IdentityCache):
-        self._cache = cache
-        self._held: dict[int, tuple[Any, Any]] = {}
-
-    def get(self, key: int, default=None):
-        entry = self._held.get(key) or self._cache._entries.get(key)
-        if entry is None:
-            return default
-        if key in self._cache._entries:
-            self._cache._entries.move_to_end(key)
-        return entry
-
-    def __getitem__(self, key: int):
-        entry = self.get(key)
-        if entry is None:
-            raise KeyError(key)
-        return entry
-
-    def __setitem__(self, key: int, entry: tuple[Any, Any]) -> None:
-        obj, value = entry
-        if key != id(obj):
-            raise KeyError(f"key {key} is not id() of the object stored")
-        self._held[key] = entry
-        self._cache.put(obj, value)

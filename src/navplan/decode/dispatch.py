@@ -59,7 +59,7 @@ def encode(model, batch, graph_cache: IdentityCache | None = None):
     """The batch's encoding in eval mode. ``graph_cache`` keeps each map's graph encoding across
     calls (a map recurs across batches and requests)."""
     model.eval()  # before encoding: no dropout, and the graph cache is for eval only
-    return model.encode(batch, graph_cache=None if graph_cache is None else graph_cache.by_id())
+    return model.encode(batch, graph_cache=graph_cache)
 
 
 def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None) -> list[Plan]:

@@ -14,6 +14,7 @@ from torch import nn
 
 from .layers import Dropout, bf16_autocast
 
+from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs
 from .decoder import Decoder, ZangDecoder
@@ -63,17 +64,19 @@ class Translator(nn.Module):
         self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
             config.bf16
 
-    def encode_graphs(self, batch: Batch, cache: dict | None = None) -> torch.Tensor:
+    def encode_graphs(self, batch: Batch, cache: IdentityCache | None = None) -> torch.Tensor:
         """Graph encodings (G, M, 2h) of the batch's distinct maps.
 
-        At inference a map's encoding depends only on the map, so ``cache`` (a dict the caller
-        owns, e.g. a service's) keeps it across calls: a request on a known map skips the graph
+        At inference a map's encoding depends only on the map, so ``cache`` (owned by the
+        caller, e.g. a service) keeps it across calls: a request on a known map skips the graph
         Bi-GRU. Padding cannot change an encoding (see BiGRU), so cached rows are exact."""
         if cache is None or self.training or batch.graph_maps is None:
             return self.graph_encoder(batch.triplets, batch.triplet_lens, batch.attributes,
                                       batch.node_parts)[0]
-        hit = lambda m: cache.get(id(m), (None,))[0] is m  # noqa: E731 (same object, not a reused id)
-        missing = [g for g, m in enumerate(batch.graph_maps) if not hit(m)]
+        # Rows are held here, not re-read from the cache: a bounded cache may drop one of this
+        # batch's maps while storing another.
+        rows = [cache.get(m) for m in batch.graph_maps]
+        missing = [g for g, r in enumerate(rows) if r is None]
         if missing:
             idx = torch.tensor(missing, device=batch.triplets.device)
             lens = batch.triplet_lens[idx]
@@ -81,15 +84,13 @@ class Translator(nn.Module):
             G, _ = self.graph_encoder(batch.triplets[idx, :top], lens, batch.attributes[idx, :top],
                                       batch.node_parts[idx, :top])
             for j, g in enumerate(missing):
-                m = batch.graph_maps[g]
-                cache[id(m)] = (m, G[j, :int(lens[j])])
-        rows = [cache[id(m)][1] for m in batch.graph_maps]
+                rows[g] = cache.put(batch.graph_maps[g], G[j, :int(lens[j])])
         out = rows[0].new_zeros(len(rows), batch.triplets.shape[1], rows[0].shape[-1])
         for g, r in enumerate(rows):
             out[g, :r.shape[0]] = r
         return out
 
-    def encode(self, batch: Batch, graph_cache: dict | None = None) -> Memory:
+    def encode(self, batch: Batch, graph_cache: IdentityCache | None = None) -> Memory:
         words, word_lens = batch.words, batch.word_lens
         if self.config.max_words and words.shape[1] > self.config.max_words:
             # Zang et al.'s cut: only the first max_words tokens of an instruction are read
