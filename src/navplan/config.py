@@ -89,6 +89,9 @@ class Config:
     init_state: str = "final"         # "zang": relu(FC(last padded output)), theirs, nearly constant
     scheduled_sampling: bool = False  # feed sampled tokens with probability 1 - 0.99^(step // 100)
 
+    # Counting levers (issue 23; results/counting.md):
+    walk_counters: bool = False       # doors / junctions passed and here, fed to the decoder
+
     def __post_init__(self):
         self.validate()
 
@@ -129,7 +132,7 @@ class Config:
             bad("protocol", f"must be one of {', '.join(PROTOCOLS)}")
         if not isinstance(self.start_first, bool):
             bad("start_first", "must be true or false")
-        for name in ("bf16", "lemmatize", "scheduled_sampling"):
+        for name in ("bf16", "lemmatize", "scheduled_sampling", "walk_counters"):
             if not isinstance(getattr(self, name), bool):
                 bad(name, "must be true or false")
         for name, choices in (("vocab", VOCABS), ("attention_score", ATTENTION_SCORES),
@@ -140,6 +143,8 @@ class Config:
         if self.attention_score != "dot" and self.model != "baseline":
             bad("attention_score", "applies to the baseline's single soft attention only (the "
                                    "multi-head fusion has its own projections)")
+        if self.walk_counters and self.decoder != "luong":
+            bad("walk_counters", "needs decoder 'luong' (Zang's decoder reads one-hot tokens)")
         # The multi-head fusion splits the 2*hidden Bi-GRU encoding into `heads` equal parts.
         if self.model == "multihead" and (2 * self.hidden) % self.heads:
             bad("heads", f"must divide 2 * hidden = {2 * self.hidden} (the multi-head fusion "

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import torch
 
 from ..data.batch import Batch
+from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount
 from .mask import allowed_mask
 from .plan import Plan
 
@@ -65,11 +66,17 @@ class Scorer:
         p = probs[0] if len(probs) == 1 else torch.stack(probs).mean(0)
         return torch.log(p.clamp(min=1e-30))
 
-    def advance(self, states, origin: torch.Tensor, chosen: torch.Tensor):
-        """Reorder every model's state to the surviving hypotheses and feed their choices."""
+    @property
+    def counting(self) -> bool:
+        """Whether some model reads the walk counters (Config.walk_counters)."""
+        return any(getattr(m, "walk_counters", False) for m in self.models)
+
+    def advance(self, states, origin: torch.Tensor, chosen: torch.Tensor, walk=None):
+        """Reorder every model's state to the surviving hypotheses and feed their choices
+        (and, to the models that read them, the hypotheses' walk counters ``walk``)."""
         for m, s in zip(self.models, states):
             s.state = tuple(t[origin] for t in s.state)
-            s.x = m.embed_behaviors(chosen)
+            s.x = m.embed_behaviors(chosen, walk)
 
 
 @torch.inference_mode()
@@ -81,13 +88,15 @@ def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
     max_len = max_len or scorer.models[0].config.max_decode_len
     B, K, V = len(batch), beam, len(beh)
     states = scorer.start(batch, K, memory)
-    # Per example: K live hypotheses (behaviors, frontier, log p); only the first is real at t=0.
-    hyps = [[([], frozenset([s]), 0.0 if k == 0 else -math.inf) for k in range(K)]
+    # Per example: K live hypotheses (behaviors, frontier, log p, walk count); only the first is
+    # real at t=0.
+    hyps = [[([], frozenset([s]), 0.0 if k == 0 else -math.inf, WalkCount()) for k in range(K)]
             for s in batch.start_nodes]
+    counting = scorer.counting
     finished: list[list[tuple[float, list[str], float]]] = [[] for _ in range(B)]
     for t in range(max_len):
         logp = scorer.step(states).view(B, K, V)
-        base = torch.tensor([[lp for _, _, lp in hyps[i]] for i in range(B)])  # -inf: no hyp
+        base = torch.tensor([[h[2] for h in hyps[i]] for i in range(B)])  # -inf: no hyp
         live = [(i, k) for i in range(B) for k in range(K) if hyps[i][k][2] > -math.inf]
         mask = torch.zeros(B, K, V, dtype=torch.bool)
         if live:
@@ -107,18 +116,21 @@ def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
                 if lp == -math.inf or len(live) == K:
                     break
                 k, v = divmod(idx, V)
-                bs, frontier, _ = hyps[i][k]
+                bs, frontier, _, count = hyps[i][k]
                 if v == eos:
                     n = len(bs) + 1
                     finished[i].append((lp / (n ** alpha) if alpha else lp, bs, lp))
                     continue
                 b = beh.itos[v]
-                live.append((k, v, (bs + [b], batch.maps[i].step(frontier, b), lp)))
+                m = batch.maps[i]
+                count = count.after(m, frontier, b) if counting else count
+                live.append((k, v, (bs + [b], m.step(frontier, b), lp, count)))
             # Stop exploring an example once its best finished plan beats every live one.
             best_done = max((f[0] for f in finished[i]), default=-math.inf)
             if live and alpha == 0 and best_done >= live[0][2][2]:
                 live = []
-            new = [h for _, _, h in live] + [([], frozenset(), -math.inf)] * (K - len(live))
+            new = [h for _, _, h in live] + \
+                [([], frozenset(), -math.inf, WalkCount())] * (K - len(live))
             for j, (k, v, _) in enumerate(live):
                 origin[i, j] = i * K + k
                 chosen[i, j] = v
@@ -128,11 +140,16 @@ def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
             any_live |= bool(live)
         if not any_live:
             break
-        scorer.advance(states, origin.view(-1), chosen.view(-1))
+        walk = None
+        if counting:
+            walk = torch.tensor([h[3].features(batch.maps[i], h[1]) for i in range(B)
+                                 for h in hyps[i]], dtype=torch.long,
+                                device=states[0].x.device).view(B * K, len(WALK_FEATURES))
+        scorer.advance(states, origin.view(-1), chosen.view(-1), walk)
     plans = []
     for i in range(B):
         if not finished[i]:  # max_len reached: the best live walk, unfinished
-            bs, _, lp = max(hyps[i], key=lambda h: h[2])
+            bs, _, lp, _ = max(hyps[i], key=lambda h: h[2])
             plans.append(Plan(bs, lp if lp > -math.inf else 0.0))
             continue
         _, bs, lp = max(finished[i], key=lambda f: f[0])

@@ -13,6 +13,7 @@ import math
 import torch
 
 from ..data.batch import Batch
+from ..data.walk_counters import WalkCount
 from .mask import allowed_mask
 from .plan import Plan
 
@@ -31,6 +32,9 @@ def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None 
     done = [False] * B
     x, state = memory.start, memory.state
     itos, eos = vocabs.behaviors.itos, vocabs.eos
+    # Config.walk_counters: the walk is followed (unmasked too) to count what it passes
+    counting = getattr(model, "walk_counters", False)
+    counts = [WalkCount()] * B
     for t in range(max_len):
         logits, state, _ = model.step(memory, x, state)
         fed = logits.argmax(dim=-1) if feed_unmasked else None
@@ -49,9 +53,15 @@ def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None 
                 continue
             b = itos[b_id]
             plans[i].behaviors.append(b)
-            if masked:
+            if counting:
+                counts[i] = counts[i].after(batch.maps[i], frontiers[i], b)
+            if masked or counting:
                 frontiers[i] = batch.maps[i].step(frontiers[i], b)
         if all(done):
             break
-        x = model.embed_behaviors(best if fed is None else fed)
+        walk = None
+        if counting:
+            walk = torch.tensor([c.features(m, f) for c, m, f in zip(counts, batch.maps, frontiers)],
+                                dtype=torch.long, device=device)
+        x = model.embed_behaviors(best if fed is None else fed, walk)
     return plans

@@ -17,6 +17,7 @@ from .layers import Dropout, bf16_autocast
 from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs
+from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
 from .fusion import make_fusion
@@ -59,6 +60,13 @@ class Translator(nn.Module):
             self.decoder = ZangDecoder(len(vocabs.behaviors), len(vocabs.nodes), h, config.dropout)
         else:
             self.decoder = Decoder(len(vocabs.behaviors), h, config.dropout)
+        self.walk_counters = config.walk_counters
+        if config.walk_counters:
+            # one table for all the counters, each feature's values at its own offset
+            sizes = [n for _, n in WALK_FEATURES]
+            self.walk_embed = nn.Embedding(sum(sizes), h)
+            self.register_buffer("walk_offsets", torch.tensor([0] + sizes[:-1]).cumsum(0),
+                                 persistent=False)
         self.sampling_prob = 0.0   # scheduled sampling's rate now; the training loop sets it
         self.fused = True  # exact speed levers on (see set_fused)
         self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
@@ -131,6 +139,10 @@ class Translator(nn.Module):
             start = self.decoder.embed_node(batch.start)
         else:
             start = self.graph_encoder.node(batch.start)
+        if self.walk_counters:
+            start = start + self.walk_input(torch.tensor(
+                [WalkCount().features(m, (s,)) for m, s in zip(batch.maps, batch.start_nodes)],
+                dtype=torch.long, device=start.device))
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
 
     def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask):
@@ -162,8 +174,30 @@ class Translator(nn.Module):
         return self.decoder.step(x, state, memory.context, memory.context_mask,
                                  memory.prepared[1])
 
-    def embed_behaviors(self, ids):
-        return self.decoder.embed(ids)
+    def embed_behaviors(self, ids, walk: torch.Tensor | None = None):
+        """The decoder's input for behaviors ``ids``; with Config.walk_counters, plus the walk
+        counters ``walk`` (..., len(WALK_FEATURES)) of where each walk is now."""
+        x = self.decoder.embed(ids)
+        if self.walk_counters and walk is not None:
+            x = x + self.walk_input(walk)
+        return x
+
+    def walk_input(self, walk: torch.Tensor) -> torch.Tensor:
+        """The sum of the counters' embeddings, (..., h) for (..., len(WALK_FEATURES))."""
+        return self.walk_embed(walk + self.walk_offsets).sum(-2)
+
+    def gold_walk(self, batch: Batch) -> torch.Tensor:
+        """(B, L, len(WALK_FEATURES)) counters along each gold plan, row t after t behaviors
+        (teacher forcing reads rows 1..L-1; row 0 is the start, read in encode)."""
+        itos = self.vocabs.behaviors.itos
+        L = batch.targets.shape[1]
+        out = torch.zeros(len(batch), L, len(WALK_FEATURES), dtype=torch.long)
+        for i, (m, s, row) in enumerate(zip(batch.maps, batch.start_nodes,
+                                            batch.targets.tolist())):
+            behaviors = [itos[b] for b in row if b > self.vocabs.eos]   # past <pad>, <eos>
+            feats = gold_features(m, s, behaviors)
+            out[i, :len(feats)] = torch.tensor(feats, dtype=torch.long)
+        return out.to(batch.targets.device)
 
     def forward(self, batch: Batch) -> torch.Tensor:
         """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``; with scheduled
@@ -171,7 +205,8 @@ class Translator(nn.Module):
         ``self.sampling_prob``, a behavior drawn from the model's own distribution at the
         step before instead of the gold one."""
         memory = self.encode(batch)
-        inputs = self.embed_behaviors(batch.targets[:, :-1])         # previous gold behaviors
+        walk = self.gold_walk(batch)[:, 1:] if self.walk_counters else None
+        inputs = self.embed_behaviors(batch.targets[:, :-1], walk)    # previous gold behaviors
         sample = None
         if self.training and self.config.scheduled_sampling and self.sampling_prob > 0:
             sample = self._sampler(len(batch), self.sampling_prob)
