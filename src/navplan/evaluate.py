@@ -12,9 +12,11 @@ from .metrics import goal_reached, score
 
 
 def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
-            cache: IdentityCache | None = None) -> list[Plan]:
+            cache: IdentityCache | None = None, mask_map=None) -> list[Plan]:
     """Plans for ``examples`` from a model or an ensemble (see :func:`navplan.decode.decode`),
-    decoded in batches sorted by length (less padding)."""
+    decoded in batches sorted by length (less padding). ``mask_map(graph) -> graph``: the map
+    the decoders walk in place of the one the model encodes (scripts/dense_maps.py: a mask
+    that may enter doors the encoder never saw)."""
     spec = DecodeSpec.of(spec)
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
@@ -27,6 +29,8 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
         items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
                  for i in idx]
         batch = make_batch(items, vocabs, cache)
+        if mask_map is not None:
+            batch.maps = [mask_map(m) for m in batch.maps]
         memory = None if ensemble else encode(model, batch, graph_cache)
         for i, p in zip(idx, decode(model, batch, spec, memory=memory)):
             plans[i] = p
