@@ -56,3 +56,17 @@ def test_rename_lists_the_phantoms_among_the_places_and_coarse_maps_are_unchange
     assert densify(coarse) is coarse
     with pytest.raises(ValueError):
         densify(m, "everywhere")
+
+
+def test_dense_training_graphs_name_phantoms_after_rooms_of_other_maps():
+    from navplan.data.dataset import Example
+    from navplan.data.dense import densify_examples
+    m = corridor_map()
+    other = Map([Triplet("O-7", "oio", "O-8"), Triplet("O-1", "oio", "O-7")], name="other")
+    exs = [Example("train", 0, "go", ["go"], "m", "O-1", "K-1", ["O-1"], m),
+           Example("train", 1, "go", ["go"], "other", "O-7", "O-8", ["O-7"], other)]
+    dense = densify_examples(exs, {}, "sides")
+    assert exs[0].graph is m                                  # the originals are untouched
+    new_rooms = set(dense[0].graph.nodes) - set(m.nodes)
+    assert {"O-7", "O-8"} <= new_rooms                        # names taken from the other map
+    assert dense[1].graph is other                            # no corridor: nothing to add

@@ -28,6 +28,7 @@ ATTENTION_SCORES = ("dot", "bilinear")   # the baseline's fusion score: G U^T / 
 ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the context C
 DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
+DENSE_TRAIN = ("none", "sides", "slots")  # distractor doors in training graphs (data/dense.py)
 
 # (type, lowest, highest) per numeric field; the bounds are what the code can run, not advice.
 # Upper bounds keep absurd values (hidden 10**9) from failing later as an allocation error.
@@ -91,6 +92,8 @@ class Config:
 
     # Counting levers (issue 23; results/counting.md):
     walk_counters: bool = False       # doors / junctions passed and here, fed to the decoder
+    dense_train: str = "none"         # "sides" / "slots": phantom doors in the training graphs
+                                      # (navplan.data.dense), so a map with every door works
 
     def __post_init__(self):
         self.validate()
@@ -137,7 +140,7 @@ class Config:
                 bad(name, "must be true or false")
         for name, choices in (("vocab", VOCABS), ("attention_score", ATTENTION_SCORES),
                               ("context_activation", ACTIVATIONS), ("decoder", DECODER_KINDS),
-                              ("init_state", INIT_STATES)):
+                              ("init_state", INIT_STATES), ("dense_train", DENSE_TRAIN)):
             if getattr(self, name) not in choices:
                 bad(name, f"must be one of {', '.join(choices)}")
         if self.attention_score != "dot" and self.model != "baseline":

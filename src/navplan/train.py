@@ -24,6 +24,7 @@ from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, Example, example_graph
+from .data.dense import densify_examples
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
 
@@ -155,6 +156,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     if config.threads:
         torch.set_num_threads(config.threads)
     train_ex = dataset.examples["train"][:train_limit]
+    if config.dense_train != "none":
+        train_ex = densify_examples(train_ex, dataset.maps, config.dense_train)
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
     vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=not dist_info.main)

@@ -19,8 +19,11 @@ their places, as a map drawn with every door would.
 from __future__ import annotations
 
 from collections import defaultdict
+import dataclasses
+from typing import Iterable, Sequence
 
-from .graph import Map, Triplet
+from .dataset import example_graph
+from .graph import ROOM_KINDS, Map, Triplet, natural_key, node_kind
 from .layout import HEADINGS
 
 DENSE_MODES = ("sides", "slots")
@@ -38,9 +41,12 @@ def _slots(m: Map) -> dict[str, dict[str, str]]:
     return slots
 
 
-def densify(m: Map, mode: str = "sides", rename: bool = False) -> Map:
+def densify(m: Map, mode: str = "sides", rename: bool = False,
+            names: Iterable[str] | None = None) -> Map:
     """``m`` with a phantom door on each empty slot side (``sides``) or at each slot without a
-    door (``slots``); a graph with no corridor positions (coarse) comes back unchanged."""
+    door (``slots``); a graph with no corridor positions (coarse) comes back unchanged.
+    ``names``: the phantoms' names, in order (default ``R-x1``, ``R-x2``, ...); when they run
+    out the default names follow."""
     if mode not in DENSE_MODES:
         raise ValueError(f"unknown dense mode {mode!r} (one of {', '.join(DENSE_MODES)})")
 
@@ -49,6 +55,7 @@ def densify(m: Map, mode: str = "sides", rename: bool = False) -> Map:
             (right_of is not None and "ior" in m.outgoing(right_of))
 
     doors: list[tuple[str, str | None, str | None]] = []  # (phantom, left of, right of)
+    given = iter(names or ())
     slots = _slots(m)
     for key in sorted(slots):
         positions = slots[key]
@@ -60,7 +67,8 @@ def densify(m: Map, mode: str = "sides", rename: bool = False) -> Map:
         if mode == "slots":
             empty = empty[:1] if len(empty) == 2 else []
         for left_of, right_of in empty:
-            doors.append((f"{PHANTOM_PREFIX}{len(doors) + 1}", left_of, right_of))
+            name = next(given, None) or f"{PHANTOM_PREFIX}{len(doors) + 1}"
+            doors.append((name, left_of, right_of))
     if not doors:
         return m
     names: dict[str, str] = {}
@@ -84,3 +92,17 @@ def densify(m: Map, mode: str = "sides", rename: bool = False) -> Map:
         if right_of is not None:
             triplets += [Triplet(rn(right_of), "ior", room), Triplet(room, "oor", rn(right_of))]
     return Map(triplets, name=m.name)
+
+
+def densify_examples(examples: Sequence, maps: dict, mode: str) -> list:
+    """Copies of ``examples`` on densified graphs (Config.dense_train: distractor doors in the
+    training graphs). The phantoms take the names of rooms of the other graphs that this one
+    lacks, so the encoder cannot tell them from real doors by their names."""
+    graphs = {id(g): g for g in (example_graph(ex, maps) for ex in examples)}
+    rooms = sorted({n for g in graphs.values() for n in g.nodes if node_kind(n) in ROOM_KINDS},
+                   key=natural_key)
+    dense = {}
+    for key, g in graphs.items():
+        present = set(g.nodes)
+        dense[key] = densify(g, mode, rename=True, names=(r for r in rooms if r not in present))
+    return [dataclasses.replace(ex, graph=dense[id(example_graph(ex, maps))]) for ex in examples]
