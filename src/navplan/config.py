@@ -92,6 +92,8 @@ class Config:
 
     # Counting levers (issue 23; results/counting.md):
     walk_counters: bool = False       # doors / junctions passed and here, fed to the decoder
+    landmarks: bool = False           # landmark attributes on positions, rebuilt from the
+                                      # instructions (navplan.data.landmarks)
     dense_train: str = "none"         # "sides" / "slots": phantom doors in the training graphs
                                       # (navplan.data.dense), so a map with every door works
 
@@ -135,7 +137,8 @@ class Config:
             bad("protocol", f"must be one of {', '.join(PROTOCOLS)}")
         if not isinstance(self.start_first, bool):
             bad("start_first", "must be true or false")
-        for name in ("bf16", "lemmatize", "scheduled_sampling", "walk_counters"):
+        for name in ("bf16", "lemmatize", "scheduled_sampling", "walk_counters",
+                     "landmarks"):
             if not isinstance(getattr(self, name), bool):
                 bad(name, "must be true or false")
         for name, choices in (("vocab", VOCABS), ("attention_score", ATTENTION_SCORES),

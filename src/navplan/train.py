@@ -25,6 +25,7 @@ from .config import Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
+from .data.landmarks import add_landmarks
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
 
@@ -155,6 +156,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     files = RunFiles(Path(out_dir))
     if config.threads:
         torch.set_num_threads(config.threads)
+    if config.landmarks and "landmarks" not in dataset.manifest:
+        dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
     train_ex = dataset.examples["train"][:train_limit]
     if config.dense_train != "none":
         train_ex = densify_examples(train_ex, dataset.maps, config.dense_train)
