@@ -24,9 +24,9 @@ def test_place_needs_repeated_and_specific_evidence():
     placed = place(ev)
     assert placed == {s1: ("window",), s2: ("lamp",)}     # window at s2: too little, too common
     decorated = with_landmarks(M, placed)
-    into_r1 = [t for t in decorated.triplets if t.dst == P[1] or t.src == P[1]]
-    assert into_r1 and all("1window" in t.attributes for t in into_r1)
-    assert not [t for t in decorated.triplets if t.src == "O-0"][0].attributes
+    # on the cf steps into the slot, as a user's layout map carries a slot's landmarks
+    assert {t for t in decorated.triplets if t.attributes} == {
+        Triplet(P[0], "cf", P[1], ("window",)), Triplet(P[1], "cf", P[2], ("lamp",))}
     assert with_landmarks(decorated, placed).triplets == decorated.triplets   # no duplicates
 
 
@@ -46,9 +46,9 @@ def test_an_eval_example_never_reads_its_own_instruction():
     examples = {"train": train, "dev": dev}
     summary = add_landmarks(examples, {})
     attrs = {a for t in train[0].graph.triplets for a in t.attributes}
-    assert attrs == {"1window", "1lamp"}
+    assert attrs == {"window", "lamp"}
     # dev 0's graph: from the others only (the two windows of training place it)
-    assert any("1window" in t.attributes for t in dev[0].graph.triplets)
+    assert any("window" in t.attributes for t in dev[0].graph.triplets)
     # without the training plans, dev 0 alone cannot place a window for dev 1's graph...
     only = {"dev": [example("dev", 0, "the room after the window", "R-1"),
                     example("dev", 1, "the room after the window", "R-1")]}
@@ -56,3 +56,14 @@ def test_an_eval_example_never_reads_its_own_instruction():
     assert all(not t.attributes for ex in only["dev"] for t in ex.graph.triplets)
     assert summary["dev_examples_naming_a_landmark"] == 2
     assert summary["dev_of_those_naming_one_of_them"] == 2
+
+
+def test_rebuilt_landmarks_take_the_form_of_a_users_layout_map():
+    from navplan.data.layout import Corridor, Door, Layout
+    from navplan.data.usermap import LayoutDoc, layout_map
+    lay = Layout("m", {"C-1": Corridor("C-1", 2, 3)},
+                 [Door("O-1", "C-1", 0, 0), Door("R-1", "C-1", 2, 1)], [], ["O-1", "R-1"])
+    users = layout_map(LayoutDoc(lay, {"O-1": "office", "R-1": "room"}, {("C-1", 2): ("window",)}))
+    plain = layout_map(LayoutDoc(lay, {"O-1": "office", "R-1": "room"}, {}))
+    slot = next(n for n in plain.nodes if n.startswith("C-1 nt R-1"))
+    assert with_landmarks(plain, {slot.rsplit(" ", 1)[0]: ("window",)}).triplets == users.triplets

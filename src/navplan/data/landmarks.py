@@ -14,8 +14,9 @@ instruction names landmark ``w``, ``n(s)`` the plans ending at ``s``, ``n(w)`` t
 pointwise mutual information ``log(n(w, s) N / (n(w) n(s)))`` is at least ``MIN_PMI``. A plan
 ends at the slot of the position it enters its goal room from.
 
-A placed landmark rides, as the token ``1<word>`` (the release's form, without the side the
-plans cannot tell), on every triplet from or to a position of its slot.
+A placed landmark rides, as its word, on the ``cf`` triplets that arrive at a position of its
+slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.data.usermap.layout_map),
+so a model trained with rebuilt landmarks reads a user's as it read these.
 """
 from __future__ import annotations
 
@@ -87,13 +88,13 @@ def place(evidence: Iterable[tuple[str | None, frozenset[str]]]) -> dict[str, tu
 
 
 def with_landmarks(m: Map, placed: dict[str, tuple[str, ...]]) -> Map:
-    """``m`` with each placed landmark on the triplets from or to a position of its slot."""
+    """``m`` with each placed landmark on the ``cf`` triplets that arrive at its slot."""
     if not placed:
         return m
     triplets = []
     for t in m.triplets:
-        words = placed.get(slot_of(t.src), ()) + placed.get(slot_of(t.dst), ())
-        extra = tuple(a for a in dict.fromkeys(f"1{w}" for w in words) if a not in t.attributes)
+        words = placed.get(slot_of(t.dst), ()) if t.behavior == "cf" else ()
+        extra = tuple(w for w in words if w not in t.attributes)
         triplets.append(Triplet(t.src, t.behavior, t.dst, t.attributes + extra) if extra else t)
     return Map(triplets, name=m.name)
 
