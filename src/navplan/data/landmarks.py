@@ -25,7 +25,6 @@ import re
 from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
-from .dataset import example_graph
 from .graph import Map, Triplet
 from .rebuild import EVAL_SPLITS, TRAIN_POOL
 
@@ -97,6 +96,12 @@ def with_landmarks(m: Map, placed: dict[str, tuple[str, ...]]) -> Map:
         extra = tuple(w for w in words if w not in t.attributes)
         triplets.append(Triplet(t.src, t.behavior, t.dst, t.attributes + extra) if extra else t)
     return Map(triplets, name=m.name)
+
+
+def example_graph(ex, maps: dict[str, Map]) -> Map:
+    """The graph an example is translated on (dataset.example_graph; the dataset module loads
+    this one, so it is not imported from there)."""
+    return ex.graph if ex.graph is not None else maps[ex.map_id]
 
 
 def add_landmarks(examples: dict, maps: dict[str, Map]) -> dict:
