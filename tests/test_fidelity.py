@@ -236,7 +236,7 @@ class _ScriptedModel:
     def eval(self):
         return self
 
-    def embed_behaviors(self, ids):
+    def embed_behaviors(self, ids, walk=None):
         return ids.clone()
 
     def step(self, memory, x, state):
