@@ -18,7 +18,7 @@ import torch
 from navplan.cache import IdentityCache
 from navplan.config import Config
 from navplan.data.batch import make_batch
-from navplan.data.dataset import load_dataset
+from navplan.data.dataset import dataset_for
 from navplan.model import translator
 from navplan.model.factory import build_vocabs, new_model
 from navplan.train import DistInfo, batch_items, bucketed_batches, train_step
@@ -32,7 +32,8 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     translator.FUSION_CHUNK = args.fusion_chunk
-    dataset, config = load_dataset(None), Config()
+    config = Config()
+    dataset = dataset_for(config)
     train_ex, maps = dataset.examples["train"], dataset.maps
     vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=True)

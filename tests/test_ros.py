@@ -239,6 +239,29 @@ def test_decoder_parameter(at_start, api):
         node.set_parameters([P("decoder", value="masked")])
 
 
+def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start, api):
+    node, client = at_start
+    P = Parameter
+    # the bundled model's dev-chosen settings (its checkpoint's ``decoding``)
+    assert [node.get_parameter(n).value for n in ("beam", "alpha", "require_room")] == \
+        [3, 1.0, False]
+    try:
+        assert node.set_parameters([P("decoder", value="beam")])[0].successful
+        assert client.ask(TEXT) == expected(api, TEXT, "O-0", "beam")
+        assert node.set_parameters([P("beam", value=1), P("alpha", value=0.0),
+                                    P("require_room", value=True)])[0].successful
+        got = client.ask(TEXT)
+        want = expected(api, TEXT, "O-0", api.decode_spec("beam", beam=1, alpha=0.0,
+                                                          require_room=True))
+        assert got == want
+        bad = node.set_parameters([P("beam", value=0)])[0]
+        assert not bad.successful and "beam must be 1 or more" in bad.reason
+        assert not node.set_parameters([P("alpha", value=-1.0)])[0].successful
+    finally:
+        node.set_parameters([P("decoder", value="masked"), P("beam", value=3),
+                             P("alpha", value=1.0), P("require_room", value=False)])
+
+
 @pytest.mark.parametrize("kw, reason", [
     ({}, "navplan ros needs a map"),
     ({"map": "no-such-floor.json"}, "map file not found"),
@@ -246,6 +269,9 @@ def test_decoder_parameter(at_start, api):
     ({"map": str(FLOOR), "decoder": "sampling"}, "unknown decoder 'sampling'"),
     ({"map": str(FLOOR), "parameter_overrides": [Parameter("start", value=3)]},
      "parameter start must be text"),
+    ({"map": str(FLOOR), "parameter_overrides": [Parameter("alpha", value="x")]},
+     "parameter alpha must be a number"),
+    ({"map": str(FLOOR), "beam": 0}, "the beam width must be a positive integer"),
 ])
 def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
     from navplan.errors import NavplanError

@@ -129,6 +129,9 @@ class Navigator:
         self.path = path
         self.vocabs = model.vocabs
         self._lock = threading.Lock()
+        from .checkpoint import decode_settings
+        # beam settings the checkpoint's own figures were measured with (chosen on dev)
+        self.decoding = decode_settings(self.ckpt)
         # Per map, kept across requests (maps recur; inline ones are new objects each time,
         # and the cache's bound drops the old ones): its graph encoding and its index tensors.
         self._graph_cache = IdentityCache()
@@ -157,7 +160,15 @@ class Navigator:
         c = self.model.config
         return {"model": c.model, "hidden": c.hidden, "heads": c.heads if c.model == "multihead"
                 else 1, "path": self.path, "graphs": self.ckpt.get("manifest", {}).get("graphs"),
-                "epoch": self.ckpt.get("epoch")}
+                "epoch": self.ckpt.get("epoch"),
+                "decoding": self.decode_spec("beam").settings()}
+
+    def decode_spec(self, decoder=DEFAULT_DECODER, **settings):
+        """The :class:`~navplan.decode.DecodeSpec` a request asks for: ``decoder`` with the
+        beam ``settings`` it gives (None: not given) and, for the rest, the checkpoint's own
+        (``decoding``). NavplanError for a bad value or a setting the decoder does not read."""
+        from .decode import DecodeSpec
+        return DecodeSpec.resolve(decoder, self.decoding, **settings)
 
     # ------------------------------------------------------------------ validation
 
@@ -222,7 +233,8 @@ class Navigator:
                        ) -> list[Result]:
         """Translate ``(instruction, map, start)`` triples as batches; maps given as paths or
         objects are loaded once each. ``decoder``: a name (``config.DECODERS``) or a
-        :class:`~navplan.decode.DecodeSpec`; ``settings``: its fields (``beam=3``, ...)."""
+        :class:`~navplan.decode.DecodeSpec`; ``settings``: beam search's (``beam=3``,
+        ``alpha=1.0``, ``require_room=True``); those not given are the checkpoint's."""
         loaded: dict = {}
         prepared = []
         for i, (instruction, m, start) in enumerate(items):
@@ -243,8 +255,7 @@ class Navigator:
         """Decode prepared requests. ``attention_limit`` bounds the attention weights of one
         result (heads x triplets x words): past it only the triplets attended to most are kept
         (see :func:`attention_dict`)."""
-        from .decode import DecodeSpec
-        spec = DecodeSpec.of(decoder, **settings)   # an unknown decoder: NavplanError
+        spec = self.decode_spec(decoder, **settings)   # an unknown decoder: NavplanError
         out: list[Result] = []
         for k in range(0, len(prepared), batch_size):
             out.extend(self._run_batch(prepared[k:k + batch_size], spec, attention,

@@ -27,6 +27,19 @@ def model_state(model: Translator, manifest: dict, **extra) -> dict:
             "vocabs": model.vocabs.to_dict(), "manifest": manifest, **extra}
 
 
+def decode_settings(ckpt: dict) -> dict:
+    """The beam settings a checkpoint records as chosen on dev (``ckpt["decoding"]``, written
+    by scripts/bundle_model.py from the reproduction that tuned them): what the checkpoint's
+    beam rows were measured with, so every interface decodes with them unless told otherwise.
+    {} where it records none (the config.DEFAULT_* settings apply)."""
+    from .decode import DecodeSpec
+    from .decode.dispatch import BEAM_SETTINGS
+    recorded = ckpt.get("decoding") or {}
+    settings = {k: recorded[k] for k in BEAM_SETTINGS if k in recorded}
+    DecodeSpec("beam", **settings)   # a corrupt record: NavplanError naming the value
+    return settings
+
+
 def read_checkpoint(path: str | Path, map_location="cpu") -> dict:
     """The checkpoint's contents. Only tensors and plain containers are unpickled
     (``weights_only=True``): a model file from a stranger cannot run code."""

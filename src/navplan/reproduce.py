@@ -31,7 +31,7 @@ import torch
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, read_checkpoint
 from .config import DECODERS, MODELS, Config
-from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
+from .data.dataset import SPLIT_TITLES, dataset_for, example_graph
 from .decode import DecodeSpec, Plan
 from .evaluate import evaluate_examples, write_predictions
 from .metrics import paired_gap
@@ -150,8 +150,7 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MOD
     seed on the all-plans variant of the same graphs (prediction files named ``...-all-plans-``)."""
     t_start = time.time()
     base_config = base_config or Config()
-    dataset = load_dataset(data, graphs=base_config.graphs, protocol=base_config.protocol,
-                           start_first=base_config.start_first)
+    dataset = dataset_for(base_config, data)
     tag = dataset.graph_tag          # in every run directory and prediction file name
     out, runs = Path(out if out is not None else Path("results") / tag), Path(runs) / tag
     (out / "predictions").mkdir(parents=True, exist_ok=True)
@@ -258,8 +257,7 @@ def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path,
     """The same checkpoints on the all-plans variant of their graphs (each test example's own
     plan helps build its graph): how much leave-one-out costs. Beam settings are the ones dev
     chose under the leak-free protocol; seeds only, no ensembles."""
-    dataset = load_dataset(data, graphs=base_config.graphs, protocol="all-plans",
-                           start_first=base_config.start_first)
+    dataset = dataset_for(base_config, data, protocol="all-plans", force=True)
     tag = dataset.graph_tag
     figures: dict = {"graphs": dataset.graph_label, "tag": tag}
     for model_name, members in trained.items():

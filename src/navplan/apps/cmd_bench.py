@@ -14,7 +14,7 @@ import argparse
 import json
 from pathlib import Path
 
-from .common import add_data_arg, positive_int, threads_int
+from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int
 
 
 def register(sub) -> None:
@@ -51,6 +51,7 @@ def register(sub) -> None:
                    help="architecture of the untrained model when no --model is given")
     r.add_argument("--n", type=positive_int, default=200, help="single instructions timed (default 200)")
     r.add_argument("--split", default="test", help="examples to translate (default test)")
+    add_graphs_override_args(r)
     _common(r)
     r.set_defaults(func=run_translate)
 
@@ -87,12 +88,12 @@ def _write_json(path, result) -> None:
 def run_train(args) -> int:
     from ..bench import bench_train, matmul_peak
     from ..config import Config
-    from ..data.dataset import load_dataset
+    from ..data.dataset import dataset_for
     from ..errors import NavplanError
     if args.steps < 1:
         raise NavplanError("--steps must be at least 1")
     info, warning = _start(args)
-    dataset = load_dataset(args.data)
+    dataset = dataset_for(Config(), args.data)   # the models it times are of the paper's config
     print(f"data: {dataset.root} ({dataset.graph_label}), "
           f"{len(dataset.examples['train'])} training examples")
     peak = matmul_peak()
@@ -172,19 +173,24 @@ def _run_profile(args, dataset, models, info, warning) -> int:
 def run_translate(args) -> int:
     from ..bench import bench_translate
     from ..config import Config
-    from ..data.dataset import load_dataset
+    from ..data.dataset import dataset_for
     from ..errors import NavplanError
     from ..model.factory import build_vocabs, new_model
     info, warning = _start(args)
-    dataset = load_dataset(args.data)
-    if args.split not in dataset.examples:
-        raise NavplanError(f"split {args.split!r} is not in {dataset.root}")
     if args.model:
         from ..checkpoint import load_checkpoint
         model, _ = load_checkpoint(args.model)
-        source = f"checkpoint {args.model}"
+        config = model.config
     else:
         config = Config(model=args.arch).replace(glove=args.glove)
+    # a checkpoint is timed on the graphs it was trained for (translation time grows with them)
+    dataset = dataset_for(config, args.data, graphs=args.graphs, protocol=args.protocol,
+                          force=args.force_graphs)
+    if args.split not in dataset.examples:
+        raise NavplanError(f"split {args.split!r} is not in {dataset.root}")
+    if args.model:
+        source = f"checkpoint {args.model}"
+    else:
         model = new_model(config, build_vocabs(dataset, config), quiet=True)
         source = ("UNTRAINED model of the paper's config (no --model given; latency does not "
                   "depend on the weights, but an untrained model's plans may run to the length "

@@ -7,7 +7,10 @@ predictions, so a broken line lowers the score instead of vanishing from the den
 Exit code: 0 if every line parsed, 1 if some did not (metrics are still printed), 2 on errors.
 
 Mode B, a model: ``--model CKPT --split NAME`` decodes a split and scores it, writing the
-plans and the scores to ``--out`` (default ``predictions/``).
+plans and the scores to ``--out`` (default ``predictions/``). It scores on the graphs the
+checkpoint was trained on (its graphs, protocol and start_first), and beam search decodes with
+the settings the checkpoint records as chosen on dev, so a training log's or a model card's
+figures are what it prints.
 """
 from __future__ import annotations
 
@@ -19,7 +22,7 @@ from pathlib import Path
 from ..config import DECODERS, DEFAULT_DECODER
 from ..data.dataset import SPLITS, parse_answer, read_lines
 from ..errors import NavplanError
-from .common import add_data_arg
+from .common import add_beam_args, add_data_arg, add_graphs_override_args, beam_settings
 
 MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
 
@@ -37,6 +40,8 @@ def register(sub) -> None:
     add_data_arg(model)
     model.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
                        help=f"decoding strategy (default: {DEFAULT_DECODER})")
+    add_beam_args(model)
+    add_graphs_override_args(model)
     model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
     p.add_argument("--json", action="store_true", help="print the scores as JSON")
     p.set_defaults(func=run)
@@ -51,7 +56,9 @@ def run(args) -> int:
         if args.model is None or args.split is None:
             raise NavplanError("mode B needs both --model CKPT and --split NAME")
         return evaluate_model(args.model, args.split, data=args.data, decoder=args.decoder,
-                              out=args.out, as_json=args.json)
+                              out=args.out, as_json=args.json, settings=beam_settings(args),
+                              graphs=args.graphs, protocol=args.protocol,
+                              force_graphs=args.force_graphs)
     if args.gold is None or args.pred is None:
         raise NavplanError("give --gold FILE --pred FILE (score a file) or --model CKPT "
                            "--split NAME (score a model)")
@@ -59,30 +66,40 @@ def run(args) -> int:
 
 
 def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEFAULT_DECODER,
-                   out: str | None = None, as_json: bool = False) -> int:
-    """Mode B: decode ``split`` with the checkpoint, write ``<out>/<model>-<decoder>-<split>``
-    .txt (the plans) and .json (the scores), print the scores."""
-    from ..checkpoint import load_checkpoint
-    from ..data.dataset import load_dataset
+                   out: str | None = None, as_json: bool = False, settings: dict | None = None,
+                   graphs: str | None = None, protocol: str | None = None,
+                   force_graphs: bool = False) -> int:
+    """Mode B: decode ``split`` with the checkpoint on its own graphs (``graphs`` /
+    ``protocol`` that contradict them need ``force_graphs``), beam ``settings`` not given being
+    the checkpoint's; write ``<out>/<model>-<decoder>-<split>`` .txt (the plans) and .json
+    (the scores), print the scores."""
+    from ..checkpoint import decode_settings, load_checkpoint
+    from ..data.dataset import dataset_for
+    from ..decode import DecodeSpec
     from ..evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
     model, ckpt = load_checkpoint(model_path)
-    dataset = load_dataset(data)
+    spec = DecodeSpec.resolve(decoder, decode_settings(ckpt), **(settings or {}))
+    dataset = dataset_for(model.config, data, graphs=graphs, protocol=protocol,
+                          force=force_graphs)
     if split not in dataset.examples:
         raise NavplanError(f"split {split!r} is not in {dataset.root}")
-    metrics, plans = evaluate_examples(model, dataset.examples[split], dataset.maps, decoder)
+    metrics, plans = evaluate_examples(model, dataset.examples[split], dataset.maps, spec)
     out_dir = Path(out or "predictions")
     name = f"{ckpt['config']['model']}-{decoder}-{split}"
     write_predictions(out_dir / f"{name}.txt", plans)
     result = {"model": str(model_path), "split": split, "decoder": decoder,
-              "graphs": dataset.graph_label, "metrics": metrics}
+              "decoder_settings": spec.settings(), "graphs": dataset.graph_label,
+              "metrics": metrics}
     (out_dir / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
     if as_json:
         print(json.dumps(result, indent=2))
     else:
-        print(f"{split} ({dataset.graph_label}), decoder {decoder}: " +
+        shown = ", ".join(f"{k} {v}" for k, v in spec.settings().items())
+        print(f"{split} ({dataset.graph_label}), decoder {decoder}"
+              f"{f' ({shown})' if shown else ''}: " +
               "  ".join(f"{k} {v:.2f}" for k, v in metrics.items() if k != "n") +
               f"  (n={metrics['n']})")
         print(f"predictions: {out_dir / (name + '.txt')}")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 
 from ..config import DECODERS, DEFAULT_DECODER
-from .common import add_bundled_model_arg, threads_int
+from .common import add_beam_args, add_bundled_model_arg, beam_settings, threads_int
 
 INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
 
@@ -22,6 +22,7 @@ def register(sub) -> None:
     p.add_argument("--start", metavar="NODE", help="the robot's node at start-up, e.g. O-0")
     p.add_argument("--decoder", choices=DECODERS, default=None,
                    help=f"decoder (default {DEFAULT_DECODER})")
+    add_beam_args(p)
     p.add_argument("--frame-id", default=None, help="frame of the markers (default map)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
@@ -40,4 +41,5 @@ def run(args) -> int:
             from None
     from .ros_node import run as run_node
     return run_node(model=args.model, map=args.map, start=args.start, decoder=args.decoder,
-                    frame_id=args.frame_id, threads=args.threads, ros_args=args.ros_args)
+                    frame_id=args.frame_id, threads=args.threads, ros_args=args.ros_args,
+                    **beam_settings(args))

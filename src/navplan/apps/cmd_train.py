@@ -115,7 +115,7 @@ def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
 
 
 def run(args) -> int:
-    from ..data.dataset import load_dataset
+    from ..data.dataset import dataset_for
     from ..errors import NavplanError
     from ..train import log, train
     config = config_from_args(args, model=args.model, seed=args.seed)
@@ -123,8 +123,7 @@ def run(args) -> int:
     main_rank = os.environ.get("RANK", "0") == "0"  # under torchrun only rank 0 reports
     check_run_dir(out, args.resume, args.force, given_config(args, model=args.model,
                                                               seed=args.seed))
-    dataset = load_dataset(args.data, graphs=config.graphs, protocol=config.protocol,
-                           start_first=config.start_first)
+    dataset = dataset_for(config, args.data)
     if main_rank:
         log(f"data: {dataset.root} ({dataset.graph_label}); run directory {out}")
     if args.force and not args.resume:

@@ -8,7 +8,7 @@ import sys
 from dataclasses import dataclass
 
 from ..config import DECODERS, DEFAULT_DECODER
-from .common import threads_int
+from .common import add_beam_args, beam_settings, threads_int
 
 
 def register(sub) -> None:
@@ -24,7 +24,9 @@ def register(sub) -> None:
     p.add_argument("--file", metavar="F",
                    help="instructions one a line, '#' lines skipped, optionally "
                         "START<TAB>instruction ('-': standard input)")
-    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
+    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
+                   help=f"decoding strategy (default: {DEFAULT_DECODER})")
+    add_beam_args(p)
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
@@ -113,8 +115,9 @@ def run(args) -> int:
         raise NavplanError("--start NODE is needed (where the instruction starts)")
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads)
+    spec = nav.decode_spec(args.decoder, **beam_settings(args))
     if args.file is None:
-        r = nav.translate(args.instruction, m, args.start, decoder=args.decoder,
+        r = nav.translate(args.instruction, m, args.start, decoder=spec,
                           attention=args.attention)
         print(json.dumps(r.to_dict()) if args.json else format_result(r))
         return 0
@@ -136,7 +139,7 @@ def run(args) -> int:
             except NavplanError as e:
                 ln.error = str(NavplanError(e.message, token=e.token))
     results = dict(zip((ln.lineno for ln in good),
-                       nav.run(prepared, decoder=args.decoder, attention=args.attention)))
+                       nav.run(prepared, decoder=spec, attention=args.attention)))
     bad = 0
     for ln in lines:
         if ln.error is not None:

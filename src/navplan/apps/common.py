@@ -2,6 +2,9 @@
 from __future__ import annotations
 
 import argparse
+import math
+
+from ..config import GRAPH_MODES, PROTOCOLS
 
 
 def add_data_arg(p: argparse.ArgumentParser) -> None:
@@ -12,6 +15,41 @@ def add_data_arg(p: argparse.ArgumentParser) -> None:
 def add_bundled_model_arg(p: argparse.ArgumentParser) -> None:
     """--model for the commands that fall back to the bundled model."""
     p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+
+
+def add_beam_args(p: argparse.ArgumentParser) -> None:
+    """--beam, --alpha, --require-room: beam search's settings. Left out, each is the one the
+    checkpoint records as chosen on dev (the bundled model's: width 3, alpha 1.0), else the
+    config.DEFAULT_* one."""
+    default = "; default: the checkpoint's dev-chosen setting"
+    p.add_argument("--beam", type=positive_int, metavar="K",
+                   help=f"beam search: hypotheses kept per example{default}")
+    p.add_argument("--alpha", type=non_negative_float, metavar="A",
+                   help=f"beam search: length normalisation, finished plans ranked by "
+                        f"log p / len**A (0: none){default}")
+    p.add_argument("--require-room", action=argparse.BooleanOptionalAction, default=None,
+                   dest="require_room",
+                   help=f"beam search: a plan may only end where the robot can be in a room"
+                        f"{default}")
+
+
+def add_graphs_override_args(p) -> None:
+    """--graphs / --protocol / --force-graphs for commands that score a checkpoint: by default
+    the checkpoint's own graphs (navplan.data.dataset.dataset_for)."""
+    p.add_argument("--graphs", choices=GRAPH_MODES, default=None,
+                   help="graphs to score on (default: the ones the checkpoint was trained on; "
+                        "another one needs --force-graphs)")
+    p.add_argument("--protocol", choices=PROTOCOLS, default=None,
+                   help="leak-free or all-plans (default: the checkpoint's; another one needs "
+                        "--force-graphs)")
+    p.add_argument("--force-graphs", action="store_true", dest="force_graphs",
+                   help="score on the --graphs / --protocol asked for even where they "
+                        "contradict the checkpoint's")
+
+
+def beam_settings(args) -> dict:
+    """The beam settings a command line gives (None: not given, the checkpoint's apply)."""
+    return {"beam": args.beam, "alpha": args.alpha, "require_room": args.require_room}
 
 
 # argparse types for options that are not Config fields (those are checked by Config.validate).
@@ -35,3 +73,16 @@ non_negative_int = _int_in(0, None, "must be 0 or more")
 threads_int = _int_in(1, 1024, "torch threads must be between 1 and 1024")
 port_int = _int_in(1, 65535, "a TCP port is between 1 and 65535")
 seed_int = _int_in(0, 2**32 - 1, "a seed is between 0 and 2**32 - 1")
+
+
+def non_negative_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"{text} is out of range: must be a number >= 0")
+    return v
+
+
+non_negative_float.__name__ = "number"

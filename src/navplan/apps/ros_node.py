@@ -7,6 +7,10 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
     map       the map file (.json, .yaml or .graph). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
     decoder   masked | greedy | beam (default masked).
+    beam, alpha, require_room
+              beam search's width (integer), length normalisation (double >= 0) and whether
+              a plan must end in a room (bool); default: the ones the checkpoint records as
+              chosen on dev (the bundled model's: 3, 1.0, false). Read with decoder beam.
     frame_id  the frame of the markers (default ``map``).
 
 Topics (names relative to the node, so ``/navplan/...`` by default):
@@ -62,6 +66,7 @@ MAP_SCALE_M = 20.0          # the drawing's unit square, in metres
 MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "start", "id")
+BEAM_PARAMETERS = ("beam", "alpha", "require_room")
 
 QOS_IN = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
                     reliability=ReliabilityPolicy.RELIABLE,
@@ -238,7 +243,7 @@ def plan_markers(m, xy: dict, result=None, *, frame_id: str = "map", stamp=None)
 class _Job:
     data: str
     start: str
-    decoder: str
+    decoder: Any     # a DecodeSpec: the decoder and its settings when the message arrived
 
 
 class NavplanNode(Node):
@@ -246,7 +251,9 @@ class NavplanNode(Node):
 
     def __init__(self, *, model: str | None = None, map: str | None = None,
                  start: str | None = None, decoder: str | None = None,
-                 frame_id: str | None = None, threads: int | None = 1, **node_kw):
+                 frame_id: str | None = None, threads: int | None = 1,
+                 beam: int | None = None, alpha: float | None = None,
+                 require_room: bool | None = None, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
         self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
@@ -267,6 +274,18 @@ class NavplanNode(Node):
                 raise NavplanError(problem)
         self.navigator = Navigator.load(self.get_parameter("model").value or None,
                                         threads=threads)
+        # beam settings: the flags', else the checkpoint's dev-chosen ones
+        chosen = self.navigator.decode_spec("beam", beam=beam, alpha=alpha,
+                                            require_room=require_room)
+        self._declare("beam", chosen.beam, "beam width (decoder beam)", kind="an integer")
+        self._declare("alpha", float(chosen.alpha), "beam length normalisation, >= 0",
+                      kind="a number such as 1.0")
+        self._declare("require_room", chosen.require_room,
+                      "beam plans must end in a room", kind="true or false")
+        for name in BEAM_PARAMETERS:
+            problem = self._problem(name, self.get_parameter(name).value)
+            if problem:
+                raise NavplanError(problem)
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
@@ -289,11 +308,14 @@ class NavplanNode(Node):
 
     # -------------------------------------------------------------- parameters, ~/start
 
-    def _declare(self, name: str, default: str, description: str, read_only: bool = False):
+    def _declare(self, name: str, default, description: str, read_only: bool = False,
+                 kind: str | None = None):
         try:
             self.declare_parameter(name, default, ParameterDescriptor(
                 description=description, read_only=read_only))
         except InvalidParameterTypeException:   # e.g. -p start:=3 reads as an integer
+            if kind is not None:
+                raise NavplanError(f"parameter {name} must be {kind}") from None
             raise NavplanError(f"parameter {name} must be text (quote it: -p '{name}:=\"...\"')"
                                ) from None
 
@@ -304,7 +326,19 @@ class NavplanNode(Node):
                     f"(its nodes: {shown})")
         if name == "decoder" and value not in DECODERS:
             return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
+        if name == "beam" and value < 1:
+            return f"parameter beam must be 1 or more, not {value}"
+        if name == "alpha" and not value >= 0:
+            return f"parameter alpha must be a number >= 0, not {value}"
         return None
+
+    def decode_spec(self):
+        """The decoder and beam settings the parameters say now."""
+        decoder = self.get_parameter("decoder").value
+        if decoder != "beam":
+            return self.navigator.decode_spec(decoder)
+        return self.navigator.decode_spec(decoder, **{
+            name: self.get_parameter(name).value for name in BEAM_PARAMETERS})
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         for p in params:
@@ -325,8 +359,7 @@ class NavplanNode(Node):
 
     def _on_instruction(self, msg: String) -> None:
         # the start and decoder in force when the instruction arrived, not when it is decoded
-        self._jobs.put(_Job(msg.data, self.get_parameter("start").value,
-                            self.get_parameter("decoder").value))
+        self._jobs.put(_Job(msg.data, self.get_parameter("start").value, self.decode_spec()))
 
     def _work(self) -> None:
         while True:
@@ -413,7 +446,7 @@ def _stop(signum, frame) -> None:
 
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
-        ros_args=()) -> int:
+        ros_args=(), beam=None, alpha=None, require_room=None) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
@@ -437,7 +470,8 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     node = None
     try:
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
-                           frame_id=frame_id, threads=threads)
+                           frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
+                           require_room=require_room)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:

@@ -1,7 +1,10 @@
 """The HTTP service: ``create_app(navigator, maps)`` builds a FastAPI app around a loaded model.
 
     POST /translate  {"instruction": "...", "map": "<registered name>" | {map object}, "start":
-                      "O-1", "decoder": "masked", "attention": false}  ->  the plan as JSON
+                      "O-1", "decoder": "masked", "attention": false, and for beam search
+                      optionally "beam": 3, "alpha": 1.0, "require_room": false (left out:
+                      the model's dev-chosen settings, GET /healthz model.decoding)}
+                      ->  the plan as JSON
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
     GET  /           a web page over these (navplan.apps.webui: the page and the JSON it reads)
@@ -41,6 +44,7 @@ from ..errors import NavplanError
 MAX_BODY = 1_000_000
 MAX_ATTENTION = 50_000     # attention weights in one answer (~0.4 MB of JSON)
 LARGE_TRIPLETS = 400       # maps above this are decoded in the large-request lane
+MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost grows with it)
 
 
 def _map_schema() -> dict:
@@ -77,6 +81,16 @@ class TranslateRequest(BaseModel):
     start: str = Field(..., max_length=200, description="start node, e.g. O-1")
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
+    # Beam search's settings (decoder "beam" only); left out, the model's dev-chosen ones.
+    beam: int | None = Field(None, ge=1, le=MAX_BEAM, description=(
+        "beam width, hypotheses kept per example (beam decoder only; default: the model's "
+        "dev-chosen width, GET /healthz model.decoding)"))
+    alpha: float | None = Field(None, ge=0, allow_inf_nan=False, description=(
+        "length normalisation: finished plans ranked by log p / len**alpha (beam decoder "
+        "only; default: the model's dev-chosen alpha)"))
+    require_room: bool | None = Field(None, description=(
+        "a plan may only end where the robot can be in a room (beam decoder only; default: "
+        "the model's dev-chosen setting)"))
 
 
 class Issue(BaseModel):
@@ -224,7 +238,7 @@ class Batcher:
     def lane_of(self, prepared) -> str:
         return "large" if len(prepared.map.triplets) > self.large_triplets else "small"
 
-    async def submit(self, prepared, decoder: str, attention: bool):
+    async def submit(self, prepared, decoder, attention: bool):
         if not self.lanes:
             self.start()
         fut = asyncio.get_running_loop().create_future()
@@ -337,7 +351,9 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),
                                          req.start)
             prepared = await asyncio.to_thread(prepare_inline)
-        result = await batcher.submit(prepared, req.decoder, req.attention)
+        spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
+                                     require_room=req.require_room)
+        result = await batcher.submit(prepared, spec, req.attention)
         return plan_json(prepared.map.name, result)
 
     return BodyLimit(app, max_body) if max_body else app

@@ -198,6 +198,29 @@ def cache_dir() -> Path:
     return Path(os.environ.get("NAVPLAN_CACHE", Path.home() / ".cache" / "navplan"))
 
 
+def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
+                graphs: str | None = None, protocol: str | None = None, force: bool = False,
+                write_cache: bool = True) -> Dataset:
+    """The dataset a model of ``config`` (a :class:`~navplan.config.Config`: a run's, or a
+    checkpoint's ``model.config``) is trained and scored on: its graphs, protocol and
+    ``start_first``. Every command that trains or scores a model loads its data here, so a
+    coarse or start-first checkpoint is never scored on other graphs by accident.
+
+    ``graphs`` / ``protocol``: what the user asked for (None: not asked). One that contradicts
+    ``config`` is an error naming both, unless ``force`` (then the asked ones are loaded)."""
+    asked = {"graphs": graphs, "protocol": protocol}
+    contradictions = [(k, v, getattr(config, k)) for k, v in asked.items()
+                      if v is not None and v != getattr(config, k)]
+    if contradictions and not force:
+        said = "; ".join(f"--{k} {v} contradicts the model's {k} {own}"
+                         for k, v, own in contradictions)
+        raise NavplanError(f"{said}. Drop the flag to use the model's own, or add "
+                           "--force-graphs to score it on the ones asked for")
+    return load_dataset(data, splits=splits, graphs=graphs or config.graphs,
+                        protocol=protocol or config.protocol, start_first=config.start_first,
+                        write_cache=write_cache)
+
+
 def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
                  graphs: str = "layout", protocol: str = "leak-free", start_first: bool = False,
                  write_cache: bool = True) -> Dataset:

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import torch
 
+from ..config import DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_REQUIRE_ROOM
 from ..data.batch import Batch
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount
 from .mask import allowed_mask
@@ -80,8 +81,9 @@ class Scorer:
 
 
 @torch.inference_mode()
-def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
-                require_room: bool = False, max_len: int | None = None, memory=None) -> list[Plan]:
+def beam_decode(models, batch: Batch, beam: int = DEFAULT_BEAM, alpha: float = DEFAULT_ALPHA,
+                require_room: bool = DEFAULT_REQUIRE_ROOM, max_len: int | None = None,
+                memory=None) -> list[Plan]:
     scorer = Scorer(models)
     vocabs = scorer.vocabs
     eos, beh = vocabs.eos, vocabs.behaviors

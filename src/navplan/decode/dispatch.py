@@ -7,12 +7,13 @@ the ROS node) comes through here; the decoder names are ``config.DECODERS``.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 
 import torch
 
 from ..cache import IdentityCache
-from ..config import DECODERS, DEFAULT_DECODER
+from ..config import DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM
 from ..errors import NavplanError
 from .beam import beam_decode
 from .greedy import greedy_decode
@@ -21,11 +22,12 @@ from .plan import Plan
 
 @dataclass(frozen=True)
 class DecodeSpec:
-    """A decoder and its settings. The beam settings are read by beam search only."""
+    """A decoder and its settings. The beam settings are read by beam search only (their
+    meaning and defaults: config.DEFAULT_BEAM, DEFAULT_ALPHA, DEFAULT_REQUIRE_ROOM)."""
     name: str = DEFAULT_DECODER
-    beam: int = 5                  # hypotheses kept per example
-    alpha: float = 0.0             # length normalisation: finished plans ranked by log p / len**alpha
-    require_room: bool = False     # a plan may only end where the robot can be in a room
+    beam: int = DEFAULT_BEAM
+    alpha: float = DEFAULT_ALPHA
+    require_room: bool = DEFAULT_REQUIRE_ROOM
 
     def __post_init__(self):
         if self.name not in DECODERS:
@@ -33,6 +35,12 @@ class DecodeSpec:
                                token=str(self.name))
         if isinstance(self.beam, bool) or not isinstance(self.beam, int) or self.beam < 1:
             raise NavplanError("the beam width must be a positive integer", token=str(self.beam))
+        if (isinstance(self.alpha, bool) or not isinstance(self.alpha, (int, float))
+                or not math.isfinite(self.alpha) or self.alpha < 0):
+            raise NavplanError("the length normalisation alpha must be a number >= 0",
+                               token=str(self.alpha))
+        if not isinstance(self.require_room, bool):
+            raise NavplanError("require_room must be true or false", token=str(self.require_room))
 
     @classmethod
     def of(cls, spec: "DecodeSpec | str", **settings) -> "DecodeSpec":
@@ -40,6 +48,28 @@ class DecodeSpec:
         if isinstance(spec, DecodeSpec):
             return dataclasses.replace(spec, **settings) if settings else spec
         return cls(spec, **settings)
+
+    @classmethod
+    def resolve(cls, decoder: "DecodeSpec | str", defaults: dict | None = None,
+                **settings) -> "DecodeSpec":
+        """The spec a request asks for: ``decoder`` (a name or a spec), the beam ``settings``
+        it gives (None: not given) and, for the rest, ``defaults`` (a checkpoint's dev-chosen
+        beam settings, :func:`navplan.checkpoint.decode_settings`). Beam settings given for
+        a decoder that does not read them are an error, not silently ignored."""
+        given = {k: v for k, v in settings.items() if v is not None}
+        unknown = sorted(set(given) - set(BEAM_SETTINGS))
+        if unknown:
+            raise NavplanError(f"unknown decoder setting(s) {', '.join(unknown)} (expected "
+                               f"{', '.join(BEAM_SETTINGS)})")
+        name = decoder.name if isinstance(decoder, DecodeSpec) else decoder
+        if given and name != "beam":
+            raise NavplanError(f"{', '.join(given)} set(s) beam search; decoder {name!r} does "
+                               "not read it: choose the beam decoder")
+        if isinstance(decoder, DecodeSpec):
+            return cls.of(decoder, **given)
+        if name == "beam":
+            given = {**{k: v for k, v in (defaults or {}).items() if k in BEAM_SETTINGS}, **given}
+        return cls(name, **given)
 
     @property
     def masked(self) -> bool:
@@ -52,6 +82,9 @@ class DecodeSpec:
         if self.name != "beam":
             return {}
         return {"beam": self.beam, "alpha": self.alpha, "require_room": self.require_room}
+
+
+BEAM_SETTINGS = ("beam", "alpha", "require_room")   # the fields DecodeSpec.settings() returns
 
 
 @torch.inference_mode()

@@ -1,7 +1,7 @@
 // The navplan page: draws a map the server laid out, sends POST /translate like any client,
 // and draws the answer. No framework and no build step; everything it needs comes from the
-// server that served it (GET /maps, /maps/{name}/drawing, /examples; POST /maps/check,
-// /translate).
+// server that served it (GET /maps, /maps/{name}/drawing, /examples, /healthz; POST
+// /maps/check, /translate).
 "use strict";
 
 const BEHAVIORS = {
@@ -327,6 +327,11 @@ async function translate() {
   const decoder = document.querySelector('input[name="decoder"]:checked').value;
   const body = {instruction, start: state.start, decoder, attention: true,
                 map: state.map.source === "server" ? state.map.name : state.map.doc};
+  if (decoder === "beam") {
+    const settings = beamSettings();
+    if (typeof settings === "string") { setStatus("error", settings); return; }
+    Object.assign(body, settings);
+  }
   setStatus("busy", "Translating…");
   $("translate").disabled = true;
   try {
@@ -339,6 +344,32 @@ async function translate() {
   } finally {
     $("translate").disabled = false;
   }
+}
+
+// The beam settings the page sends: what its fields say, or a message saying what is wrong.
+function beamSettings() {
+  const beam = Number($("beam-width").value);
+  const alpha = Number($("beam-alpha").value);
+  if (!Number.isInteger(beam) || beam < 1 || beam > 32) {
+    return "The beam width must be a whole number from 1 to 32.";
+  }
+  if ($("beam-alpha").value === "" || !Number.isFinite(alpha) || alpha < 0) {
+    return "Alpha must be a number of 0 or more.";
+  }
+  return {beam, alpha, require_room: $("beam-require-room").checked};
+}
+
+// The model's dev-chosen beam settings (GET /healthz model.decoding) fill the fields.
+async function loadBeamDefaults() {
+  const {model} = await api("/healthz");
+  $("beam-width").value = model.decoding.beam;
+  $("beam-alpha").value = model.decoding.alpha;
+  $("beam-require-room").checked = model.decoding.require_room;
+}
+
+function showBeamSettings() {
+  const decoder = document.querySelector('input[name="decoder"]:checked').value;
+  $("beam-settings").disabled = decoder !== "beam";
 }
 
 function showResult(r) {
@@ -546,6 +577,9 @@ function wire() {
     if (state.map && state.map.drawing.nodes.some((n) => n.id === e.start)) setStart(e.start);
   });
   $("translate").addEventListener("click", translate);
+  for (const radio of document.querySelectorAll('input[name="decoder"]')) {
+    radio.addEventListener("change", showBeamSettings);
+  }
   $("step-first").addEventListener("click", () => setStep(0));
   $("step-prev").addEventListener("click", () => setStep(state.step - 1));
   $("step-next").addEventListener("click", () => setStep(state.step + 1));
@@ -569,4 +603,6 @@ function wire() {
 }
 
 wire();
+showBeamSettings();
+loadBeamDefaults().catch((e) => setStatus("error", `Cannot reach the server: ${e.message}`));
 loadServerMaps().catch((e) => setStatus("error", `Cannot reach the server: ${e.message}`));

@@ -1,0 +1,260 @@
+"""What a user runs is what the results measured: a checkpoint is scored on its own graphs, and
+beam search decodes with the settings the checkpoint records as chosen on dev, on every
+interface (issue 24, items 1 and 2)."""
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+from pathlib import Path
+
+import pytest
+import torch
+
+from conftest import EXAMPLES, tiny_checkpoint, write_tiny
+from navplan.apps import cli
+from navplan.decode import DecodeSpec
+from navplan.errors import NavplanError
+
+ROOT = Path(__file__).resolve().parent.parent
+DEV_CHOSEN = ROOT / "results" / "layout-dev-chosen"
+TEXT = "go out of the office and turn left"
+
+
+def run_cli(argv):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = cli.main([str(a) for a in argv])
+        except SystemExit as e:   # argparse's own errors (usage, exit 2)
+            rc = e.code
+    return rc, out.getvalue(), err.getvalue()
+
+
+def with_decoding(path: Path, **decoding) -> Path:
+    ckpt = torch.load(path, weights_only=True)
+    ckpt["decoding"] = decoding
+    torch.save(ckpt, path)
+    return path
+
+
+# ----------------------------------------------------------- item 1: the checkpoint's graphs
+
+@pytest.mark.parametrize("graphs, other", [("coarse", "layout"), ("layout", "coarse")])
+def test_evaluate_model_scores_on_the_graphs_training_logged(glove, tmp_path, monkeypatch,
+                                                             graphs, other):
+    """A tiny model trained on each kind of graph: `navplan evaluate --model` gives the dev
+    figures its training logged for its best epoch, on its own graphs, and refuses a --graphs
+    that contradicts them unless --force-graphs."""
+    from navplan.data.dataset import GRAPH_LABEL
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    data = write_tiny(tmp_path / "data")
+    run = tmp_path / "run"
+    rc, _, err = run_cli(["train", "--data", data, "--out", run, "--glove", glove, "--hidden", 16,
+                          "--heads", 2, "--batch-size", 4, "--dropout", 0, "--lr", 0.01,
+                          "--threads", 1, "--epochs", 3, "--graphs", graphs, "--seed", 3])
+    assert rc == 0, err
+    ckpt = torch.load(run / "best.pt", weights_only=True)
+    logged = ckpt["history"][ckpt["epoch"] - 1]
+    rc, out, err = run_cli(["evaluate", "--model", run / "best.pt", "--split", "dev", "--data",
+                            data, "--out", tmp_path / "pred", "--json"])
+    assert rc == 0, err
+    scored = json.loads(out)
+    assert scored["graphs"] == GRAPH_LABEL[(graphs, "leak-free")]
+    for k in ("F1", "M@0", "M@1", "M@2", "ED", "goal"):
+        assert scored["metrics"][k] == pytest.approx(logged[f"dev_{k}"], abs=1e-3), k
+
+    rc, _, err = run_cli(["evaluate", "--model", run / "best.pt", "--split", "dev", "--data",
+                          data, "--graphs", other, "--out", tmp_path / "pred"])
+    assert rc == 2
+    assert f"--graphs {other}" in err and f"graphs {graphs}" in err and "--force-graphs" in err
+    rc, out, err = run_cli(["evaluate", "--model", run / "best.pt", "--split", "dev", "--data",
+                            data, "--graphs", other, "--force-graphs", "--json",
+                            "--out", tmp_path / "pred"])
+    assert rc == 0, err
+    assert json.loads(out)["graphs"] == GRAPH_LABEL[(other, "leak-free")]
+
+
+def test_dataset_for_follows_the_config_and_names_both_sides(tmp_path, monkeypatch):
+    from navplan.config import Config
+    from navplan.data.dataset import dataset_for
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    data = write_tiny(tmp_path / "data")
+    cfg = Config(graphs="coarse", protocol="all-plans", start_first=True)
+    ds = dataset_for(cfg, data)
+    assert (ds.manifest["rebuild"], ds.manifest["protocol"]) == ("coarse", "all-plans")
+    assert ds.manifest["start_first"] is True
+    with pytest.raises(NavplanError, match="--protocol leak-free contradicts the model's "
+                                           "protocol all-plans"):
+        dataset_for(cfg, data, protocol="leak-free")
+    assert dataset_for(cfg, data, protocol="leak-free", force=True).manifest["protocol"] == \
+        "leak-free"
+
+
+def test_bench_translate_times_a_checkpoint_on_its_own_graphs(tmp_path, monkeypatch):
+    import navplan.data.dataset as dataset_module
+    from navplan.config import Config
+    seen = []
+
+    def record_and_stop(data=None, **kw):
+        seen.append(kw)
+        raise NavplanError("stop here")
+    monkeypatch.setattr(dataset_module, "load_dataset", record_and_stop)
+    ckpt = torch.load(tiny_checkpoint(tmp_path / "t.pt"), weights_only=True)
+    ckpt["config"] = Config(hidden=8, heads=2, graphs="coarse", start_first=True).to_dict()
+    torch.save(ckpt, tmp_path / "t.pt")
+    rc, _, err = run_cli(["bench", "translate", "--model", tmp_path / "t.pt"])
+    assert rc == 2 and "stop here" in err
+    assert seen[0]["graphs"] == "coarse" and seen[0]["start_first"] is True
+
+
+# ----------------------------------------------------------- item 2: decoder settings
+
+def test_resolve_takes_given_then_recorded_then_default_settings():
+    from navplan.config import DEFAULT_ALPHA, DEFAULT_BEAM
+    recorded = {"beam": 3, "alpha": 1.0}
+    assert DecodeSpec.resolve("beam", recorded) == DecodeSpec("beam", beam=3, alpha=1.0)
+    assert DecodeSpec.resolve("beam", recorded, beam=7, alpha=None) == \
+        DecodeSpec("beam", beam=7, alpha=1.0)
+    assert DecodeSpec.resolve("beam", {}) == DecodeSpec("beam", beam=DEFAULT_BEAM,
+                                                         alpha=DEFAULT_ALPHA)
+    assert DecodeSpec.resolve("masked", recorded) == DecodeSpec("masked")
+    with pytest.raises(NavplanError, match="choose the beam decoder"):
+        DecodeSpec.resolve("masked", recorded, beam=3)
+    for bad in (-1.0, math.inf, "1", True):
+        with pytest.raises(NavplanError, match="alpha"):
+            DecodeSpec("beam", alpha=bad)
+    with pytest.raises(NavplanError, match="require_room"):
+        DecodeSpec("beam", require_room="yes")
+
+
+def test_navigator_decodes_beam_with_the_checkpoints_settings(tmp_path, monkeypatch):
+    from navplan.api import Navigator
+    import navplan.decode.dispatch as dispatch
+    nav = Navigator.load(with_decoding(tiny_checkpoint(tmp_path / "t.pt"), beam=2, alpha=0.5,
+                                       require_room=True))
+    assert nav.info["decoding"] == {"beam": 2, "alpha": 0.5, "require_room": True}
+    seen = []
+    real = dispatch.beam_decode
+    monkeypatch.setattr(dispatch, "beam_decode",
+                        lambda *a, **kw: seen.append(kw) or real(*a, **kw))
+    nav.translate(TEXT, EXAMPLES / "floor.json", "O-0", "beam")
+    nav.translate(TEXT, EXAMPLES / "floor.json", "O-0", "beam", beam=4)
+    assert [(k["beam"], k["alpha"], k["require_room"]) for k in seen] == \
+        [(2, 0.5, True), (4, 0.5, True)]
+    # a checkpoint without a record decodes with the config defaults
+    assert Navigator.load(tiny_checkpoint(tmp_path / "u.pt")).decode_spec("beam") == \
+        DecodeSpec("beam")
+
+
+def test_a_corrupt_decoding_record_is_a_navplan_error(tmp_path):
+    from navplan.api import Navigator
+    with pytest.raises(NavplanError, match="beam width"):
+        Navigator.load(with_decoding(tiny_checkpoint(tmp_path / "t.pt"), beam=0))
+
+
+def test_translate_cli_exposes_the_beam_settings(tmp_path, monkeypatch):
+    import navplan.decode.dispatch as dispatch
+    ckpt = with_decoding(tiny_checkpoint(tmp_path / "t.pt"), beam=2, alpha=0.5)
+    seen = []
+    real = dispatch.beam_decode
+    monkeypatch.setattr(dispatch, "beam_decode",
+                        lambda *a, **kw: seen.append(kw) or real(*a, **kw))
+    base = ["translate", "--model", ckpt, "--map", EXAMPLES / "floor.json", "--start", "O-0",
+            TEXT, "--json"]
+    assert run_cli([*base, "--decoder", "beam"])[0] == 0
+    assert run_cli([*base, "--decoder", "beam", "--beam", 5, "--alpha", 0,
+                    "--require-room"])[0] == 0
+    assert [(k["beam"], k["alpha"], k["require_room"]) for k in seen] == \
+        [(2, 0.5, False), (5, 0.0, True)]
+    rc, _, err = run_cli([*base, "--beam", 3])           # the masked decoder reads no beam
+    assert rc == 2 and "choose the beam decoder" in err
+    rc, _, err = run_cli([*base, "--decoder", "beam", "--alpha", "-1"])
+    assert rc == 2 and "--alpha" in err
+
+
+def test_http_request_fields_and_schema(tmp_path, monkeypatch):
+    from fastapi.testclient import TestClient
+    from navplan.api import Navigator
+    from navplan.apps.serve import create_app
+    import navplan.decode.dispatch as dispatch
+    nav = Navigator.load(with_decoding(tiny_checkpoint(tmp_path / "t.pt"), beam=2, alpha=0.5))
+    seen = []
+    real = dispatch.beam_decode
+    monkeypatch.setattr(dispatch, "beam_decode",
+                        lambda *a, **kw: seen.append(kw) or real(*a, **kw))
+    with TestClient(create_app(nav, {"floor": EXAMPLES / "floor.json"})) as c:
+        schema = c.get("/openapi.json").json()["components"]["schemas"]["TranslateRequest"]
+        assert {"beam", "alpha", "require_room"} <= set(schema["properties"])
+        assert c.get("/healthz").json()["model"]["decoding"] == \
+            {"beam": 2, "alpha": 0.5, "require_room": False}
+        body = {"instruction": TEXT, "map": "floor", "start": "O-0", "decoder": "beam"}
+        assert c.post("/translate", json=body).status_code == 200
+        r = c.post("/translate", json={**body, "beam": 4, "alpha": 0, "require_room": True})
+        assert r.status_code == 200, r.text
+        assert [(k["beam"], k["alpha"], k["require_room"]) for k in seen] == \
+            [(2, 0.5, False), (4, 0, True)]
+        for bad in ({"beam": 0}, {"alpha": -1}, {"beam": 1000}):
+            assert c.post("/translate", json={**body, **bad}).status_code == 422
+        r = c.post("/translate", json={**body, "decoder": "masked", "beam": 3})
+        assert r.status_code == 422 and "choose the beam decoder" in r.json()["detail"]
+
+
+# ----------------------------------------------------------- the bundled model and results/
+
+def _real_dataset():
+    from navplan.data.dataset import dataset_for, find_data_dir
+    from navplan.api import Navigator
+    try:
+        find_data_dir(None)
+    except NavplanError:
+        pytest.skip("Zang et al.'s dataset is not here (NAVPLAN_DATA)")
+    nav = Navigator.load()
+    return nav, dataset_for(nav.model.config)
+
+
+@pytest.fixture(scope="module")
+def bundled_on_test():
+    """The bundled model, its test split (its own graphs) and the committed beam plans of its
+    seed, for the first examples whose start node their graph has (the API refuses others)."""
+    from navplan.data.dataset import example_graph
+    nav, ds = _real_dataset()
+    name = f"layout-multihead-s{nav.model.config.seed}-beam-test.txt"
+    committed = (DEV_CHOSEN / "predictions" / name).read_text().split("\n")
+    exs = [e for e in ds.examples["test"][:40] if e.start in example_graph(e).nodes]
+    return nav, exs, committed
+
+
+def test_bundled_model_beam_defaults_give_the_committed_beam_plans(bundled_on_test):
+    from navplan.data.dataset import example_graph
+    nav, exs, committed = bundled_on_test
+    results = nav.translate_many([(e.instruction, example_graph(e), e.start) for e in exs],
+                                 "beam")
+    assert len(exs) >= 30
+    assert [" ".join(r.behaviors) for r in results] == [committed[e.index] for e in exs]
+    # the card's settings are not the generic ones: with those the plans differ
+    generic = nav.translate_many([(e.instruction, example_graph(e), e.start) for e in exs],
+                                 DecodeSpec("beam"))
+    assert [r.behaviors for r in generic] != [r.behaviors for r in results]
+
+
+def test_translate_cli_beam_without_flags_gives_the_committed_plans(bundled_on_test, tmp_path):
+    from navplan.data.dataset import example_graph
+    nav, exs, committed = bundled_on_test
+    for e in exs[:2]:
+        graph = tmp_path / f"ex{e.index}.graph"
+        graph.write_text(example_graph(e).to_line() + "\n")
+        rc, out, err = run_cli(["translate", "--map", graph, "--start", e.start,
+                                "--decoder", "beam", "--json", e.instruction])
+        assert rc == 0, err
+        assert " ".join(json.loads(out)["behaviors"]) == committed[e.index]
+
+
+def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
+    results = json.loads((DEV_CHOSEN / "results.json").read_text())
+    from navplan.checkpoint import decode_settings, read_checkpoint
+    from navplan.api import BUNDLED_MODEL
+    ckpt = read_checkpoint(BUNDLED_MODEL)
+    chosen = results["figures"][f"multihead-s{ckpt['config']['seed']}"]["beam_settings"]
+    assert decode_settings(ckpt) == {k: chosen[k] for k in ("beam", "alpha", "require_room")}
