@@ -1,10 +1,19 @@
 """Ship a trained checkpoint with the package, with a model card beside it.
 
-    python scripts/bundle_model.py --run runs/fidelity/layout/multihead-s1 --results results/layout-dev-chosen/results.json
+    python scripts/bundle_model.py --run runs/fidelity/layout/multihead-s1 \
+        --results results/layout-dev-chosen/results.json \
+        --trained-by "scripts/train_fidelity.sh layout" --trained-at e5e3b26
 
 Copies the run's best.pt (weights, config, vocabularies, data manifest; no optimizer state) to
-src/navplan/bundled/multihead.pt and writes MODEL_CARD.md from the figures that
-`navplan reproduce` measured for that run — nothing in the card is typed by hand.
+src/navplan/bundled/multihead.pt, adds the beam settings that `navplan reproduce` chose on dev
+for that run (``decoding``: every interface decodes beam search with them by default, so a user
+gets the card's beam rows), and writes MODEL_CARD.md from the figures that reproduction
+measured. ``--checkpoint FILE --run-name NAME`` re-bundles a checkpoint already bundled (the
+same weights; the settings and the card made again).
+
+What trained the checkpoint: a checkpoint that records it (``trained_by``) says so itself;
+one that does not (every checkpoint this project has shipped so far) needs ``--trained-by`` and
+``--trained-at``, and the card says they were stated at bundling, beside what the records show.
 """
 from __future__ import annotations
 
@@ -19,23 +28,44 @@ from navplan.reproduce import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent
 BUNDLED = ROOT / "src" / "navplan" / "bundled"
-KEEP = ("format", "weights", "config", "vocabs", "manifest", "epoch", "best", "history")
+KEEP = ("format", "weights", "config", "vocabs", "manifest", "epoch", "best", "history",
+        "trained_by")
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--run", required=True, help="run directory with best.pt")
+    source = ap.add_mutually_exclusive_group(required=True)
+    source.add_argument("--run", help="run directory with best.pt (its name names the run in "
+                                      "results.json)")
+    source.add_argument("--checkpoint", help="a checkpoint file to bundle (with --run-name)")
+    ap.add_argument("--run-name", help="the run's name in results.json, e.g. multihead-s1")
     ap.add_argument("--results", default="results/layout/results.json")
     ap.add_argument("--name", default="multihead")
+    ap.add_argument("--trained-by", help="the command that trained it, where the checkpoint "
+                                         "does not record it")
+    ap.add_argument("--trained-at", help="the commit it was trained at, likewise")
     args = ap.parse_args()
-    run = Path(args.run)
-    ckpt = torch.load(run / "best.pt", map_location="cpu", weights_only=True)
+    path = Path(args.checkpoint) if args.checkpoint else Path(args.run) / "best.pt"
+    run_name = args.run_name or (Path(args.run).name if args.run else None)
+    if not run_name:
+        ap.error("--checkpoint needs --run-name (the run's name in results.json)")
+    ckpt = torch.load(path, map_location="cpu", weights_only=True)
     small = {k: ckpt[k] for k in KEEP if k in ckpt}
+    if "trained_by" not in small and not (args.trained_by and args.trained_at):
+        ap.error(f"{path} does not record what trained it: give --trained-by and --trained-at")
+    results = json.loads(Path(args.results).read_text())
+    figures = results["figures"][run_name]
+    chosen = figures["beam_settings"]
+    # the settings its beam rows were decoded with (navplan.checkpoint.decode_settings reads them)
+    small["decoding"] = {k: chosen[k] for k in ("beam", "alpha", "require_room")}
+    small["decoding_source"] = (f"{args.results}: figures.{run_name}.beam_settings, chosen on "
+                                f"dev M@0 ({chosen['dev_M@0']:.2f}) by `navplan reproduce` at "
+                                f"{results['commit'][:7]}")
     BUNDLED.mkdir(parents=True, exist_ok=True)
     out = BUNDLED / f"{args.name}.pt"
-    torch.save(small, out)
-    results = json.loads(Path(args.results).read_text())
-    figures = results["figures"][run.name]
+    tmp = out.with_name(out.name + ".tmp")   # --checkpoint may name the bundled file itself
+    torch.save(small, tmp)
+    tmp.replace(out)
     cfg = small["config"]
     rows = []
     for decoder in DECODERS:
@@ -46,7 +76,9 @@ def main() -> int:
             if m:
                 rows.append(f"| {decoder} | {title} | {m['F1']:.2f} | {m['M@0']:.2f} | {m['M@1']:.2f} | "
                             f"{m['M@2']:.2f} | {m['ED']:.2f} | {m.get('goal', float('nan')):.2f} |")
-    run_info = results["runs"][run.name]
+    run_info = results["runs"][run_name]
+    training = training_lines(small, results, run_info, args.trained_by, args.trained_at)
+    beam = small["decoding"]
     card = f"""# Model card: bundled `{args.name}.pt`
 
 - **Model**: {cfg['model']} translator (Cerda-Mardini et al. 2020 on Zang et al. 2018):
@@ -58,10 +90,12 @@ def main() -> int:
   corridor names, `@<slot>` names of empty corridor slots, the headings N/W/S/E) and the
   behaviors; other words and names map to `<unk>` (`navplan map check --model` lists them).
   It reads maps best whose corridors are rows of positions, as the layout graphs are.
-- **Training**: `{results['command']}` at commit `{results['commit']}` ({results['date']}):
-  {run_info['epochs_run']} epochs run (limit {run_info['config']['epochs']}, early-stopping
-  patience {run_info['config']['patience']}); this checkpoint is epoch {run_info['best_epoch']},
-  selected on dev M@0 ({run_info['best_dev_M@0']:.2f}, masked greedy).
+{training}
+- **Evaluated** by `{results['command']}` at commit `{results['commit'][:7]}`
+  ({results['date']}), which also chose the beam settings on dev: width {beam['beam']}, alpha
+  {beam['alpha']}, end in a room {beam['require_room']}. They are stored in the checkpoint
+  (`decoding`) and are the beam defaults of `navplan translate`, `evaluate`, the HTTP service,
+  the page and the ROS node, so `--decoder beam` gives the beam rows below.
 - **Size**: {out.stat().st_size / 1e6:.1f} MB.
 
 Measured by that `navplan reproduce` run (F1, M@k, goal in %; ED in behaviors; the graphs named
@@ -79,6 +113,27 @@ robot runs them.
     (BUNDLED / "MODEL_CARD.md").write_text(card)
     print(f"wrote {out} ({out.stat().st_size / 1e6:.1f} MB) and {BUNDLED / 'MODEL_CARD.md'}")
     return 0
+
+
+def training_lines(ckpt: dict, results: dict, run_info: dict, trained_by, trained_at) -> str:
+    """The card's Training item: what the checkpoint records about what trained it, else the
+    command and commit stated at bundling beside what the records show about them."""
+    cfg = ckpt["config"]
+    history = run_info.get("history") or ckpt["history"]   # the whole run, not up to its best
+    epochs = (f"{run_info['epochs_run']} epochs run (limit {cfg['epochs']}, early-stopping "
+              f"patience {cfg['patience']}, {sum(h['epoch_seconds'] for h in history) / 60:.0f} "
+              f"min of epochs by its history); this checkpoint is epoch {ckpt['epoch']}, selected "
+              f"on dev M@0 ({ckpt['best']:.2f}, decoder {cfg['eval_decoder']})")
+    if "trained_by" in ckpt:
+        segments = "; then ".join(f"`{t['command']}` at commit `{t['commit'][:7]}` ({t['date']})"
+                                  for t in ckpt["trained_by"])
+        return f"- **Training**, as the checkpoint records it: {segments}: {epochs}."
+    return (f"- **Training**: `{trained_by}` at commit `{trained_at}` (stated at bundling: the "
+            f"checkpoint predates the record of what trained it): {epochs}. What the records "
+            f"show: the checkpoint's config has threads {cfg['threads']} and the evaluating "
+            f"reproduction ran with threads {results['config']['threads']}, taking "
+            f"{results['wall_seconds'] / 60:.0f} min in all, so it found the run complete and "
+            f"trained none of it.")
 
 
 if __name__ == "__main__":
