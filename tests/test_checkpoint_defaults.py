@@ -258,3 +258,24 @@ def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
     ckpt = read_checkpoint(BUNDLED_MODEL)
     chosen = results["figures"][f"multihead-s{ckpt['config']['seed']}"]["beam_settings"]
     assert decode_settings(ckpt) == {k: chosen[k] for k in ("beam", "alpha", "require_room")}
+
+
+# ----------------------------------------------------------- item 6: "best" is chosen on dev
+
+def test_best_decoder_is_chosen_on_dev_not_on_a_test_split():
+    from navplan.reproduce import best_on_dev, render_table
+
+    def cell(dev, rep, new):
+        return {s: {"M@0": [v, 0.5]} for s, v in (("dev", dev), ("test", rep),
+                                                  ("test_diff_maps", new))}
+    results = {"summary": {"multihead": {"greedy": cell(36.47, 37.25, 23.10),
+                                         "beam": cell(37.85, 38.27, 16.68)}},
+               "figures": {}, "runs": {}, "config": {"heads": 4}}
+    [(title, decoder, cells, _)] = best_on_dev(results, ["multihead"])
+    assert decoder == "beam" and cells["test_diff_maps"] == [16.68, 0.5]
+    coarse = json.loads((ROOT / "results" / "coarse-dev-chosen" / "results.json").read_text())
+    line = render_table(coarse, ["baseline", "multihead"], coarse["seeds"],
+                        ["greedy", "masked", "masked-zang", "beam"]).strip().split("\n")[-1]
+    assert "chosen on dev" in line
+    assert "Multi-head (4 heads): beam, M@0 dev 37.85 ± 1.41, Test-Repeated 38.27 ± 1.09, " \
+           "Test-New 16.68 ± 1.09" in line

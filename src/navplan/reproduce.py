@@ -402,6 +402,7 @@ def render_table(results, models, seeds, decoders) -> str:
     lines += _goal_section(results, models, decoders, with_std)
     lines += _training_section(results)
     lines += _beam_settings_section(results)
+    lines += _best_on_dev_section(results, models, with_std)
     return "\n".join(lines) + "\n"
 
 
@@ -569,6 +570,42 @@ def _beam_settings_section(results) -> list[str]:
     return ["", "Beam settings chosen on dev: " + "; ".join(
         f"{k}: width {v['beam']}, alpha {v['alpha']}, end in a room {v['require_room']}"
         for k, v in beams.items())]
+
+
+def best_on_dev(results, models) -> list[tuple[str, str, dict, bool]]:
+    """Each system's best decoder, chosen on dev M@0 (the seed mean for a model; an ensemble's
+    own), never on a test split: [(system title, decoder, {split: M@0 cell}, seed mean?)]."""
+    best = []
+    for model_name in models:
+        decs = {d: c for d, c in results["summary"].get(model_name, {}).items()
+                if all(s in c for s in ("dev", *TEST_SPLITS))}
+        if decs:
+            d = max(decs, key=lambda k: decs[k]["dev"]["M@0"][0])   # first in order on a tie
+            best.append((model_title(model_name, heads_of(results)).replace(", ours", ""), d,
+                         {s: decs[d][s]["M@0"] for s in ("dev", *TEST_SPLITS)}, True))
+    for name, figs in _ensembles(results):
+        decs = {d: f for d, f in figs.items()
+                if d in ENSEMBLE_DECODERS and all(s in f for s in ("dev", *TEST_SPLITS))}
+        if decs:
+            d = max(decs, key=lambda k: decs[k]["dev"]["M@0"])
+            title = model_title(name.split("-")[0], heads_of(results)).replace(", ours", "")
+            best.append((f"{title}, ensemble", d,
+                         {s: [decs[d][s]["M@0"], 0.0] for s in ("dev", *TEST_SPLITS)}, False))
+    return best
+
+
+def _best_on_dev_section(results, models, with_std) -> list[str]:
+    best = best_on_dev(results, models)
+    if not best:
+        return []
+    def cell(c, std):
+        return f"{c[0]:.2f} ± {c[1]:.2f}" if std else f"{c[0]:.2f}"
+    return ["", "Best decoder of each system, chosen on dev (the highest dev M@0; the test "
+            "splits only report it): " + "; ".join(
+                f"{title}: {d}, M@0 dev {cell(c['dev'], std and with_std)}, Test-Repeated "
+                f"{cell(c['test'], std and with_std)}, Test-New "
+                f"{cell(c['test_diff_maps'], std and with_std)}"
+                for title, d, c, std in best)]
 
 
 def plot_curves(results, path):
