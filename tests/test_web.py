@@ -476,3 +476,30 @@ def test_keyboard_alone_on_a_narrow_window(page, server, tmp_path):
           .map(e => e.outerHTML.slice(0, 80));""")
     assert unnamed == []
     shot(d, tmp_path, "narrow-keyboard")
+
+
+@browser_only
+def test_beam_settings_start_as_the_models_and_are_sent(page, server):
+    d = page
+    model = httpx.get(server + "/healthz").json()["model"]["decoding"]
+    fields = d.find_element("id", "beam-width")   # inside the fieldset the decoder enables
+    until(d, lambda: d.find_element("id", "beam-width").get_attribute("value") != "")
+    assert d.find_element("id", "beam-width").get_attribute("value") == str(model["beam"])
+    assert float(d.find_element("id", "beam-alpha").get_attribute("value")) == model["alpha"]
+    assert d.find_element("id", "beam-require-room").is_selected() == model["require_room"]
+    assert not fields.is_enabled()          # masked greedy reads no beam settings
+    by_css(d, 'input[name="decoder"][value="beam"]')[0].click()
+    assert fields.is_enabled()
+    for box, value in (("beam-width", "1"), ("beam-alpha", "0.5")):
+        d.find_element("id", box).clear()
+        d.find_element("id", box).send_keys(value)
+    d.find_element("id", "beam-require-room").click()
+    assert translate_in_page(d, "O-0", INSTRUCTION) == "done"
+    a = api_translate(server, instruction=INSTRUCTION, start="O-0", decoder="beam", beam=1,
+                      alpha=0.5, require_room=not model["require_room"])
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        a["behaviors"]
+    d.find_element("id", "beam-width").clear()
+    d.find_element("id", "beam-width").send_keys("0")
+    assert settle(d, d.find_element("id", "translate").click) == "error"
+    assert "beam width" in d.find_element("id", "error").text
