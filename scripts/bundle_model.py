@@ -125,8 +125,8 @@ def training_lines(ckpt: dict, results: dict, run_info: dict, trained_by, traine
               f"min of epochs by its history); this checkpoint is epoch {ckpt['epoch']}, selected "
               f"on dev M@0 ({ckpt['best']:.2f}, decoder {cfg['eval_decoder']})")
     if "trained_by" in ckpt:
-        segments = "; then ".join(f"`{t['command']}` at commit `{t['commit'][:7]}` ({t['date']})"
-                                  for t in ckpt["trained_by"])
+        segments = "; then ".join(f"`{t['command']}` at commit `{t['commit'][:7]}` ({t['date']}, "
+                                  f"from epoch {t['first_epoch']})" for t in ckpt["trained_by"])
         return f"- **Training**, as the checkpoint records it: {segments}: {epochs}."
     return (f"- **Training**: `{trained_by}` at commit `{trained_at}` (stated at bundling: the "
             f"checkpoint predates the record of what trained it): {epochs}. What the records "

@@ -279,3 +279,22 @@ def test_best_decoder_is_chosen_on_dev_not_on_a_test_split():
     assert "chosen on dev" in line
     assert "Multi-head (4 heads): beam, M@0 dev 37.85 ± 1.41, Test-Repeated 38.27 ± 1.09, " \
            "Test-New 16.68 ± 1.09" in line
+
+
+# ----------------------------------------------------------- item 7: what trained a checkpoint
+
+def test_checkpoint_records_each_training_call(glove, tmp_path, monkeypatch):
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    data = write_tiny(tmp_path / "data")
+    run = tmp_path / "run"
+    base = ["train", "--data", data, "--out", run, "--glove", glove, "--hidden", 16, "--heads", 2,
+            "--batch-size", 4, "--dropout", 0, "--threads", 1, "--patience", 0]
+    monkeypatch.setattr("sys.argv", ["navplan", "train", "--epochs", "1"])
+    assert run_cli([*base, "--epochs", 1])[0] == 0
+    monkeypatch.setattr("sys.argv", ["navplan", "train", "--epochs", "2", "--resume"])
+    assert run_cli([*base, "--epochs", 2, "--resume"])[0] == 0
+    assert run_cli([*base, "--epochs", 2, "--resume"])[0] == 0   # nothing left to train
+    record = torch.load(run / "last.pt", weights_only=True)["trained_by"]
+    assert [(t["command"], t["first_epoch"]) for t in record] == \
+        [("navplan train --epochs 1", 1), ("navplan train --epochs 2 --resume", 2)]
+    assert all(t["commit"] and t["date"] for t in record)

@@ -89,6 +89,7 @@ def bases(tmp_path_factory):
         ("train",): ["--data", str(empty), "--out", str(d / "run")],
         ("reproduce",): ["--data", str(empty), "--out", str(d / "res"), "--runs", str(d / "r")],
         ("translate",): ["--map", FLOOR, "--start", "O-0", "--model", missing, "go"],
+        ("evaluate",): ["--model", missing, "--split", "dev"],
         ("serve",): ["--map", "no-equals-sign", "--model", missing],
         ("ros",): ["--map", str(d / "missing-map.json"), "--model", missing],
         ("demo",): ["--model", missing, "--no-pictures"],

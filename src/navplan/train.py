@@ -128,6 +128,9 @@ class RunState:
     best: float = float("-inf")
     history: list[dict] = field(default_factory=list)   # one row per epoch
     stale: int = 0                      # epochs since the best
+    # What trained it: one {command, commit, date, first_epoch} per train() call that ran
+    # epochs, so a shipped checkpoint can say what made it (scripts/bundle_model.py).
+    trained_by: list[dict] = field(default_factory=list)
 
 
 @dataclass
@@ -176,9 +179,12 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     cache = IdentityCache()   # each train map's index tensors, made once
     maps = dataset.maps
     steps = 0
+    segment = training_segment(run.epoch + 1)
     for epoch in range(run.epoch + 1, config.epochs + 1):
         if config.patience and run.stale >= config.patience:
             break  # a resumed run that had already stopped early
+        if segment not in run.trained_by:   # recorded once this call trains an epoch
+            run.trained_by.append(segment)
         row, steps = train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache,
                                  config, dist_info, epoch, steps, max_steps, progress)
         if dev_ex and dist_info.main:
@@ -200,13 +206,24 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     return files.best
 
 
+def training_segment(first_epoch: int) -> dict:
+    """This process as a trainer of a run: its command line, the code's commit, the date."""
+    import datetime as dt
+    import shlex
+    from .reproduce import git_commit
+    return {"command": shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]]),
+            "commit": git_commit(), "first_epoch": first_epoch,
+            "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")}
+
+
 def resume_run(last_path: Path, config: Config, dist_info: DistInfo):
     """(model, optimizer, config, RunState) of a run's last.pt, torch's RNG as it was then."""
     model, ckpt = load_checkpoint(last_path)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     optimizer.load_state_dict(ckpt["optimizer"])
     torch.set_rng_state(ckpt["rng"])
-    run = RunState(ckpt["epoch"], ckpt["best"], ckpt["history"], ckpt["stale"])
+    run = RunState(ckpt["epoch"], ckpt["best"], ckpt["history"], ckpt["stale"],
+                   list(ckpt.get("trained_by", [])))
     # The run keeps its own hyper-parameters; only how long it may go on can change.
     config = model.config.replace(epochs=config.epochs, patience=config.patience,
                                   threads=config.threads)
@@ -282,7 +299,7 @@ def save_epoch(files: RunFiles, run: RunState, model, optimizer, manifest: dict,
     what resuming needs), log.csv, and the epoch's log line."""
     row = run.history[-1]
     state = model_state(model, manifest, epoch=run.epoch, best=run.best, history=run.history,
-                        stale=run.stale)
+                        stale=run.stale, trained_by=run.trained_by)
     if improved:
         save_atomic(state, files.best)
     state.update(optimizer=optimizer.state_dict(), rng=torch.get_rng_state())
