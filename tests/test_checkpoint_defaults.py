@@ -90,6 +90,9 @@ def test_dataset_for_follows_the_config_and_names_both_sides(tmp_path, monkeypat
         dataset_for(cfg, data, protocol="leak-free")
     assert dataset_for(cfg, data, protocol="leak-free", force=True).manifest["protocol"] == \
         "leak-free"
+    # a landmarks model is scored with the landmarks it was trained with
+    assert "landmarks" not in dataset_for(Config(), data).manifest
+    assert "landmarks" in dataset_for(Config(landmarks=True), data).manifest
 
 
 def test_bench_translate_times_a_checkpoint_on_its_own_graphs(tmp_path, monkeypatch):

@@ -207,7 +207,8 @@ def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
     coarse or start-first checkpoint is never scored on other graphs by accident.
 
     ``graphs`` / ``protocol``: what the user asked for (None: not asked). One that contradicts
-    ``config`` is an error naming both, unless ``force`` (then the asked ones are loaded)."""
+    ``config`` is an error naming both, unless ``force`` (then the asked ones are loaded).
+    A model trained with rebuilt landmarks (``config.landmarks``) gets them on every graph."""
     asked = {"graphs": graphs, "protocol": protocol}
     contradictions = [(k, v, getattr(config, k)) for k, v in asked.items()
                       if v is not None and v != getattr(config, k)]
@@ -216,9 +217,13 @@ def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
                          for k, v, own in contradictions)
         raise NavplanError(f"{said}. Drop the flag to use the model's own, or add "
                            "--force-graphs to score it on the ones asked for")
-    return load_dataset(data, splits=splits, graphs=graphs or config.graphs,
-                        protocol=protocol or config.protocol, start_first=config.start_first,
-                        write_cache=write_cache)
+    dataset = load_dataset(data, splits=splits, graphs=graphs or config.graphs,
+                           protocol=protocol or config.protocol,
+                           start_first=config.start_first, write_cache=write_cache)
+    if getattr(config, "landmarks", False) and "landmarks" not in dataset.manifest:
+        from .landmarks import add_landmarks
+        dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
+    return dataset
 
 
 def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
