@@ -63,8 +63,8 @@ class DecodeSpec:
                                f"{', '.join(BEAM_SETTINGS)})")
         name = decoder.name if isinstance(decoder, DecodeSpec) else decoder
         if given and name != "beam":
-            raise NavplanError(f"{', '.join(given)} set(s) beam search; decoder {name!r} does "
-                               "not read it: choose the beam decoder")
+            raise NavplanError(f"{', '.join(given)}: beam search settings, which decoder "
+                               f"{name!r} does not read (choose the beam decoder, or drop them)")
         if isinstance(decoder, DecodeSpec):
             return cls.of(decoder, **given)
         if name == "beam":
