@@ -24,7 +24,7 @@ from typing import Any, Sequence
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
 from .data.graph import Map, node_name, node_parts
-from .data.tokenize import tokenize
+from .data.tokenize import shown as shown_token, tokenize
 from .errors import NavplanError
 
 BUNDLED_MODEL = Path(__file__).resolve().parent / "bundled" / "multihead.pt"
@@ -178,9 +178,10 @@ class Navigator:
         # An instruction without one word the model knows (emoji, another language) would still
         # decode to a confident-looking plan made from nothing: refuse it.
         if not any(self.vocabs.knows(t) and any(c.isalnum() for c in t) for t in tokens):
-            shown = " ".join(tokens[:8]) + (" ..." if len(tokens) > 8 else "")
+            listed = (" ".join(shown_token(t) for t in tokens[:8])
+                      + (" ..." if len(tokens) > 8 else ""))
             raise NavplanError(f"no word of the instruction is known to the model, so there is "
-                               f"nothing to translate (tokens: {shown})")
+                               f"nothing to translate (tokens: {listed})")
         if len(tokens) > MAX_TOKENS:
             raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
                                f"{MAX_TOKENS})")
@@ -203,10 +204,12 @@ class Navigator:
                                      if p not in self.vocabs.nodes))
         if unknown:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "
-                            + ", ".join(unknown[:10]) + (" ..." if len(unknown) > 10 else ""))
+                            + ", ".join(shown_token(t) for t in unknown[:10])
+                            + (" ..." if len(unknown) > 10 else ""))
         unk_words = sorted({t for t in tokens if not self.vocabs.knows(t)})
         if unk_words:
-            warnings.append("word(s) unknown to the model: " + ", ".join(unk_words[:10])
+            warnings.append("word(s) unknown to the model: "
+                            + ", ".join(shown_token(t) for t in unk_words[:10])
                             + (" ..." if len(unk_words) > 10 else ""))
         return Prepared(instruction, tokens, m, start, warnings)
 

@@ -1,6 +1,8 @@
 """Instruction tokenization as in Zang et al. (2018).
 
-Lower-case; split ``office-12`` / ``office12`` into ``office 12``; split punctuation; fix the
+Text is normalised first (:func:`normalize`: NFKC, accents folded, format and control
+characters dropped), so every interface reads ``Ex\\u200bit``, fullwidth ``Ｅｘｉｔ`` and ``Exit``
+alike. Then: lower-case; split ``office-12`` / ``office12`` into ``office 12``; split punctuation; fix the
 typos their pre-processing fixes. Tokens are kept as written unless a model was trained with
 ``Config.lemmatize`` (then :func:`lemmatize` runs on them when they are turned into ids). Zang
 et al. lemmatize with NLTK's WordNet, whose data is a separate download; lemminflect ships its
@@ -10,6 +12,7 @@ tables in its package-index wheel, and its noun lemmas play the part of WordNet'
 from __future__ import annotations
 
 import re
+import unicodedata
 from functools import lru_cache
 
 # Whole-token typo fixes (Zang et al.'s list). Applied after lower-casing and splitting.
@@ -30,12 +33,46 @@ _PRE_FIXES = [
     (re.compile(r"\bhall-o\b"), "hall 0"),
 ]
 _WORD_NUMBER = re.compile(r"([a-z]+)-?(\d+)")  # office-12, office12 -> office 12
-_TOKEN = re.compile(r"[a-z]+|\d+|[^\sa-z\d]")
+# Letters of any script make one word (ASCII text tokenizes exactly as Zang et al.'s [a-z]+).
+_TOKEN = re.compile(r"[^\W\d_]+|\d+|[^\sa-z\d]")
+# Control characters that separate words; every other control (and format) character is dropped.
+_SPACING_CONTROLS = frozenset("\t\n\r\x0b\x0c\x1c\x1d\x1e\x1f\x85")
+# Shown escaped in messages: characters that are invisible or reorder the line around them.
+_HIDDEN_BIDI = frozenset(("R", "AL", "RLE", "RLO", "LRE", "LRO", "PDF", "RLI", "LRI", "FSI", "PDI"))
+
+
+def normalize(text: str) -> str:
+    """The text every interface tokenizes: NFKC (fullwidth letters, ligatures), accents folded
+    (``café`` and ``cafe\\u0301`` read ``cafe``, a word the model may know), format characters
+    (zero-width, direction overrides) and control characters dropped; the word-separating
+    controls (TAB, newlines) become spaces. ASCII text is unchanged."""
+    if text.isascii() and text.isprintable():
+        return text
+    s = unicodedata.normalize("NFKD", text)
+    kept = []
+    for c in s:
+        cat = unicodedata.category(c)
+        if c in _SPACING_CONTROLS:
+            kept.append(" ")
+        elif cat not in ("Mn", "Cf", "Cc", "Cs", "Co", "Cn"):
+            kept.append(c)
+    return unicodedata.normalize("NFKC", "".join(kept))
+
+
+def shown(token: str) -> str:
+    """A token as a message may print it: escaped (``\\u202e``) where it holds a character that
+    is invisible or would reorder the terminal line, as it is otherwise."""
+    if token.isascii() and token.isprintable():
+        return token
+    if all(c.isprintable() and unicodedata.bidirectional(c) not in _HIDDEN_BIDI
+           for c in token):
+        return token
+    return token.encode("unicode_escape").decode("ascii")
 
 
 def tokenize(text: str) -> list[str]:
     """Return the instruction's tokens. An empty list means there was nothing to translate."""
-    s = text.lower()
+    s = normalize(text).lower()
     for pattern, repl in _PRE_FIXES:
         s = pattern.sub(repl, s)
     s = _WORD_NUMBER.sub(r"\1 \2", s)
