@@ -130,10 +130,14 @@ def test_random_numeric_option_values(bases, option, value):
     (["train", "--batch-size", "0"], "batch_size = 0"),
     (["train", "--dropout", "1.5"], "dropout = 1.5: must be >= 0 and < 1"),
     (["train", "--epochs", "0"], "epochs = 0"),
-    (["train", "--threads", "-1"], "threads = -1"),
+    (["train", "--threads", "-1"], "argument --threads: -1 is out of range"),
+    (["train", "--threads", "0"], "argument --threads: 0 is out of range"),
+    (["train", "--lr", "0"], "lr = 0.0: a training run needs a learning rate > 0"),
+    (["reproduce", "--lr", "0"], "lr = 0.0: a training run needs"),
+    (["train", "--dev-limit", "0"], "argument --dev-limit: 0 is out of range"),
 ])
 def test_listed_bad_values(bases, argv, msg):
-    code, err = run_cli(argv + bases[(argv[0],)] if argv[0] in ("train",) else argv)
+    code, err = run_cli(argv + bases[(argv[0],)] if argv[0] in ("train", "reproduce") else argv)
     assert_own_error(code, err)
     if msg is None:   # valid: it got as far as the (empty) dataset
         assert "no dataset found" in err

@@ -213,9 +213,13 @@ def test_start_topic_changes_the_start(at_start, api):
     err = client.answers.get(timeout=TIMEOUT)
     assert err["start"] == "X-9" and "not in map example-floor" in err["error"]
     assert node.get_parameter("start").value == "O-6"
-    # no start at all: the instruction is refused, the node says how to give one
-    client.start.publish(String(data=""))
-    wait_for(lambda: node.get_parameter("start").value == "", "start cleared")
+    # an empty ~/start message is refused too (it would silently forget where the robot is)
+    client.start.publish(String(data="  "))
+    err = client.answers.get(timeout=TIMEOUT)
+    assert "empty ~/start message" in err["error"] and "unchanged: O-6" in err["error"]
+    assert node.get_parameter("start").value == "O-6"
+    # no start at all (the parameter cleared): the instruction is refused, the node says how
+    node.set_parameters([Parameter("start", value="")])
     assert "no start node" in client.ask(text)["error"]
 
 

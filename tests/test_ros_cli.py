@@ -18,3 +18,11 @@ def test_without_rclpy_one_line_says_how_to_install(monkeypatch, capsys):
     assert main(["ros", "--map", "floor.json"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "rclpy is missing" in err and "pip install -e '.[ros]'" in err
+
+
+def test_ros_args_ros_cannot_parse_are_one_line(capsys):
+    import pytest
+    pytest.importorskip("rclpy")
+    assert main(["ros", "--map", "floor.json", "--ros-args", "-p", ":::"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") <= 1 and "--ros-args -p :::" in err and "parameter override" in err

@@ -33,6 +33,7 @@ from .checkpoint import load_checkpoint, read_checkpoint
 from .config import DECODERS, MODELS, Config
 from .data.dataset import SPLIT_TITLES, example_graph, load_dataset
 from .decode import DecodeSpec, Plan
+from .errors import NavplanError
 from .evaluate import evaluate_examples, write_predictions
 from .metrics import paired_gap
 from .train import log, train
@@ -282,7 +283,18 @@ def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path,
 
 def load_comparison(path) -> dict:
     """The rows of an earlier reproduction, to show beside this one's."""
-    r = json.loads(Path(path).read_text())
+    try:
+        r = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise NavplanError("--compare: file not found", file=str(path)) from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise NavplanError(f"--compare: cannot read it ({getattr(e, 'strerror', None) or e})",
+                           file=str(path)) from None
+    except (json.JSONDecodeError, RecursionError) as e:
+        raise NavplanError(f"--compare: not a results.json ({e})", file=str(path)) from None
+    if not isinstance(r, dict) or "graphs" not in r:
+        raise NavplanError("--compare: not a results.json of `navplan reproduce` (no 'graphs')",
+                           file=str(path))
     return {"file": str(path), "graphs": r["graphs"], "command": r.get("command", ""),
             "commit": r.get("commit", ""), "seeds": r.get("seeds", []),
             "summary": r.get("summary", {}), "heads": heads_of(r), "config": r.get("config", {})}

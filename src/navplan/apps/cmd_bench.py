@@ -14,7 +14,7 @@ import argparse
 import json
 from pathlib import Path
 
-from .common import add_data_arg, positive_int, threads_int
+from .common import add_data_arg, positive_int, threads_int, writable_file
 
 
 def register(sub) -> None:
@@ -63,6 +63,8 @@ def _common(p) -> None:
 
 
 def _start(args):
+    if args.json:   # before the minutes of timing, not after them
+        writable_file(args.json, "--json")
     import torch
     from ..bench import load_warning, machine_info
     if args.threads:

@@ -38,6 +38,9 @@ def run(args) -> int:
     from ..api import Navigator
     from ..data.mapfile import load_map
     from .cmd_translate import format_result
+    from .common import writable_dir
+    if not args.no_pictures:
+        writable_dir(args.out, "--out")
     m = load_map(EXAMPLES / "floor.json")
     examples = read_examples()
     nav = Navigator.load(args.model, threads=args.threads)

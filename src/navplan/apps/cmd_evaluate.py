@@ -19,7 +19,7 @@ from pathlib import Path
 from ..config import DECODERS, DEFAULT_DECODER
 from ..data.dataset import SPLITS, parse_answer, read_lines
 from ..errors import NavplanError
-from .common import add_data_arg
+from .common import add_data_arg, writable_dir
 
 MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
 
@@ -68,12 +68,12 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
+    out_dir = writable_dir(out or "predictions", "--out")   # before minutes of decoding
     model, ckpt = load_checkpoint(model_path)
     dataset = load_dataset(data)
     if split not in dataset.examples:
         raise NavplanError(f"split {split!r} is not in {dataset.root}")
     metrics, plans = evaluate_examples(model, dataset.examples[split], dataset.maps, decoder)
-    out_dir = Path(out or "predictions")
     name = f"{ckpt['config']['model']}-{decoder}-{split}"
     write_predictions(out_dir / f"{name}.txt", plans)
     result = {"model": str(model_path), "split": split, "decoder": decoder,

@@ -29,6 +29,7 @@ def register(sub) -> None:
                                     "only the edges.")
     v.add_argument("input")
     v.add_argument("output")
+    v.add_argument("--force", action="store_true", help="overwrite OUTPUT if it exists")
     v.set_defaults(func=run_convert)
     x = msub.add_parser("export", help="write a dataset map's rebuilt layout as a layout map",
                         description="Rebuild MAP's corridor geometry from the plans of every "
@@ -38,6 +39,7 @@ def register(sub) -> None:
     x.add_argument("output", nargs="?", help="OUT.yaml or OUT.json (default: YAML on stdout)")
     x.add_argument("--data", metavar="DIR", help="the dataset (default: $NAVPLAN_DATA, then "
                                                  "../shared/zang2018)")
+    x.add_argument("--force", action="store_true", help="overwrite OUT if it exists")
     x.set_defaults(func=run_export)
 
 
@@ -60,8 +62,28 @@ def run_check(args) -> int:
     return 1 if n_err else 0
 
 
+def check_new_output(output: str, force: bool, input: str | None = None):
+    """Refuse to overwrite a file without --force, and to write a map over its own input at
+    all (a conversion drops the comments and layout of the file it reads)."""
+    from pathlib import Path
+    from ..errors import NavplanError
+    from .common import writable_file
+    out = Path(output)
+    if input is not None and out.exists() and Path(input).exists() and \
+            out.resolve() == Path(input).resolve():
+        if not force:
+            raise NavplanError("the output is the input file: converting a map onto itself "
+                               "rewrites it (its comments are lost); write elsewhere, or "
+                               "give --force", file=output)
+    elif out.exists() and not out.is_dir() and not force:
+        raise NavplanError("the output file exists: give --force to overwrite it",
+                           file=output)
+    writable_file(out, "output")
+
+
 def run_convert(args) -> int:
     from ..data.mapfile import load_doc, save_map
+    check_new_output(args.output, args.force, args.input)
     doc = load_doc(args.input)
     save_map(doc, args.output)
     what = "a layout map, " if doc.layout is not None else ""
@@ -101,12 +123,14 @@ def export_layout(data, map_id: str):
 def run_export(args) -> int:
     from pathlib import Path
     from ..data.mapfile import MapDoc, _format_of, dump_doc, save_map
-    doc = MapDoc.from_layout(export_layout(args.data, args.map_id))
-    if args.output:
+    if args.output:    # checked before the layout is rebuilt from every plan of the dataset
         if _format_of(Path(args.output)) == "graph":
             from ..errors import NavplanError
             raise NavplanError("export writes a layout map: OUT must be .yaml, .yml or .json",
                                file=args.output)
+        check_new_output(args.output, args.force)
+    doc = MapDoc.from_layout(export_layout(args.data, args.map_id))
+    if args.output:
         save_map(doc, args.output)
         lay = doc.layout.layout
         print(f"wrote {args.output} ({len(lay.corridors)} corridors, {len(lay.doors)} doors, "

@@ -6,7 +6,7 @@ import sys
 
 from ..config import DECODERS, MODELS
 from .cmd_train import add_config_args, config_from_args
-from .common import add_data_arg, positive_int, seed_int
+from .common import add_data_arg, positive_int, seed_int, writable_dir
 
 
 def register(sub) -> None:
@@ -37,8 +37,14 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..reproduce import run_reproduction
+    from ..reproduce import load_comparison, run_reproduction
     config = config_from_args(args)
+    # Every input and output is checked before hours of training: the runs, the results
+    # directory (results/<graphs> when not given) and the earlier results to compare with.
+    for path in args.compare:
+        load_comparison(path)
+    writable_dir(args.runs, "--runs")
+    writable_dir(args.out or "results", "--out")
     limits = dict(train_limit=args.train_limit, dev_limit=args.dev_limit, test_limit=args.test_limit)
     if args.quick:
         config = config.replace(epochs=args.epochs or 3)

@@ -25,7 +25,9 @@ def run(args) -> int:
     from ..api import Navigator
     from ..data.mapfile import load_map
     from .cmd_translate import format_result
+    from .common import writable_dir
     from .show import show
+    writable_dir(args.out, "--out")
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads)
     r, paths = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 
 
 def add_data_arg(p: argparse.ArgumentParser) -> None:
@@ -35,3 +36,46 @@ non_negative_int = _int_in(0, None, "must be 0 or more")
 threads_int = _int_in(1, 1024, "torch threads must be between 1 and 1024")
 port_int = _int_in(1, 65535, "a TCP port is between 1 and 65535")
 seed_int = _int_in(0, 2**32 - 1, "a seed is between 0 and 2**32 - 1")
+
+
+# Output paths are checked before a command's long work (training, decoding a split, timing),
+# so a typo or a read-only place costs a one-line error at once, not a traceback an hour later.
+
+def _cannot_write(directory) -> str | None:
+    """Why files cannot be written into ``directory`` (created if missing), or None."""
+    import tempfile
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=directory):
+            pass
+    except OSError as e:
+        return e.strerror or str(e)
+    return None
+
+
+def writable_dir(path, flag: str):
+    """``path`` as a directory this process can write into, created if missing; else a
+    NavplanError naming the flag and the path."""
+    from pathlib import Path
+    from ..errors import NavplanError
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise NavplanError(f"{flag} {p}: exists and is not a directory")
+    if (why := _cannot_write(p)) is not None:
+        raise NavplanError(f"{flag} {p}: cannot write there ({why})")
+    return p
+
+
+def writable_file(path, flag: str):
+    """``path`` as a file this process can write (its directory created if missing); else a
+    NavplanError naming the flag and the path. An existing file is not touched here."""
+    from pathlib import Path
+    from ..errors import NavplanError
+    p = Path(path)
+    if p.is_dir():
+        raise NavplanError(f"{flag} {p}: is a directory, not a file")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise NavplanError(f"{flag} {p}: the file is not writable")
+    if (why := _cannot_write(p.parent)) is not None:
+        raise NavplanError(f"{flag} {p}: cannot write into {p.parent} ({why})")
+    return p

@@ -32,6 +32,7 @@ gets an error object on ~/plan naming the problem.
 from __future__ import annotations
 
 import json
+import os
 import queue
 import signal
 import sys
@@ -315,6 +316,12 @@ class NavplanNode(Node):
 
     def _on_start(self, msg: String) -> None:
         value = msg.data.strip()
+        if not value:   # an empty message is a broken publisher, not "the robot is nowhere"
+            self._publish_answer({"error": "empty ~/start message: publish the robot's node, "
+                                           "e.g. O-0 (the start is unchanged: "
+                                           f"{self.get_parameter('start').value or '-'})",
+                                  "start": msg.data})
+            return
         result = self.set_parameters([Parameter("start", value=value)])[0]
         if not result.successful:
             self._publish_answer({"error": result.reason, "start": value})
@@ -412,6 +419,28 @@ def _stop(signum, frame) -> None:
     _STOP.set()
 
 
+def _init_rclpy(ros_args, default_hook) -> None:
+    """rclpy.init, with --ros-args it cannot parse (``-p :::``) as one NavplanError line: rcl
+    also logs its own line on file descriptor 2, which is kept back unless init succeeds."""
+    import tempfile
+    with tempfile.TemporaryFile() as held:
+        sys.stderr.flush()
+        saved = os.dup(2)
+        os.dup2(held.fileno(), 2)
+        try:
+            rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
+        except RuntimeError as e:   # rclpy's RCLError
+            sys.unraisablehook = default_hook
+            reason = str(e).split(", at ")[0]
+            raise NavplanError(f"--ros-args {' '.join(ros_args)}: {reason}") from None
+        else:
+            held.seek(0)
+            os.write(saved, held.read())
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+
+
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
         ros_args=()) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
@@ -433,7 +462,7 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
                 and any(name in str(u.exc_value) for name in half_built)):
             default_hook(u)
     sys.unraisablehook = quiet_half_built_executor
-    rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
+    _init_rclpy(ros_args, default_hook)
     node = None
     try:
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,

@@ -12,7 +12,8 @@ and walks on it end at one node. A document with ``nodes`` and ``edges`` is a ba
 ``kind`` is one of :data:`KINDS` (it may be left out where the id's prefix says it: ``O-`` office,
 ``C-`` corridor, ...). ``landmarks`` is optional; landmarks become the triplet's attributes, as
 the parenthesised tokens of Zang et al.'s ``.graph`` lines do. ``.graph`` files (one map a line,
-``node behavior node ; ...``) are read too: their first line is the map.
+``node behavior node ; ...``) are read too: a map file holds one such line (a dataset's
+``.graph`` file, one map an example, is refused: copy out the line you mean).
 
 :func:`load_map` is strict: anything :func:`check_map` calls an *error* raises
 :class:`~navplan.errors.NavplanError`, naming the file, the line where it can be found and the
@@ -396,7 +397,18 @@ def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[Map
                                                                               list[Problem]]:
     if fmt == "graph":
         ck = _Checker(file)
-        first = text.splitlines()[0] if text.strip() else ""
+        lines = text.splitlines()
+        first = lines[0] if text.strip() else ""
+        # A dataset's .graph file holds one map an example; reading line 1 of it and ignoring
+        # the rest would translate on a map the user may not have meant.
+        more = [i for i, line in enumerate(lines[1:], 2) if line.strip()]
+        if more:
+            shown = ", ".join(map(str, more[:5])) + (f" and {len(more) - 5} more"
+                                                     if len(more) > 5 else "")
+            ck.problems.append(Problem(
+                "error", f"a .graph map file holds one map, on line 1, but line(s) {shown} hold "
+                         f"more: keep the one line you mean", "", file, more[0], None))
+            return None, ck.problems
         try:
             m = parse_graph_line(first, file=file, lineno=1, name=Path(file).stem if file else "")
         except NavplanError as e:
