@@ -158,3 +158,40 @@ def test_beam_decodes_the_batch_the_api_encoded_once(nav, floor, monkeypatch):
     assert r.log_prob == pytest.approx(direct.log_prob, abs=1e-5)
     with pytest.raises(NavplanError, match="beam width"):
         nav.translate(text, floor, "O-0", decoder="beam", beam=0)
+
+
+def test_translate_many_names_each_bad_item_and_can_keep_going(nav, floor, tmp_path):
+    bad_map = tmp_path / "b.json"
+    bad_map.write_text("{")
+    items = [("go out and turn right", floor, "O-0"),
+             ("go out", floor),                             # a 2-tuple
+             "go out",                                      # a bare string
+             ("go out", floor, "Z-9"),                      # a start not in the map
+             ("", floor, "O-0"),                            # empty
+             ("go out", str(bad_map), "O-0"),               # a broken map file
+             ("enter the kitchen", floor, "K-0")]
+    with pytest.raises(NavplanError, match=r"^item 2: expected an \(instruction, map, start\) "
+                                           r"triple, got a tuple of 2$"):
+        nav.translate_many(items)
+    out = nav.translate_many(items, errors="return")
+    assert len(out) == len(items)
+    assert isinstance(out[0], Result) and isinstance(out[6], Result)
+    assert out[0].behaviors == nav.translate(*items[0]).behaviors
+    msgs = {i: str(e) for i, e in enumerate(out) if isinstance(e, NavplanError)}
+    assert set(msgs) == {1, 2, 3, 4, 5}
+    assert "got a str" in msgs[2] and "unknown map file format" not in msgs[2]
+    assert "item 4: start node is not in map" in msgs[3]
+    assert "item 5: the instruction is empty" in msgs[4]
+    assert str(bad_map) in msgs[5] and "item 6:" in msgs[5]
+    with pytest.raises(NavplanError, match="list of"):
+        nav.translate_many("go out")
+    with pytest.raises(NavplanError, match="errors must be"):
+        nav.translate_many(items, errors="ignore")
+    # a single translation is not an "item"
+    with pytest.raises(NavplanError, match="^the instruction is empty"):
+        nav.translate("", floor, "O-0")
+
+
+def test_a_directory_as_model_says_so(tmp_path):
+    with pytest.raises(NavplanError, match="is a directory, not a model checkpoint"):
+        Navigator.load(tmp_path)

@@ -107,3 +107,42 @@ def test_graph_file_with_more_than_one_map_is_an_error_naming_the_lines(tmp_path
     f.write_text(text.splitlines()[0] + "\n\n")                # one map, trailing blank lines
     from navplan.data.mapfile import load_map
     assert load_map(f).triplets
+
+
+# ----------------------------------------------------------------- flags (issue 25, item 8)
+
+def test_version(capsys):
+    from navplan import __version__
+    from navplan.apps.cli import main
+    with pytest.raises(SystemExit) as e:
+        main(["--version"])
+    assert e.value.code == 0 and capsys.readouterr().out.strip() == f"navplan {__version__}"
+
+
+@pytest.mark.parametrize("argv,msg", [
+    (["serve", "--max-body", "10"], "--max-body: 10 is out of range: a body limit must be at "
+                                    "least 1024 bytes"),
+    (["translate", "--map", FLOOR, "--start", "O-0", "--attention", "go"], "give --json too"),
+    # refused before the model is read: the missing checkpoint is never reached
+    (["translate", "--map", FLOOR, "--start", "O-0", "--model", "/nope.pt", " \t "],
+     "the instruction is empty"),
+    (["show", "--map", FLOOR, "--start", "O-0", "--model", "/nope.pt", "--out", "/tmp", ""],
+     "the instruction is empty"),
+    (["translate", "--map", FLOOR, "--start", "O-0", "--model", "/tmp", "go"],
+     "/tmp: is a directory, not a model checkpoint"),
+])
+def test_flags_refused_with_the_reason(argv, msg):
+    code, err = run_cli(argv)
+    assert_own_error(code, err)
+    assert msg in err
+
+
+def test_file_line_with_a_start_and_no_instruction_says_empty(tmp_path):
+    from test_cli_hardening import translate
+    f = tmp_path / "ins.txt"
+    f.write_text("O-0\t\nO-3\t   \n")
+    ck = str(tiny_checkpoint(tmp_path / "m.pt"))
+    code, out, err = translate(["--model", ck, "--map", FLOOR, "--file", str(f)])
+    assert code == 2
+    assert f"{f}:1: empty instruction" in err and f"{f}:2: empty instruction" in err
+    assert "no start node" not in err

@@ -120,6 +120,25 @@ def as_map(m) -> Map:
                        f"{type(m).__name__}")
 
 
+def instruction_tokens(instruction) -> list[str]:
+    """The tokens of an instruction that is text and not empty, else a NavplanError: what
+    every interface checks first (the CLI before it loads the model)."""
+    if not isinstance(instruction, str):
+        raise NavplanError("the instruction must be text")
+    try:
+        instruction.encode("utf-8")
+    except UnicodeEncodeError as e:
+        # Bytes that were not UTF-8 reach Python as lone surrogates (command-line
+        # arguments, a surrogateescape stdin, a JSON "\udc80"): refuse them as --file does
+        # rather than translate a replacement character.
+        raise NavplanError(f"the instruction is not UTF-8 text (undecodable character at "
+                           f"position {e.start + 1})") from None
+    tokens = tokenize(instruction)
+    if not tokens:
+        raise NavplanError("the instruction is empty: nothing to translate")
+    return tokens
+
+
 class Navigator:
     """A loaded model ready to translate. Thread-safe: decoding runs under a lock."""
 
@@ -162,19 +181,7 @@ class Navigator:
     # ------------------------------------------------------------------ validation
 
     def prepare(self, instruction: str, map, start: str) -> Prepared:
-        if not isinstance(instruction, str):
-            raise NavplanError("the instruction must be text")
-        try:
-            instruction.encode("utf-8")
-        except UnicodeEncodeError as e:
-            # Bytes that were not UTF-8 reach Python as lone surrogates (command-line
-            # arguments, a surrogateescape stdin, a JSON "\udc80"): refuse them as --file does
-            # rather than translate a replacement character.
-            raise NavplanError(f"the instruction is not UTF-8 text (undecodable character at "
-                               f"position {e.start + 1})") from None
-        tokens = tokenize(instruction)
-        if not tokens:
-            raise NavplanError("the instruction is empty: nothing to translate")
+        tokens = instruction_tokens(instruction)
         # An instruction without one word the model knows (emoji, another language) would still
         # decode to a confident-looking plan made from nothing: refuse it.
         if not any(self.vocabs.knows(t) and any(c.isalnum() for c in t) for t in tokens):
@@ -217,28 +224,57 @@ class Navigator:
 
     def translate(self, instruction: str, map, start: str, decoder=DEFAULT_DECODER,
                   attention: bool = False, **settings) -> Result:
-        return self.translate_many([(instruction, map, start)], decoder, attention,
-                                   **settings)[0]
+        return self.run([self.prepare(instruction, map, start)], decoder, attention,
+                        **settings)[0]
 
     def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder=DEFAULT_DECODER,
-                       attention: bool = False, batch_size: int = 64, **settings
-                       ) -> list[Result]:
+                       attention: bool = False, batch_size: int = 64, errors: str = "raise",
+                       **settings) -> list:
         """Translate ``(instruction, map, start)`` triples as batches; maps given as paths or
         objects are loaded once each. ``decoder``: a name (``config.DECODERS``) or a
-        :class:`~navplan.decode.DecodeSpec`; ``settings``: its fields (``beam=3``, ...)."""
+        :class:`~navplan.decode.DecodeSpec`; ``settings``: its fields (``beam=3``, ...).
+
+        A bad item (not a triple, an unknown start, an empty instruction, a broken map file)
+        is a NavplanError that names it (``item 3: ...``). ``errors="raise"`` (the default)
+        raises the first one and translates nothing; ``errors="return"`` translates the other
+        items and puts each bad item's NavplanError in its place of the returned list, as
+        ``navplan translate --file`` reports a bad line and translates the rest."""
+        if errors not in ("raise", "return"):
+            raise NavplanError(f"errors must be 'raise' or 'return', not {errors!r}")
+        if isinstance(items, (str, bytes, dict)) or not hasattr(items, "__iter__"):
+            raise NavplanError("translate_many takes a list of (instruction, map, start) "
+                               f"triples, not a {type(items).__name__}")
         loaded: dict = {}
-        prepared = []
-        for i, (instruction, m, start) in enumerate(items):
-            key = id(m) if not isinstance(m, (str, Path)) else str(m)
-            if key not in loaded:
-                loaded[key] = as_map(m)
+        prepared, slots, out = [], [], []
+        for i, item in enumerate(items):
             try:
+                if isinstance(item, (str, bytes)) or not isinstance(item, Sequence) \
+                        or len(item) != 3:
+                    got = (f"a {type(item).__name__} of {len(item)}"
+                           if isinstance(item, (tuple, list)) else f"a {type(item).__name__}")
+                    raise NavplanError(f"expected an (instruction, map, start) triple, got {got}")
+                instruction, m, start = item
+                key = str(m) if isinstance(m, (str, Path)) else id(m)
+                if key not in loaded:
+                    try:
+                        loaded[key] = as_map(m)
+                    except NavplanError as e:
+                        loaded[key] = e        # the same broken map fails each item that uses it
+                if isinstance(loaded[key], NavplanError):
+                    raise loaded[key]
                 prepared.append(self.prepare(instruction, loaded[key], start))
+                slots.append(i)
+                out.append(None)
             except NavplanError as e:
-                if len(items) > 1 and e.line is None:
-                    e.line = i + 1
-                raise
-        return self.run(prepared, decoder, attention, batch_size=batch_size, **settings)
+                where = NavplanError(f"item {i + 1}: {e.message}", file=e.file, line=e.line,
+                                     token=e.token)
+                if errors == "raise":
+                    raise where from None
+                out.append(where)
+        for i, r in zip(slots, self.run(prepared, decoder, attention, batch_size=batch_size,
+                                        **settings)):
+            out[i] = r
+        return out
 
     def run(self, prepared: Sequence[Prepared], decoder=DEFAULT_DECODER, attention: bool = False,
             batch_size: int = 64, attention_limit: int | None = None, **settings

@@ -31,6 +31,9 @@ def read_checkpoint(path: str | Path, map_location="cpu") -> dict:
     """The checkpoint's contents. Only tensors and plain containers are unpickled
     (``weights_only=True``): a model file from a stranger cannot run code."""
     path = Path(path)
+    if path.is_dir():
+        raise NavplanError("is a directory, not a model checkpoint (a run directory holds "
+                           "best.pt and last.pt: give one of them)", file=str(path))
     if not path.is_file():
         raise NavplanError("model checkpoint not found", file=str(path))
     try:

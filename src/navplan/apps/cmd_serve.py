@@ -1,7 +1,7 @@
 """`navplan serve`: the HTTP service (navplan.apps.serve) with a model loaded once."""
 from __future__ import annotations
 
-from .common import add_bundled_model_arg, port_int, positive_int, threads_int
+from .common import add_bundled_model_arg, body_bytes_int, port_int, positive_int, threads_int
 
 
 def register(sub) -> None:
@@ -16,7 +16,8 @@ def register(sub) -> None:
                         "bundled example floor as example-floor)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     p.add_argument("--max-batch", type=positive_int, default=32, help="most requests decoded together")
-    p.add_argument("--max-body", type=positive_int, default=1_000_000, help="body size limit in bytes")
+    p.add_argument("--max-body", type=body_bytes_int, default=1_000_000,
+                   help="body size limit in bytes (at least 1024)")
     p.add_argument("--max-attention", type=positive_int, default=50_000, metavar="N",
                    help="most attention weights in one answer; bigger maps show the triplets "
                         "attended to most (default 50000)")

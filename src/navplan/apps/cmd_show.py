@@ -22,11 +22,12 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..api import Navigator
+    from ..api import Navigator, instruction_tokens
     from ..data.mapfile import load_map
     from .cmd_translate import format_result
     from .common import writable_dir
     from .show import show
+    instruction_tokens(args.instruction)    # before the model loads
     writable_dir(args.out, "--out")
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads)

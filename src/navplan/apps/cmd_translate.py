@@ -83,12 +83,13 @@ def read_instruction_file(path: str) -> list[Line]:
     out = []
     for i, raw in enumerate(data.split(b"\n"), 1):
         try:
-            line = raw.decode("utf-8").strip()
+            # only the line end and spaces go: a TAB after the start node must stay visible
+            line = raw.decode("utf-8").rstrip("\r\n ").lstrip(" ")
         except UnicodeDecodeError as e:
             out.append(Line(i, error=f"not UTF-8 text (byte {raw[e.start]:#04x} at column "
                                      f"{e.start + 1})"))
             continue
-        if not line or line.startswith("#"):
+        if not line.strip() or line.startswith("#"):
             continue
         start, tab, text = line.partition("\t")
         if not tab:
@@ -97,20 +98,26 @@ def read_instruction_file(path: str) -> list[Line]:
             out.append(Line(i, error="expected START<TAB>instruction: the text before the TAB "
                                      "must be one node id"))
         elif not text.strip():
-            out.append(Line(i, error="no instruction after the start node"))
+            out.append(Line(i, error="empty instruction: nothing after the start node and "
+                                     "its TAB"))
         else:
             out.append(Line(i, start.strip(), text.strip()))
     return out
 
 
 def run(args) -> int:
-    from ..api import Navigator
+    from ..api import Navigator, instruction_tokens
     from ..data.mapfile import load_map
     from ..errors import NavplanError
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
     if args.file is None and args.start is None:
         raise NavplanError("--start NODE is needed (where the instruction starts)")
+    if args.attention and not args.json:
+        raise NavplanError("--attention adds the attention weights to the JSON output: give "
+                           "--json too (or `navplan show` for pictures of them)")
+    if args.instruction is not None:
+        instruction_tokens(args.instruction)     # before seconds of loading the model
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads)
     if args.file is None:

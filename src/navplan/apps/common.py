@@ -36,6 +36,11 @@ non_negative_int = _int_in(0, None, "must be 0 or more")
 threads_int = _int_in(1, 1024, "torch threads must be between 1 and 1024")
 port_int = _int_in(1, 65535, "a TCP port is between 1 and 65535")
 seed_int = _int_in(0, 2**32 - 1, "a seed is between 0 and 2**32 - 1")
+# The smallest useful request (an instruction, a map name, a start) is ~100 bytes and the
+# service's own answers to a refused one are bigger: below 1 KiB every request would be a 413.
+MIN_BODY_BYTES = 1024
+body_bytes_int = _int_in(MIN_BODY_BYTES, None, f"a body limit must be at least {MIN_BODY_BYTES} "
+                                               f"bytes (smaller refuses every request)")
 
 
 # Output paths are checked before a command's long work (training, decoding a split, timing),
