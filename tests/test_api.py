@@ -155,7 +155,6 @@ def test_beam_decodes_the_batch_the_api_encoded_once(nav, floor, monkeypatch):
     assert len(encodes) == 1
     assert r.decoder == "beam" and r.executable and r.attention is not None
     assert r.behaviors == direct.behaviors
-    assert r.log_prob == pytest.approx(direct.log_prob, abs=1e-5)
     with pytest.raises(NavplanError, match="beam width"):
         nav.translate(text, floor, "O-0", decoder="beam", beam=0)
 
@@ -195,3 +194,45 @@ def test_translate_many_names_each_bad_item_and_can_keep_going(nav, floor, tmp_p
 def test_a_directory_as_model_says_so(tmp_path):
     with pytest.raises(NavplanError, match="is a directory, not a model checkpoint"):
         Navigator.load(tmp_path)
+
+
+def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
+    """The same plan gets the same confidence from every decoder: its per-step geometric-mean
+    probability under the model, as the training path (Translator.forward) computes it."""
+    import math
+    from navplan.data.batch import make_batch
+    text = "go out of the office and turn left walk down the corridor"
+    results = {d: nav.translate(text, floor, "O-0", decoder=d)
+               for d in ("masked", "greedy", "masked-zang", "beam")}
+    for r in results.values():
+        steps = len(r.behaviors) + 1
+        assert r.confidence == pytest.approx(math.exp(r.log_prob / steps), rel=1e-6)
+        # independently: teacher forcing through the training forward pass
+        tokens = nav.prepare(text, floor, "O-0").tokens
+        batch = make_batch([(tokens, floor, "O-0", list(r.behaviors))], nav.vocabs)
+        with torch.inference_mode():
+            nav.model.eval()
+            logp = torch.log_softmax(nav.model(batch).float(), dim=-1)[0]
+        want = sum(float(logp[t, int(batch.targets[0, t])]) for t in range(steps))
+        assert r.log_prob == pytest.approx(want, abs=1e-4)
+    by_plan = {}
+    for r in results.values():
+        by_plan.setdefault(tuple(r.behaviors), set()).add(round(r.confidence, 6))
+    assert all(len(c) == 1 for c in by_plan.values())
+
+
+def test_plans_that_go_nowhere_are_warned(nav, floor):
+    from navplan.api import plan_warnings
+    p = nav.prepare("go out of the office and turn left and enter the room", floor, "O-0")
+    back = floor.walk("O-0", ["oor", "ior"])      # out of O-0 and straight back in
+    assert back.executable and set(back.end_nodes) == {"O-0"}
+    warned = plan_warnings(p, ["oor", "ior"], back)
+    assert any("ends where it started (O-0)" in w for w in warned)
+    assert not any("where to end" in w for w in warned)       # "enter" says where
+    few = nav.prepare("turn left", floor, "O-0")
+    warned = plan_warnings(few, ["ool"], floor.walk("O-0", ["ool"]))
+    assert any("only 2 word(s)" in w and "left, turn" in w for w in warned)
+    assert any("does not say where to end" in w for w in warned)
+    r = nav.translate("go out of the office, turn left, walk down the corridor and enter the "
+                      "kitchen", floor, "O-0")
+    assert not any("word(s) of the instruction" in w or "where to end" in w for w in r.warnings)

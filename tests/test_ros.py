@@ -423,8 +423,8 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     m = as_map(FLOOR)
     want = []
-    for rid, text, start in [(None, "Exit the office and turn right. Go into the kitchen on your "
-                              "right.", "O-0"), (2, "Go out and turn left.", "O-6")]:
+    for rid, text, start in [(None, "Exit the office and turn left. Office 2 is the first door "
+                              "on your left.", "O-0"), (2, "Go out and turn left.", "O-6")]:
         r = api.translate(text, m, start)
         want.append(f"{rid} {start} {r.behaviors} {r.end_nodes} {r.executable} "
                     f"{round(r.confidence, 3)}")

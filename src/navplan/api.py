@@ -40,6 +40,13 @@ def default_model_path() -> Path:
 
 @dataclass
 class Result:
+    """One translation. ``confidence`` is the same number whichever decoder found the plan: the
+    plan's per-step geometric-mean probability under the model, each behavior and the final
+    <eos> read back by teacher forcing on the model's unmasked distribution (so a map-masked
+    decoder's renormalised choices do not inflate it); ``log_prob`` is that plan's total
+    log-probability, ``confidence = exp(log_prob / (len(behaviors) + 1))``. ``warnings`` say
+    what makes the plan doubtful: unknown words or node names, too few known words, no word
+    naming where to end, a plan that ends where it started."""
     instruction: str
     start: str
     behaviors: list[str]
@@ -47,8 +54,8 @@ class Result:
     executable: bool
     failed_at: int | None       # index of the first behavior that cannot be executed
     end_nodes: list[str]
-    confidence: float           # probability of the plan under the model (<eos> included)
-    log_prob: float
+    confidence: float           # per-step geometric-mean probability of the plan (see above)
+    log_prob: float             # its total log-probability under the model, <eos> included
     decoder: str
     tokens: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
@@ -105,6 +112,7 @@ class Prepared:
     map: Map
     start: str
     warnings: list[str]
+    known_words: frozenset = frozenset()   # distinct known tokens that are not function words
 
 
 def as_map(m) -> Map:
@@ -218,7 +226,9 @@ class Navigator:
             warnings.append("word(s) unknown to the model: "
                             + ", ".join(shown_token(t) for t in unk_words[:10])
                             + (" ..." if len(unk_words) > 10 else ""))
-        return Prepared(instruction, tokens, m, start, warnings)
+        known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalnum()
+                          and t not in FUNCTION_WORDS)
+        return Prepared(instruction, tokens, m, start, warnings, known)
 
     # ------------------------------------------------------------------ decoding
 
@@ -294,15 +304,17 @@ class Navigator:
         import torch
         from .data.batch import make_batch
         from .decode import decode, encode
+        from .decode.score import confidence, plan_step_log_probs
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache)
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)
             plans = decode(self.model, batch, spec, memory=memory)
+            scores = plan_step_log_probs(self.model, batch, plans, memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
-        for i, (p, plan) in enumerate(zip(prepared, plans)):
+        for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
             walk = p.map.walk(p.start, plan.behaviors)
             nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
             att = None
@@ -313,10 +325,37 @@ class Navigator:
             results.append(Result(
                 instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
-                end_nodes=sorted(walk.end_nodes), confidence=float(plan.confidence),
-                log_prob=float(plan.log_prob), decoder=spec.name, tokens=list(p.tokens),
-                warnings=list(p.warnings), attention=att))
+                end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
+                log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
+                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att))
         return results
+
+
+# What the plan-doubt warnings read. Function words say nothing about the way; the words that
+# say where a plan ends (a room is entered: "enter", "into", "door", "Office 9 is ...").
+FUNCTION_WORDS = frozenset("the a an and of to then you your it is are on at in this that "
+                           "will be there".split())
+MIN_KNOWN_WORDS = 3         # distinct known words (not function words) below which we warn
+ENDING_WORDS = frozenset("enter enters entering into in inside door doors doorway entrance "
+                         "entry reach reached arrive arrived destination across is be".split())
+
+
+def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
+    """Why a plan that looks fine may go nowhere: too few words the model knows, an instruction
+    that never says where to end, a plan that ends where it started."""
+    out = []
+    vocabs_known = p.known_words
+    if len(vocabs_known) < MIN_KNOWN_WORDS:
+        listed = ", ".join(shown_token(t) for t in sorted(vocabs_known)) or "none"
+        out.append(f"only {len(vocabs_known)} word(s) of the instruction that say where to go "
+                   f"are known to the model ({listed}): too few to plan from, so the plan is "
+                   f"mostly a guess")
+    if behaviors and not ENDING_WORDS & set(p.tokens):
+        out.append("the instruction does not say where to end (no word such as enter, into, "
+                   "door or is): the end is the model's guess")
+    if behaviors and walk.executable and set(walk.end_nodes) == {p.start}:
+        out.append(f"the plan ends where it started ({p.start}): it leaves and comes back")
+    return out
 
 
 def attention_dict(w, tokens, triplets, limit: int | None = None) -> dict:

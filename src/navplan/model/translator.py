@@ -205,11 +205,16 @@ class Translator(nn.Module):
         ``self.sampling_prob``, a behavior drawn from the model's own distribution at the
         step before instead of the gold one."""
         memory = self.encode(batch)
-        walk = self.gold_walk(batch)[:, 1:] if self.walk_counters else None
-        inputs = self.embed_behaviors(batch.targets[:, :-1], walk)    # previous gold behaviors
         sample = None
         if self.training and self.config.scheduled_sampling and self.sampling_prob > 0:
             sample = self._sampler(len(batch), self.sampling_prob)
+        return self.teacher_forced(memory, batch, sample)
+
+    def teacher_forced(self, memory: Memory, batch: Batch, sample=None) -> torch.Tensor:
+        """Logits (B, L, n_behaviors) of ``batch.targets`` read on an encoding ``memory`` of the
+        batch: what training learns from, and what scores a decoded plan (decode/score.py)."""
+        walk = self.gold_walk(batch)[:, 1:] if self.walk_counters else None
+        inputs = self.embed_behaviors(batch.targets[:, :-1], walk)    # previous gold behaviors
         return self.decoder(memory.start, inputs, memory.state, memory.context,
                             memory.context_mask, sample=sample)
 
