@@ -146,3 +146,41 @@ def test_file_line_with_a_start_and_no_instruction_says_empty(tmp_path):
     assert code == 2
     assert f"{f}:1: empty instruction" in err and f"{f}:2: empty instruction" in err
     assert "no start node" not in err
+
+
+# ----------------------------------------------------------------- unseen names (item 9)
+
+def test_map_check_sums_up_unseen_names_in_one_line_by_default(tmp_path, capsys):
+    from navplan.apps.cli import main
+    rooms = {f"O-{k}": "office" for k in range(40, 100)}
+    slots = [{"left": f"O-{k}", "right": f"O-{k + 1}"} for k in range(40, 100, 2)]
+    import json
+    f = tmp_path / "big.json"
+    f.write_text(json.dumps({"rooms": rooms, "corridors": {"C-30": {"direction": "E",
+                                                                       "slots": slots}}}))
+    assert main(["map", "check", str(f)]) == 0          # no --model: the bundled model's names
+    out = capsys.readouterr().out
+    unseen = [l for l in out.splitlines() if "not in the model's vocabulary" in l]
+    assert len(unseen) == 1, out
+    assert "61 of 61 place name(s)" in unseen[0] and "O-40, O-41" in unseen[0]
+    assert "and 53 more" in unseen[0] and "O-0..O-27" in unseen[0]
+
+
+def test_unseen_names_script_renames_consistently():
+    import importlib.util
+    from navplan.data.graph import Map, Triplet
+    spec = importlib.util.spec_from_file_location(
+        "unseen_names", EXAMPLES.parent.parent.parent / "scripts" / "unseen_names.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    known = {"O": list(range(28)), "C": list(range(10))}
+    g = Map([Triplet("O-3", "ool", "C-1 nt O-3 O-4 E"), Triplet("C-1 nt O-3 O-4 E", "iol", "O-4")])
+    names = mod.names_of(g)
+    assert names == ["O-3", "C-1", "O-4"]
+    table = mod.unseen_table(names, known)
+    assert table == {"O-3": "O-31", "C-1": "C-11", "O-4": "O-32"}
+    assert mod.relabel("C-1 nt O-3 O-4 E", table) == "C-11 nt O-31 O-32 E"
+    import random
+    shuffled = mod.shuffled_table(names, known, random.Random(0))
+    assert len(set(shuffled.values())) == 3
+    assert all(int(v.split("-")[1]) < (28 if v[0] == "O" else 10) for v in shuffled.values())

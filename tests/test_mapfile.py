@@ -147,10 +147,14 @@ def test_bad_yaml_and_graph_and_ext(tmp_path):
         load_map(tmp_path / "b.json")
 
 
-def test_graph_file_first_line(tmp_path):
-    (tmp_path / "m.graph").write_text("O-1 ool C-1 ( window ) ; C-1 iol O-2\nC-9 cf C-9\n")
+def test_graph_file_is_one_line(tmp_path):
+    (tmp_path / "m.graph").write_text("O-1 ool C-1 ( window ) ; C-1 iol O-2\n")
     m = load_map(tmp_path / "m.graph")
     assert [t.dst for t in m.triplets] == ["C-1", "O-2"] and m.triplets[0].attributes == ("window",)
+    # a second map is not silently ignored (see tests/test_cli_outputs.py)
+    (tmp_path / "m.graph").write_text("O-1 ool C-1 ( window ) ; C-1 iol O-2\nC-9 cf C-9\n")
+    with pytest.raises(NavplanError, match=r"m.graph:2: .*line\(s\) 2 hold more"):
+        load_map(tmp_path / "m.graph")
 
 
 def test_cli_map_check_and_convert(tmp_path, capsys):

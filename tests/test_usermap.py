@@ -157,8 +157,10 @@ def test_names_the_model_has_never_seen_are_warnings(tmp_path):
     vocabs = SimpleNamespace(nodes={"O-1", "O-2", "K-1", "R-1", "C-1", "C-2", "E", "W", "N", "S"},
                              attributes=set())
     _, probs = check_obj(yaml.safe_load(GOOD), vocabs=vocabs)
-    unknown = sorted(q.token for q in probs if "vocabulary" in q.message)
-    assert unknown == ["B-1", "C-3"]
+    (summary,) = [q for q in probs if "vocabulary" in q.message]     # one line for all
+    assert summary.token == "B-1" and "2 of 8 place name(s)" in summary.message
+    assert "(B-1, C-3)" in summary.message and "it knows C-1..C-2, K-1, O-1..O-2, R-1" in \
+        summary.message
     assert all(q.severity == "warning" for q in probs)
 
 

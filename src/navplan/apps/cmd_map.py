@@ -15,10 +15,11 @@ def register(sub) -> None:
                                     "corridor, corridors that cannot all be straight on one "
                                     "compass; graph maps: unknown behaviors, edges to undeclared "
                                     "nodes, ...) and warnings (unreachable rooms, ambiguous "
-                                    "steps, names the model does not know), each with its "
-                                    "file:line. Exit 1 on errors.")
+                                    "steps, one line for the names the model does not "
+                                    "know), each with its file:line. Exit 1 on errors.")
     c.add_argument("file")
-    c.add_argument("--model", metavar="CKPT", help="also check names against this model's vocabulary")
+    c.add_argument("--model", metavar="CKPT",
+                   help="check names against this model's vocabulary (default: the bundled model)")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=run_check)
     v = msub.add_parser("convert", help="convert between .json, .yaml/.yml and .graph",
@@ -44,11 +45,16 @@ def register(sub) -> None:
 
 
 def run_check(args) -> int:
+    from ..api import BUNDLED_MODEL
     from ..data.mapfile import check_map
     vocabs = None
-    if args.model:
-        from ..checkpoint import load_checkpoint
-        vocabs = load_checkpoint(args.model)[0].vocabs
+    # Names are checked against the model that will read the map: --model, else the bundled
+    # one (one summary line for all the names it has never seen, see docs/maps.md).
+    model = args.model or (BUNDLED_MODEL if BUNDLED_MODEL.is_file() else None)
+    if model:
+        from ..checkpoint import read_checkpoint
+        from ..data.batch import Vocabs
+        vocabs = Vocabs.from_dict(read_checkpoint(model)["vocabs"])
     problems = check_map(args.file, vocabs)
     n_err = sum(p.severity == "error" for p in problems)
     if args.json:

@@ -203,6 +203,39 @@ def node_parts(node: str) -> list[str]:
     return [p for p in node.split() if p != "nt"]
 
 
+_PLACE_ID = re.compile(r"^([A-Z])-(\d+)$")
+
+
+def known_id_ranges(known) -> str:
+    """The place ids a node vocabulary holds, as ranges: ``B-0..B-6, C-0..C-9, O-0..O-27``."""
+    by_prefix: dict[str, list[int]] = {}
+    for tok in getattr(known, "itos", known):
+        if m := _PLACE_ID.match(tok):
+            by_prefix.setdefault(m.group(1), []).append(int(m.group(2)))
+    parts = []
+    for prefix, ids in sorted(by_prefix.items()):
+        ids.sort()
+        start = prev = ids[0]
+        for k in ids[1:] + [None]:
+            if k is not None and k == prev + 1:
+                prev = k
+                continue
+            parts.append(f"{prefix}-{start}" if start == prev else f"{prefix}-{start}..{prefix}-{prev}")
+            if k is not None:
+                start = prev = k
+    return ", ".join(parts)
+
+
+def unknown_names_message(unknown: list[str], total: int, known) -> str:
+    """One warning for every place name a model has never seen (a big building has thousands;
+    one line a name would bury the other problems)."""
+    shown = ", ".join(unknown[:8]) + (f" and {len(unknown) - 8} more" if len(unknown) > 8 else "")
+    return (f"{len(unknown)} of {total} place name(s) are not in the model's vocabulary, so it "
+            f"reads each as <unk> ({shown}); it knows {known_id_ranges(known) or 'none'}. "
+            f"Unseen names cost exact match: rename to known ids where you can (docs/maps.md, "
+            f"'Names the model knows')")
+
+
 def node_name(node: str) -> str:
     """The place a node is in: ``C-1 nt O-4 K-0 N`` -> ``C-1``."""
     return node.split(" ", 1)[0]

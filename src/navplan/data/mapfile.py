@@ -30,7 +30,8 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import NavplanError
-from .graph import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, Map, Triplet, node_kind, parse_graph_line
+from .graph import (BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, Map, Triplet, node_kind, parse_graph_line,
+                    unknown_names_message)
 
 KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
 FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph"}
@@ -375,15 +376,16 @@ def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vo
                 ck.warning(f"unreachable from the first node {first}", _node_path(doc, n, ck),
                            token=n)
     if vocabs is not None:
-        for n in doc.nodes:
-            if n not in vocabs.nodes:
-                ck.warning("node name unknown to the model's vocabulary: the model will treat "
-                           "it as <unk>", _node_path(doc, n, ck), token=n)
+        unknown = [n for n in doc.nodes if n not in vocabs.nodes]
+        if unknown:
+            ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes),
+                       _node_path(doc, unknown[0], ck), token=unknown[0])
         unknown_lm = sorted({a for t in doc.edges for a in t.attributes
                              if a not in vocabs.attributes})
-        for a in unknown_lm:
-            ck.warning("landmark unknown to the model's vocabulary: the model will treat it as "
-                       "<unk>", token=a)
+        if unknown_lm:
+            ck.warning(f"{len(unknown_lm)} landmark(s) not in the model's vocabulary, so it "
+                       f"reads each as <unk>: " + ", ".join(unknown_lm[:8])
+                       + (" ..." if len(unknown_lm) > 8 else ""), token=unknown_lm[0])
 
 
 def _node_path(doc: MapDoc, n: str, ck: _Checker) -> tuple:

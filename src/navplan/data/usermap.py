@@ -38,7 +38,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import NavplanError
-from .graph import BEHAVIOR_SET, Map, Triplet, natural_key, node_kind, node_parts
+from .graph import (BEHAVIOR_SET, Map, Triplet, natural_key, node_kind, node_parts,
+                    unknown_names_message)
 from .layout import (HEADINGS, TURN_OF, Corridor, Door, Junction, Layout, position_graph,
                      position_names)
 
@@ -815,14 +816,12 @@ def check_layout_doc(doc: LayoutDoc, ck, vocabs=None) -> None:
                  "meet one slot on the same side)", ("corridors", n.split()[0]), token=b)
     if vocabs is not None:
         known = vocabs.nodes
-        for r in lay.rooms:
-            if r not in known:
-                ck.warning("room name unknown to the model's node vocabulary: it reads it as "
-                           "<unk>", ("rooms", r), token=r)
-        for c in lay.corridors:
-            if c not in known:
-                ck.warning("corridor name unknown to the model's node vocabulary: it reads it "
-                           "as <unk>", ("corridors", c), token=c)
+        places = list(lay.rooms) + list(lay.corridors)
+        unknown = [n for n in places if n not in known]
+        if unknown:
+            where = ("rooms", unknown[0]) if unknown[0] in lay.rooms else ("corridors", unknown[0])
+            ck.warning(unknown_names_message(unknown, len(places), known), where,
+                       token=unknown[0])
         unknown_parts = sorted({p for n in m.nodes for p in node_parts(n)
                                 if p not in known and p not in lay.rooms and p not in lay.corridors},
                                key=natural_key)
