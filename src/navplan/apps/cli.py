@@ -51,11 +51,22 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
+    # A shell cannot pass a NUL character; a caller of main() can, and no path may hold one.
+    bad = next((a for a in (sys.argv[1:] if argv is None else argv) if "\0" in a), None)
+    if bad is not None:
+        print(f"navplan: error: an argument holds a NUL character: {bad!r}", file=sys.stderr)
+        return 2
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
     except NavplanError as e:
         print(f"navplan: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        # The file system refused a path the user gave (too long a name, no permission, a
+        # full disk) somewhere the command does not check it itself: one line, not a traceback.
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"navplan: error: {where}{e.strerror or e}"[:2000], file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("navplan: interrupted", file=sys.stderr)

@@ -101,8 +101,11 @@ def find_data_dir(explicit: str | os.PathLike | None = None) -> Path:
         how, path = "NAVPLAN_DATA", Path(os.environ["NAVPLAN_DATA"])
     else:
         how, path = "default", DEFAULT_DATA
-    if (path / "train.answer").is_file() or any((path / f"{s}.answer").is_file() for s in SPLITS):
-        return path
+    try:
+        if any((path / f"{s}.answer").is_file() for s in SPLITS):
+            return path
+    except OSError as e:        # e.g. a name too long for the file system
+        raise NavplanError(f"no dataset found at {path} (from {how}): {e.strerror}") from None
     raise NavplanError(f"no dataset found at {path} (from {how}). Get {WHERE_TO_GET}")
 
 
