@@ -13,6 +13,8 @@ plan between several nodes (``r.end_nodes`` lists them, ``r.end_room`` is None).
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
 :class:`~navplan.errors.NavplanError` with a message that says what to fix; so does an
 instruction that is not UTF-8 text or has no word the model knows (nothing to translate).
+``translate_many(..., errors="return")`` instead puts each bad item's error in its place and
+translates the others.
 """
 from __future__ import annotations
 
