@@ -52,6 +52,11 @@ def test_every_command_is_fuzzed():
 def world(tmp_path_factory):
     d = tmp_path_factory.mktemp("fuzz")
     (d / "no-data").mkdir()
+    # copies: a command line with --force may overwrite any path it is given
+    floor = d / "floor.json"
+    floor.write_text((EXAMPLES / "floor.json").read_text())
+    instructions = d / "instructions.txt"
+    instructions.write_text((EXAMPLES / "instructions.txt").read_text())
     keep = d / "keep.yaml"
     keep.write_text(KEEP)
     broken = d / "broken.json"
@@ -63,10 +68,10 @@ def world(tmp_path_factory):
                       "  C-20: {direction: E, slots: [{left: O-40, right: O-41}]}\n")
     return {"dir": d, "keep": keep, "model": str(tiny_checkpoint(d / "m.pt")),
             "data": str(d / "no-data"),
-            "paths": [str(EXAMPLES / "floor.json"), str(broken), str(two), str(unseen),
+            "paths": [str(floor), str(broken), str(two), str(unseen),
                       str(keep), str(d), str(d / "new-out"), str(d / "new.yaml"),
                       "/proc/navplan-x", "/proc/x.json", str(keep) + "/under", "-", "",
-                      str(d / "m.pt"), str(EXAMPLES / "instructions.txt")]}
+                      str(d / "m.pt"), str(instructions)]}
 
 
 TEXT = st.sampled_from(["go out and turn left", "", " ", "O-0", "Ex\u200bit left", "\x00",

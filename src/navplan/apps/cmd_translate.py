@@ -83,16 +83,20 @@ def read_instruction_file(path: str) -> list[Line]:
     out = []
     for i, raw in enumerate(data.split(b"\n"), 1):
         try:
-            # only the line end and spaces go: a TAB after the start node must stay visible
-            line = raw.decode("utf-8").rstrip("\r\n ").lstrip(" ")
+            text_line = raw.decode("utf-8")
+            line = text_line.strip()
         except UnicodeDecodeError as e:
             out.append(Line(i, error=f"not UTF-8 text (byte {raw[e.start]:#04x} at column "
                                      f"{e.start + 1})"))
             continue
-        if not line.strip() or line.startswith("#"):
+        if not line or line.startswith("#"):
             continue
         start, tab, text = line.partition("\t")
-        if not tab:
+        if not tab and "\t" in text_line and len(line.split()) == 1:
+            # "O-0<TAB>" and nothing after it: a start node whose instruction is missing
+            out.append(Line(i, error="empty instruction: nothing after the start node and "
+                                     "its TAB"))
+        elif not tab:
             out.append(Line(i, None, line))
         elif not start.strip() or len(start.split()) > 1:
             out.append(Line(i, error="expected START<TAB>instruction: the text before the TAB "
