@@ -13,5 +13,7 @@ class Plan:
 
     @property
     def confidence(self) -> float:
-        """Probability of the whole plan (product of the step probabilities, <eos> included)."""
+        """The decoder's own probability of the whole plan (product of its step probabilities,
+        <eos> included; masked decoders renormalise over the allowed steps, so this differs
+        between decoders). What the interfaces report is decode/score.py's instead."""
         return math.exp(self.log_prob)
