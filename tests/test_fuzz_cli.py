@@ -18,7 +18,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from navplan.apps.cli import build_parser
-from conftest import EXAMPLES, tiny_checkpoint
+from conftest import EXAMPLES, free_port, tiny_checkpoint
 from test_cli_hardening import run_cli
 
 BUDGET_S = 30          # one command line; the slowest legitimate one here takes a few seconds
@@ -118,7 +118,7 @@ def command_lines(draw, world):
     if path == ("demo",):
         argv.append("--no-pictures")
     if path == ("serve",) and "--port" not in argv:
-        argv += ["--port", "0"]
+        argv += ["--port", str(free_port())]
     return argv
 
 
@@ -175,3 +175,50 @@ def test_fuzz_command_lines(world, no_serving, data):
     else:
         world["keep"].write_text(KEEP)
     assert time.monotonic() - t < BUDGET_S
+
+
+def alias_bomb(levels: int, width: int = 9) -> str:
+    """A "billion laughs" YAML document: each level a list of ``width`` aliases of the last."""
+    lines = ["l0: &l0 [" + ", ".join(['"lol"'] * width) + "]"]
+    for k in range(1, levels + 1):
+        lines.append(f"l{k}: &l{k} [" + ", ".join([f"*l{k - 1}"] * width) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def aliases_are_refused() -> bool:
+    """Whether this tree refuses map files whose aliases expand past a bound (issue 25 item 1):
+    probed on a bomb small enough (10^5 nodes) to expand in about a second where it is not."""
+    from navplan.data.mapfile import check_text
+    _, problems = check_text(alias_bomb(5), "probe.yaml")
+    return any("alias" in p.message.lower() for p in problems)
+
+
+def test_alias_bombs_stop_every_command_within_the_budget(world, no_serving, tmp_path):
+    if not aliases_are_refused():
+        pytest.skip("this tree does not refuse YAML alias bombs yet (issue 25 item 1)")
+    bomb = tmp_path / "bomb.yaml"
+    bomb.write_text(alias_bomb(9))
+    assert len(bomb.read_bytes()) < 1000
+    runs = [["map", "check", str(bomb)],
+            ["map", "convert", str(bomb), str(tmp_path / "out.json")],
+            ["translate", "--model", world["model"], "--map", str(bomb), "--start", "O-0", "go"],
+            ["show", "--model", world["model"], "--map", str(bomb), "--start", "O-0",
+             "--out", str(tmp_path / "pics"), "go"],
+            ["serve", "--model", world["model"], "--map", f"b={bomb}", "--port", str(free_port())]]
+    try:
+        import rclpy  # noqa: F401
+        runs.append(["ros", "--model", world["model"], "--map", str(bomb)])
+    except ImportError:
+        pass
+    for argv in runs:
+        def hang(signum, frame):
+            raise Hang(f"{argv[:2]} past {BUDGET_S} s")
+        old = signal.signal(signal.SIGALRM, hang)
+        signal.alarm(BUDGET_S)
+        try:
+            code, err = run_cli(argv)
+        finally:
+            signal.alarm(0)
+            signal.signal(signal.SIGALRM, old)
+        assert code in (1, 2) and "Traceback" not in err, (argv, err)
+        assert code == 1 or ("alias" in err.lower() and str(bomb) in err), (argv, err)
