@@ -155,6 +155,84 @@ def test_beam_decodes_the_batch_the_api_encoded_once(nav, floor, monkeypatch):
     assert len(encodes) == 1
     assert r.decoder == "beam" and r.executable and r.attention is not None
     assert r.behaviors == direct.behaviors
-    assert r.log_prob == pytest.approx(direct.log_prob, abs=1e-5)
     with pytest.raises(NavplanError, match="beam width"):
         nav.translate(text, floor, "O-0", decoder="beam", beam=0)
+
+
+def test_translate_many_names_each_bad_item_and_can_keep_going(nav, floor, tmp_path):
+    bad_map = tmp_path / "b.json"
+    bad_map.write_text("{")
+    items = [("go out and turn right", floor, "O-0"),
+             ("go out", floor),                             # a 2-tuple
+             "go out",                                      # a bare string
+             ("go out", floor, "Z-9"),                      # a start not in the map
+             ("", floor, "O-0"),                            # empty
+             ("go out", str(bad_map), "O-0"),               # a broken map file
+             ("enter the kitchen", floor, "K-0")]
+    with pytest.raises(NavplanError, match=r"^item 2: expected an \(instruction, map, start\) "
+                                           r"triple, got a tuple of 2$"):
+        nav.translate_many(items)
+    out = nav.translate_many(items, errors="return")
+    assert len(out) == len(items)
+    assert isinstance(out[0], Result) and isinstance(out[6], Result)
+    assert out[0].behaviors == nav.translate(*items[0]).behaviors
+    msgs = {i: str(e) for i, e in enumerate(out) if isinstance(e, NavplanError)}
+    assert set(msgs) == {1, 2, 3, 4, 5}
+    assert "got a str" in msgs[2] and "unknown map file format" not in msgs[2]
+    assert "item 4: start node is not in map" in msgs[3]
+    assert "item 5: the instruction is empty" in msgs[4]
+    assert str(bad_map) in msgs[5] and "item 6:" in msgs[5]
+    with pytest.raises(NavplanError, match="list of"):
+        nav.translate_many("go out")
+    with pytest.raises(NavplanError, match="errors must be"):
+        nav.translate_many(items, errors="ignore")
+    # a single translation is not an "item"
+    with pytest.raises(NavplanError, match="^the instruction is empty"):
+        nav.translate("", floor, "O-0")
+
+
+def test_a_directory_as_model_says_so(tmp_path):
+    with pytest.raises(NavplanError, match="is a directory, not a model checkpoint"):
+        Navigator.load(tmp_path)
+
+
+def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
+    """The same plan gets the same confidence from every decoder: its per-step geometric-mean
+    probability under the model, as the training path (Translator.forward) computes it."""
+    import math
+    from navplan.data.batch import make_batch
+    text = "go out of the office and turn left walk down the corridor"
+    results = {d: nav.translate(text, floor, "O-0", decoder=d)
+               for d in ("masked", "greedy", "masked-zang", "beam")}
+    for r in results.values():
+        steps = len(r.behaviors) + 1
+        assert r.confidence == pytest.approx(math.exp(r.log_prob / steps), rel=1e-6)
+        # independently: teacher forcing through the training forward pass
+        tokens = nav.prepare(text, floor, "O-0").tokens
+        batch = make_batch([(tokens, floor, "O-0", list(r.behaviors))], nav.vocabs)
+        with torch.inference_mode():
+            nav.model.eval()
+            logp = torch.log_softmax(nav.model(batch).float(), dim=-1)[0]
+        want = sum(float(logp[t, int(batch.targets[0, t])]) for t in range(steps))
+        assert r.log_prob == pytest.approx(want, abs=1e-4)
+    by_plan = {}
+    for r in results.values():
+        by_plan.setdefault(tuple(r.behaviors), set()).add(round(r.confidence, 6))
+    assert all(len(c) == 1 for c in by_plan.values())
+
+
+def test_plans_that_go_nowhere_are_warned(nav, floor):
+    from navplan.api import plan_warnings
+    p = nav.prepare("go out of the office and turn left and enter the room", floor, "O-0")
+    back = floor.walk("O-0", ["oor", "ior"])      # out of O-0 and straight back in
+    assert back.executable and set(back.end_nodes) == {"O-0"}
+    warned = plan_warnings(p, ["oor", "ior"], back)
+    assert any("ends where it started (O-0)" in w for w in warned)
+    assert not any("where to end" in w for w in warned)       # "enter" says where
+    few = nav.prepare("turn left", floor, "O-0")
+    warned = plan_warnings(few, ["ool"], floor.walk("O-0", ["ool"]))
+    assert any("only 2 word(s)" in w and "left, turn" in w for w in warned)
+    assert any("does not say where to end" in w for w in warned)
+    r = nav.translate("go out of the office, turn left, walk down the corridor and enter the "
+                      "kitchen", floor, "O-0")
+    assert not any("word(s) of the instruction" in w or "where to end" in w for w in r.warnings)

@@ -213,9 +213,13 @@ def test_start_topic_changes_the_start(at_start, api):
     err = client.answers.get(timeout=TIMEOUT)
     assert err["start"] == "X-9" and "not in map example-floor" in err["error"]
     assert node.get_parameter("start").value == "O-6"
-    # no start at all: the instruction is refused, the node says how to give one
-    client.start.publish(String(data=""))
-    wait_for(lambda: node.get_parameter("start").value == "", "start cleared")
+    # an empty ~/start message is refused too (it would silently forget where the robot is)
+    client.start.publish(String(data="  "))
+    err = client.answers.get(timeout=TIMEOUT)
+    assert "empty ~/start message" in err["error"] and "unchanged: O-6" in err["error"]
+    assert node.get_parameter("start").value == "O-6"
+    # no start at all (the parameter cleared): the instruction is refused, the node says how
+    node.set_parameters([Parameter("start", value="")])
     assert "no start node" in client.ask(text)["error"]
 
 
@@ -445,8 +449,8 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     m = as_map(FLOOR)
     want = []
-    for rid, text, start in [(None, "Exit the office and turn right. Go into the kitchen on your "
-                              "right.", "O-0"), (2, "Go out and turn left.", "O-6")]:
+    for rid, text, start in [(None, "Exit the office and turn left. Office 2 is the first door "
+                              "on your left.", "O-0"), (2, "Go out and turn left.", "O-6")]:
         r = api.translate(text, m, start)
         want.append(f"{rid} {start} {r.behaviors} {r.end_nodes} {r.executable} "
                     f"{round(r.confidence, 3)}")

@@ -13,6 +13,8 @@ plan between several nodes (``r.end_nodes`` lists them, ``r.end_room`` is None).
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
 :class:`~navplan.errors.NavplanError` with a message that says what to fix; so does an
 instruction that is not UTF-8 text or has no word the model knows (nothing to translate).
+``translate_many(..., errors="return")`` instead puts each bad item's error in its place and
+translates the others.
 """
 from __future__ import annotations
 
@@ -24,7 +26,7 @@ from typing import Any, Sequence
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
 from .data.graph import Map, node_name, node_parts
-from .data.tokenize import tokenize
+from .data.tokenize import shown as shown_token, tokenize
 from .errors import NavplanError
 
 BUNDLED_MODEL = Path(__file__).resolve().parent / "bundled" / "multihead.pt"
@@ -40,6 +42,13 @@ def default_model_path() -> Path:
 
 @dataclass
 class Result:
+    """One translation. ``confidence`` is the same number whichever decoder found the plan: the
+    plan's per-step geometric-mean probability under the model, each behavior and the final
+    <eos> read back by teacher forcing on the model's unmasked distribution (so a map-masked
+    decoder's renormalised choices do not inflate it); ``log_prob`` is that plan's total
+    log-probability, ``confidence = exp(log_prob / (len(behaviors) + 1))``. ``warnings`` say
+    what makes the plan doubtful: unknown words or node names, too few known words, no word
+    naming where to end, a plan that ends where it started."""
     instruction: str
     start: str
     behaviors: list[str]
@@ -47,8 +56,8 @@ class Result:
     executable: bool
     failed_at: int | None       # index of the first behavior that cannot be executed
     end_nodes: list[str]
-    confidence: float           # probability of the plan under the model (<eos> included)
-    log_prob: float
+    confidence: float           # per-step geometric-mean probability of the plan (see above)
+    log_prob: float             # its total log-probability under the model, <eos> included
     decoder: str
     tokens: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
@@ -105,6 +114,7 @@ class Prepared:
     map: Map
     start: str
     warnings: list[str]
+    known_words: frozenset = frozenset()   # distinct known tokens that are not function words
 
 
 def as_map(m) -> Map:
@@ -118,6 +128,25 @@ def as_map(m) -> Map:
         return load_map(m)
     raise NavplanError(f"a map must be a Map, a map file path or a map object, not "
                        f"{type(m).__name__}")
+
+
+def instruction_tokens(instruction) -> list[str]:
+    """The tokens of an instruction that is text and not empty, else a NavplanError: what
+    every interface checks first (the CLI before it loads the model)."""
+    if not isinstance(instruction, str):
+        raise NavplanError("the instruction must be text")
+    try:
+        instruction.encode("utf-8")
+    except UnicodeEncodeError as e:
+        # Bytes that were not UTF-8 reach Python as lone surrogates (command-line
+        # arguments, a surrogateescape stdin, a JSON "\udc80"): refuse them as --file does
+        # rather than translate a replacement character.
+        raise NavplanError(f"the instruction is not UTF-8 text (undecodable character at "
+                           f"position {e.start + 1})") from None
+    tokens = tokenize(instruction)
+    if not tokens:
+        raise NavplanError("the instruction is empty: nothing to translate")
+    return tokens
 
 
 class Navigator:
@@ -173,25 +202,14 @@ class Navigator:
     # ------------------------------------------------------------------ validation
 
     def prepare(self, instruction: str, map, start: str) -> Prepared:
-        if not isinstance(instruction, str):
-            raise NavplanError("the instruction must be text")
-        try:
-            instruction.encode("utf-8")
-        except UnicodeEncodeError as e:
-            # Bytes that were not UTF-8 reach Python as lone surrogates (command-line
-            # arguments, a surrogateescape stdin, a JSON "\udc80"): refuse them as --file does
-            # rather than translate a replacement character.
-            raise NavplanError(f"the instruction is not UTF-8 text (undecodable character at "
-                               f"position {e.start + 1})") from None
-        tokens = tokenize(instruction)
-        if not tokens:
-            raise NavplanError("the instruction is empty: nothing to translate")
+        tokens = instruction_tokens(instruction)
         # An instruction without one word the model knows (emoji, another language) would still
         # decode to a confident-looking plan made from nothing: refuse it.
         if not any(self.vocabs.knows(t) and any(c.isalnum() for c in t) for t in tokens):
-            shown = " ".join(tokens[:8]) + (" ..." if len(tokens) > 8 else "")
+            listed = (" ".join(shown_token(t) for t in tokens[:8])
+                      + (" ..." if len(tokens) > 8 else ""))
             raise NavplanError(f"no word of the instruction is known to the model, so there is "
-                               f"nothing to translate (tokens: {shown})")
+                               f"nothing to translate (tokens: {listed})")
         if len(tokens) > MAX_TOKENS:
             raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
                                f"{MAX_TOKENS})")
@@ -214,40 +232,73 @@ class Navigator:
                                      if p not in self.vocabs.nodes))
         if unknown:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "
-                            + ", ".join(unknown[:10]) + (" ..." if len(unknown) > 10 else ""))
+                            + ", ".join(shown_token(t) for t in unknown[:10])
+                            + (" ..." if len(unknown) > 10 else ""))
         unk_words = sorted({t for t in tokens if not self.vocabs.knows(t)})
         if unk_words:
-            warnings.append("word(s) unknown to the model: " + ", ".join(unk_words[:10])
+            warnings.append("word(s) unknown to the model: "
+                            + ", ".join(shown_token(t) for t in unk_words[:10])
                             + (" ..." if len(unk_words) > 10 else ""))
-        return Prepared(instruction, tokens, m, start, warnings)
+        known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalnum()
+                          and t not in FUNCTION_WORDS)
+        return Prepared(instruction, tokens, m, start, warnings, known)
 
     # ------------------------------------------------------------------ decoding
 
     def translate(self, instruction: str, map, start: str, decoder=DEFAULT_DECODER,
                   attention: bool = False, **settings) -> Result:
-        return self.translate_many([(instruction, map, start)], decoder, attention,
-                                   **settings)[0]
+        return self.run([self.prepare(instruction, map, start)], decoder, attention,
+                        **settings)[0]
 
     def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder=DEFAULT_DECODER,
-                       attention: bool = False, batch_size: int = 64, **settings
-                       ) -> list[Result]:
+                       attention: bool = False, batch_size: int = 64, errors: str = "raise",
+                       **settings) -> list:
         """Translate ``(instruction, map, start)`` triples as batches; maps given as paths or
         objects are loaded once each. ``decoder``: a name (``config.DECODERS``) or a
         :class:`~navplan.decode.DecodeSpec`; ``settings``: beam search's (``beam=3``,
-        ``alpha=1.0``, ``require_room=True``); those not given are the checkpoint's."""
+        ``alpha=1.0``, ``require_room=True``); those not given are the checkpoint's.
+
+        A bad item (not a triple, an unknown start, an empty instruction, a broken map file)
+        is a NavplanError that names it (``item 3: ...``). ``errors="raise"`` (the default)
+        raises the first one and translates nothing; ``errors="return"`` translates the other
+        items and puts each bad item's NavplanError in its place of the returned list, as
+        ``navplan translate --file`` reports a bad line and translates the rest."""
+        if errors not in ("raise", "return"):
+            raise NavplanError(f"errors must be 'raise' or 'return', not {errors!r}")
+        if isinstance(items, (str, bytes, dict)) or not hasattr(items, "__iter__"):
+            raise NavplanError("translate_many takes a list of (instruction, map, start) "
+                               f"triples, not a {type(items).__name__}")
         loaded: dict = {}
-        prepared = []
-        for i, (instruction, m, start) in enumerate(items):
-            key = id(m) if not isinstance(m, (str, Path)) else str(m)
-            if key not in loaded:
-                loaded[key] = as_map(m)
+        prepared, slots, out = [], [], []
+        for i, item in enumerate(items):
             try:
+                if isinstance(item, (str, bytes)) or not isinstance(item, Sequence) \
+                        or len(item) != 3:
+                    got = (f"a {type(item).__name__} of {len(item)}"
+                           if isinstance(item, (tuple, list)) else f"a {type(item).__name__}")
+                    raise NavplanError(f"expected an (instruction, map, start) triple, got {got}")
+                instruction, m, start = item
+                key = str(m) if isinstance(m, (str, Path)) else id(m)
+                if key not in loaded:
+                    try:
+                        loaded[key] = as_map(m)
+                    except NavplanError as e:
+                        loaded[key] = e        # the same broken map fails each item that uses it
+                if isinstance(loaded[key], NavplanError):
+                    raise loaded[key]
                 prepared.append(self.prepare(instruction, loaded[key], start))
+                slots.append(i)
+                out.append(None)
             except NavplanError as e:
-                if len(items) > 1 and e.line is None:
-                    e.line = i + 1
-                raise
-        return self.run(prepared, decoder, attention, batch_size=batch_size, **settings)
+                where = NavplanError(f"item {i + 1}: {e.message}", file=e.file, line=e.line,
+                                     token=e.token)
+                if errors == "raise":
+                    raise where from None
+                out.append(where)
+        for i, r in zip(slots, self.run(prepared, decoder, attention, batch_size=batch_size,
+                                        **settings)):
+            out[i] = r
+        return out
 
     def run(self, prepared: Sequence[Prepared], decoder=DEFAULT_DECODER, attention: bool = False,
             batch_size: int = 64, attention_limit: int | None = None, **settings
@@ -266,15 +317,17 @@ class Navigator:
         import torch
         from .data.batch import make_batch
         from .decode import decode, encode
+        from .decode.score import confidence, plan_step_log_probs
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache)
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)
             plans = decode(self.model, batch, spec, memory=memory)
+            scores = plan_step_log_probs(self.model, batch, plans, memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
-        for i, (p, plan) in enumerate(zip(prepared, plans)):
+        for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
             walk = p.map.walk(p.start, plan.behaviors)
             nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
             att = None
@@ -285,10 +338,37 @@ class Navigator:
             results.append(Result(
                 instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
-                end_nodes=sorted(walk.end_nodes), confidence=float(plan.confidence),
-                log_prob=float(plan.log_prob), decoder=spec.name, tokens=list(p.tokens),
-                warnings=list(p.warnings), attention=att))
+                end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
+                log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
+                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att))
         return results
+
+
+# What the plan-doubt warnings read. Function words say nothing about the way; the words that
+# say where a plan ends (a room is entered: "enter", "into", "door", "Office 9 is ...").
+FUNCTION_WORDS = frozenset("the a an and of to then you your it is are on at in this that "
+                           "will be there".split())
+MIN_KNOWN_WORDS = 3         # distinct known words (not function words) below which we warn
+ENDING_WORDS = frozenset("enter enters entering into in inside door doors doorway entrance "
+                         "entry reach reached arrive arrived destination across is be".split())
+
+
+def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
+    """Why a plan that looks fine may go nowhere: too few words the model knows, an instruction
+    that never says where to end, a plan that ends where it started."""
+    out = []
+    vocabs_known = p.known_words
+    if len(vocabs_known) < MIN_KNOWN_WORDS:
+        listed = ", ".join(shown_token(t) for t in sorted(vocabs_known)) or "none"
+        out.append(f"only {len(vocabs_known)} word(s) of the instruction that say where to go "
+                   f"are known to the model ({listed}): too few to plan from, so the plan is "
+                   f"mostly a guess")
+    if behaviors and not ENDING_WORDS & set(p.tokens):
+        out.append("the instruction does not say where to end (no word such as enter, into, "
+                   "door or is): the end is the model's guess")
+    if behaviors and walk.executable and set(walk.end_nodes) == {p.start}:
+        out.append(f"the plan ends where it started ({p.start}): it leaves and comes back")
+    return out
 
 
 def attention_dict(w, tokens, triplets, limit: int | None = None) -> dict:

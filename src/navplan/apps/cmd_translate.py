@@ -85,7 +85,8 @@ def read_instruction_file(path: str) -> list[Line]:
     out = []
     for i, raw in enumerate(data.split(b"\n"), 1):
         try:
-            line = raw.decode("utf-8").strip()
+            text_line = raw.decode("utf-8")
+            line = text_line.strip()
         except UnicodeDecodeError as e:
             out.append(Line(i, error=f"not UTF-8 text (byte {raw[e.start]:#04x} at column "
                                      f"{e.start + 1})"))
@@ -93,26 +94,36 @@ def read_instruction_file(path: str) -> list[Line]:
         if not line or line.startswith("#"):
             continue
         start, tab, text = line.partition("\t")
-        if not tab:
+        if not tab and "\t" in text_line and len(line.split()) == 1:
+            # "O-0<TAB>" and nothing after it: a start node whose instruction is missing
+            out.append(Line(i, error="empty instruction: nothing after the start node and "
+                                     "its TAB"))
+        elif not tab:
             out.append(Line(i, None, line))
         elif not start.strip() or len(start.split()) > 1:
             out.append(Line(i, error="expected START<TAB>instruction: the text before the TAB "
                                      "must be one node id"))
         elif not text.strip():
-            out.append(Line(i, error="no instruction after the start node"))
+            out.append(Line(i, error="empty instruction: nothing after the start node and "
+                                     "its TAB"))
         else:
             out.append(Line(i, start.strip(), text.strip()))
     return out
 
 
 def run(args) -> int:
-    from ..api import Navigator
+    from ..api import Navigator, instruction_tokens
     from ..data.mapfile import load_map
     from ..errors import NavplanError
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
     if args.file is None and args.start is None:
         raise NavplanError("--start NODE is needed (where the instruction starts)")
+    if args.attention and not args.json:
+        raise NavplanError("--attention adds the attention weights to the JSON output: give "
+                           "--json too (or `navplan show` for pictures of them)")
+    if args.instruction is not None:
+        instruction_tokens(args.instruction)     # before seconds of loading the model
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads)
     spec = nav.decode_spec(args.decoder, **beam_settings(args))

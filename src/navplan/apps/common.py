@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 
 from ..config import GRAPH_MODES, PROTOCOLS
 
@@ -86,3 +87,51 @@ def non_negative_float(text: str) -> float:
 
 
 non_negative_float.__name__ = "number"
+# The smallest useful request (an instruction, a map name, a start) is ~100 bytes and the
+# service's own answers to a refused one are bigger: below 1 KiB every request would be a 413.
+MIN_BODY_BYTES = 1024
+body_bytes_int = _int_in(MIN_BODY_BYTES, None, f"a body limit must be at least {MIN_BODY_BYTES} "
+                                               f"bytes (smaller refuses every request)")
+
+
+# Output paths are checked before a command's long work (training, decoding a split, timing),
+# so a typo or a read-only place costs a one-line error at once, not a traceback an hour later.
+
+def _cannot_write(directory) -> str | None:
+    """Why files cannot be written into ``directory`` (created if missing), or None."""
+    import tempfile
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=directory):
+            pass
+    except OSError as e:
+        return e.strerror or str(e)
+    return None
+
+
+def writable_dir(path, flag: str):
+    """``path`` as a directory this process can write into, created if missing; else a
+    NavplanError naming the flag and the path."""
+    from pathlib import Path
+    from ..errors import NavplanError
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise NavplanError(f"{flag} {p}: exists and is not a directory")
+    if (why := _cannot_write(p)) is not None:
+        raise NavplanError(f"{flag} {p}: cannot write there ({why})")
+    return p
+
+
+def writable_file(path, flag: str):
+    """``path`` as a file this process can write (its directory created if missing); else a
+    NavplanError naming the flag and the path. An existing file is not touched here."""
+    from pathlib import Path
+    from ..errors import NavplanError
+    p = Path(path)
+    if p.is_dir():
+        raise NavplanError(f"{flag} {p}: is a directory, not a file")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise NavplanError(f"{flag} {p}: the file is not writable")
+    if (why := _cannot_write(p.parent)) is not None:
+        raise NavplanError(f"{flag} {p}: cannot write into {p.parent} ({why})")
+    return p
