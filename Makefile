@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 EXTRAS ?= test,ros
 STAMP  := $(VENV)/.installed-$(EXTRAS)
 
-.PHONY: demo test install reproduce bench clean
+.PHONY: demo test install reproduce bench clean clean-cache
 
 # pyproject.toml gives compatible ranges, constraints.txt the exact versions installed here
 # (torch==2.13.0: pip takes the CPU wheel from the machine's local file).
@@ -34,4 +34,9 @@ bench: $(STAMP)
 	$(VENV)/bin/navplan bench translate --json results/bench-translate.json
 
 clean:
-	rm -rf $(VENV) .navplan-cache
+	rm -rf $(VENV) demo-output
+
+# the rebuilt graphs are cached outside the checkout, where navplan.data.dataset.cache_dir()
+# puts them: $NAVPLAN_CACHE, default ~/.cache/navplan
+clean-cache:
+	rm -rf "$${NAVPLAN_CACHE:-$$HOME/.cache/navplan}"

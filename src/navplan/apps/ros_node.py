@@ -6,7 +6,7 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
     model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
     map       the map file (.json, .yaml or .graph). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
-    decoder   masked | greedy | beam (default masked).
+    decoder   one of config.DECODERS: greedy | masked | masked-zang | beam (default masked).
     frame_id  the frame of the markers (default ``map``).
 
 Topics (names relative to the node, so ``/navplan/...`` by default):

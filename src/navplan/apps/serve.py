@@ -35,6 +35,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
 
+from .. import __version__
 from ..config import DECODERS, DEFAULT_DECODER
 from ..errors import NavplanError
 
@@ -288,7 +289,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
         yield
         await batcher.stop()
 
-    app = FastAPI(title="navplan", version="0.1.0", lifespan=lifespan,
+    app = FastAPI(title="navplan", version=__version__, lifespan=lifespan,
                   description="Translate navigation instructions into behavior plans on a "
                               "topological map.")
     app.state.navigator = navigator
