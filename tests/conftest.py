@@ -200,3 +200,33 @@ def live_server(args: list[str], start_timeout: float):
         proc.kill()
 
 
+
+
+# ------------------------------------------------------------------------- answers
+
+def cli_and_http_answers(model: Path, instruction: str, start: str, **request) -> dict:
+    """The same request as `navplan translate --json` prints it and as POST /translate
+    answers it (in-process, on the example floor): {"cli": ..., "http": ...}."""
+    import contextlib
+    import io
+    import json
+
+    from fastapi.testclient import TestClient
+
+    from navplan.api import Navigator
+    from navplan.apps.cli import main
+    from navplan.apps.serve import create_app
+    floor = EXAMPLES / "floor.json"
+    out = io.StringIO()
+    threads = torch.get_num_threads()   # the CLI sets its own (--threads 1): put it back
+    try:
+        with contextlib.redirect_stdout(out):
+            assert main(["translate", "--model", str(model), "--map", str(floor), "--start",
+                         start, "--json", instruction]) == 0
+    finally:
+        torch.set_num_threads(threads)
+    with TestClient(create_app(Navigator.load(model, threads=None), {"floor": floor})) as c:
+        r = c.post("/translate", json={"instruction": instruction, "map": "floor",
+                                       "start": start, **request})
+        assert r.status_code == 200, r.text
+    return {"cli": json.loads(out.getvalue()), "http": r.json()}

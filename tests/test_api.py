@@ -35,7 +35,7 @@ def test_translate_masked_is_executable(nav, floor):
     assert 0.0 < r.confidence <= 1.0
     d = r.to_dict()
     json.dumps(d)
-    assert "attention" not in d
+    assert d["attention"] is None and d["end_room"] == r.end_room   # every key, always
 
 
 def test_translate_accepts_path_and_object(nav, floor):

@@ -164,6 +164,14 @@ def test_plain_text_plan_is_the_apis(at_start, api):
     assert got["map"] == "example-floor" and got["start"] == "O-0"
 
 
+def test_plan_has_the_keys_and_values_of_the_cli_json_and_http_answers(at_start):
+    from conftest import cli_and_http_answers
+    got = at_start[1].ask(TEXT)
+    others = cli_and_http_answers(BUNDLED_MODEL, TEXT, "O-0")
+    assert list(got) == list(others["cli"]) == list(others["http"])
+    assert got == others["cli"] == others["http"]
+
+
 def test_json_instruction_with_start_and_id(at_start, api):
     node, client = at_start
     for line in (ROOT / "src" / "navplan" / "examples" / "instructions.txt").read_text(

@@ -143,3 +143,21 @@ def test_schemathesis_over_live_server(server, tmp_path):
     # failing requests can be huge: show each line of the report cut to 300 characters
     report = "\n".join(line[:300] for line in (proc.stdout + proc.stderr).splitlines())
     assert proc.returncode == 0, report[-8000:]
+
+
+def test_cli_json_and_http_answers_have_the_same_keys(tmp_path):
+    """What a Result holds reaches every interface: the HTTP answer's model is built from it
+    (it once dropped end_room). tests/test_ros.py compares the ROS ~/plan with these too."""
+    from conftest import cli_and_http_answers
+
+    from navplan.api import answer_types
+    from navplan.apps.serve import TranslateResponse
+    ckpt = tiny_checkpoint(tmp_path / "tiny.pt")
+    got = cli_and_http_answers(ckpt, "go out of the office and turn left", "O-0")
+    keys = list(answer_types())
+    assert list(got["cli"]) == list(got["http"]) == keys
+    assert "end_room" in keys and got["http"] == got["cli"]
+    assert list(TranslateResponse.model_fields) == keys
+    assert TranslateResponse.model_json_schema()["required"] == keys
+    with_att = cli_and_http_answers(ckpt, "go out of the office", "O-0", attention=True)["http"]
+    assert list(with_att) == keys and with_att["attention"]["heads"]

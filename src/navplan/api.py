@@ -16,6 +16,7 @@ instruction that is not UTF-8 text or has no word the model knows (nothing to tr
 """
 from __future__ import annotations
 
+import dataclasses
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -56,6 +57,7 @@ class Result:
 
     @property
     def ambiguous(self) -> bool:
+        """Whether a step of the plan may lead to more than one node (a map without geometry)."""
         return any(isinstance(n, list) for n in self.nodes)
 
     @property
@@ -68,14 +70,17 @@ class Result:
         its corridor; None where the plan fails or the map cannot tell which node it reached."""
         return node_name(self.end) if self.end is not None else None
 
+    # What an answer holds besides the dataclass fields: these properties (``end`` is left
+    # out: ``end_nodes`` and ``end_room`` say it). answer_types() reads the same two lists.
+    ANSWER_PROPERTIES = ("ambiguous", "end_room")
+
     def to_dict(self) -> dict:
-        d = {k: getattr(self, k) for k in ("instruction", "start", "behaviors", "nodes",
-                                           "executable", "failed_at", "end_nodes", "confidence",
-                                           "log_prob", "decoder", "tokens", "warnings")}
-        d["ambiguous"] = self.ambiguous
-        d["end_room"] = self.end_room
-        if self.attention is not None:
-            d["attention"] = self.attention
+        """The answer's fields, as every interface sends them: each key always (``attention``
+        is null unless asked for), the big attention last."""
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+             if f.name != "attention"}
+        d.update({k: getattr(self, k) for k in self.ANSWER_PROPERTIES})
+        d["attention"] = self.attention
         return d
 
     def plan_line(self) -> str:
@@ -87,8 +92,26 @@ class Result:
 
 
 def plan_json(map_name: str | None, result: Result) -> dict:
-    """The answer for one translation, as the HTTP service and the ROS 2 node both send it."""
+    """The answer for one translation, as `navplan translate --json`, the HTTP service and the
+    ROS 2 node all send it."""
     return {"map": map_name, **result.to_dict()}
+
+
+def answer_types() -> dict[str, tuple[Any, str | None]]:
+    """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
+    the first line of its docstring: what the HTTP service's response model is built from, so
+    a new field of :class:`Result` is in every interface's answer."""
+    import typing
+    hints = typing.get_type_hints(Result)
+    out: dict[str, tuple[Any, str | None]] = {"map": (str | None, "the map's name")}
+    out.update({f.name: (hints[f.name], None) for f in dataclasses.fields(Result)
+                if f.name != "attention"})
+    for name in Result.ANSWER_PROPERTIES:
+        fget = getattr(Result, name).fget
+        doc = " ".join((fget.__doc__ or "").split()) or None
+        out[name] = (typing.get_type_hints(fget)["return"], doc)
+    out["attention"] = (hints["attention"], None)
+    return out
 
 
 def _node_str(n) -> str:

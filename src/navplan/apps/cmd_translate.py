@@ -104,7 +104,7 @@ def read_instruction_file(path: str) -> list[Line]:
 
 
 def run(args) -> int:
-    from ..api import Navigator
+    from ..api import Navigator, plan_json
     from ..data.mapfile import load_map
     from ..errors import NavplanError
     if (args.instruction is None) == (args.file is None):
@@ -116,7 +116,7 @@ def run(args) -> int:
     if args.file is None:
         r = nav.translate(args.instruction, m, args.start, decoder=args.decoder,
                           attention=args.attention)
-        print(json.dumps(r.to_dict()) if args.json else format_result(r))
+        print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
     src = "<stdin>" if args.file == "-" else args.file
     lines = read_instruction_file(args.file)
@@ -147,7 +147,7 @@ def run(args) -> int:
             continue
         r = results[ln.lineno]
         if args.json:
-            print(json.dumps({"line": ln.lineno, **r.to_dict()}))
+            print(json.dumps({"line": ln.lineno, **plan_json(m.name, r)}))
         else:
             print(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n{format_result(r)}\n")
     if bad:

@@ -33,7 +33,7 @@ from typing import Annotated, Any, Literal, Union
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
-from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
+from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from .. import __version__
 from ..config import DECODERS, DEFAULT_DECODER
@@ -101,23 +101,25 @@ class Attention(BaseModel):
         None, description="when truncated: the shown triplets' positions in the map")
 
 
-class TranslateResponse(BaseModel):
-    map: str
-    instruction: str
-    start: str
-    behaviors: list[str]
-    nodes: list[Union[str, list[str]]] = Field(
-        ..., description="per step the node, or the sorted candidates where the map is ambiguous")
-    executable: bool
-    failed_at: int | None
-    end_nodes: list[str]
-    confidence: float
-    log_prob: float
-    decoder: str
-    tokens: list[str]
-    warnings: list[str]
-    ambiguous: bool
-    attention: Attention | None = None
+def _response_model() -> type[BaseModel]:
+    """The answer's schema, built from the one list of answer fields (api.answer_types), so a
+    field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
+    Only the types JSON can say more precisely than the dataclass are refined here."""
+    from ..api import answer_types
+    refined = {
+        "nodes": (list[Union[str, list[str]]],
+                  "per step the node, or the sorted candidates where the map is ambiguous"),
+        "attention": (Attention | None, "the fusion's attention weights (with attention: true)"),
+    }
+    fields: dict[str, Any] = {}
+    for name, (tp, doc) in answer_types().items():
+        tp, doc = refined.get(name, (tp, doc))
+        # every key is always sent, null where there is nothing
+        fields[name] = (tp, Field(..., description=doc))
+    return create_model("TranslateResponse", **fields)
+
+
+TranslateResponse = _response_model()
 
 
 ERROR_RESPONSES = {
