@@ -158,3 +158,52 @@ def test_beam_decodes_the_batch_the_api_encoded_once(nav, floor, monkeypatch):
     assert r.log_prob == pytest.approx(direct.log_prob, abs=1e-5)
     with pytest.raises(NavplanError, match="beam width"):
         nav.translate(text, floor, "O-0", decoder="beam", beam=0)
+
+
+def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hold(
+        nav, monkeypatch):
+    """The service's two lanes (a navigator and its fork) and the ROS worker share caches; with
+    more maps than a cache holds, every lookup meets evictions from other threads. Each
+    answer must still be the one a lone thread gets."""
+    import sys
+    import threading
+
+    from navplan.cache import IdentityCache
+    from navplan.decode import mask
+    doc = json.loads((EXAMPLES / "floor.json").read_text())
+    texts = ["go out of the office and turn left", "walk down the corridor then turn right",
+             "enter the kitchen on your left", "go straight and enter the room"]
+    want = {(t, k): nav.translate(t, doc, "O-0", k).behaviors
+            for t in texts for k in ("masked", "beam", "greedy")}
+    fork = nav.fork()
+    for n in (nav, fork):   # a few entries each, so that nearly every lookup is an eviction
+        monkeypatch.setattr(n, "_graph_cache", IdentityCache(3))
+    monkeypatch.setattr(nav, "_batch_cache", IdentityCache(2))
+    monkeypatch.setattr(fork, "_batch_cache", nav._batch_cache)    # shared, as _ROWS is
+    rows = IdentityCache(2)
+    rows.put(nav.vocabs.behaviors, IdentityCache(2))
+    monkeypatch.setattr(mask, "_ROWS", rows)
+    old_interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-5)     # switch threads often: the races show up within a run
+    errors, wrong = [], []
+
+    def hammer(k):
+        who = (nav, fork)[k % 2]
+        try:
+            for i in range(12):
+                t, kind = texts[(k + i) % len(texts)], ("masked", "beam", "greedy")[i % 3]
+                # a new inline map object every time (the service parses each request's map)
+                got = who.translate(t, json.loads(json.dumps(doc)), "O-0", kind).behaviors
+                if got != want[(t, kind)]:
+                    wrong.append((t, kind, got))
+        except Exception as e:   # noqa: BLE001 - any failure in a thread is the test's failure
+            errors.append(repr(e))
+    try:
+        threads = [threading.Thread(target=hammer, args=(k,)) for k in range(8)]
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+    finally:
+        sys.setswitchinterval(old_interval)
+    assert not errors and not wrong, (errors[:3], wrong[:3])

@@ -63,3 +63,21 @@ def test_beam_of_width_one_is_masked_greedy(model):
         greedy = greedy_decode(net, batch, masked=True)
         beam = beam_decode(net, batch, beam=1)
     assert [p.behaviors for p in beam] == [p.behaviors for p in greedy]
+
+
+def test_map_mask_rows_are_kept_per_behavior_vocabulary():
+    """A row holds behavior ids: two vocabularies that order the behaviors differently must not
+    share the rows the first one cached for the same map."""
+    from types import SimpleNamespace
+
+    from navplan.data.graph import BEHAVIORS, Map, Triplet
+    from navplan.data.vocab import EOS, PAD, Vocab
+    from navplan.decode.mask import allowed_rows
+    m = Map([Triplet("O-1", "ool", "C-1"), Triplet("C-1", "iol", "K-1")])
+
+    def vocabs(order):
+        beh = Vocab([PAD, EOS, *order], unk=None)
+        return SimpleNamespace(behaviors=beh, eos=beh.stoi[EOS])
+    for v in (vocabs(BEHAVIORS), vocabs(tuple(reversed(BEHAVIORS)))):
+        row = allowed_rows([m], [frozenset(["O-1"])], v, step=0)[0]
+        assert [v.behaviors.itos[i] for i, ok in enumerate(row) if ok] == ["ool"]

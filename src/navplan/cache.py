@@ -8,10 +8,15 @@ index tensors, its graph encoding, its masks, a split's digest) is an :class:`Id
 - keyed by ``id(obj)``, holding ``obj`` itself beside the value, so the object cannot be freed
   and its id reused by another object while the entry lives (and a lookup checks identity too);
 - bounded: at most ``maxsize`` objects, the least recently used dropped first, so a long-running
-  service fed new inline maps keeps a fixed memory.
+  service fed new inline maps keeps a fixed memory;
+- thread-safe: the service's two lanes and the ROS node's worker share caches, and a lookup
+  (find, then mark as recently used) must not meet another thread's eviction between the two.
+  ``make`` runs outside the lock, so a slow one does not hold up other lookups (two threads
+  may then both make a value; the last stored wins, and either is right).
 """
 from __future__ import annotations
 
+import threading
 from collections import OrderedDict
 from typing import Any, Callable
 
@@ -24,6 +29,7 @@ class IdentityCache:
             raise ValueError(f"maxsize must be at least 1, not {maxsize}")
         self.maxsize = maxsize
         self._entries: OrderedDict[int, tuple[Any, Any]] = OrderedDict()  # id -> (obj, value)
+        self._lock = threading.Lock()
 
     def __len__(self) -> int:
         return len(self._entries)
@@ -32,30 +38,35 @@ class IdentityCache:
         entry = self._entries.get(id(obj))
         return entry is not None and entry[0] is obj
 
+    def _lookup(self, obj):
+        """(True, value) for ``obj`` itself, marked most recently used; else (False, None)."""
+        with self._lock:
+            entry = self._entries.get(id(obj))
+            if entry is None or entry[0] is not obj:
+                return False, None
+            self._entries.move_to_end(id(obj))
+            return True, entry[1]
+
     def get(self, obj, default=None):
         """The value stored for ``obj`` (this object, not an equal one), else ``default``."""
-        entry = self._entries.get(id(obj))
-        if entry is None or entry[0] is not obj:
-            return default
-        self._entries.move_to_end(id(obj))
-        return entry[1]
+        found, value = self._lookup(obj)
+        return value if found else default
 
     def put(self, obj, value):
         """Store ``value`` for ``obj``, dropping the least recently used entries past maxsize;
         returns ``value``."""
-        self._entries[id(obj)] = (obj, value)
-        self._entries.move_to_end(id(obj))
-        while len(self._entries) > self.maxsize:
-            self._entries.popitem(last=False)
+        with self._lock:
+            self._entries[id(obj)] = (obj, value)
+            self._entries.move_to_end(id(obj))
+            while len(self._entries) > self.maxsize:
+                self._entries.popitem(last=False)
         return value
 
     def get_or_make(self, obj, make: Callable[[Any], Any]):
         """The value for ``obj``, made with ``make(obj)`` and stored on a miss."""
-        entry = self._entries.get(id(obj))
-        if entry is not None and entry[0] is obj:
-            self._entries.move_to_end(id(obj))
-            return entry[1]
-        return self.put(obj, make(obj))
+        found, value = self._lookup(obj)
+        return value if found else self.put(obj, make(obj))
 
     def clear(self) -> None:
-        self._entries.clear()
+        with self._lock:
+            self._entries.clear()

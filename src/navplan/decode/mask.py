@@ -42,16 +42,18 @@ def allowed_mask(maps, frontiers, vocabs, step: int, device=None,
 
 
 def _executable_row(m, frontier, beh) -> list[bool]:
-    """Memoised per (map, frontier): decoding revisits the same few frontiers, and a service
-    the same maps (the caller copies a row before changing it)."""
-    per_frontier = _ROWS.get_or_make(m, lambda m: {})
+    """Memoised per (behavior vocabulary, map, frontier): decoding revisits the same few
+    frontiers, and a service the same maps (the caller copies a row before changing it). A row
+    holds ids of ``beh``, so each vocabulary has its own rows."""
+    per_frontier = _ROWS.get_or_make(beh, lambda _: IdentityCache()).get_or_make(m, lambda m: {})
     row = per_frontier.get(frontier)
     if row is None:
         row = [False] * len(beh)
         for b in m.allowed_behaviors(frontier):
             row[beh.stoi[b]] = True
-        per_frontier[frontier] = row
+        per_frontier[frontier] = row   # a dict store is atomic: two threads write equal rows
     return row
 
 
-_ROWS = IdentityCache()  # map -> {frontier: executable row}
+# behavior vocabulary -> map -> {frontier: executable row}; a handful of vocabularies at most
+_ROWS = IdentityCache(maxsize=16)
