@@ -128,6 +128,32 @@ def test_map_check_reports_locations_and_gives_a_usable_map(client, floor):
     assert client.post("/maps/check", json={"text": "x"}).status_code == 422
 
 
+def layout_map_files(floor) -> dict[str, str]:
+    """The example floor in each format a user may upload: its JSON as written, and the YAML
+    and .graph that `navplan map convert` writes (a `navplan map export` file is such a YAML)."""
+    from navplan.data.mapfile import dump_doc, load_doc
+    doc = load_doc(EXAMPLES / "floor.json")
+    return {"floor.json": (EXAMPLES / "floor.json").read_text(),
+            "floor.yaml": dump_doc(doc, "yaml"), "floor.graph": dump_doc(doc, "graph")}
+
+
+@pytest.mark.parametrize("filename", ["floor.json", "floor.yaml", "floor.graph"])
+def test_an_uploaded_layout_map_translates_as_the_registered_one(client, floor, filename):
+    """/maps/check once handed the page a layout map as position-graph nodes ("C-0 nt O-0 O-1
+    E"), which /translate refuses as inline node ids: the page could draw it, not translate."""
+    text = layout_map_files(floor)[filename]
+    got = client.post("/maps/check", json={"filename": filename, "text": text}).json()
+    assert got["errors"] == 0 and "corridors" in got["doc"]
+    assert [(e["from"], e["behavior"], e["to"]) for e in got["map"]["edges"]] == \
+        [(t.src, t.behavior, t.dst) for t in floor.triplets]
+    body = {"instruction": INSTRUCTION, "start": "O-3", "decoder": "masked"}
+    inline = client.post("/translate", json={**body, "map": got["doc"]})
+    assert inline.status_code == 200, inline.text
+    registered = client.post("/translate", json={**body, "map": "floor"}).json()
+    assert {k: v for k, v in inline.json().items() if k != "map"} == \
+        {k: v for k, v in registered.items() if k != "map"}
+
+
 def test_examples_are_the_bundled_ones_on_the_registered_floor(client):
     from navplan.apps.cmd_demo import read_examples
     ex = client.get("/examples").json()["examples"]
@@ -430,6 +456,25 @@ def test_broken_map_shows_its_errors_and_changes_nothing(page, server, tmp_path)
     from navplan.data.mapfile import map_from_obj
     assert drawn_steps(d) == expected_steps(map_from_obj(doc), "O-0", a["behaviors"])
     shot(d, tmp_path, "uploaded-map")
+
+
+@browser_only
+@pytest.mark.parametrize("filename", ["floor.json", "floor.yaml", "floor.graph"])
+def test_page_translates_on_an_uploaded_layout_map(page, server, floor, tmp_path, filename):
+    d = page
+    f = tmp_path / filename
+    f.write_text(layout_map_files(floor)[filename])
+    assert settle(d, lambda: d.find_element("id", "map-file").send_keys(str(f))) == "done"
+    assert not by_css(d, "#map-problems li.error")
+    assert sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node")) == \
+        sorted(floor.nodes)
+    status = translate_in_page(d, "O-3", INSTRUCTION)
+    assert status == "done", d.find_element("id", "status").text
+    a = api_translate(server, instruction=INSTRUCTION, start="O-3")    # the registered floor
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        a["behaviors"]
+    assert drawn_steps(d) == expected_steps(floor, "O-3", a["behaviors"])
+    shot(d, tmp_path, "uploaded-" + filename.replace(".", "-"))
 
 
 @browser_only

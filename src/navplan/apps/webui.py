@@ -5,6 +5,7 @@
     POST /maps/check           {"filename": "my-floor.yaml", "text": "..."} -> `navplan map
                                check`'s problems (with file, line and JSON path) and, where the
                                map has no errors, its drawing and the map object to translate on
+                               (a layout document for a map with geometry, else nodes and edges)
     GET  /examples             the bundled example instructions (examples/instructions.txt)
 
 The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
@@ -96,8 +97,13 @@ def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
            "problems": [p.to_dict() for p in problems], "map": None, "doc": None}
     if doc is not None and not n_err:
         doc.name = doc.name or Path(name).stem
+        if doc.layout is not None:
+            doc.layout.layout.name = doc.name
         out["map"] = map_drawing(doc.to_map(), doc.nodes)
-        out["doc"] = doc.to_obj()
+        # A map with geometry goes back as its layout document (rooms, corridors, ...), the form
+        # /translate reads it in: its nodes/edges form has corridor positions for node ids
+        # ("C-0 nt O-0 O-1 E"), which an inline map's one-word ids cannot hold.
+        out["doc"] = doc.layout.to_obj() if doc.layout is not None else doc.to_obj()
     return out
 
 
