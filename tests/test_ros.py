@@ -278,6 +278,39 @@ def _latest_markers(client, behaviors):
     return {mk.ns: mk for mk in client.markers[-1].markers}
 
 
+def test_a_burst_of_200_instructions_gets_200_answers(ros):
+    """Published back to back, with nothing between them: the node once kept 10 (its queue's
+    depth) and dropped the rest silently. A client as deep as its burst (the README's table)
+    gets one answer or one error per instruction, each with its id."""
+    from navplan.apps.ros_node import QOS_INSTRUCTION, QOS_PLAN
+    node, _ = ros
+    n = 200
+    assert QOS_INSTRUCTION.depth >= n and QOS_PLAN.depth >= n
+    robot = rclpy.create_node("navplan_test_burst", context=node.context)
+    got: queue.Queue = queue.Queue()
+    robot.create_subscription(String, "/navplan/plan", lambda m: got.put(json.loads(m.data)),
+                              QOS_PLAN)
+    pub = robot.create_publisher(String, "/navplan/instruction", QOS_INSTRUCTION)
+    ex = SingleThreadedExecutor(context=node.context)
+    ex.add_node(robot)
+    spinner = spin_in_thread(ex)
+    try:
+        wait_for(lambda: pub.get_subscription_count() > 0
+                 and robot.count_publishers("/navplan/plan") > 0, "the burst client to match")
+        texts = [TEXT, "Go out and turn left.", ""]     # the empty one: an error, with its id
+        for i in range(n):
+            pub.publish(String(data=json.dumps({"instruction": texts[i % 3], "id": i})))
+        answers = [got.get(timeout=TIMEOUT * 2) for _ in range(n)]
+        time.sleep(0.5)
+        assert got.empty(), "more answers than instructions"
+    finally:
+        ex.shutdown()
+        spinner.join(10)
+        robot.destroy_node()
+    assert sorted(a["id"] for a in answers) == list(range(n))
+    assert all(("error" in a) == (a["id"] % 3 == 2) for a in answers)
+
+
 def test_markers_hold_the_map_and_the_plan_path(at_start):
     node, client = at_start
     got = client.ask(TEXT)

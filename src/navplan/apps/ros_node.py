@@ -18,8 +18,10 @@ Topics (names relative to the node, so ``/navplan/...`` by default):
                                           POST /translate answer; or {"error": reason, ...}
     ~/plan_markers  out  visualization_msgs/MarkerArray  the map and the latest plan's path
 
-QoS: the two inputs and ~/plan are reliable, volatile, keep-last 10 (a volatile subscription
-accepts volatile and transient-local publishers alike). ~/plan_markers is reliable,
+QoS: ~/instruction and ~/plan are reliable, volatile, keep-last 1000 (BURST_DEPTH: a burst of
+instructions is answered in full, one answer or error each, where the client's publisher and
+subscription are as deep as its bursts); ~/start is reliable, volatile, keep-last 10 (a
+volatile subscription accepts volatile and transient-local publishers alike). ~/plan_markers is reliable,
 transient-local, keep-last 1: every message is the whole scene, so an RViz started later still
 gets the map and the last plan.
 
@@ -63,10 +65,18 @@ MAX_MESSAGE = 100_000       # characters; longer messages are refused before par
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "start", "id")
 
-QOS_IN = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
-                    reliability=ReliabilityPolicy.RELIABLE,
-                    durability=DurabilityPolicy.VOLATILE)
-QOS_PLAN = QOS_IN
+# Instructions may come in bursts (a planner queues a mission's legs at once): the executor
+# takes them off the DDS queue only as fast as it spins, so that queue is deep enough for a
+# burst, and so is the answers' one (a client reads them as fast as it spins too). Past the
+# internal queue (unbounded) nothing is dropped; a publisher must be as deep as its bursts.
+BURST_DEPTH = 1000
+QOS_INSTRUCTION = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=BURST_DEPTH,
+                             reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.VOLATILE)
+QOS_PLAN = QOS_INSTRUCTION
+QOS_START = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,   # only the latest matters
+                       reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.VOLATILE)
 QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -272,8 +282,8 @@ class NavplanNode(Node):
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
         self.markers_pub = self.create_publisher(MarkerArray, "~/plan_markers", QOS_MARKERS)
         # ~/start first: when both are waiting, the executor serves them in creation order
-        self.create_subscription(String, "~/start", self._on_start, QOS_IN)
-        self.create_subscription(String, "~/instruction", self._on_instruction, QOS_IN)
+        self.create_subscription(String, "~/start", self._on_start, QOS_START)
+        self.create_subscription(String, "~/instruction", self._on_instruction, QOS_INSTRUCTION)
 
         self.translated = 0
         self._jobs: queue.Queue[_Job | None] = queue.Queue()
