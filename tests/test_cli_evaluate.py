@@ -193,7 +193,7 @@ def test_model_mode_calls_evaluate_model(monkeypatch):
                         "--decoder", "beam", "--out", "o"])
     assert rc == 3   # its return value is the exit code
     assert seen["args"] == ("ck.pt", "test")
-    assert seen["kw"] == dict(data="D", decoder="beam", out="o", as_json=False)
+    assert seen["kw"] == dict(data="D", decoder="beam", out="o", as_json=False, device="cpu")
 
 
 def test_model_mode_defaults(monkeypatch):

@@ -163,24 +163,33 @@ class Navigator:
         return Navigator(self.model, self.ckpt, self.path)
 
     @classmethod
-    def load(cls, path: str | Path | None = None, threads: int | None = None) -> "Navigator":
-        """Load a checkpoint (default: the bundled model) once."""
+    def load(cls, path: str | Path | None = None, threads: int | None = None,
+             device: str | None = None) -> "Navigator":
+        """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
+        auto or cuda:N; default cpu, see navplan.devices)."""
         import torch
         from .checkpoint import load_checkpoint
+        from .devices import resolve_device
         if threads is not None:
             if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
                 raise NavplanError(f"threads must be a positive integer, not {threads!r}")
             torch.set_num_threads(threads)
+        target = resolve_device(device)   # before the load: a missing GPU is said first
         path = Path(path) if path else default_model_path()
         model, ckpt = load_checkpoint(path)
-        return cls(model, ckpt, str(path))
+        return cls(model.to(target), ckpt, str(path))
+
+    @property
+    def device(self):
+        from .devices import device_of
+        return device_of(self.model)
 
     @property
     def info(self) -> dict:
         c = self.model.config
         return {"model": c.model, "hidden": c.hidden, "heads": c.heads if c.model == "multihead"
                 else 1, "path": self.path, "graphs": self.ckpt.get("manifest", {}).get("graphs"),
-                "epoch": self.ckpt.get("epoch")}
+                "epoch": self.ckpt.get("epoch"), "device": str(self.device)}
 
     # ------------------------------------------------------------------ validation
 
@@ -279,7 +288,7 @@ class Navigator:
         from .data.batch import make_batch
         from .decode import decode, encode
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
-                           self._batch_cache)
+                           self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)

@@ -8,6 +8,7 @@ from .config import DEFAULT_DECODER
 from .data.batch import make_batch
 from .data.dataset import example_graph
 from .decode import DecodeSpec, Plan, decode, encode
+from .devices import device_of
 from .metrics import goal_reached, score
 
 
@@ -24,11 +25,12 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
     graph_cache = IdentityCache()  # each map's graph encoding, made once across batches
     ensemble = isinstance(model, (list, tuple))
     vocabs = (model[0] if ensemble else model).vocabs  # an ensemble's members share them
+    device = device_of(model)
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
         items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
                  for i in idx]
-        batch = make_batch(items, vocabs, cache)
+        batch = make_batch(items, vocabs, cache, device=device)
         if mask_map is not None:
             batch.maps = [mask_map(m) for m in batch.maps]
         memory = None if ensemble else encode(model, batch, graph_cache)

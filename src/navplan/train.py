@@ -83,8 +83,8 @@ def init_distributed() -> DistInfo:
     if "RANK" not in os.environ or int(os.environ.get("WORLD_SIZE", "1")) < 2:
         return DistInfo()
     if not dist.is_initialized():
-        # Tensors on the CPU (the model, as train() runs it today) go through gloo; CUDA
-        # tensors, where a caller puts them there, through nccl.
+        # Tensors on the CPU (a model on --device cpu, the early-stop flag) go through gloo;
+        # CUDA tensors (a model on --device cuda) through nccl.
         dist.init_process_group("cpu:gloo,cuda:nccl" if torch.cuda.is_available() else "gloo")
     return DistInfo(dist.get_rank(), dist.get_world_size())
 
@@ -149,10 +149,16 @@ class RunFiles:
 
 def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool = False,
           train_limit: int | None = None, dev_limit: int | None = None, progress: bool = True,
-          max_steps: int | None = None) -> Path:
-    """Train and return the path of the best checkpoint (by dev M@0)."""
+          max_steps: int | None = None, device: str | None = None) -> Path:
+    """Train and return the path of the best checkpoint (by dev M@0). ``device``: cpu, cuda or
+    auto (navplan.devices; default cpu); under torchrun on CUDA each rank takes the GPU of
+    its LOCAL_RANK. Not part of the config: a run may resume on another device."""
+    from .devices import resolve_device
+    target = resolve_device(device)   # before anything is built: a missing GPU is said first
     owns_group = not dist.is_initialized()
     dist_info = init_distributed()
+    if target.type == "cuda" and dist_info.world > 1 and target.index is None:
+        target = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
     files = RunFiles(Path(out_dir))
     if config.threads:
         torch.set_num_threads(config.threads)
@@ -163,11 +169,11 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         train_ex = densify_examples(train_ex, dataset.maps, config.dense_train)
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
     vocabs = build_vocabs(dataset, config)
-    model = new_model(config, vocabs, quiet=not dist_info.main)
+    model = new_model(config, vocabs, quiet=not dist_info.main).to(target)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     run = RunState()
     if resume and files.last.is_file():
-        model, optimizer, config, run = resume_run(files.last, config, dist_info)
+        model, optimizer, config, run = resume_run(files.last, config, dist_info, target)
     elif resume and dist_info.main:
         log(f"--resume: no {files.last} yet, starting fresh")
     ddp_model = wrap_for_ranks(model, dist_info)
@@ -200,12 +206,16 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     return files.best
 
 
-def resume_run(last_path: Path, config: Config, dist_info: DistInfo):
-    """(model, optimizer, config, RunState) of a run's last.pt, torch's RNG as it was then."""
+def resume_run(last_path: Path, config: Config, dist_info: DistInfo, device=None):
+    """(model, optimizer, config, RunState) of a run's last.pt on ``device``, torch's RNG as
+    it was then."""
     model, ckpt = load_checkpoint(last_path)
+    model.to(device or "cpu")
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-    optimizer.load_state_dict(ckpt["optimizer"])
+    optimizer.load_state_dict(ckpt["optimizer"])   # its state moves to the weights' device
     torch.set_rng_state(ckpt["rng"])
+    if "cuda_rng" in ckpt and torch.cuda.is_available() and model_on_cuda(model):
+        torch.cuda.set_rng_state(ckpt["cuda_rng"])   # dropout and sampling draw from it
     run = RunState(ckpt["epoch"], ckpt["best"], ckpt["history"], ckpt["stale"])
     # The run keeps its own hyper-parameters; only how long it may go on can change.
     config = model.config.replace(epochs=config.epochs, patience=config.patience,
@@ -222,7 +232,14 @@ def wrap_for_ranks(model, dist_info: DistInfo):
         return model
     # find_unused_parameters: the attribute embedding gets no gradient on maps without
     # landmark attributes (all rebuilt graphs), and DDP would fail on the second step.
-    return nn.parallel.DistributedDataParallel(model, find_unused_parameters=True)
+    on_gpu = model_on_cuda(model)
+    return nn.parallel.DistributedDataParallel(
+        model, device_ids=[next(model.parameters()).device] if on_gpu else None,
+        find_unused_parameters=True)
+
+
+def model_on_cuda(model) -> bool:
+    return next(model.parameters()).device.type == "cuda"
 
 
 def train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache, config: Config,
@@ -240,7 +257,8 @@ def train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache, conf
         # over our length buckets): every example is seen once per epoch across ranks.
         share = idx[dist_info.rank::dist_info.world]
         global_tokens = sum(len(train_ex[i].behaviors) + 1 for i in idx)
-        batch = make_batch(batch_items(train_ex, maps, share), vocabs, cache)
+        batch = make_batch(batch_items(train_ex, maps, share), vocabs, cache,
+                           device=next(model.parameters()).device)
         # scheduled sampling's rate by optimizer steps so far (the same on resume)
         model.sampling_prob = sampling_probability((epoch - 1) * len(batches) + n_batches)
         total_loss += train_step(model, ddp_model, optimizer, batch, config, dist_info,
@@ -286,6 +304,8 @@ def save_epoch(files: RunFiles, run: RunState, model, optimizer, manifest: dict,
     if improved:
         save_atomic(state, files.best)
     state.update(optimizer=optimizer.state_dict(), rng=torch.get_rng_state())
+    if model_on_cuda(model):
+        state["cuda_rng"] = torch.cuda.get_rng_state()
     save_atomic(state, files.last)
     _write_log(files.log, run.history)
     log("epoch {epoch}: loss {train_loss} ({epoch_seconds}s)".format(**row)
@@ -298,7 +318,7 @@ def follow_rank0(stale: int, dist_info: DistInfo) -> int:
     others wait forever in the next epoch's all-reduce."""
     if dist_info.world == 1:
         return stale
-    flag = torch.tensor([stale])
+    flag = torch.tensor([stale])   # a CPU tensor: through gloo (init_distributed)
     dist.broadcast(flag, src=0)
     return int(flag)
 

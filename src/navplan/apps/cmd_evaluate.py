@@ -19,7 +19,7 @@ from pathlib import Path
 from ..config import DECODERS, DEFAULT_DECODER
 from ..data.dataset import SPLITS, parse_answer, read_lines
 from ..errors import NavplanError
-from .common import add_data_arg
+from .common import add_data_arg, add_device_arg
 
 MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
 
@@ -38,6 +38,7 @@ def register(sub) -> None:
     model.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
                        help=f"decoding strategy (default: {DEFAULT_DECODER})")
     model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
+    add_device_arg(model)
     p.add_argument("--json", action="store_true", help="print the scores as JSON")
     p.set_defaults(func=run)
 
@@ -51,7 +52,7 @@ def run(args) -> int:
         if args.model is None or args.split is None:
             raise NavplanError("mode B needs both --model CKPT and --split NAME")
         return evaluate_model(args.model, args.split, data=args.data, decoder=args.decoder,
-                              out=args.out, as_json=args.json)
+                              out=args.out, as_json=args.json, device=args.device)
     if args.gold is None or args.pred is None:
         raise NavplanError("give --gold FILE --pred FILE (score a file) or --model CKPT "
                            "--split NAME (score a model)")
@@ -59,16 +60,20 @@ def run(args) -> int:
 
 
 def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEFAULT_DECODER,
-                   out: str | None = None, as_json: bool = False) -> int:
+                   out: str | None = None, as_json: bool = False, device: str | None = None
+                   ) -> int:
     """Mode B: decode ``split`` with the checkpoint, write ``<out>/<model>-<decoder>-<split>``
     .txt (the plans) and .json (the scores), print the scores."""
     from ..checkpoint import load_checkpoint
     from ..data.dataset import load_dataset
+    from ..devices import resolve_device
     from ..evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
+    target = resolve_device(device)
     model, ckpt = load_checkpoint(model_path)
+    model.to(target)
     dataset = load_dataset(data)
     if split not in dataset.examples:
         raise NavplanError(f"split {split!r} is not in {dataset.root}")

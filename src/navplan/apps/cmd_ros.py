@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 
 from ..config import DECODERS, DEFAULT_DECODER
-from .common import add_bundled_model_arg, threads_int
+from .common import add_bundled_model_arg, add_device_arg, threads_int
 
 INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
 
@@ -24,6 +24,7 @@ def register(sub) -> None:
                    help=f"decoder (default {DEFAULT_DECODER})")
     p.add_argument("--frame-id", default=None, help="frame of the markers (default map)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    add_device_arg(p)
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
                    help="everything after it goes to ROS (-p name:=value, -r from:=to, ...)")
     p.set_defaults(func=run)
@@ -40,4 +41,5 @@ def run(args) -> int:
             from None
     from .ros_node import run as run_node
     return run_node(model=args.model, map=args.map, start=args.start, decoder=args.decoder,
-                    frame_id=args.frame_id, threads=args.threads, ros_args=args.ros_args)
+                    frame_id=args.frame_id, threads=args.threads, device=args.device,
+                    ros_args=args.ros_args)

@@ -1,7 +1,7 @@
 """`navplan serve`: the HTTP service (navplan.apps.serve) with a model loaded once."""
 from __future__ import annotations
 
-from .common import add_bundled_model_arg, port_int, positive_int, threads_int
+from .common import add_bundled_model_arg, add_device_arg, port_int, positive_int, threads_int
 
 
 def register(sub) -> None:
@@ -15,6 +15,7 @@ def register(sub) -> None:
                    help="register a map file under a name (repeatable; default: the "
                         "bundled example floor as example-floor)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    add_device_arg(p)
     p.add_argument("--max-batch", type=positive_int, default=32, help="most requests decoded together")
     p.add_argument("--max-body", type=positive_int, default=1_000_000, help="body size limit in bytes")
     p.add_argument("--max-attention", type=positive_int, default=50_000, metavar="N",
@@ -76,7 +77,7 @@ def run(args) -> int:
         from .cmd_demo import EXAMPLES
         maps = {"example-floor": load_map(EXAMPLES / "floor.json")}
     sock = bind(args.host, args.port)
-    nav = Navigator.load(args.model, threads=args.threads)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
                      max_attention=args.max_attention)
     config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .common import add_data_arg, non_negative_int, positive_int
+from .common import add_data_arg, add_device_arg, non_negative_int, positive_int
 
 
 def add_config_args(p) -> None:
@@ -75,6 +75,7 @@ def register(sub) -> None:
                    help="start afresh in a run directory that already holds a run (overwrites it)")
     p.add_argument("--train-limit", type=positive_int, help="use only the first N training examples")
     p.add_argument("--dev-limit", type=non_negative_int, help="select on the first N dev examples")
+    add_device_arg(p)
     add_config_args(p)
     add_data_arg(p)
     p.set_defaults(func=run)
@@ -119,6 +120,8 @@ def run(args) -> int:
     from ..errors import NavplanError
     from ..train import log, train
     config = config_from_args(args, model=args.model, seed=args.seed)
+    from ..devices import resolve_device
+    resolve_device(args.device)   # a missing GPU is said before the data is read
     out = Path(args.out or f"runs/{config.model}-s{config.seed}")
     main_rank = os.environ.get("RANK", "0") == "0"  # under torchrun only rank 0 reports
     check_run_dir(out, args.resume, args.force, given_config(args, model=args.model,
@@ -131,7 +134,7 @@ def run(args) -> int:
         for f in RUN_FILES:      # a fresh run: no stale best.pt from the old one may survive
             (out / f).unlink(missing_ok=True)
     best = train(dataset, config, out, resume=args.resume, train_limit=args.train_limit,
-                 dev_limit=args.dev_limit)
+                 dev_limit=args.dev_limit, device=args.device)
     if main_rank:
         if not best.is_file():
             raise NavplanError(f"no checkpoint was written in {out}: no epoch ran")

@@ -8,7 +8,7 @@ import sys
 from dataclasses import dataclass
 
 from ..config import DECODERS, DEFAULT_DECODER
-from .common import threads_int
+from .common import add_device_arg, threads_int
 
 
 def register(sub) -> None:
@@ -28,6 +28,7 @@ def register(sub) -> None:
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    add_device_arg(p)
     p.set_defaults(func=run)
 
 
@@ -112,7 +113,7 @@ def run(args) -> int:
     if args.file is None and args.start is None:
         raise NavplanError("--start NODE is needed (where the instruction starts)")
     m = load_map(args.map)
-    nav = Navigator.load(args.model, threads=args.threads)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     if args.file is None:
         r = nav.translate(args.instruction, m, args.start, decoder=args.decoder,
                           attention=args.attention)

@@ -9,6 +9,14 @@ def add_data_arg(p: argparse.ArgumentParser) -> None:
                    help="dataset directory (default: $NAVPLAN_DATA, then ../shared/zang2018)")
 
 
+def add_device_arg(p: argparse.ArgumentParser) -> None:
+    """--device for the commands that run a model (navplan.devices)."""
+    from ..devices import DEFAULT_DEVICE, DEVICES
+    p.add_argument("--device", choices=DEVICES, default=DEFAULT_DEVICE,
+                   help=f"where the model runs: cpu, cuda, or auto (CUDA when present); "
+                        f"default {DEFAULT_DEVICE}")
+
+
 def add_bundled_model_arg(p: argparse.ArgumentParser) -> None:
     """--model for the commands that fall back to the bundled model."""
     p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")

@@ -4,6 +4,7 @@ Node ``navplan`` (rename or namespace it with ``--ros-args -r __node:=... -r __n
 
 Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`` overrides):
     model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
+    device    where the model runs: cpu | cuda | auto (default cpu). Read-only.
     map       the map file (.json, .yaml or .graph). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
     decoder   one of config.DECODERS: greedy | masked | masked-zang | beam (default masked).
@@ -56,6 +57,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ..api import Navigator, plan_json
 from ..config import DECODERS, DEFAULT_DECODER
+from ..devices import DEFAULT_DEVICE, DEVICES
 from ..errors import NavplanError
 
 NODE_NAME = "navplan"
@@ -256,9 +258,11 @@ class NavplanNode(Node):
 
     def __init__(self, *, model: str | None = None, map: str | None = None,
                  start: str | None = None, decoder: str | None = None,
-                 frame_id: str | None = None, threads: int | None = 1, **node_kw):
+                 frame_id: str | None = None, threads: int | None = 1,
+                 device: str | None = None, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
+        self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
         self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
         self._declare("start", start or "", "the robot's current node; also set by ~/start")
         self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
@@ -276,7 +280,8 @@ class NavplanNode(Node):
             if problem:
                 raise NavplanError(problem)
         self.navigator = Navigator.load(self.get_parameter("model").value or None,
-                                        threads=threads)
+                                        threads=threads,
+                                        device=self.get_parameter("device").value)
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
@@ -423,7 +428,7 @@ def _stop(signum, frame) -> None:
 
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
-        ros_args=()) -> int:
+        device=None, ros_args=()) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
@@ -447,7 +452,7 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     node = None
     try:
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
-                           frame_id=frame_id, threads=threads)
+                           frame_id=frame_id, threads=threads, device=device)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:

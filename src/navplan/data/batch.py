@@ -119,9 +119,11 @@ class MapEncoding:
 
 
 def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | None]],
-               vocabs: Vocabs, cache: IdentityCache | None = None) -> Batch:
+               vocabs: Vocabs, cache: IdentityCache | None = None, device=None) -> Batch:
     """``items``: (tokens, map, start node, behaviors or None). ``cache``: each map's
-    :class:`MapEncoding`, kept across batches by the caller (one vocabulary per cache)."""
+    :class:`MapEncoding`, kept across batches by the caller (one vocabulary per cache).
+    ``device``: the model's (``navplan.devices.device_of``); the tensors are built on the CPU
+    and moved there once, here."""
     cache = IdentityCache() if cache is None else cache
     B = len(items)
     T = max(len(it[0]) for it in items)
@@ -169,6 +171,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
             for j, a in enumerate(e.attributes):
                 if a:
                     attributes[g, j, :len(a)] = torch.tensor(a)
-    return Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
-                 targets,
-                 [it[1] for it in items], [it[2] for it in items], graph_maps)
+    batch = Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
+                  targets,
+                  [it[1] for it in items], [it[2] for it in items], graph_maps)
+    return batch if device is None else batch.to(device)

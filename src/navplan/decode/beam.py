@@ -51,7 +51,7 @@ class Scorer:
         for m in self.models:
             m.eval()
             mem = m.encode(batch) if memory is None else memory
-            idx = torch.arange(len(batch)).repeat_interleave(repeat)
+            idx = torch.arange(len(batch), device=mem.context.device).repeat_interleave(repeat)
             mem = type(mem)(mem.context[idx], mem.context_mask[idx],
                             tuple(s[idx] for s in mem.state), mem.start[idx],
                             mem.fusion_weights[:0])
@@ -88,6 +88,7 @@ def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
     max_len = max_len or scorer.models[0].config.max_decode_len
     B, K, V = len(batch), beam, len(beh)
     states = scorer.start(batch, K, memory)
+    device = states[0].memory.context.device     # every tensor made here goes beside the scores'
     # Per example: K live hypotheses (behaviors, frontier, log p, walk count); only the first is
     # real at t=0.
     hyps = [[([], frozenset([s]), 0.0 if k == 0 else -math.inf, WalkCount()) for k in range(K)]
@@ -96,23 +97,26 @@ def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
     finished: list[list[tuple[float, list[str], float]]] = [[] for _ in range(B)]
     for t in range(max_len):
         logp = scorer.step(states).view(B, K, V)
-        base = torch.tensor([[h[2] for h in hyps[i]] for i in range(B)])  # -inf: no hyp
+        base = torch.tensor([[h[2] for h in hyps[i]] for i in range(B)],  # -inf: no hyp
+                            device=device)
         live = [(i, k) for i in range(B) for k in range(K) if hyps[i][k][2] > -math.inf]
-        mask = torch.zeros(B, K, V, dtype=torch.bool)
+        mask = torch.zeros(B, K, V, dtype=torch.bool, device=device)
         if live:
             rows, cols = zip(*live)
             mask[list(rows), list(cols)] = allowed_mask(
                 [batch.maps[i] for i, _ in live], [hyps[i][k][1] for i, k in live], vocabs, t,
-                require_room=require_room)
+                device=device, require_room=require_room)
         total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
         # Take 2K so that K live hypotheses survive even if many candidates end here.
         top_lp, top_idx = total.topk(min(2 * K, K * V), dim=-1)
+        # filled on the CPU, element by element, then moved once
         origin = torch.zeros(B, K, dtype=torch.long)
         chosen = torch.zeros(B, K, dtype=torch.long)
         any_live = False
+        top_lp, top_idx = top_lp.tolist(), top_idx.tolist()   # one copy off the device
         for i in range(B):
             live = []
-            for lp, idx in zip(top_lp[i].tolist(), top_idx[i].tolist()):
+            for lp, idx in zip(top_lp[i], top_idx[i]):
                 if lp == -math.inf or len(live) == K:
                     break
                 k, v = divmod(idx, V)
@@ -144,8 +148,8 @@ def beam_decode(models, batch: Batch, beam: int = 5, alpha: float = 0.0,
         if counting:
             walk = torch.tensor([h[3].features(batch.maps[i], h[1]) for i in range(B)
                                  for h in hyps[i]], dtype=torch.long,
-                                device=states[0].x.device).view(B * K, len(WALK_FEATURES))
-        scorer.advance(states, origin.view(-1), chosen.view(-1), walk)
+                                device=device).view(B * K, len(WALK_FEATURES))
+        scorer.advance(states, origin.view(-1).to(device), chosen.view(-1).to(device), walk)
     plans = []
     for i in range(B):
         if not finished[i]:  # max_len reached: the best live walk, unfinished
