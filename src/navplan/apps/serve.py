@@ -74,7 +74,9 @@ class TranslateRequest(BaseModel):
     instruction: str = Field(..., max_length=20_000, description="the navigation instruction")
     map: Union[str, InlineMap] = Field(
         ..., description="a registered map name, or an inline map object "
-                         "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}")
+                         "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}"
+                         " (a layout map document {name, rooms, corridors, ...} is read too: "
+                         "what the page's POST /maps/check gives for a map with geometry)")
     start: str = Field(..., max_length=200, description="start node, e.g. O-1")
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
