@@ -123,7 +123,9 @@ def test_train_on_a_missing_cuda_stops_before_anything_is_written(train_cli, tmp
     assert err.count("\n") == 1 and not out.exists()
 
 
-@pytest.mark.parametrize("command", [["serve"], ["ros"], ["evaluate", "--model", "m.pt"]])
+@pytest.mark.parametrize("command", [["serve"], ["ros"], ["evaluate", "--model", "m.pt"],
+                                     ["demo"], ["show", "x", "--map", "m", "--start", "s",
+                                                "--out", "o"]])
 def test_the_other_model_commands_take_the_flag(command):
     from navplan.apps.cli import build_parser
     args = build_parser().parse_args(command + ["--device", "auto"])

@@ -2,7 +2,7 @@
 (navplan/examples) and draw each plan; needs no dataset."""
 from __future__ import annotations
 
-from .common import add_bundled_model_arg, threads_int
+from .common import add_bundled_model_arg, add_device_arg, threads_int
 
 from pathlib import Path
 
@@ -17,6 +17,7 @@ def register(sub) -> None:
     p.add_argument("--out", default="demo-output", metavar="DIR")
     p.add_argument("--no-pictures", action="store_true", help="only print the plans")
     p.add_argument("--threads", type=threads_int, default=1)
+    add_device_arg(p)
     p.set_defaults(func=run)
 
 
@@ -40,7 +41,7 @@ def run(args) -> int:
     from .cmd_translate import format_result
     m = load_map(EXAMPLES / "floor.json")
     examples = read_examples()
-    nav = Navigator.load(args.model, threads=args.threads)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     results = nav.translate_many([(text, m, start) for _, start, text in examples])
     out = Path(args.out)
     for k, ((_, start, text), r) in enumerate(zip(examples, results), 1):

@@ -3,7 +3,7 @@ path, plus one attention heat map per head, as PNG files."""
 from __future__ import annotations
 
 from ..config import DECODERS, DEFAULT_DECODER
-from .common import add_bundled_model_arg, threads_int
+from .common import add_bundled_model_arg, add_device_arg, threads_int
 
 
 def register(sub) -> None:
@@ -18,6 +18,7 @@ def register(sub) -> None:
     p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--threads", type=threads_int, default=1)
+    add_device_arg(p)
     p.set_defaults(func=run)
 
 
@@ -27,7 +28,7 @@ def run(args) -> int:
     from .cmd_translate import format_result
     from .show import show
     m = load_map(args.map)
-    nav = Navigator.load(args.model, threads=args.threads)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     r, paths = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
                     decoder=args.decoder)
     print(format_result(r))
