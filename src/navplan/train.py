@@ -159,6 +159,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     dist_info = init_distributed()
     if target.type == "cuda" and dist_info.world > 1 and target.index is None:
         target = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+    if target.type == "cuda":
+        torch.cuda.set_device(target)   # nccl's collectives run on the current device
     files = RunFiles(Path(out_dir))
     if config.threads:
         torch.set_num_threads(config.threads)
