@@ -99,8 +99,8 @@ def plan_json(map_name: str | None, result: Result) -> dict:
 
 def answer_types() -> dict[str, tuple[Any, str | None]]:
     """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
-    the first line of its docstring: what the HTTP service's response model is built from, so
-    a new field of :class:`Result` is in every interface's answer."""
+    its docstring: what the HTTP service's response model is built from, so a new field of
+    :class:`Result` is in every interface's answer."""
     import typing
     hints = typing.get_type_hints(Result)
     out: dict[str, tuple[Any, str | None]] = {"map": (str | None, "the map's name")}
