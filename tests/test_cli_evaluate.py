@@ -195,7 +195,7 @@ def test_model_mode_calls_evaluate_model(monkeypatch):
     assert seen["args"] == ("ck.pt", "test")
     assert seen["kw"] == dict(data="D", decoder="beam", out="o", as_json=False,
                               settings=dict(beam=None, alpha=None, require_room=None),
-                              graphs=None, protocol=None, force_graphs=False)
+                              graphs=None, protocol=None, force_graphs=False, device="cpu")
 
 
 def test_model_mode_defaults(monkeypatch):

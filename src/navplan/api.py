@@ -18,6 +18,7 @@ translates the others.
 """
 from __future__ import annotations
 
+import dataclasses
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -65,6 +66,7 @@ class Result:
 
     @property
     def ambiguous(self) -> bool:
+        """Whether a step of the plan may lead to more than one node (a map without geometry)."""
         return any(isinstance(n, list) for n in self.nodes)
 
     @property
@@ -77,14 +79,17 @@ class Result:
         its corridor; None where the plan fails or the map cannot tell which node it reached."""
         return node_name(self.end) if self.end is not None else None
 
+    # What an answer holds besides the dataclass fields: these properties (``end`` is left
+    # out: ``end_nodes`` and ``end_room`` say it). answer_types() reads the same two lists.
+    ANSWER_PROPERTIES = ("ambiguous", "end_room")
+
     def to_dict(self) -> dict:
-        d = {k: getattr(self, k) for k in ("instruction", "start", "behaviors", "nodes",
-                                           "executable", "failed_at", "end_nodes", "confidence",
-                                           "log_prob", "decoder", "tokens", "warnings")}
-        d["ambiguous"] = self.ambiguous
-        d["end_room"] = self.end_room
-        if self.attention is not None:
-            d["attention"] = self.attention
+        """The answer's fields, as every interface sends them: each key always (``attention``
+        is null unless asked for), the big attention last."""
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+             if f.name != "attention"}
+        d.update({k: getattr(self, k) for k in self.ANSWER_PROPERTIES})
+        d["attention"] = self.attention
         return d
 
     def plan_line(self) -> str:
@@ -96,8 +101,26 @@ class Result:
 
 
 def plan_json(map_name: str | None, result: Result) -> dict:
-    """The answer for one translation, as the HTTP service and the ROS 2 node both send it."""
+    """The answer for one translation, as `navplan translate --json`, the HTTP service and the
+    ROS 2 node all send it."""
     return {"map": map_name, **result.to_dict()}
+
+
+def answer_types() -> dict[str, tuple[Any, str | None]]:
+    """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
+    its docstring: what the HTTP service's response model is built from, so a new field of
+    :class:`Result` is in every interface's answer."""
+    import typing
+    hints = typing.get_type_hints(Result)
+    out: dict[str, tuple[Any, str | None]] = {"map": (str | None, "the map's name")}
+    out.update({f.name: (hints[f.name], None) for f in dataclasses.fields(Result)
+                if f.name != "attention"})
+    for name in Result.ANSWER_PROPERTIES:
+        fget = getattr(Result, name).fget
+        doc = " ".join((fget.__doc__ or "").split()) or None
+        out[name] = (typing.get_type_hints(fget)["return"], doc)
+    out["attention"] = (hints["attention"], None)
+    return out
 
 
 def _node_str(n) -> str:
@@ -172,24 +195,33 @@ class Navigator:
         return Navigator(self.model, self.ckpt, self.path)
 
     @classmethod
-    def load(cls, path: str | Path | None = None, threads: int | None = None) -> "Navigator":
-        """Load a checkpoint (default: the bundled model) once."""
+    def load(cls, path: str | Path | None = None, threads: int | None = None,
+             device: str | None = None) -> "Navigator":
+        """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
+        auto or cuda:N; default cpu, see navplan.devices)."""
         import torch
         from .checkpoint import load_checkpoint
+        from .devices import resolve_device
         if threads is not None:
             if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
                 raise NavplanError(f"threads must be a positive integer, not {threads!r}")
             torch.set_num_threads(threads)
+        target = resolve_device(device)   # before the load: a missing GPU is said first
         path = Path(path) if path else default_model_path()
         model, ckpt = load_checkpoint(path)
-        return cls(model, ckpt, str(path))
+        return cls(model.to(target), ckpt, str(path))
+
+    @property
+    def device(self):
+        from .devices import device_of
+        return device_of(self.model)
 
     @property
     def info(self) -> dict:
         c = self.model.config
         return {"model": c.model, "hidden": c.hidden, "heads": c.heads if c.model == "multihead"
                 else 1, "path": self.path, "graphs": self.ckpt.get("manifest", {}).get("graphs"),
-                "epoch": self.ckpt.get("epoch"),
+                "epoch": self.ckpt.get("epoch"), "device": str(self.device),
                 "decoding": self.decode_spec("beam").settings()}
 
     def decode_spec(self, decoder=DEFAULT_DECODER, **settings):
@@ -319,7 +351,7 @@ class Navigator:
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
-                           self._batch_cache)
+                           self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)

@@ -22,8 +22,8 @@ from pathlib import Path
 from ..config import DECODERS, DEFAULT_DECODER
 from ..data.dataset import SPLITS, parse_answer, read_lines
 from ..errors import NavplanError
-from .common import (add_beam_args, add_data_arg, add_graphs_override_args, beam_settings,
-                     writable_dir)
+from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
+                     beam_settings, writable_dir)
 
 MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
 
@@ -44,6 +44,7 @@ def register(sub) -> None:
     add_beam_args(model)
     add_graphs_override_args(model)
     model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
+    add_device_arg(model)
     p.add_argument("--json", action="store_true", help="print the scores as JSON")
     p.set_defaults(func=run)
 
@@ -59,7 +60,7 @@ def run(args) -> int:
         return evaluate_model(args.model, args.split, data=args.data, decoder=args.decoder,
                               out=args.out, as_json=args.json, settings=beam_settings(args),
                               graphs=args.graphs, protocol=args.protocol,
-                              force_graphs=args.force_graphs)
+                              force_graphs=args.force_graphs, device=args.device)
     if args.gold is None or args.pred is None:
         raise NavplanError("give --gold FILE --pred FILE (score a file) or --model CKPT "
                            "--split NAME (score a model)")
@@ -69,7 +70,7 @@ def run(args) -> int:
 def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEFAULT_DECODER,
                    out: str | None = None, as_json: bool = False, settings: dict | None = None,
                    graphs: str | None = None, protocol: str | None = None,
-                   force_graphs: bool = False) -> int:
+                   force_graphs: bool = False, device: str | None = None) -> int:
     """Mode B: decode ``split`` with the checkpoint on its own graphs (``graphs`` /
     ``protocol`` that contradict them need ``force_graphs``), beam ``settings`` not given being
     the checkpoint's; write ``<out>/<model>-<decoder>-<split>`` .txt (the plans) and .json
@@ -77,12 +78,15 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     from ..checkpoint import decode_settings, load_checkpoint
     from ..data.dataset import dataset_for
     from ..decode import DecodeSpec
+    from ..devices import resolve_device
     from ..evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
     out_dir = writable_dir(out or "predictions", "--out")   # before minutes of decoding
+    target = resolve_device(device)
     model, ckpt = load_checkpoint(model_path)
+    model.to(target)
     spec = DecodeSpec.resolve(decoder, decode_settings(ckpt), **(settings or {}))
     dataset = dataset_for(model.config, data, graphs=graphs, protocol=protocol,
                           force=force_graphs)

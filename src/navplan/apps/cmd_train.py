@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .common import add_data_arg, positive_int, threads_int, writable_dir
+from .common import add_data_arg, add_device_arg, positive_int, threads_int, writable_dir
 
 
 def add_config_args(p) -> None:
@@ -80,6 +80,7 @@ def register(sub) -> None:
                    help="start afresh in a run directory that already holds a run (overwrites it)")
     p.add_argument("--train-limit", type=positive_int, help="use only the first N training examples")
     p.add_argument("--dev-limit", type=positive_int, help="select on the first N dev examples")
+    add_device_arg(p)
     add_config_args(p)
     add_data_arg(p)
     p.set_defaults(func=run)
@@ -125,6 +126,8 @@ def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
 def run(args) -> int:
     from ..errors import NavplanError
     config = config_from_args(args, model=args.model, seed=args.seed)
+    from ..devices import resolve_device
+    resolve_device(args.device)   # a missing GPU is said before the data is read
     out = Path(args.out or f"runs/{config.model}-s{config.seed}")
     main_rank = os.environ.get("RANK", "0") == "0"  # under torchrun only rank 0 reports
     check_run_dir(out, args.resume, args.force, given_config(args, model=args.model,
@@ -140,7 +143,7 @@ def run(args) -> int:
         for f in RUN_FILES:      # a fresh run: no stale best.pt from the old one may survive
             (out / f).unlink(missing_ok=True)
     best = train(dataset, config, out, resume=args.resume, train_limit=args.train_limit,
-                 dev_limit=args.dev_limit)
+                 dev_limit=args.dev_limit, device=args.device)
     if main_rank:
         if not best.is_file():
             raise NavplanError(f"no checkpoint was written in {out}: no epoch ran")

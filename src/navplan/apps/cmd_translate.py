@@ -8,7 +8,7 @@ import sys
 from dataclasses import dataclass
 
 from ..config import DECODERS, DEFAULT_DECODER
-from .common import add_beam_args, beam_settings, threads_int
+from .common import add_beam_args, add_device_arg, beam_settings, threads_int
 
 
 def register(sub) -> None:
@@ -30,6 +30,7 @@ def register(sub) -> None:
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    add_device_arg(p)
     p.set_defaults(func=run)
 
 
@@ -112,7 +113,7 @@ def read_instruction_file(path: str) -> list[Line]:
 
 
 def run(args) -> int:
-    from ..api import Navigator, instruction_tokens
+    from ..api import Navigator, instruction_tokens, plan_json
     from ..data.mapfile import load_map
     from ..errors import NavplanError
     if (args.instruction is None) == (args.file is None):
@@ -125,12 +126,12 @@ def run(args) -> int:
     if args.instruction is not None:
         instruction_tokens(args.instruction)     # before seconds of loading the model
     m = load_map(args.map)
-    nav = Navigator.load(args.model, threads=args.threads)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     spec = nav.decode_spec(args.decoder, **beam_settings(args))
     if args.file is None:
         r = nav.translate(args.instruction, m, args.start, decoder=spec,
                           attention=args.attention)
-        print(json.dumps(r.to_dict()) if args.json else format_result(r))
+        print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
     src = "<stdin>" if args.file == "-" else args.file
     lines = read_instruction_file(args.file)
@@ -161,7 +162,7 @@ def run(args) -> int:
             continue
         r = results[ln.lineno]
         if args.json:
-            print(json.dumps({"line": ln.lineno, **r.to_dict()}))
+            print(json.dumps({"line": ln.lineno, **plan_json(m.name, r)}))
         else:
             print(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n{format_result(r)}\n")
     if bad:

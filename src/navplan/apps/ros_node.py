@@ -4,9 +4,10 @@ Node ``navplan`` (rename or namespace it with ``--ros-args -r __node:=... -r __n
 
 Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`` overrides):
     model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
+    device    where the model runs: cpu | cuda | auto (default cpu). Read-only.
     map       the map file (.json, .yaml or .graph). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
-    decoder   masked | greedy | beam (default masked).
+    decoder   one of config.DECODERS: greedy | masked | masked-zang | beam (default masked).
     beam, alpha, require_room
               beam search's width (integer), length normalisation (double >= 0) and whether
               a plan must end in a room (bool); default: the ones the checkpoint records as
@@ -22,8 +23,10 @@ Topics (names relative to the node, so ``/navplan/...`` by default):
                                           POST /translate answer; or {"error": reason, ...}
     ~/plan_markers  out  visualization_msgs/MarkerArray  the map and the latest plan's path
 
-QoS: the two inputs and ~/plan are reliable, volatile, keep-last 10 (a volatile subscription
-accepts volatile and transient-local publishers alike). ~/plan_markers is reliable,
+QoS: ~/instruction and ~/plan are reliable, volatile, keep-last 1000 (BURST_DEPTH: a burst of
+instructions is answered in full, one answer or error each, where the client's publisher and
+subscription are as deep as its bursts); ~/start is reliable, volatile, keep-last 10 (a
+volatile subscription accepts volatile and transient-local publishers alike). ~/plan_markers is reliable,
 transient-local, keep-last 1: every message is the whole scene, so an RViz started later still
 gets the map and the last plan.
 
@@ -59,6 +62,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ..api import Navigator, plan_json
 from ..config import DECODERS, DEFAULT_DECODER
+from ..devices import DEFAULT_DEVICE, DEVICES
 from ..errors import NavplanError
 
 NODE_NAME = "navplan"
@@ -69,10 +73,18 @@ MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "start", "id")
 BEAM_PARAMETERS = ("beam", "alpha", "require_room")
 
-QOS_IN = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
-                    reliability=ReliabilityPolicy.RELIABLE,
-                    durability=DurabilityPolicy.VOLATILE)
-QOS_PLAN = QOS_IN
+# Instructions may come in bursts (a planner queues a mission's legs at once): the executor
+# takes them off the DDS queue only as fast as it spins, so that queue is deep enough for a
+# burst, and so is the answers' one (a client reads them as fast as it spins too). Past the
+# internal queue (unbounded) nothing is dropped; a publisher must be as deep as its bursts.
+BURST_DEPTH = 1000
+QOS_INSTRUCTION = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=BURST_DEPTH,
+                             reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.VOLATILE)
+QOS_PLAN = QOS_INSTRUCTION
+QOS_START = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,   # only the latest matters
+                       reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.VOLATILE)
 QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -254,9 +266,10 @@ class NavplanNode(Node):
                  start: str | None = None, decoder: str | None = None,
                  frame_id: str | None = None, threads: int | None = 1,
                  beam: int | None = None, alpha: float | None = None,
-                 require_room: bool | None = None, **node_kw):
+                 require_room: bool | None = None, device: str | None = None, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
+        self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
         self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
         self._declare("start", start or "", "the robot's current node; also set by ~/start")
         self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
@@ -274,7 +287,8 @@ class NavplanNode(Node):
             if problem:
                 raise NavplanError(problem)
         self.navigator = Navigator.load(self.get_parameter("model").value or None,
-                                        threads=threads)
+                                        threads=threads,
+                                        device=self.get_parameter("device").value)
         # beam settings: the flags', else the checkpoint's dev-chosen ones
         chosen = self.navigator.decode_spec("beam", beam=beam, alpha=alpha,
                                             require_room=require_room)
@@ -292,8 +306,8 @@ class NavplanNode(Node):
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
         self.markers_pub = self.create_publisher(MarkerArray, "~/plan_markers", QOS_MARKERS)
         # ~/start first: when both are waiting, the executor serves them in creation order
-        self.create_subscription(String, "~/start", self._on_start, QOS_IN)
-        self.create_subscription(String, "~/instruction", self._on_instruction, QOS_IN)
+        self.create_subscription(String, "~/start", self._on_start, QOS_START)
+        self.create_subscription(String, "~/instruction", self._on_instruction, QOS_INSTRUCTION)
 
         self.translated = 0
         self._jobs: queue.Queue[_Job | None] = queue.Queue()
@@ -475,7 +489,7 @@ def _init_rclpy(ros_args, default_hook) -> None:
 
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
-        ros_args=(), beam=None, alpha=None, require_room=None) -> int:
+        device=None, ros_args=(), beam=None, alpha=None, require_room=None) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
@@ -500,7 +514,7 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     try:
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
                            frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
-                           require_room=require_room)
+                           require_room=require_room, device=device)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:

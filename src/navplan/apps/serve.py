@@ -36,8 +36,9 @@ from typing import Annotated, Any, Literal, Union
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
-from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
+from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
+from .. import __version__
 from ..config import DECODERS, DEFAULT_DECODER
 from ..errors import NavplanError
 
@@ -77,7 +78,9 @@ class TranslateRequest(BaseModel):
     instruction: str = Field(..., max_length=20_000, description="the navigation instruction")
     map: Union[str, InlineMap] = Field(
         ..., description="a registered map name, or an inline map object "
-                         "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}")
+                         "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}"
+                         " (a layout map document {name, rooms, corridors, ...} is read too: "
+                         "what the page's POST /maps/check gives for a map with geometry)")
     start: str = Field(..., max_length=200, description="start node, e.g. O-1")
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
@@ -114,23 +117,25 @@ class Attention(BaseModel):
         None, description="when truncated: the shown triplets' positions in the map")
 
 
-class TranslateResponse(BaseModel):
-    map: str
-    instruction: str
-    start: str
-    behaviors: list[str]
-    nodes: list[Union[str, list[str]]] = Field(
-        ..., description="per step the node, or the sorted candidates where the map is ambiguous")
-    executable: bool
-    failed_at: int | None
-    end_nodes: list[str]
-    confidence: float
-    log_prob: float
-    decoder: str
-    tokens: list[str]
-    warnings: list[str]
-    ambiguous: bool
-    attention: Attention | None = None
+def _response_model() -> type[BaseModel]:
+    """The answer's schema, built from the one list of answer fields (api.answer_types), so a
+    field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
+    Only the types JSON can say more precisely than the dataclass are refined here."""
+    from ..api import answer_types
+    refined = {
+        "nodes": (list[Union[str, list[str]]],
+                  "per step the node, or the sorted candidates where the map is ambiguous"),
+        "attention": (Attention | None, "the fusion's attention weights (with attention: true)"),
+    }
+    fields: dict[str, Any] = {}
+    for name, (tp, doc) in answer_types().items():
+        tp, doc = refined.get(name, (tp, doc))
+        # every key is always sent, null where there is nothing
+        fields[name] = (tp, Field(..., description=doc))
+    return create_model("TranslateResponse", **fields)
+
+
+TranslateResponse = _response_model()
 
 
 ERROR_RESPONSES = {
@@ -302,7 +307,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
         yield
         await batcher.stop()
 
-    app = FastAPI(title="navplan", version="0.1.0", lifespan=lifespan,
+    app = FastAPI(title="navplan", version=__version__, lifespan=lifespan,
                   description="Translate navigation instructions into behavior plans on a "
                               "topological map.")
     app.state.navigator = navigator
