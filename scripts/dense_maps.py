@@ -13,7 +13,8 @@ decoder on the example graphs as rebuilt and densified (navplan.data.dense):
     python scripts/dense_maps.py runs/counting/reference-s1/best.pt [CKPT ...] \
         [--split dev] [--decoders masked beam] [--json results/dense-maps.json]
 
-Each checkpoint is scored on the graphs it was trained for (its config's graphs and protocol).
+Each checkpoint is scored on the graphs it was trained for (navplan.data.dataset.dataset_for:
+its config's graphs, protocol and rebuilt landmarks).
 """
 from __future__ import annotations
 
@@ -27,7 +28,7 @@ from pathlib import Path
 import torch
 
 from navplan.checkpoint import load_checkpoint
-from navplan.data.dataset import example_graph, load_dataset
+from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.dense import densify
 from navplan.decode import DecodeSpec
 from navplan.evaluate import evaluate_examples
@@ -77,10 +78,9 @@ def main(argv=None) -> int:
     for path in args.checkpoints:
         model, ckpt = load_checkpoint(path)
         cfg = model.config
-        key = (cfg.graphs, cfg.protocol, cfg.start_first)
+        key = (cfg.graphs, cfg.protocol, cfg.start_first, cfg.landmarks)
         if key not in datasets:
-            datasets[key] = load_dataset(args.data, graphs=cfg.graphs, protocol=cfg.protocol,
-                                         start_first=cfg.start_first)
+            datasets[key] = dataset_for(cfg, args.data)
         ds = datasets[key]
         examples = ds.examples[args.split][:args.limit]
         for decoder in args.decoders:

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..errors import NavplanError
 from .graph import BEHAVIOR_SET, Map, parse_graph_line, rebuild_maps
+from .landmarks import add_landmarks
 from .rebuild import GRAPH_MODES, PROTOCOLS, VERSION as REBUILD_VERSION, rebuild_graphs
 from .tokenize import tokenize
 
@@ -224,7 +225,6 @@ def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
                            protocol=protocol or config.protocol,
                            start_first=config.start_first, write_cache=write_cache)
     if getattr(config, "landmarks", False) and "landmarks" not in dataset.manifest:
-        from .landmarks import add_landmarks
         dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
     return dataset
 
