@@ -139,6 +139,37 @@ def write_tiny(root: Path, data=TINY, graphs: dict | None = None) -> Path:
     return root
 
 
+# ------------------------------------------------------------------------- hostile map files
+
+def alias_bomb(levels: int = 9, width: int = 9, key: str = "corridors") -> str:
+    """A "billion laughs" YAML map: each level is a list of ``width`` aliases to the level
+    below, so a few hundred bytes expand to width**levels strings."""
+    lines = ["a0: &a0 [" + ", ".join(["lol"] * width) + "]"]
+    for i in range(1, levels):
+        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]")
+    return "\n".join(lines + [f"{key}: *a{levels - 1}"]) + "\n"
+
+
+def big_layout(rooms: int = 5000, per_corridor: int = 100) -> dict:
+    """A legitimate layout map of ``rooms`` offices, two doors a slot on a chain of corridors;
+    names past the dataset's ranges, so a model's check warns once a name."""
+    corridors, k, c = {}, 0, 0
+    while k < rooms:
+        c += 1
+        slots = []
+        for _ in range(per_corridor // 2):
+            row = {}
+            for side in ("left", "right"):
+                if k < rooms:
+                    k += 1
+                    row[side] = f"O-{k}"
+            slots.append(row)
+        corridors[f"C-{c}"] = {"slots": slots}
+    corridors["C-1"]["direction"] = "E"
+    junctions = [[f"C-{i}@end", f"C-{i + 1}@0", "left"] for i in range(1, c)]
+    return {"name": "big", "corridors": corridors, "junctions": junctions}
+
+
 # ------------------------------------------------------------------------- a tiny checkpoint
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"

@@ -7,7 +7,8 @@ from pathlib import Path
 from unittest import mock
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from conftest import alias_bomb
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
@@ -136,3 +137,73 @@ def test_load_split_and_dataset_on_mutated_files(ext, row, data, edit):
             ds = assert_located(load_dataset, root)
         if r is not None and ds is not None:
             assert len(ds.examples["train"]) == len(r[0])
+
+
+# ------------------------------------------------------------------------- map files
+
+def _floor_texts() -> dict[str, str]:
+    from navplan.data.mapfile import dump_doc, load_doc
+    floor = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples" / "floor.json"
+    doc = load_doc(floor)
+    return {"yaml": dump_doc(doc, "yaml"), "json": floor.read_text(encoding="utf-8")}
+
+
+FLOOR_TEXTS = _floor_texts()
+MAP_BUDGET_S = 5.0       # a check of the 21-room floor takes ~0.05 s; a hang is minutes
+# What a hostile or careless map file holds: aliases (a bomb, a loop, a merge), values Python
+# cannot make, tags, flow and block junk, deep nesting.
+HOSTILE = [
+    "x: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]",
+    "y: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]",
+    "z: [*b, *b, *b, *b, *b, *b, *b, *b, *b]",
+    "loop: &l [1, *l]", "m: &m {k: 1}", "<<: *m", "<<: [*m, *m]", "q: *nowhere",
+    "n: " + "7" * 5000, "d: 2001-02-30", "t: !!python/object:os.system ls", "f: !!float x",
+    "b: !!binary ###", "k: {? [a, b] : c}", "[" * 200, "- - - -", "\t- x", "? x", "&a", "*a",
+    "'unterminated", "%YAML 9.9", "---", "...", "{{{{", "name: [O-1]", "rooms: *a",
+    alias_bomb(key="bomb").rstrip(), alias_bomb(levels=5, key="notes").rstrip(),
+]
+
+
+@st.composite
+def mutated_map(draw):
+    fmt = draw(st.sampled_from(["yaml", "json"]))
+    lines = FLOOR_TEXTS[fmt].splitlines()
+    for _ in range(draw(st.integers(1, 5))):
+        i = draw(st.integers(0, len(lines)))
+        op = draw(st.sampled_from(["hostile", "hostile", "delete", "dup", "chars", "indent"]))
+        if op == "hostile":
+            lines.insert(i, draw(st.sampled_from(HOSTILE)))
+        elif op == "delete" and i < len(lines):
+            del lines[i]
+        elif op == "dup" and i < len(lines):
+            lines.insert(i, lines[i])
+        elif op == "chars" and i < len(lines):
+            j = draw(st.integers(0, len(lines[i])))
+            lines[i] = lines[i][:j] + draw(piece) + lines[i][j:]
+        elif op == "indent" and i < len(lines):
+            lines[i] = draw(st.sampled_from(["  ", "    ", ""])) + lines[i].lstrip()
+    return fmt, "\n".join(lines) + "\n"
+
+
+@FUZZ
+@given(mutated_map())
+@example(("yaml", alias_bomb(key="bomb") + FLOOR_TEXTS["yaml"]))
+@example(("yaml", FLOOR_TEXTS["yaml"] + "junctions: &j [*j]\n"))
+def test_map_files_mutated_with_hostile_yaml(case):
+    """A mutated map file is checked (problems with a file) or refused with a NavplanError,
+    within a budget: never another exception, never a hang (the billion laughs took > 300 s)."""
+    import time
+
+    from navplan.data.mapfile import check_text, load_doc
+    fmt, text = case
+    t0 = time.monotonic()
+    doc, problems = check_text(text, f"floor.{fmt}")
+    assert all(p.file == f"floor.{fmt}" for p in problems)
+    with tempfile.TemporaryDirectory() as d:
+        p = Path(d, f"floor.{fmt}")
+        p.write_text(text, encoding="utf-8")
+        try:
+            load_doc(p)
+        except NavplanError as e:
+            assert e.file == str(p) and str(e)
+    assert time.monotonic() - t0 < MAP_BUDGET_S

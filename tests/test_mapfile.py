@@ -170,3 +170,66 @@ def test_cli_map_check_and_convert(tmp_path, capsys):
     assert main(["map", "convert", str(tmp_path / "f.yml"), str(tmp_path / "f.json")]) == 0
     assert load_doc(tmp_path / "f.json").nodes == load_doc(EXAMPLES / "floor.json").nodes
     assert main(["map", "convert", str(p), str(tmp_path / "o.json")]) == 2
+
+
+# ------------------------------------------------------------------------- hostile YAML
+
+def test_alias_bomb_is_refused_before_anything_walks_it(tmp_path):
+    """428 bytes that expand to 9**9 strings: refused at once, naming the aliases and lines,
+    in both map shapes and through every reader (load, check)."""
+    import time
+
+    from conftest import alias_bomb
+    for key in ("corridors", "nodes"):
+        p = tmp_path / f"bomb-{key}.yaml"
+        p.write_text(alias_bomb(key=key))
+        t0 = time.monotonic()
+        with pytest.raises(NavplanError, match=r"YAML aliases expand the map to [\d,]{11,} "
+                                               r"nodes.*\*a0 \(line 2, 9 uses\)") as e:
+            load_map(p)
+        assert (e.value.file, e.value.line, e.value.token) == (str(p), 2, "*a0")
+        [problem] = check_map(p)
+        assert problem.severity == "error" and "*a8" not in problem.message  # first five
+        assert time.monotonic() - t0 < 5
+
+
+def test_recursive_alias_is_refused(tmp_path):
+    p = tmp_path / "loop.yaml"
+    p.write_text("name: x\nloop: &a [1, *a]\ncorridors: *a\n")
+    with pytest.raises(NavplanError, match=r"alias \*a is inside the value it names") as e:
+        load_map(p)
+    assert e.value.line == 2
+
+
+def test_a_few_aliases_are_fine(tmp_path):
+    """Reusing a value (a landmark list) is what aliases are for: the map is the one written
+    out, and a key given twice inside an aliased object is reported once."""
+    aliased = ("rooms: {O-1: office, O-2: office}\ncorridors:\n  C-1:\n    direction: E\n"
+               "    slots:\n      - {left: O-1, landmarks: &w [window, plant]}\n"
+               "      - {right: O-2, landmarks: *w}\n")
+    plain = aliased.replace("&w ", "").replace("*w", "[window, plant]")
+    (tmp_path / "a.yaml").write_text(aliased)
+    (tmp_path / "b.yaml").write_text(plain)
+    assert load_map(tmp_path / "a.yaml").triplets == load_map(tmp_path / "b.yaml").triplets
+    from navplan.data.usermap import duplicate_keys
+    assert duplicate_keys("x: &d {k: 1, k: 2}\ny: [*d, *d, *d]\n") == [(1, "k")]
+
+
+@pytest.mark.parametrize("text,shown", [
+    ("name: " + "1" * 5000 + "\ncorridors: {C-1: [{left: O-1}]}\n", "cannot read the value '111"),
+    ("name: x\ncorridors: {C-1: [{left: O-1}]}\nnotes: [2001-02-30]\n", "cannot read the value '2001-02-30': day is out of range"),
+])
+def test_values_python_cannot_make_are_yaml_errors_with_a_line(tmp_path, text, shown):
+    p = tmp_path / "v.yaml"
+    p.write_text(text)
+    with pytest.raises(NavplanError, match="not valid YAML: " + shown) as e:
+        load_map(p)
+    assert e.value.line == (1 if text.startswith("name: 1") else 3)
+
+
+def test_a_json_number_past_the_digit_limit_is_an_error_with_a_line(tmp_path):
+    p = tmp_path / "n.json"
+    p.write_text('{"name": "x",\n "nodes": [' + "9" * 5000 + "], \"edges\": []}")
+    with pytest.raises(NavplanError, match="not valid JSON: Exceeds the limit") as e:
+        load_map(p)
+    assert e.value.line == 2

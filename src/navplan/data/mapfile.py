@@ -22,6 +22,7 @@ nodes a model does not know) never stop a load.
 """
 from __future__ import annotations
 
+import functools
 import json
 import re
 from collections import deque
@@ -37,6 +38,9 @@ KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
 FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph"}
 _BAD_TOKEN = re.compile(r"[\s;()]")
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
+# Nodes that YAML aliases (*name) may add to a document when expanded: plenty for reusing a
+# landmark list, far below a "billion laughs" (400 bytes of aliases that expand to 10^9 nodes).
+MAX_ALIAS_NODES = 10_000
 
 
 @dataclass
@@ -130,10 +134,14 @@ def _parse_text(text: str, fmt: str, file: str | None):
         except RecursionError:   # e.g. 100,000 '[': the parser recurses once per level
             raise NavplanError(f"not a map: nested more than Python can parse (a map file "
                                f"needs {MAX_DEPTH} levels at most)", file=file) from None
+        except ValueError as e:   # a number past Python's int digit limit (4300)
+            m = re.search(r"\d{1000,}", text)
+            raise NavplanError(f"not valid JSON: {e}".split("; use sys.")[0], file=file,
+                               line=text.count("\n", 0, m.start()) + 1 if m else None) from None
     else:
         import yaml
         try:
-            obj = yaml.safe_load(text)
+            obj = _load_yaml(text, file)
         except yaml.YAMLError as e:
             mark = getattr(e, "problem_mark", None)
             raise NavplanError(f"not valid YAML: {getattr(e, 'problem', None) or e}", file=file,
@@ -142,6 +150,109 @@ def _parse_text(text: str, fmt: str, file: str | None):
             raise NavplanError(f"not a map: nested more than Python can parse (a map file "
                                f"needs {MAX_DEPTH} levels at most)", file=file) from None
     return obj, _line_finder(text)
+
+
+def _load_yaml(text: str, file: str | None):
+    """``yaml.safe_load``, but refusing aliases that expand the document past
+    :data:`MAX_ALIAS_NODES` extra nodes or contain themselves, before anything walks it: the
+    loader shares an alias's value, every reader after it (the checks, the line finder, a
+    conversion) walks it once per use."""
+    import yaml
+    loader = _safe_map_loader()(text)
+    try:
+        root = loader.get_single_node()
+        if root is None:
+            return None
+        unique, expanded = _alias_expansion(root)
+        if expanded is None:
+            name, line = _aliases(text, recursive=True)[0]
+            raise NavplanError(f"YAML alias *{name} is inside the value it names (a map is a "
+                               "tree, not a loop)", file=file, line=line, token=f"*{name}")
+        if expanded - unique > MAX_ALIAS_NODES:
+            uses: dict[str, list[int]] = {}
+            for name, line in _aliases(text):
+                uses.setdefault(name, []).append(line)
+            shown = ", ".join(f"*{n} (line {lines[0]}" + (f", {len(lines)} uses)"
+                                                         if len(lines) > 1 else ")")
+                              for n, lines in list(uses.items())[:5])
+            first = next(iter(uses.items()), None)
+            raise NavplanError(f"YAML aliases expand the map to {expanded:,} nodes, more than "
+                               f"{MAX_ALIAS_NODES:,} beyond the {unique:,} written: {shown}"
+                               + (f" and {len(uses) - 5} more" if len(uses) > 5 else "")
+                               + "; write the values out", file=file,
+                               line=first[1][0] if first else None,
+                               token=f"*{first[0]}" if first else None)
+        return loader.construct_document(root)
+    finally:
+        loader.dispose()
+
+
+@functools.cache
+def _safe_map_loader():
+    import yaml
+
+    class SafeMapLoader(yaml.SafeLoader):
+        """SafeLoader whose values that Python cannot make (a 5,000-digit integer, 2001-02-30)
+        are YAML errors at their line, not a ValueError from inside the loader."""
+
+        def construct_object(self, node, deep=False):
+            try:
+                return super().construct_object(node, deep)
+            except (ValueError, OverflowError) as e:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"cannot read the value {str(node.value)[:40]!r}: "
+                    + str(e).split("; use sys.")[0], node.start_mark) from None
+    return SafeMapLoader
+
+
+def _alias_expansion(root) -> tuple[int, int | None]:
+    """(nodes written, nodes once every alias is expanded; None where an alias contains
+    itself), counted on the composed tree where each alias is its anchor's node, without
+    expanding anything: a depth-first walk that sizes each distinct node once."""
+    import yaml
+
+    def children(node):
+        if isinstance(node, yaml.MappingNode):
+            return [x for kv in node.value for x in kv]
+        if isinstance(node, yaml.SequenceNode):
+            return node.value
+        return ()
+    size: dict[int, int] = {}
+    on_path: set[int] = set()
+    stack = [(root, False)]
+    while stack:
+        node, finished = stack.pop()
+        key = id(node)
+        if finished:
+            on_path.discard(key)
+            size[key] = 1 + sum(size[id(c)] for c in children(node))
+            continue
+        if key in size:
+            continue
+        on_path.add(key)
+        stack.append((node, True))
+        for c in children(node):
+            if id(c) in on_path:
+                return len(size), None
+            if id(c) not in size:
+                stack.append((c, False))
+    return len(size), size[id(root)]
+
+
+def _aliases(text: str, recursive: bool = False) -> list[tuple[str, int]]:
+    """(anchor name, 1-based line) of each alias in the text, in order; with ``recursive``
+    only those used inside the value of their own anchor."""
+    import yaml
+    out, open_anchors = [], []
+    for ev in yaml.parse(text, Loader=yaml.SafeLoader):
+        if isinstance(ev, yaml.AliasEvent):
+            if not recursive or ev.anchor in open_anchors:
+                out.append((ev.anchor, ev.start_mark.line + 1))
+        elif isinstance(ev, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            open_anchors.append(ev.anchor)
+        elif isinstance(ev, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            open_anchors.pop()
+    return out
 
 
 def _line_finder(text: str):

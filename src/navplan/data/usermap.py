@@ -841,8 +841,12 @@ def duplicate_keys(text: str) -> list[tuple[int, str]]:
         return []
     out = []
     stack = [root]
+    walked: set[int] = set()    # an alias is its anchor's node: walk each node once
     while stack:
         node = stack.pop()
+        if id(node) in walked:
+            continue
+        walked.add(id(node))
         if isinstance(node, yaml.MappingNode):
             seen = set()
             for k, v in node.value:
