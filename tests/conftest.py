@@ -170,6 +170,19 @@ def big_layout(rooms: int = 5000, per_corridor: int = 100) -> dict:
     return {"name": "big", "corridors": corridors, "junctions": junctions}
 
 
+def big_layout_yaml(rooms: int = 5000) -> str:
+    """:func:`big_layout` as compact YAML (flow style, ~60 KB for 5,000 rooms)."""
+    obj = big_layout(rooms)
+    out = [f"name: {obj['name']}", "corridors:"]
+    for c, spec in obj["corridors"].items():
+        slots = ", ".join("{" + ", ".join(f"{k}: {v}" for k, v in row.items()) + "}"
+                          for row in spec["slots"])
+        out.append(f"  {c}: {{{'direction: E, ' if 'direction' in spec else ''}slots: [{slots}]}}")
+    out.append("junctions:")
+    out += [f"  - [{a}, {b}, {t}]" for a, b, t in obj["junctions"]]
+    return "\n".join(out) + "\n"
+
+
 # ------------------------------------------------------------------------- a tiny checkpoint
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"

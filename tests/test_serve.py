@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 import time
@@ -161,3 +162,121 @@ def test_cli_json_and_http_answers_have_the_same_keys(tmp_path):
     assert TranslateResponse.model_json_schema()["required"] == keys
     with_att = cli_and_http_answers(ckpt, "go out of the office", "O-0", attention=True)["http"]
     assert list(with_att) == keys and with_att["attention"]["heads"]
+
+
+# ------------------------------------------------------------------------- never stalled
+
+def _post_check(url, filename, text, out):
+    r = httpx.post(url + "/maps/check", json={"filename": filename, "text": text}, timeout=300)
+    out[filename] = (r.status_code, r.json(), len(r.content))
+
+
+def test_healthz_answers_while_a_bomb_and_a_big_map_are_checked(server):
+    """Map checks run in a worker process: /healthz answers within 1 s while a billion-laughs
+    upload and a 5,000-room floor are checked, and the big floor's 5,000 warnings of one kind
+    come back as the first 20 and a count."""
+    import threading
+
+    from conftest import alias_bomb, big_layout_yaml
+    answers: dict = {}
+    jobs = [threading.Thread(target=_post_check, args=(server, name, text, answers))
+            for name, text in (("big.yaml", big_layout_yaml()), ("bomb.yaml", alias_bomb()))]
+    for j in jobs:
+        j.start()
+    polls = []
+    with httpx.Client() as client:   # one connection: a new one costs the client ~0.3 s here
+        while jobs[0].is_alive() or not polls:
+            t0 = time.monotonic()
+            assert client.get(server + "/healthz", timeout=5).status_code == 200
+            polls.append(time.monotonic() - t0)
+            time.sleep(0.2)
+    for j in jobs:
+        j.join(300)
+    assert len(polls) > 3 and max(polls) < 1.0, polls
+    status, bomb, _ = answers["bomb.yaml"]
+    assert status == 200 and bomb["errors"] == 1
+    assert "YAML aliases expand the map" in bomb["problems"][0]["message"]
+    assert bomb["problems"][0]["line"] == 2
+    status, big, size = answers["big.yaml"]
+    assert status == 200 and big["errors"] == 0 and big["warnings"] >= 5000, big["problems"][:3]
+    listed = [p for p in big["problems"] if p["path"] != "..."]
+    counts = [p for p in big["problems"] if p["path"] == "..."]
+    assert len(listed) + big["omitted"] == big["warnings"]
+    assert counts and all(re.match(r"\.\.\. and [\d,]+ more like the one above", p["message"])
+                          for p in counts)
+    assert len(big["problems"]) < 100 and len(big["map"]["nodes"]) > 5000
+
+
+def _serve_process(args):
+    from conftest import free_port
+    port = free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.apps.cli", "serve", *args, "--port",
+                             str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    return proc, f"http://127.0.0.1:{port}"
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+@pytest.mark.parametrize("state", ["starting", "idle", "busy"])
+def test_serve_stops_on_sigterm_within_2_s(tmp_path, state):
+    """SIGTERM ends `navplan serve` within 2 s whatever it is doing: loading, waiting, or
+    checking a 5,000-room upload while decoding on a 5,000-room map (~15 s of work each); the
+    map-check worker goes with it."""
+    import signal
+    import threading
+
+    from conftest import big_layout_yaml
+    ckpt = tiny_checkpoint(tmp_path / "tiny.pt")
+    big = tmp_path / "big.yaml"
+    big.write_text(big_layout_yaml())
+    proc, url = _serve_process(["--model", str(ckpt), "--map", f"big={big}"])
+    try:
+        if state == "starting":
+            time.sleep(0.5)
+        else:
+            deadline = time.time() + 240
+            while True:
+                assert proc.poll() is None, proc.stderr.read().decode()[-2000:]
+                try:
+                    if httpx.get(url + "/healthz", timeout=1).status_code == 200:
+                        break
+                except httpx.HTTPError:
+                    pass
+                assert time.time() < deadline, "server did not start"
+                time.sleep(0.2)
+        if state == "busy":
+            def ask(path, body):
+                try:
+                    httpx.post(url + path, json=body, timeout=60)
+                except httpx.HTTPError:
+                    pass   # the server went away mid-answer: what this test does
+            for path, body in (("/maps/check", {"filename": "big.yaml", "text": big.read_text()}),
+                               ("/translate", {"instruction": "go out and turn left",
+                                               "map": "big", "start": "O-1"})):
+                threading.Thread(target=ask, args=(path, body), daemon=True).start()
+            time.sleep(2.0)
+            assert proc.poll() is None
+        workers = _children(proc.pid)
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        rc = proc.wait(30)
+        took = time.monotonic() - t0
+        err = proc.stderr.read().decode()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert took < 2.0, (took, err[-2000:])
+    assert rc in (0, -signal.SIGTERM) and "Traceback" not in err, err[-2000:]
+    time.sleep(0.5)
+    assert not [w for w in workers if Path(f"/proc/{w}").exists()
+                and "zombie" not in Path(f"/proc/{w}/status").read_text().lower()], workers

@@ -4,6 +4,8 @@ from __future__ import annotations
 from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, port_int,
                      positive_int, threads_int)
 
+SHUTDOWN_GRACE_S = 1.0   # what requests in flight get after SIGTERM before they are cancelled
+
 
 def register(sub) -> None:
     p = sub.add_parser("serve", help="serve POST /translate over HTTP",
@@ -82,7 +84,11 @@ def run(args) -> int:
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
                      max_attention=args.max_attention)
-    config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30)
+    # On SIGTERM/SIGINT uvicorn waits for requests in flight; a decode on a big map can take
+    # minutes, so they get SHUTDOWN_GRACE_S and are then cancelled (their threads die with the
+    # process: uvicorn ends it by re-raising the signal).
+    config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30,
+                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S)
     print(f"navplan: serving {nav.path} on http://{args.host}:{args.port} "
           f"(maps: {', '.join(maps) or 'none'}; docs at /docs)", file=sys.stderr, flush=True)
     print(f"navplan: open http://{args.host}:{args.port}/ in a browser for the page",

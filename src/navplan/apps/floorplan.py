@@ -10,6 +10,7 @@ its first junction puts it and the other junction as a dashed link.
 from __future__ import annotations
 
 import textwrap
+from collections import defaultdict
 from pathlib import Path
 
 UNIT = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2: (0.0, -1.0), 3: (1.0, 0.0)}   # HEADINGS index -> (dx, dy)
@@ -65,12 +66,19 @@ class Plan:
         slot where corridors cross, two corridors ending at one point), move it along its own
         corridor, away from the crossing, by up to a slot."""
         bars = self._bars()
-        placed: list[tuple[float, float]] = []
         shift: dict[str, tuple[float, float]] = {}
         hw, hh = BOX[0] / 2 + 0.05, BOX[1] / 2 + 0.05
+        # the boxes placed so far, by grid cell of one box: a clash is in the 3 x 3 cells
+        # around (a list of all of them made a 5,000-room floor take minutes)
+        placed: dict[tuple[int, int], list[tuple[float, float]]] = defaultdict(list)
+
+        def cell(x, y):
+            return int(x // (2 * hw)), int(y // (2 * hh))
 
         def clashes(x, y, own):
-            if any(abs(x - px) < 2 * hw and abs(y - py) < 2 * hh for px, py in placed):
+            i, j = cell(x, y)
+            if any(abs(x - px) < 2 * hw and abs(y - py) < 2 * hh
+                   for di in (-1, 0, 1) for dj in (-1, 0, 1) for px, py in placed[i + di, j + dj]):
                 return True
             return any(c != own and x + hw > x0 and x - hw < x1 and y + hh > y0 and y - hh < y1
                        for c, x0, x1, y0, y1 in bars)
@@ -88,7 +96,7 @@ class Plan:
                     best = (ox, oy)
                     break
             shift[d.room] = best
-            placed.append((cx + best[0], cy + best[1]))
+            placed[cell(cx + best[0], cy + best[1])].append((cx + best[0], cy + best[1]))
         return shift
 
     def slot(self, c: str, s: int) -> tuple[float, float]:

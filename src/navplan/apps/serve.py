@@ -41,6 +41,7 @@ from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 from .. import __version__
 from ..config import DECODERS, DEFAULT_DECODER
 from ..errors import NavplanError
+from .check_worker import CHECK_BUDGET_S
 
 MAX_BODY = 1_000_000
 MAX_ATTENTION = 50_000     # attention weights in one answer (~0.4 MB of JSON)
@@ -140,6 +141,8 @@ TranslateResponse = _response_model()
 
 ERROR_RESPONSES = {
     400: {"model": ErrorResponse, "description": "the body could not be parsed at all"},
+    503: {"model": ErrorResponse, "description": "the server was told to stop while working on "
+                                                 "the request"},
     404: {"model": ErrorResponse, "description": "no registered map of that name"},
     413: {"model": ErrorResponse, "description": "the body is over the size limit"},
     422: {"model": ErrorResponse,
@@ -290,9 +293,53 @@ class Batcher:
                         g[3].set_result(r)
 
 
+class ServerStopping(Exception):
+    """The server was told to stop (SIGTERM, SIGINT) while this request was being worked on."""
+
+    def __init__(self):
+        super().__init__("the server is shutting down; send the request again once it is back")
+
+
+async def unless_stopping(stopping: asyncio.Event, aw):
+    """``aw``'s result, or :class:`ServerStopping` as soon as ``stopping`` is set (``aw`` is
+    then cancelled). uvicorn waits for the requests in flight before it stops; a decode on a
+    big map or a map check can take a minute, and SIGTERM must stop the server in 2 s."""
+    work = asyncio.ensure_future(aw)
+    stop = asyncio.ensure_future(stopping.wait())
+    try:
+        await asyncio.wait({work, stop}, return_when=asyncio.FIRST_COMPLETED)
+    finally:
+        stop.cancel()
+        if not work.done():
+            work.cancel()
+    if not work.done() or work.cancelled():
+        raise ServerStopping()
+    return work.result()
+
+
+def _tell_on_signal(stopping: asyncio.Event, loop) -> None:
+    """Set ``stopping`` on SIGTERM and SIGINT, then call the handler in force (uvicorn's: it
+    begins the graceful shutdown and restores the handlers afterwards). Only the main thread
+    can set handlers; elsewhere (a test client) nothing changes."""
+    import signal
+    import threading
+    if threading.current_thread() is not threading.main_thread():
+        return
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        before = signal.getsignal(sig)
+        if not callable(before):
+            continue
+
+        def handler(signum, frame, before=before):
+            loop.call_soon_threadsafe(stopping.set)   # the one loop call safe in a handler
+            before(signum, frame)
+        signal.signal(sig, handler)
+
+
 def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
-               large_triplets: int = LARGE_TRIPLETS) -> FastAPI:
+               large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S
+               ) -> FastAPI:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
     from contextlib import asynccontextmanager
 
@@ -300,11 +347,18 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     maps = {name: as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
+    from .check_worker import MapChecker
+    checker = MapChecker(getattr(navigator, "vocabs", None), check_budget_s)
+
+    stopping = asyncio.Event()   # set by SIGTERM / SIGINT: requests in flight answer 503
 
     @asynccontextmanager
     async def lifespan(app):
         batcher.start()
+        checker.start()
+        _tell_on_signal(stopping, asyncio.get_running_loop())
         yield
+        checker.close()
         await batcher.stop()
 
     app = FastAPI(title="navplan", version=__version__, lifespan=lifespan,
@@ -313,10 +367,16 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     app.state.navigator = navigator
     app.state.maps = maps
     app.state.batcher = batcher
+    app.state.map_checker = checker     # POST /maps/check (navplan.apps.webui)
+    app.state.unless_stopping = lambda aw: unless_stopping(stopping, aw)
 
     @app.exception_handler(NavplanError)
     async def _navplan_error(request: Request, exc: NavplanError):
         return JSONResponse(status_code=422, content={"detail": str(exc)})
+
+    @app.exception_handler(ServerStopping)
+    async def _stopping(request: Request, exc: ServerStopping):
+        return JSONResponse(status_code=503, content={"detail": str(exc)})
 
     @app.exception_handler(RequestValidationError)
     async def _validation_error(request: Request, exc: RequestValidationError):
@@ -355,10 +415,10 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),
                                          req.start)
-            prepared = await asyncio.to_thread(prepare_inline)
+            prepared = await unless_stopping(stopping, asyncio.to_thread(prepare_inline))
         spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
                                      require_room=req.require_room)
-        result = await batcher.submit(prepared, spec, req.attention)
+        result = await unless_stopping(stopping, batcher.submit(prepared, spec, req.attention))
         return plan_json(prepared.map.name, result)
 
     return BodyLimit(app, max_body) if max_body else app

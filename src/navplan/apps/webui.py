@@ -3,9 +3,12 @@
     GET  /                     the page (web/index.html); its script and style under /web/
     GET  /maps/{name}/drawing  a registered map to draw: nodes with kind and (x, y), edges
     POST /maps/check           {"filename": "my-floor.yaml", "text": "..."} -> `navplan map
-                               check`'s problems (with file, line and JSON path) and, where the
-                               map has no errors, its drawing and the map object to translate on
-                               (a layout document for a map with geometry, else nodes and edges)
+                               check`'s problems (with file, line and JSON path; the first 20
+                               of a kind, then a count) and, where the map has no errors, its
+                               drawing and the map object to translate on (a layout document
+                               for a map with geometry, else nodes and edges). Checked in a
+                               worker process within a time budget (navplan.apps.check_worker):
+                               422 past it
     GET  /examples             the bundled example instructions (examples/instructions.txt)
 
 The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
@@ -16,6 +19,9 @@ it gets, so maps with corridor geometry change that function and nothing else.
 """
 from __future__ import annotations
 
+import asyncio
+import re
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -93,8 +99,10 @@ def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
                 "problems": [{"severity": "error", "message": e.message, "path": "",
                               "file": name, "line": e.line, "token": e.token}]}
     n_err = len(errors_of(problems))
+    shown, omitted = shown_problems(problems)
     out = {"file": name, "errors": n_err, "warnings": len(problems) - n_err,
-           "problems": [p.to_dict() for p in problems], "map": None, "doc": None}
+           "problems": [p.to_dict() for p in shown], "omitted": omitted, "map": None,
+           "doc": None}
     if doc is not None and not n_err:
         doc.name = doc.name or Path(name).stem
         if doc.layout is not None:
@@ -105,6 +113,35 @@ def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
         # ("C-0 nt O-0 O-1 E"), which an inline map's one-word ids cannot hold.
         out["doc"] = doc.layout.to_obj() if doc.layout is not None else doc.to_obj()
     return out
+
+
+SHOWN_PER_KIND = 20        # problems of one kind listed in an answer; the rest are counted
+OMITTED_PATH = "..."       # the path of the line that counts the problems left out
+
+
+def problem_kind(p) -> tuple[str, str]:
+    """Problems of one kind differ only in the names and numbers in their message."""
+    return p.severity, re.sub(r"\S*\d\S*", "#", p.message)
+
+
+def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list, int]:
+    """(the first ``per_kind`` problems of each kind in their order, each kind with more
+    followed by one line that counts the rest; how many were left out). 5,013 warnings of one
+    kind made a 6 MB answer."""
+    from ..data.mapfile import Problem
+    total = Counter(problem_kind(p) for p in problems)
+    seen: Counter = Counter()
+    out = []
+    for p in problems:
+        kind = problem_kind(p)
+        seen[kind] += 1
+        if seen[kind] <= per_kind:
+            out.append(p)
+        if seen[kind] == per_kind and total[kind] > per_kind:
+            out.append(Problem(p.severity, f"... and {total[kind] - per_kind:,} more like the "
+                               "one above (`navplan map check` lists them all)", OMITTED_PATH,
+                               p.file))
+    return out, sum(max(0, n - per_kind) for n in total.values())
 
 
 def read_examples(maps: dict) -> list[dict[str, Any]]:
@@ -118,7 +155,7 @@ def read_examples(maps: dict) -> list[dict[str, Any]]:
 
 def add_web_routes(app, navigator, maps: dict) -> None:
     """Add the page and its JSON endpoints to the service's FastAPI ``app``."""
-    from fastapi.responses import FileResponse, JSONResponse
+    from fastapi.responses import FileResponse, JSONResponse, Response
     from fastapi.staticfiles import StaticFiles
 
     drawings: dict[str, dict] = {}     # registered maps never change: lay each out once
@@ -135,13 +172,19 @@ def add_web_routes(app, navigator, maps: dict) -> None:
         if name not in maps:
             return JSONResponse(status_code=404, content={
                 "detail": f"no map named {name!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
-        if name not in drawings:
-            drawings[name] = map_drawing(maps[name])
+        if name not in drawings:   # a big floor takes seconds: not on the event loop
+            drawings[name] = await asyncio.to_thread(map_drawing, maps[name])
         return drawings[name]
 
     @app.post("/maps/check", include_in_schema=False)
     async def check(req: CheckRequest):
-        return check_upload(req.text, req.filename, navigator.vocabs)
+        from .check_worker import CheckBudgetExceeded
+        try:   # in the checker's own process, within its time and memory budget
+            return Response(await app.state.unless_stopping(
+                app.state.map_checker.check(req.text, req.filename)),
+                media_type="application/json")
+        except CheckBudgetExceeded as e:
+            return JSONResponse(status_code=422, content={"detail": str(e)})
 
     @app.get("/examples", include_in_schema=False)
     async def examples():

@@ -183,8 +183,16 @@ class Layout:
         return (self.corridors[corridor].direction + 2 * sign) % 4
 
     def doors_at(self, corridor: str, slot: int) -> list[Door]:
-        return sorted((d for d in self.doors if d.corridor == corridor and d.slot == slot),
-                      key=lambda d: d.side)
+        # An index, rebuilt when the door list changes (doors are only ever appended): a scan
+        # of every door for every slot made a 5,000-room floor's check take minutes.
+        key = (id(self.doors), len(self.doors))
+        if getattr(self, "_doors_key", None) != key:
+            index: dict[tuple[str, int], list[Door]] = defaultdict(list)
+            for d in self.doors:
+                index[(d.corridor, d.slot)].append(d)
+            self._doors_index = {k: sorted(v, key=lambda d: d.side) for k, v in index.items()}
+            self._doors_key = key
+        return list(self._doors_index.get((corridor, slot), ()))
 
     def junctions_at(self, corridor: str, slot: int) -> list[tuple[str, str, int]]:
         """(kind, other corridor, its slot) for every corridor that meets this slot."""

@@ -291,6 +291,7 @@ def _line_finder(text: str):
                                                                yaml.SequenceNode)):
             line = node.start_mark.line + 1
         return line
+    find.root = root    # for duplicate_keys: composing a big file once is seconds
     return find
 
 
@@ -550,7 +551,7 @@ def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[Map
     if is_layout_obj(obj):
         dups = [Problem("error", f"key {key!r} given twice in one object (a reader keeps only "
                         "the last; a slot has at most one door a side)", "", file, line, key)
-                for line, key in duplicate_keys(text)]
+                for line, key in duplicate_keys(text, getattr(find, "root", None))]
         doc, problems = check_obj(obj, file=file, find_line=find, vocabs=vocabs)
         return (None if dups else doc), dups + problems
     return check_obj(obj, file=file, find_line=find, vocabs=vocabs)

@@ -831,14 +831,16 @@ def check_layout_doc(doc: LayoutDoc, ck, vocabs=None) -> None:
                        + (" ..." if len(unknown_parts) > 8 else ""))
 
 
-def duplicate_keys(text: str) -> list[tuple[int, str]]:
+def duplicate_keys(text: str, root=None) -> list[tuple[int, str]]:
     """(line, key) for every key given twice in one object: JSON and YAML readers keep the last
-    silently, which would hide a second door on one side of a slot."""
+    silently, which would hide a second door on one side of a slot. ``root``: the text's
+    composed YAML node tree, where the caller has it."""
     import yaml
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except Exception:
-        return []
+    if root is None:
+        try:
+            root = yaml.compose(text, Loader=yaml.SafeLoader)
+        except Exception:
+            return []
     out = []
     stack = [root]
     walked: set[int] = set()    # an alias is its anchor's node: walk each node once

@@ -1,0 +1,127 @@
+"""Map checks for the service's page (``POST /maps/check``), in a process of their own.
+
+On the event loop a 5,000-room upload stalled every other request (``/healthz`` included) for
+30 s; in a thread it would still share the interpreter lock. Here one spawned process (no torch,
+only the map code) checks the uploads one at a time, within a time budget and a memory budget:
+a check past ``budget_s`` is stopped by ending the process (a thread cannot be stopped), and
+the next check starts a fresh one. The event loop only waits on the pipe.
+"""
+from __future__ import annotations
+
+import asyncio
+import json
+import multiprocessing
+import traceback
+from types import SimpleNamespace
+
+CHECK_BUDGET_S = 60.0           # one check, upload to answer (a 5,000-room floor: ~15 s)
+CHECK_MEMORY_BYTES = 2 << 30    # the worker's address space (it needs ~100 MB for 5,000 rooms)
+
+
+class CheckBudgetExceeded(Exception):
+    """A check ran past its time or memory budget (the message says which)."""
+
+
+class MapChecker:
+    """``await checker.check(text, filename)`` -> :func:`navplan.apps.webui.check_upload`'s
+    answer as JSON bytes, computed and encoded in the worker process (encoding a 5,000-room
+    answer on the event loop took seconds too); raises :class:`CheckBudgetExceeded`."""
+
+    def __init__(self, vocabs=None, budget_s: float = CHECK_BUDGET_S,
+                 memory_bytes: int = CHECK_MEMORY_BYTES):
+        # only what the check reads (navplan.data.vocab objects, no torch), so the worker
+        # never imports the model
+        self.vocabs = None if vocabs is None else SimpleNamespace(
+            nodes=vocabs.nodes, attributes=vocabs.attributes)
+        self.budget_s = budget_s
+        self.memory_bytes = memory_bytes
+        self._proc = None
+        self._conn = None
+        self._lock: asyncio.Lock | None = None
+        self.checks = 0
+
+    def start(self) -> None:
+        """Start the worker now (its imports then overlap the wait for the first upload)."""
+        if self._proc is None:
+            ctx = multiprocessing.get_context("spawn")   # no fork of a threaded server
+            self._conn, child = ctx.Pipe()
+            self._proc = ctx.Process(target=_serve, args=(child, self.vocabs, self.memory_bytes),
+                                     name="navplan-map-check", daemon=True)
+            self._proc.start()
+            child.close()
+
+    def close(self) -> None:
+        """End the worker at once (whatever it is checking)."""
+        if self._proc is not None:
+            self._proc.kill()
+            self._proc.join(1)
+            self._conn.close()
+        self._proc = self._conn = None
+
+    async def check(self, text: str, filename: str) -> bytes:
+        if self._lock is None:
+            self._lock = asyncio.Lock()
+        async with self._lock:
+            self.start()
+            conn = self._conn
+            loop = asyncio.get_running_loop()
+            ready = loop.create_future()
+
+            async def exchange():
+                # send and receive in threads: a worker still starting up, or a big answer,
+                # must not hold the event loop on a full pipe
+                await asyncio.to_thread(conn.send, (text, filename))
+                await ready
+                return await asyncio.to_thread(conn.recv)
+            fd = conn.fileno()
+            loop.add_reader(fd, lambda: ready.done() or ready.set_result(None))
+            try:
+                try:
+                    status, value = await asyncio.wait_for(exchange(), self.budget_s)
+                finally:
+                    loop.remove_reader(fd)
+            except asyncio.TimeoutError:
+                self.close()
+                raise CheckBudgetExceeded(
+                    f"the map check took longer than the server's budget ({self.budget_s:g} s); "
+                    "run `navplan map check FILE` on it instead") from None
+            except (EOFError, OSError):   # the worker died: out of memory, or killed
+                self.close()
+                raise CheckBudgetExceeded("the map check ran out of the server's memory budget "
+                                          f"({self.memory_bytes >> 20} MB); run `navplan map "
+                                          "check FILE` on it instead") from None
+            except BaseException:       # cancelled (the client left, shutdown): stop it too
+                self.close()
+                raise
+            if status == "memory":
+                raise CheckBudgetExceeded(value)
+            if status == "bug":
+                raise RuntimeError("map check failed in the worker:\n" + value)
+            self.checks += 1
+            return value
+
+
+def _serve(conn, vocabs, memory_bytes: int) -> None:
+    """The worker: answer (text, filename) messages until the pipe closes."""
+    import resource
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)    # Ctrl-C is the server's to handle
+    try:
+        resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
+    except (ValueError, OSError):    # a lower hard limit already in force: keep that one
+        pass
+    from .webui import check_upload
+    while True:
+        try:
+            text, filename = conn.recv()
+        except (EOFError, OSError):   # the server is gone
+            return
+        try:
+            answer = ("ok", json.dumps(check_upload(text, filename, vocabs)).encode())
+        except MemoryError:
+            answer = ("memory", f"the map check ran out of the server's memory budget "
+                                f"({memory_bytes >> 20} MB); run `navplan map check FILE` on "
+                                "it instead")
+        except Exception:
+            answer = ("bug", traceback.format_exc())
+        conn.send(answer)

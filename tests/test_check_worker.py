@@ -1,0 +1,51 @@
+"""POST /maps/check's worker process: its time budget, and answers that count what they omit."""
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+
+import pytest
+
+from conftest import big_layout, big_layout_yaml
+
+
+def test_a_check_past_its_budget_is_stopped_and_the_next_one_runs():
+    from navplan.apps.check_worker import CheckBudgetExceeded, MapChecker
+
+    async def go():
+        checker = MapChecker(budget_s=0.5)
+        checker.start()
+        try:
+            t0 = time.monotonic()
+            with pytest.raises(CheckBudgetExceeded, match=r"longer than the server's budget "
+                                                          r"\(0.5 s\)"):
+                await checker.check(big_layout_yaml(), "big.yaml")
+            stopped_after = time.monotonic() - t0
+            checker.budget_s = 120   # a fresh worker: the spawn and imports fit in this
+            small = json.loads(await checker.check(json.dumps(big_layout(8)), "small.json"))
+            return stopped_after, small
+        finally:
+            checker.close()
+    stopped_after, small = asyncio.run(go())
+    assert stopped_after < 3
+    assert small["errors"] == 0 and len(small["map"]["nodes"]) > 8
+
+
+def test_repeated_problems_are_listed_20_of_a_kind_then_counted():
+    from navplan.apps.webui import SHOWN_PER_KIND, check_upload
+    from navplan.data.batch import Vocabs
+    from navplan.data.graph import Map, Triplet
+    known = Map([Triplet("O-1", "ool", "C-1")])   # a vocabulary that knows two names
+    vocabs = Vocabs.build([["go"]], [known])
+    out = check_upload(json.dumps(big_layout(60, per_corridor=40)), "b.json", vocabs)
+    assert out["errors"] == 0 and out["warnings"] >= 60
+    counted = [p for p in out["problems"] if p["path"] == "..."]
+    listed = [p for p in out["problems"] if p["path"] != "..."]
+    assert len(listed) + out["omitted"] == out["warnings"]
+    rooms = [p for p in listed if p["message"].startswith("room name unknown")]
+    assert len(rooms) == SHOWN_PER_KIND and rooms[0]["token"] == "O-2"
+    i = out["problems"].index(rooms[-1])
+    assert out["problems"][i + 1]["message"].startswith(
+        f"... and {59 - SHOWN_PER_KIND} more like the one above")
+    assert all(p["severity"] == "warning" for p in counted)
