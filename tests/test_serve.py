@@ -77,10 +77,50 @@ def test_errors(server, body, status, msg):
     assert msg in r.json()["detail"]
 
 
-def test_malformed_json_and_body_limit(server):
-    r = httpx.post(server + "/translate", content=b"{not json",
+@pytest.mark.parametrize("body,detail", [
+    (b"{not json", "the body is not valid JSON (at character 1)"),
+    (b'{"instruction": "go", "map": "floor", "start": "O-0"', "the body is not valid JSON"),
+    (b"\xff\xfe", "the body is not valid JSON (at character 0)"),
+    (b"", "the body is empty"),
+])
+def test_a_body_that_is_no_json_is_400(server, body, detail):
+    r = httpx.post(server + "/translate", content=body,
                    headers={"content-type": "application/json"})
-    assert r.status_code == 422 and "invalid request" in r.json()["detail"]
+    assert r.status_code == 400 and r.json() == {"detail": r.json()["detail"]}, r.text
+    assert r.json()["detail"].startswith(detail)
+
+
+@pytest.mark.parametrize("field,value", [
+    ("attention", "yes"), ("attention", 1), ("attention", "true"), ("attention", 0),
+    ("attention", None), ("start", 0), ("start", ["O-0"]), ("instruction", 1),
+    ("instruction", None), ("decoder", 1),
+])
+def test_wrong_types_are_422_not_coerced(server, field, value):
+    """Strict types: only JSON true/false is a boolean, only a JSON string is text."""
+    body = {"instruction": "go", "map": "floor", "start": "O-0", field: value}
+    r = httpx.post(server + "/translate", json=body)
+    assert r.status_code == 422, r.text
+    assert r.json()["errors"][0]["loc"] == f"body.{field}"
+
+
+def test_wrong_types_in_a_map_check_are_422(server):
+    r = httpx.post(server + "/maps/check", json={"filename": "x.yaml", "text": 5})
+    assert r.status_code == 422 and r.json()["errors"][0]["loc"] == "body.text"
+
+
+def test_docs_are_served_from_the_package(server):
+    """/docs and /redoc load their scripts and styles from this server, none from a CDN."""
+    for page in ("/docs", "/redoc"):
+        html = httpx.get(server + page).text
+        assert not re.search(r"https?://", html), page
+        assets = re.findall(r'(?:href|src)="([^"]+)"', html)
+        assert any(a.endswith(".js") for a in assets), html
+        for a in assets:
+            r = httpx.get(server + a)
+            assert r.status_code == 200 and len(r.content) > 1000, a
+
+
+def test_malformed_json_and_body_limit(server):
     big = {"instruction": "go " * 60000, "map": "floor", "start": "O-0"}
     r = httpx.post(server + "/translate", json=big)
     assert r.status_code == 413 and "too large" in r.json()["detail"]

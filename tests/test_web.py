@@ -420,6 +420,15 @@ def test_example_and_decoder_choice(page, server, tmp_path):
 
 
 @browser_only
+def test_docs_render_offline(chrome, server, tmp_path):
+    """Swagger UI draws the API from the package's own assets (the browser reaches nothing
+    else: its network is closed), /translate among the operations."""
+    chrome.get(server + "/docs")
+    until(chrome, lambda: any("/translate" in e.text for e in by_css(chrome, ".opblock-summary")),
+          timeout=30)
+    chrome.save_screenshot(str(tmp_path / "docs.png"))
+
+
 def test_broken_map_shows_its_errors_and_changes_nothing(page, server, tmp_path):
     d = page
     before = sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node"))

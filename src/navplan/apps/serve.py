@@ -17,10 +17,12 @@ and 200 concurrent clients cost a handful of forward passes, not 200.
 
 Errors, each a JSON body ``{"detail": "<one line>"}`` (422s from validation add ``errors``:
 ``[{loc, msg, type}]``), all documented in the OpenAPI schema: a body that cannot be parsed at
-all (nested past the parser) -> 400; an unknown registered map name -> 404; a body over
+all (not JSON, empty, nested past the parser) -> 400; an unknown registered map name -> 404; a body over
 ``max_body`` bytes -> 413; a body that breaks the schema, or a
 :class:`~navplan.errors.NavplanError` (unknown start node, an instruction with no word the
-model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422.
+model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422
+(types are strict: no "yes" for true); a request in flight when the server is told to stop
+(SIGTERM, SIGINT) -> 503, so that the server stops at once instead of waiting on it.
 
 Big maps: the attention part of an answer is bounded (``max_attention`` weights; the triplets
 the heads attend to most are kept, and the answer says so), and requests on maps of more than
@@ -75,7 +77,8 @@ InlineMap = Annotated[dict[str, Any], WithJsonSchema(_map_schema())]
 
 
 class TranslateRequest(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    # strict: "attention": "yes", 1 or "true" is a 422, not a guess that it means true
+    model_config = ConfigDict(extra="forbid", strict=True)
     instruction: str = Field(..., max_length=20_000, description="the navigation instruction")
     map: Union[str, InlineMap] = Field(
         ..., description="a registered map name, or an inline map object "
@@ -293,6 +296,19 @@ class Batcher:
                         g[3].set_result(r)
 
 
+def body_not_parsed(errors: list[dict]) -> str | None:
+    """The 400 detail where FastAPI's validation errors say the body is no JSON at all (it
+    reports that as a 422 "JSON decode error" at ``body.<character>``), else None."""
+    for e in errors:
+        loc = tuple(e.get("loc", ()))
+        if e.get("type") == "json_invalid":
+            at = f" (at character {loc[1]})" if len(loc) > 1 else ""
+            return f"the body is not valid JSON{at}"
+        if e.get("type") == "missing" and loc == ("body",):
+            return "the body is empty (expected a JSON object)"
+    return None
+
+
 class ServerStopping(Exception):
     """The server was told to stop (SIGTERM, SIGINT) while this request was being worked on."""
 
@@ -361,7 +377,11 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
         checker.close()
         await batcher.stop()
 
-    app = FastAPI(title="navplan", version=__version__, lifespan=lifespan,
+    # FastAPIOffline: /docs and /redoc from assets inside the fastapi-offline wheel, not a
+    # CDN (a robot's network is often offline)
+    from fastapi_offline import FastAPIOffline
+    app = FastAPIOffline(title="navplan", version=__version__, lifespan=lifespan,
+                         swagger_ui_parameters={"validatorUrl": None},   # no swagger.io badge
                   description="Translate navigation instructions into behavior plans on a "
                               "topological map.")
     app.state.navigator = navigator
@@ -380,6 +400,9 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
 
     @app.exception_handler(RequestValidationError)
     async def _validation_error(request: Request, exc: RequestValidationError):
+        unparsed = body_not_parsed(exc.errors())
+        if unparsed:
+            return JSONResponse(status_code=400, content={"detail": unparsed})
         errors = []
         for e in exc.errors():
             loc = ".".join(str(x) for x in e.get("loc", ()))

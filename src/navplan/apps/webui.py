@@ -35,7 +35,7 @@ EXAMPLE_MAP_NAME = "example-floor"     # the name inside examples/floor.json
 
 
 class CheckRequest(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
     filename: str = Field(..., max_length=300,
                           description="the file's name; its extension gives the format "
                                       "(.json, .yaml, .yml, .graph)")
