@@ -474,6 +474,66 @@ def test_process_answers_and_stops_cleanly_on_signal(ros_env, api, sig):
     assert "navplan: stopped after" in out and "Traceback" not in out, out[-3000:]
 
 
+@pytest.mark.parametrize("state", ["loading", "translating"])
+def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state):
+    """SIGTERM ends `navplan ros` within 2 s while it loads a 5,000-room map (~20 s of work)
+    and while it decodes on a 2,000-room one (the translation in hand is not waited for)."""
+    from conftest import big_layout_yaml, tiny_checkpoint
+    big = tmp_path / "big.yaml"
+    big.write_text(big_layout_yaml(5000 if state == "loading" else 2000))
+    env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]), PYTHONUNBUFFERED="1")
+    t_start = time.monotonic()
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.ros", "--map", str(big), "--start",
+                             "O-1", "--model", str(tiny_checkpoint(tmp_path / "tiny.pt"))],
+                            env=env, cwd=ROOT, stdin=subprocess.DEVNULL,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    lines: list[str] = []
+    ready = threading.Event()
+
+    def read():
+        for line in proc.stderr:
+            lines.append(line)
+            if "ready:" in line:
+                ready.set()
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    try:
+        if state == "loading":
+            time.sleep(max(0.0, 6.0 - (time.monotonic() - t_start)))   # past the imports
+            assert not ready.is_set() and proc.poll() is None, "".join(lines)[-2000:]
+        else:
+            assert ready.wait(START_TIMEOUT), "".join(lines)[-3000:]
+            ctx = Context()
+            rclpy.init(context=ctx, domain_id=ros_env["process"],
+                       signal_handler_options=SignalHandlerOptions.NO)
+            client = Client(ctx)
+            ex = SingleThreadedExecutor(context=ctx)
+            ex.add_node(client.node)
+            spinner = spin_in_thread(ex)
+            try:
+                client.wait_connected()
+                client.send("go out and turn left")
+                time.sleep(1.5)      # the first decode on this map takes seconds
+                assert client.answers.empty()
+            finally:
+                ex.shutdown()
+                spinner.join(10)
+                client.node.destroy_node()
+                rclpy.shutdown(context=ctx)
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        rc = proc.wait(30)
+        took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    reader.join(5)
+    out = "".join(lines)
+    assert took < 2.0, (took, out[-3000:])
+    assert rc == 0 and "Traceback" not in out, out[-3000:]
+    assert "navplan: stopped after 0 translation(s)" in out or state == "loading", out[-3000:]
+
+
 def test_readme_ros_section_runs_as_written(ros_env, api):
     """The README's commands, verbatim, in the project's venv (as `make test EXTRAS=test,ros`
     and CI run): its `make install` is then a no-op, and what it prints is the API's answer."""

@@ -314,6 +314,8 @@ class NavplanNode(Node):
         self._worker = threading.Thread(target=self._work, name="navplan-translate",
                                         daemon=True)
         self._worker.start()
+        # loaded: from here a signal only sets _STOP, and run() closes this node
+        _STARTING.clear()
         self._publish_markers(None)
         self.get_logger().info(
             f"ready: model {self.navigator.path}, map {self.map.name or map_path} "
@@ -451,19 +453,35 @@ class NavplanNode(Node):
             self.map, self.xy, result, frame_id=self.get_parameter("frame_id").value,
             stamp=self.get_clock().now().to_msg()))
 
+    def busy(self) -> bool:
+        """The worker thread is still translating."""
+        return self._worker.is_alive()
+
     def close(self) -> None:
-        """Let the worker finish the instruction in hand, then leave the graph."""
+        """Give the worker ``CLOSE_WAIT_S`` to finish the instruction in hand (a decode on a big
+        map can take minutes; it is a daemon thread and dies with the process), then leave the
+        graph."""
         self._jobs.put(None)
-        self._worker.join(timeout=30)
+        self._worker.join(timeout=CLOSE_WAIT_S)
         self.destroy_node()
 
 
 _STOP = threading.Event()   # set by SIGINT / SIGTERM
 SPIN_TIMEOUT_S = 0.2        # how long a missed signal can go unnoticed
+CLOSE_WAIT_S = 0.5          # what the translation in hand gets on a stop: SIGTERM ends us in 2 s
+_STARTING = threading.Event()   # set while the node loads its map and model
+
+
+class _Stopped(BaseException):
+    """A signal while the node starts: leave the loading (a 5,000-room map, the model) at
+    once. A BaseException, like KeyboardInterrupt, so that no ``except Exception`` keeps it."""
 
 
 def _stop(signum, frame) -> None:
     _STOP.set()
+    if _STARTING.is_set():
+        _STARTING.clear()
+        raise _Stopped()
 
 
 def _init_rclpy(ros_args, default_hook) -> None:
@@ -512,6 +530,9 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
     _init_rclpy(ros_args, default_hook)
     node = None
     try:
+        _STARTING.set()
+        if _STOP.is_set():    # a signal during rclpy.init
+            raise _Stopped()
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
                            frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
                            require_room=require_room, device=device)
@@ -525,15 +546,25 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
                 executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
         except ExternalShutdownException:
             pass
+    except _Stopped:
+        pass            # a signal while starting
     except Exception:
         if rclpy.ok():
             raise       # a bad parameter (NavplanError: one line, exit 2) or a bug
         # else: stopped by a signal while starting; rclpy calls on the dead context fail
     finally:
+        _STARTING.clear()
         if node is not None:
             node.close()
             # the context is already shut down: not through the ROS logger (/rosout is gone)
             print(f"navplan: stopped after {node.translated} translation(s)", file=sys.stderr,
                   flush=True)
         rclpy.try_shutdown()
+    if node is not None and node.busy():
+        # A decode still running in the worker thread: the interpreter's exit would tear
+        # torch down under it ("terminate called without an active exception", SIGABRT).
+        # Nothing is left to save; leave now.
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
     return 0
