@@ -33,19 +33,19 @@ def test_a_check_past_its_budget_is_stopped_and_the_next_one_runs():
 
 
 def test_repeated_problems_are_listed_20_of_a_kind_then_counted():
+    """Three corridors that meet nowhere: every room off the first one is unreachable, one
+    warning a room, 40 of one kind."""
     from navplan.apps.webui import SHOWN_PER_KIND, check_upload
-    from navplan.data.batch import Vocabs
-    from navplan.data.graph import Map, Triplet
-    known = Map([Triplet("O-1", "ool", "C-1")])   # a vocabulary that knows two names
-    vocabs = Vocabs.build([["go"]], [known])
-    out = check_upload(json.dumps(big_layout(60, per_corridor=40)), "b.json", vocabs)
-    assert out["errors"] == 0 and out["warnings"] >= 60
+    obj = big_layout(60, per_corridor=20)
+    obj.pop("junctions")
+    for spec in obj["corridors"].values():
+        spec["direction"] = "E"
+    out = check_upload(json.dumps(obj), "b.json")
+    assert out["errors"] == 0 and out["warnings"] == 40, out["problems"][:3]
     counted = [p for p in out["problems"] if p["path"] == "..."]
     listed = [p for p in out["problems"] if p["path"] != "..."]
-    assert len(listed) + out["omitted"] == out["warnings"]
-    rooms = [p for p in listed if p["message"].startswith("room name unknown")]
-    assert len(rooms) == SHOWN_PER_KIND and rooms[0]["token"] == "O-2"
-    i = out["problems"].index(rooms[-1])
-    assert out["problems"][i + 1]["message"].startswith(
-        f"... and {59 - SHOWN_PER_KIND} more like the one above")
-    assert all(p["severity"] == "warning" for p in counted)
+    assert len(listed) + out["omitted"] == out["warnings"] and len(listed) == SHOWN_PER_KIND
+    assert listed[0]["token"] == "O-21" and all("unreachable room" in p["message"] for p in listed)
+    assert [p["message"] for p in counted] == [
+        f"... and {40 - SHOWN_PER_KIND} more like the one above (`navplan map check` lists them all)"]
+    assert out["problems"][-1] is not None and out["problems"][SHOWN_PER_KIND] == counted[0]

@@ -213,8 +213,8 @@ def _post_check(url, filename, text, out):
 
 def test_healthz_answers_while_a_bomb_and_a_big_map_are_checked(server):
     """Map checks run in a worker process: /healthz answers within 1 s while a billion-laughs
-    upload and a 5,000-room floor are checked, and the big floor's 5,000 warnings of one kind
-    come back as the first 20 and a count."""
+    upload and a 5,000-room floor are checked (tests/test_check_worker.py: repeated warnings
+    come back as the first 20 and a count)."""
     import threading
 
     from conftest import alias_bomb, big_layout_yaml
@@ -238,12 +238,9 @@ def test_healthz_answers_while_a_bomb_and_a_big_map_are_checked(server):
     assert "YAML aliases expand the map" in bomb["problems"][0]["message"]
     assert bomb["problems"][0]["line"] == 2
     status, big, size = answers["big.yaml"]
-    assert status == 200 and big["errors"] == 0 and big["warnings"] >= 5000, big["problems"][:3]
+    assert status == 200 and big["errors"] == 0, big["problems"][:3]
     listed = [p for p in big["problems"] if p["path"] != "..."]
-    counts = [p for p in big["problems"] if p["path"] == "..."]
     assert len(listed) + big["omitted"] == big["warnings"]
-    assert counts and all(re.match(r"\.\.\. and [\d,]+ more like the one above", p["message"])
-                          for p in counts)
     assert len(big["problems"]) < 100 and len(big["map"]["nodes"]) > 5000
 
 
