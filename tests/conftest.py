@@ -109,6 +109,23 @@ def batch_of(ds, model, idx, with_targets=True):
     return make_batch(batch_items(exs, ds.maps, idx, with_targets), model.vocabs)
 
 
+def overfit(model, batch, steps: int = 300, lr: float = 1e-2) -> float:
+    """Train ``model`` on ``batch`` alone until its loss is under 0.01 (or ``steps`` run out);
+    the last loss."""
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    model.train()
+    for step in range(steps):
+        logits = model(batch)
+        loss = torch.nn.functional.cross_entropy(logits.reshape(-1, logits.shape[-1]),
+                                                 batch.targets.reshape(-1), ignore_index=0)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step % 25 == 24 and loss.item() < 0.01:
+            break
+    return loss.item()
+
+
 @pytest.fixture(scope="session")
 def glove(tmp_path_factory):
     return write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")

@@ -19,7 +19,7 @@ from navplan.decode.greedy import greedy_decode
 from navplan.model.factory import build_vocabs, new_model
 from navplan.model.fusion import MultiHeadFusion, SoftAttention
 
-from conftest import GLOVE_WORDS, MAP_B, RAW, batch_of, build, tiny_config, tiny_dataset
+from conftest import GLOVE_WORDS, MAP_B, RAW, batch_of, build, overfit, tiny_config, tiny_dataset
 
 MODELS = ("baseline", "multihead")
 
@@ -184,23 +184,12 @@ def test_multihead_heads_split_and_per_map_queries():
 @pytest.mark.parametrize("kind", MODELS)
 def test_tiny_model_overfits_to_exact_match(glove, kind):
     ds, model = build(glove, kind, hidden=32, heads=2)
-    batch = batch_of(ds, model, range(6))
-    opt = torch.optim.Adam(model.parameters(), lr=1e-2)
-    model.train()
-    for step in range(300):
-        logits = model(batch)
-        loss = torch.nn.functional.cross_entropy(logits.reshape(-1, logits.shape[-1]),
-                                                 batch.targets.reshape(-1), ignore_index=0)
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        if step % 25 == 24 and loss.item() < 0.01:
-            break
+    loss = overfit(model, batch_of(ds, model, range(6)))
     gold = [ex.behaviors for ex in ds.examples["train"]]
     for masked in (False, True):
         plans = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False),
                               masked=masked)
-        assert [p.behaviors for p in plans] == gold, (kind, masked, loss.item())
+        assert [p.behaviors for p in plans] == gold, (kind, masked, loss)
     assert all(0.5 < p.confidence <= 1.0 for p in plans)
 
 

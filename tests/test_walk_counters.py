@@ -6,7 +6,7 @@ import math
 
 import torch
 
-from conftest import batch_of, build
+from conftest import batch_of, build, overfit
 from navplan.data.graph import Map, Triplet
 from navplan.data.walk_counters import WalkCount, gold_features
 from navplan.decode.beam import beam_decode
@@ -87,18 +87,7 @@ def test_decoders_feed_the_counters_teacher_forcing_feeds(glove):
 
 def test_counters_change_the_model_and_it_still_overfits(glove):
     ds, model = build(glove, walk_counters=True, hidden=32)
-    batch = batch_of(ds, model, range(6))
-    opt = torch.optim.Adam(model.parameters(), lr=1e-2)
-    model.train()
-    for _ in range(300):
-        logits = model(batch)
-        loss = torch.nn.functional.cross_entropy(logits.reshape(-1, logits.shape[-1]),
-                                                 batch.targets.reshape(-1), ignore_index=0)
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        if loss.item() < 0.01:
-            break
+    overfit(model, batch_of(ds, model, range(6)))
     assert model.walk_embed.weight.grad is not None and model.walk_embed.weight.grad.abs().sum() > 0
     plans = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False))
     assert [p.behaviors for p in plans] == [ex.behaviors for ex in ds.examples["train"]]
