@@ -476,30 +476,34 @@ def test_process_answers_and_stops_cleanly_on_signal(ros_env, api, sig):
 
 @pytest.mark.parametrize("state", ["loading", "translating"])
 def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state):
-    """SIGTERM ends `navplan ros` within 2 s while it loads a 5,000-room map (~20 s of work)
-    and while it decodes on a 2,000-room one (the translation in hand is not waited for)."""
+    """SIGTERM ends `navplan ros` within 2 s while it loads a 20,000-room map (signalled as
+    soon as it says it is loading) and while it decodes on it (the translation in hand is not
+    waited for; the first decode encodes the whole map). Both take seconds even on a quiet
+    machine: on one, a 5,000-room map loaded in 1.5 s and a 2,000-room decode was over within
+    1.5 s, so the test could not tell the node was busy."""
     from conftest import big_layout_yaml, tiny_checkpoint
     big = tmp_path / "big.yaml"
-    big.write_text(big_layout_yaml(5000 if state == "loading" else 2000))
+    big.write_text(big_layout_yaml(20000))
     env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]), PYTHONUNBUFFERED="1")
-    t_start = time.monotonic()
     proc = subprocess.Popen([sys.executable, "-m", "navplan.ros", "--map", str(big), "--start",
                              "O-1", "--model", str(tiny_checkpoint(tmp_path / "tiny.pt"))],
                             env=env, cwd=ROOT, stdin=subprocess.DEVNULL,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     lines: list[str] = []
-    ready = threading.Event()
+    ready, loading = threading.Event(), threading.Event()
 
     def read():
         for line in proc.stderr:
             lines.append(line)
+            if "loading:" in line:
+                loading.set()
             if "ready:" in line:
                 ready.set()
     reader = threading.Thread(target=read, daemon=True)
     reader.start()
     try:
         if state == "loading":
-            time.sleep(max(0.0, 6.0 - (time.monotonic() - t_start)))   # past the imports
+            assert loading.wait(START_TIMEOUT), "".join(lines)[-2000:]   # past the imports
             assert not ready.is_set() and proc.poll() is None, "".join(lines)[-2000:]
         else:
             assert ready.wait(START_TIMEOUT), "".join(lines)[-3000:]
@@ -513,7 +517,7 @@ def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state
             try:
                 client.wait_connected()
                 client.send("go out and turn left")
-                time.sleep(1.5)      # the first decode on this map takes seconds
+                time.sleep(1.0)      # the first decode on this map takes seconds
                 assert client.answers.empty()
             finally:
                 ex.shutdown()

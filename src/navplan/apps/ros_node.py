@@ -280,6 +280,9 @@ class NavplanNode(Node):
             raise NavplanError("navplan ros needs a map: --map FILE (or --ros-args -p "
                                "map:=FILE)")
         from ..api import as_map
+        # a big map and the model take seconds: say what is being loaded
+        self.get_logger().info(f"loading: map {map_path}, model "
+                               f"{self.get_parameter('model').value or 'bundled'}")
         self.map = as_map(map_path)
         self.xy = node_xy(self.map)
         for name in ("start", "decoder"):
