@@ -119,10 +119,13 @@ def table(epochs: int, dense: Path | None, out: Path) -> int:
         for r in d["rows"]:
             lines.append(f"| {r['checkpoint']} | {r['decoder']} | "
                          + " | ".join(f"{r[v]:.2f}" for v in variants) + " |")
-        lines += ["", f"`{d['command']}` at commit {d['commit']} on {d['date']}."]
+        # one run of dense_maps.py, or several combined (``runs``: their command, commit, date)
+        lines += [""] + [f"`{r['command']}` at commit {r['commit']} on {r['date']}."
+                         for r in d.get("runs", [d])]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
-    lines += ["", f"Made by `python scripts/counting.py table --epochs {epochs}` at commit "
+    made = f"python scripts/counting.py table --epochs {epochs}" + (f" --dense {dense}" if dense else "")
+    lines += ["", f"Made by `{made}` at commit "
               f"{commit} on {datetime.date.today().isoformat()}, from runs trained by "
               f"`python scripts/counting.py run NAME:SEED --epochs {epochs} --threads 1` (each: "
               f"`{' '.join(command('NAME', 1, epochs, 1, False)).replace('-s1', '-sSEED').replace('--seed 1', '--seed SEED')}`, "
