@@ -63,6 +63,13 @@ class Result:
     tokens: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
+    # On a layout map, per node of ``nodes`` its pose in the map frame {node, id, x, y, yaw}
+    # (navplan.data.poses), the Route Server node ids of the walk, and the named places it
+    # passes; on a map without geometry None, None, [] and ``poses_note`` says why.
+    poses: list[dict] | None = None
+    route: list[int] | None = None
+    places: list[dict] = field(default_factory=list)
+    poses_note: str | None = None
 
     @property
     def ambiguous(self) -> bool:
@@ -350,6 +357,7 @@ class Navigator:
         from .data.batch import make_batch
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
+        from .data.poses import NO_GEOMETRY, plan_poses
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():
@@ -367,12 +375,15 @@ class Navigator:
                 n_trip, n_words = len(p.map.triplets), len(p.tokens)
                 att = attention_dict(weights[i, :, :n_trip, :n_words], p.tokens, p.map.triplets,
                                      attention_limit)
+            poses, route, places = plan_poses(p.map, nodes)
             results.append(Result(
                 instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
                 end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
-                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att))
+                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att,
+                poses=poses, route=route, places=places,
+                poses_note=None if poses is not None else NO_GEOMETRY))
         return results
 
 

@@ -27,30 +27,22 @@ BOX = (0.9, 0.5)         # room box width, height
 
 
 class Plan:
-    """Where things are: slot points, door boxes, and a node -> point function for paths."""
+    """Where things are: slot points, door boxes, and a node -> point function for paths.
+
+    Points come from the map's geometry (:class:`navplan.data.poses.Geometry`, the one that
+    gives the answers' poses and the ROS path), in the layout's frame (north up) at SLOT drawing
+    units a slot: a plan is drawn through the poses a robot is sent to."""
 
     def __init__(self, doc):
-        from ..data.layout import position_names
+        from ..data.poses import Geometry
         from ..data.usermap import place_corridors
         self.doc = doc
         lay = doc.layout
-        origin, group, self.misfits = place_corridors(lay)
-        # Connected groups that no junction ties together are laid side by side.
-        def raw(c, s):
-            dx, dy = UNIT[lay.corridors[c].direction]
-            return origin[c][0] + s * dx, origin[c][1] + s * dy
-
-        shift, x_end = {}, 0.0
-        for g in sorted(set(group.values())):
-            cs = [c for c in lay.corridors if group[c] == g]
-            pts = [raw(c, s) for c in cs for s in (0, lay.corridors[c].length)]
-            lo = min(p[0] for p in pts)
-            shift[g] = x_end - lo + (2.5 if g else 0.0)
-            x_end = shift[g] + max(p[0] for p in pts)
-        self.origin = {c: (SLOT * (origin[c][0] + shift[group[c]]), SLOT * origin[c][1])
-                       for c in lay.corridors}
-        self.where = {name: key for key, name in position_names(lay).items()}
-        self.doors = {d.room: d for d in lay.doors}
+        self.geometry = Geometry(doc)
+        self.misfits = place_corridors(lay)[2]
+        self.origin = {c: (SLOT * x, SLOT * y) for c, (x, y) in self.geometry.grid.items()}
+        self.where = self.geometry.where
+        self.doors = self.geometry.doors
         self.shift = self._clear_rooms()
 
     def _bars(self):
@@ -116,14 +108,16 @@ class Plan:
         return x + DOOR_OFFSET * nx + sx, y + DOOR_OFFSET * ny + sy
 
     def point(self, node: str, lane: float = 0.0) -> tuple[float, float] | None:
-        """A node's point; a corridor position sits ``lane`` to the right of its heading, so
-        that the way there and the way back are two lines."""
-        if node in self.doors:
-            return self.room(node)
-        if node not in self.where:
+        """A node's pose point, in drawing units (a room's is at its door, inside the room); a
+        corridor position sits ``lane`` to the right of its heading, so that the way there and
+        the way back are two lines."""
+        lp = self.geometry.layout_pose(node)
+        if lp is None:
             return None
-        c, s, h = self.where[node]
-        (x, y), (dx, dy) = self.slot(c, s), UNIT[h]
+        x, y = SLOT * lp[0], SLOT * lp[1]
+        if node in self.doors:
+            return x, y
+        dx, dy = UNIT[lp[2]]
         return x + lane * dy, y - lane * dx           # right of (dx, dy) is (dy, -dx)
 
     def extent(self):
@@ -293,15 +287,11 @@ def save_figure(fig, out_path) -> Path:
 
 
 def layout_of_map(m):
-    """The layout document behind a position graph, or None for a map without geometry."""
-    from ..data.usermap import is_position_graph, layout_doc_from_map
-    from ..errors import NavplanError
-    if not is_position_graph(m):
-        return None
-    try:
-        return layout_doc_from_map(m)
-    except NavplanError:
-        return None
+    """The layout document behind a map (the one it was loaded from, with its frame), or None
+    for a map without geometry."""
+    from ..data.poses import geometry_of
+    geo = geometry_of(m)
+    return geo.doc if geo is not None else None
 
 
 __all__ = ["draw_floorplan", "layout_of_map", "Plan"]

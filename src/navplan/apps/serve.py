@@ -121,6 +121,24 @@ class Attention(BaseModel):
         None, description="when truncated: the shown triplets' positions in the map")
 
 
+class NodePose(BaseModel):
+    node: str
+    id: int = Field(..., description="the node's id in the map's Route Server graph "
+                                     "(`navplan map export --format nav2-route`)")
+    x: float = Field(..., description="metres, map frame")
+    y: float = Field(..., description="metres, map frame")
+    yaw: float = Field(..., description="radians, counter-clockwise from +x")
+
+
+class PlacePose(BaseModel):
+    name: str
+    step: int = Field(..., description="the index in nodes where the plan passes the place")
+    node: str
+    x: float
+    y: float
+    yaw: float
+
+
 def _response_model() -> type[BaseModel]:
     """The answer's schema, built from the one list of answer fields (api.answer_types), so a
     field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
@@ -130,6 +148,11 @@ def _response_model() -> type[BaseModel]:
         "nodes": (list[Union[str, list[str]]],
                   "per step the node, or the sorted candidates where the map is ambiguous"),
         "attention": (Attention | None, "the fusion's attention weights (with attention: true)"),
+        "poses": (list[NodePose] | None,
+                  "per node of the walk its pose in the map frame (layout maps only)"),
+        "route": (list[int] | None, "the walk's node ids in the map's Route Server graph"),
+        "places": (list[PlacePose], "the map's named places the walk passes"),
+        "poses_note": (str | None, "why there are no poses, where there are none"),
     }
     fields: dict[str, Any] = {}
     for name, (tp, doc) in answer_types().items():

@@ -83,6 +83,9 @@ class Map:
     """A topological map. Build one from triplets; the adjacency is derived once."""
     triplets: list[Triplet]
     name: str = ""
+    # the layout document a layout map was loaded from (usermap.LayoutDoc: its frame and named
+    # places, which the triplets do not hold); None for graphs. Not part of the map's identity.
+    layout: object = field(default=None, repr=False, compare=False)
     _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
 
     def __post_init__(self):

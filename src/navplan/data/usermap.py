@@ -42,12 +42,14 @@ from .graph import (BEHAVIOR_SET, Map, Triplet, natural_key, node_kind, node_par
                     unknown_names_message)
 from .layout import (HEADINGS, TURN_OF, Corridor, Door, Junction, Layout, position_graph,
                      position_names)
+from .poses import Frame, parse_frame, place_target
 
 ROOM_KINDS = ("office", "room", "kitchen", "bathroom", "lab")
 SIDES = ("left", "right")
 WALLS = {"N": 0, "W": 1, "S": 2, "E": 3, "north": 0, "west": 1, "south": 2, "east": 3}
 TURN_WORDS = {"left": 1, "right": 3, "straight": 0}       # quarter turns counter-clockwise
-TOP_KEYS = ("name", "rooms", "corridors", "junctions", "halls", "across", "turns", "notes")
+TOP_KEYS = ("name", "rooms", "corridors", "junctions", "halls", "across", "turns", "frame",
+            "places", "notes")
 HALL_BEHAVIORS = frozenset({"chl", "chr", "chs"})
 TURN_BEHAVIORS = frozenset({"lt", "rt", "sp"}) | HALL_BEHAVIORS
 _END = re.compile(r"^(?P<c>[^\s@;()]+)@(?P<s>\d+|end)$")
@@ -66,6 +68,8 @@ class LayoutDoc:
     kinds: dict[str, str]                                   # room -> kind, in document order
     landmarks: dict[tuple[str, int], tuple[str, ...]] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    frame: Frame = field(default_factory=Frame)             # slots -> metres in the map frame
+    places: dict[str, tuple[str, int | None]] = field(default_factory=dict)  # name -> room or slot
 
     @property
     def name(self) -> str:
@@ -158,11 +162,47 @@ def parse_layout_obj(obj: dict, ck) -> LayoutDoc | None:
 
     oio = _across(obj.get("across"), door_at, ck)
     observed = _turns(obj.get("turns"), corridors, ck)
+    frame = parse_frame(obj.get("frame"), ck)
+    places = _places(obj.get("places"), kinds, corridors, slots, ck)
     if sum(p.severity == "error" for p in ck.problems) > n_err:
         return None
     lay = Layout(str(name), {c: Corridor(c, len(slots[c]) - 1, directions[c]) for c in corridors},
                  doors, _canonical_junctions(junctions), list(kinds), observed=observed, oio=oio)
-    return LayoutDoc(lay, kinds, landmarks, list(notes))
+    return LayoutDoc(lay, kinds, landmarks, list(notes), frame, places)
+
+
+def _places(value, kinds, corridors, slots, ck) -> dict[str, tuple[str, int | None]]:
+    """``places: {reception: O-3, printer: C-1@2}`` -> {name: (room, None) or (corridor, slot)}."""
+    out: dict[str, tuple[str, int | None]] = {}
+    if value is None:
+        return out
+    if not isinstance(value, dict):
+        ck.error("'places' must map each name to a room or a slot, e.g. {reception: O-3, "
+                 "printer: C-1@2}", ("places",))
+        return out
+    for name, target in value.items():
+        path = ("places", name)
+        name = str(name)
+        if not name.strip() or name in kinds or name in corridors:
+            ck.error("a place needs a name of its own (not empty, not a room or corridor)",
+                     path, token=name)
+            continue
+        if isinstance(target, str) and target in kinds:
+            out[name] = (target, None)
+            continue
+        m = _END.match(target) if isinstance(target, str) else None
+        if m and m.group("c") in slots:
+            last = len(slots[m.group("c")]) - 1
+            s = last if m.group("s") == "end" else int(m.group("s"))
+            if s <= last:
+                out[name] = (m.group("c"), s)
+                continue
+            ck.error(f"place slot {s} is outside corridor {m.group('c')} (its slots are "
+                     f"0..{last})", path, token=str(target))
+            continue
+        ck.error("a place is a room of the map or a slot CORRIDOR@SLOT, e.g. O-3 or C-1@2",
+                 path, token=str(target))
+    return out
 
 
 def _rooms(value, ck) -> dict[str, str]:
@@ -651,6 +691,10 @@ def layout_obj(doc: LayoutDoc) -> dict:
             turns.append(f"{a[0]}@{a[1]} {HEADINGS[a[2]]} {b} {c[0]}@{c[1]} {HEADINGS[c[2]]}")
     if turns:
         obj["turns"] = turns
+    if not doc.frame.is_default():
+        obj["frame"] = doc.frame.to_obj()
+    if doc.places:
+        obj["places"] = {name: place_target(t) for name, t in doc.places.items()}
     if doc.notes:
         obj["notes"] = list(doc.notes)
     return obj
@@ -719,9 +763,14 @@ def dump_layout(doc: LayoutDoc, fmt: str) -> str:
             rows = [json.dumps(r) for r in spec["slots"]]
             out += [f"      {r}," for r in rows[:-1]] + [f"      {rows[-1]}"]
             out.append("    ]}" + ("," if k + 1 < len(cs) else ""))
-        rest = [k for k in ("junctions", "halls", "across", "turns", "notes") if k in obj]
+        rest = [k for k in ("junctions", "halls", "across", "turns", "frame", "places", "notes")
+                if k in obj]
         out.append("  }" + ("," if rest else ""))
         for n, key in enumerate(rest):
+            if isinstance(obj[key], dict):        # frame, places: one line
+                out.append(f"  {json.dumps(key)}: {json.dumps(obj[key])}"
+                           + ("," if n + 1 < len(rest) else ""))
+                continue
             out.append(f"  {json.dumps(key)}: [")
             vals = [json.dumps(v) for v in obj[key]]
             out += [f"    {v}," for v in vals[:-1]] + [f"    {vals[-1]}"]
@@ -735,8 +784,10 @@ def dump_layout(doc: LayoutDoc, fmt: str) -> str:
         for c, spec in obj["corridors"].items():
             out += [f"  {_scalar(c)}:", f"    direction: {spec['direction']}", "    slots:"]
             out += [f"      - {_flow(r)}" for r in spec["slots"]]
-        for key in ("junctions", "halls", "across", "turns", "notes"):
-            if key in obj:
+        for key in ("junctions", "halls", "across", "turns", "frame", "places", "notes"):
+            if key in obj and isinstance(obj[key], dict):
+                out.append(f"{key}: {_flow(obj[key])}")
+            elif key in obj:
                 out.append(f"{key}:")
                 out += [f"  - {_flow(v)}" for v in obj[key]]
         return "\n".join(out) + "\n"

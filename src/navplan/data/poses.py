@@ -1,0 +1,319 @@
+"""Poses in the map frame for the nodes of a layout map: where a robot stands and which way it
+faces, in metres, so that a plan can be handed to a navigation stack.
+
+A layout map (see :mod:`navplan.data.usermap`) says where every corridor slot and door is in
+*slots*. Its ``frame`` setting turns slots into metres and aligns the layout with a robot's map
+(a SLAM map's ``map`` frame)::
+
+    frame: {slot_m: 2.0, origin: [12.5, -3.0], rotation_deg: 90, room_depth_m: 1.0}
+
+- ``slot_m``: metres between two neighbouring slots of a corridor (default :data:`SLOT_M`);
+- ``origin``: where the layout's point (0, 0) (slot 0 of its first corridor) lies in the map
+  frame (default ``[0, 0]``);
+- ``rotation_deg``: how far the layout is turned, counter-clockwise, in the map frame: with 0 the
+  layout's east is the map's +x and its north the map's +y (default 0);
+- ``room_depth_m``: how far from the corridor's centre line a room's pose is, through its door
+  (default :data:`ROOM_DEPTH_M`), i.e. just inside the room.
+
+Poses: a corridor position (``C-1 nt O-4 N``) stands on its slot facing its heading; a room
+stands at its door, ``room_depth_m`` inside, facing into the room (the way one enters it). Yaw is
+in radians, counter-clockwise from the map's +x, in (-pi, pi]. Named places (``places:
+{reception: O-3, printer: C-1@2}``) stand where their room or slot does (a slot faces its
+corridor's direction).
+
+:func:`geometry_of` is the one coordinate function: the poses of the API's answers (and so of
+``--json``, HTTP and ROS), the ROS node's markers, ``~/path`` and ``~/goal``, the Route Server
+export and the drawings of ``navplan show`` and the web page all come from it. A map without
+geometry (a graph map) has none: :func:`geometry_of` returns None.
+"""
+from __future__ import annotations
+
+import math
+from collections import defaultdict, deque
+from dataclasses import dataclass, field
+
+SLOT_M = 2.0          # metres a slot: about a door's width plus the wall between two doors
+ROOM_DEPTH_M = 1.0    # a room's pose from the corridor's centre line: past a 2 m corridor's wall
+FRAME_KEYS = ("slot_m", "origin", "rotation_deg", "room_depth_m")
+GROUP_GAP = 2.5       # slots between corridor groups that no junction ties together
+# HEADINGS index (quarter turns counter-clockwise from north) -> unit vector, x east, y north
+UNIT = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2: (0.0, -1.0), 3: (1.0, 0.0)}
+DECIMALS = 4          # poses in answers: 0.1 mm, 1e-4 rad
+
+
+@dataclass(frozen=True)
+class Frame:
+    """A layout map's frame setting (see the module docstring); the defaults are the one
+    definition of each."""
+    slot_m: float = SLOT_M
+    origin: tuple[float, float] = (0.0, 0.0)
+    rotation_deg: float = 0.0
+    room_depth_m: float = ROOM_DEPTH_M
+
+    def is_default(self) -> bool:
+        return self == Frame()
+
+    def to_obj(self) -> dict:
+        """Only the settings that differ from the defaults (a document without them means
+        the defaults)."""
+        out: dict = {}
+        d = Frame()
+        for k in FRAME_KEYS:
+            v = getattr(self, k)
+            if v != getattr(d, k):
+                out[k] = [_num(x) for x in v] if k == "origin" else _num(v)
+        return out
+
+
+def _num(x: float):
+    return int(x) if float(x).is_integer() else float(x)
+
+
+def parse_frame(value, ck) -> Frame:
+    """A document's ``frame`` object -> Frame; problems go to ``ck`` with their path."""
+    if value is None:
+        return Frame()
+    if not isinstance(value, dict):
+        ck.error("'frame' must be an object {slot_m, origin, rotation_deg, room_depth_m}",
+                 ("frame",))
+        return Frame()
+    kw: dict = {}
+    for key, v in value.items():
+        path = ("frame", key)
+        if key not in FRAME_KEYS:
+            ck.error("unknown frame setting (expected " + ", ".join(FRAME_KEYS) + ")", path,
+                     token=str(key))
+            continue
+        if key == "origin":
+            if not (isinstance(v, list) and len(v) == 2 and all(_finite(x) for x in v)):
+                ck.error("'origin' must be [x, y] in metres (two finite numbers)", path,
+                         token=str(v))
+                continue
+            kw[key] = (float(v[0]), float(v[1]))
+            continue
+        if not _finite(v):
+            ck.error(f"'{key}' must be a finite number", path, token=str(v))
+            continue
+        if key in ("slot_m", "room_depth_m") and not v > 0:
+            ck.error(f"'{key}' must be more than 0 metres", path, token=str(v))
+            continue
+        kw[key] = float(v)
+    return Frame(**kw)
+
+
+def _finite(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def _wrap(a: float) -> float:
+    """An angle in (-pi, pi]."""
+    a = math.remainder(a, 2 * math.pi)
+    return math.pi if a == -math.pi else a
+
+
+@dataclass(frozen=True)
+class Pose:
+    x: float
+    y: float
+    yaw: float
+
+    def to_dict(self) -> dict:
+        return {"x": round(self.x, DECIMALS), "y": round(self.y, DECIMALS),
+                "yaw": round(self.yaw, DECIMALS)}
+
+
+def layout_grid(lay) -> dict[str, tuple[float, float]]:
+    """Each corridor's slot 0 in slot units, x east and y north: carried along junctions from
+    the first corridor of each connected group (``usermap.place_corridors``); groups that no
+    junction ties together are laid side by side, ``GROUP_GAP`` slots apart (their relative
+    place is not in the map: a frame cannot align more than one of them)."""
+    from .usermap import place_corridors
+    origin, group, _ = place_corridors(lay)
+
+    def raw(c, s):
+        dx, dy = UNIT[lay.corridors[c].direction]
+        return origin[c][0] + s * dx, origin[c][1] + s * dy
+
+    shift, x_end = {}, 0.0
+    for g in sorted(set(group.values())):
+        cs = [c for c in lay.corridors if group[c] == g]
+        pts = [raw(c, s) for c in cs for s in (0, lay.corridors[c].length)]
+        lo = min(p[0] for p in pts)
+        shift[g] = x_end - lo + (GROUP_GAP if g else 0.0)
+        x_end = shift[g] + max(p[0] for p in pts)
+    return {c: (origin[c][0] + shift[group[c]], origin[c][1]) for c in lay.corridors}
+
+
+@dataclass
+class Geometry:
+    """Where every node of a layout map stands: in the layout (slot units, x east, y north,
+    what the drawings scale) and in the map frame (metres, what a robot is sent)."""
+    doc: object                                   # a usermap.LayoutDoc
+    grid: dict = field(init=False)
+    where: dict = field(init=False)               # position name -> (corridor, slot, heading)
+    doors: dict = field(init=False)               # room -> Door
+    ids: dict = field(init=False)                 # node -> Route Server node id
+
+    def __post_init__(self):
+        from .graph import natural_key
+        from .layout import position_names
+        lay = self.doc.layout
+        self.grid = layout_grid(lay)
+        self.where = {name: key for key, name in position_names(lay).items()}
+        self.doors = {d.room: d for d in lay.doors}
+        rooms = sorted(self.doors, key=natural_key)
+        positions = sorted(self.where, key=lambda n: (natural_key(self.where[n][0]),
+                                                      self.where[n][1], self.where[n][2]))
+        self.ids = {n: i for i, n in enumerate(rooms + positions)}
+
+    @property
+    def frame(self) -> Frame:
+        return self.doc.frame
+
+    # ------------------------------------------------------------------ layout (slot units)
+
+    def slot_xy(self, c: str, s: int) -> tuple[float, float]:
+        dx, dy = UNIT[self.doc.layout.corridors[c].direction]
+        ox, oy = self.grid[c]
+        return ox + s * dx, oy + s * dy
+
+    def normal(self, c: str, side: int) -> tuple[float, float]:
+        """The unit vector from a corridor's centre line to its left (side 0) or right wall."""
+        d = self.doc.layout.corridors[c].direction
+        return UNIT[(d + 1) % 4] if side == 0 else UNIT[(d + 3) % 4]
+
+    def layout_pose(self, node: str) -> tuple[float, float, int] | None:
+        """(x, y) in slot units and the heading index the node faces, or None for a node the
+        layout does not have."""
+        if node in self.doors:
+            d = self.doors[node]
+            (x, y), (nx, ny) = self.slot_xy(d.corridor, d.slot), self.normal(d.corridor, d.side)
+            depth = self.frame.room_depth_m / self.frame.slot_m
+            facing = (self.doc.layout.corridors[d.corridor].direction + (1 if d.side == 0 else 3)
+                      ) % 4
+            return x + depth * nx, y + depth * ny, facing
+        if node in self.where:
+            c, s, h = self.where[node]
+            return (*self.slot_xy(c, s), h)
+        return None
+
+    # ------------------------------------------------------------------ map frame (metres)
+
+    def to_map(self, x: float, y: float, heading: int | float = 3) -> Pose:
+        """A layout point (slot units) and heading (quarter turns from north) -> map Pose."""
+        f = self.frame
+        th = math.radians(f.rotation_deg)
+        c, s = math.cos(th), math.sin(th)
+        mx, my = f.slot_m * x, f.slot_m * y
+        return Pose(f.origin[0] + c * mx - s * my, f.origin[1] + s * mx + c * my,
+                    _wrap(math.pi / 2 * (heading + 1) + th))
+
+    def pose(self, node: str) -> Pose | None:
+        lp = self.layout_pose(node)
+        return None if lp is None else self.to_map(*lp)
+
+    def place_pose(self, name: str) -> Pose:
+        c, s = self.doc.places[name]
+        if s is None:
+            return self.pose(c)
+        return self.to_map(*self.slot_xy(c, s), self.doc.layout.corridors[c].direction)
+
+    def places(self) -> dict[str, dict]:
+        """Every named place: {name: {target, x, y, yaw}}."""
+        return {name: {"target": place_target(self.doc.places[name]),
+                       **self.place_pose(name).to_dict()} for name in self.doc.places}
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(min x, max x, min y, max y) of every node's pose: the map's extent in the map
+        frame, against which goals are checked before they are sent."""
+        pts = [self.pose(n) for n in self.ids]
+        xs, ys = [p.x for p in pts], [p.y for p in pts]
+        return min(xs), max(xs), min(ys), max(ys)
+
+    def plan_places(self, nodes) -> list[dict]:
+        """The named places a walk passes: [{name, step, node}] in walk order (a slot place
+        is passed at either heading)."""
+        out = []
+        for name, (c, s) in self.doc.places.items():
+            for i, n in enumerate(nodes):
+                if not isinstance(n, str):
+                    continue
+                hit = n == c if s is None else (n in self.where and self.where[n][:2] == (c, s))
+                if hit:
+                    out.append({"name": name, "step": i, "node": n})
+        return sorted(out, key=lambda p: (p["step"], p["name"]))
+
+
+def place_target(target: tuple[str, int | None]) -> str:
+    c, s = target
+    return c if s is None else f"{c}@{s}"
+
+
+def geometry_of(m) -> Geometry | None:
+    """The geometry of a Map: the layout document it was loaded from (with its frame and
+    places), or for a position graph without one (a .graph line, a dataset map) the layout read
+    back from it with the default frame; None for a map without geometry. Kept on the map."""
+    cached = getattr(m, "_geometry", False)
+    if cached is not False:
+        return cached
+    doc = getattr(m, "layout", None)
+    if doc is None:
+        from ..errors import NavplanError
+        from .usermap import is_position_graph, layout_doc_from_map
+        if is_position_graph(m):
+            try:
+                doc = layout_doc_from_map(m)
+            except NavplanError:
+                doc = None
+    geo = Geometry(doc) if doc is not None else None
+    if geo is not None and any(n not in geo.ids for n in m.nodes):
+        geo = None            # a graph that only looks like a layout's
+    try:
+        m._geometry = geo
+    except AttributeError:
+        pass
+    return geo
+
+
+NO_GEOMETRY = ("the map has no geometry (a graph map: nodes and edges only), so the plan has no "
+               "poses; a layout map (docs/maps.md) gives them")
+
+
+def plan_poses(m, nodes) -> tuple[list[dict] | None, list[int] | None, list[dict]]:
+    """(poses, route, places) of a walk's nodes on map ``m``: one pose {node, id, x, y, yaw}
+    per node, the Route Server ids of those nodes, and the named places passed; (None, None,
+    []) on a map without geometry."""
+    geo = geometry_of(m)
+    if geo is None:
+        return None, None, []
+    poses, route = [], []
+    for n in nodes:
+        if not isinstance(n, str):     # an ambiguous step: no layout map has one
+            return None, None, []
+        p = geo.pose(n)
+        poses.append({"node": n, "id": geo.ids[n], **p.to_dict()})
+        route.append(geo.ids[n])
+    places = [{**pl, **geo.place_pose(pl["name"]).to_dict()} for pl in geo.plan_places(nodes)]
+    return poses, route, places
+
+
+def check_plan_poses(poses, end_nodes, executable: bool, bounds, rooms) -> str | None:
+    """Why a plan's poses must not be sent to a robot, or None: the plan is executable and ends
+    at one room, and every pose is finite and inside ``bounds`` (min x, max x, min y, max y)."""
+    if not executable:
+        return "the plan is not executable on the map"
+    if poses is None:
+        return NO_GEOMETRY
+    if len(end_nodes) != 1 or end_nodes[0] not in rooms:
+        return ("the plan does not end at one room (it ends at "
+                + (", ".join(end_nodes) or "nothing") + ")")
+    x0, x1, y0, y1 = bounds
+    tol = 1e-3               # poses are rounded to DECIMALS, bounds are not
+    for i, p in enumerate(poses):
+        vals = (p["x"], p["y"], p["yaw"])
+        if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in vals):
+            return f"pose {i} ({p['node']}) is not finite: {vals}"
+        if not (x0 - tol <= p["x"] <= x1 + tol and y0 - tol <= p["y"] <= y1 + tol):
+            return (f"pose {i} ({p['node']}) at ({p['x']}, {p['y']}) is outside the map's "
+                    f"bounds x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f}")
+    return None
