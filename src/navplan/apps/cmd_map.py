@@ -22,22 +22,34 @@ def register(sub) -> None:
                    help="check names against this model's vocabulary (default: the bundled model)")
     c.add_argument("--json", action="store_true")
     c.set_defaults(func=run_check)
-    v = msub.add_parser("convert", help="convert between .json, .yaml/.yml and .graph",
+    v = msub.add_parser("convert", help="convert between .json, .yaml/.yml, .graph and "
+                                        ".geojson",
                         description="Format by extension. A layout map (.json/.yaml with "
                                     "corridors) becomes the position-aware .graph line the "
                                     "model reads, and such a .graph line becomes a layout map "
-                                    "again (lossless both ways). A graph map's .graph keeps "
-                                    "only the edges.")
+                                    "again (lossless for the geometry; a .graph line holds no "
+                                    "frame or places). A graph map's .graph keeps only the "
+                                    "edges. .geojson: a layout map as a Nav2 Route Server graph "
+                                    "(as export --format nav2-route), and back.")
     v.add_argument("input")
     v.add_argument("output")
     v.add_argument("--force", action="store_true", help="overwrite OUTPUT if it exists")
     v.set_defaults(func=run_convert)
-    x = msub.add_parser("export", help="write a dataset map's rebuilt layout as a layout map",
+    x = msub.add_parser("export", help="write a dataset map's rebuilt layout as a layout map, "
+                                       "or a layout map as a Nav2 Route Server graph",
                         description="Rebuild MAP's corridor geometry from the plans of every "
                                     "split (navplan.data.layout.reconstruct) and write it in the "
-                                    "layout map format: real examples of the format.")
-    x.add_argument("map_id", metavar="MAP", help="a map id of the dataset, e.g. map83")
-    x.add_argument("output", nargs="?", help="OUT.yaml or OUT.json (default: YAML on stdout)")
+                                    "layout map format: real examples of the format. With "
+                                    "--format nav2-route, write MAP (a dataset map id or a "
+                                    "layout map file) as a Nav2 Route Server GeoJSON graph: "
+                                    "nodes at their poses, directed edges with the behavior as "
+                                    "metadata, node ids as in the answers' route.")
+    x.add_argument("map_id", metavar="MAP", help="a map id of the dataset, e.g. map83 (or, "
+                                                 "with --format nav2-route, a layout map file)")
+    x.add_argument("output", nargs="?", help="OUT.yaml or OUT.json; OUT.geojson with --format "
+                                             "nav2-route (default: on stdout)")
+    x.add_argument("--format", choices=("layout", "nav2-route"), default="layout",
+                   help="layout: a layout map (YAML/JSON); nav2-route: a Route Server graph")
     x.add_argument("--data", metavar="DIR", help="the dataset (default: $NAVPLAN_DATA, then "
                                                  "../shared/zang2018)")
     x.add_argument("--force", action="store_true", help="overwrite OUT if it exists")
@@ -88,10 +100,18 @@ def check_new_output(output: str, force: bool, input: str | None = None):
 
 
 def run_convert(args) -> int:
-    from ..data.mapfile import load_doc, save_map
+    import sys
+    from pathlib import Path
+    from ..data.mapfile import _format_of, load_doc, save_map
     check_new_output(args.output, args.force, args.input)
     doc = load_doc(args.input)
     save_map(doc, args.output)
+    ldoc = doc.layout
+    if _format_of(Path(args.output)) == "graph" and ldoc is not None and (
+            ldoc.places or not ldoc.frame.is_default()):
+        print(f"navplan: warning: {args.output} keeps the geometry but not the frame or places "
+              "(a .graph line holds triplets only); keep the .json/.yaml for them",
+              file=sys.stderr)
     what = "a layout map, " if doc.layout is not None else ""
     print(f"wrote {args.output} ({what}{len(doc.nodes)} nodes, {len(doc.edges)} edges)")
     return 0
@@ -129,6 +149,8 @@ def export_layout(data, map_id: str):
 def run_export(args) -> int:
     from pathlib import Path
     from ..data.mapfile import MapDoc, _format_of, dump_doc, save_map
+    if args.format == "nav2-route":
+        return _export_route(args)
     if args.output:    # checked before the layout is rebuilt from every plan of the dataset
         if _format_of(Path(args.output)) == "graph":
             from ..errors import NavplanError
@@ -143,4 +165,43 @@ def run_export(args) -> int:
               f"{len(lay.junctions)} junctions)")
     else:
         print(dump_doc(doc, "yaml"), end="")
+    return 0
+
+
+def _export_route(args) -> int:
+    """MAP (a layout map file, or a dataset map id) -> a Route Server graph, read back and
+    checked before it is written."""
+    from pathlib import Path
+    from ..data.mapfile import FORMATS, MapDoc, dump_doc, load_doc
+    from ..data.routegraph import check_route_graph
+    from ..errors import NavplanError
+    if args.output:     # checked before any work
+        if Path(args.output).suffix.lower() not in (".geojson", ".json"):
+            raise NavplanError("a Route Server graph is GeoJSON: OUT must be .geojson (or "
+                               ".json)", file=args.output)
+        check_new_output(args.output, args.force)
+    if Path(args.map_id).suffix.lower() in FORMATS and Path(args.map_id).exists():
+        doc = load_doc(args.map_id)
+        if doc.layout is None:
+            raise NavplanError("a Route Server graph needs coordinates: this is a graph map "
+                               "without geometry (write a layout map, docs/maps.md)",
+                               file=args.map_id)
+    else:
+        doc = MapDoc.from_layout(export_layout(args.data, args.map_id))
+    text = dump_doc(doc, "nav2-route")
+    problems = check_route_graph(json.loads(text))
+    if problems:    # a bug of ours: never hand a Route Server a graph it would refuse
+        raise NavplanError(f"the graph written breaks the Route Server schema: "
+                           f"{problems[0][0]}: {problems[0][1]}")
+    if args.output:
+        try:
+            Path(args.output).write_text(text, encoding="utf-8")
+        except OSError as e:
+            raise NavplanError(f"cannot write: {e.strerror}", file=args.output) from None
+        obj = json.loads(text)
+        n_nodes = sum(f["geometry"]["type"] == "Point" for f in obj["features"])
+        print(f"wrote {args.output} (a Nav2 Route Server graph: {n_nodes} nodes, "
+              f"{len(obj['features']) - n_nodes} edges)")
+    else:
+        print(text, end="")
     return 0

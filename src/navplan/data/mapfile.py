@@ -35,7 +35,8 @@ from .graph import (BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, Map, Triplet, node_kind
                     unknown_names_message)
 
 KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
-FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph"}
+FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph",
+           ".geojson": "nav2-route"}     # a Nav2 Route Server graph (data/routegraph.py)
 _BAD_TOKEN = re.compile(r"[\s;()]")
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
 # Nodes that YAML aliases (*name) may add to a document when expanded: plenty for reusing a
@@ -80,7 +81,7 @@ class MapDoc:
     layout: Any = None        # a usermap.LayoutDoc for maps with geometry (then edges derive)
 
     def to_map(self) -> Map:
-        return Map(list(self.edges), name=self.name)
+        return Map(list(self.edges), name=self.name, layout=self.layout)
 
     @classmethod
     def from_layout(cls, ldoc) -> "MapDoc":
@@ -108,7 +109,8 @@ def _format_of(path: Path, fmt: str | None = None) -> str:
         return fmt
     f = FORMATS.get(path.suffix.lower())
     if f is None:
-        raise NavplanError("unknown map file format (use .json, .yaml, .yml or .graph)",
+        raise NavplanError("unknown map file format (use .json, .yaml, .yml, .graph or "
+                           ".geojson)",
                            file=str(path))
     return f
 
@@ -509,6 +511,23 @@ def _node_path(doc: MapDoc, n: str, ck: _Checker) -> tuple:
 
 def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[MapDoc | None,
                                                                               list[Problem]]:
+    if fmt == "nav2-route":
+        from .routegraph import check_route_graph, doc_from_route_graph
+        from .usermap import check_layout_doc
+        try:
+            obj, find = _parse_text(text, "json", file)
+        except NavplanError as e:
+            return None, [Problem("error", e.message, "", e.file, e.line, e.token)]
+        problems = [Problem("error", msg, path, file) for path, msg in check_route_graph(obj)]
+        if problems:
+            return None, problems
+        try:
+            ldoc = doc_from_route_graph(obj, file)
+        except NavplanError as e:
+            return None, [Problem("error", e.message, "", file, e.line, e.token)]
+        ck = _Checker(file)
+        check_layout_doc(ldoc, ck, vocabs)
+        return MapDoc.from_layout(ldoc), ck.problems
     if fmt == "graph":
         ck = _Checker(file)
         lines = text.splitlines()
@@ -646,6 +665,12 @@ def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:
+    if fmt == "nav2-route":
+        if doc.layout is None:
+            raise NavplanError("a Route Server graph needs coordinates: only a layout map "
+                               "(corridors as rows of slots) has them")
+        from .routegraph import route_graph
+        return json.dumps(route_graph(doc.layout), indent=1) + "\n"
     if doc.layout is not None and fmt in ("json", "yaml"):
         from .usermap import dump_layout
         return dump_layout(doc.layout, fmt)

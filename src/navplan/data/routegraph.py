@@ -1,0 +1,221 @@
+"""A layout map as a Nav2 Route Server graph (GeoJSON), and back.
+
+The Route Server (``nav2_route``, its ``GeoJsonGraphFileLoader``) reads a ``FeatureCollection``:
+
+- a node is a ``Point`` feature, ``properties: {id, frame, metadata}``, ``coordinates: [x, y]``
+  in metres in ``frame``;
+- an edge is a ``LineString`` (or ``MultiLineString``) feature, ``properties: {id, startid,
+  endid, metadata}`` (``cost`` and ``overridable`` optional): directed, from ``startid`` to
+  ``endid``;
+- ids are unsigned integers, unique over nodes and edges together; metadata values are numbers,
+  booleans, strings, arrays of those, or objects of them (no null).
+
+What navplan writes (:func:`route_graph`): one node per node of the map's position graph (a room,
+or a corridor position: a slot and a heading, so the two headings of a slot are two nodes at one
+point), at its pose (:mod:`navplan.data.poses`), with metadata ``{name, kind, yaw}`` and, where
+it is a named place, ``places``; one edge per triplet with metadata ``{behavior}`` (and
+``landmarks``). Node ids are the ``id`` of the answers' poses and the ``route`` of every
+answer, so ``ComputeRoute`` can be called with a plan's first and last ids. The map's name and
+frame ride in a foreign member ``navplan`` that the Route Server ignores.
+
+:func:`check_route_graph` checks a document against that schema; :func:`doc_from_route_graph`
+reads what :func:`route_graph` wrote back into the layout document (round trip).
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ..errors import NavplanError
+
+FORMAT = "nav2-route"
+
+
+def route_graph(doc, frame_id: str = "map") -> dict:
+    """The Route Server GeoJSON of a layout document (a usermap.LayoutDoc)."""
+    from .poses import Geometry, place_target
+    geo = Geometry(doc)
+    m = doc.to_map()
+    places_at: dict[str, list[str]] = {}
+    for name, (c, s) in doc.places.items():
+        for n in ([c] if s is None else [n for n, w in geo.where.items() if w[:2] == (c, s)]):
+            places_at.setdefault(n, []).append(name)
+    features = []
+    for n, i in sorted(geo.ids.items(), key=lambda kv: kv[1]):
+        p = geo.pose(n)
+        meta: dict[str, Any] = {"name": n, "kind": doc.kinds.get(n, "corridor"),
+                                "yaw": round(p.yaw, 6)}
+        if n in places_at:
+            meta["places"] = sorted(places_at[n])
+        features.append({"type": "Feature",
+                         "geometry": {"type": "Point",
+                                      "coordinates": [round(p.x, 6), round(p.y, 6)]},
+                         "properties": {"id": i, "frame": frame_id, "metadata": meta}})
+    next_id = len(geo.ids)
+    for k, t in enumerate(m.triplets):
+        a, b = geo.pose(t.src), geo.pose(t.dst)
+        meta = {"behavior": t.behavior}
+        if t.attributes:
+            meta["landmarks"] = list(t.attributes)
+        features.append({"type": "Feature",
+                         "geometry": {"type": "LineString",
+                                      "coordinates": [[round(a.x, 6), round(a.y, 6)],
+                                                      [round(b.x, 6), round(b.y, 6)]]},
+                         "properties": {"id": next_id + k, "startid": geo.ids[t.src],
+                                        "endid": geo.ids[t.dst], "metadata": meta}})
+    return {"type": "FeatureCollection", "name": doc.name or "graph",
+            "navplan": {"format": FORMAT, "map": doc.name, "frame": doc.frame.to_obj(),
+                        "places": {k: place_target(v) for k, v in doc.places.items()},
+                        "notes": list(doc.notes)},
+            "features": features}
+
+
+def _uint(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
+
+def _meta_ok(v, depth=0) -> bool:
+    if isinstance(v, bool) or isinstance(v, str):
+        return True
+    if isinstance(v, (int, float)):
+        return math.isfinite(v)
+    if isinstance(v, list):
+        return all(not isinstance(x, (list, dict)) and x is not None and _meta_ok(x) for x in v)
+    if isinstance(v, dict):
+        return depth < 8 and all(isinstance(k, str) and _meta_ok(x, depth + 1)
+                                 for k, x in v.items())
+    return False
+
+
+def check_route_graph(obj) -> list[tuple[str, str]]:
+    """Every way ``obj`` breaks the Route Server's GeoJSON graph schema: [(JSON path, problem)]
+    (empty: the Route Server's loader accepts it)."""
+    out: list[tuple[str, str]] = []
+    if not isinstance(obj, dict) or obj.get("type") != "FeatureCollection":
+        return [("type", "a Route Server graph is a GeoJSON FeatureCollection")]
+    feats = obj.get("features")
+    if not isinstance(feats, list):
+        return [("features", "'features' must be a list of Feature objects")]
+    nodes, edges, ids = {}, [], {}
+    for i, f in enumerate(feats):
+        path = f"features[{i}]"
+        if not isinstance(f, dict) or f.get("type") != "Feature":
+            out.append((path, "not a GeoJSON Feature"))
+            continue
+        g, props = f.get("geometry"), f.get("properties")
+        if not isinstance(g, dict) or not isinstance(props, dict):
+            out.append((path, "a feature needs 'geometry' and 'properties' objects"))
+            continue
+        fid = props.get("id")
+        if not _uint(fid):
+            out.append((path + ".properties.id", "id must be an unsigned integer"))
+            continue
+        if fid in ids:
+            out.append((path + ".properties.id", f"id {fid} is also {ids[fid]} (ids are unique "
+                                                 "over nodes and edges)"))
+            continue
+        ids[fid] = path
+        if "metadata" in props and not (isinstance(props["metadata"], dict)
+                                        and _meta_ok(props["metadata"])):
+            out.append((path + ".properties.metadata", "metadata must be an object of numbers, "
+                                                       "booleans, strings, their arrays or objects"))
+        if g.get("type") == "Point":
+            c = g.get("coordinates")
+            if not (isinstance(c, list) and len(c) >= 2 and all(
+                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                    for x in c[:2])):
+                out.append((path + ".geometry.coordinates", "a node's coordinates are [x, y], "
+                                                            "finite numbers"))
+                continue
+            if "frame" in props and not isinstance(props["frame"], str):
+                out.append((path + ".properties.frame", "frame must be a string"))
+            nodes[fid] = f
+        elif g.get("type") in ("LineString", "MultiLineString"):
+            for key in ("startid", "endid"):
+                if not _uint(props.get(key)):
+                    out.append((path + f".properties.{key}", f"an edge needs '{key}', an "
+                                                             "unsigned integer"))
+            if "cost" in props and not (isinstance(props["cost"], (int, float))
+                                        and not isinstance(props["cost"], bool)):
+                out.append((path + ".properties.cost", "cost must be a number"))
+            if "overridable" in props and not isinstance(props["overridable"], bool):
+                out.append((path + ".properties.overridable", "overridable must be true or false"))
+            edges.append((path, props))
+        else:
+            out.append((path + ".geometry.type", "a feature is a Point (node) or a LineString "
+                                                 "or MultiLineString (edge)"))
+    if not nodes or not edges:
+        out.append(("features", "the Route Server refuses a graph without nodes or edges"))
+    for path, props in edges:
+        for key in ("startid", "endid"):
+            v = props.get(key)
+            if _uint(v) and v not in nodes:
+                out.append((path + f".properties.{key}", f"{key} {v} is not a node's id"))
+    return out
+
+
+def doc_from_route_graph(obj, file: str | None = None):
+    """A Route Server graph that navplan wrote -> its layout document (usermap.LayoutDoc), with
+    its frame and places. Raises NavplanError (with the JSON path) where it is not one."""
+    from .graph import Map, Triplet
+    from .poses import parse_frame
+    from .usermap import layout_doc_from_map
+
+    def fail(msg, path=""):
+        raise NavplanError(f"{path + ': ' if path else ''}{msg}", file=file)
+
+    problems = check_route_graph(obj)
+    if problems:
+        path, msg = problems[0]
+        fail(msg + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""), path)
+    info = obj.get("navplan")
+    if not isinstance(info, dict) or info.get("format") != FORMAT:
+        fail("not a graph navplan wrote (no 'navplan' member): it cannot say which node is "
+             "which room and corridor position", "navplan")
+    names: dict[int, str] = {}
+    kinds: dict[str, str] = {}
+    trips = []
+    for i, f in enumerate(obj["features"]):
+        props = f["properties"]
+        meta = props.get("metadata") or {}
+        if f["geometry"]["type"] == "Point":
+            if not isinstance(meta.get("name"), str):
+                fail("a node needs metadata.name (the map's node)",
+                     f"features[{i}].properties.metadata")
+            names[props["id"]] = meta["name"]
+            if isinstance(meta.get("kind"), str):
+                kinds[meta["name"]] = meta["kind"]
+    for i, f in enumerate(obj["features"]):
+        props = f["properties"]
+        if f["geometry"]["type"] == "Point":
+            continue
+        meta = props.get("metadata") or {}
+        lms = meta.get("landmarks", [])
+        if not isinstance(meta.get("behavior"), str) or not isinstance(lms, list):
+            fail("an edge needs metadata.behavior", f"features[{i}].properties.metadata")
+        trips.append(Triplet(names[props["startid"]], meta["behavior"], names[props["endid"]],
+                             tuple(lms)))
+    m = Map(trips, name=str(info.get("map") or obj.get("name") or ""))
+    doc = layout_doc_from_map(m)
+    from .usermap import ROOM_KINDS
+    doc.kinds.update({r: k for r, k in kinds.items() if r in doc.kinds and k in ROOM_KINDS})
+
+    class _Collect:                       # parse_frame / places report into a checker
+        def __init__(self):
+            self.problems = []
+
+        def error(self, msg, path=(), token=None):
+            self.problems.append(f"navplan.{'.'.join(map(str, path))}: {msg}")
+    ck = _Collect()
+    doc.frame = parse_frame(info.get("frame") or None, ck)
+    from .usermap import _places
+    lay = doc.layout
+    slots = {c: [None] * (cor.length + 1) for c, cor in lay.corridors.items()}
+    doc.places = _places(info.get("places") or None, doc.kinds, lay.corridors, slots, ck)
+    if ck.problems:
+        fail(ck.problems[0])
+    notes = info.get("notes") or []
+    if not (isinstance(notes, list) and all(isinstance(n, str) for n in notes)):
+        fail("notes must be a list of strings", "navplan.notes")
+    doc.notes = list(notes)
+    return doc
