@@ -30,11 +30,14 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E
 from rclpy.signals import SignalHandlerOptions  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
 from visualization_msgs.msg import MarkerArray  # noqa: E402
+from geometry_msgs.msg import PoseStamped  # noqa: E402
+from nav_msgs.msg import Path as PathMsg  # noqa: E402
 
 import rclpy  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from navplan.api import BUNDLED_MODEL, Navigator, as_map, plan_json  # noqa: E402
-from navplan.apps.ros_node import NavplanNode, node_xy  # noqa: E402
+from navplan.apps.ros_node import NavplanNode, node_xy, path_problem  # noqa: E402
+from navplan.data.poses import geometry_of  # noqa: E402
 from navplan.apps.show import path_edges  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -66,9 +69,13 @@ def api():
 
 
 def expected(api, text, start, decoder="masked"):
-    """The API's answer, through JSON as the node sends it."""
+    """The API's answer, through JSON as the node sends it; a plan that cannot be executed
+    is also said not to go out on ~/path and ~/goal."""
     m = as_map(FLOOR)
-    return json.loads(json.dumps(plan_json(m.name, api.translate(text, m, start, decoder))))
+    out = json.loads(json.dumps(plan_json(m.name, api.translate(text, m, start, decoder))))
+    if not out["executable"]:
+        out["error"] = "not sent on ~/path and ~/goal: the plan is not executable on the map"
+    return out
 
 
 class Client:
@@ -85,6 +92,10 @@ class Client:
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.node.create_subscription(MarkerArray, f"{prefix}/plan_markers",
                                       self.markers.append, latched)
+        self.paths: queue.Queue = queue.Queue()
+        self.goals: queue.Queue = queue.Queue()
+        self.node.create_subscription(PathMsg, f"{prefix}/path", self.paths.put, 10)
+        self.node.create_subscription(PoseStamped, f"{prefix}/goal", self.goals.put, 10)
         self.instruction = self.node.create_publisher(String, f"{prefix}/instruction", 10)
         self.start = self.node.create_publisher(String, f"{prefix}/start", 10)
         self.prefix = prefix
@@ -148,8 +159,9 @@ def at_start(ros):
     """Each test starts with start O-0 and no answer left over."""
     node, client = ros
     node.set_parameters([Parameter("start", value="O-0")])
-    while not client.answers.empty():
-        client.answers.get_nowait()
+    for q in (client.answers, client.paths, client.goals):
+        while not q.empty():
+            q.get_nowait()
     return node, client
 
 
@@ -363,20 +375,183 @@ def test_markers_hold_the_map_and_the_plan_path(at_start):
     assert segments(by_ns["plan_path"]) <= segments(by_ns["map_edges"])
 
 
-def test_node_xy_is_the_drawing_layout_in_metres():
-    from navplan.apps.floorplan import SLOT
-    from navplan.apps.ros_node import MAP_SCALE_M, SLOT_M
+def test_node_xy_is_the_poses_on_layout_maps_and_the_drawing_on_graphs():
+    from navplan.apps.ros_node import MAP_SCALE_M
     from navplan.apps.show import layout
-    from navplan.apps.webui import node_xy as page_xy
-    m = as_map(FLOOR)                       # a layout map: its floor plan, SLOT_M metres a slot
-    xy = node_xy(m)
+    m = as_map(FLOOR)                       # a layout map: markers stand at the nodes' poses
+    xy, geo = node_xy(m), geometry_of(m)
     assert set(xy) == set(m.nodes)
-    assert all(xy[n] == pytest.approx((x * SLOT_M / SLOT, y * SLOT_M / SLOT))
-               for n, (x, y) in page_xy(m).items())
+    assert all(xy[n] == (geo.pose(n).x, geo.pose(n).y) for n in m.nodes)
     from navplan.data.graph import parse_graph_line
     bare = parse_graph_line("O-1 ool C-1 ; C-1 iol O-2")     # no geometry: the drawing layout
     assert all(node_xy(bare)[n] == pytest.approx((x * MAP_SCALE_M, y * MAP_SCALE_M))
                for n, (x, y) in layout(bare).items())
+
+
+# ------------------------------------------------------------------------------ ~/path, ~/goal
+
+def _xyyaw(ps: PoseStamped):
+    import math
+    q = ps.pose.orientation
+    return (ps.pose.position.x, ps.pose.position.y, 2 * math.atan2(q.z, q.w))
+
+
+def test_path_and_goal_are_the_answers_poses(at_start, api):
+    node, client = at_start
+    got = client.ask(TEXT)
+    assert got == expected(api, TEXT, "O-0") and got["executable"] and "error" not in got
+    path = client.paths.get(timeout=TIMEOUT)
+    goal = client.goals.get(timeout=TIMEOUT)
+    assert path.header.frame_id == "map" and goal.header.frame_id == "map"
+    assert len(path.poses) == len(got["nodes"]) == len(got["poses"])
+    for ps, want in zip(path.poses, got["poses"]):
+        assert _xyyaw(ps) == pytest.approx((want["x"], want["y"], want["yaw"]), abs=1e-9)
+    end = geometry_of(as_map(FLOOR)).pose(got["end_room"])       # the room's own pose
+    assert _xyyaw(goal) == pytest.approx((end.x, end.y, end.yaw), abs=1e-4)
+
+
+def test_an_invalid_plan_gets_an_error_and_nothing_on_path_or_goal(at_start, api):
+    """Unmasked greedy decoding of this instruction from O-6 walks into a door that is not
+    there: the answer says why, ~/path and ~/goal stay silent; the next valid plan goes out."""
+    node, client = at_start
+    bad = json.dumps({"instruction": "Go out and turn left.", "start": "O-6"})
+    try:
+        assert node.set_parameters([Parameter("decoder", value="greedy")])[0].successful
+        got = client.ask(bad)
+        want = expected(api, "Go out and turn left.", "O-6", "greedy")
+        assert not want["executable"]                  # what makes this test's point
+        assert got["error"] == ("not sent on ~/path and ~/goal: the plan is not "
+                                "executable on the map")
+        assert got == want
+    finally:
+        node.set_parameters([Parameter("decoder", value="masked")])
+    good = client.ask(TEXT)          # the same publisher, in order: a path after the bad
+    path = client.paths.get(timeout=TIMEOUT)  # plan's would arrive first
+    assert [_xyyaw(p)[:2] for p in path.poses] == [(p["x"], p["y"]) for p in good["poses"]]
+    assert client.paths.empty() and client.goals.get(timeout=TIMEOUT) and client.goals.empty()
+
+
+@pytest.mark.parametrize("change, reason", [
+    ({"executable": False}, "not executable"),
+    ({"end_nodes": ["C-0 nt O-2 E"]}, "does not end at one room"),
+    ({"end_nodes": ["K-0", "O-3"]}, "does not end at one room"),
+    ({"pose": {"x": float("nan")}}, "is not finite"),
+    ({"pose": {"yaw": float("inf")}}, "is not finite"),
+    ({"pose": {"x": 1e4}}, "outside the map's bounds"),
+    ({"pose": {"y": -1e4}}, "outside the map's bounds"),
+])
+def test_path_problem_refuses_what_a_robot_must_not_be_sent(api, change, reason):
+    m = as_map(FLOOR)
+    answer = plan_json(m.name, api.translate(TEXT, m, "O-0"))
+    assert path_problem(m, answer) is None
+    if "pose" in change:
+        answer["poses"][1].update(change.pop("pose"))
+    answer.update(change)
+    assert reason in path_problem(m, answer)
+
+
+class Follower:
+    """A simulated robot (pure Python): it subscribes to ~/path, drives to each pose in turn in
+    steps of at most STEP_M metres (turning on the spot to each pose's yaw), and reports where
+    it stopped."""
+    STEP_M = 0.25
+
+    def __init__(self, context, start_pose, prefix="/navplan"):
+        self.node = rclpy.create_node("simulated_follower", context=context)
+        self.x, self.y, self.yaw = start_pose
+        self.travelled = 0.0
+        self.stops: queue.Queue = queue.Queue()
+        self.node.create_subscription(PathMsg, f"{prefix}/path", self._drive, 10)
+
+    def _drive(self, path: PathMsg) -> None:
+        import math
+        for ps in path.poses:
+            tx, ty, tyaw = _xyyaw(ps)
+            while math.hypot(tx - self.x, ty - self.y) > 1e-9:
+                d = math.hypot(tx - self.x, ty - self.y)
+                step = min(self.STEP_M, d)
+                self.x += (tx - self.x) * step / d
+                self.y += (ty - self.y) * step / d
+                self.travelled += step
+            self.yaw = tyaw
+        self.stops.put((self.x, self.y, self.yaw))
+
+
+def test_closed_loop_a_simulated_follower_ends_in_the_room_the_plan_names(ros):
+    """The instruction goes in on ~/instruction; the follower drives the ~/path it gets and
+    stops at the pose of the room the answer names, facing into it."""
+    import math
+    node, client = ros
+    m = as_map(FLOOR)
+    geo = geometry_of(m)
+    start = geo.pose("O-6")
+    follower = Follower(node.context, (start.x, start.y, start.yaw))
+    ex = SingleThreadedExecutor(context=node.context)
+    ex.add_node(follower.node)
+    spinner = spin_in_thread(ex)
+    try:
+        wait_for(lambda: node.path_pub.get_subscription_count() >= 2, "the follower to match")
+        text = "Leave the office, turn left and enter the second door on your left."
+        got = client.ask(json.dumps({"instruction": text, "start": "O-6"}))
+        x, y, yaw = follower.stops.get(timeout=TIMEOUT)
+    finally:
+        ex.shutdown()
+        spinner.join(10)
+        follower.node.destroy_node()
+    assert got["executable"] and got["end_room"] and "error" not in got
+    end = geo.pose(got["end_room"])
+    assert (x, y) == pytest.approx((end.x, end.y), abs=1e-6)
+    assert math.cos(yaw - end.yaw) == pytest.approx(1.0)
+    assert follower.travelled > geo.frame.slot_m      # it drove along the corridor
+
+
+def test_cli_http_and_ros_answers_carry_the_same_poses(at_start, api, tmp_path):
+    """One plan, four interfaces: the API's Result, `navplan translate --json`, POST /translate
+    and ~/plan give the same poses, route ids, places and nodes."""
+    from fastapi.testclient import TestClient
+    from navplan.apps.serve import create_app
+    node, client = at_start
+    keys = ("nodes", "behaviors", "poses", "route", "places", "poses_note")
+    ros_answer = client.ask(TEXT)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(ROOT / "src"), os.environ.get("PYTHONPATH", "")]))
+    cli = subprocess.run([sys.executable, "-m", "navplan.apps.cli", "translate", "--map",
+                          str(FLOOR), "--start", "O-0", "--json", TEXT], env=env,
+                         capture_output=True, text=True, timeout=START_TIMEOUT)
+    assert cli.returncode == 0, cli.stderr[-2000:]
+    cli_answer = json.loads(cli.stdout)
+    with TestClient(create_app(api, {"floor": FLOOR})) as http:
+        r = http.post("/translate", json={"instruction": TEXT, "map": "floor", "start": "O-0"})
+    assert r.status_code == 200, r.text
+    api_answer = api.translate(TEXT, as_map(FLOOR), "O-0").to_dict()
+    assert api_answer["poses"] and api_answer["route"] == [p["id"] for p in api_answer["poses"]]
+    for other in (cli_answer, r.json(), ros_answer):
+        assert {k: other[k] for k in keys} == {k: api_answer[k] for k in keys}
+
+
+def test_show_and_the_page_draw_the_ros_path(at_start, api):
+    """`navplan show` draws a plan through, and the page places its nodes at, the poses ~/path
+    carries: the drawing is the layout's frame at floorplan.SLOT units a slot."""
+    from navplan.apps.floorplan import SLOT, Plan, _path_points
+    from navplan.apps.webui import map_drawing
+    node, client = at_start
+    got = client.ask(TEXT)
+    path = [_xyyaw(p) for p in client.paths.get(timeout=TIMEOUT).poses]
+    m = as_map(FLOOR)
+    geo = geometry_of(m)
+    plan = Plan(geo.doc)
+    drawn, _ = _path_points(plan, m, "O-0", got["behaviors"], 0.0)      # what show draws
+    assert len(drawn) == len(path)
+    for ((x, y), _, _), (px, py, _) in zip(drawn, path):
+        p = geo.to_map(x / SLOT, y / SLOT)
+        assert (p.x, p.y) == pytest.approx((px, py), abs=1e-4)
+    page = {n["id"]: (n["x"], n["y"]) for n in map_drawing(m)["nodes"]}
+    for step, (px, py, _) in zip(got["nodes"], path):
+        x, y = page[step]
+        if step not in geo.doors:          # the page draws a heading a lane to its right
+            x, y = plan.point(step, 0.0)
+        p = geo.to_map(x / SLOT, y / SLOT)
+        assert (p.x, p.y) == pytest.approx((px, py), abs=1e-4)
 
 
 # ------------------------------------------------------------------------------ threads

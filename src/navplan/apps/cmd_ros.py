@@ -24,7 +24,8 @@ def register(sub) -> None:
     p.add_argument("--decoder", choices=DECODERS, default=None,
                    help=f"decoder (default {DEFAULT_DECODER})")
     add_beam_args(p)
-    p.add_argument("--frame-id", default=None, help="frame of the markers (default map)")
+    p.add_argument("--frame-id", default=None,
+                   help="frame of the markers, ~/path and ~/goal (default map)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     add_device_arg(p)
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
@@ -38,6 +39,7 @@ def run(args) -> int:
         import rclpy  # noqa: F401
         import std_msgs.msg  # noqa: F401
         import visualization_msgs.msg  # noqa: F401
+        import nav_msgs.msg  # noqa: F401
     except ImportError as e:
         raise NavplanError(f"ROS 2 is not installed ({e.name} is missing): {INSTALL_HINT}") \
             from None

@@ -12,7 +12,7 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
               beam search's width (integer), length normalisation (double >= 0) and whether
               a plan must end in a room (bool); default: the ones the checkpoint records as
               chosen on dev (the bundled model's: 3, 1.0, false). Read with decoder beam.
-    frame_id  the frame of the markers (default ``map``).
+    frame_id  the frame of the markers, ~/path and ~/goal (default ``map``).
 
 Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
@@ -22,13 +22,21 @@ Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/plan          out  std_msgs/String  per instruction, the JSON of the HTTP service's
                                           POST /translate answer; or {"error": reason, ...}
     ~/plan_markers  out  visualization_msgs/MarkerArray  the map and the latest plan's path
+    ~/path          out  nav_msgs/Path     the plan's poses (layout maps), frame ``frame_id``
+    ~/goal          out  geometry_msgs/PoseStamped  the pose of the room the plan ends in
+
+~/path and ~/goal carry only plans that a robot may follow (:func:`path_problem`): executable,
+ending at one room, every pose finite and inside the map's bounds. Any other plan's answer on
+~/plan gets an "error" saying why, and nothing goes out on ~/path or ~/goal. A map without
+geometry (a graph map) has no poses: those two topics stay silent.
 
 QoS: ~/instruction and ~/plan are reliable, volatile, keep-last 1000 (BURST_DEPTH: a burst of
 instructions is answered in full, one answer or error each, where the client's publisher and
-subscription are as deep as its bursts); ~/start is reliable, volatile, keep-last 10 (a
-volatile subscription accepts volatile and transient-local publishers alike). ~/plan_markers is reliable,
-transient-local, keep-last 1: every message is the whole scene, so an RViz started later still
-gets the map and the last plan.
+subscription are as deep as its bursts); ~/start, ~/path and ~/goal are reliable, volatile,
+keep-last 10 (a volatile subscription accepts volatile and transient-local publishers alike; a
+follower started later must not drive an old plan, so ~/path and ~/goal are not latched).
+~/plan_markers is reliable, transient-local, keep-last 1: every message is the whole scene, so
+an RViz started later still gets the map and the last plan.
 
 Threads: subscription callbacks only queue the message (with the start in force when it
 arrived); one worker thread translates, so the executor keeps serving ``~/start``, parameters
@@ -57,7 +65,8 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
 from std_msgs.msg import ColorRGBA, String
-from geometry_msgs.msg import Point
+from geometry_msgs.msg import Point, PoseStamped
+from nav_msgs.msg import Path
 from visualization_msgs.msg import Marker, MarkerArray
 
 from ..api import Navigator, plan_json
@@ -66,8 +75,7 @@ from ..devices import DEFAULT_DEVICE, DEVICES
 from ..errors import NavplanError
 
 NODE_NAME = "navplan"
-SLOT_M = 2.0          # metres between two corridor slots of a layout map (a door's width and a bit)
-MAP_SCALE_M = 20.0          # the drawing's unit square, in metres
+MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
 MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "start", "id")
@@ -85,6 +93,7 @@ QOS_PLAN = QOS_INSTRUCTION
 QOS_START = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,   # only the latest matters
                        reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.VOLATILE)
+QOS_PATH = QOS_START       # ~/path, ~/goal: commands, not a backlog to drive through later
 QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -93,15 +102,45 @@ QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
 def node_xy(m) -> dict[str, tuple[float, float]]:
     """Where each node of map ``m`` stands in the marker frame, in metres.
 
-    A layout map (corridors as rows of slots on a compass) stands as its floor plan does, x east
-    and y north, in slots of SLOT_M metres; a bare topological map has no geometry, so it gets
-    the drawing positions of ``navplan show`` (a force-directed layout in [0, 1]^2) scaled by
-    MAP_SCALE_M. This is the one place that decides coordinates."""
-    from .floorplan import SLOT
-    from .webui import placed_nodes
-    pos, to_scale = placed_nodes(m)
-    scale = SLOT_M / SLOT if to_scale else MAP_SCALE_M
-    return {n: (x * scale, y * scale) for n, (x, y) in pos.items()}
+    A layout map's nodes stand at their poses in the map frame (:mod:`navplan.data.poses`, the
+    same as ~/path and the answers' ``poses``); a bare topological map has no geometry, so it
+    gets the drawing positions of ``navplan show`` (a force-directed layout in [0, 1]^2) scaled
+    by MAP_SCALE_M."""
+    from ..data.poses import geometry_of
+    geo = geometry_of(m)
+    if geo is not None:
+        return {n: (p.x, p.y) for n in m.nodes for p in [geo.pose(n)]}
+    from .show import layout
+    return {n: (x * MAP_SCALE_M, y * MAP_SCALE_M) for n, (x, y) in layout(m).items()}
+
+
+def path_problem(m, answer: dict) -> str | None:
+    """Why a plan answer must not go out on ~/path and ~/goal, or None (see the module)."""
+    from ..data.poses import check_plan_poses, geometry_of
+    geo = geometry_of(m)
+    return check_plan_poses(answer.get("poses"), answer.get("end_nodes", []),
+                            answer.get("executable", False),
+                            geo.bounds() if geo is not None else None,
+                            geo.doors if geo is not None else ())
+
+
+def _pose_stamped(p: dict, frame_id: str, stamp) -> PoseStamped:
+    import math
+    ps = PoseStamped()
+    ps.header.frame_id, ps.header.stamp = frame_id, stamp
+    ps.pose.position.x, ps.pose.position.y = float(p["x"]), float(p["y"])
+    ps.pose.orientation.z = math.sin(p["yaw"] / 2)      # a rotation about z by yaw
+    ps.pose.orientation.w = math.cos(p["yaw"] / 2)
+    return ps
+
+
+def path_msgs(answer: dict, frame_id: str, stamp) -> tuple[Path, PoseStamped]:
+    """A valid plan answer's ~/path (every pose of the walk, the start room's first) and
+    ~/goal (the last pose: the room the plan ends in)."""
+    path = Path()
+    path.header.frame_id, path.header.stamp = frame_id, stamp
+    path.poses = [_pose_stamped(p, frame_id, stamp) for p in answer["poses"]]
+    return path, _pose_stamped(answer["poses"][-1], frame_id, stamp)
 
 
 # ---------------------------------------------------------------------------- requests
@@ -273,7 +312,7 @@ class NavplanNode(Node):
         self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
         self._declare("start", start or "", "the robot's current node; also set by ~/start")
         self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
-        self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers")
+        self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers, ~/path, ~/goal")
 
         map_path = self.get_parameter("map").value
         if not map_path:
@@ -308,6 +347,8 @@ class NavplanNode(Node):
 
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
         self.markers_pub = self.create_publisher(MarkerArray, "~/plan_markers", QOS_MARKERS)
+        self.path_pub = self.create_publisher(Path, "~/path", QOS_PATH)
+        self.goal_pub = self.create_publisher(PoseStamped, "~/goal", QOS_PATH)
         # ~/start first: when both are waiting, the executor serves them in creation order
         self.create_subscription(String, "~/start", self._on_start, QOS_START)
         self.create_subscription(String, "~/instruction", self._on_instruction, QOS_INSTRUCTION)
@@ -440,6 +481,9 @@ class NavplanNode(Node):
                 continue
             for (i, req, _), r in zip(group, results):
                 answers[i] = plan_json(self.map.name, r)
+                problem = path_problem(self.map, answers[i])
+                if problem is not None and r.poses is not None:
+                    answers[i]["error"] = f"not sent on ~/path and ~/goal: {problem}"
                 if req.has_id:
                     answers[i]["id"] = req.id
                 last = r
@@ -450,6 +494,12 @@ class NavplanNode(Node):
 
     def _publish_answer(self, answer: dict) -> None:
         self.plan_pub.publish(String(data=json.dumps(answer)))
+        if answer.get("poses") and "error" not in answer:
+            # checked by translate_jobs (path_problem); an answer with an error never moves
+            path, goal = path_msgs(answer, self.get_parameter("frame_id").value,
+                                   self.get_clock().now().to_msg())
+            self.path_pub.publish(path)
+            self.goal_pub.publish(goal)
 
     def _publish_markers(self, result) -> None:
         self.markers_pub.publish(plan_markers(
