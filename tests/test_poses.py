@@ -207,3 +207,14 @@ def test_translate_json_prints_poses_and_route_ids():
     assert a["route"] == [g.ids[n] for n in a["nodes"]]
     assert a["poses"][-1] == {"node": a["nodes"][-1], "id": a["route"][-1],
                               **g.pose(a["end_room"]).to_dict()}
+
+
+def test_readme_nav2_bridge_example_is_python_that_uses_the_path_topic():
+    """Not run (nav2_msgs is no wheel), but it must stay valid Python on the topic we publish."""
+    import ast
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = readme.split("from nav2_msgs.action import NavigateThroughPoses", 1)
+    code = readme[:len(block[0])].rsplit("```python\n", 1)[1] + \
+        "from nav2_msgs.action import NavigateThroughPoses" + block[1].split("\n```", 1)[0]
+    ast.parse(code)
+    assert '"/navplan/path"' in code and "NavigateThroughPoses.Goal()" in code
