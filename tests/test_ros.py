@@ -477,11 +477,11 @@ class Follower:
         self.stops.put((self.x, self.y, self.yaw))
 
 
-def test_closed_loop_a_simulated_follower_ends_in_the_room_the_plan_names(ros):
+def test_closed_loop_a_simulated_follower_ends_in_the_room_the_plan_names(at_start):
     """The instruction goes in on ~/instruction; the follower drives the ~/path it gets and
     stops at the pose of the room the answer names, facing into it."""
     import math
-    node, client = ros
+    node, client = at_start
     m = as_map(FLOOR)
     geo = geometry_of(m)
     start = geo.pose("O-6")

@@ -323,6 +323,7 @@ class NavplanNode(Node):
         self.get_logger().info(f"loading: map {map_path}, model "
                                f"{self.get_parameter('model').value or 'bundled'}")
         self.map = as_map(map_path)
+        from ..data.poses import geometry_of
         self.xy = node_xy(self.map)
         for name in ("start", "decoder"):
             problem = self._problem(name, self.get_parameter(name).value)
@@ -365,7 +366,9 @@ class NavplanNode(Node):
             f"ready: model {self.navigator.path}, map {self.map.name or map_path} "
             f"({len(self.map.nodes)} nodes), start {self.get_parameter('start').value or '-'}; "
             f"publish on {self.resolve_topic_name('~/instruction')}, answers on "
-            f"{self.resolve_topic_name('~/plan')}")
+            f"{self.resolve_topic_name('~/plan')}"
+            + ("" if geometry_of(self.map) is not None else
+               " (a graph map without geometry: ~/path and ~/goal stay silent)"))
 
     # -------------------------------------------------------------- parameters, ~/start
 

@@ -29,8 +29,8 @@ geometry (a graph map) has none: :func:`geometry_of` returns None.
 from __future__ import annotations
 
 import math
-from collections import defaultdict, deque
 from dataclasses import dataclass, field
+from functools import cached_property
 
 SLOT_M = 2.0          # metres a slot: about a door's width plus the wall between two doors
 ROOM_DEPTH_M = 1.0    # a room's pose from the corridor's centre line: past a 2 m corridor's wall
@@ -223,12 +223,16 @@ class Geometry:
         return {name: {"target": place_target(self.doc.places[name]),
                        **self.place_pose(name).to_dict()} for name in self.doc.places}
 
-    def bounds(self) -> tuple[float, float, float, float]:
-        """(min x, max x, min y, max y) of every node's pose: the map's extent in the map
-        frame, against which goals are checked before they are sent."""
+    @cached_property
+    def _bounds(self) -> tuple[float, float, float, float]:
         pts = [self.pose(n) for n in self.ids]
         xs, ys = [p.x for p in pts], [p.y for p in pts]
         return min(xs), max(xs), min(ys), max(ys)
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(min x, max x, min y, max y) of every node's pose: the map's extent in the map
+        frame, against which goals are checked before they are sent."""
+        return self._bounds
 
     def plan_places(self, nodes) -> list[dict]:
         """The named places a walk passes: [{name, step, node}] in walk order (a slot place
