@@ -200,10 +200,10 @@ def test_example_floor_round_trips_and_reads_like_a_building():
     from navplan.data.usermap import layout_doc_from_map
     back = layout_doc_from_map(doc.to_map()).to_obj()
     want = doc.layout.to_obj()
-    # A .graph line keeps the geometry; notes, and kinds the ids do not say (R-3 is a lab),
-    # live only in the JSON/YAML document.
+    # A .graph line keeps the geometry; notes, places, and kinds the ids do not say (R-3 is a
+    # lab), live only in the JSON/YAML document.
     assert want["rooms"].pop("R-3") == "lab" and back["rooms"].pop("R-3") == "room"
-    assert back == {k: v for k, v in want.items() if k != "notes"}
+    assert back == {k: v for k, v in want.items() if k not in ("notes", "places")}
 
 
 def test_graph_without_geometry_still_loads_as_before():
