@@ -8,6 +8,9 @@
 On a layout map (corridors as rows of doors, see docs/maps.md) every step leads to one node, so
 an executable plan ends at one room: ``r.end_room``. Only maps without geometry may leave a
 plan between several nodes (``r.end_nodes`` lists them, ``r.end_room`` is None).
+Layout maps also give each node of the walk a pose in the map frame (``r.poses``: node, Route
+Server id, x, y, yaw; see :mod:`navplan.data.poses`), the ids alone (``r.route``) and the named
+places passed (``r.places``); on a graph map they are None and ``r.poses_note`` says why.
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
