@@ -497,8 +497,9 @@ class NavplanNode(Node):
 
     def _publish_answer(self, answer: dict) -> None:
         self.plan_pub.publish(String(data=json.dumps(answer)))
-        if answer.get("poses") and "error" not in answer:
-            # checked by translate_jobs (path_problem); an answer with an error never moves
+        # checked again right before sending: nothing reaches a robot unchecked
+        if answer.get("poses") and "error" not in answer and \
+                path_problem(self.map, answer) is None:
             path, goal = path_msgs(answer, self.get_parameter("frame_id").value,
                                    self.get_clock().now().to_msg())
             self.path_pub.publish(path)

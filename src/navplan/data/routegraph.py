@@ -117,8 +117,9 @@ def check_route_graph(obj) -> list[tuple[str, str]]:
         ids[fid] = path
         if "metadata" in props and not (isinstance(props["metadata"], dict)
                                         and _meta_ok(props["metadata"])):
-            out.append((path + ".properties.metadata", "metadata must be an object of numbers, "
-                                                       "booleans, strings, their arrays or objects"))
+            out.append((path + ".properties.metadata",
+                        "metadata must be an object of numbers, booleans, strings, their arrays "
+                        "or objects"))
         if g.get("type") == "Point":
             c = g.get("coordinates")
             if not (isinstance(c, list) and len(c) >= 2 and all(
