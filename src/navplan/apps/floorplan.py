@@ -234,6 +234,17 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
                                     ec="#333333", lw=0.8, zorder=4))
         ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=5)
 
+    # Named places: a star at their pose (a room's at its door, inside), the name beside it.
+    for name in doc.places:
+        c, s_ = doc.places[name]
+        if s_ is None:
+            lx, ly, _ = plan.geometry.layout_pose(c)
+        else:
+            lx, ly = plan.geometry.slot_xy(c, s_)
+        ax.plot([SLOT * lx], [SLOT * ly], marker="*", ms=9, color="#6a3d9a", zorder=7)
+        ax.text(SLOT * lx + 0.15, SLOT * ly + 0.15, name, fontsize=font * 0.8, color="#6a3d9a",
+                style="italic", zorder=7,
+                bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8))
     handles = []
 
     def draw_path(behaviors, color, lane, lw, label):
