@@ -150,8 +150,10 @@ def test_an_uploaded_layout_map_translates_as_the_registered_one(client, floor, 
     inline = client.post("/translate", json={**body, "map": got["doc"]})
     assert inline.status_code == 200, inline.text
     registered = client.post("/translate", json={**body, "map": "floor"}).json()
-    assert {k: v for k, v in inline.json().items() if k != "map"} == \
-        {k: v for k, v in registered.items() if k != "map"}
+    # a .graph line holds triplets only: the floor's named places do not survive it
+    skip = {"map"} | ({"places"} if filename.endswith(".graph") else set())
+    assert {k: v for k, v in inline.json().items() if k not in skip} == \
+        {k: v for k, v in registered.items() if k not in skip}
 
 
 def test_examples_are_the_bundled_ones_on_the_registered_floor(client):
