@@ -6,6 +6,7 @@ Every plan is compared with what navplan.api.Navigator answers for the same inpu
 asserted by hand). Without rclpy the module is skipped."""
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import queue
@@ -619,26 +620,33 @@ def _start_process(ros_env, *extra):
     return proc, lines
 
 
+@contextlib.contextmanager
+def process_client(ros_env):
+    """A client node, in a context of its own, connected to a `navplan ros` process."""
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=ros_env["process"],
+               signal_handler_options=SignalHandlerOptions.NO)
+    client = Client(ctx)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(client.node)
+    spinner = spin_in_thread(ex)
+    try:
+        client.wait_connected()
+        yield client
+    finally:
+        ex.shutdown()
+        spinner.join(10)
+        client.node.destroy_node()
+        rclpy.shutdown(context=ctx)
+
+
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_process_answers_and_stops_cleanly_on_signal(ros_env, api, sig):
     proc, lines = _start_process(ros_env, "--ros-args", "-p", "decoder:=greedy")
     try:
         if sig == signal.SIGTERM:   # once is enough for the round trip through the command
-            ctx = Context()
-            rclpy.init(context=ctx, domain_id=ros_env["process"],
-                       signal_handler_options=SignalHandlerOptions.NO)
-            client = Client(ctx)
-            ex = SingleThreadedExecutor(context=ctx)
-            ex.add_node(client.node)
-            spinner = spin_in_thread(ex)
-            try:
-                client.wait_connected()
+            with process_client(ros_env) as client:
                 assert client.ask(TEXT) == expected(api, TEXT, "O-0", "greedy")
-            finally:
-                ex.shutdown()
-                spinner.join(10)
-                client.node.destroy_node()
-                rclpy.shutdown(context=ctx)
         proc.send_signal(sig)
         rc = proc.wait(TIMEOUT)
     finally:
@@ -682,23 +690,10 @@ def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state
             assert not ready.is_set() and proc.poll() is None, "".join(lines)[-2000:]
         else:
             assert ready.wait(START_TIMEOUT), "".join(lines)[-3000:]
-            ctx = Context()
-            rclpy.init(context=ctx, domain_id=ros_env["process"],
-                       signal_handler_options=SignalHandlerOptions.NO)
-            client = Client(ctx)
-            ex = SingleThreadedExecutor(context=ctx)
-            ex.add_node(client.node)
-            spinner = spin_in_thread(ex)
-            try:
-                client.wait_connected()
+            with process_client(ros_env) as client:
                 client.send("go out and turn left")
                 time.sleep(1.0)      # the first decode on this map takes seconds
                 assert client.answers.empty()
-            finally:
-                ex.shutdown()
-                spinner.join(10)
-                client.node.destroy_node()
-                rclpy.shutdown(context=ctx)
         t0 = time.monotonic()
         proc.send_signal(signal.SIGTERM)
         rc = proc.wait(30)
