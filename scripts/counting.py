@@ -70,6 +70,20 @@ def run(items: list[str], epochs: int, threads: int) -> int:
     return 0
 
 
+def landmark_summaries(runs: dict) -> dict:
+    """{"NAME seed S": summary} of the runs whose data carried rebuilt landmarks (the summary
+    sits in each checkpoint's manifest)."""
+    from navplan.checkpoint import read_checkpoint   # torch: only when a table is made
+    out = {}
+    for name, seed in runs:
+        best = RUNS / f"{name}-s{seed}" / "best.pt"
+        if best.is_file():
+            summary = read_checkpoint(best).get("manifest", {}).get("landmarks")
+            if summary:
+                out[f"{name} seed {seed}"] = summary
+    return out
+
+
 def table(epochs: int, dense: Path | None, out: Path) -> int:
     runs = {}
     for d in sorted(RUNS.glob("*-s*")):
@@ -108,6 +122,20 @@ def table(epochs: int, dense: Path | None, out: Path) -> int:
         lines += ["", f"Seed noise: reference seed {a} against seed {b}: best "
                   f"{refs[b]['best'] - refs[a]['best']:+.2f}, last 5 "
                   f"{refs[b]['last5'] - refs[a]['last5']:+.2f}."]
+    placed = landmark_summaries(runs)
+    if placed:
+        lines += ["", "Rebuilt landmarks (the summary each landmarks run's data carries, "
+                  "`add_landmarks` in navplan.data.landmarks; dev examples, leak-free):", ""]
+        for name_seed, d in placed.items():
+            n = d["dev_examples_naming_a_landmark"]
+            lines.append(
+                f"- {name_seed}: {d['landmarks_placed_train']} landmarks placed on the training "
+                f"graphs; of the {n} dev instructions that name a landmark, "
+                f"{d['dev_of_those_naming_one_of_them']} ({100 * d['dev_of_those_naming_one_of_them'] / max(n, 1):.0f}%) "
+                f"name one placed at their own goal slot, against "
+                f"{d['dev_naming_one_at_a_random_placed_slot']:.0f} "
+                f"({100 * d['dev_naming_one_at_a_random_placed_slot'] / max(n, 1):.0f}%) for a slot "
+                "of the map drawn at random.")
     if dense and dense.is_file():
         d = json.loads(dense.read_text())
         variants = [k for k in d["rows"][0] if k not in ("checkpoint", "decoder", "graphs")]
