@@ -18,13 +18,13 @@ their places, as a map drawn with every door would.
 """
 from __future__ import annotations
 
-from collections import defaultdict
 import dataclasses
+from collections import defaultdict
 from typing import Iterable, Sequence
 
 from .dataset import example_graph
 from .graph import ROOM_KINDS, Map, Triplet, natural_key, node_kind
-from .layout import HEADINGS
+from .layout import HEADINGS, slot_of
 
 DENSE_MODES = ("sides", "slots")
 _OPPOSITE = {h: HEADINGS[(i + 2) % 4] for i, h in enumerate(HEADINGS)}
@@ -35,9 +35,9 @@ def _slots(m: Map) -> dict[str, dict[str, str]]:
     """slot key (the position name without its heading) -> {heading: position name}."""
     slots: dict[str, dict[str, str]] = defaultdict(dict)
     for node in m.nodes:
-        parts = node.split()
-        if len(parts) >= 3 and parts[1] == "nt" and parts[-1] in _OPPOSITE:
-            slots[" ".join(parts[:-1])][parts[-1]] = node
+        key = slot_of(node)
+        if key is not None:
+            slots[key][node.rsplit(" ", 1)[1]] = node
     return slots
 
 

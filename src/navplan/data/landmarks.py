@@ -21,11 +21,11 @@ so a model trained with rebuilt landmarks reads a user's as it read these.
 from __future__ import annotations
 
 import math
-import re
 from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
 from .graph import Map, Triplet
+from .layout import slot_of
 from .rebuild import EVAL_SPLITS, TRAIN_POOL
 
 # The landmark words of the instructions (the objects people say they pass), with the
@@ -52,13 +52,6 @@ def landmark_words(tokens: Iterable[str]) -> frozenset[str]:
         if t in LANDMARKS:
             found.add(t)
     return frozenset(found)
-
-
-def slot_of(node: str) -> str | None:
-    """A corridor position's slot: its name without the heading (``C-1 nt O-4 N`` ->
-    ``C-1 nt O-4``); None for rooms and coarse corridors."""
-    parts = node.split()
-    return " ".join(parts[:-1]) if len(parts) >= 3 and parts[1] == "nt" else None
 
 
 def goal_slot(m: Map, start: str, behaviors: Sequence[str]) -> str | None:

@@ -503,6 +503,15 @@ def position_names(layout: Layout) -> dict[tuple[str, int, int], str]:
     return names
 
 
+def slot_of(node: str) -> str | None:
+    """A corridor position's slot: its name without the heading (``C-1 nt O-4 N`` ->
+    ``C-1 nt O-4``; the two headings of a slot share it); None for any other node."""
+    parts = node.split()
+    if len(parts) >= 3 and parts[1] == "nt" and parts[-1] in HEADINGS:
+        return " ".join(parts[:-1])
+    return None
+
+
 def position_graph(layout: Layout, name: str | None = None) -> Map:
     """The map's triplets, in spatial order along each corridor (natural corridor order)."""
     names = position_names(layout)
