@@ -126,6 +126,22 @@ def overfit(model, batch, steps: int = 300, lr: float = 1e-2) -> float:
     return loss.item()
 
 
+def run_threads(target, n: int = 8, switch_interval: float = 1e-5) -> None:
+    """``target(k)`` on ``n`` threads at once, the interpreter switching between them every
+    ``switch_interval`` seconds (often, so races show up within one run)."""
+    import threading
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(switch_interval)
+    try:
+        threads = [threading.Thread(target=target, args=(k,)) for k in range(n)]
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+    finally:
+        sys.setswitchinterval(old)
+
+
 @pytest.fixture(scope="session")
 def glove(tmp_path_factory):
     return write_glove(tmp_path_factory.mktemp("glove") / "tiny.txt")

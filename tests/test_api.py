@@ -9,7 +9,7 @@ import torch
 from navplan.api import MAX_TOKENS, Navigator, Result
 from navplan.errors import NavplanError
 
-from conftest import EXAMPLES, tiny_checkpoint
+from conftest import EXAMPLES, run_threads, tiny_checkpoint
 
 @pytest.fixture(scope="module")
 def nav(tmp_path_factory):
@@ -243,9 +243,6 @@ def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hol
     """The service's two lanes (a navigator and its fork) and the ROS worker share caches; with
     more maps than a cache holds, every lookup meets evictions from other threads. Each
     answer must still be the one a lone thread gets."""
-    import sys
-    import threading
-
     from navplan.cache import IdentityCache
     from navplan.decode import mask
     doc = json.loads((EXAMPLES / "floor.json").read_text())
@@ -261,8 +258,6 @@ def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hol
     rows = IdentityCache(2)
     rows.put(nav.vocabs.behaviors, IdentityCache(2))
     monkeypatch.setattr(mask, "_ROWS", rows)
-    old_interval = sys.getswitchinterval()
-    sys.setswitchinterval(1e-5)     # switch threads often: the races show up within a run
     errors, wrong = [], []
 
     def hammer(k):
@@ -276,12 +271,5 @@ def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hol
                     wrong.append((t, kind, got))
         except Exception as e:   # noqa: BLE001 - any failure in a thread is the test's failure
             errors.append(repr(e))
-    try:
-        threads = [threading.Thread(target=hammer, args=(k,)) for k in range(8)]
-        for th in threads:
-            th.start()
-        for th in threads:
-            th.join()
-    finally:
-        sys.setswitchinterval(old_interval)
+    run_threads(hammer, 8, 1e-5)
     assert not errors and not wrong, (errors[:3], wrong[:3])

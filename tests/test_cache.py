@@ -3,6 +3,7 @@ import gc
 
 import pytest
 
+from conftest import run_threads
 from navplan.cache import IdentityCache
 
 
@@ -60,8 +61,6 @@ def test_threads_never_meet_an_eviction_between_find_and_reuse():
     """Eight threads on a cache of two entries and six keys: each lookup races evictions. The
     unlocked cache raised KeyError here within a run (find, another thread evicts, then
     move_to_end)."""
-    import sys
-    import threading
     c = IdentityCache(2)
     keys = [Thing(str(i)) for i in range(6)]
     errors = []
@@ -74,14 +73,5 @@ def test_threads_never_meet_an_eviction_between_find_and_reuse():
                 assert c.get(key) in (key.name, None)
         except Exception as e:   # noqa: BLE001 - a failure in a thread fails the test
             errors.append(repr(e))
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1e-6)
-    try:
-        threads = [threading.Thread(target=hammer, args=(k,)) for k in range(8)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-    finally:
-        sys.setswitchinterval(old)
+    run_threads(hammer, 8, 1e-6)
     assert not errors and len(c) <= 2, errors[:3]
