@@ -2,6 +2,8 @@
 that `navplan evaluate` scores to the same figures as results.json."""
 import json
 
+import pytest
+
 from navplan.apps.cli import main
 from navplan.config import Config
 from navplan.reproduce import run_reproduction
@@ -115,3 +117,26 @@ def test_rows_name_the_settings_that_differ_from_the_defaults():
     chosen = Config(batch_size=128, freeze_glove=False, context_activation="relu").to_dict()
     assert settings_label(chosen) == "batch 128, trainable GloVe, ReLU context"
     assert settings_label({"max_words": 150, "unknown_old_field": 1}) == "cut at 150 words"
+
+
+def test_a_model_keeps_its_own_epoch_budget_and_the_table_says_so(tmp_path, monkeypatch, capsys):
+    """--epochs-of baseline=1 beside --epochs 2: the baseline trains 1 epoch, the multi-head
+    model 2, and table.md names both budgets."""
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
+    data = write_tiny(tmp_path / "data")
+    cfg = Config(hidden=8, heads=2, epochs=2, batch_size=2,
+                 glove=str(write_glove(tmp_path / "glove.txt")), threads=1)
+    out = tmp_path / "results"
+    saved = run_reproduction(data, out, tmp_path / "runs", seeds=(1,), base_config=cfg,
+                             decoders=("masked",), ensemble=False, command="test",
+                             epochs_of={"baseline": 1})
+    assert saved["runs"]["baseline-s1"]["epochs_run"] == 1
+    assert saved["runs"]["multihead-s1"]["epochs_run"] == 2
+    assert saved["epochs_of"] == {"baseline": 1, "multihead": 2}
+    assert "2 epochs (baseline: 1) at most" in (out / "table.md").read_text()
+    # a malformed budget is refused by name before anything trains
+    for bad in ("baseline", "transformer=3", "baseline=0"):
+        with pytest.raises(SystemExit) as exit_:
+            main(["reproduce", "--epochs-of", bad, "--runs", str(tmp_path / "r2")])
+        assert exit_.value.code == 2 and repr(bad) in capsys.readouterr().err
+    assert not (tmp_path / "r2").exists()

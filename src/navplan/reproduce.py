@@ -142,11 +142,21 @@ def tune_beam(evaluate, dev, log_prefix=""):
     return best, best_m0
 
 
+def epochs_label(results: dict) -> str:
+    """'60 epochs', or '60 epochs (baseline: 30)' where a model kept its own budget."""
+    epochs = results["config"].get("epochs")
+    own = {m: n for m, n in results.get("epochs_of", {}).items() if n != epochs}
+    return f"{epochs} epochs" + (" (" + ", ".join(f"{m}: {n}" for m, n in own.items()) + ")"
+                                 if own else "")
+
+
 def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MODELS,
                      seeds=(1,), base_config: Config | None = None, decoders=DECODERS,
                      ensemble=True, train_limit=None, dev_limit=None, test_limit=None,
-                     command: str = "", compare=(), all_plans_too: bool = False) -> dict:
-    """``out`` None: results/<graph tag>. ``compare``: earlier results.json files whose rows the
+                     command: str = "", compare=(), all_plans_too: bool = False,
+                     epochs_of: dict[str, int] | None = None) -> dict:
+    """``out`` None: results/<graph tag>. ``epochs_of``: a model's own epoch budget where it
+    differs from the config's (e.g. the baseline keeps a shorter schedule when time is short). ``compare``: earlier results.json files whose rows the
     table shows beside ours (labelled with their graphs). ``all_plans_too``: also evaluate every
     seed on the all-plans variant of the same graphs (prediction files named ``...-all-plans-``)."""
     t_start = time.time()
@@ -165,8 +175,10 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MOD
                "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
     cache = EvaluationCache(runs / "eval-cache", results["commit"])
+    results["epochs_of"] = {m: (epochs_of or {}).get(m, base_config.epochs) for m in models}
     trained = train_runs(dataset, models, seeds, base_config, runs, results["runs"],
-                         train_limit=train_limit, dev_limit=dev_limit)
+                         epochs_of=results["epochs_of"], train_limit=train_limit,
+                         dev_limit=dev_limit)
     exact: dict = {}  # system -> decoder -> split -> per-example exact match, for the paired test
     for sys_name, model, checkpoints in systems_of(trained, ensemble):
         def evaluate(examples, spec):
@@ -199,14 +211,16 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MOD
 
 
 def train_runs(dataset, models, seeds, base_config: Config, runs: Path, run_info: dict,
-               **limits) -> dict[str, list]:
-    """Train (or resume) every model and seed; ``run_info`` gets each run's epochs, best epoch,
-    history and config. Returns {model: [(seed, best model, best.pt path)]}."""
+               epochs_of: dict[str, int] | None = None, **limits) -> dict[str, list]:
+    """Train (or resume) every model and seed, each model for its ``epochs_of`` (default the
+    config's epochs); ``run_info`` gets each run's epochs, best epoch, history and config.
+    Returns {model: [(seed, best model, best.pt path)]}."""
     trained: dict[str, list] = {}
     for model_name in models:
         for seed in seeds:
             name = f"{model_name}-s{seed}"
-            cfg = base_config.replace(model=model_name, seed=seed)
+            cfg = base_config.replace(model=model_name, seed=seed,
+                                      epochs=(epochs_of or {}).get(model_name, base_config.epochs))
             log(f"== {name}: training (resumes if {runs / name} has a checkpoint)")
             best_path = train(dataset, cfg, runs / name, resume=True, **limits)
             model, ckpt = load_checkpoint(best_path)
@@ -455,7 +469,7 @@ def _table_intro(results, seeds, with_std) -> list[str]:
         f"Commit: `{results['commit']}`, date {results['date']}, wall time "
         f"{results.get('wall_seconds', 0) / 60:.0f} min, torch {results['torch']}.  ",
         f"Seeds: {', '.join(map(str, seeds))}" + (" (ours: mean ± std over seeds)" if with_std else "")
-        + f"; {results['config'].get('epochs')} epochs at most; settings: "
+        + f"; {epochs_label(results)} at most; settings: "
         + (settings_label(results["config"]) or "the Config defaults")
         + ". Higher is better except ED.",
         "",

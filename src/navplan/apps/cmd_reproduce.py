@@ -1,6 +1,7 @@
 """`navplan reproduce`: train both models, evaluate every decoder on both test sets, write results/."""
 from __future__ import annotations
 
+import argparse
 import shlex
 import sys
 
@@ -26,6 +27,9 @@ def register(sub) -> None:
                    help="with leak-free graphs, also evaluate each seed on the all-plans variant")
     p.add_argument("--runs", default="runs/reproduce", metavar="DIR",
                    help="run directories (checkpoints, logs); existing runs are resumed")
+    p.add_argument("--epochs-of", nargs="+", default=[], metavar="MODEL=N", type=model_epochs,
+                   help="a model's own epoch budget, e.g. baseline=30 beside --epochs 60 "
+                        "(recorded in results.json and the table)")
     p.add_argument("--quick", action="store_true",
                    help="a look in minutes: 600 training examples, 3 epochs, 100 dev/test examples")
     p.add_argument("--train-limit", type=positive_int)
@@ -34,6 +38,16 @@ def register(sub) -> None:
     add_config_args(p)
     add_data_arg(p)
     p.set_defaults(func=run)
+
+
+def model_epochs(text: str) -> tuple[str, int]:
+    """MODEL=N for --epochs-of: a known architecture and a positive epoch count."""
+    name, sep, n = text.partition("=")
+    if not sep or name not in MODELS or not n.isdigit() or int(n) < 1:
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: expected MODEL=N with MODEL one of {', '.join(MODELS)} and N a "
+            f"positive number of epochs, e.g. baseline=30")
+    return name, int(n)
 
 
 def run(args) -> int:
@@ -52,6 +66,7 @@ def run(args) -> int:
     command = "navplan " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     run_reproduction(args.data, args.out, args.runs, tuple(args.models), tuple(args.seeds),
                      config, tuple(args.decoders), not args.no_ensemble, command=command,
-                     compare=tuple(args.compare), all_plans_too=args.all_plans_too, **limits)
+                     compare=tuple(args.compare), all_plans_too=args.all_plans_too,
+                     epochs_of=dict(args.epochs_of), **limits)
     print("wrote table.md, results.json, predictions/ and plots")
     return 0
