@@ -6,8 +6,10 @@
 # rising); the baseline keeps BL_EPOCHS (default 30), because 6 runs x 60 epochs (about 6 h of
 # the 2 cores) do not fit in one working session and issue 23 gives the multi-head seeds the
 # longer schedule first. Two `navplan train` chains of one thread each side by side on the 2
-# cores, about equally long. Rerunning resumes whatever is unfinished. Then
-#   navplan reproduce --seeds 1 2 3 --config configs/dev-chosen.json --epochs 60 \
+# cores: seeds 1 and 2 of both models first (about 2 h 10 min with the machine shared), so a
+# 2-seed table can be made within one session, then seed 3. Rerunning resumes whatever is
+# unfinished. Then
+#   navplan reproduce --seeds 1 2 [3] --config configs/dev-chosen.json --epochs 60 \
 #       --epochs-of baseline=30 --patience 20 --threads 2 --runs runs/final --out results/layout-final
 # finds the runs complete and evaluates them.
 #   scripts/train_final.sh [MH_EPOCHS [BL_EPOCHS]]
@@ -24,7 +26,7 @@ train() { # model seed epochs
       >> $R/$1-s$2.log 2>&1
   echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$?" >> $R/schedule.events
 }
-( train multihead 1 $MH_EPOCHS; train multihead 3 $MH_EPOCHS ) &
-( train multihead 2 $MH_EPOCHS; for s in 1 2 3; do train baseline $s $BL_EPOCHS; done ) &
+( train multihead 1 $MH_EPOCHS; train baseline 1 $BL_EPOCHS; train multihead 3 $MH_EPOCHS ) &
+( train multihead 2 $MH_EPOCHS; train baseline 2 $BL_EPOCHS; train baseline 3 $BL_EPOCHS ) &
 wait
 echo "$(date -u +%FT%TZ) all done" >> $R/schedule.events

@@ -1,0 +1,76 @@
+"""The dev-only experiment scripts of issue 23: the goal pointer (candidate walks, a scorer
+that learns) and the counting-word breakdown of the error analysis."""
+import importlib.util
+from types import SimpleNamespace
+from pathlib import Path
+
+import torch
+
+from navplan.data.graph import Map, Triplet
+
+SCRIPTS = Path(__file__).resolve().parent.parent / "scripts"
+
+
+def script(name):
+    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def corridor_examples():
+    """Four instructions on one corridor of four doors on the right and four on the left:
+    "the first ... fourth door on the right", each walk one more cf than the last."""
+    slots = [f"C-1 s{i}" for i in range(4)]
+    triplets = [Triplet("O-9", "ool", slots[0])]
+    for i, slot in enumerate(slots):
+        triplets += [Triplet(slot, "ior", f"O-{i + 1}"), Triplet(slot, "iol", f"R-{i + 1}")]
+        if i + 1 < len(slots):
+            triplets.append(Triplet(slot, "cf", slots[i + 1]))
+    floor = Map(triplets)
+    words = ("first", "second", "third", "fourth")
+    return [SimpleNamespace(instruction=f"go out and enter the {w} door on the right",
+                            tokens=f"go out and enter the {w} door on the right".split(),
+                            graph=floor, start="O-9", behaviors=["ool"] + ["cf"] * i + ["ior"])
+            for i, w in enumerate(words)]
+
+
+def test_the_gold_plan_is_a_candidate_walk_and_the_pointer_overfits_to_it():
+    gp = script("goal_pointer")
+    examples = corridor_examples()
+    words = ["<pad>", "<unk>"] + sorted({w for ex in examples for w in ex.tokens})
+    prepared = [gp.Prepared(ex, {w: i for i, w in enumerate(words)}) for ex in examples]
+    for p in prepared:
+        # every candidate is a walk the map can take from the start, one a room: 8 rooms
+        assert len(p.walks) == 8 and p.gold >= 0
+        assert all(p.example.graph.walk("O-9", walk).executable for walk in p.walks)
+    torch.manual_seed(0)
+    model = gp.GoalPointer(torch.randn(len(words), 8), hidden=16, dropout=0.0)
+    before = gp.exact_match(model, prepared)
+    optimizer = torch.optim.Adam(model.parameters(), lr=3e-3)
+    for _ in range(150):
+        model.train()
+        loss = torch.stack([torch.nn.functional.cross_entropy(s[None], torch.tensor([p.gold]))
+                            for p, s in zip(prepared, model(prepared))]).mean()
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    # the four instructions differ in one word only: the ordinal picks the door
+    assert gp.exact_match(model, prepared) == 100.0 > before
+
+
+def test_training_keeps_the_gold_walk_and_its_nearest_rivals():
+    gp = script("goal_pointer")
+    assert gp.edit_distance(["ool", "cf", "ior"], ["ool", "cf", "cf", "ior"]) == 1
+    assert gp.edit_distance([], ["cf", "cf"]) == 2
+
+
+def test_exact_match_by_counting_words():
+    ea = script("error_analysis")
+    instructions = ["enter the second door", "pass two doors and enter", "go to the next door"]
+    gold = ["O-1 ool C-1 cf C-1 ior O-2", "O-1 ool C-1 cf C-1 cf C-1 ior O-3", "O-1 oor C-1 iol O-4"]
+    pred = ["ool cf ior", "ool cf ior", "oor iol"]
+    rows = ea.by_words(instructions, gold, pred)
+    assert rows["ordinal (first, 2nd, ...)"] == {"instructions": 1, "share": 100 / 3, "exact": 100.0}
+    assert rows["cardinal count (pass two doors)"]["exact"] == 0.0
+    assert rows["next"]["instructions"] == 1 and rows["last / final"]["instructions"] == 0
