@@ -84,7 +84,26 @@ def landmark_summaries(runs: dict) -> dict:
     return out
 
 
-def table(epochs: int, dense: Path | None, out: Path) -> int:
+def pointer_lines(paths: list[Path], refs: dict) -> list[str]:
+    """The goal pointer's runs (scripts/goal_pointer.py --json), against the reference of the
+    same seed decoded by masked greedy."""
+    lines = ["", "Goal pointer (`scripts/goal_pointer.py`: a separate scorer of the shortest walks "
+             "from the start to every room, trained from scratch on train; dev M@0 is the share "
+             "of dev examples whose best-scored walk is the gold plan):", "",
+             "| seed | epochs | best dev M@0 (epoch) | Δ best against the reference | last 5 | "
+             "train loss | s/epoch | command |", "|---|---|---|---|---|---|---|---|"]
+    for path in paths:
+        r = json.loads(path.read_text())
+        h, ref = r["history"], refs.get(r["seed"])
+        delta = f"{r['best_dev_M@0'] - ref['best']:+.2f}" if ref else ""
+        lines.append(f"| {r['seed']} | {len(h)} of {r['epochs']} | {r['best_dev_M@0']:.2f} "
+                     f"({r['best_epoch']}) | {delta} | {r['last5_dev_M@0']:.2f} | "
+                     f"{h[-1]['loss']:.3f} | {sum(x['seconds'] for x in h) / len(h):.0f} | "
+                     f"`{r['command']}` |")
+    return lines
+
+
+def table(epochs: int, dense: Path | None, out: Path, pointer: list[Path] = ()) -> int:
     runs = {}
     for d in sorted(RUNS.glob("*-s*")):
         name, _, seed = d.name.rpartition("-s")
@@ -122,6 +141,8 @@ def table(epochs: int, dense: Path | None, out: Path) -> int:
         lines += ["", f"Seed noise: reference seed {a} against seed {b}: best "
                   f"{refs[b]['best'] - refs[a]['best']:+.2f}, last 5 "
                   f"{refs[b]['last5'] - refs[a]['last5']:+.2f}."]
+    if pointer:
+        lines += pointer_lines(pointer, refs)
     placed = landmark_summaries(runs)
     if placed:
         lines += ["", "Rebuilt landmarks (the summary each landmarks run's data carries, "
@@ -152,7 +173,9 @@ def table(epochs: int, dense: Path | None, out: Path) -> int:
                          for r in d.get("runs", [d])]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
-    made = f"python scripts/counting.py table --epochs {epochs}" + (f" --dense {dense}" if dense else "")
+    made = (f"python scripts/counting.py table --epochs {epochs}"
+            + (f" --dense {dense}" if dense else "")
+            + (" --pointer " + " ".join(map(str, pointer)) if pointer else ""))
     lines += ["", f"Made by `{made}` at commit "
               f"{commit} on {datetime.date.today().isoformat()}, from runs trained by "
               f"`python scripts/counting.py run NAME:SEED --epochs {epochs} --threads 1` (each: "
@@ -174,10 +197,12 @@ def main(argv=None) -> int:
     t.add_argument("--epochs", type=int, default=20)
     t.add_argument("--dense", type=Path)
     t.add_argument("--out", type=Path, default=Path("results/counting.md"))
+    t.add_argument("--pointer", type=Path, nargs="+", default=[],
+                   help="goal pointer runs (scripts/goal_pointer.py run --json FILE)")
     a = p.parse_args(argv)
     if a.what == "run":
         return run(a.items, a.epochs, a.threads)
-    return table(a.epochs, a.dense, a.out)
+    return table(a.epochs, a.dense, a.out, a.pointer)
 
 
 if __name__ == "__main__":

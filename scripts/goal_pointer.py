@@ -181,17 +181,21 @@ def run(args) -> dict:
         dev_m0 = exact_match(model, dev)
         history.append({"epoch": epoch, "loss": total / len(train), "dev_M@0": dev_m0,
                         "seconds": round(time.time() - t0, 1)})
+        if dev_m0 > best[0] and args.save:   # the best-dev scorer, to decode test with later
+            Path(args.save).parent.mkdir(parents=True, exist_ok=True)
+            torch.save({"words": words, "state": model.state_dict(), "hidden": args.hidden,
+                        "epoch": epoch, "dev_M@0": dev_m0}, args.save)
         best = max(best, (dev_m0, epoch))
         print(f"epoch {epoch}: loss {total / len(train):.4f} dev M@0 {dev_m0:.2f} "
               f"({time.time() - t0:.0f}s)", file=sys.stderr)
-    result = {"seed": args.seed, "config": args.config, "epochs": args.epochs,
-              "hidden": args.hidden, "dropout": args.dropout, "lr": args.lr,
-              "batch_size": args.batch_size, "best_dev_M@0": best[0], "best_epoch": best[1],
-              "last5_dev_M@0": sum(h["dev_M@0"] for h in history[-5:]) / len(history[-5:]),
-              "history": history, "command": " ".join(sys.argv)}
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=1))
+        result = {"seed": args.seed, "config": args.config, "epochs": args.epochs,
+                  "hidden": args.hidden, "dropout": args.dropout, "lr": args.lr,
+                  "batch_size": args.batch_size, "best_dev_M@0": best[0], "best_epoch": best[1],
+                  "last5_dev_M@0": sum(h["dev_M@0"] for h in history[-5:]) / len(history[-5:]),
+                  "history": history, "command": " ".join(["python", *sys.argv])}
+        if args.json:   # after every epoch: a run cut short still says how far it got
+            Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+            Path(args.json).write_text(json.dumps(result, indent=1))
     return result
 
 
@@ -209,6 +213,7 @@ def main(argv=None) -> int:
     r.add_argument("--batch-size", type=int, default=32)
     r.add_argument("--threads", type=int, default=1)
     r.add_argument("--json", help="write the run's history and best dev figure here")
+    r.add_argument("--save", help="write the best-dev scorer's weights here")
     args = ap.parse_args(argv)
     run(args)
     return 0
