@@ -1,6 +1,7 @@
 """The dev-only experiment scripts of issue 23: the goal pointer (candidate walks, a scorer
 that learns) and the counting-word breakdown of the error analysis."""
 import importlib.util
+import json
 from types import SimpleNamespace
 from pathlib import Path
 
@@ -74,3 +75,23 @@ def test_exact_match_by_counting_words():
     assert rows["ordinal (first, 2nd, ...)"] == {"instructions": 1, "share": 100 / 3, "exact": 100.0}
     assert rows["cardinal count (pass two doors)"]["exact"] == 0.0
     assert rows["next"]["instructions"] == 1 and rows["last / final"]["instructions"] == 0
+
+
+def test_paired_test_from_prediction_files(tmp_path, capsys):
+    pt = script("paired_test")
+    gold = tmp_path / "gold.answer"
+    gold.write_text("".join(f"O-1 ool C-1 {'cf C-1 ' * (i % 3)}ior O-{i}\n" for i in range(40)))
+    right = tmp_path / "right.txt"
+    right.write_text("".join(f"ool {'cf ' * (i % 3)}ior\n" for i in range(40)))
+    wrong = tmp_path / "wrong.txt"
+    wrong.write_text("".join(f"ool {'cf ' * (i % 3 if i % 2 else 3)}ior\n" for i in range(40)))
+    assert pt.main(["--gold", str(gold), "--better", str(right), "--worse", str(wrong),
+                    "--json"]) == 0
+    test = json.loads(capsys.readouterr().out)
+    # the worse system walks three cf on the 20 even lines, which no gold plan does: it misses
+    # exactly those, a gap of 50 points and well beyond noise
+    assert test["gap"] == 50.0 and test["p"] < 0.01 and test["worse_M@0_per_seed"] == [50.0]
+    short = tmp_path / "short.txt"
+    short.write_text("ool ior\n")
+    assert pt.main(["--gold", str(gold), "--better", str(short), "--worse", str(wrong)]) == 2
+    assert "short.txt" in capsys.readouterr().err
