@@ -15,9 +15,9 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from .domain import GRAPH_MODES, MODELS, PROTOCOLS  # noqa: F401  (the domain's words)
 from .errors import NavplanError
 
-MODELS = ("baseline", "multihead")
 DECODERS = ("greedy", "masked", "masked-zang", "beam")  # every list of decoders reads this one
 DEFAULT_DECODER = "masked"
 # Beam search's settings where a checkpoint records none of its own (a bundled checkpoint
@@ -25,8 +25,6 @@ DEFAULT_DECODER = "masked"
 DEFAULT_BEAM = 5                 # hypotheses kept per example
 DEFAULT_ALPHA = 0.0              # length normalisation: finished plans ranked by log p / len**alpha
 DEFAULT_REQUIRE_ROOM = False     # a plan may only end where the robot can be in a room
-GRAPH_MODES = ("layout", "coarse")      # see navplan.data.rebuild
-PROTOCOLS = ("leak-free", "all-plans")
 # Fidelity switches (issue 14): ours first, then Zang et al.'s code (see docs/fidelity.md).
 VOCABS = ("train", "glove")              # instruction vocabulary: training words / all of GloVe
 ATTENTION_SCORES = ("dot", "bilinear")   # the baseline's fusion score: G U^T / G W U^T

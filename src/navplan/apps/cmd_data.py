@@ -7,6 +7,7 @@ import sys
 import threading
 
 from ..data.dataset import SPLIT_TITLES, load_dataset
+from ..domain import TURN_BEHAVIORS
 from .common import add_data_arg
 
 
@@ -70,7 +71,7 @@ def _misses(exs) -> tuple[float, dict]:
             why["ends somewhere else (a plan that stops in a corridor)"] += 1
         elif ex.goal not in nodes or ex.start not in nodes:
             why["a door no other plan visits"] += 1
-        elif ex.behaviors[w.failed_at] in ("lt", "rt", "sp", "chl", "chr", "chs"):
+        elif ex.behaviors[w.failed_at] in TURN_BEHAVIORS:
             why["a turn no other plan takes there"] += 1
         else:
             why["a corridor stretch no other plan walks"] += 1

@@ -13,10 +13,11 @@ import textwrap
 from collections import defaultdict
 from pathlib import Path
 
-UNIT = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2: (0.0, -1.0), 3: (1.0, 0.0)}   # HEADINGS index -> (dx, dy)
+from ..domain import HEADING_UNIT as UNIT, ROOM_KINDS
+
 ARROWS = {0: "↑", 1: "←", 2: "↓", 3: "→"}
-KIND_COLORS = {"office": "#a6cee3", "room": "#b2df8a", "kitchen": "#fdbf6f",
-               "bathroom": "#cab2d6", "lab": "#ffff99"}
+# a colour per room kind, in ROOM_KINDS order: office, room, kitchen, bathroom, lab
+KIND_COLORS = dict(zip(ROOM_KINDS, ("#a6cee3", "#b2df8a", "#fdbf6f", "#cab2d6", "#ffff99")))
 PRED_COLOR, GOLD_COLOR, START_COLOR = "#d62728", "#1f77b4", "#2ca02c"
 # Drawing units: a slot is SLOT apart, so that the rooms of a corridor and those of one leaving
 # it at a right angle do not overlap (a room box reaches DOOR_OFFSET + 0.25 from its corridor).

@@ -54,8 +54,7 @@ MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost 
 def _map_schema() -> dict:
     """The inline map's JSON schema: what navplan.data.mapfile accepts, as far as a schema can
     say it (that edges name declared nodes is checked by the server: 422)."""
-    from ..data.graph import BEHAVIORS
-    from ..data.mapfile import KINDS
+    from ..domain import BEHAVIORS, KINDS
     word = {"type": "string", "minLength": 1, "pattern": r"^[^\s;()]+$"}
     node = {"anyOf": [word, {"type": "object", "required": ["id"],
                              "properties": {"id": word, "kind": {"enum": list(KINDS)}}}]}

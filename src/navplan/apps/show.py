@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import DEFAULT_DECODER
+from ..domain import PASSAGE_KINDS
 from . import floorplan
 from .floorplan import GOLD_COLOR, PRED_COLOR, draw_floorplan, layout_of_map, save_figure
 
@@ -29,7 +30,7 @@ def layout(m, iterations: int = 300, seed: int = 0) -> dict[str, tuple[float, fl
     """Node -> (x, y) in [0, 1]^2: corridors start in the middle, rooms around them, then a
     fixed number of Fruchterman-Reingold steps. Deterministic in (map, seed)."""
     from ..data.graph import natural_key, node_kind
-    nodes = sorted(m.nodes, key=lambda n: (node_kind(n) not in ("corridor", "hall"),
+    nodes = sorted(m.nodes, key=lambda n: (node_kind(n) not in PASSAGE_KINDS,
                                            natural_key(n)))
     n = len(nodes)
     idx = {v: i for i, v in enumerate(nodes)}
@@ -158,7 +159,7 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
         kind = node_kind(v)
         ec = PRED_COLOR if v in on_pred else "#333333"
         lw = 2.5 if v in on_pred else 1
-        shape = "s" if kind in ("corridor", "hall") else "o"
+        shape = "s" if kind in PASSAGE_KINDS else "o"
         ax.scatter([x], [y], s=900, marker=shape, c=KIND_COLORS.get(kind, "#ffffff"),
                    edgecolors=ec, linewidths=lw, zorder=4)
         ax.text(x, y, v, fontsize=10, ha="center", va="center", zorder=6,

@@ -10,6 +10,8 @@
                                worker process within a time budget (navplan.apps.check_worker):
                                422 past it
     GET  /examples             the bundled example instructions (examples/instructions.txt)
+    GET  /behaviors            what each behavior means, in words (navplan.domain): the page
+                               says it beside each step
 
 The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
 fetched from elsewhere. The plan itself comes from POST /translate, like any other client's.
@@ -27,10 +29,12 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+# PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
+# (labelled circles)
+from ..domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
+
 WEB_DIR = Path(__file__).resolve().parent / "web"
 
-# Kinds drawn as places one walks along (squares) rather than rooms one enters (labelled circles).
-PASSAGE_KINDS = ("corridor", "hall")
 EXAMPLE_MAP_NAME = "example-floor"     # the name inside examples/floor.json
 
 
@@ -185,6 +189,10 @@ def add_web_routes(app, navigator, maps: dict) -> None:
                 media_type="application/json")
         except CheckBudgetExceeded as e:
             return JSONResponse(status_code=422, content={"detail": str(e)})
+
+    @app.get("/behaviors", include_in_schema=False)
+    async def behaviors():
+        return {"behaviors": BEHAVIOR_MEANINGS}
 
     @app.get("/examples", include_in_schema=False)
     async def examples():

@@ -14,10 +14,11 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
 from ..errors import NavplanError
-from .graph import BEHAVIOR_SET, Map, parse_graph_line, rebuild_maps
+from .graph import Map, parse_graph_line, rebuild_maps
 from .landmarks import add_landmarks
-from .rebuild import GRAPH_MODES, PROTOCOLS, VERSION as REBUILD_VERSION, rebuild_graphs
+from .rebuild import VERSION as REBUILD_VERSION, rebuild_graphs
 from .tokenize import tokenize
 
 SPLITS = ("train", "dev", "test", "test_diff_maps")

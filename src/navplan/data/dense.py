@@ -23,8 +23,9 @@ from collections import defaultdict
 from typing import Iterable, Sequence
 
 from .dataset import example_graph
-from .graph import ROOM_KINDS, Map, Triplet, natural_key, node_kind
-from .layout import HEADINGS, slot_of
+from ..domain import HEADINGS, ROOM_KINDS, node_kind
+from .graph import Map, Triplet, natural_key
+from .layout import slot_of
 
 DENSE_MODES = ("sides", "slots")
 _OPPOSITE = {h: HEADINGS[(i + 2) % 4] for i, h in enumerate(HEADINGS)}

@@ -20,22 +20,8 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
+from ..domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, ROOM_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
-
-BEHAVIORS: tuple[str, ...] = (
-    "ool", "oor", "iol", "ior", "oio", "cf", "lt", "rt", "sp", "chl", "chr", "chs",
-)
-BEHAVIOR_SET = frozenset(BEHAVIORS)
-
-NODE_KINDS = {"O": "office", "R": "room", "K": "kitchen", "B": "bathroom", "C": "corridor",
-              "H": "hall", "L": "lab"}
-# Places a plan may sensibly end in (not corridors or halls); used by beam search's option.
-ROOM_KINDS = frozenset({"office", "room", "kitchen", "bathroom", "lab"})
-
-
-def node_kind(node: str) -> str:
-    """'O-3' -> 'office'. Unknown prefixes give 'unknown' (user maps may name nodes freely)."""
-    return NODE_KINDS.get(node.split("-", 1)[0], "unknown")
 
 
 def natural_key(node: str):

@@ -24,6 +24,7 @@ import math
 from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
+from ..domain import DOOR_ENTRIES
 from .graph import Map, Triplet
 from .layout import slot_of
 from .rebuild import EVAL_SPLITS, TRAIN_POOL
@@ -38,7 +39,6 @@ _SYNONYMS = {"couch": "sofa", "television": "tv", "refrigerator": "fridge",
              "plant": "vase"}
 MIN_COUNT = 2
 MIN_PMI = math.log(2.0)
-_ENTRIES = ("iol", "ior")
 
 
 def landmark_words(tokens: Iterable[str]) -> frozenset[str]:
@@ -57,7 +57,7 @@ def landmark_words(tokens: Iterable[str]) -> frozenset[str]:
 def goal_slot(m: Map, start: str, behaviors: Sequence[str]) -> str | None:
     """The slot a plan enters its goal room from, walked on ``m`` (None if it ends otherwise
     or the walk is not on one position)."""
-    if not behaviors or behaviors[-1] not in _ENTRIES:
+    if not behaviors or behaviors[-1] not in DOOR_ENTRIES:
         return None
     walk = m.walk(start, behaviors[:-1])
     if not walk.executable or len(walk.end_nodes) != 1:

@@ -34,15 +34,8 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
+from ..domain import DOOR_SIDES, HALL_BEHAVIORS, HEADINGS, TURN_OF, TURNS
 from .graph import Map, Triplet, natural_key
-
-EXITS = {"ool": 0, "oor": 1}          # door side relative to the heading: 0 left, 1 right
-ENTRIES = {"iol": 0, "ior": 1}
-TURNS = {"lt": 1, "rt": -1, "sp": 0, "chl": 1, "chr": -1, "chs": 0}   # quarter turns to the left
-HALL_TURNS = frozenset({"chl", "chr", "chs"})
-TURN_OF = {("junction", 1): "lt", ("junction", 3): "rt", ("junction", 0): "sp",
-           ("hall", 1): "chl", ("hall", 3): "chr", ("hall", 0): "chs"}
-HEADINGS = ("N", "W", "S", "E")       # index = quarter turns counter-clockwise from north
 
 
 def is_corridor(node: str) -> bool:
@@ -93,10 +86,10 @@ def plan_runs(plan: Sequence[str]) -> list[Run]:
 
 
 def _event(corridor: str, behavior: str, other: str) -> Event | None:
-    if behavior in EXITS or behavior in ENTRIES:
+    if behavior in DOOR_SIDES:
         return Event(corridor, "door", other)
     if behavior in TURNS and is_corridor(other):
-        return Event(corridor, "hall" if behavior in HALL_TURNS else "junction", other)
+        return Event(corridor, "hall" if behavior in HALL_BEHAVIORS else "junction", other)
     return None
 
 
@@ -292,14 +285,14 @@ def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -
         v, f = sign_of(r)
         for e, b in ((r.entry, r.entry_behavior), (r.exit, r.exit_behavior)):
             if e.kind == "door":
-                side = EXITS.get(b, ENTRIES.get(b))
+                side = DOOR_SIDES.get(b)
                 equations.append(((1 << door_var(e)) | (1 << v), side ^ f, refs,
                                   f"door {e.other} on {e.corridor} ({b})"))
     kinds_of_pair: dict = defaultdict(set)
     for (r1, r2, b), refs in turn_refs.items():
         v1, f1 = sign_of(r1)
         v2, f2 = sign_of(r2)
-        kind = "hall" if b in HALL_TURNS else "junction"
+        kind = "hall" if b in HALL_BEHAVIORS else "junction"
         c, d = r1.corridor, r2.corridor
         kinds_of_pair[(kind,) + tuple(sorted((c, d), key=natural_key))].add(TURNS[b] != 0)
         t = TURNS[b]
@@ -408,7 +401,7 @@ def _place(layout, run_refs, turn_refs, uf, sign_of, door_var, junction_var, sys
     links: dict[str, list] = defaultdict(list)
     straight: dict = {}
     for (r1, r2, b) in turn_refs:
-        kind = "hall" if b in HALL_TURNS else "junction"
+        kind = "hall" if b in HALL_BEHAVIORS else "junction"
         a, bb = sorted((r1.corridor, r2.corridor), key=natural_key)
         j = system.value(junction_var(r1.corridor, r2.corridor, kind))
         if j is None:

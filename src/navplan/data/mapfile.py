@@ -30,11 +30,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind
 from ..errors import NavplanError
-from .graph import (BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, Map, Triplet, node_kind, parse_graph_line,
-                    unknown_names_message)
+from .graph import Map, Triplet, parse_graph_line, unknown_names_message
 
-KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
 FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph",
            ".geojson": "nav2-route"}     # a Nav2 Route Server graph (data/routegraph.py)
 _BAD_TOKEN = re.compile(r"[\s;()]")

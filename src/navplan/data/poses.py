@@ -32,12 +32,12 @@ import math
 from dataclasses import dataclass, field
 from functools import cached_property
 
+from ..domain import HEADING_UNIT
+
 SLOT_M = 2.0          # metres a slot: about a door's width plus the wall between two doors
 ROOM_DEPTH_M = 1.0    # a room's pose from the corridor's centre line: past a 2 m corridor's wall
 FRAME_KEYS = ("slot_m", "origin", "rotation_deg", "room_depth_m")
 GROUP_GAP = 2.5       # slots between corridor groups that no junction ties together
-# HEADINGS index (quarter turns counter-clockwise from north) -> unit vector, x east, y north
-UNIT = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2: (0.0, -1.0), 3: (1.0, 0.0)}
 DECIMALS = 4          # poses in answers: 0.1 mm, 1e-4 rad
 
 
@@ -131,7 +131,7 @@ def layout_grid(lay) -> dict[str, tuple[float, float]]:
     origin, group, _ = place_corridors(lay)
 
     def raw(c, s):
-        dx, dy = UNIT[lay.corridors[c].direction]
+        dx, dy = HEADING_UNIT[lay.corridors[c].direction]
         return origin[c][0] + s * dx, origin[c][1] + s * dy
 
     shift, x_end = {}, 0.0
@@ -173,14 +173,14 @@ class Geometry:
     # ------------------------------------------------------------------ layout (slot units)
 
     def slot_xy(self, c: str, s: int) -> tuple[float, float]:
-        dx, dy = UNIT[self.doc.layout.corridors[c].direction]
+        dx, dy = HEADING_UNIT[self.doc.layout.corridors[c].direction]
         ox, oy = self.grid[c]
         return ox + s * dx, oy + s * dy
 
     def normal(self, c: str, side: int) -> tuple[float, float]:
         """The unit vector from a corridor's centre line to its left (side 0) or right wall."""
         d = self.doc.layout.corridors[c].direction
-        return UNIT[(d + 1) % 4] if side == 0 else UNIT[(d + 3) % 4]
+        return HEADING_UNIT[(d + 1) % 4] if side == 0 else HEADING_UNIT[(d + 3) % 4]
 
     def layout_pose(self, node: str) -> tuple[float, float, int] | None:
         """(x, y) in slot units and the heading index the node faces, or None for a node the

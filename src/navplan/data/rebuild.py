@@ -1,13 +1,13 @@
 """Which plans build which example's graph, when the original ``.graph`` files are absent.
 
-Two ways to rebuild a map from plans (``mode``):
+Two ways to rebuild a map from plans (``mode``, one of :data:`navplan.domain.GRAPH_MODES`):
 
 - ``coarse``: the union of the triplets the plans traverse (one node per corridor, ``cf`` a
   self-loop), :func:`navplan.data.graph.rebuild_maps`;
 - ``layout``: corridor geometry reconstructed from the plans, as position-aware graphs,
   :mod:`navplan.data.layout`.
 
-Two protocols (``protocol``):
+Two protocols (``protocol``, :data:`navplan.domain.PROTOCOLS`):
 
 - ``all-plans``: one graph a map from the plans of every split (what earlier results used; a
   test example's own plan helps build its graph, so it is labelled as such);
@@ -27,9 +27,7 @@ from typing import Sequence
 from .graph import Map, natural_key, rebuild_maps
 from .layout import plan_runs, position_graph, reconstruct
 
-GRAPH_MODES = ("layout", "coarse")
 VERSION = 1    # of the rebuild rules; part of the cache key, so a change rebuilds the cache
-PROTOCOLS = ("leak-free", "all-plans")
 EVAL_SPLITS = ("dev", "test", "test_diff_maps")
 TRAIN_POOL = ("train", "dev")
 

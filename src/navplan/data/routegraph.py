@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from ..domain import ROOM_KINDS
 from ..errors import NavplanError
 
 FORMAT = "nav2-route"
@@ -198,7 +199,6 @@ def doc_from_route_graph(obj, file: str | None = None):
                              tuple(lms)))
     m = Map(trips, name=str(info.get("map") or obj.get("name") or ""))
     doc = layout_doc_from_map(m)
-    from .usermap import ROOM_KINDS
     doc.kinds.update({r: k for r, k in kinds.items() if r in doc.kinds and k in ROOM_KINDS})
 
     class _Collect:                       # parse_frame / places report into a checker

@@ -37,21 +37,22 @@ from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..domain import (BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS,
+                      HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
+                      TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
-from .graph import (BEHAVIOR_SET, Map, Triplet, natural_key, node_kind, node_parts,
-                    unknown_names_message)
-from .layout import (HEADINGS, TURN_OF, Corridor, Door, Junction, Layout, position_graph,
-                     position_names)
+from .graph import Map, Triplet, natural_key, node_parts, unknown_names_message
+from .layout import Corridor, Door, Junction, Layout, position_graph, position_names
 from .poses import Frame, parse_frame, place_target
 
-ROOM_KINDS = ("office", "room", "kitchen", "bathroom", "lab")
 SIDES = ("left", "right")
-WALLS = {"N": 0, "W": 1, "S": 2, "E": 3, "north": 0, "west": 1, "south": 2, "east": 3}
+# a wall (or a corridor's direction) by its heading letter or word -> the heading's index
+WALLS = {**{h: i for i, h in enumerate(HEADINGS)}, **{w: i for i, w in enumerate(HEADING_WORDS)}}
 TURN_WORDS = {"left": 1, "right": 3, "straight": 0}       # quarter turns counter-clockwise
 TOP_KEYS = ("name", "rooms", "corridors", "junctions", "halls", "across", "turns", "frame",
             "places", "notes")
-HALL_BEHAVIORS = frozenset({"chl", "chr", "chs"})
-TURN_BEHAVIORS = frozenset({"lt", "rt", "sp"}) | HALL_BEHAVIORS
+# "O- office, R- room, ...": the id prefixes that say a room's kind
+ROOM_PREFIXES = ", ".join(f"{p}- {k}" for p, k in NODE_KINDS.items() if k in ROOM_KINDS)
 _END = re.compile(r"^(?P<c>[^\s@;()]+)@(?P<s>\d+|end)$")
 _WORD = re.compile(r"^[^\s;()]+$")
 
@@ -150,8 +151,7 @@ def parse_layout_obj(obj: dict, ck) -> LayoutDoc | None:
                     kind = node_kind(room)
                     if kind not in ROOM_KINDS:
                         ck.error("room not listed under 'rooms' and its name does not say its "
-                                 "kind (O- office, R- room, K- kitchen, B- bathroom, L- lab)",
-                                 path, token=room)
+                                 f"kind ({ROOM_PREFIXES})", path, token=room)
                         continue
                     kinds[room] = kind
     for room in list(kinds):
@@ -458,8 +458,10 @@ def _across(value, door_at, ck) -> set:
     return out
 
 
-_TURN = re.compile(r"^(?P<a>\S+)@(?P<as>\d+) (?P<ah>[NWSE]) (?P<b>lt|rt|sp|chl|chr|chs) "
-                   r"(?P<c>\S+)@(?P<cs>\d+) (?P<ch>[NWSE])$")
+_HEADING = "[" + "".join(HEADINGS) + "]"
+_TURN = re.compile(rf"^(?P<a>\S+)@(?P<as>\d+) (?P<ah>{_HEADING}) "
+                   rf"(?P<b>{'|'.join(sorted(TURN_BEHAVIORS))}) "
+                   rf"(?P<c>\S+)@(?P<cs>\d+) (?P<ch>{_HEADING})$")
 
 
 def _turns(value, corridors, ck) -> set:
@@ -565,13 +567,13 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
     junctions: dict[tuple, Junction] = {}
     for t in m.triplets:
         b = t.behavior
-        if b in ("ool", "oor", "iol", "ior"):
-            room, p = (t.src, t.dst) if b in ("ool", "oor") else (t.dst, t.src)
+        if b in DOOR_BEHAVIORS:
+            room, p = (t.src, t.dst) if b in DOOR_EXITS else (t.dst, t.src)
             if p not in pos or room in pos:
                 fail("a door behavior between a room and something not a corridor position",
                      f"{t.src} {b} {t.dst}")
             c, _, h = pos[p]
-            left_of = h if b in ("ool", "iol") else (h + 2) % 4     # the heading it is left of
+            left_of = h if DOOR_SIDES[b] == 0 else (h + 2) % 4     # the heading it is left of
             d = Door(room, c, slot_of[p], 0 if left_of == corridors[c].direction else 1)
             if doors.setdefault(room, d) != d:
                 fail("a room with two doors", room)
@@ -800,10 +802,8 @@ def place_corridors(lay: Layout):
     """Each corridor's slot-0 point on a grid (one unit a slot), carried along junctions from
     the first corridor of each connected group; and the junctions that disagree with that
     placement (the corridors cannot all be straight at these lengths)."""
-    unit = {0: (0, 1), 1: (-1, 0), 2: (0, -1), 3: (1, 0)}
-
     def at(c, s, o):
-        dx, dy = unit[lay.corridors[c].direction]
+        dx, dy = HEADING_UNIT[lay.corridors[c].direction]
         return (o[0] + s * dx, o[1] + s * dy)
 
     links = defaultdict(list)
@@ -823,7 +823,7 @@ def place_corridors(lay: Layout):
             x = queue.popleft()
             for j, sx, y, sy in links[x]:
                 px = at(x, sx, origin[x])
-                dx, dy = unit[lay.corridors[y].direction]
+                dx, dy = HEADING_UNIT[lay.corridors[y].direction]
                 want = (px[0] - sy * dx, px[1] - sy * dy)
                 if y not in origin:
                     origin[y] = want

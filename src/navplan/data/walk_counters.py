@@ -21,13 +21,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
+from ..domain import TURN_BEHAVIORS
 from .graph import Map
 
 CAP = 4
 # (name, number of values): passed counts 0..CAP, then the three "here" flags
 FEATURES = (("left_passed", CAP + 1), ("right_passed", CAP + 1), ("junctions_passed", CAP + 1),
             ("door_left_here", 2), ("door_right_here", 2), ("junction_here", 2))
-_JUNCTION_BEHAVIORS = ("lt", "rt", "sp", "chl", "chr", "chs")
 
 
 def here(m: Map, frontier) -> tuple[int, int, int]:
@@ -37,7 +37,7 @@ def here(m: Map, frontier) -> tuple[int, int, int]:
         out = m.outgoing(node)
         left |= "iol" in out
         right |= "ior" in out
-        junction |= any(b in out for b in _JUNCTION_BEHAVIORS)
+        junction |= any(b in out for b in TURN_BEHAVIORS)
     return left, right, junction
 
 

@@ -1,17 +1,11 @@
 // The navplan page: draws a map the server laid out, sends POST /translate like any client,
 // and draws the answer. No framework and no build step; everything it needs comes from the
-// server that served it (GET /maps, /maps/{name}/drawing, /examples, /healthz; POST
-// /maps/check, /translate).
+// server that served it (GET /maps, /maps/{name}/drawing, /examples, /behaviors, /healthz;
+// POST /maps/check, /translate).
 "use strict";
 
-const BEHAVIORS = {
-  ool: "exit the room and turn left", oor: "exit the room and turn right",
-  iol: "enter the room on the left", ior: "enter the room on the right",
-  oio: "exit and enter the room across", cf: "follow the corridor",
-  lt: "turn left", rt: "turn right", sp: "go straight through the intersection",
-  chl: "cross the hall and leave it left", chr: "cross the hall and leave it right",
-  chs: "cross the hall and leave it straight",
-};
+// What each behavior means, in words: the server's own (GET /behaviors), read once at start.
+let BEHAVIORS = {};
 const SVGNS = "http://www.w3.org/2000/svg";
 const FILE_OPTION = "__file__";          // the map select's entry for a map loaded from disk
 const R = 20;                            // node radius in SVG units
@@ -604,5 +598,7 @@ function wire() {
 
 wire();
 showBeamSettings();
+api("/behaviors").then((d) => { BEHAVIORS = d.behaviors; })
+  .catch((e) => setStatus("error", `Cannot reach the server: ${e.message}`));
 loadBeamDefaults().catch((e) => setStatus("error", `Cannot reach the server: ${e.message}`));
 loadServerMaps().catch((e) => setStatus("error", `Cannot reach the server: ${e.message}`));

@@ -1,0 +1,71 @@
+"""The words of the domain, each defined once: behaviors and what they mean, node and room
+kinds, headings and the way each points, and the names of the graph modes, protocols and model
+architectures. Every other module (and, through ``GET /behaviors``, the web page) reads them
+here; nothing else spells a list of them out.
+
+This module imports nothing of navplan: every stage may read it.
+"""
+from __future__ import annotations
+
+# ------------------------------------------------------------------------------- behaviors
+
+# Zang et al.'s behaviors, in their order (a map's triplets sort by it), and what each means.
+BEHAVIOR_MEANINGS: dict[str, str] = {
+    "ool": "exit the room and turn left",
+    "oor": "exit the room and turn right",
+    "iol": "enter the room on the left",
+    "ior": "enter the room on the right",
+    "oio": "exit and enter the room across",
+    "cf": "follow the corridor",
+    "lt": "turn left",
+    "rt": "turn right",
+    "sp": "go straight through the intersection",
+    "chl": "cross the hall and leave it left",
+    "chr": "cross the hall and leave it right",
+    "chs": "cross the hall and leave it straight",
+}
+BEHAVIORS: tuple[str, ...] = tuple(BEHAVIOR_MEANINGS)
+BEHAVIOR_SET = frozenset(BEHAVIORS)
+
+# Leaving and entering a room through its door: the door's side of the heading, 0 left, 1 right.
+DOOR_EXITS = {"ool": 0, "oor": 1}
+DOOR_ENTRIES = {"iol": 0, "ior": 1}
+DOOR_SIDES = {**DOOR_EXITS, **DOOR_ENTRIES}
+DOOR_BEHAVIORS = frozenset(DOOR_SIDES)
+# Turns at a junction or across a hall: quarter turns to the left (counter-clockwise).
+TURNS = {"lt": 1, "rt": -1, "sp": 0, "chl": 1, "chr": -1, "chs": 0}
+HALL_BEHAVIORS = frozenset({"chl", "chr", "chs"})
+TURN_BEHAVIORS = frozenset(TURNS)                 # junction and hall turns alike
+# (where corridors meet: "junction" or "hall", quarter turns counter-clockwise) -> behavior
+TURN_OF = {("junction", 1): "lt", ("junction", 3): "rt", ("junction", 0): "sp",
+           ("hall", 1): "chl", ("hall", 3): "chr", ("hall", 0): "chs"}
+
+# ------------------------------------------------------------------------------ node kinds
+
+# A node id's prefix says its kind (O-3 is an office); user maps may name nodes freely.
+NODE_KINDS = {"O": "office", "R": "room", "K": "kitchen", "B": "bathroom", "C": "corridor",
+              "H": "hall", "L": "lab"}
+KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
+# Places one enters and a plan may sensibly end in; the rest (PASSAGE_KINDS) one walks along.
+ROOM_KINDS = ("office", "room", "kitchen", "bathroom", "lab")
+PASSAGE_KINDS = ("corridor", "hall")
+
+
+def node_kind(node: str) -> str:
+    """'O-3' -> 'office'. Unknown prefixes give 'unknown' (user maps may name nodes freely)."""
+    return NODE_KINDS.get(node.split("-", 1)[0], "unknown")
+
+
+# -------------------------------------------------------------------------------- headings
+
+HEADINGS = ("N", "W", "S", "E")          # index = quarter turns counter-clockwise from north
+HEADING_WORDS = ("north", "west", "south", "east")
+# heading index -> the unit vector it points along: x east, y north
+HEADING_UNIT: dict[int, tuple[float, float]] = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2: (0.0, -1.0),
+                                                3: (1.0, 0.0)}
+
+# ------------------------------------------------------------------- graphs and models
+
+GRAPH_MODES = ("layout", "coarse")       # how a map is rebuilt from plans (navplan.maps.rebuild)
+PROTOCOLS = ("leak-free", "all-plans")   # which plans build an example's graph
+MODELS = ("baseline", "multihead")       # the architectures (navplan.model.fusion)
