@@ -80,7 +80,7 @@ def shuffled_table(names, known, rng) -> dict[str, str]:
 
 
 def renamed(ex, graph, table):
-    from navplan.data.graph import Map, Triplet
+    from navplan.maps.graph import Map, Triplet
     g = Map([Triplet(relabel(t.src, table), t.behavior, relabel(t.dst, table), t.attributes)
              for t in graph.triplets], name=graph.name)
     plan = [relabel(x, table) if i % 2 == 0 else x for i, x in enumerate(ex.plan)]

@@ -25,7 +25,7 @@ import torch
 from navplan.config import Config
 from navplan.data.batch import make_batch
 from navplan.data.dataset import Dataset, Example
-from navplan.data.graph import Map, Triplet
+from navplan.maps.graph import Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.model.factory import build_vocabs, new_model
 from navplan.train import batch_items
@@ -228,7 +228,7 @@ def tiny_checkpoint(path: Path, model: str = "multihead", seed: int = 0) -> Path
     from navplan.checkpoint import model_state, save_atomic
     from navplan.config import Config
     from navplan.data.batch import Vocabs
-    from navplan.data.mapfile import load_map
+    from navplan.maps.mapfile import load_map
     from navplan.model.translator import Translator
     m = load_map(EXAMPLES / "floor.json")
     vocabs = Vocabs.build([WORDS], [m])

@@ -18,7 +18,7 @@ def nav(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def floor():
-    from navplan.data.mapfile import load_map
+    from navplan.maps.mapfile import load_map
     return load_map(EXAMPLES / "floor.json")
 
 
@@ -109,7 +109,7 @@ def test_known_punctuation_alone_is_nothing_to_translate(nav, floor):
 
 
 def test_bad_maps(nav, tmp_path):
-    from navplan.data.graph import Map
+    from navplan.maps.graph import Map
     with pytest.raises(NavplanError, match="no triplets"):
         nav.translate("go", Map([], name="empty"), "O-0")
     with pytest.raises(NavplanError, match="no edges"):

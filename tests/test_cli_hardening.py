@@ -192,7 +192,7 @@ map_json = st.recursive(
 @given(doc=map_json, fmt=st.sampled_from([".json", ".yaml"]))
 def test_random_map_documents(tmp_path_factory, doc, fmt):
     """load_map / check_map on random documents: a Map, or a NavplanError / problems list."""
-    from navplan.data.mapfile import check_map, load_map
+    from navplan.maps.mapfile import check_map, load_map
     path = tmp_path_factory.mktemp("maps") / f"m{fmt}"
     if fmt == ".json":
         path.write_text(json.dumps(doc))

@@ -105,7 +105,7 @@ def test_graph_file_with_more_than_one_map_is_an_error_naming_the_lines(tmp_path
     assert_own_error(code, err)
     assert f"line(s) {lines} hold more" in err and f"{f}:{lines.split(',')[0]}:" in err
     f.write_text(text.splitlines()[0] + "\n\n")                # one map, trailing blank lines
-    from navplan.data.mapfile import load_map
+    from navplan.maps.mapfile import load_map
     assert load_map(f).triplets
 
 
@@ -168,7 +168,7 @@ def test_map_check_sums_up_unseen_names_in_one_line_by_default(tmp_path, capsys)
 
 def test_unseen_names_script_renames_consistently():
     import importlib.util
-    from navplan.data.graph import Map, Triplet
+    from navplan.maps.graph import Map, Triplet
     spec = importlib.util.spec_from_file_location(
         "unseen_names", EXAMPLES.parent.parent.parent / "scripts" / "unseen_names.py")
     mod = importlib.util.module_from_spec(spec)

@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from navplan.data.batch import Vocabs, make_batch
-from navplan.data.graph import Map, Triplet
+from navplan.maps.graph import Map, Triplet
 from navplan.decode.beam import beam_decode
 from navplan.decode.greedy import greedy_decode
 from navplan.decode.mask import allowed_rows
@@ -70,7 +70,7 @@ def test_map_mask_rows_are_kept_per_behavior_vocabulary():
     share the rows the first one cached for the same map."""
     from types import SimpleNamespace
 
-    from navplan.data.graph import BEHAVIORS, Map, Triplet
+    from navplan.maps.graph import BEHAVIORS, Map, Triplet
     from navplan.data.vocab import EOS, PAD, Vocab
     from navplan.decode.mask import allowed_rows
     m = Map([Triplet("O-1", "ool", "C-1"), Triplet("C-1", "iol", "K-1")])

@@ -4,8 +4,8 @@ from __future__ import annotations
 import pytest
 
 from navplan.data.dense import densify
-from navplan.data.graph import Map, Triplet, node_kind
-from navplan.data.layout import Corridor, Door, Layout, position_graph
+from navplan.maps.graph import Map, Triplet, node_kind
+from navplan.maps.layout import Corridor, Door, Layout, position_graph
 
 
 def corridor_map() -> Map:

@@ -188,7 +188,7 @@ def alias_bomb(levels: int, width: int = 9) -> str:
 def aliases_are_refused() -> bool:
     """Whether this tree refuses map files whose aliases expand past a bound (issue 25 item 1):
     probed on a bomb small enough (10^5 nodes) to expand in about a second where it is not."""
-    from navplan.data.mapfile import check_text
+    from navplan.maps.mapfile import check_text
     _, problems = check_text(alias_bomb(5), "probe.yaml")
     return any("alias" in p.message.lower() for p in problems)
 

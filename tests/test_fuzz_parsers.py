@@ -12,7 +12,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
-from navplan.data.graph import BEHAVIORS, parse_graph_line
+from navplan.maps.graph import BEHAVIORS, parse_graph_line
 from navplan.errors import NavplanError
 from navplan.metrics import plan_behaviors
 
@@ -142,7 +142,7 @@ def test_load_split_and_dataset_on_mutated_files(ext, row, data, edit):
 # ------------------------------------------------------------------------- map files
 
 def _floor_texts() -> dict[str, str]:
-    from navplan.data.mapfile import dump_doc, load_doc
+    from navplan.maps.mapfile import dump_doc, load_doc
     floor = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples" / "floor.json"
     doc = load_doc(floor)
     return {"yaml": dump_doc(doc, "yaml"), "json": floor.read_text(encoding="utf-8")}
@@ -194,7 +194,7 @@ def test_map_files_mutated_with_hostile_yaml(case):
     within a budget: never another exception, never a hang (the billion laughs took > 300 s)."""
     import time
 
-    from navplan.data.mapfile import check_text, load_doc
+    from navplan.maps.mapfile import check_text, load_doc
     fmt, text = case
     t0 = time.monotonic()
     doc, problems = check_text(text, f"floor.{fmt}")

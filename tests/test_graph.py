@@ -3,7 +3,7 @@ import random
 
 import pytest
 
-from navplan.data.graph import (BEHAVIORS, Map, Triplet, format_graph_line, natural_key,
+from navplan.maps.graph import (BEHAVIORS, Map, Triplet, format_graph_line, natural_key,
                                 parse_graph_line, rebuild_maps)
 from navplan.errors import NavplanError
 

@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from navplan.data.batch import make_batch
-from navplan.data.graph import BEHAVIORS, Map, Triplet
+from navplan.maps.graph import BEHAVIORS, Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.decode.greedy import greedy_decode
 from navplan.model.factory import build_vocabs, new_model

@@ -1,5 +1,5 @@
-"""Poses on layout maps (navplan.data.poses), named places, and the Nav2 Route Server export
-(navplan.data.routegraph): frames, errors, round trips and the Route Server's schema."""
+"""Poses on layout maps (navplan.maps.poses), named places, and the Nav2 Route Server export
+(navplan.maps.routegraph): frames, errors, round trips and the Route Server's schema."""
 from __future__ import annotations
 
 import json
@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from navplan.data.mapfile import check_obj, load_map, map_from_obj
-from navplan.data.poses import ROOM_DEPTH_M, SLOT_M, geometry_of, plan_poses
-from navplan.data.routegraph import check_route_graph, doc_from_route_graph, route_graph
+from navplan.maps.mapfile import check_obj, load_map, map_from_obj
+from navplan.maps.poses import ROOM_DEPTH_M, SLOT_M, geometry_of, plan_poses
+from navplan.maps.routegraph import check_route_graph, doc_from_route_graph, route_graph
 from navplan.errors import NavplanError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -107,7 +107,7 @@ def test_graph_maps_have_no_poses_and_say_so():
 
 
 def test_frame_and_places_survive_yaml_json_conversion(tmp_path):
-    from navplan.data.mapfile import load_doc, save_map
+    from navplan.maps.mapfile import load_doc, save_map
     obj = {**SMALL, "frame": {"slot_m": 1.5, "rotation_deg": -30}, "places": {
         "front desk": "O-1", "printer": "C-1@1"}}
     src = tmp_path / "a.json"
@@ -146,7 +146,7 @@ def test_route_graph_follows_the_route_servers_schema_and_reads_back():
               for n in [f["properties"]["metadata"]["name"]]}
     assert places["O-3"] == ["reception"]
     back = doc_from_route_graph(obj)
-    from navplan.data.usermap import layout_obj
+    from navplan.maps.usermap import layout_obj
     assert layout_obj(back) == layout_obj(doc) and back.places == doc_places
 
 

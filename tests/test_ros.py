@@ -38,7 +38,7 @@ import rclpy  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from navplan.api import BUNDLED_MODEL, Navigator, as_map, plan_json  # noqa: E402
 from navplan.apps.ros_node import NavplanNode, node_xy, path_problem  # noqa: E402
-from navplan.data.poses import geometry_of  # noqa: E402
+from navplan.maps.poses import geometry_of  # noqa: E402
 from navplan.apps.show import path_edges  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -383,7 +383,7 @@ def test_node_xy_is_the_poses_on_layout_maps_and_the_drawing_on_graphs():
     xy, geo = node_xy(m), geometry_of(m)
     assert set(xy) == set(m.nodes)
     assert all(xy[n] == (geo.pose(n).x, geo.pose(n).y) for n in m.nodes)
-    from navplan.data.graph import parse_graph_line
+    from navplan.maps.graph import parse_graph_line
     bare = parse_graph_line("O-1 ool C-1 ; C-1 iol O-2")     # no geometry: the drawing layout
     assert all(node_xy(bare)[n] == pytest.approx((x * MAP_SCALE_M, y * MAP_SCALE_M))
                for n, (x, y) in layout(bare).items())

@@ -10,7 +10,7 @@ import pytest
 
 from navplan.api import Navigator
 from navplan.apps.serve import Batcher
-from navplan.data.graph import Map, Triplet
+from navplan.maps.graph import Map, Triplet
 from conftest import tiny_checkpoint
 
 

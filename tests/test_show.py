@@ -6,7 +6,7 @@ import pytest
 from PIL import Image
 
 from navplan.api import Navigator
-from navplan.data.mapfile import load_map
+from navplan.maps.mapfile import load_map
 from conftest import EXAMPLES, tiny_checkpoint
 
 

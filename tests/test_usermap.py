@@ -10,7 +10,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from navplan.data.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map
+from navplan.maps.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map
 from navplan.errors import NavplanError
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
@@ -152,7 +152,7 @@ def test_unreachable_room_and_corridors_that_do_not_fit_are_warnings(tmp_path):
 
 
 def test_names_the_model_has_never_seen_are_warnings(tmp_path):
-    from navplan.data.mapfile import check_obj
+    from navplan.maps.mapfile import check_obj
     import yaml
     vocabs = SimpleNamespace(nodes={"O-1", "O-2", "K-1", "R-1", "C-1", "C-2", "E", "W", "N", "S"},
                              attributes=set())
@@ -197,7 +197,7 @@ def test_example_floor_round_trips_and_reads_like_a_building():
     assert 15 <= len(doc.layout.layout.rooms) <= 40
     text = (EXAMPLES / "floor.json").read_text()
     assert dump_doc(doc, "json") == text          # the file is in its canonical form
-    from navplan.data.usermap import layout_doc_from_map
+    from navplan.maps.usermap import layout_doc_from_map
     back = layout_doc_from_map(doc.to_map()).to_obj()
     want = doc.layout.to_obj()
     # A .graph line keeps the geometry; notes, places, and kinds the ids do not say (R-3 is a
@@ -232,8 +232,8 @@ def dataset_plans():
 @pytest.mark.parametrize("map_id", ["map83", "map101", "map104"])
 def test_exported_dataset_map_runs_every_gold_plan(tmp_path, dataset_plans, map_id):
     from navplan.apps.cmd_map import export_layout
-    from navplan.data.layout import position_graph, reconstruct
-    from navplan.data.mapfile import MapDoc
+    from navplan.maps.layout import position_graph, reconstruct
+    from navplan.maps.mapfile import MapDoc
     doc = MapDoc.from_layout(export_layout(DATA, map_id))
     out = tmp_path / f"{map_id}.yaml"
     save_map(doc, out)
@@ -286,8 +286,8 @@ def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
 
 def test_forty_room_floor_stays_legible(tmp_path):
     from navplan.apps.floorplan import BOX, Plan
-    from navplan.data.usermap import parse_layout_obj
-    from navplan.data.mapfile import _Checker
+    from navplan.maps.usermap import parse_layout_obj
+    from navplan.maps.mapfile import _Checker
     # four parallel corridors of five slots with doors on both sides, joined by a fifth
     corridors = {f"C-{k}": {"direction": "N", "slots": [{}] + [
         {"left": f"O-{10 * k + 2 * s}", "right": f"O-{10 * k + 2 * s + 1}"} for s in range(5)]}

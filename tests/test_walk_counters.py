@@ -7,7 +7,7 @@ import math
 import torch
 
 from conftest import batch_of, build, overfit
-from navplan.data.graph import Map, Triplet
+from navplan.maps.graph import Map, Triplet
 from navplan.data.walk_counters import WalkCount, gold_features
 from navplan.decode.beam import beam_decode
 from navplan.decode.greedy import greedy_decode

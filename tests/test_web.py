@@ -49,7 +49,7 @@ INSTRUCTION = "go out of the office and turn left then walk down the corridor xy
 
 @pytest.fixture(scope="module")
 def floor():
-    from navplan.data.mapfile import load_map
+    from navplan.maps.mapfile import load_map
     return load_map(EXAMPLES / "floor.json")
 
 
@@ -131,7 +131,7 @@ def test_map_check_reports_locations_and_gives_a_usable_map(client, floor):
 def layout_map_files(floor) -> dict[str, str]:
     """The example floor in each format a user may upload: its JSON as written, and the YAML
     and .graph that `navplan map convert` writes (a `navplan map export` file is such a YAML)."""
-    from navplan.data.mapfile import dump_doc, load_doc
+    from navplan.maps.mapfile import dump_doc, load_doc
     doc = load_doc(EXAMPLES / "floor.json")
     return {"floor.json": (EXAMPLES / "floor.json").read_text(),
             "floor.yaml": dump_doc(doc, "yaml"), "floor.graph": dump_doc(doc, "graph")}
@@ -464,7 +464,7 @@ def test_broken_map_shows_its_errors_and_changes_nothing(page, server, tmp_path)
     a = api_translate(server, instruction="go out of the office", start="O-0", map=doc)
     assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
         a["behaviors"]
-    from navplan.data.mapfile import map_from_obj
+    from navplan.maps.mapfile import map_from_obj
     assert drawn_steps(d) == expected_steps(map_from_obj(doc), "O-0", a["behaviors"])
     shot(d, tmp_path, "uploaded-map")
 

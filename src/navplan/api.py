@@ -9,7 +9,7 @@ On a layout map (corridors as rows of doors, see docs/maps.md) every step leads 
 an executable plan ends at one room: ``r.end_room``. Only maps without geometry may leave a
 plan between several nodes (``r.end_nodes`` lists them, ``r.end_room`` is None).
 Layout maps also give each node of the walk a pose in the map frame (``r.poses``: node, Route
-Server id, x, y, yaw; see :mod:`navplan.data.poses`), the ids alone (``r.route``) and the named
+Server id, x, y, yaw; see :mod:`navplan.maps.poses`), the ids alone (``r.route``) and the named
 places passed (``r.places``); on a graph map they are None and ``r.poses_note`` says why.
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
@@ -29,7 +29,7 @@ from typing import Any, Sequence
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
-from .data.graph import Map, node_name, node_parts
+from .maps.graph import Map, node_name, node_parts
 from .data.tokenize import shown as shown_token, tokenize
 from .errors import NavplanError
 
@@ -67,7 +67,7 @@ class Result:
     warnings: list[str] = field(default_factory=list)
     attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
     # On a layout map, per node of ``nodes`` its pose in the map frame {node, id, x, y, yaw}
-    # (navplan.data.poses), the Route Server node ids of the walk, and the named places it
+    # (navplan.maps.poses), the Route Server node ids of the walk, and the named places it
     # passes; on a map without geometry None, None, [] and ``poses_note`` says why.
     poses: list[dict] | None = None
     route: list[int] | None = None
@@ -154,7 +154,7 @@ def as_map(m) -> Map:
     """A Map, a path to a map file, or an inline map document (dict) -> Map."""
     if isinstance(m, Map):
         return m
-    from .data.mapfile import load_map, map_from_obj
+    from .maps.mapfile import load_map, map_from_obj
     if isinstance(m, dict):
         return map_from_obj(m, source="<map>")
     if isinstance(m, (str, Path)):
@@ -360,7 +360,7 @@ class Navigator:
         from .data.batch import make_batch
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
-        from .data.poses import NO_GEOMETRY, plan_poses
+        from .maps.poses import NO_GEOMETRY, plan_poses
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():

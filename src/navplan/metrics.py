@@ -10,7 +10,7 @@ from collections import Counter
 from typing import Sequence
 
 from .data.dataset import example_graph, parse_answer
-from .data.graph import BEHAVIOR_SET
+from .maps.graph import BEHAVIOR_SET
 from .errors import NavplanError
 
 

@@ -81,7 +81,7 @@ def _misses(exs) -> tuple[float, dict]:
 def layout_report(ds) -> dict:
     """Corridors, slots and doors of the layout rebuilt from every plan, per map."""
     from collections import defaultdict
-    from ..data.layout import reconstruct
+    from ..maps.layout import reconstruct
     plans = defaultdict(list)
     for split, exs in ds.examples.items():
         for ex in exs:

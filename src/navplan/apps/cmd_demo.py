@@ -37,7 +37,7 @@ def read_examples(path: Path = EXAMPLES / "instructions.txt") -> list[tuple[int,
 
 def run(args) -> int:
     from ..api import Navigator
-    from ..data.mapfile import load_map
+    from ..maps.mapfile import load_map
     from .cmd_translate import format_result
     from .common import writable_dir
     if not args.no_pictures:

@@ -38,7 +38,7 @@ def register(sub) -> None:
     x = msub.add_parser("export", help="write a dataset map's rebuilt layout as a layout map, "
                                        "or a layout map as a Nav2 Route Server graph",
                         description="Rebuild MAP's corridor geometry from the plans of every "
-                                    "split (navplan.data.layout.reconstruct) and write it in the "
+                                    "split (navplan.maps.layout.reconstruct) and write it in the "
                                     "layout map format: real examples of the format. With "
                                     "--format nav2-route, write MAP (a dataset map id or a "
                                     "layout map file) as a Nav2 Route Server GeoJSON graph: "
@@ -58,7 +58,7 @@ def register(sub) -> None:
 
 def run_check(args) -> int:
     from ..api import BUNDLED_MODEL
-    from ..data.mapfile import check_map
+    from ..maps.mapfile import check_map
     vocabs = None
     # Names are checked against the model that will read the map: --model, else the bundled
     # one (one summary line for all the names it has never seen, see docs/maps.md).
@@ -102,7 +102,7 @@ def check_new_output(output: str, force: bool, input: str | None = None):
 def run_convert(args) -> int:
     import sys
     from pathlib import Path
-    from ..data.mapfile import _format_of, load_doc, save_map
+    from ..maps.mapfile import _format_of, load_doc, save_map
     check_new_output(args.output, args.force, args.input)
     doc = load_doc(args.input)
     save_map(doc, args.output)
@@ -120,9 +120,9 @@ def run_convert(args) -> int:
 def export_layout(data, map_id: str):
     """The layout document of a dataset map, rebuilt from the plans of every split."""
     from ..data.dataset import SPLITS, find_data_dir, load_split
-    from ..data.graph import natural_key
-    from ..data.layout import reconstruct
-    from ..data.usermap import layout_doc_from_layout
+    from ..maps.graph import natural_key
+    from ..maps.layout import reconstruct
+    from ..maps.usermap import layout_doc_from_layout
     from ..errors import NavplanError
     root = find_data_dir(data)
     plans, ids, used = [], set(), []
@@ -141,14 +141,14 @@ def export_layout(data, map_id: str):
                            token=map_id)
     lay = reconstruct(plans, map_id)
     note = (f"Rebuilt from the {len(plans)} plans of {map_id} ({', '.join(used)}) of Zang et "
-            f"al.'s dataset by navplan.data.layout.reconstruct: slots are the steps the plans "
+            f"al.'s dataset by navplan.maps.layout.reconstruct: slots are the steps the plans "
             f"count between doors and junctions, not metres.")
     return layout_doc_from_layout(lay, [note])
 
 
 def run_export(args) -> int:
     from pathlib import Path
-    from ..data.mapfile import MapDoc, _format_of, dump_doc, save_map
+    from ..maps.mapfile import MapDoc, _format_of, dump_doc, save_map
     if args.format == "nav2-route":
         return _export_route(args)
     if args.output:    # checked before the layout is rebuilt from every plan of the dataset
@@ -172,8 +172,8 @@ def _export_route(args) -> int:
     """MAP (a layout map file, or a dataset map id) -> a Route Server graph, read back and
     checked before it is written."""
     from pathlib import Path
-    from ..data.mapfile import FORMATS, MapDoc, dump_doc, load_doc
-    from ..data.routegraph import check_route_graph
+    from ..maps.mapfile import FORMATS, MapDoc, dump_doc, load_doc
+    from ..maps.routegraph import check_route_graph
     from ..errors import NavplanError
     if args.output:     # checked before any work
         if Path(args.output).suffix.lower() not in (".geojson", ".json"):

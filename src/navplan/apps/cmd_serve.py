@@ -31,7 +31,7 @@ def register(sub) -> None:
 
 
 def parse_map_args(specs):
-    from ..data.mapfile import load_map
+    from ..maps.mapfile import load_map
     from ..errors import NavplanError
     maps = {}
     for spec in specs:
@@ -77,7 +77,7 @@ def run(args) -> int:
     from .serve import create_app
     maps = parse_map_args(args.map)
     if not args.map:   # so that plain `navplan serve` has something to show on its page
-        from ..data.mapfile import load_map
+        from ..maps.mapfile import load_map
         from .cmd_demo import EXAMPLES
         maps = {"example-floor": load_map(EXAMPLES / "floor.json")}
     sock = bind(args.host, args.port)

@@ -24,7 +24,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from ..api import Navigator, instruction_tokens
-    from ..data.mapfile import load_map
+    from ..maps.mapfile import load_map
     from .cmd_translate import format_result
     from .common import writable_dir
     from .show import show

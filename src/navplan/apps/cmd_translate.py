@@ -114,7 +114,7 @@ def read_instruction_file(path: str) -> list[Line]:
 
 def run(args) -> int:
     from ..api import Navigator, instruction_tokens, plan_json
-    from ..data.mapfile import load_map
+    from ..maps.mapfile import load_map
     from ..errors import NavplanError
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")

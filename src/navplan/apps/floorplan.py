@@ -30,13 +30,13 @@ BOX = (0.9, 0.5)         # room box width, height
 class Plan:
     """Where things are: slot points, door boxes, and a node -> point function for paths.
 
-    Points come from the map's geometry (:class:`navplan.data.poses.Geometry`, the one that
+    Points come from the map's geometry (:class:`navplan.maps.poses.Geometry`, the one that
     gives the answers' poses and the ROS path), in the layout's frame (north up) at SLOT drawing
     units a slot: a plan is drawn through the poses a robot is sent to."""
 
     def __init__(self, doc):
-        from ..data.poses import Geometry
-        from ..data.usermap import place_corridors
+        from ..maps.poses import Geometry
+        from ..maps.usermap import place_corridors
         self.doc = doc
         lay = doc.layout
         self.geometry = Geometry(doc)
@@ -301,7 +301,7 @@ def save_figure(fig, out_path) -> Path:
 def layout_of_map(m):
     """The layout document behind a map (the one it was loaded from, with its frame), or None
     for a map without geometry."""
-    from ..data.poses import geometry_of
+    from ..maps.poses import geometry_of
     geo = geometry_of(m)
     return geo.doc if geo is not None else None
 

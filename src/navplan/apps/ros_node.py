@@ -102,11 +102,11 @@ QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
 def node_xy(m) -> dict[str, tuple[float, float]]:
     """Where each node of map ``m`` stands in the marker frame, in metres.
 
-    A layout map's nodes stand at their poses in the map frame (:mod:`navplan.data.poses`, the
+    A layout map's nodes stand at their poses in the map frame (:mod:`navplan.maps.poses`, the
     same as ~/path and the answers' ``poses``); a bare topological map has no geometry, so it
     gets the drawing positions of ``navplan show`` (a force-directed layout in [0, 1]^2) scaled
     by MAP_SCALE_M."""
-    from ..data.poses import geometry_of
+    from ..maps.poses import geometry_of
     geo = geometry_of(m)
     if geo is not None:
         return {n: (p.x, p.y) for n in m.nodes for p in [geo.pose(n)]}
@@ -116,7 +116,7 @@ def node_xy(m) -> dict[str, tuple[float, float]]:
 
 def path_problem(m, answer: dict) -> str | None:
     """Why a plan answer must not go out on ~/path and ~/goal, or None (see the module)."""
-    from ..data.poses import check_plan_poses, geometry_of
+    from ..maps.poses import check_plan_poses, geometry_of
     geo = geometry_of(m)
     return check_plan_poses(answer.get("poses"), answer.get("end_nodes", []),
                             answer.get("executable", False),
@@ -224,7 +224,7 @@ def plan_markers(m, xy: dict, result=None, *, frame_id: str = "map", stamp=None)
     """The whole scene: a DELETEALL, then the map (namespaces map_edges, map_nodes, map_labels)
     and, with a result, its path (plan_path: a LINE_LIST of every edge the walk may use,
     plan_nodes: every node it may visit, plan_text: the behaviors above the start)."""
-    from ..data.graph import node_kind
+    from ..maps.graph import node_kind
     from .show import KIND_COLORS, PRED_COLOR, path_edges
     stamp = stamp if stamp is not None else Time().to_msg()
     out = MarkerArray()
@@ -323,7 +323,7 @@ class NavplanNode(Node):
         self.get_logger().info(f"loading: map {map_path}, model "
                                f"{self.get_parameter('model').value or 'bundled'}")
         self.map = as_map(map_path)
-        from ..data.poses import geometry_of
+        from ..maps.poses import geometry_of
         self.xy = node_xy(self.map)
         for name in ("start", "decoder"):
             problem = self._problem(name, self.get_parameter(name).value)

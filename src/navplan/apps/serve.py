@@ -52,7 +52,7 @@ MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost 
 
 
 def _map_schema() -> dict:
-    """The inline map's JSON schema: what navplan.data.mapfile accepts, as far as a schema can
+    """The inline map's JSON schema: what navplan.maps.mapfile accepts, as far as a schema can
     say it (that edges name declared nodes is checked by the server: 422)."""
     from ..domain import BEHAVIORS, KINDS
     word = {"type": "string", "minLength": 1, "pattern": r"^[^\s;()]+$"}
@@ -455,7 +455,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
             prepared = navigator.prepare(req.instruction, maps[req.map], req.start)
         else:
-            from ..data.mapfile import map_from_obj
+            from ..maps.mapfile import map_from_obj
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),

@@ -29,7 +29,7 @@ KIND_COLORS = {**floorplan.KIND_COLORS, "corridor": "#dddddd", "hall": "#bbbbbb"
 def layout(m, iterations: int = 300, seed: int = 0) -> dict[str, tuple[float, float]]:
     """Node -> (x, y) in [0, 1]^2: corridors start in the middle, rooms around them, then a
     fixed number of Fruchterman-Reingold steps. Deterministic in (map, seed)."""
-    from ..data.graph import natural_key, node_kind
+    from ..maps.graph import natural_key, node_kind
     nodes = sorted(m.nodes, key=lambda n: (node_kind(n) not in PASSAGE_KINDS,
                                            natural_key(n)))
     n = len(nodes)
@@ -105,7 +105,7 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
-    from ..data.graph import node_kind
+    from ..maps.graph import node_kind
     pos = layout(m)
     n = len(pos)
     size = min(16.0, max(8.0, 0.45 * n + 4))
@@ -210,7 +210,7 @@ def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[
 def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
          decoder: str = DEFAULT_DECODER) -> tuple:
     """Translate and draw: (result, [png paths]). ``gold``: behaviors (list or a string)."""
-    from ..data.graph import BEHAVIOR_SET
+    from ..maps.graph import BEHAVIOR_SET
     from ..errors import NavplanError
     if isinstance(gold, str):
         gold = gold.split()

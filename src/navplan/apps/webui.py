@@ -76,7 +76,7 @@ def placed_nodes(m) -> tuple[dict[str, tuple[float, float]], bool]:
 def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
     """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
     to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
-    from ..data.graph import node_kind
+    from ..maps.graph import node_kind
     kinds = kinds or {}
     pos = node_xy(m)
     nodes = []
@@ -93,7 +93,7 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
     """`navplan map check` on an uploaded file's text. ``map`` (the drawing) and ``doc`` (the
     map object for POST /translate) are given only where the map has no errors."""
-    from ..data.mapfile import check_text, errors_of
+    from ..maps.mapfile import check_text, errors_of
     from ..errors import NavplanError
     name = Path(filename).name or "upload"
     try:
@@ -132,7 +132,7 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
     """(the first ``per_kind`` problems of each kind in their order, each kind with more
     followed by one line that counts the rest; how many were left out). 5,013 warnings of one
     kind made a 6 MB answer."""
-    from ..data.mapfile import Problem
+    from ..maps.mapfile import Problem
     total = Counter(problem_kind(p) for p in problems)
     seen: Counter = Counter()
     out = []

@@ -1,1 +1,2 @@
-"""Data stage: files on disk -> tokens, maps, examples, vocabularies, word vectors."""
+"""Data stage: dataset files on disk -> tokens, examples with their graphs (navplan.maps),
+vocabularies, word vectors, batches."""

@@ -12,7 +12,7 @@ from typing import Sequence
 import torch
 
 from ..cache import IdentityCache
-from .graph import BEHAVIORS, Map, node_parts
+from ..maps.graph import BEHAVIORS, Map, node_parts
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
 

@@ -2,7 +2,7 @@
 
 Zang et al.'s layout: for each split, line-aligned ``.instruction``, ``.answer``, ``.mapname``
 and (in the original release) ``.graph`` files. When ``.graph`` is missing, each map's graph is
-rebuilt from the plans of all four splits (:func:`navplan.data.graph.rebuild_maps`), written in
+rebuilt from the plans of all four splits (:func:`navplan.maps.graph.rebuild_maps`), written in
 the original format to a cache directory, and the manifest says ``rebuilt`` — a label every
 result carries, since rebuilt graphs are not the papers' experiment.
 """
@@ -16,9 +16,9 @@ from pathlib import Path
 
 from ..domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
 from ..errors import NavplanError
-from .graph import Map, parse_graph_line, rebuild_maps
+from ..maps.graph import Map, parse_graph_line, rebuild_maps
 from .landmarks import add_landmarks
-from .rebuild import VERSION as REBUILD_VERSION, rebuild_graphs
+from ..maps.rebuild import VERSION as REBUILD_VERSION, rebuild_graphs
 from .tokenize import tokenize
 
 SPLITS = ("train", "dev", "test", "test_diff_maps")
@@ -237,7 +237,7 @@ def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
 
     With the original ``.graph`` files, an example's graph is its own line. Without them the
     graphs are rebuilt from the plans (``graphs``: ``coarse`` or ``layout``, see
-    :mod:`navplan.data.rebuild`) under ``protocol``: ``leak-free`` (no dev or test example's graph
+    :mod:`navplan.maps.rebuild`) under ``protocol``: ``leak-free`` (no dev or test example's graph
     carries its own plan) or ``all-plans``. ``start_first`` moves the triplets that touch the
     start node to the front of each example's graph (Zang et al.'s ``reorganize``).
     """
@@ -283,7 +283,7 @@ def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
                 manifest["cache"] = str(out)
                 _write_rebuilt(out, present, examples, maps, manifest)
     if start_first:
-        from .layout import start_first as reorganize
+        from ..maps.layout import start_first as reorganize
         for exs in examples.values():
             for ex in exs:
                 ex.graph = reorganize(example_graph(ex, maps), ex.start)

@@ -11,9 +11,9 @@ evaluation can measure what the sparsity was worth:
 
 A slot is the pair of positions ``C-1 nt <places> N`` / ``... S`` (one name, two opposite
 headings); a door on the left of one heading is on the right of the other, and is entered with
-``iol`` / ``ior`` and left with ``ool`` / ``oor`` as :func:`navplan.data.layout.position_graph`
+``iol`` / ``ior`` and left with ``ool`` / ``oor`` as :func:`navplan.maps.layout.position_graph`
 writes real doors. The new rooms are named ``R-x1``, ``R-x2``, ... (kind "room", see
-:data:`navplan.data.graph.NODE_KINDS`); with ``rename`` the positions also list them among
+:data:`navplan.maps.graph.NODE_KINDS`); with ``rename`` the positions also list them among
 their places, as a map drawn with every door would.
 """
 from __future__ import annotations
@@ -24,8 +24,8 @@ from typing import Iterable, Sequence
 
 from .dataset import example_graph
 from ..domain import HEADINGS, ROOM_KINDS, node_kind
-from .graph import Map, Triplet, natural_key
-from .layout import slot_of
+from ..maps.graph import Map, Triplet, natural_key
+from ..maps.layout import slot_of
 
 DENSE_MODES = ("sides", "slots")
 _OPPOSITE = {h: HEADINGS[(i + 2) % 4] for i, h in enumerate(HEADINGS)}

@@ -15,7 +15,7 @@ pointwise mutual information ``log(n(w, s) N / (n(w) n(s)))`` is at least ``MIN_
 ends at the slot of the position it enters its goal room from.
 
 A placed landmark rides, as its word, on the ``cf`` triplets that arrive at a position of its
-slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.data.usermap.layout_map),
+slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.maps.usermap.layout_map),
 so a model trained with rebuilt landmarks reads a user's as it read these.
 """
 from __future__ import annotations
@@ -25,9 +25,9 @@ from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
 from ..domain import DOOR_ENTRIES
-from .graph import Map, Triplet
-from .layout import slot_of
-from .rebuild import EVAL_SPLITS, TRAIN_POOL
+from ..maps.graph import Map, Triplet
+from ..maps.layout import slot_of
+from ..maps.rebuild import EVAL_SPLITS, TRAIN_POOL
 
 # The landmark words of the instructions (the objects people say they pass), with the
 # spellings and synonyms that name the same object.

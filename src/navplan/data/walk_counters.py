@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from ..domain import TURN_BEHAVIORS
-from .graph import Map
+from ..maps.graph import Map
 
 CAP = 4
 # (name, number of values): passed counts 0..CAP, then the three "here" flags

@@ -11,7 +11,7 @@ from __future__ import annotations
 import torch
 
 from ..cache import IdentityCache
-from ..data.graph import ROOM_KINDS, node_kind
+from ..maps.graph import ROOM_KINDS, node_kind
 
 
 def in_room(frontier) -> bool:

@@ -2,7 +2,7 @@
 
 Two shapes, told apart by their keys. A document with ``corridors`` is a *layout* map (rooms,
 corridors as rows of slots with doors on their sides, junctions, a compass): see
-:mod:`navplan.data.usermap` and docs/maps.md; it becomes the position-aware graph the model reads,
+:mod:`navplan.maps.usermap` and docs/maps.md; it becomes the position-aware graph the model reads,
 and walks on it end at one node. A document with ``nodes`` and ``edges`` is a bare graph:
 
     {"name": "my-floor",
@@ -35,7 +35,7 @@ from ..errors import NavplanError
 from .graph import Map, Triplet, parse_graph_line, unknown_names_message
 
 FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph",
-           ".geojson": "nav2-route"}     # a Nav2 Route Server graph (data/routegraph.py)
+           ".geojson": "nav2-route"}     # a Nav2 Route Server graph (maps/routegraph.py)
 _BAD_TOKEN = re.compile(r"[\s;()]")
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
 # Nodes that YAML aliases (*name) may add to a document when expanded: plenty for reusing a

@@ -1,7 +1,7 @@
 """Poses in the map frame for the nodes of a layout map: where a robot stands and which way it
 faces, in metres, so that a plan can be handed to a navigation stack.
 
-A layout map (see :mod:`navplan.data.usermap`) says where every corridor slot and door is in
+A layout map (see :mod:`navplan.maps.usermap`) says where every corridor slot and door is in
 *slots*. Its ``frame`` setting turns slots into metres and aligns the layout with a robot's map
 (a SLAM map's ``map`` frame)::
 

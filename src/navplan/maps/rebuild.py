@@ -3,9 +3,9 @@
 Two ways to rebuild a map from plans (``mode``, one of :data:`navplan.domain.GRAPH_MODES`):
 
 - ``coarse``: the union of the triplets the plans traverse (one node per corridor, ``cf`` a
-  self-loop), :func:`navplan.data.graph.rebuild_maps`;
+  self-loop), :func:`navplan.maps.graph.rebuild_maps`;
 - ``layout``: corridor geometry reconstructed from the plans, as position-aware graphs,
-  :mod:`navplan.data.layout`.
+  :mod:`navplan.maps.layout`.
 
 Two protocols (``protocol``, :data:`navplan.domain.PROTOCOLS`):
 

@@ -12,7 +12,7 @@ The Route Server (``nav2_route``, its ``GeoJsonGraphFileLoader``) reads a ``Feat
 
 What navplan writes (:func:`route_graph`): one node per node of the map's position graph (a room,
 or a corridor position: a slot and a heading, so the two headings of a slot are two nodes at one
-point), at its pose (:mod:`navplan.data.poses`), with metadata ``{name, kind, yaw}`` and, where
+point), at its pose (:mod:`navplan.maps.poses`), with metadata ``{name, kind, yaw}`` and, where
 it is a named place, ``places``; one edge per triplet with metadata ``{behavior}`` (and
 ``landmarks``). Node ids are the ``id`` of the answers' poses and the ``route`` of every
 answer, so ``ComputeRoute`` can be called with a plan's first and last ids. The map's name and

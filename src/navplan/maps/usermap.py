@@ -18,8 +18,8 @@ sides, junctions, hall crossings and a compass (JSON or YAML, one schema; see do
     halls:
       - [C-2@1, C-3@0]                # a hall crossed between two corridors (chl/chr/chs)
 
-The document becomes a :class:`~navplan.data.layout.Layout` (the corridor-geometry object that
-``reconstruct`` builds from plans) and, through :func:`~navplan.data.layout.position_graph`, the
+The document becomes a :class:`~navplan.maps.layout.Layout` (the corridor-geometry object that
+``reconstruct`` builds from plans) and, through :func:`~navplan.maps.layout.position_graph`, the
 position-aware ``.graph`` triplets the model reads: a corridor position is
 ``C-1 nt O-1 O-2 E`` (corridor, the places at the slot, the heading). Because every position
 names its slot and heading, a walk on such a graph ends at exactly one node.

@@ -88,7 +88,7 @@ async function selectServerMap(name) {
 }
 
 function problemText(p) {
-  // the same line `navplan map check` prints (navplan.data.mapfile.Problem.__str__)
+  // the same line `navplan map check` prints (navplan.maps.mapfile.Problem.__str__)
   let where = "";
   if (p.file) where = p.file + (p.line ? `:${p.line}` : "") + ": ";
   else if (p.line) where = `line ${p.line}: `;
