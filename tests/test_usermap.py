@@ -287,14 +287,14 @@ def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
 def test_forty_room_floor_stays_legible(tmp_path):
     from navplan.apps.floorplan import BOX, Plan
     from navplan.maps.usermap import parse_layout_obj
-    from navplan.maps.mapfile import _Checker
+    from navplan.maps.problems import Problems
     # four parallel corridors of five slots with doors on both sides, joined by a fifth
     corridors = {f"C-{k}": {"direction": "N", "slots": [{}] + [
         {"left": f"O-{10 * k + 2 * s}", "right": f"O-{10 * k + 2 * s + 1}"} for s in range(5)]}
         for k in range(4)}
     corridors["C-9"] = {"direction": "E", "slots": [{} for _ in range(16)]}
     junctions = [[f"C-9@{5 * k}", f"C-{k}@0"] for k in range(4)]
-    ck = _Checker(None)
+    ck = Problems(None)
     doc = parse_layout_obj({"corridors": corridors, "junctions": junctions}, ck)
     assert not errors(ck.problems) and len(doc.layout.rooms) == 40
     plan = Plan(doc)

@@ -1,4 +1,7 @@
-"""Readable map files: JSON or YAML documents describing one topological map.
+"""Map files: the one registry of map formats (:data:`FORMATS`: a name, its file suffixes, its
+check and its writer) and the front door that reads and writes through it (:func:`load_map`,
+:func:`check_map`, :func:`save_map`, ...); and the graph document, one of the shapes a JSON or
+YAML map file holds.
 
 Two shapes, told apart by their keys. A document with ``corridors`` is a *layout* map (rooms,
 corridors as rows of slots with doors on their sides, junctions, a compass): see
@@ -18,7 +21,12 @@ the parenthesised tokens of Zang et al.'s ``.graph`` lines do. ``.graph`` files 
 :func:`load_map` is strict: anything :func:`check_map` calls an *error* raises
 :class:`~navplan.errors.NavplanError`, naming the file, the line where it can be found and the
 JSON path (``edges[3].behavior``). Warnings (ambiguous steps, isolated or unreachable nodes,
-nodes a model does not know) never stop a load.
+nodes a model does not know) never stop a load. Every check reports into one
+:class:`~navplan.maps.problems.Problems` collector.
+
+To add a format: write its check (text -> document and located problems) and its writer, and
+add a :class:`MapFormat` to :data:`FORMATS`; every reader (the CLI, the HTTP service, the page,
+the ROS node) takes it from there.
 """
 from __future__ import annotations
 
@@ -28,47 +36,24 @@ import re
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
-from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind
+import yaml
+
+from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
 from .graph import Map, Triplet, parse_graph_line, unknown_names_message
+from .problems import Problem, Problems, errors_of
+from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_route_graph,
+                         route_graph)
+from .usermap import (check_layout_doc, duplicate_keys, dump_layout, is_layout_obj,
+                      is_position_graph, layout_doc_from_map, parse_layout_obj)
 
-FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".graph": "graph",
-           ".geojson": "nav2-route"}     # a Nav2 Route Server graph (maps/routegraph.py)
 _BAD_TOKEN = re.compile(r"[\s;()]")
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
 # Nodes that YAML aliases (*name) may add to a document when expanded: plenty for reusing a
 # landmark list, far below a "billion laughs" (400 bytes of aliases that expand to 10^9 nodes).
 MAX_ALIAS_NODES = 10_000
-
-
-@dataclass
-class Problem:
-    severity: str                # "error" or "warning"
-    message: str
-    path: str = ""               # JSON path inside the document, e.g. edges[3].behavior
-    file: str | None = None
-    line: int | None = None
-    token: str | None = None
-
-    def __str__(self) -> str:
-        where = ""
-        if self.file:
-            where = self.file + (f":{self.line}" if self.line else "") + ": "
-        elif self.line:
-            where = f"line {self.line}: "
-        at = f"{self.path}: " if self.path else ""
-        tok = f" (token {self.token!r})" if self.token is not None else ""
-        return f"{where}{self.severity}: {at}{self.message}{tok}"
-
-    def to_dict(self) -> dict:
-        return {"severity": self.severity, "message": self.message, "path": self.path,
-                "file": self.file, "line": self.line, "token": self.token}
-
-    def to_error(self) -> NavplanError:
-        msg = f"{self.path}: {self.message}" if self.path else self.message
-        return NavplanError(msg, file=self.file, line=self.line, token=self.token)
 
 
 @dataclass
@@ -78,6 +63,9 @@ class MapDoc:
     nodes: dict[str, str] = field(default_factory=dict)        # id -> kind, in file order
     edges: list[Triplet] = field(default_factory=list)
     layout: Any = None        # a usermap.LayoutDoc for maps with geometry (then edges derive)
+    # where each node is declared in the document it was read from (its index under 'nodes'),
+    # for the locations of problems about it; empty for a document not read from one
+    node_index: dict[str, int] = field(default_factory=dict, repr=False, compare=False)
 
     def to_map(self) -> Map:
         return Map(list(self.edges), name=self.name, layout=self.layout)
@@ -102,17 +90,6 @@ class MapDoc:
 
 
 # ------------------------------------------------------------------------------ reading
-
-def _format_of(path: Path, fmt: str | None = None) -> str:
-    if fmt:
-        return fmt
-    f = FORMATS.get(path.suffix.lower())
-    if f is None:
-        raise NavplanError("unknown map file format (use .json, .yaml, .yml, .graph or "
-                           ".geojson)",
-                           file=str(path))
-    return f
-
 
 def _read_text(path: Path) -> str:
     try:
@@ -140,7 +117,6 @@ def _parse_text(text: str, fmt: str, file: str | None):
             raise NavplanError(f"not valid JSON: {e}".split("; use sys.")[0], file=file,
                                line=text.count("\n", 0, m.start()) + 1 if m else None) from None
     else:
-        import yaml
         try:
             obj = _load_yaml(text, file)
         except yaml.YAMLError as e:
@@ -158,7 +134,6 @@ def _load_yaml(text: str, file: str | None):
     :data:`MAX_ALIAS_NODES` extra nodes or contain themselves, before anything walks it: the
     loader shares an alias's value, every reader after it (the checks, the line finder, a
     conversion) walks it once per use."""
-    import yaml
     loader = _safe_map_loader()(text)
     try:
         root = loader.get_single_node()
@@ -190,7 +165,6 @@ def _load_yaml(text: str, file: str | None):
 
 @functools.cache
 def _safe_map_loader():
-    import yaml
 
     class SafeMapLoader(yaml.SafeLoader):
         """SafeLoader whose values that Python cannot make (a 5,000-digit integer, 2001-02-30)
@@ -210,7 +184,6 @@ def _alias_expansion(root) -> tuple[int, int | None]:
     """(nodes written, nodes once every alias is expanded; None where an alias contains
     itself), counted on the composed tree where each alias is its anchor's node, without
     expanding anything: a depth-first walk that sizes each distinct node once."""
-    import yaml
 
     def children(node):
         if isinstance(node, yaml.MappingNode):
@@ -243,7 +216,6 @@ def _alias_expansion(root) -> tuple[int, int | None]:
 def _aliases(text: str, recursive: bool = False) -> list[tuple[str, int]]:
     """(anchor name, 1-based line) of each alias in the text, in order; with ``recursive``
     only those used inside the value of their own anchor."""
-    import yaml
     out, open_anchors = [], []
     for ev in yaml.parse(text, Loader=yaml.SafeLoader):
         if isinstance(ev, yaml.AliasEvent):
@@ -261,7 +233,6 @@ def _line_finder(text: str):
 
     YAML is (nearly) a superset of JSON, so PyYAML's composer gives every node of either format
     a position; where it cannot parse the text (e.g. tab-indented JSON) lines are left out."""
-    import yaml
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except Exception:
@@ -296,32 +267,6 @@ def _line_finder(text: str):
     return find
 
 
-def _path_str(path: tuple) -> str:
-    s = ""
-    for p in path:
-        s += f"[{p}]" if isinstance(p, int) else (f".{p}" if s else p)
-    return s
-
-
-class _Checker:
-    def __init__(self, file: str | None, find_line=None):
-        self.file = file
-        self.find_line = find_line or (lambda path: None)
-        self.problems: list[Problem] = []
-
-    def add(self, severity, message, path=(), token=None, line=None):
-        if line is None and path:
-            line = self.find_line(tuple(path))
-        self.problems.append(Problem(severity, message, _path_str(tuple(path)), self.file,
-                                     line, token))
-
-    def error(self, *a, **k):
-        self.add("error", *a, **k)
-
-    def warning(self, *a, **k):
-        self.add("warning", *a, **k)
-
-
 def _list_field(ck, obj: dict, key: str, shape: str) -> list:
     """obj[key] as a list, or [] after reporting it missing or not a list."""
     value = obj.get(key)
@@ -334,7 +279,7 @@ def _list_field(ck, obj: dict, key: str, shape: str) -> list:
     return value
 
 
-def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
+def _doc_from_obj(obj: Any, ck: Problems) -> MapDoc:
     """Validate the document's shape; collect errors into ``ck`` and return what is usable."""
     doc = MapDoc()
     if not isinstance(obj, dict):
@@ -360,7 +305,7 @@ def _doc_from_obj(obj: Any, ck: _Checker) -> MapDoc:
     return doc
 
 
-def _node_from_obj(n: Any, where: tuple, declared: dict, ck: _Checker) -> tuple[str, str] | None:
+def _node_from_obj(n: Any, where: tuple, declared: dict, ck: Problems) -> tuple[str, str] | None:
     """One entry of 'nodes' (an object, or just the id) -> (id, kind), or None after reporting
     why it cannot be used."""
     if isinstance(n, str):            # shorthand: just the id
@@ -398,7 +343,7 @@ def _node_from_obj(n: Any, where: tuple, declared: dict, ck: _Checker) -> tuple[
     return nid, kind
 
 
-def _edge_from_obj(e: Any, where: tuple, declared: dict, ck: _Checker) -> Triplet | None:
+def _edge_from_obj(e: Any, where: tuple, declared: dict, ck: Problems) -> Triplet | None:
     """One entry of 'edges' -> a Triplet between declared nodes, or None after reporting every
     problem it has."""
     if not isinstance(e, dict):
@@ -430,7 +375,7 @@ def _edge_from_obj(e: Any, where: tuple, declared: dict, ck: _Checker) -> Triple
     return Triplet(e["from"], b, e["to"], tuple(lms)) if ok else None
 
 
-def _landmarks_from_obj(lms: Any, where: tuple, ck: _Checker) -> tuple[list, bool]:
+def _landmarks_from_obj(lms: Any, where: tuple, ck: Problems) -> tuple[list, bool]:
     """An edge's 'landmarks' (absent or null: none) -> (the list, whether it is usable)."""
     if lms is None:
         return [], True
@@ -446,7 +391,7 @@ def _landmarks_from_obj(lms: Any, where: tuple, ck: _Checker) -> tuple[list, boo
     return lms, ok
 
 
-def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vocabs=None):
+def _semantic_checks(doc: MapDoc, ck: Problems, edge_index: list[int] | None, vocabs=None):
     """Checks on a well-formed document: ambiguity, reachability, vocabulary."""
     def epath(k):
         return ("edges", edge_index[k]) if edge_index is not None else ()
@@ -470,7 +415,7 @@ def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vo
     touched = {n for t in doc.edges for n in (t.src, t.dst)}
     for n in doc.nodes:
         if n not in touched:
-            ck.warning("isolated node: no edge leads to or from it", _node_path(doc, n, ck),
+            ck.warning("isolated node: no edge leads to or from it", _node_path(doc, n),
                        token=n)
     if doc.nodes and doc.edges:
         first = next(iter(doc.nodes))
@@ -486,13 +431,13 @@ def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vo
                     queue.append(m)
         for n in doc.nodes:
             if n not in reach and n in touched:
-                ck.warning(f"unreachable from the first node {first}", _node_path(doc, n, ck),
+                ck.warning(f"unreachable from the first node {first}", _node_path(doc, n),
                            token=n)
     if vocabs is not None:
         unknown = [n for n in doc.nodes if n not in vocabs.nodes]
         if unknown:
             ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes),
-                       _node_path(doc, unknown[0], ck), token=unknown[0])
+                       _node_path(doc, unknown[0]), token=unknown[0])
         unknown_lm = sorted({a for t in doc.edges for a in t.attributes
                              if a not in vocabs.attributes})
         if unknown_lm:
@@ -501,85 +446,94 @@ def _semantic_checks(doc: MapDoc, ck: _Checker, edge_index: list[int] | None, vo
                        + (" ..." if len(unknown_lm) > 8 else ""), token=unknown_lm[0])
 
 
-def _node_path(doc: MapDoc, n: str, ck: _Checker) -> tuple:
-    idx = getattr(doc, "_node_index", None)
-    if idx and n in idx:
-        return ("nodes", idx[n], "id")
+def _node_path(doc: MapDoc, n: str) -> tuple:
+    if n in doc.node_index:
+        return ("nodes", doc.node_index[n], "id")
     return ()
 
 
-def _check_text(text: str, fmt: str, file: str | None, vocabs=None) -> tuple[MapDoc | None,
-                                                                              list[Problem]]:
-    if fmt == "nav2-route":
-        from .routegraph import check_route_graph, doc_from_route_graph
-        from .usermap import check_layout_doc
+# ------------------------------------------------------------------- the formats: checking
+
+def _check_document(fmt: str):
+    """The check of a JSON or YAML file: a layout document (it has ``corridors``) or a graph
+    document (``nodes`` and ``edges``)."""
+    def check(text: str, file: str | None, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
         try:
-            obj, find = _parse_text(text, "json", file)
+            obj, find = _parse_text(text, fmt, file)
         except NavplanError as e:
-            return None, [Problem("error", e.message, "", e.file, e.line, e.token)]
-        problems = [Problem("error", msg, path, file) for path, msg in check_route_graph(obj)]
-        if problems:
-            return None, problems
-        try:
-            ldoc = doc_from_route_graph(obj, file)
-        except NavplanError as e:
-            return None, [Problem("error", e.message, "", file, e.line, e.token)]
-        ck = _Checker(file)
-        check_layout_doc(ldoc, ck, vocabs)
-        return MapDoc.from_layout(ldoc), ck.problems
-    if fmt == "graph":
-        ck = _Checker(file)
-        lines = text.splitlines()
-        first = lines[0] if text.strip() else ""
-        # A dataset's .graph file holds one map an example; reading line 1 of it and ignoring
-        # the rest would translate on a map the user may not have meant.
-        more = [i for i, line in enumerate(lines[1:], 2) if line.strip()]
-        if more:
-            shown = ", ".join(map(str, more[:5])) + (f" and {len(more) - 5} more"
-                                                     if len(more) > 5 else "")
-            ck.problems.append(Problem(
-                "error", f"a .graph map file holds one map, on line 1, but line(s) {shown} hold "
-                         f"more: keep the one line you mean", "", file, more[0], None))
-            return None, ck.problems
-        try:
-            m = parse_graph_line(first, file=file, lineno=1, name=Path(file).stem if file else "")
-        except NavplanError as e:
-            ck.problems.append(Problem("error", e.message, "", file, e.line, e.token))
-            return None, ck.problems
-        from .usermap import check_layout_doc, is_position_graph, layout_doc_from_map
-        if is_position_graph(m):
-            try:
-                ldoc = layout_doc_from_map(m)
-            except NavplanError as e:
-                ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
-            else:
-                ck.find_line = lambda path: 1
-                check_layout_doc(ldoc, ck, vocabs)
-                return MapDoc.from_layout(ldoc), ck.problems
-        doc = MapDoc.from_map(m)   # kinds from the id prefixes
-        _semantic_checks(doc, ck, None, vocabs)
-        for p in ck.problems:
-            p.line = p.line or 1
-        return doc, ck.problems
+            return None, [Problem.of_error(e)]
+        if is_layout_obj(obj):
+            dups = [Problem("error", f"key {key!r} given twice in one object (a reader keeps "
+                            "only the last; a slot has at most one door a side)", "", file, line,
+                            key)
+                    for line, key in duplicate_keys(text, getattr(find, "root", None))]
+            doc, problems = check_obj(obj, file=file, find_line=find, vocabs=vocabs)
+            return (None if dups else doc), dups + problems
+        return check_obj(obj, file=file, find_line=find, vocabs=vocabs)
+    return check
+
+
+def _check_graph_line(text: str, file: str | None, vocabs=None
+                      ) -> tuple[MapDoc | None, list[Problem]]:
+    """A ``.graph`` file: one map on its first line; a position graph is read as the layout it
+    spells (corridor positions ``C-1 nt O-4 N``), any other graph as nodes and edges."""
+    ck = Problems(file)
+    lines = text.splitlines()
+    first = lines[0] if text.strip() else ""
+    # A dataset's .graph file holds one map an example; reading line 1 of it and ignoring
+    # the rest would translate on a map the user may not have meant.
+    more = [i for i, line in enumerate(lines[1:], 2) if line.strip()]
+    if more:
+        shown = ", ".join(map(str, more[:5])) + (f" and {len(more) - 5} more"
+                                                 if len(more) > 5 else "")
+        ck.problems.append(Problem(
+            "error", f"a .graph map file holds one map, on line 1, but line(s) {shown} hold "
+                     f"more: keep the one line you mean", "", file, more[0], None))
+        return None, ck.problems
     try:
-        obj, find = _parse_text(text, fmt, file)
+        m = parse_graph_line(first, file=file, lineno=1, name=Path(file).stem if file else "")
     except NavplanError as e:
-        return None, [Problem("error", e.message, "", e.file, e.line, e.token)]
-    from .usermap import duplicate_keys, is_layout_obj
-    if is_layout_obj(obj):
-        dups = [Problem("error", f"key {key!r} given twice in one object (a reader keeps only "
-                        "the last; a slot has at most one door a side)", "", file, line, key)
-                for line, key in duplicate_keys(text, getattr(find, "root", None))]
-        doc, problems = check_obj(obj, file=file, find_line=find, vocabs=vocabs)
-        return (None if dups else doc), dups + problems
-    return check_obj(obj, file=file, find_line=find, vocabs=vocabs)
+        ck.problems.append(Problem.of_error(e, file))
+        return None, ck.problems
+    if is_position_graph(m):
+        try:
+            ldoc = layout_doc_from_map(m)
+        except NavplanError as e:
+            ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
+        else:
+            ck.find_line = lambda path: 1
+            check_layout_doc(ldoc, ck, vocabs)
+            return MapDoc.from_layout(ldoc), ck.problems
+    doc = MapDoc.from_map(m)   # kinds from the id prefixes
+    _semantic_checks(doc, ck, None, vocabs)
+    for p in ck.problems:
+        p.line = p.line or 1
+    return doc, ck.problems
+
+
+def _check_route_graph(text: str, file: str | None, vocabs=None
+                       ) -> tuple[MapDoc | None, list[Problem]]:
+    """A Nav2 Route Server graph navplan wrote (GeoJSON): read back into its layout."""
+    try:
+        obj, _ = _parse_text(text, "json", file)
+    except NavplanError as e:
+        return None, [Problem.of_error(e)]
+    problems = [Problem("error", msg, path, file) for path, msg in check_route_graph(obj)]
+    if problems:
+        return None, problems
+    try:
+        ldoc = doc_from_route_graph(obj, file)
+    except NavplanError as e:
+        return None, [Problem.of_error(e, file)]
+    ck = Problems(file)
+    check_layout_doc(ldoc, ck, vocabs)
+    return MapDoc.from_layout(ldoc), ck.problems
 
 
 def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
               ) -> tuple[MapDoc, list[Problem]]:
     """Check a map document already parsed (e.g. a request body): (document, problems)."""
-    ck = _Checker(file, find_line)
-    from .usermap import check_layout_doc, is_layout_obj, parse_layout_obj
+    ck = Problems(file, find_line)
     if is_layout_obj(obj):
         ldoc = parse_layout_obj(obj, ck)
         if ldoc is None:
@@ -587,12 +541,11 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
         check_layout_doc(ldoc, ck, vocabs)
         return MapDoc.from_layout(ldoc), ck.problems
     doc = _doc_from_obj(obj, ck)
-    doc._node_index = {}
     if isinstance(obj, dict) and isinstance(obj.get("nodes"), list):
         for i, n in enumerate(obj["nodes"]):
             nid = n.get("id") if isinstance(n, dict) else n
             if isinstance(nid, str):
-                doc._node_index.setdefault(nid, i)
+                doc.node_index.setdefault(nid, i)
     # index of each kept edge in the document, for locations
     edge_index = []
     if isinstance(obj, dict) and isinstance(obj.get("edges"), list):
@@ -609,25 +562,105 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
     return doc, ck.problems
 
 
+# -------------------------------------------------------------------- the formats: writing
+
+def _dump_json(doc: MapDoc) -> str:
+    if doc.layout is not None:
+        return dump_layout(doc.layout, "json")
+    obj = doc.to_obj()
+    # one node / edge a line: readable and diff-friendly
+    lines = ["{", f'  "name": {json.dumps(obj["name"])},', '  "nodes": [']
+    lines += [f"    {json.dumps(n)}," for n in obj["nodes"]]
+    if obj["nodes"]:
+        lines[-1] = lines[-1].rstrip(",")
+    lines += ["  ],", '  "edges": [']
+    lines += [f"    {json.dumps(e)}," for e in obj["edges"]]
+    if obj["edges"]:
+        lines[-1] = lines[-1].rstrip(",")
+    lines += ["  ]", "}"]
+    return "\n".join(lines) + "\n"
+
+
+def _dump_yaml(doc: MapDoc) -> str:
+    if doc.layout is not None:
+        return dump_layout(doc.layout, "yaml")
+    return yaml.safe_dump(doc.to_obj(), sort_keys=False, default_flow_style=None)
+
+
+def _dump_graph_line(doc: MapDoc) -> str:
+    if not doc.edges:
+        raise NavplanError("a .graph file cannot hold a map without edges")
+    return Map(list(doc.edges), name=doc.name).to_line() + "\n"
+
+
+def _dump_route_graph(doc: MapDoc) -> str:
+    if doc.layout is None:
+        raise NavplanError("a Route Server graph needs coordinates: only a layout map "
+                           "(corridors as rows of slots) has them")
+    return json.dumps(route_graph(doc.layout), indent=1) + "\n"
+
+
+# ---------------------------------------------------------------------- the one registry
+
+@dataclass(frozen=True)
+class MapFormat:
+    """A map file format: its name (``--format``, ``fmt``), the file suffixes that mean it, the
+    check that reads a file's text into a document with every problem located, and the writer
+    of a document in it. Add a format by adding one entry to :data:`FORMATS`."""
+    name: str
+    suffixes: tuple[str, ...]
+    check: Callable[..., tuple[MapDoc | None, list[Problem]]]   # (text, file, vocabs)
+    dump: Callable[[MapDoc], str]
+    about: str
+
+
+FORMATS: dict[str, MapFormat] = {f.name: f for f in (
+    MapFormat("json", (".json",), _check_document("json"), _dump_json,
+              "a layout map (corridors) or a graph (nodes and edges) as JSON"),
+    MapFormat("yaml", (".yaml", ".yml"), _check_document("yaml"), _dump_yaml,
+              "the same documents as YAML"),
+    MapFormat("graph", (".graph",), _check_graph_line, _dump_graph_line,
+              "one line of Zang et al.'s triplets 'node behavior node ; ...'"),
+    MapFormat(ROUTE_FORMAT, (".geojson",), _check_route_graph, _dump_route_graph,
+              "a Nav2 Route Server graph (maps/routegraph.py)"),
+)}
+SUFFIXES = {s: f.name for f in FORMATS.values() for s in f.suffixes}   # ".yml" -> "yaml"
+
+
+def format_of(path: str | Path, fmt: str | None = None) -> str:
+    """The format a map file is in: ``fmt`` where given, else the one its suffix means."""
+    if fmt:
+        return fmt
+    f = SUFFIXES.get(Path(path).suffix.lower())
+    if f is None:
+        known = list(SUFFIXES)
+        raise NavplanError(f"unknown map file format (use {', '.join(known[:-1])} or "
+                           f"{known[-1]})", file=str(path))
+    return f
+
+
+def _format(fmt: str) -> MapFormat:
+    if fmt not in FORMATS:
+        raise NavplanError(f"unknown map format {fmt!r}")
+    return FORMATS[fmt]
+
+
+# ------------------------------------------------------------------------ the front door
+
 def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Problem]:
     """Every problem of a map file, errors and warnings, each with its location.
 
     ``vocabs`` (a model's :class:`~navplan.data.batch.Vocabs`) adds warnings for node names the
     model does not know. A file that cannot be read at all raises NavplanError."""
     path = Path(path)
-    fmt = _format_of(path, fmt)
-    _, problems = _check_text(_read_text(path), fmt, str(path), vocabs)
+    _, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path), vocabs)
     return problems
 
 
 def check_text(text: str, filename: str, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
     """Like :func:`check_map` for a file's text already in hand (an upload): the format comes
     from ``filename``'s extension; (document or None where it cannot be parsed, problems)."""
-    return _check_text(text, _format_of(Path(filename)), filename, vocabs)
-
-
-def errors_of(problems: list[Problem]) -> list[Problem]:
-    return [p for p in problems if p.severity == "error"]
+    return _format(format_of(filename)).check(text, filename, vocabs)
 
 
 def _raise_first(problems: list[Problem]):
@@ -641,8 +674,7 @@ def _raise_first(problems: list[Problem]):
 
 def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     path = Path(path)
-    fmt = _format_of(path, fmt)
-    doc, problems = _check_text(_read_text(path), fmt, str(path))
+    doc, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path))
     _raise_first(problems)
     if not doc.name:
         doc.name = path.stem
@@ -652,7 +684,7 @@ def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
 
 
 def load_map(path: str | Path, fmt: str | None = None) -> Map:
-    """A map file (.json, .yaml/.yml, or .graph: its first line) -> :class:`Map`."""
+    """A map file (.json, .yaml/.yml, .graph: its first line, .geojson) -> :class:`Map`."""
     return load_doc(path, fmt).to_map()
 
 
@@ -664,43 +696,14 @@ def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:
-    if fmt == "nav2-route":
-        if doc.layout is None:
-            raise NavplanError("a Route Server graph needs coordinates: only a layout map "
-                               "(corridors as rows of slots) has them")
-        from .routegraph import route_graph
-        return json.dumps(route_graph(doc.layout), indent=1) + "\n"
-    if doc.layout is not None and fmt in ("json", "yaml"):
-        from .usermap import dump_layout
-        return dump_layout(doc.layout, fmt)
-    if fmt == "json":
-        obj = doc.to_obj()
-        # one node / edge a line: readable and diff-friendly
-        lines = ["{", f'  "name": {json.dumps(obj["name"])},', '  "nodes": [']
-        lines += [f"    {json.dumps(n)}," for n in obj["nodes"]]
-        if obj["nodes"]:
-            lines[-1] = lines[-1].rstrip(",")
-        lines += ["  ],", '  "edges": [']
-        lines += [f"    {json.dumps(e)}," for e in obj["edges"]]
-        if obj["edges"]:
-            lines[-1] = lines[-1].rstrip(",")
-        lines += ["  ]", "}"]
-        return "\n".join(lines) + "\n"
-    if fmt == "yaml":
-        import yaml
-        return yaml.safe_dump(doc.to_obj(), sort_keys=False, default_flow_style=None)
-    if fmt == "graph":
-        if not doc.edges:
-            raise NavplanError("a .graph file cannot hold a map without edges")
-        return Map(list(doc.edges), name=doc.name).to_line() + "\n"
-    raise NavplanError(f"unknown map format {fmt!r}")
+    return _format(fmt).dump(doc)
 
 
 def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
-    """Write a map as .json, .yaml/.yml or .graph (by extension unless ``fmt`` is given).
-    A .graph file keeps only the edges (kinds come back from the id prefixes)."""
+    """Write a map in the format its extension says (unless ``fmt`` is given). A .graph file
+    keeps only the edges (kinds come back from the id prefixes)."""
     path = Path(path)
-    fmt = _format_of(path, fmt)
+    fmt = format_of(path, fmt)
     doc = m if isinstance(m, MapDoc) else MapDoc.from_map(m)
     text = dump_doc(doc, fmt)
     try:
@@ -709,5 +712,6 @@ def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
         raise NavplanError(f"cannot write map file: {e.strerror}", file=str(path)) from None
 
 
-__all__ = ["KINDS", "Problem", "MapDoc", "check_map", "check_obj", "load_map", "load_doc",
-           "map_from_obj", "check_text", "save_map", "dump_doc", "errors_of", "NODE_KINDS"]
+__all__ = ["KINDS", "Problem", "MapDoc", "MapFormat", "FORMATS", "SUFFIXES", "format_of",
+           "check_map", "check_obj", "load_map", "load_doc", "map_from_obj", "check_text",
+           "save_map", "dump_doc", "errors_of", "NODE_KINDS"]

@@ -2,7 +2,7 @@
 faces, in metres, so that a plan can be handed to a navigation stack.
 
 A layout map (see :mod:`navplan.maps.usermap`) says where every corridor slot and door is in
-*slots*. Its ``frame`` setting turns slots into metres and aligns the layout with a robot's map
+*slots*. Its ``frame`` setting (:mod:`navplan.maps.frame`) turns slots into metres and aligns the layout with a robot's map
 (a SLAM map's ``map`` frame)::
 
     frame: {slot_m: 2.0, origin: [12.5, -3.0], rotation_deg: 90, room_depth_m: 1.0}
@@ -33,76 +33,15 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from ..domain import HEADING_UNIT
+from ..errors import NavplanError
+from .frame import (FRAME_KEYS, ROOM_DEPTH_M, SLOT_M, Frame, parse_frame,  # noqa: F401
+                    place_target)
+from .graph import natural_key
+from .layout import position_names
+from .usermap import is_position_graph, layout_doc_from_map, place_corridors
 
-SLOT_M = 2.0          # metres a slot: about a door's width plus the wall between two doors
-ROOM_DEPTH_M = 1.0    # a room's pose from the corridor's centre line: past a 2 m corridor's wall
-FRAME_KEYS = ("slot_m", "origin", "rotation_deg", "room_depth_m")
 GROUP_GAP = 2.5       # slots between corridor groups that no junction ties together
 DECIMALS = 4          # poses in answers: 0.1 mm, 1e-4 rad
-
-
-@dataclass(frozen=True)
-class Frame:
-    """A layout map's frame setting (see the module docstring); the defaults are the one
-    definition of each."""
-    slot_m: float = SLOT_M
-    origin: tuple[float, float] = (0.0, 0.0)
-    rotation_deg: float = 0.0
-    room_depth_m: float = ROOM_DEPTH_M
-
-    def is_default(self) -> bool:
-        return self == Frame()
-
-    def to_obj(self) -> dict:
-        """Only the settings that differ from the defaults (a document without them means
-        the defaults)."""
-        out: dict = {}
-        d = Frame()
-        for k in FRAME_KEYS:
-            v = getattr(self, k)
-            if v != getattr(d, k):
-                out[k] = [_num(x) for x in v] if k == "origin" else _num(v)
-        return out
-
-
-def _num(x: float):
-    return int(x) if float(x).is_integer() else float(x)
-
-
-def parse_frame(value, ck) -> Frame:
-    """A document's ``frame`` object -> Frame; problems go to ``ck`` with their path."""
-    if value is None:
-        return Frame()
-    if not isinstance(value, dict):
-        ck.error("'frame' must be an object {slot_m, origin, rotation_deg, room_depth_m}",
-                 ("frame",))
-        return Frame()
-    kw: dict = {}
-    for key, v in value.items():
-        path = ("frame", key)
-        if key not in FRAME_KEYS:
-            ck.error("unknown frame setting (expected " + ", ".join(FRAME_KEYS) + ")", path,
-                     token=str(key))
-            continue
-        if key == "origin":
-            if not (isinstance(v, list) and len(v) == 2 and all(_finite(x) for x in v)):
-                ck.error("'origin' must be [x, y] in metres (two finite numbers)", path,
-                         token=str(v))
-                continue
-            kw[key] = (float(v[0]), float(v[1]))
-            continue
-        if not _finite(v):
-            ck.error(f"'{key}' must be a finite number", path, token=str(v))
-            continue
-        if key in ("slot_m", "room_depth_m") and not v > 0:
-            ck.error(f"'{key}' must be more than 0 metres", path, token=str(v))
-            continue
-        kw[key] = float(v)
-    return Frame(**kw)
-
-
-def _finite(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def _wrap(a: float) -> float:
@@ -127,7 +66,6 @@ def layout_grid(lay) -> dict[str, tuple[float, float]]:
     the first corridor of each connected group (``usermap.place_corridors``); groups that no
     junction ties together are laid side by side, ``GROUP_GAP`` slots apart (their relative
     place is not in the map: a frame cannot align more than one of them)."""
-    from .usermap import place_corridors
     origin, group, _ = place_corridors(lay)
 
     def raw(c, s):
@@ -155,8 +93,6 @@ class Geometry:
     ids: dict = field(init=False)                 # node -> Route Server node id
 
     def __post_init__(self):
-        from .graph import natural_key
-        from .layout import position_names
         lay = self.doc.layout
         self.grid = layout_grid(lay)
         self.where = {name: key for key, name in position_names(lay).items()}
@@ -248,11 +184,6 @@ class Geometry:
         return sorted(out, key=lambda p: (p["step"], p["name"]))
 
 
-def place_target(target: tuple[str, int | None]) -> str:
-    c, s = target
-    return c if s is None else f"{c}@{s}"
-
-
 def geometry_of(m) -> Geometry | None:
     """The geometry of a Map: the layout document it was loaded from (with its frame and
     places), or for a position graph without one (a .graph line, a dataset map) the layout read
@@ -262,8 +193,6 @@ def geometry_of(m) -> Geometry | None:
         return cached
     doc = getattr(m, "layout", None)
     if doc is None:
-        from ..errors import NavplanError
-        from .usermap import is_position_graph, layout_doc_from_map
         if is_position_graph(m):
             try:
                 doc = layout_doc_from_map(m)

@@ -28,13 +28,17 @@ from typing import Any
 
 from ..domain import ROOM_KINDS
 from ..errors import NavplanError
+from .frame import parse_frame, place_target
+from .graph import Map, Triplet
+from .poses import Geometry
+from .problems import Problems, errors_of
+from .usermap import layout_doc_from_map, parse_places
 
 FORMAT = "nav2-route"
 
 
 def route_graph(doc, frame_id: str = "map") -> dict:
     """The Route Server GeoJSON of a layout document (a usermap.LayoutDoc)."""
-    from .poses import Geometry, place_target
     geo = Geometry(doc)
     m = doc.to_map()
     places_at: dict[str, list[str]] = {}
@@ -159,9 +163,6 @@ def check_route_graph(obj) -> list[tuple[str, str]]:
 def doc_from_route_graph(obj, file: str | None = None):
     """A Route Server graph that navplan wrote -> its layout document (usermap.LayoutDoc), with
     its frame and places. Raises NavplanError (with the JSON path) where it is not one."""
-    from .graph import Map, Triplet
-    from .poses import parse_frame
-    from .usermap import layout_doc_from_map
 
     def fail(msg, path=""):
         raise NavplanError(f"{path + ': ' if path else ''}{msg}", file=file)
@@ -200,21 +201,14 @@ def doc_from_route_graph(obj, file: str | None = None):
     m = Map(trips, name=str(info.get("map") or obj.get("name") or ""))
     doc = layout_doc_from_map(m)
     doc.kinds.update({r: k for r, k in kinds.items() if r in doc.kinds and k in ROOM_KINDS})
-
-    class _Collect:                       # parse_frame / places report into a checker
-        def __init__(self):
-            self.problems = []
-
-        def error(self, msg, path=(), token=None):
-            self.problems.append(f"navplan.{'.'.join(map(str, path))}: {msg}")
-    ck = _Collect()
+    ck = Problems(file)                   # the frame and places, as a layout document has them
     doc.frame = parse_frame(info.get("frame") or None, ck)
-    from .usermap import _places
     lay = doc.layout
     slots = {c: [None] * (cor.length + 1) for c, cor in lay.corridors.items()}
-    doc.places = _places(info.get("places") or None, doc.kinds, lay.corridors, slots, ck)
-    if ck.problems:
-        fail(ck.problems[0])
+    doc.places = parse_places(info.get("places") or None, doc.kinds, lay.corridors, slots, ck)
+    if errors_of(ck.problems):
+        first = errors_of(ck.problems)[0]
+        fail(first.message, f"navplan.{first.path}")
     notes = info.get("notes") or []
     if not (isinstance(notes, list) and all(isinstance(n, str) for n in notes)):
         fail("notes must be a list of strings", "navplan.notes")

@@ -37,13 +37,16 @@ from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from typing import Any
 
+import yaml
+
 from ..domain import (BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS,
                       HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
 from .graph import Map, Triplet, natural_key, node_parts, unknown_names_message
 from .layout import Corridor, Door, Junction, Layout, position_graph, position_names
-from .poses import Frame, parse_frame, place_target
+from .frame import Frame, parse_frame, place_target
+from .problems import Problems
 
 SIDES = ("left", "right")
 # a wall (or a corridor's direction) by its heading letter or word -> the heading's index
@@ -97,10 +100,10 @@ def bad_name(name: str) -> str | None:
 
 # ------------------------------------------------------------------------------ document -> doc
 
-def parse_layout_obj(obj: dict, ck) -> LayoutDoc | None:
-    """Validate a layout document; every problem goes to ``ck`` (a mapfile._Checker) with its
-    path. Returns the document when it has no errors (warnings allowed), else None."""
-    n_err = sum(p.severity == "error" for p in ck.problems)
+def parse_layout_obj(obj: dict, ck: Problems) -> LayoutDoc | None:
+    """Validate a layout document; every problem goes to ``ck`` with its path. Returns the
+    document when it has no errors (warnings allowed), else None."""
+    n_err = ck.error_count()
     for key in obj:
         if key not in TOP_KEYS:
             ck.warning("unknown key ignored (expected " + ", ".join(TOP_KEYS) + ")", (key,),
@@ -163,15 +166,16 @@ def parse_layout_obj(obj: dict, ck) -> LayoutDoc | None:
     oio = _across(obj.get("across"), door_at, ck)
     observed = _turns(obj.get("turns"), corridors, ck)
     frame = parse_frame(obj.get("frame"), ck)
-    places = _places(obj.get("places"), kinds, corridors, slots, ck)
-    if sum(p.severity == "error" for p in ck.problems) > n_err:
+    places = parse_places(obj.get("places"), kinds, corridors, slots, ck)
+    if ck.error_count() > n_err:
         return None
     lay = Layout(str(name), {c: Corridor(c, len(slots[c]) - 1, directions[c]) for c in corridors},
                  doors, _canonical_junctions(junctions), list(kinds), observed=observed, oio=oio)
     return LayoutDoc(lay, kinds, landmarks, list(notes), frame, places)
 
 
-def _places(value, kinds, corridors, slots, ck) -> dict[str, tuple[str, int | None]]:
+def parse_places(value, kinds, corridors, slots, ck: Problems
+                 ) -> dict[str, tuple[str, int | None]]:
     """``places: {reception: O-3, printer: C-1@2}`` -> {name: (room, None) or (corridor, slot)}."""
     out: dict[str, tuple[str, int | None]] = {}
     if value is None:
@@ -834,7 +838,7 @@ def place_corridors(lay: Layout):
     return origin, group, misfits
 
 
-def check_layout_doc(doc: LayoutDoc, ck, vocabs=None) -> None:
+def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
     """Problems of a valid layout that are about the building as a whole: rooms no walk reaches,
     corridors that do not fit together to scale, steps that are ambiguous, unknown names."""
     lay = doc.layout
@@ -886,7 +890,6 @@ def duplicate_keys(text: str, root=None) -> list[tuple[int, str]]:
     """(line, key) for every key given twice in one object: JSON and YAML readers keep the last
     silently, which would hide a second door on one side of a slot. ``root``: the text's
     composed YAML node tree, where the caller has it."""
-    import yaml
     if root is None:
         try:
             root = yaml.compose(text, Loader=yaml.SafeLoader)

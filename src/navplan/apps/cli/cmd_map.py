@@ -102,12 +102,12 @@ def check_new_output(output: str, force: bool, input: str | None = None):
 def run_convert(args) -> int:
     import sys
     from pathlib import Path
-    from ..maps.mapfile import _format_of, load_doc, save_map
+    from ..maps.mapfile import format_of, load_doc, save_map
     check_new_output(args.output, args.force, args.input)
     doc = load_doc(args.input)
     save_map(doc, args.output)
     ldoc = doc.layout
-    if _format_of(Path(args.output)) == "graph" and ldoc is not None and (
+    if format_of(Path(args.output)) == "graph" and ldoc is not None and (
             ldoc.places or not ldoc.frame.is_default()):
         print(f"navplan: warning: {args.output} keeps the geometry but not the frame or places "
               "(a .graph line holds triplets only); keep the .json/.yaml for them",
@@ -148,11 +148,11 @@ def export_layout(data, map_id: str):
 
 def run_export(args) -> int:
     from pathlib import Path
-    from ..maps.mapfile import MapDoc, _format_of, dump_doc, save_map
+    from ..maps.mapfile import MapDoc, dump_doc, format_of, save_map
     if args.format == "nav2-route":
         return _export_route(args)
     if args.output:    # checked before the layout is rebuilt from every plan of the dataset
-        if _format_of(Path(args.output)) == "graph":
+        if format_of(Path(args.output)) == "graph":
             from ..errors import NavplanError
             raise NavplanError("export writes a layout map: OUT must be .yaml, .yml or .json",
                                file=args.output)
@@ -172,7 +172,7 @@ def _export_route(args) -> int:
     """MAP (a layout map file, or a dataset map id) -> a Route Server graph, read back and
     checked before it is written."""
     from pathlib import Path
-    from ..maps.mapfile import FORMATS, MapDoc, dump_doc, load_doc
+    from ..maps.mapfile import SUFFIXES, MapDoc, dump_doc, load_doc
     from ..maps.routegraph import check_route_graph
     from ..errors import NavplanError
     if args.output:     # checked before any work
@@ -180,7 +180,7 @@ def _export_route(args) -> int:
             raise NavplanError("a Route Server graph is GeoJSON: OUT must be .geojson (or "
                                ".json)", file=args.output)
         check_new_output(args.output, args.force)
-    if Path(args.map_id).suffix.lower() in FORMATS and Path(args.map_id).exists():
+    if Path(args.map_id).suffix.lower() in SUFFIXES and Path(args.map_id).exists():
         doc = load_doc(args.map_id)
         if doc.layout is None:
             raise NavplanError("a Route Server graph needs coordinates: this is a graph map "

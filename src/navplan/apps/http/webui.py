@@ -132,7 +132,7 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
     """(the first ``per_kind`` problems of each kind in their order, each kind with more
     followed by one line that counts the rest; how many were left out). 5,013 warnings of one
     kind made a 6 MB answer."""
-    from ..maps.mapfile import Problem
+    from ..maps.problems import Problem
     total = Counter(problem_kind(p) for p in problems)
     seen: Counter = Counter()
     out = []
