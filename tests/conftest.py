@@ -292,7 +292,7 @@ def cli_and_http_answers(model: Path, instruction: str, start: str, **request) -
 
     from navplan.api import Navigator
     from navplan.apps.cli import main
-    from navplan.apps.serve import create_app
+    from navplan.apps.http.serve import create_app
     floor = EXAMPLES / "floor.json"
     out = io.StringIO()
     threads = torch.get_num_threads()   # the CLI sets its own (--threads 1): put it back

@@ -11,7 +11,7 @@ from conftest import big_layout, big_layout_yaml
 
 
 def test_a_check_past_its_budget_is_stopped_and_the_next_one_runs():
-    from navplan.apps.check_worker import CheckBudgetExceeded, MapChecker
+    from navplan.apps.http.check_worker import CheckBudgetExceeded, MapChecker
 
     async def go():
         checker = MapChecker(budget_s=0.5)
@@ -35,7 +35,7 @@ def test_a_check_past_its_budget_is_stopped_and_the_next_one_runs():
 def test_repeated_problems_are_listed_20_of_a_kind_then_counted():
     """Three corridors that meet nowhere: every room off the first one is unreachable, one
     warning a room, 40 of one kind."""
-    from navplan.apps.webui import SHOWN_PER_KIND, check_upload
+    from navplan.apps.http.webui import SHOWN_PER_KIND, check_upload
     obj = big_layout(60, per_corridor=20)
     obj.pop("junctions")
     for spec in obj["corridors"].values():

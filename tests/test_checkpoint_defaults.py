@@ -180,7 +180,7 @@ def test_translate_cli_exposes_the_beam_settings(tmp_path, monkeypatch):
 def test_http_request_fields_and_schema(tmp_path, monkeypatch):
     from fastapi.testclient import TestClient
     from navplan.api import Navigator
-    from navplan.apps.serve import create_app
+    from navplan.apps.http.serve import create_app
     import navplan.decode.dispatch as dispatch
     nav = Navigator.load(with_decoding(tiny_checkpoint(tmp_path / "t.pt"), beam=2, alpha=0.5))
     seen = []

@@ -20,7 +20,7 @@ from navplan.apps import cli
 from navplan.maps.graph import BEHAVIORS
 
 # Only the commands under test: keeps these tests independent of other commands' imports.
-MODULES = ["navplan.apps.cmd_data", "navplan.apps.cmd_evaluate"]
+MODULES = ["navplan.apps.cli.cmd_data", "navplan.apps.cli.cmd_evaluate"]
 
 
 def run_cli(argv):
@@ -185,7 +185,7 @@ def test_mode_errors(argv, msg):
 
 
 def test_model_mode_calls_evaluate_model(monkeypatch):
-    from navplan.apps import cmd_evaluate
+    from navplan.apps.cli import cmd_evaluate
     seen = {}
     monkeypatch.setattr(cmd_evaluate, "evaluate_model",
                         lambda *a, **kw: seen.update(args=a, kw=kw) or 3)
@@ -199,7 +199,7 @@ def test_model_mode_calls_evaluate_model(monkeypatch):
 
 
 def test_model_mode_defaults(monkeypatch):
-    from navplan.apps import cmd_evaluate
+    from navplan.apps.cli import cmd_evaluate
     got = []
     monkeypatch.setattr(cmd_evaluate, "evaluate_model", lambda *a, **kw: got.append(kw) or 0)
     rc, _, _ = run_cli(["evaluate", "--model", "ck.pt", "--split", "dev"])

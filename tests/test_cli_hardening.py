@@ -305,7 +305,7 @@ def translate(argv, stdin: bytes | None = None, monkeypatch=None):
 
 def test_translate_file_reads_the_shipped_examples_format(tiny_ck):
     """examples/instructions.txt: '#' comments skipped, each line's own START<TAB> used."""
-    from navplan.apps.cmd_demo import read_examples
+    from navplan.apps.instructions import read_examples
     shipped = read_examples()
     code, out, err = translate(["--model", tiny_ck, "--map", FLOOR, "--json", "--file",
                                 str(EXAMPLES / "instructions.txt")])

@@ -173,7 +173,7 @@ def _real_data_dir():
 
 @pytest.mark.skipif(_real_data_dir() is None, reason="real dataset not present")
 def test_real_dataset_matches_readme():
-    from navplan.apps.cmd_data import build_report
+    from navplan.apps.cli.cmd_data import build_report
     ds = load_dataset(_real_data_dir(), **COARSE)
     rep = build_report(ds)
     s = rep["splits"]
@@ -207,7 +207,7 @@ def _executable_share(ds):
 def test_real_layout_graphs_leak_free():
     """The layout rebuild on the whole dataset: no conflict, and (leak-free) at least 99% of the
     gold plans of every split run on their example's graph and end at the goal, nowhere else."""
-    from navplan.apps.cmd_data import build_report
+    from navplan.apps.cli.cmd_data import build_report
     ds = load_dataset(_real_data_dir())
     assert ds.graph_tag == "layout" and ds.manifest["conflicts"] == 0
     share = _executable_share(ds)

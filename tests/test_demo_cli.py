@@ -9,7 +9,7 @@ from conftest import EXAMPLES, tiny_checkpoint
 
 def test_demo(tmp_path, capsys):
     ck = tiny_checkpoint(tmp_path / "m.pt")
-    from navplan.apps.cmd_demo import read_examples
+    from navplan.apps.instructions import read_examples
     n = len(read_examples())
     assert n >= 3
     assert main(["demo", "--model", str(ck), "--out", str(tmp_path / "d")]) == 0

@@ -133,7 +133,7 @@ def no_serving(monkeypatch, world):
     import uvicorn
     monkeypatch.setattr(uvicorn.Server, "run", lambda self, sockets=None: None)
     try:
-        import navplan.apps.ros_node as ros_node
+        import navplan.apps.ros.node as ros_node
     except ImportError:
         pass
     else:

@@ -18,7 +18,7 @@ def test_the_version_is_written_once():
     for f in (ROOT / "src" / "navplan").rglob("*.py"):
         if f.name != "__init__.py" or f.parent.name != "navplan":
             assert not literal.search(f.read_text()), f"a version literal in {f}"
-    from navplan.apps.serve import create_app
+    from navplan.apps.http.serve import create_app
     assert create_app(object(), max_body=0).version == navplan.__version__
 
 

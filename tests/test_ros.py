@@ -1,6 +1,6 @@
 """The ROS 2 node, on localhost only: the node in-process (its own rclpy context, a random domain)
 and a second node that publishes instructions and reads ~/plan and ~/plan_markers; then the
-`python -m navplan.ros` process, stopped by SIGTERM and SIGINT.
+`python -m navplan.apps.ros` process, stopped by SIGTERM and SIGINT.
 
 Every plan is compared with what navplan.api.Navigator answers for the same input (no plan is
 asserted by hand). Without rclpy the module is skipped."""
@@ -37,9 +37,9 @@ from nav_msgs.msg import Path as PathMsg  # noqa: E402
 import rclpy  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from navplan.api import BUNDLED_MODEL, Navigator, as_map, plan_json  # noqa: E402
-from navplan.apps.ros_node import NavplanNode, node_xy, path_problem  # noqa: E402
+from navplan.apps.ros.node import NavplanNode, node_xy, path_problem  # noqa: E402
 from navplan.maps.poses import geometry_of  # noqa: E402
-from navplan.apps.show import path_edges  # noqa: E402
+from navplan.apps.draw.show import path_edges  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"
@@ -325,7 +325,7 @@ def test_a_burst_of_200_instructions_gets_200_answers(ros):
     """Published back to back, with nothing between them: the node once kept 10 (its queue's
     depth) and dropped the rest silently. A client as deep as its burst (the README's table)
     gets one answer or one error per instruction, each with its id."""
-    from navplan.apps.ros_node import QOS_INSTRUCTION, QOS_PLAN
+    from navplan.apps.ros.node import QOS_INSTRUCTION, QOS_PLAN
     node, _ = ros
     n = 200
     assert QOS_INSTRUCTION.depth >= n and QOS_PLAN.depth >= n
@@ -377,8 +377,8 @@ def test_markers_hold_the_map_and_the_plan_path(at_start):
 
 
 def test_node_xy_is_the_poses_on_layout_maps_and_the_drawing_on_graphs():
-    from navplan.apps.ros_node import MAP_SCALE_M
-    from navplan.apps.show import layout
+    from navplan.apps.ros.node import MAP_SCALE_M
+    from navplan.apps.draw.show import layout
     m = as_map(FLOOR)                       # a layout map: markers stand at the nodes' poses
     xy, geo = node_xy(m), geometry_of(m)
     assert set(xy) == set(m.nodes)
@@ -510,7 +510,7 @@ def test_cli_http_and_ros_answers_carry_the_same_poses(at_start, api, tmp_path):
     """One plan, four interfaces: the API's Result, `navplan translate --json`, POST /translate
     and ~/plan give the same poses, route ids, places and nodes."""
     from fastapi.testclient import TestClient
-    from navplan.apps.serve import create_app
+    from navplan.apps.http.serve import create_app
     node, client = at_start
     keys = ("nodes", "behaviors", "poses", "route", "places", "poses_note")
     ros_answer = client.ask(TEXT)
@@ -533,8 +533,8 @@ def test_cli_http_and_ros_answers_carry_the_same_poses(at_start, api, tmp_path):
 def test_show_and_the_page_draw_the_ros_path(at_start, api):
     """`navplan show` draws a plan through, and the page places its nodes at, the poses ~/path
     carries: the drawing is the layout's frame at floorplan.SLOT units a slot."""
-    from navplan.apps.floorplan import SLOT, Plan, _path_points
-    from navplan.apps.webui import map_drawing
+    from navplan.apps.draw.floorplan import SLOT, Plan, _path_points
+    from navplan.apps.http.webui import map_drawing
     node, client = at_start
     got = client.ask(TEXT)
     path = [_xyyaw(p) for p in client.paths.get(timeout=TIMEOUT).poses]
@@ -599,7 +599,7 @@ def test_translation_runs_off_the_executor_thread(at_start, api):
 
 def _start_process(ros_env, *extra):
     env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]), PYTHONUNBUFFERED="1")
-    proc = subprocess.Popen([sys.executable, "-m", "navplan.ros", "--map", str(FLOOR),
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.apps.ros", "--map", str(FLOOR),
                              "--start", "O-0", *extra], env=env, cwd=ROOT,
                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, text=True)
@@ -668,7 +668,7 @@ def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state
     big = tmp_path / "big.yaml"
     big.write_text(big_layout_yaml(20000))
     env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]), PYTHONUNBUFFERED="1")
-    proc = subprocess.Popen([sys.executable, "-m", "navplan.ros", "--map", str(big), "--start",
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.apps.ros", "--map", str(big), "--start",
                              "O-1", "--model", str(tiny_checkpoint(tmp_path / "tiny.pt"))],
                             env=env, cwd=ROOT, stdin=subprocess.DEVNULL,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -192,7 +192,7 @@ def test_cli_json_and_http_answers_have_the_same_keys(tmp_path):
     from conftest import cli_and_http_answers
 
     from navplan.api import answer_types
-    from navplan.apps.serve import TranslateResponse
+    from navplan.apps.http.serve import TranslateResponse
     ckpt = tiny_checkpoint(tmp_path / "tiny.pt")
     got = cli_and_http_answers(ckpt, "go out of the office and turn left", "O-0")
     keys = list(answer_types())

@@ -9,7 +9,7 @@ from types import SimpleNamespace
 import pytest
 
 from navplan.api import Navigator
-from navplan.apps.serve import Batcher
+from navplan.apps.http.serve import Batcher
 from navplan.maps.graph import Map, Triplet
 from conftest import tiny_checkpoint
 

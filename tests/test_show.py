@@ -19,7 +19,7 @@ def not_blank(path, min_w=400, min_h=300):
 
 @pytest.mark.parametrize("kind,heads", [("multihead", 2), ("baseline", 1)])
 def test_show_writes_pictures(tmp_path, kind, heads):
-    from navplan.apps.show import show
+    from navplan.apps.draw.show import show
     nav = Navigator.load(tiny_checkpoint(tmp_path / f"{kind}.pt", model=kind))
     m = load_map(EXAMPLES / "floor.json")
     r, paths = show(nav, "go out of the office and turn left", m, "O-3", tmp_path / "out",
@@ -34,7 +34,7 @@ def test_show_writes_pictures(tmp_path, kind, heads):
 
 
 def test_layout_is_deterministic_and_spread():
-    from navplan.apps.show import layout
+    from navplan.apps.draw.show import layout
     m = load_map(EXAMPLES / "floor.json")
     a, b = layout(m), layout(m)
     assert a == b and set(a) == set(m.nodes)

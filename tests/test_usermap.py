@@ -231,7 +231,7 @@ def dataset_plans():
 # alone does not give (exported as 'turns'); map101 also has choices its plans left open.
 @pytest.mark.parametrize("map_id", ["map83", "map101", "map104"])
 def test_exported_dataset_map_runs_every_gold_plan(tmp_path, dataset_plans, map_id):
-    from navplan.apps.cmd_map import export_layout
+    from navplan.apps.cli.cmd_map import export_layout
     from navplan.maps.layout import position_graph, reconstruct
     from navplan.maps.mapfile import MapDoc
     doc = MapDoc.from_layout(export_layout(DATA, map_id))
@@ -253,7 +253,7 @@ def test_exported_dataset_map_runs_every_gold_plan(tmp_path, dataset_plans, map_
 def test_export_names_an_unknown_map(tmp_path):
     if not (DATA / "train.answer").is_file():
         pytest.skip(f"the dataset is not at {DATA}")
-    from navplan.apps.cmd_map import export_layout
+    from navplan.apps.cli.cmd_map import export_layout
     with pytest.raises(NavplanError, match="no plans of map"):
         export_layout(DATA, "map99999")
 
@@ -271,7 +271,7 @@ def _red(img):
 
 
 def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
-    from navplan.apps.show import draw_map
+    from navplan.apps.draw.show import draw_map
     m = load_map(EXAMPLES / "floor.json")
     plain = draw_map(m, tmp_path / "plain.png", start="O-3")
     path = draw_map(m, tmp_path / "path.png", start="O-3",
@@ -285,7 +285,7 @@ def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
 
 
 def test_forty_room_floor_stays_legible(tmp_path):
-    from navplan.apps.floorplan import BOX, Plan
+    from navplan.apps.draw.floorplan import BOX, Plan
     from navplan.maps.usermap import parse_layout_obj
     from navplan.maps.problems import Problems
     # four parallel corridors of five slots with doors on both sides, joined by a fifth
@@ -302,7 +302,7 @@ def test_forty_room_floor_stays_legible(tmp_path):
     for i, (x, y) in enumerate(boxes):            # no two room boxes overlap
         for (u, v) in boxes[i + 1:]:
             assert abs(x - u) >= BOX[0] or abs(y - v) >= BOX[1]
-    from navplan.apps.floorplan import draw_floorplan
+    from navplan.apps.draw.floorplan import draw_floorplan
     out = draw_floorplan(doc, doc.to_map(), tmp_path / "forty.png", start="O-0",
                          predicted=["ool", "cf"])
     img = _png(out)
@@ -313,7 +313,7 @@ def test_forty_room_floor_stays_legible(tmp_path):
 
 def test_results_report_the_one_room_reached():
     from navplan.api import Result
-    from navplan.apps.cmd_translate import format_result
+    from navplan.apps.cli.cmd_translate import format_result
     m = load_map(EXAMPLES / "floor.json")
     beh = "ool cf lt cf cf cf ior".split()
     w = m.walk("O-3", beh)

@@ -58,7 +58,7 @@ def client(tmp_path_factory, floor):
     from fastapi.testclient import TestClient
 
     from navplan.api import Navigator
-    from navplan.apps.serve import create_app
+    from navplan.apps.http.serve import create_app
     nav = Navigator.load(tiny_checkpoint(tmp_path_factory.mktemp("web") / "tiny.pt"))
     with TestClient(create_app(nav, {"floor": floor})) as c:
         yield c
@@ -79,7 +79,7 @@ def test_page_and_its_files_are_served_and_fetch_nothing_elsewhere(client):
 
 
 def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
-    from navplan.apps.webui import node_xy
+    from navplan.apps.http.webui import node_xy
     d = client.get("/maps/floor/drawing").json()
     assert d["name"] == "example-floor"
     assert [n["id"] for n in d["nodes"]] == floor.nodes
@@ -157,7 +157,7 @@ def test_an_uploaded_layout_map_translates_as_the_registered_one(client, floor, 
 
 
 def test_examples_are_the_bundled_ones_on_the_registered_floor(client):
-    from navplan.apps.cmd_demo import read_examples
+    from navplan.apps.instructions import read_examples
     ex = client.get("/examples").json()["examples"]
     assert [(e["start"], e["instruction"]) for e in ex] == \
         [(s, t) for _, s, t in read_examples()]
@@ -277,7 +277,7 @@ def api_translate(server, **body):
 
 def expected_steps(m, start, behaviors):
     """(step, from, behavior, to) for every edge a plan may use: the PNG pictures' function."""
-    from navplan.apps.show import path_edges
+    from navplan.apps.draw.show import path_edges
     return sorted((str(s), u, b, v) for s, u, b, v in path_edges(m, start, behaviors))
 
 

@@ -32,8 +32,8 @@ from .config import DEFAULT_DECODER
 from .maps.graph import Map, node_name, node_parts
 from .data.tokenize import shown as shown_token, tokenize
 from .errors import NavplanError
+from .paths import BUNDLED_MODEL
 
-BUNDLED_MODEL = Path(__file__).resolve().parent / "bundled" / "multihead.pt"
 MAX_TOKENS = 300
 
 

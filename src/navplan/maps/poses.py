@@ -133,6 +133,21 @@ class Geometry:
             return (*self.slot_xy(c, s), h)
         return None
 
+    def point(self, node: str, unit: float = 1.0, lane: float = 0.0
+              ) -> tuple[float, float] | None:
+        """A node's point in the layout's frame (north up), ``unit`` a slot: a room's at its
+        pose inside its door, a corridor position's ``lane`` (in the same units) to the right of
+        its heading, so that the way there and the way back are two lines; None for a node the
+        layout does not have. What the drawings draw (navplan.apps.draw.coords)."""
+        lp = self.layout_pose(node)
+        if lp is None:
+            return None
+        x, y = unit * lp[0], unit * lp[1]
+        if node in self.doors:
+            return x, y
+        dx, dy = HEADING_UNIT[lp[2]]
+        return x + lane * dy, y - lane * dx           # right of (dx, dy) is (dy, -dx)
+
     # ------------------------------------------------------------------ map frame (metres)
 
     def to_map(self, x: float, y: float, heading: int | float = 3) -> Pose:

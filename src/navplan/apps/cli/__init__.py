@@ -10,21 +10,21 @@ import argparse
 import importlib
 import sys
 
-from ..errors import NavplanError
+from ...errors import NavplanError
 
 # One module per command family; add yours here.
 COMMAND_MODULES = [
-    "navplan.apps.cmd_data",
-    "navplan.apps.cmd_evaluate",
-    "navplan.apps.cmd_train",
-    "navplan.apps.cmd_demo",
-    "navplan.apps.cmd_show",
-    "navplan.apps.cmd_bench",
-    "navplan.apps.cmd_translate",
-    "navplan.apps.cmd_map",
-    "navplan.apps.cmd_serve",
-    "navplan.apps.cmd_ros",
-    "navplan.apps.cmd_reproduce",
+    "navplan.apps.cli.cmd_data",
+    "navplan.apps.cli.cmd_evaluate",
+    "navplan.apps.cli.cmd_train",
+    "navplan.apps.cli.cmd_demo",
+    "navplan.apps.cli.cmd_show",
+    "navplan.apps.cli.cmd_bench",
+    "navplan.apps.cli.cmd_translate",
+    "navplan.apps.cli.cmd_map",
+    "navplan.apps.cli.cmd_serve",
+    "navplan.apps.cli.cmd_ros",
+    "navplan.apps.cli.cmd_reproduce",
 ]
 
 
@@ -40,7 +40,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="navplan",
         description="Translate navigation instructions into behavior plans on a topological map.")
-    from .. import __version__
+    from ... import __version__
     parser.add_argument("--version", action="version", version=f"navplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
@@ -75,5 +75,3 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())

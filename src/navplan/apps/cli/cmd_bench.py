@@ -68,7 +68,7 @@ def _start(args):
     if args.json:   # before the minutes of timing, not after them
         writable_file(args.json, "--json")
     import torch
-    from ..bench import load_warning, machine_info
+    from ...bench import load_warning, machine_info
     if args.threads:
         torch.set_num_threads(args.threads)
     info = machine_info()
@@ -89,10 +89,10 @@ def _write_json(path, result) -> None:
 
 
 def run_train(args) -> int:
-    from ..bench import bench_train, matmul_peak
-    from ..config import Config
-    from ..data.dataset import dataset_for
-    from ..errors import NavplanError
+    from ...bench import bench_train, matmul_peak
+    from ...config import Config
+    from ...data.dataset import dataset_for
+    from ...errors import NavplanError
     if args.steps < 1:
         raise NavplanError("--steps must be at least 1")
     info, warning = _start(args)
@@ -146,8 +146,8 @@ def run_train(args) -> int:
 
 
 def _run_profile(args, dataset, models, info, warning) -> int:
-    from ..bench import profile_train
-    from ..config import Config
+    from ...bench import profile_train
+    from ...config import Config
     results = []
     for name in models:
         config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
@@ -174,14 +174,14 @@ def _run_profile(args, dataset, models, info, warning) -> int:
 
 
 def run_translate(args) -> int:
-    from ..bench import bench_translate
-    from ..config import Config
-    from ..data.dataset import dataset_for
-    from ..errors import NavplanError
-    from ..model.factory import build_vocabs, new_model
+    from ...bench import bench_translate
+    from ...config import Config
+    from ...data.dataset import dataset_for
+    from ...errors import NavplanError
+    from ...model.factory import build_vocabs, new_model
     info, warning = _start(args)
     if args.model:
-        from ..checkpoint import load_checkpoint
+        from ...checkpoint import load_checkpoint
         model, _ = load_checkpoint(args.model)
         config = model.config
     else:

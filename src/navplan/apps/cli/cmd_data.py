@@ -6,8 +6,8 @@ import json
 import sys
 import threading
 
-from ..data.dataset import SPLIT_TITLES, load_dataset
-from ..domain import TURN_BEHAVIORS
+from ...data.dataset import SPLIT_TITLES, load_dataset
+from ...domain import TURN_BEHAVIORS
 from .common import add_data_arg
 
 
@@ -81,7 +81,7 @@ def _misses(exs) -> tuple[float, dict]:
 def layout_report(ds) -> dict:
     """Corridors, slots and doors of the layout rebuilt from every plan, per map."""
     from collections import defaultdict
-    from ..maps.layout import reconstruct
+    from ...maps.layout import reconstruct
     plans = defaultdict(list)
     for split, exs in ds.examples.items():
         for ex in exs:

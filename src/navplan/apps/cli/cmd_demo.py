@@ -2,11 +2,11 @@
 (navplan/examples) and draw each plan; needs no dataset."""
 from __future__ import annotations
 
-from .common import add_bundled_model_arg, add_device_arg, threads_int
-
 from pathlib import Path
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+from ...paths import EXAMPLE_FLOOR
+from ..instructions import read_examples
+from .common import add_bundled_model_arg, add_device_arg, threads_int
 
 
 def register(sub) -> None:
@@ -21,28 +21,14 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def read_examples(path: Path = EXAMPLES / "instructions.txt") -> list[tuple[int, str, str]]:
-    """(line, start, instruction) for each ``START<TAB>instruction`` line; '#' lines skipped."""
-    from ..errors import NavplanError
-    out = []
-    for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip() or line.lstrip().startswith("#"):
-            continue
-        start, sep, text = line.partition("\t")
-        if not sep or not text.strip():
-            raise NavplanError("expected START<TAB>instruction", file=str(path), line=i)
-        out.append((i, start.strip(), text.strip()))
-    return out
-
-
 def run(args) -> int:
-    from ..api import Navigator
-    from ..maps.mapfile import load_map
+    from ...api import Navigator
+    from ...maps.mapfile import load_map
     from .cmd_translate import format_result
     from .common import writable_dir
     if not args.no_pictures:
         writable_dir(args.out, "--out")
-    m = load_map(EXAMPLES / "floor.json")
+    m = load_map(EXAMPLE_FLOOR)
     examples = read_examples()
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     results = nav.translate_many([(text, m, start) for _, start, text in examples])
@@ -50,7 +36,7 @@ def run(args) -> int:
     for k, ((_, start, text), r) in enumerate(zip(examples, results), 1):
         print(f"[{k}] from {start}: {text}\n{format_result(r)}")
         if not args.no_pictures:
-            from .show import draw_attention, draw_map
+            from ..draw.show import draw_attention, draw_map
             d = out / f"{k:02d}"
             d.mkdir(parents=True, exist_ok=True)
             draw_map(m, d / "map.png", start=start, predicted=r.behaviors,

@@ -19,9 +19,9 @@ import json
 import sys
 from pathlib import Path
 
-from ..config import DECODERS, DEFAULT_DECODER
-from ..data.dataset import SPLITS, parse_answer, read_lines
-from ..errors import NavplanError
+from ...config import DECODERS, DEFAULT_DECODER
+from ...data.dataset import SPLITS, parse_answer, read_lines
+from ...errors import NavplanError
 from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
                      beam_settings, writable_dir)
 
@@ -75,11 +75,11 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     ``protocol`` that contradict them need ``force_graphs``), beam ``settings`` not given being
     the checkpoint's; write ``<out>/<model>-<decoder>-<split>`` .txt (the plans) and .json
     (the scores), print the scores."""
-    from ..checkpoint import decode_settings, load_checkpoint
-    from ..data.dataset import dataset_for
-    from ..decode import DecodeSpec
-    from ..devices import resolve_device
-    from ..evaluate import evaluate_examples, write_predictions
+    from ...checkpoint import decode_settings, load_checkpoint
+    from ...data.dataset import dataset_for
+    from ...decode import DecodeSpec
+    from ...devices import resolve_device
+    from ...evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
@@ -112,7 +112,7 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
 
 
 def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> int:
-    from ..metrics import plan_behaviors, score
+    from ...metrics import plan_behaviors, score
 
     # Gold is ground truth: a bad gold line is fatal, not a scoring failure.
     gold = [parse_answer(l, file=gold_path, lineno=i) for i, l in

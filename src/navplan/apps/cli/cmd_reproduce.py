@@ -5,7 +5,7 @@ import argparse
 import shlex
 import sys
 
-from ..config import DECODERS, MODELS
+from ...config import DECODERS, MODELS
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, positive_int, seed_int, writable_dir
 
@@ -51,7 +51,7 @@ def model_epochs(text: str) -> tuple[str, int]:
 
 
 def run(args) -> int:
-    from ..reproduce import load_comparison, run_reproduction
+    from ...reproduce import load_comparison, run_reproduction
     config = config_from_args(args)
     # Every input and output is checked before hours of training: the runs, the results
     # directory (results/<graphs> when not given) and the earlier results to compare with.

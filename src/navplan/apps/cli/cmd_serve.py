@@ -1,4 +1,4 @@
-"""`navplan serve`: the HTTP service (navplan.apps.serve) with a model loaded once."""
+"""`navplan serve`: the HTTP service (navplan.apps.http.serve) with a model loaded once."""
 from __future__ import annotations
 
 from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, port_int,
@@ -31,8 +31,8 @@ def register(sub) -> None:
 
 
 def parse_map_args(specs):
-    from ..maps.mapfile import load_map
-    from ..errors import NavplanError
+    from ...maps.mapfile import load_map
+    from ...errors import NavplanError
     maps = {}
     for spec in specs:
         name, sep, path = spec.partition("=")
@@ -50,7 +50,7 @@ def bind(host: str, port: int):
     be a one-line error with exit 2 instead of uvicorn's log line and exit 3 after the banner."""
     import socket
 
-    from ..errors import NavplanError
+    from ...errors import NavplanError
     try:
         infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)
     except (socket.gaierror, UnicodeError) as e:
@@ -73,13 +73,13 @@ def run(args) -> int:
 
     import uvicorn
 
-    from ..api import Navigator
-    from .serve import create_app
+    from ...api import Navigator
+    from ..http.serve import create_app
     maps = parse_map_args(args.map)
     if not args.map:   # so that plain `navplan serve` has something to show on its page
-        from ..maps.mapfile import load_map
-        from .cmd_demo import EXAMPLES
-        maps = {"example-floor": load_map(EXAMPLES / "floor.json")}
+        from ...maps.mapfile import load_map
+        from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
+        maps = {EXAMPLE_MAP_NAME: load_map(EXAMPLE_FLOOR)}
     sock = bind(args.host, args.port)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,

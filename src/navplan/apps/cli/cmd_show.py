@@ -2,7 +2,7 @@
 path, plus one attention heat map per head, as PNG files."""
 from __future__ import annotations
 
-from ..config import DECODERS, DEFAULT_DECODER
+from ...config import DECODERS, DEFAULT_DECODER
 from .common import add_bundled_model_arg, add_device_arg, threads_int
 
 
@@ -23,11 +23,11 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..api import Navigator, instruction_tokens
-    from ..maps.mapfile import load_map
+    from ...api import Navigator, instruction_tokens
+    from ...maps.mapfile import load_map
     from .cmd_translate import format_result
     from .common import writable_dir
-    from .show import show
+    from ..draw.show import show
     instruction_tokens(args.instruction)    # before the model loads
     writable_dir(args.out, "--out")
     m = load_map(args.map)

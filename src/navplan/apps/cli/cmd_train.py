@@ -37,7 +37,7 @@ CONFIG_FLAGS = ("epochs", "batch_size", "hidden", "heads", "dropout", "lr", "pat
 
 def given_config(args, **fixed) -> dict:
     """The Config fields this command line sets: --config file, then flags (None: not given)."""
-    from ..config import Config
+    from ...config import Config
     d = Config.read_file(args.config) if getattr(args, "config", None) else {}
     d.update({n: v for n in CONFIG_FLAGS if (v := getattr(args, n, None)) is not None})
     d.update({n: v for n, v in fixed.items() if v is not None})
@@ -47,8 +47,8 @@ def given_config(args, **fixed) -> dict:
 def config_from_args(args, **fixed):
     """Config from defaults, --config and flags, validated once by Config (navplan.config);
     an error names the flag or the config file the bad value came from."""
-    from ..config import Config
-    from ..errors import NavplanError
+    from ...config import Config
+    from ...errors import NavplanError
     d = given_config(args, **fixed)
     try:
         config = Config.from_dict(d)
@@ -94,8 +94,8 @@ RESUMABLE = ("epochs", "patience", "threads")
 
 def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
     """Refuse to overwrite a run without --force, and to resume one with flags it contradicts."""
-    from ..config import Config
-    from ..errors import NavplanError
+    from ...config import Config
+    from ...errors import NavplanError
     held = [f for f in RUN_FILES if (out / f).exists()]
     if resume and force:
         raise NavplanError("--resume and --force contradict each other: --resume continues "
@@ -112,7 +112,7 @@ def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
                 if not out.is_dir() else "holds no last.pt")
         raise NavplanError(f"--resume: run directory {out} {what}, so there is no run to "
                            f"continue; check --out, or start a new run without --resume")
-    from ..checkpoint import load_checkpoint
+    from ...checkpoint import load_checkpoint
     run_cfg = load_checkpoint(last)[0].config
     asked = run_cfg.replace(**{k: v for k, v in given.items() if k not in RESUMABLE})
     diffs = run_cfg.differences(asked, [k for k in given if k not in RESUMABLE])
@@ -124,9 +124,9 @@ def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
 
 
 def run(args) -> int:
-    from ..errors import NavplanError
+    from ...errors import NavplanError
     config = config_from_args(args, model=args.model, seed=args.seed)
-    from ..devices import resolve_device
+    from ...devices import resolve_device
     resolve_device(args.device)   # a missing GPU is said before the data is read
     out = Path(args.out or f"runs/{config.model}-s{config.seed}")
     main_rank = os.environ.get("RANK", "0") == "0"  # under torchrun only rank 0 reports
@@ -134,8 +134,8 @@ def run(args) -> int:
                                                               seed=args.seed))
     writable_dir(out, "--out")
     # torch is imported only now: every argument is checked within a second, not after its 5 s
-    from ..data.dataset import dataset_for
-    from ..train import log, train
+    from ...data.dataset import dataset_for
+    from ...train import log, train
     dataset = dataset_for(config, args.data)
     if main_rank:
         log(f"data: {dataset.root} ({dataset.graph_label}); run directory {out}")

@@ -1,13 +1,13 @@
 """`navplan translate`: one instruction (or a file of them, one a line) -> behavior plans.
 
-See :func:`read_instruction_file` for the --file format (that of examples/instructions.txt)."""
+The --file format (that of examples/instructions.txt) is read by navplan.apps.instructions."""
 from __future__ import annotations
 
 import json
 import sys
-from dataclasses import dataclass
 
-from ..config import DECODERS, DEFAULT_DECODER
+from ...config import DECODERS, DEFAULT_DECODER
+from ..instructions import read_instruction_file
 from .common import add_beam_args, add_device_arg, beam_settings, threads_int
 
 
@@ -52,70 +52,10 @@ def format_result(r) -> str:
     return "\n".join(lines)
 
 
-@dataclass
-class Line:
-    """One instruction line of a --file: its number, its own start node (or None), the text,
-    or why the line cannot be translated."""
-    lineno: int
-    start: str | None = None
-    text: str | None = None
-    error: str | None = None
-
-
-def read_instruction_file(path: str) -> list[Line]:
-    """The instruction-file format (the one of navplan/examples/instructions.txt):
-
-    - one instruction a line; blank lines and lines starting with ``#`` are skipped;
-    - a line may start with its own start node and a TAB: ``O-3<TAB>Leave the office ...``;
-      lines without one start at ``--start``;
-    - the file is UTF-8; a line that is not is reported, the others are still translated.
-    ``-`` reads standard input (the same rules)."""
-    from ..errors import NavplanError
-    try:
-        if path == "-":
-            stdin = getattr(sys.stdin, "buffer", None)
-            data = stdin.read() if stdin is not None else sys.stdin.read().encode(
-                "utf-8", "surrogateescape")
-        else:
-            with open(path, "rb") as f:
-                data = f.read()
-    except FileNotFoundError:
-        raise NavplanError("instructions file not found", file=path) from None
-    except OSError as e:
-        raise NavplanError(f"cannot read instructions: {e.strerror}", file=path) from None
-    out = []
-    for i, raw in enumerate(data.split(b"\n"), 1):
-        try:
-            text_line = raw.decode("utf-8")
-            line = text_line.strip()
-        except UnicodeDecodeError as e:
-            out.append(Line(i, error=f"not UTF-8 text (byte {raw[e.start]:#04x} at column "
-                                     f"{e.start + 1})"))
-            continue
-        if not line or line.startswith("#"):
-            continue
-        start, tab, text = line.partition("\t")
-        if not tab and "\t" in text_line and len(line.split()) == 1:
-            # "O-0<TAB>" and nothing after it: a start node whose instruction is missing
-            out.append(Line(i, error="empty instruction: nothing after the start node and "
-                                     "its TAB"))
-        elif not tab:
-            out.append(Line(i, None, line))
-        elif not start.strip() or len(start.split()) > 1:
-            out.append(Line(i, error="expected START<TAB>instruction: the text before the TAB "
-                                     "must be one node id"))
-        elif not text.strip():
-            out.append(Line(i, error="empty instruction: nothing after the start node and "
-                                     "its TAB"))
-        else:
-            out.append(Line(i, start.strip(), text.strip()))
-    return out
-
-
 def run(args) -> int:
-    from ..api import Navigator, instruction_tokens, plan_json
-    from ..maps.mapfile import load_map
-    from ..errors import NavplanError
+    from ...api import Navigator, instruction_tokens, plan_json
+    from ...maps.mapfile import load_map
+    from ...errors import NavplanError
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
     if args.file is None and args.start is None:

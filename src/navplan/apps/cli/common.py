@@ -5,7 +5,7 @@ import argparse
 import math
 import os
 
-from ..config import GRAPH_MODES, PROTOCOLS
+from ...config import GRAPH_MODES, PROTOCOLS
 
 
 def add_data_arg(p: argparse.ArgumentParser) -> None:
@@ -15,7 +15,7 @@ def add_data_arg(p: argparse.ArgumentParser) -> None:
 
 def add_device_arg(p: argparse.ArgumentParser) -> None:
     """--device for the commands that run a model (navplan.devices)."""
-    from ..devices import DEFAULT_DEVICE, DEVICES
+    from ...devices import DEFAULT_DEVICE, DEVICES
     p.add_argument("--device", choices=DEVICES, default=DEFAULT_DEVICE,
                    help=f"where the model runs: cpu, cuda, or auto (CUDA when present); "
                         f"default {DEFAULT_DEVICE}")
@@ -121,7 +121,7 @@ def writable_dir(path, flag: str):
     """``path`` as a directory this process can write into, created if missing; else a
     NavplanError naming the flag and the path."""
     from pathlib import Path
-    from ..errors import NavplanError
+    from ...errors import NavplanError
     p = Path(path)
     if p.exists() and not p.is_dir():
         raise NavplanError(f"{flag} {p}: exists and is not a directory")
@@ -134,7 +134,7 @@ def writable_file(path, flag: str):
     """``path`` as a file this process can write (its directory created if missing); else a
     NavplanError naming the flag and the path. An existing file is not touched here."""
     from pathlib import Path
-    from ..errors import NavplanError
+    from ...errors import NavplanError
     p = Path(path)
     if p.is_dir():
         raise NavplanError(f"{flag} {p}: is a directory, not a file")

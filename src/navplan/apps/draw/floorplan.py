@@ -13,7 +13,7 @@ import textwrap
 from collections import defaultdict
 from pathlib import Path
 
-from ..domain import HEADING_UNIT as UNIT, ROOM_KINDS
+from ...domain import HEADING_UNIT as UNIT, ROOM_KINDS
 
 ARROWS = {0: "↑", 1: "←", 2: "↓", 3: "→"}
 # a colour per room kind, in ROOM_KINDS order: office, room, kitchen, bathroom, lab
@@ -35,8 +35,8 @@ class Plan:
     units a slot: a plan is drawn through the poses a robot is sent to."""
 
     def __init__(self, doc):
-        from ..maps.poses import Geometry
-        from ..maps.usermap import place_corridors
+        from ...maps.poses import Geometry
+        from ...maps.usermap import place_corridors
         self.doc = doc
         lay = doc.layout
         self.geometry = Geometry(doc)
@@ -112,14 +112,7 @@ class Plan:
         """A node's pose point, in drawing units (a room's is at its door, inside the room); a
         corridor position sits ``lane`` to the right of its heading, so that the way there and
         the way back are two lines."""
-        lp = self.geometry.layout_pose(node)
-        if lp is None:
-            return None
-        x, y = SLOT * lp[0], SLOT * lp[1]
-        if node in self.doors:
-            return x, y
-        dx, dy = UNIT[lp[2]]
-        return x + lane * dy, y - lane * dx           # right of (dx, dy) is (dy, -dx)
+        return self.geometry.point(node, SLOT, lane)
 
     def extent(self):
         xs, ys = [], []
@@ -301,7 +294,7 @@ def save_figure(fig, out_path) -> Path:
 def layout_of_map(m):
     """The layout document behind a map (the one it was loaded from, with its frame), or None
     for a map without geometry."""
-    from ..maps.poses import geometry_of
+    from ...maps.poses import geometry_of
     geo = geometry_of(m)
     return geo.doc if geo is not None else None
 

@@ -23,7 +23,7 @@ class CheckBudgetExceeded(Exception):
 
 
 class MapChecker:
-    """``await checker.check(text, filename)`` -> :func:`navplan.apps.webui.check_upload`'s
+    """``await checker.check(text, filename)`` -> :func:`navplan.apps.http.webui.check_upload`'s
     answer as JSON bytes, computed and encoded in the worker process (encoding a 5,000-room
     answer on the event loop took seconds too); raises :class:`CheckBudgetExceeded`."""
 

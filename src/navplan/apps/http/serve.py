@@ -7,7 +7,7 @@
                       ->  the plan as JSON
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
-    GET  /           a web page over these (navplan.apps.webui: the page and the JSON it reads)
+    GET  /           a web page over these (navplan.apps.http.webui: the page and the JSON it reads)
     /openapi.json, /docs
 
 The model is loaded once, before the app is built. Requests that arrive together are decoded
@@ -40,9 +40,9 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
-from .. import __version__
-from ..config import DECODERS, DEFAULT_DECODER
-from ..errors import NavplanError
+from ... import __version__
+from ...config import DECODERS, DEFAULT_DECODER
+from ...errors import NavplanError
 from .check_worker import CHECK_BUDGET_S
 
 MAX_BODY = 1_000_000
@@ -54,7 +54,7 @@ MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost 
 def _map_schema() -> dict:
     """The inline map's JSON schema: what navplan.maps.mapfile accepts, as far as a schema can
     say it (that edges name declared nodes is checked by the server: 422)."""
-    from ..domain import BEHAVIORS, KINDS
+    from ...domain import BEHAVIORS, KINDS
     word = {"type": "string", "minLength": 1, "pattern": r"^[^\s;()]+$"}
     node = {"anyOf": [word, {"type": "object", "required": ["id"],
                              "properties": {"id": word, "kind": {"enum": list(KINDS)}}}]}
@@ -142,7 +142,7 @@ def _response_model() -> type[BaseModel]:
     """The answer's schema, built from the one list of answer fields (api.answer_types), so a
     field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
     Only the types JSON can say more precisely than the dataclass are refined here."""
-    from ..api import answer_types
+    from ...api import answer_types
     refined = {
         "nodes": (list[Union[str, list[str]]],
                   "per step the node, or the sorted candidates where the map is ambiguous"),
@@ -381,7 +381,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
     from contextlib import asynccontextmanager
 
-    from ..api import as_map, plan_json
+    from ...api import as_map, plan_json
     maps = {name: as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
@@ -409,7 +409,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     app.state.navigator = navigator
     app.state.maps = maps
     app.state.batcher = batcher
-    app.state.map_checker = checker     # POST /maps/check (navplan.apps.webui)
+    app.state.map_checker = checker     # POST /maps/check (navplan.apps.http.webui)
     app.state.unless_stopping = lambda aw: unless_stopping(stopping, aw)
 
     @app.exception_handler(NavplanError)
@@ -455,7 +455,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
             prepared = navigator.prepare(req.instruction, maps[req.map], req.start)
         else:
-            from ..maps.mapfile import map_from_obj
+            from ...maps.mapfile import map_from_obj
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),

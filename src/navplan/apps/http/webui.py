@@ -1,4 +1,4 @@
-"""The web page of `navplan serve`: the files under ``apps/web/`` and the JSON they read.
+"""The web page of `navplan serve`: the files under ``apps/http/web/`` and the JSON they read.
 
     GET  /                     the page (web/index.html); its script and style under /web/
     GET  /maps/{name}/drawing  a registered map to draw: nodes with kind and (x, y), edges
@@ -7,7 +7,7 @@
                                of a kind, then a count) and, where the map has no errors, its
                                drawing and the map object to translate on (a layout document
                                for a map with geometry, else nodes and edges). Checked in a
-                               worker process within a time budget (navplan.apps.check_worker):
+                               worker process within a time budget (navplan.apps.http.check_worker):
                                422 past it
     GET  /examples             the bundled example instructions (examples/instructions.txt)
     GET  /behaviors            what each behavior means, in words (navplan.domain): the page
@@ -16,12 +16,13 @@
 The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
 fetched from elsewhere. The plan itself comes from POST /translate, like any other client's.
 
-Where nodes are drawn is decided by one function, :func:`node_xy`; the page only scales what
-it gets, so maps with corridor geometry change that function and nothing else.
+Where nodes are drawn is decided by one function, :func:`navplan.apps.draw.coords.node_xy`
+(the ROS node's markers and the floor plan read it too); the page only scales what it gets.
 """
 from __future__ import annotations
 
 import asyncio
+import functools
 import re
 from collections import Counter
 from pathlib import Path
@@ -31,11 +32,13 @@ from pydantic import BaseModel, ConfigDict, Field
 
 # PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
 # (labelled circles)
-from ..domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
+from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
+from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
+from ..draw import coords
+from ..draw.floorplan import SLOT
+from ..instructions import read_examples
 
-WEB_DIR = Path(__file__).resolve().parent / "web"
 
-EXAMPLE_MAP_NAME = "example-floor"     # the name inside examples/floor.json
 
 
 class CheckRequest(BaseModel):
@@ -46,37 +49,17 @@ class CheckRequest(BaseModel):
     text: str = Field(..., description="the file's content")
 
 
-def node_xy(m) -> dict[str, tuple[float, float]]:
-    """Node -> (x, y) where the page draws it: x grows to the east, y to the north (the page
-    flips y for the screen); any unit, the page scales the whole map to fit.
-
-    A map with corridor geometry (a layout map, or a position graph) is drawn to scale as the
-    floor-plan pictures draw it (:class:`navplan.apps.floorplan.Plan`): corridors as straight
-    rows of slots on the compass, each door off its slot on its side, and a position's two
-    headings a little apart so that the way there and the way back are two lines. A bare
-    graph gets the deterministic force-directed layout of the PNG pictures
-    (:func:`navplan.apps.show.layout`)."""
-    return placed_nodes(m)[0]
-
-
-def placed_nodes(m) -> tuple[dict[str, tuple[float, float]], bool]:
-    """:func:`node_xy`'s positions, and whether they are a floor plan to scale (in floor-plan
-    units, ``floorplan.SLOT`` a slot) rather than a force-directed drawing in [0, 1]^2."""
-    from .floorplan import Plan, layout_of_map
-    doc = layout_of_map(m)
-    if doc is not None:
-        plan = Plan(doc)
-        pos = {n: plan.point(n, lane=0.15) for n in m.nodes}
-        if all(p is not None for p in pos.values()):
-            return pos, True
-    from .show import layout
-    return layout(m), False
+# Where the page draws each node (x east, y north; the page flips y for the screen and scales
+# the whole map to fit): the one coordinate function (navplan.apps.draw.coords) in the floor
+# plan's units, so that a map with geometry is drawn to scale as the floor-plan pictures draw it,
+# a position's two headings a little apart; a bare graph as the PNG pictures draw it.
+node_xy = functools.partial(coords.node_xy, unit=SLOT, lane=0.15)
 
 
 def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
     """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
     to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
-    from ..maps.graph import node_kind
+    from ...maps.graph import node_kind
     kinds = kinds or {}
     pos = node_xy(m)
     nodes = []
@@ -93,8 +76,8 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
     """`navplan map check` on an uploaded file's text. ``map`` (the drawing) and ``doc`` (the
     map object for POST /translate) are given only where the map has no errors."""
-    from ..maps.mapfile import check_text, errors_of
-    from ..errors import NavplanError
+    from ...maps.mapfile import check_text, errors_of
+    from ...errors import NavplanError
     name = Path(filename).name or "upload"
     try:
         doc, problems = check_text(text, name, vocabs)
@@ -132,7 +115,7 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
     """(the first ``per_kind`` problems of each kind in their order, each kind with more
     followed by one line that counts the rest; how many were left out). 5,013 warnings of one
     kind made a 6 MB answer."""
-    from ..maps.problems import Problem
+    from ...maps.problems import Problem
     total = Counter(problem_kind(p) for p in problems)
     seen: Counter = Counter()
     out = []
@@ -148,13 +131,11 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
     return out, sum(max(0, n - per_kind) for n in total.values())
 
 
-def read_examples(maps: dict) -> list[dict[str, Any]]:
+def examples_for(maps: dict) -> list[dict[str, Any]]:
     """The bundled examples, each with the registered name of the example floor they are
     written for (None where the server was not started with it)."""
-    from .cmd_demo import EXAMPLES, read_examples as read
     floor = next((k for k, m in sorted(maps.items()) if m.name == EXAMPLE_MAP_NAME), None)
-    return [{"start": s, "instruction": t, "map": floor}
-            for _, s, t in read(EXAMPLES / "instructions.txt")]
+    return [{"start": s, "instruction": t, "map": floor} for _, s, t in read_examples()]
 
 
 def add_web_routes(app, navigator, maps: dict) -> None:
@@ -196,4 +177,4 @@ def add_web_routes(app, navigator, maps: dict) -> None:
 
     @app.get("/examples", include_in_schema=False)
     async def examples():
-        return {"examples": read_examples(maps)}
+        return {"examples": examples_for(maps)}

@@ -1,7 +1,7 @@
-"""``python -m navplan.ros [flags]``: the same as ``navplan ros [flags]``."""
+"""``python -m navplan.apps.ros [flags]``: the same as ``navplan ros [flags]``."""
 import sys
 
-from .apps.cli import main
+from ..cli import main
 
 if __name__ == "__main__":
     sys.exit(main(["ros", *sys.argv[1:]]))

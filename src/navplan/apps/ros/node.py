@@ -46,7 +46,9 @@ gets an error object on ~/plan naming the problem.
 """
 from __future__ import annotations
 
+import functools
 import json
+import math
 import os
 import queue
 import signal
@@ -69,10 +71,14 @@ from geometry_msgs.msg import Point, PoseStamped
 from nav_msgs.msg import Path
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ..api import Navigator, plan_json
-from ..config import DECODERS, DEFAULT_DECODER
-from ..devices import DEFAULT_DEVICE, DEVICES
-from ..errors import NavplanError
+from ...api import Navigator, as_map, plan_json
+from ...config import DECODERS, DEFAULT_DECODER
+from ...devices import DEFAULT_DEVICE, DEVICES
+from ...domain import node_kind
+from ...errors import NavplanError
+from ...maps.poses import check_plan_poses, geometry_of
+from ..draw import coords
+from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
 
 NODE_NAME = "navplan"
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
@@ -99,24 +105,15 @@ QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
-def node_xy(m) -> dict[str, tuple[float, float]]:
-    """Where each node of map ``m`` stands in the marker frame, in metres.
-
-    A layout map's nodes stand at their poses in the map frame (:mod:`navplan.maps.poses`, the
-    same as ~/path and the answers' ``poses``); a bare topological map has no geometry, so it
-    gets the drawing positions of ``navplan show`` (a force-directed layout in [0, 1]^2) scaled
-    by MAP_SCALE_M."""
-    from ..maps.poses import geometry_of
-    geo = geometry_of(m)
-    if geo is not None:
-        return {n: (p.x, p.y) for n in m.nodes for p in [geo.pose(n)]}
-    from .show import layout
-    return {n: (x * MAP_SCALE_M, y * MAP_SCALE_M) for n, (x, y) in layout(m).items()}
+# Where each node of map ``m`` stands in the marker frame, in metres: the one coordinate
+# function (navplan.apps.draw.coords) in the map frame. A layout map's nodes stand at their poses
+# (the same as ~/path and the answers' ``poses``); a bare topological map has no geometry, so it
+# gets the drawing positions of ``navplan show`` (in [0, 1]^2) scaled by MAP_SCALE_M.
+node_xy = functools.partial(coords.node_xy, frame="map", bare_scale=MAP_SCALE_M)
 
 
 def path_problem(m, answer: dict) -> str | None:
     """Why a plan answer must not go out on ~/path and ~/goal, or None (see the module)."""
-    from ..maps.poses import check_plan_poses, geometry_of
     geo = geometry_of(m)
     return check_plan_poses(answer.get("poses"), answer.get("end_nodes", []),
                             answer.get("executable", False),
@@ -125,7 +122,6 @@ def path_problem(m, answer: dict) -> str | None:
 
 
 def _pose_stamped(p: dict, frame_id: str, stamp) -> PoseStamped:
-    import math
     ps = PoseStamped()
     ps.header.frame_id, ps.header.stamp = frame_id, stamp
     ps.pose.position.x, ps.pose.position.y = float(p["x"]), float(p["y"])
@@ -224,8 +220,6 @@ def plan_markers(m, xy: dict, result=None, *, frame_id: str = "map", stamp=None)
     """The whole scene: a DELETEALL, then the map (namespaces map_edges, map_nodes, map_labels)
     and, with a result, its path (plan_path: a LINE_LIST of every edge the walk may use,
     plan_nodes: every node it may visit, plan_text: the behaviors above the start)."""
-    from ..maps.graph import node_kind
-    from .show import KIND_COLORS, PRED_COLOR, path_edges
     stamp = stamp if stamp is not None else Time().to_msg()
     out = MarkerArray()
     clear = Marker()
@@ -318,12 +312,10 @@ class NavplanNode(Node):
         if not map_path:
             raise NavplanError("navplan ros needs a map: --map FILE (or --ros-args -p "
                                "map:=FILE)")
-        from ..api import as_map
         # a big map and the model take seconds: say what is being loaded
         self.get_logger().info(f"loading: map {map_path}, model "
                                f"{self.get_parameter('model').value or 'bundled'}")
         self.map = as_map(map_path)
-        from ..maps.poses import geometry_of
         self.xy = node_xy(self.map)
         for name in ("start", "decoder"):
             problem = self._problem(name, self.get_parameter(name).value)

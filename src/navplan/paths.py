@@ -1,0 +1,13 @@
+"""Where the files that ship inside the package are: the bundled model, the examples, the web
+page. Every reader (the API, the CLI, the HTTP service, the ROS node) takes its paths here."""
+from __future__ import annotations
+
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parent
+BUNDLED_MODEL = PACKAGE / "bundled" / "multihead.pt"      # the model a command uses by default
+EXAMPLES = PACKAGE / "examples"
+EXAMPLE_FLOOR = EXAMPLES / "floor.json"                    # the map `navplan demo` translates on
+EXAMPLE_INSTRUCTIONS = EXAMPLES / "instructions.txt"       # START<TAB>instruction, one a line
+EXAMPLE_MAP_NAME = "example-floor"                         # the name inside floor.json
+WEB_DIR = PACKAGE / "apps" / "http" / "web"                # the page `navplan serve` serves
