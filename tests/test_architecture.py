@@ -128,4 +128,49 @@ def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
     f = tmp_path / "m.py"
     f.write_text("from ..http import webui\nfrom ...maps.graph import Map\nimport rclpy\n")
     got = [name for _, name in imports("navplan.apps.ros.node", False, f)]
-    assert got == ["navplan.apps.http.webui", "navplan.maps.graph", "rclpy"]
+    assert got == ["navplan.apps.http", "navplan.maps.graph", "rclpy"]
+    assert [room_of(n) for n in got[:2]] == ["http", "maps"]
+
+
+# ------------------------------------------------------------------ each word defined once
+
+def _literals(tree):
+    """(line, the strings of a tuple/list/set literal or the keys of a dict literal, the dict)."""
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Tuple, ast.List, ast.Set)):
+            elts = node.elts
+        elif isinstance(node, ast.Dict):
+            elts = [k for k in node.keys if k is not None]
+        else:
+            continue
+        yield node.lineno, {e.value for e in elts if isinstance(e, ast.Constant)}, node
+
+
+def test_each_list_of_domain_words_is_spelled_out_in_one_file():
+    from navplan.config import DECODERS
+    from navplan.domain import BEHAVIOR_MEANINGS, BEHAVIORS, HEADINGS, KINDS
+    owner = {"room kinds": "navplan/domain.py", "behaviors": "navplan/domain.py",
+             "headings": "navplan/domain.py", "heading vectors": "navplan/domain.py",
+             "decoders": "navplan/config.py"}
+    found = []
+    for _, _, path in modules():
+        rel = path.relative_to(SRC).as_posix()
+        for line, words, node in _literals(ast.parse(path.read_text(encoding="utf-8"))):
+            what = None
+            if len(words & set(KINDS)) >= 3:
+                what = "room kinds"
+            elif len(words & set(BEHAVIORS)) >= 3:
+                what = "behaviors"
+            elif len(words & set(HEADINGS)) >= 3:
+                what = "headings"
+            elif len(words & set(DECODERS)) >= 3 and not isinstance(node, ast.Dict):
+                what = "decoders"      # a table keyed by decoder (reproduce's titles) reads them
+            elif (isinstance(node, ast.Dict) and words == {0, 1, 2, 3}
+                  and all(isinstance(v, ast.Tuple) and len(v.elts) == 2 for v in node.values)):
+                what = "heading vectors"
+            if what and rel != owner[what]:
+                found.append(f"{rel}:{line} spells out the {what} ({owner[what]} owns them)")
+    assert found == []
+    # the page's script reads what the behaviors mean from the server (GET /behaviors)
+    script = (PACKAGE / "apps" / "http" / "web" / "app.js").read_text(encoding="utf-8")
+    assert not [m for m in BEHAVIOR_MEANINGS.values() if m in script]

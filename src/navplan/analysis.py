@@ -18,14 +18,16 @@ import torch
 from .cache import IdentityCache
 from .data.batch import make_batch
 from .data.dataset import example_graph
+from .domain import KINDS
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",
              "leave", "go", "take", "make", "pass", "past", "keep", "until", "towards", "toward"}
 NUMBER = {"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth",
           "tenth", "one", "two", "three", "four", "five", "six", "next", "last", "1st", "2nd", "3rd"}
-PLACE = {"office", "room", "hall", "hallway", "corridor", "kitchen", "bathroom", "lab", "lobby",
-         "door", "doors", "intersection", "junction", "offices", "rooms", "halls", "hallways"}
+# the words that name a place: every node kind's name, and more
+PLACE = {*KINDS, "hallway", "lobby", "door", "doors", "intersection", "junction", "offices",
+         "rooms", "halls", "hallways"}
 FUNCTION = {"the", "a", "an", "and", "to", "of", "on", "in", "at", "your", "you", "is", "it", "then",
             "that", "will", "be", "with", "from", "by", "for", "this", "there", "which", "when",
             "after", "before", "down", "up", "its", "should", "as", "are", "way", "side", "s", "so",
