@@ -13,6 +13,8 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
+import numpy as np
+
 import torch
 
 from .cache import IdentityCache
@@ -127,10 +129,9 @@ def render_attention(stats: dict, title: str) -> str:
 
 
 def plot_attention_classes(stats: dict, path: str | Path, title: str) -> None:
-    import matplotlib
+    import matplotlib    # heavy: imported only where a picture is drawn
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
     H = stats["heads"]
     fig, ax = plt.subplots(figsize=(8, 4))
     x = np.arange(len(CLASSES))

@@ -23,16 +23,22 @@ from __future__ import annotations
 
 import dataclasses
 import threading
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
-from .maps.graph import Map, node_name, node_parts
 from .data.tokenize import shown as shown_token, tokenize
+from .maps.graph import Map, node_name, node_parts
 from .errors import NavplanError
+from .maps.mapfile import load_map, map_from_obj
+from .maps.poses import NO_GEOMETRY, plan_poses
 from .paths import BUNDLED_MODEL
+
+# torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
+# where a model is loaded or run, so that every app can import this module cheaply.
 
 MAX_TOKENS = 300
 
@@ -120,7 +126,6 @@ def answer_types() -> dict[str, tuple[Any, str | None]]:
     """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
     its docstring: what the HTTP service's response model is built from, so a new field of
     :class:`Result` is in every interface's answer."""
-    import typing
     hints = typing.get_type_hints(Result)
     out: dict[str, tuple[Any, str | None]] = {"map": (str | None, "the map's name")}
     out.update({f.name: (hints[f.name], None) for f in dataclasses.fields(Result)
@@ -154,7 +159,6 @@ def as_map(m) -> Map:
     """A Map, a path to a map file, or an inline map document (dict) -> Map."""
     if isinstance(m, Map):
         return m
-    from .maps.mapfile import load_map, map_from_obj
     if isinstance(m, dict):
         return map_from_obj(m, source="<map>")
     if isinstance(m, (str, Path)):
@@ -360,7 +364,6 @@ class Navigator:
         from .data.batch import make_batch
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
-        from .maps.poses import NO_GEOMETRY, plan_poses
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():

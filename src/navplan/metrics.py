@@ -9,8 +9,10 @@ from __future__ import annotations
 from collections import Counter
 from typing import Sequence
 
+import numpy as np
+
 from .data.dataset import example_graph, parse_answer
-from .maps.graph import BEHAVIOR_SET
+from .domain import BEHAVIOR_SET
 from .errors import NavplanError
 
 
@@ -83,7 +85,6 @@ def paired_gap(better: Sequence[Sequence[float]], worse: Sequence[Sequence[float
     of a paired sign-flip permutation test: under "no difference", each example's gap is as
     likely negative as positive.
     """
-    import numpy as np
     a = np.asarray(better, dtype=float).reshape(len(better), -1).mean(axis=0)
     b = np.asarray(worse, dtype=float).reshape(len(worse), -1).mean(axis=0)
     if a.shape != b.shape or a.size == 0:

@@ -17,6 +17,7 @@ from pathlib import Path
 from ..domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
 from ..errors import NavplanError
 from ..maps.graph import Map, parse_graph_line, rebuild_maps
+from ..maps.layout import start_first as reorganize
 from .landmarks import add_landmarks
 from ..maps.rebuild import VERSION as REBUILD_VERSION, rebuild_graphs
 from .tokenize import tokenize
@@ -283,7 +284,6 @@ def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
                 manifest["cache"] = str(out)
                 _write_rebuilt(out, present, examples, maps, manifest)
     if start_first:
-        from ..maps.layout import start_first as reorganize
         for exs in examples.values():
             for ex in exs:
                 ex.graph = reorganize(example_graph(ex, maps), ex.start)

@@ -15,6 +15,7 @@ import torch
 from torch import nn
 
 from .layers import Dropout, bf16_autocast
+from .recurrence import AttentiveGRU
 
 
 class Decoder(nn.Module):
@@ -68,7 +69,6 @@ class Decoder(nn.Module):
         (scheduled sampling, see :func:`step_loop`) replaces some of them by the model's own."""
         if sample is not None or not (self.fused and torch.is_grad_enabled()):
             return step_loop(self, x0, inputs, state, context, context_mask, sample)
-        from .recurrence import AttentiveGRU
         hid = x0.shape[-1]
         cell = self.cell
         # Only the state and the read are fed back (input feeding), so the gold inputs' share

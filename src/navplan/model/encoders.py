@@ -6,6 +6,7 @@ import torch
 from torch import nn
 
 from .layers import Dropout
+from .recurrence import gru_layer
 
 
 def reverse_padded(x: torch.Tensor, lens: torch.Tensor) -> torch.Tensor:
@@ -61,7 +62,6 @@ class BiGRU(nn.Module):
         """Both directions as :class:`GRULayer` over the batch sorted longest first: at step t
         only the sequences still running are computed (a prefix of the batch), so there is
         no padding work and no need for chunks."""
-        from .recurrence import gru_layer
         B, T = x.shape[:2]
         order = torch.argsort(lens, descending=True, stable=True)
         sorted_lens = lens[order].tolist()

@@ -11,6 +11,7 @@ import importlib
 import sys
 
 from ...errors import NavplanError
+from ... import __version__
 
 # One module per command family; add yours here.
 COMMAND_MODULES = [
@@ -40,7 +41,6 @@ def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="navplan",
         description="Translate navigation instructions into behavior plans on a topological map.")
-    from ... import __version__
     parser.add_argument("--version", action="version", version=f"navplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True

@@ -5,9 +5,11 @@ from __future__ import annotations
 import json
 import sys
 import threading
+from collections import Counter, defaultdict
 
 from ...data.dataset import SPLIT_TITLES, load_dataset
 from ...domain import TURN_BEHAVIORS
+from ...maps.layout import reconstruct
 from .common import add_data_arg
 
 
@@ -57,7 +59,6 @@ def _load_with_status(data, graphs="layout", protocol="leak-free"):
 def _misses(exs) -> tuple[float, dict]:
     """Share of gold plans that run on their example's graph and end at the goal alone, and why
     the others do not."""
-    from collections import Counter
     why: Counter = Counter()
     for ex in exs:
         g = ex.graph
@@ -80,8 +81,6 @@ def _misses(exs) -> tuple[float, dict]:
 
 def layout_report(ds) -> dict:
     """Corridors, slots and doors of the layout rebuilt from every plan, per map."""
-    from collections import defaultdict
-    from ...maps.layout import reconstruct
     plans = defaultdict(list)
     for split, exs in ds.examples.items():
         for ex in exs:

@@ -4,9 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ...api import Navigator
+from ...maps.mapfile import load_map
 from ...paths import EXAMPLE_FLOOR
+from ..draw.show import draw_attention, draw_map
 from ..instructions import read_examples
-from .common import add_bundled_model_arg, add_device_arg, threads_int
+from .cmd_translate import format_result
+from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
 
 
 def register(sub) -> None:
@@ -22,10 +26,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ...api import Navigator
-    from ...maps.mapfile import load_map
-    from .cmd_translate import format_result
-    from .common import writable_dir
     if not args.no_pictures:
         writable_dir(args.out, "--out")
     m = load_map(EXAMPLE_FLOOR)
@@ -36,7 +36,6 @@ def run(args) -> int:
     for k, ((_, start, text), r) in enumerate(zip(examples, results), 1):
         print(f"[{k}] from {start}: {text}\n{format_result(r)}")
         if not args.no_pictures:
-            from ..draw.show import draw_attention, draw_map
             d = out / f"{k:02d}"
             d.mkdir(parents=True, exist_ok=True)
             draw_map(m, d / "map.png", start=start, predicted=r.behaviors,

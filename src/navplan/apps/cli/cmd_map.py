@@ -3,6 +3,18 @@
 from __future__ import annotations
 
 import json
+import sys
+from pathlib import Path
+
+from ...data.dataset import SPLITS, find_data_dir, load_split
+from ...errors import NavplanError
+from ...maps.graph import natural_key
+from ...maps.layout import reconstruct
+from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
+from ...maps.routegraph import check_route_graph
+from ...maps.usermap import layout_doc_from_layout
+from ...paths import BUNDLED_MODEL
+from .common import writable_file
 
 
 def register(sub) -> None:
@@ -57,14 +69,12 @@ def register(sub) -> None:
 
 
 def run_check(args) -> int:
-    from ...api import BUNDLED_MODEL
-    from ...maps.mapfile import check_map
     vocabs = None
     # Names are checked against the model that will read the map: --model, else the bundled
     # one (one summary line for all the names it has never seen, see docs/maps.md).
     model = args.model or (BUNDLED_MODEL if BUNDLED_MODEL.is_file() else None)
     if model:
-        from ...checkpoint import read_checkpoint
+        from ...checkpoint import read_checkpoint    # torch: only where a model is read
         from ...data.batch import Vocabs
         vocabs = Vocabs.from_dict(read_checkpoint(model)["vocabs"])
     problems = check_map(args.file, vocabs)
@@ -83,9 +93,6 @@ def run_check(args) -> int:
 def check_new_output(output: str, force: bool, input: str | None = None):
     """Refuse to overwrite a file without --force, and to write a map over its own input at
     all (a conversion drops the comments and layout of the file it reads)."""
-    from pathlib import Path
-    from ...errors import NavplanError
-    from .common import writable_file
     out = Path(output)
     if input is not None and out.exists() and Path(input).exists() and \
             out.resolve() == Path(input).resolve():
@@ -100,9 +107,6 @@ def check_new_output(output: str, force: bool, input: str | None = None):
 
 
 def run_convert(args) -> int:
-    import sys
-    from pathlib import Path
-    from ...maps.mapfile import format_of, load_doc, save_map
     check_new_output(args.output, args.force, args.input)
     doc = load_doc(args.input)
     save_map(doc, args.output)
@@ -119,11 +123,6 @@ def run_convert(args) -> int:
 
 def export_layout(data, map_id: str):
     """The layout document of a dataset map, rebuilt from the plans of every split."""
-    from ...data.dataset import SPLITS, find_data_dir, load_split
-    from ...maps.graph import natural_key
-    from ...maps.layout import reconstruct
-    from ...maps.usermap import layout_doc_from_layout
-    from ...errors import NavplanError
     root = find_data_dir(data)
     plans, ids, used = [], set(), []
     for split in SPLITS:
@@ -147,13 +146,10 @@ def export_layout(data, map_id: str):
 
 
 def run_export(args) -> int:
-    from pathlib import Path
-    from ...maps.mapfile import MapDoc, dump_doc, format_of, save_map
     if args.format == "nav2-route":
         return _export_route(args)
     if args.output:    # checked before the layout is rebuilt from every plan of the dataset
         if format_of(Path(args.output)) == "graph":
-            from ...errors import NavplanError
             raise NavplanError("export writes a layout map: OUT must be .yaml, .yml or .json",
                                file=args.output)
         check_new_output(args.output, args.force)
@@ -171,10 +167,6 @@ def run_export(args) -> int:
 def _export_route(args) -> int:
     """MAP (a layout map file, or a dataset map id) -> a Route Server graph, read back and
     checked before it is written."""
-    from pathlib import Path
-    from ...maps.mapfile import SUFFIXES, MapDoc, dump_doc, load_doc
-    from ...maps.routegraph import check_route_graph
-    from ...errors import NavplanError
     if args.output:     # checked before any work
         if Path(args.output).suffix.lower() not in (".geojson", ".json"):
             raise NavplanError("a Route Server graph is GeoJSON: OUT must be .geojson (or "

@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 
 from ...config import DECODERS, DEFAULT_DECODER
+from ...errors import NavplanError
 from .common import add_beam_args, add_bundled_model_arg, add_device_arg, beam_settings, \
     threads_int
 
@@ -34,7 +35,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ...errors import NavplanError
     try:
         import rclpy  # noqa: F401
         import std_msgs.msg  # noqa: F401
@@ -43,7 +43,7 @@ def run(args) -> int:
     except ImportError as e:
         raise NavplanError(f"ROS 2 is not installed ({e.name} is missing): {INSTALL_HINT}") \
             from None
-    from ..ros.node import run as run_node
+    from ..ros.node import run as run_node    # rclpy: only once it is known to be there
     return run_node(model=args.model, map=args.map, start=args.start, decoder=args.decoder,
                     frame_id=args.frame_id, threads=args.threads, device=args.device,
                     ros_args=args.ros_args, **beam_settings(args))

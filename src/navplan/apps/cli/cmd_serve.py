@@ -1,6 +1,14 @@
 """`navplan serve`: the HTTP service (navplan.apps.http.serve) with a model loaded once."""
 from __future__ import annotations
 
+import socket
+import sys
+
+from ...api import Navigator
+from ...errors import NavplanError
+from ...maps.mapfile import load_map
+from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
+
 from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, port_int,
                      positive_int, threads_int)
 
@@ -31,8 +39,6 @@ def register(sub) -> None:
 
 
 def parse_map_args(specs):
-    from ...maps.mapfile import load_map
-    from ...errors import NavplanError
     maps = {}
     for spec in specs:
         name, sep, path = spec.partition("=")
@@ -48,9 +54,7 @@ def bind(host: str, port: int):
     """A listening-ready socket on host:port, or a NavplanError saying why not (port in use,
     unknown host). Binding ourselves, before "serving on" is printed, is what lets a taken port
     be a one-line error with exit 2 instead of uvicorn's log line and exit 3 after the banner."""
-    import socket
 
-    from ...errors import NavplanError
     try:
         infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)
     except (socket.gaierror, UnicodeError) as e:
@@ -69,16 +73,12 @@ def bind(host: str, port: int):
 
 
 def run(args) -> int:
-    import sys
 
-    import uvicorn
+    import uvicorn    # fastapi and uvicorn (heavy): imported when the server starts
 
-    from ...api import Navigator
     from ..http.serve import create_app
     maps = parse_map_args(args.map)
     if not args.map:   # so that plain `navplan serve` has something to show on its page
-        from ...maps.mapfile import load_map
-        from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
         maps = {EXAMPLE_MAP_NAME: load_map(EXAMPLE_FLOOR)}
     sock = bind(args.host, args.port)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)

@@ -2,8 +2,12 @@
 path, plus one attention heat map per head, as PNG files."""
 from __future__ import annotations
 
+from ...api import Navigator, instruction_tokens
 from ...config import DECODERS, DEFAULT_DECODER
-from .common import add_bundled_model_arg, add_device_arg, threads_int
+from ...maps.mapfile import load_map
+from ..draw.show import show
+from .cmd_translate import format_result
+from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
 
 
 def register(sub) -> None:
@@ -23,11 +27,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ...api import Navigator, instruction_tokens
-    from ...maps.mapfile import load_map
-    from .cmd_translate import format_result
-    from .common import writable_dir
-    from ..draw.show import show
     instruction_tokens(args.instruction)    # before the model loads
     writable_dir(args.out, "--out")
     m = load_map(args.map)

@@ -6,7 +6,10 @@ from __future__ import annotations
 import json
 import sys
 
+from ...api import Navigator, instruction_tokens, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
+from ...errors import NavplanError
+from ...maps.mapfile import load_map
 from ..instructions import read_instruction_file
 from .common import add_beam_args, add_device_arg, beam_settings, threads_int
 
@@ -53,9 +56,6 @@ def format_result(r) -> str:
 
 
 def run(args) -> int:
-    from ...api import Navigator, instruction_tokens, plan_json
-    from ...maps.mapfile import load_map
-    from ...errors import NavplanError
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
     if args.file is None and args.start is None:

@@ -4,8 +4,11 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import tempfile
+from pathlib import Path
 
 from ...config import GRAPH_MODES, PROTOCOLS
+from ...errors import NavplanError
 
 
 def add_data_arg(p: argparse.ArgumentParser) -> None:
@@ -15,7 +18,7 @@ def add_data_arg(p: argparse.ArgumentParser) -> None:
 
 def add_device_arg(p: argparse.ArgumentParser) -> None:
     """--device for the commands that run a model (navplan.devices)."""
-    from ...devices import DEFAULT_DEVICE, DEVICES
+    from ...devices import DEFAULT_DEVICE, DEVICES    # torch: only for a command that runs a model
     p.add_argument("--device", choices=DEVICES, default=DEFAULT_DEVICE,
                    help=f"where the model runs: cpu, cuda, or auto (CUDA when present); "
                         f"default {DEFAULT_DEVICE}")
@@ -107,7 +110,6 @@ body_bytes_int = _int_in(MIN_BODY_BYTES, None, f"a body limit must be at least {
 
 def _cannot_write(directory) -> str | None:
     """Why files cannot be written into ``directory`` (created if missing), or None."""
-    import tempfile
     try:
         directory.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=directory):
@@ -120,8 +122,6 @@ def _cannot_write(directory) -> str | None:
 def writable_dir(path, flag: str):
     """``path`` as a directory this process can write into, created if missing; else a
     NavplanError naming the flag and the path."""
-    from pathlib import Path
-    from ...errors import NavplanError
     p = Path(path)
     if p.exists() and not p.is_dir():
         raise NavplanError(f"{flag} {p}: exists and is not a directory")
@@ -133,8 +133,6 @@ def writable_dir(path, flag: str):
 def writable_file(path, flag: str):
     """``path`` as a file this process can write (its directory created if missing); else a
     NavplanError naming the flag and the path. An existing file is not touched here."""
-    from pathlib import Path
-    from ...errors import NavplanError
     p = Path(path)
     if p.is_dir():
         raise NavplanError(f"{flag} {p}: is a directory, not a file")

@@ -14,6 +14,8 @@ from collections import defaultdict
 from pathlib import Path
 
 from ...domain import HEADING_UNIT as UNIT, ROOM_KINDS
+from ...maps.poses import Geometry, geometry_of
+from ...maps.usermap import place_corridors
 
 ARROWS = {0: "↑", 1: "←", 2: "↓", 3: "→"}
 # a colour per room kind, in ROOM_KINDS order: office, room, kitchen, bathroom, lab
@@ -35,8 +37,6 @@ class Plan:
     units a slot: a plan is drawn through the poses a robot is sent to."""
 
     def __init__(self, doc):
-        from ...maps.poses import Geometry
-        from ...maps.usermap import place_corridors
         self.doc = doc
         lay = doc.layout
         self.geometry = Geometry(doc)
@@ -156,7 +156,7 @@ def _mark(ax, plan, node, p, text, color, font):
 def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
                    title: str = "") -> Path:
     """Draw the layout document ``doc`` (with its position graph ``m``) and the paths."""
-    import matplotlib
+    import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
@@ -294,7 +294,6 @@ def save_figure(fig, out_path) -> Path:
 def layout_of_map(m):
     """The layout document behind a map (the one it was loaded from, with its frame), or None
     for a map without geometry."""
-    from ...maps.poses import geometry_of
     geo = geometry_of(m)
     return geo.doc if geo is not None else None
 

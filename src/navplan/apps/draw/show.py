@@ -16,8 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
+from ...api import as_map
 from ...config import DEFAULT_DECODER
-from ...domain import PASSAGE_KINDS
+from ...domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
+from ...errors import NavplanError
+from ...maps.graph import natural_key
 from . import floorplan
 from .floorplan import GOLD_COLOR, PRED_COLOR, draw_floorplan, layout_of_map, save_figure
 
@@ -29,7 +32,6 @@ KIND_COLORS = {**floorplan.KIND_COLORS, "corridor": "#dddddd", "hall": "#bbbbbb"
 def layout(m, iterations: int = 300, seed: int = 0) -> dict[str, tuple[float, float]]:
     """Node -> (x, y) in [0, 1]^2: corridors start in the middle, rooms around them, then a
     fixed number of Fruchterman-Reingold steps. Deterministic in (map, seed)."""
-    from ...maps.graph import natural_key, node_kind
     nodes = sorted(m.nodes, key=lambda n: (node_kind(n) not in PASSAGE_KINDS,
                                            natural_key(n)))
     n = len(nodes)
@@ -101,11 +103,10 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
     if doc is not None:
         return draw_floorplan(doc, m, out_path, start=start, predicted=predicted, gold=gold,
                               title=title)
-    import matplotlib
+    import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
-    from ...maps.graph import node_kind
     pos = layout(m)
     n = len(pos)
     size = min(16.0, max(8.0, 0.45 * n + 4))
@@ -210,8 +211,6 @@ def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[
 def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
          decoder: str = DEFAULT_DECODER) -> tuple:
     """Translate and draw: (result, [png paths]). ``gold``: behaviors (list or a string)."""
-    from ...maps.graph import BEHAVIOR_SET
-    from ...errors import NavplanError
     if isinstance(gold, str):
         gold = gold.split()
     if gold is not None:
@@ -223,7 +222,6 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise NavplanError(f"cannot create output folder: {e.strerror}", file=str(out_dir)) from None
-    from ...api import as_map
     r = navigator.translate(instruction, m, start, decoder=decoder, attention=True)
     mp = as_map(m)
     title = f"{instruction!r} from {start}"

@@ -11,6 +11,8 @@ from __future__ import annotations
 import asyncio
 import json
 import multiprocessing
+import resource
+import signal
 import traceback
 from types import SimpleNamespace
 
@@ -103,14 +105,12 @@ class MapChecker:
 
 def _serve(conn, vocabs, memory_bytes: int) -> None:
     """The worker: answer (text, filename) messages until the pipe closes."""
-    import resource
-    import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # Ctrl-C is the server's to handle
     try:
         resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
     except (ValueError, OSError):    # a lower hard limit already in force: keep that one
         pass
-    from .webui import check_upload
+    from .webui import check_upload   # webui imports this module: read it in the worker
     while True:
         try:
             text, filename = conn.recv()

@@ -33,17 +33,25 @@ from __future__ import annotations
 
 import asyncio
 import json
+import signal
+import threading
+from contextlib import asynccontextmanager
 from typing import Annotated, Any, Literal, Union
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from ... import __version__
+from ...api import answer_types, as_map, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
+from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
-from .check_worker import CHECK_BUDGET_S
+from ...maps.mapfile import map_from_obj
+from .check_worker import CHECK_BUDGET_S, MapChecker
+from .webui import add_web_routes
 
 MAX_BODY = 1_000_000
 MAX_ATTENTION = 50_000     # attention weights in one answer (~0.4 MB of JSON)
@@ -54,7 +62,6 @@ MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost 
 def _map_schema() -> dict:
     """The inline map's JSON schema: what navplan.maps.mapfile accepts, as far as a schema can
     say it (that edges name declared nodes is checked by the server: 422)."""
-    from ...domain import BEHAVIORS, KINDS
     word = {"type": "string", "minLength": 1, "pattern": r"^[^\s;()]+$"}
     node = {"anyOf": [word, {"type": "object", "required": ["id"],
                              "properties": {"id": word, "kind": {"enum": list(KINDS)}}}]}
@@ -142,7 +149,6 @@ def _response_model() -> type[BaseModel]:
     """The answer's schema, built from the one list of answer fields (api.answer_types), so a
     field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
     Only the types JSON can say more precisely than the dataclass are refined here."""
-    from ...api import answer_types
     refined = {
         "nodes": (list[Union[str, list[str]]],
                   "per step the node, or the sorted candidates where the map is ambiguous"),
@@ -359,8 +365,6 @@ def _tell_on_signal(stopping: asyncio.Event, loop) -> None:
     """Set ``stopping`` on SIGTERM and SIGINT, then call the handler in force (uvicorn's: it
     begins the graceful shutdown and restores the handlers afterwards). Only the main thread
     can set handlers; elsewhere (a test client) nothing changes."""
-    import signal
-    import threading
     if threading.current_thread() is not threading.main_thread():
         return
     for sig in (signal.SIGTERM, signal.SIGINT):
@@ -379,13 +383,10 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S
                ) -> FastAPI:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
-    from contextlib import asynccontextmanager
 
-    from ...api import as_map, plan_json
     maps = {name: as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
-    from .check_worker import MapChecker
     checker = MapChecker(getattr(navigator, "vocabs", None), check_budget_s)
 
     stopping = asyncio.Event()   # set by SIGTERM / SIGINT: requests in flight answer 503
@@ -401,7 +402,6 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
 
     # FastAPIOffline: /docs and /redoc from assets inside the fastapi-offline wheel, not a
     # CDN (a robot's network is often offline)
-    from fastapi_offline import FastAPIOffline
     app = FastAPIOffline(title="navplan", version=__version__, lifespan=lifespan,
                          swagger_ui_parameters={"validatorUrl": None},   # no swagger.io badge
                   description="Translate navigation instructions into behavior plans on a "
@@ -443,7 +443,6 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
         return {"maps": [{"name": n, "nodes": len(m.nodes), "triplets": len(m.triplets)}
                          for n, m in sorted(maps.items())]}
 
-    from .webui import add_web_routes
     add_web_routes(app, navigator, maps)
 
     @app.post("/translate", response_model=TranslateResponse, responses=ERROR_RESPONSES)
@@ -455,7 +454,6 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
             prepared = navigator.prepare(req.instruction, maps[req.map], req.start)
         else:
-            from ...maps.mapfile import map_from_obj
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),

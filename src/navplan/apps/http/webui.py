@@ -29,14 +29,20 @@ from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
 
 # PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
 # (labelled circles)
-from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
+from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS, node_kind
+from ...errors import NavplanError
+from ...maps.mapfile import check_text
+from ...maps.problems import Problem, errors_of
 from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
 from ..draw.floorplan import SLOT
 from ..instructions import read_examples
+from .check_worker import CheckBudgetExceeded
 
 
 
@@ -59,7 +65,6 @@ node_xy = functools.partial(coords.node_xy, unit=SLOT, lane=0.15)
 def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
     """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
     to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
-    from ...maps.graph import node_kind
     kinds = kinds or {}
     pos = node_xy(m)
     nodes = []
@@ -76,8 +81,6 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
     """`navplan map check` on an uploaded file's text. ``map`` (the drawing) and ``doc`` (the
     map object for POST /translate) are given only where the map has no errors."""
-    from ...maps.mapfile import check_text, errors_of
-    from ...errors import NavplanError
     name = Path(filename).name or "upload"
     try:
         doc, problems = check_text(text, name, vocabs)
@@ -115,7 +118,6 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
     """(the first ``per_kind`` problems of each kind in their order, each kind with more
     followed by one line that counts the rest; how many were left out). 5,013 warnings of one
     kind made a 6 MB answer."""
-    from ...maps.problems import Problem
     total = Counter(problem_kind(p) for p in problems)
     seen: Counter = Counter()
     out = []
@@ -140,8 +142,6 @@ def examples_for(maps: dict) -> list[dict[str, Any]]:
 
 def add_web_routes(app, navigator, maps: dict) -> None:
     """Add the page and its JSON endpoints to the service's FastAPI ``app``."""
-    from fastapi.responses import FileResponse, JSONResponse, Response
-    from fastapi.staticfiles import StaticFiles
 
     drawings: dict[str, dict] = {}     # registered maps never change: lay each out once
     app.mount("/web", StaticFiles(directory=WEB_DIR), name="web")
@@ -163,7 +163,6 @@ def add_web_routes(app, navigator, maps: dict) -> None:
 
     @app.post("/maps/check", include_in_schema=False)
     async def check(req: CheckRequest):
-        from .check_worker import CheckBudgetExceeded
         try:   # in the checker's own process, within its time and memory budget
             return Response(await app.state.unless_stopping(
                 app.state.map_checker.check(req.text, req.filename)),

@@ -53,6 +53,7 @@ import os
 import queue
 import signal
 import sys
+import tempfile
 import threading
 import traceback
 from dataclasses import dataclass
@@ -536,7 +537,6 @@ def _stop(signum, frame) -> None:
 def _init_rclpy(ros_args, default_hook) -> None:
     """rclpy.init, with --ros-args it cannot parse (``-p :::``) as one NavplanError line: rcl
     also logs its own line on file descriptor 2, which is kept back unless init succeeds."""
-    import tempfile
     with tempfile.TemporaryFile() as held:
         sys.stderr.flush()
         saved = os.dup(2)
