@@ -9,8 +9,8 @@ from types import SimpleNamespace
 import pytest
 
 from navplan.api import Navigator
-from navplan.apps.serve import Batcher
-from navplan.data.graph import Map, Triplet
+from navplan.apps.http.serve import Batcher
+from navplan.maps.graph import Map, Triplet
 from conftest import tiny_checkpoint
 
 

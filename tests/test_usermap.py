@@ -10,7 +10,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from navplan.data.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map
+from navplan.maps.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map
 from navplan.errors import NavplanError
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
@@ -152,7 +152,7 @@ def test_unreachable_room_and_corridors_that_do_not_fit_are_warnings(tmp_path):
 
 
 def test_names_the_model_has_never_seen_are_warnings(tmp_path):
-    from navplan.data.mapfile import check_obj
+    from navplan.maps.mapfile import check_obj
     import yaml
     vocabs = SimpleNamespace(nodes={"O-1", "O-2", "K-1", "R-1", "C-1", "C-2", "E", "W", "N", "S"},
                              attributes=set())
@@ -197,7 +197,7 @@ def test_example_floor_round_trips_and_reads_like_a_building():
     assert 15 <= len(doc.layout.layout.rooms) <= 40
     text = (EXAMPLES / "floor.json").read_text()
     assert dump_doc(doc, "json") == text          # the file is in its canonical form
-    from navplan.data.usermap import layout_doc_from_map
+    from navplan.maps.usermap import layout_doc_from_map
     back = layout_doc_from_map(doc.to_map()).to_obj()
     want = doc.layout.to_obj()
     # A .graph line keeps the geometry; notes, places, and kinds the ids do not say (R-3 is a
@@ -231,9 +231,9 @@ def dataset_plans():
 # alone does not give (exported as 'turns'); map101 also has choices its plans left open.
 @pytest.mark.parametrize("map_id", ["map83", "map101", "map104"])
 def test_exported_dataset_map_runs_every_gold_plan(tmp_path, dataset_plans, map_id):
-    from navplan.apps.cmd_map import export_layout
-    from navplan.data.layout import position_graph, reconstruct
-    from navplan.data.mapfile import MapDoc
+    from navplan.apps.cli.cmd_map import export_layout
+    from navplan.maps.layout import position_graph, reconstruct
+    from navplan.maps.mapfile import MapDoc
     doc = MapDoc.from_layout(export_layout(DATA, map_id))
     out = tmp_path / f"{map_id}.yaml"
     save_map(doc, out)
@@ -253,7 +253,7 @@ def test_exported_dataset_map_runs_every_gold_plan(tmp_path, dataset_plans, map_
 def test_export_names_an_unknown_map(tmp_path):
     if not (DATA / "train.answer").is_file():
         pytest.skip(f"the dataset is not at {DATA}")
-    from navplan.apps.cmd_map import export_layout
+    from navplan.apps.cli.cmd_map import export_layout
     with pytest.raises(NavplanError, match="no plans of map"):
         export_layout(DATA, "map99999")
 
@@ -271,7 +271,7 @@ def _red(img):
 
 
 def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
-    from navplan.apps.show import draw_map
+    from navplan.apps.draw.show import draw_map
     m = load_map(EXAMPLES / "floor.json")
     plain = draw_map(m, tmp_path / "plain.png", start="O-3")
     path = draw_map(m, tmp_path / "path.png", start="O-3",
@@ -285,16 +285,16 @@ def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
 
 
 def test_forty_room_floor_stays_legible(tmp_path):
-    from navplan.apps.floorplan import BOX, Plan
-    from navplan.data.usermap import parse_layout_obj
-    from navplan.data.mapfile import _Checker
+    from navplan.apps.draw.floorplan import BOX, Plan
+    from navplan.maps.usermap import parse_layout_obj
+    from navplan.maps.problems import Problems
     # four parallel corridors of five slots with doors on both sides, joined by a fifth
     corridors = {f"C-{k}": {"direction": "N", "slots": [{}] + [
         {"left": f"O-{10 * k + 2 * s}", "right": f"O-{10 * k + 2 * s + 1}"} for s in range(5)]}
         for k in range(4)}
     corridors["C-9"] = {"direction": "E", "slots": [{} for _ in range(16)]}
     junctions = [[f"C-9@{5 * k}", f"C-{k}@0"] for k in range(4)]
-    ck = _Checker(None)
+    ck = Problems(None)
     doc = parse_layout_obj({"corridors": corridors, "junctions": junctions}, ck)
     assert not errors(ck.problems) and len(doc.layout.rooms) == 40
     plan = Plan(doc)
@@ -302,7 +302,7 @@ def test_forty_room_floor_stays_legible(tmp_path):
     for i, (x, y) in enumerate(boxes):            # no two room boxes overlap
         for (u, v) in boxes[i + 1:]:
             assert abs(x - u) >= BOX[0] or abs(y - v) >= BOX[1]
-    from navplan.apps.floorplan import draw_floorplan
+    from navplan.apps.draw.floorplan import draw_floorplan
     out = draw_floorplan(doc, doc.to_map(), tmp_path / "forty.png", start="O-0",
                          predicted=["ool", "cf"])
     img = _png(out)
@@ -313,7 +313,7 @@ def test_forty_room_floor_stays_legible(tmp_path):
 
 def test_results_report_the_one_room_reached():
     from navplan.api import Result
-    from navplan.apps.cmd_translate import format_result
+    from navplan.apps.cli.cmd_translate import format_result
     m = load_map(EXAMPLES / "floor.json")
     beh = "ool cf lt cf cf cf ior".split()
     w = m.walk("O-3", beh)

@@ -49,7 +49,7 @@ INSTRUCTION = "go out of the office and turn left then walk down the corridor xy
 
 @pytest.fixture(scope="module")
 def floor():
-    from navplan.data.mapfile import load_map
+    from navplan.maps.mapfile import load_map
     return load_map(EXAMPLES / "floor.json")
 
 
@@ -58,7 +58,7 @@ def client(tmp_path_factory, floor):
     from fastapi.testclient import TestClient
 
     from navplan.api import Navigator
-    from navplan.apps.serve import create_app
+    from navplan.apps.http.serve import create_app
     nav = Navigator.load(tiny_checkpoint(tmp_path_factory.mktemp("web") / "tiny.pt"))
     with TestClient(create_app(nav, {"floor": floor})) as c:
         yield c
@@ -79,7 +79,7 @@ def test_page_and_its_files_are_served_and_fetch_nothing_elsewhere(client):
 
 
 def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
-    from navplan.apps.webui import node_xy
+    from navplan.apps.http.webui import node_xy
     d = client.get("/maps/floor/drawing").json()
     assert d["name"] == "example-floor"
     assert [n["id"] for n in d["nodes"]] == floor.nodes
@@ -131,7 +131,7 @@ def test_map_check_reports_locations_and_gives_a_usable_map(client, floor):
 def layout_map_files(floor) -> dict[str, str]:
     """The example floor in each format a user may upload: its JSON as written, and the YAML
     and .graph that `navplan map convert` writes (a `navplan map export` file is such a YAML)."""
-    from navplan.data.mapfile import dump_doc, load_doc
+    from navplan.maps.mapfile import dump_doc, load_doc
     doc = load_doc(EXAMPLES / "floor.json")
     return {"floor.json": (EXAMPLES / "floor.json").read_text(),
             "floor.yaml": dump_doc(doc, "yaml"), "floor.graph": dump_doc(doc, "graph")}
@@ -157,7 +157,7 @@ def test_an_uploaded_layout_map_translates_as_the_registered_one(client, floor, 
 
 
 def test_examples_are_the_bundled_ones_on_the_registered_floor(client):
-    from navplan.apps.cmd_demo import read_examples
+    from navplan.apps.instructions import read_examples
     ex = client.get("/examples").json()["examples"]
     assert [(e["start"], e["instruction"]) for e in ex] == \
         [(s, t) for _, s, t in read_examples()]
@@ -277,7 +277,7 @@ def api_translate(server, **body):
 
 def expected_steps(m, start, behaviors):
     """(step, from, behavior, to) for every edge a plan may use: the PNG pictures' function."""
-    from navplan.apps.show import path_edges
+    from navplan.apps.draw.show import path_edges
     return sorted((str(s), u, b, v) for s, u, b, v in path_edges(m, start, behaviors))
 
 
@@ -464,7 +464,7 @@ def test_broken_map_shows_its_errors_and_changes_nothing(page, server, tmp_path)
     a = api_translate(server, instruction="go out of the office", start="O-0", map=doc)
     assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
         a["behaviors"]
-    from navplan.data.mapfile import map_from_obj
+    from navplan.maps.mapfile import map_from_obj
     assert drawn_steps(d) == expected_steps(map_from_obj(doc), "O-0", a["behaviors"])
     shot(d, tmp_path, "uploaded-map")
 

@@ -13,19 +13,23 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
+import numpy as np
+
 import torch
 
 from .cache import IdentityCache
 from .data.batch import make_batch
 from .data.dataset import example_graph
+from .domain import KINDS
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",
              "leave", "go", "take", "make", "pass", "past", "keep", "until", "towards", "toward"}
 NUMBER = {"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth",
           "tenth", "one", "two", "three", "four", "five", "six", "next", "last", "1st", "2nd", "3rd"}
-PLACE = {"office", "room", "hall", "hallway", "corridor", "kitchen", "bathroom", "lab", "lobby",
-         "door", "doors", "intersection", "junction", "offices", "rooms", "halls", "hallways"}
+# the words that name a place: every node kind's name, and more
+PLACE = {*KINDS, "hallway", "lobby", "door", "doors", "intersection", "junction", "offices",
+         "rooms", "halls", "hallways"}
 FUNCTION = {"the", "a", "an", "and", "to", "of", "on", "in", "at", "your", "you", "is", "it", "then",
             "that", "will", "be", "with", "from", "by", "for", "this", "there", "which", "when",
             "after", "before", "down", "up", "its", "should", "as", "are", "way", "side", "s", "so",
@@ -125,10 +129,9 @@ def render_attention(stats: dict, title: str) -> str:
 
 
 def plot_attention_classes(stats: dict, path: str | Path, title: str) -> None:
-    import matplotlib
+    import matplotlib    # heavy: imported only where a picture is drawn
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
     H = stats["heads"]
     fig, ax = plt.subplots(figsize=(8, 4))
     x = np.arange(len(CLASSES))

@@ -9,7 +9,7 @@ On a layout map (corridors as rows of doors, see docs/maps.md) every step leads 
 an executable plan ends at one room: ``r.end_room``. Only maps without geometry may leave a
 plan between several nodes (``r.end_nodes`` lists them, ``r.end_room`` is None).
 Layout maps also give each node of the walk a pose in the map frame (``r.poses``: node, Route
-Server id, x, y, yaw; see :mod:`navplan.data.poses`), the ids alone (``r.route``) and the named
+Server id, x, y, yaw; see :mod:`navplan.maps.poses`), the ids alone (``r.route``) and the named
 places passed (``r.places``); on a graph map they are None and ``r.poses_note`` says why.
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
@@ -23,17 +23,23 @@ from __future__ import annotations
 
 import dataclasses
 import threading
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
-from .data.graph import Map, node_name, node_parts
 from .data.tokenize import shown as shown_token, tokenize
+from .maps.graph import Map, node_name, node_parts
 from .errors import NavplanError
+from .maps.mapfile import load_map, map_from_obj
+from .maps.poses import NO_GEOMETRY, plan_poses
+from .paths import BUNDLED_MODEL
 
-BUNDLED_MODEL = Path(__file__).resolve().parent / "bundled" / "multihead.pt"
+# torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
+# where a model is loaded or run, so that every app can import this module cheaply.
+
 MAX_TOKENS = 300
 
 
@@ -67,7 +73,7 @@ class Result:
     warnings: list[str] = field(default_factory=list)
     attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
     # On a layout map, per node of ``nodes`` its pose in the map frame {node, id, x, y, yaw}
-    # (navplan.data.poses), the Route Server node ids of the walk, and the named places it
+    # (navplan.maps.poses), the Route Server node ids of the walk, and the named places it
     # passes; on a map without geometry None, None, [] and ``poses_note`` says why.
     poses: list[dict] | None = None
     route: list[int] | None = None
@@ -120,7 +126,6 @@ def answer_types() -> dict[str, tuple[Any, str | None]]:
     """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
     its docstring: what the HTTP service's response model is built from, so a new field of
     :class:`Result` is in every interface's answer."""
-    import typing
     hints = typing.get_type_hints(Result)
     out: dict[str, tuple[Any, str | None]] = {"map": (str | None, "the map's name")}
     out.update({f.name: (hints[f.name], None) for f in dataclasses.fields(Result)
@@ -154,7 +159,6 @@ def as_map(m) -> Map:
     """A Map, a path to a map file, or an inline map document (dict) -> Map."""
     if isinstance(m, Map):
         return m
-    from .data.mapfile import load_map, map_from_obj
     if isinstance(m, dict):
         return map_from_obj(m, source="<map>")
     if isinstance(m, (str, Path)):
@@ -360,7 +364,6 @@ class Navigator:
         from .data.batch import make_batch
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
-        from .data.poses import NO_GEOMETRY, plan_poses
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():

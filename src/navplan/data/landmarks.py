@@ -15,7 +15,7 @@ pointwise mutual information ``log(n(w, s) N / (n(w) n(s)))`` is at least ``MIN_
 ends at the slot of the position it enters its goal room from.
 
 A placed landmark rides, as its word, on the ``cf`` triplets that arrive at a position of its
-slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.data.usermap.layout_map),
+slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.maps.usermap.layout_map),
 so a model trained with rebuilt landmarks reads a user's as it read these.
 """
 from __future__ import annotations
@@ -24,9 +24,10 @@ import math
 from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
-from .graph import Map, Triplet
-from .layout import slot_of
-from .rebuild import EVAL_SPLITS, TRAIN_POOL
+from ..domain import DOOR_ENTRIES
+from ..maps.graph import Map, Triplet
+from ..maps.layout import slot_of
+from ..maps.rebuild import EVAL_SPLITS, TRAIN_POOL
 
 # The landmark words of the instructions (the objects people say they pass), with the
 # spellings and synonyms that name the same object.
@@ -38,7 +39,6 @@ _SYNONYMS = {"couch": "sofa", "television": "tv", "refrigerator": "fridge",
              "plant": "vase"}
 MIN_COUNT = 2
 MIN_PMI = math.log(2.0)
-_ENTRIES = ("iol", "ior")
 
 
 def landmark_words(tokens: Iterable[str]) -> frozenset[str]:
@@ -57,7 +57,7 @@ def landmark_words(tokens: Iterable[str]) -> frozenset[str]:
 def goal_slot(m: Map, start: str, behaviors: Sequence[str]) -> str | None:
     """The slot a plan enters its goal room from, walked on ``m`` (None if it ends otherwise
     or the walk is not on one position)."""
-    if not behaviors or behaviors[-1] not in _ENTRIES:
+    if not behaviors or behaviors[-1] not in DOOR_ENTRIES:
         return None
     walk = m.walk(start, behaviors[:-1])
     if not walk.executable or len(walk.end_nodes) != 1:

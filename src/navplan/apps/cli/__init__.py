@@ -1,0 +1,77 @@
+"""The `navplan` command. Each sub-command lives in its own ``cmd_*`` module with a
+``register(subparsers)`` function; this file only wires them and turns :class:`NavplanError`
+into a one-line message and exit code 2 (never a traceback for bad input).
+
+Heavy imports (torch, matplotlib) happen inside the handlers so `navplan --help` stays instant.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ...errors import NavplanError
+from ... import __version__
+
+# One module per command family; add yours here.
+COMMAND_MODULES = [
+    "navplan.apps.cli.cmd_data",
+    "navplan.apps.cli.cmd_evaluate",
+    "navplan.apps.cli.cmd_train",
+    "navplan.apps.cli.cmd_demo",
+    "navplan.apps.cli.cmd_show",
+    "navplan.apps.cli.cmd_bench",
+    "navplan.apps.cli.cmd_translate",
+    "navplan.apps.cli.cmd_map",
+    "navplan.apps.cli.cmd_serve",
+    "navplan.apps.cli.cmd_ros",
+    "navplan.apps.cli.cmd_reproduce",
+]
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with the project's error style: one line on stderr, exit 2 (the usage block
+    is what --help is for). Sub-command parsers inherit the class."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = Parser(
+        prog="navplan",
+        description="Translate navigation instructions into behavior plans on a topological map.")
+    parser.add_argument("--version", action="version", version=f"navplan {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    # A shell cannot pass a NUL character; a caller of main() can, and no path may hold one.
+    bad = next((a for a in (sys.argv[1:] if argv is None else argv) if "\0" in a), None)
+    if bad is not None:
+        print(f"navplan: error: an argument holds a NUL character: {bad!r}", file=sys.stderr)
+        return 2
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except NavplanError as e:
+        print(f"navplan: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        # The file system refused a path the user gave (too long a name, no permission, a
+        # full disk) somewhere the command does not check it itself: one line, not a traceback.
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"navplan: error: {where}{e.strerror or e}"[:2000], file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("navplan: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+

@@ -1,0 +1,215 @@
+"""`navplan bench train|translate`: training speed (examples/s, seconds per epoch, GFLOP/s beside
+the machine's matmul peak) and translation latency / throughput, on the real data.
+
+    navplan bench train [--model baseline|multihead|both] [--steps N] [--threads K] [--json FILE]
+                        [--levers compare|on|off] [--profile]
+    navplan bench translate [--model CKPT] [--threads K] [--json FILE]
+
+Each prints the machine (cores, torch threads, torch version, load average), the config and the
+figures. Timings taken while other processes load the CPUs are flagged as disturbed.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
+    writable_file
+
+
+def register(sub) -> None:
+    p = sub.add_parser("bench", help="measure training and translation speed",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    bsub = p.add_subparsers(dest="bench_command", metavar="WHAT")
+    bsub.required = True
+
+    t = bsub.add_parser("train", help="examples/s, s/epoch, GFLOP/s of training steps")
+    t.add_argument("--model", choices=("baseline", "multihead", "both"), default="both")
+    t.add_argument("--steps", type=positive_int, default=5, help="timed steps per model (default 5)")
+    t.add_argument("--batch-size", type=int, dest="batch_size", help="default: the paper's 256")
+    t.add_argument("--hidden", type=int, help="default: the paper's 128")
+    t.add_argument("--no-flops", action="store_true", help="skip the FLOP count (faster)")
+    t.add_argument("--levers", choices=("compare", "on", "off"), default="compare",
+                   help="the exact speed levers: 'compare' (default) times the code with them "
+                        "and without them (the reference path) in the same run, taking turns "
+                        "on each batch, and prints the ratio; 'on' / 'off' time one path")
+    t.add_argument("--bf16", action="store_true",
+                   help="Config.bf16: attention/FC/output products in bfloat16 (near-exact)")
+    t.add_argument("--max-words", type=int, dest="max_words",
+                   help="Config.max_words: cut instructions to N tokens (Zang: 150)")
+    t.add_argument("--profile", action="store_true",
+                   help="instead: where a step's time goes, part by part (encoders, fusion, "
+                        "decoder, loss, backward of each, optimizer, batching, Python)")
+    _common(t)
+    t.set_defaults(func=run_train)
+
+    r = bsub.add_parser("translate", help="single-instruction latency, batched throughput")
+    r.add_argument("--model", metavar="CKPT",
+                   help="trained checkpoint (default: an untrained model of the paper's config; "
+                        "timings do not depend on the weights)")
+    r.add_argument("--arch", choices=("baseline", "multihead"), default="multihead",
+                   help="architecture of the untrained model when no --model is given")
+    r.add_argument("--n", type=positive_int, default=200, help="single instructions timed (default 200)")
+    r.add_argument("--split", default="test", help="examples to translate (default test)")
+    add_graphs_override_args(r)
+    _common(r)
+    r.set_defaults(func=run_translate)
+
+
+def _common(p) -> None:
+    p.add_argument("--threads", type=threads_int, help="torch threads (default: torch's choice)")
+    p.add_argument("--glove", help="'kumo' (default) or a GloVe .txt")
+    p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
+    add_data_arg(p)
+
+
+def _start(args):
+    if args.json:   # before the minutes of timing, not after them
+        writable_file(args.json, "--json")
+    import torch
+    from ...bench import load_warning, machine_info
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    info = machine_info()
+    print(f"machine: {info['cpu']}, {info['cores']} cores ({info['usable_cores']} usable), "
+          f"torch {info['torch']} with {info['torch_threads']} threads, python {info['python']}, "
+          f"load average {info['load_avg_1min']}")
+    warning = load_warning(info)
+    if warning:
+        print(warning)
+    return info, warning
+
+
+def _write_json(path, result) -> None:
+    if path:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        Path(path).write_text(json.dumps(result, indent=2) + "\n")
+        print(f"results: {path}")
+
+
+def run_train(args) -> int:
+    from ...bench import bench_train, matmul_peak
+    from ...config import Config
+    from ...data.dataset import dataset_for
+    from ...errors import NavplanError
+    if args.steps < 1:
+        raise NavplanError("--steps must be at least 1")
+    info, warning = _start(args)
+    dataset = dataset_for(Config(), args.data)   # the models it times are of the paper's config
+    print(f"data: {dataset.root} ({dataset.graph_label}), "
+          f"{len(dataset.examples['train'])} training examples")
+    peak = matmul_peak()
+    print(f"float32 matmul peak (1024x1024, {info['torch_threads']} threads): {peak:.1f} GFLOP/s")
+    models = ("baseline", "multihead") if args.model == "both" else (args.model,)
+    if args.profile:
+        return _run_profile(args, dataset, models, info, warning)
+    results = []
+    for name in models:
+        config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
+                                            glove=args.glove, threads=args.threads,
+                                            bf16=args.bf16 or None, max_words=args.max_words)
+        print(f"\n{name}: hidden {config.hidden}, heads {config.heads if name == 'multihead' else '-'}"
+              f", batch {config.batch_size}, dropout {config.dropout}, glove {config.glove}"
+              f"{', bf16' if config.bf16 else ''}"
+              f"{f', max {config.max_words} words' if config.max_words else ''}; "
+              f"{args.steps} timed steps after 1 warm-up")
+        r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops,
+                        compare=args.levers == "compare", levers=args.levers != "off")
+        r["config"] = config.to_dict()
+        results.append(r)
+        if "reference" in r:
+            ref = r["reference"]
+            print(f"  reference path (exact speed levers off), same run and batches: "
+                  f"{ref['examples_per_s']:.1f} examples/s, {ref['seconds_per_step_mean']:.2f} "
+                  f"s/step => {ref['seconds_per_epoch']:.1f} s/epoch")
+            print(f"  speed levers on: {r['speedup']:.2f}x the reference (epoch time "
+                  f"x{1 / r['speedup']:.2f}; median of the per-batch ratios "
+                  f"{r['speedup_median']:.2f}x); below, the levers-on figures")
+        elif args.levers == "off":
+            print("  reference path only (exact speed levers off)")
+        print(f"  {r['examples_per_s']:.1f} examples/s, {r['seconds_per_step_mean']:.2f} s/step "
+              f"(median {r['seconds_per_step_median']:.2f}), batching "
+              f"{100 * r['make_batch_share']:.1f}% of it")
+        print(f"  => {r['seconds_per_epoch']:.1f} s/epoch ({r['train_examples']} examples, "
+              f"{r['batches_per_epoch']} batches), "
+              f"{r['seconds_per_epoch'] * config.epochs / 3600:.1f} h for {config.epochs} epochs")
+        if "achieved_gflops" in r:
+            print(f"  {r['gflop_per_step_fwd_bwd']:.1f} GFLOP per step (fwd+bwd matmuls) -> "
+                  f"{r['achieved_gflops']:.2f} GFLOP/s achieved = "
+                  f"{100 * r['achieved_gflops'] / peak:.1f}% of the {peak:.1f} GFLOP/s matmul peak")
+        print(f"  {r['params']:,} trained parameters")
+    _write_json(args.json, {"bench": "train", "machine": info, "disturbed": warning,
+                            "matmul_peak_gflops": peak, "data": str(dataset.root),
+                            "graphs": dataset.graph_source, "results": results})
+    return 0
+
+
+def _run_profile(args, dataset, models, info, warning) -> int:
+    from ...bench import profile_train
+    from ...config import Config
+    results = []
+    for name in models:
+        config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
+                                            glove=args.glove, threads=args.threads,
+                                            bf16=args.bf16 or None, max_words=args.max_words)
+        r = profile_train(dataset, config, args.steps, fused=args.levers != "off")
+        r["config"] = config.to_dict()
+        results.append(r)
+        wall = r["seconds_per_step"]
+        print(f"\n{name}: batch {config.batch_size}, hidden {config.hidden}, exact speed levers "
+              f"{'on' if r['fused'] else 'off'}; mean of {r['steps']} steps after 1 warm-up: "
+              f"{wall:.3f} s/step => {r['seconds_per_epoch']:.1f} s/epoch")
+        print(f"  {'part':<44} {'ms/step':>8} {'share':>6}")
+        for part, sec in r["parts_seconds"].items():
+            print(f"  {part:<44} {1e3 * sec:8.1f} {100 * sec / wall:5.1f}%")
+        if r["kernel_share"] is not None:
+            print(f"  one more step under torch.profiler: {r['ops_per_step']:,} ATen operators "
+                  f"dispatched; {100 * r['kernel_share']:.0f}% of its wall time inside them, the "
+                  f"other {100 * (1 - r['kernel_share']):.0f}% Python, autograd and dispatch "
+                  f"overhead (the profiler adds some of it)")
+    _write_json(args.json, {"bench": "train-profile", "machine": info, "disturbed": warning,
+                            "data": str(dataset.root), "results": results})
+    return 0
+
+
+def run_translate(args) -> int:
+    from ...bench import bench_translate
+    from ...config import Config
+    from ...data.dataset import dataset_for
+    from ...errors import NavplanError
+    from ...model.factory import build_vocabs, new_model
+    info, warning = _start(args)
+    if args.model:
+        from ...checkpoint import load_checkpoint
+        model, _ = load_checkpoint(args.model)
+        config = model.config
+    else:
+        config = Config(model=args.arch).replace(glove=args.glove)
+    # a checkpoint is timed on the graphs it was trained for (translation time grows with them)
+    dataset = dataset_for(config, args.data, graphs=args.graphs, protocol=args.protocol,
+                          force=args.force_graphs)
+    if args.split not in dataset.examples:
+        raise NavplanError(f"split {args.split!r} is not in {dataset.root}")
+    if args.model:
+        source = f"checkpoint {args.model}"
+    else:
+        model = new_model(config, build_vocabs(dataset, config), quiet=True)
+        source = ("UNTRAINED model of the paper's config (no --model given; latency does not "
+                  "depend on the weights, but an untrained model's plans may run to the length "
+                  "limit more often than a trained one's)")
+    c = model.config
+    print(f"model: {source}\n  {c.model}, hidden {c.hidden}, heads "
+          f"{c.heads if c.model == 'multihead' else '-'}, max decode length {c.max_decode_len}")
+    print(f"data: {dataset.root} ({dataset.graph_label}), split {args.split}")
+    r = bench_translate(dataset, model, split=args.split, n_single=args.n)
+    print(f"  single instruction ({r['single_n']} examples, masked greedy, inference_mode): "
+          f"p50 {r['latency_ms_p50']:.1f} ms, p99 {r['latency_ms_p99']:.1f} ms, "
+          f"mean {r['latency_ms_mean']:.1f} ms")
+    print(f"  batched (batch {r['batch_size']}, {r['batched_n']} instructions): "
+          f"{r['batched_instructions_per_s']:.0f} instructions/s ({r['batched_seconds']:.2f} s); "
+          f"mean plan length {r['mean_plan_length']:.1f} behaviors")
+    _write_json(args.json, {"bench": "translate", "machine": info, "disturbed": warning,
+                            "model": source, "config": c.to_dict(), "data": str(dataset.root),
+                            "graphs": dataset.graph_source, "results": r})
+    return 0

@@ -1,0 +1,97 @@
+"""`navplan serve`: the HTTP service (navplan.apps.http.serve) with a model loaded once."""
+from __future__ import annotations
+
+import socket
+import sys
+
+from ...api import Navigator
+from ...errors import NavplanError
+from ...maps.mapfile import load_map
+from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
+
+from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, port_int,
+                     positive_int, threads_int)
+
+SHUTDOWN_GRACE_S = 1.0   # what requests in flight get after SIGTERM before they are cancelled
+
+
+def register(sub) -> None:
+    p = sub.add_parser("serve", help="serve POST /translate over HTTP",
+                       description="Serve the translator over HTTP (FastAPI + uvicorn): POST "
+                                   "/translate, GET /healthz, docs at /docs.")
+    add_bundled_model_arg(p)
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    p.add_argument("--port", type=port_int, default=8000)
+    p.add_argument("--map", action="append", default=[], metavar="NAME=FILE",
+                   help="register a map file under a name (repeatable; default: the "
+                        "bundled example floor as example-floor)")
+    p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    add_device_arg(p)
+    p.add_argument("--max-batch", type=positive_int, default=32, help="most requests decoded together")
+    p.add_argument("--max-body", type=body_bytes_int, default=1_000_000,
+                   help="body size limit in bytes (at least 1024)")
+    p.add_argument("--max-attention", type=positive_int, default=50_000, metavar="N",
+                   help="most attention weights in one answer; bigger maps show the triplets "
+                        "attended to most (default 50000)")
+    p.add_argument("--log-level", default="warning",
+                   choices=("critical", "error", "warning", "info", "debug", "trace"))
+    p.set_defaults(func=run)
+
+
+def parse_map_args(specs):
+    maps = {}
+    for spec in specs:
+        name, sep, path = spec.partition("=")
+        if not sep or not name or not path:
+            raise NavplanError("--map wants NAME=FILE", token=spec)
+        if name in maps:
+            raise NavplanError("map name given twice", token=name)
+        maps[name] = load_map(path)
+    return maps
+
+
+def bind(host: str, port: int):
+    """A listening-ready socket on host:port, or a NavplanError saying why not (port in use,
+    unknown host). Binding ourselves, before "serving on" is printed, is what lets a taken port
+    be a one-line error with exit 2 instead of uvicorn's log line and exit 3 after the banner."""
+
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)
+    except (socket.gaierror, UnicodeError) as e:
+        raise NavplanError(f"cannot listen on {host}:{port}: unknown host ({e})",
+                           token=host) from None
+    family, _, _, _, addr = infos[0]
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind(addr)
+    except OSError as e:
+        sock.close()
+        raise NavplanError(f"cannot listen on {host}:{port}: {e.strerror or e}") from None
+    sock.set_inheritable(True)
+    return sock
+
+
+def run(args) -> int:
+
+    import uvicorn    # fastapi and uvicorn (heavy): imported when the server starts
+
+    from ..http.serve import create_app
+    maps = parse_map_args(args.map)
+    if not args.map:   # so that plain `navplan serve` has something to show on its page
+        maps = {EXAMPLE_MAP_NAME: load_map(EXAMPLE_FLOOR)}
+    sock = bind(args.host, args.port)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
+    app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
+                     max_attention=args.max_attention)
+    # On SIGTERM/SIGINT uvicorn waits for requests in flight; a decode on a big map can take
+    # minutes, so they get SHUTDOWN_GRACE_S and are then cancelled (their threads die with the
+    # process: uvicorn ends it by re-raising the signal).
+    config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30,
+                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S)
+    print(f"navplan: serving {nav.path} on http://{args.host}:{args.port} "
+          f"(maps: {', '.join(maps) or 'none'}; docs at /docs)", file=sys.stderr, flush=True)
+    print(f"navplan: open http://{args.host}:{args.port}/ in a browser for the page",
+          file=sys.stderr, flush=True)
+    uvicorn.Server(config).run(sockets=[sock])
+    return 0

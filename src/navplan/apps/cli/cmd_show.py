@@ -1,0 +1,39 @@
+"""`navplan show`: translate one instruction and draw the map with the predicted (and gold)
+path, plus one attention heat map per head, as PNG files."""
+from __future__ import annotations
+
+from ...api import Navigator, instruction_tokens
+from ...config import DECODERS, DEFAULT_DECODER
+from ...maps.mapfile import load_map
+from ..draw.show import show
+from .cmd_translate import format_result
+from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
+
+
+def register(sub) -> None:
+    p = sub.add_parser("show", help="draw a translation: map with paths, attention heat maps",
+                       description="Translate one instruction and write DIR/map.png (predicted "
+                                   "path red, gold blue) and DIR/attention_head<k>.png.")
+    p.add_argument("instruction")
+    add_bundled_model_arg(p)
+    p.add_argument("--map", required=True, metavar="FILE")
+    p.add_argument("--start", required=True, metavar="NODE")
+    p.add_argument("--gold", metavar="BEHAVIORS", help='the true plan, e.g. "ool cf iol"')
+    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--threads", type=threads_int, default=1)
+    add_device_arg(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    instruction_tokens(args.instruction)    # before the model loads
+    writable_dir(args.out, "--out")
+    m = load_map(args.map)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
+    r, paths = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
+                    decoder=args.decoder)
+    print(format_result(r))
+    for p in paths:
+        print(f"wrote {p}")
+    return 0

@@ -1,0 +1,111 @@
+"""`navplan translate`: one instruction (or a file of them, one a line) -> behavior plans.
+
+The --file format (that of examples/instructions.txt) is read by navplan.apps.instructions."""
+from __future__ import annotations
+
+import json
+import sys
+
+from ...api import Navigator, instruction_tokens, plan_json
+from ...config import DECODERS, DEFAULT_DECODER
+from ...errors import NavplanError
+from ...maps.mapfile import load_map
+from ..instructions import read_instruction_file
+from .common import add_beam_args, add_device_arg, beam_settings, threads_int
+
+
+def register(sub) -> None:
+    p = sub.add_parser("translate", help="translate instructions into a behavior plan on a map",
+                       description="Translate a navigation instruction into a behavior plan on a "
+                                   "map file (.json, .yaml or .graph), starting at a node.")
+    p.add_argument("instruction", nargs="?", help="the instruction (or use --file)")
+    p.add_argument("--model", metavar="CKPT",
+                   help="model checkpoint (default: the bundled model, if installed)")
+    p.add_argument("--map", required=True, metavar="FILE", help="map file (.json, .yaml, .graph)")
+    p.add_argument("--start", metavar="NODE",
+                   help="start node, e.g. O-1 (with --file: for lines without their own)")
+    p.add_argument("--file", metavar="F",
+                   help="instructions one a line, '#' lines skipped, optionally "
+                        "START<TAB>instruction ('-': standard input)")
+    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
+                   help=f"decoding strategy (default: {DEFAULT_DECODER})")
+    add_beam_args(p)
+    p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
+    p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
+    p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
+    add_device_arg(p)
+    p.set_defaults(func=run)
+
+
+def format_result(r) -> str:
+    lines = [f"plan:       {r.plan_line()}",
+             f"behaviors:  {' '.join(r.behaviors) or '(none)'}"]
+    if r.executable and r.end_room is not None:
+        at = r.end_room if r.end == r.end_room else f"{r.end_room} (at [{r.end}])"
+        lines.append(f"executable: yes; ends at {at}")
+    elif r.executable:
+        lines.append(f"executable: yes; ends at one of {', '.join(r.end_nodes)} (ambiguous: "
+                     "a map without geometry does not tell which)")
+    else:
+        lines.append(f"executable: NO: behavior {r.failed_at + 1} ({r.behaviors[r.failed_at]}) "
+                     f"cannot be executed from {', '.join(r.nodes[-1] if isinstance(r.nodes[-1], list) else [r.nodes[-1]])}")
+    lines.append(f"confidence: {r.confidence:.3f}")
+    for w in r.warnings:
+        lines.append(f"warning:    {w}")
+    return "\n".join(lines)
+
+
+def run(args) -> int:
+    if (args.instruction is None) == (args.file is None):
+        raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
+    if args.file is None and args.start is None:
+        raise NavplanError("--start NODE is needed (where the instruction starts)")
+    if args.attention and not args.json:
+        raise NavplanError("--attention adds the attention weights to the JSON output: give "
+                           "--json too (or `navplan show` for pictures of them)")
+    if args.instruction is not None:
+        instruction_tokens(args.instruction)     # before seconds of loading the model
+    m = load_map(args.map)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
+    spec = nav.decode_spec(args.decoder, **beam_settings(args))
+    if args.file is None:
+        r = nav.translate(args.instruction, m, args.start, decoder=spec,
+                          attention=args.attention)
+        print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
+        return 0
+    src = "<stdin>" if args.file == "-" else args.file
+    lines = read_instruction_file(args.file)
+    if not lines:
+        raise NavplanError("no instructions to translate", file=src)
+    # One bad line is reported with its number; the others are still translated.
+    prepared, good = [], []
+    for ln in lines:
+        if ln.error is None:
+            start = ln.start or args.start
+            if start is None:
+                ln.error = "no start node: write START<TAB>instruction or give --start"
+                continue
+            try:
+                prepared.append(nav.prepare(ln.text, m, start))
+                good.append(ln)
+            except NavplanError as e:
+                ln.error = str(NavplanError(e.message, token=e.token))
+    results = dict(zip((ln.lineno for ln in good),
+                       nav.run(prepared, decoder=spec, attention=args.attention)))
+    bad = 0
+    for ln in lines:
+        if ln.error is not None:
+            bad += 1
+            print(f"navplan: error: {src}:{ln.lineno}: {ln.error}", file=sys.stderr)
+            if args.json:   # keep the output one object a line, in file order
+                print(json.dumps({"line": ln.lineno, "error": ln.error}))
+            continue
+        r = results[ln.lineno]
+        if args.json:
+            print(json.dumps({"line": ln.lineno, **plan_json(m.name, r)}))
+        else:
+            print(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n{format_result(r)}\n")
+    if bad:
+        print(f"navplan: {bad} of {len(lines)} line(s) of {src} not translated", file=sys.stderr)
+        return 2
+    return 0

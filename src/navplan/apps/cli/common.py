@@ -1,0 +1,143 @@
+"""Arguments and helpers shared by several commands."""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import tempfile
+from pathlib import Path
+
+from ...config import GRAPH_MODES, PROTOCOLS
+from ...errors import NavplanError
+
+
+def add_data_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", metavar="DIR", default=None,
+                   help="dataset directory (default: $NAVPLAN_DATA, then ../shared/zang2018)")
+
+
+def add_device_arg(p: argparse.ArgumentParser) -> None:
+    """--device for the commands that run a model (navplan.devices)."""
+    from ...devices import DEFAULT_DEVICE, DEVICES    # torch: only for a command that runs a model
+    p.add_argument("--device", choices=DEVICES, default=DEFAULT_DEVICE,
+                   help=f"where the model runs: cpu, cuda, or auto (CUDA when present); "
+                        f"default {DEFAULT_DEVICE}")
+
+
+def add_bundled_model_arg(p: argparse.ArgumentParser) -> None:
+    """--model for the commands that fall back to the bundled model."""
+    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the bundled model)")
+
+
+def add_beam_args(p: argparse.ArgumentParser) -> None:
+    """--beam, --alpha, --require-room: beam search's settings. Left out, each is the one the
+    checkpoint records as chosen on dev (the bundled model's: width 3, alpha 1.0), else the
+    config.DEFAULT_* one."""
+    default = "; default: the checkpoint's dev-chosen setting"
+    p.add_argument("--beam", type=positive_int, metavar="K",
+                   help=f"beam search: hypotheses kept per example{default}")
+    p.add_argument("--alpha", type=non_negative_float, metavar="A",
+                   help=f"beam search: length normalisation, finished plans ranked by "
+                        f"log p / len**A (0: none){default}")
+    p.add_argument("--require-room", action=argparse.BooleanOptionalAction, default=None,
+                   dest="require_room",
+                   help=f"beam search: a plan may only end where the robot can be in a room"
+                        f"{default}")
+
+
+def add_graphs_override_args(p) -> None:
+    """--graphs / --protocol / --force-graphs for commands that score a checkpoint: by default
+    the checkpoint's own graphs (navplan.data.dataset.dataset_for)."""
+    p.add_argument("--graphs", choices=GRAPH_MODES, default=None,
+                   help="graphs to score on (default: the ones the checkpoint was trained on; "
+                        "another one needs --force-graphs)")
+    p.add_argument("--protocol", choices=PROTOCOLS, default=None,
+                   help="leak-free or all-plans (default: the checkpoint's; another one needs "
+                        "--force-graphs)")
+    p.add_argument("--force-graphs", action="store_true", dest="force_graphs",
+                   help="score on the --graphs / --protocol asked for even where they "
+                        "contradict the checkpoint's")
+
+
+def beam_settings(args) -> dict:
+    """The beam settings a command line gives (None: not given, the checkpoint's apply)."""
+    return {"beam": args.beam, "alpha": args.alpha, "require_room": args.require_room}
+
+
+# argparse types for options that are not Config fields (those are checked by Config.validate).
+# A bad value is reported by argparse: usage, then "argument --x: ...", exit 2.
+
+def _int_in(lo: int, hi: int | None, what: str):
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if v < lo or (hi is not None and v > hi):
+            raise argparse.ArgumentTypeError(f"{v} is out of range: {what}")
+        return v
+    parse.__name__ = "integer"
+    return parse
+
+
+positive_int = _int_in(1, None, "must be 1 or more")
+non_negative_int = _int_in(0, None, "must be 0 or more")
+threads_int = _int_in(1, 1024, "torch threads must be between 1 and 1024")
+port_int = _int_in(1, 65535, "a TCP port is between 1 and 65535")
+seed_int = _int_in(0, 2**32 - 1, "a seed is between 0 and 2**32 - 1")
+
+
+def non_negative_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"{text} is out of range: must be a number >= 0")
+    return v
+
+
+non_negative_float.__name__ = "number"
+# The smallest useful request (an instruction, a map name, a start) is ~100 bytes and the
+# service's own answers to a refused one are bigger: below 1 KiB every request would be a 413.
+MIN_BODY_BYTES = 1024
+body_bytes_int = _int_in(MIN_BODY_BYTES, None, f"a body limit must be at least {MIN_BODY_BYTES} "
+                                               f"bytes (smaller refuses every request)")
+
+
+# Output paths are checked before a command's long work (training, decoding a split, timing),
+# so a typo or a read-only place costs a one-line error at once, not a traceback an hour later.
+
+def _cannot_write(directory) -> str | None:
+    """Why files cannot be written into ``directory`` (created if missing), or None."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=directory):
+            pass
+    except OSError as e:
+        return e.strerror or str(e)
+    return None
+
+
+def writable_dir(path, flag: str):
+    """``path`` as a directory this process can write into, created if missing; else a
+    NavplanError naming the flag and the path."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise NavplanError(f"{flag} {p}: exists and is not a directory")
+    if (why := _cannot_write(p)) is not None:
+        raise NavplanError(f"{flag} {p}: cannot write there ({why})")
+    return p
+
+
+def writable_file(path, flag: str):
+    """``path`` as a file this process can write (its directory created if missing); else a
+    NavplanError naming the flag and the path. An existing file is not touched here."""
+    p = Path(path)
+    if p.is_dir():
+        raise NavplanError(f"{flag} {p}: is a directory, not a file")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise NavplanError(f"{flag} {p}: the file is not writable")
+    if (why := _cannot_write(p.parent)) is not None:
+        raise NavplanError(f"{flag} {p}: cannot write into {p.parent} ({why})")
+    return p

@@ -1,0 +1,179 @@
+"""The web page of `navplan serve`: the files under ``apps/http/web/`` and the JSON they read.
+
+    GET  /                     the page (web/index.html); its script and style under /web/
+    GET  /maps/{name}/drawing  a registered map to draw: nodes with kind and (x, y), edges
+    POST /maps/check           {"filename": "my-floor.yaml", "text": "..."} -> `navplan map
+                               check`'s problems (with file, line and JSON path; the first 20
+                               of a kind, then a count) and, where the map has no errors, its
+                               drawing and the map object to translate on (a layout document
+                               for a map with geometry, else nodes and edges). Checked in a
+                               worker process within a time budget (navplan.apps.http.check_worker):
+                               422 past it
+    GET  /examples             the bundled example instructions (examples/instructions.txt)
+    GET  /behaviors            what each behavior means, in words (navplan.domain): the page
+                               says it beside each step
+
+The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
+fetched from elsewhere. The plan itself comes from POST /translate, like any other client's.
+
+Where nodes are drawn is decided by one function, :func:`navplan.apps.draw.coords.node_xy`
+(the ROS node's markers and the floor plan read it too); the page only scales what it gets.
+"""
+from __future__ import annotations
+
+import asyncio
+import functools
+import re
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+
+# PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
+# (labelled circles)
+from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS, node_kind
+from ...errors import NavplanError
+from ...maps.mapfile import check_text
+from ...maps.problems import Problem, errors_of
+from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
+from ..draw import coords
+from ..draw.floorplan import SLOT
+from ..instructions import read_examples
+from .check_worker import CheckBudgetExceeded
+
+
+
+
+class CheckRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)
+    filename: str = Field(..., max_length=300,
+                          description="the file's name; its extension gives the format "
+                                      "(.json, .yaml, .yml, .graph)")
+    text: str = Field(..., description="the file's content")
+
+
+# Where the page draws each node (x east, y north; the page flips y for the screen and scales
+# the whole map to fit): the one coordinate function (navplan.apps.draw.coords) in the floor
+# plan's units, so that a map with geometry is drawn to scale as the floor-plan pictures draw it,
+# a position's two headings a little apart; a bare graph as the PNG pictures draw it.
+node_xy = functools.partial(coords.node_xy, unit=SLOT, lane=0.15)
+
+
+def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
+    """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
+    to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
+    kinds = kinds or {}
+    pos = node_xy(m)
+    nodes = []
+    for n in m.nodes:
+        kind = kinds.get(n) or node_kind(n)
+        x, y = pos[n]
+        nodes.append({"id": n, "kind": kind, "room": kind not in PASSAGE_KINDS,
+                      "x": round(float(x), 5), "y": round(float(y), 5)})
+    edges = [{"from": t.src, "behavior": t.behavior, "to": t.dst,
+              "landmarks": list(t.attributes)} for t in m.triplets]
+    return {"name": m.name, "nodes": nodes, "edges": edges}
+
+
+def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
+    """`navplan map check` on an uploaded file's text. ``map`` (the drawing) and ``doc`` (the
+    map object for POST /translate) are given only where the map has no errors."""
+    name = Path(filename).name or "upload"
+    try:
+        doc, problems = check_text(text, name, vocabs)
+    except NavplanError as e:   # e.g. an extension that is no map format
+        return {"file": name, "errors": 1, "warnings": 0, "map": None, "doc": None,
+                "problems": [{"severity": "error", "message": e.message, "path": "",
+                              "file": name, "line": e.line, "token": e.token}]}
+    n_err = len(errors_of(problems))
+    shown, omitted = shown_problems(problems)
+    out = {"file": name, "errors": n_err, "warnings": len(problems) - n_err,
+           "problems": [p.to_dict() for p in shown], "omitted": omitted, "map": None,
+           "doc": None}
+    if doc is not None and not n_err:
+        doc.name = doc.name or Path(name).stem
+        if doc.layout is not None:
+            doc.layout.layout.name = doc.name
+        out["map"] = map_drawing(doc.to_map(), doc.nodes)
+        # A map with geometry goes back as its layout document (rooms, corridors, ...), the form
+        # /translate reads it in: its nodes/edges form has corridor positions for node ids
+        # ("C-0 nt O-0 O-1 E"), which an inline map's one-word ids cannot hold.
+        out["doc"] = doc.layout.to_obj() if doc.layout is not None else doc.to_obj()
+    return out
+
+
+SHOWN_PER_KIND = 20        # problems of one kind listed in an answer; the rest are counted
+OMITTED_PATH = "..."       # the path of the line that counts the problems left out
+
+
+def problem_kind(p) -> tuple[str, str]:
+    """Problems of one kind differ only in the names and numbers in their message."""
+    return p.severity, re.sub(r"\S*\d\S*", "#", p.message)
+
+
+def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list, int]:
+    """(the first ``per_kind`` problems of each kind in their order, each kind with more
+    followed by one line that counts the rest; how many were left out). 5,013 warnings of one
+    kind made a 6 MB answer."""
+    total = Counter(problem_kind(p) for p in problems)
+    seen: Counter = Counter()
+    out = []
+    for p in problems:
+        kind = problem_kind(p)
+        seen[kind] += 1
+        if seen[kind] <= per_kind:
+            out.append(p)
+        if seen[kind] == per_kind and total[kind] > per_kind:
+            out.append(Problem(p.severity, f"... and {total[kind] - per_kind:,} more like the "
+                               "one above (`navplan map check` lists them all)", OMITTED_PATH,
+                               p.file))
+    return out, sum(max(0, n - per_kind) for n in total.values())
+
+
+def examples_for(maps: dict) -> list[dict[str, Any]]:
+    """The bundled examples, each with the registered name of the example floor they are
+    written for (None where the server was not started with it)."""
+    floor = next((k for k, m in sorted(maps.items()) if m.name == EXAMPLE_MAP_NAME), None)
+    return [{"start": s, "instruction": t, "map": floor} for _, s, t in read_examples()]
+
+
+def add_web_routes(app, navigator, maps: dict) -> None:
+    """Add the page and its JSON endpoints to the service's FastAPI ``app``."""
+
+    drawings: dict[str, dict] = {}     # registered maps never change: lay each out once
+    app.mount("/web", StaticFiles(directory=WEB_DIR), name="web")
+
+    @app.get("/", include_in_schema=False)
+    async def page():
+        return FileResponse(WEB_DIR / "index.html", media_type="text/html")
+
+    # The page's own endpoints stay out of the API schema: the HTTP API is /translate, /maps and
+    # /healthz; these serve the page and may change with it.
+    @app.get("/maps/{name}/drawing", include_in_schema=False)
+    async def drawing(name: str):
+        if name not in maps:
+            return JSONResponse(status_code=404, content={
+                "detail": f"no map named {name!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
+        if name not in drawings:   # a big floor takes seconds: not on the event loop
+            drawings[name] = await asyncio.to_thread(map_drawing, maps[name])
+        return drawings[name]
+
+    @app.post("/maps/check", include_in_schema=False)
+    async def check(req: CheckRequest):
+        try:   # in the checker's own process, within its time and memory budget
+            return Response(await app.state.unless_stopping(
+                app.state.map_checker.check(req.text, req.filename)),
+                media_type="application/json")
+        except CheckBudgetExceeded as e:
+            return JSONResponse(status_code=422, content={"detail": str(e)})
+
+    @app.get("/behaviors", include_in_schema=False)
+    async def behaviors():
+        return {"behaviors": BEHAVIOR_MEANINGS}
+
+    @app.get("/examples", include_in_schema=False)
+    async def examples():
+        return {"examples": examples_for(maps)}

@@ -1,0 +1,619 @@
+"""The ROS 2 node: navplan where a robot's stack already listens (``navplan ros``).
+
+Node ``navplan`` (rename or namespace it with ``--ros-args -r __node:=... -r __ns:=...``).
+
+Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`` overrides):
+    model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
+    device    where the model runs: cpu | cuda | auto (default cpu). Read-only.
+    map       the map file (.json, .yaml or .graph). Read-only; required.
+    start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
+    decoder   one of config.DECODERS: greedy | masked | masked-zang | beam (default masked).
+    beam, alpha, require_room
+              beam search's width (integer), length normalisation (double >= 0) and whether
+              a plan must end in a room (bool); default: the ones the checkpoint records as
+              chosen on dev (the bundled model's: 3, 1.0, false). Read with decoder beam.
+    frame_id  the frame of the markers, ~/path and ~/goal (default ``map``).
+
+Topics (names relative to the node, so ``/navplan/...`` by default):
+    ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
+                                          {"instruction": "...", "start": "O-0", "id": ...}
+                                          (start and id optional; id is echoed back)
+    ~/start         in   std_msgs/String  the node where the robot is now (sets ``start``)
+    ~/plan          out  std_msgs/String  per instruction, the JSON of the HTTP service's
+                                          POST /translate answer; or {"error": reason, ...}
+    ~/plan_markers  out  visualization_msgs/MarkerArray  the map and the latest plan's path
+    ~/path          out  nav_msgs/Path     the plan's poses (layout maps), frame ``frame_id``
+    ~/goal          out  geometry_msgs/PoseStamped  the pose of the room the plan ends in
+
+~/path and ~/goal carry only plans that a robot may follow (:func:`path_problem`): executable,
+ending at one room, every pose finite and inside the map's bounds. Any other plan's answer on
+~/plan gets an "error" saying why, and nothing goes out on ~/path or ~/goal. A map without
+geometry (a graph map) has no poses: those two topics stay silent.
+
+QoS: ~/instruction and ~/plan are reliable, volatile, keep-last 1000 (BURST_DEPTH: a burst of
+instructions is answered in full, one answer or error each, where the client's publisher and
+subscription are as deep as its bursts); ~/start, ~/path and ~/goal are reliable, volatile,
+keep-last 10 (a volatile subscription accepts volatile and transient-local publishers alike; a
+follower started later must not drive an old plan, so ~/path and ~/goal are not latched).
+~/plan_markers is reliable, transient-local, keep-last 1: every message is the whole scene, so
+an RViz started later still gets the map and the last plan.
+
+Threads: subscription callbacks only queue the message (with the start in force when it
+arrived); one worker thread translates, so the executor keeps serving ``~/start``, parameters
+and new instructions while torch works. Instructions that queue up while one is decoded are
+decoded together as a batch, like the HTTP service does. Bad input never stops the node: it
+gets an error object on ~/plan naming the problem.
+"""
+from __future__ import annotations
+
+import functools
+import json
+import math
+import os
+import queue
+import signal
+import sys
+import tempfile
+import threading
+import traceback
+from dataclasses import dataclass
+from typing import Any
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.exceptions import InvalidParameterTypeException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.time import Time
+from std_msgs.msg import ColorRGBA, String
+from geometry_msgs.msg import Point, PoseStamped
+from nav_msgs.msg import Path
+from visualization_msgs.msg import Marker, MarkerArray
+
+from ...api import Navigator, as_map, plan_json
+from ...config import DECODERS, DEFAULT_DECODER
+from ...devices import DEFAULT_DEVICE, DEVICES
+from ...domain import node_kind
+from ...errors import NavplanError
+from ...maps.poses import check_plan_poses, geometry_of
+from ..draw import coords
+from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
+
+NODE_NAME = "navplan"
+MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
+MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
+MAX_BATCH = 32              # most queued instructions decoded together
+REQUEST_KEYS = ("instruction", "start", "id")
+BEAM_PARAMETERS = ("beam", "alpha", "require_room")
+
+# Instructions may come in bursts (a planner queues a mission's legs at once): the executor
+# takes them off the DDS queue only as fast as it spins, so that queue is deep enough for a
+# burst, and so is the answers' one (a client reads them as fast as it spins too). Past the
+# internal queue (unbounded) nothing is dropped; a publisher must be as deep as its bursts.
+BURST_DEPTH = 1000
+QOS_INSTRUCTION = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=BURST_DEPTH,
+                             reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.VOLATILE)
+QOS_PLAN = QOS_INSTRUCTION
+QOS_START = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,   # only the latest matters
+                       reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.VOLATILE)
+QOS_PATH = QOS_START       # ~/path, ~/goal: commands, not a backlog to drive through later
+QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
+                         reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+# Where each node of map ``m`` stands in the marker frame, in metres: the one coordinate
+# function (navplan.apps.draw.coords) in the map frame. A layout map's nodes stand at their poses
+# (the same as ~/path and the answers' ``poses``); a bare topological map has no geometry, so it
+# gets the drawing positions of ``navplan show`` (in [0, 1]^2) scaled by MAP_SCALE_M.
+node_xy = functools.partial(coords.node_xy, frame="map", bare_scale=MAP_SCALE_M)
+
+
+def path_problem(m, answer: dict) -> str | None:
+    """Why a plan answer must not go out on ~/path and ~/goal, or None (see the module)."""
+    geo = geometry_of(m)
+    return check_plan_poses(answer.get("poses"), answer.get("end_nodes", []),
+                            answer.get("executable", False),
+                            geo.bounds() if geo is not None else None,
+                            geo.doors if geo is not None else ())
+
+
+def _pose_stamped(p: dict, frame_id: str, stamp) -> PoseStamped:
+    ps = PoseStamped()
+    ps.header.frame_id, ps.header.stamp = frame_id, stamp
+    ps.pose.position.x, ps.pose.position.y = float(p["x"]), float(p["y"])
+    ps.pose.orientation.z = math.sin(p["yaw"] / 2)      # a rotation about z by yaw
+    ps.pose.orientation.w = math.cos(p["yaw"] / 2)
+    return ps
+
+
+def path_msgs(answer: dict, frame_id: str, stamp) -> tuple[Path, PoseStamped]:
+    """A valid plan answer's ~/path (every pose of the walk, the start room's first) and
+    ~/goal (the last pose: the room the plan ends in)."""
+    path = Path()
+    path.header.frame_id, path.header.stamp = frame_id, stamp
+    path.poses = [_pose_stamped(p, frame_id, stamp) for p in answer["poses"]]
+    return path, _pose_stamped(answer["poses"][-1], frame_id, stamp)
+
+
+# ---------------------------------------------------------------------------- requests
+
+@dataclass
+class Request:
+    instruction: str
+    start: str
+    id: Any = None
+    has_id: bool = False
+
+
+def parse_request(data: str, start: str | None) -> Request:
+    """A ~/instruction message -> Request. ``start`` is the node's current start; a JSON
+    message's own "start" wins. Raises NavplanError naming what is wrong."""
+    if len(data) > MAX_MESSAGE:
+        raise NavplanError(f"the message is too long: {len(data)} characters (at most "
+                           f"{MAX_MESSAGE})")
+    text = data.strip()
+    rid, has_id = None, False
+    if text.startswith("{"):
+        try:
+            obj = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise NavplanError(f"the message starts with '{{' but is not JSON: {e.msg} at "
+                               f"column {e.colno}") from None
+        unknown = sorted(set(obj) - set(REQUEST_KEYS))
+        if unknown:
+            raise NavplanError(f"unknown key(s) {', '.join(map(repr, unknown))} (expected "
+                               f"{', '.join(REQUEST_KEYS)})")
+        if not isinstance(obj.get("instruction"), str):
+            raise NavplanError('a JSON message needs "instruction": the instruction text')
+        if "start" in obj and not isinstance(obj["start"], str):
+            raise NavplanError('"start" must be a node name such as "O-0"')
+        instruction = obj["instruction"]
+        start = obj.get("start") or start
+        rid, has_id = obj.get("id"), "id" in obj
+    else:
+        instruction = data
+    if not start:
+        raise NavplanError("no start node: publish the robot's node on ~/start, set the "
+                           'start parameter, or send {"instruction": ..., "start": ...}')
+    return Request(instruction, start, rid, has_id)
+
+
+def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
+               ) -> dict:
+    """The answer on ~/plan for input that cannot be translated."""
+    out: dict[str, Any] = {"error": reason}
+    if req is not None:
+        out.update(instruction=req.instruction, start=req.start)
+        if req.has_id:
+            out["id"] = req.id
+    else:
+        out.update(instruction=data[:200], start=start or None)
+    return out
+
+
+# ---------------------------------------------------------------------------- markers
+
+def _color(hex_rgb: str, alpha: float = 1.0) -> ColorRGBA:
+    h = hex_rgb.lstrip("#")
+    r, g, b = (int(h[i:i + 2], 16) / 255.0 for i in (0, 2, 4))
+    return ColorRGBA(r=r, g=g, b=b, a=alpha)
+
+
+def _point(xy, z: float = 0.0) -> Point:
+    return Point(x=float(xy[0]), y=float(xy[1]), z=z)
+
+
+def _marker(ns: str, mtype: int, frame_id: str, stamp, mid: int = 0) -> Marker:
+    mk = Marker()
+    mk.header.frame_id = frame_id
+    mk.header.stamp = stamp
+    mk.ns, mk.id, mk.type, mk.action = ns, mid, mtype, Marker.ADD
+    mk.pose.orientation.w = 1.0
+    return mk
+
+
+def plan_markers(m, xy: dict, result=None, *, frame_id: str = "map", stamp=None) -> MarkerArray:
+    """The whole scene: a DELETEALL, then the map (namespaces map_edges, map_nodes, map_labels)
+    and, with a result, its path (plan_path: a LINE_LIST of every edge the walk may use,
+    plan_nodes: every node it may visit, plan_text: the behaviors above the start)."""
+    stamp = stamp if stamp is not None else Time().to_msg()
+    out = MarkerArray()
+    clear = Marker()
+    clear.header.frame_id, clear.action = frame_id, Marker.DELETEALL
+    out.markers.append(clear)
+
+    edges = _marker("map_edges", Marker.LINE_LIST, frame_id, stamp)
+    edges.scale.x = 0.08
+    edges.color = _color("#999999")
+    seen = set()
+    for t in m.triplets:
+        key = tuple(sorted((t.src, t.dst)))
+        if t.src != t.dst and key not in seen:
+            seen.add(key)
+            edges.points += [_point(xy[t.src]), _point(xy[t.dst])]
+    out.markers.append(edges)
+
+    nodes = _marker("map_nodes", Marker.SPHERE_LIST, frame_id, stamp)
+    nodes.scale.x = nodes.scale.y = nodes.scale.z = 0.6
+    nodes.color = _color("#ffffff")
+    for n in m.nodes:
+        nodes.points.append(_point(xy[n]))
+        nodes.colors.append(_color(KIND_COLORS.get(node_kind(n), "#ffffff")))
+    out.markers.append(nodes)
+
+    for i, n in enumerate(m.nodes):
+        label = _marker("map_labels", Marker.TEXT_VIEW_FACING, frame_id, stamp, i)
+        label.pose.position = _point(xy[n], 0.6)
+        label.scale.z = 0.4
+        label.color = _color("#222222")
+        label.text = n
+        out.markers.append(label)
+
+    if result is None:
+        return out
+    path = _marker("plan_path", Marker.LINE_LIST, frame_id, stamp)
+    path.scale.x = 0.2
+    path.color = _color(PRED_COLOR)
+    for _, u, _, v in path_edges(m, result.start, result.behaviors):
+        if u != v:   # a corridor's `cf` onto itself has no length to draw
+            path.points += [_point(xy[u], 0.05), _point(xy[v], 0.05)]
+    out.markers.append(path)
+
+    visited = _marker("plan_nodes", Marker.SPHERE_LIST, frame_id, stamp)
+    visited.scale.x = visited.scale.y = visited.scale.z = 0.9
+    visited.color = _color(PRED_COLOR, 0.6)
+    on_path = []
+    for step in result.nodes:
+        for n in ([step] if isinstance(step, str) else step):
+            if n not in on_path:
+                on_path.append(n)
+    visited.points = [_point(xy[n]) for n in on_path]
+    out.markers.append(visited)
+
+    text = _marker("plan_text", Marker.TEXT_VIEW_FACING, frame_id, stamp)
+    text.pose.position = _point(xy[result.start], 1.4)
+    text.scale.z = 0.5
+    text.color = _color(PRED_COLOR)
+    text.text = " ".join(result.behaviors) + ("" if result.executable else "  (NOT executable)")
+    out.markers.append(text)
+    return out
+
+
+# ---------------------------------------------------------------------------- the node
+
+@dataclass
+class _Job:
+    data: str
+    start: str
+    decoder: Any     # a DecodeSpec: the decoder and its settings when the message arrived
+
+
+class NavplanNode(Node):
+    """Loads the model and the map once, then answers ~/instruction on ~/plan."""
+
+    def __init__(self, *, model: str | None = None, map: str | None = None,
+                 start: str | None = None, decoder: str | None = None,
+                 frame_id: str | None = None, threads: int | None = 1,
+                 beam: int | None = None, alpha: float | None = None,
+                 require_room: bool | None = None, device: str | None = None, **node_kw):
+        super().__init__(NODE_NAME, **node_kw)
+        self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
+        self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
+        self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
+        self._declare("start", start or "", "the robot's current node; also set by ~/start")
+        self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
+        self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers, ~/path, ~/goal")
+
+        map_path = self.get_parameter("map").value
+        if not map_path:
+            raise NavplanError("navplan ros needs a map: --map FILE (or --ros-args -p "
+                               "map:=FILE)")
+        # a big map and the model take seconds: say what is being loaded
+        self.get_logger().info(f"loading: map {map_path}, model "
+                               f"{self.get_parameter('model').value or 'bundled'}")
+        self.map = as_map(map_path)
+        self.xy = node_xy(self.map)
+        for name in ("start", "decoder"):
+            problem = self._problem(name, self.get_parameter(name).value)
+            if problem:
+                raise NavplanError(problem)
+        self.navigator = Navigator.load(self.get_parameter("model").value or None,
+                                        threads=threads,
+                                        device=self.get_parameter("device").value)
+        # beam settings: the flags', else the checkpoint's dev-chosen ones
+        chosen = self.navigator.decode_spec("beam", beam=beam, alpha=alpha,
+                                            require_room=require_room)
+        self._declare("beam", chosen.beam, "beam width (decoder beam)", kind="an integer")
+        self._declare("alpha", float(chosen.alpha), "beam length normalisation, >= 0",
+                      kind="a number such as 1.0")
+        self._declare("require_room", chosen.require_room,
+                      "beam plans must end in a room", kind="true or false")
+        for name in BEAM_PARAMETERS:
+            problem = self._problem(name, self.get_parameter(name).value)
+            if problem:
+                raise NavplanError(problem)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
+        self.markers_pub = self.create_publisher(MarkerArray, "~/plan_markers", QOS_MARKERS)
+        self.path_pub = self.create_publisher(Path, "~/path", QOS_PATH)
+        self.goal_pub = self.create_publisher(PoseStamped, "~/goal", QOS_PATH)
+        # ~/start first: when both are waiting, the executor serves them in creation order
+        self.create_subscription(String, "~/start", self._on_start, QOS_START)
+        self.create_subscription(String, "~/instruction", self._on_instruction, QOS_INSTRUCTION)
+
+        self.translated = 0
+        self._jobs: queue.Queue[_Job | None] = queue.Queue()
+        self._worker = threading.Thread(target=self._work, name="navplan-translate",
+                                        daemon=True)
+        self._worker.start()
+        # loaded: from here a signal only sets _STOP, and run() closes this node
+        _STARTING.clear()
+        self._publish_markers(None)
+        self.get_logger().info(
+            f"ready: model {self.navigator.path}, map {self.map.name or map_path} "
+            f"({len(self.map.nodes)} nodes), start {self.get_parameter('start').value or '-'}; "
+            f"publish on {self.resolve_topic_name('~/instruction')}, answers on "
+            f"{self.resolve_topic_name('~/plan')}"
+            + ("" if geometry_of(self.map) is not None else
+               " (a graph map without geometry: ~/path and ~/goal stay silent)"))
+
+    # -------------------------------------------------------------- parameters, ~/start
+
+    def _declare(self, name: str, default, description: str, read_only: bool = False,
+                 kind: str | None = None):
+        try:
+            self.declare_parameter(name, default, ParameterDescriptor(
+                description=description, read_only=read_only))
+        except InvalidParameterTypeException:   # e.g. -p start:=3 reads as an integer
+            if kind is not None:
+                raise NavplanError(f"parameter {name} must be {kind}") from None
+            raise NavplanError(f"parameter {name} must be text (quote it: -p '{name}:=\"...\"')"
+                               ) from None
+
+    def _problem(self, name: str, value) -> str | None:
+        if name == "start" and value and value not in self.map.nodes:
+            shown = ", ".join(self.map.nodes[:12]) + (" ..." if len(self.map.nodes) > 12 else "")
+            return (f"start node {value!r} is not in map {self.map.name or '?'} "
+                    f"(its nodes: {shown})")
+        if name == "decoder" and value not in DECODERS:
+            return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
+        if name == "beam" and value < 1:
+            return f"parameter beam must be 1 or more, not {value}"
+        if name == "alpha" and not value >= 0:
+            return f"parameter alpha must be a number >= 0, not {value}"
+        return None
+
+    def decode_spec(self):
+        """The decoder and beam settings the parameters say now."""
+        decoder = self.get_parameter("decoder").value
+        if decoder != "beam":
+            return self.navigator.decode_spec(decoder)
+        return self.navigator.decode_spec(decoder, **{
+            name: self.get_parameter(name).value for name in BEAM_PARAMETERS})
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            problem = self._problem(p.name, p.value)
+            if problem:
+                return SetParametersResult(successful=False, reason=problem)
+        return SetParametersResult(successful=True)
+
+    def _on_start(self, msg: String) -> None:
+        value = msg.data.strip()
+        if not value:   # an empty message is a broken publisher, not "the robot is nowhere"
+            self._publish_answer({"error": "empty ~/start message: publish the robot's node, "
+                                           "e.g. O-0 (the start is unchanged: "
+                                           f"{self.get_parameter('start').value or '-'})",
+                                  "start": msg.data})
+            return
+        result = self.set_parameters([Parameter("start", value=value)])[0]
+        if not result.successful:
+            self._publish_answer({"error": result.reason, "start": value})
+        else:
+            self.get_logger().info(f"start is now {value or '-'}")
+
+    # -------------------------------------------------------------- instructions
+
+    def _on_instruction(self, msg: String) -> None:
+        # the start and decoder in force when the instruction arrived, not when it is decoded
+        self._jobs.put(_Job(msg.data, self.get_parameter("start").value, self.decode_spec()))
+
+    def _work(self) -> None:
+        while True:
+            job = self._jobs.get()
+            if job is None:
+                return
+            jobs = [job]
+            stop = False
+            while len(jobs) < MAX_BATCH:
+                try:
+                    nxt = self._jobs.get_nowait()
+                except queue.Empty:
+                    break
+                if nxt is None:
+                    stop = True
+                    break
+                jobs.append(nxt)
+            try:
+                answers, last = self.translate_jobs(jobs)
+                for a in answers:
+                    self._publish_answer(a)
+                if last is not None:
+                    self._publish_markers(last)
+            except Exception as e:   # the context went away under us (shutdown): stop quietly
+                if rclpy.ok(context=self.context):
+                    self.get_logger().error(f"could not publish: {e}")
+            if stop:
+                return
+
+    def translate_jobs(self, jobs: list[_Job]) -> tuple[list[dict], Any]:
+        """Answers in the order the instructions came, and the last plan (for the markers)."""
+        answers: list[dict | None] = [None] * len(jobs)
+        groups: dict[str, list] = {}
+        for i, job in enumerate(jobs):
+            req = None
+            try:
+                req = parse_request(job.data, job.start)
+                prepared = self.navigator.prepare(req.instruction, self.map, req.start)
+            except NavplanError as e:
+                answers[i] = error_json(str(e), job.data, req, job.start)
+                continue
+            groups.setdefault(job.decoder, []).append((i, req, prepared))
+        last = None
+        for decoder, group in groups.items():
+            try:
+                results = self.navigator.run([g[2] for g in group], decoder)
+            except Exception as e:   # a bug must not take the node down: say so, keep going
+                if not isinstance(e, NavplanError):
+                    self.get_logger().error("translation failed:\n" + traceback.format_exc())
+                for i, req, _ in group:
+                    answers[i] = error_json(f"translation failed: {e}", jobs[i].data, req)
+                continue
+            for (i, req, _), r in zip(group, results):
+                answers[i] = plan_json(self.map.name, r)
+                problem = path_problem(self.map, answers[i])
+                if problem is not None and r.poses is not None:
+                    answers[i]["error"] = f"not sent on ~/path and ~/goal: {problem}"
+                if req.has_id:
+                    answers[i]["id"] = req.id
+                last = r
+            self.translated += len(group)
+        return answers, last
+
+    # -------------------------------------------------------------- output
+
+    def _publish_answer(self, answer: dict) -> None:
+        self.plan_pub.publish(String(data=json.dumps(answer)))
+        # checked again right before sending: nothing reaches a robot unchecked
+        if answer.get("poses") and "error" not in answer and \
+                path_problem(self.map, answer) is None:
+            path, goal = path_msgs(answer, self.get_parameter("frame_id").value,
+                                   self.get_clock().now().to_msg())
+            self.path_pub.publish(path)
+            self.goal_pub.publish(goal)
+
+    def _publish_markers(self, result) -> None:
+        self.markers_pub.publish(plan_markers(
+            self.map, self.xy, result, frame_id=self.get_parameter("frame_id").value,
+            stamp=self.get_clock().now().to_msg()))
+
+    def busy(self) -> bool:
+        """The worker thread is still translating."""
+        return self._worker.is_alive()
+
+    def close(self) -> None:
+        """Give the worker ``CLOSE_WAIT_S`` to finish the instruction in hand (a decode on a big
+        map can take minutes; it is a daemon thread and dies with the process), then leave the
+        graph."""
+        self._jobs.put(None)
+        self._worker.join(timeout=CLOSE_WAIT_S)
+        self.destroy_node()
+
+
+_STOP = threading.Event()   # set by SIGINT / SIGTERM
+SPIN_TIMEOUT_S = 0.2        # how long a missed signal can go unnoticed
+CLOSE_WAIT_S = 0.5          # what the translation in hand gets on a stop: SIGTERM ends us in 2 s
+_STARTING = threading.Event()   # set while the node loads its map and model
+
+
+class _Stopped(BaseException):
+    """A signal while the node starts: leave the loading (a 5,000-room map, the model) at
+    once. A BaseException, like KeyboardInterrupt, so that no ``except Exception`` keeps it."""
+
+
+def _stop(signum, frame) -> None:
+    _STOP.set()
+    if _STARTING.is_set():
+        _STARTING.clear()
+        raise _Stopped()
+
+
+def _init_rclpy(ros_args, default_hook) -> None:
+    """rclpy.init, with --ros-args it cannot parse (``-p :::``) as one NavplanError line: rcl
+    also logs its own line on file descriptor 2, which is kept back unless init succeeds."""
+    with tempfile.TemporaryFile() as held:
+        sys.stderr.flush()
+        saved = os.dup(2)
+        os.dup2(held.fileno(), 2)
+        try:
+            rclpy.init(args=["navplan", "--ros-args", *ros_args] if ros_args else ["navplan"])
+        except RuntimeError as e:   # rclpy's RCLError
+            sys.unraisablehook = default_hook
+            reason = str(e).split(", at ")[0]
+            raise NavplanError(f"--ros-args {' '.join(ros_args)}: {reason}") from None
+        else:
+            held.seek(0)
+            os.write(saved, held.read())
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+
+
+def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
+        device=None, ros_args=(), beam=None, alpha=None, require_room=None) -> int:
+    """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
+    # rclpy.init installs handlers that shut the context down (spin then raises
+    # ExternalShutdownException) and afterwards call the handler that was there before. With
+    # Python's own SIGINT handler that would also raise KeyboardInterrupt at whatever line runs
+    # next, the cleanup included; with these flag-setters both signals take the one path below.
+    _STOP.clear()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, _stop)
+    # A signal during SingleThreadedExecutor() leaves a half-built executor (or its signal
+    # guard condition) whose __del__ then prints a traceback for an attribute it never set:
+    # drop those, keep every other report.
+    default_hook = sys.unraisablehook
+    half_built = ("_sigint_gc", "_GuardCondition__gc")
+
+    def quiet_half_built_executor(u):
+        if not (isinstance(u.exc_value, AttributeError)
+                and any(name in str(u.exc_value) for name in half_built)):
+            default_hook(u)
+    sys.unraisablehook = quiet_half_built_executor
+    _init_rclpy(ros_args, default_hook)
+    node = None
+    try:
+        _STARTING.set()
+        if _STOP.is_set():    # a signal during rclpy.init
+            raise _Stopped()
+        node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
+                           frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
+                           require_room=require_room, device=device)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        try:
+            # Not executor.spin(): a signal that lands between the node's start and the first
+            # wait can be missed by that wait, which then blocks for good (1 in 10 tries with
+            # SIGINT just after "ready:"). Short waits re-check the flag and the context.
+            while rclpy.ok() and not _STOP.is_set():
+                executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
+        except ExternalShutdownException:
+            pass
+    except _Stopped:
+        pass            # a signal while starting
+    except Exception:
+        if rclpy.ok():
+            raise       # a bad parameter (NavplanError: one line, exit 2) or a bug
+        # else: stopped by a signal while starting; rclpy calls on the dead context fail
+    finally:
+        _STARTING.clear()
+        if node is not None:
+            node.close()
+            # the context is already shut down: not through the ROS logger (/rosout is gone)
+            print(f"navplan: stopped after {node.translated} translation(s)", file=sys.stderr,
+                  flush=True)
+        rclpy.try_shutdown()
+    if node is not None and node.busy():
+        # A decode still running in the worker thread: the interpreter's exit would tear
+        # torch down under it ("terminate called without an active exception", SIGABRT).
+        # Nothing is left to save; leave now.
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
+    return 0
