@@ -31,7 +31,7 @@ from torch import nn
 from navplan.config import Config
 from navplan.data.dataset import dataset_for
 from navplan.data.glove import load_glove
-from navplan.data.graph import BEHAVIORS, ROOM_KINDS, node_kind
+from navplan.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.data.walk_counters import FEATURES, gold_features
 
 MAX_WALKS_PER_ROOM = 4   # rooms with several shortest walks keep a few (88% have one)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import torch
 
-from navplan.data.graph import Map, Triplet
+from navplan.maps.graph import Map, Triplet
 
 SCRIPTS = Path(__file__).resolve().parent.parent / "scripts"
 
