@@ -81,3 +81,25 @@ def test_map_mask_rows_are_kept_per_behavior_vocabulary():
     for v in (vocabs(BEHAVIORS), vocabs(tuple(reversed(BEHAVIORS)))):
         row = allowed_rows([m], [frozenset(["O-1"])], v, step=0)[0]
         assert [v.behaviors.itos[i] for i, ok in enumerate(row) if ok] == ["ool"]
+
+
+def test_every_decoder_takes_an_ensemble_and_one_model_is_an_ensemble_of_one(model, glove):
+    from navplan.decode import DECODERS, DecodeSpec, Ensemble, decode
+    ds, net = model
+    other = build(glove, seed=2)[1]
+    exs = ds.examples["train"]
+    batch = make_batch([(e.tokens, ds.maps[e.map_id], e.start, None) for e in exs], net.vocabs)
+    pair = Ensemble([net, other])
+    plans = {}
+    for name in DECODERS:
+        alone = decode(net, batch, name)
+        assert [p.behaviors for p in decode(Ensemble([net]), batch, name)] == \
+            [p.behaviors for p in alone]
+        plans[name] = [p.behaviors for p in decode(pair, batch, name)]
+    # the ensemble's masked greedy is the walk beam search of width one takes on the members'
+    # mean probabilities (what reproduce's ensemble rows used to decode with)
+    assert plans["masked"] == [p.behaviors for p in decode(pair, batch, DecodeSpec("beam",
+                                                                                   beam=1))]
+    from types import SimpleNamespace
+    with pytest.raises(ValueError, match="share vocabularies"):   # another dataset's model
+        Ensemble([net, SimpleNamespace(vocabs=VOCABS)])

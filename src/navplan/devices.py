@@ -44,6 +44,5 @@ def resolve_device(name: str | torch.device | None = None) -> torch.device:
 
 
 def device_of(model) -> torch.device:
-    """The device a model (or the first model of an ensemble) holds its weights on."""
-    first = model[0] if isinstance(model, (list, tuple)) else model
-    return next(first.parameters()).device
+    """The device a model (or an ensemble, navplan.decode.Ensemble) holds its weights on."""
+    return next(model.parameters()).device

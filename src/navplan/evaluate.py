@@ -7,14 +7,14 @@ from .cache import IdentityCache
 from .config import DEFAULT_DECODER
 from .data.batch import make_batch
 from .data.dataset import example_graph
-from .decode import DecodeSpec, Plan, decode, encode
+from .decode import DecodeSpec, Ensemble, Plan, decode
 from .devices import device_of
 from .metrics import goal_reached, score
 
 
 def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
             cache: IdentityCache | None = None, mask_map=None) -> list[Plan]:
-    """Plans for ``examples`` from a model or an ensemble (see :func:`navplan.decode.decode`),
+    """Plans for ``examples`` from a model or an Ensemble (see :func:`navplan.decode.decode`),
     decoded in batches sorted by length (less padding). ``mask_map(graph) -> graph``: the map
     the decoders walk in place of the one the model encodes (scripts/dense_maps.py: a mask
     that may enter doors the encoder never saw)."""
@@ -23,18 +23,17 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
     plans: list[Plan | None] = [None] * len(examples)
     cache = IdentityCache() if cache is None else cache
     graph_cache = IdentityCache()  # each map's graph encoding, made once across batches
-    ensemble = isinstance(model, (list, tuple))
-    vocabs = (model[0] if ensemble else model).vocabs  # an ensemble's members share them
-    device = device_of(model)
+    ensemble = Ensemble.of(model)
+    device = device_of(ensemble)
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
         items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
                  for i in idx]
-        batch = make_batch(items, vocabs, cache, device=device)
+        batch = make_batch(items, ensemble.vocabs, cache, device=device)
         if mask_map is not None:
             batch.maps = [mask_map(m) for m in batch.maps]
-        memory = None if ensemble else encode(model, batch, graph_cache)
-        for i, p in zip(idx, decode(model, batch, spec, memory=memory)):
+        memory = ensemble.encode(batch, graph_cache)
+        for i, p in zip(idx, decode(ensemble, batch, spec, memory=memory)):
             plans[i] = p
     return plans  # type: ignore[return-value]
 

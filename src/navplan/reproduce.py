@@ -32,7 +32,7 @@ from .cache import IdentityCache
 from .checkpoint import load_checkpoint, read_checkpoint
 from .config import DECODERS, MODELS, Config
 from .data.dataset import SPLIT_TITLES, dataset_for, example_graph
-from .decode import DecodeSpec, Plan
+from .decode import DecodeSpec, Ensemble, Plan
 from .errors import NavplanError
 from .evaluate import evaluate_examples, write_predictions
 from .metrics import paired_gap
@@ -53,12 +53,9 @@ DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "beam": "beam on the map (dev-tuned)"}
 # Width and length normalisation only, never require_room (why: results/NOTES.md).
 BEAM_GRID = [DecodeSpec("beam", beam=b, alpha=a) for b in (3, 5) for a in (0.0, 1.0)]
-# An ensemble decodes on the map only: its masked row is beam search of width 1 over the members'
-# mean probabilities (the walk masked greedy takes on that distribution), and it has no unmasked
-# row.
-# (Zang's masked variant is one model's decoding: no ensemble row.)
+# An ensemble is reported on the map only (masked greedy and beam over the members' mean
+# probabilities): no unmasked row, and Zang's masked variant is one model's decoding.
 ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked and d != "masked-zang")
-ENSEMBLE_MASKED = DecodeSpec("beam", beam=1)
 
 
 def git_commit() -> str:
@@ -233,13 +230,13 @@ def train_runs(dataset, models, seeds, base_config: Config, runs: Path, run_info
 
 
 def systems_of(trained: dict[str, list], ensemble: bool) -> list[tuple]:
-    """What is evaluated: (name, model or list of models, checkpoint paths) for every seed and,
-    with ``ensemble`` and several seeds, each model's ensemble of its seeds."""
+    """What is evaluated: (name, model or Ensemble, checkpoint paths) for every seed and, with
+    ``ensemble`` and several seeds, each model's ensemble of its seeds."""
     systems = []
     for model_name, members in trained.items():
         systems += [(f"{model_name}-s{seed}", m, [path]) for seed, m, path in members]
         if ensemble and len(members) > 1:
-            systems.append((f"{model_name}-ensemble", [m for _, m, _ in members],
+            systems.append((f"{model_name}-ensemble", Ensemble([m for _, m, _ in members]),
                             [path for _, _, path in members]))
     return systems
 
@@ -247,15 +244,15 @@ def systems_of(trained: dict[str, list], ensemble: bool) -> list[tuple]:
 def system_spec(model, decoder: str, evaluate, dev, figures: dict, sys_name: str
                 ) -> DecodeSpec | None:
     """The spec a system's ``decoder`` row is decoded with: beam settings tuned on dev (and
-    recorded in ``figures[sys_name]``), an ensemble's explicit masked spec, or None where the
-    system has no such row."""
+    recorded in ``figures[sys_name]``), or None where the system has no such row (an
+    ensemble's outside ENSEMBLE_DECODERS)."""
     if decoder == "beam":
         spec, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
         figures.setdefault(sys_name, {}).setdefault("beam_settings",
                                                     {**spec.settings(), "dev_M@0": dev_m0})
         return spec
-    if isinstance(model, list):
-        return ENSEMBLE_MASKED if decoder in ENSEMBLE_DECODERS else None
+    if isinstance(model, Ensemble) and decoder not in ENSEMBLE_DECODERS:
+        return None
     return DecodeSpec(decoder)
 
 

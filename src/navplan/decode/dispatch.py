@@ -98,18 +98,13 @@ def encode(model, batch, graph_cache: IdentityCache | None = None):
 def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None) -> list[Plan]:
     """One plan per example of ``batch``.
 
-    ``models``: a model, or an ensemble (a list of models with the same vocabularies) whose
-    step probabilities are averaged. An ensemble decodes by beam search only: its masked greedy
-    is ``DecodeSpec("beam", beam=1)``, which takes the walk masked greedy would take on the
-    averaged distribution. ``memory``: one model's encoding of the batch where the caller has
-    made it (the API keeps its attention weights), so the batch is not encoded twice."""
+    ``models``: a model, or an :class:`Ensemble` of models with the same vocabularies whose
+    step probabilities are averaged; every decoder takes either. ``memory``: the batch's
+    encoding where the caller has made it (the API keeps its attention weights), so the batch
+    is not encoded twice: a model's, or one per member (Ensemble.encode)."""
     spec = DecodeSpec.of(spec)
-    ensemble = isinstance(models, (list, tuple))
     if spec.name == "beam":
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
                            require_room=spec.require_room, memory=memory)
-    if ensemble:
-        raise ValueError(f"an ensemble decodes by beam search, not {spec.name!r} (its masked "
-                         "greedy is DecodeSpec('beam', beam=1))")
     return greedy_decode(models, batch, masked=spec.masked, memory=memory,
                          feed_unmasked=spec.name == "masked-zang")

@@ -1,4 +1,5 @@
-"""Greedy decoding, optionally masked to the behaviors the map allows (as Zang et al. did).
+"""Greedy decoding, optionally masked to the behaviors the map allows (as Zang et al. did), for
+one model or an ensemble: the decode loop's (search.py) strategy of one walk per example.
 
 Masked decoding walks the map as it goes (see mask.py): only behaviors executable from the
 frontier are allowed, so every plan it returns is executable. The masked choice is what the
@@ -14,54 +15,67 @@ import torch
 
 from ..data.batch import Batch
 from ..data.walk_counters import WalkCount
-from .mask import allowed_mask
+from .mask import MapMask
 from .plan import Plan
+from .search import search, walk_counter_tensor
 
 
-@torch.inference_mode()
-def greedy_decode(model, batch: Batch, masked: bool = True, max_len: int | None = None,
-                  memory=None, feed_unmasked: bool = False) -> list[Plan]:
-    model.eval()
-    vocabs = model.vocabs
-    max_len = max_len or model.config.max_decode_len
-    memory = memory or model.encode(batch)
-    B = len(batch)
-    device = memory.context.device
-    frontiers = [frozenset([s]) for s in batch.start_nodes]
-    plans = [Plan([]) for _ in range(B)]
-    done = [False] * B
-    x, state = memory.start, memory.state
-    itos, eos = vocabs.behaviors.itos, vocabs.eos
-    # Config.walk_counters: the walk is followed (unmasked too) to count what it passes
-    counting = getattr(model, "walk_counters", False)
-    counts = [WalkCount()] * B
-    for t in range(max_len):
-        logits, state, _ = model.step(memory, x, state)
-        fed = logits.argmax(dim=-1) if feed_unmasked else None
-        if masked:
-            allowed = allowed_mask(batch.maps, frontiers, vocabs, t, device,
-                                   eos_any_step=feed_unmasked)
-            logits = logits.masked_fill(~allowed, float("-inf"))
-        best_lp, best = torch.log_softmax(logits, dim=-1).max(dim=-1)
+class GreedySearch:
+    """At each step the most probable behavior (among those ``mask`` allows; None: any)."""
+    width = 1
+
+    def __init__(self, mask: MapMask | None = None, feed_unmasked: bool = False):
+        self.mask = mask
+        self.feed_unmasked = feed_unmasked
+
+    def start(self, batch: Batch, vocabs, device, counting: bool) -> None:
+        self.batch, self.vocabs, self.device, self.counting = batch, vocabs, device, counting
+        self.frontiers = [frozenset([s]) for s in batch.start_nodes]
+        self.counts = [WalkCount()] * len(batch)
+        self._plans = [Plan([]) for _ in range(len(batch))]
+        self.done = [False] * len(batch)
+
+    def advance(self, logp: torch.Tensor, step: int):
+        fed = logp.argmax(dim=-1) if self.feed_unmasked else None
+        if self.mask is not None:
+            allowed = self.mask.allowed(self.batch.maps, self.frontiers, self.vocabs, step,
+                                        self.device)
+            logp = logp.masked_fill(~allowed, float("-inf"))
+        # renormalised over what the mask allows: the decoder's own step probabilities
+        best_lp, best = torch.log_softmax(logp, dim=-1).max(dim=-1)
+        itos, eos = self.vocabs.behaviors.itos, self.vocabs.eos
+        # walks are followed where masked, or (unmasked too) to count what they pass
+        follow = self.mask is not None or self.counting
         for i, (b_id, lp) in enumerate(zip(best.tolist(), best_lp.tolist())):
-            if done[i]:
+            if self.done[i]:
                 continue
-            plans[i].log_prob += lp
-            plans[i].step_probs.append(math.exp(lp))
+            plan = self._plans[i]
+            plan.log_prob += lp
+            plan.step_probs.append(math.exp(lp))
             if b_id == eos:
-                done[i] = True
+                self.done[i] = True
                 continue
             b = itos[b_id]
-            plans[i].behaviors.append(b)
-            if counting:
-                counts[i] = counts[i].after(batch.maps[i], frontiers[i], b)
-            if masked or counting:
-                frontiers[i] = batch.maps[i].step(frontiers[i], b)
-        if all(done):
-            break
-        walk = None
-        if counting:
-            walk = torch.tensor([c.features(m, f) for c, m, f in zip(counts, batch.maps, frontiers)],
-                                dtype=torch.long, device=device)
-        x = model.embed_behaviors(best if fed is None else fed, walk)
-    return plans
+            plan.behaviors.append(b)
+            m = self.batch.maps[i]
+            if self.counting:
+                self.counts[i] = self.counts[i].after(m, self.frontiers[i], b)
+            if follow:
+                self.frontiers[i] = m.step(self.frontiers[i], b)
+        if all(self.done):
+            return None
+        return None, best if fed is None else fed
+
+    def walk_counters(self):
+        if not self.counting:
+            return None
+        return walk_counter_tensor(zip(self.counts, self.batch.maps, self.frontiers), self.device)
+
+    def plans(self) -> list[Plan]:
+        return self._plans
+
+
+def greedy_decode(models, batch: Batch, masked: bool = True, max_len: int | None = None,
+                  memory=None, feed_unmasked: bool = False) -> list[Plan]:
+    mask = MapMask(eos_any_step=feed_unmasked) if masked else None
+    return search(models, batch, GreedySearch(mask, feed_unmasked), max_len, memory)

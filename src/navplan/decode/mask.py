@@ -8,6 +8,8 @@ allowed only where the robot can be in a room, office, kitchen, bathroom or lab.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import torch
 
 from ..cache import IdentityCache
@@ -39,6 +41,19 @@ def allowed_mask(maps, frontiers, vocabs, step: int, device=None,
     """(walks, n_behaviors) bool tensor of :func:`allowed_rows`."""
     return torch.tensor(allowed_rows(maps, frontiers, vocabs, step, require_room, eos_any_step),
                         dtype=torch.bool, device=device).reshape(len(maps), len(vocabs.behaviors))
+
+
+@dataclass(frozen=True)
+class MapMask:
+    """The map as a constraint a decode strategy is given (fairseq's
+    PrefixConstrainedBeamSearch): which behaviors each walk may take next. ``require_room``
+    and ``eos_any_step`` as in :func:`allowed_rows`."""
+    require_room: bool = False
+    eos_any_step: bool = False
+
+    def allowed(self, maps, frontiers, vocabs, step: int, device=None) -> torch.Tensor:
+        return allowed_mask(maps, frontiers, vocabs, step, device, self.require_room,
+                            self.eos_any_step)
 
 
 def _executable_row(m, frontier, beh) -> list[bool]:

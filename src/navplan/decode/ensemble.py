@@ -1,0 +1,111 @@
+"""Several translators decoding as one (fairseq's EnsembleModel); one model is an ensemble of one.
+
+The decode loop (search.py) talks to an :class:`Ensemble` only: encode the batch, score the
+next behavior, reorder the hypotheses, feed the choices. The next-behavior distribution of an
+ensemble is the mean of its members' step probabilities, p(b | prefix) = mean_k p_k(b | prefix);
+the members must share their vocabularies (be trained on the same data).
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import torch
+
+from ..cache import IdentityCache
+from ..model.translator import Memory
+
+
+@dataclass
+class MemberState:
+    """One member's decoding state: its encoding, the next input and the recurrent state."""
+    memory: Memory
+    x: torch.Tensor
+    state: tuple
+
+
+class Ensemble:
+    def __init__(self, models):
+        self.models = list(models)
+        if not self.models:
+            raise ValueError("an ensemble needs at least one model")
+        first = self.models[0].vocabs.to_dict()
+        if any(m.vocabs.to_dict() != first for m in self.models[1:]):
+            raise ValueError("ensemble members must share vocabularies (same training data)")
+        self.vocabs = self.models[0].vocabs
+        self.config = self.models[0].config   # max_decode_len: the first member's
+
+    @classmethod
+    def of(cls, model_or_ensemble) -> "Ensemble":
+        """An ensemble as it is; a model as the ensemble of one."""
+        if isinstance(model_or_ensemble, Ensemble):
+            return model_or_ensemble
+        return cls([model_or_ensemble])
+
+    def __len__(self) -> int:
+        return len(self.models)
+
+    def parameters(self):
+        """Every member's weights (navplan.devices.device_of reads where they are)."""
+        return itertools.chain.from_iterable(m.parameters() for m in self.models)
+
+    @property
+    def counting(self) -> bool:
+        """Whether some member reads the walk counters (Config.walk_counters), so the decode
+        loop must follow every walk on its map even where no mask asks for it."""
+        return any(m.walk_counters for m in self.models)
+
+    def eval(self) -> "Ensemble":
+        for m in self.models:
+            m.eval()
+        return self
+
+    def encode(self, batch, graph_cache: IdentityCache | None = None) -> list[Memory]:
+        """Each member's encoding of ``batch`` in eval mode. ``graph_cache`` keeps each
+        member's map encodings (one cache per member inside it) across calls."""
+        self.eval()
+        return [m.encode(batch, graph_cache=None if graph_cache is None else
+                         graph_cache.get_or_make(m, lambda _: IdentityCache()))
+                for m in self.models]
+
+    def forward_encoder(self, batch, repeat: int = 1, memory=None) -> list[MemberState]:
+        """The members' first decoding states, each example repeated ``repeat`` times (the
+        beam). ``memory``: the encoding the caller made, a model's :class:`Memory` (an ensemble
+        of one) or one per member (:meth:`encode`); None: each member encodes the batch."""
+        self.eval()
+        if memory is None:
+            memories = self.encode(batch)
+        else:
+            memories = [memory] if isinstance(memory, Memory) else list(memory)
+        if len(memories) != len(self.models):
+            raise ValueError(f"{len(memories)} encoding(s) for an ensemble of {len(self)}")
+        states = []
+        for mem in memories:
+            if repeat > 1:
+                idx = torch.arange(len(batch), device=mem.context.device).repeat_interleave(repeat)
+                mem = Memory(mem.context[idx], mem.context_mask[idx],
+                             tuple(s[idx] for s in mem.state), mem.start[idx],
+                             mem.fusion_weights[:0])
+            states.append(MemberState(mem, mem.start, mem.state))
+        return states
+
+    def forward_decoder(self, states: list[MemberState]) -> torch.Tensor:
+        """(walks, behaviors) log-probabilities of the next behavior: the log of the members'
+        mean step probability, floored at 1e-30 (a masked step may leave only such choices)."""
+        probs = []
+        for m, s in zip(self.models, states):
+            logits, s.state, _ = m.step(s.memory, s.x, s.state)
+            probs.append(torch.softmax(logits, dim=-1))
+        p = probs[0] if len(probs) == 1 else torch.stack(probs).mean(0)
+        return torch.log(p.clamp(min=1e-30))
+
+    def reorder(self, states: list[MemberState], order: torch.Tensor) -> None:
+        """Keep, in their new places, the hypotheses ``order`` names (beam search)."""
+        for s in states:
+            s.state = tuple(t[order] for t in s.state)
+
+    def feed(self, states: list[MemberState], chosen: torch.Tensor, walk=None) -> None:
+        """The next inputs: the ``chosen`` behaviors and, to the members that read them, the
+        walk counters ``walk`` of where each hypothesis is now."""
+        for m, s in zip(self.models, states):
+            s.x = m.embed_behaviors(chosen, walk)
