@@ -15,7 +15,7 @@ mkdir -p $R
 train() { # model seed
   # --resume only where a run has begun: resuming a missing run is refused
   local resume=; [ -f $R/$1-s$2/last.pt ] && resume=--resume
-  .venv/bin/navplan train --config configs/dev-chosen.json --graphs $GRAPHS --model $1 \
+  .venv/bin/navplan train --config configs/dev-chosen.json --graphs $GRAPHS --arch $1 \
       --seed $2 --epochs 30 --patience 20 --threads 1 --out $R/$1-s$2 $resume \
       >> $R/$1-s$2.log 2>&1
   echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$?" >> $R/schedule.events

@@ -19,7 +19,7 @@ mkdir -p $R
 train() { # model seed epochs
   # --resume only where a run has begun: resuming a missing run is refused
   local resume=; [ -f $R/$1-s$2/last.pt ] && resume=--resume
-  .venv/bin/navplan train --config configs/dev-chosen.json --graphs layout --model $1 \
+  .venv/bin/navplan train --config configs/dev-chosen.json --graphs layout --arch $1 \
       --seed $2 --epochs $3 --patience 20 --threads 1 --out $R/$1-s$2 $resume \
       >> $R/$1-s$2.log 2>&1
   echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$?" >> $R/schedule.events

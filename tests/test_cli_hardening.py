@@ -60,7 +60,8 @@ def numeric_options():
                 for name, sub in a.choices.items():
                     walk(sub, path + [name])
             elif a.option_strings and a.type is not None and (
-                    a.type in (int, float) or getattr(a.type, "__name__", "") == "integer"):
+                    a.type in (int, float) or
+                    getattr(a.type, "__name__", "") in ("integer", "number")):
                 found.append((tuple(path), a.option_strings[-1]))
     walk(build_parser(), [])
     return found
@@ -278,7 +279,7 @@ def test_train_refuses_to_overwrite_a_run(train_cli):
 def test_resume_with_contradicting_flags_refuses_and_lists_them(train_cli):
     base, out = train_cli
     assert run_cli(base + ["--epochs", "1"])[0] == 0
-    code, err = run_cli(base[:1] + ["--out", str(out), "--resume", "--model", "baseline",
+    code, err = run_cli(base[:1] + ["--out", str(out), "--resume", "--arch", "baseline",
                                     "--hidden", "64", "--epochs", "3"])
     assert_own_error(code, err)
     assert "model: 'multihead' -> 'baseline'" in err and "hidden: 16 -> 64" in err
@@ -355,3 +356,45 @@ def test_non_utf8_instruction_is_refused_alike(tiny_ck, monkeypatch):
     code, out, err = translate(["--model", tiny_ck, "--map", FLOOR, "--start", "O-0", "--file",
                                 "-"], stdin=b"go \xff out\n", monkeypatch=monkeypatch)
     assert code == 2 and "<stdin>:1: not UTF-8 text" in err and out == ""
+
+
+# ----------------------------------------------------------------- flags made from Config
+
+def test_train_help_lists_every_config_field_with_its_range_or_choices(capsys):
+    import dataclasses
+    from navplan.config import flag_of
+    with pytest.raises(SystemExit):
+        main(["train", "--help"])
+    text = " ".join(capsys.readouterr().out.split())   # argparse wraps lines anywhere
+    for f in dataclasses.fields(Config):
+        flag = flag_of(Config, f.name)
+        assert flag in text, flag
+        help_of = text.rsplit(f"{flag} ", 1)[1][:300]   # its help, after the usage line
+        if f.metadata.get("range"):
+            assert str(f.metadata["range"]) in help_of, flag
+        if f.metadata.get("choices"):
+            assert "{" + ",".join(f.metadata["choices"]) + "}" in text, flag
+    assert "--arch {baseline,multihead}" in text and "--model" not in text
+
+
+@pytest.mark.parametrize("argv,msg", [
+    (["train", "--hidden", "5000"], "argument --hidden: 5000 is out of range: hidden = 5000: "
+                                    "must be between 1 and 4096"),
+    (["train", "--max-decode-len", "0"], "argument --max-decode-len: 0 is out of range"),
+    (["train", "--clip", "0"], "argument --clip: 0 is out of range: clip = 0.0: must be > 0"),
+    (["train", "--dense-train", "all"], "argument --dense-train: invalid choice: 'all'"),
+    (["train", "--colour", "red"], "unrecognized arguments: --colour red"),
+    (["train", "--arch", "transformer"], "argument --arch: invalid choice: 'transformer'"),
+    (["train", "--model", "baseline"], "--model baseline: the architecture is --arch baseline"),
+    (["reproduce", "--walk-counters", "--decoder", "zang"],
+     "walk_counters = True: needs decoder 'luong' (Zang's decoder reads one-hot tokens) "
+     "(given as --walk-counters)"),
+    (["bench", "train", "--heads", "0"], "argument --heads: 0 is out of range"),
+    (["bench", "train", "--arch", "both", "--heads", "3"], "heads = 3: must divide"),
+    (["evaluate", "--beam", "0"], "argument --beam: 0 is out of range: beam = 0: must be 1 or more"),
+])
+def test_config_flags_out_of_range_or_unknown_exit_2_naming_the_flag(bases, argv, msg):
+    command = tuple(argv[:2]) if argv[0] == "bench" else (argv[0],)
+    code, err = run_cli(argv + bases[command])
+    assert_own_error(code, err)
+    assert msg in err and err.count("\n") == 1, err

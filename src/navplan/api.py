@@ -209,13 +209,9 @@ class Navigator:
              device: str | None = None) -> "Navigator":
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
         auto or cuda:N; default cpu, see navplan.devices)."""
-        import torch
         from .checkpoint import load_checkpoint
-        from .devices import resolve_device
-        if threads is not None:
-            if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
-                raise NavplanError(f"threads must be a positive integer, not {threads!r}")
-            torch.set_num_threads(threads)
+        from .devices import resolve_device, set_threads
+        set_threads(threads)
         target = resolve_device(device)   # before the load: a missing GPU is said first
         path = Path(path) if path else default_model_path()
         model, ckpt = load_checkpoint(path)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import torch
 
+from .config import threads_problem
 from .errors import NavplanError
 
 DEVICES = ("cpu", "cuda", "auto")     # the --device choices
@@ -46,3 +47,14 @@ def resolve_device(name: str | torch.device | None = None) -> torch.device:
 def device_of(model) -> torch.device:
     """The device a model (or an ensemble, navplan.decode.Ensemble) holds its weights on."""
     return next(model.parameters()).device
+
+
+def set_threads(n: int | None) -> None:
+    """Run torch on ``n`` threads (config.THREADS, the one rule for every --threads); None
+    leaves torch's own choice."""
+    if n is None:
+        return
+    why = threads_problem(n)
+    if why:
+        raise NavplanError(f"threads {why}, not {n!r}")
+    torch.set_num_threads(n)

@@ -156,7 +156,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     """Train and return the path of the best checkpoint (by dev M@0). ``device``: cpu, cuda or
     auto (navplan.devices; default cpu); under torchrun on CUDA each rank takes the GPU of
     its LOCAL_RANK. Not part of the config: a run may resume on another device."""
-    from .devices import resolve_device
+    from .devices import resolve_device, set_threads
     target = resolve_device(device)   # before anything is built: a missing GPU is said first
     owns_group = not dist.is_initialized()
     dist_info = init_distributed()
@@ -165,8 +165,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     if target.type == "cuda":
         torch.cuda.set_device(target)   # nccl's collectives run on the current device
     files = RunFiles(Path(out_dir))
-    if config.threads:
-        torch.set_num_threads(config.threads)
+    set_threads(config.threads or None)   # Config.threads 0: torch's own choice
     if config.landmarks and "landmarks" not in dataset.manifest:
         dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
     train_ex = dataset.examples["train"][:train_limit]

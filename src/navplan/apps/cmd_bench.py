@@ -1,8 +1,8 @@
 """`navplan bench train|translate`: training speed (examples/s, seconds per epoch, GFLOP/s beside
 the machine's matmul peak) and translation latency / throughput, on the real data.
 
-    navplan bench train [--model baseline|multihead|both] [--steps N] [--threads K] [--json FILE]
-                        [--levers compare|on|off] [--profile]
+    navplan bench train [--arch baseline|multihead|both] [--steps N] [--threads K] [--json FILE]
+                        [--levers compare|on|off] [--profile] [Config flags]
     navplan bench translate [--model CKPT] [--threads K] [--json FILE]
 
 Each prints the machine (cores, torch threads, torch version, load average), the config and the
@@ -14,6 +14,8 @@ import argparse
 import json
 from pathlib import Path
 
+from ..config import MODELS
+from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
     writable_file
 
@@ -25,41 +27,37 @@ def register(sub) -> None:
     bsub.required = True
 
     t = bsub.add_parser("train", help="examples/s, s/epoch, GFLOP/s of training steps")
-    t.add_argument("--model", choices=("baseline", "multihead", "both"), default="both")
+    t.add_argument("--arch", choices=(*MODELS, "both"), default="both",
+                   help="architecture(s) to time (default both)")
     t.add_argument("--steps", type=positive_int, default=5, help="timed steps per model (default 5)")
-    t.add_argument("--batch-size", type=int, dest="batch_size", help="default: the paper's 256")
-    t.add_argument("--hidden", type=int, help="default: the paper's 128")
     t.add_argument("--no-flops", action="store_true", help="skip the FLOP count (faster)")
     t.add_argument("--levers", choices=("compare", "on", "off"), default="compare",
                    help="the exact speed levers: 'compare' (default) times the code with them "
                         "and without them (the reference path) in the same run, taking turns "
                         "on each batch, and prints the ratio; 'on' / 'off' time one path")
-    t.add_argument("--bf16", action="store_true",
-                   help="Config.bf16: attention/FC/output products in bfloat16 (near-exact)")
-    t.add_argument("--max-words", type=int, dest="max_words",
-                   help="Config.max_words: cut instructions to N tokens (Zang: 150)")
     t.add_argument("--profile", action="store_true",
                    help="instead: where a step's time goes, part by part (encoders, fusion, "
                         "decoder, loss, backward of each, optimizer, batching, Python)")
     _common(t)
+    add_config_args(t, exclude=("model",))   # the models timed are of this config
     t.set_defaults(func=run_train)
 
     r = bsub.add_parser("translate", help="single-instruction latency, batched throughput")
     r.add_argument("--model", metavar="CKPT",
                    help="trained checkpoint (default: an untrained model of the paper's config; "
                         "timings do not depend on the weights)")
-    r.add_argument("--arch", choices=("baseline", "multihead"), default="multihead",
+    r.add_argument("--arch", choices=MODELS, default="multihead",
                    help="architecture of the untrained model when no --model is given")
     r.add_argument("--n", type=positive_int, default=200, help="single instructions timed (default 200)")
     r.add_argument("--split", default="test", help="examples to translate (default test)")
     add_graphs_override_args(r)
+    r.add_argument("--threads", type=threads_int, help="torch threads (default: torch's choice)")
+    r.add_argument("--glove", help="'kumo' (default) or a GloVe .txt, of the untrained model")
     _common(r)
     r.set_defaults(func=run_translate)
 
 
 def _common(p) -> None:
-    p.add_argument("--threads", type=threads_int, help="torch threads (default: torch's choice)")
-    p.add_argument("--glove", help="'kumo' (default) or a GloVe .txt")
     p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
     add_data_arg(p)
 
@@ -67,10 +65,9 @@ def _common(p) -> None:
 def _start(args):
     if args.json:   # before the minutes of timing, not after them
         writable_file(args.json, "--json")
-    import torch
     from ..bench import load_warning, machine_info
-    if args.threads:
-        torch.set_num_threads(args.threads)
+    from ..devices import set_threads
+    set_threads(args.threads)
     info = machine_info()
     print(f"machine: {info['cpu']}, {info['cores']} cores ({info['usable_cores']} usable), "
           f"torch {info['torch']} with {info['torch_threads']} threads, python {info['python']}, "
@@ -90,25 +87,23 @@ def _write_json(path, result) -> None:
 
 def run_train(args) -> int:
     from ..bench import bench_train, matmul_peak
-    from ..config import Config
     from ..data.dataset import dataset_for
     from ..errors import NavplanError
     if args.steps < 1:
         raise NavplanError("--steps must be at least 1")
+    configs = [config_from_args(args, model=name) for name in
+               (MODELS if args.arch == "both" else (args.arch,))]
     info, warning = _start(args)
-    dataset = dataset_for(Config(), args.data)   # the models it times are of the paper's config
+    dataset = dataset_for(configs[0], args.data)
     print(f"data: {dataset.root} ({dataset.graph_label}), "
           f"{len(dataset.examples['train'])} training examples")
     peak = matmul_peak()
     print(f"float32 matmul peak (1024x1024, {info['torch_threads']} threads): {peak:.1f} GFLOP/s")
-    models = ("baseline", "multihead") if args.model == "both" else (args.model,)
     if args.profile:
-        return _run_profile(args, dataset, models, info, warning)
+        return _run_profile(args, dataset, configs, info, warning)
     results = []
-    for name in models:
-        config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
-                                            glove=args.glove, threads=args.threads,
-                                            bf16=args.bf16 or None, max_words=args.max_words)
+    for config in configs:
+        name = config.model
         print(f"\n{name}: hidden {config.hidden}, heads {config.heads if name == 'multihead' else '-'}"
               f", batch {config.batch_size}, dropout {config.dropout}, glove {config.glove}"
               f"{', bf16' if config.bf16 else ''}"
@@ -145,14 +140,11 @@ def run_train(args) -> int:
     return 0
 
 
-def _run_profile(args, dataset, models, info, warning) -> int:
+def _run_profile(args, dataset, configs, info, warning) -> int:
     from ..bench import profile_train
-    from ..config import Config
     results = []
-    for name in models:
-        config = Config(model=name).replace(batch_size=args.batch_size, hidden=args.hidden,
-                                            glove=args.glove, threads=args.threads,
-                                            bf16=args.bf16 or None, max_words=args.max_words)
+    for config in configs:
+        name = config.model
         r = profile_train(dataset, config, args.steps, fused=args.levers != "off")
         r["config"] = config.to_dict()
         results.append(r)

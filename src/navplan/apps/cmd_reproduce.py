@@ -35,7 +35,7 @@ def register(sub) -> None:
     p.add_argument("--train-limit", type=positive_int)
     p.add_argument("--dev-limit", type=positive_int)
     p.add_argument("--test-limit", type=positive_int)
-    add_config_args(p)
+    add_config_args(p, exclude=("model", "seed"))   # --models, --seeds
     add_data_arg(p)
     p.set_defaults(func=run)
 

@@ -2,10 +2,10 @@
 from __future__ import annotations
 
 import argparse
-import math
+import dataclasses
 import os
 
-from ..config import GRAPH_MODES, PROTOCOLS
+from ..config import GRAPH_MODES, PROTOCOLS, THREADS, Range, flag_of
 
 
 def add_data_arg(p: argparse.ArgumentParser) -> None:
@@ -27,19 +27,57 @@ def add_bundled_model_arg(p: argparse.ArgumentParser) -> None:
 
 
 def add_beam_args(p: argparse.ArgumentParser) -> None:
-    """--beam, --alpha, --require-room: beam search's settings. Left out, each is the one the
-    checkpoint records as chosen on dev (the bundled model's: width 3, alpha 1.0), else the
-    config.DEFAULT_* one."""
-    default = "; default: the checkpoint's dev-chosen setting"
-    p.add_argument("--beam", type=positive_int, metavar="K",
-                   help=f"beam search: hypotheses kept per example{default}")
-    p.add_argument("--alpha", type=non_negative_float, metavar="A",
-                   help=f"beam search: length normalisation, finished plans ranked by "
-                        f"log p / len**A (0: none){default}")
-    p.add_argument("--require-room", action=argparse.BooleanOptionalAction, default=None,
-                   dest="require_room",
-                   help=f"beam search: a plan may only end where the robot can be in a room"
-                        f"{default}")
+    """--beam, --alpha, --require-room: beam search's settings, made from DecodeSpec's fields.
+    Left out, each is the one the checkpoint records as chosen on dev (the bundled model's:
+    width 3, alpha 1.0), else the config.DEFAULT_* one."""
+    from ..decode import DecodeSpec
+    add_dataclass_args(p, DecodeSpec, exclude=("name",),
+                       default_text="the checkpoint's dev-chosen setting")
+
+
+def add_dataclass_args(p: argparse.ArgumentParser, cls, *, exclude=(),
+                       default_text: str | None = None) -> None:
+    """One flag per field of the dataclass ``cls`` (Config, DecodeSpec), made from the field's
+    metadata (config.option) as fairseq's gen_parser_from_dataclass does: its help text, its
+    default (or ``default_text``), its choices or range. A number out of its range is
+    argparse's error naming the flag (exit 2); a boolean field has --x and --no-x. Every flag
+    is None when not given, so a caller tells given values from the defaults."""
+    for f in dataclasses.fields(cls):
+        if f.name in exclude:
+            continue
+        meta, flag = f.metadata, flag_of(cls, f.name)
+        unset = meta.get("unset")
+        default = default_text or (("on" if f.default else "off") if f.type == "bool" else
+                                   unset[1] if unset and f.default == unset[0] else f.default)
+        if f.type == "bool":
+            p.add_argument(flag, dest=f.name, action=argparse.BooleanOptionalAction, default=None,
+                           help=f"{meta['help']} (default: {default})")
+            continue
+        kw, values = {}, ""
+        if meta.get("choices"):
+            kw["choices"] = meta["choices"]   # argparse lists them
+        elif f.type in ("int", "float"):
+            kw["type"] = _field_type(f.name, f.type, meta.get("range"))
+            kw["metavar"] = "N" if f.type == "int" else "X"
+            values = f"; {meta['range']}" if meta.get("range") else ""
+        p.add_argument(flag, dest=f.name, default=None,
+                       help=f"{meta['help']} (default: {default}{values})", **kw)
+
+
+def _field_type(name: str, kind: str, allowed: Range | None):
+    """The argparse type of a numeric dataclass field: parse, then check the field's range."""
+    def parse(text: str):
+        try:
+            v = int(text) if kind == "int" else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is not {'an integer' if kind == 'int' else 'a number'}") from None
+        why = allowed.problem(v) if allowed else None
+        if why:
+            raise argparse.ArgumentTypeError(f"{text} is out of range: {name} = {v!r}: {why}")
+        return v
+    parse.__name__ = "integer" if kind == "int" else "number"
+    return parse
 
 
 def add_graphs_override_args(p) -> None:
@@ -78,23 +116,11 @@ def _int_in(lo: int, hi: int | None, what: str):
 
 
 positive_int = _int_in(1, None, "must be 1 or more")
-non_negative_int = _int_in(0, None, "must be 0 or more")
-threads_int = _int_in(1, 1024, "torch threads must be between 1 and 1024")
+threads_int = _int_in(THREADS.lo, THREADS.hi, f"torch threads must be {THREADS}")
 port_int = _int_in(1, 65535, "a TCP port is between 1 and 65535")
 seed_int = _int_in(0, 2**32 - 1, "a seed is between 0 and 2**32 - 1")
 
 
-def non_negative_float(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not math.isfinite(v) or v < 0:
-        raise argparse.ArgumentTypeError(f"{text} is out of range: must be a number >= 0")
-    return v
-
-
-non_negative_float.__name__ = "number"
 # The smallest useful request (an instruction, a map name, a start) is ~100 bytes and the
 # service's own answers to a refused one are bigger: below 1 KiB every request would be a 413.
 MIN_BODY_BYTES = 1024

@@ -7,36 +7,46 @@ the ROS node) comes through here; the decoder names are ``config.DECODERS``.
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 
 import torch
 
 from ..cache import IdentityCache
-from ..config import DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM
+from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
+                      DEFAULT_REQUIRE_ROOM, Range, option)
 from ..errors import NavplanError
 from .beam import beam_decode
 from .greedy import greedy_decode
 from .plan import Plan
 
 
+BEAM_WIDTHS = Range(1)
+ALPHAS = Range(0.0)
+
+
 @dataclass(frozen=True)
 class DecodeSpec:
     """A decoder and its settings. The beam settings are read by beam search only (their
     meaning and defaults: config.DEFAULT_BEAM, DEFAULT_ALPHA, DEFAULT_REQUIRE_ROOM)."""
-    name: str = DEFAULT_DECODER
-    beam: int = DEFAULT_BEAM
-    alpha: float = DEFAULT_ALPHA
-    require_room: bool = DEFAULT_REQUIRE_ROOM
+    name: str = option(DEFAULT_DECODER, "decoding strategy", choices=DECODERS,
+                       flag="--decoder")
+    beam: int = option(DEFAULT_BEAM, "beam search: hypotheses kept per example",
+                       range=BEAM_WIDTHS)
+    alpha: float = option(DEFAULT_ALPHA, "beam search: length normalisation, finished plans "
+                          "ranked by log p / len**alpha (0: none)",
+                          range=ALPHAS)
+    require_room: bool = option(DEFAULT_REQUIRE_ROOM, "beam search: a plan may only end where "
+                                "the robot can be in a room")
 
     def __post_init__(self):
         if self.name not in DECODERS:
             raise NavplanError(f"unknown decoder (expected one of {', '.join(DECODERS)})",
                                token=str(self.name))
-        if isinstance(self.beam, bool) or not isinstance(self.beam, int) or self.beam < 1:
+        if isinstance(self.beam, bool) or not isinstance(self.beam, int) or \
+                BEAM_WIDTHS.problem(self.beam):
             raise NavplanError("the beam width must be a positive integer", token=str(self.beam))
         if (isinstance(self.alpha, bool) or not isinstance(self.alpha, (int, float))
-                or not math.isfinite(self.alpha) or self.alpha < 0):
+                or ALPHAS.problem(self.alpha)):
             raise NavplanError("the length normalisation alpha must be a number >= 0",
                                token=str(self.alpha))
         if not isinstance(self.require_room, bool):
