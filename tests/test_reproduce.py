@@ -6,7 +6,7 @@ import pytest
 
 from navplan.apps.cli import main
 from navplan.config import Config
-from navplan.reproduce import run_reproduction
+from navplan.reproduce import Reproduction, run_reproduction
 from conftest import write_glove, write_tiny
 
 
@@ -23,8 +23,9 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
                                    "summary": {"baseline": {"masked": {
                                        s: {c: [12.5, 0.0] for c in ("F1", "M@0", "M@1", "M@2", "ED")}
                                        for s in ("test", "test_diff_maps")}}}}))
-    results = run_reproduction(data, out, tmp_path / "runs", seeds=(1, 2), base_config=cfg,
-                               command="test", compare=[earlier], all_plans_too=True)
+    results = run_reproduction(Reproduction(data=data, out=out, runs=tmp_path / "runs",
+                                            seeds=(1, 2), config=cfg, command="test",
+                                            compare=(earlier,), all_plans_too=True))
     for name in ("table.md", "results.json", "curves.png", "bars.png", "attention.md"):
         assert (out / name).is_file(), name
     table = (out / "table.md").read_text()
@@ -63,8 +64,8 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     def no_decoding(*args, **kwargs):
         raise AssertionError("decoded although the evaluation is cached")
     monkeypatch.setattr(rp, "evaluate_examples", no_decoding)
-    again = run_reproduction(data, out, tmp_path / "runs", seeds=(1,), base_config=cfg,
-                             decoders=("masked",), command="test")
+    again = run_reproduction(Reproduction(data=data, out=out, runs=tmp_path / "runs", seeds=(1,),
+                                          config=cfg, decoders=("masked",), command="test"))
     assert again["runs"]["baseline-s1"]["epochs_run"] == 2
     assert again["figures"]["multihead-s1"]["masked"] == saved["figures"]["multihead-s1"]["masked"]
 
@@ -127,9 +128,9 @@ def test_a_model_keeps_its_own_epoch_budget_and_the_table_says_so(tmp_path, monk
     cfg = Config(hidden=8, heads=2, epochs=2, batch_size=2,
                  glove=str(write_glove(tmp_path / "glove.txt")), threads=1)
     out = tmp_path / "results"
-    saved = run_reproduction(data, out, tmp_path / "runs", seeds=(1,), base_config=cfg,
-                             decoders=("masked",), ensemble=False, command="test",
-                             epochs_of={"baseline": 1})
+    saved = run_reproduction(Reproduction(data=data, out=out, runs=tmp_path / "runs", seeds=(1,),
+                                          config=cfg, decoders=("masked",), ensemble=False,
+                                          command="test", epochs_of={"baseline": 1}))
     assert saved["runs"]["baseline-s1"]["epochs_run"] == 1
     assert saved["runs"]["multihead-s1"]["epochs_run"] == 2
     assert saved["epochs_of"] == {"baseline": 1, "multihead": 2}

@@ -24,6 +24,7 @@ import os
 import statistics
 import subprocess
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
@@ -147,24 +148,47 @@ def epochs_label(results: dict) -> str:
                                  if own else "")
 
 
-def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MODELS,
-                     seeds=(1,), base_config: Config | None = None, decoders=DECODERS,
-                     ensemble=True, train_limit=None, dev_limit=None, test_limit=None,
-                     command: str = "", compare=(), all_plans_too: bool = False,
-                     epochs_of: dict[str, int] | None = None) -> dict:
-    """``out`` None: results/<graph tag>. ``epochs_of``: a model's own epoch budget where it
-    differs from the config's (e.g. the baseline keeps a shorter schedule when time is short). ``compare``: earlier results.json files whose rows the
-    table shows beside ours (labelled with their graphs). ``all_plans_too``: also evaluate every
-    seed on the all-plans variant of the same graphs (prediction files named ``...-all-plans-``)."""
+@dataclass(frozen=True)
+class Reproduction:
+    """What a reproduction trains, evaluates and writes (`navplan reproduce`'s arguments)."""
+    config: Config = field(default_factory=Config)   # each run's, less its model, seed, epochs
+    models: tuple[str, ...] = MODELS
+    seeds: tuple[int, ...] = (1,)
+    decoders: tuple[str, ...] = DECODERS
+    ensemble: bool = True            # also each model's ensemble of its seeds (several seeds)
+    data: str | Path | None = None   # the dataset directory (navplan.data.dataset.find_data_dir)
+    out: str | Path | None = None    # results directory; None: results/<graph tag>
+    runs: str | Path = "runs/reproduce"   # run directories, under <runs>/<graph tag>
+    train_limit: int | None = None   # the first N examples of each split (None: all)
+    dev_limit: int | None = None
+    test_limit: int | None = None
+    command: str = ""                # the command line, recorded in results.json
+    # earlier results.json files whose rows the table shows beside ours (labelled with their
+    # graphs)
+    compare: tuple = ()
+    # also evaluate every seed on the all-plans variant of the same graphs (prediction files
+    # named ``...-all-plans-``)
+    all_plans_too: bool = False
+    # a model's own epoch budget where it differs from the config's (e.g. the baseline keeps a
+    # shorter schedule when time is short)
+    epochs_of: dict[str, int] = field(default_factory=dict)
+
+
+def run_reproduction(repro: Reproduction) -> dict:
+    """Train every model and seed of ``repro``, evaluate every decoder on dev and both test
+    sets, write the table, results.json, predictions and plots; return the results."""
+    data, base_config = repro.data, repro.config
+    models, seeds, decoders = repro.models, repro.seeds, repro.decoders
+    dev_limit, test_limit = repro.dev_limit, repro.test_limit
     t_start = time.time()
-    base_config = base_config or Config()
     dataset = dataset_for(base_config, data)
     tag = dataset.graph_tag          # in every run directory and prediction file name
-    out, runs = Path(out if out is not None else Path("results") / tag), Path(runs) / tag
+    out = Path(repro.out if repro.out is not None else Path("results") / tag)
+    runs = Path(repro.runs) / tag
     (out / "predictions").mkdir(parents=True, exist_ok=True)
     dev = dataset.examples["dev"][:dev_limit]
     tests = {s: dataset.examples[s][:test_limit] for s in TEST_SPLITS}
-    results = {"command": command, "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
+    results = {"command": repro.command, "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
                "commit": git_commit(), "graphs": dataset.graph_label, "graph_tag": tag,
                "data_manifest": dataset.manifest,
                "config": base_config.to_dict(), "seeds": list(seeds),
@@ -172,12 +196,12 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MOD
                "runs": {}, "figures": {},
                "torch": torch.__version__, "threads": torch.get_num_threads()}
     cache = EvaluationCache(runs / "eval-cache", results["commit"])
-    results["epochs_of"] = {m: (epochs_of or {}).get(m, base_config.epochs) for m in models}
+    results["epochs_of"] = {m: repro.epochs_of.get(m, base_config.epochs) for m in models}
     trained = train_runs(dataset, models, seeds, base_config, runs, results["runs"],
-                         epochs_of=results["epochs_of"], train_limit=train_limit,
+                         epochs_of=results["epochs_of"], train_limit=repro.train_limit,
                          dev_limit=dev_limit)
     exact: dict = {}  # system -> decoder -> split -> per-example exact match, for the paired test
-    for sys_name, model, checkpoints in systems_of(trained, ensemble):
+    for sys_name, model, checkpoints in systems_of(trained, repro.ensemble):
         def evaluate(examples, spec):
             return cache.evaluate(model, checkpoints, examples, dataset.maps, spec)
         for decoder in decoders:
@@ -192,10 +216,10 @@ def run_reproduction(data=None, out="results", runs="runs/reproduce", models=MOD
                 write_predictions(out / "predictions" / f"{tag}-{sys_name}-{decoder}-{split}.txt",
                                   plans)
                 log(f"{sys_name} {decoder} {split}: M@0 {metrics['M@0']:.2f}")
-    if all_plans_too and dataset.manifest.get("protocol") == "leak-free":
+    if repro.all_plans_too and dataset.manifest.get("protocol") == "leak-free":
         results["all_plans"] = evaluate_all_plans(data, base_config, trained, decoders, results,
                                                   out, test_limit, cache)
-    results["compare"] = [load_comparison(p) for p in compare]
+    results["compare"] = [load_comparison(p) for p in repro.compare]
     results["summary"] = summarize(results, models, seeds, decoders)
     if {"baseline", "multihead"} <= set(trained):
         results["significance"] = compare_models(exact, results, seeds, decoders)

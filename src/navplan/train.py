@@ -22,7 +22,7 @@ from torch import nn
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
-from .data.batch import make_batch
+from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
 from .data.landmarks import add_landmarks
@@ -134,6 +134,24 @@ class RunState:
 
 
 @dataclass
+class EpochSetup:
+    """What every epoch of a run steps with: the model (and ``ddp_model``, DDP around it where
+    there are several ranks), its optimizer, the training examples with their maps and
+    vocabularies, the config and the ranks."""
+    model: nn.Module
+    ddp_model: nn.Module
+    optimizer: torch.optim.Optimizer
+    examples: list[Example]
+    maps: dict
+    vocabs: Vocabs
+    config: Config
+    dist_info: DistInfo
+    max_steps: int | None = None     # the run's optimizer steps, counted across epochs
+    progress: bool = True            # a progress bar (on the main rank)
+    cache: IdentityCache = field(default_factory=IdentityCache)  # each train map's tensors
+
+
+@dataclass
 class RunFiles:
     dir: Path
 
@@ -183,8 +201,9 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     ddp_model = wrap_for_ranks(model, dist_info)
     if dist_info.main:
         files.dir.mkdir(parents=True, exist_ok=True)
-    cache = IdentityCache()   # each train map's index tensors, made once
     maps = dataset.maps
+    setup = EpochSetup(model, ddp_model, optimizer, train_ex, maps, vocabs, config, dist_info,
+                       max_steps, progress)
     steps = 0
     segment = training_segment(run.epoch + 1)
     for epoch in range(run.epoch + 1, config.epochs + 1):
@@ -192,8 +211,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
             break  # a resumed run that had already stopped early
         if segment not in run.trained_by:   # recorded once this call trains an epoch
             run.trained_by.append(segment)
-        row, steps = train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache,
-                                 config, dist_info, epoch, steps, max_steps, progress)
+        row, steps = train_epoch(setup, epoch, steps)
         if dev_ex and dist_info.main:
             row.update(dev_scores(model, dev_ex, maps, config))
         run.epoch = epoch
@@ -260,27 +278,27 @@ def model_on_cuda(model) -> bool:
     return next(model.parameters()).device.type == "cuda"
 
 
-def train_epoch(model, ddp_model, optimizer, train_ex, maps, vocabs, cache, config: Config,
-                dist_info: DistInfo, epoch: int, steps: int, max_steps: int | None = None,
-                progress: bool = True) -> tuple[dict, int]:
+def train_epoch(setup: EpochSetup, epoch: int, steps: int) -> tuple[dict, int]:
     """One epoch of optimizer steps: the epoch's log row (loss, seconds) and the run's step
-    count so far (``max_steps`` counts across epochs)."""
+    count so far (``steps`` before it)."""
+    model, train_ex, maps, config = setup.model, setup.examples, setup.maps, setup.config
+    dist_info, max_steps = setup.dist_info, setup.max_steps
     t0 = time.time()
     batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch)
     bar = _progress(len(batches), f"epoch {epoch}/{config.epochs}",
-                    progress and dist_info.main)
+                    setup.progress and dist_info.main)
     total_loss, n_batches = 0.0, 0
     for idx in batches:
         # Each rank takes its contiguous share of the global batch (a distributed sampler
         # over our length buckets): every example is seen once per epoch across ranks.
         share = idx[dist_info.rank::dist_info.world]
         global_tokens = sum(len(train_ex[i].behaviors) + 1 for i in idx)
-        batch = make_batch(batch_items(train_ex, maps, share), vocabs, cache,
+        batch = make_batch(batch_items(train_ex, maps, share), setup.vocabs, setup.cache,
                            device=next(model.parameters()).device)
         # scheduled sampling's rate by optimizer steps so far (the same on resume)
         model.sampling_prob = sampling_probability((epoch - 1) * len(batches) + n_batches)
-        total_loss += train_step(model, ddp_model, optimizer, batch, config, dist_info,
-                                 global_tokens)
+        total_loss += train_step(model, setup.ddp_model, setup.optimizer, batch, config,
+                                 dist_info, global_tokens)
         n_batches += 1
         steps += 1
         bar.update(1)

@@ -51,7 +51,7 @@ def model_epochs(text: str) -> tuple[str, int]:
 
 
 def run(args) -> int:
-    from ..reproduce import load_comparison, run_reproduction
+    from ..reproduce import Reproduction, load_comparison, run_reproduction
     config = config_from_args(args)
     # Every input and output is checked before hours of training: the runs, the results
     # directory (results/<graphs> when not given) and the earlier results to compare with.
@@ -64,9 +64,10 @@ def run(args) -> int:
         config = config.replace(epochs=args.epochs or 3)
         limits = {k: v or d for (k, v), d in zip(limits.items(), (600, 100, 100))}
     command = "navplan " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    run_reproduction(args.data, args.out, args.runs, tuple(args.models), tuple(args.seeds),
-                     config, tuple(args.decoders), not args.no_ensemble, command=command,
-                     compare=tuple(args.compare), all_plans_too=args.all_plans_too,
-                     epochs_of=dict(args.epochs_of), **limits)
+    run_reproduction(Reproduction(
+        config=config, models=tuple(args.models), seeds=tuple(args.seeds),
+        decoders=tuple(args.decoders), ensemble=not args.no_ensemble, data=args.data,
+        out=args.out, runs=args.runs, command=command, compare=tuple(args.compare),
+        all_plans_too=args.all_plans_too, epochs_of=dict(args.epochs_of), **limits))
     print("wrote table.md, results.json, predictions/ and plots")
     return 0
