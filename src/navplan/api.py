@@ -208,7 +208,8 @@ class Navigator:
     def load(cls, path: str | Path | None = None, threads: int | None = None,
              device: str | None = None) -> "Navigator":
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
-        auto or cuda:N; default cpu, see navplan.devices)."""
+        auto or cuda:N; default cpu, see navplan.devices). ``threads``: torch's thread count
+        (navplan.devices.set_threads; None leaves it)."""
         from .checkpoint import load_checkpoint
         from .devices import resolve_device, set_threads
         set_threads(threads)

@@ -27,9 +27,9 @@ ALPHAS = Range(0.0)
 @dataclass(frozen=True)
 class DecodeSpec:
     """A decoder and its settings. The beam settings are read by beam search only (their
-    meaning and defaults: config.DEFAULT_BEAM, DEFAULT_ALPHA, DEFAULT_REQUIRE_ROOM)."""
-    name: str = option(DEFAULT_DECODER, "decoding strategy", choices=DECODERS,
-                       flag="--decoder")
+    defaults: config.DEFAULT_BEAM, DEFAULT_ALPHA, DEFAULT_REQUIRE_ROOM); their help text and
+    range make the --beam, --alpha and --require-room flags (apps/common.add_beam_args)."""
+    name: str = DEFAULT_DECODER     # one of DECODERS; the commands' --decoder
     beam: int = option(DEFAULT_BEAM, "beam search: hypotheses kept per example",
                        range=BEAM_WIDTHS)
     alpha: float = option(DEFAULT_ALPHA, "beam search: length normalisation, finished plans "
