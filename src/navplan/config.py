@@ -35,12 +35,13 @@ DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
 DENSE_TRAIN = ("none", "sides", "slots")  # distractor doors in training graphs (data/dense.py)
 
+
 @dataclass(frozen=True)
 class Range:
-    """The finite numbers an option may take, ``lo`` to ``hi`` (None: no upper end); ``lo_open`` /
-    ``hi_open`` leave an end out. Integer ranges have integer ends. The bounds are what the code
-    can run, not advice: upper ends keep absurd values (hidden 10**9) from failing later as an
-    allocation error."""
+    """The finite numbers an option may take, ``lo`` to ``hi`` (None: no upper end);
+    ``lo_open`` / ``hi_open`` leave an end out. Integer ranges have integer ends. The bounds
+    are what the code can run, not advice: upper ends keep absurd values (hidden 10**9) from
+    failing later as an allocation error."""
     lo: int | float
     hi: int | float | None = None
     lo_open: bool = False
@@ -48,7 +49,8 @@ class Range:
 
     def problem(self, v) -> str | None:
         """Why ``v`` (a number) is outside, or None (NaN and infinities always are)."""
-        if v != v or v in (math.inf, -math.inf) or v < self.lo or (self.hi is not None and v > self.hi) or \
+        if v != v or v in (math.inf, -math.inf) or v < self.lo or \
+                (self.hi is not None and v > self.hi) or \
                 (v == self.lo and self.lo_open) or (v == self.hi and self.hi_open):
             return f"must be {self}"
         return None
