@@ -212,14 +212,11 @@ class Navigator:
     def load(cls, path: str | Path | None = None, threads: int | None = None,
              device: str | None = None) -> "Navigator":
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
-        auto or cuda:N; default cpu, see navplan.devices)."""
-        import torch
+        auto or cuda:N; default cpu, see navplan.devices). ``threads``: torch's thread count
+        (navplan.devices.set_threads; None leaves it)."""
         from .checkpoint import load_checkpoint
-        from .devices import resolve_device
-        if threads is not None:
-            if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
-                raise NavplanError(f"threads must be a positive integer, not {threads!r}")
-            torch.set_num_threads(threads)
+        from .devices import resolve_device, set_threads
+        set_threads(threads)
         target = resolve_device(device)   # before the load: a missing GPU is said first
         path = Path(path) if path else default_model_path()
         model, ckpt = load_checkpoint(path)
