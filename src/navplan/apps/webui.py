@@ -32,6 +32,9 @@ WEB_DIR = Path(__file__).resolve().parent / "web"
 # Kinds drawn as places one walks along (squares) rather than rooms one enters (labelled circles).
 PASSAGE_KINDS = ("corridor", "hall")
 EXAMPLE_MAP_NAME = "example-floor"     # the name inside examples/floor.json
+# A room's box on the page, in floor-plan units (a slot is floorplan.SLOT = 1.5): wider and
+# deeper than the pictures' floorplan.BOX, still clear of the neighbours' and of the corridor.
+PAGE_ROOM_BOX = (1.1, 0.7)
 
 
 class CheckRequest(BaseModel):
@@ -55,26 +58,44 @@ def node_xy(m) -> dict[str, tuple[float, float]]:
     return placed_nodes(m)[0]
 
 
-def placed_nodes(m) -> tuple[dict[str, tuple[float, float]], bool]:
-    """:func:`node_xy`'s positions, and whether they are a floor plan to scale (in floor-plan
-    units, ``floorplan.SLOT`` a slot) rather than a force-directed drawing in [0, 1]^2."""
+def placed_nodes(m):
+    """:func:`node_xy`'s positions, and the floor plan they are drawn to scale on (floor-plan
+    units, ``floorplan.SLOT`` a slot), or None for a force-directed drawing in [0, 1]^2."""
     from .floorplan import Plan, layout_of_map
     doc = layout_of_map(m)
     if doc is not None:
         plan = Plan(doc)
         pos = {n: plan.point(n, lane=0.15) for n in m.nodes}
         if all(p is not None for p in pos.values()):
-            return pos, True
+            return pos, plan
     from .show import layout
-    return layout(m), False
+    return layout(m), None
+
+
+def floor_shapes(plan) -> dict[str, Any]:
+    """What the page draws of a floor plan besides its nodes, in :func:`node_xy`'s units: each
+    corridor's bar (four corners) with its name, each room's box centre and door (a line from
+    the wall), the halls where corridors cross, and ``box``: the size the page draws a room,
+    larger than the pictures' (a room is the page's button: it must be big enough to tap)."""
+
+    def pt(p):
+        return [round(float(p[0]), 4), round(float(p[1]), 4)]
+    lay = plan.doc.layout
+    corridors = [{"name": c, "band": [pt(p) for p in plan.band(c)]} for c in sorted(lay.corridors)]
+    rooms = [{"id": d.room, "box": pt(plan.room(d.room)),
+              "door": [pt(p) for p in plan.door_stub(d)]} for d in lay.doors]
+    halls = [{"at": pt(plan.slot(j.a, j.a_slot)), "r": 0.55}
+             for j in lay.junctions if j.kind == "hall"]
+    return {"corridors": corridors, "rooms": rooms, "halls": halls, "box": list(PAGE_ROOM_BOX)}
 
 
 def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
     """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
-    to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
+    to, landmarks}], floor}. ``kinds``: declared node kinds (a map file's); else from the id
+    prefix. ``floor`` (:func:`floor_shapes`) is there for a map with geometry, else null."""
     from ..data.graph import node_kind
     kinds = kinds or {}
-    pos = node_xy(m)
+    pos, plan = placed_nodes(m)
     nodes = []
     for n in m.nodes:
         kind = kinds.get(n) or node_kind(n)
@@ -83,7 +104,8 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
                       "x": round(float(x), 5), "y": round(float(y), 5)})
     edges = [{"from": t.src, "behavior": t.behavior, "to": t.dst,
               "landmarks": list(t.attributes)} for t in m.triplets]
-    return {"name": m.name, "nodes": nodes, "edges": edges}
+    return {"name": m.name, "nodes": nodes, "edges": edges,
+            "floor": floor_shapes(plan) if plan is not None else None}
 
 
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
