@@ -50,13 +50,14 @@ def run(args) -> int:
     for k, ((_, start, text), r) in enumerate(zip(examples, results), 1):
         print(f"[{k}] from {start}: {text}\n{format_result(r)}")
         if not args.no_pictures:
-            from .show import draw_attention, draw_map
+            from .show import draw_attention, draw_map, path_edges, write_attention_data
             d = out / f"{k:02d}"
             d.mkdir(parents=True, exist_ok=True)
             draw_map(m, d / "map.png", start=start, predicted=r.behaviors,
                      title=f"{text!r} from {start}")
             att = nav.translate(text, m, start, attention=True).attention
-            draw_attention(att, d)
+            draw_attention(att, d, path_edges(m, start, r.behaviors))
+            write_attention_data(att, d / "attention.json")
             print(f"pictures: {d}/")
         print()
     return 0

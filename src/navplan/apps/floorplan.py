@@ -186,6 +186,7 @@ def _boxes_hit(a, b) -> bool:
 def place_step_labels(fig, ax, labels, room_boxes, fontsize) -> None:
     """Write each step's label ("3:ior") at the first spot near its step's arrow, going out
     from the midpoint, where it covers no room box, no room name and no label placed before."""
+    ax.apply_aspect()           # the data scale the picture is drawn in, equal aspect applied
     renderer = fig.canvas.get_renderer()
     to_data = ax.transData.inverted()
     taken = list(room_boxes)
@@ -202,8 +203,8 @@ def place_step_labels(fig, ax, labels, room_boxes, fontsize) -> None:
         ux, uy = (dx / length, dy / length) if length > 1e-6 else (0.0, 1.0)
         mx, my = (p[0] + q[0]) / 2, (p[1] + q[1]) / 2
         spots = [(mx + side * -uy * r + ux * a, my + side * ux * r + uy * a)
-                 for r in (0.0, 0.3, 0.5, 0.75, 1.0, 1.3, 1.7)
-                 for a in (0.0, 0.35, -0.35, 0.7, -0.7) for side in (1, -1)]
+                 for r in (0.0, 0.3, 0.5, 0.75, 1.0, 1.3, 1.7, 2.2)
+                 for a in (0.0, 0.35, -0.35, 0.7, -0.7, 1.1, -1.1) for side in (1, -1)]
         best = spots[0]
         for x, y in spots:
             box = (x - w / 2, y - h / 2, x + w / 2, y + h / 2)
