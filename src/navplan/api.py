@@ -73,6 +73,8 @@ class Result:
     route: list[int] | None = None
     places: list[dict] = field(default_factory=list)
     poses_note: str | None = None
+    # The plan in words, step by step (navplan.describe): "Leave office 12 and turn left; ..."
+    in_words: str = ""
 
     @property
     def ambiguous(self) -> bool:
@@ -361,6 +363,7 @@ class Navigator:
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
         from .data.poses import NO_GEOMETRY, plan_poses
+        from .describe import plan_in_words
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():
@@ -386,7 +389,8 @@ class Navigator:
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
                 warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att,
                 poses=poses, route=route, places=places,
-                poses_note=None if poses is not None else NO_GEOMETRY))
+                poses_note=None if poses is not None else NO_GEOMETRY,
+                in_words=plan_in_words(p.map, p.start, plan.behaviors)))
         return results
 
 
