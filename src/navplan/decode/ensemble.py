@@ -53,7 +53,7 @@ class Ensemble:
     def counting(self) -> bool:
         """Whether some member reads the walk counters (Config.walk_counters), so the decode
         loop must follow every walk on its map even where no mask asks for it."""
-        return any(m.walk_counters for m in self.models)
+        return any(getattr(m, "walk_counters", False) for m in self.models)
 
     def eval(self) -> "Ensemble":
         for m in self.models:
@@ -76,7 +76,9 @@ class Ensemble:
         if memory is None:
             memories = self.encode(batch)
         else:
-            memories = [memory] if isinstance(memory, Memory) else list(memory)
+            # one per member comes as a list (what :meth:`encode` returns); anything else is one
+            # model's encoding (a Memory, or any object with its fields, as tests script)
+            memories = list(memory) if isinstance(memory, (list, tuple)) else [memory]
         if len(memories) != len(self.models):
             raise ValueError(f"{len(memories)} encoding(s) for an ensemble of {len(self)}")
         states = []
