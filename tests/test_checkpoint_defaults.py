@@ -18,7 +18,8 @@ from navplan.decode import DecodeSpec
 from navplan.errors import NavplanError
 
 ROOT = Path(__file__).resolve().parent.parent
-DEV_CHOSEN = ROOT / "results" / "layout-dev-chosen"
+# the reproduction the bundled model was taken from (scripts/bundle_model.py --results)
+BUNDLED_FROM = ROOT / "results" / "layout-final"
 TEXT = "go out of the office and turn left"
 
 
@@ -224,7 +225,7 @@ def bundled_on_test():
     from navplan.data.dataset import example_graph
     nav, ds = _real_dataset()
     name = f"layout-multihead-s{nav.model.config.seed}-beam-test.txt"
-    committed = (DEV_CHOSEN / "predictions" / name).read_text().split("\n")
+    committed = (BUNDLED_FROM / "predictions" / name).read_text().split("\n")
     exs = [e for e in ds.examples["test"][:40] if e.start in example_graph(e).nodes]
     return nav, exs, committed
 
@@ -255,7 +256,7 @@ def test_translate_cli_beam_without_flags_gives_the_committed_plans(bundled_on_t
 
 
 def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
-    results = json.loads((DEV_CHOSEN / "results.json").read_text())
+    results = json.loads((BUNDLED_FROM / "results.json").read_text())
     from navplan.checkpoint import decode_settings, read_checkpoint
     from navplan.api import BUNDLED_MODEL
     ckpt = read_checkpoint(BUNDLED_MODEL)

@@ -80,7 +80,7 @@ def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp
     dev = ds.examples["dev"]
     calls = []
 
-    def fake_evaluate(model, examples, maps, spec):
+    def fake_evaluate(model, examples, maps, spec, **opts):   # opts: e.g. its progress bar
         calls.append((model, spec))
         plans = [Plan(behaviors=list(ex.behaviors) if i == 0 else []) for i, ex in enumerate(examples)]
         return {"M@0": 100.0 / len(examples), "n": len(examples)}, plans
