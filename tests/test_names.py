@@ -28,6 +28,6 @@ def test_no_file_names_the_old_cache_directory():
 
 
 def test_ros_node_documents_every_decoder():
-    doc = (ROOT / "src" / "navplan" / "apps" / "ros_node.py").read_text().split('"""')[1]
+    doc = (ROOT / "src" / "navplan" / "apps" / "ros" / "node.py").read_text().split('"""')[1]
     line = next(ln for ln in doc.splitlines() if ln.strip().startswith("decoder "))
     assert set(DECODERS) <= set(re.findall(r"[\w-]+", line)), line

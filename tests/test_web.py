@@ -20,7 +20,7 @@ import pytest
 
 from conftest import EXAMPLES, live_server, tiny_checkpoint
 
-WEB = Path(__file__).resolve().parent.parent / "src" / "navplan" / "apps" / "web"
+WEB = Path(__file__).resolve().parent.parent / "src" / "navplan" / "apps" / "http" / "web"
 
 BROKEN_YAML = """\
 name: broken
