@@ -52,8 +52,9 @@ class Ensemble:
     @property
     def counting(self) -> bool:
         """Whether some member reads the walk counters (Config.walk_counters), so the decode
-        loop must follow every walk on its map even where no mask asks for it."""
-        return any(m.walk_counters for m in self.models)
+        loop must follow every walk on its map even where no mask asks for it (a model without
+        the switch, such as a test's scripted one, reads none)."""
+        return any(getattr(m, "walk_counters", False) for m in self.models)
 
     def eval(self) -> "Ensemble":
         for m in self.models:
@@ -70,13 +71,13 @@ class Ensemble:
 
     def forward_encoder(self, batch, repeat: int = 1, memory=None) -> list[MemberState]:
         """The members' first decoding states, each example repeated ``repeat`` times (the
-        beam). ``memory``: the encoding the caller made, a model's :class:`Memory` (an ensemble
-        of one) or one per member (:meth:`encode`); None: each member encodes the batch."""
+        beam). ``memory``: the encoding the caller made, a model's (an ensemble of one's) or
+        a list of one per member (:meth:`encode`); None: each member encodes the batch."""
         self.eval()
         if memory is None:
             memories = self.encode(batch)
         else:
-            memories = [memory] if isinstance(memory, Memory) else list(memory)
+            memories = memory if isinstance(memory, list) else [memory]
         if len(memories) != len(self.models):
             raise ValueError(f"{len(memories)} encoding(s) for an ensemble of {len(self)}")
         states = []
