@@ -1,6 +1,8 @@
 """Pictures: PNGs of the right size that are not blank (PIL), for both model kinds."""
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -22,10 +24,12 @@ def test_show_writes_pictures(tmp_path, kind, heads):
     from navplan.apps.draw.show import show
     nav = Navigator.load(tiny_checkpoint(tmp_path / f"{kind}.pt", model=kind))
     m = load_map(EXAMPLES / "floor.json")
-    r, paths = show(nav, "go out of the office and turn left", m, "O-3", tmp_path / "out",
-                    gold="ool cf lt cf iol")
+    r, paths, notes = show(nav, "go out of the office and turn left", m, "O-3",
+                           tmp_path / "out", gold="ool cf lt cf iol")
     names = [p.name for p in paths]
-    assert names == ["map.png"] + [f"attention_head{h}.png" for h in range(1, heads + 1)]
+    assert names == ["map.png"] + [f"attention_head{h}.png" for h in range(1, heads + 1)] + \
+        ["attention.json"]
+    assert notes == []
     im = not_blank(tmp_path / "out" / "map.png", 700, 600)
     red = (im[..., 0] > 180) & (im[..., 1] < 80) & (im[..., 2] < 80)
     blue = (im[..., 2] > 150) & (im[..., 0] < 80)
@@ -53,3 +57,64 @@ def test_show_cli_and_bad_gold(tmp_path, capsys):
     rc = main(["show", "--model", str(ck), "--map", str(EXAMPLES / "floor.json"), "--start",
                "O-0", "--gold", "O-0 ool", "--out", str(tmp_path / "o2"), "go"])
     assert rc == 2 and "--gold" in capsys.readouterr().err
+
+
+def test_show_step_labels_cover_no_room_name():
+    """The plan's step labels are placed clear of the rooms' (and the hall's) names and of
+    each other, for the gold and predicted paths drawn together."""
+    from navplan.apps.draw.floorplan import floorplan_figure, label_overlaps, layout_of_map
+    import matplotlib.pyplot as plt
+    m = load_map(EXAMPLES / "floor.json")
+    plans = {"O-12": "ool cf cf cf chs cf cf ior", "O-0": "ool cf cf cf cf lt cf cf iol",
+             "O-3": "oor cf lt cf cf cf iol"}
+    for start, plan in plans.items():
+        fig = floorplan_figure(layout_of_map(m), m, start=start, predicted=plan.split(),
+                               gold=plan.split())
+        fig.canvas.draw()
+        labels = [t for t in fig.axes[0].texts if t.get_gid() == "step-label"]
+        assert len(labels) >= 2
+        assert label_overlaps(fig) == [], start
+        plt.close(fig)
+
+
+def test_attention_pictures_are_legible_and_bounded_and_the_data_complete(tmp_path):
+    import json
+    from navplan.apps.draw import show as show_mod
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "m.pt"))
+    m = load_map(EXAMPLES / "floor.json")
+    words = " ".join(["go out of the office and turn left then"] * 12)   # 120 words
+    r, paths, _ = show_mod.show(nav, words, m, "O-3", tmp_path / "out")
+    heads = [p for p in paths if p.name.startswith("attention_head")]
+    for p in heads:
+        w, h = Image.open(p).size
+        assert w <= 2600 and h <= 1500, (p.name, w, h)
+    data = json.loads((tmp_path / "out" / "attention.json").read_text())
+    assert len(data["triplets"]) == len(m.triplets) and len(data["words"]) == len(r.tokens)
+    assert len(data["heads"]) == len(heads)
+    assert len(data["heads"][0]) == len(m.triplets)
+    assert len(data["heads"][0][0]) == len(r.tokens)
+    assert show_mod.ATTENTION_FONT >= 8
+
+
+def test_show_no_attention_and_a_map_too_big_to_draw(tmp_path, capsys, monkeypatch):
+    from conftest import big_layout
+    from navplan.apps.draw import show as show_mod
+    from navplan.apps.cli import main
+    ck = tiny_checkpoint(tmp_path / "m.pt")
+    rc = main(["show", "--model", str(ck), "--map", str(EXAMPLES / "floor.json"), "--start",
+               "O-0", "--out", str(tmp_path / "o"), "--no-attention", "go out and turn right"])
+    assert rc == 0
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["map.png"]
+    capsys.readouterr()
+    # a map past the limit is translated, not drawn, and show says why (a 60-room map stands
+    # in for a 5,000-room one, the limit lowered to match)
+    monkeypatch.setattr(show_mod, "MAX_DRAWN_ROOMS", 50)
+    big = tmp_path / "big.json"
+    big.write_text(json.dumps(big_layout(60, per_corridor=20)))
+    rc = main(["show", "--model", str(ck), "--map", str(big), "--start", "O-1",
+               "--out", str(tmp_path / "big"), "go out and turn right"])
+    out, err = capsys.readouterr()
+    assert rc == 0 and "plan:" in out
+    assert "map.png not drawn: the map has 60 rooms" in err
+    assert not (tmp_path / "big" / "map.png").exists()
+    assert (tmp_path / "big" / "attention.json").is_file()

@@ -559,3 +559,98 @@ def test_beam_settings_start_as_the_models_and_are_sent(page, server):
     d.find_element("id", "beam-width").send_keys("0")
     assert settle(d, d.find_element("id", "translate").click) == "error"
     assert "beam width" in d.find_element("id", "error").text
+
+
+def set_viewport(d, width, height):
+    """The window sized so that its viewport (innerWidth x innerHeight) is width x height."""
+    d.set_window_size(width, height)
+    w, h = d.execute_script("return [innerWidth, innerHeight]")
+    d.set_window_size(2 * width - w, 2 * height - h)
+
+
+# the boxes (getBoundingClientRect, CSS px) that overlap, of two lists of elements
+OVERLAPS_JS = """
+const box = (e) => { const r = e.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; };
+const hits = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+const [as, bs] = [document.querySelectorAll(arguments[0]), document.querySelectorAll(arguments[1])];
+const out = [];
+for (const a of as) for (const b of bs) {
+  if (a !== b && hits(box(a), box(b))) out.push([a.textContent, b.textContent || b.tagName]);
+}
+return out;"""
+
+
+def overlaps(d, css_a, css_b):
+    return d.execute_script(OVERLAPS_JS, css_a, css_b)
+
+
+@browser_only
+@pytest.mark.parametrize("size", [(1280, 900), (400, 800)])
+@pytest.mark.parametrize("start", ["O-0", "O-3", "O-12"])
+def test_step_labels_cover_no_room_and_no_other_label(page, server, size, start):
+    d = page
+    set_viewport(d, *size)
+    assert translate_in_page(d, start, INSTRUCTION) == "done"
+    labels = by_css(d, "#path .step-label")
+    assert labels and all(t.text for t in labels)
+    d.find_element("id", "zoom-fit").click()      # the whole map: every label in one view
+    for rooms in ("#nodes .node.room .label", "#nodes .node.room rect",
+                  ".hall-label", ".corridor-label", ".start-label"):
+        assert overlaps(d, "#path .step-label", rooms) == [], rooms
+    assert overlaps(d, "#path .step-label", "#path .step-label") == []
+
+
+@browser_only
+def test_narrow_window_scrolls_no_sideways_and_every_target_is_a_finger_wide(page, server):
+    d = page
+    set_viewport(d, 400, 800)
+    assert translate_in_page(d, "O-12", INSTRUCTION) == "done"
+    d.find_element("id", "only-path").click()          # the whole triplet table: its widest
+    assert len(by_css(d, "#triplet-table tbody tr")) > 100
+    width = d.execute_script("return document.documentElement.clientWidth")
+    assert width == 400
+    assert d.execute_script("return document.documentElement.scrollWidth") <= width
+    small = d.execute_script("""
+        const targets = document.querySelectorAll(
+          'button, select, textarea, input[type=number], input[type=file], fieldset label, '
+          + 'label.check, #nodes .node[role=button]');
+        return [...targets].filter((e) => e.getClientRects().length).map((e) => {
+          const r = e.getBoundingClientRect();
+          return [e.id || e.dataset.id || e.textContent.trim().slice(0, 30),
+                  Math.round(r.width), Math.round(r.height)];
+        }).filter(([, w, h]) => w < 44 || h < 44);""")
+    assert small == []
+    # the rooms are buttons; the map's corridor positions are marks no finger is asked to hit
+    assert len(by_css(d, "#nodes .node[role=button]")) == 21
+    assert not by_css(d, "#nodes .node.position[tabindex]")
+
+
+@browser_only
+@pytest.mark.parametrize("instruction, message", [
+    ("", "Type an instruction first."), ("zzzq qqxv", "no word"),
+])
+def test_an_error_clears_the_plan_and_shows_where_the_eye_is(page, server, instruction, message):
+    from selenium.webdriver.common.by import By
+    d = page
+    set_viewport(d, 1280, 900)
+    assert translate_in_page(d, "O-0", INSTRUCTION) == "done"
+    assert by_css(d, "#path .step") and by_css(d, "#here .ring")
+    box = d.find_element(By.ID, "instruction")
+    box.clear()
+    if instruction:
+        box.send_keys(instruction)
+    assert settle(d, d.find_element(By.ID, "translate").click) == "error"
+    error = d.find_element(By.ID, "error")
+    assert message in error.text
+    # nothing of the old plan is left: not on the map, not in the Plan panel
+    assert not by_css(d, "#path .step") and not by_css(d, "#here .ring")
+    assert not d.find_element(By.ID, "plan").is_displayed()
+    assert message in d.find_element(By.ID, "plan-empty").text
+    assert not by_css(d, "#nodes .node.end")
+    # the message is in the window, just under the instruction
+    top, bottom = d.execute_script(
+        "const r = document.getElementById('error').getBoundingClientRect();"
+        "return [r.top, r.bottom];")
+    assert 0 <= top and bottom <= 900
+    assert 0 < top - d.execute_script(
+        "return document.getElementById('instruction').getBoundingClientRect().bottom") < 150

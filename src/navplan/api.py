@@ -35,6 +35,7 @@ from .maps.graph import Map, node_name, node_parts
 from .errors import NavplanError
 from .maps.mapfile import load_map, map_from_obj
 from .maps.poses import NO_GEOMETRY, plan_poses
+from .describe import plan_in_words
 from .paths import BUNDLED_MODEL
 
 # torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
@@ -79,6 +80,8 @@ class Result:
     route: list[int] | None = None
     places: list[dict] = field(default_factory=list)
     poses_note: str | None = None
+    # The plan in words, step by step (navplan.describe): "Leave office 12 and turn left; ..."
+    in_words: str = ""
 
     @property
     def ambiguous(self) -> bool:
@@ -386,7 +389,8 @@ class Navigator:
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
                 warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att,
                 poses=poses, route=route, places=places,
-                poses_note=None if poses is not None else NO_GEOMETRY))
+                poses_note=None if poses is not None else NO_GEOMETRY,
+                in_words=plan_in_words(p.map, p.start, plan.behaviors)))
         return results
 
 

@@ -13,11 +13,14 @@ from .metrics import goal_reached, score
 
 
 def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
-            cache: IdentityCache | None = None, mask_map=None) -> list[Plan]:
+            cache: IdentityCache | None = None, mask_map=None,
+            progress: str | None = None) -> list[Plan]:
     """Plans for ``examples`` from a model or an Ensemble (see :func:`navplan.decode.decode`),
     decoded in batches sorted by length (less padding). ``mask_map(graph) -> graph``: the map
     the decoders walk in place of the one the model encodes (scripts/dense_maps.py: a mask
-    that may enter doors the encoder never saw)."""
+    that may enter doors the encoder never saw). ``progress``: a name for a progress bar on
+    standard error (navplan.progress: silent off a terminal), for commands that run minutes."""
+    from .progress import steps_bar
     spec = DecodeSpec.of(spec)
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)
@@ -25,6 +28,7 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
     graph_cache = IdentityCache()  # each map's graph encoding, made once across batches
     ensemble = Ensemble.of(model)
     device = device_of(ensemble)
+    bar = steps_bar(len(examples), progress, unit="example") if progress else None
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
         items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
@@ -35,6 +39,10 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
         memory = ensemble.encode(batch, graph_cache)
         for i, p in zip(idx, decode(ensemble, batch, spec, memory=memory)):
             plans[i] = p
+        if bar is not None:
+            bar.update(len(idx))
+    if bar is not None:
+        bar.close()
     return plans  # type: ignore[return-value]
 
 

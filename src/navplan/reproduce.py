@@ -100,14 +100,14 @@ class EvaluationCache:
     def evaluate(self, model, checkpoints, examples, maps, spec: DecodeSpec):
         """evaluate_examples(model, examples, maps, spec), from the cache if there."""
         if not self.enabled:
-            return evaluate_examples(model, examples, maps, spec)
+            return evaluate_examples(model, examples, maps, spec, progress=spec.name)
         key = json.dumps([self.commit, [self._sha(c) for c in checkpoints], spec.name,
                           sorted(spec.settings().items()), self._examples(examples, maps)])
         path = self.root / (hashlib.sha256(key.encode()).hexdigest()[:32] + ".json")
         if path.is_file():
             saved = json.loads(path.read_text())
             return saved["metrics"], [Plan(behaviors=b) for b in saved["behaviors"]]
-        metrics, plans = evaluate_examples(model, examples, maps, spec)
+        metrics, plans = evaluate_examples(model, examples, maps, spec, progress=spec.name)
         self.root.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")  # processes may share the cache
         tmp.write_text(json.dumps({"key": json.loads(key), "metrics": metrics,

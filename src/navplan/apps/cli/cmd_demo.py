@@ -7,7 +7,7 @@ from pathlib import Path
 from ...api import Navigator
 from ...maps.mapfile import load_map
 from ...paths import EXAMPLE_FLOOR
-from ..draw.show import draw_attention, draw_map
+from ..draw.show import draw_attention, draw_map, path_edges, write_attention_data
 from ..instructions import read_examples
 from .cmd_translate import format_result
 from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
@@ -41,7 +41,8 @@ def run(args) -> int:
             draw_map(m, d / "map.png", start=start, predicted=r.behaviors,
                      title=f"{text!r} from {start}")
             att = nav.translate(text, m, start, attention=True).attention
-            draw_attention(att, d)
+            draw_attention(att, d, path_edges(m, start, r.behaviors))
+            write_attention_data(att, d / "attention.json")
             print(f"pictures: {d}/")
         print()
     return 0

@@ -92,7 +92,8 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
                           force=force_graphs)
     if split not in dataset.examples:
         raise NavplanError(f"split {split!r} is not in {dataset.root}")
-    metrics, plans = evaluate_examples(model, dataset.examples[split], dataset.maps, spec)
+    metrics, plans = evaluate_examples(model, dataset.examples[split], dataset.maps, spec,
+                                       progress=f"{split} {spec.name}")
     name = f"{ckpt['config']['model']}-{decoder}-{split}"
     write_predictions(out_dir / f"{name}.txt", plans)
     result = {"model": str(model_path), "split": split, "decoder": decoder,

@@ -1,6 +1,9 @@
 """`navplan show`: translate one instruction and draw the map with the predicted (and gold)
-path, plus one attention heat map per head, as PNG files."""
+path, plus one attention heat map per head (the plan's steps) as PNG files and every attention
+weight as JSON."""
 from __future__ import annotations
+
+import sys
 
 from ...api import Navigator, instruction_tokens
 from ...config import DECODERS, DEFAULT_DECODER
@@ -13,7 +16,8 @@ from .common import add_bundled_model_arg, add_device_arg, threads_int, writable
 def register(sub) -> None:
     p = sub.add_parser("show", help="draw a translation: map with paths, attention heat maps",
                        description="Translate one instruction and write DIR/map.png (predicted "
-                                   "path red, gold blue) and DIR/attention_head<k>.png.")
+                                   "path red, gold blue), DIR/attention_head<k>.png (what the "
+                                   "plan's steps read) and DIR/attention.json (every weight).")
     p.add_argument("instruction")
     add_bundled_model_arg(p)
     p.add_argument("--map", required=True, metavar="FILE")
@@ -21,6 +25,8 @@ def register(sub) -> None:
     p.add_argument("--gold", metavar="BEHAVIORS", help='the true plan, e.g. "ool cf iol"')
     p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
     p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--no-attention", action="store_true",
+                   help="draw the map only: no attention pictures or data")
     p.add_argument("--threads", type=threads_int, default=1)
     add_device_arg(p)
     p.set_defaults(func=run)
@@ -31,9 +37,11 @@ def run(args) -> int:
     writable_dir(args.out, "--out")
     m = load_map(args.map)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
-    r, paths = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
-                    decoder=args.decoder)
+    r, paths, notes = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
+                           decoder=args.decoder, attention=not args.no_attention)
     print(format_result(r))
     for p in paths:
         print(f"wrote {p}")
+    for note in notes:
+        print(f"note: {note}", file=sys.stderr)
     return 0

@@ -49,6 +49,8 @@ def format_result(r) -> str:
     else:
         lines.append(f"executable: NO: behavior {r.failed_at + 1} ({r.behaviors[r.failed_at]}) "
                      f"cannot be executed from {', '.join(r.nodes[-1] if isinstance(r.nodes[-1], list) else [r.nodes[-1]])}")
+    if r.in_words:
+        lines.append(f"in words:   {r.in_words}")
     lines.append(f"confidence: {r.confidence:.3f}")
     for w in r.warnings:
         lines.append(f"warning:    {w}")

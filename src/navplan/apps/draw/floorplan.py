@@ -114,6 +114,22 @@ class Plan:
         the way back are two lines."""
         return self.geometry.point(node, SLOT, lane)
 
+    def band(self, c: str) -> list[tuple[float, float]]:
+        """The corridor's bar: four corners, from just before slot 0 to just past its last."""
+        cor = self.doc.layout.corridors[c]
+        (ax, ay), (bx, by) = self.slot(c, 0), self.slot(c, cor.length)
+        dx, dy = UNIT[cor.direction]
+        nx, ny = -dy, dx
+        a, b = (ax - 0.45 * dx, ay - 0.45 * dy), (bx + 0.45 * dx, by + 0.45 * dy)
+        return [(a[0] + BAR * nx, a[1] + BAR * ny), (b[0] + BAR * nx, b[1] + BAR * ny),
+                (b[0] - BAR * nx, b[1] - BAR * ny), (a[0] - BAR * nx, a[1] - BAR * ny)]
+
+    def door_stub(self, d) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The short line of a door: from the corridor's wall to the room box's near edge."""
+        (rx, ry), (nx, ny) = self.room(d.room), self.normal(d.corridor, d.side)
+        sx, sy = self.slot(d.corridor, d.slot)
+        return (sx + BAR * nx, sy + BAR * ny), (rx - BOX[1] / 2 * nx, ry - BOX[1] / 2 * ny)
+
     def extent(self):
         xs, ys = [], []
         for c, cor in self.doc.layout.corridors.items():
@@ -153,9 +169,77 @@ def _mark(ax, plan, node, p, text, color, font):
             va="center" if nx else ("bottom" if ny > 0 else "top"), fontweight="bold", zorder=8)
 
 
+# The texts' gid, what the overlap check reads: a room's (or hall's) name, a step's label.
+ROOM_LABEL, STEP_LABEL = "room-label", "step-label"
+
+
+def _boxes_hit(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def place_step_labels(fig, ax, labels, room_boxes, fontsize) -> None:
+    """Write each step's label ("3:ior") at the first spot near its step's arrow, going out
+    from the midpoint, where it covers no room box, no room name and no label placed before."""
+    ax.apply_aspect()           # the data scale the picture is drawn in, equal aspect applied
+    renderer = fig.canvas.get_renderer()
+    to_data = ax.transData.inverted()
+    taken = list(room_boxes)
+    taken += [_data_box(t, renderer, to_data) for t in ax.texts if t.get_gid() == ROOM_LABEL]
+    for p, q, text, color in labels:
+        t = ax.text(0, 0, text, fontsize=fontsize, color=color, ha="center", va="center",
+                    zorder=7, gid=STEP_LABEL,
+                    bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.85))
+        x0, y0, x1, y1 = _data_box(t, renderer, to_data)
+        w, h = x1 - x0, y1 - y0
+        dx, dy = q[0] - p[0], q[1] - p[1]
+        length = (dx * dx + dy * dy) ** 0.5
+        # two poses at one point (a hall crossing's headings): look sideways and along x
+        ux, uy = (dx / length, dy / length) if length > 1e-6 else (0.0, 1.0)
+        mx, my = (p[0] + q[0]) / 2, (p[1] + q[1]) / 2
+        spots = [(mx + side * -uy * r + ux * a, my + side * ux * r + uy * a)
+                 for r in (0.0, 0.3, 0.5, 0.75, 1.0, 1.3, 1.7, 2.2)
+                 for a in (0.0, 0.35, -0.35, 0.7, -0.7, 1.1, -1.1) for side in (1, -1)]
+        best = spots[0]
+        for x, y in spots:
+            box = (x - w / 2, y - h / 2, x + w / 2, y + h / 2)
+            if not any(_boxes_hit(box, o) for o in taken):
+                best = (x, y)
+                break
+        t.set_position(best)
+        taken.append((best[0] - w / 2, best[1] - h / 2, best[0] + w / 2, best[1] + h / 2))
+
+
+def _data_box(t, renderer, to_data):
+    (x0, y0), (x1, y1) = to_data.transform(t.get_window_extent(renderer).get_points())
+    return min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1)
+
+
+def label_overlaps(fig) -> list[tuple[str, str]]:
+    """The (step label, room or step label) text pairs whose drawn boxes overlap, in a figure
+    drawn here: the check the pictures' tests make."""
+    renderer = fig.canvas.get_renderer()
+    texts = [t for ax in fig.axes for t in ax.texts if t.get_gid() in (ROOM_LABEL, STEP_LABEL)]
+    boxes = [(t, t.get_window_extent(renderer)) for t in texts]
+    out = []
+    for i, (a, ba) in enumerate(boxes):
+        if a.get_gid() != STEP_LABEL:
+            continue
+        for j, (b, bb) in enumerate(boxes):
+            # each pair once: a step label with every room label and the step labels after it
+            if (b.get_gid() == ROOM_LABEL or j > i) and j != i and ba.overlaps(bb):
+                out.append((a.get_text(), b.get_text()))
+    return out
+
+
 def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
                    title: str = "") -> Path:
     """Draw the layout document ``doc`` (with its position graph ``m``) and the paths."""
+    return save_figure(floorplan_figure(doc, m, start=start, predicted=predicted, gold=gold,
+                                        title=title), out_path)
+
+
+def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: str = ""):
+    """:func:`draw_floorplan`'s figure, laid out, before it is written."""
     import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -176,12 +260,8 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
         cor = lay.corridors[c]
         (ax_, ay), (bx, by) = plan.slot(c, 0), plan.slot(c, cor.length)
         dx, dy = UNIT[cor.direction]
-        nx, ny = -dy, dx
-        a = (ax_ - 0.45 * dx, ay - 0.45 * dy)
-        b = (bx + 0.45 * dx, by + 0.45 * dy)
-        ax.add_patch(Polygon([(a[0] + BAR * nx, a[1] + BAR * ny), (b[0] + BAR * nx, b[1] + BAR * ny),
-                              (b[0] - BAR * nx, b[1] - BAR * ny), (a[0] - BAR * nx, a[1] - BAR * ny)],
-                             closed=True, fc="#e4e4e4", ec="#888888", lw=0.8, zorder=1))
+        ax.add_patch(Polygon(plan.band(c), closed=True, fc="#e4e4e4", ec="#888888", lw=0.8,
+                             zorder=1))
         for s in range(cor.length + 1):
             x, y = plan.slot(c, s)
             ax.plot([x], [y], marker="o", ms=2, color="#999999", zorder=2)
@@ -211,22 +291,23 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
         if j.kind == "hall":
             ax.add_patch(Circle(pa, 0.55, fc="#cfcfcf", ec="#777777", lw=0.8, zorder=1.5))
             ax.text(pa[0], pa[1], "hall", fontsize=font * 0.8, ha="center", va="center",
-                    color="#555555", zorder=3)
+                    color="#555555", zorder=3, gid=ROOM_LABEL)
         else:
             ax.add_patch(Circle(pa, 0.12, fc="#777777", ec="none", zorder=2.5))
         if j in plan.misfits:
             ax.plot([pa[0], pb[0]], [pa[1], pb[1]], ls="--", color="#777777", lw=1, zorder=1.5)
     # Doors: a box on the wall with the room's name.
+    room_boxes: list[tuple[float, float, float, float]] = []    # what step labels keep off
     for d in lay.doors:
-        (rx, ry), (nx, ny) = plan.room(d.room), plan.normal(d.corridor, d.side)
-        sx, sy = plan.slot(d.corridor, d.slot)
-        ax.plot([sx + BAR * nx, rx - 0.25 * nx], [sy + BAR * ny, ry - 0.25 * ny], color="#666666",
-                lw=1.2, zorder=2)
+        rx, ry = plan.room(d.room)
+        (wx, wy), (bx, by) = plan.door_stub(d)
+        ax.plot([wx, bx], [wy, by], color="#666666", lw=1.2, zorder=2)
         kind = doc.kinds.get(d.room, "room")
         ax.add_patch(FancyBboxPatch((rx - BOX[0] / 2, ry - BOX[1] / 2), BOX[0], BOX[1],
                                     boxstyle="round,pad=0.02", fc=KIND_COLORS.get(kind, "#ffffff"),
                                     ec="#333333", lw=0.8, zorder=4))
-        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=5)
+        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=5, gid=ROOM_LABEL)
+        room_boxes.append((rx - BOX[0] / 2, ry - BOX[1] / 2, rx + BOX[0] / 2, ry + BOX[1] / 2))
 
     # Named places: a star at their pose (a room's at its door, inside), the name beside it.
     for name in doc.places:
@@ -240,6 +321,7 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
                 style="italic", zorder=7,
                 bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8))
     handles = []
+    labels: list = []           # (from, to, text, colour) of the steps to label, placed last
 
     def draw_path(behaviors, color, lane, lw, label):
         pts, walk = _path_points(plan, m, start, behaviors, lane)
@@ -248,12 +330,7 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
                                          color=color, lw=lw, shrinkA=2, shrinkB=2,
                                          connectionstyle="arc3,rad=0.0", zorder=6, alpha=0.9))
             if b != "cf":
-                # door steps are labelled near the corridor, clear of the room's name
-                f = 0.3 if b in ("iol", "ior") else 0.7 if b in ("ool", "oor") else 0.5
-                mx, my = p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1])
-                ax.text(mx, my, f"{step}:{b}", fontsize=font * 0.85, color=color, ha="center",
-                        va="center", zorder=7,
-                        bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.85))
+                labels.append((p, q, f"{step}:{b}", color))
         handles.append(Line2D([0], [0], color=color, lw=lw, label=label))
         return walk
 
@@ -275,10 +352,17 @@ def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
     ax.text(x1 - 0.3, y1 - 0.3, "N↑", fontsize=font * 1.2, ha="right", va="top", color="#444444")
     if title:
         ax.set_title("\n".join(textwrap.wrap(title, max(40, int(fig_w * 11)))), fontsize=10)
-    if handles:
-        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
-                  frameon=False, ncol=1)
-    return save_figure(fig, out_path)
+    from matplotlib.patches import Patch
+    kinds = sorted({doc.kinds.get(d.room, "room") for d in lay.doors})
+    handles += [Patch(fc=KIND_COLORS.get(k, "#ffffff"), ec="#333333", label=k) for k in kinds]
+    handles.append(Patch(fc="#e4e4e4", ec="#888888", label="corridor"))
+    if any(j.kind == "hall" for j in lay.junctions):
+        handles.append(Patch(fc="#cfcfcf", ec="#777777", label="hall"))
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
+              frameon=False, ncol=min(4, len(handles)))
+    fig.tight_layout()          # first: the labels are placed in the final data scale
+    place_step_labels(fig, ax, labels, room_boxes, font * 0.85)
+    return fig
 
 
 def save_figure(fig, out_path) -> Path:
@@ -286,7 +370,7 @@ def save_figure(fig, out_path) -> Path:
     import matplotlib.pyplot as plt
     fig.tight_layout()
     out_path = Path(out_path)
-    fig.savefig(out_path)
+    fig.savefig(out_path, bbox_inches="tight", pad_inches=0.15)    # no margin of white
     plt.close(fig)
     return out_path
 

@@ -22,6 +22,7 @@ from ...domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
 from ...errors import NavplanError
 from ...maps.graph import natural_key
 from . import floorplan
+from ...progress import steps_bar
 from .floorplan import GOLD_COLOR, PRED_COLOR, draw_floorplan, layout_of_map, save_figure
 
 # The floor plan's room colours, plus the places a node-and-edge drawing also shows as nodes.
@@ -179,38 +180,86 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
     return save_figure(fig, out_path)
 
 
-def draw_attention(attention: dict, out_dir, prefix: str = "attention") -> list[Path]:
-    """One heat map per head: rows the map's triplets, columns the instruction's words."""
+# Rooms past which the map is not drawn: a floor of 5,000 rooms took minutes to draw into a
+# picture where no name could be read (its plan is printed, its attention data written).
+MAX_DRAWN_ROOMS = 1500
+ATTENTION_FONT = 9          # points: the least size a word or triplet is written in
+MAX_ATTENTION_ROWS = 40     # triplets in one picture (the plan's steps; the rest are data)
+MAX_ATTENTION_WORDS = 80    # words across one picture
+
+
+def attention_rows(attention: dict, steps) -> list[tuple[str, int]]:
+    """(label, triplet index) of the triplets a plan's steps used, in step order: what the
+    attention pictures show. ``steps``: :func:`path_edges`' (step, src, behavior, dst)."""
+    index = {t: i for i, t in enumerate(attention["triplets"])}
+    rows = []
+    for step, u, b, v in steps:
+        i = index.get(f"{u} {b} {v}")
+        if i is not None:
+            rows.append((f"{step}: {u} {b} {v}", i))
+    return rows
+
+
+def write_attention_data(attention: dict, out_path) -> Path:
+    """Every head's full matrix (triplets x words) as JSON: what no picture of a big map can
+    show legibly."""
+    import json
+    out_path = Path(out_path)
+    out_path.write_text(json.dumps({
+        "words": attention["words"], "triplets": attention["triplets"],
+        "heads": [[[round(float(w), 5) for w in row] for row in head]
+                  for head in attention["heads"]]}))
+    return out_path
+
+
+def draw_attention(attention: dict, out_dir, steps, prefix: str = "attention") -> list[Path]:
+    """One heat map per head, bounded in size and legible: rows the triplets the plan's
+    ``steps`` used (at most MAX_ATTENTION_ROWS), columns the instruction's words (at most
+    MAX_ATTENTION_WORDS), every label at ATTENTION_FONT points or more."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    words, triplets = attention["words"], attention["triplets"]
+    words = attention["words"][:MAX_ATTENTION_WORDS]
+    all_rows = attention_rows(attention, steps)
+    rows = all_rows[:MAX_ATTENTION_ROWS]
+    if not rows:
+        return []
     heads = attention["heads"]
+    T, M = len(words), len(rows)
+    cut = []
+    if len(all_rows) > M:
+        cut.append(f"the first {M} of {len(all_rows)} step triplets")
+    if len(attention["words"]) > T:
+        cut.append(f"the first {T} of {len(attention['words'])} words")
+    note = f" ({'; '.join(cut)}; all in attention.json)" if cut else ""
+    w_in = 3.5 + 0.16 * ATTENTION_FONT / 9 * T + 0.07 * max(len(r[0]) for r in rows)
+    h_in = 2.2 + 0.2 * M
     paths = []
-    T, M = len(words), len(triplets)
-    w_in = min(40.0, max(6.0, 0.22 * T + 3.0))
-    h_in = min(60.0, max(4.0, 0.18 * M + 2.0))
     for h, W in enumerate(heads, 1):
+        W = np.asarray(W, dtype=float)
         fig, ax = plt.subplots(figsize=(w_in, h_in), dpi=100)
-        im = ax.imshow(np.asarray(W, dtype=float).reshape(M, T), aspect="auto",
-                       cmap="viridis", interpolation="nearest")
+        im = ax.imshow(W[[i for _, i in rows]][:, :T], aspect="auto", cmap="viridis",
+                       interpolation="nearest")
         ax.set_xticks(range(T))
-        ax.set_xticklabels(words, rotation=90, fontsize=8)
+        ax.set_xticklabels(words, rotation=90, fontsize=ATTENTION_FONT)
         ax.set_yticks(range(M))
-        ax.set_yticklabels(triplets, fontsize=7)
-        ax.set_xlabel("instruction words")
-        ax.set_ylabel("graph triplets")
+        ax.set_yticklabels([r[0] for r in rows], fontsize=ATTENTION_FONT)
+        ax.set_xlabel("instruction words", fontsize=ATTENTION_FONT + 1)
+        ax.set_ylabel("the plan's steps: the triplet each used", fontsize=ATTENTION_FONT + 1)
         name = f"head {h} of {len(heads)}" if len(heads) > 1 else "soft attention (one head)"
-        ax.set_title(f"fusion attention, {name}: each triplet's weights over the words",
-                     fontsize=10)
+        ax.set_title("\n".join(textwrap.wrap(
+            f"fusion attention, {name}: what each step's triplet read{note}", 70)),
+            fontsize=ATTENTION_FONT + 1)
         fig.colorbar(im, ax=ax, fraction=0.03, pad=0.01)
         paths.append(save_figure(fig, Path(out_dir) / f"{prefix}_head{h}.png"))
     return paths
 
 
 def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
-         decoder: str = DEFAULT_DECODER) -> tuple:
-    """Translate and draw: (result, [png paths]). ``gold``: behaviors (list or a string)."""
+         decoder: str = DEFAULT_DECODER, attention: bool = True) -> tuple:
+    """Translate and draw: (result, [written paths], [notes on what was not drawn and why]):
+    the map (up to MAX_DRAWN_ROOMS rooms); with ``attention``, a heat map per head of the
+    plan's steps and every weight as JSON. ``gold``: behaviors (list or a string)."""
     if isinstance(gold, str):
         gold = gold.split()
     if gold is not None:
@@ -222,10 +271,27 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise NavplanError(f"cannot create output folder: {e.strerror}", file=str(out_dir)) from None
-    r = navigator.translate(instruction, m, start, decoder=decoder, attention=True)
-    mp = as_map(m)
-    title = f"{instruction!r} from {start}"
-    paths = [draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors, gold=gold,
-                      title=title)]
-    paths += draw_attention(r.attention, out_dir)
-    return r, paths
+    notes: list[str] = []
+    with steps_bar(3 if attention else 2, "show") as bar:
+        bar.set_postfix_str("translating")
+        r = navigator.translate(instruction, m, start, decoder=decoder, attention=attention)
+        bar.update()
+        mp = as_map(m)
+        title = f"{instruction!r} from {start}"
+        bar.set_postfix_str("drawing the map")
+        rooms = sum(node_kind(n) not in ("corridor", "hall") and " nt " not in n
+                    for n in mp.nodes)
+        paths = []
+        if rooms <= MAX_DRAWN_ROOMS:
+            paths.append(draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors,
+                                  gold=gold, title=title))
+        else:
+            notes.append(f"map.png not drawn: the map has {rooms:,} rooms, more than a picture "
+                         f"shows legibly ({MAX_DRAWN_ROOMS:,}); the plan is printed above")
+        bar.update()
+        if attention:
+            bar.set_postfix_str("attention")
+            paths += draw_attention(r.attention, out_dir, path_edges(mp, start, r.behaviors))
+            paths.append(write_attention_data(r.attention, out_dir / "attention.json"))
+            bar.update()
+    return r, paths, notes

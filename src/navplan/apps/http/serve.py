@@ -158,6 +158,7 @@ def _response_model() -> type[BaseModel]:
         "route": (list[int] | None, "the walk's node ids in the map's Route Server graph"),
         "places": (list[PlacePose], "the map's named places the walk passes"),
         "poses_note": (str | None, "why there are no poses, where there are none"),
+        "in_words": (str, "the plan in words, step by step (for a person to check it)"),
     }
     fields: dict[str, Any] = {}
     for name, (tp, doc) in answer_types().items():

@@ -40,11 +40,14 @@ from ...maps.mapfile import check_text
 from ...maps.problems import Problem, errors_of
 from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
-from ..draw.floorplan import SLOT
+from ..draw.floorplan import SLOT, Plan, layout_of_map
 from ..instructions import read_examples
 from .check_worker import CheckBudgetExceeded
 
 
+# A room's box on the page, in floor-plan units (a slot is floorplan.SLOT = 1.5): wider and
+# deeper than the pictures' floorplan.BOX, still clear of the neighbours' and of the corridor.
+PAGE_ROOM_BOX = (1.1, 0.7)
 
 
 class CheckRequest(BaseModel):
@@ -62,11 +65,36 @@ class CheckRequest(BaseModel):
 node_xy = functools.partial(coords.node_xy, unit=SLOT, lane=0.15)
 
 
+def floor_plan_of(m):
+    """The floor plan a map with corridor geometry is drawn to scale on (floor-plan units,
+    ``floorplan.SLOT`` a slot; the units :func:`node_xy` places its nodes in), or None."""
+    doc = layout_of_map(m)
+    return Plan(doc) if doc is not None else None
+
+
+def floor_shapes(plan) -> dict[str, Any]:
+    """What the page draws of a floor plan besides its nodes, in :func:`node_xy`'s units: each
+    corridor's bar (four corners) with its name, each room's box centre and door (a line from
+    the wall), the halls where corridors cross, and ``box``: the size the page draws a room,
+    larger than the pictures' (a room is the page's button: it must be big enough to tap)."""
+
+    def pt(p):
+        return [round(float(p[0]), 4), round(float(p[1]), 4)]
+    lay = plan.doc.layout
+    corridors = [{"name": c, "band": [pt(p) for p in plan.band(c)]} for c in sorted(lay.corridors)]
+    rooms = [{"id": d.room, "box": pt(plan.room(d.room)),
+              "door": [pt(p) for p in plan.door_stub(d)]} for d in lay.doors]
+    halls = [{"at": pt(plan.slot(j.a, j.a_slot)), "r": 0.55}
+             for j in lay.junctions if j.kind == "hall"]
+    return {"corridors": corridors, "rooms": rooms, "halls": halls, "box": list(PAGE_ROOM_BOX)}
+
+
 def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
     """What the page draws: {name, nodes: [{id, kind, room, x, y}], edges: [{from, behavior,
-    to, landmarks}]}. ``kinds``: declared node kinds (a map file's); else from the id prefix."""
+    to, landmarks}], floor}. ``kinds``: declared node kinds (a map file's); else from the id
+    prefix. ``floor`` (:func:`floor_shapes`) is there for a map with geometry, else null."""
     kinds = kinds or {}
-    pos = node_xy(m)
+    pos, plan = node_xy(m), floor_plan_of(m)
     nodes = []
     for n in m.nodes:
         kind = kinds.get(n) or node_kind(n)
@@ -75,7 +103,8 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
                       "x": round(float(x), 5), "y": round(float(y), 5)})
     edges = [{"from": t.src, "behavior": t.behavior, "to": t.dst,
               "landmarks": list(t.attributes)} for t in m.triplets]
-    return {"name": m.name, "nodes": nodes, "edges": edges}
+    return {"name": m.name, "nodes": nodes, "edges": edges,
+            "floor": floor_shapes(plan) if plan is not None else None}
 
 
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:

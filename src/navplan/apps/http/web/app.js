@@ -152,6 +152,7 @@ function setMap(m) {
   for (const n of m.drawing.nodes) html("option", {value: n.id}, `${n.id} (${n.kind})`, sel);
   drawMap();
   setStart(start);
+  fitView(start ? [start] : []);
 }
 
 function setStart(id) {
@@ -168,30 +169,85 @@ function setStart(id) {
 
 // ------------------------------------------------------------------ drawing
 
+// Sizes in SVG units. A floor plan is drawn at U units a floor-plan unit (a slot is 1.5 of
+// them); a bare graph's nodes are circles of radius R. ``state.k`` scales strokes and fonts.
+const U = 100;
+const TOUCH_PX = 44;                     // the least a room may measure on a narrow screen
+const NARROW = window.matchMedia("(max-width: 52rem)");
+
 function drawMap() {
   const d = state.map.drawing;
-  const W = 1000, H = 700, PAD = 70;
+  state.floor = d.floor || null;
+  state.k = state.floor ? 2.3 : 1;
+  $("map").style.setProperty("--k", state.k);
+  state.pos = {};
+  state.boxes = {};          // room id -> [x, y] of its drawn centre
+  state.obstacles = [];      // what step labels must not cover: {x, y, w, h}
+  $("floor").replaceChildren();
+  $("edges").replaceChildren();
+  if (state.floor) drawFloor(d); else drawGraph(d);
+  drawNodes(d);
+  drawLegend(d);
+}
+
+function drawFloor(d) {
+  const f = state.floor;
+  const at = ([x, y]) => [x * U, -y * U];      // the floor's y points north; the screen's down
+  for (const n of d.nodes) state.pos[n.id] = at([n.x, n.y]);
+  const layer = $("floor");
+  const xs = [], ys = [];
+  for (const c of f.corridors) {
+    const pts = c.band.map(at);
+    pts.forEach(([x, y]) => { xs.push(x); ys.push(y); });
+    svg("polygon", {points: pts.map((p) => p.join(",")).join(" "), class: "band"}, layer);
+  }
+  for (const h of f.halls) {
+    const [x, y] = at(h.at);
+    svg("circle", {cx: x, cy: y, r: h.r * U, class: "hall"}, layer);
+    const t = svg("text", {x, y, dy: "0.35em", "text-anchor": "middle", class: "hall-label"}, layer);
+    t.textContent = "hall";
+    state.obstacles.push(bbox(t));
+  }
+  for (const c of f.corridors) {     // the name in the middle of its bar, along it
+    const pts = c.band.map(at);
+    const cx = pts.reduce((a, p) => a + p[0], 0) / 4, cy = pts.reduce((a, p) => a + p[1], 0) / 4;
+    const vertical = Math.abs(pts[0][1] - pts[1][1]) > Math.abs(pts[0][0] - pts[1][0]);
+    const t = svg("text", {x: cx, y: cy, dy: "0.35em", "text-anchor": "middle",
+                           class: "corridor-label",
+                           transform: vertical ? `rotate(-90 ${cx} ${cy})` : ""}, layer);
+    t.textContent = c.name;
+    const r = bbox(t);       // getBBox is before the rotation: turn the box about its centre
+    state.obstacles.push(vertical ? {x: cx - r.h / 2, y: cy - r.w / 2, w: r.h, h: r.w} : r);
+  }
+  const [bw, bh] = f.box.map((v) => v * U);
+  for (const r of f.rooms) {
+    const [x, y] = at(r.box);
+    state.boxes[r.id] = [x, y];
+    xs.push(x - bw / 2, x + bw / 2);
+    ys.push(y - bh / 2, y + bh / 2);
+    const [a, b] = r.door.map(at);
+    svg("line", {x1: a[0], y1: a[1], x2: b[0], y2: b[1], class: "door"}, layer);
+  }
+  state.target = Math.min(bw, bh);
+  const pad = 0.4 * U;
+  state.bounds = [Math.min(...xs) - pad, Math.min(...ys) - pad,
+                  Math.max(...xs) + pad, Math.max(...ys) + pad];
+}
+
+function drawGraph(d) {
   const xs = d.nodes.map((n) => n.x), ys = d.nodes.map((n) => n.y);
-  const minX = Math.min(...xs), maxX = Math.max(...xs);
-  const minY = Math.min(...ys), maxY = Math.max(...ys);
-  let s = Math.min((W - 2 * PAD) / (maxX - minX || 1), (H - 2 * PAD) / (maxY - minY || 1));
-  // a small map would be blown up to the panel: keep neighbours about 5 radii apart at most
-  // (measured in the map's own units, so any node_xy works)
+  const minX = Math.min(...xs), maxY = Math.max(...ys);
+  // neighbours about 5 radii apart (measured in the map's own units, so any node_xy works)
   const near = d.nodes.map((a) => Math.min(...d.nodes.filter((b) => b !== a)
     .map((b) => Math.hypot(a.x - b.x, a.y - b.y)).filter((x) => x > 0), Infinity))
     .filter(Number.isFinite).sort((p, q) => p - q);
-  if (near.length) s = Math.min(s, (5 * R) / near[Math.floor(near.length / 2)]);
-  const w = Math.max((maxX - minX) * s + 2 * PAD, 0.6 * W);
-  const h = Math.max((maxY - minY) * s + 2 * PAD, 0.3 * H);
-  const ox = (w - (maxX - minX) * s) / 2, oy = (h - (maxY - minY) * s) / 2;   // centred
-  state.pos = {};
-  for (const n of d.nodes) {   // node_xy's y points north; the screen's points down
-    state.pos[n.id] = [ox + (n.x - minX) * s, oy + (maxY - n.y) * s];
-  }
-  $("map").setAttribute("viewBox", `0 0 ${w} ${h}`);
-
-  const edges = $("edges");
-  edges.replaceChildren();
+  const s = near.length ? (5 * R) / near[Math.floor(near.length / 2)] : 1;
+  for (const n of d.nodes) state.pos[n.id] = [(n.x - minX) * s, (maxY - n.y) * s];
+  const pad = 3 * R;
+  const px = Object.values(state.pos).map((p) => p[0]), py = Object.values(state.pos).map((p) => p[1]);
+  state.bounds = [Math.min(...px) - pad, Math.min(...py) - pad,
+                  Math.max(...px) + pad, Math.max(...py) + pad];
+  state.target = 2 * R;
   const pairs = new Map();
   for (const e of d.edges) {
     if (e.from === e.to) continue;
@@ -202,34 +258,173 @@ function drawMap() {
   for (const [key, labels] of pairs) {
     const [a, b] = key.split("|");
     const [x1, y1] = state.pos[a], [x2, y2] = state.pos[b];
-    const line = svg("line", {x1, y1, x2, y2, class: "edge"}, edges);
+    const line = svg("line", {x1, y1, x2, y2, class: "edge"}, $("edges"));
     svg("title", {}, line).textContent = labels.join("; ");
   }
+}
 
+function drawNodes(d) {
   const nodes = $("nodes");
   nodes.replaceChildren();
+  const f = state.floor;
+  const [bw, bh] = f ? f.box.map((v) => v * U) : [2 * R, 2 * R];
   for (const n of d.nodes) {
-    const [x, y] = state.pos[n.id];
-    const g = svg("g", {class: `node ${n.room ? "room" : "passage"} kind-${n.kind}`,
-                        transform: `translate(${x},${y})`, tabindex: "0", role: "button",
-                        "data-id": n.id, "data-kind": n.kind,
-                        "aria-label": `${n.kind} ${n.id}: start here`}, nodes);
     // A corridor position of a layout map ("C-1 nt O-4 K-0 N": a slot and a heading) is a small
-    // mark on its corridor, named on hover: there are many, and the corridor is what a reader
-    // looks for. Other passages (a bare graph's corridors and halls) are boxes with their name.
+    // mark on its corridor, named on hover and chosen in the start list: there are many, too
+    // small to tap. Rooms (and a bare graph's corridors and halls) are buttons.
     const position = n.id.includes(" nt ");
-    const r = position ? R / 3 : R;
-    if (n.room) svg("circle", {r: R}, g);
-    else svg("rect", {x: -r, y: -r, width: 2 * r, height: 2 * r, rx: position ? 2 : 6}, g);
-    const label = position ? "" : n.id;
-    svg("text", {class: "label", "text-anchor": "middle", dy: "0.35em"}, g).textContent = label;
+    const [x, y] = (f && state.boxes[n.id]) || state.pos[n.id];
+    const g = svg("g", {class: `node ${n.room ? "room" : "passage"} kind-${n.kind}`,
+                        transform: `translate(${x},${y})`, "data-id": n.id, "data-kind": n.kind},
+                  nodes);
+    if (position) {
+      g.classList.add("position");
+      svg("circle", {r: 6}, g);
+      svg("title", {}, g).textContent = `${n.kind} ${n.id}`;
+      continue;
+    }
+    g.setAttribute("tabindex", "0");
+    g.setAttribute("role", "button");
+    g.setAttribute("aria-label", `${n.kind} ${n.id}: start here`);
+    if (f) svg("rect", {x: -bw / 2, y: -bh / 2, width: bw, height: bh, rx: 6}, g);
+    else if (n.room) svg("circle", {r: R}, g);
+    else svg("rect", {x: -R, y: -R, width: 2 * R, height: 2 * R, rx: 6}, g);
+    svg("text", {class: "label", "text-anchor": "middle", dy: "0.35em"}, g).textContent = n.id;
     svg("title", {}, g).textContent = `${n.kind} ${n.id}`;
-    g.addEventListener("click", () => setStart(n.id));
+    state.obstacles.push({x: x - bw / 2, y: y - bh / 2, w: bw, h: bh});
+    g.addEventListener("click", () => { if (!view.dragged) setStart(n.id); });
     g.addEventListener("keydown", (ev) => {
       if (ev.key === "Enter" || ev.key === " ") { ev.preventDefault(); setStart(n.id); }
     });
   }
 }
+
+// Where a node is drawn: a room's box centre on a floor plan, else its position.
+const drawnAt = (id) => (state.floor && state.boxes[id]) || state.pos[id];
+
+function drawLegend(d) {
+  const ul = $("legend");
+  ul.replaceChildren();
+  const kinds = [...new Set(d.nodes.filter((n) => !n.id.includes(" nt ")).map((n) => n.kind))];
+  for (const kind of kinds.sort()) {
+    const li = html("li", {"data-kind": kind}, null, ul);
+    html("span", {class: `swatch kind-${kind}`, "aria-hidden": "true"}, null, li);
+    li.append(kind);
+  }
+  if (state.floor) {
+    const li = html("li", {}, null, ul);
+    html("span", {class: "swatch corridor-swatch", "aria-hidden": "true"}, null, li);
+    li.append("corridor");
+  }
+  for (const [cls, text] of [["plan-swatch", "plan (current step thicker)"],
+                             ["start-swatch", "start"], ["ring-swatch", "the robot here"],
+                             ["end-swatch", "end"]]) {
+    const li = html("li", {}, null, ul);
+    html("span", {class: `swatch ${cls}`, "aria-hidden": "true"}, null, li);
+    li.append(text);
+  }
+}
+
+// ------------------------------------------------------------------ pan and zoom
+
+const view = {x: 0, y: 0, z: 1, dragged: false};   // top-left corner in SVG units; px a unit
+
+function applyView() {
+  const el = $("map");
+  const w = el.clientWidth / view.z, h = el.clientHeight / view.z;
+  el.setAttribute("viewBox", `${view.x} ${view.y} ${w} ${h}`);
+}
+
+// The whole map in the panel. Where that makes rooms smaller than a finger on a narrow
+// screen: the nodes ``focus`` (the start, a plan's walk) as large as fits, rooms at least
+// TOUCH_PX (pan and zoom reach the rest).
+function fitView(focus = []) {
+  const el = $("map");
+  const [x0, y0, x1, y1] = state.bounds;
+  const cw = el.clientWidth || 600, ch = el.clientHeight || 400;
+  let z = Math.min(cw / (x1 - x0), ch / (y1 - y0));
+  let [cx, cy] = [(x0 + x1) / 2, (y0 + y1) / 2];
+  const at = focus.map(drawnAt).filter(Boolean);
+  if (NARROW.matches && z * state.target < TOUCH_PX) {
+    z = TOUCH_PX / state.target;
+    if (at.length) {
+      const xs = at.map((p) => p[0]), ys = at.map((p) => p[1]), pad = 2 * state.target;
+      const [fx0, fx1, fy0, fy1] = [Math.min(...xs) - pad, Math.max(...xs) + pad,
+                                    Math.min(...ys) - pad, Math.max(...ys) + pad];
+      z = Math.max(z, Math.min(cw / (fx1 - fx0), ch / (fy1 - fy0)));
+      [cx, cy] = [(fx0 + fx1) / 2, (fy0 + fy1) / 2];
+    }
+  }
+  view.z = z;
+  view.x = cx - cw / z / 2;
+  view.y = cy - ch / z / 2;
+  applyView();
+}
+
+function zoomBy(f, px = null, py = null) {
+  const el = $("map");
+  const r = el.getBoundingClientRect();
+  if (px === null) { px = r.width / 2; py = r.height / 2; }
+  const ux = view.x + px / view.z, uy = view.y + py / view.z;    // keep this point still
+  view.z = Math.max(0.02, Math.min(view.z * f, 20));
+  view.x = ux - px / view.z;
+  view.y = uy - py / view.z;
+  applyView();
+}
+
+function wirePanZoom() {
+  const el = $("map");
+  const down = new Map();      // pointer id -> [x, y] where it is
+  let last = null;             // one pointer: where it was; two: their distance and midpoint
+  el.addEventListener("pointerdown", (ev) => {
+    down.set(ev.pointerId, [ev.clientX, ev.clientY]);
+    view.dragged = false;
+    last = null;
+  });
+  el.addEventListener("pointermove", (ev) => {
+    if (!down.has(ev.pointerId)) return;
+    const before = down.get(ev.pointerId);
+    down.set(ev.pointerId, [ev.clientX, ev.clientY]);
+    const pts = [...down.values()];
+    if (pts.length === 1) {
+      const [x0, y0] = last || before;
+      const dx = ev.clientX - x0, dy = ev.clientY - y0;
+      // a click wobbles a little: a pan starts past 5 px (then no room is chosen)
+      if (!view.dragged && Math.hypot(ev.clientX - before[0], ev.clientY - before[1]) < 5 && !last) {
+        last = before;
+        return;
+      }
+      if (!view.dragged) { view.dragged = true; el.setPointerCapture(ev.pointerId); }
+      view.x -= dx / view.z;
+      view.y -= dy / view.z;
+      last = [ev.clientX, ev.clientY];
+      applyView();
+    } else if (pts.length === 2) {
+      view.dragged = true;
+      const dist = Math.hypot(pts[0][0] - pts[1][0], pts[0][1] - pts[1][1]);
+      const r = el.getBoundingClientRect();
+      const mx = (pts[0][0] + pts[1][0]) / 2 - r.left, my = (pts[0][1] + pts[1][1]) / 2 - r.top;
+      if (last && last.length === 3) zoomBy(dist / last[2], mx, my);
+      last = [mx, my, dist];
+    }
+  });
+  const up = (ev) => { down.delete(ev.pointerId); last = null; };
+  el.addEventListener("pointerup", up);
+  el.addEventListener("pointercancel", up);
+  // the wheel zooms with Ctrl (a touchpad's pinch is one): a plain wheel scrolls the page
+  el.addEventListener("wheel", (ev) => {
+    if (!ev.ctrlKey && !ev.metaKey) return;
+    ev.preventDefault();
+    const r = el.getBoundingClientRect();
+    zoomBy(Math.exp(-ev.deltaY * 0.002), ev.clientX - r.left, ev.clientY - r.top);
+  }, {passive: false});
+  $("zoom-in").addEventListener("click", () => zoomBy(1.4));
+  $("zoom-out").addEventListener("click", () => zoomBy(1 / 1.4));
+  $("zoom-fit").addEventListener("click", () => fitView(state.start ? [state.start] : []));
+  window.addEventListener("resize", () => { if (state.bounds) applyView(); });
+}
+
+// ------------------------------------------------------------------ the path
 
 function pathSteps(result) {
   // every map edge step i may have used: from a node of frontier i-1 to one of frontier i
@@ -245,48 +440,104 @@ function pathSteps(result) {
   return out;
 }
 
+function bbox(el) {
+  const b = el.getBBox();
+  return {x: b.x, y: b.y, w: b.width, h: b.height};
+}
+
+const overlap = (a, b) => Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x)) *
+                          Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
+
+// Put a label at the first of ``spots`` where it covers no room and no other label (else
+// where it covers least): the rooms' names and the steps' numbers stay readable.
+function placeLabel(text, spots, taken) {
+  text.setAttribute("x", 0);
+  text.setAttribute("y", 0);
+  const b = bbox(text), gap = 3 * state.k;
+  let best = null, bestCover = Infinity;
+  for (const [x, y] of spots) {
+    const r = {x: x + b.x - gap, y: y + b.y - gap, w: b.w + 2 * gap, h: b.h + 2 * gap};
+    let cover = 0;
+    for (const o of taken) {
+      cover += overlap(r, o);
+      if (cover >= bestCover) break;
+    }
+    if (cover < bestCover) { best = [x, y]; bestCover = cover; }
+    if (cover === 0) break;
+  }
+  text.setAttribute("x", best[0]);
+  text.setAttribute("y", best[1]);
+  taken.push({x: best[0] + b.x, y: best[1] + b.y, w: b.w, h: b.h});
+}
+
+// Spots round (x, y), nearest first: on the side (nx, ny) first, then the other, then along.
+function spotsAround(x, y, nx, ny, ux, uy, reach) {
+  const out = [];
+  for (const d of [0.7, 1, 1.4, 1.9, 2.5, 3.2, 4, 5]) {
+    for (const t of [0, 0.5, -0.5, 1, -1, 1.6, -1.6]) {
+      for (const side of [1, -1]) {
+        out.push([x + side * nx * d * reach + ux * t * reach, y + side * ny * d * reach + uy * t * reach]);
+      }
+    }
+  }
+  return out;
+}
+
 function drawPath() {
   const layer = $("path");
   layer.replaceChildren();
   $("here").replaceChildren();
   for (const g of document.querySelectorAll("#nodes .node")) g.classList.remove("end");
-  if (state.start && state.pos[state.start]) {
-    const [x, y] = state.pos[state.start];
-    svg("text", {x, y: y - R - 8, class: "start-label", "text-anchor": "middle"}, $("here"))
-      .textContent = "start";
+  const k = state.k || 1;
+  const taken = state.obstacles ? [...state.obstacles] : [];
+  if (state.start && drawnAt(state.start)) {
+    const [x, y] = drawnAt(state.start);
+    const t = svg("text", {x, y, class: "start-label", "text-anchor": "middle"}, $("here"));
+    t.textContent = "start";
+    const r = ringRadius(state.start);
+    placeLabel(t, [[x, y - r - 6 * k], [x, y + r + 16 * k], ...spotsAround(x, y, 0, -1, 1, 0, r + 10 * k)],
+               taken);
   }
   if (!state.result) return;
   const loopsAt = {}, repeats = {};
+  const labels = [];
   for (const s of state.steps) {
     const g = svg("g", {class: "step", "data-step": s.step, "data-from": s.from,
                         "data-to": s.to, "data-behavior": s.behavior}, layer);
     svg("title", {}, g).textContent = `step ${s.step}: ${s.behavior} from ${s.from} to ${s.to}`;
     const [x1, y1] = state.pos[s.from], [x2, y2] = state.pos[s.to];
-    let d, lx, ly;
+    let d, spots;
     if (s.from === s.to) {       // a step that stays on its node (cf along one corridor node)
-      const k = (loopsAt[s.from] = (loopsAt[s.from] || 0) + 1) - 1;
-      const a = -Math.PI / 2 + k * 0.95;     // the k-th loop on a node: turned a bit further
+      const n = (loopsAt[s.from] = (loopsAt[s.from] || 0) + 1) - 1;
+      const a = -Math.PI / 2 + n * 0.95;     // the n-th loop on a node: turned a bit further
       const pt = (ang, r) => [x1 + r * Math.cos(ang), y1 + r * Math.sin(ang)];
       const [p0, c0, c1, p1] = [pt(a - 0.35, R + 2), pt(a - 0.45, R * 3.4),
                                 pt(a + 0.45, R * 3.4), pt(a + 0.35, R + 5)];
       d = `M${p0} C${c0} ${c1} ${p1}`;
-      [lx, ly] = pt(a, R * 3.4);
+      const [lx, ly] = pt(a, R * 3.4);
+      spots = spotsAround(lx, ly, Math.cos(a), Math.sin(a), -Math.sin(a), Math.cos(a), 12);
     } else {
-      const dx = x2 - x1, dy = y2 - y1, L = Math.hypot(dx, dy) || 1;
-      const ux = dx / L, uy = dy / L, ox = -uy * 5, oy = ux * 5;   // a side per direction
-      const sx = x1 + ux * (R + 3) + ox, sy = y1 + uy * (R + 3) + oy;
-      const ex = x2 - ux * (R + 6) + ox, ey = y2 - uy * (R + 6) + oy;
+      const dx = x2 - x1, dy = y2 - y1, L = Math.hypot(dx, dy);
+      // two nodes at one point (the headings of a hall crossing): look for room sideways
+      const [ux, uy] = L > 1e-6 ? [dx / L, dy / L] : [0, 1];
+      const lane = state.floor ? 0 : 5;        // a bare graph: a side per direction
+      const ox = -uy * lane, oy = ux * lane;
+      const cut1 = edgeCut(s.from, ux, uy), cut2 = edgeCut(s.to, ux, uy);
+      const sx = x1 + ux * cut1 + ox, sy = y1 + uy * cut1 + oy;
+      const ex = x2 - ux * (cut2 + 3 * k) + ox, ey = y2 - uy * (cut2 + 3 * k) + oy;
       d = `M${sx},${sy} L${ex},${ey}`;
-      // an edge walked again (lt, rt, lt, ...) stacks its later labels further out
+      // an edge walked again (lt, rt, lt, ...) looks for its label further out
       const key = `${s.from}|${s.to}`;
       const rep = (repeats[key] = (repeats[key] || 0) + 1) - 1;
-      lx = (x1 + x2) / 2 + ox * (3.2 + 3.2 * rep);
-      ly = (y1 + y2) / 2 + oy * (3.2 + 3.2 * rep);
+      spots = spotsAround((x1 + x2) / 2, (y1 + y2) / 2, -uy, ux, ux, uy, (14 + 10 * rep) * k)
+        .slice(rep * 2);
     }
     svg("path", {d, class: "step-line", "marker-end": "url(#arrow)"}, g);
-    svg("text", {x: lx, y: ly, class: "step-label", "text-anchor": "middle", dy: "0.35em"}, g)
-      .textContent = `${s.step}:${s.behavior}`;
+    const t = svg("text", {class: "step-label", "text-anchor": "middle", dy: "0.35em"}, g);
+    t.textContent = `${s.step}:${s.behavior}`;
+    labels.push([t, spots]);
   }
+  for (const [t, spots] of labels) placeLabel(t, spots, taken);
   if (state.result.executable) {
     for (const id of state.result.end_nodes) {
       const g = document.querySelector(`#nodes .node[data-id="${CSS.escape(id)}"]`);
@@ -296,25 +547,54 @@ function drawPath() {
   showStep();
 }
 
+// How far from a node's point a step's line along (ux, uy) starts or ends: at the edge of a
+// room's box or a graph's circle (not over the name), at the point itself on a corridor.
+function edgeCut(id, ux, uy) {
+  if (!state.floor) return R + 3;
+  if (!state.boxes[id]) return 0;
+  const [bw, bh] = state.floor.box.map((v) => v * U / 2);
+  return Math.min(Math.abs(ux) > 1e-9 ? bw / Math.abs(ux) : Infinity,
+                  Math.abs(uy) > 1e-9 ? bh / Math.abs(uy) : Infinity);
+}
+
+// the ring round a node where the robot is: round a room's box, a corridor position's point
+// or a graph's circle
+function ringRadius(id) {
+  if (!state.floor) return R + 9;
+  return state.boxes[id] ? Math.hypot(...state.floor.box) * U / 2 + 6 : 0.3 * U;
+}
+
 // ------------------------------------------------------------------ the plan
 
-function clearResult() {
+const PLAN_EMPTY = "Choose a start, type an instruction and press Translate.";
+
+// No plan on screen: none yet, or (``failure``) the last translation failed, which the Plan
+// panel says too, so that no stale plan is read as the answer to the new instruction.
+function clearResult(failure = null) {
   state.result = null;
   state.steps = [];
   state.step = 0;
   $("plan").hidden = true;
   $("plan-empty").hidden = false;
+  $("plan-empty").textContent = failure ? `No plan: ${failure}` : PLAN_EMPTY;
+  $("plan-empty").classList.toggle("failed", Boolean(failure));
   $("attention").hidden = true;
   $("attention-empty").hidden = false;
   $("path").replaceChildren();
 }
 
+function translationFailed(message) {
+  clearResult(message);
+  drawPath();
+  setStatus("error", message);
+}
+
 async function translate() {
   const instruction = $("instruction").value;
-  if (!state.map) { setStatus("error", "Choose or load a map first."); return; }
-  if (!state.start) { setStatus("error", "Choose a start node first."); return; }
+  if (!state.map) { translationFailed("Choose or load a map first."); return; }
+  if (!state.start) { translationFailed("Choose a start node first."); return; }
   if (!instruction.trim()) {
-    setStatus("error", "Type an instruction first.");
+    translationFailed("Type an instruction first.");
     $("instruction").focus();
     return;
   }
@@ -323,7 +603,7 @@ async function translate() {
                 map: state.map.source === "server" ? state.map.name : state.map.doc};
   if (decoder === "beam") {
     const settings = beamSettings();
-    if (typeof settings === "string") { setStatus("error", settings); return; }
+    if (typeof settings === "string") { translationFailed(settings); return; }
     Object.assign(body, settings);
   }
   setStatus("busy", "Translating…");
@@ -334,7 +614,7 @@ async function translate() {
     const n = result.behaviors.length;
     setStatus("done", `Plan of ${n} behavior(s), confidence ${fmtConfidence(result.confidence)}.`);
   } catch (e) {
-    setStatus("error", e.message);
+    translationFailed(e.message);
   } finally {
     $("translate").disabled = false;
   }
@@ -376,6 +656,7 @@ function showResult(r) {
   const parts = [r.start];
   r.behaviors.forEach((b, i) => parts.push(b, i + 1 < r.nodes.length ? nodeStr(r.nodes[i + 1]) : "?"));
   $("plan-line").textContent = parts.join(" ");
+  $("plan-words").textContent = r.in_words;     // worded by the server (navplan.describe)
   let end;
   if (!r.executable) {
     const at = r.failed_at;
@@ -412,6 +693,7 @@ function showResult(r) {
   $("raw-json").href = state.rawUrl;
   setupAttention(r);
   drawPath();
+  fitView(r.nodes.flatMap(asList));
 }
 
 function setStep(k) {
@@ -439,9 +721,9 @@ function showStep() {
   for (const el of here.querySelectorAll(".ring")) el.remove();
   const at = k < r.nodes.length ? asList(r.nodes[k]) : [];
   for (const id of at) {
-    const [x, y] = state.pos[id] || [null, null];
+    const [x, y] = drawnAt(id) || [null, null];
     if (x === null) continue;
-    svg("circle", {cx: x, cy: y, r: R + 9, class: at.length > 1 ? "ring maybe" : "ring",
+    svg("circle", {cx: x, cy: y, r: ringRadius(id), class: at.length > 1 ? "ring maybe" : "ring",
                    "data-id": id}, here);
   }
   const n = r.behaviors.length;
@@ -597,6 +879,7 @@ function wire() {
 }
 
 wire();
+wirePanZoom();
 showBeamSettings();
 api("/behaviors").then((d) => { BEHAVIORS = d.behaviors; })
   .catch((e) => setStatus("error", `Cannot reach the server: ${e.message}`));

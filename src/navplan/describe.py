@@ -1,0 +1,121 @@
+"""A plan in words, step by step, for a person to check without reading behaviors:
+
+    ool cf cf cf chs cf cf ior  ->  "Leave office 12 and turn left; pass two doors; cross the
+    hall and go straight on; pass one door; office 9 is the first door on the right."
+
+The one place the wording lives: the answers of every interface carry it (``Result.in_words``),
+`navplan translate` and `show` print it, the page shows it.
+
+On a layout map each corridor position is a slot with at most one door a side (its ``iol`` /
+``ior`` edges), so the doors a run of ``cf`` passes can be counted, and a door entered is named
+by its place among the doors on its side since the last turn ("the second door on the left").
+On a graph map without geometry a corridor is one node, and the words say less.
+"""
+from __future__ import annotations
+
+from .domain import DOOR_SIDES, HALL_BEHAVIORS, TURNS, node_kind
+
+NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
+ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
+            "ninth", "tenth"]
+# The side each door or turn behavior goes to, in words, read from navplan.domain (doors: side
+# 0 left, 1 right; turns: +1 a quarter turn to the left, -1 to the right, 0 straight on).
+SIDE = {**{b: ("left", "right")[s] for b, s in DOOR_SIDES.items()},
+        **{b: {1: "left", -1: "right"}[t] for b, t in TURNS.items() if t}}
+HALL_EXIT = {b: f"leave it to the {SIDE[b]}" if b in SIDE else "go straight on"
+             for b in HALL_BEHAVIORS}
+
+
+def _number(n: int) -> str:
+    return NUMBERS[n] if n < len(NUMBERS) else str(n)
+
+
+def _place(nodes) -> str:
+    """'office 12' for O-12; 'office 3 or office 4' where a step may reach either."""
+    names = []
+    for n in sorted(nodes):
+        kind = node_kind(n)
+        number = n.split("-", 1)[1] if "-" in n else ""
+        names.append(f"{kind} {number}" if number.isdigit() else n)
+    return " or ".join(names)
+
+
+def _is_position(node: str) -> bool:
+    return " nt " in node       # a layout map's corridor slot with a heading ("C-1 nt O-4 N")
+
+
+def _doors(m, frontier, side: str) -> int:
+    """Doors on ``side`` at the corridor position ``frontier`` holds (0 unless it is one)."""
+    if len(frontier) != 1:
+        return 0
+    node = next(iter(frontier))
+    if not _is_position(node):
+        return 0
+    return len(m.outgoing(node).get("iol" if side == "left" else "ior", ()))
+
+
+def describe_plan(m, start: str, behaviors) -> list[str]:
+    """The plan's steps in words, one clause per move a person would name (a run of ``cf`` is
+    one clause); where the plan cannot go on, the last clause says so."""
+    walk = m.walk(start, list(behaviors))
+    frontiers = walk.frontiers
+    clauses: list[str] = []
+    passed = {"left": 0, "right": 0}    # doors on each side since the last turn
+    i = 0
+    while i < len(behaviors):
+        b = behaviors[i]
+        if i + 1 >= len(frontiers):
+            clauses.append(f"then '{b}' cannot be done from here: the map has no such way")
+            break
+        here, there = frontiers[i], frontiers[i + 1]
+        if b in ("ool", "oor"):
+            clauses.append(f"leave {_place(here)} and turn {SIDE[b]}")
+            passed = {"left": 0, "right": 0}
+        elif b == "oio":
+            clauses.append(f"leave {_place(here)} and enter {_place(there)} across the corridor")
+        elif b == "cf":
+            j = i
+            while j < len(behaviors) and behaviors[j] == "cf" and j + 1 < len(frontiers):
+                j += 1
+            reached = frontiers[i + 1:j + 1]
+            if all(len(f) == 1 and _is_position(next(iter(f))) for f in reached):
+                for f in reached:
+                    for side in passed:
+                        passed[side] += _doors(m, f, side)
+                # the doors at the run's last slot are where it stops, not passed
+                doors = sum(_doors(m, f, s) for f in reached[:-1] for s in ("left", "right"))
+                clauses.append(f"pass {_number(doors)} door{'s' if doors != 1 else ''}"
+                               if doors else "go on to the next door")
+            else:
+                clauses.append("follow the corridor")
+            i = j
+            continue
+        elif b in ("lt", "rt"):
+            clauses.append(f"turn {SIDE[b]} into the next corridor")
+            passed = {"left": 0, "right": 0}
+        elif b == "sp":
+            clauses.append("go straight through the intersection")
+            passed = {"left": 0, "right": 0}
+        elif b in HALL_EXIT:
+            clauses.append(f"cross the hall and {HALL_EXIT[b]}")
+            passed = {"left": 0, "right": 0}
+        elif b in ("iol", "ior"):
+            side = SIDE[b]
+            k = passed[side]
+            if 0 < k < len(ORDINALS):
+                clauses.append(f"{_place(there)} is the {ORDINALS[k]} door on the {side}")
+            else:
+                clauses.append(f"enter {_place(there)} on the {side}")
+        else:
+            clauses.append(b)
+        i += 1
+    return clauses
+
+
+def plan_in_words(m, start: str, behaviors) -> str:
+    """:func:`describe_plan` as one sentence ('' for an empty plan)."""
+    clauses = describe_plan(m, start, behaviors)
+    if not clauses:
+        return ""
+    text = "; ".join(clauses)
+    return text[0].upper() + text[1:] + "."

@@ -1,0 +1,56 @@
+"""The plan in words (navplan.describe): what a person reads to check a plan."""
+from __future__ import annotations
+
+import pytest
+
+from conftest import EXAMPLES
+from navplan.describe import describe_plan, plan_in_words
+
+
+@pytest.fixture(scope="module")
+def floor():
+    from navplan.maps.mapfile import load_map
+    return load_map(EXAMPLES / "floor.json")
+
+
+def test_the_example_five_reads_as_its_instruction(floor):
+    # "Leave office 12, turn left and go straight through the hall. Office 9 is the first door
+    # on your right." and its gold plan
+    assert plan_in_words(floor, "O-12", "ool cf cf cf chs cf cf ior".split()) == (
+        "Leave office 12 and turn left; pass three doors; cross the hall and go straight on; "
+        "pass one door; office 9 is the first door on the right.")
+
+
+def test_doors_are_counted_on_their_side_since_the_last_turn(floor):
+    # from O-12 north: O-11 (right), then O-10 (right) and K-1 (left)
+    assert describe_plan(floor, "O-12", "ool cf cf ior".split())[-1] == \
+        "office 10 is the second door on the right"
+    assert describe_plan(floor, "O-12", "ool cf cf iol".split())[-1] == \
+        "kitchen 1 is the first door on the left"
+    assert describe_plan(floor, "O-12", "ool cf cf iol".split())[1] == "pass one door"
+
+
+def test_a_plan_that_cannot_go_on_says_where(floor):
+    words = describe_plan(floor, "O-12", "ool ool".split())
+    assert words == ["leave office 12 and turn left",
+                     "then 'ool' cannot be done from here: the map has no such way"]
+    assert plan_in_words(floor, "O-12", []) == ""
+
+
+def test_a_graph_map_without_geometry_says_less():
+    from navplan.maps.mapfile import map_from_obj
+    m = map_from_obj({"nodes": ["O-0", "O-1", "C-0"], "edges": [
+        {"from": "O-0", "behavior": "oor", "to": "C-0"},
+        {"from": "C-0", "behavior": "cf", "to": "C-0"},
+        {"from": "C-0", "behavior": "ior", "to": "O-1"}]})
+    assert plan_in_words(m, "O-0", "oor cf ior".split()) == \
+        "Leave office 0 and turn right; follow the corridor; enter office 1 on the right."
+
+
+def test_every_answer_carries_the_words(floor, tmp_path):
+    from conftest import tiny_checkpoint
+    from navplan.api import Navigator, plan_json
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "tiny.pt"))
+    r = nav.translate("go out of the office and turn left", floor, "O-3")
+    assert r.in_words == plan_in_words(floor, "O-3", r.behaviors) != ""
+    assert plan_json("floor", r)["in_words"] == r.in_words
