@@ -584,15 +584,27 @@ def overlaps(d, css_a, css_b):
     return d.execute_script(OVERLAPS_JS, css_a, css_b)
 
 
+def translate_from(d, start, instruction):
+    """Translate with the start chosen in the list: on a narrow screen the map shows part of
+    the floor, and the start's room may be out of view."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import Select
+    Select(d.find_element(By.ID, "start-select")).select_by_value(start)
+    box = d.find_element(By.ID, "instruction")
+    box.clear()
+    box.send_keys(instruction)
+    return settle(d, d.find_element(By.ID, "translate").click)
+
+
 @browser_only
 @pytest.mark.parametrize("size", [(1280, 900), (400, 800)])
 @pytest.mark.parametrize("start", ["O-0", "O-3", "O-12"])
 def test_step_labels_cover_no_room_and_no_other_label(page, server, size, start):
     d = page
     set_viewport(d, *size)
-    assert translate_in_page(d, start, INSTRUCTION) == "done"
+    assert translate_from(d, start, INSTRUCTION) == "done"
     labels = by_css(d, "#path .step-label")
-    assert labels and all(t.text for t in labels)
+    assert labels and all(t.get_attribute("textContent") for t in labels)
     d.find_element("id", "zoom-fit").click()      # the whole map: every label in one view
     for rooms in ("#nodes .node.room .label", "#nodes .node.room rect",
                   ".hall-label", ".corridor-label", ".start-label"):
@@ -604,11 +616,11 @@ def test_step_labels_cover_no_room_and_no_other_label(page, server, size, start)
 def test_narrow_window_scrolls_no_sideways_and_every_target_is_a_finger_wide(page, server):
     d = page
     set_viewport(d, 400, 800)
-    assert translate_in_page(d, "O-12", INSTRUCTION) == "done"
+    assert translate_from(d, "O-12", INSTRUCTION) == "done"
     d.find_element("id", "only-path").click()          # the whole triplet table: its widest
     assert len(by_css(d, "#triplet-table tbody tr")) > 100
+    assert d.execute_script("return innerWidth") == 400     # the page's own scroll bar aside
     width = d.execute_script("return document.documentElement.clientWidth")
-    assert width == 400
     assert d.execute_script("return document.documentElement.scrollWidth") <= width
     small = d.execute_script("""
         const targets = document.querySelectorAll(

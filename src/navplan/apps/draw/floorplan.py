@@ -368,9 +368,9 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
 def save_figure(fig, out_path) -> Path:
     """Lay out, write and close a figure (closing frees it: the service draws many)."""
     import matplotlib.pyplot as plt
-    fig.tight_layout()
+    fig.tight_layout(pad=0.4)      # a thin margin; the size stays the figure's
     out_path = Path(out_path)
-    fig.savefig(out_path, bbox_inches="tight", pad_inches=0.15)    # no margin of white
+    fig.savefig(out_path)
     plt.close(fig)
     return out_path
 

@@ -233,7 +233,7 @@ def draw_attention(attention: dict, out_dir, steps, prefix: str = "attention") -
         cut.append(f"the first {T} of {len(attention['words'])} words")
     note = f" ({'; '.join(cut)}; all in attention.json)" if cut else ""
     w_in = 3.5 + 0.16 * ATTENTION_FONT / 9 * T + 0.07 * max(len(r[0]) for r in rows)
-    h_in = 2.2 + 0.2 * M
+    h_in = max(3.2, 2.2 + 0.2 * M)
     paths = []
     for h, W in enumerate(heads, 1):
         W = np.asarray(W, dtype=float)
