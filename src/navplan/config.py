@@ -151,6 +151,8 @@ class Config:
 
     # Counting levers (issue 23; results/counting.md):
     walk_counters: bool = option(False, "doors / junctions passed and here, fed to the decoder")
+    location_input: bool = option(False, "the mean context row of the triplets leaving where the "
+                                  "walk is, fed to the decoder (navplan.data.location)")
     landmarks: bool = option(False, "landmark attributes on positions, rebuilt from the "
                              "instructions (navplan.data.landmarks)")
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
@@ -181,6 +183,8 @@ class Config:
                                    "multi-head fusion has its own projections)")
         if self.walk_counters and self.decoder != "luong":
             bad("walk_counters", "needs decoder 'luong' (Zang's decoder reads one-hot tokens)")
+        if self.location_input and self.decoder != "luong":
+            bad("location_input", "needs decoder 'luong' (Zang's decoder reads one-hot tokens)")
         # The multi-head fusion splits the 2*hidden Bi-GRU encoding into `heads` equal parts.
         if self.model == "multihead" and (2 * self.hidden) % self.heads:
             bad("heads", f"must divide 2 * hidden = {2 * self.hidden} (the multi-head fusion "

@@ -33,8 +33,9 @@ class BeamSearch:
     def __init__(self, beam: int, alpha: float, mask: MapMask):
         self.width, self.alpha, self.mask = beam, alpha, mask
 
-    def start(self, batch: Batch, vocabs, device, counting: bool) -> None:
-        self.batch, self.vocabs, self.device, self.counting = batch, vocabs, device, counting
+    def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
+        # beam walks are always followed (the mask); the counters only where asked
+        self.batch, self.vocabs, self.device, self.counting = batch, vocabs, device, follow_walks
         # Per example: K live hypotheses (behaviors, frontier, log p, walk count); only the
         # first is real at t=0.
         K = self.width
@@ -100,6 +101,9 @@ class BeamSearch:
         return walk_counter_tensor(((h[3], self.batch.maps[i], h[1])
                                     for i in range(len(self.batch)) for h in self.hyps[i]),
                                    self.device)
+
+    def walks(self):
+        return [(self.batch.maps[i], h[1]) for i in range(len(self.batch)) for h in self.hyps[i]]
 
     def plans(self) -> list[Plan]:
         plans = []

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import torch
 
 from ..cache import IdentityCache
+from ..data.location import weights_at as location_weights
 from ..model.translator import Memory
 
 
@@ -55,6 +56,12 @@ class Ensemble:
         loop must follow every walk on its map even where no mask asks for it (a model without
         the switch, such as a test's scripted one, reads none)."""
         return any(getattr(m, "walk_counters", False) for m in self.models)
+
+    @property
+    def locating(self) -> bool:
+        """Whether some member reads where each walk is (Config.location_input), so the decode
+        loop must follow every walk and hand the walks to :meth:`feed`."""
+        return any(getattr(m, "location_input", False) for m in self.models)
 
     def eval(self) -> "Ensemble":
         for m in self.models:
@@ -105,8 +112,17 @@ class Ensemble:
         for s in states:
             s.state = tuple(t[order] for t in s.state)
 
-    def feed(self, states: list[MemberState], chosen: torch.Tensor, walk=None) -> None:
+    def feed(self, states: list[MemberState], chosen: torch.Tensor, walk=None,
+             walks=None) -> None:
         """The next inputs: the ``chosen`` behaviors and, to the members that read them, the
-        walk counters ``walk`` of where each hypothesis is now."""
+        walk counters ``walk`` of where each hypothesis is now and (Config.location_input) the
+        hypotheses' ``walks``, (map, frontier) pairs."""
+        where = None
         for m, s in zip(self.models, states):
-            s.x = m.embed_behaviors(chosen, walk)
+            if walks is not None and getattr(m, "location_input", False):
+                if where is None:   # the same for every member: they read the same batch
+                    where = location_weights(walks, s.memory.context.shape[1],
+                                             s.memory.context.device)
+                s.x = m.embed_behaviors(chosen, walk, where, s.memory.context)
+            else:
+                s.x = m.embed_behaviors(chosen, walk)

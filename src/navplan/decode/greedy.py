@@ -28,8 +28,9 @@ class GreedySearch:
         self.mask = mask
         self.feed_unmasked = feed_unmasked
 
-    def start(self, batch: Batch, vocabs, device, counting: bool) -> None:
-        self.batch, self.vocabs, self.device, self.counting = batch, vocabs, device, counting
+    def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
+        # following a walk, its counters are kept too (cheap) whether or not a member reads them
+        self.batch, self.vocabs, self.device, self.counting = batch, vocabs, device, follow_walks
         self.frontiers = [frozenset([s]) for s in batch.start_nodes]
         self.counts = [WalkCount()] * len(batch)
         self._plans = [Plan([]) for _ in range(len(batch))]
@@ -70,6 +71,9 @@ class GreedySearch:
         if not self.counting:
             return None
         return walk_counter_tensor(zip(self.counts, self.batch.maps, self.frontiers), self.device)
+
+    def walks(self):
+        return list(zip(self.batch.maps, self.frontiers))
 
     def plans(self) -> list[Plan]:
         return self._plans

@@ -5,7 +5,10 @@ A strategy keeps its walks and answers three questions each step: ``advance(logp
 takes the ensemble's (walks, behaviors) log-probabilities and returns what to feed next,
 ``(order, chosen)`` (``order``: the hypotheses kept, None where none are dropped or
 reordered) or None when every walk has ended; ``walk_counters()`` the counters of where each
-walk is now (None unless a member reads them, Config.walk_counters); ``plans()`` the result.
+walk is now (None unless a member reads them, Config.walk_counters); ``walks()`` each walk's
+(map, frontier) (read where a member reads its place, Config.location_input); ``plans()`` the
+result. ``start``'s ``follow_walks`` asks the strategy to follow its walks on the map even
+where no mask needs it.
 ``width`` is how many walks it keeps per example. The map mask is a constraint the strategy
 is given (mask.MapMask), not a part of the loop.
 """
@@ -26,7 +29,9 @@ def search(models, batch, strategy, max_len: int | None = None, memory=None) -> 
     max_len = max_len or ensemble.config.max_decode_len
     states = ensemble.forward_encoder(batch, strategy.width, memory)
     # every tensor a strategy makes goes beside the scores'
-    strategy.start(batch, ensemble.vocabs, states[0].memory.context.device, ensemble.counting)
+    locating = ensemble.locating
+    strategy.start(batch, ensemble.vocabs, states[0].memory.context.device,
+                   ensemble.counting or locating)
     for step in range(max_len):
         fed = strategy.advance(ensemble.forward_decoder(states), step)
         if fed is None:
@@ -34,7 +39,8 @@ def search(models, batch, strategy, max_len: int | None = None, memory=None) -> 
         order, chosen = fed
         if order is not None:
             ensemble.reorder(states, order)
-        ensemble.feed(states, chosen, strategy.walk_counters())
+        ensemble.feed(states, chosen, strategy.walk_counters(),
+                      strategy.walks() if locating else None)
     return strategy.plans()
 
 

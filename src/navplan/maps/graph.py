@@ -73,16 +73,20 @@ class Map:
     # places, which the triplets do not hold); None for graphs. Not part of the map's identity.
     layout: object = field(default=None, repr=False, compare=False)
     _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
+    _rows: dict[str, list[int]] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         out: dict[str, dict[str, list[str]]] = defaultdict(dict)
-        for t in self.triplets:
+        rows: dict[str, list[int]] = defaultdict(list)
+        for j, t in enumerate(self.triplets):
             if t.behavior not in BEHAVIOR_SET:
                 raise NavplanError(f"unknown behavior in map {self.name or '?'}", token=t.behavior)
             dsts = out[t.src].setdefault(t.behavior, [])
             if t.dst not in dsts:
                 dsts.append(t.dst)
+            rows[t.src].append(j)
         self._out = dict(out)
+        self._rows = dict(rows)
 
     @property
     def nodes(self) -> list[str]:
@@ -95,6 +99,10 @@ class Map:
     def outgoing(self, node: str) -> dict[str, list[str]]:
         """Behavior -> possible next nodes (more than one where the step is ambiguous)."""
         return self._out.get(node, {})
+
+    def rows_leaving(self, frontier: Iterable[str]) -> list[int]:
+        """Indices into ``triplets`` of the triplets that leave the nodes of ``frontier``."""
+        return [j for n in frontier for j in self._rows.get(n, ())]
 
     def allowed_behaviors(self, frontier: Iterable[str]) -> set[str]:
         allowed: set[str] = set()

@@ -17,6 +17,7 @@ from .layers import Dropout, bf16_autocast
 from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs
+from ..data.location import gold_weights as gold_location_weights, weights_at as location_weights
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
@@ -67,6 +68,10 @@ class Translator(nn.Module):
             self.walk_embed = nn.Embedding(sum(sizes), h)
             self.register_buffer("walk_offsets", torch.tensor([0] + sizes[:-1]).cumsum(0),
                                  persistent=False)
+        self.location_input = config.location_input
+        if config.location_input:
+            # mean context row (h) of the triplets leaving where the walk is -> decoder input
+            self.location_proj = nn.Linear(h, h)
         self.sampling_prob = 0.0   # scheduled sampling's rate now; the training loop sets it
         self.fused = True  # exact speed levers on (see set_fused)
         self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
@@ -143,6 +148,10 @@ class Translator(nn.Module):
             start = start + self.walk_input(torch.tensor(
                 [WalkCount().features(m, (s,)) for m, s in zip(batch.maps, batch.start_nodes)],
                 dtype=torch.long, device=start.device))
+        if self.location_input:
+            here = location_weights(((m, (s,)) for m, s in zip(batch.maps, batch.start_nodes)),
+                                    context.shape[1], context.device)
+            start = start + self.location_read(here, context)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
 
     def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask):
@@ -174,13 +183,25 @@ class Translator(nn.Module):
         return self.decoder.step(x, state, memory.context, memory.context_mask,
                                  memory.prepared[1])
 
-    def embed_behaviors(self, ids, walk: torch.Tensor | None = None):
+    def embed_behaviors(self, ids, walk: torch.Tensor | None = None,
+                        where: torch.Tensor | None = None, context: torch.Tensor | None = None):
         """The decoder's input for behaviors ``ids``; with Config.walk_counters, plus the walk
-        counters ``walk`` (..., len(WALK_FEATURES)) of where each walk is now."""
+        counters ``walk`` (..., len(WALK_FEATURES)) of where each walk is now; with
+        Config.location_input, plus the read of ``context`` (B, M, h) by the location weights
+        ``where`` (B, [L,] M) (data/location.py)."""
         x = self.decoder.embed(ids)
         if self.walk_counters and walk is not None:
             x = x + self.walk_input(walk)
+        if self.location_input and where is not None:
+            x = x + self.location_read(where, context)
         return x
+
+    def location_read(self, where: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
+        """The projected mean context row of the triplets leaving each walk's place:
+        (B, h) for weights (B, M), (B, L, h) for (B, L, M)."""
+        read = torch.bmm(where.unsqueeze(1) if where.dim() == 2 else where, context)
+        read = self.location_proj(self.dropout(read))
+        return read.squeeze(1) if where.dim() == 2 else read
 
     def walk_input(self, walk: torch.Tensor) -> torch.Tensor:
         """The sum of the counters' embeddings, (..., h) for (..., len(WALK_FEATURES))."""
@@ -214,7 +235,16 @@ class Translator(nn.Module):
         """Logits (B, L, n_behaviors) of ``batch.targets`` read on an encoding ``memory`` of the
         batch: what training learns from, and what scores a decoded plan (decode/score.py)."""
         walk = self.gold_walk(batch)[:, 1:] if self.walk_counters else None
-        inputs = self.embed_behaviors(batch.targets[:, :-1], walk)    # previous gold behaviors
+        where = None
+        if self.location_input:
+            itos, L = self.vocabs.behaviors.itos, batch.targets.shape[1]
+            plans = [[itos[b] for b in row if b > self.vocabs.eos]
+                     for row in batch.targets.tolist()]
+            where = gold_location_weights(batch.maps, batch.start_nodes, plans, L,
+                                          memory.context.shape[1],
+                                          memory.context.device)[:, 1:]
+        inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
+                                      memory.context)
         return self.decoder(memory.start, inputs, memory.state, memory.context,
                             memory.context_mask, sample=sample)
 

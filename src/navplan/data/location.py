@@ -1,0 +1,42 @@
+"""Location-aware decoder input (issue 23, Config.location_input): where the walk is now, as the
+triplets that leave it.
+
+At every decoder step the model adds to its input a projection of the mean context row (the
+fused encoding C) of the triplets leaving the node(s) the walk is at: what the instruction says
+about the doors and turns the robot can take from here. In training the walk is the gold one;
+in decoding it is the decoded one, followed on the map. This module turns walks into the
+(walks, triplets) weights that average those rows; the model (model/translator.py) applies them.
+A walk with nowhere to go (an empty frontier, a dead end) reads a row of zeros.
+"""
+from __future__ import annotations
+
+from typing import Iterable, Sequence
+
+import torch
+
+from ..maps.graph import Map
+
+
+def weights_at(walks: Iterable[tuple[Map, frozenset]], width: int, device=None) -> torch.Tensor:
+    """(walks, width) weights, each row 1/k at the k triplets leaving that walk's frontier
+    (``walks``: (map, frontier) pairs; ``width``: the batch's padded triplet count)."""
+    walks = list(walks)
+    out = torch.zeros(len(walks), width)
+    for i, (m, frontier) in enumerate(walks):
+        rows = m.rows_leaving(frontier)
+        if rows:
+            out[i, rows] = 1.0 / len(rows)
+    return out if device is None else out.to(device)
+
+
+def gold_weights(maps: Sequence[Map], starts: Sequence[str], plans: Sequence[Sequence[str]],
+                 steps: int, width: int, device=None) -> torch.Tensor:
+    """(B, steps, width) weights along each gold plan, row t after t behaviors (row 0 is the
+    start); rows past a plan's end, or past a step its map cannot take, are zeros."""
+    out = torch.zeros(len(maps), steps, width)
+    for i, (m, start, plan) in enumerate(zip(maps, starts, plans)):
+        for t, frontier in enumerate(m.walk(start, plan).frontiers[:steps]):
+            rows = m.rows_leaving(frontier)
+            if rows:
+                out[i, t, rows] = 1.0 / len(rows)
+    return out if device is None else out.to(device)
