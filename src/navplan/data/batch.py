@@ -88,6 +88,13 @@ class Batch:
     def __len__(self):
         return self.words.shape[0]
 
+    def encoded_maps(self) -> list[Map]:
+        """Per example, the map whose triplets the encoder read: ``maps`` may have been swapped
+        for the decoder's mask since (evaluate's ``mask_map``), ``graph_maps`` are not."""
+        if self.graph_maps is None:
+            return list(self.maps)
+        return [self.graph_maps[g] for g in self.graph_of.tolist()]
+
     def to(self, device):
         for name in ("words", "word_lens", "triplets", "triplet_lens", "node_parts", "attributes",
                      "graph_of",

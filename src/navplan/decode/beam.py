@@ -102,8 +102,8 @@ class BeamSearch:
                                     for i in range(len(self.batch)) for h in self.hyps[i]),
                                    self.device)
 
-    def walks(self):
-        return [(self.batch.maps[i], h[1]) for i in range(len(self.batch)) for h in self.hyps[i]]
+    def frontiers_now(self):
+        return [h[1] for hyps in self.hyps for h in hyps]
 
     def plans(self) -> list[Plan]:
         plans = []

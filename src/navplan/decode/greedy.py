@@ -72,8 +72,8 @@ class GreedySearch:
             return None
         return walk_counter_tensor(zip(self.counts, self.batch.maps, self.frontiers), self.device)
 
-    def walks(self):
-        return list(zip(self.batch.maps, self.frontiers))
+    def frontiers_now(self):
+        return self.frontiers
 
     def plans(self) -> list[Plan]:
         return self._plans

@@ -1,15 +1,15 @@
 """The one decode loop (OpenNMT-py's _translate_batch_with_strategy): an :class:`Ensemble`
 scores the next behavior, a strategy (greedy.py, beam.py) chooses, the ensemble is fed.
 
-A strategy keeps its walks and answers three questions each step: ``advance(logp, step)``
+A strategy keeps its walks and answers these questions each step: ``advance(logp, step)``
 takes the ensemble's (walks, behaviors) log-probabilities and returns what to feed next,
 ``(order, chosen)`` (``order``: the hypotheses kept, None where none are dropped or
 reordered) or None when every walk has ended; ``walk_counters()`` the counters of where each
-walk is now (None unless a member reads them, Config.walk_counters); ``walks()`` each walk's
-(map, frontier) (read where a member reads its place, Config.location_input); ``plans()`` the
-result. ``start``'s ``follow_walks`` asks the strategy to follow its walks on the map even
-where no mask needs it.
-``width`` is how many walks it keeps per example. The map mask is a constraint the strategy
+walk is now (None unless a member reads them, Config.walk_counters); ``frontiers_now()``
+each walk's frontier (read where a member reads its place, Config.location_input);
+``plans()`` the result. ``width`` is how many walks it keeps per example, in example order;
+``start``'s ``follow_walks`` asks it to follow its walks on the map even where no mask
+needs it. The map mask is a constraint the strategy
 is given (mask.MapMask), not a part of the loop.
 """
 from __future__ import annotations
@@ -30,6 +30,8 @@ def search(models, batch, strategy, max_len: int | None = None, memory=None) -> 
     states = ensemble.forward_encoder(batch, strategy.width, memory)
     # every tensor a strategy makes goes beside the scores'
     locating = ensemble.locating
+    # the place is read in the graph the encoder read (a mask's phantom doors are not in it)
+    encoded = batch.encoded_maps() if locating else None
     strategy.start(batch, ensemble.vocabs, states[0].memory.context.device,
                    ensemble.counting or locating)
     for step in range(max_len):
@@ -39,8 +41,11 @@ def search(models, batch, strategy, max_len: int | None = None, memory=None) -> 
         order, chosen = fed
         if order is not None:
             ensemble.reorder(states, order)
-        ensemble.feed(states, chosen, strategy.walk_counters(),
-                      strategy.walks() if locating else None)
+        walks = None
+        if locating:   # a strategy's frontiers come ``width`` per example, in example order
+            walks = [(encoded[j // strategy.width], f)
+                     for j, f in enumerate(strategy.frontiers_now())]
+        ensemble.feed(states, chosen, strategy.walk_counters(), walks)
     return strategy.plans()
 
 

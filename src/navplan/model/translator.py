@@ -149,7 +149,8 @@ class Translator(nn.Module):
                 [WalkCount().features(m, (s,)) for m, s in zip(batch.maps, batch.start_nodes)],
                 dtype=torch.long, device=start.device))
         if self.location_input:
-            here = location_weights(((m, (s,)) for m, s in zip(batch.maps, batch.start_nodes)),
+            here = location_weights(((m, (s,)) for m, s in zip(batch.encoded_maps(),
+                                                                  batch.start_nodes)),
                                     context.shape[1], context.device)
             start = start + self.location_read(here, context)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
@@ -240,7 +241,7 @@ class Translator(nn.Module):
             itos, L = self.vocabs.behaviors.itos, batch.targets.shape[1]
             plans = [[itos[b] for b in row if b > self.vocabs.eos]
                      for row in batch.targets.tolist()]
-            where = gold_location_weights(batch.maps, batch.start_nodes, plans, L,
+            where = gold_location_weights(batch.encoded_maps(), batch.start_nodes, plans, L,
                                           memory.context.shape[1],
                                           memory.context.device)[:, 1:]
         inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
