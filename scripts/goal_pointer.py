@@ -13,7 +13,15 @@ on each side and junctions since the corridor began, doors and junction here) ->
 step attends over the instruction; max-pooled -> one score. Trained from scratch on train,
 selected on dev M@0 (exact match), nothing else is read.
 
-  python scripts/goal_pointer.py run --seed 1 --epochs 15 --json runs/pointer/s1.json
+  python scripts/goal_pointer.py run --seed 1 --epochs 15 --json runs/pointer/s1.json \
+      --save runs/pointer/s1.pt
+  python scripts/goal_pointer.py evaluate runs/pointer/s1.pt --splits dev test test_diff_maps \
+      [--dense] [--predictions DIR] [--json FILE]
+
+``evaluate`` decodes splits with a saved (best-dev) scorer: the pointer as a decoder beside
+masked greedy and beam, scored like them (navplan.metrics.score); ``--dense`` on the graphs
+with a phantom door on every empty slot side, in the graph (scripts/dense_maps.py's
+graph-sides: a map drawn with every door).
 """
 from __future__ import annotations
 
@@ -30,6 +38,8 @@ from torch import nn
 
 from navplan.config import Config
 from navplan.data.dataset import dataset_for
+from navplan.data.dense import densify
+from navplan.metrics import score as score_plans
 from navplan.data.glove import load_glove
 from navplan.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.data.walk_counters import FEATURES, gold_features
@@ -131,15 +141,68 @@ class GoalPointer(nn.Module):
         return list(scores.split([len(p.walks) for p in batch]))
 
 
-def exact_match(model: GoalPointer, data: list[Prepared], batch_size: int = 64) -> float:
+def best_walks(model: GoalPointer, data: list[Prepared], batch_size: int = 64) -> list[list[str]]:
+    """Each example's best-scored candidate walk ([] where the map offers none)."""
     model.eval()
-    right = 0
+    out: list[list[str]] = [[] for _ in data]
+    scored = [i for i, p in enumerate(data) if p.walks]
     with torch.no_grad():
-        for i in range(0, len(data), batch_size):
-            chunk = data[i:i + batch_size]
-            for p, sc in zip(chunk, model(chunk)):
-                right += p.walks[int(sc.argmax())] == p.example.behaviors
-    return 100.0 * right / len(data)
+        for k in range(0, len(scored), batch_size):
+            idx = scored[k:k + batch_size]
+            for i, sc in zip(idx, model([data[i] for i in idx])):
+                out[i] = data[i].walks[int(sc.argmax())]
+    return out
+
+
+def exact_match(model: GoalPointer, data: list[Prepared], batch_size: int = 64) -> float:
+    plans = best_walks(model, data, batch_size)
+    return 100.0 * sum(w == p.example.behaviors for w, p in zip(plans, data)) / len(data)
+
+
+def evaluate(args) -> dict:
+    """Decode ``args.splits`` with the saved scorer ``args.scorer``; M@0 and the rest."""
+    torch.set_num_threads(args.threads)
+    saved = torch.load(args.scorer, weights_only=True)
+    words = saved["words"]
+    word_index = {w: i for i, w in enumerate(words)}
+    dim = saved["state"]["embed.weight"].shape[1]
+    model = GoalPointer(torch.zeros(len(words), dim), saved["hidden"])
+    model.load_state_dict(saved["state"])
+    config = Config.from_dict(json.loads(Path(args.config).read_text()))
+    dataset = dataset_for(config)
+    dense: dict[int, tuple] = {}
+
+    def graph_of(ex):   # every example sharing a graph shares its dense version
+        if not args.dense:
+            return ex.graph
+        hit = dense.get(id(ex.graph))
+        if hit is None:
+            hit = dense[id(ex.graph)] = (ex.graph, densify(ex.graph, "sides", rename=True))
+        return hit[1]
+
+    result = {"scorer": args.scorer, "epoch": saved.get("epoch"),
+              "dev_M@0_at_save": saved.get("dev_M@0"), "dense": bool(args.dense),
+              "graphs": dataset.graph_label, "splits": {},
+              "command": " ".join(["python", *sys.argv])}
+    for split in args.splits:
+        examples = [ex.__class__(**{**ex.__dict__, "graph": graph_of(ex)})
+                    for ex in dataset.examples[split]]
+        data = [Prepared(ex, word_index) for ex in examples]
+        plans = best_walks(model, data)
+        metrics = score_plans(plans, [ex.behaviors for ex in examples])
+        result["splits"][split] = {k: round(v, 2) for k, v in metrics.items()}
+        print(f"{split}{' (every door)' if args.dense else ''}: "
+              + ", ".join(f"{k} {v:.2f}" for k, v in metrics.items() if k != "n"),
+              file=sys.stderr, flush=True)
+        if args.predictions:
+            d = Path(args.predictions)
+            d.mkdir(parents=True, exist_ok=True)
+            name = f"layout-pointer{'-dense' if args.dense else ''}-{split}.txt"
+            (d / name).write_text("".join(" ".join(w) + "\n" for w in plans))
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
+    return result
 
 
 def run(args) -> dict:
@@ -214,8 +277,21 @@ def main(argv=None) -> int:
     r.add_argument("--threads", type=int, default=1)
     r.add_argument("--json", help="write the run's history and best dev figure here")
     r.add_argument("--save", help="write the best-dev scorer's weights here")
+    e = sub.add_parser("evaluate", help="decode splits with a saved scorer (run --save)")
+    e.add_argument("scorer")
+    e.add_argument("--config", default="configs/dev-chosen.json",
+                   help="the graphs and protocol to decode on (default the dev-chosen ones)")
+    e.add_argument("--splits", nargs="+", default=["dev"])
+    e.add_argument("--dense", action="store_true",
+                   help="a phantom door on every empty slot side, in the graph")
+    e.add_argument("--predictions", help="write each split's plans to DIR/layout-pointer-SPLIT.txt")
+    e.add_argument("--json", help="write the figures and their provenance here")
+    e.add_argument("--threads", type=int, default=1)
     args = ap.parse_args(argv)
-    run(args)
+    if args.cmd == "evaluate":
+        evaluate(args)
+    else:
+        run(args)
     return 0
 
 

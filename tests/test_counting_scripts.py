@@ -95,3 +95,16 @@ def test_paired_test_from_prediction_files(tmp_path, capsys):
     short.write_text("ool ior\n")
     assert pt.main(["--gold", str(gold), "--better", str(short), "--worse", str(wrong)]) == 2
     assert "short.txt" in capsys.readouterr().err
+
+
+def test_the_pointer_decodes_every_example_even_one_with_no_candidate_walk():
+    gp = script("goal_pointer")
+    examples = corridor_examples()
+    stranded = SimpleNamespace(**{**examples[0].__dict__, "start": "X-9"})   # not on the map
+    words = ["<pad>", "<unk>"] + sorted({w for ex in examples for w in ex.tokens})
+    index = {w: i for i, w in enumerate(words)}
+    data = [gp.Prepared(ex, index) for ex in [examples[1], stranded, examples[2]]]
+    torch.manual_seed(0)
+    model = gp.GoalPointer(torch.randn(len(words), 8), hidden=16, dropout=0.0)
+    plans = gp.best_walks(model, data)
+    assert plans[1] == [] and plans[0] in data[0].walks and plans[2] in data[2].walks
