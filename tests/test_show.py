@@ -96,25 +96,64 @@ def test_attention_pictures_are_legible_and_bounded_and_the_data_complete(tmp_pa
     assert show_mod.ATTENTION_FONT >= 8
 
 
-def test_show_no_attention_and_a_map_too_big_to_draw(tmp_path, capsys, monkeypatch):
-    from conftest import big_layout
-    from navplan.apps.draw import show as show_mod
+def test_show_no_attention(tmp_path):
     from navplan.apps.cli import main
     ck = tiny_checkpoint(tmp_path / "m.pt")
     rc = main(["show", "--model", str(ck), "--map", str(EXAMPLES / "floor.json"), "--start",
                "O-0", "--out", str(tmp_path / "o"), "--no-attention", "go out and turn right"])
     assert rc == 0
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["map.png"]
-    capsys.readouterr()
-    # a map past the limit is translated, not drawn, and show says why (a 60-room map stands
-    # in for a 5,000-room one, the limit lowered to match)
-    monkeypatch.setattr(show_mod, "MAX_DRAWN_ROOMS", 50)
+
+
+def test_show_says_why_a_plan_has_no_attention_picture(tmp_path, monkeypatch):
+    from navplan.apps.draw import show as show_mod
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "m.pt"))
+    monkeypatch.setattr(show_mod, "path_edges", lambda *args: [])   # a plan failing at once
+    _, paths, notes = show_mod.show(nav, "go out", load_map(EXAMPLES / "floor.json"), "O-3",
+                                    tmp_path / "out")
+    assert [p.name for p in paths] == ["map.png", "attention.json"]
+    assert notes and "no attention picture" in notes[0]
+
+
+def test_show_refuses_a_5000_room_map_at_once(tmp_path, capsys, monkeypatch):
+    """A map too big to draw is refused before the model is loaded or anything translated
+    (translating a 5,000-room floor takes minutes): one line with its size, the limit and the
+    command that gives its plan; no output folder."""
+    from conftest import big_layout
+    from navplan.api import Navigator
+    from navplan.apps.cli import main
+
+    def no_model(*args, **kwargs):
+        raise AssertionError("the model was loaded for a map show refuses")
+    monkeypatch.setattr(Navigator, "load", no_model)
     big = tmp_path / "big.json"
-    big.write_text(json.dumps(big_layout(60, per_corridor=20)))
-    rc = main(["show", "--model", str(ck), "--map", str(big), "--start", "O-1",
-               "--out", str(tmp_path / "big"), "go out and turn right"])
+    big.write_text(json.dumps(big_layout(5000)))
+    rc = main(["show", "--map", str(big), "--start", "O-1", "--out", str(tmp_path / "big"),
+               "go out and turn right"])
     out, err = capsys.readouterr()
-    assert rc == 0 and "plan:" in out
-    assert "map.png not drawn: the map has 60 rooms" in err
-    assert not (tmp_path / "big" / "map.png").exists()
-    assert (tmp_path / "big" / "attention.json").is_file()
+    assert rc == 2 and out == ""
+    assert "the map has 5,000 rooms, more than show draws legibly (1,500)" in err
+    assert f"navplan translate --map {big} --start O-1" in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "big").exists()
+
+
+def test_show_api_refuses_a_map_too_big_before_translating(tmp_path, monkeypatch):
+    from conftest import big_layout
+    from navplan.apps.draw import show as show_mod
+    from navplan.errors import NavplanError
+
+    class NoTranslation:
+        def translate(self, *args, **kwargs):
+            raise AssertionError("translated a map show refuses")
+    monkeypatch.setattr(show_mod, "MAX_DRAWN_ROOMS", 50)    # a 60-room map stands in
+    (tmp_path / "big.json").write_text(json.dumps(big_layout(60, per_corridor=20)))
+    m = load_map(tmp_path / "big.json")
+    with pytest.raises(NavplanError, match="the map has 60 rooms, more than show draws "
+                                           r"legibly \(50\)"):
+        show_mod.show(NoTranslation(), "go out", m, "O-1", tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+    monkeypatch.setattr(show_mod, "MAX_DRAWN_ROOMS", 60)    # at the limit: drawn
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "m.pt"))
+    _, paths, _ = show_mod.show(nav, "go out", m, "O-1", tmp_path / "out", attention=False)
+    assert [p.name for p in paths] == ["map.png"]

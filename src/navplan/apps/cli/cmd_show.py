@@ -8,7 +8,7 @@ import sys
 from ...api import Navigator, instruction_tokens
 from ...config import DECODERS, DEFAULT_DECODER
 from ...maps.mapfile import load_map
-from ..draw.show import show
+from ..draw.show import check_drawable, show
 from .cmd_translate import format_result
 from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
 
@@ -34,8 +34,11 @@ def register(sub) -> None:
 
 def run(args) -> int:
     instruction_tokens(args.instruction)    # before the model loads
-    writable_dir(args.out, "--out")
     m = load_map(args.map)
+    # a map too big to draw is refused now, not after minutes of translating, and before
+    # the output folder is made
+    check_drawable(m, args.map, args.start)
+    writable_dir(args.out, "--out")
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     r, paths, notes = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
                            decoder=args.decoder, attention=not args.no_attention)

@@ -11,6 +11,7 @@ needed.
 from __future__ import annotations
 
 import math
+import shlex
 import textwrap
 from pathlib import Path
 
@@ -180,8 +181,8 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
     return save_figure(fig, out_path)
 
 
-# Rooms past which the map is not drawn: a floor of 5,000 rooms took minutes to draw into a
-# picture where no name could be read (its plan is printed, its attention data written).
+# Rooms past which `show` draws nothing: a floor of 5,000 rooms took minutes to draw into a
+# picture where no name could be read, and minutes more to translate (`translate` gives its plan).
 MAX_DRAWN_ROOMS = 1500
 ATTENTION_FONT = 9          # points: the least size a word or triplet is written in
 MAX_ATTENTION_ROWS = 40     # triplets in one picture (the plan's steps; the rest are data)
@@ -255,11 +256,34 @@ def draw_attention(attention: dict, out_dir, steps, prefix: str = "attention") -
     return paths
 
 
+def drawn_rooms(m) -> int:
+    """The rooms a picture of the map shows: its nodes less corridors, halls and a layout's
+    corridor positions."""
+    return sum(node_kind(n) not in PASSAGE_KINDS and " nt " not in n for n in as_map(m).nodes)
+
+
+def check_drawable(m, source: str | None = None, start: str | None = None) -> None:
+    """Refuse, before anything is translated or written, a map too big to show: a NavplanError
+    naming its size, the limit and the command that gives its plan anyway (``source``, the
+    map's file, and ``start`` fill it in)."""
+    rooms = drawn_rooms(m)
+    if rooms > MAX_DRAWN_ROOMS:
+        map_arg = shlex.quote(str(source)) if source else "FILE"
+        start_arg = shlex.quote(start) if start else "NODE"
+        raise NavplanError(
+            f"the map has {rooms:,} rooms, more than show draws legibly ({MAX_DRAWN_ROOMS:,}); "
+            f"nothing was translated or written. Its plan: navplan translate --map {map_arg} "
+            f"--start {start_arg} INSTRUCTION (add --json --attention for the attention "
+            f"weights)", file=source)
+
+
 def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
          decoder: str = DEFAULT_DECODER, attention: bool = True) -> tuple:
     """Translate and draw: (result, [written paths], [notes on what was not drawn and why]):
-    the map (up to MAX_DRAWN_ROOMS rooms); with ``attention``, a heat map per head of the
-    plan's steps and every weight as JSON. ``gold``: behaviors (list or a string)."""
+    the map; with ``attention``, a heat map per head of the plan's steps and every weight as
+    JSON. ``gold``: behaviors (list or a string). A map of more than MAX_DRAWN_ROOMS rooms is
+    refused at once (:func:`check_drawable`)."""
+    check_drawable(m)
     if isinstance(gold, str):
         gold = gold.split()
     if gold is not None:
@@ -279,19 +303,16 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
         mp = as_map(m)
         title = f"{instruction!r} from {start}"
         bar.set_postfix_str("drawing the map")
-        rooms = sum(node_kind(n) not in ("corridor", "hall") and " nt " not in n
-                    for n in mp.nodes)
-        paths = []
-        if rooms <= MAX_DRAWN_ROOMS:
-            paths.append(draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors,
-                                  gold=gold, title=title))
-        else:
-            notes.append(f"map.png not drawn: the map has {rooms:,} rooms, more than a picture "
-                         f"shows legibly ({MAX_DRAWN_ROOMS:,}); the plan is printed above")
+        paths = [draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors,
+                          gold=gold, title=title)]
         bar.update()
         if attention:
             bar.set_postfix_str("attention")
-            paths += draw_attention(r.attention, out_dir, path_edges(mp, start, r.behaviors))
+            pictures = draw_attention(r.attention, out_dir, path_edges(mp, start, r.behaviors))
+            if not pictures:
+                notes.append("no attention picture: the plan's steps use no triplet of the map "
+                             "(attention.json has every weight)")
+            paths += pictures
             paths.append(write_attention_data(r.attention, out_dir / "attention.json"))
             bar.update()
     return r, paths, notes
