@@ -584,6 +584,15 @@ def overlaps(d, css_a, css_b):
     return d.execute_script(OVERLAPS_JS, css_a, css_b)
 
 
+# the texts of the elements matching arguments[0] that reach past the map's panel (CSS px)
+OUTSIDE_MAP_JS = """
+const m = document.getElementById('map').getBoundingClientRect();
+return [...document.querySelectorAll(arguments[0])].filter((e) => {
+  const r = e.getBoundingClientRect();
+  return r.left < m.left || r.top < m.top || r.right > m.right || r.bottom > m.bottom;
+}).map((e) => e.textContent);"""
+
+
 def translate_from(d, start, instruction):
     """Translate with the start chosen in the list: on a narrow screen the map shows part of
     the floor, and the start's room may be out of view."""
@@ -605,6 +614,8 @@ def test_step_labels_cover_no_room_and_no_other_label(page, server, size, start)
     assert translate_from(d, start, INSTRUCTION) == "done"
     labels = by_css(d, "#path .step-label")
     assert labels and all(t.get_attribute("textContent") for t in labels)
+    # the view the plan opens on shows every step's label and the start's whole
+    assert d.execute_script(OUTSIDE_MAP_JS, "#path .step-label, #here .start-label") == []
     d.find_element("id", "zoom-fit").click()      # the whole map: every label in one view
     for rooms in ("#nodes .node.room .label", "#nodes .node.room rect",
                   ".hall-label", ".corridor-label", ".start-label"):

@@ -335,12 +335,30 @@ function applyView() {
   el.setAttribute("viewBox", `${view.x} ${view.y} ${w} ${h}`);
 }
 
-// The whole map in the panel. Where that makes rooms smaller than a finger on a narrow
-// screen: the nodes ``focus`` (the start, a plan's walk) as large as fits, rooms at least
-// TOUCH_PX (pan and zoom reach the rest).
+// [x0, y0, x1, y1] round boxes and points ([x, y]).
+function union(items) {
+  const xs = items.flatMap((b) => (b.length === 4 ? [b[0], b[2]] : [b[0]]));
+  const ys = items.flatMap((b) => (b.length === 4 ? [b[1], b[3]] : [b[1]]));
+  return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+}
+
+// The boxes of the plan's path and of the start's and the robot's marks: their labels may
+// reach past the rooms, and a fitted view shows them whole.
+function markBoxes() {
+  const gap = 4 * (state.k || 1);
+  return [$("path"), $("here")].filter((g) => g.childElementCount).map((g) => {
+    const b = g.getBBox();
+    return [b.x - gap, b.y - gap, b.x + b.width + gap, b.y + b.height + gap];
+  });
+}
+
+// The whole map and the plan's labels in the panel. Where that makes rooms smaller than a
+// finger on a narrow screen: the nodes ``focus`` (the start, a plan's walk) and the labels
+// as large as fits, rooms at least TOUCH_PX (pan and zoom reach the rest).
 function fitView(focus = []) {
   const el = $("map");
-  const [x0, y0, x1, y1] = state.bounds;
+  const marks = markBoxes();
+  const [x0, y0, x1, y1] = union([state.bounds, ...marks]);
   const cw = el.clientWidth || 600, ch = el.clientHeight || 400;
   let z = Math.min(cw / (x1 - x0), ch / (y1 - y0));
   let [cx, cy] = [(x0 + x1) / 2, (y0 + y1) / 2];
@@ -348,9 +366,9 @@ function fitView(focus = []) {
   if (NARROW.matches && z * state.target < TOUCH_PX) {
     z = TOUCH_PX / state.target;
     if (at.length) {
-      const xs = at.map((p) => p[0]), ys = at.map((p) => p[1]), pad = 2 * state.target;
-      const [fx0, fx1, fy0, fy1] = [Math.min(...xs) - pad, Math.max(...xs) + pad,
-                                    Math.min(...ys) - pad, Math.max(...ys) + pad];
+      const pad = 2 * state.target;
+      const [fx0, fy0, fx1, fy1] = union([...at.map(([x, y]) => [x - pad, y - pad, x + pad, y + pad]),
+                                          ...marks]);
       z = Math.max(z, Math.min(cw / (fx1 - fx0), ch / (fy1 - fy0)));
       [cx, cy] = [(fx0 + fx1) / 2, (fy0 + fy1) / 2];
     }
