@@ -61,8 +61,10 @@ def test_show_cli_and_bad_gold(tmp_path, capsys):
 
 def test_show_step_labels_cover_no_room_name():
     """The plan's step labels are placed clear of the rooms' (and the hall's) names and of
-    each other, for the gold and predicted paths drawn together."""
-    from navplan.apps.draw.floorplan import floorplan_figure, label_overlaps, layout_of_map
+    each other, for the gold and predicted paths drawn together; and no path is drawn over a
+    name (O-12's plan crosses the hall, and each plan ends in a room)."""
+    from navplan.apps.draw.floorplan import (floorplan_figure, label_overlaps, layout_of_map,
+                                             names_under_path)
     import matplotlib.pyplot as plt
     m = load_map(EXAMPLES / "floor.json")
     plans = {"O-12": "ool cf cf cf chs cf cf ior", "O-0": "ool cf cf cf cf lt cf cf iol",
@@ -74,6 +76,7 @@ def test_show_step_labels_cover_no_room_name():
         labels = [t for t in fig.axes[0].texts if t.get_gid() == "step-label"]
         assert len(labels) >= 2
         assert label_overlaps(fig) == [], start
+        assert names_under_path(fig) == [], start
         plt.close(fig)
 
 

@@ -621,6 +621,12 @@ def test_step_labels_cover_no_room_and_no_other_label(page, server, size, start)
                   ".hall-label", ".corridor-label", ".start-label"):
         assert overlaps(d, "#path .step-label", rooms) == [], rooms
     assert overlaps(d, "#path .step-label", "#path .step-label") == []
+    # the hall's name is drawn above the path that crosses it (after it, in the SVG)
+    above = d.execute_script("""
+        const path = document.getElementById('path');
+        return [...document.querySelectorAll('.hall-label')].map(
+          (t) => Boolean(path.compareDocumentPosition(t) & Node.DOCUMENT_POSITION_FOLLOWING));""")
+    assert above and all(above)
 
 
 @browser_only

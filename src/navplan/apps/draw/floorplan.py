@@ -169,8 +169,17 @@ def _mark(ax, plan, node, p, text, color, font):
             va="center" if nx else ("bottom" if ny > 0 else "top"), fontweight="bold", zorder=8)
 
 
-# The texts' gid, what the overlap check reads: a room's (or hall's) name, a step's label.
-ROOM_LABEL, STEP_LABEL = "room-label", "step-label"
+# The texts' gid, what the overlap check reads: a room's (or hall's) name, a step's label;
+# and the plan's arrows'.
+ROOM_LABEL, STEP_LABEL, PATH_ARROW = "room-label", "step-label", "path-arrow"
+# Room and hall names are drawn above the path's arrows (zorder 6), each on a halo of its own
+# background, so that a path crossing a hall or ending in a room leaves the name readable.
+NAME_Z, HALL_COLOR = 6.5, "#cfcfcf"
+
+
+def _halo(color):
+    from matplotlib import patheffects
+    return [patheffects.withStroke(linewidth=3, foreground=color)]
 
 
 def _boxes_hit(a, b) -> bool:
@@ -228,6 +237,23 @@ def label_overlaps(fig) -> list[tuple[str, str]]:
             # each pair once: a step label with every room label and the step labels after it
             if (b.get_gid() == ROOM_LABEL or j > i) and j != i and ba.overlaps(bb):
                 out.append((a.get_text(), b.get_text()))
+    return out
+
+
+def names_under_path(fig) -> list[str]:
+    """The room and hall names, in a figure drawn here, that one of the plan's arrows crosses
+    drawn above them: the names a path hides."""
+    renderer = fig.canvas.get_renderer()
+    out = []
+    for ax in fig.axes:
+        arrows = [a for a in ax.patches if a.get_gid() == PATH_ARROW]
+        for t in ax.texts:
+            if t.get_gid() != ROOM_LABEL:
+                continue
+            box = t.get_window_extent(renderer)
+            if any(a.get_zorder() >= t.get_zorder() and a.get_window_extent(renderer).overlaps(box)
+                   for a in arrows):
+                out.append(t.get_text())
     return out
 
 
@@ -289,9 +315,10 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     for j in lay.junctions:
         pa, pb = plan.slot(j.a, j.a_slot), plan.slot(j.b, j.b_slot)
         if j.kind == "hall":
-            ax.add_patch(Circle(pa, 0.55, fc="#cfcfcf", ec="#777777", lw=0.8, zorder=1.5))
+            ax.add_patch(Circle(pa, 0.55, fc=HALL_COLOR, ec="#777777", lw=0.8, zorder=1.5))
             ax.text(pa[0], pa[1], "hall", fontsize=font * 0.8, ha="center", va="center",
-                    color="#555555", zorder=3, gid=ROOM_LABEL)
+                    color="#333333", zorder=NAME_Z, gid=ROOM_LABEL,
+                    path_effects=_halo(HALL_COLOR))
         else:
             ax.add_patch(Circle(pa, 0.12, fc="#777777", ec="none", zorder=2.5))
         if j in plan.misfits:
@@ -302,11 +329,12 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
         rx, ry = plan.room(d.room)
         (wx, wy), (bx, by) = plan.door_stub(d)
         ax.plot([wx, bx], [wy, by], color="#666666", lw=1.2, zorder=2)
-        kind = doc.kinds.get(d.room, "room")
+        fill = KIND_COLORS.get(doc.kinds.get(d.room, "room"), "#ffffff")
         ax.add_patch(FancyBboxPatch((rx - BOX[0] / 2, ry - BOX[1] / 2), BOX[0], BOX[1],
-                                    boxstyle="round,pad=0.02", fc=KIND_COLORS.get(kind, "#ffffff"),
-                                    ec="#333333", lw=0.8, zorder=4))
-        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=5, gid=ROOM_LABEL)
+                                    boxstyle="round,pad=0.02", fc=fill, ec="#333333", lw=0.8,
+                                    zorder=4))
+        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=NAME_Z,
+                gid=ROOM_LABEL, path_effects=_halo(fill))
         room_boxes.append((rx - BOX[0] / 2, ry - BOX[1] / 2, rx + BOX[0] / 2, ry + BOX[1] / 2))
 
     # Named places: a star at their pose (a room's at its door, inside), the name beside it.
@@ -328,7 +356,8 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
         for (p, _, _), (q, b, step) in zip(pts, pts[1:]):
             ax.add_patch(FancyArrowPatch(p, q, arrowstyle="-|>", mutation_scale=10 + 4 * lw,
                                          color=color, lw=lw, shrinkA=2, shrinkB=2,
-                                         connectionstyle="arc3,rad=0.0", zorder=6, alpha=0.9))
+                                         connectionstyle="arc3,rad=0.0", zorder=6, alpha=0.9,
+                                         gid=PATH_ARROW))
             if b != "cf":
                 labels.append((p, q, f"{step}:{b}", color))
         handles.append(Line2D([0], [0], color=color, lw=lw, label=label))
@@ -357,7 +386,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     handles += [Patch(fc=KIND_COLORS.get(k, "#ffffff"), ec="#333333", label=k) for k in kinds]
     handles.append(Patch(fc="#e4e4e4", ec="#888888", label="corridor"))
     if any(j.kind == "hall" for j in lay.junctions):
-        handles.append(Patch(fc="#cfcfcf", ec="#777777", label="hall"))
+        handles.append(Patch(fc=HALL_COLOR, ec="#777777", label="hall"))
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
               frameon=False, ncol=min(4, len(handles)))
     fig.tight_layout()          # first: the labels are placed in the final data scale

@@ -185,6 +185,7 @@ function drawMap() {
   state.obstacles = [];      // what step labels must not cover: {x, y, w, h}
   $("floor").replaceChildren();
   $("edges").replaceChildren();
+  $("hall-labels").replaceChildren();
   if (state.floor) drawFloor(d); else drawGraph(d);
   drawNodes(d);
   drawLegend(d);
@@ -204,7 +205,9 @@ function drawFloor(d) {
   for (const h of f.halls) {
     const [x, y] = at(h.at);
     svg("circle", {cx: x, cy: y, r: h.r * U, class: "hall"}, layer);
-    const t = svg("text", {x, y, dy: "0.35em", "text-anchor": "middle", class: "hall-label"}, layer);
+    // above the path (which crosses the hall), on a halo of the hall's grey
+    const t = svg("text", {x, y, dy: "0.35em", "text-anchor": "middle", class: "hall-label"},
+                  $("hall-labels"));
     t.textContent = "hall";
     state.obstacles.push(bbox(t));
   }
