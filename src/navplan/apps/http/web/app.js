@@ -205,7 +205,8 @@ function drawFloor(d) {
   for (const h of f.halls) {
     const [x, y] = at(h.at);
     svg("circle", {cx: x, cy: y, r: h.r * U, class: "hall"}, layer);
-    // above the path (which crosses the hall), on a halo of the hall's grey
+    // above the path (which crosses the hall) and the corridor positions' marks there, on
+    // a halo of the hall's grey
     const t = svg("text", {x, y, dy: "0.35em", "text-anchor": "middle", class: "hall-label"},
                   $("hall-labels"));
     t.textContent = "hall";
