@@ -77,6 +77,12 @@ def test_show_step_labels_cover_no_room_name():
         assert len(labels) >= 2
         assert label_overlaps(fig) == [], start
         assert names_under_path(fig) == [], start
+        # every label inside the drawing (texts past the axes are clipped)
+        ax, renderer = fig.axes[0], fig.canvas.get_renderer()
+        cut = [t.get_text() for t in ax.texts
+               if not ax.bbox.contains(*t.get_window_extent(renderer).min)
+               or not ax.bbox.contains(*t.get_window_extent(renderer).max)]
+        assert cut == [], start
         plt.close(fig)
 
 

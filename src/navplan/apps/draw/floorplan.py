@@ -196,7 +196,7 @@ def place_step_labels(fig, ax, labels, room_boxes, fontsize) -> None:
     taken += [_data_box(t, renderer, to_data) for t in ax.texts if t.get_gid() == ROOM_LABEL]
     for p, q, text, color in labels:
         t = ax.text(0, 0, text, fontsize=fontsize, color=color, ha="center", va="center",
-                    zorder=7, gid=STEP_LABEL,
+                    zorder=7, gid=STEP_LABEL, fontweight="bold",
                     bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.85))
         x0, y0, x1, y1 = _data_box(t, renderer, to_data)
         w, h = x1 - x0, y1 - y0
@@ -206,7 +206,7 @@ def place_step_labels(fig, ax, labels, room_boxes, fontsize) -> None:
         ux, uy = (dx / length, dy / length) if length > 1e-6 else (0.0, 1.0)
         mx, my = (p[0] + q[0]) / 2, (p[1] + q[1]) / 2
         spots = [(mx + side * -uy * r + ux * a, my + side * ux * r + uy * a)
-                 for r in (0.0, 0.3, 0.5, 0.75, 1.0, 1.3, 1.7, 2.2)
+                 for r in (0.3, 0.5, 0.75, 1.0, 1.3, 1.7, 2.2, 2.8)
                  for a in (0.0, 0.35, -0.35, 0.7, -0.7, 1.1, -1.1) for side in (1, -1)]
         best = spots[0]
         for x, y in spots:
@@ -390,7 +390,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
               frameon=False, ncol=min(4, len(handles)))
     fig.tight_layout()          # first: the labels are placed in the final data scale
-    place_step_labels(fig, ax, labels, room_boxes, font * 0.85)
+    place_step_labels(fig, ax, labels, room_boxes, font)
     return fig
 
 
