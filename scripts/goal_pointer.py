@@ -27,8 +27,10 @@ from __future__ import annotations
 
 import argparse
 import collections
+import datetime
 import json
 import random
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -180,7 +182,10 @@ def evaluate(args) -> dict:
             hit = dense[id(ex.graph)] = (ex.graph, densify(ex.graph, "sides", rename=True))
         return hit[1]
 
-    result = {"scorer": args.scorer, "epoch": saved.get("epoch"),
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip()
+    result = {"scorer": args.scorer, "epoch": saved.get("epoch"), "commit": commit,
+              "date": datetime.date.today().isoformat(), "config": args.config,
               "dev_M@0_at_save": saved.get("dev_M@0"), "dense": bool(args.dense),
               "graphs": dataset.graph_label, "splits": {},
               "command": " ".join(["python", *sys.argv])}

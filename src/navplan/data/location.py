@@ -17,15 +17,20 @@ import torch
 from ..maps.graph import Map
 
 
+def _spread(row: torch.Tensor, m: Map, frontier) -> None:
+    """Write into ``row`` 1/k at the k triplets leaving ``frontier`` (none: it stays zero)."""
+    rows = m.rows_leaving(frontier)
+    if rows:
+        row[rows] = 1.0 / len(rows)
+
+
 def weights_at(walks: Iterable[tuple[Map, frozenset]], width: int, device=None) -> torch.Tensor:
     """(walks, width) weights, each row 1/k at the k triplets leaving that walk's frontier
     (``walks``: (map, frontier) pairs; ``width``: the batch's padded triplet count)."""
     walks = list(walks)
     out = torch.zeros(len(walks), width)
     for i, (m, frontier) in enumerate(walks):
-        rows = m.rows_leaving(frontier)
-        if rows:
-            out[i, rows] = 1.0 / len(rows)
+        _spread(out[i], m, frontier)
     return out if device is None else out.to(device)
 
 
@@ -36,7 +41,5 @@ def gold_weights(maps: Sequence[Map], starts: Sequence[str], plans: Sequence[Seq
     out = torch.zeros(len(maps), steps, width)
     for i, (m, start, plan) in enumerate(zip(maps, starts, plans)):
         for t, frontier in enumerate(m.walk(start, plan).frontiers[:steps]):
-            rows = m.rows_leaving(frontier)
-            if rows:
-                out[i, t, rows] = 1.0 / len(rows)
+            _spread(out[i, t], m, frontier)
     return out if device is None else out.to(device)

@@ -208,15 +208,18 @@ class Translator(nn.Module):
         """The sum of the counters' embeddings, (..., h) for (..., len(WALK_FEATURES))."""
         return self.walk_embed(walk + self.walk_offsets).sum(-2)
 
+    def gold_plans(self, batch: Batch) -> list[list[str]]:
+        """Each example's target behaviors (past <pad> and <eos>)."""
+        itos, eos = self.vocabs.behaviors.itos, self.vocabs.eos
+        return [[itos[b] for b in row if b > eos] for row in batch.targets.tolist()]
+
     def gold_walk(self, batch: Batch) -> torch.Tensor:
         """(B, L, len(WALK_FEATURES)) counters along each gold plan, row t after t behaviors
         (teacher forcing reads rows 1..L-1; row 0 is the start, read in encode)."""
-        itos = self.vocabs.behaviors.itos
         L = batch.targets.shape[1]
         out = torch.zeros(len(batch), L, len(WALK_FEATURES), dtype=torch.long)
-        for i, (m, s, row) in enumerate(zip(batch.maps, batch.start_nodes,
-                                            batch.targets.tolist())):
-            behaviors = [itos[b] for b in row if b > self.vocabs.eos]   # past <pad>, <eos>
+        for i, (m, s, behaviors) in enumerate(zip(batch.maps, batch.start_nodes,
+                                                  self.gold_plans(batch))):
             feats = gold_features(m, s, behaviors)
             out[i, :len(feats)] = torch.tensor(feats, dtype=torch.long)
         return out.to(batch.targets.device)
@@ -238,10 +241,8 @@ class Translator(nn.Module):
         walk = self.gold_walk(batch)[:, 1:] if self.walk_counters else None
         where = None
         if self.location_input:
-            itos, L = self.vocabs.behaviors.itos, batch.targets.shape[1]
-            plans = [[itos[b] for b in row if b > self.vocabs.eos]
-                     for row in batch.targets.tolist()]
-            where = gold_location_weights(batch.encoded_maps(), batch.start_nodes, plans, L,
+            where = gold_location_weights(batch.encoded_maps(), batch.start_nodes,
+                                          self.gold_plans(batch), batch.targets.shape[1],
                                           memory.context.shape[1],
                                           memory.context.device)[:, 1:]
         inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
