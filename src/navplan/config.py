@@ -155,6 +155,10 @@ class Config:
                                   "walk is, fed to the decoder (navplan.data.location)")
     landmarks: bool = option(False, "landmark attributes on positions, rebuilt from the "
                              "instructions (navplan.data.landmarks)")
+    # Reading names (results/names.md):
+    names: bool = option(False, "name grounding: the rooms the instruction names, matched in the "
+                         "map by kind and number or by the map's own names (navplan.data.names), "
+                         "read by the word and triplet encodings")
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
                               "so a map with every door works: none, sides or slots",
                               choices=DENSE_TRAIN)

@@ -13,6 +13,7 @@ import torch
 
 from ..cache import IdentityCache
 from ..maps.graph import BEHAVIORS, Map, node_parts
+from .names import name_index, triplet_codes, word_codes
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
 
@@ -84,6 +85,7 @@ class Batch:
     maps: list[Map]              # per example, for masked decoding
     start_nodes: list[str]       # per example
     graph_maps: list[Map] | None = None   # the G distinct maps, in the order of `triplets`
+    tokens: list[Sequence[str]] | None = None   # per example, as tokenized (name matching)
 
     def __len__(self):
         return self.words.shape[0]
@@ -180,5 +182,28 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
                     attributes[g, j, :len(a)] = torch.tensor(a)
     batch = Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
                   targets,
-                  [it[1] for it in items], [it[2] for it in items], graph_maps)
+                  [it[1] for it in items], [it[2] for it in items], graph_maps,
+                  [it[0] for it in items])
     return batch if device is None else batch.to(device)
+
+
+def name_codes(batch: Batch) -> tuple[torch.Tensor, torch.Tensor]:
+    """What the instruction names, as the model reads it (Config.names; data/names.py): per
+    word (B, T) its word code, per triplet of the example's encoded graph (B, M) its triplet
+    code. A name is matched in the map by kind and number or by the map's own names, never by
+    vocabulary, so names never seen in training match as well as known ones."""
+    B, T = batch.words.shape
+    M = batch.triplets.shape[1]
+    words = torch.zeros(B, T, dtype=torch.long)
+    triplets = torch.zeros(B, M, dtype=torch.long)
+    for i, (m, tokens, start) in enumerate(zip(batch.encoded_maps(), batch.tokens,
+                                                batch.start_nodes)):
+        mentions = name_index(m).mentions(tokens)
+        if not mentions:
+            continue
+        words[i, :len(tokens)] = torch.tensor(word_codes(len(tokens), mentions, start))
+        codes = triplet_codes(m, mentions, start)
+        if codes:
+            triplets[i, :len(codes)] = torch.tensor(codes)
+    device = batch.words.device
+    return words.to(device), triplets.to(device)

@@ -117,8 +117,10 @@ class InstructionEncoder(nn.Module):
         oov = f.embedding(words.clamp(max=self.oov.shape[0] - 1), self.oov)
         return torch.where(f.embedding(words, self.found), glove, oov)
 
-    def forward(self, words, lens):
-        return self.gru(self.dropout(self.embed(words)), lens)
+    def forward(self, words, lens, extra=None):
+        """``extra``: (B, T, dim) added to the word vectors (Config.names), or None."""
+        x = self.embed(words)
+        return self.gru(self.dropout(x if extra is None else x + extra), lens)
 
 
 class GraphEncoder(nn.Module):

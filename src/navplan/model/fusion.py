@@ -34,15 +34,20 @@ class SoftAttention(nn.Module):
         self.read_dropout = Dropout(dropout if bilinear else 0.0)
         self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
 
-    def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None):
+    def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
+                extra=None):
         if self.bilinear is not None:   # G W, once per map: (G W) U^T = G W U^T
             graph_maps = nn.functional.linear(graph_maps, self.bilinear.weight.t())
+            if extra is not None:
+                extra = nn.functional.linear(extra, self.bilinear.weight.t())
         if self.fused:
             graph = torch.index_select(graph_maps, 0, graph_of)         # (B, M, 2h)
+            if extra is not None:
+                graph = graph + extra
             scores = torch.baddbmm(mask_bias(instruction_mask, graph.dtype).unsqueeze(1), graph,
                                    instruction.transpose(1, 2))          # (B, M, T)
         else:
-            graph = graph_maps[graph_of]
+            graph = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + extra
             scores = torch.bmm(graph, instruction.transpose(1, 2))
             scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
@@ -71,8 +76,10 @@ class MultiHeadFusion(nn.Module):
         n, l, _ = x.shape
         return x.view(n, l, self.heads, self.head_dim).transpose(1, 2)
 
-    def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None):
-        """``project``: an nn.Linear applied to the result. The output projection and it are
+    def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
+                extra=None):
+        """``extra``: (B, M, dim) added to each example's triplet encodings before they query
+        (Config.names: what the instruction names), or None. ``project``: an nn.Linear applied to the result. The output projection and it are
         two linear maps in a row, so they are folded into one matrix before touching the
         (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
         gradients for a third of the work on the largest tensors of a training step; with the
@@ -83,12 +90,16 @@ class MultiHeadFusion(nn.Module):
             # scaled once per map's queries, not per (example, triplet, word) score
             q = self._split(self.query(graph_maps)) / math.sqrt(self.head_dim)
             q = torch.index_select(q, 0, graph_of)                       # (B, H, M, d)
+            if extra is not None:   # query(G + e) = query(G) + W_q e, per example
+                q = q + self._split(nn.functional.linear(extra, self.query.weight)) / \
+                    math.sqrt(self.head_dim)
             B, H, M, d = q.shape
             bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
             scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
                                    k.reshape(B * H, -1, d).transpose(1, 2)).view(B, H, M, -1)
         else:
-            q = self._split(self.query(graph_maps))[graph_of]
+            g = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + extra
+            q = self._split(self.query(g))
             scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)  # (B, H, M, T)
             scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)

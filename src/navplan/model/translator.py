@@ -16,8 +16,9 @@ from .layers import Dropout, bf16_autocast
 
 from ..cache import IdentityCache
 from ..config import Config
-from ..data.batch import Batch, Vocabs
+from ..data.batch import Batch, Vocabs, name_codes
 from ..data.location import gold_weights as gold_location_weights, weights_at as location_weights
+from ..data.names import N_TRIPLET_CODES, N_WORD_CODES
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
@@ -68,6 +69,15 @@ class Translator(nn.Module):
             self.walk_embed = nn.Embedding(sum(sizes), h)
             self.register_buffer("walk_offsets", torch.tensor([0] + sizes[:-1]).cumsum(0),
                                  persistent=False)
+        self.names = config.names
+        if config.names:
+            # what the instruction names (data/names.py): a vector per word code, added to the
+            # word's GloVe vector, and one per triplet code, added to the example's triplet
+            # encodings (so it both queries the words and reaches the context C)
+            self.name_words = nn.Embedding(N_WORD_CODES, glove.shape[1])
+            self.name_triplets = nn.Embedding(N_TRIPLET_CODES, 2 * h)
+            for table in (self.name_words, self.name_triplets):
+                nn.init.normal_(table.weight, std=0.1)
         self.location_input = config.location_input
         if config.location_input:
             # mean context row (h) of the triplets leaving where the walk is -> decoder input
@@ -109,7 +119,12 @@ class Translator(nn.Module):
             # Zang et al.'s cut: only the first max_words tokens of an instruction are read
             words = words[:, :self.config.max_words]
             word_lens = word_lens.clamp(max=self.config.max_words)
-        U, u_final = self.instruction_encoder(words, word_lens)
+        word_names = named = None
+        if self.names:
+            word_codes, triplet_codes = name_codes(batch)
+            word_names = self.name_words(word_codes[:, :words.shape[1]])
+            named = self.name_triplets(triplet_codes)                      # (B, M, 2h)
+        U, u_final = self.instruction_encoder(words, word_lens, word_names)
         U = self.dropout(U)
         T = words.shape[1]
         word_mask = torch.arange(T, device=U.device)[None, :] < word_lens[:, None]
@@ -122,15 +137,17 @@ class Translator(nn.Module):
             if self.fused and self.training and torch.is_grad_enabled() \
                     and U.shape[0] > FUSION_CHUNK:
                 reduced_read, weights = self._fuse_by_length(G_maps, batch.graph_of, U,
-                                                             word_lens, word_mask)
+                                                             word_lens, word_mask, named)
             else:
                 reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
-                                                    project=self.reduce_read)
+                                                    project=self.reduce_read, extra=named)
             if self.fused:  # index_select: its backward is much cheaper than indexing's
                 reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
             else:
                 reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
             fused = reduced_graph + reduced_read
+            if named is not None:   # W_g (G + e) = W_g G + W_g e
+                fused = fused + self.reduce_graph(named)
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
         if self.config.init_state == "zang":
@@ -155,7 +172,7 @@ class Translator(nn.Module):
             start = start + self.location_read(here, context)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
 
-    def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask):
+    def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
         """The fusion in chunks of FUSION_CHUNK examples of similar length, each over its own
         longest instruction: the (examples x heads x triplets x words) tensors are padded to
         a chunk's longest instruction, not the batch's (batches are grouped by map size first,
@@ -171,7 +188,9 @@ class Translator(nn.Module):
             read, _ = self.fusion(G_maps, torch.index_select(graph_of, 0, idx),
                                   torch.index_select(U, 0, idx)[:, :t],
                                   torch.index_select(word_mask, 0, idx)[:, :t],
-                                  project=self.reduce_read)
+                                  project=self.reduce_read,
+                                  extra=None if named is None else
+                                  torch.index_select(named, 0, idx))
             parts.append(read)
         inverse = torch.empty_like(order)
         inverse[order] = torch.arange(len(order), device=order.device)
