@@ -10,8 +10,11 @@ a model (default: the bundled one, masked greedy) three times, on the same graph
 - shuffled known: each graph's ids relabelled at random among the ids the model knows (a
   building whose names are in range but mean nothing to the model).
 
-The instructions are left as written ("office 12" still says 12), so "unseen" also breaks the
-link between a named room and its id; that link is part of what a user's building loses.
+The instructions are left as written ("office 12" still says 12) in those two, so they also
+break the link between a named room and its id. A user's building keeps that link: its words
+name its own ids ("office 107" for O-107). So two more variants rename the words too, wherever
+the instruction names one room of the map (navplan.data.names): "unseen, words too" (the
+headline: what a building with ids the model never saw costs) and "shuffled known, words too".
 
     python scripts/unseen_names.py [--model CKPT] [--data DIR] [--limit N] [--out FILE]
 """
@@ -88,6 +91,25 @@ def renamed(ex, graph, table):
                                plan=plan, graph=g)
 
 
+def renamed_words(ex, graph, table):
+    """``ex`` with each number that names one renamed room of ``graph`` rewritten to the new
+    id's number ("office 12" -> "office 40" where O-12 became O-40)."""
+    from navplan.data.names import name_index
+    tokens = list(ex.tokens)
+    for mention in name_index(graph).mentions(ex.tokens):
+        if len(mention.nodes) != 1:
+            continue
+        (node,) = mention.nodes
+        new = table.get(node)
+        if new is None or not NAME.match(new):
+            continue
+        for t in range(mention.start, mention.end):
+            if tokens[t].isdigit():
+                tokens[t] = NAME.match(new).group(2)
+                break
+    return dataclasses.replace(ex, tokens=tokens, instruction=" ".join(tokens))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", help="checkpoint (default: the bundled model)")
@@ -113,15 +135,20 @@ def main(argv=None) -> int:
     dev = dataset.examples["dev"][:args.limit]
     known = known_ids(model.vocabs)
     rng = random.Random(args.seed)
-    variants = {"original": dev, "unseen": [], "shuffled known": []}
+    variants = {"original": dev, "unseen": [], "shuffled known": [], "unseen, words too": [],
+                "shuffled, words too": []}
     unseen_count = 0
     for ex in dev:
         g = example_graph(ex, dataset.maps)
         names = names_of(g)
         t_unseen = unseen_table(names, known)
         unseen_count += len(names)
+        t_shuffled = shuffled_table(names, known, rng)
         variants["unseen"].append(renamed(ex, g, t_unseen))
-        variants["shuffled known"].append(renamed(ex, g, shuffled_table(names, known, rng)))
+        variants["shuffled known"].append(renamed(ex, g, t_shuffled))
+        variants["unseen, words too"].append(renamed(renamed_words(ex, g, t_unseen), g, t_unseen))
+        variants["shuffled, words too"].append(renamed(renamed_words(ex, g, t_shuffled), g,
+                                                       t_shuffled))
     figures = {}
     shown_path = Path(model_path).resolve()
     if shown_path.is_relative_to(ROOT):
@@ -138,17 +165,20 @@ def main(argv=None) -> int:
         t = time.time()
         metrics, _ = evaluate_examples(model, examples, dataset.maps, args.decoder)
         figures[name] = metrics
-        print(f"{name:>15}: M@0 {metrics['M@0']:6.2f}  M@1 {metrics['M@1']:6.2f}  "
+        print(f"{name:>19}: M@0 {metrics['M@0']:6.2f}  M@1 {metrics['M@1']:6.2f}  "
               f"F1 {metrics['F1']:6.2f}  ED {metrics['ED']:5.2f}  goal {metrics.get('goal', 0):6.2f}"
               f"  ({time.time() - t:.0f} s)")
-    gap = figures["original"]["M@0"] - figures["unseen"]["M@0"]
-    print(f"unseen ids cost {gap:.2f} M@0 points on dev "
-          f"({figures['original']['M@0']:.2f} -> {figures['unseen']['M@0']:.2f})")
+    gap = figures["original"]["M@0"] - figures["unseen, words too"]["M@0"]
+    words_kept = figures["original"]["M@0"] - figures["unseen"]["M@0"]
+    print(f"unseen ids (the words naming them too) cost {gap:.2f} M@0 points on dev "
+          f"({figures['original']['M@0']:.2f} -> {figures['unseen, words too']['M@0']:.2f}); "
+          f"with the words left as written {words_kept:.2f}")
     if args.out:
         Path(args.out).write_text(json.dumps({
             "model": str(shown_path), "commit": commit, "graphs": dataset.graph_label, "decoder": args.decoder,
             "examples": len(dev), "seed": args.seed, "known_ids": known,
-            "figures": figures, "m0_cost_unseen": round(gap, 2)}, indent=2) + "\n")
+            "figures": figures, "m0_cost_unseen": round(gap, 2),
+            "m0_cost_unseen_words_unchanged": round(words_kept, 2)}, indent=2) + "\n")
     return 0
 
 

@@ -18,7 +18,9 @@ from pathlib import Path
 from .domain import GRAPH_MODES, MODELS, PROTOCOLS  # noqa: F401  (the domain's words)
 from .errors import NavplanError
 
-DECODERS = ("greedy", "masked", "masked-zang", "beam")  # every list of decoders reads this one
+# every list of decoders reads this one; masked-names: masked greedy, then the goal-name rule
+# (decode/goal.py)
+DECODERS = ("greedy", "masked", "masked-zang", "beam", "masked-names")
 DEFAULT_DECODER = "masked"
 # Beam search's settings where a checkpoint records none of its own (a bundled checkpoint
 # records the ones dev chose: checkpoint.decode_settings). Read by DecodeSpec and beam_decode.

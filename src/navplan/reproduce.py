@@ -51,7 +51,8 @@ COLUMNS = ["F1", "M@0", "M@1", "M@2", "ED"]
 TEST_SPLITS = ("test", "test_diff_maps")
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "masked-zang": "greedy, masked as Zang et al. (unmasked choice fed back)",
-                  "beam": "beam on the map (dev-tuned)"}
+                  "beam": "beam on the map (dev-tuned)",
+                  "masked-names": "greedy, masked, then the goal-name rule (no training)"}
 # Width and length normalisation only, never require_room (why: results/NOTES.md).
 BEAM_GRID = [DecodeSpec("beam", beam=b, alpha=a) for b in (3, 5) for a in (0.0, 1.0)]
 # An ensemble is reported on the map only (masked greedy and beam over the members' mean

@@ -12,7 +12,8 @@ from typing import Sequence
 import torch
 
 from ..cache import IdentityCache
-from ..maps.graph import BEHAVIORS, Map, node_parts
+from ..domain import NODE_KINDS
+from ..maps.graph import BEHAVIORS, Map, natural_key, node_parts
 from .names import name_index, triplet_codes, word_codes
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
@@ -28,18 +29,24 @@ class Vocabs:
     attributes: Vocab     # landmark / node-extra tokens of real graphs; just specials if rebuilt
     lemmatize: bool = False   # Config.lemmatize: words are looked up by their noun lemmas
     n_trained_words: int = 0  # words[:n] came from training; the rest only from GloVe (0: all)
+    # Config.names: a place name the node vocabulary lacks is read as a known id of its kind
+    # that its map does not use (see node_aliases), not as <unk>
+    alias_names: bool = False
 
     def to_dict(self):
         d = {k: getattr(self, k).to_dict() for k in _VOCAB_FIELDS}
         if self.lemmatize or self.n_trained_words:  # old checkpoints have neither key
             d.update(lemmatize=self.lemmatize, n_trained_words=self.n_trained_words)
+        if self.alias_names:
+            d["alias_names"] = True
         return d
 
     @classmethod
     def from_dict(cls, d):
         return cls(**{k: Vocab.from_dict(d[k]) for k in _VOCAB_FIELDS},
                    lemmatize=bool(d.get("lemmatize", False)),
-                   n_trained_words=int(d.get("n_trained_words", 0)))
+                   n_trained_words=int(d.get("n_trained_words", 0)),
+                   alias_names=bool(d.get("alias_names", False)))
 
     @classmethod
     def build(cls, token_lists: Sequence[Sequence[str]], maps: Sequence[Map],
@@ -107,11 +114,49 @@ class Batch:
         return self
 
 
+def node_aliases(m: Map, known: Vocab, kind_of: dict[str, str] | None = None) -> dict[str, str]:
+    """For each place name of ``m`` that ``known`` (a node vocabulary) lacks, a known id of the
+    same kind that ``m`` does not use: ``O-107`` -> ``O-5`` where the map has no O-5. A model
+    trained with Config.names meets ids it never saw as ids it knows, each still distinct, and
+    reads what the instruction calls them through the name codes (data/names.py), which match
+    the real names. ``kind_of``: a layout map's room kinds, for names without a known prefix
+    (``lab-3b``, kind lab, is read as an L- id). Names of a kind with no free id stay <unk>."""
+    used, unknown = set(), []
+    for node in m.nodes:
+        for part in node_parts(node):
+            if part in known:
+                used.add(part)
+            elif part not in unknown:
+                unknown.append(part)
+    if not unknown:
+        return {}
+    letters = {kind: letter for letter, kind in NODE_KINDS.items()}
+    free: dict[str, list[str]] = {}
+    for tok in known.itos:
+        prefix, dash, number = tok.partition("-")
+        if dash and number.isdigit() and prefix in NODE_KINDS and tok not in used:
+            free.setdefault(prefix, []).append(tok)
+    for ids in free.values():
+        ids.sort(key=natural_key, reverse=True)     # pop() gives the lowest first
+    aliases = {}
+    for part in sorted(unknown, key=natural_key):
+        prefix = part.split("-", 1)[0]
+        if prefix not in NODE_KINDS:
+            prefix = letters.get((kind_of or {}).get(part, ""), "")
+        if free.get(prefix):
+            aliases[part] = free[prefix].pop()
+    return aliases
+
+
 class MapEncoding:
     """A map's triplets as index tensors; cached per map object so each is built once."""
 
     def __init__(self, m: Map, vocabs: Vocabs):
-        parts = {n: vocabs.nodes.encode(node_parts(n)) for n in m.nodes}
+        aliases = node_aliases(m, vocabs.nodes, getattr(m.layout, "kinds", None)) \
+            if vocabs.alias_names else {}
+        parts = {n: vocabs.nodes.encode([aliases.get(p, p) for p in node_parts(n)])
+                 for n in m.nodes}
+        self.node_ids = {n: ids[0] for n, ids in parts.items()}   # a node's own name
         self.triplets = torch.tensor(
             [[parts[t.src][0], vocabs.behaviors.index(t.behavior), parts[t.dst][0]]
              for t in m.triplets], dtype=torch.long).reshape(-1, 3)
@@ -155,7 +200,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
             encodings.append(cache.get_or_make(m, lambda m: MapEncoding(m, vocabs)))
             graph_maps.append(m)
         graph_of[i] = graph_index[key]
-        start[i] = vocabs.nodes.index(s)
+        start[i] = encodings[graph_index[key]].node_ids.get(s, vocabs.nodes.index(s))
         if has_targets:
             t = vocabs.behaviors.encode(behaviors) + [vocabs.eos]
             targets[i, :len(t)] = torch.tensor(t)

@@ -16,6 +16,7 @@ from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
                       DEFAULT_REQUIRE_ROOM, Range, option)
 from ..errors import NavplanError
 from .beam import beam_decode
+from .goal import apply_goal_names
 from .greedy import greedy_decode
 from .plan import Plan
 
@@ -116,5 +117,8 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     if spec.name == "beam":
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
                            require_room=spec.require_room, memory=memory)
-    return greedy_decode(models, batch, masked=spec.masked, memory=memory,
-                         feed_unmasked=spec.name == "masked-zang")
+    plans = greedy_decode(models, batch, masked=spec.masked, memory=memory,
+                          feed_unmasked=spec.name == "masked-zang")
+    if spec.name == "masked-names":
+        plans = apply_goal_names(plans, batch.maps, batch.start_nodes, batch.tokens)
+    return plans

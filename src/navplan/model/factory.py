@@ -24,8 +24,10 @@ def build_vocabs(dataset: Dataset, config: Config | None = None) -> Vocabs:
     train = dataset.examples["train"]
     graphs = list({id(g): g for g in (example_graph(ex, dataset.maps) for ex in train)}.values())
     extra = glove_words(config.glove) if config.vocab == "glove" else ()
-    return Vocabs.build([ex.tokens for ex in train], graphs, lemmatize_words=config.lemmatize,
-                        extra_words=extra)
+    vocabs = Vocabs.build([ex.tokens for ex in train], graphs, lemmatize_words=config.lemmatize,
+                          extra_words=extra)
+    vocabs.alias_names = config.names
+    return vocabs
 
 
 def new_model(config: Config, vocabs: Vocabs, quiet: bool = False) -> Translator:

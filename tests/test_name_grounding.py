@@ -1,0 +1,142 @@
+"""Reading names (Config.names, data/names.py): what an instruction names is found in the map
+by kind and number or by the map's own names, whatever the model's vocabulary; the goal-name
+rule (decoder masked-names); unseen ids read as free known ones; and a model that reads the
+names learns to stop at the room named, on ids it never saw."""
+from __future__ import annotations
+
+import random
+
+import torch
+
+from conftest import overfit, tiny_config
+from navplan.data.batch import Vocabs, make_batch, name_codes, node_aliases
+from navplan.data.names import (LAST_NAMED, NAMED, goal_named, name_index, triplet_codes,
+                                word_codes)
+from navplan.data.tokenize import tokenize
+from navplan.data.vocab import Vocab
+from navplan.decode.dispatch import decode
+from navplan.decode.goal import retarget
+from navplan.maps.graph import Map, Triplet
+from navplan.model.factory import new_model
+
+
+def corridor(doors: list[str], start: str = "O-0", heading: str = "E") -> Map:
+    """A corridor leaving ``start`` to the east, one slot a door, every door on the left of
+    the heading east (the right of west)."""
+    back = {"E": "W"}[heading]
+    pos = [f"C-1 nt {d} {heading}" for d in [start, *doors]]
+    rev = [f"C-1 nt {d} {back}" for d in [start, *doors]]
+    t = [(start, "ool", pos[0]), (start, "oor", rev[0])]
+    for i, d in enumerate([start, *doors]):
+        t += [(pos[i], "iol", d), (rev[i], "ior", d)]
+        if i:
+            t += [(d, "ool", rev[i]), (d, "oor", pos[i])]
+        if i + 1 < len(pos):
+            t += [(pos[i], "cf", pos[i + 1]), (rev[i + 1], "cf", rev[i])]
+    return Map([Triplet(*x) for x in t], name="corridor")
+
+
+def test_names_are_found_by_kind_and_number_in_every_written_form():
+    m = corridor(["O-10", "R-3", "K-1", "O-107", "B-2"])
+    index = name_index(m)
+    for text, node in [("enter office 10", "O-10"), ("this is Office-10.", "O-10"),
+                       ("go into office10", "O-10"), ("room #3 is there", "R-3"),
+                       ("room number 3", "R-3"), ("the kitchen", "K-1"), ("o-107", "O-107"),
+                       ("Office 107", "O-107"), ("the restroom", "B-2"), ("room 10", "O-10")]:
+        mentions = index.mentions(tokenize(text))
+        assert [set(x.nodes) for x in mentions] == [{node}], text
+    # a name the map lacks is still a name, matching nothing; "the office" names nothing
+    assert [x.nodes for x in index.mentions(tokenize("office 12"))] == [frozenset()]
+    assert index.mentions(tokenize("leave the office and turn left")) == []
+
+
+def test_the_goal_is_the_last_room_named_besides_the_start():
+    m = corridor(["O-10", "R-3", "K-1"], start="O-4")
+    toks = tokenize("Leave office 4, pass office 10; room 3 is your goal. Back to office 4?")
+    assert goal_named(m, toks, "O-4") == {"R-3"}
+    assert goal_named(m, tokenize("Leave office 4 and turn left."), "O-4") == frozenset()
+    mentions = name_index(m).mentions(toks)
+    words = word_codes(len(toks), mentions, "O-4")
+    assert [toks[i] for i, c in enumerate(words) if c == 2] == ["room", "3"]
+    codes = triplet_codes(m, mentions, "O-4")
+    into_r3 = [j for j, t in enumerate(m.triplets) if t.dst == "R-3"]
+    assert {codes[j] % 3 for j in into_r3} == {LAST_NAMED}
+    into_o10 = [j for j, t in enumerate(m.triplets) if t.dst == "O-10"]
+    assert {codes[j] % 3 for j in into_o10} == {NAMED}
+    # a position next to the goal is marked where it is the src (it stands next to R-3)
+    beside = [j for j, t in enumerate(m.triplets) if t.src == "C-1 nt R-3 E"]
+    assert {codes[j] // 3 for j in beside} == {LAST_NAMED}
+
+
+def test_layout_names_and_free_ids_match_their_words():
+    class Doc:   # what a layout map carries: its rooms' kinds and its named places
+        kinds = {"lab-3b": "lab", "R-40": "lab"}
+        places = {"reception": ("O-9", None), "printer": ("C-1", 2)}
+
+    m = corridor(["lab-3b", "R-40", "O-9"])
+    m.layout = Doc()
+    index = name_index(m)
+    assert [set(x.nodes) for x in index.mentions(tokenize("enter lab 3B"))] == [{"lab-3b"}]
+    assert [set(x.nodes) for x in index.mentions(tokenize("the lab 40"))] == [{"R-40"}]
+    assert [set(x.nodes) for x in index.mentions(tokenize("go to the Reception"))] == [{"O-9"}]
+
+
+def test_the_rule_moves_the_final_run_to_the_named_room():
+    m = corridor(["O-1", "O-2", "O-3", "O-4"])
+    assert retarget(["ool", "cf", "iol"], m, "O-0", frozenset({"O-3"})) == \
+        ["ool", "cf", "cf", "cf", "iol"]
+    assert retarget(["ool", "cf", "cf", "cf", "cf", "iol"], m, "O-0", frozenset({"O-2"})) == \
+        ["ool", "cf", "cf", "iol"]
+    assert retarget(["ool", "cf", "iol"], m, "O-0", frozenset({"O-1"})) is None   # there
+    assert retarget(["ool", "cf", "iol"], m, "O-0", frozenset({"O-9"})) is None   # no such
+    assert retarget(["ool", "cf", "ior"], m, "O-0", frozenset({"O-3"})) is None   # other side
+
+
+def test_unseen_ids_are_read_as_free_known_ids_of_their_kind():
+    known = Vocab(["<pad>", "<unk>", "O-0", "O-1", "O-2", "C-1", "E", "W"])
+    m = corridor(["O-107", "O-1", "O-212", "lab-3b"])
+    assert node_aliases(m, known) == {"O-107": "O-2"}     # O-0 and O-1 are taken; no more free
+    m2 = corridor(["O-107"], start="O-55")
+    assert node_aliases(m2, known) == {"O-55": "O-0", "O-107": "O-1"}
+
+
+def _examples(rng: random.Random, numbers: list[int], n: int):
+    """(tokens, map, start, plan): leave O-0 to the left and enter the office named, one of
+    four doors numbered ``numbers`` in a random order."""
+    out = []
+    for _ in range(n):
+        ids = rng.sample(numbers, 4)
+        m = corridor([f"O-{k}" for k in ids])
+        goal = rng.randrange(4)
+        words = tokenize(f"exit the office and turn left . enter office {ids[goal]} .")
+        out.append((words, m, "O-0", ["ool"] + ["cf"] * (goal + 1) + ["iol"]))
+    return out
+
+
+def test_a_model_that_reads_names_stops_at_the_named_room_on_ids_it_never_saw(glove):
+    """Nothing but the name says which door: the model must read it. Trained on offices 1-9,
+    it is asked for offices 101-109, which its vocabulary does not hold. It reads the name
+    codes where it stands (Config.location_input); without that this model learns the
+    training set by heart and gets half of new ones (12 of 24 here), with it all."""
+    rng = random.Random(0)
+    train = _examples(rng, list(range(1, 10)), 48)
+    words = Vocab.build(t for ex in train for t in ex[0])
+    for k in range(101, 110):            # the test's numbers are words it may know...
+        if str(k) not in words:
+            words = Vocab(words.itos + [str(k)])
+    nodes = Vocab.build(p for _, m, _, _ in train for n in m.nodes for p in n.split()
+                        if p != "nt")    # ...but its ids are not
+    vocabs = Vocabs(words, nodes, Vocabs.build([], []).behaviors, Vocab(["<pad>", "<unk>"]),
+                    alias_names=True)
+    torch.manual_seed(0)
+    model = new_model(tiny_config(glove, names=True, location_input=True, hidden=32), vocabs, quiet=True)
+    batch = make_batch(train, vocabs)
+    overfit(model, batch, steps=400)
+    test = _examples(random.Random(1), list(range(101, 110)), 24)
+    assert "O-101" not in vocabs.nodes
+    plans = decode(model, make_batch([(w, m, s, None) for w, m, s, _ in test], vocabs), "masked")
+    right = sum(p.behaviors == gold for p, (_, _, _, gold) in zip(plans, test))
+    assert right >= 22, f"{right} of {len(test)}"
+    # what it read: the name of the goal, in the words and at its door
+    words_codes, triplets_codes = name_codes(make_batch(test[:1], vocabs))
+    assert int(words_codes.max()) == 2 and int(triplets_codes.max()) == 8
