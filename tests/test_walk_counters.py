@@ -35,8 +35,26 @@ def test_counts_doors_passed_since_entering_the_corridor():
 def test_turning_resets_and_counts_are_capped():
     c = WalkCount(left=9, right=2, junctions=1, at_entry=False)
     assert c.features(CORRIDOR, {P[1]})[:3] == (4, 2, 1)
-    assert c.after(CORRIDOR, {P[2]}, "lt") == WalkCount()
+    assert c.after(CORRIDOR, {P[2]}, "lt") == WalkCount(turned_in=True)
+    assert c.after(CORRIDOR, {P[2]}, "ool") == WalkCount()
     assert gold_features(CORRIDOR, "O-0", ["oor"])[1] == (0, 0, 0, 0, 0, 0)   # off the map
+
+
+def test_after_a_turn_the_first_slots_door_is_the_first_door():
+    """The writers' rule: turned into a corridor, a door at its first slot is "the first door
+    on the right" (out of a room, the slot one came out at is not counted: above)."""
+    q = ["C-2 nt R-5 N", "C-2 nt R-6 N"]
+    m = Map([Triplet(*t) for t in [
+        ("O-0", "ool", P[0]), (P[0], "cf", P[2]), (P[2], "lt", q[0]), (q[0], "ior", "R-5"),
+        (q[0], "cf", q[1]), (q[1], "ior", "R-6")]], name="turn")
+    rows = gold_features(m, "O-0", ["ool", "cf", "lt", "cf", "ior"])
+    assert rows[3] == (0, 0, 0, 0, 1, 0)    # turned in: R-5 is here, nothing passed yet
+    assert rows[4] == (0, 1, 0, 0, 1, 0)    # R-5 passed (the first door), R-6 the second
+    count = WalkCount()
+    frontier = frozenset(["O-0"])
+    for b in ["ool", "cf", "lt", "cf"]:
+        count, frontier = count.after(m, frontier, b), m.step(frontier, b)
+    assert count.door_number(1) == 2
 
 
 def teacher_forced_logprob(model, batch, plans):

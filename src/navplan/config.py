@@ -33,7 +33,7 @@ ATTENTION_SCORES = ("dot", "bilinear")   # the baseline's fusion score: G U^T / 
 ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the context C
 DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
-DENSE_TRAIN = ("none", "sides", "slots")  # distractor doors in training graphs (data/dense.py)
+DENSE_TRAIN = ("none", "sides", "slots", "across")  # distractor doors in training graphs (data/dense.py)
 
 
 @dataclass(frozen=True)
@@ -162,7 +162,7 @@ class Config:
                          "map by kind and number or by the map's own names (navplan.data.names), "
                          "read by the word and triplet encodings")
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
-                              "so a map with every door works: none, sides or slots",
+                              "so a map with every door works: none, sides, slots or across",
                               choices=DENSE_TRAIN)
 
     def __post_init__(self):

@@ -7,7 +7,12 @@ door is) does worse there. :func:`densify` adds the missing doors to a layout gr
 evaluation can measure what the sparsity was worth:
 
 - ``sides``: a door on every side of every slot that has none (the densest building);
-- ``slots``: one door, on the left of the + heading, at every slot with no door at all.
+- ``slots``: one door, on the left of the + heading, at every slot with no door at all;
+- ``across``: the door across, at every slot with a door on one side only that is not a
+  junction. Away from junctions corridors are symmetric, and this is the fill that keeps what
+  the words count: the graph's door count equals the ordinal's in 88% of train's plain
+  ordinals with it, 80% without, 53% with ``sides`` (scripts/counting_rule.py,
+  results/counting-rule.json).
 
 A slot is the pair of positions ``C-1 nt <places> N`` / ``... S`` (one name, two opposite
 headings); a door on the left of one heading is on the right of the other, and is entered with
@@ -23,11 +28,11 @@ from collections import defaultdict
 from typing import Iterable, Sequence
 
 from .dataset import example_graph
-from ..domain import HEADINGS, ROOM_KINDS, node_kind
+from ..domain import HEADINGS, ROOM_KINDS, TURN_BEHAVIORS, node_kind
 from ..maps.graph import Map, Triplet, natural_key
 from ..maps.layout import slot_of
 
-DENSE_MODES = ("sides", "slots")
+DENSE_MODES = ("sides", "slots", "across")
 _OPPOSITE = {h: HEADINGS[(i + 2) % 4] for i, h in enumerate(HEADINGS)}
 PHANTOM_PREFIX = "R-x"   # kind "room" (R-), a name no dataset map uses
 
@@ -67,6 +72,9 @@ def densify(m: Map, mode: str = "sides", rename: bool = False,
         empty = [s for s in sides if not has_door(*s)]
         if mode == "slots":
             empty = empty[:1] if len(empty) == 2 else []
+        elif mode == "across" and (len(empty) != 1 or any(
+                b in TURN_BEHAVIORS for p in positions.values() for b in m.outgoing(p))):
+            empty = []
         for left_of, right_of in empty:
             name = next(given, None) or f"{PHANTOM_PREFIX}{len(doors) + 1}"
             doors.append((name, left_of, right_of))

@@ -6,9 +6,12 @@ doors it has passed to stop at "the second door on the right", and nothing in it
 how many it has passed. At each step, from the walk so far on the map:
 
 - doors passed on the left / on the right, and junctions passed, since the robot entered the
-  corridor it is in (a turn, a hall or leaving a room starts a new corridor); the position where
-  it entered does not count as passed: the door it came out of, or the one across, is not what
-  people call "the first door";
+  corridor it is in (a turn, a hall or leaving a room starts a new corridor), counted as the
+  dataset's writers count (measured on train, scripts/counting_rule.py): after leaving a room
+  the position where it came out is not passed (the door it came out of, or the one straight
+  across, is not what people call "the first door"), while after a turn or a hall crossing a
+  door at the corridor's first slot is the first door; the junction it turned at is never
+  counted as passed;
 - whether the position it is at now has a door on the left, on the right, and a junction.
 
 A door on the left is a ``iol`` triplet leaving the position, on the right ``ior``; a junction is
@@ -49,15 +52,23 @@ class WalkCount:
     right: int = 0
     junctions: int = 0
     at_entry: bool = True     # still at the position where the robot entered this corridor
+    turned_in: bool = False   # it entered by a turn or a hall (not out of a room)
 
     def after(self, m: Map, frontier, behavior: str) -> "WalkCount":
         """The count once ``behavior`` is taken from ``frontier``."""
         if behavior != "cf":
-            return WalkCount()
-        if self.at_entry:
+            return WalkCount(turned_in=behavior in TURN_BEHAVIORS)
+        if self.at_entry and not self.turned_in:
             return WalkCount(self.left, self.right, self.junctions, at_entry=False)
         left, right, junction = here(m, frontier)
+        if self.at_entry:    # the first slot after a turn: its doors count, its junction not
+            junction = 0
         return WalkCount(self.left + left, self.right + right, self.junctions + junction, False)
+
+    def door_number(self, side: int) -> int:
+        """Which door on ``side`` (0 left, 1 right) one at the walk's place is, as the writers
+        number them: the doors passed on that side plus this one."""
+        return (self.left if side == 0 else self.right) + 1
 
     def features(self, m: Map, frontier) -> tuple[int, ...]:
         """The feature values at ``frontier`` (the node(s) the robot is at now)."""
