@@ -75,6 +75,19 @@ def test_exact_match_by_counting_words():
     assert rows["ordinal (first, 2nd, ...)"] == {"instructions": 1, "share": 100 / 3, "exact": 100.0}
     assert rows["cardinal count (pass two doors)"]["exact"] == 0.0
     assert rows["next"]["instructions"] == 1 and rows["last / final"]["instructions"] == 0
+    named = ea.by_words(["office 10 is on the right", "leave Room #3", "the kitchen"],
+                        gold, pred)["a room's name (office 10, room #3, the kitchen)"]
+    assert named["instructions"] == 3
+
+
+def test_a_cf_only_error_is_right_once_every_cf_is_removed():
+    """One definition, as the docs state it: a run that goes from one cf to none counts too."""
+    ea = script("error_analysis")
+    assert ea.cf_only_error(["ool", "cf", "lt", "ior"], ["ool", "lt", "cf", "cf", "ior"])
+    assert not ea.cf_only_error(["ool", "cf", "ior"], ["ool", "cf", "ior"])      # right
+    assert not ea.cf_only_error(["ool", "cf", "ior"], ["oor", "cf", "ior"])
+    r = ea.analyse(["O-1 ool C-1 cf C-1 ior O-2", "O-1 ool C-1 ior O-3"], ["ool ior", "ool ior"])
+    assert r["errors"] == 1 and r["errors_only_cf_counts"] == 1 and r["right_without_cf"] == 100
 
 
 def test_paired_test_from_prediction_files(tmp_path, capsys):
