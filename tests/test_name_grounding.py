@@ -9,7 +9,8 @@ import random
 import torch
 
 from conftest import overfit, tiny_config
-from navplan.data.batch import Vocabs, make_batch, name_codes, node_aliases
+from navplan.data.batch import Vocabs, make_batch, name_codes
+from navplan.maps.graph import node_aliases
 from navplan.data.names import (LAST_NAMED, NAMED, goal_named, name_index, triplet_codes,
                                 word_codes)
 from navplan.data.tokenize import tokenize
@@ -95,9 +96,9 @@ def test_the_rule_moves_the_final_run_to_the_named_room():
 def test_unseen_ids_are_read_as_free_known_ids_of_their_kind():
     known = Vocab(["<pad>", "<unk>", "O-0", "O-1", "O-2", "C-1", "E", "W"])
     m = corridor(["O-107", "O-1", "O-212", "lab-3b"])
-    assert node_aliases(m, known) == {"O-107": "O-2"}     # O-0 and O-1 are taken; no more free
+    assert node_aliases(m.nodes, known) == {"O-107": "O-2"}     # O-0 and O-1 are taken; no more free
     m2 = corridor(["O-107"], start="O-55")
-    assert node_aliases(m2, known) == {"O-55": "O-0", "O-107": "O-1"}
+    assert node_aliases(m2.nodes, known) == {"O-55": "O-0", "O-107": "O-1"}
 
 
 def _examples(rng: random.Random, numbers: list[int], n: int):

@@ -31,7 +31,7 @@ from typing import Any, Sequence
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
 from .data.tokenize import shown as shown_token, tokenize
-from .maps.graph import Map, node_name, node_parts
+from .maps.graph import Map, node_aliases, node_name, node_parts
 from .errors import NavplanError
 from .maps.mapfile import load_map, map_from_obj
 from .maps.poses import NO_GEOMETRY, plan_poses
@@ -276,6 +276,11 @@ class Navigator:
         # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
         unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
                                      if p not in self.vocabs.nodes))
+        if unknown and self.vocabs.alias_names:
+            # read as free known ids of their kind (the names match by kind and number), so
+            # only a name left without one is a cost
+            aliases = node_aliases(nodes, self.vocabs.nodes, getattr(m.layout, "kinds", None))
+            unknown = [p for p in unknown if p not in aliases]
         if unknown:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "
                             + ", ".join(shown_token(t) for t in unknown[:10])

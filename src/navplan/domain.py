@@ -50,6 +50,23 @@ KINDS = ("office", "room", "corridor", "hall", "kitchen", "bathroom", "lab")
 ROOM_KINDS = ("office", "room", "kitchen", "bathroom", "lab")
 PASSAGE_KINDS = ("corridor", "hall")
 
+# The words people call each kind by in instructions (data/names.py reads them); "room" names
+# any room kind.
+KIND_WORDS = {
+    "office": "office", "offices": "office",
+    "room": "room", "rooms": "room",
+    "kitchen": "kitchen", "kitchens": "kitchen", "kitchenette": "kitchen",
+    "bathroom": "bathroom", "bathrooms": "bathroom", "restroom": "bathroom",
+    "restrooms": "bathroom", "washroom": "bathroom", "toilet": "bathroom", "toilets": "bathroom",
+    "lavatory": "bathroom", "wc": "bathroom",
+    "lab": "lab", "labs": "lab", "laboratory": "lab", "lobby": "lab",
+    "hall": "hall", "halls": "hall",
+    "corridor": "corridor", "corridors": "corridor", "hallway": "corridor",
+}
+# kinds people name without a number ("the kitchen"); "the office" or "the room" is where one
+# stands or any room, so those only name a place together with a number
+BARE_KINDS = frozenset({"kitchen", "bathroom", "lab"})
+
 
 def node_kind(node: str) -> str:
     """'O-3' -> 'office'. Unknown prefixes give 'unknown' (user maps may name nodes freely)."""

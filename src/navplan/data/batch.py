@@ -12,8 +12,7 @@ from typing import Sequence
 import torch
 
 from ..cache import IdentityCache
-from ..domain import NODE_KINDS
-from ..maps.graph import BEHAVIORS, Map, natural_key, node_parts
+from ..maps.graph import BEHAVIORS, Map, node_aliases, node_parts
 from .names import name_index, triplet_codes, word_codes
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
@@ -114,45 +113,11 @@ class Batch:
         return self
 
 
-def node_aliases(m: Map, known: Vocab, kind_of: dict[str, str] | None = None) -> dict[str, str]:
-    """For each place name of ``m`` that ``known`` (a node vocabulary) lacks, a known id of the
-    same kind that ``m`` does not use: ``O-107`` -> ``O-5`` where the map has no O-5. A model
-    trained with Config.names meets ids it never saw as ids it knows, each still distinct, and
-    reads what the instruction calls them through the name codes (data/names.py), which match
-    the real names. ``kind_of``: a layout map's room kinds, for names without a known prefix
-    (``lab-3b``, kind lab, is read as an L- id). Names of a kind with no free id stay <unk>."""
-    used, unknown = set(), []
-    for node in m.nodes:
-        for part in node_parts(node):
-            if part in known:
-                used.add(part)
-            elif part not in unknown:
-                unknown.append(part)
-    if not unknown:
-        return {}
-    letters = {kind: letter for letter, kind in NODE_KINDS.items()}
-    free: dict[str, list[str]] = {}
-    for tok in known.itos:
-        prefix, dash, number = tok.partition("-")
-        if dash and number.isdigit() and prefix in NODE_KINDS and tok not in used:
-            free.setdefault(prefix, []).append(tok)
-    for ids in free.values():
-        ids.sort(key=natural_key, reverse=True)     # pop() gives the lowest first
-    aliases = {}
-    for part in sorted(unknown, key=natural_key):
-        prefix = part.split("-", 1)[0]
-        if prefix not in NODE_KINDS:
-            prefix = letters.get((kind_of or {}).get(part, ""), "")
-        if free.get(prefix):
-            aliases[part] = free[prefix].pop()
-    return aliases
-
-
 class MapEncoding:
     """A map's triplets as index tensors; cached per map object so each is built once."""
 
     def __init__(self, m: Map, vocabs: Vocabs):
-        aliases = node_aliases(m, vocabs.nodes, getattr(m.layout, "kinds", None)) \
+        aliases = node_aliases(m.nodes, vocabs.nodes, getattr(m.layout, "kinds", None)) \
             if vocabs.alias_names else {}
         parts = {n: vocabs.nodes.encode([aliases.get(p, p) for p in node_parts(n)])
                  for n in m.nodes}

@@ -21,27 +21,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import NODE_KINDS, ROOM_KINDS
+from ..domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map, node_parts
 from .tokenize import tokenize
 
-# words that say a place's kind -> the kind (domain.KINDS); "room" names any room kind
-KIND_WORDS = {
-    "office": "office", "offices": "office",
-    "room": "room", "rooms": "room",
-    "kitchen": "kitchen", "kitchens": "kitchen", "kitchenette": "kitchen",
-    "bathroom": "bathroom", "bathrooms": "bathroom", "restroom": "bathroom",
-    "restrooms": "bathroom", "washroom": "bathroom", "toilet": "bathroom", "toilets": "bathroom",
-    "lavatory": "bathroom", "wc": "bathroom",
-    "lab": "lab", "labs": "lab", "laboratory": "lab", "lobby": "lab",
-    "hall": "hall", "halls": "hall",
-    "corridor": "corridor", "corridors": "corridor", "hallway": "corridor",
-}
 # a kind's id letter written as a word before a number ("o-10" tokenizes as "o 10")
 LETTER_KINDS = {p.lower(): kind for p, kind in NODE_KINDS.items()}
-# kinds people name without a number ("the kitchen"); "the office" or "the room" is where one
-# stands or any room, so those only name a place together with a number
-BARE_KINDS = frozenset({"kitchen", "bathroom", "lab"})
 # words between a kind and its number: "room # 3", "room number 3", "office no . 3"
 _FILLERS = frozenset({"#", "number", "no", "num", ".", ":", "-"})
 ROOM_KIND_SET = frozenset(ROOM_KINDS)

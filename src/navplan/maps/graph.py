@@ -223,10 +223,51 @@ def known_id_ranges(known) -> str:
     return ", ".join(parts)
 
 
-def unknown_names_message(unknown: list[str], total: int, known) -> str:
+def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = None
+                 ) -> dict[str, str]:
+    """For each place name of the map of ``nodes`` that ``known`` (a node vocabulary: its
+    ``itos`` and ``in``) lacks, a known id of the same kind that the map does not use:
+    ``O-107`` -> ``O-5`` where the map has no O-5. A model trained with Config.names meets ids it never saw as ids it knows, each still distinct, and
+    reads what the instruction calls them through the name codes (data/names.py), which match
+    the real names. ``kind_of``: a layout map's room kinds, for names without a known prefix
+    (``lab-3b``, kind lab, is read as an L- id). Names of a kind with no free id stay <unk>."""
+    used, unknown = set(), []
+    for node in nodes:
+        for part in node_parts(node):
+            if part in known:
+                used.add(part)
+            elif part not in unknown:
+                unknown.append(part)
+    if not unknown:
+        return {}
+    letters = {kind: letter for letter, kind in NODE_KINDS.items()}
+    free: dict[str, list[str]] = {}
+    for tok in known.itos:
+        prefix, dash, number = tok.partition("-")
+        if dash and number.isdigit() and prefix in NODE_KINDS and tok not in used:
+            free.setdefault(prefix, []).append(tok)
+    for ids in free.values():
+        ids.sort(key=natural_key, reverse=True)     # pop() gives the lowest first
+    aliases = {}
+    for part in sorted(unknown, key=natural_key):
+        prefix = part.split("-", 1)[0]
+        if prefix not in NODE_KINDS:
+            prefix = letters.get((kind_of or {}).get(part, ""), "")
+        if free.get(prefix):
+            aliases[part] = free[prefix].pop()
+    return aliases
+
+
+def unknown_names_message(unknown: list[str], total: int, known, aliased: bool = False) -> str:
     """One warning for every place name a model has never seen (a big building has thousands;
-    one line a name would bury the other problems)."""
+    one line a name would bury the other problems). ``aliased``: the model reads such a name
+    as a free known id of its kind (a model trained with Config.names), so only those left
+    without one are a cost."""
     shown = ", ".join(unknown[:8]) + (f" and {len(unknown) - 8} more" if len(unknown) > 8 else "")
+    if aliased:
+        return (f"{len(unknown)} of {total} place name(s) have no known id of their kind left "
+                f"for the model to read them as, so it reads each as <unk> ({shown}); it "
+                f"knows {known_id_ranges(known) or 'none'}")
     return (f"{len(unknown)} of {total} place name(s) are not in the model's vocabulary, so it "
             f"reads each as <unk> ({shown}); it knows {known_id_ranges(known) or 'none'}. "
             f"Unseen names cost exact match: rename to known ids where you can (docs/maps.md, "

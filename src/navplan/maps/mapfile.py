@@ -42,7 +42,7 @@ import yaml
 
 from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
-from .graph import Map, Triplet, parse_graph_line, unknown_names_message
+from .graph import Map, Triplet, node_aliases, parse_graph_line, unknown_names_message
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_route_graph,
                          route_graph)
@@ -435,8 +435,12 @@ def _semantic_checks(doc: MapDoc, ck: Problems, edge_index: list[int] | None, vo
                            token=n)
     if vocabs is not None:
         unknown = [n for n in doc.nodes if n not in vocabs.nodes]
+        aliased = getattr(vocabs, "alias_names", False)
+        if aliased:   # read as free known ids: only those left without one cost anything
+            aliases = node_aliases(doc.nodes, vocabs.nodes)
+            unknown = [n for n in unknown if n not in aliases]
         if unknown:
-            ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes),
+            ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes, aliased),
                        _node_path(doc, unknown[0]), token=unknown[0])
         unknown_lm = sorted({a for t in doc.edges for a in t.attributes
                              if a not in vocabs.attributes})

@@ -43,7 +43,8 @@ from ..domain import (BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, HALL
                       HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
-from .graph import Map, Triplet, natural_key, node_parts, unknown_names_message
+from .graph import (Map, Triplet, natural_key, node_aliases, node_parts,
+                    unknown_names_message)
 from .layout import Corridor, Door, Junction, Layout, position_graph, position_names
 from .frame import Frame, parse_frame, place_target
 from .problems import Problems
@@ -873,9 +874,13 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
         known = vocabs.nodes
         places = list(lay.rooms) + list(lay.corridors)
         unknown = [n for n in places if n not in known]
+        aliased = getattr(vocabs, "alias_names", False)
+        if aliased:   # read as free known ids: only those left without one cost anything
+            aliases = node_aliases(m.nodes, known, doc.kinds)
+            unknown = [n for n in unknown if n not in aliases]
         if unknown:
             where = ("rooms", unknown[0]) if unknown[0] in lay.rooms else ("corridors", unknown[0])
-            ck.warning(unknown_names_message(unknown, len(places), known), where,
+            ck.warning(unknown_names_message(unknown, len(places), known, aliased), where,
                        token=unknown[0])
         unknown_parts = sorted({p for n in m.nodes for p in node_parts(n)
                                 if p not in known and p not in lay.rooms and p not in lay.corridors},
