@@ -36,10 +36,12 @@ class SoftAttention(nn.Module):
 
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
                 extra=None):
+        """``extra``: see :func:`extra_rows`."""
         if self.bilinear is not None:   # G W, once per map: (G W) U^T = G W U^T
             graph_maps = nn.functional.linear(graph_maps, self.bilinear.weight.t())
-            if extra is not None:
-                extra = nn.functional.linear(extra, self.bilinear.weight.t())
+        if extra is not None:
+            extra = extra_rows(extra, self.bilinear.weight.t() if self.bilinear is not None
+                               else None)
         if self.fused:
             graph = torch.index_select(graph_maps, 0, graph_of)         # (B, M, 2h)
             if extra is not None:
@@ -78,8 +80,8 @@ class MultiHeadFusion(nn.Module):
 
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
                 extra=None):
-        """``extra``: (B, M, dim) added to each example's triplet encodings before they query
-        (Config.names: what the instruction names), or None. ``project``: an nn.Linear applied to the result. The output projection and it are
+        """``extra``: what each example adds to its triplets' encodings before they query, see
+        :func:`extra_rows`. ``project``: an nn.Linear applied to the result. The output projection and it are
         two linear maps in a row, so they are folded into one matrix before touching the
         (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
         gradients for a third of the work on the largest tensors of a training step; with the
@@ -91,14 +93,14 @@ class MultiHeadFusion(nn.Module):
             q = self._split(self.query(graph_maps)) / math.sqrt(self.head_dim)
             q = torch.index_select(q, 0, graph_of)                       # (B, H, M, d)
             if extra is not None:   # query(G + e) = query(G) + W_q e, per example
-                q = q + self._split(nn.functional.linear(extra, self.query.weight)) / \
-                    math.sqrt(self.head_dim)
+                q = q + self._split(extra_rows(extra, self.query.weight.t()) /
+                                    math.sqrt(self.head_dim))
             B, H, M, d = q.shape
             bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
             scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
                                    k.reshape(B * H, -1, d).transpose(1, 2)).view(B, H, M, -1)
         else:
-            g = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + extra
+            g = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + extra_rows(extra)
             q = self._split(self.query(g))
             scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)  # (B, H, M, T)
             scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
@@ -121,6 +123,15 @@ class MultiHeadFusion(nn.Module):
         b, h, m, d = read.shape
         read = read.transpose(1, 2).reshape(b, m, h * d)
         return nn.functional.linear(read, out_w, out_b), weights
+
+
+def extra_rows(extra, weight: torch.Tensor | None = None) -> torch.Tensor:
+    """``extra`` = (codes (B, M), table (K, dim)): each example's additions to its triplet
+    encodings as rows of a small table (Config.names: 9 triplet codes), (B, M, dim), times
+    ``weight`` (dim, out) where given. The table is projected, not the (B, M) rows: the same
+    function for K rows of work instead of B * M."""
+    codes, table = extra
+    return nn.functional.embedding(codes, table if weight is None else table @ weight)
 
 
 def mask_bias(mask: torch.Tensor, dtype=torch.float32) -> torch.Tensor:

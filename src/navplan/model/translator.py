@@ -22,7 +22,7 @@ from ..data.names import N_TRIPLET_CODES, N_WORD_CODES
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
-from .fusion import make_fusion
+from .fusion import extra_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
@@ -123,7 +123,7 @@ class Translator(nn.Module):
         if self.names:
             word_codes, triplet_codes = name_codes(batch)
             word_names = self.name_words(word_codes[:, :words.shape[1]])
-            named = self.name_triplets(triplet_codes)                      # (B, M, 2h)
+            named = (triplet_codes, self.name_triplets.weight)             # see extra_rows
         U, u_final = self.instruction_encoder(words, word_lens, word_names)
         U = self.dropout(U)
         T = words.shape[1]
@@ -147,7 +147,7 @@ class Translator(nn.Module):
                 reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
             fused = reduced_graph + reduced_read
             if named is not None:   # W_g (G + e) = W_g G + W_g e
-                fused = fused + self.reduce_graph(named)
+                fused = fused + extra_rows(named, self.reduce_graph.weight.t())
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
         if self.config.init_state == "zang":
@@ -190,7 +190,7 @@ class Translator(nn.Module):
                                   torch.index_select(word_mask, 0, idx)[:, :t],
                                   project=self.reduce_read,
                                   extra=None if named is None else
-                                  torch.index_select(named, 0, idx))
+                                  (torch.index_select(named[0], 0, idx), named[1]))
             parts.append(read)
         inverse = torch.empty_like(order)
         inverse[order] = torch.arange(len(order), device=order.device)
