@@ -11,6 +11,12 @@ plans and the scores to ``--out`` (default ``predictions/``). It scores on the g
 checkpoint was trained on (its graphs, protocol and start_first), and beam search decodes with
 the settings the checkpoint records as chosen on dev, so a training log's or a model card's
 figures are what it prints.
+
+Mode C, hand-written floors: ``--floors [DIR]`` translates every instruction of a set of
+buildings (default: the repository's data/floors, a dev set: for choosing levers, never for
+final claims) with ``--model`` (default: the bundled model) and prints exact match (M@0) and
+goal reached overall, per building and per instruction kind; ``--json FILE`` writes them, each
+item's plan and the command, commit, date and model to FILE.
 """
 from __future__ import annotations
 
@@ -45,11 +51,27 @@ def register(sub) -> None:
     add_graphs_override_args(model)
     model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
     add_device_arg(model)
-    p.add_argument("--json", action="store_true", help="print the scores as JSON")
+    floors = p.add_argument_group("mode C: score a model on hand-written floors")
+    floors.add_argument("--floors", metavar="DIR", nargs="?", const="",
+                        help="a directory of NAME.instructions.yaml files and their maps "
+                             "(default: the repository's data/floors); --model defaults to "
+                             "the bundled model")
+    p.add_argument("--json", metavar="FILE", nargs="?", const="-",
+                   help="print the scores as JSON; with --floors, FILE gets the results")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
+    if args.floors is not None:
+        if args.gold is not None or args.pred is not None or args.split is not None:
+            raise NavplanError("give --floors without --gold/--pred or --split")
+        return evaluate_floors(args.floors or None, args.model, decoder=args.decoder,
+                               settings=beam_settings(args), results=args.json,
+                               device=args.device)
+    if args.json not in (None, "-"):
+        raise NavplanError("--json FILE is for --floors; with --gold/--pred or --model/--split "
+                           "--json prints the scores", token=args.json)
+    args.json = args.json is not None
     file_mode = args.gold is not None or args.pred is not None
     model_mode = args.model is not None or args.split is not None
     if file_mode and model_mode:
@@ -109,6 +131,56 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
               "  ".join(f"{k} {v:.2f}" for k, v in metrics.items() if k != "n") +
               f"  (n={metrics['n']})")
         print(f"predictions: {out_dir / (name + '.txt')}")
+    return 0
+
+
+def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
+                    decoder: str = DEFAULT_DECODER, settings: dict | None = None,
+                    results: str | None = None, device: str | None = None) -> int:
+    """Mode C: every instruction of the floors under ``floors_dir`` translated by the model;
+    prints the table, and with ``results`` (a file, '-' for standard output) the JSON."""
+    import datetime
+    import hashlib
+
+    from ...api import Navigator
+    from ...floors import DEFAULT_FLOORS, evaluate_floors as run_floors, format_scores, load_floors
+    from ...reproduce import git_commit
+    from .common import writable_file
+
+    where = Path(floors_dir) if floors_dir else DEFAULT_FLOORS
+    floors = load_floors(where)              # every gold plan checked before the model loads
+    if results not in (None, "-"):
+        writable_file(results, "--json")
+    nav = Navigator.load(model_path, device=device)
+    spec = nav.decode_spec(decoder, **(settings or {}))
+    result = run_floors(nav, floors, spec)
+    given = {"--beam": (settings or {}).get("beam"), "--alpha": (settings or {}).get("alpha")}
+    command = (["navplan", "evaluate", "--floors"] + ([floors_dir] if floors_dir else [])
+               + (["--model", model_path] if model_path else []) + ["--decoder", decoder]
+               + [f"{k} {v}" for k, v in given.items() if v is not None]
+               + {True: ["--require-room"], False: ["--no-require-room"], None: []}[
+                   (settings or {}).get("require_room")]
+               + (["--device", device] if device not in (None, "cpu") else [])
+               + (["--json", results] if results else []))
+    out = {"command": " ".join(command), "commit": git_commit(),
+           "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+           "model": nav.path,
+           "model_sha256": hashlib.sha256(Path(nav.path).read_bytes()).hexdigest(),
+           "model_epoch": nav.ckpt.get("epoch"), "decoder": decoder,
+           "decoder_settings": spec.settings(), "floors": str(where),
+           "buildings": [{"name": f.name, "map": str(f.map_file), "instructions": str(f.file),
+                          "items": len(f.items)} for f in floors],
+           **result}
+    if results == "-":
+        print(json.dumps(out, indent=2))
+        return 0
+    shown = ", ".join(f"{k} {v}" for k, v in spec.settings().items())
+    print(f"hand-written floors {where}: {len(floors)} buildings, {result['all']['n']} "
+          f"instructions; model {nav.path}, decoder {decoder}{f' ({shown})' if shown else ''}")
+    print(format_scores(result))
+    if results:
+        Path(results).write_text(json.dumps(out, indent=2) + "\n")
+        print(f"results: {results}")
     return 0
 
 
