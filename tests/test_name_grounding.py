@@ -141,3 +141,16 @@ def test_a_model_that_reads_names_stops_at_the_named_room_on_ids_it_never_saw(gl
     # what it read: the name of the goal, in the words and at its door
     words_codes, triplets_codes = name_codes(make_batch(test[:1], vocabs))
     assert int(words_codes.max()) == 2 and int(triplets_codes.max()) == 8
+
+
+def test_a_room_the_map_lacks_is_said_but_an_unnamed_hall_is_not():
+    from navplan.api import Navigator
+    from navplan.paths import EXAMPLE_FLOOR
+    nav = Navigator.load()
+    r = nav.translate("Exit the office, cross hall 0 and turn left. Office 27 is on your left.",
+                      str(EXAMPLE_FLOOR), "O-0")
+    assert [w for w in r.warnings if "names place" in w] == \
+        ["the instruction names place(s) the map does not have: office 27"]
+    r = nav.translate("Exit the office and turn left. Office 2 is on your left.",
+                      str(EXAMPLE_FLOOR), "O-0")
+    assert not [w for w in r.warnings if "names place" in w]

@@ -30,9 +30,11 @@ from typing import Any, Sequence
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
+from .data.names import name_index
 from .data.tokenize import shown as shown_token, tokenize
-from .maps.graph import Map, node_aliases, node_name, node_parts
+from .domain import ROOM_KINDS
 from .errors import NavplanError
+from .maps.graph import Map, node_aliases, node_name, node_parts
 from .maps.mapfile import load_map, map_from_obj
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .describe import plan_in_words
@@ -285,6 +287,13 @@ class Navigator:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "
                             + ", ".join(shown_token(t) for t in unknown[:10])
                             + (" ..." if len(unknown) > 10 else ""))
+        # a room the instruction names that the map lacks: the plan cannot end there (halls and
+        # corridors are often unnamed on a map, so only rooms are said)
+        missing = [" ".join(tokens[x.start:x.end]) for x in name_index(m).mentions(tokens)
+                   if not x.nodes and x.kind in ROOM_KINDS]
+        if missing:
+            warnings.append("the instruction names place(s) the map does not have: "
+                            + ", ".join(shown_token(t) for t in dict.fromkeys(missing[:10])))
         unk_words = sorted({t for t in tokens if not self.vocabs.knows(t)})
         if unk_words:
             warnings.append("word(s) unknown to the model: "

@@ -40,10 +40,12 @@ N_TRIPLET_CODES, N_WORD_CODES = 9, 4
 
 @dataclass(frozen=True)
 class Mention:
-    """tokens[start:end] name ``nodes`` (empty: a name the map does not have)."""
+    """tokens[start:end] name ``nodes`` (empty: a name the map does not have), of ``kind``
+    (domain.KINDS; "place" for a map's own names)."""
     start: int
     end: int
     nodes: frozenset[str]
+    kind: str = "place"
 
 
 def _kind_number(tokens: Sequence[str], kind_of) -> tuple[str, str] | None:
@@ -126,9 +128,9 @@ class NameIndex:
                     if end < n and len(tokens[end]) == 1 and tokens[end].isalpha() and \
                             self._number_match(k, number + tokens[end]):
                         number, end = number + tokens[end], end + 1
-                    found = Mention(i, end, frozenset(self._number_match(k, number)))
+                    found = Mention(i, end, frozenset(self._number_match(k, number)), k)
                 elif kind in BARE_KINDS:
-                    found = Mention(i, i + 1, frozenset(self.keys.get((kind,), ())))
+                    found = Mention(i, i + 1, frozenset(self.keys.get((kind,), ())), kind)
             if found is None:
                 i += 1
                 continue
