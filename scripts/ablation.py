@@ -174,7 +174,7 @@ def table(epochs: int, out: Path) -> int:
         if results[name] is None and old and not old["running"]:
             results[name] = old
     lines = [
-        "# Dev ablation of the fidelity switches (issue 14)",
+        "# Dev ablation of the fidelity switches",
         "",
         f"Each run flips one switch from today's setting and trains {epochs} epochs, seed 1 unless",
         "named, multi-head model unless named, on layout rebuilt graphs, leak-free protocol,",

@@ -113,7 +113,7 @@ def table(epochs: int, dense: Path | None, out: Path, pointer: list[Path] = ()) 
                 runs[(name, int(seed))] = s
     refs = {seed: s for (name, seed), s in runs.items() if name == REFERENCE}
     lines = [
-        "# Counting levers on dev (issue 23)",
+        "# Counting levers on dev",
         "",
         f"Each run adds one lever to the dev-chosen setting (configs/dev-chosen.json: batch 128,",
         f"trainable GloVe, ReLU context) and trains {epochs} epochs, multi-head model, layout",

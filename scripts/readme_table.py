@@ -1,11 +1,12 @@
-"""Copy a results table (results/<graphs>/table.md) into README.md between the two marker lines
-that name it, so every results table in the README is the one `navplan reproduce` wrote, never a
+"""Copy a results table (results/<graphs>/table.md) into results/README.md between the two marker
+lines that name it, so every results table there is the one `navplan reproduce` wrote, never a
 hand copy.
 
-    python scripts/readme_table.py [--table results/layout-dev-chosen/table.md] [--readme README.md]
-    python scripts/readme_table.py --check      # every table the README's markers name
+    python scripts/readme_table.py [--table results/layout-final/table.md] [--readme results/README.md]
+    python scripts/readme_table.py --check      # every table the document's markers name
 
---check changes nothing and exits 1 when a README copy differs from its table.
+--check changes nothing and exits 1 when a copy differs from its table. Paths are read from the
+repository's root.
 """
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ import re
 import sys
 from pathlib import Path
 
-DEFAULT_TABLE = "results/layout-dev-chosen/table.md"
+DEFAULT_TABLE = "results/layout-final/table.md"
 MARKER = re.compile(r"^<!-- begin (?P<table>\S+) \(scripts/readme_table\.py\) -->$", re.M)
 
 
@@ -39,7 +40,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--table", help=f"the table to copy (default {DEFAULT_TABLE}; with --check: "
                                     "every table the README names)")
-    ap.add_argument("--readme", default="README.md")
+    ap.add_argument("--readme", default="results/README.md")
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args(argv)
     readme_path = Path(args.readme)
