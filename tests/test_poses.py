@@ -209,10 +209,10 @@ def test_translate_json_prints_poses_and_route_ids():
                               **g.pose(a["end_room"]).to_dict()}
 
 
-def test_readme_nav2_bridge_example_is_python_that_uses_the_path_topic():
+def test_docs_nav2_bridge_example_is_python_that_uses_the_path_topic():
     """Not run (nav2_msgs is no wheel), but it must stay valid Python on the topic we publish."""
     import ast
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    readme = (ROOT / "docs" / "ros.md").read_text(encoding="utf-8")
     block = readme.split("from nav2_msgs.action import NavigateThroughPoses", 1)
     code = readme[:len(block[0])].rsplit("```python\n", 1)[1] + \
         "from nav2_msgs.action import NavigateThroughPoses" + block[1].split("\n```", 1)[0]

@@ -323,7 +323,7 @@ def _latest_markers(client, behaviors):
 
 def test_a_burst_of_200_instructions_gets_200_answers(ros):
     """Published back to back, with nothing between them: the node once kept 10 (its queue's
-    depth) and dropped the rest silently. A client as deep as its burst (the README's table)
+    depth) and dropped the rest silently. A client as deep as its burst (docs/ros.md's table)
     gets one answer or one error per instruction, each with its id."""
     from navplan.apps.ros.node import QOS_INSTRUCTION, QOS_PLAN
     node, _ = ros
@@ -709,14 +709,14 @@ def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state
 
 
 def test_readme_ros_section_runs_as_written(ros_env, api):
-    """The README's commands, verbatim, in the project's venv (as `make test EXTRAS=test,ros`
+    """docs/ros.md's commands, verbatim, in the project's venv (as `make test EXTRAS=test,ros`
     and CI run): its `make install` is then a no-op, and what it prints is the API's answer."""
     if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve() \
             or not (ROOT / ".venv" / ".installed-test,ros").exists():
-        pytest.skip("the README's ROS 2 commands run from the project's venv: make test "
+        pytest.skip("docs/ros.md's ROS 2 commands run from the project's venv: make test "
                     "EXTRAS=test,ros")
-    readme = (ROOT / "README.md").read_text()
-    section = readme.split("## With ROS 2\n", 1)[1].split("\n## ", 1)[0]
+    page = (ROOT / "docs" / "ros.md").read_text()
+    section = page.split("## Trying it out\n", 1)[1].split("\n## ", 1)[0]
     script = section.split("```sh\n", 1)[1].split("\n```", 1)[0]
     env = dict(os.environ, ROS_DOMAIN_ID=str(ros_env["process"]))
     proc = subprocess.run(["bash", "-e", "-c", script], cwd=ROOT, env=env, capture_output=True,
