@@ -1,6 +1,8 @@
-"""The README's results table is the one `navplan reproduce` wrote (scripts/readme_table.py)."""
+"""The documents users read: their results tables are the ones `navplan reproduce` wrote
+(scripts/readme_table.py), their code blocks run as written, and their links resolve."""
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,10 +14,13 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from readme_table import BEGIN, END, splice  # noqa: E402
 
 
-def test_readme_table_is_results_table():
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "readme_table.py"), "--check"],
-                          cwd=ROOT, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+def test_results_tables_are_the_tables_reproduce_wrote():
+    for doc in ("results/README.md", "README.md"):
+        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "readme_table.py"),
+                               "--readme", doc, "--check"],
+                              cwd=ROOT, capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "(scripts/readme_table.py) -->" in (ROOT / "results" / "README.md").read_text()
 
 
 def test_splice_replaces_only_between_markers_and_drops_the_title():
@@ -40,20 +45,31 @@ def test_check_compares_every_table_the_readme_names(tmp_path):
     assert "| b changed |" in readme.read_text() and "| a |" in readme.read_text()
 
 
-# ------------------------------------------------------------------ the README's commands
+# ------------------------------------------------------------------ the pages' commands
 #
-# Every ```sh block runs as written (bash -e, from a directory that holds the repository's
-# src/ as the README assumes its root, with `navplan` on PATH as after `source
-# .venv/bin/activate`), unless the line before its fence is the marker
+# The pages: README.md, every docs/*.md and results/README.md. Their blocks run as written, a
+# page's in order in one scratch directory of its own that stands in for the repository's root
+# (src/, scripts/ and configs/ linked, results/ copied where a block reads it, the dataset at
+# ../shared/zang2018 as the default --data has it, `navplan` and `python` on PATH as after
+# `source .venv/bin/activate`), so a later block may read what an earlier one wrote:
+#     ```sh       runs with bash -euo pipefail
+#     ```python   runs with this interpreter
+#     ```yaml     is written to NAME when the line before its fence is
+#                     <!-- readme-test: file: NAME -->
+# unless the line before the fence is the marker
 #     <!-- readme-test: skip: <why> -->
-# Every ```python block runs as written.
+# A fence without a language is output or a listing and is never run; any other language, or a
+# yaml block with neither marker, fails test_every_code_block_is_run_or_says_why.
 
-SKIP = re.compile(r"^<!-- readme-test: skip: (?P<why>\S.*?) -->$")
+PAGES = ["README.md", *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "docs").glob("*.md")),
+         "results/README.md"]
+MARKER = re.compile(r"^<!-- readme-test: (?P<kind>skip|file): (?P<arg>\S.*?) -->$")
 FENCE = re.compile(r"^```(?P<lang>\w*)\s*$")
+RUN_LANGS = ("sh", "python")
 
 
 def blocks(text: str) -> list[dict]:
-    """The fenced blocks of a Markdown text: lang, code, first line number, skip reason."""
+    """The fenced blocks of a Markdown text: lang, code, first line number, skip reason, file."""
     out, lines, i, marker = [], text.splitlines(), 0, None
     while i < len(lines):
         m = FENCE.match(lines[i])
@@ -62,66 +78,197 @@ def blocks(text: str) -> list[dict]:
             while j < len(lines) and not lines[j].startswith("```"):
                 j += 1
             out.append({"lang": m["lang"], "code": "\n".join(lines[i + 1:j]) + "\n",
-                        "line": i + 1, "skip": marker})
+                        "line": i + 1,
+                        "skip": marker["arg"] if marker and marker["kind"] == "skip" else None,
+                        "file": marker["arg"] if marker and marker["kind"] == "file" else None})
             marker, i = None, j + 1
             continue
-        sk = SKIP.match(lines[i].strip())
-        if sk:
-            marker = sk["why"]
+        mk = MARKER.match(lines[i].strip())
+        if mk:
+            marker = mk
         elif lines[i].strip():
-            assert marker is None, f"README line {i}: a skip marker not right before a fence"
+            assert marker is None, f"line {i}: a readme-test marker not right before a fence"
         elif "readme-test" in lines[i]:
-            raise AssertionError(f"README line {i + 1}: malformed readme-test marker")
+            raise AssertionError(f"line {i + 1}: malformed readme-test marker")
         i += 1
     return out
 
 
 def test_blocks_convention():
     text = ("intro\n```sh\necho run\n```\n<!-- readme-test: skip: too slow -->\n```sh\nsleep 9\n"
-            "```\n```python\nprint(1)\n```\n```\nplain\n```\n")
+            "```\n```python\nprint(1)\n```\n```\nplain\n```\n"
+            "<!-- readme-test: file: a.yaml -->\n```yaml\nk: v\n```\n")
     b = blocks(text)
-    assert [(x["lang"], x["skip"], x["line"]) for x in b] == [
-        ("sh", None, 2), ("sh", "too slow", 6), ("python", None, 9), ("", None, 12)]
-    assert b[0]["code"] == "echo run\n"
+    assert [(x["lang"], x["skip"], x["file"], x["line"]) for x in b] == [
+        ("sh", None, None, 2), ("sh", "too slow", None, 6), ("python", None, None, 9),
+        ("", None, None, 12), ("yaml", None, "a.yaml", 16)]
+    assert b[0]["code"] == "echo run\n" and b[4]["code"] == "k: v\n"
     with pytest.raises(AssertionError, match="not right before a fence"):
         blocks("<!-- readme-test: skip: x -->\ntext\n```sh\nls\n```\n")
 
 
-README_BLOCKS = blocks((ROOT / "README.md").read_text(encoding="utf-8"))
+PAGE_BLOCKS = {page: blocks((ROOT / page).read_text(encoding="utf-8")) for page in PAGES}
+
+
+def runs(block: dict) -> bool:
+    """Whether the test does something with a block: runs it, or writes it for later ones."""
+    return block["skip"] is None and (block["lang"] in RUN_LANGS or block["file"] is not None)
+
+
+STEPS = {page: [b for b in bs if runs(b)] for page, bs in PAGE_BLOCKS.items()}
+
+
+def test_every_code_block_is_run_or_says_why():
+    assert {"README.md", "docs/maps.md", "docs/translating.md", "results/README.md"} <= set(PAGES)
+    for page, bs in PAGE_BLOCKS.items():
+        for b in bs:
+            where = f"{page}:{b['line']}"
+            assert b["lang"] in (*RUN_LANGS, "yaml", ""), f"{where}: a ```{b['lang']} block"
+            if b["lang"] == "yaml":
+                assert b["skip"] or b["file"], f"{where}: a yaml block names no file and no skip"
+            if b["file"]:
+                assert b["lang"] == "yaml" and re.fullmatch(r"[\w.-]+", b["file"]), where
+            if b["skip"]:
+                assert len(b["skip"]) > 5, f"{where}: explain the skip"
 
 
 def test_readme_skips_are_few_and_explained():
-    sh = [b for b in README_BLOCKS if b["lang"] == "sh"]
+    sh = [b for b in PAGE_BLOCKS["README.md"] if b["lang"] == "sh"]
     run = [b for b in sh if b["skip"] is None]
-    assert run and all("navplan" in b["code"] for b in run)
-    assert all(len(b["skip"]) > 5 for b in sh if b["skip"])
+    assert len(run) >= 4 and all("navplan" in b["code"] for b in run)
+    assert len(run) > len(sh) - len(run)
 
 
-@pytest.fixture()
-def readme_dir(tmp_path):
-    """A scratch directory standing in for the repository root, and a `navplan` on PATH."""
-    (tmp_path / "src").symlink_to(ROOT / "src")
-    bin_dir = tmp_path / "bin"
+def _scratch(tmp: Path, page: str) -> tuple[Path, dict]:
+    """A directory standing in for the repository's root, and the environment to run in."""
+    cwd = tmp / "repo"
+    cwd.mkdir(parents=True)
+    for name in ("src", "scripts", "configs"):
+        (cwd / name).symlink_to(ROOT / name)
+    if any("results/" in b["code"] for b in STEPS[page]):
+        shutil.copytree(ROOT / "results", cwd / "results")   # blocks may write beside it
+    data = Path(os.environ.get("NAVPLAN_DATA", ROOT.parent / "shared" / "zang2018"))
+    (tmp / "shared").mkdir()
+    (tmp / "shared" / "zang2018").symlink_to(data.resolve())
+    bin_dir = tmp / "bin"
     bin_dir.mkdir()
-    shim = bin_dir / "navplan"
-    shim.write_text(f'#!/bin/sh\nexec "{sys.executable}" -m navplan.apps.cli "$@"\n')
-    shim.chmod(0o755)
+    for name, cmd in (("navplan", f'"{sys.executable}" -m navplan.apps.cli'),
+                      ("python", f'"{sys.executable}"')):
+        (bin_dir / name).write_text(f'#!/bin/sh\nexec {cmd} "$@"\n')
+        (bin_dir / name).chmod(0o755)
     env = dict(os.environ, PATH=f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}",
-               PYTHONPATH=str(ROOT / "src"), MPLBACKEND="Agg")
-    # the dataset where it lies beside the repository (the default ../shared/zang2018 is
-    # relative to the root this scratch directory stands in for)
-    env.setdefault("NAVPLAN_DATA", str(ROOT.parent / "shared" / "zang2018"))
-    return tmp_path, env
+               PYTHONPATH=str(ROOT / "src"), MPLBACKEND="Agg", NAVPLAN_DATA=str(data))
+    return cwd, env
 
 
-@pytest.mark.parametrize("block", [b for b in README_BLOCKS
-                                   if b["lang"] in ("sh", "python") and b["skip"] is None],
-                         ids=lambda b: f"{b['lang']}-line{b['line']}")
-def test_readme_block_runs_as_written(block, readme_dir):
-    cwd, env = readme_dir
-    cmd = (["bash", "-euo", "pipefail", "-c", block["code"]] if block["lang"] == "sh"
-           else [sys.executable, "-c", block["code"]])
-    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, (f"README block at line {block['line']} failed:\n"
+@pytest.fixture(scope="session")
+def page_runner(tmp_path_factory):
+    """Runs block i of a page after the page's earlier blocks, in the page's own directory."""
+    state: dict[str, dict] = {}
+
+    def step(page: str, block: dict, cwd: Path, env: dict) -> subprocess.CompletedProcess:
+        if block["file"]:
+            (cwd / block["file"]).write_text(block["code"], encoding="utf-8")
+            return subprocess.CompletedProcess([], 0, "", "")
+        cmd = (["bash", "-euo", "pipefail", "-c", block["code"]] if block["lang"] == "sh"
+               else [sys.executable, "-c", block["code"]])
+        return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True,
+                              timeout=900, stdin=subprocess.DEVNULL)
+
+    def run(page: str, index: int) -> subprocess.CompletedProcess:
+        if page not in state:
+            slug = re.sub(r"\W+", "-", page)
+            cwd, env = _scratch(tmp_path_factory.mktemp(slug), page)
+            state[page] = {"cwd": cwd, "env": env, "done": 0}
+        st = state[page]
+        while st["done"] < index:          # what a reader ran before this block, once
+            earlier = STEPS[page][st["done"]]
+            proc = step(page, earlier, st["cwd"], st["env"])
+            assert proc.returncode == 0, f"{page}:{earlier['line']}, run before, failed"
+            st["done"] += 1
+        proc = step(page, STEPS[page][index], st["cwd"], st["env"])
+        st["done"] = max(st["done"], index + 1)
+        return proc
+
+    return run
+
+
+@pytest.mark.parametrize("page,index", [
+    pytest.param(p, i, id=f"{p}-line{b['line']}") for p in PAGES for i, b in enumerate(STEPS[p])])
+def test_page_block_runs_as_written(page, index, page_runner):
+    block = STEPS[page][index]
+    proc = page_runner(page, index)
+    assert proc.returncode == 0, (f"{page}: the block at line {block['line']} failed:\n"
                                   f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     assert "Traceback" not in proc.stderr
+
+
+# ------------------------------------------------------------------ links and anchors
+
+LINK = re.compile(r"!?\[(?:[^\[\]]|\[[^\]]*\])*\]\((?P<target>[^)\s]+)(?:\s+\"[^\"]*\")?\)"
+                  r"|<(?:img|a)\s[^>]*?(?:src|href)=\"(?P<html>[^\"]+)\"")
+LINKED = ["README.md", *PAGES[1:], "CHANGELOG.md"]
+
+
+def github_anchor(heading: str) -> str:
+    """The id GitHub gives a heading: lower case, markup and punctuation dropped, spaces -> '-'."""
+    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", heading.strip().lower())  # a link: its words
+    return re.sub(r"[^\w\- ]", "", text).replace(" ", "-")
+
+
+def anchors(path: Path) -> set[str]:
+    seen: dict[str, int] = {}
+    out = set()
+    in_fence = False
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.startswith("```"):
+            in_fence = not in_fence
+        m = re.match(r"^#{1,6}\s+(.*?)\s*#*\s*$", line)
+        if m and not in_fence:
+            a = github_anchor(m[1])
+            n = seen.get(a, 0)
+            seen[a] = n + 1
+            out.add(a if n == 0 else f"{a}-{n}")
+    return out
+
+
+def test_github_anchor():
+    assert github_anchor("Counting levers on dev: 20 epochs, 1–2 seeds, dev only") == \
+        "counting-levers-on-dev-20-epochs-12-seeds-dev-only"
+    assert github_anchor("Driving a robot: ~/path and ~/goal") == "driving-a-robot-path-and-goal"
+    assert github_anchor("The `navplan` command (CLI)") == "the-navplan-command-cli"
+
+
+def links(text: str) -> list[tuple[int, str]]:
+    out, in_fence = [], False
+    for n, line in enumerate(text.splitlines(), 1):
+        if line.startswith("```"):
+            in_fence = not in_fence
+            continue
+        if not in_fence:
+            out += [(n, m["target"] or m["html"]) for m in LINK.finditer(re.sub(r"`[^`]*`", "", line))]
+    return out
+
+
+def test_links_finds_markdown_and_html_links():
+    text = ("see [a](docs/a.md#x) and ![p](img.png \"t\") `[not](code.md)`\n"
+            '<img src="pic.png" width="3">\n```\n[in](fence.md)\n```\n')
+    assert links(text) == [(1, "docs/a.md#x"), (1, "img.png"), (2, "pic.png")]
+
+
+@pytest.mark.parametrize("doc", LINKED)
+def test_relative_links_and_anchors_resolve(doc):
+    path = ROOT / doc
+    bad = []
+    for line, target in links(path.read_text(encoding="utf-8")):
+        if re.match(r"^[a-z][a-z0-9+.-]*:", target):      # https:, mailto: ...
+            continue
+        file, _, anchor = target.partition("#")
+        dest = (path.parent / file).resolve() if file else path
+        if not dest.is_relative_to(ROOT):
+            bad.append(f"{doc}:{line}: {target}: outside the repository")
+        elif not dest.exists():
+            bad.append(f"{doc}:{line}: {target}: no such file")
+        elif anchor and dest.suffix == ".md" and anchor not in anchors(dest):
+            bad.append(f"{doc}:{line}: {target}: no heading with that anchor")
+    assert not bad, "\n".join(bad)
