@@ -18,7 +18,9 @@ from pathlib import Path
 from .domain import GRAPH_MODES, MODELS, PROTOCOLS  # noqa: F401  (the domain's words)
 from .errors import NavplanError
 
-DECODERS = ("greedy", "masked", "masked-zang", "beam")  # every list of decoders reads this one
+# every list of decoders reads this one; masked-names: masked greedy, then the goal-name rule
+# (decode/goal.py)
+DECODERS = ("greedy", "masked", "masked-zang", "beam", "masked-names")
 DEFAULT_DECODER = "masked"
 # Beam search's settings where a checkpoint records none of its own (a bundled checkpoint
 # records the ones dev chose: checkpoint.decode_settings). Read by DecodeSpec and beam_decode.
@@ -31,7 +33,7 @@ ATTENTION_SCORES = ("dot", "bilinear")   # the baseline's fusion score: G U^T / 
 ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the context C
 DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
-DENSE_TRAIN = ("none", "sides", "slots")  # distractor doors in training graphs (data/dense.py)
+DENSE_TRAIN = ("none", "sides", "slots", "across")  # distractor doors in training graphs (data/dense.py)
 
 
 @dataclass(frozen=True)
@@ -155,8 +157,12 @@ class Config:
                                   "walk is, fed to the decoder (navplan.data.location)")
     landmarks: bool = option(False, "landmark attributes on positions, rebuilt from the "
                              "instructions (navplan.data.landmarks)")
+    # Reading names (results/names.md):
+    names: bool = option(False, "name grounding: the rooms the instruction names, matched in the "
+                         "map by kind and number or by the map's own names (navplan.data.names), "
+                         "read by the word and triplet encodings")
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
-                              "so a map with every door works: none, sides or slots",
+                              "so a map with every door works: none, sides, slots or across",
                               choices=DENSE_TRAIN)
 
     def __post_init__(self):

@@ -12,7 +12,8 @@ from typing import Sequence
 import torch
 
 from ..cache import IdentityCache
-from ..maps.graph import BEHAVIORS, Map, node_parts
+from ..maps.graph import BEHAVIORS, Map, node_aliases, node_parts
+from .names import name_index, triplet_codes, word_codes
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
 
@@ -27,18 +28,24 @@ class Vocabs:
     attributes: Vocab     # landmark / node-extra tokens of real graphs; just specials if rebuilt
     lemmatize: bool = False   # Config.lemmatize: words are looked up by their noun lemmas
     n_trained_words: int = 0  # words[:n] came from training; the rest only from GloVe (0: all)
+    # Config.names: a place name the node vocabulary lacks is read as a known id of its kind
+    # that its map does not use (see node_aliases), not as <unk>
+    alias_names: bool = False
 
     def to_dict(self):
         d = {k: getattr(self, k).to_dict() for k in _VOCAB_FIELDS}
         if self.lemmatize or self.n_trained_words:  # old checkpoints have neither key
             d.update(lemmatize=self.lemmatize, n_trained_words=self.n_trained_words)
+        if self.alias_names:
+            d["alias_names"] = True
         return d
 
     @classmethod
     def from_dict(cls, d):
         return cls(**{k: Vocab.from_dict(d[k]) for k in _VOCAB_FIELDS},
                    lemmatize=bool(d.get("lemmatize", False)),
-                   n_trained_words=int(d.get("n_trained_words", 0)))
+                   n_trained_words=int(d.get("n_trained_words", 0)),
+                   alias_names=bool(d.get("alias_names", False)))
 
     @classmethod
     def build(cls, token_lists: Sequence[Sequence[str]], maps: Sequence[Map],
@@ -84,6 +91,7 @@ class Batch:
     maps: list[Map]              # per example, for masked decoding
     start_nodes: list[str]       # per example
     graph_maps: list[Map] | None = None   # the G distinct maps, in the order of `triplets`
+    tokens: list[Sequence[str]] | None = None   # per example, as tokenized (name matching)
 
     def __len__(self):
         return self.words.shape[0]
@@ -109,7 +117,11 @@ class MapEncoding:
     """A map's triplets as index tensors; cached per map object so each is built once."""
 
     def __init__(self, m: Map, vocabs: Vocabs):
-        parts = {n: vocabs.nodes.encode(node_parts(n)) for n in m.nodes}
+        aliases = node_aliases(m.nodes, vocabs.nodes, getattr(m.layout, "kinds", None)) \
+            if vocabs.alias_names else {}
+        parts = {n: vocabs.nodes.encode([aliases.get(p, p) for p in node_parts(n)])
+                 for n in m.nodes}
+        self.node_ids = {n: ids[0] for n, ids in parts.items()}   # a node's own name
         self.triplets = torch.tensor(
             [[parts[t.src][0], vocabs.behaviors.index(t.behavior), parts[t.dst][0]]
              for t in m.triplets], dtype=torch.long).reshape(-1, 3)
@@ -153,7 +165,7 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
             encodings.append(cache.get_or_make(m, lambda m: MapEncoding(m, vocabs)))
             graph_maps.append(m)
         graph_of[i] = graph_index[key]
-        start[i] = vocabs.nodes.index(s)
+        start[i] = encodings[graph_index[key]].node_ids.get(s, vocabs.nodes.index(s))
         if has_targets:
             t = vocabs.behaviors.encode(behaviors) + [vocabs.eos]
             targets[i, :len(t)] = torch.tensor(t)
@@ -180,5 +192,28 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
                     attributes[g, j, :len(a)] = torch.tensor(a)
     batch = Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
                   targets,
-                  [it[1] for it in items], [it[2] for it in items], graph_maps)
+                  [it[1] for it in items], [it[2] for it in items], graph_maps,
+                  [it[0] for it in items])
     return batch if device is None else batch.to(device)
+
+
+def name_codes(batch: Batch) -> tuple[torch.Tensor, torch.Tensor]:
+    """What the instruction names, as the model reads it (Config.names; data/names.py): per
+    word (B, T) its word code, per triplet of the example's encoded graph (B, M) its triplet
+    code. A name is matched in the map by kind and number or by the map's own names, never by
+    vocabulary, so names never seen in training match as well as known ones."""
+    B, T = batch.words.shape
+    M = batch.triplets.shape[1]
+    words = torch.zeros(B, T, dtype=torch.long)
+    triplets = torch.zeros(B, M, dtype=torch.long)
+    for i, (m, tokens, start) in enumerate(zip(batch.encoded_maps(), batch.tokens,
+                                                batch.start_nodes)):
+        mentions = name_index(m).mentions(tokens)
+        if not mentions:
+            continue
+        words[i, :len(tokens)] = torch.tensor(word_codes(len(tokens), mentions, start))
+        codes = triplet_codes(m, mentions, start)
+        if codes:
+            triplets[i, :len(codes)] = torch.tensor(codes)
+    device = batch.words.device
+    return words.to(device), triplets.to(device)
