@@ -1,0 +1,182 @@
+"""How the writers count doors, as code: a plan walked on a layout slot by slot, the doors a
+"the Nth door on the right" counts, and the ordinals read from an instruction.
+
+Both ways of making complete floors for training (issue 34) rest on this: the counterfactual
+maps (:mod:`navplan.data.complete`) must not add a door the words count, and the generated
+instructions (:mod:`navplan.data.generate`) must count as the writers do. The writers' rule,
+measured on train (``scripts/complete_floors.py`` prints the figures; see
+/work/shared/NAMES-AND-FLOORS.md): "the Nth door on the X" counts the doors on side X of the
+walk's last corridor run, up to and including the goal's; after leaving a room the door straight
+across is not counted, after a turn or a hall crossing the first slot's door is.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Sequence
+
+from ..domain import DOOR_EXITS, DOOR_SIDES
+from ..maps.layout import Layout, position_graph, position_names
+
+SIDE_WORDS = ("left", "right")      # index = a side of the walk's heading, as in DOOR_SIDES
+ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
+                 "ninth", "tenth")
+_ORDINAL_VALUE = {**{w: i + 1 for i, w in enumerate(ORDINAL_WORDS)},
+                  "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
+# what a counted thing is called ("the second door", "the third room", "the first office")
+_COUNTED = {"door", "doors", "room", "rooms", "office", "offices", "doorway", "opening",
+            "entrance", "one", "bathroom", "kitchen", "lab", "entry"}
+
+
+@dataclass(frozen=True)
+class Position:
+    corridor: str
+    slot: int
+    heading: int          # 0..3, quarter turns counter-clockwise from north (domain.HEADINGS)
+
+
+@dataclass
+class Stretch:
+    """One stay of a walk in one corridor: entered by ``entry`` (a behavior), along ``slots``
+    (in walking order), left by ``exit`` (None where the plan ends in the corridor)."""
+    corridor: str
+    entry: str
+    exit: str | None
+    slots: list[int]
+    heading: int
+    start: int            # index into the walk's states of the stretch's first position
+
+    @property
+    def after_room(self) -> bool:
+        return self.entry in DOOR_EXITS or self.entry == "oio"
+
+
+@dataclass
+class LayoutWalk:
+    """A plan walked on a layout: ``states[i]`` is where the robot is after ``i`` behaviors (a
+    room's name or a :class:`Position`)."""
+    layout: Layout
+    behaviors: list[str]
+    states: list
+
+    @property
+    def end(self):
+        return self.states[-1]
+
+    def stretches(self) -> list[Stretch]:
+        out: list[Stretch] = []
+        for i, s in enumerate(self.states):
+            if not isinstance(s, Position):
+                continue
+            b_in = self.behaviors[i - 1]
+            if out and b_in == "cf" and out[-1].corridor == s.corridor and \
+                    out[-1].start + len(out[-1].slots) == i:
+                out[-1].slots.append(s.slot)
+            else:
+                out.append(Stretch(s.corridor, b_in, None, [s.slot], s.heading, i))
+        for st in out:
+            j = st.start + len(st.slots) - 1
+            st.exit = self.behaviors[j] if j < len(self.behaviors) else None
+        return out
+
+    def travel_side(self, st: Stretch, side: int) -> int:
+        """The corridor side (0: left of its + direction) on ``side`` (0 left, 1 right) of the
+        walk's heading along ``st``."""
+        plus = self.layout.corridors[st.corridor].direction == st.heading
+        return side if plus else 1 - side
+
+
+def walk_layout(layout: Layout, start: str, behaviors: Sequence[str], graph=None
+                ) -> LayoutWalk | None:
+    """The plan walked on ``layout`` (its position graph, or ``graph`` where the caller has
+    it); None where it cannot be walked or a step may reach two places."""
+    names = position_names(layout)
+    where = {name: Position(c, s, h) for (c, s, h), name in names.items()}
+    g = graph if graph is not None else position_graph(layout)
+    walk = g.walk(start, list(behaviors))
+    if not walk.executable or walk.ambiguous:
+        return None
+    states = [where.get(n, n) for f in walk.frontiers for n in f]
+    return LayoutWalk(layout, list(behaviors), states)
+
+
+def doors_on(layout: Layout, corridor: str, slot: int, corridor_side: int) -> list[str]:
+    return [d.room for d in layout.doors_at(corridor, slot) if d.side == corridor_side]
+
+
+def goal_count(walk: LayoutWalk, entry_counts: bool | None = None) -> tuple[int, int] | None:
+    """(N, side) of the goal as "the Nth door on the side" of the walk's last stretch, counted
+    by the writers' rule (``entry_counts`` None: the first slot counts after a turn or hall,
+    not after leaving a room; True / False force it); None unless the plan ends entering a
+    room from a corridor."""
+    if not walk.behaviors or walk.behaviors[-1] not in ("iol", "ior"):
+        return None
+    stretches = walk.stretches()
+    if not stretches:
+        return None
+    st = stretches[-1]
+    side = DOOR_SIDES[walk.behaviors[-1]]
+    cs = walk.travel_side(st, side)
+    counts = (not st.after_room) if entry_counts is None else entry_counts
+    slots = st.slots if counts or len(st.slots) == 1 else st.slots[1:]
+    n = sum(len(doors_on(walk.layout, st.corridor, s, cs)) for s in slots)
+    return n, side
+
+
+# ------------------------------------------------------------------------------ the words
+
+@dataclass(frozen=True)
+class Ordinal:
+    n: int
+    side: int             # 0 left, 1 right
+    start: int            # token index of the ordinal word
+    noun: str
+
+
+_SIDE_TAIL = re.compile(r"^(on|to) (the|your) (left|right)")
+
+
+def ordinals(tokens: Sequence[str]) -> list[Ordinal]:
+    """Every "ORDINAL <thing> on/to the/your SIDE" and "ORDINAL SIDE <thing>" in the tokens,
+    in order ("the second door on the right", "the 3rd room to your left", "the first left
+    door"). Turns ("the second right") are not doors and are left out."""
+    toks = [t.lower() for t in tokens]
+    out = []
+    for i, t in enumerate(toks):
+        n = _ORDINAL_VALUE.get(t)
+        if n is None or i + 1 >= len(toks):
+            continue
+        nxt = toks[i + 1]
+        if nxt in SIDE_WORDS and i + 2 < len(toks) and toks[i + 2] in _COUNTED:
+            out.append(Ordinal(n, SIDE_WORDS.index(nxt), i, toks[i + 2]))
+            continue
+        if nxt in _COUNTED:
+            m = _SIDE_TAIL.match(" ".join(toks[i + 2:i + 5]))
+            if m:
+                out.append(Ordinal(n, SIDE_WORDS.index(m.group(3)), i, nxt))
+    return out
+
+
+def relative(tokens: Sequence[str], o: Ordinal) -> bool:
+    """Is the ordinal counted from a landmark ("the first door on the left after the photo")
+    rather than from where the corridor was entered?"""
+    tail = [t.lower() for t in tokens[o.start + 2:o.start + 8]]
+    return bool(set(tail) & {"after", "past", "beyond", "once", "from"})
+
+
+def goal_ordinal(tokens: Sequence[str], behaviors: Sequence[str]) -> Ordinal | None:
+    """The last ordinal of the instruction, where it is on the side the plan enters its goal
+    (then it names the goal); else None."""
+    if not behaviors or behaviors[-1] not in ("iol", "ior"):
+        return None
+    found = ordinals(tokens)
+    if not found or found[-1].side != DOOR_SIDES[behaviors[-1]]:
+        return None
+    return found[-1]
+
+
+def mentions_end(tokens: Sequence[str]) -> bool:
+    """Words that tie the walk to where a corridor stops or to the last door: a map that
+    lengthens a corridor or adds doors past the goal would change what they mean."""
+    toks = {t.lower() for t in tokens}
+    return bool(toks & {"end", "last", "dead", "corner", "final", "anymore", "until", "till"})
