@@ -180,3 +180,64 @@ def mentions_end(tokens: Sequence[str]) -> bool:
     lengthens a corridor or adds doors past the goal would change what they mean."""
     toks = {t.lower() for t in tokens}
     return bool(toks & {"end", "last", "dead", "corner", "final", "anymore", "until", "till"})
+
+
+# -------------------------------------------------------------------- the writers' rates
+
+def writer_rates(examples, maps=None) -> dict:
+    """How the writers of ``examples`` (train) count, on their layout graphs: among the goal
+    ordinals ("the Nth door on the X", not counted from a landmark) of walks whose counted
+    slots all have a door on side X (where the rebuilt map misses none the writer saw):
+
+    - ``agree``: N equals the rule's count;
+    - ``after_room_counts_across``: where the stretch starts by leaving a room and the door
+      across is there, the share of writers who count it (the rule: not);
+    - ``after_turn_skips_first``: where it starts after a turn or hall with a door at the first
+      slot, the share who do not count it (the rule: do);
+    - ``off_by``: among the others (no door at the entry slot), N minus the count, as shares.
+
+    The generated instructions (navplan.data.generate) count with these rates."""
+    from collections import Counter
+    from ..maps.usermap import layout_doc_from_map
+    from .dataset import example_graph
+    docs: dict = {}
+    n = agree = 0
+    room = Counter()
+    turn = Counter()
+    off = Counter()
+    for ex in examples:
+        g = example_graph(ex, maps)
+        if id(g) not in docs:
+            try:
+                docs[id(g)] = layout_doc_from_map(g).layout
+            except Exception:
+                docs[id(g)] = None
+        lay = docs[id(g)]
+        o = goal_ordinal(ex.tokens, ex.behaviors)
+        if lay is None or o is None or relative(ex.tokens, o):
+            continue
+        w = walk_layout(lay, ex.start, ex.behaviors, g)
+        if w is None:
+            continue
+        st = w.stretches()[-1]
+        side = w.travel_side(st, o.side)
+        counted = st.slots[1:] if st.after_room else st.slots
+        if not all(doors_on(lay, st.corridor, s, side) for s in counted):
+            continue
+        count = goal_count(w)[0]
+        n += 1
+        agree += count == o.n
+        at_entry = bool(doors_on(lay, st.corridor, st.slots[0], side)) and len(st.slots) > 1
+        if at_entry and st.after_room:
+            room[o.n == count + 1] += 1
+        elif at_entry:
+            turn[o.n == count - 1] += 1
+        else:
+            off[o.n - count] += 1
+    total_off = sum(off.values()) or 1
+    return {"ordinals": n, "agree": agree / max(1, n),
+            "after_room_counts_across": room[True] / max(1, sum(room.values())),
+            "after_room_n": sum(room.values()),
+            "after_turn_skips_first": turn[True] / max(1, sum(turn.values())),
+            "after_turn_n": sum(turn.values()),
+            "off_by": {k: v / total_off for k, v in sorted(off.items())}}
