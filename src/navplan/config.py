@@ -32,6 +32,7 @@ ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the contex
 DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
 DENSE_TRAIN = ("none", "sides", "slots")  # distractor doors in training graphs (data/dense.py)
+COMPLETE_FLOORS = ("none", "counterfactual", "generated", "both")  # data/complete.py, generate.py
 
 
 @dataclass(frozen=True)
@@ -158,6 +159,15 @@ class Config:
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
                               "so a map with every door works: none, sides or slots",
                               choices=DENSE_TRAIN)
+    # Complete floors (issue 34; navplan.data.complete, navplan.data.generate):
+    complete_floors: str = option("none", "complete floors mixed into every epoch: "
+                                  "counterfactual (train examples on their maps made complete "
+                                  "where the words allow), generated (walks on generated "
+                                  "buildings with every door), both (half each) or none",
+                                  choices=COMPLETE_FLOORS)
+    complete_ratio: float = option(0.5, "complete-floor examples added to each epoch, as a "
+                                   "fraction of the train set (drawn afresh each epoch, seeded "
+                                   "by seed and epoch)", range=Range(0.0, 10.0))
 
     def __post_init__(self):
         self.validate()

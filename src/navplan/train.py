@@ -25,6 +25,7 @@ from .config import Config
 from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
+from .data.mix import CompleteFloors
 from .data.landmarks import add_landmarks
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
@@ -149,6 +150,14 @@ class EpochSetup:
     max_steps: int | None = None     # the run's optimizer steps, counted across epochs
     progress: bool = True            # a progress bar (on the main rank)
     cache: IdentityCache = field(default_factory=IdentityCache)  # each train map's tensors
+    complete: CompleteFloors | None = None   # complete-floor examples added to each epoch
+
+    def epoch_examples(self, epoch: int) -> list[Example]:
+        """The examples epoch ``epoch`` steps through: the train examples, and the epoch's
+        complete-floor examples after them (Config.complete_floors)."""
+        if self.complete is None:
+            return self.examples
+        return list(self.examples) + self.complete.epoch(epoch)
 
 
 @dataclass
@@ -187,6 +196,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     if config.landmarks and "landmarks" not in dataset.manifest:
         dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
     train_ex = dataset.examples["train"][:train_limit]
+    # made from the train examples as they are (not densified: phantoms are no floor's doors)
+    complete = CompleteFloors.for_config(config, train_ex, dataset.maps)
     if config.dense_train != "none":
         train_ex = densify_examples(train_ex, dataset.maps, config.dense_train)
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
@@ -203,7 +214,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         files.dir.mkdir(parents=True, exist_ok=True)
     maps = dataset.maps
     setup = EpochSetup(model, ddp_model, optimizer, train_ex, maps, vocabs, config, dist_info,
-                       max_steps, progress)
+                       max_steps, progress, complete=complete)
     steps = 0
     segment = training_segment(run.epoch + 1)
     for epoch in range(run.epoch + 1, config.epochs + 1):
@@ -281,7 +292,8 @@ def model_on_cuda(model) -> bool:
 def train_epoch(setup: EpochSetup, epoch: int, steps: int) -> tuple[dict, int]:
     """One epoch of optimizer steps: the epoch's log row (loss, seconds) and the run's step
     count so far (``steps`` before it)."""
-    model, train_ex, maps, config = setup.model, setup.examples, setup.maps, setup.config
+    model, maps, config = setup.model, setup.maps, setup.config
+    train_ex = setup.epoch_examples(epoch)
     dist_info, max_steps = setup.dist_info, setup.max_steps
     t0 = time.time()
     batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch)

@@ -1,0 +1,52 @@
+"""The complete-floor examples an epoch of training adds (Config.complete_floors, issue 34):
+counterfactual copies of train examples on maps made complete (navplan.data.complete), walks on
+generated buildings (navplan.data.generate), or half of each.
+
+Drawn afresh every epoch, seeded by (Config.seed, epoch), so a resumed run draws the same ones
+and every rank of a distributed run the same. Each epoch's are
+``round(complete_ratio * len(train))``; they are made as the epoch starts (a few milliseconds
+each) and dropped after it.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+from .complete import counterfactual_examples, known_ids
+from .dataset import Example, example_graph
+
+
+class CompleteFloors:
+    def __init__(self, kind: str, ratio: float, train: Sequence[Example], maps: dict,
+                 seed: int):
+        if kind not in ("counterfactual", "generated", "both"):
+            raise ValueError(f"unknown complete_floors {kind!r}")
+        self.kind, self.ratio, self.train, self.maps, self.seed = kind, ratio, train, maps, seed
+        self.known = known_ids({id(g): g for g in (example_graph(e, maps) for e in train)}.values())
+        self.bank = None
+        if kind != "counterfactual":
+            from .phrases import PhraseBank
+            self.bank = PhraseBank.mine(train)
+
+    @classmethod
+    def for_config(cls, config, train: Sequence[Example], maps: dict) -> "CompleteFloors | None":
+        if config.complete_floors == "none" or config.complete_ratio <= 0:
+            return None
+        return cls(config.complete_floors, config.complete_ratio, train, maps, config.seed)
+
+    def sizes(self) -> tuple[int, int]:
+        """(counterfactual, generated) examples an epoch adds."""
+        n = round(self.ratio * len(self.train))
+        if self.kind == "counterfactual":
+            return n, 0
+        if self.kind == "generated":
+            return 0, n
+        return n // 2, n - n // 2
+
+    def epoch(self, epoch: int) -> list[Example]:
+        from .generate import generated_examples, take
+        seed = self.seed * 1_000_003 + epoch
+        n_cf, n_gen = self.sizes()
+        out = counterfactual_examples(self.train, self.maps, seed, n_cf, self.known)
+        if n_gen:
+            out += take(generated_examples(seed, self.bank, self.known), n_gen)
+        return out
