@@ -131,6 +131,9 @@ def test_words_that_tie_the_map_down_are_read():
                  ["ool", "cf", "iol"])
     assert w.goal_n == 3 and not (w.ends or w.counts_turns or w.counts_elsewhere)
     assert "12" in w.numbers
+    # "the next door" is the first: a counterfactual may add no door before it on its side
+    assert Words.of(tokenize("Exit and enter the next door on your right"),
+                    ["ool", "cf", "ior"]).goal_n == 1
 
 
 # ------------------------------------------------------------------------- generated

@@ -56,7 +56,7 @@ _JUNCTION_WORDS = {"intersection", "intersections", "junction", "crossing", "for
 @dataclass
 class Words:
     """What an instruction's words tie down about the map (see the module's rules)."""
-    goal_n: int | None          # the goal's ordinal, counted from the corridor's entry
+    goal_n: int | None          # the goal's ordinal from the corridor's entry ("next": 1)
     counts_elsewhere: bool      # door counts that are not the goal's ("pass two doors")
     counts_turns: bool          # "the second left", "the next corridor", "the intersection"
     ends: bool                  # "end", "last", "corner", ...
@@ -65,8 +65,8 @@ class Words:
     @classmethod
     def of(cls, tokens: Sequence[str], behaviors: Sequence[str]) -> "Words":
         toks = [t.lower() for t in tokens]
-        goal = goal_ordinal(toks, behaviors)
-        every = ordinals(toks)
+        goal = goal_ordinal(toks, behaviors, next_is_first=True)
+        every = ordinals(toks, next_is_first=True)
         elsewhere = len(every) > (1 if goal else 0) or (goal is not None and relative(toks, goal))
         elsewhere |= any(t in _CARDINALS and toks[i + 1] in _DOORISH
                          for i, t in enumerate(toks[:-1]))
@@ -302,7 +302,7 @@ class _Plan:
         placed = self.floor.attach_hall(c, cor.length if at_end else 0, exits)
         for name in placed:
             self._doors_along(name, range(1, self.floor.length(name) + 1), p=0.7)
-        return bool(placed)
+        return int(bool(placed))
 
 
 # ------------------------------------------------------------------------------ training

@@ -136,14 +136,18 @@ class Ordinal:
 _SIDE_TAIL = re.compile(r"^(on|to) (the|your) (left|right)")
 
 
-def ordinals(tokens: Sequence[str]) -> list[Ordinal]:
+def ordinals(tokens: Sequence[str], next_is_first: bool = False) -> list[Ordinal]:
     """Every "ORDINAL <thing> on/to the/your SIDE" and "ORDINAL SIDE <thing>" in the tokens,
     in order ("the second door on the right", "the 3rd room to your left", "the first left
-    door"). Turns ("the second right") are not doors and are left out."""
+    door"). Turns ("the second right") are not doors and are left out. ``next_is_first``:
+    "the next door on the left" counts as "the first" (it does for what a map may add; the
+    writers' rates are of the plain ordinals)."""
     toks = [t.lower() for t in tokens]
     out = []
     for i, t in enumerate(toks):
         n = _ORDINAL_VALUE.get(t)
+        if n is None and next_is_first and t in ("next", "immediate"):
+            n = 1
         if n is None or i + 1 >= len(toks):
             continue
         nxt = toks[i + 1]
@@ -164,12 +168,13 @@ def relative(tokens: Sequence[str], o: Ordinal) -> bool:
     return bool(set(tail) & {"after", "past", "beyond", "once", "from"})
 
 
-def goal_ordinal(tokens: Sequence[str], behaviors: Sequence[str]) -> Ordinal | None:
+def goal_ordinal(tokens: Sequence[str], behaviors: Sequence[str],
+                 next_is_first: bool = False) -> Ordinal | None:
     """The last ordinal of the instruction, where it is on the side the plan enters its goal
     (then it names the goal); else None."""
     if not behaviors or behaviors[-1] not in ("iol", "ior"):
         return None
-    found = ordinals(tokens)
+    found = ordinals(tokens, next_is_first)
     if not found or found[-1].side != DOOR_SIDES[behaviors[-1]]:
         return None
     return found[-1]

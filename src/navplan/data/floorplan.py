@@ -48,7 +48,8 @@ class Names:
         self.unseen, self.beyond = unseen, beyond
 
     def _free(self, prefix: str, numbers) -> list[int]:
-        return [n for n in numbers if f"{prefix}-{n}" not in self.taken and str(n) not in self.avoid]
+        return [n for n in numbers
+                if f"{prefix}-{n}" not in self.taken and str(n) not in self.avoid]
 
     def fresh(self, prefix: str) -> str:
         known = sorted(self.known.get(prefix, ()))

@@ -28,7 +28,7 @@ import math
 import random
 from collections import deque
 from dataclasses import dataclass
-from typing import Iterator, Sequence
+from typing import Iterator
 
 from ..domain import DOOR_SIDES
 from ..maps.graph import Map
@@ -37,7 +37,7 @@ from .counting import ORDINAL_WORDS, LayoutWalk, doors_on, walk_layout
 from .dataset import Example
 from .floorplan import Floor, Names
 from .landmarks import LANDMARKS
-from .phrases import Move, PhraseBank, moves
+from .phrases import PhraseBank, moves
 from .tokenize import tokenize
 
 # writer_rates(train) on the leak-free layout graphs (scripts/complete_floors.py prints them
@@ -87,7 +87,7 @@ def building(rng: random.Random, known=(), settings: Settings = Settings(),
         _ladder(floor, first, rng, names)
     for _ in range(rng.randint(*settings.corridors)):
         op = rng.choices(("corner", "tee", "side", "cross", "hall", "dead_end"),
-                         weights=(3, 2, 3, 1, 2, 1))[0]
+                         weights=(3, 2, 3, 1, 4, 1))[0]
         made = _grow(floor, op, rng, names, settings)
         if op == "dead_end":
             no_doors.update(made)
@@ -217,6 +217,9 @@ def walk(floor: Floor, m: Map, rng: random.Random) -> LayoutWalk | None:
     plans = {r: p for r, p in shortest_plans(m, start).items() if 1 <= len(p) <= MAX_BEHAVIORS}
     if not plans:
         return None
+    across = [g for g, p in plans.items() if p == ["oio"]]
+    if across and rng.random() < 0.06:          # the dataset's share of plans that are oio
+        return walk_layout(floor.layout, start, ["oio"], m)
     goals = sorted(plans)
     weights = [math.exp(-((len(plans[g]) - MEAN_BEHAVIORS) ** 2) / 18.0) for g in goals]
     goal = rng.choices(goals, weights=weights)[0]
@@ -393,14 +396,13 @@ def instruction(w: LayoutWalk, floor: Floor, bank: PhraseBank, rng: random.Rando
         parts.append(t)
     text = ""
     for k, p in enumerate(parts):
-        if k:
-            sep = rng.choices([x for x, _ in SEPARATORS], weights=[p_ for _, p_ in SEPARATORS])[0]
-            text += sep
-            if sep == ". ":
-                p = p[:1].upper() + p[1:]
-        else:
+        sep = rng.choices([x for x, _ in SEPARATORS], weights=[w for _, w in SEPARATORS])[0] \
+            if k else ". "
+        if sep != ", " and p.startswith("and "):
+            p = p[4:]               # "and enter ..." is a fragment's tail: no sentence starts so
+        if sep == ". ":
             p = p[:1].upper() + p[1:]
-        text += p
+        text += (sep if k else "") + p
     return text + "."
 
 

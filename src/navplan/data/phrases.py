@@ -31,6 +31,7 @@ from typing import Iterable, Sequence
 from ..domain import DOOR_SIDES, node_kind
 from .counting import ORDINAL_WORDS, ordinals, relative
 from .landmarks import landmark_words
+from .tokenize import tokenize
 
 MOVES = ("exit", "across", "run", "turn", "straight", "hall", "enter")
 _SPLIT = re.compile(r"\s*(?:[.;!?]+|,|\bthen\b|\band then\b)\s*")
@@ -83,7 +84,6 @@ def moves(behaviors: Sequence[str]) -> list[Move]:
 
 def clauses(instruction: str) -> list[str]:
     """Lower-cased clauses of an instruction, as the tokenizer's words joined by spaces."""
-    from .tokenize import tokenize
     text = " ".join(tokenize(instruction))
     return [c.strip() for c in _SPLIT.split(text) if c and c.strip()]
 
@@ -141,7 +141,6 @@ class PhraseBank:
         entering a room, how many name the goal ("office 12") and how many count it with an
         ordinal (``goal_named``, ``goal_ordinal``, and both); of the runs of cf, how many a
         clause names (``run_named``)."""
-        from .tokenize import tokenize  # noqa: F401  (examples carry their tokens)
         bank = cls()
         ends = named = counted = both = runs = run_clauses = 0
         for ex in examples:
@@ -152,8 +151,8 @@ class PhraseBank:
                 bank.add(move, situation, template)
             mvs = moves(ex.behaviors)
             runs += sum(m.move == "run" for m in mvs)
-            run_clauses += sum(r is not None and r[0] == "run"
-                               for r in map(read_clause, (c.split() for c in clauses(ex.instruction))))
+            read = [read_clause(c.split()) for c in clauses(ex.instruction)]
+            run_clauses += sum(r is not None and r[0] == "run" for r in read)
             if ex.behaviors and ex.behaviors[-1] in ("iol", "ior"):
                 ends += 1
                 toks = [t.lower() for t in ex.tokens]
@@ -235,7 +234,6 @@ def _slots(words: list[str], mv: Move, start: str, goal: str,
 def align(instruction: str, plan: Sequence[str]) -> list[tuple[str, str, str]]:
     """(move, situation, template) for the clauses of an instruction that read as one of its
     plan's moves: in order, each to the next move of its kind and side (runs to any run)."""
-    from .tokenize import tokenize
     mvs = moves(plan[1::2])
     cls_ = [c.split() for c in clauses(instruction)]
     read = [read_clause(c) for c in cls_]
