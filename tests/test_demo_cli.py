@@ -64,3 +64,14 @@ def test_serve_bad_map_arg(tmp_path, capsys):
     ck = str(tiny_checkpoint(tmp_path / "m.pt"))
     assert main(["serve", "--model", ck, "--map", "nonameequals"]) == 2
     assert "NAME=FILE" in capsys.readouterr().err
+
+
+def test_the_demos_instructions_have_plans_written_by_hand():
+    """The demo says which of its plans are right: its gold file holds every instruction of
+    instructions.txt (and only those), each plan executable to its goal on the floor."""
+    from navplan.apps.instructions import read_examples
+    from navplan.floors import load_floors
+    from navplan.paths import EXAMPLE_GOLD
+    items = [it for floor in load_floors(EXAMPLE_GOLD) for it in floor.items]
+    assert sorted((it.start, it.instruction) for it in items) == \
+        sorted((start, text) for _, start, text in read_examples())

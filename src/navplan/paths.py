@@ -9,5 +9,6 @@ BUNDLED_MODEL = PACKAGE / "bundled" / "multihead.pt"      # the model a command 
 EXAMPLES = PACKAGE / "examples"
 EXAMPLE_FLOOR = EXAMPLES / "floor.json"                    # the map `navplan demo` translates on
 EXAMPLE_INSTRUCTIONS = EXAMPLES / "instructions.txt"       # START<TAB>instruction, one a line
+EXAMPLE_GOLD = EXAMPLES / "floor.instructions.yaml"         # the same, with plans written by hand
 EXAMPLE_MAP_NAME = "example-floor"                         # the name inside floor.json
 WEB_DIR = PACKAGE / "apps" / "http" / "web"                # the page `navplan serve` serves

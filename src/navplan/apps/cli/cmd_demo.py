@@ -5,8 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from ...api import Navigator
+from ...floors import load_floors
 from ...maps.mapfile import load_map
-from ...paths import EXAMPLE_FLOOR
+from ...paths import EXAMPLE_FLOOR, EXAMPLE_GOLD
 from ..draw.show import draw_attention, draw_map, path_edges, write_attention_data
 from ..instructions import read_examples
 from .cmd_translate import format_result
@@ -32,9 +33,18 @@ def run(args) -> int:
     examples = read_examples()
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     results = nav.translate_many([(text, m, start) for _, start, text in examples])
+    # the plans written by hand for the same instructions: the demo says which are right
+    gold = {(it.start, it.instruction): it.behaviors
+            for floor in load_floors(EXAMPLE_GOLD) for it in floor.items}
     out = Path(args.out)
+    right = 0
     for k, ((_, start, text), r) in enumerate(zip(examples, results), 1):
         print(f"[{k}] from {start}: {text}\n{format_result(r)}")
+        plan = gold.get((start, text))
+        if plan is not None:
+            right += r.behaviors == plan
+            print("right:      " + ("yes" if r.behaviors == plan else
+                                    "no; written by hand: " + " ".join(plan)))
         if not args.no_pictures:
             d = out / f"{k:02d}"
             d.mkdir(parents=True, exist_ok=True)
@@ -45,4 +55,6 @@ def run(args) -> int:
             write_attention_data(att, d / "attention.json")
             print(f"pictures: {d}/")
         print()
+    print(f"exactly right: {right} of {len(examples)} (the plans written by hand: "
+          f"navplan/examples/{EXAMPLE_GOLD.name})")
     return 0
