@@ -166,7 +166,13 @@ def test_bench_functions_on_tiny_data(glove):
     model = new_model(tiny_config(glove), build_vocabs(ds), quiet=True)
     t = bench_translate(ds, model, split="dev", n_single=4, warmup=1)
     assert t["single_n"] == 4 and t["batched_n"] == 6
-    assert 0 < t["latency_ms_p50"] <= t["latency_ms_p99"]
+    assert 0 < t["latency_ms_p50"] <= t["latency_ms_p99"] and t["cpu_ms_p50"] > 0
+    # two models side by side in one run: both timed, interleaved, and their ratios
+    other = new_model(tiny_config(glove, names=True, location_input=True), build_vocabs(ds),
+                      quiet=True)
+    pair = bench_translate(ds, model, split="dev", n_single=4, warmup=1, against=other)
+    assert pair["against"]["single_n"] == 4 and pair["against"]["batched_n"] == 6
+    assert pair["ratio"]["cpu_ms_p50"] == pair["cpu_ms_p50"] / pair["against"]["cpu_ms_p50"]
     assert machine_info()["cores"] >= 1
     assert percentile([1.0, 2.0, 3.0, 4.0, 5.0], 50) == 3.0
     assert percentile([1.0, 2.0], 100) == 2.0 and percentile([7.0], 99) == 7.0

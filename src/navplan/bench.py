@@ -186,48 +186,79 @@ def percentile(xs: list[float], q: float) -> float:
 
 
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,
-                    batch_size: int = 256, warmup: int = 5) -> dict:
+                    batch_size: int = 256, warmup: int = 5, against=None,
+                    rounds: int = 2) -> dict:
     """Single-instruction latency (p50/p99) and batched throughput of the service's default
-    decoder (masked greedy)."""
+    decoder (masked greedy), in wall time and in the process's CPU time (which a busy machine
+    disturbs less). ``against``: a second model timed in the same run, interleaved with the
+    first instruction by instruction and batch by batch, so both meet the same machine; the
+    result then has its figures under ``against`` and their ratios under ``ratio`` (this
+    model's time over the other's). Batched figures are the best of ``rounds``."""
     from .decode import DecodeSpec, decode, encode
     from .evaluate import predict
     spec = DecodeSpec(DEFAULT_DECODER)
-    model.eval()
+    models = [model] if against is None else [model, against]
+    for m in models:
+        m.eval()
     examples = dataset.examples[split]
     maps = dataset.maps
-    cache = IdentityCache()
-    graph_cache = IdentityCache()  # per-map graph encodings, as the Navigator and the service keep them
+    caches = [IdentityCache() for _ in models]
+    # per-map graph encodings, as the Navigator and the service keep them
+    graph_caches = [IdentityCache() for _ in models]
     singles = examples[:n_single]
 
-    def translate_one(ex):
-        batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], model.vocabs,
-                           cache)
-        decode(model, batch, spec, memory=encode(model, batch, graph_cache))
+    def translate_one(k, ex):
+        m = models[k]
+        batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], m.vocabs,
+                           caches[k])
+        decode(m, batch, spec, memory=encode(m, batch, graph_caches[k]))
 
     with torch.inference_mode():
         for ex in singles[:warmup]:
-            translate_one(ex)
-    latencies = []
+            for k in range(len(models)):
+                translate_one(k, ex)
+    wall = [[] for _ in models]
+    cpu = [[] for _ in models]
     for ex in singles:
-        t0 = time.perf_counter()
-        with torch.inference_mode():
-            translate_one(ex)
-        latencies.append(time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    plans = predict(model, examples, maps, spec, batch_size=batch_size, cache=cache)
-    batched_s = time.perf_counter() - t0
-    return {
-        "split": split, "decoder": "masked greedy", "single_n": len(latencies),
-        "graph_cache": "per-map graph encodings cached across single requests (as the service)",
-        "latency_ms_p50": percentile(latencies, 50) * 1e3,
-        "latency_ms_p99": percentile(latencies, 99) * 1e3,
-        "latency_ms_mean": statistics.fmean(latencies) * 1e3,
-        "single_instructions_per_s": len(latencies) / sum(latencies),
-        "batched_n": len(examples), "batch_size": batch_size, "batched_seconds": batched_s,
-        "batched_instructions_per_s": len(examples) / batched_s,
-        # decoding time grows with plan length: an untrained model's plans may be longer
-        "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans),
-    }
+        for k in range(len(models)):
+            t0, c0 = time.perf_counter(), time.process_time()
+            with torch.inference_mode():
+                translate_one(k, ex)
+            wall[k].append(time.perf_counter() - t0)
+            cpu[k].append(time.process_time() - c0)
+    batched = [[] for _ in models]
+    plans = [None] * len(models)
+    for _ in range(rounds):
+        for k, m in enumerate(models):
+            t0, c0 = time.perf_counter(), time.process_time()
+            plans[k] = predict(m, examples, maps, spec, batch_size=batch_size, cache=caches[k])
+            batched[k].append((time.perf_counter() - t0, time.process_time() - c0))
+    results = []
+    for k in range(len(models)):
+        batched_s, batched_cpu = min(batched[k])
+        results.append({
+            "split": split, "decoder": "masked greedy", "single_n": len(wall[k]),
+            "graph_cache": "per-map graph encodings cached across single requests (as the "
+                           "service)",
+            "latency_ms_p50": percentile(wall[k], 50) * 1e3,
+            "latency_ms_p99": percentile(wall[k], 99) * 1e3,
+            "latency_ms_mean": statistics.fmean(wall[k]) * 1e3,
+            "cpu_ms_p50": percentile(cpu[k], 50) * 1e3,
+            "single_instructions_per_s": len(wall[k]) / sum(wall[k]),
+            "batched_n": len(examples), "batch_size": batch_size, "batched_seconds": batched_s,
+            "batched_cpu_seconds": batched_cpu,
+            "batched_instructions_per_s": len(examples) / batched_s,
+            # decoding time grows with plan length: an untrained model's plans may be longer
+            "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans[k]),
+        })
+    out = results[0]
+    if against is not None:
+        other = results[1]
+        out["against"] = other
+        out["ratio"] = {key: out[key] / other[key] for key in
+                        ("latency_ms_p50", "cpu_ms_p50", "batched_seconds",
+                         "batched_cpu_seconds")}
+    return out
 
 
 # ------------------------------------------------------------------------------ profile

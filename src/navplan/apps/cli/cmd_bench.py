@@ -48,6 +48,9 @@ def register(sub) -> None:
                         "timings do not depend on the weights)")
     r.add_argument("--arch", choices=MODELS, default="multihead",
                    help="architecture of the untrained model when no --model is given")
+    r.add_argument("--against", metavar="CKPT",
+                   help="a second checkpoint timed in the same run, interleaved with the first, "
+                        "and the ratios of their times (a fair comparison on a busy machine)")
     r.add_argument("--n", type=positive_int, default=200, help="single instructions timed (default 200)")
     r.add_argument("--split", default="test", help="examples to translate (default test)")
     add_graphs_override_args(r)
@@ -194,14 +197,30 @@ def run_translate(args) -> int:
     print(f"model: {source}\n  {c.model}, hidden {c.hidden}, heads "
           f"{c.heads if c.model == 'multihead' else '-'}, max decode length {c.max_decode_len}")
     print(f"data: {dataset.root} ({dataset.graph_label}), split {args.split}")
-    r = bench_translate(dataset, model, split=args.split, n_single=args.n)
-    print(f"  single instruction ({r['single_n']} examples, masked greedy, inference_mode): "
-          f"p50 {r['latency_ms_p50']:.1f} ms, p99 {r['latency_ms_p99']:.1f} ms, "
-          f"mean {r['latency_ms_mean']:.1f} ms")
-    print(f"  batched (batch {r['batch_size']}, {r['batched_n']} instructions): "
-          f"{r['batched_instructions_per_s']:.0f} instructions/s ({r['batched_seconds']:.2f} s); "
-          f"mean plan length {r['mean_plan_length']:.1f} behaviors")
+    against = None
+    if args.against:
+        from ...checkpoint import load_checkpoint
+        against, _ = load_checkpoint(args.against)
+    r = bench_translate(dataset, model, split=args.split, n_single=args.n, against=against)
+    for name, figures in [(args.model or "model", r)] + \
+            ([(args.against, r["against"])] if against is not None else []):
+        if against is not None:
+            print(f"{name}:")
+        print(f"  single instruction ({figures['single_n']} examples, masked greedy, "
+              f"inference_mode): p50 {figures['latency_ms_p50']:.1f} ms "
+              f"({figures['cpu_ms_p50']:.1f} ms CPU), p99 {figures['latency_ms_p99']:.1f} ms, "
+              f"mean {figures['latency_ms_mean']:.1f} ms")
+        print(f"  batched (batch {figures['batch_size']}, {figures['batched_n']} instructions): "
+              f"{figures['batched_instructions_per_s']:.0f} instructions/s "
+              f"({figures['batched_seconds']:.2f} s, {figures['batched_cpu_seconds']:.2f} s "
+              f"CPU); mean plan length {figures['mean_plan_length']:.1f} behaviors")
+    if against is not None:
+        q = r["ratio"]
+        print(f"time of {args.model} over {args.against}: single p50 "
+              f"{q['latency_ms_p50']:.2f} (CPU {q['cpu_ms_p50']:.2f}), batched "
+              f"{q['batched_seconds']:.2f} (CPU {q['batched_cpu_seconds']:.2f})")
     _write_json(args.json, {"bench": "translate", "machine": info, "disturbed": warning,
-                            "model": source, "config": c.to_dict(), "data": str(dataset.root),
+                            "model": source, "against": args.against,
+                            "config": c.to_dict(), "data": str(dataset.root),
                             "graphs": dataset.graph_source, "results": r})
     return 0
