@@ -154,3 +154,23 @@ def test_a_room_the_map_lacks_is_said_but_an_unnamed_hall_is_not():
     r = nav.translate("Exit the office and turn left. Office 2 is on your left.",
                       str(EXAMPLE_FLOOR), "O-0")
     assert not [w for w in r.warnings if "names place" in w]
+
+
+def test_the_name_codes_fast_path_is_the_same_function(glove):
+    """The fused encoding adds the codes' common row once per map and the rest only where a
+    code is not 0; the straightforward formulation adds every row to every triplet."""
+    from conftest import batch_of, build
+    from navplan.model.translator import set_fused
+    for arch in ("multihead", "baseline"):
+        for score in (("dot", "bilinear") if arch == "baseline" else ("dot",)):
+            ds, model = build(glove, model=arch, names=True, attention_score=score)
+            with torch.no_grad():
+                model.name_triplets.weight.normal_()
+            batch = batch_of(ds, model, range(6))
+            assert int(name_codes(batch)[1].max()) > 0     # something is named
+            model.eval()
+            with torch.no_grad():
+                fast = model(batch)
+                set_fused(model, False)
+                slow = model(batch)
+            assert torch.allclose(fast, slow, atol=1e-5), (arch, score)

@@ -37,19 +37,22 @@ class SoftAttention(nn.Module):
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
                 extra=None):
         """``extra``: see :func:`extra_rows`."""
-        if self.bilinear is not None:   # G W, once per map: (G W) U^T = G W U^T
-            graph_maps = nn.functional.linear(graph_maps, self.bilinear.weight.t())
-        if extra is not None:
-            extra = extra_rows(extra, self.bilinear.weight.t() if self.bilinear is not None
-                               else None)
+        w = self.bilinear.weight.t() if self.bilinear is not None else None
         if self.fused:
+            if extra is not None:    # the codes' common row once per map, the rest sparsely
+                graph_maps = graph_maps + extra[1][0]
+            if w is not None:   # G W, once per map: (G W) U^T = G W U^T
+                graph_maps = graph_maps @ w
             graph = torch.index_select(graph_maps, 0, graph_of)         # (B, M, 2h)
             if extra is not None:
-                graph = graph + extra
+                add_code_rows(graph, extra, w)
             scores = torch.baddbmm(mask_bias(instruction_mask, graph.dtype).unsqueeze(1), graph,
                                    instruction.transpose(1, 2))          # (B, M, T)
         else:
-            graph = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + extra
+            graph = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + \
+                extra_rows(extra)
+            if w is not None:
+                graph = graph @ w
             scores = torch.bmm(graph, instruction.transpose(1, 2))
             scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
@@ -89,12 +92,15 @@ class MultiHeadFusion(nn.Module):
         k, v = self.key_value(instruction).chunk(2, dim=-1)
         k, v = self._split(k), self._split(v)                            # (B, H, T, d)
         if self.fused:
-            # scaled once per map's queries, not per (example, triplet, word) score
-            q = self._split(self.query(graph_maps)) / math.sqrt(self.head_dim)
+            # scaled once per map's queries, not per (example, triplet, word) score;
+            # query(G + e) = query(G) + W_q e: the codes' common row e_0 once per map, the
+            # rows that differ from it per example (a few of a map's triplets are named)
+            base = graph_maps if extra is None else graph_maps + extra[1][0]
+            q = self._split(self.query(base)) / math.sqrt(self.head_dim)
             q = torch.index_select(q, 0, graph_of)                       # (B, H, M, d)
-            if extra is not None:   # query(G + e) = query(G) + W_q e, per example
-                q = q + self._split(extra_rows(extra, self.query.weight.t()) /
-                                    math.sqrt(self.head_dim))
+            if extra is not None:
+                add_code_rows(q, extra, self.query.weight.t() / math.sqrt(self.head_dim),
+                              heads=self.heads)
             B, H, M, d = q.shape
             bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
             scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
@@ -132,6 +138,26 @@ def extra_rows(extra, weight: torch.Tensor | None = None) -> torch.Tensor:
     function for K rows of work instead of B * M."""
     codes, table = extra
     return nn.functional.embedding(codes, table if weight is None else table @ weight)
+
+
+def add_code_rows(x: torch.Tensor, extra, weight: torch.Tensor | None = None,
+                  heads: int | None = None) -> None:
+    """Add to ``x`` (B, M, out), or (B, heads, M, out / heads) with ``heads``, what the rows of
+    ``extra`` = (codes, table) add beyond the table's row 0, times ``weight`` where given: in
+    place, at the (example, triplet) pairs whose code is not 0. With row 0 already added once
+    per map, ``x`` is then what :func:`extra_rows` would have made it, for the work of the few
+    named triplets rather than every one."""
+    codes, table = extra
+    b, j = torch.nonzero(codes, as_tuple=True)
+    if not len(b):
+        return
+    delta = table[codes[b, j]] - table[0]
+    if weight is not None:
+        delta = delta @ weight
+    if heads is None:
+        x[b, j] += delta.to(x.dtype)
+    else:
+        x[b, :, j] += delta.to(x.dtype).view(len(b), heads, -1)
 
 
 def mask_bias(mask: torch.Tensor, dtype=torch.float32) -> torch.Tensor:

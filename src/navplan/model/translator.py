@@ -22,7 +22,7 @@ from ..data.names import N_TRIPLET_CODES, N_WORD_CODES
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
-from .fusion import extra_rows, make_fusion
+from .fusion import add_code_rows, extra_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
@@ -141,13 +141,17 @@ class Translator(nn.Module):
             else:
                 reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
                                                     project=self.reduce_read, extra=named)
+            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
             if self.fused:  # index_select: its backward is much cheaper than indexing's
-                reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
+                base = G_maps if named is None else G_maps + named[1][0]
+                reduced_graph = torch.index_select(self.reduce_graph(base), 0, batch.graph_of)
+                fused = reduced_graph + reduced_read
+                if named is not None:   # e_0 once per map above, the rest where codes differ
+                    add_code_rows(fused, named, self.reduce_graph.weight.t())
             else:
-                reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
-            fused = reduced_graph + reduced_read
-            if named is not None:   # W_g (G + e) = W_g G + W_g e
-                fused = fused + extra_rows(named, self.reduce_graph.weight.t())
+                fused = self.reduce_graph(G_maps)[batch.graph_of] + reduced_read
+                if named is not None:
+                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
         if self.config.init_state == "zang":
