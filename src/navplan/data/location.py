@@ -26,11 +26,19 @@ def _spread(row: torch.Tensor, m: Map, frontier) -> None:
 
 def weights_at(walks: Iterable[tuple[Map, frozenset]], width: int, device=None) -> torch.Tensor:
     """(walks, width) weights, each row 1/k at the k triplets leaving that walk's frontier
-    (``walks``: (map, frontier) pairs; ``width``: the batch's padded triplet count)."""
+    (``walks``: (map, frontier) pairs; ``width``: the batch's padded triplet count). Written
+    with one indexed assignment for the whole batch (a decoder asks at every step)."""
     walks = list(walks)
-    out = torch.zeros(len(walks), width)
+    rows, cols, vals = [], [], []
     for i, (m, frontier) in enumerate(walks):
-        _spread(out[i], m, frontier)
+        leaving = m.rows_leaving(frontier)
+        if leaving:
+            rows += [i] * len(leaving)
+            cols += leaving
+            vals += [1.0 / len(leaving)] * len(leaving)
+    out = torch.zeros(len(walks), width)
+    if rows:
+        out[rows, cols] = torch.tensor(vals)
     return out if device is None else out.to(device)
 
 

@@ -123,6 +123,6 @@ class Ensemble:
                 if where is None:   # the same for every member: they read the same batch
                     where = location_weights(walks, s.memory.context.shape[1],
                                              s.memory.context.device)
-                s.x = m.embed_behaviors(chosen, walk, where, s.memory.context)
+                s.x = m.embed_behaviors(chosen, walk, where, s.memory)
             else:
                 s.x = m.embed_behaviors(chosen, walk)

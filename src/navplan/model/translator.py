@@ -38,6 +38,9 @@ class Memory:
     start: torch.Tensor
     fusion_weights: torch.Tensor | None   # None in training with the length-chunked fusion
     prepared: tuple | None = None   # (grad enabled?, what decoder.prepare made) at the first step
+    # decoding with Config.location_input: C times the location projection, made at the first
+    # step (the mean of projected rows is the projection of the mean: one product per plan)
+    location_rows: torch.Tensor | None = None
 
 
 class Translator(nn.Module):
@@ -208,16 +211,22 @@ class Translator(nn.Module):
                                  memory.prepared[1])
 
     def embed_behaviors(self, ids, walk: torch.Tensor | None = None,
-                        where: torch.Tensor | None = None, context: torch.Tensor | None = None):
+                        where: torch.Tensor | None = None, memory: Memory | None = None):
         """The decoder's input for behaviors ``ids``; with Config.walk_counters, plus the walk
         counters ``walk`` (..., len(WALK_FEATURES)) of where each walk is now; with
-        Config.location_input, plus the read of ``context`` (B, M, h) by the location weights
-        ``where`` (B, [L,] M) (data/location.py)."""
+        Config.location_input, plus the read of ``memory``'s context (B, M, h) by the location
+        weights ``where`` (B, [L,] M) (data/location.py)."""
         x = self.decoder.embed(ids)
         if self.walk_counters and walk is not None:
             x = x + self.walk_input(walk)
         if self.location_input and where is not None:
-            x = x + self.location_read(where, context)
+            if self.training or torch.is_grad_enabled() or where.dim() != 2:
+                x = x + self.location_read(where, memory.context)
+            else:   # a decoder's step: the context projected once per plan, read each step
+                if memory.location_rows is None:
+                    memory.location_rows = memory.context @ self.location_proj.weight.t()
+                x = x + torch.bmm(where.unsqueeze(1), memory.location_rows).squeeze(1) + \
+                    self.location_proj.bias
         return x
 
     def location_read(self, where: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
@@ -269,7 +278,7 @@ class Translator(nn.Module):
                                           memory.context.shape[1],
                                           memory.context.device)[:, 1:]
         inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
-                                      memory.context)
+                                      memory)
         return self.decoder(memory.start, inputs, memory.state, memory.context,
                             memory.context_mask, sample=sample)
 
