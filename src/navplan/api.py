@@ -41,7 +41,12 @@ from .paths import BUNDLED_MODEL
 # torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
 # where a model is loaded or run, so that every app can import this module cheaply.
 
-MAX_TOKENS = 300
+# What one instruction may be, on every interface (the service's schema and the ROS node's
+# message limit read these too). Each is checked before the work whose cost grows with it:
+# characters before tokenizing, then tokens and word length before the model's vocabulary.
+MAX_CHARS = 20_000          # characters of one instruction
+MAX_TOKENS = 300            # its tokens (the longest instruction of the dataset has 263)
+MAX_WORD_CHARS = 100        # characters of one of its words (no English word has 50)
 
 
 def default_model_path() -> Path:
@@ -175,6 +180,9 @@ def instruction_tokens(instruction) -> list[str]:
     every interface checks first (the CLI before it loads the model)."""
     if not isinstance(instruction, str):
         raise NavplanError("the instruction must be text")
+    if len(instruction) > MAX_CHARS:
+        raise NavplanError(f"the instruction is too long: {len(instruction):,} characters (at "
+                           f"most {MAX_CHARS:,})")
     try:
         instruction.encode("utf-8")
     except UnicodeEncodeError as e:
@@ -186,6 +194,13 @@ def instruction_tokens(instruction) -> list[str]:
     tokens = tokenize(instruction)
     if not tokens:
         raise NavplanError("the instruction is empty: nothing to translate")
+    if len(tokens) > MAX_TOKENS:
+        raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
+                           f"{MAX_TOKENS})")
+    longest = max(tokens, key=len)
+    if len(longest) > MAX_WORD_CHARS:
+        raise NavplanError(f"a word of the instruction is too long: {len(longest):,} characters "
+                           f"(at most {MAX_WORD_CHARS}): {shown_token(longest)}")
     return tokens
 
 
@@ -249,21 +264,23 @@ class Navigator:
 
     def prepare(self, instruction: str, map, start: str) -> Prepared:
         tokens = instruction_tokens(instruction)
-        # An instruction without one word the model knows (emoji, another language) would still
-        # decode to a confident-looking plan made from nothing: refuse it.
-        if not any(self.vocabs.knows(t) and any(c.isalnum() for c in t) for t in tokens):
+        # An instruction without one word the model knows (emoji, another language, only
+        # digits and punctuation: "[1,2,3]") would still decode to a confident-looking plan
+        # made from nothing: refuse it. Numbers say which door only beside a word.
+        if not any(self.vocabs.knows(t) and t.isalpha() for t in tokens):
             listed = (" ".join(shown_token(t) for t in tokens[:8])
                       + (" ..." if len(tokens) > 8 else ""))
-            raise NavplanError(f"no word of the instruction is known to the model, so there is "
-                               f"nothing to translate (tokens: {listed})")
-        if len(tokens) > MAX_TOKENS:
-            raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
-                               f"{MAX_TOKENS})")
+            raise NavplanError(f"no word of the instruction is known to the model (numbers and "
+                               f"punctuation alone do not say where to go), so there is nothing "
+                               f"to translate (tokens: {listed})")
         m = as_map(map)
         if not m.triplets:
             raise NavplanError(f"map {m.name or '?'} has no triplets: the model cannot encode "
                                "an empty map")
-        if not isinstance(start, str) or not start:
+        if not isinstance(start, str):
+            raise NavplanError(f"the start node must be text, a node id such as O-0 (not "
+                               f"{type(start).__name__})", token=repr(start))
+        if not start:
             raise NavplanError("the start node is missing")
         nodes = m.nodes
         if start not in nodes:
@@ -285,7 +302,7 @@ class Navigator:
             warnings.append("word(s) unknown to the model: "
                             + ", ".join(shown_token(t) for t in unk_words[:10])
                             + (" ..." if len(unk_words) > 10 else ""))
-        known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalnum()
+        known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalpha()
                           and t not in FUNCTION_WORDS)
         return Prepared(instruction, tokens, m, start, warnings, known)
 

@@ -26,5 +26,13 @@ class NavplanError(Exception):
             where += ": "
         elif self.line is not None:
             where = f"line {self.line}: "
-        tok = f" (token {self.token!r})" if self.token is not None else ""
+        tok, t = "", self.token
+        if isinstance(t, str) and len(t) > SHOWN_TOKEN:
+            # one line, whatever the input: a 20,000-character token is cut, its length said
+            tok = f" (token {t[:SHOWN_TOKEN]!r}... of {len(t):,} characters)"
+        elif t is not None:
+            tok = f" (token {t!r})"
         return f"{where}{self.message}{tok}"
+
+
+SHOWN_TOKEN = 80   # characters of a token a message repeats

@@ -32,7 +32,10 @@ _PRE_FIXES = [
     (re.compile(r"\boffice-o\b"), "office 0"),
     (re.compile(r"\bhall-o\b"), "hall 0"),
 ]
-_WORD_NUMBER = re.compile(r"([a-z]+)-?(\d+)")  # office-12, office12 -> office 12
+# office-12 -> office 12 (office12 splits anyway: letters and digits are tokens of their own).
+# Lookarounds, not ``([a-z]+)-?(\d+)``: that pattern rescans a run of letters from each of its
+# positions, so one 10,000-letter word took seconds (quadratic); this one is linear.
+_WORD_HYPHEN_NUMBER = re.compile(r"(?<=[a-z])-(?=\d)")
 # Letters of any script make one word (ASCII text tokenizes exactly as Zang et al.'s [a-z]+).
 _TOKEN = re.compile(r"[^\W\d_]+|\d+|[^\sa-z\d]")
 # Control characters that separate words; every other control (and format) character is dropped.
@@ -59,9 +62,15 @@ def normalize(text: str) -> str:
     return unicodedata.normalize("NFKC", "".join(kept))
 
 
-def shown(token: str) -> str:
+SHOWN_CHARS = 60   # a token longer than this is cut in messages (a 20,000-letter "word")
+
+
+def shown(token: str, limit: int = SHOWN_CHARS) -> str:
     """A token as a message may print it: escaped (``\\u202e``) where it holds a character that
-    is invisible or would reorder the terminal line, as it is otherwise."""
+    is invisible or would reorder the terminal line, as it is otherwise; past ``limit``
+    characters cut, with its length (one line must not carry a whole overlong input)."""
+    if len(token) > limit:
+        return f"{shown(token[:limit], limit)}... ({len(token):,} characters)"
     if token.isascii() and token.isprintable():
         return token
     if all(c.isprintable() and unicodedata.bidirectional(c) not in _HIDDEN_BIDI
@@ -75,7 +84,7 @@ def tokenize(text: str) -> list[str]:
     s = normalize(text).lower()
     for pattern, repl in _PRE_FIXES:
         s = pattern.sub(repl, s)
-    s = _WORD_NUMBER.sub(r"\1 \2", s)
+    s = _WORD_HYPHEN_NUMBER.sub(" ", s)
     tokens: list[str] = []
     for tok in _TOKEN.findall(s):
         fixed = TYPO_FIXES.get(tok, tok)

@@ -45,7 +45,7 @@ from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from ... import __version__
-from ...api import answer_types, as_map, plan_json
+from ...api import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, answer_types, as_map, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
 from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
@@ -85,7 +85,9 @@ InlineMap = Annotated[dict[str, Any], WithJsonSchema(_map_schema())]
 class TranslateRequest(BaseModel):
     # strict: "attention": "yes", 1 or "true" is a 422, not a guess that it means true
     model_config = ConfigDict(extra="forbid", strict=True)
-    instruction: str = Field(..., max_length=20_000, description="the navigation instruction")
+    instruction: str = Field(..., max_length=MAX_CHARS, description=(
+        f"the navigation instruction: at most {MAX_CHARS:,} characters, {MAX_TOKENS} tokens, "
+        f"words of at most {MAX_WORD_CHARS} characters"))
     map: Union[str, InlineMap] = Field(
         ..., description="a registered map name, or an inline map object "
                          "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}"

@@ -72,7 +72,7 @@ from geometry_msgs.msg import Point, PoseStamped
 from nav_msgs.msg import Path
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ...api import Navigator, as_map, plan_json
+from ...api import MAX_CHARS, Navigator, as_map, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
 from ...devices import DEFAULT_DEVICE, DEVICES
 from ...domain import node_kind
@@ -83,7 +83,9 @@ from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
 
 NODE_NAME = "navplan"
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
-MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
+# characters; longer messages are refused before parsing: an instruction's own limit and room
+# for the JSON around it (start, id)
+MAX_MESSAGE = MAX_CHARS + 2_000
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "start", "id")
 BEAM_PARAMETERS = ("beam", "alpha", "require_room")
