@@ -6,6 +6,7 @@ import json
 import time
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from conftest import big_layout, big_layout_yaml
 
@@ -49,3 +50,32 @@ def test_repeated_problems_are_listed_20_of_a_kind_then_counted():
     assert [p["message"] for p in counted] == [
         f"... and {40 - SHOWN_PER_KIND} more like the one above (`navplan map check` lists them all)"]
     assert out["problems"][-1] is not None and out["problems"][SHOWN_PER_KIND] == counted[0]
+
+
+def _old_problem_kind(severity, message):
+    import re
+    return severity, " ".join(re.sub(r"\S*\d\S*", "#", message).split())
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(["room", "O-12", "x", "3", " ", "  ", "\t", "a1b", "...", "é٣"]),
+                max_size=20))
+def test_problems_group_as_before_in_linear_time(pieces):
+    """Grouping reads a word holding a digit as ``#``, as the regex did (up to spacing); it is
+    linear now: ``\\S*\\d\\S*`` rescanned a long name from each of its characters (10,000
+    characters: 0.9 s, 100,000: over a minute, past the check's budget)."""
+    from navplan.apps.http.webui import problem_kind
+    from navplan.maps.problems import Problem
+    message = "".join(pieces)
+    assert problem_kind(Problem("warning", message)) == _old_problem_kind("warning", message)
+
+
+def test_a_long_name_in_problems_is_grouped_at_once():
+    from navplan.apps.http.webui import shown_problems
+    from navplan.maps.problems import Problem
+    name = "x" * 1_000_000
+    problems = [Problem("warning", f"room {name} unreachable {k}") for k in range(30)]
+    t0 = time.perf_counter()
+    shown, omitted = shown_problems(problems)
+    assert time.perf_counter() - t0 < 2.0
+    assert omitted == 10 and len(shown) == 21

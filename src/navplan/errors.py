@@ -26,13 +26,15 @@ class NavplanError(Exception):
             where += ": "
         elif self.line is not None:
             where = f"line {self.line}: "
-        tok, t = "", self.token
-        if isinstance(t, str) and len(t) > SHOWN_TOKEN:
-            # one line, whatever the input: a 20,000-character token is cut, its length said
-            tok = f" (token {t[:SHOWN_TOKEN]!r}... of {len(t):,} characters)"
-        elif t is not None:
-            tok = f" (token {t!r})"
-        return f"{where}{self.message}{tok}"
+        return f"{where}{self.message}{token_note(self.token)}"
 
 
 SHOWN_TOKEN = 80   # characters of a token a message repeats
+
+
+def token_note(token) -> str:
+    """`` (token 'x')`` after a message, or "" without a token: one line whatever the input, a
+    20,000-character token cut and its length said."""
+    if isinstance(token, str) and len(token) > SHOWN_TOKEN:
+        return f" (token {token[:SHOWN_TOKEN]!r}... of {len(token):,} characters)"
+    return f" (token {token!r})" if token is not None else ""

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import NavplanError
+from ..errors import NavplanError, token_note
 
 
 @dataclass
@@ -28,8 +28,7 @@ class Problem:
         elif self.line:
             where = f"line {self.line}: "
         at = f"{self.path}: " if self.path else ""
-        tok = f" (token {self.token!r})" if self.token is not None else ""
-        return f"{where}{self.severity}: {at}{self.message}{tok}"
+        return f"{where}{self.severity}: {at}{self.message}{token_note(self.token)}"
 
     def to_dict(self) -> dict:
         return {"severity": self.severity, "message": self.message, "path": self.path,

@@ -139,19 +139,24 @@ OMITTED_PATH = "..."       # the path of the line that counts the problems left 
 
 
 def problem_kind(p) -> tuple[str, str]:
-    """Problems of one kind differ only in the names and numbers in their message."""
-    return p.severity, re.sub(r"\S*\d\S*", "#", p.message)
+    """Problems of one kind differ only in the names and numbers in their message: each word
+    holding a digit reads ``#``. A split, not ``re.sub(r"\\S*\\d\\S*", ...)``: that pattern
+    rescans a long word from each of its characters (a 100,000-character name: over a minute)."""
+    return p.severity, " ".join("#" if _DIGIT.search(w) else w for w in p.message.split())
+
+
+_DIGIT = re.compile(r"\d")
 
 
 def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list, int]:
     """(the first ``per_kind`` problems of each kind in their order, each kind with more
     followed by one line that counts the rest; how many were left out). 5,013 warnings of one
     kind made a 6 MB answer."""
-    total = Counter(problem_kind(p) for p in problems)
+    kinds = [problem_kind(p) for p in problems]
+    total = Counter(kinds)
     seen: Counter = Counter()
     out = []
-    for p in problems:
-        kind = problem_kind(p)
+    for p, kind in zip(problems, kinds):
         seen[kind] += 1
         if seen[kind] <= per_kind:
             out.append(p)
