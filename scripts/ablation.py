@@ -31,6 +31,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from navplan.files import write_atomic
+
 CONFIGS = Path("configs/ablation")
 RUNS = Path("runs/ablation")
 # The reference each switch is compared with: the baseline's own for a baseline run.
@@ -241,7 +243,7 @@ def table(epochs: int, out: Path) -> int:
                   "its row keeps the figures this command printed at the commit named; rerun the "
                   "run (and `decoders`) to recompute them; its Δ columns are recomputed from the rounded "
                   "figures, so they may differ from the first table by 0.01."]
-    out.write_text("\n".join(lines) + "\n")
+    write_atomic(out, "\n".join(lines) + "\n")
     print(f"wrote {out}", file=sys.stderr)
     return 0
 

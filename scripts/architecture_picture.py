@@ -22,6 +22,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 from test_architecture import imports, modules, room_of  # noqa: E402
 
+from navplan.files import write_atomic  # noqa: E402
+
 # (x, y) of each room: stages bottom-up, the apps on top; the CLI starts the others
 PLACE = {"base": (2, 0), "maps": (2, 1), "data": (2, 2), "model": (2, 3), "decode": (2, 4),
          "pipeline": (2, 5), "apps": (0.6, 6.2), "draw": (2, 6.2), "http": (1.1, 7.4),
@@ -78,7 +80,7 @@ def main(out: str = str(ROOT / "docs" / "images" / "architecture.png")) -> None:
     ax.set_title("navplan: the rooms and their imports (an arrow: imports; all point down;\n"
                  "every room reads base, not drawn)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(out)
+    write_atomic(out, lambda f: fig.savefig(f, format="png"))
     print(f"wrote {out} ({sum(edges.values())} imports between rooms above base, "
           f"{len(edges)} arrows)")
 

@@ -24,6 +24,7 @@ from pathlib import Path
 import torch
 
 from navplan.config import DECODERS
+from navplan.files import write_atomic
 from navplan.reproduce import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -110,7 +111,7 @@ like the dataset's (node names O-, R-, K-, B-, C- with numbers; the 12 behaviors
 be checked for executability (the masked and beam decoders only emit executable plans) before a
 robot runs them.
 """
-    (BUNDLED / "MODEL_CARD.md").write_text(card)
+    write_atomic(BUNDLED / "MODEL_CARD.md", card)
     print(f"wrote {out} ({out.stat().st_size / 1e6:.1f} MB) and {BUNDLED / 'MODEL_CARD.md'}")
     return 0
 

@@ -21,6 +21,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from navplan.files import write_atomic
+
 CONFIGS = Path("configs/counting")
 RUNS = Path("runs/counting")
 REFERENCE = "reference"
@@ -181,7 +183,7 @@ def table(epochs: int, dense: Path | None, out: Path, pointer: list[Path] = ()) 
               f"`python scripts/counting.py run NAME:SEED --epochs {epochs} --threads 1` (each: "
               f"`{' '.join(command('NAME', 1, epochs, 1, False)).replace('-s1', '-sSEED').replace('--seed 1', '--seed SEED')}`, "
               "seed as given). Config files: configs/counting/."]
-    out.write_text("\n".join(lines) + "\n")
+    write_atomic(out, "\n".join(lines) + "\n")
     print(f"wrote {out}", file=sys.stderr)
     return 0
 

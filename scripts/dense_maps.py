@@ -32,6 +32,7 @@ from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.dense import densify
 from navplan.decode import DecodeSpec
 from navplan.evaluate import evaluate_examples
+from navplan.files import write_atomic
 
 VARIANTS = ("sparse", "mask-sides", "mask-slots", "graph-sides")
 
@@ -99,8 +100,7 @@ def main(argv=None) -> int:
     if args.json:
         commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
                                 text=True).stdout.strip()
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps({
+        write_atomic(args.json, json.dumps({
             "command": "python scripts/dense_maps.py " + " ".join(argv or sys.argv[1:]),
             "commit": commit, "date": datetime.date.today().isoformat(), "split": args.split,
             "rows": rows}, indent=1) + "\n")

@@ -41,6 +41,7 @@ from torch import nn
 from navplan.config import Config
 from navplan.data.dataset import dataset_for
 from navplan.data.dense import densify
+from navplan.files import write_atomic
 from navplan.metrics import score as score_plans
 from navplan.data.glove import load_glove
 from navplan.domain import BEHAVIORS, ROOM_KINDS, node_kind
@@ -203,10 +204,9 @@ def evaluate(args) -> dict:
             d = Path(args.predictions)
             d.mkdir(parents=True, exist_ok=True)
             name = f"layout-pointer{'-dense' if args.dense else ''}-{split}.txt"
-            (d / name).write_text("".join(" ".join(w) + "\n" for w in plans))
+            write_atomic(d / name, "".join(" ".join(w) + "\n" for w in plans))
     if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
+        write_atomic(args.json, json.dumps(result, indent=1) + "\n")
     return result
 
 
@@ -262,8 +262,7 @@ def run(args) -> dict:
                   "last5_dev_M@0": sum(h["dev_M@0"] for h in history[-5:]) / len(history[-5:]),
                   "history": history, "command": " ".join(["python", *sys.argv])}
         if args.json:   # after every epoch: a run cut short still says how far it got
-            Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-            Path(args.json).write_text(json.dumps(result, indent=1))
+            write_atomic(args.json, json.dumps(result, indent=1))
     return result
 
 

@@ -14,6 +14,8 @@ import re
 import sys
 from pathlib import Path
 
+from navplan.files import write_atomic
+
 DEFAULT_TABLE = "results/layout-dev-chosen/table.md"
 MARKER = re.compile(r"^<!-- begin (?P<table>\S+) \(scripts/readme_table\.py\) -->$", re.M)
 
@@ -57,7 +59,7 @@ def main(argv=None) -> int:
         same = new == readme
         print(f"{args.readme}: tables {'match' if same else 'DIFFER from'} {', '.join(tables)}")
         return 0 if same else 1
-    readme_path.write_text(new)
+    write_atomic(readme_path, new)
     print(f"{args.readme}: table copied from {', '.join(tables)}")
     return 0
 

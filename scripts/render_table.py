@@ -11,6 +11,7 @@ import json
 import sys
 from pathlib import Path
 
+from navplan.files import write_atomic
 from navplan.reproduce import render_table
 
 
@@ -23,7 +24,7 @@ def main(argv=None) -> int:
     results = json.loads((out / "results.json").read_text())
     models = list(results["summary"])
     decoders = list(dict.fromkeys(d for m in results["summary"].values() for d in m))
-    (out / "table.md").write_text(render_table(results, models, results["seeds"], decoders))
+    write_atomic(out / "table.md", render_table(results, models, results["seeds"], decoders))
     print(f"wrote {out / 'table.md'} from {out / 'results.json'}")
     return 0
 

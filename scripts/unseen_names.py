@@ -29,6 +29,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
+from navplan.files import write_atomic  # noqa: E402
 
 NAME = re.compile(r"^([A-Z])-(\d+)$")
 
@@ -145,7 +146,7 @@ def main(argv=None) -> int:
     print(f"unseen ids cost {gap:.2f} M@0 points on dev "
           f"({figures['original']['M@0']:.2f} -> {figures['unseen']['M@0']:.2f})")
     if args.out:
-        Path(args.out).write_text(json.dumps({
+        write_atomic(args.out, json.dumps({
             "model": str(shown_path), "commit": commit, "graphs": dataset.graph_label, "decoder": args.decoder,
             "examples": len(dev), "seed": args.seed, "known_ids": known,
             "figures": figures, "m0_cost_unseen": round(gap, 2)}, indent=2) + "\n")

@@ -12,7 +12,7 @@ PACKAGE = SRC / "navplan"
 
 # navplan's own modules that are neither a stage nor an app: the words, errors, paths and the
 # few settings every stage reads
-BASE = {"domain", "errors", "paths", "cache", "devices", "config"}
+BASE = {"domain", "errors", "paths", "files", "cache", "devices", "config"}
 
 # room -> the rooms it may import (its own always)
 ALLOWED = {

@@ -21,6 +21,7 @@ from .cache import IdentityCache
 from .data.batch import make_batch
 from .data.dataset import example_graph
 from .domain import KINDS
+from .files import write_atomic
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",
@@ -146,5 +147,5 @@ def plot_attention_classes(stats: dict, path: str | Path, title: str) -> None:
     ax.legend(fontsize=8)
     ax.grid(axis="y", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=110))
     plt.close(fig)

@@ -1,9 +1,9 @@
 """Checkpoints hold everything needed to use or resume a model: weights, config, vocabularies,
 the data manifest (original or rebuilt graphs) and, for resuming, optimizer and RNG state.
-Writes are atomic (temp file + rename) so a killed run never leaves a torn checkpoint."""
+Writes are atomic (navplan.files: temp file, fsync, rename) so a killed run or a full disk never
+leaves a torn checkpoint."""
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import torch
@@ -11,15 +11,12 @@ import torch
 from .config import Config
 from .data.batch import Vocabs
 from .errors import NavplanError
+from .files import write_atomic
 from .model.translator import Translator
 
 
 def save_atomic(obj, path: str | Path) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    torch.save(obj, tmp)
-    os.replace(tmp, path)
+    write_atomic(path, lambda f: torch.save(obj, f))
 
 
 def model_state(model: Translator, manifest: dict, **extra) -> dict:

@@ -9,6 +9,7 @@ from .data.batch import make_batch
 from .data.dataset import example_graph
 from .decode import DecodeSpec, Ensemble, Plan, decode
 from .devices import device_of
+from .files import write_atomic
 from .metrics import goal_reached, score
 
 
@@ -56,7 +57,5 @@ def evaluate_examples(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DE
 
 def write_predictions(path: str | Path, plans) -> None:
     """One plan a line (behaviors only), aligned with the split's .answer file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text("".join(" ".join(p.behaviors) + "\n" for p in plans))
+    write_atomic(path, "".join(" ".join(p.behaviors) + "\n" for p in plans))
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 import datetime as dt
 import hashlib
 import json
-import os
 import statistics
 import subprocess
 import time
@@ -36,6 +35,7 @@ from .data.dataset import SPLIT_TITLES, dataset_for, example_graph
 from .decode import DecodeSpec, Ensemble, Plan
 from .errors import NavplanError
 from .evaluate import evaluate_examples, write_predictions
+from .files import write_atomic
 from .metrics import paired_gap
 from .train import log, train
 
@@ -108,11 +108,9 @@ class EvaluationCache:
             saved = json.loads(path.read_text())
             return saved["metrics"], [Plan(behaviors=b) for b in saved["behaviors"]]
         metrics, plans = evaluate_examples(model, examples, maps, spec, progress=spec.name)
-        self.root.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")  # processes may share the cache
-        tmp.write_text(json.dumps({"key": json.loads(key), "metrics": metrics,
-                                   "behaviors": [list(p.behaviors) for p in plans]}))
-        os.replace(tmp, path)  # atomic: a killed run leaves no half-written entry
+        # atomic: a killed run leaves no half-written entry (processes may share the cache)
+        write_atomic(path, json.dumps({"key": json.loads(key), "metrics": metrics,
+                                       "behaviors": [list(p.behaviors) for p in plans]}))
         return metrics, plans
 
 
@@ -281,8 +279,8 @@ def system_spec(model, decoder: str, evaluate, dev, figures: dict, sys_name: str
 
 
 def write_outputs(results: dict, out: Path, models, seeds, decoders) -> None:
-    (out / "results.json").write_text(json.dumps(results, indent=2) + "\n")
-    (out / "table.md").write_text(render_table(results, models, seeds, decoders))
+    write_atomic(out / "results.json", json.dumps(results, indent=2) + "\n")
+    write_atomic(out / "table.md", render_table(results, models, seeds, decoders))
     plot_curves(results, out / "curves.png")
     plot_bars(results, out / "bars.png")
     log(f"wrote {out}/table.md, results.json, predictions/, curves.png, bars.png")
@@ -346,7 +344,7 @@ def write_attention_analysis(seed_model, dataset, tests, out: Path, graphs: str)
         png = f"attention-classes-{split}.png"
         plot_attention_classes(stats, out / png, f"attention mass by word class, {title}")
         parts += [f"![attention mass by word class]({png})", ""]
-    (out / "attention.md").write_text("\n".join(parts) + "\n")
+    write_atomic(out / "attention.md", "\n".join(parts) + "\n")
     return stats_all
 
 
@@ -672,7 +670,7 @@ def plot_curves(results, path):
         ax.legend(fontsize=8)
     fig.suptitle(f"navplan training, {results['graphs']}", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=110))
     plt.close(fig)
 
 
@@ -702,5 +700,5 @@ def plot_bars(results, path):
     axes[1].legend(fontsize=7, loc="lower right")
     fig.suptitle(f"published (hatched, original graphs) vs ours ({results['graphs']})", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=110))
     plt.close(fig)

@@ -8,6 +8,7 @@ so a resumed run draws exactly the batches the uninterrupted one would have.
 from __future__ import annotations
 
 import csv
+import io
 import os
 import random
 import sys
@@ -26,6 +27,7 @@ from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
 from .data.landmarks import add_landmarks
+from .files import write_atomic
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
 
@@ -361,12 +363,11 @@ def follow_rank0(stale: int, dist_info: DistInfo) -> int:
 
 def _write_log(path: Path, history: list[dict]) -> None:
     keys = list(dict.fromkeys(k for row in history for k in row))
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        w.writerows(history)
-    os.replace(tmp, path)
+    text = io.StringIO(newline="")
+    w = csv.DictWriter(text, fieldnames=keys)
+    w.writeheader()
+    w.writerows(history)
+    write_atomic(path, text.getvalue())
 
 
 def _progress(total: int, desc: str, enabled: bool):

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
 from ..errors import NavplanError
+from ..files import write_atomic
 from ..maps.graph import Map, parse_graph_line, rebuild_maps
 from ..maps.layout import start_first as reorganize
 from .landmarks import add_landmarks
@@ -329,7 +330,6 @@ def _write_rebuilt(out: Path, present, examples, maps, manifest) -> None:
     the per-map graphs as ``maps.graph`` with their names in ``maps.names``, and a manifest."""
     try:
         out.mkdir(parents=True, exist_ok=True)
-        pid = os.getpid()  # per-process temp files: DDP ranks share the cache
         lines: dict[int, str] = {}
 
         def line(g):
@@ -339,14 +339,12 @@ def _write_rebuilt(out: Path, present, examples, maps, manifest) -> None:
 
         files = {s: [line(ex.graph) for ex in examples[s]] for s in present}
         files["maps"] = [line(maps[n]) for n in maps]
+        # each file atomic, with a temporary name of its own (DDP ranks share the cache)
         for s, ls in files.items():
-            tmp = out / f"{s}.graph.{pid}.tmp"
-            tmp.write_text("".join(x + "\n" for x in ls))
-            tmp.replace(out / f"{s}.graph")
-        (out / f"maps.names.{pid}.tmp").write_text("".join(n + "\n" for n in maps))
-        (out / f"maps.names.{pid}.tmp").replace(out / "maps.names")
-        (out / f"manifest.json.{pid}.tmp").write_text(json.dumps(manifest, indent=2) + "\n")
-        (out / f"manifest.json.{pid}.tmp").replace(out / "manifest.json")   # written last
-    except OSError as e:
-        raise NavplanError(f"cannot write the graph cache ({e.strerror}); set NAVPLAN_CACHE to a "
+            write_atomic(out / f"{s}.graph", "".join(x + "\n" for x in ls))
+        write_atomic(out / "maps.names", "".join(n + "\n" for n in maps))
+        write_atomic(out / "manifest.json", json.dumps(manifest, indent=2) + "\n")  # last
+    except (OSError, NavplanError) as e:
+        why = e.strerror if isinstance(e, OSError) else str(e)
+        raise NavplanError(f"cannot write the graph cache ({why}); set NAVPLAN_CACHE to a "
                            "writable directory", file=str(out)) from None

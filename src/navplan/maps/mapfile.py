@@ -42,6 +42,7 @@ import yaml
 
 from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
+from ..files import write_atomic
 from .graph import Map, Triplet, parse_graph_line, unknown_names_message
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_route_graph,
@@ -705,11 +706,8 @@ def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
     path = Path(path)
     fmt = format_of(path, fmt)
     doc = m if isinstance(m, MapDoc) else MapDoc.from_map(m)
-    text = dump_doc(doc, fmt)
-    try:
-        path.write_text(text, encoding="utf-8")
-    except OSError as e:
-        raise NavplanError(f"cannot write map file: {e.strerror}", file=str(path)) from None
+    # atomic: a full disk leaves the file it would replace whole (navplan.files)
+    write_atomic(path, dump_doc(doc, fmt))
 
 
 __all__ = ["KINDS", "Problem", "MapDoc", "MapFormat", "FORMATS", "SUFFIXES", "format_of",

@@ -15,6 +15,7 @@ import json
 from pathlib import Path
 
 from ...config import MODELS
+from ...files import write_atomic
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
     writable_file
@@ -80,8 +81,7 @@ def _start(args):
 
 def _write_json(path, result) -> None:
     if path:
-        Path(path).parent.mkdir(parents=True, exist_ok=True)
-        Path(path).write_text(json.dumps(result, indent=2) + "\n")
+        write_atomic(path, json.dumps(result, indent=2) + "\n")
         print(f"results: {path}")
 
 

@@ -22,6 +22,7 @@ from pathlib import Path
 from ...config import DECODERS, DEFAULT_DECODER
 from ...data.dataset import SPLITS, parse_answer, read_lines
 from ...errors import NavplanError
+from ...files import write_atomic
 from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
                      beam_settings, writable_dir)
 
@@ -99,7 +100,7 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     result = {"model": str(model_path), "split": split, "decoder": decoder,
               "decoder_settings": spec.settings(), "graphs": dataset.graph_label,
               "metrics": metrics}
-    (out_dir / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
+    write_atomic(out_dir / f"{name}.json", json.dumps(result, indent=2) + "\n")
     if as_json:
         print(json.dumps(result, indent=2))
     else:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ...data.dataset import SPLITS, find_data_dir, load_split
 from ...errors import NavplanError
+from ...files import write_atomic
 from ...maps.graph import natural_key
 from ...maps.layout import reconstruct
 from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
@@ -186,10 +187,7 @@ def _export_route(args) -> int:
         raise NavplanError(f"the graph written breaks the Route Server schema: "
                            f"{problems[0][0]}: {problems[0][1]}")
     if args.output:
-        try:
-            Path(args.output).write_text(text, encoding="utf-8")
-        except OSError as e:
-            raise NavplanError(f"cannot write: {e.strerror}", file=args.output) from None
+        write_atomic(args.output, text)
         obj = json.loads(text)
         n_nodes = sum(f["geometry"]["type"] == "Point" for f in obj["features"])
         print(f"wrote {args.output} (a Nav2 Route Server graph: {n_nodes} nodes, "

@@ -10,7 +10,7 @@ from ...config import DECODERS, DEFAULT_DECODER
 from ...maps.mapfile import load_map
 from ..draw.show import check_drawable, show
 from .cmd_translate import format_result
-from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
+from .common import add_bundled_model_arg, add_device_arg, empty_dir, threads_int
 
 
 def register(sub) -> None:
@@ -24,7 +24,11 @@ def register(sub) -> None:
     p.add_argument("--start", required=True, metavar="NODE")
     p.add_argument("--gold", metavar="BEHAVIORS", help='the true plan, e.g. "ool cf iol"')
     p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER)
-    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="a new or empty folder for the pictures and data")
+    p.add_argument("--force", action="store_true",
+                   help="write into a folder that holds files already, replacing those of the "
+                        "same names (map.png, attention*.png, attention.json)")
     p.add_argument("--no-attention", action="store_true",
                    help="draw the map only: no attention pictures or data")
     p.add_argument("--threads", type=threads_int, default=1)
@@ -38,7 +42,7 @@ def run(args) -> int:
     # a map too big to draw is refused now, not after minutes of translating, and before
     # the output folder is made
     check_drawable(m, args.map, args.start)
-    writable_dir(args.out, "--out")
+    empty_dir(args.out, "--out", args.force)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     r, paths, notes = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
                            decoder=args.decoder, attention=not args.no_attention)

@@ -156,6 +156,16 @@ def writable_dir(path, flag: str):
     return p
 
 
+def empty_dir(path, flag: str, force: bool):
+    """:func:`writable_dir`, and without ``force`` a folder that holds nothing yet: a command
+    that writes a set of files (``show``) must not replace files it did not write, unasked."""
+    p = Path(path)
+    if not force and p.is_dir() and any(p.iterdir()):
+        raise NavplanError(f"{flag} {p}: the folder is not empty, and its files of the same "
+                           "names would be replaced; give a new or empty folder, or --force")
+    return writable_dir(p, flag)
+
+
 def writable_file(path, flag: str):
     """``path`` as a file this process can write (its directory created if missing); else a
     NavplanError naming the flag and the path. An existing file is not touched here."""

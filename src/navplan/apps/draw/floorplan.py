@@ -13,6 +13,7 @@ import textwrap
 from collections import defaultdict
 from pathlib import Path
 
+from ...files import write_atomic
 from ...domain import HEADING_UNIT as UNIT, ROOM_KINDS
 from ...maps.poses import Geometry, geometry_of
 from ...maps.usermap import place_corridors
@@ -399,9 +400,11 @@ def save_figure(fig, out_path) -> Path:
     import matplotlib.pyplot as plt
     fig.tight_layout(pad=0.4)      # a thin margin; the size stays the figure's
     out_path = Path(out_path)
-    fig.savefig(out_path)
-    plt.close(fig)
-    return out_path
+    try:   # atomic (navplan.files): a full disk leaves no half-drawn picture
+        return write_atomic(out_path, lambda f: fig.savefig(f, format=out_path.suffix[1:] or
+                                                            "png"))
+    finally:
+        plt.close(fig)
 
 
 def layout_of_map(m):

@@ -21,6 +21,7 @@ from ...api import as_map
 from ...config import DEFAULT_DECODER
 from ...domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
 from ...errors import NavplanError
+from ...files import staged_folder, write_atomic
 from ...maps.graph import natural_key
 from . import floorplan
 from ...progress import steps_bar
@@ -205,12 +206,10 @@ def write_attention_data(attention: dict, out_path) -> Path:
     """Every head's full matrix (triplets x words) as JSON: what no picture of a big map can
     show legibly."""
     import json
-    out_path = Path(out_path)
-    out_path.write_text(json.dumps({
+    return write_atomic(out_path, json.dumps({
         "words": attention["words"], "triplets": attention["triplets"],
         "heads": [[[round(float(w), 5) for w in row] for row in head]
                   for head in attention["heads"]]}))
-    return out_path
 
 
 def draw_attention(attention: dict, out_dir, steps, prefix: str = "attention") -> list[Path]:
@@ -291,28 +290,26 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
         if bad:
             raise NavplanError("--gold must be behaviors only (e.g. 'ool cf iol')", token=bad[0])
     out_dir = Path(out_dir)
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise NavplanError(f"cannot create output folder: {e.strerror}", file=str(out_dir)) from None
     notes: list[str] = []
-    with steps_bar(3 if attention else 2, "show") as bar:
+    # All files or none: drawn into a folder of their own inside out_dir, then renamed into
+    # place (a full disk halfway leaves out_dir as it was, not a map without its attention).
+    with steps_bar(3 if attention else 2, "show") as bar, staged_folder(out_dir) as stage:
         bar.set_postfix_str("translating")
         r = navigator.translate(instruction, m, start, decoder=decoder, attention=attention)
         bar.update()
         mp = as_map(m)
         title = f"{instruction!r} from {start}"
         bar.set_postfix_str("drawing the map")
-        paths = [draw_map(mp, out_dir / "map.png", start=start, predicted=r.behaviors,
+        paths = [draw_map(mp, stage / "map.png", start=start, predicted=r.behaviors,
                           gold=gold, title=title)]
         bar.update()
         if attention:
             bar.set_postfix_str("attention")
-            pictures = draw_attention(r.attention, out_dir, path_edges(mp, start, r.behaviors))
+            pictures = draw_attention(r.attention, stage, path_edges(mp, start, r.behaviors))
             if not pictures:
                 notes.append("no attention picture: the plan's steps use no triplet of the map "
                              "(attention.json has every weight)")
             paths += pictures
-            paths.append(write_attention_data(r.attention, out_dir / "attention.json"))
+            paths.append(write_attention_data(r.attention, stage / "attention.json"))
             bar.update()
-    return r, paths, notes
+    return r, [out_dir / p.name for p in paths], notes
