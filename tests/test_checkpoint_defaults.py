@@ -11,9 +11,12 @@ from pathlib import Path
 
 import pytest
 import torch
+from hypothesis import given, settings, strategies as st
 
 from conftest import EXAMPLES, tiny_checkpoint, write_tiny
+from navplan.api import Navigator
 from navplan.apps import cli
+from navplan.apps.http.serve import create_app
 from navplan.decode import DecodeSpec
 from navplan.errors import NavplanError
 
@@ -302,3 +305,64 @@ def test_checkpoint_records_each_training_call(glove, tmp_path, monkeypatch):
     assert [(t["command"], t["first_epoch"]) for t in record] == \
         [("navplan train --epochs 1", 1), ("navplan train --epochs 2 --resume", 2)]
     assert all(t["commit"] and t["date"] for t in record)
+
+
+# ---------------------------------------------------------------- the bounds, on every interface
+
+@settings(max_examples=40, deadline=None)
+@given(beam=st.one_of(st.integers(-10**12, 10**12), st.just(10**9), st.just(33)),
+       alpha=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.just(1e308),
+                       st.just(500.0)))
+def test_beam_bounds_are_one_rule_everywhere(beam, alpha):
+    """Whatever width and alpha a caller asks for, DecodeSpec (the API, the service, the ROS
+    node) and the CLI flags agree: inside the bounds it decodes, outside it is a one-line
+    error; never an OverflowError or a 72 GB allocation."""
+    import argparse
+    from navplan.apps.cli.common import add_beam_args
+    from navplan.decode.dispatch import ALPHAS, BEAM_WIDTHS
+    from navplan.errors import NavplanError
+    ok = BEAM_WIDTHS.problem(beam) is None and ALPHAS.problem(alpha) is None
+    try:
+        DecodeSpec("beam", beam=beam, alpha=alpha)
+        spec_ok = True
+    except NavplanError as e:
+        spec_ok = False
+        assert "\n" not in str(e) and ("beam width" in str(e) or "alpha" in str(e))
+    assert spec_ok == ok
+    p = argparse.ArgumentParser(exit_on_error=False)
+    add_beam_args(p)
+    try:
+        p.parse_args(["--beam", str(beam), "--alpha", repr(alpha)])
+        flags_ok = True
+    except (argparse.ArgumentError, SystemExit):
+        flags_ok = False
+    assert flags_ok == ok
+
+
+@pytest.mark.parametrize("body, says", [
+    ({"beam": 1_000_000}, "beam"), ({"alpha": 500}, "alpha"), ({"alpha": 1e308}, "alpha"),
+    ({"beam": 33}, "beam"),
+])
+def test_extreme_beam_settings_are_a_422_not_a_500(tmp_path, body, says):
+    from fastapi.testclient import TestClient
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "t.pt"))
+    with TestClient(create_app(nav, {"floor": EXAMPLES / "floor.json"})) as c:
+        r = c.post("/translate", json={"instruction": TEXT, "map": "floor", "start": "O-0",
+                                       "decoder": "beam", **body})
+        assert r.status_code == 422 and says in r.json()["detail"], r.text
+
+
+@pytest.mark.parametrize("flags", [["--alpha", "1e308"], ["--beam", "1000000"],
+                                   ["--alpha", "500"]])
+def test_extreme_beam_flags_are_one_line(tmp_path, flags):
+    rc, out, err = run_cli(["translate", "--map", str(EXAMPLES / "floor.json"), "--start",
+                            "O-0", "--decoder", "beam", *flags, TEXT])
+    assert rc == 2 and err.count("\n") == 1 and "out of range" in err, err
+
+
+def test_extreme_beam_settings_in_the_api_are_navplan_errors(tmp_path):
+    from navplan.errors import NavplanError
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "t.pt"))
+    for kw in ({"alpha": 1e308}, {"beam": 10**6}, {"alpha": 500}):
+        with pytest.raises(NavplanError):
+            nav.translate(TEXT, EXAMPLES / "floor.json", "O-0", "beam", **kw)

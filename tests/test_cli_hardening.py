@@ -392,7 +392,7 @@ def test_train_help_lists_every_config_field_with_its_range_or_choices(capsys):
     (["bench", "train", "--heads", "0"], "argument --heads: 0 is out of range"),
     (["bench", "train", "--arch", "both", "--heads", "3"], "heads = 3: must divide"),
     (["evaluate", "--beam", "0"],
-     "argument --beam: 0 is out of range: beam = 0: must be 1 or more"),
+     "argument --beam: 0 is out of range: beam = 0: must be between 1 and 32"),
 ])
 def test_config_flags_out_of_range_or_unknown_exit_2_naming_the_flag(bases, argv, msg):
     command = tuple(argv[:2]) if argv[0] == "bench" else (argv[0],)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import queue
 import random
@@ -280,8 +281,12 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
                                                           require_room=True))
         assert got == want
         bad = node.set_parameters([P("beam", value=0)])[0]
-        assert not bad.successful and "beam must be 1 or more" in bad.reason
+        assert not bad.successful and "beam must be between 1 and 32" in bad.reason
         assert not node.set_parameters([P("alpha", value=-1.0)])[0].successful
+        for name, value in (("beam", 10**9), ("beam", 33), ("alpha", 1e308), ("alpha", 500.0),
+                            ("alpha", math.inf)):   # the bounds of every interface
+            bad = node.set_parameters([P(name, value=value)])[0]
+            assert not bad.successful and f"parameter {name} must be" in bad.reason
     finally:
         node.set_parameters([P("decoder", value="masked"), P("beam", value=3),
                              P("alpha", value=1.0), P("require_room", value=False)])
@@ -296,7 +301,9 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
      "parameter start must be text"),
     ({"map": str(FLOOR), "parameter_overrides": [Parameter("alpha", value="x")]},
      "parameter alpha must be a number"),
-    ({"map": str(FLOOR), "beam": 0}, "the beam width must be a positive integer"),
+    ({"map": str(FLOOR), "beam": 0}, "the beam width must be an integer between 1 and 32"),
+    ({"map": str(FLOOR), "beam": 10**9}, "the beam width must be an integer between 1 and 32"),
+    ({"map": str(FLOOR), "alpha": 1e308}, "alpha must be a number >= 0 and <= 10"),
 ])
 def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
     from navplan.errors import NavplanError

@@ -20,8 +20,12 @@ from .greedy import greedy_decode
 from .plan import Plan
 
 
-BEAM_WIDTHS = Range(1)
-ALPHAS = Range(0.0)
+# Beam search's bounds, the one rule for every interface (the flags, the API, the service's
+# schema, the ROS node's parameters). A width's cost grows with it (1,000,000 tried to allocate
+# 72 GB) and 32 is far past where wider beams stop helping; past alpha 10, len**alpha overflows
+# nothing yet but ranks by length alone (and 500 overflowed a float).
+BEAM_WIDTHS = Range(1, 32)
+ALPHAS = Range(0.0, 10.0)
 
 
 @dataclass(frozen=True)
@@ -44,10 +48,11 @@ class DecodeSpec:
                                token=str(self.name))
         if isinstance(self.beam, bool) or not isinstance(self.beam, int) or \
                 BEAM_WIDTHS.problem(self.beam):
-            raise NavplanError("the beam width must be a positive integer", token=str(self.beam))
+            raise NavplanError(f"the beam width must be an integer {BEAM_WIDTHS}",
+                               token=str(self.beam))
         if (isinstance(self.alpha, bool) or not isinstance(self.alpha, (int, float))
                 or ALPHAS.problem(self.alpha)):
-            raise NavplanError("the length normalisation alpha must be a number >= 0",
+            raise NavplanError(f"the length normalisation alpha must be a number {ALPHAS}",
                                token=str(self.alpha))
         if not isinstance(self.require_room, bool):
             raise NavplanError("require_room must be true or false", token=str(self.require_room))

@@ -47,6 +47,7 @@ from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 from ... import __version__
 from ...api import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, answer_types, as_map, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
+from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
 from ...maps.mapfile import map_from_obj
@@ -56,7 +57,6 @@ from .webui import add_web_routes
 MAX_BODY = 1_000_000
 MAX_ATTENTION = 50_000     # attention weights in one answer (~0.4 MB of JSON)
 LARGE_TRIPLETS = 400       # maps above this are decoded in the large-request lane
-MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost grows with it)
 
 
 def _map_schema() -> dict:
@@ -97,10 +97,11 @@ class TranslateRequest(BaseModel):
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
     # Beam search's settings (decoder "beam" only); left out, the model's dev-chosen ones.
-    beam: int | None = Field(None, ge=1, le=MAX_BEAM, description=(
+    beam: int | None = Field(None, ge=BEAM_WIDTHS.lo, le=BEAM_WIDTHS.hi, description=(
         "beam width, hypotheses kept per example (beam decoder only; default: the model's "
         "dev-chosen width, GET /healthz model.decoding)"))
-    alpha: float | None = Field(None, ge=0, allow_inf_nan=False, description=(
+    alpha: float | None = Field(None, ge=ALPHAS.lo, le=ALPHAS.hi, allow_inf_nan=False,
+                                description=(
         "length normalisation: finished plans ranked by log p / len**alpha (beam decoder "
         "only; default: the model's dev-chosen alpha)"))
     require_room: bool | None = Field(None, description=(
@@ -418,6 +419,14 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     @app.exception_handler(NavplanError)
     async def _navplan_error(request: Request, exc: NavplanError):
         return JSONResponse(status_code=422, content={"detail": str(exc)})
+
+    @app.exception_handler(Exception)
+    async def _bug(request: Request, exc: Exception):
+        # A bug of ours still answers in the API's one shape (uvicorn logs the traceback),
+        # not as a plain-text "Internal Server Error".
+        return JSONResponse(status_code=500, content={
+            "detail": f"internal error ({type(exc).__name__}): the server's log has the "
+                      "details; please report it"})
 
     @app.exception_handler(ServerStopping)
     async def _stopping(request: Request, exc: ServerStopping):

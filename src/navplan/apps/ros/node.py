@@ -74,6 +74,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ...api import MAX_CHARS, Navigator, as_map, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
+from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...devices import DEFAULT_DEVICE, DEVICES
 from ...domain import node_kind
 from ...errors import NavplanError
@@ -330,8 +331,9 @@ class NavplanNode(Node):
         # beam settings: the flags', else the checkpoint's dev-chosen ones
         chosen = self.navigator.decode_spec("beam", beam=beam, alpha=alpha,
                                             require_room=require_room)
-        self._declare("beam", chosen.beam, "beam width (decoder beam)", kind="an integer")
-        self._declare("alpha", float(chosen.alpha), "beam length normalisation, >= 0",
+        self._declare("beam", chosen.beam, f"beam width (decoder beam), {BEAM_WIDTHS}",
+                      kind="an integer")
+        self._declare("alpha", float(chosen.alpha), f"beam length normalisation, {ALPHAS}",
                       kind="a number such as 1.0")
         self._declare("require_room", chosen.require_room,
                       "beam plans must end in a room", kind="true or false")
@@ -385,10 +387,10 @@ class NavplanNode(Node):
                     f"(its nodes: {shown})")
         if name == "decoder" and value not in DECODERS:
             return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
-        if name == "beam" and value < 1:
-            return f"parameter beam must be 1 or more, not {value}"
-        if name == "alpha" and not value >= 0:
-            return f"parameter alpha must be a number >= 0, not {value}"
+        if name in ("beam", "alpha"):    # the bounds every interface has (decode.dispatch)
+            problem = (BEAM_WIDTHS if name == "beam" else ALPHAS).problem(value)
+            if problem:
+                return f"parameter {name} {problem}, not {value}"
         return None
 
     def decode_spec(self):
