@@ -52,17 +52,88 @@ def read_checkpoint(path: str | Path, map_location="cpu") -> dict:
         raise NavplanError(f"not a navplan checkpoint ({type(e).__name__})", file=str(path)) from None
     if not isinstance(ckpt, dict) or ckpt.get("format") != "navplan-1":
         raise NavplanError("not a navplan checkpoint", file=str(path))
+    for key, what in (("weights", "its weights"), ("config", "the settings it was built with"),
+                      ("vocabs", "its vocabularies")):
+        if not isinstance(ckpt.get(key), dict):
+            raise NavplanError(f"a broken checkpoint: no {key!r} ({what})", file=str(path))
     return ckpt
 
 
 def load_checkpoint(path: str | Path, map_location="cpu") -> tuple[Translator, dict]:
+    """The model a checkpoint holds, checked against its own config first: a config that does
+    not make its weights (another architecture or size), a vocabulary that is not one, or a
+    weight that is NaN or infinite (a diverged run) is a one-line NavplanError naming the file,
+    never a torch traceback or a plan of <pad> with confidence NaN."""
     ckpt = read_checkpoint(path, map_location)
-    # Checkpoints from before the layout graphs were trained on coarse, all-plans graphs.
-    config = Config.from_dict({"graphs": "coarse", "protocol": "all-plans", **ckpt["config"]})
-    vocabs = Vocabs.from_dict(ckpt["vocabs"])
-    glove = ckpt["weights"]["instruction_encoder.glove"]
-    model = Translator(config, vocabs, torch.zeros_like(glove),
-                       torch.zeros(glove.shape[0]))
+    model = _model_for(ckpt, str(path))
     model.load_state_dict(ckpt["weights"])
     model.eval()
     return model, ckpt
+
+
+def _model_for(ckpt: dict, path: str) -> Translator:
+    """An untrained model of the checkpoint's config and vocabularies whose every parameter has
+    the shape of the checkpoint's weight of the same name, the weights finite; else raises."""
+    def bad(why: str) -> NavplanError:
+        return NavplanError(f"a broken checkpoint: {why}", file=path)
+    try:
+        # Checkpoints from before the layout graphs were trained on coarse, all-plans graphs.
+        config = Config.from_dict({"graphs": "coarse", "protocol": "all-plans",
+                                   **ckpt["config"]})
+    except NavplanError as e:
+        raise bad(f"its config: {e}") from None
+    except (TypeError, ValueError) as e:
+        raise bad(f"its config: {e}") from None
+    vocabs = _vocabs_of(ckpt["vocabs"], bad)
+    weights = ckpt["weights"]
+    for name, w in weights.items():
+        if not isinstance(w, torch.Tensor):
+            raise bad(f"weight {name} is a {type(w).__name__}, not a tensor")
+        if w.is_floating_point() and not bool(torch.isfinite(w).all()):
+            raise bad(f"weight {name} holds NaN or infinite values (a training run that "
+                      "diverged)")
+    glove = weights.get("instruction_encoder.glove")
+    if glove is None or glove.dim() != 2 or glove.shape[0] != len(vocabs.words):
+        raise bad(f"its word vectors (instruction_encoder.glove) do not fit its "
+                  f"{len(vocabs.words)}-word vocabulary")
+    try:
+        model = Translator(config, vocabs, torch.zeros_like(glove),
+                           torch.zeros(glove.shape[0]))
+    except Exception as e:   # a config value the model cannot be built with
+        raise bad(f"its config does not make a model ({type(e).__name__}: {e})") from None
+    made = model.state_dict()
+    shape = (f"{config.model}, hidden {config.hidden}"
+             + (f", {config.heads} heads" if config.model == "multihead" else ""))
+    missing = [k for k in made if k not in weights]
+    extra = [k for k in weights if k not in made]
+    if missing or extra:
+        names = ", ".join((missing or extra)[:3]) + (" ..." if len(missing or extra) > 3 else "")
+        raise bad(f"its weights are not those of its config ({shape}): "
+                  + (f"{len(missing)} missing ({names})" if missing
+                     else f"{len(extra)} the config has no place for ({names})"))
+    for k, t in made.items():
+        if tuple(weights[k].shape) != tuple(t.shape):
+            raise bad(f"its weights are not those of its config ({shape}): {k} is "
+                      f"{list(weights[k].shape)}, the config makes {list(t.shape)}")
+    return model
+
+
+def _vocabs_of(d: dict, bad) -> Vocabs:
+    """The checkpoint's vocabularies, each a list of distinct strings; behaviors navplan's."""
+    from .data.batch import _VOCAB_FIELDS
+    from .data.vocab import EOS, PAD
+    from .domain import BEHAVIORS
+    for k in _VOCAB_FIELDS:
+        v = d.get(k)
+        itos = v.get("itos") if isinstance(v, dict) else None
+        if not isinstance(itos, list) or not all(isinstance(s, str) for s in itos):
+            raise bad(f"its {k} vocabulary is missing or not a list of strings")
+        if len(set(itos)) != len(itos):
+            raise bad(f"its {k} vocabulary lists a word twice")
+    if d["behaviors"]["itos"] != [PAD, EOS, *BEHAVIORS]:
+        raise bad("its behaviors vocabulary is not navplan's (<pad>, <eos>, then "
+                  f"{' '.join(BEHAVIORS)})")
+    try:
+        return Vocabs.from_dict(d)
+    except (TypeError, ValueError, KeyError) as e:
+        raise bad(f"its vocabularies: {type(e).__name__}: {e}") from None
