@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 import torch
 
 from navplan.api import MAX_TOKENS, Navigator, Result
@@ -273,3 +274,32 @@ def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hol
             errors.append(repr(e))
     run_threads(hammer, 8, 1e-5)
     assert not errors and not wrong, (errors[:3], wrong[:3])
+
+
+# ------------------------------------------------------------------ text that says nothing
+
+@settings(max_examples=200, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(alphabet=st.sampled_from(list("0123456789 ,.;:!?[]()-'\"\t#%/") + ["٣", "①"]),
+               min_size=1, max_size=40))
+def test_digits_and_punctuation_alone_are_refused(nav, floor, text):
+    """Numbers and punctuation say which door only beside a word: alone ("[1,2,3]", "1 2 3")
+    they got a confident plan (0.993) to a room nobody named."""
+    from navplan.errors import NavplanError
+    with pytest.raises(NavplanError, match="no word of the instruction is known|is empty"):
+        nav.prepare(text, floor, "O-0")
+
+
+@pytest.mark.parametrize("text, guess", [("left", True), ("go left 1 2 3 4", True),
+                                         ("the the the", True),
+                                         ("go out of the office and turn left", False)])
+def test_a_plan_from_too_few_words_is_flagged_a_guess(nav, floor, text, guess):
+    r = nav.translate(text, floor, "O-0")
+    assert r.guess is guess and r.to_dict()["guess"] is guess
+    assert any("mostly a guess" in w for w in r.warnings) is guess
+
+
+def test_a_start_that_is_not_text_says_so(nav, floor):
+    from navplan.errors import NavplanError
+    with pytest.raises(NavplanError, match="the start node must be text, a node id such as O-0, not the int 3"):
+        nav.translate("go out and turn left", floor, 3)

@@ -77,6 +77,9 @@ def expected(api, text, start, decoder="masked"):
     out = json.loads(json.dumps(plan_json(m.name, api.translate(text, m, start, decoder))))
     if not out["executable"]:
         out["error"] = "not sent on ~/path and ~/goal: the plan is not executable on the map"
+    elif out["guess"]:
+        out["error"] = ("not sent on ~/path and ~/goal: too few known words say where to go, "
+                        "so the plan is mostly a guess (set publish_guesses to send such plans)")
     return out
 
 
@@ -215,6 +218,50 @@ def test_bad_instruction_gets_an_error_object_and_the_node_goes_on(at_start, api
     got = client.ask(data)
     assert set(got) >= {"error", "instruction", "start"} and "behaviors" not in got
     assert reason in got["error"], got["error"]
+    assert client.ask(TEXT) == expected(api, TEXT, "O-0")
+
+
+@pytest.mark.parametrize("data", ["[1,2,3]", "1 2 3", "... !!! 42", '{"instruction": "3 4"}'])
+def test_digits_and_punctuation_alone_are_refused(at_start, data):
+    got = at_start[1].ask(data)
+    assert "no word of the instruction is known" in got["error"] and "behaviors" not in got
+
+
+def test_a_guess_is_answered_but_not_sent_to_the_robot_unless_asked(at_start, api):
+    """"left" alone has one word that says where to go: its plan (9 steps) is mostly the
+    model's guess, flagged in the answer and kept off ~/path and ~/goal unless
+    publish_guesses is set."""
+    node, client = at_start
+    got = client.ask("left")
+    assert got["guess"] is True and got["executable"] and got["poses"]
+    assert "mostly a guess" in got["error"] and got == expected(api, "left", "O-0")
+    time.sleep(0.5)
+    assert client.paths.empty() and client.goals.empty()
+    try:
+        assert node.set_parameters([Parameter("publish_guesses", value=True)])[0].successful
+        sent = client.ask("left")
+        assert "error" not in sent and sent["guess"] is True
+        assert [p.pose.position.x for p in client.paths.get(timeout=TIMEOUT).poses] == \
+            [p["x"] for p in sent["poses"]]
+    finally:
+        node.set_parameters([Parameter("publish_guesses", value=False)])
+    ok = client.ask(TEXT)     # a real instruction is sent as before
+    assert ok["guess"] is False and "error" not in ok
+    assert client.paths.get(timeout=TIMEOUT).poses
+
+
+@pytest.mark.parametrize("data, says", [
+    ("a" * 20_000, "a word of the instruction is too long: 20,000 characters"),
+    ("a" * 30_000, "the message is too long: 30,000 characters"),
+    (("go to office-12 and turn left. " * 1000)[:20_000], "too long: "),
+    ("a" * 1_000_000, "the message is too long: 1,000,000 characters"),
+])
+def test_a_long_message_is_refused_at_once(at_start, api, data, says):
+    node, client = at_start
+    t0 = time.monotonic()
+    got = client.ask(data)
+    assert time.monotonic() - t0 < 5.0          # it took 21 s for 30,000 characters
+    assert says in got["error"] and len(json.dumps(got)) < 3000, got["error"][:300]
     assert client.ask(TEXT) == expected(api, TEXT, "O-0")
 
 

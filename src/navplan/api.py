@@ -77,6 +77,10 @@ class Result:
     decoder: str
     tokens: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    # Fewer than MIN_KNOWN_WORDS known words say where to go ("left", "go there"): the plan is
+    # mostly the model's guess (a warning says which words). The ROS node sends no such plan
+    # to a robot unless its publish_guesses parameter is set.
+    guess: bool = False
     attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
     # On a layout map, per node of ``nodes`` its pose in the map frame {node, id, x, y, yaw}
     # (navplan.maps.poses), the Route Server node ids of the walk, and the named places it
@@ -278,8 +282,8 @@ class Navigator:
             raise NavplanError(f"map {m.name or '?'} has no triplets: the model cannot encode "
                                "an empty map")
         if not isinstance(start, str):
-            raise NavplanError(f"the start node must be text, a node id such as O-0 (not "
-                               f"{type(start).__name__})", token=repr(start))
+            raise NavplanError(f"the start node must be text, a node id such as O-0, not the "
+                               f"{type(start).__name__} {shown_token(repr(start))}")
         if not start:
             raise NavplanError("the start node is missing")
         nodes = m.nodes
@@ -404,7 +408,8 @@ class Navigator:
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
                 end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
-                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att,
+                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk),
+                guess=len(p.known_words) < MIN_KNOWN_WORDS, attention=att,
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,
                 in_words=plan_in_words(p.map, p.start, plan.behaviors)))

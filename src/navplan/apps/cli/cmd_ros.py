@@ -27,6 +27,9 @@ def register(sub) -> None:
     add_beam_args(p)
     p.add_argument("--frame-id", default=None,
                    help="frame of the markers, ~/path and ~/goal (default map)")
+    p.add_argument("--publish-guesses", action="store_true", dest="publish_guesses",
+                   help="send plans that are mostly a guess (too few known words say where to "
+                        "go) on ~/path and ~/goal too")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     add_device_arg(p)
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
@@ -46,4 +49,5 @@ def run(args) -> int:
     from ..ros.node import run as run_node    # rclpy: only once it is known to be there
     return run_node(model=args.model, map=args.map, start=args.start, decoder=args.decoder,
                     frame_id=args.frame_id, threads=args.threads, device=args.device,
-                    ros_args=args.ros_args, **beam_settings(args))
+                    ros_args=args.ros_args, publish_guesses=args.publish_guesses,
+                    **beam_settings(args))

@@ -162,6 +162,8 @@ def _response_model() -> type[BaseModel]:
         "places": (list[PlacePose], "the map's named places the walk passes"),
         "poses_note": (str | None, "why there are no poses, where there are none"),
         "in_words": (str, "the plan in words, step by step (for a person to check it)"),
+        "guess": (bool, "too few known words say where to go: the plan is mostly the model's "
+                        "guess (warnings says which)"),
     }
     fields: dict[str, Any] = {}
     for name, (tp, doc) in answer_types().items():

@@ -13,6 +13,9 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
               a plan must end in a room (bool); default: the ones the checkpoint records as
               chosen on dev (the bundled model's: 3, 1.0, false). Read with decoder beam.
     frame_id  the frame of the markers, ~/path and ~/goal (default ``map``).
+    publish_guesses
+              send plans that are mostly the model's guess (the answer's ``guess``: too few
+              known words say where to go, "left") on ~/path and ~/goal too (default false).
 
 Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
@@ -26,7 +29,8 @@ Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/goal          out  geometry_msgs/PoseStamped  the pose of the room the plan ends in
 
 ~/path and ~/goal carry only plans that a robot may follow (:func:`path_problem`): executable,
-ending at one room, every pose finite and inside the map's bounds. Any other plan's answer on
+ending at one room, every pose finite and inside the map's bounds, and not a guess unless
+``publish_guesses`` is set. Any other plan's answer on
 ~/plan gets an "error" saying why, and nothing goes out on ~/path or ~/goal. A map without
 geometry (a graph map) has no poses: those two topics stay silent.
 
@@ -87,6 +91,7 @@ MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker 
 # characters; longer messages are refused before parsing: an instruction's own limit and room
 # for the JSON around it (start, id)
 MAX_MESSAGE = MAX_CHARS + 2_000
+ECHOED_CHARS = 1000         # of an instruction, in the error answer that repeats it
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "start", "id")
 BEAM_PARAMETERS = ("beam", "alpha", "require_room")
@@ -157,8 +162,8 @@ def parse_request(data: str, start: str | None) -> Request:
     """A ~/instruction message -> Request. ``start`` is the node's current start; a JSON
     message's own "start" wins. Raises NavplanError naming what is wrong."""
     if len(data) > MAX_MESSAGE:
-        raise NavplanError(f"the message is too long: {len(data)} characters (at most "
-                           f"{MAX_MESSAGE})")
+        raise NavplanError(f"the message is too long: {len(data):,} characters (at most "
+                           f"{MAX_MESSAGE:,})")
     text = data.strip()
     rid, has_id = None, False
     if text.startswith("{"):
@@ -191,11 +196,12 @@ def error_json(reason: str, data: str, req: Request | None = None, start: str | 
     """The answer on ~/plan for input that cannot be translated."""
     out: dict[str, Any] = {"error": reason}
     if req is not None:
-        out.update(instruction=req.instruction, start=req.start)
+        # an overlong instruction is echoed cut (its error says how long it was)
+        out.update(instruction=req.instruction[:ECHOED_CHARS], start=req.start)
         if req.has_id:
             out["id"] = req.id
     else:
-        out.update(instruction=data[:200], start=start or None)
+        out.update(instruction=data[:ECHOED_CHARS], start=start or None)
     return out
 
 
@@ -303,7 +309,8 @@ class NavplanNode(Node):
                  start: str | None = None, decoder: str | None = None,
                  frame_id: str | None = None, threads: int | None = 1,
                  beam: int | None = None, alpha: float | None = None,
-                 require_room: bool | None = None, device: str | None = None, **node_kw):
+                 require_room: bool | None = None, device: str | None = None,
+                 publish_guesses: bool = False, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
         self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
@@ -311,6 +318,9 @@ class NavplanNode(Node):
         self._declare("start", start or "", "the robot's current node; also set by ~/start")
         self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
         self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers, ~/path, ~/goal")
+        self._declare("publish_guesses", bool(publish_guesses),
+                      "send plans that are mostly a guess (too few known words) on ~/path",
+                      kind="true or false")
 
         map_path = self.get_parameter("map").value
         if not map_path:
@@ -482,6 +492,10 @@ class NavplanNode(Node):
             for (i, req, _), r in zip(group, results):
                 answers[i] = plan_json(self.map.name, r)
                 problem = path_problem(self.map, answers[i])
+                if problem is None and r.guess and \
+                        not self.get_parameter("publish_guesses").value:
+                    problem = (f"too few known words say where to go, so the plan is mostly a "
+                               f"guess (set publish_guesses to send such plans)")
                 if problem is not None and r.poses is not None:
                     answers[i]["error"] = f"not sent on ~/path and ~/goal: {problem}"
                 if req.has_id:
@@ -560,7 +574,8 @@ def _init_rclpy(ros_args, default_hook) -> None:
 
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
-        device=None, ros_args=(), beam=None, alpha=None, require_room=None) -> int:
+        device=None, ros_args=(), beam=None, alpha=None, require_room=None,
+        publish_guesses=False) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
@@ -588,7 +603,8 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
             raise _Stopped()
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
                            frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
-                           require_room=require_room, device=device)
+                           require_room=require_room, device=device,
+                           publish_guesses=publish_guesses)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:
