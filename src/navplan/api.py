@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
-from .cache import IdentityCache
+from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
 from .config import DEFAULT_DECODER
 from .data.tokenize import shown as shown_token, tokenize
 from .maps.graph import Map, node_name, node_parts
@@ -221,9 +221,10 @@ class Navigator:
         # beam settings the checkpoint's own figures were measured with (chosen on dev)
         self.decoding = decode_settings(self.ckpt)
         # Per map, kept across requests (maps recur; inline ones are new objects each time,
-        # and the cache's bound drops the old ones): its graph encoding and its index tensors.
-        self._graph_cache = IdentityCache()
-        self._batch_cache = IdentityCache()
+        # and the caches' byte budgets drop the old ones): its graph encoding and its index
+        # tensors.
+        self._graph_cache = IdentityCache(max_bytes=GRAPH_CACHE_BYTES)
+        self._batch_cache = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
 
     def fork(self) -> "Navigator":
         """Another Navigator on the same (read-only) model with its own caches and lock, so

@@ -7,8 +7,11 @@ index tensors, its graph encoding, its masks, a split's digest) is an :class:`Id
 
 - keyed by ``id(obj)``, holding ``obj`` itself beside the value, so the object cannot be freed
   and its id reused by another object while the entry lives (and a lookup checks identity too);
-- bounded: at most ``maxsize`` objects, the least recently used dropped first, so a long-running
-  service fed new inline maps keeps a fixed memory;
+- bounded: at most ``maxsize`` objects, the least recently used dropped first; and, where
+  ``max_bytes`` is given (every cache a long-running service or node holds), at most that many
+  bytes, each entry weighed when it is stored (:func:`approx_bytes` of the value and of the
+  object it keeps alive). A count alone did not bound memory: one 24,000-room inline map
+  costs ~230 MB of caches, so 1,024 of them had no bound worth the name;
 - thread-safe: the service's two lanes and the ROS node's worker share caches, and a lookup
   (find, then mark as recently used) must not meet another thread's eviction between the two.
   ``make`` runs outside the lock, so a slow one does not hold up other lookups (two threads
@@ -16,19 +19,39 @@ index tensors, its graph encoding, its masks, a split's digest) is an :class:`Id
 """
 from __future__ import annotations
 
+import sys
 import threading
 from collections import OrderedDict
 from typing import Any, Callable
 
 DEFAULT_MAXSIZE = 1024   # objects: a service's working set of maps, ~100 train maps, a batch's
 
+# The byte budgets of the caches that live as long as a service or a ROS node: each Navigator's
+# (the service has two, one a lane) graph encodings and index tensors, and the map mask's rows
+# (one for the process). Weighed by approx_bytes, which errs high (a 24,000-room map weighs
+# ~158 MB and holds ~72 MB): together at most 2 x (512 + 256) + 256 MiB = 1.75 GiB weighed.
+# Each is big enough for the maps a service registers (a 5,000-room floor: ~65 MB of graph
+# encoding and map), so those stay cached beside a stream of inline maps.
+GRAPH_CACHE_BYTES = 512 << 20
+BATCH_CACHE_BYTES = 256 << 20
+MASK_ROWS_BYTES = 256 << 20
+
 
 class IdentityCache:
-    def __init__(self, maxsize: int = DEFAULT_MAXSIZE):
+    def __init__(self, maxsize: int = DEFAULT_MAXSIZE, *, max_bytes: int | None = None,
+                 weigh: Callable[[Any, Any], int] | None = None):
+        """``max_bytes``: the most bytes the entries may hold together, each weighed by
+        ``weigh(obj, value)`` (default :func:`approx_bytes` of both) when stored; the most
+        recently stored entry is kept even where it alone is over (the request in hand needs
+        it), the others dropped least recently used first."""
         if maxsize < 1:
             raise ValueError(f"maxsize must be at least 1, not {maxsize}")
         self.maxsize = maxsize
-        self._entries: OrderedDict[int, tuple[Any, Any]] = OrderedDict()  # id -> (obj, value)
+        self.max_bytes = max_bytes
+        self._weigh = weigh or (lambda obj, value: approx_bytes(obj) + approx_bytes(value))
+        self.nbytes = 0          # what the entries weigh together (with max_bytes only)
+        # id -> (obj, value, bytes)
+        self._entries: OrderedDict[int, tuple[Any, Any, int]] = OrderedDict()
         self._lock = threading.Lock()
 
     def __len__(self) -> int:
@@ -53,13 +76,19 @@ class IdentityCache:
         return value if found else default
 
     def put(self, obj, value):
-        """Store ``value`` for ``obj``, dropping the least recently used entries past maxsize;
-        returns ``value``."""
+        """Store ``value`` for ``obj``, dropping the least recently used entries past maxsize
+        (and max_bytes); returns ``value``."""
+        size = self._weigh(obj, value) if self.max_bytes is not None else 0  # outside the lock
         with self._lock:
-            self._entries[id(obj)] = (obj, value)
-            self._entries.move_to_end(id(obj))
-            while len(self._entries) > self.maxsize:
-                self._entries.popitem(last=False)
+            old = self._entries.pop(id(obj), None)
+            if old is not None:
+                self.nbytes -= old[2]
+            self._entries[id(obj)] = (obj, value, size)
+            self.nbytes += size
+            while len(self._entries) > self.maxsize or (
+                    self.max_bytes is not None and self.nbytes > self.max_bytes
+                    and len(self._entries) > 1):
+                self.nbytes -= self._entries.popitem(last=False)[1][2]
         return value
 
     def get_or_make(self, obj, make: Callable[[Any], Any]):
@@ -70,3 +99,41 @@ class IdentityCache:
     def clear(self) -> None:
         with self._lock:
             self._entries.clear()
+            self.nbytes = 0
+
+
+def approx_bytes(x, depth: int = 6) -> int:
+    """About the memory ``x`` holds: a tensor its storage, containers and objects their
+    parts (a long list or dict weighed by its first 64 items), down to ``depth`` levels.
+    Shared parts count once per holder, so it errs high; it is a budget, not a measurement."""
+    import torch   # already loaded wherever a cache holds tensors
+    if isinstance(x, torch.Tensor):
+        return x.untyped_storage().nbytes() + 100
+    size = sys.getsizeof(x)
+    if depth == 0 or isinstance(x, (str, bytes, int, float, bool, type(None))):
+        return size
+    if isinstance(x, dict):
+        items = list(_sample(x.items(), len(x)))
+        part = sum(approx_bytes(k, depth - 1) + approx_bytes(v, depth - 1) for k, v in items)
+        return size + _scaled(part, len(items), len(x))
+    if isinstance(x, (list, tuple, set, frozenset)):
+        items = list(_sample(x, len(x)))
+        part = sum(approx_bytes(v, depth - 1) for v in items)
+        return size + _scaled(part, len(items), len(x))
+    fields = getattr(x, "__dict__", None)
+    if fields is not None:
+        return size + approx_bytes(fields, depth - 1)
+    slots = [s for c in type(x).__mro__ for s in getattr(c, "__slots__", ())]
+    return size + sum(approx_bytes(getattr(x, s, None), depth - 1) for s in slots)
+
+
+_SAMPLE = 64
+
+
+def _sample(items, n):
+    it = iter(items)
+    return (next(it) for _ in range(min(n, _SAMPLE)))
+
+
+def _scaled(part: int, seen: int, n: int) -> int:
+    return part if seen == n or seen == 0 else part * n // seen

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import torch
 
-from ..cache import IdentityCache
+from ..cache import MASK_ROWS_BYTES, IdentityCache, approx_bytes
 from ..maps.graph import ROOM_KINDS, node_kind
 
 
@@ -60,9 +60,11 @@ def _executable_row(m, frontier, beh) -> list[bool]:
     """Memoised per (behavior vocabulary, map, frontier): decoding revisits the same few
     frontiers, and a service the same maps (the caller copies a row before changing it). A row
     holds ids of ``beh``, so each vocabulary has its own rows."""
-    per_frontier = _ROWS.get_or_make(beh, lambda _: IdentityCache()).get_or_make(m, lambda m: {})
+    per_frontier = _ROWS.get_or_make(beh, _rows_of_maps).get_or_make(m, lambda m: {})
     row = per_frontier.get(frontier)
     if row is None:
+        if len(per_frontier) >= MAX_ROWS_PER_MAP:   # a bound for the budget below
+            per_frontier.clear()
         row = [False] * len(beh)
         for b in m.allowed_behaviors(frontier):
             row[beh.stoi[b]] = True
@@ -70,5 +72,14 @@ def _executable_row(m, frontier, beh) -> list[bool]:
     return row
 
 
+def _rows_of_maps(_) -> IdentityCache:
+    """map -> {frontier: row}, within its byte budget. A map's rows grow after it is stored,
+    so an entry weighs what it may come to: the map it keeps alive and MAX_ROWS_PER_MAP rows."""
+    return IdentityCache(max_bytes=MASK_ROWS_BYTES,
+                         weigh=lambda m, rows: approx_bytes(m) + MAX_ROWS_PER_MAP * ROW_BYTES)
+
+
+MAX_ROWS_PER_MAP = 20_000   # frontiers a decode visits: a few per step and hypothesis
+ROW_BYTES = 500             # a frontier (frozenset) and its row (a list of booleans), about
 # behavior vocabulary -> map -> {frontier: executable row}; a handful of vocabularies at most
 _ROWS = IdentityCache(maxsize=16)
