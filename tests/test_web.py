@@ -17,6 +17,7 @@ from pathlib import Path
 
 import httpx
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 from conftest import EXAMPLES, live_server, tiny_checkpoint
 
@@ -96,6 +97,36 @@ def test_drawing_gives_every_node_a_place_and_every_edge(client, floor):
     assert any(e["landmarks"] for e in d["edges"] if e["behavior"] == "cf")
     r = client.get("/maps/nowhere/drawing")
     assert r.status_code == 404 and "no map named 'nowhere'" in r.json()["detail"]
+
+
+@settings(max_examples=80, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(name=st.text(alphabet=st.sampled_from(list("ab/?#% .&=+\\:") + ["é", "\u202e", "地"]),
+                    min_size=1, max_size=12).filter(lambda n: n.strip() and n not in (".", "..")))
+def test_any_map_name_reaches_its_drawing(client, floor, name):
+    """The page asks for /maps/<encodeURIComponent(name)>/drawing; every name the server
+    accepts comes back ("a/b" was a 404, "Cannot reach the server: Not Found")."""
+    from urllib.parse import quote
+    from fastapi.testclient import TestClient
+    from navplan.apps.http.serve import create_app
+    nav = client.app.app.state.navigator     # the client's app, inside its body limit
+    app = create_app(nav, {name: floor, "floor": floor})
+    c = TestClient(app)
+    r = c.get(f"/maps/{quote(name, safe='')}/drawing")     # what encodeURIComponent sends
+    assert r.status_code == 200, (name, r.text)
+    assert [n["id"] for n in r.json()["nodes"]] == floor.nodes
+    assert name in [m["name"] for m in c.get("/maps").json()["maps"]]
+
+
+@pytest.mark.parametrize("name", [".", "..", "", "  "])
+def test_a_map_name_that_cannot_be_in_a_url_is_refused_at_start(floor, name):
+    from navplan.apps.cli import main
+    from navplan.apps.http.serve import create_app
+    from navplan.errors import NavplanError
+    with pytest.raises(NavplanError, match="a map name must be text other than"):
+        create_app(object(), {name: floor})
+    if name.strip():
+        assert main(["serve", "--map", f"{name}={EXAMPLES / 'floor.json'}"]) == 2
 
 
 def test_map_check_reports_locations_and_gives_a_usable_map(client, floor):

@@ -46,7 +46,8 @@ def parse_map_args(specs):
             raise NavplanError("--map wants NAME=FILE", token=spec)
         if name in maps:
             raise NavplanError("map name given twice", token=name)
-        maps[name] = load_map(path)
+        from ..http.serve import check_map_name   # before the map and the model load
+        maps[check_map_name(name)] = load_map(path)
     return maps
 
 

@@ -384,13 +384,22 @@ def _tell_on_signal(stopping: asyncio.Event, loop) -> None:
         signal.signal(sig, handler)
 
 
+def check_map_name(name) -> str:
+    """A registered map's name, which the page puts in a URL path (URL-encoded, so any text
+    will do) except "." and "..": a browser resolves those away before sending the request."""
+    if not isinstance(name, str) or not name.strip() or name in (".", ".."):
+        raise NavplanError("a map name must be text other than '.' or '..' (the page puts it "
+                           "in a URL)", token=str(name))
+    return name
+
+
 def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
                large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S
                ) -> FastAPI:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
 
-    maps = {name: as_map(m) for name, m in (maps or {}).items()}
+    maps = {check_map_name(name): as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
     checker = MapChecker(getattr(navigator, "vocabs", None), check_budget_s)

@@ -186,7 +186,9 @@ def add_web_routes(app, navigator, maps: dict) -> None:
 
     # The page's own endpoints stay out of the API schema: the HTTP API is /translate, /maps and
     # /healthz; these serve the page and may change with it.
-    @app.get("/maps/{name}/drawing", include_in_schema=False)
+    # {name:path}: a registered name may hold "/" (the page sends it URL-encoded, %2F, and
+    # the server decodes it before routing)
+    @app.get("/maps/{name:path}/drawing", include_in_schema=False)
     async def drawing(name: str):
         if name not in maps:
             return JSONResponse(status_code=404, content={
