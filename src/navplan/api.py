@@ -122,7 +122,7 @@ class Result:
 
     def plan_line(self) -> str:
         """``O-1 ool C-1 ...`` with ambiguous steps written {C-1|C-2}, '?' after a failure."""
-        parts = [self.start]
+        parts = [_node_str(self.start)]
         for i, b in enumerate(self.behaviors):
             parts += [b, _node_str(self.nodes[i + 1]) if i + 1 < len(self.nodes) else "?"]
         return " ".join(parts)
@@ -152,6 +152,7 @@ def answer_types() -> dict[str, tuple[Any, str | None]]:
 
 def _node_str(n) -> str:
     if isinstance(n, str):
+        n = shown_token(n, limit=10**6)         # right-to-left or invisible: escaped
         return f"[{n}]" if " " in n else n      # a corridor position: C-1 nt O-4 K-0 N
     return "{" + "|".join(_node_str(x) for x in n) + "}"
 
@@ -280,7 +281,8 @@ class Navigator:
                                f"to translate (tokens: {listed})")
         m = as_map(map)
         if not m.triplets:
-            raise NavplanError(f"map {m.name or '?'} has no triplets: the model cannot encode "
+            raise NavplanError(f"map {shown_token(str(m.name or '?'))} has no triplets: the model "
+                               "cannot encode "
                                "an empty map")
         if not isinstance(start, str):
             raise NavplanError(f"the start node must be text, a node id such as O-0, not the "
@@ -291,9 +293,11 @@ class Navigator:
         if start not in nodes:
             # rooms first: on a layout map the corridor positions are long compound names
             named = [n for n in nodes if " " not in n] + [n for n in nodes if " " in n]
-            shown = ", ".join(named[:12]) + (" ..." if len(named) > 12 else "")
-            raise NavplanError(f"start node is not in map {m.name or '?'} (its nodes: {shown})",
-                               token=start)
+            # names as every message shows them: escaped where they would hide or reorder
+            shown = ", ".join(shown_token(n) for n in named[:12]) + \
+                (" ..." if len(named) > 12 else "")
+            raise NavplanError(f"start node is not in map {shown_token(str(m.name or '?'))} "
+                               f"(its nodes: {shown})", token=start)
         warnings = []
         # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
         unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)

@@ -66,17 +66,15 @@ SHOWN_CHARS = 60   # a token longer than this is cut in messages (a 20,000-lette
 
 
 def shown(token: str, limit: int = SHOWN_CHARS) -> str:
-    """A token as a message may print it: escaped (``\\u202e``) where it holds a character that
-    is invisible or would reorder the terminal line, as it is otherwise; past ``limit``
+    """A token as a message may print it: each character that is invisible or would reorder
+    the terminal line escaped (``\\u202e``), the others as they are; past ``limit``
     characters cut, with its length (one line must not carry a whole overlong input)."""
     if len(token) > limit:
         return f"{shown(token[:limit], limit)}... ({len(token):,} characters)"
     if token.isascii() and token.isprintable():
         return token
-    if all(c.isprintable() and unicodedata.bidirectional(c) not in _HIDDEN_BIDI
-           for c in token):
-        return token
-    return token.encode("unicode_escape").decode("ascii")
+    return "".join(c if c.isprintable() and unicodedata.bidirectional(c) not in _HIDDEN_BIDI
+                   else c.encode("unicode_escape").decode("ascii") for c in token)
 
 
 def tokenize(text: str) -> list[str]:

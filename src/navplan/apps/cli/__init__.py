@@ -2,7 +2,9 @@
 ``register(subparsers)`` function; this file only wires them and turns :class:`NavplanError`
 into a one-line message and exit code 2 (never a traceback for bad input).
 
-Heavy imports (torch, matplotlib) happen inside the handlers so `navplan --help` stays instant.
+Heavy imports (torch, matplotlib) happen inside the handlers, and only the command being run
+registers its flags (some flags are made from torch-side classes: DecodeSpec's beam settings,
+the devices), so `navplan --help` and `--version` stay instant.
 """
 from __future__ import annotations
 
@@ -37,31 +39,72 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+class _Listed(Exception):
+    """Raised by :class:`_NameOnly` once a command's name and help are registered."""
+
+
+class _NameOnly:
+    """Stands in for the subparsers of a command that is not being run: it registers the
+    command's name, help and description (what `navplan --help` lists), then stops its
+    ``register`` before the flags, whose making may import torch."""
+
+    def __init__(self, sub):
+        self.sub = sub
+
+    def add_parser(self, name, **kw):
+        self.sub.add_parser(name, **kw)
+        raise _Listed
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The parser; with ``argv``, only the command it names gets its flags (the others their
+    names and help), None: every command's flags."""
     parser = Parser(
         prog="navplan",
         description="Translate navigation instructions into behavior plans on a topological map.")
     parser.add_argument("--version", action="version", version=f"navplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
+    # the command: the first word that is no option (the top level's options take no value)
+    command = None if argv is None else next((a for a in argv if not a.startswith("-")), "")
     for name in COMMAND_MODULES:
-        importlib.import_module(name).register(sub)
+        module = importlib.import_module(name)
+        if command is None or name.rsplit("_", 1)[-1] == command:
+            module.register(sub)
+            continue
+        try:
+            module.register(_NameOnly(sub))
+        except _Listed:
+            pass
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     # A shell cannot pass a NUL character; a caller of main() can, and no path may hold one.
-    bad = next((a for a in (sys.argv[1:] if argv is None else argv) if "\0" in a), None)
+    bad = next((a for a in argv if "\0" in a), None)
     if bad is not None:
         print(f"navplan: error: an argument holds a NUL character: {bad!r}", file=sys.stderr)
         return 2
-    args = parser.parse_args(argv)
+    if sys.stdout is None:
+        # started with its standard output closed (`navplan translate ... >&-`): every
+        # command's answer would be lost, and it would still exit 0
+        print("navplan: error: standard output is closed: nothing could be written",
+              file=sys.stderr)
+        return 2
+    args = build_parser(argv).parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        code = int(args.func(args) or 0)
+        sys.stdout.flush()     # here, where a closed pipe is still caught
+        return code
     except NavplanError as e:
         print(f"navplan: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # the reader went away (`navplan ... | head -1`): as `git log | head`, no message,
+        # exit 0; the interpreter must not try to flush into the closed pipe again
+        _quiet_stdout()
+        return 0
     except OSError as e:
         # The file system refused a path the user gave (too long a name, no permission, a
         # full disk) somewhere the command does not check it itself: one line, not a traceback.
@@ -71,7 +114,16 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("navplan: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return 0
+
+
+def _quiet_stdout() -> None:
+    """Point standard output at /dev/null, so that the flush at exit meets no broken pipe."""
+    import os
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):
+        pass
 
 

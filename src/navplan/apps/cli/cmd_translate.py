@@ -8,10 +8,14 @@ import sys
 
 from ...api import Navigator, instruction_tokens, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
+from ...data.tokenize import shown
 from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from ..instructions import read_instruction_file
 from .common import add_beam_args, add_device_arg, beam_settings, threads_int
+
+
+FILE_CHUNK = 64   # --file lines decoded (and then printed) together: one batch
 
 
 def register(sub) -> None:
@@ -41,16 +45,19 @@ def format_result(r) -> str:
     lines = [f"plan:       {r.plan_line()}",
              f"behaviors:  {' '.join(r.behaviors) or '(none)'}"]
     if r.executable and r.end_room is not None:
-        at = r.end_room if r.end == r.end_room else f"{r.end_room} (at [{r.end}])"
+        room = shown(r.end_room, limit=10**6)
+        at = room if r.end == r.end_room else f"{room} (at [{shown(r.end, limit=10**6)}])"
         lines.append(f"executable: yes; ends at {at}")
     elif r.executable:
-        lines.append(f"executable: yes; ends at one of {', '.join(r.end_nodes)} (ambiguous: "
+        lines.append(f"executable: yes; ends at one of "
+                     f"{', '.join(shown(n, limit=10**6) for n in r.end_nodes)} (ambiguous: "
                      "a map without geometry does not tell which)")
     else:
+        last = r.nodes[-1] if isinstance(r.nodes[-1], list) else [r.nodes[-1]]
         lines.append(f"executable: NO: behavior {r.failed_at + 1} ({r.behaviors[r.failed_at]}) "
-                     f"cannot be executed from {', '.join(r.nodes[-1] if isinstance(r.nodes[-1], list) else [r.nodes[-1]])}")
+                     f"cannot be executed from {', '.join(shown(n, limit=10**6) for n in last)}")
     if r.in_words:
-        lines.append(f"in words:   {r.in_words}")
+        lines.append(f"in words:   {shown(r.in_words, limit=10**6)}")
     lines.append(f"confidence: {r.confidence:.3f}")
     for w in r.warnings:
         lines.append(f"warning:    {w}")
@@ -79,34 +86,43 @@ def run(args) -> int:
     lines = read_instruction_file(args.file)
     if not lines:
         raise NavplanError("no instructions to translate", file=src)
-    # One bad line is reported with its number; the others are still translated.
-    prepared, good = [], []
-    for ln in lines:
-        if ln.error is None:
-            start = ln.start or args.start
-            if start is None:
-                ln.error = "no start node: write START<TAB>instruction or give --start"
-                continue
-            try:
-                prepared.append(nav.prepare(ln.text, m, start))
-                good.append(ln)
-            except NavplanError as e:
-                ln.error = str(NavplanError(e.message, token=e.token))
-    results = dict(zip((ln.lineno for ln in good),
-                       nav.run(prepared, decoder=spec, attention=args.attention)))
+    # One bad line is reported with its number; the others are still translated. Lines are
+    # decoded a chunk at a time and each chunk's answers printed (and flushed) at once, in file
+    # order: 30,000 lines gave a minute of silence, and Ctrl-C kept nothing.
     bad = 0
-    for ln in lines:
-        if ln.error is not None:
-            bad += 1
-            print(f"navplan: error: {src}:{ln.lineno}: {ln.error}", file=sys.stderr)
-            if args.json:   # keep the output one object a line, in file order
-                print(json.dumps({"line": ln.lineno, "error": ln.error}))
-            continue
-        r = results[ln.lineno]
-        if args.json:
-            print(json.dumps({"line": ln.lineno, **plan_json(m.name, r)}))
-        else:
-            print(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n{format_result(r)}\n")
+    for k in range(0, len(lines), FILE_CHUNK):
+        chunk = lines[k:k + FILE_CHUNK]
+        prepared, good = [], []
+        for ln in chunk:
+            if ln.error is None:
+                start = ln.start or args.start
+                if start is None:
+                    ln.error = "no start node: write START<TAB>instruction or give --start"
+                    continue
+                try:
+                    prepared.append(nav.prepare(ln.text, m, start))
+                    good.append(ln)
+                except NavplanError as e:
+                    ln.error = str(NavplanError(e.message, token=e.token))
+        results = dict(zip((ln.lineno for ln in good),
+                           nav.run(prepared, decoder=spec, attention=args.attention)))
+        out = []
+        for ln in chunk:
+            if ln.error is not None:
+                bad += 1
+                print(f"navplan: error: {src}:{ln.lineno}: {ln.error}", file=sys.stderr)
+                if args.json:   # keep the output one object a line, in file order
+                    out.append(json.dumps({"line": ln.lineno, "error": ln.error}) + "\n")
+                continue
+            r = results[ln.lineno]
+            if args.json:
+                out.append(json.dumps({"line": ln.lineno, **plan_json(m.name, r)}) + "\n")
+            else:
+                out.append(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n"
+                           f"{format_result(r)}\n\n")
+        # one write a chunk: Ctrl-C between two leaves whole answers, never half of one
+        sys.stdout.write("".join(out))
+        sys.stdout.flush()
     if bad:
         print(f"navplan: {bad} of {len(lines)} line(s) of {src} not translated", file=sys.stderr)
         return 2

@@ -78,6 +78,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ...api import MAX_CHARS, Navigator, as_map, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
+from ...data.tokenize import shown as shown_token
 from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...devices import DEFAULT_DEVICE, DEVICES
 from ...domain import node_kind
@@ -392,8 +393,9 @@ class NavplanNode(Node):
 
     def _problem(self, name: str, value) -> str | None:
         if name == "start" and value and value not in self.map.nodes:
-            shown = ", ".join(self.map.nodes[:12]) + (" ..." if len(self.map.nodes) > 12 else "")
-            return (f"start node {value!r} is not in map {self.map.name or '?'} "
+            shown = ", ".join(shown_token(n) for n in self.map.nodes[:12]) + \
+                (" ..." if len(self.map.nodes) > 12 else "")
+            return (f"start node {value!r} is not in map {shown_token(str(self.map.name or '?'))} "
                     f"(its nodes: {shown})")
         if name == "decoder" and value not in DECODERS:
             return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
