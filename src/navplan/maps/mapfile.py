@@ -47,8 +47,8 @@ from .graph import Map, Triplet, parse_graph_line, unknown_names_message
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_route_graph,
                          route_graph)
-from .usermap import (check_layout_doc, duplicate_keys, dump_layout, is_layout_obj,
-                      is_position_graph, layout_doc_from_map, parse_layout_obj)
+from .usermap import (MAX_NAME_CHARS, check_layout_doc, duplicate_keys, dump_layout,
+                      is_layout_obj, is_position_graph, layout_doc_from_map, parse_layout_obj)
 
 _BAD_TOKEN = re.compile(r"[\s;()]")
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
@@ -103,6 +103,9 @@ def _read_text(path: Path) -> str:
         raise NavplanError(f"cannot read map file: {e.strerror}", file=str(path)) from None
 
 
+YAML_KEY_CHARS = 1024   # PyYAML's longest plain (implicit) key
+
+
 def _parse_text(text: str, fmt: str, file: str | None):
     """Text -> (python object, line finder). Syntax errors raise with the line."""
     if fmt == "json":
@@ -122,7 +125,15 @@ def _parse_text(text: str, fmt: str, file: str | None):
             obj = _load_yaml(text, file)
         except yaml.YAMLError as e:
             mark = getattr(e, "problem_mark", None)
-            raise NavplanError(f"not valid YAML: {getattr(e, 'problem', None) or e}", file=file,
+            why = getattr(e, "problem", None) or e
+            line = text.split("\n", mark.line + 1)[mark.line] if mark else ""
+            key = line.split(": ", 1)[0].strip(" -{,")
+            if mark and ": " in line and len(key) > YAML_KEY_CHARS:
+                # PyYAML reads a plain key of at most 1,024 characters; past it, its own
+                # message ("mapping values are not allowed here") says nothing of the reason
+                why = (f"a key of {len(key):,} characters (YAML reads keys of at most "
+                       f"{YAML_KEY_CHARS:,}; a name must be {MAX_NAME_CHARS} at most)")
+            raise NavplanError(f"not valid YAML: {why}", file=file,
                                line=mark.line + 1 if mark else None) from None
         except RecursionError:
             raise NavplanError(f"not a map: nested more than Python can parse (a map file "
@@ -317,6 +328,10 @@ def _node_from_obj(n: Any, where: tuple, declared: dict, ck: Problems) -> tuple[
     nid = n.get("id")
     if not isinstance(nid, str) or not nid:
         ck.error("node needs an 'id' (a non-empty string)", where + ("id",))
+        return None
+    if len(nid) > MAX_NAME_CHARS:
+        ck.error(f"node id is {len(nid):,} characters long (at most {MAX_NAME_CHARS})",
+                 where + ("id",), token=nid)
         return None
     if _BAD_TOKEN.search(nid) or nid in BEHAVIOR_SET:
         ck.error("node id must be one word without ';', '(' or ')' and not a behavior name",

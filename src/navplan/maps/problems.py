@@ -12,6 +12,9 @@ from dataclasses import dataclass
 from ..errors import NavplanError, token_note
 
 
+SHOWN_PATH = 120   # characters of a JSON path a one-line problem repeats (names can be long)
+
+
 @dataclass
 class Problem:
     severity: str                # "error" or "warning"
@@ -27,7 +30,8 @@ class Problem:
             where = self.file + (f":{self.line}" if self.line else "") + ": "
         elif self.line:
             where = f"line {self.line}: "
-        at = f"{self.path}: " if self.path else ""
+        path = self.path if len(self.path) <= SHOWN_PATH else self.path[:SHOWN_PATH] + "..."
+        at = f"{path}: " if path else ""
         return f"{where}{self.severity}: {at}{self.message}{token_note(self.token)}"
 
     def to_dict(self) -> dict:

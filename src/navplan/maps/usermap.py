@@ -61,8 +61,15 @@ _WORD = re.compile(r"^[^\s;()]+$")
 
 
 def is_layout_obj(obj: Any) -> bool:
-    """A document in the layout format (it has corridors) rather than the nodes/edges one."""
-    return isinstance(obj, dict) and "corridors" in obj
+    """A document in the layout format (it has corridors, or without nodes and edges a key only
+    a layout has: rooms, junctions, ...) rather than the nodes/edges one. A layout that lacks
+    its corridors is then told so, not that it lacks 'nodes'."""
+    if not isinstance(obj, dict):
+        return False
+    if "corridors" in obj:
+        return True
+    return "nodes" not in obj and "edges" not in obj and any(
+        k in TOP_KEYS and k != "name" for k in obj)
 
 
 @dataclass
@@ -86,9 +93,14 @@ class LayoutDoc:
         return layout_obj(self)
 
 
+MAX_NAME_CHARS = 200   # of a room, corridor or node id (a request's start node has as many)
+
+
 def bad_name(name: str) -> str | None:
     """Why a room or corridor name cannot be a node part, or None. Names are one word: a position
     node is the corridor, ``nt``, its places and a heading, separated by spaces."""
+    if len(name) > MAX_NAME_CHARS:
+        return f"is {len(name):,} characters long (a name has at most {MAX_NAME_CHARS})"
     if not _WORD.match(name):
         return "must be one word without spaces, ';', '(' or ')'"
     if name in BEHAVIOR_SET or name == "nt" or name in HEADINGS:
@@ -257,9 +269,12 @@ def _corridors(value, ck):
     """(corridor -> explicit direction or None, corridor -> [(door entries, landmarks)] a slot)."""
     corridors: dict[str, int | None] = {}
     slots: dict[str, list] = {}
+    if value is None:
+        ck.error("missing 'corridors': a layout map (it has rooms, junctions or the like) "
+                 "lists its corridors, each {direction, slots} (docs/maps.md)")
+        return corridors, slots
     if not isinstance(value, dict) or not value:
-        ck.error("'corridors' must map each corridor to {direction, slots}", ("corridors",)
-                 if value is not None else ())
+        ck.error("'corridors' must map each corridor to {direction, slots}", ("corridors",))
         return corridors, slots
     for c, spec in value.items():
         path = ("corridors", c)
