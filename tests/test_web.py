@@ -462,6 +462,7 @@ def test_docs_render_offline(chrome, server, tmp_path):
     chrome.save_screenshot(str(tmp_path / "docs.png"))
 
 
+@browser_only
 def test_broken_map_shows_its_errors_and_changes_nothing(page, server, tmp_path):
     d = page
     before = sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node"))

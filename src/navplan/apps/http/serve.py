@@ -41,6 +41,7 @@ from typing import Annotated, Any, Literal, Union
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from fastapi.routing import APIRoute
 from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
@@ -330,6 +331,48 @@ class Batcher:
                         g[3].set_result(r)
 
 
+class _Repeated(ValueError):
+    def __init__(self, key):
+        self.key = key
+
+
+def repeated_key(body: bytes) -> str | None:
+    """A key some object of the JSON ``body`` gives twice, or None (also for a body that is no
+    JSON: the schema's check says that). JSON readers keep the last value silently; map files
+    refuse a repeated key, and so does the service."""
+    def pairs(items):
+        seen = set()
+        for k, _ in items:
+            if k in seen:
+                raise _Repeated(k)
+            seen.add(k)
+        return dict(items)
+    try:
+        json.loads(body, object_pairs_hook=pairs)
+    except _Repeated as e:
+        return e.key
+    except (ValueError, RecursionError):
+        pass
+    return None
+
+
+class StrictJSONRoute(APIRoute):
+    """A route whose JSON body may not repeat a key (422, before the schema's check)."""
+
+    def get_route_handler(self):
+        handler = super().get_route_handler()
+
+        async def strict(request: Request):
+            if request.method == "POST":
+                key = repeated_key(await request.body())   # read once: the handler reuses it
+                if key is not None:
+                    return JSONResponse(status_code=422, content={
+                        "detail": f"invalid request: the body gives the key {key[:80]!r} "
+                                  "twice (each key once)"})
+            return await handler(request)
+        return strict
+
+
 def body_not_parsed(errors: list[dict]) -> str | None:
     """The 400 detail where FastAPI's validation errors say the body is no JSON at all (it
     reports that as a 422 "JSON decode error" at ``body.<character>``), else None."""
@@ -421,6 +464,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                          swagger_ui_parameters={"validatorUrl": None},   # no swagger.io badge
                   description="Translate navigation instructions into behavior plans on a "
                               "topological map.")
+    app.router.route_class = StrictJSONRoute     # every route added from here on
     app.state.navigator = navigator
     app.state.maps = maps
     app.state.batcher = batcher

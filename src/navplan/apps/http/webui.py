@@ -27,8 +27,10 @@ import re
 from collections import Counter
 from pathlib import Path
 from typing import Any
+from urllib.parse import unquote
 
 from pydantic import BaseModel, ConfigDict, Field
+from fastapi import Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
@@ -167,6 +169,17 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
     return out, sum(max(0, n - per_kind) for n in total.values())
 
 
+def name_sent(raw_path: bytes | None, name: str) -> str:
+    """The map name of a drawing request, decoded once from the raw path where it is one
+    segment (the page encodes it whole: "a%2Fb", "%25aa"), else as the router decoded it. A
+    decoded path cannot tell "%25aa" from "%aa" (and some clients decode it twice)."""
+    if raw_path:
+        parts = raw_path.decode("latin-1").rsplit("/", 2)
+        if len(parts) == 3 and parts[0].endswith("/maps") and parts[2] == "drawing":
+            return unquote(parts[1])
+    return name
+
+
 def examples_for(maps: dict) -> list[dict[str, Any]]:
     """The bundled examples, each with the registered name of the example floor they are
     written for (None where the server was not started with it)."""
@@ -189,7 +202,8 @@ def add_web_routes(app, navigator, maps: dict) -> None:
     # {name:path}: a registered name may hold "/" (the page sends it URL-encoded, %2F, and
     # the server decodes it before routing)
     @app.get("/maps/{name:path}/drawing", include_in_schema=False)
-    async def drawing(name: str):
+    async def drawing(name: str, request: Request):
+        name = name_sent(request.scope.get("raw_path"), name)
         if name not in maps:
             return JSONResponse(status_code=404, content={
                 "detail": f"no map named {name!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
