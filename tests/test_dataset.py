@@ -216,3 +216,23 @@ def test_real_layout_graphs_leak_free():
     lay = rep["layout"]
     assert lay["conflicts"] == 0 and lay["corridors"] == 390
     assert all(rep["splits"][s]["executable"] >= 0.99 for s in SPLITS)
+
+
+def test_a_cache_changed_after_it_was_written_is_rebuilt_not_read(tmp_path, capsys):
+    """Two lines of a cached .graph file swapped put each graph beside the other example's
+    instruction, silently (dev gold runs 99.9 -> 99.7%); the manifest's digests catch it."""
+    data = write_tiny(tmp_path / "data")
+    ds = load_dataset(data, **COARSE)
+    want = {s: [ex.graph.to_line() for ex in exs] for s, exs in ds.examples.items()}
+    train = Path(ds.manifest["cache"]) / "train.graph"
+    lines = train.read_text().splitlines()
+    assert lines[0] != lines[2]
+    train.write_text("\n".join([lines[2], lines[1], lines[0]]) + "\n")
+    capsys.readouterr()
+    again = load_dataset(data, **COARSE)
+    assert {s: [ex.graph.to_line() for ex in exs] for s, exs in again.examples.items()} == want
+    assert "was changed after it was written; rebuilding it" in capsys.readouterr().err
+    assert train.read_text().splitlines() == lines          # rewritten as it was
+    assert "cache_digests" not in again.manifest             # the record stays in the cache
+    load_dataset(data, **COARSE)
+    assert capsys.readouterr().err == ""                     # read as written: no note

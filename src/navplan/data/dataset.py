@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -116,9 +117,15 @@ def find_data_dir(explicit: str | os.PathLike | None = None) -> Path:
 def read_lines(path: Path) -> list[str]:
     """A UTF-8 text file's lines (no trailing empty line); NavplanError naming the file."""
     try:
-        text = path.read_text(encoding="utf-8")
+        data = path.read_bytes()
+        # decoded whole (not read as text, a chunk at a time) so a bad byte's offset is the
+        # file's; newlines read as open() reads them
+        text = data.decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")
     except UnicodeDecodeError as e:
-        raise NavplanError(f"not UTF-8 text (byte {e.start})", file=str(path)) from None
+        line = data.count(b"\n", 0, e.start) + 1
+        column = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
+        raise NavplanError(f"not UTF-8 text (byte {data[e.start]:#04x} at column {column})",
+                           file=str(path), line=line) from None
     except OSError as e:
         raise NavplanError(f"cannot read: {e.strerror}", file=str(path)) from None
     lines = text.split("\n")
@@ -297,9 +304,19 @@ def _cache_path(root: Path, present, graphs: str, protocol: str) -> Path:
 
 
 def _read_rebuilt(out: Path, present, examples) -> tuple[dict[str, Map], dict] | None:
-    """The graphs a previous load wrote, or None (then they are rebuilt)."""
+    """The graphs a previous load wrote, or None (then they are rebuilt): each file must be as
+    it was written (its digest in the manifest), so a cache edited by hand or by another tool
+    (two lines swapped: every graph of the split beside the wrong instruction) is not read."""
     try:
         manifest = json.loads((out / "manifest.json").read_text())
+        digests = manifest.pop(CACHE_DIGESTS, None)
+        files = [f"{s}.graph" for s in present + ["maps"]] + ["maps.names"]
+        if not isinstance(digests, dict) or any(
+                digests.get(f) != _file_digest(out / f) for f in files):
+            if digests is not None:
+                print(f"navplan: note: the graph cache {out} was changed after it was written; "
+                      "rebuilding it", file=sys.stderr)
+            return None
         parsed: dict[str, Map] = {}
         for s in present + ["maps"]:
             lines = read_lines(out / f"{s}.graph")
@@ -325,6 +342,16 @@ def _read_rebuilt(out: Path, present, examples) -> tuple[dict[str, Map], dict] |
     return maps, manifest
 
 
+CACHE_DIGESTS = "cache_digests"   # the manifest's record of each cache file's sha256
+
+
+def _file_digest(path: Path) -> str | None:
+    try:
+        return hashlib.sha256(path.read_bytes()).hexdigest()
+    except OSError:
+        return None
+
+
 def _write_rebuilt(out: Path, present, examples, maps, manifest) -> None:
     """Write rebuilt graphs as ``{split}.graph`` files (the original format, one line an example),
     the per-map graphs as ``maps.graph`` with their names in ``maps.names``, and a manifest."""
@@ -343,7 +370,10 @@ def _write_rebuilt(out: Path, present, examples, maps, manifest) -> None:
         for s, ls in files.items():
             write_atomic(out / f"{s}.graph", "".join(x + "\n" for x in ls))
         write_atomic(out / "maps.names", "".join(n + "\n" for n in maps))
-        write_atomic(out / "manifest.json", json.dumps(manifest, indent=2) + "\n")  # last
+        digests = {f: _file_digest(out / f) for f in [f"{s}.graph" for s in files] +
+                   ["maps.names"]}
+        write_atomic(out / "manifest.json",       # last: it vouches for the others
+                     json.dumps({**manifest, CACHE_DIGESTS: digests}, indent=2) + "\n")
     except (OSError, NavplanError) as e:
         why = e.strerror if isinstance(e, OSError) else str(e)
         raise NavplanError(f"cannot write the graph cache ({why}); set NAVPLAN_CACHE to a "
