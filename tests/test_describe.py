@@ -54,3 +54,18 @@ def test_every_answer_carries_the_words(floor, tmp_path):
     r = nav.translate("go out of the office and turn left", floor, "O-3")
     assert r.in_words == plan_in_words(floor, "O-3", r.behaviors) != ""
     assert plan_json("floor", r)["in_words"] == r.in_words
+
+
+@pytest.mark.parametrize("start, plan, words", [
+    # a run that stops where corridors meet, no door passed: not "go on to the next door"
+    ("O-3", "ool cf", "go on to the intersection"),
+    ("B-1", "oor cf", "go on to the hall"),
+    # an intersection crossed on the way is said
+    ("O-3", "ool cf cf", "cross one intersection"),
+    ("O-2", "ool cf cf cf cf", "pass three doors and cross one intersection"),
+    # where the run stops at a door, as before
+    ("O-12", "ool cf", "go on to the next door"),
+])
+def test_a_run_says_the_intersections_it_crosses_and_where_it_stops(floor, start, plan, words):
+    assert floor.walk(start, plan.split()).executable
+    assert describe_plan(floor, start, plan.split())[-1] == words

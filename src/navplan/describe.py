@@ -54,6 +54,47 @@ def _doors(m, frontier, side: str) -> int:
     return len(m.outgoing(node).get("iol" if side == "left" else "ior", ()))
 
 
+def _meeting(m, frontier) -> str | None:
+    """"hall" or "intersection" where the corridor position ``frontier`` holds is a slot
+    another corridor meets (its places name a corridor, or it has a turn or a hall's way
+    out), else None."""
+    if len(frontier) != 1:
+        return None
+    node = next(iter(frontier))
+    if not _is_position(node):
+        return None
+    ways = m.outgoing(node)
+    if any(b in HALL_BEHAVIORS for b in ways):
+        return "hall"
+    places = node.split()[2:-1]     # "C-3 nt C-2 N": the corridor, nt, its places, a heading
+    if any(b in ("lt", "rt", "sp") for b in ways) or \
+            any(node_kind(p) == "corridor" for p in places):
+        return "intersection"
+    return None
+
+
+def _run_in_words(m, reached) -> str:
+    """A run of ``cf`` along a layout's corridor positions: the doors and intersections it
+    passes (those at its last slot are where it stops), else where it stops."""
+    doors = sum(_doors(m, f, s) for f in reached[:-1] for s in ("left", "right"))
+    crossed = sum(_meeting(m, f) is not None for f in reached[:-1])
+    said = []
+    if doors:
+        said.append(f"pass {_number(doors)} door{'s' if doors != 1 else ''}")
+    if crossed:
+        said.append(f"cross {_number(crossed)} intersection{'s' if crossed != 1 else ''}")
+    if said:
+        return " and ".join(said)
+    end = _meeting(m, reached[-1])
+    if end == "hall":
+        return "go on to the hall"
+    if end == "intersection":
+        return "go on to the intersection"
+    if any(_doors(m, reached[-1], s) for s in ("left", "right")):
+        return "go on to the next door"
+    return "go on along the corridor"
+
+
 def describe_plan(m, start: str, behaviors) -> list[str]:
     """The plan's steps in words, one clause per move a person would name (a run of ``cf`` is
     one clause); where the plan cannot go on, the last clause says so."""
@@ -82,10 +123,7 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
                 for f in reached:
                     for side in passed:
                         passed[side] += _doors(m, f, side)
-                # the doors at the run's last slot are where it stops, not passed
-                doors = sum(_doors(m, f, s) for f in reached[:-1] for s in ("left", "right"))
-                clauses.append(f"pass {_number(doors)} door{'s' if doors != 1 else ''}"
-                               if doors else "go on to the next door")
+                clauses.append(_run_in_words(m, reached))
             else:
                 clauses.append("follow the corridor")
             i = j
