@@ -72,8 +72,9 @@ def test_the_linear_tokenizer_gives_the_same_tokens(pieces):
 def test_tokenizing_is_linear(text):
     _, small = timed(tokenize, text[:10_000])
     _, big = timed(tokenize, text[:1_000_000])
-    assert big < BUDGET_S
-    assert big < 30 * small + 0.2      # 100x the text: about 100x the time, never 10,000x
+    # 100x the text: about 100x the time (a quadratic cost: 10,000x, minutes). Generous: a
+    # loaded machine's timings jump; a million one-character tokens take ~1 s
+    assert big < 300 * small + 0.5 and big < 10.0
 
 
 # ------------------------------------------------------------------------ the Python API

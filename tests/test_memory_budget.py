@@ -20,7 +20,8 @@ from conftest import tiny_checkpoint
 ROOT = Path(__file__).resolve().parents[1]
 
 # In a process of its own (a clean measure of its memory): the service with small budgets,
-# so that they fill within a few posts, and the memory (VmRSS) after each post.
+# so that they fill within a few posts, and the memory (VmRSS) after each post. The large-lane
+# process (lane_worker.py) keeps the same caches; here they are the server's own.
 SERVICE = textwrap.dedent("""
     import json, sys
     sys.path.insert(0, {tests!r})
@@ -35,6 +36,7 @@ SERVICE = textwrap.dedent("""
             if line.startswith("VmRSS"):
                 return int(line.split()[1]) / 1024
     nav = api.Navigator.load({model!r}, threads=1)
+    nav.path = None     # no large-lane process: these maps are decoded (and cached) in this one
     doc = big_layout({rooms})
     out = []
     with TestClient(create_app(nav, {{}})) as c:

@@ -3,6 +3,7 @@ big map is decoded in its own lane so small requests do not queue behind it."""
 from __future__ import annotations
 
 import asyncio
+import json
 import time
 from types import SimpleNamespace
 
@@ -85,3 +86,47 @@ def test_a_big_request_does_not_stall_small_ones():
     assert names == [f"s{i}" for i in range(5)]
     assert small_s < 1.0
     assert [k for k, _ in log][-1] == "big"
+
+
+def test_a_big_inline_map_is_read_and_decoded_in_the_lane_process(tmp_path):
+    """Its seconds of Python (checking the map, building its tensors) held this process's
+    interpreter lock: ten of them beside 150 small requests made those 6x slower (median
+    7.0-7.5 s against 1.2 s alone); in the lane's process 1.3-1.5x (scripts/lane_check.py).
+    The answer is the one the API gives, and so are its errors."""
+    from fastapi.testclient import TestClient
+    from conftest import EXAMPLES, big_layout
+    from navplan.apps.http.serve import create_app, estimated_triplets
+    model = tiny_checkpoint(tmp_path / "tiny.pt")
+    nav = Navigator.load(model, threads=None)
+    doc = big_layout(300)
+    assert estimated_triplets(doc) > 400
+    text = "go out of the office and turn left then walk down the corridor"
+    body = {"instruction": text, "map": doc, "start": "O-1", "attention": True}
+    in_process = Navigator.load(model, threads=None)
+    in_process.path = None       # no lane process: the in-process large lane decodes it
+    with TestClient(create_app(in_process, {})) as c:
+        want = c.post("/translate", json=body).json()
+    with TestClient(create_app(nav, {"floor": EXAMPLES / "floor.json"}, warm_lane=True)) as c:
+        r = c.post("/translate", json=body)
+        assert r.status_code == 200, r.text
+        assert r.json() == want and want["map"] == "big"
+        health = c.get("/healthz").json()
+        assert health["translated"] == 1 and health["batches"] == 0   # not this process's
+        bad = c.post("/translate", json={"instruction": text, "map": doc, "start": "X-9"})
+        assert bad.status_code == 422 and "start node is not in map big" in bad.json()["detail"]
+        small = c.post("/translate", json={"instruction": text, "map": "floor", "start": "O-0"})
+        assert small.status_code == 200 and c.get("/healthz").json()["batches"] == 1
+        # an instruction that cannot be translated never makes the trip
+        empty = c.post("/translate", json={"instruction": " ", "map": doc, "start": "O-1"})
+        assert empty.status_code == 422 and "empty" in empty.json()["detail"]
+
+
+def test_estimated_triplets_err_high():
+    from conftest import EXAMPLES, big_layout
+    from navplan.apps.http.serve import estimated_triplets
+    from navplan.maps.mapfile import map_from_obj
+    for doc in (json.loads((EXAMPLES / "floor.json").read_text()), big_layout(60),
+                big_layout(2000)):
+        assert estimated_triplets(doc) >= len(map_from_obj(doc, source="m").triplets)
+    assert estimated_triplets({"nodes": [], "edges": [{}] * 7}) == 7
+    assert estimated_triplets("no map") == estimated_triplets({"corridors": 3}) == 0

@@ -84,7 +84,7 @@ def run(args) -> int:
     sock = bind(args.host, args.port)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
-                     max_attention=args.max_attention)
+                     max_attention=args.max_attention, warm_lane=True)
     # On SIGTERM/SIGINT uvicorn waits for requests in flight; a decode on a big map can take
     # minutes, so they get SHUTDOWN_GRACE_S and are then cancelled (their threads die with the
     # process: uvicorn ends it by re-raising the signal).

@@ -27,7 +27,9 @@ model knows, a map whose edges name undeclared nodes: what no JSON schema can sa
 Big maps: the attention part of an answer is bounded (``max_attention`` weights; the triplets
 the heads attend to most are kept, and the answer says so), and requests on maps of more than
 ``large_triplets`` triplets are decoded in a lane of their own, so they never hold up the batches
-of small requests. Inline maps are checked off the event loop.
+of small requests: a registered one in a thread of its own, an inline one (read, checked and
+decoded) in a process of its own (lane_worker.py), so that its seconds of Python do not hold
+this process's interpreter lock. Smaller inline maps are checked off the event loop.
 """
 from __future__ import annotations
 
@@ -46,13 +48,15 @@ from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from ... import __version__
-from ...api import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, answer_types, as_map, plan_json
+from ...api import (MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, answer_types, as_map,
+                    instruction_tokens, plan_json)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
 from ...maps.mapfile import map_from_obj
 from .check_worker import CHECK_BUDGET_S, MapChecker
+from .lane_worker import LaneProcess
 from .webui import add_web_routes
 
 MAX_BODY = 1_000_000
@@ -427,6 +431,26 @@ def _tell_on_signal(stopping: asyncio.Event, loop) -> None:
         signal.signal(sig, handler)
 
 
+def estimated_triplets(doc) -> int:
+    """About how many triplets an inline map document makes, read off its shape without
+    checking it (errs high): a graph's edges; a layout's slots and doors (a 2,000-room floor
+    estimates 14,000 and makes 12,036). 0 for a shape it does not know (the check says why)."""
+    if not isinstance(doc, dict):
+        return 0
+    if isinstance(doc.get("edges"), list):
+        return len(doc["edges"])
+    corridors = doc.get("corridors")
+    if not isinstance(corridors, dict):
+        return 0
+    slots = doors = 0
+    for spec in corridors.values():
+        rows = spec.get("slots") if isinstance(spec, dict) else None
+        if isinstance(rows, list):
+            slots += len(rows)
+            doors += sum(isinstance(r, dict) and (("left" in r) + ("right" in r)) for r in rows)
+    return 4 * slots + 5 * doors
+
+
 def check_map_name(name) -> str:
     """A registered map's name, which the page puts in a URL path (URL-encoded, so any text
     will do) except "." and "..": a browser resolves those away before sending the request."""
@@ -438,14 +462,23 @@ def check_map_name(name) -> str:
 
 def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
-               large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S
-               ) -> FastAPI:
-    """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
+               large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S,
+               warm_lane: bool = False) -> FastAPI:
+    """The app around an already loaded :class:`~navplan.api.Navigator` and named maps.
+    Inline maps of more than ``large_triplets`` triplets (estimated) are read and decoded in
+    a process of their own (navplan.apps.http.lane_worker), started with the app where
+    ``warm_lane`` (`navplan serve`), else at the first such request; a Navigator that was not
+    loaded from a file decodes them in the in-process large lane."""
 
     maps = {check_map_name(name): as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
     checker = MapChecker(getattr(navigator, "vocabs", None), check_budget_s)
+    model_path = getattr(navigator, "path", None)
+    lane = None
+    if isinstance(model_path, str):
+        import torch   # loaded with the model: the worker runs on as many threads, there
+        lane = LaneProcess(model_path, torch.get_num_threads(), str(navigator.device))
 
     stopping = asyncio.Event()   # set by SIGTERM / SIGINT: requests in flight answer 503
 
@@ -453,9 +486,13 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     async def lifespan(app):
         batcher.start()
         checker.start()
+        if lane is not None and warm_lane:
+            lane.start()
         _tell_on_signal(stopping, asyncio.get_running_loop())
         yield
         checker.close()
+        if lane is not None:
+            lane.close()
         await batcher.stop()
 
     # FastAPIOffline: /docs and /redoc from assets inside the fastapi-offline wheel, not a
@@ -503,7 +540,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     @app.get("/healthz")
     async def healthz():
         return {"status": "ok", "model": navigator.info, "maps": sorted(maps),
-                "batches": batcher.batches, "translated": batcher.items}
+                "batches": batcher.batches,
+                "translated": batcher.items + (lane.translated if lane is not None else 0)}
 
     @app.get("/maps")
     async def list_maps():
@@ -520,6 +558,15 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                     "detail": f"no map named {req.map!r} (registered: "
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
             prepared = navigator.prepare(req.instruction, maps[req.map], req.start)
+        elif lane is not None and estimated_triplets(req.map) > large_triplets:
+            # a big inline map: read and decoded in the lane's own process, off this one's
+            # interpreter lock (the instruction is checked here first: no trip for a bad one)
+            instruction_tokens(req.instruction)
+            spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
+                                         require_room=req.require_room)
+            return await unless_stopping(stopping, lane.translate({
+                "instruction": req.instruction, "map": req.map, "start": req.start,
+                "decoder": spec, "attention": req.attention, "attention_limit": max_attention}))
         else:
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
