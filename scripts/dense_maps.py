@@ -23,7 +23,6 @@ import datetime
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import torch
 

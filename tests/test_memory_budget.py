@@ -12,8 +12,6 @@ import sys
 import textwrap
 from pathlib import Path
 
-import pytest
-
 from navplan.cache import IdentityCache, approx_bytes
 from conftest import tiny_checkpoint
 
@@ -82,7 +80,6 @@ def test_the_budget_is_kept_by_bytes():
 
 def test_approx_bytes_errs_high_on_a_map():
     import gc
-    import resource  # noqa: F401
     from conftest import big_layout
     from navplan.maps.mapfile import map_from_obj
 

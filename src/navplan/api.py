@@ -282,8 +282,7 @@ class Navigator:
         m = as_map(map)
         if not m.triplets:
             raise NavplanError(f"map {shown_token(str(m.name or '?'))} has no triplets: the model "
-                               "cannot encode "
-                               "an empty map")
+                               "cannot encode an empty map")
         if not isinstance(start, str):
             raise NavplanError(f"the start node must be text, a node id such as O-0, not the "
                                f"{type(start).__name__} {shown_token(repr(start))}")

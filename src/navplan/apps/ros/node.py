@@ -496,8 +496,8 @@ class NavplanNode(Node):
                 problem = path_problem(self.map, answers[i])
                 if problem is None and r.guess and \
                         not self.get_parameter("publish_guesses").value:
-                    problem = (f"too few known words say where to go, so the plan is mostly a "
-                               f"guess (set publish_guesses to send such plans)")
+                    problem = ("too few known words say where to go, so the plan is mostly a "
+                               "guess (set publish_guesses to send such plans)")
                 if problem is not None and r.poses is not None:
                     answers[i]["error"] = f"not sent on ~/path and ~/goal: {problem}"
                 if req.has_id:
