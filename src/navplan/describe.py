@@ -13,7 +13,7 @@ On a graph map without geometry a corridor is one node, and the words say less.
 """
 from __future__ import annotations
 
-from .domain import DOOR_SIDES, HALL_BEHAVIORS, TURNS, node_kind
+from .domain import DOOR_SIDES, HALL_BEHAVIORS, TURN_BEHAVIORS, TURNS, node_kind
 
 NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
 ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
@@ -67,7 +67,7 @@ def _meeting(m, frontier) -> str | None:
     if any(b in HALL_BEHAVIORS for b in ways):
         return "hall"
     places = node.split()[2:-1]     # "C-3 nt C-2 N": the corridor, nt, its places, a heading
-    if any(b in ("lt", "rt", "sp") for b in ways) or \
+    if any(b in TURN_BEHAVIORS for b in ways) or \
             any(node_kind(p) == "corridor" for p in places):
         return "intersection"
     return None

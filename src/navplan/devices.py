@@ -8,10 +8,15 @@ model's device.
 """
 from __future__ import annotations
 
-import torch
+from typing import TYPE_CHECKING
 
 from .config import threads_problem
 from .errors import NavplanError
+
+if TYPE_CHECKING:
+    import torch
+# torch is imported where a device is resolved or set, not with the flags' choices: building
+# a command's --device flag must not cost the seconds of importing it
 
 DEVICES = ("cpu", "cuda", "auto")     # the --device choices
 DEFAULT_DEVICE = "cpu"
@@ -20,6 +25,7 @@ DEFAULT_DEVICE = "cpu"
 def resolve_device(name: str | torch.device | None = None) -> torch.device:
     """``name`` (one of DEVICES, or ``cuda:N``; None: DEFAULT_DEVICE) -> a torch device that is
     there; an unavailable CUDA is a NavplanError saying what to use instead."""
+    import torch
     if isinstance(name, torch.device):
         name = str(name)
     name = DEFAULT_DEVICE if name is None else name
@@ -57,4 +63,5 @@ def set_threads(n: int | None) -> None:
     why = threads_problem(n)
     if why:
         raise NavplanError(f"threads {why}, not {n!r}")
+    import torch
     torch.set_num_threads(n)

@@ -5,5 +5,12 @@ Callers use :func:`decode` with a :class:`DecodeSpec` (dispatch.py), for a model
 strategies, mask.py the map mask they are given as a constraint, plan.py what they return."""
 from ..config import DECODERS  # noqa: F401
 from .dispatch import DecodeSpec, decode, encode  # noqa: F401
-from .ensemble import Ensemble  # noqa: F401
 from .plan import Plan  # noqa: F401
+
+
+def __getattr__(name):
+    # Ensemble (torch, the model) on first use: DecodeSpec alone must not import torch
+    if name == "Ensemble":
+        from .ensemble import Ensemble
+        return Ensemble
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

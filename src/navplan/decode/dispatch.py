@@ -9,15 +9,14 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-import torch
-
 from ..cache import IdentityCache
 from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
                       DEFAULT_REQUIRE_ROOM, Range, option)
 from ..errors import NavplanError
-from .beam import beam_decode
-from .greedy import greedy_decode
 from .plan import Plan
+
+# torch (and the decoders, which need it) are imported where a batch is encoded or decoded:
+# DecodeSpec makes the --beam/--alpha flags, and building those must stay instant
 
 
 # Beam search's bounds, the one rule for every interface (the flags, the API, the service's
@@ -102,12 +101,13 @@ class DecodeSpec:
 BEAM_SETTINGS = ("beam", "alpha", "require_room")   # the fields DecodeSpec.settings() returns
 
 
-@torch.inference_mode()
 def encode(model, batch, graph_cache: IdentityCache | None = None):
     """The batch's encoding in eval mode. ``graph_cache`` keeps each map's graph encoding across
     calls (a map recurs across batches and requests)."""
-    model.eval()  # before encoding: no dropout, and the graph cache is for eval only
-    return model.encode(batch, graph_cache=graph_cache)
+    import torch
+    with torch.inference_mode():
+        model.eval()  # before encoding: no dropout, and the graph cache is for eval only
+        return model.encode(batch, graph_cache=graph_cache)
 
 
 def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None) -> list[Plan]:
@@ -117,6 +117,8 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     step probabilities are averaged; every decoder takes either. ``memory``: the batch's
     encoding where the caller has made it (the API keeps its attention weights), so the batch
     is not encoded twice: a model's, or one per member (Ensemble.encode)."""
+    from .beam import beam_decode
+    from .greedy import greedy_decode
     spec = DecodeSpec.of(spec)
     if spec.name == "beam":
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
