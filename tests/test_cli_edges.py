@@ -43,8 +43,8 @@ def run_cli(argv):
 
 @pytest.mark.parametrize("argv", [["--version"], ["--help"], ["map", "--help"]])
 def test_help_and_version_do_not_load_torch(argv):
-    """Building every command's flags imported torch (3-9 s): now only the command being run
-    makes its flags."""
+    """Building the commands' flags imported torch (3-9 s): DecodeSpec (--beam, --alpha) and
+    the devices (--device) now import it only where a batch is decoded or a device set."""
     code = ("import sys, contextlib, io\nfrom navplan.apps.cli import main\n"
             "with contextlib.redirect_stdout(io.StringIO()):\n"
             "    try:\n        main(%r)\n    except SystemExit:\n        pass\n"

@@ -2,9 +2,8 @@
 ``register(subparsers)`` function; this file only wires them and turns :class:`NavplanError`
 into a one-line message and exit code 2 (never a traceback for bad input).
 
-Heavy imports (torch, matplotlib) happen inside the handlers, and only the command being run
-registers its flags (some flags are made from torch-side classes: DecodeSpec's beam settings,
-the devices), so `navplan --help` and `--version` stay instant.
+Heavy imports (torch, matplotlib) happen inside the handlers so `navplan --help` stays instant
+(tests/test_cli_edges.py checks that building every command's flags imports no torch).
 """
 from __future__ import annotations
 
@@ -39,43 +38,15 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-class _Listed(Exception):
-    """Raised by :class:`_NameOnly` once a command's name and help are registered."""
-
-
-class _NameOnly:
-    """Stands in for the subparsers of a command that is not being run: it registers the
-    command's name, help and description (what `navplan --help` lists), then stops its
-    ``register`` before the flags, whose making may import torch."""
-
-    def __init__(self, sub):
-        self.sub = sub
-
-    def add_parser(self, name, **kw):
-        self.sub.add_parser(name, **kw)
-        raise _Listed
-
-
-def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
-    """The parser; with ``argv``, only the command it names gets its flags (the others their
-    names and help), None: every command's flags."""
+def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="navplan",
         description="Translate navigation instructions into behavior plans on a topological map.")
     parser.add_argument("--version", action="version", version=f"navplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    # the command: the first word that is no option (the top level's options take no value)
-    command = None if argv is None else next((a for a in argv if not a.startswith("-")), "")
     for name in COMMAND_MODULES:
-        module = importlib.import_module(name)
-        if command is None or name.rsplit("_", 1)[-1] == command:
-            module.register(sub)
-            continue
-        try:
-            module.register(_NameOnly(sub))
-        except _Listed:
-            pass
+        importlib.import_module(name).register(sub)
     return parser
 
 
@@ -92,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         print("navplan: error: standard output is closed: nothing could be written",
               file=sys.stderr)
         return 2
-    args = build_parser(argv).parse_args(argv)
+    args = build_parser().parse_args(argv)
     try:
         code = int(args.func(args) or 0)
         sys.stdout.flush()     # here, where a closed pipe is still caught
