@@ -15,8 +15,17 @@ from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
 from ..errors import NavplanError
 from .plan import Plan
 
-# torch (and the decoders, which need it) are imported where a batch is encoded or decoded:
-# DecodeSpec makes the --beam/--alpha flags, and building those must stay instant
+
+# torch, and the decoders that need it, are imported where a batch is encoded or decoded:
+# DecodeSpec makes the --beam/--alpha flags, and building those must stay instant.
+def beam_decode(*args, **kwargs) -> list[Plan]:
+    from .beam import beam_decode as run
+    return run(*args, **kwargs)
+
+
+def greedy_decode(*args, **kwargs) -> list[Plan]:
+    from .greedy import greedy_decode as run
+    return run(*args, **kwargs)
 
 
 # Beam search's bounds, the one rule for every interface (the flags, the API, the service's
@@ -117,8 +126,6 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     step probabilities are averaged; every decoder takes either. ``memory``: the batch's
     encoding where the caller has made it (the API keeps its attention weights), so the batch
     is not encoded twice: a model's, or one per member (Ensemble.encode)."""
-    from .beam import beam_decode
-    from .greedy import greedy_decode
     spec = DecodeSpec.of(spec)
     if spec.name == "beam":
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
