@@ -15,6 +15,8 @@ import re
 import sys
 from pathlib import Path
 
+from navplan.files import write_atomic
+
 DEFAULT_TABLE = "results/layout-final/table.md"
 MARKER = re.compile(r"^<!-- begin (?P<table>\S+) \(scripts/readme_table\.py\) -->$", re.M)
 
@@ -58,7 +60,7 @@ def main(argv=None) -> int:
         same = new == readme
         print(f"{args.readme}: tables {'match' if same else 'DIFFER from'} {', '.join(tables)}")
         return 0 if same else 1
-    readme_path.write_text(new)
+    write_atomic(readme_path, new)
     print(f"{args.readme}: table copied from {', '.join(tables)}")
     return 0
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import queue
 import random
@@ -76,6 +77,9 @@ def expected(api, text, start, decoder="masked"):
     out = json.loads(json.dumps(plan_json(m.name, api.translate(text, m, start, decoder))))
     if not out["executable"]:
         out["error"] = "not sent on ~/path and ~/goal: the plan is not executable on the map"
+    elif out["guess"]:
+        out["error"] = ("not sent on ~/path and ~/goal: too few known words say where to go, "
+                        "so the plan is mostly a guess (set publish_guesses to send such plans)")
     return out
 
 
@@ -217,6 +221,50 @@ def test_bad_instruction_gets_an_error_object_and_the_node_goes_on(at_start, api
     assert client.ask(TEXT) == expected(api, TEXT, "O-0")
 
 
+@pytest.mark.parametrize("data", ["[1,2,3]", "1 2 3", "... !!! 42", '{"instruction": "3 4"}'])
+def test_digits_and_punctuation_alone_are_refused(at_start, data):
+    got = at_start[1].ask(data)
+    assert "no word of the instruction is known" in got["error"] and "behaviors" not in got
+
+
+def test_a_guess_is_answered_but_not_sent_to_the_robot_unless_asked(at_start, api):
+    """"left" alone has one word that says where to go: its plan (9 steps) is mostly the
+    model's guess, flagged in the answer and kept off ~/path and ~/goal unless
+    publish_guesses is set."""
+    node, client = at_start
+    got = client.ask("left")
+    assert got["guess"] is True and got["executable"] and got["poses"]
+    assert "mostly a guess" in got["error"] and got == expected(api, "left", "O-0")
+    time.sleep(0.5)
+    assert client.paths.empty() and client.goals.empty()
+    try:
+        assert node.set_parameters([Parameter("publish_guesses", value=True)])[0].successful
+        sent = client.ask("left")
+        assert "error" not in sent and sent["guess"] is True
+        assert [p.pose.position.x for p in client.paths.get(timeout=TIMEOUT).poses] == \
+            [p["x"] for p in sent["poses"]]
+    finally:
+        node.set_parameters([Parameter("publish_guesses", value=False)])
+    ok = client.ask(TEXT)     # a real instruction is sent as before
+    assert ok["guess"] is False and "error" not in ok
+    assert client.paths.get(timeout=TIMEOUT).poses
+
+
+@pytest.mark.parametrize("data, says", [
+    ("a" * 20_000, "a word of the instruction is too long: 20,000 characters"),
+    ("a" * 30_000, "the message is too long: 30,000 characters"),
+    (("go to office-12 and turn left. " * 1000)[:20_000], "too long: "),
+    ("a" * 1_000_000, "the message is too long: 1,000,000 characters"),
+])
+def test_a_long_message_is_refused_at_once(at_start, api, data, says):
+    node, client = at_start
+    t0 = time.monotonic()
+    got = client.ask(data)
+    assert time.monotonic() - t0 < 5.0          # it took 21 s for 30,000 characters
+    assert says in got["error"] and len(json.dumps(got)) < 3000, got["error"][:300]
+    assert client.ask(TEXT) == expected(api, TEXT, "O-0")
+
+
 def test_error_echoes_the_id(at_start):
     got = at_start[1].ask('{"instruction": "", "id": "req-7"}')
     assert got["id"] == "req-7" and "empty" in got["error"]
@@ -280,8 +328,12 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
                                                           require_room=True))
         assert got == want
         bad = node.set_parameters([P("beam", value=0)])[0]
-        assert not bad.successful and "beam must be 1 or more" in bad.reason
+        assert not bad.successful and "beam must be between 1 and 32" in bad.reason
         assert not node.set_parameters([P("alpha", value=-1.0)])[0].successful
+        for name, value in (("beam", 10**9), ("beam", 33), ("alpha", 1e308), ("alpha", 500.0),
+                            ("alpha", math.inf)):   # the bounds of every interface
+            bad = node.set_parameters([P(name, value=value)])[0]
+            assert not bad.successful and f"parameter {name} must be" in bad.reason
     finally:
         node.set_parameters([P("decoder", value="masked"), P("beam", value=3),
                              P("alpha", value=1.0), P("require_room", value=False)])
@@ -296,7 +348,9 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
      "parameter start must be text"),
     ({"map": str(FLOOR), "parameter_overrides": [Parameter("alpha", value="x")]},
      "parameter alpha must be a number"),
-    ({"map": str(FLOOR), "beam": 0}, "the beam width must be a positive integer"),
+    ({"map": str(FLOOR), "beam": 0}, "the beam width must be an integer between 1 and 32"),
+    ({"map": str(FLOOR), "beam": 10**9}, "the beam width must be an integer between 1 and 32"),
+    ({"map": str(FLOOR), "alpha": 1e308}, "alpha must be a number >= 0 and <= 10"),
 ])
 def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
     from navplan.errors import NavplanError

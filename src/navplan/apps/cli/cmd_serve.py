@@ -46,7 +46,8 @@ def parse_map_args(specs):
             raise NavplanError("--map wants NAME=FILE", token=spec)
         if name in maps:
             raise NavplanError("map name given twice", token=name)
-        maps[name] = load_map(path)
+        from ..http.serve import check_map_name   # before the map and the model load
+        maps[check_map_name(name)] = load_map(path)
     return maps
 
 
@@ -83,7 +84,7 @@ def run(args) -> int:
     sock = bind(args.host, args.port)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
-                     max_attention=args.max_attention)
+                     max_attention=args.max_attention, warm_lane=True)
     # On SIGTERM/SIGINT uvicorn waits for requests in flight; a decode on a big map can take
     # minutes, so they get SHUTDOWN_GRACE_S and are then cancelled (their threads die with the
     # process: uvicorn ends it by re-raising the signal).
