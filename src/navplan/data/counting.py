@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import DOOR_EXITS, DOOR_SIDES
+from ..domain import DOOR_EXITS, DOOR_SIDES, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
 
 SIDE_WORDS = ("left", "right")      # index = a side of the walk's heading, as in DOOR_SIDES
@@ -24,8 +24,8 @@ ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "sevent
 _ORDINAL_VALUE = {**{w: i + 1 for i, w in enumerate(ORDINAL_WORDS)},
                   "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
 # what a counted thing is called ("the second door", "the third room", "the first office")
-_COUNTED = {"door", "doors", "room", "rooms", "office", "offices", "doorway", "opening",
-            "entrance", "one", "bathroom", "kitchen", "lab", "entry"}
+_COUNTED = {"door", "doors", "rooms", "offices", "doorway", "opening", "entrance", "one",
+            "entry", *ROOM_KINDS}
 
 
 @dataclass(frozen=True)

@@ -16,15 +16,14 @@ import copy
 import random
 from dataclasses import dataclass, field
 
-from ..domain import HEADING_UNIT
+from ..domain import HEADING_UNIT, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map
 from ..maps.layout import Corridor, Door, Junction, Layout
 from ..maps.usermap import LayoutDoc, layout_map, place_corridors
 
-ROOM_PREFIX = {"office": "O", "room": "R", "kitchen": "K", "bathroom": "B", "lab": "L"}
+ROOM_PREFIX = {kind: prefix for prefix, kind in NODE_KINDS.items() if kind in ROOM_KINDS}
 # the kinds of the rooms of the dataset's train plans (how often each is a door of a plan)
-ROOM_KIND_WEIGHTS = {"office": 0.58, "room": 0.24, "bathroom": 0.08, "kitchen": 0.07,
-                     "lab": 0.03}
+ROOM_KIND_WEIGHTS = dict(zip(ROOM_KINDS, (0.58, 0.24, 0.07, 0.08, 0.03)))   # ROOM_KINDS' order
 CLEARANCE = 3        # grid units a new corridor keeps from every other (rooms lie between)
 
 

@@ -28,22 +28,22 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import DOOR_SIDES, node_kind
+from ..domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS, ROOM_KINDS, TURNS,
+                      node_kind)
 from .counting import ORDINAL_WORDS, ordinals, relative
 from .landmarks import landmark_words
 from .tokenize import tokenize
 
 MOVES = ("exit", "across", "run", "turn", "straight", "hall", "enter")
 _SPLIT = re.compile(r"\s*(?:[.;!?]+|,|\bthen\b|\band then\b)\s*")
-_KIND_WORDS = {"office", "room", "kitchen", "bathroom", "lab", "restroom", "toilet", "washroom",
-               "lobby", "lounge"}
+_KIND_WORDS = {*ROOM_KINDS, "restroom", "toilet", "washroom", "lobby", "lounge"}
 _CARDINALS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
               "once", "twice"}
 _ENDS = {"end", "ends", "ending", "last", "corner", "dead", "final", "anymore", "furthest",
          "farthest"}
 _EXIT = {"exit", "leave", "leaving", "exiting", "out"}
 _ENTER = {"enter", "entering", "into", "door", "doorway", "destination", "arrive", "reach",
-          "room", "office", "kitchen", "bathroom", "lab", "is"}
+          "is", *ROOM_KINDS}
 _TURN = {"turn", "take", "make", "go", "head", "bear", "hang"}
 _HALL = {"hall", "lobby", "foyer", "atrium"}
 _RUN = {"walk", "go", "continue", "proceed", "follow", "head", "keep", "move", "down", "along",
@@ -51,17 +51,25 @@ _RUN = {"walk", "go", "continue", "proceed", "follow", "head", "keep", "move", "
 
 
 def move_of(behavior: str) -> str:
-    return {"ool": "exit", "oor": "exit", "oio": "across", "cf": "run", "lt": "turn",
-            "rt": "turn", "sp": "straight", "chl": "hall", "chr": "hall", "chs": "hall",
-            "iol": "enter", "ior": "enter"}[behavior]
+    """The kind of move a behavior is: exit, across, run, turn, straight, hall or enter."""
+    if behavior in DOOR_EXITS:
+        return "exit"
+    if behavior in DOOR_ENTRIES:
+        return "enter"
+    if behavior in HALL_BEHAVIORS:
+        return "hall"
+    if behavior in TURNS:
+        return "turn" if TURNS[behavior] else "straight"
+    return {"oio": "across", "cf": "run"}[behavior]
 
 
 def side_of(behavior: str) -> str | None:
     """'left' / 'right' / 'straight' (halls), None for moves without a side."""
     if behavior in DOOR_SIDES:
         return ("left", "right")[DOOR_SIDES[behavior]]
-    return {"lt": "left", "rt": "right", "chl": "left", "chr": "right", "chs": "straight"}.get(
-        behavior)
+    if behavior in TURNS and (TURNS[behavior] or behavior in HALL_BEHAVIORS):
+        return {1: "left", -1: "right", 0: "straight"}[TURNS[behavior]]
+    return None
 
 
 @dataclass(frozen=True)
