@@ -1,29 +1,40 @@
 #!/bin/bash
-# How the runs of the names table are trained (results/names.md): configs/names/names-location.json
-# (the dev-chosen settings plus name grounding and the location input), layout rebuilt graphs,
-# leak-free, both models, 3 seeds, EPOCHS each (default 30: the epochs of the dev-chosen
-# reference runs in results/layout-dev-chosen, which the paired tests compare against). Two
-# `navplan train` chains of one thread each side by side on the 2 cores. Rerunning resumes
-# whatever is unfinished. Then
-#   navplan reproduce --seeds 1 2 3 --config configs/names/names-location.json --epochs 30 \
-#       --patience 20 --threads 2 --runs runs/names --out results/names-final \
-#       --compare results/layout-dev-chosen/results.json
-# finds the runs complete and evaluates them.
-#   scripts/train_names.sh [EPOCHS [CONFIG [RUNS]]]
+# How the runs of the names table are trained (results/README.md, "Reading names"): layout
+# rebuilt graphs, leak-free, both models, 3 seeds, in two phases:
+#   1. configs/names/names-location.json (the dev-chosen settings plus name grounding and the
+#      location input), 30 epochs: the epochs of the dev-chosen reference runs
+#      (results/layout-dev-chosen), which the paired tests compare against;
+#   2. from phase 1's best checkpoint, FT_EPOCHS more epochs (default 6) with complete floors
+#      mixed in (configs/names/names-location-both.json: counterfactual and generated floors,
+#      half the train set again each epoch). Complete floors from the start cost 4-5x an
+#      epoch here (each counterfactual example has a map of its own), so they are a fine-tuning
+#      phase; `control` trains phase 2 without them, to tell the floors from the extra epochs.
+# Two `navplan train` chains of one thread each side by side on the 2 cores; rerunning resumes
+# whatever is unfinished. Then `navplan reproduce ... --runs runs/names-ft` (see the results
+# page) finds the runs complete and evaluates them.
+#   scripts/train_names.sh [EPOCHS [FT_EPOCHS]]
 cd "$(dirname "$0")/.."  # the repository root
 EPOCHS=${1:-30}
-CONFIG=${2:-configs/names/names-location.json}
-R=${3:-runs/names}/layout
+FT=${2:-6}
 NAVPLAN=${NAVPLAN:-.venv/bin/navplan}
-mkdir -p $R
-train() { # model seed
+mkdir -p runs/names/layout runs/names-ft/layout runs/names-more/layout
+train() { # config runs-dir model seed epochs [init checkpoint]
+  local out=$2/layout/$3-s$4 resume= init=
   # --resume only where a run has begun: resuming a missing run is refused
-  local resume=; [ -f $R/$1-s$2/last.pt ] && resume=--resume
-  $NAVPLAN train --config $CONFIG --graphs layout --arch $1 --seed $2 --epochs $EPOCHS \
-      --patience 20 --threads 1 --out $R/$1-s$2 $resume >> $R/$1-s$2.log 2>&1
-  echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$?" >> $R/schedule.events
+  [ -f $out/last.pt ] && resume=--resume
+  [ -n "$6" ] && [ -z "$resume" ] && init="--init-from $6"
+  $NAVPLAN train --config $1 --graphs layout --arch $3 --seed $4 --epochs $5 --patience 20 \
+      --threads 1 --out $out $resume $init >> $out.log 2>&1
+  echo "$(date -u +%FT%TZ) $out exited rc=$?" >> runs/names/schedule.events
 }
-( train multihead 1; train multihead 3; train baseline 2 ) &
-( train multihead 2; train baseline 1; train baseline 3 ) &
+base() { train configs/names/names-location.json runs/names $1 $2 $EPOCHS; }
+tune() { train configs/names/names-location-both.json runs/names-ft $1 $2 $FT \
+             runs/names/layout/$1-s$2/best.pt; }
+control() { train configs/names/names-location.json runs/names-more $1 $2 $FT \
+                runs/names/layout/$1-s$2/best.pt; }
+( base multihead 1; tune multihead 1; control multihead 1; base multihead 3; tune multihead 3
+  base baseline 3; tune baseline 3 ) &
+( base multihead 2; tune multihead 2; base baseline 1; tune baseline 1; base baseline 2
+  tune baseline 2 ) &
 wait
-echo "$(date -u +%FT%TZ) all done" >> $R/schedule.events
+echo "$(date -u +%FT%TZ) all done" >> runs/names/schedule.events

@@ -192,3 +192,24 @@ def test_checkpoint_that_carries_code_is_refused_unrun(tmp_path, monkeypatch):
     with pytest.raises(NavplanError, match="not a navplan checkpoint"):
         load_checkpoint(evil)
     assert not (tmp_path / "pwned").exists()
+
+
+def test_a_run_may_start_from_a_trained_checkpoint(tmp_path, glove):
+    """--init-from: the new run begins with the checkpoint's weights (its first dev score is
+    the trained one's, not an untrained model's), records where it started, and refuses a
+    checkpoint of another shape."""
+    import pytest
+    import torch
+    from navplan.errors import NavplanError
+    from navplan.train import train
+    ds = tiny_dataset()
+    first = train(ds, tiny_config(glove, epochs=20), tmp_path / "a", progress=False)
+    trained = torch.load(first, weights_only=False)
+    second = train(ds, tiny_config(glove, epochs=1, lr=1e-9), tmp_path / "b", progress=False,
+                   init_from=first)
+    tuned = torch.load(tmp_path / "b" / "last.pt", weights_only=False)
+    assert tuned["history"][0]["dev_M@0"] == trained["history"][trained["epoch"] - 1]["dev_M@0"]
+    assert tuned["trained_by"][0]["init_from"]["epoch"] == trained["epoch"]
+    with pytest.raises(NavplanError, match="shape"):
+        train(ds, tiny_config(glove, epochs=1, hidden=8), tmp_path / "c", progress=False,
+              init_from=first)

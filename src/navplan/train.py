@@ -22,6 +22,7 @@ from torch import nn
 
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
+from .errors import NavplanError
 from .config import Config
 from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
@@ -181,10 +182,14 @@ class RunFiles:
 
 def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool = False,
           train_limit: int | None = None, dev_limit: int | None = None, progress: bool = True,
-          max_steps: int | None = None, device: str | None = None) -> Path:
+          max_steps: int | None = None, device: str | None = None,
+          init_from: str | Path | None = None) -> Path:
     """Train and return the path of the best checkpoint (by dev M@0). ``device``: cpu, cuda or
     auto (navplan.devices; default cpu); under torchrun on CUDA each rank takes the GPU of
-    its LOCAL_RANK. Not part of the config: a run may resume on another device."""
+    its LOCAL_RANK. Not part of the config: a run may resume on another device.
+    ``init_from``: a trained checkpoint whose weights the new run starts from (fine-tuning,
+    e.g. with complete floors mixed in: ``config`` may differ in what it trains on, not in
+    the model's shape or vocabularies); the run records it."""
     from .devices import resolve_device, set_threads
     target = resolve_device(device)   # before anything is built: a missing GPU is said first
     owns_group = not dist.is_initialized()
@@ -205,6 +210,9 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
     vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=not dist_info.main).to(target)
+    started_from = None
+    if init_from is not None and not (resume and files.last.is_file()):
+        started_from = start_from(model, init_from)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     run = RunState()
     if resume and files.last.is_file():
@@ -219,6 +227,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
                        max_steps, progress, complete=complete)
     steps = 0
     segment = training_segment(run.epoch + 1)
+    if started_from is not None:
+        segment["init_from"] = started_from
     for epoch in range(run.epoch + 1, config.epochs + 1):
         if config.patience and run.stale >= config.patience:
             break  # a resumed run that had already stopped early
@@ -252,6 +262,27 @@ def training_segment(first_epoch: int) -> dict:
     return {"command": shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]]),
             "commit": git_commit(), "first_epoch": first_epoch,
             "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")}
+
+
+def start_from(model, path: str | Path) -> dict:
+    """Load a trained checkpoint's weights into ``model`` (a new run's, fine-tuning from it):
+    the same vocabularies and shapes, else a NavplanError naming the file. What the run
+    records of it: the path, the file's SHA-256 and the epoch it was saved at."""
+    import hashlib
+    source, ckpt = load_checkpoint(path)
+    if source.vocabs.to_dict() != model.vocabs.to_dict():
+        raise NavplanError("--init-from: the checkpoint's vocabularies are not those this run "
+                           "builds (another dataset, graphs or vocabulary settings)",
+                           file=str(path))
+    mine, theirs = model.state_dict(), source.state_dict()
+    wrong = sorted(set(mine) ^ set(theirs)) + sorted(
+        k for k in set(mine) & set(theirs) if mine[k].shape != theirs[k].shape)
+    if wrong:
+        raise NavplanError(f"--init-from: the checkpoint is not a model of this run's shape "
+                           f"(first difference: {wrong[0]})", file=str(path))
+    model.load_state_dict(theirs)
+    return {"path": str(path), "sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest(),
+            "epoch": ckpt.get("epoch")}
 
 
 def resume_run(last_path: Path, config: Config, dist_info: DistInfo, device=None):

@@ -66,6 +66,9 @@ def register(sub) -> None:
                    help=argparse.SUPPRESS)
     p.add_argument("--out", metavar="DIR", help="run directory (default runs/<arch>-s<seed>)")
     p.add_argument("--resume", action="store_true", help="continue from DIR/last.pt")
+    p.add_argument("--init-from", metavar="CKPT",
+                   help="start from a trained checkpoint's weights (fine-tuning, e.g. with "
+                        "complete floors mixed in; the run records it)")
     p.add_argument("--force", action="store_true",
                    help="start afresh in a run directory that already holds a run (overwrites it)")
     p.add_argument("--train-limit", type=positive_int, help="use only the first N training examples")
@@ -132,7 +135,7 @@ def run(args) -> int:
         for f in RUN_FILES:      # a fresh run: no stale best.pt from the old one may survive
             (out / f).unlink(missing_ok=True)
     best = train(dataset, config, out, resume=args.resume, train_limit=args.train_limit,
-                 dev_limit=args.dev_limit, device=args.device)
+                 dev_limit=args.dev_limit, device=args.device, init_from=args.init_from)
     if main_rank:
         if not best.is_file():
             raise NavplanError(f"no checkpoint was written in {out}: no epoch ran")
