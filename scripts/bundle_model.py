@@ -25,7 +25,7 @@ import torch
 
 from navplan.config import DECODERS
 from navplan.files import write_atomic
-from navplan.reproduce import settings_label
+from navplan.report import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent
 BUNDLED = ROOT / "src" / "navplan" / "bundled"

@@ -11,6 +11,7 @@ from conftest import write_glove, write_tiny
 
 
 def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypatch, capsys):
+    import navplan.evaluate as ev
     import navplan.reproduce as rp
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(rp, "git_commit", lambda: "0" * 40)  # a clean tree: evaluations are cached
@@ -63,7 +64,7 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
     # evaluations it already made from the cache instead of decoding again
     def no_decoding(*args, **kwargs):
         raise AssertionError("decoded although the evaluation is cached")
-    monkeypatch.setattr(rp, "evaluate_examples", no_decoding)
+    monkeypatch.setattr(ev, "evaluate_examples", no_decoding)
     again = run_reproduction(Reproduction(data=data, out=out, runs=tmp_path / "runs", seeds=(1,),
                                           config=cfg, decoders=("masked",), command="test"))
     assert again["runs"]["baseline-s1"]["epochs_run"] == 2
@@ -71,7 +72,7 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
 
 
 def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp_path, monkeypatch):
-    import navplan.reproduce as rp
+    import navplan.evaluate as ev
     from navplan.data.dataset import load_dataset
     from navplan.decode import DecodeSpec, Plan
 
@@ -85,33 +86,33 @@ def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp
         plans = [Plan(behaviors=list(ex.behaviors) if i == 0 else []) for i, ex in enumerate(examples)]
         return {"M@0": 100.0 / len(examples), "n": len(examples)}, plans
 
-    monkeypatch.setattr(rp, "evaluate_examples", fake_evaluate)
+    monkeypatch.setattr(ev, "evaluate_examples", fake_evaluate)
     ckpt = tmp_path / "a.pt"
     ckpt.write_bytes(b"weights A")
-    cache = rp.EvaluationCache(tmp_path / "eval-cache", "abc123")
+    cache = ev.EvaluationCache(tmp_path / "eval-cache", "abc123")
     beam3 = DecodeSpec("beam", beam=3, alpha=1.0)
     first = cache.evaluate("m", [ckpt], dev, ds.maps, beam3)
-    again = rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate(
+    again = ev.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate(
         "m", [ckpt], dev, ds.maps, DecodeSpec("beam", alpha=1.0, beam=3))
     assert len(calls) == 1 and again[0] == first[0]
     assert [p.behaviors for p in again[1]] == [p.behaviors for p in first[1]]
     # anything the figures depend on misses: options, code, checkpoint bytes, examples
     cache.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("beam", beam=5, alpha=1.0))
-    rp.EvaluationCache(tmp_path / "eval-cache", "def456").evaluate("m", [ckpt], dev, ds.maps,
+    ev.EvaluationCache(tmp_path / "eval-cache", "def456").evaluate("m", [ckpt], dev, ds.maps,
                                                                    DecodeSpec("masked"))
     cache.evaluate("m", [ckpt], dev * 2, ds.maps, beam3)
     ckpt.write_bytes(b"weights B")
-    rp.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate("m", [ckpt], dev, ds.maps, beam3)
+    ev.EvaluationCache(tmp_path / "eval-cache", "abc123").evaluate("m", [ckpt], dev, ds.maps, beam3)
     assert len(calls) == 5
     # uncommitted code is never cached
-    dirty = rp.EvaluationCache(tmp_path / "dirty-cache", "abc123-dirty")
+    dirty = ev.EvaluationCache(tmp_path / "dirty-cache", "abc123-dirty")
     dirty.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("masked"))
     dirty.evaluate("m", [ckpt], dev, ds.maps, DecodeSpec("masked"))
     assert len(calls) == 7 and not (tmp_path / "dirty-cache").exists()
 
 
 def test_rows_name_the_settings_that_differ_from_the_defaults():
-    from navplan.reproduce import settings_label
+    from navplan.report import settings_label
     assert settings_label(Config().to_dict()) == ""
     # seeds, epochs and graphs are named elsewhere in a row or the table, not as settings
     assert settings_label(Config(seed=3, epochs=30, graphs="coarse").to_dict()) == ""

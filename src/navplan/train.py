@@ -31,6 +31,7 @@ from .data.landmarks import add_landmarks
 from .files import write_atomic
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
+from .provenance import command_line, git_commit, utc_now
 
 
 def log(msg: str) -> None:
@@ -246,12 +247,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
 
 def training_segment(first_epoch: int) -> dict:
     """This process as a trainer of a run: its command line, the code's commit, the date."""
-    import datetime as dt
-    import shlex
-    from .reproduce import git_commit
-    return {"command": shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]]),
-            "commit": git_commit(), "first_epoch": first_epoch,
-            "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")}
+    return {"command": command_line(), "commit": git_commit(), "first_epoch": first_epoch,
+            "date": utc_now()}
 
 
 def resume_run(last_path: Path, config: Config, dist_info: DistInfo, device=None):

@@ -1,0 +1,77 @@
+"""Provenance: what a result records beside its figures so that a reader can tell how it was
+made: the code's commit, the date, the command line, and the torch and machine it ran on.
+
+Every writer of results reads it from here: training (each segment of a run, in its
+checkpoint), `navplan reproduce` (results.json), `navplan bench` (the machine), `navplan
+evaluate --floors` and the experiment scripts (their tables and JSON).
+"""
+from __future__ import annotations
+
+import datetime as dt
+import os
+import platform
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+# git is asked from the package's own folder: the commit of the code that runs, wherever the
+# process was started
+_HERE = Path(__file__).resolve().parent
+
+
+def git_commit(short: bool = False) -> str:
+    """The commit of the code that runs: its hash (``short``: abbreviated, as the scripts'
+    tables print it), with ``-dirty`` where tracked files differ from it; "unknown" outside a
+    git checkout (an installed package) or without git."""
+    def git(*args):
+        return subprocess.run(["git", *args], capture_output=True, text=True, cwd=_HERE,
+                              timeout=10)
+    try:
+        head = git("rev-parse", *(["--short"] if short else []), "HEAD")
+        if head.returncode != 0:
+            return "unknown"
+        dirty = git("status", "--porcelain", "--untracked-files=no").stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head.stdout.strip() + ("-dirty" if dirty else "")
+
+
+def utc_now() -> str:
+    """Now, to the second, in UTC: ``2024-05-01T12:00:00+00:00`` (results.json, checkpoints)."""
+    return dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def today() -> str:
+    """Today's date, ``2024-05-01`` (the line under a script's table)."""
+    return dt.date.today().isoformat()
+
+
+def command_line(program: str | None = None, argv=None) -> str:
+    """The command that made a result, as a shell reads it back: ``program`` as given (default:
+    this process's program name, e.g. ``navplan``) and ``argv`` (default: this process's
+    arguments), each argument quoted where it needs to be."""
+    program = Path(sys.argv[0]).name if program is None else program
+    argv = sys.argv[1:] if argv is None else argv
+    return " ".join([program, *(shlex.quote(str(a)) for a in argv)])
+
+
+def torch_info() -> dict:
+    """The torch that ran: its version and threads, as results.json records them."""
+    import torch    # only where its version is recorded: the functions above serve light scripts
+    return {"torch": torch.__version__, "threads": torch.get_num_threads()}
+
+
+def machine_info() -> dict:
+    """The machine a timing was measured on: CPU, cores (and those this process may use), torch
+    and its threads, Python, and the load average as the measurement started."""
+    import torch    # only where its version is recorded: the functions above serve light scripts
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        usable = os.cpu_count()
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
+    return {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
+            "usable_cores": usable, "torch_threads": torch.get_num_threads(),
+            "torch": torch.__version__, "python": platform.python_version(),
+            "load_avg_1min": round(load[0], 2)}
