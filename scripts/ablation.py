@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import datetime
 import json
 import re
 import subprocess
@@ -32,6 +31,7 @@ import sys
 from pathlib import Path
 
 from navplan.files import write_atomic
+from navplan.provenance import git_commit, today
 
 CONFIGS = Path("configs/ablation")
 RUNS = Path("runs/ablation")
@@ -228,12 +228,10 @@ def table(epochs: int, out: Path) -> int:
             mark = f" (carried over from {m['carried_from']} †)" if m.get("carried_from") else ""
             lines.append(f"| {model} | {decoder}{mark} | {m['M@0']:.2f} | {m['F1']:.2f} | "
                          f"{m['ED']:.2f} | `{' '.join(decoder_command(model, decoder))}` |")
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
     lines += [
         "",
-        f"Made by `python scripts/ablation.py table --epochs {epochs}` at commit {commit} on "
-        f"{datetime.date.today().isoformat()}, from runs trained by "
+        f"Made by `python scripts/ablation.py table --epochs {epochs}` at commit "
+        f"{git_commit(short=True)} on {today()}, from runs trained by "
         f"`python scripts/ablation.py run NAME --epochs {epochs} --threads 1`",
         f"(each: `{' '.join(command('NAME', epochs, 1, False))}`).",
         "Config files: configs/ablation/. Every field not in a config is the Config default.",

@@ -15,13 +15,13 @@ from __future__ import annotations
 
 import argparse
 import csv
-import datetime
 import json
 import subprocess
 import sys
 from pathlib import Path
 
 from navplan.files import write_atomic
+from navplan.provenance import git_commit, today
 
 CONFIGS = Path("configs/counting")
 RUNS = Path("runs/counting")
@@ -173,13 +173,11 @@ def table(epochs: int, dense: Path | None, out: Path, pointer: list[Path] = ()) 
         # one run of dense_maps.py, or several combined (``runs``: their command, commit, date)
         lines += [""] + [f"`{r['command']}` at commit {r['commit']} on {r['date']}."
                          for r in d.get("runs", [d])]
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
     made = (f"python scripts/counting.py table --epochs {epochs}"
             + (f" --dense {dense}" if dense else "")
             + (" --pointer " + " ".join(map(str, pointer)) if pointer else ""))
     lines += ["", f"Made by `{made}` at commit "
-              f"{commit} on {datetime.date.today().isoformat()}, from runs trained by "
+              f"{git_commit(short=True)} on {today()}, from runs trained by "
               f"`python scripts/counting.py run NAME:SEED --epochs {epochs} --threads 1` (each: "
               f"`{' '.join(command('NAME', 1, epochs, 1, False)).replace('-s1', '-sSEED').replace('--seed 1', '--seed SEED')}`, "
               "seed as given). Config files: configs/counting/."]

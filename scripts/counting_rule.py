@@ -19,16 +19,15 @@ empty side). Agreement: the share where the count is the ordinal's number.
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
 import re
-import subprocess
 import sys
 from collections import Counter
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
+from navplan.provenance import command_line, git_commit, today  # noqa: E402
 
 ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3, "fourth": 4,
             "4th": 4, "fifth": 5, "5th": 5}
@@ -79,10 +78,8 @@ def main(argv=None) -> int:
     from navplan.data.dataset import example_graph, load_dataset
     from navplan.data.dense import densify
     dataset = load_dataset(args.data)
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
-                            capture_output=True).stdout.strip() or "?"
-    command = "python scripts/counting_rule.py " + " ".join(argv if argv is not None
-                                                            else sys.argv[1:])
+    commit = git_commit(short=True)
+    command = command_line("python scripts/counting_rule.py", argv)
     print(f"command: {command}\ncommit {commit}; {dataset.graph_label}")
     figures = {}
     for split in args.splits:
@@ -114,7 +111,7 @@ def main(argv=None) -> int:
               ", ".join(f"{k} {v}" for k, v in row.items()))
     if args.out:
         Path(args.out).write_text(json.dumps({
-            "command": command, "commit": commit, "date": datetime.date.today().isoformat(),
+            "command": command, "commit": commit, "date": today(),
             "graphs": dataset.graph_label, "figures": figures}, indent=2) + "\n")
     return 0
 

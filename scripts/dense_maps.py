@@ -19,9 +19,7 @@ its config's graphs, protocol and rebuilt landmarks).
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
-import subprocess
 import sys
 
 import torch
@@ -32,6 +30,7 @@ from navplan.data.dense import densify
 from navplan.decode import DecodeSpec
 from navplan.evaluate import evaluate_examples
 from navplan.files import write_atomic
+from navplan.provenance import command_line, git_commit, today
 
 VARIANTS = ("sparse", "mask-sides", "mask-slots", "graph-sides")
 
@@ -97,11 +96,9 @@ def main(argv=None) -> int:
         print(f"| {r['checkpoint']} | {r['decoder']} | "
               + " | ".join(f"{r[v]:.2f}" for v in args.variants) + " |")
     if args.json:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                                text=True).stdout.strip()
         write_atomic(args.json, json.dumps({
-            "command": "python scripts/dense_maps.py " + " ".join(argv or sys.argv[1:]),
-            "commit": commit, "date": datetime.date.today().isoformat(), "split": args.split,
+            "command": command_line("python scripts/dense_maps.py", argv),
+            "commit": git_commit(short=True), "date": today(), "split": args.split,
             "rows": rows}, indent=1) + "\n")
     return 0
 

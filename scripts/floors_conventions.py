@@ -23,8 +23,9 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import sys
 from collections import Counter
+
+from navplan.provenance import command_line
 
 ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3,
             "fourth": 4, "4th": 4, "fifth": 5, "5th": 5}
@@ -170,7 +171,8 @@ def main(argv=None) -> int:
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"split": args.split, "graphs": ds.graph_label, "counts": c,
-                       "command": " ".join(["python", *sys.argv])}, f, indent=2)
+                       "command": command_line("python scripts/floors_conventions.py", argv)},
+                      f, indent=2)
             f.write("\n")
     return 0
 

@@ -27,10 +27,8 @@ from __future__ import annotations
 
 import argparse
 import collections
-import datetime
 import json
 import random
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -42,6 +40,7 @@ from navplan.config import Config
 from navplan.data.dataset import dataset_for
 from navplan.data.dense import densify
 from navplan.files import write_atomic
+from navplan.provenance import command_line, git_commit, today
 from navplan.metrics import score as score_plans
 from navplan.data.glove import load_glove
 from navplan.domain import BEHAVIORS, ROOM_KINDS, node_kind
@@ -183,13 +182,11 @@ def evaluate(args) -> dict:
             hit = dense[id(ex.graph)] = (ex.graph, densify(ex.graph, "sides", rename=True))
         return hit[1]
 
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
-    result = {"scorer": args.scorer, "epoch": saved.get("epoch"), "commit": commit,
-              "date": datetime.date.today().isoformat(), "config": args.config,
+    result = {"scorer": args.scorer, "epoch": saved.get("epoch"),
+              "commit": git_commit(short=True), "date": today(), "config": args.config,
               "dev_M@0_at_save": saved.get("dev_M@0"), "dense": bool(args.dense),
               "graphs": dataset.graph_label, "splits": {},
-              "command": " ".join(["python", *sys.argv])}
+              "command": command_line("python scripts/goal_pointer.py")}
     for split in args.splits:
         examples = [ex.__class__(**{**ex.__dict__, "graph": graph_of(ex)})
                     for ex in dataset.examples[split]]
@@ -260,7 +257,8 @@ def run(args) -> dict:
                   "hidden": args.hidden, "dropout": args.dropout, "lr": args.lr,
                   "batch_size": args.batch_size, "best_dev_M@0": best[0], "best_epoch": best[1],
                   "last5_dev_M@0": sum(h["dev_M@0"] for h in history[-5:]) / len(history[-5:]),
-                  "history": history, "command": " ".join(["python", *sys.argv])}
+                  "history": history,
+                  "command": command_line("python scripts/goal_pointer.py")}
         if args.json:   # after every epoch: a run cut short still says how far it got
             write_atomic(args.json, json.dumps(result, indent=1))
     return result

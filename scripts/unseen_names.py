@@ -25,7 +25,6 @@ import dataclasses
 import json
 import random
 import re
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -33,6 +32,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 from navplan.files import write_atomic  # noqa: E402
+from navplan.provenance import command_line, git_commit  # noqa: E402
 
 NAME = re.compile(r"^([A-Z])-(\d+)$")
 
@@ -154,10 +154,8 @@ def main(argv=None) -> int:
     shown_path = Path(model_path).resolve()
     if shown_path.is_relative_to(ROOT):
         shown_path = shown_path.relative_to(ROOT)
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
-                            capture_output=True).stdout.strip() or "?"
-    print("command: python scripts/unseen_names.py " + " ".join(argv if argv is not None
-                                                                else sys.argv[1:]))
+    commit = git_commit(short=True)
+    print("command: " + command_line("python scripts/unseen_names.py", argv))
     print(f"commit {commit}, torch {torch.__version__}, 1 thread")
     print(f"model {shown_path} ({config.model}, trained on {graphs}); dev of {dataset.root} "
           f"({dataset.graph_label}), {len(dev)} examples, decoder {args.decoder}")

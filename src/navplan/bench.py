@@ -20,8 +20,6 @@ the run, and warns when other processes were busy.
 """
 from __future__ import annotations
 
-import os
-import platform
 import statistics
 import time
 
@@ -33,22 +31,12 @@ from .data.batch import make_batch
 from .data.dataset import Dataset, example_graph
 from .model.translator import set_fused
 from .model.factory import build_vocabs, new_model
+# machine_info: the machine a timing is measured on (cmd_bench reads it from here, with load_warning)
+from .provenance import machine_info  # noqa: F401
 from .train import DistInfo, batch_items, bucketed_batches, train_step
 
 
 # ------------------------------------------------------------------------------ machine
-
-def machine_info() -> dict:
-    try:
-        usable = len(os.sched_getaffinity(0))
-    except AttributeError:  # not Linux
-        usable = os.cpu_count()
-    load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
-    return {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
-            "usable_cores": usable, "torch_threads": torch.get_num_threads(),
-            "torch": torch.__version__, "python": platform.python_version(),
-            "load_avg_1min": round(load[0], 2)}
-
 
 def load_warning(info: dict) -> str | None:
     """A line to print when other processes were using the CPUs as the benchmark started."""
