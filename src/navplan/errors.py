@@ -1,4 +1,5 @@
-"""One error type for every bad input, carrying where the problem is.
+"""One error type for every bad input, carrying where the problem is; and the one for work
+past a budget the service sets.
 
 The CLI prints these as one line (``file:line: message [token 'x']``) and exits 2; nothing else
 in the project should surface a traceback for user input.
@@ -27,6 +28,12 @@ class NavplanError(Exception):
         elif self.line is not None:
             where = f"line {self.line}: "
         return f"{where}{self.message}{token_note(self.token)}"
+
+
+class CheckBudgetExceeded(Exception):
+    """A map check ran past the service's time or memory budget (the message says which, and
+    what to run instead). Not a NavplanError: the map may be fine, only too big for the server.
+    The check worker raises it (apps/http/check_worker.py); the page's route answers 422."""
 
 
 SHOWN_TOKEN = 80   # characters of a token a message repeats

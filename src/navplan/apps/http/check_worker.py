@@ -16,12 +16,10 @@ import signal
 import traceback
 from types import SimpleNamespace
 
+from ...errors import CheckBudgetExceeded
+
 CHECK_BUDGET_S = 60.0           # one check, upload to answer (a 5,000-room floor: ~15 s)
 CHECK_MEMORY_BYTES = 2 << 30    # the worker's address space (it needs ~100 MB for 5,000 rooms)
-
-
-class CheckBudgetExceeded(Exception):
-    """A check ran past its time or memory budget (the message says which)."""
 
 
 class MapChecker:
@@ -110,7 +108,9 @@ def _serve(conn, vocabs, memory_bytes: int) -> None:
         resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
     except (ValueError, OSError):    # a lower hard limit already in force: keep that one
         pass
-    from .webui import check_upload   # webui imports this module: read it in the worker
+    # the page's check (fastapi, the maps, the drawings) is imported here, once a Ctrl-C is
+    # ignored: a Ctrl-C during those imports would end the worker with a traceback
+    from .webui import check_upload
     while True:
         try:
             text, filename = conn.recv()

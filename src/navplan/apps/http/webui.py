@@ -37,14 +37,13 @@ from fastapi.staticfiles import StaticFiles
 # PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
 # (labelled circles)
 from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS, node_kind
-from ...errors import NavplanError
+from ...errors import CheckBudgetExceeded, NavplanError
 from ...maps.mapfile import check_text
 from ...maps.problems import Problem, errors_of
 from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
 from ..draw.floorplan import SLOT, Plan, layout_of_map
 from ..instructions import read_examples
-from .check_worker import CheckBudgetExceeded
 
 
 # A room's box on the page, in floor-plan units (a slot is floorplan.SLOT = 1.5): wider and
