@@ -132,7 +132,7 @@ def render_attention(stats: dict, title: str) -> str:
 def plot_attention_classes(stats: dict, path: str | Path, title: str) -> None:
     import matplotlib    # heavy: imported only where a picture is drawn
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
     H = stats["heads"]
     fig, ax = plt.subplots(figsize=(8, 4))
     x = np.arange(len(CLASSES))

@@ -24,11 +24,15 @@ import statistics
 import time
 
 import torch
+from torch.profiler import ProfilerActivity, profile
+from torch.utils.flop_counter import FlopCounterMode
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER, Config
 from .data.batch import make_batch
 from .data.dataset import Dataset, example_graph
+from .decode import DecodeSpec, decode, encode
+from .evaluate import predict
 from .model.translator import set_fused
 from .model.factory import build_vocabs, new_model
 # machine_info: the machine a timing is measured on (cmd_bench reads it from here, with load_warning)
@@ -67,7 +71,6 @@ def matmul_peak(n: int = 1024, seconds: float = 1.0) -> float:
 
 def count_step_flops(model, batch) -> int:
     """Floating-point operations of one training step's forward + backward on ``batch``."""
-    from torch.utils.flop_counter import FlopCounterMode
     model.train()
     model.zero_grad(set_to_none=True)
     with FlopCounterMode(display=False) as counter:
@@ -182,8 +185,6 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     first instruction by instruction and batch by batch, so both meet the same machine; the
     result then has its figures under ``against`` and their ratios under ``ratio`` (this
     model's time over the other's). Batched figures are the best of ``rounds``."""
-    from .decode import DecodeSpec, decode, encode
-    from .evaluate import predict
     spec = DecodeSpec(DEFAULT_DECODER)
     models = [model] if against is None else [model, against]
     for m in models:
@@ -416,7 +417,6 @@ def _kernel_share(model, optimizer, batch, config, tokens) -> tuple[float, int]:
     """(share of one step's wall time spent inside ATen operators, operators dispatched), from
     ``torch.profiler``: the outermost ATen operators only (wherever they sit: under Python,
     under an autograd node, inside a custom Function), so nested calls count once."""
-    from torch.profiler import ProfilerActivity, profile
     t0 = time.perf_counter()
     with profile(activities=[ProfilerActivity.CPU]) as prof:
         train_step(model, model, optimizer, batch, config, DistInfo(), tokens)

@@ -9,7 +9,11 @@ from pathlib import Path
 import torch
 
 from .config import Config
-from .data.batch import Vocabs
+from .data.batch import _VOCAB_FIELDS, Vocabs
+from .data.vocab import EOS, PAD
+from .decode import DecodeSpec
+from .decode.dispatch import BEAM_SETTINGS
+from .domain import BEHAVIORS
 from .errors import NavplanError
 from .files import write_atomic
 from .model.translator import Translator
@@ -29,8 +33,6 @@ def decode_settings(ckpt: dict) -> dict:
     by scripts/bundle_model.py from the reproduction that tuned them): what the checkpoint's
     beam rows were measured with, so every interface decodes with them unless told otherwise.
     {} where it records none (the config.DEFAULT_* settings apply)."""
-    from .decode import DecodeSpec
-    from .decode.dispatch import BEAM_SETTINGS
     recorded = ckpt.get("decoding") or {}
     settings = {k: recorded[k] for k in BEAM_SETTINGS if k in recorded}
     DecodeSpec("beam", **settings)   # a corrupt record: NavplanError naming the value
@@ -120,9 +122,6 @@ def _model_for(ckpt: dict, path: str) -> Translator:
 
 def _vocabs_of(d: dict, bad) -> Vocabs:
     """The checkpoint's vocabularies, each a list of distinct strings; behaviors navplan's."""
-    from .data.batch import _VOCAB_FIELDS
-    from .data.vocab import EOS, PAD
-    from .domain import BEHAVIORS
     for k in _VOCAB_FIELDS:
         v = d.get(k)
         itos = v.get("itos") if isinstance(v, dict) else None

@@ -25,7 +25,7 @@ DEFAULT_DEVICE = "cpu"
 def resolve_device(name: str | torch.device | None = None) -> torch.device:
     """``name`` (one of DEVICES, or ``cuda:N``; None: DEFAULT_DEVICE) -> a torch device that is
     there; an unavailable CUDA is a NavplanError saying what to use instead."""
-    import torch
+    import torch    # here, not at the top: see above
     if isinstance(name, torch.device):
         name = str(name)
     name = DEFAULT_DEVICE if name is None else name
@@ -63,5 +63,5 @@ def set_threads(n: int | None) -> None:
     why = threads_problem(n)
     if why:
         raise NavplanError(f"threads {why}, not {n!r}")
-    import torch
+    import torch    # here, not at the top: see above
     torch.set_num_threads(n)

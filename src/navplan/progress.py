@@ -8,6 +8,6 @@ import sys
 
 def steps_bar(total: int | None, desc: str, unit: str = "step"):
     """A tqdm bar of ``total`` ``unit``s (a context manager; ``update()`` per one done)."""
-    from tqdm import tqdm
+    from tqdm import tqdm   # ~70 ms to import: only once a bar is made (not on `--help`)
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
                 mininterval=0.5, disable=not sys.stderr.isatty())

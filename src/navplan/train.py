@@ -28,6 +28,7 @@ from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
 from .data.mix import CompleteFloors
 from .data.landmarks import add_landmarks
+from .devices import resolve_device, set_threads
 from .files import write_atomic
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
@@ -186,7 +187,6 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     """Train and return the path of the best checkpoint (by dev M@0). ``device``: cpu, cuda or
     auto (navplan.devices; default cpu); under torchrun on CUDA each rank takes the GPU of
     its LOCAL_RANK. Not part of the config: a run may resume on another device."""
-    from .devices import resolve_device, set_threads
     target = resolve_device(device)   # before anything is built: a missing GPU is said first
     owns_group = not dist.is_initialized()
     dist_info = init_distributed()
@@ -380,6 +380,6 @@ def _write_log(path: Path, history: list[dict]) -> None:
 
 
 def _progress(total: int, desc: str, enabled: bool):
-    from tqdm import tqdm
+    from tqdm import tqdm   # ~70 ms to import: only once a run trains (not on `--help`)
     return tqdm(total=total, desc=desc, disable=not enabled, leave=False, file=sys.stderr,
                 mininterval=1.0)

@@ -12,11 +12,14 @@ across is not counted, after a turn or a hall crossing the first slot's door is.
 from __future__ import annotations
 
 import re
+from collections import Counter
 from dataclasses import dataclass
 from typing import Sequence
 
 from ..domain import DOOR_EXITS, DOOR_SIDES, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
+from ..maps.usermap import layout_doc_from_map
+from .dataset import example_graph
 
 SIDE_WORDS = ("left", "right")      # index = a side of the walk's heading, as in DOOR_SIDES
 ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
@@ -202,9 +205,6 @@ def writer_rates(examples, maps=None) -> dict:
     - ``off_by``: among the others (no door at the entry slot), N minus the count, as shares.
 
     The generated instructions (navplan.data.generate) count with these rates."""
-    from collections import Counter
-    from ..maps.usermap import layout_doc_from_map
-    from .dataset import example_graph
     docs: dict = {}
     n = agree = 0
     room = Counter()

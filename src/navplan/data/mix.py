@@ -13,6 +13,8 @@ from typing import Sequence
 
 from .complete import counterfactual_examples, known_ids
 from .dataset import Example, example_graph
+from .generate import generated_examples, take
+from .phrases import PhraseBank
 
 
 class CompleteFloors:
@@ -24,7 +26,6 @@ class CompleteFloors:
         self.known = known_ids({id(g): g for g in (example_graph(e, maps) for e in train)}.values())
         self.bank = None
         if kind != "counterfactual":
-            from .phrases import PhraseBank
             self.bank = PhraseBank.mine(train)
 
     @classmethod
@@ -43,7 +44,6 @@ class CompleteFloors:
         return n // 2, n - n // 2
 
     def epoch(self, epoch: int) -> list[Example]:
-        from .generate import generated_examples, take
         seed = self.seed * 1_000_003 + epoch
         n_cf, n_gen = self.sizes()
         out = counterfactual_examples(self.train, self.maps, seed, n_cf, self.known)

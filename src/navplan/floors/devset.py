@@ -32,6 +32,7 @@ from ..domain import BEHAVIOR_SET, ROOM_KINDS
 from ..errors import NavplanError
 from ..maps.graph import Map
 from ..maps.mapfile import _parse_text, _read_text, load_doc
+from ..metrics import score
 
 # data/floors/ of a source checkout (src/navplan/floors/devset.py -> the repository root)
 DEFAULT_FLOORS = Path(__file__).resolve().parents[3] / "data" / "floors"
@@ -209,8 +210,6 @@ def predict_floors(navigator, floors: Sequence[Floor], decoder: str = "masked",
 def score_floors(floors: Sequence[Floor], predictions: dict[str, Prediction]) -> dict:
     """Exact match (M@0), goal reached, M@1, F1, ED: overall, per building, per kind, and
     one row per item."""
-    from ..metrics import score
-
     groups: dict[tuple[str, str], list[FloorItem]] = defaultdict(list)
     rows = []
     for fl in floors:

@@ -159,7 +159,7 @@ def _path_points(plan: Plan, m, start, behaviors, lane):
 
 def _mark(ax, plan, node, p, text, color, font):
     """A ring round the node and its word on the far side of the room from the corridor."""
-    from matplotlib.patches import Ellipse
+    from matplotlib.patches import Ellipse   # matplotlib only where a picture is drawn (the page reads this module for its layout)
     ax.add_patch(Ellipse(p, BOX[0] + 0.35, BOX[1] + 0.35, fc="none", ec=color, lw=2.5, zorder=8))
     nx, ny = (0.0, -1.0)
     if node in plan.doors:
@@ -179,7 +179,7 @@ NAME_Z, HALL_COLOR = 6.5, "#cfcfcf"
 
 
 def _halo(color):
-    from matplotlib import patheffects
+    from matplotlib import patheffects   # matplotlib only where a picture is drawn (the page reads this module for its layout)
     return [patheffects.withStroke(linewidth=3, foreground=color)]
 
 
@@ -269,7 +269,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     """:func:`draw_floorplan`'s figure, laid out, before it is written."""
     import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
     from matplotlib.lines import Line2D
     from matplotlib.patches import Circle, FancyArrowPatch, FancyBboxPatch, Polygon
 
@@ -382,7 +382,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     ax.text(x1 - 0.3, y1 - 0.3, "N↑", fontsize=font * 1.2, ha="right", va="top", color="#444444")
     if title:
         ax.set_title("\n".join(textwrap.wrap(title, max(40, int(fig_w * 11)))), fontsize=10)
-    from matplotlib.patches import Patch
+    from matplotlib.patches import Patch   # matplotlib only where a picture is drawn (the page reads this module for its layout)
     kinds = sorted({doc.kinds.get(d.room, "room") for d in lay.doors})
     handles += [Patch(fc=KIND_COLORS.get(k, "#ffffff"), ec="#333333", label=k) for k in kinds]
     handles.append(Patch(fc="#e4e4e4", ec="#888888", label="corridor"))
@@ -397,7 +397,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
 
 def save_figure(fig, out_path) -> Path:
     """Lay out, write and close a figure (closing frees it: the service draws many)."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # matplotlib only where a picture is drawn (the page reads this module for its layout)
     fig.tight_layout(pad=0.4)      # a thin margin; the size stays the figure's
     out_path = Path(out_path)
     try:   # atomic (navplan.files): a full disk leaves no half-drawn picture

@@ -10,6 +10,7 @@ needed.
 """
 from __future__ import annotations
 
+import json
 import math
 import shlex
 import textwrap
@@ -108,7 +109,7 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
                               title=title)
     import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
     from matplotlib.lines import Line2D
     pos = layout(m)
     n = len(pos)
@@ -205,7 +206,6 @@ def attention_rows(attention: dict, steps) -> list[tuple[str, int]]:
 def write_attention_data(attention: dict, out_path) -> Path:
     """Every head's full matrix (triplets x words) as JSON: what no picture of a big map can
     show legibly."""
-    import json
     return write_atomic(out_path, json.dumps({
         "words": attention["words"], "triplets": attention["triplets"],
         "heads": [[[round(float(w), 5) for w in row] for row in head]
@@ -216,9 +216,9 @@ def draw_attention(attention: dict, out_dir, steps, prefix: str = "attention") -
     """One heat map per head, bounded in size and legible: rows the triplets the plan's
     ``steps`` used (at most MAX_ATTENTION_ROWS), columns the instruction's words (at most
     MAX_ATTENTION_WORDS), every label at ATTENTION_FONT points or more."""
-    import matplotlib
+    import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
     words = attention["words"][:MAX_ATTENTION_WORDS]
     all_rows = attention_rows(attention, steps)
     rows = all_rows[:MAX_ATTENTION_ROWS]

@@ -76,6 +76,8 @@ class LaneProcess:
 def _serve(conn, model_path: str, threads, device) -> None:
     """The worker: answer requests until the pipe closes."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # Ctrl-C is the server's to handle
+    # the model's code (torch: seconds of imports) is imported here, once a Ctrl-C is ignored:
+    # a Ctrl-C during those imports would end the worker with a traceback
     from ...api import Navigator, plan_json
     from ...maps.mapfile import map_from_obj
     nav = Navigator.load(model_path, threads=threads, device=device)
