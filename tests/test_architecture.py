@@ -1,10 +1,14 @@
 """The house rules of docs/architecture.md, checked on the source: which room of the package may
 import which (the stages run one way: maps -> data -> model -> decode; the apps sit on top and
-never import one another, except the CLI, which starts them), and where the heavy optional
-libraries may be imported. Every import counts, at module top or inside a function."""
+never import one another, except the CLI, which starts them), the pipeline room's own order, no
+import cycles, where the heavy optional libraries may be imported, and a comment saying why
+beside every import inside a function. Every import counts, at module top or inside a
+function."""
 from __future__ import annotations
 
 import ast
+import io
+import tokenize
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parent.parent / "src"
@@ -33,6 +37,18 @@ ALLOWED = {
 }
 # a package's `python -m` entry point may start the CLI (python -m navplan.apps.ros)
 ENTRY_POINT_MAY = {"cli"}
+
+# The pipeline room's floors, bottom up (docs/architecture.md lists the same): a module imports
+# only modules on the floors below its own, never one beside or above it. A name is a module
+# directly in navplan/ or a package there (floors/).
+PIPELINE_FLOORS = [
+    # what the rest reads: scores, checkpoints, progress bars, a plan in words, what made a
+    # result, the report of a reproduction (table.md, its figures), attention statistics
+    {"metrics", "checkpoint", "progress", "describe", "provenance", "report", "analysis"},
+    {"evaluate", "floors"},          # a model's plans for examples, and their scores
+    {"train", "api"},                # a model made; a model used (what every app calls)
+    {"bench", "reproduce"},          # the experiments: they train, evaluate and report
+]
 
 # heavy optional libraries -> the rooms that may import them
 FOREIGN = {
@@ -130,6 +146,197 @@ def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
     got = [name for _, name in imports("navplan.apps.ros.node", False, f)]
     assert got == ["navplan.apps.http", "navplan.maps.graph", "rclpy"]
     assert [room_of(n) for n in got[:2]] == ["http", "maps"]
+
+
+# ------------------------------------------------------------------ the pipeline's order
+
+def pipeline_floor(module: str) -> int | None:
+    """The floor of a pipeline module (navplan.floors.devset: the floors package's), None for
+    the package itself (navplan/__init__.py) and for a module on no floor."""
+    parts = module.split(".")
+    if len(parts) == 1:
+        return None
+    return next((i for i, f in enumerate(PIPELINE_FLOORS) if parts[1] in f), None)
+
+
+def _pipeline_violations():
+    out = []
+    for module, is_pkg, path in modules():
+        if room_of(module) != "pipeline" or module == "navplan":
+            continue
+        here = pipeline_floor(module)
+        if here is None:
+            out.append(f"{path.relative_to(SRC)} is on no floor of PIPELINE_FLOORS")
+            continue
+        for line, name in imports(module, is_pkg, path):
+            target = resolve(name)
+            if (target is None or target == "navplan" or room_of(target) != "pipeline"
+                    or target.split(".")[1] == module.split(".")[1]):   # floors/ inside itself
+                continue
+            there = pipeline_floor(target)
+            if there is not None and there >= here:
+                out.append(f"{path.relative_to(SRC)}:{line} imports {target}: floor {there + 1} "
+                           f"of the pipeline, and {module} stands on floor {here + 1}")
+    return out
+
+
+def test_the_pipeline_runs_one_way():
+    assert _pipeline_violations() == []
+    floor = {name: i for i, f in enumerate(PIPELINE_FLOORS) for name in f}
+    assert floor["train"] < floor["reproduce"] and floor["evaluate"] < floor["reproduce"]
+    assert floor["provenance"] < min(floor[m] for m in ("train", "reproduce", "bench"))
+    assert floor["report"] < floor["reproduce"]
+    assert sum(len(f) for f in PIPELINE_FLOORS) == len(floor)   # a name on one floor only
+
+
+def test_the_architecture_page_lists_the_pipeline_floors_the_test_holds():
+    """docs/architecture.md's table of the pipeline's floors is PIPELINE_FLOORS, floor by floor."""
+    page = (SRC.parent / "docs" / "architecture.md").read_text(encoding="utf-8")
+    section = page.split("### The pipeline's floors", 1)[1].split("\n\n", 3)[2]
+    floors = {}
+    for row in section.splitlines()[2:]:                 # after the head and the rule
+        number, names = row.split("|")[1:3]
+        floors[int(number)] = {n.strip(" `").removesuffix(".py").removesuffix("/")
+                               for n in names.split(",")}
+    assert floors == {i + 1: f for i, f in enumerate(PIPELINE_FLOORS)}
+
+
+# ------------------------------------------------------------------ no cycles
+
+def resolve(name: str) -> str | None:
+    """The navplan module an imported name is, or holds it (``navplan.maps.graph.Map`` ->
+    ``navplan.maps.graph``); None outside navplan."""
+    known = {m for m, _, _ in modules()}
+    parts = name.split(".")
+    while parts and ".".join(parts) not in known:
+        parts.pop()
+    return ".".join(parts) or None
+
+
+def import_graph() -> dict[str, set[str]]:
+    """navplan module -> the navplan modules it imports (at the top or inside a function)."""
+    graph = {}
+    for module, is_pkg, path in modules():
+        graph[module] = {t for _, name in imports(module, is_pkg, path)
+                         if (t := resolve(name)) is not None and t != module}
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected parts of more than one module (Tarjan), each sorted: modules
+    that import one another, however long the way round."""
+    index, low, on_stack, stack, found = {}, {}, set(), [], []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            part = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                part.append(w)
+                if w == v:
+                    break
+            if len(part) > 1:
+                found.append(sorted(part))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_no_modules_import_one_another():
+    """No cycle anywhere: none inside a room (between rooms the rule above allows none)."""
+    assert cycles(import_graph()) == []
+    # the finder sees a way round of any length, and nothing in a line
+    assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    assert cycles({"a": {"b"}, "b": {"c"}}) == []
+
+
+# ------------------------------------------------------------------ imports inside functions
+
+# Files whose imports inside functions still lack the comment saying why; each is named until
+# its turn comes (issue 38, after the merge that touches them). The list may only shrink: a file
+# named here that has no such import any more fails the test, so that its name goes too.
+IMPORTS_TO_COMMENT = {
+    "navplan/api.py", "navplan/apps/cli/__init__.py", "navplan/apps/cli/cmd_bench.py",
+    "navplan/apps/cli/cmd_evaluate.py", "navplan/apps/cli/cmd_reproduce.py",
+    "navplan/apps/cli/cmd_train.py",
+    "navplan/apps/cli/common.py", "navplan/decode/__init__.py", "navplan/decode/dispatch.py",
+}
+
+
+def uncommented_imports(source: str) -> list[int]:
+    """The lines of the imports inside functions that no comment explains. A comment explains
+    the import it stands on or right above, and the imports that follow that one, one
+    statement after another (a run of imports under one comment)."""
+    tree = ast.parse(source)
+    commented = {tok.start[0] for tok in tokenize.generate_tokens(io.StringIO(source).readline)
+                 if tok.type == tokenize.COMMENT}
+    lines = source.splitlines()
+
+    def own_comment(stmt) -> bool:
+        above = stmt.lineno - 1
+        return (any(n in commented for n in range(stmt.lineno, stmt.end_lineno + 1))
+                or above >= 1 and lines[above - 1].lstrip().startswith("#"))
+
+    found = set()
+    for fn in ast.walk(tree):
+        if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        for node in ast.walk(fn):
+            for field in ("body", "orelse", "finalbody", "handlers"):
+                block = getattr(node, field, None)
+                if not isinstance(block, list):
+                    continue
+                explained = False    # the import before this one, if it is one, is explained
+                for stmt in block:
+                    if not isinstance(stmt, (ast.Import, ast.ImportFrom)):
+                        explained = False
+                        continue
+                    explained = own_comment(stmt) or explained
+                    if not explained:
+                        found.add(stmt.lineno)
+    return sorted(found)
+
+
+def test_every_import_inside_a_function_says_why():
+    missing, done = [], []
+    for _, _, path in modules():
+        rel = path.relative_to(SRC).as_posix()
+        lines = uncommented_imports(path.read_text(encoding="utf-8"))
+        if rel in IMPORTS_TO_COMMENT:
+            if not lines:
+                done.append(rel)
+        else:
+            missing += [f"{rel}:{n}" for n in lines]
+    assert missing == [], "an import inside a function says why it is not at the top"
+    assert done == [], "these files are done: take them off IMPORTS_TO_COMMENT"
+
+
+def test_the_comment_rule_reads_runs_of_imports():
+    source = (
+        "def f():\n"
+        "    import a  # a reason\n"
+        "    import b\n"
+        "    x = 1\n"
+        "    import c\n"
+        "    # a reason for d and e\n"
+        "    import d\n"
+        "    import e\n"
+        "    if x:\n"
+        "        import g\n"
+        "import top\n")
+    assert uncommented_imports(source) == [5, 10]
 
 
 # ------------------------------------------------------------------ each word defined once
