@@ -138,12 +138,10 @@ def main(argv=None) -> int:
     rng = random.Random(args.seed)
     variants = {"original": dev, "unseen": [], "shuffled known": [], "unseen, words too": [],
                 "shuffled, words too": []}
-    unseen_count = 0
     for ex in dev:
         g = example_graph(ex, dataset.maps)
         names = names_of(g)
         t_unseen = unseen_table(names, known)
-        unseen_count += len(names)
         t_shuffled = shuffled_table(names, known, rng)
         variants["unseen"].append(renamed(ex, g, t_unseen))
         variants["shuffled known"].append(renamed(ex, g, t_shuffled))

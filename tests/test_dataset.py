@@ -5,7 +5,6 @@ from pathlib import Path
 
 import pytest
 
-from navplan.data import dataset as ds_mod
 from navplan.data.dataset import SPLITS, find_data_dir, load_dataset, parse_answer, parse_mapname
 from navplan.errors import NavplanError
 

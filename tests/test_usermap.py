@@ -7,7 +7,6 @@ import json
 from pathlib import Path
 from types import SimpleNamespace
 
-import numpy as np
 import pytest
 
 from navplan.maps.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map

@@ -18,7 +18,7 @@ from pathlib import Path
 from ..domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
 from ..errors import NavplanError
 from ..files import write_atomic
-from ..maps.graph import Map, parse_graph_line, rebuild_maps
+from ..maps.graph import Map, parse_graph_line
 from ..maps.layout import start_first as reorganize
 from .landmarks import add_landmarks
 from ..maps.rebuild import VERSION as REBUILD_VERSION, rebuild_graphs

@@ -288,15 +288,12 @@ def plan_moves(w: LayoutWalk, floor: Floor, rng: random.Random, bank: PhraseBank
                rates=WRITER_RATES) -> list[_Said]:
     """What the instruction says of each move, with the situation facts that pick fragments."""
     stretches = w.stretches()
-    by_start = {st.start: st for st in stretches}
     said: list[_Said] = []
     mvs = moves(w.behaviors)
     i = 0                      # behavior index
     goal = w.states[-1]
     br = bank.rates
     for k, mv in enumerate(mvs):
-        here = w.states[i]
-        st = by_start.get(i) if mv.move != "run" else None
         cur = next((s for s in stretches if s.start <= i < s.start + len(s.slots)), None)
         fill = {"side": mv.side or "", "start": _room_words(w.states[0], rng),
                 "goal": _room_words(goal, rng) if isinstance(goal, str) else "",

@@ -30,7 +30,7 @@ corridor position is ``<corridor> nt <places at that slot> <heading>``, e.g. ``C
 """
 from __future__ import annotations
 
-from collections import Counter, defaultdict
+from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
@@ -565,17 +565,3 @@ def start_first(m: Map, start: str) -> Map:
         return m
     rest = [t for t in m.triplets if not (t.src == start or t.dst == start)]
     return Map(first + rest, name=m.name)
-
-
-def layout_conflict_count(layouts: Iterable[Layout]) -> int:
-    return sum(len(lay.conflicts) for lay in layouts)
-
-
-def run_statistics(plans: Iterable[Sequence[str]]) -> Counter:
-    """How many runs and of which kinds: a quick look used by the data report."""
-    c = Counter()
-    for p in plans:
-        for r in plan_runs(p):
-            c["runs"] += 1
-            c["cf"] += r.k
-    return c
