@@ -70,7 +70,8 @@ def test_map_mask_rows_are_kept_per_behavior_vocabulary():
     share the rows the first one cached for the same map."""
     from types import SimpleNamespace
 
-    from navplan.maps.graph import BEHAVIORS, Map, Triplet
+    from navplan.domain import BEHAVIORS
+    from navplan.maps.graph import Map, Triplet
     from navplan.data.vocab import EOS, PAD, Vocab
     from navplan.decode.mask import allowed_rows
     m = Map([Triplet("O-1", "ool", "C-1"), Triplet("C-1", "iol", "K-1")])

@@ -4,7 +4,8 @@ from __future__ import annotations
 import pytest
 
 from navplan.data.dense import densify
-from navplan.maps.graph import Map, Triplet, node_kind
+from navplan.domain import node_kind
+from navplan.maps.graph import Map, Triplet
 from navplan.maps.layout import Corridor, Door, Layout, position_graph
 
 

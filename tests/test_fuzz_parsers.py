@@ -6,13 +6,13 @@ import tempfile
 from pathlib import Path
 from unittest import mock
 
-import pytest
 from conftest import alias_bomb
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
-from navplan.maps.graph import BEHAVIORS, parse_graph_line
+from navplan.domain import BEHAVIORS
+from navplan.maps.graph import parse_graph_line
 from navplan.errors import NavplanError
 from navplan.metrics import plan_behaviors
 

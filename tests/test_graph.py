@@ -3,8 +3,9 @@ import random
 
 import pytest
 
-from navplan.maps.graph import (BEHAVIORS, Map, Triplet, format_graph_line, natural_key,
-                                parse_graph_line, rebuild_maps)
+from navplan.domain import BEHAVIORS
+from navplan.maps.graph import (Map, Triplet, format_graph_line, natural_key, parse_graph_line,
+                                rebuild_maps)
 from navplan.errors import NavplanError
 
 

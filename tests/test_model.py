@@ -13,7 +13,8 @@ import pytest
 import torch
 
 from navplan.data.batch import make_batch
-from navplan.maps.graph import BEHAVIORS, Map, Triplet
+from navplan.domain import BEHAVIORS
+from navplan.maps.graph import Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.decode.greedy import greedy_decode
 from navplan.model.factory import build_vocabs, new_model

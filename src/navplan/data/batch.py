@@ -12,7 +12,8 @@ from typing import Sequence
 import torch
 
 from ..cache import IdentityCache
-from ..maps.graph import BEHAVIORS, Map, node_aliases, node_parts
+from ..domain import BEHAVIORS
+from ..maps.graph import Map, node_aliases, node_parts
 from .names import name_index, triplet_codes, word_codes
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab

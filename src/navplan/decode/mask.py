@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import torch
 
 from ..cache import MASK_ROWS_BYTES, IdentityCache, approx_bytes
-from ..maps.graph import ROOM_KINDS, node_kind
+from ..domain import ROOM_KINDS, node_kind
 
 
 def in_room(frontier) -> bool:

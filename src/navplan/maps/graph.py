@@ -20,7 +20,7 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS, ROOM_KINDS, node_kind  # noqa: F401
+from ..domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS
 from ..errors import NavplanError
 
 
