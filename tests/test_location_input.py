@@ -11,7 +11,8 @@ from navplan.data.location import gold_weights, weights_at
 from navplan.decode.beam import beam_decode
 from navplan.decode.greedy import greedy_decode
 from navplan.decode.ensemble import Ensemble
-from test_walk_counters import CORRIDOR, P, teacher_forced_logprob
+from test_walk_counters import (CORRIDOR, P, lever_matters_and_beam_of_one_is_masked_greedy,
+                                teacher_forced_logprob)
 
 
 def test_weights_average_the_triplets_leaving_the_frontier():
@@ -44,14 +45,7 @@ def test_decoders_feed_the_place_teacher_forcing_feeds(glove):
         assert abs(lp - steps) < 1e-4, (p.behaviors, lp, steps)
     assert any(len(p.behaviors) > 2 for p in plans)
     assert Ensemble.of(model).locating
-    model.location_input = False
-    plain = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False),
-                          masked=False, max_len=8)
-    model.location_input = True
-    assert [p.step_probs for p in plain] != [p.step_probs for p in plans]
-    masked = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False))
-    beam1 = beam_decode(model, batch_of(ds, model, range(6), with_targets=False), beam=1)
-    assert [p.behaviors for p in beam1] == [p.behaviors for p in masked]
+    lever_matters_and_beam_of_one_is_masked_greedy(model, ds, "location_input")
 
 
 def test_location_model_learns_and_overfits(glove):

@@ -73,6 +73,21 @@ def teacher_forced_logprob(model, batch, plans):
             for i, p in enumerate(plans)]
 
 
+def lever_matters_and_beam_of_one_is_masked_greedy(model, ds, lever: str) -> None:
+    """The model's input ``lever`` (walk_counters, location_input) matters: without it the same
+    weights give other step probabilities; and beam of width 1 is masked greedy, lever on."""
+    def batch():
+        return batch_of(ds, model, range(6), with_targets=False)
+    on = greedy_decode(model, batch(), masked=False, max_len=8)
+    setattr(model, lever, False)
+    off = greedy_decode(model, batch(), masked=False, max_len=8)
+    setattr(model, lever, True)
+    assert [p.step_probs for p in off] != [p.step_probs for p in on]
+    masked = greedy_decode(model, batch())
+    beam1 = beam_decode(model, batch(), beam=1)
+    assert [p.behaviors for p in beam1] == [p.behaviors for p in masked]
+
+
 def test_decoders_feed_the_counters_teacher_forcing_feeds(glove):
     """Greedy's plan has, under teacher forcing, the log p its steps had only if the decoder fed
     the same counters at every step (unmasked: the walk may leave the map; masked too)."""
@@ -89,18 +104,7 @@ def test_decoders_feed_the_counters_teacher_forcing_feeds(glove):
             if not masked:   # masked steps renormalise over the allowed behaviors
                 assert abs(lp - steps) < 1e-4, (p.behaviors, lp, steps)
         assert any(len(p.behaviors) > 2 for p in plans)
-    # the counters matter: without them the same weights give other step probabilities
-    model.walk_counters = False
-    plain = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False),
-                          masked=False, max_len=8)
-    model.walk_counters = True
-    again = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False),
-                          masked=False, max_len=8)
-    assert [p.step_probs for p in plain] != [p.step_probs for p in again]
-    # beam of width 1 is masked greedy, counters included
-    masked = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False))
-    beam1 = beam_decode(model, batch_of(ds, model, range(6), with_targets=False), beam=1)
-    assert [p.behaviors for p in beam1] == [p.behaviors for p in masked]
+    lever_matters_and_beam_of_one_is_masked_greedy(model, ds, "walk_counters")
 
 
 def test_counters_change_the_model_and_it_still_overfits(glove):

@@ -10,58 +10,39 @@ from __future__ import annotations
 
 import asyncio
 import json
-import multiprocessing
 import resource
 import signal
 import traceback
 from types import SimpleNamespace
 
 from ...errors import CheckBudgetExceeded
+from .worker import WorkerProcess
 
 CHECK_BUDGET_S = 60.0           # one check, upload to answer (a 5,000-room floor: ~15 s)
 CHECK_MEMORY_BYTES = 2 << 30    # the worker's address space (it needs ~100 MB for 5,000 rooms)
 
 
-class MapChecker:
+class MapChecker(WorkerProcess):
     """``await checker.check(text, filename)`` -> :func:`navplan.apps.http.webui.check_upload`'s
     answer as JSON bytes, computed and encoded in the worker process (encoding a 5,000-room
     answer on the event loop took seconds too); raises :class:`CheckBudgetExceeded`."""
 
     def __init__(self, vocabs=None, budget_s: float = CHECK_BUDGET_S,
                  memory_bytes: int = CHECK_MEMORY_BYTES):
+        super().__init__(_serve, "navplan-map-check")
         # only what the check reads (navplan.data.vocab objects, no torch), so the worker
         # never imports the model
         self.vocabs = None if vocabs is None else SimpleNamespace(
             nodes=vocabs.nodes, attributes=vocabs.attributes)
         self.budget_s = budget_s
         self.memory_bytes = memory_bytes
-        self._proc = None
-        self._conn = None
-        self._lock: asyncio.Lock | None = None
         self.checks = 0
 
-    def start(self) -> None:
-        """Start the worker now (its imports then overlap the wait for the first upload)."""
-        if self._proc is None:
-            ctx = multiprocessing.get_context("spawn")   # no fork of a threaded server
-            self._conn, child = ctx.Pipe()
-            self._proc = ctx.Process(target=_serve, args=(child, self.vocabs, self.memory_bytes),
-                                     name="navplan-map-check", daemon=True)
-            self._proc.start()
-            child.close()
-
-    def close(self) -> None:
-        """End the worker at once (whatever it is checking)."""
-        if self._proc is not None:
-            self._proc.kill()
-            self._proc.join(1)
-            self._conn.close()
-        self._proc = self._conn = None
+    def worker_args(self) -> tuple:
+        return self.vocabs, self.memory_bytes
 
     async def check(self, text: str, filename: str) -> bytes:
-        if self._lock is None:
-            self._lock = asyncio.Lock()
-        async with self._lock:
+        async with self.turn():
             self.start()
             conn = self._conn
             loop = asyncio.get_running_loop()

@@ -10,47 +10,29 @@ cancelled (the client left, SIGTERM) ends the process, and the next one starts a
 from __future__ import annotations
 
 import asyncio
-import multiprocessing
 import signal
 import traceback
 
 from ...errors import NavplanError
+from .worker import WorkerProcess
 
 
-class LaneProcess:
+class LaneProcess(WorkerProcess):
     """``await lane.translate(request)`` -> the plan's answer (api.plan_json) computed in the
     worker; a NavplanError for input that cannot be translated. ``request``: instruction,
     map (an inline map document), start, decoder (a DecodeSpec), attention,
     attention_limit."""
 
     def __init__(self, model_path: str, threads: int | None = 1, device: str | None = None):
+        super().__init__(_serve, "navplan-large-lane")
         self.model_path, self.threads, self.device = model_path, threads, device
-        self._proc = None
-        self._conn = None
-        self._lock: asyncio.Lock | None = None
         self.translated = 0
 
-    def start(self) -> None:
-        """Start the worker now: its imports and model load overlap the wait for a request."""
-        if self._proc is None:
-            ctx = multiprocessing.get_context("spawn")   # no fork of a threaded server
-            self._conn, child = ctx.Pipe()
-            self._proc = ctx.Process(target=_serve, name="navplan-large-lane", daemon=True,
-                                     args=(child, self.model_path, self.threads, self.device))
-            self._proc.start()
-            child.close()
-
-    def close(self) -> None:
-        if self._proc is not None:
-            self._proc.kill()
-            self._proc.join(1)
-            self._conn.close()
-        self._proc = self._conn = None
+    def worker_args(self) -> tuple:
+        return self.model_path, self.threads, self.device   # its model loads as it starts
 
     async def translate(self, request: dict) -> dict:
-        if self._lock is None:
-            self._lock = asyncio.Lock()
-        async with self._lock:
+        async with self.turn():
             self.start()
             conn = self._conn
             try:

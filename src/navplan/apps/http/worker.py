@@ -1,0 +1,49 @@
+"""One spawned process of the service's, answering over a pipe: what the map checker
+(check_worker.py) and the lane for big inline maps (lane_worker.py) share.
+
+The process is started on the first request (or earlier, by ``start()``) and ended by
+``close()``: a worker that is stopped mid-work (past a budget, cancelled, dead) is not reused,
+the next request starts a fresh one. Requests take turns through ``turn()``.
+"""
+from __future__ import annotations
+
+import asyncio
+import multiprocessing
+
+
+class WorkerProcess:
+    """``target(pipe_end, *self.worker_args())`` in a process of its own, named ``name``."""
+
+    def __init__(self, target, name: str):
+        self._target, self._name = target, name
+        self._proc = None
+        self._conn = None
+        self._lock: asyncio.Lock | None = None
+
+    def worker_args(self) -> tuple:
+        """What the worker is started with after its end of the pipe (read at each start)."""
+        return ()
+
+    def start(self) -> None:
+        """Start the worker now: its imports overlap the wait for the first request."""
+        if self._proc is None:
+            ctx = multiprocessing.get_context("spawn")   # no fork of a threaded server
+            self._conn, child = ctx.Pipe()
+            self._proc = ctx.Process(target=self._target, args=(child, *self.worker_args()),
+                                     name=self._name, daemon=True)
+            self._proc.start()
+            child.close()
+
+    def close(self) -> None:
+        """End the worker at once (whatever it is doing)."""
+        if self._proc is not None:
+            self._proc.kill()
+            self._proc.join(1)
+            self._conn.close()
+        self._proc = self._conn = None
+
+    def turn(self) -> asyncio.Lock:
+        """The lock a request holds while the worker is its own (made on the running loop)."""
+        if self._lock is None:
+            self._lock = asyncio.Lock()
+        return self._lock
