@@ -8,6 +8,7 @@ so a resumed run draws exactly the batches the uninterrupted one would have.
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import os
 import random
@@ -22,16 +23,18 @@ from torch import nn
 
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
-from .errors import NavplanError
 from .config import Config
 from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
 from .data.mix import CompleteFloors
 from .data.landmarks import add_landmarks
+from .devices import resolve_device, set_threads
+from .errors import NavplanError
 from .files import write_atomic
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
+from .provenance import command_line, git_commit, utc_now
 
 
 def log(msg: str) -> None:
@@ -190,7 +193,6 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     ``init_from``: a trained checkpoint whose weights the new run starts from (fine-tuning,
     e.g. with complete floors mixed in: ``config`` may differ in what it trains on, not in
     the model's shape or vocabularies); the run records it."""
-    from .devices import resolve_device, set_threads
     target = resolve_device(device)   # before anything is built: a missing GPU is said first
     owns_group = not dist.is_initialized()
     dist_info = init_distributed()
@@ -256,19 +258,14 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
 
 def training_segment(first_epoch: int) -> dict:
     """This process as a trainer of a run: its command line, the code's commit, the date."""
-    import datetime as dt
-    import shlex
-    from .reproduce import git_commit
-    return {"command": shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]]),
-            "commit": git_commit(), "first_epoch": first_epoch,
-            "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")}
+    return {"command": command_line(), "commit": git_commit(), "first_epoch": first_epoch,
+            "date": utc_now()}
 
 
 def start_from(model, path: str | Path) -> dict:
     """Load a trained checkpoint's weights into ``model`` (a new run's, fine-tuning from it):
     the same vocabularies and shapes, else a NavplanError naming the file. What the run
     records of it: the path, the file's SHA-256 and the epoch it was saved at."""
-    import hashlib
     source, ckpt = load_checkpoint(path)
     if source.vocabs.to_dict() != model.vocabs.to_dict():
         raise NavplanError("--init-from: the checkpoint's vocabularies are not those this run "
@@ -414,6 +411,6 @@ def _write_log(path: Path, history: list[dict]) -> None:
 
 
 def _progress(total: int, desc: str, enabled: bool):
-    from tqdm import tqdm
+    from tqdm import tqdm   # ~70 ms to import: only once a run trains (not on `--help`)
     return tqdm(total=total, desc=desc, disable=not enabled, leave=False, file=sys.stderr,
                 mininterval=1.0)
