@@ -18,7 +18,8 @@ train() { # model seed
   .venv/bin/navplan train --config configs/dev-chosen.json --graphs $GRAPHS --arch $1 \
       --seed $2 --epochs 30 --patience 20 --threads 1 --out $R/$1-s$2 $resume \
       >> $R/$1-s$2.log 2>&1
-  echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$?" >> $R/schedule.events
+  local rc=$?   # before $(date) resets it
+  echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$rc" >> $R/schedule.events
 }
 ( train multihead 1; train baseline 2; train multihead 3 ) &
 ( train baseline 1; train multihead 2; train baseline 3 ) &

@@ -24,7 +24,8 @@ train() { # model seed epochs
   .venv/bin/navplan train --config configs/dev-chosen.json --graphs layout --arch $1 \
       --seed $2 --epochs $3 --patience 20 --threads 1 --out $R/$1-s$2 $resume \
       >> $R/$1-s$2.log 2>&1
-  echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$?" >> $R/schedule.events
+  local rc=$?   # before $(date) resets it
+  echo "$(date -u +%FT%TZ) $1-s$2 exited rc=$rc" >> $R/schedule.events
 }
 ( train multihead 1 $MH_EPOCHS; train baseline 1 $BL_EPOCHS; train multihead 3 $MH_EPOCHS ) &
 ( train multihead 2 $MH_EPOCHS; train baseline 2 $BL_EPOCHS; train baseline 3 $BL_EPOCHS ) &

@@ -25,7 +25,8 @@ train() { # config runs-dir model seed epochs [init checkpoint]
   [ -n "$6" ] && [ -z "$resume" ] && init="--init-from $6"
   $NAVPLAN train --config $1 --graphs layout --arch $3 --seed $4 --epochs $5 --patience 20 \
       --threads 1 --out $out $resume $init >> $out.log 2>&1
-  echo "$(date -u +%FT%TZ) $out exited rc=$?" >> runs/names/schedule.events
+  local rc=$?
+  echo "$(date -u +%FT%TZ) $out exited rc=$rc" >> runs/names/schedule.events
 }
 base() { train configs/names/names-location.json runs/names $1 $2 $EPOCHS; }
 tune() { train configs/names/names-location-both.json runs/names-ft $1 $2 $FT \
@@ -36,5 +37,6 @@ control() { train configs/names/names-location.json runs/names-more $1 $2 $FT \
   base baseline 3; tune baseline 3 ) &
 ( base multihead 2; tune multihead 2; base baseline 1; tune baseline 1; base baseline 2
   tune baseline 2 ) &
+# (the first runs of each chain were trained before phase 2 existed; the chains find them done)
 wait
 echo "$(date -u +%FT%TZ) all done" >> runs/names/schedule.events

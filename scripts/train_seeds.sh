@@ -10,7 +10,8 @@ train() { # model seed threads resume?
   local m=$1 s=$2 t=$3 r=$4
   [ -n "$r" ] && echo "resumed after epoch $(($(wc -l < $R/$m-s$s/log.csv)-1)) at $(date -u +%FT%TZ) with --threads $t --patience 20" >> $R/$m-s$s.restarts
   .venv/bin/navplan train --arch $m --seed $s --epochs 60 --patience 20 --threads $t --out $R/$m-s$s $r >> $R/$m-s$s.log 2>&1
-  echo "$(date -u +%FT%TZ) $m-s$s exited rc=$?" >> runs/schedule.events
+  local rc=$?   # before $(date) resets it
+  echo "$(date -u +%FT%TZ) $m-s$s exited rc=$rc" >> runs/schedule.events
 }
 ( train baseline 2 1 --resume; train multihead 3 1 ) &
 ( train multihead 2 1 --resume; train baseline 3 1 ) &

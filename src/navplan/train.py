@@ -267,7 +267,9 @@ def start_from(model, path: str | Path) -> dict:
     the same vocabularies and shapes, else a NavplanError naming the file. What the run
     records of it: the path, the file's SHA-256 and the epoch it was saved at."""
     source, ckpt = load_checkpoint(path)
-    if source.vocabs.to_dict() != model.vocabs.to_dict():
+    # the vocabularies' tables, not how a run reads them (alias_names follows the new config)
+    if {k: v for k, v in source.vocabs.to_dict().items() if k != "alias_names"} != \
+            {k: v for k, v in model.vocabs.to_dict().items() if k != "alias_names"}:
         raise NavplanError("--init-from: the checkpoint's vocabularies are not those this run "
                            "builds (another dataset, graphs or vocabulary settings)",
                            file=str(path))
