@@ -21,7 +21,6 @@ headline: what a building with ids the model never saw costs) and "shuffled know
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import random
 import re
@@ -44,11 +43,6 @@ def known_ids(vocabs) -> dict[str, list[int]]:
         if m := NAME.match(tok):
             out.setdefault(m.group(1), []).append(int(m.group(2)))
     return {p: sorted(v) for p, v in out.items()}
-
-
-def relabel(node: str, table: dict[str, str]) -> str:
-    """A node with each of its place names renamed (a corridor position names several)."""
-    return " ".join(table.get(p, p) for p in node.split(" "))
 
 
 def names_of(graph) -> list[str]:
@@ -83,34 +77,6 @@ def shuffled_table(names, known, rng) -> dict[str, str]:
     return table
 
 
-def renamed(ex, graph, table):
-    from navplan.maps.graph import Map, Triplet
-    g = Map([Triplet(relabel(t.src, table), t.behavior, relabel(t.dst, table), t.attributes)
-             for t in graph.triplets], name=graph.name)
-    plan = [relabel(x, table) if i % 2 == 0 else x for i, x in enumerate(ex.plan)]
-    return dataclasses.replace(ex, start=relabel(ex.start, table), goal=relabel(ex.goal, table),
-                               plan=plan, graph=g)
-
-
-def renamed_words(ex, graph, table):
-    """``ex`` with each number that names one renamed room of ``graph`` rewritten to the new
-    id's number ("office 12" -> "office 40" where O-12 became O-40)."""
-    from navplan.data.names import name_index
-    tokens = list(ex.tokens)
-    for mention in name_index(graph).mentions(ex.tokens):
-        if len(mention.nodes) != 1:
-            continue
-        (node,) = mention.nodes
-        new = table.get(node)
-        if new is None or not NAME.match(new):
-            continue
-        for t in range(mention.start, mention.end):
-            if tokens[t].isdigit():
-                tokens[t] = NAME.match(new).group(2)
-                break
-    return dataclasses.replace(ex, tokens=tokens, instruction=" ".join(tokens))
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", help="checkpoint (default: the bundled model)")
@@ -125,6 +91,7 @@ def main(argv=None) -> int:
     from navplan.api import default_model_path
     from navplan.checkpoint import load_checkpoint
     from navplan.data.dataset import example_graph, load_dataset
+    from navplan.data.names import renamed_example
     from navplan.evaluate import evaluate_examples
     torch.set_num_threads(1)
     model_path = args.model or default_model_path()
@@ -143,11 +110,10 @@ def main(argv=None) -> int:
         names = names_of(g)
         t_unseen = unseen_table(names, known)
         t_shuffled = shuffled_table(names, known, rng)
-        variants["unseen"].append(renamed(ex, g, t_unseen))
-        variants["shuffled known"].append(renamed(ex, g, t_shuffled))
-        variants["unseen, words too"].append(renamed(renamed_words(ex, g, t_unseen), g, t_unseen))
-        variants["shuffled, words too"].append(renamed(renamed_words(ex, g, t_shuffled), g,
-                                                       t_shuffled))
+        variants["unseen"].append(renamed_example(ex, g, t_unseen, words=False))
+        variants["shuffled known"].append(renamed_example(ex, g, t_shuffled, words=False))
+        variants["unseen, words too"].append(renamed_example(ex, g, t_unseen))
+        variants["shuffled, words too"].append(renamed_example(ex, g, t_shuffled))
     figures = {}
     shown_path = Path(model_path).resolve()
     if shown_path.is_relative_to(ROOT):

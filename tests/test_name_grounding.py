@@ -174,3 +174,23 @@ def test_the_name_codes_fast_path_is_the_same_function(glove):
                 set_fused(model, False)
                 slow = model(batch)
             assert torch.allclose(fast, slow, atol=1e-5), (arch, score)
+
+
+def test_renaming_a_map_renames_the_words_that_name_its_rooms():
+    """Config.rename_ids: a map's ids renamed at random, one to one, and the numbers the
+    instruction names its rooms by with them; the plan still walks to the same room."""
+    import dataclasses
+    from navplan.data.dataset import Example
+    from navplan.data.names import random_renaming, renamed_example
+    m = corridor(["O-10", "R-3", "O-4"], start="O-7")
+    words = tokenize("Leave office 7, pass room 3 and office 4; office 10 is on the left.")
+    ex = Example("train", 0, " ".join(words), words, "corridor", "O-7", "O-10",
+                 ["O-7", "ool", "C-1 nt O-7 E", "cf", "C-1 nt O-10 E", "iol", "O-10"], m)
+    table = random_renaming(m, {"O": list(range(40, 60)), "R": [9], "C": [5]}, random.Random(3))
+    assert len(set(table.values())) == len(table) == 5            # O-7, O-10, O-4, R-3, C-1
+    new = renamed_example(ex, m, table)
+    assert new.start == table["O-7"] and new.goal == table["O-10"]
+    assert new.graph.walk(new.start, ex.behaviors).end_nodes == {table["O-10"]}
+    assert goal_named(new.graph, new.tokens, new.start) == {table["O-10"]}
+    assert new.tokens[new.tokens.index("room") + 1] == "9"
+    assert dataclasses.replace(ex).tokens == words                # the original is untouched

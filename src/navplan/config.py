@@ -171,6 +171,10 @@ class Config:
                                   "where the words allow), generated (walks on generated "
                                   "buildings with every door), both (half each) or none",
                                   choices=COMPLETE_FLOORS)
+    rename_ids: float = option(0.0, "the share of complete-floor examples whose place ids are "
+                               "renamed at random each epoch, in map and words alike, so that "
+                               "no id means anything of its own (navplan.data.names)",
+                               range=Range(0.0, 1.0))
     complete_ratio: float = option(0.5, "complete-floor examples added to each epoch, as a "
                                    "fraction of the train set (drawn afresh each epoch, seeded "
                                    "by seed and epoch)", range=Range(0.0, 10.0))

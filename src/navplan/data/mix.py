@@ -9,21 +9,29 @@ each) and dropped after it.
 """
 from __future__ import annotations
 
+import random
 from typing import Sequence
 
 from .complete import counterfactual_examples, known_ids
 from .dataset import Example, example_graph
 from .generate import generated_examples, take
+from .names import random_renaming, renamed_example
 from .phrases import PhraseBank
 
 
 class CompleteFloors:
     def __init__(self, kind: str, ratio: float, train: Sequence[Example], maps: dict,
-                 seed: int):
+                 seed: int, rename: float = 0.0):
         if kind not in ("counterfactual", "generated", "both"):
             raise ValueError(f"unknown complete_floors {kind!r}")
         self.kind, self.ratio, self.train, self.maps, self.seed = kind, ratio, train, maps, seed
+        self.rename = rename
         self.known = known_ids({id(g): g for g in (example_graph(e, maps) for e in train)}.values())
+        # the numbers of each id prefix the training maps use: what renamed places are drawn from
+        self.pool: dict[str, list[int]] = {}
+        for place in sorted(self.known):
+            prefix, _, number = place.partition("-")
+            self.pool.setdefault(prefix, []).append(int(number))
         self.bank = None
         if kind != "counterfactual":
             self.bank = PhraseBank.mine(train)
@@ -32,7 +40,8 @@ class CompleteFloors:
     def for_config(cls, config, train: Sequence[Example], maps: dict) -> "CompleteFloors | None":
         if config.complete_floors == "none" or config.complete_ratio <= 0:
             return None
-        return cls(config.complete_floors, config.complete_ratio, train, maps, config.seed)
+        return cls(config.complete_floors, config.complete_ratio, train, maps, config.seed,
+                   config.rename_ids)
 
     def sizes(self) -> tuple[int, int]:
         """(counterfactual, generated) examples an epoch adds."""
@@ -49,4 +58,8 @@ class CompleteFloors:
         out = counterfactual_examples(self.train, self.maps, seed, n_cf, self.known)
         if n_gen:
             out += take(generated_examples(seed, self.bank, self.known), n_gen)
+        if self.rename:   # each has a map of its own: renaming costs nothing more to encode
+            rng = random.Random(seed)
+            out = [renamed_example(ex, ex.graph, random_renaming(ex.graph, self.pool, rng))
+                   if rng.random() < self.rename else ex for ex in out]
         return out

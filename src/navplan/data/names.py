@@ -18,11 +18,12 @@ office), "hall" 2,572; "the kitchen" and "the bathroom" name their kind without 
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Sequence
 
 from ..domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
-from ..maps.graph import Map, node_parts
+from ..maps.graph import Map, Triplet, node_parts
 from .tokenize import tokenize
 
 # a kind's id letter written as a word before a number ("o-10" tokenizes as "o 10")
@@ -226,3 +227,68 @@ def _rows_by_place(m: Map) -> dict[str, tuple[list[int], list[int]]]:
                 rows.setdefault(place, ([], []))[1].append(j)
         m.__dict__["_rows_by_place"] = rows
     return rows
+
+
+# ------------------------------------------------------------------ renaming a map's places
+
+def renamed_node(node: str, table: dict[str, str]) -> str:
+    """A node with each of its place names renamed (a corridor position names several)."""
+    return " ".join(table.get(p, p) for p in node.split(" "))
+
+
+def renamed_map(m: Map, table: dict[str, str]) -> Map:
+    """``m`` with its places renamed by ``table`` (its layout document is not carried over:
+    its names would be the old ones)."""
+    return Map([Triplet(renamed_node(t.src, table), t.behavior, renamed_node(t.dst, table),
+                        t.attributes) for t in m.triplets], name=m.name)
+
+
+def renamed_words(tokens: Sequence[str], m: Map, table: dict[str, str]) -> list[str]:
+    """``tokens`` with each number that names one renamed room of ``m`` rewritten to the new
+    id's number ("office 12" -> "office 40" where O-12 became O-40), so the words still name
+    what the map calls the room."""
+    out = list(tokens)
+    for mention in name_index(m).mentions(tokens):
+        if len(mention.nodes) != 1:
+            continue
+        (node,) = mention.nodes
+        new = table.get(node)
+        number = new.partition("-")[2] if new else ""
+        if not number.isdigit():
+            continue
+        for t in range(mention.start, mention.end):
+            if out[t].isdigit():
+                out[t] = number
+                break
+    return out
+
+
+def renamed_example(ex, graph: Map, table: dict[str, str], words: bool = True):
+    """An example (navplan.data.dataset.Example) on ``graph`` with its places renamed by
+    ``table``: its map, start, goal and plan; with ``words``, the numbers its instruction names
+    them by too."""
+    tokens = renamed_words(ex.tokens, graph, table) if words else list(ex.tokens)
+    plan = [renamed_node(x, table) if i % 2 == 0 else x for i, x in enumerate(ex.plan)]
+    return dataclasses.replace(ex, start=renamed_node(ex.start, table),
+                               goal=renamed_node(ex.goal, table), plan=plan,
+                               graph=renamed_map(graph, table), tokens=tokens,
+                               instruction=" ".join(tokens) if words else ex.instruction)
+
+
+def random_renaming(m: Map, pool: dict[str, list[int]], rng) -> dict[str, str]:
+    """Each place id of ``m`` (``O-12``) renamed to a random id of its prefix from ``pool``
+    (prefix -> numbers), one to one within the map; a prefix with more places than numbers
+    keeps its ids."""
+    by_prefix: dict[str, list[str]] = {}
+    for node in m.nodes:
+        for place in node_places(node):
+            prefix, dash, number = place.partition("-")
+            if dash and number.isdigit() and place not in by_prefix.get(prefix, ()):
+                by_prefix.setdefault(prefix, []).append(place)
+    table = {}
+    for prefix, places in by_prefix.items():
+        numbers = pool.get(prefix, [])
+        if len(numbers) >= len(places):
+            table.update({p: f"{prefix}-{k}" for p, k in zip(places, rng.sample(numbers,
+                                                                               len(places)))})
+    return table
