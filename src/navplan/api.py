@@ -29,13 +29,15 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from .cache import IdentityCache
+from .calibration import CANDIDATES, Calibration
 from .config import DEFAULT_DECODER
 from .data.tokenize import shown as shown_token, tokenize
 from .maps.graph import Map, node_aliases, node_name, node_parts
 from .errors import NavplanError
 from .maps.mapfile import load_map, map_from_obj
-from .maps.poses import NO_GEOMETRY, plan_poses
-from .describe import plan_in_words
+from .maps.poses import NO_GEOMETRY, locate, plan_poses
+from .maps.route import route_to
+from .describe import clarify_question, plan_in_words
 from .paths import BUNDLED_MODEL
 
 # torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
@@ -53,13 +55,20 @@ def default_model_path() -> Path:
 
 @dataclass
 class Result:
-    """One translation. ``confidence`` is the same number whichever decoder found the plan: the
-    plan's per-step geometric-mean probability under the model, each behavior and the final
-    <eos> read back by teacher forcing on the model's unmasked distribution (so a map-masked
+    """One translation. ``confidence`` is the chance that the plan is exactly right, as the
+    checkpoint's calibration (navplan.calibration, fitted on dev by ``navplan calibrate``) reads
+    the plan's share of probability among its candidates; a checkpoint without a calibration
+    gives the raw share. ``alternatives`` lists the plan and the next best distinct executable
+    plans (the plan first), each with its end and its own such probability; ``clarify`` asks
+    which one is meant where the best two are closer than the calibration's margin.
+
+    ``step_confidence`` is the same number whichever decoder found the plan: the plan's
+    per-step geometric-mean probability under the model, each behavior and the final <eos>
+    read back by teacher forcing on the model's unmasked distribution (so a map-masked
     decoder's renormalised choices do not inflate it); ``log_prob`` is that plan's total
-    log-probability, ``confidence = exp(log_prob / (len(behaviors) + 1))``. ``warnings`` say
-    what makes the plan doubtful: unknown words or node names, too few known words, no word
-    naming where to end, a plan that ends where it started."""
+    log-probability, ``step_confidence = exp(log_prob / (len(behaviors) + 1))``. ``warnings``
+    say what makes the plan doubtful: unknown words or node names, too few known words, no
+    word naming where to end, a plan that ends where it started."""
     instruction: str
     start: str
     behaviors: list[str]
@@ -67,7 +76,7 @@ class Result:
     executable: bool
     failed_at: int | None       # index of the first behavior that cannot be executed
     end_nodes: list[str]
-    confidence: float           # per-step geometric-mean probability of the plan (see above)
+    confidence: float           # calibrated chance that the plan is exactly right (see above)
     log_prob: float             # its total log-probability under the model, <eos> included
     decoder: str
     tokens: list[str] = field(default_factory=list)
@@ -82,6 +91,19 @@ class Result:
     poses_note: str | None = None
     # The plan in words, step by step (navplan.describe): "Leave office 12 and turn left; ..."
     in_words: str = ""
+    step_confidence: float = 0.0     # per-step geometric-mean probability (see above)
+    # The plan and the next best distinct executable plans, the plan first: {behaviors,
+    # end_nodes, end_room, probability, log_prob, in_words} each (see above).
+    alternatives: list[dict] = field(default_factory=list)
+    # A question in words where the best two plans are close ("Do you mean office 6 or
+    # office 7?"), else None. Not ``ambiguous``, which is about one plan's steps on a graph map.
+    clarify: str | None = None
+    # Where the start came from a pose {x, y, yaw}: the pose, the node it was resolved to and
+    # how far that node's pose is (navplan.maps.poses.locate); None for a start node.
+    start_pose: dict | None = None
+    # A route's destination as it was read ("the nearest kitchen (K-0)", "place reception
+    # (O-3)"); None for a translation.
+    destination: str | None = None
 
     @property
     def ambiguous(self) -> bool:
@@ -125,6 +147,27 @@ def plan_json(map_name: str | None, result: Result) -> dict:
     return {"map": map_name, **result.to_dict()}
 
 
+DEFAULT_ALTERNATIVES = 3
+MAX_ALTERNATIVES = CANDIDATES + 1    # the plan and every candidate the confidence reads
+
+
+def check_alternatives(k) -> int:
+    """``k`` as how many plans an answer lists, else a NavplanError saying the range."""
+    if isinstance(k, bool) or not isinstance(k, int) or not 1 <= k <= MAX_ALTERNATIVES:
+        raise NavplanError(f"alternatives must be an integer from 1 to {MAX_ALTERNATIVES} "
+                           "(how many plans to list, the plan itself first)", token=str(k))
+    return k
+
+
+def _alternative(p: "Prepared", behaviors, probability: float, log_prob: float) -> dict:
+    walk = p.map.walk(p.start, behaviors)
+    ends = sorted(walk.end_nodes)
+    return {"behaviors": list(behaviors), "end_nodes": ends,
+            "end_room": node_name(ends[0]) if len(ends) == 1 else None,
+            "probability": probability, "log_prob": log_prob,
+            "in_words": plan_in_words(p.map, p.start, behaviors)}
+
+
 def answer_types() -> dict[str, tuple[Any, str | None]]:
     """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
     its docstring: what the HTTP service's response model is built from, so a new field of
@@ -139,6 +182,36 @@ def answer_types() -> dict[str, tuple[Any, str | None]]:
         out[name] = (typing.get_type_hints(fget)["return"], doc)
     out["attention"] = (hints["attention"], None)
     return out
+
+
+ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, not decoded
+
+
+def route(map, to: str, start: str | None = None, *, start_pose: dict | None = None) -> Result:
+    """The shortest executable plan from ``start`` (or ``start_pose``) to the place ``to``
+    (a room, a named place, a kind of room: :mod:`navplan.maps.route`), as an answer of the
+    same shape as a translation's. Nothing is read from words, so ``confidence`` is 1 (the plan
+    is certain to get there on this map), ``instruction`` is empty and ``decoder`` is
+    ``"route"``; ``warnings`` say which room a kind of room was read as."""
+    m = as_map(map)
+    start, located = resolve_start(m, start, start_pose)
+    behaviors, how, notes = route_to(m, start, to)
+    walk = m.walk(start, behaviors)
+    nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
+    poses, route_ids, places = plan_poses(m, nodes)
+    in_words = plan_in_words(m, start, behaviors)
+    ends = sorted(walk.end_nodes)
+    warnings = notes      # no model reads the start, so a corridor start costs nothing
+    return Result(
+        instruction="", start=start, behaviors=behaviors, nodes=nodes, executable=True,
+        failed_at=None, end_nodes=ends, confidence=1.0, log_prob=0.0, decoder=ROUTE_DECODER,
+        warnings=warnings, poses=poses, route=route_ids, places=places,
+        poses_note=None if poses is not None else NO_GEOMETRY, in_words=in_words,
+        step_confidence=1.0, start_pose=located,
+        alternatives=[{"behaviors": list(behaviors), "end_nodes": ends,
+                       "end_room": node_name(ends[0]) if len(ends) == 1 else None,
+                       "probability": 1.0, "log_prob": 0.0, "in_words": in_words}],
+        destination=how)
 
 
 def _node_str(n) -> str:
@@ -156,6 +229,7 @@ class Prepared:
     start: str
     warnings: list[str]
     known_words: frozenset = frozenset()   # distinct known tokens that are not function words
+    start_pose: dict | None = None         # where the start came from a pose (maps.poses.locate)
 
 
 def as_map(m) -> Map:
@@ -189,6 +263,24 @@ def instruction_tokens(instruction) -> list[str]:
     return tokens
 
 
+START_IN_CORRIDOR = ("the start is a corridor position, not a room: the model learned plans "
+                     "that start in a room, so the first steps are less sure")
+
+
+def resolve_start(m: Map, start, start_pose) -> tuple[str, dict | None]:
+    """(the start node, the pose it came from as :func:`~navplan.maps.poses.locate` says it,
+    or None): one of a node name and a pose, never both."""
+    if start_pose is not None:
+        if start not in (None, ""):
+            raise NavplanError("give a start node or a start pose, not both")
+        located = locate(m, start_pose)
+        return located["node"], located
+    if not isinstance(start, str) or not start:
+        raise NavplanError("the start node is missing (give a start node, or a start pose "
+                           "{x, y, yaw} on a layout map)")
+    return start, None
+
+
 class Navigator:
     """A loaded model ready to translate. Thread-safe: decoding runs under a lock."""
 
@@ -201,6 +293,8 @@ class Navigator:
         from .checkpoint import decode_settings
         # beam settings the checkpoint's own figures were measured with (chosen on dev)
         self.decoding = decode_settings(self.ckpt)
+        # what confidence means and when to ask (fitted on dev by `navplan calibrate`)
+        self.calibration = Calibration.of_checkpoint(self.ckpt)
         # Per map, kept across requests (maps recur; inline ones are new objects each time,
         # and the cache's bound drops the old ones): its graph encoding and its index tensors.
         self._graph_cache = IdentityCache()
@@ -236,7 +330,8 @@ class Navigator:
         return {"model": c.model, "hidden": c.hidden, "heads": c.heads if c.model == "multihead"
                 else 1, "path": self.path, "graphs": self.ckpt.get("manifest", {}).get("graphs"),
                 "epoch": self.ckpt.get("epoch"), "device": str(self.device),
-                "decoding": self.decode_spec("beam").settings()}
+                "decoding": self.decode_spec("beam").settings(),
+                "calibration": self.calibration.summary()}
 
     def decode_spec(self, decoder=DEFAULT_DECODER, **settings):
         """The :class:`~navplan.decode.DecodeSpec` a request asks for: ``decoder`` with the
@@ -247,7 +342,11 @@ class Navigator:
 
     # ------------------------------------------------------------------ validation
 
-    def prepare(self, instruction: str, map, start: str) -> Prepared:
+    def prepare(self, instruction: str, map, start: str | None = None,
+                start_pose: dict | None = None) -> Prepared:
+        """Validate one request. The start is a node name, or ``start_pose`` {x, y, yaw}
+        (metres and radians in the map frame of a layout map: the node the robot stands at or
+        faces, :func:`navplan.maps.poses.locate`)."""
         tokens = instruction_tokens(instruction)
         # An instruction without one word the model knows (emoji, another language) would still
         # decode to a confident-looking plan made from nothing: refuse it.
@@ -263,8 +362,7 @@ class Navigator:
         if not m.triplets:
             raise NavplanError(f"map {m.name or '?'} has no triplets: the model cannot encode "
                                "an empty map")
-        if not isinstance(start, str) or not start:
-            raise NavplanError("the start node is missing")
+        start, located = resolve_start(m, start, start_pose)
         nodes = m.nodes
         if start not in nodes:
             # rooms first: on a layout map the corridor positions are long compound names
@@ -290,16 +388,27 @@ class Navigator:
             warnings.append("word(s) unknown to the model: "
                             + ", ".join(shown_token(t) for t in unk_words[:10])
                             + (" ..." if len(unk_words) > 10 else ""))
+        if located is not None and located["how"] != "in room":
+            warnings.append(START_IN_CORRIDOR)
         known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalnum()
                           and t not in FUNCTION_WORDS)
-        return Prepared(instruction, tokens, m, start, warnings, known)
+        return Prepared(instruction, tokens, m, start, warnings, known, located)
 
     # ------------------------------------------------------------------ decoding
 
-    def translate(self, instruction: str, map, start: str, decoder=DEFAULT_DECODER,
-                  attention: bool = False, **settings) -> Result:
-        return self.run([self.prepare(instruction, map, start)], decoder, attention,
-                        **settings)[0]
+    def translate(self, instruction: str, map, start: str | None = None,
+                  decoder=DEFAULT_DECODER, attention: bool = False, *,
+                  start_pose: dict | None = None, alternatives: int = DEFAULT_ALTERNATIVES,
+                  **settings) -> Result:
+        """One instruction from ``start`` (a node) or ``start_pose`` ({x, y, yaw} on a layout
+        map); ``alternatives``: how many plans the answer lists, the plan first."""
+        return self.run([self.prepare(instruction, map, start, start_pose)], decoder,
+                        attention, alternatives=alternatives, **settings)[0]
+
+    def route(self, map, to: str, start: str | None = None, *,
+              start_pose: dict | None = None) -> Result:
+        """:func:`route`: the shortest executable plan to a named place (no model needed)."""
+        return route(map, to, start, start_pose=start_pose)
 
     def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder=DEFAULT_DECODER,
                        attention: bool = False, batch_size: int = 64, errors: str = "raise",
@@ -337,7 +446,10 @@ class Navigator:
                         loaded[key] = e        # the same broken map fails each item that uses it
                 if isinstance(loaded[key], NavplanError):
                     raise loaded[key]
-                prepared.append(self.prepare(instruction, loaded[key], start))
+                # a start is a node name, or a pose {x, y, yaw} on a layout map
+                pose = start if isinstance(start, dict) else None
+                prepared.append(self.prepare(instruction, loaded[key],
+                                             None if pose else start, pose))
                 slots.append(i)
                 out.append(None)
             except NavplanError as e:
@@ -352,22 +464,25 @@ class Navigator:
         return out
 
     def run(self, prepared: Sequence[Prepared], decoder=DEFAULT_DECODER, attention: bool = False,
-            batch_size: int = 64, attention_limit: int | None = None, **settings
-            ) -> list[Result]:
+            batch_size: int = 64, attention_limit: int | None = None,
+            alternatives: int = DEFAULT_ALTERNATIVES, **settings) -> list[Result]:
         """Decode prepared requests. ``attention_limit`` bounds the attention weights of one
         result (heads x triplets x words): past it only the triplets attended to most are kept
-        (see :func:`attention_dict`)."""
+        (see :func:`attention_dict`). ``alternatives``: how many plans ``Result.alternatives``
+        lists, the plan itself first (1 to :data:`MAX_ALTERNATIVES`)."""
         spec = self.decode_spec(decoder, **settings)   # an unknown decoder: NavplanError
+        k = check_alternatives(alternatives)
         out: list[Result] = []
-        for k in range(0, len(prepared), batch_size):
-            out.extend(self._run_batch(prepared[k:k + batch_size], spec, attention,
-                                       attention_limit))
+        for b in range(0, len(prepared), batch_size):
+            out.extend(self._run_batch(prepared[b:b + batch_size], spec, attention,
+                                       attention_limit, k))
         return out
 
-    def _run_batch(self, prepared, spec, attention, attention_limit=None) -> list[Result]:
+    def _run_batch(self, prepared, spec, attention, attention_limit=None,
+                   k: int = DEFAULT_ALTERNATIVES) -> list[Result]:
         import torch
         from .data.batch import make_batch
-        from .decode import decode, encode
+        from .decode import decode, encode, nbest
         from .decode.score import confidence, plan_step_log_probs
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
@@ -376,6 +491,13 @@ class Navigator:
             memory = encode(self.model, batch, self._graph_cache)
             plans = decode(self.model, batch, spec, memory=memory)
             scores = plan_step_log_probs(self.model, batch, plans, memory)
+            # the candidates the confidence is read from: the same beam search whatever the
+            # decoder (the checkpoint's beam settings, CANDIDATES wide), so the same plan gets
+            # the same confidence from every decoder
+            others = [[c for c in cs if c.behaviors != p.behaviors] for cs, p in
+                      zip(nbest(self.model, batch, self.decode_spec("beam"), CANDIDATES,
+                                memory=memory), plans)]
+            other_scores = self._score_others(batch, plans, others, memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
         for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
@@ -395,8 +517,37 @@ class Navigator:
                 warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att,
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,
-                in_words=plan_in_words(p.map, p.start, plan.behaviors)))
+                in_words=plan_in_words(p.map, p.start, plan.behaviors),
+                step_confidence=confidence(steps), start_pose=p.start_pose))
+            self._add_alternatives(results[-1], p, others[i], other_scores[i], k)
         return results
+
+    def _score_others(self, batch, plans, others, memory) -> list[list[float]]:
+        """Each example's other candidates' total log-probabilities, read back as the chosen
+        plan's are (one teacher-forced pass per rank)."""
+        import torch
+        from .decode.score import plan_step_log_probs
+        out: list[list[float]] = [[] for _ in plans]
+        for r in range(max(map(len, others), default=0)):
+            ranked = [o[r] if r < len(o) else p for o, p in zip(others, plans)]
+            with torch.inference_mode():
+                steps = plan_step_log_probs(self.model, batch, ranked, memory)
+            for i, o in enumerate(others):
+                if r < len(o):
+                    out[i].append(float(sum(steps[i])))
+        return out
+
+    def _add_alternatives(self, r: Result, p: Prepared, others, other_lps, k: int) -> None:
+        """Fill ``r.confidence``, ``r.alternatives`` and ``r.clarify`` from its candidates."""
+        probs = self.calibration.probabilities([r.log_prob] + other_lps)
+        r.confidence = probs[0]
+        ranked = sorted(zip(probs[1:], other_lps, others), key=lambda t: -t[0])
+        alts = [_alternative(p, r.behaviors, probs[0], r.log_prob)]
+        alts += [_alternative(p, o.behaviors, q, lp) for q, lp, o in ranked]
+        r.alternatives = alts[:k]
+        if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < \
+                self.calibration.margin:
+            r.clarify = clarify_question(p.map, p.start, r.behaviors, alts[1]["behaviors"])
 
 
 # What the plan-doubt warnings read. Function words say nothing about the way; the words that

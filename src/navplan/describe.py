@@ -119,3 +119,16 @@ def plan_in_words(m, start: str, behaviors) -> str:
         return ""
     text = "; ".join(clauses)
     return text[0].upper() + text[1:] + "."
+
+
+def clarify_question(m, start: str, plan, other) -> str:
+    """The question to ask where two plans are close: which room, where they end in different
+    places ("Do you mean office 6 or office 7?"), else which way, in words."""
+    ends = []
+    for behaviors in (plan, other):
+        walk = m.walk(start, list(behaviors))
+        ends.append({n.split(" ", 1)[0] for n in walk.end_nodes})   # a position: its corridor
+    if all(len(e) == 1 for e in ends) and ends[0] != ends[1]:
+        return f"Do you mean {_place(ends[0])} or {_place(ends[1])}?"
+    first, second = plan_in_words(m, start, plan), plan_in_words(m, start, other)
+    return f"Do you mean: {first[:-1]}? Or: {second[0].lower() + second[1:-1]}?"

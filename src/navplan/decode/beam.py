@@ -105,6 +105,30 @@ class BeamSearch:
     def frontiers_now(self):
         return [h[1] for hyps in self.hyps for h in hyps]
 
+    def ranked(self, n: int) -> list[list[Plan]]:
+        """Per example up to ``n`` distinct finished plans, best first by the beam's ranking
+        (log p / len**alpha); the best live walk where none finished (max_len reached). The
+        alternatives every interface lists come from here (navplan.api)."""
+        out = []
+        for hyps, finished in zip(self.hyps, self.finished):
+            if not finished:
+                out.append(self.plans_of(hyps, finished))
+                continue
+            seen, plans = set(), []
+            for _, bs, lp in sorted(finished, key=lambda f: -f[0]):
+                if tuple(bs) not in seen:
+                    seen.add(tuple(bs))
+                    plans.append(Plan(list(bs), lp))
+                if len(plans) == n:
+                    break
+            out.append(plans)
+        return out
+
+    @staticmethod
+    def plans_of(hyps, finished) -> list[Plan]:
+        bs, _, lp, _ = max(hyps, key=lambda h: h[2])
+        return [Plan(bs, lp if lp > -math.inf else 0.0)]
+
     def plans(self) -> list[Plan]:
         plans = []
         for hyps, finished in zip(self.hyps, self.finished):
@@ -122,3 +146,13 @@ def beam_decode(models, batch: Batch, beam: int = DEFAULT_BEAM, alpha: float = D
                 memory=None) -> list[Plan]:
     return search(models, batch, BeamSearch(beam, alpha, MapMask(require_room=require_room)),
                   max_len, memory)
+
+
+def beam_nbest(models, batch: Batch, n: int, beam: int = DEFAULT_BEAM,
+               alpha: float = DEFAULT_ALPHA, require_room: bool = DEFAULT_REQUIRE_ROOM,
+               max_len: int | None = None, memory=None) -> list[list[Plan]]:
+    """Per example up to ``n`` distinct executable plans, best first (:meth:`BeamSearch.ranked`),
+    from one beam search of width ``max(beam, n)``."""
+    strategy = BeamSearch(max(beam, n), alpha, MapMask(require_room=require_room))
+    search(models, batch, strategy, max_len, memory)
+    return strategy.ranked(n)

@@ -15,7 +15,7 @@ from ..cache import IdentityCache
 from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
                       DEFAULT_REQUIRE_ROOM, Range, option)
 from ..errors import NavplanError
-from .beam import beam_decode
+from .beam import beam_decode, beam_nbest
 from .goal import apply_goal_names
 from .greedy import greedy_decode
 from .plan import Plan
@@ -122,3 +122,12 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     if spec.name == "masked-names":
         plans = apply_goal_names(plans, batch.maps, batch.start_nodes, batch.tokens)
     return plans
+
+
+def nbest(models, batch, spec: DecodeSpec, n: int, memory=None) -> list[list[Plan]]:
+    """Per example up to ``n`` distinct executable plans, best first: beam search with the beam
+    settings of ``spec`` (its width raised to ``n``), whatever decoder ``spec`` names. What the
+    answers' alternatives and the confidence read (navplan.api)."""
+    spec = DecodeSpec.of(spec)
+    return beam_nbest(models, batch, n, beam=spec.beam, alpha=spec.alpha,
+                      require_room=spec.require_room, memory=memory)
