@@ -236,7 +236,9 @@ def plan_poses(m, nodes) -> tuple[list[dict] | None, list[int] | None, list[dict
         return None, None, []
     poses, route = [], []
     for n in nodes:
-        if not isinstance(n, str):     # an ambiguous step: no layout map has one
+        # an ambiguous step (no layout map has one), or a node the layout lacks (a dataset
+        # graph's start that only its own, left-out, plan reached)
+        if not isinstance(n, str) or n not in geo.ids:
             return None, None, []
         p = geo.pose(n)
         poses.append({"node": n, "id": geo.ids[n], **p.to_dict()})
@@ -265,3 +267,87 @@ def check_plan_poses(poses, end_nodes, executable: bool, bounds, rooms) -> str |
             return (f"pose {i} ({p['node']}) at ({p['x']}, {p['y']}) is outside the map's "
                     f"bounds x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f}")
     return None
+
+
+# ------------------------------------------------------------------ a start from a pose
+
+AT_SLOT = 0.25        # of a slot: closer than this to a slot's centre, the robot stands at it
+POSE_KEYS = ("x", "y", "yaw")
+
+
+def pose_problem(pose) -> str | None:
+    """Why ``pose`` is not a start pose {x, y, yaw} (metres, radians, map frame), or None."""
+    if not isinstance(pose, dict):
+        return "a start pose is an object {x, y, yaw}: metres and radians in the map frame"
+    missing = [k for k in POSE_KEYS if k not in pose]
+    extra = sorted(set(pose) - set(POSE_KEYS), key=str)
+    if missing or extra:
+        return (f"a start pose has exactly the keys x, y and yaw (metres and radians in the "
+                f"map frame); {'missing ' + ', '.join(missing) if missing else ''}"
+                f"{'; ' if missing and extra else ''}"
+                f"{'unknown ' + ', '.join(map(str, extra)) if extra else ''}")
+    for k in POSE_KEYS:
+        v = pose[k]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            return f"start pose {k} must be a finite number, not {v!r}"
+    return None
+
+
+def max_off_m(frame) -> float:
+    """How far a pose may be from every node's pose and still be on the map: two slots, or a
+    slot past a room's pose (a robot deep inside a room)."""
+    return max(2 * frame.slot_m, frame.slot_m + frame.room_depth_m)
+
+
+def locate(m, pose) -> dict:
+    """The node of layout map ``m`` a robot at ``pose`` {x, y, yaw} starts from:
+
+    - in a room: the room whose pose (inside its door) is nearest, where that is nearer than
+      any corridor slot;
+    - in a corridor: the slot nearest, at the heading closest to the robot's yaw (at a
+      junction, among both corridors' headings); where the robot has passed that slot's centre
+      by more than :data:`AT_SLOT` of a slot, the next slot ahead, the one it faces.
+
+    Returns {x, y, yaw, node, distance_m (from the pose to that node's pose), how: "in room" |
+    "at slot" | "facing slot"}. NavplanError for a pose that is no {x, y, yaw}, a map without
+    geometry, or a pose farther than :func:`max_off_m` from every node (off the map)."""
+    problem = pose_problem(pose)
+    if problem:
+        raise NavplanError(problem)
+    geo = geometry_of(m)
+    if geo is None:
+        raise NavplanError("a start pose needs a map with geometry (a layout map, "
+                           "docs/maps.md); on a graph map give the start node")
+    x, y, yaw = float(pose["x"]), float(pose["y"]), float(pose["yaw"])
+    best, best_d = None, math.inf
+    for n in geo.ids:
+        p = geo.pose(n)
+        d = math.hypot(p.x - x, p.y - y)
+        if d < best_d - 1e-9:
+            best, best_d = n, d
+    limit = max_off_m(geo.frame)
+    if best_d > limit:
+        x0, x1, y0, y1 = geo.bounds()
+        raise NavplanError(
+            f"the start pose ({x:g}, {y:g}) is off the map: {best_d:.1f} m from the nearest "
+            f"node ({best}), more than {limit:g} m; the map's nodes span x {x0:.1f}..{x1:.1f}, "
+            f"y {y0:.1f}..{y1:.1f} m (is the pose in this map's frame?)")
+    how = "in room"
+    if best in geo.where:
+        here = geo.pose(best)
+        # every heading standing on this point (a junction: both corridors')
+        same = [n for n in geo.where if math.hypot(geo.pose(n).x - here.x,
+                                                   geo.pose(n).y - here.y) < 1e-6]
+        best = min(same, key=lambda n: (abs(_wrap(geo.pose(n).yaw - yaw)),
+                                        natural_key(n)))
+        h = geo.pose(best)
+        # how far the robot is past the slot's centre, along its heading (< 0: short of it)
+        ahead = (x - h.x) * math.cos(h.yaw) + (y - h.y) * math.sin(h.yaw)
+        near = AT_SLOT * geo.frame.slot_m
+        how = "at slot" if abs(ahead) <= near else "facing slot"
+        onward = m.outgoing(best).get("cf", [])
+        if ahead > near and len(onward) == 1:
+            best = onward[0]
+    p = geo.pose(best)
+    return {"x": x, "y": y, "yaw": yaw, "node": best,
+            "distance_m": round(math.hypot(p.x - x, p.y - y), 3), "how": how}

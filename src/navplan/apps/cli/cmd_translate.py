@@ -6,12 +6,13 @@ from __future__ import annotations
 import json
 import sys
 
-from ...api import Navigator, instruction_tokens, plan_json
+from ...api import DEFAULT_ALTERNATIVES, Navigator, instruction_tokens, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
 from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from ..instructions import read_instruction_file
-from .common import add_beam_args, add_device_arg, beam_settings, threads_int
+from .common import (add_beam_args, add_device_arg, add_start_args, alternatives_int,
+                     beam_settings, threads_int)
 
 
 def register(sub) -> None:
@@ -22,8 +23,9 @@ def register(sub) -> None:
     p.add_argument("--model", metavar="CKPT",
                    help="model checkpoint (default: the bundled model, if installed)")
     p.add_argument("--map", required=True, metavar="FILE", help="map file (.json, .yaml, .graph)")
-    p.add_argument("--start", metavar="NODE",
-                   help="start node, e.g. O-1 (with --file: for lines without their own)")
+    add_start_args(p, "start node, e.g. O-1 (with --file: for lines without their own)")
+    p.add_argument("--alternatives", metavar="K", type=alternatives_int, default=None,
+                   help="how many plans to list, the plan itself first (default 3)")
     p.add_argument("--file", metavar="F",
                    help="instructions one a line, '#' lines skipped, optionally "
                         "START<TAB>instruction ('-': standard input)")
@@ -51,7 +53,20 @@ def format_result(r) -> str:
                      f"cannot be executed from {', '.join(r.nodes[-1] if isinstance(r.nodes[-1], list) else [r.nodes[-1]])}")
     if r.in_words:
         lines.append(f"in words:   {r.in_words}")
+    if r.start_pose is not None:
+        sp = r.start_pose
+        node = f"[{r.start}]" if " " in r.start else r.start
+        lines.append(f"start pose: ({sp['x']:g}, {sp['y']:g}, yaw {sp['yaw']:g}): {sp['how']} "
+                     f"{node}, {sp['distance_m']:g} m from its pose")
+    if r.destination is not None:
+        lines.append(f"to:         {r.destination}")
     lines.append(f"confidence: {r.confidence:.3f}")
+    for i, a in enumerate(r.alternatives[1:], 2):
+        ends = a["end_room"] or ", ".join(a["end_nodes"]) or "-"
+        lines.append(f"option {i}:   {a['probability']:.3f} {' '.join(a['behaviors'])} "
+                     f"(ends at {ends})")
+    if r.clarify:
+        lines.append(f"clarify:    {r.clarify}")
     for w in r.warnings:
         lines.append(f"warning:    {w}")
     return "\n".join(lines)
@@ -60,8 +75,11 @@ def format_result(r) -> str:
 def run(args) -> int:
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
-    if args.file is None and args.start is None:
-        raise NavplanError("--start NODE is needed (where the instruction starts)")
+    if args.file is None and args.start is None and args.start_pose is None:
+        raise NavplanError("--start NODE or --start-pose X,Y,YAW is needed (where the "
+                           "instruction starts)")
+    if args.start is not None and args.start_pose is not None:
+        raise NavplanError("give --start NODE or --start-pose X,Y,YAW, not both")
     if args.attention and not args.json:
         raise NavplanError("--attention adds the attention weights to the JSON output: give "
                            "--json too (or `navplan show` for pictures of them)")
@@ -72,7 +90,8 @@ def run(args) -> int:
     spec = nav.decode_spec(args.decoder, **beam_settings(args))
     if args.file is None:
         r = nav.translate(args.instruction, m, args.start, decoder=spec,
-                          attention=args.attention)
+                          attention=args.attention, start_pose=args.start_pose,
+                          alternatives=args.alternatives or DEFAULT_ALTERNATIVES)
         print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
     src = "<stdin>" if args.file == "-" else args.file
@@ -84,16 +103,18 @@ def run(args) -> int:
     for ln in lines:
         if ln.error is None:
             start = ln.start or args.start
-            if start is None:
+            pose = args.start_pose if ln.start is None else None
+            if start is None and pose is None:
                 ln.error = "no start node: write START<TAB>instruction or give --start"
                 continue
             try:
-                prepared.append(nav.prepare(ln.text, m, start))
+                prepared.append(nav.prepare(ln.text, m, start, pose))
                 good.append(ln)
             except NavplanError as e:
                 ln.error = str(NavplanError(e.message, token=e.token))
     results = dict(zip((ln.lineno for ln in good),
-                       nav.run(prepared, decoder=spec, attention=args.attention)))
+                       nav.run(prepared, decoder=spec, attention=args.attention,
+                               alternatives=args.alternatives or DEFAULT_ALTERNATIVES)))
     bad = 0
     for ln in lines:
         if ln.error is not None:

@@ -167,3 +167,31 @@ def writable_file(path, flag: str):
     if (why := _cannot_write(p.parent)) is not None:
         raise NavplanError(f"{flag} {p}: cannot write into {p.parent} ({why})")
     return p
+
+
+def start_pose_arg(text: str) -> dict:
+    """--start-pose X,Y,YAW (metres, metres, radians in the map frame) -> {x, y, yaw}."""
+    import math
+    parts = [t.strip() for t in text.split(",")]
+    try:
+        values = [float(t) for t in parts]
+    except ValueError:
+        values = []
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not X,Y,YAW: three finite numbers, metres and radians in the map "
+            "frame (e.g. 2.0,0.0,1.57)")
+    return dict(zip(("x", "y", "yaw"), values))
+
+
+def alternatives_int(text: str) -> int:
+    from ...api import MAX_ALTERNATIVES        # the one range (api.check_alternatives)
+    return _int_in(1, MAX_ALTERNATIVES, f"alternatives are 1 to {MAX_ALTERNATIVES}")(text)
+
+
+def add_start_args(p: argparse.ArgumentParser, start_help: str) -> None:
+    """--start NODE and --start-pose X,Y,YAW: where the robot is (one of them)."""
+    p.add_argument("--start", metavar="NODE", help=start_help)
+    p.add_argument("--start-pose", metavar="X,Y,YAW", type=start_pose_arg, dest="start_pose",
+                   help="the robot's pose in the map frame of a layout map (metres, radians): "
+                        "the start is the room or corridor slot it stands at or faces")

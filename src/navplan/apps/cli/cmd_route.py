@@ -1,0 +1,35 @@
+"""`navplan route --map M --start S --to kitchen`: the shortest executable plan to a named
+place, without an instruction (navplan.maps.route; no model is loaded)."""
+from __future__ import annotations
+
+import json
+
+from ...api import plan_json, route
+from ...errors import NavplanError
+from ...maps.mapfile import load_map
+from .cmd_translate import format_result
+from .common import add_start_args
+
+
+def register(sub) -> None:
+    p = sub.add_parser("route", help="the shortest plan to a named place (no instruction)",
+                       description="The shortest executable plan from the start to a place: a "
+                                   "room (O-3), a named place of a layout map (reception), a "
+                                   "kind and number (office 3) or a kind of room (kitchen: "
+                                   "the nearest). Answers as `navplan translate` does.")
+    p.add_argument("--map", required=True, metavar="FILE", help="map file (.json, .yaml, "
+                                                                ".graph, .geojson)")
+    add_start_args(p, "start node, e.g. O-1")
+    p.add_argument("--to", required=True, metavar="PLACE",
+                   help="where to go: a room, a named place, 'office 3', 'kitchen'")
+    p.add_argument("--json", action="store_true", help="print the answer as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    if (args.start is None) == (args.start_pose is None):
+        raise NavplanError("give --start NODE or --start-pose X,Y,YAW (one of them)")
+    m = load_map(args.map)
+    r = route(m, args.to, args.start, start_pose=args.start_pose)
+    print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
+    return 0
