@@ -28,8 +28,10 @@ ALLOWED = {
     "draw": {"base", "maps", "data", "pipeline", "apps"},
     "http": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw"},
     "ros": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw"},
+    "mcp": {"base", "maps", "data", "pipeline", "apps"},
     # the `navplan` command starts every interface: `navplan serve`, `navplan ros`, `navplan show`
-    "cli": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw", "http", "ros"},
+    "cli": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw", "http", "ros",
+            "mcp"},
 }
 # a package's `python -m` entry point may start the CLI (python -m navplan.apps.ros)
 ENTRY_POINT_MAY = {"cli"}
@@ -37,7 +39,8 @@ ENTRY_POINT_MAY = {"cli"}
 # heavy optional libraries -> the rooms that may import them
 FOREIGN = {
     "matplotlib": {"draw", "pipeline"},        # the pictures; the reports' figures (reproduce)
-    "fastapi": {"http"}, "fastapi_offline": {"http"}, "pydantic": {"http"},
+    "fastapi": {"http"}, "fastapi_offline": {"http"}, "pydantic": {"http", "mcp"},
+    "mcp": {"mcp"},                             # the MCP SDK: the agents' server only
     "starlette": {"http"}, "uvicorn": {"http", "cli"},
     **{m: {"ros", "cli"} for m in ("rclpy", "rcl_interfaces", "std_msgs", "geometry_msgs",
                                    "nav_msgs", "visualization_msgs")},

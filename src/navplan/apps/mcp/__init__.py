@@ -1,0 +1,1 @@
+"""The MCP server for LLM agents (`navplan mcp`): navplan.apps.mcp.server."""

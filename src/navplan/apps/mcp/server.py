@@ -1,0 +1,222 @@
+"""navplan for LLM agents: a Model Context Protocol server (the official ``mcp`` SDK) with a
+few narrow, typed tools over the same :class:`~navplan.api.Navigator` every interface calls.
+
+    translate      instruction, map, start or start_pose  -> the answer of POST /translate
+    route          map, to, start or start_pose           -> the same answer, without words
+    describe_plan  map, start, behaviors                  -> the plan in words, and where it ends
+    list_places    map                                    -> its rooms and named places, poses
+    check_map      text, format                           -> `navplan map check`'s problems
+
+``map`` is always the name of a map the server was started with (``navplan mcp --map
+NAME=FILE``; the tools never open a path an agent names). Every bad input is a tool error
+(``isError: true``) whose text is the one line the CLI, the service and the ROS node say for
+it; arguments of the wrong type are the SDK's own validation error; nothing ever answers with
+a traceback. Over stdio (``navplan mcp``); :func:`build_server` gives the server for the SDK's
+in-process client (the tests).
+"""
+from __future__ import annotations
+
+import sys
+from typing import Annotated, Any, Literal
+
+from mcp.server import MCPServer
+from mcp.server.mcpserver.exceptions import ToolError
+from pydantic import BaseModel, ConfigDict, Field, create_model
+
+from ... import __version__
+from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types,
+                    as_map, plan_json)
+from ...config import DECODERS, DEFAULT_DECODER
+from ...describe import plan_in_words
+from ...domain import BEHAVIORS
+from ...errors import NavplanError
+from ...maps.graph import natural_key, node_name
+from ...maps.mapfile import FORMATS, check_text
+from ...maps.poses import geometry_of
+from ...maps.route import named_places, room_kinds
+
+MAX_MAP_TEXT = 1_000_000        # characters of a map document check_map reads
+MAX_INSTRUCTION = 20_000        # characters, as the HTTP service's request
+
+
+class StartPose(BaseModel):
+    """Where the robot is, in the map frame of a layout map."""
+    model_config = ConfigDict(extra="forbid", strict=True)
+    x: float = Field(..., allow_inf_nan=False, description="metres")
+    y: float = Field(..., allow_inf_nan=False, description="metres")
+    yaw: float = Field(..., allow_inf_nan=False,
+                       description="radians, counter-clockwise from +x")
+
+
+# The answer's schema: one key per key of plan_json's answer (api.answer_types), so the tool
+# answers what `translate --json`, POST /translate and ~/plan answer. The nested values keep
+# the API's plain types here (the HTTP service's OpenAPI schema spells them out).
+Answer = create_model("Answer", __config__=ConfigDict(extra="forbid"),
+                      **{name: (tp, Field(..., description=doc))
+                         for name, (tp, doc) in answer_types().items()})
+
+
+class Problem(BaseModel):
+    severity: Literal["error", "warning"]
+    message: str
+    path: str = Field(..., description="the JSON path in the document")
+    line: int | None
+    token: str | None
+
+
+class CheckAnswer(BaseModel):
+    errors: int
+    warnings: int
+    problems: list[Problem]
+
+
+class Room(BaseModel):
+    id: str
+    kind: str
+    x: float | None = Field(..., description="its pose in the map frame (layout maps), metres")
+    y: float | None
+    yaw: float | None
+
+
+class Place(BaseModel):
+    name: str
+    target: str = Field(..., description="its room, or CORRIDOR@SLOT")
+    x: float | None
+    y: float | None
+    yaw: float | None
+
+
+class PlacesAnswer(BaseModel):
+    map: str
+    geometry: bool = Field(..., description="whether the map has poses (a layout map)")
+    rooms: list[Room]
+    places: list[Place]
+
+
+class PlanWords(BaseModel):
+    in_words: str
+    executable: bool
+    failed_at: int | None = Field(..., description="the first behavior that cannot be done")
+    end_nodes: list[str]
+    end_room: str | None
+
+
+MapName = Annotated[str, Field(description="the name of a map the server was started with "
+                                           "(list_places lists its rooms)", max_length=200)]
+StartNode = Annotated[str | None, Field(description="the start node, e.g. O-3 (or give "
+                                                    "start_pose)", max_length=200)]
+Behavior = Literal[BEHAVIORS]  # type: ignore[valid-type]
+
+
+def build_server(navigator: Navigator, maps: dict) -> MCPServer:
+    """The server around a loaded model and named maps (Map objects or map file paths)."""
+    maps = {name: as_map(m) for name, m in maps.items()}
+    server = MCPServer("navplan", version=__version__, log_level="WARNING", instructions=(
+        "Translate a person's navigation instruction into a robot's plan on a known map: "
+        "call list_places to see a map's rooms, translate for an instruction (ask the person "
+        "the answer's clarify question when it has one), route to go to a named place, "
+        "describe_plan to say a plan in words."))
+
+    def the_map(name: str):
+        if name not in maps:
+            raise ToolError(f"no map named {name!r} (this server has: "
+                            f"{', '.join(sorted(maps)) or 'none'})")
+        return maps[name]
+
+    def answer_of(name, result) -> dict:
+        return plan_json(name, result)
+
+    @server.tool(description="Translate a navigation instruction into a plan of behaviors on a "
+                             "map, from a start node or a start pose. The answer holds the plan, "
+                             "its calibrated confidence (the chance it is exactly right), the "
+                             "alternatives, a clarify question where the best two are close, "
+                             "and on layout maps the poses to send a robot.")
+    def translate(instruction: Annotated[str, Field(max_length=MAX_INSTRUCTION,
+                                                    description="the person's instruction")],
+                  map: MapName, start: StartNode = None, start_pose: StartPose | None = None,
+                  decoder: Literal[DECODERS] = DEFAULT_DECODER,  # type: ignore[valid-type]
+                  alternatives: Annotated[int, Field(ge=1, le=MAX_ALTERNATIVES)] =
+                  DEFAULT_ALTERNATIVES) -> Answer:
+        m = the_map(map)
+        try:
+            r = navigator.translate(instruction, m, start, decoder,
+                                    start_pose=start_pose.model_dump() if start_pose else None,
+                                    alternatives=alternatives)
+        except NavplanError as e:
+            raise ToolError(str(e)) from None
+        return Answer(**answer_of(map, r))
+
+    @server.tool(description="The shortest executable plan from a start to a place, without an "
+                             "instruction: a room (O-3), a named place of the map (reception), "
+                             "'office 3', or a kind of room (kitchen: the nearest).")
+    def route(map: MapName, to: Annotated[str, Field(max_length=200, description=(
+                  "where to go: a room, a named place, 'office 3' or 'kitchen'"))],
+              start: StartNode = None, start_pose: StartPose | None = None) -> Answer:
+        m = the_map(map)
+        try:
+            r = navigator.route(m, to, start,
+                                start_pose=start_pose.model_dump() if start_pose else None)
+        except NavplanError as e:
+            raise ToolError(str(e)) from None
+        return Answer(**answer_of(map, r))
+
+    @server.tool(description="A plan in words (for a person to check), whether it can be done on "
+                             "the map and where it ends.")
+    def describe_plan(map: MapName, start: Annotated[str, Field(max_length=200)],
+                      behaviors: Annotated[list[Behavior], Field(max_length=MAX_TOKENS)]
+                      ) -> PlanWords:
+        m = the_map(map)
+        if start not in m.nodes:
+            raise ToolError(str(NavplanError(f"start node is not in map {m.name or map}",
+                                             token=start)))
+        walk = m.walk(start, list(behaviors))
+        ends = sorted(walk.end_nodes)
+        return PlanWords(in_words=plan_in_words(m, start, list(behaviors)),
+                         executable=walk.executable, failed_at=walk.failed_at, end_nodes=ends,
+                         end_room=node_name(ends[0]) if len(ends) == 1 else None)
+
+    @server.tool(description="A map's rooms (with kind and, on a layout map, pose) and its named "
+                             "places: what a person may name as a destination.")
+    def list_places(map: MapName) -> PlacesAnswer:
+        m = the_map(map)
+        geo = geometry_of(m)
+        rooms = []
+        for r, kind in sorted(room_kinds(m).items(), key=lambda kv: natural_key(kv[0])):
+            p = geo.pose(r).to_dict() if geo is not None and geo.pose(r) is not None else {}
+            rooms.append(Room(id=r, kind=kind, x=p.get("x"), y=p.get("y"), yaw=p.get("yaw")))
+        poses = geo.places() if geo is not None else {}
+        places = [Place(name=n, target=t, x=poses.get(n, {}).get("x"),
+                        y=poses.get(n, {}).get("y"), yaw=poses.get(n, {}).get("yaw"))
+                  for n, t in named_places(m).items()]
+        return PlacesAnswer(map=map, geometry=geo is not None, rooms=rooms, places=places)
+
+    @server.tool(description="Check a map document before using it: every error and warning of "
+                             "`navplan map check`, with its line and JSON path.")
+    def check_map(text: Annotated[str, Field(max_length=MAX_MAP_TEXT,
+                                             description="the map file's content")],
+                  format: Literal[tuple(FORMATS)] = "yaml"  # type: ignore[valid-type]
+                  ) -> CheckAnswer:
+        filename = "map" + FORMATS[format].suffixes[0]
+        try:
+            _, problems = check_text(text, filename, navigator.vocabs)
+        except NavplanError as e:
+            raise ToolError(str(e)) from None
+        errors = sum(p.severity == "error" for p in problems)
+        return CheckAnswer(errors=errors, warnings=len(problems) - errors,
+                           problems=[Problem(severity=p.severity, message=p.message,
+                                             path=p.path or "", line=p.line, token=p.token)
+                                     for p in problems])
+
+    return server
+
+
+def serve_stdio(model: str | None, maps: dict, threads: int | None = 1,
+                device: str | None = None) -> int:
+    """Load the model once, then serve the tools on standard input and output until it
+    closes. Standard output belongs to the protocol: every word of ours goes to stderr."""
+    navigator = Navigator.load(model, threads=threads, device=device)
+    server = build_server(navigator, maps)
+    print(f"navplan mcp: ready on stdio (model {navigator.path}; maps {', '.join(maps)})",
+          file=sys.stderr, flush=True)
+    server.run("stdio")
+    return 0
