@@ -129,6 +129,21 @@ def ece(conf: list[float], correct: list[bool], bins: int = BINS) -> float:
                for r in reliability(conf, correct, bins) if r["n"])
 
 
+def ece_interval(conf: list[float], correct: list[bool], resamples: int = 200,
+                 seed: int = 0) -> tuple[float, float]:
+    """A 95% bootstrap interval of :func:`ece` (examples resampled with replacement): how much
+    of a split's ECE is the sampling noise of ~1,000 examples in 10 bins."""
+    import random
+    rng = random.Random(seed)
+    n = len(conf)
+    values = []
+    for _ in range(resamples):
+        idx = [rng.randrange(n) for _ in range(n)]
+        values.append(ece([conf[i] for i in idx], [correct[i] for i in idx]))
+    values.sort()
+    return values[int(0.025 * resamples)], values[int(0.975 * resamples) - 1]
+
+
 def log_loss(p: list[float], y: list[bool]) -> float:
     eps = 1e-6
     return -sum(math.log(min(max(q, eps), 1 - eps)) if t else math.log(1 - min(max(q, eps),
@@ -292,11 +307,14 @@ def figures(cal: Calibration | None, samples: list[Sample]) -> dict:
         return {"n": len(samples), "ece": ece(conf, y), "accuracy": sum(y) / len(y),
                 "mean_confidence": sum(conf) / len(conf), "log_loss": log_loss(conf, y),
                 "reliability": reliability(conf, y)}
-    return {"n": len(samples), "ece": ece(conf, y), "accuracy": sum(y) / len(y),
+    cases = clarify_cases(samples, cal)
+    return {"n": len(samples), "ece": ece(conf, y), "ece_95": ece_interval(conf, y),
+            "accuracy": sum(y) / len(y),
             "mean_confidence": sum(conf) / len(conf), "log_loss": log_loss(conf, y),
             "in_top": sum(any(s.correct) for s in samples) / len(samples),
             "reliability": reliability(conf, y),
-            "clarify": clarify_scores(clarify_cases(samples, cal), cal.margin)}
+            "clarify": clarify_scores(cases, cal.margin),
+            "clarify_curve": [clarify_scores(cases, m / 100) for m in range(5, 55, 5)]}
 
 
 def picture(rows_by_split: dict[str, dict[str, list[dict]]], path) -> None:

@@ -129,16 +129,26 @@ def markdown(info: dict) -> str:
              f"of asking against 'the chosen plan is wrong and the next one right'.", "",
              "## Expected calibration error (10 equal bins) and exact match", "",
              "| split | n | exact match | in the candidates | ECE per-step mean | ECE raw share "
-             "| ECE calibrated | mean confidence | clarify asked | clarify precision | "
-             "clarify recall |", "|" + "---|" * 11]
+             "| ECE calibrated (95% bootstrap) | mean confidence | clarify asked | clarify "
+             "precision | clarify recall |", "|" + "---|" * 11]
     for split, t in info["splits"].items():
         c = t["calibrated"]
         q = c["clarify"]
+        lo, hi = c["ece_95"]
         lines.append(f"| {TEST_SPLITS.get(split, split)} | {c['n']} | {_f(c['accuracy'])} | "
                      f"{_f(c['in_top'])} | {_f(t['step confidence']['ece'])} | "
-                     f"{_f(t['raw share']['ece'])} | **{_f(c['ece'])}** | "
+                     f"{_f(t['raw share']['ece'])} | **{_f(c['ece'])}** ({_f(lo)}-{_f(hi)}) | "
                      f"{_f(c['mean_confidence'])} | {q['asked']}/{q['of']} | "
                      f"{_f(q['precision'])} | {_f(q['recall'])} |")
+    lines += ["", "Dev ECE is in-sample (fitted there); its cross-validated figure is above. "
+              "Exact match: the chosen plan is the gold plan. Clarify precision: of the "
+              "questions asked, how many had the gold plan as the second option and not the "
+              "first; recall: of those cases, how many were asked.", "",
+              "## The clarify margin on dev: how often it asks, and how well", "",
+              "| margin | asked | precision | recall | F1 |", "|---|---|---|---|---|"]
+    for q in info["splits"]["dev"]["calibrated"]["clarify_curve"]:
+        lines.append(f"| {q['margin']:.2f} | {q['asked']}/{q['of']} | {_f(q['precision'])} | "
+                     f"{_f(q['recall'])} | {_f(q['f1'])} |")
     lines += ["", "## Reliability (calibrated): confidence bin, count, mean confidence, "
               "exact match", ""]
     for split, t in info["splits"].items():
