@@ -197,8 +197,9 @@ def test_a_directory_as_model_says_so(tmp_path):
 
 
 def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
-    """The same plan gets the same confidence from every decoder: its per-step geometric-mean
-    probability under the model, as the training path (Translator.forward) computes it."""
+    """The same plan gets the same step confidence from every decoder: its per-step
+    geometric-mean probability under the model, as the training path (Translator.forward)
+    computes it; and the same calibrated confidence (the candidates are one beam search's)."""
     import math
     from navplan.data.batch import make_batch
     text = "go out of the office and turn left walk down the corridor"
@@ -206,7 +207,7 @@ def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
                for d in ("masked", "greedy", "masked-zang", "beam")}
     for r in results.values():
         steps = len(r.behaviors) + 1
-        assert r.confidence == pytest.approx(math.exp(r.log_prob / steps), rel=1e-6)
+        assert r.step_confidence == pytest.approx(math.exp(r.log_prob / steps), rel=1e-6)
         # independently: teacher forcing through the training forward pass
         tokens = nav.prepare(text, floor, "O-0").tokens
         batch = make_batch([(tokens, floor, "O-0", list(r.behaviors))], nav.vocabs)
@@ -217,7 +218,8 @@ def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
         assert r.log_prob == pytest.approx(want, abs=1e-4)
     by_plan = {}
     for r in results.values():
-        by_plan.setdefault(tuple(r.behaviors), set()).add(round(r.confidence, 6))
+        by_plan.setdefault(tuple(r.behaviors), set()).add((round(r.step_confidence, 6),
+                                                          round(r.confidence, 6)))
     assert all(len(c) == 1 for c in by_plan.values())
 
 

@@ -119,7 +119,7 @@ def markdown(info: dict) -> str:
     fitted = cal["fitted"]
     lines = [f"# Calibration of {Path(info['model']).name}", "",
              f"- command: `{info['command']}`", f"- commit: `{info['commit']}`",
-             f"- date: {info['date']}", f"- data: {info['data']} ({info['graphs']} graphs), "
+             f"- date: {info['date']}", f"- data: {info['data']} ({info['graphs']}), "
              f"decoder {info['decoder']}", "",
              f"Fitted on dev only: **{cal['method']}** (temperature {cal['temperature']:.3f}), "
              f"chosen by 5-fold cross-validated ECE on dev "

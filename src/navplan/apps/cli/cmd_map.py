@@ -116,6 +116,11 @@ def run_convert(args) -> int:
         print(f"navplan: warning: {args.output} keeps the geometry but not the frame or places "
               "(a .graph line holds triplets only); keep the .json/.yaml for them",
               file=sys.stderr)
+    if ldoc is not None and ldoc.points is not None and format_of(Path(args.output)) != \
+            "nav2-route":
+        print(f"navplan: warning: {args.output} keeps the corridors and doors read from the "
+              "Route Server graph but not its own coordinates and ids (a layout map spaces its "
+              "slots evenly); keep the .geojson for them", file=sys.stderr)
     what = "a layout map, " if doc.layout is not None else ""
     print(f"wrote {args.output} ({what}{len(doc.nodes)} nodes, {len(doc.edges)} edges)")
     return 0

@@ -5,8 +5,8 @@ import argparse
 
 from ...config import DECODERS, DEFAULT_DECODER
 from ...errors import NavplanError
-from .common import add_beam_args, add_bundled_model_arg, add_device_arg, beam_settings, \
-    threads_int
+from .common import add_beam_args, add_bundled_model_arg, add_device_arg, alternatives_int, \
+    beam_settings, threads_int
 
 INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
 
@@ -27,6 +27,14 @@ def register(sub) -> None:
     add_beam_args(p)
     p.add_argument("--frame-id", default=None,
                    help="frame of the markers, ~/path and ~/goal (default map)")
+    p.add_argument("--pose-topic", default=None, metavar="TOPIC",
+                   help="PoseWithCovarianceStamped topic that sets the start from the robot's "
+                        "pose (default ~/initialpose; e.g. /initialpose, /amcl_pose; '' none)")
+    p.add_argument("--tf-base-frame", default=None, metavar="FRAME",
+                   help="take each instruction's start from the TF transform frame_id -> FRAME "
+                        "(e.g. base_link; needs tf2_ros from a ROS 2 distribution)")
+    p.add_argument("--alternatives", type=alternatives_int, default=None, metavar="K",
+                   help="plans each answer lists, the plan itself first (default 3)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     add_device_arg(p)
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
@@ -46,4 +54,6 @@ def run(args) -> int:
     from ..ros.node import run as run_node    # rclpy: only once it is known to be there
     return run_node(model=args.model, map=args.map, start=args.start, decoder=args.decoder,
                     frame_id=args.frame_id, threads=args.threads, device=args.device,
-                    ros_args=args.ros_args, **beam_settings(args))
+                    ros_args=args.ros_args, pose_topic=args.pose_topic,
+                    tf_base_frame=args.tf_base_frame, alternatives=args.alternatives,
+                    **beam_settings(args))

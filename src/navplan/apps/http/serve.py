@@ -1,10 +1,13 @@
 """The HTTP service: ``create_app(navigator, maps)`` builds a FastAPI app around a loaded model.
 
     POST /translate  {"instruction": "...", "map": "<registered name>" | {map object}, "start":
-                      "O-1", "decoder": "masked", "attention": false, and for beam search
+                      "O-1" (or "start_pose": {x, y, yaw} on a layout map), "decoder":
+                      "masked", "attention": false, "alternatives": 3, and for beam search
                       optionally "beam": 3, "alpha": 1.0, "require_room": false (left out:
                       the model's dev-chosen settings, GET /healthz model.decoding)}
                       ->  the plan as JSON
+    POST /route      {"map": ..., "to": "kitchen", "start": "O-1" | "start_pose": {...}} -> the
+                      shortest executable plan there, as /translate answers (no model runs)
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
     GET  /           a web page over these (navplan.apps.http.webui: the page and the JSON it reads)
@@ -45,7 +48,8 @@ from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from ... import __version__
-from ...api import answer_types, as_map, plan_json
+from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, answer_types, as_map, plan_json,
+                    route)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
@@ -82,6 +86,25 @@ def _map_schema() -> dict:
 InlineMap = Annotated[dict[str, Any], WithJsonSchema(_map_schema())]
 
 
+class StartPose(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)
+    x: float = Field(..., allow_inf_nan=False, description="metres, map frame")
+    y: float = Field(..., allow_inf_nan=False, description="metres, map frame")
+    yaw: float = Field(..., allow_inf_nan=False, description="radians, counter-clockwise "
+                                                            "from +x")
+
+
+class RouteRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)
+    map: Union[str, InlineMap] = Field(..., description="a registered map name, or an inline "
+                                                        "map object (as for /translate)")
+    to: str = Field(..., max_length=200, description=(
+        "where to go: a room (O-3), a named place (reception), 'office 3', or a kind of room "
+        "(kitchen: the nearest)"))
+    start: str | None = Field(None, max_length=200, description="start node (or start_pose)")
+    start_pose: StartPose | None = Field(None, description="the robot's pose instead of start")
+
+
 class TranslateRequest(BaseModel):
     # strict: "attention": "yes", 1 or "true" is a 422, not a guess that it means true
     model_config = ConfigDict(extra="forbid", strict=True)
@@ -91,7 +114,14 @@ class TranslateRequest(BaseModel):
                          "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}"
                          " (a layout map document {name, rooms, corridors, ...} is read too: "
                          "what the page's POST /maps/check gives for a map with geometry)")
-    start: str = Field(..., max_length=200, description="start node, e.g. O-1")
+    start: str | None = Field(None, max_length=200, description=(
+        "start node, e.g. O-1 (or give start_pose)"))
+    start_pose: StartPose | None = Field(None, description=(
+        "the robot's pose in the map frame of a layout map, instead of start: the start is "
+        "the room or corridor slot it stands at or faces"))
+    alternatives: int | None = Field(None, ge=1, le=MAX_ALTERNATIVES, description=(
+        f"how many plans the answer lists, the plan itself first (default "
+        f"{DEFAULT_ALTERNATIVES})"))
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
     # Beam search's settings (decoder "beam" only); left out, the model's dev-chosen ones.
@@ -145,6 +175,25 @@ class PlacePose(BaseModel):
     yaw: float
 
 
+class Alternative(BaseModel):
+    behaviors: list[str]
+    end_nodes: list[str]
+    end_room: str | None
+    probability: float = Field(..., description="the calibrated chance this plan is the right "
+                                                "one")
+    log_prob: float
+    in_words: str
+
+
+class StartPoseAnswer(BaseModel):
+    x: float
+    y: float
+    yaw: float
+    node: str = Field(..., description="the start node the pose resolved to")
+    distance_m: float = Field(..., description="from the pose to that node's pose")
+    how: Literal["in room", "at slot", "facing slot"]
+
+
 def _response_model() -> type[BaseModel]:
     """The answer's schema, built from the one list of answer fields (api.answer_types), so a
     field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
@@ -159,6 +208,15 @@ def _response_model() -> type[BaseModel]:
         "places": (list[PlacePose], "the map's named places the walk passes"),
         "poses_note": (str | None, "why there are no poses, where there are none"),
         "in_words": (str, "the plan in words, step by step (for a person to check it)"),
+        "confidence": (float, "the chance that the plan is exactly right, calibrated on dev "
+                              "(GET /healthz model.calibration)"),
+        "alternatives": (list[Alternative], "the plan and the next best distinct executable "
+                                            "plans, the plan first"),
+        "clarify": (str | None, "a question to ask where the best two plans are close "
+                                "('Do you mean office 6 or office 7?'), else null"),
+        "start_pose": (StartPoseAnswer | None, "where the start came from a pose: the node it "
+                                               "resolved to and how far"),
+        "destination": (str | None, "a route's destination as it was read (POST /route)"),
     }
     fields: dict[str, Any] = {}
     for name, (tp, doc) in answer_types().items():
@@ -312,7 +370,7 @@ class Batcher:
                 try:
                     results = await asyncio.to_thread(
                         navigator.run, [g[0] for g in live], decoder, attention,
-                        attention_limit=self.max_attention)
+                        attention_limit=self.max_attention, alternatives=MAX_ALTERNATIVES)
                 except Exception as e:   # a NavplanError or a bug: every waiter hears it
                     for g in live:
                         if not g[3].done():
@@ -448,21 +506,40 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
 
     @app.post("/translate", response_model=TranslateResponse, responses=ERROR_RESPONSES)
     async def translate(req: TranslateRequest):
+        pose = req.start_pose.model_dump() if req.start_pose is not None else None
         if isinstance(req.map, str):
             if req.map not in maps:
                 return JSONResponse(status_code=404, content={
                     "detail": f"no map named {req.map!r} (registered: "
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
-            prepared = navigator.prepare(req.instruction, maps[req.map], req.start)
+            prepared = navigator.prepare(req.instruction, maps[req.map], req.start, pose)
         else:
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),
-                                         req.start)
+                                         req.start, pose)
             prepared = await unless_stopping(stopping, asyncio.to_thread(prepare_inline))
         spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
                                      require_room=req.require_room)
         result = await unless_stopping(stopping, batcher.submit(prepared, spec, req.attention))
+        # batches decode with every alternative (the confidence reads them all): list k
+        result.alternatives = result.alternatives[:req.alternatives or DEFAULT_ALTERNATIVES]
         return plan_json(prepared.map.name, result)
+
+    @app.post("/route", response_model=TranslateResponse, responses=ERROR_RESPONSES)
+    async def route_to(req: RouteRequest):
+        """The shortest executable plan to a named place, without an instruction (no model
+        runs): the answer of /translate, decoder "route"."""
+        if isinstance(req.map, str) and req.map not in maps:
+            return JSONResponse(status_code=404, content={
+                "detail": f"no map named {req.map!r} (registered: "
+                          f"{', '.join(sorted(maps)) or 'none'})"})
+        pose = req.start_pose.model_dump() if req.start_pose is not None else None
+
+        def plan():
+            m = maps[req.map] if isinstance(req.map, str) else map_from_obj(req.map,
+                                                                             source="map")
+            return plan_json(m.name, route(m, req.to, req.start, start_pose=pose))
+        return await unless_stopping(stopping, asyncio.to_thread(plan))
 
     return BodyLimit(app, max_body) if max_body else app

@@ -13,12 +13,21 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
               a plan must end in a room (bool); default: the ones the checkpoint records as
               chosen on dev (the bundled model's: 3, 1.0, false). Read with decoder beam.
     frame_id  the frame of the markers, ~/path and ~/goal (default ``map``).
+    alternatives  how many plans each answer lists, the plan first (default 3).
+    pose_topic    a PoseWithCovarianceStamped topic whose poses set the start: the room or
+              corridor slot the robot stands at or faces (default ``~/initialpose``; e.g.
+              ``/initialpose`` for RViz's 2D Pose Estimate, ``/amcl_pose``; "" none). Read-only.
+    tf_base_frame  where set (e.g. ``base_link``), every instruction takes its start from the
+              TF transform frame_id -> tf_base_frame (needs tf2_ros: a ROS 2 distribution).
+              Read-only.
 
 Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
                                           {"instruction": "...", "start": "O-0", "id": ...}
                                           (start and id optional; id is echoed back)
     ~/start         in   std_msgs/String  the node where the robot is now (sets ``start``)
+    ~/initialpose   in   geometry_msgs/PoseWithCovarianceStamped  the robot's pose (the
+                                          ``pose_topic`` parameter; sets ``start``)
     ~/plan          out  std_msgs/String  per instruction, the JSON of the HTTP service's
                                           POST /translate answer; or {"error": reason, ...}
     ~/plan_markers  out  visualization_msgs/MarkerArray  the map and the latest plan's path
@@ -68,16 +77,17 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
 from std_msgs.msg import ColorRGBA, String
-from geometry_msgs.msg import Point, PoseStamped
+from geometry_msgs.msg import Point, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ...api import Navigator, as_map, plan_json
+from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, Navigator, as_map,
+                    check_alternatives, plan_json)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...devices import DEFAULT_DEVICE, DEVICES
 from ...domain import node_kind
 from ...errors import NavplanError
-from ...maps.poses import check_plan_poses, geometry_of
+from ...maps.poses import check_plan_poses, geometry_of, locate, pose_problem
 from ..draw import coords
 from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
 
@@ -85,7 +95,7 @@ NODE_NAME = "navplan"
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
 MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
 MAX_BATCH = 32              # most queued instructions decoded together
-REQUEST_KEYS = ("instruction", "start", "id")
+REQUEST_KEYS = ("instruction", "start", "start_pose", "alternatives", "id")
 BEAM_PARAMETERS = ("beam", "alpha", "require_room")
 
 # Instructions may come in bursts (a planner queues a mission's legs at once): the executor
@@ -122,6 +132,20 @@ def path_problem(m, answer: dict) -> str | None:
                             geo.doors if geo is not None else ())
 
 
+DEFAULT_POSE_TOPIC = "~/initialpose"
+
+
+def yaw_of(q) -> float:
+    """The heading of a quaternion (its rotation about z), radians counter-clockwise from +x."""
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+def pose_of(pose) -> dict:
+    """A geometry_msgs/Pose -> the start pose {x, y, yaw} the API reads."""
+    return {"x": float(pose.position.x), "y": float(pose.position.y),
+            "yaw": yaw_of(pose.orientation)}
+
+
 def _pose_stamped(p: dict, frame_id: str, stamp) -> PoseStamped:
     ps = PoseStamped()
     ps.header.frame_id, ps.header.stamp = frame_id, stamp
@@ -145,14 +169,18 @@ def path_msgs(answer: dict, frame_id: str, stamp) -> tuple[Path, PoseStamped]:
 @dataclass
 class Request:
     instruction: str
-    start: str
+    start: str | None
     id: Any = None
     has_id: bool = False
+    start_pose: dict | None = None       # {x, y, yaw}: the start is where the robot stands
+    alternatives: int = DEFAULT_ALTERNATIVES
+    has_k: bool = False                  # the message said how many alternatives
 
 
-def parse_request(data: str, start: str | None) -> Request:
-    """A ~/instruction message -> Request. ``start`` is the node's current start; a JSON
-    message's own "start" wins. Raises NavplanError naming what is wrong."""
+def parse_request(data: str, start: str | None, start_pose: dict | None = None) -> Request:
+    """A ~/instruction message -> Request. ``start`` is the node's current start and
+    ``start_pose`` the pose it came from (``~/initialpose``, a TF lookup), if it did; a JSON
+    message's own "start" or "start_pose" wins. Raises NavplanError naming what is wrong."""
     if len(data) > MAX_MESSAGE:
         raise NavplanError(f"the message is too long: {len(data)} characters (at most "
                            f"{MAX_MESSAGE})")
@@ -172,15 +200,26 @@ def parse_request(data: str, start: str | None) -> Request:
             raise NavplanError('a JSON message needs "instruction": the instruction text')
         if "start" in obj and not isinstance(obj["start"], str):
             raise NavplanError('"start" must be a node name such as "O-0"')
+        if "start" in obj and "start_pose" in obj:
+            raise NavplanError('give "start" or "start_pose", not both')
+        if "start_pose" in obj and (why := pose_problem(obj["start_pose"])):
+            raise NavplanError(why)
+        k = obj.get("alternatives", DEFAULT_ALTERNATIVES)
+        check_alternatives(k)
         instruction = obj["instruction"]
-        start = obj.get("start") or start
+        if obj.get("start"):
+            start, start_pose = obj["start"], None
+        elif "start_pose" in obj:
+            start, start_pose = None, obj["start_pose"]
         rid, has_id = obj.get("id"), "id" in obj
     else:
-        instruction = data
-    if not start:
-        raise NavplanError("no start node: publish the robot's node on ~/start, set the "
-                           'start parameter, or send {"instruction": ..., "start": ...}')
-    return Request(instruction, start, rid, has_id)
+        instruction, k = data, DEFAULT_ALTERNATIVES
+    if not start and start_pose is None:
+        raise NavplanError("no start node: publish the robot's node on ~/start or its pose on "
+                           "~/initialpose, set the start parameter, or send "
+                           '{"instruction": ..., "start": ...}')
+    return Request(instruction, None if start_pose is not None else start, rid, has_id,
+                   start_pose, k, text.startswith("{") and "alternatives" in obj)
 
 
 def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
@@ -189,6 +228,8 @@ def error_json(reason: str, data: str, req: Request | None = None, start: str | 
     out: dict[str, Any] = {"error": reason}
     if req is not None:
         out.update(instruction=req.instruction, start=req.start)
+        if req.start_pose is not None:
+            out["start_pose"] = req.start_pose
         if req.has_id:
             out["id"] = req.id
     else:
@@ -291,6 +332,8 @@ class _Job:
     data: str
     start: str
     decoder: Any     # a DecodeSpec: the decoder and its settings when the message arrived
+    start_pose: dict | None = None   # the pose the start came from, when it came from one
+    error: str | None = None         # why no start could be had (a TF lookup that failed)
 
 
 class NavplanNode(Node):
@@ -300,7 +343,9 @@ class NavplanNode(Node):
                  start: str | None = None, decoder: str | None = None,
                  frame_id: str | None = None, threads: int | None = 1,
                  beam: int | None = None, alpha: float | None = None,
-                 require_room: bool | None = None, device: str | None = None, **node_kw):
+                 require_room: bool | None = None, device: str | None = None,
+                 pose_topic: str | None = None, tf_base_frame: str | None = None,
+                 alternatives: int | None = None, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
         self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
@@ -308,6 +353,15 @@ class NavplanNode(Node):
         self._declare("start", start or "", "the robot's current node; also set by ~/start")
         self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
         self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers, ~/path, ~/goal")
+        self._declare("alternatives", alternatives or DEFAULT_ALTERNATIVES,
+                      f"plans each answer lists, the plan first (1 to {MAX_ALTERNATIVES})",
+                      kind="an integer")
+        self._declare("pose_topic", DEFAULT_POSE_TOPIC if pose_topic is None else pose_topic,
+                      "PoseWithCovarianceStamped topic that sets the start from the robot's "
+                      "pose (e.g. /initialpose, /amcl_pose); empty: none", True)
+        self._declare("tf_base_frame", tf_base_frame or "",
+                      "look the start pose up in TF (frame_id -> this frame, e.g. base_link) "
+                      "for every instruction; empty: no lookup", True)
 
         map_path = self.get_parameter("map").value
         if not map_path:
@@ -318,7 +372,7 @@ class NavplanNode(Node):
                                f"{self.get_parameter('model').value or 'bundled'}")
         self.map = as_map(map_path)
         self.xy = node_xy(self.map)
-        for name in ("start", "decoder"):
+        for name in ("start", "decoder", "alternatives"):
             problem = self._problem(name, self.get_parameter(name).value)
             if problem:
                 raise NavplanError(problem)
@@ -346,6 +400,13 @@ class NavplanNode(Node):
         # ~/start first: when both are waiting, the executor serves them in creation order
         self.create_subscription(String, "~/start", self._on_start, QOS_START)
         self.create_subscription(String, "~/instruction", self._on_instruction, QOS_INSTRUCTION)
+        # the start from the robot's pose: the latest one resolved to a node (maps.poses.locate)
+        self._pose_start: tuple[dict, str] | None = None
+        if self.get_parameter("pose_topic").value:
+            self.create_subscription(PoseWithCovarianceStamped,
+                                     self.get_parameter("pose_topic").value, self._on_pose,
+                                     QOS_START)
+        self._tf = self._tf_listener(self.get_parameter("tf_base_frame").value)
 
         self.translated = 0
         self._jobs: queue.Queue[_Job | None] = queue.Queue()
@@ -387,6 +448,8 @@ class NavplanNode(Node):
             return f"parameter beam must be 1 or more, not {value}"
         if name == "alpha" and not value >= 0:
             return f"parameter alpha must be a number >= 0, not {value}"
+        if name == "alternatives" and not 1 <= value <= MAX_ALTERNATIVES:
+            return f"parameter alternatives must be 1 to {MAX_ALTERNATIVES}, not {value}"
         return None
 
     def decode_spec(self):
@@ -416,13 +479,72 @@ class NavplanNode(Node):
         if not result.successful:
             self._publish_answer({"error": result.reason, "start": value})
         else:
+            self._pose_start = None          # a node named now wins over an older pose
             self.get_logger().info(f"start is now {value or '-'}")
+
+    def _on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        """The robot's pose (RViz's 2D Pose Estimate, AMCL): the start is the room or slot it
+        stands at or faces; a pose off the map, or in another frame, gets an error on ~/plan
+        and the start stays."""
+        pose = pose_of(msg.pose.pose)
+        frame = self.get_parameter("frame_id").value
+        if msg.header.frame_id and msg.header.frame_id != frame:
+            self._publish_answer({"error": f"the pose is in frame {msg.header.frame_id!r}, not "
+                                           f"{frame!r} (the map's frame_id): the start is "
+                                           f"unchanged", "start_pose": pose})
+            return
+        try:
+            node = locate(self.map, pose)["node"]
+        except NavplanError as e:
+            self._publish_answer({"error": f"{e} (the start is unchanged: "
+                                           f"{self.get_parameter('start').value or '-'})",
+                                  "start_pose": pose})
+            return
+        self.set_parameters([Parameter("start", value=node)])
+        self._pose_start = (pose, node)
+        self.get_logger().info(f"start is now {node} (from the pose {pose})")
+
+    def _tf_listener(self, base_frame: str):
+        """A TF buffer and listener where ``tf_base_frame`` asks for lookups, else None.
+        tf2_ros comes with a ROS 2 distribution (it is no wheel on the package index)."""
+        if not base_frame:
+            return None
+        try:
+            import tf2_ros      # only where a TF lookup is asked for: a distribution's package
+        except ImportError:
+            raise NavplanError("tf_base_frame needs tf2_ros, which comes with a ROS 2 "
+                               "distribution; without one, publish the pose on "
+                               "~/initialpose (pose_topic) instead") from None
+        buffer = tf2_ros.Buffer()
+        return buffer, tf2_ros.TransformListener(buffer, self)
+
+    def _tf_pose(self) -> dict:
+        """The robot's pose now: the transform frame_id -> tf_base_frame."""
+        buffer, _ = self._tf
+        frame, base = (self.get_parameter("frame_id").value,
+                       self.get_parameter("tf_base_frame").value)
+        try:
+            t = buffer.lookup_transform(frame, base, Time())
+        except Exception as e:     # tf2's LookupException, ExtrapolationException, ...
+            raise NavplanError(f"no transform {frame} -> {base} to take the start from: "
+                               f"{e}") from None
+        tr, q = t.transform.translation, t.transform.rotation
+        return {"x": tr.x, "y": tr.y, "yaw": yaw_of(q)}
 
     # -------------------------------------------------------------- instructions
 
     def _on_instruction(self, msg: String) -> None:
         # the start and decoder in force when the instruction arrived, not when it is decoded
-        self._jobs.put(_Job(msg.data, self.get_parameter("start").value, self.decode_spec()))
+        start = self.get_parameter("start").value
+        pose, error = None, None
+        if self._tf is not None:
+            try:
+                pose = self._tf_pose()
+            except NavplanError as e:
+                error = str(e)
+        elif self._pose_start is not None and self._pose_start[1] == start:
+            pose = self._pose_start[0]
+        self._jobs.put(_Job(msg.data, start, self.decode_spec(), pose, error))
 
     def _work(self) -> None:
         while True:
@@ -459,8 +581,11 @@ class NavplanNode(Node):
         for i, job in enumerate(jobs):
             req = None
             try:
-                req = parse_request(job.data, job.start)
-                prepared = self.navigator.prepare(req.instruction, self.map, req.start)
+                req = parse_request(job.data, job.start, job.start_pose)
+                if job.error and req.start_pose is job.start_pose and req.start == job.start:
+                    raise NavplanError(job.error)     # the lookup this request relied on
+                prepared = self.navigator.prepare(req.instruction, self.map, req.start,
+                                                  req.start_pose)
             except NavplanError as e:
                 answers[i] = error_json(str(e), job.data, req, job.start)
                 continue
@@ -468,7 +593,8 @@ class NavplanNode(Node):
         last = None
         for decoder, group in groups.items():
             try:
-                results = self.navigator.run([g[2] for g in group], decoder)
+                results = self.navigator.run([g[2] for g in group], decoder,
+                                             alternatives=MAX_ALTERNATIVES)
             except Exception as e:   # a bug must not take the node down: say so, keep going
                 if not isinstance(e, NavplanError):
                     self.get_logger().error("translation failed:\n" + traceback.format_exc())
@@ -476,6 +602,9 @@ class NavplanNode(Node):
                     answers[i] = error_json(f"translation failed: {e}", jobs[i].data, req)
                 continue
             for (i, req, _), r in zip(group, results):
+                # decoded with every alternative (the confidence reads them all): list k
+                k = req.alternatives if req.has_k else self.get_parameter("alternatives").value
+                r.alternatives = r.alternatives[:k]
                 answers[i] = plan_json(self.map.name, r)
                 problem = path_problem(self.map, answers[i])
                 if problem is not None and r.poses is not None:
@@ -556,7 +685,8 @@ def _init_rclpy(ros_args, default_hook) -> None:
 
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
-        device=None, ros_args=(), beam=None, alpha=None, require_room=None) -> int:
+        device=None, ros_args=(), beam=None, alpha=None, require_room=None, pose_topic=None,
+        tf_base_frame=None, alternatives=None) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
@@ -584,7 +714,8 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
             raise _Stopped()
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
                            frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
-                           require_room=require_room, device=device)
+                           require_room=require_room, device=device, pose_topic=pose_topic,
+                           tf_base_frame=tf_base_frame, alternatives=alternatives)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:

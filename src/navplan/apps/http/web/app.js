@@ -692,6 +692,18 @@ function showResult(r) {
   $("end").textContent = end;
   $("end").dataset.nodes = r.end_nodes.join(" ");
   $("confidence").textContent = fmtConfidence(r.confidence);
+  // the question to ask where the best two plans are close, and the other plans
+  $("clarify").hidden = !r.clarify;
+  $("clarify").textContent = r.clarify || "";
+  const alts = $("alternatives");
+  alts.replaceChildren();
+  const others = (r.alternatives || []).slice(1);
+  if (!others.length) html("li", {class: "none"}, "none", alts);
+  for (const a of others) {
+    const ends = a.end_room || a.end_nodes.join(", ") || "nowhere";
+    html("li", {title: a.in_words},
+         `${fmtConfidence(a.probability)}: ${a.behaviors.join(" ")} (ends at ${ends})`, alts);
+  }
   $("decoder-used").textContent = r.decoder;
   const warn = $("warnings");
   warn.replaceChildren();
