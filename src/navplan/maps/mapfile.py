@@ -44,8 +44,8 @@ from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # no
 from ..errors import NavplanError
 from .graph import Map, Triplet, node_aliases, parse_graph_line, unknown_names_message
 from .problems import Problem, Problems, errors_of
-from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_route_graph,
-                         route_graph)
+from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
+                         doc_from_route_graph, is_plain, route_graph)
 from .usermap import (check_layout_doc, duplicate_keys, dump_layout, is_layout_obj,
                       is_position_graph, layout_doc_from_map, parse_layout_obj)
 
@@ -517,7 +517,8 @@ def _check_graph_line(text: str, file: str | None, vocabs=None
 
 def _check_route_graph(text: str, file: str | None, vocabs=None
                        ) -> tuple[MapDoc | None, list[Problem]]:
-    """A Nav2 Route Server graph navplan wrote (GeoJSON): read back into its layout."""
+    """A Nav2 Route Server graph (GeoJSON): one navplan wrote read back into its layout, a
+    plain one into the layout its geometry gives (routegraph.doc_from_plain_route_graph)."""
     try:
         obj, _ = _parse_text(text, "json", file)
     except NavplanError as e:
@@ -526,10 +527,15 @@ def _check_route_graph(text: str, file: str | None, vocabs=None
     if problems:
         return None, problems
     try:
-        ldoc = doc_from_route_graph(obj, file)
+        if is_plain(obj):      # written by hand or another tool: read from its geometry
+            ldoc, notes = doc_from_plain_route_graph(obj, file)
+        else:
+            ldoc, notes = doc_from_route_graph(obj, file), []
     except NavplanError as e:
         return None, [Problem.of_error(e, file)]
     ck = Problems(file)
+    for note in notes:         # what the geometry could not say: warnings, the map still loads
+        ck.warning(f"plain Route Server graph: {note}")
     check_layout_doc(ldoc, ck, vocabs)
     return MapDoc.from_layout(ldoc), ck.problems
 

@@ -101,6 +101,8 @@ class Geometry:
         positions = sorted(self.where, key=lambda n: (natural_key(self.where[n][0]),
                                                       self.where[n][1], self.where[n][2]))
         self.ids = {n: i for i, n in enumerate(rooms + positions)}
+        if self.doc.points is not None:       # a Route Server graph's own ids (routegraph.py)
+            self.ids = {n: p[0] for n, p in self.doc.points.items()}
 
     @property
     def frame(self) -> Frame:
@@ -160,6 +162,9 @@ class Geometry:
                     _wrap(math.pi / 2 * (heading + 1) + th))
 
     def pose(self, node: str) -> Pose | None:
+        if self.doc.points is not None:       # the file's own coordinates, not the slots'
+            p = self.doc.points.get(node)
+            return None if p is None else Pose(p[1], p[2], p[3])
         lp = self.layout_pose(node)
         return None if lp is None else self.to_map(*lp)
 
