@@ -590,8 +590,11 @@ def test_translation_runs_off_the_executor_thread(at_start, api):
     assert answers[0] == expected(api, TEXT, "O-0")
     for a in answers[1:]:   # batched: the same plan; the probability to float rounding
         e = expected(api, a["instruction"], a["start"])
-        assert a.pop("confidence") == pytest.approx(e.pop("confidence"), rel=1e-4)
-        assert a.pop("log_prob") == pytest.approx(e.pop("log_prob"), rel=1e-4, abs=1e-6)
+        for key in ("confidence", "step_confidence", "log_prob"):
+            assert a.pop(key) == pytest.approx(e.pop(key), rel=1e-4, abs=1e-6)
+        for x, y in zip(a["alternatives"], e["alternatives"]):
+            for key in ("probability", "log_prob"):
+                assert x.pop(key) == pytest.approx(y.pop(key), rel=1e-4, abs=1e-6)
         assert a == e
 
 

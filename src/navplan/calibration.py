@@ -30,6 +30,7 @@ CANDIDATES = 5          # beam candidates scored beside the chosen plan (and the
 METHODS = ("none", "temperature", "isotonic")
 DEFAULT_MARGIN = 0.1    # clarify below this gap where a checkpoint records none of its own
 BINS = 10               # of the reliability table and the expected calibration error
+MIN_SAMPLES = 20        # dev examples below which 5 folds cannot fit and measure
 
 
 def shares(log_probs: list[float], temperature: float = 1.0) -> list[float]:
@@ -262,6 +263,9 @@ def fit(samples: list[Sample], decoder: str, split: str = "dev") -> tuple[Calibr
     """The calibration for ``samples`` (a dev split translated with ``decoder``): the method
     with the lowest 5-fold cross-validated ECE on them, refitted on all of them, and the clarify
     margin with the best F1 on them. Returns it and the figures of the choice."""
+    if len(samples) < MIN_SAMPLES:
+        raise NavplanError(f"calibration needs at least {MIN_SAMPLES} {split} examples to fit "
+                           f"and cross-validate on (got {len(samples)})")
     cv = {m: cross_validated_ece(samples, m) for m in METHODS}
     method = min(("temperature", "isotonic"), key=lambda m: cv[m])
     cal = fit_method(samples, method)

@@ -194,4 +194,5 @@ def add_start_args(p: argparse.ArgumentParser, start_help: str) -> None:
     p.add_argument("--start", metavar="NODE", help=start_help)
     p.add_argument("--start-pose", metavar="X,Y,YAW", type=start_pose_arg, dest="start_pose",
                    help="the robot's pose in the map frame of a layout map (metres, radians): "
-                        "the start is the room or corridor slot it stands at or faces")
+                        "the start is the room or corridor slot it stands at or faces (a "
+                        "negative x: --start-pose=-1.5,2,0)")
