@@ -24,7 +24,10 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
 Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
                                           {"instruction": "...", "start": "O-0", "id": ...}
-                                          (start and id optional; id is echoed back)
+                                          (start and id optional; id is echoed back; or
+                                          "start_pose": {x, y, yaw}; "alternatives": k; or
+                                          "to": "kitchen" instead of "instruction": the
+                                          shortest plan there)
     ~/start         in   std_msgs/String  the node where the robot is now (sets ``start``)
     ~/initialpose   in   geometry_msgs/PoseWithCovarianceStamped  the robot's pose (the
                                           ``pose_topic`` parameter; sets ``start``)
@@ -82,7 +85,7 @@ from nav_msgs.msg import Path
 from visualization_msgs.msg import Marker, MarkerArray
 
 from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, Navigator, as_map,
-                    check_alternatives, plan_json)
+                    check_alternatives, plan_json, route)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...devices import DEFAULT_DEVICE, DEVICES
 from ...domain import node_kind
@@ -95,7 +98,7 @@ NODE_NAME = "navplan"
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
 MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
 MAX_BATCH = 32              # most queued instructions decoded together
-REQUEST_KEYS = ("instruction", "start", "start_pose", "alternatives", "id")
+REQUEST_KEYS = ("instruction", "to", "start", "start_pose", "alternatives", "id")
 BEAM_PARAMETERS = ("beam", "alpha", "require_room")
 
 # Instructions may come in bursts (a planner queues a mission's legs at once): the executor
@@ -175,6 +178,7 @@ class Request:
     start_pose: dict | None = None       # {x, y, yaw}: the start is where the robot stands
     alternatives: int = DEFAULT_ALTERNATIVES
     has_k: bool = False                  # the message said how many alternatives
+    to: str | None = None                # a route to this place, instead of an instruction
 
 
 def parse_request(data: str, start: str | None, start_pose: dict | None = None) -> Request:
@@ -196,8 +200,13 @@ def parse_request(data: str, start: str | None, start_pose: dict | None = None) 
         if unknown:
             raise NavplanError(f"unknown key(s) {', '.join(map(repr, unknown))} (expected "
                                f"{', '.join(REQUEST_KEYS)})")
-        if not isinstance(obj.get("instruction"), str):
-            raise NavplanError('a JSON message needs "instruction": the instruction text')
+        if "to" in obj:
+            if not isinstance(obj["to"], str) or "instruction" in obj:
+                raise NavplanError('"to" is a place to route to (a room, a named place, '
+                                   '"kitchen"), instead of an "instruction"')
+        elif not isinstance(obj.get("instruction"), str):
+            raise NavplanError('a JSON message needs "instruction": the instruction text (or '
+                               '"to": a place to route to)')
         if "start" in obj and not isinstance(obj["start"], str):
             raise NavplanError('"start" must be a node name such as "O-0"')
         if "start" in obj and "start_pose" in obj:
@@ -206,20 +215,21 @@ def parse_request(data: str, start: str | None, start_pose: dict | None = None) 
             raise NavplanError(why)
         k = obj.get("alternatives", DEFAULT_ALTERNATIVES)
         check_alternatives(k)
-        instruction = obj["instruction"]
+        instruction = obj.get("instruction", "")
+        to = obj.get("to")
         if obj.get("start"):
             start, start_pose = obj["start"], None
         elif "start_pose" in obj:
             start, start_pose = None, obj["start_pose"]
         rid, has_id = obj.get("id"), "id" in obj
     else:
-        instruction, k = data, DEFAULT_ALTERNATIVES
+        instruction, k, to = data, DEFAULT_ALTERNATIVES, None
     if not start and start_pose is None:
         raise NavplanError("no start node: publish the robot's node on ~/start or its pose on "
                            "~/initialpose, set the start parameter, or send "
                            '{"instruction": ..., "start": ...}')
     return Request(instruction, None if start_pose is not None else start, rid, has_id,
-                   start_pose, k, text.startswith("{") and "alternatives" in obj)
+                   start_pose, k, text.startswith("{") and "alternatives" in obj, to)
 
 
 def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
@@ -584,6 +594,11 @@ class NavplanNode(Node):
                 req = parse_request(job.data, job.start, job.start_pose)
                 if job.error and req.start_pose is job.start_pose and req.start == job.start:
                     raise NavplanError(job.error)     # the lookup this request relied on
+                if req.to is not None:                # a route: no model runs
+                    answers[i] = plan_json(self.map.name, route(
+                        self.map, req.to, req.start, start_pose=req.start_pose))
+                    self._route_answered(answers[i], req)
+                    continue
                 prepared = self.navigator.prepare(req.instruction, self.map, req.start,
                                                   req.start_pose)
             except NavplanError as e:
@@ -614,6 +629,14 @@ class NavplanNode(Node):
                 last = r
             self.translated += len(group)
         return answers, last
+
+    def _route_answered(self, answer: dict, req: Request) -> None:
+        problem = path_problem(self.map, answer)
+        if problem is not None and answer.get("poses") is not None:
+            answer["error"] = f"not sent on ~/path and ~/goal: {problem}"
+        if req.has_id:
+            answer["id"] = req.id
+        self.translated += 1
 
     # -------------------------------------------------------------- output
 
