@@ -733,3 +733,81 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
         want.append(f"{rid} {start} {r.behaviors} {r.end_nodes} {r.executable} "
                     f"{round(r.confidence, 3)}")
     assert proc.stdout.splitlines()[-2:] == want, proc.stdout + proc.stderr[-2000:]
+
+
+# ------------------------------------------------------------------------------ robots, agents
+
+CLOSE_CALL = "Exit the office and turn left. Enter the second door."   # two doors, close
+
+
+def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, api):
+    """One close call (the bundled model hesitates between two doors), five interfaces: the
+    API's Result, `navplan translate --json`, POST /translate, ~/plan and the MCP tool answer
+    with the same alternatives, clarify question and calibrated confidence."""
+    import anyio
+    from conftest import cli_and_http_answers
+    mcp = pytest.importorskip("mcp", reason="the MCP server's side needs the mcp SDK")
+    from navplan.apps.mcp.server import build_server
+    node, client = at_start
+    keys = ("behaviors", "confidence", "alternatives", "clarify", "end_nodes")
+    want = api.translate(CLOSE_CALL, as_map(FLOOR), "O-0").to_dict()
+    assert want["clarify"] and want["clarify"].startswith("Do you mean")
+    assert len(want["alternatives"]) == 3 and api.calibration.method != "none"
+    others = cli_and_http_answers(BUNDLED_MODEL, CLOSE_CALL, "O-0")
+
+    async def over_mcp():
+        async with mcp.Client(build_server(api, {"floor": FLOOR})) as c:
+            return (await c.call_tool("translate", {"instruction": CLOSE_CALL, "map": "floor",
+                                                    "start": "O-0"})).structured_content
+    answers = {"cli": others["cli"], "http": others["http"], "ros": client.ask(CLOSE_CALL),
+               "mcp": anyio.run(over_mcp)}
+    want = json.loads(json.dumps({k: want[k] for k in keys}))
+    for name, got in answers.items():
+        assert {k: got[k] for k in keys} == want, name
+
+
+def test_a_start_pose_in_a_message_and_on_initialpose(at_start, api):
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    node, client = at_start
+    geo = geometry_of(as_map(FLOOR))
+    o3 = geo.pose("O-3")
+    pose = {"x": o3.x, "y": o3.y + 0.3, "yaw": o3.yaw}
+    got = client.ask(json.dumps({"instruction": TEXT, "start_pose": pose}))
+    assert got["start"] == "O-3" and got["start_pose"]["distance_m"] == pytest.approx(0.3)
+    want = json.loads(json.dumps(plan_json("example-floor", api.translate(
+        TEXT, as_map(FLOOR), start_pose=pose))))
+    assert got == want
+    off = client.ask(json.dumps({"instruction": TEXT, "start_pose": {"x": 99.0, "y": 0.0,
+                                                                     "yaw": 0.0}}))
+    assert "off the map" in off["error"]
+    # the robot's pose on ~/initialpose (RViz's 2D Pose Estimate): between two slots of C-0
+    pub = client.node.create_publisher(PoseWithCovarianceStamped, "/navplan/initialpose", 10)
+    wait_for(lambda: pub.get_subscription_count() > 0, "~/initialpose to match")
+    msg = PoseWithCovarianceStamped()
+    msg.header.frame_id = "map"
+    msg.pose.pose.position.x, msg.pose.pose.position.y = 2.8, 0.0
+    msg.pose.pose.orientation.w = 1.0                       # yaw 0: facing east
+    pub.publish(msg)
+    wait_for(lambda: node.get_parameter("start").value == "C-0 nt K-0 E", "the pose's start")
+    got = client.ask(TEXT)
+    assert got["start"] == "C-0 nt K-0 E" and got["start_pose"]["how"] == "facing slot"
+    # off the map: an error on ~/plan and the start stays
+    msg.pose.pose.position.x = 300.0
+    pub.publish(msg)
+    err = client.answers.get(timeout=TIMEOUT)
+    assert "off the map" in err["error"] and "the start is unchanged" in err["error"]
+    assert node.get_parameter("start").value == "C-0 nt K-0 E"
+    msg.header.frame_id = "odom"
+    pub.publish(msg)
+    assert "not 'map'" in client.answers.get(timeout=TIMEOUT)["error"]
+    client.node.destroy_publisher(pub)
+
+
+def test_a_route_message_answers_the_shortest_plan(at_start):
+    from navplan.api import route
+    node, client = at_start
+    got = client.ask(json.dumps({"to": "kitchen", "id": 7}))
+    assert got.pop("id") == 7
+    assert got == json.loads(json.dumps(plan_json("example-floor",
+                                                  route(as_map(FLOOR), "kitchen", "O-0"))))
+    assert "no place 'attic'" in client.ask(json.dumps({"to": "attic"}))["error"]

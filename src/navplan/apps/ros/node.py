@@ -401,6 +401,7 @@ class NavplanNode(Node):
             problem = self._problem(name, self.get_parameter(name).value)
             if problem:
                 raise NavplanError(problem)
+        self._pose_start: tuple[dict, str] | None = None   # (pose, node) of ~/initialpose
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
@@ -411,7 +412,6 @@ class NavplanNode(Node):
         self.create_subscription(String, "~/start", self._on_start, QOS_START)
         self.create_subscription(String, "~/instruction", self._on_instruction, QOS_INSTRUCTION)
         # the start from the robot's pose: the latest one resolved to a node (maps.poses.locate)
-        self._pose_start: tuple[dict, str] | None = None
         if self.get_parameter("pose_topic").value:
             self.create_subscription(PoseWithCovarianceStamped,
                                      self.get_parameter("pose_topic").value, self._on_pose,
@@ -475,6 +475,8 @@ class NavplanNode(Node):
             problem = self._problem(p.name, p.value)
             if problem:
                 return SetParametersResult(successful=False, reason=problem)
+        if any(p.name == "start" for p in params):
+            self._pose_start = None     # a start set now is no longer the pose's (_on_pose)
         return SetParametersResult(successful=True)
 
     def _on_start(self, msg: String) -> None:
@@ -489,7 +491,6 @@ class NavplanNode(Node):
         if not result.successful:
             self._publish_answer({"error": result.reason, "start": value})
         else:
-            self._pose_start = None          # a node named now wins over an older pose
             self.get_logger().info(f"start is now {value or '-'}")
 
     def _on_pose(self, msg: PoseWithCovarianceStamped) -> None:
@@ -511,7 +512,7 @@ class NavplanNode(Node):
                                   "start_pose": pose})
             return
         self.set_parameters([Parameter("start", value=node)])
-        self._pose_start = (pose, node)
+        self._pose_start = (pose, node)       # after the set, which clears an older one
         self.get_logger().info(f"start is now {node} (from the pose {pose})")
 
     def _tf_listener(self, base_frame: str):
