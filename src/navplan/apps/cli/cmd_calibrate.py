@@ -62,6 +62,7 @@ def run(args) -> int:
     if args.picture:
         writable_file(args.picture, "--picture")
 
+    commit = git_commit()       # now: the checkpoint written below may be a tracked file
     nav = Navigator.load(model, threads=args.threads, device=args.device)
     # every split's plans build the graphs (leak-free: no evaluation example's own plan), as
     # for training and evaluation: loading dev alone would rebuild sparser graphs
@@ -97,7 +98,7 @@ def run(args) -> int:
     if report is not None:
         info = {"command": "navplan " + " ".join(shlex.quote(a) for a in sys.argv[1:])
                 if Path(sys.argv[0]).name == "navplan" else " ".join(sys.argv),
-                "commit": git_commit(),
+                "commit": commit,
                 "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                 "model": str(model), "out": str(out), "data": str(dataset.root),
                 "graphs": dataset.graph_label, "decoder": args.decoder,
