@@ -98,6 +98,8 @@ def bases(tmp_path_factory):
                     "--model", missing, "go"],
         ("bench", "train"): ["--data", str(empty)],
         ("bench", "translate"): ["--data", str(empty)],
+        ("calibrate",): ["--model", missing, "--out", str(d / "cal.pt")],
+        ("mcp",): ["--model", missing],
     }
 
 

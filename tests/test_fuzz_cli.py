@@ -128,10 +128,16 @@ class Hang(Exception):
 
 @pytest.fixture()
 def no_serving(monkeypatch, world):
-    """`serve` and `ros` return where they would begin to serve; everything runs in the scratch
-    directory (demo-output/, predictions/, runs/ land there)."""
+    """`serve`, `ros` and `mcp` return where they would begin to serve; everything runs in the
+    scratch directory (demo-output/, predictions/, runs/ land there)."""
     import uvicorn
     monkeypatch.setattr(uvicorn.Server, "run", lambda self, sockets=None: None)
+    try:
+        from mcp.server import MCPServer
+    except ImportError:
+        pass
+    else:
+        monkeypatch.setattr(MCPServer, "run", lambda self, *a, **k: None)
     try:
         import navplan.apps.ros.node as ros_node
     except ImportError:

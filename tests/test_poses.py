@@ -135,8 +135,11 @@ def test_route_graph_follows_the_route_servers_schema_and_reads_back():
     ids = {f["properties"]["metadata"]["name"]: f["properties"]["id"] for f in nodes}
     assert ids == g.ids                     # the ids of the answers' route
     for f in nodes:
-        p = g.pose(f["properties"]["metadata"]["name"])
-        assert f["geometry"]["coordinates"] == pytest.approx([p.x, p.y], abs=1e-6)
+        meta = f["properties"]["metadata"]
+        p = g.pose(meta["name"])
+        # a room at its pose; a slot's heading right of the centre line, which it keeps
+        at = meta.get("centre", f["geometry"]["coordinates"])
+        assert at == pytest.approx([p.x, p.y], abs=1e-6)
     by_id = {v: k for k, v in ids.items()}
     assert sorted((by_id[e["properties"]["startid"]], e["properties"]["metadata"]["behavior"],
                    by_id[e["properties"]["endid"]]) for e in edges) == \

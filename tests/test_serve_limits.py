@@ -56,7 +56,7 @@ class SlowNavigator:
     def fork(self):
         return SlowNavigator(self.log)
 
-    def run(self, prepared, decoder, attention, attention_limit=None):
+    def run(self, prepared, decoder, attention, attention_limit=None, alternatives=None):
         big = any(len(p.map.triplets) > 50 for p in prepared)
         time.sleep(1.5 if big else 0.01)
         self.log.append(("big" if big else "small", time.monotonic()))

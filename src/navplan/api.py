@@ -12,6 +12,12 @@ Layout maps also give each node of the walk a pose in the map frame (``r.poses``
 Server id, x, y, yaw; see :mod:`navplan.maps.poses`), the ids alone (``r.route``) and the named
 places passed (``r.places``); on a graph map they are None and ``r.poses_note`` says why.
 
+Every answer also says how sure it is: ``r.confidence`` is the calibrated chance that the plan
+is exactly right, ``r.alternatives`` the next best executable plans and ``r.clarify`` a question
+where the best two are close (docs/confidence.md). The start may be a pose instead of a node,
+``translate(text, floor, start_pose={"x": 2.8, "y": 0.0, "yaw": 0.0})`` on a layout map, and
+``route(floor, "kitchen", "O-0")`` plans to a named place without an instruction.
+
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
 :class:`~navplan.errors.NavplanError` with a message that says what to fix; so does an
@@ -159,13 +165,13 @@ def check_alternatives(k) -> int:
     return k
 
 
-def _alternative(p: "Prepared", behaviors, probability: float, log_prob: float) -> dict:
-    walk = p.map.walk(p.start, behaviors)
-    ends = sorted(walk.end_nodes)
+def _alternative(m: Map, start: str, behaviors, probability: float, log_prob: float) -> dict:
+    """One entry of ``Result.alternatives``."""
+    ends = sorted(m.walk(start, behaviors).end_nodes)
     return {"behaviors": list(behaviors), "end_nodes": ends,
             "end_room": node_name(ends[0]) if len(ends) == 1 else None,
             "probability": probability, "log_prob": log_prob,
-            "in_words": plan_in_words(p.map, p.start, behaviors)}
+            "in_words": plan_in_words(m, start, behaviors)}
 
 
 def answer_types() -> dict[str, tuple[Any, str | None]]:
@@ -208,10 +214,7 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
         warnings=warnings, poses=poses, route=route_ids, places=places,
         poses_note=None if poses is not None else NO_GEOMETRY, in_words=in_words,
         step_confidence=1.0, start_pose=located,
-        alternatives=[{"behaviors": list(behaviors), "end_nodes": ends,
-                       "end_room": node_name(ends[0]) if len(ends) == 1 else None,
-                       "probability": 1.0, "log_prob": 0.0, "in_words": in_words}],
-        destination=how)
+        alternatives=[_alternative(m, start, behaviors, 1.0, 0.0)], destination=how)
 
 
 def _node_str(n) -> str:
@@ -542,8 +545,8 @@ class Navigator:
         probs = self.calibration.probabilities([r.log_prob] + other_lps)
         r.confidence = probs[0]
         ranked = sorted(zip(probs[1:], other_lps, others), key=lambda t: -t[0])
-        alts = [_alternative(p, r.behaviors, probs[0], r.log_prob)]
-        alts += [_alternative(p, o.behaviors, q, lp) for q, lp, o in ranked]
+        alts = [_alternative(p.map, p.start, r.behaviors, probs[0], r.log_prob)]
+        alts += [_alternative(p.map, p.start, o.behaviors, q, lp) for q, lp, o in ranked]
         r.alternatives = alts[:k]
         if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < \
                 self.calibration.margin:

@@ -7,7 +7,8 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
     device    where the model runs: cpu | cuda | auto (default cpu). Read-only.
     map       the map file (.json, .yaml or .graph). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
-    decoder   one of config.DECODERS: greedy | masked | masked-zang | beam (default masked).
+    decoder   one of config.DECODERS: greedy | masked | masked-zang | beam | masked-names
+              (default masked).
     beam, alpha, require_room
               beam search's width (integer), length normalisation (double >= 0) and whether
               a plan must end in a room (bool); default: the ones the checkpoint records as
