@@ -683,3 +683,35 @@ def test_an_error_clears_the_plan_and_shows_where_the_eye_is(page, server, instr
     assert 0 <= top and bottom <= 900
     assert 0 < top - d.execute_script(
         "return document.getElementById('instruction').getBoundingClientRect().bottom") < 150
+
+
+@browser_only
+def test_the_page_shows_the_other_plans_and_routes_to_a_place(page, server, floor):
+    """The Plan panel lists the answer's other plans and its clarify question; the route field
+    plans to a named place without an instruction, as POST /route answers."""
+    from selenium.webdriver.common.by import By
+    from navplan.api import route
+    d = page
+    assert translate_in_page(d, "O-0", INSTRUCTION) == "done"
+    a = api_translate(server, instruction=INSTRUCTION, start="O-0")
+    shown = [li.text for li in by_css(d, "#alternatives li")]
+    want = [f"{' '.join(x['behaviors'])} (ends at " for x in a["alternatives"][1:]]
+    assert len(shown) == len(want) and all(w in s for w, s in zip(want, shown)) or \
+        (not want and shown == ["none"])
+    clarify = d.find_element(By.ID, "clarify")
+    assert clarify.is_displayed() == bool(a["clarify"])
+    if a["clarify"]:
+        assert clarify.text == a["clarify"]
+    box = d.find_element(By.ID, "route-to")
+    box.clear()
+    box.send_keys("kitchen")
+    assert settle(d, d.find_element(By.ID, "route").click) == "done"
+    want = route(floor, "kitchen", "O-0")
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        want.behaviors
+    assert "the nearest kitchen (K-0)" in d.find_element(By.ID, "status").text
+    assert d.find_element(By.ID, "attention").get_attribute("hidden") is not None
+    box.clear()
+    box.send_keys("attic")
+    assert settle(d, d.find_element(By.ID, "route").click) == "error"
+    assert "no place 'attic'" in d.find_element(By.ID, "error").text

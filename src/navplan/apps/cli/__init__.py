@@ -60,6 +60,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"navplan: error: an argument holds a NUL character: {bad!r}", file=sys.stderr)
         return 2
     args = parser.parse_args(argv)
+    # the command line as given, for the reports that record the command that made them
+    args.command_line = list(sys.argv[1:] if argv is None else argv)
     try:
         return int(args.func(args) or 0)
     except NavplanError as e:

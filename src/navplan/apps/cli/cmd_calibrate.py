@@ -96,8 +96,7 @@ def run(args) -> int:
         picture({TEST_SPLITS.get(s, s): t for s, t in tables.items()}, args.picture)
         print(f"wrote {args.picture}")
     if report is not None:
-        info = {"command": "navplan " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-                if Path(sys.argv[0]).name == "navplan" else " ".join(sys.argv),
+        info = {"command": "navplan " + shlex.join(args.command_line),
                 "commit": commit,
                 "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                 "model": str(model), "out": str(out), "data": str(dataset.root),

@@ -642,6 +642,32 @@ async function translate() {
   }
 }
 
+// A route to a named place: the shortest plan from the start, shown as a translation's.
+async function routeTo() {
+  const to = $("route-to").value;
+  if (!state.map) { translationFailed("Choose or load a map first."); return; }
+  if (!state.start) { translationFailed("Choose a start node first."); return; }
+  if (!to.trim()) {
+    translationFailed("Type a place to go to first.");
+    $("route-to").focus();
+    return;
+  }
+  const body = {to, start: state.start,
+                map: state.map.source === "server" ? state.map.name : state.map.doc};
+  setStatus("busy", "Routing…");
+  $("route").disabled = true;
+  try {
+    const result = await api("/route", body);
+    clearResult();            // a route reads no words: no attention to keep from before
+    showResult(result);
+    setStatus("done", `Route of ${result.behaviors.length} behavior(s) to ${result.destination}.`);
+  } catch (e) {
+    translationFailed(e.message);
+  } finally {
+    $("route").disabled = false;
+  }
+}
+
 // The beam settings the page sends: what its fields say, or a message saying what is wrong.
 function beamSettings() {
   const beam = Number($("beam-width").value);
@@ -887,6 +913,8 @@ function wire() {
     if (state.map && state.map.drawing.nodes.some((n) => n.id === e.start)) setStart(e.start);
   });
   $("translate").addEventListener("click", translate);
+  $("route").addEventListener("click", routeTo);
+  $("route-to").addEventListener("keydown", (e) => { if (e.key === "Enter") routeTo(); });
   for (const radio of document.querySelectorAll('input[name="decoder"]')) {
     radio.addEventListener("change", showBeamSettings);
   }
