@@ -31,6 +31,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from navplan.files import write_atomic
+
 CONFIGS = Path("configs/ablation")
 RUNS = Path("runs/ablation")
 # The reference each switch is compared with: the baseline's own for a baseline run.
@@ -174,7 +176,7 @@ def table(epochs: int, out: Path) -> int:
         if results[name] is None and old and not old["running"]:
             results[name] = old
     lines = [
-        "# Dev ablation of the fidelity switches (issue 14)",
+        "# Dev ablation of the fidelity switches",
         "",
         f"Each run flips one switch from today's setting and trains {epochs} epochs, seed 1 unless",
         "named, multi-head model unless named, on layout rebuilt graphs, leak-free protocol,",
@@ -241,7 +243,7 @@ def table(epochs: int, out: Path) -> int:
                   "its row keeps the figures this command printed at the commit named; rerun the "
                   "run (and `decoders`) to recompute them; its Δ columns are recomputed from the rounded "
                   "figures, so they may differ from the first table by 0.01."]
-    out.write_text("\n".join(lines) + "\n")
+    write_atomic(out, "\n".join(lines) + "\n")
     print(f"wrote {out}", file=sys.stderr)
     return 0
 

@@ -141,3 +141,36 @@ def test_a_model_that_reads_names_stops_at_the_named_room_on_ids_it_never_saw(gl
     # what it read: the name of the goal, in the words and at its door
     words_codes, triplets_codes = name_codes(make_batch(test[:1], vocabs))
     assert int(words_codes.max()) == 2 and int(triplets_codes.max()) == 8
+
+
+def test_a_room_the_map_lacks_is_said_but_an_unnamed_hall_is_not():
+    from navplan.api import Navigator
+    from navplan.paths import EXAMPLE_FLOOR
+    nav = Navigator.load()
+    r = nav.translate("Exit the office, cross hall 0 and turn left. Office 27 is on your left.",
+                      str(EXAMPLE_FLOOR), "O-0")
+    assert [w for w in r.warnings if "names place" in w] == \
+        ["the instruction names place(s) the map does not have: office 27"]
+    r = nav.translate("Exit the office and turn left. Office 2 is on your left.",
+                      str(EXAMPLE_FLOOR), "O-0")
+    assert not [w for w in r.warnings if "names place" in w]
+
+
+def test_the_name_codes_fast_path_is_the_same_function(glove):
+    """The fused encoding adds the codes' common row once per map and the rest only where a
+    code is not 0; the straightforward formulation adds every row to every triplet."""
+    from conftest import batch_of, build
+    from navplan.model.translator import set_fused
+    for arch in ("multihead", "baseline"):
+        for score in (("dot", "bilinear") if arch == "baseline" else ("dot",)):
+            ds, model = build(glove, model=arch, names=True, attention_score=score)
+            with torch.no_grad():
+                model.name_triplets.weight.normal_()
+            batch = batch_of(ds, model, range(6))
+            assert int(name_codes(batch)[1].max()) > 0     # something is named
+            model.eval()
+            with torch.no_grad():
+                fast = model(batch)
+                set_fused(model, False)
+                slow = model(batch)
+            assert torch.allclose(fast, slow, atol=1e-5), (arch, score)

@@ -34,12 +34,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
-from .cache import IdentityCache
+from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
 from .calibration import CANDIDATES, Calibration
 from .config import DEFAULT_DECODER
+from .data.names import name_index
 from .data.tokenize import shown as shown_token, tokenize
-from .maps.graph import Map, node_aliases, node_name, node_parts
+from .domain import ROOM_KINDS
 from .errors import NavplanError
+from .maps.graph import Map, node_aliases, node_name, node_parts
 from .maps.mapfile import load_map, map_from_obj
 from .maps.poses import NO_GEOMETRY, locate, plan_poses
 from .maps.route import route_to
@@ -49,7 +51,12 @@ from .paths import BUNDLED_MODEL
 # torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
 # where a model is loaded or run, so that every app can import this module cheaply.
 
-MAX_TOKENS = 300
+# What one instruction may be, on every interface (the service's schema and the ROS node's
+# message limit read these too). Each is checked before the work whose cost grows with it:
+# characters before tokenizing, then tokens and word length before the model's vocabulary.
+MAX_CHARS = 20_000          # characters of one instruction
+MAX_TOKENS = 300            # its tokens (the longest instruction of the dataset has 263)
+MAX_WORD_CHARS = 100        # characters of one of its words (no English word has 50)
 
 
 def default_model_path() -> Path:
@@ -87,6 +94,10 @@ class Result:
     decoder: str
     tokens: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    # Fewer than MIN_KNOWN_WORDS known words say where to go ("left", "go there"): the plan is
+    # mostly the model's guess (a warning says which words). The ROS node sends no such plan
+    # to a robot unless its publish_guesses parameter is set.
+    guess: bool = False
     attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
     # On a layout map, per node of ``nodes`` its pose in the map frame {node, id, x, y, yaw}
     # (navplan.maps.poses), the Route Server node ids of the walk, and the named places it
@@ -141,7 +152,7 @@ class Result:
 
     def plan_line(self) -> str:
         """``O-1 ool C-1 ...`` with ambiguous steps written {C-1|C-2}, '?' after a failure."""
-        parts = [self.start]
+        parts = [_node_str(self.start)]
         for i, b in enumerate(self.behaviors):
             parts += [b, _node_str(self.nodes[i + 1]) if i + 1 < len(self.nodes) else "?"]
         return " ".join(parts)
@@ -219,6 +230,7 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
 
 def _node_str(n) -> str:
     if isinstance(n, str):
+        n = shown_token(n, limit=10**6)         # right-to-left or invisible: escaped
         return f"[{n}]" if " " in n else n      # a corridor position: C-1 nt O-4 K-0 N
     return "{" + "|".join(_node_str(x) for x in n) + "}"
 
@@ -252,6 +264,9 @@ def instruction_tokens(instruction) -> list[str]:
     every interface checks first (the CLI before it loads the model)."""
     if not isinstance(instruction, str):
         raise NavplanError("the instruction must be text")
+    if len(instruction) > MAX_CHARS:
+        raise NavplanError(f"the instruction is too long: {len(instruction):,} characters (at "
+                           f"most {MAX_CHARS:,})")
     try:
         instruction.encode("utf-8")
     except UnicodeEncodeError as e:
@@ -263,6 +278,13 @@ def instruction_tokens(instruction) -> list[str]:
     tokens = tokenize(instruction)
     if not tokens:
         raise NavplanError("the instruction is empty: nothing to translate")
+    if len(tokens) > MAX_TOKENS:
+        raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
+                           f"{MAX_TOKENS})")
+    longest = max(tokens, key=len)
+    if len(longest) > MAX_WORD_CHARS:
+        raise NavplanError(f"a word of the instruction is too long: {len(longest):,} characters "
+                           f"(at most {MAX_WORD_CHARS}): {shown_token(longest)}")
     return tokens
 
 
@@ -278,9 +300,12 @@ def resolve_start(m: Map, start, start_pose) -> tuple[str, dict | None]:
             raise NavplanError("give a start node or a start pose, not both")
         located = locate(m, start_pose)
         return located["node"], located
-    if not isinstance(start, str) or not start:
+    if start is None or start == "":
         raise NavplanError("the start node is missing (give a start node, or a start pose "
                            "{x, y, yaw} on a layout map)")
+    if not isinstance(start, str):
+        raise NavplanError(f"the start node must be text, a node id such as O-0, not the "
+                           f"{type(start).__name__} {shown_token(repr(start))}")
     return start, None
 
 
@@ -299,9 +324,10 @@ class Navigator:
         # what confidence means and when to ask (fitted on dev by `navplan calibrate`)
         self.calibration = Calibration.of_checkpoint(self.ckpt)
         # Per map, kept across requests (maps recur; inline ones are new objects each time,
-        # and the cache's bound drops the old ones): its graph encoding and its index tensors.
-        self._graph_cache = IdentityCache()
-        self._batch_cache = IdentityCache()
+        # and the caches' byte budgets drop the old ones): its graph encoding and its index
+        # tensors.
+        self._graph_cache = IdentityCache(max_bytes=GRAPH_CACHE_BYTES)
+        self._batch_cache = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
 
     def fork(self) -> "Navigator":
         """Another Navigator on the same (read-only) model with its own caches and lock, so
@@ -351,28 +377,29 @@ class Navigator:
         (metres and radians in the map frame of a layout map: the node the robot stands at or
         faces, :func:`navplan.maps.poses.locate`)."""
         tokens = instruction_tokens(instruction)
-        # An instruction without one word the model knows (emoji, another language) would still
-        # decode to a confident-looking plan made from nothing: refuse it.
-        if not any(self.vocabs.knows(t) and any(c.isalnum() for c in t) for t in tokens):
+        # An instruction without one word the model knows (emoji, another language, only
+        # digits and punctuation: "[1,2,3]") would still decode to a confident-looking plan
+        # made from nothing: refuse it. Numbers say which door only beside a word.
+        if not any(self.vocabs.knows(t) and t.isalpha() for t in tokens):
             listed = (" ".join(shown_token(t) for t in tokens[:8])
                       + (" ..." if len(tokens) > 8 else ""))
-            raise NavplanError(f"no word of the instruction is known to the model, so there is "
-                               f"nothing to translate (tokens: {listed})")
-        if len(tokens) > MAX_TOKENS:
-            raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
-                               f"{MAX_TOKENS})")
+            raise NavplanError(f"no word of the instruction is known to the model (numbers and "
+                               f"punctuation alone do not say where to go), so there is nothing "
+                               f"to translate (tokens: {listed})")
         m = as_map(map)
         if not m.triplets:
-            raise NavplanError(f"map {m.name or '?'} has no triplets: the model cannot encode "
-                               "an empty map")
+            raise NavplanError(f"map {shown_token(str(m.name or '?'))} has no triplets: the model "
+                               "cannot encode an empty map")
         start, located = resolve_start(m, start, start_pose)
         nodes = m.nodes
         if start not in nodes:
             # rooms first: on a layout map the corridor positions are long compound names
             named = [n for n in nodes if " " not in n] + [n for n in nodes if " " in n]
-            shown = ", ".join(named[:12]) + (" ..." if len(named) > 12 else "")
-            raise NavplanError(f"start node is not in map {m.name or '?'} (its nodes: {shown})",
-                               token=start)
+            # names as every message shows them: escaped where they would hide or reorder
+            shown = ", ".join(shown_token(n) for n in named[:12]) + \
+                (" ..." if len(named) > 12 else "")
+            raise NavplanError(f"start node is not in map {shown_token(str(m.name or '?'))} "
+                               f"(its nodes: {shown})", token=start)
         warnings = []
         # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
         unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
@@ -386,6 +413,13 @@ class Navigator:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "
                             + ", ".join(shown_token(t) for t in unknown[:10])
                             + (" ..." if len(unknown) > 10 else ""))
+        # a room the instruction names that the map lacks: the plan cannot end there (halls and
+        # corridors are often unnamed on a map, so only rooms are said)
+        missing = [" ".join(tokens[x.start:x.end]) for x in name_index(m).mentions(tokens)
+                   if not x.nodes and x.kind in ROOM_KINDS]
+        if missing:
+            warnings.append("the instruction names place(s) the map does not have: "
+                            + ", ".join(shown_token(t) for t in dict.fromkeys(missing[:10])))
         unk_words = sorted({t for t in tokens if not self.vocabs.knows(t)})
         if unk_words:
             warnings.append("word(s) unknown to the model: "
@@ -393,7 +427,7 @@ class Navigator:
                             + (" ..." if len(unk_words) > 10 else ""))
         if located is not None and located["how"] != "in room":
             warnings.append(START_IN_CORRIDOR)
-        known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalnum()
+        known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalpha()
                           and t not in FUNCTION_WORDS)
         return Prepared(instruction, tokens, m, start, warnings, known, located)
 
@@ -517,7 +551,8 @@ class Navigator:
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
                 end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
-                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk), attention=att,
+                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk),
+                guess=len(p.known_words) < MIN_KNOWN_WORDS, attention=att,
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,
                 in_words=plan_in_words(p.map, p.start, plan.behaviors),

@@ -343,5 +343,8 @@ def picture(rows_by_split: dict[str, dict[str, list[dict]]], path) -> None:
         ax.legend(loc="upper left", fontsize=8)
     axes[0][0].set_ylabel("exact match (accuracy of the bin)")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    from .files import write_atomic
+    try:    # atomic, as every file navplan writes (navplan.files)
+        write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=110))
+    finally:
+        plt.close(fig)

@@ -8,6 +8,7 @@ so a resumed run draws exactly the batches the uninterrupted one would have.
 from __future__ import annotations
 
 import csv
+import io
 import os
 import random
 import sys
@@ -25,7 +26,9 @@ from .config import Config
 from .data.batch import Vocabs, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
+from .data.mix import CompleteFloors
 from .data.landmarks import add_landmarks
+from .files import write_atomic
 from .model.factory import build_vocabs, new_model
 from .model.translator import sampling_probability
 
@@ -149,6 +152,14 @@ class EpochSetup:
     max_steps: int | None = None     # the run's optimizer steps, counted across epochs
     progress: bool = True            # a progress bar (on the main rank)
     cache: IdentityCache = field(default_factory=IdentityCache)  # each train map's tensors
+    complete: CompleteFloors | None = None   # complete-floor examples added to each epoch
+
+    def epoch_examples(self, epoch: int) -> list[Example]:
+        """The examples epoch ``epoch`` steps through: the train examples, and the epoch's
+        complete-floor examples after them (Config.complete_floors)."""
+        if self.complete is None:
+            return self.examples
+        return list(self.examples) + self.complete.epoch(epoch)
 
 
 @dataclass
@@ -187,6 +198,8 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
     if config.landmarks and "landmarks" not in dataset.manifest:
         dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
     train_ex = dataset.examples["train"][:train_limit]
+    # made from the train examples as they are (not densified: phantoms are no floor's doors)
+    complete = CompleteFloors.for_config(config, train_ex, dataset.maps)
     if config.dense_train != "none":
         train_ex = densify_examples(train_ex, dataset.maps, config.dense_train)
     dev_ex = dataset.examples["dev"][:dev_limit] if "dev" in dataset.examples else []
@@ -203,7 +216,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
         files.dir.mkdir(parents=True, exist_ok=True)
     maps = dataset.maps
     setup = EpochSetup(model, ddp_model, optimizer, train_ex, maps, vocabs, config, dist_info,
-                       max_steps, progress)
+                       max_steps, progress, complete=complete)
     steps = 0
     segment = training_segment(run.epoch + 1)
     for epoch in range(run.epoch + 1, config.epochs + 1):
@@ -281,7 +294,8 @@ def model_on_cuda(model) -> bool:
 def train_epoch(setup: EpochSetup, epoch: int, steps: int) -> tuple[dict, int]:
     """One epoch of optimizer steps: the epoch's log row (loss, seconds) and the run's step
     count so far (``steps`` before it)."""
-    model, train_ex, maps, config = setup.model, setup.examples, setup.maps, setup.config
+    model, maps, config = setup.model, setup.maps, setup.config
+    train_ex = setup.epoch_examples(epoch)
     dist_info, max_steps = setup.dist_info, setup.max_steps
     t0 = time.time()
     batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch)
@@ -361,12 +375,11 @@ def follow_rank0(stale: int, dist_info: DistInfo) -> int:
 
 def _write_log(path: Path, history: list[dict]) -> None:
     keys = list(dict.fromkeys(k for row in history for k in row))
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        w.writerows(history)
-    os.replace(tmp, path)
+    text = io.StringIO(newline="")
+    w = csv.DictWriter(text, fieldnames=keys)
+    w.writeheader()
+    w.writerows(history)
+    write_atomic(path, text.getvalue())
 
 
 def _progress(total: int, desc: str, enabled: bool):

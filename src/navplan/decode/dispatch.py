@@ -9,20 +9,37 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-import torch
-
 from ..cache import IdentityCache
 from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
                       DEFAULT_REQUIRE_ROOM, Range, option)
 from ..errors import NavplanError
-from .beam import beam_decode, beam_nbest
-from .goal import apply_goal_names
-from .greedy import greedy_decode
+from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
 from .plan import Plan
 
 
-BEAM_WIDTHS = Range(1)
-ALPHAS = Range(0.0)
+# torch, and the decoders that need it, are imported where a batch is encoded or decoded:
+# DecodeSpec makes the --beam/--alpha flags, and building those must stay instant.
+def beam_decode(*args, **kwargs) -> list[Plan]:
+    from .beam import beam_decode as run
+    return run(*args, **kwargs)
+
+
+def greedy_decode(*args, **kwargs) -> list[Plan]:
+    from .greedy import greedy_decode as run
+    return run(*args, **kwargs)
+
+
+def beam_nbest(*args, **kwargs) -> list[list[Plan]]:
+    from .beam import beam_nbest as run
+    return run(*args, **kwargs)
+
+
+# Beam search's bounds, the one rule for every interface (the flags, the API, the service's
+# schema, the ROS node's parameters). A width's cost grows with it (1,000,000 tried to allocate
+# 72 GB) and 32 is far past where wider beams stop helping; past alpha 10, len**alpha overflows
+# nothing yet but ranks by length alone (and 500 overflowed a float).
+BEAM_WIDTHS = Range(1, 32)
+ALPHAS = Range(0.0, 10.0)
 
 
 @dataclass(frozen=True)
@@ -45,10 +62,11 @@ class DecodeSpec:
                                token=str(self.name))
         if isinstance(self.beam, bool) or not isinstance(self.beam, int) or \
                 BEAM_WIDTHS.problem(self.beam):
-            raise NavplanError("the beam width must be a positive integer", token=str(self.beam))
+            raise NavplanError(f"the beam width must be an integer {BEAM_WIDTHS}",
+                               token=str(self.beam))
         if (isinstance(self.alpha, bool) or not isinstance(self.alpha, (int, float))
                 or ALPHAS.problem(self.alpha)):
-            raise NavplanError("the length normalisation alpha must be a number >= 0",
+            raise NavplanError(f"the length normalisation alpha must be a number {ALPHAS}",
                                token=str(self.alpha))
         if not isinstance(self.require_room, bool):
             raise NavplanError("require_room must be true or false", token=str(self.require_room))
@@ -98,12 +116,13 @@ class DecodeSpec:
 BEAM_SETTINGS = ("beam", "alpha", "require_room")   # the fields DecodeSpec.settings() returns
 
 
-@torch.inference_mode()
 def encode(model, batch, graph_cache: IdentityCache | None = None):
     """The batch's encoding in eval mode. ``graph_cache`` keeps each map's graph encoding across
     calls (a map recurs across batches and requests)."""
-    model.eval()  # before encoding: no dropout, and the graph cache is for eval only
-    return model.encode(batch, graph_cache=graph_cache)
+    import torch
+    with torch.inference_mode():
+        model.eval()  # before encoding: no dropout, and the graph cache is for eval only
+        return model.encode(batch, graph_cache=graph_cache)
 
 
 def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None) -> list[Plan]:

@@ -9,7 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import NavplanError
+from ..errors import NavplanError, token_note
+
+
+SHOWN_PATH = 120   # characters of a JSON path a one-line problem repeats (names can be long)
 
 
 @dataclass
@@ -27,9 +30,9 @@ class Problem:
             where = self.file + (f":{self.line}" if self.line else "") + ": "
         elif self.line:
             where = f"line {self.line}: "
-        at = f"{self.path}: " if self.path else ""
-        tok = f" (token {self.token!r})" if self.token is not None else ""
-        return f"{where}{self.severity}: {at}{self.message}{tok}"
+        path = self.path if len(self.path) <= SHOWN_PATH else self.path[:SHOWN_PATH] + "..."
+        at = f"{path}: " if path else ""
+        return f"{where}{self.severity}: {at}{self.message}{token_note(self.token)}"
 
     def to_dict(self) -> dict:
         return {"severity": self.severity, "message": self.message, "path": self.path,

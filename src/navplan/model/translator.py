@@ -22,7 +22,7 @@ from ..data.names import N_TRIPLET_CODES, N_WORD_CODES
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
-from .fusion import extra_rows, make_fusion
+from .fusion import add_code_rows, extra_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
@@ -38,6 +38,9 @@ class Memory:
     start: torch.Tensor
     fusion_weights: torch.Tensor | None   # None in training with the length-chunked fusion
     prepared: tuple | None = None   # (grad enabled?, what decoder.prepare made) at the first step
+    # decoding with Config.location_input: C times the location projection, made at the first
+    # step (the mean of projected rows is the projection of the mean: one product per plan)
+    location_rows: torch.Tensor | None = None
 
 
 class Translator(nn.Module):
@@ -141,13 +144,17 @@ class Translator(nn.Module):
             else:
                 reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
                                                     project=self.reduce_read, extra=named)
+            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
             if self.fused:  # index_select: its backward is much cheaper than indexing's
-                reduced_graph = torch.index_select(self.reduce_graph(G_maps), 0, batch.graph_of)
+                base = G_maps if named is None else G_maps + named[1][0]
+                reduced_graph = torch.index_select(self.reduce_graph(base), 0, batch.graph_of)
+                fused = reduced_graph + reduced_read
+                if named is not None:   # e_0 once per map above, the rest where codes differ
+                    add_code_rows(fused, named, self.reduce_graph.weight.t())
             else:
-                reduced_graph = self.reduce_graph(G_maps)[batch.graph_of]
-            fused = reduced_graph + reduced_read
-            if named is not None:   # W_g (G + e) = W_g G + W_g e
-                fused = fused + extra_rows(named, self.reduce_graph.weight.t())
+                fused = self.reduce_graph(G_maps)[batch.graph_of] + reduced_read
+                if named is not None:
+                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
         if self.config.init_state == "zang":
@@ -204,16 +211,22 @@ class Translator(nn.Module):
                                  memory.prepared[1])
 
     def embed_behaviors(self, ids, walk: torch.Tensor | None = None,
-                        where: torch.Tensor | None = None, context: torch.Tensor | None = None):
+                        where: torch.Tensor | None = None, memory: Memory | None = None):
         """The decoder's input for behaviors ``ids``; with Config.walk_counters, plus the walk
         counters ``walk`` (..., len(WALK_FEATURES)) of where each walk is now; with
-        Config.location_input, plus the read of ``context`` (B, M, h) by the location weights
-        ``where`` (B, [L,] M) (data/location.py)."""
+        Config.location_input, plus the read of ``memory``'s context (B, M, h) by the location
+        weights ``where`` (B, [L,] M) (data/location.py)."""
         x = self.decoder.embed(ids)
         if self.walk_counters and walk is not None:
             x = x + self.walk_input(walk)
         if self.location_input and where is not None:
-            x = x + self.location_read(where, context)
+            if self.training or torch.is_grad_enabled() or where.dim() != 2:
+                x = x + self.location_read(where, memory.context)
+            else:   # a decoder's step: the context projected once per plan, read each step
+                if memory.location_rows is None:
+                    memory.location_rows = memory.context @ self.location_proj.weight.t()
+                x = x + torch.bmm(where.unsqueeze(1), memory.location_rows).squeeze(1) + \
+                    self.location_proj.bias
         return x
 
     def location_read(self, where: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
@@ -265,7 +278,7 @@ class Translator(nn.Module):
                                           memory.context.shape[1],
                                           memory.context.device)[:, 1:]
         inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
-                                      memory.context)
+                                      memory)
         return self.decoder(memory.start, inputs, memory.state, memory.context,
                             memory.context_mask, sample=sample)
 

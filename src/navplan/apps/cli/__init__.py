@@ -2,7 +2,8 @@
 ``register(subparsers)`` function; this file only wires them and turns :class:`NavplanError`
 into a one-line message and exit code 2 (never a traceback for bad input).
 
-Heavy imports (torch, matplotlib) happen inside the handlers so `navplan --help` stays instant.
+Heavy imports (torch, matplotlib) happen inside the handlers so `navplan --help` stays instant
+(tests/test_cli_edges.py checks that building every command's flags imports no torch).
 """
 from __future__ import annotations
 
@@ -53,20 +54,33 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     # A shell cannot pass a NUL character; a caller of main() can, and no path may hold one.
-    bad = next((a for a in (sys.argv[1:] if argv is None else argv) if "\0" in a), None)
+    bad = next((a for a in argv if "\0" in a), None)
     if bad is not None:
         print(f"navplan: error: an argument holds a NUL character: {bad!r}", file=sys.stderr)
         return 2
-    args = parser.parse_args(argv)
+    if sys.stdout is None:
+        # started with its standard output closed (`navplan translate ... >&-`): every
+        # command's answer would be lost, and it would still exit 0
+        print("navplan: error: standard output is closed: nothing could be written",
+              file=sys.stderr)
+        return 2
+    args = build_parser().parse_args(argv)
     # the command line as given, for the reports that record the command that made them
-    args.command_line = list(sys.argv[1:] if argv is None else argv)
+    args.command_line = list(argv)
     try:
-        return int(args.func(args) or 0)
+        code = int(args.func(args) or 0)
+        sys.stdout.flush()     # here, where a closed pipe is still caught
+        return code
     except NavplanError as e:
         print(f"navplan: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # the reader went away (`navplan ... | head -1`): as `git log | head`, no message,
+        # exit 0; the interpreter must not try to flush into the closed pipe again
+        _quiet_stdout()
+        return 0
     except OSError as e:
         # The file system refused a path the user gave (too long a name, no permission, a
         # full disk) somewhere the command does not check it itself: one line, not a traceback.
@@ -76,7 +90,16 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("navplan: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return 0
+
+
+def _quiet_stdout() -> None:
+    """Point standard output at /dev/null, so that the flush at exit meets no broken pipe."""
+    import os
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):
+        pass
 
 

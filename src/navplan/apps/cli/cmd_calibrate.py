@@ -17,6 +17,7 @@ from pathlib import Path
 
 from ...config import DECODERS, DEFAULT_DECODER
 from ...errors import NavplanError
+from ...files import write_all_atomic
 from .common import add_data_arg, add_device_arg, threads_int, writable_file
 
 TEST_SPLITS = {"test": "Test-Repeated", "test_diff_maps": "Test-New"}
@@ -104,8 +105,10 @@ def run(args) -> int:
                 "calibration": {k: v for k, v in cal.to_dict().items()
                                 if k not in ("knots_x", "knots_y")},
                 "splits": tables}
-        report.with_name(report.name + ".json").write_text(json.dumps(info, indent=1) + "\n")
-        report.with_name(report.name + ".md").write_text(markdown(info))
+        # both or neither, each atomic (navplan.files): a table without its figures misleads
+        write_all_atomic([(report.with_name(report.name + ".json"),
+                           json.dumps(info, indent=1) + "\n"),
+                          (report.with_name(report.name + ".md"), markdown(info))])
         print(f"wrote {report}.json, {report}.md")
     return 0
 

@@ -35,6 +35,9 @@ def register(sub) -> None:
                         "(e.g. base_link; needs tf2_ros from a ROS 2 distribution)")
     p.add_argument("--alternatives", type=alternatives_int, default=None, metavar="K",
                    help="plans each answer lists, the plan itself first (default 3)")
+    p.add_argument("--publish-guesses", action="store_true", dest="publish_guesses",
+                   help="send plans that are mostly a guess (too few known words say where to "
+                        "go) on ~/path and ~/goal too")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
     add_device_arg(p)
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
@@ -56,4 +59,5 @@ def run(args) -> int:
                     frame_id=args.frame_id, threads=args.threads, device=args.device,
                     ros_args=args.ros_args, pose_topic=args.pose_topic,
                     tf_base_frame=args.tf_base_frame, alternatives=args.alternatives,
+                    publish_guesses=args.publish_guesses,
                     **beam_settings(args))

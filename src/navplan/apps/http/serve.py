@@ -30,7 +30,10 @@ model knows, a map whose edges name undeclared nodes: what no JSON schema can sa
 Big maps: the attention part of an answer is bounded (``max_attention`` weights; the triplets
 the heads attend to most are kept, and the answer says so), and requests on maps of more than
 ``large_triplets`` triplets are decoded in a lane of their own, so they never hold up the batches
-of small requests. Inline maps are checked off the event loop.
+of small requests: a registered one in a thread of its own, an inline one (read, checked and
+decoded) in a process of its own (lane_worker.py), so that its seconds of Python do not hold
+this process's interpreter lock (POST /route reads a big inline map there too). Smaller
+inline maps are checked off the event loop.
 """
 from __future__ import annotations
 
@@ -44,23 +47,25 @@ from typing import Annotated, Any, Literal, Union
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from fastapi.routing import APIRoute
 from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from ... import __version__
-from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, answer_types, as_map, plan_json,
-                    route)
+from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, MAX_TOKENS,
+                    MAX_WORD_CHARS, answer_types, as_map, instruction_tokens, plan_json, route)
 from ...config import DECODERS, DEFAULT_DECODER
+from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
 from ...maps.mapfile import map_from_obj
 from .check_worker import CHECK_BUDGET_S, MapChecker
+from .lane_worker import LaneProcess
 from .webui import add_web_routes
 
 MAX_BODY = 1_000_000
 MAX_ATTENTION = 50_000     # attention weights in one answer (~0.4 MB of JSON)
 LARGE_TRIPLETS = 400       # maps above this are decoded in the large-request lane
-MAX_BEAM = 32              # widest beam one request may ask for (a beam's cost grows with it)
 
 
 def _map_schema() -> dict:
@@ -108,7 +113,9 @@ class RouteRequest(BaseModel):
 class TranslateRequest(BaseModel):
     # strict: "attention": "yes", 1 or "true" is a 422, not a guess that it means true
     model_config = ConfigDict(extra="forbid", strict=True)
-    instruction: str = Field(..., max_length=20_000, description="the navigation instruction")
+    instruction: str = Field(..., max_length=MAX_CHARS, description=(
+        f"the navigation instruction: at most {MAX_CHARS:,} characters, {MAX_TOKENS} tokens, "
+        f"words of at most {MAX_WORD_CHARS} characters"))
     map: Union[str, InlineMap] = Field(
         ..., description="a registered map name, or an inline map object "
                          "{name, nodes: [{id, kind}], edges: [{from, behavior, to, landmarks?}]}"
@@ -125,10 +132,11 @@ class TranslateRequest(BaseModel):
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]
     attention: bool = Field(False, description="include the fusion's attention weights")
     # Beam search's settings (decoder "beam" only); left out, the model's dev-chosen ones.
-    beam: int | None = Field(None, ge=1, le=MAX_BEAM, description=(
+    beam: int | None = Field(None, ge=BEAM_WIDTHS.lo, le=BEAM_WIDTHS.hi, description=(
         "beam width, hypotheses kept per example (beam decoder only; default: the model's "
         "dev-chosen width, GET /healthz model.decoding)"))
-    alpha: float | None = Field(None, ge=0, allow_inf_nan=False, description=(
+    alpha: float | None = Field(None, ge=ALPHAS.lo, le=ALPHAS.hi, allow_inf_nan=False,
+                                description=(
         "length normalisation: finished plans ranked by log p / len**alpha (beam decoder "
         "only; default: the model's dev-chosen alpha)"))
     require_room: bool | None = Field(None, description=(
@@ -217,6 +225,8 @@ def _response_model() -> type[BaseModel]:
         "start_pose": (StartPoseAnswer | None, "where the start came from a pose: the node it "
                                                "resolved to and how far"),
         "destination": (str | None, "a route's destination as it was read (POST /route)"),
+        "guess": (bool, "too few known words say where to go: the plan is mostly the model's "
+                        "guess (warnings says which)"),
     }
     fields: dict[str, Any] = {}
     for name, (tp, doc) in answer_types().items():
@@ -383,6 +393,48 @@ class Batcher:
                         g[3].set_result(r)
 
 
+class _Repeated(ValueError):
+    def __init__(self, key):
+        self.key = key
+
+
+def repeated_key(body: bytes) -> str | None:
+    """A key some object of the JSON ``body`` gives twice, or None (also for a body that is no
+    JSON: the schema's check says that). JSON readers keep the last value silently; map files
+    refuse a repeated key, and so does the service."""
+    def pairs(items):
+        seen = set()
+        for k, _ in items:
+            if k in seen:
+                raise _Repeated(k)
+            seen.add(k)
+        return dict(items)
+    try:
+        json.loads(body, object_pairs_hook=pairs)
+    except _Repeated as e:
+        return e.key
+    except (ValueError, RecursionError):
+        pass
+    return None
+
+
+class StrictJSONRoute(APIRoute):
+    """A route whose JSON body may not repeat a key (422, before the schema's check)."""
+
+    def get_route_handler(self):
+        handler = super().get_route_handler()
+
+        async def strict(request: Request):
+            if request.method == "POST":
+                key = repeated_key(await request.body())   # read once: the handler reuses it
+                if key is not None:
+                    return JSONResponse(status_code=422, content={
+                        "detail": f"invalid request: the body gives the key {key[:80]!r} "
+                                  "twice (each key once)"})
+            return await handler(request)
+        return strict
+
+
 def body_not_parsed(errors: list[dict]) -> str | None:
     """The 400 detail where FastAPI's validation errors say the body is no JSON at all (it
     reports that as a 422 "JSON decode error" at ``body.<character>``), else None."""
@@ -437,16 +489,54 @@ def _tell_on_signal(stopping: asyncio.Event, loop) -> None:
         signal.signal(sig, handler)
 
 
+def estimated_triplets(doc) -> int:
+    """About how many triplets an inline map document makes, read off its shape without
+    checking it (errs high): a graph's edges; a layout's slots and doors (a 2,000-room floor
+    estimates 14,000 and makes 12,036). 0 for a shape it does not know (the check says why)."""
+    if not isinstance(doc, dict):
+        return 0
+    if isinstance(doc.get("edges"), list):
+        return len(doc["edges"])
+    corridors = doc.get("corridors")
+    if not isinstance(corridors, dict):
+        return 0
+    slots = doors = 0
+    for spec in corridors.values():
+        rows = spec.get("slots") if isinstance(spec, dict) else None
+        if isinstance(rows, list):
+            slots += len(rows)
+            doors += sum(isinstance(r, dict) and (("left" in r) + ("right" in r)) for r in rows)
+    return 4 * slots + 5 * doors
+
+
+def check_map_name(name) -> str:
+    """A registered map's name, which the page puts in a URL path (URL-encoded, so any text
+    will do) except "." and "..": a browser resolves those away before sending the request."""
+    if not isinstance(name, str) or not name.strip() or name in (".", ".."):
+        raise NavplanError("a map name must be text other than '.' or '..' (the page puts it "
+                           "in a URL)", token=str(name))
+    return name
+
+
 def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
-               large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S
-               ) -> FastAPI:
-    """The app around an already loaded :class:`~navplan.api.Navigator` and named maps."""
+               large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S,
+               warm_lane: bool = False) -> FastAPI:
+    """The app around an already loaded :class:`~navplan.api.Navigator` and named maps.
+    Inline maps of more than ``large_triplets`` triplets (estimated) are read and decoded in
+    a process of their own (navplan.apps.http.lane_worker), started with the app where
+    ``warm_lane`` (`navplan serve`), else at the first such request; a Navigator that was not
+    loaded from a file decodes them in the in-process large lane."""
 
-    maps = {name: as_map(m) for name, m in (maps or {}).items()}
+    maps = {check_map_name(name): as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
                       max_attention=max_attention)
     checker = MapChecker(getattr(navigator, "vocabs", None), check_budget_s)
+    model_path = getattr(navigator, "path", None)
+    lane = None
+    if isinstance(model_path, str):
+        import torch   # loaded with the model: the worker runs on as many threads, there
+        lane = LaneProcess(model_path, torch.get_num_threads(), str(navigator.device))
 
     stopping = asyncio.Event()   # set by SIGTERM / SIGINT: requests in flight answer 503
 
@@ -454,9 +544,13 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     async def lifespan(app):
         batcher.start()
         checker.start()
+        if lane is not None and warm_lane:
+            lane.start()
         _tell_on_signal(stopping, asyncio.get_running_loop())
         yield
         checker.close()
+        if lane is not None:
+            lane.close()
         await batcher.stop()
 
     # FastAPIOffline: /docs and /redoc from assets inside the fastapi-offline wheel, not a
@@ -465,6 +559,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                          swagger_ui_parameters={"validatorUrl": None},   # no swagger.io badge
                   description="Translate navigation instructions into behavior plans on a "
                               "topological map.")
+    app.router.route_class = StrictJSONRoute     # every route added from here on
     app.state.navigator = navigator
     app.state.maps = maps
     app.state.batcher = batcher
@@ -474,6 +569,14 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     @app.exception_handler(NavplanError)
     async def _navplan_error(request: Request, exc: NavplanError):
         return JSONResponse(status_code=422, content={"detail": str(exc)})
+
+    @app.exception_handler(Exception)
+    async def _bug(request: Request, exc: Exception):
+        # A bug of ours still answers in the API's one shape (uvicorn logs the traceback),
+        # not as a plain-text "Internal Server Error".
+        return JSONResponse(status_code=500, content={
+            "detail": f"internal error ({type(exc).__name__}): the server's log has the "
+                      "details; please report it"})
 
     @app.exception_handler(ServerStopping)
     async def _stopping(request: Request, exc: ServerStopping):
@@ -495,7 +598,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     @app.get("/healthz")
     async def healthz():
         return {"status": "ok", "model": navigator.info, "maps": sorted(maps),
-                "batches": batcher.batches, "translated": batcher.items}
+                "batches": batcher.batches,
+                "translated": batcher.items + (lane.translated if lane is not None else 0)}
 
     @app.get("/maps")
     async def list_maps():
@@ -513,6 +617,16 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                     "detail": f"no map named {req.map!r} (registered: "
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
             prepared = navigator.prepare(req.instruction, maps[req.map], req.start, pose)
+        elif lane is not None and estimated_triplets(req.map) > large_triplets:
+            # a big inline map: read and decoded in the lane's own process, off this one's
+            # interpreter lock (the instruction is checked here first: no trip for a bad one)
+            instruction_tokens(req.instruction)
+            spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
+                                         require_room=req.require_room)
+            return await unless_stopping(stopping, lane.translate({
+                "instruction": req.instruction, "map": req.map, "start": req.start,
+                "start_pose": pose, "alternatives": req.alternatives or DEFAULT_ALTERNATIVES,
+                "decoder": spec, "attention": req.attention, "attention_limit": max_attention}))
         else:
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
@@ -535,6 +649,12 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                 "detail": f"no map named {req.map!r} (registered: "
                           f"{', '.join(sorted(maps)) or 'none'})"})
         pose = req.start_pose.model_dump() if req.start_pose is not None else None
+        if not isinstance(req.map, str) and lane is not None and \
+                estimated_triplets(req.map) > large_triplets:
+            # reading a big inline map is seconds of Python: in the lane's process, as for
+            # /translate, off this one's interpreter lock
+            return await unless_stopping(stopping, lane.route({
+                "map": req.map, "to": req.to, "start": req.start, "start_pose": pose}))
 
         def plan():
             m = maps[req.map] if isinstance(req.map, str) else map_from_obj(req.map,

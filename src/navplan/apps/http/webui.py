@@ -27,8 +27,10 @@ import re
 from collections import Counter
 from pathlib import Path
 from typing import Any
+from urllib.parse import unquote
 
 from pydantic import BaseModel, ConfigDict, Field
+from fastapi import Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
@@ -139,19 +141,24 @@ OMITTED_PATH = "..."       # the path of the line that counts the problems left 
 
 
 def problem_kind(p) -> tuple[str, str]:
-    """Problems of one kind differ only in the names and numbers in their message."""
-    return p.severity, re.sub(r"\S*\d\S*", "#", p.message)
+    """Problems of one kind differ only in the names and numbers in their message: each word
+    holding a digit reads ``#``. A split, not ``re.sub(r"\\S*\\d\\S*", ...)``: that pattern
+    rescans a long word from each of its characters (a 100,000-character name: over a minute)."""
+    return p.severity, " ".join("#" if _DIGIT.search(w) else w for w in p.message.split())
+
+
+_DIGIT = re.compile(r"\d")
 
 
 def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list, int]:
     """(the first ``per_kind`` problems of each kind in their order, each kind with more
     followed by one line that counts the rest; how many were left out). 5,013 warnings of one
     kind made a 6 MB answer."""
-    total = Counter(problem_kind(p) for p in problems)
+    kinds = [problem_kind(p) for p in problems]
+    total = Counter(kinds)
     seen: Counter = Counter()
     out = []
-    for p in problems:
-        kind = problem_kind(p)
+    for p, kind in zip(problems, kinds):
         seen[kind] += 1
         if seen[kind] <= per_kind:
             out.append(p)
@@ -160,6 +167,17 @@ def shown_problems(problems: list, per_kind: int = SHOWN_PER_KIND) -> tuple[list
                                "one above (`navplan map check` lists them all)", OMITTED_PATH,
                                p.file))
     return out, sum(max(0, n - per_kind) for n in total.values())
+
+
+def name_sent(raw_path: bytes | None, name: str) -> str:
+    """The map name of a drawing request, decoded once from the raw path where it is one
+    segment (the page encodes it whole: "a%2Fb", "%25aa"), else as the router decoded it. A
+    decoded path cannot tell "%25aa" from "%aa" (and some clients decode it twice)."""
+    if raw_path:
+        parts = raw_path.decode("latin-1").rsplit("/", 2)
+        if len(parts) == 3 and parts[0].endswith("/maps") and parts[2] == "drawing":
+            return unquote(parts[1])
+    return name
 
 
 def examples_for(maps: dict) -> list[dict[str, Any]]:
@@ -181,8 +199,11 @@ def add_web_routes(app, navigator, maps: dict) -> None:
 
     # The page's own endpoints stay out of the API schema: the HTTP API is /translate, /maps and
     # /healthz; these serve the page and may change with it.
-    @app.get("/maps/{name}/drawing", include_in_schema=False)
-    async def drawing(name: str):
+    # {name:path}: a registered name may hold "/" (the page sends it URL-encoded, %2F, and
+    # the server decodes it before routing)
+    @app.get("/maps/{name:path}/drawing", include_in_schema=False)
+    async def drawing(name: str, request: Request):
+        name = name_sent(request.scope.get("raw_path"), name)
         if name not in maps:
             return JSONResponse(status_code=404, content={
                 "detail": f"no map named {name!r} (registered: {', '.join(sorted(maps)) or 'none'})"})

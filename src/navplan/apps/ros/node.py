@@ -21,6 +21,9 @@ Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`
     tf_base_frame  where set (e.g. ``base_link``), every instruction takes its start from the
               TF transform frame_id -> tf_base_frame (needs tf2_ros: a ROS 2 distribution).
               Read-only.
+    publish_guesses
+              send plans that are mostly the model's guess (the answer's ``guess``: too few
+              known words say where to go, "left") on ~/path and ~/goal too (default false).
 
 Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/instruction   in   std_msgs/String  the instruction text, or a JSON object
@@ -39,7 +42,8 @@ Topics (names relative to the node, so ``/navplan/...`` by default):
     ~/goal          out  geometry_msgs/PoseStamped  the pose of the room the plan ends in
 
 ~/path and ~/goal carry only plans that a robot may follow (:func:`path_problem`): executable,
-ending at one room, every pose finite and inside the map's bounds. Any other plan's answer on
+ending at one room, every pose finite and inside the map's bounds, and not a guess unless
+``publish_guesses`` is set. Any other plan's answer on
 ~/plan gets an "error" saying why, and nothing goes out on ~/path or ~/goal. A map without
 geometry (a graph map) has no poses: those two topics stay silent.
 
@@ -85,9 +89,11 @@ from geometry_msgs.msg import Point, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, Navigator, as_map,
+from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, Navigator, as_map,
                     check_alternatives, plan_json, route)
 from ...config import DECODERS, DEFAULT_DECODER
+from ...data.tokenize import shown as shown_token
+from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...devices import DEFAULT_DEVICE, DEVICES
 from ...domain import node_kind
 from ...errors import NavplanError
@@ -97,7 +103,10 @@ from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
 
 NODE_NAME = "navplan"
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
-MAX_MESSAGE = 100_000       # characters; longer messages are refused before parsing
+# characters; longer messages are refused before parsing: an instruction's own limit and room
+# for the JSON around it (start, id)
+MAX_MESSAGE = MAX_CHARS + 2_000
+ECHOED_CHARS = 1000         # of an instruction, in the error answer that repeats it
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "to", "start", "start_pose", "alternatives", "id")
 BEAM_PARAMETERS = ("beam", "alpha", "require_room")
@@ -187,8 +196,8 @@ def parse_request(data: str, start: str | None, start_pose: dict | None = None) 
     ``start_pose`` the pose it came from (``~/initialpose``, a TF lookup), if it did; a JSON
     message's own "start" or "start_pose" wins. Raises NavplanError naming what is wrong."""
     if len(data) > MAX_MESSAGE:
-        raise NavplanError(f"the message is too long: {len(data)} characters (at most "
-                           f"{MAX_MESSAGE})")
+        raise NavplanError(f"the message is too long: {len(data):,} characters (at most "
+                           f"{MAX_MESSAGE:,})")
     text = data.strip()
     rid, has_id = None, False
     if text.startswith("{"):
@@ -238,13 +247,14 @@ def error_json(reason: str, data: str, req: Request | None = None, start: str | 
     """The answer on ~/plan for input that cannot be translated."""
     out: dict[str, Any] = {"error": reason}
     if req is not None:
-        out.update(instruction=req.instruction, start=req.start)
+        # an overlong instruction is echoed cut (its error says how long it was)
+        out.update(instruction=req.instruction[:ECHOED_CHARS], start=req.start)
         if req.start_pose is not None:
             out["start_pose"] = req.start_pose
         if req.has_id:
             out["id"] = req.id
     else:
-        out.update(instruction=data[:200], start=start or None)
+        out.update(instruction=data[:ECHOED_CHARS], start=start or None)
     return out
 
 
@@ -356,7 +366,7 @@ class NavplanNode(Node):
                  beam: int | None = None, alpha: float | None = None,
                  require_room: bool | None = None, device: str | None = None,
                  pose_topic: str | None = None, tf_base_frame: str | None = None,
-                 alternatives: int | None = None, **node_kw):
+                 alternatives: int | None = None, publish_guesses: bool = False, **node_kw):
         super().__init__(NODE_NAME, **node_kw)
         self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
         self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
@@ -373,6 +383,9 @@ class NavplanNode(Node):
         self._declare("tf_base_frame", tf_base_frame or "",
                       "look the start pose up in TF (frame_id -> this frame, e.g. base_link) "
                       "for every instruction; empty: no lookup", True)
+        self._declare("publish_guesses", bool(publish_guesses),
+                      "send plans that are mostly a guess (too few known words) on ~/path",
+                      kind="true or false")
 
         map_path = self.get_parameter("map").value
         if not map_path:
@@ -393,8 +406,9 @@ class NavplanNode(Node):
         # beam settings: the flags', else the checkpoint's dev-chosen ones
         chosen = self.navigator.decode_spec("beam", beam=beam, alpha=alpha,
                                             require_room=require_room)
-        self._declare("beam", chosen.beam, "beam width (decoder beam)", kind="an integer")
-        self._declare("alpha", float(chosen.alpha), "beam length normalisation, >= 0",
+        self._declare("beam", chosen.beam, f"beam width (decoder beam), {BEAM_WIDTHS}",
+                      kind="an integer")
+        self._declare("alpha", float(chosen.alpha), f"beam length normalisation, {ALPHAS}",
                       kind="a number such as 1.0")
         self._declare("require_room", chosen.require_room,
                       "beam plans must end in a room", kind="true or false")
@@ -450,15 +464,16 @@ class NavplanNode(Node):
 
     def _problem(self, name: str, value) -> str | None:
         if name == "start" and value and value not in self.map.nodes:
-            shown = ", ".join(self.map.nodes[:12]) + (" ..." if len(self.map.nodes) > 12 else "")
-            return (f"start node {value!r} is not in map {self.map.name or '?'} "
+            shown = ", ".join(shown_token(n) for n in self.map.nodes[:12]) + \
+                (" ..." if len(self.map.nodes) > 12 else "")
+            return (f"start node {value!r} is not in map {shown_token(str(self.map.name or '?'))} "
                     f"(its nodes: {shown})")
         if name == "decoder" and value not in DECODERS:
             return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
-        if name == "beam" and value < 1:
-            return f"parameter beam must be 1 or more, not {value}"
-        if name == "alpha" and not value >= 0:
-            return f"parameter alpha must be a number >= 0, not {value}"
+        if name in ("beam", "alpha"):    # the bounds every interface has (decode.dispatch)
+            problem = (BEAM_WIDTHS if name == "beam" else ALPHAS).problem(value)
+            if problem:
+                return f"parameter {name} {problem}, not {value}"
         if name == "alternatives" and not 1 <= value <= MAX_ALTERNATIVES:
             return f"parameter alternatives must be 1 to {MAX_ALTERNATIVES}, not {value}"
         return None
@@ -624,6 +639,10 @@ class NavplanNode(Node):
                 r.alternatives = r.alternatives[:k]
                 answers[i] = plan_json(self.map.name, r)
                 problem = path_problem(self.map, answers[i])
+                if problem is None and r.guess and \
+                        not self.get_parameter("publish_guesses").value:
+                    problem = ("too few known words say where to go, so the plan is mostly a "
+                               "guess (set publish_guesses to send such plans)")
                 if problem is not None and r.poses is not None:
                     answers[i]["error"] = f"not sent on ~/path and ~/goal: {problem}"
                 if req.has_id:
@@ -711,7 +730,7 @@ def _init_rclpy(ros_args, default_hook) -> None:
 
 def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
         device=None, ros_args=(), beam=None, alpha=None, require_room=None, pose_topic=None,
-        tf_base_frame=None, alternatives=None) -> int:
+        tf_base_frame=None, alternatives=None, publish_guesses=False) -> int:
     """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
@@ -740,7 +759,8 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
         node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
                            frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
                            require_room=require_room, device=device, pose_topic=pose_topic,
-                           tf_base_frame=tf_base_frame, alternatives=alternatives)
+                           tf_base_frame=tf_base_frame, alternatives=alternatives,
+                           publish_guesses=publish_guesses)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:
