@@ -103,3 +103,49 @@ def test_every_decoder_takes_an_ensemble_and_one_model_is_an_ensemble_of_one(mod
     from types import SimpleNamespace
     with pytest.raises(ValueError, match="share vocabularies"):   # another dataset's model
         Ensemble([net, SimpleNamespace(vocabs=VOCABS)])
+
+
+def test_beam_stops_sooner_with_the_plans_of_the_search_run_to_its_end():
+    """An example stops once no live walk can finish among the plans read (log p only falls,
+    a plan has at most max_len steps): the bundled model's plans and n-best lists on the
+    example floor are those of the search without the stop, at several alphas and widths,
+    and the search takes fewer steps."""
+    from navplan.api import Navigator, as_map
+    from navplan.decode.beam import BeamSearch
+    from navplan.decode.mask import MapMask
+    from navplan.decode.search import search
+    from conftest import EXAMPLES
+    nav = Navigator.load()
+    floor = as_map(EXAMPLES / "floor.json")
+    lines = [ln.split("\t") for ln in (EXAMPLES / "instructions.txt").read_text().splitlines()
+             if ln.strip() and not ln.startswith("#")]
+    items = [(p.tokens, floor, start, None) for start, text in lines
+             for p in [nav.prepare(text, floor, start)]]
+    items += [(items[0][0], floor, s, None) for s in ("O-3", "K-0", "R-1")]   # other starts
+    batch = make_batch(items, nav.vocabs, device=nav.device)
+    max_len = nav.model.config.max_decode_len
+
+    def run(width, alpha, keep, stop):
+        strategy = BeamSearch(width, alpha, MapMask(), keep=keep,
+                              max_len=max_len if stop else None)
+        steps = []
+        advance = strategy.advance
+        strategy.advance = lambda logp, step: steps.append(step) or advance(logp, step)
+        search(nav.model, batch, strategy, max_len)
+        return strategy, len(steps)
+
+    def same(a, b):
+        return [[(p.behaviors, round(p.log_prob, 5)) for p in plans] for plans in a] == \
+            [[(p.behaviors, round(p.log_prob, 5)) for p in plans] for plans in b]
+
+    sooner = 0
+    for width, alpha in ((3, 1.0), (5, 1.0), (5, 0.5), (5, 2.0), (8, 1.0)):
+        for keep in (1, 5):
+            fast, fast_steps = run(width, alpha, keep, stop=True)
+            full, full_steps = run(width, alpha, keep, stop=False)
+            assert same(fast.ranked(keep), full.ranked(keep)), (width, alpha, keep)
+            if keep == 1:
+                assert same([[p] for p in fast.plans()], [[p] for p in full.plans()])
+            assert fast_steps <= full_steps == max_len
+            sooner += fast_steps < full_steps
+    assert sooner >= 8, sooner

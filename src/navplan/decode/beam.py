@@ -12,6 +12,7 @@ behaviors its map mask (mask.MapMask) allows, so every plan it returns is execut
 """
 from __future__ import annotations
 
+import heapq
 import math
 
 import torch
@@ -19,6 +20,7 @@ import torch
 from ..config import DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_REQUIRE_ROOM
 from ..data.batch import Batch
 from ..data.walk_counters import WalkCount
+from .ensemble import Ensemble
 from .mask import MapMask
 from .plan import Plan
 from .search import search, walk_counter_tensor
@@ -28,10 +30,21 @@ _DEAD = ([], frozenset(), -math.inf, WalkCount())   # a slot without a hypothesi
 
 class BeamSearch:
     """The ``beam`` best walks by log-probability; finished plans ranked by
-    log p / len**alpha."""
+    log p / len**alpha.
 
-    def __init__(self, beam: int, alpha: float, mask: MapMask):
+    An example stops being explored once no live walk can finish among its ``keep`` best
+    plans (``keep``: how many finished plans are read, 1 for :meth:`plans`, n for
+    :meth:`ranked`): a walk's log p only falls as it grows, and a plan has at most ``max_len``
+    steps with its <eos>, so none of its plans can score above ``log p / max_len**alpha``.
+    The plans are those of the search run to ``max_len``, only sooner (with alpha 1, the
+    bundled model's, a search of the example floor stopped at 30 steps, now at 14 to 19).
+    ``max_len`` None: never sooner, except where alpha is 0 (the bound is then log p itself).
+    """
+
+    def __init__(self, beam: int, alpha: float, mask: MapMask, keep: int = 1,
+                 max_len: int | None = None):
         self.width, self.alpha, self.mask = beam, alpha, mask
+        self.keep, self.max_len = keep, max_len
 
     def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
         # beam walks are always followed (the mask); the counters only where asked
@@ -80,10 +93,13 @@ class BeamSearch:
                 m = maps[i]
                 count = count.after(m, frontier, b) if self.counting else count
                 kept.append((k, v, (bs + [b], m.step(frontier, b), lp, count)))
-            # Stop exploring an example once its best finished plan beats every live one.
-            best_done = max((f[0] for f in self.finished[i]), default=-math.inf)
-            if kept and alpha == 0 and best_done >= kept[0][2][2]:
-                kept = []
+            # Stop exploring an example once its keep-th best finished plan beats the best
+            # any live walk could still finish with (kept[0]: the live walk of highest log p).
+            if kept and len(self.finished[i]) >= self.keep and (alpha == 0 or self.max_len):
+                done = heapq.nlargest(self.keep, (f[0] for f in self.finished[i]))[-1]
+                best = kept[0][2][2]
+                if done >= (best / self.max_len ** alpha if alpha else best):
+                    kept = []
             for j, (k, v, _) in enumerate(kept):
                 origin[i, j] = i * K + k
                 chosen[i, j] = v
@@ -144,8 +160,9 @@ class BeamSearch:
 def beam_decode(models, batch: Batch, beam: int = DEFAULT_BEAM, alpha: float = DEFAULT_ALPHA,
                 require_room: bool = DEFAULT_REQUIRE_ROOM, max_len: int | None = None,
                 memory=None) -> list[Plan]:
-    return search(models, batch, BeamSearch(beam, alpha, MapMask(require_room=require_room)),
-                  max_len, memory)
+    max_len = max_len or Ensemble.of(models).config.max_decode_len
+    return search(models, batch, BeamSearch(beam, alpha, MapMask(require_room=require_room),
+                                            keep=1, max_len=max_len), max_len, memory)
 
 
 def beam_nbest(models, batch: Batch, n: int, beam: int = DEFAULT_BEAM,
@@ -153,6 +170,8 @@ def beam_nbest(models, batch: Batch, n: int, beam: int = DEFAULT_BEAM,
                max_len: int | None = None, memory=None) -> list[list[Plan]]:
     """Per example up to ``n`` distinct executable plans, best first (:meth:`BeamSearch.ranked`),
     from one beam search of width ``max(beam, n)``."""
-    strategy = BeamSearch(max(beam, n), alpha, MapMask(require_room=require_room))
+    max_len = max_len or Ensemble.of(models).config.max_decode_len
+    strategy = BeamSearch(max(beam, n), alpha, MapMask(require_room=require_room), keep=n,
+                          max_len=max_len)
     search(models, batch, strategy, max_len, memory)
     return strategy.ranked(n)
