@@ -13,7 +13,7 @@ from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from ..instructions import read_instruction_file
 from .common import (add_beam_args, add_device_arg, add_start_args, alternatives_int,
-                     beam_settings, threads_int)
+                     beam_settings, threads_int, write_whole)
 
 
 FILE_CHUNK = 64   # --file lines decoded (and then printed) together: one batch
@@ -141,9 +141,10 @@ def run(args) -> int:
             else:
                 out.append(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n"
                            f"{format_result(r)}\n\n")
-        # one write a chunk: Ctrl-C between two leaves whole answers, never half of one
-        sys.stdout.write("".join(out))
-        sys.stdout.flush()
+        # one write a chunk, whole: Ctrl-C leaves whole answers, never half of one (with the
+        # alternatives an answer is longer, and a chunk overfills a pipe, so the write blocks
+        # where the Ctrl-C comes: common.write_whole lets it finish first)
+        write_whole("".join(out))
     if bad:
         print(f"navplan: {bad} of {len(lines)} line(s) of {src} not translated", file=sys.stderr)
         return 2

@@ -4,7 +4,10 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
+import signal
+import sys
 import tempfile
+import threading
 from pathlib import Path
 
 from ...config import GRAPH_MODES, PROTOCOLS, THREADS, Range, flag_of
@@ -206,3 +209,38 @@ def add_start_args(p: argparse.ArgumentParser, start_help: str) -> None:
                    help="the robot's pose in the map frame of a layout map (metres, radians): "
                         "the start is the room or corridor slot it stands at or faces (a "
                         "negative x: --start-pose=-1.5,2,0)")
+
+
+def write_whole(text: str) -> None:
+    """Write ``text`` to standard output, whole, and flush it. A write that blocks on a full
+    pipe (a reader slower than the answers) is where a Ctrl-C lands; there it cut the answer
+    being written in half, and Python's buffered writer even dropped what it had not written
+    yet while saying it had (128 KiB of a 135 KB chunk arrived). Here the bytes go to the file
+    descriptor in a loop that counts them, and the first Ctrl-C takes effect once ``text`` is
+    out (a KeyboardInterrupt then); a second one stops at once."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):    # not a file (a test's capture, a StringIO)
+        fd = None
+    main = threading.current_thread() is threading.main_thread()
+    if fd is None or not main or signal.getsignal(signal.SIGINT) is not \
+            signal.default_int_handler:
+        sys.stdout.write(text)     # signals are the main thread's; another handler is its own
+        sys.stdout.flush()
+        return
+    data = memoryview(text.encode(sys.stdout.encoding or "utf-8", sys.stdout.errors or "strict"))
+    pending = []
+
+    def later(signum, frame):
+        if pending:
+            raise KeyboardInterrupt
+        pending.append(signum)
+    sys.stdout.flush()         # what was printed before goes first
+    signal.signal(signal.SIGINT, later)
+    try:
+        while data:
+            data = data[os.write(fd, data):]
+    finally:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    if pending:
+        raise KeyboardInterrupt
