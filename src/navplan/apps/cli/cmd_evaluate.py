@@ -180,7 +180,7 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
           f"instructions; model {nav.path}, decoder {decoder}{f' ({shown})' if shown else ''}")
     print(format_scores(result))
     if results:
-        Path(results).write_text(json.dumps(out, indent=2) + "\n")
+        write_atomic(results, json.dumps(out, indent=2) + "\n")   # navplan.files: atomic
         print(f"results: {results}")
     return 0
 

@@ -24,8 +24,8 @@ from mcp.server.mcpserver.exceptions import ToolError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from ... import __version__
-from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types,
-                    as_map, plan_json)
+from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, MAX_TOKENS, Navigator,
+                    answer_types, as_map, plan_json)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...describe import plan_in_words
 from ...domain import BEHAVIORS
@@ -36,7 +36,6 @@ from ...maps.poses import geometry_of
 from ...maps.route import named_places, room_kinds
 
 MAX_MAP_TEXT = 1_000_000        # characters of a map document check_map reads
-MAX_INSTRUCTION = 20_000        # characters, as the HTTP service's request
 
 
 class StartPose(BaseModel):
@@ -131,7 +130,7 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                              "its calibrated confidence (the chance it is exactly right), the "
                              "alternatives, a clarify question where the best two are close, "
                              "and on layout maps the poses to send a robot.")
-    def translate(instruction: Annotated[str, Field(max_length=MAX_INSTRUCTION,
+    def translate(instruction: Annotated[str, Field(max_length=MAX_CHARS,
                                                     description="the person's instruction")],
                   map: MapName, start: StartNode = None, start_pose: StartPose | None = None,
                   decoder: Literal[DECODERS] = DEFAULT_DECODER,  # type: ignore[valid-type]
