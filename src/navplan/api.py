@@ -562,33 +562,19 @@ class Navigator:
 
     def _score_others(self, batch, plans, others, memory) -> list[list[float]]:
         """Each example's other candidates' total log-probabilities, read back as the chosen
-        plan's are, all in one teacher-forced pass: a row per candidate, on its example's
-        encoding (one pass a rank cost a step loop each, 4 where 1 does)."""
+        plan's are (one teacher-forced pass per rank, each on the batch's own encoding: one
+        pass over a row per candidate saved 2 ms of a single translation's 16 but cost 1 ms of
+        each batched one's 6.5, copying the encoding's rows)."""
         import torch
         from .decode.score import plan_step_log_probs
-        from .model.translator import Memory
-        rows = [(i, o) for i, os in enumerate(others) for o in os]
         out: list[list[float]] = [[] for _ in plans]
-        if not rows:
-            return out
-        idx = torch.tensor([i for i, _ in rows], dtype=torch.long,
-                           device=memory.context.device)
-        # the encoding's rows repeated per candidate (as the beam repeats them per walk)
-        mem = Memory(memory.context[idx], memory.context_mask[idx],
-                     tuple(s[idx] for s in memory.state), memory.start[idx],
-                     memory.fusion_weights[:0] if memory.fusion_weights is not None else None)
-        pick = [i for i, _ in rows]
-        sub = dataclasses.replace(
-            batch, words=batch.words[idx.to(batch.words.device)],
-            word_lens=batch.word_lens[idx.to(batch.word_lens.device)],
-            graph_of=batch.graph_of[idx.to(batch.graph_of.device)],
-            start=batch.start[idx.to(batch.start.device)],
-            maps=[batch.maps[i] for i in pick], start_nodes=[batch.start_nodes[i] for i in pick],
-            tokens=[batch.tokens[i] for i in pick] if batch.tokens is not None else None)
-        with torch.inference_mode():
-            steps = plan_step_log_probs(self.model, sub, [o for _, o in rows], mem)
-        for (i, _), st in zip(rows, steps):
-            out[i].append(float(sum(st)))
+        for r in range(max(map(len, others), default=0)):
+            ranked = [o[r] if r < len(o) else p for o, p in zip(others, plans)]
+            with torch.inference_mode():
+                steps = plan_step_log_probs(self.model, batch, ranked, memory)
+            for i, o in enumerate(others):
+                if r < len(o):
+                    out[i].append(float(sum(steps[i])))
         return out
 
     def _add_alternatives(self, r: Result, p: Prepared, others, other_lps, k: int) -> None:
