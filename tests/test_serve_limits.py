@@ -57,7 +57,7 @@ class SlowNavigator:
     def fork(self):
         return SlowNavigator(self.log)
 
-    def run(self, prepared, decoder, attention, attention_limit=None):
+    def run(self, prepared, decoder, attention, attention_limit=None, alternatives=None):
         big = any(len(p.map.triplets) > 50 for p in prepared)
         time.sleep(1.5 if big else 0.01)
         self.log.append(("big" if big else "small", time.monotonic()))
@@ -130,3 +130,51 @@ def test_estimated_triplets_err_high():
         assert estimated_triplets(doc) >= len(map_from_obj(doc, source="m").triplets)
     assert estimated_triplets({"nodes": [], "edges": [{}] * 7}) == 7
     assert estimated_triplets("no map") == estimated_triplets({"corridors": 3}) == 0
+
+
+def test_the_lane_process_reads_every_field_of_the_request(tmp_path):
+    """The lane must answer as the batches do: a start pose and alternatives reach it (they
+    were dropped on the way: the lane answered from no start, with three plans), and POST
+    /route on a big inline map is read there too."""
+    from fastapi.testclient import TestClient
+    from conftest import EXAMPLES, big_layout
+    from navplan.apps.http.serve import create_app
+    model = tiny_checkpoint(tmp_path / "tiny.pt")
+    doc = big_layout(300)
+    text = "go out of the office and turn left then walk down the corridor"
+    in_process = Navigator.load(model, threads=None)
+    in_process.path = None       # no lane process: the in-process large lane decodes it
+    with TestClient(create_app(in_process, {})) as c:
+        first = c.post("/translate", json={"instruction": text, "map": doc, "start": "O-1"})
+        pose = {k: first.json()["poses"][0][k] for k in ("x", "y", "yaw")}   # O-1's own pose
+        posed = {"instruction": text, "map": doc, "start_pose": pose, "alternatives": 2}
+        want = c.post("/translate", json=posed).json()
+        route = {"map": doc, "to": "O-40", "start_pose": pose}
+        want_route = c.post("/route", json=route).json()
+    assert want["start"] == "O-1" and want["start_pose"]["how"] == "in room"
+    assert len(want["alternatives"]) == 2 and want_route["end_room"] == "O-40"
+    nav = Navigator.load(model, threads=None)
+    with TestClient(create_app(nav, {"floor": EXAMPLES / "floor.json"}, warm_lane=True)) as c:
+        r = c.post("/translate", json=posed)
+        assert r.status_code == 200, r.text
+        assert r.json() == want
+        r = c.post("/route", json=route)
+        assert r.status_code == 200, r.text
+        assert r.json() == want_route
+        health = c.get("/healthz").json()
+        assert health["translated"] == 1 and health["batches"] == 0   # a route decodes nothing
+        bad = c.post("/route", json={**route, "to": "attic"})
+        assert bad.status_code == 422 and "attic" in bad.json()["detail"]
+
+
+def test_the_lane_worker_refuses_a_field_it_does_not_read():
+    """A field added to POST /translate and not to the worker is a bug answered as one, never
+    an answer made without it."""
+    from navplan.apps.http.lane_worker import answer_one
+    status, value = answer_one(None, {
+        "task": "translate", "instruction": "go", "map": {}, "start": "O-0", "start_pose": None,
+        "alternatives": 3, "decoder": "masked", "attention": False, "attention_limit": None,
+        "speed": "fast"})
+    assert status == "bug" and "does not read ['speed']" in value
+    status, value = answer_one(None, {"task": "fly", "map": {}})
+    assert status == "bug" and "does not read" in value

@@ -29,6 +29,11 @@ def greedy_decode(*args, **kwargs) -> list[Plan]:
     return run(*args, **kwargs)
 
 
+def beam_nbest(*args, **kwargs) -> list[list[Plan]]:
+    from .beam import beam_nbest as run
+    return run(*args, **kwargs)
+
+
 # Beam search's bounds, the one rule for every interface (the flags, the API, the service's
 # schema, the ROS node's parameters). A width's cost grows with it (1,000,000 tried to allocate
 # 72 GB) and 32 is far past where wider beams stop helping; past alpha 10, len**alpha overflows
@@ -136,3 +141,12 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     if spec.name == "masked-names":
         plans = apply_goal_names(plans, batch.maps, batch.start_nodes, batch.tokens)
     return plans
+
+
+def nbest(models, batch, spec: DecodeSpec, n: int, memory=None) -> list[list[Plan]]:
+    """Per example up to ``n`` distinct executable plans, best first: beam search with the beam
+    settings of ``spec`` (its width raised to ``n``), whatever decoder ``spec`` names. What the
+    answers' alternatives and the confidence read (navplan.api)."""
+    spec = DecodeSpec.of(spec)
+    return beam_nbest(models, batch, n, beam=spec.beam, alpha=spec.alpha,
+                      require_room=spec.require_room, memory=memory)

@@ -23,6 +23,9 @@ COMMAND_MODULES = [
     "navplan.apps.cli.cmd_show",
     "navplan.apps.cli.cmd_bench",
     "navplan.apps.cli.cmd_translate",
+    "navplan.apps.cli.cmd_route",
+    "navplan.apps.cli.cmd_calibrate",
+    "navplan.apps.cli.cmd_mcp",
     "navplan.apps.cli.cmd_map",
     "navplan.apps.cli.cmd_serve",
     "navplan.apps.cli.cmd_ros",
@@ -64,6 +67,8 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 2
     args = build_parser().parse_args(argv)
+    # the command line as given, for the reports that record the command that made them
+    args.command_line = list(argv)
     try:
         code = int(args.func(args) or 0)
         sys.stdout.flush()     # here, where a closed pipe is still caught

@@ -6,13 +6,14 @@ from __future__ import annotations
 import json
 import sys
 
-from ...api import Navigator, instruction_tokens, plan_json
+from ...api import DEFAULT_ALTERNATIVES, Navigator, instruction_tokens, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown
 from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from ..instructions import read_instruction_file
-from .common import add_beam_args, add_device_arg, beam_settings, threads_int
+from .common import (add_beam_args, add_device_arg, add_start_args, alternatives_int,
+                     beam_settings, threads_int, write_whole)
 
 
 FILE_CHUNK = 64   # --file lines decoded (and then printed) together: one batch
@@ -26,8 +27,9 @@ def register(sub) -> None:
     p.add_argument("--model", metavar="CKPT",
                    help="model checkpoint (default: the bundled model, if installed)")
     p.add_argument("--map", required=True, metavar="FILE", help="map file (.json, .yaml, .graph)")
-    p.add_argument("--start", metavar="NODE",
-                   help="start node, e.g. O-1 (with --file: for lines without their own)")
+    add_start_args(p, "start node, e.g. O-1 (with --file: for lines without their own)")
+    p.add_argument("--alternatives", metavar="K", type=alternatives_int, default=None,
+                   help="how many plans to list, the plan itself first (default 3)")
     p.add_argument("--file", metavar="F",
                    help="instructions one a line, '#' lines skipped, optionally "
                         "START<TAB>instruction ('-': standard input)")
@@ -58,7 +60,20 @@ def format_result(r) -> str:
                      f"cannot be executed from {', '.join(shown(n, limit=10**6) for n in last)}")
     if r.in_words:
         lines.append(f"in words:   {shown(r.in_words, limit=10**6)}")
+    if r.start_pose is not None:
+        sp = r.start_pose
+        node = shown(f"[{r.start}]" if " " in r.start else r.start, limit=10**6)
+        lines.append(f"start pose: ({sp['x']:g}, {sp['y']:g}, yaw {sp['yaw']:g}): {sp['how']} "
+                     f"{node}, {sp['distance_m']:g} m from its pose")
+    if r.destination is not None:
+        lines.append(f"to:         {shown(r.destination, limit=10**6)}")
     lines.append(f"confidence: {r.confidence:.3f}")
+    for i, a in enumerate(r.alternatives[1:], 2):
+        ends = shown(a["end_room"] or ", ".join(a["end_nodes"]) or "-", limit=10**6)
+        lines.append(f"option {i}:   {a['probability']:.3f} {' '.join(a['behaviors'])} "
+                     f"(ends at {ends})")
+    if r.clarify:
+        lines.append(f"clarify:    {shown(r.clarify, limit=10**6)}")
     for w in r.warnings:
         lines.append(f"warning:    {w}")
     return "\n".join(lines)
@@ -67,8 +82,11 @@ def format_result(r) -> str:
 def run(args) -> int:
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
-    if args.file is None and args.start is None:
-        raise NavplanError("--start NODE is needed (where the instruction starts)")
+    if args.file is None and args.start is None and args.start_pose is None:
+        raise NavplanError("--start NODE or --start-pose X,Y,YAW is needed (where the "
+                           "instruction starts)")
+    if args.start is not None and args.start_pose is not None:
+        raise NavplanError("give --start NODE or --start-pose X,Y,YAW, not both")
     if args.attention and not args.json:
         raise NavplanError("--attention adds the attention weights to the JSON output: give "
                            "--json too (or `navplan show` for pictures of them)")
@@ -79,7 +97,8 @@ def run(args) -> int:
     spec = nav.decode_spec(args.decoder, **beam_settings(args))
     if args.file is None:
         r = nav.translate(args.instruction, m, args.start, decoder=spec,
-                          attention=args.attention)
+                          attention=args.attention, start_pose=args.start_pose,
+                          alternatives=args.alternatives or DEFAULT_ALTERNATIVES)
         print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
     src = "<stdin>" if args.file == "-" else args.file
@@ -96,16 +115,18 @@ def run(args) -> int:
         for ln in chunk:
             if ln.error is None:
                 start = ln.start or args.start
-                if start is None:
+                pose = args.start_pose if ln.start is None else None
+                if start is None and pose is None:
                     ln.error = "no start node: write START<TAB>instruction or give --start"
                     continue
                 try:
-                    prepared.append(nav.prepare(ln.text, m, start))
+                    prepared.append(nav.prepare(ln.text, m, start, pose))
                     good.append(ln)
                 except NavplanError as e:
                     ln.error = str(NavplanError(e.message, token=e.token))
         results = dict(zip((ln.lineno for ln in good),
-                           nav.run(prepared, decoder=spec, attention=args.attention)))
+                           nav.run(prepared, decoder=spec, attention=args.attention,
+                                   alternatives=args.alternatives or DEFAULT_ALTERNATIVES)))
         out = []
         for ln in chunk:
             if ln.error is not None:
@@ -120,9 +141,10 @@ def run(args) -> int:
             else:
                 out.append(f"[{src}:{ln.lineno}] from {r.start}: {r.instruction}\n"
                            f"{format_result(r)}\n\n")
-        # one write a chunk: Ctrl-C between two leaves whole answers, never half of one
-        sys.stdout.write("".join(out))
-        sys.stdout.flush()
+        # one write a chunk, whole: Ctrl-C leaves whole answers, never half of one (with the
+        # alternatives an answer is longer, and a chunk overfills a pipe, so the write blocks
+        # where the Ctrl-C comes: common.write_whole lets it finish first)
+        write_whole("".join(out))
     if bad:
         print(f"navplan: {bad} of {len(lines)} line(s) of {src} not translated", file=sys.stderr)
         return 2

@@ -20,8 +20,11 @@ from .worker import WorkerProcess
 class LaneProcess(WorkerProcess):
     """``await lane.translate(request)`` -> the plan's answer (api.plan_json) computed in the
     worker; a NavplanError for input that cannot be translated. ``request``: instruction,
-    map (an inline map document), start, decoder (a DecodeSpec), attention,
-    attention_limit."""
+    map (an inline map document), start or start_pose ({x, y, yaw}), alternatives (how many
+    plans the answer lists), decoder (a DecodeSpec), attention, attention_limit: every field
+    of POST /translate, so an answer from the lane is the answer the batches would give.
+    ``await lane.route(request)``: POST /route's answer (map, to, start or start_pose), read on
+    the same process, since reading the map is the slow part there too."""
 
     def __init__(self, model_path: str, threads: int | None = 1, device: str | None = None):
         super().__init__(_serve, "navplan-large-lane")
@@ -32,6 +35,14 @@ class LaneProcess(WorkerProcess):
         return self.model_path, self.threads, self.device   # its model loads as it starts
 
     async def translate(self, request: dict) -> dict:
+        answer = await self._ask({**request, "task": "translate"})
+        self.translated += 1
+        return answer
+
+    async def route(self, request: dict) -> dict:
+        return await self._ask({**request, "task": "route"})
+
+    async def _ask(self, request: dict) -> dict:
         async with self.turn():
             self.start()
             conn = self._conn
@@ -51,8 +62,16 @@ class LaneProcess(WorkerProcess):
             raise NavplanError(value)
         if status == "bug":
             raise RuntimeError("translation failed in the large-map worker:\n" + value)
-        self.translated += 1
         return value
+
+
+# What each task of the worker reads; anything else in a request is a bug of the server's (a
+# field added to POST /translate and not passed on here), answered as one, not ignored.
+_FIELDS = {
+    "translate": {"task", "instruction", "map", "start", "start_pose", "alternatives",
+                  "decoder", "attention", "attention_limit"},
+    "route": {"task", "map", "to", "start", "start_pose"},
+}
 
 
 def _serve(conn, model_path: str, threads, device) -> None:
@@ -60,23 +79,38 @@ def _serve(conn, model_path: str, threads, device) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # Ctrl-C is the server's to handle
     # the model's code (torch: seconds of imports) is imported here, once a Ctrl-C is ignored:
     # a Ctrl-C during those imports would end the worker with a traceback
-    from ...api import Navigator, plan_json
-    from ...maps.mapfile import map_from_obj
+    from ...api import Navigator
     nav = Navigator.load(model_path, threads=threads, device=device)
     while True:
         try:
             req = conn.recv()
         except (EOFError, OSError):   # the server is gone
             return
-        try:
-            prepared = nav.prepare(req["instruction"], map_from_obj(req["map"], source="map"),
-                                   req["start"])
-            r = nav.run([prepared], req["decoder"], req["attention"],
-                        attention_limit=req["attention_limit"])[0]
-            answer = ("ok", plan_json(prepared.map.name, r))
-        except NavplanError as e:
-            answer = ("error", str(e))
-        except Exception:
-            answer = ("bug", traceback.format_exc())
+        answer = answer_one(nav, req)
         del req
         conn.send(answer)
+
+
+def answer_one(nav, req: dict) -> tuple[str, object]:
+    """("ok", the answer's JSON), ("error", a NavplanError's line) or ("bug", a traceback)."""
+    # the worker's imports, made once _serve has ignored Ctrl-C (see there)
+    from ...api import DEFAULT_ALTERNATIVES, plan_json, route
+    from ...maps.mapfile import map_from_obj
+    try:
+        unknown = set(req) - _FIELDS.get(req.get("task"), set())
+        if unknown:    # a field this worker would drop: say so, never answer without it
+            raise RuntimeError(f"the large-map worker does not read {sorted(unknown)}")
+        m = map_from_obj(req["map"], source="map")
+        if req["task"] == "route":
+            r = route(m, req["to"], req.get("start"), start_pose=req.get("start_pose"))
+        else:
+            prepared = nav.prepare(req["instruction"], m, req.get("start"),
+                                   req.get("start_pose"))
+            r = nav.run([prepared], req["decoder"], req["attention"],
+                        attention_limit=req["attention_limit"],
+                        alternatives=req.get("alternatives", DEFAULT_ALTERNATIVES))[0]
+        return "ok", plan_json(m.name, r)
+    except NavplanError as e:
+        return "error", str(e)
+    except Exception:
+        return "bug", traceback.format_exc()
