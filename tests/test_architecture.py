@@ -46,7 +46,8 @@ ENTRY_POINT_MAY = {"cli"}
 PIPELINE_FLOORS = [
     # what the rest reads: scores, checkpoints, progress bars, a plan in words, what made a
     # result, the report of a reproduction (table.md, its figures), attention statistics
-    {"metrics", "checkpoint", "progress", "describe", "provenance", "report", "analysis"},
+    {"metrics", "checkpoint", "progress", "describe", "provenance", "report", "analysis",
+     "calibration"},
     {"evaluate", "floors"},          # a model's plans for examples, and their scores
     {"train", "api"},                # a model made; a model used (what every app calls)
     {"bench", "reproduce"},          # the experiments: they train, evaluate and report

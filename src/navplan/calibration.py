@@ -16,15 +16,18 @@ The calibration, the clarify ``margin`` and how they were chosen live in the che
 that loads the checkpoint answers with them. A checkpoint without one answers with the raw
 shares (``method: none``) and says so (``Navigator.info``).
 
-Numbers only: the decoding is navplan.api's (the fitting translates dev through the same
-``Navigator.run`` every interface calls), the reports are apps/cli/cmd_calibrate.py's.
+Numbers only: the decoding is navplan.api's (``navplan calibrate`` translates dev through the
+same ``Navigator.run`` every interface calls and hands the candidates here), the reports are
+apps/cli/cmd_calibrate.py's.
 """
 from __future__ import annotations
 
 import math
+import random
 from dataclasses import asdict, dataclass, field
 
 from .errors import NavplanError
+from .files import write_atomic
 
 CANDIDATES = 5          # beam candidates scored beside the chosen plan (and the most k lists)
 METHODS = ("none", "temperature", "isotonic")
@@ -134,7 +137,6 @@ def ece_interval(conf: list[float], correct: list[bool], resamples: int = 200,
                  seed: int = 0) -> tuple[float, float]:
     """A 95% bootstrap interval of :func:`ece` (examples resampled with replacement): how much
     of a split's ECE is the sampling noise of ~1,000 examples in 10 bins."""
-    import random
     rng = random.Random(seed)
     n = len(conf)
     values = []
@@ -284,22 +286,6 @@ def fit(samples: list[Sample], decoder: str, split: str = "dev") -> tuple[Calibr
 
 # --------------------------------------------------------------------------- a split
 
-def samples_of(nav, examples, maps, decoder: str, batch_size: int = 64) -> list[Sample]:
-    """Translate ``examples`` (a split, on their own graphs) through ``nav.run``, the path every
-    interface takes, and read each answer's candidates back as a :class:`Sample`."""
-    from .api import MAX_ALTERNATIVES, Prepared
-    from .data.dataset import example_graph
-    prepared = [Prepared(ex.instruction, list(ex.tokens), example_graph(ex, maps), ex.start, [])
-                for ex in examples]
-    results = nav.run(prepared, decoder, batch_size=batch_size, alternatives=MAX_ALTERNATIVES)
-    out = []
-    for ex, r in zip(examples, results):
-        gold = list(ex.behaviors)
-        out.append(Sample([a["log_prob"] for a in r.alternatives],
-                          [a["behaviors"] == gold for a in r.alternatives], r.step_confidence))
-    return out
-
-
 def figures(cal: Calibration | None, samples: list[Sample]) -> dict:
     """Of one split under ``cal``: ECE, accuracy, mean confidence, the reliability table and
     the clarify rule's figures at ``cal.margin``. ``cal`` None: the per-step geometric mean
@@ -324,9 +310,10 @@ def figures(cal: Calibration | None, samples: list[Sample]) -> dict:
 def picture(rows_by_split: dict[str, dict[str, list[dict]]], path) -> None:
     """Reliability diagrams, one panel a split: accuracy against confidence per bin, raw
     shares and calibrated, the diagonal perfect calibration, bar widths the bins' counts."""
+    # the pictures' library, loaded only to draw one
     import matplotlib
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # after use("Agg"): no window system here
     splits = list(rows_by_split)
     fig, axes = plt.subplots(1, len(splits), figsize=(4.2 * len(splits), 4.2), squeeze=False)
     for ax, split in zip(axes[0], splits):
@@ -343,7 +330,6 @@ def picture(rows_by_split: dict[str, dict[str, list[dict]]], path) -> None:
         ax.legend(loc="upper left", fontsize=8)
     axes[0][0].set_ylabel("exact match (accuracy of the bin)")
     fig.tight_layout()
-    from .files import write_atomic
     try:    # atomic, as every file navplan writes (navplan.files)
         write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=110))
     finally:

@@ -44,11 +44,12 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    # the model's code (torch: seconds) only once the arguments are read
     from ...api import Navigator, default_model_path
-    from ...calibration import CANDIDATES, fit, figures, picture, samples_of
+    from ...calibration import CANDIDATES, Calibration, fit, figures, picture
     from ...checkpoint import read_checkpoint, save_atomic
     from ...data.dataset import dataset_for
-    from ...reproduce import git_commit
+    from ...provenance import git_commit
 
     model = Path(args.model) if args.model else default_model_path()
     out = Path(args.out)
@@ -84,7 +85,6 @@ def run(args) -> int:
     ckpt["calibration"] = cal.to_dict()
     save_atomic(ckpt, out)
 
-    from ...calibration import Calibration
     tables = {split: {"step confidence": figures(None, s), "raw share": figures(Calibration(), s),
                       "calibrated": figures(cal, s)} for split, s in samples.items()}
     print(f"wrote {out}: {cal.method} calibration (T = {cal.temperature:.3f}), clarify margin "
@@ -162,3 +162,21 @@ def markdown(info: dict) -> str:
                          f"{_f(r['accuracy'])} |")
         lines.append("")
     return "\n".join(lines) + "\n"
+
+
+def samples_of(nav, examples, maps, decoder: str, batch_size: int = 64) -> list:
+    """Translate ``examples`` (a split, on their own graphs) through ``nav.run``, the path every
+    interface takes, and read each answer's candidates back as calibration Samples."""
+    # the model's code (torch), loaded only once a command needs it, as in run()
+    from ...api import MAX_ALTERNATIVES, Prepared
+    from ...calibration import Sample
+    from ...data.dataset import example_graph
+    prepared = [Prepared(ex.instruction, list(ex.tokens), example_graph(ex, maps), ex.start, [])
+                for ex in examples]
+    results = nav.run(prepared, decoder, batch_size=batch_size, alternatives=MAX_ALTERNATIVES)
+    out = []
+    for ex, r in zip(examples, results):
+        gold = list(ex.behaviors)
+        out.append(Sample([a["log_prob"] for a in r.alternatives],
+                          [a["behaviors"] == gold for a in r.alternatives], r.step_confidence))
+    return out
