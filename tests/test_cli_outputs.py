@@ -179,7 +179,8 @@ def test_unseen_names_script_renames_consistently():
     assert names == ["O-3", "C-1", "O-4"]
     table = mod.unseen_table(names, known)
     assert table == {"O-3": "O-31", "C-1": "C-11", "O-4": "O-32"}
-    assert mod.relabel("C-1 nt O-3 O-4 E", table) == "C-11 nt O-31 O-32 E"
+    from navplan.data.names import renamed_node
+    assert renamed_node("C-1 nt O-3 O-4 E", table) == "C-11 nt O-31 O-32 E"
     import random
     shuffled = mod.shuffled_table(names, known, random.Random(0))
     assert len(set(shuffled.values())) == 3
