@@ -1,4 +1,4 @@
-"""What room names outside the dataset's ranges cost (issue 25, item 9).
+"""What room names outside the dataset's ranges cost.
 
 The model embeds each node name (O-3, C-1, ...) as a token of its training vocabulary; a name it
 has never seen (O-28 and up, C-10 and up, ...) is read as <unk>. This scores the dev split with
