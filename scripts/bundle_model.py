@@ -80,6 +80,13 @@ def main() -> int:
     run_info = results["runs"][run_name]
     training = training_lines(small, results, run_info, args.trained_by, args.trained_at)
     beam = small["decoding"]
+    names_line = (
+        "It reads the names an instruction gives (`names`: each word and triplet marked with "
+        "the place it names, navplan.data.names), and a map's ids it never saw stand in for "
+        "known ids of their kind, so `O-107` is read like any office (`navplan map check "
+        "--model` warns only where a map has more places of a kind than it knows)."
+        if cfg.get("names") else
+        "Other node names map to `<unk>` too (`navplan map check --model` lists them).")
     card = f"""# Model card: bundled `{args.name}.pt`
 
 - **Model**: {cfg['model']} translator (Cerda-Mardini et al. 2020 on Zang et al. 2018):
@@ -89,7 +96,7 @@ def main() -> int:
 - **Data**: Zang et al.'s dataset, train split; **{results['graphs']}**. The vocabulary holds
   the words of the training instructions and the node parts of the training graphs (room and
   corridor names, `@<slot>` names of empty corridor slots, the headings N/W/S/E) and the
-  behaviors; other words and names map to `<unk>` (`navplan map check --model` lists them).
+  behaviors; other words map to `<unk>`. {names_line}
   It reads maps best whose corridors are rows of positions, as the layout graphs are.
 {training}
 - **Evaluated** by `{results['command']}` at commit `{results['commit'][:7]}`
