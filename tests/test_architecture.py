@@ -45,10 +45,12 @@ ENTRY_POINT_MAY = {"cli"}
 # directly in navplan/ or a package there (floors/).
 PIPELINE_FLOORS = [
     # what the rest reads: scores, checkpoints, progress bars, a plan in words, what made a
-    # result, the report of a reproduction (table.md, its figures), attention statistics
+    # result, the report of a reproduction (table.md, its figures), attention statistics, what
+    # confidence means, a request checked and the shape of an answer
     {"metrics", "checkpoint", "progress", "describe", "provenance", "report", "analysis",
-     "calibration"},
-    {"evaluate", "floors"},          # a model's plans for examples, and their scores
+     "calibration", "request", "answer"},
+    # a model's plans for examples and their scores; how sure an answer is (its alternatives)
+    {"evaluate", "floors", "alternatives"},
     {"train", "api"},                # a model made; a model used (what every app calls)
     {"bench", "reproduce"},          # the experiments: they train, evaluate and report
 ]
@@ -190,6 +192,7 @@ def test_the_pipeline_runs_one_way():
     assert floor["train"] < floor["reproduce"] and floor["evaluate"] < floor["reproduce"]
     assert floor["provenance"] < min(floor[m] for m in ("train", "reproduce", "bench"))
     assert floor["report"] < floor["reproduce"]
+    assert max(floor[m] for m in ("request", "answer", "alternatives")) < floor["api"]
     assert sum(len(f) for f in PIPELINE_FLOORS) == len(floor)   # a name on one floor only
 
 
@@ -272,7 +275,7 @@ def test_no_modules_import_one_another():
 # its turn comes (issue 38, after the merge that touches them). The list may only shrink: a file
 # named here that has no such import any more fails the test, so that its name goes too.
 IMPORTS_TO_COMMENT = {
-    "navplan/api.py", "navplan/apps/cli/__init__.py", "navplan/apps/cli/cmd_bench.py",
+    "navplan/apps/cli/__init__.py", "navplan/apps/cli/cmd_bench.py",
     "navplan/apps/cli/cmd_evaluate.py", "navplan/apps/cli/cmd_reproduce.py",
     "navplan/apps/cli/cmd_train.py",
     "navplan/apps/cli/common.py", "navplan/decode/__init__.py", "navplan/decode/dispatch.py",

@@ -27,36 +27,38 @@ translates the others.
 """
 from __future__ import annotations
 
-import dataclasses
 import threading
-import typing
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
+from .alternatives import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
+                           check_alternatives, other_candidates, weigh)
+from .answer import Result, answer_types, attention_dict, plan_json
 from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
-from .calibration import CANDIDATES, Calibration
+from .calibration import Calibration
 from .config import DEFAULT_DECODER
 from .data.names import name_index
-from .data.tokenize import shown as shown_token, tokenize
+from .data.tokenize import shown as shown_token
+from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
-from .maps.graph import Map, node_aliases, node_name, node_parts
-from .maps.mapfile import load_map, map_from_obj
-from .maps.poses import NO_GEOMETRY, locate, plan_poses
+from .maps.graph import Map, node_aliases, node_parts
+from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to
-from .describe import clarify_question, plan_in_words
 from .paths import BUNDLED_MODEL
+from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
+                      START_IN_CORRIDOR, Prepared, as_map, instruction_tokens, plan_warnings,
+                      resolve_start)
+
+# What every app imports from here, a request's and an answer's pieces among them (their
+# homes: navplan.request, navplan.answer, navplan.alternatives).
+__all__ = ["DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS", "MAX_TOKENS",
+           "MAX_WORD_CHARS", "BUNDLED_MODEL", "Navigator", "Prepared", "Result", "answer_types",
+           "as_map", "attention_dict", "check_alternatives", "default_model_path",
+           "instruction_tokens", "plan_json", "plan_warnings", "resolve_start", "route"]
 
 # torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
 # where a model is loaded or run, so that every app can import this module cheaply.
-
-# What one instruction may be, on every interface (the service's schema and the ROS node's
-# message limit read these too). Each is checked before the work whose cost grows with it:
-# characters before tokenizing, then tokens and word length before the model's vocabulary.
-MAX_CHARS = 20_000          # characters of one instruction
-MAX_TOKENS = 300            # its tokens (the longest instruction of the dataset has 263)
-MAX_WORD_CHARS = 100        # characters of one of its words (no English word has 50)
 
 
 def default_model_path() -> Path:
@@ -64,141 +66,6 @@ def default_model_path() -> Path:
         raise NavplanError(f"no bundled model at {BUNDLED_MODEL}; pass --model CKPT (a "
                            "checkpoint written by `navplan train`)")
     return BUNDLED_MODEL
-
-
-@dataclass
-class Result:
-    """One translation. ``confidence`` is the chance that the plan is exactly right, as the
-    checkpoint's calibration (navplan.calibration, fitted on dev by ``navplan calibrate``) reads
-    the plan's share of probability among its candidates; a checkpoint without a calibration
-    gives the raw share. ``alternatives`` lists the plan and the next best distinct executable
-    plans (the plan first), each with its end and its own such probability; ``clarify`` asks
-    which one is meant where the best two are closer than the calibration's margin.
-
-    ``step_confidence`` is the same number whichever decoder found the plan: the plan's
-    per-step geometric-mean probability under the model, each behavior and the final <eos>
-    read back by teacher forcing on the model's unmasked distribution (so a map-masked
-    decoder's renormalised choices do not inflate it); ``log_prob`` is that plan's total
-    log-probability, ``step_confidence = exp(log_prob / (len(behaviors) + 1))``. ``warnings``
-    say what makes the plan doubtful: unknown words or node names, too few known words, no
-    word naming where to end, a plan that ends where it started."""
-    instruction: str
-    start: str
-    behaviors: list[str]
-    nodes: list[Any]            # per step: the node, or a sorted list where the step is ambiguous
-    executable: bool
-    failed_at: int | None       # index of the first behavior that cannot be executed
-    end_nodes: list[str]
-    confidence: float           # calibrated chance that the plan is exactly right (see above)
-    log_prob: float             # its total log-probability under the model, <eos> included
-    decoder: str
-    tokens: list[str] = field(default_factory=list)
-    warnings: list[str] = field(default_factory=list)
-    # Fewer than MIN_KNOWN_WORDS known words say where to go ("left", "go there"): the plan is
-    # mostly the model's guess (a warning says which words). The ROS node sends no such plan
-    # to a robot unless its publish_guesses parameter is set.
-    guess: bool = False
-    attention: dict | None = None   # {"heads": [[[w]*T]*M]*H, "words": [...], "triplets": [...]}
-    # On a layout map, per node of ``nodes`` its pose in the map frame {node, id, x, y, yaw}
-    # (navplan.maps.poses), the Route Server node ids of the walk, and the named places it
-    # passes; on a map without geometry None, None, [] and ``poses_note`` says why.
-    poses: list[dict] | None = None
-    route: list[int] | None = None
-    places: list[dict] = field(default_factory=list)
-    poses_note: str | None = None
-    # The plan in words, step by step (navplan.describe): "Leave office 12 and turn left; ..."
-    in_words: str = ""
-    step_confidence: float = 0.0     # per-step geometric-mean probability (see above)
-    # The plan and the next best distinct executable plans, the plan first: {behaviors,
-    # end_nodes, end_room, probability, log_prob, in_words} each (see above).
-    alternatives: list[dict] = field(default_factory=list)
-    # A question in words where the best two plans are close ("Do you mean office 6 or
-    # office 7?"), else None. Not ``ambiguous``, which is about one plan's steps on a graph map.
-    clarify: str | None = None
-    # Where the start came from a pose {x, y, yaw}: the pose, the node it was resolved to and
-    # how far that node's pose is (navplan.maps.poses.locate); None for a start node.
-    start_pose: dict | None = None
-    # A route's destination as it was read ("the nearest kitchen (K-0)", "place reception
-    # (O-3)"); None for a translation.
-    destination: str | None = None
-
-    @property
-    def ambiguous(self) -> bool:
-        """Whether a step of the plan may lead to more than one node (a map without geometry)."""
-        return any(isinstance(n, list) for n in self.nodes)
-
-    @property
-    def end(self) -> str | None:
-        return self.end_nodes[0] if len(self.end_nodes) == 1 else None
-
-    @property
-    def end_room(self) -> str | None:
-        """The place the plan ends in: the room, or for a corridor position (``C-1 nt O-4 N``)
-        its corridor; None where the plan fails or the map cannot tell which node it reached."""
-        return node_name(self.end) if self.end is not None else None
-
-    # What an answer holds besides the dataclass fields: these properties (``end`` is left
-    # out: ``end_nodes`` and ``end_room`` say it). answer_types() reads the same two lists.
-    ANSWER_PROPERTIES = ("ambiguous", "end_room")
-
-    def to_dict(self) -> dict:
-        """The answer's fields, as every interface sends them: each key always (``attention``
-        is null unless asked for), the big attention last."""
-        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
-             if f.name != "attention"}
-        d.update({k: getattr(self, k) for k in self.ANSWER_PROPERTIES})
-        d["attention"] = self.attention
-        return d
-
-    def plan_line(self) -> str:
-        """``O-1 ool C-1 ...`` with ambiguous steps written {C-1|C-2}, '?' after a failure."""
-        parts = [_node_str(self.start)]
-        for i, b in enumerate(self.behaviors):
-            parts += [b, _node_str(self.nodes[i + 1]) if i + 1 < len(self.nodes) else "?"]
-        return " ".join(parts)
-
-
-def plan_json(map_name: str | None, result: Result) -> dict:
-    """The answer for one translation, as `navplan translate --json`, the HTTP service and the
-    ROS 2 node all send it."""
-    return {"map": map_name, **result.to_dict()}
-
-
-DEFAULT_ALTERNATIVES = 3
-MAX_ALTERNATIVES = CANDIDATES + 1    # the plan and every candidate the confidence reads
-
-
-def check_alternatives(k) -> int:
-    """``k`` as how many plans an answer lists, else a NavplanError saying the range."""
-    if isinstance(k, bool) or not isinstance(k, int) or not 1 <= k <= MAX_ALTERNATIVES:
-        raise NavplanError(f"alternatives must be an integer from 1 to {MAX_ALTERNATIVES} "
-                           "(how many plans to list, the plan itself first)", token=str(k))
-    return k
-
-
-def _alternative(m: Map, start: str, behaviors, probability: float, log_prob: float) -> dict:
-    """One entry of ``Result.alternatives``."""
-    ends = sorted(m.walk(start, behaviors).end_nodes)
-    return {"behaviors": list(behaviors), "end_nodes": ends,
-            "end_room": node_name(ends[0]) if len(ends) == 1 else None,
-            "probability": probability, "log_prob": log_prob,
-            "in_words": plan_in_words(m, start, behaviors)}
-
-
-def answer_types() -> dict[str, tuple[Any, str | None]]:
-    """Each key of :func:`plan_json`'s answer, in order, with its type and (for the properties)
-    its docstring: what the HTTP service's response model is built from, so a new field of
-    :class:`Result` is in every interface's answer."""
-    hints = typing.get_type_hints(Result)
-    out: dict[str, tuple[Any, str | None]] = {"map": (str | None, "the map's name")}
-    out.update({f.name: (hints[f.name], None) for f in dataclasses.fields(Result)
-                if f.name != "attention"})
-    for name in Result.ANSWER_PROPERTIES:
-        fget = getattr(Result, name).fget
-        doc = " ".join((fget.__doc__ or "").split()) or None
-        out[name] = (typing.get_type_hints(fget)["return"], doc)
-    out["attention"] = (hints["attention"], None)
-    return out
 
 
 ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, not decoded
@@ -225,88 +92,8 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
         warnings=warnings, poses=poses, route=route_ids, places=places,
         poses_note=None if poses is not None else NO_GEOMETRY, in_words=in_words,
         step_confidence=1.0, start_pose=located,
-        alternatives=[_alternative(m, start, behaviors, 1.0, 0.0)], destination=how)
+        alternatives=[alternative(m, start, behaviors, 1.0, 0.0)], destination=how)
 
-
-def _node_str(n) -> str:
-    if isinstance(n, str):
-        n = shown_token(n, limit=10**6)         # right-to-left or invisible: escaped
-        return f"[{n}]" if " " in n else n      # a corridor position: C-1 nt O-4 K-0 N
-    return "{" + "|".join(_node_str(x) for x in n) + "}"
-
-
-@dataclass
-class Prepared:
-    """One validated request: tokens, the map and the start node."""
-    instruction: str
-    tokens: list[str]
-    map: Map
-    start: str
-    warnings: list[str]
-    known_words: frozenset = frozenset()   # distinct known tokens that are not function words
-    start_pose: dict | None = None         # where the start came from a pose (maps.poses.locate)
-
-
-def as_map(m) -> Map:
-    """A Map, a path to a map file, or an inline map document (dict) -> Map."""
-    if isinstance(m, Map):
-        return m
-    if isinstance(m, dict):
-        return map_from_obj(m, source="<map>")
-    if isinstance(m, (str, Path)):
-        return load_map(m)
-    raise NavplanError(f"a map must be a Map, a map file path or a map object, not "
-                       f"{type(m).__name__}")
-
-
-def instruction_tokens(instruction) -> list[str]:
-    """The tokens of an instruction that is text and not empty, else a NavplanError: what
-    every interface checks first (the CLI before it loads the model)."""
-    if not isinstance(instruction, str):
-        raise NavplanError("the instruction must be text")
-    if len(instruction) > MAX_CHARS:
-        raise NavplanError(f"the instruction is too long: {len(instruction):,} characters (at "
-                           f"most {MAX_CHARS:,})")
-    try:
-        instruction.encode("utf-8")
-    except UnicodeEncodeError as e:
-        # Bytes that were not UTF-8 reach Python as lone surrogates (command-line
-        # arguments, a surrogateescape stdin, a JSON "\udc80"): refuse them as --file does
-        # rather than translate a replacement character.
-        raise NavplanError(f"the instruction is not UTF-8 text (undecodable character at "
-                           f"position {e.start + 1})") from None
-    tokens = tokenize(instruction)
-    if not tokens:
-        raise NavplanError("the instruction is empty: nothing to translate")
-    if len(tokens) > MAX_TOKENS:
-        raise NavplanError(f"the instruction is too long: {len(tokens)} tokens (at most "
-                           f"{MAX_TOKENS})")
-    longest = max(tokens, key=len)
-    if len(longest) > MAX_WORD_CHARS:
-        raise NavplanError(f"a word of the instruction is too long: {len(longest):,} characters "
-                           f"(at most {MAX_WORD_CHARS}): {shown_token(longest)}")
-    return tokens
-
-
-START_IN_CORRIDOR = ("the start is a corridor position, not a room: the model learned plans "
-                     "that start in a room, so the first steps are less sure")
-
-
-def resolve_start(m: Map, start, start_pose) -> tuple[str, dict | None]:
-    """(the start node, the pose it came from as :func:`~navplan.maps.poses.locate` says it,
-    or None): one of a node name and a pose, never both."""
-    if start_pose is not None:
-        if start not in (None, ""):
-            raise NavplanError("give a start node or a start pose, not both")
-        located = locate(m, start_pose)
-        return located["node"], located
-    if start is None or start == "":
-        raise NavplanError("the start node is missing (give a start node, or a start pose "
-                           "{x, y, yaw} on a layout map)")
-    if not isinstance(start, str):
-        raise NavplanError(f"the start node must be text, a node id such as O-0, not the "
-                           f"{type(start).__name__} {shown_token(repr(start))}")
-    return start, None
 
 
 class Navigator:
@@ -318,7 +105,7 @@ class Navigator:
         self.path = path
         self.vocabs = model.vocabs
         self._lock = threading.Lock()
-        from .checkpoint import decode_settings
+        from .checkpoint import decode_settings    # checkpoint loads torch: not at import
         # beam settings the checkpoint's own figures were measured with (chosen on dev)
         self.decoding = decode_settings(self.ckpt)
         # what confidence means and when to ask (fitted on dev by `navplan calibrate`)
@@ -340,6 +127,7 @@ class Navigator:
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
         auto or cuda:N; default cpu, see navplan.devices). ``threads``: torch's thread count
         (navplan.devices.set_threads; None leaves it)."""
+        # checkpoint and devices load torch: only where a model is loaded
         from .checkpoint import load_checkpoint
         from .devices import resolve_device, set_threads
         set_threads(threads)
@@ -350,7 +138,7 @@ class Navigator:
 
     @property
     def device(self):
-        from .devices import device_of
+        from .devices import device_of    # devices loads torch: only for a loaded model
         return device_of(self.model)
 
     @property
@@ -366,7 +154,7 @@ class Navigator:
         """The :class:`~navplan.decode.DecodeSpec` a request asks for: ``decoder`` with the
         beam ``settings`` it gives (None: not given) and, for the rest, the checkpoint's own
         (``decoding``). NavplanError for a bad value or a setting the decoder does not read."""
-        from .decode import DecodeSpec
+        from .decode import DecodeSpec    # decode loads torch: only where a model decodes
         return DecodeSpec.resolve(decoder, self.decoding, **settings)
 
     # ------------------------------------------------------------------ validation
@@ -517,9 +305,10 @@ class Navigator:
 
     def _run_batch(self, prepared, spec, attention, attention_limit=None,
                    k: int = DEFAULT_ALTERNATIVES) -> list[Result]:
+        # torch, and the modules that load it: only where a model is run
         import torch
         from .data.batch import make_batch
-        from .decode import decode, encode, nbest
+        from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
         batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
                            self._batch_cache, device=self.device)
@@ -528,13 +317,9 @@ class Navigator:
             memory = encode(self.model, batch, self._graph_cache)
             plans = decode(self.model, batch, spec, memory=memory)
             scores = plan_step_log_probs(self.model, batch, plans, memory)
-            # the candidates the confidence is read from: the same beam search whatever the
-            # decoder (the checkpoint's beam settings, CANDIDATES wide), so the same plan gets
-            # the same confidence from every decoder
-            others = [[c for c in cs if c.behaviors != p.behaviors] for cs, p in
-                      zip(nbest(self.model, batch, self.decode_spec("beam"), CANDIDATES,
-                                memory=memory), plans)]
-            other_scores = self._score_others(batch, plans, others, memory)
+            # the candidates the confidence is read from (navplan.alternatives)
+            others, other_scores = other_candidates(self.model, batch, self.decode_spec("beam"),
+                                                    plans, memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
         for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
@@ -557,83 +342,8 @@ class Navigator:
                 poses_note=None if poses is not None else NO_GEOMETRY,
                 in_words=plan_in_words(p.map, p.start, plan.behaviors),
                 step_confidence=confidence(steps), start_pose=p.start_pose))
-            self._add_alternatives(results[-1], p, others[i], other_scores[i], k)
+            r = results[-1]
+            r.confidence, r.alternatives, r.clarify = weigh(
+                self.calibration, p.map, p.start, r.behaviors, r.log_prob, others[i],
+                other_scores[i], k)
         return results
-
-    def _score_others(self, batch, plans, others, memory) -> list[list[float]]:
-        """Each example's other candidates' total log-probabilities, read back as the chosen
-        plan's are (one teacher-forced pass per rank, each on the batch's own encoding: one
-        pass over a row per candidate saved 2 ms of a single translation's 16 but cost 1 ms of
-        each batched one's 6.5, copying the encoding's rows)."""
-        import torch
-        from .decode.score import plan_step_log_probs
-        out: list[list[float]] = [[] for _ in plans]
-        for r in range(max(map(len, others), default=0)):
-            ranked = [o[r] if r < len(o) else p for o, p in zip(others, plans)]
-            with torch.inference_mode():
-                steps = plan_step_log_probs(self.model, batch, ranked, memory)
-            for i, o in enumerate(others):
-                if r < len(o):
-                    out[i].append(float(sum(steps[i])))
-        return out
-
-    def _add_alternatives(self, r: Result, p: Prepared, others, other_lps, k: int) -> None:
-        """Fill ``r.confidence``, ``r.alternatives`` and ``r.clarify`` from its candidates."""
-        probs = self.calibration.probabilities([r.log_prob] + other_lps)
-        r.confidence = probs[0]
-        ranked = sorted(zip(probs[1:], other_lps, others), key=lambda t: -t[0])
-        alts = [_alternative(p.map, p.start, r.behaviors, probs[0], r.log_prob)]
-        alts += [_alternative(p.map, p.start, o.behaviors, q, lp) for q, lp, o in ranked]
-        r.alternatives = alts[:k]
-        if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < \
-                self.calibration.margin:
-            r.clarify = clarify_question(p.map, p.start, r.behaviors, alts[1]["behaviors"])
-
-
-# What the plan-doubt warnings read. Function words say nothing about the way; the words that
-# say where a plan ends (a room is entered: "enter", "into", "door", "Office 9 is ...").
-FUNCTION_WORDS = frozenset("the a an and of to then you your it is are on at in this that "
-                           "will be there".split())
-MIN_KNOWN_WORDS = 3         # distinct known words (not function words) below which we warn
-ENDING_WORDS = frozenset("enter enters entering into in inside door doors doorway entrance "
-                         "entry reach reached arrive arrived destination across is be".split())
-
-
-def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
-    """Why a plan that looks fine may go nowhere: too few words the model knows, an instruction
-    that never says where to end, a plan that ends where it started."""
-    out = []
-    vocabs_known = p.known_words
-    if len(vocabs_known) < MIN_KNOWN_WORDS:
-        listed = ", ".join(shown_token(t) for t in sorted(vocabs_known)) or "none"
-        out.append(f"only {len(vocabs_known)} word(s) of the instruction that say where to go "
-                   f"are known to the model ({listed}): too few to plan from, so the plan is "
-                   f"mostly a guess")
-    if behaviors and not ENDING_WORDS & set(p.tokens):
-        out.append("the instruction does not say where to end (no word such as enter, into, "
-                   "door or is): the end is the model's guess")
-    if behaviors and walk.executable and set(walk.end_nodes) == {p.start}:
-        out.append(f"the plan ends where it started ({p.start}): it leaves and comes back")
-    return out
-
-
-def attention_dict(w, tokens, triplets, limit: int | None = None) -> dict:
-    """(heads, triplets, words) weights -> the JSON-ready attention of a Result.
-
-    With ``limit`` (weights in all), a map too big for it keeps only the triplets with the
-    highest weight in any head, in map order, and says so (``truncated``, ``triplet_index``):
-    a 5,000-triplet map would otherwise answer with megabytes of weights nobody reads."""
-    import torch
-    n_heads, n_trip, n_words = w.shape
-    index = None
-    if limit is not None and n_heads * n_trip * n_words > limit:
-        keep = max(1, limit // max(1, n_heads * n_words))
-        top = torch.topk(w.amax(dim=(0, 2)), keep).indices
-        index = sorted(int(k) for k in top)
-        w = w[:, index, :]
-    shown = range(n_trip) if index is None else index
-    return {"heads": torch.round(w.double(), decimals=5).tolist(), "words": list(tokens),
-            "triplets": [f"{triplets[k].src} {triplets[k].behavior} {triplets[k].dst}"
-                         for k in shown],
-            "total_triplets": n_trip, "truncated": index is not None,
-            **({"triplet_index": index} if index is not None else {})}

@@ -1,0 +1,79 @@
+"""How sure an answer is: the other plans a model finds for the same request, what the
+calibration (:mod:`navplan.calibration`) makes of their probabilities, the answer's
+``alternatives`` (the plan and the next best distinct executable plans) and its ``clarify``
+question where the best two are close (docs/confidence.md).
+
+The candidates are the same beam search whatever the decoder (the checkpoint's beam settings,
+:data:`~navplan.calibration.CANDIDATES` wide), so the same plan gets the same confidence from
+every decoder. :class:`navplan.api.Navigator` calls these for every batch it translates.
+"""
+from __future__ import annotations
+
+from .calibration import CANDIDATES, Calibration
+from .describe import clarify_question, plan_in_words
+from .errors import NavplanError
+from .maps.graph import Map, node_name
+
+DEFAULT_ALTERNATIVES = 3
+MAX_ALTERNATIVES = CANDIDATES + 1    # the plan and every candidate the confidence reads
+
+
+def check_alternatives(k) -> int:
+    """``k`` as how many plans an answer lists, else a NavplanError saying the range."""
+    if isinstance(k, bool) or not isinstance(k, int) or not 1 <= k <= MAX_ALTERNATIVES:
+        raise NavplanError(f"alternatives must be an integer from 1 to {MAX_ALTERNATIVES} "
+                           "(how many plans to list, the plan itself first)", token=str(k))
+    return k
+
+
+def alternative(m: Map, start: str, behaviors, probability: float, log_prob: float) -> dict:
+    """One entry of ``Result.alternatives``."""
+    ends = sorted(m.walk(start, behaviors).end_nodes)
+    return {"behaviors": list(behaviors), "end_nodes": ends,
+            "end_room": node_name(ends[0]) if len(ends) == 1 else None,
+            "probability": probability, "log_prob": log_prob,
+            "in_words": plan_in_words(m, start, behaviors)}
+
+
+def other_candidates(model, batch, beam_spec, plans, memory) -> tuple[list, list[list[float]]]:
+    """Per example of ``batch``, the candidates of a ``beam_spec`` search
+    :data:`~navplan.calibration.CANDIDATES` wide that are not its chosen plan (of ``plans``),
+    and their total log-probabilities read back as the chosen plan's are."""
+    from .decode import nbest     # decode loads torch: only where a model is run
+    others = [[c for c in cs if c.behaviors != p.behaviors] for cs, p in
+              zip(nbest(model, batch, beam_spec, CANDIDATES, memory=memory), plans)]
+    return others, _score_others(model, batch, plans, others, memory)
+
+
+def _score_others(model, batch, plans, others, memory) -> list[list[float]]:
+    """Each example's other candidates' total log-probabilities, read back as the chosen
+    plan's are (one teacher-forced pass per rank, each on the batch's own encoding: one
+    pass over a row per candidate saved 2 ms of a single translation's 16 but cost 1 ms of
+    each batched one's 6.5, copying the encoding's rows)."""
+    # torch, and the decoder's scoring that loads it: only where a model is run
+    import torch
+    from .decode.score import plan_step_log_probs
+    out: list[list[float]] = [[] for _ in plans]
+    for r in range(max(map(len, others), default=0)):
+        ranked = [o[r] if r < len(o) else p for o, p in zip(others, plans)]
+        with torch.inference_mode():
+            steps = plan_step_log_probs(model, batch, ranked, memory)
+        for i, o in enumerate(others):
+            if r < len(o):
+                out[i].append(float(sum(steps[i])))
+    return out
+
+
+def weigh(calibration: Calibration, m: Map, start: str, behaviors, log_prob: float, others,
+          other_lps: list[float], k: int) -> tuple[float, list[dict], str | None]:
+    """(the plan's confidence, the answer's ``k`` alternatives, its clarify question or None)
+    from the plan (``behaviors`` from ``start`` on ``m``, its ``log_prob``) and its other
+    candidates with their log-probabilities."""
+    probs = calibration.probabilities([log_prob] + other_lps)
+    ranked = sorted(zip(probs[1:], other_lps, others), key=lambda t: -t[0])
+    alts = [alternative(m, start, behaviors, probs[0], log_prob)]
+    alts += [alternative(m, start, o.behaviors, q, lp) for q, lp, o in ranked]
+    clarify = None
+    if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < calibration.margin:
+        clarify = clarify_question(m, start, behaviors, alts[1]["behaviors"])
+    return probs[0], alts[:k], clarify
