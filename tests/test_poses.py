@@ -11,7 +11,8 @@ from pathlib import Path
 import pytest
 
 from navplan.maps.mapfile import check_obj, load_map, map_from_obj
-from navplan.maps.poses import ROOM_DEPTH_M, SLOT_M, geometry_of, plan_poses
+from navplan.maps.frame import ROOM_DEPTH_M, SLOT_M
+from navplan.maps.poses import geometry_of, plan_poses
 from navplan.maps.routegraph import check_route_graph, doc_from_route_graph, route_graph
 
 ROOT = Path(__file__).resolve().parents[1]

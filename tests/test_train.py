@@ -150,7 +150,8 @@ def test_foreign_and_torn_checkpoints_are_navplan_errors(glove, tmp_path):
 
 def test_bench_functions_on_tiny_data(glove):
     """`navplan bench`'s measuring functions run and report sane figures (tiny data/model)."""
-    from navplan.bench import bench_train, bench_translate, machine_info, percentile
+    from navplan.bench import bench_train, bench_translate, percentile
+    from navplan.provenance import machine_info
     from navplan.model.factory import build_vocabs, new_model
     ds = tiny_dataset()
     r = bench_train(ds, tiny_config(glove, batch_size=2), steps=2)

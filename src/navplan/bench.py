@@ -35,8 +35,6 @@ from .decode import DecodeSpec, decode, encode
 from .evaluate import predict
 from .model.translator import set_fused
 from .model.factory import build_vocabs, new_model
-# machine_info: the machine a timing is measured on (cmd_bench reads it from here, with load_warning)
-from .provenance import machine_info  # noqa: F401
 from .train import DistInfo, batch_items, bucketed_batches, train_step
 
 

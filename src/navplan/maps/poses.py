@@ -7,13 +7,14 @@ A layout map (see :mod:`navplan.maps.usermap`) says where every corridor slot an
 
     frame: {slot_m: 2.0, origin: [12.5, -3.0], rotation_deg: 90, room_depth_m: 1.0}
 
-- ``slot_m``: metres between two neighbouring slots of a corridor (default :data:`SLOT_M`);
+- ``slot_m``: metres between two neighbouring slots of a corridor (default
+  :data:`~navplan.maps.frame.SLOT_M`);
 - ``origin``: where the layout's point (0, 0) (slot 0 of its first corridor) lies in the map
   frame (default ``[0, 0]``);
 - ``rotation_deg``: how far the layout is turned, counter-clockwise, in the map frame: with 0 the
   layout's east is the map's +x and its north the map's +y (default 0);
 - ``room_depth_m``: how far from the corridor's centre line a room's pose is, through its door
-  (default :data:`ROOM_DEPTH_M`), i.e. just inside the room.
+  (default :data:`~navplan.maps.frame.ROOM_DEPTH_M`), i.e. just inside the room.
 
 Poses: a corridor position (``C-1 nt O-4 N``) stands on its slot facing its heading; a room
 stands at its door, ``room_depth_m`` inside, facing into the room (the way one enters it). Yaw is
@@ -34,8 +35,7 @@ from functools import cached_property
 
 from ..domain import HEADING_UNIT
 from ..errors import NavplanError
-from .frame import (FRAME_KEYS, ROOM_DEPTH_M, SLOT_M, Frame, parse_frame,  # noqa: F401
-                    place_target)
+from .frame import Frame, place_target
 from .graph import natural_key
 from .layout import position_names
 from .usermap import is_position_graph, layout_doc_from_map, place_corridors

@@ -15,6 +15,7 @@ import json
 
 from ...config import MODELS
 from ...files import write_atomic
+from ...provenance import machine_info
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
     writable_file
@@ -68,7 +69,7 @@ def _common(p) -> None:
 def _start(args):
     if args.json:   # before the minutes of timing, not after them
         writable_file(args.json, "--json")
-    from ...bench import load_warning, machine_info
+    from ...bench import load_warning
     from ...devices import set_threads
     set_threads(args.threads)
     info = machine_info()

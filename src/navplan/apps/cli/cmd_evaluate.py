@@ -29,6 +29,7 @@ from ...config import DECODERS, DEFAULT_DECODER
 from ...data.dataset import SPLITS, parse_answer, read_lines
 from ...errors import NavplanError
 from ...files import write_atomic
+from ...provenance import git_commit, utc_now
 from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
                      beam_settings, writable_dir)
 
@@ -140,12 +141,10 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
                     results: str | None = None, device: str | None = None) -> int:
     """Mode C: every instruction of the floors under ``floors_dir`` translated by the model;
     prints the table, and with ``results`` (a file, '-' for standard output) the JSON."""
-    import datetime
     import hashlib
 
     from ...api import Navigator
     from ...floors import DEFAULT_FLOORS, evaluate_floors as run_floors, format_scores, load_floors
-    from ...reproduce import git_commit
     from .common import writable_file
 
     where = Path(floors_dir) if floors_dir else DEFAULT_FLOORS
@@ -164,7 +163,7 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
                + (["--device", device] if device not in (None, "cpu") else [])
                + (["--json", results] if results else []))
     out = {"command": " ".join(command), "commit": git_commit(),
-           "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+           "date": utc_now(),
            "model": nav.path,
            "model_sha256": hashlib.sha256(Path(nav.path).read_bytes()).hexdigest(),
            "model_epoch": nav.ckpt.get("epoch"), "decoder": decoder,
