@@ -292,6 +292,21 @@ def test_start_topic_changes_the_start(at_start, api):
     assert "no start node" in client.ask(text)["error"]
 
 
+def test_the_node_declares_the_parameters_the_command_has_flags_for(at_start):
+    """One declaration (navplan.apps.ros.parameters): the node's parameters are its entries and
+    beam search's settings, and `navplan ros` has a flag for each."""
+    from navplan.apps.cli import build_parser
+    from navplan.apps.ros.parameters import PARAMETERS
+    from navplan.decode.dispatch import BEAM_SETTINGS
+    node, _ = at_start
+    names = [p.name for p in PARAMETERS] + list(BEAM_SETTINGS)
+    assert set(node._parameters) - {"use_sim_time", "start_type_description_service"} == set(names)
+    args = build_parser().parse_args(["ros"])
+    assert {n: getattr(args, n) for n in names} == dict.fromkeys(names)   # None: not given
+    described = node.describe_parameters(["beam", "alpha", "map"])
+    assert "between 1 and 32" in described[0].description and described[2].read_only
+
+
 def test_parameters_are_checked(at_start):
     node, _ = at_start
     P = Parameter

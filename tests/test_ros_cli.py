@@ -13,6 +13,19 @@ def test_ros_args_go_to_ros():
     assert args.ros_args == ["-p", "decoder:=greedy", "-r", "__ns:=/robot1"]
 
 
+def test_the_flags_are_the_node_parameters_with_their_ranges(capsys):
+    import pytest
+    from navplan.apps.ros.parameters import PARAMETERS
+    args = build_parser().parse_args(["ros", "--alternatives", "2", "--publish-guesses",
+                                      "--tf-base-frame", "base_link", "--beam", "4"])
+    assert (args.alternatives, args.publish_guesses, args.tf_base_frame, args.beam) == \
+        (2, True, "base_link", 4)
+    assert {p.name for p in PARAMETERS} <= set(vars(args))
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["ros", "--alternatives", "99"])
+    assert "alternatives must be between 1 and" in capsys.readouterr().err
+
+
 def test_without_rclpy_one_line_says_how_to_install(monkeypatch, capsys):
     monkeypatch.setitem(sys.modules, "rclpy", None)   # makes `import rclpy` fail
     assert main(["ros", "--map", "floor.json"]) == 2

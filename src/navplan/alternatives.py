@@ -10,17 +10,21 @@ every decoder. :class:`navplan.api.Navigator` calls these for every batch it tra
 from __future__ import annotations
 
 from .calibration import CANDIDATES, Calibration
+from .config import Range
 from .describe import clarify_question, plan_in_words
 from .errors import NavplanError
 from .maps.graph import Map, node_name
 
 DEFAULT_ALTERNATIVES = 3
 MAX_ALTERNATIVES = CANDIDATES + 1    # the plan and every candidate the confidence reads
+# how many plans an answer may list: the one range of every interface (the flags, the ROS
+# parameter, the service's and the MCP tools' schemas)
+ALTERNATIVES = Range(1, MAX_ALTERNATIVES)
 
 
 def check_alternatives(k) -> int:
     """``k`` as how many plans an answer lists, else a NavplanError saying the range."""
-    if isinstance(k, bool) or not isinstance(k, int) or not 1 <= k <= MAX_ALTERNATIVES:
+    if isinstance(k, bool) or not isinstance(k, int) or ALTERNATIVES.problem(k):
         raise NavplanError(f"alternatives must be an integer from 1 to {MAX_ALTERNATIVES} "
                            "(how many plans to list, the plan itself first)", token=str(k))
     return k

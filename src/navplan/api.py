@@ -31,7 +31,7 @@ import threading
 from pathlib import Path
 from typing import Any, Sequence
 
-from .alternatives import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
+from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
                            check_alternatives, other_candidates, weigh)
 from .answer import Result, answer_types, attention_dict, plan_json
 from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
@@ -42,7 +42,7 @@ from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
-from .maps.graph import Map, node_aliases, node_parts
+from .maps.graph import node_aliases, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to
 from .paths import BUNDLED_MODEL
@@ -52,7 +52,7 @@ from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN
 
 # What every app imports from here, a request's and an answer's pieces among them (their
 # homes: navplan.request, navplan.answer, navplan.alternatives).
-__all__ = ["DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS", "MAX_TOKENS",
+__all__ = ["ALTERNATIVES", "DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS", "MAX_TOKENS",
            "MAX_WORD_CHARS", "BUNDLED_MODEL", "Navigator", "Prepared", "Result", "answer_types",
            "as_map", "attention_dict", "check_alternatives", "default_model_path",
            "instruction_tokens", "plan_json", "plan_warnings", "resolve_start", "route"]

@@ -76,14 +76,15 @@ def threads_problem(n) -> str | None:
 
 
 def option(default, help: str, *, choices: tuple | None = None, range: Range | None = None,
-           unset: tuple | None = None, flag: str | None = None):
+           unset: tuple | None = None, flag: str | None = None, what: str | None = None):
     """A dataclass field that says what it is: ``help`` (the flag's help text), its
     ``choices`` or numeric ``range``, ``unset``: (value, meaning) of a value outside the range
-    that means "not set" (threads 0: torch's own choice), and its command-line ``flag`` where
-    that is not ``--<name>``. The CLI flags are made from these (apps/common.py
-    add_dataclass_args) and :meth:`Config.validate` checks them."""
+    that means "not set" (threads 0: torch's own choice), its command-line ``flag`` where
+    that is not ``--<name>`` and ``what`` a message calls it where not by its name ("the beam
+    width"). The CLI flags are made from these (apps/common.py add_dataclass_args) and
+    :meth:`Config.validate` and :func:`field_problem` check them."""
     return field(default=default, metadata={"help": help, "choices": choices, "range": range,
-                                            "unset": unset, "flag": flag})
+                                            "unset": unset, "flag": flag, "what": what})
 
 
 def flag_of(cls, name: str) -> str:
@@ -278,3 +279,23 @@ def value_problem(kind: str, meta, v) -> str | None:
     if not isinstance(v, str) or not v:
         return "must be a non-empty string"
     return None
+
+
+def _field(cls, name: str) -> dataclasses.Field:
+    return next(f for f in dataclasses.fields(cls) if f.name == name)
+
+
+def field_problem(cls, name: str, v) -> str | None:
+    """Why ``v`` is not a value of the field ``name`` of the dataclass ``cls`` (a
+    :func:`option` field of Config or DecodeSpec), or None: the one check of a setting's type
+    and range, which the dataclass runs on itself and the ROS node on a parameter set."""
+    f = _field(cls, name)
+    return value_problem(f.type, f.metadata, v)
+
+
+def field_expected(cls, name: str) -> str:
+    """What a value of the field ``name`` of ``cls`` must be, in words ("an integer between 1
+    and 32", "a number >= 0 and <= 10", "true or false")."""
+    f = _field(cls, name)
+    kind = {"int": "an integer", "float": "a number", "bool": "true or false"}.get(f.type, "text")
+    return f"{kind} {f.metadata['range']}" if f.metadata.get("range") else kind

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from ..cache import IdentityCache
 from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
-                      DEFAULT_REQUIRE_ROOM, Range, option)
+                      DEFAULT_REQUIRE_ROOM, Range, field_expected, field_problem, option)
 from ..errors import NavplanError
 from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
 from .plan import Plan
@@ -49,10 +49,10 @@ class DecodeSpec:
     range make the --beam, --alpha and --require-room flags (apps/common.add_beam_args)."""
     name: str = DEFAULT_DECODER     # one of DECODERS; the commands' --decoder
     beam: int = option(DEFAULT_BEAM, "beam search: hypotheses kept per example",
-                       range=BEAM_WIDTHS)
+                       range=BEAM_WIDTHS, what="the beam width")
     alpha: float = option(DEFAULT_ALPHA, "beam search: length normalisation, finished plans "
                           "ranked by log p / len**alpha (0: none)",
-                          range=ALPHAS)
+                          range=ALPHAS, what="the length normalisation alpha")
     require_room: bool = option(DEFAULT_REQUIRE_ROOM, "beam search: a plan may only end where "
                                 "the robot can be in a room")
 
@@ -60,16 +60,11 @@ class DecodeSpec:
         if self.name not in DECODERS:
             raise NavplanError(f"unknown decoder (expected one of {', '.join(DECODERS)})",
                                token=str(self.name))
-        if isinstance(self.beam, bool) or not isinstance(self.beam, int) or \
-                BEAM_WIDTHS.problem(self.beam):
-            raise NavplanError(f"the beam width must be an integer {BEAM_WIDTHS}",
-                               token=str(self.beam))
-        if (isinstance(self.alpha, bool) or not isinstance(self.alpha, (int, float))
-                or ALPHAS.problem(self.alpha)):
-            raise NavplanError(f"the length normalisation alpha must be a number {ALPHAS}",
-                               token=str(self.alpha))
-        if not isinstance(self.require_room, bool):
-            raise NavplanError("require_room must be true or false", token=str(self.require_room))
+        for f in dataclasses.fields(self):   # the settings: each field's own type and range
+            v = getattr(self, f.name)
+            if f.name != "name" and field_problem(DecodeSpec, f.name, v):
+                raise NavplanError(f"{f.metadata['what'] or f.name} must be "
+                                   f"{field_expected(DecodeSpec, f.name)}", token=str(v))
 
     @classmethod
     def of(cls, spec: "DecodeSpec | str", **settings) -> "DecodeSpec":
@@ -110,10 +105,12 @@ class DecodeSpec:
         results.json records and the evaluation cache keys on)."""
         if self.name != "beam":
             return {}
-        return {"beam": self.beam, "alpha": self.alpha, "require_room": self.require_room}
+        return {name: getattr(self, name) for name in BEAM_SETTINGS}
 
 
-BEAM_SETTINGS = ("beam", "alpha", "require_room")   # the fields DecodeSpec.settings() returns
+# beam search's settings, the fields of DecodeSpec besides the decoder's name: what
+# DecodeSpec.settings() returns, the flags (add_beam_args), the ROS node's beam parameters
+BEAM_SETTINGS = tuple(f.name for f in dataclasses.fields(DecodeSpec) if f.name != "name")
 
 
 def encode(model, batch, graph_cache: IdentityCache | None = None):

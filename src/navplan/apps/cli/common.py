@@ -102,7 +102,8 @@ def add_graphs_override_args(p) -> None:
 
 def beam_settings(args) -> dict:
     """The beam settings a command line gives (None: not given, the checkpoint's apply)."""
-    return {"beam": args.beam, "alpha": args.alpha, "require_room": args.require_room}
+    from ...decode.dispatch import BEAM_SETTINGS    # as add_beam_args: decode's, read late
+    return {name: getattr(args, name) for name in BEAM_SETTINGS}
 
 
 # argparse types for options that are not Config fields (those are checked by Config.validate).
@@ -198,8 +199,14 @@ def start_pose_arg(text: str) -> dict:
 
 
 def alternatives_int(text: str) -> int:
-    from ...api import MAX_ALTERNATIVES        # the one range (api.check_alternatives)
-    return _int_in(1, MAX_ALTERNATIVES, f"alternatives are 1 to {MAX_ALTERNATIVES}")(text)
+    from ...api import ALTERNATIVES        # the one range (api.check_alternatives)
+    return range_int(ALTERNATIVES, "alternatives")(text)
+
+
+def range_int(allowed: Range, name: str):
+    """The argparse type of an integer option with its range (not a Config or DecodeSpec
+    field: those are add_dataclass_args's)."""
+    return _int_in(allowed.lo, allowed.hi, f"{name} must be {allowed}")
 
 
 def add_start_args(p: argparse.ArgumentParser, start_help: str) -> None:

@@ -52,8 +52,9 @@ from fastapi_offline import FastAPIOffline
 from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema, create_model
 
 from ... import __version__
-from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, MAX_TOKENS,
-                    MAX_WORD_CHARS, answer_types, as_map, instruction_tokens, plan_json, route)
+from ...api import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS,
+                    MAX_TOKENS, MAX_WORD_CHARS, answer_types, as_map, instruction_tokens,
+                    plan_json, route)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...domain import BEHAVIORS, KINDS
@@ -126,7 +127,7 @@ class TranslateRequest(BaseModel):
     start_pose: StartPose | None = Field(None, description=(
         "the robot's pose in the map frame of a layout map, instead of start: the start is "
         "the room or corridor slot it stands at or faces"))
-    alternatives: int | None = Field(None, ge=1, le=MAX_ALTERNATIVES, description=(
+    alternatives: int | None = Field(None, ge=ALTERNATIVES.lo, le=ALTERNATIVES.hi, description=(
         f"how many plans the answer lists, the plan itself first (default "
         f"{DEFAULT_ALTERNATIVES})"))
     decoder: Literal[DECODERS] = DEFAULT_DECODER  # type: ignore[valid-type]

@@ -24,7 +24,7 @@ from mcp.server.mcpserver.exceptions import ToolError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from ... import __version__
-from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, MAX_TOKENS, Navigator,
+from ...api import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_CHARS, MAX_TOKENS, Navigator,
                     answer_types, as_map, plan_json)
 from ...config import DECODERS, DEFAULT_DECODER
 from ...describe import plan_in_words
@@ -134,7 +134,7 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                                                     description="the person's instruction")],
                   map: MapName, start: StartNode = None, start_pose: StartPose | None = None,
                   decoder: Literal[DECODERS] = DEFAULT_DECODER,  # type: ignore[valid-type]
-                  alternatives: Annotated[int, Field(ge=1, le=MAX_ALTERNATIVES)] =
+                  alternatives: Annotated[int, Field(ge=ALTERNATIVES.lo, le=ALTERNATIVES.hi)] =
                   DEFAULT_ALTERNATIVES) -> Answer:
         m = the_map(map)
         try:

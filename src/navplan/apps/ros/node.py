@@ -2,7 +2,8 @@
 
 Node ``navplan`` (rename or namespace it with ``--ros-args -r __node:=... -r __ns:=...``).
 
-Parameters (the command's flags set their defaults; ``--ros-args -p name:=value`` overrides):
+Parameters (declared once, in :mod:`navplan.apps.ros.parameters`, with the ``navplan ros``
+flags made from them; the flags set their defaults, ``--ros-args -p name:=value`` overrides):
     model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
     device    where the model runs: cpu | cuda | auto (default cpu). Read-only.
     map       the map file (.json, .yaml or .graph). Read-only; required.
@@ -91,15 +92,14 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, Navigator, as_map,
                     check_alternatives, plan_json, route)
-from ...config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown as shown_token
-from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
-from ...devices import DEFAULT_DEVICE, DEVICES
+from ...decode.dispatch import BEAM_SETTINGS
 from ...domain import node_kind
 from ...errors import NavplanError
 from ...maps.poses import check_plan_poses, geometry_of, locate, pose_problem
 from ..draw import coords
 from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
+from .parameters import PARAMETERS, NodeParameter, beam_parameters
 
 NODE_NAME = "navplan"
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
@@ -109,7 +109,6 @@ MAX_MESSAGE = MAX_CHARS + 2_000
 ECHOED_CHARS = 1000         # of an instruction, in the error answer that repeats it
 MAX_BATCH = 32              # most queued instructions decoded together
 REQUEST_KEYS = ("instruction", "to", "start", "start_pose", "alternatives", "id")
-BEAM_PARAMETERS = ("beam", "alpha", "require_room")
 
 # Instructions may come in bursts (a planner queues a mission's legs at once): the executor
 # takes them off the DDS queue only as fast as it spins, so that queue is deep enough for a
@@ -143,9 +142,6 @@ def path_problem(m, answer: dict) -> str | None:
                             answer.get("executable", False),
                             geo.bounds() if geo is not None else None,
                             geo.doors if geo is not None else ())
-
-
-DEFAULT_POSE_TOPIC = "~/initialpose"
 
 
 def yaw_of(q) -> float:
@@ -360,32 +356,16 @@ class _Job:
 class NavplanNode(Node):
     """Loads the model and the map once, then answers ~/instruction on ~/plan."""
 
-    def __init__(self, *, model: str | None = None, map: str | None = None,
-                 start: str | None = None, decoder: str | None = None,
-                 frame_id: str | None = None, threads: int | None = 1,
-                 beam: int | None = None, alpha: float | None = None,
-                 require_room: bool | None = None, device: str | None = None,
-                 pose_topic: str | None = None, tf_base_frame: str | None = None,
-                 alternatives: int | None = None, publish_guesses: bool = False, **node_kw):
-        super().__init__(NODE_NAME, **node_kw)
-        self._declare("model", model or "", "checkpoint path; empty: the bundled model", True)
-        self._declare("device", device or DEFAULT_DEVICE, " | ".join(DEVICES), True)
-        self._declare("map", map or "", "map file (.json, .yaml, .graph)", True)
-        self._declare("start", start or "", "the robot's current node; also set by ~/start")
-        self._declare("decoder", decoder or DEFAULT_DECODER, " | ".join(DECODERS))
-        self._declare("frame_id", frame_id or "map", "frame of ~/plan_markers, ~/path, ~/goal")
-        self._declare("alternatives", alternatives or DEFAULT_ALTERNATIVES,
-                      f"plans each answer lists, the plan first (1 to {MAX_ALTERNATIVES})",
-                      kind="an integer")
-        self._declare("pose_topic", DEFAULT_POSE_TOPIC if pose_topic is None else pose_topic,
-                      "PoseWithCovarianceStamped topic that sets the start from the robot's "
-                      "pose (e.g. /initialpose, /amcl_pose); empty: none", True)
-        self._declare("tf_base_frame", tf_base_frame or "",
-                      "look the start pose up in TF (frame_id -> this frame, e.g. base_link) "
-                      "for every instruction; empty: no lookup", True)
-        self._declare("publish_guesses", bool(publish_guesses),
-                      "send plans that are mostly a guess (too few known words) on ~/path",
-                      kind="true or false")
+    def __init__(self, *, threads: int | None = 1, **given):
+        """``given``: a value for any of the parameters (parameters.PARAMETERS and beam
+        search's, navplan.decode.dispatch.BEAM_SETTINGS; None: the default), the rest rclpy's
+        Node options (context, parameter_overrides, ...)."""
+        values = {p.name: given.pop(p.name, None) for p in PARAMETERS}
+        beam = {name: given.pop(name, None) for name in BEAM_SETTINGS}
+        super().__init__(NODE_NAME, **given)
+        self._declared: dict[str, NodeParameter] = {}
+        for param in PARAMETERS:
+            self._declare(param, values[param.name])
 
         map_path = self.get_parameter("map").value
         if not map_path:
@@ -396,26 +376,15 @@ class NavplanNode(Node):
                                f"{self.get_parameter('model').value or 'bundled'}")
         self.map = as_map(map_path)
         self.xy = node_xy(self.map)
-        for name in ("start", "decoder", "alternatives"):
-            problem = self._problem(name, self.get_parameter(name).value)
-            if problem:
-                raise NavplanError(problem)
+        self._check_parameters(PARAMETERS)
         self.navigator = Navigator.load(self.get_parameter("model").value or None,
                                         threads=threads,
                                         device=self.get_parameter("device").value)
         # beam settings: the flags', else the checkpoint's dev-chosen ones
-        chosen = self.navigator.decode_spec("beam", beam=beam, alpha=alpha,
-                                            require_room=require_room)
-        self._declare("beam", chosen.beam, f"beam width (decoder beam), {BEAM_WIDTHS}",
-                      kind="an integer")
-        self._declare("alpha", float(chosen.alpha), f"beam length normalisation, {ALPHAS}",
-                      kind="a number such as 1.0")
-        self._declare("require_room", chosen.require_room,
-                      "beam plans must end in a room", kind="true or false")
-        for name in BEAM_PARAMETERS:
-            problem = self._problem(name, self.get_parameter(name).value)
-            if problem:
-                raise NavplanError(problem)
+        beam_params = beam_parameters(self.navigator.decode_spec("beam", **beam))
+        for param in beam_params:
+            self._declare(param, None)
+        self._check_parameters(beam_params)
         self._pose_start: tuple[dict, str] | None = None   # (pose, node) of ~/initialpose
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
@@ -451,16 +420,25 @@ class NavplanNode(Node):
 
     # -------------------------------------------------------------- parameters, ~/start
 
-    def _declare(self, name: str, default, description: str, read_only: bool = False,
-                 kind: str | None = None):
+    def _declare(self, param: NodeParameter, given) -> None:
+        """Declare ``param`` with the value ``given`` (None: its default)."""
+        self._declared[param.name] = param
+        name, kind = param.name, param.kind
         try:
-            self.declare_parameter(name, default, ParameterDescriptor(
-                description=description, read_only=read_only))
+            self.declare_parameter(name, param.value(given), ParameterDescriptor(
+                description=param.described(), read_only=param.read_only))
         except InvalidParameterTypeException:   # e.g. -p start:=3 reads as an integer
             if kind is not None:
                 raise NavplanError(f"parameter {name} must be {kind}") from None
             raise NavplanError(f"parameter {name} must be text (quote it: -p '{name}:=\"...\"')"
                                ) from None
+
+    def _check_parameters(self, params) -> None:
+        """The values ``params`` start with, checked as a change would be: NavplanError."""
+        for param in params:
+            problem = self._problem(param.name, self.get_parameter(param.name).value)
+            if problem:
+                raise NavplanError(problem)
 
     def _problem(self, name: str, value) -> str | None:
         if name == "start" and value and value not in self.map.nodes:
@@ -468,15 +446,9 @@ class NavplanNode(Node):
                 (" ..." if len(self.map.nodes) > 12 else "")
             return (f"start node {value!r} is not in map {shown_token(str(self.map.name or '?'))} "
                     f"(its nodes: {shown})")
-        if name == "decoder" and value not in DECODERS:
-            return f"unknown decoder {value!r} (expected one of {', '.join(DECODERS)})"
-        if name in ("beam", "alpha"):    # the bounds every interface has (decode.dispatch)
-            problem = (BEAM_WIDTHS if name == "beam" else ALPHAS).problem(value)
-            if problem:
-                return f"parameter {name} {problem}, not {value}"
-        if name == "alternatives" and not 1 <= value <= MAX_ALTERNATIVES:
-            return f"parameter alternatives must be 1 to {MAX_ALTERNATIVES}, not {value}"
-        return None
+        # the choices and bounds every interface has (decode.dispatch, navplan.alternatives)
+        param = self._declared.get(name)
+        return param.problem(value) if param is not None else None
 
     def decode_spec(self):
         """The decoder and beam settings the parameters say now."""
@@ -484,7 +456,7 @@ class NavplanNode(Node):
         if decoder != "beam":
             return self.navigator.decode_spec(decoder)
         return self.navigator.decode_spec(decoder, **{
-            name: self.get_parameter(name).value for name in BEAM_PARAMETERS})
+            name: self.get_parameter(name).value for name in BEAM_SETTINGS})
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         for p in params:
@@ -728,10 +700,9 @@ def _init_rclpy(ros_args, default_hook) -> None:
             os.close(saved)
 
 
-def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, threads=1,
-        device=None, ros_args=(), beam=None, alpha=None, require_room=None, pose_topic=None,
-        tf_base_frame=None, alternatives=None, publish_guesses=False) -> int:
-    """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly."""
+def run(*, threads=1, ros_args=(), **given) -> int:
+    """Start rclpy and spin the node until SIGINT or SIGTERM, then close it cleanly.
+    ``given``: the parameters' values (:class:`NavplanNode`), None where not given."""
     # rclpy.init installs handlers that shut the context down (spin then raises
     # ExternalShutdownException) and afterwards call the handler that was there before. With
     # Python's own SIGINT handler that would also raise KeyboardInterrupt at whatever line runs
@@ -756,11 +727,7 @@ def run(*, model=None, map=None, start=None, decoder=None, frame_id=None, thread
         _STARTING.set()
         if _STOP.is_set():    # a signal during rclpy.init
             raise _Stopped()
-        node = NavplanNode(model=model, map=map, start=start, decoder=decoder,
-                           frame_id=frame_id, threads=threads, beam=beam, alpha=alpha,
-                           require_room=require_room, device=device, pose_topic=pose_topic,
-                           tf_base_frame=tf_base_frame, alternatives=alternatives,
-                           publish_guesses=publish_guesses)
+        node = NavplanNode(threads=threads, **given)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         try:
