@@ -142,12 +142,12 @@ def test_bad_checkpoint(tmp_path):
 def test_beam_decodes_the_batch_the_api_encoded_once(nav, floor, monkeypatch):
     """Beam through the API is beam_decode on the same batch, from the memory the API made for
     the attention weights: the batch is encoded once, not again inside beam search."""
-    from navplan.data.batch import make_batch
+    from navplan.data.batch import BatchItem, make_batch
     from navplan.decode.beam import beam_decode
     text = "go out of the office and turn left"
     tokens = nav.prepare(text, floor, "O-0").tokens
     with torch.inference_mode():
-        direct = beam_decode(nav.model, make_batch([(tokens, floor, "O-0", None)], nav.vocabs),
+        direct = beam_decode(nav.model, make_batch([BatchItem(tokens, floor, "O-0")], nav.vocabs),
                              beam=3, alpha=1.0)[0]
     encodes = []
     real_encode = nav.model.encode
@@ -202,7 +202,7 @@ def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
     geometric-mean probability under the model, as the training path (Translator.forward)
     computes it; and the same calibrated confidence (the candidates are one beam search's)."""
     import math
-    from navplan.data.batch import make_batch
+    from navplan.data.batch import BatchItem, make_batch
     text = "go out of the office and turn left walk down the corridor"
     results = {d: nav.translate(text, floor, "O-0", decoder=d)
                for d in ("masked", "greedy", "masked-zang", "beam")}
@@ -211,7 +211,7 @@ def test_confidence_is_the_plans_score_whichever_decoder_found_it(nav, floor):
         assert r.step_confidence == pytest.approx(math.exp(r.log_prob / steps), rel=1e-6)
         # independently: teacher forcing through the training forward pass
         tokens = nav.prepare(text, floor, "O-0").tokens
-        batch = make_batch([(tokens, floor, "O-0", list(r.behaviors))], nav.vocabs)
+        batch = make_batch([BatchItem(tokens, floor, "O-0", list(r.behaviors))], nav.vocabs)
         with torch.inference_mode():
             nav.model.eval()
             logp = torch.log_softmax(nav.model(batch).float(), dim=-1)[0]

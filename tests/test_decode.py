@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from navplan.data.batch import Vocabs, make_batch
+from navplan.data.batch import BatchItem, Vocabs, make_batch
 from navplan.maps.graph import Map, Triplet
 from navplan.decode.beam import beam_decode
 from navplan.decode.greedy import greedy_decode
@@ -46,7 +46,7 @@ def test_greedy_and_beam_agree_on_a_start_with_no_way_out(model):
     ds, net = model
     ex = ds.examples["train"][0]
     dead_end = Map([Triplet("C-1", "ior", "O-1")], name="one-way")   # nothing leaves O-1
-    batch = make_batch([(ex.tokens, dead_end, "O-1", None)], net.vocabs)
+    batch = make_batch([BatchItem(ex.tokens, dead_end, "O-1")], net.vocabs)
     greedy = greedy_decode(net, batch, masked=True)[0]
     beam = beam_decode(net, batch, beam=3)[0]
     assert greedy.behaviors == beam.behaviors == []
@@ -58,7 +58,7 @@ def test_greedy_and_beam_agree_on_a_start_with_no_way_out(model):
 def test_beam_of_width_one_is_masked_greedy(model):
     ds, net = model
     exs = ds.examples["train"]
-    batch = make_batch([(e.tokens, ds.maps[e.map_id], e.start, None) for e in exs], net.vocabs)
+    batch = make_batch([BatchItem(e.tokens, ds.maps[e.map_id], e.start) for e in exs], net.vocabs)
     with torch.inference_mode():
         greedy = greedy_decode(net, batch, masked=True)
         beam = beam_decode(net, batch, beam=1)
@@ -89,7 +89,7 @@ def test_every_decoder_takes_an_ensemble_and_one_model_is_an_ensemble_of_one(mod
     ds, net = model
     other = build(glove, seed=2)[1]
     exs = ds.examples["train"]
-    batch = make_batch([(e.tokens, ds.maps[e.map_id], e.start, None) for e in exs], net.vocabs)
+    batch = make_batch([BatchItem(e.tokens, ds.maps[e.map_id], e.start) for e in exs], net.vocabs)
     pair = Ensemble([net, other])
     plans = {}
     for name in DECODERS:
@@ -120,9 +120,9 @@ def test_beam_stops_sooner_with_the_plans_of_the_search_run_to_its_end():
     floor = as_map(EXAMPLES / "floor.json")
     lines = [ln.split("\t") for ln in (EXAMPLES / "instructions.txt").read_text().splitlines()
              if ln.strip() and not ln.startswith("#")]
-    items = [(p.tokens, floor, start, None) for start, text in lines
+    items = [BatchItem(p.tokens, floor, start) for start, text in lines
              for p in [nav.prepare(text, floor, start)]]
-    items += [(items[0][0], floor, s, None) for s in ("O-3", "K-0", "R-1")]   # other starts
+    items += [BatchItem(items[0].tokens, floor, s) for s in ("O-3", "K-0", "R-1")]   # other starts
     batch = make_batch(items, nav.vocabs, device=nav.device)
     max_len = nav.model.config.max_decode_len
 
@@ -150,3 +150,15 @@ def test_beam_stops_sooner_with_the_plans_of_the_search_run_to_its_end():
             assert fast_steps <= full_steps == max_len
             sooner += fast_steps < full_steps
     assert sooner >= 8, sooner
+
+
+def test_greedy_and_beam_are_search_strategies():
+    """The decode loop's interface is a typed protocol (decode.search.SearchStrategy) that
+    both strategies meet."""
+    from navplan.decode.beam import BeamSearch
+    from navplan.decode.greedy import GreedySearch
+    from navplan.decode.mask import MapMask
+    from navplan.decode.search import SearchStrategy
+    assert isinstance(GreedySearch(MapMask()), SearchStrategy)
+    assert isinstance(BeamSearch(3, 1.0, MapMask()), SearchStrategy)
+    assert not isinstance(object(), SearchStrategy)

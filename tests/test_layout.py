@@ -163,14 +163,16 @@ def test_batches_of_graphs_with_different_part_counts_share_encodings():
     """A map's part tensor is cached with its own width, so a later batch whose widest node
     has fewer parts than an earlier batch's reuses it (it once failed there)."""
     from navplan.cache import IdentityCache
-    from navplan.data.batch import Vocabs, make_batch
+    from navplan.data.batch import BatchItem, Vocabs, make_batch
     wide = position_graph(layout_of(FLOOR))              # junction slots: 3 parts after the name
     narrow = parse_graph_line("O-1 ool C-1 nt O-1 N ; C-1 nt O-1 N iol O-1")
     vocabs = Vocabs.build([["go"]], [wide, narrow])
     cache = IdentityCache()
-    both = make_batch([(["go"], wide, "O-1", None), (["go"], narrow, "O-1", None)], vocabs, cache)
-    alone = make_batch([(["go"], narrow, "O-1", None)], vocabs, cache)
+    both = make_batch([BatchItem(["go"], wide, "O-1"), BatchItem(["go"], narrow, "O-1")], vocabs,
+                      cache)
+    alone = make_batch([BatchItem(["go"], narrow, "O-1")], vocabs, cache)
     assert both.node_parts.shape[-1] > alone.node_parts.shape[-1] == 2
     assert torch.equal(alone.node_parts[0, :2, :, :2], both.node_parts[1, :2, :, :2])
-    again = make_batch([(["go"], narrow, "O-1", None), (["go"], wide, "O-1", None)], vocabs, cache)
+    again = make_batch([BatchItem(["go"], narrow, "O-1"), BatchItem(["go"], wide, "O-1")], vocabs,
+                       cache)
     assert torch.equal(again.node_parts[1], both.node_parts[0])

@@ -61,13 +61,13 @@ def test_the_place_is_read_in_the_encoded_graph_not_the_masks(glove):
     """A mask with doors the encoder never read (dense_maps' mask-* variants: evaluate swaps
     batch.maps for the mask's) reads zeros there instead of indexing past the encoded
     triplets."""
-    from navplan.data.batch import make_batch
+    from navplan.data.batch import BatchItem, make_batch
     from navplan.data.dense import densify
     _, model = build(glove, location_input=True, hidden=16)
     dense = densify(CORRIDOR, "sides")
     assert len(dense.triplets) > len(CORRIDOR.triplets)
     for decode in (greedy_decode, beam_decode):
-        batch = make_batch([("exit the office and turn left".split(), CORRIDOR, "O-0", None)],
+        batch = make_batch([BatchItem("exit the office and turn left".split(), CORRIDOR, "O-0")],
                            model.vocabs)
         batch.maps = [dense]
         assert batch.encoded_maps() == [CORRIDOR]

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import torch
 
-from navplan.data.batch import make_batch
+from navplan.data.batch import BatchItem, make_batch
 from navplan.domain import BEHAVIORS
 from navplan.maps.graph import Map, Triplet
 from navplan.data.tokenize import tokenize
@@ -217,7 +217,7 @@ def test_masked_decoding_stays_on_the_map(glove, kind):
             m = random_map(rng, rng.randint(2, 8))
             start = rng.choice(m.nodes)
             tokens = tokenize(rng.choice(RAW)[1])[:rng.randint(1, 20)]
-            items.append((tokens, m, start, None))
+            items.append(BatchItem(tokens, m, start))
         batch = make_batch(items, model.vocabs)
         plans = greedy_decode(model, batch, masked=True, max_len=12)
         for (tokens, m, start, _), p in zip(items, plans):

@@ -9,7 +9,7 @@ import random
 import torch
 
 from conftest import overfit, tiny_config
-from navplan.data.batch import Vocabs, make_batch, name_codes
+from navplan.data.batch import BatchItem, Vocabs, make_batch, name_codes
 from navplan.maps.graph import node_aliases
 from navplan.data.names import (LAST_NAMED, NAMED, goal_named, name_index, triplet_codes,
                                 word_codes)
@@ -102,7 +102,7 @@ def test_unseen_ids_are_read_as_free_known_ids_of_their_kind():
 
 
 def _examples(rng: random.Random, numbers: list[int], n: int):
-    """(tokens, map, start, plan): leave O-0 to the left and enter the office named, one of
+    """Batch items with their plans: leave O-0 to the left and enter the office named, one of
     four doors numbered ``numbers`` in a random order."""
     out = []
     for _ in range(n):
@@ -110,7 +110,7 @@ def _examples(rng: random.Random, numbers: list[int], n: int):
         m = corridor([f"O-{k}" for k in ids])
         goal = rng.randrange(4)
         words = tokenize(f"exit the office and turn left . enter office {ids[goal]} .")
-        out.append((words, m, "O-0", ["ool"] + ["cf"] * (goal + 1) + ["iol"]))
+        out.append(BatchItem(words, m, "O-0", ["ool"] + ["cf"] * (goal + 1) + ["iol"]))
     return out
 
 
@@ -135,7 +135,7 @@ def test_a_model_that_reads_names_stops_at_the_named_room_on_ids_it_never_saw(gl
     overfit(model, batch, steps=400)
     test = _examples(random.Random(1), list(range(101, 110)), 24)
     assert "O-101" not in vocabs.nodes
-    plans = decode(model, make_batch([(w, m, s, None) for w, m, s, _ in test], vocabs), "masked")
+    plans = decode(model, make_batch([t._replace(behaviors=None) for t in test], vocabs), "masked")
     right = sum(p.behaviors == gold for p, (_, _, _, gold) in zip(plans, test))
     assert right >= 22, f"{right} of {len(test)}"
     # what it read: the name of the goal, in the words and at its door

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 from .cache import IdentityCache
-from .data.batch import make_batch
+from .data.batch import example_items, make_batch
 from .data.dataset import example_graph
 from .domain import KINDS
 from .files import write_atomic
@@ -66,8 +66,7 @@ def attention_statistics(model, examples, maps, batch_size: int = 128) -> dict:
     cache = IdentityCache()
     for b in range(0, len(examples), batch_size):
         exs = examples[b:b + batch_size]
-        batch = make_batch([(e.tokens, example_graph(e, maps), e.start, None) for e in exs],
-                           model.vocabs, cache)
+        batch = make_batch(example_items(exs, maps), model.vocabs, cache)
         weights = model.encode(batch).fusion_weights          # (B, H, M, T)
         for i, e in enumerate(exs):
             m = example_graph(e, maps)

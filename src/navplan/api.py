@@ -310,8 +310,7 @@ class Navigator:
         from .data.batch import make_batch
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
-        batch = make_batch([(p.tokens, p.map, p.start, None) for p in prepared], self.vocabs,
-                           self._batch_cache, device=self.device)
+        batch = make_batch(prepared, self.vocabs, self._batch_cache, device=self.device)
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)

@@ -29,8 +29,8 @@ from torch.utils.flop_counter import FlopCounterMode
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER, Config
-from .data.batch import make_batch
-from .data.dataset import Dataset, example_graph
+from .data.batch import example_items, make_batch
+from .data.dataset import Dataset
 from .decode import DecodeSpec, decode, encode
 from .evaluate import predict
 from .model.translator import set_fused
@@ -196,8 +196,7 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
 
     def translate_one(k, ex):
         m = models[k]
-        batch = make_batch([(ex.tokens, example_graph(ex, maps), ex.start, None)], m.vocabs,
-                           caches[k])
+        batch = make_batch(example_items([ex], maps), m.vocabs, caches[k])
         decode(m, batch, spec, memory=encode(m, batch, graph_caches[k]))
 
     with torch.inference_mode():

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .cache import IdentityCache
 from .config import DEFAULT_DECODER
-from .data.batch import make_batch
+from .data.batch import example_items, make_batch
 from .data.dataset import example_graph
 from .decode import DecodeSpec, Ensemble, Plan, decode
 from .devices import device_of
@@ -35,9 +35,8 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
     bar = steps_bar(len(examples), progress, unit="example") if progress else None
     for b in range(0, len(order), batch_size):
         idx = order[b:b + batch_size]
-        items = [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start, None)
-                 for i in idx]
-        batch = make_batch(items, ensemble.vocabs, cache, device=device)
+        batch = make_batch(example_items([examples[i] for i in idx], maps), ensemble.vocabs,
+                           cache, device=device)
         if mask_map is not None:
             batch.maps = [mask_map(m) for m in batch.maps]
         memory = ensemble.encode(batch, graph_cache)

@@ -24,7 +24,7 @@ from torch import nn
 from .cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
 from .config import Config
-from .data.batch import Vocabs, make_batch
+from .data.batch import BatchItem, Vocabs, example_items, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
 from .data.mix import CompleteFloors
@@ -70,9 +70,9 @@ def bucketed_batches(examples: list[Example], maps, batch_size: int, seed: int, 
     return chunks
 
 
-def batch_items(examples, maps, idx, with_targets=True):
-    return [(examples[i].tokens, example_graph(examples[i], maps), examples[i].start,
-             examples[i].behaviors if with_targets else None) for i in idx]
+def batch_items(examples, maps, idx, with_targets=True) -> list[BatchItem]:
+    """The examples at ``idx`` as batch items, with their plans where ``with_targets``."""
+    return example_items([examples[i] for i in idx], maps, with_targets)
 
 
 @dataclass

@@ -7,13 +7,14 @@ each example points at its map with ``graph_of``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import NamedTuple, Protocol, Sequence
 
 import torch
 
 from ..cache import IdentityCache
 from ..domain import BEHAVIORS
 from ..maps.graph import Map, node_aliases, node_parts
+from .dataset import Example, example_graph
 from .names import name_index, triplet_codes, word_codes
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
@@ -138,28 +139,54 @@ class MapEncoding:
         self.attributes = [vocabs.attributes.encode(t.attributes) for t in m.triplets]
 
 
-def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | None]],
-               vocabs: Vocabs, cache: IdentityCache | None = None, device=None) -> Batch:
-    """``items``: (tokens, map, start node, behaviors or None). ``cache``: each map's
-    :class:`MapEncoding`, kept across batches by the caller (one vocabulary per cache).
-    ``device``: the model's (``navplan.devices.device_of``); the tensors are built on the CPU
-    and moved there once, here."""
+class Item(Protocol):
+    """What :func:`make_batch` reads of an example: a :class:`BatchItem`, or a request the API
+    has checked (``navplan.request.Prepared``: no plan yet)."""
+    tokens: Sequence[str]
+    map: Map
+    start: str
+
+
+class BatchItem(NamedTuple):
+    """One example of a batch."""
+    tokens: Sequence[str]
+    map: Map
+    start: str                                 # the start node
+    behaviors: Sequence[str] | None = None     # its plan, to train or score on; None: to decode
+
+
+def example_items(examples: Sequence[Example], maps: dict[str, Map] | None,
+                  with_plans: bool = False) -> list[BatchItem]:
+    """Dataset examples as batch items, each on its graph (dataset.example_graph), with their
+    plans where ``with_plans`` (training, scoring)."""
+    return [BatchItem(ex.tokens, example_graph(ex, maps), ex.start,
+                      ex.behaviors if with_plans else None) for ex in examples]
+
+
+def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | None = None,
+               device=None) -> Batch:
+    """``items``: :class:`BatchItem` (or :class:`Item`) each; the targets where every one has
+    its ``behaviors``. ``cache``: each map's :class:`MapEncoding`, kept across batches by the
+    caller (one vocabulary per cache). ``device``: the model's (``navplan.devices.device_of``);
+    the tensors are built on the CPU and moved there once, here."""
     cache = IdentityCache() if cache is None else cache
     B = len(items)
-    T = max(len(it[0]) for it in items)
+    T = max(len(it.tokens) for it in items)
+    plans = [getattr(it, "behaviors", None) for it in items]   # an Item may have no plan
     graph_index: dict[int, int] = {}
     encodings: list[MapEncoding] = []
     graph_maps: list[Map] = []
     graph_of = torch.zeros(B, dtype=torch.long)
     start = torch.zeros(B, dtype=torch.long)
-    has_targets = all(it[3] is not None for it in items)
-    L = max(len(it[3]) for it in items) + 1 if has_targets else 0
+    has_targets = all(b is not None for b in plans)
+    L = max(len(b) for b in plans) + 1 if has_targets else 0
     targets = torch.zeros(B, L, dtype=torch.long) if has_targets else None
-    word_ids = [vocabs.word_ids(it[0]) for it in items]
+    word_ids = [vocabs.word_ids(it.tokens) for it in items]
     words = torch.tensor([ids + [0] * (T - len(ids)) for ids in word_ids], dtype=torch.long
                          ).reshape(B, T)
     word_lens = torch.tensor([len(ids) for ids in word_ids], dtype=torch.long)
-    for i, (tokens, m, s, behaviors) in enumerate(items):
+    for i, (it, behaviors) in enumerate(zip(items, plans)):
+        m, s = it.map, it.start
         key = id(m)   # m is alive for the whole call: its id names it here
         if key not in graph_index:
             graph_index[key] = len(encodings)
@@ -193,8 +220,8 @@ def make_batch(items: Sequence[tuple[Sequence[str], Map, str, Sequence[str] | No
                     attributes[g, j, :len(a)] = torch.tensor(a)
     batch = Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
                   targets,
-                  [it[1] for it in items], [it[2] for it in items], graph_maps,
-                  [it[0] for it in items])
+                  [it.map for it in items], [it.start for it in items], graph_maps,
+                  [it.tokens for it in items])
     return batch if device is None else batch.to(device)
 
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from typing import NamedTuple
 
 import torch
 
@@ -25,12 +26,35 @@ from .mask import MapMask
 from .plan import Plan
 from .search import search, walk_counter_tensor
 
-_DEAD = ([], frozenset(), -math.inf, WalkCount())   # a slot without a hypothesis
+class Hypothesis(NamedTuple):
+    """A live walk of the beam."""
+    behaviors: list[str]
+    frontier: frozenset        # the nodes the robot may be at after them
+    log_prob: float            # -inf: a slot without a hypothesis (_DEAD)
+    count: WalkCount           # what the walk has passed (Config.walk_counters)
+
+
+class Finished(NamedTuple):
+    """A plan that ended (<eos>), as the beam ranks it."""
+    score: float               # log p / len**alpha (log p where alpha is 0)
+    behaviors: list[str]
+    log_prob: float
+
+
+class Extension(NamedTuple):
+    """A hypothesis kept at a step: the slot it grew from, the behavior id it fed, and it."""
+    origin: int
+    behavior_id: int
+    hypothesis: Hypothesis
+
+
+_DEAD = Hypothesis([], frozenset(), -math.inf, WalkCount())   # a slot without a hypothesis
 
 
 class BeamSearch:
-    """The ``beam`` best walks by log-probability; finished plans ranked by
-    log p / len**alpha.
+    """The ``beam`` best walks by log-probability (:class:`Hypothesis` each); finished plans
+    (:class:`Finished`) ranked by log p / len**alpha. A
+    :class:`~navplan.decode.search.SearchStrategy`.
 
     An example stops being explored once no live walk can finish among its ``keep`` best
     plans (``keep``: how many finished plans are read, 1 for :meth:`plans`, n for
@@ -49,25 +73,25 @@ class BeamSearch:
     def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
         # beam walks are always followed (the mask); the counters only where asked
         self.batch, self.vocabs, self.device, self.counting = batch, vocabs, device, follow_walks
-        # Per example: K live hypotheses (behaviors, frontier, log p, walk count); only the
-        # first is real at t=0.
+        # Per example: K live hypotheses; only the first is real at t=0.
         K = self.width
-        self.hyps = [[([], frozenset([s]), 0.0, WalkCount())] + [_DEAD] * (K - 1)
-                     for s in batch.start_nodes]
-        self.finished: list[list[tuple[float, list[str], float]]] = [[] for _ in batch.maps]
+        self.hyps: list[list[Hypothesis]] = [
+            [Hypothesis([], frozenset([s]), 0.0, WalkCount())] + [_DEAD] * (K - 1)
+            for s in batch.start_nodes]
+        self.finished: list[list[Finished]] = [[] for _ in batch.maps]
 
     def advance(self, logp: torch.Tensor, step: int):
         B, K, V = len(self.batch), self.width, len(self.vocabs.behaviors)
         maps, hyps, device = self.batch.maps, self.hyps, self.device
         logp = logp.view(B, K, V)
-        base = torch.tensor([[h[2] for h in hyps[i]] for i in range(B)],  # -inf: no hyp
+        base = torch.tensor([[h.log_prob for h in hyps[i]] for i in range(B)],  # -inf: no hyp
                             device=device)
-        live = [(i, k) for i in range(B) for k in range(K) if hyps[i][k][2] > -math.inf]
+        live = [(i, k) for i in range(B) for k in range(K) if hyps[i][k].log_prob > -math.inf]
         mask = torch.zeros(B, K, V, dtype=torch.bool, device=device)
         if live:
             rows, cols = zip(*live)
             mask[list(rows), list(cols)] = self.mask.allowed(
-                [maps[i] for i, _ in live], [hyps[i][k][1] for i, k in live], self.vocabs,
+                [maps[i] for i, _ in live], [hyps[i][k].frontier for i, k in live], self.vocabs,
                 step, device)
         total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
         # Take 2K so that K live hypotheses survive even if many candidates end here.
@@ -79,33 +103,34 @@ class BeamSearch:
         top_lp, top_idx = top_lp.tolist(), top_idx.tolist()   # one copy off the device
         eos, itos, alpha = self.vocabs.eos, self.vocabs.behaviors.itos, self.alpha
         for i in range(B):
-            kept = []
+            kept: list[Extension] = []
             for lp, idx in zip(top_lp[i], top_idx[i]):
                 if lp == -math.inf or len(kept) == K:
                     break
                 k, v = divmod(idx, V)
-                bs, frontier, _, count = hyps[i][k]
+                h = hyps[i][k]
+                bs, frontier, count = h.behaviors, h.frontier, h.count
                 if v == eos:
                     n = len(bs) + 1
-                    self.finished[i].append((lp / (n ** alpha) if alpha else lp, bs, lp))
+                    self.finished[i].append(Finished(lp / (n ** alpha) if alpha else lp, bs, lp))
                     continue
                 b = itos[v]
                 m = maps[i]
                 count = count.after(m, frontier, b) if self.counting else count
-                kept.append((k, v, (bs + [b], m.step(frontier, b), lp, count)))
+                kept.append(Extension(k, v, Hypothesis(bs + [b], m.step(frontier, b), lp, count)))
             # Stop exploring an example once its keep-th best finished plan beats the best
             # any live walk could still finish with (kept[0]: the live walk of highest log p).
             if kept and len(self.finished[i]) >= self.keep and (alpha == 0 or self.max_len):
-                done = heapq.nlargest(self.keep, (f[0] for f in self.finished[i]))[-1]
-                best = kept[0][2][2]
+                done = heapq.nlargest(self.keep, (f.score for f in self.finished[i]))[-1]
+                best = kept[0].hypothesis.log_prob
                 if done >= (best / self.max_len ** alpha if alpha else best):
                     kept = []
-            for j, (k, v, _) in enumerate(kept):
-                origin[i, j] = i * K + k
-                chosen[i, j] = v
+            for j, e in enumerate(kept):
+                origin[i, j] = i * K + e.origin
+                chosen[i, j] = e.behavior_id
             for j in range(len(kept), K):
                 origin[i, j] = i * K
-            hyps[i] = [h for _, _, h in kept] + [_DEAD] * (K - len(kept))
+            hyps[i] = [e.hypothesis for e in kept] + [_DEAD] * (K - len(kept))
             any_live |= bool(kept)
         if not any_live:
             return None
@@ -114,12 +139,12 @@ class BeamSearch:
     def walk_counters(self):
         if not self.counting:
             return None
-        return walk_counter_tensor(((h[3], self.batch.maps[i], h[1])
+        return walk_counter_tensor(((h.count, self.batch.maps[i], h.frontier)
                                     for i in range(len(self.batch)) for h in self.hyps[i]),
                                    self.device)
 
     def frontiers_now(self):
-        return [h[1] for hyps in self.hyps for h in hyps]
+        return [h.frontier for hyps in self.hyps for h in hyps]
 
     def ranked(self, n: int) -> list[list[Plan]]:
         """Per example up to ``n`` distinct finished plans, best first by the beam's ranking
@@ -131,29 +156,29 @@ class BeamSearch:
                 out.append(self.plans_of(hyps, finished))
                 continue
             seen, plans = set(), []
-            for _, bs, lp in sorted(finished, key=lambda f: -f[0]):
-                if tuple(bs) not in seen:
-                    seen.add(tuple(bs))
-                    plans.append(Plan(list(bs), lp))
+            for f in sorted(finished, key=lambda f: -f.score):
+                if tuple(f.behaviors) not in seen:
+                    seen.add(tuple(f.behaviors))
+                    plans.append(Plan(list(f.behaviors), f.log_prob))
                 if len(plans) == n:
                     break
             out.append(plans)
         return out
 
     @staticmethod
-    def plans_of(hyps, finished) -> list[Plan]:
-        bs, _, lp, _ = max(hyps, key=lambda h: h[2])
-        return [Plan(bs, lp if lp > -math.inf else 0.0)]
+    def plans_of(hyps: list[Hypothesis], finished) -> list[Plan]:
+        """The best live walk, unfinished (max_len reached before any plan ended)."""
+        best = max(hyps, key=lambda h: h.log_prob)
+        return [Plan(best.behaviors, best.log_prob if best.log_prob > -math.inf else 0.0)]
 
     def plans(self) -> list[Plan]:
         plans = []
         for hyps, finished in zip(self.hyps, self.finished):
             if not finished:  # max_len reached: the best live walk, unfinished
-                bs, _, lp, _ = max(hyps, key=lambda h: h[2])
-                plans.append(Plan(bs, lp if lp > -math.inf else 0.0))
+                plans += self.plans_of(hyps, finished)
                 continue
-            _, bs, lp = max(finished, key=lambda f: f[0])
-            plans.append(Plan(list(bs), lp))
+            best = max(finished, key=lambda f: f.score)
+            plans.append(Plan(list(best.behaviors), best.log_prob))
         return plans
 
 

@@ -21,7 +21,8 @@ from .search import search, walk_counter_tensor
 
 
 class GreedySearch:
-    """At each step the most probable behavior (among those ``mask`` allows; None: any)."""
+    """At each step the most probable behavior (among those ``mask`` allows; None: any): a
+    :class:`~navplan.decode.search.SearchStrategy` of one walk per example."""
     width = 1
 
     def __init__(self, mask: MapMask | None = None, feed_unmasked: bool = False):

@@ -1,27 +1,55 @@
 """The one decode loop (OpenNMT-py's _translate_batch_with_strategy): an :class:`Ensemble`
 scores the next behavior, a strategy (greedy.py, beam.py) chooses, the ensemble is fed.
 
-A strategy keeps its walks and answers these questions each step: ``advance(logp, step)``
-takes the ensemble's (walks, behaviors) log-probabilities and returns what to feed next,
-``(order, chosen)`` (``order``: the hypotheses kept, None where none are dropped or
-reordered) or None when every walk has ended; ``walk_counters()`` the counters of where each
-walk is now (None unless a member reads them, Config.walk_counters); ``frontiers_now()``
-each walk's frontier (read where a member reads its place, Config.location_input);
-``plans()`` the result. ``width`` is how many walks it keeps per example, in example order;
-``start``'s ``follow_walks`` asks it to follow its walks on the map even where no mask
-needs it. The map mask is a constraint the strategy
-is given (mask.MapMask), not a part of the loop.
+A strategy is a :class:`SearchStrategy` (greedy.py's GreedySearch, beam.py's BeamSearch): it
+keeps its walks and answers the loop's questions each step. The map mask is a constraint the
+strategy is given (mask.MapMask), not a part of the loop.
 """
 from __future__ import annotations
 
+from typing import Protocol, runtime_checkable
+
 import torch
 
+from ..data.batch import Batch, Vocabs
 from .ensemble import Ensemble
 from .plan import Plan
 
 
+@runtime_checkable
+class SearchStrategy(Protocol):
+    """What the decode loop asks of a strategy."""
+
+    # how many walks it keeps per example: the loop's rows come ``width`` per example, in
+    # example order
+    width: int
+
+    def start(self, batch: Batch, vocabs: Vocabs, device: torch.device,
+              follow_walks: bool) -> None:
+        """Begin ``batch``'s walks at their start nodes; ``follow_walks``: follow them on the
+        map even where no mask needs it (a member reads their counters or place)."""
+
+    def advance(self, logp: torch.Tensor, step: int
+                ) -> tuple[torch.Tensor | None, torch.Tensor] | None:
+        """Take the ensemble's (walks, behaviors) log-probabilities of step ``step`` and say
+        what to feed next: ``(order, chosen)``, ``order`` the rows kept (None where none are
+        dropped or reordered) and ``chosen`` each row's behavior id; None when every walk has
+        ended."""
+
+    def walk_counters(self) -> torch.Tensor | None:
+        """The counters of where each walk is now (None unless a member reads them,
+        Config.walk_counters)."""
+
+    def frontiers_now(self) -> list[frozenset]:
+        """Each walk's frontier (read where a member reads its place, Config.location_input)."""
+
+    def plans(self) -> list[Plan]:
+        """The result: one plan per example."""
+
+
 @torch.inference_mode()
-def search(models, batch, strategy, max_len: int | None = None, memory=None) -> list[Plan]:
+def search(models, batch: Batch, strategy: SearchStrategy, max_len: int | None = None,
+           memory=None) -> list[Plan]:
     """One plan per example of ``batch``, by ``strategy``. ``models``: a model or an
     :class:`Ensemble`; ``memory``: the batch's encoding where the caller made it
     (Ensemble.forward_encoder)."""
