@@ -176,3 +176,22 @@ def test_batches_of_graphs_with_different_part_counts_share_encodings():
     again = make_batch([BatchItem(["go"], narrow, "O-1"), BatchItem(["go"], wide, "O-1")], vocabs,
                        cache)
     assert torch.equal(again.node_parts[1], both.node_parts[0])
+
+
+def test_a_corridor_position_is_made_and_read_in_one_place():
+    from navplan.maps.layout import position_names, slot_of
+    from navplan.maps.position import CorridorPosition, is_position
+    pos = CorridorPosition.parse("C-1 nt O-4 K-0 N")
+    assert pos == CorridorPosition("C-1", ("O-4", "K-0"), 0)
+    assert (pos.name, pos.slot, str(pos)) == ("C-1 nt O-4 K-0 N", "C-1 nt O-4 K-0",
+                                              "C-1 nt O-4 K-0 N")
+    assert slot_of(pos.name) == pos.slot and slot_of("O-4") is None
+    assert [CorridorPosition.parse(n) for n in ("O-4", "C-1", "C-1 nt O-4", "C-1 O-4 N")] == \
+        [None] * 4
+    assert is_position("C-2 nt @3 E") and not is_position("O-1")
+    # every name a layout gives its positions reads back as the position it names
+    names = position_names(layout_of(FLOOR))
+    assert len(names) > 4
+    for (c, _, h), name in names.items():
+        back = CorridorPosition.parse(name)
+        assert (back.corridor, back.heading, back.name) == (c, h, name)

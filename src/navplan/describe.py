@@ -14,6 +14,7 @@ On a graph map without geometry a corridor is one node, and the words say less.
 from __future__ import annotations
 
 from .domain import DOOR_SIDES, HALL_BEHAVIORS, TURN_BEHAVIORS, TURNS, node_kind
+from .maps.position import CorridorPosition, is_position
 
 NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
 ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
@@ -40,16 +41,12 @@ def _place(nodes) -> str:
     return " or ".join(names)
 
 
-def _is_position(node: str) -> bool:
-    return " nt " in node       # a layout map's corridor slot with a heading ("C-1 nt O-4 N")
-
-
 def _doors(m, frontier, side: str) -> int:
     """Doors on ``side`` at the corridor position ``frontier`` holds (0 unless it is one)."""
     if len(frontier) != 1:
         return 0
     node = next(iter(frontier))
-    if not _is_position(node):
+    if not is_position(node):
         return 0
     return len(m.outgoing(node).get("iol" if side == "left" else "ior", ()))
 
@@ -61,14 +58,14 @@ def _meeting(m, frontier) -> str | None:
     if len(frontier) != 1:
         return None
     node = next(iter(frontier))
-    if not _is_position(node):
+    position = CorridorPosition.parse(node)
+    if position is None:
         return None
     ways = m.outgoing(node)
     if any(b in HALL_BEHAVIORS for b in ways):
         return "hall"
-    places = node.split()[2:-1]     # "C-3 nt C-2 N": the corridor, nt, its places, a heading
     if any(b in TURN_BEHAVIORS for b in ways) or \
-            any(node_kind(p) == "corridor" for p in places):
+            any(node_kind(p) == "corridor" for p in position.places):
         return "intersection"
     return None
 
@@ -119,7 +116,7 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
             while j < len(behaviors) and behaviors[j] == "cf" and j + 1 < len(frontiers):
                 j += 1
             reached = frontiers[i + 1:j + 1]
-            if all(len(f) == 1 and _is_position(next(iter(f))) for f in reached):
+            if all(len(f) == 1 and is_position(next(iter(f))) for f in reached):
                 for f in reached:
                     for side in passed:
                         passed[side] += _doors(m, f, side)

@@ -33,6 +33,7 @@ from typing import Iterator
 from ..domain import DOOR_SIDES
 from ..maps.graph import Map
 from ..maps.layout import Corridor, Junction, Layout
+from ..maps.position import is_position
 from .counting import ORDINAL_WORDS, LayoutWalk, doors_on, walk_layout
 from .dataset import Example
 from .floorplan import Floor, Names
@@ -197,7 +198,7 @@ def shortest_plans(m: Map, start: str) -> dict[str, list[str]]:
                     queue.append(d)
     out = {}
     for node in back:
-        if node == start or " nt " in node:
+        if node == start or is_position(node):
             continue
         bs = []
         x = node

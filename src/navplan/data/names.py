@@ -23,7 +23,8 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from ..domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
-from ..maps.graph import Map, Triplet, node_parts
+from ..maps.graph import Map, Triplet
+from ..maps.position import CorridorPosition
 from .tokenize import tokenize
 
 # a kind's id letter written as a word before a number ("o-10" tokenizes as "o 10")
@@ -190,9 +191,10 @@ def word_codes(n_tokens: int, mentions: Sequence[Mention], start: str | None = N
 def node_places(node: str) -> list[str]:
     """The places a node is or stands next to: a room is itself; a corridor position
     ``C-1 nt O-4 K-0 N`` is its corridor and the places at its slot."""
-    if " nt " not in node:
+    position = CorridorPosition.parse(node)
+    if position is None:
         return [node]
-    return node_parts(node)[:-1]
+    return [position.corridor, *position.places]
 
 
 def triplet_codes(m: Map, mentions: Sequence[Mention], start: str | None = None) -> list[int]:

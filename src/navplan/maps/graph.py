@@ -22,6 +22,7 @@ from typing import Iterable, Sequence
 
 from ..domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS
 from ..errors import NavplanError
+from .position import NEXT_TO
 
 
 def natural_key(node: str):
@@ -197,7 +198,7 @@ def fuse_attributes(tokens: Sequence[str]) -> tuple[str, ...]:
 def node_parts(node: str) -> list[str]:
     """What the graph encoder sees of a node: its name, the places next to it and its heading
     (``C-1 nt O-4 K-0 N`` -> C-1, O-4, K-0, N); ``nt`` only separates them."""
-    return [p for p in node.split() if p != "nt"]
+    return [p for p in node.split() if p != NEXT_TO]
 
 
 _PLACE_ID = re.compile(r"^([A-Z])-(\d+)$")

@@ -34,8 +34,9 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import DOOR_SIDES, HALL_BEHAVIORS, HEADINGS, TURN_OF, TURNS
+from ..domain import DOOR_SIDES, HALL_BEHAVIORS, TURN_OF, TURNS
 from .graph import Map, Triplet, natural_key
+from .position import CorridorPosition
 
 
 def is_corridor(node: str) -> bool:
@@ -492,17 +493,15 @@ def position_names(layout: Layout) -> dict[tuple[str, int, int], str]:
             taken.add(tuple(places))
             for sign in (0, 1):
                 h = layout.heading(c, sign)
-                names[(c, slot, h)] = " ".join([c, "nt", *places, HEADINGS[h]])
+                names[(c, slot, h)] = CorridorPosition(c, tuple(places), h).name
     return names
 
 
 def slot_of(node: str) -> str | None:
     """A corridor position's slot: its name without the heading (``C-1 nt O-4 N`` ->
     ``C-1 nt O-4``; the two headings of a slot share it); None for any other node."""
-    parts = node.split()
-    if len(parts) >= 3 and parts[1] == "nt" and parts[-1] in HEADINGS:
-        return " ".join(parts[:-1])
-    return None
+    pos = CorridorPosition.parse(node)
+    return pos.slot if pos is not None else None
 
 
 def position_graph(layout: Layout, name: str | None = None) -> Map:

@@ -43,9 +43,10 @@ from ..domain import (BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, HALL
                       HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
-from .graph import (Map, Triplet, natural_key, node_aliases, node_parts,
+from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
                     unknown_names_message)
 from .layout import Corridor, Door, Junction, Layout, position_graph, position_names
+from .position import NEXT_TO, CorridorPosition, is_position
 from .frame import Frame, parse_frame, place_target
 from .problems import Problems
 
@@ -110,7 +111,7 @@ def bad_name(name: str) -> str | None:
         return f"is {len(name):,} characters long (a name has at most {MAX_NAME_CHARS})"
     if not _WORD.match(name):
         return "must be one word without spaces, ';', '(' or ')'"
-    if name in BEHAVIOR_SET or name == "nt" or name in HEADINGS:
+    if name in BEHAVIOR_SET or name == NEXT_TO or name in HEADINGS:
         return "must not be a behavior, 'nt' or a heading letter (N, W, S, E)"
     if name.startswith("@") or "@" in name:
         return "must not contain '@' (it marks a slot: C-1@3)"
@@ -534,15 +535,7 @@ def layout_map(doc: LayoutDoc) -> Map:
 
 
 def is_position_graph(m: Map) -> bool:
-    return any(_position(n) for n in m.nodes)
-
-
-def _position(node: str):
-    """``C-1 nt O-4 K-0 N`` -> ("C-1", ("O-4", "K-0"), heading index), else None."""
-    p = node.split()
-    if len(p) >= 3 and p[1] == "nt" and p[-1] in HEADINGS:
-        return p[0], tuple(p[2:-1]), HEADINGS.index(p[-1])
-    return None
+    return any(is_position(n) for n in m.nodes)
 
 
 def layout_doc_from_map(m: Map) -> LayoutDoc:
@@ -551,21 +544,21 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
     def fail(msg, token=None):
         raise NavplanError(f"not a layout graph: {msg}", token=token)
 
-    pos = {n: _position(n) for n in m.nodes}
-    pos = {n: p for n, p in pos.items() if p}
+    pos = {n: CorridorPosition.parse(n) for n in m.nodes}
+    pos = {n: p for n, p in pos.items() if p is not None}
     if not pos:
         fail("no corridor positions (C-1 nt ... N)")
     by_c: dict[str, list[str]] = defaultdict(list)
-    for n, (c, _, _) in pos.items():
-        by_c[c].append(n)
+    for n, p in pos.items():
+        by_c[p.corridor].append(n)
     cf_next: dict[str, str] = {}
     first_cf: dict[str, str] = {}
     for t in m.triplets:
         if t.behavior == "cf":
-            if t.src not in pos or t.dst not in pos or pos[t.src][0] != pos[t.dst][0]:
+            if t.src not in pos or t.dst not in pos or pos[t.src].corridor != pos[t.dst].corridor:
                 fail("cf between places that are not one corridor's positions", t.src)
             cf_next[t.src] = t.dst
-            first_cf.setdefault(pos[t.src][0], t.src)
+            first_cf.setdefault(pos[t.src].corridor, t.src)
     slot_of: dict[str, int] = {}
     corridors: dict[str, Corridor] = {}
     for c, nodes in by_c.items():
@@ -575,16 +568,16 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             chain = [head]
             while chain[-1] in cf_next and len(chain) <= len(nodes):
                 chain.append(cf_next[chain[-1]])
-            plus = pos[head][2]
+            plus = pos[head].heading
         else:
-            heads = sorted({pos[n][2] for n in nodes})
-            chain, plus = [n for n in nodes if pos[n][2] == heads[0]], heads[0]
+            heads = sorted({pos[n].heading for n in nodes})
+            chain, plus = [n for n in nodes if pos[n].heading == heads[0]], heads[0]
             if len(chain) != 1:
                 fail("a corridor without cf has more than one slot", c)
-        slot_key = {" ".join(n.split()[:-1]): s for s, n in enumerate(chain)}
+        slot_key = {pos[n].slot: s for s, n in enumerate(chain)}
         for n in nodes:
-            k = " ".join(n.split()[:-1])
-            if k not in slot_key or pos[n][2] not in (plus, (plus + 2) % 4):
+            k = pos[n].slot
+            if k not in slot_key or pos[n].heading not in (plus, (plus + 2) % 4):
                 fail("a position off its corridor's row", n)
             slot_of[n] = slot_key[k]
         corridors[c] = Corridor(c, len(chain) - 1, plus)
@@ -598,7 +591,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             if p not in pos or room in pos:
                 fail("a door behavior between a room and something not a corridor position",
                      f"{t.src} {b} {t.dst}")
-            c, _, h = pos[p]
+            c, h = pos[p].corridor, pos[p].heading
             left_of = h if DOOR_SIDES[b] == 0 else (h + 2) % 4     # the heading it is left of
             d = Door(room, c, slot_of[p], 0 if left_of == corridors[c].direction else 1)
             if doors.setdefault(room, d) != d:
@@ -607,7 +600,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             if t.src not in pos or t.dst not in pos:
                 fail("a turn between places that are not corridor positions", f"{t.src} {b}")
             kind = "hall" if b in HALL_BEHAVIORS else "junction"
-            a, bb = pos[t.src][0], pos[t.dst][0]
+            a, bb = pos[t.src].corridor, pos[t.dst].corridor
             sa, sb = slot_of[t.src], slot_of[t.dst]
             if natural_key(bb) < natural_key(a):
                 a, sa, bb, sb = bb, sb, a, sa
@@ -628,13 +621,13 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
         if b == "oio" and src in doors and dst in doors:
             lay.oio.add((src, dst))
         elif b in TURN_BEHAVIORS:
-            lay.observed.add(((pos[src][0], slot_of[src], pos[src][2]), b,
-                              (pos[dst][0], slot_of[dst], pos[dst][2])))
+            lay.observed.add(((pos[src].corridor, slot_of[src], pos[src].heading), b,
+                              (pos[dst].corridor, slot_of[dst], pos[dst].heading)))
         else:
             fail("a step a layout cannot say: " + " ".join((src, b, dst)), src)
     names = position_names(lay)
     for n in pos:
-        c, s, h = pos[n][0], slot_of[n], pos[n][2]
+        c, s, h = pos[n].corridor, slot_of[n], pos[n].heading
         if names.get((c, s, h)) != n:
             fail(f"position {n!r} would be named {names.get((c, s, h))!r}", n)
     landmarks: dict = {}
@@ -642,7 +635,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
         if t.attributes:
             if t.behavior != "cf":
                 fail("landmarks on a triplet other than cf", f"{t.src} {t.behavior} {t.dst}")
-            key = (pos[t.dst][0], slot_of[t.dst])
+            key = (pos[t.dst].corridor, slot_of[t.dst])
             if landmarks.setdefault(key, t.attributes) != t.attributes:
                 fail("different landmarks on the cf steps into one slot", t.dst)
     doc = LayoutDoc(lay, {r: _kind(r) for r in rooms}, landmarks)
@@ -890,7 +883,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
                            ("rooms", r), token=r)
     for n, b, dsts in m.ambiguous_steps():
         ck.error(f"ambiguous step: '{b}' from {n} leads to {' and '.join(dsts)} (two corridors "
-                 "meet one slot on the same side)", ("corridors", n.split()[0]), token=b)
+                 "meet one slot on the same side)", ("corridors", node_name(n)), token=b)
     if vocabs is not None:
         known = vocabs.nodes
         places = list(lay.rooms) + list(lay.corridors)

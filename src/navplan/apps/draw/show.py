@@ -24,6 +24,7 @@ from ...domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
 from ...errors import NavplanError
 from ...files import staged_folder, write_atomic
 from ...maps.graph import natural_key
+from ...maps.position import is_position
 from . import floorplan
 from ...progress import steps_bar
 from .floorplan import GOLD_COLOR, PRED_COLOR, draw_floorplan, layout_of_map, save_figure
@@ -258,7 +259,7 @@ def draw_attention(attention: dict, out_dir, steps, prefix: str = "attention") -
 def drawn_rooms(m) -> int:
     """The rooms a picture of the map shows: its nodes less corridors, halls and a layout's
     corridor positions."""
-    return sum(node_kind(n) not in PASSAGE_KINDS and " nt " not in n for n in as_map(m).nodes)
+    return sum(node_kind(n) not in PASSAGE_KINDS and not is_position(n) for n in as_map(m).nodes)
 
 
 def check_drawable(m, source: str | None = None, start: str | None = None) -> None:

@@ -1,0 +1,47 @@
+"""A corridor position of a layout map's position graph: one slot of a corridor, facing one
+way, written ``C-1 nt O-4 K-0 N``: the corridor, ``nt`` ("next to"), the places at the slot
+(its doors, then the corridors that meet there, or ``@<slot>`` where none is) and the heading
+(one of domain.HEADINGS). The name is made (:meth:`CorridorPosition.name`) and read
+(:meth:`CorridorPosition.parse`) here only; the graph encoder reads it as its parts
+(graph.node_parts: every word but ``nt``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..domain import HEADINGS
+
+NEXT_TO = "nt"      # the word between a position's corridor and its places
+
+
+@dataclass(frozen=True)
+class CorridorPosition:
+    corridor: str
+    places: tuple[str, ...]     # at the slot, as the name lists them
+    heading: int                # index into domain.HEADINGS
+
+    @classmethod
+    def parse(cls, node: str) -> "CorridorPosition | None":
+        """The position a node names, or None for any other node (a room, a bare corridor)."""
+        parts = node.split()
+        if len(parts) >= 3 and parts[1] == NEXT_TO and parts[-1] in HEADINGS:
+            return cls(parts[0], tuple(parts[2:-1]), HEADINGS.index(parts[-1]))
+        return None
+
+    @property
+    def slot(self) -> str:
+        """The name without the heading (``C-1 nt O-4``): the two headings of a slot share it."""
+        return " ".join([self.corridor, NEXT_TO, *self.places])
+
+    @property
+    def name(self) -> str:
+        """The node's name: ``C-1 nt O-4 K-0 N``."""
+        return f"{self.slot} {HEADINGS[self.heading]}"
+
+    def __str__(self) -> str:
+        return self.name
+
+
+def is_position(node: str) -> bool:
+    """Whether ``node`` is a corridor position (``C-1 nt O-4 N``)."""
+    return CorridorPosition.parse(node) is not None
