@@ -20,8 +20,10 @@ from .errors import NavplanError
 
 # every list of decoders reads this one; masked-names: masked greedy, then the goal-name rule
 # (decode/goal.py)
-DECODERS = ("greedy", "masked", "masked-zang", "beam", "masked-names")
-DEFAULT_DECODER = "masked"
+GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES = (
+    "greedy", "masked", "masked-zang", "beam", "masked-names")
+DECODERS = (GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES)
+DEFAULT_DECODER = MASKED
 # Beam search's settings where a checkpoint records none of its own (a bundled checkpoint
 # records the ones dev chose: checkpoint.decode_settings). Read by DecodeSpec and beam_decode.
 DEFAULT_BEAM = 5                 # hypotheses kept per example

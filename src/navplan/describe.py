@@ -13,7 +13,8 @@ On a graph map without geometry a corridor is one node, and the words say less.
 """
 from __future__ import annotations
 
-from .domain import DOOR_SIDES, HALL_BEHAVIORS, TURN_BEHAVIORS, TURNS, node_kind
+from .domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, STRAIGHT,
+                     TURN_BEHAVIORS, TURNS, node_kind)
 from .maps.position import CorridorPosition, is_position
 
 NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
@@ -48,7 +49,7 @@ def _doors(m, frontier, side: str) -> int:
     node = next(iter(frontier))
     if not is_position(node):
         return 0
-    return len(m.outgoing(node).get("iol" if side == "left" else "ior", ()))
+    return len(m.outgoing(node).get(ENTER_LEFT if side == "left" else ENTER_RIGHT, ()))
 
 
 def _meeting(m, frontier) -> str | None:
@@ -109,11 +110,11 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
         if b in ("ool", "oor"):
             clauses.append(f"leave {_place(here)} and turn {SIDE[b]}")
             passed = {"left": 0, "right": 0}
-        elif b == "oio":
+        elif b == ACROSS:
             clauses.append(f"leave {_place(here)} and enter {_place(there)} across the corridor")
-        elif b == "cf":
+        elif b == FOLLOW:
             j = i
-            while j < len(behaviors) and behaviors[j] == "cf" and j + 1 < len(frontiers):
+            while j < len(behaviors) and behaviors[j] == FOLLOW and j + 1 < len(frontiers):
                 j += 1
             reached = frontiers[i + 1:j + 1]
             if all(len(f) == 1 and is_position(next(iter(f))) for f in reached):
@@ -128,13 +129,13 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
         elif b in ("lt", "rt"):
             clauses.append(f"turn {SIDE[b]} into the next corridor")
             passed = {"left": 0, "right": 0}
-        elif b == "sp":
+        elif b == STRAIGHT:
             clauses.append("go straight through the intersection")
             passed = {"left": 0, "right": 0}
         elif b in HALL_EXIT:
             clauses.append(f"cross the hall and {HALL_EXIT[b]}")
             passed = {"left": 0, "right": 0}
-        elif b in ("iol", "ior"):
+        elif b in (ENTER_LEFT, ENTER_RIGHT):
             side = SIDE[b]
             k = passed[side]
             if 0 < k < len(ORDINALS):

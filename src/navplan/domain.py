@@ -26,6 +26,12 @@ BEHAVIOR_MEANINGS: dict[str, str] = {
 }
 BEHAVIORS: tuple[str, ...] = tuple(BEHAVIOR_MEANINGS)
 BEHAVIOR_SET = frozenset(BEHAVIORS)
+# The behaviors other modules name one at a time (groups of them are the sets below), so no
+# module compares a behavior with a string of its own.
+FOLLOW = "cf"                               # follow the corridor
+ACROSS = "oio"                              # exit and enter the room across
+ENTER_LEFT, ENTER_RIGHT = "iol", "ior"      # enter the room on the left / right
+TURN_LEFT, STRAIGHT = "lt", "sp"            # at an intersection
 
 # Leaving and entering a room through its door: the door's side of the heading, 0 left, 1 right.
 DOOR_EXITS = {"ool": 0, "oor": 1}

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .config import DECODERS, Config
+from .config import DECODERS, MASKED_ZANG, Config
 from .data.dataset import SPLIT_TITLES
 from .decode import DecodeSpec
 from .files import write_atomic
@@ -34,7 +34,7 @@ DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "masked-names": "greedy, masked, then the goal-name rule (no training)"}
 # An ensemble is reported on the map only (masked greedy and beam over the members' mean
 # probabilities): no unmasked row, and Zang's masked variant is one model's decoding.
-ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked and d != "masked-zang")
+ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked and d != MASKED_ZANG)
 
 
 # ------------------------------------------------------------------ table.md

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from .analysis import attention_statistics, plot_attention_classes, render_attention
 from .checkpoint import load_checkpoint, read_checkpoint
-from .config import DECODERS, MODELS, Config
+from .config import BEAM, DECODERS, MODELS, Config
 from .data.dataset import SPLIT_TITLES, dataset_for
 from .decode import DecodeSpec, Ensemble
 from .errors import NavplanError
@@ -176,7 +176,7 @@ def system_spec(model, decoder: str, evaluate, dev, figures: dict, sys_name: str
     """The spec a system's ``decoder`` row is decoded with: beam settings tuned on dev (and
     recorded in ``figures[sys_name]``), or None where the system has no such row (an
     ensemble's outside ENSEMBLE_DECODERS)."""
-    if decoder == "beam":
+    if decoder == BEAM:
         spec, dev_m0 = tune_beam(evaluate, dev, f"{sys_name} ")
         figures.setdefault(sys_name, {}).setdefault("beam_settings",
                                                     {**spec.settings(), "dev_M@0": dev_m0})
@@ -208,7 +208,7 @@ def evaluate_all_plans(data, base_config, trained, decoders, results, out: Path,
             name = f"{model_name}-s{seed}"
             for decoder in decoders:
                 spec = DecodeSpec(decoder)
-                if decoder == "beam":
+                if decoder == BEAM:
                     s = results["figures"][name]["beam_settings"]
                     spec = DecodeSpec.of(spec, **{k: s[k] for k in spec.settings()})
                 for split in TEST_SPLITS:

@@ -37,6 +37,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Sequence
 
+from ..domain import ENTER_RIGHT, TURN_LEFT
 from ..maps.graph import Map, node_parts
 from ..maps.usermap import layout_doc_from_map
 from ..errors import NavplanError
@@ -145,7 +146,7 @@ class _Plan:
         self.counted: set[tuple[str, int, int]] = set()      # where the goal's count counts
         if guard and self.stretches and walk.behaviors[-1] in ("iol", "ior"):
             last = self.stretches[-1]
-            side = walk.travel_side(last, 1 if walk.behaviors[-1] == "ior" else 0)
+            side = walk.travel_side(last, 1 if walk.behaviors[-1] == ENTER_RIGHT else 0)
             counted = last.slots[:-1] if not last.after_room else last.slots[1:-1]
             self.counted = {(last.corridor, s, side) for s in counted}
             self.no_door |= self.counted
@@ -155,7 +156,7 @@ class _Plan:
             if words.counts_turns:
                 self.no_branch |= {(st.corridor, s, side) for s in st.slots for side in (0, 1)}
             elif st.exit in ("lt", "rt"):
-                side = walk.travel_side(st, 0 if st.exit == "lt" else 1)
+                side = walk.travel_side(st, 0 if st.exit == TURN_LEFT else 1)
                 self.no_branch |= {(st.corridor, s, side) for s in st.slots}
 
     # ---------------------------------------------------------------------------- helpers

@@ -16,7 +16,7 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import DOOR_EXITS, DOOR_SIDES, ROOM_KINDS
+from ..domain import ACROSS, DOOR_EXITS, DOOR_SIDES, FOLLOW, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
 from ..maps.usermap import layout_doc_from_map
 from .dataset import example_graph
@@ -51,7 +51,7 @@ class Stretch:
 
     @property
     def after_room(self) -> bool:
-        return self.entry in DOOR_EXITS or self.entry == "oio"
+        return self.entry in DOOR_EXITS or self.entry == ACROSS
 
 
 @dataclass
@@ -72,7 +72,7 @@ class LayoutWalk:
             if not isinstance(s, Position):
                 continue
             b_in = self.behaviors[i - 1]
-            if out and b_in == "cf" and out[-1].corridor == s.corridor and \
+            if out and b_in == FOLLOW and out[-1].corridor == s.corridor and \
                     out[-1].start + len(out[-1].slots) == i:
                 out[-1].slots.append(s.slot)
             else:

@@ -28,7 +28,7 @@ from collections import defaultdict
 from typing import Iterable, Sequence
 
 from .dataset import example_graph
-from ..domain import HEADINGS, ROOM_KINDS, TURN_BEHAVIORS, node_kind
+from ..domain import ENTER_LEFT, ENTER_RIGHT, HEADINGS, ROOM_KINDS, TURN_BEHAVIORS, node_kind
 from ..maps.graph import Map, Triplet, natural_key
 from ..maps.layout import slot_of
 
@@ -57,8 +57,8 @@ def densify(m: Map, mode: str = "sides", rename: bool = False,
         raise ValueError(f"unknown dense mode {mode!r} (one of {', '.join(DENSE_MODES)})")
 
     def has_door(left_of, right_of) -> bool:
-        return (left_of is not None and "iol" in m.outgoing(left_of)) or \
-            (right_of is not None and "ior" in m.outgoing(right_of))
+        return (left_of is not None and ENTER_LEFT in m.outgoing(left_of)) or \
+            (right_of is not None and ENTER_RIGHT in m.outgoing(right_of))
 
     doors: list[tuple[str, str | None, str | None]] = []  # (phantom, left of, right of)
     given = iter(names or ())

@@ -24,7 +24,7 @@ import math
 from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
-from ..domain import DOOR_ENTRIES
+from ..domain import DOOR_ENTRIES, FOLLOW
 from ..maps.graph import Map, Triplet
 from ..maps.layout import slot_of
 from ..maps.rebuild import EVAL_SPLITS, TRAIN_POOL
@@ -85,7 +85,7 @@ def with_landmarks(m: Map, placed: dict[str, tuple[str, ...]]) -> Map:
         return m
     triplets = []
     for t in m.triplets:
-        words = placed.get(slot_of(t.dst), ()) if t.behavior == "cf" else ()
+        words = placed.get(slot_of(t.dst), ()) if t.behavior == FOLLOW else ()
         extra = tuple(w for w in words if w not in t.attributes)
         triplets.append(Triplet(t.src, t.behavior, t.dst, t.attributes + extra) if extra else t)
     return Map(triplets, name=m.name)

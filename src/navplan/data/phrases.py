@@ -28,8 +28,8 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS, ROOM_KINDS, TURNS,
-                      node_kind)
+from ..domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, ROOM_KINDS,
+                      TURNS, node_kind)
 from .counting import ORDINAL_WORDS, ordinals, relative
 from .landmarks import landmark_words
 from .tokenize import tokenize
@@ -83,10 +83,10 @@ def moves(behaviors: Sequence[str]) -> list[Move]:
     """The moves of a plan: each behavior one move, a run of cf one move."""
     out: list[Move] = []
     for b in behaviors:
-        if b == "cf" and out and out[-1].move == "run":
+        if b == FOLLOW and out and out[-1].move == "run":
             out[-1] = Move("run", None, out[-1].k + 1)
         else:
-            out.append(Move(move_of(b), side_of(b), 1 if b == "cf" else 0))
+            out.append(Move(move_of(b), side_of(b), 1 if b == FOLLOW else 0))
     return out
 
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import TURN_BEHAVIORS
+from ..domain import ENTER_LEFT, ENTER_RIGHT, FOLLOW, TURN_BEHAVIORS
 from ..maps.graph import Map
 
 CAP = 4
@@ -38,8 +38,8 @@ def here(m: Map, frontier) -> tuple[int, int, int]:
     left = right = junction = 0
     for node in frontier:
         out = m.outgoing(node)
-        left |= "iol" in out
-        right |= "ior" in out
+        left |= ENTER_LEFT in out
+        right |= ENTER_RIGHT in out
         junction |= any(b in out for b in TURN_BEHAVIORS)
     return left, right, junction
 
@@ -56,7 +56,7 @@ class WalkCount:
 
     def after(self, m: Map, frontier, behavior: str) -> "WalkCount":
         """The count once ``behavior`` is taken from ``frontier``."""
-        if behavior != "cf":
+        if behavior != FOLLOW:
             return WalkCount(turned_in=behavior in TURN_BEHAVIORS)
         if self.at_entry and not self.turned_in:
             return WalkCount(self.left, self.right, self.junctions, at_entry=False)

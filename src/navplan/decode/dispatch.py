@@ -10,8 +10,9 @@ import dataclasses
 from dataclasses import dataclass
 
 from ..cache import IdentityCache
-from ..config import (DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
-                      DEFAULT_REQUIRE_ROOM, Range, field_expected, field_problem, option)
+from ..config import (BEAM, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
+                      DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG, Range,
+                      field_expected, field_problem, option)
 from ..errors import NavplanError
 from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
 from .plan import Plan
@@ -86,24 +87,24 @@ class DecodeSpec:
             raise NavplanError(f"unknown decoder setting(s) {', '.join(unknown)} (expected "
                                f"{', '.join(BEAM_SETTINGS)})")
         name = decoder.name if isinstance(decoder, DecodeSpec) else decoder
-        if given and name != "beam":
+        if given and name != BEAM:
             raise NavplanError(f"{', '.join(given)}: beam search settings, which decoder "
                                f"{name!r} does not read (choose the beam decoder, or drop them)")
         if isinstance(decoder, DecodeSpec):
             return cls.of(decoder, **given)
-        if name == "beam":
+        if name == BEAM:
             given = {**{k: v for k, v in (defaults or {}).items() if k in BEAM_SETTINGS}, **given}
         return cls(name, **given)
 
     @property
     def masked(self) -> bool:
         """Every plan is executable on the map (masked greedy and beam search)."""
-        return self.name != "greedy"
+        return self.name != GREEDY
 
     def settings(self) -> dict:
         """The settings this decoder reads: beam's three, none for the greedy decoders (what
         results.json records and the evaluation cache keys on)."""
-        if self.name != "beam":
+        if self.name != BEAM:
             return {}
         return {name: getattr(self, name) for name in BEAM_SETTINGS}
 
@@ -130,12 +131,12 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     encoding where the caller has made it (the API keeps its attention weights), so the batch
     is not encoded twice: a model's, or one per member (Ensemble.encode)."""
     spec = DecodeSpec.of(spec)
-    if spec.name == "beam":
+    if spec.name == BEAM:
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
                            require_room=spec.require_room, memory=memory)
     plans = greedy_decode(models, batch, masked=spec.masked, memory=memory,
-                          feed_unmasked=spec.name == "masked-zang")
-    if spec.name == "masked-names":
+                          feed_unmasked=spec.name == MASKED_ZANG)
+    if spec.name == MASKED_NAMES:
         plans = apply_goal_names(plans, batch.maps, batch.start_nodes, batch.tokens)
     return plans
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from ..data.names import goal_named
-from ..domain import DOOR_ENTRIES
+from ..domain import DOOR_ENTRIES, FOLLOW
 from ..maps.graph import Map
 from .plan import Plan
 
@@ -31,7 +31,7 @@ def retarget(behaviors: Sequence[str], m: Map, start: str, goals: frozenset[str]
     if m.walk(start, behaviors).end_nodes & goals:
         return None
     k = len(behaviors) - 1
-    while k > 0 and behaviors[k - 1] == "cf":
+    while k > 0 and behaviors[k - 1] == FOLLOW:
         k -= 1
     prefix, run, door = list(behaviors[:k]), len(behaviors) - 1 - k, behaviors[-1]
     frontier = m.walk(start, prefix).end_nodes

@@ -34,7 +34,7 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import DOOR_SIDES, HALL_BEHAVIORS, TURN_OF, TURNS
+from ..domain import ACROSS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, TURN_OF, TURNS
 from .graph import Map, Triplet, natural_key
 from .position import CorridorPosition
 
@@ -73,7 +73,7 @@ def plan_runs(plan: Sequence[str]) -> list[Run]:
             i += 1
             continue
         j = i
-        while j + 1 < len(nodes) and nodes[j + 1] == c and behaviors[j] == "cf":
+        while j + 1 < len(nodes) and nodes[j + 1] == c and behaviors[j] == FOLLOW:
             j += 1
         if j + 1 >= len(nodes):          # a plan ending in a corridor: no exit event
             break
@@ -248,7 +248,7 @@ def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -
         nodes = plan[0::2]
         rooms.update(n for n in nodes if not is_corridor(n))
         for a, b, c in zip(plan[0::2], plan[1::2], plan[2::2]):
-            if b == "oio":
+            if b == ACROSS:
                 oio.add((a, c))
         runs = plan_runs(plan)
         for r in runs:

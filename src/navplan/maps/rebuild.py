@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from typing import Sequence
 
+from ..domain import ACROSS
 from .graph import Map, natural_key, rebuild_maps
 from .layout import plan_runs, position_graph, reconstruct
 
@@ -40,7 +41,7 @@ def evidence(plan: Sequence[str], mode: str) -> set:
     runs = plan_runs(plan)
     items = set(runs)
     items.update(("turn", a, b) for a, b in zip(runs, runs[1:]))
-    items.update(t for t in trips if t[1] == "oio")
+    items.update(t for t in trips if t[1] == ACROSS)
     return items
 
 

@@ -39,8 +39,8 @@ from typing import Any
 
 import yaml
 
-from ..domain import (BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS,
-                      HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
+from ..domain import (ACROSS, BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW,
+                      HALL_BEHAVIORS, HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
 from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
@@ -530,7 +530,7 @@ def layout_map(doc: LayoutDoc) -> Map:
         return g
     where = {name: (c, s) for (c, s, _), name in position_names(doc.layout).items()}
     trips = [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
-             if t.behavior == "cf" else t for t in g.triplets]
+             if t.behavior == FOLLOW else t for t in g.triplets]
     return Map(trips, name=g.name)
 
 
@@ -554,7 +554,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
     cf_next: dict[str, str] = {}
     first_cf: dict[str, str] = {}
     for t in m.triplets:
-        if t.behavior == "cf":
+        if t.behavior == FOLLOW:
             if t.src not in pos or t.dst not in pos or pos[t.src].corridor != pos[t.dst].corridor:
                 fail("cf between places that are not one corridor's positions", t.src)
             cf_next[t.src] = t.dst
@@ -618,7 +618,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
         x = sorted(plain - have)[0]
         fail("the graph lacks a step its geometry gives: " + " ".join(x), x[0])
     for src, b, dst in sorted(have - plain):
-        if b == "oio" and src in doors and dst in doors:
+        if b == ACROSS and src in doors and dst in doors:
             lay.oio.add((src, dst))
         elif b in TURN_BEHAVIORS:
             lay.observed.add(((pos[src].corridor, slot_of[src], pos[src].heading), b,
@@ -633,7 +633,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
     landmarks: dict = {}
     for t in m.triplets:
         if t.attributes:
-            if t.behavior != "cf":
+            if t.behavior != FOLLOW:
                 fail("landmarks on a triplet other than cf", f"{t.src} {t.behavior} {t.dst}")
             key = (pos[t.dst].corridor, slot_of[t.dst])
             if landmarks.setdefault(key, t.attributes) != t.attributes:

@@ -14,7 +14,7 @@ from collections import defaultdict
 from pathlib import Path
 
 from ...files import write_atomic
-from ...domain import HEADING_UNIT as UNIT, ROOM_KINDS
+from ...domain import FOLLOW, HEADING_UNIT as UNIT, ROOM_KINDS
 from ...maps.poses import Geometry, geometry_of
 from ...maps.usermap import place_corridors
 
@@ -359,7 +359,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
                                          color=color, lw=lw, shrinkA=2, shrinkB=2,
                                          connectionstyle="arc3,rad=0.0", zorder=6, alpha=0.9,
                                          gid=PATH_ARROW))
-            if b != "cf":
+            if b != FOLLOW:
                 labels.append((p, q, f"{step}:{b}", color))
         handles.append(Line2D([0], [0], color=color, lw=lw, label=label))
         return walk

@@ -93,6 +93,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, Navigator, as_map,
                     check_alternatives, plan_json, route)
 from ...data.tokenize import shown as shown_token
+from ...config import BEAM
 from ...decode.dispatch import BEAM_SETTINGS
 from ...domain import node_kind
 from ...errors import NavplanError
@@ -453,7 +454,7 @@ class NavplanNode(Node):
     def decode_spec(self):
         """The decoder and beam settings the parameters say now."""
         decoder = self.get_parameter("decoder").value
-        if decoder != "beam":
+        if decoder != BEAM:
             return self.navigator.decode_spec(decoder)
         return self.navigator.decode_spec(decoder, **{
             name: self.get_parameter(name).value for name in BEAM_SETTINGS})
