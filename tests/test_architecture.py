@@ -388,3 +388,18 @@ def test_each_list_of_domain_words_is_spelled_out_in_one_file():
     # the page's script reads what the behaviors mean from the server (GET /behaviors)
     script = (PACKAGE / "apps" / "http" / "web" / "app.js").read_text(encoding="utf-8")
     assert not [m for m in BEHAVIOR_MEANINGS.values() if m in script]
+
+
+# ------------------------------------------------------------------ the map model
+
+def test_the_architecture_page_names_each_type_of_the_map_model_where_it_lives():
+    """docs/architecture.md's table of the map model: each type is a class of the module the
+    table names, and the four are the ones the front door reads and makes."""
+    page = (SRC.parent / "docs" / "architecture.md").read_text(encoding="utf-8")
+    section = page.split("## The map model", 1)[1].split("\n## ", 1)[0]
+    rows = [r.split("|")[1:3] for r in section.splitlines() if r.startswith("| `")]
+    named = {t.strip(" `"): m.strip(" `") for t, m in rows}
+    assert set(named) == {"Map", "MapDoc", "LayoutDoc", "Layout"}
+    for cls, module in named.items():
+        tree = ast.parse((PACKAGE / module).read_text(encoding="utf-8"))
+        assert cls in {n.name for n in tree.body if isinstance(n, ast.ClassDef)}, (cls, module)

@@ -233,3 +233,23 @@ def test_a_json_number_past_the_digit_limit_is_an_error_with_a_line(tmp_path):
     with pytest.raises(NavplanError, match="not valid JSON: Exceeds the limit") as e:
         load_map(p)
     assert e.value.line == 2
+
+
+def test_a_load_makes_its_map_once_and_names_it_in_one_place(tmp_path, monkeypatch):
+    """Loading a layout map builds one Map (the check's, which the document keeps), and a
+    document without a name takes its file's: the document, its layout and its map."""
+    import navplan.maps.graph as graph
+    made = []
+    real = graph.Map.__post_init__
+    monkeypatch.setattr(graph.Map, "__post_init__", lambda m: made.append(m) or real(m))
+    obj = json.loads((EXAMPLES / "floor.json").read_text())
+    obj.pop("name", None)
+    path = tmp_path / "hall.json"
+    path.write_text(json.dumps(obj))
+    doc = load_doc(path)
+    m = doc.to_map()
+    assert made == [m] and doc.to_map() is m and m.layout is doc.layout
+    assert doc.name == doc.layout.name == m.name == "hall"
+    made.clear()
+    m2 = load_map(path)
+    assert made == [m2] and m2.triplets == m.triplets

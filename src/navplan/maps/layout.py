@@ -505,6 +505,11 @@ def slot_of(node: str) -> str | None:
 
 
 def position_graph(layout: Layout, name: str | None = None) -> Map:
+    """The map of :func:`position_triplets` (named ``name``, else the layout's name)."""
+    return Map(position_triplets(layout), name=name if name is not None else layout.name)
+
+
+def position_triplets(layout: Layout) -> list[Triplet]:
     """The map's triplets, in spatial order along each corridor (natural corridor order)."""
     names = position_names(layout)
     trips: list[Triplet] = []
@@ -553,7 +558,7 @@ def position_graph(layout: Layout, name: str | None = None) -> Map:
                 across.add((ds[1].room, ds[0].room))
     for a, b in sorted(across, key=lambda p: (natural_key(p[0]), natural_key(p[1]))):
         add(a, "oio", b)
-    return Map(trips, name=name if name is not None else layout.name)
+    return trips
 
 
 def start_first(m: Map, start: str) -> Map:

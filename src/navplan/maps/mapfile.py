@@ -47,7 +47,7 @@ from .graph import Map, Triplet, node_aliases, parse_graph_line, unknown_names_m
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
                          doc_from_route_graph, is_plain, route_graph)
-from .usermap import (MAX_NAME_CHARS, check_layout_doc, duplicate_keys, dump_layout,
+from .usermap import (MAX_NAME_CHARS, LayoutDoc, check_layout_doc, duplicate_keys, dump_layout,
                       is_layout_obj, is_position_graph, layout_doc_from_map, parse_layout_obj)
 
 _BAD_TOKEN = re.compile(r"[\s;()]")
@@ -59,24 +59,47 @@ MAX_ALIAS_NODES = 10_000
 
 @dataclass
 class MapDoc:
-    """A map file's content: declared nodes (with kinds, isolated ones included) and edges."""
+    """A map file's content, whatever its format: declared nodes (with kinds, isolated ones
+    included) and edges, and for a map with geometry its layout document (then the edges are
+    the layout's position graph). What the checks report on and the writers write;
+    :meth:`to_map` is the :class:`Map` the model reads, made once."""
     name: str = ""
     nodes: dict[str, str] = field(default_factory=dict)        # id -> kind, in file order
     edges: list[Triplet] = field(default_factory=list)
-    layout: Any = None        # a usermap.LayoutDoc for maps with geometry (then edges derive)
+    layout: LayoutDoc | None = None    # for maps with geometry (then edges derive)
     # where each node is declared in the document it was read from (its index under 'nodes'),
     # for the locations of problems about it; empty for a document not read from one
     node_index: dict[str, int] = field(default_factory=dict, repr=False, compare=False)
+    # the Map of these edges, made once (by the check that read them, or by to_map)
+    _map: Map | None = field(default=None, repr=False, compare=False)
 
     def to_map(self) -> Map:
-        return Map(list(self.edges), name=self.name, layout=self.layout)
+        """The map the model reads: made once per document (the edges are not changed after
+        a document is read), carrying the layout document where there is one."""
+        if self._map is None:
+            self._map = Map(list(self.edges), name=self.name)
+        self._map.layout = self.layout
+        return self._map
+
+    def name_if_unnamed(self, name: str) -> "MapDoc":
+        """Give a document without a name ``name`` (its file's), and so its layout and its map:
+        the one place a document read from a file or an upload gets its name."""
+        if not self.name:
+            self.name = name
+            if self.layout is not None:
+                self.layout.layout.name = name
+            if self._map is not None:
+                self._map.name = name
+        return self
 
     @classmethod
-    def from_layout(cls, ldoc) -> "MapDoc":
-        m = ldoc.to_map()
+    def from_layout(cls, ldoc: LayoutDoc, m: Map | None = None) -> "MapDoc":
+        """The document of a layout map; ``m``: its position graph where the check that read
+        it has made it already (usermap.check_layout_doc)."""
+        m = ldoc.to_map() if m is None else m
         nodes = dict(ldoc.kinds)
         nodes.update({n: "corridor" for n in m.nodes if n not in nodes})
-        return cls(ldoc.name, nodes, list(m.triplets), ldoc)
+        return cls(ldoc.name, nodes, list(m.triplets), ldoc, _map=m)
 
     def to_obj(self) -> dict:
         return {"name": self.name,
@@ -87,7 +110,7 @@ class MapDoc:
 
     @classmethod
     def from_map(cls, m: Map) -> "MapDoc":
-        return cls(m.name, {n: node_kind(n) for n in m.nodes}, list(m.triplets))
+        return cls(m.name, {n: node_kind(n) for n in m.nodes}, list(m.triplets), _map=m)
 
 
 # ------------------------------------------------------------------------------ reading
@@ -522,8 +545,7 @@ def _check_graph_line(text: str, file: str | None, vocabs=None
             ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
         else:
             ck.find_line = lambda path: 1
-            check_layout_doc(ldoc, ck, vocabs)
-            return MapDoc.from_layout(ldoc), ck.problems
+            return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
     doc = MapDoc.from_map(m)   # kinds from the id prefixes
     _semantic_checks(doc, ck, None, vocabs)
     for p in ck.problems:
@@ -552,8 +574,7 @@ def _check_route_graph(text: str, file: str | None, vocabs=None
     ck = Problems(file)
     for note in notes:         # what the geometry could not say: warnings, the map still loads
         ck.warning(f"plain Route Server graph: {note}")
-    check_layout_doc(ldoc, ck, vocabs)
-    return MapDoc.from_layout(ldoc), ck.problems
+    return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
 
 
 def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
@@ -564,8 +585,7 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
         ldoc = parse_layout_obj(obj, ck)
         if ldoc is None:
             return None, ck.problems
-        check_layout_doc(ldoc, ck, vocabs)
-        return MapDoc.from_layout(ldoc), ck.problems
+        return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
     doc = _doc_from_obj(obj, ck)
     if isinstance(obj, dict) and isinstance(obj.get("nodes"), list):
         for i, n in enumerate(obj["nodes"]):
@@ -702,11 +722,7 @@ def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     path = Path(path)
     doc, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path))
     _raise_first(problems)
-    if not doc.name:
-        doc.name = path.stem
-        if doc.layout is not None:
-            doc.layout.layout.name = doc.name
-    return doc
+    return doc.name_if_unnamed(path.stem)
 
 
 def load_map(path: str | Path, fmt: str | None = None) -> Map:

@@ -45,7 +45,7 @@ from ..domain import (ACROSS, BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SID
 from ..errors import NavplanError
 from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
                     unknown_names_message)
-from .layout import Corridor, Door, Junction, Layout, position_graph, position_names
+from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
 from .position import NEXT_TO, CorridorPosition, is_position
 from .frame import Frame, parse_frame, place_target
 from .problems import Problems
@@ -523,15 +523,19 @@ def _canonical_junctions(junctions) -> list[Junction]:
 # ---------------------------------------------------------------------------- doc -> graph
 
 def layout_map(doc: LayoutDoc) -> Map:
-    """The position graph the model reads; a slot's landmarks ride on the cf triplets that arrive
-    at it (as Zang et al.'s attribute lists do)."""
-    g = position_graph(doc.layout)
+    """The position graph the model reads (:func:`layout_triplets`)."""
+    return Map(layout_triplets(doc), name=doc.layout.name)
+
+
+def layout_triplets(doc: LayoutDoc) -> list[Triplet]:
+    """The position graph's triplets; a slot's landmarks ride on the cf triplets that arrive at
+    it (as Zang et al.'s attribute lists do)."""
+    trips = position_triplets(doc.layout)
     if not doc.landmarks:
-        return g
+        return trips
     where = {name: (c, s) for (c, s, _), name in position_names(doc.layout).items()}
-    trips = [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
-             if t.behavior == FOLLOW else t for t in g.triplets]
-    return Map(trips, name=g.name)
+    return [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
+            if t.behavior == FOLLOW else t for t in trips]
 
 
 def is_position_graph(m: Map) -> bool:
@@ -612,7 +616,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
                  [doors[r] for r in rooms],
                  sorted(junctions.values(), key=lambda j: (j.kind, j.a, j.b)), rooms)
     # What the geometry gives; the rest are oio pairs and turns it does not give (kept as such).
-    plain = {(t.src, t.behavior, t.dst) for t in position_graph(lay).triplets}
+    plain = {(t.src, t.behavior, t.dst) for t in position_triplets(lay)}
     have = {(t.src, t.behavior, t.dst) for t in m.triplets}
     if plain - have:
         x = sorted(plain - have)[0]
@@ -639,9 +643,9 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             if landmarks.setdefault(key, t.attributes) != t.attributes:
                 fail("different landmarks on the cf steps into one slot", t.dst)
     doc = LayoutDoc(lay, {r: _kind(r) for r in rooms}, landmarks)
-    def full(g):
-        return sorted((t.src, t.behavior, t.dst, t.attributes) for t in g.triplets)
-    if full(layout_map(doc)) != full(m):
+    def full(trips):
+        return sorted((t.src, t.behavior, t.dst, t.attributes) for t in trips)
+    if full(layout_triplets(doc)) != full(m.triplets):
         fail("landmarks on only some of the cf steps into a slot")
     return doc
 
@@ -703,8 +707,8 @@ def layout_obj(doc: LayoutDoc) -> dict:
     if across:
         obj["across"] = across
     plain = {(t.src, t.behavior, t.dst)
-             for t in position_graph(Layout(lay.name, lay.corridors, lay.doors, lay.junctions,
-                                            lay.rooms)).triplets}
+             for t in position_triplets(Layout(lay.name, lay.corridors, lay.doors, lay.junctions,
+                                               lay.rooms))}
     names = position_names(lay)
     turns = []
     for (a, b, c) in sorted(lay.observed):
@@ -853,9 +857,10 @@ def place_corridors(lay: Layout):
     return origin, group, misfits
 
 
-def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
+def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
     """Problems of a valid layout that are about the building as a whole: rooms no walk reaches,
-    corridors that do not fit together to scale, steps that are ambiguous, unknown names."""
+    corridors that do not fit together to scale, steps that are ambiguous, unknown names. Gives
+    back the map it walked (:func:`layout_map`), the one a load keeps."""
     lay = doc.layout
     _, group, misfits = place_corridors(lay)
     for j in misfits:
@@ -903,6 +908,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
             ck.warning("position parts unknown to the model (a model trained on coarse graphs "
                        "has never seen headings or slots): " + ", ".join(unknown_parts[:8])
                        + (" ..." if len(unknown_parts) > 8 else ""))
+    return m
 
 
 def duplicate_keys(text: str, root=None) -> list[tuple[int, str]]:

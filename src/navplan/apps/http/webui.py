@@ -124,9 +124,7 @@ def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
            "problems": [p.to_dict() for p in shown], "omitted": omitted, "map": None,
            "doc": None}
     if doc is not None and not n_err:
-        doc.name = doc.name or Path(name).stem
-        if doc.layout is not None:
-            doc.layout.layout.name = doc.name
+        doc.name_if_unnamed(Path(name).stem)
         out["map"] = map_drawing(doc.to_map(), doc.nodes)
         # A map with geometry goes back as its layout document (rooms, corridors, ...), the form
         # /translate reads it in: its nodes/edges form has corridor positions for node ids
