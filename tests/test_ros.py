@@ -302,7 +302,8 @@ def test_the_node_declares_the_parameters_the_command_has_flags_for(at_start):
     names = [p.name for p in PARAMETERS] + list(BEAM_SETTINGS)
     assert set(node._parameters) - {"use_sim_time", "start_type_description_service"} == set(names)
     args = build_parser().parse_args(["ros"])
-    assert {n: getattr(args, n) for n in names} == dict.fromkeys(names)   # None: not given
+    chosen = {p.name: p.default for p in PARAMETERS if p.choices}   # --device, --decoder
+    assert {n: getattr(args, n) for n in names} == {**dict.fromkeys(names), **chosen}
     described = node.describe_parameters(["beam", "alpha", "map"])
     assert "between 1 and 32" in described[0].description and described[2].read_only
 

@@ -27,13 +27,14 @@ def register(sub) -> None:
 
 
 def add_parameter_arg(p: argparse.ArgumentParser, param: NodeParameter) -> None:
-    """The flag of one parameter of the node: None when not given (the node's default)."""
+    """The flag of one parameter of the node: None when not given (the node's default), but a
+    choice's flag has its default itself, as every command's --device and --decoder have."""
     if isinstance(param.default, bool):
         p.add_argument(param.flag, dest=param.name, action="store_true", default=None,
                        help=param.described())
         return
-    p.add_argument(param.flag, dest=param.name, default=None, metavar=param.metavar,
-                   choices=param.choices, help=param.described(),
+    p.add_argument(param.flag, dest=param.name, default=param.default if param.choices else None,
+                   metavar=param.metavar, choices=param.choices, help=param.described(),
                    type=range_int(param.range, param.name) if param.range else None)
 
 
