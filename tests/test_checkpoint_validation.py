@@ -125,3 +125,29 @@ def test_a_good_checkpoint_still_loads(good, tmp_path):
     torch.save(good, path)
     r = Navigator.load(path).translate("go out of the office and turn left", FLOOR, "O-0")
     assert r.confidence == r.confidence      # not NaN
+
+
+def test_config_is_grouped_by_concept_and_old_flat_configs_still_load(tmp_path):
+    """Each Config field belongs to one group of CONFIG_GROUPS; a config reads back from its
+    groups and from the flat dict every checkpoint records (the bundled one included)."""
+    import dataclasses
+    import json
+    from navplan.checkpoint import load_checkpoint
+    from navplan.config import CONFIG_GROUPS, Config
+    from navplan.paths import BUNDLED_MODEL
+    assert {f.metadata["group"] for f in dataclasses.fields(Config)} == set(CONFIG_GROUPS)
+    c = Config(hidden=64, lr=0.01, graphs="coarse", vocab="glove", names=True)
+    grouped = c.grouped()
+    assert list(grouped) == list(CONFIG_GROUPS) and grouped["network"]["hidden"] == 64
+    assert Config.from_dict(grouped) == Config.from_dict(c.to_dict()) == c
+    path = tmp_path / "c.json"
+    path.write_text(json.dumps({"network": {"hidden": 64}, "lr": 0.01}))
+    assert Config.read_file(path) == {"hidden": 64, "lr": 0.01}
+    with pytest.raises(NavplanError, match="config group network holds lr"):
+        Config.from_dict({"network": {"lr": 0.01}})
+    with pytest.raises(NavplanError, match="unknown config key"):
+        Config.from_dict({"training": {"learning_rate": 0.01}})
+    # the bundled checkpoint's config is flat and older than several fields: it loads
+    model, ckpt = load_checkpoint(BUNDLED_MODEL)
+    assert "network" not in ckpt["config"] and "names" not in ckpt["config"]
+    assert Config.from_dict(model.config.grouped()) == model.config

@@ -12,10 +12,14 @@ from .common import add_data_arg, add_dataclass_args, add_device_arg, positive_i
 def add_config_args(p, exclude=()) -> None:
     """--config and one flag per Config field (navplan.config.Config, its help text and range),
     less the ``exclude``d fields a command sets itself."""
-    from ...config import Config
-    p.add_argument("--config", metavar="JSON", help="a JSON file of Config fields")
-    group = p.add_argument_group("Config fields (each overrides --config and the paper's value)")
-    add_dataclass_args(group, Config, exclude=exclude)
+    from ...config import CONFIG_GROUPS, Config
+    p.add_argument("--config", metavar="JSON",
+                   help="a JSON file of Config fields, flat or by group ({\"network\": "
+                        "{\"hidden\": 64}}); each flag below overrides it and the paper's value")
+    for name, about in CONFIG_GROUPS.items():   # one section of the help a concept
+        others = [f.name for f in dataclasses.fields(Config) if f.metadata["group"] != name]
+        add_dataclass_args(p.add_argument_group(f"Config {name}: {about}"), Config,
+                           exclude=(*exclude, *others))
 
 
 def given_config(args, **fixed) -> dict:
