@@ -13,7 +13,9 @@ On a graph map without geometry a corridor is one node, and the words say less.
 """
 from __future__ import annotations
 
-from .domain import DOOR_SIDES, HALL_BEHAVIORS, TURN_BEHAVIORS, TURNS, node_kind
+from .domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, STRAIGHT,
+                     TURN_BEHAVIORS, TURNS, node_kind)
+from .maps.position import CorridorPosition, is_position
 
 NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
 ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
@@ -40,18 +42,14 @@ def _place(nodes) -> str:
     return " or ".join(names)
 
 
-def _is_position(node: str) -> bool:
-    return " nt " in node       # a layout map's corridor slot with a heading ("C-1 nt O-4 N")
-
-
 def _doors(m, frontier, side: str) -> int:
     """Doors on ``side`` at the corridor position ``frontier`` holds (0 unless it is one)."""
     if len(frontier) != 1:
         return 0
     node = next(iter(frontier))
-    if not _is_position(node):
+    if not is_position(node):
         return 0
-    return len(m.outgoing(node).get("iol" if side == "left" else "ior", ()))
+    return len(m.outgoing(node).get(ENTER_LEFT if side == "left" else ENTER_RIGHT, ()))
 
 
 def _meeting(m, frontier) -> str | None:
@@ -61,14 +59,14 @@ def _meeting(m, frontier) -> str | None:
     if len(frontier) != 1:
         return None
     node = next(iter(frontier))
-    if not _is_position(node):
+    position = CorridorPosition.parse(node)
+    if position is None:
         return None
     ways = m.outgoing(node)
     if any(b in HALL_BEHAVIORS for b in ways):
         return "hall"
-    places = node.split()[2:-1]     # "C-3 nt C-2 N": the corridor, nt, its places, a heading
     if any(b in TURN_BEHAVIORS for b in ways) or \
-            any(node_kind(p) == "corridor" for p in places):
+            any(node_kind(p) == "corridor" for p in position.places):
         return "intersection"
     return None
 
@@ -112,14 +110,14 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
         if b in ("ool", "oor"):
             clauses.append(f"leave {_place(here)} and turn {SIDE[b]}")
             passed = {"left": 0, "right": 0}
-        elif b == "oio":
+        elif b == ACROSS:
             clauses.append(f"leave {_place(here)} and enter {_place(there)} across the corridor")
-        elif b == "cf":
+        elif b == FOLLOW:
             j = i
-            while j < len(behaviors) and behaviors[j] == "cf" and j + 1 < len(frontiers):
+            while j < len(behaviors) and behaviors[j] == FOLLOW and j + 1 < len(frontiers):
                 j += 1
             reached = frontiers[i + 1:j + 1]
-            if all(len(f) == 1 and _is_position(next(iter(f))) for f in reached):
+            if all(len(f) == 1 and is_position(next(iter(f))) for f in reached):
                 for f in reached:
                     for side in passed:
                         passed[side] += _doors(m, f, side)
@@ -131,13 +129,13 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
         elif b in ("lt", "rt"):
             clauses.append(f"turn {SIDE[b]} into the next corridor")
             passed = {"left": 0, "right": 0}
-        elif b == "sp":
+        elif b == STRAIGHT:
             clauses.append("go straight through the intersection")
             passed = {"left": 0, "right": 0}
         elif b in HALL_EXIT:
             clauses.append(f"cross the hall and {HALL_EXIT[b]}")
             passed = {"left": 0, "right": 0}
-        elif b in ("iol", "ior"):
+        elif b in (ENTER_LEFT, ENTER_RIGHT):
             side = SIDE[b]
             k = passed[side]
             if 0 < k < len(ORDINALS):

@@ -34,8 +34,9 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import DOOR_SIDES, HALL_BEHAVIORS, HEADINGS, TURN_OF, TURNS
+from ..domain import ACROSS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, TURN_OF, TURNS
 from .graph import Map, Triplet, natural_key
+from .position import CorridorPosition
 
 
 def is_corridor(node: str) -> bool:
@@ -72,7 +73,7 @@ def plan_runs(plan: Sequence[str]) -> list[Run]:
             i += 1
             continue
         j = i
-        while j + 1 < len(nodes) and nodes[j + 1] == c and behaviors[j] == "cf":
+        while j + 1 < len(nodes) and nodes[j + 1] == c and behaviors[j] == FOLLOW:
             j += 1
         if j + 1 >= len(nodes):          # a plan ending in a corridor: no exit event
             break
@@ -247,7 +248,7 @@ def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -
         nodes = plan[0::2]
         rooms.update(n for n in nodes if not is_corridor(n))
         for a, b, c in zip(plan[0::2], plan[1::2], plan[2::2]):
-            if b == "oio":
+            if b == ACROSS:
                 oio.add((a, c))
         runs = plan_runs(plan)
         for r in runs:
@@ -492,20 +493,23 @@ def position_names(layout: Layout) -> dict[tuple[str, int, int], str]:
             taken.add(tuple(places))
             for sign in (0, 1):
                 h = layout.heading(c, sign)
-                names[(c, slot, h)] = " ".join([c, "nt", *places, HEADINGS[h]])
+                names[(c, slot, h)] = CorridorPosition(c, tuple(places), h).name
     return names
 
 
 def slot_of(node: str) -> str | None:
     """A corridor position's slot: its name without the heading (``C-1 nt O-4 N`` ->
     ``C-1 nt O-4``; the two headings of a slot share it); None for any other node."""
-    parts = node.split()
-    if len(parts) >= 3 and parts[1] == "nt" and parts[-1] in HEADINGS:
-        return " ".join(parts[:-1])
-    return None
+    pos = CorridorPosition.parse(node)
+    return pos.slot if pos is not None else None
 
 
 def position_graph(layout: Layout, name: str | None = None) -> Map:
+    """The map of :func:`position_triplets` (named ``name``, else the layout's name)."""
+    return Map(position_triplets(layout), name=name if name is not None else layout.name)
+
+
+def position_triplets(layout: Layout) -> list[Triplet]:
     """The map's triplets, in spatial order along each corridor (natural corridor order)."""
     names = position_names(layout)
     trips: list[Triplet] = []
@@ -554,7 +558,7 @@ def position_graph(layout: Layout, name: str | None = None) -> Map:
                 across.add((ds[1].room, ds[0].room))
     for a, b in sorted(across, key=lambda p: (natural_key(p[0]), natural_key(p[1]))):
         add(a, "oio", b)
-    return Map(trips, name=name if name is not None else layout.name)
+    return trips
 
 
 def start_first(m: Map, start: str) -> Map:

@@ -39,13 +39,14 @@ from typing import Any
 
 import yaml
 
-from ..domain import (BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS,
-                      HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
+from ..domain import (ACROSS, BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW,
+                      HALL_BEHAVIORS, HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
-from .graph import (Map, Triplet, natural_key, node_aliases, node_parts,
+from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
                     unknown_names_message)
-from .layout import Corridor, Door, Junction, Layout, position_graph, position_names
+from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
+from .position import NEXT_TO, CorridorPosition, is_position
 from .frame import Frame, parse_frame, place_target
 from .problems import Problems
 
@@ -110,7 +111,7 @@ def bad_name(name: str) -> str | None:
         return f"is {len(name):,} characters long (a name has at most {MAX_NAME_CHARS})"
     if not _WORD.match(name):
         return "must be one word without spaces, ';', '(' or ')'"
-    if name in BEHAVIOR_SET or name == "nt" or name in HEADINGS:
+    if name in BEHAVIOR_SET or name == NEXT_TO or name in HEADINGS:
         return "must not be a behavior, 'nt' or a heading letter (N, W, S, E)"
     if name.startswith("@") or "@" in name:
         return "must not contain '@' (it marks a slot: C-1@3)"
@@ -522,27 +523,23 @@ def _canonical_junctions(junctions) -> list[Junction]:
 # ---------------------------------------------------------------------------- doc -> graph
 
 def layout_map(doc: LayoutDoc) -> Map:
-    """The position graph the model reads; a slot's landmarks ride on the cf triplets that arrive
-    at it (as Zang et al.'s attribute lists do)."""
-    g = position_graph(doc.layout)
+    """The position graph the model reads (:func:`layout_triplets`)."""
+    return Map(layout_triplets(doc), name=doc.layout.name)
+
+
+def layout_triplets(doc: LayoutDoc) -> list[Triplet]:
+    """The position graph's triplets; a slot's landmarks ride on the cf triplets that arrive at
+    it (as Zang et al.'s attribute lists do)."""
+    trips = position_triplets(doc.layout)
     if not doc.landmarks:
-        return g
+        return trips
     where = {name: (c, s) for (c, s, _), name in position_names(doc.layout).items()}
-    trips = [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
-             if t.behavior == "cf" else t for t in g.triplets]
-    return Map(trips, name=g.name)
+    return [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
+            if t.behavior == FOLLOW else t for t in trips]
 
 
 def is_position_graph(m: Map) -> bool:
-    return any(_position(n) for n in m.nodes)
-
-
-def _position(node: str):
-    """``C-1 nt O-4 K-0 N`` -> ("C-1", ("O-4", "K-0"), heading index), else None."""
-    p = node.split()
-    if len(p) >= 3 and p[1] == "nt" and p[-1] in HEADINGS:
-        return p[0], tuple(p[2:-1]), HEADINGS.index(p[-1])
-    return None
+    return any(is_position(n) for n in m.nodes)
 
 
 def layout_doc_from_map(m: Map) -> LayoutDoc:
@@ -551,21 +548,21 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
     def fail(msg, token=None):
         raise NavplanError(f"not a layout graph: {msg}", token=token)
 
-    pos = {n: _position(n) for n in m.nodes}
-    pos = {n: p for n, p in pos.items() if p}
+    pos = {n: CorridorPosition.parse(n) for n in m.nodes}
+    pos = {n: p for n, p in pos.items() if p is not None}
     if not pos:
         fail("no corridor positions (C-1 nt ... N)")
     by_c: dict[str, list[str]] = defaultdict(list)
-    for n, (c, _, _) in pos.items():
-        by_c[c].append(n)
+    for n, p in pos.items():
+        by_c[p.corridor].append(n)
     cf_next: dict[str, str] = {}
     first_cf: dict[str, str] = {}
     for t in m.triplets:
-        if t.behavior == "cf":
-            if t.src not in pos or t.dst not in pos or pos[t.src][0] != pos[t.dst][0]:
+        if t.behavior == FOLLOW:
+            if t.src not in pos or t.dst not in pos or pos[t.src].corridor != pos[t.dst].corridor:
                 fail("cf between places that are not one corridor's positions", t.src)
             cf_next[t.src] = t.dst
-            first_cf.setdefault(pos[t.src][0], t.src)
+            first_cf.setdefault(pos[t.src].corridor, t.src)
     slot_of: dict[str, int] = {}
     corridors: dict[str, Corridor] = {}
     for c, nodes in by_c.items():
@@ -575,16 +572,16 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             chain = [head]
             while chain[-1] in cf_next and len(chain) <= len(nodes):
                 chain.append(cf_next[chain[-1]])
-            plus = pos[head][2]
+            plus = pos[head].heading
         else:
-            heads = sorted({pos[n][2] for n in nodes})
-            chain, plus = [n for n in nodes if pos[n][2] == heads[0]], heads[0]
+            heads = sorted({pos[n].heading for n in nodes})
+            chain, plus = [n for n in nodes if pos[n].heading == heads[0]], heads[0]
             if len(chain) != 1:
                 fail("a corridor without cf has more than one slot", c)
-        slot_key = {" ".join(n.split()[:-1]): s for s, n in enumerate(chain)}
+        slot_key = {pos[n].slot: s for s, n in enumerate(chain)}
         for n in nodes:
-            k = " ".join(n.split()[:-1])
-            if k not in slot_key or pos[n][2] not in (plus, (plus + 2) % 4):
+            k = pos[n].slot
+            if k not in slot_key or pos[n].heading not in (plus, (plus + 2) % 4):
                 fail("a position off its corridor's row", n)
             slot_of[n] = slot_key[k]
         corridors[c] = Corridor(c, len(chain) - 1, plus)
@@ -598,7 +595,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             if p not in pos or room in pos:
                 fail("a door behavior between a room and something not a corridor position",
                      f"{t.src} {b} {t.dst}")
-            c, _, h = pos[p]
+            c, h = pos[p].corridor, pos[p].heading
             left_of = h if DOOR_SIDES[b] == 0 else (h + 2) % 4     # the heading it is left of
             d = Door(room, c, slot_of[p], 0 if left_of == corridors[c].direction else 1)
             if doors.setdefault(room, d) != d:
@@ -607,7 +604,7 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
             if t.src not in pos or t.dst not in pos:
                 fail("a turn between places that are not corridor positions", f"{t.src} {b}")
             kind = "hall" if b in HALL_BEHAVIORS else "junction"
-            a, bb = pos[t.src][0], pos[t.dst][0]
+            a, bb = pos[t.src].corridor, pos[t.dst].corridor
             sa, sb = slot_of[t.src], slot_of[t.dst]
             if natural_key(bb) < natural_key(a):
                 a, sa, bb, sb = bb, sb, a, sa
@@ -619,36 +616,36 @@ def layout_doc_from_map(m: Map) -> LayoutDoc:
                  [doors[r] for r in rooms],
                  sorted(junctions.values(), key=lambda j: (j.kind, j.a, j.b)), rooms)
     # What the geometry gives; the rest are oio pairs and turns it does not give (kept as such).
-    plain = {(t.src, t.behavior, t.dst) for t in position_graph(lay).triplets}
+    plain = {(t.src, t.behavior, t.dst) for t in position_triplets(lay)}
     have = {(t.src, t.behavior, t.dst) for t in m.triplets}
     if plain - have:
         x = sorted(plain - have)[0]
         fail("the graph lacks a step its geometry gives: " + " ".join(x), x[0])
     for src, b, dst in sorted(have - plain):
-        if b == "oio" and src in doors and dst in doors:
+        if b == ACROSS and src in doors and dst in doors:
             lay.oio.add((src, dst))
         elif b in TURN_BEHAVIORS:
-            lay.observed.add(((pos[src][0], slot_of[src], pos[src][2]), b,
-                              (pos[dst][0], slot_of[dst], pos[dst][2])))
+            lay.observed.add(((pos[src].corridor, slot_of[src], pos[src].heading), b,
+                              (pos[dst].corridor, slot_of[dst], pos[dst].heading)))
         else:
             fail("a step a layout cannot say: " + " ".join((src, b, dst)), src)
     names = position_names(lay)
     for n in pos:
-        c, s, h = pos[n][0], slot_of[n], pos[n][2]
+        c, s, h = pos[n].corridor, slot_of[n], pos[n].heading
         if names.get((c, s, h)) != n:
             fail(f"position {n!r} would be named {names.get((c, s, h))!r}", n)
     landmarks: dict = {}
     for t in m.triplets:
         if t.attributes:
-            if t.behavior != "cf":
+            if t.behavior != FOLLOW:
                 fail("landmarks on a triplet other than cf", f"{t.src} {t.behavior} {t.dst}")
-            key = (pos[t.dst][0], slot_of[t.dst])
+            key = (pos[t.dst].corridor, slot_of[t.dst])
             if landmarks.setdefault(key, t.attributes) != t.attributes:
                 fail("different landmarks on the cf steps into one slot", t.dst)
     doc = LayoutDoc(lay, {r: _kind(r) for r in rooms}, landmarks)
-    def full(g):
-        return sorted((t.src, t.behavior, t.dst, t.attributes) for t in g.triplets)
-    if full(layout_map(doc)) != full(m):
+    def full(trips):
+        return sorted((t.src, t.behavior, t.dst, t.attributes) for t in trips)
+    if full(layout_triplets(doc)) != full(m.triplets):
         fail("landmarks on only some of the cf steps into a slot")
     return doc
 
@@ -710,8 +707,8 @@ def layout_obj(doc: LayoutDoc) -> dict:
     if across:
         obj["across"] = across
     plain = {(t.src, t.behavior, t.dst)
-             for t in position_graph(Layout(lay.name, lay.corridors, lay.doors, lay.junctions,
-                                            lay.rooms)).triplets}
+             for t in position_triplets(Layout(lay.name, lay.corridors, lay.doors, lay.junctions,
+                                               lay.rooms))}
     names = position_names(lay)
     turns = []
     for (a, b, c) in sorted(lay.observed):
@@ -860,9 +857,10 @@ def place_corridors(lay: Layout):
     return origin, group, misfits
 
 
-def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
+def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
     """Problems of a valid layout that are about the building as a whole: rooms no walk reaches,
-    corridors that do not fit together to scale, steps that are ambiguous, unknown names."""
+    corridors that do not fit together to scale, steps that are ambiguous, unknown names. Gives
+    back the map it walked (:func:`layout_map`), the one a load keeps."""
     lay = doc.layout
     _, group, misfits = place_corridors(lay)
     for j in misfits:
@@ -890,7 +888,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
                            ("rooms", r), token=r)
     for n, b, dsts in m.ambiguous_steps():
         ck.error(f"ambiguous step: '{b}' from {n} leads to {' and '.join(dsts)} (two corridors "
-                 "meet one slot on the same side)", ("corridors", n.split()[0]), token=b)
+                 "meet one slot on the same side)", ("corridors", node_name(n)), token=b)
     if vocabs is not None:
         known = vocabs.nodes
         places = list(lay.rooms) + list(lay.corridors)
@@ -910,6 +908,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> None:
             ck.warning("position parts unknown to the model (a model trained on coarse graphs "
                        "has never seen headings or slots): " + ", ".join(unknown_parts[:8])
                        + (" ..." if len(unknown_parts) > 8 else ""))
+    return m
 
 
 def duplicate_keys(text: str, root=None) -> list[tuple[int, str]]:
