@@ -1,4 +1,4 @@
-"""The dev ablation of issue 14: each fidelity switch flipped alone from today's setting.
+"""The dev ablation: each fidelity switch flipped alone from today's setting.
 
     python scripts/ablation.py run [NAME ...] [--epochs 20] [--threads 1]
     python scripts/ablation.py decoders

@@ -1,4 +1,4 @@
-"""Issue 12's torch.compile trial: does compiling a GRU step's gate arithmetic pay on this CPU?
+"""A torch.compile trial: does compiling a GRU step's gate arithmetic pay on this CPU?
 
     python scripts/compile_trial.py [--threads 1] [--repeats 2000]
 

@@ -1,4 +1,4 @@
-"""Complete floors for training (issue 34), in figures and samples, for a reader to judge:
+"""Complete floors for training, in figures and samples, for a reader to judge:
 
     python scripts/complete_floors.py [--generated 3000] [--samples 6] [--seed 1] [--out FILE]
 
@@ -80,7 +80,7 @@ def main(argv=None) -> int:
     known = known_ids(graphs.values())
     docs = {k: layout_doc_from_map(g) for k, g in graphs.items()}
 
-    say("# Complete floors (issue 34): figures on train (leak-free layout graphs)")
+    say("# Complete floors: figures on train (leak-free layout graphs)")
     say()
     say("## 1. How the writers count")
     rates = writer_rates(train)

@@ -1,4 +1,4 @@
-"""The counting experiment of issue 23 on dev: each lever against the reference of its seed.
+"""The counting experiment on dev: each lever against the reference of its seed.
 
     python scripts/counting.py run NAME:SEED [NAME:SEED ...] [--epochs 20] [--threads 1]
     python scripts/counting.py table [--epochs 20] [--dense results/counting-dense.json] \

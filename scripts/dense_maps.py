@@ -1,7 +1,7 @@
-"""What the sparsity of rebuilt maps is worth to a model (issue 23's dense maps).
+"""What the sparsity of rebuilt maps is worth to a model (dense maps).
 
 Rebuilt layout graphs hold only the doors some plan used; a user's map has every door. This
-scores checkpoints on one split (dev by default: the issue's levers are chosen there) with each
+scores checkpoints on one split (dev by default: levers are chosen there) with each
 decoder on the example graphs as rebuilt and densified (navplan.data.dense):
 
 - ``sparse``: the graphs as rebuilt (what the tables report);

@@ -1,4 +1,4 @@
-"""A goal pointer on dev (issue 23): score the candidate walks, not the next behavior.
+"""A goal pointer on dev: score the candidate walks, not the next behavior.
 
 99.9% of dev plans (100% of train) are among the shortest walks from the start to one of the
 map's rooms (about 25 candidates an example). So instead of decoding behavior by behavior, a

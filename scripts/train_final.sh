@@ -1,10 +1,10 @@
 #!/bin/bash
-# How the runs of the final table (issue 23) are trained: the dev-chosen settings
+# How the runs of the final table are trained: the dev-chosen settings
 # (configs/dev-chosen.json; no counting lever beat it on dev, results/counting.md), layout
 # rebuilt graphs, leak-free, 3 seeds per model at batch 128. The multi-head model trains
 # MH_EPOCHS (default 60: twice the 30 of results/layout-dev-chosen, whose dev M@0 was still
 # rising); the baseline keeps BL_EPOCHS (default 30), because 6 runs x 60 epochs (about 6 h of
-# the 2 cores) do not fit in one working session and issue 23 gives the multi-head seeds the
+# the 2 cores) do not fit in one working session and the multi-head seeds get the
 # longer schedule first. Two `navplan train` chains of one thread each side by side on the 2
 # cores: seeds 1 and 2 of both models first (about 2 h 10 min with the machine shared), so a
 # 2-seed table can be made within one session, then seed 3. Rerunning resumes whatever is

@@ -272,7 +272,7 @@ def test_no_modules_import_one_another():
 # ------------------------------------------------------------------ imports inside functions
 
 # Files whose imports inside functions still lack the comment saying why; each is named until
-# its turn comes (issue 38, after the merge that touches them). The list may only shrink: a file
+# its turn comes (after the merge that touches them). The list may only shrink: a file
 # named here that has no such import any more fails the test, so that its name goes too.
 IMPORTS_TO_COMMENT = {
     "navplan/apps/cli/__init__.py", "navplan/apps/cli/cmd_bench.py",

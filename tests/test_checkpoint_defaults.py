@@ -1,6 +1,6 @@
 """What a user runs is what the results measured: a checkpoint is scored on its own graphs, and
 beam search decodes with the settings the checkpoint records as chosen on dev, on every
-interface (issue 24, items 1 and 2)."""
+interface."""
 from __future__ import annotations
 
 import contextlib

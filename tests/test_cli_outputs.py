@@ -1,4 +1,4 @@
-"""Output paths and inputs are checked before a command's long work (issue 25, items 3 and 4):
+"""Output paths and inputs are checked before a command's long work:
 a bad --out, --json or --compare is one line and exit 2 within seconds, never a traceback after
 minutes of training or decoding, and nothing is overwritten or started afresh silently."""
 from __future__ import annotations
@@ -109,7 +109,7 @@ def test_graph_file_with_more_than_one_map_is_an_error_naming_the_lines(tmp_path
     assert load_map(f).triplets
 
 
-# ----------------------------------------------------------------- flags (issue 25, item 8)
+# ----------------------------------------------------------------- flags
 
 def test_version(capsys):
     from navplan import __version__

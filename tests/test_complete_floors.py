@@ -1,4 +1,4 @@
-"""Complete floors for training (issue 34): counterfactual maps around train examples, generated
+"""Complete floors for training: counterfactual maps around train examples, generated
 buildings with walks and instructions, and the training mix."""
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The dev-only experiment scripts of issue 23: the goal pointer (candidate walks, a scorer
+"""The dev-only experiment scripts: the goal pointer (candidate walks, a scorer
 that learns) and the counting-word breakdown of the error analysis."""
 import importlib.util
 import json

@@ -1,4 +1,4 @@
-"""Dense maps (issue 23): phantom doors where a rebuilt layout graph has none."""
+"""Dense maps: phantom doors where a rebuilt layout graph has none."""
 from __future__ import annotations
 
 import pytest

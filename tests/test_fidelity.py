@@ -1,4 +1,4 @@
-"""Issue 14's switches toward Zang et al.'s code: each changes what it says and nothing else.
+"""The switches toward Zang et al.'s code: each changes what it says and nothing else.
 
 The tiny world of tests/conftest.py; nothing reads the real dataset.
 """

@@ -1,4 +1,4 @@
-"""A fuzzer over the whole command line (issue 25): random commands, random flags from each
+"""A fuzzer over the whole command line: random commands, random flags from each
 command's own parser, random values (numbers, paths that exist, cannot be written or are taken,
 map files good and broken, odd text), run in this process. Each run must end as the project's
 own answer (exit 0/1, or 2 with `navplan...` lines), never a traceback, within a time budget,
@@ -192,7 +192,7 @@ def alias_bomb(levels: int, width: int = 9) -> str:
 
 
 def aliases_are_refused() -> bool:
-    """Whether this tree refuses map files whose aliases expand past a bound (issue 25 item 1):
+    """Whether this tree refuses map files whose aliases expand past a bound:
     probed on a bomb small enough (10^5 nodes) to expand in about a second where it is not."""
     from navplan.maps.mapfile import check_text
     _, problems = check_text(alias_bomb(5), "probe.yaml")
@@ -201,7 +201,7 @@ def aliases_are_refused() -> bool:
 
 def test_alias_bombs_stop_every_command_within_the_budget(world, no_serving, tmp_path):
     if not aliases_are_refused():
-        pytest.skip("this tree does not refuse YAML alias bombs yet (issue 25 item 1)")
+        pytest.skip("this tree does not refuse YAML alias bombs yet")
     bomb = tmp_path / "bomb.yaml"
     bomb.write_text(alias_bomb(9))
     assert len(bomb.read_bytes()) < 1000

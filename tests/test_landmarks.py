@@ -1,4 +1,4 @@
-"""Landmarks rebuilt from instructions (issue 23, Config.landmarks)."""
+"""Landmarks rebuilt from instructions (Config.landmarks)."""
 from __future__ import annotations
 
 from navplan.data.dataset import Example

@@ -1,4 +1,4 @@
-"""Location-aware decoder input (Config.location_input, issue 23): the weights, and that every
+"""Location-aware decoder input (Config.location_input): the weights, and that every
 decoder feeds the model the place teacher forcing feeds."""
 from __future__ import annotations
 

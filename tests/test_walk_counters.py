@@ -1,4 +1,4 @@
-"""Walk counters (Config.walk_counters, issue 23): the features, and that every decoder feeds
+"""Walk counters (Config.walk_counters): the features, and that every decoder feeds
 the model the same counters teacher forcing does."""
 from __future__ import annotations
 

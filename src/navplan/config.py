@@ -29,7 +29,7 @@ DEFAULT_DECODER = MASKED
 DEFAULT_BEAM = 5                 # hypotheses kept per example
 DEFAULT_ALPHA = 0.0              # length normalisation: finished plans ranked by log p / len**alpha
 DEFAULT_REQUIRE_ROOM = False     # a plan may only end where the robot can be in a room
-# Fidelity switches (issue 14): ours first, then Zang et al.'s code (see docs/fidelity.md).
+# Fidelity switches: ours first, then Zang et al.'s code (see docs/fidelity.md).
 VOCABS = ("train", "glove")              # instruction vocabulary: training words / all of GloVe
 ATTENTION_SCORES = ("dot", "bilinear")   # the baseline's fusion score: G U^T / G W U^T
 ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the context C
@@ -153,13 +153,13 @@ class Config:
     start_first: bool = option(False, "start-node triplets first in every graph (Zang et al.'s "
                                "reorganize)", group="data")
 
-    # near-exact training speed levers (issue 12), off until dev evidence says they are harmless:
+    # near-exact training speed levers, off until dev evidence says they are harmless:
     bf16: bool = option(False, "train the attention/FC/output matrix products in bfloat16",
                         group="experiment")
     max_words: int = option(0, "cut instructions to their first N tokens (Zang: 150; 0: never)",
                             range=Range(0, 1_000_000), group="experiment")
 
-    # Fidelity to Zang et al.'s code (issue 14; docs/fidelity.md). Defaults: this project's
+    # Fidelity to Zang et al.'s code (docs/fidelity.md). Defaults: this project's
     # setting, which the dev ablation in results/ablation.md compares with theirs.
     vocab: str = option("train", "instruction vocabulary: train (training words) or glove "
                         "(every GloVe word, so a word unseen in training keeps its vector "
@@ -180,7 +180,7 @@ class Config:
     scheduled_sampling: bool = option(False, "feed sampled tokens with probability "
                                       "1 - 0.99^(step // 100)", group="fidelity")
 
-    # Counting levers (issue 23; results/counting.md):
+    # Counting levers (results/counting.md):
     walk_counters: bool = option(False, "doors / junctions passed and here, fed to the decoder",
                                  group="experiment")
     location_input: bool = option(False, "the mean context row of the triplets leaving where the "
@@ -195,7 +195,7 @@ class Config:
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
                               "so a map with every door works: none, sides, slots or across",
                               choices=DENSE_TRAIN, group="experiment")
-    # Complete floors (issue 34; navplan.data.complete, navplan.data.generate):
+    # Complete floors (navplan.data.complete, navplan.data.generate):
     complete_floors: str = option("none", "complete floors mixed into every epoch: "
                                   "counterfactual (train examples on their maps made complete "
                                   "where the words allow), generated (walks on generated "

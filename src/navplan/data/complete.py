@@ -1,4 +1,4 @@
-"""Counterfactual complete maps (issue 34): a training example's words and plan kept, its map
+"""Counterfactual complete maps: a training example's words and plan kept, its map
 made complete around them.
 
 A graph rebuilt from plans holds only the doors and corridors some plan used; a user's floor

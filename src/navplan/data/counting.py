@@ -1,7 +1,7 @@
 """How the writers count doors, as code: a plan walked on a layout slot by slot, the doors a
 "the Nth door on the right" counts, and the ordinals read from an instruction.
 
-Both ways of making complete floors for training (issue 34) rest on this: the counterfactual
+Both ways of making complete floors for training rest on this: the counterfactual
 maps (:mod:`navplan.data.complete`) must not add a door the words count, and the generated
 instructions (:mod:`navplan.data.generate`) must count as the writers do. The writers' rule,
 measured on train (``scripts/complete_floors.py`` prints the figures; see

@@ -1,4 +1,4 @@
-"""Dense maps (issue 23): a layout graph with a door wherever the rebuild saw none.
+"""Dense maps: a layout graph with a door wherever the rebuild saw none.
 
 A graph rebuilt from plans holds only the doors some plan used: 16.7% of corridor slots have
 no door at all, and many slots a door on one side only. A user's map of their building has

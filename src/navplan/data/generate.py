@@ -1,4 +1,4 @@
-"""Generated complete floors (issue 34): buildings with every door, walks on them with exact gold
+"""Generated complete floors: buildings with every door, walks on them with exact gold
 plans, and instructions in the writers' language, as a seeded stream of training examples.
 
 A building (:func:`building`) grows from one corridor: corners (L), tees (T) and crossings at

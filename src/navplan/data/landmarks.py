@@ -1,4 +1,4 @@
-"""Landmarks on corridor positions, rebuilt from the instructions (issue 23, Config.landmarks).
+"""Landmarks on corridor positions, rebuilt from the instructions (Config.landmarks).
 
 The original graphs carry landmark attributes on their triplets (``( 1shelf l )``); graphs
 rebuilt from plans carry none, so "the door just past the window" cannot be grounded, and the

@@ -1,4 +1,4 @@
-"""Location-aware decoder input (issue 23, Config.location_input): where the walk is now, as the
+"""Location-aware decoder input (Config.location_input): where the walk is now, as the
 triplets that leave it.
 
 At every decoder step the model adds to its input a projection of the mean context row (the

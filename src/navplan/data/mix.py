@@ -1,4 +1,4 @@
-"""The complete-floor examples an epoch of training adds (Config.complete_floors, issue 34):
+"""The complete-floor examples an epoch of training adds (Config.complete_floors):
 counterfactual copies of train examples on maps made complete (navplan.data.complete), walks on
 generated buildings (navplan.data.generate), or half of each.
 

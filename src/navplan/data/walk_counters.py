@@ -1,4 +1,4 @@
-"""Walk counters (issue 23, Config.walk_counters): where the robot is on its walk, as a few
+"""Walk counters (Config.walk_counters): where the robot is on its walk, as a few
 small integers any robot can compute from its own walk, fed to the decoder at every step.
 
 Two in three exact-match errors are a wrong number of ``cf`` steps: the decoder must count the
