@@ -133,8 +133,13 @@ def training_lines(ckpt: dict, results: dict, run_info: dict, trained_by, traine
               f"min of epochs by its history); this checkpoint is epoch {ckpt['epoch']}, selected "
               f"on dev M@0 ({ckpt['best']:.2f}, decoder {cfg['eval_decoder']})")
     if "trained_by" in ckpt:
+        def start(t):   # a fine-tuning run names the checkpoint it started from
+            init = t.get("init_from")
+            return (f", starting from `{init['path']}` (its epoch {init['epoch']}, SHA-256 "
+                    f"`{init['sha256'][:12]}…`)" if init else "")
         segments = "; then ".join(f"`{t['command']}` at commit `{t['commit'][:7]}` ({t['date']}, "
-                                  f"from epoch {t['first_epoch']})" for t in ckpt["trained_by"])
+                                  f"from epoch {t['first_epoch']}{start(t)})"
+                                  for t in ckpt["trained_by"])
         return f"- **Training**, as the checkpoint records it: {segments}: {epochs}."
     return (f"- **Training**: `{trained_by}` at commit `{trained_at}` (stated at bundling: the "
             f"checkpoint predates the record of what trained it): {epochs}. What the records "

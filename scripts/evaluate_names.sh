@@ -50,3 +50,10 @@ $PYTHON scripts/dense_maps.py $(for s in $SEEDS; do echo runs/names-ft/layout/mu
     --split dev --json $OUT/dense-dev.json
 # shellcheck disable=SC2086
 $PYTHON scripts/names_verdicts.py --seeds $SEEDS
+# the error analysis by instruction kind (cf-only errors: wrong only in the number of cf steps)
+for split in dev test test_diff_maps; do
+  # shellcheck disable=SC2046
+  $PYTHON scripts/error_analysis.py --gold ../shared/zang2018/$split.answer \
+      --instructions ../shared/zang2018/$split.instruction \
+      --pred $(for s in $SEEDS; do echo $OUT/predictions/layout-multihead-s$s-masked-$split.txt; done)
+done > $OUT/errors.txt

@@ -45,7 +45,9 @@ def exact_of_floors(path: Path) -> list[float]:
 def floors_table() -> list[str]:
     """Exact match on the hand-written floors, overall and per instruction kind, for every
     floors file `scripts/evaluate_names.sh` wrote (phase, run, decoder)."""
-    files = sorted((NAMES / "floors").glob("*.json"))
+    # phase 1 before phase 2, masked before the names rule
+    files = sorted((NAMES / "floors").glob("*.json"),
+                   key=lambda f: (f.stem.startswith("names-ft"), f.stem.endswith("-names"), f.stem))
     if not files:
         return []
     runs = [json.loads(f.read_text()) for f in files]
@@ -120,7 +122,7 @@ def main(argv=None) -> int:
         row("multi-head over baseline", "hand-written floors",
             floors("names", "multihead", "masked"), floors("names", "baseline", "masked"),
             "multihead, phase 1", "baseline, phase 1")
-    record = {"command": command_line(), "commit": git_commit(), "date": utc_now(),
+    record = {"command": command_line("python scripts/names_verdicts.py"), "commit": git_commit(), "date": utc_now(),
               "graphs": "layout rebuilt, leak-free", "decoder": "masked greedy unless named",
               "rows": rows}
     lines = ["# Paired tests of the names levers (layout rebuilt graphs, leak-free)", "",
