@@ -47,7 +47,7 @@ $PYTHON scripts/unseen_names.py --model runs/names-ft/layout/$best/best.pt \
     --out $OUT/unseen-names-$best.json
 # shellcheck disable=SC2046
 $PYTHON scripts/dense_maps.py $(for s in $SEEDS; do echo runs/names-ft/layout/multihead-s$s/best.pt; done) \
-    --split dev --json $OUT/dense-dev.json
+    --split dev --variants sparse graph-sides --json $OUT/dense-dev.json
 # shellcheck disable=SC2086
 $PYTHON scripts/names_verdicts.py --seeds $SEEDS
 # the error analysis by instruction kind (cf-only errors: wrong only in the number of cf steps)

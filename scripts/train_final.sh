@@ -4,10 +4,10 @@
 # rebuilt graphs, leak-free, 3 seeds per model at batch 128. The multi-head model trains
 # MH_EPOCHS (default 60: twice the 30 of results/layout-dev-chosen, whose dev M@0 was still
 # rising); the baseline keeps BL_EPOCHS (default 30), because 6 runs x 60 epochs (about 6 h of
-# the 2 cores) do not fit in one working session and the multi-head seeds get the
+# the 2 cores) do not fit in one sitting and the multi-head seeds get the
 # longer schedule first. Two `navplan train` chains of one thread each side by side on the 2
 # cores: seeds 1 and 2 of both models first (about 2 h 10 min with the machine shared), so a
-# 2-seed table can be made within one session, then seed 3. Rerunning resumes whatever is
+# 2-seed table can be made first, then seed 3. Rerunning resumes whatever is
 # unfinished. Then
 #   navplan reproduce --seeds 1 2 [3] --config configs/dev-chosen.json --epochs 60 \
 #       --epochs-of baseline=30 --patience 20 --threads 2 --runs runs/final --out results/layout-final

@@ -1,7 +1,7 @@
 #!/bin/bash
 # How the seed-2 and seed-3 runs of results/ were trained: two `navplan train` processes of one
 # thread each side by side on a 2-core machine, each chain starting its next run when one ends
-# (the seed-2 runs had been started in an earlier session and resume). These are the run
+# (runs already begun resume). These are the run
 # directories `navplan reproduce --seeds 1 2 3 --epochs 60 --patience 20` then finds complete.
 # Each resumption is logged in runs/reproduce/<run>.restarts; exits in runs/schedule.events.
 cd "$(dirname "$0")/.."  # the repository root (the run itself was started from there)

@@ -240,10 +240,12 @@ def test_bundled_model_beam_defaults_give_the_committed_beam_plans(bundled_on_te
                                  "beam")
     assert len(exs) >= 30
     assert [" ".join(r.behaviors) for r in results] == [committed[e.index] for e in exs]
-    # the card's settings are not the generic ones: with those the plans differ
-    generic = nav.translate_many([(e.instruction, example_graph(e), e.start) for e in exs],
-                                 DecodeSpec("beam"))
-    assert [r.behaviors for r in generic] != [r.behaviors for r in results]
+    # "beam" means the card's settings, not the generic ones (for this model the two may give
+    # the same plans on these examples, so the settings themselves are compared)
+    from navplan.checkpoint import decode_settings
+    spec = nav.decode_spec("beam")
+    assert {k: getattr(spec, k) for k in ("beam", "alpha", "require_room")} == \
+        decode_settings(nav.ckpt)
 
 
 def test_translate_cli_beam_without_flags_gives_the_committed_plans(bundled_on_test, tmp_path):
