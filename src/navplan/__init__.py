@@ -4,4 +4,4 @@ Pipeline (one folder a stage): maps -> data -> model -> decode -> metrics; apps 
 ROS, pictures) on top. The domain's words are navplan.domain; see docs/architecture.md.
 """
 # the one place the version is written: pyproject.toml and the HTTP schema read it
-__version__ = "0.1.0"
+__version__ = "0.2.0"
