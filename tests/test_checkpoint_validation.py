@@ -147,7 +147,11 @@ def test_config_is_grouped_by_concept_and_old_flat_configs_still_load(tmp_path):
         Config.from_dict({"network": {"lr": 0.01}})
     with pytest.raises(NavplanError, match="unknown config key"):
         Config.from_dict({"training": {"learning_rate": 0.01}})
-    # the bundled checkpoint's config is flat and older than several fields: it loads
+    # the bundled checkpoint's config is flat: it loads, and so does a flat config older than
+    # several fields (one recorded before names and complete floors existed)
     model, ckpt = load_checkpoint(BUNDLED_MODEL)
-    assert "network" not in ckpt["config"] and "names" not in ckpt["config"]
+    assert "network" not in ckpt["config"]
     assert Config.from_dict(model.config.grouped()) == model.config
+    older = {k: v for k, v in ckpt["config"].items()
+             if k not in ("names", "complete_floors", "complete_ratio", "rename_ids")}
+    assert Config.from_dict(older).names is False

@@ -148,7 +148,7 @@ def test_file_line_with_a_start_and_no_instruction_says_empty(tmp_path):
     assert "no start node" not in err
 
 
-# ----------------------------------------------------------------- unseen names (item 9)
+# ----------------------------------------------------------------- unseen names
 
 def test_map_check_sums_up_unseen_names_in_one_line_by_default(tmp_path, capsys):
     from navplan.apps.cli import main
@@ -160,10 +160,12 @@ def test_map_check_sums_up_unseen_names_in_one_line_by_default(tmp_path, capsys)
                                                                        "slots": slots}}}))
     assert main(["map", "check", str(f)]) == 0          # no --model: the bundled model's names
     out = capsys.readouterr().out
-    unseen = [l for l in out.splitlines() if "not in the model's vocabulary" in l]
+    # the bundled model reads names: unseen ids stand in for its free known ids of their kind
+    # (28 offices), so only the offices past those are summed up, in one line
+    unseen = [l for l in out.splitlines() if "no known id of their kind left" in l]
     assert len(unseen) == 1, out
-    assert "61 of 61 place name(s)" in unseen[0] and "O-40, O-41" in unseen[0]
-    assert "and 53 more" in unseen[0] and "O-0..O-27" in unseen[0]
+    assert "32 of 61 place name(s)" in unseen[0] and "O-68, O-69" in unseen[0]
+    assert "and 24 more" in unseen[0] and "O-0..O-27" in unseen[0]
 
 
 def test_unseen_names_script_renames_consistently():

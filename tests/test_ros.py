@@ -332,8 +332,10 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
     node, client = at_start
     P = Parameter
     # the bundled model's dev-chosen settings (its checkpoint's ``decoding``)
+    from navplan.checkpoint import decode_settings
+    chosen = decode_settings(api.ckpt)
     assert [node.get_parameter(n).value for n in ("beam", "alpha", "require_room")] == \
-        [3, 1.0, False]
+        [chosen["beam"], chosen["alpha"], chosen["require_room"]]
     try:
         assert node.set_parameters([P("decoder", value="beam")])[0].successful
         assert client.ask(TEXT) == expected(api, TEXT, "O-0", "beam")
@@ -807,7 +809,7 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
 
 # ------------------------------------------------------------------------------ robots, agents
 
-CLOSE_CALL = "Exit the office and turn left. Enter the second door."   # two doors, close
+CLOSE_CALL = "Exit the office and turn left. Enter the third door."   # two doors, close
 
 
 def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, api):
