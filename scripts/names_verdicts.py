@@ -59,9 +59,8 @@ def floors_table() -> list[str]:
                 f"{k} ({runs[0]['kinds'].get(k, {}).get('n', 0)})" for k in kinds) + " |",
             "|---|---|---|---|" + "---|" * len(kinds)]
     for f, r in zip(files, runs):
-        phase, rest = f.stem.split("-", 1) if not f.stem.startswith("names-ft") else \
-            ("names-ft", f.stem[len("names-ft-"):])
-        run, _, decoder = rest.partition("-masked")
+        phase = "names-ft" if f.stem.startswith("names-ft-") else "names"
+        run, _, decoder = f.stem[len(phase) + 1:].partition("-masked")
         cells = [f"{r['kinds'][k]['M@0']:.1f}" if k in r["kinds"] else "" for k in kinds]
         head.append(f"| {'2' if phase == 'names-ft' else '1'} | {run} | masked{decoder} | "
                     f"{r['all']['M@0']:.2f} | " + " | ".join(cells) + " |")
