@@ -192,6 +192,10 @@ class Config:
     names: bool = option(False, "name grounding: the rooms the instruction names, matched in the "
                          "map by kind and number or by the map's own names (navplan.data.names), "
                          "read by the word and triplet encodings", group="experiment")
+    name_landmarks: bool = option(False, "with names: the landmarks the instruction names, "
+                                  "matched in the map the same way, codes of their own for the "
+                                  "words and the triplets that carry them (\"the first door "
+                                  "after the printer\"; navplan.data.names)", group="experiment")
     dense_train: str = option("none", "phantom doors in the training graphs (navplan.data.dense), "
                               "so a map with every door works: none, sides, slots or across",
                               choices=DENSE_TRAIN, group="experiment")
@@ -235,6 +239,8 @@ class Config:
             bad("walk_counters", "needs decoder 'luong' (Zang's decoder reads one-hot tokens)")
         if self.location_input and self.decoder != "luong":
             bad("location_input", "needs decoder 'luong' (Zang's decoder reads one-hot tokens)")
+        if self.name_landmarks and not self.names:
+            bad("name_landmarks", "needs names (landmarks ride on the name codes)")
         # The multi-head fusion splits the 2*hidden Bi-GRU encoding into `heads` equal parts.
         if self.model == "multihead" and (2 * self.hidden) % self.heads:
             bad("heads", f"must divide 2 * hidden = {2 * self.hidden} (the multi-head fusion "

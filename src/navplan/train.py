@@ -33,7 +33,7 @@ from .devices import resolve_device, set_threads
 from .errors import NavplanError
 from .files import write_atomic
 from .model.factory import build_vocabs, new_model
-from .model.translator import sampling_probability
+from .model.translator import GROWN_TABLES, grown_table, sampling_probability
 from .provenance import command_line, git_commit, utc_now
 
 
@@ -264,24 +264,36 @@ def training_segment(first_epoch: int) -> dict:
 
 def start_from(model, path: str | Path) -> dict:
     """Load a trained checkpoint's weights into ``model`` (a new run's, fine-tuning from it):
-    the same vocabularies and shapes, else a NavplanError naming the file. What the run
-    records of it: the path, the file's SHA-256 and the epoch it was saved at."""
+    the same vocabularies and shapes, else a NavplanError naming the file. A run that adds a
+    lever reading more (Config.landmarks' attribute words, Config.name_landmarks' codes) starts
+    from a model without it: its grown tables begin neutral (translator.GROWN_TABLES), so the
+    run starts from the checkpoint's own function. What the run records of it: the path, the
+    file's SHA-256, the epoch it was saved at and the tables grown."""
     source, ckpt = load_checkpoint(path)
     # the vocabularies' tables, not how a run reads them (alias_names follows the new config)
-    if {k: v for k, v in source.vocabs.to_dict().items() if k != "alias_names"} != \
-            {k: v for k, v in model.vocabs.to_dict().items() if k != "alias_names"}:
+    mine_v = {k: v for k, v in model.vocabs.to_dict().items() if k != "alias_names"}
+    theirs_v = {k: v for k, v in source.vocabs.to_dict().items() if k != "alias_names"}
+    attrs_grown = (mine_v.get("attributes", {}).get("itos", [])[:len(theirs_v.get(
+        "attributes", {}).get("itos", []))] == theirs_v.get("attributes", {}).get("itos"))
+    if {k: v for k, v in mine_v.items() if k != "attributes"} != \
+            {k: v for k, v in theirs_v.items() if k != "attributes"} or not attrs_grown:
         raise NavplanError("--init-from: the checkpoint's vocabularies are not those this run "
                            "builds (another dataset, graphs or vocabulary settings)",
                            file=str(path))
     mine, theirs = model.state_dict(), source.state_dict()
     wrong = sorted(set(mine) ^ set(theirs)) + sorted(
-        k for k in set(mine) & set(theirs) if mine[k].shape != theirs[k].shape)
+        k for k in set(mine) & set(theirs) if mine[k].shape != theirs[k].shape
+        and not (k in GROWN_TABLES and mine[k].shape[1:] == theirs[k].shape[1:]
+                 and mine[k].shape[0] > theirs[k].shape[0]))
     if wrong:
         raise NavplanError(f"--init-from: the checkpoint is not a model of this run's shape "
                            f"(first difference: {wrong[0]})", file=str(path))
+    grown = sorted(k for k in mine if mine[k].shape != theirs[k].shape)
+    for k in grown:
+        theirs[k] = grown_table(theirs[k], mine[k].shape[0], GROWN_TABLES[k])
     model.load_state_dict(theirs)
     return {"path": str(path), "sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest(),
-            "epoch": ckpt.get("epoch")}
+            "epoch": ckpt.get("epoch"), **({"grown": grown} if grown else {})}
 
 
 def resume_run(last_path: Path, config: Config, dist_info: DistInfo, device=None):

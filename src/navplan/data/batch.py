@@ -15,7 +15,9 @@ from ..cache import IdentityCache
 from ..domain import BEHAVIORS
 from ..maps.graph import Map, node_aliases, node_parts
 from .dataset import Example, example_graph
-from .names import name_index, triplet_codes, word_codes
+from .landmarks import landmark_key
+from .names import (LANDMARK_WORD, N_TRIPLET_CODES, OTHER_WORD, landmark_mentions, name_index,
+                    triplet_codes, word_codes)
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
 
@@ -136,7 +138,20 @@ class MapEncoding:
         self.parts = torch.tensor([[sp + [0] * (width - len(sp)), dp + [0] * (width - len(dp))]
                                    for sp, dp in extra], dtype=torch.long
                                   ).reshape(len(extra), 2, width)
-        self.attributes = [vocabs.attributes.encode(t.attributes) for t in m.triplets]
+        self.attributes = [known_attributes(t.attributes, vocabs.attributes) for t in m.triplets]
+
+
+def known_attributes(attributes: Sequence[str], vocab: Vocab) -> list[int]:
+    """A triplet's landmarks as the graph encoder reads them: each by its own token, else by its
+    one spelling (data.landmarks.landmark_key: a user's ``couch`` is the dataset's ``sofa``);
+    one the vocabulary lacks is left out rather than read as <unk>, whose row no training
+    example ever reaches (a landmark the words name still counts through the name codes)."""
+    out = []
+    for a in attributes:
+        key = a if a in vocab else landmark_key(a)
+        if key in vocab:
+            out.append(vocab.index(key))
+    return out
 
 
 class Item(Protocol):
@@ -225,11 +240,12 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
     return batch if device is None else batch.to(device)
 
 
-def name_codes(batch: Batch) -> tuple[torch.Tensor, torch.Tensor]:
+def name_codes(batch: Batch, landmarks: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
     """What the instruction names, as the model reads it (Config.names; data/names.py): per
     word (B, T) its word code, per triplet of the example's encoded graph (B, M) its triplet
     code. A name is matched in the map by kind and number or by the map's own names, never by
-    vocabulary, so names never seen in training match as well as known ones."""
+    vocabulary, so names never seen in training match as well as known ones. ``landmarks``
+    (Config.name_landmarks): the landmarks it names too, matched the same way."""
     B, T = batch.words.shape
     M = batch.triplets.shape[1]
     words = torch.zeros(B, T, dtype=torch.long)
@@ -237,11 +253,18 @@ def name_codes(batch: Batch) -> tuple[torch.Tensor, torch.Tensor]:
     for i, (m, tokens, start) in enumerate(zip(batch.encoded_maps(), batch.tokens,
                                                 batch.start_nodes)):
         mentions = name_index(m).mentions(tokens)
-        if not mentions:
-            continue
-        words[i, :len(tokens)] = torch.tensor(word_codes(len(tokens), mentions, start))
-        codes = triplet_codes(m, mentions, start)
-        if codes:
-            triplets[i, :len(codes)] = torch.tensor(codes)
+        if mentions:
+            words[i, :len(tokens)] = torch.tensor(word_codes(len(tokens), mentions, start))
+            codes = triplet_codes(m, mentions, start)
+            if codes:
+                triplets[i, :len(codes)] = torch.tensor(codes)
+        if landmarks:
+            carried = set()
+            for pos, rows in landmark_mentions(m, tokens):
+                if words[i, pos] == OTHER_WORD:      # a room's name stays a name
+                    words[i, pos] = LANDMARK_WORD
+                carried.update(rows)
+            if carried:
+                triplets[i, sorted(carried)] += N_TRIPLET_CODES
     device = batch.words.device
     return words.to(device), triplets.to(device)

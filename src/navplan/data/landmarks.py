@@ -41,17 +41,24 @@ MIN_COUNT = 2
 MIN_PMI = math.log(2.0)
 
 
+def landmark_key(word: str) -> str:
+    """The one spelling of a landmark word, for an instruction's tokens and a map's landmarks
+    alike: lower case, without a side (``1shelf-l``: the original graphs' shelf on the left) or
+    a leading type number, synonyms and plurals folded (``Windows`` -> ``window``, ``couch``
+    -> ``sofa``). Any word has one, so a user's own landmarks (``stairs``) match too."""
+    t = word.lower()
+    if t.endswith(("-l", "-r")):
+        t = t[:-2]
+    t = t.lstrip("0123456789") or t
+    t = _SYNONYMS.get(t, t)
+    if t not in LANDMARKS and len(t) > 2 and t.endswith("s"):
+        t = _SYNONYMS.get(t[:-1], t[:-1])
+    return t
+
+
 def landmark_words(tokens: Iterable[str]) -> frozenset[str]:
     """The landmarks an instruction names: ``['past', 'the', 'windows']`` -> {'window'}."""
-    found = set()
-    for tok in tokens:
-        t = tok.lower()
-        t = _SYNONYMS.get(t, t)
-        if t not in LANDMARKS and t.endswith("s"):
-            t = _SYNONYMS.get(t[:-1], t[:-1])
-        if t in LANDMARKS:
-            found.add(t)
-    return frozenset(found)
+    return frozenset(k for k in map(landmark_key, tokens) if k in LANDMARKS)
 
 
 def goal_slot(m: Map, start: str, behaviors: Sequence[str]) -> str | None:

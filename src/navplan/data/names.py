@@ -25,6 +25,7 @@ from typing import Sequence
 from ..domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map, Triplet
 from ..maps.position import CorridorPosition
+from .landmarks import landmark_key
 from .tokenize import tokenize
 
 # a kind's id letter written as a word before a number ("o-10" tokenizes as "o 10")
@@ -38,6 +39,15 @@ NOT_NAMED, NAMED, LAST_NAMED = 0, 1, 2
 # word codes
 OTHER_WORD, NAME_WORD, LAST_NAME_WORD, UNMATCHED_NAME_WORD = 0, 1, 2, 3
 N_TRIPLET_CODES, N_WORD_CODES = 9, 4
+# with landmarks read too (Config.name_landmarks): a word naming a landmark the map has, and a
+# triplet carrying a landmark the instruction names (its code + N_TRIPLET_CODES)
+LANDMARK_WORD = N_WORD_CODES
+
+
+def code_counts(landmarks: bool) -> tuple[int, int]:
+    """(word codes, triplet codes) the model's tables hold."""
+    return (N_WORD_CODES + 1, 2 * N_TRIPLET_CODES) if landmarks else \
+        (N_WORD_CODES, N_TRIPLET_CODES)
 
 
 @dataclass(frozen=True)
@@ -229,6 +239,33 @@ def _rows_by_place(m: Map) -> dict[str, tuple[list[int], list[int]]]:
                 rows.setdefault(place, ([], []))[1].append(j)
         m.__dict__["_rows_by_place"] = rows
     return rows
+
+
+# ------------------------------------------------------------------ landmarks
+# "the first door after the printer": a landmark is matched as a name is, by its one spelling
+# (data.landmarks.landmark_key) on both sides, so a user's landmarks never seen in training
+# ("stairs", "plant") match as the dataset's do. On a map a landmark rides on the cf triplets
+# that arrive at its slot (usermap.layout_map; rebuilt: data.landmarks.with_landmarks).
+
+def _landmark_rows(m: Map) -> dict[str, list[int]]:
+    """landmark key -> the triplets that carry it; kept with the map."""
+    rows = m.__dict__.get("_landmark_rows")
+    if rows is None:
+        rows = {}
+        for j, t in enumerate(m.triplets):
+            for a in t.attributes:
+                rows.setdefault(landmark_key(a), []).append(j)
+        m.__dict__["_landmark_rows"] = rows
+    return rows
+
+
+def landmark_mentions(m: Map, tokens: Sequence[str]) -> list[tuple[int, list[int]]]:
+    """(token position, the triplets carrying that landmark) for each word of ``tokens`` that
+    names a landmark ``m`` has."""
+    rows = _landmark_rows(m)
+    if not rows:
+        return []
+    return [(i, rows[k]) for i, k in enumerate(map(landmark_key, tokens)) if k in rows]
 
 
 # ------------------------------------------------------------------ renaming a map's places

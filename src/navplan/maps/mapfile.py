@@ -485,7 +485,7 @@ def _semantic_checks(doc: MapDoc, ck: Problems, edge_index: list[int] | None, vo
                              if a not in vocabs.attributes})
         if unknown_lm:
             ck.warning(f"{len(unknown_lm)} landmark(s) not in the model's vocabulary, so it "
-                       f"reads each as <unk>: " + ", ".join(unknown_lm[:8])
+                       f"leaves each out (a landmark the words name still counts where the model reads landmarks): " + ", ".join(unknown_lm[:8])
                        + (" ..." if len(unknown_lm) > 8 else ""), token=unknown_lm[0])
 
 

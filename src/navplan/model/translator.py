@@ -18,7 +18,7 @@ from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs, name_codes
 from ..data.location import gold_weights as gold_location_weights, weights_at as location_weights
-from ..data.names import N_TRIPLET_CODES, N_WORD_CODES
+from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder
@@ -77,8 +77,10 @@ class Translator(nn.Module):
             # what the instruction names (data/names.py): a vector per word code, added to the
             # word's GloVe vector, and one per triplet code, added to the example's triplet
             # encodings (so it both queries the words and reaches the context C)
-            self.name_words = nn.Embedding(N_WORD_CODES, glove.shape[1])
-            self.name_triplets = nn.Embedding(N_TRIPLET_CODES, 2 * h)
+            # (Config.name_landmarks: the landmarks it names too, codes of their own)
+            n_words, n_triplets = code_counts(config.name_landmarks)
+            self.name_words = nn.Embedding(n_words, glove.shape[1])
+            self.name_triplets = nn.Embedding(n_triplets, 2 * h)
             for table in (self.name_words, self.name_triplets):
                 nn.init.normal_(table.weight, std=0.1)
         self.location_input = config.location_input
@@ -124,7 +126,7 @@ class Translator(nn.Module):
             word_lens = word_lens.clamp(max=self.config.max_words)
         word_names = named = None
         if self.names:
-            word_codes, triplet_codes = name_codes(batch)
+            word_codes, triplet_codes = name_codes(batch, self.config.name_landmarks)
             word_names = self.name_words(word_codes[:, :words.shape[1]])
             named = (triplet_codes, self.name_triplets.weight)             # see extra_rows
         U, u_final = self.instruction_encoder(words, word_lens, word_names)
@@ -291,6 +293,21 @@ class Translator(nn.Module):
             ids = torch.multinomial(torch.softmax(logits.detach().float(), dim=-1), 1)
             return use, ids.squeeze(1)
         return sample
+
+
+# The tables a lever grows (train.start_from): a model fine-tuned with more landmark words or
+# codes than its checkpoint starts from the checkpoint's function. "zero": a new attribute word
+# adds nothing (exact where the checkpoint's graphs had no attributes, as rebuilt ones have not);
+# "repeat": new code c + k * n reads as the old code c until training tells them apart.
+GROWN_TABLES = {"graph_encoder.attribute.weight": "zero", "name_words.weight": "repeat",
+                "name_triplets.weight": "repeat"}
+
+
+def grown_table(old: torch.Tensor, rows: int, how: str) -> torch.Tensor:
+    """``old`` (n, dim) grown to ``rows`` rows the way ``how`` (GROWN_TABLES) says."""
+    if how == "zero":
+        return torch.cat([old, old.new_zeros(rows - len(old), *old.shape[1:])])
+    return old[torch.arange(rows) % len(old)].clone()
 
 
 def sampling_probability(step: int) -> float:
