@@ -109,6 +109,8 @@ def approx_bytes(x, depth: int = 6) -> int:
     import torch   # already loaded wherever a cache holds tensors
     if isinstance(x, torch.Tensor):
         return x.untyped_storage().nbytes() + 100
+    if hasattr(type(x), "approx_nbytes"):   # an object that knows its weight (maps.graph.Map)
+        return x.approx_nbytes()
     size = sys.getsizeof(x)
     if depth == 0 or isinstance(x, (str, bytes, int, float, bool, type(None))):
         return size

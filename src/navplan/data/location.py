@@ -10,7 +10,7 @@ A walk with nowhere to go (an empty frontier, a dead end) reads a row of zeros.
 """
 from __future__ import annotations
 
-from typing import Iterable, Sequence
+from typing import Iterable, NamedTuple, Sequence
 
 import torch
 
@@ -40,6 +40,33 @@ def weights_at(walks: Iterable[tuple[Map, frozenset]], width: int, device=None) 
     if rows:
         out[rows, cols] = torch.tensor(vals)
     return out if device is None else out.to(device)
+
+
+class SparseWeights(NamedTuple):
+    """weights_at's rows without their zeros, what a decoder's step reads: walk ``rows[k]``
+    gives ``vals[k]`` to triplet ``cols[k]``; ``n`` walks. A walk leaves a few of its map's
+    triplets, so reading these costs a few rows a walk where the dense form costs the whole
+    padded width (with names, a sixth of batched decoding)."""
+    rows: torch.Tensor
+    cols: torch.Tensor
+    vals: torch.Tensor
+    n: int
+
+
+def sparse_weights_at(walks: Iterable[tuple[Map, frozenset]], device=None) -> SparseWeights:
+    """:func:`weights_at`'s weights as (walk, triplet, weight) triples."""
+    rows, cols, vals = [], [], []
+    n = 0
+    for i, (m, frontier) in enumerate(walks):
+        n = i + 1
+        leaving = m.rows_leaving(frontier)
+        if leaving:
+            rows += [i] * len(leaving)
+            cols += leaving
+            vals += [1.0 / len(leaving)] * len(leaving)
+    return SparseWeights(torch.tensor(rows, dtype=torch.long, device=device),
+                         torch.tensor(cols, dtype=torch.long, device=device),
+                         torch.tensor(vals, device=device), n)
 
 
 def gold_weights(maps: Sequence[Map], starts: Sequence[str], plans: Sequence[Sequence[str]],

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import torch
 
 from ..cache import IdentityCache
-from ..data.location import weights_at as location_weights
+from ..data.location import sparse_weights_at, weights_at as location_weights
 from ..model.translator import Memory
 
 
@@ -122,7 +122,9 @@ class Ensemble:
             if walks is not None and getattr(m, "location_input", False):
                 if where is None:   # the same for every member: they read the same batch
                     where = location_weights(walks, s.memory.context.shape[1],
-                                             s.memory.context.device)
+                                             s.memory.context.device) \
+                        if torch.is_grad_enabled() else \
+                        sparse_weights_at(walks, s.memory.context.device)
                 s.x = m.embed_behaviors(chosen, walk, where, s.memory)
             else:
                 s.x = m.embed_behaviors(chosen, walk)

@@ -65,6 +65,9 @@ class Walk:
         return any(len(f) > 1 for f in self.frontiers)
 
 
+BYTES_PER_TRIPLET = 2_500   # Map.approx_nbytes
+
+
 @dataclass
 class Map:
     """A topological map. Build one from triplets; the adjacency is derived once."""
@@ -96,6 +99,14 @@ class Map:
             seen.setdefault(t.src)
             seen.setdefault(t.dst)
         return list(seen)
+
+    def approx_nbytes(self) -> int:
+        """About the bytes the map and what is kept with it hold (its adjacency, the name index
+        and rows that data.names keeps with it), as cache.approx_bytes weighs it, errs high:
+        walked, a map weighs ~1,000 bytes a triplet alone and up to ~2,100 with every index
+        built. A fixed weight a triplet, since walking it took a few ms a new map, a tenth of
+        a translation."""
+        return 1_000 + BYTES_PER_TRIPLET * len(self.triplets)
 
     def outgoing(self, node: str) -> dict[str, list[str]]:
         """Behavior -> possible next nodes (more than one where the step is ambiguous)."""

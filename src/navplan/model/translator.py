@@ -17,7 +17,8 @@ from .layers import Dropout, bf16_autocast
 from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs, name_codes
-from ..data.location import gold_weights as gold_location_weights, weights_at as location_weights
+from ..data.location import (SparseWeights, gold_weights as gold_location_weights,
+                             weights_at as location_weights)
 from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
@@ -222,9 +223,18 @@ class Translator(nn.Module):
         if self.walk_counters and walk is not None:
             x = x + self.walk_input(walk)
         if self.location_input and where is not None:
-            if self.training or torch.is_grad_enabled() or where.dim() != 2:
+            if isinstance(where, SparseWeights):
+                # a decoder's step: the context projected once per plan, and each walk reads
+                # the few rows it leaves by (the same sum the dense product makes)
+                if memory.location_rows is None:
+                    memory.location_rows = memory.context @ self.location_proj.weight.t()
+                picked = memory.location_rows[where.rows, where.cols] * where.vals[:, None]
+                read = picked.new_zeros(where.n, picked.shape[-1]).index_add_(0, where.rows,
+                                                                               picked)
+                x = x + read + self.location_proj.bias
+            elif self.training or torch.is_grad_enabled() or where.dim() != 2:
                 x = x + self.location_read(where, memory.context)
-            else:   # a decoder's step: the context projected once per plan, read each step
+            else:
                 if memory.location_rows is None:
                     memory.location_rows = memory.context @ self.location_proj.weight.t()
                 x = x + torch.bmm(where.unsqueeze(1), memory.location_rows).squeeze(1) + \
