@@ -2,20 +2,27 @@
 # Evaluates the runs of scripts/train_names.sh (layout rebuilt graphs, leak-free):
 #   1. results/names: the fine-tuned multi-head runs (phase 2, runs/names-ft) with every decoder
 #      on dev, Test-Repeated and Test-New and the seeds' ensemble, beside the reference runs of
-#      results/layout-dev-chosen (30 epochs, no names);
+#      results/layout-dev-chosen (30 epochs, no names); results/names-baseline: the baseline's
+#      phase 2 (the same levers and epochs) beside them;
 #   2. results/names-phase1: phase 1 (runs/names: names and location input, 30 epochs) of both
 #      models, the same epochs and levers, with the paired test of multi-head over baseline;
-#   3. each phase and model on the hand-written floors of data/floors (a dev set), masked greedy
+#   3. the levers tried on phase 2's multi-head runs: results/names-landmarks (landmarks read
+#      as names, runs/names-lm) and results/names-control (phase 2's epochs without complete
+#      floors, runs/names-more);
+#   4. each phase and model on the hand-written floors of data/floors (a dev set), masked greedy
 #      and the names rule;
-#   4. what ids never seen in training cost the best dev seed (scripts/unseen_names.py), and
+#   5. what ids never seen in training cost the best dev seed (scripts/unseen_names.py), and
 #      what maps with every door cost (scripts/dense_maps.py);
-#   5. the paired tests of each lever against its reference (scripts/names_verdicts.py).
-#   SEEDS="1 2" scripts/evaluate_names.sh
+#   6. the paired tests of each lever against its reference (scripts/names_verdicts.py).
+# SEEDS: the multi-head model's phase 2; PAIR_SEEDS: both models' phase 1, the baseline's
+# phase 2 and the levers of step 3.
+#   SEEDS="1 2 3" PAIR_SEEDS="1 2" scripts/evaluate_names.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."  # the repository root
 NAVPLAN=${NAVPLAN:-.venv/bin/navplan}
 PYTHON=${PYTHON:-.venv/bin/python}
-SEEDS=${SEEDS:-1 2}
+SEEDS=${SEEDS:-1 2 3}
+PAIR_SEEDS=${PAIR_SEEDS:-1 2}
 OUT=results/names
 mkdir -p $OUT/floors
 # shellcheck disable=SC2086  # SEEDS is a list
@@ -23,16 +30,33 @@ $NAVPLAN reproduce --models multihead --seeds $SEEDS --decoders greedy masked be
     --config configs/names/names-location-both.json --epochs 6 --patience 20 --threads 1 \
     --runs runs/names-ft --out $OUT --compare results/layout-dev-chosen/results.json
 # shellcheck disable=SC2086
-$NAVPLAN reproduce --models multihead baseline --seeds $SEEDS --decoders masked beam \
+$NAVPLAN reproduce --models baseline --seeds $PAIR_SEEDS --decoders masked beam \
+    --config configs/names/names-location-both.json --epochs 6 --patience 20 --threads 1 \
+    --runs runs/names-ft --out results/names-baseline --compare $OUT/results.json
+# shellcheck disable=SC2086
+$NAVPLAN reproduce --models multihead baseline --seeds $PAIR_SEEDS --decoders masked beam \
     --config configs/names/names-location.json --epochs 30 --patience 20 --threads 1 \
     --runs runs/names --out results/names-phase1 --compare results/layout-dev-chosen/results.json
-for seed in $SEEDS; do
-  for run in names/layout/multihead-s$seed names-ft/layout/multihead-s$seed \
-             names/layout/baseline-s$seed; do
-    for decoder in masked masked-names; do
-      $NAVPLAN evaluate --floors --model runs/$run/best.pt --decoder $decoder \
-          --json $OUT/floors/${run%%/*}-${run##*/}-$decoder.json > /dev/null
-    done
+# shellcheck disable=SC2086
+$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked beam masked-names \
+    --config configs/names/names-location-landmarks-both.json --epochs 6 --patience 20 \
+    --threads 1 --runs runs/names-lm --out results/names-landmarks --compare $OUT/results.json
+# shellcheck disable=SC2086
+$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked \
+    --config configs/names/names-location.json --epochs 6 --patience 20 --threads 1 \
+    --runs runs/names-more --out results/names-control --compare $OUT/results.json
+floors() { # runs-dir model seed
+  for decoder in masked masked-names; do
+    $NAVPLAN evaluate --floors --model runs/$1/layout/$2-s$3/best.pt --decoder $decoder \
+        --json $OUT/floors/$1-$2-s$3-$decoder.json > /dev/null
+  done
+}
+for seed in $SEEDS; do floors names-ft multihead $seed; done
+for seed in $PAIR_SEEDS; do
+  for run in "names multihead" "names baseline" "names-ft baseline" "names-lm multihead" \
+             "names-more multihead"; do
+    # shellcheck disable=SC2086
+    floors $run $seed
   done
 done
 # the best dev seed of the multi-head model, as the bundled model is chosen: dev M@0 (masked
@@ -49,7 +73,7 @@ $PYTHON scripts/unseen_names.py --model runs/names-ft/layout/$best/best.pt \
 $PYTHON scripts/dense_maps.py $(for s in $SEEDS; do echo runs/names-ft/layout/multihead-s$s/best.pt; done) \
     --split dev --variants sparse graph-sides --json $OUT/dense-dev.json
 # shellcheck disable=SC2086
-$PYTHON scripts/names_verdicts.py --seeds $SEEDS
+$PYTHON scripts/names_verdicts.py --seeds $SEEDS --pair-seeds $PAIR_SEEDS
 # the error analysis by instruction kind (cf-only errors: wrong only in the number of cf steps)
 for split in dev test test_diff_maps; do
   # shellcheck disable=SC2046

@@ -9,10 +9,16 @@ paired bootstrap over examples and a sign-flip p-value), as scripts/paired_test.
 - names and location input (phase 1, 30 epochs) against the reference runs of the same 30
   epochs without them (results/layout-dev-chosen), on dev;
 - the complete-floors fine-tuning (phase 2) against phase 1, on dev and on the floors;
+- the complete-floors fine-tuning against its control, phase 2's epochs without them;
+- landmarks read as names (a phase 2 with Config.name_landmarks) against phase 2;
 - the goal-name rule (`masked-names`) against masked greedy, on dev and on the floors;
-- the multi-head model against the baseline, both after phase 1 (the same levers and epochs).
+- the multi-head model against the baseline after each phase (the same levers and epochs).
 
-    python scripts/names_verdicts.py [--gold ../shared/zang2018/dev.answer] [--seeds 1 2]
+``--seeds``: the multi-head model's phase 2; ``--pair-seeds``: everything else (both models'
+phase 1, the baseline's phase 2, the levers' runs).
+
+    python scripts/names_verdicts.py [--gold ../shared/zang2018/dev.answer] [--seeds 1 2 3]
+        [--pair-seeds 1 2]
 """
 from __future__ import annotations
 
@@ -29,6 +35,12 @@ ROOT = Path(__file__).resolve().parent.parent
 NAMES = ROOT / "results" / "names"
 PHASE1 = ROOT / "results" / "names-phase1"
 REFERENCE = ROOT / "results" / "layout-dev-chosen"
+BASELINE = ROOT / "results" / "names-baseline"
+LANDMARKS = ROOT / "results" / "names-landmarks"
+CONTROL = ROOT / "results" / "names-control"
+# the floors files' run directories (scripts/evaluate_names.sh), as the floors table names them
+PHASES = {"names": "1", "names-ft": "2", "names-lm": "2 + landmarks",
+          "names-more": "control (no floors)"}
 
 
 def exact_of_file(gold: list[str], path: Path) -> list[float]:
@@ -45,24 +57,30 @@ def exact_of_floors(path: Path) -> list[float]:
 def floors_table() -> list[str]:
     """Exact match on the hand-written floors, overall and per instruction kind, for every
     floors file `scripts/evaluate_names.sh` wrote (phase, run, decoder)."""
-    # phase 1 before phase 2, masked before the names rule
+    # phase 1 before phase 2 and the levers, masked before the names rule
+    def phase_of(stem: str) -> str:
+        return max((p for p in PHASES if stem.startswith(p + "-")), key=len)
+
+    order = list(PHASES)
     files = sorted((NAMES / "floors").glob("*.json"),
-                   key=lambda f: (f.stem.startswith("names-ft"), f.stem.endswith("-names"), f.stem))
+                   key=lambda f: (order.index(phase_of(f.stem)), f.stem.endswith("-names"),
+                                  f.stem))
     if not files:
         return []
     runs = [json.loads(f.read_text()) for f in files]
     kinds = sorted({k for r in runs for k in r["kinds"]}, key=lambda k: -runs[0]["kinds"].get(k, {}).get("n", 0))
     head = ["## The hand-written floors (data/floors, a dev set): M@0 in %", "",
-            "phase 1: `runs/names`, phase 2: `runs/names-ft` (complete floors); per kind, n "
-            "instructions (an instruction may have several kinds).", "",
+            "phase 1: `runs/names`, phase 2: `runs/names-ft` (complete floors), 2 + landmarks: "
+            "`runs/names-lm`, control: `runs/names-more` (phase 2's epochs without complete "
+            "floors); per kind, n instructions (an instruction may have several kinds).", "",
             "| phase | run | decoder | all | " + " | ".join(
                 f"{k} ({runs[0]['kinds'].get(k, {}).get('n', 0)})" for k in kinds) + " |",
             "|---|---|---|---|" + "---|" * len(kinds)]
     for f, r in zip(files, runs):
-        phase = "names-ft" if f.stem.startswith("names-ft-") else "names"
+        phase = phase_of(f.stem)
         run, _, decoder = f.stem[len(phase) + 1:].partition("-masked")
         cells = [f"{r['kinds'][k]['M@0']:.1f}" if k in r["kinds"] else "" for k in kinds]
-        head.append(f"| {'2' if phase == 'names-ft' else '1'} | {run} | masked{decoder} | "
+        head.append(f"| {PHASES[phase]} | {run} | masked{decoder} | "
                     f"{r['all']['M@0']:.2f} | " + " | ".join(cells) + " |")
     return head
 
@@ -71,18 +89,22 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--gold", default=str(ROOT.parent / "shared" / "zang2018" / "dev.answer"),
                     help="dev's .answer file")
-    ap.add_argument("--seeds", nargs="+", type=int, default=[1, 2])
-    ap.add_argument("--models", nargs="+", default=["multihead", "baseline"])
+    ap.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3],
+                    help="the multi-head model's phase 2 seeds")
+    ap.add_argument("--pair-seeds", nargs="+", type=int, default=[1, 2],
+                    help="the seeds of both models' phase 1, the baseline's phase 2 and the "
+                         "levers' runs")
     args = ap.parse_args(argv)
     gold = Path(args.gold).read_text().splitlines()
-    preds = NAMES / "predictions"
 
-    def dev(pattern: str, seeds) -> list[list[float]] | None:
-        files = [Path(pattern.format(seed=s)) for s in seeds]
+    def dev(where: Path, model: str, seeds, decoder: str = "masked"
+            ) -> list[list[float]] | None:
+        files = [where / "predictions" / f"layout-{model}-s{s}-{decoder}-dev.txt" for s in seeds]
         return [exact_of_file(gold, f) for f in files] if all(f.exists() for f in files) else None
 
-    def floors(phase: str, model: str, decoder: str) -> list[list[float]] | None:
-        files = [NAMES / "floors" / f"{phase}-{model}-s{s}-{decoder}.json" for s in args.seeds]
+    def floors(phase: str, model: str, seeds, decoder: str = "masked"
+               ) -> list[list[float]] | None:
+        files = [NAMES / "floors" / f"{phase}-{model}-s{s}-{decoder}.json" for s in seeds]
         return [exact_of_floors(f) for f in files] if all(f.exists() for f in files) else None
 
     rows = []
@@ -94,33 +116,53 @@ def main(argv=None) -> int:
         rows.append({"lever": lever, "on": where, "system": better_is, "reference": worse_is,
                      "seeds": [len(better), len(worse)], **test})
 
-    for model in args.models:
-        ft_dev = dev(f"{preds}/layout-{model}-s{{seed}}-masked-dev.txt", args.seeds)
-        phase1_dev = dev(f"{PHASE1}/predictions/layout-{model}-s{{seed}}-masked-dev.txt",
-                         args.seeds)
-        reference = dev(f"{REFERENCE}/predictions/layout-{model}-s{{seed}}-masked-dev.txt",
-                        [1, 2, 3])
-        row("names + location input", "dev", phase1_dev, reference,
-            f"{model}, phase 1 (30 epochs)", f"{model}, 30 epochs without them (3 seeds)")
+    pair = args.pair_seeds
+    ft_seeds = {"multihead": args.seeds, "baseline": pair}
+    ft_dir = {"multihead": NAMES, "baseline": BASELINE}
+    for model in ("multihead", "baseline"):
+        ft = ft_seeds[model]
+        ft_dev = dev(ft_dir[model], model, ft)
+        phase1_dev = dev(PHASE1, model, pair)
+        row("names + location input", "dev", phase1_dev, dev(REFERENCE, model, [1, 2, 3]),
+            f"{model}, phase 1 (30 epochs)", f"{model}, 30 epochs without them")
         row("complete floors (fine-tuning)", "dev", ft_dev, phase1_dev,
             f"{model}, phase 2", f"{model}, phase 1")
         row("complete floors (fine-tuning)", "hand-written floors",
-            floors("names-ft", model, "masked"), floors("names", model, "masked"),
+            floors("names-ft", model, ft), floors("names", model, pair),
             f"{model}, phase 2", f"{model}, phase 1")
         row("goal-name rule (masked-names)", "dev",
-            dev(f"{preds}/layout-{model}-s{{seed}}-masked-names-dev.txt", args.seeds), ft_dev,
+            dev(ft_dir[model], model, ft, "masked-names"), ft_dev,
             f"{model}, phase 2, masked-names", f"{model}, phase 2, masked")
         row("goal-name rule (masked-names)", "hand-written floors",
-            floors("names-ft", model, "masked-names"), floors("names-ft", model, "masked"),
+            floors("names-ft", model, ft, "masked-names"), floors("names-ft", model, ft),
             f"{model}, phase 2, masked-names", f"{model}, phase 2, masked")
-    if len(args.models) > 1:
-        row("multi-head over baseline", "dev",
-            dev(f"{PHASE1}/predictions/layout-multihead-s{{seed}}-masked-dev.txt", args.seeds),
-            dev(f"{PHASE1}/predictions/layout-baseline-s{{seed}}-masked-dev.txt", args.seeds),
-            "multihead, phase 1", "baseline, phase 1")
+    # the levers on phase 2's multi-head runs, each against phase 2 of the same seeds (the
+    # same phase 1 checkpoints, the same 6 epochs)
+    for lever, where, phase, label in (
+            ("complete floors over their control", CONTROL, "names-more",
+             "multihead, 6 epochs without complete floors"),
+            ("landmarks read as names", LANDMARKS, "names-lm",
+             "multihead, phase 2 with landmarks read as names")):
+        flip = lever.startswith("complete")   # phase 2 is the system, the control the reference
+        lever_dev, phase2_dev = dev(where, "multihead", pair), dev(NAMES, "multihead", pair)
+        lever_floors = floors(phase, "multihead", pair)
+        phase2_floors = floors("names-ft", "multihead", pair)
+        if flip:
+            row(lever, "dev", phase2_dev, lever_dev, "multihead, phase 2", label)
+            row(lever, "hand-written floors", phase2_floors, lever_floors,
+                "multihead, phase 2", label)
+        else:
+            row(lever, "dev", lever_dev, phase2_dev, label, "multihead, phase 2")
+            row(lever, "hand-written floors", lever_floors, phase2_floors, label,
+                "multihead, phase 2")
+    for phase, label, mh, bl, mh_seeds, bl_seeds in (
+            ("names", "phase 1", PHASE1, PHASE1, pair, pair),
+            ("names-ft", "phase 2", NAMES, BASELINE, args.seeds, pair)):
+        row("multi-head over baseline", "dev", dev(mh, "multihead", mh_seeds),
+            dev(bl, "baseline", bl_seeds), f"multihead, {label}", f"baseline, {label}")
         row("multi-head over baseline", "hand-written floors",
-            floors("names", "multihead", "masked"), floors("names", "baseline", "masked"),
-            "multihead, phase 1", "baseline, phase 1")
+            floors(phase, "multihead", mh_seeds), floors(phase, "baseline", bl_seeds),
+            f"multihead, {label}", f"baseline, {label}")
     record = {"command": command_line("python scripts/names_verdicts.py"), "commit": git_commit(), "date": utc_now(),
               "graphs": "layout rebuilt, leak-free", "decoder": "masked greedy unless named",
               "rows": rows}
