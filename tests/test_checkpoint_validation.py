@@ -56,7 +56,7 @@ CORRUPTIONS = {
     "no config": (lambda d, rng: d.pop("config"), "no 'config'"),
     "no weights": (lambda d, rng: d.pop("weights"), "no 'weights'"),
     "vocab without nodes": (lambda d, rng: d["vocabs"].pop("nodes"), "nodes vocabulary"),
-    "a word twice": (lambda d, rng: d["vocabs"]["words"]["itos"].append("go"),
+    "a word twice": (lambda d, rng: d["vocabs"]["words"]["itos"].insert(2, "go"),
                      "lists a word twice"),
     "a word less": (lambda d, rng: d["vocabs"]["words"]["itos"].pop(), "word vectors"),
     "behaviors reordered": (lambda d, rng: d["vocabs"]["behaviors"]["itos"].reverse(),
