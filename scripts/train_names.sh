@@ -1,6 +1,6 @@
 #!/bin/bash
 # How the runs of the names table are trained (results/README.md, "Reading names"): layout
-# rebuilt graphs, leak-free, both models, 3 seeds, in two phases:
+# rebuilt graphs, leak-free, in two phases (the multi-head model 3 seeds, the baseline 2):
 #   1. configs/names/names-location.json (the dev-chosen settings plus name grounding and the
 #      location input), 30 epochs: the epochs of the dev-chosen reference runs
 #      (results/layout-dev-chosen), which the paired tests compare against;
@@ -8,10 +8,11 @@
 #      mixed in (configs/names/names-location-both.json: counterfactual and generated floors,
 #      half the train set again each epoch). Complete floors from the start cost 4-5x an
 #      epoch here (each counterfactual example has a map of its own), so they are a fine-tuning
-#      phase; `control` trains phase 2 without them, to tell the floors from the extra epochs.
+#      phase; `control` trains phase 2 without them, to tell the floors from the extra epochs,
+#      and `landmarks` trains phase 2 with landmarks read as names (the landmarks lever).
 # Two `navplan train` chains of one thread each side by side on the 2 cores; rerunning resumes
-# whatever is unfinished. Then `navplan reproduce ... --runs runs/names-ft` (see the results
-# page) finds the runs complete and evaluates them.
+# whatever is unfinished. Then scripts/evaluate_names.sh evaluates them (its `navplan
+# reproduce` calls find the runs complete).
 #   scripts/train_names.sh [EPOCHS [FT_EPOCHS]]
 cd "$(dirname "$0")/.."  # the repository root
 EPOCHS=${1:-30}
@@ -33,10 +34,14 @@ tune() { train configs/names/names-location-both.json runs/names-ft $1 $2 $FT \
              runs/names/layout/$1-s$2/best.pt; }
 control() { train configs/names/names-location.json runs/names-more $1 $2 $FT \
                 runs/names/layout/$1-s$2/best.pt; }
-( base multihead 1; tune multihead 1; control multihead 1; base multihead 3; tune multihead 3
-  base baseline 3; tune baseline 3 ) &
+# the landmarks lever: phase 2 with landmarks read as names (Config.landmarks, name_landmarks);
+# its tables grow from phase 1's checkpoint, starting from its function (navplan.train.start_from)
+landmarks() { train configs/names/names-location-landmarks-both.json runs/names-lm $1 $2 $FT \
+                  runs/names/layout/$1-s$2/best.pt; }
+( base multihead 1; tune multihead 1; base multihead 3; tune multihead 3; landmarks multihead 2
+  control multihead 1 ) &
 ( base multihead 2; tune multihead 2; base baseline 1; tune baseline 1; base baseline 2
-  tune baseline 2 ) &
-# (the first runs of each chain were trained before phase 2 existed; the chains find them done)
+  tune baseline 2; landmarks multihead 1; control multihead 2 ) &
+# (the runs of each chain were trained over several sittings; rerun, the chains find them done)
 wait
 echo "$(date -u +%FT%TZ) all done" >> runs/names/schedule.events
