@@ -6,9 +6,8 @@
 #      phase 2 (the same levers and epochs) beside them;
 #   2. results/names-phase1: phase 1 (runs/names: names and location input, 30 epochs) of both
 #      models, the same epochs and levers, with the paired test of multi-head over baseline;
-#   3. the levers tried on phase 2's multi-head runs: results/names-landmarks (landmarks read
-#      as names, runs/names-lm) and results/names-control (phase 2's epochs without complete
-#      floors, runs/names-more);
+#   3. the lever tried on phase 2's multi-head runs: results/names-landmarks (landmarks read
+#      as names, runs/names-lm);
 #   4. each phase and model on the hand-written floors of data/floors (a dev set), masked greedy
 #      and the names rule;
 #   5. what ids never seen in training cost the best dev seed (scripts/unseen_names.py), and
@@ -30,7 +29,7 @@ $NAVPLAN reproduce --models multihead --seeds $SEEDS --decoders greedy masked be
     --config configs/names/names-location-both.json --epochs 6 --patience 20 --threads 1 \
     --runs runs/names-ft --out $OUT --compare results/layout-dev-chosen/results.json
 # shellcheck disable=SC2086
-$NAVPLAN reproduce --models baseline --seeds $PAIR_SEEDS --decoders masked beam \
+$NAVPLAN reproduce --models baseline --seeds $PAIR_SEEDS --decoders masked --no-ensemble \
     --config configs/names/names-location-both.json --epochs 6 --patience 20 --threads 1 \
     --runs runs/names-ft --out results/names-baseline --compare $OUT/results.json
 # shellcheck disable=SC2086
@@ -38,13 +37,9 @@ $NAVPLAN reproduce --models multihead baseline --seeds $PAIR_SEEDS --decoders ma
     --config configs/names/names-location.json --epochs 30 --patience 20 --threads 1 \
     --runs runs/names --out results/names-phase1 --compare results/layout-dev-chosen/results.json
 # shellcheck disable=SC2086
-$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked beam masked-names \
+$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked --no-ensemble \
     --config configs/names/names-location-landmarks-both.json --epochs 6 --patience 20 \
     --threads 1 --runs runs/names-lm --out results/names-landmarks --compare $OUT/results.json
-# shellcheck disable=SC2086
-$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked \
-    --config configs/names/names-location.json --epochs 6 --patience 20 --threads 1 \
-    --runs runs/names-more --out results/names-control --compare $OUT/results.json
 floors() { # runs-dir model seed
   for decoder in masked masked-names; do
     $NAVPLAN evaluate --floors --model runs/$1/layout/$2-s$3/best.pt --decoder $decoder \
@@ -53,8 +48,7 @@ floors() { # runs-dir model seed
 }
 for seed in $SEEDS; do floors names-ft multihead $seed; done
 for seed in $PAIR_SEEDS; do
-  for run in "names multihead" "names baseline" "names-ft baseline" "names-lm multihead" \
-             "names-more multihead"; do
+  for run in "names multihead" "names baseline" "names-ft baseline" "names-lm multihead"; do
     # shellcheck disable=SC2086
     floors $run $seed
   done

@@ -9,7 +9,6 @@ paired bootstrap over examples and a sign-flip p-value), as scripts/paired_test.
 - names and location input (phase 1, 30 epochs) against the reference runs of the same 30
   epochs without them (results/layout-dev-chosen), on dev;
 - the complete-floors fine-tuning (phase 2) against phase 1, on dev and on the floors;
-- the complete-floors fine-tuning against its control, phase 2's epochs without them;
 - landmarks read as names (a phase 2 with Config.name_landmarks) against phase 2;
 - the goal-name rule (`masked-names`) against masked greedy, on dev and on the floors;
 - the multi-head model against the baseline after each phase (the same levers and epochs).
@@ -37,10 +36,8 @@ PHASE1 = ROOT / "results" / "names-phase1"
 REFERENCE = ROOT / "results" / "layout-dev-chosen"
 BASELINE = ROOT / "results" / "names-baseline"
 LANDMARKS = ROOT / "results" / "names-landmarks"
-CONTROL = ROOT / "results" / "names-control"
 # the floors files' run directories (scripts/evaluate_names.sh), as the floors table names them
-PHASES = {"names": "1", "names-ft": "2", "names-lm": "2 + landmarks",
-          "names-more": "control (no floors)"}
+PHASES = {"names": "1", "names-ft": "2", "names-lm": "2 + landmarks"}
 
 
 def exact_of_file(gold: list[str], path: Path) -> list[float]:
@@ -71,8 +68,8 @@ def floors_table() -> list[str]:
     kinds = sorted({k for r in runs for k in r["kinds"]}, key=lambda k: -runs[0]["kinds"].get(k, {}).get("n", 0))
     head = ["## The hand-written floors (data/floors, a dev set): M@0 in %", "",
             "phase 1: `runs/names`, phase 2: `runs/names-ft` (complete floors), 2 + landmarks: "
-            "`runs/names-lm`, control: `runs/names-more` (phase 2's epochs without complete "
-            "floors); per kind, n instructions (an instruction may have several kinds).", "",
+            "`runs/names-lm` (phase 2 with landmarks read as names); per kind, n instructions "
+            "(an instruction may have several kinds).", "",
             "| phase | run | decoder | all | " + " | ".join(
                 f"{k} ({runs[0]['kinds'].get(k, {}).get('n', 0)})" for k in kinds) + " |",
             "|---|---|---|---|" + "---|" * len(kinds)]
@@ -136,25 +133,13 @@ def main(argv=None) -> int:
         row("goal-name rule (masked-names)", "hand-written floors",
             floors("names-ft", model, ft, "masked-names"), floors("names-ft", model, ft),
             f"{model}, phase 2, masked-names", f"{model}, phase 2, masked")
-    # the levers on phase 2's multi-head runs, each against phase 2 of the same seeds (the
-    # same phase 1 checkpoints, the same 6 epochs)
-    for lever, where, phase, label in (
-            ("complete floors over their control", CONTROL, "names-more",
-             "multihead, 6 epochs without complete floors"),
-            ("landmarks read as names", LANDMARKS, "names-lm",
-             "multihead, phase 2 with landmarks read as names")):
-        flip = lever.startswith("complete")   # phase 2 is the system, the control the reference
-        lever_dev, phase2_dev = dev(where, "multihead", pair), dev(NAMES, "multihead", pair)
-        lever_floors = floors(phase, "multihead", pair)
-        phase2_floors = floors("names-ft", "multihead", pair)
-        if flip:
-            row(lever, "dev", phase2_dev, lever_dev, "multihead, phase 2", label)
-            row(lever, "hand-written floors", phase2_floors, lever_floors,
-                "multihead, phase 2", label)
-        else:
-            row(lever, "dev", lever_dev, phase2_dev, label, "multihead, phase 2")
-            row(lever, "hand-written floors", lever_floors, phase2_floors, label,
-                "multihead, phase 2")
+    # the landmarks lever against phase 2 of the same seeds (the same phase 1 checkpoints,
+    # the same 6 epochs with complete floors)
+    lever, label = "landmarks read as names", "multihead, phase 2 with landmarks read as names"
+    row(lever, "dev", dev(LANDMARKS, "multihead", pair), dev(NAMES, "multihead", pair), label,
+        "multihead, phase 2")
+    row(lever, "hand-written floors", floors("names-lm", "multihead", pair),
+        floors("names-ft", "multihead", pair), label, "multihead, phase 2")
     for phase, label, mh, bl, mh_seeds, bl_seeds in (
             ("names", "phase 1", PHASE1, PHASE1, pair, pair),
             ("names-ft", "phase 2", NAMES, BASELINE, args.seeds, pair)):

@@ -39,9 +39,10 @@ control() { train configs/names/names-location.json runs/names-more $1 $2 $FT \
 landmarks() { train configs/names/names-location-landmarks-both.json runs/names-lm $1 $2 $FT \
                   runs/names/layout/$1-s$2/best.pt; }
 ( base multihead 1; tune multihead 1; base multihead 3; tune multihead 3; landmarks multihead 2
-  control multihead 1 ) &
+  ) &
 ( base multihead 2; tune multihead 2; base baseline 1; tune baseline 1; base baseline 2
-  tune baseline 2; landmarks multihead 1; control multihead 2 ) &
+  tune baseline 2; landmarks multihead 1 ) &
+# (not run: `control` for seeds 1 and 2, and the baseline's seed 3)
 # (the runs of each chain were trained over several sittings; rerun, the chains find them done)
 wait
 echo "$(date -u +%FT%TZ) all done" >> runs/names/schedule.events
