@@ -31,7 +31,7 @@ $NAVPLAN reproduce --models multihead --seeds $SEEDS --decoders greedy masked be
 # shellcheck disable=SC2086
 $NAVPLAN reproduce --models baseline --seeds $PAIR_SEEDS --decoders masked --no-ensemble \
     --config configs/names/names-location-both.json --epochs 6 --patience 20 --threads 1 \
-    --runs runs/names-ft --out results/names-baseline --compare $OUT/results.json
+    --runs runs/names-ft --out results/names-baseline --compare results/names-phase1/results.json
 # shellcheck disable=SC2086
 $NAVPLAN reproduce --models multihead baseline --seeds $PAIR_SEEDS --decoders masked beam \
     --config configs/names/names-location.json --epochs 30 --patience 20 --threads 1 \
