@@ -142,3 +142,25 @@ def test_a_model_keeps_its_own_epoch_budget_and_the_table_says_so(tmp_path, monk
             main(["reproduce", "--epochs-of", bad, "--runs", str(tmp_path / "r2")])
         assert exit_.value.code == 2 and repr(bad) in capsys.readouterr().err
     assert not (tmp_path / "r2").exists()
+
+
+def test_results_written_since_the_commit_do_not_make_a_record_dirty(tmp_path):
+    """A chain of evaluation steps writes results one after another in one checkout: those do
+    not change the code that ran, any other tracked file does."""
+    import subprocess
+    from navplan.provenance import worktree_dirty
+
+    def git(*args):
+        subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
+    (tmp_path / "results").mkdir()
+    (tmp_path / "src").mkdir()
+    (tmp_path / "results" / "table.md").write_text("old\n")
+    (tmp_path / "src" / "code.py").write_text("x = 1\n")
+    git("init", "-q")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "c")
+    assert not worktree_dirty(tmp_path / "src")
+    (tmp_path / "results" / "table.md").write_text("new\n")
+    assert not worktree_dirty(tmp_path / "src")
+    (tmp_path / "src" / "code.py").write_text("x = 2\n")
+    assert worktree_dirty(tmp_path / "src")

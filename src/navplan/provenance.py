@@ -20,10 +20,16 @@ from pathlib import Path
 _HERE = Path(__file__).resolve().parent
 
 
+# What a command writes (tables, predictions, figures): a results file changed since the commit
+# does not change the code that ran, so it does not make a record -dirty (a chain of evaluation
+# steps writes one file after another in one checkout).
+OUTPUTS = "results"
+
+
 def git_commit(short: bool = False) -> str:
     """The commit of the code that runs: its hash (``short``: abbreviated, as the scripts'
-    tables print it), with ``-dirty`` where tracked files differ from it; "unknown" outside a
-    git checkout (an installed package) or without git."""
+    tables print it), with ``-dirty`` where tracked files other than the results (OUTPUTS)
+    differ from it; "unknown" outside a git checkout (an installed package) or without git."""
     def git(*args):
         return subprocess.run(["git", *args], capture_output=True, text=True, cwd=_HERE,
                               timeout=10)
@@ -31,10 +37,19 @@ def git_commit(short: bool = False) -> str:
         head = git("rev-parse", *(["--short"] if short else []), "HEAD")
         if head.returncode != 0:
             return "unknown"
-        dirty = git("status", "--porcelain", "--untracked-files=no").stdout.strip()
+        dirty = worktree_dirty(_HERE)
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return head.stdout.strip() + ("-dirty" if dirty else "")
+
+
+def worktree_dirty(cwd: Path) -> bool:
+    """Whether the tracked files of the checkout holding ``cwd``, the results aside, differ
+    from its commit."""
+    status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--",
+                             ":/", f":(top,exclude){OUTPUTS}"], capture_output=True, text=True,
+                            cwd=cwd, timeout=10)
+    return bool(status.stdout.strip())
 
 
 def utc_now() -> str:
