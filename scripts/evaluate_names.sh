@@ -10,8 +10,8 @@
 #      as names, runs/names-lm);
 #   4. each phase and model on the hand-written floors of data/floors (a dev set), masked greedy
 #      and the names rule;
-#   5. what ids never seen in training cost the best dev seed (scripts/unseen_names.py), and
-#      what maps with every door cost (scripts/dense_maps.py);
+#   5. what ids never seen in training cost the best dev seed of phase 2 and of the landmarks
+#      lever (scripts/unseen_names.py), and what maps with every door cost (scripts/dense_maps.py);
 #   6. the paired tests of each lever against its reference (scripts/names_verdicts.py).
 # SEEDS: the multi-head model's phase 2; PAIR_SEEDS: both models' phase 1, the baseline's
 # phase 2 and the levers of step 3.
@@ -37,7 +37,7 @@ $NAVPLAN reproduce --models multihead baseline --seeds $PAIR_SEEDS --decoders ma
     --config configs/names/names-location.json --epochs 30 --patience 20 --threads 1 \
     --runs runs/names --out results/names-phase1 --compare results/layout-dev-chosen/results.json
 # shellcheck disable=SC2086
-$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked --no-ensemble \
+$NAVPLAN reproduce --models multihead --seeds $PAIR_SEEDS --decoders masked beam --no-ensemble \
     --config configs/names/names-location-landmarks-both.json --epochs 6 --patience 20 \
     --threads 1 --runs runs/names-lm --out results/names-landmarks --compare $OUT/results.json
 floors() { # runs-dir model seed
@@ -54,18 +54,28 @@ for seed in $PAIR_SEEDS; do
   done
 done
 # the best dev seed of the multi-head model, as the bundled model is chosen: dev M@0 (masked
-# greedy), ties broken by the hand-written floors (also dev)
-best=$($PYTHON -c "
+# greedy), ties broken by the hand-written floors (also dev); of phase 2, and of the landmarks
+# lever (the configuration dev chose: the bundled model)
+best() { # results-dir floors-prefix
+  $PYTHON -c "
 import json
-r = json.load(open('$OUT/results.json'))['figures']
-def floors(s): return json.load(open(f'$OUT/floors/names-ft-{s}-masked.json'))['all']['M@0']
+r = json.load(open('$1/results.json'))['figures']
+def floors(s): return json.load(open(f'$OUT/floors/$2-{s}-masked.json'))['all']['M@0']
 seeds = [s for s in r if s.startswith('multihead-s')]
-print(max(seeds, key=lambda s: (r[s]['masked']['dev']['M@0'], floors(s))))")
-$PYTHON scripts/unseen_names.py --model runs/names-ft/layout/$best/best.pt \
-    --out $OUT/unseen-names-$best.json
+print(max(seeds, key=lambda s: (r[s]['masked']['dev']['M@0'], floors(s))))"
+}
+best_ft=$(best $OUT names-ft)
+best_lm=$(best results/names-landmarks names-lm)
+$PYTHON scripts/unseen_names.py --model runs/names-ft/layout/$best_ft/best.pt \
+    --out $OUT/unseen-names-$best_ft.json
+$PYTHON scripts/unseen_names.py --model runs/names-lm/layout/$best_lm/best.pt \
+    --out results/names-landmarks/unseen-names-$best_lm.json
 # shellcheck disable=SC2046
 $PYTHON scripts/dense_maps.py $(for s in $SEEDS; do echo runs/names-ft/layout/multihead-s$s/best.pt; done) \
     --split dev --variants sparse graph-sides --json $OUT/dense-dev.json
+# shellcheck disable=SC2046
+$PYTHON scripts/dense_maps.py $(for s in $PAIR_SEEDS; do echo runs/names-lm/layout/multihead-s$s/best.pt; done) \
+    --split dev --variants sparse graph-sides --json results/names-landmarks/dense-dev.json
 # shellcheck disable=SC2086
 $PYTHON scripts/names_verdicts.py --seeds $SEEDS --pair-seeds $PAIR_SEEDS
 # the error analysis by instruction kind (cf-only errors: wrong only in the number of cf steps)

@@ -90,7 +90,7 @@ def main(argv=None) -> int:
     import torch
     from navplan.api import default_model_path
     from navplan.checkpoint import load_checkpoint
-    from navplan.data.dataset import example_graph, load_dataset
+    from navplan.data.dataset import dataset_for, example_graph
     from navplan.data.names import renamed_example
     from navplan.evaluate import evaluate_examples
     torch.set_num_threads(1)
@@ -98,8 +98,8 @@ def main(argv=None) -> int:
     model, ckpt = load_checkpoint(model_path)
     graphs = ckpt.get("manifest", {}).get("graphs")
     config = model.config
-    dataset = load_dataset(args.data, graphs=config.graphs, protocol=config.protocol,
-                           start_first=config.start_first)
+    # the graphs the model is scored on (with its rebuilt landmarks, where it has them)
+    dataset = dataset_for(config, args.data)
     dev = dataset.examples["dev"][:args.limit]
     known = known_ids(model.vocabs)
     rng = random.Random(args.seed)

@@ -22,7 +22,7 @@ from navplan.errors import NavplanError
 
 ROOT = Path(__file__).resolve().parent.parent
 # the reproduction the bundled model was taken from (scripts/bundle_model.py --results)
-BUNDLED_FROM = ROOT / "results" / "names"
+BUNDLED_FROM = ROOT / "results" / "names-landmarks"
 TEXT = "go out of the office and turn left"
 
 
