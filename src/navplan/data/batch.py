@@ -138,7 +138,8 @@ class MapEncoding:
         self.parts = torch.tensor([[sp + [0] * (width - len(sp)), dp + [0] * (width - len(dp))]
                                    for sp, dp in extra], dtype=torch.long
                                   ).reshape(len(extra), 2, width)
-        self.attributes = [known_attributes(t.attributes, vocabs.attributes) for t in m.triplets]
+        self.attributes = [known_attributes(t.attributes, vocabs.attributes) if t.attributes
+                           else [] for t in m.triplets]
 
 
 def known_attributes(attributes: Sequence[str], vocab: Vocab) -> list[int]:

@@ -148,7 +148,12 @@ class GraphEncoder(nn.Module):
             src, dst = src + extra[..., 0, :], dst + extra[..., 1, :]
         x = torch.cat([src, self.behavior(triplets[..., 1]), dst], dim=-1)
         if attributes.shape[-1]:
-            a = self.attribute(attributes)                         # (G, M, A, 3h)
-            n = (attributes > 0).sum(-1, keepdim=True).clamp(min=1)
-            x = x + a.sum(-2) / n
+            # only the few triplets that carry landmarks: embedding every (G, M, A) slot
+            # moved a batch's whole padded width through memory (a fifth of batched
+            # translation); the same mean, added where there is one
+            n = (attributes > 0).sum(-1)                           # (G, M)
+            g, j = torch.nonzero(n, as_tuple=True)
+            if len(g):
+                a = self.attribute(attributes[g, j]).sum(-2) / n[g, j, None]
+                x = x.index_put((g, j), a.to(x.dtype), accumulate=True)
         return self.gru(self.dropout(x), lens)
