@@ -227,3 +227,54 @@ def test_max_words_cuts_instructions_and_bf16_stays_close(tmp_path):
             logits.reshape(-1, logits.shape[-1]), batch.targets.reshape(-1),
             ignore_index=0).detach()))
     assert abs(losses[0] - losses[1]) < 0.02 * abs(losses[0]), losses
+
+
+def test_landmark_attributes_embedded_where_there_are_some_equal_the_dense_mean():
+    """GraphEncoder adds the mean of a triplet's attribute embeddings only at the triplets
+    that carry some: the same values (and gradients) as embedding every padded slot."""
+    from navplan.model.encoders import GraphEncoder
+    torch.manual_seed(0)
+    enc = GraphEncoder(12, 6, 5, 8, 0.0)
+    triplets = torch.randint(1, 6, (3, 7, 3))
+    attributes = torch.zeros(3, 7, 2, dtype=torch.long)
+    attributes[0, 1] = torch.tensor([2, 0])
+    attributes[2, 4] = torch.tensor([3, 4])
+    lens = torch.tensor([7, 5, 6])
+    got = enc(triplets, lens, attributes)[0]
+    # the dense formulation it replaced, on the same module
+    x = torch.cat([enc.node(triplets[..., 0]), enc.behavior(triplets[..., 1]),
+                   enc.node(triplets[..., 2])], dim=-1)
+    n = (attributes > 0).sum(-1, keepdim=True).clamp(min=1)
+    want = enc.gru(x + enc.attribute(attributes).sum(-2) / n, lens)[0]
+    assert torch.allclose(got, want, atol=1e-6)
+    got.sum().backward()
+    grad = enc.attribute.weight.grad.clone()
+    enc.zero_grad()
+    want.sum().backward()
+    assert torch.allclose(grad, enc.attribute.weight.grad, atol=1e-6)
+
+
+def test_a_decoders_location_read_from_the_rows_a_walk_leaves_equals_the_dense_product(glove):
+    """embed_behaviors with SparseWeights (a decoder's step) is the dense weights' product."""
+    from conftest import build
+    from navplan.data.location import SparseWeights, sparse_weights_at, weights_at
+    from navplan.maps.graph import Map, Triplet
+    _, model = build(glove, location_input=True)
+    model.eval()
+    m = Map([Triplet("O-0", "ool", "C-1 nt O-0 E"), Triplet("C-1 nt O-0 E", "cf", "C-1 nt O-1 E"),
+             Triplet("C-1 nt O-1 E", "iol", "O-1"), Triplet("C-1 nt O-1 E", "cf", "C-1 nt O-2 E")])
+    walks = [(m, frozenset({"C-1 nt O-1 E"})), (m, frozenset({"O-1"})),
+             (m, frozenset({"O-0", "C-1 nt O-0 E"}))]
+    h = model.config.hidden
+
+    class Mem:
+        context = torch.randn(3, 6, h)
+        location_rows = None
+    ids = torch.tensor([3, 4, 5])
+    with torch.no_grad():
+        sparse = model.embed_behaviors(ids, None, sparse_weights_at(walks), Mem())
+        dense_mem = Mem()
+        dense_mem.location_rows = None
+        dense = model.embed_behaviors(ids, None, weights_at(walks, 6), dense_mem)
+    assert isinstance(sparse_weights_at(walks), SparseWeights)
+    assert torch.allclose(sparse, dense, atol=1e-6)
