@@ -153,5 +153,6 @@ def test_config_is_grouped_by_concept_and_old_flat_configs_still_load(tmp_path):
     assert "network" not in ckpt["config"]
     assert Config.from_dict(model.config.grouped()) == model.config
     older = {k: v for k, v in ckpt["config"].items()
-             if k not in ("names", "complete_floors", "complete_ratio", "rename_ids")}
+             if k not in ("names", "name_landmarks", "complete_floors", "complete_ratio",
+                       "rename_ids")}
     assert Config.from_dict(older).names is False
