@@ -28,17 +28,9 @@ def weights_at(walks: Iterable[tuple[Map, frozenset]], width: int, device=None) 
     """(walks, width) weights, each row 1/k at the k triplets leaving that walk's frontier
     (``walks``: (map, frontier) pairs; ``width``: the batch's padded triplet count). Written
     with one indexed assignment for the whole batch (a decoder asks at every step)."""
-    walks = list(walks)
-    rows, cols, vals = [], [], []
-    for i, (m, frontier) in enumerate(walks):
-        leaving = m.rows_leaving(frontier)
-        if leaving:
-            rows += [i] * len(leaving)
-            cols += leaving
-            vals += [1.0 / len(leaving)] * len(leaving)
-    out = torch.zeros(len(walks), width)
-    if rows:
-        out[rows, cols] = torch.tensor(vals)
+    sparse = sparse_weights_at(walks)
+    out = torch.zeros(sparse.n, width)
+    out[sparse.rows, sparse.cols] = sparse.vals
     return out if device is None else out.to(device)
 
 

@@ -232,13 +232,8 @@ class Translator(nn.Module):
                 read = picked.new_zeros(where.n, picked.shape[-1]).index_add_(0, where.rows,
                                                                                picked)
                 x = x + read + self.location_proj.bias
-            elif self.training or torch.is_grad_enabled() or where.dim() != 2:
+            else:   # dense weights: training's teacher forcing
                 x = x + self.location_read(where, memory.context)
-            else:
-                if memory.location_rows is None:
-                    memory.location_rows = memory.context @ self.location_proj.weight.t()
-                x = x + torch.bmm(where.unsqueeze(1), memory.location_rows).squeeze(1) + \
-                    self.location_proj.bias
         return x
 
     def location_read(self, where: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
