@@ -3,7 +3,7 @@ map: l-annex.map.yaml
 instructions:
   - id: la-01
     start: R-31
-    instruction: Leave room #31 and turn right. Go to the end of the hallway and turn right. Enter the second door on the right.
+    instruction: "Leave room #31 and turn right. Go to the end of the hallway and turn right. Enter the second door on the right."
     plan: oor cf cf cf cf cf cf rt cf cf ior
     goal: R-32
     kinds: [names, turns, ordinals]
