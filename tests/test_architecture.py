@@ -25,17 +25,19 @@ ALLOWED = {
     "data": {"base", "maps"},
     "model": {"base", "maps", "data"},
     "decode": {"base", "maps", "data", "model"},
+    # the route reader and the search over a map's walks: words and maps, no model
+    "routes": {"base", "maps", "data"},
     # navplan's top-level pipeline modules: api, train, evaluate, metrics, reproduce, ...
-    "pipeline": {"base", "maps", "data", "model", "decode"},
+    "pipeline": {"base", "maps", "data", "model", "decode", "routes"},
     # navplan/apps/*.py: what every interface shares (the instruction-file format)
     "apps": {"base", "maps", "data", "pipeline"},
     "draw": {"base", "maps", "data", "pipeline", "apps"},
-    "http": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw"},
-    "ros": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw"},
+    "http": {"base", "maps", "data", "model", "decode", "routes", "pipeline", "apps", "draw"},
+    "ros": {"base", "maps", "data", "model", "decode", "routes", "pipeline", "apps", "draw"},
     "mcp": {"base", "maps", "data", "pipeline", "apps"},
     # the `navplan` command starts every interface: `navplan serve`, `navplan ros`, `navplan show`
-    "cli": {"base", "maps", "data", "model", "decode", "pipeline", "apps", "draw", "http", "ros",
-            "mcp"},
+    "cli": {"base", "maps", "data", "model", "decode", "routes", "pipeline", "apps", "draw",
+            "http", "ros", "mcp"},
 }
 # a package's `python -m` entry point may start the CLI (python -m navplan.apps.ros)
 ENTRY_POINT_MAY = {"cli"}
@@ -74,7 +76,7 @@ def room_of(module: str) -> str:
         if len(parts) >= 4 or (len(parts) == 3 and (PACKAGE / "apps" / parts[2]).is_dir()):
             return parts[2]                    # cli, http, ros, draw
         return "apps"
-    if parts[1] in ("maps", "data", "model", "decode"):
+    if parts[1] in ("maps", "data", "model", "decode", "routes"):
         return parts[1]
     return "base" if parts[1] in BASE else "pipeline"
 

@@ -1,0 +1,897 @@
+"""The route reader: an instruction's words into a :class:`~navplan.routes.sketch.Sketch`.
+
+People do not write one grammar: the dataset's writers type careful sentences, a speech
+recogniser returns one long clause without punctuation, a terse user types ``L, 3rd R``. So
+the reader is a scanner, not a parser: it finds *items* wherever they stand (an exit, a turn,
+a count of doors, a landmark a count starts from, the goal's name), attaches the side words
+near them, and orders them into the sketch. What each item reads is listed in docs/routes.md;
+what it cannot place is kept in :attr:`Sketch.unread` and said in the answer's warnings.
+
+Why hand-written: a grammar (lark's Earley parser was tried on paper) needs every word of an
+instruction to belong to a rule, and the registers people use (fillers, restarts, dropped
+articles, telegraphic lists) break that on most inputs; the items below need only the few words
+that carry the route, and everything else is skipped.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..domain import KIND_WORDS, ROOM_KINDS
+from ..maps.graph import Map
+from ..data.landmarks import landmark_key
+from ..data.names import LETTER_KINDS, name_index
+from .sketch import ACROSS_EXIT, Anchor, DoorSpec, Sketch, TurnSpec
+from .walks import corridor_view
+from .words import COUNT_WORDS, NUMBER_WORDS, SIDES, Word, number_at, regularize
+
+BREAKS = frozenset(".,;:!?()-")              # clause boundaries
+SENTENCE = frozenset(".;!?")
+# what a door is called: the room kinds (and their plurals) and these
+DOOR_NOUNS = frozenset({"door", "doors", "doorway", "doorways", "entrance", "entrances",
+                        "entry", "one", "ones", "opening", "openings", "suite", "suites",
+                        "ward", "wards", "classroom", "classrooms", "destination"}
+                       | set(ROOM_KINDS) | {k + "s" for k in ROOM_KINDS})
+CORRIDOR_NOUNS = frozenset({"corridor", "corridors", "hallway", "hallways", "hall", "halls",
+                            "passage", "passages", "passageway", "turning", "turnings",
+                            "turn", "turns", "junction", "branch", "aisle", "wing", "way",
+                            "hallway's", "opening", "openings", "exit", "street"})
+JUNCTION_NOUNS = frozenset({"intersection", "intersections", "junction", "crossing",
+                            "crossroads", "crossroad", "cross", "four-way", "t"})
+OPEN_AREAS = frozenset({"lobby", "atrium", "foyer", "plaza", "concourse", "area", "space",
+                        "commons", "hall", "lounge"})
+TURN_VERBS = frozenset({"turn", "turning", "turns", "make", "making", "take", "taking",
+                        "hang", "go", "going", "head", "heading", "bear", "bearing", "veer",
+                        "swing", "hook", "walk", "move", "hang", "cut", "keep", "stay",
+                        "continue", "proceed", "get"})
+EXIT_WORDS = frozenset({"exit", "exits", "exiting", "leave", "leaving", "leaves", "outside"})
+OUT_VERBS = frozenset({"go", "get", "come", "coming", "step", "stepping", "walk", "walking",
+                       "head", "heading", "move", "going", "turn", "once", "when", "as"})
+END_WORDS = frozenset({"end", "ends", "bottom"})
+CORNER_WORDS = frozenset({"corner", "bend", "curve"})
+LAST_WORDS = frozenset({"last", "final", "furthest", "farthest", "far"})
+NEXT_WORDS = frozenset({"next", "following"})
+AFTER_WORDS = frozenset({"after", "past", "beyond", "behind", "passed"})
+BEFORE_WORDS = frozenset({"before"})
+AT_WORDS = frozenset({"by", "beside", "near", "at", "alongside", "with", "nearest"})
+ACROSS_WORDS = frozenset({"opposite", "facing", "across"})
+PASS_WORDS = frozenset({"pass", "passing", "past", "passed", "skip", "skipping", "ignore",
+                        "ignoring", "count", "counting", "miss"})
+NEGATIONS = frozenset({"dont", "not", "never", "avoid", "ignore", "ignoring", "skip",
+                       "skipping", "instead", "miss", "shouldnt", "wont", "cant"})
+IMMEDIATE = frozenset({"immediately", "immediate", "straightaway", "right away", "directly",
+                       "quick", "soon"})
+SKIPPABLE = frozenset({"on", "to", "your", "the", "my", "a", "an", "hand", "side", "of",
+                       "in", "it", "its", "is", "will", "be", "there", "towards", "toward",
+                       "you", "should", "see", "find", "wall", "handside", "sides", "that",
+                       "which", "has", "have", "would", "and", "at", "just", "very",
+                       "slight", "sharp", "hard", "quick", "immediate", "immediately",
+                       "then", "up"})
+START_CUES = frozenset({"exit", "leave", "leaving", "exiting", "from", "out", "starting",
+                        "start", "in", "inside"})
+
+
+@dataclass
+class Item:
+    """One thing the words say, at words[start:end]."""
+    kind: str
+    start: int
+    end: int
+    side: int | None = None
+    n: int | None = None
+    noun: str | None = None          # "door", "corridor" or None
+    anchor: Anchor | None = None
+    relation: str | None = None
+    negated: bool = False
+    extra: dict = field(default_factory=dict)
+
+
+class Reader:
+    """Reads instructions on one map (its names and landmarks). :func:`read_route` is the
+    way in."""
+
+    def __init__(self, m: Map):
+        self.map = m
+        self.index = name_index(m)
+        view = corridor_view(m)
+        self.landmarks: set[str] = set()
+        if view is not None:
+            for stop in view.stops.values():
+                self.landmarks.update(stop.landmarks)
+        # a multi-word landmark by its words; its last word alone names it too
+        # ("fire_extinguisher" is said "the fire extinguisher", or "the extinguisher" where
+        # no other landmark ends in that word)
+        self.landmark_phrases: dict[tuple[str, ...], str] = {}
+        last_words: dict[tuple[str, ...], set[str]] = {}
+        for lm in self.landmarks:
+            parts = tuple(landmark_key(w) for w in lm.replace("_", " ").replace("-", " ").split())
+            self.landmark_phrases[parts] = lm
+            last_words.setdefault(parts[-1:], set()).add(lm)
+        for last, lms in last_words.items():
+            if len(lms) == 1:
+                self.landmark_phrases.setdefault(last, next(iter(lms)))
+        self.longest_landmark = max((len(p) for p in self.landmark_phrases), default=0)
+        self.kinds = dict(getattr(getattr(m, "layout", None), "kinds", {}) or {})
+        # places named by words, their words folded (plural s, apostrophes)
+        self.places: dict[tuple[str, ...], frozenset[str]] = {}
+        for key, rooms in self.index.keys.items():
+            if key[0] == "place":
+                self.places[tuple(_fold(w) for w in key[1] if w != "'")] = frozenset(rooms)
+        self.longest_place = max((len(k) for k in self.places), default=0)
+        # the map's own words, never "corrected" into the reader's
+        self.protected = frozenset(w for key in self.index.keys if key[0] == "place"
+                                   for w in key[1]) | frozenset(
+            w for lm in self.landmarks for w in lm.replace("_", " ").split())
+        # room numbers of three digits or more, said bare ("735 please"): the one room of each
+        self.bare_numbers: dict[str, frozenset[str]] = {}
+        for key, rooms in self.index.keys.items():
+            if len(key) == 2 and key[0] in ROOM_KINDS and key[1].isdigit() and len(key[1]) >= 3:
+                self.bare_numbers[key[1]] = self.bare_numbers.get(key[1], frozenset()) | \
+                    frozenset(rooms)
+
+    # ---------------------------------------------------------------- the words
+    def read(self, instruction: str, start: str | None = None) -> Sketch:
+        words, notes = regularize(instruction, self.protected)
+        words = _join_apostrophes(words)
+        words = self._numbers_in_names(words)
+        texts = [w.text for w in words]
+        items = self._scan(texts, start)
+        sketch = self._assemble(items, texts, start)
+        sketch.notes = notes
+        return sketch
+
+    def _numbers_in_names(self, words: list[Word]) -> list[Word]:
+        """``room three twelve`` -> ``room 312``: a number said in words after a room word."""
+        out: list[Word] = []
+        i = 0
+        texts = [w.text for w in words]
+        while i < len(words):
+            out.append(words[i])
+            t = texts[i]
+            if (t in KIND_WORDS or t in LETTER_KINDS or t in ("number", "#", "suite", "ward",
+                                                              "no")) \
+                    and i + 1 < len(words) and texts[i + 1] in NUMBER_WORDS \
+                    and (texts[i + 1] != "one" or (i + 2 < len(texts)
+                                                   and texts[i + 2] in NUMBER_WORDS)):
+                got = number_at(texts, i + 1)
+                if got:
+                    value, end = got
+                    out.append(Word(str(value), words[i + 1].at))
+                    i = end
+                    continue
+            i += 1
+        return out
+
+    # ---------------------------------------------------------------- mentions
+    def _mentions(self, texts: list[str]) -> dict[int, tuple[int, frozenset[str], str]]:
+        """start -> (end, rooms, kind) of each name of a place in ``texts``."""
+        out: dict[int, tuple[int, frozenset[str], str]] = {}
+        folded = [_fold(t) for t in texts]
+        i = 0
+        while i < len(texts):
+            hit = None
+            for size in range(min(self.longest_place, len(texts) - i), 0, -1):
+                key = tuple(folded[i:i + size])
+                if key in self.places:
+                    hit = (i + size, self.places[key], "place")
+                    break
+            if hit:
+                end = hit[0]
+                # "the microscopy lab": the kind word after a place's name is part of it
+                if end < len(texts) and KIND_WORDS.get(texts[end]) is not None and any(
+                        self.kinds.get(r) == KIND_WORDS[texts[end]] for r in hit[1]):
+                    end += 1
+                out[i] = (end, hit[1], hit[2])
+                i = end
+                continue
+            if texts[i] in self.bare_numbers and not (i > 0 and texts[i - 1] in KIND_WORDS) \
+                    and _noun_after(texts, i + 1)[0] is None:
+                out[i] = (i + 1, self.bare_numbers[texts[i]], "room")
+            i += 1
+        for mn in self.index.mentions(texts):
+            if any(s <= mn.start < e[0] for s, e in out.items()):
+                continue
+            if mn.kind in ("hall", "corridor"):
+                if mn.end - mn.start >= 2:    # "hall 2": a hall by name
+                    out[mn.start] = (mn.end, mn.nodes, mn.kind)
+                continue
+            out[mn.start] = (mn.end, mn.nodes, mn.kind)
+        return out
+
+    def _landmark_at(self, texts: list[str], i: int) -> tuple[str, int] | None:
+        for size in range(min(self.longest_landmark, len(texts) - i), 0, -1):
+            key = tuple(landmark_key(t) for t in texts[i:i + size])
+            if key in self.landmark_phrases:
+                return self.landmark_phrases[key], i + size
+        return None
+
+    # ---------------------------------------------------------------- scanning
+    def _scan(self, texts: list[str], start: str | None) -> list[Item]:
+        names = self._mentions(texts)
+        items: list[Item] = []
+        used: set[int] = set()
+        n = len(texts)
+        i = 0
+
+        def nxt(j, k=1):
+            return texts[j + k] if j + k < n else ""
+
+        while i < n:
+            t = texts[i]
+            if i in names:
+                end, rooms, kind = names[i]
+                items.append(Item("name", i, end, extra={"rooms": rooms, "kind": kind}))
+                i = end
+                continue
+            lm = self._landmark_at(texts, i)
+            if lm is not None and t not in DOOR_NOUNS:
+                key, end = lm
+                items.append(Item("landmark", i, end, anchor=Anchor(" ".join(texts[i:end]),
+                                                                    landmark=key)))
+                i = end
+                continue
+            if t in ("dont", "not", "never", "avoid") or (t in ("ignore", "skip", "miss",
+                                                                "skipping", "ignoring")
+                                                          and not _number_word(nxt(i))
+                                                          and nxt(i, 2) != "two"):
+                items.append(Item("negate", i, i + 1))
+            elif t in EXIT_WORDS or (t == "out" and (i == 0 or texts[i - 1] in OUT_VERBS
+                                                     or nxt(i) == "of" or nxt(i) in SIDES)):
+                items.append(Item("exit", i, i + 1))
+            elif t.startswith("#"):
+                it = self._ordinal(texts, i)
+                items.append(it)
+                i = max(it.end, i + 1)
+                continue
+            elif t in LAST_WORDS and not (t == "far" and nxt(i) != "end"):
+                minus = 1 if i > 0 and texts[i - 1] in ("#2", "second", "next") else 0
+                if nxt(i) in ("end",):
+                    items.append(Item("end", i, i + 2))
+                    i += 2
+                    continue
+                noun, end = _noun_after(texts, i + 1)
+                items.append(Item("last", i, end, noun=noun, n=minus))
+                i = end
+                continue
+            elif t == "penultimate":
+                noun, end = _noun_after(texts, i + 1)
+                items.append(Item("last", i, end, noun=noun, n=1))
+                i = end
+                continue
+            elif t in NEXT_WORDS:
+                noun, end = _noun_after(texts, i + 1)
+                if noun is None and nxt(i) in ("left", "right"):
+                    noun = "corridor"
+                items.append(Item("next", i, end, noun=noun))
+                i = end
+                continue
+            elif t in END_WORDS and (i == 0 or texts[i - 1] != "dead" or True):
+                items.append(Item("end", i, i + 1))
+            elif t in CORNER_WORDS:
+                items.append(Item("corner", i, i + 1))
+            elif t in JUNCTION_NOUNS and t != "cross" and t != "t" or \
+                    (t == "t" and i > 0 and texts[i - 1] in ("the", "a")):
+                items.append(Item("junction", i, i + 1))
+            elif t in ("straight", "straightforward", "ahead", "forward", "forwards"):
+                items.append(Item("straight", i, i + 1))
+            elif t in ("cross", "crossing", "traverse", "through", "across", "thru", "into",
+                       "enter", "via") or (t == "in" and i > 0 and texts[i - 1] in (
+                           "straight", "ahead", "on")):
+                hall = self._hall_after(texts, i, names)
+                if hall is not None:
+                    items.append(hall)
+                    i = hall.end
+                    continue
+                if t in ("across",) or (t == "cross" and nxt(i) in ("the", "over")):
+                    items.append(Item("across", i, i + 1))
+                elif t in ("into", "enter"):
+                    items.append(Item("enter", i, i + 1))
+            elif t in ("opposite", "facing"):
+                items.append(Item("across", i, i + 1))
+            elif t in ("pass", "passing", "past", "passed", "skip", "skipping", "count",
+                       "counting", "ignore", "miss", "let", "leave", "after", "by"
+                       ) and self._count_at(texts, i + 1):
+                it = self._count_at(texts, i + 1)
+                it.start = i
+                items.append(it)
+                i = it.end
+                continue
+            elif _number_word(t) and t not in ("a", "an", "one") and \
+                    _noun_after(texts, i + 1)[0] in ("door", "corridor"):
+                # "two doors down on the right", "three doors after the lifts"
+                noun, end = _noun_after(texts, i + 1)
+                items.append(Item("nth", i, end, n=_count_value(t), noun=noun,
+                                  extra={"counted": True}))
+                i = end
+                continue
+            elif t in AFTER_WORDS or t in BEFORE_WORDS or t in ("between",) or (
+                    t in AT_WORDS and t not in ("at", "with")):
+                items.append(Item("relation", i, i + 1,
+                                  relation="after" if t in AFTER_WORDS else
+                                  "before" if t in BEFORE_WORDS else "at"))
+            elif t == "next" and nxt(i) == "to":
+                items.append(Item("relation", i, i + 2, relation="at"))
+            elif t in TURN_VERBS or t in ("left", "right") or t in ("l", "r", "lt", "rt"):
+                it = self._turn(texts, i)
+                if it is not None:
+                    items.append(it)
+                    i = max(it.end, i + 1)
+                    continue
+            elif t in ("around", "round") and nxt(i) in ("the", "a") and \
+                    nxt(i, 2) in CORNER_WORDS:
+                items.append(Item("around", i, i + 3))
+                i += 3
+                continue
+            elif t in ("bends", "curves") or (t in ("turns",) and i > 0
+                                              and texts[i - 1] in ("it", "corridor",
+                                                                   "hallway", "hall")):
+                items.append(Item("around", i, i + 1))
+            elif t in DOOR_NOUNS and t not in ("one", "ones", "opening", "destination"):
+                items.append(Item("door", i, i + 1))
+            i += 1
+        return items
+
+    def _ordinal(self, texts: list[str], i: int) -> Item:
+        """``#2 door on the left``, ``#3 left``, ``#2 on the right door``, ``#1 corridor``,
+        ``#2 to last``."""
+        n = int(texts[i][1:])
+        j = i + 1
+        if j + 1 < len(texts) and texts[j] in ("to", "from") and texts[j + 1] in LAST_WORDS:
+            noun, end = _noun_after(texts, j + 2)
+            return Item("last", i, end, noun=noun, n=n - 1)
+        if j < len(texts) and texts[j] in LAST_WORDS:
+            noun, end = _noun_after(texts, j + 1)
+            return Item("last", i, end, noun=noun, n=n - 1)
+        side = None
+        if j < len(texts) and texts[j] in ("left", "right", "l", "r"):
+            side = SIDES[texts[j]]
+            j += 1
+            if j < len(texts) and texts[j] in ("hand", "side", "handside"):
+                j += 1
+        noun, end = _noun_after(texts, j)
+        if noun is None and side is not None:
+            noun = None          # "the second left": a turn or a door, by what surrounds it
+        return Item("nth", i, end if noun else j, n=n, side=side, noun=noun)
+
+    def _count_at(self, texts: list[str], i: int) -> Item | None:
+        """``three doors [on your left]``, ``the first two (doors)``, ``2 rooms``."""
+        j = i
+        if j < len(texts) and texts[j] in ("the", "by", "over"):
+            j += 1
+        if j < len(texts) and texts[j] in ("#1",) and j + 1 < len(texts) and \
+                _number_word(texts[j + 1]):
+            j += 1                    # "the first two"
+        if j >= len(texts) or not _number_word(texts[j]):
+            return None
+        value = _count_value(texts[j])
+        noun, end = _noun_after(texts, j + 1)
+        if noun is None:
+            if texts[j - 1] in ("#1",):      # "skip the first two"
+                return Item("count", i, j + 1, n=value, noun="door")
+            return None
+        return Item("count", i, end, n=value, noun=noun)
+
+    def _hall_after(self, texts, i, names) -> Item | None:
+        """``cross the lobby``, ``through hall 1``, ``into the open area``."""
+        j = i + 1
+        while j < len(texts) and texts[j] in ("the", "a", "an", "this", "that", "big",
+                                              "large", "open", "main", "central", "small",
+                                              "plan", "-", "over"):
+            j += 1
+        if j in names and names[j][2] in ("hall", "lab") and texts[j] in ("hall", "lobby", "h",
+                                                                          "l", "atrium"):
+            return Item("hall", i, names[j][0], extra={"named": True})
+        # a hall's own word may follow a word or two that say which ("the lift lobby", "the
+        # waiting area", "the entrance hall")
+        k = j
+        while k < min(j + 2, len(texts) - 1) and texts[k] not in OPEN_AREAS and \
+                texts[k] not in BREAKS and texts[k] not in DOOR_NOUNS and \
+                texts[k] not in SIDES and texts[k] not in CORRIDOR_NOUNS and \
+                not texts[k].startswith("#") and texts[k + 1] in OPEN_AREAS - {"area", "space"}:
+            k += 1
+        if k > j and texts[k] in OPEN_AREAS:
+            return Item("hall", i, k + 1)
+        if k > j or (j < len(texts) and texts[j] in ("waiting", "seating", "reception")
+                     and j + 1 < len(texts) and texts[j + 1] in ("area", "space")):
+            if texts[j + 1] in ("area", "space") if j + 1 < len(texts) else False:
+                return Item("hall", i, j + 2)
+        if j < len(texts) and texts[j] in ("it", "that", "there") and \
+                any(t in OPEN_AREAS - {"area", "space", "way"} or t in ("area",)
+                    for t in texts[max(0, i - 8):i]):
+            return Item("hall", i, j + 1)       # "walk to the lobby; go straight through it"
+        if j < len(texts) and texts[j] in OPEN_AREAS:
+            if texts[j] == "hall" and texts[i] in ("into", "enter", "via"):
+                return None            # "into the hall" is a corridor as often as a hall
+            if texts[j] in ("area", "space") and "open" not in texts[i + 1:j] and \
+                    not (j > 0 and texts[j - 1] in ("common", "day", "waiting", "seating",
+                                                    "reception", "open")):
+                return None
+            return Item("hall", i, j + 1)
+        return None
+
+    def _turn(self, texts: list[str], i: int) -> Item | None:
+        """A turn verb with its side (``turn left``, ``make a right``, ``hang a l``), a side
+        with a turn noun (``left turn``), or a bare side in terse writing (``L, 3rd R``)."""
+        t = texts[i]
+        if t in ("left", "right", "l", "r", "lt", "rt"):
+            side = SIDES[t]
+            # "left turn"; a bare side word: what it is decides the assembly
+            end = i + 1
+            if end < len(texts) and texts[end] in ("turn", "turning", "onto", "into"):
+                end += 1
+            return Item("side", i, end, side=side)
+        j = i + 1
+        stop = min(len(texts), i + 5)
+        while j < stop and texts[j] in SKIPPABLE | {"immediately", "first", "around", "back"}:
+            j += 1
+        if j < len(texts) and texts[j] in ("left", "right", "l", "r"):
+            side = SIDES[texts[j]]
+            nth = None
+            if "immediately" in texts[i:j] or "immediate" in texts[i:j] or "first" in texts[i:j]:
+                nth = 1
+            end = j + 1
+            if end < len(texts) and texts[end] in ("turn", "turning", "hand", "side"):
+                end += 1
+            return Item("turn", i, end, side=side, n=nth)
+        if j < len(texts) and texts[j].startswith("#") and t in ("take", "make", "turn",
+                                                                  "go", "hang"):
+            it = self._ordinal(texts, j)
+            if it.noun in (None, "corridor"):
+                it.kind = "turn_nth"
+                it.start = i
+                return it
+        return None
+
+    # ---------------------------------------------------------------- assembly
+    def _assemble(self, items: list[Item], texts: list[str], start: str | None) -> Sketch:
+        sk = Sketch()
+        clause = _clauses(texts)
+        _mark_negations(items, clause)
+        _attach_sides(items, texts, clause)
+        goal = DoorSpec()
+        last_anchor: Anchor | None = None
+        pending_end = False            # "go to the end (and) turn left"
+        pending_after: Anchor | None = None
+        seen_move = False              # a movement after the exit
+        exit_seen = False
+        turns: list[TurnSpec] = []
+        goal_items: list[Item] = []
+
+        def anchor_of(k: int) -> Anchor | None:
+            """The anchor that item ``k`` (a relation word) names: the next landmark, room or
+            side corridor, or "it"/"that" for the last anchor."""
+            for it in items[k + 1:k + 3]:
+                if it.kind == "landmark":
+                    return it.anchor
+                if it.kind == "name":
+                    return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
+                                  kind=it.extra["kind"] if not it.extra["rooms"] else None)
+                if it.kind in ("hall",):
+                    return None
+            w = items[k].end
+            if w < len(texts) and texts[w] in ("it", "that", "this", "there"):
+                return last_anchor
+            return None
+
+        roles = {}
+        for k, it in enumerate(items):
+            if it.kind == "name":
+                roles[k] = self._role(items, k, texts, start)
+        for k, it in enumerate(items):
+            if it.kind in ("relation",):
+                a = anchor_of(k)
+                it.anchor = a
+        first_move_done = False
+        for k, it in enumerate(items):
+            if it.negated and it.kind in ("turn", "turn_nth", "side", "nth", "next"):
+                it.extra["dropped"] = True
+                continue
+            if it.kind == "exit":
+                exit_seen = True
+                continue
+            if it.kind == "name":
+                role = roles[k]
+                if role == "start":
+                    sk.start_named |= it.extra["rooms"]
+                elif role == "goal" and not it.negated:
+                    goal.rooms = it.extra["rooms"]
+                    goal.kind = it.extra["kind"] if it.extra["kind"] in ROOM_KINDS else None
+                    goal_items.append(it)
+                if role != "start":
+                    last_anchor = Anchor(" ".join(texts[it.start:it.end]),
+                                         rooms=it.extra["rooms"],
+                                         kind=it.extra["kind"] if not it.extra["rooms"]
+                                         else None)
+                    if role == "anchor":
+                        pass
+                continue
+            if it.kind == "landmark":
+                last_anchor = it.anchor
+                continue
+            if it.kind == "relation":
+                if it.anchor is not None and not it.negated:
+                    if it.relation == "after":
+                        pending_after = it.anchor
+                        sk.passes.append((len(turns), it.anchor))
+                    it.extra["anchor"] = it.anchor
+                continue
+            if it.kind in ("end", "corner"):
+                pending_end = True
+                it.extra["pos"] = len(turns)
+                goal_items.append(it)
+                continue
+            if it.kind == "across":
+                goal_items.append(it)
+                continue
+            if it.kind == "hall":
+                spec = TurnSpec(None, hall=True)
+                if it.side is not None:
+                    spec.direction = ("left", "right")[it.side]
+                elif it.extra.get("straight"):
+                    spec.direction = "straight"
+                turns.append(spec)
+                pending_end = False
+                pending_after = None
+                seen_move = True
+                continue
+            if it.kind == "junction" and it.extra.get("straight"):
+                turns.append(TurnSpec("straight"))
+                seen_move = True
+                continue
+            if it.kind in ("turn", "side", "turn_nth", "around"):
+                if it.kind == "side" and it.extra.get("role") == "goal":
+                    goal_items.append(it)
+                    continue
+                side = it.side
+                if it.kind == "around" and side is None:
+                    turns.append(TurnSpec(None, at_end=True))
+                    seen_move = True
+                    continue
+                if side is None:
+                    continue
+                # the first side word before any movement is the exit's
+                if not first_move_done and sk.exit is None and not seen_move and \
+                        it.kind != "turn_nth" and self._is_exit_side(items, k, texts):
+                    sk.exit = side
+                    first_move_done = True
+                    continue
+                spec = TurnSpec(("left", "right")[side], nth=it.n if it.kind != "side" or
+                                it.n else None)
+                if it.kind == "turn_nth":
+                    spec.nth = it.n
+                if it.extra.get("at_end") or pending_end:
+                    spec.at_end = True
+                if pending_after is not None and spec.nth is None:
+                    spec.after = pending_after
+                turns.append(spec)
+                pending_end = False
+                pending_after = None
+                seen_move = True
+                first_move_done = True
+                continue
+            if it.kind in ("nth", "next", "last", "count", "door", "enter"):
+                if it.kind == "nth" and it.noun == "corridor":
+                    spec = TurnSpec(("left", "right")[it.side] if it.side is not None
+                                    else None, nth=it.n)
+                    turns.append(spec)
+                    seen_move = True
+                    continue
+                goal_items.append(it)
+                continue
+            if it.kind == "straight":
+                continue
+        # the goal door, from the last door items
+        self._goal(goal_items, items, goal, texts, turns)
+        if sk.exit is None:
+            across = [g for g in goal_items if g.kind == "across"]
+            if across and not turns and goal.nth is None and not goal.last:
+                sk.exit = ACROSS_EXIT
+        sk.turns = turns
+        sk.goal = goal
+        movement = any(it.kind in ("turn", "turn_nth", "side", "nth", "next", "last", "count",
+                                   "end", "corner", "hall", "exit", "relation", "around",
+                                   "across", "junction")
+                       and not it.extra.get("dropped") for it in items)
+        if goal.rooms and not movement:
+            sk.destination = True
+        sk.unread = [texts[it.start] for it in items if it.kind in ("side",)
+                     and it.extra.get("unplaced")]
+        return sk
+
+    def _is_exit_side(self, items, k, texts) -> bool:
+        """Whether side item ``k`` is the exit's: the first turn of the walk, said before any
+        run, count or landmark (``exit and turn left``, ``take a right out of the door``,
+        ``left out of office 3``)."""
+        for it in items[:k]:
+            if it.kind in ("end", "corner", "landmark", "relation", "count", "nth", "hall",
+                           "next", "junction", "around") and not it.extra.get("dropped"):
+                return False
+        return True
+
+    def _role(self, items, k, texts, start) -> str:
+        """start, anchor or goal: what a named place is to the route."""
+        it = items[k]
+        rooms = it.extra["rooms"]
+        before = texts[max(0, it.start - 3):it.start]
+        if start is not None and rooms == frozenset([start]):
+            return "start"
+        if any(w in START_CUES for w in before[-2:]) and k <= 2 and not any(
+                items[j].kind in ("turn", "turn_nth", "nth", "hall") for j in range(k)):
+            return "start"
+        prev = items[k - 1] if k > 0 else None
+        if prev is not None and prev.kind == "relation" and prev.end >= it.start - 2:
+            return "anchor"
+        if prev is not None and prev.kind == "across" and prev.end >= it.start - 3:
+            return "anchor"
+        if before and before[-1] in ("past", "passing", "pass"):
+            return "anchor"
+        return "goal"
+
+    def _goal(self, goal_items, items, goal: DoorSpec, texts, turns) -> None:
+        """Which door: the last count or door item after the last turn, with its side, its
+        count and the anchor it is counted from."""
+        tail = [g for g in goal_items]
+        # the side of the goal door: the last side word said with a door item, or a bare side
+        # said after the last turn
+        for g in reversed(tail):
+            if g.kind in ("nth", "next", "last", "count", "door", "enter", "side") and \
+                    g.side is not None:
+                goal.side = g.side
+                break
+        if goal.side is None:
+            # "not the 1st door on R - the 2nd": the side of a door taken back still holds
+            for g in reversed(items):
+                if g.negated and g.kind in ("nth", "next", "door") and g.side is not None:
+                    goal.side = g.side
+                    break
+        counted = [g for g in tail if g.kind in ("nth", "next", "last", "count")]
+        if counted:
+            g = counted[-1]
+            idx = items.index(g)
+            anchor = self._anchor_near(items, idx, texts)
+            if g.kind == "last":
+                goal.last = True
+                if g.n:
+                    goal.nth = -g.n          # from the last: -1 the one before it
+            elif g.kind == "count":
+                goal.nth = (g.n or 0) + 1
+                nxt = [h for h in items[idx + 1:] if h.kind in ("nth", "next")]
+                if nxt and nxt[0].kind == "nth" and not nxt[0].extra.get("counted"):
+                    goal.nth = nxt[0].n
+                if g.side is not None and goal.side is None:
+                    goal.side = g.side
+            elif g.kind == "next":
+                prev_count = [h for h in items[:idx] if h.kind == "count"]
+                if prev_count:
+                    # "pass the kitchen, then two more doors, and take the next one": counted
+                    # from what the count is counted from
+                    goal.nth = (prev_count[-1].n or 0) + 1
+                    c = items.index(prev_count[-1])
+                    anchor = self._anchor_near(items, c, texts) or \
+                        self._last_anchor_before(items, c, texts)
+                    if goal.side is None and prev_count[-1].side is not None:
+                        goal.side = prev_count[-1].side
+                else:
+                    goal.nth = 1
+                    if anchor is None:
+                        anchor = self._last_anchor_before(items, idx, texts)
+            else:
+                goal.nth = g.n
+            if anchor is not None and not goal.last:
+                goal.relation, goal.anchor = "after", anchor
+            elif anchor is not None and goal.last:
+                goal.relation, goal.anchor = "before", anchor
+        else:
+            # "the door by the plant", "just before the fire extinguisher", "across from X"
+            for g in reversed(items):
+                if g.kind == "relation" and g.anchor is not None and g.relation in (
+                        "at", "before") and not g.negated:
+                    goal.relation, goal.anchor = g.relation, g.anchor
+                    break
+                if g.kind == "across" and not g.negated:
+                    a = self._anchor_after(items, items.index(g), texts)
+                    if a is not None:
+                        goal.relation, goal.anchor = "across", a
+                    break
+                if g.kind in ("turn", "turn_nth", "hall"):
+                    break
+        ends = [g for g in goal_items if g.kind in ("end", "corner")
+                and g.extra.get("pos") == len(turns)]
+        if ends and not goal.last and goal.nth is None and ends[-1].kind == "end":
+            goal.at_end = True
+        if ends and ends[-1].kind == "corner" and goal.relation is None and not goal.nth:
+            if any(g.kind == "last" for g in counted):
+                pass
+
+    def _anchor_near(self, items, idx, texts) -> Anchor | None:
+        """The anchor a count is counted from: ``the first door after the printer``, ``after
+        the fridge, the next door``, ``two doors past the lifts``."""
+        for it in items[idx + 1:idx + 3]:
+            if it.kind == "relation" and it.relation == "after" and it.anchor is not None:
+                return it.anchor
+            if it.kind == "relation" and it.relation == "before" and it.anchor is not None:
+                return it.anchor
+            if it.kind in ("turn", "nth", "hall", "exit"):
+                break
+        for it in reversed(items[max(0, idx - 3):idx]):
+            if it.kind == "relation" and it.relation == "after" and it.anchor is not None:
+                return it.anchor
+            if it.kind in ("turn", "turn_nth", "hall", "side", "nth", "count"):
+                break
+        return None
+
+    def _last_anchor_before(self, items, idx, texts) -> Anchor | None:
+        """"pass the kitchen and take the next door": the anchor passed just before."""
+        for it in reversed(items[:idx]):
+            if it.kind in ("turn", "turn_nth", "hall", "exit", "side"):
+                return None
+            if it.kind == "relation" and it.relation == "after" and it.anchor is not None:
+                return it.anchor
+            if it.kind in ("landmark",):
+                return it.anchor
+            if it.kind == "name" and it.extra["rooms"]:
+                return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"])
+        return None
+
+    def _anchor_after(self, items, idx, texts) -> Anchor | None:
+        for it in items[idx + 1:idx + 3]:
+            if it.kind == "landmark":
+                return it.anchor
+            if it.kind == "name":
+                return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
+                              kind=it.extra["kind"] if not it.extra["rooms"] else None)
+        return None
+
+
+def _fold(word: str) -> str:
+    return word[:-1] if len(word) > 3 and word.endswith("s") and not word.endswith("ss") \
+        else word
+
+
+def _number_word(t: str) -> bool:
+    return t.isdigit() or t in COUNT_WORDS
+
+
+def _count_value(t: str) -> int:
+    return int(t) if t.isdigit() else COUNT_WORDS[t]
+
+
+def _noun_after(texts: list[str], j: int) -> tuple[str | None, int]:
+    """("door" / "corridor" / None, end) of the counted noun at ``texts[j]`` (an adjective or
+    two may stand before it: "the second open door", "the next small corridor")."""
+    k = j
+    while k < len(texts) and k < j + 2 and texts[k] in ("open", "small", "big", "little",
+                                                         "side", "wooden", "glass", "double",
+                                                         "main", "other", "single", "more",
+                                                         "further", "extra"):
+        k += 1
+    if k < len(texts):
+        w = texts[k]
+        if w in ("left", "right") and k + 1 < len(texts) and texts[k + 1] in CORRIDOR_NOUNS \
+                and texts[k + 1] not in ("opening", "exit"):
+            return "corridor", k + 2
+        if w in DOOR_NOUNS or w in ("toilet", "restroom"):
+            return "door", k + 1
+        if w in CORRIDOR_NOUNS:
+            return "corridor", k + 1
+    return None, j
+
+
+def _join_apostrophes(words: list[Word]) -> list[Word]:
+    """``don ' t`` -> ``dont``, ``it ' s`` -> ``its``, ``nurses '`` -> ``nurses``."""
+    out: list[Word] = []
+    i = 0
+    while i < len(words):
+        w = words[i]
+        if w.text == "'" and out:
+            nxt = words[i + 1].text if i + 1 < len(words) else ""
+            if nxt in ("t", "s", "re", "ll", "d", "ve", "m"):
+                prev = out.pop()
+                joined = prev.text + ("" if nxt == "s" and prev.text not in ("it", "that",
+                                                                             "there", "what",
+                                                                             "he", "she")
+                                      else nxt)
+                out.append(Word(joined, prev.at))
+                i += 2
+                continue
+            i += 1
+            continue
+        out.append(w)
+        i += 1
+    return out
+
+
+def _clauses(texts: list[str]) -> list[int]:
+    """The clause index of each word: a new clause at punctuation and at "then"."""
+    out, c = [], 0
+    for t in texts:
+        if t in BREAKS or t in ("then",):
+            c += 1
+        out.append(c)
+    return out
+
+
+def _mark_negations(items: list[Item], clause: list[int]) -> None:
+    """A negation covers the items after it in its clause until "but" / "instead" (``don't
+    take the first left``, ``not the kitchen``, ``ignore the first corridor``)."""
+    for k, it in enumerate(items):
+        if it.kind != "negate":
+            continue
+        for other in items[k + 1:]:
+            if clause[min(other.start, len(clause) - 1)] != clause[it.start]:
+                break
+            if other.kind in ("negate",):
+                break
+            other.negated = True
+            if other.kind in ("turn", "turn_nth", "nth", "side", "next", "name", "door",
+                              "last"):
+                break
+
+
+def _attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> None:
+    """Give each item that needs a side the side word said with it: after it in its clause
+    (``the second door on your left``, ``exit to the right``), or right before it (``the left
+    door``). A side word so used is no item of its own."""
+    needs = ("nth", "next", "last", "count", "door", "enter", "hall", "exit", "turn_nth",
+             "relation", "across", "junction", "straight", "end")
+    for k, it in enumerate(items):
+        if it.kind not in needs or it.side is not None:
+            continue
+        for other in items[k + 1:k + 4]:
+            if other.kind == "side" and not other.extra.get("taken") and \
+                    clause[other.start] == clause[it.start] and other.start - it.end <= 6 and \
+                    all(texts[x] in SKIPPABLE or texts[x] in DOOR_NOUNS or x in range(
+                        other.start, other.end) for x in range(it.end, other.start)):
+                if it.kind in ("exit",) or it.kind in ("hall", "junction", "straight",
+                                                        "end"):
+                    # "exit left", "cross the hall to the left": the side is the exit's or
+                    # the hall's way out; after the end: a turn there
+                    if it.kind == "end":
+                        other.extra["at_end"] = True
+                        break
+                    if it.kind == "hall":
+                        it.side = other.side
+                        other.extra["taken"] = True
+                    elif it.kind == "exit":
+                        other.kind = "turn"        # the exit's side, read as its first turn
+                    break
+                it.side = other.side
+                other.extra["taken"] = True
+                other.kind = "taken-side"
+                break
+            if other.kind not in ("side",):
+                if other.kind in ("landmark", "relation", "name"):
+                    continue
+                break
+        if it.kind == "hall" and not it.extra.get("straight") and it.side is None and \
+                any(o.kind == "straight" and o.start - it.end <= 1 for o in items[k + 1:k + 2]):
+            it.extra["straight"] = True         # "cross the waiting area straight"
+        if it.kind == "straight":
+            # "straight through the intersection", "straight across the hall"
+            for other in items[k + 1:k + 3]:
+                if other.kind == "junction":
+                    other.extra["straight"] = True
+                    break
+                if other.kind == "hall":
+                    other.extra["straight"] = True
+                    break
+    # a bare side word after "enter", a door noun or "it's on": the goal's side
+    for k, it in enumerate(items):
+        if it.kind != "side" or it.extra.get("taken"):
+            continue
+        prev = items[k - 1] if k > 0 else None
+        before = texts[max(0, it.start - 3):it.start]
+        if prev is not None and prev.kind in ("door", "enter", "name") and \
+                clause[prev.start] == clause[it.start] and ("on" in before or "to" in before
+                                                            or prev.kind == "enter"):
+            it.extra["role"] = "goal"
+        elif "on" in before[-2:] or ("is" in before and "on" in before):
+            it.extra["role"] = "goal"
+        # "the hall on the left" / "at the end turn left": turns are the default
+
+
+def read_route(instruction: str, m: Map, start: str | None = None) -> Sketch:
+    """The route sketch of ``instruction`` on map ``m`` from ``start`` (a room)."""
+    reader = m.__dict__.get("_route_reader")
+    if reader is None:
+        reader = m.__dict__["_route_reader"] = Reader(m)
+    return reader.read(instruction, start)

@@ -1,0 +1,288 @@
+"""The words of a route instruction made regular before it is read: ordinals written as digits
+(``3rd``), numbers said as words (``three twelve`` is 312 after a room word), typing mistakes
+in the words the reader looks for (``trun rigth``), fillers of speech (``uh``, ``like``), sides
+said tersely (``L``, ``left hand side``), and self-corrections (``the third, no wait, the
+fourth door``: the word said later replaces the one before it).
+
+Every step works on the project's tokens (:func:`navplan.data.tokenize.tokenize`), so the
+route reader and the model read the same words; the result is a list of :class:`Word`, each
+remembering the token it came from (the answer's warnings name what was read only in part).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..data.tokenize import tokenize
+
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
+            "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11,
+            "twelfth": 12, "thirteenth": 13, "fourteenth": 14, "fifteenth": 15}
+_DIGIT_SUFFIXES = {"st", "nd", "rd", "th"}
+UNITS = {"zero": 0, "oh": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+         "seven": 7, "eight": 8, "nine": 9}
+TEENS = {"ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
+         "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19}
+TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70,
+        "eighty": 80, "ninety": 90}
+NUMBER_WORDS = {**UNITS, **TEENS, **TENS, "hundred": 100}
+COUNT_WORDS = {"a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5,
+               "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10, "couple": 2,
+               "once": 1, "twice": 2}
+
+SIDES = {"left": 0, "right": 1, "l": 0, "r": 1, "lhs": 0, "rhs": 1, "lft": 0, "rgt": 1,
+         "rt": 1, "lt": 0, "leftside": 0, "rightside": 1}
+# sounds and words of speech that carry no route ("so", "okay", "like", "um")
+FILLERS = frozenset({"uh", "uhh", "uhm", "um", "umm", "er", "erm", "ah", "eh", "hmm", "mm",
+                     "okay", "ok", "alright", "well", "basically", "like", "yeah", "yes",
+                     "so", "kinda", "sorta", "just", "please", "kindly", "pls", "plz",
+                     "thanks", "thank", "thx", "cheers", "hey", "hi", "hello", "robot"})
+# what a speaker says to take a word back: the word of the same sort said next replaces it
+CORRECTIONS = (("no", "wait"), ("wait", "no"), ("sorry",), ("no",), ("wait",), ("actually",),
+               ("i", "mean"), ("rather",), ("oops",), ("correction",), ("scratch", "that"),
+               ("my", "bad"), ("or", "rather"))
+
+# The words the reader looks for, the only ones a typing mistake is corrected into.
+LEXICON = frozenset("""
+left right turn turning turns take make hang go head bear veer swing walk continue keep
+follow proceed straight ahead through across cross crossing opposite facing until till end
+last next pass past passing after before beyond between corner door doors doorway room rooms
+office offices entrance enter entering into exit leave leaving out outside corridor
+corridors hallway hallways hall halls passage intersection junction lobby first second third
+fourth fifth sixth seventh eighth ninth tenth another immediately immediate side sides
+kitchen bathroom restroom toilet toilets lab laboratory number towards toward around
+opening along down reach arrive destination goal until then once when there where please
+""".split())
+# Real words one edit away from a word of the lexicon, never "corrected" into it.
+PROTECTED = frozenset("""
+lift lifts light lights tight night might sight fight eight weight height lest lost list
+loft felt let lets rest best west test ten then than them they the there their here hear
+hare hole whole wall walls call ball tall half hale hell hill fill will well door dorm
+floor flour four for fur far car bar room roam rome boom doom zoom moon roof rook rock
+take tale talk make male mark more move love live give hang sang ring rang king kind bang
+head bead read lead dead deal heal heat hear bear beer dear near gear fear pear year wear
+turn burn tern torn tone town down dawn gown lawn dome done gone lone none one once ones
+ends end and add odd old cold hold bold told sold fold gold mold
+cross gross crass pass mass lass past pest vest nest pasta paste
+next text sext nest
+exit exits edit
+last lust vast cast fast mast list least east
+side sire site wide ride hide tide bide aide sided aids
+after alter
+entry entree enter inter
+into onto unto
+opening
+lab lap lad lag tab cab jab dab lot lit lid
+hall halls shall
+office offices
+""".split())
+
+
+@dataclass(frozen=True)
+class Word:
+    """One word as the reader sees it, and the token of the instruction it came from."""
+    text: str
+    at: int                   # index of the token it came from
+    corrected: bool = False   # a typing mistake was corrected into it
+
+
+def _edits1(a: str, b: str) -> bool:
+    """Whether ``a`` becomes ``b`` by one edit: a letter changed, dropped or added, or two
+    neighbouring letters swapped."""
+    if a == b:
+        return False
+    la, lb = len(a), len(b)
+    if abs(la - lb) > 1:
+        return False
+    if la == lb:
+        diff = [i for i in range(la) if a[i] != b[i]]
+        if len(diff) == 1:
+            return True
+        return (len(diff) == 2 and diff[1] == diff[0] + 1
+                and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    if la > lb:
+        a, b = b, a
+    # b is a with one letter added
+    for i in range(len(b)):
+        if b[:i] + b[i + 1:] == a:
+            return True
+    return False
+
+
+_BY_LENGTH: dict[int, list[str]] = {}
+for _w in LEXICON:
+    _BY_LENGTH.setdefault(len(_w), []).append(_w)
+
+
+def correct(token: str, protected: frozenset[str] = frozenset()) -> str | None:
+    """The word of the lexicon a misspelt ``token`` stands for, or None: one edit away from
+    exactly one lexicon word, the token itself no word of the lexicon, of PROTECTED or of
+    ``protected`` (the map's own names: "the Turing room" is no "turning"), at least 3
+    letters (a letter changed: at least 4)."""
+    if (len(token) < 3 or not token.isalpha() or token in LEXICON or token in PROTECTED
+            or token in protected or token in NUMBER_WORDS or token in ORDINALS
+            or token in FILLERS):
+        return None
+    hits = set()
+    for n in (len(token) - 1, len(token), len(token) + 1):
+        for w in _BY_LENGTH.get(n, ()):
+            if _edits1(token, w):
+                if n == len(token) and len(token) < 4 and sorted(w) != sorted(token):
+                    continue     # a changed letter in a 3-letter word is too often a word
+                hits.add(w)
+    return hits.pop() if len(hits) == 1 else None
+
+
+def number_at(words: list[str], i: int) -> tuple[int, int] | None:
+    """(value, end) of a number said in words from ``words[i]``: ``twelve`` 12, ``twenty
+    two`` 22, ``three twelve`` 312, ``two oh four`` 204, ``four hundred and six`` 406; a
+    run of digits as said ("one oh six") is read digit by digit. None where none starts."""
+    j, parts = i, []
+    while j < len(words) and words[j] in NUMBER_WORDS:
+        w = words[j]
+        if w == "hundred":
+            if not parts or parts[-1] >= 10 or len(parts) > 1:
+                break
+            base = parts.pop() * 100
+            j += 1
+            if j + 1 < len(words) and words[j] == "and" and words[j + 1] in NUMBER_WORDS:
+                j += 1
+            rest = number_at(words, j) if j < len(words) and words[j] != "hundred" else None
+            if rest and rest[0] < 100:
+                return base + rest[0], rest[1]
+            return base, j
+        v = NUMBER_WORDS[w]
+        if w in TENS and j + 1 < len(words) and words[j + 1] in UNITS \
+                and words[j + 1] not in ("zero", "oh"):
+            v += UNITS[words[j + 1]]
+            j += 1
+        parts.append(v)
+        j += 1
+        if len(parts) == 3:
+            break
+    if not parts:
+        return None
+    if len(parts) == 1:
+        return parts[0], j
+    return int("".join(str(p) for p in parts)), j
+
+
+def regularize(instruction: str, protected: frozenset[str] = frozenset()
+               ) -> tuple[list[Word], list[str]]:
+    """The instruction's words made regular (see the module's docstring), and notes of what
+    was changed (a correction taken back, a word corrected). ``protected``: words never
+    corrected (the map's names and landmarks)."""
+    tokens = tokenize(instruction)
+    words: list[Word] = []
+    notes: list[str] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        # 3rd, 10th: the tokenizer splits digits from letters
+        if t.isdigit() and i + 1 < len(tokens) and tokens[i + 1] in _DIGIT_SUFFIXES:
+            words.append(Word(f"#{int(t)}", i))
+            i += 2
+            continue
+        if t in ORDINALS:
+            words.append(Word(f"#{ORDINALS[t]}", i))
+            i += 1
+            continue
+        if t == "hand" and words and words[-1].text in ("left", "right"):
+            i += 1                                      # "left hand (side)"
+            continue
+        fixed = correct(t, protected)
+        if fixed is not None:
+            notes.append(f"read {t!r} as {fixed!r}")
+            if fixed in ORDINALS:
+                words.append(Word(f"#{ORDINALS[fixed]}", i, True))
+            else:
+                words.append(Word(fixed, i, True))
+            i += 1
+            continue
+        words.append(Word(t, i))
+        i += 1
+    words = _drop_fillers(words)
+    words, taken_back = _take_back(words)
+    notes += taken_back
+    return words, notes
+
+
+def _drop_fillers(words: list[Word]) -> list[Word]:
+    out = []
+    for k, w in enumerate(words):
+        if w.text in FILLERS:
+            # "like" and "so" are words too: "looks like", "so that"; as fillers they stand
+            # between words of the route, so drop them only there
+            if w.text == "like" and out and out[-1].text in ("looks", "look", "something"):
+                out.append(w)
+                continue
+            continue
+        if w.text == "you" and k + 1 < len(words) and words[k + 1].text == "know":
+            continue
+        if w.text == "know" and out and k > 0 and words[k - 1].text == "you":
+            continue
+        out.append(w)
+    return out
+
+
+def kind_of_word(text: str) -> str | None:
+    """The sort of word a correction replaces: a side, an ordinal, a number."""
+    if text in ("left", "right", "l", "r"):
+        return "side"
+    if text.startswith("#"):
+        return "ordinal"
+    if text.isdigit() or text in NUMBER_WORDS:
+        return "number"
+    return None
+
+
+_SENTENCE_ENDS = frozenset(".!?;")
+
+
+def _ellipsis(texts: list[str], j: int) -> bool:
+    """Whether the stop at ``texts[j]`` is part of "..." (a speaker trailing off, not a
+    sentence's end: "turn left... actually no, right")."""
+    return texts[j] == "." and any(0 <= k < len(texts) and texts[k] == "."
+                                   for k in (j - 1, j + 1))
+
+
+def _take_back(words: list[Word]) -> tuple[list[Word], list[str]]:
+    """``left, no sorry, right`` -> ``right``; ``the third wait the fourth door`` -> ``the
+    fourth door``. A marker counts only where a word of one sort (a side, an ordinal, a
+    number) stands shortly before it and a word of the same sort shortly after it."""
+    texts = [w.text for w in words]
+    drop: set[int] = set()
+    notes = []
+    i = 0
+    while i < len(words):
+        marker = next((m for m in CORRECTIONS if tuple(texts[i:i + len(m)]) == m), None)
+        if marker is None:
+            i += 1
+            continue
+        after = i + len(marker)
+        while after < len(words):      # "no, sorry, I mean": one marker
+            more = next((m for m in CORRECTIONS if tuple(texts[after:after + len(m)]) == m),
+                        None)
+            if more is not None:
+                after += len(more)
+            elif texts[after] in (",", "-", "."):
+                after += 1
+            else:
+                break
+        nxt = next((j for j in range(after, min(after + 3, len(words)))
+                    if kind_of_word(texts[j])), None)
+        sort = kind_of_word(texts[nxt]) if nxt is not None else None
+        before = None
+        for j in range(i - 1, max(i - 9, -1), -1):
+            if texts[j] in _SENTENCE_ENDS and not _ellipsis(texts, j):
+                break                  # "Turn right. There is no door on the left."
+            if sort and kind_of_word(texts[j]) == sort and j not in drop:
+                before = j
+                break
+        if before is None:
+            i += 1
+            continue
+        notes.append(f"took {texts[before]!r} back for {texts[nxt]!r}")
+        drop.add(before)
+        drop.update(range(i, after))
+        i = after
+    return [w for k, w in enumerate(words) if k not in drop], notes
