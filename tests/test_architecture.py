@@ -24,7 +24,7 @@ ALLOWED = {
     "maps": {"base"},
     "data": {"base", "maps"},
     "model": {"base", "maps", "data"},
-    "decode": {"base", "maps", "data", "model"},
+    "decode": {"base", "maps", "data", "model", "routes"},
     # the route reader and the search over a map's walks: words and maps, no model
     "routes": {"base", "maps", "data"},
     # navplan's top-level pipeline modules: api, train, evaluate, metrics, reproduce, ...

@@ -72,6 +72,11 @@ class Result:
     # A route's destination as it was read ("the nearest kitchen (K-0)", "place reception
     # (O-3)"); None for a translation.
     destination: str | None = None
+    # The routes decoder's account (docs/routes.md): the constraints the words were read as
+    # ("exit to the left", "enter door 3 on the right after the kitchen"), the parts of them
+    # the plan breaks, the route words the reader could not place, and whose candidate the plan
+    # is ("model", "route search", "both"); None from the other decoders and on graph maps.
+    reading: dict | None = None
 
     @property
     def ambiguous(self) -> bool:

@@ -96,6 +96,18 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
 
 
 
+def reading_warnings(reading: dict) -> list[str]:
+    """What the route reader's account of a plan makes doubtful, in words."""
+    out = []
+    if reading.get("unread"):
+        out.append("the route reader could not place these words: "
+                   + ", ".join(repr(w) for w in reading["unread"]))
+    if reading.get("broken") and reading.get("constraints"):
+        out.append("the plan does not do all the words say (" + ", ".join(reading["broken"])
+                   + "): check it")
+    return out
+
+
 class Navigator:
     """A loaded model ready to translate. Thread-safe: decoding runs under a lock."""
 
@@ -340,7 +352,10 @@ class Navigator:
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,
                 in_words=plan_in_words(p.map, p.start, plan.behaviors),
-                step_confidence=confidence(steps), start_pose=p.start_pose))
+                step_confidence=confidence(steps), start_pose=p.start_pose,
+                reading=plan.reading))
+            if plan.reading is not None:
+                results[-1].warnings += reading_warnings(plan.reading)
             r = results[-1]
             r.confidence, r.alternatives, r.clarify = weigh(
                 self.calibration, p.map, p.start, r.behaviors, r.log_prob, others[i],

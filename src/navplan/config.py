@@ -20,9 +20,10 @@ from .errors import NavplanError
 
 # every list of decoders reads this one; masked-names: masked greedy, then the goal-name rule
 # (decode/goal.py)
-GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES = (
-    "greedy", "masked", "masked-zang", "beam", "masked-names")
-DECODERS = (GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES)
+GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES, ROUTES = (
+    "greedy", "masked", "masked-zang", "beam", "masked-names", "routes")
+# routes: the model's candidates and the route search's, weighed together (decode/rerank.py)
+DECODERS = (GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES, ROUTES)
 DEFAULT_DECODER = MASKED
 # Beam search's settings where a checkpoint records none of its own (a bundled checkpoint
 # records the ones dev chose: checkpoint.decode_settings). Read by DecodeSpec and beam_decode.

@@ -6,6 +6,8 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
 BUNDLED_MODEL = PACKAGE / "bundled" / "multihead.pt"      # the model a command uses by default
+# the routes decoder's weights, fitted on dev for the bundled model (scripts/fit_rerank.py)
+RERANK_WEIGHTS = PACKAGE / "bundled" / "rerank.json"
 EXAMPLES = PACKAGE / "examples"
 EXAMPLE_FLOOR = EXAMPLES / "floor.json"                    # the map `navplan demo` translates on
 EXAMPLE_INSTRUCTIONS = EXAMPLES / "instructions.txt"       # START<TAB>instruction, one a line

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from ..cache import IdentityCache
 from ..config import (BEAM, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
-                      DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG, Range,
+                      DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG, ROUTES, Range,
                       field_expected, field_problem, option)
 from ..errors import NavplanError
 from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
@@ -134,11 +134,34 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     if spec.name == BEAM:
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
                            require_room=spec.require_room, memory=memory)
+    if spec.name == ROUTES:
+        return routes_decode(models, batch, spec, memory)
     plans = greedy_decode(models, batch, masked=spec.masked, memory=memory,
                           feed_unmasked=spec.name == MASKED_ZANG)
     if spec.name == MASKED_NAMES:
         plans = apply_goal_names(plans, batch.maps, batch.start_nodes, batch.tokens)
     return plans
+
+
+def routes_decode(models, batch, spec: DecodeSpec, memory=None) -> list[Plan]:
+    """The ``routes`` decoder (decode/rerank.py): the masked greedy plan, the beam's best and
+    the route search's cheapest walks, weighed by the fitted reranker. One model only: the
+    reranker's weights read one model's log-probabilities."""
+    from .ensemble import Ensemble       # loads torch: only where a batch is decoded
+    from .rerank import MODEL_CANDIDATES, rerank_decode
+    ensemble = Ensemble.of(models)
+    if len(ensemble) != 1:
+        raise NavplanError("the routes decoder weighs one model's plans; an ensemble is not "
+                           "supported (choose masked or beam for an ensemble)")
+    model = ensemble.models[0] if hasattr(ensemble, "models") else models
+    if memory is None:
+        memory = encode(model, batch)
+    elif isinstance(memory, list):
+        memory = memory[0]
+    greedy = greedy_decode(model, batch, masked=True, memory=memory)
+    beams = beam_nbest(model, batch, MODEL_CANDIDATES, beam=spec.beam, alpha=spec.alpha,
+                       require_room=spec.require_room, memory=memory)
+    return rerank_decode(model, batch, memory, greedy, beams)
 
 
 def nbest(models, batch, spec: DecodeSpec, n: int, memory=None) -> list[list[Plan]]:

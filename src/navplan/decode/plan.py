@@ -10,6 +10,9 @@ class Plan:
     behaviors: list[str]
     log_prob: float = 0.0                  # sum of the chosen steps' log-probabilities
     step_probs: list[float] = field(default_factory=list)
+    # the routes decoder's account of the plan (decode/rerank.py: what the words were read
+    # as and which of those constraints the plan meets); None from the other decoders
+    reading: dict | None = None
 
     @property
     def confidence(self) -> float:

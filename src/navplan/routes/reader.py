@@ -285,6 +285,14 @@ class Reader:
                     items.append(Item("across", i, i + 1))
                 elif t in ("into", "enter"):
                     items.append(Item("enter", i, i + 1))
+            elif t in ("at", "in", "reach", "reaching", "reached", "arrive", "arriving",
+                       "past", "passing") and self._hall_after(texts, i, names, weak=True):
+                hall = self._hall_after(texts, i, names, weak=True)
+                if t in ("past", "passing"):
+                    hall.extra["straight"] = True        # "past hall 0": straight through
+                items.append(hall)
+                i = hall.end
+                continue
             elif t in ("opposite", "facing"):
                 items.append(Item("across", i, i + 1))
             elif t in ("pass", "passing", "past", "passed", "skip", "skipping", "count",
@@ -370,16 +378,23 @@ class Reader:
             return None
         return Item("count", i, end, n=value, noun=noun)
 
-    def _hall_after(self, texts, i, names) -> Item | None:
-        """``cross the lobby``, ``through hall 1``, ``into the open area``."""
+    def _hall_after(self, texts, i, names, weak: bool = False) -> Item | None:
+        """``cross the lobby``, ``through hall 1``, ``into the open area``, ``straight
+        through it`` (a hall said just before). ``weak``: the word before is one that also
+        leads to a corridor or an end (``at``, ``in``, ``reach``, ``past``), so only a hall by
+        name or an open area said as one counts (``at the open area``, ``past hall 0``)."""
         j = i + 1
         while j < len(texts) and texts[j] in ("the", "a", "an", "this", "that", "big",
                                               "large", "open", "main", "central", "small",
                                               "plan", "-", "over"):
             j += 1
+        opened = "open" in texts[i + 1:j] or "large" in texts[i + 1:j] or \
+            "big" in texts[i + 1:j]
         if j in names and names[j][2] in ("hall", "lab") and texts[j] in ("hall", "lobby", "h",
                                                                           "l", "atrium"):
             return Item("hall", i, names[j][0], extra={"named": True})
+        if j >= len(texts):
+            return None
         # a hall's own word may follow a word or two that say which ("the lift lobby", "the
         # waiting area", "the entrance hall")
         k = j
@@ -388,25 +403,26 @@ class Reader:
                 texts[k] not in SIDES and texts[k] not in CORRIDOR_NOUNS and \
                 not texts[k].startswith("#") and texts[k + 1] in OPEN_AREAS - {"area", "space"}:
             k += 1
-        if k > j and texts[k] in OPEN_AREAS:
+        if k > j and texts[k] in OPEN_AREAS and (not weak or texts[k] != "hall"):
             return Item("hall", i, k + 1)
-        if k > j or (j < len(texts) and texts[j] in ("waiting", "seating", "reception")
-                     and j + 1 < len(texts) and texts[j + 1] in ("area", "space")):
-            if texts[j + 1] in ("area", "space") if j + 1 < len(texts) else False:
-                return Item("hall", i, j + 2)
-        if j < len(texts) and texts[j] in ("it", "that", "there") and \
+        if texts[j] in ("waiting", "seating", "reception") and j + 1 < len(texts) and \
+                texts[j + 1] in ("area", "space"):
+            return Item("hall", i, j + 2)
+        if texts[j] in ("it", "that", "there") and not weak and \
                 any(t in OPEN_AREAS - {"area", "space", "way"} or t in ("area",)
                     for t in texts[max(0, i - 8):i]):
             return Item("hall", i, j + 1)       # "walk to the lobby; go straight through it"
-        if j < len(texts) and texts[j] in OPEN_AREAS:
-            if texts[j] == "hall" and texts[i] in ("into", "enter", "via"):
-                return None            # "into the hall" is a corridor as often as a hall
-            if texts[j] in ("area", "space") and "open" not in texts[i + 1:j] and \
-                    not (j > 0 and texts[j - 1] in ("common", "day", "waiting", "seating",
-                                                    "reception", "open")):
-                return None
-            return Item("hall", i, j + 1)
-        return None
+        if texts[j] not in OPEN_AREAS:
+            return None
+        if texts[j] in ("area", "space") and not opened and \
+                not (j > 0 and texts[j - 1] in ("common", "day", "waiting", "seating",
+                                                "reception", "open")):
+            return None
+        if texts[j] == "hall" and not opened and (weak or texts[i] in ("into", "enter", "via")):
+            return None                # "into the hall" is a corridor as often as a hall
+        # "cross the hall to the bathroom": in a building of corridors, the corridor
+        return Item("hall", i, j + 1, extra={"plain": texts[j] == "hall" and not opened and
+                                             texts[i] in ("cross", "across")})
 
     def _turn(self, texts: list[str], i: int) -> Item | None:
         """A turn verb with its side (``turn left``, ``make a right``, ``hang a l``), a side
@@ -431,6 +447,10 @@ class Reader:
             end = j + 1
             if end < len(texts) and texts[end] in ("turn", "turning", "hand", "side"):
                 end += 1
+            if self._into_door(texts, end):
+                # "turn left into the next doorway", "make a right to enter office 4": the
+                # side of the door entered, not a turn at a junction
+                return Item("side", i, end, side=side, extra={"role": "goal"})
             return Item("turn", i, end, side=side, n=nth)
         if j < len(texts) and texts[j].startswith("#") and t in ("take", "make", "turn",
                                                                   "go", "hang"):
@@ -440,6 +460,22 @@ class Reader:
                 it.start = i
                 return it
         return None
+
+    def _into_door(self, texts: list[str], j: int) -> bool:
+        """Whether ``texts[j:]`` enters a door: ``into the (next) door``, ``into office 4``,
+        ``to enter``, ``in the next room``, ``into the kitchen``."""
+        if j >= len(texts):
+            return False
+        if texts[j] == "to" and j + 1 < len(texts) and texts[j + 1] in ("enter", "go"):
+            return True
+        if texts[j] not in ("into", "in", "inside", "through"):
+            return False
+        k = j + 1
+        while k < min(len(texts), j + 4) and texts[k] in ("the", "a", "an", "next", "first",
+                                                          "#1", "that", "this", "open"):
+            k += 1
+        return k < len(texts) and (texts[k] in DOOR_NOUNS or texts[k] in KIND_WORDS) and \
+            texts[k] not in ("one", "ones")
 
     # ---------------------------------------------------------------- assembly
     def _assemble(self, items: list[Item], texts: list[str], start: str | None) -> Sketch:
@@ -460,6 +496,10 @@ class Reader:
             """The anchor that item ``k`` (a relation word) names: the next landmark, room or
             side corridor, or "it"/"that" for the last anchor."""
             for it in items[k + 1:k + 3]:
+                # the anchor is said right after the word ("past the vase", "after office
+                # 4"), not in the next sentence
+                if it.start - items[k].end > 3 or clause[it.start] != clause[items[k].start]:
+                    break
                 if it.kind == "landmark":
                     return it.anchor
                 if it.kind == "name":
@@ -481,6 +521,7 @@ class Reader:
                 a = anchor_of(k)
                 it.anchor = a
         first_move_done = False
+        hall_open = False               # a hall entered whose way out is not said yet
         for k, it in enumerate(items):
             if it.negated and it.kind in ("turn", "turn_nth", "side", "nth", "next"):
                 it.extra["dropped"] = True
@@ -524,11 +565,15 @@ class Reader:
                 continue
             if it.kind == "hall":
                 spec = TurnSpec(None, hall=True)
+                spec.plain = it.extra.get("plain", False)
                 if it.side is not None:
                     spec.direction = ("left", "right")[it.side]
                 elif it.extra.get("straight"):
                     spec.direction = "straight"
                 turns.append(spec)
+                # "enter hall 0 and take the corridor to your right": the next turn said is
+                # the way out of the hall
+                hall_open = spec.direction is None
                 pending_end = False
                 pending_after = None
                 seen_move = True
@@ -547,6 +592,10 @@ class Reader:
                     seen_move = True
                     continue
                 if side is None:
+                    continue
+                if hall_open and turns and it.kind != "turn_nth" and not it.n:
+                    turns[-1].direction = ("left", "right")[side]
+                    hall_open = False
                     continue
                 # the first side word before any movement is the exit's
                 if not first_move_done and sk.exit is None and not seen_move and \
@@ -569,6 +618,7 @@ class Reader:
                 first_move_done = True
                 continue
             if it.kind in ("nth", "next", "last", "count", "door", "enter"):
+                hall_open = False
                 if it.kind == "nth" and it.noun == "corridor":
                     spec = TurnSpec(("left", "right")[it.side] if it.side is not None
                                     else None, nth=it.n)
@@ -585,6 +635,11 @@ class Reader:
             across = [g for g in goal_items if g.kind == "across"]
             if across and not turns and goal.nth is None and not goal.last:
                 sk.exit = ACROSS_EXIT
+            elif len(turns) == 1 and turns[0].plain and turns[0].direction is None and \
+                    goal.nth is None and not goal.last and goal.side is None:
+                # "leave office 3 and cross the hall to the bathroom": the room across
+                sk.exit = ACROSS_EXIT
+                turns = []
         sk.turns = turns
         sk.goal = goal
         movement = any(it.kind in ("turn", "turn_nth", "side", "nth", "next", "last", "count",

@@ -38,6 +38,10 @@ class RouteSearch:
     candidates: list[RouteCandidate] = field(default_factory=list)
     destination: str | None = None    # a goal-only request: the place, as route_to read it
     walks: int = 0                    # how many walks were weighed
+    # the map is a layout document drawn with every door (a user's floor), not a graph rebuilt
+    # from the plans that happened to walk it, where doors nobody walked past are missing and
+    # a count of doors is only as good as those plans
+    drawn: bool = False
     # every walk weighed and its fit: a model's plan is looked up here
     fits: dict[tuple[str, ...], Fit] = field(default_factory=dict, repr=False)
 
@@ -57,7 +61,8 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     sketch = read_route(instruction, m, start)
     walks = enumerate_walks(view, start, max_turns=MAX_TURNS)
     ranked = ranked_walks(sketch, walks, view)
-    out = RouteSearch(sketch, walks=len(walks), fits={w.behaviors: f for w, f in ranked})
+    out = RouteSearch(sketch, walks=len(walks), fits={w.behaviors: f for w, f in ranked},
+                      drawn=getattr(m, "layout", None) is not None)
     if sketch.destination:
         planned = _route_to_goal(sketch, m, start)
         if planned is not None:

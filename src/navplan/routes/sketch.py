@@ -87,6 +87,7 @@ class TurnSpec:
     nth: int | None = None
     at_end: bool = False
     after: Anchor | None = None
+    plain: bool = False          # said "cross the hall", which may be the corridor itself
 
     def describe(self) -> str:
         what = ("cross the hall" + (f" and go {self.direction}" if self.direction else "")

@@ -1,0 +1,204 @@
+"""Fit the routes decoder's reranker (navplan.decode.rerank) on dev, cross-validated, and write
+its weights (src/navplan/bundled/rerank.json by default).
+
+The candidates and their features come from one model (the bundled one by default) on two dev
+sets: the dataset's dev split (its layout-rebuilt, leak-free graphs, as the model was trained)
+and the floors dev set (data/floors). The weights are a conditional logit over each request's
+candidates with an L2 penalty; the penalty and the floors' weight are chosen by
+cross-validation (the dataset's dev in 5 folds, the floors building by building, so no fold
+scores a building it was fitted on), and the final weights are fitted on all of dev. Test
+splits are never read.
+
+    python scripts/fit_rerank.py                       # collect, cross-validate, write
+    python scripts/fit_rerank.py --out /tmp/rerank.json --folds 5
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import torch
+
+from navplan.api import Navigator
+from navplan.data.batch import BatchItem, example_items, make_batch
+from navplan.data.dataset import dataset_for
+from navplan.decode import encode
+from navplan.decode.dispatch import beam_nbest, greedy_decode
+from navplan.decode.rerank import (FEATURES, MODEL_CANDIDATES, gather_candidates,
+                                   route_searches)
+from navplan.floors.devset import DEFAULT_FLOORS, load_floors
+from navplan.paths import RERANK_WEIGHTS
+from navplan.provenance import command_line, git_commit, utc_now
+from navplan.request import instruction_tokens
+
+L2S = (0.001, 0.01, 0.1, 1.0)
+FLOOR_WEIGHTS = (1.0, 3.0, 10.0)
+
+
+def collect(nav, items, progress: str) -> list[dict]:
+    """Per item (tokens, map, start, gold, group): its candidates' features and which is gold."""
+    out = []
+    model = nav.model
+    by_map = defaultdict(list)
+    for it in items:
+        by_map[id(it["map"])].append(it)
+    done, total, t0 = 0, len(items), time.time()
+    for group in by_map.values():
+        for b in range(0, len(group), 64):
+            chunk = group[b:b + 64]
+            batch = make_batch([BatchItem(it["tokens"], it["map"], it["start"]) for it in chunk],
+                               model.vocabs, device=nav.device)
+            with torch.inference_mode():
+                memory = encode(model, batch)
+                greedy = greedy_decode(model, batch, masked=True, memory=memory)
+                beams = beam_nbest(model, batch, MODEL_CANDIDATES, memory=memory)
+                searches = route_searches(batch)
+                cands = gather_candidates(model, batch, memory, greedy, searches, beams)
+            for it, cs in zip(chunk, cands):
+                out.append({"id": it["id"], "group": it["group"], "set": it["set"],
+                            "features": [c.features for c in cs],
+                            "gold": [list(c.behaviors) == it["gold"] for c in cs],
+                            "greedy": [c.greedy for c in cs],
+                            "route_top": [c.route_rank == 0 for c in cs]})
+            done += len(chunk)
+            print(f"\r{progress}: {done}/{total} ({time.time() - t0:.0f} s)", end="",
+                  file=sys.stderr)
+    print(file=sys.stderr)
+    return out
+
+
+def fit(rows, l2: float, floor_weight: float, iters: int = 100) -> list[float]:
+    """The conditional logit's weights on ``rows`` (those with gold among the candidates)."""
+    rows = [r for r in rows if any(r["gold"]) and len(r["gold"]) > 1]
+    width = max(len(r["gold"]) for r in rows)
+    x = torch.zeros(len(rows), width, len(FEATURES), dtype=torch.float64)
+    valid = torch.zeros(len(rows), width, dtype=torch.bool)
+    for i, r in enumerate(rows):
+        x[i, :len(r["gold"])] = torch.tensor(r["features"], dtype=torch.float64)
+        valid[i, :len(r["gold"])] = True
+    y = torch.tensor([r["gold"].index(True) for r in rows])
+    wt = torch.tensor([floor_weight if r["set"] == "floors" else 1.0 for r in rows],
+                      dtype=torch.float64)
+    flat = x[valid]
+    mean, std = flat.mean(0), flat.std(0).clamp_min(1e-6)
+    z = (x - mean) / std
+    w = torch.zeros(len(FEATURES), dtype=torch.float64, requires_grad=True)
+    opt = torch.optim.LBFGS([w], max_iter=iters, line_search_fn="strong_wolfe")
+
+    def closure():
+        opt.zero_grad()
+        scores = (z @ w).masked_fill(~valid, float("-inf"))
+        nll = -torch.log_softmax(scores, 1).gather(1, y[:, None])[:, 0]
+        loss = (wt * nll).sum() / wt.sum() + l2 * (w ** 2).sum()
+        loss.backward()
+        return loss
+
+    opt.step(closure)
+    # on the raw features: score = sum((f - mean) / std * w); the mean's share is the same
+    # for every candidate of a request, so it cancels
+    return (w.detach() / std).tolist()
+
+
+def pick(r, w) -> int:
+    scores = [sum(a * b for a, b in zip(w, f)) for f in r["features"]]
+    return max(range(len(scores)), key=lambda i: (scores[i], -i))
+
+
+def accuracy(rows, chooser) -> float:
+    return 100 * sum(r["gold"][chooser(r)] for r in rows) / max(1, len(rows))
+
+
+def folds_of(rows, k: int, seed: int = 0) -> list[int]:
+    """Dataset rows in k random folds; floors rows by building, buildings spread over folds."""
+    rng = random.Random(seed)
+    buildings = sorted({r["group"] for r in rows if r["set"] == "floors"})
+    rng.shuffle(buildings)
+    of_building = {b: i % k for i, b in enumerate(buildings)}
+    out = []
+    for r in rows:
+        out.append(of_building[r["group"]] if r["set"] == "floors" else rng.randrange(k))
+    return out
+
+
+def cross_validate(rows, k, l2, fw):
+    fold = folds_of(rows, k)
+    chosen = [None] * len(rows)
+    for f in range(k):
+        w = fit([r for r, g in zip(rows, fold) if g != f], l2, fw)
+        for i, (r, g) in enumerate(zip(rows, fold)):
+            if g == f:
+                chosen[i] = pick(r, w)
+    return {s: accuracy([r for r in rows if r["set"] == s],
+                        lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
+            for s in ("dataset", "floors")}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--model", default=None, help="checkpoint (default: the bundled model)")
+    ap.add_argument("--data", default=None, help="the dataset's directory (NAVPLAN_DATA)")
+    ap.add_argument("--floors", default=str(DEFAULT_FLOORS))
+    ap.add_argument("--folds", type=int, default=5)
+    ap.add_argument("--features", default="runs/rerank/features.json",
+                    help="where the collected features are kept (reused when present)")
+    ap.add_argument("--out", default=str(RERANK_WEIGHTS))
+    args = ap.parse_args(argv)
+    nav = Navigator.load(args.model, threads=1)
+    feats = Path(args.features)
+    if feats.is_file():
+        rows = json.loads(feats.read_text())
+    else:
+        cfg = nav.model.config
+        ds = dataset_for(cfg, args.data)
+        dev = ds.examples["dev"]
+        items = [{"id": f"dev-{ex.index}", "tokens": bi.tokens, "map": bi.map,
+                  "start": bi.start, "gold": list(ex.behaviors), "group": ex.map_id,
+                  "set": "dataset"} for ex, bi in zip(dev, example_items(dev, ds.maps))]
+        for fl in load_floors(args.floors):
+            for it in fl.items:
+                items.append({"id": it.id, "tokens": instruction_tokens(it.instruction),
+                              "map": fl.map, "start": it.start, "gold": it.behaviors,
+                              "group": fl.name, "set": "floors"})
+        rows = collect(nav, items, "candidates")
+        feats.parent.mkdir(parents=True, exist_ok=True)
+        feats.write_text(json.dumps(rows))
+    report = {}
+    for s in ("dataset", "floors"):
+        sub = [r for r in rows if r["set"] == s]
+        report[s] = {"n": len(sub),
+                     "greedy": accuracy(sub, lambda r: r["greedy"].index(True)),
+                     "routes_alone": accuracy(sub, lambda r: r["route_top"].index(True)
+                                              if any(r["route_top"]) else 0),
+                     "oracle": 100 * sum(any(r["gold"]) for r in sub) / max(1, len(sub))}
+    print(json.dumps(report, indent=1))
+    grid = {}
+    for l2 in L2S:
+        for fw in FLOOR_WEIGHTS:
+            cv = cross_validate(rows, args.folds, l2, fw)
+            grid[f"l2={l2} floors_weight={fw}"] = cv
+            print(f"l2 {l2:<6} floors weight {fw:<5} CV dataset dev {cv['dataset']:.2f}  "
+                  f"floors {cv['floors']:.2f}", flush=True)
+    # the setting whose mean of the two dev sets' CV accuracy is highest
+    best = max(grid, key=lambda k: (grid[k]["dataset"] + grid[k]["floors"]) / 2)
+    l2 = float(best.split()[0].split("=")[1])
+    fw = float(best.split()[1].split("=")[1])
+    w = fit(rows, l2, fw)
+    doc = {"weights": dict(zip(FEATURES, w)),
+           "fitted": {"command": command_line("python scripts/fit_rerank.py", argv),
+                      "commit": git_commit(), "date": utc_now(), "model": nav.path,
+                      "l2": l2, "floors_weight": fw, "folds": args.folds,
+                      "graphs": "dataset dev: layout rebuilt, leak-free; floors: data/floors "
+                                "layout maps",
+                      "dev": report, "cross_validated": grid[best], "grid": grid}}
+    Path(args.out).write_text(json.dumps(doc, indent=1) + "\n")
+    print(f"wrote {args.out}: {best}, CV {grid[best]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,221 @@
+"""The ``routes`` decoder: the learnt model and the route search, weighed together.
+
+The model reads the dataset's words well and cannot count past what its writers said; the
+route search (:mod:`navplan.routes`) counts any number of doors and reads what the dataset
+lacks, but it has only rules for the words and the two are wrong on different examples. So
+each gets its say: the candidates are the model's masked greedy plan, its beam search's best
+:data:`MODEL_CANDIDATES` and the route search's :data:`ROUTE_CANDIDATES` cheapest walks; each
+candidate is read back by the model (its teacher-forced log-probability, as
+:mod:`navplan.decode.score` reads any plan) and weighed by the sketch (its cost, part by part);
+a conditional logit over those features picks one. Its weights are fitted on dev, the
+dataset's and the floors', by ``scripts/fit_rerank.py`` (cross-validated there), and ship with
+the package (:data:`navplan.paths.RERANK_WEIGHTS`).
+
+On a map without corridor positions (a graph map) there is nothing to count on: the answer
+is the masked greedy plan, as the ``masked`` decoder gives it.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import NavplanError
+from ..paths import RERANK_WEIGHTS
+from ..routes.score import PARTS
+from ..routes.search import RouteSearch, search_routes
+from .plan import Plan
+
+MODEL_CANDIDATES = 5       # the model's beam search's best plans weighed
+ROUTE_CANDIDATES = 5       # the route search's cheapest walks weighed
+NOT_A_WALK = 12.0          # the cost of a plan the route search does not list (too many turns)
+RULE_PARTS = tuple(p for p in PARTS if p != "length")
+
+# The features of a candidate, in order (what a weights file names). "delta" features are
+# relative to the best candidate of the same request, so a request's own difficulty cancels.
+FEATURES = (
+    "lp", "lp_delta", "lp_mean", "greedy", "beam_rank", "in_beam",
+    "cost", "cost_delta", "not_walk", "route_rank", "in_routes", "route_top",
+    *[f"part_{p}" for p in RULE_PARTS],
+    "said_x_cost_delta", "said_x_route_top", "said_x_lp_delta", "destination_x_route_top",
+    "drawn_x_cost_delta", "drawn_x_route_top", "drawn_x_lp_delta", "drawn_x_greedy",
+    "length",
+)
+
+
+@dataclass
+class Candidate:
+    """One plan weighed for a request, with what the two readers say of it."""
+    behaviors: tuple[str, ...]
+    greedy: bool = False
+    beam_rank: int | None = None
+    route_rank: int | None = None
+    lp: float = 0.0                      # the model's teacher-forced log-probability
+    steps: int = 1                       # behaviors + <eos>
+    fit: object | None = None            # routes.score.Fit, None where not a listed walk
+    features: list[float] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class RerankWeights:
+    """A fitted conditional logit: one weight per feature name."""
+    weights: dict[str, float]
+    source: str = ""
+
+    @classmethod
+    def load(cls, path: str | Path = RERANK_WEIGHTS) -> "RerankWeights":
+        p = Path(path)
+        try:
+            doc = json.loads(p.read_text(encoding="utf-8"))
+            weights = {str(k): float(v) for k, v in doc["weights"].items()}
+        except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+            raise NavplanError(f"cannot read the reranker's weights: {e}", file=str(p)) from None
+        unknown = sorted(set(weights) - set(FEATURES))
+        if unknown:
+            raise NavplanError(f"unknown reranker feature(s) {', '.join(unknown)} (expected "
+                               f"some of {', '.join(FEATURES)})", file=str(p))
+        return cls(weights, str(p))
+
+    def vector(self) -> list[float]:
+        return [self.weights.get(f, 0.0) for f in FEATURES]
+
+
+_DEFAULT: RerankWeights | None = None
+
+
+def default_weights() -> RerankWeights:
+    """The weights that ship with the package, read once."""
+    global _DEFAULT
+    if _DEFAULT is None:
+        _DEFAULT = RerankWeights.load()
+    return _DEFAULT
+
+
+def instruction_of(tokens) -> str:
+    """The words the route reader reads: a request's tokens, as they were tokenized."""
+    return " ".join(tokens)
+
+
+def gather_candidates(model, batch, memory, greedy_plans: list[Plan],
+                      searches: list[RouteSearch | None], nbest: list[list[Plan]]
+                      ) -> list[list[Candidate]]:
+    """Per example of ``batch``: its candidates (the greedy plan first), each read back by the
+    model and given its features. ``searches``: each example's route search (None: a map
+    without positions, where the greedy plan is the only candidate)."""
+    out: list[list[Candidate]] = []
+    for plan, search, beams in zip(greedy_plans, searches, nbest):
+        cands = {tuple(plan.behaviors): Candidate(tuple(plan.behaviors), greedy=True)}
+        if search is not None:
+            for r, p in enumerate(beams[:MODEL_CANDIDATES]):
+                c = cands.setdefault(tuple(p.behaviors), Candidate(tuple(p.behaviors)))
+                c.beam_rank = r if c.beam_rank is None else c.beam_rank
+            for rc in search.candidates[:ROUTE_CANDIDATES]:
+                c = cands.setdefault(rc.behaviors, Candidate(rc.behaviors))
+                c.route_rank = rc.rank if c.route_rank is None else c.route_rank
+            for c in cands.values():
+                c.fit = search.fit_of(c.behaviors)
+        out.append(list(cands.values()))
+    _read_back(model, batch, memory, out)
+    for cands, search in zip(out, searches):
+        _features(cands, search)
+    return out
+
+
+def _read_back(model, batch, memory, cands: list[list[Candidate]]) -> None:
+    """Each candidate's teacher-forced log-probability: one pass over the batch per rank."""
+    from .score import plan_step_log_probs      # loads torch: only where a model is run
+    for r in range(max(map(len, cands), default=0)):
+        plans = [Plan(list(cs[r].behaviors if r < len(cs) else cs[0].behaviors)) for cs in cands]
+        steps = plan_step_log_probs(model, batch, plans, memory)
+        for cs, st in zip(cands, steps):
+            if r < len(cs):
+                cs[r].lp, cs[r].steps = float(sum(st)), len(st)
+
+
+def _features(cands: list[Candidate], search: RouteSearch | None) -> None:
+    best_lp = max(c.lp for c in cands)
+    costs = [c.fit.total if c.fit is not None else NOT_A_WALK for c in cands]
+    best_cost = min(costs)
+    said = min(len(search.sketch.describe()), 6) / 6 if search is not None else 0.0
+    destination = 1.0 if search is not None and search.sketch.destination else 0.0
+    drawn = 1.0 if search is not None and search.drawn else 0.0
+    for c, cost in zip(cands, costs):
+        parts = c.fit.parts if c.fit is not None else {}
+        route_top = 1.0 if c.route_rank == 0 else 0.0
+        lp_delta = c.lp - best_lp
+        cost_delta = cost - best_cost
+        f = {
+            "lp": c.lp, "lp_delta": lp_delta, "lp_mean": c.lp / c.steps,
+            "greedy": float(c.greedy),
+            "beam_rank": float(c.beam_rank if c.beam_rank is not None else MODEL_CANDIDATES),
+            "in_beam": float(c.beam_rank is not None),
+            "cost": cost, "cost_delta": cost_delta, "not_walk": float(c.fit is None),
+            "route_rank": float(c.route_rank if c.route_rank is not None else ROUTE_CANDIDATES),
+            "in_routes": float(c.route_rank is not None), "route_top": route_top,
+            **{f"part_{p}": float(parts.get(p, 0.0)) for p in RULE_PARTS},
+            "said_x_cost_delta": said * cost_delta, "said_x_route_top": said * route_top,
+            "said_x_lp_delta": said * lp_delta, "destination_x_route_top": destination * route_top,
+            "drawn_x_cost_delta": drawn * cost_delta, "drawn_x_route_top": drawn * route_top,
+            "drawn_x_lp_delta": drawn * lp_delta, "drawn_x_greedy": drawn * float(c.greedy),
+            "length": len(c.behaviors) / 10,
+        }
+        c.features = [f[name] for name in FEATURES]
+
+
+def choose(cands: list[Candidate], weights: RerankWeights) -> Candidate:
+    """The candidate the conditional logit scores highest (ties: the earlier, the greedy
+    plan first)."""
+    w = weights.vector()
+    scores = [sum(a * b for a, b in zip(w, c.features)) for c in cands]
+    return cands[max(range(len(cands)), key=lambda i: (scores[i], -i))]
+
+
+def route_searches(batch) -> list[RouteSearch | None]:
+    """Each example's route search (None where its map has no corridor positions)."""
+    out = []
+    for toks, m, start in zip(batch.tokens or [[]] * len(batch), batch.maps, batch.start_nodes):
+        out.append(search_routes(instruction_of(toks), m, start, ROUTE_CANDIDATES))
+    return out
+
+
+def rerank_decode(model, batch, memory, greedy_plans: list[Plan], nbest: list[list[Plan]],
+                  weights: RerankWeights | None = None) -> list[Plan]:
+    """The chosen plan of each example (see the module's docstring)."""
+    weights = weights or default_weights()
+    searches = route_searches(batch)
+    cands = gather_candidates(model, batch, memory, greedy_plans, searches, nbest)
+    out = []
+    for cs, plan, search in zip(cands, greedy_plans, searches):
+        if search is None:
+            out.append(plan)
+            continue
+        if search.destination is not None:
+            # a request that only names a place is a route there (navplan route's plan)
+            c = next(c for c in cs if c.route_rank == 0)
+        else:
+            c = choose(cs, weights)
+        chosen = plan if c.greedy else Plan(list(c.behaviors), c.lp)
+        chosen.reading = reading(search, c)
+        out.append(chosen)
+    return out
+
+
+def reading(search: RouteSearch, c: Candidate) -> dict:
+    """What the answer says of the words: the constraints read, those the plan breaks (by
+    part: exit, turns, side, count, name, anchor, passes), the words not placed, and whose
+    candidate the plan was."""
+    sk = search.sketch
+    broken = [] if c.fit is None else [p for p in RULE_PARTS if c.fit.parts.get(p, 0.0) > 0]
+    by = ("route search" if c.route_rank == 0 and not c.greedy else
+          "model" if c.greedy and c.route_rank != 0 else "both" if c.greedy else "reranker")
+    return {"constraints": sk.describe(), "broken": broken if c.fit is not None else
+            ["the plan is no walk the route search lists"], "unread": list(sk.unread),
+            "notes": list(sk.notes), "destination": search.destination, "chosen_by": by}
+
+
+def softmax(xs: list[float]) -> list[float]:
+    top = max(xs)
+    e = [math.exp(x - top) for x in xs]
+    s = sum(e)
+    return [v / s for v in e]
