@@ -14,6 +14,7 @@ that carry the route, and everything else is skipped.
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 from ..domain import KIND_WORDS, ROOM_KINDS
@@ -35,6 +36,8 @@ CORRIDOR_NOUNS = frozenset({"corridor", "corridors", "hallway", "hallways", "hal
                             "passage", "passages", "passageway", "turning", "turnings",
                             "turn", "turns", "junction", "branch", "aisle", "wing", "way",
                             "hallway's", "opening", "openings", "exit", "street"})
+SIDE_CORRIDOR_NOUNS = frozenset({"corridor", "corridors", "hallway", "hallways", "passage",
+                                 "passageway", "branch", "turning"})
 JUNCTION_NOUNS = frozenset({"intersection", "intersections", "junction", "crossing",
                             "crossroads", "crossroad", "cross", "four-way", "t"})
 OPEN_AREAS = frozenset({"lobby", "atrium", "foyer", "plaza", "concourse", "area", "space",
@@ -318,6 +321,13 @@ class Reader:
                                   "before" if t in BEFORE_WORDS else "at"))
             elif t == "next" and nxt(i) == "to":
                 items.append(Item("relation", i, i + 2, relation="at"))
+            elif t == "right" and (i == 0 or texts[i - 1] not in TURN_VERBS | {"a", "the",
+                                                                            "hard", "sharp"}) \
+                    and nxt(i) in AFTER_WORDS | BEFORE_WORDS | {"next", "by",
+                                                                         "opposite", "at",
+                                                                         "beside", "there",
+                                                                         "here", "away"}:
+                pass                      # "right after the kitchen": immediately, no side
             elif t in TURN_VERBS or t in ("left", "right") or t in ("l", "r", "lt", "rt"):
                 it = self._turn(texts, i)
                 if it is not None:
@@ -335,6 +345,10 @@ class Reader:
                 items.append(Item("around", i, i + 1))
             elif t in DOOR_NOUNS and t not in ("one", "ones", "opening", "destination"):
                 items.append(Item("door", i, i + 1))
+            elif t in SIDE_CORRIDOR_NOUNS:
+                # a corridor said by itself: an anchor where a relation names it ("past the
+                # hallway on your right", "after that corridor")
+                items.append(Item("corridor", i, i + 1))
             i += 1
         return items
 
@@ -436,8 +450,13 @@ class Reader:
                 end += 1
             return Item("side", i, end, side=side)
         j = i + 1
-        stop = min(len(texts), i + 5)
-        while j < stop and texts[j] in SKIPPABLE | {"immediately", "first", "around", "back"}:
+        stop = min(len(texts), i + 6)
+        # "take the corridor on the left", "turn into the hallway to your right"
+        skip = SKIPPABLE | {"immediately", "first", "around", "back"}
+        if t in ("take", "turn", "go", "head", "enter", "bear"):
+            skip = skip | SIDE_CORRIDOR_NOUNS | {"into", "down", "short", "side", "small",
+                                                 "other", "next"}
+        while j < stop and texts[j] in skip:
             j += 1
         if j < len(texts) and texts[j] in ("left", "right", "l", "r"):
             side = SIDES[texts[j]]
@@ -505,6 +524,10 @@ class Reader:
                 if it.kind == "name":
                     return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                                   kind=it.extra["kind"] if not it.extra["rooms"] else None)
+                if it.kind in ("corridor", "junction"):
+                    # "past the short hallway on your right", "after the crossroads"
+                    return Anchor(" ".join(texts[it.start:it.end]), corridor=True,
+                                  side=it.side)
                 if it.kind in ("hall",):
                     return None
             w = items[k].end
@@ -516,10 +539,33 @@ class Reader:
         for k, it in enumerate(items):
             if it.kind == "name":
                 roles[k] = self._role(items, k, texts, start)
+        # one pass in order, so "after it" is the anchor said last before it: a room (not
+        # the start), a landmark, a side corridor or a crossing
+        said_last: tuple[int, Anchor] | None = None
         for k, it in enumerate(items):
-            if it.kind in ("relation",):
-                a = anchor_of(k)
-                it.anchor = a
+            if it.kind == "relation":
+                last_anchor = said_last[1] if said_last else None
+                it.anchor = anchor_of(k)
+                if it.anchor is not None and said_last is not None and \
+                        it.anchor is said_last[1] and items[said_last[0]].kind == "name":
+                    roles[said_last[0]] = "anchor"      # "office 433 ...; the next door after it"
+            elif it.kind == "across" and said_last is not None and \
+                    it.end < len(texts) and texts[it.end] in ("it", "that", "this") and \
+                    items[said_last[0]].kind == "name":
+                roles[said_last[0]] = "anchor"          # "room 712 ...; the one opposite it"
+                it.anchor = said_last[1]
+            elif it.kind == "name" and roles[k] != "start":
+                said_last = (k, Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
+                                       kind=it.extra["kind"] if not it.extra["rooms"] else None,
+                                       side=it.side))
+            elif it.kind == "landmark":
+                if it.side is not None:
+                    it.anchor = dataclasses.replace(it.anchor, side=it.side)
+                said_last = (k, it.anchor)
+            elif it.kind in ("corridor", "junction"):
+                said_last = (k, Anchor(" ".join(texts[it.start:it.end]), corridor=True,
+                                       side=it.side))
+        last_anchor = None
         first_move_done = False
         hall_open = False               # a hall entered whose way out is not said yet
         for k, it in enumerate(items):
@@ -633,7 +679,8 @@ class Reader:
         self._goal(goal_items, items, goal, texts, turns)
         if sk.exit is None:
             across = [g for g in goal_items if g.kind == "across"]
-            if across and not turns and goal.nth is None and not goal.last:
+            if across and not turns and goal.nth is None and not goal.last and \
+                    goal.anchor is None:
                 sk.exit = ACROSS_EXIT
             elif len(turns) == 1 and turns[0].plain and turns[0].direction is None and \
                     goal.nth is None and not goal.last and goal.side is None:
@@ -688,7 +735,7 @@ class Reader:
         # the side of the goal door: the last side word said with a door item, or a bare side
         # said after the last turn
         for g in reversed(tail):
-            if g.kind in ("nth", "next", "last", "count", "door", "enter", "side") and \
+            if g.kind in ("nth", "next", "last", "count", "door", "enter", "side", "name") and \
                     g.side is not None:
                 goal.side = g.side
                 break
@@ -699,7 +746,19 @@ class Reader:
                     goal.side = g.side
                     break
         counted = [g for g in tail if g.kind in ("nth", "next", "last", "count")]
-        if counted:
+        taken_back = [g for g in items if g.negated and g.kind in ("nth", "next")]
+        if taken_back and not [g for g in counted if g.kind != "next"] and \
+                _says_the_one_after(texts, taken_back[-1].end):
+            # "don't take the first door on your left, take the one after (that)"
+            g = taken_back[-1]
+            goal.nth = (g.n if g.kind == "nth" and g.n else 1) + 1
+            if goal.side is None:
+                goal.side = g.side
+            anchor = self._anchor_near(items, items.index(g), texts)
+            if anchor is not None:
+                goal.relation, goal.anchor = "after", anchor
+            counted = []
+        elif counted:
             g = counted[-1]
             idx = items.index(g)
             anchor = self._anchor_near(items, idx, texts)
@@ -715,7 +774,8 @@ class Reader:
                 if g.side is not None and goal.side is None:
                     goal.side = g.side
             elif g.kind == "next":
-                prev_count = [h for h in items[:idx] if h.kind == "count"]
+                prev_count = [h for h in items[:idx] if h.kind == "count" or (
+                    h.kind == "nth" and h.extra.get("counted"))]
                 if prev_count:
                     # "pass the kitchen, then two more doors, and take the next one": counted
                     # from what the count is counted from
@@ -742,13 +802,24 @@ class Reader:
                         "at", "before") and not g.negated:
                     goal.relation, goal.anchor = g.relation, g.anchor
                     break
+                if g.kind == "relation" and g.anchor is not None and g.relation == "after" \
+                        and not g.negated and goal_items and any(
+                            d.kind in ("door", "enter", "name") and d.start < g.start
+                            and g.start - d.end <= 5 for d in goal_items):
+                    # "the office right after it", "the door on your right after the kitchen":
+                    # the first door past it
+                    goal.nth, goal.relation, goal.anchor = 1, "after", g.anchor
+                    break
                 if g.kind == "across" and not g.negated:
-                    a = self._anchor_after(items, items.index(g), texts)
+                    a = g.anchor or self._anchor_after(items, items.index(g), texts)
                     if a is not None:
                         goal.relation, goal.anchor = "across", a
                     break
                 if g.kind in ("turn", "turn_nth", "hall"):
                     break
+        if goal.anchor is not None and goal.anchor.side is not None and \
+                _says_same_side(texts):
+            goal.side = goal.anchor.side          # "the next door after it on the same side"
         ends = [g for g in goal_items if g.kind in ("end", "corner")
                 and g.extra.get("pos") == len(turns)]
         if ends and not goal.last and goal.nth is None and ends[-1].kind == "end":
@@ -795,6 +866,20 @@ class Reader:
                 return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                               kind=it.extra["kind"] if not it.extra["rooms"] else None)
         return None
+
+
+def _says_the_one_after(texts: list[str], j: int) -> bool:
+    """Whether ``texts[j:]`` goes on to the door after one taken back: "the one after (it)",
+    "the next one", "the one after that"."""
+    rest = texts[j:j + 12]
+    return any(rest[k] in ("one", "door") and k + 1 < len(rest) and rest[k + 1] in
+               ("after", "past", "beyond") for k in range(len(rest))) or \
+        any(rest[k] in NEXT_WORDS for k in range(len(rest)))
+
+
+def _says_same_side(texts: list[str]) -> bool:
+    return any(texts[k] == "same" and k + 1 < len(texts) and texts[k + 1] in ("side", "wall")
+               for k in range(len(texts)))
 
 
 def _fold(word: str) -> str:
@@ -887,7 +972,8 @@ def _attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> Non
     (``the second door on your left``, ``exit to the right``), or right before it (``the left
     door``). A side word so used is no item of its own."""
     needs = ("nth", "next", "last", "count", "door", "enter", "hall", "exit", "turn_nth",
-             "relation", "across", "junction", "straight", "end")
+             "relation", "across", "junction", "straight", "end", "corridor", "name",
+             "landmark")
     for k, it in enumerate(items):
         if it.kind not in needs or it.side is not None:
             continue
@@ -910,6 +996,8 @@ def _attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> Non
                         other.kind = "turn"        # the exit's side, read as its first turn
                     break
                 it.side = other.side
+                if it.kind in ("name", "landmark"):
+                    break             # "the kitchen on your left": noted, still the door's
                 other.extra["taken"] = True
                 other.kind = "taken-side"
                 break

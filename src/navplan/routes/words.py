@@ -282,7 +282,17 @@ def _take_back(words: list[Word]) -> tuple[list[Word], list[str]]:
             i += 1
             continue
         notes.append(f"took {texts[before]!r} back for {texts[nxt]!r}")
-        drop.add(before)
-        drop.update(range(i, after))
-        i = after
+        # the new word takes the old one's place, so what was said around the old one still
+        # holds ("past two doors on the left, no, three doors" -> "past three doors on the
+        # left"); the marker, the new word and a repeat of the old word's noun go
+        words[before] = Word(words[nxt].text, words[before].at, True)
+        texts[before] = texts[nxt]
+        gone = set(range(i, nxt + 1))
+        if nxt + 1 < len(words) and before + 1 < len(words) and \
+                texts[nxt + 1] == texts[before + 1] and texts[nxt + 1] not in _SENTENCE_ENDS:
+            gone.add(nxt + 1)
+        if i - 1 > before and texts[i - 1] in (",", "-"):
+            gone.add(i - 1)
+        drop.update(gone)
+        i = max(gone) + 1
     return [w for k, w in enumerate(words) if k not in drop], notes
