@@ -307,7 +307,8 @@ class Reader:
                 i = it.end
                 continue
             elif _number_word(t) and t not in ("a", "an", "one") and \
-                    _noun_after(texts, i + 1)[0] in ("door", "corridor"):
+                    _noun_after(texts, i + 1)[0] in ("door", "corridor") and \
+                    nxt(i) not in ("turn", "way", "exit", "go", "make"):
                 # "two doors down on the right", "three doors after the lifts"
                 noun, end = _noun_after(texts, i + 1)
                 items.append(Item("nth", i, end, n=_count_value(t), noun=noun,
@@ -554,6 +555,8 @@ class Reader:
                     items[said_last[0]].kind == "name":
                 roles[said_last[0]] = "anchor"          # "room 712 ...; the one opposite it"
                 it.anchor = said_last[1]
+            elif it.kind == "name" and roles[k] != "start" and _is_subject(texts, it.end):
+                roles[k] = "goal"        # "office 624 is the next door": the goal, no anchor
             elif it.kind == "name" and roles[k] != "start":
                 said_last = (k, Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                                        kind=it.extra["kind"] if not it.extra["rooms"] else None,
@@ -665,6 +668,10 @@ class Reader:
                 continue
             if it.kind in ("nth", "next", "last", "count", "door", "enter"):
                 hall_open = False
+                if it.kind == "nth" and it.noun is None and it.side is not None and any(
+                        o.kind in ("nth", "next", "last", "count") and not o.negated
+                        for o in items[k + 1:]):
+                    it.noun = "corridor"      # "then the first right, and the third door"
                 if it.kind == "nth" and it.noun == "corridor":
                     spec = TurnSpec(("left", "right")[it.side] if it.side is not None
                                     else None, nth=it.n)
@@ -877,6 +884,16 @@ def _says_the_one_after(texts: list[str], j: int) -> bool:
         any(rest[k] in NEXT_WORDS for k in range(len(rest)))
 
 
+def _is_subject(texts: list[str], j: int) -> bool:
+    """Whether the name ending at ``texts[j]`` is the subject of "is the ... door" (the goal
+    said first: "the registry is the first door on your left after that")."""
+    rest = texts[j:j + 6]
+    if not rest or rest[0] not in ("is", "are", "will", "s", "should", "would"):
+        return False
+    return any(w in DOOR_NOUNS or w.startswith("#") or w in NEXT_WORDS or w in LAST_WORDS
+               for w in rest[1:])
+
+
 def _says_same_side(texts: list[str]) -> bool:
     return any(texts[k] == "same" and k + 1 < len(texts) and texts[k + 1] in ("side", "wall")
                for k in range(len(texts)))
@@ -977,11 +994,15 @@ def _attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> Non
     for k, it in enumerate(items):
         if it.kind not in needs or it.side is not None:
             continue
+        # the words of a name or landmark said between do not part an item from its side
+        # ("exit office 408 to the left")
+        spoken = {x for o in items[k + 1:k + 4] if o.kind in ("name", "landmark")
+                  for x in range(o.start, o.end)}
         for other in items[k + 1:k + 4]:
             if other.kind == "side" and not other.extra.get("taken") and \
                     clause[other.start] == clause[it.start] and other.start - it.end <= 6 and \
-                    all(texts[x] in SKIPPABLE or texts[x] in DOOR_NOUNS or x in range(
-                        other.start, other.end) for x in range(it.end, other.start)):
+                    all(texts[x] in SKIPPABLE or texts[x] in DOOR_NOUNS or x in spoken
+                        for x in range(it.end, other.start)):
                 if it.kind in ("exit",) or it.kind in ("hall", "junction", "straight",
                                                         "end"):
                     # "exit left", "cross the hall to the left": the side is the exit's or
