@@ -681,6 +681,9 @@ class Reader:
                 goal_items.append(it)
                 continue
             if it.kind == "straight":
+                if hall_open and turns:
+                    turns[-1].direction = "straight"   # "into the lobby, straight on"
+                    hall_open = False
                 continue
         # the goal door, from the last door items
         self._goal(goal_items, items, goal, texts, turns)
@@ -824,9 +827,10 @@ class Reader:
                     break
                 if g.kind in ("turn", "turn_nth", "hall"):
                     break
-        if goal.anchor is not None and goal.anchor.side is not None and \
-                _says_same_side(texts):
-            goal.side = goal.anchor.side          # "the next door after it on the same side"
+        if goal.anchor is not None and _says_same_side(texts):
+            goal.same_side = True                 # "the next door after it on the same side"
+            if goal.anchor.side is not None:
+                goal.side = goal.anchor.side
         ends = [g for g in goal_items if g.kind in ("end", "corner")
                 and g.extra.get("pos") == len(turns)]
         if ends and not goal.last and goal.nth is None and ends[-1].kind == "end":

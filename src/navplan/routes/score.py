@@ -246,8 +246,14 @@ def _goal_cost(goal, run: Run, side: int, anchors, view) -> tuple[float, float]:
                     anchor_cost = COST["relation"]
         elif goal.relation == "across":
             other = stops[g].doors[1 - side]
-            if not (stops[g].slot in slots and other is not None):
-                anchor_cost = COST["relation"]
+            if not (stops[g].slot in slots and other is not None) or (
+                    goal.anchor.rooms and other not in goal.anchor.rooms):
+                anchor_cost = COST["relation"]     # the door across is the anchor's own
+    if goal.same_side and goal.anchor is not None and goal.anchor.rooms:
+        # "the second door after it on the same side": the side the anchor's door is on
+        sides = {i for s in stops[:g + 1] for i in (0, 1) if s.doors[i] in goal.anchor.rooms}
+        if sides and side not in sides:
+            count_cost += COST["side"]
     if goal.nth is not None and goal.nth > 0:
         k = sum(1 for s in stops[start:g + 1] if s.doors[side] is not None)
         count_cost += COST["count"] * min(abs(k - goal.nth), 3)

@@ -52,6 +52,7 @@ class DoorSpec:
     anchor: Anchor | None = None
     rooms: frozenset[str] = frozenset()         # the room(s) the goal is named as
     kind: str | None = None                     # the kind of room named ("the kitchen")
+    same_side: bool = False                     # "on the same side" as the anchor's door
 
     @property
     def said(self) -> bool:

@@ -226,7 +226,7 @@ def _drop_fillers(words: list[Word]) -> list[Word]:
 
 def kind_of_word(text: str) -> str | None:
     """The sort of word a correction replaces: a side, an ordinal, a number."""
-    if text in ("left", "right", "l", "r"):
+    if text in ("left", "right", "l", "r", "straight"):
         return "side"
     if text.startswith("#"):
         return "ordinal"
