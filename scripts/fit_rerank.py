@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import random
 import sys
 import time
@@ -58,7 +59,7 @@ def collect(nav, items, progress: str) -> list[dict]:
                 greedy = greedy_decode(model, batch, masked=True, memory=memory)
                 beams = beam_nbest(model, batch, MODEL_CANDIDATES, memory=memory)
                 searches = route_searches(batch)
-                cands = gather_candidates(model, batch, memory, greedy, searches, beams)
+                cands = gather_candidates([model], batch, [memory], greedy, searches, beams)
             for it, cs in zip(chunk, cands):
                 out.append({"id": it["id"], "group": it["group"], "set": it["set"],
                             "features": [c.features for c in cs],
@@ -109,6 +110,30 @@ def pick(r, w) -> int:
     return max(range(len(scores)), key=lambda i: (scores[i], -i))
 
 
+def chosen_probability(r, w) -> float:
+    """The reranker's probability of the candidate it picks: the answer's confidence."""
+    scores = [sum(a * b for a, b in zip(w, f)) for f in r["features"]]
+    top = max(scores)
+    e = [math.exp(x - top) for x in scores]
+    return max(e) / sum(e)
+
+
+def reliability(pairs, bins: int = 10) -> dict:
+    """Expected calibration error and the mean confidence against the accuracy, of
+    (confidence, right) pairs, in equal-width bins."""
+    n = len(pairs)
+    ece = 0.0
+    for b in range(bins):
+        lo, hi = b / bins, (b + 1) / bins
+        inside = [(c, ok) for c, ok in pairs if lo <= c < hi or (b == bins - 1 and c == 1.0)]
+        if inside:
+            conf = sum(c for c, _ in inside) / len(inside)
+            acc = sum(ok for _, ok in inside) / len(inside)
+            ece += len(inside) / n * abs(conf - acc)
+    return {"ece": 100 * ece, "mean_confidence": 100 * sum(c for c, _ in pairs) / max(1, n),
+            "accuracy": 100 * sum(ok for _, ok in pairs) / max(1, n)}
+
+
 def accuracy(rows, chooser) -> float:
     return 100 * sum(r["gold"][chooser(r)] for r in rows) / max(1, len(rows))
 
@@ -125,17 +150,24 @@ def folds_of(rows, k: int, seed: int = 0) -> list[int]:
     return out
 
 
-def cross_validate(rows, k, l2, fw):
+def cross_validate(rows, k, l2, fw, calibration: bool = False):
     fold = folds_of(rows, k)
     chosen = [None] * len(rows)
+    probs = [None] * len(rows)
     for f in range(k):
         w = fit([r for r, g in zip(rows, fold) if g != f], l2, fw)
         for i, (r, g) in enumerate(zip(rows, fold)):
             if g == f:
                 chosen[i] = pick(r, w)
-    return {s: accuracy([r for r in rows if r["set"] == s],
-                        lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
-            for s in ("dataset", "floors")}
+                probs[i] = chosen_probability(r, w)
+    out = {s: accuracy([r for r in rows if r["set"] == s],
+                       lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
+           for s in ("dataset", "floors")}
+    if calibration:
+        out["calibration"] = {s: reliability([(p, bool(r["gold"][c])) for r, c, p in
+                                              zip(rows, chosen, probs) if r["set"] == s])
+                              for s in ("dataset", "floors")}
+    return out
 
 
 def main(argv=None) -> int:
@@ -187,6 +219,9 @@ def main(argv=None) -> int:
     best = max(grid, key=lambda k: (grid[k]["dataset"] + grid[k]["floors"]) / 2)
     l2 = float(best.split()[0].split("=")[1])
     fw = float(best.split()[1].split("=")[1])
+    grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True)
+    print(f"calibration of the chosen plan's probability (cross-validated): "
+          f"{json.dumps(grid[best]['calibration'])}")
     w = fit(rows, l2, fw)
     doc = {"weights": dict(zip(FEATURES, w)),
            "fitted": {"command": command_line("python scripts/fit_rerank.py", argv),

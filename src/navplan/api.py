@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
-                           check_alternatives, other_candidates, weigh)
+                           check_alternatives, other_candidates, weigh, weigh_reranked)
 from .answer import Result, answer_types, attention_dict, plan_json
 from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
 from .calibration import Calibration
@@ -328,9 +328,14 @@ class Navigator:
             memory = encode(self.model, batch, self._graph_cache)
             plans = decode(self.model, batch, spec, memory=memory)
             scores = plan_step_log_probs(self.model, batch, plans, memory)
-            # the candidates the confidence is read from (navplan.alternatives)
-            others, other_scores = other_candidates(self.model, batch, self.decode_spec("beam"),
-                                                    plans, memory)
+            # the candidates the confidence is read from (navplan.alternatives); the routes
+            # decoder has weighed its own (each plan's reading lists them with their
+            # probabilities), so only a plan without a reading needs a second search
+            if all(p.reading is not None for p in plans):
+                others, other_scores = [[] for _ in plans], [[] for _ in plans]
+            else:
+                others, other_scores = other_candidates(self.model, batch,
+                                                        self.decode_spec("beam"), plans, memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
         for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
@@ -357,7 +362,11 @@ class Navigator:
             if plan.reading is not None:
                 results[-1].warnings += reading_warnings(plan.reading)
             r = results[-1]
-            r.confidence, r.alternatives, r.clarify = weigh(
-                self.calibration, p.map, p.start, r.behaviors, r.log_prob, others[i],
-                other_scores[i], k)
+            if plan.reading is not None:
+                r.confidence, r.alternatives, r.clarify = weigh_reranked(
+                    self.calibration, p.map, p.start, r.reading.pop("candidates"), k)
+            else:
+                r.confidence, r.alternatives, r.clarify = weigh(
+                    self.calibration, p.map, p.start, r.behaviors, r.log_prob, others[i],
+                    other_scores[i], k)
         return results

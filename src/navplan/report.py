@@ -31,7 +31,8 @@ TEST_SPLITS = ("test", "test_diff_maps")
 DECODER_TITLES = {"greedy": "greedy", "masked": "greedy, masked to the map",
                   "masked-zang": "greedy, masked as Zang et al. (unmasked choice fed back)",
                   "beam": "beam on the map (dev-tuned)",
-                  "masked-names": "greedy, masked, then the goal-name rule (no training)"}
+                  "masked-names": "greedy, masked, then the goal-name rule (no training)",
+                  "routes": "the model's and the route search's plans, reranked (dev-fitted)"}
 # An ensemble is reported on the map only (masked greedy and beam over the members' mean
 # probabilities): no unmasked row, and Zang's masked variant is one model's decoding.
 ENSEMBLE_DECODERS = tuple(d for d in DECODERS if DecodeSpec(d).masked and d != MASKED_ZANG)

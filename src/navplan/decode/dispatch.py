@@ -145,23 +145,18 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
 
 def routes_decode(models, batch, spec: DecodeSpec, memory=None) -> list[Plan]:
     """The ``routes`` decoder (decode/rerank.py): the masked greedy plan, the beam's best and
-    the route search's cheapest walks, weighed by the fitted reranker. One model only: the
-    reranker's weights read one model's log-probabilities."""
+    the route search's cheapest walks, weighed by the fitted reranker. An ensemble's members
+    read each candidate back and their log-probabilities are averaged."""
     from .ensemble import Ensemble       # loads torch: only where a batch is decoded
     from .rerank import MODEL_CANDIDATES, rerank_decode
     ensemble = Ensemble.of(models)
-    if len(ensemble) != 1:
-        raise NavplanError("the routes decoder weighs one model's plans; an ensemble is not "
-                           "supported (choose masked or beam for an ensemble)")
-    model = ensemble.models[0] if hasattr(ensemble, "models") else models
     if memory is None:
-        memory = encode(model, batch)
-    elif isinstance(memory, list):
-        memory = memory[0]
-    greedy = greedy_decode(model, batch, masked=True, memory=memory)
-    beams = beam_nbest(model, batch, MODEL_CANDIDATES, beam=spec.beam, alpha=spec.alpha,
-                       require_room=spec.require_room, memory=memory)
-    return rerank_decode(model, batch, memory, greedy, beams)
+        memory = ensemble.encode(batch)
+    memories = memory if isinstance(memory, list) else [memory]
+    greedy = greedy_decode(ensemble, batch, masked=True, memory=memories)
+    beams = beam_nbest(ensemble, batch, MODEL_CANDIDATES, beam=spec.beam, alpha=spec.alpha,
+                       require_room=spec.require_room, memory=memories)
+    return rerank_decode(ensemble.models, batch, memories, greedy, beams)
 
 
 def nbest(models, batch, spec: DecodeSpec, n: int, memory=None) -> list[list[Plan]]:

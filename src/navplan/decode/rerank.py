@@ -12,15 +12,19 @@ dataset's and the floors', by ``scripts/fit_rerank.py`` (cross-validated there),
 the package (:data:`navplan.paths.RERANK_WEIGHTS`).
 
 On a map without corridor positions (a graph map) there is nothing to count on: the answer
-is the masked greedy plan, as the ``masked`` decoder gives it.
+is the most probable of the model's own candidates (its masked greedy plan and its beam's) that
+ends by entering a room, so a walk that runs along a self-looping corridor to the length limit
+is never the plan while a plan to a door was weighed.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..domain import ACROSS, DOOR_ENTRIES
 from ..errors import NavplanError
 from ..paths import RERANK_WEIGHTS
 from ..routes.score import PARTS
@@ -31,6 +35,7 @@ MODEL_CANDIDATES = 5       # the model's beam search's best plans weighed
 ROUTE_CANDIDATES = 5       # the route search's cheapest walks weighed
 NOT_A_WALK = 12.0          # the cost of a plan the route search does not list (too many turns)
 RULE_PARTS = tuple(p for p in PARTS if p != "length")
+ENTERING = frozenset({*DOOR_ENTRIES, ACROSS})     # the behaviors that end in a room
 
 # The features of a candidate, in order (what a weights file names). "delta" features are
 # relative to the best candidate of the same request, so a request's own difficulty cancels.
@@ -97,7 +102,7 @@ def instruction_of(tokens) -> str:
     return " ".join(tokens)
 
 
-def gather_candidates(model, batch, memory, greedy_plans: list[Plan],
+def gather_candidates(models, batch, memories, greedy_plans: list[Plan],
                       searches: list[RouteSearch | None], nbest: list[list[Plan]]
                       ) -> list[list[Candidate]]:
     """Per example of ``batch``: its candidates (the greedy plan first), each read back by the
@@ -106,31 +111,49 @@ def gather_candidates(model, batch, memory, greedy_plans: list[Plan],
     out: list[list[Candidate]] = []
     for plan, search, beams in zip(greedy_plans, searches, nbest):
         cands = {tuple(plan.behaviors): Candidate(tuple(plan.behaviors), greedy=True)}
+        for r, p in enumerate(beams[:MODEL_CANDIDATES]):
+            c = cands.setdefault(tuple(p.behaviors), Candidate(tuple(p.behaviors)))
+            c.beam_rank = r if c.beam_rank is None else c.beam_rank
         if search is not None:
-            for r, p in enumerate(beams[:MODEL_CANDIDATES]):
-                c = cands.setdefault(tuple(p.behaviors), Candidate(tuple(p.behaviors)))
-                c.beam_rank = r if c.beam_rank is None else c.beam_rank
             for rc in search.candidates[:ROUTE_CANDIDATES]:
                 c = cands.setdefault(rc.behaviors, Candidate(rc.behaviors))
                 c.route_rank = rc.rank if c.route_rank is None else c.route_rank
             for c in cands.values():
                 c.fit = search.fit_of(c.behaviors)
         out.append(list(cands.values()))
-    _read_back(model, batch, memory, out)
+    _read_back(models, batch, memories, out)
     for cands, search in zip(out, searches):
         _features(cands, search)
     return out
 
 
-def _read_back(model, batch, memory, cands: list[list[Candidate]]) -> None:
-    """Each candidate's teacher-forced log-probability: one pass over the batch per rank."""
-    from .score import plan_step_log_probs      # loads torch: only where a model is run
-    for r in range(max(map(len, cands), default=0)):
-        plans = [Plan(list(cs[r].behaviors if r < len(cs) else cs[0].behaviors)) for cs in cands]
-        steps = plan_step_log_probs(model, batch, plans, memory)
-        for cs, st in zip(cands, steps):
-            if r < len(cs):
-                cs[r].lp, cs[r].steps = float(sum(st)), len(st)
+def _read_back(models, batch, memories, cands: list[list[Candidate]]) -> None:
+    """Each candidate's teacher-forced log-probability (an ensemble's: its members' mean),
+    every candidate of the batch in one pass: each example's encoding repeated once per
+    candidate of its own (the beam's way)."""
+    # torch, and the scorer that loads it: only where a model is run
+    import torch
+    from ..model.translator import Memory
+    from .score import plan_step_log_probs
+    rows = [(i, c) for i, cs in enumerate(cands) for c in cs]
+    idx = torch.tensor([i for i, _ in rows], dtype=torch.long,
+                       device=memories[0].context.device)
+    pick = idx.tolist()
+    wide = dataclasses.replace(
+        batch, words=batch.words[idx], word_lens=batch.word_lens[idx],
+        graph_of=batch.graph_of[idx], start=batch.start[idx], targets=None,
+        maps=[batch.maps[i] for i in pick], start_nodes=[batch.start_nodes[i] for i in pick],
+        tokens=[batch.tokens[i] for i in pick] if batch.tokens is not None else None)
+    plans = [Plan(list(c.behaviors)) for _, c in rows]
+    total = [0.0] * len(rows)
+    for model, memory in zip(models, memories):
+        mem = Memory(memory.context[idx], memory.context_mask[idx],
+                     tuple(s[idx] for s in memory.state), memory.start[idx], None)
+        for r, st in enumerate(plan_step_log_probs(model, wide, plans, mem)):
+            total[r] += float(sum(st)) / len(models)
+            rows[r][1].steps = len(st)
+    for (_, c), lp in zip(rows, total):
+        c.lp = lp
 
 
 def _features(cands: list[Candidate], search: RouteSearch | None) -> None:
@@ -166,8 +189,7 @@ def _features(cands: list[Candidate], search: RouteSearch | None) -> None:
 def choose(cands: list[Candidate], weights: RerankWeights) -> Candidate:
     """The candidate the conditional logit scores highest (ties: the earlier, the greedy
     plan first)."""
-    w = weights.vector()
-    scores = [sum(a * b for a, b in zip(w, c.features)) for c in cands]
+    scores = scores_of(cands, weights)
     return cands[max(range(len(cands)), key=lambda i: (scores[i], -i))]
 
 
@@ -179,26 +201,50 @@ def route_searches(batch) -> list[RouteSearch | None]:
     return out
 
 
-def rerank_decode(model, batch, memory, greedy_plans: list[Plan], nbest: list[list[Plan]],
+def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list[list[Plan]],
                   weights: RerankWeights | None = None) -> list[Plan]:
-    """The chosen plan of each example (see the module's docstring)."""
+    """The chosen plan of each example (see the module's docstring). ``models``: the model
+    (or an ensemble's members) and ``memories`` its encoding of the batch (one per member)."""
     weights = weights or default_weights()
     searches = route_searches(batch)
-    cands = gather_candidates(model, batch, memory, greedy_plans, searches, nbest)
+    cands = gather_candidates(models, batch, memories, greedy_plans, searches, nbest)
     out = []
     for cs, plan, search in zip(cands, greedy_plans, searches):
         if search is None:
-            out.append(plan)
+            out.append(_most_probable_entering(cs, plan))
             continue
+        probs = softmax(scores_of(cs, weights))
         if search.destination is not None:
             # a request that only names a place is a route there (navplan route's plan)
             c = next(c for c in cs if c.route_rank == 0)
+            probs = [1.0 if o is c else 0.0 for o in cs]
         else:
             c = choose(cs, weights)
         chosen = plan if c.greedy else Plan(list(c.behaviors), c.lp)
         chosen.reading = reading(search, c)
+        # the reranker's probability of each candidate, best first: the answer's confidence
+        # and alternatives (navplan.api), fitted on dev as the weights are
+        chosen.reading["candidates"] = sorted(
+            ((list(o.behaviors), p, o.lp) for o, p in zip(cs, probs)), key=lambda t: -t[1])
         out.append(chosen)
     return out
+
+
+def _most_probable_entering(cands: list[Candidate], greedy: Plan) -> Plan:
+    """On a map without positions: the candidate the model finds most probable among those
+    that end by entering a room (a greedy walk may run along a corridor that loops on itself,
+    ``C-0 cf C-0``, to the length limit while the beam found the door); the greedy plan
+    where none enters one."""
+    entering = [c for c in cands if c.behaviors and c.behaviors[-1] in ENTERING]
+    if not entering:
+        return greedy
+    c = max(entering, key=lambda c: (c.lp, c.greedy))
+    return greedy if c.greedy else Plan(list(c.behaviors), c.lp)
+
+
+def scores_of(cands: list[Candidate], weights: RerankWeights) -> list[float]:
+    w = weights.vector()
+    return [sum(a * b for a, b in zip(w, c.features)) for c in cands]
 
 
 def reading(search: RouteSearch, c: Candidate) -> dict:

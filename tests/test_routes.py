@@ -1,0 +1,220 @@
+"""The route reader and search (navplan.routes) and the routes decoder (decode/rerank.py): the
+words read into constraints (counts of any size, numbers in words, anchors, corrections,
+goal-only requests), the walks that fit them found first, the answer's account of the reading,
+the reranker's weights file checked, and the decoder end to end on a tiny model."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import tiny_checkpoint
+from navplan.api import Navigator
+from navplan.decode.plan import Plan
+from navplan.decode.rerank import (FEATURES, Candidate, RerankWeights, _most_probable_entering,
+                                   choose)
+from navplan.errors import NavplanError
+from navplan.maps.mapfile import load_map
+from navplan.maps.route import route_to
+from navplan.paths import EXAMPLES
+from navplan.routes.reader import read_route
+from navplan.routes.search import search_routes
+from navplan.routes.walks import corridor_view, enumerate_walks
+from navplan.routes.words import number_at, regularize
+
+# A corridor of 10 slots running east (left is north), every door on the map, a side corridor
+# to the north at slot 5, a printer at slot 3 and a named place.
+WING = """\
+name: test-wing
+rooms:
+  O-1: office
+  O-2: office
+  O-3: office
+  O-4: office
+  O-5: office
+  O-6: office
+  O-7: office
+  O-8: office
+  O-9: office
+  O-10: office
+  O-11: office
+  O-12: office
+  O-13: office
+  O-14: office
+  O-15: office
+  O-16: office
+  O-17: office
+  O-18: office
+  O-19: office
+  K-1: kitchen
+  L-1: lab
+corridors:
+  C-1:
+    direction: E
+    slots:
+      - {left: O-1, right: O-2}
+      - {left: O-3, right: O-4}
+      - {left: O-5, right: O-6}
+      - {left: O-7, right: O-8, landmarks: [printer]}
+      - {left: O-9, right: O-10}
+      - {right: O-11}
+      - {left: O-12, right: O-13}
+      - {left: O-14, right: O-15}
+      - {left: O-16, right: K-1}
+      - {left: O-17, right: O-18}
+  C-2:
+    direction: N
+    slots:
+      - {}
+      - {left: O-19, right: L-1}
+junctions:
+  - [C-1@5, C-2@0, left]
+places:
+  microscopy: L-1
+"""
+
+
+@pytest.fixture(scope="module")
+def wing(tmp_path_factory):
+    p = tmp_path_factory.mktemp("wing") / "wing.map.yaml"
+    p.write_text(WING)
+    return load_map(p)
+
+
+def best(wing, instruction, start="O-2"):
+    s = search_routes(instruction, wing, start)
+    return list(s.candidates[0].behaviors), s
+
+
+def test_numbers_in_words_and_digits():
+    assert number_at("three twelve".split(), 0) == (312, 2)
+    assert number_at("two oh four".split(), 0) == (204, 3)
+    assert number_at("four hundred and six".split(), 0) == (406, 4)
+    words, _ = regularize("Take the 3 rd door, then the tenth")
+    assert [w.text for w in words if w.text.startswith("#")] == ["#3", "#10"]
+
+
+def test_a_correction_takes_the_old_word_back_and_keeps_what_was_said_with_it():
+    words, notes = regularize("walk past two doors on the left, no, three doors, and go in")
+    assert " ".join(w.text for w in words).startswith("walk past three doors on the left")
+    assert notes == ["took 'two' back for 'three'"]
+    words, _ = regularize("turn left... actually no, turn right")
+    assert "left" not in [w.text for w in words]
+
+
+def test_counts_of_any_size_are_read_and_found(wing):
+    # "pass N doors and take the next one": the (N+1)th door on that side
+    plan, s = best(wing, "Exit and turn left. Pass three doors on your right and go into "
+                         "the next one.", start="O-1")
+    assert s.sketch.goal.nth == 4 and s.sketch.goal.side == 1
+    # O-1 is at slot 0 on the left; heading west is a dead end, so east: the 4th right door
+    # after the start's slot is O-10 (slots 1..4: O-4 O-6 O-8 O-10)
+    assert wing.walk("O-1", plan).end_nodes == {"O-10"}
+    plan, s = best(wing, "out of office 2 turn right, it's the seventh door on your left",
+                   start="O-2")
+    assert s.sketch.goal.nth == 7
+    # the left doors heading east: O-3 O-5 O-7 O-9 (slot 5 opens) O-12 O-14 O-16
+    assert wing.walk("O-2", plan).end_nodes == {"O-16"}
+
+
+def test_a_door_counted_from_a_landmark(wing):
+    plan, s = best(wing, "Go out, turn right. Enter the first door on the left after the "
+                         "printer.", start="O-2")
+    assert s.sketch.goal.relation == "after" and s.sketch.goal.anchor.landmark == "printer"
+    assert wing.walk("O-2", plan).end_nodes == {"O-9"}
+
+
+def test_a_side_corridor_walked_past_is_not_a_turn(wing):
+    plan, _ = best(wing, "Go out and turn right. Walk past the hallway on your left; the "
+                         "office right after it on the left is yours.", start="O-2")
+    assert "lt" not in plan and wing.walk("O-2", plan).end_nodes == {"O-12"}
+
+
+def test_a_goal_only_request_is_navplan_routes_plan(wing):
+    plan, s = best(wing, "could you take this to the microscopy lab please?", start="O-2")
+    assert s.sketch.destination and s.destination
+    assert plan == route_to(wing, "O-2", "L-1")[0]
+    _, s = best(wing, "seventeen please", start="O-2")    # a short number alone: no room
+    assert not s.sketch.destination
+    plan, s = best(wing, "office 17 please", start="O-2")
+    assert plan == route_to(wing, "O-2", "O-17")[0]
+
+
+def test_every_walk_is_executable_and_ends_in_a_room(wing):
+    view = corridor_view(wing)
+    walks = enumerate_walks(view, "O-2")
+    assert len(walks) > 20
+    for w in walks:
+        walk = wing.walk("O-2", list(w.behaviors))
+        assert walk.executable and walk.end_nodes == {w.end}
+
+
+def test_a_graph_map_has_no_route_search():
+    m = load_map(EXAMPLES / "floor.json")
+    assert corridor_view(m) is not None     # the example floor is a layout map
+    graph = load_map_from_line()
+    assert search_routes("turn left", graph, "O-0") is None
+
+
+def load_map_from_line():
+    from navplan.maps.graph import parse_graph_line
+    return parse_graph_line("O-0 ool C-0 ; C-0 cf C-1 ; C-1 iol O-1 ;", name="g")
+
+
+def test_the_reader_leaves_unread_words_in_the_sketch_not_a_guess(wing):
+    sketch = read_route("left", wing, "O-2")
+    assert sketch.describe() == ["exit to the left"]
+
+
+def test_the_weights_file_is_checked(tmp_path):
+    bad = tmp_path / "w.json"
+    bad.write_text(json.dumps({"weights": {"no_such_feature": 1.0}}))
+    with pytest.raises(NavplanError, match="no_such_feature"):
+        RerankWeights.load(bad)
+    bad.write_text("{not json")
+    with pytest.raises(NavplanError) as e:
+        RerankWeights.load(bad)
+    assert str(bad) in str(e.value)
+    shipped = RerankWeights.load()           # the bundled weights name known features only
+    assert set(shipped.weights) <= set(FEATURES) and shipped.weights
+
+
+def test_choose_follows_the_weights():
+    a = Candidate(("ool", "iol"), greedy=True, features=[0.0] * len(FEATURES))
+    b = Candidate(("oor", "ior"), route_rank=0, features=[0.0] * len(FEATURES))
+    b.features[FEATURES.index("route_top")] = 1.0
+    assert choose([a, b], RerankWeights({"route_top": 1.0})) is b
+    assert choose([a, b], RerankWeights({"route_top": -1.0})) is a
+    assert choose([a, b], RerankWeights({})) is a          # a tie: the greedy plan
+
+
+def test_the_routes_decoder_end_to_end(tmp_path, wing):
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "tiny.pt"))
+    r = nav.translate("go out, turn right, take me to office 17", wing, "O-2", decoder="routes")
+    assert r.executable and r.reading is not None and r.decoder == "routes"
+    r = nav.translate("take me to the microscopy lab", wing, "O-2", decoder="routes")
+    assert r.behaviors == route_to(wing, "O-2", "L-1")[0]          # goal-only: the route
+    assert r.reading["destination"] and r.reading["chosen_by"] == "route search"
+    # a map without positions: the model's own candidates, no reading
+    m = load_map(EXAMPLES / "floor.json")
+    start = sorted(n for n in m.nodes if n.startswith("O-"))[0]
+    routed = nav.translate("turn left", load_map_from_line(), "O-0", decoder="routes")
+    assert routed.executable and routed.reading is None
+    assert nav.translate("turn left", m, start, decoder="routes").executable
+    # the plan is the most probable one the answer lists
+    r = nav.translate("go out, turn right, take me to office 17", wing, "O-2", decoder="routes",
+                      alternatives=4)
+    assert r.alternatives[0]["behaviors"] == r.behaviors
+    assert all(a["probability"] <= r.confidence for a in r.alternatives)
+
+
+def test_on_a_graph_map_a_runaway_walk_is_not_the_plan():
+    """A corridor that loops on itself (C-0 cf C-0, the dataset's graphs) lets a greedy walk run
+    cf to the length limit: the plan is the most probable candidate that enters a room."""
+    runaway = Candidate(("oor",) + ("cf",) * 30, greedy=True, lp=-3.0)
+    door = Candidate(("oor", "cf", "cf", "ior"), beam_rank=1, lp=-5.0)
+    plan = _most_probable_entering([runaway, door], Plan(list(runaway.behaviors), -3.0))
+    assert plan.behaviors == list(door.behaviors)
+    # none enters a room: the greedy plan stays (and the answer's checks say so)
+    alone = _most_probable_entering([runaway], Plan(list(runaway.behaviors), -3.0))
+    assert alone.behaviors == list(runaway.behaviors)
