@@ -692,7 +692,8 @@ class Reader:
             if across and not turns and goal.nth is None and not goal.last and \
                     goal.anchor is None:
                 sk.exit = ACROSS_EXIT
-            elif len(turns) == 1 and turns[0].plain and turns[0].direction is None and \
+            elif len(turns) == 1 and turns[0].plain and turns[0].direction in (None,
+                                                                              "straight") and \
                     goal.nth is None and not goal.last and goal.side is None:
                 # "leave office 3 and cross the hall to the bathroom": the room across
                 sk.exit = ACROSS_EXIT
@@ -842,7 +843,10 @@ class Reader:
     def _anchor_near(self, items, idx, texts) -> Anchor | None:
         """The anchor a count is counted from: ``the first door after the printer``, ``after
         the fridge, the next door``, ``two doors past the lifts``."""
+        clause = _clauses(texts)
         for it in items[idx + 1:idx + 3]:
+            if clause[it.start] != clause[items[idx].start] and items[idx].kind == "nth":
+                break      # "the 4th door on your left, just past the tank": where it is
             if it.kind == "relation" and it.relation == "after" and it.anchor is not None:
                 return it.anchor
             if it.kind == "relation" and it.relation == "before" and it.anchor is not None:
@@ -1000,8 +1004,11 @@ def _attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> Non
             continue
         # the words of a name or landmark said between do not part an item from its side
         # ("exit office 408 to the left")
-        spoken = {x for o in items[k + 1:k + 4] if o.kind in ("name", "landmark")
+        spoken = {x for o in items[k + 1:k + 4] if o.kind in ("name", "landmark", "relation")
                   for x in range(o.start, o.end)}
+        if it.kind == "exit":
+            spoken |= {x for x in range(it.end, min(len(texts), it.end + 6))
+                       if texts[x] in ("from", "out")}      # "exit from room 116 to the right"
         for other in items[k + 1:k + 4]:
             if other.kind == "side" and not other.extra.get("taken") and \
                     clause[other.start] == clause[it.start] and other.start - it.end <= 6 and \

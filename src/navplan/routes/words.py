@@ -291,8 +291,8 @@ def _take_back(words: list[Word]) -> tuple[list[Word], list[str]]:
         if nxt + 1 < len(words) and before + 1 < len(words) and \
                 texts[nxt + 1] == texts[before + 1] and texts[nxt + 1] not in _SENTENCE_ENDS:
             gone.add(nxt + 1)
-        if i - 1 > before and texts[i - 1] in (",", "-"):
-            gone.add(i - 1)
+        # the pause between the old word and the marker ("the second... sorry, the third")
+        gone.update(x for x in range(before + 1, i) if texts[x] in (",", "-", "."))
         drop.update(gone)
         i = max(gone) + 1
     return [w for k, w in enumerate(words) if k not in drop], notes
