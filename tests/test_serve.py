@@ -317,3 +317,22 @@ def test_serve_stops_on_sigterm_within_2_s(tmp_path, state):
     time.sleep(0.5)
     assert not [w for w in workers if Path(f"/proc/{w}").exists()
                 and "zombie" not in Path(f"/proc/{w}/status").read_text().lower()], workers
+
+
+def test_the_service_socket_sends_without_nagles_delay():
+    """TCP_NODELAY on the listening socket, inherited by each accepted connection: a small
+    answer on a kept-open connection does not wait for the client's delayed ACK (~40 ms)."""
+    import socket
+    from conftest import free_port
+    from navplan.apps.cli.cmd_serve import bind
+    sock = bind("127.0.0.1", free_port())
+    try:
+        assert sock.getsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY)
+        sock.listen(1)
+        client = socket.create_connection(sock.getsockname()[:2])
+        conn, _ = sock.accept()
+        assert conn.getsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY)
+        conn.close()
+        client.close()
+    finally:
+        sock.close()

@@ -65,6 +65,9 @@ def bind(host: str, port: int):
     sock = socket.socket(family, socket.SOCK_STREAM)
     try:
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        # no Nagle: a small answer goes out at once instead of waiting up to 40 ms for the
+        # client's delayed ACK on a kept-open connection (accepted sockets inherit it)
+        sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         sock.bind(addr)
     except OSError as e:
         sock.close()
