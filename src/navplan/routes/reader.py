@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 from ..domain import KIND_WORDS, ROOM_KINDS
 from ..maps.graph import Map
-from ..data.landmarks import landmark_key
+from ..data.landmarks import LANDMARKS, landmark_key
 from ..data.names import LETTER_KINDS, name_index
 from .sketch import ACROSS_EXIT, Anchor, DoorSpec, Sketch, TurnSpec
 from .walks import corridor_view
@@ -226,6 +226,9 @@ class Reader:
                 i = end
                 continue
             lm = self._landmark_at(texts, i)
+            if lm is None and landmark_key(t) in LANDMARKS and t not in DOOR_NOUNS and \
+                    t not in OPEN_AREAS and t not in CORRIDOR_NOUNS:
+                lm = (landmark_key(t), i + 1)     # a landmark this map does not have
             if lm is not None and t not in DOOR_NOUNS:
                 key, end = lm
                 items.append(Item("landmark", i, end, anchor=Anchor(" ".join(texts[i:end]),
@@ -467,7 +470,7 @@ class Reader:
             end = j + 1
             if end < len(texts) and texts[end] in ("turn", "turning", "hand", "side"):
                 end += 1
-            if self._into_door(texts, end):
+            if self._into_door(texts, end) or self._enters_soon(texts, end):
                 # "turn left into the next doorway", "make a right to enter office 4": the
                 # side of the door entered, not a turn at a junction
                 return Item("side", i, end, side=side, extra={"role": "goal"})
@@ -480,6 +483,18 @@ class Reader:
                 it.start = i
                 return it
         return None
+
+    def _enters_soon(self, texts: list[str], j: int) -> bool:
+        """``turn right just past the table to enter office 12``: the turn is the entry, said
+        a few words on in the same clause."""
+        for k in range(j, min(len(texts), j + 7)):
+            if texts[k] in BREAKS or texts[k] in ("and", "then"):
+                return False
+            if texts[k] == "to" and k + 1 < len(texts) and texts[k + 1] == "enter":
+                return True
+            if texts[k] == "into" and self._into_door(texts, k):
+                return True
+        return False
 
     def _into_door(self, texts: list[str], j: int) -> bool:
         """Whether ``texts[j:]`` enters a door: ``into the (next) door``, ``into office 4``,

@@ -222,6 +222,8 @@ def _goal_cost(goal, run: Run, side: int, anchors, view) -> tuple[float, float]:
         slots = anchors(goal.anchor)
         if not slots:
             anchor_cost = 0.0                      # the map lacks it: nothing to check
+            if goal.relation == "after":
+                start = None                       # nor where its count begins
         elif goal.relation == "after":
             hits = [i for i, s in enumerate(stops[:g + 1]) if s.slot in slots]
             if hits and hits[-1] < g or (hits and goal.nth is None):
@@ -254,7 +256,7 @@ def _goal_cost(goal, run: Run, side: int, anchors, view) -> tuple[float, float]:
         sides = {i for s in stops[:g + 1] for i in (0, 1) if s.doors[i] in goal.anchor.rooms}
         if sides and side not in sides:
             count_cost += COST["side"]
-    if goal.nth is not None and goal.nth > 0:
+    if goal.nth is not None and goal.nth > 0 and start is not None:
         k = sum(1 for s in stops[start:g + 1] if s.doors[side] is not None)
         count_cost += COST["count"] * min(abs(k - goal.nth), 3)
     if goal.last:
