@@ -27,7 +27,7 @@ from navplan.files import write_atomic  # noqa: E402
 # (x, y) of each room: stages bottom-up, the apps on top; the CLI starts the others
 PLACE = {"base": (2, 0), "maps": (2, 1), "data": (2, 2), "model": (2, 3), "decode": (2, 4),
          "pipeline": (2, 5), "apps": (0.6, 6.2), "draw": (2, 6.2), "http": (1.1, 7.4),
-         "ros": (2.9, 7.4), "cli": (2, 8.6)}
+         "ros": (2.9, 7.4), "mcp": (3.4, 6.2), "cli": (2, 8.6), "routes": (3.5, 3.0)}
 WHAT = {"base": "domain, config, errors,\npaths, cache, devices",
         "maps": "graphs, walks, formats, layout,\nrebuild, user maps, poses",
         "data": "dataset, tokens, vocabularies,\nlandmarks, batches",
@@ -35,6 +35,8 @@ WHAT = {"base": "domain, config, errors,\npaths, cache, devices",
         "pipeline": "api, train, evaluate,\nmetrics, reproduce, bench",
         "apps": "apps/instructions.py", "draw": "apps/draw: coordinates,\nfloor plan, pictures",
         "http": "apps/http: service, page", "ros": "apps/ros: the ROS 2 node",
+        "mcp": "apps/mcp: the agents' server",
+        "routes": "route reader, sketch,\nwalks, costs, search",
         "cli": "apps/cli: the navplan command"}
 
 
@@ -65,8 +67,8 @@ def main(out: str = str(ROOT / "docs" / "images" / "architecture.png")) -> None:
                                      mutation_scale=12, lw=0.6 + 0.25 * min(n, 12) ** 0.5,
                                      color="#4a6fa5", alpha=0.55, zorder=1))
     for room, (x, y) in PLACE.items():
-        stage = room in ("maps", "data", "model", "decode")
-        app = room in ("apps", "draw", "http", "ros", "cli")
+        stage = room in ("maps", "data", "model", "decode", "routes")
+        app = room in ("apps", "draw", "http", "ros", "cli", "mcp")
         ax.add_patch(FancyBboxPatch((x - w / 2, y - h / 2), w, h, boxstyle="round,pad=0.03",
                                     fc="#dbe9f6" if stage else ("#fde3c8" if app else "#eeeeee"),
                                     ec="#333333", lw=1.0, zorder=2))
@@ -74,7 +76,7 @@ def main(out: str = str(ROOT / "docs" / "images" / "architecture.png")) -> None:
                 zorder=3)
         ax.text(x, y - 0.14, WHAT[room], ha="center", va="center", fontsize=7, zorder=3,
                 color="#333333")
-    ax.set_xlim(-0.4, 4.0)
+    ax.set_xlim(-0.4, 4.3)
     ax.set_ylim(-0.6, 9.2)
     ax.set_axis_off()
     ax.set_title("navplan: the rooms and their imports (an arrow: imports; all point down;\n"

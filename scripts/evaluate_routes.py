@@ -26,7 +26,8 @@ from navplan.data.dataset import dataset_for
 from navplan.evaluate import predict, write_predictions
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors, score_floors
 from navplan.metrics import paired_gap, score
-from navplan.provenance import command_line, git_commit, machine_info, torch_info, utc_now
+from navplan.provenance import (command_line, git_commit, machine_info, repo_path, torch_info,
+                                 utc_now)
 from navplan.routes.search import search_routes
 
 DECODERS = ("masked", "routes")
@@ -76,7 +77,7 @@ def main(argv=None) -> int:
     (out / "predictions").mkdir(parents=True, exist_ok=True)
     nav = Navigator.load(args.model, threads=1)
     res = {"command": command_line("python scripts/evaluate_routes.py", argv),
-           "commit": git_commit(), "date": utc_now(), "model": nav.path,
+           "commit": git_commit(), "date": utc_now(), "model": repo_path(nav.path),
            "torch": torch_info(), "machine": machine_info(),
            "graphs": {"dataset": "layout rebuilt, leak-free (the model's own)",
                       "floors": "data/floors layout maps, every door drawn"},

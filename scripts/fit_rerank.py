@@ -34,7 +34,7 @@ from navplan.decode.rerank import (FEATURES, MODEL_CANDIDATES, gather_candidates
                                    route_searches)
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors
 from navplan.paths import RERANK_WEIGHTS
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.provenance import command_line, git_commit, repo_path, utc_now
 from navplan.request import instruction_tokens
 
 L2S = (0.001, 0.01, 0.1, 1.0)
@@ -130,8 +130,14 @@ def reliability(pairs, bins: int = 10) -> dict:
             conf = sum(c for c, _ in inside) / len(inside)
             acc = sum(ok for _, ok in inside) / len(inside)
             ece += len(inside) / n * abs(conf - acc)
+    right = [c for c, ok in pairs if ok]
+    wrong = [c for c, ok in pairs if not ok]
+    # AUROC: the chance that a right answer is more confident than a wrong one
+    auroc = (sum((a > b) + 0.5 * (a == b) for a in right for b in wrong)
+             / (len(right) * len(wrong))) if right and wrong else float("nan")
     return {"ece": 100 * ece, "mean_confidence": 100 * sum(c for c, _ in pairs) / max(1, n),
-            "accuracy": 100 * sum(ok for _, ok in pairs) / max(1, n)}
+            "accuracy": 100 * sum(ok for _, ok in pairs) / max(1, n), "auroc": auroc,
+            "wrong_at_0.8": 100 * sum(c >= 0.8 for c in wrong) / max(1, n)}
 
 
 def accuracy(rows, chooser) -> float:
@@ -225,7 +231,7 @@ def main(argv=None) -> int:
     w = fit(rows, l2, fw)
     doc = {"weights": dict(zip(FEATURES, w)),
            "fitted": {"command": command_line("python scripts/fit_rerank.py", argv),
-                      "commit": git_commit(), "date": utc_now(), "model": nav.path,
+                      "commit": git_commit(), "date": utc_now(), "model": repo_path(nav.path),
                       "l2": l2, "floors_weight": fw, "folds": args.folds,
                       "graphs": "dataset dev: layout rebuilt, leak-free; floors: data/floors "
                                 "layout maps",

@@ -92,10 +92,12 @@ def calibrated(tmp_path_factory):
 
 
 def test_answers_read_the_checkpoints_calibration(calibrated):
+    """The model's own decoders' answers (the routes decoder's carry its reranker's
+    probabilities instead: test_routes.py)."""
     nav = calibrated
     assert nav.info["calibration"]["method"] == "temperature"
     r = nav.translate("go out of the office and turn left", EXAMPLES / "floor.json", "O-0",
-                      alternatives=MAX_ALTERNATIVES)
+                      alternatives=MAX_ALTERNATIVES, decoder="masked")
     lps = [a["log_prob"] for a in r.alternatives]
     assert r.confidence == pytest.approx(shares(lps, 2.0)[0])
     assert r.alternatives[0]["behaviors"] == r.behaviors

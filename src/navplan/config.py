@@ -24,7 +24,9 @@ GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES, ROUTES = (
     "greedy", "masked", "masked-zang", "beam", "masked-names", "routes")
 # routes: the model's candidates and the route search's, weighed together (decode/rerank.py)
 DECODERS = (GREEDY, MASKED, MASKED_ZANG, BEAM, MASKED_NAMES, ROUTES)
-DEFAULT_DECODER = MASKED
+# what every interface answers with unless told otherwise: chosen on dev (the dataset's and
+# the floors', results/routes)
+DEFAULT_DECODER = ROUTES
 # Beam search's settings where a checkpoint records none of its own (a bundled checkpoint
 # records the ones dev chose: checkpoint.decode_settings). Read by DecodeSpec and beam_decode.
 DEFAULT_BEAM = 5                 # hypotheses kept per example

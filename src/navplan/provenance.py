@@ -52,6 +52,16 @@ def worktree_dirty(cwd: Path) -> bool:
     return bool(status.stdout.strip())
 
 
+def repo_path(path) -> str:
+    """``path`` as a results file records it: relative to the repository where it lies inside
+    it (so a file does not name the machine it was made on), else as given."""
+    root = _HERE.parents[1]                      # src/navplan -> the repository
+    try:
+        return Path(path).resolve().relative_to(root).as_posix()
+    except ValueError:
+        return str(path)
+
+
 def utc_now() -> str:
     """Now, to the second, in UTC: ``2024-05-01T12:00:00+00:00`` (results.json, checkpoints)."""
     return dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")

@@ -15,7 +15,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from ...config import DECODERS, DEFAULT_DECODER
+from ...config import DECODERS, DEFAULT_DECODER, MASKED
 from ...errors import NavplanError
 from ...files import write_all_atomic
 from .common import add_data_arg, add_device_arg, threads_int, writable_file
@@ -31,9 +31,11 @@ def register(sub) -> None:
                    help="the calibrated checkpoint to write (the same path as --model needs "
                         "--force)")
     add_data_arg(p)
-    p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
-                   help=f"the decoder whose plans are calibrated (default: {DEFAULT_DECODER}, "
-                        "what every interface decodes with unless told otherwise)")
+    p.add_argument("--decoder", choices=DECODERS, default=MASKED,
+                   help=f"the decoder whose plans are calibrated (default: {MASKED}: the "
+                        f"default {DEFAULT_DECODER} decoder's answers carry its reranker's own "
+                        "dev-fitted probability, and fall back to the model's where a map has "
+                        "no corridor positions)")
     p.add_argument("--report", metavar="PREFIX",
                    help="write PREFIX.json and PREFIX.md: figures on dev and test")
     p.add_argument("--picture", metavar="PNG", help="write the reliability diagrams")

@@ -9,7 +9,7 @@ flags made from them; the flags set their defaults, ``--ros-args -p name:=value`
     map       the map file (.json, .yaml or .graph). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
     decoder   one of config.DECODERS: greedy | masked | masked-zang | beam | masked-names | routes
-              (default masked).
+              (default routes).
     beam, alpha, require_room
               beam search's width (integer), length normalisation (double >= 0) and whether
               a plan must end in a room (bool); default: the ones the checkpoint records as
