@@ -158,3 +158,18 @@ def _sync_dir(folder: Path) -> None:
     finally:
         os.close(fd)
 
+
+
+# What one input file may hold: far past any real map (a 100,000-room layout map is ~10 MB)
+# or instruction file, and short of what a link to /dev/zero would make of memory.
+MAX_INPUT_BYTES = 256 * 2**20
+
+
+def read_bounded(f: BinaryIO, limit: int = MAX_INPUT_BYTES, what: str = "file",
+                 name: str | None = None) -> bytes:
+    """At most ``limit`` bytes of an open binary file, else a NavplanError saying it is too
+    big (a device such as /dev/zero, a runaway pipe) before memory runs out."""
+    data = f.read(limit + 1)
+    if len(data) > limit:
+        raise NavplanError(f"the {what} is too big: more than {limit:,} bytes", file=name)
+    return data

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import NavplanError
+from ..files import read_bounded
 from ..paths import EXAMPLE_INSTRUCTIONS
 
 
@@ -67,11 +68,11 @@ def read_instruction_file(path: str | Path) -> list[Line]:
     try:
         if str(path) == "-":
             stdin = getattr(sys.stdin, "buffer", None)
-            data = stdin.read() if stdin is not None else sys.stdin.read().encode(
-                "utf-8", "surrogateescape")
+            data = read_bounded(stdin, what="instructions input", name="-") \
+                if stdin is not None else sys.stdin.read().encode("utf-8", "surrogateescape")
         else:
             with open(path, "rb") as f:
-                data = f.read()
+                data = read_bounded(f, what="instructions file", name=str(path))
     except FileNotFoundError:
         raise NavplanError("instructions file not found", file=str(path)) from None
     except OSError as e:

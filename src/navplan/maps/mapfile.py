@@ -42,7 +42,7 @@ import yaml
 
 from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
-from ..files import write_atomic
+from ..files import read_bounded, write_atomic
 from .graph import Map, Triplet, node_aliases, parse_graph_line, unknown_names_message
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
@@ -117,7 +117,8 @@ class MapDoc:
 
 def _read_text(path: Path) -> str:
     try:
-        return path.read_text(encoding="utf-8")
+        with open(path, "rb") as f:
+            return read_bounded(f, what="map file", name=str(path)).decode("utf-8")
     except FileNotFoundError:
         raise NavplanError("map file not found", file=str(path)) from None
     except UnicodeDecodeError:
