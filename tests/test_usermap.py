@@ -156,11 +156,23 @@ def test_names_the_model_has_never_seen_are_warnings(tmp_path):
     vocabs = SimpleNamespace(nodes={"O-1", "O-2", "K-1", "R-1", "C-1", "C-2", "E", "W", "N", "S"},
                              attributes=set())
     _, probs = check_obj(yaml.safe_load(GOOD), vocabs=vocabs)
-    (summary,) = [q for q in probs if "vocabulary" in q.message]     # one line for all
+    (summary,) = [q for q in probs if "place name" in q.message]     # one line for all
     assert summary.token == "B-1" and "2 of 8 place name(s)" in summary.message
     assert "(B-1, C-3)" in summary.message and "it knows C-1..C-2, K-1, O-1..O-2, R-1" in \
         summary.message
     assert all(q.severity == "warning" for q in probs)
+
+
+def test_landmark_words_the_model_has_never_seen_are_a_warning_at_their_slot(tmp_path):
+    from navplan.maps.mapfile import check_map as check_file
+    known = {"O-1", "O-2", "K-1", "R-1", "B-1", "C-1", "C-2", "C-3"}
+    path = write(tmp_path, "small.yaml", GOOD)
+    probs = check_file(path, vocabs=SimpleNamespace(nodes=known, attributes=set()))
+    (w,) = [q for q in probs if "landmark" in q.message]
+    assert w.severity == "warning" and w.token == "window" and w.line == 7
+    assert "1 landmark(s) not in the model's vocabulary" in w.message
+    probs = check_file(path, vocabs=SimpleNamespace(nodes=known, attributes={"window"}))
+    assert not [q for q in probs if "landmark" in q.message]
 
 
 def test_names_that_cannot_be_node_parts_are_errors():

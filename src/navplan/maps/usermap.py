@@ -908,6 +908,15 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
             ck.warning("position parts unknown to the model (a model trained on coarse graphs "
                        "has never seen headings or slots): " + ", ".join(unknown_parts[:8])
                        + (" ..." if len(unknown_parts) > 8 else ""))
+        at = {w: where for where, words in doc.landmarks.items() for w in words}
+        unknown_lm = sorted(w for w in at if w not in vocabs.attributes)
+        if unknown_lm:
+            c, s = at[unknown_lm[0]]
+            ck.warning(f"{len(unknown_lm)} landmark(s) not in the model's vocabulary, so it "
+                       "leaves each out (a landmark the words name still counts where the "
+                       "route reader reads it): " + ", ".join(unknown_lm[:8])
+                       + (" ..." if len(unknown_lm) > 8 else ""),
+                       ("corridors", c, "slots", s, "landmarks"), token=unknown_lm[0])
     return m
 
 
