@@ -218,3 +218,16 @@ def test_on_a_graph_map_a_runaway_walk_is_not_the_plan():
     # none enters a room: the greedy plan stays (and the answer's checks say so)
     alone = _most_probable_entering([runaway], Plan(list(runaway.behaviors), -3.0))
     assert alone.behaviors == list(runaway.behaviors)
+
+
+def test_a_plan_that_enters_no_room_is_flagged_not_to_act_on():
+    from types import SimpleNamespace
+    from navplan.request import plan_warnings
+    p = SimpleNamespace(known_words=frozenset({"go", "office", "enter", "door"}),
+                        tokens=["go", "out", "and", "enter", "the", "door"], start="O-1")
+    walk = SimpleNamespace(executable=True, end_nodes={"C-0"})
+    runaway = plan_warnings(p, ["oor"] + ["cf"] * 30, walk)
+    assert any("does not end by entering a room" in w for w in runaway)
+    walk = SimpleNamespace(executable=True, end_nodes={"O-4"})
+    for plan in (["oor", "cf", "ior"], ["oio"]):
+        assert not any("entering a room" in w for w in plan_warnings(p, plan, walk))

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .data.tokenize import shown as shown_token, tokenize
+from .domain import ACROSS, DOOR_ENTRIES
 from .errors import NavplanError
 from .maps.graph import Map
 from .maps.mapfile import load_map, map_from_obj
@@ -122,6 +123,12 @@ def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
     if behaviors and not ENDING_WORDS & set(p.tokens):
         out.append("the instruction does not say where to end (no word such as enter, into, "
                    "door or is): the end is the model's guess")
+    if behaviors and behaviors[-1] not in DOOR_ENTRIES and behaviors[-1] != ACROSS:
+        # the routes decoder prefers any plan it weighed that enters a room
+        # (navplan.decode.rerank), so here none did: a walk along a corridor, maybe to the
+        # step limit, not a destination
+        out.append("the plan does not end by entering a room (it stops in a corridor, where "
+                   "no plan the model learnt ends): check it before acting on it")
     if behaviors and walk.executable and set(walk.end_nodes) == {p.start}:
         out.append(f"the plan ends where it started ({p.start}): it leaves and comes back")
     return out
