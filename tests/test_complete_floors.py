@@ -218,3 +218,16 @@ def test_a_tiny_model_trains_with_complete_floors_mixed_in(glove, tmp_path, kind
     assert [e.graph.triplets for e in first] == [e.graph.triplets for e in again]
     best = train(ds, cfg, tmp_path / "run", progress=False)
     assert best.is_file()
+
+
+def test_digit_ordinals_are_read_though_the_tokenizer_splits_them():
+    from navplan.data.counting import ordinals
+    from navplan.analysis import word_class
+    toks = tokenize("Take the 3rd door on the left, then the second door on the right")
+    assert toks[2:4] == ["3", "rd"]          # why the pair must be joined back
+    found = ordinals(toks)
+    assert [(o.n, o.side, o.start, o.noun) for o in found] == [(3, 0, 2, "door"),
+                                                               (2, 1, 11, "door")]
+    assert [o.n for o in ordinals(tokenize("the 12th room to your right"))] == [12]
+    assert ordinals(tokenize("go past 3 doors on the left")) == []     # a count, not an ordinal
+    assert word_class("rd") == "number"

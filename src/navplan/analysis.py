@@ -27,7 +27,9 @@ DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "a
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",
              "leave", "go", "take", "make", "pass", "past", "keep", "until", "towards", "toward"}
 NUMBER = {"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth",
-          "tenth", "one", "two", "three", "four", "five", "six", "next", "last", "1st", "2nd", "3rd"}
+          "tenth", "one", "two", "three", "four", "five", "six", "next", "last",
+          # "3rd" reaches here as 3, rd (data.tokenize splits digits from letters)
+          "st", "nd", "rd", "th"}
 # the words that name a place: every node kind's name, and more
 PLACE = {*KINDS, "hallway", "lobby", "door", "doors", "intersection", "junction", "offices",
          "rooms", "halls", "hallways"}

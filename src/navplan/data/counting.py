@@ -145,23 +145,46 @@ def ordinals(tokens: Sequence[str], next_is_first: bool = False) -> list[Ordinal
     door"). Turns ("the second right") are not doors and are left out. ``next_is_first``:
     "the next door on the left" counts as "the first" (it does for what a map may add; the
     writers' rates are of the plain ordinals)."""
-    toks = [t.lower() for t in tokens]
+    toks, where = _joined_ordinals([t.lower() for t in tokens])
     out = []
     for i, t in enumerate(toks):
         n = _ORDINAL_VALUE.get(t)
+        if n is None and t[:-2].isdigit() and t[-2:] in _SUFFIXES:
+            n = int(t[:-2])
         if n is None and next_is_first and t in ("next", "immediate"):
             n = 1
         if n is None or i + 1 >= len(toks):
             continue
         nxt = toks[i + 1]
         if nxt in SIDE_WORDS and i + 2 < len(toks) and toks[i + 2] in _COUNTED:
-            out.append(Ordinal(n, SIDE_WORDS.index(nxt), i, toks[i + 2]))
+            out.append(Ordinal(n, SIDE_WORDS.index(nxt), where[i], toks[i + 2]))
             continue
         if nxt in _COUNTED:
             m = _SIDE_TAIL.match(" ".join(toks[i + 2:i + 5]))
             if m:
-                out.append(Ordinal(n, SIDE_WORDS.index(m.group(3)), i, nxt))
+                out.append(Ordinal(n, SIDE_WORDS.index(m.group(3)), where[i], nxt))
     return out
+
+
+_SUFFIXES = ("st", "nd", "rd", "th")
+
+
+def _joined_ordinals(toks: list[str]) -> tuple[list[str], list[int]]:
+    """The tokenizer splits "3rd" into ``3``, ``rd``: each such pair joined back into one
+    token, with every token's index in the original list (an ordinal's ``start``)."""
+    out, where = [], []
+    i = 0
+    while i < len(toks):
+        if toks[i].isdigit() and len(toks[i]) <= 3 and i + 1 < len(toks) \
+                and toks[i + 1] in _SUFFIXES:
+            out.append(toks[i] + toks[i + 1])
+            where.append(i)
+            i += 2
+            continue
+        out.append(toks[i])
+        where.append(i)
+        i += 1
+    return out, where
 
 
 def relative(tokens: Sequence[str], o: Ordinal) -> bool:
