@@ -40,4 +40,4 @@ clean:
 # the rebuilt graphs are cached outside the checkout, where navplan.data.dataset.cache_dir()
 # puts them: $NAVPLAN_CACHE, default ~/.cache/navplan
 clean-cache:
-	rm -rf "$${NAVPLAN_CACHE:-$$HOME/.cache/navplan}"
+	rm -rf "$${NAVPLAN_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/navplan}"

@@ -235,3 +235,15 @@ def test_a_cache_changed_after_it_was_written_is_rebuilt_not_read(tmp_path, caps
     assert "cache_digests" not in again.manifest             # the record stays in the cache
     load_dataset(data, **COARSE)
     assert capsys.readouterr().err == ""                     # read as written: no note
+
+
+def test_the_graph_cache_follows_the_xdg_convention(monkeypatch, tmp_path):
+    from navplan.data.dataset import cache_dir
+    monkeypatch.delenv("NAVPLAN_CACHE", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert cache_dir() == tmp_path / "xdg" / "navplan"
+    monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "mine"))
+    assert cache_dir() == tmp_path / "mine"
+    monkeypatch.delenv("NAVPLAN_CACHE")
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    assert cache_dir() == Path.home() / ".cache" / "navplan"

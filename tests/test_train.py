@@ -177,6 +177,8 @@ def test_bench_functions_on_tiny_data(glove):
     assert machine_info()["cores"] >= 1
     assert percentile([1.0, 2.0, 3.0, 4.0, 5.0], 50) == 3.0
     assert percentile([1.0, 2.0], 100) == 2.0 and percentile([7.0], 99) == 7.0
+    with pytest.raises(ValueError, match="no timings"):
+        percentile([], 50)
 
 
 class _RunsCode:

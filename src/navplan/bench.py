@@ -23,6 +23,7 @@ from __future__ import annotations
 import statistics
 import time
 
+import numpy as np
 import torch
 from torch.profiler import ProfilerActivity, profile
 from torch.utils.flop_counter import FlopCounterMode
@@ -164,14 +165,10 @@ def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops
 # ---------------------------------------------------------------------------- translate
 
 def percentile(xs: list[float], q: float) -> float:
-    """Linear-interpolated percentile, q in [0, 100]."""
-    s = sorted(xs)
-    if len(s) == 1:
-        return s[0]
-    pos = (len(s) - 1) * q / 100
-    lo = int(pos)
-    hi = min(lo + 1, len(s) - 1)
-    return s[lo] + (s[hi] - s[lo]) * (pos - lo)
+    """Linear-interpolated percentile (numpy's default), q in [0, 100]."""
+    if len(xs) == 0:
+        raise ValueError("a percentile of no timings: nothing was measured")
+    return float(np.percentile(xs, q))
 
 
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,

@@ -209,7 +209,10 @@ def _digest(root: Path, splits) -> str:
 
 
 def cache_dir() -> Path:
-    return Path(os.environ.get("NAVPLAN_CACHE", Path.home() / ".cache" / "navplan"))
+    if os.environ.get("NAVPLAN_CACHE"):
+        return Path(os.environ["NAVPLAN_CACHE"])
+    # the XDG base directory convention: $XDG_CACHE_HOME, else ~/.cache
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "navplan"
 
 
 def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
