@@ -58,12 +58,16 @@ def test_check_compares_every_table_the_readme_names(tmp_path):
 #                     <!-- readme-test: file: NAME -->
 # unless the line before the fence is the marker
 #     <!-- readme-test: skip: <why> -->
+# A block that reads Zang et al.'s dataset says so with
+#     <!-- readme-test: data: <what it reads> -->
+# and runs where the dataset is (NAVPLAN_DATA, else ../shared/zang2018), else skips saying why:
+# the README promises that Python and the package index are enough for the rest.
 # A fence without a language is output or a listing and is never run; any other language, or a
 # yaml block with neither marker, fails test_every_code_block_is_run_or_says_why.
 
 PAGES = ["README.md", *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "docs").glob("*.md")),
          "results/README.md"]
-MARKER = re.compile(r"^<!-- readme-test: (?P<kind>skip|file): (?P<arg>\S.*?) -->$")
+MARKER = re.compile(r"^<!-- readme-test: (?P<kind>skip|file|data): (?P<arg>\S.*?) -->$")
 FENCE = re.compile(r"^```(?P<lang>\w*)\s*$")
 RUN_LANGS = ("sh", "python")
 
@@ -80,7 +84,8 @@ def blocks(text: str) -> list[dict]:
             out.append({"lang": m["lang"], "code": "\n".join(lines[i + 1:j]) + "\n",
                         "line": i + 1,
                         "skip": marker["arg"] if marker and marker["kind"] == "skip" else None,
-                        "file": marker["arg"] if marker and marker["kind"] == "file" else None})
+                        "file": marker["arg"] if marker and marker["kind"] == "file" else None,
+                        "data": marker["arg"] if marker and marker["kind"] == "data" else None})
             marker, i = None, j + 1
             continue
         mk = MARKER.match(lines[i].strip())
@@ -105,7 +110,12 @@ def test_blocks_convention():
     assert b[0]["code"] == "echo run\n" and b[4]["code"] == "k: v\n"
     with pytest.raises(AssertionError, match="not right before a fence"):
         blocks("<!-- readme-test: skip: x -->\ntext\n```sh\nls\n```\n")
+    (d,) = blocks("<!-- readme-test: data: dev.answer -->\n```sh\nnavplan data report\n```\n")
+    assert d["data"] == "dev.answer" and d["skip"] is None and runs(d)
 
+
+DATA = Path(os.environ.get("NAVPLAN_DATA", ROOT.parent / "shared" / "zang2018"))
+HAS_DATA = (DATA / "train.instruction").is_file()
 
 PAGE_BLOCKS = {page: blocks((ROOT / page).read_text(encoding="utf-8")) for page in PAGES}
 
@@ -147,7 +157,7 @@ def _scratch(tmp: Path, page: str) -> tuple[Path, dict]:
         (cwd / name).symlink_to(ROOT / name)
     if any("results/" in b["code"] for b in STEPS[page]):
         shutil.copytree(ROOT / "results", cwd / "results")   # blocks may write beside it
-    data = Path(os.environ.get("NAVPLAN_DATA", ROOT.parent / "shared" / "zang2018"))
+    data = DATA
     (tmp / "shared").mkdir()
     (tmp / "shared" / "zang2018").symlink_to(data.resolve())
     bin_dir = tmp / "bin"
@@ -183,6 +193,9 @@ def page_runner(tmp_path_factory):
         st = state[page]
         while st["done"] < index:          # what a reader ran before this block, once
             earlier = STEPS[page][st["done"]]
+            if earlier["data"] and not HAS_DATA:
+                st["done"] += 1
+                continue
             proc = step(page, earlier, st["cwd"], st["env"])
             assert proc.returncode == 0, f"{page}:{earlier['line']}, run before, failed"
             st["done"] += 1
@@ -197,6 +210,9 @@ def page_runner(tmp_path_factory):
     pytest.param(p, i, id=f"{p}-line{b['line']}") for p in PAGES for i, b in enumerate(STEPS[p])])
 def test_page_block_runs_as_written(page, index, page_runner):
     block = STEPS[page][index]
+    if block["data"] and not HAS_DATA:
+        pytest.skip(f"{page}:{block['line']} reads the dataset ({block['data']}), which is not "
+                    f"at {DATA}: set NAVPLAN_DATA to Zang et al.'s data folder to run it")
     proc = page_runner(page, index)
     assert proc.returncode == 0, (f"{page}: the block at line {block['line']} failed:\n"
                                   f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")

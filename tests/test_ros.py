@@ -23,8 +23,8 @@ from pathlib import Path
 import pytest
 
 pytest.importorskip(
-    "rclpy", reason="ROS 2 tests need rclpy: pip install -e '.[test,ros]' (or make test "
-                    "EXTRAS=test,ros)")
+    "rclpy", reason="ROS 2 tests need rclpy: pip install -e '.[test,ros]' (make test "
+                    "installs it)")
 
 from rclpy.context import Context  # noqa: E402
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
@@ -784,12 +784,13 @@ def test_process_stops_within_2_s_on_sigterm_while_busy(ros_env, tmp_path, state
 
 
 def test_readme_ros_section_runs_as_written(ros_env, api):
-    """docs/ros.md's commands, verbatim, in the project's venv (as `make test EXTRAS=test,ros`
-    and CI run): its `make install` is then a no-op, and what it prints is the API's answer."""
+    """docs/ros.md's commands, verbatim, in the project's venv (as `make test` and CI run, with
+    the default extras): its `make install` is then a no-op, and what it prints is the API's
+    answer."""
     if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve() \
-            or not (ROOT / ".venv" / ".installed-test,ros").exists():
-        pytest.skip("docs/ros.md's ROS 2 commands run from the project's venv: make test "
-                    "EXTRAS=test,ros")
+            or not (ROOT / ".venv" / ".installed-test,ros,mcp").exists():
+        pytest.skip("docs/ros.md's ROS 2 commands run from the project's venv as `make test` "
+                    "installs it (its default extras: test,ros,mcp)")
     page = (ROOT / "docs" / "ros.md").read_text()
     section = page.split("## Trying it out\n", 1)[1].split("\n## ", 1)[0]
     script = section.split("```sh\n", 1)[1].split("\n```", 1)[0]
