@@ -231,3 +231,20 @@ def test_a_plan_that_enters_no_room_is_flagged_not_to_act_on():
     walk = SimpleNamespace(executable=True, end_nodes={"O-4"})
     for plan in (["oor", "cf", "ior"], ["oio"]):
         assert not any("entering a room" in w for w in plan_warnings(p, plan, walk))
+
+
+def test_a_walk_can_start_in_a_corridor_and_counts_from_where_the_robot_stands(wing):
+    """A start from a robot's pose is a corridor position: the walks begin there, facing its
+    heading, and its own slot's doors are the first it passes."""
+    view = corridor_view(wing)
+    (here,) = [s for s in view.stops.values() if s.doors == ("O-3", "O-4")
+               and s.ahead and view.stops[s.ahead].doors == ("O-5", "O-6")]   # slot 1, east
+    walks = enumerate_walks(view, here.node)
+    assert walks and all(wing.walk(here.node, list(w.behaviors)).end_nodes == {w.end}
+                         for w in walks)
+    assert {w.behaviors for w in walks if len(w.behaviors) == 1} == {("iol",), ("ior",)}
+    plan, _ = best(wing, "Enter the office on your right.", start=here.node)
+    assert wing.walk(here.node, plan).end_nodes == {"O-4"}
+    plan, _ = best(wing, "Pass two doors on your right and go into the next one.",
+                   start=here.node)
+    assert wing.walk(here.node, plan).end_nodes == {"O-8"}      # O-4, O-6 passed

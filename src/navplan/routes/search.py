@@ -56,7 +56,7 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     """The sketch of ``instruction`` and the ``k`` walks from ``start`` that fit it best; None
     on a map without corridor positions (a graph map: nothing to count on)."""
     view = corridor_view(m)
-    if view is None or start not in view.exits:
+    if view is None or (start not in view.exits and start not in view.stops):
         return None
     sketch = read_route(instruction, m, start)
     walks = enumerate_walks(view, start, max_turns=MAX_TURNS)

@@ -27,6 +27,7 @@ from ..data.landmarks import landmark_key
 ENTER_BY_SIDE = {side: b for b, side in DOOR_ENTRIES.items()}     # 0 -> iol, 1 -> ior
 MAX_BEHAVIORS = 40          # longest walk weighed (the dataset's longest plan: 22)
 MAX_WALKS = 20_000          # walks listed before the search stops widening
+FROM_CORRIDOR = "start"     # the entry of a walk's first run where it starts in a corridor
 
 
 @dataclass(frozen=True)
@@ -142,10 +143,17 @@ class Walk:
 
 def enumerate_walks(view: CorridorView, start: str, max_turns: int = 3,
                     max_behaviors: int = MAX_BEHAVIORS) -> list[Walk]:
-    """Every walk from ``start`` that enters a room other than ``start``, with at most
+    """Every walk from ``start`` (a room, or a corridor position) that enters a room other than
+    ``start``, with at most
     ``max_turns`` turns and hall crossings, ``max_behaviors`` behaviors, and no slot visited
     twice (a walk never needs to come back). In a fixed order (the map's)."""
     out: list[Walk] = []
+    if start in view.stops:
+        # a robot in a corridor (a start from its pose): the first run begins where it stands,
+        # facing the way its position heads, and counts from its own slot
+        _runs(view, start, start, FROM_CORRIDOR, [], [], {view.stops[start].slot}, max_turns,
+              max_behaviors, out)
+        return out
     for b, to in view.exits.get(start, ()):
         if b == ACROSS:
             if to != start:
