@@ -6,8 +6,11 @@ sets: the dataset's dev split (its layout-rebuilt, leak-free graphs, as the mode
 and the floors dev set (data/floors). The weights are a conditional logit over each request's
 candidates with an L2 penalty; the penalty and the floors' weight are chosen by
 cross-validation (the dataset's dev in 5 folds, the floors building by building, so no fold
-scores a building it was fitted on), and the final weights are fitted on all of dev. Test
-splits are never read.
+scores a building it was fitted on), and the final weights are fitted on all of dev. Beside
+them: the confidence of a request that only names a place (how often the route there was the
+gold plan on dev) and the clarify margin with the best F1 on the held-out answers. The
+calibration figures (ECE, AUROC, wrong answers at >= 0.8, with 95% bootstrap intervals) are of
+the held-out answers, as the decoder gives them. Test splits are never read.
 
     python scripts/fit_rerank.py                       # collect, cross-validate, write
     python scripts/fit_rerank.py --out /tmp/rerank.json --folds 5
@@ -30,8 +33,9 @@ from navplan.data.batch import BatchItem, example_items, make_batch
 from navplan.data.dataset import dataset_for
 from navplan.decode import encode
 from navplan.decode.dispatch import beam_nbest, greedy_decode
-from navplan.decode.rerank import (FEATURES, MODEL_CANDIDATES, gather_candidates,
-                                   route_searches)
+from navplan.calibration import choose_margin, clarify_scores
+from navplan.decode.rerank import (FEATURES, MODEL_CANDIDATES, destination_probabilities,
+                                   gather_candidates, route_searches)
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors
 from navplan.paths import RERANK_WEIGHTS
 from navplan.provenance import command_line, git_commit, repo_path, utc_now
@@ -60,8 +64,10 @@ def collect(nav, items, progress: str) -> list[dict]:
                 beams = beam_nbest(model, batch, MODEL_CANDIDATES, memory=memory)
                 searches = route_searches(batch)
                 cands = gather_candidates([model], batch, [memory], greedy, searches, beams)
-            for it, cs in zip(chunk, cands):
+            for it, cs, search in zip(chunk, cands, searches):
                 out.append({"id": it["id"], "group": it["group"], "set": it["set"],
+                            "destination": search is not None
+                            and search.destination is not None,
                             "features": [c.features for c in cs],
                             "gold": [list(c.behaviors) == it["gold"] for c in cs],
                             "greedy": [c.greedy for c in cs],
@@ -110,17 +116,56 @@ def pick(r, w) -> int:
     return max(range(len(scores)), key=lambda i: (scores[i], -i))
 
 
-def chosen_probability(r, w) -> float:
-    """The reranker's probability of the candidate it picks: the answer's confidence."""
+def probabilities(r, w) -> list[float]:
     scores = [sum(a * b for a, b in zip(w, f)) for f in r["features"]]
     top = max(scores)
     e = [math.exp(x - top) for x in scores]
-    return max(e) / sum(e)
+    return [v / sum(e) for v in e]
+
+
+def answer(r, w, destination_confidence: float) -> tuple[int, list[float]]:
+    """What the routes decoder answers (navplan.decode.rerank.rerank_decode): the chosen
+    candidate and every candidate's probability; a request that only names a place is the
+    route there, at the fitted confidence."""
+    probs = probabilities(r, w)
+    if r["destination"] and any(r["route_top"]):
+        top = r["route_top"].index(True)
+        return top, destination_probabilities(probs, top, destination_confidence)
+    return pick(r, w), probs
+
+
+def destination_confidence(rows) -> float:
+    """How often the route to the place a request names was the gold plan (1 with none)."""
+    dest = [r for r in rows if r["destination"] and any(r["route_top"])]
+    return (sum(r["gold"][r["route_top"].index(True)] for r in dest) / len(dest)
+            if dest else 1.0)
+
+
+def auroc(pairs) -> float:
+    """The chance that a right answer is more confident than a wrong one (ties half), from
+    ranks (Mann-Whitney)."""
+    order = sorted(range(len(pairs)), key=lambda i: pairs[i][0])
+    ranks = [0.0] * len(pairs)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and pairs[order[j + 1]][0] == pairs[order[i]][0]:
+            j += 1
+        for t in range(i, j + 1):
+            ranks[order[t]] = (i + j) / 2 + 1
+        i = j + 1
+    n_right = sum(ok for _, ok in pairs)
+    n_wrong = len(pairs) - n_right
+    if not n_right or not n_wrong:
+        return float("nan")
+    rank_sum = sum(rk for rk, (_, ok) in zip(ranks, pairs) if ok)
+    return (rank_sum - n_right * (n_right + 1) / 2) / (n_right * n_wrong)
 
 
 def reliability(pairs, bins: int = 10) -> dict:
     """Expected calibration error and the mean confidence against the accuracy, of
-    (confidence, right) pairs, in equal-width bins."""
+    (confidence, right) pairs, in equal-width bins; AUROC; the wrong answers at confidence
+    >= 0.8, as a share of all answers."""
     n = len(pairs)
     ece = 0.0
     for b in range(bins):
@@ -130,14 +175,24 @@ def reliability(pairs, bins: int = 10) -> dict:
             conf = sum(c for c, _ in inside) / len(inside)
             acc = sum(ok for _, ok in inside) / len(inside)
             ece += len(inside) / n * abs(conf - acc)
-    right = [c for c, ok in pairs if ok]
     wrong = [c for c, ok in pairs if not ok]
-    # AUROC: the chance that a right answer is more confident than a wrong one
-    auroc = (sum((a > b) + 0.5 * (a == b) for a in right for b in wrong)
-             / (len(right) * len(wrong))) if right and wrong else float("nan")
     return {"ece": 100 * ece, "mean_confidence": 100 * sum(c for c, _ in pairs) / max(1, n),
-            "accuracy": 100 * sum(ok for _, ok in pairs) / max(1, n), "auroc": auroc,
-            "wrong_at_0.8": 100 * sum(c >= 0.8 for c in wrong) / max(1, n)}
+            "accuracy": 100 * sum(ok for _, ok in pairs) / max(1, n), "auroc": auroc(pairs),
+            "wrong_at_0.8": 100 * sum(c >= 0.8 for c in wrong) / max(1, n),
+            "wrong_at_0.8_count": sum(c >= 0.8 for c in wrong), "n": n}
+
+
+def with_intervals(pairs, rounds: int = 500, seed: int = 0) -> dict:
+    """:func:`reliability`, and a 95% bootstrap interval (over requests) of each figure."""
+    point = reliability(pairs)
+    rng = random.Random(seed)
+    draws = [reliability([pairs[rng.randrange(len(pairs))] for _ in pairs])
+             for _ in range(rounds)]
+    for key in ("ece", "auroc", "wrong_at_0.8", "accuracy", "mean_confidence"):
+        xs = sorted(d[key] for d in draws if d[key] == d[key])
+        if xs:
+            point[key + "_95"] = [xs[int(0.025 * (len(xs) - 1))], xs[int(0.975 * (len(xs) - 1))]]
+    return point
 
 
 def accuracy(rows, chooser) -> float:
@@ -157,22 +212,36 @@ def folds_of(rows, k: int, seed: int = 0) -> list[int]:
 
 
 def cross_validate(rows, k, l2, fw, calibration: bool = False):
+    """Each setting's accuracy on held-out folds; with ``calibration``, the held-out answers'
+    confidence figures (with intervals), and the clarify margin chosen on them with its F1."""
     fold = folds_of(rows, k)
     chosen = [None] * len(rows)
     probs = [None] * len(rows)
     for f in range(k):
-        w = fit([r for r, g in zip(rows, fold) if g != f], l2, fw)
+        train = [r for r, g in zip(rows, fold) if g != f]
+        w = fit(train, l2, fw)
+        dc = destination_confidence(train)
         for i, (r, g) in enumerate(zip(rows, fold)):
             if g == f:
-                chosen[i] = pick(r, w)
-                probs[i] = chosen_probability(r, w)
+                chosen[i], probs[i] = answer(r, w, dc)
     out = {s: accuracy([r for r in rows if r["set"] == s],
                        lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
            for s in ("dataset", "floors")}
     if calibration:
-        out["calibration"] = {s: reliability([(p, bool(r["gold"][c])) for r, c, p in
-                                              zip(rows, chosen, probs) if r["set"] == s])
+        out["calibration"] = {s: with_intervals([(p[c], bool(r["gold"][c])) for r, c, p in
+                                                 zip(rows, chosen, probs) if r["set"] == s])
                               for s in ("dataset", "floors")}
+        # asking: where the chosen plan's probability is within the margin of the next one;
+        # it helps where the chosen plan is wrong and that next one right
+        cases = {s: [] for s in ("dataset", "floors")}
+        for r, c, p in zip(rows, chosen, probs):
+            others = [i for i in range(len(p)) if i != c]
+            if others:
+                j = max(others, key=lambda i: p[i])
+                cases[r["set"]].append((p[c] - p[j], (not r["gold"][c]) and r["gold"][j]))
+        margin = choose_margin(cases["dataset"] + cases["floors"])["margin"]
+        out["clarify"] = {"margin": margin, **{s: clarify_scores(cases[s], margin)
+                                               for s in cases}}
     return out
 
 
@@ -188,9 +257,10 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     nav = Navigator.load(args.model, threads=1)
     feats = Path(args.features)
-    if feats.is_file():
-        rows = json.loads(feats.read_text())
-    else:
+    rows = json.loads(feats.read_text()) if feats.is_file() else None
+    if rows is not None and not all("destination" in r for r in rows):
+        rows = None          # collected before requests that only name a place were marked
+    if rows is None:
         cfg = nav.model.config
         ds = dataset_for(cfg, args.data)
         dev = ds.examples["dev"]
@@ -230,6 +300,8 @@ def main(argv=None) -> int:
           f"{json.dumps(grid[best]['calibration'])}")
     w = fit(rows, l2, fw)
     doc = {"weights": dict(zip(FEATURES, w)),
+           "destination_confidence": destination_confidence(rows),
+           "clarify_margin": grid[best]["clarify"]["margin"],
            "fitted": {"command": command_line("python scripts/fit_rerank.py", argv),
                       "commit": git_commit(), "date": utc_now(), "model": repo_path(nav.path),
                       "l2": l2, "floors_weight": fw, "folds": args.folds,

@@ -177,6 +177,18 @@ def test_the_weights_file_is_checked(tmp_path):
     assert str(bad) in str(e.value)
     shipped = RerankWeights.load()           # the bundled weights name known features only
     assert set(shipped.weights) <= set(FEATURES) and shipped.weights
+    assert 0.5 < shipped.destination_confidence < 1.0 and 0 < shipped.clarify_margin < 1
+    bad.write_text(json.dumps({"weights": {}, "destination_confidence": 1.5}))
+    with pytest.raises(NavplanError, match="destination_confidence must be from 0 to 1"):
+        RerankWeights.load(bad)
+
+
+def test_a_request_that_names_a_place_is_as_sure_as_such_routes_were_on_dev():
+    from navplan.decode.rerank import destination_probabilities
+    probs = destination_probabilities([0.1, 0.6, 0.3], 0, 0.85)
+    assert probs[0] == 0.85 and probs[1] == pytest.approx(0.15 * 2 / 3)
+    assert sum(probs) == pytest.approx(1.0) and max(probs) == probs[0]
+    assert destination_probabilities([1.0], 0, 0.85) == [0.85]
 
 
 def test_choose_follows_the_weights():

@@ -83,13 +83,15 @@ def weigh(calibration: Calibration, m: Map, start: str, behaviors, log_prob: flo
     return probs[0], alts[:k], clarify
 
 
-def weigh_reranked(calibration: Calibration, m: Map, start: str, candidates, k: int
-                   ) -> tuple[float, list[dict], str | None]:
+def weigh_reranked(calibration: Calibration, m: Map, start: str, candidates, k: int,
+                   margin: float | None = None) -> tuple[float, list[dict], str | None]:
     """The same three from the routes decoder's candidates, ``(behaviors, probability,
     log_prob)`` best first (decode/rerank.py): its reranker's probabilities, fitted on dev
-    (the dataset's and the floors'), stand for the calibration's."""
+    (the dataset's and the floors'), stand for the calibration's, and its clarify ``margin``
+    (fitted with them; None: the calibration's) for the calibration's."""
+    margin = calibration.margin if margin is None else margin
     alts = [alternative(m, start, b, p, lp) for b, p, lp in candidates]
     clarify = None
-    if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < calibration.margin:
+    if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < margin:
         clarify = clarify_question(m, start, alts[0]["behaviors"], alts[1]["behaviors"])
     return alts[0]["probability"], alts[:k], clarify

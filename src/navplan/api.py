@@ -363,8 +363,10 @@ class Navigator:
                 results[-1].warnings += reading_warnings(plan.reading)
             r = results[-1]
             if plan.reading is not None:
+                margin = r.reading.pop("clarify_margin", None)
                 r.confidence, r.alternatives, r.clarify = weigh_reranked(
-                    self.calibration, p.map, p.start, r.reading.pop("candidates"), k)
+                    self.calibration, p.map, p.start, r.reading.pop("candidates"), k,
+                    margin)
             else:
                 r.confidence, r.alternatives, r.clarify = weigh(
                     self.calibration, p.map, p.start, r.behaviors, r.log_prob, others[i],

@@ -64,9 +64,13 @@ class Candidate:
 
 @dataclass(frozen=True)
 class RerankWeights:
-    """A fitted conditional logit: one weight per feature name."""
+    """A fitted conditional logit: one weight per feature name; with it, fitted on the same dev
+    rows, the confidence of a request that only names a place (how often the route there was
+    right) and the clarify margin of the reranker's probabilities (None: the model's own)."""
     weights: dict[str, float]
     source: str = ""
+    destination_confidence: float = 1.0
+    clarify_margin: float | None = None
 
     @classmethod
     def load(cls, path: str | Path = RERANK_WEIGHTS) -> "RerankWeights":
@@ -74,13 +78,20 @@ class RerankWeights:
         try:
             doc = json.loads(p.read_text(encoding="utf-8"))
             weights = {str(k): float(v) for k, v in doc["weights"].items()}
+            dest = float(doc.get("destination_confidence", 1.0))
+            margin = doc.get("clarify_margin")
+            margin = None if margin is None else float(margin)
         except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
             raise NavplanError(f"cannot read the reranker's weights: {e}", file=str(p)) from None
         unknown = sorted(set(weights) - set(FEATURES))
         if unknown:
             raise NavplanError(f"unknown reranker feature(s) {', '.join(unknown)} (expected "
                                f"some of {', '.join(FEATURES)})", file=str(p))
-        return cls(weights, str(p))
+        for name, v in (("destination_confidence", dest), ("clarify_margin", margin)):
+            if v is not None and not 0.0 <= v <= 1.0:
+                raise NavplanError(f"the reranker's {name} must be from 0 to 1", file=str(p),
+                                   token=str(v))
+        return cls(weights, str(p), dest, margin)
 
     def vector(self) -> list[float]:
         return [self.weights.get(f, 0.0) for f in FEATURES]
@@ -217,7 +228,8 @@ def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list
         if search.destination is not None:
             # a request that only names a place is a route there (navplan route's plan)
             c = next(c for c in cs if c.route_rank == 0)
-            probs = [1.0 if o is c else 0.0 for o in cs]
+            probs = destination_probabilities(probs, cs.index(c),
+                                              weights.destination_confidence)
         else:
             c = choose(cs, weights)
         chosen = plan if c.greedy else Plan(list(c.behaviors), c.lp)
@@ -226,6 +238,7 @@ def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list
         # and alternatives (navplan.api), fitted on dev as the weights are
         chosen.reading["candidates"] = sorted(
             ((list(o.behaviors), p, o.lp) for o, p in zip(cs, probs)), key=lambda t: -t[1])
+        chosen.reading["clarify_margin"] = weights.clarify_margin
         out.append(chosen)
     return out
 
@@ -240,6 +253,16 @@ def _most_probable_entering(cands: list[Candidate], greedy: Plan) -> Plan:
         return greedy
     c = max(entering, key=lambda c: (c.lp, c.greedy))
     return greedy if c.greedy else Plan(list(c.behaviors), c.lp)
+
+
+def destination_probabilities(probs: list[float], route: int, confidence: float
+                              ) -> list[float]:
+    """A request that only names a place: the route there (candidate ``route``) gets the
+    fitted ``confidence`` (how often such a route was right on dev: the name may be read as
+    the wrong room), the other candidates the rest in the reranker's proportions."""
+    rest = sum(p for i, p in enumerate(probs) if i != route)
+    share = (1.0 - confidence) / rest if rest > 0 else 0.0
+    return [confidence if i == route else p * share for i, p in enumerate(probs)]
 
 
 def scores_of(cands: list[Candidate], weights: RerankWeights) -> list[float]:
