@@ -291,8 +291,10 @@ def main(argv=None) -> int:
             grid[f"l2={l2} floors_weight={fw}"] = cv
             print(f"l2 {l2:<6} floors weight {fw:<5} CV dataset dev {cv['dataset']:.2f}  "
                   f"floors {cv['floors']:.2f}", flush=True)
-    # the setting whose mean of the two dev sets' CV accuracy is highest
-    best = max(grid, key=lambda k: (grid[k]["dataset"] + grid[k]["floors"]) / 2)
+    # the setting whose mean of the two dev sets' CV accuracy is highest; among ties the
+    # stronger penalty (the simpler model)
+    best = max(grid, key=lambda k: (round((grid[k]["dataset"] + grid[k]["floors"]) / 2, 9),
+                                    float(k.split()[0].split("=")[1])))
     l2 = float(best.split()[0].split("=")[1])
     fw = float(best.split()[1].split("=")[1])
     grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True)

@@ -260,3 +260,17 @@ def test_a_walk_can_start_in_a_corridor_and_counts_from_where_the_robot_stands(w
     plan, _ = best(wing, "Pass two doors on your right and go into the next one.",
                    start=here.node)
     assert wing.walk(here.node, plan).end_nodes == {"O-8"}      # O-4, O-6 passed
+
+
+def test_a_request_the_model_cannot_read_still_gets_the_route_to_the_place_it_names(
+        tmp_path, wing):
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "tiny.pt"))
+    assert not nav.vocabs.knows("microscopy")
+    r = nav.translate("microscopy?", wing, "O-2")           # the default: routes
+    assert r.behaviors == route_to(wing, "O-2", "L-1")[0] and r.end_room == "L-1"
+    assert not r.guess and any("route to the place it names" in w for w in r.warnings)
+    assert r.confidence == r.alternatives[0]["probability"] < 1.0
+    with pytest.raises(NavplanError, match="no word of the instruction is known"):
+        nav.translate("microscopy?", wing, "O-2", decoder="masked")   # the model alone
+    with pytest.raises(NavplanError, match="no word of the instruction is known"):
+        nav.translate("xyzzy?", wing, "O-2")                  # names nothing on the map

@@ -36,7 +36,7 @@ from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES,
 from .answer import Result, answer_types, attention_dict, plan_json
 from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
 from .calibration import Calibration
-from .config import DEFAULT_DECODER
+from .config import DEFAULT_DECODER, ROUTES
 from .data.names import name_index
 from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
@@ -172,20 +172,22 @@ class Navigator:
     # ------------------------------------------------------------------ validation
 
     def prepare(self, instruction: str, map, start: str | None = None,
-                start_pose: dict | None = None) -> Prepared:
+                start_pose: dict | None = None, decoder=DEFAULT_DECODER) -> Prepared:
         """Validate one request. The start is a node name, or ``start_pose`` {x, y, yaw}
         (metres and radians in the map frame of a layout map: the node the robot stands at or
-        faces, :func:`navplan.maps.poses.locate`)."""
+        faces, :func:`navplan.maps.poses.locate`). ``decoder``: the one that will answer it
+        (a name or a DecodeSpec), which decides what an instruction the model cannot read
+        at all may still get."""
         tokens = instruction_tokens(instruction)
         # An instruction without one word the model knows (emoji, another language, only
         # digits and punctuation: "[1,2,3]") would still decode to a confident-looking plan
-        # made from nothing: refuse it. Numbers say which door only beside a word.
-        if not any(self.vocabs.knows(t) and t.isalpha() for t in tokens):
-            listed = (" ".join(shown_token(t) for t in tokens[:8])
-                      + (" ..." if len(tokens) > 8 else ""))
-            raise NavplanError(f"no word of the instruction is known to the model (numbers and "
-                               f"punctuation alone do not say where to go), so there is nothing "
-                               f"to translate (tokens: {listed})")
+        # made from nothing: refuse it. Numbers say which door only beside a word. The routes
+        # decoder still answers one that names a place of the map ("laundry, thx", "735
+        # pls"): that is a route there, and the model's words are not needed.
+        blind = not any(self.vocabs.knows(t) and t.isalpha() for t in tokens)
+        routed = getattr(decoder, "name", decoder) == ROUTES
+        if blind and not routed:
+            raise self._unreadable(tokens)
         m = as_map(map)
         if not m.triplets:
             raise NavplanError(f"map {shown_token(str(m.name or '?'))} has no triplets: the model "
@@ -227,9 +229,24 @@ class Navigator:
                             + (" ..." if len(unk_words) > 10 else ""))
         if located is not None and located["how"] != "in room":
             warnings.append(START_IN_CORRIDOR)
+        if blind:
+            from .routes.search import search_routes
+            search = search_routes(" ".join(tokens), m, start, 1)
+            if search is None or search.destination is None:
+                raise self._unreadable(tokens)
+            warnings.append("no word of the instruction is known to the model: the plan is "
+                            "the route to the place it names")
         known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalpha()
                           and t not in FUNCTION_WORDS)
         return Prepared(instruction, tokens, m, start, warnings, known, located)
+
+    @staticmethod
+    def _unreadable(tokens: list[str]) -> NavplanError:
+        listed = (" ".join(shown_token(t) for t in tokens[:8])
+                  + (" ..." if len(tokens) > 8 else ""))
+        return NavplanError(f"no word of the instruction is known to the model (numbers and "
+                            f"punctuation alone do not say where to go), so there is nothing "
+                            f"to translate (tokens: {listed})")
 
     # ------------------------------------------------------------------ decoding
 
@@ -239,7 +256,7 @@ class Navigator:
                   **settings) -> Result:
         """One instruction from ``start`` (a node) or ``start_pose`` ({x, y, yaw} on a layout
         map); ``alternatives``: how many plans the answer lists, the plan first."""
-        return self.run([self.prepare(instruction, map, start, start_pose)], decoder,
+        return self.run([self.prepare(instruction, map, start, start_pose, decoder)], decoder,
                         attention, alternatives=alternatives, **settings)[0]
 
     def route(self, map, to: str, start: str | None = None, *,
@@ -286,7 +303,7 @@ class Navigator:
                 # a start is a node name, or a pose {x, y, yaw} on a layout map
                 pose = start if isinstance(start, dict) else None
                 prepared.append(self.prepare(instruction, loaded[key],
-                                             None if pose else start, pose))
+                                             None if pose else start, pose, decoder))
                 slots.append(i)
                 out.append(None)
             except NavplanError as e:
@@ -340,6 +357,7 @@ class Navigator:
         results = []
         for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
             walk = p.map.walk(p.start, plan.behaviors)
+            routed = plan.reading is not None and plan.reading.get("destination") is not None
             nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
             att = None
             if weights is not None:
@@ -352,8 +370,10 @@ class Navigator:
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
                 end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
-                warnings=p.warnings + plan_warnings(p, plan.behaviors, walk),
-                guess=len(p.known_words) < MIN_KNOWN_WORDS, attention=att,
+                # a route to the place the words name is the route reader's, not the
+                # model's guess: the model's doubts about its own words do not apply
+                warnings=p.warnings + ([] if routed else plan_warnings(p, plan.behaviors, walk)),
+                guess=not routed and len(p.known_words) < MIN_KNOWN_WORDS, attention=att,
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,
                 in_words=plan_in_words(p.map, p.start, plan.behaviors),

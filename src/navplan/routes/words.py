@@ -177,6 +177,10 @@ def regularize(instruction: str, protected: frozenset[str] = frozenset()
     i = 0
     while i < len(tokens):
         t = tokens[i]
+        if t.startswith("#"):
+            # "#" is how the reader marks an ordinal (#3): one typed ("room #3") says nothing
+            i += 1
+            continue
         # 3rd, 10th: the tokenizer splits digits from letters
         if t.isdigit() and i + 1 < len(tokens) and tokens[i + 1] in _DIGIT_SUFFIXES:
             words.append(Word(f"#{int(t)}", i))

@@ -120,7 +120,7 @@ def run(args) -> int:
                     ln.error = "no start node: write START<TAB>instruction or give --start"
                     continue
                 try:
-                    prepared.append(nav.prepare(ln.text, m, start, pose))
+                    prepared.append(nav.prepare(ln.text, m, start, pose, spec))
                     good.append(ln)
                 except NavplanError as e:
                     ln.error = str(NavplanError(e.message, token=e.token))

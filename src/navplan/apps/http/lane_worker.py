@@ -105,7 +105,7 @@ def answer_one(nav, req: dict) -> tuple[str, object]:
             r = route(m, req["to"], req.get("start"), start_pose=req.get("start_pose"))
         else:
             prepared = nav.prepare(req["instruction"], m, req.get("start"),
-                                   req.get("start_pose"))
+                                   req.get("start_pose"), req["decoder"])
             r = nav.run([prepared], req["decoder"], req["attention"],
                         attention_limit=req["attention_limit"],
                         alternatives=req.get("alternatives", DEFAULT_ALTERNATIVES))[0]

@@ -617,7 +617,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                 return JSONResponse(status_code=404, content={
                     "detail": f"no map named {req.map!r} (registered: "
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
-            prepared = navigator.prepare(req.instruction, maps[req.map], req.start, pose)
+            prepared = navigator.prepare(req.instruction, maps[req.map], req.start, pose,
+                                         req.decoder)
         elif lane is not None and estimated_triplets(req.map) > large_triplets:
             # a big inline map: read and decoded in the lane's own process, off this one's
             # interpreter lock (the instruction is checked here first: no trip for a bad one)
@@ -632,7 +633,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),
-                                         req.start, pose)
+                                         req.start, pose, req.decoder)
             prepared = await unless_stopping(stopping, asyncio.to_thread(prepare_inline))
         spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
                                      require_room=req.require_room)

@@ -590,7 +590,7 @@ class NavplanNode(Node):
                     self._route_answered(answers[i], req)
                     continue
                 prepared = self.navigator.prepare(req.instruction, self.map, req.start,
-                                                  req.start_pose)
+                                                  req.start_pose, job.decoder)
             except NavplanError as e:
                 answers[i] = error_json(str(e), job.data, req, job.start)
                 continue
