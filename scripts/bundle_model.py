@@ -117,6 +117,13 @@ Intended use: research comparisons and demos of instruction-to-plan translation 
 like the dataset's (node names O-, R-, K-, B-, C- with numbers; the 12 behaviors). Plans should
 be checked for executability (the masked and beam decoders only emit executable plans) before a
 robot runs them.
+
+The default answer (`--decoder routes`) is not this model alone: the model's candidates and a
+route search over the map's walks, chosen by a reranker fitted on dev for this checkpoint
+(`rerank.json` beside it, with its command, commit and cross-validated figures;
+`scripts/fit_rerank.py`). Its figures, on the same graphs and on the floors dev set, are in
+`results/routes/table.md` (`python scripts/evaluate_routes.py`); a new checkpoint needs its own
+weights ([docs/routes.md](../../../docs/routes.md#refitting-the-reranker)).
 """
     write_atomic(BUNDLED / "MODEL_CARD.md", card)
     print(f"wrote {out} ({out.stat().st_size / 1e6:.1f} MB) and {BUNDLED / 'MODEL_CARD.md'}")
