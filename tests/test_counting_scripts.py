@@ -5,6 +5,7 @@ import json
 from types import SimpleNamespace
 from pathlib import Path
 
+import pytest
 import torch
 
 from navplan.maps.graph import Map, Triplet
@@ -121,3 +122,28 @@ def test_the_pointer_decodes_every_example_even_one_with_no_candidate_walk():
     model = gp.GoalPointer(torch.randn(len(words), 8), hidden=16, dropout=0.0)
     plans = gp.best_walks(model, data)
     assert plans[1] == [] and plans[0] in data[0].walks and plans[2] in data[2].walks
+
+
+def test_merge_seeds_joins_two_runs_of_one_setting_and_refuses_two_settings(tmp_path):
+    merge = script("merge_seeds")
+
+    def run(seed, m0, lr=0.001):
+        fig = {"F1": 90.0, "M@0": m0, "M@1": m0 + 5, "M@2": m0 + 8, "ED": 0.5, "goal": m0}
+        return {"command": f"navplan reproduce --seeds {seed}", "commit": "abc", "date": "d",
+                "graphs": "LAYOUT", "graph_tag": "layout", "data_manifest": {}, "beam_grid": [],
+                "compare": [], "config": {"model": "baseline", "lr": lr, "seed": seed},
+                "seeds": [seed], "runs": {f"baseline-s{seed}": {"best_epoch": 6}},
+                "figures": {f"baseline-s{seed}": {"masked": {s: fig for s in
+                                                             ("dev", "test", "test_diff_maps")}}},
+                "summary": {"baseline": {"masked": {}}}}
+
+    both = merge.merged(run(1, 70.0), run(3, 74.0))
+    assert both["seeds"] == [1, 3] and set(both["runs"]) == {"baseline-s1", "baseline-s3"}
+    cell = both["summary"]["baseline"]["masked"]["test"]
+    assert cell["M@0"][0] == 72.0 and cell["seeds"] == 2
+    assert [m["command"] for m in both["merged_from"]] == ["navplan reproduce --seeds 1",
+                                                          "navplan reproduce --seeds 3"]
+    with pytest.raises(ValueError, match="configs differ in lr"):
+        merge.merged(run(1, 70.0), run(3, 74.0, lr=0.01))
+    with pytest.raises(ValueError, match=r"seed\(s\) \[1\] are in both"):
+        merge.merged(run(1, 70.0), run(1, 74.0))
