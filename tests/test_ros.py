@@ -41,6 +41,7 @@ from navplan.api import BUNDLED_MODEL, Navigator, as_map, plan_json  # noqa: E40
 from navplan.apps.ros.node import NavplanNode, node_xy, path_problem  # noqa: E402
 from navplan.maps.poses import geometry_of  # noqa: E402
 from navplan.apps.draw.show import path_edges  # noqa: E402
+from navplan.config import DEFAULT_DECODER  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"
@@ -70,7 +71,7 @@ def api():
     return Navigator.load(BUNDLED_MODEL)
 
 
-def expected(api, text, start, decoder="masked"):
+def expected(api, text, start, decoder=DEFAULT_DECODER):
     """The API's answer, through JSON as the node sends it; a plan that cannot be executed
     is also said not to go out on ~/path and ~/goal."""
     m = as_map(FLOOR)
@@ -81,6 +82,19 @@ def expected(api, text, start, decoder="masked"):
         out["error"] = ("not sent on ~/path and ~/goal: too few known words say where to go, "
                         "so the plan is mostly a guess (set publish_guesses to send such plans)")
     return out
+
+
+def same(a, b, rel: float = 1e-5) -> bool:
+    """Two answers alike, their floats to ``rel``: the node's navigator and the test's decode
+    on different threads, and a float sum's last bits follow the CPU's kernels."""
+    if isinstance(a, float) or isinstance(b, float):
+        return isinstance(a, (int, float)) and isinstance(b, (int, float)) and \
+            math.isclose(a, b, rel_tol=rel, abs_tol=1e-9)
+    if isinstance(a, dict) and isinstance(b, dict):
+        return list(a) == list(b) and all(same(a[k], b[k], rel) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(same(x, y, rel) for x, y in zip(a, b))
+    return a == b
 
 
 class Client:
@@ -177,7 +191,7 @@ def test_plain_text_plan_is_the_apis(at_start, api):
     assert node.navigator.path == str(BUNDLED_MODEL)
     got = client.ask(TEXT)
     assert "error" not in got
-    assert got == expected(api, TEXT, "O-0")
+    assert same(got, expected(api, TEXT, "O-0"))
     assert got["map"] == "example-floor" and got["start"] == "O-0"
 
 
@@ -186,7 +200,7 @@ def test_plan_has_the_keys_and_values_of_the_cli_json_and_http_answers(at_start)
     got = at_start[1].ask(TEXT)
     others = cli_and_http_answers(BUNDLED_MODEL, TEXT, "O-0")
     assert list(got) == list(others["cli"]) == list(others["http"])
-    assert got == others["cli"] == others["http"]
+    assert same(got, others["cli"]) and same(got, others["http"])
 
 
 def test_json_instruction_with_start_and_id(at_start, api):
@@ -198,7 +212,7 @@ def test_json_instruction_with_start_and_id(at_start, api):
         start, text = line.split("\t", 1)
         got = client.ask(json.dumps({"instruction": text, "start": start, "id": [start, 1]}))
         assert got.pop("id") == [start, 1]
-        assert got == expected(api, text, start)
+        assert same(got, expected(api, text, start))
     # a JSON start is for that instruction only
     assert node.get_parameter("start").value == "O-0"
 
@@ -218,7 +232,7 @@ def test_bad_instruction_gets_an_error_object_and_the_node_goes_on(at_start, api
     got = client.ask(data)
     assert set(got) >= {"error", "instruction", "start"} and "behaviors" not in got
     assert reason in got["error"], got["error"]
-    assert client.ask(TEXT) == expected(api, TEXT, "O-0")
+    assert same(client.ask(TEXT), expected(api, TEXT, "O-0"))
 
 
 @pytest.mark.parametrize("data", ["[1,2,3]", "1 2 3", "... !!! 42", '{"instruction": "3 4"}'])
@@ -234,7 +248,7 @@ def test_a_guess_is_answered_but_not_sent_to_the_robot_unless_asked(at_start, ap
     node, client = at_start
     got = client.ask("left")
     assert got["guess"] is True and got["executable"] and got["poses"]
-    assert "mostly a guess" in got["error"] and got == expected(api, "left", "O-0")
+    assert "mostly a guess" in got["error"] and same(got, expected(api, "left", "O-0"))
     time.sleep(0.5)
     assert client.paths.empty() and client.goals.empty()
     try:
@@ -262,7 +276,7 @@ def test_a_long_message_is_refused_at_once(at_start, api, data, says):
     got = client.ask(data)
     assert time.monotonic() - t0 < 5.0          # it took 21 s for 30,000 characters
     assert says in got["error"] and len(json.dumps(got)) < 3000, got["error"][:300]
-    assert client.ask(TEXT) == expected(api, TEXT, "O-0")
+    assert same(client.ask(TEXT), expected(api, TEXT, "O-0"))
 
 
 def test_error_echoes_the_id(at_start):
@@ -276,7 +290,7 @@ def test_start_topic_changes_the_start(at_start, api):
     wait_for(lambda: node.get_parameter("start").value == "O-6", "start O-6")
     text = "Leave the office, turn left and enter the second door on your left."
     got = client.ask(text)
-    assert got["start"] == "O-6" and got == expected(api, text, "O-6")
+    assert got["start"] == "O-6" and same(got, expected(api, text, "O-6"))
     # an unknown node is refused with a reason on ~/plan; the start stays
     client.start.publish(String(data="X-9"))
     err = client.answers.get(timeout=TIMEOUT)
@@ -323,9 +337,9 @@ def test_decoder_parameter(at_start, api):
     try:
         assert node.set_parameters([P("decoder", value="greedy")])[0].successful
         got = client.ask(TEXT)
-        assert got["decoder"] == "greedy" and got == expected(api, TEXT, "O-0", "greedy")
+        assert got["decoder"] == "greedy" and same(got, expected(api, TEXT, "O-0", "greedy"))
     finally:
-        node.set_parameters([P("decoder", value="masked")])
+        node.set_parameters([P("decoder", value=DEFAULT_DECODER)])
 
 
 def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start, api):
@@ -338,13 +352,13 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
         [chosen["beam"], chosen["alpha"], chosen["require_room"]]
     try:
         assert node.set_parameters([P("decoder", value="beam")])[0].successful
-        assert client.ask(TEXT) == expected(api, TEXT, "O-0", "beam")
+        assert same(client.ask(TEXT), expected(api, TEXT, "O-0", "beam"))
         assert node.set_parameters([P("beam", value=1), P("alpha", value=0.0),
                                     P("require_room", value=True)])[0].successful
         got = client.ask(TEXT)
         want = expected(api, TEXT, "O-0", api.decode_spec("beam", beam=1, alpha=0.0,
                                                           require_room=True))
-        assert got == want
+        assert same(got, want)
         bad = node.set_parameters([P("beam", value=0)])[0]
         assert not bad.successful and "beam must be between 1 and 32" in bad.reason
         assert not node.set_parameters([P("alpha", value=-1.0)])[0].successful
@@ -353,7 +367,7 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
             bad = node.set_parameters([P(name, value=value)])[0]
             assert not bad.successful and f"parameter {name} must be" in bad.reason
     finally:
-        node.set_parameters([P("decoder", value="masked"), P("beam", value=3),
+        node.set_parameters([P("decoder", value=DEFAULT_DECODER), P("beam", value=3),
                              P("alpha", value=1.0), P("require_room", value=False)])
 
 
@@ -472,7 +486,7 @@ def _xyyaw(ps: PoseStamped):
 def test_path_and_goal_are_the_answers_poses(at_start, api):
     node, client = at_start
     got = client.ask(TEXT)
-    assert got == expected(api, TEXT, "O-0") and got["executable"] and "error" not in got
+    assert same(got, expected(api, TEXT, "O-0")) and got["executable"] and "error" not in got
     path = client.paths.get(timeout=TIMEOUT)
     goal = client.goals.get(timeout=TIMEOUT)
     assert path.header.frame_id == "map" and goal.header.frame_id == "map"
@@ -495,9 +509,9 @@ def test_an_invalid_plan_gets_an_error_and_nothing_on_path_or_goal(at_start, api
         assert not want["executable"]                  # what makes this test's point
         assert got["error"] == ("not sent on ~/path and ~/goal: the plan is not "
                                 "executable on the map")
-        assert got == want
+        assert same(got, want)
     finally:
-        node.set_parameters([Parameter("decoder", value="masked")])
+        node.set_parameters([Parameter("decoder", value=DEFAULT_DECODER)])
     good = client.ask(TEXT)          # the same publisher, in order: a path after the bad
     path = client.paths.get(timeout=TIMEOUT)  # plan's would arrive first
     assert [_xyyaw(p)[:2] for p in path.poses] == [(p["x"], p["y"]) for p in good["poses"]]
@@ -659,7 +673,7 @@ def test_translation_runs_off_the_executor_thread(at_start, api):
                                                    "go out and turn right"]
     assert [a["start"] for a in answers] == ["O-0", "O-6", "O-0"]
     assert calls == [("navplan-translate", 1), ("navplan-translate", 2)]
-    assert answers[0] == expected(api, TEXT, "O-0")
+    assert same(answers[0], expected(api, TEXT, "O-0"))
     for a in answers[1:]:   # batched: the same plan; the probability to float rounding
         e = expected(api, a["instruction"], a["start"])
         for key in ("confidence", "step_confidence", "log_prob"):
@@ -721,7 +735,7 @@ def test_process_answers_and_stops_cleanly_on_signal(ros_env, api, sig):
     try:
         if sig == signal.SIGTERM:   # once is enough for the round trip through the command
             with process_client(ros_env) as client:
-                assert client.ask(TEXT) == expected(api, TEXT, "O-0", "greedy")
+                assert same(client.ask(TEXT), expected(api, TEXT, "O-0", "greedy"))
         proc.send_signal(sig)
         rc = proc.wait(TIMEOUT)
     finally:
@@ -810,7 +824,7 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
 
 # ------------------------------------------------------------------------------ robots, agents
 
-CLOSE_CALL = "Exit the office and turn left. Enter the third door."   # two doors, close
+CLOSE_CALL = "Go out, turn left and take the door on the right."   # two doors, close
 
 
 def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, api):
@@ -836,7 +850,7 @@ def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, 
                "mcp": anyio.run(over_mcp)}
     want = json.loads(json.dumps({k: want[k] for k in keys}))
     for name, got in answers.items():
-        assert {k: got[k] for k in keys} == want, name
+        assert same({k: got[k] for k in keys}, want), name
 
 
 def test_a_start_pose_in_a_message_and_on_initialpose(at_start, api):
@@ -849,7 +863,7 @@ def test_a_start_pose_in_a_message_and_on_initialpose(at_start, api):
     assert got["start"] == "O-3" and got["start_pose"]["distance_m"] == pytest.approx(0.3)
     want = json.loads(json.dumps(plan_json("example-floor", api.translate(
         TEXT, as_map(FLOOR), start_pose=pose))))
-    assert got == want
+    assert same(got, want)
     off = client.ask(json.dumps({"instruction": TEXT, "start_pose": {"x": 99.0, "y": 0.0,
                                                                      "yaw": 0.0}}))
     assert "off the map" in off["error"]

@@ -46,6 +46,7 @@ from .maps.graph import node_aliases, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to
 from .paths import BUNDLED_MODEL
+from .routes.search import search_routes
 from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
                       START_IN_CORRIDOR, Prepared, as_map, instruction_tokens, plan_warnings,
                       resolve_start)
@@ -230,7 +231,6 @@ class Navigator:
         if located is not None and located["how"] != "in room":
             warnings.append(START_IN_CORRIDOR)
         if blind:
-            from .routes.search import search_routes
             search = search_routes(" ".join(tokens), m, start, 1)
             if search is None or search.destination is None:
                 raise self._unreadable(tokens)

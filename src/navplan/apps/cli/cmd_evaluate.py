@@ -25,7 +25,7 @@ import json
 import sys
 from pathlib import Path
 
-from ...config import DECODERS, DEFAULT_DECODER
+from ...config import DECODERS, DEFAULT_DECODER, MASKED
 from ...data.dataset import SPLITS, parse_answer, read_lines
 from ...errors import NavplanError
 from ...files import write_atomic
@@ -47,8 +47,10 @@ def register(sub) -> None:
     model.add_argument("--model", metavar="CKPT", help="model checkpoint")
     model.add_argument("--split", choices=SPLITS, help="split to decode")
     add_data_arg(model)
-    model.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
-                       help=f"decoding strategy (default: {DEFAULT_DECODER})")
+    model.add_argument("--decoder", choices=DECODERS, default=None,
+                       help=f"decoding strategy (default: {MASKED}, the checkpoint's own; with "
+                            f"--floors and the bundled model, {DEFAULT_DECODER}, the default "
+                            "answer: its reranker's weights are fitted for that model)")
     add_beam_args(model)
     add_graphs_override_args(model)
     model.add_argument("--out", metavar="DIR", help="directory for predictions and scores")
@@ -64,6 +66,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    if args.decoder is None:
+        bundled = args.floors is not None and args.model is None
+        args.decoder = DEFAULT_DECODER if bundled else MASKED
     if args.floors is not None:
         if args.gold is not None or args.pred is not None or args.split is not None:
             raise NavplanError("give --floors without --gold/--pred or --split")
