@@ -263,7 +263,7 @@ class Reader:
                 items.append(Item("last", i, end, noun=noun, n=1))
                 i = end
                 continue
-            elif t in NEXT_WORDS:
+            elif t in NEXT_WORDS and nxt(i) != "to":      # "next to the kitchen": a relation
                 noun, end = _noun_after(texts, i + 1)
                 if noun is None and nxt(i) in ("left", "right"):
                     noun = "corridor"
@@ -555,6 +555,12 @@ class Reader:
         for k, it in enumerate(items):
             if it.kind == "name":
                 roles[k] = self._role(items, k, texts, start)
+        # a room is not both: "walk until the kitchen; the room opposite the kitchen" names
+        # the kitchen twice, and the second says it is where the goal is counted from
+        anchored = {items[k].extra["rooms"] for k, r in roles.items() if r == "anchor"}
+        for k, r in roles.items():
+            if r == "goal" and items[k].extra["rooms"] and items[k].extra["rooms"] in anchored:
+                roles[k] = "anchor"
         # one pass in order, so "after it" is the anchor said last before it: a room (not
         # the start), a landmark, a side corridor or a crossing
         said_last: tuple[int, Anchor] | None = None
@@ -566,12 +572,14 @@ class Reader:
                         it.anchor is said_last[1] and items[said_last[0]].kind == "name":
                     roles[said_last[0]] = "anchor"      # "office 433 ...; the next door after it"
             elif it.kind == "across" and said_last is not None and \
-                    it.end < len(texts) and texts[it.end] in ("it", "that", "this") and \
-                    items[said_last[0]].kind == "name":
+                    _refers_back(texts, it.end) and items[said_last[0]].kind == "name":
                 roles[said_last[0]] = "anchor"          # "room 712 ...; the one opposite it"
                 it.anchor = said_last[1]
-            elif it.kind == "name" and roles[k] != "start" and _is_subject(texts, it.end):
-                roles[k] = "goal"        # "office 624 is the next door": the goal, no anchor
+            elif it.kind == "name" and roles[k] not in ("start", "anchor") and \
+                    _is_subject(texts, it.end):
+                # "office 624 is the next door": the goal, no anchor ("the room opposite the
+                # kitchen is the one" keeps the kitchen an anchor)
+                roles[k] = "goal"
             elif it.kind == "name" and roles[k] != "start":
                 said_last = (k, Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                                        kind=it.extra["kind"] if not it.extra["rooms"] else None,
@@ -905,6 +913,15 @@ def _says_the_one_after(texts: list[str], j: int) -> bool:
     return any(rest[k] in ("one", "door") and k + 1 < len(rest) and rest[k + 1] in
                ("after", "past", "beyond") for k in range(len(rest))) or \
         any(rest[k] in NEXT_WORDS for k in range(len(rest)))
+
+
+def _refers_back(texts: list[str], j: int) -> bool:
+    """Whether the words at ``texts[j]`` point back at what was said before: "(opposite) it",
+    "(across) from it", "(facing) that one"."""
+    rest = texts[j:j + 2]
+    if rest[:1] in (["from"], ["of"]):
+        rest = rest[1:]
+    return bool(rest) and rest[0] in ("it", "that", "this")
 
 
 def _is_subject(texts: list[str], j: int) -> bool:

@@ -201,6 +201,13 @@ def walk_cost(sketch: Sketch, walk: Walk, view: CorridorView, cache: dict | None
         parts["count"], parts["anchor"] = _goal_cost(goal, run, side, anchors, view)
     elif across and (goal.nth is not None or goal.last or goal.at_end):
         parts["count"] = COST["count"]
+    if across and goal.anchor is not None and goal.relation is not None and anchors(goal.anchor):
+        # the room across the start meets "the office across from the kitchen" only where the
+        # start is the kitchen: the anchor's door at the same slot, on the other side
+        ok = goal.relation == "across" and bool(
+            anchors(goal.anchor) & view.door_slots.get(walk.end, set())) and \
+            walk.end not in goal.anchor.rooms
+        parts["anchor"] = 0.0 if ok else COST["relation"]
     # anchors passed
     if sketch.passes and not across:
         passed = {s.slot for r in walk.runs for s in r.stops}
@@ -235,7 +242,15 @@ def _goal_cost(goal, run: Run, side: int, anchors, view) -> tuple[float, float]:
             else:
                 anchor_cost = COST["anchor_missing"]
         elif goal.relation == "at":
-            if stops[g].slot not in slots:
+            here = {stops[g].slot}
+            if goal.anchor.rooms:
+                # "the door next to the kitchen": a room's neighbour, the slot before or after
+                # its door (or across it), never the room itself
+                if g > 0:
+                    here.add(stops[g - 1].slot)
+                if stops[g].ahead is not None:
+                    here.add(view.stops[stops[g].ahead].slot)
+            if not here & slots or stops[g].doors[side] in goal.anchor.rooms:
                 anchor_cost = COST["relation"]
         elif goal.relation == "before":
             ahead = _ahead(stops[g], view)
