@@ -1,6 +1,6 @@
 #!/bin/bash
 # How the runs of the names table are trained (results/README.md, "Reading names"): layout
-# rebuilt graphs, leak-free, in two phases (the multi-head model 3 seeds, the baseline 2):
+# rebuilt graphs, leak-free, in two phases (the multi-head model 3 seeds, the baseline 3):
 #   1. configs/names/names-location.json (the dev-chosen settings plus name grounding and the
 #      location input), 30 epochs: the epochs of the dev-chosen reference runs
 #      (results/layout-dev-chosen), which the paired tests compare against;
@@ -42,7 +42,9 @@ landmarks() { train configs/names/names-location-landmarks-both.json runs/names-
   ) &
 ( base multihead 2; tune multihead 2; base baseline 1; tune baseline 1; base baseline 2
   tune baseline 2; landmarks multihead 1 ) &
-# (not run: `control` for seeds 1 and 2, and the baseline's seed 3)
+# (not run: `control` for seeds 1 and 2; the baseline's seed 3 was trained later, one chain:
+#  base baseline 3; tune baseline 3 — then `navplan reproduce --models baseline --seeds 3 ...
+#  --out results/names-baseline-s3` and scripts/merge_seeds.py joined it to seeds 1-2)
 # (the runs of each chain were trained over several sittings; rerun, the chains find them done)
 wait
 echo "$(date -u +%FT%TZ) all done" >> runs/names/schedule.events
