@@ -263,7 +263,8 @@ class Reader:
                 items.append(Item("last", i, end, noun=noun, n=1))
                 i = end
                 continue
-            elif t in NEXT_WORDS and nxt(i) != "to":      # "next to the kitchen": a relation
+            elif t in NEXT_WORDS and nxt(i) != "to" and nxt(i) not in CORNER_WORDS:
+                # "next to the kitchen" is a relation, "the next corner" a corner
                 noun, end = _noun_after(texts, i + 1)
                 if noun is None and nxt(i) in ("left", "right"):
                     noun = "corridor"
@@ -566,7 +567,12 @@ class Reader:
         said_last: tuple[int, Anchor] | None = None
         for k, it in enumerate(items):
             if it.kind == "relation":
-                last_anchor = said_last[1] if said_last else None
+                # "...; at the waiting area go left. The second door after that": a turn or a
+                # hall since the place said last is what "that" means, so no place is
+                turned = said_last is not None and any(
+                    items[j].kind in ("turn", "turn_nth", "hall") and not items[j].negated
+                    for j in range(said_last[0] + 1, k))
+                last_anchor = said_last[1] if said_last and not turned else None
                 it.anchor = anchor_of(k)
                 if it.anchor is not None and said_last is not None and \
                         it.anchor is said_last[1] and items[said_last[0]].kind == "name":
@@ -822,7 +828,7 @@ class Reader:
                 else:
                     goal.nth = 1
                     if anchor is None:
-                        anchor = self._last_anchor_before(items, idx, texts)
+                        anchor = self._last_anchor_before(items, idx, texts, goal.rooms)
             else:
                 goal.nth = g.n
             if anchor is not None and not goal.last:
@@ -883,9 +889,12 @@ class Reader:
                 break
         return None
 
-    def _last_anchor_before(self, items, idx, texts) -> Anchor | None:
-        """"pass the kitchen and take the next door": the anchor passed just before."""
+    def _last_anchor_before(self, items, idx, texts, goal_rooms=frozenset()) -> Anchor | None:
+        """"pass the kitchen and take the next door": the anchor passed just before (not the
+        goal itself: "past the hallway; office 624 is the next door")."""
         for it in reversed(items[:idx]):
+            if it.kind == "name" and goal_rooms and it.extra["rooms"] == goal_rooms:
+                continue
             if it.kind in ("turn", "turn_nth", "hall", "exit", "side"):
                 return None
             if it.kind == "relation" and it.relation == "after" and it.anchor is not None:
