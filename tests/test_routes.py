@@ -274,3 +274,22 @@ def test_a_request_the_model_cannot_read_still_gets_the_route_to_the_place_it_na
         nav.translate("microscopy?", wing, "O-2", decoder="masked")   # the model alone
     with pytest.raises(NavplanError, match="no word of the instruction is known"):
         nav.translate("xyzzy?", wing, "O-2")                  # names nothing on the map
+
+
+@pytest.mark.parametrize("instruction, end", [
+    # a room named as where the door is, not as the goal
+    ("Go out and turn right; the office opposite office 8 is the one.", "O-7"),
+    # the next door is counted from the corridor passed, not from the goal's own name
+    ("Go out, turn right. Walk past the hallway on your left; office 12 is the next door on "
+     "your left.", "O-12"),
+    # "the corridor to X ... after it": the corridor
+    ("Go out and turn right. Ignore the corridor to the microscopy lab on your left and take "
+     "the second door on your left after it.", "O-14"),
+    # "on your right after the printer": a side, not "right after" (immediately)
+    ("Go out and turn right, and enter the door on your right after the printer.", "O-10"),
+    # "at" before a landmark of the map says where the door is
+    ("Go out and turn right, the door at the printer on the left side.", "O-7"),
+])
+def test_anchors_said_in_the_ways_people_say_them(wing, instruction, end):
+    plan, s = best(wing, instruction, start="O-2")
+    assert wing.walk("O-2", plan).end_nodes == {end}, s.sketch.describe()

@@ -320,14 +320,18 @@ class Reader:
                 i = end
                 continue
             elif t in AFTER_WORDS or t in BEFORE_WORDS or t in ("between",) or (
-                    t in AT_WORDS and t not in ("at", "with")):
+                    t in AT_WORDS and t not in ("at", "with")) or (
+                    t == "at" and self._landmark_at(texts, i + 2 if nxt(i) == "the" else i + 1)
+                    is not None):
+                # "at" says where a door is only before a landmark of the map ("the door at
+                # the water fountain"); "at the end", "at the T" are turns and ends
                 items.append(Item("relation", i, i + 1,
                                   relation="after" if t in AFTER_WORDS else
                                   "before" if t in BEFORE_WORDS else "at"))
             elif t == "next" and nxt(i) == "to":
                 items.append(Item("relation", i, i + 2, relation="at"))
-            elif t == "right" and (i == 0 or texts[i - 1] not in TURN_VERBS | {"a", "the",
-                                                                            "hard", "sharp"}) \
+            elif t == "right" and (i == 0 or texts[i - 1] not in TURN_VERBS | {
+                    "a", "the", "hard", "sharp", "your", "my", "on", "to"}) \
                     and nxt(i) in AFTER_WORDS | BEFORE_WORDS | {"next", "by",
                                                                          "opposite", "at",
                                                                          "beside", "there",
@@ -540,7 +544,8 @@ class Reader:
                     return it.anchor
                 if it.kind == "name":
                     return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
-                                  kind=it.extra["kind"] if not it.extra["rooms"] else None)
+                                  kind=it.extra["kind"] if not it.extra["rooms"] else None,
+                                  side=it.side)
                 if it.kind in ("corridor", "junction"):
                     # "past the short hallway on your right", "after the crossroads"
                     return Anchor(" ".join(texts[it.start:it.end]), corridor=True,
@@ -586,6 +591,8 @@ class Reader:
                 # "office 624 is the next door": the goal, no anchor ("the room opposite the
                 # kitchen is the one" keeps the kitchen an anchor)
                 roles[k] = "goal"
+            elif it.kind in ("name", "landmark") and _describes_corridor(items, k, texts):
+                continue                 # "the corridor to the lifts; ... after it": the corridor
             elif it.kind == "name" and roles[k] != "start":
                 said_last = (k, Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                                        kind=it.extra["kind"] if not it.extra["rooms"] else None,
@@ -841,6 +848,8 @@ class Reader:
                 if g.kind == "relation" and g.anchor is not None and g.relation in (
                         "at", "before") and not g.negated:
                     goal.relation, goal.anchor = g.relation, g.anchor
+                    if goal.side is None and g.side is not None:
+                        goal.side = g.side        # "the one right before reception on your right"
                     break
                 if g.kind == "relation" and g.anchor is not None and g.relation == "after" \
                         and not g.negated and goal_items and any(
@@ -861,6 +870,11 @@ class Reader:
             goal.same_side = True                 # "the next door after it on the same side"
             if goal.anchor.side is not None:
                 goal.side = goal.anchor.side
+        elif goal.side is None and goal.anchor is not None and goal.anchor.side is not None \
+                and not goal.anchor.corridor and goal.relation in ("before", "at"):
+            # "the one right before reception on your right": the side said with the place
+            # the door is beside is the door's (a side corridor's side is not)
+            goal.side = goal.anchor.side
         ends = [g for g in goal_items if g.kind in ("end", "corner")
                 and g.extra.get("pos") == len(turns)]
         if ends and not goal.last and goal.nth is None and ends[-1].kind == "end":
@@ -922,6 +936,16 @@ def _says_the_one_after(texts: list[str], j: int) -> bool:
     return any(rest[k] in ("one", "door") and k + 1 < len(rest) and rest[k + 1] in
                ("after", "past", "beyond") for k in range(len(rest))) or \
         any(rest[k] in NEXT_WORDS for k in range(len(rest)))
+
+
+def _describes_corridor(items, k: int, texts: list[str]) -> bool:
+    """Whether item ``k`` (a room or a landmark) only says where the side corridor said just
+    before it leads: "the hallway to the server room", "the corridor for the lifts"."""
+    if k == 0 or items[k - 1].kind != "corridor":
+        return False
+    between = texts[items[k - 1].end:items[k].start]
+    return bool(between) and between[0] in ("to", "for", "towards", "toward", "into") and \
+        all(w in ("to", "for", "towards", "toward", "into", "the", "a") for w in between)
 
 
 def _refers_back(texts: list[str], j: int) -> bool:
