@@ -355,3 +355,19 @@ def test_cli_check_and_convert(tmp_path, capsys):
     assert main(["map", "check", str(bad), "--json"]) == 1
     rep = json.loads(capsys.readouterr().out)
     assert rep["errors"] >= 5 and all(p["line"] for p in rep["problems"] if p["severity"] == "error")
+
+
+@pytest.mark.parametrize("slot", ["9" * 5000, "12345678901", "١"])
+def test_a_slot_number_no_corridor_has_is_an_error_not_a_traceback(tmp_path, slot):
+    """A junction or place slot of 5,000 digits overflowed int() (a traceback, HTTP 500);
+    a digit of another script ('@١') was read as slot 1."""
+    def the_slot_error(problems):
+        (e,) = [p for p in errors(problems) if "outside corridor C-1" in p.message
+                or "CORRIDOR@SLOT" in p.message]
+        assert len(e.message) < 300 and len(e.token) < 50
+        return e
+
+    text = GOOD.replace("[C-1@2, C-2@0, left]", f"[C-1@{slot}, C-2@0, left]")
+    assert the_slot_error(check_map(write(tmp_path, "slot.yaml", text))).line == 19
+    text = GOOD + f"places:\n  printer: C-1@{slot}\n"
+    the_slot_error(check_map(write(tmp_path, "place.yaml", text)))

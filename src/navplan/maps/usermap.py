@@ -58,7 +58,16 @@ TOP_KEYS = ("name", "rooms", "corridors", "junctions", "halls", "across", "turns
             "places", "notes")
 # "O- office, R- room, ...": the id prefixes that say a room's kind
 ROOM_PREFIXES = ", ".join(f"{p}- {k}" for p, k in NODE_KINDS.items() if k in ROOM_KINDS)
-_END = re.compile(r"^(?P<c>[^\s@;()]+)@(?P<s>\d+|end)$")
+# slot numbers in ASCII digits only ("@١" is no slot), read by _slot_number
+_END = re.compile(r"^(?P<c>[^\s@;()]+)@(?P<s>[0-9]+|end)$")
+
+
+def _slot_number(s: str, last: int) -> int:
+    """A CORRIDOR@SLOT's slot: ``end`` is the last; a number too long to be any corridor's
+    slot is read as one past the end (the caller says it is outside), never converted."""
+    if s == "end":
+        return last
+    return int(s) if len(s) <= 9 else last + 1
 _WORD = re.compile(r"^[^\s;()]+$")
 
 
@@ -217,12 +226,14 @@ def parse_places(value, kinds, corridors, slots, ck: Problems
         m = _END.match(target) if isinstance(target, str) else None
         if m and m.group("c") in slots:
             last = len(slots[m.group("c")]) - 1
-            s = last if m.group("s") == "end" else int(m.group("s"))
+            s = _slot_number(m.group("s"), last)
             if s <= last:
                 out[name] = (m.group("c"), s)
                 continue
-            ck.error(f"place slot {s} is outside corridor {m.group('c')} (its slots are "
-                     f"0..{last})", path, token=str(target))
+            said = m.group("s") if len(m.group("s")) <= 12 else \
+                f"{m.group('s')[:6]}... ({len(m.group('s'))} digits)"
+            ck.error(f"place slot {said} is outside corridor {m.group('c')} (its slots are "
+                     f"0..{last})", path, token=str(target)[:40])
             continue
         ck.error("a place is a room of the map or a slot CORRIDOR@SLOT, e.g. O-3 or C-1@2",
                  path, token=str(target))
@@ -367,10 +378,12 @@ def _end(value, corridors, slots, path, ck):
             ck.error("junction names a corridor that is not under 'corridors'", path, token=c)
         return None
     last = len(slots[c]) - 1
-    s = last if s == "end" else int(s)
+    said = s
+    s = _slot_number(s, last)
     if s > last:
-        ck.error(f"junction slot {s} is outside corridor {c} (its slots are 0..{last})", path,
-                 token=value)
+        shown = said if len(said) <= 12 else f"{said[:6]}... ({len(said)} digits)"
+        ck.error(f"junction slot {shown} is outside corridor {c} (its slots are 0..{last})",
+                 path, token=value if len(value) <= 40 else value[:40] + "...")
         return None
     return c, s
 
