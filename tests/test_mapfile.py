@@ -253,3 +253,13 @@ def test_a_load_makes_its_map_once_and_names_it_in_one_place(tmp_path, monkeypat
     made.clear()
     m2 = load_map(path)
     assert made == [m2] and m2.triplets == m.triplets
+
+
+def test_a_nul_in_a_yaml_map_is_one_error_with_its_line(tmp_path):
+    from navplan.maps.mapfile import check_map as check_file
+    p = tmp_path / "nul.yaml"
+    p.write_bytes(b"name: x\nrooms: {O-1: office}\ncorridors:\n  C-1:\n    direction: E\n"
+                  b"    slots:\n      - {left: O-1\x00}\n")
+    (e,) = check_file(p)
+    assert e.severity == "error" and e.line == 7 and "U+0000" in e.message
+    assert "\n" not in e.message

@@ -147,6 +147,13 @@ def _parse_text(text: str, fmt: str, file: str | None):
     else:
         try:
             obj = _load_yaml(text, file)
+        except yaml.reader.ReaderError as e:
+            # a NUL or another control character: the reader says where as a position only
+            char = e.character if isinstance(e.character, int) else \
+                ord(str(e.character)[:1] or " ")
+            raise NavplanError(f"not valid YAML: a character YAML does not allow (U+{char:04X}, "
+                               "a NUL or another control character)", file=file,
+                               line=text.count("\n", 0, e.position) + 1) from None
         except yaml.YAMLError as e:
             mark = getattr(e, "problem_mark", None)
             why = getattr(e, "problem", None) or e
