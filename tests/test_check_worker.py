@@ -79,3 +79,23 @@ def test_a_long_name_in_problems_is_grouped_at_once():
     shown, omitted = shown_problems(problems)
     assert time.perf_counter() - t0 < 2.0
     assert omitted == 10 and len(shown) == 21
+
+
+def test_the_page_checks_names_as_the_cli_does():
+    """The page's check ran with the model's ids but not with how a names model reads unseen
+    ids (as free known ids of their kind), so it told users to rename rooms the CLI passes."""
+    from types import SimpleNamespace
+    from navplan.apps.http.check_worker import MapChecker
+    from navplan.apps.http.webui import check_upload
+    from navplan.data.vocab import Vocab
+    vocabs = SimpleNamespace(nodes=Vocab(["<pad>", "<unk>", "O-1", "O-2", "C-1", "E", "W", "N",
+                                          "S"]), attributes=Vocab(["<pad>", "<unk>"]),
+                             alias_names=True)
+    checker = MapChecker(vocabs)
+    assert checker.vocabs.alias_names is True
+    floor = json.dumps({"corridors": {"C-1": {"direction": "E", "slots": [
+        {"left": "O-107", "right": "O-2"}]}}})
+    answer = check_upload(floor, "floor.json", checker.vocabs)
+    assert not any("rename" in json.dumps(p) for p in answer.get("problems", []))
+    assert "rename" in json.dumps(check_upload(floor, "floor.json", SimpleNamespace(
+        nodes=vocabs.nodes, attributes=vocabs.attributes)))

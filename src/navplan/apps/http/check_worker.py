@@ -31,9 +31,11 @@ class MapChecker(WorkerProcess):
                  memory_bytes: int = CHECK_MEMORY_BYTES):
         super().__init__(_serve, "navplan-map-check")
         # only what the check reads (navplan.data.vocab objects, no torch), so the worker
-        # never imports the model
+        # never imports the model; alias_names too, or the page would tell a names model's
+        # users to rename rooms the CLI reads as known ids
         self.vocabs = None if vocabs is None else SimpleNamespace(
-            nodes=vocabs.nodes, attributes=vocabs.attributes)
+            nodes=vocabs.nodes, attributes=vocabs.attributes,
+            alias_names=getattr(vocabs, "alias_names", False))
         self.budget_s = budget_s
         self.memory_bytes = memory_bytes
         self.checks = 0
