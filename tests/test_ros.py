@@ -824,7 +824,8 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
 
 # ------------------------------------------------------------------------------ robots, agents
 
-CLOSE_CALL = "Go out, turn left and take the door on the right."   # two doors, close
+# a close call of the default answer (its reranker hesitates between two doors)
+CLOSE_CALL, CLOSE_START = "Go out and take the first right.", "R-0"
 
 
 def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, api):
@@ -837,16 +838,17 @@ def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, 
     from navplan.apps.mcp.server import build_server
     node, client = at_start
     keys = ("behaviors", "confidence", "alternatives", "clarify", "end_nodes")
-    want = api.translate(CLOSE_CALL, as_map(FLOOR), "O-0").to_dict()
+    want = api.translate(CLOSE_CALL, as_map(FLOOR), CLOSE_START).to_dict()
     assert want["clarify"] and want["clarify"].startswith("Do you mean")
     assert len(want["alternatives"]) == 3 and api.calibration.method != "none"
-    others = cli_and_http_answers(BUNDLED_MODEL, CLOSE_CALL, "O-0")
+    others = cli_and_http_answers(BUNDLED_MODEL, CLOSE_CALL, CLOSE_START)
 
     async def over_mcp():
         async with mcp.Client(build_server(api, {"floor": FLOOR})) as c:
             return (await c.call_tool("translate", {"instruction": CLOSE_CALL, "map": "floor",
-                                                    "start": "O-0"})).structured_content
-    answers = {"cli": others["cli"], "http": others["http"], "ros": client.ask(CLOSE_CALL),
+                                                    "start": CLOSE_START})).structured_content
+    ros = client.ask(json.dumps({"instruction": CLOSE_CALL, "start": CLOSE_START}))
+    answers = {"cli": others["cli"], "http": others["http"], "ros": ros,
                "mcp": anyio.run(over_mcp)}
     want = json.loads(json.dumps({k: want[k] for k in keys}))
     for name, got in answers.items():
