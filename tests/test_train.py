@@ -168,6 +168,9 @@ def test_bench_functions_on_tiny_data(glove):
     t = bench_translate(ds, model, split="dev", n_single=4, warmup=1)
     assert t["single_n"] == 4 and t["batched_n"] == 6
     assert 0 < t["latency_ms_p50"] <= t["latency_ms_p99"] and t["cpu_ms_p50"] > 0
+    # the answer a user gets, timed beside the plan
+    assert t["answer_decoder"] == "routes"
+    assert 0 < t["answer_latency_ms_p50"] <= t["answer_latency_ms_p99"]
     # two models side by side in one run: both timed, interleaved, and their ratios
     other = new_model(tiny_config(glove, names=True, location_input=True), build_vocabs(ds),
                       quiet=True)

@@ -9,7 +9,8 @@ training step is from the machine's matmul peak.
   achieved GFLOP/s beside a measured float32 matmul peak.
 - :func:`bench_translate` times single-instruction translation (tokens -> batch -> masked greedy
   plan, under ``torch.inference_mode``) on real test examples, p50/p99, and batched throughput
-  over the whole split.
+  over the whole split; and, interleaved with it, the answer a user gets (the Navigator's
+  default decoder with its alternatives and confidence).
 
 FlopCounterMode counts matrix products only (mm/addmm/bmm/baddbmm, and what GRUs and linear
 layers decompose into): element-wise work (GRU gates, softmax, dropout, Adam) is not counted, so
@@ -29,7 +30,7 @@ from torch.profiler import ProfilerActivity, profile
 from torch.utils.flop_counter import FlopCounterMode
 
 from .cache import IdentityCache
-from .config import DEFAULT_DECODER, Config
+from .config import DEFAULT_DECODER, MASKED, Config
 from .data.batch import example_items, make_batch
 from .data.dataset import Dataset
 from .decode import DecodeSpec, decode, encode
@@ -173,15 +174,21 @@ def percentile(xs: list[float], q: float) -> float:
 
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,
                     batch_size: int = 256, warmup: int = 5, against=None,
-                    rounds: int = 2) -> dict:
-    """Single-instruction latency (p50/p99) and batched throughput of the service's default
-    decoder (masked greedy), in wall time and in the process's CPU time (which a busy machine
-    disturbs less). ``against``: a second model timed in the same run, interleaved with the
-    first instruction by instruction and batch by batch, so both meet the same machine; the
-    result then has its figures under ``against`` and their ratios under ``ratio`` (this
-    model's time over the other's). Batched figures are the best of ``rounds``."""
-    spec = DecodeSpec(DEFAULT_DECODER)
+                    rounds: int = 2, ckpt: dict | None = None,
+                    against_ckpt: dict | None = None) -> dict:
+    """Single-instruction latency (p50/p99) and batched throughput of the model's plan (masked
+    greedy), and beside it, interleaved instruction by instruction, the latency of the answer a
+    user gets (:class:`~navplan.api.Navigator`'s default decoder, with its alternatives and
+    confidence; ``ckpt``: the checkpoint's record, for its calibration and beam settings), in
+    wall time and in the process's CPU time (which a busy machine disturbs less).
+    ``against``: a second model timed in the same run, interleaved with the first instruction
+    by instruction and batch by batch, so both meet the same machine; the result then has its
+    figures under ``against`` and their ratios under ``ratio`` (this model's time over the
+    other's). Batched figures are the best of ``rounds``."""
+    from .api import Navigator      # the serving layer: only where its answer is timed
+    spec = DecodeSpec(MASKED)
     models = [model] if against is None else [model, against]
+    navs = [Navigator(m, c) for m, c in zip(models, (ckpt, against_ckpt))]
     for m in models:
         m.eval()
     examples = dataset.examples[split]
@@ -196,12 +203,20 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
         batch = make_batch(example_items([ex], maps), m.vocabs, caches[k])
         decode(m, batch, spec, memory=encode(m, batch, graph_caches[k]))
 
+    def answer_one(k, ex):
+        (item,) = example_items([ex], maps)
+        nav = navs[k]
+        nav.run([nav.prepare(" ".join(item.tokens), item.map, item.start)])
+
     with torch.inference_mode():
         for ex in singles[:warmup]:
             for k in range(len(models)):
                 translate_one(k, ex)
+                answer_one(k, ex)
     wall = [[] for _ in models]
     cpu = [[] for _ in models]
+    answer_wall = [[] for _ in models]
+    answer_cpu = [[] for _ in models]
     for ex in singles:
         for k in range(len(models)):
             t0, c0 = time.perf_counter(), time.process_time()
@@ -209,6 +224,10 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
                 translate_one(k, ex)
             wall[k].append(time.perf_counter() - t0)
             cpu[k].append(time.process_time() - c0)
+            t0, c0 = time.perf_counter(), time.process_time()
+            answer_one(k, ex)
+            answer_wall[k].append(time.perf_counter() - t0)
+            answer_cpu[k].append(time.process_time() - c0)
     batched = [[] for _ in models]
     plans = [None] * len(models)
     for _ in range(rounds):
@@ -228,6 +247,12 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
             "latency_ms_mean": statistics.fmean(wall[k]) * 1e3,
             "cpu_ms_p50": percentile(cpu[k], 50) * 1e3,
             "single_instructions_per_s": len(wall[k]) / sum(wall[k]),
+            # the answer every interface returns: the default decoder, alternatives,
+            # confidence, the plan in words and its poses
+            "answer_decoder": DEFAULT_DECODER,
+            "answer_latency_ms_p50": percentile(answer_wall[k], 50) * 1e3,
+            "answer_latency_ms_p99": percentile(answer_wall[k], 99) * 1e3,
+            "answer_cpu_ms_p50": percentile(answer_cpu[k], 50) * 1e3,
             "batched_n": len(examples), "batch_size": batch_size, "batched_seconds": batched_s,
             "batched_cpu_seconds": batched_cpu,
             "batched_instructions_per_s": len(examples) / batched_s,
@@ -240,7 +265,7 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
         out["against"] = other
         out["ratio"] = {key: out[key] / other[key] for key in
                         ("latency_ms_p50", "cpu_ms_p50", "batched_seconds",
-                         "batched_cpu_seconds")}
+                         "batched_cpu_seconds", "answer_latency_ms_p50", "answer_cpu_ms_p50")}
     return out
 
 

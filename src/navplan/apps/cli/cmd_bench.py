@@ -15,7 +15,7 @@ import json
 
 from ...config import MODELS
 from ...files import write_atomic
-from ...provenance import machine_info
+from ...provenance import command_line, git_commit, machine_info, utc_now
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
     writable_file
@@ -175,9 +175,10 @@ def run_translate(args) -> int:
     from ...errors import NavplanError
     from ...model.factory import build_vocabs, new_model
     info, warning = _start(args)
+    ckpt = None
     if args.model:
         from ...checkpoint import load_checkpoint
-        model, _ = load_checkpoint(args.model)
+        model, ckpt = load_checkpoint(args.model)
         config = model.config
     else:
         config = Config(model=args.arch).replace(glove=args.glove)
@@ -197,11 +198,12 @@ def run_translate(args) -> int:
     print(f"model: {source}\n  {c.model}, hidden {c.hidden}, heads "
           f"{c.heads if c.model == 'multihead' else '-'}, max decode length {c.max_decode_len}")
     print(f"data: {dataset.root} ({dataset.graph_label}), split {args.split}")
-    against = None
+    against = against_ckpt = None
     if args.against:
         from ...checkpoint import load_checkpoint
-        against, _ = load_checkpoint(args.against)
-    r = bench_translate(dataset, model, split=args.split, n_single=args.n, against=against)
+        against, against_ckpt = load_checkpoint(args.against)
+    r = bench_translate(dataset, model, split=args.split, n_single=args.n, against=against,
+                        ckpt=ckpt, against_ckpt=against_ckpt)
     for name, figures in [(args.model or "model", r)] + \
             ([(args.against, r["against"])] if against is not None else []):
         if against is not None:
@@ -210,6 +212,11 @@ def run_translate(args) -> int:
               f"inference_mode): p50 {figures['latency_ms_p50']:.1f} ms "
               f"({figures['cpu_ms_p50']:.1f} ms CPU), p99 {figures['latency_ms_p99']:.1f} ms, "
               f"mean {figures['latency_ms_mean']:.1f} ms")
+        print(f"  the answer a user gets ({figures['answer_decoder']}, with alternatives and "
+              f"confidence), the same instructions interleaved: p50 "
+              f"{figures['answer_latency_ms_p50']:.1f} ms "
+              f"({figures['answer_cpu_ms_p50']:.1f} ms CPU), p99 "
+              f"{figures['answer_latency_ms_p99']:.1f} ms")
         print(f"  batched (batch {figures['batch_size']}, {figures['batched_n']} instructions): "
               f"{figures['batched_instructions_per_s']:.0f} instructions/s "
               f"({figures['batched_seconds']:.2f} s, {figures['batched_cpu_seconds']:.2f} s "
@@ -219,7 +226,9 @@ def run_translate(args) -> int:
         print(f"time of {args.model} over {args.against}: single p50 "
               f"{q['latency_ms_p50']:.2f} (CPU {q['cpu_ms_p50']:.2f}), batched "
               f"{q['batched_seconds']:.2f} (CPU {q['batched_cpu_seconds']:.2f})")
-    _write_json(args.json, {"bench": "translate", "machine": info, "disturbed": warning,
+    _write_json(args.json, {"bench": "translate", "command": command_line("navplan"),
+                            "commit": git_commit(), "date": utc_now(),
+                            "machine": info, "disturbed": warning,
                             "model": source, "against": args.against,
                             "config": c.to_dict(), "data": str(dataset.root),
                             "graphs": dataset.graph_source, "results": r})
