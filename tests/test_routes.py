@@ -293,3 +293,11 @@ def test_a_request_the_model_cannot_read_still_gets_the_route_to_the_place_it_na
 def test_anchors_said_in_the_ways_people_say_them(wing, instruction, end):
     plan, s = best(wing, instruction, start="O-2")
     assert wing.walk("O-2", plan).end_nodes == {end}, s.sketch.describe()
+
+
+def test_dont_is_a_negation_and_the_next_hall_is_no_door(wing):
+    words, _ = regularize("Don't take the first door")
+    assert [w.text for w in words][:2] == ["dont", "take"]       # not "down ' t"
+    plan, s = best(wing, "Go out and turn right. Don't take the first door on your left, "
+                         "take the one after.", start="O-2")
+    assert s.sketch.goal.nth == 2 and wing.walk("O-2", plan).end_nodes == {"O-5"}

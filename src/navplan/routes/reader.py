@@ -263,8 +263,9 @@ class Reader:
                 items.append(Item("last", i, end, noun=noun, n=1))
                 i = end
                 continue
-            elif t in NEXT_WORDS and nxt(i) != "to" and nxt(i) not in CORNER_WORDS:
-                # "next to the kitchen" is a relation, "the next corner" a corner
+            elif t in NEXT_WORDS and nxt(i) != "to" and nxt(i) not in CORNER_WORDS | OPEN_AREAS:
+                # "next to the kitchen" is a relation, "the next corner" a corner, "the next
+                # hall" a hall
                 noun, end = _noun_after(texts, i + 1)
                 if noun is None and nxt(i) in ("left", "right"):
                     noun = "corridor"

@@ -181,6 +181,12 @@ def regularize(instruction: str, protected: frozenset[str] = frozenset()
             # "#" is how the reader marks an ordinal (#3): one typed ("room #3") says nothing
             i += 1
             continue
+        if t in ("don", "doesn", "didn") and tokens[i + 1:i + 3] == ["'", "t"]:
+            # the tokenizer splits "don't" into don, ', t: one negation, before "don" is
+            # corrected to "down"
+            words.append(Word("dont", i))
+            i += 3
+            continue
         # 3rd, 10th: the tokenizer splits digits from letters
         if t.isdigit() and i + 1 < len(tokens) and tokens[i + 1] in _DIGIT_SUFFIXES:
             words.append(Word(f"#{int(t)}", i))
