@@ -147,3 +147,26 @@ def test_navplan_mcp_over_stdio_answers_tools_list_and_translate(tmp_path):
     assert r.structured_content["behaviors"] == Navigator.load(model).translate(
         "go out and turn left", FLOOR, "O-0").behaviors
     assert bad.is_error and "start node is not in map" in bad.content[0].text
+
+
+def test_navplan_mcp_answers_lines_that_are_not_json_rpc_requests(tmp_path):
+    """Truncated JSON, garbage, binary and batch lines got no answer at all (a client waited
+    forever): each gets JSON-RPC's parse error or invalid request, with id null, and the
+    server goes on to answer the next good line."""
+    import json
+    import subprocess
+    model = tiny_checkpoint(tmp_path / "tiny.pt")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "src"),
+                                                         os.environ.get("PYTHONPATH", "")])}
+    ping = json.dumps({"jsonrpc": "2.0", "id": 7, "method": "ping"})
+    lines = b'{"jsonrpc": "2.0", "id": 1, "meth\n' + b"garbage\n" + b"\xff\xfe\x00\x01\n" + \
+        b'[{"jsonrpc": "2.0", "id": 2, "method": "ping"}]\n' + b"42\n" + ping.encode() + b"\n"
+    proc = subprocess.run([sys.executable, "-m", "navplan.apps.cli", "mcp", "--model",
+                           str(model), "--map", f"floor={FLOOR}"], input=lines, env=env,
+                          cwd=str(ROOT), capture_output=True, timeout=300)
+    replies = [json.loads(ln) for ln in proc.stdout.decode().splitlines() if ln.strip()]
+    errors = [r for r in replies if "error" in r]
+    assert [r["error"]["code"] for r in errors] == [-32700, -32700, -32700, -32600, -32600]
+    assert all(r["id"] is None for r in errors)
+    assert any(r.get("id") == 7 and "result" in r for r in replies), replies
+    assert b"Traceback" not in proc.stderr

@@ -16,11 +16,17 @@ in-process client (the tests).
 """
 from __future__ import annotations
 
+import io
+import json
 import sys
 from typing import Annotated, Any, Literal
 
+import anyio
 from mcp.server import MCPServer
 from mcp.server.mcpserver.exceptions import ToolError
+from mcp.server.stdio import stdio_server
+from mcp.shared.message import SessionMessage
+from mcp.types import INVALID_REQUEST, PARSE_ERROR, ErrorData, JSONRPCError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from ... import __version__
@@ -209,6 +215,62 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
     return server
 
 
+def jsonrpc_problem(line: str) -> tuple[int, str] | None:
+    """The JSON-RPC error a line of standard input gets before the SDK sees it, or None to
+    pass it on. The SDK answers a malformed request that has an id, but drops a line that is
+    not JSON at all and a batch (an array), so a client would wait forever; JSON-RPC asks for
+    -32700 (parse error) and -32600 (invalid request) with ``id: null``."""
+    if not line.strip():
+        return None                        # a blank line is no message
+    try:
+        obj = json.loads(line)
+    except json.JSONDecodeError:
+        return PARSE_ERROR, "Parse error: the line is not JSON"
+    except (ValueError, RecursionError):
+        return None                        # past Python's number or nesting limits: the SDK's
+    if isinstance(obj, list):
+        return INVALID_REQUEST, "Invalid request: batches (JSON arrays) are not supported"
+    if not isinstance(obj, dict):
+        return INVALID_REQUEST, "Invalid request: a message is a JSON object"
+    return None
+
+
+class CheckedLines:
+    """Standard input's lines for the SDK's stdio transport, each malformed one answered on
+    its write stream (given once the transport is up) instead of passed on."""
+
+    def __init__(self, lines):
+        self.lines = lines
+        self.write_stream = None
+        self.ready = anyio.Event()
+
+    def __aiter__(self):
+        return self._checked()
+
+    async def _checked(self):
+        await self.ready.wait()
+        async for line in self.lines:
+            problem = jsonrpc_problem(line)
+            if problem is None:
+                yield line
+                continue
+            code, message = problem
+            print(f"navplan mcp: {message}", file=sys.stderr, flush=True)
+            await self.write_stream.send(SessionMessage(JSONRPCError(
+                jsonrpc="2.0", id=None, error=ErrorData(code=code, message=message))))
+
+
+async def serve_streams(server: MCPServer, lines) -> None:
+    """Serve ``server`` over the SDK's stdio transport, reading ``lines`` (an async iterable
+    of text lines) through :class:`CheckedLines`; standard output is the SDK's own."""
+    checked = CheckedLines(lines)
+    async with stdio_server(stdin=checked) as (read_stream, write_stream):
+        checked.write_stream = write_stream
+        checked.ready.set()
+        low = server._lowlevel_server
+        await low.run(read_stream, write_stream, low.create_initialization_options())
+
+
 def serve_stdio(model: str | None, maps: dict, threads: int | None = 1,
                 device: str | None = None) -> int:
     """Load the model once, then serve the tools on standard input and output until it
@@ -217,5 +279,7 @@ def serve_stdio(model: str | None, maps: dict, threads: int | None = 1,
     server = build_server(navigator, maps)
     print(f"navplan mcp: ready on stdio (model {navigator.path}; maps {', '.join(maps)})",
           file=sys.stderr, flush=True)
-    server.run("stdio")
+    stdin = anyio.wrap_file(io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8",
+                                             errors="replace"))
+    anyio.run(serve_streams, server, stdin)
     return 0
