@@ -824,8 +824,19 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
 
 # ------------------------------------------------------------------------------ robots, agents
 
-# a close call of the default answer (its reranker hesitates between two doors)
-CLOSE_CALL, CLOSE_START = "Go out and take the first right.", "R-0"
+# requests of the example floor the default answer may hesitate on (between two doors): the
+# test takes the first that asks, so a refitted reranker moves it, not the test's point
+CLOSE_CALLS = [("Go out and take the first right.", s) for s in
+               ("R-0", "O-4", "B-1", "K-1", "O-11")] + \
+    [("Go out, turn left and take the door on the right.", "O-0"),
+     ("Go out and turn left, then enter the office.", "O-0")]
+
+
+def close_call(api):
+    for text, start in CLOSE_CALLS:
+        if api.translate(text, as_map(FLOOR), start).clarify:
+            return text, start
+    raise AssertionError("none of CLOSE_CALLS gets a clarify question: add one that does")
 
 
 def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, api):
@@ -838,6 +849,7 @@ def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, 
     from navplan.apps.mcp.server import build_server
     node, client = at_start
     keys = ("behaviors", "confidence", "alternatives", "clarify", "end_nodes")
+    CLOSE_CALL, CLOSE_START = close_call(api)
     want = api.translate(CLOSE_CALL, as_map(FLOOR), CLOSE_START).to_dict()
     assert want["clarify"] and want["clarify"].startswith("Do you mean")
     assert len(want["alternatives"]) == 3 and api.calibration.method != "none"
