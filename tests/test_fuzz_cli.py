@@ -133,11 +133,11 @@ def no_serving(monkeypatch, world):
     import uvicorn
     monkeypatch.setattr(uvicorn.Server, "run", lambda self, sockets=None: None)
     try:
-        from mcp.server import MCPServer
+        import navplan.apps.mcp.server as mcp_server
     except ImportError:
         pass
     else:
-        monkeypatch.setattr(MCPServer, "run", lambda self, *a, **k: None)
+        monkeypatch.setattr(mcp_server, "run_stdio", lambda server: None)
     try:
         import navplan.apps.ros.node as ros_node
     except ImportError:

@@ -158,15 +158,33 @@ def test_navplan_mcp_answers_lines_that_are_not_json_rpc_requests(tmp_path):
     model = tiny_checkpoint(tmp_path / "tiny.pt")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "src"),
                                                          os.environ.get("PYTHONPATH", "")])}
+    import threading
     ping = json.dumps({"jsonrpc": "2.0", "id": 7, "method": "ping"})
     lines = b'{"jsonrpc": "2.0", "id": 1, "meth\n' + b"garbage\n" + b"\xff\xfe\x00\x01\n" + \
         b'[{"jsonrpc": "2.0", "id": 2, "method": "ping"}]\n' + b"42\n" + ping.encode() + b"\n"
-    proc = subprocess.run([sys.executable, "-m", "navplan.apps.cli", "mcp", "--model",
-                           str(model), "--map", f"floor={FLOOR}"], input=lines, env=env,
-                          cwd=str(ROOT), capture_output=True, timeout=300)
-    replies = [json.loads(ln) for ln in proc.stdout.decode().splitlines() if ln.strip()]
+    proc = subprocess.Popen([sys.executable, "-m", "navplan.apps.cli", "mcp", "--model",
+                             str(model), "--map", f"floor={FLOOR}"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                            cwd=str(ROOT))
+    watchdog = threading.Timer(300, proc.kill)
+    watchdog.start()
+    try:
+        proc.stdin.write(lines)
+        proc.stdin.flush()
+        replies = []
+        # stdin stays open until the good line's answer is back: at EOF the server stops
+        while not any(r.get("id") == 7 for r in replies):
+            line = proc.stdout.readline()
+            assert line, proc.stderr.read().decode()[-2000:]
+            replies.append(json.loads(line))
+        proc.stdin.close()
+        err = proc.stderr.read()
+        proc.wait()
+    finally:
+        watchdog.cancel()
+        proc.kill()
     errors = [r for r in replies if "error" in r]
     assert [r["error"]["code"] for r in errors] == [-32700, -32700, -32700, -32600, -32600]
     assert all(r["id"] is None for r in errors)
-    assert any(r.get("id") == 7 and "result" in r for r in replies), replies
-    assert b"Traceback" not in proc.stderr
+    assert "result" in replies[-1] and replies[-1]["id"] == 7
+    assert b"Traceback" not in err

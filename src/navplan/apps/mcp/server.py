@@ -279,7 +279,13 @@ def serve_stdio(model: str | None, maps: dict, threads: int | None = 1,
     server = build_server(navigator, maps)
     print(f"navplan mcp: ready on stdio (model {navigator.path}; maps {', '.join(maps)})",
           file=sys.stderr, flush=True)
-    stdin = anyio.wrap_file(io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8",
-                                             errors="replace"))
-    anyio.run(serve_streams, server, stdin)
+    run_stdio(server)
     return 0
+
+
+def run_stdio(server: MCPServer) -> None:
+    """Serve until standard input closes (its bytes read as UTF-8, undecodable ones
+    replaced, so a binary line is a parse error, not a crash)."""
+    raw = getattr(sys.stdin, "buffer", None)
+    text = io.TextIOWrapper(raw, encoding="utf-8", errors="replace") if raw else sys.stdin
+    anyio.run(serve_streams, server, anyio.wrap_file(text))
