@@ -301,3 +301,18 @@ def test_dont_is_a_negation_and_the_next_hall_is_no_door(wing):
     plan, s = best(wing, "Go out and turn right. Don't take the first door on your left, "
                          "take the one after.", start="O-2")
     assert s.sketch.goal.nth == 2 and wing.walk("O-2", plan).end_nodes == {"O-5"}
+
+
+def test_a_hall_crossed_with_no_way_out_said_is_crossed_straight():
+    """"through the lobby, to the end of the corridor. The last room on the right": nobody
+    said a turn out of the hall, so going straight on costs least (but a turn is allowed)."""
+    from types import SimpleNamespace
+    from navplan.routes.score import COST, _turn_match
+    from navplan.routes.sketch import TurnSpec
+    run = SimpleNamespace(stops=[SimpleNamespace(at_end=False)])
+    unsaid = TurnSpec(None, hall=True)
+    costs = {b: _turn_match(unsaid, run, b, None, lambda a: set()) for b in ("chs", "chl", "chr")}
+    assert costs["chs"] == 0 and costs["chl"] == costs["chr"] == COST["hall_turn_unsaid"] > 0
+    assert COST["hall_turn_unsaid"] < COST["turn_wrong"]
+    left = TurnSpec("left", hall=True)
+    assert _turn_match(left, run, "chl", None, lambda a: set()) == 0

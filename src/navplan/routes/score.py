@@ -33,7 +33,7 @@ COST = {
     "exit_side": 3.0, "exit_across": 4.0, "not_across": 2.0,
     "turn_wrong": 3.0, "turn_hall_as_turn": 1.0, "turn_missing": 2.5,
     "skip_turn": 2.5, "skip_forced": 0.3, "skip_straight": 0.8, "skip_hall": 1.5,
-    "hall_not_hall": 1.0, "straight_as_hall": 0.5,
+    "hall_not_hall": 1.0, "straight_as_hall": 0.5, "hall_turn_unsaid": 0.3,
     "turn_nth": 1.5, "turn_end": 1.5, "turn_after": 1.0,
     "side": 3.0, "count": 1.5, "last": 1.5, "end": 1.5, "end_last": 0.5,
     "name": 3.0, "kind": 2.0, "anchor_missing": 1.0, "relation": 2.0,
@@ -87,6 +87,10 @@ def _turn_match(spec: TurnSpec, run: Run, behavior: str, view, anchors) -> float
             c += COST["hall_not_hall"]
         if spec.direction is not None and spec.direction != direction:
             c += COST["turn_wrong"]
+        elif spec.direction is None and hall and direction != "straight":
+            # "through the lobby, to the end of the corridor": a way out nobody said is the
+            # way ahead (a turn out of a hall is said)
+            c += COST["hall_turn_unsaid"]
     else:
         if spec.direction is not None and spec.direction != direction:
             if spec.direction == "straight" and behavior == "chs":
