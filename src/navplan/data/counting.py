@@ -20,12 +20,12 @@ from ..domain import ACROSS, DOOR_EXITS, DOOR_SIDES, FOLLOW, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
 from ..maps.usermap import layout_doc_from_map
 from .dataset import example_graph
+from .tokenize import ORDINAL_SUFFIXES
 
 SIDE_WORDS = ("left", "right")      # index = a side of the walk's heading, as in DOOR_SIDES
 ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
                  "ninth", "tenth")
-_ORDINAL_VALUE = {**{w: i + 1 for i, w in enumerate(ORDINAL_WORDS)},
-                  "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
+_ORDINAL_VALUE = {w: i + 1 for i, w in enumerate(ORDINAL_WORDS)}   # and "3rd": see ordinals()
 # what a counted thing is called ("the second door", "the third room", "the first office")
 _COUNTED = {"door", "doors", "rooms", "offices", "doorway", "opening", "entrance", "one",
             "entry", *ROOM_KINDS}
@@ -149,7 +149,7 @@ def ordinals(tokens: Sequence[str], next_is_first: bool = False) -> list[Ordinal
     out = []
     for i, t in enumerate(toks):
         n = _ORDINAL_VALUE.get(t)
-        if n is None and t[:-2].isdigit() and t[-2:] in _SUFFIXES:
+        if n is None and t[:-2].isdigit() and t[-2:] in ORDINAL_SUFFIXES:
             n = int(t[:-2])
         if n is None and next_is_first and t in ("next", "immediate"):
             n = 1
@@ -166,9 +166,6 @@ def ordinals(tokens: Sequence[str], next_is_first: bool = False) -> list[Ordinal
     return out
 
 
-_SUFFIXES = ("st", "nd", "rd", "th")
-
-
 def _joined_ordinals(toks: list[str]) -> tuple[list[str], list[int]]:
     """The tokenizer splits "3rd" into ``3``, ``rd``: each such pair joined back into one
     token, with every token's index in the original list (an ordinal's ``start``)."""
@@ -176,7 +173,7 @@ def _joined_ordinals(toks: list[str]) -> tuple[list[str], list[int]]:
     i = 0
     while i < len(toks):
         if toks[i].isdigit() and len(toks[i]) <= 3 and i + 1 < len(toks) \
-                and toks[i + 1] in _SUFFIXES:
+                and toks[i + 1] in ORDINAL_SUFFIXES:
             out.append(toks[i] + toks[i + 1])
             where.append(i)
             i += 2

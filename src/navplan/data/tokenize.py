@@ -38,6 +38,8 @@ _PRE_FIXES = [
 _WORD_HYPHEN_NUMBER = re.compile(r"(?<=[a-z])-(?=\d)")
 # Letters of any script make one word (ASCII text tokenizes exactly as Zang et al.'s [a-z]+).
 _TOKEN = re.compile(r"[^\W\d_]+|\d+|[^\sa-z\d]")
+# digits and letters are split, so "3rd" comes out as 3, rd: readers of ordinals join the pair
+ORDINAL_SUFFIXES = frozenset({"st", "nd", "rd", "th"})
 # Control characters that separate words; every other control (and format) character is dropped.
 _SPACING_CONTROLS = frozenset("\t\n\r\x0b\x0c\x1c\x1d\x1e\x1f\x85")
 # Shown escaped in messages: characters that are invisible or reorder the line around them.

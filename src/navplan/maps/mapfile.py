@@ -149,9 +149,9 @@ def _parse_text(text: str, fmt: str, file: str | None):
             obj = _load_yaml(text, file)
         except yaml.reader.ReaderError as e:
             # a NUL or another control character: the reader says where as a position only
-            char = e.character if isinstance(e.character, int) else \
-                ord(str(e.character)[:1] or " ")
-            raise NavplanError(f"not valid YAML: a character YAML does not allow (U+{char:04X}, "
+            # (PyYAML gives the character's code point)
+            raise NavplanError(f"not valid YAML: a character YAML does not allow "
+                               f"(U+{e.character:04X}, "
                                "a NUL or another control character)", file=file,
                                line=text.count("\n", 0, e.position) + 1) from None
         except yaml.YAMLError as e:

@@ -62,6 +62,11 @@ ROOM_PREFIXES = ", ".join(f"{p}- {k}" for p, k in NODE_KINDS.items() if k in ROO
 _END = re.compile(r"^(?P<c>[^\s@;()]+)@(?P<s>[0-9]+|end)$")
 
 
+def _shown_slot(s: str) -> str:
+    """A slot as a message shows it: a number of thousands of digits cut short."""
+    return s if len(s) <= 12 else f"{s[:6]}... ({len(s)} digits)"
+
+
 def _slot_number(s: str, last: int) -> int:
     """A CORRIDOR@SLOT's slot: ``end`` is the last; a number too long to be any corridor's
     slot is read as one past the end (the caller says it is outside), never converted."""
@@ -230,9 +235,8 @@ def parse_places(value, kinds, corridors, slots, ck: Problems
             if s <= last:
                 out[name] = (m.group("c"), s)
                 continue
-            said = m.group("s") if len(m.group("s")) <= 12 else \
-                f"{m.group('s')[:6]}... ({len(m.group('s'))} digits)"
-            ck.error(f"place slot {said} is outside corridor {m.group('c')} (its slots are "
+            ck.error(f"place slot {_shown_slot(m.group('s'))} is outside corridor "
+                     f"{m.group('c')} (its slots are "
                      f"0..{last})", path, token=str(target)[:40])
             continue
         ck.error("a place is a room of the map or a slot CORRIDOR@SLOT, e.g. O-3 or C-1@2",
@@ -378,11 +382,10 @@ def _end(value, corridors, slots, path, ck):
             ck.error("junction names a corridor that is not under 'corridors'", path, token=c)
         return None
     last = len(slots[c]) - 1
-    said = s
-    s = _slot_number(s, last)
+    said, s = s, _slot_number(s, last)
     if s > last:
-        shown = said if len(said) <= 12 else f"{said[:6]}... ({len(said)} digits)"
-        ck.error(f"junction slot {shown} is outside corridor {c} (its slots are 0..{last})",
+        ck.error(f"junction slot {_shown_slot(said)} is outside corridor {c} (its slots are "
+                 f"0..{last})",
                  path, token=value if len(value) <= 40 else value[:40] + "...")
         return None
     return c, s

@@ -12,12 +12,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..data.tokenize import tokenize
+from ..data.tokenize import ORDINAL_SUFFIXES, tokenize
 
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
             "seventh": 7, "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11,
             "twelfth": 12, "thirteenth": 13, "fourteenth": 14, "fifteenth": 15}
-_DIGIT_SUFFIXES = {"st", "nd", "rd", "th"}
 UNITS = {"zero": 0, "oh": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
          "seven": 7, "eight": 8, "nine": 9}
 TEENS = {"ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
@@ -188,7 +187,7 @@ def regularize(instruction: str, protected: frozenset[str] = frozenset()
             i += 3
             continue
         # 3rd, 10th: the tokenizer splits digits from letters
-        if t.isdigit() and i + 1 < len(tokens) and tokens[i + 1] in _DIGIT_SUFFIXES:
+        if t.isdigit() and i + 1 < len(tokens) and tokens[i + 1] in ORDINAL_SUFFIXES:
             words.append(Word(f"#{int(t)}", i))
             i += 2
             continue
