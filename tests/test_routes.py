@@ -316,3 +316,56 @@ def test_a_hall_crossed_with_no_way_out_said_is_crossed_straight():
     assert COST["hall_turn_unsaid"] < COST["turn_wrong"]
     left = TurnSpec("left", hall=True)
     assert _turn_match(left, run, "chl", None, lambda a: set()) == 0
+
+
+
+
+@pytest.fixture(scope="module")
+def floor_maps():
+    from navplan.floors.devset import DEFAULT_FLOORS
+    return lambda name: load_map(DEFAULT_FLOORS / f"{name}.map.yaml")
+
+
+def test_common_words_are_not_typos_and_the_maps_own_words_are_what_typos_stand_for(floor_maps):
+    words, notes = regularize("walk all the way down to the west wing center, it takes a while")
+    texts = [w.text for w in words]
+    assert "all" in texts and "wing" in texts and "center" in texts, notes   # no hall/swing/enter
+    assert "take" in texts                     # an inflection is still read as its stem
+    m = floor_maps("maths-department")
+    s = read_route("exit 601 turn left, then its the first door on the left after the notice "
+                   "baord", m, "O-601")
+    assert s.goal.anchor is not None and s.goal.anchor.landmark == "notice_board", s.notes
+
+
+@pytest.mark.parametrize("name, start, instruction, want", [
+    # the hall said in one clause, the crossing in the next
+    ("twin-halls", "K-21", "Turn left out of the kitchen, walk to the hall, go straight "
+     "across, and take the second door on your left.", [("hall", "straight")]),
+    # an open area named by its use, crossed "straight over" / "thru"
+    ("oakwood-care-home", "R-104", "out R, L at corner, L at next corner, straight thru "
+     "the day area, then the first door on the left", [("turn", "left"), ("turn", "left"),
+                                                       ("hall", "straight")]),
+    ("startup-loft", "O-903", "out R, straight over the open plan, first door on the left",
+     [("hall", "straight")]),
+    # "the one straight ahead" takes back the side said before it
+    ("startup-loft", "K-91", "turn left into the open area and take the corridor on your "
+     "left, no sorry, the one straight ahead, the first door on the right",
+     [("hall", "straight")]),
+    # walking up to a corridor first: the side after it is a turn, not the exit's
+    ("openplan-office", "O-510", "leave 510, go up to the main corridor and turn right, "
+     "the second door on the left", [("turn", "right")]),
+    # "round the corner to the left" is one turn
+    ("startup-loft", "O-920", "come out and go left and then round the corner to the left, "
+     "the second door on the right", [("turn", "left")]),
+])
+def test_turns_and_halls_said_in_the_ways_people_say_them(floor_maps, name, start,
+                                                          instruction, want):
+    s = read_route(instruction, floor_maps(name), start)
+    got = [("hall" if t.hall else "turn", t.direction) for t in s.turns]
+    assert got == want, s.describe()
+
+
+def test_a_number_said_first_that_the_start_bears_is_the_start(floor_maps):
+    # 104 names an office, a bathroom and a room; the robot stands in R-104
+    s = read_route("104 -> out R, 2nd L", floor_maps("oakwood-care-home"), "R-104")
+    assert not s.goal.rooms and "R-104" in s.start_named

@@ -42,6 +42,9 @@ JUNCTION_NOUNS = frozenset({"intersection", "intersections", "junction", "crossi
                             "crossroads", "crossroad", "cross", "four-way", "t"})
 OPEN_AREAS = frozenset({"lobby", "atrium", "foyer", "plaza", "concourse", "area", "space",
                         "commons", "hall", "lounge"})
+# what an open area is named by its use: "the day area", "the waiting area"
+USE_AREAS = frozenset({"waiting", "seating", "reception", "day", "common", "dining", "play",
+                       "social", "study"})
 TURN_VERBS = frozenset({"turn", "turning", "turns", "make", "making", "take", "taking",
                         "hang", "go", "going", "head", "heading", "bear", "bearing", "veer",
                         "swing", "hook", "walk", "move", "hang", "cut", "keep", "stay",
@@ -124,6 +127,8 @@ class Reader:
         self.protected = frozenset(w for key in self.index.keys if key[0] == "place"
                                    for w in key[1]) | frozenset(
             w for lm in self.landmarks for w in lm.replace("_", " ").split())
+        # ... and what a misspelt word may be besides the reader's own ("the notice baord")
+        self.targets = frozenset(w for w in self.protected if len(w) >= 4 and w.isalpha())
         # room numbers of three digits or more, said bare ("735 please"): the one room of each
         self.bare_numbers: dict[str, frozenset[str]] = {}
         for key, rooms in self.index.keys.items():
@@ -133,7 +138,7 @@ class Reader:
 
     # ---------------------------------------------------------------- the words
     def read(self, instruction: str, start: str | None = None) -> Sketch:
-        words, notes = regularize(instruction, self.protected)
+        words, notes = regularize(instruction, self.protected, self.targets)
         words = _join_apostrophes(words)
         words = self._numbers_in_names(words)
         texts = [w.text for w in words]
@@ -282,7 +287,7 @@ class Reader:
             elif t in ("straight", "straightforward", "ahead", "forward", "forwards"):
                 items.append(Item("straight", i, i + 1))
             elif t in ("cross", "crossing", "traverse", "through", "across", "thru", "into",
-                       "enter", "via") or (t == "in" and i > 0 and texts[i - 1] in (
+                       "enter", "via") or (t in ("in", "over") and i > 0 and texts[i - 1] in (
                            "straight", "ahead", "on")):
                 hall = self._hall_after(texts, i, names)
                 if hall is not None:
@@ -346,8 +351,16 @@ class Reader:
                     continue
             elif t in ("around", "round") and nxt(i) in ("the", "a") and \
                     nxt(i, 2) in CORNER_WORDS:
-                items.append(Item("around", i, i + 3))
-                i += 3
+                # "round the corner to the left": one turn, at the corner, that way
+                side = next((SIDES[texts[j]] for j in range(i + 3, min(i + 6, len(texts)))
+                             if texts[j] in ("left", "right")
+                             and all(w in ("to", "the", "your") for w in texts[i + 3:j])), None)
+                end = i + 3 if side is None else texts.index(("left", "right")[side], i + 3) + 1
+                if side is None:
+                    items.append(Item("around", i, end))
+                else:
+                    items.append(Item("turn", i, end, side=side, extra={"at_end": True}))
+                i = end
                 continue
             elif t in ("bends", "curves") or (t in ("turns",) and i > 0
                                               and texts[i - 1] in ("it", "corridor",
@@ -417,6 +430,13 @@ class Reader:
         if j in names and names[j][2] in ("hall", "lab") and texts[j] in ("hall", "lobby", "h",
                                                                           "l", "atrium"):
             return Item("hall", i, names[j][0], extra={"named": True})
+        if j == i + 1 and not weak and i > 0 and texts[i - 1] == "straight" and \
+                texts[i] in ("across", "through", "thru") and \
+                (j == len(texts) or texts[j] in (",", ".", ";", "and", "then")) and \
+                any(t in OPEN_AREAS - {"area", "space"} for t in texts[max(0, i - 8):i]):
+            # "walk to the hall, go straight across, and ...": the hall said in the clause
+            # before is the one crossed
+            return Item("hall", i, j, extra={"straight": True})
         if j >= len(texts):
             return None
         # a hall's own word may follow a word or two that say which ("the lift lobby", "the
@@ -429,9 +449,10 @@ class Reader:
             k += 1
         if k > j and texts[k] in OPEN_AREAS and (not weak or texts[k] != "hall"):
             return Item("hall", i, k + 1)
-        if texts[j] in ("waiting", "seating", "reception") and j + 1 < len(texts) and \
-                texts[j + 1] in ("area", "space"):
+        if texts[j] in USE_AREAS and j + 1 < len(texts) and texts[j + 1] in ("area", "space"):
             return Item("hall", i, j + 2)
+        if texts[j - 1] == "plan" and "open" in texts[i + 1:j] and not weak:
+            return Item("hall", i, j)          # "straight over the open plan"
         if texts[j] in ("it", "that", "there") and not weak and \
                 any(t in OPEN_AREAS - {"area", "space", "way"} or t in ("area",)
                     for t in texts[max(0, i - 8):i]):
@@ -439,8 +460,7 @@ class Reader:
         if texts[j] not in OPEN_AREAS:
             return None
         if texts[j] in ("area", "space") and not opened and \
-                not (j > 0 and texts[j - 1] in ("common", "day", "waiting", "seating",
-                                                "reception", "open")):
+                not (j > 0 and texts[j - 1] in USE_AREAS | {"open"}):
             return None
         if texts[j] == "hall" and not opened and (weak or texts[i] in ("into", "enter", "via")):
             return None                # "into the hall" is a corridor as often as a hall
@@ -755,6 +775,8 @@ class Reader:
             if it.kind in ("end", "corner", "landmark", "relation", "count", "nth", "hall",
                            "next", "junction", "around") and not it.extra.get("dropped"):
                 return False
+            if it.kind == "corridor" and _walked_to(texts, it.start):
+                return False     # "go up to the main corridor and turn right": a run first
         return True
 
     def _role(self, items, k, texts, start) -> str:
@@ -762,8 +784,9 @@ class Reader:
         it = items[k]
         rooms = it.extra["rooms"]
         before = texts[max(0, it.start - 3):it.start]
-        if start is not None and rooms == frozenset([start]):
-            return "start"
+        if start is not None and (rooms == frozenset([start]) or
+                                  (start in rooms and it.start == 0)):
+            return "start"      # "104 -> out R": a number said first that the start bears
         if any(w in START_CUES for w in before[-2:]) and k <= 2 and not any(
                 items[j].kind in ("turn", "turn_nth", "nth", "hall") for j in range(k)):
             return "start"
@@ -1128,6 +1151,13 @@ def _attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> Non
         elif "on" in before[-2:] or ("is" in before and "on" in before):
             it.extra["role"] = "goal"
         # "the hall on the left" / "at the end turn left": turns are the default
+
+
+def _walked_to(texts: list[str], i: int) -> bool:
+    """Whether the words before ``texts[i]`` walk there: "up to the", "down to the main"."""
+    before = texts[max(0, i - 4):i]
+    return any(before[j] in ("up", "down", "along", "through") and before[j + 1] == "to"
+               for j in range(len(before) - 1))
 
 
 def read_route(instruction: str, m: Map, start: str | None = None) -> Sketch:

@@ -10,7 +10,10 @@ remembering the token it came from (the answer's warnings name what was read onl
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+
+from ..errors import NavplanError
 
 from ..data.tokenize import ORDINAL_SUFFIXES, tokenize
 
@@ -111,22 +114,41 @@ _BY_LENGTH: dict[int, list[str]] = {}
 for _w in LEXICON:
     _BY_LENGTH.setdefault(len(_w), []).append(_w)
 
+COMMON_WORDS = 3000   # GloVe's most frequent words: real words, never a typing mistake
 
-def correct(token: str, protected: frozenset[str] = frozenset()) -> str | None:
-    """The word of the lexicon a misspelt ``token`` stands for, or None: one edit away from
-    exactly one lexicon word, the token itself no word of the lexicon, of PROTECTED or of
-    ``protected`` (the map's own names: "the Turing room" is no "turning"), at least 3
-    letters (a letter changed: at least 4)."""
+
+@functools.lru_cache(maxsize=1)
+def common_words() -> frozenset[str]:
+    """The most frequent words of English (GloVe 6B's first COMMON_WORDS, in the order of its
+    counts): "all the way" is no "hall", "the west wing" no "swing", "center" no "enter"; the
+    hand list PROTECTED covers rarer ones. Empty where the vectors are not installed."""
+    try:
+        from ..data.glove import most_frequent_words
+        return frozenset(most_frequent_words(COMMON_WORDS))
+    except NavplanError:
+        return frozenset()
+
+
+def correct(token: str, protected: frozenset[str] = frozenset(),
+            targets: frozenset[str] = frozenset()) -> str | None:
+    """The word a misspelt ``token`` stands for, or None: one edit away from exactly one word
+    of the lexicon or of ``targets`` (the map's own words of four letters or more: "the notice
+    baord"), the token itself no word of the lexicon, of PROTECTED or of ``protected`` (the
+    map's own names: "the Turing room" is no "turning"), at least 3 letters (a letter
+    changed: at least 4). A common English word is only read as its stem ("takes", "turned")."""
     if (len(token) < 3 or not token.isalpha() or token in LEXICON or token in PROTECTED
             or token in protected or token in NUMBER_WORDS or token in ORDINALS
             or token in FILLERS):
         return None
+    common = token in common_words()
     hits = set()
     for n in (len(token) - 1, len(token), len(token) + 1):
-        for w in _BY_LENGTH.get(n, ()):
+        for w in _BY_LENGTH.get(n, ()) + [t for t in targets if len(t) == n]:
             if _edits1(token, w):
                 if n == len(token) and len(token) < 4 and sorted(w) != sorted(token):
                     continue     # a changed letter in a 3-letter word is too often a word
+                if common and token[:-1] != w:
+                    continue
                 hits.add(w)
     return hits.pop() if len(hits) == 1 else None
 
@@ -165,11 +187,12 @@ def number_at(words: list[str], i: int) -> tuple[int, int] | None:
     return int("".join(str(p) for p in parts)), j
 
 
-def regularize(instruction: str, protected: frozenset[str] = frozenset()
-               ) -> tuple[list[Word], list[str]]:
+def regularize(instruction: str, protected: frozenset[str] = frozenset(),
+               targets: frozenset[str] = frozenset()) -> tuple[list[Word], list[str]]:
     """The instruction's words made regular (see the module's docstring), and notes of what
     was changed (a correction taken back, a word corrected). ``protected``: words never
-    corrected (the map's names and landmarks)."""
+    corrected (the map's names and landmarks); ``targets``: words a typing mistake may stand
+    for besides the lexicon's (the map's own)."""
     tokens = tokenize(instruction)
     words: list[Word] = []
     notes: list[str] = []
@@ -198,7 +221,7 @@ def regularize(instruction: str, protected: frozenset[str] = frozenset()
         if t == "hand" and words and words[-1].text in ("left", "right"):
             i += 1                                      # "left hand (side)"
             continue
-        fixed = correct(t, protected)
+        fixed = correct(t, protected, targets)
         if fixed is not None:
             notes.append(f"read {t!r} as {fixed!r}")
             if fixed in ORDINALS:
@@ -277,8 +300,11 @@ def _take_back(words: list[Word]) -> tuple[list[Word], list[str]]:
                 after += 1
             else:
                 break
+        # "the one straight ahead": "the one" is a pronoun, not a number
         nxt = next((j for j in range(after, min(after + 3, len(words)))
-                    if kind_of_word(texts[j])), None)
+                    if kind_of_word(texts[j]) and not (
+                        texts[j] == "one" and j > 0 and texts[j - 1] in ("the", "that"))),
+                   None)
         sort = kind_of_word(texts[nxt]) if nxt is not None else None
         before = None
         for j in range(i - 1, max(i - 9, -1), -1):
