@@ -40,6 +40,7 @@ DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
 DENSE_TRAIN = ("none", "sides", "slots", "across")  # distractor doors in training graphs (data/dense.py)
 COMPLETE_FLOORS = ("none", "counterfactual", "generated", "both")  # data/complete.py, generate.py
+LANDMARK_EVIDENCE = ("others", "train")  # which plans place rebuilt landmarks (data/landmarks.py)
 
 
 @dataclass(frozen=True)
@@ -191,6 +192,12 @@ class Config:
                                   group="experiment")
     landmarks: bool = option(False, "landmark attributes on positions, rebuilt from the "
                              "instructions (navplan.data.landmarks)", group="experiment")
+    landmark_evidence: str = option("others", "with landmarks, the plans that place them: others "
+                                    "(training graphs from train and dev, each dev or test "
+                                    "graph from every other plan of its map) or train "
+                                    "(training graphs from train only, dev and test graphs "
+                                    "from train and dev, never a test plan)",
+                                    choices=LANDMARK_EVIDENCE, group="experiment")
     # Reading names (results/names.md):
     names: bool = option(False, "name grounding: the rooms the instruction names, matched in the "
                          "map by kind and number or by the map's own names (navplan.data.names), "

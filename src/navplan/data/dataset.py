@@ -217,7 +217,7 @@ def cache_dir() -> Path:
 
 def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
                 graphs: str | None = None, protocol: str | None = None, force: bool = False,
-                write_cache: bool = True) -> Dataset:
+                write_cache: bool = True, landmark_evidence: str | None = None) -> Dataset:
     """The dataset a model of ``config`` (a :class:`~navplan.config.Config`: a run's, or a
     checkpoint's ``model.config``) is trained and scored on: its graphs, protocol and
     ``start_first``. Every command that trains or scores a model loads its data here, so a
@@ -225,7 +225,9 @@ def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
 
     ``graphs`` / ``protocol``: what the user asked for (None: not asked). One that contradicts
     ``config`` is an error naming both, unless ``force`` (then the asked ones are loaded).
-    A model trained with rebuilt landmarks (``config.landmarks``) gets them on every graph."""
+    A model trained with rebuilt landmarks (``config.landmarks``) gets them on every graph,
+    placed from the plans ``landmark_evidence`` says (None: the config's own; another is not a
+    contradiction: it only changes where the evaluated graphs' landmarks come from)."""
     asked = {"graphs": graphs, "protocol": protocol}
     contradictions = [(k, v, getattr(config, k)) for k, v in asked.items()
                       if v is not None and v != getattr(config, k)]
@@ -238,7 +240,10 @@ def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
                            protocol=protocol or config.protocol,
                            start_first=config.start_first, write_cache=write_cache)
     if getattr(config, "landmarks", False) and "landmarks" not in dataset.manifest:
-        dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps)
+        evidence = landmark_evidence or getattr(config, "landmark_evidence", "others")
+        dataset.manifest["landmarks"] = add_landmarks(dataset.examples, dataset.maps, evidence)
+        if evidence != "others":      # the manifests of runs before the choice stay as written
+            dataset.manifest["landmark_evidence"] = evidence
     return dataset
 
 

@@ -104,12 +104,23 @@ def example_graph(ex, maps: dict[str, Map]) -> Map:
     return ex.graph if ex.graph is not None else maps[ex.map_id]
 
 
-def add_landmarks(examples: dict, maps: dict[str, Map]) -> dict:
-    """Give every example's graph the landmarks of its map, leak-free: training examples from
-    the train (and dev) plans of their map, each dev and test example from every *other* plan
-    of its map, walked on that example's own graph. Changes the examples' ``graph``; returns
-    a summary (landmarks placed; how often a held-out dev instruction names a landmark placed
-    at its own goal slot, against how often it names a landmark at all)."""
+def add_landmarks(examples: dict, maps: dict[str, Map], evidence: str = "others") -> dict:
+    """Give every example's graph the landmarks of its map, leak-free, walked on that example's
+    own graph. ``evidence`` says which plans of the map place them (Config.landmark_evidence):
+
+    - ``others``: training examples from the train and dev plans; each dev and test example
+      from every *other* plan of its map, test plans included;
+    - ``train``: training examples from the train plans only; each dev example from the train
+      and the other dev plans, each test example from the train and dev plans: no test
+      instruction or goal ever places a landmark, and no dev one a training graph's (a map
+      seen only in a test split gets none).
+
+    Changes the examples' ``graph``; returns a summary (landmarks placed; how often a held-out
+    dev instruction names a landmark placed at its own goal slot, against how often it names a
+    landmark at all)."""
+    if evidence not in ("others", "train"):
+        raise ValueError(f"unknown landmark evidence {evidence!r}")
+    strict = evidence == "train"
     by_map: dict[str, list] = defaultdict(list)
     for split, exs in examples.items():
         for ex in exs:
@@ -126,7 +137,7 @@ def add_landmarks(examples: dict, maps: dict[str, Map]) -> dict:
     decorated: dict[int, Map] = {}
     train_placed: dict[str, dict] = {}
     for map_id, exs in by_map.items():
-        pool = [ex for ex in exs if ex.split in TRAIN_POOL]
+        pool = [ex for ex in exs if ex.split in (("train",) if strict else TRAIN_POOL)]
         train_exs = [ex for ex in exs if ex.split == "train"]
         if train_exs:
             graph = example_graph(train_exs[0], maps)
@@ -142,7 +153,8 @@ def add_landmarks(examples: dict, maps: dict[str, Map]) -> dict:
     for split in EVAL_SPLITS:
         for ex in examples.get(split, []):
             graph = example_graph(ex, maps)
-            others = [o for o in by_map[ex.map_id] if o is not ex]
+            others = [o for o in by_map[ex.map_id] if o is not ex and
+                      (not strict or o.split in TRAIN_POOL)]
             placed = place((slot_on(graph, o), words[id(o)]) for o in others)
             key = (id(graph), tuple(sorted(placed.items())))
             if key not in shared:
