@@ -22,10 +22,10 @@ instructions:
     kinds: [turns, ordinals, side-corridors, names]
   - id: off-04
     start: O-867
-    instruction: "Turn right out of 867 and walk past the little corridor on your left; the meeting room is the next door on your right."
+    instruction: "Turn right out of 867 and walk past the little corridor on your left; the meeting room is the first door on your right after it."
     plan: oor cf cf ior
     goal: R-121
-    kinds: [side-corridors, next, names]
+    kinds: [side-corridors, landmarks, names]
   - id: off-05
     start: O-863
     instruction: "Go left out of your office and take the first corridor on your left. Go to the end of that corridor, it's the door on the left."
