@@ -22,6 +22,8 @@ from navplan.maps.problems import errors_of
 
 REPO = Path(__file__).resolve().parents[1]
 FLOORS = REPO / "data" / "floors"
+# the held-out set (data/floors-check/README.md): only its structure is checked here
+CHECK = REPO / "data" / "floors-check"
 # the id forms of the dataset's maps: a floor of ours uses none of them for a room
 DATASET_IDS = ({f"O-{i}" for i in range(28)} | {f"R-{i}" for i in range(15)}
                | {f"K-{i}" for i in range(10)} | {f"B-{i}" for i in range(7)})
@@ -30,6 +32,12 @@ DATASET_IDS = ({f"O-{i}" for i in range(28)} | {f"R-{i}" for i in range(15)}
 @pytest.fixture(scope="module")
 def floors():
     return load_floors(FLOORS)
+
+
+@pytest.fixture(scope="module", params=[FLOORS, CHECK], ids=["dev", "check"])
+def every_set(request):
+    """The dev set and the held-out set: the structural checks hold for both."""
+    return load_floors(request.param)
 
 
 def test_the_default_set_is_the_repositorys():
@@ -46,9 +54,9 @@ def test_the_set_is_big_enough(floors):
         assert kinds[k] >= 5, k
 
 
-def test_every_gold_plan_walks_to_exactly_its_goal(floors):
+def test_every_gold_plan_walks_to_exactly_its_goal(every_set):
     """The loader checks it; checked here again, independently, on each map's own walk."""
-    for fl in floors:
+    for fl in every_set:
         rooms = {n for n in fl.map.nodes if " " not in n}
         for it in fl.items:
             walk = fl.map.walk(it.start, it.behaviors)
@@ -58,27 +66,36 @@ def test_every_gold_plan_walks_to_exactly_its_goal(floors):
             assert it.goal in rooms and it.goal != it.start, it.id
 
 
-def test_every_map_passes_the_check_and_has_no_dataset_room_ids(floors):
-    for fl in floors:
+def test_every_map_passes_the_check_and_has_no_dataset_room_ids(every_set):
+    for fl in every_set:
         assert errors_of(check_map(fl.map_file)) == [], fl.map_file
         doc = load_doc(fl.map_file)
         rooms = [n for n, k in doc.nodes.items() if k in ROOM_KINDS]
         assert not DATASET_IDS & set(rooms), fl.name
 
 
-def test_every_slot_side_has_a_door_or_is_named_a_wall(floors):
+def test_every_slot_side_has_a_door_or_is_named_a_wall(every_set):
     """A real floor: every slot holds a door, a junction or a hall (no empty slot the
     writers could not count), and a slot without doors is a corridor's junction."""
-    for fl in floors:
+    for fl in every_set:
         lay = load_doc(fl.map_file).layout.layout
         for c, cor in lay.corridors.items():
             for s in range(cor.length + 1):
                 assert lay.doors_at(c, s) or lay.junctions_at(c, s), (fl.name, c, s)
 
 
-def test_ids_are_unique_over_the_set(floors):
-    ids = [it.id for fl in floors for it in fl.items]
+def test_ids_are_unique_over_the_set(every_set):
+    ids = [it.id for fl in every_set for it in fl.items]
     assert len(ids) == len(set(ids))
+
+
+def test_the_held_out_set_shares_no_id_with_dev(floors):
+    """A held-out item id never repeats one of dev's, so the two sets can join later (room
+    ids are a building's own and may repeat across buildings)."""
+    check = load_floors(CHECK)
+    assert len(check) == 5 and sum(len(fl.items) for fl in check) >= 120
+    ids = {it.id for fl in floors for it in fl.items}
+    assert not ids & {it.id for fl in check for it in fl.items}
 
 
 # ------------------------------------------------------------------------------ the loader
