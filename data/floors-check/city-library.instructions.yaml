@@ -13,7 +13,7 @@ instructions:
     instruction: "Could you please take me to the reception?"
     plan: ool cf cf cf cf iol
     goal: O-801
-    kinds: [goal-only, polite, names]
+    kinds: [goal-only, polite, names, side-corridors]
   - id: lib-03
     start: R-90
     instruction: "Exit the cloakroom and turn left, then go up the corridor and enter the fifth door on your right."
@@ -25,13 +25,13 @@ instructions:
     instruction: "Out of reception turn right. Walk past three doors on your left and go into the next one on the left."
     plan: oor cf cf cf cf iol
     goal: K-80
-    kinds: [cardinals, next, names]
+    kinds: [cardinals, next, names, side-corridors]
   - id: lib-05
     start: O-802
     instruction: "Head out of 802 turning right, take the first corridor on your right, and the reading room is the last door on the right."
     plan: oor cf rt cf cf ior
     goal: R-95
-    kinds: [side-corridors, turns, last, names]
+    kinds: [side-corridors, turns, last, names, ordinals]
   - id: lib-06
     start: B-80
     instruction: "Come out of the toilets and turn left. Take the second corridor on your right, then the second door on the left."
@@ -43,31 +43,31 @@ instructions:
     instruction: "Turn left out of the study room. It's on your left side but not the first door, the one after that."
     plan: ool cf cf iol
     goal: O-805
-    kinds: [negation, ordinals, names]
+    kinds: [negation, ordinals, names, side-corridors]
   - id: lib-08
     start: O-809
     instruction: "Exit the head librarian's office and turn right, no wait, left. Take the first corridor on your left and go all the way to the end, the quiet room is on the right."
     plan: ool cf lt cf cf cf ior
     goal: R-98
-    kinds: [correction, side-corridors, turns, last, names]
+    kinds: [correction, side-corridors, turns, last, names, ordinals]
   - id: lib-09
     start: O-811
     instruction: "L out of 811, 3rd door R"
     plan: ool cf cf cf ior
     goal: O-807
-    kinds: [terse, ordinals, names]
+    kinds: [terse, ordinals, names, side-corridors]
   - id: lib-10
     start: O-815
     instruction: "Go out of your office towards the main corridor and turn right there. Enter the first door on the right after the printer."
     plan: ool cf rt cf cf ior
     goal: O-804
-    kinds: [landmarks, turns, side-corridors]
+    kinds: [landmarks, turns, side-corridors, ordinals]
   - id: lib-11
     start: K-80
     instruction: "ok so uh you come out of the kitchen and go right, like towards the entrance, and then um the cloakroom is the very last one on your right, just before the entrance"
     plan: oor cf cf cf cf ior
     goal: R-90
-    kinds: [spoken, last, names]
+    kinds: [spoken, last, names, lowercase, side-corridors]
   - id: lib-12
     start: O-804
     instruction: "Go from office 804 into the room straight across the corridor."
@@ -103,13 +103,13 @@ instructions:
     instruction: "You go out from office 812 and turn to the left side. In the end of this small corridor you turn right and you walk until the printer. After the printer, the first door of right side, you go inside it."
     plan: ool cf rt cf cf cf ior
     goal: O-806
-    kinds: [non-native, landmarks, turns, side-corridors, names]
+    kinds: [non-native, landmarks, turns, side-corridors, names, ordinals]
   - id: lib-18
     start: O-818
     instruction: "archive pls"
     plan: oor cf lt cf cf cf cf cf lt cf iol
     goal: R-94
-    kinds: [goal-only, terse, lowercase, names, polite]
+    kinds: [goal-only, terse, lowercase, names, polite, turns, side-corridors]
   - id: lib-19
     start: O-801
     instruction: "From reception turn right and count the doors on your left: it's the 6th."
@@ -121,7 +121,7 @@ instructions:
     instruction: "Exit left and go into the door on the right by the window."
     plan: ool cf cf ior
     goal: O-809
-    kinds: [landmarks, simple]
+    kinds: [landmarks, simple, side-corridors]
   - id: lib-21
     start: O-814
     instruction: "Turn left out of 814 and walk to the dead end. Enter the door on your right there."

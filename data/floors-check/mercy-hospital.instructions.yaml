@@ -43,7 +43,7 @@ instructions:
     instruction: "ok so um you go out and turn left, and when you get to the lobby you go right, and then uh it's the second door on your right, that's the day room"
     plan: ool cf chr cf cf ior
     goal: R-107
-    kinds: [spoken, halls, ordinals, names]
+    kinds: [spoken, halls, ordinals, names, lowercase]
   - id: hos-08
     start: K-81
     instruction: "R, lobby L, 2nd R"
@@ -55,7 +55,7 @@ instructions:
     instruction: "Leave the ward manager's office, walk back down to the lobby and go straight through it; skip the first door on the left and enter the next one."
     plan: ool cf cf cf chs cf cf iol
     goal: R-106
-    kinds: [cardinals, halls, next, names]
+    kinds: [cardinals, halls, next, names, ordinals]
   - id: hos-10
     start: R-111
     instruction: "Go from the blood lab to the office across the corridor."
@@ -121,7 +121,7 @@ instructions:
     instruction: "From the waiting room head for the lobby and go left through it. Take the first door on the right after the toilets."
     plan: ool cf cf chl cf cf cf ior
     goal: O-833
-    kinds: [named-anchor, halls, names]
+    kinds: [named-anchor, halls, names, ordinals]
   - id: hos-21
     start: O-839
     instruction: "Pop across to the office opposite yours."

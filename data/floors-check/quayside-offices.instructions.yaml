@@ -13,7 +13,7 @@ instructions:
     instruction: "printer room please"
     plan: oor cf cf cf cf lt cf ior
     goal: R-124
-    kinds: [goal-only, names, polite, lowercase]
+    kinds: [goal-only, names, polite, lowercase, turns, side-corridors]
   - id: off-03
     start: O-864
     instruction: "Leave 864 turning right, follow the corridor round the corner to the left and take the third door on your right."
@@ -25,13 +25,13 @@ instructions:
     instruction: "Turn right out of 867 and walk past the little corridor on your left; the meeting room is the first door on your right after it."
     plan: oor cf cf ior
     goal: R-121
-    kinds: [side-corridors, landmarks, names]
+    kinds: [side-corridors, landmarks, names, ordinals]
   - id: off-05
     start: O-863
     instruction: "Go left out of your office and take the first corridor on your left. Go to the end of that corridor, it's the door on the left."
     plan: ool cf cf cf lt cf cf iol
     goal: O-879
-    kinds: [dead-end, turns, side-corridors, last]
+    kinds: [dead-end, turns, side-corridors, last, ordinals]
   - id: off-06
     start: O-868
     instruction: "Turn left out of 868 and then immediately right into the short corridor; the printer room is the first door on your right."
@@ -61,19 +61,19 @@ instructions:
     instruction: "right so you come out of the stores and go, er, right, and walk all the way up to the corner and turn right there, then just keep going, past the printer, past the kitchen, and reception is the very last door on your right at the end, where the lifts are"
     plan: oor cf cf cf cf cf rt cf cf cf cf cf cf cf ior
     goal: O-861
-    kinds: [spoken, turns, last, names, side-corridors]
+    kinds: [spoken, turns, last, names, side-corridors, lowercase]
   - id: off-11
     start: O-880
     instruction: "Exit 880, walk to the main corridor, turn right and pass two doors on your right, then enter the third."
     plan: ool cf cf rt cf cf cf ior
     goal: O-863
-    kinds: [cardinals, turns, side-corridors, names]
+    kinds: [cardinals, turns, side-corridors, names, ordinals]
   - id: off-12
     start: O-866
     instruction: "Turn left out of HR, pass the printer and take the first door on the right after it."
     plan: ool cf cf cf ior
     goal: O-871
-    kinds: [landmarks, names, ordinals]
+    kinds: [landmarks, names, ordinals, side-corridors]
   - id: off-13
     start: O-873
     instruction: "go right out of 873, the room on your right by the window"
@@ -85,7 +85,7 @@ instructions:
     instruction: "Go lfet out of the directors office, walk up to the coner and turn rihgt, then the 4th dor on the lft."
     plan: ool cf cf cf cf cf rt cf cf cf cf iol
     goal: O-867
-    kinds: [typos, turns, ordinals, high-ordinals, names]
+    kinds: [typos, turns, ordinals, high-ordinals, names, side-corridors]
   - id: off-15
     start: O-876
     instruction: "Out of 876 go left; next door on the right."
@@ -127,7 +127,7 @@ instructions:
     instruction: "take me to finance"
     plan: oor cf cf lt cf iol
     goal: O-869
-    kinds: [goal-only, names, lowercase]
+    kinds: [goal-only, names, lowercase, turns, side-corridors]
   - id: off-22
     start: O-862
     instruction: "exit right and go in the 5th door on your left"

@@ -63,7 +63,7 @@ instructions:
     instruction: "okay so from housekeeping you're gonna go left, toward the lifts, and then um go right in the lobby, down the little corridor, and the laundry's like the last door on the left"
     plan: ool cf cf chr cf cf iol
     goal: R-155
-    kinds: [spoken, halls, last, names]
+    kinds: [spoken, halls, last, names, lowercase]
   - id: htl-11
     start: O-717
     instruction: "L, R, 2nd L"
@@ -117,7 +117,7 @@ instructions:
     instruction: "where are the toilets? take me there"
     plan: ool cf cf cf cf lt cf iol
     goal: B-88
-    kinds: [goal-only, terse, names, lowercase]
+    kinds: [goal-only, terse, names, lowercase, turns]
   - id: htl-20
     start: O-703
     instruction: "Turn right out of 703 towards the lifts, carry straight on through the lobby and take the first door on the left."
@@ -141,7 +141,7 @@ instructions:
     instruction: "can you go to room 717"
     plan: ool cf cf rt cf cf iol
     goal: O-717
-    kinds: [goal-only, names, lowercase]
+    kinds: [goal-only, names, lowercase, turns]
   - id: htl-24
     start: R-155
     instruction: "Leave the laundry turning right, go up into the lift lobby and turn left. Go past housekeeping, round the corner to the right, and into the second door on your right."
