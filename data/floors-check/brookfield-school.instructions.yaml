@@ -97,7 +97,7 @@ instructions:
     instruction: "I need you to collect a box from Mr Patel's office. He's in the far corner of the building. Turn right when you leave this classroom and go down to the crossroads, then turn left onto the main corridor. Follow it all the way along, past the toilets and the music room, until it ends at the big window. Turn left there and walk to the end; his office is the last door on the left."
     plan: oor cf lt cf cf cf cf cf lt cf cf iol
     goal: O-908
-    kinds: [long, turns, last, side-corridors]
+    kinds: [long, turns, last, side-corridors, names]
   - id: sch-17
     start: R-143
     instruction: "Go to the office across from your room."

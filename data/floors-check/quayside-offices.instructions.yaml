@@ -109,7 +109,7 @@ instructions:
     instruction: "Hello there, would you be so kind as to deliver this parcel for me? When you leave my office, please turn right and walk along the corridor, past the side passage on your left and past the printer, until you get to the corner. Turn left there, go past the toilets and the boardroom, and it's the next door on your right after the boardroom. Thank you so much!"
     plan: oor cf cf cf cf cf lt cf cf cf cf ior
     goal: O-876
-    kinds: [long, polite, turns, named-anchor, side-corridors, next]
+    kinds: [long, polite, turns, named-anchor, side-corridors, next, names]
   - id: off-19
     start: O-871
     instruction: "R, L at corner, 2nd L"
