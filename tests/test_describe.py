@@ -69,3 +69,46 @@ def test_every_answer_carries_the_words(floor, tmp_path):
 def test_a_run_says_the_intersections_it_crosses_and_where_it_stops(floor, start, plan, words):
     assert floor.walk(start, plan.split()).executable
     assert describe_plan(floor, start, plan.split())[-1] == words
+
+
+def _kitchen_map(extra_rooms=None, places=None):
+    """A corridor east: O-1 left at slot 0, Q-7 (a kitchen whose id prefix says no kind) right
+    at slot 2, and ``extra_rooms`` left at the slots after."""
+    from navplan.maps.mapfile import map_from_obj
+    rooms = {"O-1": "office", "Q-7": "kitchen", **(extra_rooms or {})}
+    slots = [{"left": "O-1"}, {}, {"right": "Q-7"}] + [{"left": r} for r in extra_rooms or {}]
+    doc = {"name": "q7", "rooms": rooms, "corridors": {"C-1": {"direction": "E",
+                                                                "slots": slots}}}
+    if places:
+        doc["places"] = places
+    return map_from_obj(doc)
+
+
+def test_a_room_whose_id_says_no_kind_is_named_as_the_user_named_it():
+    # "Q-7: kitchen": Q is no kind's prefix; the words said "unknown 7"
+    m = _kitchen_map()
+    assert plan_in_words(m, "O-1", "ool cf cf ior".split()) == (
+        "Leave office 1 and turn left; go on to the next door; the kitchen is the first door "
+        "on the right.")
+    # a place the map names it by comes first
+    m = _kitchen_map(places={"canteen": "Q-7"})
+    assert describe_plan(m, "O-1", "ool cf cf ior".split())[-1] == \
+        "canteen is the first door on the right"
+    # two kitchens: "the kitchen" would not say which, so the id
+    m = _kitchen_map({"Q-8": "kitchen"})
+    assert describe_plan(m, "O-1", "ool cf cf ior".split())[-1] == \
+        "Q-7 is the first door on the right"
+    assert "unknown" not in plan_in_words(m, "O-1", "ool cf cf cf iol".split())
+
+
+def test_a_graph_documents_kinds_name_its_rooms_too():
+    from navplan.maps.mapfile import map_from_obj
+    from navplan.maps.route import route_to
+    m = map_from_obj({"nodes": ["O-0", {"id": "Q-7", "kind": "kitchen"}, "C-0"], "edges": [
+        {"from": "O-0", "behavior": "oor", "to": "C-0"},
+        {"from": "C-0", "behavior": "cf", "to": "C-0"},
+        {"from": "C-0", "behavior": "ior", "to": "Q-7"}]})
+    assert plan_in_words(m, "O-0", "oor cf ior".split()) == \
+        "Leave office 0 and turn right; follow the corridor; enter the kitchen on the right."
+    # and a route to "the kitchen" finds it (its kind was the file's, not its prefix's)
+    assert route_to(m, "O-0", "the kitchen")[:2] == (["oor", "ior"], "the nearest kitchen")

@@ -42,7 +42,7 @@ from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
-from .maps.graph import node_aliases, node_parts
+from .maps.graph import declared_kinds, node_aliases, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to
 from .paths import BUNDLED_MODEL
@@ -210,7 +210,7 @@ class Navigator:
         if unknown and self.vocabs.alias_names:
             # read as free known ids of their kind (the names match by kind and number), so
             # only a name left without one is a cost
-            aliases = node_aliases(nodes, self.vocabs.nodes, getattr(m.layout, "kinds", None))
+            aliases = node_aliases(nodes, self.vocabs.nodes, declared_kinds(m))
             unknown = [p for p in unknown if p not in aliases]
         if unknown:
             warnings.append("node name(s) unknown to the model, treated as <unk>: "

@@ -13,8 +13,9 @@ On a graph map without geometry a corridor is one node, and the words say less.
 """
 from __future__ import annotations
 
-from .domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, STRAIGHT,
-                     TURN_BEHAVIORS, TURNS, node_kind)
+from .domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, NODE_KINDS,
+                     ROOM_KINDS, STRAIGHT, TURN_BEHAVIORS, TURNS, node_kind)
+from .maps.graph import place_kind
 from .maps.position import CorridorPosition, is_position
 
 NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
@@ -32,14 +33,50 @@ def _number(n: int) -> str:
     return NUMBERS[n] if n < len(NUMBERS) else str(n)
 
 
-def _place(nodes) -> str:
+def place_words(m, place: str) -> str:
+    """How the words name one place: 'office 12' for O-12 (its kind and number; ``R-3: lab``
+    is 'lab 3', as data/names.py reads it). An id whose prefix says no kind (``Q-7: kitchen``,
+    ``lab-3b``) has no number a person would say, so it is named as the user named it: by a
+    place of the map naming it (``places: {reception: Q-7}``), else 'the kitchen' where it is
+    the map's only one of its kind, else by its id. Never 'unknown 7'."""
+    prefix, dash, number = place.partition("-")
+    kind = place_kind(m, place)
+    if prefix in NODE_KINDS and number.isdigit():
+        return f"{kind} {number}"
+    words = _user_names(m).get(place)
+    if words:
+        return words
+    if kind in ROOM_KINDS and _kind_counts(m).get(kind) == 1:
+        return f"the {kind}"
+    return place
+
+
+def _user_names(m) -> dict[str, str]:
+    """room -> the first place name of a layout map naming it (``places: {reception: Q-7}``)."""
+    doc = getattr(m, "layout", None)
+    out: dict[str, str] = {}
+    for name, (target, slot) in (getattr(doc, "places", None) or {}).items():
+        if slot is None:
+            out.setdefault(target, name)
+    return out
+
+
+def _kind_counts(m) -> dict[str, int]:
+    """kind -> how many rooms of the map are of it; kept with the map (maps do not change)."""
+    counts = m.__dict__.get("_kind_counts")
+    if counts is None:
+        counts = {}
+        for n in m.nodes:
+            if not is_position(n):
+                k = place_kind(m, n)
+                counts[k] = counts.get(k, 0) + 1
+        m.__dict__["_kind_counts"] = counts
+    return counts
+
+
+def _place(m, nodes) -> str:
     """'office 12' for O-12; 'office 3 or office 4' where a step may reach either."""
-    names = []
-    for n in sorted(nodes):
-        kind = node_kind(n)
-        number = n.split("-", 1)[1] if "-" in n else ""
-        names.append(f"{kind} {number}" if number.isdigit() else n)
-    return " or ".join(names)
+    return " or ".join(place_words(m, n) for n in sorted(nodes))
 
 
 def _doors(m, frontier, side: str) -> int:
@@ -108,10 +145,10 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
             break
         here, there = frontiers[i], frontiers[i + 1]
         if b in ("ool", "oor"):
-            clauses.append(f"leave {_place(here)} and turn {SIDE[b]}")
+            clauses.append(f"leave {_place(m, here)} and turn {SIDE[b]}")
             passed = {"left": 0, "right": 0}
         elif b == ACROSS:
-            clauses.append(f"leave {_place(here)} and enter {_place(there)} across the corridor")
+            clauses.append(f"leave {_place(m, here)} and enter {_place(m, there)} across the corridor")
         elif b == FOLLOW:
             j = i
             while j < len(behaviors) and behaviors[j] == FOLLOW and j + 1 < len(frontiers):
@@ -139,9 +176,9 @@ def describe_plan(m, start: str, behaviors) -> list[str]:
             side = SIDE[b]
             k = passed[side]
             if 0 < k < len(ORDINALS):
-                clauses.append(f"{_place(there)} is the {ORDINALS[k]} door on the {side}")
+                clauses.append(f"{_place(m, there)} is the {ORDINALS[k]} door on the {side}")
             else:
-                clauses.append(f"enter {_place(there)} on the {side}")
+                clauses.append(f"enter {_place(m, there)} on the {side}")
         else:
             clauses.append(b)
         i += 1
@@ -165,6 +202,6 @@ def clarify_question(m, start: str, plan, other) -> str:
         walk = m.walk(start, list(behaviors))
         ends.append({n.split(" ", 1)[0] for n in walk.end_nodes})   # a position: its corridor
     if all(len(e) == 1 for e in ends) and ends[0] != ends[1]:
-        return f"Do you mean {_place(ends[0])} or {_place(ends[1])}?"
+        return f"Do you mean {_place(m, ends[0])} or {_place(m, ends[1])}?"
     first, second = plan_in_words(m, start, plan), plan_in_words(m, start, other)
     return f"Do you mean: {first[:-1]}? Or: {second[0].lower() + second[1:-1]}?"

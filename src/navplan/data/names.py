@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from ..domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
-from ..maps.graph import Map, Triplet
+from ..maps.graph import Map, Triplet, declared_kinds
 from ..maps.position import CorridorPosition
 from .landmarks import landmark_key
 from .tokenize import tokenize
@@ -75,7 +75,7 @@ class NameIndex:
         self.keys: dict[tuple, set[str]] = {}     # (kind, number) / (kind,) / ("place", toks)
         self.kind_of: dict[str, str] = {}         # place -> its kind
         layout_doc = m.layout
-        kinds = dict(getattr(layout_doc, "kinds", {}) or {})
+        kinds = dict(declared_kinds(m))      # a layout's rooms, a graph document's nodes
         places: set[str] = set()
         for node in m.nodes:
             places.update(node_places(node))

@@ -14,10 +14,15 @@ import torch
 
 from ..cache import MASK_ROWS_BYTES, IdentityCache, approx_bytes
 from ..domain import ROOM_KINDS, node_kind
+from ..maps.graph import place_kind
 
 
-def in_room(frontier) -> bool:
-    return any(node_kind(n) in ROOM_KINDS for n in frontier)
+def in_room(frontier, m=None) -> bool:
+    """Whether the robot may be in a room: by the kind ``m`` declares (``Q-7: kitchen``, whose
+    prefix says none), else its id prefix's."""
+    if m is None:
+        return any(node_kind(n) in ROOM_KINDS for n in frontier)
+    return any(place_kind(m, n) in ROOM_KINDS for n in frontier)
 
 
 def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False,
@@ -29,7 +34,7 @@ def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False,
     rows = []
     for m, frontier in zip(maps, frontiers):
         row = _executable_row(m, frontier, beh)
-        if (step > 0 or eos_any_step or not any(row)) and (not require_room or in_room(frontier)):
+        if (step > 0 or eos_any_step or not any(row)) and (not require_room or in_room(frontier, m)):
             row = row.copy()
             row[eos] = True
         rows.append(row)

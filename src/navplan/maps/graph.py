@@ -76,6 +76,9 @@ class Map:
     # the layout document a layout map was loaded from (usermap.LayoutDoc: its frame and named
     # places, which the triplets do not hold); None for graphs. Not part of the map's identity.
     layout: object = field(default=None, repr=False, compare=False)
+    # a graph document's declared node kinds ({"Q-7": "kitchen"}: an id whose prefix says no
+    # kind); None for a bare .graph line, whose kinds are its prefixes. See declared_kinds.
+    kinds: dict | None = field(default=None, repr=False, compare=False)
     _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
     _rows: dict[str, list[int]] = field(init=False, repr=False, compare=False)
 
@@ -284,6 +287,21 @@ def unknown_names_message(unknown: list[str], total: int, known, aliased: bool =
             f"reads each as <unk> ({shown}); it knows {known_id_ranges(known) or 'none'}. "
             f"Unseen names cost exact match: rename to known ids where you can (docs/maps.md, "
             f"'Names the model knows')")
+
+
+def declared_kinds(m: Map) -> dict[str, str]:
+    """The kinds a map's file gives its places: a layout's rooms (``Q-7: kitchen``), a graph
+    document's nodes; {} for a bare .graph line. Where an id's prefix says no kind (or another
+    one) this is what the user meant, and what words about the place must say."""
+    doc = getattr(m, "layout", None)
+    if doc is not None:
+        return getattr(doc, "kinds", None) or {}
+    return getattr(m, "kinds", None) or {}
+
+
+def place_kind(m: Map, place: str) -> str:
+    """A place's kind: the one its map declares, else its id prefix's ('unknown' for none)."""
+    return declared_kinds(m).get(place) or NODE_KINDS.get(place.split("-", 1)[0], "unknown")
 
 
 def node_name(node: str) -> str:

@@ -79,6 +79,8 @@ class MapDoc:
         if self._map is None:
             self._map = Map(list(self.edges), name=self.name)
         self._map.layout = self.layout
+        if self.layout is None:     # a graph document's kinds (Q-7: kitchen) ride with its map
+            self._map.kinds = {n: k for n, k in self.nodes.items() if k in KINDS}
         return self._map
 
     def name_if_unnamed(self, name: str) -> "MapDoc":
@@ -110,7 +112,9 @@ class MapDoc:
 
     @classmethod
     def from_map(cls, m: Map) -> "MapDoc":
-        return cls(m.name, {n: node_kind(n) for n in m.nodes}, list(m.triplets), _map=m)
+        kinds = getattr(m, "kinds", None) or {}
+        return cls(m.name, {n: kinds.get(n) or node_kind(n) for n in m.nodes}, list(m.triplets),
+                   _map=m)
 
 
 # ------------------------------------------------------------------------------ reading
@@ -484,7 +488,7 @@ def _semantic_checks(doc: MapDoc, ck: Problems, edge_index: list[int] | None, vo
         unknown = [n for n in doc.nodes if n not in vocabs.nodes]
         aliased = getattr(vocabs, "alias_names", False)
         if aliased:   # read as free known ids: only those left without one cost anything
-            aliases = node_aliases(doc.nodes, vocabs.nodes)
+            aliases = node_aliases(doc.nodes, vocabs.nodes, doc.nodes)
             unknown = [n for n in unknown if n not in aliases]
         if unknown:
             ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes, aliased),

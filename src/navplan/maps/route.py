@@ -16,11 +16,12 @@ from __future__ import annotations
 
 from collections import deque
 
-from ..domain import BEHAVIORS, KIND_WORDS, ROOM_KINDS, node_kind
+from ..domain import BEHAVIORS, KIND_WORDS, ROOM_KINDS
 from ..errors import NavplanError
-from .graph import Map, natural_key
+from .graph import Map, natural_key, place_kind
 from .poses import geometry_of
 
+ARTICLES = frozenset({"the", "a", "an"})
 MAX_STATES = 200_000     # frontiers searched before giving up (a graph map's may multiply)
 
 
@@ -30,7 +31,8 @@ def room_kinds(m: Map) -> dict[str, str]:
     doc = getattr(m, "layout", None)
     if doc is not None:
         return {r: k for r, k in doc.kinds.items() if k in ROOM_KINDS}
-    return {n: node_kind(n) for n in m.nodes if node_kind(n) in ROOM_KINDS}
+    kinds = {n: place_kind(m, n) for n in m.nodes}    # a graph document's kinds, else prefixes
+    return {n: k for n, k in kinds.items() if k in ROOM_KINDS}
 
 
 def named_places(m: Map) -> dict[str, str]:
@@ -62,6 +64,8 @@ def destinations(m: Map, to: str) -> tuple[list[str], str]:
                 at = sorted((n for n, w in geo.where.items() if w[:2] == (c, s)), key=natural_key)
                 return at, f"place {name} ({c}@{s})"
     words = low.split()
+    if len(words) > 1 and words[0] in ARTICLES:    # "the kitchen", as a person asks for it
+        words = words[1:]
     if words and words[0] in KIND_WORDS:
         kind = KIND_WORDS[words[0]]
         if len(words) == 2 and words[1].isdigit():
