@@ -194,3 +194,16 @@ def test_renaming_a_map_renames_the_words_that_name_its_rooms():
     assert goal_named(new.graph, new.tokens, new.start) == {table["O-10"]}
     assert new.tokens[new.tokens.index("room") + 1] == "9"
     assert dataclasses.replace(ex).tokens == words                # the original is untouched
+
+
+def test_labs_are_read_as_free_room_ids_where_the_model_knows_no_lab_id():
+    # the dataset has no labs, so a model's vocabulary has no L- id: every lab was <unk>
+    known = Vocab(["<pad>", "<unk>", "O-0", "R-0", "R-1", "C-1", "E", "W"])
+    m = corridor(["L-2", "R-0", "lab-3b"], start="O-0")
+    assert node_aliases(m.nodes, known, {"lab-3b": "lab"}) == {"L-2": "R-1"}   # R-0 is used
+    m2 = corridor(["L-2", "lab-3b"], start="O-0")
+    assert node_aliases(m2.nodes, known, {"lab-3b": "lab"}) == {"L-2": "R-0", "lab-3b": "R-1"}
+    # a vocabulary with lab ids reads labs as those
+    with_labs = Vocab(known.itos + ["L-0"])
+    assert node_aliases(m2.nodes, with_labs, {"lab-3b": "lab"}) == {"L-2": "L-0"}
+

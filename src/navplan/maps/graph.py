@@ -238,6 +238,12 @@ def known_id_ranges(known) -> str:
     return ", ".join(parts)
 
 
+# A room kind the vocabulary has no id of at all (the dataset has no labs, so no L- id) is read
+# as a free id of the generic room kind: to the model a lab is a room, and the name codes
+# (data/names.py) still say which one "the lab" or "lab 3" means. Without it every lab is <unk>.
+BORROWED_PREFIX = {"L": "R"}
+
+
 def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = None
                  ) -> dict[str, str]:
     """For each place name of the map of ``nodes`` that ``known`` (a node vocabulary: its
@@ -245,7 +251,8 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
     ``O-107`` -> ``O-5`` where the map has no O-5. A model trained with Config.names meets ids it never saw as ids it knows, each still distinct, and
     reads what the instruction calls them through the name codes (data/names.py), which match
     the real names. ``kind_of``: a layout map's room kinds, for names without a known prefix
-    (``lab-3b``, kind lab, is read as an L- id). Names of a kind with no free id stay <unk>."""
+    (``lab-3b``, kind lab, is read as an L- id, or an R- one where the vocabulary has no L- id:
+    :data:`BORROWED_PREFIX`). Names of a kind with no free id stay <unk>."""
     used, unknown = set(), []
     for node in nodes:
         for part in node_parts(node):
@@ -257,10 +264,13 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
         return {}
     letters = {kind: letter for letter, kind in NODE_KINDS.items()}
     free: dict[str, list[str]] = {}
+    has_ids: set[str] = set()      # prefixes the vocabulary has any id of
     for tok in known.itos:
         prefix, dash, number = tok.partition("-")
-        if dash and number.isdigit() and prefix in NODE_KINDS and tok not in used:
-            free.setdefault(prefix, []).append(tok)
+        if dash and number.isdigit() and prefix in NODE_KINDS:
+            has_ids.add(prefix)
+            if tok not in used:
+                free.setdefault(prefix, []).append(tok)
     for ids in free.values():
         ids.sort(key=natural_key, reverse=True)     # pop() gives the lowest first
     aliases = {}
@@ -268,6 +278,8 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
         prefix = part.split("-", 1)[0]
         if prefix not in NODE_KINDS:
             prefix = letters.get((kind_of or {}).get(part, ""), "")
+        if prefix not in has_ids:
+            prefix = BORROWED_PREFIX.get(prefix, prefix)
         if free.get(prefix):
             aliases[part] = free[prefix].pop()
     return aliases

@@ -1,0 +1,60 @@
+"""What a lab costs: the model's vocabulary has no lab id (the dataset has no labs), so a lab
+was read as <unk>; maps.graph.BORROWED_PREFIX reads it as a free room (R-) id instead.
+
+On the dev examples whose goal is a room R-k, with the goal (or, with ``all``, every R- room of
+the map) renamed L-k and the words naming it "lab k": M@0 with the original ids, with the labs
+as <unk>, and with the labs read as borrowed R- ids (the bundled model).
+
+    python scripts/lab_names.py [DECODER [LIMIT [all]]]      # default: masked, every example
+
+Measured with the bundled model (every R- room a lab, 265 examples): masked 84.15 / 82.64 <unk>
+/ 84.15 borrowed; routes (the default decoder) 86.42 / 84.53 <unk> / 86.42 borrowed.
+"""
+import dataclasses
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
+import torch  # noqa: E402
+from navplan.api import default_model_path  # noqa: E402
+from navplan.checkpoint import load_checkpoint
+from navplan.data.dataset import dataset_for, example_graph
+from navplan.data.names import renamed_example, name_index
+from navplan.domain import KIND_WORDS
+from navplan.evaluate import evaluate_examples
+import navplan.maps.graph as G
+torch.set_num_threads(1)
+dec = sys.argv[1] if len(sys.argv) > 1 else "masked"
+limit = int(sys.argv[2]) if len(sys.argv) > 2 else 10**9
+ALL = len(sys.argv) > 3 and sys.argv[3] == "all"
+model, ckpt = load_checkpoint(default_model_path())
+ds = dataset_for(model.config)    # $NAVPLAN_DATA, then ../shared/zang2018
+dev = ds.examples["dev"]
+orig, labbed = [], []
+for ex in dev:
+    goal = ex.goal
+    if not goal.startswith("R-"):
+        continue
+    g = example_graph(ex, ds.maps)
+    rs = sorted({p for n in g.nodes for p in n.split() if p.startswith("R-")}) if ALL else [goal]
+    table = {r: "L-" + r[2:] for r in rs}
+    new = renamed_example(ex, g, table, words=False)
+    toks = list(new.tokens)
+    # the words naming a renamed room: its kind word becomes 'lab'
+    for m in name_index(g).mentions(ex.tokens):
+        if len(m.nodes) == 1 and set(m.nodes) <= set(rs) and KIND_WORDS.get(toks[m.start]) is not None:
+            toks[m.start] = "lab"
+    new = dataclasses.replace(new, tokens=toks, instruction=" ".join(toks))
+    orig.append(ex); labbed.append(new)
+    if len(orig) >= limit:
+        break
+print(f"{len(orig)} dev examples with an R- goal; decoder {dec}; renamed: {'every R- room' if ALL else 'the goal'}", flush=True)
+for name, exs, borrow in (("original R-k", orig, True), ("lab L-k, <unk>", labbed, False),
+                          ("lab L-k, borrowed R id", labbed, True)):
+    G.BORROWED_PREFIX.clear()
+    if borrow:
+        G.BORROWED_PREFIX["L"] = "R"
+    t = time.time()
+    met, _ = evaluate_examples(model, exs, ds.maps, dec)
+    print(f"{name:>24}: M@0 {met['M@0']:6.2f} goal {met.get('goal',0):6.2f} ED {met['ED']:.2f} ({time.time()-t:.0f}s)", flush=True)
