@@ -207,3 +207,32 @@ def test_labs_are_read_as_free_room_ids_where_the_model_knows_no_lab_id():
     with_labs = Vocab(known.itos + ["L-0"])
     assert node_aliases(m2.nodes, with_labs, {"lab-3b": "lab"}) == {"L-2": "L-0"}
 
+
+def test_an_unk_room_is_said_on_an_answer_only_where_it_matters(tmp_path):
+    """A map's <unk> room the plan never nears and the words never name costs the answer
+    nothing: the warning was on every answer; map check still lists it."""
+    from conftest import tiny_checkpoint
+    from navplan.api import Navigator
+    from navplan.maps.mapfile import check_obj, map_from_obj
+    doc = {"name": "far", "rooms": {"O-1": "office", "O-2": "office", "O-99": "office"},
+           "corridors": {"C-1": {"direction": "E", "slots": [
+               {"left": "O-1"}, {"right": "O-2"}, {}, {}, {}, {}, {}, {"left": "O-99"}]}}}
+    m = map_from_obj(doc)
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "tiny.pt"))   # knows O-1, O-2, not O-99
+    assert "O-99" not in nav.vocabs.nodes and "O-2" in nav.vocabs.nodes
+    said = [w for w in nav.translate("go out of the office and turn left", m, "O-1",
+                                     decoder="masked").warnings if "O-99" in w]
+    assert said == []       # 6 steps at most (max_decode_len): O-99 is 8 away
+    from navplan.request import UNKNOWN_NAMES, unknown_names_warning
+    named = nav.translate("go out of the office and turn left to office 99", m, "O-1",
+                          decoder="masked")
+    assert [w for w in named.warnings if "O-99" in w] == [
+        UNKNOWN_NAMES + "O-99 (on the plan's way or named by the instruction)"]
+    # a plan that goes by it says so, named or not
+    p = nav.prepare("go out of the office and turn left", m, "O-1")
+    assert p.unknown_places == ("O-99",)
+    walk = m.walk("O-1", ["ool"] + ["cf"] * 7 + ["iol"])
+    assert walk.executable and unknown_names_warning(p, walk)
+    # map check lists it whatever the plans
+    _, problems = check_obj(doc, vocabs=nav.vocabs)
+    assert any("O-99" in x.message and "<unk>" in x.message for x in problems)

@@ -37,7 +37,7 @@ from .answer import Result, answer_types, attention_dict, plan_json
 from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
 from .calibration import Calibration
 from .config import DEFAULT_DECODER, ROUTES
-from .data.names import name_index
+from .data.names import name_index, node_places
 from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
@@ -48,8 +48,8 @@ from .maps.route import route_to
 from .paths import BUNDLED_MODEL
 from .routes.search import search_routes
 from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
-                      START_IN_CORRIDOR, Prepared, as_map, instruction_tokens, plan_warnings,
-                      resolve_start)
+                      START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, instruction_tokens,
+                      plan_warnings, resolve_start, unknown_names_warning)
 
 # What every app imports from here, a request's and an answer's pieces among them (their
 # homes: navplan.request, navplan.answer, navplan.alternatives).
@@ -212,9 +212,14 @@ class Navigator:
             # only a name left without one is a cost
             aliases = node_aliases(nodes, self.vocabs.nodes, declared_kinds(m))
             unknown = [p for p in unknown if p not in aliases]
+        # A place the model reads as <unk> matters to an answer only where its plan goes by
+        # it or its words name it (unknown_names_warning, after decoding); map check lists
+        # every one. Other parts (a heading a coarse model never saw) touch every plan.
+        places = {q for n in nodes for q in node_places(n) if not q.startswith("@")}  # no slot
+        unknown_places = tuple(t for t in unknown if t in places)
+        unknown = [t for t in unknown if t not in places]
         if unknown:
-            warnings.append("node name(s) unknown to the model, treated as <unk>: "
-                            + ", ".join(shown_token(t) for t in unknown[:10])
+            warnings.append(UNKNOWN_NAMES + ", ".join(shown_token(t) for t in unknown[:10])
                             + (" ..." if len(unknown) > 10 else ""))
         # a room the instruction names that the map lacks: the plan cannot end there (halls and
         # corridors are often unnamed on a map, so only rooms are said)
@@ -238,7 +243,8 @@ class Navigator:
                             "the route to the place it names")
         known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalpha()
                           and t not in FUNCTION_WORDS)
-        return Prepared(instruction, tokens, m, start, warnings, known, located)
+        return Prepared(instruction, tokens, m, start, warnings, known, located,
+                        unknown_places)
 
     @staticmethod
     def _unreadable(tokens: list[str]) -> NavplanError:
@@ -372,7 +378,8 @@ class Navigator:
                 log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
                 # a route to the place the words name is the route reader's, not the
                 # model's guess: the model's doubts about its own words do not apply
-                warnings=p.warnings + ([] if routed else plan_warnings(p, plan.behaviors, walk)),
+                warnings=p.warnings + unknown_names_warning(p, walk)
+                + ([] if routed else plan_warnings(p, plan.behaviors, walk)),
                 guess=not routed and len(p.known_words) < MIN_KNOWN_WORDS, attention=att,
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from .data.names import name_index, node_places
 from .data.tokenize import shown as shown_token, tokenize
 from .domain import ACROSS, DOOR_ENTRIES
 from .errors import NavplanError
@@ -37,6 +38,9 @@ class Prepared:
     warnings: list[str]
     known_words: frozenset = frozenset()   # distinct known tokens that are not function words
     start_pose: dict | None = None         # where the start came from a pose (maps.poses.locate)
+    # the map's places the model reads as <unk> (said on an answer only where they matter:
+    # unknown_names_warning)
+    unknown_places: tuple = ()
 
 
 def as_map(m) -> Map:
@@ -108,6 +112,26 @@ FUNCTION_WORDS = frozenset("the a an and of to then you your it is are on at in 
 MIN_KNOWN_WORDS = 3         # distinct known words (not function words) below which we warn
 ENDING_WORDS = frozenset("enter enters entering into in inside door doors doorway entrance "
                          "entry reach reached arrive arrived destination across is be".split())
+
+
+UNKNOWN_NAMES = "node name(s) unknown to the model, treated as <unk>: "
+
+
+def unknown_names_warning(p: Prepared, walk) -> list[str]:
+    """The places the model reads as <unk> that this answer touches: on its plan's way (a
+    node it passes is one or stands next to one), or named by its words ("the lab"). A map's
+    <unk> room that the plan never nears costs the answer nothing, so it is not said there
+    (`navplan map check` lists every one)."""
+    if not p.unknown_places:
+        return []
+    near = {q for f in walk.frontiers for n in f for q in node_places(n)}
+    near.update(q for x in name_index(p.map).mentions(p.tokens) for q in x.nodes)
+    hit = [t for t in p.unknown_places if t in near]
+    if not hit:
+        return []
+    return [UNKNOWN_NAMES + ", ".join(shown_token(t) for t in hit[:10])
+            + (" ..." if len(hit) > 10 else "")
+            + " (on the plan's way or named by the instruction)"]
 
 
 def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
