@@ -43,7 +43,10 @@ import yaml
 from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
 from ..files import read_bounded, write_atomic
-from .graph import Map, Triplet, node_aliases, parse_graph_line, unknown_names_message
+from ..domain import HEADINGS
+from .confusables import check_ids
+from .graph import (Map, Triplet, node_aliases, node_parts, parse_graph_line,
+                    unknown_names_message)
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
                          doc_from_route_graph, is_plain, route_graph)
@@ -341,10 +344,13 @@ def _doc_from_obj(obj: Any, ck: Problems) -> MapDoc:
         ck.error("name must be a string", ("name",))
     else:
         doc.name = str(name)
+    ids = []
     for i, n in enumerate(_list_field(ck, obj, "nodes", "{id, kind}")):
         node = _node_from_obj(n, ("nodes", i), doc.nodes, ck)
         if node is not None:
             doc.nodes[node[0]] = node[1]
+            ids.append((node[0], ("nodes", i, "id")))
+    check_ids(ids, ck)
     for i, e in enumerate(_list_field(ck, obj, "edges", "{from, behavior, to}")):
         edge = _edge_from_obj(e, ("edges", i), doc.nodes, ck)
         if edge is not None:
@@ -557,8 +563,17 @@ def _check_graph_line(text: str, file: str | None, vocabs=None
             ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
         else:
             ck.find_line = lambda path: 1
+            check_ids([(n, ()) for n in [*ldoc.layout.rooms, *ldoc.layout.corridors]], ck)
+            if ck.error_count():
+                return None, ck.problems
             return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
     doc = MapDoc.from_map(m)   # kinds from the id prefixes
+    check_ids([(n, ()) for n in dict.fromkeys(p for n in m.nodes for p in node_parts(n)
+                                               if p not in HEADINGS)], ck)
+    if ck.error_count():
+        for p in ck.problems:
+            p.line = p.line or 1
+        return None, ck.problems
     _semantic_checks(doc, ck, None, vocabs)
     for p in ck.problems:
         p.line = p.line or 1
@@ -586,6 +601,9 @@ def _check_route_graph(text: str, file: str | None, vocabs=None
     ck = Problems(file)
     for note in notes:         # what the geometry could not say: warnings, the map still loads
         ck.warning(f"plain Route Server graph: {note}")
+    check_ids([(n, ()) for n in [*ldoc.layout.rooms, *ldoc.layout.corridors]], ck)
+    if ck.error_count():
+        return None, ck.problems
     return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
 
 

@@ -71,8 +71,17 @@ def destinations(m: Map, to: str) -> tuple[list[str], str]:
         if len(words) == 2 and words[1].isdigit():
             hits = [r for r, k in rooms.items()
                     if (k == kind or kind == "room") and r.split("-", 1)[-1] == words[1]]
+            exact = [r for r in hits if rooms[r] == kind]    # "room 3": R-3 before K-3
+            if len(hits) > 1 and len(exact) == 1:
+                hits = exact
             if len(hits) == 1:
                 return hits, f"{kind} {words[1]} ({hits[0]})"
+            if hits:     # O-1 and a Cyrillic О-1, or K-3 and B-3 for "room 3": say which
+                # ids are checked to print as they are (maps.confusables: no invisible ones)
+                shown = ", ".join(sorted(hits, key=natural_key))
+                raise NavplanError(f"{want!r} names {len(hits)} rooms of map {m.name or '?'}: "
+                                   f"{shown}; ask for one by its id (ids that look alike: "
+                                   "`navplan map check` says how they differ)", token=want)
         elif len(words) == 1:
             hits = sorted((r for r, k in rooms.items() if k == kind or kind == "room"),
                           key=natural_key)

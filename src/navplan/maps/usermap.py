@@ -47,6 +47,7 @@ from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_par
                     unknown_names_message)
 from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
 from .position import NEXT_TO, CorridorPosition, is_position
+from .confusables import check_ids, lookalike_chars, skeleton
 from .frame import Frame, parse_frame, place_target
 from .problems import Problems
 
@@ -187,8 +188,11 @@ def parse_layout_obj(obj: dict, ck: Problems) -> LayoutDoc | None:
                 if room not in kinds:
                     kind = node_kind(room)
                     if kind not in ROOM_KINDS:
+                        looks = node_kind(skeleton(room))
+                        said = (f"; it looks like one that does, but is written with "
+                                f"{lookalike_chars(room)}" if looks in ROOM_KINDS else "")
                         ck.error("room not listed under 'rooms' and its name does not say its "
-                                 f"kind ({ROOM_PREFIXES})", path, token=room)
+                                 f"kind ({ROOM_PREFIXES}){said}", path, token=room)
                         continue
                     kinds[room] = kind
     for room in list(kinds):
@@ -201,6 +205,10 @@ def parse_layout_obj(obj: dict, ck: Problems) -> LayoutDoc | None:
     observed = _turns(obj.get("turns"), corridors, ck)
     frame = parse_frame(obj.get("frame"), ck)
     places = parse_places(obj.get("places"), kinds, corridors, slots, ck)
+    listed = obj.get("rooms") if isinstance(obj.get("rooms"), dict) else {}
+    check_ids([(r, ("rooms", r) if r in listed else door_at.get(r, (0, 0, ("rooms",)))[2])
+               for r in kinds] + [(c, ("corridors", c)) for c in corridors]
+              + [(p, ("places", p)) for p in places], ck)
     if ck.error_count() > n_err:
         return None
     lay = Layout(str(name), {c: Corridor(c, len(slots[c]) - 1, directions[c]) for c in corridors},
