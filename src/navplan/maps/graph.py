@@ -76,6 +76,9 @@ class Map:
     # the layout document a layout map was loaded from (usermap.LayoutDoc: its frame and named
     # places, which the triplets do not hold); None for graphs. Not part of the map's identity.
     layout: object = field(default=None, repr=False, compare=False)
+    # a graph document's declared node kinds ({"Q-7": "kitchen"}: an id whose prefix says no
+    # kind); None for a bare .graph line, whose kinds are its prefixes. See declared_kinds.
+    kinds: dict | None = field(default=None, repr=False, compare=False)
     _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
     _rows: dict[str, list[int]] = field(init=False, repr=False, compare=False)
 
@@ -235,6 +238,12 @@ def known_id_ranges(known) -> str:
     return ", ".join(parts)
 
 
+# A room kind the vocabulary has no id of at all (the dataset has no labs, so no L- id) is read
+# as a free id of the generic room kind: to the model a lab is a room, and the name codes
+# (data/names.py) still say which one "the lab" or "lab 3" means. Without it every lab is <unk>.
+BORROWED_PREFIX = {"L": "R"}
+
+
 def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = None
                  ) -> dict[str, str]:
     """For each place name of the map of ``nodes`` that ``known`` (a node vocabulary: its
@@ -242,7 +251,8 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
     ``O-107`` -> ``O-5`` where the map has no O-5. A model trained with Config.names meets ids it never saw as ids it knows, each still distinct, and
     reads what the instruction calls them through the name codes (data/names.py), which match
     the real names. ``kind_of``: a layout map's room kinds, for names without a known prefix
-    (``lab-3b``, kind lab, is read as an L- id). Names of a kind with no free id stay <unk>."""
+    (``lab-3b``, kind lab, is read as an L- id, or an R- one where the vocabulary has no L- id:
+    :data:`BORROWED_PREFIX`). Names of a kind with no free id stay <unk>."""
     used, unknown = set(), []
     for node in nodes:
         for part in node_parts(node):
@@ -254,10 +264,13 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
         return {}
     letters = {kind: letter for letter, kind in NODE_KINDS.items()}
     free: dict[str, list[str]] = {}
+    has_ids: set[str] = set()      # prefixes the vocabulary has any id of
     for tok in known.itos:
         prefix, dash, number = tok.partition("-")
-        if dash and number.isdigit() and prefix in NODE_KINDS and tok not in used:
-            free.setdefault(prefix, []).append(tok)
+        if dash and number.isdigit() and prefix in NODE_KINDS:
+            has_ids.add(prefix)
+            if tok not in used:
+                free.setdefault(prefix, []).append(tok)
     for ids in free.values():
         ids.sort(key=natural_key, reverse=True)     # pop() gives the lowest first
     aliases = {}
@@ -265,6 +278,8 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
         prefix = part.split("-", 1)[0]
         if prefix not in NODE_KINDS:
             prefix = letters.get((kind_of or {}).get(part, ""), "")
+        if prefix not in has_ids:
+            prefix = BORROWED_PREFIX.get(prefix, prefix)
         if free.get(prefix):
             aliases[part] = free[prefix].pop()
     return aliases
@@ -284,6 +299,21 @@ def unknown_names_message(unknown: list[str], total: int, known, aliased: bool =
             f"reads each as <unk> ({shown}); it knows {known_id_ranges(known) or 'none'}. "
             f"Unseen names cost exact match: rename to known ids where you can (docs/maps.md, "
             f"'Names the model knows')")
+
+
+def declared_kinds(m: Map) -> dict[str, str]:
+    """The kinds a map's file gives its places: a layout's rooms (``Q-7: kitchen``), a graph
+    document's nodes; {} for a bare .graph line. Where an id's prefix says no kind (or another
+    one) this is what the user meant, and what words about the place must say."""
+    doc = getattr(m, "layout", None)
+    if doc is not None:
+        return getattr(doc, "kinds", None) or {}
+    return getattr(m, "kinds", None) or {}
+
+
+def place_kind(m: Map, place: str) -> str:
+    """A place's kind: the one its map declares, else its id prefix's ('unknown' for none)."""
+    return declared_kinds(m).get(place) or NODE_KINDS.get(place.split("-", 1)[0], "unknown")
 
 
 def node_name(node: str) -> str:

@@ -43,7 +43,10 @@ import yaml
 from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
 from ..errors import NavplanError
 from ..files import read_bounded, write_atomic
-from .graph import Map, Triplet, node_aliases, parse_graph_line, unknown_names_message
+from ..domain import HEADINGS
+from .confusables import check_ids
+from .graph import (Map, Triplet, node_aliases, node_parts, parse_graph_line,
+                    unknown_names_message)
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
                          doc_from_route_graph, is_plain, route_graph)
@@ -79,6 +82,8 @@ class MapDoc:
         if self._map is None:
             self._map = Map(list(self.edges), name=self.name)
         self._map.layout = self.layout
+        if self.layout is None:     # a graph document's kinds (Q-7: kitchen) ride with its map
+            self._map.kinds = {n: k for n, k in self.nodes.items() if k in KINDS}
         return self._map
 
     def name_if_unnamed(self, name: str) -> "MapDoc":
@@ -110,7 +115,9 @@ class MapDoc:
 
     @classmethod
     def from_map(cls, m: Map) -> "MapDoc":
-        return cls(m.name, {n: node_kind(n) for n in m.nodes}, list(m.triplets), _map=m)
+        kinds = getattr(m, "kinds", None) or {}
+        return cls(m.name, {n: kinds.get(n) or node_kind(n) for n in m.nodes}, list(m.triplets),
+                   _map=m)
 
 
 # ------------------------------------------------------------------------------ reading
@@ -337,10 +344,13 @@ def _doc_from_obj(obj: Any, ck: Problems) -> MapDoc:
         ck.error("name must be a string", ("name",))
     else:
         doc.name = str(name)
+    ids = []
     for i, n in enumerate(_list_field(ck, obj, "nodes", "{id, kind}")):
         node = _node_from_obj(n, ("nodes", i), doc.nodes, ck)
         if node is not None:
             doc.nodes[node[0]] = node[1]
+            ids.append((node[0], ("nodes", i, "id")))
+    check_ids(ids, ck)
     for i, e in enumerate(_list_field(ck, obj, "edges", "{from, behavior, to}")):
         edge = _edge_from_obj(e, ("edges", i), doc.nodes, ck)
         if edge is not None:
@@ -484,7 +494,7 @@ def _semantic_checks(doc: MapDoc, ck: Problems, edge_index: list[int] | None, vo
         unknown = [n for n in doc.nodes if n not in vocabs.nodes]
         aliased = getattr(vocabs, "alias_names", False)
         if aliased:   # read as free known ids: only those left without one cost anything
-            aliases = node_aliases(doc.nodes, vocabs.nodes)
+            aliases = node_aliases(doc.nodes, vocabs.nodes, doc.nodes)
             unknown = [n for n in unknown if n not in aliases]
         if unknown:
             ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes, aliased),
@@ -553,8 +563,17 @@ def _check_graph_line(text: str, file: str | None, vocabs=None
             ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
         else:
             ck.find_line = lambda path: 1
+            check_ids([(n, ()) for n in [*ldoc.layout.rooms, *ldoc.layout.corridors]], ck)
+            if ck.error_count():
+                return None, ck.problems
             return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
     doc = MapDoc.from_map(m)   # kinds from the id prefixes
+    check_ids([(n, ()) for n in dict.fromkeys(p for n in m.nodes for p in node_parts(n)
+                                               if p not in HEADINGS)], ck)
+    if ck.error_count():
+        for p in ck.problems:
+            p.line = p.line or 1
+        return None, ck.problems
     _semantic_checks(doc, ck, None, vocabs)
     for p in ck.problems:
         p.line = p.line or 1
@@ -582,6 +601,9 @@ def _check_route_graph(text: str, file: str | None, vocabs=None
     ck = Problems(file)
     for note in notes:         # what the geometry could not say: warnings, the map still loads
         ck.warning(f"plain Route Server graph: {note}")
+    check_ids([(n, ()) for n in [*ldoc.layout.rooms, *ldoc.layout.corridors]], ck)
+    if ck.error_count():
+        return None, ck.problems
     return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
 
 
