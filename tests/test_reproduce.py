@@ -1,6 +1,7 @@
 """`navplan reproduce` end to end on a tiny dataset: every file it promises, and predictions
 that `navplan evaluate` scores to the same figures as results.json."""
 import json
+from pathlib import Path
 
 import pytest
 
@@ -164,3 +165,15 @@ def test_results_written_since_the_commit_do_not_make_a_record_dirty(tmp_path):
     assert not worktree_dirty(tmp_path / "src")
     (tmp_path / "src" / "code.py").write_text("x = 2\n")
     assert worktree_dirty(tmp_path / "src")
+
+
+def test_results_files_record_paths_that_do_not_name_the_machine():
+    from navplan.provenance import recorded_manifest, repo_path
+    root = Path(__file__).resolve().parents[1]
+    assert repo_path(root / "data" / "floors") == "data/floors"
+    assert repo_path(root.parent / "shared" / "zang2018") == "../shared/zang2018"
+    assert repo_path("/elsewhere/run-a/runs/names/layout/multihead-s1/best.pt") == \
+        "runs/names/layout/multihead-s1/best.pt"
+    assert recorded_manifest({"data_dir": str(root.parent / "shared" / "zang2018"),
+                              "splits": ["dev"]}) == {"data_dir": "../shared/zang2018",
+                                                      "splits": ["dev"]}

@@ -53,13 +53,29 @@ def worktree_dirty(cwd: Path) -> bool:
 
 
 def repo_path(path) -> str:
-    """``path`` as a results file records it: relative to the repository where it lies inside
-    it (so a file does not name the machine it was made on), else as given."""
+    """``path`` as a results file records it, so a file does not name the machine it was made
+    on: relative to the repository where it lies inside it; a run directory elsewhere (another
+    checkout's) from its ``runs/`` on; one beside the repository (the dataset in
+    ``../shared/zang2018``) as ``../...``; else as given."""
     root = _HERE.parents[1]                      # src/navplan -> the repository
-    try:
-        return Path(path).resolve().relative_to(root).as_posix()
-    except ValueError:
-        return str(path)
+    p = Path(path)
+    if not p.is_absolute():
+        p = Path.cwd() / p
+    p = Path(os.path.normpath(p))
+    if p.is_relative_to(root):
+        return p.relative_to(root).as_posix()
+    if "runs" in p.parts:
+        return "/".join(p.parts[p.parts.index("runs"):])
+    if len(root.parts) > 1 and p.is_relative_to(root.parent):
+        return "../" + p.relative_to(root.parent).as_posix()
+    return str(path)
+
+
+def recorded_manifest(manifest: dict) -> dict:
+    """A dataset's manifest as a results file records it: its directory through repo_path."""
+    if "data_dir" not in manifest:
+        return manifest
+    return {**manifest, "data_dir": repo_path(manifest["data_dir"])}
 
 
 def utc_now() -> str:

@@ -35,7 +35,7 @@ from .errors import NavplanError
 from .evaluate import EvaluationCache, write_predictions
 from .files import write_atomic
 from .metrics import paired_gap
-from .provenance import git_commit, torch_info, utc_now
+from .provenance import git_commit, recorded_manifest, torch_info, utc_now
 from .report import (COLUMNS, ENSEMBLE_DECODERS, TEST_SPLITS, heads_of, plot_bars, plot_curves,
                      render_table)
 from .train import log, train
@@ -97,7 +97,7 @@ def run_reproduction(repro: Reproduction) -> dict:
     dev = dataset.examples["dev"][:dev_limit]
     tests = {s: dataset.examples[s][:test_limit] for s in TEST_SPLITS}
     results = {"command": repro.command, "date": utc_now(), "commit": git_commit(),
-               "graphs": dataset.graph_label, "graph_tag": tag, "data_manifest": dataset.manifest,
+               "graphs": dataset.graph_label, "graph_tag": tag, "data_manifest": recorded_manifest(dataset.manifest),
                "config": base_config.to_dict(), "seeds": list(seeds),
                "beam_grid": [spec.settings() for spec in BEAM_GRID],
                "runs": {}, "figures": {}, **torch_info()}

@@ -31,7 +31,7 @@ def most_frequent_words(n: int) -> list[str]:
     """The first ``n`` words of the kumo GloVe vectors: GloVe lists its words by their counts
     in its corpus. Reads only the first rows (a few ms, where all 400k take 0.3 s)."""
     root = _kumo_root()
-    import pyarrow.parquet as pq
+    import pyarrow.parquet as pq     # here: _kumo_root says it is missing in words
     batch = next(pq.ParquetFile(root / "glove_6B_index.parquet").iter_batches(batch_size=n))
     return batch.column(0).to_pylist()[:n]
 
@@ -50,7 +50,7 @@ def _kumo_root():
 
 def _kumo_index():
     root = _kumo_root()
-    import pyarrow.parquet as pq
+    import pyarrow.parquet as pq     # here: _kumo_root says it is missing in words
     return root, pq.read_table(root / "glove_6B_index.parquet").column(0).to_pylist()
 
 

@@ -123,7 +123,7 @@ def common_words() -> frozenset[str]:
     counts): "all the way" is no "hall", "the west wing" no "swing", "center" no "enter"; the
     hand list PROTECTED covers rarer ones. Empty where the vectors are not installed."""
     try:
-        from ..data.glove import most_frequent_words
+        from ..data.glove import most_frequent_words   # here: read only once words need it
         return frozenset(most_frequent_words(COMMON_WORDS))
     except NavplanError:
         return frozenset()

@@ -29,7 +29,7 @@ from ...config import DECODERS, DEFAULT_DECODER, MASKED
 from ...data.dataset import SPLITS, parse_answer, read_lines
 from ...errors import NavplanError
 from ...files import write_atomic
-from ...provenance import git_commit, utc_now
+from ...provenance import git_commit, repo_path, utc_now
 from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
                      beam_settings, writable_dir)
 
@@ -169,11 +169,12 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
                + (["--json", results] if results else []))
     out = {"command": " ".join(command), "commit": git_commit(),
            "date": utc_now(),
-           "model": nav.path,
+           "model": repo_path(nav.path),
            "model_sha256": hashlib.sha256(Path(nav.path).read_bytes()).hexdigest(),
            "model_epoch": nav.ckpt.get("epoch"), "decoder": decoder,
-           "decoder_settings": spec.settings(), "floors": str(where),
-           "buildings": [{"name": f.name, "map": str(f.map_file), "instructions": str(f.file),
+           "decoder_settings": spec.settings(), "floors": repo_path(where),
+           "buildings": [{"name": f.name, "map": repo_path(f.map_file),
+                          "instructions": repo_path(f.file),
                           "items": len(f.items)} for f in floors],
            **result}
     if results == "-":
