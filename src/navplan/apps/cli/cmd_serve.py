@@ -9,10 +9,16 @@ from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
 
-from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, port_int,
-                     positive_int, threads_int)
+from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, host_names_arg,
+                     port_int, positive_int, threads_int, timeout_seconds)
 
 SHUTDOWN_GRACE_S = 1.0   # what requests in flight get after SIGTERM before they are cancelled
+# Defaults of the guards against slow clients (navplan.apps.http.guard), kept here so that
+# `navplan serve --help` does not import uvicorn.
+HEADER_TIMEOUT_S = 10.0
+BODY_TIMEOUT_S = 30.0
+MAX_CONNECTIONS = 1000
+FD_HEADROOM = 100   # files the process holds besides connections: model, worker pipes, logs
 
 
 def register(sub) -> None:
@@ -33,6 +39,21 @@ def register(sub) -> None:
     p.add_argument("--max-attention", type=positive_int, default=50_000, metavar="N",
                    help="most attention weights in one answer; bigger maps show the triplets "
                         "attended to most (default 50000)")
+    p.add_argument("--max-connections", type=positive_int, default=None, metavar="N",
+                   help=f"most open connections; one more closes the longest idle one "
+                        f"(default {MAX_CONNECTIONS}, or half the open-file limit where that "
+                        f"is lower)")
+    p.add_argument("--header-timeout", type=timeout_seconds, default=HEADER_TIMEOUT_S,
+                   metavar="S", help="a connection that has not sent a whole request head "
+                                     "within S seconds of opening or of its last answer is "
+                                     f"closed (default {HEADER_TIMEOUT_S:g})")
+    p.add_argument("--body-timeout", type=timeout_seconds, default=BODY_TIMEOUT_S,
+                   metavar="S", help="a request whose body has not all arrived S seconds "
+                                     f"after its head is a 408 (default {BODY_TIMEOUT_S:g})")
+    p.add_argument("--allowed-hosts", type=host_names_arg, default=None, metavar="H,H",
+                   help="the Host header names answered, comma-separated ('*.example.org', "
+                        "'*': any); others are a 400 (default: on a loopback --host "
+                        "localhost, 127.0.0.1 and ::1; on any other address any name)")
     p.add_argument("--log-level", default="warning",
                    choices=("critical", "error", "warning", "info", "debug", "trace"))
     p.set_defaults(func=run)
@@ -76,6 +97,32 @@ def bind(host: str, port: int):
     return sock
 
 
+def connection_limit(asked: int | None) -> int:
+    """--max-connections, checked against the open-file limit: each connection is a file, and
+    a process out of them cannot accept even /healthz (asyncio then logs a traceback per
+    try). Left out: MAX_CONNECTIONS, or half the limit where that is lower."""
+    import resource
+    soft, _ = resource.getrlimit(resource.RLIMIT_NOFILE)
+    room = soft - FD_HEADROOM if soft != resource.RLIM_INFINITY else None
+    if asked is None:
+        return MAX_CONNECTIONS if room is None else max(1, min(MAX_CONNECTIONS, soft // 2))
+    if room is not None and asked > room:
+        raise NavplanError(f"--max-connections {asked} is more than this process can open "
+                           f"(its open-file limit is {soft}, ulimit -n; at most {max(room, 1)} "
+                           f"leaves room for its other files)")
+    return asked
+
+
+def exposure_warning(bound_address: str) -> str | None:
+    """The line `navplan serve` prints where it listens beyond this machine, else None."""
+    from ..http.guard import is_loopback   # no uvicorn there: cheap
+    if is_loopback(bound_address):
+        return None
+    return (f"navplan: warning: listening on {bound_address}, not only this machine, and the "
+            "service has no authentication: anyone who can reach the port can use it (put "
+            "it behind a reverse proxy that authenticates: docs/http.md#security)")
+
+
 def run(args) -> int:
 
     import uvicorn    # fastapi and uvicorn (heavy): imported when the server starts
@@ -84,18 +131,31 @@ def run(args) -> int:
     maps = parse_map_args(args.map)
     if not args.map:   # so that plain `navplan serve` has something to show on its page
         maps = {EXAMPLE_MAP_NAME: load_map(EXAMPLE_FLOOR)}
+    from ..http.guard import ConnectionGuard, default_allowed_hosts, install_log_limits
+    max_connections = connection_limit(args.max_connections)
     sock = bind(args.host, args.port)
+    bound = sock.getsockname()[0]
+    allowed_hosts = args.allowed_hosts
+    if allowed_hosts is None:
+        allowed_hosts = default_allowed_hosts(bound)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
-                     max_attention=args.max_attention, warm_lane=True)
+                     max_attention=args.max_attention, warm_lane=True,
+                     body_timeout_s=args.body_timeout, allowed_hosts=allowed_hosts)
+    guard = ConnectionGuard(max_connections, args.header_timeout)
     # On SIGTERM/SIGINT uvicorn waits for requests in flight; a decode on a big map can take
     # minutes, so they get SHUTDOWN_GRACE_S and are then cancelled (their threads die with the
-    # process: uvicorn ends it by re-raising the signal).
+    # process: uvicorn ends it by re-raising the signal). The guard's protocol closes a kept-
+    # open connection --header-timeout after its last answer, before uvicorn's keep-alive.
     config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30,
-                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S)
+                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S, http=guard.protocol())
+    install_log_limits()   # after uvicorn.Config: it sets up uvicorn's loggers
     print(f"navplan: serving {nav.path} on http://{args.host}:{args.port} "
           f"(maps: {', '.join(maps) or 'none'}; docs at /docs)", file=sys.stderr, flush=True)
     print(f"navplan: open http://{args.host}:{args.port}/ in a browser for the page",
           file=sys.stderr, flush=True)
+    warning = exposure_warning(bound)
+    if warning:
+        print(warning, file=sys.stderr, flush=True)
     uvicorn.Server(config).run(sockets=[sock])
     return 0

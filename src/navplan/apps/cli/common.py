@@ -128,6 +128,45 @@ port_int = _int_in(1, 65535, "a TCP port is between 1 and 65535")
 seed_int = _int_in(0, 2**32 - 1, "a seed is between 0 and 2**32 - 1")
 
 
+def _seconds_in(hi: float, what: str):
+    """An argparse type: seconds, more than 0 and at most ``hi`` (nan and inf are refused)."""
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+        if not 0 < v <= hi:
+            raise argparse.ArgumentTypeError(f"{text} is out of range: {what}")
+        return v
+    parse.__name__ = "number"
+    return parse
+
+
+timeout_seconds = _seconds_in(86400.0, "a timeout is more than 0 and at most 86400 seconds")
+
+
+def host_names_arg(text: str) -> list[str]:
+    """--allowed-hosts A,B: host names or addresses (no port, no scheme), "*.example.org"
+    for its subdomains, or "*" for any."""
+    import ipaddress
+    import re
+    names = []
+    for name in (t.strip().lower() for t in text.split(",")):
+        bare = name[2:] if name.startswith("*.") else name.strip("[]")
+        try:
+            ipaddress.ip_address(bare)
+            address = True
+        except ValueError:
+            address = False
+        if name != "*" and not address and not re.fullmatch(r"[a-z0-9_-]+(\.[a-z0-9_-]+)*",
+                                                            bare):
+            raise argparse.ArgumentTypeError(
+                f"{name!r} is not a host name: give names or addresses without port or "
+                "scheme, comma-separated (localhost,robot.example.org), '*.example.org' or '*'")
+        names.append(name if name.startswith("*") else bare)
+    return names
+
+
 # The smallest useful request (an instruction, a map name, a start) is ~100 bytes and the
 # service's own answers to a refused one are bigger: below 1 KiB every request would be a 413.
 MIN_BODY_BYTES = 1024

@@ -21,7 +21,8 @@ and 200 concurrent clients cost a handful of forward passes, not 200.
 Errors, each a JSON body ``{"detail": "<one line>"}`` (422s from validation add ``errors``:
 ``[{loc, msg, type}]``), all documented in the OpenAPI schema: a body that cannot be parsed at
 all (not JSON, empty, nested past the parser) -> 400; an unknown registered map name -> 404; a body over
-``max_body`` bytes -> 413; a body that breaks the schema, or a
+``max_body`` bytes -> 413; a body not all in within ``body_timeout_s`` -> 408 (and a Host
+header that is not one of ``allowed_hosts`` -> 400); a body that breaks the schema, or a
 :class:`~navplan.errors.NavplanError` (unknown start node, an instruction with no word the
 model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422
 (types are strict: no "yes" for true); a request in flight when the server is told to stop
@@ -61,6 +62,7 @@ from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
 from ...maps.mapfile import map_from_obj
 from .check_worker import CHECK_BUDGET_S, MapChecker
+from .guard import HostCheck
 from .lane_worker import LaneProcess
 from .webui import add_web_routes
 
@@ -245,6 +247,9 @@ ERROR_RESPONSES = {
     503: {"model": ErrorResponse, "description": "the server was told to stop while working on "
                                                  "the request"},
     404: {"model": ErrorResponse, "description": "no registered map of that name"},
+    408: {"model": ErrorResponse, "description": "the body did not all arrive in time (the "
+                                                 "server's --body-timeout); the connection "
+                                                 "is closed"},
     413: {"model": ErrorResponse, "description": "the body is over the size limit"},
     422: {"model": ErrorResponse,
           "description": "the body breaks the schema, or the request cannot be translated "
@@ -253,16 +258,20 @@ ERROR_RESPONSES = {
 
 
 class BodyLimit:
-    """ASGI middleware: refuse bodies over ``limit`` bytes with 413 (Content-Length or counted)."""
+    """ASGI middleware: refuse bodies over ``limit`` bytes with 413 (Content-Length or counted),
+    and a body that has not all arrived within ``timeout_s`` of its request's head with 408
+    (and the connection closed): a client that sends its body a byte a minute would otherwise
+    hold its connection, and a request slot, for as long as it likes. Either limit may be
+    None (off)."""
 
-    def __init__(self, app, limit: int):
-        self.app, self.limit = app, limit
+    def __init__(self, app, limit: int | None, timeout_s: float | None = None):
+        self.app, self.limit, self.timeout_s = app, limit, timeout_s
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         for k, v in scope.get("headers", ()):
-            if k == b"content-length":
+            if k == b"content-length" and self.limit is not None:
                 try:
                     too_big = int(v) > self.limit
                 except ValueError:
@@ -270,22 +279,35 @@ class BodyLimit:
                 if too_big:
                     return await self._refuse(send)
         seen = 0
-        state = {"started": False, "refused": False}
+        state = {"started": False, "refused": False, "body_done": False}
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + self.timeout_s if self.timeout_s is not None else None
+
+        async def refuse(status: int):
+            # answer now; the app sees the client go away and its replies are dropped
+            state["refused"] = True
+            if not state["started"]:
+                state["started"] = True
+                await self._refuse(send, status)
+            return {"type": "http.disconnect"}
 
         async def counting_receive():
             nonlocal seen
             if state["refused"]:
                 return {"type": "http.disconnect"}
-            msg = await receive()
+            if deadline is None or state["body_done"]:
+                # once the body is in, a receive waits for the client to leave: no deadline
+                msg = await receive()
+            else:
+                try:
+                    msg = await asyncio.wait_for(receive(), max(0.0, deadline - loop.time()))
+                except asyncio.TimeoutError:
+                    return await refuse(408)
             if msg["type"] == "http.request":
                 seen += len(msg.get("body", b""))
-                if seen > self.limit:
-                    # answer 413 now; the app sees the client go away and its replies are dropped
-                    state["refused"] = True
-                    if not state["started"]:
-                        state["started"] = True
-                        await self._refuse(send)
-                    return {"type": "http.disconnect"}
+                state["body_done"] = not msg.get("more_body", False)
+                if self.limit is not None and seen > self.limit:
+                    return await refuse(413)
             return msg
 
         async def tracking_send(msg):
@@ -300,11 +322,17 @@ class BodyLimit:
             if not state["refused"]:
                 raise
 
-    async def _refuse(self, send):
-        body = json.dumps({"detail": f"request body too large (limit {self.limit} bytes)"}).encode()
-        await send({"type": "http.response.start", "status": 413,
+    async def _refuse(self, send, status: int = 413):
+        if status == 413:
+            detail, extra = f"request body too large (limit {self.limit} bytes)", []
+        else:
+            # the rest of the body may still come: h11 must not read it as the next request
+            detail = f"the request body did not arrive within {self.timeout_s:g} s"
+            extra = [(b"connection", b"close")]
+        body = json.dumps({"detail": detail}).encode()
+        await send({"type": "http.response.start", "status": status,
                     "headers": [(b"content-type", b"application/json"),
-                                (b"content-length", str(len(body)).encode())]})
+                                (b"content-length", str(len(body)).encode()), *extra]})
         await send({"type": "http.response.body", "body": body})
 
 
@@ -522,12 +550,16 @@ def check_map_name(name) -> str:
 def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
                large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S,
-               warm_lane: bool = False) -> FastAPI:
+               warm_lane: bool = False, body_timeout_s: float | None = None,
+               allowed_hosts: list[str] | None = None) -> FastAPI:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps.
     Inline maps of more than ``large_triplets`` triplets (estimated) are read and decoded in
     a process of their own (navplan.apps.http.lane_worker), started with the app where
     ``warm_lane`` (`navplan serve`), else at the first such request; a Navigator that was not
-    loaded from a file decodes them in the in-process large lane."""
+    loaded from a file decodes them in the in-process large lane. ``body_timeout_s``: a body
+    not all in within that many seconds of its request's head is a 408 (None: no limit);
+    ``allowed_hosts``: the Host names answered (navplan.apps.http.guard.HostCheck; None: any).
+    """
 
     maps = {check_map_name(name): as_map(m) for name, m in (maps or {}).items()}
     batcher = Batcher(navigator, max_batch, large_triplets=large_triplets,
@@ -664,4 +696,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             return plan_json(m.name, route(m, req.to, req.start, start_pose=pose))
         return await unless_stopping(stopping, asyncio.to_thread(plan))
 
-    return BodyLimit(app, max_body) if max_body else app
+    if max_body or body_timeout_s is not None:
+        app = BodyLimit(app, max_body or None, body_timeout_s)
+    if allowed_hosts is not None:   # outermost: a request for another name reads nothing
+        app = HostCheck(app, allowed_hosts)
+    return app
