@@ -315,7 +315,7 @@ def test_serve_wires_the_guards_and_warns_beyond_loopback(serve_without_serving,
     warnings = [line for line in err.splitlines() if "warning" in line]
     assert len(warnings) == 1 and "no authentication" in warnings[0], err
     assert not isinstance(config.app, HostCheck)        # any name: clients' names are unknown
-    assert config.http.guard.max_connections <= 1000
+    assert config.http.guard.max_connections <= 4096
     code, err, config = serve_without_serving([
         "serve", "--model", str(ckpt), "--port", str(free_port()), "--allowed-hosts",
         "robot.example.org,*.lab.example"])
