@@ -18,9 +18,10 @@ SHUTDOWN_GRACE_S = 1.0   # what requests in flight get after SIGTERM before they
 HEADER_TIMEOUT_S = 10.0
 BODY_TIMEOUT_S = 30.0
 # A robot's planner has tens of clients; the limit is for hostile ones. Past it every new
-# connection closes an idle one, so a slow client holding more than the limit makes the server
-# churn (2,000 held against 1,000: /healthz up to 1.5 s on a loaded 2-core machine, 0.4 s
-# against 4,096: scripts/slow_clients.py). 4,096 connections are ~20% of the fd limit here.
+# connection closes an idle one, so a slow client holding more than the limit makes the
+# server churn: 2,000 held against 1,000, /healthz took up to 1.3-2.2 s on a loaded 2-core
+# machine, against 4,096 at most 0.4-0.7 s (scripts/slow_clients.py). 4,096 connections are
+# ~20% of the fd limit there.
 MAX_CONNECTIONS = 4096
 FD_HEADROOM = 100   # files the process holds besides connections: model, worker pipes, logs
 
