@@ -106,7 +106,7 @@ def connection_limit(asked: int | None) -> int:
     """--max-connections, checked against the open-file limit: each connection is a file, and
     a process out of them cannot accept even /healthz (asyncio then logs a traceback per
     try). Left out: MAX_CONNECTIONS, or half the limit where that is lower."""
-    import resource
+    import resource   # POSIX only: where the server runs, not where --help is read
     soft, _ = resource.getrlimit(resource.RLIMIT_NOFILE)
     room = soft - FD_HEADROOM if soft != resource.RLIM_INFINITY else None
     if asked is None:
@@ -136,7 +136,8 @@ def run(args) -> int:
     maps = parse_map_args(args.map)
     if not args.map:   # so that plain `navplan serve` has something to show on its page
         maps = {EXAMPLE_MAP_NAME: load_map(EXAMPLE_FLOOR)}
-    from ..http.guard import ConnectionGuard, default_allowed_hosts, install_log_limits
+    from ..http.guard import (ConnectionGuard, default_allowed_hosts,   # uvicorn: as above
+                              install_log_limits)
     max_connections = connection_limit(args.max_connections)
     sock = bind(args.host, args.port)
     bound = sock.getsockname()[0]
