@@ -36,8 +36,9 @@ from fastapi.staticfiles import StaticFiles
 
 # PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
 # (labelled circles)
-from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS, node_kind
+from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
 from ...errors import CheckBudgetExceeded, NavplanError
+from ...maps.graph import place_kind
 from ...maps.mapfile import check_text
 from ...maps.problems import Problem, errors_of
 from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
@@ -98,7 +99,7 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
     pos, plan = node_xy(m), floor_plan_of(m)
     nodes = []
     for n in m.nodes:
-        kind = kinds.get(n) or node_kind(n)
+        kind = kinds.get(n) or place_kind(m, n)     # the map's declared kind, else the prefix's
         x, y = pos[n]
         nodes.append({"id": n, "kind": kind, "room": kind not in PASSAGE_KINDS,
                       "x": round(float(x), 5), "y": round(float(y), 5)})
