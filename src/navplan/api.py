@@ -128,6 +128,10 @@ class Navigator:
         # tensors.
         self._graph_cache = IdentityCache(max_bytes=GRAPH_CACHE_BYTES)
         self._batch_cache = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
+        # the routes decoder's candidates and scores from one decode loop; False: the separate
+        # passes it replaced (decode.routes_decode), which tests/test_answer_equivalence.py
+        # compares it with
+        self.one_pass = True
 
     def fork(self) -> "Navigator":
         """Another Navigator on the same (read-only) model with its own caches and lock, so
@@ -343,8 +347,14 @@ class Navigator:
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)
-            plans = decode(self.model, batch, spec, memory=memory)
-            scores = plan_step_log_probs(self.model, batch, plans, memory)
+            plans = decode(self.model, batch, spec, memory=memory, one_pass=self.one_pass)
+            # each plan's read-back score: the routes decoder's plans carry theirs (a candidate
+            # read back, decode/rerank.py), the others are read back here
+            if self.one_pass and all(p.read_back is not None for p in plans):
+                scores = [(p.read_back, len(p.behaviors) + 1) for p in plans]
+            else:
+                scores = [(float(sum(st)), len(st))
+                          for st in plan_step_log_probs(self.model, batch, plans, memory)]
             # the candidates the confidence is read from (navplan.alternatives); the routes
             # decoder has weighed its own (each plan's reading lists them with their
             # probabilities), so only a plan without a reading needs a second search
@@ -355,7 +365,7 @@ class Navigator:
                                                         self.decode_spec("beam"), plans, memory)
             weights = memory.fusion_weights.float().cpu() if attention else None
         results = []
-        for i, (p, plan, steps) in enumerate(zip(prepared, plans, scores)):
+        for i, (p, plan, (log_prob, steps)) in enumerate(zip(prepared, plans, scores)):
             walk = p.map.walk(p.start, plan.behaviors)
             routed = plan.reading is not None and plan.reading.get("destination") is not None
             nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
@@ -368,8 +378,8 @@ class Navigator:
             results.append(Result(
                 instruction=p.instruction, start=p.start, behaviors=list(plan.behaviors),
                 nodes=nodes, executable=walk.executable, failed_at=walk.failed_at,
-                end_nodes=sorted(walk.end_nodes), confidence=confidence(steps),
-                log_prob=float(sum(steps)), decoder=spec.name, tokens=list(p.tokens),
+                end_nodes=sorted(walk.end_nodes), confidence=confidence(log_prob, steps),
+                log_prob=log_prob, decoder=spec.name, tokens=list(p.tokens),
                 # a route to the place the words name is the route reader's, not the
                 # model's guess: the model's doubts about its own words do not apply
                 warnings=p.warnings + ([] if routed else plan_warnings(p, plan.behaviors, walk)),
@@ -377,7 +387,7 @@ class Navigator:
                 poses=poses, route=route, places=places,
                 poses_note=None if poses is not None else NO_GEOMETRY,
                 in_words=plan_in_words(p.map, p.start, plan.behaviors),
-                step_confidence=confidence(steps), start_pose=p.start_pose,
+                step_confidence=confidence(log_prob, steps), start_pose=p.start_pose,
                 reading=plan.reading))
             if plan.reading is not None:
                 results[-1].warnings += reading_warnings(plan.reading)

@@ -32,6 +32,7 @@ class Hypothesis(NamedTuple):
     frontier: frozenset        # the nodes the robot may be at after them
     log_prob: float            # -inf: a slot without a hypothesis (_DEAD)
     count: WalkCount           # what the walk has passed (Config.walk_counters)
+    read: float = 0.0          # its read-back score so far, where the loop hands one (search.py)
 
 
 class Finished(NamedTuple):
@@ -39,6 +40,7 @@ class Finished(NamedTuple):
     score: float               # log p / len**alpha (log p where alpha is 0)
     behaviors: list[str]
     log_prob: float
+    read: float | None = None  # its read-back score, <eos> included (None: none was handed)
 
 
 class Extension(NamedTuple):
@@ -80,7 +82,7 @@ class BeamSearch:
             for s in batch.start_nodes]
         self.finished: list[list[Finished]] = [[] for _ in batch.maps]
 
-    def advance(self, logp: torch.Tensor, step: int):
+    def advance(self, logp: torch.Tensor, step: int, read: torch.Tensor | None = None):
         B, K, V = len(self.batch), self.width, len(self.vocabs.behaviors)
         maps, hyps, device = self.batch.maps, self.hyps, self.device
         logp = logp.view(B, K, V)
@@ -100,24 +102,30 @@ class BeamSearch:
         origin = torch.zeros(B, K, dtype=torch.long)
         chosen = torch.zeros(B, K, dtype=torch.long)
         any_live = False
+        # each kept extension's read-back score, gathered with the same indices
+        top_read = (read.view(B, K * V).gather(1, top_idx).tolist() if read is not None
+                    else None)
         top_lp, top_idx = top_lp.tolist(), top_idx.tolist()   # one copy off the device
         eos, itos, alpha = self.vocabs.eos, self.vocabs.behaviors.itos, self.alpha
         for i in range(B):
             kept: list[Extension] = []
-            for lp, idx in zip(top_lp[i], top_idx[i]):
+            for j, (lp, idx) in enumerate(zip(top_lp[i], top_idx[i])):
                 if lp == -math.inf or len(kept) == K:
                     break
                 k, v = divmod(idx, V)
                 h = hyps[i][k]
                 bs, frontier, count = h.behaviors, h.frontier, h.count
+                r = h.read + top_read[i][j] if top_read is not None else None
                 if v == eos:
                     n = len(bs) + 1
-                    self.finished[i].append(Finished(lp / (n ** alpha) if alpha else lp, bs, lp))
+                    self.finished[i].append(Finished(lp / (n ** alpha) if alpha else lp, bs, lp,
+                                                     r))
                     continue
                 b = itos[v]
                 m = maps[i]
                 count = count.after(m, frontier, b) if self.counting else count
-                kept.append(Extension(k, v, Hypothesis(bs + [b], m.step(frontier, b), lp, count)))
+                kept.append(Extension(k, v, Hypothesis(bs + [b], m.step(frontier, b), lp, count,
+                                                       0.0 if r is None else r)))
             # Stop exploring an example once its keep-th best finished plan beats the best
             # any live walk could still finish with (kept[0]: the live walk of highest log p).
             if kept and len(self.finished[i]) >= self.keep and (alpha == 0 or self.max_len):
@@ -159,7 +167,7 @@ class BeamSearch:
             for f in sorted(finished, key=lambda f: -f.score):
                 if tuple(f.behaviors) not in seen:
                     seen.add(tuple(f.behaviors))
-                    plans.append(Plan(list(f.behaviors), f.log_prob))
+                    plans.append(Plan(list(f.behaviors), f.log_prob, read_back=f.read))
                 if len(plans) == n:
                     break
             out.append(plans)

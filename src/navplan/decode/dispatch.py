@@ -123,19 +123,21 @@ def encode(model, batch, graph_cache: IdentityCache | None = None):
         return model.encode(batch, graph_cache=graph_cache)
 
 
-def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None) -> list[Plan]:
+def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None,
+           one_pass: bool = True) -> list[Plan]:
     """One plan per example of ``batch``.
 
     ``models``: a model, or an :class:`Ensemble` of models with the same vocabularies whose
     step probabilities are averaged; every decoder takes either. ``memory``: the batch's
     encoding where the caller has made it (the API keeps its attention weights), so the batch
-    is not encoded twice: a model's, or one per member (Ensemble.encode)."""
+    is not encoded twice: a model's, or one per member (Ensemble.encode). ``one_pass``: see
+    :func:`routes_decode` (read by the routes decoder only)."""
     spec = DecodeSpec.of(spec)
     if spec.name == BEAM:
         return beam_decode(models, batch, beam=spec.beam, alpha=spec.alpha,
                            require_room=spec.require_room, memory=memory)
     if spec.name == ROUTES:
-        return routes_decode(models, batch, spec, memory)
+        return routes_decode(models, batch, spec, memory, one_pass)
     plans = greedy_decode(models, batch, masked=spec.masked, memory=memory,
                           feed_unmasked=spec.name == MASKED_ZANG)
     if spec.name == MASKED_NAMES:
@@ -143,20 +145,34 @@ def decode(models, batch, spec: DecodeSpec | str = DEFAULT_DECODER, memory=None)
     return plans
 
 
-def routes_decode(models, batch, spec: DecodeSpec, memory=None) -> list[Plan]:
+def routes_decode(models, batch, spec: DecodeSpec, memory=None, one_pass: bool = True
+                  ) -> list[Plan]:
     """The ``routes`` decoder (decode/rerank.py): the masked greedy plan, the beam's best and
     the route search's cheapest walks, weighed by the fitted reranker. An ensemble's members
-    read each candidate back and their log-probabilities are averaged."""
-    from .ensemble import Ensemble       # loads torch: only where a batch is decoded
-    from .rerank import MODEL_CANDIDATES, rerank_decode
+    read each candidate back and their log-probabilities are averaged.
+
+    ``one_pass``: the model's candidates and every candidate's read-back score from one decode
+    loop (decode/candidates.py) where it applies; False: the passes it replaced (greedy,
+    beam, then a teacher-forced read-back), which the equivalence tests compare it with."""
+    from .candidates import candidates_in_one_pass, one_pass_applies  # torch: only here
+    from .ensemble import Ensemble
+    from .rerank import MODEL_CANDIDATES, rerank_decode, route_plans, route_searches
     ensemble = Ensemble.of(models)
     if memory is None:
         memory = ensemble.encode(batch)
     memories = memory if isinstance(memory, list) else [memory]
-    greedy = greedy_decode(ensemble, batch, masked=True, memory=memories)
-    beams = beam_nbest(ensemble, batch, MODEL_CANDIDATES, beam=spec.beam, alpha=spec.alpha,
-                       require_room=spec.require_room, memory=memories)
-    return rerank_decode(ensemble.models, batch, memories, greedy, beams)
+    searches = route_searches(batch)    # no model: its walks are rows of the one loop
+    if one_pass and one_pass_applies(ensemble, batch):
+        greedy, beams, route_scores = candidates_in_one_pass(
+            ensemble, batch, memories, route_plans(searches), MODEL_CANDIDATES, spec.beam,
+            spec.alpha, spec.require_room)
+    else:
+        greedy = greedy_decode(ensemble, batch, masked=True, memory=memories)
+        beams = beam_nbest(ensemble, batch, MODEL_CANDIDATES, beam=spec.beam,
+                           alpha=spec.alpha, require_room=spec.require_room, memory=memories)
+        route_scores = None
+    return rerank_decode(ensemble.models, batch, memories, greedy, beams, searches=searches,
+                         route_scores=route_scores)
 
 
 def nbest(models, batch, spec: DecodeSpec, n: int, memory=None) -> list[list[Plan]]:

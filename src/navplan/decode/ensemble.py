@@ -76,10 +76,13 @@ class Ensemble:
                          graph_cache.get_or_make(m, lambda _: IdentityCache()))
                 for m in self.models]
 
-    def forward_encoder(self, batch, repeat: int = 1, memory=None) -> list[MemberState]:
+    def forward_encoder(self, batch, repeat: int = 1, memory=None,
+                        share: bool = False) -> list[MemberState]:
         """The members' first decoding states, each example repeated ``repeat`` times (the
         beam). ``memory``: the encoding the caller made, a model's (an ensemble of one's) or
-        a list of one per member (:meth:`encode`); None: each member encodes the batch."""
+        a list of one per member (:meth:`encode`); None: each member encodes the batch.
+        ``share``: an example's rows share its one context (Decoder.step), only the states
+        and first inputs are repeated (Luong decoders; a Zang decoder reads a row's own)."""
         self.eval()
         if memory is None:
             memories = self.encode(batch)
@@ -91,21 +94,31 @@ class Ensemble:
         for mem in memories:
             if repeat > 1:
                 idx = torch.arange(len(batch), device=mem.context.device).repeat_interleave(repeat)
-                mem = Memory(mem.context[idx], mem.context_mask[idx],
+                mem = Memory(mem.context if share else mem.context[idx],
+                             mem.context_mask if share else mem.context_mask[idx],
                              tuple(s[idx] for s in mem.state), mem.start[idx],
                              mem.fusion_weights[:0])
             states.append(MemberState(mem, mem.start, mem.state))
         return states
 
-    def forward_decoder(self, states: list[MemberState]) -> torch.Tensor:
+    def forward_decoder(self, states: list[MemberState], read: bool = False):
         """(walks, behaviors) log-probabilities of the next behavior: the log of the members'
-        mean step probability, floored at 1e-30 (a masked step may leave only such choices)."""
-        probs = []
+        mean step probability, floored at 1e-30 (a masked step may leave only such choices).
+
+        ``read``: also (as a pair) the same step as a plan is read back (decode/score.py): the
+        members' mean unmasked log-softmax, what a candidate's score sums, so a search that
+        keeps it needs no teacher-forced pass afterwards."""
+        probs, reads = [], []
         for m, s in zip(self.models, states):
             logits, s.state, _ = m.step(s.memory, s.x, s.state)
             probs.append(torch.softmax(logits, dim=-1))
+            if read:
+                reads.append(torch.log_softmax(logits.float(), dim=-1))
         p = probs[0] if len(probs) == 1 else torch.stack(probs).mean(0)
-        return torch.log(p.clamp(min=1e-30))
+        logp = torch.log(p.clamp(min=1e-30))
+        if not read:
+            return logp
+        return logp, reads[0] if len(reads) == 1 else torch.stack(reads).mean(0)
 
     def reorder(self, states: list[MemberState], order: torch.Tensor) -> None:
         """Keep, in their new places, the hypotheses ``order`` names (beam search)."""

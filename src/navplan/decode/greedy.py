@@ -36,8 +36,9 @@ class GreedySearch:
         self.counts = [WalkCount()] * len(batch)
         self._plans = [Plan([]) for _ in range(len(batch))]
         self.done = [False] * len(batch)
+        self._read = [0.0] * len(batch)
 
-    def advance(self, logp: torch.Tensor, step: int):
+    def advance(self, logp: torch.Tensor, step: int, read: torch.Tensor | None = None):
         fed = logp.argmax(dim=-1) if self.feed_unmasked else None
         if self.mask is not None:
             allowed = self.mask.allowed(self.batch.maps, self.frontiers, self.vocabs, step,
@@ -45,6 +46,9 @@ class GreedySearch:
             logp = logp.masked_fill(~allowed, float("-inf"))
         # renormalised over what the mask allows: the decoder's own step probabilities
         best_lp, best = torch.log_softmax(logp, dim=-1).max(dim=-1)
+        # each walk's read-back score of its choice, summed as the plan grows (a plan that
+        # meets <eos> has its whole read-back score: Plan.read_back)
+        reads = read.gather(1, best[:, None])[:, 0].tolist() if read is not None else None
         itos, eos = self.vocabs.behaviors.itos, self.vocabs.eos
         # walks are followed where masked, or (unmasked too) to count what they pass
         follow = self.mask is not None or self.counting
@@ -54,8 +58,12 @@ class GreedySearch:
             plan = self._plans[i]
             plan.log_prob += lp
             plan.step_probs.append(math.exp(lp))
+            if reads is not None:
+                self._read[i] += reads[i]
             if b_id == eos:
                 self.done[i] = True
+                if reads is not None:
+                    plan.read_back = self._read[i]
                 continue
             b = itos[b_id]
             plan.behaviors.append(b)

@@ -13,6 +13,10 @@ class Plan:
     # the routes decoder's account of the plan (decode/rerank.py: what the words were read
     # as and which of those constraints the plan meets); None from the other decoders
     reading: dict | None = None
+    # the plan's read-back score (decode/score.py: its behaviors' and <eos>'s unmasked
+    # teacher-forced log-probabilities, summed), where the search that found it kept one
+    # (decode/candidates.py); None: read it back
+    read_back: float | None = None
 
     @property
     def confidence(self) -> float:

@@ -59,6 +59,7 @@ class Candidate:
     lp: float = 0.0                      # the model's teacher-forced log-probability
     steps: int = 1                       # behaviors + <eos>
     fit: object | None = None            # routes.score.Fit, None where not a listed walk
+    read: bool = False                   # lp is its read-back score (gather_candidates)
     features: list[float] = field(default_factory=list)
 
 
@@ -113,26 +114,46 @@ def instruction_of(tokens) -> str:
     return " ".join(tokens)
 
 
+def route_plans(searches: list[RouteSearch | None]) -> list[list[tuple[str, ...]]]:
+    """Each example's route candidates weighed, as plans (none without a search)."""
+    return [[] if s is None else [rc.behaviors for rc in s.candidates[:ROUTE_CANDIDATES]]
+            for s in searches]
+
+
 def gather_candidates(models, batch, memories, greedy_plans: list[Plan],
-                      searches: list[RouteSearch | None], nbest: list[list[Plan]]
+                      searches: list[RouteSearch | None], nbest: list[list[Plan]],
+                      route_scores: list[list[float]] | None = None
                       ) -> list[list[Candidate]]:
     """Per example of ``batch``: its candidates (the greedy plan first), each read back by the
     model and given its features. ``searches``: each example's route search (None: a map
-    without positions, where the greedy plan is the only candidate)."""
+    without positions, where the greedy plan is the only candidate). A candidate whose
+    read-back score the search kept (Plan.read_back, ``route_scores``: the
+    :func:`route_plans`' in their order, decode/candidates.py) is not read back again."""
     out: list[list[Candidate]] = []
-    for plan, search, beams in zip(greedy_plans, searches, nbest):
+    known: dict[int, float] = {}      # id(candidate) -> its read-back score, where kept
+    for i, (plan, search, beams) in enumerate(zip(greedy_plans, searches, nbest)):
         cands = {tuple(plan.behaviors): Candidate(tuple(plan.behaviors), greedy=True)}
+        scored = [(cands[tuple(plan.behaviors)], plan.read_back)]
         for r, p in enumerate(beams[:MODEL_CANDIDATES]):
             c = cands.setdefault(tuple(p.behaviors), Candidate(tuple(p.behaviors)))
             c.beam_rank = r if c.beam_rank is None else c.beam_rank
+            scored.append((c, p.read_back))
         if search is not None:
-            for rc in search.candidates[:ROUTE_CANDIDATES]:
+            for j, rc in enumerate(search.candidates[:ROUTE_CANDIDATES]):
                 c = cands.setdefault(rc.behaviors, Candidate(rc.behaviors))
                 c.route_rank = rc.rank if c.route_rank is None else c.route_rank
+                scored.append((c, route_scores[i][j] if route_scores is not None else None))
             for c in cands.values():
                 c.fit = search.fit_of(c.behaviors)
+        for c, lp in scored:
+            if lp is not None:
+                known.setdefault(id(c), lp)      # the first kept, as a candidate's ranks are
         out.append(list(cands.values()))
-    _read_back(models, batch, memories, out)
+    for cands in out:
+        for c in cands:
+            if id(c) in known:
+                c.lp, c.steps, c.read = known[id(c)], len(c.behaviors) + 1, True
+    _read_back(models, batch, memories, [[c for c in cs if not c.read] for cs in out])
     for cands, search in zip(out, searches):
         _features(cands, search)
     return out
@@ -147,6 +168,8 @@ def _read_back(models, batch, memories, cands: list[list[Candidate]]) -> None:
     from ..model.translator import Memory
     from .score import plan_step_log_probs
     rows = [(i, c) for i, cs in enumerate(cands) for c in cs]
+    if not rows:
+        return
     idx = torch.tensor([i for i, _ in rows], dtype=torch.long,
                        device=memories[0].context.device)
     pick = idx.tolist()
@@ -164,7 +187,7 @@ def _read_back(models, batch, memories, cands: list[list[Candidate]]) -> None:
             total[r] += float(sum(st)) / len(models)
             rows[r][1].steps = len(st)
     for (_, c), lp in zip(rows, total):
-        c.lp = lp
+        c.lp, c.read = lp, True
 
 
 def _features(cands: list[Candidate], search: RouteSearch | None) -> None:
@@ -213,12 +236,18 @@ def route_searches(batch) -> list[RouteSearch | None]:
 
 
 def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list[list[Plan]],
-                  weights: RerankWeights | None = None) -> list[Plan]:
+                  weights: RerankWeights | None = None,
+                  searches: list[RouteSearch | None] | None = None,
+                  route_scores: list[list[float]] | None = None) -> list[Plan]:
     """The chosen plan of each example (see the module's docstring). ``models``: the model
-    (or an ensemble's members) and ``memories`` its encoding of the batch (one per member)."""
+    (or an ensemble's members) and ``memories`` its encoding of the batch (one per member);
+    ``searches``: the route searches where made already, ``route_scores`` their candidates'
+    read-back scores where kept (see :func:`gather_candidates`). Each chosen plan carries its
+    read-back score (Plan.read_back), what the answer's log_prob is."""
     weights = weights or default_weights()
-    searches = route_searches(batch)
-    cands = gather_candidates(models, batch, memories, greedy_plans, searches, nbest)
+    searches = route_searches(batch) if searches is None else searches
+    cands = gather_candidates(models, batch, memories, greedy_plans, searches, nbest,
+                              route_scores)
     out = []
     for cs, plan, search in zip(cands, greedy_plans, searches):
         if search is None:
@@ -233,6 +262,7 @@ def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list
         else:
             c = choose(cs, weights)
         chosen = plan if c.greedy else Plan(list(c.behaviors), c.lp)
+        chosen.read_back = c.lp
         chosen.reading = reading(search, c)
         # the reranker's probability of each candidate, best first: the answer's confidence
         # and alternatives (navplan.api), fitted on dev as the weights are
@@ -250,9 +280,12 @@ def _most_probable_entering(cands: list[Candidate], greedy: Plan) -> Plan:
     where none enters one."""
     entering = [c for c in cands if c.behaviors and c.behaviors[-1] in ENTERING]
     if not entering:
+        greedy.read_back = cands[0].lp        # the greedy plan is the first candidate
         return greedy
     c = max(entering, key=lambda c: (c.lp, c.greedy))
-    return greedy if c.greedy else Plan(list(c.behaviors), c.lp)
+    chosen = greedy if c.greedy else Plan(list(c.behaviors), c.lp)
+    chosen.read_back = c.lp
+    return chosen
 
 
 def destination_probabilities(probs: list[float], route: int, confidence: float

@@ -30,6 +30,7 @@ def plan_step_log_probs(model, batch, plans, memory) -> list[list[float]]:
     return [picked[i, :len(row), 0].tolist() for i, row in enumerate(rows)]
 
 
-def confidence(step_log_probs: list[float]) -> float:
-    """The per-step geometric-mean probability: exp(mean log p), <eos> counted as a step."""
-    return math.exp(sum(step_log_probs) / len(step_log_probs))
+def confidence(log_prob: float, steps: int) -> float:
+    """The per-step geometric-mean probability of a plan of total read-back ``log_prob`` over
+    ``steps`` (its behaviors and <eos>): exp(mean log p)."""
+    return math.exp(log_prob / steps)

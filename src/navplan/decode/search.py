@@ -29,12 +29,14 @@ class SearchStrategy(Protocol):
         """Begin ``batch``'s walks at their start nodes; ``follow_walks``: follow them on the
         map even where no mask needs it (a member reads their counters or place)."""
 
-    def advance(self, logp: torch.Tensor, step: int
+    def advance(self, logp: torch.Tensor, step: int, read: torch.Tensor | None = None
                 ) -> tuple[torch.Tensor | None, torch.Tensor] | None:
         """Take the ensemble's (walks, behaviors) log-probabilities of step ``step`` and say
         what to feed next: ``(order, chosen)``, ``order`` the rows kept (None where none are
         dropped or reordered) and ``chosen`` each row's behavior id; None when every walk has
-        ended."""
+        ended. ``read``: the same step's read-back scores (Ensemble.forward_decoder), handed
+        to a strategy whose ``reads_back`` is true, which keeps each plan's
+        (Plan.read_back)."""
 
     def walk_counters(self) -> torch.Tensor | None:
         """The counters of where each walk is now (None unless a member reads them,
@@ -55,15 +57,21 @@ def search(models, batch: Batch, strategy: SearchStrategy, max_len: int | None =
     (Ensemble.forward_encoder)."""
     ensemble = Ensemble.of(models)
     max_len = max_len or ensemble.config.max_decode_len
-    states = ensemble.forward_encoder(batch, strategy.width, memory)
+    states = ensemble.forward_encoder(batch, strategy.width, memory,
+                                      share=getattr(strategy, "shares_context", False))
     # every tensor a strategy makes goes beside the scores'
     locating = ensemble.locating
     # the place is read in the graph the encoder read (a mask's phantom doors are not in it)
     encoded = batch.encoded_maps() if locating else None
     strategy.start(batch, ensemble.vocabs, states[0].memory.context.device,
                    ensemble.counting or locating)
+    reads = getattr(strategy, "reads_back", False)
     for step in range(max_len):
-        fed = strategy.advance(ensemble.forward_decoder(states), step)
+        if reads:
+            logp, read = ensemble.forward_decoder(states, read=True)
+            fed = strategy.advance(logp, step, read)
+        else:
+            fed = strategy.advance(ensemble.forward_decoder(states), step)
         if fed is None:
             break
         order, chosen = fed

@@ -43,14 +43,18 @@ class Decoder(nn.Module):
     def step(self, x, state, context, context_mask, context_t=None):
         """One step. ``x`` (B, h) input embedding; ``state`` = (hidden, previous read) each (B, h).
         Returns logits (B, n_behaviors), the new state and the attention over C (B, M).
-        ``context_t``: what :meth:`prepare` made."""
+        ``context_t``: what :meth:`prepare` made. Decoding, ``context`` may hold one row per
+        example for ``B`` a multiple of its examples: each example's rows, in a row, share its
+        context (decode/candidates.py), one product per example instead of a copy per row."""
         h, prev_read = state
         h = self.cell(torch.cat([x, prev_read], dim=-1), h)
         if context_t is not None:
-            scores = torch.bmm(self.attn(h).unsqueeze(1), context_t).squeeze(1)
-            scores = scores.masked_fill(~context_mask, float("-inf"))
+            n = context.shape[0]            # (n, B / n, h) queries: B / n rows an example
+            scores = torch.bmm(self.attn(h).view(n, -1, h.shape[-1]), context_t)
+            scores = scores.masked_fill(~context_mask.unsqueeze(1), float("-inf"))
             weights = torch.softmax(scores, dim=-1)
-            read = torch.bmm(weights.unsqueeze(1), context).squeeze(1)
+            read = torch.bmm(weights, context).view(h.shape)
+            weights = weights.view(h.shape[0], -1)
         else:
             # Broadcast multiply-and-sum rather than bmm: with a length-1 dimension bmm's
             # backward was the slowest op of a training step on CPU.

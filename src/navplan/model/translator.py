@@ -228,7 +228,10 @@ class Translator(nn.Module):
                 # the few rows it leaves by (the same sum the dense product makes)
                 if memory.location_rows is None:
                     memory.location_rows = memory.context @ self.location_proj.weight.t()
-                picked = memory.location_rows[where.rows, where.cols] * where.vals[:, None]
+                # (where the walks share their example's context, walk r is example r // k's)
+                k = where.n // memory.location_rows.shape[0]
+                picked = memory.location_rows[where.rows // k if k > 1 else where.rows,
+                                              where.cols] * where.vals[:, None]
                 read = picked.new_zeros(where.n, picked.shape[-1]).index_add_(0, where.rows,
                                                                                picked)
                 x = x + read + self.location_proj.bias

@@ -1,0 +1,115 @@
+"""The default answer from one decode loop against the separate passes it replaced
+(decode/candidates.py; ``Navigator.one_pass``): every answer's fields on the floors dev set and
+a sample of the dataset's dev split, and the count of answers that differ (the aim: 0).
+
+    python scripts/answer_equivalence.py                  # every floors item, 500 dataset dev
+    python scripts/answer_equivalence.py --dev 0 --every 8
+
+Plans, alternatives (their plans, ends and words), clarify and every other field must be
+equal; the numbers (confidence, step_confidence, log_prob, the alternatives' probability and
+log_prob) within a tolerance: the loop reads each candidate in another batch than the
+read-back did, so the float32 sums differ in their last bits (confidence within 1e-6, a
+log-probability, a sum of up to 30 steps, within 1e-5). Dev only: test splits are never read.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+PROBABILITY_TOLERANCE = 1e-6      # confidence, step_confidence, an alternative's probability
+LOG_PROB_TOLERANCE = 1e-5         # log_prob, an alternative's log_prob
+NUMBERS = ("confidence", "step_confidence", "log_prob")
+
+
+def differences(new, old) -> list[str]:
+    """What differs between two answers (Results) of the same request, field by field."""
+    out = []
+    a, b = new.to_dict(), old.to_dict()
+    for key in a:
+        if key in NUMBERS or key == "alternatives":
+            continue
+        if a[key] != b[key]:
+            out.append(key)
+    for key in NUMBERS:
+        tol = LOG_PROB_TOLERANCE if key == "log_prob" else PROBABILITY_TOLERANCE
+        if abs(a[key] - b[key]) > tol:
+            out.append(f"{key} {a[key]!r} vs {b[key]!r}")
+    if len(a["alternatives"]) != len(b["alternatives"]):
+        return out + ["alternatives (count)"]
+    for x, y in zip(a["alternatives"], b["alternatives"]):
+        if {k: v for k, v in x.items() if k not in ("probability", "log_prob")} != \
+                {k: v for k, v in y.items() if k not in ("probability", "log_prob")}:
+            out.append("alternatives")
+        elif abs(x["probability"] - y["probability"]) > PROBABILITY_TOLERANCE or \
+                abs(x["log_prob"] - y["log_prob"]) > LOG_PROB_TOLERANCE:
+            out.append("alternatives (numbers)")
+    return out
+
+
+def largest_gaps(pairs) -> dict:
+    """The largest difference of each number over (new, old) answer pairs."""
+    gaps = {key: 0.0 for key in (*NUMBERS, "alternative probability", "alternative log_prob")}
+    for a, b in pairs:
+        for key in NUMBERS:
+            gaps[key] = max(gaps[key], abs(getattr(a, key) - getattr(b, key)))
+        for x, y in zip(a.alternatives, b.alternatives):
+            gaps["alternative probability"] = max(gaps["alternative probability"],
+                                                  abs(x["probability"] - y["probability"]))
+            gaps["alternative log_prob"] = max(gaps["alternative log_prob"],
+                                               abs(x["log_prob"] - y["log_prob"]))
+    return gaps
+
+
+def requests(every: int, dev: int, data=None, model_config=None) -> list[tuple[str, str, object, str]]:
+    """(id, instruction, map, start): every ``every``-th floors dev item and the first ``dev``
+    of the dataset's dev split (on the bundled model's graphs)."""
+    from navplan.floors.devset import load_floors
+    out = [(it.id, it.instruction, fl.map, it.start) for fl in load_floors()
+           for it in fl.items][::every]
+    if dev:
+        from navplan.data.batch import example_items
+        from navplan.data.dataset import dataset_for
+        ds = dataset_for(model_config, data)
+        examples = ds.examples["dev"][:dev]
+        out += [(f"dev-{ex.index}", " ".join(bi.tokens), bi.map, bi.start)
+                for ex, bi in zip(examples, example_items(examples, ds.maps))]
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--every", type=int, default=1, help="every n-th floors dev item")
+    ap.add_argument("--dev", type=int, default=500, help="dataset dev instructions (0: none)")
+    ap.add_argument("--data", default=None, help="the dataset's directory (NAVPLAN_DATA)")
+    ap.add_argument("--threads", type=int, default=1)
+    args = ap.parse_args(argv)
+    from navplan.api import Navigator
+    new = Navigator.load(threads=args.threads)
+    old = new.fork()
+    old.one_pass = False
+    items = requests(args.every, args.dev, args.data, new.model.config)
+    pairs, differ, seconds = [], 0, [0.0, 0.0]
+    for rid, text, m, start in items:
+        t0 = time.process_time()
+        a = new.run([new.prepare(text, m, start)])[0]
+        t1 = time.process_time()
+        b = old.run([old.prepare(text, m, start)])[0]
+        seconds[0] += t1 - t0
+        seconds[1] += time.process_time() - t1
+        pairs.append((a, b))
+        found = differences(a, b)
+        if found:
+            differ += 1
+            print(f"{rid}: {', '.join(found)}")
+    n = len(items)
+    print(f"{n} requests ({sum(not r.startswith('dev-') for r, *_ in items)} floors dev, "
+          f"{sum(r.startswith('dev-') for r, *_ in items)} dataset dev): {differ} differ")
+    print("largest gaps: " + ", ".join(f"{k} {v:.2e}" for k, v in largest_gaps(pairs).items()))
+    print(f"mean CPU time per answer (first visits of a map included): one pass "
+          f"{seconds[0] / n * 1e3:.1f} ms, separate passes {seconds[1] / n * 1e3:.1f} ms")
+    return 1 if differ else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,174 @@
+"""The routes decoder's candidates from one decode loop: per example its masked greedy walk,
+its beam and its route candidates read back by teacher forcing, as the rows of one batch.
+
+The candidates were four passes through the decoder (the greedy walk, the beam search, a
+teacher-forced pass reading every candidate back and one more reading back the chosen plan),
+and a step's cost is mostly per call, whatever its rows. Here one loop runs the three
+strategies side by side, ``1 + beam + ROUTE_CANDIDATES`` rows per example, and every row
+keeps the read-back score of the walk it follows (:meth:`Ensemble.forward_decoder` with
+``read``: the unmasked log-softmax decode/score.py sums), so no candidate is read back after.
+``tests/test_answer_equivalence.py`` compares the answers with those of the separate passes
+(``routes_decode(..., one_pass=False)``).
+"""
+from __future__ import annotations
+
+import torch
+
+from ..data.batch import Batch
+from .beam import BeamSearch
+from .greedy import GreedySearch
+from .mask import MapMask
+from .plan import Plan
+from .search import search
+
+
+class ForcedSearch:
+    """Teacher forcing as a decode strategy: each row feeds a given plan and then <eos>,
+    summing its read-back score; ``width`` rows per example, a row without a plan idle."""
+    reads_back = True
+
+    def __init__(self, plans: list[list[tuple[str, ...]]], width: int):
+        self.given, self.width = plans, width
+
+    def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
+        stoi, eos, W = vocabs.behaviors.stoi, vocabs.eos, self.width
+        # per row its target ids (behaviors, then <eos>), None for an idle row
+        self.targets: list[list[int] | None] = [None] * (len(batch) * W)
+        for i, plans in enumerate(self.given):
+            for r, p in enumerate(plans[:W]):
+                self.targets[i * W + r] = [stoi[b] for b in p] + [eos]
+        # walked on the maps the encoder read, as the read-back's location weights are
+        # (translator.teacher_forced): a failed step leaves nowhere, a row of zeros
+        self.maps = [m for m in batch.encoded_maps() for _ in range(W)]
+        self.frontiers = [frozenset([s]) for s in batch.start_nodes for _ in range(W)]
+        self.itos = vocabs.behaviors.itos
+        self.reads = [0.0] * len(self.targets)
+        self.device = device
+
+    def advance(self, logp, step: int, read=None):
+        live = [j for j, t in enumerate(self.targets) if t is not None and step < len(t)]
+        if not live:
+            return None
+        ids = [self.targets[j][step] for j in live]
+        got = read[torch.tensor(live), torch.tensor(ids)].tolist()
+        chosen = [0] * len(self.targets)     # an idle or finished row feeds <pad>
+        for j, b, v in zip(live, ids, got):
+            self.reads[j] += v
+            if step + 1 < len(self.targets[j]):
+                chosen[j] = b
+                self.frontiers[j] = self.maps[j].step(self.frontiers[j], self.itos[b])
+            else:
+                self.frontiers[j] = frozenset()
+        return None, torch.tensor(chosen, dtype=torch.long, device=self.device)
+
+    def walk_counters(self):
+        return None
+
+    def frontiers_now(self):
+        return self.frontiers
+
+    def scores(self) -> list[list[float]]:
+        """Per example, its plans' read-back scores, in the order given."""
+        W = self.width
+        return [[self.reads[i * W + r] for r in range(min(len(plans), W))]
+                for i, plans in enumerate(self.given)]
+
+
+class CandidateSearch:
+    """Masked greedy, beam search (:class:`BeamSearch` with ``keep=n``) and
+    :class:`ForcedSearch` as one strategy of ``1 + beam + forced`` rows per example: each
+    step's rows split among them, their answers joined into the loop's ``(order, chosen)``.
+    A strategy that has ended, or reached ``max_len`` (its own length limit: a forced plan may
+    be longer), leaves its rows as they are and feeds them <pad>. An example's rows share its
+    context (Ensemble.forward_encoder's ``share``)."""
+    reads_back = True
+    shares_context = True
+
+    def __init__(self, beam: BeamSearch, forced: ForcedSearch, max_len: int):
+        self.parts = [GreedySearch(MapMask()), beam, forced]
+        self.widths = [1, beam.width, forced.width]
+        self.width = sum(self.widths)
+        self.max_len = max_len
+
+    def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
+        B, W = len(batch), self.width
+        for p in self.parts:
+            p.start(batch, vocabs, device, follow_walks)
+        self.live = [w > 0 for w in self.widths]     # (no route candidates: no forced rows)
+        self.B, self.V = B, len(vocabs.behaviors)
+        # each part's rows within the loop's: example i's rows are i*W + offset + k
+        rows, self.offsets, o = torch.arange(B * W, device=device).view(B, W), [], 0
+        for w in self.widths:
+            self.offsets.append(o)
+            o += w
+        self.rows = rows
+        self.device = device
+
+    def _part(self, x, k):
+        o, w = self.offsets[k], self.widths[k]
+        return x.view(self.B, self.width, -1)[:, o:o + w].reshape(self.B * w, -1)
+
+    def advance(self, logp, step: int, read=None):
+        B, W = self.B, self.width
+        order = self.rows.clone()
+        chosen = torch.zeros(B, W, dtype=torch.long, device=self.device)
+        for k, part in enumerate(self.parts):
+            if not self.live[k]:
+                continue
+            if k < 2 and step >= self.max_len:      # the model's own walks stop at max_len
+                self.live[k] = False
+                continue
+            fed = part.advance(self._part(logp, k), step, self._part(read, k))
+            if fed is None:
+                self.live[k] = False
+                continue
+            part_order, part_chosen = fed
+            o, w = self.offsets[k], self.widths[k]
+            chosen[:, o:o + w] = part_chosen.view(B, w)
+            if part_order is not None:   # the beam's origins, in its own rows: i*w + k
+                src = part_order.view(B, w)
+                order[:, o:o + w] = (src // w) * W + o + src % w
+        if not any(self.live):
+            return None
+        return order.view(-1), chosen.view(-1)
+
+    def plans(self) -> list[Plan]:
+        """The greedy plans (the beam's and the forced scores: read from the parts)."""
+        return self.parts[0].plans()
+
+    def walk_counters(self):
+        return None    # the one-pass loop is for models without walk counters (see below)
+
+    def frontiers_now(self):
+        per = [p.frontiers_now() for p in self.parts]
+        return [f for i in range(self.B)
+                for fr, w in zip(per, self.widths) for f in fr[i * w:(i + 1) * w]]
+
+
+def one_pass_applies(ensemble, batch: Batch) -> bool:
+    """Whether :func:`candidates_in_one_pass` reads the candidates as the separate passes do:
+    no member reads walk counters (a forced row keeps none) or decodes Zang's way (its step
+    reads a context per row), and every example's mask is the map its encoder read (the
+    read-back walks that one, the decoder's rows the mask's)."""
+    from ..model.decoder import Decoder
+    if ensemble.counting or not all(isinstance(m.decoder, Decoder) for m in ensemble.models):
+        return False
+    return batch.graph_maps is None or all(a is b for a, b in zip(batch.maps,
+                                                                    batch.encoded_maps()))
+
+
+def candidates_in_one_pass(ensemble, batch: Batch, memories, forced: list[list[tuple]],
+                           n: int, beam: int, alpha: float, require_room: bool
+                           ) -> tuple[list[Plan], list[list[Plan]], list[list[float]]]:
+    """(the masked greedy plans, each example's ``n`` best beam plans, the read-back scores of
+    the ``forced`` plans) from one decode loop; a plan that ended has its read-back score
+    (Plan.read_back), one cut at the length limit has none."""
+    max_len = ensemble.config.max_decode_len
+    beams = BeamSearch(max(beam, n), alpha, MapMask(require_room=require_room), keep=n,
+                       max_len=max_len)
+    width = max(map(len, forced), default=0)
+    forcing = ForcedSearch(forced, width)
+    strategy = CandidateSearch(beams, forcing, max_len)
+    longest = max((len(p) + 1 for ps in forced for p in ps), default=0)
+    greedy = search(ensemble, batch, strategy, max(max_len, longest), memories)
+    return greedy, beams.ranked(n), forcing.scores()
