@@ -98,9 +98,9 @@ class BeamSearch:
         total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
         # Take 2K so that K live hypotheses survive even if many candidates end here.
         top_lp, top_idx = total.topk(min(2 * K, K * V), dim=-1)
-        # filled on the CPU, element by element, then moved once
-        origin = torch.zeros(B, K, dtype=torch.long)
-        chosen = torch.zeros(B, K, dtype=torch.long)
+        # filled as lists, then made a tensor once (a tensor's item assignment costs more)
+        origin: list[int] = []
+        chosen: list[int] = []
         any_live = False
         # each kept extension's read-back score, gathered with the same indices
         top_read = (read.view(B, K * V).gather(1, top_idx).tolist() if read is not None
@@ -133,16 +133,14 @@ class BeamSearch:
                 best = kept[0].hypothesis.log_prob
                 if done >= (best / self.max_len ** alpha if alpha else best):
                     kept = []
-            for j, e in enumerate(kept):
-                origin[i, j] = i * K + e.origin
-                chosen[i, j] = e.behavior_id
-            for j in range(len(kept), K):
-                origin[i, j] = i * K
+            origin += [i * K + e.origin for e in kept] + [i * K] * (K - len(kept))
+            chosen += [e.behavior_id for e in kept] + [0] * (K - len(kept))
             hyps[i] = [e.hypothesis for e in kept] + [_DEAD] * (K - len(kept))
             any_live |= bool(kept)
         if not any_live:
             return None
-        return origin.view(-1).to(device), chosen.view(-1).to(device)
+        return (torch.tensor(origin, dtype=torch.long, device=device),
+                torch.tensor(chosen, dtype=torch.long, device=device))
 
     def walk_counters(self):
         if not self.counting:

@@ -102,7 +102,7 @@ class CandidateSearch:
             self.offsets.append(o)
             o += w
         self.rows = rows
-        self.device = device
+        self.idle = [torch.zeros(B, w, dtype=torch.long, device=device) for w in self.widths]
 
     def _part(self, x, k):
         o, w = self.offsets[k], self.widths[k]
@@ -110,27 +110,30 @@ class CandidateSearch:
 
     def advance(self, logp, step: int, read=None):
         B, W = self.B, self.width
-        order = self.rows.clone()
-        chosen = torch.zeros(B, W, dtype=torch.long, device=self.device)
+        chosen, reordered = [], None
         for k, part in enumerate(self.parts):
-            if not self.live[k]:
-                continue
-            if k < 2 and step >= self.max_len:      # the model's own walks stop at max_len
-                self.live[k] = False
-                continue
-            fed = part.advance(self._part(logp, k), step, self._part(read, k))
+            fed = None
+            # the model's own walks stop at max_len, as their own searches did
+            if self.live[k] and (part is self.parts[2] or step < self.max_len):
+                fed = part.advance(self._part(logp, k), step, self._part(read, k))
             if fed is None:
                 self.live[k] = False
+                chosen.append(self.idle[k])
                 continue
             part_order, part_chosen = fed
-            o, w = self.offsets[k], self.widths[k]
-            chosen[:, o:o + w] = part_chosen.view(B, w)
-            if part_order is not None:   # the beam's origins, in its own rows: i*w + k
-                src = part_order.view(B, w)
-                order[:, o:o + w] = (src // w) * W + o + src % w
+            chosen.append(part_chosen.view(B, -1))
+            if part_order is not None:     # the beam's origins, in its own rows
+                reordered = (k, part_order)
         if not any(self.live):
             return None
-        return order.view(-1), chosen.view(-1)
+        order = None
+        if reordered is not None:
+            k, src = reordered
+            o, w = self.offsets[k], self.widths[k]
+            order = self.rows.clone()      # row i*w + j of the part is i*W + o + j here
+            order[:, o:o + w] = (src + (src // w) * (W - w) + o).view(B, w)
+            order = order.view(-1)
+        return order, torch.cat(chosen, dim=1).view(-1)
 
     def plans(self) -> list[Plan]:
         """The greedy plans (the beam's and the forced scores: read from the parts)."""

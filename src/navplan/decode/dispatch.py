@@ -119,7 +119,8 @@ def encode(model, batch, graph_cache: IdentityCache | None = None):
     calls (a map recurs across batches and requests)."""
     import torch
     with torch.inference_mode():
-        model.eval()  # before encoding: no dropout, and the graph cache is for eval only
+        from .ensemble import eval_mode
+        eval_mode(model)  # before encoding: no dropout, and the graph cache is for eval only
         return model.encode(batch, graph_cache=graph_cache)
 
 

@@ -17,6 +17,14 @@ from ..data.location import sparse_weights_at, weights_at as location_weights
 from ..model.translator import Memory
 
 
+def eval_mode(model) -> None:
+    """``model.eval()`` where some part of it is training: a decode asks at every call, and
+    eval() sets every submodule's flag anew (a third of a millisecond an answer), where
+    reading them is a tenth of that."""
+    if any(m.training for m in model.modules()):
+        model.eval()
+
+
 @dataclass
 class MemberState:
     """One member's decoding state: its encoding, the next input and the recurrent state."""
@@ -65,7 +73,7 @@ class Ensemble:
 
     def eval(self) -> "Ensemble":
         for m in self.models:
-            m.eval()
+            eval_mode(m)
         return self
 
     def encode(self, batch, graph_cache: IdentityCache | None = None) -> list[Memory]:

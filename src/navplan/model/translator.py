@@ -114,6 +114,8 @@ class Translator(nn.Module):
                                       batch.node_parts[idx, :top])
             for j, g in enumerate(missing):
                 rows[g] = cache.put(batch.graph_maps[g], G[j, :int(lens[j])])
+        if len(rows) == 1 and rows[0].shape[0] == batch.triplets.shape[1]:
+            return rows[0].unsqueeze(0)    # one map, unpadded: its rows as they are (no copy)
         out = rows[0].new_zeros(len(rows), batch.triplets.shape[1], rows[0].shape[-1])
         for g, r in enumerate(rows):
             out[g, :r.shape[0]] = r
