@@ -189,6 +189,11 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     spec = DecodeSpec(MASKED)
     models = [model] if against is None else [model, against]
     navs = [Navigator(m, c) for m, c in zip(models, (ckpt, against_ckpt))]
+    # the same answer from the separate passes the one decode loop replaced (greedy, beam,
+    # then the teacher-forced read-back: Navigator.one_pass), timed beside it
+    separate = [nav.fork() for nav in navs]
+    for nav in separate:
+        nav.one_pass = False
     for m in models:
         m.eval()
     examples = dataset.examples[split]
@@ -203,9 +208,9 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
         batch = make_batch(example_items([ex], maps), m.vocabs, caches[k])
         decode(m, batch, spec, memory=encode(m, batch, graph_caches[k]))
 
-    def answer_one(k, ex):
+    def answer_one(k, ex, by=navs):
         (item,) = example_items([ex], maps)
-        nav = navs[k]
+        nav = by[k]
         nav.run([nav.prepare(" ".join(item.tokens), item.map, item.start)])
 
     with torch.inference_mode():
@@ -213,10 +218,12 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
             for k in range(len(models)):
                 translate_one(k, ex)
                 answer_one(k, ex)
+                answer_one(k, ex, separate)
     wall = [[] for _ in models]
     cpu = [[] for _ in models]
     answer_wall = [[] for _ in models]
     answer_cpu = [[] for _ in models]
+    separate_wall = [[] for _ in models]
     for ex in singles:
         for k in range(len(models)):
             t0, c0 = time.perf_counter(), time.process_time()
@@ -228,6 +235,9 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
             answer_one(k, ex)
             answer_wall[k].append(time.perf_counter() - t0)
             answer_cpu[k].append(time.process_time() - c0)
+            t0 = time.perf_counter()
+            answer_one(k, ex, separate)
+            separate_wall[k].append(time.perf_counter() - t0)
     batched = [[] for _ in models]
     plans = [None] * len(models)
     for _ in range(rounds):
@@ -253,6 +263,9 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
             "answer_latency_ms_p50": percentile(answer_wall[k], 50) * 1e3,
             "answer_latency_ms_p99": percentile(answer_wall[k], 99) * 1e3,
             "answer_cpu_ms_p50": percentile(answer_cpu[k], 50) * 1e3,
+            # the same answer by the separate passes it replaced, interleaved with it
+            "answer_separate_passes_latency_ms_p50": percentile(separate_wall[k], 50) * 1e3,
+            "answer_separate_passes_latency_ms_p99": percentile(separate_wall[k], 99) * 1e3,
             "batched_n": len(examples), "batch_size": batch_size, "batched_seconds": batched_s,
             "batched_cpu_seconds": batched_cpu,
             "batched_instructions_per_s": len(examples) / batched_s,

@@ -216,7 +216,10 @@ def run_translate(args) -> int:
               f"confidence), the same instructions interleaved: p50 "
               f"{figures['answer_latency_ms_p50']:.1f} ms "
               f"({figures['answer_cpu_ms_p50']:.1f} ms CPU), p99 "
-              f"{figures['answer_latency_ms_p99']:.1f} ms")
+              f"{figures['answer_latency_ms_p99']:.1f} ms; by the separate passes it replaced "
+              f"(Navigator.one_pass off), interleaved: p50 "
+              f"{figures['answer_separate_passes_latency_ms_p50']:.1f} ms, p99 "
+              f"{figures['answer_separate_passes_latency_ms_p99']:.1f} ms")
         print(f"  batched (batch {figures['batch_size']}, {figures['batched_n']} instructions): "
               f"{figures['batched_instructions_per_s']:.0f} instructions/s "
               f"({figures['batched_seconds']:.2f} s, {figures['batched_cpu_seconds']:.2f} s "
