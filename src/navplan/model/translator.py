@@ -114,6 +114,8 @@ class Translator(nn.Module):
                                       batch.node_parts[idx, :top])
             for j, g in enumerate(missing):
                 rows[g] = cache.put(batch.graph_maps[g], G[j, :int(lens[j])])
+        if len(rows) == 1 and rows[0].shape[0] == batch.triplets.shape[1]:
+            return rows[0].unsqueeze(0)    # one map, unpadded: its rows as they are (no copy)
         out = rows[0].new_zeros(len(rows), batch.triplets.shape[1], rows[0].shape[-1])
         for g, r in enumerate(rows):
             out[g, :r.shape[0]] = r
@@ -228,7 +230,10 @@ class Translator(nn.Module):
                 # the few rows it leaves by (the same sum the dense product makes)
                 if memory.location_rows is None:
                     memory.location_rows = memory.context @ self.location_proj.weight.t()
-                picked = memory.location_rows[where.rows, where.cols] * where.vals[:, None]
+                # (where the walks share their example's context, walk r is example r // k's)
+                k = where.n // memory.location_rows.shape[0]
+                picked = memory.location_rows[where.rows // k if k > 1 else where.rows,
+                                              where.cols] * where.vals[:, None]
                 read = picked.new_zeros(where.n, picked.shape[-1]).index_add_(0, where.rows,
                                                                                picked)
                 x = x + read + self.location_proj.bias
