@@ -15,6 +15,7 @@ from __future__ import annotations
 import torch
 
 from ..data.batch import Batch
+from ..model.decoder import Decoder
 from .beam import BeamSearch
 from .greedy import GreedySearch
 from .mask import MapMask
@@ -153,7 +154,6 @@ def one_pass_applies(ensemble, batch: Batch) -> bool:
     no member reads walk counters (a forced row keeps none) or decodes Zang's way (its step
     reads a context per row), and every example's mask is the map its encoder read (the
     read-back walks that one, the decoder's rows the mask's)."""
-    from ..model.decoder import Decoder
     if ensemble.counting or not all(isinstance(m.decoder, Decoder) for m in ensemble.models):
         return False
     return batch.graph_maps is None or all(a is b for a, b in zip(batch.maps,
