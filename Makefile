@@ -3,10 +3,11 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 # the package's optional extras to install: the test tools, the ROS 2 node's (rclpy and its
-# messages are wheels from the package index) and the MCP server's (the mcp SDK), so
-# tests/test_ros.py and tests/test_mcp.py run instead of skipping; `make test EXTRAS=test`
-# leaves both out
-EXTRAS ?= test,ros,mcp
+# messages are wheels from the package index), the ROS 2 package's build tools (dev: colcon,
+# catkin_pkg) and the MCP server's (the mcp SDK), so tests/test_ros.py,
+# tests/test_ros_package.py and tests/test_mcp.py run instead of skipping;
+# `make test EXTRAS=test` leaves them out
+EXTRAS ?= test,ros,dev,mcp
 STAMP  := $(VENV)/.installed-$(EXTRAS)
 
 .PHONY: demo test install reproduce bench clean clean-cache
