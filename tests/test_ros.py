@@ -801,10 +801,12 @@ def test_readme_ros_section_runs_as_written(ros_env, api):
     """docs/ros.md's commands, verbatim, in the project's venv (as `make test` and CI run, with
     the default extras): its `make install` is then a no-op, and what it prints is the API's
     answer."""
+    # the Makefile's default extras name the stamp `make install` leaves (and then skips on)
+    extras = re.search(r"^EXTRAS \?= (\S+)$", (ROOT / "Makefile").read_text(), re.M)[1]
     if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve() \
-            or not (ROOT / ".venv" / ".installed-test,ros,mcp").exists():
+            or not (ROOT / ".venv" / f".installed-{extras}").exists():
         pytest.skip("docs/ros.md's ROS 2 commands run from the project's venv as `make test` "
-                    "installs it (its default extras: test,ros,mcp)")
+                    f"installs it (its default extras: {extras})")
     page = (ROOT / "docs" / "ros.md").read_text()
     section = page.split("## Trying it out\n", 1)[1].split("\n## ", 1)[0]
     script = section.split("```sh\n", 1)[1].split("\n```", 1)[0]
