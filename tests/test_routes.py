@@ -20,7 +20,7 @@ from navplan.paths import EXAMPLES
 from navplan.routes.reader import read_route
 from navplan.routes.search import search_routes
 from navplan.routes.walks import corridor_view, enumerate_walks
-from navplan.routes.words import number_at, regularize
+from navplan.routes.words import correct, number_at, regularize
 
 # A corridor of 10 slots running east (left is north), every door on the map, a side corridor
 # to the north at slot 5, a printer at slot 3 and a named place.
@@ -331,6 +331,8 @@ def test_common_words_are_not_typos_and_the_maps_own_words_are_what_typos_stand_
     texts = [w.text for w in words]
     assert "all" in texts and "wing" in texts and "center" in texts, notes   # no hall/swing/enter
     assert "take" in texts                     # an inflection is still read as its stem
+    # a word longer than any the reader looks for is left as it is
+    assert correct("counterclockwise", targets=frozenset({"printer"})) is None
     m = floor_maps("maths-department")
     s = read_route("exit 601 turn left, then its the first door on the left after the notice "
                    "baord", m, "O-601")

@@ -143,7 +143,7 @@ def correct(token: str, protected: frozenset[str] = frozenset(),
     common = token in common_words()
     hits = set()
     for n in (len(token) - 1, len(token), len(token) + 1):
-        for w in _BY_LENGTH.get(n, ()) + [t for t in targets if len(t) == n]:
+        for w in _BY_LENGTH.get(n, []) + [t for t in targets if len(t) == n]:
             if _edits1(token, w):
                 if n == len(token) and len(token) < 4 and sorted(w) != sorted(token):
                     continue     # a changed letter in a 3-letter word is too often a word
