@@ -298,8 +298,9 @@ def cli_and_http_answers(model: Path, instruction: str, start: str, **request) -
     threads = torch.get_num_threads()   # the CLI sets its own (--threads 1): put it back
     try:
         with contextlib.redirect_stdout(out):
+            decoder = ["--decoder", request["decoder"]] if "decoder" in request else []
             assert main(["translate", "--model", str(model), "--map", str(floor), "--start",
-                         start, "--json", instruction]) == 0
+                         start, "--json", *decoder, instruction]) == 0
     finally:
         torch.set_num_threads(threads)
     with TestClient(create_app(Navigator.load(model, threads=None), {"floor": floor})) as c:

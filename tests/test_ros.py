@@ -835,9 +835,13 @@ CLOSE_CALLS = [("Go out and take the first right.", s) for s in
 
 
 def close_call(api):
-    for text, start in CLOSE_CALLS:
-        if api.translate(text, as_map(FLOOR), start).clarify:
-            return text, start
+    """(instruction, start, decoder) of the first close call that asks: with the default answer
+    where one of CLOSE_CALLS asks there, else with the model's own decoder (the reranker may be
+    sure of every one of them on this floor)."""
+    for decoder in (DEFAULT_DECODER, "masked"):
+        for text, start in CLOSE_CALLS:
+            if api.translate(text, as_map(FLOOR), start, decoder).clarify:
+                return text, start, decoder
     raise AssertionError("none of CLOSE_CALLS gets a clarify question: add one that does")
 
 
@@ -851,17 +855,25 @@ def test_alternatives_clarify_and_confidence_agree_on_every_interface(at_start, 
     from navplan.apps.mcp.server import build_server
     node, client = at_start
     keys = ("behaviors", "confidence", "alternatives", "clarify", "end_nodes")
-    CLOSE_CALL, CLOSE_START = close_call(api)
-    want = api.translate(CLOSE_CALL, as_map(FLOOR), CLOSE_START).to_dict()
+    CLOSE_CALL, CLOSE_START, decoder = close_call(api)
+    want = api.translate(CLOSE_CALL, as_map(FLOOR), CLOSE_START, decoder).to_dict()
     assert want["clarify"] and want["clarify"].startswith("Do you mean")
     assert len(want["alternatives"]) == 3 and api.calibration.method != "none"
-    others = cli_and_http_answers(BUNDLED_MODEL, CLOSE_CALL, CLOSE_START)
+    asked = {"decoder": decoder} if decoder != DEFAULT_DECODER else {}
+    others = cli_and_http_answers(BUNDLED_MODEL, CLOSE_CALL, CLOSE_START, **asked)
 
     async def over_mcp():
         async with mcp.Client(build_server(api, {"floor": FLOOR})) as c:
             return (await c.call_tool("translate", {"instruction": CLOSE_CALL, "map": "floor",
-                                                    "start": CLOSE_START})).structured_content
-    ros = client.ask(json.dumps({"instruction": CLOSE_CALL, "start": CLOSE_START}))
+                                                    "start": CLOSE_START, **asked})
+                    ).structured_content
+    before = node.get_parameter("decoder").value
+    if asked:
+        node.set_parameters([Parameter("decoder", value=decoder)])
+    try:
+        ros = client.ask(json.dumps({"instruction": CLOSE_CALL, "start": CLOSE_START}))
+    finally:
+        node.set_parameters([Parameter("decoder", value=before)])
     answers = {"cli": others["cli"], "http": others["http"], "ros": ros,
                "mcp": anyio.run(over_mcp)}
     want = json.loads(json.dumps({k: want[k] for k in keys}))
