@@ -7,22 +7,25 @@ as <unk>, and with the labs read as borrowed R- ids (the bundled model).
 
     python scripts/lab_names.py [DECODER [LIMIT [all]]]      # default: masked, every example
 
+Writes results/lab-names-DECODER.json (the figures, the command, commit and date).
+
 Measured with the bundled model (every R- room a lab, 265 examples): masked 84.15 / 82.64 <unk>
 / 84.15 borrowed; routes (the default decoder) 86.42 / 84.53 <unk> / 86.42 borrowed.
 """
 import dataclasses
+import json
 import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
-import torch  # noqa: E402
-from navplan.api import default_model_path  # noqa: E402
+import torch
+from navplan.api import default_model_path
 from navplan.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.names import renamed_example, name_index
 from navplan.domain import KIND_WORDS
 from navplan.evaluate import evaluate_examples
+from navplan.files import write_atomic
+from navplan.provenance import command_line, git_commit, utc_now
 import navplan.maps.graph as G
 torch.set_num_threads(1)
 dec = sys.argv[1] if len(sys.argv) > 1 else "masked"
@@ -50,6 +53,7 @@ for ex in dev:
     if len(orig) >= limit:
         break
 print(f"{len(orig)} dev examples with an R- goal; decoder {dec}; renamed: {'every R- room' if ALL else 'the goal'}", flush=True)
+rows = {}
 for name, exs, borrow in (("original R-k", orig, True), ("lab L-k, <unk>", labbed, False),
                           ("lab L-k, borrowed R id", labbed, True)):
     G.BORROWED_PREFIX.clear()
@@ -57,4 +61,12 @@ for name, exs, borrow in (("original R-k", orig, True), ("lab L-k, <unk>", labbe
         G.BORROWED_PREFIX["L"] = "R"
     t = time.time()
     met, _ = evaluate_examples(model, exs, ds.maps, dec)
+    rows[name] = met
     print(f"{name:>24}: M@0 {met['M@0']:6.2f} goal {met.get('goal',0):6.2f} ED {met['ED']:.2f} ({time.time()-t:.0f}s)", flush=True)
+G.BORROWED_PREFIX["L"] = "R"
+write_atomic(f"results/lab-names-{dec}.json", json.dumps({
+    "command": command_line("python scripts/lab_names.py"), "commit": git_commit(),
+    "date": utc_now(), "model": "src/navplan/bundled/multihead.pt",
+    "graphs": "layout rebuilt, leak-free (the model's own); dev split",
+    "examples": len(orig), "renamed": "every R- room" if ALL else "the goal",
+    "figures": rows}, indent=1) + "\n")
