@@ -9,8 +9,9 @@ as <unk>, and with the labs read as borrowed R- ids (the bundled model).
 
 Writes results/lab-names-DECODER.json (the figures, the command, commit and date).
 
-Measured with the bundled model (every R- room a lab, 265 examples): masked 84.15 / 82.64 <unk>
-/ 84.15 borrowed; routes (the default decoder) 86.42 / 84.53 <unk> / 86.42 borrowed.
+Measured with the bundled model (every R- room a lab, 265 examples; `python scripts/lab_names.py
+routes 100000 all`, results/lab-names-routes.json): routes (the default decoder) M@0 86.04
+original / 84.91 <unk> / 86.04 borrowed.
 """
 import dataclasses
 import json
