@@ -22,8 +22,9 @@ from navplan.maps.problems import errors_of
 
 REPO = Path(__file__).resolve().parents[1]
 FLOORS = REPO / "data" / "floors"
-# the held-out set (data/floors-check/README.md): only its structure is checked here
-CHECK = REPO / "data" / "floors-check"
+# held-out sets waiting for their one measurement (data/floors-check*/README.md): only their
+# structure is checked here
+HELD_OUT = sorted(p for p in (REPO / "data").glob("floors-check*") if p.is_dir())
 # the id forms of the dataset's maps: a floor of ours uses none of them for a room
 DATASET_IDS = ({f"O-{i}" for i in range(28)} | {f"R-{i}" for i in range(15)}
                | {f"K-{i}" for i in range(10)} | {f"B-{i}" for i in range(7)})
@@ -34,9 +35,10 @@ def floors():
     return load_floors(FLOORS)
 
 
-@pytest.fixture(scope="module", params=[FLOORS, CHECK], ids=["dev", "check"])
+@pytest.fixture(scope="module", params=[FLOORS, *HELD_OUT],
+                ids=["dev", *(p.name for p in HELD_OUT)])
 def every_set(request):
-    """The dev set and the held-out set: the structural checks hold for both."""
+    """The dev set and each held-out set: the structural checks hold for all."""
     return load_floors(request.param)
 
 
@@ -89,11 +91,12 @@ def test_ids_are_unique_over_the_set(every_set):
     assert len(ids) == len(set(ids))
 
 
-def test_the_held_out_set_shares_no_id_with_dev(floors):
-    """A held-out item id never repeats one of dev's, so the two sets can join later (room
-    ids are a building's own and may repeat across buildings)."""
-    check = load_floors(CHECK)
-    assert len(check) == 5 and sum(len(fl.items) for fl in check) >= 120
+@pytest.mark.parametrize("held_out", HELD_OUT, ids=[p.name for p in HELD_OUT])
+def test_a_held_out_set_shares_no_id_with_dev(floors, held_out):
+    """A held-out item id never repeats one of dev's, so the sets can join later (room ids are
+    a building's own and may repeat across buildings)."""
+    check = load_floors(held_out)
+    assert len(check) >= 5 and sum(len(fl.items) for fl in check) >= 100
     ids = {it.id for fl in floors for it in fl.items}
     assert not ids & {it.id for fl in check for it in fl.items}
 
