@@ -24,6 +24,8 @@ REPO = Path(__file__).resolve().parents[1]
 FLOORS = REPO / "data" / "floors"
 # the held-out set (data/floors-check/README.md): only its structure is checked here
 CHECK = REPO / "data" / "floors-check"
+# the second held-out set (data/floors-check2/README.md), written blind as the first was
+CHECK2 = REPO / "data" / "floors-check2"
 # the id forms of the dataset's maps: a floor of ours uses none of them for a room
 DATASET_IDS = ({f"O-{i}" for i in range(28)} | {f"R-{i}" for i in range(15)}
                | {f"K-{i}" for i in range(10)} | {f"B-{i}" for i in range(7)})
@@ -34,9 +36,9 @@ def floors():
     return load_floors(FLOORS)
 
 
-@pytest.fixture(scope="module", params=[FLOORS, CHECK], ids=["dev", "check"])
+@pytest.fixture(scope="module", params=[FLOORS, CHECK, CHECK2], ids=["dev", "check", "check2"])
 def every_set(request):
-    """The dev set and the held-out set: the structural checks hold for both."""
+    """The dev set and the held-out sets: the structural checks hold for each."""
     return load_floors(request.param)
 
 
@@ -96,6 +98,16 @@ def test_the_held_out_set_shares_no_id_with_dev(floors):
     assert len(check) == 5 and sum(len(fl.items) for fl in check) >= 120
     ids = {it.id for fl in floors for it in fl.items}
     assert not ids & {it.id for fl in check for it in fl.items}
+
+
+def test_the_second_held_out_set_shares_no_id_with_dev_or_the_first(floors):
+    """data/floors-check2: five buildings, 120 items or more, no item id of dev's or of
+    data/floors-check's."""
+    check2 = load_floors(CHECK2)
+    assert len(check2) == 5 and sum(len(fl.items) for fl in check2) >= 120
+    ids = {it.id for fl in floors for it in fl.items}
+    ids |= {it.id for fl in load_floors(CHECK) for it in fl.items}
+    assert not ids & {it.id for fl in check2 for it in fl.items}
 
 
 # ------------------------------------------------------------------------------ the loader

@@ -17,7 +17,7 @@ instructions:
     instruction: where's the chemistry lab?
     plan: oor cf cf cf cf rt cf cf cf iol
     goal: R-95
-    kinds: [goal-only, names, turns, side-corridors]
+    kinds: [goal-only, names, turns, side-corridors, lowercase]
   - id: uni-04
     start: O-101
     instruction: Exit office 101, go left, left at the T, right at the next T, and the server room is the second door on your left.
@@ -65,7 +65,7 @@ instructions:
     instruction: from the toilets go straight across into lecture theatre A
     plan: oio
     goal: R-93
-    kinds: [across, names, simple, lowercase]
+    kinds: [across, names, simple]
   - id: uni-12
     start: O-106
     instruction: hi, so I'm in office 106, the one at the very bottom end of the corridor, and I need you to go out and turn left, go up the corridor past the toilets and past where the entrance corridor comes in on the left, keep going past the lift, and at the very top where it ends you turn left, and then Dr Novak's office is the, like, second door on the left I think, yes second on the left
@@ -89,7 +89,7 @@ instructions:
     instruction: exit dr osei's offcie, trun rihgt, at the T go lfet, then the frist door on the rigth
     plan: oor cf cf lt cf ior
     goal: O-110
-    kinds: [typos, lowercase, turns, names, ordinals]
+    kinds: [typos, turns, names, ordinals]
   - id: uni-16
     start: O-113
     instruction: Come out of Dr Novak's office, turn left and take the next door on the left.

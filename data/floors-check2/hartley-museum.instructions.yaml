@@ -77,7 +77,7 @@ instructions:
     instruction: ok so you're in room 38, right, you come out and you go left, like back towards where we came in, and you keep going until you get to the big entrance hall, and then you go right in the hall, don't go down to the exit, keep going up the little corridor past the library and at the corner you turn right into the north gallery and it's the, um, second door on your right
     plan: ool cf cf cf cf chr cf cf cf rt cf cf ior
     goal: O-46
-    kinds: [spoken, long, halls, turns, ordinals, names]
+    kinds: [spoken, long, halls, turns, ordinals, names, lowercase]
   - id: mus-14
     start: O-53
     instruction: Leave the director's office, turn left, cross the Rotunda straight into the north gallery and take the second door on your right after room 49.

@@ -29,7 +29,7 @@ instructions:
     instruction: where is the pharmacy?
     plan: oor cf cf cf ior
     goal: R-52
-    kinds: [goal-only, names, side-corridors]
+    kinds: [goal-only, names, side-corridors, lowercase]
   - id: air-06
     start: O-49
     instruction: Leave gate 49, turn right, and go into the 3rd door on the right.
@@ -53,7 +53,7 @@ instructions:
     instruction: right so come out of lost property, go left back to the big corridor, then left again, like back towards security, and keep walking, gate 42's on your right, no sorry on your left, yeah gate 42
     plan: ool cf lt cf cf cf cf iol
     goal: O-42
-    kinds: [spoken, correction, names, turns, side-corridors]
+    kinds: [spoken, correction, names, turns, side-corridors, lowercase]
   - id: air-10
     start: O-51
     instruction: L, R at main corridor, 3rd L

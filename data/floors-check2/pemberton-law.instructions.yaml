@@ -101,7 +101,7 @@ instructions:
     instruction: so um you come out of the elm room and go right, like back up towards reception, and keep going, it's the, uh, fourth door on your right, that's Ms Patel's office
     plan: oor cf cf cf cf ior
     goal: O-61
-    kinds: [spoken, high-ordinals, ordinals, names, lowercase]
+    kinds: [spoken, high-ordinals, ordinals, names]
   - id: lawf-18
     start: O-77
     instruction: Exit office 77, turn right and go into 79.

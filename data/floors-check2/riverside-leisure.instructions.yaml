@@ -17,7 +17,7 @@ instructions:
     instruction: where's the café?
     plan: ool cf cf cf cf chl cf iol
     goal: K-71
-    kinds: [goal-only, names, halls]
+    kinds: [goal-only, names, halls, lowercase]
   - id: gym-04
     start: B-72
     instruction: Out of the women's changing room go left, at the foyer turn left, and squash court 2 is the third door on the right.
@@ -35,7 +35,7 @@ instructions:
     instruction: okay so when you come out of the café you're gonna go right, up to the big foyer bit, and then you go right, towards where the squash courts are, and just keep going, past the sports hall and the coaches' office and then past the squash courts too, right to the very end, and the climbing wall's the last door, it's on your right, you can't miss it
     plan: oor cf chr cf cf cf cf ior
     goal: R-79
-    kinds: [spoken, long, halls, last, names, dead-end]
+    kinds: [spoken, long, halls, last, names, dead-end, lowercase]
   - id: gym-07
     start: R-81
     instruction: Come out of the crèche, turn right, cross the foyer into the west corridor and enter the door on the right by the water cooler.
