@@ -17,7 +17,6 @@ loopback.
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
 import os
 import platform
@@ -32,6 +31,8 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+
+from navplan.provenance import command_line, git_commit, machine_info, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
 GOAL_S = 1.0
@@ -122,26 +123,9 @@ def figures(xs: list[float | None]) -> dict:
 
 
 def machine() -> dict:
-    cpu = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return {"platform": platform.platform(), "cpu": cpu, "cores": os.cpu_count(),
-            "python": platform.python_version(),
-            "open_file_limit": resource.getrlimit(resource.RLIMIT_NOFILE)[0],
-            "load_avg_1min": round(os.getloadavg()[0], 2)}
-
-
-def commit() -> str | None:
-    try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True,
-                              text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return None
+    """navplan.provenance's machine record, with the open-file limit the connections meet."""
+    return {**machine_info(), "platform": platform.platform(),
+            "open_file_limit": resource.getrlimit(resource.RLIMIT_NOFILE)[0]}
 
 
 def main(argv=None) -> int:
@@ -203,11 +187,8 @@ def main(argv=None) -> int:
 
     under = figures(held)
     result = {
-        "command": "python " + " ".join(shlex.quote(a) for a in [
-            os.path.relpath(__file__, ROOT) if __file__.startswith(str(ROOT)) else __file__,
-            *(sys.argv[1:] if argv is None else argv)]),
-        "commit": commit(), "date": datetime.datetime.now().astimezone().isoformat(
-            timespec="seconds"),
+        "command": command_line("python scripts/slow_clients.py", argv),
+        "commit": git_commit(), "date": utc_now(),
         "machine": machine(), "server": "navplan " + " ".join(cmd[3:]),
         "connections": args.connections, "top_up_every_s": args.top_up_every,
         "healthz_alone": figures(alone),

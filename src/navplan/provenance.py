@@ -103,6 +103,18 @@ def torch_info() -> dict:
     return {"torch": torch.__version__, "threads": torch.get_num_threads()}
 
 
+def cpu_model() -> str | None:
+    """The CPU's model name (``/proc/cpuinfo``, Linux), which a speed figure names: the machines
+    change between runs, AMX on some and not others."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return None
+
+
 def machine_info() -> dict:
     """The machine a timing was measured on: CPU, cores (and those this process may use), torch
     and its threads, Python, and the load average as the measurement started."""
@@ -112,7 +124,8 @@ def machine_info() -> dict:
     except AttributeError:  # not Linux
         usable = os.cpu_count()
     load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
-    return {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
+    return {"cpu": platform.processor() or platform.machine(), "cpu_model": cpu_model(),
+            "cores": os.cpu_count(),
             "usable_cores": usable, "torch_threads": torch.get_num_threads(),
             "torch": torch.__version__, "python": platform.python_version(),
             "load_avg_1min": round(load[0], 2)}
