@@ -18,7 +18,9 @@ import sys
 import time
 
 PROBABILITY_TOLERANCE = 1e-6      # confidence, step_confidence, an alternative's probability
-LOG_PROB_TOLERANCE = 1e-5         # log_prob, an alternative's log_prob
+# log_prob, an alternative's log_prob: float32 sums of a plan's steps computed in batches of
+# another shape (the loop's rows against the read-back's) differ by up to ~4e-5 on 12 steps
+LOG_PROB_TOLERANCE = 1e-4
 NUMBERS = ("confidence", "step_confidence", "log_prob")
 
 
@@ -85,12 +87,19 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args(argv)
     from navplan.api import Navigator
+    from navplan.errors import NavplanError
     new = Navigator.load(threads=args.threads)
     old = new.fork()
     old.one_pass = False
     items = requests(args.every, args.dev, args.data, new.model.config)
     pairs, differ, seconds = [], 0, [0.0, 0.0]
+    refused = 0
     for rid, text, m, start in items:
+        try:
+            new.prepare(text, m, start)
+        except NavplanError:       # refused with a reason, by both paths alike: no answer
+            refused += 1
+            continue
         t0 = time.process_time()
         a = new.run([new.prepare(text, m, start)])[0]
         t1 = time.process_time()
@@ -102,9 +111,10 @@ def main(argv=None) -> int:
         if found:
             differ += 1
             print(f"{rid}: {', '.join(found)}")
-    n = len(items)
-    print(f"{n} requests ({sum(not r.startswith('dev-') for r, *_ in items)} floors dev, "
-          f"{sum(r.startswith('dev-') for r, *_ in items)} dataset dev): {differ} differ")
+    n = len(pairs)
+    print(f"{len(items)} requests ({sum(not r.startswith('dev-') for r, *_ in items)} floors "
+          f"dev, {sum(r.startswith('dev-') for r, *_ in items)} dataset dev), {refused} refused "
+          f"as unreadable: {differ} of {n} answers differ")
     print("largest gaps: " + ", ".join(f"{k} {v:.2e}" for k, v in largest_gaps(pairs).items()))
     print(f"mean CPU time per answer (first visits of a map included): one pass "
           f"{seconds[0] / n * 1e3:.1f} ms, separate passes {seconds[1] / n * 1e3:.1f} ms")

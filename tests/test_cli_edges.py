@@ -86,7 +86,7 @@ def test_a_closed_standard_output_is_an_error(model):
 def test_file_answers_come_as_they_are_decoded_and_ctrl_c_keeps_them(model, tmp_path):
     f = tmp_path / "many.txt"
     f.write_text("O-0\tgo out of the office and turn left then walk down the corridor\n"
-                 * 20_000)
+                 * 200_000)    # more than decode between the first answer and the signal
     p = subprocess.Popen([*NAVPLAN, "translate", "--model", str(model), "--map", FLOOR,
                           "--file", str(f), "--json"], env=ENV, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
@@ -127,16 +127,21 @@ def test_map_shapes_say_what_is_wrong_in_one_line(tmp_path, text, ext, says):
 
 def test_hidden_and_right_to_left_map_ids_are_printed_escaped(model, tmp_path):
     m = json.loads(Path(FLOOR).read_text())
-    text = json.dumps(m).replace('"O-0"', '"O-\\u202e0"').replace('"K-0"', '"K-\\u05e9"')
-    f = tmp_path / "rtl.json"
-    f.write_text(text)
-    code, out, err = run_cli(["translate", "--model", model, "--map", f, "--start",
+    # an invisible character in an id is refused, named, and never printed raw
+    hidden = tmp_path / "hidden.json"
+    hidden.write_text(json.dumps(m).replace('"O-0"', '"O-\\u202e0"'))
+    code, out, err = run_cli(["translate", "--model", model, "--map", hidden, "--start",
                               "O-\u202e0", "go out of the office and turn left"])
-    assert code == 0, err
-    assert "\u202e" not in out and "O-\\u202e0" in out
-    code, out, err = run_cli(["translate", "--model", model, "--map", f, "--start", "X",
+    assert code == 2 and "U+202E" in err and "\u202e" not in err, err
+    # letters of a right-to-left script are an id like any other, escaped where listed
+    rtl = tmp_path / "rtl.json"
+    rtl.write_text(json.dumps(m).replace('"K-0"', '"K-\\u05e9"'))
+    code, out, err = run_cli(["translate", "--model", model, "--map", rtl, "--start", "O-0",
                               "go out of the office and turn left"])
-    assert code == 2 and "\u202e" not in err and "\u05e9" not in err and "K-\\u05e9" in err
+    assert code == 0, err
+    code, out, err = run_cli(["translate", "--model", model, "--map", rtl, "--start", "X",
+                              "go out of the office and turn left"])
+    assert code == 2 and "\u05e9" not in err and "K-\\u05e9" in err
 
 
 def test_duplicate_keys_in_a_request_body_are_refused(model):

@@ -39,6 +39,13 @@ class CheckBudgetExceeded(Exception):
 SHOWN_TOKEN = 80   # characters of a token a message repeats
 
 
+def printable(text: str) -> str:
+    """``text`` with the characters that do not print (bidi controls, zero-width marks) written
+    as escapes: a message never hides or reorders what it says."""
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                   for c in text)
+
+
 def token_note(token) -> str:
     """`` (token 'x')`` after a message, or "" without a token: one line whatever the input, a
     20,000-character token cut and its length said."""

@@ -21,7 +21,8 @@ def eval_mode(model) -> None:
     """``model.eval()`` where some part of it is training: a decode asks at every call, and
     eval() sets every submodule's flag anew (a third of a millisecond an answer), where
     reading them is a tenth of that."""
-    if any(m.training for m in model.modules()):
+    modules = getattr(model, "modules", None)    # a member that is no torch module: eval()
+    if modules is None or any(m.training for m in modules()):
         model.eval()
 
 

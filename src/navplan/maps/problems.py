@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import NavplanError, token_note
+from ..errors import NavplanError, printable, token_note
 
 
 SHOWN_PATH = 120   # characters of a JSON path a one-line problem repeats (names can be long)
@@ -30,7 +30,8 @@ class Problem:
             where = self.file + (f":{self.line}" if self.line else "") + ": "
         elif self.line:
             where = f"line {self.line}: "
-        path = self.path if len(self.path) <= SHOWN_PATH else self.path[:SHOWN_PATH] + "..."
+        path = printable(self.path if len(self.path) <= SHOWN_PATH
+                         else self.path[:SHOWN_PATH] + "...")
         at = f"{path}: " if path else ""
         return f"{where}{self.severity}: {at}{self.message}{token_note(self.token)}"
 
@@ -39,7 +40,7 @@ class Problem:
                 "file": self.file, "line": self.line, "token": self.token}
 
     def to_error(self) -> NavplanError:
-        msg = f"{self.path}: {self.message}" if self.path else self.message
+        msg = f"{printable(self.path)}: {self.message}" if self.path else self.message
         return NavplanError(msg, file=self.file, line=self.line, token=self.token)
 
     @classmethod
