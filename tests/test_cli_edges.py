@@ -86,10 +86,13 @@ def test_a_closed_standard_output_is_an_error(model):
 def test_file_answers_come_as_they_are_decoded_and_ctrl_c_keeps_them(model, tmp_path):
     f = tmp_path / "many.txt"
     f.write_text("O-0\tgo out of the office and turn left then walk down the corridor\n"
-                 * 200_000)    # more than decode between the first answer and the signal
+                 * 20_000)
+    # Ctrl-C as a terminal sends it, whatever this suite inherited: a suite started in the
+    # background (`cmd &`) passes SIGINT on ignored, and Python then never raises on it
     p = subprocess.Popen([*NAVPLAN, "translate", "--model", str(model), "--map", FLOOR,
                           "--file", str(f), "--json"], env=ENV, stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
+                         stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     first = json.loads(p.stdout.readline())
     assert first["line"] == 1 and p.poll() is None     # answered while the rest is decoded
     p.send_signal(signal.SIGINT)
