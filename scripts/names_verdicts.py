@@ -9,7 +9,8 @@ paired bootstrap over examples and a sign-flip p-value), as scripts/paired_test.
 - names and location input (phase 1, 30 epochs) against the reference runs of the same 30
   epochs without them (results/layout-dev-chosen), on dev;
 - the complete-floors fine-tuning (phase 2) against phase 1, on dev and on the floors;
-- landmarks read as names (a phase 2 with Config.name_landmarks) against phase 2;
+- landmarks read as names (a phase 2 with Config.name_landmarks) against phase 2, and the same
+  with the training graphs' landmarks placed from train only (Config.landmark_evidence);
 - the goal-name rule (`masked-names`) against masked greedy, on dev and on the floors;
 - the multi-head model against the baseline after each phase (the same levers and epochs).
 
@@ -36,6 +37,9 @@ PHASE1 = ROOT / "results" / "names-phase1"
 REFERENCE = ROOT / "results" / "layout-dev-chosen"
 BASELINE = ROOT / "results" / "names-baseline"
 LANDMARKS = ROOT / "results" / "names-landmarks"
+# the same lever, training graphs' landmarks placed from train only and dev graphs' from train
+# and the other dev plans (Config.landmark_evidence train: scripts/train_landmarks_strict.sh)
+LANDMARKS_STRICT = ROOT / "results" / "names-landmarks-strict"
 # the floors files' run directories (scripts/evaluate_names.sh), as the floors table names them
 PHASES = {"names": "1", "names-ft": "2", "names-lm": "2 + landmarks"}
 
@@ -140,6 +144,9 @@ def main(argv=None) -> int:
         "multihead, phase 2")
     row(lever, "hand-written floors", floors("names-lm", "multihead", pair),
         floors("names-ft", "multihead", pair), label, "multihead, phase 2")
+    row(lever + ", placed from train only", "dev", dev(LANDMARKS_STRICT, "multihead", pair),
+        dev(NAMES, "multihead", pair), label + " (landmark evidence: train)",
+        "multihead, phase 2")
     for phase, label, mh, bl, mh_seeds, bl_seeds in (
             ("names", "phase 1", PHASE1, PHASE1, pair, pair),
             ("names-ft", "phase 2", NAMES, BASELINE, args.seeds, pair)):
