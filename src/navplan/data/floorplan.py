@@ -157,6 +157,7 @@ class Floor:
                               else p for p in t) for t in lay.observed}
         cor.length += n
         lay._doors_key = None           # doors moved in place: doors_at's index is stale
+        lay._junctions_key = None       # and junctions_at's
         return list(range(n))
 
     def attach(self, c: str, s: int, direction: int, length: int, name: str,

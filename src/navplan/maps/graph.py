@@ -253,13 +253,14 @@ def node_aliases(nodes: Iterable[str], known, kind_of: dict[str, str] | None = N
     the real names. ``kind_of``: a layout map's room kinds, for names without a known prefix
     (``lab-3b``, kind lab, is read as an L- id, or an R- one where the vocabulary has no L- id:
     :data:`BORROWED_PREFIX`). Names of a kind with no free id stay <unk>."""
-    used, unknown = set(), []
+    used: set[str] = set()
+    unknown: dict[str, None] = {}   # ordered, and a hash lookup: a list scan was quadratic
     for node in nodes:
         for part in node_parts(node):
             if part in known:
                 used.add(part)
-            elif part not in unknown:
-                unknown.append(part)
+            else:
+                unknown.setdefault(part)
     if not unknown:
         return {}
     letters = {kind: letter for letter, kind in NODE_KINDS.items()}

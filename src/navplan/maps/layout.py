@@ -190,13 +190,19 @@ class Layout:
 
     def junctions_at(self, corridor: str, slot: int) -> list[tuple[str, str, int]]:
         """(kind, other corridor, its slot) for every corridor that meets this slot."""
-        out = []
-        for j in self.junctions:
-            if j.a == corridor and j.a_slot == slot:
-                out.append((j.kind, j.b, j.b_slot))
-            if j.b == corridor and j.b_slot == slot:
-                out.append((j.kind, j.a, j.a_slot))
-        return out
+        # An index as doors_at's (junctions are only appended, or moved in place by
+        # Floor.insert_slots, which resets the key): a scan of every junction for every slot
+        # grew with rooms x corridors (100,000 rooms: ~10^8 comparisons).
+        key = (id(self.junctions), len(self.junctions))
+        if getattr(self, "_junctions_key", None) != key:
+            index: dict[tuple[str, int], list[tuple[str, str, int]]] = defaultdict(list)
+            for j in self.junctions:
+                # in junction order, a's side first: the order the scan gave
+                index[(j.a, j.a_slot)].append((j.kind, j.b, j.b_slot))
+                index[(j.b, j.b_slot)].append((j.kind, j.a, j.a_slot))
+            self._junctions_index = dict(index)
+            self._junctions_key = key
+        return list(self._junctions_index.get((corridor, slot), ()))
 
     def summary(self) -> dict:
         return {"corridors": len(self.corridors),

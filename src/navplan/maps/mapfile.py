@@ -153,7 +153,7 @@ def _parse_text(text: str, fmt: str, file: str | None):
                                line=text.count("\n", 0, m.start()) + 1 if m else None) from None
     else:
         try:
-            obj = _load_yaml(text, file)
+            obj, root = _load_yaml(text, file)
         except yaml.reader.ReaderError as e:
             # a NUL or another control character: the reader says where as a position only
             # (PyYAML gives the character's code point)
@@ -176,11 +176,17 @@ def _parse_text(text: str, fmt: str, file: str | None):
         except RecursionError:
             raise NavplanError(f"not a map: nested more than Python can parse (a map file "
                                f"needs {MAX_DEPTH} levels at most)", file=file) from None
+        # The tree the loader composed serves the line finder (composing it again took as long
+        # as the load, the largest part of a big map's check), unless a merge key (<<) may be
+        # in it: constructing flattens those mappings in place.
+        if "<<" not in text and "merge" not in text:
+            return obj, _line_finder(text, root)
     return obj, _line_finder(text)
 
 
 def _load_yaml(text: str, file: str | None):
-    """``yaml.safe_load``, but refusing aliases that expand the document past
+    """``yaml.safe_load`` (and the composed node tree, None for an empty document), but
+    refusing aliases that expand the document past
     :data:`MAX_ALIAS_NODES` extra nodes or contain themselves, before anything walks it: the
     loader shares an alias's value, every reader after it (the checks, the line finder, a
     conversion) walks it once per use."""
@@ -188,7 +194,7 @@ def _load_yaml(text: str, file: str | None):
     try:
         root = loader.get_single_node()
         if root is None:
-            return None
+            return None, None
         unique, expanded = _alias_expansion(root)
         if expanded is None:
             name, line = _aliases(text, recursive=True)[0]
@@ -208,7 +214,7 @@ def _load_yaml(text: str, file: str | None):
                                + "; write the values out", file=file,
                                line=first[1][0] if first else None,
                                token=f"*{first[0]}" if first else None)
-        return loader.construct_document(root)
+        return loader.construct_document(root), root
     finally:
         loader.dispose()
 
@@ -278,15 +284,33 @@ def _aliases(text: str, recursive: bool = False) -> list[tuple[str, int]]:
     return out
 
 
-def _line_finder(text: str):
+_UNSET = object()
+
+
+def _line_finder(text: str, root=_UNSET):
     """A function from a JSON path (tuple of keys/indices) to a 1-based line, or None.
 
     YAML is (nearly) a superset of JSON, so PyYAML's composer gives every node of either format
-    a position; where it cannot parse the text (e.g. tab-indented JSON) lines are left out."""
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except Exception:
-        root = None
+    a position; where it cannot parse the text (e.g. tab-indented JSON) lines are left out.
+    ``root``: the text's composed tree, where the caller has it."""
+    if root is _UNSET:
+        try:
+            root = yaml.compose(text, Loader=yaml.SafeLoader)
+        except Exception:
+            root = None
+    # A mapping's keys as a dict, made the first time a path goes through it: a scan of its
+    # keys per problem was quadratic where thousands of rooms each have one.
+    keyed: dict[int, dict] = {}
+
+    def lookup(node, key: str):
+        index = keyed.get(id(node))
+        if index is None:
+            index = keyed[id(node)] = {}
+            for k, v in node.value:
+                kv = getattr(k, "value", None)
+                if isinstance(kv, str):
+                    index.setdefault(kv, (k, v))   # the first, as the scan found
+        return index.get(key)
 
     def find(path: tuple) -> int | None:
         node = root
@@ -295,13 +319,11 @@ def _line_finder(text: str):
             if node is None:
                 break
             if isinstance(node, yaml.MappingNode) and isinstance(key, str):
-                nxt = None
-                for k, v in node.value:
-                    if getattr(k, "value", None) == key:
-                        nxt = v
-                        line = k.start_mark.line + 1
-                        break
-                node = nxt
+                hit = lookup(node, key)
+                node = None
+                if hit is not None:
+                    node = hit[1]
+                    line = hit[0].start_mark.line + 1
             elif isinstance(node, yaml.SequenceNode) and isinstance(key, int):
                 if key >= len(node.value):
                     break

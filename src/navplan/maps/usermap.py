@@ -925,8 +925,9 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
             where = ("rooms", unknown[0]) if unknown[0] in lay.rooms else ("corridors", unknown[0])
             ck.warning(unknown_names_message(unknown, len(places), known, aliased), where,
                        token=unknown[0])
+        named = set(lay.rooms)      # a set: a list scan per part was quadratic in the rooms
         unknown_parts = sorted({p for n in m.nodes for p in node_parts(n)
-                                if p not in known and p not in lay.rooms and p not in lay.corridors},
+                                if p not in known and p not in named and p not in lay.corridors},
                                key=natural_key)
         if unknown_parts:
             ck.warning("position parts unknown to the model (a model trained on coarse graphs "
