@@ -263,3 +263,30 @@ def test_a_nul_in_a_yaml_map_is_one_error_with_its_line(tmp_path):
     (e,) = check_file(p)
     assert e.severity == "error" and e.line == 7 and "U+0000" in e.message
     assert "\n" not in e.message
+
+
+def test_the_problems_of_the_maps_we_ship_are_the_recorded_ones(tmp_path, monkeypatch):
+    """Checking (with and without the bundled model's names) and loading the floors, the
+    examples and two big maps gives what the check gave before it was made linear in the rooms
+    (tests/data/map-problems.json, recorded with the earlier code): the same problems, lines
+    and triplets."""
+    import hashlib
+    from navplan.checkpoint import read_checkpoint
+    from navplan.data.batch import Vocabs
+    from navplan.maps.big import big_layout_yaml
+    from navplan.paths import BUNDLED_MODEL
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.chdir(root)     # the record names the files relative to the repository
+    want = json.loads((root / "tests" / "data" / "map-problems.json").read_text())
+    vocabs = Vocabs.from_dict(read_checkpoint(BUNDLED_MODEL)["vocabs"])
+    for name, rec in want.items():
+        path = name
+        if name.startswith("big_layout_yaml("):
+            path = str(tmp_path / f"{name}.yaml")
+            Path(path).write_text(big_layout_yaml(int(name[16:-1])))
+        got = {"plain": [p.to_dict() for p in check_map(path)],
+               "vocab": [p.to_dict() for p in check_map(path, vocabs)]}
+        got = json.loads(json.dumps(got).replace(json.dumps(path)[1:-1], name))
+        assert got["plain"] == rec["plain"] and got["vocab"] == rec["vocab"], name
+        triplets = load_map(path).triplets
+        assert hashlib.sha256(repr(triplets).encode()).hexdigest() == rec["triplets"], name
