@@ -44,6 +44,7 @@ from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # no
 from ..errors import NavplanError
 from ..files import read_bounded, write_atomic
 from ..domain import HEADINGS
+from ..progress import stage, stages
 from .confusables import check_ids
 from .graph import (Map, Triplet, node_aliases, node_parts, parse_graph_line,
                     unknown_names_message)
@@ -541,6 +542,7 @@ def _check_document(fmt: str):
     """The check of a JSON or YAML file: a layout document (it has ``corridors``) or a graph
     document (``nodes`` and ``edges``)."""
     def check(text: str, file: str | None, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
+        stage(f"reading the {fmt.upper()}")
         try:
             obj, find = _parse_text(text, fmt, file)
         except NavplanError as e:
@@ -751,7 +753,8 @@ def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Pro
     ``vocabs`` (a model's :class:`~navplan.data.batch.Vocabs`) adds warnings for node names the
     model does not know. A file that cannot be read at all raises NavplanError."""
     path = Path(path)
-    _, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path), vocabs)
+    with stages(f"checking {path.name}"):
+        _, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path), vocabs)
     return problems
 
 
@@ -772,7 +775,8 @@ def _raise_first(problems: list[Problem]):
 
 def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     path = Path(path)
-    doc, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path))
+    with stages(f"loading {path.name}"):
+        doc, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path))
     _raise_first(problems)
     return doc.name_if_unnamed(path.stem)
 

@@ -43,6 +43,7 @@ from ..domain import (ACROSS, BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SID
                       HALL_BEHAVIORS, HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
+from ..progress import stage
 from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
                     unknown_names_message)
 from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
@@ -138,6 +139,7 @@ def bad_name(name: str) -> str | None:
 def parse_layout_obj(obj: dict, ck: Problems) -> LayoutDoc | None:
     """Validate a layout document; every problem goes to ``ck`` with its path. Returns the
     document when it has no errors (warnings allowed), else None."""
+    stage("checking the layout")
     n_err = ck.error_count()
     for key in obj:
         if key not in TOP_KEYS:
@@ -886,6 +888,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
     corridors that do not fit together to scale, steps that are ambiguous, unknown names. Gives
     back the map it walked (:func:`layout_map`), the one a load keeps."""
     lay = doc.layout
+    stage("placing the corridors")
     _, group, misfits = place_corridors(lay)
     for j in misfits:
         key = "halls" if j.kind == "hall" else "junctions"
@@ -893,7 +896,9 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
                    f"{j.b}@{j.b_slot} would be at different points (slots are steps, not "
                    "metres; plans are unaffected, the drawing shows it as a dashed link)",
                    (key,))
+    stage("building the graph")
     m = layout_map(doc)
+    stage("walking the graph")
     first = lay.rooms[0] if lay.rooms else None
     if first is not None:
         reach = {first}
@@ -914,6 +919,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
         ck.error(f"ambiguous step: '{b}' from {n} leads to {' and '.join(dsts)} (two corridors "
                  "meet one slot on the same side)", ("corridors", node_name(n)), token=b)
     if vocabs is not None:
+        stage("checking the names")
         known = vocabs.nodes
         places = list(lay.rooms) + list(lay.corridors)
         unknown = [n for n in places if n not in known]

@@ -5,12 +5,14 @@ from __future__ import annotations
 
 import json
 import sys
+from pathlib import Path
 
 from ...api import DEFAULT_ALTERNATIVES, Navigator, instruction_tokens, plan_json
 from ...config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown
 from ...errors import NavplanError
 from ...maps.mapfile import load_map
+from ...progress import stage, stages
 from ..instructions import read_instruction_file
 from .common import (add_beam_args, add_device_arg, add_start_args, alternatives_int,
                      beam_settings, threads_int, write_whole)
@@ -92,13 +94,18 @@ def run(args) -> int:
                            "--json too (or `navplan show` for pictures of them)")
     if args.instruction is not None:
         instruction_tokens(args.instruction)     # before seconds of loading the model
-    m = load_map(args.map)
-    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
-    spec = nav.decode_spec(args.decoder, **beam_settings(args))
+    # One line on a terminal naming the stage, once a big map has taken a few seconds
+    with stages(f"translating on {Path(args.map).name}"):
+        m = load_map(args.map)
+        stage("loading the model")
+        nav = Navigator.load(args.model, threads=args.threads, device=args.device)
+        spec = nav.decode_spec(args.decoder, **beam_settings(args))
+        if args.file is None:
+            stage("translating")
+            r = nav.translate(args.instruction, m, args.start, decoder=spec,
+                              attention=args.attention, start_pose=args.start_pose,
+                              alternatives=args.alternatives or DEFAULT_ALTERNATIVES)
     if args.file is None:
-        r = nav.translate(args.instruction, m, args.start, decoder=spec,
-                          attention=args.attention, start_pose=args.start_pose,
-                          alternatives=args.alternatives or DEFAULT_ALTERNATIVES)
         print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
     src = "<stdin>" if args.file == "-" else args.file
