@@ -94,3 +94,30 @@ def test_approx_bytes_errs_high_on_a_map():
     held = rss() - before
     assert approx_bytes(m) >= held > 0 or held <= 0     # RSS may not move for small maps
     assert approx_bytes(m) > 50 * len(m.triplets)
+
+
+def test_translating_sums_a_nodes_parts_without_the_parts_tensor_bit_for_bit(monkeypatch):
+    """Under no_grad the graph encoder sums a compound node's part embeddings a slice of
+    triplets at a time (no (G, M, 2, parts, h) tensor: 4 KB a triplet); what its recurrence
+    reads is what the one lookup training makes gives, bit for bit, for parts of every width
+    and padding."""
+    import torch
+    import navplan.model.encoders as encoders
+    from navplan.model.encoders import GraphEncoder
+    monkeypatch.setattr(encoders, "PARTS_CHUNK", 7)        # slices of 7 of the 40 triplets
+    torch.manual_seed(0)
+    enc = GraphEncoder(n_nodes=50, n_behaviors=12, n_attributes=5, hidden=16, dropout=0.0).eval()
+    seen = []
+    enc.gru.register_forward_pre_hook(lambda mod, args: seen.append(args[0].detach().clone()))
+    for width in (1, 3, 5, 8, 13):
+        triplets = torch.randint(1, 12, (3, 40, 3))
+        parts = torch.randint(0, 50, (3, 40, 2, width))
+        parts[1, 17:] = 0                                   # padding rows
+        lens = torch.tensor([40, 17, 1])
+        attributes = torch.zeros(3, 40, 0, dtype=torch.long)
+        seen.clear()
+        with torch.no_grad():
+            enc(triplets, lens, attributes, parts)
+        with torch.enable_grad():
+            enc(triplets, lens, attributes, parts)
+        assert torch.equal(seen[0], seen[1]), width

@@ -123,6 +123,9 @@ class InstructionEncoder(nn.Module):
         return self.gru(self.dropout(x if extra is None else x + extra), lens)
 
 
+PARTS_CHUNK = 8192    # triplets whose part embeddings are looked up together when translating
+
+
 class GraphEncoder(nn.Module):
     """Triplets -> Bi-GRU. The paper one-hot encodes (node, behavior, node); a linear layer on a
     one-hot vector is an embedding lookup, so we look up node and behavior embeddings and
@@ -144,9 +147,19 @@ class GraphEncoder(nn.Module):
         if node_parts is not None and node_parts.shape[-1]:
             # A compound node (a corridor position) is the sum of its parts' embeddings: its
             # name, the places next to it and its heading (padding rows are zero).
-            extra = self.node(node_parts).sum(-2)                   # (G, M, 2, h)
+            M = node_parts.shape[1]
+            if torch.is_grad_enabled() or M <= PARTS_CHUNK:
+                extra = self.node(node_parts).sum(-2)               # (G, M, 2, h)
+            else:
+                # Translating a big map, a slice of triplets at a time: the same sums, bit for
+                # bit (each is its own W parts' reduction), without the (G, M, 2, W, h)
+                # lookup whole, 4 KB a triplet (100,000 rooms: 2.5 GB). Training keeps the one
+                # lookup, whose gradient accumulates in its own order.
+                extra = torch.cat([self.node(node_parts[:, i:i + PARTS_CHUNK]).sum(-2)
+                                   for i in range(0, M, PARTS_CHUNK)], dim=1)
             src, dst = src + extra[..., 0, :], dst + extra[..., 1, :]
         x = torch.cat([src, self.behavior(triplets[..., 1]), dst], dim=-1)
+        del src, dst        # 1 KB a triplet, not kept through the recurrence
         if attributes.shape[-1]:
             # only the few triplets that carry landmarks: embedding every (G, M, A) slot
             # moved a batch's whole padded width through memory (a fifth of batched
