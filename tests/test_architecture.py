@@ -16,7 +16,7 @@ PACKAGE = SRC / "navplan"
 
 # navplan's own modules that are neither a stage nor an app: the words, errors, paths and the
 # few settings every stage reads
-BASE = {"domain", "errors", "paths", "files", "cache", "devices", "config"}
+BASE = {"domain", "errors", "paths", "files", "cache", "devices", "config", "progress"}
 
 # room -> the rooms it may import (its own always)
 ALLOWED = {
@@ -46,10 +46,10 @@ ENTRY_POINT_MAY = {"cli"}
 # only modules on the floors below its own, never one beside or above it. A name is a module
 # directly in navplan/ or a package there (floors/).
 PIPELINE_FLOORS = [
-    # what the rest reads: scores, checkpoints, progress bars, a plan in words, what made a
+    # what the rest reads: scores, checkpoints, a plan in words, what made a
     # result, the report of a reproduction (table.md, its figures), attention statistics, what
     # confidence means, a request checked and the shape of an answer
-    {"metrics", "checkpoint", "progress", "describe", "provenance", "report", "analysis",
+    {"metrics", "checkpoint", "describe", "provenance", "report", "analysis",
      "calibration", "request", "answer"},
     # a model's plans for examples and their scores; how sure an answer is (its alternatives)
     {"evaluate", "floors", "alternatives"},
