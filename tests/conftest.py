@@ -213,6 +213,26 @@ def tiny_checkpoint(path: Path, model: str = "multihead", seed: int = 0) -> Path
 
 # ------------------------------------------------------------------------- the server
 
+def run_cli(argv):
+    """(exit code, stderr) of `navplan argv` run in this process; any exception other than
+    argparse's SystemExit propagates and fails the test (it would be a traceback)."""
+    import contextlib
+    import io
+
+    from navplan.apps.cli import main
+    err = io.StringIO()
+    threads = torch.get_num_threads()
+    try:
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            try:
+                code = main(argv)
+            except SystemExit as e:
+                code = e.code
+    finally:
+        torch.set_num_threads(threads)   # translate/bench set torch's threads in-process
+    return code, err.getvalue()
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

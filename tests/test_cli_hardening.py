@@ -20,25 +20,9 @@ from hypothesis import strategies as st
 from navplan.apps.cli import build_parser, main
 from navplan.config import Config
 from navplan.errors import NavplanError
-from conftest import EXAMPLES, tiny_checkpoint, tiny_dataset, write_glove
+from conftest import EXAMPLES, run_cli, tiny_checkpoint, tiny_dataset, write_glove
 
 FLOOR = str(EXAMPLES / "floor.json")
-
-
-def run_cli(argv):
-    """(exit code, stderr) of `navplan argv` run in this process; any exception other than
-    argparse's SystemExit propagates and fails the test (it would be a traceback)."""
-    err = io.StringIO()
-    threads = torch.get_num_threads()
-    try:
-        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
-            try:
-                code = main(argv)
-            except SystemExit as e:
-                code = e.code
-    finally:
-        torch.set_num_threads(threads)   # translate/bench set torch's threads in-process
-    return code, err.getvalue()
 
 
 def assert_own_error(code, err):

@@ -6,8 +6,6 @@ are answered; repeated log lines are counted, not written. `scripts/slow_clients
 2,000 half-open connections and times /healthz (results/slow-clients.json)."""
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import logging
 import socket
@@ -16,7 +14,7 @@ import time
 import httpx
 import pytest
 
-from conftest import EXAMPLES, live_server, tiny_checkpoint
+from conftest import EXAMPLES, live_server, run_cli, tiny_checkpoint
 
 TEXT = "go out of the office and turn left"
 TRANSLATE = json.dumps({"instruction": TEXT, "map": "floor", "start": "O-0"}).encode()
@@ -265,7 +263,6 @@ def test_repeated_log_records_are_counted_not_written():
 def serve_without_serving(monkeypatch):
     """Run `navplan serve ARGS` in this process up to uvicorn's serving: (exit code, stderr,
     the uvicorn.Config it was to serve with); the log filters it installs are taken off."""
-    import torch
     import uvicorn
     seen = {}
 
@@ -278,18 +275,8 @@ def serve_without_serving(monkeypatch):
                                                                        "asyncio")}
 
     def run(argv):
-        from navplan.apps.cli import main
-        err = io.StringIO()
-        threads = torch.get_num_threads()
-        try:
-            with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
-                try:
-                    code = main(argv)
-                except SystemExit as e:
-                    code = e.code
-        finally:
-            torch.set_num_threads(threads)
-        return code, err.getvalue(), seen.pop("config", None)
+        code, err = run_cli(argv)
+        return code, err, seen.pop("config", None)
     yield run
     for name, filters in before.items():
         logging.getLogger(name).filters[:] = filters
