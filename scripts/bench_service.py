@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import http.client
 import json
-import socket
 import statistics
 import subprocess
 import sys
@@ -22,17 +21,13 @@ import tempfile
 import time
 from pathlib import Path
 
+from local_server import free_port, stop
+
 from navplan.files import write_atomic
 from navplan.paths import EXAMPLES
 from navplan.provenance import command_line, git_commit, machine_info, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def requests_of_the_example() -> list[dict]:
@@ -100,11 +95,7 @@ def main(argv=None) -> int:
             fresh.close()
         kept.close()
     finally:
-        proc.terminate()
-        try:
-            proc.wait(15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        stop(proc)
     res = {"command": command_line("python scripts/bench_service.py", argv),
            "commit": git_commit(), "date": utc_now(), "machine": machine_info(),
            "server": "navplan serve --threads 1 (the bundled model, the example floor)",

@@ -32,17 +32,13 @@ import threading
 import time
 from pathlib import Path
 
+from local_server import free_port, stop
+
 from navplan.provenance import command_line, git_commit, machine_info, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
 GOAL_S = 1.0
 HALF_HEAD = b"GET /healthz HTTP/1.1\r\nHost: localhost\r\nX-Slow: "
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def healthz_once(port: int, timeout: float) -> float | None:
@@ -176,11 +172,7 @@ def main(argv=None) -> int:
     finally:
         if holder is not None:
             holder.close()
-        proc.terminate()
-        try:
-            proc.wait(15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        stop(proc)
     log_bytes = Path(log.name).stat().st_size
     log_tail = Path(log.name).read_text(errors="replace").splitlines()[-5:]
     os.unlink(log.name)
