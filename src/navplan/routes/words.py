@@ -129,6 +129,15 @@ def common_words() -> frozenset[str]:
         return frozenset()
 
 
+@functools.lru_cache(maxsize=64)
+def _by_length(targets: frozenset[str]) -> dict[int, list[str]]:
+    """A map's own words by length, made once per map (a reader keeps one frozenset)."""
+    out: dict[int, list[str]] = {}
+    for t in targets:
+        out.setdefault(len(t), []).append(t)
+    return out
+
+
 def correct(token: str, protected: frozenset[str] = frozenset(),
             targets: frozenset[str] = frozenset()) -> str | None:
     """The word a misspelt ``token`` stands for, or None: one edit away from exactly one word
@@ -143,7 +152,7 @@ def correct(token: str, protected: frozenset[str] = frozenset(),
     common = token in common_words()
     hits = set()
     for n in (len(token) - 1, len(token), len(token) + 1):
-        for w in _BY_LENGTH.get(n, []) + [t for t in targets if len(t) == n]:
+        for w in _BY_LENGTH.get(n, []) + _by_length(targets).get(n, []):
             if _edits1(token, w):
                 if n == len(token) and len(token) < 4 and sorted(w) != sorted(token):
                     continue     # a changed letter in a 3-letter word is too often a word
