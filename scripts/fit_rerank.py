@@ -18,9 +18,11 @@ the held-out answers, as the decoder gives them. Test splits are never read.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import random
+import subprocess
 import sys
 import time
 from collections import defaultdict
@@ -38,7 +40,7 @@ from navplan.decode.rerank import (FEATURES, MODEL_CANDIDATES, destination_proba
                                    gather_candidates, route_searches)
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors
 from navplan.paths import RERANK_WEIGHTS
-from navplan.provenance import command_line, git_commit, repo_path, utc_now
+from navplan.provenance import command_line, git_commit, repo_path, utc_now, worktree_dirty
 from navplan.request import instruction_tokens
 
 L2S = (0.001, 0.01, 0.1, 1.0)
@@ -245,6 +247,20 @@ def cross_validate(rows, k, l2, fw, calibration: bool = False):
     return out
 
 
+def features_key(model_path, floors) -> dict:
+    """What the collected features depend on: the model's bytes, every floors file's, and the
+    committed source tree (None where src/ has uncommitted changes)."""
+    digest = hashlib.sha256()
+    for f in sorted(Path(floors).glob("*.yaml")):
+        digest.update(f.name.encode() + b"\0" + f.read_bytes())
+    src = Path(__file__).resolve().parents[1] / "src"
+    dirty = worktree_dirty(src)
+    tree = subprocess.run(["git", "rev-parse", "HEAD:src"], cwd=src, capture_output=True,
+                          text=True).stdout.strip()
+    return {"model": hashlib.sha256(Path(model_path).read_bytes()).hexdigest(),
+            "floors": digest.hexdigest(), "code": None if dirty or not tree else tree}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", default=None, help="checkpoint (default: the bundled model)")
@@ -252,14 +268,18 @@ def main(argv=None) -> int:
     ap.add_argument("--floors", default=str(DEFAULT_FLOORS))
     ap.add_argument("--folds", type=int, default=5)
     ap.add_argument("--features", default="runs/rerank/features.json",
-                    help="where the collected features are kept (reused when present)")
+                    help="where the collected features are kept (reused only when the model, "
+                         "the floors files and the committed code are the same)")
     ap.add_argument("--out", default=str(RERANK_WEIGHTS))
     args = ap.parse_args(argv)
     nav = Navigator.load(args.model, threads=1)
     feats = Path(args.features)
-    rows = json.loads(feats.read_text()) if feats.is_file() else None
-    if rows is not None and not all("destination" in r for r in rows):
-        rows = None          # collected before requests that only name a place were marked
+    key = features_key(nav.path, args.floors)
+    kept = json.loads(feats.read_text()) if feats.is_file() else None
+    # a dev set that grew, a model or a reader that changed gives other features: reuse the
+    # collected ones only for the very same inputs (never with uncommitted code)
+    rows = kept["rows"] if isinstance(kept, dict) and key["code"] and kept.get("key") == key \
+        else None
     if rows is None:
         cfg = nav.model.config
         ds = dataset_for(cfg, args.data)
@@ -274,7 +294,7 @@ def main(argv=None) -> int:
                               "group": fl.name, "set": "floors"})
         rows = collect(nav, items, "candidates")
         feats.parent.mkdir(parents=True, exist_ok=True)
-        feats.write_text(json.dumps(rows))
+        feats.write_text(json.dumps({"key": key, "rows": rows}))
     report = {}
     for s in ("dataset", "floors"):
         sub = [r for r in rows if r["set"] == s]
