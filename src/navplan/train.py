@@ -252,6 +252,10 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
                 log(f"early stop: no better dev M@0 for {config.patience} epochs")
             break
     if owns_group and dist.is_initialized():
+        # every rank reaches the teardown before any closes its connections: a rank that
+        # exits while its peer's gloo threads still talk to it dies in C++ ("terminate called
+        # without an active exception") after its work is done
+        dist.barrier()
         dist.destroy_process_group()
     return files.best
 
