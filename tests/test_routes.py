@@ -371,3 +371,74 @@ def test_a_number_said_first_that_the_start_bears_is_the_start(floor_maps):
     # 104 names an office, a bathroom and a room; the robot stands in R-104
     s = read_route("104 -> out R, 2nd L", floor_maps("oakwood-care-home"), "R-104")
     assert not s.goal.rooms and "R-104" in s.start_named
+
+
+@pytest.mark.parametrize("name, start, instruction, want", [
+    # a door word that says which hall ("the entrance hall") and a hall's own word
+    ("hartley-museum", "R-203", "leave and turn right, then go straight through the entrance "
+     "hall and take the first door on the right", [("hall", "straight")]),
+    ("hartley-museum", "R-208", "out to the right, across the rotunda straight on, second "
+     "door on the left", [("hall", "straight")]),
+    # a hall passed without a word of direction is crossed straight
+    ("riverside-leisure", "R-82", "go out left and pass the foyer, then the second door on "
+     "the right", [("hall", "straight")]),
+    # the side said just before a hall is the way out of it
+    ("riverside-leisure", "R-80", "exit reception, go left, then right at the foyer, the "
+     "first door on the left", [("hall", "right")]),
+])
+def test_halls_named_and_left_the_ways_people_say_them(floor_maps, name, start, instruction,
+                                                       want):
+    s = read_route(instruction, floor_maps(name), start)
+    got = [("hall" if t.hall else "turn", t.direction) for t in s.turns]
+    assert got == want, s.describe()
+
+
+def test_a_side_said_before_the_first_hall_is_still_the_exits(floor_maps):
+    s = read_route("out of reception go right through the foyer and take the first door on "
+                   "the left", floor_maps("riverside-leisure"), "R-80")
+    assert s.exit == 1 and [t.direction for t in s.turns] == ["straight"] or \
+        (s.exit == 1 and s.turns[0].hall), s.describe()
+
+
+def test_a_place_whose_name_holds_an_ordinal_is_a_name(floor_maps):
+    m = floor_maps("northgate-pier")
+    s = read_route("where is first aid?", m, "O-32")
+    assert s.goal.rooms == frozenset({"R-55"}) and s.destination, s.describe()
+    s = read_route("turn left and go into first aid on your right", m, "B-51")
+    assert s.goal.rooms == frozenset({"R-55"}) and not s.turns, s.describe()
+
+
+def test_doors_counted_by_the_noun_of_the_maps_numbered_places(floor_maps):
+    # the pier's rooms are "gate 31" ... "gate 50": "pass four gates" counts their doors
+    s = read_route("out of gate 32 go right, pass three gates on your left and go in the "
+                   "next one", floor_maps("northgate-pier"), "O-32")
+    assert s.goal.nth == 4 and s.goal.side == 0, s.describe()
+
+
+def test_a_short_room_number_after_into_is_the_goal(floor_maps):
+    m = floor_maps("pemberton-law")
+    s = read_route("exit office 77, turn right and go into 79", m, "O-77")
+    assert s.goal.rooms == frozenset({"O-79"}), s.describe()
+    # a small number before a door word is a count, never a room
+    s = read_route("exit office 77, turn right and go into 2 doors down", m, "O-77")
+    assert not s.goal.rooms, s.describe()
+
+
+def test_a_landmark_said_in_two_words_the_map_writes_as_one(floor_maps):
+    s = read_route("out of 119 turn left and take the first door on the left after the "
+                   "notice board", floor_maps("ashcombe-hall"), "O-119")
+    assert s.goal.anchor is not None and s.goal.anchor.landmark == "noticeboard", s.describe()
+
+
+def test_a_place_said_before_corridor_names_the_corridor_not_the_goal(floor_maps):
+    s = read_route("exit reception, turn left, cross the foyer into the pool corridor; the "
+                   "men's changing room is the first door on the left",
+                   floor_maps("riverside-leisure"), "R-80")
+    assert s.goal.rooms == frozenset({"B-71"}), s.describe()
+
+
+def test_the_next_junction_a_turn_is_at_is_not_the_goals_count(floor_maps):
+    s = read_route("from the staff kitchen go left, take the first corridor on your left, at "
+                   "the next junction turn right, and reception is at the end on the right",
+                   floor_maps("ashcombe-hall"), "K-92")
+    assert s.goal.nth is None and s.goal.rooms == frozenset({"R-91"}), s.describe()

@@ -23,7 +23,7 @@ from ..data.landmarks import LANDMARKS, landmark_key
 from ..data.names import LETTER_KINDS, name_index
 from .sketch import ACROSS_EXIT, Anchor, DoorSpec, Sketch, TurnSpec
 from .walks import corridor_view
-from .words import COUNT_WORDS, NUMBER_WORDS, SIDES, Word, number_at, regularize
+from .words import COUNT_WORDS, NUMBER_WORDS, ORDINALS, SIDES, Word, number_at, regularize
 
 BREAKS = frozenset(".,;:!?()-")              # clause boundaries
 SENTENCE = frozenset(".;!?")
@@ -41,7 +41,7 @@ SIDE_CORRIDOR_NOUNS = frozenset({"corridor", "corridors", "hallway", "hallways",
 JUNCTION_NOUNS = frozenset({"intersection", "intersections", "junction", "crossing",
                             "crossroads", "crossroad", "cross", "four-way", "t"})
 OPEN_AREAS = frozenset({"lobby", "atrium", "foyer", "plaza", "concourse", "area", "space",
-                        "commons", "hall", "lounge"})
+                        "commons", "hall", "lounge", "rotunda", "vestibule"})
 # what an open area is named by its use: "the day area", "the waiting area"
 USE_AREAS = frozenset({"waiting", "seating", "reception", "day", "common", "dining", "play",
                        "social", "study"})
@@ -121,7 +121,13 @@ class Reader:
         self.places: dict[tuple[str, ...], frozenset[str]] = {}
         for key, rooms in self.index.keys.items():
             if key[0] == "place":
+                # the name's words as the instruction's reach the reader: apostrophes joined
+                # ("men's" -> "men"), an ordinal marked ("first aid" -> "#1 aid")
+                said = [w.text for w in _join_apostrophes([Word(w, k)
+                                                           for k, w in enumerate(key[1])])]
                 self.places[tuple(_fold(w) for w in key[1] if w != "'")] = frozenset(rooms)
+                self.places[tuple(f"#{ORDINALS[w]}" if w in ORDINALS else _fold(w)
+                                  for w in said)] = frozenset(rooms)
         self.longest_place = max((len(k) for k in self.places), default=0)
         # the map's own words, never "corrected" into the reader's
         self.protected = frozenset(w for key in self.index.keys if key[0] == "place"
@@ -131,10 +137,17 @@ class Reader:
         self.targets = frozenset(w for w in self.protected if len(w) >= 4 and w.isalpha())
         # room numbers of three digits or more, said bare ("735 please"): the one room of each
         self.bare_numbers: dict[str, frozenset[str]] = {}
+        # ... and shorter ones, only right after a word of going in ("go into 79")
+        self.short_numbers: dict[str, frozenset[str]] = {}
         for key, rooms in self.index.keys.items():
-            if len(key) == 2 and key[0] in ROOM_KINDS and key[1].isdigit() and len(key[1]) >= 3:
-                self.bare_numbers[key[1]] = self.bare_numbers.get(key[1], frozenset()) | \
-                    frozenset(rooms)
+            if len(key) == 2 and key[0] in ROOM_KINDS and key[1].isdigit():
+                bare = self.bare_numbers if len(key[1]) >= 3 else self.short_numbers
+                bare[key[1]] = bare.get(key[1], frozenset()) | frozenset(rooms)
+        # the noun of the map's numbered places ("gate 36"): its doors are counted by it
+        # ("pass four gates on your left")
+        self.room_nouns = frozenset(_fold(key[1][0]) for key in self.index.keys
+                                    if key[0] == "place" and len(key[1]) == 2
+                                    and key[1][1].isdigit() and key[1][0].isalpha())
 
     # ---------------------------------------------------------------- the words
     def read(self, instruction: str, start: str | None = None) -> Sketch:
@@ -194,6 +207,10 @@ class Reader:
             if texts[i] in self.bare_numbers and not (i > 0 and texts[i - 1] in KIND_WORDS) \
                     and _noun_after(texts, i + 1)[0] is None:
                 out[i] = (i + 1, self.bare_numbers[texts[i]], "room")
+            elif texts[i] in self.short_numbers and i > 0 and \
+                    texts[i - 1] in ("into", "enter", "entering") and \
+                    _noun_after(texts, i + 1)[0] is None:
+                out[i] = (i + 1, self.short_numbers[texts[i]], "room")
             i += 1
         for mn in self.index.mentions(texts):
             if any(s <= mn.start < e[0] for s, e in out.items()):
@@ -206,6 +223,10 @@ class Reader:
         return out
 
     def _landmark_at(self, texts: list[str], i: int) -> tuple[str, int] | None:
+        if i + 1 < len(texts) and texts[i].isalpha() and texts[i + 1].isalpha():
+            joined = (landmark_key(texts[i] + texts[i + 1]),)
+            if joined in self.landmark_phrases:       # "notice board" where the map says
+                return self.landmark_phrases[joined], i + 2      # "noticeboard"
         for size in range(min(self.longest_landmark, len(texts) - i), 0, -1):
             key = tuple(landmark_key(t) for t in texts[i:i + size])
             if key in self.landmark_phrases:
@@ -291,6 +312,7 @@ class Reader:
                            "straight", "ahead", "on")):
                 hall = self._hall_after(texts, i, names)
                 if hall is not None:
+                    _side_before_hall(items, hall, texts)
                     items.append(hall)
                     i = hall.end
                     continue
@@ -299,10 +321,12 @@ class Reader:
                 elif t in ("into", "enter"):
                     items.append(Item("enter", i, i + 1))
             elif t in ("at", "in", "reach", "reaching", "reached", "arrive", "arriving",
-                       "past", "passing") and self._hall_after(texts, i, names, weak=True):
+                       "past", "passing", "pass") and self._hall_after(texts, i, names, weak=True):
                 hall = self._hall_after(texts, i, names, weak=True)
-                if t in ("past", "passing"):
+                if t in ("past", "passing", "pass"):
                     hall.extra["straight"] = True        # "past hall 0": straight through
+                else:
+                    _side_before_hall(items, hall, texts)
                 items.append(hall)
                 i = hall.end
                 continue
@@ -345,6 +369,8 @@ class Reader:
                 pass                      # "right after the kitchen": immediately, no side
             elif t in TURN_VERBS or t in ("left", "right") or t in ("l", "r", "lt", "rt"):
                 it = self._turn(texts, i)
+                if it is not None and any(i < s < it.end for s in names):
+                    it = None            # "go into first aid": a place's name, not a turn
                 if it is not None:
                     items.append(it)
                     i = max(it.end, i + 1)
@@ -409,6 +435,8 @@ class Reader:
             return None
         value = _count_value(texts[j])
         noun, end = _noun_after(texts, j + 1)
+        if noun is None and j + 1 < len(texts) and _fold(texts[j + 1]) in self.room_nouns:
+            noun, end = "door", j + 2
         if noun is None:
             if texts[j - 1] in ("#1",):      # "skip the first two"
                 return Item("count", i, j + 1, n=value, noun="door")
@@ -443,7 +471,8 @@ class Reader:
         # waiting area", "the entrance hall")
         k = j
         while k < min(j + 2, len(texts) - 1) and texts[k] not in OPEN_AREAS and \
-                texts[k] not in BREAKS and texts[k] not in DOOR_NOUNS and \
+                texts[k] not in BREAKS and (texts[k] not in DOOR_NOUNS
+                                            or texts[k] in ("entrance", "entry")) and \
                 texts[k] not in SIDES and texts[k] not in CORRIDOR_NOUNS and \
                 not texts[k].startswith("#") and texts[k + 1] in OPEN_AREAS - {"area", "space"}:
             k += 1
@@ -735,6 +764,9 @@ class Reader:
                     turns.append(spec)
                     seen_move = True
                     continue
+                if it.kind == "next" and it.noun == "corridor" and k + 1 < len(items) and \
+                        items[k + 1].kind == "turn" and items[k + 1].start - it.end <= 1:
+                    continue          # "at the next junction turn right": where the turn is
                 goal_items.append(it)
                 continue
             if it.kind == "straight":
@@ -797,6 +829,9 @@ class Reader:
             return "anchor"
         if before and before[-1] in ("past", "passing", "pass"):
             return "anchor"
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        if nxt is not None and nxt.kind == "corridor" and nxt.start == it.end:
+            return "anchor"        # "into the pool corridor": where the corridor leads
         return "goal"
 
     def _goal(self, goal_items, items, goal: DoorSpec, texts, turns) -> None:
@@ -951,6 +986,22 @@ class Reader:
                 return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                               kind=it.extra["kind"] if not it.extra["rooms"] else None)
         return None
+
+
+def _side_before_hall(items: list[Item], hall: Item, texts: list[str]) -> None:
+    """"then right at the lobby", "go left through the lobby": the side said just before a
+    hall is the way out of it, not a turn of its own nor the exit's side."""
+    j = hall.start - 1
+    if j < 0 or texts[j] not in ("left", "right"):
+        return
+    own = items[-1] if items and items[-1].kind in ("side", "turn") and \
+        items[-1].end == hall.start else None
+    earlier = items[:-1] if own is not None else items
+    if not any(it.kind in ("side", "turn", "turn_nth") for it in earlier):
+        return         # "out of the laundry go right through the lobby": the exit's side
+    if own is not None:
+        items.pop()
+    hall.side = SIDES[texts[j]]
 
 
 def _says_the_one_after(texts: list[str], j: int) -> bool:
