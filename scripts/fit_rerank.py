@@ -36,7 +36,8 @@ from navplan.data.dataset import dataset_for
 from navplan.decode import encode
 from navplan.decode.dispatch import beam_nbest, greedy_decode
 from navplan.calibration import choose_margin, clarify_scores
-from navplan.decode.rerank import (FEATURES, MODEL_CANDIDATES, destination_probabilities,
+from navplan.decode.rerank import (CONFIDENCE_FEATURES, FEATURES, MODEL_CANDIDATES, calibrated,
+                                   confidence_features, destination_probabilities,
                                    gather_candidates, route_searches)
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors
 from navplan.paths import RERANK_WEIGHTS
@@ -213,9 +214,8 @@ def folds_of(rows, k: int, seed: int = 0) -> list[int]:
     return out
 
 
-def cross_validate(rows, k, l2, fw, calibration: bool = False):
-    """Each setting's accuracy on held-out folds; with ``calibration``, the held-out answers'
-    confidence figures (with intervals), and the clarify margin chosen on them with its F1."""
+def held_out(rows, k, l2, fw):
+    """Each row's fold, and the answer the reranker fitted on the other folds gives it."""
     fold = folds_of(rows, k)
     chosen = [None] * len(rows)
     probs = [None] * len(rows)
@@ -226,9 +226,82 @@ def cross_validate(rows, k, l2, fw, calibration: bool = False):
         for i, (r, g) in enumerate(zip(rows, fold)):
             if g == f:
                 chosen[i], probs[i] = answer(r, w, dc)
+    return fold, chosen, probs
+
+
+def fit_confidence(rows, chosen, probs, fw, l2: float = 0.01) -> dict:
+    """The confidence model (navplan.decode.rerank.calibrated): a logistic regression of "the
+    answer is right" over confidence_features, on held-out answers (requests that only name a
+    place keep their own fitted confidence), the floors weighted as in the reranker's fit."""
+    use = [i for i, r in enumerate(rows) if not (r["destination"] and any(r["route_top"]))]
+    x = torch.tensor([confidence_features(rows[i]["features"], probs[i], chosen[i])
+                      for i in use], dtype=torch.float64)
+    y = torch.tensor([float(rows[i]["gold"][chosen[i]]) for i in use], dtype=torch.float64)
+    wt = torch.tensor([fw if rows[i]["set"] == "floors" else 1.0 for i in use],
+                      dtype=torch.float64)
+    mean, std = x.mean(0), x.std(0).clamp_min(1e-6)
+    z = (x - mean) / std
+    w = torch.zeros(x.shape[1], dtype=torch.float64, requires_grad=True)
+    b = torch.zeros((), dtype=torch.float64, requires_grad=True)
+    opt = torch.optim.LBFGS([w, b], max_iter=200, line_search_fn="strong_wolfe")
+
+    def closure():
+        opt.zero_grad()
+        loss = (wt * torch.nn.functional.binary_cross_entropy_with_logits(
+            z @ w + b, y, reduction="none")).sum() / wt.sum() + l2 * (w ** 2).sum()
+        loss.backward()
+        return loss
+
+    opt.step(closure)
+    weights = (w.detach() / std)
+    return {"features": list(CONFIDENCE_FEATURES), "weights": weights.tolist(),
+            "bias": float(b.detach() - (weights * mean).sum())}
+
+
+def calibrated_held_out(rows, fold, chosen, probs, fw) -> tuple[list, list[dict]]:
+    """Each row's probabilities after a confidence model fitted on the other folds' held-out
+    answers (nested: no row is scored by a model that saw it), and the per-fold models."""
+    out = list(probs)
+    models = []
+    for f in sorted(set(fold)):
+        train = [i for i, g in enumerate(fold) if g != f]
+        model = fit_confidence([rows[i] for i in train], [chosen[i] for i in train],
+                               [probs[i] for i in train], fw)
+        models.append(model)
+        for i, g in enumerate(fold):
+            if g == f and not (rows[i]["destination"] and any(rows[i]["route_top"])):
+                out[i] = calibrated(probs[i], chosen[i], rows[i]["features"], model)
+    return out, models
+
+
+def log_loss_of(rows, chosen, probs) -> dict:
+    out = {}
+    for s in ("dataset", "floors"):
+        ps = [(min(max(p[c], 1e-6), 1 - 1e-6), bool(r["gold"][c]))
+              for r, c, p in zip(rows, chosen, probs) if r["set"] == s]
+        out[s] = -sum(math.log(p) if ok else math.log(1 - p) for p, ok in ps) / max(1, len(ps))
+    return out
+
+
+def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: bool = False):
+    """Each setting's accuracy on held-out folds; with ``calibration``, the held-out answers'
+    confidence figures (with intervals), and the clarify margin chosen on them with its F1;
+    with ``confidence`` too, those figures after the confidence model (nested), and the raw
+    reranker's beside them."""
+    fold, chosen, probs = held_out(rows, k, l2, fw)
     out = {s: accuracy([r for r in rows if r["set"] == s],
                        lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
            for s in ("dataset", "floors")}
+    if confidence:
+        raw = probs
+        probs, _ = calibrated_held_out(rows, fold, chosen, raw, fw)
+        out["log_loss"] = {"reranker": log_loss_of(rows, chosen, raw),
+                           "confidence_model": log_loss_of(rows, chosen, probs)}
+        out["calibration_reranker_alone"] = {
+            s: with_intervals([(p[c], bool(r["gold"][c])) for r, c, p in
+                               zip(rows, chosen, raw) if r["set"] == s])
+            for s in ("dataset", "floors")}
+        out["_held_out"] = (fold, chosen, raw)
     if calibration:
         out["calibration"] = {s: with_intervals([(p[c], bool(r["gold"][c])) for r, c, p in
                                                  zip(rows, chosen, probs) if r["set"] == s])
@@ -317,13 +390,27 @@ def main(argv=None) -> int:
                                     float(k.split()[0].split("=")[1])))
     l2 = float(best.split()[0].split("=")[1])
     fw = float(best.split()[1].split("=")[1])
-    grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True)
+    grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True, confidence=True)
+    fold, chosen, raw = grid[best].pop("_held_out")
+    losses = grid[best]["log_loss"]
+    # the confidence model is kept where it predicts held-out answers better than the
+    # reranker's own probability, on both dev sets together (log loss, floors weighted)
+    keep = (losses["confidence_model"]["dataset"] + fw * losses["confidence_model"]["floors"]
+            < losses["reranker"]["dataset"] + fw * losses["reranker"]["floors"])
+    if not keep:
+        grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True)
+        grid[best]["log_loss"] = losses
+    grid[best]["confidence_model_kept"] = keep
+    print(f"held-out log loss {json.dumps(losses)}: confidence model "
+          f"{'kept' if keep else 'left out'}")
     print(f"calibration of the chosen plan's probability (cross-validated): "
           f"{json.dumps(grid[best]['calibration'])}")
     w = fit(rows, l2, fw)
+    confidence = fit_confidence(rows, chosen, raw, fw) if keep else None
     doc = {"weights": dict(zip(FEATURES, w)),
            "destination_confidence": destination_confidence(rows),
            "clarify_margin": grid[best]["clarify"]["margin"],
+           **({"confidence": confidence} if confidence else {}),
            "fitted": {"command": command_line("python scripts/fit_rerank.py", argv),
                       "commit": git_commit(), "date": utc_now(), "model": repo_path(nav.path),
                       "l2": l2, "floors_weight": fw, "folds": args.folds,

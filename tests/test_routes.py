@@ -191,6 +191,31 @@ def test_a_request_that_names_a_place_is_as_sure_as_such_routes_were_on_dev():
     assert destination_probabilities([1.0], 0, 0.85) == [0.85]
 
 
+def test_the_confidence_model_moves_the_plans_probability_and_keeps_it_first(tmp_path):
+    from navplan.decode.rerank import CONFIDENCE_FEATURES, calibrated, confidence_features
+    feats = [[0.0] * len(FEATURES) for _ in range(3)]
+    feats[0][FEATURES.index("greedy")] = 1.0             # the model's plan, not the rules' top
+    feats[1][FEATURES.index("route_top")] = 1.0
+    probs = [0.9, 0.08, 0.02]
+    z = confidence_features(feats, probs, 0)
+    assert len(z) == len(CONFIDENCE_FEATURES)
+    assert z[2:5] == [1.0, 0.0, 0.0]                  # model agrees, rules do not, nor each other
+    # a model that distrusts a plan the rules do not back
+    doubt = {"bias": 0.0, "weights": [0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+             "features": list(CONFIDENCE_FEATURES)}
+    out = calibrated(probs, 0, feats, doubt)
+    assert out[0] == pytest.approx(0.5) and sum(out) == pytest.approx(1.0)
+    assert out[1] / out[2] == pytest.approx(0.08 / 0.02)
+    # however low the model puts it, the plan is never below an alternative it lists
+    out = calibrated(probs, 0, feats, {**doubt, "bias": -20.0})
+    assert out[0] >= max(out[1:]) and sum(out) == pytest.approx(1.0)
+    # a weights file's confidence model must name these features
+    bad = tmp_path / "w.json"
+    bad.write_text(json.dumps({"weights": {}, "confidence": {**doubt, "features": ["x"]}}))
+    with pytest.raises(NavplanError, match="confidence model"):
+        RerankWeights.load(bad)
+
+
 def test_choose_follows_the_weights():
     a = Candidate(("ool", "iol"), greedy=True, features=[0.0] * len(FEATURES))
     b = Candidate(("oor", "ior"), route_rank=0, features=[0.0] * len(FEATURES))

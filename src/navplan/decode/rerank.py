@@ -49,6 +49,44 @@ FEATURES = (
 )
 
 
+# What the answer knows about itself beside the reranker's probability, read by the confidence
+# model (RerankWeights.confidence): how sure the reranker is and by how much over the next
+# plan, whether the model's own plan and the route search's best are the plan (and each
+# other), how badly the plan fits the words, how long it is.
+CONFIDENCE_FEATURES = ("logit", "margin", "model_agrees", "rules_agree", "readers_agree",
+                       "cost", "length")
+_F = {name: i for i, name in enumerate(FEATURES)}
+
+
+def confidence_features(features: list[list[float]], probs: list[float], chosen: int
+                        ) -> list[float]:
+    """:data:`CONFIDENCE_FEATURES` of the plan ``chosen`` among candidates with reranker
+    features ``features`` (FEATURES order) and probabilities ``probs``."""
+    p = min(max(probs[chosen], 1e-6), 1 - 1e-6)
+    second = max((q for i, q in enumerate(probs) if i != chosen), default=0.0)
+    f = features[chosen]
+    readers = any(g[_F["greedy"]] and g[_F["route_top"]] for g in features)
+    return [math.log(p / (1 - p)), probs[chosen] - second, f[_F["greedy"]],
+            f[_F["route_top"]], float(readers), min(f[_F["cost"]], 5.0), f[_F["length"]]]
+
+
+def calibrated(probs: list[float], chosen: int, features: list[list[float]],
+               model: dict) -> list[float]:
+    """``probs`` with the chosen plan's probability replaced by the confidence model's
+    (a logistic regression over :func:`confidence_features`, fitted on held-out dev answers by
+    scripts/fit_rerank.py), the others scaled to share the rest in their proportions."""
+    z = model["bias"] + sum(w * x for w, x in zip(model["weights"],
+                                                  confidence_features(features, probs, chosen)))
+    conf = 1.0 / (1.0 + math.exp(-max(min(z, 30.0), -30.0)))
+    rest = sum(q for i, q in enumerate(probs) if i != chosen)
+    second = max((q for i, q in enumerate(probs) if i != chosen), default=0.0)
+    if rest > 0:
+        # the plan stays the most probable plan the answer lists: at worst level with the next
+        conf = max(conf, second / (rest + second) * (1 + 1e-9))
+    share = (1.0 - conf) / rest if rest > 0 else 0.0
+    return [conf if i == chosen else q * share for i, q in enumerate(probs)]
+
+
 @dataclass
 class Candidate:
     """One plan weighed for a request, with what the two readers say of it."""
@@ -72,6 +110,7 @@ class RerankWeights:
     source: str = ""
     destination_confidence: float = 1.0
     clarify_margin: float | None = None
+    confidence: dict | None = None       # the confidence model (calibrated), None: the logit's
 
     @classmethod
     def load(cls, path: str | Path = RERANK_WEIGHTS) -> "RerankWeights":
@@ -82,6 +121,14 @@ class RerankWeights:
             dest = float(doc.get("destination_confidence", 1.0))
             margin = doc.get("clarify_margin")
             margin = None if margin is None else float(margin)
+            conf = doc.get("confidence")
+            if conf is not None:
+                conf = {"bias": float(conf["bias"]),
+                        "weights": [float(w) for w in conf["weights"]],
+                        "features": [str(f) for f in conf["features"]]}
+                if conf["features"] != list(CONFIDENCE_FEATURES):
+                    raise ValueError(f"confidence model over {conf['features']}, expected "
+                                     f"{list(CONFIDENCE_FEATURES)}")
         except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
             raise NavplanError(f"cannot read the reranker's weights: {e}", file=str(p)) from None
         unknown = sorted(set(weights) - set(FEATURES))
@@ -92,7 +139,7 @@ class RerankWeights:
             if v is not None and not 0.0 <= v <= 1.0:
                 raise NavplanError(f"the reranker's {name} must be from 0 to 1", file=str(p),
                                    token=str(v))
-        return cls(weights, str(p), dest, margin)
+        return cls(weights, str(p), dest, margin, conf)
 
     def vector(self) -> list[float]:
         return [self.weights.get(f, 0.0) for f in FEATURES]
@@ -261,6 +308,9 @@ def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list
                                               weights.destination_confidence)
         else:
             c = choose(cs, weights)
+            if weights.confidence is not None:
+                probs = calibrated(probs, cs.index(c), [o.features for o in cs],
+                                   weights.confidence)
         chosen = plan if c.greedy else Plan(list(c.behaviors), c.lp)
         chosen.read_back = c.lp
         chosen.reading = reading(search, c)
