@@ -201,7 +201,8 @@ def test_the_confidence_model_moves_the_plans_probability_and_keeps_it_first(tmp
     assert len(z) == len(CONFIDENCE_FEATURES)
     assert z[2:5] == [1.0, 0.0, 0.0]                  # model agrees, rules do not, nor each other
     # a model that distrusts a plan the rules do not back
-    doubt = {"bias": 0.0, "weights": [0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+    doubt = {"bias": 0.0, "weights": [3.0 if f == "rules_agree" else 0.0
+                                      for f in CONFIDENCE_FEATURES],
              "features": list(CONFIDENCE_FEATURES)}
     out = calibrated(probs, 0, feats, doubt)
     assert out[0] == pytest.approx(0.5) and sum(out) == pytest.approx(1.0)

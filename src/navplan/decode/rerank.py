@@ -53,8 +53,10 @@ FEATURES = (
 # model (RerankWeights.confidence): how sure the reranker is and by how much over the next
 # plan, whether the model's own plan and the route search's best are the plan (and each
 # other), how badly the plan fits the words, how long it is.
-CONFIDENCE_FEATURES = ("logit", "margin", "model_agrees", "rules_agree", "readers_agree",
-                       "cost", "length")
+# Each also crossed with whether the map was drawn by hand (a user's floor, where the rules are
+# right more often and the model less than on the dataset's graphs): one model, two slopes.
+_ANSWER = ("logit", "margin", "model_agrees", "rules_agree", "readers_agree", "cost", "length")
+CONFIDENCE_FEATURES = (*_ANSWER, "drawn", *[f"drawn_x_{n}" for n in _ANSWER])
 _F = {name: i for i, name in enumerate(FEATURES)}
 
 
@@ -66,8 +68,11 @@ def confidence_features(features: list[list[float]], probs: list[float], chosen:
     second = max((q for i, q in enumerate(probs) if i != chosen), default=0.0)
     f = features[chosen]
     readers = any(g[_F["greedy"]] and g[_F["route_top"]] for g in features)
-    return [math.log(p / (1 - p)), probs[chosen] - second, f[_F["greedy"]],
-            f[_F["route_top"]], float(readers), min(f[_F["cost"]], 5.0), f[_F["length"]]]
+    # the greedy plan is always a candidate, and its drawn_x_greedy is the map's drawn flag
+    drawn = max(g[_F["drawn_x_greedy"]] for g in features)
+    answer = [math.log(p / (1 - p)), probs[chosen] - second, f[_F["greedy"]],
+              f[_F["route_top"]], float(readers), min(f[_F["cost"]], 5.0), f[_F["length"]]]
+    return [*answer, drawn, *[drawn * x for x in answer]]
 
 
 def calibrated(probs: list[float], chosen: int, features: list[list[float]],
