@@ -230,15 +230,14 @@ def held_out(rows, k, l2, fw):
 
 
 def fit_confidence(rows, chosen, probs, fw, l2: float = 0.01) -> dict:
-    """The confidence model (navplan.decode.rerank.calibrated): a logistic regression of "the
-    answer is right" over confidence_features, on held-out answers (requests that only name a
-    place keep their own fitted confidence), the floors weighted as in the reranker's fit."""
-    use = [i for i, r in enumerate(rows) if not (r["destination"] and any(r["route_top"]))]
+    """The confidence model of drawn maps (navplan.decode.rerank.calibrated): a logistic
+    regression of "the answer is right" over confidence_features, on the floors' held-out
+    answers (requests that only name a place keep their own fitted confidence)."""
+    use = [i for i, r in enumerate(rows) if own_confidence(r)]
     x = torch.tensor([confidence_features(rows[i]["features"], probs[i], chosen[i])
                       for i in use], dtype=torch.float64)
     y = torch.tensor([float(rows[i]["gold"][chosen[i]]) for i in use], dtype=torch.float64)
-    wt = torch.tensor([fw if rows[i]["set"] == "floors" else 1.0 for i in use],
-                      dtype=torch.float64)
+    wt = torch.ones(len(use), dtype=torch.float64)
     mean, std = x.mean(0), x.std(0).clamp_min(1e-6)
     z = (x - mean) / std
     w = torch.zeros(x.shape[1], dtype=torch.float64, requires_grad=True)
@@ -258,6 +257,12 @@ def fit_confidence(rows, chosen, probs, fw, l2: float = 0.01) -> dict:
             "bias": float(b.detach() - (weights * mean).sum())}
 
 
+def own_confidence(r) -> bool:
+    """Whether the confidence model gives this answer's confidence: a floors request (a map
+    drawn by hand) that does more than name a place."""
+    return r["set"] == "floors" and not (r["destination"] and any(r["route_top"]))
+
+
 def calibrated_held_out(rows, fold, chosen, probs, fw) -> tuple[list, list[dict]]:
     """Each row's probabilities after a confidence model fitted on the other folds' held-out
     answers (nested: no row is scored by a model that saw it), and the per-fold models."""
@@ -269,7 +274,7 @@ def calibrated_held_out(rows, fold, chosen, probs, fw) -> tuple[list, list[dict]
                                [probs[i] for i in train], fw)
         models.append(model)
         for i, g in enumerate(fold):
-            if g == f and not (rows[i]["destination"] and any(rows[i]["route_top"])):
+            if g == f and own_confidence(rows[i]):
                 out[i] = calibrated(probs[i], chosen[i], rows[i]["features"], model)
     return out, models
 
@@ -393,10 +398,9 @@ def main(argv=None) -> int:
     grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True, confidence=True)
     fold, chosen, raw = grid[best].pop("_held_out")
     losses = grid[best]["log_loss"]
-    # the confidence model is kept where it predicts held-out answers better than the
-    # reranker's own probability, on both dev sets together (log loss, floors weighted)
-    keep = (losses["confidence_model"]["dataset"] + fw * losses["confidence_model"]["floors"]
-            < losses["reranker"]["dataset"] + fw * losses["reranker"]["floors"])
+    # the confidence model is kept where it predicts the floors' held-out answers better than
+    # the reranker's own probability (the dataset's answers it leaves as they are)
+    keep = losses["confidence_model"]["floors"] < losses["reranker"]["floors"]
     if not keep:
         grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True)
         grid[best]["log_loss"] = losses

@@ -53,10 +53,11 @@ FEATURES = (
 # model (RerankWeights.confidence): how sure the reranker is and by how much over the next
 # plan, whether the model's own plan and the route search's best are the plan (and each
 # other), how badly the plan fits the words, how long it is.
-# Each also crossed with whether the map was drawn by hand (a user's floor, where the rules are
-# right more often and the model less than on the dataset's graphs): one model, two slopes.
-_ANSWER = ("logit", "margin", "model_agrees", "rules_agree", "readers_agree", "cost", "length")
-CONFIDENCE_FEATURES = (*_ANSWER, "drawn", *[f"drawn_x_{n}" for n in _ANSWER])
+# Only on maps drawn by hand (users' floors): there the reranker's probability alone is too
+# sure of some wrong answers; on the dataset's graphs it is calibrated as it is (both measured
+# held out by scripts/fit_rerank.py).
+CONFIDENCE_FEATURES = ("logit", "margin", "model_agrees", "rules_agree", "readers_agree",
+                       "cost", "length")
 _F = {name: i for i, name in enumerate(FEATURES)}
 
 
@@ -68,11 +69,8 @@ def confidence_features(features: list[list[float]], probs: list[float], chosen:
     second = max((q for i, q in enumerate(probs) if i != chosen), default=0.0)
     f = features[chosen]
     readers = any(g[_F["greedy"]] and g[_F["route_top"]] for g in features)
-    # the greedy plan is always a candidate, and its drawn_x_greedy is the map's drawn flag
-    drawn = max(g[_F["drawn_x_greedy"]] for g in features)
-    answer = [math.log(p / (1 - p)), probs[chosen] - second, f[_F["greedy"]],
-              f[_F["route_top"]], float(readers), min(f[_F["cost"]], 5.0), f[_F["length"]]]
-    return [*answer, drawn, *[drawn * x for x in answer]]
+    return [math.log(p / (1 - p)), probs[chosen] - second, f[_F["greedy"]],
+            f[_F["route_top"]], float(readers), min(f[_F["cost"]], 5.0), f[_F["length"]]]
 
 
 def calibrated(probs: list[float], chosen: int, features: list[list[float]],
@@ -115,7 +113,7 @@ class RerankWeights:
     source: str = ""
     destination_confidence: float = 1.0
     clarify_margin: float | None = None
-    confidence: dict | None = None       # the confidence model (calibrated), None: the logit's
+    confidence: dict | None = None       # drawn maps' confidence model, None: the logit's
 
     @classmethod
     def load(cls, path: str | Path = RERANK_WEIGHTS) -> "RerankWeights":
@@ -313,7 +311,7 @@ def rerank_decode(models, batch, memories, greedy_plans: list[Plan], nbest: list
                                               weights.destination_confidence)
         else:
             c = choose(cs, weights)
-            if weights.confidence is not None:
+            if weights.confidence is not None and search.drawn:
                 probs = calibrated(probs, cs.index(c), [o.features for o in cs],
                                    weights.confidence)
         chosen = plan if c.greedy else Plan(list(c.behaviors), c.lp)
