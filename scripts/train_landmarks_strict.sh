@@ -16,16 +16,8 @@ EPOCHS=${1:-30}
 FT=${2:-6}
 NAVPLAN=${NAVPLAN:-.venv/bin/navplan}
 mkdir -p runs/names/layout runs/names-lm-strict/layout
-train() { # config runs-dir model seed epochs [init checkpoint]
-  local out=$2/layout/$3-s$4 resume= init=
-  [ -f $out/last.pt ] && resume=--resume
-  [ -n "$6" ] && [ -z "$resume" ] && init="--init-from $6"
-  $NAVPLAN train --config $1 --graphs layout --arch $3 --seed $4 --epochs $5 --patience 20 \
-      --threads 1 --out $out $resume $init >> $out.log 2>&1
-  local rc=$?
-  echo "$(date -u +%FT%TZ) $out exited rc=$rc" >> runs/names-lm-strict/schedule.events
-  return $rc
-}
+EVENTS=runs/names-lm-strict/schedule.events
+source scripts/train_run.sh
 chain() { # seed
   train configs/names/names-location.json runs/names multihead $1 $EPOCHS &&
   train configs/names/names-location-landmarks-both-train-evidence.json runs/names-lm-strict \

@@ -19,16 +19,8 @@ EPOCHS=${1:-30}
 FT=${2:-6}
 NAVPLAN=${NAVPLAN:-.venv/bin/navplan}
 mkdir -p runs/names/layout runs/names-ft/layout runs/names-more/layout
-train() { # config runs-dir model seed epochs [init checkpoint]
-  local out=$2/layout/$3-s$4 resume= init=
-  # --resume only where a run has begun: resuming a missing run is refused
-  [ -f $out/last.pt ] && resume=--resume
-  [ -n "$6" ] && [ -z "$resume" ] && init="--init-from $6"
-  $NAVPLAN train --config $1 --graphs layout --arch $3 --seed $4 --epochs $5 --patience 20 \
-      --threads 1 --out $out $resume $init >> $out.log 2>&1
-  local rc=$?
-  echo "$(date -u +%FT%TZ) $out exited rc=$rc" >> runs/names/schedule.events
-}
+EVENTS=runs/names/schedule.events
+source scripts/train_run.sh
 base() { train configs/names/names-location.json runs/names $1 $2 $EPOCHS; }
 tune() { train configs/names/names-location-both.json runs/names-ft $1 $2 $FT \
              runs/names/layout/$1-s$2/best.pt; }
