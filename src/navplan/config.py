@@ -39,7 +39,9 @@ ACTIVATIONS = ("tanh", "relu")           # of the FC layer that makes the contex
 DECODER_KINDS = ("luong", "zang")        # see model/decoder.py
 INIT_STATES = ("final", "zang")          # the decoder's first state, see Translator.encode
 DENSE_TRAIN = ("none", "sides", "slots", "across")  # distractor doors in training graphs (data/dense.py)
-COMPLETE_FLOORS = ("none", "counterfactual", "generated", "both")  # data/complete.py, generate.py
+# data/complete.py, generate.py, forms.py; "+forms" adds the users' forms to a mix (data/mix.py)
+COMPLETE_FLOORS = ("none", "counterfactual", "generated", "both", "forms", "counterfactual+forms",
+                   "generated+forms", "both+forms")
 LANDMARK_EVIDENCE = ("others", "train")  # which plans place rebuilt landmarks (data/landmarks.py)
 
 
@@ -213,7 +215,10 @@ class Config:
     complete_floors: str = option("none", "complete floors mixed into every epoch: "
                                   "counterfactual (train examples on their maps made complete "
                                   "where the words allow), generated (walks on generated "
-                                  "buildings with every door), both (half each) or none",
+                                  "buildings with every door), both (half each), forms (walks "
+                                  "said in users' forms and registers, navplan.data.forms), "
+                                  "X+forms (X as it is, plus as many forms examples as "
+                                  "complete_ratio / 2 of train) or none",
                                   choices=COMPLETE_FLOORS, group="experiment")
     rename_ids: float = option(0.0, "the share of complete-floor examples whose place ids are "
                                "renamed at random each epoch, in map and words alike, so that "
