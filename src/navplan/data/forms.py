@@ -109,6 +109,8 @@ class Meant:
     (direction, hall, nth opening or None, at the end); the goal door."""
     exit: int | str | None = None
     turns: list[tuple[str, bool, int | None, bool]] = field(default_factory=list)
+    # the turns that are a junction passed straight (cf): read as "straight" or as nothing
+    optional_turns: set[int] = field(default_factory=set)
     side: int | None = None
     nth: int | None = None
     last: bool = False
@@ -303,6 +305,8 @@ def _turn_clause(floor: Floor, st: Stretch, b: str, rng: random.Random, digits: 
     other = [x for x in st.slots[1:-1] if _opens(floor, st, x, 1 - side)]
     if len(other) == 1 and not passed and rng.random() < 0.5:
         o = SIDES[1 - side]
+        meant.optional_turns.add(len(meant.turns))
+        meant.turns.append(("straight", False, None, False))
         out.append(Say(("pass-corridor", "straight"), [
             f"walk past the corridor on your {o}", f"go past the hallway on your {o}",
             f"ignore the corridor on your {o}", f"keep straight past the corridor on the {o}",
@@ -324,12 +328,14 @@ def _turn_clause(floor: Floor, st: Stretch, b: str, rng: random.Random, digits: 
             [f"end, {S}", f"{S} at end", f"to the end then {s}"],
             [f"you walk until the end and turn to {s}", f"in the end of corridor go to {s} side"])]
     if k == 1:
-        meant.turns.append((s, False, 1 if not end else None, end))
-        plain = [f"turn {s}", f"take a {s}", f"make a {s}", f"take the first {s}",
-                 f"take the next {s}", f"turn {s} at the first corridor", f"hang a {s}"]
-        if end:
-            plain += [f"at the end turn {s}", f"turn {s} at the end"]
-        return out + [Say(("turn",), plain, [S, f"1st {S}", s],
+        said_end = end and rng.random() < 0.5
+        meant.turns.append((s, False, None, said_end))
+        plain = [f"at the end turn {s}", f"turn {s} at the end"] if said_end else \
+            [f"turn {s}", f"take a {s}", f"make a {s}", f"take the first {s}",
+             f"take the next {s}", f"turn {s} at the first corridor", f"hang a {s}"]
+        return out + [Say(("turn",), plain,
+                          [f"{S} at end", f"end, {S}"] if said_end else [S, f"1st {S}", s],
+                          [f"in the end you turn to {s}"] if said_end else
                           [f"turn to {s}", f"you turn in {s} side", f"go to the {s}"])]
     meant.turns.append((s, False, k, False))
     o = _ordinal(k, digits)
@@ -464,14 +470,18 @@ def _goal_options(w: LayoutWalk, floor: Floor, names: RoomNames, rng: random.Ran
             said, _ = names.say(room, rng)
             ok = _ordinal(k, digits)
             c = _cardinal(k, digits)
-            plain = [f"the {ok} door after {said}", f"the {ok} door on your {s} after {said}"]
-            plain += [f"the door right after {said}", f"the next door after {said}"] if k == 1 \
-                else [f"{c} doors past {said}", f"{c} doors down from {said} on the {s}"]
+            # the side is always said: "the next door after the kitchen" could be either
+            plain = [f"the {ok} door on your {s} after {said}",
+                     f"the {ok} door after {said}, on the same side",
+                     f"after {said}, the {ok} door on the {s}"]
+            plain += [f"the door right after {said} on your {s}",
+                      f"the next door on the {s} after {said}"] if k == 1 \
+                else [f"{c} doors past {said} on your {s}", f"{c} doors down from {said} on the {s}"]
             out["room-anchor"] = (Say(("room-anchor",) + (dig if k > 1 else ()), plain,
-                                      [f"{_ordinal(k, True)} after {said}",
-                                       f"{said} +{k}"],
-                                      [f"the {ok} door after of {said}",
-                                       f"after {said} you count {c} door and enter"]),
+                                      [f"{_ordinal(k, True)} {S} after {said}",
+                                       f"{said} +{k} {S}"],
+                                      [f"the {ok} door after of {said} in {s} side",
+                                       f"after {said} you count {c} door in {s} and enter"]),
                                   dict(side=side, nth=k, relation="after", anchor_room=room))
     said, place = names.say(goal, rng)
     forms = ("named-goal",) + (("place-name",) if place else ())
@@ -481,7 +491,7 @@ def _goal_options(w: LayoutWalk, floor: Floor, names: RoomNames, rng: random.Ran
         f"{said} will be on the {s}"],
         [f"{said} {S}", f"{said}"],
         [f"you enter to {said} in {s} side", f"{said} is there in the {s}"]),
-        dict(side=side, rooms=frozenset({goal})))
+        dict(rooms=frozenset({goal})))       # the side is not always said
     return out
 
 
@@ -633,7 +643,10 @@ def _said_walk(w: LayoutWalk, floor: Floor, names: RoomNames, aim: str, register
     # the run to the goal passes a junction straight: sometimes said ("straight on")
     last = stretches[-1]
     through = [x for x in last.slots[1:-1] if _junction(floor, last, x)]
-    if len(through) == 1 and rng.random() < 0.4:
+    # (not before a count from the run's entry: "go straight on, the third door" counts after)
+    if len(through) == 1 and goal.get("nth") is None and rng.random() < 0.5:
+        meant.optional_turns.add(len(meant.turns))
+        meant.turns.append(("straight", False, None, False))
         says.append(Say(("straight",), [
             "go straight through the junction", "keep going straight at the crossing",
             "continue straight past the intersection"],
