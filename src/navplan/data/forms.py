@@ -532,6 +532,7 @@ def _request(goal: str, names: RoomNames, rng: random.Random) -> tuple[Say, Mean
 POLITE_PREFIX = ("could you please ", "please ", "would you mind helping me: ",
                  "hi! could you ", "excuse me, could you ", "if you don't mind, ")
 POLITE_SUFFIX = (" please", ", thank you", ". thanks!", ", thanks a lot", "")
+ASKING = ("can ", "could ", "where ", "how ", "i'm ", "i need", "would ")
 LONG_ASIDES = ("It's not far from here.", "It only takes a minute.", "You can't miss it.",
                "Thanks a lot for your help.", "I hope that makes sense.")
 FILLERS = ("uh", "um", "like", "you know", "so", "okay so", "er")
@@ -604,7 +605,10 @@ def render(parts: list[str], register: str, rng: random.Random) -> str:
     text = _join_plain(parts, rng)
     if register == "polite":
         body = text[:1].lower() + text[1:]
-        text = _sentence(rng.choice(POLITE_PREFIX) + body)
+        # a request that is already a question ("can you show me ...") takes no "could you"
+        asked = body.startswith(ASKING)
+        text = _sentence(rng.choice(("excuse me, ", "sorry, ", "hi, ") if asked else POLITE_PREFIX)
+                         + body)
         tail = rng.choice(POLITE_SUFFIX)
         if tail:
             text = text.rstrip(".?") + tail
