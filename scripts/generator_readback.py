@@ -5,14 +5,17 @@ register, and how often the sketch holds what the generator meant, clause by cla
 
     python scripts/generator_readback.py --n 2000 --seed 1    # writes results/generator-readback.json
 
-A clause is read back where the sketch's part equals the generator's meaning (navplan.data.forms
-Meant): the exit's side; the turns' ways in order (a junction passed straight may be read as a
-straight turn or not at all) and, where the ways are right and the words say them, each turn's
-hall crossing, its Nth opening, "at the end"; the goal's side where said, its count (N, from an anchor where one was said: the same
-landmark or room, "after" or "at"), "the last", "at the end" (or "the last": the same door),
-its name; a goal-only request read as one, to the room named. A form's clause figure is over
-the clauses that form says (``ordinal``: the goal's side and N; ``counted-turn``: the turns;
-``named-goal``: the name; ...); a register's, over every clause of its examples.
+A clause is read back where the sketch's part equals the generator's meaning
+(navplan.data.forms Meant): the exit's side (the room across: as the exit or as the door across
+the start); the turns' ways in order (a junction passed straight may be read as a straight turn
+or not at all) and, where the ways are right and the words say them, each turn's hall
+crossing, its Nth opening, "at the end"; the goal's side where said, its count (N, from an
+anchor where one was said: the same landmark or room, "after" or "at"), "the last", "at the
+end" (or "the last": the same door), its name; a goal-only request read as one, to the room
+named. A form's clause figure is over the clauses that form says (``ordinal``: the goal's side
+and N; ``counted-turn``: the turns and their counts; ``named-goal``: the name; ...); a
+register's, over every clause of its examples. The table goes to the .md beside the .json, with
+a few misread instructions per form.
 """
 from __future__ import annotations
 
@@ -68,7 +71,9 @@ def clause_checks(meant: Meant, sketch) -> dict[str, bool]:
     if meant.destination:
         out["request"] = bool(sketch.destination) and set(goal.rooms) == set(meant.rooms)
         return out
-    if meant.exit is not None:
+    if meant.exit == "across":       # "the room across": an exit, or a door across the start
+        out["exit"] = sketch.exit == "across" or goal.relation == "across"
+    elif meant.exit is not None:
         out["exit"] = sketch.exit == meant.exit
     if meant.exit != "across":
         out.update(_turns_ok(meant, sketch.turns))
@@ -155,17 +160,37 @@ def readback(n: int, seed: int) -> dict:
     }
 
 
-def print_table(res: dict) -> None:
-    print(f"route search alone on {res['n']} generated instructions (seed {res['seed']}): "
-          f"exact {100 * res['exact']:.1f}%")
+def table_text(res: dict) -> str:
+    lines = [f"Route search alone on {res['n']} generated instructions (seed {res['seed']}): "
+             f"exact plan {100 * res['exact']:.1f}%."]
     for title, rows in (("form", res["per_form"]), ("register", res["per_register"])):
-        print(f"\n| {title} | n | exact plan | clauses read back |\n|---|---:|---:|---:|")
+        lines += ["", f"| {title} | n | exact plan % | clauses read back % |",
+                  "|---|---:|---:|---:|"]
         for k, r in rows.items():
             c = "" if r["clauses"] is None else f"{100 * r['clauses']:.1f}"
-            print(f"| {k} | {r['n']} | {100 * r['exact']:.1f} | {c} |")
-    print("\n| clause | judged | right |\n|---|---:|---:|")
+            lines.append(f"| {k} | {r['n']} | {100 * r['exact']:.1f} | {c} |")
+    lines += ["", "| clause | judged | right % |", "|---|---:|---:|"]
     for k, r in res["per_clause"].items():
-        print(f"| {k} | {r['judged']} | {100 * r['right']:.1f} |")
+        lines.append(f"| {k} | {r['judged']} | {100 * r['right']:.1f} |")
+    return "\n".join(lines) + "\n"
+
+
+def markdown(res: dict) -> str:
+    """The results as a page: how they were made, the tables, and misread instructions."""
+    head = (f"# The route reader on generated users' instructions\n\n"
+            f"`{res['command']}` at commit `{res['commit']}`, {res['date']} "
+            f"({res['seconds']} s). Made by `scripts/generator_readback.py` (its docstring says "
+            f"what each figure counts) from `navplan.data.forms`; the figures are also in "
+            f"`generator-readback.json`. Generated floors and words only: no dev instruction "
+            f"was read to write the generator.\n\n")
+    out = [head + table_text(res), "", "## Misread instructions, a few per form", ""]
+    for form, rows in res["misread"].items():
+        out.append(f"- **{form}**")
+        for m in rows:
+            out.append(f"  - ({m['register']}) \"{m['instruction']}\": gold `{m['gold']}`, "
+                       f"search `{m['search'] or '(none)'}`; clauses misread: "
+                       f"{', '.join(m['clauses_misread']) or 'none'}")
+    return "\n".join(out) + "\n"
 
 
 def main(argv=None) -> int:
@@ -181,9 +206,11 @@ def main(argv=None) -> int:
     res = {"command": command_line("python scripts/generator_readback.py", argv),
            "commit": git_commit(), "date": utc_now(),
            "seconds": round(time.time() - t0, 1), **res}
-    print_table(res)
-    write_atomic(Path(args.json), json.dumps(res, indent=1) + "\n")
-    print(f"\nwrote {args.json}")
+    print(table_text(res))
+    out = Path(args.json)
+    write_atomic(out, json.dumps(res, indent=1) + "\n")
+    write_atomic(out.with_suffix(".md"), markdown(res))
+    print(f"wrote {out} and {out.with_suffix('.md')}")
     return 0
 
 

@@ -252,7 +252,7 @@ def _exit_clause(w: LayoutWalk, names: RoomNames, rng: random.Random, meant: Mea
         f"exit and turn {s}", f"go out and turn {s}", f"leave {said} and go {s}",
         f"step out of {said}, turn {s}", f"come out of the room and head {s}",
         f"turn {s} out of the door", f"go out the door and make a {s}",
-        f"out of {said}, turn {s}", f"exit {said} to the {s}"],
+        f"get out of {said}, turn {s}", f"exit {said} to the {s}"],
         [f"out {s[0].upper()}", f"exit {s}", f"{s[0].upper()} out of {said}", f"out, {s}"],
         [f"you go out from the {kind} and turn to {s} side", f"go outside of room and go to {s}",
          f"exit from {said} and take {s} direction", f"when you go out you turn in {s}"])
