@@ -10,7 +10,10 @@ import pytest
 from navplan.config import Config
 from navplan.data.counting import goal_count, walk_layout
 from navplan.data.dataset import Dataset, Example
+from navplan.data.floorplan import Floor
 from navplan.data.forms import FORMS, REGISTERS, _shortest_count, form_examples, take_forms
+from navplan.data.landmarks import landmark_key
+from navplan.domain import DOOR_EXITS, DOOR_SIDES
 from navplan.errors import NavplanError
 
 from conftest import tiny_config
@@ -72,15 +75,78 @@ def test_counts_follow_the_floors_conventions(drawn):
     assert max(high) >= 7 and min(high) >= 4
 
 
-def test_registers_change_the_words():
-    """The same walk in two registers reads differently; terse is short, spoken has no
-    punctuation, lowercase none capitalised."""
-    for x in take_forms(form_examples(3), 120):
-        text = x.example.instruction
-        if x.register == "spoken":
-            assert not set(text) & set(".,?!;"), text
-        if x.register == "lowercase":
-            assert text == text.lower()
+def _last_run(ex):
+    """The layout, the walk's last corridor run, and the goal door's corridor side."""
+    lay = ex.graph.layout.layout
+    w = walk_layout(lay, ex.start, ex.behaviors, ex.graph)
+    st = w.stretches()[-1]
+    side = DOOR_SIDES[ex.behaviors[-1]]
+    return lay, w, st, w.travel_side(st, side)
+
+
+def _doors_after(lay, st, cs, i):
+    """Doors on corridor side ``cs`` at the run's slots after its ``i``-th, to the goal's."""
+    return sum(1 for s in st.slots[i + 1:] for d in lay.doors_at(st.corridor, s) if d.side == cs)
+
+
+def test_counts_from_an_anchor_start_past_it(drawn):
+    """"the Nth door after the copier / office 12": doors on the goal's side at slots past the
+    anchor's; "the door by the copier": the door at its slot."""
+    anchored = [x for x in drawn if x.meant.relation is not None]
+    assert {x.meant.relation for x in anchored} == {"after", "at"}
+    for x in anchored:
+        ex = x.example
+        lay, w, st, cs = _last_run(ex)
+        landmarks = ex.graph.layout.landmarks
+        if x.meant.landmark:
+            at = [i for i, s in enumerate(st.slots)
+                  if landmark_key(landmarks.get((st.corridor, s), ("",))[0]) == x.meant.landmark]
+        else:
+            at = [i for i, s in enumerate(st.slots) for d in lay.doors_at(st.corridor, s)
+                  if d.room == x.meant.anchor_room and d.side == cs]
+        assert len(at) == 1, ex.instruction
+        if x.meant.relation == "at":
+            assert at[0] == len(st.slots) - 1, ex.instruction
+        else:
+            assert at[0] < len(st.slots) - 1 and _doors_after(lay, st, cs, at[0]) == x.meant.nth
+
+
+def test_a_counted_turn_counts_the_corridors_leaving_that_side_past_the_first_slot(drawn):
+    counted = [x for x in drawn if "counted-turn" in x.forms]
+    assert len(counted) >= 5
+    for x in counted:
+        ex = x.example
+        lay = ex.graph.layout.layout
+        floor = Floor(lay)
+        runs = walk_layout(lay, ex.start, ex.behaviors, ex.graph).stretches()[:-1]
+        # every turn of the walk is said, in order; junctions passed straight may be too
+        said = [t for i, t in enumerate(x.meant.turns) if i not in x.meant.optional_turns]
+        assert len(said) == len(runs), ex.instruction
+        assert any(t[2] and t[2] >= 2 for t in said)
+        for run, (way, hall, nth, _) in zip(runs, said):
+            if nth is None or nth < 2:
+                continue
+            heading = (run.heading + (1 if way == "left" else 3)) % 4
+            assert nth == sum(heading in floor.ways_out(run.corridor, s) for s in run.slots[1:])
+            if run.entry in DOOR_EXITS:   # (after a turn the first slot is the junction itself)
+                assert heading not in floor.ways_out(run.corridor, run.slots[0]), ex.instruction
+
+
+def test_registers_show_in_the_words(drawn):
+    """Spoken has no punctuation, lowercase no capital, terse is short, polite asks, typos
+    misspell: a register is more than its label."""
+    by = {}
+    for x in drawn:
+        by.setdefault(x.register, []).append(x.example.instruction)
+    assert all(not set(t) & set(".,?!;") for t in by["spoken"])
+    assert all(t == t.lower() for t in by["lowercase"])
+    words = {r: sum(len(t.split()) for t in ts) / len(ts) for r, ts in by.items()}
+    assert words["terse"] < 0.5 * words["plain"] < words["long"]
+    assert all(any(w in t.lower() for w in ("please", "could you", "excuse me", "would you",
+                                            "thank", "sorry", "hi", "if you don't mind"))
+               for t in by["polite"])
+    typo_free = {w for r in ("plain", "long") for t in by[r] for w in t.lower().split()}
+    assert all(set(t.lower().split()) - typo_free for t in by["typos"])
 
 
 def test_config_takes_the_forms_mixes():
