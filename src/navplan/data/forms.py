@@ -289,7 +289,8 @@ def _turn_clause(floor: Floor, st: Stretch, b: str, rng: random.Random, digits: 
             "go straight through the intersection", "keep straight at the crossing",
             "continue straight across the junction", "go straight on at the intersection",
             "cross the intersection and keep going"],
-            ["straight", "straight thru", "straight at the crossing"],
+            # ("straight" alone would read as "go on", not as through a junction)
+            ["straight at the crossing", "straight thru junction", "straight at intersection"],
             ["go straight in the crossing", "in the intersection you continue straight"])]
     side = 0 if b == TURN_LEFT else 1
     s = SIDES[side]
@@ -311,7 +312,7 @@ def _turn_clause(floor: Floor, st: Stretch, b: str, rng: random.Random, digits: 
             f"walk past the corridor on your {o}", f"go past the hallway on your {o}",
             f"ignore the corridor on your {o}", f"keep straight past the corridor on the {o}",
             f"go straight through the junction"],
-            [f"past the {o} corridor", "straight at the junction", f"skip the {o}"],
+            [f"past the {o} corridor", "straight at the junction", f"skip the {o} corridor"],
             [f"you pass the corridor of {o} side", f"don't turn in the {o} corridor, go straight"]))
     if immediate:
         meant.turns.append((s, False, None, False))
@@ -654,7 +655,8 @@ def _said_walk(w: LayoutWalk, floor: Floor, names: RoomNames, aim: str, register
         says.append(Say(("straight",), [
             "go straight through the junction", "keep going straight at the crossing",
             "continue straight past the intersection"],
-            ["straight", "straight on"], ["continue straight in the crossing"]))
+            ["straight at junction", "straight thru crossing"],
+            ["continue straight in the crossing"]))
     if form != "named-goal" and rng.random() < 0.2:
         said, place = names.say(w.states[-1], rng)
         say = Say(say.forms + ("named-goal",) + (("place-name",) if place else ()),
