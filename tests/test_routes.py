@@ -468,3 +468,21 @@ def test_the_next_junction_a_turn_is_at_is_not_the_goals_count(floor_maps):
                    "the next junction turn right, and reception is at the end on the right",
                    floor_maps("ashcombe-hall"), "K-92")
     assert s.goal.nth is None and s.goal.rooms == frozenset({"R-91"}), s.describe()
+
+
+def test_a_turn_at_a_counted_corridor_is_one_turn(floor_maps):
+    s = read_route("leave and go left, turn right at the first corridor, then the fifth door on "
+                   "the right", floor_maps("north-wing"), None)
+    assert [(t.direction, t.nth) for t in s.turns] == [("right", 1)], s.describe()
+
+
+def test_skip_the_first_left_and_take_the_second_is_the_second_left(floor_maps):
+    s = read_route("out right, skip the first left and take the second, then the second door "
+                   "on your right", floor_maps("north-wing"), None)
+    assert [(t.direction, t.nth) for t in s.turns] == [("left", 2)], s.describe()
+    assert s.goal.nth == 2 and s.goal.side == 1, s.describe()
+
+
+def test_bring_me_in_a_place_is_where_to_go_not_where_the_robot_is(floor_maps):
+    s = read_route("You bring me in the kitchen.", floor_maps("north-wing"), "O-1")
+    assert s.destination and s.goal.rooms == frozenset({"K-12"}), s.describe()

@@ -155,7 +155,7 @@ class Reader:
         words = _join_apostrophes(words)
         words = self._numbers_in_names(words)
         texts = [w.text for w in words]
-        items = self._scan(texts, start)
+        items = _counted_turns(self._scan(texts, start), texts)
         sketch = self._assemble(items, texts, start)
         sketch.notes = notes
         return sketch
@@ -820,8 +820,10 @@ class Reader:
                                   (start in rooms and it.start == 0)):
             return "start"      # "104 -> out R": a number said first that the start bears
         if any(w in START_CUES for w in before[-2:]) and k <= 2 and not any(
-                items[j].kind in ("turn", "turn_nth", "nth", "hall") for j in range(k)):
-            return "start"
+                items[j].kind in ("turn", "turn_nth", "nth", "hall") for j in range(k)) and \
+                not any(w in ("bring", "take", "lead", "guide", "show", "get")
+                        for w in texts[max(0, it.start - 4):it.start]):
+            return "start"          # "you bring me in the kitchen" is where to go
         prev = items[k - 1] if k > 0 else None
         if prev is not None and prev.kind == "relation" and prev.end >= it.start - 2:
             return "anchor"
@@ -986,6 +988,35 @@ class Reader:
                 return Anchor(" ".join(texts[it.start:it.end]), rooms=it.extra["rooms"],
                               kind=it.extra["kind"] if not it.extra["rooms"] else None)
         return None
+
+
+def _counted_turns(items: list[Item], texts: list[str]) -> list[Item]:
+    """Turns whose place is counted in words around them: "turn right at the first corridor"
+    (one turn, at the first opening on the right, not a turn and then another), and "skip the
+    first left and take the second" (the second opening on the left)."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        it = items[k]
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        if it.kind == "turn" and it.side is not None and nxt is not None and \
+                nxt.kind == "nth" and nxt.noun == "corridor" and nxt.side in (None, it.side) \
+                and all(w in ("at", "the", "into", "onto", "down", "on") for w in
+                        texts[it.end:nxt.start]) and it.end < nxt.start:
+            out.append(Item("turn_nth", it.start, nxt.end, side=it.side, n=nxt.n))
+            k += 2
+            continue
+        if it.kind == "negate" and nxt is not None and nxt.kind == "nth" and \
+                nxt.side is not None and nxt.noun is None and k + 2 < len(items):
+            then = items[k + 2]
+            if then.kind in ("turn_nth", "nth") and then.side is None and then.noun is None \
+                    and then.n and then.start - nxt.end <= 4:
+                out.append(Item("turn_nth", it.start, then.end, side=nxt.side, n=then.n))
+                k += 3
+                continue
+        out.append(it)
+        k += 1
+    return out
 
 
 def _side_before_hall(items: list[Item], hall: Item, texts: list[str]) -> None:
