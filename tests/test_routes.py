@@ -486,3 +486,9 @@ def test_skip_the_first_left_and_take_the_second_is_the_second_left(floor_maps):
 def test_bring_me_in_a_place_is_where_to_go_not_where_the_robot_is(floor_maps):
     s = read_route("You bring me in the kitchen.", floor_maps("north-wing"), "O-1")
     assert s.destination and s.goal.rooms == frozenset({"K-12"}), s.describe()
+
+
+def test_go_in_on_the_right_is_the_door_not_a_turn(floor_maps):
+    s = read_route("leave and go left, then walk to the end and go in on the right",
+                   floor_maps("north-wing"), None)
+    assert not s.turns and s.goal.side == 1 and s.goal.at_end, s.describe()

@@ -367,6 +367,11 @@ class Reader:
                                                                          "beside", "there",
                                                                          "here", "away"}:
                 pass                      # "right after the kitchen": immediately, no side
+            elif t in ("go", "walk", "head", "step", "get") and nxt(i) in ("in", "inside") and \
+                    nxt(i, 2) in ("on", "at", "there", "here", "", ",", ".", "and", "then"):
+                items.append(Item("enter", i, i + 2))     # "go in on the right": the door
+                i += 2
+                continue
             elif t in TURN_VERBS or t in ("left", "right") or t in ("l", "r", "lt", "rt"):
                 it = self._turn(texts, i)
                 if it is not None and any(i < s < it.end for s in names):
