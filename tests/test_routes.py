@@ -492,3 +492,9 @@ def test_go_in_on_the_right_is_the_door_not_a_turn(floor_maps):
     s = read_route("leave and go left, then walk to the end and go in on the right",
                    floor_maps("north-wing"), None)
     assert not s.turns and s.goal.side == 1 and s.goal.at_end, s.describe()
+
+
+def test_terse_counts_of_doors_by_side_letter(floor_maps):
+    s = read_route("exit right - right - left - pass 4 L, next one", floor_maps("north-wing"),
+                   None)
+    assert s.goal.nth == 5 and s.goal.side == 0, s.describe()

@@ -442,6 +442,9 @@ class Reader:
         noun, end = _noun_after(texts, j + 1)
         if noun is None and j + 1 < len(texts) and _fold(texts[j + 1]) in self.room_nouns:
             noun, end = "door", j + 2
+        if noun is None and j + 1 < len(texts) and texts[j + 1] in ("l", "r"):
+            # terse: "pass 4 L, next one", "skip 1 R, then in": doors on that side
+            return Item("count", i, j + 2, n=value, noun="door", side=SIDES[texts[j + 1]])
         if noun is None:
             if texts[j - 1] in ("#1",):      # "skip the first two"
                 return Item("count", i, j + 1, n=value, noun="door")
