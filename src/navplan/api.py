@@ -27,6 +27,7 @@ translates the others.
 """
 from __future__ import annotations
 
+import dataclasses
 import threading
 from pathlib import Path
 from typing import Any, Sequence
@@ -42,9 +43,10 @@ from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
-from .maps.graph import declared_kinds, node_aliases, node_parts
+from .maps.closures import CLOSURE_HELP, Closures, parse_closures
+from .maps.graph import declared_kinds, node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
-from .maps.route import route_to
+from .maps.route import route_to, shortest_plan
 from .paths import BUNDLED_MODEL
 from .routes.search import search_routes
 from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
@@ -53,7 +55,7 @@ from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN
 
 # What every app imports from here, a request's and an answer's pieces among them (their
 # homes: navplan.request, navplan.answer, navplan.alternatives).
-__all__ = ["ALTERNATIVES", "DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS", "MAX_TOKENS",
+__all__ = ["ALTERNATIVES", "CLOSURE_HELP", "DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS", "MAX_TOKENS",
            "MAX_WORD_CHARS", "BUNDLED_MODEL", "Navigator", "Prepared", "Result", "answer_types",
            "as_map", "attention_dict", "check_alternatives", "default_model_path",
            "instruction_tokens", "plan_json", "plan_warnings", "resolve_start", "route"]
@@ -72,15 +74,22 @@ def default_model_path() -> Path:
 ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, not decoded
 
 
-def route(map, to: str, start: str | None = None, *, start_pose: dict | None = None) -> Result:
+def route(map, to: str, start: str | None = None, *, start_pose: dict | None = None,
+          closed=None) -> Result:
     """The shortest executable plan from ``start`` (or ``start_pose``) to the place ``to``
     (a room, a named place, a kind of room: :mod:`navplan.maps.route`), as an answer of the
     same shape as a translation's. Nothing is read from words, so ``confidence`` is 1 (the plan
     is certain to get there on this map), ``instruction`` is empty and ``decoder`` is
-    ``"route"``; ``warnings`` say which room a kind of room was read as."""
+    ``"route"``; ``warnings`` say which room a kind of room was read as. ``closed``: closures
+    the plan avoids (:mod:`navplan.maps.closures`); a warning names those the shortest plan
+    without them would have gone through, and a NavplanError says where none gets there."""
     m = as_map(map)
     start, located = resolve_start(m, start, start_pose)
-    behaviors, how, notes = route_to(m, start, to)
+    closures = parse_closures(closed, m, start)
+    if closures:
+        behaviors, how, notes = route_around(closures, start, to)
+    else:
+        behaviors, how, notes = route_to(m, start, to)
     walk = m.walk(start, behaviors)
     nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
     poses, route_ids, places = plan_poses(m, nodes)
@@ -95,6 +104,39 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
         step_confidence=1.0, start_pose=located,
         alternatives=[alternative(m, start, behaviors, 1.0, 0.0)], destination=how)
 
+
+
+def route_around(closures: Closures, start: str, to: str) -> tuple[list[str], str, list[str]]:
+    """:func:`~navplan.maps.route.route_to` on the map without the closed steps, with a note
+    naming the closures the shortest plan would have gone through."""
+    m = closures.map
+    try:
+        behaviors, how, notes = route_to(closures.closed_map(), start, to)
+    except NavplanError as e:
+        raise NavplanError(f"{e.message} with the closures ({closures.describe()})",
+                           token=e.token) from None
+    try:
+        direct = route_to(m, start, to)[0]
+    except NavplanError:
+        direct = None
+    hit = closures.crossed(start, direct) if direct is not None else []
+    if hit:
+        notes = notes + [f"the shortest way goes through {closures.describe(hit)}, which is "
+                         f"closed: the plan goes around it"]
+    return behaviors, how, notes
+
+
+def closure_warning(closures: Closures, hit, goal: str | None, around: bool) -> str:
+    """What an answer says where the words lead through closures: the plan goes around them
+    (``around``), or no way around them reaches ``goal``."""
+    said = closures.describe(hit)
+    verb = "is" if len(hit) == 1 else "are"
+    if around:
+        return (f"the way the instruction describes goes through {said}, which {verb} "
+                f"closed: the plan goes around it" + (f" to {goal}" if goal else ""))
+    return (f"the way the instruction describes goes through {said}, which {verb} closed, "
+            f"and no way around it reaches {goal or 'where the instruction leads'}: there is "
+            f"no plan (the plan shown is the instruction's, not executable past the closure)")
 
 
 def reading_warnings(reading: dict) -> list[str]:
@@ -177,12 +219,14 @@ class Navigator:
     # ------------------------------------------------------------------ validation
 
     def prepare(self, instruction: str, map, start: str | None = None,
-                start_pose: dict | None = None, decoder=DEFAULT_DECODER) -> Prepared:
+                start_pose: dict | None = None, decoder=DEFAULT_DECODER,
+                closed=None) -> Prepared:
         """Validate one request. The start is a node name, or ``start_pose`` {x, y, yaw}
         (metres and radians in the map frame of a layout map: the node the robot stands at or
         faces, :func:`navplan.maps.poses.locate`). ``decoder``: the one that will answer it
         (a name or a DecodeSpec), which decides what an instruction the model cannot read
-        at all may still get."""
+        at all may still get. ``closed``: closure tokens (:data:`CLOSURE_HELP`) every plan
+        must avoid."""
         tokens = instruction_tokens(instruction)
         # An instruction without one word the model knows (emoji, another language, only
         # digits and punctuation: "[1,2,3]") would still decode to a confident-looking plan
@@ -207,6 +251,7 @@ class Navigator:
                 (" ..." if len(named) > 12 else "")
             raise NavplanError(f"start node is not in map {shown_token(str(m.name or '?'))} "
                                f"(its nodes: {shown})", token=start)
+        closures = parse_closures(closed, m, start)
         warnings = []
         # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
         unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
@@ -248,7 +293,7 @@ class Navigator:
         known = frozenset(t for t in tokens if self.vocabs.knows(t) and t.isalpha()
                           and t not in FUNCTION_WORDS)
         return Prepared(instruction, tokens, m, start, warnings, known, located,
-                        unknown_places)
+                        unknown_places, closures or None)
 
     @staticmethod
     def _unreadable(tokens: list[str]) -> NavplanError:
@@ -263,20 +308,21 @@ class Navigator:
     def translate(self, instruction: str, map, start: str | None = None,
                   decoder=DEFAULT_DECODER, attention: bool = False, *,
                   start_pose: dict | None = None, alternatives: int = DEFAULT_ALTERNATIVES,
-                  **settings) -> Result:
+                  closed=None, **settings) -> Result:
         """One instruction from ``start`` (a node) or ``start_pose`` ({x, y, yaw} on a layout
-        map); ``alternatives``: how many plans the answer lists, the plan first."""
-        return self.run([self.prepare(instruction, map, start, start_pose, decoder)], decoder,
-                        attention, alternatives=alternatives, **settings)[0]
+        map); ``alternatives``: how many plans the answer lists, the plan first; ``closed``:
+        closures every plan avoids (``["C-2@3-5", "O-4"]``, :mod:`navplan.maps.closures`)."""
+        return self.run([self.prepare(instruction, map, start, start_pose, decoder, closed)],
+                        decoder, attention, alternatives=alternatives, **settings)[0]
 
     def route(self, map, to: str, start: str | None = None, *,
-              start_pose: dict | None = None) -> Result:
+              start_pose: dict | None = None, closed=None) -> Result:
         """:func:`route`: the shortest executable plan to a named place (no model needed)."""
-        return route(map, to, start, start_pose=start_pose)
+        return route(map, to, start, start_pose=start_pose, closed=closed)
 
     def translate_many(self, items: Sequence[tuple[str, Any, str]], decoder=DEFAULT_DECODER,
                        attention: bool = False, batch_size: int = 64, errors: str = "raise",
-                       **settings) -> list:
+                       closed=None, **settings) -> list:
         """Translate ``(instruction, map, start)`` triples as batches; maps given as paths or
         objects are loaded once each. ``decoder``: a name (``config.DECODERS``) or a
         :class:`~navplan.decode.DecodeSpec`; ``settings``: beam search's (``beam=3``,
@@ -286,7 +332,8 @@ class Navigator:
         is a NavplanError that names it (``item 3: ...``). ``errors="raise"`` (the default)
         raises the first one and translates nothing; ``errors="return"`` translates the other
         items and puts each bad item's NavplanError in its place of the returned list, as
-        ``navplan translate --file`` reports a bad line and translates the rest."""
+        ``navplan translate --file`` reports a bad line and translates the rest. ``closed``:
+        closures every item's plan avoids (each item's map reads them)."""
         if errors not in ("raise", "return"):
             raise NavplanError(f"errors must be 'raise' or 'return', not {errors!r}")
         if isinstance(items, (str, bytes, dict)) or not hasattr(items, "__iter__"):
@@ -313,7 +360,7 @@ class Navigator:
                 # a start is a node name, or a pose {x, y, yaw} on a layout map
                 pose = start if isinstance(start, dict) else None
                 prepared.append(self.prepare(instruction, loaded[key],
-                                             None if pose else start, pose, decoder))
+                                             None if pose else start, pose, decoder, closed))
                 slots.append(i)
                 out.append(None)
             except NavplanError as e:
@@ -340,16 +387,100 @@ class Navigator:
         for b in range(0, len(prepared), batch_size):
             out.extend(self._run_batch(prepared[b:b + batch_size], spec, attention,
                                        attention_limit, k))
+        if any(p.closures for p in prepared):
+            self._around_closures(prepared, out, spec, attention, attention_limit, k,
+                                  batch_size)
         return out
 
+    def _around_closures(self, prepared, out, spec, attention, attention_limit, k,
+                         batch_size) -> None:
+        """Answers that avoid the requests' closures, in place. A plan the words lead to
+        without closures that avoids them all is the answer as it was (its alternatives that
+        run into one are dropped); one that runs into a closure is decoded again on the map
+        without the closed steps (the mask and the route search avoid them), and that plan
+        is the answer where it ends where the words led, else the shortest plan there that
+        avoids them, else none: the answer says which closures were in the way."""
+        blocked = []
+        for i, (p, r) in enumerate(zip(prepared, out)):
+            if not p.closures:
+                continue
+            if p.closures.crossed(p.start, r.behaviors):
+                blocked.append(i)
+            else:
+                r.alternatives = [a for a in r.alternatives
+                                  if not p.closures.crossed(p.start, a["behaviors"])]
+        for b in range(0, len(blocked), batch_size):
+            chunk = blocked[b:b + batch_size]
+            again = self._run_batch([prepared[i] for i in chunk], spec, attention,
+                                    attention_limit, k,
+                                    [prepared[i].closures.closed_map() for i in chunk])
+            for i, around in zip(chunk, again):
+                out[i] = self._closed_answer(prepared[i], out[i], around)
+
+    def _closed_answer(self, p: Prepared, words: Result, around: Result) -> Result:
+        """The answer to ``p`` whose words' plan (``words``) runs into a closure, from the
+        plan decoded on the map without the closed steps (``around``)."""
+        closures = p.closures
+        hit = closures.crossed(p.start, words.behaviors)
+        goal = words.end if words.executable and words.end_room is not None else None
+        if goal is None or around.end_nodes == [goal]:
+            around.warnings.append(closure_warning(closures, hit, goal and node_name(goal),
+                                                   True))
+            return around
+        detour = shortest_plan(closures.closed_map(), p.start, [goal])
+        if detour is not None:
+            return self._detour_answer(p, words, detour, closure_warning(
+                closures, hit, node_name(goal), True))
+        # no way around: the words' plan, walked on the closed map (it stops at the closure),
+        # so that no interface takes it for an executable plan
+        walk = closures.closed_map().walk(p.start, words.behaviors)
+        nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
+        poses, route_ids, places = plan_poses(p.map, nodes)
+        words.nodes, words.executable, words.failed_at = nodes, False, walk.failed_at
+        words.end_nodes, words.poses, words.route, words.places = [], poses, route_ids, places
+        words.confidence, words.alternatives, words.clarify = 0.0, [], None
+        words.warnings.append(closure_warning(closures, hit, node_name(goal), False))
+        return words
+
+    def _detour_answer(self, p: Prepared, words: Result, behaviors: list[str],
+                       warning: str) -> Result:
+        """The shortest plan around the closures to where the words led, as an answer: its
+        score read back by the model; its confidence the words' answer's (how sure it is of
+        where they lead), since the way there is the map's, not the words'."""
+        # torch, and the modules that load it: only where a model is run
+        import torch
+        from .data.batch import make_batch
+        from .decode import encode
+        from .decode.plan import Plan
+        from .decode.score import confidence, plan_step_log_probs
+        batch = make_batch([p], self.vocabs, self._batch_cache, device=self.device)
+        with self._lock, torch.inference_mode():
+            memory = encode(self.model, batch, self._graph_cache)
+            steps = plan_step_log_probs(self.model, batch, [Plan(list(behaviors))], memory)[0]
+        log_prob = float(sum(steps))
+        walk = p.map.walk(p.start, behaviors)
+        nodes = [sorted(f) if len(f) > 1 else next(iter(f)) for f in walk.frontiers]
+        poses, route_ids, places = plan_poses(p.map, nodes)
+        return dataclasses.replace(
+            words, behaviors=list(behaviors), nodes=nodes, executable=walk.executable,
+            failed_at=walk.failed_at, end_nodes=sorted(walk.end_nodes), log_prob=log_prob,
+            step_confidence=confidence(log_prob, len(steps)), poses=poses, route=route_ids,
+            places=places, in_words=plan_in_words(p.map, p.start, behaviors),
+            warnings=list(words.warnings) + [warning], clarify=None, reading=None,
+            alternatives=[alternative(p.map, p.start, behaviors, words.confidence, log_prob)])
+
     def _run_batch(self, prepared, spec, attention, attention_limit=None,
-                   k: int = DEFAULT_ALTERNATIVES) -> list[Result]:
+                   k: int = DEFAULT_ALTERNATIVES, mask_maps=None) -> list[Result]:
         # torch, and the modules that load it: only where a model is run
         import torch
         from .data.batch import make_batch
         from .decode import decode, encode
         from .decode.score import confidence, plan_step_log_probs
         batch = make_batch(prepared, self.vocabs, self._batch_cache, device=self.device)
+        if mask_maps is not None:
+            # the maps without the closed steps: what the mask and the route search walk (the
+            # encoder reads the map as built)
+            batch.maps = list(mask_maps)
         with self._lock, torch.inference_mode():
             # encoded once: the decoder reads this memory, the answer its attention weights
             memory = encode(self.model, batch, self._graph_cache)

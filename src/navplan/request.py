@@ -17,6 +17,7 @@ from .data.tokenize import shown as shown_token, tokenize
 from .domain import ACROSS, DOOR_ENTRIES
 from .errors import NavplanError
 from .maps.graph import Map
+from .maps.closures import Closures
 from .maps.mapfile import load_map, map_from_obj
 from .maps.poses import locate
 
@@ -41,6 +42,8 @@ class Prepared:
     # the map's places the model reads as <unk> (said on an answer only where they matter:
     # unknown_names_warning)
     unknown_places: tuple = ()
+    # the parts of the map the plan must avoid (maps.closures.parse_closures); None: none given
+    closures: Closures | None = None
 
 
 def as_map(m) -> Map:

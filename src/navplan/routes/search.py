@@ -54,17 +54,26 @@ class RouteSearch:
 def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
                   ) -> RouteSearch | None:
     """The sketch of ``instruction`` and the ``k`` walks from ``start`` that fit it best; None
-    on a map without corridor positions (a graph map: nothing to count on)."""
+    on a map without corridor positions (a graph map: nothing to count on).
+
+    ``m`` may be a map with closures (:meth:`navplan.maps.closures.Closures.closed_map`): the
+    words are read and the doors counted on the map as built (a closed door is still a door
+    one passes), and the walks through a closure are dropped."""
+    closed = m if getattr(m, "closures", None) is not None else None
+    if closed is not None:
+        m = closed.open_map
     view = corridor_view(m)
     if view is None or (start not in view.exits and start not in view.stops):
         return None
     sketch = read_route(instruction, m, start)
     walks = enumerate_walks(view, start, max_turns=MAX_TURNS)
+    if closed is not None:
+        walks = [w for w in walks if closed.walk(start, w.behaviors).executable]
     ranked = ranked_walks(sketch, walks, view)
     out = RouteSearch(sketch, walks=len(walks), fits={w.behaviors: f for w, f in ranked},
                       drawn=getattr(m, "layout", None) is not None)
     if sketch.destination:
-        planned = _route_to_goal(sketch, m, start)
+        planned = _route_to_goal(sketch, closed or m, start)
         if planned is not None:
             behaviors, how = planned
             out.destination = how
