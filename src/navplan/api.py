@@ -111,7 +111,7 @@ def route_around(closures: Closures, start: str, to: str) -> tuple[list[str], st
     naming the closures the shortest plan would have gone through."""
     m = closures.map
     try:
-        behaviors, how, notes = route_to(closures.closed_map(), start, to)
+        behaviors, how, notes = route_to(m, start, to, walk_on=closures.closed_map())
     except NavplanError as e:
         raise NavplanError(f"{e.message} with the closures ({closures.describe()})",
                            token=e.token) from None

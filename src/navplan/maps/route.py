@@ -120,15 +120,19 @@ def shortest_plan(m: Map, start: str, targets) -> list[str] | None:
     return None
 
 
-def route_to(m: Map, start: str, to: str) -> tuple[list[str], str, list[str]]:
+def route_to(m: Map, start: str, to: str, walk_on: Map | None = None
+             ) -> tuple[list[str], str, list[str]]:
     """(behaviors, how ``to`` was read, notes) of the shortest plan from ``start`` to ``to``;
-    with a kind of room, the nearest of them (the notes say which others there are)."""
+    with a kind of room, the nearest of them (the notes say which others there are).
+    ``walk_on``: the map the plan walks where not ``m`` (``m`` without its closed steps,
+    navplan.maps.closures: the places are read on ``m``)."""
     targets, how = destinations(m, to)
     if start not in m.nodes:
         raise NavplanError(f"start node is not in map {m.name or '?'}", token=start)
-    plans = {t: shortest_plan(m, start, [t]) for t in targets}
+    walked = m if walk_on is None else walk_on
+    plans = {t: shortest_plan(walked, start, [t]) for t in targets}
     if how.startswith("place") and len(targets) > 1:      # a slot: either heading will do
-        plans = {"|".join(targets): shortest_plan(m, start, targets)}
+        plans = {"|".join(targets): shortest_plan(walked, start, targets)}
     reachable = {t: p for t, p in plans.items() if p is not None}
     if not reachable:
         raise NavplanError(f"no executable plan from {start} reaches {how} on map "

@@ -73,7 +73,7 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     out = RouteSearch(sketch, walks=len(walks), fits={w.behaviors: f for w, f in ranked},
                       drawn=getattr(m, "layout", None) is not None)
     if sketch.destination:
-        planned = _route_to_goal(sketch, closed or m, start)
+        planned = _route_to_goal(sketch, m, start, closed)
         if planned is not None:
             behaviors, how = planned
             out.destination = how
@@ -88,15 +88,17 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     return out
 
 
-def _route_to_goal(sketch: Sketch, m: Map, start: str) -> tuple[tuple[str, ...], str] | None:
-    """The shortest plan to the place a goal-only request names, as ``navplan route`` plans it."""
+def _route_to_goal(sketch: Sketch, m: Map, start: str, closed: Map | None = None
+                   ) -> tuple[tuple[str, ...], str] | None:
+    """The shortest plan to the place a goal-only request names, as ``navplan route`` plans it
+    (on ``closed``, the map without its closed steps, where there are closures)."""
     goal = sketch.goal
     rooms = sorted(r for r in goal.rooms if r != start)
     to = rooms[0] if len(rooms) == 1 else (goal.kind if not rooms and goal.kind else None)
     if to is None:
         return None
     try:
-        behaviors, how, _ = route_to(m, start, to)
+        behaviors, how, _ = route_to(m, start, to, walk_on=closed)
     except NavplanError:
         return None
     return tuple(behaviors), how

@@ -8,7 +8,7 @@ from ...api import plan_json, route
 from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from .cmd_translate import format_result
-from .common import add_start_args
+from .common import add_closed_arg, add_start_args
 
 
 def register(sub) -> None:
@@ -22,6 +22,7 @@ def register(sub) -> None:
     add_start_args(p, "start node, e.g. O-1")
     p.add_argument("--to", required=True, metavar="PLACE",
                    help="where to go: a room, a named place, 'office 3', 'kitchen'")
+    add_closed_arg(p)
     p.add_argument("--json", action="store_true", help="print the answer as JSON")
     p.set_defaults(func=run)
 
@@ -30,6 +31,6 @@ def run(args) -> int:
     if (args.start is None) == (args.start_pose is None):
         raise NavplanError("give --start NODE or --start-pose X,Y,YAW (one of them)")
     m = load_map(args.map)
-    r = route(m, args.to, args.start, start_pose=args.start_pose)
+    r = route(m, args.to, args.start, start_pose=args.start_pose, closed=args.closed)
     print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
     return 0

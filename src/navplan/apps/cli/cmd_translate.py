@@ -11,11 +11,12 @@ from ...api import DEFAULT_ALTERNATIVES, Navigator, instruction_tokens, plan_jso
 from ...config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown
 from ...errors import NavplanError
+from ...maps.closures import parse_closures
 from ...maps.mapfile import load_map
 from ...progress import stage, stages
 from ..instructions import read_instruction_file
-from .common import (add_beam_args, add_device_arg, add_start_args, alternatives_int,
-                     beam_settings, threads_int, write_whole)
+from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
+                     alternatives_int, beam_settings, threads_int, write_whole)
 
 
 FILE_CHUNK = 64   # --file lines decoded (and then printed) together: one batch
@@ -38,6 +39,7 @@ def register(sub) -> None:
     p.add_argument("--decoder", choices=DECODERS, default=DEFAULT_DECODER,
                    help=f"decoding strategy (default: {DEFAULT_DECODER})")
     add_beam_args(p)
+    add_closed_arg(p)
     p.add_argument("--attention", action="store_true", help="include attention weights (JSON)")
     p.add_argument("--json", action="store_true", help="print JSON (one object a line with --file)")
     p.add_argument("--threads", type=threads_int, default=1, help="torch threads (default 1)")
@@ -97,6 +99,7 @@ def run(args) -> int:
     # One line on a terminal naming the stage, once a big map has taken a few seconds
     with stages(f"translating on {Path(args.map).name}"):
         m = load_map(args.map)
+        parse_closures(args.closed, m)     # a bad token is said before the model loads
         stage("loading the model")
         nav = Navigator.load(args.model, threads=args.threads, device=args.device)
         spec = nav.decode_spec(args.decoder, **beam_settings(args))
@@ -104,7 +107,8 @@ def run(args) -> int:
             stage("translating")
             r = nav.translate(args.instruction, m, args.start, decoder=spec,
                               attention=args.attention, start_pose=args.start_pose,
-                              alternatives=args.alternatives or DEFAULT_ALTERNATIVES)
+                              alternatives=args.alternatives or DEFAULT_ALTERNATIVES,
+                              closed=args.closed)
     if args.file is None:
         print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
@@ -127,7 +131,7 @@ def run(args) -> int:
                     ln.error = "no start node: write START<TAB>instruction or give --start"
                     continue
                 try:
-                    prepared.append(nav.prepare(ln.text, m, start, pose, spec))
+                    prepared.append(nav.prepare(ln.text, m, start, pose, spec, args.closed))
                     good.append(ln)
                 except NavplanError as e:
                     ln.error = str(NavplanError(e.message, token=e.token))

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from ...config import GRAPH_MODES, PROTOCOLS, THREADS, Range, flag_of
 from ...errors import NavplanError
+from ...maps.closures import CLOSURE_HELP
 
 
 def add_data_arg(p: argparse.ArgumentParser) -> None:
@@ -255,6 +256,13 @@ def add_start_args(p: argparse.ArgumentParser, start_help: str) -> None:
                    help="the robot's pose in the map frame of a layout map (metres, radians): "
                         "the start is the room or corridor slot it stands at or faces (a "
                         "negative x: --start-pose=-1.5,2,0)")
+
+
+def add_closed_arg(p: argparse.ArgumentParser) -> None:
+    """--closed TOKEN[,TOKEN...], repeatable: the closures every plan avoids
+    (navplan.maps.closures; each token is checked against the map)."""
+    p.add_argument("--closed", metavar="TOKEN", action="append", default=None,
+                   help=CLOSURE_HELP + "; several: repeat the flag or separate them by commas")
 
 
 def write_whole(text: str) -> None:
