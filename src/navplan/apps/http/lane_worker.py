@@ -69,8 +69,8 @@ class LaneProcess(WorkerProcess):
 # field added to POST /translate and not passed on here), answered as one, not ignored.
 _FIELDS = {
     "translate": {"task", "instruction", "map", "start", "start_pose", "alternatives",
-                  "decoder", "attention", "attention_limit"},
-    "route": {"task", "map", "to", "start", "start_pose"},
+                  "decoder", "attention", "attention_limit", "closed"},
+    "route": {"task", "map", "to", "start", "start_pose", "closed"},
 }
 
 
@@ -102,10 +102,11 @@ def answer_one(nav, req: dict) -> tuple[str, object]:
             raise RuntimeError(f"the large-map worker does not read {sorted(unknown)}")
         m = map_from_obj(req["map"], source="map")
         if req["task"] == "route":
-            r = route(m, req["to"], req.get("start"), start_pose=req.get("start_pose"))
+            r = route(m, req["to"], req.get("start"), start_pose=req.get("start_pose"),
+                      closed=req.get("closed"))
         else:
             prepared = nav.prepare(req["instruction"], m, req.get("start"),
-                                   req.get("start_pose"), req["decoder"])
+                                   req.get("start_pose"), req["decoder"], req.get("closed"))
             r = nav.run([prepared], req["decoder"], req["attention"],
                         attention_limit=req["attention_limit"],
                         alternatives=req.get("alternatives", DEFAULT_ALTERNATIVES))[0]

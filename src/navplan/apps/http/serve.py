@@ -4,10 +4,12 @@
                       "O-1" (or "start_pose": {x, y, yaw} on a layout map), "decoder":
                       "masked", "attention": false, "alternatives": 3, and for beam search
                       optionally "beam": 3, "alpha": 1.0, "require_room": false (left out:
-                      the model's dev-chosen settings, GET /healthz model.decoding)}
+                      the model's dev-chosen settings, GET /healthz model.decoding), "closed":
+                      ["C-2@3-5", "O-4"] (closures every plan avoids)}
                       ->  the plan as JSON
-    POST /route      {"map": ..., "to": "kitchen", "start": "O-1" | "start_pose": {...}} -> the
-                      shortest executable plan there, as /translate answers (no model runs)
+    POST /route      {"map": ..., "to": "kitchen", "start": "O-1" | "start_pose": {...},
+                      "closed": [...]} -> the shortest executable plan there, as /translate
+                      answers (no model runs)
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
     GET  /           a web page over these (navplan.apps.http.webui: the page and the JSON it reads)
@@ -60,6 +62,7 @@ from ...config import DECODERS, DEFAULT_DECODER
 from ...decode.dispatch import ALPHAS, BEAM_WIDTHS
 from ...domain import BEHAVIORS, KINDS
 from ...errors import NavplanError
+from ...maps.closures import CLOSURE_HELP, MAX_CLOSURES, MAX_TOKEN_CHARS
 from ...maps.mapfile import map_from_obj
 from .check_worker import CHECK_BUDGET_S, MapChecker
 from .guard import HostCheck
@@ -102,6 +105,12 @@ class StartPose(BaseModel):
                                                             "from +x")
 
 
+# The closures of a request: tokens checked against its map by navplan.maps.closures (a token
+# that names nothing there is a 422 naming it).
+Closed = Annotated[list[Annotated[str, Field(max_length=MAX_TOKEN_CHARS)]] | None,
+                   Field(max_length=MAX_CLOSURES)]
+
+
 class RouteRequest(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
     map: Union[str, InlineMap] = Field(..., description="a registered map name, or an inline "
@@ -111,6 +120,7 @@ class RouteRequest(BaseModel):
         "(kitchen: the nearest)"))
     start: str | None = Field(None, max_length=200, description="start node (or start_pose)")
     start_pose: StartPose | None = Field(None, description="the robot's pose instead of start")
+    closed: Closed = Field(None, description=CLOSURE_HELP + " (a bad token: 422 naming it)")
 
 
 class TranslateRequest(BaseModel):
@@ -145,6 +155,7 @@ class TranslateRequest(BaseModel):
     require_room: bool | None = Field(None, description=(
         "a plan may only end where the robot can be in a room (beam decoder only; default: "
         "the model's dev-chosen setting)"))
+    closed: Closed = Field(None, description=CLOSURE_HELP + " (a bad token: 422 naming it)")
 
 
 class Issue(BaseModel):
@@ -650,7 +661,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                     "detail": f"no map named {req.map!r} (registered: "
                               f"{', '.join(sorted(maps)) or 'none'}; or send a map object)"})
             prepared = navigator.prepare(req.instruction, maps[req.map], req.start, pose,
-                                         req.decoder)
+                                         req.decoder, req.closed)
         elif lane is not None and estimated_triplets(req.map) > large_triplets:
             # a big inline map: read and decoded in the lane's own process, off this one's
             # interpreter lock (the instruction is checked here first: no trip for a bad one)
@@ -660,12 +671,13 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             return await unless_stopping(stopping, lane.translate({
                 "instruction": req.instruction, "map": req.map, "start": req.start,
                 "start_pose": pose, "alternatives": req.alternatives or DEFAULT_ALTERNATIVES,
-                "decoder": spec, "attention": req.attention, "attention_limit": max_attention}))
+                "decoder": spec, "attention": req.attention, "attention_limit": max_attention,
+                "closed": req.closed}))
         else:
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
                 return navigator.prepare(req.instruction, map_from_obj(req.map, source="map"),
-                                         req.start, pose, req.decoder)
+                                         req.start, pose, req.decoder, req.closed)
             prepared = await unless_stopping(stopping, asyncio.to_thread(prepare_inline))
         spec = navigator.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
                                      require_room=req.require_room)
@@ -688,12 +700,14 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             # reading a big inline map is seconds of Python: in the lane's process, as for
             # /translate, off this one's interpreter lock
             return await unless_stopping(stopping, lane.route({
-                "map": req.map, "to": req.to, "start": req.start, "start_pose": pose}))
+                "map": req.map, "to": req.to, "start": req.start, "start_pose": pose,
+                "closed": req.closed}))
 
         def plan():
             m = maps[req.map] if isinstance(req.map, str) else map_from_obj(req.map,
                                                                              source="map")
-            return plan_json(m.name, route(m, req.to, req.start, start_pose=pose))
+            return plan_json(m.name, route(m, req.to, req.start, start_pose=pose,
+                                           closed=req.closed))
         return await unless_stopping(stopping, asyncio.to_thread(plan))
 
     if max_body or body_timeout_s is not None:

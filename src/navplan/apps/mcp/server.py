@@ -1,8 +1,8 @@
 """navplan for LLM agents: a Model Context Protocol server (the official ``mcp`` SDK) with a
 few narrow, typed tools over the same :class:`~navplan.api.Navigator` every interface calls.
 
-    translate      instruction, map, start or start_pose  -> the answer of POST /translate
-    route          map, to, start or start_pose           -> the same answer, without words
+    translate      instruction, map, start or start_pose, closed -> the answer of POST /translate
+    route          map, to, start or start_pose, closed   -> the same answer, without words
     describe_plan  map, start, behaviors                  -> the plan in words, and where it ends
     list_places    map                                    -> its rooms and named places, poses
     check_map      text, format                           -> `navplan map check`'s problems
@@ -36,6 +36,7 @@ from ...config import DECODERS, DEFAULT_DECODER
 from ...describe import plan_in_words
 from ...domain import BEHAVIORS
 from ...errors import NavplanError
+from ...maps.closures import CLOSURE_HELP, MAX_CLOSURES, MAX_TOKEN_CHARS
 from ...maps.graph import natural_key, node_name
 from ...maps.mapfile import FORMATS, check_text
 from ...maps.poses import geometry_of
@@ -111,6 +112,8 @@ MapName = Annotated[str, Field(description="the name of a map the server was sta
 StartNode = Annotated[str | None, Field(description="the start node, e.g. O-3 (or give "
                                                     "start_pose)", max_length=200)]
 Behavior = Literal[BEHAVIORS]  # type: ignore[valid-type]
+Closed = Annotated[list[Annotated[str, Field(max_length=MAX_TOKEN_CHARS)]] | None,
+                   Field(max_length=MAX_CLOSURES, description=CLOSURE_HELP)]
 
 
 def build_server(navigator: Navigator, maps: dict) -> MCPServer:
@@ -141,12 +144,12 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                   map: MapName, start: StartNode = None, start_pose: StartPose | None = None,
                   decoder: Literal[DECODERS] = DEFAULT_DECODER,  # type: ignore[valid-type]
                   alternatives: Annotated[int, Field(ge=ALTERNATIVES.lo, le=ALTERNATIVES.hi)] =
-                  DEFAULT_ALTERNATIVES) -> Answer:
+                  DEFAULT_ALTERNATIVES, closed: Closed = None) -> Answer:
         m = the_map(map)
         try:
             r = navigator.translate(instruction, m, start, decoder,
                                     start_pose=start_pose.model_dump() if start_pose else None,
-                                    alternatives=alternatives)
+                                    alternatives=alternatives, closed=closed)
         except NavplanError as e:
             raise ToolError(str(e)) from None
         return Answer(**answer_of(map, r))
@@ -156,11 +159,13 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                              "'office 3', or a kind of room (kitchen: the nearest).")
     def route(map: MapName, to: Annotated[str, Field(max_length=200, description=(
                   "where to go: a room, a named place, 'office 3' or 'kitchen'"))],
-              start: StartNode = None, start_pose: StartPose | None = None) -> Answer:
+              start: StartNode = None, start_pose: StartPose | None = None,
+              closed: Closed = None) -> Answer:
         m = the_map(map)
         try:
             r = navigator.route(m, to, start,
-                                start_pose=start_pose.model_dump() if start_pose else None)
+                                start_pose=start_pose.model_dump() if start_pose else None,
+                                closed=closed)
         except NavplanError as e:
             raise ToolError(str(e)) from None
         return Answer(**answer_of(map, r))

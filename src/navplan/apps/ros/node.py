@@ -22,6 +22,9 @@ flags made from them; the flags set their defaults, ``--ros-args -p name:=value`
     tf_base_frame  where set (e.g. ``base_link``), every instruction takes its start from the
               TF transform frame_id -> tf_base_frame (needs tf2_ros: a ROS 2 distribution).
               Read-only.
+    closed    closures every plan avoids, comma-separated (``C-2@3-5,O-4``: a corridor's slots,
+              a room's door, ``hall:C-2@end``; navplan.maps.closures); "" none. A change is
+              checked against the map and plans the last instruction again.
     publish_guesses
               send plans that are mostly the model's guess (the answer's ``guess``: too few
               known words say where to go, "left") on ~/path and ~/goal too (default false).
@@ -64,6 +67,7 @@ gets an error object on ~/plan naming the problem.
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import json
 import math
@@ -97,6 +101,7 @@ from ...config import BEAM
 from ...decode.dispatch import BEAM_SETTINGS
 from ...domain import node_kind
 from ...errors import NavplanError
+from ...maps.closures import parse_closures
 from ...maps.poses import check_plan_poses, geometry_of, locate, pose_problem
 from ..draw import coords
 from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
@@ -239,6 +244,12 @@ def parse_request(data: str, start: str | None, start_pose: dict | None = None) 
                    start_pose, k, text.startswith("{") and "alternatives" in obj, to)
 
 
+def closed_tokens(value: str) -> list[str] | None:
+    """The closed parameter's tokens (None: none)."""
+    tokens = [t.strip() for t in (value or "").split(",") if t.strip()]
+    return tokens or None
+
+
 def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
                ) -> dict:
     """The answer on ~/plan for input that cannot be translated."""
@@ -352,6 +363,7 @@ class _Job:
     decoder: Any     # a DecodeSpec: the decoder and its settings when the message arrived
     start_pose: dict | None = None   # the pose the start came from, when it came from one
     error: str | None = None         # why no start could be had (a TF lookup that failed)
+    closed: list | None = None       # the closures in force when the message arrived
 
 
 class NavplanNode(Node):
@@ -387,6 +399,7 @@ class NavplanNode(Node):
             self._declare(param, None)
         self._check_parameters(beam_params)
         self._pose_start: tuple[dict, str] | None = None   # (pose, node) of ~/initialpose
+        self._last_job: _Job | None = None    # planned again when the closures change
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.plan_pub = self.create_publisher(String, "~/plan", QOS_PLAN)
@@ -447,6 +460,12 @@ class NavplanNode(Node):
                 (" ..." if len(self.map.nodes) > 12 else "")
             return (f"start node {value!r} is not in map {shown_token(str(self.map.name or '?'))} "
                     f"(its nodes: {shown})")
+        if name == "closed":
+            try:
+                parse_closures(closed_tokens(value), self.map)
+            except NavplanError as e:
+                return f"parameter closed: {e}"
+            return None
         # the choices and bounds every interface has (decode.dispatch, navplan.alternatives)
         param = self._declared.get(name)
         return param.problem(value) if param is not None else None
@@ -466,6 +485,13 @@ class NavplanNode(Node):
                 return SetParametersResult(successful=False, reason=problem)
         if any(p.name == "start" for p in params):
             self._pose_start = None     # a start set now is no longer the pose's (_on_pose)
+        for p in params:
+            # the building changed: the last instruction is planned again around the closures
+            if p.name == "closed" and self._last_job is not None and \
+                    closed_tokens(p.value) != self._last_job.closed:
+                self._last_job = dataclasses.replace(self._last_job,
+                                                     closed=closed_tokens(p.value))
+                self._jobs.put(self._last_job)
         return SetParametersResult(successful=True)
 
     def _on_start(self, msg: String) -> None:
@@ -544,7 +570,9 @@ class NavplanNode(Node):
                 error = str(e)
         elif self._pose_start is not None and self._pose_start[1] == start:
             pose = self._pose_start[0]
-        self._jobs.put(_Job(msg.data, start, self.decode_spec(), pose, error))
+        self._last_job = _Job(msg.data, start, self.decode_spec(), pose, error,
+                              closed_tokens(self.get_parameter("closed").value))
+        self._jobs.put(self._last_job)
 
     def _work(self) -> None:
         while True:
@@ -586,11 +614,12 @@ class NavplanNode(Node):
                     raise NavplanError(job.error)     # the lookup this request relied on
                 if req.to is not None:                # a route: no model runs
                     answers[i] = plan_json(self.map.name, route(
-                        self.map, req.to, req.start, start_pose=req.start_pose))
+                        self.map, req.to, req.start, start_pose=req.start_pose,
+                        closed=job.closed))
                     self._route_answered(answers[i], req)
                     continue
                 prepared = self.navigator.prepare(req.instruction, self.map, req.start,
-                                                  req.start_pose, job.decoder)
+                                                  req.start_pose, job.decoder, job.closed)
             except NavplanError as e:
                 answers[i] = error_json(str(e), job.data, req, job.start)
                 continue

@@ -17,6 +17,7 @@ from ...alternatives import ALTERNATIVES, DEFAULT_ALTERNATIVES
 from ...config import DECODERS, DEFAULT_DECODER, Range
 from ...decode.dispatch import BEAM_SETTINGS, DecodeSpec
 from ...devices import DEFAULT_DEVICE, DEVICES
+from ...maps.closures import CLOSURE_HELP
 
 
 @dataclass(frozen=True)
@@ -80,6 +81,8 @@ PARAMETERS = (
     NodeParameter("tf_base_frame", "take each instruction's start from the TF transform "
                   "frame_id -> this frame (e.g. base_link; needs tf2_ros from a ROS 2 "
                   "distribution)", "", "none", read_only=True, metavar="FRAME"),
+    NodeParameter("closed", CLOSURE_HELP + ", separated by commas; a change plans the last "
+                  "instruction again", "", "none", metavar="TOKENS"),
     NodeParameter("publish_guesses", "send plans that are mostly a guess (too few known words "
                   "say where to go) on ~/path and ~/goal too", False),
 )
