@@ -926,3 +926,21 @@ def test_a_route_message_answers_the_shortest_plan(at_start):
     assert got == json.loads(json.dumps(plan_json("example-floor",
                                                   route(as_map(FLOOR), "kitchen", "O-0"))))
     assert "no place 'attic'" in client.ask(json.dumps({"to": "attic"}))["error"]
+
+
+def test_the_closed_parameter_is_checked_and_plans_the_last_instruction_again(at_start):
+    node, client = at_start
+    bad = node.set_parameters([Parameter("closed", value="C-0@9")])[0]
+    assert not bad.successful and "slot 9 is outside corridor C-0" in bad.reason
+    text = "Exit the office and turn left. Office 2 is the first door on your left."
+    first = client.ask(text)
+    assert first["end_room"] == "O-2" and first["executable"]
+    # the door closes: the last instruction is answered again, with no plan to O-2
+    assert node.set_parameters([Parameter("closed", value="O-2")])[0].successful
+    again = client.answers.get(timeout=TIMEOUT)
+    assert again["instruction"] == text and not again["executable"]
+    assert any("the door of O-2 (O-2), which is closed" in w for w in again["warnings"])
+    assert "not sent on ~/path and ~/goal" in again["error"]
+    # and opens again: the first answer
+    assert node.set_parameters([Parameter("closed", value="")])[0].successful
+    assert same(client.answers.get(timeout=TIMEOUT), first)
