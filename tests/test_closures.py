@@ -5,6 +5,7 @@ data/floors/east-ring (a ring of four corridors: every stretch of it has a way r
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -237,3 +238,20 @@ def test_mcp_tools_take_closures(tmp_path):
     ok, bad = anyio.run(go)
     assert not ok.is_error and ok.structured_content["end_room"] == "B-60"
     assert bad.is_error and "slot 9 is outside corridor C-1" in bad.content[0].text
+
+
+def test_the_worked_example_prints_what_docs_translating_shows(capsys, monkeypatch):
+    """docs/translating.md's Closures section: each command and the output block after it."""
+    import shlex
+
+    from navplan.apps.cli import main
+    page = (ROOT / "docs" / "translating.md").read_text(encoding="utf-8")
+    section = page.split("\n## Closures\n", 1)[1].split("\n## ", 1)[0]
+    pairs = re.findall(r"```sh\n(.*?)```\n\n```\n(.*?)```", section, re.S)
+    assert len(pairs) == 2
+    monkeypatch.chdir(ROOT)
+    for command, shown in pairs:
+        argv = shlex.split(command.replace("\\\n", " "))
+        assert argv[0] == "navplan"
+        assert main(argv[1:]) == 0
+        assert capsys.readouterr().out == shown

@@ -49,9 +49,9 @@ def test_check_compares_every_table_the_readme_names(tmp_path):
 #
 # The pages: README.md, every docs/*.md and results/README.md. Their blocks run as written, a
 # page's in order in one scratch directory of its own that stands in for the repository's root
-# (src/, scripts/ and configs/ linked, results/ copied where a block reads it, the dataset at
-# ../shared/zang2018 as the default --data has it, `navplan` and `python` on PATH as after
-# `source .venv/bin/activate`), so a later block may read what an earlier one wrote:
+# (src/, scripts/, configs/ and data/ linked, results/ copied where a block reads it, the
+# dataset at ../shared/zang2018 as the default --data has it, `navplan` and `python` on PATH as
+# after `source .venv/bin/activate`), so a later block may read what an earlier one wrote:
 #     ```sh       runs with bash -euo pipefail
 #     ```python   runs with this interpreter
 #     ```yaml     is written to NAME when the line before its fence is
@@ -153,7 +153,7 @@ def _scratch(tmp: Path, page: str) -> tuple[Path, dict]:
     """A directory standing in for the repository's root, and the environment to run in."""
     cwd = tmp / "repo"
     cwd.mkdir(parents=True)
-    for name in ("src", "scripts", "configs"):
+    for name in ("src", "scripts", "configs", "data"):
         (cwd / name).symlink_to(ROOT / name)
     if any("results/" in b["code"] for b in STEPS[page]):
         shutil.copytree(ROOT / "results", cwd / "results")   # blocks may write beside it
