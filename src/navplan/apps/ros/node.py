@@ -24,7 +24,7 @@ flags made from them; the flags set their defaults, ``--ros-args -p name:=value`
               Read-only.
     closed    closures every plan avoids, comma-separated (``C-2@3-5,O-4``: a corridor's slots,
               a room's door, ``hall:C-2@end``; navplan.maps.closures); "" none. A change is
-              checked against the map and plans the last instruction again.
+              checked against the map and plans the last message on ~/instruction again.
     publish_guesses
               send plans that are mostly the model's guess (the answer's ``guess``: too few
               known words say where to go, "left") on ~/path and ~/goal too (default false).
