@@ -255,3 +255,16 @@ def test_the_worked_example_prints_what_docs_translating_shows(capsys, monkeypat
         assert argv[0] == "navplan"
         assert main(argv[1:]) == 0
         assert capsys.readouterr().out == shown
+
+
+def test_a_closed_node_of_a_graph_map_is_never_passed(tmp_path):
+    """On a graph map (no slots) a closure is a node: the masked and beam plans never step on
+    it, whatever a random model would say."""
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "tiny.pt"))
+    m = parse_graph_line("O-0 ool C-0 ; O-0 oor C-1 ; C-0 cf C-1 ; C-1 cf C-0 ; C-0 iol O-2 ; "
+                         "C-1 ior O-1 ; C-0 rt C-2 ; C-2 iol O-3", name="g")
+    c = parse_closures(["C-0"], m)
+    for decoder in ("masked", "beam"):
+        for text in ("go out of the office and turn left", "turn right then enter the room"):
+            r = nav.translate(text, m, "O-0", decoder, closed=["C-0"])
+            assert "C-0" not in r.nodes and not c.crossed("O-0", r.behaviors)

@@ -407,8 +407,11 @@ class Navigator:
             if p.closures.crossed(p.start, r.behaviors):
                 blocked.append(i)
             else:
-                r.alternatives = [a for a in r.alternatives
-                                  if not p.closures.crossed(p.start, a["behaviors"])]
+                kept = [a for a in r.alternatives
+                        if not p.closures.crossed(p.start, a["behaviors"])]
+                if len(r.alternatives) > 1 and kept[1:2] != r.alternatives[1:2]:
+                    r.clarify = None    # it asked about a plan through a closure
+                r.alternatives = kept
         for b in range(0, len(blocked), batch_size):
             chunk = blocked[b:b + batch_size]
             again = self._run_batch([prepared[i] for i in chunk], spec, attention,

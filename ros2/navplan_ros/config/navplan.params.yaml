@@ -29,8 +29,8 @@
     tf_base_frame: ""
     # closed parts of the map that every plan avoids: a room's door (O-3, or a place that names
     # a room), a corridor (C-2), a slot or a range of its slots (C-2@3, C-2@3-5, C-2@2-end), a
-    # hall by a slot it joins (hall:C-2@end); on a graph map, a node, separated by commas; a
-    # change plans the last instruction again (default: none)
+    # hall by a slot it joins (hall:C-2@end); on a graph map, a node; several separated by
+    # commas; a change plans the last instruction again (default: none)
     closed: ""
     # send plans that are mostly a guess (too few known words say where to go) on ~/path and
     # ~/goal too (default: off)

@@ -81,8 +81,8 @@ PARAMETERS = (
     NodeParameter("tf_base_frame", "take each instruction's start from the TF transform "
                   "frame_id -> this frame (e.g. base_link; needs tf2_ros from a ROS 2 "
                   "distribution)", "", "none", read_only=True, metavar="FRAME"),
-    NodeParameter("closed", CLOSURE_HELP + ", separated by commas; a change plans the last "
-                  "instruction again", "", "none", metavar="TOKENS"),
+    NodeParameter("closed", CLOSURE_HELP + "; several separated by commas; a change plans "
+                  "the last instruction again", "", "none", metavar="TOKENS"),
     NodeParameter("publish_guesses", "send plans that are mostly a guess (too few known words "
                   "say where to go) on ~/path and ~/goal too", False),
 )
