@@ -16,7 +16,10 @@ Every answer also says how sure it is: ``r.confidence`` is the calibrated chance
 is exactly right, ``r.alternatives`` the next best executable plans and ``r.clarify`` a question
 where the best two are close (docs/confidence.md). The start may be a pose instead of a node,
 ``translate(text, floor, start_pose={"x": 2.8, "y": 0.0, "yaw": 0.0})`` on a layout map, and
-``route(floor, "kitchen", "O-0")`` plans to a named place without an instruction.
+``route(floor, "kitchen", "O-0")`` plans to a named place without an instruction. Both take
+``closed=["C-2@3-5", "O-4"]``, the parts of the building closed now
+(:mod:`navplan.maps.closures`): every plan avoids them, and an answer whose words lead through
+one says so.
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
@@ -55,9 +58,9 @@ from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN
 
 # What every app imports from here, a request's and an answer's pieces among them (their
 # homes: navplan.request, navplan.answer, navplan.alternatives).
-__all__ = ["ALTERNATIVES", "CLOSURE_HELP", "DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS", "MAX_TOKENS",
-           "MAX_WORD_CHARS", "BUNDLED_MODEL", "Navigator", "Prepared", "Result", "answer_types",
-           "as_map", "attention_dict", "check_alternatives", "default_model_path",
+__all__ = ["ALTERNATIVES", "CLOSURE_HELP", "DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS",
+           "MAX_TOKENS", "MAX_WORD_CHARS", "BUNDLED_MODEL", "Navigator", "Prepared", "Result",
+           "answer_types", "as_map", "attention_dict", "check_alternatives", "default_model_path",
            "instruction_tokens", "plan_json", "plan_warnings", "resolve_start", "route"]
 
 # torch, and the modules that load it (checkpoint, devices, decode, data.batch), are imported
