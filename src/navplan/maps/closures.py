@@ -61,10 +61,6 @@ class Closures:
     def __bool__(self) -> bool:
         return bool(self.items)
 
-    @property
-    def tokens(self) -> list[str]:
-        return [c.token for c in self.items]
-
     def closed_map(self) -> Map:
         """The map without the closed steps, made once: what the decoders' mask walks."""
         cached = getattr(self, "_closed", None)
@@ -96,11 +92,6 @@ class Closures:
                     hit.append(c)
             frontier = nxt
         return hit
-
-    def first_closed_step(self, start: str, behaviors: Sequence[str]) -> int | None:
-        """The index of the plan's first behavior that runs into a closure, or None."""
-        walk = self.closed_map().walk(start, behaviors)
-        return walk.failed_at
 
     def describe(self, items: Iterable[Closure] | None = None) -> str:
         """``C-2, slots 3 to 5 (C-2@3-5)`` and so on, joined."""
