@@ -268,3 +268,23 @@ def test_a_closed_node_of_a_graph_map_is_never_passed(tmp_path):
         for text in ("go out of the office and turn left", "turn right then enter the room"):
             r = nav.translate(text, m, "O-0", decoder, closed=["C-0"])
             assert "C-0" not in r.nodes and not c.crossed("O-0", r.behaviors)
+
+
+def test_where_the_plan_around_ends_elsewhere_the_shortest_way_there_is_the_answer(bundled,
+                                                                                   ring):
+    """A decode on the closed map that ends in another room than the words' is not the
+    answer: the shortest plan to the words' room around the closures is, read back by the
+    model, with the words' answer's confidence."""
+    import dataclasses
+    import math
+
+    from navplan.maps.route import shortest_plan
+    p = bundled.prepare(TEXT, ring, "O-602", closed=["C-1@4-5"])
+    words = bundled.translate(TEXT, ring, "O-602")
+    elsewhere = dataclasses.replace(words, end_nodes=["O-611"], warnings=[])
+    r = bundled._closed_answer(p, words, elsewhere)
+    assert r.behaviors == shortest_plan(p.closures.closed_map(), "O-602", ["B-60"])
+    assert r.executable and r.end_room == "B-60" and r.confidence == words.confidence
+    assert math.isfinite(r.log_prob) and r.log_prob < 0 and r.alternatives[0]["behaviors"] == \
+        r.behaviors
+    assert "goes around it to B-60" in r.warnings[-1]
