@@ -54,17 +54,26 @@ class RouteSearch:
 def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
                   ) -> RouteSearch | None:
     """The sketch of ``instruction`` and the ``k`` walks from ``start`` that fit it best; None
-    on a map without corridor positions (a graph map: nothing to count on)."""
+    on a map without corridor positions (a graph map: nothing to count on).
+
+    ``m`` may be a map with closures (:meth:`navplan.maps.closures.Closures.closed_map`): the
+    words are read and the doors counted on the map as built (a closed door is still a door
+    one passes), and the walks through a closure are dropped."""
+    closed = m if getattr(m, "closures", None) is not None else None
+    if closed is not None:
+        m = closed.open_map
     view = corridor_view(m)
     if view is None or (start not in view.exits and start not in view.stops):
         return None
     sketch = read_route(instruction, m, start)
     walks = enumerate_walks(view, start, max_turns=MAX_TURNS)
+    if closed is not None:
+        walks = [w for w in walks if closed.walk(start, w.behaviors).executable]
     ranked = ranked_walks(sketch, walks, view)
     out = RouteSearch(sketch, walks=len(walks), fits={w.behaviors: f for w, f in ranked},
                       drawn=getattr(m, "layout", None) is not None)
     if sketch.destination:
-        planned = _route_to_goal(sketch, m, start)
+        planned = _route_to_goal(sketch, m, start, closed)
         if planned is not None:
             behaviors, how = planned
             out.destination = how
@@ -79,15 +88,17 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     return out
 
 
-def _route_to_goal(sketch: Sketch, m: Map, start: str) -> tuple[tuple[str, ...], str] | None:
-    """The shortest plan to the place a goal-only request names, as ``navplan route`` plans it."""
+def _route_to_goal(sketch: Sketch, m: Map, start: str, closed: Map | None = None
+                   ) -> tuple[tuple[str, ...], str] | None:
+    """The shortest plan to the place a goal-only request names, as ``navplan route`` plans it
+    (on ``closed``, the map without its closed steps, where there are closures)."""
     goal = sketch.goal
     rooms = sorted(r for r in goal.rooms if r != start)
     to = rooms[0] if len(rooms) == 1 else (goal.kind if not rooms and goal.kind else None)
     if to is None:
         return None
     try:
-        behaviors, how, _ = route_to(m, start, to)
+        behaviors, how, _ = route_to(m, start, to, walk_on=closed)
     except NavplanError:
         return None
     return tuple(behaviors), how
