@@ -211,7 +211,7 @@ def test_a_few_aliases_are_fine(tmp_path):
     (tmp_path / "a.yaml").write_text(aliased)
     (tmp_path / "b.yaml").write_text(plain)
     assert load_map(tmp_path / "a.yaml").triplets == load_map(tmp_path / "b.yaml").triplets
-    from navplan.maps.usermap import duplicate_keys
+    from navplan.maps.yaml_loader import duplicate_keys
     assert duplicate_keys("x: &d {k: 1, k: 2}\ny: [*d, *d, *d]\n") == [(1, "k")]
 
 

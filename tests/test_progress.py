@@ -49,14 +49,14 @@ def test_a_long_check_names_its_stages_on_a_terminal_only(monkeypatch, tmp_path)
     monkeypatch.setattr(progress._Stages, "_draw", draw)
     monkeypatch.setattr(progress, "STAGE_DELAY", 0.0)
     import navplan.maps.mapfile as mapfile
-    parse = mapfile._parse_text
+    parse = mapfile.parse_text
 
     def slow_parse(*a):
         assert drawn.wait(10)
         drawn.clear()
         assert drawn.wait(10)      # once more: the line is drawn while the stage runs
         return parse(*a)
-    monkeypatch.setattr(mapfile, "_parse_text", slow_parse)
+    monkeypatch.setattr(mapfile, "parse_text", slow_parse)
     load_map(f)
     err = sys.stderr.getvalue()
     assert "loading big.yaml: reading the YAML" in err, err

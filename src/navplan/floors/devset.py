@@ -31,7 +31,8 @@ from typing import Sequence
 from ..domain import BEHAVIOR_SET, ROOM_KINDS
 from ..errors import NavplanError
 from ..maps.graph import Map
-from ..maps.mapfile import _parse_text, _read_text, load_doc
+from ..maps.mapfile import load_doc
+from ..maps.yaml_loader import parse_text, read_text
 from ..metrics import score
 
 # data/floors/ of a source checkout (src/navplan/floors/devset.py -> the repository root)
@@ -99,9 +100,9 @@ def load_floor(path: str | Path) -> Floor:
     """One instruction file and its map, every gold plan checked on the map."""
     path = Path(path)
     file = str(path)
-    text = _read_text(path)
+    text = read_text(path)
     fmt = "json" if path.suffix == ".json" else "yaml"
-    obj, line_of = _parse_text(text, fmt, file)
+    obj, line_of = parse_text(text, fmt, file)
 
     def fail(msg, where=(), token=None):
         raise NavplanError(msg, file=file, line=line_of(tuple(where)) if where else None,

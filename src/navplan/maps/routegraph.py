@@ -44,7 +44,8 @@ from .graph import Map, Triplet
 from .layout import position_names
 from .poses import Geometry, _wrap
 from .problems import Problems, errors_of
-from .usermap import bad_name, layout_doc_from_map, parse_layout_obj, parse_places
+from .position import bad_name
+from .usermap import layout_doc_from_map, parse_layout_obj, parse_places
 
 FORMAT = "nav2-route"
 

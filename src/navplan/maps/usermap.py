@@ -37,9 +37,7 @@ from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from typing import Any
 
-import yaml
-
-from ..domain import (ACROSS, BEHAVIOR_SET, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW,
+from ..domain import (ACROSS, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW,
                       HALL_BEHAVIORS, HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
                       TURN_BEHAVIORS, node_kind)
 from ..errors import NavplanError
@@ -47,7 +45,7 @@ from ..progress import stage
 from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
                     unknown_names_message)
 from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
-from .position import NEXT_TO, CorridorPosition, is_position
+from .position import ONE_WORD, CorridorPosition, bad_name, is_position
 from .confusables import check_ids, lookalike_chars, skeleton
 from .frame import Frame, parse_frame, place_target
 from .problems import Problems
@@ -75,7 +73,6 @@ def _slot_number(s: str, last: int) -> int:
     if s == "end":
         return last
     return int(s) if len(s) <= 9 else last + 1
-_WORD = re.compile(r"^[^\s;()]+$")
 
 
 def is_layout_obj(obj: Any) -> bool:
@@ -115,23 +112,6 @@ class LayoutDoc:
 
     def to_obj(self) -> dict:
         return layout_obj(self)
-
-
-MAX_NAME_CHARS = 200   # of a room, corridor or node id (a request's start node has as many)
-
-
-def bad_name(name: str) -> str | None:
-    """Why a room or corridor name cannot be a node part, or None. Names are one word: a position
-    node is the corridor, ``nt``, its places and a heading, separated by spaces."""
-    if len(name) > MAX_NAME_CHARS:
-        return f"is {len(name):,} characters long (a name has at most {MAX_NAME_CHARS})"
-    if not _WORD.match(name):
-        return "must be one word without spaces, ';', '(' or ')'"
-    if name in BEHAVIOR_SET or name == NEXT_TO or name in HEADINGS:
-        return "must not be a behavior, 'nt' or a heading letter (N, W, S, E)"
-    if name.startswith("@") or "@" in name:
-        return "must not contain '@' (it marks a slot: C-1@3)"
-    return None
 
 
 # ------------------------------------------------------------------------------ document -> doc
@@ -354,7 +334,7 @@ def _slot(row, path, ck):
     entries, lms = [], ()
     for key, v in row.items():
         if key == "landmarks":
-            if not isinstance(v, list) or not all(isinstance(x, str) and _WORD.match(x)
+            if not isinstance(v, list) or not all(isinstance(x, str) and ONE_WORD.match(x)
                                                   for x in v):
                 ck.error("'landmarks' must be a list of words", path + (key,))
             else:
@@ -949,33 +929,3 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
                        + (" ..." if len(unknown_lm) > 8 else ""),
                        ("corridors", c, "slots", s, "landmarks"), token=unknown_lm[0])
     return m
-
-
-def duplicate_keys(text: str, root=None) -> list[tuple[int, str]]:
-    """(line, key) for every key given twice in one object: JSON and YAML readers keep the last
-    silently, which would hide a second door on one side of a slot. ``root``: the text's
-    composed YAML node tree, where the caller has it."""
-    if root is None:
-        try:
-            root = yaml.compose(text, Loader=yaml.SafeLoader)
-        except Exception:
-            return []
-    out = []
-    stack = [root]
-    walked: set[int] = set()    # an alias is its anchor's node: walk each node once
-    while stack:
-        node = stack.pop()
-        if id(node) in walked:
-            continue
-        walked.add(id(node))
-        if isinstance(node, yaml.MappingNode):
-            seen = set()
-            for k, v in node.value:
-                kv = getattr(k, "value", None)
-                if kv in seen:
-                    out.append((k.start_mark.line + 1, str(kv)))
-                seen.add(kv)
-                stack.append(v)
-        elif isinstance(node, yaml.SequenceNode):
-            stack.extend(node.value)
-    return sorted(out)
