@@ -31,229 +31,24 @@ the ROS node) takes it from there.
 from __future__ import annotations
 
 import json
-import re
-from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-import yaml
-
-from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # noqa: F401
+from ..domain import HEADINGS, KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all__)
 from ..errors import NavplanError
 from ..files import write_atomic
-from ..domain import HEADINGS
 from ..progress import stage, stages
 from .confusables import check_ids
-from .graph import (Map, Triplet, node_aliases, node_parts, parse_graph_line,
-                    unknown_names_message)
+from .format_nodes_edges import check_graph, check_nodes_edges, dump_json, dump_yaml
+from .graph import Map, node_parts, parse_graph_line
 from .mapdoc import MapDoc
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
                          doc_from_route_graph, is_plain, route_graph)
-from .position import MAX_NAME_CHARS
 from .usermap import (check_layout_doc, dump_layout, is_layout_obj, is_position_graph,
                       layout_doc_from_map, parse_layout_obj)
 from .yaml_loader import duplicate_keys, parse_text, read_text
-
-
-_BAD_TOKEN = re.compile(r"[\s;()]")
-
-
-def _list_field(ck, obj: dict, key: str, shape: str) -> list:
-    """obj[key] as a list, or [] after reporting it missing or not a list."""
-    value = obj.get(key)
-    if value is None:
-        ck.error(f"missing '{key}' (a list of {shape})")
-        return []
-    if not isinstance(value, list):
-        ck.error(f"'{key}' must be a list of {shape}", (key,))
-        return []
-    return value
-
-
-def _doc_from_obj(obj: Any, ck: Problems) -> MapDoc:
-    """Validate the document's shape; collect errors into ``ck`` and return what is usable."""
-    doc = MapDoc()
-    if not isinstance(obj, dict):
-        ck.error("a map file must be an object with 'corridors' (a layout) or 'nodes' and "
-                 "'edges' (a graph)")
-        return doc
-    for key in obj:
-        if key not in ("name", "nodes", "edges"):
-            ck.warning("unknown key ignored", (key,), token=str(key))
-    name = obj.get("name", "")
-    if not isinstance(name, (str, int)):
-        ck.error("name must be a string", ("name",))
-    else:
-        doc.name = str(name)
-    ids = []
-    for i, n in enumerate(_list_field(ck, obj, "nodes", "{id, kind}")):
-        node = _node_from_obj(n, ("nodes", i), doc.nodes, ck)
-        if node is not None:
-            doc.nodes[node[0]] = node[1]
-            ids.append((node[0], ("nodes", i, "id")))
-    check_ids(ids, ck)
-    for i, e in enumerate(_list_field(ck, obj, "edges", "{from, behavior, to}")):
-        edge = _edge_from_obj(e, ("edges", i), doc.nodes, ck)
-        if edge is not None:
-            doc.edges.append(edge)
-    return doc
-
-
-def _node_from_obj(n: Any, where: tuple, declared: dict, ck: Problems) -> tuple[str, str] | None:
-    """One entry of 'nodes' (an object, or just the id) -> (id, kind), or None after reporting
-    why it cannot be used."""
-    if isinstance(n, str):            # shorthand: just the id
-        n = {"id": n}
-    if not isinstance(n, dict):
-        ck.error("a node must be an object {id, kind}", where)
-        return None
-    nid = n.get("id")
-    if not isinstance(nid, str) or not nid:
-        ck.error("node needs an 'id' (a non-empty string)", where + ("id",))
-        return None
-    if len(nid) > MAX_NAME_CHARS:
-        ck.error(f"node id is {len(nid):,} characters long (at most {MAX_NAME_CHARS})",
-                 where + ("id",), token=nid)
-        return None
-    if _BAD_TOKEN.search(nid) or nid in BEHAVIOR_SET:
-        ck.error("node id must be one word without ';', '(' or ')' and not a behavior name",
-                 where + ("id",), token=nid)
-        return None
-    if nid in declared:
-        ck.error("node declared twice", where + ("id",), token=nid)
-        return None
-    kind = n.get("kind")
-    if kind is None:
-        kind = node_kind(nid)
-        if kind == "unknown":
-            ck.error("node needs a 'kind' (one of " + ", ".join(KINDS) + ")", where, token=nid)
-            return None
-    elif kind not in KINDS:
-        ck.error("unknown node kind (expected one of " + ", ".join(KINDS) + ")",
-                 where + ("kind",), token=str(kind))
-        return None
-    elif node_kind(nid) not in ("unknown", kind):
-        ck.warning(f"id prefix suggests a {node_kind(nid)}, but kind is {kind}",
-                   where + ("kind",), token=nid)
-    for key in n:
-        if key not in ("id", "kind"):
-            ck.warning("unknown key ignored", where + (key,), token=str(key))
-    return nid, kind
-
-
-def _edge_from_obj(e: Any, where: tuple, declared: dict, ck: Problems) -> Triplet | None:
-    """One entry of 'edges' -> a Triplet between declared nodes, or None after reporting every
-    problem it has."""
-    if not isinstance(e, dict):
-        ck.error("an edge must be an object {from, behavior, to, landmarks?}", where)
-        return None
-    ok = True
-    for key in ("from", "to"):
-        v = e.get(key)
-        if not isinstance(v, str) or not v:
-            ck.error(f"edge needs '{key}' (a node id)", where + ((key,) if key in e else ()))
-            ok = False
-        elif v not in declared:
-            ck.error("edge refers to an undeclared node", where + (key,), token=v)
-            ok = False
-    b = e.get("behavior")
-    if not isinstance(b, str):
-        ck.error("edge needs a 'behavior' (one of " + " ".join(BEHAVIORS) + ")",
-                 where + (("behavior",) if "behavior" in e else ()))
-        ok = False
-    elif b not in BEHAVIOR_SET:
-        ck.error("unknown behavior (expected one of " + " ".join(BEHAVIORS) + ")",
-                 where + ("behavior",), token=b)
-        ok = False
-    lms, lms_ok = _landmarks_from_obj(e.get("landmarks", []), where, ck)
-    ok = ok and lms_ok
-    for key in e:
-        if key not in ("from", "to", "behavior", "landmarks"):
-            ck.warning("unknown key ignored", where + (key,), token=str(key))
-    return Triplet(e["from"], b, e["to"], tuple(lms)) if ok else None
-
-
-def _landmarks_from_obj(lms: Any, where: tuple, ck: Problems) -> tuple[list, bool]:
-    """An edge's 'landmarks' (absent or null: none) -> (the list, whether it is usable)."""
-    if lms is None:
-        return [], True
-    if not isinstance(lms, list):
-        ck.error("'landmarks' must be a list of words", where + ("landmarks",))
-        return [], False
-    ok = True
-    for j, lm in enumerate(lms):
-        if not isinstance(lm, str) or not lm or _BAD_TOKEN.search(lm):
-            ck.error("a landmark must be one word without ';', '(' or ')'",
-                     where + ("landmarks", j), token=str(lm))
-            ok = False
-    return lms, ok
-
-
-def _semantic_checks(doc: MapDoc, ck: Problems, edge_index: list[int] | None, vocabs=None):
-    """Checks on a well-formed document: ambiguity, reachability, vocabulary."""
-    def epath(k):
-        return ("edges", edge_index[k]) if edge_index is not None else ()
-
-    if not doc.edges and not any(p.severity == "error" for p in ck.problems):
-        ck.error("the map has no edges: a model cannot encode a map without triplets")
-    seen: dict[tuple, int] = {}
-    targets: dict[tuple, list[str]] = {}
-    for k, t in enumerate(doc.edges):
-        key3 = (t.src, t.behavior, t.dst)
-        if key3 in seen:
-            ck.warning(f"duplicate edge {t.src} {t.behavior} {t.dst}", epath(k))
-        seen.setdefault(key3, k)
-        dsts = targets.setdefault((t.src, t.behavior), [])
-        if t.dst not in dsts:
-            dsts.append(t.dst)
-            if len(dsts) == 2:
-                ck.warning(f"ambiguous: '{t.behavior}' from {t.src} leads to {dsts[0]} and "
-                           f"{dsts[1]} (allowed; plans through it track both)", epath(k),
-                           token=t.behavior)
-    touched = {n for t in doc.edges for n in (t.src, t.dst)}
-    for n in doc.nodes:
-        if n not in touched:
-            ck.warning("isolated node: no edge leads to or from it", _node_path(doc, n),
-                       token=n)
-    if doc.nodes and doc.edges:
-        first = next(iter(doc.nodes))
-        out: dict[str, set[str]] = {}
-        for t in doc.edges:
-            out.setdefault(t.src, set()).add(t.dst)
-        reach = {first}
-        queue = deque([first])
-        while queue:
-            for m in out.get(queue.popleft(), ()):
-                if m not in reach:
-                    reach.add(m)
-                    queue.append(m)
-        for n in doc.nodes:
-            if n not in reach and n in touched:
-                ck.warning(f"unreachable from the first node {first}", _node_path(doc, n),
-                           token=n)
-    if vocabs is not None:
-        unknown = [n for n in doc.nodes if n not in vocabs.nodes]
-        aliased = getattr(vocabs, "alias_names", False)
-        if aliased:   # read as free known ids: only those left without one cost anything
-            aliases = node_aliases(doc.nodes, vocabs.nodes, doc.nodes)
-            unknown = [n for n in unknown if n not in aliases]
-        if unknown:
-            ck.warning(unknown_names_message(unknown, len(doc.nodes), vocabs.nodes, aliased),
-                       _node_path(doc, unknown[0]), token=unknown[0])
-        unknown_lm = sorted({a for t in doc.edges for a in t.attributes
-                             if a not in vocabs.attributes})
-        if unknown_lm:
-            ck.warning(f"{len(unknown_lm)} landmark(s) not in the model's vocabulary, so it "
-                       f"leaves each out (a landmark the words name still counts where the model reads landmarks): " + ", ".join(unknown_lm[:8])
-                       + (" ..." if len(unknown_lm) > 8 else ""), token=unknown_lm[0])
-
-
-def _node_path(doc: MapDoc, n: str) -> tuple:
-    if n in doc.node_index:
-        return ("nodes", doc.node_index[n], "id")
-    return ()
 
 
 # ------------------------------------------------------------------- the formats: checking
@@ -318,7 +113,7 @@ def _check_graph_line(text: str, file: str | None, vocabs=None
         for p in ck.problems:
             p.line = p.line or 1
         return None, ck.problems
-    _semantic_checks(doc, ck, None, vocabs)
+    check_graph(doc, ck, None, vocabs)
     for p in ck.problems:
         p.line = p.line or 1
     return doc, ck.problems
@@ -360,51 +155,17 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
         if ldoc is None:
             return None, ck.problems
         return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
-    doc = _doc_from_obj(obj, ck)
-    if isinstance(obj, dict) and isinstance(obj.get("nodes"), list):
-        for i, n in enumerate(obj["nodes"]):
-            nid = n.get("id") if isinstance(n, dict) else n
-            if isinstance(nid, str):
-                doc.node_index.setdefault(nid, i)
-    # index of each kept edge in the document, for locations
-    edge_index = []
-    if isinstance(obj, dict) and isinstance(obj.get("edges"), list):
-        kept = iter(doc.edges)
-        nxt = next(kept, None)
-        for i, e in enumerate(obj["edges"]):
-            if nxt is not None and isinstance(e, dict) and e.get("from") == nxt.src and \
-                    e.get("to") == nxt.dst and e.get("behavior") == nxt.behavior:
-                edge_index.append(i)
-                nxt = next(kept, None)
-    if len(edge_index) != len(doc.edges):
-        edge_index = None
-    _semantic_checks(doc, ck, edge_index, vocabs)
-    return doc, ck.problems
+    return check_nodes_edges(obj, ck, vocabs), ck.problems
 
 
 # -------------------------------------------------------------------- the formats: writing
 
 def _dump_json(doc: MapDoc) -> str:
-    if doc.layout is not None:
-        return dump_layout(doc.layout, "json")
-    obj = doc.to_obj()
-    # one node / edge a line: readable and diff-friendly
-    lines = ["{", f'  "name": {json.dumps(obj["name"])},', '  "nodes": [']
-    lines += [f"    {json.dumps(n)}," for n in obj["nodes"]]
-    if obj["nodes"]:
-        lines[-1] = lines[-1].rstrip(",")
-    lines += ["  ],", '  "edges": [']
-    lines += [f"    {json.dumps(e)}," for e in obj["edges"]]
-    if obj["edges"]:
-        lines[-1] = lines[-1].rstrip(",")
-    lines += ["  ]", "}"]
-    return "\n".join(lines) + "\n"
+    return dump_layout(doc.layout, "json") if doc.layout is not None else dump_json(doc)
 
 
 def _dump_yaml(doc: MapDoc) -> str:
-    if doc.layout is not None:
-        return dump_layout(doc.layout, "yaml")
-    return yaml.safe_dump(doc.to_obj(), sort_keys=False, default_flow_style=None)
+    return dump_layout(doc.layout, "yaml") if doc.layout is not None else dump_yaml(doc)
 
 
 def _dump_graph_line(doc: MapDoc) -> str:
