@@ -35,19 +35,19 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from ..domain import HEADINGS, KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all__)
+from ..domain import KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all__)
 from ..errors import NavplanError
 from ..files import write_atomic
 from ..progress import stage, stages
 from .confusables import check_ids
-from .format_nodes_edges import check_graph, check_nodes_edges, dump_json, dump_yaml
-from .graph import Map, node_parts, parse_graph_line
+from .format_graph_line import check_graph_file, dump_graph_file
+from .format_nodes_edges import check_nodes_edges, dump_json, dump_yaml
+from .graph import Map
 from .mapdoc import MapDoc
 from .problems import Problem, Problems, errors_of
 from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
                          doc_from_route_graph, is_plain, route_graph)
-from .usermap import (check_layout_doc, dump_layout, is_layout_obj, is_position_graph,
-                      layout_doc_from_map, parse_layout_obj)
+from .usermap import check_layout_doc, dump_layout, is_layout_obj, parse_layout_obj
 from .yaml_loader import duplicate_keys, parse_text, read_text
 
 
@@ -71,52 +71,6 @@ def _check_document(fmt: str):
             return (None if dups else doc), dups + problems
         return check_obj(obj, file=file, find_line=find, vocabs=vocabs)
     return check
-
-
-def _check_graph_line(text: str, file: str | None, vocabs=None
-                      ) -> tuple[MapDoc | None, list[Problem]]:
-    """A ``.graph`` file: one map on its first line; a position graph is read as the layout it
-    spells (corridor positions ``C-1 nt O-4 N``), any other graph as nodes and edges."""
-    ck = Problems(file)
-    lines = text.splitlines()
-    first = lines[0] if text.strip() else ""
-    # A dataset's .graph file holds one map an example; reading line 1 of it and ignoring
-    # the rest would translate on a map the user may not have meant.
-    more = [i for i, line in enumerate(lines[1:], 2) if line.strip()]
-    if more:
-        shown = ", ".join(map(str, more[:5])) + (f" and {len(more) - 5} more"
-                                                 if len(more) > 5 else "")
-        ck.problems.append(Problem(
-            "error", f"a .graph map file holds one map, on line 1, but line(s) {shown} hold "
-                     f"more: keep the one line you mean", "", file, more[0], None))
-        return None, ck.problems
-    try:
-        m = parse_graph_line(first, file=file, lineno=1, name=Path(file).stem if file else "")
-    except NavplanError as e:
-        ck.problems.append(Problem.of_error(e, file))
-        return None, ck.problems
-    if is_position_graph(m):
-        try:
-            ldoc = layout_doc_from_map(m)
-        except NavplanError as e:
-            ck.warning(f"read as a graph without geometry: {e.message}", token=e.token)
-        else:
-            ck.find_line = lambda path: 1
-            check_ids([(n, ()) for n in [*ldoc.layout.rooms, *ldoc.layout.corridors]], ck)
-            if ck.error_count():
-                return None, ck.problems
-            return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
-    doc = MapDoc.from_map(m)   # kinds from the id prefixes
-    check_ids([(n, ()) for n in dict.fromkeys(p for n in m.nodes for p in node_parts(n)
-                                               if p not in HEADINGS)], ck)
-    if ck.error_count():
-        for p in ck.problems:
-            p.line = p.line or 1
-        return None, ck.problems
-    check_graph(doc, ck, None, vocabs)
-    for p in ck.problems:
-        p.line = p.line or 1
-    return doc, ck.problems
 
 
 def _check_route_graph(text: str, file: str | None, vocabs=None
@@ -168,12 +122,6 @@ def _dump_yaml(doc: MapDoc) -> str:
     return dump_layout(doc.layout, "yaml") if doc.layout is not None else dump_yaml(doc)
 
 
-def _dump_graph_line(doc: MapDoc) -> str:
-    if not doc.edges:
-        raise NavplanError("a .graph file cannot hold a map without edges")
-    return Map(list(doc.edges), name=doc.name).to_line() + "\n"
-
-
 def _dump_route_graph(doc: MapDoc) -> str:
     if doc.layout is None:
         raise NavplanError("a Route Server graph needs coordinates: only a layout map "
@@ -200,7 +148,7 @@ FORMATS: dict[str, MapFormat] = {f.name: f for f in (
               "a layout map (corridors) or a graph (nodes and edges) as JSON"),
     MapFormat("yaml", (".yaml", ".yml"), _check_document("yaml"), _dump_yaml,
               "the same documents as YAML"),
-    MapFormat("graph", (".graph",), _check_graph_line, _dump_graph_line,
+    MapFormat("graph", (".graph",), check_graph_file, dump_graph_file,
               "one line of Zang et al.'s triplets 'node behavior node ; ...'"),
     MapFormat(ROUTE_FORMAT, (".geojson",), _check_route_graph, _dump_route_graph,
               "a Nav2 Route Server graph (maps/routegraph.py)"),
