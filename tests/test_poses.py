@@ -1,5 +1,5 @@
 """Poses on layout maps (navplan.maps.poses), named places, and the Nav2 Route Server export
-(navplan.maps.routegraph): frames, errors, round trips and the Route Server's schema."""
+(navplan.maps.format_route_server): frames, errors, round trips and the Route Server's schema."""
 from __future__ import annotations
 
 import json
@@ -13,7 +13,7 @@ import pytest
 from navplan.maps.mapfile import check_obj, load_map, map_from_obj
 from navplan.maps.frame import ROOM_DEPTH_M, SLOT_M
 from navplan.maps.poses import geometry_of, plan_poses
-from navplan.maps.routegraph import check_route_graph, doc_from_route_graph, route_graph
+from navplan.maps.format_route_server import check_route_graph, doc_from_route_graph, route_graph
 
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"

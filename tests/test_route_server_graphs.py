@@ -1,7 +1,7 @@
 """Nav2 Route Server graphs: a plain one written by hand (no navplan fields) loads as the
 layout its geometry gives, translates with the file's poses and ids, and exports again
 unchanged; navplan's own export keeps ids within uint16 and gives a slot's two headings two
-points (navplan.maps.routegraph)."""
+points (navplan.maps.format_route_server, format_route_server_plain)."""
 from __future__ import annotations
 
 import copy
@@ -13,7 +13,8 @@ import pytest
 
 from navplan.api import Navigator, route
 from navplan.errors import NavplanError
-from navplan.maps import routegraph
+from navplan.maps import format_route_server as route_server
+from navplan.maps.format_route_server_plain import doc_from_plain_route_graph
 from navplan.maps.mapfile import check_map, load_doc, load_map, save_map
 from navplan.maps.poses import geometry_of
 
@@ -82,7 +83,7 @@ def test_a_turned_graph_reads_the_same():
         g = f["geometry"]
         g["coordinates"] = (turn(g["coordinates"]) if g["type"] == "Point"
                             else [turn(p) for p in g["coordinates"]])
-    doc, notes = routegraph.doc_from_plain_route_graph(obj)
+    doc, notes = doc_from_plain_route_graph(obj)
     assert doc.to_map().triplets == load_map(PLAIN).triplets and notes == []
     assert doc.frame.rotation_deg == pytest.approx(30.0)
 
@@ -101,7 +102,7 @@ def test_what_cannot_be_inferred_is_said():
     obj["features"].append({"type": "Feature", "geometry": {"type": "LineString",
                             "coordinates": [[0, 0], [-1.5, 0]]},
                             "properties": {"id": 121, "startid": 1, "endid": 14}})
-    _, notes = routegraph.doc_from_plain_route_graph(obj)
+    _, notes = doc_from_plain_route_graph(obj)
     said = " ".join(notes)
     assert "1 edge(s) between corridor points run more than 20 degrees off" in said
     assert "3-5" in said and "room O-9 (node 14) has no door on a side" in said
@@ -117,7 +118,7 @@ def test_no_room_or_corridor_is_an_error():
         {"type": "Feature", "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 0]]},
          "properties": {"id": 2, "startid": 0, "endid": 1}}]}
     with pytest.raises(NavplanError, match="no edge joins two corridor points"):
-        routegraph.doc_from_plain_route_graph(bare)
+        doc_from_plain_route_graph(bare)
 
 
 def test_ids_past_uint16_are_refused_with_a_clear_message(tmp_path):
@@ -129,27 +130,27 @@ def test_ids_past_uint16_are_refused_with_a_clear_message(tmp_path):
         load_map(path)
     with pytest.raises(NavplanError, match="needs 70,000 Route Server ids .* uint16, at most "
                                            "65,535"):
-        routegraph.check_ids(60_000, 10_000)
-    routegraph.check_ids(60_000, 5_536)                          # 0..65535: fits
+        route_server.check_ids(60_000, 10_000)
+    route_server.check_ids(60_000, 5_536)                          # 0..65535: fits
 
 
 def test_navplans_export_checks_ids_before_writing(monkeypatch):
     doc = load_doc(EXAMPLES / "floor.json").layout
-    monkeypatch.setattr(routegraph, "MAX_ID", 100)
+    monkeypatch.setattr(route_server, "MAX_ID", 100)
     with pytest.raises(NavplanError, match="Route Server ids .* at most 100"):
-        routegraph.route_graph(doc)
+        route_server.route_graph(doc)
 
 
 def test_a_slots_two_headings_are_two_points_and_read_back_exactly():
     doc = load_doc(EXAMPLES / "floor.json").layout
-    obj = routegraph.route_graph(doc)
-    assert routegraph.check_route_graph(obj) == []
+    obj = route_server.route_graph(doc)
+    assert route_server.check_route_graph(obj) == []
     geo = geometry_of(doc.to_map())
     nodes = {f["properties"]["metadata"]["name"]: f for f in obj["features"]
              if f["geometry"]["type"] == "Point"}
     e, w = nodes["C-0 nt O-2 E"], nodes["C-0 nt O-2 W"]
     (ex, ey), (wx, wy) = e["geometry"]["coordinates"], w["geometry"]["coordinates"]
-    assert math.dist((ex, ey), (wx, wy)) == pytest.approx(2 * routegraph.HEADING_OFFSET_M)
+    assert math.dist((ex, ey), (wx, wy)) == pytest.approx(2 * route_server.HEADING_OFFSET_M)
     centre = geo.pose("C-0 nt O-2 E")
     assert e["properties"]["metadata"]["centre"] == pytest.approx([centre.x, centre.y])
     # east-bound is right of the centre line: south of it (y -0.25), west-bound north
@@ -157,6 +158,6 @@ def test_a_slots_two_headings_are_two_points_and_read_back_exactly():
     # a room stands where the answers put it
     room = nodes["O-2"]["geometry"]["coordinates"]
     assert room == pytest.approx([geo.pose("O-2").x, geo.pose("O-2").y])
-    again = routegraph.doc_from_route_graph(copy.deepcopy(obj))
+    again = route_server.doc_from_route_graph(copy.deepcopy(obj))
     assert again.to_map().triplets == doc.to_map().triplets
-    assert routegraph.route_graph(again) == obj
+    assert route_server.route_graph(again) == obj

@@ -30,7 +30,6 @@ the ROS node) takes it from there.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
@@ -39,14 +38,13 @@ from ..domain import KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all_
 from ..errors import NavplanError
 from ..files import write_atomic
 from ..progress import stage, stages
-from .confusables import check_ids
 from .format_graph_line import check_graph_file, dump_graph_file
 from .format_nodes_edges import check_nodes_edges, dump_json, dump_yaml
+from .format_route_server import (FORMAT as ROUTE_FORMAT, check_route_server_file,
+                                  dump_route_server_file)
 from .graph import Map
 from .mapdoc import MapDoc
 from .problems import Problem, Problems, errors_of
-from .routegraph import (FORMAT as ROUTE_FORMAT, check_route_graph, doc_from_plain_route_graph,
-                         doc_from_route_graph, is_plain, route_graph)
 from .usermap import check_layout_doc, dump_layout, is_layout_obj, parse_layout_obj
 from .yaml_loader import duplicate_keys, parse_text, read_text
 
@@ -73,33 +71,6 @@ def _check_document(fmt: str):
     return check
 
 
-def _check_route_graph(text: str, file: str | None, vocabs=None
-                       ) -> tuple[MapDoc | None, list[Problem]]:
-    """A Nav2 Route Server graph (GeoJSON): one navplan wrote read back into its layout, a
-    plain one into the layout its geometry gives (routegraph.doc_from_plain_route_graph)."""
-    try:
-        obj, _ = parse_text(text, "json", file)
-    except NavplanError as e:
-        return None, [Problem.of_error(e)]
-    problems = [Problem("error", msg, path, file) for path, msg in check_route_graph(obj)]
-    if problems:
-        return None, problems
-    try:
-        if is_plain(obj):      # written by hand or another tool: read from its geometry
-            ldoc, notes = doc_from_plain_route_graph(obj, file)
-        else:
-            ldoc, notes = doc_from_route_graph(obj, file), []
-    except NavplanError as e:
-        return None, [Problem.of_error(e, file)]
-    ck = Problems(file)
-    for note in notes:         # what the geometry could not say: warnings, the map still loads
-        ck.warning(f"plain Route Server graph: {note}")
-    check_ids([(n, ()) for n in [*ldoc.layout.rooms, *ldoc.layout.corridors]], ck)
-    if ck.error_count():
-        return None, ck.problems
-    return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
-
-
 def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
               ) -> tuple[MapDoc, list[Problem]]:
     """Check a map document already parsed (e.g. a request body): (document, problems)."""
@@ -120,13 +91,6 @@ def _dump_json(doc: MapDoc) -> str:
 
 def _dump_yaml(doc: MapDoc) -> str:
     return dump_layout(doc.layout, "yaml") if doc.layout is not None else dump_yaml(doc)
-
-
-def _dump_route_graph(doc: MapDoc) -> str:
-    if doc.layout is None:
-        raise NavplanError("a Route Server graph needs coordinates: only a layout map "
-                           "(corridors as rows of slots) has them")
-    return json.dumps(route_graph(doc.layout), indent=1) + "\n"
 
 
 # ---------------------------------------------------------------------- the one registry
@@ -150,8 +114,8 @@ FORMATS: dict[str, MapFormat] = {f.name: f for f in (
               "the same documents as YAML"),
     MapFormat("graph", (".graph",), check_graph_file, dump_graph_file,
               "one line of Zang et al.'s triplets 'node behavior node ; ...'"),
-    MapFormat(ROUTE_FORMAT, (".geojson",), _check_route_graph, _dump_route_graph,
-              "a Nav2 Route Server graph (maps/routegraph.py)"),
+    MapFormat(ROUTE_FORMAT, (".geojson",), check_route_server_file, dump_route_server_file,
+              "a Nav2 Route Server graph (maps/format_route_server.py)"),
 )}
 SUFFIXES = {s: f.name for f in FORMATS.values() for s in f.suffixes}   # ".yml" -> "yaml"
 

@@ -101,7 +101,7 @@ class Geometry:
         positions = sorted(self.where, key=lambda n: (natural_key(self.where[n][0]),
                                                       self.where[n][1], self.where[n][2]))
         self.ids = {n: i for i, n in enumerate(rooms + positions)}
-        if self.doc.points is not None:       # a Route Server graph's own ids (routegraph.py)
+        if self.doc.points is not None:       # a Route Server graph's own ids (format_route_server_plain.py)
             self.ids = {n: p[0] for n, p in self.doc.points.items()}
 
     @property

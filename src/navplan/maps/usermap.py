@@ -96,7 +96,7 @@ class LayoutDoc:
     notes: list[str] = field(default_factory=list)
     frame: Frame = field(default_factory=Frame)             # slots -> metres in the map frame
     places: dict[str, tuple[str, int | None]] = field(default_factory=dict)  # name -> room or slot
-    # A layout inferred from a plain Route Server graph (maps/routegraph.py): per node its id
+    # A layout inferred from a plain Route Server graph (maps/format_route_server_plain.py): per node its id
     # and pose in that file {node: (id, x, y, yaw)}, which the answers report instead of the
     # slots' evenly spaced ones, and the file itself, which an export writes back unchanged.
     # None for every other layout.
