@@ -34,7 +34,7 @@ from navplan.data.counting import (doors_on, goal_count, goal_ordinal, ordinals,
 from navplan.data.dataset import load_dataset  # noqa: E402
 from navplan.data.generate import WRITER_RATES, generated_examples, take  # noqa: E402
 from navplan.data.phrases import PhraseBank  # noqa: E402
-from navplan.maps.usermap import layout_doc_from_map  # noqa: E402
+from navplan.maps.layoutdoc import layout_doc_from_map  # noqa: E402
 
 
 def pct(a, b) -> str:

@@ -17,7 +17,7 @@ from navplan.data.tokenize import tokenize
 from navplan.domain import ROOM_KINDS, node_kind
 from navplan.errors import NavplanError
 from navplan.maps.layout import Corridor, Door, Junction, Layout, position_graph
-from navplan.maps.usermap import layout_doc_from_map
+from navplan.maps.layoutdoc import layout_doc_from_map
 
 from conftest import tiny_config
 

@@ -60,7 +60,7 @@ def test_an_eval_example_never_reads_its_own_instruction():
 
 def test_rebuilt_landmarks_take_the_form_of_a_users_layout_map():
     from navplan.maps.layout import Corridor, Door, Layout
-    from navplan.maps.usermap import LayoutDoc, layout_map
+    from navplan.maps.layoutdoc import LayoutDoc, layout_map
     lay = Layout("m", {"C-1": Corridor("C-1", 2, 3)},
                  [Door("O-1", "C-1", 0, 0), Door("R-1", "C-1", 2, 1)], [], ["O-1", "R-1"])
     users = layout_map(LayoutDoc(lay, {"O-1": "office", "R-1": "room"}, {("C-1", 2): ("window",)}))

@@ -149,7 +149,7 @@ def test_route_graph_follows_the_route_servers_schema_and_reads_back():
               for n in [f["properties"]["metadata"]["name"]]}
     assert places["O-3"] == ["reception"]
     back = doc_from_route_graph(obj)
-    from navplan.maps.usermap import layout_obj
+    from navplan.maps.format_layout_write import layout_obj
     assert layout_obj(back) == layout_obj(doc) and back.places == doc_places
 
 

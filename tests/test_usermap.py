@@ -208,7 +208,7 @@ def test_example_floor_round_trips_and_reads_like_a_building():
     assert 15 <= len(doc.layout.layout.rooms) <= 40
     text = (EXAMPLES / "floor.json").read_text()
     assert dump_doc(doc, "json") == text          # the file is in its canonical form
-    from navplan.maps.usermap import layout_doc_from_map
+    from navplan.maps.layoutdoc import layout_doc_from_map
     back = layout_doc_from_map(doc.to_map()).to_obj()
     want = doc.layout.to_obj()
     # A .graph line keeps the geometry; notes, places, and kinds the ids do not say (R-3 is a
@@ -297,7 +297,7 @@ def test_floor_plan_is_drawn_to_scale_with_the_path(tmp_path):
 
 def test_forty_room_floor_stays_legible(tmp_path):
     from navplan.apps.draw.floorplan import BOX, Plan
-    from navplan.maps.usermap import parse_layout_obj
+    from navplan.maps.format_layout import parse_layout_obj
     from navplan.maps.problems import Problems
     # four parallel corridors of five slots with doors on both sides, joined by a fifth
     corridors = {f"C-{k}": {"direction": "N", "slots": [{}] + [

@@ -39,7 +39,7 @@ from typing import Sequence
 
 from ..domain import ENTER_RIGHT, TURN_LEFT
 from ..maps.graph import Map, node_parts
-from ..maps.usermap import layout_doc_from_map
+from ..maps.layoutdoc import layout_doc_from_map
 from ..errors import NavplanError
 from .counting import (LayoutWalk, goal_count, goal_ordinal, mentions_end, ordinals, relative,
                        walk_layout)

@@ -18,7 +18,7 @@ from typing import Sequence
 
 from ..domain import ACROSS, DOOR_EXITS, DOOR_SIDES, FOLLOW, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
-from ..maps.usermap import layout_doc_from_map
+from ..maps.layoutdoc import layout_doc_from_map
 from .dataset import example_graph
 from .tokenize import ORDINAL_SUFFIXES
 

@@ -4,7 +4,7 @@ generated buildings (:mod:`navplan.data.generate`): a door on a free side of a s
 made longer at one end, a side corridor leaving a slot, a hall at a corridor's end.
 
 Edits keep a floor drawable to scale where they can: a new corridor is refused where its slots
-would come near another corridor's on the grid :func:`navplan.maps.usermap.place_corridors`
+would come near another corridor's on the grid :func:`navplan.maps.poses.place_corridors`
 lays out (one unit a slot), so that rooms fit between corridors.
 
 Fresh names (:class:`Names`) keep the dataset's forms, a kind prefix and a number (``O-7``,
@@ -19,7 +19,8 @@ from dataclasses import dataclass, field
 from ..domain import HEADING_UNIT, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map
 from ..maps.layout import Corridor, Door, Junction, Layout
-from ..maps.usermap import LayoutDoc, layout_map, place_corridors
+from ..maps.layoutdoc import LayoutDoc, layout_map
+from ..maps.poses import place_corridors
 
 ROOM_PREFIX = {kind: prefix for prefix, kind in NODE_KINDS.items() if kind in ROOM_KINDS}
 # the kinds of the rooms of the dataset's train plans (how often each is a door of a plan)

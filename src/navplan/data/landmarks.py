@@ -15,7 +15,7 @@ pointwise mutual information ``log(n(w, s) N / (n(w) n(s)))`` is at least ``MIN_
 ends at the slot of the position it enters its goal room from.
 
 A placed landmark rides, as its word, on the ``cf`` triplets that arrive at a position of its
-slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.maps.usermap.layout_map),
+slot: the form a user's layout map gives a slot's ``landmarks`` (navplan.maps.layoutdoc.layout_map),
 so a model trained with rebuilt landmarks reads a user's as it read these.
 """
 from __future__ import annotations

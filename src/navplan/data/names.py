@@ -245,7 +245,7 @@ def _rows_by_place(m: Map) -> dict[str, tuple[list[int], list[int]]]:
 # "the first door after the printer": a landmark is matched as a name is, by its one spelling
 # (data.landmarks.landmark_key) on both sides, so a user's landmarks never seen in training
 # ("stairs", "plant") match as the dataset's do. On a map a landmark rides on the cf triplets
-# that arrive at its slot (usermap.layout_map; rebuilt: data.landmarks.with_landmarks).
+# that arrive at its slot (layoutdoc.layout_map; rebuilt: data.landmarks.with_landmarks).
 
 def _landmark_rows(m: Map) -> dict[str, list[int]]:
     """landmark key -> the triplets that carry it; kept with the map."""

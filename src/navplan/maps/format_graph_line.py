@@ -12,11 +12,12 @@ from pathlib import Path
 from ..domain import HEADINGS
 from ..errors import NavplanError
 from .confusables import check_ids
+from .format_layout import check_layout_doc
 from .format_nodes_edges import check_graph
 from .graph import Map, node_parts, parse_graph_line
+from .layoutdoc import is_position_graph, layout_doc_from_map
 from .mapdoc import MapDoc
 from .problems import Problem, Problems
-from .usermap import check_layout_doc, is_position_graph, layout_doc_from_map
 
 
 def check_graph_file(text: str, file: str | None, vocabs=None

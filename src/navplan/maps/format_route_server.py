@@ -42,13 +42,14 @@ from typing import Any
 from ..domain import ROOM_KINDS
 from ..errors import NavplanError
 from . import confusables
+from .format_layout import check_layout_doc, parse_places
 from .format_route_server_plain import doc_from_plain_route_graph
 from .frame import parse_frame, place_target
 from .graph import Map, Triplet
+from .layoutdoc import layout_doc_from_map
 from .mapdoc import MapDoc
 from .poses import Geometry
 from .problems import Problem, Problems, errors_of
-from .usermap import check_layout_doc, layout_doc_from_map, parse_places
 from .yaml_loader import parse_text
 
 FORMAT = "nav2-route"
@@ -66,7 +67,7 @@ def check_ids(n_nodes: int, n_edges: int, what: str = "the map") -> None:
 
 
 def route_graph(doc, frame_id: str = "map") -> dict:
-    """The Route Server GeoJSON of a layout document (a usermap.LayoutDoc). One read from a
+    """The Route Server GeoJSON of a layout document (a layoutdoc.LayoutDoc). One read from a
     plain Route Server graph is that graph again, unchanged (its ids are the answers')."""
     if doc.source is not None:
         return copy.deepcopy(doc.source)
@@ -203,7 +204,7 @@ def check_route_graph(obj) -> list[tuple[str, str]]:
 
 
 def doc_from_route_graph(obj, file: str | None = None):
-    """A Route Server graph that navplan wrote -> its layout document (usermap.LayoutDoc), with
+    """A Route Server graph that navplan wrote -> its layout document (layoutdoc.LayoutDoc), with
     its frame and places. Raises NavplanError (with the JSON path) where it is not one."""
 
     def fail(msg, path=""):

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from ..domain import NODE_KINDS, ROOM_KINDS, node_kind
 from ..errors import NavplanError
-from .usermap import parse_layout_obj
+from .format_layout import parse_layout_obj
 from .layout import position_names
 from .poses import _wrap
 from .position import bad_name

@@ -73,7 +73,7 @@ class Map:
     """A topological map. Build one from triplets; the adjacency is derived once."""
     triplets: list[Triplet]
     name: str = ""
-    # the layout document a layout map was loaded from (usermap.LayoutDoc: its frame and named
+    # the layout document a layout map was loaded from (layoutdoc.LayoutDoc: its frame and named
     # places, which the triplets do not hold); None for graphs. Not part of the map's identity.
     layout: object = field(default=None, repr=False, compare=False)
     # a graph document's declared node kinds ({"Q-7": "kitchen"}: an id whose prefix says no

@@ -130,6 +130,9 @@ class GF2:
 
 # ------------------------------------------------------------------------------ the layout
 
+SIDES = ("left", "right")     # a Door's side 0 and 1, as a layout document names them
+
+
 @dataclass
 class Door:
     room: str

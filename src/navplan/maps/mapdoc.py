@@ -5,7 +5,7 @@ from dataclasses import dataclass, field
 
 from ..domain import KINDS, node_kind
 from .graph import Map, Triplet
-from .usermap import LayoutDoc
+from .layoutdoc import LayoutDoc
 
 
 @dataclass
@@ -48,7 +48,7 @@ class MapDoc:
     @classmethod
     def from_layout(cls, ldoc: LayoutDoc, m: Map | None = None) -> "MapDoc":
         """The document of a layout map; ``m``: its position graph where the check that read
-        it has made it already (usermap.check_layout_doc)."""
+        it has made it already (format_layout.check_layout_doc)."""
         m = ldoc.to_map() if m is None else m
         nodes = dict(ldoc.kinds)
         nodes.update({n: "corridor" for n in m.nodes if n not in nodes})

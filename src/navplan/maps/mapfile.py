@@ -39,13 +39,14 @@ from ..errors import NavplanError
 from ..files import write_atomic
 from ..progress import stage, stages
 from .format_graph_line import check_graph_file, dump_graph_file
+from .format_layout import check_layout_doc, is_layout_obj, parse_layout_obj
+from .format_layout_write import dump_layout
 from .format_nodes_edges import check_nodes_edges, dump_json, dump_yaml
 from .format_route_server import (FORMAT as ROUTE_FORMAT, check_route_server_file,
                                   dump_route_server_file)
 from .graph import Map
 from .mapdoc import MapDoc
 from .problems import Problem, Problems, errors_of
-from .usermap import check_layout_doc, dump_layout, is_layout_obj, parse_layout_obj
 from .yaml_loader import duplicate_keys, parse_text, read_text
 
 

@@ -1,7 +1,7 @@
 """Poses in the map frame for the nodes of a layout map: where a robot stands and which way it
 faces, in metres, so that a plan can be handed to a navigation stack.
 
-A layout map (see :mod:`navplan.maps.usermap`) says where every corridor slot and door is in
+A layout map (see :mod:`navplan.maps.format_layout`) says where every corridor slot and door is in
 *slots*. Its ``frame`` setting (:mod:`navplan.maps.frame`) turns slots into metres and aligns the layout with a robot's map
 (a SLAM map's ``map`` frame)::
 
@@ -30,6 +30,7 @@ geometry (a graph map) has none: :func:`geometry_of` returns None.
 from __future__ import annotations
 
 import math
+from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -37,8 +38,8 @@ from ..domain import HEADING_UNIT
 from ..errors import NavplanError
 from .frame import Frame, place_target
 from .graph import natural_key
-from .layout import position_names
-from .usermap import is_position_graph, layout_doc_from_map, place_corridors
+from .layout import Layout, position_names
+from .layoutdoc import is_position_graph, layout_doc_from_map
 
 GROUP_GAP = 2.5       # slots between corridor groups that no junction ties together
 DECIMALS = 4          # poses in answers: 0.1 mm, 1e-4 rad
@@ -61,9 +62,45 @@ class Pose:
                 "yaw": round(self.yaw, DECIMALS)}
 
 
+def place_corridors(lay: Layout):
+    """Each corridor's slot-0 point on a grid (one unit a slot), carried along junctions from
+    the first corridor of each connected group; and the junctions that disagree with that
+    placement (the corridors cannot all be straight at these lengths)."""
+    def at(c, s, o):
+        dx, dy = HEADING_UNIT[lay.corridors[c].direction]
+        return (o[0] + s * dx, o[1] + s * dy)
+
+    links = defaultdict(list)
+    for j in lay.junctions:
+        links[j.a].append((j, j.a_slot, j.b, j.b_slot))
+        links[j.b].append((j, j.b_slot, j.a, j.a_slot))
+    origin: dict[str, tuple[int, int]] = {}
+    group: dict[str, int] = {}
+    misfits = []
+    for c0 in sorted(lay.corridors, key=natural_key):
+        if c0 in origin:
+            continue
+        origin[c0] = (0, 0)
+        group[c0] = len(set(group.values()))
+        queue = deque([c0])
+        while queue:
+            x = queue.popleft()
+            for j, sx, y, sy in links[x]:
+                px = at(x, sx, origin[x])
+                dx, dy = HEADING_UNIT[lay.corridors[y].direction]
+                want = (px[0] - sy * dx, px[1] - sy * dy)
+                if y not in origin:
+                    origin[y] = want
+                    group[y] = group[c0]
+                    queue.append(y)
+                elif origin[y] != want and j not in misfits:
+                    misfits.append(j)
+    return origin, group, misfits
+
+
 def layout_grid(lay) -> dict[str, tuple[float, float]]:
     """Each corridor's slot 0 in slot units, x east and y north: carried along junctions from
-    the first corridor of each connected group (``usermap.place_corridors``); groups that no
+    the first corridor of each connected group (:func:`place_corridors`); groups that no
     junction ties together are laid side by side, ``GROUP_GAP`` slots apart (their relative
     place is not in the map: a frame cannot align more than one of them)."""
     origin, group, _ = place_corridors(lay)
@@ -86,7 +123,7 @@ def layout_grid(lay) -> dict[str, tuple[float, float]]:
 class Geometry:
     """Where every node of a layout map stands: in the layout (slot units, x east, y north,
     what the drawings scale) and in the map frame (metres, what a robot is sent)."""
-    doc: object                                   # a usermap.LayoutDoc
+    doc: object                                   # a layoutdoc.LayoutDoc
     grid: dict = field(init=False)
     where: dict = field(init=False)               # position name -> (corridor, slot, heading)
     doors: dict = field(init=False)               # room -> Door

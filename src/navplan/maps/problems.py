@@ -1,6 +1,7 @@
 """The problems a map check reports, each with its location, and the collector every map
-reader reports into (graph documents in mapfile.py, layout documents in usermap.py, frames and
-places in poses.py, Route Server graphs in format_route_server.py).
+reader reports into (nodes/edges documents in format_nodes_edges.py, layout documents in
+format_layout.py, frames and places in frame.py, .graph lines in format_graph_line.py, Route
+Server graphs in format_route_server.py).
 
 A problem is an *error* (the map cannot be used: a load raises the first one as a
 :class:`~navplan.errors.NavplanError`) or a *warning* (it can, but something looks wrong).

@@ -13,7 +13,7 @@ from ...maps.graph import natural_key
 from ...maps.layout import reconstruct
 from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
 from ...maps.format_route_server import check_route_graph
-from ...maps.usermap import layout_doc_from_layout
+from ...maps.layoutdoc import layout_doc_from_layout
 from ...paths import BUNDLED_MODEL
 from .common import writable_file
 

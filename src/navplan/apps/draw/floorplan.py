@@ -16,7 +16,7 @@ from pathlib import Path
 from ...files import write_atomic
 from ...domain import FOLLOW, HEADING_UNIT as UNIT, ROOM_KINDS
 from ...maps.poses import Geometry, geometry_of
-from ...maps.usermap import place_corridors
+from ...maps.poses import place_corridors
 
 ARROWS = {0: "↑", 1: "←", 2: "↓", 3: "→"}
 # a colour per room kind, in ROOM_KINDS order: office, room, kitchen, bathroom, lab

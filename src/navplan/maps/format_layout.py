@@ -1,4 +1,4 @@
-"""Maps with geometry, written by people: corridors as straight rows of slots with doors on their
+"""The layout map format: maps with geometry, written by people: corridors as straight rows of slots with doors on their
 sides, junctions, hall crossings and a compass (JSON or YAML, one schema; see docs/maps.md).
 
     name: my-floor
@@ -18,39 +18,31 @@ sides, junctions, hall crossings and a compass (JSON or YAML, one schema; see do
     halls:
       - [C-2@1, C-3@0]                # a hall crossed between two corridors (chl/chr/chs)
 
-The document becomes a :class:`~navplan.maps.layout.Layout` (the corridor-geometry object that
-``reconstruct`` builds from plans) and, through :func:`~navplan.maps.layout.position_graph`, the
-position-aware ``.graph`` triplets the model reads: a corridor position is
-``C-1 nt O-1 O-2 E`` (corridor, the places at the slot, the heading). Because every position
-names its slot and heading, a walk on such a graph ends at exactly one node.
-
-:func:`layout_doc_from_map` reads such a graph back into a document (``navplan map convert
-x.graph x.yaml``), and :func:`layout_doc_from_layout` writes a dataset map's rebuilt layout
-(``navplan map export``). Round trips are lossless: document -> graph -> document gives the same
-document, and a position graph -> document -> graph the same triplets.
+:func:`parse_layout_obj` reads such a document (parsed by the YAML loader) into a
+:class:`~navplan.maps.layoutdoc.LayoutDoc`, every problem located by its JSON path;
+:func:`check_layout_doc` checks the building as a whole (rooms no walk reaches, corridors that
+do not fit together to scale, ambiguous steps, names a model does not know). The writer is
+:mod:`navplan.maps.format_layout_write`; the document and its graph are
+:mod:`navplan.maps.layoutdoc`.
 """
 from __future__ import annotations
 
-import json
 import re
 from collections import defaultdict, deque
-from dataclasses import dataclass, field
 from typing import Any
 
-from ..domain import (ACROSS, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW,
-                      HALL_BEHAVIORS, HEADING_UNIT, HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS,
-                      TURN_BEHAVIORS, node_kind)
-from ..errors import NavplanError
+from ..domain import (HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS, TURN_BEHAVIORS,
+                      node_kind)
 from ..progress import stage
-from .graph import (Map, Triplet, natural_key, node_aliases, node_name, node_parts,
-                    unknown_names_message)
-from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
-from .position import ONE_WORD, CorridorPosition, bad_name, is_position
 from .confusables import check_ids, lookalike_chars, skeleton
-from .frame import Frame, parse_frame, place_target
+from .frame import parse_frame
+from .graph import Map, natural_key, node_aliases, node_name, node_parts, unknown_names_message
+from .layout import SIDES, Corridor, Door, Junction, Layout
+from .layoutdoc import LayoutDoc, layout_map
+from .poses import place_corridors
+from .position import ONE_WORD, bad_name
 from .problems import Problems
 
-SIDES = ("left", "right")
 # a wall (or a corridor's direction) by its heading letter or word -> the heading's index
 WALLS = {**{h: i for i, h in enumerate(HEADINGS)}, **{w: i for i, w in enumerate(HEADING_WORDS)}}
 TURN_WORDS = {"left": 1, "right": 3, "straight": 0}       # quarter turns counter-clockwise
@@ -85,33 +77,6 @@ def is_layout_obj(obj: Any) -> bool:
         return True
     return "nodes" not in obj and "edges" not in obj and any(
         k in TOP_KEYS and k != "name" for k in obj)
-
-
-@dataclass
-class LayoutDoc:
-    """A user map with geometry: the layout, each room's kind, landmarks at slots, notes."""
-    layout: Layout
-    kinds: dict[str, str]                                   # room -> kind, in document order
-    landmarks: dict[tuple[str, int], tuple[str, ...]] = field(default_factory=dict)
-    notes: list[str] = field(default_factory=list)
-    frame: Frame = field(default_factory=Frame)             # slots -> metres in the map frame
-    places: dict[str, tuple[str, int | None]] = field(default_factory=dict)  # name -> room or slot
-    # A layout inferred from a plain Route Server graph (maps/format_route_server_plain.py): per node its id
-    # and pose in that file {node: (id, x, y, yaw)}, which the answers report instead of the
-    # slots' evenly spaced ones, and the file itself, which an export writes back unchanged.
-    # None for every other layout.
-    points: dict | None = field(default=None, compare=False)
-    source: dict | None = field(default=None, repr=False, compare=False)
-
-    @property
-    def name(self) -> str:
-        return self.layout.name
-
-    def to_map(self) -> Map:
-        return layout_map(self)
-
-    def to_obj(self) -> dict:
-        return layout_obj(self)
 
 
 # ------------------------------------------------------------------------------ document -> doc
@@ -526,342 +491,7 @@ def _canonical_junctions(junctions) -> list[Junction]:
     return sorted(out, key=lambda j: (j.kind, j.a, j.b))
 
 
-# ---------------------------------------------------------------------------- doc -> graph
-
-def layout_map(doc: LayoutDoc) -> Map:
-    """The position graph the model reads (:func:`layout_triplets`)."""
-    return Map(layout_triplets(doc), name=doc.layout.name)
-
-
-def layout_triplets(doc: LayoutDoc) -> list[Triplet]:
-    """The position graph's triplets; a slot's landmarks ride on the cf triplets that arrive at
-    it (as Zang et al.'s attribute lists do)."""
-    trips = position_triplets(doc.layout)
-    if not doc.landmarks:
-        return trips
-    where = {name: (c, s) for (c, s, _), name in position_names(doc.layout).items()}
-    return [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
-            if t.behavior == FOLLOW else t for t in trips]
-
-
-def is_position_graph(m: Map) -> bool:
-    return any(is_position(n) for n in m.nodes)
-
-
-def layout_doc_from_map(m: Map) -> LayoutDoc:
-    """Read a position graph back into a layout document; raises NavplanError where the graph
-    says something a layout cannot (then it stays a graph-only map)."""
-    def fail(msg, token=None):
-        raise NavplanError(f"not a layout graph: {msg}", token=token)
-
-    pos = {n: CorridorPosition.parse(n) for n in m.nodes}
-    pos = {n: p for n, p in pos.items() if p is not None}
-    if not pos:
-        fail("no corridor positions (C-1 nt ... N)")
-    by_c: dict[str, list[str]] = defaultdict(list)
-    for n, p in pos.items():
-        by_c[p.corridor].append(n)
-    cf_next: dict[str, str] = {}
-    first_cf: dict[str, str] = {}
-    for t in m.triplets:
-        if t.behavior == FOLLOW:
-            if t.src not in pos or t.dst not in pos or pos[t.src].corridor != pos[t.dst].corridor:
-                fail("cf between places that are not one corridor's positions", t.src)
-            cf_next[t.src] = t.dst
-            first_cf.setdefault(pos[t.src].corridor, t.src)
-    slot_of: dict[str, int] = {}
-    corridors: dict[str, Corridor] = {}
-    for c, nodes in by_c.items():
-        if c in first_cf:
-            # position_graph writes the corridor's first cf from slot 0 in its + direction.
-            head = first_cf[c]
-            chain = [head]
-            while chain[-1] in cf_next and len(chain) <= len(nodes):
-                chain.append(cf_next[chain[-1]])
-            plus = pos[head].heading
-        else:
-            heads = sorted({pos[n].heading for n in nodes})
-            chain, plus = [n for n in nodes if pos[n].heading == heads[0]], heads[0]
-            if len(chain) != 1:
-                fail("a corridor without cf has more than one slot", c)
-        slot_key = {pos[n].slot: s for s, n in enumerate(chain)}
-        for n in nodes:
-            k = pos[n].slot
-            if k not in slot_key or pos[n].heading not in (plus, (plus + 2) % 4):
-                fail("a position off its corridor's row", n)
-            slot_of[n] = slot_key[k]
-        corridors[c] = Corridor(c, len(chain) - 1, plus)
-
-    doors: dict[str, Door] = {}
-    junctions: dict[tuple, Junction] = {}
-    for t in m.triplets:
-        b = t.behavior
-        if b in DOOR_BEHAVIORS:
-            room, p = (t.src, t.dst) if b in DOOR_EXITS else (t.dst, t.src)
-            if p not in pos or room in pos:
-                fail("a door behavior between a room and something not a corridor position",
-                     f"{t.src} {b} {t.dst}")
-            c, h = pos[p].corridor, pos[p].heading
-            left_of = h if DOOR_SIDES[b] == 0 else (h + 2) % 4     # the heading it is left of
-            d = Door(room, c, slot_of[p], 0 if left_of == corridors[c].direction else 1)
-            if doors.setdefault(room, d) != d:
-                fail("a room with two doors", room)
-        elif b in TURN_BEHAVIORS:
-            if t.src not in pos or t.dst not in pos:
-                fail("a turn between places that are not corridor positions", f"{t.src} {b}")
-            kind = "hall" if b in HALL_BEHAVIORS else "junction"
-            a, bb = pos[t.src].corridor, pos[t.dst].corridor
-            sa, sb = slot_of[t.src], slot_of[t.dst]
-            if natural_key(bb) < natural_key(a):
-                a, sa, bb, sb = bb, sb, a, sa
-            j = Junction(kind, a, sa, bb, sb)
-            if junctions.setdefault((kind, a, bb), j) != j:
-                fail(f"{a} and {bb} meet at two places", a)
-    rooms = sorted(doors, key=natural_key)
-    lay = Layout(m.name, dict(sorted(corridors.items(), key=lambda kv: natural_key(kv[0]))),
-                 [doors[r] for r in rooms],
-                 sorted(junctions.values(), key=lambda j: (j.kind, j.a, j.b)), rooms)
-    # What the geometry gives; the rest are oio pairs and turns it does not give (kept as such).
-    plain = {(t.src, t.behavior, t.dst) for t in position_triplets(lay)}
-    have = {(t.src, t.behavior, t.dst) for t in m.triplets}
-    if plain - have:
-        x = sorted(plain - have)[0]
-        fail("the graph lacks a step its geometry gives: " + " ".join(x), x[0])
-    for src, b, dst in sorted(have - plain):
-        if b == ACROSS and src in doors and dst in doors:
-            lay.oio.add((src, dst))
-        elif b in TURN_BEHAVIORS:
-            lay.observed.add(((pos[src].corridor, slot_of[src], pos[src].heading), b,
-                              (pos[dst].corridor, slot_of[dst], pos[dst].heading)))
-        else:
-            fail("a step a layout cannot say: " + " ".join((src, b, dst)), src)
-    names = position_names(lay)
-    for n in pos:
-        c, s, h = pos[n].corridor, slot_of[n], pos[n].heading
-        if names.get((c, s, h)) != n:
-            fail(f"position {n!r} would be named {names.get((c, s, h))!r}", n)
-    landmarks: dict = {}
-    for t in m.triplets:
-        if t.attributes:
-            if t.behavior != FOLLOW:
-                fail("landmarks on a triplet other than cf", f"{t.src} {t.behavior} {t.dst}")
-            key = (pos[t.dst].corridor, slot_of[t.dst])
-            if landmarks.setdefault(key, t.attributes) != t.attributes:
-                fail("different landmarks on the cf steps into one slot", t.dst)
-    doc = LayoutDoc(lay, {r: _kind(r) for r in rooms}, landmarks)
-    def full(trips):
-        return sorted((t.src, t.behavior, t.dst, t.attributes) for t in trips)
-    if full(layout_triplets(doc)) != full(m.triplets):
-        fail("landmarks on only some of the cf steps into a slot")
-    return doc
-
-
-def _kind(room: str) -> str:
-    k = node_kind(room)
-    return k if k in ROOM_KINDS else "room"
-
-
-def layout_doc_from_layout(lay: Layout, notes: list[str] | None = None) -> LayoutDoc:
-    """A rebuilt layout (``reconstruct``) as a document; conflicts and undecided choices go to
-    its notes, so that a reader knows which parts the plans did not fix."""
-    notes = list(notes or [])
-    notes += [f"conflict: {c.what}" for c in lay.conflicts]
-    notes += [f"undecided: {u}" for u in lay.undecided]
-    rooms = sorted({d.room for d in lay.doors}, key=natural_key)
-    clean = Layout(lay.name, dict(sorted(lay.corridors.items(), key=lambda kv: natural_key(kv[0]))),
-                   sorted(lay.doors, key=lambda d: natural_key(d.room)),
-                   sorted(lay.junctions, key=lambda j: (j.kind, j.a, j.b)), rooms,
-                   observed=set(lay.observed), oio=set(lay.oio))
-    return LayoutDoc(clean, {r: _kind(r) for r in rooms}, {}, notes)
-
-
-# ---------------------------------------------------------------------------- doc -> document
-
-def layout_obj(doc: LayoutDoc) -> dict:
-    """The canonical document: every room with its kind, every corridor with its direction and
-    slots, junction pairs in natural order; ``across`` and ``turns`` only for what the geometry
-    does not already give."""
-    lay = doc.layout
-    door_of = {(d.corridor, d.slot, d.side): d.room for d in lay.doors}
-    corridors = {}
-    for c in sorted(lay.corridors, key=natural_key):
-        cor = lay.corridors[c]
-        rows = []
-        for s in range(cor.length + 1):
-            row: dict = {}
-            for side in (0, 1):
-                if (c, s, side) in door_of:
-                    row[SIDES[side]] = door_of[(c, s, side)]
-            if (c, s) in doc.landmarks:
-                row["landmarks"] = list(doc.landmarks[(c, s)])
-            rows.append(row)
-        corridors[c] = {"direction": HEADINGS[cor.direction], "slots": rows}
-    # rooms in natural order: a document's order is not part of the map (nor of its .graph)
-    rooms = {r: doc.kinds[r] for r in sorted(doc.kinds, key=natural_key)}
-    obj: dict = {"name": doc.name, "rooms": rooms, "corridors": corridors}
-    for key, kind in (("junctions", "junction"), ("halls", "hall")):
-        js = _grouped([j for j in lay.junctions if j.kind == kind])
-        if js:
-            obj[key] = js
-    facing = set()
-    for d in lay.doors:
-        for e in lay.doors_at(d.corridor, d.slot):
-            if e.room != d.room:
-                facing.add((d.room, e.room))
-    across = sorted((list(p) for p in lay.oio - facing),
-                    key=lambda p: (natural_key(p[0]), natural_key(p[1])))
-    if across:
-        obj["across"] = across
-    plain = {(t.src, t.behavior, t.dst)
-             for t in position_triplets(Layout(lay.name, lay.corridors, lay.doors, lay.junctions,
-                                               lay.rooms))}
-    names = position_names(lay)
-    turns = []
-    for (a, b, c) in sorted(lay.observed):
-        if a in names and c in names and (names[a], b, names[c]) not in plain:
-            turns.append(f"{a[0]}@{a[1]} {HEADINGS[a[2]]} {b} {c[0]}@{c[1]} {HEADINGS[c[2]]}")
-    if turns:
-        obj["turns"] = turns
-    if not doc.frame.is_default():
-        obj["frame"] = doc.frame.to_obj()
-    if doc.places:
-        obj["places"] = {name: place_target(t) for name, t in doc.places.items()}
-    if doc.notes:
-        obj["notes"] = list(doc.notes)
-    return obj
-
-
-def _grouped(junctions: list[Junction]) -> list[list[str]]:
-    """Junction pairs as entries: the corridors that all meet one another at one point (a
-    crossing of three or four, one hall) as one entry, the rest as pairs."""
-    pairs = {frozenset(((j.a, j.a_slot), (j.b, j.b_slot))) for j in junctions}
-    link = defaultdict(set)
-    for p in pairs:
-        a, b = tuple(p)
-        link[a].add(b)
-        link[b].add(a)
-    done: set = set()
-    out = []
-    for j in junctions:
-        a, b = (j.a, j.a_slot), (j.b, j.b_slot)
-        if frozenset((a, b)) in done:
-            continue
-        group = [a, b]
-        for e in sorted(link[a] & link[b], key=lambda e: (natural_key(e[0]), e[1])):
-            if e[0] not in {g[0] for g in group} and all(frozenset((e, g)) in pairs
-                                                         for g in group):
-                group.append(e)
-        group.sort(key=lambda e: (natural_key(e[0]), e[1]))
-        for x in group:
-            for y in group:
-                if x != y:
-                    done.add(frozenset((x, y)))
-        out.append([f"{c}@{s}" for c, s in group])
-    return out
-
-
-def _scalar(v) -> str:
-    """A YAML scalar: plain where it reads back as the same string, else JSON-quoted."""
-    if isinstance(v, str) and re.match(r"^[A-Za-z][A-Za-z0-9_.@-]*$", v) and v.lower() not in (
-            "yes", "no", "on", "off", "true", "false", "null", "y", "n", "~"):
-        return v
-    return json.dumps(v)
-
-
-def _flow(v) -> str:
-    if isinstance(v, dict):
-        return "{" + ", ".join(f"{_scalar(k)}: {_flow(x)}" for k, x in v.items()) + "}"
-    if isinstance(v, list):
-        return "[" + ", ".join(_flow(x) for x in v) + "]"
-    return _scalar(v)
-
-
-def dump_layout(doc: LayoutDoc, fmt: str) -> str:
-    """JSON or YAML text, one slot a line, so a floor reads top to bottom like the building."""
-    obj = layout_obj(doc)
-    if fmt == "json":
-        out = ["{", f'  "name": {json.dumps(obj["name"])},', '  "rooms": {']
-        items = list(obj["rooms"].items())
-        for i in range(0, len(items), 6):
-            chunk = ", ".join(f"{json.dumps(k)}: {json.dumps(v)}" for k, v in items[i:i + 6])
-            out.append(f"    {chunk}" + ("," if i + 6 < len(items) else ""))
-        out.append("  },")
-        out.append('  "corridors": {')
-        cs = list(obj["corridors"].items())
-        for k, (c, spec) in enumerate(cs):
-            out.append(f"    {json.dumps(c)}: {{\"direction\": {json.dumps(spec['direction'])}, "
-                       "\"slots\": [")
-            rows = [json.dumps(r) for r in spec["slots"]]
-            out += [f"      {r}," for r in rows[:-1]] + [f"      {rows[-1]}"]
-            out.append("    ]}" + ("," if k + 1 < len(cs) else ""))
-        rest = [k for k in ("junctions", "halls", "across", "turns", "frame", "places", "notes")
-                if k in obj]
-        out.append("  }" + ("," if rest else ""))
-        for n, key in enumerate(rest):
-            if isinstance(obj[key], dict):        # frame, places: one line
-                out.append(f"  {json.dumps(key)}: {json.dumps(obj[key])}"
-                           + ("," if n + 1 < len(rest) else ""))
-                continue
-            out.append(f"  {json.dumps(key)}: [")
-            vals = [json.dumps(v) for v in obj[key]]
-            out += [f"    {v}," for v in vals[:-1]] + [f"    {vals[-1]}"]
-            out.append("  ]" + ("," if n + 1 < len(rest) else ""))
-        out.append("}")
-        return "\n".join(out) + "\n"
-    if fmt == "yaml":
-        out = [f"name: {_scalar(obj['name'])}", "rooms:"]
-        out += [f"  {_scalar(r)}: {k}" for r, k in obj["rooms"].items()]
-        out.append("corridors:")
-        for c, spec in obj["corridors"].items():
-            out += [f"  {_scalar(c)}:", f"    direction: {spec['direction']}", "    slots:"]
-            out += [f"      - {_flow(r)}" for r in spec["slots"]]
-        for key in ("junctions", "halls", "across", "turns", "frame", "places", "notes"):
-            if key in obj and isinstance(obj[key], dict):
-                out.append(f"{key}: {_flow(obj[key])}")
-            elif key in obj:
-                out.append(f"{key}:")
-                out += [f"  - {_flow(v)}" for v in obj[key]]
-        return "\n".join(out) + "\n"
-    raise NavplanError(f"unknown map format {fmt!r}")
-
-
-# ---------------------------------------------------------------------------- semantic checks
-
-def place_corridors(lay: Layout):
-    """Each corridor's slot-0 point on a grid (one unit a slot), carried along junctions from
-    the first corridor of each connected group; and the junctions that disagree with that
-    placement (the corridors cannot all be straight at these lengths)."""
-    def at(c, s, o):
-        dx, dy = HEADING_UNIT[lay.corridors[c].direction]
-        return (o[0] + s * dx, o[1] + s * dy)
-
-    links = defaultdict(list)
-    for j in lay.junctions:
-        links[j.a].append((j, j.a_slot, j.b, j.b_slot))
-        links[j.b].append((j, j.b_slot, j.a, j.a_slot))
-    origin: dict[str, tuple[int, int]] = {}
-    group: dict[str, int] = {}
-    misfits = []
-    for c0 in sorted(lay.corridors, key=natural_key):
-        if c0 in origin:
-            continue
-        origin[c0] = (0, 0)
-        group[c0] = len(set(group.values()))
-        queue = deque([c0])
-        while queue:
-            x = queue.popleft()
-            for j, sx, y, sy in links[x]:
-                px = at(x, sx, origin[x])
-                dx, dy = HEADING_UNIT[lay.corridors[y].direction]
-                want = (px[0] - sy * dx, px[1] - sy * dy)
-                if y not in origin:
-                    origin[y] = want
-                    group[y] = group[c0]
-                    queue.append(y)
-                elif origin[y] != want and j not in misfits:
-                    misfits.append(j)
-    return origin, group, misfits
-
+# ---------------------------------------------------------------------------- the building's checks
 
 def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
     """Problems of a valid layout that are about the building as a whole: rooms no walk reaches,
