@@ -37,6 +37,7 @@ from typing import Iterable, Sequence
 from ..domain import ACROSS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, TURN_OF, TURNS
 from .graph import Map, Triplet, natural_key
 from .position import CorridorPosition
+from .solvers import GF2, UnionFind
 
 
 def is_corridor(node: str) -> bool:
@@ -92,40 +93,6 @@ def _event(corridor: str, behavior: str, other: str) -> Event | None:
     if behavior in TURNS and is_corridor(other):
         return Event(corridor, "hall" if behavior in HALL_BEHAVIORS else "junction", other)
     return None
-
-
-# ------------------------------------------------------------------------- GF(2) elimination
-
-class GF2:
-    """Incremental Gaussian elimination over GF(2); rows are int bitmasks plus a constant bit."""
-
-    def __init__(self):
-        self.rows: dict[int, tuple[int, int]] = {}     # pivot bit -> (mask, const)
-
-    def reduce(self, mask: int, const: int) -> tuple[int, int]:
-        while mask:
-            top = mask.bit_length() - 1
-            row = self.rows.get(top)
-            if row is None:
-                break
-            mask ^= row[0]
-            const ^= row[1]
-        return mask, const
-
-    def add(self, mask: int, const: int) -> bool | None:
-        """True: new information; None: already implied; False: contradicts the span."""
-        mask, const = self.reduce(mask, const)
-        if not mask:
-            return None if const == 0 else False
-        self.rows[mask.bit_length() - 1] = (mask, const)
-        return True
-
-    def value(self, var: int) -> int | None:
-        """The variable's value if the equations so far determine it, else None. The rows are in
-        echelon form (distinct top bits), so e_var is in their span iff reducing it top bit by
-        top bit ends at zero; the constants picked up on the way are its value."""
-        mask, const = self.reduce(1 << var, 0)
-        return const if mask == 0 else None
 
 
 # ------------------------------------------------------------------------------ the layout
@@ -214,41 +181,33 @@ class Layout:
                 "conflicts": len(self.conflicts), "undecided": len(self.undecided)}
 
 
-class _UnionFind:
-    """Union-find with offsets: pos(x) = pos(root) + offset(x)."""
-
-    def __init__(self):
-        self.parent: dict = {}
-        self.offset: dict = {}
-
-    def find(self, x):
-        if x not in self.parent:
-            self.parent[x], self.offset[x] = x, 0
-            return x, 0
-        path = []
-        while self.parent[x] != x:
-            path.append(x)
-            x = self.parent[x]
-        root, acc = x, 0
-        for y in reversed(path):           # compress: offsets relative to the root
-            acc += self.offset[y]
-            self.offset[y] = acc
-            self.parent[y] = root
-        return root, (self.offset[path[0]] if path else 0)
-
-    def union(self, a, b, delta) -> bool | None:
-        """Record pos(b) - pos(a) = delta. None: implied; False: contradicts; True: merged."""
-        ra, oa = self.find(a)
-        rb, ob = self.find(b)
-        if ra == rb:
-            return None if ob - oa == delta else False
-        self.parent[rb] = ra
-        self.offset[rb] = oa + delta - ob
-        return True
-
-
 def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -> Layout:
     """The layout of one map from ``(reference, plan)`` pairs; references name plans in reports."""
+    run_refs, turn_refs, oio, rooms = _evidence(plans)
+    unknowns = _Unknowns()
+    equations, kinds_of_pair = _equations(run_refs, turn_refs, unknowns)
+
+    layout = Layout(name, {}, [], [], sorted(rooms, key=natural_key), oio=oio)
+    for pair, turns in kinds_of_pair.items():
+        if len(turns) > 1:
+            layout.conflicts.append(Conflict(
+                f"{pair[1]} and {pair[2]} meet both at a right angle and straight on", []))
+
+    system = GF2()
+    for mask, const, refs, what in equations:
+        if system.add(mask, const) is False:
+            layout.conflicts.append(Conflict(f"orientation: {what}", refs))
+    uf, position_conflicts = _solve(layout, run_refs, unknowns.sign_of, system)
+    for r, refs in position_conflicts:
+        layout.conflicts.append(Conflict(f"position: {r.corridor} {r.entry.other} -> "
+                                         f"{r.exit.other} in {r.k} cf", refs))
+    _place(layout, run_refs, turn_refs, uf, unknowns.sign_of, unknowns.door_var,
+           unknowns.junction_var, system)
+    return layout
+
+
+def _evidence(plans):
+    """(run -> the plans that walk it, (run, next run, turn) -> its plans, oio pairs, rooms)."""
     run_refs: dict[Run, list] = defaultdict(list)
     turn_refs: dict[tuple[Run, Run, str], list] = defaultdict(list)
     oio: set = set()
@@ -265,38 +224,49 @@ def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -
         for r1, r2 in zip(runs, runs[1:]):
             if r1.exit_behavior in TURNS and r1.exit.other == r2.corridor:
                 turn_refs[(r1, r2, r1.exit_behavior)].append(ref)
+    return run_refs, turn_refs, oio, rooms
 
-    # Unknowns. A run type is the ordered pair of events it joins; the reverse pair is the same
-    # unknown with a flipped sign. A run with k = 0 joins two events of one slot and may go
-    # either way, so its sign is keyed by its behaviors too.
-    var_index: dict = {}
 
-    def var(key) -> int:
-        if key not in var_index:
-            var_index[key] = len(var_index)
-        return var_index[key]
+class _Unknowns:
+    """The unknowns of the GF(2) system, numbered in the order they are first asked for. A run
+    type is the ordered pair of events it joins; the reverse pair is the same unknown with a
+    flipped sign. A run with k = 0 joins two events of one slot and may go either way, so its
+    sign is keyed by its behaviors too."""
 
-    def sign_of(r: Run) -> tuple[int, int]:
+    def __init__(self):
+        self.index: dict = {}
+
+    def var(self, key) -> int:
+        if key not in self.index:
+            self.index[key] = len(self.index)
+        return self.index[key]
+
+    def sign_of(self, r: Run) -> tuple[int, int]:
         """(variable, flip): the run's travel sign is variable + flip."""
         if r.k == 0:
-            return var(("run0", r.entry, r.entry_behavior, r.exit, r.exit_behavior)), 0
+            return self.var(("run0", r.entry, r.entry_behavior, r.exit, r.exit_behavior)), 0
         a, b = r.entry, r.exit
-        return (var(("run", a, b)), 0) if a <= b else (var(("run", b, a)), 1)
+        return (self.var(("run", a, b)), 0) if a <= b else (self.var(("run", b, a)), 1)
 
-    def door_var(e: Event) -> int:
-        return var(("side", e))
+    def door_var(self, e: Event) -> int:
+        return self.var(("side", e))
 
-    def junction_var(c: str, d: str, kind: str) -> int:
+    def junction_var(self, c: str, d: str, kind: str) -> int:
         a, b = sorted((c, d), key=natural_key)
-        return var(("junction", kind, a, b))
+        return self.var(("junction", kind, a, b))
 
+
+def _equations(run_refs, turn_refs, unknowns: _Unknowns):
+    """([(mask, const, refs, description)], the most evidenced first; (kind, a, b) -> whether
+    each turn between a and b was a right angle)."""
+    sign_of = unknowns.sign_of
     equations: list[tuple[int, int, list, str]] = []      # (mask, const, refs, description)
     for r, refs in run_refs.items():
         v, f = sign_of(r)
         for e, b in ((r.entry, r.entry_behavior), (r.exit, r.exit_behavior)):
             if e.kind == "door":
                 side = DOOR_SIDES.get(b)
-                equations.append(((1 << door_var(e)) | (1 << v), side ^ f, refs,
+                equations.append(((1 << unknowns.door_var(e)) | (1 << v), side ^ f, refs,
                                   f"door {e.other} on {e.corridor} ({b})"))
     kinds_of_pair: dict = defaultdict(set)
     for (r1, r2, b), refs in turn_refs.items():
@@ -308,21 +278,16 @@ def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -
         t = TURNS[b]
         forward = natural_key(c) <= natural_key(d)
         const = (1 if (t == -1 and forward) or (t == 1 and not forward) else 0) ^ f1 ^ f2
-        mask = (1 << junction_var(c, d, kind)) ^ (1 << v1) ^ (1 << v2)
+        mask = (1 << unknowns.junction_var(c, d, kind)) ^ (1 << v1) ^ (1 << v2)
         equations.append((mask, const, refs, f"{b} from {c} to {d}"))
     equations.sort(key=lambda e: -len(e[2]))
+    return equations, kinds_of_pair
 
-    layout = Layout(name, {}, [], [], sorted(rooms, key=natural_key), oio=oio)
-    for pair, turns in kinds_of_pair.items():
-        if len(turns) > 1:
-            layout.conflicts.append(Conflict(
-                f"{pair[1]} and {pair[2]} meet both at a right angle and straight on", []))
 
-    system = GF2()
-    for mask, const, refs, what in equations:
-        if system.add(mask, const) is False:
-            layout.conflicts.append(Conflict(f"orientation: {what}", refs))
-
+def _solve(layout, run_refs, sign_of, system):
+    """Every run's sign fixed: from the positions where they imply one, else chosen (a
+    corridor's first choice is its own + direction; later ones are reported undecided).
+    Returns the positions' union-find and the runs whose positions conflict."""
     gauged: set = set()
     runs_by_freq = sorted(run_refs, key=lambda r: (-len(run_refs[r]), r.corridor, r.entry, r.exit))
     while True:
@@ -345,15 +310,11 @@ def reconstruct(plans: Iterable[tuple[object, Sequence[str]]], name: str = "") -
             continue
         layout.undecided.append(f"{r.corridor}: the direction of the run {r.entry.other} -> "
                                 f"{r.exit.other} relative to the rest (reflection of a piece)")
-    for r, refs in position_conflicts:
-        layout.conflicts.append(Conflict(f"position: {r.corridor} {r.entry.other} -> "
-                                         f"{r.exit.other} in {r.k} cf", refs))
-    _place(layout, run_refs, turn_refs, uf, sign_of, door_var, junction_var, system)
-    return layout
+    return uf, position_conflicts
 
 
 def _positions(runs, run_refs, sign_of, system):
-    uf = _UnionFind()
+    uf = UnionFind()
     conflicts, derived = [], []
     for r in runs:
         v, f = sign_of(r)
@@ -385,6 +346,36 @@ def _place(layout, run_refs, turn_refs, uf, sign_of, door_var, junction_var, sys
     by_corridor: dict[str, list[Event]] = defaultdict(list)
     for e in events:
         by_corridor[e.corridor].append(e)
+    position, lengths = _slots(layout, by_corridor, uf)
+    direction = _compass(layout, by_corridor, turn_refs, junction_var, system)
+    for c in by_corridor:
+        layout.corridors[c] = Corridor(c, lengths[c], direction[c])
+    _doors_and_junctions(layout, events, position, door_var, system)
+
+    # Rooms only ever crossed to with oio get the slot across from their partner's door.
+    placed = {d.room: d for d in layout.doors}
+    for a, b in sorted(layout.oio):
+        for x, y in ((a, b), (b, a)):
+            if x in placed and y not in placed:
+                d = placed[x]
+                placed[y] = Door(y, d.corridor, d.slot, 1 - d.side)
+                layout.doors.append(placed[y])
+
+    # The position triplets the plans walked at turns (kept even where the geometry alone would
+    # not offer them, e.g. into a corridor of one slot).
+    for (r1, r2, b) in turn_refs:
+        s1, f1 = sign_of(r1)
+        s2, f2 = sign_of(r2)
+        v1, v2 = system.value(s1), system.value(s2)
+        if v1 is None or v2 is None or r1.exit not in position or r2.entry not in position:
+            continue
+        layout.observed.add(((r1.corridor, position[r1.exit], layout.heading(r1.corridor, v1 ^ f1)),
+                             b,
+                             (r2.corridor, position[r2.entry], layout.heading(r2.corridor, v2 ^ f2))))
+
+
+def _slots(layout, by_corridor, uf) -> tuple[dict, dict[str, int]]:
+    """(each event's slot, each corridor's length): the pieces the plans tie together."""
     position: dict[Event, int] = {}
     lengths: dict[str, int] = {}
     for c, evs in by_corridor.items():
@@ -406,8 +397,11 @@ def _place(layout, run_refs, turn_refs, uf, sign_of, door_var, junction_var, sys
                                         "along the corridor (no plan ties it to the rest)")
             cursor += hi - lo + 1
         lengths[c] = cursor - 1
+    return position, lengths
 
-    # The compass: a breadth-first walk over junctions fixes each corridor's + direction.
+
+def _compass(layout, by_corridor, turn_refs, junction_var, system) -> dict[str, int]:
+    """Each corridor's + direction: a breadth-first walk over the junctions."""
     links: dict[str, list] = defaultdict(list)
     straight: dict = {}
     for (r1, r2, b) in turn_refs:
@@ -437,9 +431,12 @@ def _place(layout, run_refs, turn_refs, uf, sign_of, door_var, junction_var, sys
                 elif direction[y] != want:
                     layout.conflicts.append(Conflict(
                         f"compass: {x} and {y} cannot both be straight on one compass", []))
-    for c in by_corridor:
-        layout.corridors[c] = Corridor(c, lengths[c], direction[c])
+    return direction
 
+
+def _doors_and_junctions(layout, events, position, door_var, system) -> None:
+    """Each door at its slot and side (undecided sides on the left), each junction at the
+    slots its two corridors' events give."""
     seen_doors: dict[tuple[str, int, int], str] = {}
     for e in events:
         if e.kind == "door":
@@ -462,27 +459,6 @@ def _place(layout, run_refs, turn_refs, uf, sign_of, door_var, junction_var, sys
     for (kind, a, b), slots in sorted(pairs.items()):
         if a in slots and b in slots:
             layout.junctions.append(Junction(kind, a, slots[a], b, slots[b]))
-
-    # Rooms only ever crossed to with oio get the slot across from their partner's door.
-    placed = {d.room: d for d in layout.doors}
-    for a, b in sorted(layout.oio):
-        for x, y in ((a, b), (b, a)):
-            if x in placed and y not in placed:
-                d = placed[x]
-                placed[y] = Door(y, d.corridor, d.slot, 1 - d.side)
-                layout.doors.append(placed[y])
-
-    # The position triplets the plans walked at turns (kept even where the geometry alone would
-    # not offer them, e.g. into a corridor of one slot).
-    for (r1, r2, b) in turn_refs:
-        s1, f1 = sign_of(r1)
-        s2, f2 = sign_of(r2)
-        v1, v2 = system.value(s1), system.value(s2)
-        if v1 is None or v2 is None or r1.exit not in position or r2.entry not in position:
-            continue
-        layout.observed.add(((r1.corridor, position[r1.exit], layout.heading(r1.corridor, v1 ^ f1)),
-                             b,
-                             (r2.corridor, position[r2.entry], layout.heading(r2.corridor, v2 ^ f2))))
 
 
 # -------------------------------------------------------------------------- position graphs
