@@ -1,5 +1,6 @@
-"""The layout map format: maps with geometry, written by people: corridors as straight rows of slots with doors on their
-sides, junctions, hall crossings and a compass (JSON or YAML, one schema; see docs/maps.md).
+"""The layout map format: maps with geometry, written by people: corridors as straight rows of
+slots with doors on their sides, junctions, hall crossings and a compass (JSON or YAML, one
+schema; see docs/maps.md).
 
     name: my-floor
     rooms: {O-1: office, O-2: office, K-1: kitchen}
@@ -18,10 +19,11 @@ sides, junctions, hall crossings and a compass (JSON or YAML, one schema; see do
     halls:
       - [C-2@1, C-3@0]                # a hall crossed between two corridors (chl/chr/chs)
 
-:func:`parse_layout_obj` reads such a document (parsed by the YAML loader) into a
-:class:`~navplan.maps.layoutdoc.LayoutDoc`, every problem located by its JSON path;
-:func:`check_layout_doc` checks the building as a whole (rooms no walk reaches, corridors that
-do not fit together to scale, ambiguous steps, names a model does not know). The writer is
+:func:`check_layout` reads such a document (parsed by the YAML loader) into a map document:
+:func:`parse_layout_obj` makes its :class:`~navplan.maps.layoutdoc.LayoutDoc`, every problem
+located by its JSON path, then :func:`check_layout_doc` checks the building as a whole (rooms
+no walk reaches, corridors that do not fit together to scale, ambiguous steps, names a model
+does not know). The writer is
 :mod:`navplan.maps.format_layout_write`; the document and its graph are
 :mod:`navplan.maps.layoutdoc`.
 """
@@ -39,6 +41,7 @@ from .frame import parse_frame
 from .graph import Map, natural_key, node_aliases, node_name, node_parts, unknown_names_message
 from .layout import SIDES, Corridor, Door, Junction, Layout
 from .layoutdoc import LayoutDoc, layout_map
+from .mapdoc import MapDoc
 from .poses import place_corridors
 from .position import ONE_WORD, bad_name
 from .problems import Problems
@@ -80,6 +83,15 @@ def is_layout_obj(obj: Any) -> bool:
 
 
 # ------------------------------------------------------------------------------ document -> doc
+
+def check_layout(obj: dict, ck: Problems, vocabs=None) -> MapDoc | None:
+    """A layout document already parsed -> its map document, or None where it has errors;
+    every problem goes to ``ck``, located."""
+    ldoc = parse_layout_obj(obj, ck)
+    if ldoc is None:
+        return None
+    return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs))
+
 
 def parse_layout_obj(obj: dict, ck: Problems) -> LayoutDoc | None:
     """Validate a layout document; every problem goes to ``ck`` with its path. Returns the

@@ -27,8 +27,8 @@ centre, where the answers' poses stand. Ids must fit the Route Server's uint16
 :func:`check_route_graph` checks a document against that schema; :func:`doc_from_route_graph`
 reads what :func:`route_graph` wrote back into the layout document (round trip), and reads a
 *plain* Route Server graph (no navplan member: written by hand or by another tool) as the
-layout its geometry gives (:func:`~navplan.maps.format_route_server_plain.doc_from_plain_route_graph`,
-a module of its own), whose poses and ids are the file's; exporting that map writes the file
+layout its geometry gives (``format_route_server_plain.doc_from_plain_route_graph``, a module
+of its own), whose poses and ids are the file's; exporting that map writes the file
 back unchanged. :func:`check_route_server_file` and :func:`dump_route_server_file` are the
 format's check and writer in the registry (:mod:`navplan.maps.mapfile`).
 """

@@ -1,22 +1,15 @@
 """Map files: the one registry of map formats (:data:`FORMATS`: a name, its file suffixes, its
 check and its writer) and the front door that reads and writes through it (:func:`load_map`,
-:func:`check_map`, :func:`save_map`, ...); and the graph document, one of the shapes a JSON or
-YAML map file holds.
+:func:`load_doc`, :func:`check_map`, :func:`check_text`, :func:`check_obj`,
+:func:`map_from_obj`, :func:`save_map`, :func:`dump_doc`).
 
-Two shapes, told apart by their keys. A document with ``corridors`` is a *layout* map (rooms,
-corridors as rows of slots with doors on their sides, junctions, a compass): see
-:mod:`navplan.maps.usermap` and docs/maps.md; it becomes the position-aware graph the model reads,
-and walks on it end at one node. A document with ``nodes`` and ``edges`` is a bare graph:
-
-    {"name": "my-floor",
-     "nodes": [{"id": "O-1", "kind": "office"}, {"id": "C-1", "kind": "corridor"}, ...],
-     "edges": [{"from": "O-1", "behavior": "ool", "to": "C-1", "landmarks": ["window"]}, ...]}
-
-``kind`` is one of :data:`KINDS` (it may be left out where the id's prefix says it: ``O-`` office,
-``C-`` corridor, ...). ``landmarks`` is optional; landmarks become the triplet's attributes, as
-the parenthesised tokens of Zang et al.'s ``.graph`` lines do. ``.graph`` files (one map a line,
-``node behavior node ; ...``) are read too: a map file holds one such line (a dataset's
-``.graph`` file, one map an example, is refused: copy out the line you mean).
+The suffix picks the format: ``.json`` and ``.yaml``/``.yml`` hold a document, ``.graph`` one
+line of triplets, ``.geojson`` a Nav2 Route Server graph. A JSON or YAML document is one of two
+shapes, told apart by its keys (:func:`check_obj`): one with ``corridors`` (or another key only
+a layout has) is a *layout* map, :mod:`navplan.maps.format_layout`; one with ``nodes`` and
+``edges`` a bare graph, :mod:`navplan.maps.format_nodes_edges`. The other formats are
+:mod:`navplan.maps.format_graph_line` and :mod:`navplan.maps.format_route_server`; the text
+of every JSON and YAML file goes through the hardened loader, :mod:`navplan.maps.yaml_loader`.
 
 :func:`load_map` is strict: anything :func:`check_map` calls an *error* raises
 :class:`~navplan.errors.NavplanError`, naming the file, the line where it can be found and the
@@ -24,9 +17,9 @@ JSON path (``edges[3].behavior``). Warnings (ambiguous steps, isolated or unreac
 nodes a model does not know) never stop a load. Every check reports into one
 :class:`~navplan.maps.problems.Problems` collector.
 
-To add a format: write its check (text -> document and located problems) and its writer, and
-add a :class:`MapFormat` to :data:`FORMATS`; every reader (the CLI, the HTTP service, the page,
-the ROS node) takes it from there.
+To add a format: write its module, ``format_<name>.py``, with its check (text -> document and
+located problems) and its writer, and add a :class:`MapFormat` to :data:`FORMATS`; every
+reader (the CLI, the HTTP service, the page, the ROS node) takes it from there.
 """
 from __future__ import annotations
 
@@ -39,7 +32,7 @@ from ..errors import NavplanError
 from ..files import write_atomic
 from ..progress import stage, stages
 from .format_graph_line import check_graph_file, dump_graph_file
-from .format_layout import check_layout_doc, is_layout_obj, parse_layout_obj
+from .format_layout import check_layout, is_layout_obj
 from .format_layout_write import dump_layout
 from .format_nodes_edges import check_nodes_edges, dump_json, dump_yaml
 from .format_route_server import (FORMAT as ROUTE_FORMAT, check_route_server_file,
@@ -50,11 +43,11 @@ from .problems import Problem, Problems, errors_of
 from .yaml_loader import duplicate_keys, parse_text, read_text
 
 
-# ------------------------------------------------------------------- the formats: checking
+# ------------------------------------------- JSON and YAML: a layout or a nodes/edges document
 
 def _check_document(fmt: str):
     """The check of a JSON or YAML file: a layout document (it has ``corridors``) or a graph
-    document (``nodes`` and ``edges``)."""
+    document (``nodes`` and ``edges``); a layout's keys given twice in one object are errors."""
     def check(text: str, file: str | None, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
         stage(f"reading the {fmt.upper()}")
         try:
@@ -77,14 +70,9 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
     """Check a map document already parsed (e.g. a request body): (document, problems)."""
     ck = Problems(file, find_line)
     if is_layout_obj(obj):
-        ldoc = parse_layout_obj(obj, ck)
-        if ldoc is None:
-            return None, ck.problems
-        return MapDoc.from_layout(ldoc, check_layout_doc(ldoc, ck, vocabs)), ck.problems
+        return check_layout(obj, ck, vocabs), ck.problems
     return check_nodes_edges(obj, ck, vocabs), ck.problems
 
-
-# -------------------------------------------------------------------- the formats: writing
 
 def _dump_json(doc: MapDoc) -> str:
     return dump_layout(doc.layout, "json") if doc.layout is not None else dump_json(doc)
