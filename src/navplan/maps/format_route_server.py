@@ -294,6 +294,7 @@ def check_route_server_file(text: str, file: str | None, vocabs=None
 
 
 def dump_route_server_file(doc: MapDoc) -> str:
+    """A layout map as the Route Server's GeoJSON (:func:`route_graph`)."""
     if doc.layout is None:
         raise NavplanError("a Route Server graph needs coordinates: only a layout map "
                            "(corridors as rows of slots) has them")
