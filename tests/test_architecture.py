@@ -405,3 +405,26 @@ def test_the_architecture_page_names_each_type_of_the_map_model_where_it_lives()
     for cls, module in named.items():
         tree = ast.parse((PACKAGE / module).read_text(encoding="utf-8"))
         assert cls in {n.name for n in tree.body if isinstance(n, ast.ClassDef)}, (cls, module)
+
+
+# ------------------------------------------------------------------ maps/ stays readable
+
+MAPS_MODULE_LINES = 600     # one format a module: a file a newcomer reads in one sitting
+MAPS_FUNCTION_LINES = 80    # a longer function is split into named steps
+
+
+def test_every_maps_module_and_function_stays_short():
+    """No module of maps/ over MAPS_MODULE_LINES lines, no function there (nested ones
+    included) over MAPS_FUNCTION_LINES (docs/architecture.md: one module a map format)."""
+    long = []
+    for path in sorted((PACKAGE / "maps").rglob("*.py")):
+        source = path.read_text(encoding="utf-8")
+        rel = path.relative_to(SRC).as_posix()
+        if len(source.splitlines()) > MAPS_MODULE_LINES:
+            long.append(f"{rel}: {len(source.splitlines())} lines")
+        for node in ast.walk(ast.parse(source)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                n = node.end_lineno - node.lineno + 1
+                if n > MAPS_FUNCTION_LINES:
+                    long.append(f"{rel}:{node.lineno} {node.name}: {n} lines")
+    assert long == []
