@@ -53,7 +53,7 @@ from typing import Iterator
 from ..domain import (ACROSS, BARE_KINDS, DOOR_EXITS, DOOR_SIDES, HALL_BEHAVIORS, STRAIGHT,
                       KIND_WORDS, TURN_LEFT, TURNS, node_kind)
 from ..maps.graph import Map
-from ..maps.usermap import LayoutDoc, layout_map
+from ..maps.layoutdoc import LayoutDoc, layout_map
 from .counting import ORDINAL_WORDS, LayoutWalk, Stretch, doors_on, goal_count, walk_layout
 from .dataset import Example
 from .floorplan import Floor
