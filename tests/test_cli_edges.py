@@ -63,6 +63,33 @@ def test_every_command_is_listed_and_runs_with_its_own_flags():
     assert code == 0 and "--beam" in out and "--device" in out
 
 
+def test_each_command_module_registers_the_command_it_is_named_after():
+    """build_parser(argv) imports only the module named after argv's command: so each module
+    must register exactly that command."""
+    import argparse
+    import importlib
+    from navplan.apps.cli import COMMAND_MODULES, Parser
+    for name in COMMAND_MODULES:
+        sub = Parser(prog="navplan").add_subparsers()
+        importlib.import_module(name).register(sub)
+        assert list(sub.choices) == [name.rsplit("cmd_", 1)[-1]], name
+    assert isinstance(sub, argparse._SubParsersAction)
+
+
+def test_a_command_imports_only_its_own_module():
+    """`navplan translate` imported every command's module (draw, serve, ros, ...): ~0.25 s of
+    its start."""
+    code = ("import sys\nfrom navplan.apps.cli import build_parser\n"
+            "args = build_parser(['translate', '--map', 'f.json', 'go']).parse_args("
+            "['translate', '--map', 'f.json', 'go'])\n"
+            "print(sorted(m for m in sys.modules if m.startswith('navplan.apps.cli.cmd_')))")
+    r = subprocess.run([sys.executable, "-c", code], env=ENV, capture_output=True, text=True,
+                       timeout=120)
+    assert r.stdout.strip() == "['navplan.apps.cli.cmd_translate']", r.stderr
+    code, _, err = run_cli(["translat", "--help"])      # a misspelt command: every choice
+    assert code == 2 and "translate" in err and "serve" in err
+
+
 def test_a_reader_that_goes_away_is_no_error(model, tmp_path):
     f = tmp_path / "many.txt"
     f.write_text("O-0\tgo out of the office and turn left\n" * 2000)

@@ -14,7 +14,8 @@ import sys
 from ...errors import NavplanError
 from ... import __version__
 
-# One module per command family; add yours here.
+# One module per command family, named after the command it registers (cmd_translate:
+# `navplan translate`); add yours here.
 COMMAND_MODULES = [
     "navplan.apps.cli.cmd_data",
     "navplan.apps.cli.cmd_evaluate",
@@ -41,14 +42,18 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The command line's parser. Given the ``argv`` it will parse, only the named command's
+    module is imported where one is named: importing all of them took ~0.25 s of every
+    `navplan translate`. ``navplan --help``, a misspelt command or none: all of them."""
     parser = Parser(
         prog="navplan",
         description="Translate navigation instructions into behavior plans on a topological map.")
     parser.add_argument("--version", action="version", version=f"navplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for name in COMMAND_MODULES:
+    named = [m for m in COMMAND_MODULES if argv and m.rsplit(".", 1)[-1] == f"cmd_{argv[0]}"]
+    for name in named or COMMAND_MODULES:
         importlib.import_module(name).register(sub)
     return parser
 
@@ -66,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
         print("navplan: error: standard output is closed: nothing could be written",
               file=sys.stderr)
         return 2
-    args = build_parser().parse_args(argv)
+    args = build_parser(argv).parse_args(argv)
     # the command line as given, for the reports that record the command that made them
     args.command_line = list(argv)
     try:
