@@ -278,3 +278,32 @@ def test_a_decoders_location_read_from_the_rows_a_walk_leaves_equals_the_dense_p
         dense = model.embed_behaviors(ids, None, weights_at(walks, 6), dense_mem)
     assert isinstance(sparse_weights_at(walks), SparseWeights)
     assert torch.allclose(sparse, dense, atol=1e-6)
+
+
+def test_the_fusions_folded_weights_are_made_once_at_inference_and_again_after_a_change():
+    """MultiHeadFusion folds its output projection into the caller's (and scales the query
+    weight) from the weights alone: kept across inference calls, never stale after an update."""
+    from navplan.model.fusion import MultiHeadFusion
+    torch.manual_seed(0)
+    fusion, project = MultiHeadFusion(8, heads=2), nn.Linear(8, 4)
+    G, U = torch.randn(1, 5, 8), torch.randn(2, 3, 8)
+    of, mask = torch.tensor([0, 0]), torch.ones(2, 3, dtype=torch.bool)
+    made = []
+    real_matmul = torch.Tensor.__matmul__
+
+    def counting(a, b):
+        made.append(a.shape)
+        return real_matmul(a, b)
+    with torch.no_grad():
+        first, _ = fusion(G, of, U, mask, project=project)
+        torch.Tensor.__matmul__ = counting
+        try:
+            again, _ = fusion(G, of, U, mask, project=project)
+        finally:
+            torch.Tensor.__matmul__ = real_matmul
+        assert torch.equal(first, again)
+        assert (4, 8) not in made        # project.weight @ out.weight: not made again
+        project.weight.add_(1.0)         # an update (an optimizer step, a load) in place
+        changed, _ = fusion(G, of, U, mask, project=project)
+    fresh = nn.functional.linear(fusion(G, of, U, mask)[0], project.weight, project.bias)
+    assert torch.allclose(changed, fresh, atol=1e-5) and not torch.allclose(changed, first)

@@ -14,7 +14,7 @@ import math
 import torch
 from torch import nn
 
-from .layers import Dropout
+from .layers import Dropout, WeightProducts
 
 
 class SoftAttention(nn.Module):
@@ -76,6 +76,7 @@ class MultiHeadFusion(nn.Module):
         self.out = nn.Linear(dim, dim)
         self.dropout = nn.Dropout(dropout) if dropout else nn.Identity()
         self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
+        self.products = WeightProducts()   # the folded projections, once per model at inference
 
     def _split(self, x):                        # (N, L, dim) -> (N, heads, L, head_dim)
         n, l, _ = x.shape
@@ -99,8 +100,10 @@ class MultiHeadFusion(nn.Module):
             q = self._split(self.query(base)) / math.sqrt(self.head_dim)
             q = torch.index_select(q, 0, graph_of)                       # (B, H, M, d)
             if extra is not None:
-                add_code_rows(q, extra, self.query.weight.t() / math.sqrt(self.head_dim),
-                              heads=self.heads)
+                scaled = self.products.get(
+                    "scaled query", (self.query.weight,),
+                    lambda: self.query.weight.t() / math.sqrt(self.head_dim))
+                add_code_rows(q, extra, scaled, heads=self.heads)
             B, H, M, d = q.shape
             bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
             scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
@@ -113,8 +116,11 @@ class MultiHeadFusion(nn.Module):
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
         out_w, out_b = self.out.weight, self.out.bias
         if project is not None:
-            out_w = project.weight @ out_w
-            out_b = project.weight @ out_b + (project.bias if project.bias is not None else 0)
+            out_w, out_b = self.products.get(
+                "folded output", (project.weight, out_w, out_b) + (
+                    () if project.bias is None else (project.bias,)),
+                lambda: (project.weight @ out_w, project.weight @ out_b
+                         + (project.bias if project.bias is not None else 0)))
         if self.fused:
             # Project the values before reading them: sum_h W_h (a_h V_h) = sum_h a_h (V_h W_h^T),
             # i.e. one (M x H*T) @ (H*T x out) product per example. Per (example, triplet) that

@@ -30,3 +30,28 @@ def bf16_autocast(enabled: bool, like: torch.Tensor):
     on CPUs with AMX / AVX-512 BF16 they run several times the float32 rate. The recurrences
     stay in float32: their inputs are cast back before they enter them."""
     return torch.autocast(like.device.type, dtype=torch.bfloat16, enabled=enabled)
+
+
+class WeightProducts:
+    """Products of weights alone (a folded projection, a scaled matrix) that a forward pass
+    makes, kept across inference calls: made again only where a weight changed (an optimizer
+    step or a load bumps its version, ``.to()`` makes a new tensor) or where gradients are
+    recorded (training makes them every step, as before). At inference they are the same
+    numbers every request, and a 256 x 256 product is ~0.5 ms of a one-thread answer."""
+
+    def __init__(self):
+        self._kept: dict[str, tuple] = {}
+
+    def get(self, name: str, weights: tuple[torch.Tensor, ...], make):
+        if torch.is_grad_enabled():
+            return make()
+        try:
+            versions = tuple(w._version for w in weights)
+        except RuntimeError:     # an inference tensor has no version: nothing to key on
+            return make()
+        hit = self._kept.get(name)
+        if hit is not None and hit[1] == versions and all(a is b for a, b in zip(hit[0], weights)):
+            return hit[2]
+        value = make()
+        self._kept[name] = (weights, versions, value)   # one store: atomic for two threads
+        return value
