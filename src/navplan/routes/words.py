@@ -149,17 +149,32 @@ def correct(token: str, protected: frozenset[str] = frozenset(),
             or token in protected or token in NUMBER_WORDS or token in ORDINALS
             or token in FILLERS):
         return None
-    common = token in common_words()
-    hits = set()
-    for n in (len(token) - 1, len(token), len(token) + 1):
-        for w in _BY_LENGTH.get(n, []) + _by_length(targets).get(n, []):
-            if _edits1(token, w):
-                if n == len(token) and len(token) < 4 and sorted(w) != sorted(token):
-                    continue     # a changed letter in a 3-letter word is too often a word
-                if common and token[:-1] != w:
-                    continue
-                hits.add(w)
+    by_length = _by_length(targets)
+    hits = set(_lexicon_hits(token)).union(*(_hits(token, by_length.get(n, ()))
+                                             for n in (len(token) - 1, len(token), len(token) + 1)))
     return hits.pop() if len(hits) == 1 else None
+
+
+@functools.lru_cache(maxsize=8192)
+def _lexicon_hits(token: str) -> tuple[str, ...]:
+    """:func:`_hits` in the lexicon: the same for every map, so kept per token (a reader met
+    each token's ~160 comparisons again in every instruction)."""
+    return tuple(w for n in (len(token) - 1, len(token), len(token) + 1)
+                 for w in _hits(token, _BY_LENGTH.get(n, ())))
+
+
+def _hits(token: str, words) -> list[str]:
+    """The ``words`` that ``token`` may be a typing mistake for (see :func:`correct`)."""
+    common = token in common_words()
+    out = []
+    for w in words:
+        if _edits1(token, w):
+            if len(w) == len(token) and len(token) < 4 and sorted(w) != sorted(token):
+                continue     # a changed letter in a 3-letter word is too often a word
+            if common and token[:-1] != w:
+                continue
+            out.append(w)
+    return out
 
 
 def number_at(words: list[str], i: int) -> tuple[int, int] | None:
