@@ -88,13 +88,11 @@ class BeamSearch:
         logp = logp.view(B, K, V)
         base = torch.tensor([[h.log_prob for h in hyps[i]] for i in range(B)],  # -inf: no hyp
                             device=device)
-        live = [(i, k) for i in range(B) for k in range(K) if hyps[i][k].log_prob > -math.inf]
-        mask = torch.zeros(B, K, V, dtype=torch.bool, device=device)
-        if live:
-            rows, cols = zip(*live)
-            mask[list(rows), list(cols)] = self.mask.allowed(
-                [maps[i] for i, _ in live], [hyps[i][k].frontier for i, k in live], self.vocabs,
-                step, device)
+        # every slot's row in one tensor: an empty slot's (its frontier empty) allows what
+        # it may, but its base of -inf leaves it no extension
+        mask = self.mask.allowed([m for m in maps for _ in range(K)],
+                                 [h.frontier for hs in hyps for h in hs], self.vocabs, step,
+                                 device).view(B, K, V)
         total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
         # Take 2K so that K live hypotheses survive even if many candidates end here.
         top_lp, top_idx = total.topk(min(2 * K, K * V), dim=-1)
