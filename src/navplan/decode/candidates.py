@@ -44,23 +44,31 @@ class ForcedSearch:
         self.frontiers = [frozenset([s]) for s in batch.start_nodes for _ in range(W)]
         self.itos = vocabs.behaviors.itos
         self.reads = [0.0] * len(self.targets)
-        self.device = device
+        # per row and step, as tensors made once: the id whose score it reads (<pad> where it
+        # reads none) and the id it feeds (<pad> once finished or idle)
+        steps = max((len(t) for t in self.targets if t is not None), default=0)
+        reads, fed = [], []
+        for t in self.targets:
+            t = t or []
+            reads += [t[s] if s < len(t) else 0 for s in range(steps)]
+            fed += [t[s] if s + 1 < len(t) else 0 for s in range(steps)]
+        rows = len(self.targets)
+        self.read_ids = torch.tensor(reads, dtype=torch.long, device=device).view(rows, steps)
+        self.fed_ids = torch.tensor(fed, dtype=torch.long, device=device).view(rows, steps)
 
     def advance(self, logp, step: int, read=None):
         live = [j for j, t in enumerate(self.targets) if t is not None and step < len(t)]
         if not live:
             return None
-        ids = [self.targets[j][step] for j in live]
-        got = read[torch.tensor(live), torch.tensor(ids)].tolist()
-        chosen = [0] * len(self.targets)     # an idle or finished row feeds <pad>
-        for j, b, v in zip(live, ids, got):
-            self.reads[j] += v
-            if step + 1 < len(self.targets[j]):
-                chosen[j] = b
-                self.frontiers[j] = self.maps[j].step(self.frontiers[j], self.itos[b])
+        got = read.gather(1, self.read_ids[:, step:step + 1])[:, 0].tolist()
+        for j in live:
+            self.reads[j] += got[j]
+            t = self.targets[j]
+            if step + 1 < len(t):
+                self.frontiers[j] = self.maps[j].step(self.frontiers[j], self.itos[t[step]])
             else:
                 self.frontiers[j] = frozenset()
-        return None, torch.tensor(chosen, dtype=torch.long, device=self.device)
+        return None, self.fed_ids[:, step]
 
     def walk_counters(self):
         return None
@@ -102,7 +110,10 @@ class CandidateSearch:
         for w in self.widths:
             self.offsets.append(o)
             o += w
-        self.rows = rows
+        # the beam's row i*w + j is the loop's i*W + o + j (its reordering, in the loop's rows)
+        o, w = self.offsets[1], self.widths[1]
+        self.beam_rows = rows[:, o:o + w].reshape(-1)
+        self.rows = rows.view(-1)
         self.idle = [torch.zeros(B, w, dtype=torch.long, device=device) for w in self.widths]
 
     def _part(self, x, k):
@@ -110,7 +121,7 @@ class CandidateSearch:
         return x.view(self.B, self.width, -1)[:, o:o + w].reshape(self.B * w, -1)
 
     def advance(self, logp, step: int, read=None):
-        B, W = self.B, self.width
+        B = self.B
         chosen, reordered = [], None
         for k, part in enumerate(self.parts):
             fed = None
@@ -124,16 +135,13 @@ class CandidateSearch:
             part_order, part_chosen = fed
             chosen.append(part_chosen.view(B, -1))
             if part_order is not None:     # the beam's origins, in its own rows
-                reordered = (k, part_order)
+                reordered = part_order
         if not any(self.live):
             return None
         order = None
-        if reordered is not None:
-            k, src = reordered
-            o, w = self.offsets[k], self.widths[k]
-            order = self.rows.clone()      # row i*w + j of the part is i*W + o + j here
-            order[:, o:o + w] = (src + (src // w) * (W - w) + o).view(B, w)
-            order = order.view(-1)
+        if reordered is not None:     # only the beam reorders its rows
+            order = self.rows.clone()
+            order[self.beam_rows] = self.beam_rows[reordered]
         return order, torch.cat(chosen, dim=1).view(-1)
 
     def plans(self) -> list[Plan]:
