@@ -138,8 +138,13 @@ class MapEncoding:
         self.parts = torch.tensor([[sp + [0] * (width - len(sp)), dp + [0] * (width - len(dp))]
                                    for sp, dp in extra], dtype=torch.long
                                   ).reshape(len(extra), 2, width)
-        self.attributes = [known_attributes(t.attributes, vocabs.attributes) if t.attributes
-                           else [] for t in m.triplets]
+        attributes = [known_attributes(t.attributes, vocabs.attributes) if t.attributes
+                      else [] for t in m.triplets]
+        # (n, most landmarks of a triplet) ids, 0-padded: one tensor per map, not one per
+        # triplet with landmarks at every batch
+        width = max(map(len, attributes), default=0)
+        self.attributes = torch.tensor([a + [0] * (width - len(a)) for a in attributes],
+                                       dtype=torch.long).reshape(len(attributes), width)
 
 
 def known_attributes(attributes: Sequence[str], vocab: Vocab) -> list[int]:
@@ -217,7 +222,7 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
     # A graph with no triplets (leave-one-out on a map with one plan) keeps one padding row, so
     # every tensor has a length; the model reads zeros there and the mask allows nothing.
     M = max(1, max(e.triplets.shape[0] for e in encodings))
-    A = max((len(a) for e in encodings for a in e.attributes), default=0)
+    A = max(e.attributes.shape[-1] for e in encodings)
     P = max(e.parts.shape[-1] for e in encodings)
     triplets = torch.zeros(G, M, 3, dtype=torch.long)
     triplet_lens = torch.zeros(G, dtype=torch.long)
@@ -231,9 +236,7 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
             p = e.parts.shape[-1]
             parts[g, :n, :, :p] = e.parts
         if A:
-            for j, a in enumerate(e.attributes):
-                if a:
-                    attributes[g, j, :len(a)] = torch.tensor(a)
+            attributes[g, :n, :e.attributes.shape[-1]] = e.attributes
     batch = Batch(words, word_lens, triplets, triplet_lens, parts, attributes, graph_of, start,
                   targets,
                   [it.map for it in items], [it.start for it in items], graph_maps,
