@@ -7,6 +7,7 @@ way, written ``C-1 nt O-4 K-0 N``: the corridor, ``nt`` ("next to"), the places 
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 from ..domain import HEADINGS
@@ -20,13 +21,10 @@ class CorridorPosition:
     places: tuple[str, ...]     # at the slot, as the name lists them
     heading: int                # index into domain.HEADINGS
 
-    @classmethod
-    def parse(cls, node: str) -> "CorridorPosition | None":
+    @staticmethod
+    def parse(node: str) -> "CorridorPosition | None":
         """The position a node names, or None for any other node (a room, a bare corridor)."""
-        parts = node.split()
-        if len(parts) >= 3 and parts[1] == NEXT_TO and parts[-1] in HEADINGS:
-            return cls(parts[0], tuple(parts[2:-1]), HEADINGS.index(parts[-1]))
-        return None
+        return _parse(node)
 
     @property
     def slot(self) -> str:
@@ -40,6 +38,17 @@ class CorridorPosition:
 
     def __str__(self) -> str:
         return self.name
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _parse(node: str) -> CorridorPosition | None:
+    """CorridorPosition.parse, kept per name (a position is immutable): reading a map's layout
+    back, its walks and its poses parse the same names hundreds of times an answer, and
+    maps share them (every dataset map has its ``C-1 nt O-4 N``)."""
+    parts = node.split()
+    if len(parts) >= 3 and parts[1] == NEXT_TO and parts[-1] in HEADINGS:
+        return CorridorPosition(parts[0], tuple(parts[2:-1]), HEADINGS.index(parts[-1]))
+    return None
 
 
 def is_position(node: str) -> bool:
