@@ -81,6 +81,7 @@ class Map:
     kinds: dict | None = field(default=None, repr=False, compare=False)
     _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
     _rows: dict[str, list[int]] = field(init=False, repr=False, compare=False)
+    _nodes: tuple[str, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         out: dict[str, dict[str, list[str]]] = defaultdict(dict)
@@ -94,14 +95,17 @@ class Map:
             rows[t.src].append(j)
         self._out = dict(out)
         self._rows = dict(rows)
-
-    @property
-    def nodes(self) -> list[str]:
+        # the nodes in the order the triplets name them, made once with the adjacency (an
+        # answer asked for them ~6 times, each a walk over every triplet)
         seen: dict[str, None] = {}
         for t in self.triplets:
             seen.setdefault(t.src)
             seen.setdefault(t.dst)
-        return list(seen)
+        self._nodes = tuple(seen)
+
+    @property
+    def nodes(self) -> list[str]:
+        return list(self._nodes)
 
     def approx_nbytes(self) -> int:
         """About the bytes the map and what is kept with it hold (its adjacency, the name index
