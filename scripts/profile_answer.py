@@ -13,7 +13,8 @@ Each source runs in a worker process of its own; the workers take turns request 
 candidates' decode loop holds the decoder's steps and the strategies' bookkeeping; the
 encoding holds the graph encoder), so they do not sum to the whole.
 
-It also times `navplan translate` of one instruction as a fresh process (``--starts`` runs of
+It also times batched answers (``--batched-n`` test requests, ``--batch-sizes`` at a time:
+answers a CPU second, the best of two rounds) and `navplan translate` of one instruction as a fresh process (``--starts`` runs of
 interpreter, imports, model load, map load and one answer, the sources taking turns): its CPU
 and wall time.
 """
@@ -89,11 +90,24 @@ def worker(args) -> int:
                  for b in example_items(ds.examples["test"][:args.test], ds.maps)],
         "floors": [(it.instruction, fl.map, it.start)
                    for fl in load_floors(HERE / "data" / "floors") for it in fl.items][:args.floors]}
+    many = [(" ".join(b.tokens), b.map, b.start)
+            for b in example_items(ds.examples["test"][:args.batched_n], ds.maps)]
     spent: dict = {}
     instrument(spent)
     print(json.dumps({"ready": {k: len(v) for k, v in regimes.items()}}), flush=True)
     for line in sys.stdin:
         name, k = line.split()
+        if name == "batched":     # the first batched_n test requests, batch_size k at a time
+            prepared = []
+            for text, m, start in many:
+                try:
+                    prepared.append(nav.prepare(text, m, start))
+                except NavplanError:
+                    pass
+            t = time.process_time()
+            nav.run(prepared, batch_size=int(k))
+            print(json.dumps({"cpu": time.process_time() - t, "n": len(prepared)}), flush=True)
+            continue
         text, m, start = regimes[name][int(k)]
         spent.clear()
         t = time.process_time()
@@ -111,7 +125,8 @@ def worker(args) -> int:
 def start_worker(src: str, args) -> subprocess.Popen:
     env = {**os.environ, "PYTHONPATH": src, "OMP_NUM_THREADS": "1"}
     cmd = [sys.executable, __file__, "--worker", "--test", str(args.test), "--floors",
-           str(args.floors)] + (["--data", args.data] if args.data else [])
+           str(args.floors), "--batched-n", str(args.batched_n)] + (
+        ["--data", args.data] if args.data else [])
     return subprocess.Popen(cmd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                             text=True, cwd=HERE)
 
@@ -160,6 +175,9 @@ def main(argv=None) -> int:
     ap.add_argument("--against-src", default=None,
                     help="another copy of the package's src, timed beside this checkout's")
     ap.add_argument("--starts", type=int, default=5, help="runs of `navplan translate`")
+    ap.add_argument("--batched-n", type=int, default=256,
+                    help="test requests answered in batches (answers a CPU second)")
+    ap.add_argument("--batch-sizes", type=int, nargs="+", default=[64, 256])
     ap.add_argument("--json", default="results/profile-answer.json")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
@@ -193,6 +211,18 @@ def main(argv=None) -> int:
         for _, _, part in PARTS:
             print(f"  {part:<48} " + "  ".join(f"{s['parts_cpu_ms_mean'][part]:6.2f}"
                                                for s in out[regime].values()))
+    # batched answers (the default decoder), each batch size's best of two rounds
+    out["batched"] = {name: {} for name in workers}
+    for size in args.batch_sizes:
+        for _ in range(2):
+            for name, p in workers.items():
+                got = ask(p, f"batched {size}")
+                rate = got["n"] / got["cpu"]
+                best = out["batched"][name].get(str(size), 0.0)
+                out["batched"][name][str(size)] = max(best, rate)
+    for name, rates in out["batched"].items():
+        print(f"batched answers ({name}, CPU): " + ", ".join(
+            f"batch {size}: {rate:.0f}/s" for size, rate in rates.items()))
     for p in workers.values():
         p.stdin.close()
         p.wait()
