@@ -230,3 +230,59 @@ def test_masked_decoding_stays_on_the_map(glove, kind):
         # Unmasked decoding on the same batch may wander off the map; masked never does.
         unmasked = greedy_decode(model, batch, masked=False, max_len=12)
         assert len(unmasked) == len(plans)
+
+
+# ------------------------------------------------------------------------ big maps, in chunks
+
+def test_chunk_bounds_cover_the_range_in_pieces_of_half_a_chunk_or_more():
+    from navplan.model.encoders import chunk_bounds
+    assert chunk_bounds(23, 10) == [(0, 10), (10, 23)]
+    assert chunk_bounds(23, 8) == [(0, 8), (8, 16), (16, 23)]
+    assert chunk_bounds(3, 8) == [(0, 3)]
+    assert chunk_bounds(16, 8) == [(0, 8), (8, 16)]
+
+
+def test_bigru_run_long_is_the_whole_run_bit_for_bit():
+    """A GRU over a sequence in chunks, each from the state the chunk before ended with, is
+    the same computation: equal to the last bit on the CPU in float32, one thread (the
+    fixture), for chunks that do and do not divide the length (pieces of at least half a
+    chunk, see chunk_bounds)."""
+    from navplan.model.encoders import BiGRU
+    torch.manual_seed(0)
+    gru = BiGRU(6, 5).eval()
+    x = torch.randn(1, 23, 6)
+    with torch.inference_mode():
+        whole, whole_final = gru(x, torch.tensor([23]))
+        for chunk in (6, 8, 10, 23, 50):
+            out = torch.full((23, 10), float("nan"))
+            final = gru.run_long(lambda i, j: x[:, i:j], 23, chunk, out)
+            assert torch.equal(out, whole[0]) and torch.equal(final, whole_final), chunk
+
+
+@pytest.mark.parametrize("kind", MODELS)
+@pytest.mark.parametrize("names", [False, True])
+def test_a_big_map_encoded_in_chunks_is_encoded_the_same(glove, kind, names, monkeypatch):
+    """Translating, a map of more triplets than RECURRENCE_CHUNK / CONTEXT_CHUNK is encoded a
+    chunk at a time: every tensor the decoder reads is equal, bit for bit, to the one encoded
+    whole, and so are the plans."""
+    import navplan.model.encoders as encoders
+    import navplan.model.translator as translator
+    ds, model = build(glove, kind, names=names, location_input=names)
+    model.eval()
+    batch = batch_of(ds, model, [5], with_targets=False)      # one example on the larger map
+    assert batch.triplets.shape[1] > 12
+
+    def encoded():
+        with torch.inference_mode():
+            memory = model.encode(batch)
+            return memory, greedy_decode(model, batch, memory=memory)
+
+    whole, whole_plans = encoded()
+    monkeypatch.setattr(encoders, "RECURRENCE_CHUNK", 5)
+    monkeypatch.setattr(translator, "CONTEXT_CHUNK", 6)
+    chunked, chunked_plans = encoded()
+    assert torch.equal(whole.context, chunked.context)
+    assert torch.equal(whole.fusion_weights, chunked.fusion_weights)
+    assert torch.equal(whole.start, chunked.start)
+    assert all(torch.equal(a, b) for a, b in zip(whole.state, chunked.state))
+    assert [p.behaviors for p in whole_plans] == [p.behaviors for p in chunked_plans]

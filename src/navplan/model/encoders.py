@@ -18,6 +18,18 @@ def reverse_padded(x: torch.Tensor, lens: torch.Tensor) -> torch.Tensor:
     return x.gather(1, idx.unsqueeze(-1).expand_as(x))
 
 
+def chunk_bounds(length: int, chunk: int) -> list[tuple[int, int]]:
+    """``range(length)`` as (start, stop) pieces of ``chunk``, a last piece of under half a
+    chunk joined to the one before it. Why: on the CPU a matrix product of a few rows (three
+    or fewer here) runs another kernel, whose sums differ from the big product's in the last
+    bit; pieces of at least half a chunk keep the products, and so the outputs, bit for bit
+    those of the whole."""
+    starts = list(range(0, length, chunk))
+    if len(starts) > 1 and length - starts[-1] < chunk // 2:
+        starts.pop()
+    return [(i, stop) for i, stop in zip(starts, starts[1:] + [length])]
+
+
 class BiGRU(nn.Module):
     """A bidirectional GRU over right-padded sequences that padding cannot influence.
 
@@ -57,6 +69,29 @@ class BiGRU(nn.Module):
             finals.append(final)
         inverse = torch.argsort(order)
         return torch.cat(outs)[inverse], torch.cat(finals)[inverse]
+
+    def run_long(self, inputs, length: int, chunk: int, out: torch.Tensor):
+        """One sequence of ``length`` steps whose inputs ``inputs(i, j)`` (1, j - i, d) are made
+        a chunk of ``chunk`` steps at a time: writes its outputs into ``out`` (length, 2h) and
+        returns its final states (1, 2h), as :meth:`forward` computes them for that sequence
+        alone. A GRU over a sequence in
+        pieces, each starting from the state the piece before it ended with, is the same
+        computation step for step; so only the outputs are ever held whole, never the inputs
+        or the recurrence's gate projections of every step (a 100,000-room map: ~8 KB a
+        triplet at once). The backward direction reads the chunks last first, each reversed
+        (the whole sequence reversed)."""
+        bounds = chunk_bounds(length, chunk)
+        hid = self.forward_gru.hidden_size
+        state = None
+        for i, j in reversed(bounds):
+            piece, state = self.backward_gru(inputs(i, j).flip(1), state)
+            out[i:j, hid:] = piece[0].flip(0)
+        bwd_final = state[0]
+        state = None
+        for i, j in bounds:
+            piece, state = self.forward_gru(inputs(i, j), state)
+            out[i:j, :hid] = piece[0]
+        return torch.cat([state[0], bwd_final], dim=-1)
 
     def _run_fused(self, x, lens):
         """Both directions as :class:`GRULayer` over the batch sorted longest first: at step t
@@ -124,6 +159,9 @@ class InstructionEncoder(nn.Module):
 
 
 PARTS_CHUNK = 8192    # triplets whose part embeddings are looked up together when translating
+# Translating a map of more triplets than this, the graph Bi-GRU runs a chunk of this many at a
+# time (BiGRU.run_long); smaller maps, every map of the dataset among them, run whole.
+RECURRENCE_CHUNK = 8192
 
 
 class GraphEncoder(nn.Module):
@@ -142,7 +180,27 @@ class GraphEncoder(nn.Module):
         self.dropout = Dropout(dropout)
         self.gru = BiGRU(3 * hidden, hidden)
 
-    def forward(self, triplets, lens, attributes, node_parts=None):
+    def forward(self, triplets, lens, attributes, node_parts=None, chunk: int | None = None):
+        """Encodings (G, M, 2h), zero at padding, and final states (G, 2h). Translating (no
+        gradients) a batch of more than ``chunk`` (RECURRENCE_CHUNK) triplets a map, each map
+        is encoded alone, a chunk of triplets at a time, so its memory is its outputs' and a
+        chunk's."""
+        M, chunk = triplets.shape[1], chunk or RECURRENCE_CHUNK
+        if torch.is_grad_enabled() or M <= chunk:
+            return self.gru(self.dropout(self.inputs(triplets, attributes, node_parts)), lens)
+        out = self.node.weight.new_zeros(triplets.shape[0], M, 2 * self.gru.forward_gru.hidden_size)
+        finals = []
+        for g, length in enumerate(lens.tolist()):
+            def inputs(i, j, g=g):
+                return self.dropout(self.inputs(
+                    triplets[g:g + 1, i:j], attributes[g:g + 1, i:j],
+                    None if node_parts is None else node_parts[g:g + 1, i:j]))
+            finals.append(self.gru.run_long(inputs, length, chunk, out[g, :length]))
+        return out, torch.cat(finals)
+
+    def inputs(self, triplets, attributes, node_parts=None):
+        """The recurrence's input of each triplet, (G, M, 3h): its nodes' and behavior's
+        embeddings side by side, a compound node's parts and the landmarks added."""
         src, dst = self.node(triplets[..., 0]), self.node(triplets[..., 2])
         if node_parts is not None and node_parts.shape[-1]:
             # A compound node (a corridor position) is the sum of its parts' embeddings: its
@@ -158,6 +216,7 @@ class GraphEncoder(nn.Module):
                 extra = torch.cat([self.node(node_parts[:, i:i + PARTS_CHUNK]).sum(-2)
                                    for i in range(0, M, PARTS_CHUNK)], dim=1)
             src, dst = src + extra[..., 0, :], dst + extra[..., 1, :]
+            del extra
         x = torch.cat([src, self.behavior(triplets[..., 1]), dst], dim=-1)
         del src, dst        # 1 KB a triplet, not kept through the recurrence
         if attributes.shape[-1]:
@@ -169,4 +228,4 @@ class GraphEncoder(nn.Module):
             if len(g):
                 a = self.attribute(attributes[g, j]).sum(-2) / n[g, j, None]
                 x = x.index_put((g, j), a.to(x.dtype), accumulate=True)
-        return self.gru(self.dropout(x), lens)
+        return x

@@ -22,11 +22,14 @@ from ..data.location import (SparseWeights, gold_weights as gold_location_weight
 from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
-from .encoders import GraphEncoder, InstructionEncoder
+from .encoders import GraphEncoder, InstructionEncoder, chunk_bounds
 from .fusion import add_code_rows, extra_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
+# Translating a map of more triplets than this, its context is made a slice of this many
+# triplets at a time (see _context_by_rows); smaller maps, the dataset's among them, whole.
+CONTEXT_CHUNK = 8192
 
 
 @dataclass
@@ -113,7 +116,9 @@ class Translator(nn.Module):
             G, _ = self.graph_encoder(batch.triplets[idx, :top], lens, batch.attributes[idx, :top],
                                       batch.node_parts[idx, :top])
             for j, g in enumerate(missing):
-                rows[g] = cache.put(batch.graph_maps[g], G[j, :int(lens[j])])
+                # (a map whose encoding alone is over the cache's budget is encoded again
+                # when it comes back, rather than kept through its decoding and after)
+                rows[g] = cache.put_unless_over(batch.graph_maps[g], G[j, :int(lens[j])])
         if len(rows) == 1 and rows[0].shape[0] == batch.triplets.shape[1]:
             return rows[0].unsqueeze(0)    # one map, unpadded: its rows as they are (no copy)
         out = rows[0].new_zeros(len(rows), batch.triplets.shape[1], rows[0].shape[-1])
@@ -141,27 +146,13 @@ class Translator(nn.Module):
         M = G_maps.shape[1]
         lens = batch.triplet_lens[batch.graph_of]
         graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
-        with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
-            if self.fused and self.training and torch.is_grad_enabled() \
-                    and U.shape[0] > FUSION_CHUNK:
-                reduced_read, weights = self._fuse_by_length(G_maps, batch.graph_of, U,
-                                                             word_lens, word_mask, named)
-            else:
-                reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
-                                                    project=self.reduce_read, extra=named)
-            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
-            if self.fused:  # index_select: its backward is much cheaper than indexing's
-                base = G_maps if named is None else G_maps + named[1][0]
-                reduced_graph = torch.index_select(self.reduce_graph(base), 0, batch.graph_of)
-                fused = reduced_graph + reduced_read
-                if named is not None:   # e_0 once per map above, the rest where codes differ
-                    add_code_rows(fused, named, self.reduce_graph.weight.t())
-            else:
-                fused = self.reduce_graph(G_maps)[batch.graph_of] + reduced_read
-                if named is not None:
-                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
-            context = (torch.relu(fused) if self.config.context_activation == "relu"
-                       else torch.tanh(fused)).float()
+        if torch.is_grad_enabled() or M <= CONTEXT_CHUNK:
+            context, weights = self._context(G_maps, batch.graph_of, U, word_lens, word_mask,
+                                             named)
+        else:
+            context, weights = self._context_by_rows(G_maps, batch.graph_of, U, word_lens,
+                                                     word_mask, named)
+        del G_maps    # (a cached encoding stays in its cache)
         if self.config.init_state == "zang":
             # Their code: a ReLU layer on the encoder output at the LAST PADDED position, which
             # is zero for every instruction shorter than the batch's longest (the bug their
@@ -183,6 +174,49 @@ class Translator(nn.Module):
                                     context.shape[1], context.device)
             start = start + self.location_read(here, context)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
+
+    def _context(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
+        """The context C (B, M, h): each triplet's encoding fused with what it read of its
+        example's instruction; and the fusion's attention weights (B, heads, M, T) or None."""
+        with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
+            if self.fused and self.training and torch.is_grad_enabled() \
+                    and U.shape[0] > FUSION_CHUNK:
+                reduced_read, weights = self._fuse_by_length(G_maps, graph_of, U,
+                                                             word_lens, word_mask, named)
+            else:
+                reduced_read, weights = self.fusion(G_maps, graph_of, U, word_mask,
+                                                    project=self.reduce_read, extra=named)
+            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
+            if self.fused:  # index_select: its backward is much cheaper than indexing's
+                base = G_maps if named is None else G_maps + named[1][0]
+                reduced_graph = torch.index_select(self.reduce_graph(base), 0, graph_of)
+                fused = reduced_graph + reduced_read
+                if named is not None:   # e_0 once per map above, the rest where codes differ
+                    add_code_rows(fused, named, self.reduce_graph.weight.t())
+            else:
+                fused = self.reduce_graph(G_maps)[graph_of] + reduced_read
+                if named is not None:
+                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
+            context = (torch.relu(fused) if self.config.context_activation == "relu"
+                       else torch.tanh(fused)).float()
+        return context, weights
+
+    def _context_by_rows(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
+        """:meth:`_context` a slice of CONTEXT_CHUNK triplets at a time, written into the
+        whole C and weights: each triplet's row is computed from that triplet alone, so
+        this is the same function, without the fusion's (B, M, 2h)-sized intermediates of a
+        big map whole (100,000 rooms: ~3 KB a triplet). Translating only."""
+        M = G_maps.shape[1]
+        context = weights = None
+        for i, j in chunk_bounds(M, CONTEXT_CHUNK):
+            part = None if named is None else (named[0][:, i:j], named[1])
+            c, w = self._context(G_maps[:, i:j], graph_of, U, word_lens, word_mask, part)
+            if context is None:
+                context = c.new_empty(c.shape[0], M, c.shape[2])
+                weights = w.new_empty(*w.shape[:2], M, w.shape[3])
+            context[:, i:j] = c
+            weights[:, :, i:j] = w
+        return context, weights
 
     def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
         """The fusion in chunks of FUSION_CHUNK examples of similar length, each over its own
