@@ -78,6 +78,19 @@ def test_the_budget_is_kept_by_bytes():
     assert c.nbytes == 1
 
 
+def test_a_value_over_the_budget_alone_is_not_kept_where_the_caller_says_so():
+    """A 100,000-room map's graph encoding (~600 MB) is over the graph cache's budget alone:
+    kept, it stayed alive through the map's decoding (and after), the biggest part of its
+    peak memory. ``put_unless_over`` hands it back without storing it, nor dropping others."""
+    c = IdentityCache(max_bytes=10_000, weigh=lambda obj, value: len(value))
+    small, big = object(), object()
+    c.put(small, b"x" * 3000)
+    value = b"x" * 50_000
+    assert c.put_unless_over(big, value) is value
+    assert big not in c and small in c and c.nbytes == 3000
+    assert c.put_unless_over(big, b"y") == b"y" and big in c and c.nbytes == 3001
+
+
 def test_approx_bytes_errs_high_on_a_map():
     import gc
     from conftest import big_layout

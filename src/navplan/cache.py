@@ -91,6 +91,15 @@ class IdentityCache:
                 self.nbytes -= self._entries.popitem(last=False)[1][2]
         return value
 
+    def put_unless_over(self, obj, value):
+        """:meth:`put`, except that an entry weighing more than ``max_bytes`` alone is not
+        stored (nor does it push the others out): for a value the caller holds for its own
+        request anyway and that costs more to keep than to make again (a 100,000-room map's
+        graph encoding, ~600 MB). Returns ``value``."""
+        if self.max_bytes is not None and self._weigh(obj, value) > self.max_bytes:
+            return value
+        return self.put(obj, value)
+
     def get_or_make(self, obj, make: Callable[[Any], Any]):
         """The value for ``obj``, made with ``make(obj)`` and stored on a miss."""
         found, value = self._lookup(obj)
