@@ -16,7 +16,8 @@ PACKAGE = SRC / "navplan"
 
 # navplan's own modules that are neither a stage nor an app: the words, errors, paths and the
 # few settings every stage reads
-BASE = {"domain", "errors", "paths", "files", "cache", "devices", "config", "progress"}
+BASE = {"domain", "errors", "paths", "files", "cache", "devices", "config", "progress",
+        "gcpause"}
 
 # room -> the rooms it may import (its own always)
 ALLOWED = {

@@ -12,6 +12,7 @@ from typing import NamedTuple, Protocol, Sequence
 import torch
 
 from ..cache import IdentityCache
+from ..gcpause import gc_paused
 from ..domain import BEHAVIORS
 from ..maps.graph import Map, declared_kinds, node_aliases, node_parts
 from .dataset import Example, example_graph
@@ -117,6 +118,11 @@ class Batch:
         return self
 
 
+def map_encoding(m: Map, vocabs: Vocabs) -> "MapEncoding":
+    with gc_paused():    # a few lists a triplet, none of them garbage (see navplan.gcpause)
+        return MapEncoding(m, vocabs)
+
+
 class MapEncoding:
     """A map's triplets as index tensors; cached per map object so each is built once."""
 
@@ -206,7 +212,7 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
         key = id(m)   # m is alive for the whole call: its id names it here
         if key not in graph_index:
             graph_index[key] = len(encodings)
-            encodings.append(cache.get_or_make(m, lambda m: MapEncoding(m, vocabs)))
+            encodings.append(cache.get_or_make(m, lambda m: map_encoding(m, vocabs)))
             graph_maps.append(m)
         graph_of[i] = graph_index[key]
         start[i] = encodings[graph_index[key]].node_ids.get(s, vocabs.nodes.index(s))

@@ -44,6 +44,7 @@ from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, NODE_KINDS, node_kind  # no
 from ..errors import NavplanError
 from ..files import read_bounded, write_atomic
 from ..domain import HEADINGS
+from ..gcpause import gc_paused
 from ..progress import stage, stages
 from .confusables import check_ids
 from .graph import (Map, Triplet, node_aliases, node_parts, parse_graph_line,
@@ -753,7 +754,7 @@ def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Pro
     ``vocabs`` (a model's :class:`~navplan.data.batch.Vocabs`) adds warnings for node names the
     model does not know. A file that cannot be read at all raises NavplanError."""
     path = Path(path)
-    with stages(f"checking {path.name}"):
+    with stages(f"checking {path.name}"), gc_paused():
         _, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path), vocabs)
     return problems
 
@@ -761,7 +762,8 @@ def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Pro
 def check_text(text: str, filename: str, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
     """Like :func:`check_map` for a file's text already in hand (an upload): the format comes
     from ``filename``'s extension; (document or None where it cannot be parsed, problems)."""
-    return _format(format_of(filename)).check(text, filename, vocabs)
+    with gc_paused():
+        return _format(format_of(filename)).check(text, filename, vocabs)
 
 
 def _raise_first(problems: list[Problem]):
@@ -775,7 +777,7 @@ def _raise_first(problems: list[Problem]):
 
 def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     path = Path(path)
-    with stages(f"loading {path.name}"):
+    with stages(f"loading {path.name}"), gc_paused():
         doc, problems = _format(format_of(path, fmt)).check(_read_text(path), str(path))
     _raise_first(problems)
     return doc.name_if_unnamed(path.stem)
@@ -783,14 +785,17 @@ def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
 
 def load_map(path: str | Path, fmt: str | None = None) -> Map:
     """A map file (.json, .yaml/.yml, .graph: its first line, .geojson) -> :class:`Map`."""
-    return load_doc(path, fmt).to_map()
+    doc = load_doc(path, fmt)
+    with gc_paused():
+        return doc.to_map()
 
 
 def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
     """An inline map document (the map-file JSON shape) -> :class:`Map`; errors raise."""
-    doc, problems = check_obj(obj, file=source)
-    _raise_first(problems)
-    return doc.to_map()
+    with gc_paused():
+        doc, problems = check_obj(obj, file=source)
+        _raise_first(problems)
+        return doc.to_map()
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:
