@@ -178,3 +178,41 @@ def test_the_lane_worker_refuses_a_field_it_does_not_read():
     assert status == "bug" and "does not read ['speed']" in value
     status, value = answer_one(None, {"task": "fly", "map": {}})
     assert status == "bug" and "does not read" in value
+
+
+def test_a_request_past_the_large_lane_budget_is_a_504_and_frees_the_lane(tmp_path):
+    """With no budget one 0.8 MB inline map held the lane 46 s, and every big map behind it
+    waited. Past --large-timeout the request is answered 504, naming the budget and the
+    map's size, the lane's process is started again, and the next request is answered; the
+    small lane never waits on it."""
+    from fastapi.testclient import TestClient
+    from conftest import EXAMPLES, big_layout
+    from navplan.apps.http.serve import create_app, estimated_triplets
+    nav = Navigator.load(tiny_checkpoint(tmp_path / "tiny.pt"), threads=None)
+    doc = big_layout(300)
+    text = "go out of the office and turn left then walk down the corridor"
+    body = {"instruction": text, "map": doc, "start": "O-1"}
+    app = create_app(nav, {"floor": EXAMPLES / "floor.json"}, warm_lane=True,
+                     large_timeout_s=0.01)      # no answer comes back within 10 ms
+    with TestClient(app) as c:
+        t0 = time.perf_counter()
+        r = c.post("/translate", json=body)
+        assert time.perf_counter() - t0 < 5.0
+        assert r.status_code == 504, r.text
+        answer = r.json()
+        assert answer["budget_s"] == 0.01 and answer["triplets"] == estimated_triplets(doc)
+        assert "budget (0.01 s, the server's --large-timeout)" in answer["detail"]
+        assert f"about {estimated_triplets(doc):,} triplets" in answer["detail"]
+        inner = app
+        while not hasattr(inner, "state"):     # inside the body limit's middleware
+            inner = inner.app
+        lane = inner.state.large_lane
+        assert lane.stopped == 1 and lane.translated == 0
+        small = c.post("/translate", json={"instruction": text, "map": "floor", "start": "O-0"})
+        assert small.status_code == 200
+        routed = c.post("/route", json={"map": doc, "to": "O-40", "start": "O-1"})
+        assert routed.status_code == 504 and lane.stopped == 2
+        lane.budget_s = 120.0     # the lane was freed: the next request is answered
+        r = c.post("/translate", json=body)
+        assert r.status_code == 200, r.text
+        assert lane.translated == 1

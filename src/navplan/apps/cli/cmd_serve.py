@@ -8,6 +8,7 @@ from ...api import Navigator
 from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
+from ..http.lane_worker import LARGE_TIMEOUT_S   # no fastapi nor uvicorn there: cheap
 
 from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, host_names_arg,
                      port_int, positive_int, threads_int, timeout_seconds)
@@ -55,6 +56,11 @@ def register(sub) -> None:
     p.add_argument("--body-timeout", type=timeout_seconds, default=BODY_TIMEOUT_S,
                    metavar="S", help="a request whose body has not all arrived S seconds "
                                      f"after its head is a 408 (default {BODY_TIMEOUT_S:g})")
+    p.add_argument("--large-timeout", type=timeout_seconds, default=LARGE_TIMEOUT_S,
+                   metavar="S", help="a request on a big inline map (decoded in the large "
+                                     "lane's process) still running S seconds after the lane "
+                                     "took it up is stopped and answered 504, and the lane "
+                                     f"starts afresh (default {LARGE_TIMEOUT_S:g})")
     p.add_argument("--allowed-hosts", type=host_names_arg, default=None, metavar="H,H",
                    help="the Host header names answered, comma-separated ('*.example.org', "
                         "'*': any); others are a 400 (default: on a loopback --host "
@@ -147,7 +153,8 @@ def run(args) -> int:
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     app = create_app(nav, maps, max_body=args.max_body, max_batch=args.max_batch,
                      max_attention=args.max_attention, warm_lane=True,
-                     body_timeout_s=args.body_timeout, allowed_hosts=allowed_hosts)
+                     body_timeout_s=args.body_timeout, allowed_hosts=allowed_hosts,
+                     large_timeout_s=args.large_timeout)
     guard = ConnectionGuard(max_connections, args.header_timeout)
     # On SIGTERM/SIGINT uvicorn waits for requests in flight; a decode on a big map can take
     # minutes, so they get SHUTDOWN_GRACE_S and are then cancelled (their threads die with the

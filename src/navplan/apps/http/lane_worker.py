@@ -6,6 +6,12 @@ and ten of them beside 150 small requests made those wait 5x as long as alone. H
 process with its own copy of the model reads such a map, translates on it and sends back the
 answer, one request at a time; the server's threads only wait on the pipe. A request that is
 cancelled (the client left, SIGTERM) ends the process, and the next one starts a fresh one.
+
+Each request has a time budget (``budget_s``, `navplan serve --large-timeout`): one 0.8 MB
+inline map held the lane 46 s, and every big map behind it waited as long. Past its budget a
+request is answered :class:`LaneBudgetExceeded` (the service's 504) and the process is ended
+(a computation in hand cannot be stopped otherwise) and started again, so the next request
+finds the lane free.
 """
 from __future__ import annotations
 
@@ -16,6 +22,24 @@ import traceback
 from ...errors import NavplanError
 from .worker import WorkerProcess
 
+LARGE_TIMEOUT_S = 60.0   # one request's budget in the lane, from when the lane takes it up
+
+
+class LaneBudgetExceeded(Exception):
+    """A request ran past the large lane's time budget: the message names the budget and the
+    map's size; ``budget_s`` and ``triplets`` (the map's estimated triplets) say them again
+    for the service's JSON answer. Not a NavplanError: the request may be fine, only too big
+    for the server's budget."""
+
+    def __init__(self, budget_s: float, triplets: int | None):
+        size = f"a map of about {triplets:,} triplets" if triplets else "its map"
+        super().__init__(
+            f"the request on {size} took longer than the large lane's budget ({budget_s:g} s, "
+            "the server's --large-timeout) and was stopped; translate on that map with "
+            "`navplan translate --map FILE` instead, or ask the server's operator for a "
+            "longer budget")
+        self.budget_s, self.triplets = budget_s, triplets
+
 
 class LaneProcess(WorkerProcess):
     """``await lane.translate(request)`` -> the plan's answer (api.plan_json) computed in the
@@ -24,33 +48,57 @@ class LaneProcess(WorkerProcess):
     plans the answer lists), decoder (a DecodeSpec), attention, attention_limit: every field
     of POST /translate, so an answer from the lane is the answer the batches would give.
     ``await lane.route(request)``: POST /route's answer (map, to, start or start_pose), read on
-    the same process, since reading the map is the slow part there too."""
+    the same process, since reading the map is the slow part there too. Past ``budget_s``
+    seconds (None: none) either raises :class:`LaneBudgetExceeded`, ``triplets`` (the map's
+    estimated size) named in its message."""
 
-    def __init__(self, model_path: str, threads: int | None = 1, device: str | None = None):
+    def __init__(self, model_path: str, threads: int | None = 1, device: str | None = None,
+                 budget_s: float | None = LARGE_TIMEOUT_S):
         super().__init__(_serve, "navplan-large-lane")
         self.model_path, self.threads, self.device = model_path, threads, device
+        self.budget_s = budget_s
         self.translated = 0
+        self.stopped = 0     # requests stopped past the budget
 
     def worker_args(self) -> tuple:
         return self.model_path, self.threads, self.device   # its model loads as it starts
 
-    async def translate(self, request: dict) -> dict:
-        answer = await self._ask({**request, "task": "translate"})
+    async def translate(self, request: dict, triplets: int | None = None) -> dict:
+        answer = await self._ask({**request, "task": "translate"}, triplets)
         self.translated += 1
         return answer
 
-    async def route(self, request: dict) -> dict:
-        return await self._ask({**request, "task": "route"})
+    async def route(self, request: dict, triplets: int | None = None) -> dict:
+        return await self._ask({**request, "task": "route"}, triplets)
 
-    async def _ask(self, request: dict) -> dict:
+    async def _ask(self, request: dict, triplets: int | None = None) -> dict:
         async with self.turn():
             self.start()
             conn = self._conn
-            try:
+            loop = asyncio.get_running_loop()
+            ready = loop.create_future()
+
+            async def exchange():
                 # send and wait in threads: a worker still loading, or a big answer, must not
-                # hold the event loop
+                # hold the event loop; the reader tells when the answer is there, so that a
+                # request past its budget leaves no thread blocked on the pipe
                 await asyncio.to_thread(conn.send, request)
-                status, value = await asyncio.to_thread(conn.recv)
+                await ready
+                return await asyncio.to_thread(conn.recv)
+            fd = conn.fileno()
+            loop.add_reader(fd, lambda: ready.done() or ready.set_result(None))
+            try:
+                try:
+                    status, value = await asyncio.wait_for(exchange(), self.budget_s)
+                finally:
+                    loop.remove_reader(fd)
+            except asyncio.TimeoutError:
+                # the only way to stop the work in hand; a fresh worker loads its model
+                # meanwhile, for the next request
+                self.close()
+                self.start()
+                self.stopped += 1
+                raise LaneBudgetExceeded(self.budget_s, triplets) from None
             except (EOFError, OSError):     # the worker died (out of memory, killed)
                 self.close()
                 raise RuntimeError("the large-map worker stopped; the next request starts "

@@ -26,7 +26,8 @@ header that is not one of ``allowed_hosts`` -> 400); a body that breaks the sche
 :class:`~navplan.errors.NavplanError` (unknown start node, an instruction with no word the
 model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422
 (types are strict: no "yes" for true); a request in flight when the server is told to stop
-(SIGTERM, SIGINT) -> 503, so that the server stops at once instead of waiting on it.
+(SIGTERM, SIGINT) -> 503, so that the server stops at once instead of waiting on it; a request
+on a big inline map past the large lane's budget (``large_timeout_s``) -> 504.
 
 Big maps: the attention part of an answer is bounded (``max_attention`` weights; the triplets
 the heads attend to most are kept, and the answer says so), and requests on maps of more than
@@ -63,7 +64,7 @@ from ...errors import NavplanError
 from ...maps.mapfile import map_from_obj
 from .check_worker import CHECK_BUDGET_S, MapChecker
 from .guard import HostCheck
-from .lane_worker import LaneProcess
+from .lane_worker import LARGE_TIMEOUT_S, LaneBudgetExceeded, LaneProcess
 from .webui import add_web_routes
 
 MAX_BODY = 1_000_000
@@ -242,10 +243,18 @@ def _response_model() -> type[BaseModel]:
 TranslateResponse = _response_model()
 
 
+class LaneBudgetResponse(ErrorResponse):
+    budget_s: float = Field(description="the large lane's budget for one request, seconds")
+    triplets: int = Field(description="the map's size: about how many triplets it makes")
+
+
 ERROR_RESPONSES = {
     400: {"model": ErrorResponse, "description": "the body could not be parsed at all"},
     503: {"model": ErrorResponse, "description": "the server was told to stop while working on "
                                                  "the request"},
+    504: {"model": LaneBudgetResponse,
+          "description": "a big inline map's request ran past the large lane's time budget "
+                         "(the server's --large-timeout) and was stopped"},
     404: {"model": ErrorResponse, "description": "no registered map of that name"},
     408: {"model": ErrorResponse, "description": "the body did not all arrive in time (the "
                                                  "server's --body-timeout); the connection "
@@ -551,7 +560,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                max_batch: int = 32, max_attention: int | None = MAX_ATTENTION,
                large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S,
                warm_lane: bool = False, body_timeout_s: float | None = None,
-               allowed_hosts: list[str] | None = None) -> FastAPI:
+               allowed_hosts: list[str] | None = None,
+               large_timeout_s: float | None = LARGE_TIMEOUT_S) -> FastAPI:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps.
     Inline maps of more than ``large_triplets`` triplets (estimated) are read and decoded in
     a process of their own (navplan.apps.http.lane_worker), started with the app where
@@ -559,6 +569,9 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     loaded from a file decodes them in the in-process large lane. ``body_timeout_s``: a body
     not all in within that many seconds of its request's head is a 408 (None: no limit);
     ``allowed_hosts``: the Host names answered (navplan.apps.http.guard.HostCheck; None: any).
+    ``large_timeout_s``: one request's budget in that process (None: none); past it the
+    request is a 504 and the process is started again (the in-process lane has no budget: a
+    thread cannot be stopped).
     """
 
     maps = {check_map_name(name): as_map(m) for name, m in (maps or {}).items()}
@@ -569,7 +582,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     lane = None
     if isinstance(model_path, str):
         import torch   # loaded with the model: the worker runs on as many threads, there
-        lane = LaneProcess(model_path, torch.get_num_threads(), str(navigator.device))
+        lane = LaneProcess(model_path, torch.get_num_threads(), str(navigator.device),
+                           large_timeout_s)
 
     stopping = asyncio.Event()   # set by SIGTERM / SIGINT: requests in flight answer 503
 
@@ -597,6 +611,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     app.state.maps = maps
     app.state.batcher = batcher
     app.state.map_checker = checker     # POST /maps/check (navplan.apps.http.webui)
+    app.state.large_lane = lane         # None: big inline maps are decoded in this process
     app.state.unless_stopping = lambda aw: unless_stopping(stopping, aw)
 
     @app.exception_handler(NavplanError)
@@ -614,6 +629,11 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     @app.exception_handler(ServerStopping)
     async def _stopping(request: Request, exc: ServerStopping):
         return JSONResponse(status_code=503, content={"detail": str(exc)})
+
+    @app.exception_handler(LaneBudgetExceeded)
+    async def _lane_budget(request: Request, exc: LaneBudgetExceeded):
+        return JSONResponse(status_code=504, content={
+            "detail": str(exc), "budget_s": exc.budget_s, "triplets": exc.triplets})
 
     @app.exception_handler(RequestValidationError)
     async def _validation_error(request: Request, exc: RequestValidationError):
@@ -660,7 +680,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             return await unless_stopping(stopping, lane.translate({
                 "instruction": req.instruction, "map": req.map, "start": req.start,
                 "start_pose": pose, "alternatives": req.alternatives or DEFAULT_ALTERNATIVES,
-                "decoder": spec, "attention": req.attention, "attention_limit": max_attention}))
+                "decoder": spec, "attention": req.attention, "attention_limit": max_attention},
+                estimated_triplets(req.map)))
         else:
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
@@ -688,7 +709,8 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
             # reading a big inline map is seconds of Python: in the lane's process, as for
             # /translate, off this one's interpreter lock
             return await unless_stopping(stopping, lane.route({
-                "map": req.map, "to": req.to, "start": req.start, "start_pose": pose}))
+                "map": req.map, "to": req.to, "start": req.start, "start_pose": pose},
+                estimated_triplets(req.map)))
 
         def plan():
             m = maps[req.map] if isinstance(req.map, str) else map_from_obj(req.map,
