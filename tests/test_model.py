@@ -254,8 +254,13 @@ def test_bigru_run_long_is_the_whole_run_bit_for_bit():
     with torch.inference_mode():
         whole, whole_final = gru(x, torch.tensor([23]))
         for chunk in (6, 8, 10, 23, 50):
-            out = torch.full((23, 10), float("nan"))
-            final = gru.run_long(lambda i, j: x[:, i:j], 23, chunk, out)
+            out, emitted = torch.full((23, 10), float("nan")), []
+
+            def emit(i, j, rows):
+                emitted.append((i, j))
+                out[i:j] = rows
+            final = gru.run_long(lambda i, j: x[:, i:j], 23, chunk, emit)
+            assert [i for i, _ in emitted] == sorted(i for i, _ in emitted)   # first first
             assert torch.equal(out, whole[0]) and torch.equal(final, whole_final), chunk
 
 
@@ -263,8 +268,12 @@ def test_bigru_run_long_is_the_whole_run_bit_for_bit():
 @pytest.mark.parametrize("names", [False, True])
 def test_a_big_map_encoded_in_chunks_is_encoded_the_same(glove, kind, names, monkeypatch):
     """Translating, a map of more triplets than RECURRENCE_CHUNK / CONTEXT_CHUNK is encoded a
-    chunk at a time: every tensor the decoder reads is equal, bit for bit, to the one encoded
-    whole, and so are the plans."""
+    chunk at a time: straight into its context where its encoding is not kept (no cache, or
+    over the cache's budget), else whole and then fused a slice at a time. Every tensor the
+    decoder reads is equal, bit for bit, to the one encoded whole, and so are the plans and
+    their step probabilities (with location_input, the location projection a chunk at a
+    time too)."""
+    from navplan.cache import IdentityCache
     import navplan.model.encoders as encoders
     import navplan.model.translator as translator
     ds, model = build(glove, kind, names=names, location_input=names)
@@ -272,17 +281,23 @@ def test_a_big_map_encoded_in_chunks_is_encoded_the_same(glove, kind, names, mon
     batch = batch_of(ds, model, [5], with_targets=False)      # one example on the larger map
     assert batch.triplets.shape[1] > 12
 
-    def encoded():
+    def encoded(cache=None):
         with torch.inference_mode():
-            memory = model.encode(batch)
-            return memory, greedy_decode(model, batch, memory=memory)
+            memory = model.encode(batch, cache)
+            plans = greedy_decode(model, batch, memory=memory)
+            return memory, [(p.behaviors, p.log_prob, p.step_probs) for p in plans]
 
     whole, whole_plans = encoded()
     monkeypatch.setattr(encoders, "RECURRENCE_CHUNK", 5)
     monkeypatch.setattr(translator, "CONTEXT_CHUNK", 6)
-    chunked, chunked_plans = encoded()
-    assert torch.equal(whole.context, chunked.context)
-    assert torch.equal(whole.fusion_weights, chunked.fusion_weights)
-    assert torch.equal(whole.start, chunked.start)
-    assert all(torch.equal(a, b) for a, b in zip(whole.state, chunked.state))
-    assert [p.behaviors for p in whole_plans] == [p.behaviors for p in chunked_plans]
+    kept = IdentityCache(max_bytes=1 << 30)
+    for cache in (None, IdentityCache(max_bytes=100), kept):
+        with torch.inference_mode():
+            assert model._streams(batch, cache) == (cache is not kept)
+        chunked, chunked_plans = encoded(cache)
+        assert torch.equal(whole.context, chunked.context)
+        assert torch.equal(whole.fusion_weights, chunked.fusion_weights)
+        assert torch.equal(whole.start, chunked.start)
+        assert all(torch.equal(a, b) for a, b in zip(whole.state, chunked.state))
+        assert chunked_plans == whole_plans
+    assert len(kept) == 1

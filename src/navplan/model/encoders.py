@@ -70,28 +70,29 @@ class BiGRU(nn.Module):
         inverse = torch.argsort(order)
         return torch.cat(outs)[inverse], torch.cat(finals)[inverse]
 
-    def run_long(self, inputs, length: int, chunk: int, out: torch.Tensor):
+    def run_long(self, inputs, length: int, chunk: int, emit) -> torch.Tensor:
         """One sequence of ``length`` steps whose inputs ``inputs(i, j)`` (1, j - i, d) are made
-        a chunk of ``chunk`` steps at a time: writes its outputs into ``out`` (length, 2h) and
-        returns its final states (1, 2h), as :meth:`forward` computes them for that sequence
-        alone. A GRU over a sequence in
-        pieces, each starting from the state the piece before it ended with, is the same
-        computation step for step; so only the outputs are ever held whole, never the inputs
-        or the recurrence's gate projections of every step (a 100,000-room map: ~8 KB a
-        triplet at once). The backward direction reads the chunks last first, each reversed
-        (the whole sequence reversed)."""
+        a chunk of steps at a time (:func:`chunk_bounds`): calls ``emit(i, j, outputs)`` with
+        each chunk's outputs (j - i, 2h), first chunk first, and returns the final states
+        (1, 2h), all as :meth:`forward` computes them for that sequence alone. A GRU over a
+        sequence in pieces, each starting from the state the piece before it ended with, is
+        the same computation step for step; so only the backward direction's outputs are held
+        whole (0.5 KB a step), never the inputs or the gate projections of every step (a
+        100,000-room map: ~8 KB a triplet at once). The backward direction runs first, over
+        the chunks last first, each reversed (the whole sequence reversed); then the forward
+        one, a chunk's outputs handed on as soon as they are made."""
         bounds = chunk_bounds(length, chunk)
-        hid = self.forward_gru.hidden_size
-        state = None
+        backward, state = None, None
         for i, j in reversed(bounds):
             piece, state = self.backward_gru(inputs(i, j).flip(1), state)
-            out[i:j, hid:] = piece[0].flip(0)
-        bwd_final = state[0]
-        state = None
+            if backward is None:
+                backward = piece.new_empty(length, piece.shape[-1])
+            backward[i:j] = piece[0].flip(0)
+        backward_final, state = state[0], None
         for i, j in bounds:
             piece, state = self.forward_gru(inputs(i, j), state)
-            out[i:j, :hid] = piece[0]
-        return torch.cat([state[0], bwd_final], dim=-1)
+            emit(i, j, torch.cat([piece[0], backward[i:j]], dim=-1))
+        return torch.cat([state[0], backward_final], dim=-1)
 
     def _run_fused(self, x, lens):
         """Both directions as :class:`GRULayer` over the batch sorted longest first: at step t
@@ -191,12 +192,22 @@ class GraphEncoder(nn.Module):
         out = self.node.weight.new_zeros(triplets.shape[0], M, 2 * self.gru.forward_gru.hidden_size)
         finals = []
         for g, length in enumerate(lens.tolist()):
-            def inputs(i, j, g=g):
-                return self.dropout(self.inputs(
-                    triplets[g:g + 1, i:j], attributes[g:g + 1, i:j],
-                    None if node_parts is None else node_parts[g:g + 1, i:j]))
-            finals.append(self.gru.run_long(inputs, length, chunk, out[g, :length]))
+            def write(i, j, rows, g=g):
+                out[g, i:j] = rows
+            finals.append(self.run_long(triplets[g:g + 1], attributes[g:g + 1],
+                                        None if node_parts is None else node_parts[g:g + 1],
+                                        length, write, chunk))
         return out, torch.cat(finals)
+
+    def run_long(self, triplets, attributes, node_parts, length: int, emit,
+                 chunk: int | None = None) -> torch.Tensor:
+        """One map's encoding (a batch of one: triplets (1, M, 3), ...) a chunk of triplets
+        at a time: ``emit(i, j, rows)`` with the encodings (j - i, 2h) of triplets i..j-1, in
+        order; returns the final states (1, 2h) (see BiGRU.run_long)."""
+        def inputs(i, j):
+            return self.dropout(self.inputs(triplets[:, i:j], attributes[:, i:j],
+                                            None if node_parts is None else node_parts[:, i:j]))
+        return self.gru.run_long(inputs, length, chunk or RECURRENCE_CHUNK, emit)
 
     def inputs(self, triplets, attributes, node_parts=None):
         """The recurrence's input of each triplet, (G, M, 3h): its nodes' and behavior's

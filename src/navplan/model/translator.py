@@ -43,8 +43,9 @@ class Memory:
     fusion_weights: torch.Tensor | None   # None in training with the length-chunked fusion
     prepared: tuple | None = None   # (grad enabled?, what decoder.prepare made) at the first step
     # decoding with Config.location_input: C times the location projection, made at the first
-    # step (the mean of projected rows is the projection of the mean: one product per plan)
-    location_rows: torch.Tensor | None = None
+    # step (the mean of projected rows is the projection of the mean: one product per plan);
+    # on a big map a dict of the chunks projected so far (see Translator._location_rows)
+    location_rows: torch.Tensor | dict | None = None
 
 
 class Translator(nn.Module):
@@ -141,18 +142,20 @@ class Translator(nn.Module):
         U = self.dropout(U)
         T = words.shape[1]
         word_mask = torch.arange(T, device=U.device)[None, :] < word_lens[:, None]
-        G_maps = self.encode_graphs(batch, graph_cache)
-        G_maps = self.dropout(G_maps)
-        M = G_maps.shape[1]
+        M = batch.triplets.shape[1]
         lens = batch.triplet_lens[batch.graph_of]
-        graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
-        if torch.is_grad_enabled() or M <= CONTEXT_CHUNK:
-            context, weights = self._context(G_maps, batch.graph_of, U, word_lens, word_mask,
-                                             named)
+        graph_mask = torch.arange(M, device=U.device)[None, :] < lens[:, None]
+        if self._streams(batch, graph_cache):
+            context, weights = self._context_streamed(batch, U, word_lens, word_mask, named)
         else:
-            context, weights = self._context_by_rows(G_maps, batch.graph_of, U, word_lens,
-                                                     word_mask, named)
-        del G_maps    # (a cached encoding stays in its cache)
+            G_maps = self.dropout(self.encode_graphs(batch, graph_cache))
+            if torch.is_grad_enabled() or M <= CONTEXT_CHUNK:
+                context, weights = self._context(G_maps, batch.graph_of, U, word_lens,
+                                                 word_mask, named)
+            else:
+                context, weights = self._context_by_rows(G_maps, batch.graph_of, U, word_lens,
+                                                         word_mask, named)
+            del G_maps    # (a cached encoding stays in its cache)
         if self.config.init_state == "zang":
             # Their code: a ReLU layer on the encoder output at the LAST PADDED position, which
             # is zero for every instruction shorter than the batch's longest (the bug their
@@ -199,6 +202,42 @@ class Translator(nn.Module):
                     fused = fused + extra_rows(named, self.reduce_graph.weight.t())
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
+        return context, weights
+
+    def _streams(self, batch: Batch, cache: IdentityCache | None) -> bool:
+        """Whether the batch's one big map is encoded straight into its context, a chunk of
+        triplets at a time (:meth:`_context_streamed`): translating, on a map of more than
+        CONTEXT_CHUNK triplets whose encoding the cache does not hold and would not keep
+        (over its budget alone: 100,000 rooms, ~600 MB)."""
+        M = batch.triplets.shape[1]
+        if self.training or torch.is_grad_enabled() or batch.triplets.shape[0] != 1 \
+                or M <= CONTEXT_CHUNK:
+            return False
+        if cache is None or batch.graph_maps is None:
+            return True
+        encoding_bytes = M * 2 * self.config.hidden * 4
+        return batch.graph_maps[0] not in cache and cache.max_bytes is not None \
+            and encoding_bytes > cache.max_bytes
+
+    def _context_streamed(self, batch: Batch, U, word_lens, word_mask, named=None):
+        """:meth:`_context_by_rows` on each chunk of the graph encoding as the graph encoder
+        makes it (GraphEncoder.run_long), so the encoding is never held whole (100,000 rooms:
+        600 MB); the chunks are the same, so are the rows, bit for bit."""
+        context = weights = None
+
+        def fuse(i, j, rows):
+            nonlocal context, weights
+            part = None if named is None else (named[0][:, i:j], named[1])
+            c, w = self._context(rows.unsqueeze(0), batch.graph_of, U, word_lens, word_mask,
+                                 part)
+            if context is None:
+                context = c.new_empty(c.shape[0], M, c.shape[2])
+                weights = w.new_empty(*w.shape[:2], M, w.shape[3])
+            context[:, i:j] = c
+            weights[:, :, i:j] = w
+        M = batch.triplets.shape[1]
+        self.graph_encoder.run_long(batch.triplets, batch.attributes, batch.node_parts, M,
+                                    fuse, CONTEXT_CHUNK)
         return context, weights
 
     def _context_by_rows(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
@@ -262,18 +301,42 @@ class Translator(nn.Module):
             if isinstance(where, SparseWeights):
                 # a decoder's step: the context projected once per plan, and each walk reads
                 # the few rows it leaves by (the same sum the dense product makes)
-                if memory.location_rows is None:
-                    memory.location_rows = memory.context @ self.location_proj.weight.t()
                 # (where the walks share their example's context, walk r is example r // k's)
-                k = where.n // memory.location_rows.shape[0]
-                picked = memory.location_rows[where.rows // k if k > 1 else where.rows,
-                                              where.cols] * where.vals[:, None]
+                k = where.n // memory.context.shape[0]
+                picked = self._location_rows(memory, where.rows // k if k > 1 else where.rows,
+                                             where.cols) * where.vals[:, None]
                 read = picked.new_zeros(where.n, picked.shape[-1]).index_add_(0, where.rows,
                                                                                picked)
                 x = x + read + self.location_proj.bias
             else:   # dense weights: training's teacher forcing
                 x = x + self.location_read(where, memory.context)
         return x
+
+    def _location_rows(self, memory: Memory, examples: torch.Tensor, cols: torch.Tensor):
+        """Rows ``cols`` of examples ``examples`` of C times the location projection, (n, h).
+        Projected once per plan: the whole C (B, M, h), or on a map of more than
+        CONTEXT_CHUNK triplets only the chunks (chunk_bounds) a walk has read from so far,
+        each once, as a chunk's product is the whole product's rows (a 100,000-room map's
+        whole projection: 300 MB for a few rows a step)."""
+        weight_t = self.location_proj.weight.t()
+        M = memory.context.shape[1]
+        if M <= CONTEXT_CHUNK:
+            if memory.location_rows is None:
+                memory.location_rows = memory.context @ weight_t
+            return memory.location_rows[examples, cols]
+        if memory.location_rows is None:
+            memory.location_rows = {}
+        bounds = chunk_bounds(M, CONTEXT_CHUNK)
+        starts = torch.tensor([i for i, _ in bounds], device=cols.device)
+        which = torch.searchsorted(starts, cols, right=True) - 1
+        out = memory.context.new_empty(len(cols), weight_t.shape[1])
+        for c in which.unique().tolist():
+            i, j = bounds[c]
+            if c not in memory.location_rows:
+                memory.location_rows[c] = memory.context[:, i:j] @ weight_t
+            here = which == c
+            out[here] = memory.location_rows[c][examples[here], cols[here] - i]
+        return out
 
     def location_read(self, where: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
         """The projected mean context row of the triplets leaving each walk's place:
