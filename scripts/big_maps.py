@@ -1,7 +1,8 @@
 """How map checking and translation grow with a map's size: `navplan map check` (and, with
 --translate, `navplan translate`) on big layout maps (navplan.maps.big.big_layout: offices
-two a slot on a chain of corridors), each in a process of its own, printing its seconds and
-peak memory (the process's maximum RSS).
+two a slot on a chain of corridors), each in a process of its own, printing its seconds (wall
+and CPU) and peak memory (the process's maximum RSS), and the machine's load average before
+and after.
 
     python scripts/big_maps.py [--rooms 1000 5000 20000 100000] [--translate]
         [--max-mb 3000] [--json results/big-maps.json]
@@ -66,7 +67,9 @@ def timed(cmd: list[str], limit: float, max_mb: float | None = None) -> dict:
         err.seek(0)
         text = out.read().decode(errors="replace").strip() or \
             err.read().decode(errors="replace").strip()
-    res = {"seconds": round(seconds, 2), "peak_rss_mb": round(ru.ru_maxrss / 1024),
+    # CPU seconds beside the wall's: on a shared machine the wall counts the others' load too
+    res = {"seconds": round(seconds, 2), "cpu_seconds": round(ru.ru_utime + ru.ru_stime, 2),
+           "peak_rss_mb": round(ru.ru_maxrss / 1024),
            "rc": p.returncode, "last_line": text.splitlines()[-1] if text else ""}
     if over.is_set():
         res["stopped"] = (f"past {limit:g} s" if seconds > limit else
@@ -84,6 +87,7 @@ def main() -> int:
     ap.add_argument("--json", metavar="FILE", help="write the figures (default: print only)")
     args = ap.parse_args()
     py = [sys.executable, "-m", "navplan.apps.cli"]
+    load_before = round(os.getloadavg()[0], 2)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.rooms:
@@ -99,13 +103,16 @@ def main() -> int:
                 if what in row:
                     r = row[what]
                     print(f"{n:>7} rooms  {what:<9} {r.get('seconds')!s:>8} s  "
+                          f"({r.get('cpu_seconds')!s:>7} s CPU)  "
                           f"{r.get('peak_rss_mb')!s:>7} MB  "
                           f"{r.get('stopped') or r.get('last_line')}", flush=True)
     if args.json:
         write_atomic(args.json, json.dumps({
             "command": command_line(), "commit": git_commit(),
             "date": dt.datetime.now().isoformat(timespec="seconds"),
-            "machine": machine_info(), "instruction": INSTRUCTION, "max_mb": args.max_mb,
+            "machine": machine_info(), "load_avg_1min_before": load_before,
+            "load_avg_1min_after": round(os.getloadavg()[0], 2),
+            "instruction": INSTRUCTION, "max_mb": args.max_mb,
             "rows": rows},
             indent=2) + "\n")
     return 0
