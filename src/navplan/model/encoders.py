@@ -189,7 +189,8 @@ class GraphEncoder(nn.Module):
         M, chunk = triplets.shape[1], chunk or RECURRENCE_CHUNK
         if torch.is_grad_enabled() or M <= chunk:
             return self.gru(self.dropout(self.inputs(triplets, attributes, node_parts)), lens)
-        out = self.node.weight.new_zeros(triplets.shape[0], M, 2 * self.gru.forward_gru.hidden_size)
+        hid = self.gru.forward_gru.hidden_size
+        out = self.node.weight.new_zeros(triplets.shape[0], M, 2 * hid)
         finals = []
         for g, length in enumerate(lens.tolist()):
             def write(i, j, rows, g=g):
