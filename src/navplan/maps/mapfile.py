@@ -30,6 +30,7 @@ from typing import Any, Callable
 from ..domain import KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all__)
 from ..errors import NavplanError
 from ..files import write_atomic
+from ..gcpause import gc_paused
 from ..progress import stage, stages
 from .format_graph_line import check_graph_file, dump_graph_file
 from .format_layout import check_layout, is_layout_obj
@@ -135,7 +136,7 @@ def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Pro
     ``vocabs`` (a model's :class:`~navplan.data.batch.Vocabs`) adds warnings for node names the
     model does not know. A file that cannot be read at all raises NavplanError."""
     path = Path(path)
-    with stages(f"checking {path.name}"):
+    with stages(f"checking {path.name}"), gc_paused():
         _, problems = _format(format_of(path, fmt)).check(read_text(path), str(path), vocabs)
     return problems
 
@@ -143,7 +144,8 @@ def check_map(path: str | Path, vocabs=None, fmt: str | None = None) -> list[Pro
 def check_text(text: str, filename: str, vocabs=None) -> tuple[MapDoc | None, list[Problem]]:
     """Like :func:`check_map` for a file's text already in hand (an upload): the format comes
     from ``filename``'s extension; (document or None where it cannot be parsed, problems)."""
-    return _format(format_of(filename)).check(text, filename, vocabs)
+    with gc_paused():
+        return _format(format_of(filename)).check(text, filename, vocabs)
 
 
 def _raise_first(problems: list[Problem]):
@@ -157,7 +159,7 @@ def _raise_first(problems: list[Problem]):
 
 def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     path = Path(path)
-    with stages(f"loading {path.name}"):
+    with stages(f"loading {path.name}"), gc_paused():
         doc, problems = _format(format_of(path, fmt)).check(read_text(path), str(path))
     _raise_first(problems)
     return doc.name_if_unnamed(path.stem)
@@ -165,14 +167,17 @@ def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
 
 def load_map(path: str | Path, fmt: str | None = None) -> Map:
     """A map file (.json, .yaml/.yml, .graph: its first line, .geojson) -> :class:`Map`."""
-    return load_doc(path, fmt).to_map()
+    doc = load_doc(path, fmt)
+    with gc_paused():
+        return doc.to_map()
 
 
 def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
     """An inline map document (the map-file JSON shape) -> :class:`Map`; errors raise."""
-    doc, problems = check_obj(obj, file=source)
-    _raise_first(problems)
-    return doc.to_map()
+    with gc_paused():
+        doc, problems = check_obj(obj, file=source)
+        _raise_first(problems)
+        return doc.to_map()
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:

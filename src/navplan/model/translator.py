@@ -22,11 +22,14 @@ from ..data.location import (SparseWeights, gold_weights as gold_location_weight
 from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
-from .encoders import GraphEncoder, InstructionEncoder
+from .encoders import GraphEncoder, InstructionEncoder, chunk_bounds
 from .fusion import add_code_rows, extra_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
+# Translating a map of more triplets than this, its context is made a slice of this many
+# triplets at a time (see _context_by_rows); smaller maps, the dataset's among them, whole.
+CONTEXT_CHUNK = 8192
 
 
 @dataclass
@@ -40,8 +43,9 @@ class Memory:
     fusion_weights: torch.Tensor | None   # None in training with the length-chunked fusion
     prepared: tuple | None = None   # (grad enabled?, what decoder.prepare made) at the first step
     # decoding with Config.location_input: C times the location projection, made at the first
-    # step (the mean of projected rows is the projection of the mean: one product per plan)
-    location_rows: torch.Tensor | None = None
+    # step (the mean of projected rows is the projection of the mean: one product per plan);
+    # on a big map a dict of the chunks projected so far (see Translator._location_rows)
+    location_rows: torch.Tensor | dict | None = None
 
 
 class Translator(nn.Module):
@@ -113,7 +117,9 @@ class Translator(nn.Module):
             G, _ = self.graph_encoder(batch.triplets[idx, :top], lens, batch.attributes[idx, :top],
                                       batch.node_parts[idx, :top])
             for j, g in enumerate(missing):
-                rows[g] = cache.put(batch.graph_maps[g], G[j, :int(lens[j])])
+                # (a map whose encoding alone is over the cache's budget is encoded again
+                # when it comes back, rather than kept through its decoding and after)
+                rows[g] = cache.put_unless_over(batch.graph_maps[g], G[j, :int(lens[j])])
         if len(rows) == 1 and rows[0].shape[0] == batch.triplets.shape[1]:
             return rows[0].unsqueeze(0)    # one map, unpadded: its rows as they are (no copy)
         out = rows[0].new_zeros(len(rows), batch.triplets.shape[1], rows[0].shape[-1])
@@ -136,32 +142,20 @@ class Translator(nn.Module):
         U = self.dropout(U)
         T = words.shape[1]
         word_mask = torch.arange(T, device=U.device)[None, :] < word_lens[:, None]
-        G_maps = self.encode_graphs(batch, graph_cache)
-        G_maps = self.dropout(G_maps)
-        M = G_maps.shape[1]
+        M = batch.triplets.shape[1]
         lens = batch.triplet_lens[batch.graph_of]
-        graph_mask = torch.arange(M, device=G_maps.device)[None, :] < lens[:, None]
-        with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
-            if self.fused and self.training and torch.is_grad_enabled() \
-                    and U.shape[0] > FUSION_CHUNK:
-                reduced_read, weights = self._fuse_by_length(G_maps, batch.graph_of, U,
-                                                             word_lens, word_mask, named)
+        graph_mask = torch.arange(M, device=U.device)[None, :] < lens[:, None]
+        if self._streams(batch, graph_cache):
+            context, weights = self._context_streamed(batch, U, word_lens, word_mask, named)
+        else:
+            G_maps = self.dropout(self.encode_graphs(batch, graph_cache))
+            if torch.is_grad_enabled() or M <= CONTEXT_CHUNK:
+                context, weights = self._context(G_maps, batch.graph_of, U, word_lens,
+                                                 word_mask, named)
             else:
-                reduced_read, weights = self.fusion(G_maps, batch.graph_of, U, word_mask,
-                                                    project=self.reduce_read, extra=named)
-            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
-            if self.fused:  # index_select: its backward is much cheaper than indexing's
-                base = G_maps if named is None else G_maps + named[1][0]
-                reduced_graph = torch.index_select(self.reduce_graph(base), 0, batch.graph_of)
-                fused = reduced_graph + reduced_read
-                if named is not None:   # e_0 once per map above, the rest where codes differ
-                    add_code_rows(fused, named, self.reduce_graph.weight.t())
-            else:
-                fused = self.reduce_graph(G_maps)[batch.graph_of] + reduced_read
-                if named is not None:
-                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
-            context = (torch.relu(fused) if self.config.context_activation == "relu"
-                       else torch.tanh(fused)).float()
+                context, weights = self._context_by_rows(G_maps, batch.graph_of, U, word_lens,
+                                                         word_mask, named)
+            del G_maps    # (a cached encoding stays in its cache)
         if self.config.init_state == "zang":
             # Their code: a ReLU layer on the encoder output at the LAST PADDED position, which
             # is zero for every instruction shorter than the batch's longest (the bug their
@@ -183,6 +177,85 @@ class Translator(nn.Module):
                                     context.shape[1], context.device)
             start = start + self.location_read(here, context)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
+
+    def _context(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
+        """The context C (B, M, h): each triplet's encoding fused with what it read of its
+        example's instruction; and the fusion's attention weights (B, heads, M, T) or None."""
+        with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
+            if self.fused and self.training and torch.is_grad_enabled() \
+                    and U.shape[0] > FUSION_CHUNK:
+                reduced_read, weights = self._fuse_by_length(G_maps, graph_of, U,
+                                                             word_lens, word_mask, named)
+            else:
+                reduced_read, weights = self.fusion(G_maps, graph_of, U, word_mask,
+                                                    project=self.reduce_read, extra=named)
+            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
+            if self.fused:  # index_select: its backward is much cheaper than indexing's
+                base = G_maps if named is None else G_maps + named[1][0]
+                reduced_graph = torch.index_select(self.reduce_graph(base), 0, graph_of)
+                fused = reduced_graph + reduced_read
+                if named is not None:   # e_0 once per map above, the rest where codes differ
+                    add_code_rows(fused, named, self.reduce_graph.weight.t())
+            else:
+                fused = self.reduce_graph(G_maps)[graph_of] + reduced_read
+                if named is not None:
+                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
+            context = (torch.relu(fused) if self.config.context_activation == "relu"
+                       else torch.tanh(fused)).float()
+        return context, weights
+
+    def _streams(self, batch: Batch, cache: IdentityCache | None) -> bool:
+        """Whether the batch's one big map is encoded straight into its context, a chunk of
+        triplets at a time (:meth:`_context_streamed`): translating, on a map of more than
+        CONTEXT_CHUNK triplets whose encoding the cache does not hold and would not keep
+        (over its budget alone: 100,000 rooms, ~600 MB)."""
+        M = batch.triplets.shape[1]
+        if self.training or torch.is_grad_enabled() or batch.triplets.shape[0] != 1 \
+                or M <= CONTEXT_CHUNK:
+            return False
+        if cache is None or batch.graph_maps is None:
+            return True
+        encoding_bytes = M * 2 * self.config.hidden * 4
+        return batch.graph_maps[0] not in cache and cache.max_bytes is not None \
+            and encoding_bytes > cache.max_bytes
+
+    def _context_streamed(self, batch: Batch, U, word_lens, word_mask, named=None):
+        """:meth:`_context_by_rows` on each chunk of the graph encoding as the graph encoder
+        makes it (GraphEncoder.run_long), so the encoding is never held whole (100,000 rooms:
+        600 MB); the chunks are the same, so are the rows, bit for bit."""
+        context = weights = None
+
+        def fuse(i, j, rows):
+            nonlocal context, weights
+            part = None if named is None else (named[0][:, i:j], named[1])
+            c, w = self._context(rows.unsqueeze(0), batch.graph_of, U, word_lens, word_mask,
+                                 part)
+            if context is None:
+                context = c.new_empty(c.shape[0], M, c.shape[2])
+                weights = w.new_empty(*w.shape[:2], M, w.shape[3])
+            context[:, i:j] = c
+            weights[:, :, i:j] = w
+        M = batch.triplets.shape[1]
+        self.graph_encoder.run_long(batch.triplets, batch.attributes, batch.node_parts, M,
+                                    fuse, CONTEXT_CHUNK)
+        return context, weights
+
+    def _context_by_rows(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
+        """:meth:`_context` a slice of CONTEXT_CHUNK triplets at a time, written into the
+        whole C and weights: each triplet's row is computed from that triplet alone, so
+        this is the same function, without the fusion's (B, M, 2h)-sized intermediates of a
+        big map whole (100,000 rooms: ~3 KB a triplet). Translating only."""
+        M = G_maps.shape[1]
+        context = weights = None
+        for i, j in chunk_bounds(M, CONTEXT_CHUNK):
+            part = None if named is None else (named[0][:, i:j], named[1])
+            c, w = self._context(G_maps[:, i:j], graph_of, U, word_lens, word_mask, part)
+            if context is None:
+                context = c.new_empty(c.shape[0], M, c.shape[2])
+                weights = w.new_empty(*w.shape[:2], M, w.shape[3])
+            context[:, i:j] = c
+            weights[:, :, i:j] = w
+        return context, weights
 
     def _fuse_by_length(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
         """The fusion in chunks of FUSION_CHUNK examples of similar length, each over its own
@@ -228,18 +301,42 @@ class Translator(nn.Module):
             if isinstance(where, SparseWeights):
                 # a decoder's step: the context projected once per plan, and each walk reads
                 # the few rows it leaves by (the same sum the dense product makes)
-                if memory.location_rows is None:
-                    memory.location_rows = memory.context @ self.location_proj.weight.t()
                 # (where the walks share their example's context, walk r is example r // k's)
-                k = where.n // memory.location_rows.shape[0]
-                picked = memory.location_rows[where.rows // k if k > 1 else where.rows,
-                                              where.cols] * where.vals[:, None]
+                k = where.n // memory.context.shape[0]
+                picked = self._location_rows(memory, where.rows // k if k > 1 else where.rows,
+                                             where.cols) * where.vals[:, None]
                 read = picked.new_zeros(where.n, picked.shape[-1]).index_add_(0, where.rows,
                                                                                picked)
                 x = x + read + self.location_proj.bias
             else:   # dense weights: training's teacher forcing
                 x = x + self.location_read(where, memory.context)
         return x
+
+    def _location_rows(self, memory: Memory, examples: torch.Tensor, cols: torch.Tensor):
+        """Rows ``cols`` of examples ``examples`` of C times the location projection, (n, h).
+        Projected once per plan: the whole C (B, M, h), or on a map of more than
+        CONTEXT_CHUNK triplets only the chunks (chunk_bounds) a walk has read from so far,
+        each once, as a chunk's product is the whole product's rows (a 100,000-room map's
+        whole projection: 300 MB for a few rows a step)."""
+        weight_t = self.location_proj.weight.t()
+        M = memory.context.shape[1]
+        if M <= CONTEXT_CHUNK:
+            if memory.location_rows is None:
+                memory.location_rows = memory.context @ weight_t
+            return memory.location_rows[examples, cols]
+        if memory.location_rows is None:
+            memory.location_rows = {}
+        bounds = chunk_bounds(M, CONTEXT_CHUNK)
+        starts = torch.tensor([i for i, _ in bounds], device=cols.device)
+        which = torch.searchsorted(starts, cols, right=True) - 1
+        out = memory.context.new_empty(len(cols), weight_t.shape[1])
+        for c in which.unique().tolist():
+            i, j = bounds[c]
+            if c not in memory.location_rows:
+                memory.location_rows[c] = memory.context[:, i:j] @ weight_t
+            here = which == c
+            out[here] = memory.location_rows[c][examples[here], cols[here] - i]
+        return out
 
     def location_read(self, where: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
         """The projected mean context row of the triplets leaving each walk's place:
