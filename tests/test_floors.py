@@ -91,10 +91,14 @@ def test_ids_are_unique_over_the_set(every_set):
     assert len(ids) == len(set(ids))
 
 
-@pytest.mark.parametrize("held_out", HELD_OUT, ids=[p.name for p in HELD_OUT])
+@pytest.mark.parametrize("held_out", HELD_OUT or [None],
+                         ids=[p.name for p in HELD_OUT] or ["none waiting"])
 def test_a_held_out_set_shares_no_id_with_dev(floors, held_out):
     """A held-out item id never repeats one of dev's, so the sets can join later (room ids are
     a building's own and may repeat across buildings)."""
+    if held_out is None:
+        pytest.skip("no held-out set waits for its measurement in data/floors-check*: each "
+                    "one measured has joined the dev set")
     check = load_floors(held_out)
     assert len(check) >= 5 and sum(len(fl.items) for fl in check) >= 100
     ids = {it.id for fl in floors for it in fl.items}
