@@ -166,6 +166,7 @@ def ros(ros_env):
     spinner = spin_in_thread(ex)
     client.wait_connected()
     yield node, client
+    node.stop_worker(timeout=10)    # its last publications first, while the executor spins
     ex.shutdown()
     spinner.join(10)
     node.close()

@@ -682,12 +682,18 @@ class NavplanNode(Node):
         """The worker thread is still translating."""
         return self._worker.is_alive()
 
+    def stop_worker(self, timeout: float | None = None) -> None:
+        """Let the worker finish the instructions it holds (up to ``timeout`` seconds, by
+        default ``CLOSE_WAIT_S``) and stop: before the executor shuts down, so nothing it
+        publishes wakes an executor that is gone."""
+        self._jobs.put(None)
+        self._worker.join(timeout=CLOSE_WAIT_S if timeout is None else timeout)
+
     def close(self) -> None:
         """Give the worker ``CLOSE_WAIT_S`` to finish the instruction in hand (a decode on a big
         map can take minutes; it is a daemon thread and dies with the process), then leave the
         graph."""
-        self._jobs.put(None)
-        self._worker.join(timeout=CLOSE_WAIT_S)
+        self.stop_worker()
         self.destroy_node()
 
 
