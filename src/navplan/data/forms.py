@@ -311,7 +311,7 @@ def _turn_clause(floor: Floor, st: Stretch, b: str, rng: random.Random, digits: 
         out.append(Say(("pass-corridor", "straight"), [
             f"walk past the corridor on your {o}", f"go past the hallway on your {o}",
             f"ignore the corridor on your {o}", f"keep straight past the corridor on the {o}",
-            f"go straight through the junction"],
+            "go straight through the junction"],
             [f"past the {o} corridor", "straight at the junction", f"skip the {o} corridor"],
             [f"you pass the corridor of {o} side", f"don't turn in the {o} corridor, go straight"]))
     if immediate:

@@ -237,7 +237,6 @@ class Reader:
     def _scan(self, texts: list[str], start: str | None) -> list[Item]:
         names = self._mentions(texts)
         items: list[Item] = []
-        used: set[int] = set()
         n = len(texts)
         i = 0
 
@@ -586,7 +585,6 @@ class Reader:
         pending_end = False            # "go to the end (and) turn left"
         pending_after: Anchor | None = None
         seen_move = False              # a movement after the exit
-        exit_seen = False
         turns: list[TurnSpec] = []
         goal_items: list[Item] = []
 
@@ -670,7 +668,6 @@ class Reader:
                 it.extra["dropped"] = True
                 continue
             if it.kind == "exit":
-                exit_seen = True
                 continue
             if it.kind == "name":
                 role = roles[k]

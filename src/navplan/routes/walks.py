@@ -18,8 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, HALL_BEHAVIORS,
-                      TURN_BEHAVIORS)
+from ..domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS)
 from ..maps.graph import Map
 from ..maps.position import CorridorPosition
 from ..data.landmarks import landmark_key

@@ -91,7 +91,6 @@ RESUMABLE = ("epochs", "patience", "threads")
 
 def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
     """Refuse to overwrite a run without --force, and to resume one with flags it contradicts."""
-    from ...config import Config
     from ...errors import NavplanError
     held = [f for f in RUN_FILES if (out / f).exists()]
     if resume and force:

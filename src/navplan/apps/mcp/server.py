@@ -19,7 +19,7 @@ from __future__ import annotations
 import io
 import json
 import sys
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
 import anyio
 from mcp.server import MCPServer
