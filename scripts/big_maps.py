@@ -108,7 +108,7 @@ def main() -> int:
                           f"{r.get('stopped') or r.get('last_line')}", flush=True)
     if args.json:
         write_atomic(args.json, json.dumps({
-            "command": command_line(), "commit": git_commit(),
+            "command": command_line("python scripts/big_maps.py"), "commit": git_commit(),
             "date": dt.datetime.now().isoformat(timespec="seconds"),
             "machine": machine_info(), "load_avg_1min_before": load_before,
             "load_avg_1min_after": round(os.getloadavg()[0], 2),
