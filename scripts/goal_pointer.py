@@ -41,7 +41,7 @@ from navplan.data.dataset import dataset_for
 from navplan.data.dense import densify
 from navplan.files import write_atomic
 from navplan.provenance import command_line, git_commit, today
-from navplan.metrics import score as score_plans
+from navplan.metrics import edit_distance, score as score_plans
 from navplan.data.glove import load_glove
 from navplan.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.data.walk_counters import FEATURES, gold_features
@@ -100,15 +100,6 @@ class Prepared:
         sub.features = [self.features[i] for i in keep]
         sub.gold = 0
         return sub
-
-
-def edit_distance(a: list[str], b: list[str]) -> int:
-    row = list(range(len(b) + 1))
-    for i, x in enumerate(a, 1):
-        prev, row[0] = row[0], i
-        for j, y in enumerate(b, 1):
-            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (x != y))
-    return row[-1]
 
 
 class GoalPointer(nn.Module):
