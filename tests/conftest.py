@@ -294,8 +294,14 @@ def cli_and_http_answers(model: Path, instruction: str, start: str, **request) -
                          start, "--json", *decoder, instruction]) == 0
     finally:
         torch.set_num_threads(threads)
-    with TestClient(create_app(Navigator.load(model, threads=None), {"floor": floor})) as c:
-        r = c.post("/translate", json={"instruction": instruction, "map": "floor",
-                                       "start": start, **request})
-        assert r.status_code == 200, r.text
+    # the service as `navplan serve` runs it, on one thread like the CLI (float sums over
+    # another thread count differ in their last bits), the caller's count put back after
+    try:
+        torch.set_num_threads(1)
+        with TestClient(create_app(Navigator.load(model, threads=None), {"floor": floor})) as c:
+            r = c.post("/translate", json={"instruction": instruction, "map": "floor",
+                                           "start": start, **request})
+            assert r.status_code == 200, r.text
+    finally:
+        torch.set_num_threads(threads)
     return {"cli": json.loads(out.getvalue()), "http": r.json()}

@@ -336,3 +336,20 @@ def test_the_service_socket_sends_without_nagles_delay():
         client.close()
     finally:
         sock.close()
+
+
+@pytest.mark.parametrize("content_type", ["text/plain", "application/x-www-form-urlencoded",
+                                          "multipart/form-data; boundary=x"])
+def test_a_body_said_to_be_no_json_is_415(server, content_type):
+    r = httpx.post(server + "/translate", content=b'{"instruction": "go", "map": "floor", '
+                   b'"start": "O-0"}', headers={"content-type": content_type})
+    assert r.status_code == 415, r.text
+    assert r.json()["detail"].startswith("unsupported media type")
+    assert content_type.split(";")[0] in r.json()["detail"]
+
+
+def test_json_media_types_are_read_as_json(server):
+    body = b'{"instruction": "Go out and turn left.", "map": "floor", "start": "O-0"}'
+    for ct in ("application/json", "application/json; charset=utf-8", "application/ld+json"):
+        r = httpx.post(server + "/translate", content=body, headers={"content-type": ct})
+        assert r.status_code == 200, (ct, r.text)

@@ -271,6 +271,8 @@ ERROR_RESPONSES = {
                                                  "server's --body-timeout); the connection "
                                                  "is closed"},
     413: {"model": ErrorResponse, "description": "the body is over the size limit"},
+    415: {"model": ErrorResponse, "description": "the body is said to be something other than "
+                                                 "JSON (its Content-Type)"},
     422: {"model": ErrorResponse,
           "description": "the body breaks the schema, or the request cannot be translated "
                          "(unknown start node, no known word, a map with undeclared nodes, ...)"},
@@ -475,6 +477,11 @@ class StrictJSONRoute(APIRoute):
 
         async def strict(request: Request):
             if request.method == "POST":
+                kind = not_json_content_type(request.headers.get("content-type"))
+                if kind is not None:
+                    return JSONResponse(status_code=415, content={
+                        "detail": f"unsupported media type {kind[:80]!r}: the body must be "
+                                  "JSON (Content-Type: application/json)"})
                 key = repeated_key(await request.body())   # read once: the handler reuses it
                 if key is not None:
                     return JSONResponse(status_code=422, content={
@@ -482,6 +489,17 @@ class StrictJSONRoute(APIRoute):
                                   "twice (each key once)"})
             return await handler(request)
         return strict
+
+
+def not_json_content_type(value: str | None) -> str | None:
+    """The media type of a Content-Type that says the body is not JSON, else None (no header,
+    ``application/json``, or a ``+json`` type: the body is read as JSON)."""
+    if not value:
+        return None
+    media = value.split(";", 1)[0].strip().lower()
+    if media in ("application/json", "") or media.endswith("+json"):
+        return None
+    return media
 
 
 def body_not_parsed(errors: list[dict]) -> str | None:
