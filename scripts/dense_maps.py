@@ -27,6 +27,7 @@ import torch
 from navplan.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.dense import densify
+from navplan.cache import IdentityCache
 from navplan.decode import DecodeSpec
 from navplan.evaluate import evaluate_examples
 from navplan.files import write_atomic
@@ -36,15 +37,10 @@ VARIANTS = ("sparse", "mask-sides", "mask-slots", "graph-sides")
 
 
 def memo(fn):
-    """Per map object: every example sharing a graph shares its dense version."""
-    cache: dict[int, tuple] = {}
-
-    def get(m):
-        hit = cache.get(id(m))
-        if hit is None:
-            hit = cache[id(m)] = (m, fn(m))    # keep m alive so its id stays its own
-        return hit[1]
-    return get
+    """Per map object: every example sharing a graph shares its dense version (the package's
+    identity cache, sized for every map of the dataset)."""
+    cache = IdentityCache(maxsize=100_000)
+    return lambda m: cache.get_or_make(m, fn)
 
 
 def score(model, examples, maps, spec, variant: str) -> dict:

@@ -13,7 +13,6 @@ import argparse
 import asyncio
 import json
 import random
-import socket
 import statistics
 import subprocess
 import sys
@@ -21,23 +20,17 @@ import time
 from pathlib import Path
 from urllib.parse import urlparse
 
+from local_server import free_port
+
+from navplan.apps.instructions import read_examples
+
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "src" / "navplan" / "examples"
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def load_examples():
-    items = []
-    for line in (EXAMPLES / "instructions.txt").read_text().splitlines():
-        if line.strip() and not line.startswith("#"):
-            start, _, text = line.partition("\t")
-            items.append((start.strip(), text.strip()))
-    return items
+def load_examples() -> list[tuple[str, str]]:
+    """(start, instruction) of the bundled examples, read as `navplan demo` reads them."""
+    return [(start, text) for _, start, text in read_examples()]
 
 
 def start_server(model: str, port: int, threads: int):
