@@ -15,6 +15,7 @@ STAMP  := $(VENV)/.installed-$(EXTRAS)
 # pyproject.toml gives compatible ranges, constraints.txt the exact versions installed here
 # (torch==2.13.0: pip takes the CPU wheel from the machine's local file).
 $(STAMP): pyproject.toml constraints.txt
+	@echo "installing navplan and its dependencies into $(VENV) (once; a few minutes)"
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -c constraints.txt -e '.[$(EXTRAS)]'
