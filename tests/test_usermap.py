@@ -371,3 +371,20 @@ def test_a_slot_number_no_corridor_has_is_an_error_not_a_traceback(tmp_path, slo
     assert the_slot_error(check_map(write(tmp_path, "slot.yaml", text))).line == 19
     text = GOOD + f"places:\n  printer: C-1@{slot}\n"
     the_slot_error(check_map(write(tmp_path, "place.yaml", text)))
+
+
+def test_a_junction_that_joins_no_walk_is_said(tmp_path):
+    """Two corridors of one slot joined end to end give no step between them: map check says
+    so at the junction's line instead of only calling the far room unreachable."""
+    from navplan.maps.mapfile import check_map
+    p = tmp_path / "two-stubs.yaml"
+    p.write_text("name: stubs\nrooms:\n  O-901: office\n  O-902: office\ncorridors:\n"
+                 "  C-1:\n    direction: E\n    slots:\n      - {left: O-901}\n"
+                 "  C-2:\n    direction: N\n    slots:\n      - {left: O-902}\n"
+                 "junctions:\n  - [C-1@0, C-2@0]\n")
+    found = [pr for pr in check_map(p) if "gives no step" in pr.message]
+    assert len(found) == 1 and found[0].line == 15 and found[0].severity == "warning", found
+    # with a second slot the junction joins the two, and nothing is said
+    p.write_text(p.read_text().replace("      - {left: O-902}\n",
+                                       "      - {left: O-902}\n      - {}\n"))
+    assert not [pr for pr in check_map(p) if "gives no step" in pr.message]

@@ -43,7 +43,7 @@ from .layout import SIDES, Corridor, Door, Junction, Layout
 from .layoutdoc import LayoutDoc, layout_map
 from .mapdoc import MapDoc
 from .poses import place_corridors
-from .position import ONE_WORD, bad_name
+from .position import ONE_WORD, CorridorPosition, bad_name
 from .problems import Problems
 
 # a wall (or a corridor's direction) by its heading letter or word -> the heading's index
@@ -505,6 +505,23 @@ def _canonical_junctions(junctions) -> list[Junction]:
 
 # ---------------------------------------------------------------------------- the building's checks
 
+def _check_junctions_join(lay: Layout, m: Map, ck: Problems) -> None:
+    """A declared junction that gives no step between its two corridors (two corridors of
+    one slot meeting end to end) is said, not left silent."""
+    joined = set()
+    for t in m.triplets:
+        a, b = CorridorPosition.parse(t.src), CorridorPosition.parse(t.dst)
+        if a is not None and b is not None and a.corridor != b.corridor:
+            joined.add(frozenset((a.corridor, b.corridor)))
+    for k, j in enumerate(lay.junctions):
+        if j.kind == "junction" and frozenset((j.a, j.b)) not in joined:
+            ck.warning(f"junction {j.a}@{j.a_slot} / {j.b}@{j.b_slot} gives no step between "
+                       f"{j.a} and {j.b}: no walk turns or goes straight there (two "
+                       "corridors of one slot meeting end to end do this; a second slot on "
+                       "one of them gives the turn)", ("junctions", k),
+                       token=f"{j.a}@{j.a_slot}")
+
+
 def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
     """Problems of a valid layout that are about the building as a whole: rooms no walk reaches,
     corridors that do not fit together to scale, steps that are ambiguous, unknown names. Gives
@@ -537,6 +554,7 @@ def check_layout_doc(doc: LayoutDoc, ck: Problems, vocabs=None) -> Map:
                 ck.warning(f"unreachable room: no walk from {first} reaches it (its corridor "
                            f"{door[r].corridor} meets none of {first}'s corridors)",
                            ("rooms", r), token=r)
+    _check_junctions_join(lay, m, ck)
     for n, b, dsts in m.ambiguous_steps():
         ck.error(f"ambiguous step: '{b}' from {n} leads to {' and '.join(dsts)} (two corridors "
                  "meet one slot on the same side)", ("corridors", node_name(n)), token=b)
