@@ -140,3 +140,27 @@ def test_navplan_calibrate_writes_the_checkpoint_the_report_and_the_picture(tmp_
     # the output exists now: not overwritten without --force
     assert main(["calibrate", "--model", str(model), "--out", str(out), "--data",
                  str(root)]) == 2
+
+
+def test_listed_probabilities_never_add_past_one():
+    """Each candidate's share is mapped on its own; where the map lifts small shares the
+    listed chances would add past 1: the others share what the plan leaves instead, in order,
+    and clarify is still asked on the calibrated chances."""
+    from types import SimpleNamespace
+
+    from navplan.alternatives import weigh
+    from navplan.calibration import Calibration
+    from navplan.maps.mapfile import load_map
+    from navplan.paths import EXAMPLE_FLOOR
+    m = load_map(EXAMPLE_FLOOR)
+    # a map that lifts every share: 0 -> 0.3, 1 -> 1
+    cal = Calibration("isotonic", knots_x=[0.0, 1.0], knots_y=[0.3, 1.0], margin=0.2)
+    others = [SimpleNamespace(behaviors=b) for b in (["ool", "ior"], ["oor", "iol"])]
+    conf, alts, clarify = weigh(cal, m, "O-0", ["ool", "cf", "iol"], -0.5, others,
+                                [-1.0, -3.0], 3)
+    probs = [a["probability"] for a in alts]
+    assert probs[0] == conf and sum(probs) <= 1.0 + 1e-9
+    assert probs == sorted(probs, reverse=True)
+    raw = cal.probabilities([-0.5, -1.0, -3.0])
+    assert sum(raw) > 1                          # what was listed before
+    assert (clarify is not None) == (raw[0] - raw[1] < cal.margin)

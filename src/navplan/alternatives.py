@@ -75,11 +75,16 @@ def weigh(calibration: Calibration, m: Map, start: str, behaviors, log_prob: flo
     candidates with their log-probabilities."""
     probs = calibration.probabilities([log_prob] + other_lps)
     ranked = sorted(zip(probs[1:], other_lps, others), key=lambda t: -t[0])
-    alts = [alternative(m, start, behaviors, probs[0], log_prob)]
-    alts += [alternative(m, start, o.behaviors, q, lp) for q, lp, o in ranked]
     clarify = None
-    if len(alts) > 1 and alts[0]["probability"] - alts[1]["probability"] < calibration.margin:
-        clarify = clarify_question(m, start, behaviors, alts[1]["behaviors"])
+    # asked on the calibrated chances, as the margin was fitted
+    if ranked and probs[0] - ranked[0][0] < calibration.margin:
+        clarify = clarify_question(m, start, behaviors, ranked[0][2].behaviors)
+    # each candidate's chance is mapped on its own, so together they may pass 1: the others
+    # then share what the plan leaves, in their proportions
+    rest = sum(q for q, _, _ in ranked)
+    scale = min(1.0, (1.0 - probs[0]) / rest) if rest > 0 else 1.0
+    alts = [alternative(m, start, behaviors, probs[0], log_prob)]
+    alts += [alternative(m, start, o.behaviors, q * scale, lp) for q, lp, o in ranked]
     return probs[0], alts[:k], clarify
 
 
