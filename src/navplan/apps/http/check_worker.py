@@ -46,23 +46,8 @@ class MapChecker(WorkerProcess):
     async def check(self, text: str, filename: str) -> bytes:
         async with self.turn():
             self.start()
-            conn = self._conn
-            loop = asyncio.get_running_loop()
-            ready = loop.create_future()
-
-            async def exchange():
-                # send and receive in threads: a worker still starting up, or a big answer,
-                # must not hold the event loop on a full pipe
-                await asyncio.to_thread(conn.send, (text, filename))
-                await ready
-                return await asyncio.to_thread(conn.recv)
-            fd = conn.fileno()
-            loop.add_reader(fd, lambda: ready.done() or ready.set_result(None))
             try:
-                try:
-                    status, value = await asyncio.wait_for(exchange(), self.budget_s)
-                finally:
-                    loop.remove_reader(fd)
+                status, value = await self.exchange((text, filename), self.budget_s)
             except asyncio.TimeoutError:
                 self.close()
                 raise CheckBudgetExceeded(

@@ -74,24 +74,8 @@ class LaneProcess(WorkerProcess):
     async def _ask(self, request: dict, triplets: int | None = None) -> dict:
         async with self.turn():
             self.start()
-            conn = self._conn
-            loop = asyncio.get_running_loop()
-            ready = loop.create_future()
-
-            async def exchange():
-                # send and wait in threads: a worker still loading, or a big answer, must not
-                # hold the event loop; the reader tells when the answer is there, so that a
-                # request past its budget leaves no thread blocked on the pipe
-                await asyncio.to_thread(conn.send, request)
-                await ready
-                return await asyncio.to_thread(conn.recv)
-            fd = conn.fileno()
-            loop.add_reader(fd, lambda: ready.done() or ready.set_result(None))
             try:
-                try:
-                    status, value = await asyncio.wait_for(exchange(), self.budget_s)
-                finally:
-                    loop.remove_reader(fd)
+                status, value = await self.exchange(request, self.budget_s)
             except asyncio.TimeoutError:
                 # the only way to stop the work in hand; a fresh worker loads its model
                 # meanwhile, for the next request

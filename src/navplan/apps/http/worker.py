@@ -47,3 +47,24 @@ class WorkerProcess:
         if self._lock is None:
             self._lock = asyncio.Lock()
         return self._lock
+
+    async def exchange(self, message, budget_s: float | None):
+        """Send ``message`` to the started worker and return its answer, within ``budget_s``
+        seconds (asyncio.TimeoutError past it). Sending and receiving run in threads: a worker
+        still starting up, or a big answer, must not hold the event loop on a full pipe; a
+        reader on the pipe says when the answer is there, so that a request past its budget
+        leaves no thread blocked on it."""
+        conn = self._conn
+        loop = asyncio.get_running_loop()
+        ready = loop.create_future()
+
+        async def send_and_receive():
+            await asyncio.to_thread(conn.send, message)
+            await ready
+            return await asyncio.to_thread(conn.recv)
+        fd = conn.fileno()
+        loop.add_reader(fd, lambda: ready.done() or ready.set_result(None))
+        try:
+            return await asyncio.wait_for(send_and_receive(), budget_s)
+        finally:
+            loop.remove_reader(fd)
