@@ -12,6 +12,15 @@ gold plan on dev) and the clarify margin with the best F1 on the held-out answer
 calibration figures (ECE, AUROC, wrong answers at >= 0.8, with 95% bootstrap intervals) are of
 the held-out answers, as the decoder gives them. Test splits are never read.
 
+The confidence of drawn maps (navplan.decode.rerank.calibrated) is fitted on what a user of a
+new building gets: the held-out floors sets' answers as each was measured, once, before its
+words joined the dev set (replayed by scripts/replay_blind.py into
+results/floors-check*/answers.json). The floors dev set cannot teach it: the route reader
+was written on those floors, so there it is right more often than on a building it has never
+seen. Its penalty is chosen set by set (fitted on the other sets, scored on the one left
+out), and it is kept where it predicts the left-out sets better than the reranker's own
+probability.
+
     python scripts/fit_rerank.py                       # collect, cross-validate, write
     python scripts/fit_rerank.py --out /tmp/rerank.json --folds 5
 """
@@ -46,6 +55,8 @@ from navplan.request import instruction_tokens
 
 L2S = (0.001, 0.01, 0.1, 1.0)
 FLOOR_WEIGHTS = (1.0, 3.0, 10.0)
+CONFIDENCE_L2S = (0.001, 0.01, 0.1)
+BLIND_ANSWERS = "results/floors-check*/answers.json"
 
 
 def collect(nav, items, progress: str) -> list[dict]:
@@ -229,15 +240,15 @@ def held_out(rows, k, l2, fw):
     return fold, chosen, probs
 
 
-def fit_confidence(rows, chosen, probs, fw, l2: float = 0.01) -> dict:
+def fit_confidence(rows, l2: float = 0.01) -> dict:
     """The confidence model of drawn maps (navplan.decode.rerank.calibrated): a logistic
-    regression of "the answer is right" over confidence_features, on the floors' held-out
-    answers (requests that only name a place keep their own fitted confidence)."""
-    use = [i for i, r in enumerate(rows) if own_confidence(r)]
-    x = torch.tensor([confidence_features(rows[i]["features"], probs[i], chosen[i])
-                      for i in use], dtype=torch.float64)
-    y = torch.tensor([float(rows[i]["gold"][chosen[i]]) for i in use], dtype=torch.float64)
-    wt = torch.ones(len(use), dtype=torch.float64)
+    regression of "the answer is right" over confidence_features, on answers given on floors
+    (``rows`` with their ``chosen`` plan and ``probs``; requests that only name a place keep
+    their own fitted confidence)."""
+    use = [r for r in rows if own_confidence(r)]
+    x = torch.tensor([confidence_features(r["features"], r["probs"], r["chosen"]) for r in use],
+                     dtype=torch.float64)
+    y = torch.tensor([float(r["gold"][r["chosen"]]) for r in use], dtype=torch.float64)
     mean, std = x.mean(0), x.std(0).clamp_min(1e-6)
     z = (x - mean) / std
     w = torch.zeros(x.shape[1], dtype=torch.float64, requires_grad=True)
@@ -246,8 +257,8 @@ def fit_confidence(rows, chosen, probs, fw, l2: float = 0.01) -> dict:
 
     def closure():
         opt.zero_grad()
-        loss = (wt * torch.nn.functional.binary_cross_entropy_with_logits(
-            z @ w + b, y, reduction="none")).sum() / wt.sum() + l2 * (w ** 2).sum()
+        loss = torch.nn.functional.binary_cross_entropy_with_logits(z @ w + b, y) \
+            + l2 * (w ** 2).sum()
         loss.backward()
         return loss
 
@@ -258,55 +269,95 @@ def fit_confidence(rows, chosen, probs, fw, l2: float = 0.01) -> dict:
 
 
 def own_confidence(r) -> bool:
-    """Whether the confidence model gives this answer's confidence: a floors request (a map
-    drawn by hand) that does more than name a place."""
-    return r["set"] == "floors" and not (r["destination"] and any(r["route_top"]))
+    """Whether the confidence model gives this answer's confidence: a request on a map drawn
+    by hand (the floors, dev or held-out) that does more than name a place."""
+    return r["set"] in ("floors", "blind") and not (r["destination"] and any(r["route_top"]))
 
 
-def calibrated_held_out(rows, fold, chosen, probs, fw) -> tuple[list, list[dict]]:
-    """Each row's probabilities after a confidence model fitted on the other folds' held-out
-    answers (nested: no row is scored by a model that saw it), and the per-fold models."""
+def confident(r, model) -> tuple[float, bool]:
+    """(the answer's confidence with the confidence model ``model``, whether it is right)."""
+    p = calibrated(r["probs"], r["chosen"], r["features"], model) \
+        if model is not None and own_confidence(r) else r["probs"]
+    return p[r["chosen"]], bool(r["gold"][r["chosen"]])
+
+
+def load_blind(pattern: str = BLIND_ANSWERS) -> dict[str, list[dict]]:
+    """The held-out floors sets' replayed answers (scripts/replay_blind.py), by set."""
+    root = Path(__file__).resolve().parents[1]
+    return {str(Path(f).parent.relative_to(root)): json.loads(Path(f).read_text())["rows"]
+            for f in sorted(root.glob(pattern))}
+
+
+def blind_confidence(blind: dict[str, list[dict]]) -> dict:
+    """The confidence model's penalty chosen on the held-out sets one by one (fitted on the
+    others, scored on the one left out), its figures there beside the reranker's own, and
+    whether it is kept (a lower log loss on the left-out sets than the reranker's)."""
+    def left_out(l2):
+        pairs, per = [], {}
+        for held in blind:
+            model = fit_confidence([r for s, rs in blind.items() if s != held for r in rs], l2)
+            got = [confident(r, model) for r in blind[held] if own_confidence(r)]
+            pairs += got
+            per[held] = reliability(got)["ece"]
+        return pairs, per
+    raw = [confident(r, None) for rs in blind.values() for r in rs if own_confidence(r)]
+    tried = {l2: left_out(l2) for l2 in CONFIDENCE_L2S}
+    losses = {l2: log_loss(p) for l2, (p, _) in tried.items()}
+    l2 = min(CONFIDENCE_L2S, key=lambda v: (round(losses[v], 9), -v))
+    return {"l2": l2, "kept": losses[l2] < log_loss(raw),
+            "log_loss": {"reranker": log_loss(raw), "confidence_model": losses[l2],
+                         "by_l2": {str(v): losses[v] for v in CONFIDENCE_L2S}},
+            "left_out": with_intervals(tried[l2][0]), "left_out_ece_by_set": tried[l2][1],
+            "reranker_alone": with_intervals(raw),
+            "sets": {s: len(rs) for s, rs in blind.items()}}
+
+
+def calibrated_held_out(rows, fold, chosen, probs, blind, l2) -> list:
+    """Each dev row's probabilities after the confidence model, fitted on the held-out sets'
+    answers less those of the row's fold's buildings (a set that joined the dev set holds the
+    same instructions)."""
     out = list(probs)
-    models = []
     for f in sorted(set(fold)):
-        train = [i for i, g in enumerate(fold) if g != f]
-        model = fit_confidence([rows[i] for i in train], [chosen[i] for i in train],
-                               [probs[i] for i in train], fw)
-        models.append(model)
+        buildings = {r["group"] for r, g in zip(rows, fold) if g == f and r["set"] == "floors"}
+        model = fit_confidence([r for rs in blind.values() for r in rs
+                                if r["group"] not in buildings], l2)
         for i, g in enumerate(fold):
             if g == f and own_confidence(rows[i]):
                 out[i] = calibrated(probs[i], chosen[i], rows[i]["features"], model)
-    return out, models
-
-
-def log_loss_of(rows, chosen, probs) -> dict:
-    out = {}
-    for s in ("dataset", "floors"):
-        ps = [(min(max(p[c], 1e-6), 1 - 1e-6), bool(r["gold"][c]))
-              for r, c, p in zip(rows, chosen, probs) if r["set"] == s]
-        out[s] = -sum(math.log(p) if ok else math.log(1 - p) for p, ok in ps) / max(1, len(ps))
     return out
 
 
-def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: bool = False):
+def log_loss(pairs) -> float:
+    """The mean log loss of (confidence, right) pairs."""
+    return -sum(math.log(min(max(p, 1e-6), 1 - 1e-6)) if ok
+                else math.log(1 - min(max(p, 1e-6), 1 - 1e-6)) for p, ok in pairs) \
+        / max(1, len(pairs))
+
+
+def log_loss_of(rows, chosen, probs) -> dict:
+    return {s: log_loss([(p[c], bool(r["gold"][c])) for r, c, p in zip(rows, chosen, probs)
+                         if r["set"] == s]) for s in ("dataset", "floors")}
+
+
+def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: dict | None = None):
     """Each setting's accuracy on held-out folds; with ``calibration``, the held-out answers'
     confidence figures (with intervals), and the clarify margin chosen on them with its F1;
-    with ``confidence`` too, those figures after the confidence model (nested), and the raw
-    reranker's beside them."""
+    with ``confidence`` too (the held-out sets' answers and the confidence model's penalty),
+    those figures after the confidence model, and the raw reranker's beside them."""
     fold, chosen, probs = held_out(rows, k, l2, fw)
     out = {s: accuracy([r for r in rows if r["set"] == s],
                        lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
            for s in ("dataset", "floors")}
     if confidence:
         raw = probs
-        probs, _ = calibrated_held_out(rows, fold, chosen, raw, fw)
+        probs = calibrated_held_out(rows, fold, chosen, raw, confidence["blind"],
+                                    confidence["l2"])
         out["log_loss"] = {"reranker": log_loss_of(rows, chosen, raw),
                            "confidence_model": log_loss_of(rows, chosen, probs)}
         out["calibration_reranker_alone"] = {
             s: with_intervals([(p[c], bool(r["gold"][c])) for r, c, p in
                                zip(rows, chosen, raw) if r["set"] == s])
             for s in ("dataset", "floors")}
-        out["_held_out"] = (fold, chosen, raw)
     if calibration:
         out["calibration"] = {s: with_intervals([(p[c], bool(r["gold"][c])) for r, c, p in
                                                  zip(rows, chosen, probs) if r["set"] == s])
@@ -348,6 +399,9 @@ def main(argv=None) -> int:
     ap.add_argument("--features", default="runs/rerank/features.json",
                     help="where the collected features are kept (reused only when the model, "
                          "the floors files and the committed code are the same)")
+    ap.add_argument("--blind", default=BLIND_ANSWERS,
+                    help="the held-out floors sets' replayed answers the confidence of drawn "
+                         "maps is fitted on (a glob under the repository; scripts/replay_blind.py)")
     ap.add_argument("--out", default=str(RERANK_WEIGHTS))
     args = ap.parse_args(argv)
     nav = Navigator.load(args.model, threads=1)
@@ -395,22 +449,19 @@ def main(argv=None) -> int:
                                     float(k.split()[0].split("=")[1])))
     l2 = float(best.split()[0].split("=")[1])
     fw = float(best.split()[1].split("=")[1])
-    grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True, confidence=True)
-    fold, chosen, raw = grid[best].pop("_held_out")
-    losses = grid[best]["log_loss"]
-    # the confidence model is kept where it predicts the floors' held-out answers better than
-    # the reranker's own probability (the dataset's answers it leaves as they are)
-    keep = losses["confidence_model"]["floors"] < losses["reranker"]["floors"]
-    if not keep:
-        grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True)
-        grid[best]["log_loss"] = losses
-    grid[best]["confidence_model_kept"] = keep
-    print(f"held-out log loss {json.dumps(losses)}: confidence model "
-          f"{'kept' if keep else 'left out'}")
+    blind = load_blind(args.blind)
+    conf = blind_confidence(blind) if blind else {"kept": False, "sets": {}}
+    print(f"confidence model on the held-out sets' answers {json.dumps(conf)}: "
+          f"{'kept' if conf['kept'] else 'left out'}", flush=True)
+    grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True,
+                                confidence={"blind": blind, "l2": conf["l2"]}
+                                if conf["kept"] else None)
+    grid[best]["confidence_model"] = conf
     print(f"calibration of the chosen plan's probability (cross-validated): "
           f"{json.dumps(grid[best]['calibration'])}")
     w = fit(rows, l2, fw)
-    confidence = fit_confidence(rows, chosen, raw, fw) if keep else None
+    confidence = fit_confidence([r for rs in blind.values() for r in rs], conf["l2"]) \
+        if conf["kept"] else None
     doc = {"weights": dict(zip(FEATURES, w)),
            "destination_confidence": destination_confidence(rows),
            "clarify_margin": grid[best]["clarify"]["margin"],
