@@ -6,7 +6,10 @@ sets: the dataset's dev split (its layout-rebuilt, leak-free graphs, as the mode
 and the floors dev set (data/floors). The weights are a conditional logit over each request's
 candidates with an L2 penalty; the penalty and the floors' weight are chosen by
 cross-validation (the dataset's dev in 5 folds, the floors building by building, so no fold
-scores a building it was fitted on), and the final weights are fitted on all of dev. Beside
+scores a building it was fitted on), and the final weights are fitted on all of dev. The
+held-out floors sets' answers as they were measured (below) join the fit with a weight of
+their own, chosen with the others: the setting chosen has the best mean of the dataset's dev
+and those answers, each set scored by weights fitted without its buildings. Beside
 them: the confidence of a request that only names a place (how often the route there was the
 gold plan on dev) and the clarify margin with the best F1 on the held-out answers. The
 calibration figures (ECE, AUROC, wrong answers at >= 0.8, with 95% bootstrap intervals) are of
@@ -55,6 +58,7 @@ from navplan.request import instruction_tokens
 
 L2S = (0.001, 0.01, 0.1, 1.0)
 FLOOR_WEIGHTS = (1.0, 3.0, 10.0)
+BLIND_WEIGHTS = (0.0, 3.0, 10.0, 30.0)
 CONFIDENCE_L2S = (0.001, 0.01, 0.1)
 BLIND_ANSWERS = "results/floors-check*/answers.json"
 
@@ -93,9 +97,13 @@ def collect(nav, items, progress: str) -> list[dict]:
     return out
 
 
-def fit(rows, l2: float, floor_weight: float, iters: int = 100) -> list[float]:
-    """The conditional logit's weights on ``rows`` (those with gold among the candidates)."""
-    rows = [r for r in rows if any(r["gold"]) and len(r["gold"]) > 1]
+def fit(rows, l2: float, floor_weight: float, blind_weight: float = 0.0,
+        iters: int = 100) -> list[float]:
+    """The conditional logit's weights on ``rows`` (those with gold among the candidates): the
+    dataset's answers weigh 1, the floors dev set's ``floor_weight``, the held-out sets' answers
+    as measured ``blind_weight``."""
+    weight = {"dataset": 1.0, "floors": floor_weight, "blind": blind_weight}
+    rows = [r for r in rows if any(r["gold"]) and len(r["gold"]) > 1 and weight[r["set"]] > 0]
     width = max(len(r["gold"]) for r in rows)
     x = torch.zeros(len(rows), width, len(FEATURES), dtype=torch.float64)
     valid = torch.zeros(len(rows), width, dtype=torch.bool)
@@ -103,8 +111,7 @@ def fit(rows, l2: float, floor_weight: float, iters: int = 100) -> list[float]:
         x[i, :len(r["gold"])] = torch.tensor(r["features"], dtype=torch.float64)
         valid[i, :len(r["gold"])] = True
     y = torch.tensor([r["gold"].index(True) for r in rows])
-    wt = torch.tensor([floor_weight if r["set"] == "floors" else 1.0 for r in rows],
-                      dtype=torch.float64)
+    wt = torch.tensor([weight[r["set"]] for r in rows], dtype=torch.float64)
     flat = x[valid]
     mean, std = flat.mean(0), flat.std(0).clamp_min(1e-6)
     z = (x - mean) / std
@@ -225,14 +232,18 @@ def folds_of(rows, k: int, seed: int = 0) -> list[int]:
     return out
 
 
-def held_out(rows, k, l2, fw):
-    """Each row's fold, and the answer the reranker fitted on the other folds gives it."""
+def held_out(rows, k, l2, fw, blind=None, bw: float = 0.0):
+    """Each row's fold, and the answer the reranker fitted on the other folds gives it (and on
+    the held-out sets' answers of buildings outside the fold, weighed ``bw``)."""
     fold = folds_of(rows, k)
     chosen = [None] * len(rows)
     probs = [None] * len(rows)
     for f in range(k):
         train = [r for r, g in zip(rows, fold) if g != f]
-        w = fit(train, l2, fw)
+        buildings = {r["group"] for r, g in zip(rows, fold) if g == f and r["set"] == "floors"}
+        if bw > 0:
+            train += [r for rs in blind.values() for r in rs if r["group"] not in buildings]
+        w = fit(train, l2, fw, bw)
         dc = destination_confidence(train)
         for i, (r, g) in enumerate(zip(rows, fold)):
             if g == f:
@@ -339,12 +350,30 @@ def log_loss_of(rows, chosen, probs) -> dict:
                          if r["set"] == s]) for s in ("dataset", "floors")}
 
 
-def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: dict | None = None):
+def new_buildings(rows, blind, l2, fw, bw) -> float:
+    """The reranker's exact share on the held-out sets' answers as measured, set by set: fitted
+    on the dev sets less that set's buildings (the same instructions joined the floors dev
+    set) and on the other sets' answers, weighed ``bw``."""
+    right = n = 0
+    for held, answers in blind.items():
+        buildings = {r["group"] for r in answers}
+        train = [r for r in rows if not (r["set"] == "floors" and r["group"] in buildings)]
+        if bw > 0:
+            train += [r for s, rs in blind.items() if s != held for r in rs]
+        w = fit(train, l2, fw, bw)
+        dc = destination_confidence(train)
+        right += sum(r["gold"][answer(r, w, dc)[0]] for r in answers)
+        n += len(answers)
+    return 100 * right / max(1, n)
+
+
+def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: dict | None = None,
+                   blind=None, bw: float = 0.0):
     """Each setting's accuracy on held-out folds; with ``calibration``, the held-out answers'
     confidence figures (with intervals), and the clarify margin chosen on them with its F1;
     with ``confidence`` too (the held-out sets' answers and the confidence model's penalty),
     those figures after the confidence model, and the raw reranker's beside them."""
-    fold, chosen, probs = held_out(rows, k, l2, fw)
+    fold, chosen, probs = held_out(rows, k, l2, fw, blind, bw)
     out = {s: accuracy([r for r in rows if r["set"] == s],
                        lambda r, c=dict(zip(map(id, rows), chosen)): c[id(r)])
            for s in ("dataset", "floors")}
@@ -374,6 +403,11 @@ def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: dict 
         out["clarify"] = {"margin": margin, **{s: clarify_scores(cases[s], margin)
                                                for s in cases}}
     return out
+
+
+def setting(key: str) -> dict:
+    """A grid key's settings: "l2=0.01 floors_weight=3.0 blind_weight=0.0" -> a dict."""
+    return {k: float(v) for k, v in (part.split("=") for part in key.split())}
 
 
 def features_key(model_path, floors) -> dict:
@@ -436,30 +470,37 @@ def main(argv=None) -> int:
                                               if any(r["route_top"]) else 0),
                      "oracle": 100 * sum(any(r["gold"]) for r in sub) / max(1, len(sub))}
     print(json.dumps(report, indent=1))
+    blind = load_blind(args.blind)
     grid = {}
     for l2 in L2S:
         for fw in FLOOR_WEIGHTS:
-            cv = cross_validate(rows, args.folds, l2, fw)
-            grid[f"l2={l2} floors_weight={fw}"] = cv
-            print(f"l2 {l2:<6} floors weight {fw:<5} CV dataset dev {cv['dataset']:.2f}  "
-                  f"floors {cv['floors']:.2f}", flush=True)
-    # the setting whose mean of the two dev sets' CV accuracy is highest; among ties the
-    # stronger penalty (the simpler model)
-    best = max(grid, key=lambda k: (round((grid[k]["dataset"] + grid[k]["floors"]) / 2, 9),
-                                    float(k.split()[0].split("=")[1])))
-    l2 = float(best.split()[0].split("=")[1])
-    fw = float(best.split()[1].split("=")[1])
-    blind = load_blind(args.blind)
+            for bw in BLIND_WEIGHTS if blind else (0.0,):
+                cv = cross_validate(rows, args.folds, l2, fw, blind=blind, bw=bw)
+                cv["new_buildings"] = new_buildings(rows, blind, l2, fw, bw) if blind else None
+                grid[f"l2={l2} floors_weight={fw} blind_weight={bw}"] = cv
+                print(f"l2 {l2:<6} floors weight {fw:<5} blind weight {bw:<5} CV dataset dev "
+                      f"{cv['dataset']:.2f}  floors {cv['floors']:.2f}  new buildings "
+                      f"{cv['new_buildings'] or 0:.2f}", flush=True)
+    # the setting whose mean of the dataset's dev and the floors' is highest, the floors read
+    # as a new building gets them (the held-out sets' answers as measured, set by set) where
+    # there are such answers; among ties the stronger penalty (the simpler model)
+    def merit(k):
+        floors = grid[k]["new_buildings"] if blind else grid[k]["floors"]
+        return (round((grid[k]["dataset"] + floors) / 2, 9), setting(k)["l2"])
+    best = max(grid, key=merit)
+    l2, fw, bw = (setting(best)[v] for v in ("l2", "floors_weight", "blind_weight"))
     conf = blind_confidence(blind) if blind else {"kept": False, "sets": {}}
     print(f"confidence model on the held-out sets' answers {json.dumps(conf)}: "
           f"{'kept' if conf['kept'] else 'left out'}", flush=True)
+    new = grid[best]["new_buildings"]
     grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True,
                                 confidence={"blind": blind, "l2": conf["l2"]}
-                                if conf["kept"] else None)
+                                if conf["kept"] else None, blind=blind, bw=bw)
+    grid[best]["new_buildings"] = new
     grid[best]["confidence_model"] = conf
     print(f"calibration of the chosen plan's probability (cross-validated): "
           f"{json.dumps(grid[best]['calibration'])}")
-    w = fit(rows, l2, fw)
+    w = fit(rows + [r for rs in blind.values() for r in rs], l2, fw, bw)
     confidence = fit_confidence([r for rs in blind.values() for r in rs], conf["l2"]) \
         if conf["kept"] else None
     doc = {"weights": dict(zip(FEATURES, w)),
@@ -468,7 +509,8 @@ def main(argv=None) -> int:
            **({"confidence": confidence} if confidence else {}),
            "fitted": {"command": command_line("python scripts/fit_rerank.py", argv),
                       "commit": git_commit(), "date": utc_now(), "model": repo_path(nav.path),
-                      "l2": l2, "floors_weight": fw, "folds": args.folds,
+                      "l2": l2, "floors_weight": fw, "blind_weight": bw,
+                      "folds": args.folds,
                       "graphs": "dataset dev: layout rebuilt, leak-free; floors: data/floors "
                                 "layout maps",
                       "dev": report, "cross_validated": grid[best], "grid": grid}}
