@@ -2,22 +2,22 @@ map: brennan-works-offices.map.yaml
 instructions:
   - id: fact-01
     start: O-601
-    instruction: Leave reception, turn left, and the training room is the second door on your left.
+    instruction: Leave reception, turn left, and the training room is the next door on your left after 602.
     plan: ool cf cf iol
     goal: R-502
-    kinds: [names, ordinals, simple]
+    kinds: [names, simple, named-anchor, next]
   - id: fact-02
     start: R-501
-    instruction: Out of the waiting room turn right and keep walking past the crossing. The quality office is the sixth door on your right.
+    instruction: Out of the waiting room turn right and keep walking past the crossing, don't turn there. The quality office is the sixth door on your right.
     plan: oor cf cf cf cf cf cf cf ior
     goal: O-608
-    kinds: [high-ordinals, ordinals, names, side-corridors]
+    kinds: [high-ordinals, negation, ordinals, names, side-corridors]
   - id: fact-03
     start: O-617
-    instruction: From marketing go left, straight over the main corridor, and the server room is the first door on your right.
+    instruction: from marketing you go to left side, you cross the main corridor straight, server room is first door on right side
     plan: ool cf sp cf ior
     goal: R-508
-    kinds: [names, ordinals, turns, side-corridors]
+    kinds: [non-native, lowercase, names, ordinals, turns, side-corridors]
   - id: fact-04
     start: O-601
     instruction: take me to the managing director
@@ -26,10 +26,10 @@ instructions:
     kinds: [goal-only, names, lowercase, turns, side-corridors]
   - id: fact-05
     start: O-623
-    instruction: Turn left out of office 623, go to the end and turn left. The goods store is the first door on your right.
+    instruction: right so out of 623 you turn left, go down to the end, it's a T, you go left and the goods store is the first one on your right
     plan: ool cf cf lt cf ior
     goal: R-514
-    kinds: [names, ordinals, side-corridors, turns]
+    kinds: [spoken, names, ordinals, side-corridors, turns]
   - id: fact-06
     start: O-604
     instruction: Payroll to 605, the door straight opposite.
@@ -41,13 +41,13 @@ instructions:
     instruction: Go right out of health and safety and take the first door on your left after the clock.
     plan: oor cf cf iol
     goal: O-605
-    kinds: [landmarks, names, ordinals]
+    kinds: [landmarks, names, ordinals, simple]
   - id: fact-08
     start: R-510
-    instruction: out of the test lab go right, right again at the end, and walk to the dead end. maintenance is on the right
+    instruction: you come out from test lab on right side, at the end again right, you walk until dead end, maintenance is on right side
     plan: oor cf cf rt cf cf ior
     goal: O-625
-    kinds: [names, dead-end, last, turns, side-corridors, lowercase]
+    kinds: [non-native, names, dead-end, last, turns, side-corridors, lowercase]
   - id: fact-09
     start: O-620
     instruction: Exit accounts to the right, no, to the left, walk up and cross the main corridor, don't turn. Sales is the first door on the left.
@@ -62,10 +62,10 @@ instructions:
     kinds: [spoken, long, names, ordinals, turns, side-corridors]
   - id: fact-11
     start: O-609
-    instruction: turn lfet out of 609, its the secnod door on the rihgt after the qa lab
+    instruction: turn lfet out of 609, its the secnod door on the rihgt after the qa lab, the last one at the end
     plan: ool cf cf cf cf cf ior
     goal: O-615
-    kinds: [typos, lowercase, named-anchor, ordinals, names, side-corridors]
+    kinds: [typos, lowercase, named-anchor, ordinals, names, dead-end, last, side-corridors]
   - id: fact-12
     start: O-626
     instruction: you exit from office 626 on left side, you go straight, you pass the corridor on left side, stores manager is the first door on left after it
@@ -74,10 +74,10 @@ instructions:
     kinds: [non-native, lowercase, names, ordinals, side-corridors]
   - id: fact-13
     start: O-602
-    instruction: Would you please turn left out of office 602, walk past four doors on your left and go in the fifth? Thanks a lot.
+    instruction: Hello! I'm new here and I've got a parcel for the office by the printer, but I can't remember which door it is. Would you please turn left out of office 602, walk past four doors on your left, past the crossing and the little corridor too, and go in the fifth one? I'm told it's the one where the printer is. Thanks a lot, you're a star.
     plan: ool cf cf cf cf cf cf cf iol
     goal: O-609
-    kinds: [polite, cardinals, ordinals, high-ordinals, side-corridors, names]
+    kinds: [polite, long, landmarks, cardinals, ordinals, high-ordinals, side-corridors, names]
   - id: fact-14
     start: O-610
     instruction: Turn left out of 610 and take the next corridor on your right. The archive is at the end on the right, by the vase.
@@ -85,11 +85,11 @@ instructions:
     goal: R-509
     kinds: [next, names, dead-end, last, landmarks, side-corridors, turns]
   - id: fact-15
-    start: R-512
+    start: B-504
     instruction: despach?
-    plan: oor cf cf cf cf ior
+    plan: oio
     goal: R-515
-    kinds: [goal-only, typos, lowercase, names, side-corridors]
+    kinds: [goal-only, across, typos, lowercase, names]
   - id: fact-16
     start: O-613
     instruction: R out, 1st L, 1st R
@@ -104,22 +104,22 @@ instructions:
     kinds: [across, names, lowercase, simple]
   - id: fact-18
     start: O-616
-    instruction: From sales turn right, then left at the main corridor, and first aid is the third door on your right.
+    instruction: From sales trun right, then left at the main corridor; pass two doors on your rihgt and first aid is the third.
     plan: oor cf lt cf cf cf ior
     goal: R-503
-    kinds: [names, ordinals, turns, side-corridors]
+    kinds: [typos, cardinals, names, ordinals, turns, side-corridors]
   - id: fact-19
     start: O-605
-    instruction: Turn right out of office 605. Not the canteen, the next door on the left.
+    instruction: "605: R out, not canteen, next L"
     plan: oor cf cf iol
     goal: O-607
-    kinds: [negation, next, named-anchor, names]
+    kinds: [terse, negation, next, named-anchor, names]
   - id: fact-20
     start: O-618
-    instruction: Good afternoon. I'm in the managing director's office and I've been asked to fetch something from the sample store, but I don't know this building at all. Could you please talk me through it? I believe I go out to the left, turn left at the main corridor and walk a fair way along it, past the canteen and the printer, then take the first corridor on the right, and the sample store is the second door on the left. Many thanks.
+    instruction: Good afternoon. I'm in the managing director's office and I've been asked to fetch something from the sample store, but I don't know this building at all. Could you please talk me through it? I believe I go out to the left, turn left at the main corridor and walk a fair way along it, past the canteen and the printer, then after the printer take the next corridor on the right, and the sample store is the next door on the left after office 623. Many thanks.
     plan: ool cf cf lt cf cf cf cf cf cf cf rt cf cf iol
     goal: R-511
-    kinds: [polite, long, names, ordinals, turns, side-corridors]
+    kinds: [polite, long, names, named-anchor, next, ordinals, turns, side-corridors]
   - id: fact-21
     start: K-502
     instruction: so from the tea point you come out right, walk down to the main corridor and go right, er no, left, sorry, and the drawing office is the second door on your left
@@ -128,16 +128,16 @@ instructions:
     kinds: [spoken, correction, lowercase, names, ordinals, turns, side-corridors]
   - id: fact-22
     start: O-603
-    instruction: Exit 603 and turn right, then walk all the way to the end of the corridor. The shift supervisor is the last door on your right.
+    instruction: Good morning, I'm from the agency and I'm due to meet the shift supervisor at nine, and reception told me to exit 603 and turn right, then walk all the way along the corridor past the crossing and both side corridors to the very end. The shift supervisor is the ninth door on your right, the last one before the shop floor doors, she said.
     plan: oor cf cf cf cf cf cf cf cf cf cf cf ior
     goal: O-615
-    kinds: [last, dead-end, names, side-corridors]
+    kinds: [long, last, dead-end, high-ordinals, ordinals, names, side-corridors]
   - id: fact-23
     start: O-627
-    instruction: Out of the stores manager's office go right. At the window turn right, and the first door on your left is office 624.
+    instruction: Out of the stores manager's office go left, no, right. At the window turn right, and the first door on your left is office 624.
     plan: oor cf rt cf iol
     goal: O-624
-    kinds: [landmarks, names, ordinals, turns, side-corridors]
+    kinds: [correction, landmarks, names, ordinals, turns, side-corridors]
   - id: fact-24
     start: O-625
     instruction: wheres the canteen from here

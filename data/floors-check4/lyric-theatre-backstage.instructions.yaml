@@ -20,10 +20,10 @@ instructions:
     kinds: [names, ordinals, turns, side-corridors, landmarks]
   - id: stg-04
     start: O-703
-    instruction: Exit 703 to the right, go left at the corner and rehearsal room 1 is the first door on your right.
+    instruction: Exit 703 to the rigth, don't turn into the stage door corridor, go lfet at the corner and rehersal room 1 is the frist door on your right.
     plan: oor cf cf cf lt cf ior
     goal: R-607
-    kinds: [names, ordinals, turns, side-corridors]
+    kinds: [typos, negation, names, ordinals, turns, side-corridors]
   - id: stg-05
     start: O-724
     instruction: green room?
@@ -44,10 +44,10 @@ instructions:
     kinds: [spoken, long, lowercase, negation, names, ordinals, turns, side-corridors]
   - id: stg-08
     start: O-719
-    instruction: Out of 719 turn left, down to the end of the crossover, and go left, sorry, right. Dressing room 4 is the first door on your left.
+    instruction: Out of 719 turn left, down to the end of the crossover, and go left, sorry, right. Dressing room 4 is the next door on your left after the wardrobe.
     plan: ool cf rt cf iol
     goal: R-604
-    kinds: [correction, names, ordinals, turns, side-corridors]
+    kinds: [correction, next, named-anchor, names, turns, side-corridors]
   - id: stg-09
     start: O-708
     instruction: Leave the lighting office to the left. It's the second door on your left after the sound room.
@@ -56,28 +56,28 @@ instructions:
     kinds: [named-anchor, ordinals, names, side-corridors]
   - id: stg-10
     start: R-613
-    instruction: otu of the fly floor store go rihgt, left at teh corner and the costume stroe is the thrid door on ur right
+    instruction: otu of the fly floor store go rihgt, left at teh corner, pass two doors on ur right and the costume stroe is the nxt one
     plan: oor cf lt cf cf cf ior
     goal: R-615
-    kinds: [typos, lowercase, names, ordinals, turns]
+    kinds: [typos, lowercase, cardinals, next, names, turns]
   - id: stg-11
     start: O-715
-    instruction: you go out from office 715 to the left side and walk to the corner, you turn left, you pass two doors of left side and company manager is the third one
+    instruction: you go out from office 715 to the left side and walk to the corner, you turn left, you pass two doors of left side and company manager is the third one, where is sofa
     plan: ool cf cf cf lt cf cf cf iol
     goal: O-701
-    kinds: [non-native, lowercase, cardinals, ordinals, names, turns]
+    kinds: [non-native, lowercase, cardinals, landmarks, ordinals, names, turns]
   - id: stg-12
     start: O-704
-    instruction: Leave the stage manager's office to the left, then go immediately right down the stage door corridor. The fire officer is at the end on the right.
+    instruction: so you come out of the stage manager's office, go left, and then straight away right, down the stage door corridor, and the fire officer's at the end on the right
     plan: ool rt cf cf ior
     goal: O-725
-    kinds: [names, dead-end, last, turns, side-corridors]
+    kinds: [spoken, lowercase, names, dead-end, last, turns, side-corridors]
   - id: stg-13
     start: R-606
-    instruction: Could you please direct me to the musical director's office? Thank you.
+    instruction: Hello, I'm the new deputy stage manager, it's my first day, and I've been told to report to the musical director before the band call at two, but nobody has told me where the office is and this building is a maze of corridors going round and round. Could you please direct me to the musical director's office? Thank you so much.
     plan: ool cf cf cf cf cf cf cf rt cf cf iol
     goal: O-716
-    kinds: [goal-only, polite, names, turns, side-corridors]
+    kinds: [goal-only, polite, long, names, turns, side-corridors]
   - id: stg-14
     start: O-710
     instruction: Turn left out of office 710 and don't go down the crossover. The production manager's office is the next door on your right, facing it.
@@ -89,25 +89,25 @@ instructions:
     instruction: Out of 709 turn right and go into the first door on your right after the clock.
     plan: oor cf cf cf ior
     goal: O-711
-    kinds: [landmarks, ordinals, names, side-corridors]
+    kinds: [landmarks, ordinals, names, side-corridors, simple]
   - id: stg-16
     start: B-604
-    instruction: L out, L, 1st R = wig rm
+    instruction: R out, sorry L out, L, 2nd R = wig rm
     plan: ool cf lt cf ior
     goal: R-605
-    kinds: [terse, names, ordinals, turns, side-corridors]
+    kinds: [terse, correction, names, ordinals, turns, side-corridors]
   - id: stg-17
     start: O-723
-    instruction: Hello there, I've got a delivery of timber for the scenery workshop and the stage door keeper let me in. Would you mind telling me how to get there? I think you said to go right out of your office, left at the main corridor, and then right up the crossover behind the stage, past the tea room, and at the top turn right, and the workshop is the first door on the left. Cheers, much appreciated.
+    instruction: Hello there, I've got a delivery of timber for the scenery workshop and the stage door keeper let me in. Would you mind telling me how to get there? I think you said to go right out of your office, left at the main corridor, and then right up the crossover behind the stage, past the tea room, and at the top turn right, and the workshop is the second door on the left. Cheers, much appreciated.
     plan: oor cf lt cf cf rt cf cf cf cf rt cf iol
     goal: R-611
     kinds: [polite, long, names, ordinals, turns, side-corridors]
   - id: stg-18
     start: O-714
-    instruction: Out of office 714 turn left and go into the fifth door on the left.
+    instruction: you go out of office 714 on left side and you enter in fifth door of left side
     plan: ool cf cf cf cf cf iol
     goal: O-709
-    kinds: [high-ordinals, ordinals, names, side-corridors]
+    kinds: [non-native, lowercase, high-ordinals, ordinals, names, side-corridors]
   - id: stg-19
     start: K-603
     instruction: Come out of the tea room and go right, up to the top of the crossover, then turn right, sorry, I mean left, and it's the second door on the left.
@@ -116,10 +116,10 @@ instructions:
     kinds: [correction, names, ordinals, turns, side-corridors]
   - id: stg-20
     start: O-705
-    instruction: Exit 705 to the left, turn left at the corner, and go to the last door on your left before the next corner.
+    instruction: right okay so you're in 705, you come out and turn left, up to the corner, and you turn left there onto the back corridor, and then you just walk along it and you walk past five doors on your left, that's the lighting office, the sound room, 710, then past the crossover, 712 and 713, and it's the sixth one, the last one before you get to the next corner
     plan: ool cf cf cf lt cf cf cf cf cf cf cf iol
     goal: K-602
-    kinds: [last, names, turns, side-corridors]
+    kinds: [spoken, long, lowercase, cardinals, high-ordinals, last, names, turns, side-corridors, ordinals]
   - id: stg-21
     start: O-721
     instruction: you go out of office 721 in the right direction, at the end you turn right, you go until the corner and turn right again, rehearsal room 2 is first door in left side

@@ -2,10 +2,10 @@ map: wavelength-radio-house.map.yaml
 instructions:
   - id: radio-01
     start: O-801
-    instruction: Leave reception to the left, walk into the newsroom and go straight across it. Office 812 is the first door on your left.
+    instruction: "reception: L out, straight over the newsroom, 1st L (812)"
     plan: ool cf cf cf cf chs cf iol
     goal: O-812
-    kinds: [names, ordinals, halls]
+    kinds: [terse, names, ordinals, halls]
   - id: radio-02
     start: R-702
     instruction: Studio 2 is straight across the corridor from studio 1.
@@ -44,16 +44,16 @@ instructions:
     kinds: [across, goal-only, polite, names, lowercase]
   - id: radio-08
     start: O-802
-    instruction: Out of security turn right and go straight through the newsroom, then pass three doors on your right and go into the fourth.
+    instruction: Out of security turn right and go straight through the newsroom, don't turn, then pass three doors on your right and go into the fourth.
     plan: oor cf cf cf chs cf cf cf cf ior
     goal: O-816
-    kinds: [cardinals, high-ordinals, ordinals, halls, names]
+    kinds: [cardinals, negation, high-ordinals, ordinals, halls, names]
   - id: radio-09
     start: O-807
-    instruction: Go left out of the sports desk and right at the corner. The music library is the third door on the left, the one by the bookshelf.
+    instruction: Go left out of the sports desk and right at the corner. The music library is the first door on the left after the travel desk, the one by the bookshelf.
     plan: ool cf rt cf cf cf iol
     goal: R-707
-    kinds: [names, ordinals, turns, landmarks]
+    kinds: [names, named-anchor, ordinals, turns, landmarks]
   - id: radio-10
     start: R-708
     instruction: so from the record archive you come out and it's left, obviously, cos it's the end, walk down past the music library and round the corner to the left, then along past the edit suite and the studio and the news editor and you come out in the newsroom, you go straight over it, right across to the other side, and the podcast studio is the third door on the right, by the printer
@@ -71,7 +71,7 @@ instructions:
     instruction: Leave 812 to the left. The next door on your left after master control is the programme controller.
     plan: ool cf cf iol
     goal: O-815
-    kinds: [named-anchor, next, names]
+    kinds: [named-anchor, next, names, simple]
   - id: radio-13
     start: O-813
     instruction: you exit weather centre by the right, studio 4 is first door of right side after office 814
@@ -80,10 +80,10 @@ instructions:
     kinds: [non-native, named-anchor, lowercase, names, ordinals]
   - id: radio-14
     start: R-701
-    instruction: Out of the waiting room go right. At the newsroom don't go straight on or left, turn right, and IT is the second door on your left.
+    instruction: Out of the waiting room go right. At the newsroom don't go straight on or left, turn right, and IT is the first door on your left after the engineering workshop.
     plan: oor cf cf cf cf chr cf cf iol
     goal: O-823
-    kinds: [negation, names, ordinals, halls]
+    kinds: [negation, named-anchor, names, ordinals, halls]
   - id: radio-15
     start: O-804
     instruction: wether centre??
@@ -110,16 +110,16 @@ instructions:
     kinds: [non-native, lowercase, cardinals, ordinals, high-ordinals, dead-end, last, names, turns]
   - id: radio-19
     start: O-816
-    instruction: Out of 816 turn right, right again round the corner, and take the first door on the right after the vase.
+    instruction: you go out of 816 on right side, again right at the corner, you enter in first door of right side after the vase, it is last one at the end
     plan: oor cf rt cf cf cf cf ior
     goal: O-821
-    kinds: [landmarks, ordinals, turns, names]
+    kinds: [non-native, lowercase, landmarks, dead-end, last, ordinals, turns, names]
   - id: radio-20
     start: R-712
     instruction: Hi, I'm one of today's guests and I'm sitting in the green room, but the producer says I'm on air in studio 1 in five minutes. Could you tell me how to get there, please? I think I go right out of here, along to the corner and left, then all the way down past the kitchen and master control into the newsroom, straight across it, and then I pass one door on my right and studio 1 is the next one on the right. Thanks!
     plan: oor cf cf cf cf lt cf cf cf cf cf chs cf cf ior
     goal: R-702
-    kinds: [long, polite, cardinals, next, names, ordinals, halls, turns]
+    kinds: [long, polite, cardinals, next, names, halls, turns]
   - id: radio-21
     start: O-819
     instruction: um right so from HR you come out and go left, down to the corner and round to the right, no wait, to the left, yeah left, and the staff kitchen's the first door on your right
@@ -128,10 +128,10 @@ instructions:
     kinds: [spoken, correction, names, ordinals, turns]
   - id: radio-22
     start: O-822
-    instruction: Leave 822 to the right and walk to the end. Not the chief engineer, the toilet on your right.
+    instruction: "822 -> R, to the end, R side: not chief engineer, the toilet"
     plan: oor cf cf cf ior
     goal: B-704
-    kinds: [negation, dead-end, last, names]
+    kinds: [terse, negation, dead-end, last, names]
   - id: radio-23
     start: O-809
     instruction: out of the travle desk turn rihgt and go in the nxt door on the left
