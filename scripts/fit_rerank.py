@@ -20,8 +20,9 @@ new building gets: the held-out floors sets' answers as each was measured, once,
 words joined the dev set (replayed by scripts/replay_blind.py into
 results/floors-check*/answers.json). The floors dev set cannot teach it: the route reader
 was written on those floors, so there it is right more often than on a building it has never
-seen. Its penalty is chosen set by set (fitted on the other sets, scored on the one left
-out), and it is kept where it predicts the left-out sets better than the reranker's own
+seen. Each set's answers are this reranker's, fitted without that set's buildings; the
+confidence model's penalty is chosen set by set (fitted on the other sets, scored on the one
+left out), and it is kept where it predicts the left-out sets better than the reranker's own
 probability.
 
     python scripts/fit_rerank.py                       # collect, cross-validate, write
@@ -299,19 +300,54 @@ def load_blind(pattern: str = BLIND_ANSWERS) -> dict[str, list[dict]]:
             for f in sorted(root.glob(pattern))}
 
 
-def blind_confidence(blind: dict[str, list[dict]]) -> dict:
+class NewBuildings:
+    """The held-out sets' answers as a new building gets them from this reranker: a set's
+    requests (their candidates as measured) answered by weights fitted on the dev sets less
+    that set's buildings (the same instructions joined the floors dev set) and on the other
+    sets' answers (``without`` leaves more sets out, for the confidence model's nesting)."""
+
+    def __init__(self, rows, blind, l2, fw, bw):
+        self.rows, self.blind, self.setting = rows, blind, (l2, fw, bw)
+        self._answers = {}
+
+    def answered(self, target: str, without: frozenset = frozenset()) -> list[dict]:
+        key = (target, without)
+        if key not in self._answers:
+            out = without | {target}
+            buildings = {r["group"] for s in out for r in self.blind[s]}
+            train = [r for r in self.rows
+                     if not (r["set"] == "floors" and r["group"] in buildings)]
+            if self.setting[2] > 0:
+                train += [r for s, rs in self.blind.items() if s not in out for r in rs]
+            w = fit(train, *self.setting)
+            dc = destination_confidence(train)
+            self._answers[key] = [dict(r, **dict(zip(("chosen", "probs"), answer(r, w, dc))))
+                                  for r in self.blind[target]]
+        return self._answers[key]
+
+    def accuracy(self) -> float:
+        answers = [r for s in self.blind for r in self.answered(s)]
+        return 100 * sum(r["gold"][r["chosen"]] for r in answers) / max(1, len(answers))
+
+    def for_confidence(self, without: frozenset = frozenset()) -> list[dict]:
+        """Every set's answers but ``without``'s, each answered without itself and those."""
+        return [r for s in self.blind if s not in without for r in self.answered(s, without)]
+
+
+def blind_confidence(new: NewBuildings) -> dict:
     """The confidence model's penalty chosen on the held-out sets one by one (fitted on the
-    others, scored on the one left out), its figures there beside the reranker's own, and
-    whether it is kept (a lower log loss on the left-out sets than the reranker's)."""
+    others' answers, scored on the one left out, every answer the reranker's on a building it
+    was not fitted on), its figures there beside the reranker's own, and whether it is kept
+    (a lower log loss on the left-out sets than the reranker's)."""
     def left_out(l2):
         pairs, per = [], {}
-        for held in blind:
-            model = fit_confidence([r for s, rs in blind.items() if s != held for r in rs], l2)
-            got = [confident(r, model) for r in blind[held] if own_confidence(r)]
+        for held in new.blind:
+            model = fit_confidence(new.for_confidence(frozenset({held})), l2)
+            got = [confident(r, model) for r in new.answered(held) if own_confidence(r)]
             pairs += got
             per[held] = reliability(got)["ece"]
         return pairs, per
-    raw = [confident(r, None) for rs in blind.values() for r in rs if own_confidence(r)]
+    raw = [confident(r, None) for r in new.for_confidence() if own_confidence(r)]
     tried = {l2: left_out(l2) for l2 in CONFIDENCE_L2S}
     losses = {l2: log_loss(p) for l2, (p, _) in tried.items()}
     l2 = min(CONFIDENCE_L2S, key=lambda v: (round(losses[v], 9), -v))
@@ -320,18 +356,17 @@ def blind_confidence(blind: dict[str, list[dict]]) -> dict:
                          "by_l2": {str(v): losses[v] for v in CONFIDENCE_L2S}},
             "left_out": with_intervals(tried[l2][0]), "left_out_ece_by_set": tried[l2][1],
             "reranker_alone": with_intervals(raw),
-            "sets": {s: len(rs) for s, rs in blind.items()}}
+            "sets": {s: len(rs) for s, rs in new.blind.items()}}
 
 
-def calibrated_held_out(rows, fold, chosen, probs, blind, l2) -> list:
+def calibrated_held_out(rows, fold, chosen, probs, answers, l2) -> list:
     """Each dev row's probabilities after the confidence model, fitted on the held-out sets'
-    answers less those of the row's fold's buildings (a set that joined the dev set holds the
-    same instructions)."""
+    ``answers`` less those of the row's fold's buildings (a set that joined the dev set holds
+    the same instructions)."""
     out = list(probs)
     for f in sorted(set(fold)):
         buildings = {r["group"] for r, g in zip(rows, fold) if g == f and r["set"] == "floors"}
-        model = fit_confidence([r for rs in blind.values() for r in rs
-                                if r["group"] not in buildings], l2)
+        model = fit_confidence([r for r in answers if r["group"] not in buildings], l2)
         for i, g in enumerate(fold):
             if g == f and own_confidence(rows[i]):
                 out[i] = calibrated(probs[i], chosen[i], rows[i]["features"], model)
@@ -350,23 +385,6 @@ def log_loss_of(rows, chosen, probs) -> dict:
                          if r["set"] == s]) for s in ("dataset", "floors")}
 
 
-def new_buildings(rows, blind, l2, fw, bw) -> float:
-    """The reranker's exact share on the held-out sets' answers as measured, set by set: fitted
-    on the dev sets less that set's buildings (the same instructions joined the floors dev
-    set) and on the other sets' answers, weighed ``bw``."""
-    right = n = 0
-    for held, answers in blind.items():
-        buildings = {r["group"] for r in answers}
-        train = [r for r in rows if not (r["set"] == "floors" and r["group"] in buildings)]
-        if bw > 0:
-            train += [r for s, rs in blind.items() if s != held for r in rs]
-        w = fit(train, l2, fw, bw)
-        dc = destination_confidence(train)
-        right += sum(r["gold"][answer(r, w, dc)[0]] for r in answers)
-        n += len(answers)
-    return 100 * right / max(1, n)
-
-
 def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: dict | None = None,
                    blind=None, bw: float = 0.0):
     """Each setting's accuracy on held-out folds; with ``calibration``, the held-out answers'
@@ -379,7 +397,7 @@ def cross_validate(rows, k, l2, fw, calibration: bool = False, confidence: dict 
            for s in ("dataset", "floors")}
     if confidence:
         raw = probs
-        probs = calibrated_held_out(rows, fold, chosen, raw, confidence["blind"],
+        probs = calibrated_held_out(rows, fold, chosen, raw, confidence["answers"],
                                     confidence["l2"])
         out["log_loss"] = {"reranker": log_loss_of(rows, chosen, raw),
                            "confidence_model": log_loss_of(rows, chosen, probs)}
@@ -476,7 +494,8 @@ def main(argv=None) -> int:
         for fw in FLOOR_WEIGHTS:
             for bw in BLIND_WEIGHTS if blind else (0.0,):
                 cv = cross_validate(rows, args.folds, l2, fw, blind=blind, bw=bw)
-                cv["new_buildings"] = new_buildings(rows, blind, l2, fw, bw) if blind else None
+                cv["new_buildings"] = NewBuildings(rows, blind, l2, fw, bw).accuracy() \
+                    if blind else None
                 grid[f"l2={l2} floors_weight={fw} blind_weight={bw}"] = cv
                 print(f"l2 {l2:<6} floors weight {fw:<5} blind weight {bw:<5} CV dataset dev "
                       f"{cv['dataset']:.2f}  floors {cv['floors']:.2f}  new buildings "
@@ -489,20 +508,20 @@ def main(argv=None) -> int:
         return (round((grid[k]["dataset"] + floors) / 2, 9), setting(k)["l2"])
     best = max(grid, key=merit)
     l2, fw, bw = (setting(best)[v] for v in ("l2", "floors_weight", "blind_weight"))
-    conf = blind_confidence(blind) if blind else {"kept": False, "sets": {}}
+    new = NewBuildings(rows, blind, l2, fw, bw)
+    conf = blind_confidence(new) if blind else {"kept": False, "sets": {}}
     print(f"confidence model on the held-out sets' answers {json.dumps(conf)}: "
           f"{'kept' if conf['kept'] else 'left out'}", flush=True)
-    new = grid[best]["new_buildings"]
+    accuracy_new = grid[best]["new_buildings"]
     grid[best] = cross_validate(rows, args.folds, l2, fw, calibration=True,
-                                confidence={"blind": blind, "l2": conf["l2"]}
+                                confidence={"answers": new.for_confidence(), "l2": conf["l2"]}
                                 if conf["kept"] else None, blind=blind, bw=bw)
-    grid[best]["new_buildings"] = new
+    grid[best]["new_buildings"] = accuracy_new
     grid[best]["confidence_model"] = conf
     print(f"calibration of the chosen plan's probability (cross-validated): "
           f"{json.dumps(grid[best]['calibration'])}")
     w = fit(rows + [r for rs in blind.values() for r in rs], l2, fw, bw)
-    confidence = fit_confidence([r for rs in blind.values() for r in rs], conf["l2"]) \
-        if conf["kept"] else None
+    confidence = fit_confidence(new.for_confidence(), conf["l2"]) if conf["kept"] else None
     doc = {"weights": dict(zip(FEATURES, w)),
            "destination_confidence": destination_confidence(rows),
            "clarify_margin": grid[best]["clarify"]["margin"],

@@ -59,11 +59,24 @@ def _rows(n, rng, sure_but_wrong):
     return out
 
 
+class _AsMeasured:
+    """Stands for fit_rerank.NewBuildings with the answers as they are given."""
+
+    def __init__(self, blind):
+        self.blind = blind
+
+    def answered(self, target, without=frozenset()):
+        return self.blind[target]
+
+    def for_confidence(self, without=frozenset()):
+        return [r for s, rs in self.blind.items() if s not in without for r in rs]
+
+
 def test_the_confidence_model_learns_where_the_reranker_was_too_sure():
     fit = _script("fit_rerank")
     rng = random.Random(0)
     blind = {f"set{i}": _rows(120, rng, True) for i in range(3)}
-    out = fit.blind_confidence(blind)
+    out = fit.blind_confidence(_AsMeasured(blind))
     assert out["kept"]
     assert out["log_loss"]["confidence_model"] < out["log_loss"]["reranker"]
     # the reranker said 95% throughout; the model, fitted set by set, says about what was right
@@ -75,3 +88,28 @@ def test_the_confidence_model_learns_where_the_reranker_was_too_sure():
     disagreed = [c for c, r in zip(sure, blind["set0"]) if r["greedy"][1]]
     agreed = [c for c, r in zip(sure, blind["set0"]) if r["greedy"][0]]
     assert max(disagreed) < 0.7 < min(agreed)
+
+
+def test_a_set_is_answered_by_weights_fitted_without_its_buildings(monkeypatch):
+    """The held-out sets joined the floors dev set: their buildings' dev rows (the same
+    instructions) and their own answers stay out of the weights that answer them."""
+    fit = _script("fit_rerank")
+    rng = random.Random(1)
+    blind = {f"set{i}": [dict(r, group=f"s{i}-{r['group']}") for r in _rows(12, rng, False)]
+             for i in range(3)}
+    dev = [dict(r, set="floors") for rs in blind.values() for r in rs]
+    seen = []
+    real = fit.fit
+
+    def recording(train, *a, **k):
+        seen.append({r["group"] for r in train})
+        return real(train, *a, **k)
+
+    monkeypatch.setattr(fit, "fit", recording)
+    new = fit.NewBuildings(dev, blind, 0.01, 1.0, 3.0)
+    new.answered("set0")
+    assert not any(g.startswith("s0-") for g in seen[-1])
+    assert any(g.startswith("s1-") for g in seen[-1])
+    new.answered("set1", frozenset({"set0"}))
+    assert not any(g.startswith(("s0-", "s1-")) for g in seen[-1])
+    assert 0 <= new.accuracy() <= 100
