@@ -75,6 +75,14 @@ class Range:
 # torch threads, the one rule for every --threads and Navigator.load(threads=...)
 THREADS = Range(1, 1024)
 
+# Beam search's bounds, the one rule for every interface (the flags, the API, the request
+# schema of the service, the MCP tools and the ROS node, the node's parameters). A width's cost
+# grows with it (1,000,000 tried to allocate 72 GB) and 32 is far past where wider beams stop
+# helping; past alpha 10, len**alpha overflows nothing yet but ranks by length alone (and 500
+# overflowed a float).
+BEAM_WIDTHS = Range(1, 32)
+ALPHAS = Range(0.0, 10.0)
+
 
 def threads_problem(n) -> str | None:
     """Why ``n`` is not a torch thread count, or None."""

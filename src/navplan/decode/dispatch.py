@@ -10,9 +10,10 @@ import dataclasses
 from dataclasses import dataclass
 
 from ..cache import IdentityCache
-from ..config import (BEAM, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_DECODER,
-                      DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG, ROUTES, Range,
-                      field_expected, field_problem, option)
+# BEAM_WIDTHS, ALPHAS: beam search's bounds, config's (every interface reads them there)
+from ..config import (ALPHAS, BEAM, BEAM_WIDTHS, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM,
+                      DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG,
+                      ROUTES, field_expected, field_problem, option)
 from ..errors import NavplanError
 from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
 from .plan import Plan
@@ -33,14 +34,6 @@ def greedy_decode(*args, **kwargs) -> list[Plan]:
 def beam_nbest(*args, **kwargs) -> list[list[Plan]]:
     from .beam import beam_nbest as run
     return run(*args, **kwargs)
-
-
-# Beam search's bounds, the one rule for every interface (the flags, the API, the service's
-# schema, the ROS node's parameters). A width's cost grows with it (1,000,000 tried to allocate
-# 72 GB) and 32 is far past where wider beams stop helping; past alpha 10, len**alpha overflows
-# nothing yet but ranks by length alone (and 500 overflowed a float).
-BEAM_WIDTHS = Range(1, 32)
-ALPHAS = Range(0.0, 10.0)
 
 
 @dataclass(frozen=True)
