@@ -61,12 +61,18 @@ PIPELINE_FLOORS = [
 # heavy optional libraries -> the rooms that may import them
 FOREIGN = {
     "matplotlib": {"draw", "pipeline"},        # the pictures; the reports' figures (reproduce)
-    "fastapi": {"http"}, "fastapi_offline": {"http"}, "pydantic": {"http", "mcp"},
+    "fastapi": {"http"}, "fastapi_offline": {"http"},
+    # the service's and the MCP tools' models; in the apps room only the request schema's
+    # pydantic form (PYDANTIC_IN_APPS), which the ROS node never imports
+    "pydantic": {"http", "mcp", "apps"},
     "mcp": {"mcp"},                             # the MCP SDK: the agents' server only
     "starlette": {"http"}, "uvicorn": {"http", "cli"},
     **{m: {"ros", "cli"} for m in ("rclpy", "rcl_interfaces", "std_msgs", "geometry_msgs",
                                    "nav_msgs", "visualization_msgs")},
 }
+
+
+PYDANTIC_IN_APPS = {"navplan.apps.request_models"}
 
 
 def room_of(module: str) -> str:
@@ -138,6 +144,34 @@ def _violations():
 
 def test_every_import_runs_the_allowed_way():
     assert _violations() == []
+
+
+def _pydantic_violations():
+    """pydantic in the apps room outside PYDANTIC_IN_APPS, and a module the ROS node imports,
+    however far down, that imports pydantic."""
+    out, importers = [], set()
+    for module, is_pkg, path in modules():
+        for line, name in imports(module, is_pkg, path):
+            if name.split(".")[0] != "pydantic":
+                continue
+            importers.add(module)
+            if room_of(module) == "apps" and module not in PYDANTIC_IN_APPS:
+                out.append(f"{path.relative_to(SRC)}:{line} imports {name}: in the apps room "
+                           f"only {', '.join(PYDANTIC_IN_APPS)} may")
+    graph = import_graph()
+    for module in sorted(m for m in graph if room_of(m) == "ros"):
+        seen, todo = set(), [module]
+        while todo:
+            for t in graph.get(todo.pop(), ()):
+                if t not in seen:
+                    seen.add(t)
+                    todo.append(t)
+        out += [f"{module} imports {m}, which imports pydantic" for m in sorted(seen & importers)]
+    return out
+
+
+def test_pydantic_stays_out_of_the_ros_node_and_the_plain_request_schema():
+    assert _pydantic_violations() == []
 
 
 def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):

@@ -5,10 +5,9 @@ from __future__ import annotations
 import json
 
 from ...api import plan_json, route
-from ...errors import NavplanError
 from ...maps.mapfile import load_map
 from .cmd_translate import format_result
-from .common import add_closed_arg, add_start_args
+from .common import add_closed_arg, add_start_args, check_start_args
 
 
 def register(sub) -> None:
@@ -28,8 +27,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    if (args.start is None) == (args.start_pose is None):
-        raise NavplanError("give --start NODE or --start-pose X,Y,YAW (one of them)")
+    check_start_args(args)
     m = load_map(args.map)
     r = route(m, args.to, args.start, start_pose=args.start_pose, closed=args.closed)
     print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))

@@ -16,7 +16,8 @@ from ...maps.mapfile import load_map
 from ...progress import stage, stages
 from ..instructions import read_instruction_file
 from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
-                     alternatives_int, beam_settings, threads_int, write_whole)
+                     alternatives_int, beam_settings, check_start_args, threads_int,
+                     write_whole)
 
 
 FILE_CHUNK = 64   # --file lines decoded (and then printed) together: one batch
@@ -86,11 +87,7 @@ def format_result(r) -> str:
 def run(args) -> int:
     if (args.instruction is None) == (args.file is None):
         raise NavplanError("give one instruction, or --file F (one a line; '-' for stdin)")
-    if args.file is None and args.start is None and args.start_pose is None:
-        raise NavplanError("--start NODE or --start-pose X,Y,YAW is needed (where the "
-                           "instruction starts)")
-    if args.start is not None and args.start_pose is not None:
-        raise NavplanError("give --start NODE or --start-pose X,Y,YAW, not both")
+    check_start_args(args, needed=args.file is None)   # --file lines may name their own
     if args.attention and not args.json:
         raise NavplanError("--attention adds the attention weights to the JSON output: give "
                            "--json too (or `navplan show` for pictures of them)")

@@ -249,6 +249,20 @@ def range_int(allowed: Range, name: str):
     return _int_in(allowed.lo, allowed.hi, f"{name} must be {allowed}")
 
 
+# how the command line writes the request schema's two start fields, for its messages
+START_FLAGS = {"start": "--start NODE", "start_pose": "--start-pose X,Y,YAW"}
+
+
+def check_start_args(args, *, needed: bool = True) -> None:
+    """One of --start and --start-pose (where ``needed``; never both): the request schema's
+    rule (navplan.apps.request_schema.start_problem), said before a map or a model loads."""
+    # the schema reads the request's modules (maps, the tokenizer): only where a start is taken
+    from ..request_schema import start_problem
+    why = start_problem(args.start, args.start_pose, START_FLAGS, needed=needed)
+    if why is not None:
+        raise NavplanError(why)
+
+
 def add_start_args(p: argparse.ArgumentParser, start_help: str) -> None:
     """--start NODE and --start-pose X,Y,YAW: where the robot is (one of them)."""
     p.add_argument("--start", metavar="NODE", help=start_help)

@@ -30,28 +30,20 @@ from mcp.types import INVALID_REQUEST, PARSE_ERROR, ErrorData, JSONRPCError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from ... import __version__
-from ...api import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_CHARS, MAX_TOKENS, Navigator,
-                    answer_types, as_map, plan_json)
-from ...config import DECODERS, DEFAULT_DECODER
+from ...api import DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types, as_map, plan_json
+from ...config import DEFAULT_DECODER
 from ...describe import plan_in_words
 from ...domain import BEHAVIORS
 from ...errors import NavplanError
-from ...maps.closures import CLOSURE_HELP, MAX_CLOSURES, MAX_TOKEN_CHARS
 from ...maps.graph import natural_key, node_name
 from ...maps.mapfile import FORMATS, check_text
 from ...maps.poses import geometry_of
 from ...maps.route import named_places, room_kinds
+from ..request_models import field_type
+from ..request_schema import (ALTERNATIVES, CLOSED, DECODER, INSTRUCTION, NAME_CHARS,
+                              REGISTERED_MAP, START, START_POSE, TO)
 
 MAX_MAP_TEXT = 1_000_000        # characters of a map document check_map reads
-
-
-class StartPose(BaseModel):
-    """Where the robot is, in the map frame of a layout map."""
-    model_config = ConfigDict(extra="forbid", strict=True)
-    x: float = Field(..., allow_inf_nan=False, description="metres")
-    y: float = Field(..., allow_inf_nan=False, description="metres")
-    yaw: float = Field(..., allow_inf_nan=False,
-                       description="radians, counter-clockwise from +x")
 
 
 # The answer's schema: one key per key of plan_json's answer (api.answer_types), so the tool
@@ -107,13 +99,16 @@ class PlanWords(BaseModel):
     end_room: str | None
 
 
-MapName = Annotated[str, Field(description="the name of a map the server was started with "
-                                           "(list_places lists its rooms)", max_length=200)]
-StartNode = Annotated[str | None, Field(description="the start node, e.g. O-3 (or give "
-                                                    "start_pose)", max_length=200)]
+# The tools' arguments: the request every interface takes (navplan.apps.request_schema)
+MapName = field_type(REGISTERED_MAP)
+StartNode = field_type(START)
+StartPoseArg = field_type(START_POSE)
+Closed = field_type(CLOSED)
+Instruction = field_type(INSTRUCTION, "the person's instruction")
+Decoder = field_type(DECODER)
+Alternatives = field_type(ALTERNATIVES)
+To = field_type(TO)
 Behavior = Literal[BEHAVIORS]  # type: ignore[valid-type]
-Closed = Annotated[list[Annotated[str, Field(max_length=MAX_TOKEN_CHARS)]] | None,
-                   Field(max_length=MAX_CLOSURES, description=CLOSURE_HELP)]
 
 
 def build_server(navigator: Navigator, maps: dict) -> MCPServer:
@@ -131,6 +126,15 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                             f"{', '.join(sorted(maps)) or 'none'})")
         return maps[name]
 
+    add_plan_tools(server, navigator, the_map)
+    add_map_tools(server, navigator, the_map)
+    return server
+
+
+def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
+    """translate, route and describe_plan: a plan for a request, and a plan in words;
+    ``the_map(name)``: the registered map of that name, else a ToolError."""
+
     def answer_of(name, result) -> dict:
         return plan_json(name, result)
 
@@ -139,17 +143,15 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                              "its calibrated confidence (the chance it is exactly right), the "
                              "alternatives, a clarify question where the best two are close, "
                              "and on layout maps the poses to send a robot.")
-    def translate(instruction: Annotated[str, Field(max_length=MAX_CHARS,
-                                                    description="the person's instruction")],
-                  map: MapName, start: StartNode = None, start_pose: StartPose | None = None,
-                  decoder: Literal[DECODERS] = DEFAULT_DECODER,  # type: ignore[valid-type]
-                  alternatives: Annotated[int, Field(ge=ALTERNATIVES.lo, le=ALTERNATIVES.hi)] =
-                  DEFAULT_ALTERNATIVES, closed: Closed = None) -> Answer:
+    def translate(instruction: Instruction, map: MapName, start: StartNode = None,
+                  start_pose: StartPoseArg = None, decoder: Decoder = DEFAULT_DECODER,
+                  alternatives: Alternatives = None, closed: Closed = None) -> Answer:
         m = the_map(map)
         try:
             r = navigator.translate(instruction, m, start, decoder,
                                     start_pose=start_pose.model_dump() if start_pose else None,
-                                    alternatives=alternatives, closed=closed)
+                                    alternatives=alternatives or DEFAULT_ALTERNATIVES,
+                                    closed=closed)
         except NavplanError as e:
             raise ToolError(str(e)) from None
         return Answer(**answer_of(map, r))
@@ -157,9 +159,7 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
     @server.tool(description="The shortest executable plan from a start to a place, without an "
                              "instruction: a room (O-3), a named place of the map (reception), "
                              "'office 3', or a kind of room (kitchen: the nearest).")
-    def route(map: MapName, to: Annotated[str, Field(max_length=200, description=(
-                  "where to go: a room, a named place, 'office 3' or 'kitchen'"))],
-              start: StartNode = None, start_pose: StartPose | None = None,
+    def route(map: MapName, to: To, start: StartNode = None, start_pose: StartPoseArg = None,
               closed: Closed = None) -> Answer:
         m = the_map(map)
         try:
@@ -172,7 +172,7 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
 
     @server.tool(description="A plan in words (for a person to check), whether it can be done on "
                              "the map and where it ends.")
-    def describe_plan(map: MapName, start: Annotated[str, Field(max_length=200)],
+    def describe_plan(map: MapName, start: Annotated[str, Field(max_length=NAME_CHARS)],
                       behaviors: Annotated[list[Behavior], Field(max_length=MAX_TOKENS)]
                       ) -> PlanWords:
         m = the_map(map)
@@ -184,6 +184,11 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
         return PlanWords(in_words=plan_in_words(m, start, list(behaviors)),
                          executable=walk.executable, failed_at=walk.failed_at, end_nodes=ends,
                          end_room=node_name(ends[0]) if len(ends) == 1 else None)
+
+
+
+def add_map_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
+    """list_places and check_map: what a map holds, and what is wrong with a map document."""
 
     @server.tool(description="A map's rooms (with kind and, on a layout map, pose) and its named "
                              "places: what a person may name as a destination.")
@@ -217,7 +222,6 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
                                              path=p.path or "", line=p.line, token=p.token)
                                      for p in problems])
 
-    return server
 
 
 def jsonrpc_problem(line: str) -> tuple[int, str] | None:
