@@ -464,7 +464,7 @@ def test_markers_hold_the_map_and_the_plan_path(at_start):
 
 
 def test_node_xy_is_the_poses_on_layout_maps_and_the_drawing_on_graphs():
-    from navplan.apps.ros.node import MAP_SCALE_M
+    from navplan.apps.ros.markers import MAP_SCALE_M
     from navplan.apps.draw.show import layout
     m = as_map(FLOOR)                       # a layout map: markers stand at the nodes' poses
     xy, geo = node_xy(m), geometry_of(m)

@@ -36,7 +36,8 @@ NAME = "navplan_ros"
 EXECUTABLE = "navplan_node"
 PARAMS = PKG / "config" / "navplan.params.yaml"
 LAUNCH = PKG / "launch" / "navplan.launch.py"
-NODE_PY = ROOT / "src" / "navplan" / "apps" / "ros" / "node.py"
+# the node's modules: node.py and those it is split into (markers, poses, messages, parameters)
+NODE_MODULES = sorted((ROOT / "src" / "navplan" / "apps" / "ros").glob("*.py"))
 FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"
 DEV_HINT = "pip install -e '.[dev]' (make install installs it)"
 START_TIMEOUT = 180.0   # a model load on a loaded 2-core machine
@@ -90,10 +91,10 @@ def test_package_xml_is_format_3_with_what_rep_149_requires():
 
 
 def test_exec_depends_cover_what_the_node_and_launch_file_import():
-    """Every ROS package the node (node.py) and the launch file import, lazy ones too, is an
-    exec_depend, so rosdep in a workspace installs them."""
+    """Every ROS package the node's modules (apps/ros/) and the launch file import, lazy ones
+    too, is an exec_depend, so rosdep in a workspace installs them."""
     depends = {e.text for e in manifest().iter("exec_depend")}
-    node = imported_modules(NODE_PY)
+    node = set().union(*(imported_modules(p) for p in NODE_MODULES))
     assert {"rclpy", "std_msgs", "geometry_msgs", "nav_msgs", "visualization_msgs",
             "rcl_interfaces", "tf2_ros"} <= node       # the check itself sees them
     assert node <= depends, node - depends

@@ -68,9 +68,7 @@ gets an error object on ~/plan naming the problem.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import json
-import math
 import os
 import queue
 import signal
@@ -89,32 +87,25 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
-from std_msgs.msg import ColorRGBA, String
-from geometry_msgs.msg import Point, PoseStamped, PoseWithCovarianceStamped
+from std_msgs.msg import String
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
-from visualization_msgs.msg import Marker, MarkerArray
+from visualization_msgs.msg import MarkerArray
 
-from ...api import (DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, MAX_CHARS, Navigator, as_map,
-                    check_alternatives, plan_json, route)
+from ...api import MAX_ALTERNATIVES, Navigator, as_map, plan_json, route
 from ...data.tokenize import shown as shown_token
 from ...config import BEAM
 from ...decode.dispatch import BEAM_SETTINGS
-from ...domain import node_kind
 from ...errors import NavplanError
 from ...maps.closures import parse_closures
-from ...maps.poses import check_plan_poses, geometry_of, locate, pose_problem
-from ..draw import coords
-from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
+from ...maps.poses import geometry_of, locate
+from .markers import node_xy, plan_markers
 from .parameters import PARAMETERS, NodeParameter, beam_parameters
+from .pose_messages import path_msgs, path_problem, pose_of, yaw_of
+from .request_message import Request, closed_tokens, error_json, parse_request
 
 NODE_NAME = "navplan"
-MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
-# characters; longer messages are refused before parsing: an instruction's own limit and room
-# for the JSON around it (start, id)
-MAX_MESSAGE = MAX_CHARS + 2_000
-ECHOED_CHARS = 1000         # of an instruction, in the error answer that repeats it
 MAX_BATCH = 32              # most queued instructions decoded together
-REQUEST_KEYS = ("instruction", "to", "start", "start_pose", "alternatives", "id")
 
 # Instructions may come in bursts (a planner queues a mission's legs at once): the executor
 # takes them off the DDS queue only as fast as it spins, so that queue is deep enough for a
@@ -132,226 +123,6 @@ QOS_PATH = QOS_START       # ~/path, ~/goal: commands, not a backlog to drive th
 QOS_MARKERS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
-
-
-# Where each node of map ``m`` stands in the marker frame, in metres: the one coordinate
-# function (navplan.apps.draw.coords) in the map frame. A layout map's nodes stand at their poses
-# (the same as ~/path and the answers' ``poses``); a bare topological map has no geometry, so it
-# gets the drawing positions of ``navplan show`` (in [0, 1]^2) scaled by MAP_SCALE_M.
-node_xy = functools.partial(coords.node_xy, frame="map", bare_scale=MAP_SCALE_M)
-
-
-def path_problem(m, answer: dict) -> str | None:
-    """Why a plan answer must not go out on ~/path and ~/goal, or None (see the module)."""
-    geo = geometry_of(m)
-    return check_plan_poses(answer.get("poses"), answer.get("end_nodes", []),
-                            answer.get("executable", False),
-                            geo.bounds() if geo is not None else None,
-                            geo.doors if geo is not None else ())
-
-
-def yaw_of(q) -> float:
-    """The heading of a quaternion (its rotation about z), radians counter-clockwise from +x."""
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
-
-
-def pose_of(pose) -> dict:
-    """A geometry_msgs/Pose -> the start pose {x, y, yaw} the API reads."""
-    return {"x": float(pose.position.x), "y": float(pose.position.y),
-            "yaw": yaw_of(pose.orientation)}
-
-
-def _pose_stamped(p: dict, frame_id: str, stamp) -> PoseStamped:
-    ps = PoseStamped()
-    ps.header.frame_id, ps.header.stamp = frame_id, stamp
-    ps.pose.position.x, ps.pose.position.y = float(p["x"]), float(p["y"])
-    ps.pose.orientation.z = math.sin(p["yaw"] / 2)      # a rotation about z by yaw
-    ps.pose.orientation.w = math.cos(p["yaw"] / 2)
-    return ps
-
-
-def path_msgs(answer: dict, frame_id: str, stamp) -> tuple[Path, PoseStamped]:
-    """A valid plan answer's ~/path (every pose of the walk, the start room's first) and
-    ~/goal (the last pose: the room the plan ends in)."""
-    path = Path()
-    path.header.frame_id, path.header.stamp = frame_id, stamp
-    path.poses = [_pose_stamped(p, frame_id, stamp) for p in answer["poses"]]
-    return path, _pose_stamped(answer["poses"][-1], frame_id, stamp)
-
-
-# ---------------------------------------------------------------------------- requests
-
-@dataclass
-class Request:
-    instruction: str
-    start: str | None
-    id: Any = None
-    has_id: bool = False
-    start_pose: dict | None = None       # {x, y, yaw}: the start is where the robot stands
-    alternatives: int = DEFAULT_ALTERNATIVES
-    has_k: bool = False                  # the message said how many alternatives
-    to: str | None = None                # a route to this place, instead of an instruction
-
-
-def parse_request(data: str, start: str | None, start_pose: dict | None = None) -> Request:
-    """A ~/instruction message -> Request. ``start`` is the node's current start and
-    ``start_pose`` the pose it came from (``~/initialpose``, a TF lookup), if it did; a JSON
-    message's own "start" or "start_pose" wins. Raises NavplanError naming what is wrong."""
-    if len(data) > MAX_MESSAGE:
-        raise NavplanError(f"the message is too long: {len(data):,} characters (at most "
-                           f"{MAX_MESSAGE:,})")
-    text = data.strip()
-    rid, has_id = None, False
-    if text.startswith("{"):
-        try:
-            obj = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise NavplanError(f"the message starts with '{{' but is not JSON: {e.msg} at "
-                               f"column {e.colno}") from None
-        unknown = sorted(set(obj) - set(REQUEST_KEYS))
-        if unknown:
-            raise NavplanError(f"unknown key(s) {', '.join(map(repr, unknown))} (expected "
-                               f"{', '.join(REQUEST_KEYS)})")
-        if "to" in obj:
-            if not isinstance(obj["to"], str) or "instruction" in obj:
-                raise NavplanError('"to" is a place to route to (a room, a named place, '
-                                   '"kitchen"), instead of an "instruction"')
-        elif not isinstance(obj.get("instruction"), str):
-            raise NavplanError('a JSON message needs "instruction": the instruction text (or '
-                               '"to": a place to route to)')
-        if "start" in obj and not isinstance(obj["start"], str):
-            raise NavplanError('"start" must be a node name such as "O-0"')
-        if "start" in obj and "start_pose" in obj:
-            raise NavplanError('give "start" or "start_pose", not both')
-        if "start_pose" in obj and (why := pose_problem(obj["start_pose"])):
-            raise NavplanError(why)
-        k = obj.get("alternatives", DEFAULT_ALTERNATIVES)
-        check_alternatives(k)
-        instruction = obj.get("instruction", "")
-        to = obj.get("to")
-        if obj.get("start"):
-            start, start_pose = obj["start"], None
-        elif "start_pose" in obj:
-            start, start_pose = None, obj["start_pose"]
-        rid, has_id = obj.get("id"), "id" in obj
-    else:
-        instruction, k, to = data, DEFAULT_ALTERNATIVES, None
-    if not start and start_pose is None:
-        raise NavplanError("no start node: publish the robot's node on ~/start or its pose on "
-                           "~/initialpose, set the start parameter, or send "
-                           '{"instruction": ..., "start": ...}')
-    return Request(instruction, None if start_pose is not None else start, rid, has_id,
-                   start_pose, k, text.startswith("{") and "alternatives" in obj, to)
-
-
-def closed_tokens(value: str) -> list[str] | None:
-    """The closed parameter's tokens (None: none)."""
-    tokens = [t.strip() for t in (value or "").split(",") if t.strip()]
-    return tokens or None
-
-
-def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
-               ) -> dict:
-    """The answer on ~/plan for input that cannot be translated."""
-    out: dict[str, Any] = {"error": reason}
-    if req is not None:
-        # an overlong instruction is echoed cut (its error says how long it was)
-        out.update(instruction=req.instruction[:ECHOED_CHARS], start=req.start)
-        if req.start_pose is not None:
-            out["start_pose"] = req.start_pose
-        if req.has_id:
-            out["id"] = req.id
-    else:
-        out.update(instruction=data[:ECHOED_CHARS], start=start or None)
-    return out
-
-
-# ---------------------------------------------------------------------------- markers
-
-def _color(hex_rgb: str, alpha: float = 1.0) -> ColorRGBA:
-    h = hex_rgb.lstrip("#")
-    r, g, b = (int(h[i:i + 2], 16) / 255.0 for i in (0, 2, 4))
-    return ColorRGBA(r=r, g=g, b=b, a=alpha)
-
-
-def _point(xy, z: float = 0.0) -> Point:
-    return Point(x=float(xy[0]), y=float(xy[1]), z=z)
-
-
-def _marker(ns: str, mtype: int, frame_id: str, stamp, mid: int = 0) -> Marker:
-    mk = Marker()
-    mk.header.frame_id = frame_id
-    mk.header.stamp = stamp
-    mk.ns, mk.id, mk.type, mk.action = ns, mid, mtype, Marker.ADD
-    mk.pose.orientation.w = 1.0
-    return mk
-
-
-def plan_markers(m, xy: dict, result=None, *, frame_id: str = "map", stamp=None) -> MarkerArray:
-    """The whole scene: a DELETEALL, then the map (namespaces map_edges, map_nodes, map_labels)
-    and, with a result, its path (plan_path: a LINE_LIST of every edge the walk may use,
-    plan_nodes: every node it may visit, plan_text: the behaviors above the start)."""
-    stamp = stamp if stamp is not None else Time().to_msg()
-    out = MarkerArray()
-    clear = Marker()
-    clear.header.frame_id, clear.action = frame_id, Marker.DELETEALL
-    out.markers.append(clear)
-
-    edges = _marker("map_edges", Marker.LINE_LIST, frame_id, stamp)
-    edges.scale.x = 0.08
-    edges.color = _color("#999999")
-    seen = set()
-    for t in m.triplets:
-        key = tuple(sorted((t.src, t.dst)))
-        if t.src != t.dst and key not in seen:
-            seen.add(key)
-            edges.points += [_point(xy[t.src]), _point(xy[t.dst])]
-    out.markers.append(edges)
-
-    nodes = _marker("map_nodes", Marker.SPHERE_LIST, frame_id, stamp)
-    nodes.scale.x = nodes.scale.y = nodes.scale.z = 0.6
-    nodes.color = _color("#ffffff")
-    for n in m.nodes:
-        nodes.points.append(_point(xy[n]))
-        nodes.colors.append(_color(KIND_COLORS.get(node_kind(n), "#ffffff")))
-    out.markers.append(nodes)
-
-    for i, n in enumerate(m.nodes):
-        label = _marker("map_labels", Marker.TEXT_VIEW_FACING, frame_id, stamp, i)
-        label.pose.position = _point(xy[n], 0.6)
-        label.scale.z = 0.4
-        label.color = _color("#222222")
-        label.text = n
-        out.markers.append(label)
-
-    if result is None:
-        return out
-    path = _marker("plan_path", Marker.LINE_LIST, frame_id, stamp)
-    path.scale.x = 0.2
-    path.color = _color(PRED_COLOR)
-    for _, u, _, v in path_edges(m, result.start, result.behaviors):
-        if u != v:   # a corridor's `cf` onto itself has no length to draw
-            path.points += [_point(xy[u], 0.05), _point(xy[v], 0.05)]
-    out.markers.append(path)
-
-    visited = _marker("plan_nodes", Marker.SPHERE_LIST, frame_id, stamp)
-    visited.scale.x = visited.scale.y = visited.scale.z = 0.9
-    visited.color = _color(PRED_COLOR, 0.6)
-    on_path = []
-    for step in result.nodes:
-        for n in ([step] if isinstance(step, str) else step):
-            if n not in on_path:
-                on_path.append(n)
-    visited.points = [_point(xy[n]) for n in on_path]
-    out.markers.append(visited)
-
-    text = _marker("plan_text", Marker.TEXT_VIEW_FACING, frame_id, stamp)
-    text.pose.position = _point(xy[result.start], 1.4)
-    text.scale.z = 0.5
-    text.color = _color(PRED_COLOR)
-    text.text = " ".join(result.behaviors) + ("" if result.executable else "  (NOT executable)")
-    out.markers.append(text)
-    return out
 
 
 # ---------------------------------------------------------------------------- the node
