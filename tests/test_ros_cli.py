@@ -39,3 +39,22 @@ def test_ros_args_ros_cannot_parse_are_one_line(capsys):
     assert main(["ros", "--map", "floor.json", "--ros-args", "-p", ":::"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") <= 1 and "--ros-args -p :::" in err and "parameter override" in err
+
+
+def test_the_node_parameters_are_config_options():
+    """Declared as config.option fields (NodeParameters), checked by config's one rule."""
+    import dataclasses
+    from navplan.apps.ros.parameters import PARAMETERS, NodeParameters
+    from navplan.config import ALPHAS, field_problem
+    assert [p.name for p in PARAMETERS] == [f.name for f in dataclasses.fields(NodeParameters)]
+    assert field_problem(NodeParameters, "alternatives", 99) == "must be between 1 and 6"
+    by_name = {p.name: p for p in PARAMETERS}
+    assert by_name["alternatives"].problem(99) == \
+        "parameter alternatives must be between 1 and 6, not 99"
+    assert by_name["decoder"].problem("sampling").startswith("unknown decoder 'sampling'")
+    assert by_name["start"].problem("") is None and by_name["map"].read_only
+    from navplan.apps.ros.parameters import beam_parameters
+    from navplan.decode.dispatch import DecodeSpec
+    alpha = {p.name: p for p in beam_parameters(DecodeSpec("beam", alpha=1.0))}["alpha"]
+    assert alpha.range == ALPHAS and alpha.problem(500.0) == \
+        "parameter alpha must be >= 0 and <= 10, not 500.0"

@@ -100,9 +100,9 @@ from ...errors import NavplanError
 from ...maps.closures import parse_closures
 from ...maps.poses import geometry_of, locate
 from .markers import node_xy, plan_markers
-from .parameters import PARAMETERS, NodeParameter, beam_parameters
+from .parameters import PARAMETERS, NodeParameter, beam_parameters, closed_tokens
 from .pose_messages import path_msgs, path_problem, pose_of, yaw_of
-from .request_message import Request, closed_tokens, error_json, parse_request
+from .request_message import Request, error_json, parse_request
 
 NODE_NAME = "navplan"
 MAX_BATCH = 32              # most queued instructions decoded together

@@ -82,12 +82,6 @@ def message_fields(text: str) -> dict:
     return obj
 
 
-def closed_tokens(value: str) -> list[str] | None:
-    """The closed parameter's tokens (None: none)."""
-    tokens = [t.strip() for t in (value or "").split(",") if t.strip()]
-    return tokens or None
-
-
 def error_json(reason: str, data: str, req: Request | None = None, start: str | None = None
                ) -> dict:
     """The answer on ~/plan for input that cannot be translated."""
