@@ -58,6 +58,10 @@ def test_a_start_is_one_of_a_node_and_a_pose():
     flags = {"start": "--start NODE", "start_pose": "--start-pose X,Y,YAW"}
     assert start_problem("O-1", pose, flags) == "give --start NODE or --start-pose X,Y,YAW, " \
                                                 "not both"
+    # the rule's one home is the request the Navigator checks, which says it in words
+    from navplan.api import route
+    with pytest.raises(NavplanError, match="^give a start node or a start pose, not both$"):
+        route(FLOOR, "kitchen", "O-0", start_pose=pose)
 
 
 def test_the_command_line_says_the_start_rule(capsys):

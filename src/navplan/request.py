@@ -1,8 +1,8 @@
 """One request to translate, checked before any model reads it: what an instruction may be on
 every interface (:data:`MAX_CHARS`, :data:`MAX_TOKENS`, :data:`MAX_WORD_CHARS`,
 :func:`instruction_tokens`), the map it is given (:func:`as_map`), where it starts (a node or a
-pose: :func:`resolve_start`), the validated request (:class:`Prepared`) and what its words say
-about a plan made from it (:func:`plan_warnings`).
+pose, never both: :func:`resolve_start`, :func:`start_problem`), the validated request
+(:class:`Prepared`) and what its words say about a plan made from it (:func:`plan_warnings`).
 
 :meth:`navplan.api.Navigator.prepare` makes a :class:`Prepared` from these with the model's
 vocabulary.
@@ -91,12 +91,26 @@ START_IN_CORRIDOR = ("the start is a corridor position, not a room: the model le
                      "that start in a room, so the first steps are less sure")
 
 
+def start_problem(start, start_pose, spelled: dict[str, str] | None = None, *,
+                  needed: bool = True) -> str | None:
+    """Why a request's start is not one of a node and a pose, or None: both given, or (where
+    ``needed``) neither; the one rule of every interface. ``spelled`` says how an interface
+    writes the two (``start``, ``start_pose``: the CLI's ``--start NODE``); left out, in words."""
+    say = {"start": "a start node", "start_pose": "a start pose", **(spelled or {})}
+    given = start not in (None, ""), start_pose is not None
+    if all(given):
+        return f"give {say['start']} or {say['start_pose']}, not both"
+    if needed and not any(given):
+        return f"give {say['start']} or {say['start_pose']} (where the robot starts)"
+    return None
+
+
 def resolve_start(m: Map, start, start_pose) -> tuple[str, dict | None]:
     """(the start node, the pose it came from as :func:`~navplan.maps.poses.locate` says it,
     or None): one of a node name and a pose, never both."""
     if start_pose is not None:
-        if start not in (None, ""):
-            raise NavplanError("give a start node or a start pose, not both")
+        if (why := start_problem(start, start_pose, needed=False)) is not None:
+            raise NavplanError(why)
         located = locate(m, start_pose)
         return located["node"], located
     if start is None or start == "":

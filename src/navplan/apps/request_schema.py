@@ -21,6 +21,7 @@ from ..domain import BEHAVIORS, KINDS
 from ..maps.closures import CLOSURE_HELP, MAX_CLOSURES, MAX_TOKEN_CHARS
 from ..maps.poses import pose_problem
 from ..request import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS
+from ..request import start_problem as request_start_problem   # the rule's one home
 
 NAME_CHARS = 200            # characters of a node's, a place's or a registered map's name
 
@@ -181,14 +182,7 @@ def unknown_keys(obj: dict, fields) -> str | None:
 
 def start_problem(start, start_pose, spelled: dict[str, str] | None = None, *,
                   needed: bool = True) -> str | None:
-    """Why a request's start is not one of a node and a pose, or None: both given, or (where
-    ``needed``) neither. ``spelled`` says how the interface writes the two fields (the CLI:
-    ``--start NODE``, ``--start-pose X,Y,YAW``); left out, as the JSON keys."""
-    say = {START.name: f'"{START.name}"', START_POSE.name: f'"{START_POSE.name}"',
-           **(spelled or {})}
-    given = start not in (None, ""), start_pose is not None
-    if all(given):
-        return f"give {say[START.name]} or {say[START_POSE.name]}, not both"
-    if needed and not any(given):
-        return f"give {say[START.name]} or {say[START_POSE.name]} (where the robot starts)"
-    return None
+    """The start's rule (navplan.request.start_problem, which the Navigator holds to as well)
+    with the fields spelled as the JSON keys, or as ``spelled`` says (the CLI's flags)."""
+    keys = {START.name: f'"{START.name}"', START_POSE.name: f'"{START_POSE.name}"'}
+    return request_start_problem(start, start_pose, spelled or keys, needed=needed)
