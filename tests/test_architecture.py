@@ -442,24 +442,45 @@ def test_the_architecture_page_names_each_type_of_the_map_model_where_it_lives()
         assert cls in {n.name for n in tree.body if isinstance(n, ast.ClassDef)}, (cls, module)
 
 
-# ------------------------------------------------------------------ maps/ stays readable
+# ------------------------------------------------------------------ maps/ and apps/ stay readable
 
-MAPS_MODULE_LINES = 600     # one format a module: a file a newcomer reads in one sitting
-MAPS_FUNCTION_LINES = 80    # a longer function is split into named steps
+MODULE_LINES = 600      # one concept a module: a file a newcomer reads in one sitting
+FUNCTION_LINES = 80     # a longer function is split into named steps
+# the folders held to these limits (docs/architecture.md: one module a map format, one
+# concept a module of the apps)
+SHORT_FOLDERS = ("maps", "apps")
 
 
-def test_every_maps_module_and_function_stays_short():
-    """No module of maps/ over MAPS_MODULE_LINES lines, no function there (nested ones
-    included) over MAPS_FUNCTION_LINES (docs/architecture.md: one module a map format)."""
+def too_long(path: Path) -> list[str]:
+    """The module ``path`` if it is over MODULE_LINES lines, and each of its functions (nested
+    ones included: a function's lines count those of the functions inside it) over
+    FUNCTION_LINES."""
+    source = path.read_text(encoding="utf-8")
+    rel = path.relative_to(SRC).as_posix() if path.is_relative_to(SRC) else path.name
     long = []
-    for path in sorted((PACKAGE / "maps").rglob("*.py")):
-        source = path.read_text(encoding="utf-8")
-        rel = path.relative_to(SRC).as_posix()
-        if len(source.splitlines()) > MAPS_MODULE_LINES:
-            long.append(f"{rel}: {len(source.splitlines())} lines")
-        for node in ast.walk(ast.parse(source)):
-            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                n = node.end_lineno - node.lineno + 1
-                if n > MAPS_FUNCTION_LINES:
-                    long.append(f"{rel}:{node.lineno} {node.name}: {n} lines")
+    if len(source.splitlines()) > MODULE_LINES:
+        long.append(f"{rel}: {len(source.splitlines())} lines")
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            n = node.end_lineno - node.lineno + 1
+            if n > FUNCTION_LINES:
+                long.append(f"{rel}:{node.lineno} {node.name}: {n} lines")
+    return long
+
+
+def test_every_maps_and_apps_module_and_function_stays_short():
+    """No module of maps/ or apps/ over MODULE_LINES lines, no function there over
+    FUNCTION_LINES."""
+    long = []
+    for folder in SHORT_FOLDERS:
+        for path in sorted((PACKAGE / folder).rglob("*.py")):
+            long += too_long(path)
     assert long == []
+
+
+def test_the_length_rule_sees_long_modules_and_nested_functions(tmp_path):
+    body = "".join(f"        x{i} = {i}\n" for i in range(FUNCTION_LINES))
+    f = tmp_path / "m.py"
+    f.write_text("def outer():\n    def inner():\n" + body + "\n" * MODULE_LINES)
+    assert [x.split(" ", 1)[1] for x in too_long(f)] == [
+        f"{MODULE_LINES + FUNCTION_LINES + 2} lines", "outer: 82 lines", "inner: 81 lines"]

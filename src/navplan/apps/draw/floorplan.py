@@ -271,7 +271,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Circle, FancyArrowPatch, FancyBboxPatch, Polygon
+    from matplotlib.patches import FancyArrowPatch
 
     plan = Plan(doc)
     lay = doc.layout
@@ -282,73 +282,10 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     fig, ax = plt.subplots(figsize=(fig_w, fig_h), dpi=100)
     font = max(6.0, min(9.0, 11.0 * scale))
 
-    # Corridors: a bar from slot 0 to the last slot, its name and direction at slot 0.
-    for c in sorted(lay.corridors):
-        cor = lay.corridors[c]
-        (ax_, ay), (bx, by) = plan.slot(c, 0), plan.slot(c, cor.length)
-        dx, dy = UNIT[cor.direction]
-        ax.add_patch(Polygon(plan.band(c), closed=True, fc="#e4e4e4", ec="#888888", lw=0.8,
-                             zorder=1))
-        for s in range(cor.length + 1):
-            x, y = plan.slot(c, s)
-            ax.plot([x], [y], marker="o", ms=2, color="#999999", zorder=2)
-            if (c, s) in doc.landmarks:       # in the bar, just past the slot
-                ax.text(x + 0.33 * SLOT * dx, y + 0.33 * SLOT * dy,
-                        " ".join(doc.landmarks[(c, s)]), fontsize=font * 0.75, style="italic",
-                        color="#555555", ha="center", va="center", rotation=90 if dy else 0,
-                        zorder=3)
-        # The name past a free end of the bar (no corridor meets there), else inside it.
-        met = {j_s for j_c, j_s in ((j.a, j.a_slot) for j in lay.junctions) if j_c == c} | \
-              {j_s for j_c, j_s in ((j.b, j.b_slot) for j in lay.junctions) if j_c == c}
-        name = f"{c} {ARROWS[cor.direction]}"
-        if 0 not in met:
-            ax.text(ax_ - 0.85 * dx, ay - 0.85 * dy, name, fontsize=font * 0.85, ha="center",
-                    va="center", fontweight="bold", color="#444444", zorder=3)
-        elif cor.length not in met:
-            ax.text(bx + 0.85 * dx, by + 0.85 * dy, name, fontsize=font * 0.85, ha="center",
-                    va="center", fontweight="bold", color="#444444", zorder=3)
-        else:
-            k = SLOT * (cor.length // 2 + 0.5) if cor.length else 0.0
-            ax.text(ax_ + k * dx, ay + k * dy, name, fontsize=font * 0.85, ha="center",
-                    va="center", rotation=90 if dy else 0, fontweight="bold", color="#555555",
-                    zorder=3)
-    # Junctions and hall crossings where the corridors meet; misfits as dashed links.
-    for j in lay.junctions:
-        pa, pb = plan.slot(j.a, j.a_slot), plan.slot(j.b, j.b_slot)
-        if j.kind == "hall":
-            ax.add_patch(Circle(pa, 0.55, fc=HALL_COLOR, ec="#777777", lw=0.8, zorder=1.5))
-            ax.text(pa[0], pa[1], "hall", fontsize=font * 0.8, ha="center", va="center",
-                    color="#333333", zorder=NAME_Z, gid=ROOM_LABEL,
-                    path_effects=_halo(HALL_COLOR))
-        else:
-            ax.add_patch(Circle(pa, 0.12, fc="#777777", ec="none", zorder=2.5))
-        if j in plan.misfits:
-            ax.plot([pa[0], pb[0]], [pa[1], pb[1]], ls="--", color="#777777", lw=1, zorder=1.5)
-    # Doors: a box on the wall with the room's name.
-    room_boxes: list[tuple[float, float, float, float]] = []    # what step labels keep off
-    for d in lay.doors:
-        rx, ry = plan.room(d.room)
-        (wx, wy), (bx, by) = plan.door_stub(d)
-        ax.plot([wx, bx], [wy, by], color="#666666", lw=1.2, zorder=2)
-        fill = KIND_COLORS.get(doc.kinds.get(d.room, "room"), "#ffffff")
-        ax.add_patch(FancyBboxPatch((rx - BOX[0] / 2, ry - BOX[1] / 2), BOX[0], BOX[1],
-                                    boxstyle="round,pad=0.02", fc=fill, ec="#333333", lw=0.8,
-                                    zorder=4))
-        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=NAME_Z,
-                gid=ROOM_LABEL, path_effects=_halo(fill))
-        room_boxes.append((rx - BOX[0] / 2, ry - BOX[1] / 2, rx + BOX[0] / 2, ry + BOX[1] / 2))
-
-    # Named places: a star at their pose (a room's at its door, inside), the name beside it.
-    for name in doc.places:
-        c, s_ = doc.places[name]
-        if s_ is None:
-            lx, ly, _ = plan.geometry.layout_pose(c)
-        else:
-            lx, ly = plan.geometry.slot_xy(c, s_)
-        ax.plot([SLOT * lx], [SLOT * ly], marker="*", ms=9, color="#6a3d9a", zorder=7)
-        ax.text(SLOT * lx + 0.15, SLOT * ly + 0.15, name, fontsize=font * 0.8, color="#6a3d9a",
-                style="italic", zorder=7,
-                bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8))
+    _draw_corridors(ax, plan, doc, font)
+    _draw_junctions(ax, plan, lay, font)
+    room_boxes = _draw_doors(ax, plan, doc, font)
+    _draw_places(ax, plan, doc, font)
     handles = []
     labels: list = []           # (from, to, text, colour) of the steps to label, placed last
 
@@ -393,6 +330,89 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     fig.tight_layout()          # first: the labels are placed in the final data scale
     place_step_labels(fig, ax, labels, room_boxes, font)
     return fig
+
+
+def _draw_corridors(ax, plan, doc, font) -> None:
+    """A bar from slot 0 to the last slot a corridor, its landmarks, its name and direction."""
+    from matplotlib.patches import Polygon   # matplotlib only where a picture is drawn
+    lay = doc.layout
+    for c in sorted(lay.corridors):
+        cor = lay.corridors[c]
+        (ax_, ay), (bx, by) = plan.slot(c, 0), plan.slot(c, cor.length)
+        dx, dy = UNIT[cor.direction]
+        ax.add_patch(Polygon(plan.band(c), closed=True, fc="#e4e4e4", ec="#888888", lw=0.8,
+                             zorder=1))
+        for s in range(cor.length + 1):
+            x, y = plan.slot(c, s)
+            ax.plot([x], [y], marker="o", ms=2, color="#999999", zorder=2)
+            if (c, s) in doc.landmarks:       # in the bar, just past the slot
+                ax.text(x + 0.33 * SLOT * dx, y + 0.33 * SLOT * dy,
+                        " ".join(doc.landmarks[(c, s)]), fontsize=font * 0.75, style="italic",
+                        color="#555555", ha="center", va="center", rotation=90 if dy else 0,
+                        zorder=3)
+        # The name past a free end of the bar (no corridor meets there), else inside it.
+        met = {j_s for j_c, j_s in ((j.a, j.a_slot) for j in lay.junctions) if j_c == c} | \
+              {j_s for j_c, j_s in ((j.b, j.b_slot) for j in lay.junctions) if j_c == c}
+        name = f"{c} {ARROWS[cor.direction]}"
+        if 0 not in met:
+            ax.text(ax_ - 0.85 * dx, ay - 0.85 * dy, name, fontsize=font * 0.85, ha="center",
+                    va="center", fontweight="bold", color="#444444", zorder=3)
+        elif cor.length not in met:
+            ax.text(bx + 0.85 * dx, by + 0.85 * dy, name, fontsize=font * 0.85, ha="center",
+                    va="center", fontweight="bold", color="#444444", zorder=3)
+        else:
+            k = SLOT * (cor.length // 2 + 0.5) if cor.length else 0.0
+            ax.text(ax_ + k * dx, ay + k * dy, name, fontsize=font * 0.85, ha="center",
+                    va="center", rotation=90 if dy else 0, fontweight="bold", color="#555555",
+                    zorder=3)
+
+
+def _draw_junctions(ax, plan, lay, font) -> None:
+    """Junctions and hall crossings where the corridors meet; misfits as dashed links."""
+    from matplotlib.patches import Circle   # matplotlib only where a picture is drawn
+    for j in lay.junctions:
+        pa, pb = plan.slot(j.a, j.a_slot), plan.slot(j.b, j.b_slot)
+        if j.kind == "hall":
+            ax.add_patch(Circle(pa, 0.55, fc=HALL_COLOR, ec="#777777", lw=0.8, zorder=1.5))
+            ax.text(pa[0], pa[1], "hall", fontsize=font * 0.8, ha="center", va="center",
+                    color="#333333", zorder=NAME_Z, gid=ROOM_LABEL,
+                    path_effects=_halo(HALL_COLOR))
+        else:
+            ax.add_patch(Circle(pa, 0.12, fc="#777777", ec="none", zorder=2.5))
+        if j in plan.misfits:
+            ax.plot([pa[0], pb[0]], [pa[1], pb[1]], ls="--", color="#777777", lw=1, zorder=1.5)
+
+
+def _draw_doors(ax, plan, doc, font) -> list[tuple[float, float, float, float]]:
+    """A box on the wall a door, with the room's name; the boxes, which step labels keep off."""
+    from matplotlib.patches import FancyBboxPatch   # matplotlib only where a picture is drawn
+    room_boxes: list[tuple[float, float, float, float]] = []
+    for d in doc.layout.doors:
+        rx, ry = plan.room(d.room)
+        (wx, wy), (bx, by) = plan.door_stub(d)
+        ax.plot([wx, bx], [wy, by], color="#666666", lw=1.2, zorder=2)
+        fill = KIND_COLORS.get(doc.kinds.get(d.room, "room"), "#ffffff")
+        ax.add_patch(FancyBboxPatch((rx - BOX[0] / 2, ry - BOX[1] / 2), BOX[0], BOX[1],
+                                    boxstyle="round,pad=0.02", fc=fill, ec="#333333", lw=0.8,
+                                    zorder=4))
+        ax.text(rx, ry, d.room, fontsize=font, ha="center", va="center", zorder=NAME_Z,
+                gid=ROOM_LABEL, path_effects=_halo(fill))
+        room_boxes.append((rx - BOX[0] / 2, ry - BOX[1] / 2, rx + BOX[0] / 2, ry + BOX[1] / 2))
+    return room_boxes
+
+
+def _draw_places(ax, plan, doc, font) -> None:
+    """Named places: a star at their pose (a room's at its door, inside), the name beside it."""
+    for name in doc.places:
+        c, s_ = doc.places[name]
+        if s_ is None:
+            lx, ly, _ = plan.geometry.layout_pose(c)
+        else:
+            lx, ly = plan.geometry.slot_xy(c, s_)
+        ax.plot([SLOT * lx], [SLOT * ly], marker="*", ms=9, color="#6a3d9a", zorder=7)
+        ax.text(SLOT * lx + 0.15, SLOT * ly + 0.15, name, fontsize=font * 0.8, color="#6a3d9a",
+                style="italic", zorder=7,
+                bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8))
 
 
 def save_figure(fig, out_path) -> Path:
