@@ -10,7 +10,7 @@ from types import SimpleNamespace
 import pytest
 
 from navplan.api import Navigator
-from navplan.apps.http.serve import Batcher
+from navplan.apps.http.batcher import Batcher
 from navplan.maps.graph import Map, Triplet
 from conftest import tiny_checkpoint
 
