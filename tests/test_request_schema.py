@@ -146,3 +146,20 @@ def test_the_ros_messages_are_checked_by_the_schema():
     req = parse_request(json.dumps({"to": "kitchen", "id": 7, "alternatives": 2}), "O-1")
     assert (req.to, req.id, req.has_id, req.alternatives, req.has_k, req.start) == \
         ("kitchen", 7, True, 2, True, "O-1")
+
+
+@pytest.mark.parametrize("pose", [
+    {"x": 1.0, "y": 0.0, "yaw": 0.5}, {"x": 1, "y": 0, "yaw": 0}, {"x": 1.0, "y": 0.0},
+    {"x": 1.0, "y": 0.0, "yaw": 0.0, "z": 0.0}, {"x": True, "y": 0.0, "yaw": 0.0},
+    {"x": math.nan, "y": 0.0, "yaw": 0.0}, {"x": "1", "y": 0.0, "yaw": 0.0}, [1.0, 0.0, 0.0],
+])
+def test_the_plain_and_the_pydantic_pose_agree(pose):
+    """The node's check of a start pose (maps.poses.pose_problem) and the service's model
+    refuse the same poses."""
+    from navplan.apps.request_models import StartPose
+    try:
+        StartPose.model_validate(pose)
+        model_ok = True
+    except ValidationError:
+        model_ok = False
+    assert (field_problem(START_POSE, pose) is None) == model_ok
