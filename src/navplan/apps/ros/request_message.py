@@ -74,11 +74,11 @@ def message_fields(text: str) -> dict:
     elif not isinstance(obj.get("instruction"), str):
         raise NavplanError('a JSON message needs "instruction": the instruction text (or '
                            '"to": a place to route to)')
-    if (why := start_problem(obj.get("start"), obj.get("start_pose"), needed=False)):
-        raise NavplanError(why)
     for field in MESSAGE:
         if field.name in obj and (why := field_problem(field, obj[field.name])) is not None:
             raise NavplanError(why)
+    if (why := start_problem(obj.get("start"), obj.get("start_pose"), needed=False)):
+        raise NavplanError(why)
     return obj
 
 
