@@ -26,14 +26,14 @@ from navplan.files import write_atomic  # noqa: E402
 
 # (x, y) of each room: stages bottom-up, the apps on top; the CLI starts the others
 PLACE = {"base": (2, 0), "maps": (2, 1), "data": (2, 2), "model": (2, 3), "decode": (2, 4),
-         "pipeline": (2, 5), "apps": (0.6, 6.2), "draw": (2, 6.2), "http": (1.1, 7.4),
-         "ros": (2.9, 7.4), "mcp": (3.4, 6.2), "cli": (2, 8.6), "routes": (3.5, 3.0)}
+         "pipeline": (2, 5), "apps": (0.6, 6.2), "draw": (2, 6.2), "http": (0.75, 7.4),
+         "ros": (2.2, 7.4), "mcp": (3.65, 7.4), "cli": (2, 8.6), "routes": (3.5, 3.0)}
 WHAT = {"base": "domain, config, errors,\npaths, cache, devices",
         "maps": "graphs, walks, formats, layout,\nrebuild, user maps, poses",
         "data": "dataset, tokens, vocabularies,\nlandmarks, batches",
         "model": "encoders, fusion, decoder", "decode": "greedy, beam, the map mask",
         "pipeline": "api, train, evaluate,\nmetrics, reproduce, bench",
-        "apps": "apps/instructions.py", "draw": "apps/draw: coordinates,\nfloor plan, pictures",
+        "apps": "apps/*.py: instruction\nfiles, the request schema", "draw": "apps/draw: coordinates,\nfloor plan, pictures",
         "http": "apps/http: service, page", "ros": "apps/ros: the ROS 2 node",
         "mcp": "apps/mcp: the agents' server",
         "routes": "route reader, sketch,\nwalks, costs, search",
@@ -76,7 +76,7 @@ def main(out: str = str(ROOT / "docs" / "images" / "architecture.png")) -> None:
                 zorder=3)
         ax.text(x, y - 0.14, WHAT[room], ha="center", va="center", fontsize=7, zorder=3,
                 color="#333333")
-    ax.set_xlim(-0.4, 4.3)
+    ax.set_xlim(-0.4, 4.45)
     ax.set_ylim(-0.6, 9.2)
     ax.set_axis_off()
     ax.set_title("navplan: the rooms and their imports (an arrow: imports; all point down;\n"
