@@ -61,12 +61,18 @@ PIPELINE_FLOORS = [
 # heavy optional libraries -> the rooms that may import them
 FOREIGN = {
     "matplotlib": {"draw", "pipeline"},        # the pictures; the reports' figures (reproduce)
-    "fastapi": {"http"}, "fastapi_offline": {"http"}, "pydantic": {"http", "mcp"},
+    "fastapi": {"http"}, "fastapi_offline": {"http"},
+    # the service's and the MCP tools' models; in the apps room only the request schema's
+    # pydantic form (PYDANTIC_IN_APPS), which the ROS node never imports
+    "pydantic": {"http", "mcp", "apps"},
     "mcp": {"mcp"},                             # the MCP SDK: the agents' server only
     "starlette": {"http"}, "uvicorn": {"http", "cli"},
     **{m: {"ros", "cli"} for m in ("rclpy", "rcl_interfaces", "std_msgs", "geometry_msgs",
                                    "nav_msgs", "visualization_msgs")},
 }
+
+
+PYDANTIC_IN_APPS = {"navplan.apps.request_models"}
 
 
 def room_of(module: str) -> str:
@@ -138,6 +144,34 @@ def _violations():
 
 def test_every_import_runs_the_allowed_way():
     assert _violations() == []
+
+
+def _pydantic_violations():
+    """pydantic in the apps room outside PYDANTIC_IN_APPS, and a module the ROS node imports,
+    however far down, that imports pydantic."""
+    out, importers = [], set()
+    for module, is_pkg, path in modules():
+        for line, name in imports(module, is_pkg, path):
+            if name.split(".")[0] != "pydantic":
+                continue
+            importers.add(module)
+            if room_of(module) == "apps" and module not in PYDANTIC_IN_APPS:
+                out.append(f"{path.relative_to(SRC)}:{line} imports {name}: in the apps room "
+                           f"only {', '.join(PYDANTIC_IN_APPS)} may")
+    graph = import_graph()
+    for module in sorted(m for m in graph if room_of(m) == "ros"):
+        seen, todo = set(), [module]
+        while todo:
+            for t in graph.get(todo.pop(), ()):
+                if t not in seen:
+                    seen.add(t)
+                    todo.append(t)
+        out += [f"{module} imports {m}, which imports pydantic" for m in sorted(seen & importers)]
+    return out
+
+
+def test_pydantic_stays_out_of_the_ros_node_and_the_plain_request_schema():
+    assert _pydantic_violations() == []
 
 
 def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
@@ -408,24 +442,45 @@ def test_the_architecture_page_names_each_type_of_the_map_model_where_it_lives()
         assert cls in {n.name for n in tree.body if isinstance(n, ast.ClassDef)}, (cls, module)
 
 
-# ------------------------------------------------------------------ maps/ stays readable
+# ------------------------------------------------------------------ maps/ and apps/ stay readable
 
-MAPS_MODULE_LINES = 600     # one format a module: a file a newcomer reads in one sitting
-MAPS_FUNCTION_LINES = 80    # a longer function is split into named steps
+MODULE_LINES = 600      # one concept a module: a file a newcomer reads in one sitting
+FUNCTION_LINES = 80     # a longer function is split into named steps
+# the folders held to these limits (docs/architecture.md: one module a map format, one
+# concept a module of the apps)
+SHORT_FOLDERS = ("maps", "apps")
 
 
-def test_every_maps_module_and_function_stays_short():
-    """No module of maps/ over MAPS_MODULE_LINES lines, no function there (nested ones
-    included) over MAPS_FUNCTION_LINES (docs/architecture.md: one module a map format)."""
+def too_long(path: Path) -> list[str]:
+    """The module ``path`` if it is over MODULE_LINES lines, and each of its functions (nested
+    ones included: a function's lines count those of the functions inside it) over
+    FUNCTION_LINES."""
+    source = path.read_text(encoding="utf-8")
+    rel = path.relative_to(SRC).as_posix() if path.is_relative_to(SRC) else path.name
     long = []
-    for path in sorted((PACKAGE / "maps").rglob("*.py")):
-        source = path.read_text(encoding="utf-8")
-        rel = path.relative_to(SRC).as_posix()
-        if len(source.splitlines()) > MAPS_MODULE_LINES:
-            long.append(f"{rel}: {len(source.splitlines())} lines")
-        for node in ast.walk(ast.parse(source)):
-            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                n = node.end_lineno - node.lineno + 1
-                if n > MAPS_FUNCTION_LINES:
-                    long.append(f"{rel}:{node.lineno} {node.name}: {n} lines")
+    if len(source.splitlines()) > MODULE_LINES:
+        long.append(f"{rel}: {len(source.splitlines())} lines")
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            n = node.end_lineno - node.lineno + 1
+            if n > FUNCTION_LINES:
+                long.append(f"{rel}:{node.lineno} {node.name}: {n} lines")
+    return long
+
+
+def test_every_maps_and_apps_module_and_function_stays_short():
+    """No module of maps/ or apps/ over MODULE_LINES lines, no function there over
+    FUNCTION_LINES."""
+    long = []
+    for folder in SHORT_FOLDERS:
+        for path in sorted((PACKAGE / folder).rglob("*.py")):
+            long += too_long(path)
     assert long == []
+
+
+def test_the_length_rule_sees_long_modules_and_nested_functions(tmp_path):
+    body = "".join(f"        x{i} = {i}\n" for i in range(FUNCTION_LINES))
+    f = tmp_path / "m.py"
+    f.write_text("def outer():\n    def inner():\n" + body + "\n" * MODULE_LINES)
+    assert [x.split(" ", 1)[1] for x in too_long(f)] == [
+        f"{MODULE_LINES + FUNCTION_LINES + 2} lines", "outer: 82 lines", "inner: 81 lines"]
