@@ -53,7 +53,7 @@ PIPELINE_FLOORS = [
     {"metrics", "checkpoint", "describe", "provenance", "report", "analysis",
      "calibration", "request", "answer"},
     # a model's plans for examples and their scores; how sure an answer is (its alternatives)
-    {"evaluate", "floors", "alternatives"},
+    {"evaluate", "floors", "alternatives", "across_storeys"},
     {"train", "api"},                # a model made; a model used (what every app calls)
     {"bench", "reproduce"},          # the experiments: they train, evaluate and report
 ]

@@ -17,6 +17,9 @@ from .data.tokenize import shown as shown_token
 from .maps.graph import node_name
 
 
+ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, not decoded
+
+
 @dataclass
 class Result:
     """One translation. ``confidence`` is the chance that the plan is exactly right, as the

@@ -37,7 +37,8 @@ from typing import Any, Sequence
 
 from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
                            check_alternatives, other_candidates, weigh, weigh_reranked)
-from .answer import Result, answer_types, attention_dict, plan_json
+from .across_storeys import building_route, translate_across
+from .answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
 from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
 from .calibration import Calibration
 from .config import DEFAULT_DECODER, ROUTES
@@ -46,6 +47,7 @@ from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
+from .maps.building import Building
 from .maps.closures import CLOSURE_HELP, Closures, parse_closures
 from .maps.graph import declared_kinds, node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
@@ -53,7 +55,8 @@ from .maps.route import route_to, shortest_plan
 from .paths import BUNDLED_MODEL
 from .routes.search import search_routes
 from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
-                      START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, instruction_tokens,
+                      START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, as_map_or_building,
+                      instruction_tokens,
                       plan_warnings, resolve_start, unknown_names_warning)
 
 # What every app imports from here, a request's and an answer's pieces among them (their
@@ -74,9 +77,6 @@ def default_model_path() -> Path:
     return BUNDLED_MODEL
 
 
-ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, not decoded
-
-
 def route(map, to: str, start: str | None = None, *, start_pose: dict | None = None,
           closed=None) -> Result:
     """The shortest executable plan from ``start`` (or ``start_pose``) to the place ``to``
@@ -86,7 +86,9 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
     ``"route"``; ``warnings`` say which room a kind of room was read as. ``closed``: closures
     the plan avoids (:mod:`navplan.maps.closures`); a warning names those the shortest plan
     without them would have gone through, and a NavplanError says where none gets there."""
-    m = as_map(map)
+    m = as_map_or_building(map)
+    if isinstance(m, Building):     # several storeys: crossing by lifts and stairs
+        return building_route(m, to, start, start_pose, closed)
     start, located = resolve_start(m, start, start_pose)
     closures = parse_closures(closed, m, start)
     if closures:
@@ -315,6 +317,11 @@ class Navigator:
         """One instruction from ``start`` (a node) or ``start_pose`` ({x, y, yaw} on a layout
         map); ``alternatives``: how many plans the answer lists, the plan first; ``closed``:
         closures every plan avoids (``["C-2@3-5", "O-4"]``, :mod:`navplan.maps.closures`)."""
+        map = as_map_or_building(map)
+        if isinstance(map, Building):   # several storeys: each part on its storey's map
+            return translate_across(self, map, instruction, start, decoder=decoder,
+                                    start_pose=start_pose, alternatives=alternatives,
+                                    closed=closed, attention=attention, **settings)
         return self.run([self.prepare(instruction, map, start, start_pose, decoder, closed)],
                         decoder, attention, alternatives=alternatives, **settings)[0]
 

@@ -92,3 +92,28 @@ HEADING_UNIT: dict[int, tuple[float, float]] = {0: (0.0, 1.0), 1: (-1.0, 0.0), 2
 GRAPH_MODES = ("layout", "coarse")       # how a map is rebuilt from plans (navplan.maps.rebuild)
 PROTOCOLS = ("leak-free", "all-plans")   # which plans build an example's graph
 MODELS = ("baseline", "multihead")       # the architectures (navplan.model.fusion)
+
+# --------------------------------------------------------------------- storeys and links
+
+# What joins the storeys of a building (navplan.maps.building): a lift or stairs. A link is
+# entered through a door like a room; riding it is a plan's *link step*, written
+# ``KIND:LEVEL`` (``lift:2``: take the lift to level 2). A link step is not one of the
+# model's BEHAVIORS: a plan across storeys is single-storey plans joined by link steps.
+LINK_KINDS = ("lift", "stairs")
+LINK_STEP_SEPARATOR = ":"
+
+
+def link_step(kind: str, level: int) -> str:
+    """The link step that takes ``kind`` (lift, stairs) to storey ``level``: ``lift:2``."""
+    return f"{kind}{LINK_STEP_SEPARATOR}{level}"
+
+
+def parse_link_step(step: str) -> tuple[str, int] | None:
+    """``'lift:2'`` -> ``('lift', 2)``; None for anything that is not a link step (a behavior)."""
+    kind, sep, level = step.partition(LINK_STEP_SEPARATOR)
+    if not sep or kind not in LINK_KINDS:
+        return None
+    try:
+        return kind, int(level)
+    except ValueError:
+        return None

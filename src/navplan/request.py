@@ -18,7 +18,8 @@ from .domain import ACROSS, DOOR_ENTRIES
 from .errors import NavplanError
 from .maps.graph import Map
 from .maps.closures import Closures
-from .maps.mapfile import load_map, map_from_obj
+from .maps.building import Building
+from .maps.mapfile import building_from_obj, load_building, load_map, map_from_obj
 from .maps.poses import locate
 
 # What one instruction may be, on every interface (the service's schema and the ROS node's
@@ -56,6 +57,18 @@ def as_map(m) -> Map:
         return load_map(m)
     raise NavplanError(f"a map must be a Map, a map file path or a map object, not "
                        f"{type(m).__name__}")
+
+
+def as_map_or_building(m) -> Map | Building:
+    """:func:`as_map`, or the :class:`~navplan.maps.building.Building` a map of several
+    storeys is (what the answers across storeys read)."""
+    if isinstance(m, (Map, Building)):
+        return m
+    if isinstance(m, dict):
+        return building_from_obj(m, source="<map>")
+    if isinstance(m, (str, Path)):
+        return load_building(m)
+    return as_map(m)
 
 
 def instruction_tokens(instruction) -> list[str]:

@@ -2,8 +2,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 from ..domain import KINDS, node_kind
+from ..errors import NavplanError
 from .graph import Map, Triplet
 from .layoutdoc import LayoutDoc
 
@@ -23,10 +25,22 @@ class MapDoc:
     node_index: dict[str, int] = field(default_factory=dict, repr=False, compare=False)
     # the Map of these edges, made once (by the check that read them, or by to_map)
     _map: Map | None = field(default=None, repr=False, compare=False)
+    # a building of several storeys (maps.building.Building): its storeys' documents hold the
+    # maps, and this document has no edges of its own
+    building: Any = field(default=None, repr=False, compare=False)
 
     def to_map(self) -> Map:
         """The map the model reads: made once per document (the edges are not changed after
-        a document is read), carrying the layout document where there is one."""
+        a document is read), carrying the layout document where there is one. A building of
+        one storey is that storey's map; one of several has no single map (NavplanError)."""
+        if self.building is not None:
+            storeys = list(self.building.storeys.values())
+            if len(storeys) == 1:
+                return storeys[0].map
+            raise NavplanError(f"map {self.name or '?'} is a building of {len(storeys)} storeys "
+                               f"({self.building.describe_storeys()}): `navplan route`, "
+                               "`navplan translate` and `map check` read it; this command "
+                               "reads a map of one storey")
         if self._map is None:
             self._map = Map(list(self.edges), name=self.name)
         self._map.layout = self.layout
@@ -39,6 +53,8 @@ class MapDoc:
         the one place a document read from a file or an upload gets its name."""
         if not self.name:
             self.name = name
+            if self.building is not None:
+                self.building.name = name
             if self.layout is not None:
                 self.layout.layout.name = name
             if self._map is not None:

@@ -32,6 +32,8 @@ from ..errors import NavplanError
 from ..files import write_atomic
 from ..gcpause import gc_paused
 from ..progress import stage, stages
+from .building import Building
+from .format_building import check_building, is_building_obj
 from .format_graph_line import check_graph_file, dump_graph_file
 from .format_layout import check_layout, is_layout_obj
 from .format_layout_write import dump_layout
@@ -55,7 +57,7 @@ def _check_document(fmt: str):
             obj, find = parse_text(text, fmt, file)
         except NavplanError as e:
             return None, [Problem.of_error(e)]
-        if is_layout_obj(obj):
+        if is_layout_obj(obj) or is_building_obj(obj):
             dups = [Problem("error", f"key {key!r} given twice in one object (a reader keeps "
                             "only the last; a slot has at most one door a side)", "", file, line,
                             key)
@@ -70,6 +72,8 @@ def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
               ) -> tuple[MapDoc, list[Problem]]:
     """Check a map document already parsed (e.g. a request body): (document, problems)."""
     ck = Problems(file, find_line)
+    if is_building_obj(obj):
+        return check_building(obj, ck, vocabs), ck.problems
     if is_layout_obj(obj):
         return check_layout(obj, ck, vocabs), ck.problems
     return check_nodes_edges(obj, ck, vocabs), ck.problems
@@ -172,6 +176,26 @@ def load_map(path: str | Path, fmt: str | None = None) -> Map:
         return doc.to_map()
 
 
+def load_building(path: str | Path, fmt: str | None = None) -> Map | Building:
+    """A map file's :class:`Map`, or its :class:`~navplan.maps.building.Building` where it
+    holds several storeys (a building of one storey is that storey's map)."""
+    doc = load_doc(path, fmt)
+    if doc.building is not None and len(doc.building.storeys) > 1:
+        return doc.building
+    with gc_paused():
+        return doc.to_map()
+
+
+def building_from_obj(obj: Any, *, source: str | None = None) -> Map | Building:
+    """:func:`load_building` for an inline map document."""
+    with gc_paused():
+        doc, problems = check_obj(obj, file=source)
+        _raise_first(problems)
+        if doc.building is not None and len(doc.building.storeys) > 1:
+            return doc.building
+        return doc.to_map()
+
+
 def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
     """An inline map document (the map-file JSON shape) -> :class:`Map`; errors raise."""
     with gc_paused():
@@ -195,5 +219,6 @@ def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
 
 
 __all__ = ["KINDS", "Problem", "MapDoc", "MapFormat", "FORMATS", "SUFFIXES", "format_of",
-           "check_map", "check_obj", "load_map", "load_doc", "map_from_obj", "check_text",
+           "check_map", "check_obj", "load_map", "load_building", "building_from_obj",
+           "Building", "load_doc", "map_from_obj", "check_text",
            "save_map", "dump_doc", "errors_of", "NODE_KINDS"]

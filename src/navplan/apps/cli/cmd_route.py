@@ -6,7 +6,7 @@ import json
 
 from ...api import plan_json, route
 from ...errors import NavplanError
-from ...maps.mapfile import load_map
+from ...maps.mapfile import load_building
 from .cmd_translate import format_result
 from .common import add_closed_arg, add_start_args
 
@@ -30,7 +30,7 @@ def register(sub) -> None:
 def run(args) -> int:
     if (args.start is None) == (args.start_pose is None):
         raise NavplanError("give --start NODE or --start-pose X,Y,YAW (one of them)")
-    m = load_map(args.map)
+    m = load_building(args.map)     # a map, or a building of several storeys
     r = route(m, args.to, args.start, start_pose=args.start_pose, closed=args.closed)
     print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
     return 0

@@ -12,7 +12,8 @@ from ...config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown
 from ...errors import NavplanError
 from ...maps.closures import parse_closures
-from ...maps.mapfile import load_map
+from ...maps.building import Building, building_closures
+from ...maps.mapfile import load_building
 from ...progress import stage, stages
 from ..instructions import read_instruction_file
 from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
@@ -98,8 +99,14 @@ def run(args) -> int:
         instruction_tokens(args.instruction)     # before seconds of loading the model
     # One line on a terminal naming the stage, once a big map has taken a few seconds
     with stages(f"translating on {Path(args.map).name}"):
-        m = load_map(args.map)
-        parse_closures(args.closed, m)     # a bad token is said before the model loads
+        m = load_building(args.map)     # a map, or a building of several storeys
+        if isinstance(m, Building):
+            if args.file is not None:
+                raise NavplanError("translate --file reads maps of one storey; give the "
+                                   "instructions on a building one at a time")
+            building_closures(m, args.closed)     # a bad token is said before the model loads
+        else:
+            parse_closures(args.closed, m)     # a bad token is said before the model loads
         stage("loading the model")
         nav = Navigator.load(args.model, threads=args.threads, device=args.device)
         spec = nav.decode_spec(args.decoder, **beam_settings(args))

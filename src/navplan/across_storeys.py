@@ -1,0 +1,193 @@
+"""Answers on a building of several storeys (navplan.maps.building): the shortest plan to a
+place on any storey (:func:`building_route`) and an instruction translated across storeys
+(:func:`translate_across`), each an answer of the shape every interface sends
+(:class:`~navplan.answer.Result`).
+
+A plan across storeys is single-storey segments joined by link steps (``lift:1``); its nodes
+are each segment's walk, the link's node once on each side of the step, and each pose says
+its storey (``level``). An instruction is split at its storey change
+(:func:`navplan.routes.storeys.split_at_storey_change`) and each part is translated with the
+single-storey answer on its storey's map: the first part's plan ends in the link (where the
+words do not get it there, the shortest way to the link fills in, and the answer says so),
+the second starts inside the link on the new storey.
+"""
+from __future__ import annotations
+
+from .answer import ROUTE_DECODER, Result
+from .describe import plan_in_words
+from .domain import link_step, parse_link_step
+from .errors import NavplanError
+from .maps.building import (Building, BuildingClosures, building_closures, link_order,
+                            route_across)
+from .maps.graph import node_name
+from .maps.poses import plan_poses
+from .maps.route import shortest_plan
+from .routes.storeys import split_at_storey_change
+
+
+def building_route(b: Building, to: str, start: str | None, start_pose=None,
+                   closed=None) -> Result:
+    """:func:`navplan.api.route` on a building: the fewest steps to ``to`` on any storey,
+    crossing by the link that gives the fewest (lifts before stairs on a tie)."""
+    if start_pose is not None:
+        raise NavplanError("a start pose does not say its storey: give a start node on a "
+                           "building of several storeys")
+    b.level_of(start)
+    closures = building_closures(b, closed, start)
+    walk_on = closures.walk_on() if closures else None
+    shut = closures.links if closures else frozenset()
+    steps, how, notes = route_across(b, start, to, walk_on, shut)
+    if closures:
+        direct = route_across(b, start, to)[0]
+        if direct != steps:
+            notes = notes + [f"the shortest way is closed ({closures.describe()}): the plan "
+                             "goes around it"]
+    return plan_answer(b, start, steps, instruction="", decoder=ROUTE_DECODER, confidence=1.0,
+                       warnings=notes, destination=how)
+
+
+def plan_answer(b: Building, start: str, steps: list[str], *, instruction: str, decoder: str,
+                confidence: float, warnings: list[str], log_prob: float = 0.0,
+                destination: str | None = None, tokens=(), clarify: str | None = None
+                ) -> Result:
+    """A plan across storeys as an answer: its walk, its poses (each with its ``level``), its
+    named places, and the plan in words segment by segment."""
+    walk = b.walk(start, steps)
+    poses, route, places, words = [], [], [], []
+    node_at = 0              # where the segment's walk starts in walk.nodes
+    step_at = 0              # and its first step in steps
+    for level, seg_start, behaviors in _segments(b, start, steps, walk):
+        m = b.storeys[level].map
+        p, r, pl = plan_poses(m, walk.nodes[node_at:node_at + len(behaviors) + 1])
+        poses += [{**x, "level": level} for x in p or []]
+        route += r or []
+        places += [{**x, "level": level} for x in pl]
+        said = plan_in_words(m, seg_start, behaviors)
+        if said:
+            words.append(said)
+        node_at += len(behaviors) + 1
+        step_at += len(behaviors)
+        if step_at < len(steps):                 # the link step after it
+            kind, to = parse_link_step(steps[step_at])
+            words.append(f"Take the {kind} to the {b.storey_named(to)}.")
+            step_at += 1
+    ends = walk.end_nodes
+    alt = {"behaviors": list(steps), "end_nodes": ends,
+           "end_room": node_name(ends[0]) if len(ends) == 1 else None,
+           "probability": confidence, "log_prob": log_prob, "in_words": " ".join(words)}
+    return Result(
+        instruction=instruction, start=start, behaviors=list(steps), nodes=list(walk.nodes),
+        executable=walk.executable, failed_at=walk.failed_at, end_nodes=ends,
+        confidence=confidence, log_prob=log_prob, decoder=decoder, tokens=list(tokens),
+        warnings=list(warnings), poses=poses, route=route, places=places, in_words=" ".join(words),
+        step_confidence=confidence, alternatives=[alt], clarify=clarify, destination=destination)
+
+
+def _segments(b: Building, start, steps, walk):
+    """(level, start, behaviors) of each segment the walk got through."""
+    out, begun = [], 0
+    for i in range(len(steps) + 1):
+        if i == len(steps) or parse_link_step(steps[i]) is not None:
+            out.append((walk.levels[begun], walk.nodes[begun], list(steps[begun:i])))
+            begun = i + 1
+            if walk.failed_at is not None and walk.failed_at < i:
+                break
+    return out
+
+
+def translate_across(nav, b: Building, instruction: str, start: str | None, *,
+                     decoder, start_pose=None, alternatives=None, closed=None,
+                     level: int | None = None, **settings) -> Result:
+    """``nav``'s answer to ``instruction`` on building ``b``: each part of it (split at its
+    storey change) translated by ``nav.translate`` on its storey's map, joined by the link
+    step. An instruction that names no other storey is the start storey's answer.
+    ``level``: the start's storey, where the start is a link (on several)."""
+    if start_pose is not None:
+        raise NavplanError("a start pose does not say its storey: give a start node on a "
+                           "building of several storeys")
+    level = b.level_of(start) if level is None else level
+    closures = building_closures(b, closed, start if start not in b.links else None)
+
+    def on(lv, text, at):
+        tokens = (closures.per_level.get(lv).items if closures and lv in closures.per_level
+                  else None)
+        return nav.translate(text, b.storeys[lv].map, at, decoder=decoder,
+                             closed=[c.token for c in tokens] if tokens else None, **settings)
+
+    change = split_at_storey_change(instruction, b, level)
+    if change is None:
+        return on(level, instruction, start)
+    steps, warnings, confidence, tokens = [], [], 1.0, []
+    link, first = _first_part(nav, b, level, start, change, closures, on)
+    steps += first.behaviors
+    warnings += first.warnings
+    confidence *= first.confidence
+    tokens += first.tokens
+    steps.append(link_step(b.links[link].kind, change.level))
+    clarify = first.clarify
+    if change.after:
+        second = translate_across(nav, b, change.after, link, decoder=decoder, closed=closed,
+                                  level=change.level, **settings) \
+            if _names_storey(change.after, b, change.level) \
+            else on(change.level, change.after, link)
+        if not second.executable:
+            raise NavplanError(f"the words after the storey change ({change.after!r}) give no "
+                               f"executable plan on the {b.storey_named(change.level)}")
+        steps += second.behaviors
+        warnings += second.warnings
+        confidence *= second.confidence
+        tokens += second.tokens
+        clarify = second.clarify or clarify
+    return plan_answer(b, start, steps, instruction=instruction, decoder=first.decoder,
+                       confidence=confidence, warnings=warnings, tokens=tokens,
+                       clarify=clarify)
+
+
+def _names_storey(text: str, b: Building, level: int) -> bool:
+    try:
+        return split_at_storey_change(text, b, level) is not None
+    except NavplanError:
+        return True          # said again, with its error, by the translation of that part
+
+
+def _first_part(nav, b: Building, level: int, start: str, change, closures, on):
+    """(the link, the answer whose plan ends in it) for the words before the storey change:
+    their own plan where it ends in a link to ``change.level`` (of the kind they say), else
+    the shortest way to such a link, with a warning that the route filled it in."""
+    shut = closures.links if closures else frozenset()
+    usable = [lk for lk in b.links.values() if level in lk.at and change.level in lk.at
+              and lk.id not in shut and (change.kind is None or lk.kind == change.kind)]
+    if not usable:
+        kind = change.kind or "lift or stairs"
+        raise NavplanError(f"no {kind} of building {b.name or '?'} joins the "
+                           f"{b.storey_named(level)} and the {b.storey_named(change.level)}"
+                           + (f" (closed: {closures.describe()})" if closures else ""),
+                           token=change.said)
+    words = on(level, change.before, start) if _has_words(change.before) else None
+    if words is not None and words.executable and words.end in {lk.id for lk in usable}:
+        return words.end, words
+    walk_on = closures.walk_on().get(level) if closures else None
+    m = walk_on or b.storeys[level].map
+    ways = [(p, lk) for lk in usable
+            for p in [shortest_plan(m, start, [lk.id])] if p is not None]
+    if not ways:
+        raise NavplanError(f"no executable plan from {start} reaches a "
+                           f"{change.kind or 'lift or stairs'} on the {b.storey_named(level)}")
+    plan, lk = min(ways, key=lambda w: (len(w[0]), link_order(w[1].kind), w[1].id))
+    said = "the words before it do not say how to reach" if words is None else \
+        "the words before it do not lead to"
+    why = (f"the instruction changes storey ({change.said!r}), but {said} the {lk.kind}: the "
+           f"plan takes the shortest way to {lk.id} ({len(plan)} steps)")
+    return lk.id, Result(instruction=change.before, start=start, behaviors=plan, nodes=[],
+                         executable=True, failed_at=None, end_nodes=[lk.id],
+                         confidence=words.confidence if words is not None else 1.0,
+                         log_prob=0.0, decoder=words.decoder if words is not None
+                         else ROUTE_DECODER, tokens=list(words.tokens) if words else [],
+                         warnings=[why])
+
+
+def _has_words(text: str) -> bool:
+    return any(ch.isalpha() for ch in text)
+
+
+__all__ = ["building_route", "plan_answer", "translate_across", "BuildingClosures"]
