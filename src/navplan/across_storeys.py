@@ -22,6 +22,7 @@ from .maps.building import (Building, BuildingClosures, building_closures, link_
 from .maps.graph import node_name
 from .maps.poses import plan_poses
 from .maps.route import shortest_plan
+from .request import NO_ENDING_WORD
 from .routes.storeys import split_at_storey_change
 
 
@@ -139,7 +140,7 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
         tokens += second.tokens
         clarify = second.clarify or clarify
     return plan_answer(b, start, steps, instruction=instruction, decoder=first.decoder,
-                       confidence=confidence, warnings=warnings, tokens=tokens,
+                       confidence=confidence, warnings=list(dict.fromkeys(warnings)), tokens=tokens,
                        clarify=clarify)
 
 
@@ -165,6 +166,8 @@ def _first_part(nav, b: Building, level: int, start: str, change, closures, on):
                            token=change.said)
     words = on(level, change.before, start) if _has_words(change.before) else None
     if words is not None and words.executable and words.end in {lk.id for lk in usable}:
+        # "take the lift" says where the part ends, though not as a room is entered
+        words.warnings = [w for w in words.warnings if w != NO_ENDING_WORD]
         return words.end, words
     walk_on = closures.walk_on().get(level) if closures else None
     m = walk_on or b.storeys[level].map

@@ -126,6 +126,8 @@ def resolve_start(m: Map, start, start_pose) -> tuple[str, dict | None]:
 FUNCTION_WORDS = frozenset("the a an and of to then you your it is are on at in this that "
                            "will be there".split())
 MIN_KNOWN_WORDS = 3         # distinct known words (not function words) below which we warn
+NO_ENDING_WORD = ("the instruction does not say where to end (no word such as enter, into, "
+                  "door or is): the end is the model's guess")
 ENDING_WORDS = frozenset("enter enters entering into in inside door doors doorway entrance "
                          "entry reach reached arrive arrived destination across is be".split())
 
@@ -161,8 +163,7 @@ def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
                    f"are known to the model ({listed}): too few to plan from, so the plan is "
                    f"mostly a guess")
     if behaviors and not ENDING_WORDS & set(p.tokens):
-        out.append("the instruction does not say where to end (no word such as enter, into, "
-                   "door or is): the end is the model's guess")
+        out.append(NO_ENDING_WORD)
     if behaviors and behaviors[-1] not in DOOR_ENTRIES and behaviors[-1] != ACROSS:
         # the routes decoder prefers any plan it weighed that enters a room
         # (navplan.decode.rerank), so here none did: a walk along a corridor, maybe to the

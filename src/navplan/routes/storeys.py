@@ -45,7 +45,9 @@ _MENTION = re.compile(rf"\b(?:{_RELATIVE}|{_ABSOLUTE})\b", re.IGNORECASE)
 # what ties a part to the storey phrase and means nothing once it is cut out of it
 _DANGLING_BEFORE = re.compile(rf"(?:[\s,]|\b(?:to|the|up|down|until|onto|on|reach|and|"
                               rf"{_VERB})\b)+$", re.IGNORECASE)
-_DANGLING_AFTER = re.compile(r"^(?:[\s,.;:!]|\b(?:and|please)\b)+", re.IGNORECASE)
+# "... up one floor by the stairs, and ...": the link named after the change rode it
+_DANGLING_AFTER = re.compile(rf"^(?:[\s,.;:!]|\b(?:and|please)\b|\b(?:by|using|via|in|with|on)"
+                             rf"\s+(?:the\s+)?(?:{_KIND})\b)+", re.IGNORECASE)
 _KIND_WORD = re.compile(rf"\b(?P<kind>{_KIND})\b", re.IGNORECASE)
 _CLAUSE_END = re.compile(r"[.;!?]")
 _UP, _DOWN = ("up", "higher"), ("down", "lower")
