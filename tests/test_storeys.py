@@ -173,3 +173,16 @@ def test_the_clinic_as_measured(nav):
     got = measure(nav, load_building_set(CLINIC_SET))
     assert got["routes_right"] == got["routes"] == 4
     assert got["exact"] >= 9
+
+
+def test_a_closed_lift_in_the_words_goes_around_by_the_stairs(nav, clinic):
+    text = ("Go out of the office and turn right. Take the lift on your left to the first "
+            "floor. Leave the lift, turn left and office 14 is the first door on your left "
+            "after the intersection.")
+    open_ = nav.translate(text, clinic, "O-1")
+    assert " ".join(open_.behaviors) == "oor cf cf cf iol lift:1 ool cf cf iol"
+    r = nav.translate(text, clinic, "O-1", closed=["lift-A"])
+    assert " ".join(r.behaviors) == "oor cf cf cf cf cf lt cf cf iol stairs:1 oor cf cf rt ior"
+    assert r.end_room == "O-14" and any("lift-A, which is closed" in w for w in r.warnings)
+    with pytest.raises(NavplanError, match="no lift of building clinic joins"):
+        nav.translate(text, clinic, "O-1", closed=["lift-A", "stairs-A"])

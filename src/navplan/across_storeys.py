@@ -119,7 +119,7 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
     if change is None:
         return on(level, instruction, start)
     steps, warnings, confidence, tokens = [], [], 1.0, []
-    link, first = _first_part(nav, b, level, start, change, closures, on)
+    link, first, meant = _first_part(nav, b, level, start, change, closures, on)
     steps += first.behaviors
     warnings += first.warnings
     confidence *= first.confidence
@@ -127,14 +127,20 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
     steps.append(link_step(b.links[link].kind, change.level))
     clarify = first.clarify
     if change.after:
-        second = translate_across(nav, b, change.after, link, decoder=decoder, closed=closed,
-                                  level=change.level, **settings) \
+        # from the link the words take: where it is closed, their goal is reached from the
+        # one the plan took instead
+        second = translate_across(nav, b, change.after, meant or link, decoder=decoder,
+                                  closed=closed, level=change.level, **settings) \
             if _names_storey(change.after, b, change.level) \
-            else on(change.level, change.after, link)
+            else on(change.level, change.after, meant or link)
         if not second.executable:
             raise NavplanError(f"the words after the storey change ({change.after!r}) give no "
                                f"executable plan on the {b.storey_named(change.level)}")
-        steps += second.behaviors
+        behaviors = second.behaviors
+        if meant is not None:
+            behaviors = _around(b, closures, change.level, link, second)
+            warnings.append(f"the plan goes around {meant} to {node_name(second.end)}")
+        steps += behaviors
         warnings += second.warnings
         confidence *= second.confidence
         tokens += second.tokens
@@ -142,6 +148,20 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
     return plan_answer(b, start, steps, instruction=instruction, decoder=first.decoder,
                        confidence=confidence, warnings=list(dict.fromkeys(warnings)), tokens=tokens,
                        clarify=clarify)
+
+
+def _around(b: Building, closures, level: int, link: str, second: Result) -> list[str]:
+    """The shortest plan from ``link`` to where ``second`` ends, on the storey's map without
+    its closed steps."""
+    if any(parse_link_step(x) for x in second.behaviors):
+        raise NavplanError("a closed link on the way to another storey change: give the "
+                           "instruction in parts")
+    walk_on = closures.walk_on().get(level) or b.storeys[level].map
+    plan = shortest_plan(walk_on, link, [second.end])
+    if plan is None:
+        raise NavplanError(f"no executable plan from {link} reaches {second.end} on the "
+                           f"{b.storey_named(level)} with the closures ({closures.describe()})")
+    return plan
 
 
 def _names_storey(text: str, b: Building, level: int) -> bool:
@@ -152,12 +172,16 @@ def _names_storey(text: str, b: Building, level: int) -> bool:
 
 
 def _first_part(nav, b: Building, level: int, start: str, change, closures, on):
-    """(the link, the answer whose plan ends in it) for the words before the storey change:
-    their own plan where it ends in a link to ``change.level`` (of the kind they say), else
-    the shortest way to such a link, with a warning that the route filled it in."""
+    """(the link, the answer whose plan ends in it, the closed link the words meant or None)
+    for the words before the storey change: their own plan where it ends in a link to
+    ``change.level`` (of the kind they say), else the shortest way to such a link, with a
+    warning that the route filled it in. Where the link the words take is closed, the
+    shortest way to another (of the same kind where one is open, else of any kind)."""
     shut = closures.links if closures else frozenset()
-    usable = [lk for lk in b.links.values() if level in lk.at and change.level in lk.at
-              and lk.id not in shut and (change.kind is None or lk.kind == change.kind)]
+    joins = [lk for lk in b.links.values() if level in lk.at and change.level in lk.at]
+    said = [lk for lk in joins if change.kind is None or lk.kind == change.kind]
+    usable = [lk for lk in said if lk.id not in shut] or [lk for lk in joins
+                                                          if lk.id not in shut]
     if not usable:
         kind = change.kind or "lift or stairs"
         raise NavplanError(f"no {kind} of building {b.name or '?'} joins the "
@@ -165,28 +189,41 @@ def _first_part(nav, b: Building, level: int, start: str, change, closures, on):
                            + (f" (closed: {closures.describe()})" if closures else ""),
                            token=change.said)
     words = on(level, change.before, start) if _has_words(change.before) else None
-    if words is not None and words.executable and words.end in {lk.id for lk in usable}:
+    ended = words.end if words is not None and words.executable else None
+    if ended in {lk.id for lk in usable}:
         # "take the lift" says where the part ends, though not as a room is entered
         words.warnings = [w for w in words.warnings if w != NO_ENDING_WORD]
-        return words.end, words
+        return ended, words, None
+    meant = ended if ended in shut and any(lk.id == ended for lk in joins) else None
+    if meant is None and said and all(lk.id in shut for lk in said):
+        meant = _nearest(b.storeys[level].map, start, said)[1].id    # the kind said: closed
     walk_on = closures.walk_on().get(level) if closures else None
-    m = walk_on or b.storeys[level].map
-    ways = [(p, lk) for lk in usable
-            for p in [shortest_plan(m, start, [lk.id])] if p is not None]
-    if not ways:
+    found = _nearest(walk_on or b.storeys[level].map, start, usable)
+    if found is None:
         raise NavplanError(f"no executable plan from {start} reaches a "
                            f"{change.kind or 'lift or stairs'} on the {b.storey_named(level)}")
-    plan, lk = min(ways, key=lambda w: (len(w[0]), link_order(w[1].kind), w[1].id))
-    said = "the words before it do not say how to reach" if words is None else \
-        "the words before it do not lead to"
-    why = (f"the instruction changes storey ({change.said!r}), but {said} the {lk.kind}: the "
-           f"plan takes the shortest way to {lk.id} ({len(plan)} steps)")
+    plan, lk = found
+    if meant is not None:
+        why = (f"the way the instruction describes takes {meant}, which is closed: the plan "
+               f"goes around it by {lk.id} ({lk.kind}, {len(plan)} steps to it)")
+    else:
+        how = ("do not say how to reach" if words is None else "do not lead to")
+        why = (f"the instruction changes storey ({change.said!r}), but the words before it "
+               f"{how} the {lk.kind}: the plan takes the shortest way to {lk.id} "
+               f"({len(plan)} steps)")
     return lk.id, Result(instruction=change.before, start=start, behaviors=plan, nodes=[],
                          executable=True, failed_at=None, end_nodes=[lk.id],
                          confidence=words.confidence if words is not None else 1.0,
                          log_prob=0.0, decoder=words.decoder if words is not None
                          else ROUTE_DECODER, tokens=list(words.tokens) if words else [],
-                         warnings=[why])
+                         warnings=[why]), meant
+
+
+def _nearest(m, start: str, links):
+    """(the shortest plan, the link) to the nearest of ``links`` (lifts first on a tie), or
+    None where none is reachable."""
+    ways = [(p, lk) for lk in links for p in [shortest_plan(m, start, [lk.id])] if p is not None]
+    return min(ways, key=lambda w: (len(w[0]), link_order(w[1].kind), w[1].id), default=None)
 
 
 def _has_words(text: str) -> bool:
