@@ -186,3 +186,21 @@ def test_a_closed_lift_in_the_words_goes_around_by_the_stairs(nav, clinic):
     assert r.end_room == "O-14" and any("lift-A, which is closed" in w for w in r.warnings)
     with pytest.raises(NavplanError, match="no lift of building clinic joins"):
         nav.translate(text, clinic, "O-1", closed=["lift-A", "stairs-A"])
+
+
+def test_the_worked_example_prints_what_docs_maps_shows(capsys, monkeypatch):
+    """docs/maps.md's "Buildings of several storeys": each command and the output after it."""
+    import re
+    import shlex
+
+    from navplan.apps.cli import main
+    page = (ROOT / "docs" / "maps.md").read_text(encoding="utf-8")
+    section = page.split("\n## Buildings of several storeys\n", 1)[1].split("\n## ", 1)[0]
+    pairs = re.findall(r"```sh\n([^`]*?)```\n\n```\n([^`]*?)```", section)
+    assert len(pairs) == 3
+    monkeypatch.chdir(ROOT)
+    for command, shown in pairs:
+        argv = shlex.split(command.replace("\\\n", " "))
+        assert argv[0] == "navplan"
+        assert main(argv[1:]) == 0
+        assert capsys.readouterr().out == shown
