@@ -204,3 +204,21 @@ def test_the_worked_example_prints_what_docs_maps_shows(capsys, monkeypatch):
         assert argv[0] == "navplan"
         assert main(argv[1:]) == 0
         assert capsys.readouterr().out == shown
+
+
+def test_show_draws_one_picture_a_storey(tmp_path, capsys):
+    from navplan.apps.cli import main
+    out = tmp_path / "pics"
+    assert main(["show", "--map", str(CLINIC), "--start", "O-2", "--out", str(out),
+                 "Leave the office and turn left. Take the lift on your left up to the first "
+                 "floor, turn right out of it and go into the bathroom, the first door on "
+                 "your left."]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["map-level0.png", "map-level1.png"]
+    assert "ool cf cf iol lift:1 oor cf iol" in capsys.readouterr().out
+
+
+def test_a_building_is_never_written_as_an_empty_map(tmp_path, capsys):
+    from navplan.apps.cli import main
+    assert main(["map", "convert", str(CLINIC), str(tmp_path / "x.json")]) == 2
+    assert "building of 2 storeys" in capsys.readouterr().err
+    assert not (tmp_path / "x.json").exists()

@@ -166,7 +166,10 @@ def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     with stages(f"loading {path.name}"), gc_paused():
         doc, problems = _format(format_of(path, fmt)).check(read_text(path), str(path))
     _raise_first(problems)
-    return doc.name_if_unnamed(path.stem)
+    doc = doc.name_if_unnamed(path.stem)
+    if doc.building is not None and len(doc.building.storeys) == 1:
+        return next(iter(doc.building.storeys.values())).doc     # one storey: its map
+    return doc
 
 
 def load_map(path: str | Path, fmt: str | None = None) -> Map:
@@ -205,6 +208,11 @@ def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:
+    if doc.building is not None:
+        # the writers write a map of one storey: a building of one is that storey's document,
+        # one of several is refused (MapDoc.to_map says so), never written as an empty graph
+        doc.to_map()
+        doc = next(iter(doc.building.storeys.values())).doc
     return _format(fmt).dump(doc)
 
 

@@ -180,7 +180,7 @@ def _export_route(args) -> int:
         check_new_output(args.output, args.force)
     if Path(args.map_id).suffix.lower() in SUFFIXES and Path(args.map_id).exists():
         doc = load_doc(args.map_id)
-        if doc.layout is None:
+        if doc.layout is None and doc.building is None:     # a building: dump_doc says why
             raise NavplanError("a Route Server graph needs coordinates: this is a graph map "
                                "without geometry (write a layout map, docs/maps.md)",
                                file=args.map_id)

@@ -7,8 +7,10 @@ import sys
 
 from ...api import Navigator, instruction_tokens
 from ...config import DECODERS, DEFAULT_DECODER
-from ...maps.mapfile import load_map
-from ..draw.show import check_drawable, show
+from ...errors import NavplanError
+from ...maps.building import Building
+from ...maps.mapfile import load_building
+from ..draw.show import check_drawable, show, show_building
 from .cmd_translate import format_result
 from .common import add_bundled_model_arg, add_device_arg, empty_dir, threads_int
 
@@ -38,7 +40,9 @@ def register(sub) -> None:
 
 def run(args) -> int:
     instruction_tokens(args.instruction)    # before the model loads
-    m = load_map(args.map)
+    m = load_building(args.map)     # a map, or a building of several storeys
+    if isinstance(m, Building):
+        return _show_building(args, m)
     # a map too big to draw is refused now, not after minutes of translating, and before
     # the output folder is made
     check_drawable(m, args.map, args.start)
@@ -51,4 +55,22 @@ def run(args) -> int:
         print(f"wrote {p}")
     for note in notes:
         print(f"note: {note}", file=sys.stderr)
+    return 0
+
+
+def _show_building(args, b: Building) -> int:
+    """One picture a storey, the plan across them (no attention: each part was read on its
+    own storey's map)."""
+    for storey in b.storeys.values():
+        check_drawable(storey.map, args.map, args.start)
+    if args.gold is not None:
+        raise NavplanError("--gold draws a plan of one storey; a building's pictures show "
+                           "the answer's plan only")
+    empty_dir(args.out, "--out", args.force)
+    nav = Navigator.load(args.model, threads=args.threads, device=args.device)
+    r, paths, _ = show_building(nav, args.instruction, b, args.start, args.out,
+                                decoder=args.decoder)
+    print(format_result(r))
+    for p in paths:
+        print(f"wrote {p}")
     return 0

@@ -314,3 +314,25 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
             paths.append(write_attention_data(r.attention, stage / "attention.json"))
             bar.update()
     return r, [out_dir / p.name for p in paths], notes
+
+
+def show_building(navigator, instruction: str, b, start: str, out_dir,
+                  decoder: str = DEFAULT_DECODER) -> tuple:
+    """:func:`show` on a building of several storeys (navplan.maps.building): the answer
+    across storeys and one picture a storey, ``map-level<L>.png``, each with the plan's
+    segments on that storey (its start where the plan enters it, the link). No attention:
+    each part of the words was read on its own storey's map."""
+    out_dir = Path(out_dir)
+    with staged_folder(out_dir) as stage:
+        r = navigator.translate(instruction, b, start, decoder=decoder)
+        walked = b.segments(start, r.behaviors) if r.executable else []
+        paths = []
+        for level, storey in b.storeys.items():
+            mine = [(s, bs) for lv, s, bs in walked if lv == level]
+            seg_start, behaviors = mine[0] if mine else (None, None)
+            if len(mine) > 1:       # a storey left and entered again: its last visit
+                seg_start, behaviors = mine[-1]
+            title = f"{storey.name} (level {level}): {instruction!r} from {start}"
+            paths.append(draw_map(storey.map, stage / f"map-level{level}.png",
+                                  start=seg_start, predicted=behaviors, title=title))
+    return r, [out_dir / p.name for p in paths], []
