@@ -222,3 +222,21 @@ def test_a_building_is_never_written_as_an_empty_map(tmp_path, capsys):
     assert main(["map", "convert", str(CLINIC), str(tmp_path / "x.json")]) == 2
     assert "building of 2 storeys" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()
+
+
+def test_the_route_server_export_is_one_graph_a_storey_with_its_links(tmp_path, capsys):
+    import json
+
+    from navplan.apps.cli import main
+    assert main(["map", "export", str(CLINIC), str(tmp_path / "clinic.geojson"),
+                 "--format", "nav2-route"]) == 0
+    for level in (0, 1):
+        path = tmp_path / f"clinic-level{level}.geojson"
+        graph = json.loads(path.read_text())
+        assert graph["navplan"]["storey"]["level"] == level
+        assert graph["navplan"]["links"]["lift-A"] == {"kind": "lift", "levels": [0, 1]}
+        lift = [f for f in graph["features"]
+                if f["properties"]["metadata"].get("name") == "lift-A"]
+        assert lift[0]["properties"]["metadata"]["link_kind"] == "lift"
+        assert check_map(path) == []           # each reads back as the storey's map
+

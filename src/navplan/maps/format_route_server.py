@@ -111,6 +111,25 @@ def route_graph(doc, frame_id: str = "map") -> dict:
             "features": features}
 
 
+def storey_route_graphs(building) -> dict[int, dict]:
+    """Per storey of a building (maps.building.Building), its Route Server graph: the
+    storey's layout map as :func:`route_graph` writes it, each link's node with ``link_kind``
+    and ``link_levels`` in its metadata, and the ``navplan`` member naming the ``storey``
+    and the ``links`` it has, so that a planner joins the storeys' graphs at their links."""
+    out = {}
+    for level, storey in building.storeys.items():
+        g = route_graph(storey.doc.layout)
+        for f in g["features"]:
+            link = building.links.get(f["properties"]["metadata"].get("name"))
+            if link is not None and f["geometry"]["type"] == "Point":
+                f["properties"]["metadata"].update(link_kind=link.kind, link_levels=link.levels)
+        g["navplan"]["storey"] = {"level": level, "name": storey.name}
+        g["navplan"]["links"] = {lk.id: {"kind": lk.kind, "levels": lk.levels}
+                                 for lk in building.links.values() if level in lk.at}
+        out[level] = g
+    return out
+
+
 def _uint(v) -> bool:
     return isinstance(v, int) and not isinstance(v, bool) and v >= 0
 

@@ -12,7 +12,7 @@ from ...files import write_atomic
 from ...maps.graph import natural_key
 from ...maps.layout import reconstruct
 from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
-from ...maps.format_route_server import check_route_graph
+from ...maps.format_route_server import check_route_graph, storey_route_graphs
 from ...maps.layoutdoc import layout_doc_from_layout
 from ...paths import BUNDLED_MODEL
 from .common import writable_file
@@ -180,7 +180,9 @@ def _export_route(args) -> int:
         check_new_output(args.output, args.force)
     if Path(args.map_id).suffix.lower() in SUFFIXES and Path(args.map_id).exists():
         doc = load_doc(args.map_id)
-        if doc.layout is None and doc.building is None:     # a building: dump_doc says why
+        if doc.building is not None:
+            return _export_storeys(args, doc.building)
+        if doc.layout is None:
             raise NavplanError("a Route Server graph needs coordinates: this is a graph map "
                                "without geometry (write a layout map, docs/maps.md)",
                                file=args.map_id)
@@ -199,4 +201,27 @@ def _export_route(args) -> int:
               f"{len(obj['features']) - n_nodes} edges)")
     else:
         print(text, end="")
+    return 0
+
+
+def _export_storeys(args, building) -> int:
+    """A building -> one Route Server graph a storey, OUT-level<L>.geojson each, with its
+    links (format_route_server.storey_route_graphs)."""
+    if not args.output:
+        raise NavplanError("a building is one Route Server graph a storey: give OUT (they are "
+                           "written as OUT-level0.geojson, OUT-level1.geojson, ...)")
+    out = Path(args.output)
+    paths = {lv: out.with_name(f"{out.stem}-level{lv}{out.suffix}") for lv in building.storeys}
+    for p in paths.values():
+        check_new_output(str(p), args.force)
+    for lv, graph in storey_route_graphs(building).items():
+        problems = check_route_graph(graph)
+        if problems:    # a bug of ours: never hand a Route Server a graph it would refuse
+            raise NavplanError(f"the graph of level {lv} breaks the Route Server schema: "
+                               f"{problems[0][0]}: {problems[0][1]}")
+        write_atomic(paths[lv], json.dumps(graph, indent=1) + "\n")
+        n_nodes = sum(f["geometry"]["type"] == "Point" for f in graph["features"])
+        print(f"wrote {paths[lv]} ({building.storeys[lv].name}: a Nav2 Route Server graph: "
+              f"{n_nodes} nodes, {len(graph['features']) - n_nodes} edges, links "
+              f"{', '.join(graph['navplan']['links']) or 'none'})")
     return 0
