@@ -17,8 +17,7 @@ from .answer import ROUTE_DECODER, Result
 from .describe import plan_in_words
 from .domain import link_step, parse_link_step
 from .errors import NavplanError
-from .maps.building import (Building, BuildingClosures, building_closures, link_order,
-                            route_across)
+from .maps.building import Building, building_closures, link_order, route_across
 from .maps.graph import node_name
 from .maps.poses import plan_poses
 from .maps.route import shortest_plan
@@ -49,15 +48,17 @@ def building_route(b: Building, to: str, start: str | None, start_pose=None,
 
 def plan_answer(b: Building, start: str, steps: list[str], *, instruction: str, decoder: str,
                 confidence: float, warnings: list[str], log_prob: float = 0.0,
-                destination: str | None = None, tokens=(), clarify: str | None = None
-                ) -> Result:
+                step_confidence: float | None = None, destination: str | None = None,
+                tokens=(), clarify: str | None = None) -> Result:
     """A plan across storeys as an answer: its walk, its poses (each with its ``level``), its
-    named places, and the plan in words segment by segment."""
+    named places, and the plan in words segment by segment. ``confidence``: the product of
+    its parts' (each the chance that part is right); ``step_confidence``, where not given,
+    ``confidence``."""
     walk = b.walk(start, steps)
     poses, route, places, words = [], [], [], []
     node_at = 0              # where the segment's walk starts in walk.nodes
     step_at = 0              # and its first step in steps
-    for level, seg_start, behaviors in _segments(b, start, steps, walk):
+    for level, seg_start, behaviors in b.segments(start, steps):
         m = b.storeys[level].map
         p, r, pl = plan_poses(m, walk.nodes[node_at:node_at + len(behaviors) + 1])
         poses += [{**x, "level": level} for x in p or []]
@@ -81,19 +82,8 @@ def plan_answer(b: Building, start: str, steps: list[str], *, instruction: str, 
         executable=walk.executable, failed_at=walk.failed_at, end_nodes=ends,
         confidence=confidence, log_prob=log_prob, decoder=decoder, tokens=list(tokens),
         warnings=list(warnings), poses=poses, route=route, places=places, in_words=" ".join(words),
-        step_confidence=confidence, alternatives=[alt], clarify=clarify, destination=destination)
-
-
-def _segments(b: Building, start, steps, walk):
-    """(level, start, behaviors) of each segment the walk got through."""
-    out, begun = [], 0
-    for i in range(len(steps) + 1):
-        if i == len(steps) or parse_link_step(steps[i]) is not None:
-            out.append((walk.levels[begun], walk.nodes[begun], list(steps[begun:i])))
-            begun = i + 1
-            if walk.failed_at is not None and walk.failed_at < i:
-                break
-    return out
+        step_confidence=confidence if step_confidence is None else step_confidence,
+        alternatives=[alt], clarify=clarify, destination=destination)
 
 
 def translate_across(nav, b: Building, instruction: str, start: str | None, *,
@@ -118,12 +108,14 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
     change = split_at_storey_change(instruction, b, level)
     if change is None:
         return on(level, instruction, start)
-    steps, warnings, confidence, tokens = [], [], 1.0, []
+    steps, warnings, confidence, tokens, log_prob, per_step = [], [], 1.0, [], 0.0, []
     link, first, meant = _first_part(nav, b, level, start, change, closures, on)
     steps += first.behaviors
     warnings += first.warnings
     confidence *= first.confidence
     tokens += first.tokens
+    log_prob += first.log_prob
+    per_step.append(first.step_confidence)
     steps.append(link_step(b.links[link].kind, change.level))
     clarify = first.clarify
     if change.after:
@@ -144,9 +136,13 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
         warnings += second.warnings
         confidence *= second.confidence
         tokens += second.tokens
+        log_prob += second.log_prob
+        per_step.append(second.step_confidence)
         clarify = second.clarify or clarify
-    return plan_answer(b, start, steps, instruction=instruction, decoder=first.decoder,
-                       confidence=confidence, warnings=list(dict.fromkeys(warnings)), tokens=tokens,
+    return plan_answer(b, start, steps, instruction=instruction,
+                       decoder=getattr(decoder, "name", decoder),
+                       confidence=confidence, warnings=list(dict.fromkeys(warnings)),
+                       log_prob=log_prob, step_confidence=min(per_step), tokens=tokens,
                        clarify=clarify)
 
 
@@ -216,7 +212,7 @@ def _first_part(nav, b: Building, level: int, start: str, change, closures, on):
                          confidence=words.confidence if words is not None else 1.0,
                          log_prob=0.0, decoder=words.decoder if words is not None
                          else ROUTE_DECODER, tokens=list(words.tokens) if words else [],
-                         warnings=[why]), meant
+                         step_confidence=1.0, warnings=[why]), meant
 
 
 def _nearest(m, start: str, links):
@@ -230,4 +226,4 @@ def _has_words(text: str) -> bool:
     return any(ch.isalpha() for ch in text)
 
 
-__all__ = ["building_route", "plan_answer", "translate_across", "BuildingClosures"]
+__all__ = ["building_route", "plan_answer", "translate_across"]
