@@ -56,8 +56,7 @@ from .paths import BUNDLED_MODEL
 from .routes.search import search_routes
 from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
                       START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, as_map_or_building,
-                      instruction_tokens,
-                      plan_warnings, resolve_start, unknown_names_warning)
+                      instruction_tokens, plan_warnings, resolve_start, unknown_names_warning)
 
 # What every app imports from here, a request's and an answer's pieces among them (their
 # homes: navplan.request, navplan.answer, navplan.alternatives).
