@@ -84,7 +84,8 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
     is certain to get there on this map), ``instruction`` is empty and ``decoder`` is
     ``"route"``; ``warnings`` say which room a kind of room was read as. ``closed``: closures
     the plan avoids (:mod:`navplan.maps.closures`); a warning names those the shortest plan
-    without them would have gone through, and a NavplanError says where none gets there."""
+    without them would have gone through, and a NavplanError says where none gets there.
+    On a building of several storeys, across them (:mod:`navplan.across_storeys`)."""
     m = as_map_or_building(map)
     if isinstance(m, Building):     # several storeys: crossing by lifts and stairs
         return building_route(m, to, start, start_pose, closed)
@@ -315,7 +316,9 @@ class Navigator:
                   closed=None, **settings) -> Result:
         """One instruction from ``start`` (a node) or ``start_pose`` ({x, y, yaw} on a layout
         map); ``alternatives``: how many plans the answer lists, the plan first; ``closed``:
-        closures every plan avoids (``["C-2@3-5", "O-4"]``, :mod:`navplan.maps.closures`)."""
+        closures every plan avoids (``["C-2@3-5", "O-4"]``, :mod:`navplan.maps.closures`).
+        On a building of several storeys, each part of the words on its storey
+        (:func:`navplan.across_storeys.translate_across`)."""
         map = as_map_or_building(map)
         if isinstance(map, Building):   # several storeys: each part on its storey's map
             return translate_across(self, map, instruction, start, decoder=decoder,
