@@ -132,6 +132,11 @@ def test_closures_are_read_on_the_storey_that_has_them(clinic):
     ("Take the stairs down to the ground floor and enter office 4.", 1, 0, "stairs",
      "Take the stairs", "enter office 4."),
     ("Level 0 please, the kitchen", 1, 0, None, "", "the kitchen"),
+    ("Go out, turn right and take the lift on your left, then the second door on the left", 0,
+     1, "lift", "Go out, turn right and take the lift on your left",
+     "then the second door on the left"),
+    ("Take the stairs. Leave them to the right and enter office 16", 0, 1, "stairs",
+     "Take the stairs", "Leave them to the right and enter office 16"),
 ])
 def test_the_storey_change_splits_the_words(clinic, text, start, level, kind, before, after):
     ch = split_at_storey_change(text, clinic, start)
@@ -146,6 +151,7 @@ def test_no_change_and_a_storey_the_building_lacks(clinic):
         split_at_storey_change("Go to the second floor", clinic, 0)
     with pytest.raises(NavplanError, match="level 2"):
         split_at_storey_change("go upstairs", clinic, 1)
+    assert split_at_storey_change("Exit the lift and turn left", clinic, 1) is None
 
 
 @pytest.fixture(scope="module")

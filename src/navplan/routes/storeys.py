@@ -10,8 +10,8 @@ then translated as a single-storey instruction (navplan.across_storeys).
 A storey is named by its own name in the map ("ground floor", "x-ray floor"), by an ordinal
 floor ("second floor", "2nd floor": that level, 0 the ground floor), by "level 2" / "floor 2",
 by "basement" (level -1) or "top floor", or relatively ("up one floor", "two floors down",
-"upstairs", "downstairs", "up the stairs"). A storey the building lacks is a NavplanError
-naming it.
+"upstairs", "downstairs", "up the stairs"); "take the stairs" with no storey named is the
+other storey of a building of two. A storey the building lacks is a NavplanError naming it.
 """
 from __future__ import annotations
 
@@ -50,6 +50,10 @@ _DANGLING_AFTER = re.compile(rf"^(?:[\s,.;:!]|\b(?:and|please)\b|\b(?:by|using|v
                              rf"\s+(?:the\s+)?(?:{_KIND})\b)+", re.IGNORECASE)
 _KIND_WORD = re.compile(rf"\b(?P<kind>{_KIND})\b", re.IGNORECASE)
 _CLAUSE_END = re.compile(r"[.;!?]")
+# riding a link with no storey named: "take the stairs", "use the lift"
+_RIDE = re.compile(rf"\b(?:take|ride|use|catch|board)\s+(?:the\s+|a\s+|an\s+)?"
+                   rf"(?P<kind>{_KIND})\b", re.IGNORECASE)
+_RIDE_END = re.compile(r"[,.;!?]|\b(?:then|and)\b", re.IGNORECASE)
 _UP, _DOWN = ("up", "higher"), ("down", "lower")
 
 
@@ -80,7 +84,7 @@ def split_at_storey_change(instruction: str, b: Building, level: int) -> StoreyC
         if hit is not None:
             break
     if hit is None:
-        return None
+        return _ride_only(instruction, b, level)
     before = _DANGLING_BEFORE.sub("", instruction[:hit.start()])
     after = _DANGLING_AFTER.sub("", instruction[hit.end():])
     clause_start = max((c.end() for c in _CLAUSE_END.finditer(instruction, 0, hit.start())),
@@ -90,6 +94,25 @@ def split_at_storey_change(instruction: str, b: Building, level: int) -> StoreyC
     kinds = [LINK_WORDS[k.group("kind").lower()] for k in _KIND_WORD.finditer(clause)]
     return StoreyChange(before.strip(), after.strip(), to, kinds[0] if kinds else None,
                         hit.group(0))
+
+
+def _ride_only(instruction: str, b: Building, level: int) -> StoreyChange | None:
+    """"Take the stairs, then ..." with no storey named: in a building of two storeys, the
+    other one; in a taller one a NavplanError (the words do not say which)."""
+    m = _RIDE.search(instruction)
+    if m is None:
+        return None
+    others = [lv for lv in b.storeys if lv != level]
+    if len(others) != 1:
+        raise NavplanError(f"the instruction takes the {LINK_WORDS[m.group('kind').lower()]} "
+                           f"but does not say to which storey (building {b.name or '?'} has "
+                           f"{b.describe_storeys()})", token=m.group(0))
+    # the way to the link may go on after its name ("take the lift on your left, then ...")
+    cut = _RIDE_END.search(instruction, m.end())
+    cut = cut.start() if cut else len(instruction)
+    after = _DANGLING_AFTER.sub("", re.sub(r"^\s*then\b", "", instruction[cut:]))
+    return StoreyChange(instruction[:cut].strip(), after.strip(), others[0],
+                        LINK_WORDS[m.group("kind").lower()], m.group(0))
 
 
 def _storey_names(b: Building):
