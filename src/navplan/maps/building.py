@@ -180,6 +180,8 @@ def route_across(b: Building, start: str, to: str, walk_on: dict | None = None,
         if plan is not None:
             found.append((plan, lv, how))
     if not found:
+        if not isinstance(to, str) or not to.strip():
+            raise misses[0]                  # no destination at all: said as on one storey
         if len(misses) == len(b.storeys):
             rooms = ", ".join(sorted((r for s in b.storeys.values() for r in s.doc.layout.kinds
                                       if r not in b.links), key=natural_key)[:16])
@@ -190,6 +192,8 @@ def route_across(b: Building, start: str, to: str, walk_on: dict | None = None,
                            f"{b.name or '?'}" + (" with the closures" if walk_on or closed_links
                                                   else ""))
     (cost, steps), lv, how = min(found, key=lambda f: (f[0][0], f[1] != level))
+    if how.startswith("the nearest"):        # a kind of room: say which one it is
+        how = f"{how} ({b.walk(start, steps).nodes[-1]})"
     if lv != level:
         how = f"{how} on the {b.storey_named(lv)}"
     return steps, how, []
