@@ -246,3 +246,18 @@ def test_the_route_server_export_is_one_graph_a_storey_with_its_links(tmp_path, 
         assert lift[0]["properties"]["metadata"]["link_kind"] == "lift"
         assert check_map(path) == []           # each reads back as the storey's map
 
+
+
+def test_translate_file_on_a_building_reports_bad_lines_and_translates_the_rest(tmp_path,
+                                                                                capsys):
+    import json
+
+    from navplan.apps.cli import main
+    f = tmp_path / "lines.txt"
+    f.write_text("O-2\tLeave the office and turn left. Take the lift on your left up to the "
+                 "first floor, turn right out of it and go into the bathroom, the first door "
+                 "on your left.\nO-99\tgo out\nO-1\tGo to the second floor\n")
+    assert main(["translate", "--map", str(CLINIC), "--file", str(f), "--json"]) == 2
+    out = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
+    assert out[0]["behaviors"] == "ool cf cf iol lift:1 oor cf iol".split()
+    assert "O-99" in out[1]["error"] and "second floor" in out[2]["error"]

@@ -101,9 +101,6 @@ def run(args) -> int:
     with stages(f"translating on {Path(args.map).name}"):
         m = load_building(args.map)     # a map, or a building of several storeys
         if isinstance(m, Building):
-            if args.file is not None:
-                raise NavplanError("translate --file reads maps of one storey; give the "
-                                   "instructions on a building one at a time")
             building_closures(m, args.closed)     # a bad token is said before the model loads
         else:
             parse_closures(args.closed, m)     # a bad token is said before the model loads
@@ -129,7 +126,7 @@ def run(args) -> int:
     bad = 0
     for k in range(0, len(lines), FILE_CHUNK):
         chunk = lines[k:k + FILE_CHUNK]
-        prepared, good = [], []
+        prepared, good, across = [], [], {}
         for ln in chunk:
             if ln.error is None:
                 start = ln.start or args.start
@@ -138,6 +135,11 @@ def run(args) -> int:
                     ln.error = "no start node: write START<TAB>instruction or give --start"
                     continue
                 try:
+                    if isinstance(m, Building):     # each line on its storeys, one at a time
+                        across[ln.lineno] = nav.translate(
+                            ln.text, m, start, decoder=spec, start_pose=pose,
+                            closed=args.closed, attention=args.attention)
+                        continue
                     prepared.append(nav.prepare(ln.text, m, start, pose, spec, args.closed))
                     good.append(ln)
                 except NavplanError as e:
@@ -145,6 +147,7 @@ def run(args) -> int:
         results = dict(zip((ln.lineno for ln in good),
                            nav.run(prepared, decoder=spec, attention=args.attention,
                                    alternatives=args.alternatives or DEFAULT_ALTERNATIVES)))
+        results.update(across)
         out = []
         for ln in chunk:
             if ln.error is not None:
