@@ -261,3 +261,14 @@ def test_translate_file_on_a_building_reports_bad_lines_and_translates_the_rest(
     out = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
     assert out[0]["behaviors"] == "ool cf cf iol lift:1 oor cf iol".split()
     assert "O-99" in out[1]["error"] and "second floor" in out[2]["error"]
+
+
+def test_a_start_pose_on_a_building_says_its_storey(clinic):
+    r = route(clinic, "O-14", "O-1")
+    lift = next(p for p in r.poses if p["node"] == "lift-A" and p["level"] == 1)
+    pose = {k: lift[k] for k in ("x", "y", "yaw")}
+    inside = route(clinic, "O-14", start_pose={**pose, "level": 1})
+    assert inside.start == "lift-A" and inside.behaviors == ["ool", "cf", "cf", "iol"]
+    assert inside.start_pose["level"] == 1 and inside.start_pose["how"] == "in room"
+    with pytest.raises(NavplanError, match=r"says its storey: \{x, y, yaw, level\}"):
+        route(clinic, "O-14", start_pose=pose)

@@ -19,7 +19,7 @@ from .domain import link_step, parse_link_step
 from .errors import NavplanError
 from .maps.building import Building, building_closures, link_order, route_across
 from .maps.graph import node_name
-from .maps.poses import plan_poses
+from .maps.poses import locate, plan_poses
 from .maps.route import shortest_plan
 from .request import NO_ENDING_WORD
 from .routes.storeys import split_at_storey_change
@@ -29,41 +29,61 @@ def building_route(b: Building, to: str, start: str | None, start_pose=None,
                    closed=None) -> Result:
     """:func:`navplan.api.route` on a building: the fewest steps to ``to`` on any storey,
     crossing by the link that gives the fewest (lifts before stairs on a tie)."""
-    if start_pose is not None:
-        raise NavplanError("a start pose does not say its storey: give a start node on a "
-                           "building of several storeys")
-    b.level_of(start)
-    closures = building_closures(b, closed, start)
+    start, level, located = start_of(b, start, start_pose)
+    closures = building_closures(b, closed, start if start not in b.links else None)
     walk_on = closures.walk_on() if closures else None
     shut = closures.links if closures else frozenset()
-    steps, how, notes = route_across(b, start, to, walk_on, shut)
+    steps, how, notes = route_across(b, start, to, walk_on, shut, level=level)
     if closures:
-        direct = route_across(b, start, to)[0]
+        direct = route_across(b, start, to, level=level)[0]
         if direct != steps:
             notes = notes + [f"the shortest way is closed ({closures.describe()}): the plan "
                              "goes around it"]
     return plan_answer(b, start, steps, instruction="", decoder=ROUTE_DECODER, confidence=1.0,
-                       warnings=notes, destination=how)
+                       warnings=notes, destination=how, level=level, start_pose=located)
+
+
+def start_of(b: Building, start: str | None, start_pose: dict | None
+             ) -> tuple[str, int, dict | None]:
+    """(the start node, its storey's level, the pose it came from as
+    :func:`~navplan.maps.poses.locate` says it, with its level, or None). A start pose on a
+    building says its storey: ``{x, y, yaw, level}``."""
+    if start_pose is None:
+        if start is None or start == "":
+            raise NavplanError("the start node is missing (give a start node, or a start pose "
+                               "{x, y, yaw, level} on a building)")
+        return start, b.level_of(start), None
+    if start not in (None, ""):
+        raise NavplanError("give a start node or a start pose, not both")
+    level = start_pose.get("level") if isinstance(start_pose, dict) else None
+    if isinstance(level, bool) or not isinstance(level, int) or level not in b.storeys:
+        raise NavplanError("a start pose on a building says its storey: {x, y, yaw, level}, "
+                           f"level one of the building's ({b.describe_storeys()})",
+                           token=None if level is None else str(level))
+    located = locate(b.storeys[level].map, {k: v for k, v in start_pose.items()
+                                            if k != "level"})
+    return located["node"], level, {**located, "level": level}
 
 
 def plan_answer(b: Building, start: str, steps: list[str], *, instruction: str, decoder: str,
                 confidence: float, warnings: list[str], log_prob: float = 0.0,
                 step_confidence: float | None = None, destination: str | None = None,
-                tokens=(), clarify: str | None = None) -> Result:
+                tokens=(), clarify: str | None = None, level: int | None = None,
+                start_pose: dict | None = None) -> Result:
     """A plan across storeys as an answer: its walk, its poses (each with its ``level``), its
     named places, and the plan in words segment by segment. ``confidence``: the product of
     its parts' (each the chance that part is right); ``step_confidence``, where not given,
-    ``confidence``."""
-    walk = b.walk(start, steps)
+    ``confidence``. ``level``: the start's storey, where the start is a link."""
+    walk = b.walk(start, steps, level)
     poses, route, places, words = [], [], [], []
     node_at = 0              # where the segment's walk starts in walk.nodes
     step_at = 0              # and its first step in steps
-    for level, seg_start, behaviors in b.segments(start, steps):
-        m = b.storeys[level].map
+    for on, seg_start, behaviors in b.segments(start, steps, level):
+        m = b.storeys[on].map
         p, r, pl = plan_poses(m, walk.nodes[node_at:node_at + len(behaviors) + 1])
-        poses += [{**x, "level": level} for x in p or []]
+        poses += [{**x, "level": on} for x in p or []]
         route += r or []
-        places += [{**x, "level": level} for x in pl]
+        places += [{**x, "level": on} for x in pl]
         said = plan_in_words(m, seg_start, behaviors)
         if said:
             words.append(said)
@@ -83,7 +103,7 @@ def plan_answer(b: Building, start: str, steps: list[str], *, instruction: str, 
         confidence=confidence, log_prob=log_prob, decoder=decoder, tokens=list(tokens),
         warnings=list(warnings), poses=poses, route=route, places=places, in_words=" ".join(words),
         step_confidence=confidence if step_confidence is None else step_confidence,
-        alternatives=[alt], clarify=clarify, destination=destination)
+        alternatives=[alt], clarify=clarify, destination=destination, start_pose=start_pose)
 
 
 def translate_across(nav, b: Building, instruction: str, start: str | None, *,
@@ -93,10 +113,9 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
     storey change) translated by ``nav.translate`` on its storey's map, joined by the link
     step. An instruction that names no other storey is the start storey's answer.
     ``level``: the start's storey, where the start is a link (on several)."""
-    if start_pose is not None:
-        raise NavplanError("a start pose does not say its storey: give a start node on a "
-                           "building of several storeys")
-    level = b.level_of(start) if level is None else level
+    located = None
+    if level is None:
+        start, level, located = start_of(b, start, start_pose)
     closures = building_closures(b, closed, start if start not in b.links else None)
 
     def on(lv, text, at):
@@ -107,7 +126,10 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
 
     change = split_at_storey_change(instruction, b, level)
     if change is None:
-        return on(level, instruction, start)
+        r = on(level, instruction, start)
+        if located is not None:
+            r.start_pose = located
+        return r
     steps, warnings, confidence, tokens, log_prob, per_step = [], [], 1.0, [], 0.0, []
     link, first, meant = _first_part(nav, b, level, start, change, closures, on)
     steps += first.behaviors
@@ -143,7 +165,7 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
                        decoder=getattr(decoder, "name", decoder),
                        confidence=confidence, warnings=list(dict.fromkeys(warnings)),
                        log_prob=log_prob, step_confidence=min(per_step), tokens=tokens,
-                       clarify=clarify)
+                       clarify=clarify, level=level, start_pose=located)
 
 
 def _around(b: Building, closures, level: int, link: str, second: Result) -> list[str]:
@@ -226,4 +248,4 @@ def _has_words(text: str) -> bool:
     return any(ch.isalpha() for ch in text)
 
 
-__all__ = ["building_route", "plan_answer", "translate_across"]
+__all__ = ["building_route", "plan_answer", "start_of", "translate_across"]

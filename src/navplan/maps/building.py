@@ -108,10 +108,12 @@ class Building:
 
     # ------------------------------------------------------------------------- walking
 
-    def walk(self, start: str, steps: Sequence[str]) -> BuildingWalk:
+    def walk(self, start: str, steps: Sequence[str], level: int | None = None
+             ) -> BuildingWalk:
         """Walk a plan across storeys from ``start``: each segment on its storey's map, each
-        link step from inside a link that serves the level it names."""
-        level = self.level_of(start)
+        link step from inside a link that serves the level it names. ``level``: the start's
+        storey, where the start is a link (it is on several)."""
+        level = self.level_of(start) if level is None else level
         out = BuildingWalk([start], [level])
         here, begun = start, 0
         for i in range(len(steps) + 1):
@@ -138,9 +140,10 @@ class Building:
             out.levels.append(level)
         return out
 
-    def segments(self, start: str, steps: Sequence[str]) -> list[tuple[int, str, list[str]]]:
+    def segments(self, start: str, steps: Sequence[str], level: int | None = None
+                 ) -> list[tuple[int, str, list[str]]]:
         """The single-storey segments of a plan that walks: (level, start, behaviors) each."""
-        w = self.walk(start, steps)
+        w = self.walk(start, steps, level)
         if not w.executable:
             raise NavplanError(f"the plan cannot be walked from {start}: step "
                                f"{w.failed_at + 1} ({steps[w.failed_at]})")
@@ -160,14 +163,15 @@ def link_order(kind: str) -> int:
 
 
 def route_across(b: Building, start: str, to: str, walk_on: dict | None = None,
-                 closed_links: frozenset = frozenset(), by: str | None = None
-                 ) -> tuple[list[str], str, list[str]]:
+                 closed_links: frozenset = frozenset(), by: str | None = None,
+                 level: int | None = None) -> tuple[list[str], str, list[str]]:
     """(steps, how ``to`` was read, notes) of the plan with the fewest steps (behaviors and
     link steps) from ``start`` to ``to`` on any storey; a tie goes to the plan with fewer
     stairs (:func:`link_order`). ``walk_on``: per level the map its segments walk where not
     the storey's own (without its closed steps); ``closed_links``: links no plan takes;
-    ``by``: only links of this kind."""
-    level = b.level_of(start)
+    ``by``: only links of this kind; ``level``: the start's storey, where the start is a
+    link."""
+    level = b.level_of(start) if level is None else level
     walk_on = walk_on or {}
     found, misses = [], []
     for lv, s in b.storeys.items():
@@ -193,7 +197,7 @@ def route_across(b: Building, start: str, to: str, walk_on: dict | None = None,
                                                   else ""))
     (cost, steps), lv, how = min(found, key=lambda f: (f[0][0], f[1] != level))
     if how.startswith("the nearest"):        # a kind of room: say which one it is
-        how = f"{how} ({b.walk(start, steps).nodes[-1]})"
+        how = f"{how} ({b.walk(start, steps, level).nodes[-1]})"
     if lv != level:
         how = f"{how} on the {b.storey_named(lv)}"
     return steps, how, []
