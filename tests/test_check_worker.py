@@ -4,6 +4,7 @@ from __future__ import annotations
 import asyncio
 import json
 import time
+from pathlib import Path
 
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -99,3 +100,13 @@ def test_the_page_checks_names_as_the_cli_does():
     assert not any("rename" in json.dumps(p) for p in answer.get("problems", []))
     assert "rename" in json.dumps(check_upload(floor, "floor.json", SimpleNamespace(
         nodes=vocabs.nodes, attributes=vocabs.attributes)))
+
+
+def test_the_page_checks_a_building_without_drawing_it():
+    """A building of several storeys passed map check but the page's check then drew it as one
+    map, which raised (a 500): it is checked, and the answer says the page draws one storey."""
+    from navplan.apps.http.webui import check_upload
+    path = Path(__file__).resolve().parent.parent / "data" / "buildings" / "clinic.map.yaml"
+    answer = check_upload(path.read_text(encoding="utf-8"), path.name)
+    assert answer["errors"] == 0 and answer["map"] is None and answer["doc"] is None
+    assert "storeys" in answer["building"]

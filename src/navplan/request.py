@@ -18,7 +18,8 @@ from .domain import ACROSS, DOOR_ENTRIES
 from .errors import NavplanError
 from .maps.graph import Map
 from .maps.closures import Closures
-from .maps.mapfile import load_map, map_from_obj
+from .maps.building import Building
+from .maps.mapfile import building_from_obj, load_building, load_map, map_from_obj
 from .maps.poses import locate
 
 # What one instruction may be, on every interface (the service's schema and the ROS node's
@@ -56,6 +57,18 @@ def as_map(m) -> Map:
         return load_map(m)
     raise NavplanError(f"a map must be a Map, a map file path or a map object, not "
                        f"{type(m).__name__}")
+
+
+def as_map_or_building(m) -> Map | Building:
+    """:func:`as_map`, or the :class:`~navplan.maps.building.Building` a map of several
+    storeys is (what the answers across storeys read)."""
+    if isinstance(m, (Map, Building)):
+        return m
+    if isinstance(m, dict):
+        return building_from_obj(m, source="<map>")
+    if isinstance(m, (str, Path)):
+        return load_building(m)
+    return as_map(m)
 
 
 def instruction_tokens(instruction) -> list[str]:
@@ -127,6 +140,8 @@ def resolve_start(m: Map, start, start_pose) -> tuple[str, dict | None]:
 FUNCTION_WORDS = frozenset("the a an and of to then you your it is are on at in this that "
                            "will be there".split())
 MIN_KNOWN_WORDS = 3         # distinct known words (not function words) below which we warn
+NO_ENDING_WORD = ("the instruction does not say where to end (no word such as enter, into, "
+                  "door or is): the end is the model's guess")
 ENDING_WORDS = frozenset("enter enters entering into in inside door doors doorway entrance "
                          "entry reach reached arrive arrived destination across is be".split())
 
@@ -162,8 +177,7 @@ def plan_warnings(p: Prepared, behaviors: list[str], walk) -> list[str]:
                    f"are known to the model ({listed}): too few to plan from, so the plan is "
                    f"mostly a guess")
     if behaviors and not ENDING_WORDS & set(p.tokens):
-        out.append("the instruction does not say where to end (no word such as enter, into, "
-                   "door or is): the end is the model's guess")
+        out.append(NO_ENDING_WORD)
     if behaviors and behaviors[-1] not in DOOR_ENTRIES and behaviors[-1] != ACROSS:
         # the routes decoder prefers any plan it weighed that enters a room
         # (navplan.decode.rerank), so here none did: a walk along a corridor, maybe to the

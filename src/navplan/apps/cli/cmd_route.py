@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from ...api import plan_json, route
-from ...maps.mapfile import load_map
+from ...maps.mapfile import load_building
 from .cmd_translate import format_result
 from .common import add_closed_arg, add_start_args, check_start_args
 
@@ -28,7 +28,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     check_start_args(args)
-    m = load_map(args.map)
+    m = load_building(args.map)     # a map, or a building of several storeys
     r = route(m, args.to, args.start, start_pose=args.start_pose, closed=args.closed)
     print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
     return 0

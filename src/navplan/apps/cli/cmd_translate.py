@@ -12,7 +12,8 @@ from ...config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown
 from ...errors import NavplanError
 from ...maps.closures import parse_closures
-from ...maps.mapfile import load_map
+from ...maps.building import Building, building_closures
+from ...maps.mapfile import load_building
 from ...progress import stage, stages
 from ..instructions import read_instruction_file
 from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
@@ -95,8 +96,11 @@ def run(args) -> int:
         instruction_tokens(args.instruction)     # before seconds of loading the model
     # One line on a terminal naming the stage, once a big map has taken a few seconds
     with stages(f"translating on {Path(args.map).name}"):
-        m = load_map(args.map)
-        parse_closures(args.closed, m)     # a bad token is said before the model loads
+        m = load_building(args.map)     # a map, or a building of several storeys
+        if isinstance(m, Building):
+            building_closures(m, args.closed)     # a bad token is said before the model loads
+        else:
+            parse_closures(args.closed, m)     # a bad token is said before the model loads
         stage("loading the model")
         nav = Navigator.load(args.model, threads=args.threads, device=args.device)
         spec = nav.decode_spec(args.decoder, **beam_settings(args))
@@ -119,7 +123,7 @@ def run(args) -> int:
     bad = 0
     for k in range(0, len(lines), FILE_CHUNK):
         chunk = lines[k:k + FILE_CHUNK]
-        prepared, good = [], []
+        prepared, good, across = [], [], {}
         for ln in chunk:
             if ln.error is None:
                 start = ln.start or args.start
@@ -128,6 +132,11 @@ def run(args) -> int:
                     ln.error = "no start node: write START<TAB>instruction or give --start"
                     continue
                 try:
+                    if isinstance(m, Building):     # each line on its storeys, one at a time
+                        across[ln.lineno] = nav.translate(
+                            ln.text, m, start, decoder=spec, start_pose=pose,
+                            closed=args.closed, attention=args.attention)
+                        continue
                     prepared.append(nav.prepare(ln.text, m, start, pose, spec, args.closed))
                     good.append(ln)
                 except NavplanError as e:
@@ -135,6 +144,7 @@ def run(args) -> int:
         results = dict(zip((ln.lineno for ln in good),
                            nav.run(prepared, decoder=spec, attention=args.attention,
                                    alternatives=args.alternatives or DEFAULT_ALTERNATIVES)))
+        results.update(across)
         out = []
         for ln in chunk:
             if ln.error is not None:

@@ -124,7 +124,13 @@ def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
     out = {"file": name, "errors": n_err, "warnings": len(problems) - n_err,
            "problems": [p.to_dict() for p in shown], "omitted": omitted, "map": None,
            "doc": None}
-    if doc is not None and not n_err:
+    if doc is not None and not n_err and doc.building is not None:
+        # a building of several storeys is checked here, but drawn and translated by the CLI
+        # and the Python API only (docs/maps.md)
+        out["building"] = (f"a building of {len(doc.building.storeys)} storeys "
+                           f"({doc.building.describe_storeys()}): the page draws and "
+                           "translates one storey; use navplan show / translate for a building")
+    elif doc is not None and not n_err:
         doc.name_if_unnamed(Path(name).stem)
         out["map"] = map_drawing(doc.to_map(), doc.nodes)
         # A map with geometry goes back as its layout document (rooms, corridors, ...), the form
