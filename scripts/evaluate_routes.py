@@ -18,11 +18,12 @@ import json
 import statistics
 import sys
 import time
-from collections import Counter, defaultdict
+from collections import Counter
 from pathlib import Path
 
 from navplan.api import Navigator
 from navplan.data.dataset import dataset_for
+from navplan.errors import NavplanError
 from navplan.evaluate import predict, write_predictions
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors, score_floors
 from navplan.metrics import paired_gap, score
@@ -51,17 +52,24 @@ def classify(item, m, pred: list[str]) -> str:
 
 
 def speed(nav, floors, decoder, n=60) -> dict:
-    """Milliseconds per translation, one at a time, as a user calls it (default answer)."""
-    items = [(it, fl.map) for fl in floors for it in fl.items][:n]
-    for it, m in items[:5]:
-        nav.translate(it.instruction, m, it.start, decoder=decoder)      # warm the caches
-    times = []
-    for it, m in items:
-        t0 = time.perf_counter()
-        nav.translate(it.instruction, m, it.start, decoder=decoder)
-        times.append(1000 * (time.perf_counter() - t0))
+    """Milliseconds per translation, one at a time, as a user calls it (default answer), on
+    the first ``n`` floors requests the decoder answers (a request it refuses with a reason,
+    no word it can read, is left out and counted)."""
+    items = [(it, fl.map) for fl in floors for it in fl.items]
+    times, refused = [], 0
+    for k, (it, m) in enumerate(items):
+        if len(times) == n:
+            break
+        try:
+            if k < 5:
+                nav.translate(it.instruction, m, it.start, decoder=decoder)   # warm the caches
+            t0 = time.perf_counter()
+            nav.translate(it.instruction, m, it.start, decoder=decoder)
+            times.append(1000 * (time.perf_counter() - t0))
+        except NavplanError:
+            refused += 1
     times.sort()
-    return {"n": len(times), "p50_ms": statistics.median(times),
+    return {"n": len(times), "refused": refused, "p50_ms": statistics.median(times),
             "p90_ms": times[int(0.9 * (len(times) - 1))], "mean_ms": statistics.mean(times)}
 
 
