@@ -34,14 +34,15 @@ class Reader:
     way in."""
 
     def __init__(self, m: Map):
-        self.words = MapWords(m)
+        self.map_words = MapWords(m)
 
     def read(self, instruction: str, start: str | None = None) -> Sketch:
-        words, notes = regularize(instruction, self.words.protected, self.words.targets)
+        words, notes = regularize(instruction, self.map_words.protected,
+                                  self.map_words.targets)
         words = join_apostrophes(words)
-        words = self.words.numbers_in_names(words)
+        words = self.map_words.numbers_in_names(words)
         texts = [w.text for w in words]
-        sketch = assemble(scan_items(self.words, texts), texts, start)
+        sketch = assemble(scan_items(self.map_words, texts), texts, start)
         sketch.notes = notes
         return sketch
 

@@ -1,5 +1,5 @@
-"""The route reader's scanner: an instruction's words into :class:`~navplan.routes.items.Item`
-s, left to right. At each word the first step of :data:`STEPS` that reads something there
+"""The route reader's scanner: an instruction's words into items
+(:class:`~navplan.routes.items.Item`), left to right. At each word the first step of :data:`STEPS` that reads something there
 makes its item and says where the scan goes on; a word no step reads is skipped. Then the turns
 whose place is counted in words around them are joined into one item each.
 """
@@ -16,18 +16,18 @@ from .vocabulary import (AFTER_WORDS, AT_WORDS, BEFORE_WORDS, CORNER_WORDS, CORR
 from .words import SIDES
 
 
-def scan_items(words: MapWords, texts: list[str]) -> list[Item]:
+def scan_items(map_words: MapWords, texts: list[str]) -> list[Item]:
     """The items of ``texts`` (the regularised words of one instruction) on a map."""
-    return counted_turns(Scanner(words, texts).scan(), texts)
+    return counted_turns(Scanner(map_words, texts).scan(), texts)
 
 
 class Scanner:
     """One instruction's scan: its words, the map's names found in them, the items so far."""
 
-    def __init__(self, words: MapWords, texts: list[str]):
-        self.words = words
+    def __init__(self, map_words: MapWords, texts: list[str]):
+        self.map_words = map_words
         self.texts = texts
-        self.names = words.mentions(texts)
+        self.names = map_words.mentions(texts)
         self.items: list[Item] = []
 
     def scan(self) -> list[Item]:
@@ -61,7 +61,7 @@ class Scanner:
 
     def landmark(self, i: int) -> int | None:
         texts, t = self.texts, self.texts[i]
-        lm = self.words.landmark_at(texts, i)
+        lm = self.map_words.landmark_at(texts, i)
         if lm is None and landmark_key(t) in LANDMARKS and t not in DOOR_NOUNS and \
                 t not in OPEN_AREAS and t not in CORRIDOR_NOUNS:
             lm = (landmark_key(t), i + 1)     # a landmark this map does not have
@@ -185,7 +185,7 @@ class Scanner:
                                  "count", "counting", "ignore", "miss", "let", "leave", "after",
                                  "by"):
             return None
-        it = count_at(self.texts, i + 1, self.words.room_nouns)
+        it = count_at(self.texts, i + 1, self.map_words.room_nouns)
         if not it:
             return None
         it.start = i
@@ -207,7 +207,7 @@ class Scanner:
         texts, t = self.texts, self.texts[i]
         if t in AFTER_WORDS or t in BEFORE_WORDS or t in ("between",) or (
                 t in AT_WORDS and t not in ("at", "with")) or (
-                t == "at" and self.words.landmark_at(
+                t == "at" and self.map_words.landmark_at(
                     texts, i + 2 if self.nxt(i) == "the" else i + 1) is not None):
             # "at" says where a door is only before a landmark of the map ("the door at the
             # water fountain"); "at the end", "at the T" are turns and ends
