@@ -1,7 +1,8 @@
 """The route reader's scanner: an instruction's words into items
-(:class:`~navplan.routes.items.Item`), left to right. At each word the first step of :data:`STEPS` that reads something there
-makes its item and says where the scan goes on; a word no step reads is skipped. Then the turns
-whose place is counted in words around them are joined into one item each.
+(:class:`~navplan.routes.items.Item`), left to right. At each word the first step of
+:data:`STEPS` that reads something there makes its item and says where the scan goes on; a
+word no step reads is skipped. Then the turns whose place is counted in words around them are
+joined into one item each.
 """
 from __future__ import annotations
 
