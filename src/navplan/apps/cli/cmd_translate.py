@@ -113,6 +113,11 @@ def run(args) -> int:
     if args.file is None:
         print(json.dumps(plan_json(m.name, r)) if args.json else format_result(r))
         return 0
+    return translate_file(args, nav, m, spec)
+
+
+def translate_file(args, nav, m, spec) -> int:
+    """``--file``: each line translated and printed in file order, a chunk at a time."""
     src = "<stdin>" if args.file == "-" else args.file
     lines = read_instruction_file(args.file)
     if not lines:
