@@ -498,3 +498,34 @@ def test_terse_counts_of_doors_by_side_letter(floor_maps):
     s = read_route("exit right - right - left - pass 4 L, next one", floor_maps("north-wing"),
                    None)
     assert s.goal.nth == 5 and s.goal.side == 0, s.describe()
+
+
+def test_across_to_a_place_or_across_from_the_start_is_the_room_across(floor_maps):
+    m = floor_maps("north-wing")
+    s = read_route("go straight across to the kitchen", m, "O-101")
+    assert s.exit == "across" and s.goal.rooms == frozenset({"K-12"}), s.describe()
+    s = read_route("the one you want is right across from 101", m, "O-101")
+    assert s.exit == "across" and s.goal.anchor is None, s.describe()
+
+
+def test_out_of_a_named_place_is_the_start(floor_maps):
+    s = read_route("head out of the kitchen to the left and take the second door on the right",
+                   floor_maps("north-wing"), "K-12")
+    assert "K-12" in s.start_named and not s.goal.rooms, s.describe()
+    assert s.exit == 0 and s.goal.nth == 2 and s.goal.side == 1, s.describe()
+
+
+def test_right_that_opens_or_tags_what_is_said_is_no_side(floor_maps):
+    m = floor_maps("north-wing")
+    for said in ("right so from 101 you go left, first door on the right",
+                 "right, so, you come out and go left, first door on the right",
+                 "ok you're in 101, right, go left and it's the first door on your right"):
+        s = read_route(said, m, "O-101")
+        assert s.exit == 0 and s.goal.nth == 1 and s.goal.side == 1, (said, s.describe())
+    s = read_route("turn right across the hall", m, "O-101")
+    assert s.turns or s.exit == 1, s.describe()        # a side after a turn verb stays one
+
+
+def test_terse_counts_of_doors_on_a_side(floor_maps):
+    s = read_route("out R, pass 2 on L, next L", floor_maps("north-wing"), "O-101")
+    assert s.exit == 1 and s.goal.nth == 3 and s.goal.side == 0, s.describe()

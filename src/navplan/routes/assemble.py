@@ -27,7 +27,7 @@ def assemble(items: list[Item], texts: list[str], start: str | None) -> Sketch:
     attach_sides(items, texts, clause)
     roles = place_roles(items, texts, start)
     _name_anchors(items, texts, clause, roles)
-    return _Assembly(items, texts, roles).sketch()
+    return _Assembly(items, texts, roles, start).sketch()
 
 
 # ------------------------------------------------------------------ places and anchors
@@ -52,7 +52,11 @@ def _role(items: list[Item], k: int, texts: list[str], start: str | None) -> str
     if start is not None and (rooms == frozenset([start]) or
                               (start in rooms and it.start == 0)):
         return "start"      # "104 -> out R": a number said first that the start bears
-    if any(w in START_CUES for w in before[-2:]) and k <= 2 and not any(
+    # "leave the office", "head out of the toilets": a cue word, then at most articles
+    lead = [w for w in texts[max(0, it.start - 4):it.start]
+            if w not in ("of", "the", "your", "my", "this")]
+    if (any(w in START_CUES for w in before[-2:]) or (lead and lead[-1] in START_CUES)) \
+            and k <= 2 and not any(
             items[j].kind in ("turn", "turn_nth", "nth", "hall") for j in range(k)) and \
             not any(w in ("bring", "take", "lead", "guide", "show", "get")
                     for w in texts[max(0, it.start - 4):it.start]):
@@ -146,8 +150,9 @@ class _Assembly:
     items that may say the goal door, and the few things still open (an end or an anchor the
     next turn is at, a hall whose way out is not said yet)."""
 
-    def __init__(self, items: list[Item], texts: list[str], roles: dict[int, str]):
-        self.items, self.texts, self.roles = items, texts, roles
+    def __init__(self, items: list[Item], texts: list[str], roles: dict[int, str],
+                 start: str | None = None):
+        self.items, self.texts, self.roles, self.start = items, texts, roles, start
         self.sk = Sketch()
         self.goal = DoorSpec()
         self.turns: list[TurnSpec] = []
@@ -186,7 +191,7 @@ class _Assembly:
             elif it.kind == "straight" and self.hall_open and self.turns:
                 self.turns[-1].direction = "straight"   # "into the lobby, straight on"
                 self.hall_open = False
-        goal_door(self.goal_items, self.items, self.goal, self.texts, self.turns)
+        goal_door(self.goal_items, self.items, self.goal, self.texts, self.turns, self.start)
         return self._finish()
 
     def _name(self, k: int, it: Item) -> None:

@@ -11,9 +11,10 @@ from .sketch import Anchor, DoorSpec
 
 
 def goal_door(goal_items: list[Item], items: list[Item], goal: DoorSpec, texts: list[str],
-              turns: list) -> None:
+              turns: list, start: str | None = None) -> None:
     """Which door: the last count or door item after the last turn, with its side, its
-    count and the anchor it is counted from (filled into ``goal``)."""
+    count and the anchor it is counted from (filled into ``goal``), on a walk from
+    ``start``."""
     _goal_side(goal_items, items, goal)
     counted = [g for g in goal_items if g.kind in ("nth", "next", "last", "count")]
     taken_back = [g for g in items if g.negated and g.kind in ("nth", "next")]
@@ -23,7 +24,7 @@ def goal_door(goal_items: list[Item], items: list[Item], goal: DoorSpec, texts: 
     elif counted:
         _counted_door(counted[-1], items, goal, texts)
     else:
-        _door_by_its_anchor(goal_items, items, goal, texts)
+        _door_by_its_anchor(goal_items, items, goal, texts, start)
     _side_from_the_anchor(goal, texts)
     ends = [g for g in goal_items if g.kind in ("end", "corner")
             and g.extra.get("pos") == len(turns)]
@@ -105,7 +106,7 @@ def _next_door(items: list[Item], idx: int, goal: DoorSpec, texts: list[str],
 
 
 def _door_by_its_anchor(goal_items: list[Item], items: list[Item], goal: DoorSpec,
-                        texts: list[str]) -> None:
+                        texts: list[str], start: str | None = None) -> None:
     """No count: "the door by the plant", "just before the fire extinguisher", "across from
     X", the relation said last before the last turn."""
     for g in reversed(items):
@@ -125,7 +126,14 @@ def _door_by_its_anchor(goal_items: list[Item], items: list[Item], goal: DoorSpe
             break
         if g.kind == "across" and not g.negated:
             a = g.anchor or anchor_after(items, items.index(g), texts)
-            if a is not None:
+            if a is not None and (start in a.rooms or texts[g.end:g.end + 1] in (
+                    ["to"], ["into"], [","])):
+                # across from where the walk starts, or across *to* a place ("go straight
+                # across to the toilets", "straight across, 401"): the room across is the
+                # goal, named where the words name it
+                if start not in a.rooms and not goal.rooms:
+                    goal.rooms = a.rooms
+            elif a is not None:
                 goal.relation, goal.anchor = "across", a
             break
         if g.kind in ("turn", "turn_nth", "hall"):

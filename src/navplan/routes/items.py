@@ -72,6 +72,13 @@ def count_at(texts: list[str], i: int, room_nouns: frozenset[str]) -> Item | Non
     if noun is None and j + 1 < len(texts) and texts[j + 1] in ("l", "r"):
         # terse: "pass 4 L, next one", "skip 1 R, then in": doors on that side
         return Item("count", i, j + 2, n=value, noun="door", side=SIDES[texts[j + 1]])
+    if noun is None and texts[j + 1:j + 2] == ["on"]:
+        k = j + 2
+        while k < len(texts) and texts[k] in ("your", "the", "my"):
+            k += 1
+        if k < len(texts) and texts[k] in SIDES:
+            # "pass 2 on L", "pass two on your left": doors on that side
+            return Item("count", i, k + 1, n=value, noun="door", side=SIDES[texts[k]])
     if noun is None:
         if texts[j - 1] in ("#1",):      # "skip the first two"
             return Item("count", i, j + 1, n=value, noun="door")

@@ -272,12 +272,30 @@ def _drop_fillers(words: list[Word]) -> list[Word]:
                 out.append(w)
                 continue
             continue
+        if w.text == "right" and _discourse_right(words, k, out):
+            continue
         if w.text == "you" and k + 1 < len(words) and words[k + 1].text == "know":
             continue
         if w.text == "know" and out and k > 0 and words[k - 1].text == "you":
             continue
         out.append(w)
     return out
+
+
+def _discourse_right(words: list[Word], k: int, said: list[Word]) -> bool:
+    """Whether "right" at ``words[k]`` only opens or tags what a speaker says, or stresses
+    where a place is, naming no side: "right, so, from 702 you ...", "right so you ...",
+    "you're in 402, right, the one ...", "it is right across from 2"."""
+    nxt = [w.text for w in words[k + 1:k + 3] if w.text != ","]
+    if not any(w.text not in ",." for w in said) and nxt[:1] == ["so"]:
+        return True
+    if k + 1 < len(words) and words[k + 1].text in ("across", "opposite", "beside", "behind") \
+            and not (said and said[-1].text in ("turn", "go", "head", "bear", "keep", "take",
+                                                 "make", "hang", "veer", "then", "and")):
+        return True         # "it is right across from 2": directly, not a side
+    before = [w.text for w in said[-6:]]
+    return (before[-1:] == [","] and k + 1 < len(words) and words[k + 1].text == ","
+            and "in" in before and ("re" in before or "are" in before))
 
 
 def kind_of_word(text: str) -> str | None:
