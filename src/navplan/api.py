@@ -173,6 +173,8 @@ class Navigator:
         # tensors.
         self._graph_cache = IdentityCache(max_bytes=GRAPH_CACHE_BYTES)
         self._batch_cache = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
+        # per map, the names of its nodes the model does not know (prepare's warnings)
+        self._unknown_names = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
         # the routes decoder's candidates and scores from one decode loop; False: the separate
         # passes it replaced (decode.routes_decode), which tests/test_answer_equivalence.py
         # compares it with
@@ -256,20 +258,7 @@ class Navigator:
                                f"(its nodes: {shown})", token=start)
         closures = parse_closures(closed, m, start)
         warnings = []
-        # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
-        unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
-                                     if p not in self.vocabs.nodes))
-        if unknown and self.vocabs.alias_names:
-            # read as free known ids of their kind (the names match by kind and number), so
-            # only a name left without one is a cost
-            aliases = node_aliases(nodes, self.vocabs.nodes, declared_kinds(m))
-            unknown = [p for p in unknown if p not in aliases]
-        # A place the model reads as <unk> matters to an answer only where its plan goes by
-        # it or its words name it (unknown_names_warning, after decoding); map check lists
-        # every one. Other parts (a heading a coarse model never saw) touch every plan.
-        places = {q for n in nodes for q in node_places(n) if not q.startswith("@")}  # no slot
-        unknown_places = tuple(t for t in unknown if t in places)
-        unknown = [t for t in unknown if t not in places]
+        unknown, unknown_places = self._unknown_names.get_or_make(m, self._names_unknown_in)
         if unknown:
             warnings.append(UNKNOWN_NAMES + ", ".join(shown_token(t) for t in unknown[:10])
                             + (" ..." if len(unknown) > 10 else ""))
@@ -297,6 +286,26 @@ class Navigator:
                           and t not in FUNCTION_WORDS)
         return Prepared(instruction, tokens, m, start, warnings, known, located,
                         unknown_places, closures or None)
+
+    def _names_unknown_in(self, m) -> tuple[list[str], tuple[str, ...]]:
+        """The parts of ``m``'s node names the model reads as <unk>: (those that are no
+        place, which touch every plan; the places, which matter only where a plan goes by one
+        or the words name it). The same for every request on the map: made once per map."""
+        nodes = m.nodes
+        # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
+        unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
+                                     if p not in self.vocabs.nodes))
+        if unknown and self.vocabs.alias_names:
+            # read as free known ids of their kind (the names match by kind and number), so
+            # only a name left without one is a cost
+            aliases = node_aliases(nodes, self.vocabs.nodes, declared_kinds(m))
+            unknown = [p for p in unknown if p not in aliases]
+        # A place the model reads as <unk> matters to an answer only where its plan goes by
+        # it or its words name it (unknown_names_warning, after decoding); map check lists
+        # every one. Other parts (a heading a coarse model never saw) touch every plan.
+        places = {q for n in nodes for q in node_places(n) if not q.startswith("@")}  # no slot
+        return ([t for t in unknown if t not in places],
+                tuple(t for t in unknown if t in places))
 
     @staticmethod
     def _unreadable(tokens: list[str]) -> NavplanError:
