@@ -82,10 +82,16 @@ class MultiHeadFusion(nn.Module):
         n, l, _ = x.shape
         return x.view(n, l, self.heads, self.head_dim).transpose(1, 2)
 
+    def map_queries(self, base):
+        """The maps' queries (G, heads, M, head_dim), scaled: what every example on a map
+        asks of its words (``base``: the maps' encodings, with the codes' common row added)."""
+        return self._split(self.query(base)) / math.sqrt(self.head_dim)
+
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
-                extra=None):
+                extra=None, queries=None):
         """``extra``: what each example adds to its triplets' encodings before they query, see
-        :func:`extra_rows`. ``project``: an nn.Linear applied to the result. The output projection and it are
+        :func:`extra_rows`; ``queries``: :meth:`map_queries` of the maps where made already
+        (a map the caller keeps them for). ``project``: an nn.Linear applied to the result. The output projection and it are
         two linear maps in a row, so they are folded into one matrix before touching the
         (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
         gradients for a third of the work on the largest tensors of a training step; with the
@@ -96,9 +102,10 @@ class MultiHeadFusion(nn.Module):
             # scaled once per map's queries, not per (example, triplet, word) score;
             # query(G + e) = query(G) + W_q e: the codes' common row e_0 once per map, the
             # rows that differ from it per example (a few of a map's triplets are named)
-            base = graph_maps if extra is None else graph_maps + extra[1][0]
-            q = self._split(self.query(base)) / math.sqrt(self.head_dim)
-            q = torch.index_select(q, 0, graph_of)                       # (B, H, M, d)
+            if queries is None:
+                base = graph_maps if extra is None else graph_maps + extra[1][0]
+                queries = self.map_queries(base)
+            q = torch.index_select(queries, 0, graph_of)                 # (B, H, M, d)
             if extra is not None:
                 scaled = self.products.get(
                     "scaled query", (self.query.weight,),

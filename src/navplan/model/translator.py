@@ -151,7 +151,9 @@ class Translator(nn.Module):
             G_maps = self.dropout(self.encode_graphs(batch, graph_cache))
             if torch.is_grad_enabled() or M <= CONTEXT_CHUNK:
                 context, weights = self._context(G_maps, batch.graph_of, U, word_lens,
-                                                 word_mask, named)
+                                                 word_mask, named,
+                                                 self._map_products(batch, G_maps, graph_cache,
+                                                                    named))
             else:
                 context, weights = self._context_by_rows(G_maps, batch.graph_of, U, word_lens,
                                                          word_mask, named)
@@ -178,21 +180,49 @@ class Translator(nn.Module):
             start = start + self.location_read(here, context)
         return Memory(context, graph_mask, (h0, torch.zeros_like(h0)), start, weights)
 
-    def _context(self, G_maps, graph_of, U, word_lens, word_mask, named=None):
+    def _map_products(self, batch: Batch, G_maps, cache: IdentityCache | None, named=None
+                      ) -> dict | None:
+        """Translating one map whose graph encoding ``cache`` keeps: what :meth:`_context`
+        makes of that encoding and the weights alone, kept beside it (an answer on a known map
+        then starts from its words): the graph half of the FC layer and the fusion's scaled
+        queries, as the same products of the same (1, M, 2h) rows make them. None elsewhere
+        (training, a batch of several maps or padded rows: made per batch, as before)."""
+        if cache is None or self.training or torch.is_grad_enabled() or not self.fused \
+                or batch.graph_maps is None or len(batch.graph_maps) != 1 \
+                or not hasattr(self.fusion, "map_queries") \
+                or batch.triplet_lens.tolist() != [G_maps.shape[1]]:
+            return None
+        # kept with the cache that holds the encoding, so both live and go together
+        kept = cache.__dict__.setdefault("map_products", IdentityCache(maxsize=cache.maxsize,
+                                                                       max_bytes=cache.max_bytes))
+
+        def make(_):
+            base = G_maps if named is None else G_maps + named[1][0]
+            return {"reduced graph": self.reduce_graph(base),
+                    "queries": self.fusion.map_queries(base)}
+        return kept.get_or_make(batch.graph_maps[0], make)
+
+    def _context(self, G_maps, graph_of, U, word_lens, word_mask, named=None, kept=None):
         """The context C (B, M, h): each triplet's encoding fused with what it read of its
-        example's instruction; and the fusion's attention weights (B, heads, M, T) or None."""
+        example's instruction; and the fusion's attention weights (B, heads, M, T) or None.
+        ``kept``: the map's own products (:meth:`_map_products`), None: made here."""
         with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
             if self.fused and self.training and torch.is_grad_enabled() \
                     and U.shape[0] > FUSION_CHUNK:
                 reduced_read, weights = self._fuse_by_length(G_maps, graph_of, U,
                                                              word_lens, word_mask, named)
             else:
-                reduced_read, weights = self.fusion(G_maps, graph_of, U, word_mask,
-                                                    project=self.reduce_read, extra=named)
+                reduced_read, weights = self.fusion(
+                    G_maps, graph_of, U, word_mask, project=self.reduce_read, extra=named,
+                    **({} if kept is None else {"queries": kept["queries"]}))
             # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
             if self.fused:  # index_select: its backward is much cheaper than indexing's
-                base = G_maps if named is None else G_maps + named[1][0]
-                reduced_graph = torch.index_select(self.reduce_graph(base), 0, graph_of)
+                if kept is None:
+                    base = G_maps if named is None else G_maps + named[1][0]
+                    graph_half = self.reduce_graph(base)
+                else:
+                    graph_half = kept["reduced graph"]
+                reduced_graph = torch.index_select(graph_half, 0, graph_of)
                 fused = reduced_graph + reduced_read
                 if named is not None:   # e_0 once per map above, the rest where codes differ
                     add_code_rows(fused, named, self.reduce_graph.weight.t())
