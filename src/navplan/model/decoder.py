@@ -14,8 +14,12 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from .layers import Dropout, bf16_autocast
+from torch.nn import functional as F
+
+from .layers import Dropout, WeightProducts, bf16_autocast
 from .recurrence import AttentiveGRU
+
+_PAD = torch.zeros(1, dtype=torch.long)    # <pad>'s id, never a prediction
 
 
 class Decoder(nn.Module):
@@ -31,6 +35,7 @@ class Decoder(nn.Module):
         # (recurrence.py) and the rest over all steps at once; False: step() in a loop.
         self.fused = True
         self.bf16 = False   # Config.bf16: combine and output layers in bfloat16 when training
+        self.products = WeightProducts()    # the decode step's output bias, once per model
 
     def embed(self, ids):
         return self.behavior(ids)
@@ -47,6 +52,8 @@ class Decoder(nn.Module):
         example for ``B`` a multiple of its examples: each example's rows, in a row, share its
         context (decode/candidates.py), one product per example instead of a copy per row."""
         h, prev_read = state
+        if context_t is not None and not self.training:
+            return self._decoding_step(x, h, prev_read, context, context_mask, context_t)
         h = self.cell(torch.cat([x, prev_read], dim=-1), h)
         if context_t is not None:
             n = context.shape[0]            # (n, B / n, h) queries: B / n rows an example
@@ -66,6 +73,29 @@ class Decoder(nn.Module):
         logits = self.out(self.dropout(combined))
         logits[:, 0] = float("-inf")  # <pad> is never a prediction
         return logits, (h, read), weights
+
+    def _decoding_step(self, x, h, prev_read, context, context_mask, context_t):
+        """:meth:`step` as a decode loop runs it (eval mode, C transposed): the same kernels
+        on the same operands, called without the modules' call machinery, and <pad>'s -inf
+        carried by the output bias (-inf + a finite logit is -inf; every other logit is its
+        own sum, so the logits are those of the written-out step, bit for bit). A decode
+        makes ~15 steps an answer, each a dozen small operations whose own cost is most of
+        their time."""
+        cell = self.cell
+        h = torch.gru_cell(torch.cat([x, prev_read], dim=-1), h, cell.weight_ih,
+                           cell.weight_hh, cell.bias_ih, cell.bias_hh)
+        n = context.shape[0]                # (n, B / n, h) queries: B / n rows an example
+        scores = torch.bmm(F.linear(h, self.attn.weight).view(n, -1, h.shape[-1]), context_t)
+        scores = scores.masked_fill(~context_mask.unsqueeze(1), float("-inf"))
+        weights = torch.softmax(scores, dim=-1)
+        read = torch.bmm(weights, context).view(h.shape)
+        combined = torch.tanh(F.linear(torch.cat([h, read], dim=-1), self.combine.weight,
+                                       self.combine.bias))
+        out_bias = self.products.get("pad-masked output bias", (self.out.bias,),
+                                     lambda: self.out.bias.index_fill(
+                                         0, _PAD.to(self.out.bias.device), float("-inf")))
+        logits = F.linear(combined, self.out.weight, out_bias)
+        return logits, (h, read), weights.view(h.shape[0], -1)
 
     def forward(self, x0, inputs, state, context, context_mask, sample=None):
         """Teacher-forced logits (B, L, n_behaviors): ``x0`` (B, h) is the first input, ``inputs``
