@@ -30,22 +30,43 @@ def allowed_rows(maps, frontiers, vocabs, step: int, require_room: bool = False,
     """Per walk (a map and its frontier), a row of booleans over the behavior vocabulary.
     ``eos_any_step``: <eos> at the first step too (Zang et al.'s masking, decoder
     ``masked-zang``)."""
-    beh, eos = vocabs.behaviors, vocabs.eos
-    rows = []
-    for m, frontier in zip(maps, frontiers):
-        row = _executable_row(m, frontier, beh)
-        if (step > 0 or eos_any_step or not any(row)) and (not require_room or in_room(frontier, m)):
-            row = row.copy()
-            row[eos] = True
-        rows.append(row)
-    return rows
+    return [row.tolist() for row in _rows(maps, frontiers, vocabs, step, require_room,
+                                          eos_any_step)]
 
 
 def allowed_mask(maps, frontiers, vocabs, step: int, device=None,
                  require_room: bool = False, eos_any_step: bool = False) -> torch.Tensor:
     """(walks, n_behaviors) bool tensor of :func:`allowed_rows`."""
-    return torch.tensor(allowed_rows(maps, frontiers, vocabs, step, require_room, eos_any_step),
-                        dtype=torch.bool, device=device).reshape(len(maps), len(vocabs.behaviors))
+    rows = _rows(maps, frontiers, vocabs, step, require_room, eos_any_step)
+    if not rows:
+        return torch.zeros(0, len(vocabs.behaviors), dtype=torch.bool, device=device)
+    mask = torch.stack(rows)
+    return mask if device is None else mask.to(device)
+
+
+def _rows(maps, frontiers, vocabs, step: int, require_room: bool, eos_any_step: bool
+          ) -> list[torch.Tensor]:
+    """:func:`allowed_rows` as bool tensors, each kept with its map (the caller must not
+    change them): a decode asks at every step for the same few frontiers of one map."""
+    beh, eos = vocabs.behaviors, vocabs.eos
+    rows = []
+    m_before = per_frontier = None
+    for m, frontier in zip(maps, frontiers):
+        if m is not m_before:      # a batch's walks come map by map: one lookup each
+            m_before = m
+            per_frontier = _ROWS.get_or_make(beh, _rows_of_maps).get_or_make(m, lambda m: {})
+        executable = _executable_row(per_frontier, m, frontier, beh)
+        end = bool((step > 0 or eos_any_step or not any(executable))
+                   and (not require_room or in_room(frontier, m)))
+        key = (frontier, end)
+        row = per_frontier.get(key)
+        if row is None:
+            if end:
+                executable = executable.copy()
+                executable[eos] = True
+            row = per_frontier[key] = torch.tensor(executable, dtype=torch.bool)
+        rows.append(row)
+    return rows
 
 
 @dataclass(frozen=True)
@@ -61,14 +82,15 @@ class MapMask:
                             self.eos_any_step)
 
 
-def _executable_row(m, frontier, beh) -> list[bool]:
-    """Memoised per (behavior vocabulary, map, frontier): decoding revisits the same few
-    frontiers, and a service the same maps (the caller copies a row before changing it). A row
-    holds ids of ``beh``, so each vocabulary has its own rows."""
-    per_frontier = _ROWS.get_or_make(beh, _rows_of_maps).get_or_make(m, lambda m: {})
+def _executable_row(per_frontier: dict, m, frontier, beh) -> list[bool]:
+    """Memoised per (behavior vocabulary, map, frontier) in ``per_frontier`` (the map's rows,
+    made by :func:`_rows_of_maps`): decoding revisits the same few frontiers, and a service
+    the same maps (the caller copies a row before changing it). A row holds ids of ``beh``,
+    so each vocabulary has its own rows. Beside a frontier's row, the dict keeps its final
+    rows as tensors, keyed (frontier, whether <eos> is allowed) (:func:`_rows`)."""
     row = per_frontier.get(frontier)
     if row is None:
-        if len(per_frontier) >= MAX_ROWS_PER_MAP:   # a bound for the budget below
+        if len(per_frontier) >= 3 * MAX_ROWS_PER_MAP:   # a bound for the budget below
             per_frontier.clear()
         row = [False] * len(beh)
         for b in m.allowed_behaviors(frontier):
@@ -85,6 +107,8 @@ def _rows_of_maps(_) -> IdentityCache:
 
 
 MAX_ROWS_PER_MAP = 20_000   # frontiers a decode visits: a few per step and hypothesis
-ROW_BYTES = 500             # a frontier (frozenset) and its row (a list of booleans), about
+# a frontier (frozenset), its row (a list of booleans) and its final rows (two small bool
+# tensors), about
+ROW_BYTES = 1000
 # behavior vocabulary -> map -> {frontier: executable row}; a handful of vocabularies at most
 _ROWS = IdentityCache(maxsize=16)
