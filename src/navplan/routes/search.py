@@ -17,7 +17,7 @@ from ..maps.route import route_to
 from .reader import read_route
 from .score import Fit, ranked_walks
 from .sketch import Sketch
-from .walks import corridor_view, enumerate_walks
+from .walks import corridor_view, walks_from
 
 MAX_TURNS = 3            # turns and hall crossings a walk may make (gold within: 99.9% of dev)
 CANDIDATES = 5           # the cheapest walks handed on to the reranker
@@ -66,7 +66,7 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     if view is None or (start not in view.exits and start not in view.stops):
         return None
     sketch = read_route(instruction, m, start)
-    walks = enumerate_walks(view, start, max_turns=MAX_TURNS)
+    walks = walks_from(view, start, max_turns=MAX_TURNS)
     if closed is not None:
         walks = [w for w in walks if closed.walk(start, w.behaviors).executable]
     ranked = ranked_walks(sketch, walks, view)

@@ -16,6 +16,7 @@ is the model's alone.
 """
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from ..domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS)
@@ -138,6 +139,26 @@ class Walk:
     def turns(self) -> list[tuple[int, str]]:
         """(run index, behavior) of each turn or hall crossing, in order."""
         return [(i, r.exit) for i, r in enumerate(self.runs) if r.exit in TURN_BEHAVIORS]
+
+
+# walks kept per map (with its view), over its starts: at most this many walks in all, so a
+# big map's thousands of walks from each of many starts are not all kept
+KEPT_WALKS = MAX_WALKS
+
+
+def walks_from(view: CorridorView, start: str, max_turns: int = 3) -> tuple[Walk, ...]:
+    """:func:`enumerate_walks` from ``start``, kept with ``view`` (a map's, made once per map):
+    a map's requests from one start share its walks, and only the words' fit differs. Shared:
+    the caller must not change them."""
+    kept = view.__dict__.setdefault("_walks", OrderedDict())
+    key = (start, max_turns)
+    walks = kept.get(key)
+    if walks is None:
+        walks = tuple(enumerate_walks(view, start, max_turns))
+        kept[key] = walks      # the least recently listed start goes first (one store: atomic)
+        while len(kept) > 1 and sum(map(len, kept.values())) > KEPT_WALKS:
+            kept.pop(next(iter(kept)), None)
+    return walks
 
 
 def enumerate_walks(view: CorridorView, start: str, max_turns: int = 3,
