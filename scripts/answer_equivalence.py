@@ -5,6 +5,11 @@ a sample of the dataset's dev split, and the count of answers that differ (the a
     python scripts/answer_equivalence.py                  # every floors item, 500 dataset dev
     python scripts/answer_equivalence.py --dev 0 --every 8
 
+Two versions of the code, before and after a change (the same rule of what must be equal):
+
+    PYTHONPATH=OLD/src python scripts/answer_equivalence.py --dev 100000 --write old.jsonl
+    python scripts/answer_equivalence.py --dev 100000 --against old.jsonl
+
 Plans, alternatives (their plans, ends and words), clarify and every other field must be
 equal; the numbers (confidence, step_confidence, log_prob, the alternatives' probability and
 log_prob) within a tolerance: the loop reads each candidate in another batch than the
@@ -25,9 +30,10 @@ NUMBERS = ("confidence", "step_confidence", "log_prob")
 
 
 def differences(new, old) -> list[str]:
-    """What differs between two answers (Results) of the same request, field by field."""
+    """What differs between two answers (Results, or their to_dict()) of the same request,
+    field by field."""
     out = []
-    a, b = new.to_dict(), old.to_dict()
+    a, b = (x if isinstance(x, dict) else x.to_dict() for x in (new, old))
     for key in a:
         if key in NUMBERS or key == "alternatives":
             continue
@@ -53,9 +59,10 @@ def largest_gaps(pairs) -> dict:
     """The largest difference of each number over (new, old) answer pairs."""
     gaps = {key: 0.0 for key in (*NUMBERS, "alternative probability", "alternative log_prob")}
     for a, b in pairs:
+        a, b = (x if isinstance(x, dict) else x.to_dict() for x in (a, b))
         for key in NUMBERS:
-            gaps[key] = max(gaps[key], abs(getattr(a, key) - getattr(b, key)))
-        for x, y in zip(a.alternatives, b.alternatives):
+            gaps[key] = max(gaps[key], abs(a[key] - b[key]))
+        for x, y in zip(a["alternatives"], b["alternatives"]):
             gaps["alternative probability"] = max(gaps["alternative probability"],
                                                   abs(x["probability"] - y["probability"]))
             gaps["alternative log_prob"] = max(gaps["alternative log_prob"],
@@ -85,7 +92,13 @@ def main(argv=None) -> int:
     ap.add_argument("--dev", type=int, default=500, help="dataset dev instructions (0: none)")
     ap.add_argument("--data", default=None, help="the dataset's directory (NAVPLAN_DATA)")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--write", metavar="PATH",
+                    help="write this code's answers (one JSON line a request) and compare nothing")
+    ap.add_argument("--against", metavar="PATH",
+                    help="compare this code's answers with those --write wrote (another version)")
     args = ap.parse_args(argv)
+    if args.write or args.against:
+        return against_written(args)
     from navplan.api import Navigator
     from navplan.errors import NavplanError
     new = Navigator.load(threads=args.threads)
@@ -118,6 +131,50 @@ def main(argv=None) -> int:
     print("largest gaps: " + ", ".join(f"{k} {v:.2e}" for k, v in largest_gaps(pairs).items()))
     print(f"mean CPU time per answer (first visits of a map included): one pass "
           f"{seconds[0] / n * 1e3:.1f} ms, separate passes {seconds[1] / n * 1e3:.1f} ms")
+    return 1 if differ else 0
+
+
+def against_written(args) -> int:
+    """--write: this code's answer to every request (or the reason it refused), one JSON line
+    each; --against: the same answers compared with such a file, request by request."""
+    import json
+    from navplan.api import Navigator
+    from navplan.errors import NavplanError
+    nav = Navigator.load(threads=args.threads)
+    items = requests(args.every, args.dev, args.data, nav.model.config)
+    answers = {}
+    for rid, text, m, start in items:
+        try:
+            answers[rid] = nav.run([nav.prepare(text, m, start)])[0].to_dict()
+        except NavplanError as e:
+            answers[rid] = {"refused": e.message}
+    if args.write:
+        with open(args.write, "w", encoding="utf-8") as f:
+            for rid, a in answers.items():
+                f.write(json.dumps({"id": rid, "answer": a}) + "\n")
+        print(f"{len(answers)} answers written to {args.write}")
+        return 0
+    with open(args.against, encoding="utf-8") as f:
+        old = {d["id"]: d["answer"] for d in map(json.loads, f)}
+    if set(old) != set(answers):
+        print(f"the requests differ: {len(set(old) ^ set(answers))} are in only one")
+        return 1
+    differ, pairs = 0, []
+    for rid, a in answers.items():
+        b = old[rid]
+        if "refused" in a or "refused" in b:
+            found = [] if a == b else ["refused by one only"]
+        else:
+            pairs.append((a, b))
+            found = differences(a, b)
+        if found:
+            differ += 1
+            print(f"{rid}: {', '.join(found)}")
+    floors = sum(not r.startswith("dev-") for r in answers)
+    print(f"{len(answers)} requests ({floors} floors dev, {len(answers) - floors} dataset dev), "
+          f"{len(answers) - len(pairs)} refused by both: {differ} of {len(answers)} differ "
+          f"from {args.against}")
+    print("largest gaps: " + ", ".join(f"{k} {v:.2e}" for k, v in largest_gaps(pairs).items()))
     return 1 if differ else 0
 
 
