@@ -7,6 +7,7 @@ loopback, one torch thread; the figures are the service's (HTTP, JSON, batching)
 one answer's time (`navplan bench translate`).
 
     python scripts/bench_service.py                    # 200 requests a mode
+    python scripts/bench_service.py --against-src OLD/src    # and an older src's server beside it
     python scripts/bench_service.py --requests 50 --out /tmp/service.json
 """
 from __future__ import annotations
@@ -14,6 +15,7 @@ from __future__ import annotations
 import argparse
 import http.client
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -56,52 +58,81 @@ def summary(seconds: list[float]) -> dict:
             "p99_ms": round(q[98], 2), "mean_ms": round(statistics.fmean(ms), 2)}
 
 
+def start_server(src: str | None, model: str | None) -> tuple[subprocess.Popen, int, str]:
+    """`navplan serve` on a free loopback port, one torch thread, from the package in ``src``
+    (None: the one this interpreter imports); (process, port, its log's path)."""
+    port = free_port()
+    cmd = [sys.executable, "-m", "navplan.apps.cli", "serve", "--port", str(port),
+           "--threads", "1", *(["--model", model] if model else [])]
+    env = {**os.environ, **({"PYTHONPATH": src} if src else {})}
+    log = tempfile.NamedTemporaryFile(prefix="bench-service-", suffix=".log", delete=False)
+    return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=log, env=env), port, log.name
+
+
+def wait_ready(proc: subprocess.Popen, port: int, log: str) -> None:
+    deadline = time.monotonic() + 300
+    while True:       # until the server answers
+        try:
+            c = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
+            c.request("GET", "/healthz")
+            if c.getresponse().status == 200:
+                c.close()
+                return
+        except OSError:
+            pass
+        if proc.poll() is not None or time.monotonic() > deadline:
+            raise SystemExit("the server did not start: " + Path(log).read_text()[-2000:])
+        time.sleep(0.2)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--requests", type=int, default=200, help="requests a mode (200)")
     ap.add_argument("--model", help="checkpoint (default: the bundled model)")
+    ap.add_argument("--against-src", default=None,
+                    help="another copy of the package's src: a second server from it, the two "
+                         "taking turns request by request")
     ap.add_argument("--out", default=str(ROOT / "results" / "bench-service.json"))
     args = ap.parse_args(argv)
-    port = free_port()
-    cmd = [sys.executable, "-m", "navplan.apps.cli", "serve", "--port", str(port),
-           "--threads", "1", *(["--model", args.model] if args.model else [])]
-    log = tempfile.NamedTemporaryFile(prefix="bench-service-", suffix=".log", delete=False)
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=log)
+    srcs = {"this checkout": str(ROOT / "src")}
+    if args.against_src:
+        srcs["against"] = str(Path(args.against_src).resolve())
+    servers = {name: start_server(src if args.against_src else None, args.model)
+               for name, src in srcs.items()}
     bodies = requests_of_the_example()
+    times = {name: {"kept_open": [], "fresh_connection": []} for name in servers}
     try:
-        deadline = time.monotonic() + 300
-        while True:       # until the server answers
-            try:
-                c = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
-                c.request("GET", "/healthz")
-                if c.getresponse().status == 200:
-                    c.close()
-                    break
-            except OSError:
-                pass
-            if proc.poll() is not None or time.monotonic() > deadline:
-                raise SystemExit("the server did not start: "
-                                 + Path(log.name).read_text()[-2000:])
-            time.sleep(0.2)
-        kept = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
-        for b in bodies * 4:                                   # warm-up
-            post(kept, b)
-        times = {"kept_open": [], "fresh_connection": []}
-        for i in range(args.requests):                         # the two modes interleaved
+        for proc, port, log in servers.values():
+            wait_ready(proc, port, log)
+        kept = {name: http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+                for name, (_, port, _) in servers.items()}
+        for name in servers:
+            for b in bodies * 4:                               # warm-up
+                post(kept[name], b)
+        for i in range(args.requests):      # the two modes, and the two servers, interleaved
             b = bodies[i % len(bodies)]
-            times["kept_open"].append(post(kept, b))
-            fresh = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
-            times["fresh_connection"].append(post(fresh, b))
-            fresh.close()
-        kept.close()
+            names = list(servers) if i % 2 == 0 else list(servers)[::-1]
+            for name in names:
+                times[name]["kept_open"].append(post(kept[name], b))
+                fresh = http.client.HTTPConnection("127.0.0.1", servers[name][1], timeout=60)
+                times[name]["fresh_connection"].append(post(fresh, b))
+                fresh.close()
+        for c in kept.values():
+            c.close()
     finally:
-        stop(proc)
+        for proc, _, _ in servers.values():
+            stop(proc)
     res = {"command": command_line("python scripts/bench_service.py", argv),
            "commit": git_commit(), "date": utc_now(), "machine": machine_info(),
            "server": "navplan serve --threads 1 (the bundled model, the example floor)",
            "requests": "src/navplan/examples/instructions.txt, in turn, default decoder",
-           **{mode: summary(ts) for mode, ts in times.items()}}
-    print(json.dumps({k: res[k] for k in ("kept_open", "fresh_connection")}, indent=1))
+           **{mode: summary(ts) for mode, ts in times["this checkout"].items()}}
+    if args.against_src:
+        res["against_src"] = args.against_src
+        res["against"] = {mode: summary(ts) for mode, ts in times["against"].items()}
+    res["machine_after"] = {"load_avg_1min": machine_info()["load_avg_1min"]}
+    print(json.dumps({k: res[k] for k in ("kept_open", "fresh_connection", "against")
+                      if k in res}, indent=1))
     write_atomic(args.out, json.dumps(res, indent=1) + "\n")
     return 0
 
