@@ -141,7 +141,10 @@ class Ensemble:
         hypotheses' ``walks``, (map, frontier) pairs."""
         where = None
         for m, s in zip(self.models, states):
-            if walks is not None and getattr(m, "location_input", False):
+            if walks is not None and walk is None and not torch.is_grad_enabled() \
+                    and hasattr(m, "embed_walks") and getattr(m, "location_input", False):
+                s.x = m.embed_walks(chosen, s.memory, walks)   # each place's read made once
+            elif walks is not None and getattr(m, "location_input", False):
                 if where is None:   # the same for every member: they read the same batch
                     where = location_weights(walks, s.memory.context.shape[1],
                                              s.memory.context.device) \

@@ -18,7 +18,7 @@ from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs, name_codes
 from ..data.location import (SparseWeights, gold_weights as gold_location_weights,
-                             weights_at as location_weights)
+                             sparse_weights_at, weights_at as location_weights)
 from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
@@ -46,6 +46,9 @@ class Memory:
     # step (the mean of projected rows is the projection of the mean: one product per plan);
     # on a big map a dict of the chunks projected so far (see Translator._location_rows)
     location_rows: torch.Tensor | dict | None = None
+    # decoding: each walk's location read (before the bias), by (context row, frontier), made
+    # once: a decode's walks come back to the same few places step after step
+    location_reads: dict | None = None
 
 
 class Translator(nn.Module):
@@ -341,6 +344,32 @@ class Translator(nn.Module):
             else:   # dense weights: training's teacher forcing
                 x = x + self.location_read(where, memory.context)
         return x
+
+    def embed_walks(self, ids, memory: Memory, walks) -> torch.Tensor:
+        """A decoder's step input (Config.location_input, no walk counters): the behaviors
+        ``ids`` and the location read of ``walks``, (encoded map, frontier) pairs, one per row
+        (rows ``k`` per context row where they share it). Each (context row, frontier)'s read is
+        made once a decode, as the sparse weights' read makes it (:func:`sparse_weights_at`,
+        the same products summed in the same order), and reused at every later step and by
+        every row that stands there."""
+        kept = memory.location_reads
+        if kept is None:
+            kept = memory.location_reads = {}
+        k = len(walks) // memory.context.shape[0]
+        keys = [(j // k, frontier) for j, (_, frontier) in enumerate(walks)]
+        new = {key: m for key, (m, _) in zip(keys, walks) if key not in kept}
+        if new:
+            sparse = sparse_weights_at(((m, f) for (_, f), m in new.items()),
+                                       memory.context.device)
+            rows = torch.tensor([row for row, _ in new], dtype=torch.long,
+                                device=memory.context.device)
+            picked = self._location_rows(memory, rows[sparse.rows], sparse.cols) \
+                * sparse.vals[:, None]
+            read = picked.new_zeros(sparse.n, picked.shape[-1]).index_add_(0, sparse.rows,
+                                                                           picked)
+            kept.update(zip(new, read))
+        read = torch.stack([kept[key] for key in keys])
+        return self.decoder.embed(ids) + read + self.location_proj.bias
 
     def _location_rows(self, memory: Memory, examples: torch.Tensor, cols: torch.Tensor):
         """Rows ``cols`` of examples ``examples`` of C times the location projection, (n, h).
