@@ -148,8 +148,14 @@ def summary(answers: list[dict]) -> dict:
 
 def time_starts(srcs: dict, runs: int) -> dict:
     """Per source: the CPU (user + system) and wall seconds of `navplan translate` as a fresh
-    process, p50 over ``runs`` runs, the sources taking turns."""
+    process, p50 over ``runs`` runs, the sources taking turns. Each source's bytecode is
+    written first, as installing the package writes it (where PYTHONDONTWRITEBYTECODE is
+    set, as on this project's shared machine, every run would otherwise compile the package
+    from source: ~0.2 s no user pays)."""
+    import compileall
     import resource
+    for src in srcs.values():
+        compileall.compile_dir(src, quiet=1)
     got = {name: {"cpu": [], "wall": []} for name in srcs}
     for _ in range(runs):
         for name, src in srcs.items():
