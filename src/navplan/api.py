@@ -47,7 +47,7 @@ from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
 from .maps.closures import CLOSURE_HELP, Closures, parse_closures
-from .maps.graph import declared_kinds, node_aliases, node_name, node_parts
+from .maps.graph import map_node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to, shortest_plan
 from .paths import BUNDLED_MODEL
@@ -298,7 +298,7 @@ class Navigator:
         if unknown and self.vocabs.alias_names:
             # read as free known ids of their kind (the names match by kind and number), so
             # only a name left without one is a cost
-            aliases = node_aliases(nodes, self.vocabs.nodes, declared_kinds(m))
+            aliases = map_node_aliases(m, self.vocabs.nodes)
             unknown = [p for p in unknown if p not in aliases]
         # A place the model reads as <unk> matters to an answer only where its plan goes by
         # it or its words name it (unknown_names_warning, after decoding); map check lists

@@ -14,7 +14,7 @@ import torch
 from ..cache import IdentityCache
 from ..gcpause import gc_paused
 from ..domain import BEHAVIORS
-from ..maps.graph import Map, declared_kinds, node_aliases, node_parts
+from ..maps.graph import Map, map_node_aliases, node_parts
 from .dataset import Example, example_graph
 from .landmarks import landmark_key
 from .names import (LANDMARK_WORD, N_TRIPLET_CODES, OTHER_WORD, landmark_mentions, name_index,
@@ -127,8 +127,7 @@ class MapEncoding:
     """A map's triplets as index tensors; cached per map object so each is built once."""
 
     def __init__(self, m: Map, vocabs: Vocabs):
-        aliases = node_aliases(m.nodes, vocabs.nodes, declared_kinds(m)) \
-            if vocabs.alias_names else {}
+        aliases = map_node_aliases(m, vocabs.nodes) if vocabs.alias_names else {}
         parts = {n: vocabs.nodes.encode([aliases.get(p, p) for p in node_parts(n)])
                  for n in m.nodes}
         self.node_ids = {n: ids[0] for n, ids in parts.items()}   # a node's own name

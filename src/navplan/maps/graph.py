@@ -306,6 +306,17 @@ def unknown_names_message(unknown: list[str], total: int, known, aliased: bool =
             f"'Names the model knows')")
 
 
+def map_node_aliases(m: Map, known) -> dict[str, str]:
+    """:func:`node_aliases` of ``m``'s nodes and declared kinds for the node vocabulary
+    ``known``, made once per map and vocabulary and kept with the map (maps do not change):
+    a request's checks and the map's index tensors both read them. Shared: not to be changed."""
+    kept = m.__dict__.setdefault("_node_aliases", {})
+    hit = kept.get(id(known))
+    if hit is None or hit[0] is not known:
+        hit = kept[id(known)] = (known, node_aliases(m.nodes, known, declared_kinds(m)))
+    return hit[1]
+
+
 def declared_kinds(m: Map) -> dict[str, str]:
     """The kinds a map's file gives its places: a layout's rooms (``Q-7: kitchen``), a graph
     document's nodes; {} for a bare .graph line. Where an id's prefix says no kind (or another
