@@ -46,9 +46,10 @@ class Memory:
     # step (the mean of projected rows is the projection of the mean: one product per plan);
     # on a big map a dict of the chunks projected so far (see Translator._location_rows)
     location_rows: torch.Tensor | dict | None = None
-    # decoding: each walk's location read (before the bias), by (context row, frontier), made
-    # once: a decode's walks come back to the same few places step after step
-    location_reads: dict | None = None
+    # decoding: each walk's location read (before the bias), made once per (context row,
+    # frontier), as rows of one table: a decode's walks come back to the same few places step
+    # after step. ({(row, frontier): its row of the table}, the table)
+    location_reads: tuple[dict, torch.Tensor] | None = None
 
 
 class Translator(nn.Module):
@@ -352,23 +353,26 @@ class Translator(nn.Module):
         made once a decode, as the sparse weights' read makes it (:func:`sparse_weights_at`,
         the same products summed in the same order), and reused at every later step and by
         every row that stands there."""
-        kept = memory.location_reads
-        if kept is None:
-            kept = memory.location_reads = {}
+        if memory.location_reads is None:
+            memory.location_reads = ({}, memory.context.new_empty(0, memory.context.shape[-1]))
+        where, table = memory.location_reads
         k = len(walks) // memory.context.shape[0]
         keys = [(j // k, frontier) for j, (_, frontier) in enumerate(walks)]
-        new = {key: m for key, (m, _) in zip(keys, walks) if key not in kept}
+        new = {key: m for key, (m, _) in zip(keys, walks) if key not in where}
         if new:
-            sparse = sparse_weights_at(((m, f) for (_, f), m in new.items()),
-                                       memory.context.device)
-            rows = torch.tensor([row for row, _ in new], dtype=torch.long,
-                                device=memory.context.device)
+            device = memory.context.device
+            sparse = sparse_weights_at(((m, f) for (_, f), m in new.items()), device)
+            rows = torch.tensor([row for row, _ in new], dtype=torch.long, device=device)
             picked = self._location_rows(memory, rows[sparse.rows], sparse.cols) \
                 * sparse.vals[:, None]
             read = picked.new_zeros(sparse.n, picked.shape[-1]).index_add_(0, sparse.rows,
                                                                            picked)
-            kept.update(zip(new, read))
-        read = torch.stack([kept[key] for key in keys])
+            first = len(where)
+            where.update((key, first + i) for i, key in enumerate(new))
+            table = torch.cat([table, read])
+            memory.location_reads = (where, table)
+        read = table.index_select(0, torch.tensor([where[key] for key in keys],
+                                                  dtype=torch.long, device=table.device))
         return self.decoder.embed(ids) + read + self.location_proj.bias
 
     def _location_rows(self, memory: Memory, examples: torch.Tensor, cols: torch.Tensor):
