@@ -96,6 +96,8 @@ def main(argv=None) -> int:
                     help="write this code's answers (one JSON line a request) and compare nothing")
     ap.add_argument("--against", metavar="PATH",
                     help="compare this code's answers with those --write wrote (another version)")
+    ap.add_argument("--batch-size", type=int, default=1,
+                    help="with --write/--against: requests answered at once (default 1)")
     args = ap.parse_args(argv)
     if args.write or args.against:
         return against_written(args)
@@ -142,12 +144,20 @@ def against_written(args) -> int:
     from navplan.errors import NavplanError
     nav = Navigator.load(threads=args.threads)
     items = requests(args.every, args.dev, args.data, nav.model.config)
-    answers = {}
+    answers, prepared = {}, []
     for rid, text, m, start in items:
         try:
-            answers[rid] = nav.run([nav.prepare(text, m, start)])[0].to_dict()
+            prepared.append((rid, nav.prepare(text, m, start)))
         except NavplanError as e:
             answers[rid] = {"refused": e.message}
+    # one request at a time (what a user meets), or --batch-size at once (evaluation, batches
+    # of the service)
+    size = args.batch_size
+    for b in range(0, len(prepared), size):
+        chunk = prepared[b:b + size]
+        for (rid, _), r in zip(chunk, nav.run([p for _, p in chunk], batch_size=size)):
+            answers[rid] = r.to_dict()
+    answers = {rid: answers[rid] for rid, *_ in items}
     if args.write:
         with open(args.write, "w", encoding="utf-8") as f:
             for rid, a in answers.items():
