@@ -307,3 +307,105 @@ def test_the_fusions_folded_weights_are_made_once_at_inference_and_again_after_a
         changed, _ = fusion(G, of, U, mask, project=project)
     fresh = nn.functional.linear(fusion(G, of, U, mask)[0], project.weight, project.bias)
     assert torch.allclose(changed, fresh, atol=1e-5) and not torch.allclose(changed, first)
+
+
+def test_the_decode_loops_step_is_the_written_out_step_bit_for_bit():
+    """Decoding, the step calls the kernels directly and carries <pad>'s -inf in the output
+    bias: the same logits, state and weights as the modules' step, to the bit."""
+    from navplan.model.decoder import Decoder
+    torch.manual_seed(0)
+    dec = Decoder(6, 8, dropout=0.0).eval()
+    x, h, read = torch.randn(3, 8), torch.randn(3, 8), torch.randn(3, 8)
+    context = torch.randn(1, 5, 8)     # the rows of one example share its context
+    mask = torch.tensor([[1, 1, 1, 0, 0]], dtype=torch.bool)
+    with torch.inference_mode():
+        logits, (h2, r2), w = dec.step(x, (h, read), context, mask,
+                                       context.transpose(1, 2).contiguous())
+        want_h = dec.cell(torch.cat([x, read], dim=-1), h)
+        scores = torch.bmm(dec.attn(want_h).view(1, 3, 8), context.transpose(1, 2))
+        want_w = torch.softmax(scores.masked_fill(~mask.unsqueeze(1), float("-inf")), dim=-1)
+        want_r = torch.bmm(want_w, context).view(3, 8)
+        want = dec.out(torch.tanh(dec.combine(torch.cat([want_h, want_r], dim=-1))))
+        want[:, 0] = float("-inf")
+    assert torch.equal(h2, want_h) and torch.equal(r2, want_r)
+    assert torch.equal(w, want_w.view(3, 5)) and torch.equal(logits, want)
+
+
+def test_a_cached_maps_own_products_are_made_once_and_change_nothing(glove):
+    """Translating one map whose encoding the cache holds, the graph half of the FC layer and
+    the fusion's queries are kept beside it: the next answer on that map makes neither, and
+    its context is the uncached one to the bit."""
+    from conftest import batch_of, build
+    ds, model = build(glove)
+    model.eval()
+    cache, calls = IdentityCache(), []
+    model.reduce_graph.register_forward_hook(lambda *a: calls.append("reduce_graph"))
+    model.fusion.query.register_forward_hook(lambda *a: calls.append("query"))
+    with torch.inference_mode():
+        batch = batch_of(ds, model, [0], with_targets=False)
+        plain = model.encode(batch)
+        model.encode(batch, graph_cache=cache)
+        calls.clear()
+        again = model.encode(batch, graph_cache=cache)
+    assert calls == []
+    assert torch.equal(again.context, plain.context)
+    assert torch.equal(again.fusion_weights, plain.fusion_weights)
+
+
+def test_a_decodes_location_reads_are_made_once_per_place_and_equal_the_sparse_read(glove):
+    """Translator.embed_walks reads each (context row, frontier) once a decode: the same
+    inputs as the sparse weights' read, to the bit, and no projected row read again for a
+    place already read."""
+    from conftest import build
+    from navplan.data.location import sparse_weights_at
+    from navplan.maps.graph import Map, Triplet
+    _, model = build(glove, location_input=True)
+    model.eval()
+    m = Map([Triplet("O-0", "ool", "C-1 nt O-0 E"), Triplet("C-1 nt O-0 E", "cf", "C-1 nt O-1 E"),
+             Triplet("C-1 nt O-1 E", "iol", "O-1"), Triplet("C-1 nt O-1 E", "cf", "C-1 nt O-2 E")])
+    here, room, both = (frozenset({"C-1 nt O-1 E"}), frozenset({"O-1"}),
+                        frozenset({"O-0", "C-1 nt O-0 E"}))
+    h = model.config.hidden
+
+    class Mem:      # two examples' contexts, two rows (walks) each
+        context = torch.randn(2, 6, h)
+        location_rows = None
+        location_reads = None
+    mem, ids = Mem(), torch.tensor([3, 4, 5, 6])
+    read_rows, made = [], []
+    real = model._location_rows
+    model._location_rows = lambda *a: read_rows.append(len(a[2])) or real(*a)
+    with torch.inference_mode():
+        for walks in ([(m, here), (m, room), (m, both), (m, here)],
+                      [(m, room), (m, here), (m, here), (m, both)],
+                      [(m, both), (m, both), (m, room), (m, here)]):
+            read_rows.clear()
+            got = model.embed_walks(ids, mem, walks)
+            made.append(list(read_rows))
+            want = model.embed_behaviors(ids, None, sparse_weights_at(walks), Mem())
+            assert torch.equal(got, want)
+    # rows read: the first step its four places' (2 + 0 + 2 + 2 triplets leave them); the
+    # second none (the same places); the third the first example's new place only
+    assert made == [[6], [], [2]]
+
+
+def test_a_maps_walks_and_node_aliases_are_made_once():
+    """The route search lists a map's walks from a start once (the same walks as
+    enumerate_walks); a map's node aliases are made once per vocabulary."""
+    from navplan.maps.graph import declared_kinds, map_node_aliases, node_aliases
+    from navplan.paths import EXAMPLES
+    from navplan.request import as_map
+    from navplan.routes.walks import corridor_view, enumerate_walks, walks_from
+    m = as_map(str(EXAMPLES / "floor.json"))
+    view = corridor_view(m)
+    walks = walks_from(view, "O-12")
+    assert walks_from(view, "O-12") is walks
+    assert [w.behaviors for w in walks] == [w.behaviors for w in enumerate_walks(view, "O-12")]
+
+    class Known(list):
+        itos = property(lambda self: list(self))
+    known = Known(["O-1", "C-1"])
+    aliases = map_node_aliases(m, known)
+    assert map_node_aliases(m, known) is aliases
+    assert aliases == node_aliases(m.nodes, known, declared_kinds(m))
+    assert map_node_aliases(m, Known(["O-1"])) is not aliases
