@@ -51,3 +51,20 @@ def test_an_error_inside_ends_the_pause():
     except ValueError:
         pass
     assert gc.isenabled()
+
+
+def test_a_load_for_good_is_built_unwatched_and_then_frozen():
+    """loading_for_good: the collector off inside, back on after, and what the process held
+    then moved out of its sight (gc.freeze); an error inside leaves it on, nothing frozen."""
+    from navplan.gcpause import loading_for_good
+    frozen = gc.get_freeze_count()
+    try:
+        with loading_for_good():
+            raise ValueError("a broken checkpoint")
+    except ValueError:
+        pass
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
+    with loading_for_good():
+        assert not gc.isenabled()
+        kept = [[] for _ in range(1000)]
+    assert gc.isenabled() and gc.get_freeze_count() >= frozen + len(kept)

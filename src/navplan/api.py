@@ -46,6 +46,7 @@ from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
+from .gcpause import loading_for_good
 from .maps.closures import CLOSURE_HELP, Closures, parse_closures
 from .maps.graph import map_node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
@@ -191,14 +192,19 @@ class Navigator:
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
         auto or cuda:N; default cpu, see navplan.devices). ``threads``: torch's thread count
         (navplan.devices.set_threads; None leaves it)."""
-        # checkpoint and devices load torch: only where a model is loaded
-        from .checkpoint import load_checkpoint
-        from .devices import resolve_device, set_threads
-        set_threads(threads)
-        target = resolve_device(device)   # before the load: a missing GPU is said first
-        path = Path(path) if path else default_model_path()
-        model, ckpt = load_checkpoint(path)
-        return cls(model.to(target), ckpt, str(path))
+        # torch's imports and the model's objects, without the collector walking them at
+        # every collection meanwhile and after (navplan.gcpause: 0.4 s of a start, and a
+        # half-second pause every few hundred answers)
+        with loading_for_good():
+            # checkpoint and devices load torch: only where a model is loaded
+            from .checkpoint import load_checkpoint
+            from .devices import resolve_device, set_threads
+            set_threads(threads)
+            target = resolve_device(device)   # before the load: a missing GPU is said first
+            path = Path(path) if path else default_model_path()
+            model, ckpt = load_checkpoint(path)
+            model = model.to(target)
+        return cls(model, ckpt, str(path))
 
     @property
     def device(self):
