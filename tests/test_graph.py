@@ -135,3 +135,15 @@ def test_rebuild_maps_is_deterministic():
 
 def test_behaviors_are_the_twelve():
     assert len(BEHAVIORS) == 12 == len(set(BEHAVIORS))
+
+
+def test_a_frontiers_steps_are_kept_and_the_same():
+    """Map.step keeps a frozenset frontier's steps (a decode takes the same few again and
+    again): the same set a second time, without walking the adjacency again."""
+    from navplan.maps.graph import Map, Triplet
+    m = Map([Triplet("O-0", "ool", "C-1"), Triplet("C-1", "cf", "C-2"),
+             Triplet("C-1", "cf", "C-3")])
+    here = frozenset({"C-1"})
+    assert m.step(here, "cf") == {"C-2", "C-3"} and m.step(["C-1"], "cf") == {"C-2", "C-3"}
+    m._out.clear()            # what is kept answers without the adjacency
+    assert m.step(here, "cf") == {"C-2", "C-3"} and m.step(here, "lt") == frozenset()

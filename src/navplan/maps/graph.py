@@ -66,6 +66,7 @@ class Walk:
 
 
 BYTES_PER_TRIPLET = 2_500   # Map.approx_nbytes
+STEPS_KEPT = 2_048          # a map's steps kept (Map.step), ~0.5 MB at most
 
 
 @dataclass
@@ -82,6 +83,7 @@ class Map:
     _out: dict[str, dict[str, list[str]]] = field(init=False, repr=False)
     _rows: dict[str, list[int]] = field(init=False, repr=False, compare=False)
     _nodes: tuple[str, ...] = field(init=False, repr=False, compare=False)
+    _steps: dict = field(init=False, repr=False, compare=False)   # (frontier, behavior) -> step
 
     def __post_init__(self):
         out: dict[str, dict[str, list[str]]] = defaultdict(dict)
@@ -102,6 +104,7 @@ class Map:
             seen.setdefault(t.src)
             seen.setdefault(t.dst)
         self._nodes = tuple(seen)
+        self._steps = {}
 
     @property
     def nodes(self) -> list[str]:
@@ -130,10 +133,22 @@ class Map:
         return allowed
 
     def step(self, frontier: Iterable[str], behavior: str) -> frozenset[str]:
+        # a frozenset frontier's steps are kept (a few hundred an answer): a decode's walks
+        # take the same few steps again and again, row after row
+        key = (frontier, behavior) if isinstance(frontier, frozenset) else None
+        if key is not None:
+            known = self._steps.get(key)
+            if known is not None:
+                return known
         nxt: set[str] = set()
         for n in frontier:
             nxt.update(self.outgoing(n).get(behavior, ()))
-        return frozenset(nxt)
+        out = frozenset(nxt)
+        if key is not None:
+            if len(self._steps) >= STEPS_KEPT:
+                self._steps.clear()
+            self._steps[key] = out       # one store: atomic for two threads
+        return out
 
     def walk(self, start: str, behaviors: Sequence[str]) -> Walk:
         frontier = frozenset([start])
