@@ -141,9 +141,10 @@ class Walk:
         return [(i, r.exit) for i, r in enumerate(self.runs) if r.exit in TURN_BEHAVIORS]
 
 
-# walks kept per map (with its view), over its starts: at most this many walks in all, so a
-# big map's thousands of walks from each of many starts are not all kept
-KEPT_WALKS = MAX_WALKS
+# walks kept per map (with its view), over its starts: at most this many in all, so a big
+# map's thousands of walks from each of many starts are not all kept (a floor's start has
+# tens; a start with more than this is listed again at each request)
+KEPT_WALKS = 5_000
 
 
 def walks_from(view: CorridorView, start: str, max_turns: int = 3) -> tuple[Walk, ...]:
@@ -155,9 +156,10 @@ def walks_from(view: CorridorView, start: str, max_turns: int = 3) -> tuple[Walk
     walks = kept.get(key)
     if walks is None:
         walks = tuple(enumerate_walks(view, start, max_turns))
-        kept[key] = walks      # the least recently listed start goes first (one store: atomic)
-        while len(kept) > 1 and sum(map(len, kept.values())) > KEPT_WALKS:
-            kept.pop(next(iter(kept)), None)
+        if len(walks) <= KEPT_WALKS:
+            kept[key] = walks  # the least recently listed start goes first (one store: atomic)
+            while sum(map(len, kept.values())) > KEPT_WALKS:
+                kept.pop(next(iter(kept)), None)
     return walks
 
 
