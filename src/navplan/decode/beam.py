@@ -81,19 +81,19 @@ class BeamSearch:
             [Hypothesis([], frozenset([s]), 0.0, WalkCount())] + [_DEAD] * (K - 1)
             for s in batch.start_nodes]
         self.finished: list[list[Finished]] = [[] for _ in batch.maps]
+        self.slot_maps = [m for m in batch.maps for _ in range(K)]   # each slot's map
 
     def advance(self, logp: torch.Tensor, step: int, read: torch.Tensor | None = None):
         B, K, V = len(self.batch), self.width, len(self.vocabs.behaviors)
         maps, hyps, device = self.batch.maps, self.hyps, self.device
         logp = logp.view(B, K, V)
-        base = torch.tensor([[h.log_prob for h in hyps[i]] for i in range(B)],  # -inf: no hyp
-                            device=device)
+        base = torch.tensor([h.log_prob for hs in hyps for h in hs],   # -inf: no hypothesis
+                            device=device).view(B, K, 1)
         # every slot's row in one tensor: an empty slot's (its frontier empty) allows what
         # it may, but its base of -inf leaves it no extension
-        mask = self.mask.allowed([m for m in maps for _ in range(K)],
-                                 [h.frontier for hs in hyps for h in hs], self.vocabs, step,
-                                 device).view(B, K, V)
-        total = (base.unsqueeze(-1) + logp).masked_fill(~mask, -math.inf).view(B, K * V)
+        mask = self.mask.allowed(self.slot_maps, [h.frontier for hs in hyps for h in hs],
+                                 self.vocabs, step, device).view(B, K, V)
+        total = (base + logp).masked_fill_(~mask, -math.inf).view(B, K * V)
         # Take 2K so that K live hypotheses survive even if many candidates end here.
         top_lp, top_idx = total.topk(min(2 * K, K * V), dim=-1)
         # filled as lists, then made a tensor once (a tensor's item assignment costs more)
@@ -137,8 +137,8 @@ class BeamSearch:
             any_live |= bool(kept)
         if not any_live:
             return None
-        return (torch.tensor(origin, dtype=torch.long, device=device),
-                torch.tensor(chosen, dtype=torch.long, device=device))
+        fed = torch.tensor([origin, chosen], dtype=torch.long, device=device)  # one tensor
+        return fed[0], fed[1]
 
     def walk_counters(self):
         if not self.counting:

@@ -118,6 +118,8 @@ class CandidateSearch:
 
     def _part(self, x, k):
         o, w = self.offsets[k], self.widths[k]
+        if self.B == 1:       # one example (a user's request): its rows are a slice
+            return x[o:o + w]
         return x.view(self.B, self.width, -1)[:, o:o + w].reshape(self.B * w, -1)
 
     def advance(self, logp, step: int, read=None):
