@@ -409,3 +409,17 @@ def test_a_maps_walks_and_node_aliases_are_made_once():
     assert map_node_aliases(m, known) is aliases
     assert aliases == node_aliases(m.nodes, known, declared_kinds(m))
     assert map_node_aliases(m, Known(["O-1"])) is not aliases
+
+
+def test_one_unpadded_sequence_takes_the_short_path_with_the_same_values():
+    """BiGRU on one sequence without padding (a request's instruction, a map's triplets)
+    flips it instead of gathering by lengths: the padded path's values, to the bit."""
+    torch.manual_seed(0)
+    gru = BiGRU(5, 7).eval()
+    x, lens = torch.randn(1, 6, 5), torch.tensor([6])
+    with torch.inference_mode():
+        out, final = gru(x, lens)
+        fwd, _ = gru.forward_gru(x)
+        bwd = reverse_padded(gru.backward_gru(reverse_padded(x, lens))[0], lens)
+    assert torch.equal(out, torch.cat([fwd, bwd], dim=-1))
+    assert torch.equal(final, torch.cat([fwd[:, -1], bwd[:, 0]], dim=-1))

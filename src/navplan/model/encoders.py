@@ -111,6 +111,8 @@ class BiGRU(nn.Module):
         return out[inverse], torch.cat([fwd_final, bwd_final], dim=-1)[inverse]
 
     def _run(self, x, lens, total_length):
+        if x.shape[0] == 1 and int(lens[0]) == x.shape[1]:
+            return self._run_one(x, total_length)
         fwd, _ = self.forward_gru(x)
         bwd, _ = self.backward_gru(reverse_padded(x, lens))
         bwd = reverse_padded(bwd, lens)
@@ -122,6 +124,20 @@ class BiGRU(nn.Module):
         last = (lens - 1).clamp(min=0)[:, None, None].expand(-1, 1, fwd.shape[-1])
         final = torch.cat([fwd.gather(1, last).squeeze(1), bwd[:, 0]], dim=-1)
         return out, final
+
+
+    def _run_one(self, x, total_length):
+        """:meth:`_run` of one sequence without padding (a request's instruction, a map's
+        triplets): reversing it within its length is flipping it, every step is valid and its
+        last is the forward direction's final state, so the same values without the index
+        tensors a padded batch needs."""
+        fwd, _ = self.forward_gru(x)
+        bwd, _ = self.backward_gru(x.flip(1))
+        bwd = bwd.flip(1)
+        out = torch.cat([fwd, bwd], dim=-1)
+        if total_length > x.shape[1]:
+            out = nn.functional.pad(out, (0, 0, 0, total_length - x.shape[1]))
+        return out, torch.cat([fwd[:, -1], bwd[:, 0]], dim=-1)
 
 
 class InstructionEncoder(nn.Module):
