@@ -9,8 +9,8 @@ reference counting; cycles left meanwhile are collected once the pause ends.
 
 Importing torch builds ~260,000 objects, none of them garbage, and the collector ran ~370
 times meanwhile: 0.4 s of the 1.5-2 s the import takes here. Kept for the life of the process,
-those objects were then walked again by every full collection: half a second, once every
-few hundred answers, inside whichever answer met it. :func:`loading_for_good` pauses the
+those objects were then walked again by every full collection (with a dataset's maps beside
+them, half a second once every few hundred answers), inside whichever answer met it. :func:`loading_for_good` pauses the
 collector for such a load and then freezes what the process holds (``gc.freeze``): the
 collector leaves it alone from then on.
 """
