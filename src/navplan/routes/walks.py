@@ -16,6 +16,7 @@ is the model's alone.
 """
 from __future__ import annotations
 
+import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
 
@@ -145,6 +146,7 @@ class Walk:
 # map's thousands of walks from each of many starts are not all kept (a floor's start has
 # tens; a start with more than this is listed again at each request)
 KEPT_WALKS = 5_000
+_KEEPING = threading.Lock()
 
 
 def walks_from(view: CorridorView, start: str, max_turns: int = 3) -> tuple[Walk, ...]:
@@ -157,9 +159,10 @@ def walks_from(view: CorridorView, start: str, max_turns: int = 3) -> tuple[Walk
     if walks is None:
         walks = tuple(enumerate_walks(view, start, max_turns))
         if len(walks) <= KEPT_WALKS:
-            kept[key] = walks  # the least recently listed start goes first (one store: atomic)
-            while sum(map(len, kept.values())) > KEPT_WALKS:
-                kept.pop(next(iter(kept)), None)
+            with _KEEPING:     # a lookup is one atomic get; storing walks the entries
+                kept[key] = walks      # the least recently listed start goes first
+                while sum(map(len, kept.values())) > KEPT_WALKS:
+                    kept.popitem(last=False)
     return walks
 
 
