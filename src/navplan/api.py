@@ -38,7 +38,7 @@ from typing import Any, Sequence
 from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
                            check_alternatives, other_candidates, weigh, weigh_reranked)
 from .answer import Result, answer_types, attention_dict, plan_json
-from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
+from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, MAP_CHECKS_BYTES, IdentityCache
 from .calibration import Calibration
 from .config import DEFAULT_DECODER, ROUTES
 from .data.names import name_index, node_places
@@ -175,7 +175,7 @@ class Navigator:
         self._graph_cache = IdentityCache(max_bytes=GRAPH_CACHE_BYTES)
         self._batch_cache = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
         # per map, the names of its nodes the model does not know (prepare's warnings)
-        self._unknown_names = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
+        self._unknown_names = IdentityCache(max_bytes=MAP_CHECKS_BYTES)
         # the routes decoder's candidates and scores from one decode loop; False: the separate
         # passes it replaced (decode.routes_decode), which tests/test_answer_equivalence.py
         # compares it with

@@ -27,14 +27,19 @@ from typing import Any, Callable
 DEFAULT_MAXSIZE = 1024   # objects: a service's working set of maps, ~100 train maps, a batch's
 
 # The byte budgets of the caches that live as long as a service or a ROS node: each Navigator's
-# (the service has two, one a lane) graph encodings and index tensors, and the map mask's rows
-# (one for the process). Weighed by approx_bytes, which errs high (a 24,000-room map weighs
-# ~158 MB and holds ~72 MB): together at most 2 x (512 + 256) + 256 MiB = 1.75 GiB weighed.
+# (the service has two, one a lane) graph encodings, the products kept beside them (the FC
+# layer's graph half and the fusion's queries of a map, model.translator: half the graph
+# cache's budget), index tensors and the names of a map's nodes the model does not know (the
+# request's checks), and the map mask's rows (one for the process). Weighed by approx_bytes,
+# which errs high (a 24,000-room map weighs ~158 MB and holds ~72 MB): together at most
+# 2 x (512 + 256 + 256 + 64) + 256 MiB = 2.4 GiB weighed; a map each of them weighs is one map
+# in memory.
 # Each is big enough for the maps a service registers (a 5,000-room floor: ~65 MB of graph
 # encoding and map), so those stay cached beside a stream of inline maps.
 GRAPH_CACHE_BYTES = 512 << 20
 BATCH_CACHE_BYTES = 256 << 20
 MASK_ROWS_BYTES = 256 << 20
+MAP_CHECKS_BYTES = 64 << 20
 
 
 class IdentityCache:

@@ -197,8 +197,9 @@ class Translator(nn.Module):
                 or batch.triplet_lens.tolist() != [G_maps.shape[1]]:
             return None
         # kept with the cache that holds the encoding, so both live and go together
-        kept = cache.__dict__.setdefault("map_products", IdentityCache(maxsize=cache.maxsize,
-                                                                       max_bytes=cache.max_bytes))
+        kept = cache.__dict__.setdefault("map_products", IdentityCache(
+            maxsize=cache.maxsize, max_bytes=None if cache.max_bytes is None
+            else cache.max_bytes // 2))
 
         def make(_):
             base = G_maps if named is None else G_maps + named[1][0]
