@@ -39,7 +39,7 @@ from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES,
                            check_alternatives, other_candidates, weigh, weigh_reranked)
 from .across_storeys import building_route, translate_across
 from .answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
-from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, IdentityCache
+from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, MAP_CHECKS_BYTES, IdentityCache
 from .calibration import Calibration
 from .config import DEFAULT_DECODER, ROUTES
 from .data.names import name_index, node_places
@@ -47,9 +47,10 @@ from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
 from .domain import ROOM_KINDS
 from .errors import NavplanError
+from .gcpause import loading_for_good
 from .maps.building import Building
 from .maps.closures import CLOSURE_HELP, Closures, parse_closures
-from .maps.graph import declared_kinds, node_aliases, node_name, node_parts
+from .maps.graph import map_node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to, shortest_plan
 from .paths import BUNDLED_MODEL
@@ -175,6 +176,8 @@ class Navigator:
         # tensors.
         self._graph_cache = IdentityCache(max_bytes=GRAPH_CACHE_BYTES)
         self._batch_cache = IdentityCache(max_bytes=BATCH_CACHE_BYTES)
+        # per map, the names of its nodes the model does not know (prepare's warnings)
+        self._unknown_names = IdentityCache(max_bytes=MAP_CHECKS_BYTES)
         # the routes decoder's candidates and scores from one decode loop; False: the separate
         # passes it replaced (decode.routes_decode), which tests/test_answer_equivalence.py
         # compares it with
@@ -191,14 +194,19 @@ class Navigator:
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
         auto or cuda:N; default cpu, see navplan.devices). ``threads``: torch's thread count
         (navplan.devices.set_threads; None leaves it)."""
-        # checkpoint and devices load torch: only where a model is loaded
-        from .checkpoint import load_checkpoint
-        from .devices import resolve_device, set_threads
-        set_threads(threads)
-        target = resolve_device(device)   # before the load: a missing GPU is said first
-        path = Path(path) if path else default_model_path()
-        model, ckpt = load_checkpoint(path)
-        return cls(model.to(target), ckpt, str(path))
+        # torch's imports and the model's objects, without the collector walking them at
+        # every collection meanwhile and after (navplan.gcpause: 0.4 s of a start, and a
+        # half-second pause every few hundred answers)
+        with loading_for_good():
+            # checkpoint and devices load torch: only where a model is loaded
+            from .checkpoint import load_checkpoint
+            from .devices import resolve_device, set_threads
+            set_threads(threads)
+            target = resolve_device(device)   # before the load: a missing GPU is said first
+            path = Path(path) if path else default_model_path()
+            model, ckpt = load_checkpoint(path)
+            model = model.to(target)
+        return cls(model, ckpt, str(path))
 
     @property
     def device(self):
@@ -258,20 +266,7 @@ class Navigator:
                                f"(its nodes: {shown})", token=start)
         closures = parse_closures(closed, m, start)
         warnings = []
-        # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
-        unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
-                                     if p not in self.vocabs.nodes))
-        if unknown and self.vocabs.alias_names:
-            # read as free known ids of their kind (the names match by kind and number), so
-            # only a name left without one is a cost
-            aliases = node_aliases(nodes, self.vocabs.nodes, declared_kinds(m))
-            unknown = [p for p in unknown if p not in aliases]
-        # A place the model reads as <unk> matters to an answer only where its plan goes by
-        # it or its words name it (unknown_names_warning, after decoding); map check lists
-        # every one. Other parts (a heading a coarse model never saw) touch every plan.
-        places = {q for n in nodes for q in node_places(n) if not q.startswith("@")}  # no slot
-        unknown_places = tuple(t for t in unknown if t in places)
-        unknown = [t for t in unknown if t not in places]
+        unknown, unknown_places = self._unknown_names.get_or_make(m, self._names_unknown_in)
         if unknown:
             warnings.append(UNKNOWN_NAMES + ", ".join(shown_token(t) for t in unknown[:10])
                             + (" ..." if len(unknown) > 10 else ""))
@@ -299,6 +294,26 @@ class Navigator:
                           and t not in FUNCTION_WORDS)
         return Prepared(instruction, tokens, m, start, warnings, known, located,
                         unknown_places, closures or None)
+
+    def _names_unknown_in(self, m) -> tuple[list[str], tuple[str, ...]]:
+        """The parts of ``m``'s node names the model reads as <unk>: (those that are no
+        place, which touch every plan; the places, which matter only where a plan goes by one
+        or the words name it). The same for every request on the map: made once per map."""
+        nodes = m.nodes
+        # the encoder reads a node as its parts (C-1 nt O-4 N -> C-1, O-4, N)
+        unknown = list(dict.fromkeys(p for n in nodes for p in node_parts(n)
+                                     if p not in self.vocabs.nodes))
+        if unknown and self.vocabs.alias_names:
+            # read as free known ids of their kind (the names match by kind and number), so
+            # only a name left without one is a cost
+            aliases = map_node_aliases(m, self.vocabs.nodes)
+            unknown = [p for p in unknown if p not in aliases]
+        # A place the model reads as <unk> matters to an answer only where its plan goes by
+        # it or its words name it (unknown_names_warning, after decoding); map check lists
+        # every one. Other parts (a heading a coarse model never saw) touch every plan.
+        places = {q for n in nodes for q in node_places(n) if not q.startswith("@")}  # no slot
+        return ([t for t in unknown if t not in places],
+                tuple(t for t in unknown if t in places))
 
     @staticmethod
     def _unreadable(tokens: list[str]) -> NavplanError:

@@ -16,6 +16,8 @@ is the model's alone.
 """
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from ..domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS)
@@ -138,6 +140,30 @@ class Walk:
     def turns(self) -> list[tuple[int, str]]:
         """(run index, behavior) of each turn or hall crossing, in order."""
         return [(i, r.exit) for i, r in enumerate(self.runs) if r.exit in TURN_BEHAVIORS]
+
+
+# walks kept per map (with its view), over its starts: at most this many in all, so a big
+# map's thousands of walks from each of many starts are not all kept (a floor's start has
+# tens; a start with more than this is listed again at each request)
+KEPT_WALKS = 5_000
+_KEEPING = threading.Lock()
+
+
+def walks_from(view: CorridorView, start: str, max_turns: int = 3) -> tuple[Walk, ...]:
+    """:func:`enumerate_walks` from ``start``, kept with ``view`` (a map's, made once per map):
+    a map's requests from one start share its walks, and only the words' fit differs. Shared:
+    the caller must not change them."""
+    kept = view.__dict__.setdefault("_walks", OrderedDict())
+    key = (start, max_turns)
+    walks = kept.get(key)
+    if walks is None:
+        walks = tuple(enumerate_walks(view, start, max_turns))
+        if len(walks) <= KEPT_WALKS:
+            with _KEEPING:     # a lookup is one atomic get; storing walks the entries
+                kept[key] = walks      # the least recently listed start goes first
+                while sum(map(len, kept.values())) > KEPT_WALKS:
+                    kept.popitem(last=False)
+    return walks
 
 
 def enumerate_walks(view: CorridorView, start: str, max_turns: int = 3,
