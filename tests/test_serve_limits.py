@@ -216,3 +216,25 @@ def test_a_request_past_the_large_lane_budget_is_a_504_and_frees_the_lane(tmp_pa
         r = c.post("/translate", json=body)
         assert r.status_code == 200, r.text
         assert lane.translated == 1
+
+
+def test_a_lone_request_does_not_wait_for_others_to_join_its_batch():
+    """The small lane waited up to its gather time for more requests on every one: a lone
+    client over a kept-open connection paid it each time (5 ms of a 20 ms answer). It waits
+    only while other requests are in flight, and those still share a batch."""
+    log = []
+
+    async def go():
+        b = Batcher(SlowNavigator(log), max_batch=8, large_triplets=50, gather_s=0.5)
+        b.start()
+        t0 = time.monotonic()
+        await b.submit(SimpleNamespace(instruction="one", map=corridor_map(3)), "masked", False)
+        alone = time.monotonic() - t0
+        small = [SimpleNamespace(instruction=f"s{i}", map=corridor_map(3)) for i in range(5)]
+        await asyncio.gather(*(b.submit(s, "masked", False) for s in small))
+        await b.stop()
+        return alone, b.batches
+
+    alone, batches = asyncio.run(go())
+    assert alone < 0.3
+    assert batches <= 3          # the five arriving together were decoded in one or two

@@ -30,6 +30,7 @@ class Batcher:
         self.tasks: list[asyncio.Task] = []
         self.batches = 0
         self.items = 0
+        self.in_flight = 0       # requests submitted and not answered yet
 
     def start(self):
         fork = getattr(self.navigator, "fork", None)
@@ -54,15 +55,21 @@ class Batcher:
         if not self.lanes:
             self.start()
         fut = asyncio.get_running_loop().create_future()
-        await self.lanes[self.lane_of(prepared)].put((prepared, decoder, attention, fut))
-        return await fut
+        self.in_flight += 1
+        try:
+            await self.lanes[self.lane_of(prepared)].put((prepared, decoder, attention, fut))
+            return await fut
+        finally:
+            self.in_flight -= 1
 
     async def _worker(self, queue: asyncio.Queue, navigator, max_batch: int):
         while True:
             first = await queue.get()
             items = [first]
-            # let requests that arrive together join, waiting at most ``gather_s``
-            deadline = asyncio.get_running_loop().time() + self.gather_s
+            # let requests that arrive together join, waiting at most ``gather_s``, and only
+            # while others are in flight: a lone client's every request paid the whole wait
+            wait = self.gather_s if self.in_flight > 1 else 0.0
+            deadline = asyncio.get_running_loop().time() + wait
             while len(items) < max_batch:
                 if not queue.empty():
                     items.append(queue.get_nowait())
