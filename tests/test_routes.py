@@ -529,3 +529,9 @@ def test_right_that_opens_or_tags_what_is_said_is_no_side(floor_maps):
 def test_terse_counts_of_doors_on_a_side(floor_maps):
     s = read_route("out R, pass 2 on L, next L", floor_maps("north-wing"), "O-101")
     assert s.exit == 1 and s.goal.nth == 3 and s.goal.side == 0, s.describe()
+
+
+def test_count_the_doors_after_an_anchor_counts_from_it(floor_maps):
+    s = read_route("Go out and turn right. After the kitchen, count the doors on your left: "
+                   "the second one.", floor_maps("north-wing"), "O-101")
+    assert s.goal.nth == 2 and s.goal.side == 0 and s.goal.relation == "after", s.describe()

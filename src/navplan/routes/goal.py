@@ -167,7 +167,11 @@ def anchor_near(items, idx, texts) -> Anchor | None:
             return it.anchor
         if it.kind in ("turn", "nth", "hall", "exit"):
             break
-    for it in reversed(items[max(0, idx - 3):idx]):
+    # "after the plant, count the doors on your left: the second one": the words that say
+    # what to count stand between the anchor and the count, and are no part of the route
+    before = [it for it in items[:idx] if not (it.kind in ("door", "side") and any(
+        w in ("count", "counting") for w in texts[max(0, it.start - 5):it.start]))]
+    for it in reversed(before[-3:]):
         if it.kind == "relation" and it.relation == "after" and it.anchor is not None:
             return it.anchor
         if it.kind in ("turn", "turn_nth", "hall", "side", "nth", "count"):
