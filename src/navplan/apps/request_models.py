@@ -24,6 +24,9 @@ class StartPose(BaseModel):
     y: float = Field(..., allow_inf_nan=False, description="metres, map frame")
     yaw: float = Field(..., allow_inf_nan=False, description="radians, counter-clockwise "
                                                             "from +x")
+    level: int | None = Field(None, description="the storey the pose is on, on a building of "
+                                                "several storeys (its map frame); left out on "
+                                                "a map of one storey")
 
 
 StartPose.__doc__ = START_POSE.description

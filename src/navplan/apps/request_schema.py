@@ -93,7 +93,8 @@ START = RequestField(
 START_POSE = RequestField(
     "start_pose", Kind.POSE, expected="an object {x, y, yaw}: metres and radians in the map frame",
     description="the robot's pose in the map frame of a layout map, instead of start: the "
-                "start is the room or corridor slot it stands at or faces")
+                "start is the room or corridor slot it stands at or faces; on a building of "
+                "several storeys {x, y, yaw, level}, in the frame of that storey")
 TO = RequestField(
     "to", Kind.TEXT, required=True, max_length=NAME_CHARS,
     expected='a place to route to (a room, a named place, "kitchen")',

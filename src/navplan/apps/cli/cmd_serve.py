@@ -6,7 +6,7 @@ import sys
 
 from ...api import Navigator
 from ...errors import NavplanError
-from ...maps.mapfile import load_map
+from ...maps.mapfile import load_building, load_map
 from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
 from ..http.lane_worker import LARGE_TIMEOUT_S   # no fastapi nor uvicorn there: cheap
 
@@ -79,7 +79,7 @@ def parse_map_args(specs):
         if name in maps:
             raise NavplanError("map name given twice", token=name)
         from ..http.serve import check_map_name   # before the map and the model load
-        maps[check_map_name(name)] = load_map(path)
+        maps[check_map_name(name)] = load_building(path)    # a map, or a building
     return maps
 
 

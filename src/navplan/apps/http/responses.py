@@ -3,7 +3,7 @@ filtering: a plan's answer (:data:`TranslateResponse`, made from the one list of
 and the error bodies of every status (:data:`ERROR_RESPONSES`)."""
 from __future__ import annotations
 
-from typing import Any, Literal, Union
+from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, Field, create_model
 
@@ -49,6 +49,26 @@ class PlacePose(BaseModel):
     yaw: float
 
 
+# On a building of several storeys every pose says its storey: the same shapes with a level.
+# A map of one storey's poses have no level key, so its answers are as they always were.
+LEVEL = Field(..., description="the storey (its level) the pose is on: a building's answers "
+                               "only; x and y are in that storey's map frame")
+
+
+class NodePoseOnStorey(NodePose):
+    level: int = LEVEL
+
+
+class PlacePoseOnStorey(PlacePose):
+    level: int = LEVEL
+
+
+def either(on_storey, plain):
+    """A pose with a level where it has one, else the plain pose (tried in this order, so a
+    building's level is kept and a storey's answer has none)."""
+    return Annotated[Union[on_storey, plain], Field(union_mode="left_to_right")]
+
+
 class Alternative(BaseModel):
     behaviors: list[str]
     end_nodes: list[str]
@@ -68,6 +88,10 @@ class StartPoseAnswer(BaseModel):
     how: Literal["in room", "at slot", "facing slot"]
 
 
+class StartPoseAnswerOnStorey(StartPoseAnswer):
+    level: int = LEVEL
+
+
 def _response_model() -> type[BaseModel]:
     """The answer's schema, built from the one list of answer fields (api.answer_types), so a
     field the Result gains is in the HTTP answer too (FastAPI drops keys its model lacks).
@@ -76,10 +100,16 @@ def _response_model() -> type[BaseModel]:
         "nodes": (list[Union[str, list[str]]],
                   "per step the node, or the sorted candidates where the map is ambiguous"),
         "attention": (Attention | None, "the fusion's attention weights (with attention: true)"),
-        "poses": (list[NodePose] | None,
-                  "per node of the walk its pose in the map frame (layout maps only)"),
+        "behaviors": (list[str], "the plan: the model's behaviors (ool cf iol ...); on a "
+                                 "building of several storeys also link steps KIND:LEVEL "
+                                 "(lift:1: ride the lift to level 1) between the storeys' "
+                                 "segments"),
+        "poses": (list[either(NodePoseOnStorey, NodePose)] | None,
+                  "per node of the walk its pose in the map frame (layout maps only); on a "
+                  "building each with its storey's level"),
         "route": (list[int] | None, "the walk's node ids in the map's Route Server graph"),
-        "places": (list[PlacePose], "the map's named places the walk passes"),
+        "places": (list[either(PlacePoseOnStorey, PlacePose)],
+                   "the map's named places the walk passes (on a building with their level)"),
         "poses_note": (str | None, "why there are no poses, where there are none"),
         "in_words": (str, "the plan in words, step by step (for a person to check it)"),
         "confidence": (float, "the chance that the plan is exactly right, calibrated on dev "
@@ -88,8 +118,9 @@ def _response_model() -> type[BaseModel]:
                                             "plans, the plan first"),
         "clarify": (str | None, "a question to ask where the best two plans are close "
                                 "('Do you mean office 6 or office 7?'), else null"),
-        "start_pose": (StartPoseAnswer | None, "where the start came from a pose: the node it "
-                                               "resolved to and how far"),
+        "start_pose": (either(StartPoseAnswerOnStorey, StartPoseAnswer) | None,
+                       "where the start came from a pose: the node it resolved to and how far "
+                       "(on a building with the pose's level)"),
         "destination": (str | None, "a route's destination as it was read (POST /route)"),
         "guess": (bool, "too few known words say where to go: the plan is mostly the model's "
                         "guess (warnings says which)"),

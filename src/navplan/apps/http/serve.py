@@ -51,9 +51,11 @@ from fastapi.responses import JSONResponse
 from fastapi_offline import FastAPIOffline
 
 from ... import __version__
-from ...api import DEFAULT_ALTERNATIVES, as_map, instruction_tokens, plan_json, route
+from ...api import (DEFAULT_ALTERNATIVES, as_map_or_building, instruction_tokens, plan_json,
+                    route)
 from ...errors import NavplanError
-from ...maps.mapfile import map_from_obj
+from ...maps.building import Building
+from ...maps.mapfile import building_from_obj
 from ..request_models import request_model
 from ..request_schema import ROUTE, TRANSLATE
 from .batcher import LARGE_TRIPLETS, MAX_ATTENTION, Batcher
@@ -90,6 +92,23 @@ def estimated_triplets(doc) -> int:
     return 4 * slots + 5 * doors
 
 
+def start_pose_of(req) -> dict | None:
+    """A request's start pose as the API takes it: {x, y, yaw}, and its ``level`` where given
+    (a building's storey)."""
+    if req.start_pose is None:
+        return None
+    return req.start_pose.model_dump(exclude_none=True)
+
+
+def map_summary(name: str, m) -> dict:
+    """GET /maps's entry of a registered map; a building's adds its storeys' levels."""
+    if isinstance(m, Building):
+        maps = [s.map for s in m.storeys.values()]
+        return {"name": name, "nodes": sum(len(x.nodes) for x in maps),
+                "triplets": sum(len(x.triplets) for x in maps), "levels": sorted(m.storeys)}
+    return {"name": name, "nodes": len(m.nodes), "triplets": len(m.triplets)}
+
+
 def check_map_name(name) -> str:
     """A registered map's name, which the page puts in a URL path (URL-encoded, so any text
     will do) except "." and "..": a browser resolves those away before sending the request."""
@@ -116,7 +135,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     request is a 504 and the process is started again (the in-process lane has no budget: a
     thread cannot be stopped).
     """
-    maps = {check_map_name(name): as_map(m) for name, m in (maps or {}).items()}
+    maps = {check_map_name(name): as_map_or_building(m) for name, m in (maps or {}).items()}
     model_path = getattr(navigator, "path", None)
     lane = None
     if isinstance(model_path, str):
@@ -216,8 +235,7 @@ def add_routes(app: FastAPI, planner: "Planner") -> None:
 
     @app.get("/maps")
     async def list_maps():
-        return {"maps": [{"name": n, "nodes": len(m.nodes), "triplets": len(m.triplets)}
-                         for n, m in sorted(maps.items())]}
+        return {"maps": [map_summary(n, m) for n, m in sorted(maps.items())]}
 
     add_web_routes(app, navigator, maps)
 
@@ -256,7 +274,7 @@ class Planner:
 
     async def translate(self, req):
         nav, stopping = self.navigator, self.stopping
-        pose = req.start_pose.model_dump() if req.start_pose is not None else None
+        pose = start_pose_of(req)
 
         def spec():     # after the request's own checks, as the errors have always come
             return nav.decode_spec(req.decoder, beam=req.beam, alpha=req.alpha,
@@ -264,8 +282,11 @@ class Planner:
         if isinstance(req.map, str):
             if req.map not in self.maps:
                 return self.unknown_map(req.map, "; or send a map object")
-            prepared = nav.prepare(req.instruction, self.maps[req.map], req.start, pose,
-                                   req.decoder, req.closed)
+            m = self.maps[req.map]
+            if isinstance(m, Building):
+                return await self.translate_across(req, m, pose, spec)
+            prepared = nav.prepare(req.instruction, m, req.start, pose, req.decoder,
+                                   req.closed)
         elif self.in_lane(req.map):
             # a big inline map: read and decoded in the lane's own process, off this one's
             # interpreter lock (the instruction is checked here first: no trip for a bad one)
@@ -279,19 +300,34 @@ class Planner:
         else:
 
             def prepare_inline():   # a big map takes a while to check: not on the event loop
-                return nav.prepare(req.instruction, map_from_obj(req.map, source="map"),
-                                   req.start, pose, req.decoder, req.closed)
+                m = building_from_obj(req.map, source="map")
+                if isinstance(m, Building):
+                    return m
+                return nav.prepare(req.instruction, m, req.start, pose, req.decoder,
+                                   req.closed)
             prepared = await unless_stopping(stopping, asyncio.to_thread(prepare_inline))
+            if isinstance(prepared, Building):
+                return await self.translate_across(req, prepared, pose, spec)
         result = await unless_stopping(stopping,
                                        self.batcher.submit(prepared, spec(), req.attention))
         # batches decode with every alternative (the confidence reads them all): list k
         result.alternatives = result.alternatives[:req.alternatives or DEFAULT_ALTERNATIVES]
         return plan_json(prepared.map.name, result)
 
+    async def translate_across(self, req, b: Building, pose, spec):
+        """A translation on a building of several storeys: each part of the words on its
+        storey's map (navplan.across_storeys), in a thread of its own (the parts are decoded
+        one after another, not in the batches)."""
+        def answer():
+            return plan_json(b.name, self.navigator.translate(
+                req.instruction, b, req.start, spec(), req.attention, start_pose=pose,
+                alternatives=req.alternatives or DEFAULT_ALTERNATIVES, closed=req.closed))
+        return await unless_stopping(self.stopping, asyncio.to_thread(answer))
+
     async def route(self, req):
         if isinstance(req.map, str) and req.map not in self.maps:
             return self.unknown_map(req.map)
-        pose = req.start_pose.model_dump() if req.start_pose is not None else None
+        pose = start_pose_of(req)
         if not isinstance(req.map, str) and self.in_lane(req.map):
             # reading a big inline map is seconds of Python: in the lane's process, as for
             # /translate, off this one's interpreter lock
@@ -301,7 +337,7 @@ class Planner:
 
         def plan():
             m = self.maps[req.map] if isinstance(req.map, str) else \
-                map_from_obj(req.map, source="map")
+                building_from_obj(req.map, source="map")
             return plan_json(m.name, route(m, req.to, req.start, start_pose=pose,
                                            closed=req.closed))
         return await unless_stopping(self.stopping, asyncio.to_thread(plan))

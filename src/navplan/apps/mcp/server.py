@@ -19,7 +19,7 @@ from __future__ import annotations
 import io
 import json
 import sys
-from typing import Annotated, Literal
+from typing import Annotated, Literal, Union
 
 import anyio
 from mcp.server import MCPServer
@@ -30,11 +30,15 @@ from mcp.types import INVALID_REQUEST, PARSE_ERROR, ErrorData, JSONRPCError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from ... import __version__
-from ...api import DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types, as_map, plan_json
+from ...across_storeys import plan_answer
+from ...api import (DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types,
+                    as_map_or_building, plan_json)
+from ...answer import ROUTE_DECODER
 from ...config import DEFAULT_DECODER
 from ...describe import plan_in_words
-from ...domain import BEHAVIORS
+from ...domain import BEHAVIORS, LINK_KINDS
 from ...errors import NavplanError
+from ...maps.building import Building
 from ...maps.graph import natural_key, node_name
 from ...maps.mapfile import FORMATS, check_text
 from ...maps.poses import geometry_of
@@ -108,12 +112,16 @@ Instruction = field_type(INSTRUCTION, "the person's instruction")
 Decoder = field_type(DECODER)
 Alternatives = field_type(ALTERNATIVES)
 To = field_type(TO)
-Behavior = Literal[BEHAVIORS]  # type: ignore[valid-type]
+# a behavior, or on a building a link step KIND:LEVEL (lift:1: ride the lift to level 1)
+Behavior = Union[Literal[BEHAVIORS],  # type: ignore[valid-type]
+                 Annotated[str, Field(pattern=rf"^({'|'.join(LINK_KINDS)}):-?[0-9]{{1,3}}$")]]
+Level = Annotated[int | None, Field(description="on a building of several storeys: the storey "
+                                                "(its level); left out on a map of one storey")]
 
 
 def build_server(navigator: Navigator, maps: dict) -> MCPServer:
     """The server around a loaded model and named maps (Map objects or map file paths)."""
-    maps = {name: as_map(m) for name, m in maps.items()}
+    maps = {name: as_map_or_building(m) for name, m in maps.items()}
     server = MCPServer("navplan", version=__version__, log_level="WARNING", instructions=(
         "Translate a person's navigation instruction into a robot's plan on a known map: "
         "call list_places to see a map's rooms, translate for an instruction (ask the person "
@@ -129,6 +137,11 @@ def build_server(navigator: Navigator, maps: dict) -> MCPServer:
     add_plan_tools(server, navigator, the_map)
     add_map_tools(server, navigator, the_map)
     return server
+
+
+def pose_of(start_pose) -> dict | None:
+    """A start pose argument as the API takes it: {x, y, yaw}, with its level where given."""
+    return start_pose.model_dump(exclude_none=True) if start_pose is not None else None
 
 
 def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
@@ -149,7 +162,7 @@ def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
         m = the_map(map)
         try:
             r = navigator.translate(instruction, m, start, decoder,
-                                    start_pose=start_pose.model_dump() if start_pose else None,
+                                    start_pose=pose_of(start_pose),
                                     alternatives=alternatives or DEFAULT_ALTERNATIVES,
                                     closed=closed)
         except NavplanError as e:
@@ -164,18 +177,24 @@ def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
         m = the_map(map)
         try:
             r = navigator.route(m, to, start,
-                                start_pose=start_pose.model_dump() if start_pose else None,
+                                start_pose=pose_of(start_pose),
                                 closed=closed)
         except NavplanError as e:
             raise ToolError(str(e)) from None
         return Answer(**answer_of(map, r))
 
     @server.tool(description="A plan in words (for a person to check), whether it can be done on "
-                             "the map and where it ends.")
+                             "the map and where it ends. On a building of several storeys the "
+                             "plan may hold link steps (lift:1); level: the start's storey where "
+                             "the start is a lift or stairs.")
     def describe_plan(map: MapName, start: Annotated[str, Field(max_length=NAME_CHARS)],
-                      behaviors: Annotated[list[Behavior], Field(max_length=MAX_TOKENS)]
-                      ) -> PlanWords:
+                      behaviors: Annotated[list[Behavior], Field(max_length=MAX_TOKENS)],
+                      level: Level = None) -> PlanWords:
         m = the_map(map)
+        if isinstance(m, Building):
+            return building_plan_words(m, start, list(behaviors), level)
+        if level is not None:
+            raise ToolError(f"map {m.name or map} has one storey: leave level out")
         if start not in m.nodes:
             raise ToolError(str(NavplanError(f"start node is not in map {m.name or map}",
                                              token=start)))
@@ -186,14 +205,34 @@ def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
                          end_room=node_name(ends[0]) if len(ends) == 1 else None)
 
 
+def building_plan_words(b: Building, start: str, steps: list[str], level: int | None
+                        ) -> PlanWords:
+    """describe_plan on a building: the plan walked across storeys; in words as far as it
+    can be walked."""
+    try:
+        if level is not None and level not in b.storeys:
+            raise NavplanError(f"building {b.name or '?'} has no level {level} (its storeys: "
+                               f"{b.describe_storeys()})")
+        walk = b.walk(start, steps, level)
+        walked = steps if walk.executable else steps[:walk.failed_at]
+        said = plan_answer(b, start, walked, instruction="", decoder=ROUTE_DECODER,
+                           confidence=1.0, warnings=[], level=level)
+    except NavplanError as e:
+        raise ToolError(str(e)) from None
+    ends = walk.end_nodes
+    return PlanWords(in_words=said.in_words, executable=walk.executable,
+                     failed_at=walk.failed_at, end_nodes=ends,
+                     end_room=node_name(ends[0]) if len(ends) == 1 else None)
+
 
 def add_map_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
     """list_places and check_map: what a map holds, and what is wrong with a map document."""
 
     @server.tool(description="A map's rooms (with kind and, on a layout map, pose) and its named "
-                             "places: what a person may name as a destination.")
-    def list_places(map: MapName) -> PlacesAnswer:
-        m = the_map(map)
+                             "places: what a person may name as a destination. On a building "
+                             "of several storeys, one storey's (level), poses in its frame.")
+    def list_places(map: MapName, level: Level = None) -> PlacesAnswer:
+        m = storey_of(the_map(map), map, level)
         geo = geometry_of(m)
         rooms = []
         for r, kind in sorted(room_kinds(m).items(), key=lambda kv: natural_key(kv[0])):
@@ -222,6 +261,19 @@ def add_map_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
                                              path=p.path or "", line=p.line, token=p.token)
                                      for p in problems])
 
+
+
+def storey_of(m, name: str, level: int | None):
+    """The map of one storey the map tools read: ``m`` itself, or a building's storey
+    ``level`` (a ToolError where it is missing, or given for a map of one storey)."""
+    if not isinstance(m, Building):
+        if level is not None:
+            raise ToolError(f"map {name} has one storey: leave level out")
+        return m
+    if level not in m.storeys:
+        raise ToolError(f"map {name} is a building of {len(m.storeys)} storeys: give level, one "
+                        f"of {m.describe_storeys()}")
+    return m.storeys[level].map
 
 
 def jsonrpc_problem(line: str) -> tuple[int, str] | None:
