@@ -945,3 +945,89 @@ def test_the_closed_parameter_is_checked_and_plans_the_last_instruction_again(at
     # and opens again: the first answer
     assert node.set_parameters([Parameter("closed", value="")])[0].successful
     assert same(client.answers.get(timeout=TIMEOUT), first)
+
+
+# ------------------------------------------------------------- a building of several storeys
+
+CLINIC = ROOT / "data" / "buildings" / "clinic.map.yaml"
+ACROSS = ("Leave the office and turn left. Take the lift on your left up to the first floor, "
+          "turn right out of it and go into the bathroom, the first door on your left.")
+
+
+@pytest.fixture(scope="module")
+def clinic_ros(ros_env):
+    """The node on the two-storey clinic, in a namespace of its own (its own context)."""
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=ros_env["node"],
+               signal_handler_options=SignalHandlerOptions.NO)
+    node = NavplanNode(map=str(CLINIC), start="O-2", context=ctx, threads=None,
+                       namespace="clinic")
+    client = Client(ctx, prefix="/clinic/navplan")
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    ex.add_node(client.node)
+    spinner = spin_in_thread(ex)
+    client.wait_connected()
+    yield node, client
+    node.stop_worker(timeout=10)
+    ex.shutdown()
+    spinner.join(10)
+    node.close()
+    client.node.destroy_node()
+    rclpy.shutdown(context=ctx)
+
+
+def test_a_building_plans_across_storeys_a_path_a_storey_in_its_frame(clinic_ros, api):
+    node, client = clinic_ros
+    got = client.ask(ACROSS)
+    want = json.loads(json.dumps(plan_json("clinic", api.translate(ACROSS, CLINIC, "O-2"))))
+    assert "error" not in got and same(got, want)
+    assert "lift:1" in got["behaviors"]
+    paths = [client.paths.get(timeout=TIMEOUT), client.paths.get(timeout=TIMEOUT)]
+    goal = client.goals.get(timeout=TIMEOUT)
+    assert [p.header.frame_id for p in paths] == ["map_level0", "map_level1"]
+    levels = [p["level"] for p in got["poses"]]
+    assert [len(p.poses) for p in paths] == [levels.count(0), levels.count(1)]
+    for ps, pose in zip(paths[0].poses + paths[1].poses, got["poses"]):
+        assert _xyyaw(ps) == pytest.approx((pose["x"], pose["y"], pose["yaw"]), abs=1e-9)
+    assert goal.header.frame_id == "map_level1"
+    assert _xyyaw(goal) == pytest.approx(tuple(got["poses"][-1][k] for k in "x y yaw".split()),
+                                         abs=1e-9)
+    # the scene: each storey's map and segment in its frame, its own namespaces
+    wait_for(lambda: any(mk.ns == "level1/plan_path" for mk in client.markers[-1].markers),
+             "the plan's markers")
+    by_ns = {mk.ns: mk for mk in client.markers[-1].markers}
+    assert by_ns["level0/map_nodes"].header.frame_id == "map_level0"
+    assert by_ns["level1/plan_path"].header.frame_id == "map_level1"
+    assert by_ns["level1/plan_text"].text == "oor cf iol"
+
+
+def test_a_building_takes_the_start_pose_in_its_storeys_frame(clinic_ros, api):
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    from navplan.api import route
+    node, client = clinic_ros
+    lift = next(p for p in route(CLINIC, "O-14", "O-1").poses
+                if p["node"] == "lift-A" and p["level"] == 1)
+    pose = {k: lift[k] for k in ("x", "y", "yaw")}
+    got = client.ask(json.dumps({"to": "O-14", "start_pose": {**pose, "level": 1}}))
+    assert got["start"] == "lift-A" and got["behaviors"] == ["ool", "cf", "cf", "iol"]
+    assert "says its storey" in client.ask(json.dumps({"to": "O-14",
+                                                       "start_pose": pose}))["error"]
+    pub = client.node.create_publisher(PoseWithCovarianceStamped, "/clinic/navplan/initialpose",
+                                       10)
+    wait_for(lambda: pub.get_subscription_count() > 0, "~/initialpose to match")
+    msg = PoseWithCovarianceStamped()
+    msg.header.frame_id = "map"
+    msg.pose.pose.position.x, msg.pose.pose.position.y = pose["x"], pose["y"]
+    msg.pose.pose.orientation.z = math.sin(pose["yaw"] / 2)
+    msg.pose.pose.orientation.w = math.cos(pose["yaw"] / 2)
+    pub.publish(msg)
+    err = client.answers.get(timeout=TIMEOUT)
+    assert "map_level0, map_level1" in err["error"] and "the start is unchanged" in err["error"]
+    msg.header.frame_id = "map_level1"
+    pub.publish(msg)
+    wait_for(lambda: node.get_parameter("start").value == "lift-A", "the pose's start")
+    got = client.ask(json.dumps({"to": "O-14"}))
+    assert got["start_pose"]["level"] == 1 and got["behaviors"] == ["ool", "cf", "cf", "iol"]
+    client.node.destroy_publisher(pub)
+    node.set_parameters([Parameter("start", value="O-2")])

@@ -149,7 +149,7 @@ def field_problem(field: RequestField, value) -> str | None:
     """Why ``value`` may not be ``field``'s, naming the field and the value, or None. Types
     are strict: no "yes" for true, no 1 for true, no "3" for 3."""
     if field.kind == Kind.POSE:
-        return pose_problem(value)
+        return start_pose_problem(value)
     if field.kind == Kind.ANY:
         return None
     bad = f'"{field.name}" must be {field.expected}, not {shown_token(repr(value))}'
@@ -170,6 +170,18 @@ def field_problem(field: RequestField, value) -> str | None:
     if field.item_length is not None and any(len(t) > field.item_length for t in value):
         return f'"{field.name}": a token is over {field.item_length} characters'
     return None
+
+
+def start_pose_problem(pose) -> str | None:
+    """Why ``pose`` is not a start pose {x, y, yaw} with an optional ``level`` (a whole
+    number: its storey, on a building), or None. Whether the map wants a level is the API's
+    to say (a map of one storey refuses one, a building needs one)."""
+    if isinstance(pose, dict) and "level" in pose:
+        level = pose["level"]
+        if isinstance(level, bool) or not isinstance(level, int):
+            return f"start pose level must be a whole number (a storey), not {level!r}"
+        pose = {k: v for k, v in pose.items() if k != "level"}
+    return pose_problem(pose)
 
 
 def unknown_keys(obj: dict, fields) -> str | None:

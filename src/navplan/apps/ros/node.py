@@ -6,7 +6,8 @@ Parameters (declared once, in :mod:`navplan.apps.ros.parameters`, with the ``nav
 flags made from them; the flags set their defaults, ``--ros-args -p name:=value`` overrides):
     model     checkpoint path; "" = the bundled model. Read-only: the model loads once.
     device    where the model runs: cpu | cuda | auto (default cpu). Read-only.
-    map       the map file (.json, .yaml or .graph). Read-only; required.
+    map       the map file (.json, .yaml or .graph), or a building of several storeys
+              (navplan.apps.ros.storeys: a frame a storey). Read-only; required.
     start     the robot's current node, e.g. O-0; "" = unknown. Also set by ``~/start``.
     decoder   one of config.DECODERS: greedy | masked | masked-zang | beam | masked-names | routes
               (default routes).
@@ -92,16 +93,17 @@ from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from visualization_msgs.msg import MarkerArray
 
-from ...api import MAX_ALTERNATIVES, Navigator, as_map, plan_json, route
+from ...api import MAX_ALTERNATIVES, Navigator, as_map_or_building, plan_json, route
 from ...data.tokenize import shown as shown_token
 from ...config import BEAM
 from ...decode.dispatch import BEAM_SETTINGS
 from ...errors import NavplanError
-from ...maps.closures import parse_closures
-from ...maps.poses import geometry_of, locate
-from .markers import node_xy, plan_markers
+from ...maps.building import Building
 from .parameters import PARAMETERS, NodeParameter, beam_parameters, closed_tokens
-from .pose_messages import path_msgs, path_problem, pose_of, yaw_of
+from .markers import node_xy  # noqa: F401  (imported from here: the markers' coordinates)
+from .pose_messages import path_problem, pose_of, yaw_of  # noqa: F401  (and the check)
+from .storeys import (check_closures, has_geometry, markers_of, nodes_of, problem_of,
+                      start_from_pose, storey_paths, xy_of)
 from .request_message import Request, error_json, parse_request
 
 NODE_NAME = "navplan"
@@ -158,8 +160,8 @@ class NavplanNode(Node):
         # a big map and the model take seconds: say what is being loaded
         self.get_logger().info(f"loading: map {map_path}, model "
                                f"{self.get_parameter('model').value or 'bundled'}")
-        self.map = as_map(map_path)
-        self.xy = node_xy(self.map)
+        self.map = as_map_or_building(map_path)     # a map, or a building (storeys.py)
+        self.xy = xy_of(self.map)
         self._check_parameters(PARAMETERS)
         self.navigator = Navigator.load(self.get_parameter("model").value or None,
                                         threads=threads,
@@ -186,6 +188,10 @@ class NavplanNode(Node):
                                      self.get_parameter("pose_topic").value, self._on_pose,
                                      QOS_START)
         self._tf = self._tf_listener(self.get_parameter("tf_base_frame").value)
+        if self._tf is not None and isinstance(self.map, Building):
+            raise NavplanError("tf_base_frame on a building of several storeys: not yet (which "
+                               "storey's frame to look up?); publish the pose on pose_topic in "
+                               "its storey's frame instead")
 
         self.translated = 0
         self._jobs: queue.Queue[_Job | None] = queue.Queue()
@@ -197,10 +203,10 @@ class NavplanNode(Node):
         self._publish_markers(None)
         self.get_logger().info(
             f"ready: model {self.navigator.path}, map {self.map.name or map_path} "
-            f"({len(self.map.nodes)} nodes), start {self.get_parameter('start').value or '-'}; "
+            f"({len(nodes_of(self.map))} nodes), start {self.get_parameter('start').value or '-'}; "
             f"publish on {self.resolve_topic_name('~/instruction')}, answers on "
             f"{self.resolve_topic_name('~/plan')}"
-            + ("" if geometry_of(self.map) is not None else
+            + ("" if has_geometry(self.map) else
                " (a graph map without geometry: ~/path and ~/goal stay silent)"))
 
     # -------------------------------------------------------------- parameters, ~/start
@@ -226,14 +232,15 @@ class NavplanNode(Node):
                 raise NavplanError(problem)
 
     def _problem(self, name: str, value) -> str | None:
-        if name == "start" and value and value not in self.map.nodes:
-            shown = ", ".join(shown_token(n) for n in self.map.nodes[:12]) + \
-                (" ..." if len(self.map.nodes) > 12 else "")
+        nodes = nodes_of(self.map)
+        if name == "start" and value and value not in nodes:
+            shown = ", ".join(shown_token(n) for n in nodes[:12]) + \
+                (" ..." if len(nodes) > 12 else "")
             return (f"start node {value!r} is not in map {shown_token(str(self.map.name or '?'))} "
                     f"(its nodes: {shown})")
         if name == "closed":
             try:
-                parse_closures(closed_tokens(value), self.map)
+                check_closures(self.map, closed_tokens(value))
             except NavplanError as e:
                 return f"parameter closed: {e}"
             return None
@@ -284,14 +291,9 @@ class NavplanNode(Node):
         stands at or faces; a pose off the map, or in another frame, gets an error on ~/plan
         and the start stays."""
         pose = pose_of(msg.pose.pose)
-        frame = self.get_parameter("frame_id").value
-        if msg.header.frame_id and msg.header.frame_id != frame:
-            self._publish_answer({"error": f"the pose is in frame {msg.header.frame_id!r}, not "
-                                           f"{frame!r} (the map's frame_id): the start is "
-                                           f"unchanged", "start_pose": pose})
-            return
         try:
-            node = locate(self.map, pose)["node"]
+            node, pose = start_from_pose(self.map, pose, msg.header.frame_id,
+                                         self.get_parameter("frame_id").value)
         except NavplanError as e:
             self._publish_answer({"error": f"{e} (the start is unchanged: "
                                            f"{self.get_parameter('start').value or '-'})",
@@ -377,6 +379,7 @@ class NavplanNode(Node):
         """Answers in the order the instructions came, and the last plan (for the markers)."""
         answers: list[dict | None] = [None] * len(jobs)
         groups: dict[str, list] = {}
+        last = None
         for i, job in enumerate(jobs):
             req = None
             try:
@@ -389,13 +392,19 @@ class NavplanNode(Node):
                         closed=job.closed))
                     self._route_answered(answers[i], req)
                     continue
+                if isinstance(self.map, Building):    # each part on its storey, one by one
+                    last = self.navigator.translate(
+                        req.instruction, self.map, req.start, job.decoder,
+                        start_pose=req.start_pose, alternatives=MAX_ALTERNATIVES,
+                        closed=job.closed)
+                    answers[i] = self._answered(req, last)
+                    continue
                 prepared = self.navigator.prepare(req.instruction, self.map, req.start,
                                                   req.start_pose, job.decoder, job.closed)
             except NavplanError as e:
                 answers[i] = error_json(str(e), job.data, req, job.start)
                 continue
             groups.setdefault(job.decoder, []).append((i, req, prepared))
-        last = None
         for decoder, group in groups.items():
             try:
                 results = self.navigator.run([g[2] for g in group], decoder,
@@ -407,25 +416,30 @@ class NavplanNode(Node):
                     answers[i] = error_json(f"translation failed: {e}", jobs[i].data, req)
                 continue
             for (i, req, _), r in zip(group, results):
-                # decoded with every alternative (the confidence reads them all): list k
-                k = req.alternatives if req.has_k else self.get_parameter("alternatives").value
-                r.alternatives = r.alternatives[:k]
-                answers[i] = plan_json(self.map.name, r)
-                problem = path_problem(self.map, answers[i])
-                if problem is None and r.guess and \
-                        not self.get_parameter("publish_guesses").value:
-                    problem = ("too few known words say where to go, so the plan is mostly a "
-                               "guess (set publish_guesses to send such plans)")
-                if problem is not None and r.poses is not None:
-                    answers[i]["error"] = f"not sent on ~/path and ~/goal: {problem}"
-                if req.has_id:
-                    answers[i]["id"] = req.id
+                answers[i] = self._answered(req, r)
                 last = r
-            self.translated += len(group)
         return answers, last
 
+    def _answered(self, req: Request, r) -> dict:
+        """The answer on ~/plan of a translation, with why it does not go out on ~/path and
+        ~/goal where it must not."""
+        # decoded with every alternative (the confidence reads them all): list k
+        k = req.alternatives if req.has_k else self.get_parameter("alternatives").value
+        r.alternatives = r.alternatives[:k]
+        answer = plan_json(self.map.name, r)
+        problem = problem_of(self.map, answer)
+        if problem is None and r.guess and not self.get_parameter("publish_guesses").value:
+            problem = ("too few known words say where to go, so the plan is mostly a guess "
+                       "(set publish_guesses to send such plans)")
+        if problem is not None and r.poses is not None:
+            answer["error"] = f"not sent on ~/path and ~/goal: {problem}"
+        if req.has_id:
+            answer["id"] = req.id
+        self.translated += 1
+        return answer
+
     def _route_answered(self, answer: dict, req: Request) -> None:
-        problem = path_problem(self.map, answer)
+        problem = problem_of(self.map, answer)
         if problem is not None and answer.get("poses") is not None:
             answer["error"] = f"not sent on ~/path and ~/goal: {problem}"
         if req.has_id:
@@ -438,14 +452,15 @@ class NavplanNode(Node):
         self.plan_pub.publish(String(data=json.dumps(answer)))
         # checked again right before sending: nothing reaches a robot unchecked
         if answer.get("poses") and "error" not in answer and \
-                path_problem(self.map, answer) is None:
-            path, goal = path_msgs(answer, self.get_parameter("frame_id").value,
-                                   self.get_clock().now().to_msg())
-            self.path_pub.publish(path)
+                problem_of(self.map, answer) is None:
+            paths, goal = storey_paths(self.map, answer, self.get_parameter("frame_id").value,
+                                       self.get_clock().now().to_msg())
+            for path in paths:         # on a building one a storey segment, in turn
+                self.path_pub.publish(path)
             self.goal_pub.publish(goal)
 
     def _publish_markers(self, result) -> None:
-        self.markers_pub.publish(plan_markers(
+        self.markers_pub.publish(markers_of(
             self.map, self.xy, result, frame_id=self.get_parameter("frame_id").value,
             stamp=self.get_clock().now().to_msg()))
 
