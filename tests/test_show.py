@@ -166,3 +166,56 @@ def test_show_api_refuses_a_map_too_big_before_translating(tmp_path, monkeypatch
     nav = Navigator.load(tiny_checkpoint(tmp_path / "m.pt"))
     _, paths, _ = show_mod.show(nav, "go out", m, "O-1", tmp_path / "out", attention=False)
     assert [p.name for p in paths] == ["map.png"]
+
+
+def closed_pixels(path) -> int:
+    """Pixels of the closures' colour (floorplan.CLOSED_COLOR, a dark red: not the plan's)."""
+    im = np.asarray(Image.open(path).convert("RGB"), dtype=int)
+    return int(((im[..., 0] > 100) & (im[..., 0] < 170) & (im[..., 1] < 25)
+                & (im[..., 2] < 25)).sum())
+
+
+def test_closures_are_drawn_where_they_are(tmp_path):
+    """A closed door gets a cross on its room, a closed stretch a hatched bar, a closed node of
+    a graph map a cross; the picture differs there and only there is the closures' colour."""
+    from navplan.apps.draw.floorplan import CLOSED_MARK, Plan, floorplan_figure, layout_of_map
+    from navplan.apps.draw.show import draw_map
+    from navplan.maps.closures import parse_closures
+    m = load_map(EXAMPLES / "floor.json")
+    plan = "oor cf cf cf lt cf iol".split()
+    closed = parse_closures(["O-2", "C-0@4-5"], m)
+    fig = floorplan_figure(layout_of_map(m), m, start="O-0", predicted=plan, closed=closed)
+    marks = [a for a in fig.axes[0].get_children() if a.get_gid() == CLOSED_MARK]
+    where = Plan(layout_of_map(m))
+    crosses = [a for a in marks if hasattr(a, "get_xdata")]
+    assert len(crosses) == 1 and np.nanmean(np.asarray(crosses[0].get_xdata(), float)) == \
+        pytest.approx(where.room("O-2")[0])
+    assert len(marks) - len(crosses) == 2          # slots 4 and 5 hatched
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+    plain = draw_map(m, tmp_path / "plain.png", start="O-0", predicted=plan)
+    shut = draw_map(m, tmp_path / "shut.png", start="O-0", predicted=plan, closed=closed)
+    assert closed_pixels(plain) < 20 < 200 < closed_pixels(shut)
+    # a graph map: a cross on the closed node
+    from navplan.maps.graph import Map
+    g = Map(list(m.triplets), name="bare")          # no layout: drawn as a graph
+    shut = draw_map(g, tmp_path / "g.png", start="O-0", closed=parse_closures(["O-2"], g))
+    assert closed_pixels(draw_map(g, tmp_path / "g0.png", start="O-0")) < 20 < 200 < \
+        closed_pixels(shut)
+
+
+def test_show_closed_draws_the_closures_and_the_plan_around_them(tmp_path, capsys):
+    from navplan.apps.cli import main
+    ck = tiny_checkpoint(tmp_path / "m.pt")
+    argv = ["show", "--model", str(ck), "--map", str(EXAMPLES / "floor.json"), "--start",
+            "O-0", "--no-attention", "go out and turn right"]
+    assert main(argv[:1] + ["--out", str(tmp_path / "a")] + argv[1:]) == 0
+    assert main(argv[:1] + ["--out", str(tmp_path / "b"), "--closed", "O-2,C-0@4"]
+                + argv[1:]) == 0
+    assert closed_pixels(tmp_path / "a" / "map.png") < 20 < 200 < \
+        closed_pixels(tmp_path / "b" / "map.png")
+    capsys.readouterr()
+    assert main(argv[:1] + ["--out", str(tmp_path / "c"), "--closed", "C-0@99"]
+                + argv[1:]) == 2
+    assert "slot 99 is outside corridor C-0" in capsys.readouterr().err
+    assert not (tmp_path / "c").exists()

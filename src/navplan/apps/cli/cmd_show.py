@@ -8,11 +8,12 @@ import sys
 from ...api import Navigator, instruction_tokens
 from ...config import DECODERS, DEFAULT_DECODER
 from ...errors import NavplanError
-from ...maps.building import Building
+from ...maps.building import Building, building_closures
+from ...maps.closures import parse_closures
 from ...maps.mapfile import load_building
 from ..draw.show import check_drawable, show, show_building
 from .cmd_translate import format_result
-from .common import add_bundled_model_arg, add_device_arg, empty_dir, threads_int
+from .common import add_bundled_model_arg, add_closed_arg, add_device_arg, empty_dir, threads_int
 
 
 def register(sub) -> None:
@@ -33,6 +34,7 @@ def register(sub) -> None:
                         "same names (map.png, attention*.png, attention.json)")
     p.add_argument("--no-attention", action="store_true",
                    help="draw the map only: no attention pictures or data")
+    add_closed_arg(p)       # drawn on the map: a cross on a door, a hatched corridor stretch
     p.add_argument("--threads", type=threads_int, default=1)
     add_device_arg(p)
     p.set_defaults(func=run)
@@ -46,10 +48,12 @@ def run(args) -> int:
     # a map too big to draw is refused now, not after minutes of translating, and before
     # the output folder is made
     check_drawable(m, args.map, args.start)
+    parse_closures(args.closed, m, args.start)      # a bad token before the model loads
     empty_dir(args.out, "--out", args.force)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     r, paths, notes = show(nav, args.instruction, m, args.start, args.out, gold=args.gold,
-                           decoder=args.decoder, attention=not args.no_attention)
+                           decoder=args.decoder, attention=not args.no_attention,
+                           closed=args.closed)
     print(format_result(r))
     for p in paths:
         print(f"wrote {p}")
@@ -66,10 +70,11 @@ def _show_building(args, b: Building) -> int:
     if args.gold is not None:
         raise NavplanError("--gold draws a plan of one storey; a building's pictures show "
                            "the answer's plan only")
+    building_closures(b, args.closed, None)          # a bad token before the model loads
     empty_dir(args.out, "--out", args.force)
     nav = Navigator.load(args.model, threads=args.threads, device=args.device)
     r, paths, _ = show_building(nav, args.instruction, b, args.start, args.out,
-                                decoder=args.decoder)
+                                decoder=args.decoder, closed=args.closed)
     print(format_result(r))
     for p in paths:
         print(f"wrote {p}")

@@ -22,6 +22,7 @@ ARROWS = {0: "↑", 1: "←", 2: "↓", 3: "→"}
 # a colour per room kind, in ROOM_KINDS order: office, room, kitchen, bathroom, lab
 KIND_COLORS = dict(zip(ROOM_KINDS, ("#a6cee3", "#b2df8a", "#fdbf6f", "#cab2d6", "#ffff99")))
 PRED_COLOR, GOLD_COLOR, START_COLOR = "#d62728", "#1f77b4", "#2ca02c"
+CLOSED_COLOR = "#8b0000"     # a closure: darker than the plan's red, so the two never blend
 # Drawing units: a slot is SLOT apart, so that the rooms of a corridor and those of one leaving
 # it at a right angle do not overlap (a room box reaches DOOR_OFFSET + 0.25 from its corridor).
 SLOT = 1.5
@@ -173,6 +174,7 @@ def _mark(ax, plan, node, p, text, color, font):
 # The texts' gid, what the overlap check reads: a room's (or hall's) name, a step's label;
 # and the plan's arrows'.
 ROOM_LABEL, STEP_LABEL, PATH_ARROW = "room-label", "step-label", "path-arrow"
+CLOSED_MARK = "closed-mark"     # the artists that draw a closure
 # Room and hall names are drawn above the path's arrows (zorder 6), each on a halo of its own
 # background, so that a path crossing a hall or ending in a room leaves the name readable.
 NAME_Z, HALL_COLOR = 6.5, "#cfcfcf"
@@ -259,13 +261,15 @@ def names_under_path(fig) -> list[str]:
 
 
 def draw_floorplan(doc, m, out_path, *, start=None, predicted=None, gold=None,
-                   title: str = "") -> Path:
-    """Draw the layout document ``doc`` (with its position graph ``m``) and the paths."""
+                   title: str = "", closed=None) -> Path:
+    """Draw the layout document ``doc`` (with its position graph ``m``) and the paths;
+    ``closed``: the request's closures (maps.closures.Closures), drawn where they are."""
     return save_figure(floorplan_figure(doc, m, start=start, predicted=predicted, gold=gold,
-                                        title=title), out_path)
+                                        title=title, closed=closed), out_path)
 
 
-def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: str = ""):
+def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: str = "",
+                     closed=None):
     """:func:`draw_floorplan`'s figure, laid out, before it is written."""
     import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
@@ -286,7 +290,7 @@ def floorplan_figure(doc, m, *, start=None, predicted=None, gold=None, title: st
     _draw_junctions(ax, plan, lay, font)
     room_boxes = _draw_doors(ax, plan, doc, font)
     _draw_places(ax, plan, doc, font)
-    handles = []
+    handles = _draw_closures(ax, plan, closed)
     labels: list = []           # (from, to, text, colour) of the steps to label, placed last
 
     def draw_path(behaviors, color, lane, lw, label):
@@ -401,6 +405,51 @@ def _draw_doors(ax, plan, doc, font) -> list[tuple[float, float, float, float]]:
     return room_boxes
 
 
+def closure_shapes(plan, closures) -> dict:
+    """Where a request's closures (maps.closures.Closures) are drawn, in drawing units:
+    ``crosses``, the centres of a cross each (a closed door's room, a link's too, or a closed
+    hall) and ``stretches``, the four corners of each closed corridor slot's part of its bar.
+    The pictures and the page draw the same shapes."""
+    slots: set[tuple[str, int]] = set()
+    crosses: list[tuple[float, float]] = []
+    for c in (closures.items if closures else ()):
+        crosses += [plan.room(n) for n in sorted(c.nodes) if n in plan.doors]
+        slots |= {plan.where[n][:2] for n in c.nodes if n in plan.where}
+        if not c.nodes:           # a hall: no node is closed, its crossings are
+            ends = {plan.where[n][:2] for step in c.steps for n in (step[0], step[2])
+                    if n in plan.where}
+            pts = [plan.slot(cor, s) for cor, s in sorted(ends)]
+            crosses += [(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts))]
+    stretches = []
+    for cor, s in sorted(slots):
+        (x, y), (dx, dy) = plan.slot(cor, s), UNIT[plan.doc.layout.corridors[cor].direction]
+        half, nx, ny = SLOT / 2, -dy * BAR, dx * BAR
+        stretches.append([(x - half * dx + nx, y - half * dy + ny),
+                          (x - half * dx - nx, y - half * dy - ny),
+                          (x + half * dx - nx, y + half * dy - ny),
+                          (x + half * dx + nx, y + half * dy + ny)])
+    return {"crosses": crosses, "stretches": stretches}
+
+
+def _draw_closures(ax, plan, closures) -> list:
+    """What a request closes, over the map (:func:`closure_shapes`): a cross on a closed door
+    or hall, a hatched stretch over closed corridor slots; the legend's entry, or []."""
+    if not closures:
+        return []
+    from matplotlib.patches import Patch, Polygon   # matplotlib only where a picture is drawn
+    shapes = closure_shapes(plan, closures)
+    for corners in shapes["stretches"]:
+        ax.add_patch(Polygon(corners, closed=True, fc="none", ec=CLOSED_COLOR, hatch="xxx",
+                             lw=1.2, zorder=5, gid=CLOSED_MARK))
+    r = BOX[1] / 2 + 0.05
+    for x, y in shapes["crosses"]:
+        ax.plot([x - r, x + r, None, x - r, x + r], [y - r, y + r, None, y + r, y - r],
+                color=CLOSED_COLOR, lw=2.5, zorder=NAME_Z + 0.5, gid=CLOSED_MARK,
+                solid_capstyle="round")
+    return [Patch(fc="none", ec=CLOSED_COLOR, hatch="xxx",
+                  label="closed: " + ", ".join(c.token for c in closures.items)[:60])]
+
+
 def _draw_places(ax, plan, doc, font) -> None:
     """Named places: a star at their pose (a room's at its door, inside), the name beside it."""
     for name in doc.places:
@@ -434,4 +483,4 @@ def layout_of_map(m):
     return geo.doc if geo is not None else None
 
 
-__all__ = ["draw_floorplan", "layout_of_map", "Plan"]
+__all__ = ["closure_shapes", "draw_floorplan", "layout_of_map", "Plan"]

@@ -23,11 +23,14 @@ from ...config import DEFAULT_DECODER
 from ...domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
 from ...errors import NavplanError
 from ...files import staged_folder, write_atomic
+from ...maps.building import building_closures
+from ...maps.closures import Closures, parse_closures
 from ...maps.graph import natural_key
 from ...maps.position import is_position
 from . import floorplan
 from ...progress import steps_bar
-from .floorplan import GOLD_COLOR, PRED_COLOR, draw_floorplan, layout_of_map, save_figure
+from .floorplan import (CLOSED_COLOR, CLOSED_MARK, GOLD_COLOR, PRED_COLOR, draw_floorplan,
+                        layout_of_map, save_figure)
 
 # The floor plan's room colours, plus the places a node-and-edge drawing also shows as nodes.
 KIND_COLORS = {**floorplan.KIND_COLORS, "corridor": "#dddddd", "hall": "#bbbbbb",
@@ -103,11 +106,14 @@ def _runs(steps: list[tuple[int, str]]) -> str:
     return "\n".join(", ".join(parts[i:i + 4]) for i in range(0, len(parts), 4))
 
 
-def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str = "") -> Path:
+def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str = "",
+             closed=None) -> Path:
+    """The map with the paths; ``closed``: the request's closures (maps.closures.Closures),
+    drawn where they are (on a graph map, a cross on each closed node)."""
     doc = layout_of_map(m)
     if doc is not None:
         return draw_floorplan(doc, m, out_path, start=start, predicted=predicted, gold=gold,
-                              title=title)
+                              title=title, closed=closed)
     import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
@@ -170,6 +176,13 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
                    edgecolors=ec, linewidths=lw, zorder=4)
         ax.text(x, y, v, fontsize=10, ha="center", va="center", zorder=6,
                 fontweight="bold" if v == start else "normal")
+    shut = sorted({n for c in (closed.items if closed else ()) for n in c.nodes if n in pos})
+    for v in shut:
+        ax.scatter([pos[v][0]], [pos[v][1]], s=1400, marker="x", c=CLOSED_COLOR,
+                   linewidths=3, zorder=7, gid=CLOSED_MARK)
+    if shut:
+        handles.append(Line2D([0], [0], color=CLOSED_COLOR, marker="x", lw=0,
+                              label=f"closed: {', '.join(shut)}"[:60]))
     if start is not None and start in pos:
         x, y = pos[start]
         ax.text(x, y + 0.04, "start", fontsize=9, ha="center", va="bottom", color="#222222")
@@ -278,12 +291,14 @@ def check_drawable(m, source: str | None = None, start: str | None = None) -> No
 
 
 def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
-         decoder: str = DEFAULT_DECODER, attention: bool = True) -> tuple:
+         decoder: str = DEFAULT_DECODER, attention: bool = True, closed=None) -> tuple:
     """Translate and draw: (result, [written paths], [notes on what was not drawn and why]):
     the map; with ``attention``, a heat map per head of the plan's steps and every weight as
-    JSON. ``gold``: behaviors (list or a string). A map of more than MAX_DRAWN_ROOMS rooms is
-    refused at once (:func:`check_drawable`)."""
+    JSON. ``gold``: behaviors (list or a string); ``closed``: closure tokens the plan avoids,
+    drawn on the map. A map of more than MAX_DRAWN_ROOMS rooms is refused at once
+    (:func:`check_drawable`)."""
     check_drawable(m)
+    closures = parse_closures(closed, as_map(m), start)     # a bad token before translating
     if isinstance(gold, str):
         gold = gold.split()
     if gold is not None:
@@ -296,13 +311,14 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
     # place (a full disk halfway leaves out_dir as it was, not a map without its attention).
     with steps_bar(3 if attention else 2, "show") as bar, staged_folder(out_dir) as stage:
         bar.set_postfix_str("translating")
-        r = navigator.translate(instruction, m, start, decoder=decoder, attention=attention)
+        r = navigator.translate(instruction, m, start, decoder=decoder, attention=attention,
+                                closed=closed)
         bar.update()
         mp = as_map(m)
         title = f"{instruction!r} from {start}"
         bar.set_postfix_str("drawing the map")
         paths = [draw_map(mp, stage / "map.png", start=start, predicted=r.behaviors,
-                          gold=gold, title=title)]
+                          gold=gold, title=title, closed=closures)]
         bar.update()
         if attention:
             bar.set_postfix_str("attention")
@@ -317,14 +333,16 @@ def show(navigator, instruction: str, m, start: str, out_dir, gold=None,
 
 
 def show_building(navigator, instruction: str, b, start: str, out_dir,
-                  decoder: str = DEFAULT_DECODER) -> tuple:
+                  decoder: str = DEFAULT_DECODER, closed=None) -> tuple:
     """:func:`show` on a building of several storeys (navplan.maps.building): the answer
     across storeys and one picture a storey, ``map-level<L>.png``, each with the plan's
-    segments on that storey (its start where the plan enters it, the link). No attention:
-    each part of the words was read on its own storey's map."""
+    segments on that storey (its start where the plan enters it, the link) and the closures
+    on it (a closed link on every storey it serves). No attention: each part of the words was
+    read on its own storey's map."""
     out_dir = Path(out_dir)
+    shut = storey_closures(b, closed)
     with staged_folder(out_dir) as stage:
-        r = navigator.translate(instruction, b, start, decoder=decoder)
+        r = navigator.translate(instruction, b, start, decoder=decoder, closed=closed)
         walked = b.segments(start, r.behaviors) if r.executable else []
         paths = []
         for level, storey in b.storeys.items():
@@ -334,5 +352,23 @@ def show_building(navigator, instruction: str, b, start: str, out_dir,
                 seg_start, behaviors = mine[-1]
             title = f"{storey.name} (level {level}): {instruction!r} from {start}"
             paths.append(draw_map(storey.map, stage / f"map-level{level}.png",
-                                  start=seg_start, predicted=behaviors, title=title))
+                                  start=seg_start, predicted=behaviors, title=title,
+                                  closed=shut.get(level)))
     return r, [out_dir / p.name for p in paths], []
+
+
+def storey_closures(b, closed) -> dict:
+    """Per level, the closures to draw on that storey (maps.closures.Closures): those read on
+    it, and each closed link as the room it is there."""
+    read = building_closures(b, closed)
+    if read is None:
+        return {}
+    out = {}
+    for level, storey in b.storeys.items():
+        items = list(read.per_level[level].items) if level in read.per_level else []
+        links = [lk for lk in sorted(read.links) if level in b.links[lk].at]
+        if links:
+            items += parse_closures(links, storey.map).items
+        if items:
+            out[level] = Closures(tuple(items), storey.map)
+    return out
