@@ -195,6 +195,28 @@ def test_examples_are_the_bundled_ones_on_the_registered_floor(client):
     assert {e["map"] for e in ex} == {"floor"}
 
 
+def test_closures_are_marked_where_the_pictures_draw_them(client, floor):
+    """POST /maps/closures: the shapes the floor-plan pictures draw for the same closures
+    (floorplan.closure_shapes), in the drawing's units; on a graph map the closed nodes."""
+    import yaml
+
+    from navplan.apps.draw.floorplan import Plan, closure_shapes, layout_of_map
+    from navplan.maps.closures import parse_closures
+    tokens = ["O-2", "C-0@4-5"]
+    r = client.post("/maps/closures", json={"map": "floor", "closed": tokens})
+    assert r.status_code == 200, r.text
+    got = r.json()
+    want = closure_shapes(Plan(layout_of_map(floor)), parse_closures(tokens, floor))
+    assert got["crosses"] == [pytest.approx(list(p), abs=1e-3) for p in want["crosses"]]
+    assert len(got["stretches"]) == 2 and got["nodes"] == []
+    assert [c["what"] for c in got["closures"]] == ["the door of O-2", "C-0, slots 4 to 5"]
+    bad = client.post("/maps/closures", json={"map": "floor", "closed": ["C-0@99"]})
+    assert bad.status_code == 422 and "slot 99 is outside corridor C-0" in bad.json()["detail"]
+    graph = client.post("/maps/closures", json={"map": yaml.safe_load(GOOD_YAML),
+                                                "closed": ["C-0"]}).json()
+    assert graph["nodes"] == ["C-0"] and graph["crosses"] == graph["stretches"] == []
+
+
 # ------------------------------------------------------------------ the page, in Chromium
 
 def walking_checkpoint(path: Path) -> Path:
@@ -747,3 +769,27 @@ def test_the_page_shows_the_other_plans_and_routes_to_a_place(page, server, floo
     box.send_keys("attic")
     assert settle(d, d.find_element(By.ID, "route").click) == "error"
     assert "no place 'attic'" in d.find_element(By.ID, "error").text
+
+
+@browser_only
+def test_the_page_draws_the_closures_and_the_plan_around_them(page, server, tmp_path):
+    """The closed field goes with the request and is drawn: a cross on the closed door, a
+    hatched stretch on the closed slot; the plan is the one POST /translate answers with
+    those closures. A token that names nothing is an error, and nothing is drawn."""
+    from selenium.webdriver.common.by import By
+    d = page
+    box = d.find_element(By.ID, "closed")
+    box.send_keys("O-2, C-0@4")
+    assert translate_in_page(d, "O-0", INSTRUCTION) == "done"
+    assert len(by_css(d, "#closures .closed-cross")) == 1
+    assert len(by_css(d, "#closures .closed-stretch")) == 1
+    a = api_translate(server, instruction=INSTRUCTION, start="O-0", closed=["O-2", "C-0@4"])
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        a["behaviors"]
+    assert "closed: the door of O-2; C-0, slot 4" in d.find_element(By.ID, "legend").text
+    shot(d, tmp_path, "closures")
+    box.clear()
+    box.send_keys("C-0@99")
+    assert settle(d, d.find_element(By.ID, "translate").click) == "error"
+    assert "slot 99 is outside corridor C-0" in d.find_element(By.ID, "error").text
+    assert not by_css(d, "#closures *")

@@ -9,6 +9,9 @@
                                for a map with geometry, else nodes and edges). Checked in a
                                worker process within a time budget (navplan.apps.http.check_worker):
                                422 past it
+    POST /maps/closures        {"map": name | map object, "closed": [tokens]} -> where the
+                               closures are drawn (navplan.apps.draw.floorplan.closure_shapes):
+                               crosses, hatched corridor stretches, closed nodes of a graph map
     GET  /examples             the bundled example instructions (examples/instructions.txt)
     GET  /behaviors            what each behavior means, in words (navplan.domain): the page
                                says it beside each step
@@ -39,11 +42,15 @@ from fastapi.staticfiles import StaticFiles
 from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
 from ...errors import CheckBudgetExceeded, NavplanError
 from ...maps.graph import place_kind
-from ...maps.mapfile import check_text
+from ...maps.building import Building
+from ...maps.closures import parse_closures
+from ...maps.mapfile import check_text, map_from_obj
 from ...maps.problems import Problem, errors_of
 from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
-from ..draw.floorplan import SLOT, Plan, layout_of_map
+from ..draw.floorplan import SLOT, Plan, closure_shapes, layout_of_map
+from ..request_models import request_model
+from ..request_schema import CLOSED, MAP
 from ..instructions import read_examples
 
 
@@ -107,6 +114,29 @@ def map_drawing(m, kinds: dict[str, str] | None = None) -> dict[str, Any]:
               "landmarks": list(t.attributes)} for t in m.triplets]
     return {"name": m.name, "nodes": nodes, "edges": edges,
             "floor": floor_shapes(plan) if plan is not None else None}
+
+
+# The page's closures request: the map and the closures of POST /translate (request_schema)
+ClosuresRequest = request_model("ClosuresRequest", (MAP, CLOSED))
+
+
+def closure_marks(m, tokens) -> dict[str, Any]:
+    """Where the page draws the closures ``tokens`` name on map ``m``, in :func:`node_xy`'s
+    units: {closures: [{token, what}], crosses: [[x, y]], stretches: [[[x, y] x 4]], nodes:
+    [closed nodes of a graph map]}. A token that names nothing is a NavplanError naming it."""
+    closures = parse_closures(tokens, m)
+    plan = floor_plan_of(m)
+    shapes = closure_shapes(plan, closures) if plan is not None else \
+        {"crosses": [], "stretches": []}
+
+    def pt(p):
+        return [round(float(p[0]), 4), round(float(p[1]), 4)]
+    items = closures.items if closures else ()
+    return {"closures": [{"token": c.token, "what": c.what} for c in items],
+            "crosses": [pt(p) for p in shapes["crosses"]],
+            "stretches": [[pt(p) for p in corners] for corners in shapes["stretches"]],
+            "nodes": [] if plan is not None else
+            sorted({n for c in items for n in c.nodes if n in m.nodes})}
 
 
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
@@ -223,6 +253,21 @@ def add_web_routes(app, navigator, maps: dict) -> None:
                 media_type="application/json")
         except CheckBudgetExceeded as e:
             return JSONResponse(status_code=422, content={"detail": str(e)})
+
+    @app.post("/maps/closures", include_in_schema=False)
+    async def closures(req: ClosuresRequest):
+        if isinstance(req.map, str) and req.map not in maps:
+            return JSONResponse(status_code=404, content={
+                "detail": f"no map named {req.map!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
+
+        def marks():
+            m = maps[req.map] if isinstance(req.map, str) else map_from_obj(req.map,
+                                                                            source="map")
+            if isinstance(m, Building):
+                raise NavplanError("the page draws one storey: navplan show --closed draws "
+                                   "a building's closures")
+            return closure_marks(m, req.closed or [])
+        return await asyncio.to_thread(marks)
 
     @app.get("/behaviors", include_in_schema=False)
     async def behaviors():

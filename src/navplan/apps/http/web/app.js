@@ -186,6 +186,7 @@ function drawMap() {
   $("floor").replaceChildren();
   $("edges").replaceChildren();
   $("hall-labels").replaceChildren();
+  $("closures").replaceChildren();
   if (state.floor) drawFloor(d); else drawGraph(d);
   drawNodes(d);
   drawLegend(d);
@@ -621,16 +622,18 @@ async function translate() {
     return;
   }
   const decoder = document.querySelector('input[name="decoder"]:checked').value;
-  const body = {instruction, start: state.start, decoder, attention: true,
-                map: state.map.source === "server" ? state.map.name : state.map.doc};
+  const body = {instruction, start: state.start, decoder, attention: true, map: requestMap()};
   if (decoder === "beam") {
     const settings = beamSettings();
     if (typeof settings === "string") { translationFailed(settings); return; }
     Object.assign(body, settings);
   }
+  const closed = closedTokens();
+  if (closed.length) body.closed = closed;
   setStatus("busy", "Translating…");
   $("translate").disabled = true;
   try {
+    await drawClosures(closed);
     const result = await api("/translate", body);
     showResult(result);
     const n = result.behaviors.length;
@@ -652,11 +655,13 @@ async function routeTo() {
     $("route-to").focus();
     return;
   }
-  const body = {to, start: state.start,
-                map: state.map.source === "server" ? state.map.name : state.map.doc};
+  const body = {to, start: state.start, map: requestMap()};
+  const closed = closedTokens();
+  if (closed.length) body.closed = closed;
   setStatus("busy", "Routing…");
   $("route").disabled = true;
   try {
+    await drawClosures(closed);
     const result = await api("/route", body);
     clearResult();            // a route reads no words: no attention to keep from before
     showResult(result);
@@ -666,6 +671,41 @@ async function routeTo() {
   } finally {
     $("route").disabled = false;
   }
+}
+
+// The map a request names: the server's by name, a loaded file's as its document.
+function requestMap() {
+  return state.map.source === "server" ? state.map.name : state.map.doc;
+}
+
+// The closures the page sends: the field's tokens, split at commas.
+function closedTokens() {
+  return $("closed").value.split(",").map((t) => t.trim()).filter((t) => t);
+}
+
+// What the request closes, drawn over the map where the server's pictures draw it (POST
+// /maps/closures): a cross on a closed door or hall, a hatched stretch over closed corridor
+// slots, a cross on a closed node of a graph map. A token that names nothing is an error.
+async function drawClosures(tokens) {
+  const layer = $("closures");
+  layer.replaceChildren();
+  $("legend").querySelector(".closed-item")?.remove();
+  if (!tokens.length) return;
+  const marks = await api("/maps/closures", {map: requestMap(), closed: tokens});
+  const at = ([x, y]) => [x * U, -y * U];
+  for (const corners of marks.stretches) {
+    svg("polygon", {points: corners.map(at).map((p) => p.join(",")).join(" "),
+                    class: "closed-stretch"}, layer);
+  }
+  const cross = ([x, y], r) => svg("path", {
+    d: `M${x - r},${y - r}L${x + r},${y + r}M${x - r},${y + r}L${x + r},${y - r}`,
+    class: "closed-cross"}, layer);
+  const r = state.floor ? 0.3 * U : R;
+  for (const c of marks.crosses) cross(at(c), r);
+  for (const id of marks.nodes) if (state.pos[id]) cross(state.pos[id], r);
+  const li = html("li", {class: "closed-item"}, null, $("legend"));
+  html("span", {class: "swatch closed-swatch", "aria-hidden": "true"}, null, li);
+  li.append("closed: " + marks.closures.map((c) => c.what).join("; "));
 }
 
 // The beam settings the page sends: what its fields say, or a message saying what is wrong.
