@@ -119,3 +119,22 @@ def test_mcp_tools_answer_across_storeys(nav):
     assert "Take the lift to the first floor." in d.structured_content["in_words"]
     assert {"O-14", "lift-A"} <= {room["id"] for room in p.structured_content["rooms"]}
     assert no_level.is_error and "give level" in no_level.content[0].text
+
+
+@pytest.mark.parametrize("page,section", [("http.md", "### Buildings of several storeys"),
+                                          ("agents.md", "## Buildings of several storeys"),
+                                          ("ros.md", "## Buildings of several storeys")])
+def test_the_worked_examples_print_what_the_docs_show(page, section, capsys, monkeypatch):
+    """Each page's worked example on the clinic: its Python block, run, prints the block after
+    it."""
+    import re
+    if page == "agents.md":
+        pytest.importorskip("mcp")
+    if page == "ros.md":
+        pytest.importorskip("rclpy")
+    text = (ROOT / "docs" / page).read_text(encoding="utf-8")
+    body = text.split(f"\n{section}\n", 1)[1].split("\n## ", 1)[0]
+    (code, shown), = re.findall(r"```python\n(.*?)```\n\n```\n(.*?)```", body, re.S)
+    monkeypatch.chdir(ROOT)
+    exec(compile(code, f"docs/{page}", "exec"), {"__name__": "__doc_example__"})
+    assert capsys.readouterr().out == shown
