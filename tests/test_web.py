@@ -217,6 +217,42 @@ def test_closures_are_marked_where_the_pictures_draw_them(client, floor):
     assert graph["nodes"] == ["C-0"] and graph["crosses"] == graph["stretches"] == []
 
 
+CLINIC = Path(__file__).resolve().parent.parent / "data" / "buildings" / "clinic.map.yaml"
+
+
+def test_a_building_is_drawn_a_storey_at_a_time_and_its_upload_translates(floor,
+                                                                          tmp_path_factory):
+    """A registered building's drawing and an uploaded one's: a drawing a storey; the upload's
+    document routes across storeys as the registered building does; its closures are marked
+    a storey each, a closed link on both."""
+    from fastapi.testclient import TestClient
+
+    from navplan.api import Navigator
+    from navplan.apps.http.serve import create_app
+    from navplan.maps.mapfile import load_building
+    clinic = load_building(CLINIC)
+    nav = Navigator.load(tiny_checkpoint(tmp_path_factory.mktemp("webb") / "tiny.pt"))
+    with TestClient(create_app(nav, {"clinic": CLINIC})) as c:
+        drawing = c.get("/maps/clinic/drawing").json()
+        assert [s["level"] for s in drawing["storeys"]] == [0, 1]
+        for s in drawing["storeys"]:
+            assert sorted(n["id"] for n in s["drawing"]["nodes"]) == \
+                sorted(clinic.storeys[s["level"]].map.nodes)
+        up = c.post("/maps/check", json={"filename": "clinic.map.yaml",
+                                         "text": CLINIC.read_text()}).json()
+        assert up["errors"] == 0 and up["map"] == drawing and "2 storeys" in up["building"]
+        body = {"to": "O-14", "start": "O-1"}
+        assert c.post("/route", json={**body, "map": up["doc"]}).json() == \
+            c.post("/route", json={**body, "map": "clinic"}).json()
+        marks = c.post("/maps/closures", json={"map": up["doc"],
+                                               "closed": ["lift-A", "C-3@5"]}).json()
+        assert sorted(marks["storeys"]) == ["0", "1"]
+        assert len(marks["storeys"]["0"]["crosses"]) == 1          # the lift's door
+        assert len(marks["storeys"]["1"]["crosses"]) == 1 and \
+            len(marks["storeys"]["1"]["stretches"]) == 1
+        assert [m["what"] for m in marks["closures"]] == ["C-3, slot 5", "the lift lift-A"]
+
+
 # ------------------------------------------------------------------ the page, in Chromium
 
 def walking_checkpoint(path: Path) -> Path:
@@ -793,3 +829,43 @@ def test_the_page_draws_the_closures_and_the_plan_around_them(page, server, tmp_
     assert settle(d, d.find_element(By.ID, "translate").click) == "error"
     assert "slot 99 is outside corridor C-0" in d.find_element(By.ID, "error").text
     assert not by_css(d, "#closures *")
+
+
+@browser_only
+def test_the_page_draws_a_building_a_storey_at_a_time_and_routes_across(page, server, tmp_path):
+    """An uploaded building: a storey drawn at a time, the start's first; a route across
+    storeys is the API's, each storey showing its own part of it."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import Select
+
+    from navplan.api import route
+    from navplan.apps.draw.show import path_edges
+    from navplan.maps.mapfile import load_building
+    d = page
+    f = tmp_path / "clinic.map.yaml"
+    f.write_text(CLINIC.read_text())
+    assert settle(d, lambda: d.find_element("id", "map-file").send_keys(str(f))) == "done"
+    clinic = load_building(CLINIC)
+    assert d.find_element(By.ID, "storey-field").is_displayed()
+    nodes = lambda: sorted(g.get_attribute("data-id") for g in by_css(d, "#nodes .node"))  # noqa: E731
+    assert nodes() == sorted(clinic.storeys[0].map.nodes)
+    by_css(d, '#nodes .node[data-id="O-1"]')[0].click()
+    box = d.find_element(By.ID, "route-to")
+    box.clear()
+    box.send_keys("O-14")
+    assert settle(d, d.find_element(By.ID, "route").click) == "done"
+    want = route(clinic, "O-14", "O-1")
+    assert [li.get_attribute("data-behavior") for li in by_css(d, "#behaviors li")] == \
+        want.behaviors
+    assert "crosses storeys" in d.find_element(By.ID, "status").text
+    cut = want.behaviors.index("lift:1")
+
+    def steps_on(level, start, behaviors, first):
+        return sorted((str(s + first), u, b, v) for s, u, b, v in
+                      path_edges(clinic.storeys[level].map, start, behaviors))
+    assert drawn_steps(d) == steps_on(0, "O-1", want.behaviors[:cut], 0)
+    Select(d.find_element(By.ID, "storey-select")).select_by_value("1")
+    assert nodes() == sorted(clinic.storeys[1].map.nodes)
+    assert drawn_steps(d) == steps_on(1, "lift-A", want.behaviors[cut + 1:], cut + 1)
+    assert "lift" in " ".join(li.text for li in by_css(d, "#behaviors li"))
+    shot(d, tmp_path, "building-level1")

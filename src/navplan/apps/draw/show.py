@@ -94,6 +94,17 @@ def _short(behaviors, limit: int = 24) -> str:
     return s + (f" ... ({len(behaviors)} behaviors)" if len(behaviors) > limit else "")
 
 
+def _mark_closed_nodes(ax, pos: dict, closed) -> list:
+    """A cross on each closed node of a graph drawing; its legend entry, or []."""
+    from matplotlib.lines import Line2D   # matplotlib only where a picture is drawn
+    shut = sorted({n for c in (closed.items if closed else ()) for n in c.nodes if n in pos})
+    for v in shut:
+        ax.scatter([pos[v][0]], [pos[v][1]], s=1400, marker="x", c=CLOSED_COLOR,
+                   linewidths=3, zorder=7, gid=CLOSED_MARK)
+    return [Line2D([0], [0], color=CLOSED_COLOR, marker="x", lw=0,
+                   label=f"closed: {', '.join(shut)}"[:60])] if shut else []
+
+
 def _runs(steps: list[tuple[int, str]]) -> str:
     """[(2,'cf'), (3,'cf'), (7,'cf')] -> '2-3:cf x2, 7:cf' (a self-loop's steps, compactly)."""
     runs: list[list] = []
@@ -114,6 +125,12 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
     if doc is not None:
         return draw_floorplan(doc, m, out_path, start=start, predicted=predicted, gold=gold,
                               title=title, closed=closed)
+    return _draw_graph(m, out_path, start=start, predicted=predicted, gold=gold, title=title,
+                       closed=closed)
+
+
+def _draw_graph(m, out_path, *, start, predicted, gold, title, closed) -> Path:
+    """:func:`draw_map` of a map without geometry: its nodes where :func:`layout` puts them."""
     import matplotlib    # heavy: imported only where a picture is drawn (as everywhere)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt   # after use("Agg"): into files, no display needed
@@ -176,13 +193,7 @@ def draw_map(m, out_path, *, start=None, predicted=None, gold=None, title: str =
                    edgecolors=ec, linewidths=lw, zorder=4)
         ax.text(x, y, v, fontsize=10, ha="center", va="center", zorder=6,
                 fontweight="bold" if v == start else "normal")
-    shut = sorted({n for c in (closed.items if closed else ()) for n in c.nodes if n in pos})
-    for v in shut:
-        ax.scatter([pos[v][0]], [pos[v][1]], s=1400, marker="x", c=CLOSED_COLOR,
-                   linewidths=3, zorder=7, gid=CLOSED_MARK)
-    if shut:
-        handles.append(Line2D([0], [0], color=CLOSED_COLOR, marker="x", lw=0,
-                              label=f"closed: {', '.join(shut)}"[:60]))
+    handles += _mark_closed_nodes(ax, pos, closed)
     if start is not None and start in pos:
         x, y = pos[start]
         ax.text(x, y + 0.04, "start", fontsize=9, ha="center", va="bottom", color="#222222")

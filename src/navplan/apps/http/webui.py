@@ -1,7 +1,9 @@
 """The web page of `navplan serve`: the files under ``apps/http/web/`` and the JSON they read.
 
     GET  /                     the page (web/index.html); its script and style under /web/
-    GET  /maps/{name}/drawing  a registered map to draw: nodes with kind and (x, y), edges
+    GET  /maps/{name}/drawing  a registered map to draw: nodes with kind and (x, y), edges (a
+                               building: {name, storeys: [{level, name, drawing}]}, the page
+                               draws one storey at a time)
     POST /maps/check           {"filename": "my-floor.yaml", "text": "..."} -> `navplan map
                                check`'s problems (with file, line and JSON path; the first 20
                                of a kind, then a count) and, where the map has no errors, its
@@ -42,13 +44,15 @@ from fastapi.staticfiles import StaticFiles
 from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
 from ...errors import CheckBudgetExceeded, NavplanError
 from ...maps.graph import place_kind
-from ...maps.building import Building
+from ...maps.building import Building, building_closures
 from ...maps.closures import parse_closures
-from ...maps.mapfile import check_text, map_from_obj
+from ...maps.mapfile import building_from_obj, check_text, format_of
+from ...maps.yaml_loader import parse_text
 from ...maps.problems import Problem, errors_of
 from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
 from ..draw.floorplan import SLOT, Plan, closure_shapes, layout_of_map
+from ..draw.show import storey_closures
 from ..request_models import request_model
 from ..request_schema import CLOSED, MAP
 from ..instructions import read_examples
@@ -139,6 +143,32 @@ def closure_marks(m, tokens) -> dict[str, Any]:
             sorted({n for c in items for n in c.nodes if n in m.nodes})}
 
 
+def building_drawing(b) -> dict[str, Any]:
+    """What the page draws of a building of several storeys: {name, storeys: [{level, name,
+    drawing}]}, each storey's :func:`map_drawing`; the page shows one storey at a time."""
+    return {"name": b.name, "storeys": [
+        {"level": lv, "name": st.name, "drawing": map_drawing(st.map, st.doc.nodes)}
+        for lv, st in b.storeys.items()]}
+
+
+def drawing_of(m) -> dict[str, Any]:
+    """A registered map's drawing: :func:`map_drawing`, or a building's."""
+    return building_drawing(m) if isinstance(m, Building) else map_drawing(m)
+
+
+def building_closure_marks(b, tokens) -> dict[str, Any]:
+    """:func:`closure_marks` on a building: {closures, storeys: {level: marks}}, each storey's
+    closures (a closed link on every storey it serves: draw.show.storey_closures)."""
+    read = building_closures(b, tokens)
+    shut = storey_closures(b, tokens)
+    said = [] if read is None else \
+        [{"token": c.token, "what": c.what} for cs in read.per_level.values() for c in cs.items] \
+        + [{"token": lk, "what": f"the {b.links[lk].kind} {lk}"} for lk in sorted(read.links)]
+    return {"closures": said, "storeys": {
+        str(lv): closure_marks(b.storeys[lv].map, [c.token for c in shut[lv].items])
+        for lv in shut}}
+
+
 def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
     """`navplan map check` on an uploaded file's text. ``map`` (the drawing) and ``doc`` (the
     map object for POST /translate) are given only where the map has no errors."""
@@ -154,12 +184,16 @@ def check_upload(text: str, filename: str, vocabs=None) -> dict[str, Any]:
     out = {"file": name, "errors": n_err, "warnings": len(problems) - n_err,
            "problems": [p.to_dict() for p in shown], "omitted": omitted, "map": None,
            "doc": None}
-    if doc is not None and not n_err and doc.building is not None:
-        # a building of several storeys is checked here, but drawn and translated by the CLI
-        # and the Python API only (docs/maps.md)
+    if doc is not None and not n_err and doc.building is not None and \
+            len(doc.building.storeys) > 1:
+        # a building of several storeys: drawn a storey at a time, and sent to /translate as
+        # the document it was read from (the building format has no writer)
+        doc.name_if_unnamed(Path(name).stem)
         out["building"] = (f"a building of {len(doc.building.storeys)} storeys "
-                           f"({doc.building.describe_storeys()}): the page draws and "
-                           "translates one storey; use navplan show / translate for a building")
+                           f"({doc.building.describe_storeys()}): the page draws one storey "
+                           "at a time and translates across them")
+        out["map"] = building_drawing(doc.building)
+        out["doc"] = parse_text(text, format_of(name), name)[0]
     elif doc is not None and not n_err:
         doc.name_if_unnamed(Path(name).stem)
         out["map"] = map_drawing(doc.to_map(), doc.nodes)
@@ -242,7 +276,7 @@ def add_web_routes(app, navigator, maps: dict) -> None:
             return JSONResponse(status_code=404, content={
                 "detail": f"no map named {name!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
         if name not in drawings:   # a big floor takes seconds: not on the event loop
-            drawings[name] = await asyncio.to_thread(map_drawing, maps[name])
+            drawings[name] = await asyncio.to_thread(drawing_of, maps[name])
         return drawings[name]
 
     @app.post("/maps/check", include_in_schema=False)
@@ -261,11 +295,10 @@ def add_web_routes(app, navigator, maps: dict) -> None:
                 "detail": f"no map named {req.map!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
 
         def marks():
-            m = maps[req.map] if isinstance(req.map, str) else map_from_obj(req.map,
-                                                                            source="map")
+            m = maps[req.map] if isinstance(req.map, str) else building_from_obj(req.map,
+                                                                                 source="map")
             if isinstance(m, Building):
-                raise NavplanError("the page draws one storey: navplan show --closed draws "
-                                   "a building's closures")
+                return building_closure_marks(m, req.closed or [])
             return closure_marks(m, req.closed or [])
         return await asyncio.to_thread(marks)
 

@@ -136,23 +136,83 @@ async function loadFile(file) {
   sel.value = FILE_OPTION;
   state.fileMap = {source: "file", name: res.map.name, drawing: res.map, doc: res.doc};
   setMap(state.fileMap);
-  setStatus("done", `Loaded ${file.name}: ${res.map.nodes.length} nodes.`);
+  setStatus("done", res.map.storeys ? `Loaded ${file.name}: ${res.building}.`
+    : `Loaded ${file.name}: ${res.map.nodes.length} nodes.`);
 }
 
 function setMap(m) {
   clearResult();
   state.map = m;
-  $("map-name").textContent = m.drawing.name ? `: ${m.drawing.name}` : "";
-  state.edgeSet = new Set(m.drawing.edges.map((e) => `${e.from}|${e.behavior}|${e.to}`));
-  const ids = m.drawing.nodes.map((n) => n.id);
+  state.closures = null;
+  const storeys = m.drawing.storeys || null;     // a building: one storey drawn at a time
+  $("storey-field").hidden = !storeys;
+  state.level = null;
+  if (storeys) {
+    const sel = $("storey-select");
+    sel.replaceChildren();
+    for (const s of storeys) html("option", {value: String(s.level)}, `${s.name} (level ${s.level})`, sel);
+    const on = storeys.find((s) => s.drawing.nodes.some((n) => n.id === state.start));
+    state.level = (on || storeys[0]).level;
+    sel.value = String(state.level);
+  }
+  const d = showStorey();
+  const ids = d.nodes.map((n) => n.id);
   const start = ids.includes(state.start) ? state.start
-    : (m.drawing.nodes.find((n) => n.room) || m.drawing.nodes[0] || {}).id || null;
-  const sel = $("start-select");
-  sel.replaceChildren();
-  for (const n of m.drawing.nodes) html("option", {value: n.id}, `${n.id} (${n.kind})`, sel);
-  drawMap();
+    : (d.nodes.find((n) => n.room) || d.nodes[0] || {}).id || null;
   setStart(start);
   fitView(start ? [start] : []);
+}
+
+// The drawing on screen: the map's, or on a building the chosen storey's (state.level).
+function drawingOf(m) {
+  if (!m.drawing.storeys) return m.drawing;
+  return (m.drawing.storeys.find((s) => s.level === state.level) || m.drawing.storeys[0]).drawing;
+}
+
+// Draw the map, or the building's chosen storey, with its start choices; its drawing.
+function showStorey() {
+  const d = drawingOf(state.map);
+  const storey = state.level === null ? null
+    : state.map.drawing.storeys.find((s) => s.level === state.level);
+  const name = storey ? `${state.map.drawing.name}, ${storey.name}` : d.name;
+  $("map-name").textContent = name ? `: ${name}` : "";
+  state.edgeSet = new Set(d.edges.map((e) => `${e.from}|${e.behavior}|${e.to}`));
+  const sel = $("start-select");
+  sel.replaceChildren();
+  for (const n of d.nodes) html("option", {value: n.id}, `${n.id} (${n.kind})`, sel);
+  if (state.start) sel.value = state.start;
+  drawMap();
+  return d;
+}
+
+// Another storey of a building: its part of the plan on screen, the plan kept.
+function selectStorey(level) {
+  state.level = level;
+  showStorey();
+  paintClosures();
+  if (state.result) state.steps = pathSteps(state.result);
+  drawPath();
+  const on = state.result ? state.result.nodes.flatMap(asList).filter((n, i) => onStorey(i)) : [];
+  fitView(on.length ? on : (state.start ? [state.start] : []));
+}
+
+// Whether node i of the plan on screen is on the storey drawn (always, on a map of one storey).
+function onStorey(i) {
+  const r = state.result;
+  if (state.level === null || !r) return true;
+  return Boolean(r.poses && r.poses[i] && r.poses[i].level === state.level);
+}
+
+// What a step does, in words: a behavior's meaning (GET /behaviors), or a building's link step.
+function meaning(b) {
+  const link = /^(lift|stairs):(-?\d+)$/.exec(b);
+  return BEHAVIORS[b] || (link ? `take the ${link[1]} to level ${link[2]}` : "");
+}
+
+// Said after a plan across storeys: the page draws one at a time.
+function storeysNote(r) {
+  return r.behaviors.some((b) => /^(lift|stairs):/.test(b))
+    ? " It crosses storeys: choose the storey to see each part." : "";
 }
 
 function setStart(id) {
@@ -176,7 +236,7 @@ const TOUCH_PX = 44;                     // the least a room may measure on a na
 const NARROW = window.matchMedia("(max-width: 52rem)");
 
 function drawMap() {
-  const d = state.map.drawing;
+  const d = drawingOf(state.map);
   state.floor = d.floor || null;
   state.k = state.floor ? 2.3 : 1;
   $("map").style.setProperty("--k", state.k);
@@ -453,6 +513,7 @@ function pathSteps(result) {
   // every map edge step i may have used: from a node of frontier i-1 to one of frontier i
   const out = [];
   for (let i = 1; i < result.nodes.length; i++) {
+    if (!onStorey(i - 1) || !onStorey(i)) continue;     // a step on another storey
     const b = result.behaviors[i - 1];
     for (const u of asList(result.nodes[i - 1])) {
       for (const v of asList(result.nodes[i])) {
@@ -637,7 +698,8 @@ async function translate() {
     const result = await api("/translate", body);
     showResult(result);
     const n = result.behaviors.length;
-    setStatus("done", `Plan of ${n} behavior(s), confidence ${fmtConfidence(result.confidence)}.`);
+    setStatus("done", `Plan of ${n} behavior(s), confidence ${fmtConfidence(result.confidence)}.` +
+              storeysNote(result));
   } catch (e) {
     translationFailed(e.message);
   } finally {
@@ -665,7 +727,8 @@ async function routeTo() {
     const result = await api("/route", body);
     clearResult();            // a route reads no words: no attention to keep from before
     showResult(result);
-    setStatus("done", `Route of ${result.behaviors.length} behavior(s) to ${result.destination}.`);
+    setStatus("done", `Route of ${result.behaviors.length} behavior(s) to ${result.destination}.` +
+              storeysNote(result));
   } catch (e) {
     translationFailed(e.message);
   } finally {
@@ -687,11 +750,22 @@ function closedTokens() {
 // /maps/closures): a cross on a closed door or hall, a hatched stretch over closed corridor
 // slots, a cross on a closed node of a graph map. A token that names nothing is an error.
 async function drawClosures(tokens) {
+  state.closures = null;
+  paintClosures();
+  if (!tokens.length) return;
+  state.closures = await api("/maps/closures", {map: requestMap(), closed: tokens});
+  paintClosures();
+}
+
+// The closures fetched last, on the map or storey drawn (a building's are per storey).
+function paintClosures() {
   const layer = $("closures");
   layer.replaceChildren();
   $("legend").querySelector(".closed-item")?.remove();
-  if (!tokens.length) return;
-  const marks = await api("/maps/closures", {map: requestMap(), closed: tokens});
+  const all = state.closures;
+  if (!all) return;
+  const none = {crosses: [], stretches: [], nodes: []};
+  const marks = all.storeys ? all.storeys[String(state.level)] || none : all;
   const at = ([x, y]) => [x * U, -y * U];
   for (const corners of marks.stretches) {
     svg("polygon", {points: corners.map(at).map((p) => p.join(",")).join(" "),
@@ -705,7 +779,7 @@ async function drawClosures(tokens) {
   for (const id of marks.nodes) if (state.pos[id]) cross(state.pos[id], r);
   const li = html("li", {class: "closed-item"}, null, $("legend"));
   html("span", {class: "swatch closed-swatch", "aria-hidden": "true"}, null, li);
-  li.append("closed: " + marks.closures.map((c) => c.what).join("; "));
+  li.append("closed: " + all.closures.map((c) => c.what).join("; "));
 }
 
 // The beam settings the page sends: what its fields say, or a message saying what is wrong.
@@ -781,10 +855,10 @@ function showResult(r) {
     const li = html("li", {"data-behavior": b, "data-step": String(i + 1)}, null, ol);
     const to = i + 1 < r.nodes.length ? nodeStr(r.nodes[i + 1]) : "cannot be executed";
     const btn = html("button", {type: "button", class: "behavior",
-                                "aria-label": `step ${i + 1}: ${b}, ${BEHAVIORS[b] || b}, to ${to}`},
+                                "aria-label": `step ${i + 1}: ${b}, ${meaning(b) || b}, to ${to}`},
                      null, li);
     html("code", {}, b, btn);
-    html("span", {class: "what"}, ` ${BEHAVIORS[b] || ""} → ${to}`, btn);
+    html("span", {class: "what"}, ` ${meaning(b)} → ${to}`, btn);
     btn.addEventListener("click", () => { setStep(i + 1); });
   });
   if (state.rawUrl) URL.revokeObjectURL(state.rawUrl);
@@ -822,7 +896,7 @@ function showStep() {
   const at = k < r.nodes.length ? asList(r.nodes[k]) : [];
   for (const id of at) {
     const [x, y] = drawnAt(id) || [null, null];
-    if (x === null) continue;
+    if (x === null || !onStorey(k)) continue;
     svg("circle", {cx: x, cy: y, r: ringRadius(id), class: at.length > 1 ? "ring maybe" : "ring",
                    "data-id": id}, here);
   }
@@ -831,7 +905,7 @@ function showStep() {
   if (k === 0) text = `Start (step 0 of ${n}): at ${r.start}.`;
   else if (k < r.nodes.length) {
     const b = r.behaviors[k - 1];
-    text = `Step ${k} of ${n}: ${b} (${BEHAVIORS[b] || b}), now at ${nodeStr(r.nodes[k])}.`;
+    text = `Step ${k} of ${n}: ${b} (${meaning(b) || b}), now at ${nodeStr(r.nodes[k])}.`;
   } else {
     text = `Step ${k} of ${n}: ${r.behaviors[k - 1]} cannot be executed from ` +
            `${nodeStr(r.nodes[r.nodes.length - 1])}.`;
@@ -941,6 +1015,7 @@ function wire() {
     ev.target.value = "";     // the same file may be fixed and loaded again
   });
   $("start-select").addEventListener("change", (ev) => setStart(ev.target.value));
+  $("storey-select").addEventListener("change", (ev) => selectStorey(Number(ev.target.value)));
   $("example-select").addEventListener("change", async (ev) => {
     const e = state.examples[Number(ev.target.value)];
     if (!ev.target.value || !e) return;
@@ -950,7 +1025,7 @@ function wire() {
       }
     } catch (err) { setStatus("error", err.message); }
     $("instruction").value = e.instruction;
-    if (state.map && state.map.drawing.nodes.some((n) => n.id === e.start)) setStart(e.start);
+    if (state.map && drawingOf(state.map).nodes.some((n) => n.id === e.start)) setStart(e.start);
   });
   $("translate").addEventListener("click", translate);
   $("route").addEventListener("click", routeTo);
