@@ -219,3 +219,17 @@ def test_show_closed_draws_the_closures_and_the_plan_around_them(tmp_path, capsy
                 + argv[1:]) == 2
     assert "slot 99 is outside corridor C-0" in capsys.readouterr().err
     assert not (tmp_path / "c").exists()
+
+
+def test_a_buildings_closures_are_drawn_on_the_storeys_that_have_them():
+    """A closed link on every storey it serves, a storey's token on its own storey only."""
+    from pathlib import Path
+
+    from navplan.apps.draw.show import storey_closures
+    from navplan.maps.mapfile import load_building
+    clinic = load_building(Path(__file__).resolve().parent.parent / "data" / "buildings" /
+                           "clinic.map.yaml")
+    shut = storey_closures(clinic, ["lift-A", "C-3@0-1"])
+    assert {lv: [c.token for c in cs.items] for lv, cs in shut.items()} == \
+        {0: ["lift-A"], 1: ["C-3@0-1", "lift-A"]}
+    assert storey_closures(clinic, None) == {}

@@ -393,11 +393,8 @@ class NavplanNode(Node):
                     self._route_answered(answers[i], req)
                     continue
                 if isinstance(self.map, Building):    # each part on its storey, one by one
-                    last = self.navigator.translate(
-                        req.instruction, self.map, req.start, job.decoder,
-                        start_pose=req.start_pose, alternatives=MAX_ALTERNATIVES,
-                        closed=job.closed)
-                    answers[i] = self._answered(req, last)
+                    answers[i], r = self._translate_across(req, job)
+                    last = r or last
                     continue
                 prepared = self.navigator.prepare(req.instruction, self.map, req.start,
                                                   req.start_pose, job.decoder, job.closed)
@@ -419,6 +416,20 @@ class NavplanNode(Node):
                 answers[i] = self._answered(req, r)
                 last = r
         return answers, last
+
+    def _translate_across(self, req: Request, job: _Job) -> tuple[dict, Any]:
+        """(the answer, the plan or None) of an instruction on a building; a NavplanError
+        goes to the caller, a bug is said on ~/plan and the node goes on."""
+        try:
+            r = self.navigator.translate(req.instruction, self.map, req.start, job.decoder,
+                                         start_pose=req.start_pose,
+                                         alternatives=MAX_ALTERNATIVES, closed=job.closed)
+        except NavplanError:
+            raise
+        except Exception as e:
+            self.get_logger().error("translation failed:\n" + traceback.format_exc())
+            return error_json(f"translation failed: {e}", job.data, req), None
+        return self._answered(req, r), r
 
     def _answered(self, req: Request, r) -> dict:
         """The answer on ~/plan of a translation, with why it does not go out on ~/path and
