@@ -10,6 +10,9 @@
     POST /route      {"map": ..., "to": "kitchen", "start": "O-1" | "start_pose": {...},
                       "closed": [...]} -> the shortest executable plan there, as /translate
                       answers (no model runs)
+                      On a building of several storeys (registered or inline) both answer
+                      across storeys (navplan.across_storeys): link steps in the behaviors,
+                      each pose with its level; a start pose {x, y, yaw, level}.
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
     GET  /           a web page over these (navplan.apps.http.webui: the page and the JSON it reads)
