@@ -47,8 +47,8 @@ class NodeParameters:
     start: str = parameter("", "the robot's current node, e.g. O-0; also set by ~/start and the "
                            "pose topic", default_text="unknown", metavar="NODE")
     decoder: str = parameter(DEFAULT_DECODER, "the decoder", choices=DECODERS)
-    frame_id: str = parameter("map", "frame of ~/plan_markers, ~/path and ~/goal",
-                              metavar="FRAME")
+    frame_id: str = parameter("map", "frame of ~/plan_markers, ~/path and ~/goal (on a "
+                              "building each storey's is FRAME_level<L>)", metavar="FRAME")
     alternatives: int = parameter(DEFAULT_ALTERNATIVES, "plans each answer lists, the plan "
                                   "itself first", metavar="K", range=ALTERNATIVES)
     pose_topic: str = parameter("~/initialpose", "PoseWithCovarianceStamped topic whose poses "
