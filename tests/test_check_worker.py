@@ -102,11 +102,11 @@ def test_the_page_checks_names_as_the_cli_does():
         nodes=vocabs.nodes, attributes=vocabs.attributes)))
 
 
-def test_the_page_checks_a_building_without_drawing_it():
+def test_the_page_checks_a_building_and_draws_it_a_storey_at_a_time():
     """A building of several storeys passed map check but the page's check then drew it as one
-    map, which raised (a 500): it is checked, and the answer says the page draws one storey."""
+    map, which raised (a 500): it is checked and drawn a storey at a time."""
     from navplan.apps.http.webui import check_upload
     path = Path(__file__).resolve().parent.parent / "data" / "buildings" / "clinic.map.yaml"
     answer = check_upload(path.read_text(encoding="utf-8"), path.name)
-    assert answer["errors"] == 0 and answer["map"] is None and answer["doc"] is None
-    assert "storeys" in answer["building"]
+    assert answer["errors"] == 0 and "storeys" in answer["building"]
+    assert [s["level"] for s in answer["map"]["storeys"]] == [0, 1]
