@@ -17,7 +17,7 @@
     start: ""
     # the decoder (default: routes)
     decoder: "routes"
-    # frame of ~/plan_markers, ~/path and ~/goal (default: map)
+    # frame of ~/plan_markers, ~/path and ~/goal (on a building each storey's is FRAME_level<L>) (default: map)
     frame_id: "map"
     # plans each answer lists, the plan itself first (default: 3; between 1 and 6)
     alternatives: 3
