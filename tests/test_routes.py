@@ -535,3 +535,10 @@ def test_count_the_doors_after_an_anchor_counts_from_it(floor_maps):
     s = read_route("Go out and turn right. After the kitchen, count the doors on your left: "
                    "the second one.", floor_maps("north-wing"), "O-101")
     assert s.goal.nth == 2 and s.goal.side == 0 and s.goal.relation == "after", s.describe()
+
+
+def test_a_hyphenated_place_name_typed_without_its_hyphen_is_the_place(floor_maps):
+    m = floor_maps("mercy-hospital")
+    for said in ("xray asap", "take me to x ray please"):
+        s = read_route(said, m, "R-101")
+        assert s.destination and s.goal.rooms == frozenset({"R-106"}), (said, s.describe())

@@ -68,6 +68,21 @@ def _kind_number(tokens: Sequence[str], kind_of) -> tuple[str, str] | None:
     return (kind, "".join(tokens[1:])) if kind else None
 
 
+def _joined(toks: tuple[str, ...]) -> tuple[str, ...]:
+    """A name's words with each hyphen and its two neighbours made one word ("x - ray" ->
+    "xray")."""
+    out: list[str] = []
+    k = 0
+    while k < len(toks):
+        if toks[k] == "-" and out and k + 1 < len(toks):
+            out[-1] += toks[k + 1]
+            k += 2
+            continue
+        out.append(toks[k])
+        k += 1
+    return tuple(out)
+
+
 class NameIndex:
     """The keys a map's places answer to. Built once per map (:func:`name_index`)."""
 
@@ -95,7 +110,13 @@ class NameIndex:
             self._add((kind,), place)
         for name, (target, slot) in (getattr(layout_doc, "places", {}) or {}).items():
             if slot is None:        # a named room; named slots are landmarks, see below
-                self._add(("place", tuple(tokenize(name))), target)
+                toks = tuple(tokenize(name))
+                self._add(("place", toks), target)
+                if "-" in toks[1:-1]:
+                    # "x-ray" is typed "xray" and "x ray" too, "goods-in office" "goodsin"
+                    # never, so only a hyphen between two words is taken out or joined
+                    self._add(("place", tuple(t for t in toks if t != "-")), target)
+                    self._add(("place", _joined(toks)), target)
         self.place_words = {k[1] for k in self.keys if k[0] == "place"}
         self._longest_place = max((len(w) for w in self.place_words), default=0)
 
