@@ -305,3 +305,18 @@ def cli_and_http_answers(model: Path, instruction: str, start: str, **request) -
     finally:
         torch.set_num_threads(threads)
     return {"cli": json.loads(out.getvalue()), "http": r.json()}
+
+
+def doc_commands(page: str, heading: str) -> list[tuple[list[str], str]]:
+    """A doc section's worked example: each ```sh block (one `navplan ...` command, lines
+    joined at their backslashes) as argv without `navplan`, with the output block after it."""
+    import re
+    import shlex
+    text = (Path(__file__).resolve().parent.parent / "docs" / page).read_text(encoding="utf-8")
+    section = text.split(f"\n## {heading}\n", 1)[1].split("\n## ", 1)[0]
+    out = []
+    for command, shown in re.findall(r"```sh\n([^`]*?)```\n\n```\n([^`]*?)```", section):
+        argv = shlex.split(command.replace("\\\n", " "))
+        assert argv[0] == "navplan", command
+        out.append((argv[1:], shown))
+    return out

@@ -5,7 +5,6 @@ data/floors/east-ring (a ring of four corridors: every stretch of it has a way r
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import pytest
@@ -242,18 +241,13 @@ def test_mcp_tools_take_closures(tmp_path):
 
 def test_the_worked_example_prints_what_docs_translating_shows(capsys, monkeypatch):
     """docs/translating.md's Closures section: each command and the output block after it."""
-    import shlex
-
+    from conftest import doc_commands
     from navplan.apps.cli import main
-    page = (ROOT / "docs" / "translating.md").read_text(encoding="utf-8")
-    section = page.split("\n## Closures\n", 1)[1].split("\n## ", 1)[0]
-    pairs = re.findall(r"```sh\n(.*?)```\n\n```\n(.*?)```", section, re.S)
+    pairs = doc_commands("translating.md", "Closures")
     assert len(pairs) == 2
     monkeypatch.chdir(ROOT)
-    for command, shown in pairs:
-        argv = shlex.split(command.replace("\\\n", " "))
-        assert argv[0] == "navplan"
-        assert main(argv[1:]) == 0
+    for argv, shown in pairs:
+        assert main(argv) == 0
         assert capsys.readouterr().out == shown
 
 

@@ -196,19 +196,13 @@ def test_a_closed_lift_in_the_words_goes_around_by_the_stairs(nav, clinic):
 
 def test_the_worked_example_prints_what_docs_maps_shows(capsys, monkeypatch):
     """docs/maps.md's "Buildings of several storeys": each command and the output after it."""
-    import re
-    import shlex
-
+    from conftest import doc_commands
     from navplan.apps.cli import main
-    page = (ROOT / "docs" / "maps.md").read_text(encoding="utf-8")
-    section = page.split("\n## Buildings of several storeys\n", 1)[1].split("\n## ", 1)[0]
-    pairs = re.findall(r"```sh\n([^`]*?)```\n\n```\n([^`]*?)```", section)
+    pairs = doc_commands("maps.md", "Buildings of several storeys")
     assert len(pairs) == 3
     monkeypatch.chdir(ROOT)
-    for command, shown in pairs:
-        argv = shlex.split(command.replace("\\\n", " "))
-        assert argv[0] == "navplan"
-        assert main(argv[1:]) == 0
+    for argv, shown in pairs:
+        assert main(argv) == 0
         assert capsys.readouterr().out == shown
 
 
