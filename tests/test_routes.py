@@ -542,3 +542,40 @@ def test_a_hyphenated_place_name_typed_without_its_hyphen_is_the_place(floor_map
     for said in ("xray asap", "take me to x ray please"):
         s = read_route(said, m, "R-101")
         assert s.destination and s.goal.rooms == frozenset({"R-106"}), (said, s.describe())
+
+
+def test_a_clause_opening_with_right_at_a_crossing_turns_there(floor_maps):
+    m = floor_maps("north-wing")
+    s = read_route("left out of 101, right at the junction, then the first door on the left",
+                   m, "O-101")
+    assert s.exit == 0 and [t.direction for t in s.turns] == ["right"], s.describe()
+    s = read_route("it's right at the corner", m, "O-101")
+    assert not s.turns, s.describe()                  # "right at" as "immediately"
+
+
+def test_a_side_then_round_the_corner_is_one_turn_at_the_corner(floor_maps):
+    s = read_route("go out to the right, then left round the corner and take the second door",
+                   floor_maps("l-annex"), "O-301")
+    assert [(t.direction, t.at_end) for t in s.turns] == [("left", True)], s.describe()
+
+
+def test_after_a_corner_no_turn_is_said_at_the_walk_goes_round_it(floor_maps):
+    m = floor_maps("l-annex")
+    s = read_route("go out right and walk until the corner; after the corner it's the first "
+                   "door on the left", m, "O-301")
+    assert [(t.direction, t.at_end) for t in s.turns] == [(None, True)], s.describe()
+    s = read_route("go out right, turn left at the corner; after the corner it's the first "
+                   "door on the left", m, "O-301")
+    assert [t.direction for t in s.turns] == ["left"], s.describe()
+
+
+def test_a_side_out_of_the_start_said_last_is_the_exit(floor_maps):
+    s = read_route("the second door on the right after the kitchen, please. Go left out of 101.",
+                   floor_maps("north-wing"), "O-101")
+    assert s.exit == 0 and not s.turns and s.goal.nth == 2, s.describe()
+
+
+def test_a_lobby_is_an_open_area_on_a_map_whose_labs_are_rooms(floor_maps):
+    s = read_route("walk down to the lobby and go straight through it, then the first door on "
+                   "the left", floor_maps("mercy-hospital"), "O-833")
+    assert not s.goal.rooms and s.turns and s.turns[0].hall, s.describe()

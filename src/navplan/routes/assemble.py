@@ -173,6 +173,10 @@ class _Assembly:
                 if it.anchor is not None and not it.negated and it.relation == "after":
                     self.pending_after = it.anchor
                     self.sk.passes.append((len(self.turns), it.anchor))
+            elif it.kind == "corner" and self._rounds_unsaid_corner(k):
+                self.turns.append(TurnSpec(None, at_end=True))
+                self.pending_end = False
+                self.seen_move = True
             elif it.kind in ("end", "corner"):
                 self.pending_end = True
                 it.extra["pos"] = len(self.turns)
@@ -202,6 +206,24 @@ class _Assembly:
             self.goal.rooms = it.extra["rooms"]
             self.goal.kind = it.extra["kind"] if it.extra["kind"] in ROOM_KINDS else None
             self.goal_items.append(it)
+
+    def _rounds_unsaid_corner(self, k: int) -> bool:
+        """"walk until the corner; after the corner, the first door on the left": the walk
+        goes round a corner whose turn no word says (the corridor leaves no other way). Not
+        where a turn is said at it ("left at the corner ... after the corner")."""
+        before = self.items[k - 1] if k > 0 else None
+        if before is None or before.kind != "relation" or before.relation != "after" or \
+                before.negated or it_gap(before, self.items[k]) > 1:
+            return False
+        reached = max((j for j in range(k - 1) if self.items[j].kind == "corner"), default=-1)
+        turns = [o for o in self.items[:k] if o.kind in ("turn", "turn_nth", "around")
+                 and not o.negated]
+        if reached < 0:
+            return not turns or turns[-1].end < self.items[k - 1].start - 3
+        corner = self.items[reached]
+        return not any(o.start > corner.start or all(
+            w in ("at", "the", "a", "round", "around", "by") for w in
+            self.texts[o.end:corner.start]) for o in turns)
 
     def _hall(self, it: Item) -> None:
         spec = TurnSpec(None, hall=True)
@@ -233,6 +255,9 @@ class _Assembly:
             self.turns[-1].direction = ("left", "right")[side]
             self.hall_open = False
             return
+        if self.sk.exit is None and it.kind != "turn_nth" and self._out_of_start(k):
+            self.sk.exit = side      # "..., please? Go right out of the print room."
+            return
         # the first side word before any movement is the exit's
         if not self.first_move_done and self.sk.exit is None and not self.seen_move and \
                 it.kind != "turn_nth" and _is_exit_side(self.items, k, self.texts):
@@ -251,6 +276,15 @@ class _Assembly:
         self.pending_after = None
         self.seen_move = True
         self.first_move_done = True
+
+    def _out_of_start(self, k: int) -> bool:
+        """Whether side item ``k`` is said with "out of" the start, wherever it stands ("the
+        first door after the canteen; go right out of the print room")."""
+        items = self.items
+        if k + 2 >= len(items) or items[k + 1].kind != "exit" or \
+                items[k + 1].start - items[k].end > 0 or items[k + 2].kind != "name":
+            return False
+        return self.roles.get(k + 2) == "start" and items[k + 2].start - items[k + 1].end <= 2
 
     def _door(self, k: int, it: Item) -> None:
         self.hall_open = False
@@ -289,6 +323,11 @@ class _Assembly:
         sk.unread = [self.texts[it.start] for it in self.items if it.kind in ("side",)
                      and it.extra.get("unplaced")]
         return sk
+
+
+def it_gap(a: Item, b: Item) -> int:
+    """How many words stand between item ``a`` and the later item ``b``."""
+    return b.start - a.end
 
 
 def _is_exit_side(items: list[Item], k: int, texts: list[str]) -> bool:

@@ -128,6 +128,9 @@ class MapWords:
         for mn in self.index.mentions(texts):
             if any(s <= mn.start < e[0] for s, e in out.items()):
                 continue
+            if texts[mn.start] == "lobby" and mn.end - mn.start == 1 and \
+                    not any(n.startswith("L-") for n in mn.nodes):
+                continue     # a lobby is a lab only in the dataset's ids (L-: lab or lobby)
             if mn.kind in ("hall", "corridor"):
                 if mn.end - mn.start >= 2:    # "hall 2": a hall by name
                     out[mn.start] = (mn.end, mn.nodes, mn.kind)

@@ -10,10 +10,10 @@ from ..data.landmarks import LANDMARKS, landmark_key
 from .items import Item, count_at, hall_after, ordinal_at, turn_at
 from .map_words import MapWords
 from .sketch import Anchor
-from .vocabulary import (AFTER_WORDS, AT_WORDS, BEFORE_WORDS, CORNER_WORDS, CORRIDOR_NOUNS,
-                         DOOR_NOUNS, END_WORDS, EXIT_WORDS, JUNCTION_NOUNS, LAST_WORDS,
-                         NEXT_WORDS, OPEN_AREAS, OUT_VERBS, SIDE_CORRIDOR_NOUNS, TURN_VERBS,
-                         count_value, is_number_word, noun_after)
+from .vocabulary import (AFTER_WORDS, AT_WORDS, BEFORE_WORDS, BREAKS, CORNER_WORDS,
+                         CORRIDOR_NOUNS, DOOR_NOUNS, END_WORDS, EXIT_WORDS, JUNCTION_NOUNS,
+                         LAST_WORDS, NEXT_WORDS, OPEN_AREAS, OUT_VERBS, SIDE_CORRIDOR_NOUNS,
+                         TURN_VERBS, count_value, is_number_word, noun_after)
 from .words import SIDES
 
 
@@ -226,9 +226,21 @@ class Scanner:
         if self.texts[i] == "right" and (i == 0 or self.texts[i - 1] not in TURN_VERBS | {
                 "a", "the", "hard", "sharp", "your", "my", "on", "to"}) and \
                 self.nxt(i) in AFTER_WORDS | BEFORE_WORDS | {"next", "by", "opposite", "at",
-                                                             "beside", "there", "here", "away"}:
+                                                             "beside", "there", "here", "away"} \
+                and not self.turn_at_a_junction(i):
             return i + 1
         return None
+
+    def turn_at_a_junction(self, i: int) -> bool:
+        """"left out of 131, right at the crossroads": a clause that opens with "right at" a
+        crossing or a corner turns there ("it's right at the end" stays "immediately")."""
+        texts = self.texts
+        if self.nxt(i) != "at" or (i > 0 and texts[i - 1] not in BREAKS | {"then", "and"}):
+            return False
+        j = i + 2
+        while j < len(texts) and texts[j] in ("the", "a", "next", "first", "big", "main"):
+            j += 1
+        return j < len(texts) and texts[j] in JUNCTION_NOUNS | CORNER_WORDS
 
     def go_in(self, i: int) -> int | None:
         if self.texts[i] in ("go", "walk", "head", "step", "get") and \
@@ -259,7 +271,13 @@ class Scanner:
                          if texts[j] in ("left", "right")
                          and all(w in ("to", "the", "your") for w in texts[i + 3:j])), None)
             end = i + 3 if side is None else texts.index(("left", "right")[side], i + 3) + 1
-            if side is None:
+            said = self.items[-1] if self.items else None
+            if side is None and said is not None and said.kind in ("turn", "side") and \
+                    said.side is not None and said.end == i:
+                # "then left round the corner": the side said just before is this turn's
+                said.kind, said.end = "turn", end
+                said.extra["at_end"] = True
+            elif side is None:
                 self.add(Item("around", i, end))
             else:
                 self.add(Item("turn", i, end, side=side, extra={"at_end": True}))
