@@ -579,3 +579,26 @@ def test_a_lobby_is_an_open_area_on_a_map_whose_labs_are_rooms(floor_maps):
     s = read_route("walk down to the lobby and go straight through it, then the first door on "
                    "the left", floor_maps("mercy-hospital"), "O-833")
     assert not s.goal.rooms and s.turns and s.turns[0].hall, s.describe()
+
+
+def test_the_last_said_after_an_ordinal_describes_the_counted_door(floor_maps):
+    s = read_route("go left out of 101, it's the second door on the right after the kitchen, "
+                   "the last one at the end", floor_maps("north-wing"), "O-101")
+    assert s.goal.nth == 2 and s.goal.last and s.goal.relation == "after", s.describe()
+
+
+def test_a_place_named_by_a_pronoun_is_that_word_in_capitals(floor_maps):
+    m = floor_maps("wavelength-radio-house")
+    s = read_route("go right, the first door on the right, it is the last one", m, "R-701")
+    assert not s.goal.rooms, s.describe()
+    s = read_route("take me to IT", m, "R-701")
+    assert s.destination and s.goal.rooms == frozenset({"O-823"}), s.describe()
+
+
+def test_walked_to_the_main_corridor_then_a_turn_is_no_exit_side(floor_maps):
+    m = floor_maps("north-wing")
+    for said in ("exit 101, walk to the main corridor, turn right, the second door",
+                 "go out of your office towards the main corridor and turn right there"):
+        s = read_route(said, m, "O-101")
+        assert s.exit is None and [t.direction for t in s.turns] == ["right"], (said,
+                                                                              s.describe())

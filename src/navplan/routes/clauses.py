@@ -113,10 +113,13 @@ def _mark_goal_sides(items: list[Item], texts: list[str], clause: list[int]) -> 
 
 
 def walked_to(texts: list[str], i: int) -> bool:
-    """Whether the words before ``texts[i]`` walk there: "up to the", "down to the main"."""
+    """Whether the words before ``texts[i]`` walk there: "up to the", "down to the main",
+    "walk to the main", "towards the main"."""
     before = texts[max(0, i - 4):i]
-    return any(before[j] in ("up", "down", "along", "through") and before[j + 1] == "to"
-               for j in range(len(before) - 1))
+    return any(before[j] in ("up", "down", "along", "through", "walk", "go", "head", "get",
+                             "carry", "continue") and before[j + 1] == "to"
+               for j in range(len(before) - 1)) or \
+        any(w in ("towards", "toward") for w in before)
 
 
 def says_the_one_after(texts: list[str], j: int) -> bool:

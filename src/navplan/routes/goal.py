@@ -22,7 +22,10 @@ def goal_door(goal_items: list[Item], items: list[Item], goal: DoorSpec, texts: 
             says_the_one_after(texts, taken_back[-1].end):
         _after_the_one_taken_back(taken_back[-1], items, goal, texts)
     elif counted:
-        _counted_door(counted[-1], items, goal, texts)
+        confirmed = _ordinal_the_last_confirms(counted, texts)
+        _counted_door(confirmed or counted[-1], items, goal, texts)
+        if confirmed is not None:
+            goal.last = True
     else:
         _door_by_its_anchor(goal_items, items, goal, texts, start)
     _side_from_the_anchor(goal, texts)
@@ -45,6 +48,19 @@ def _goal_side(goal_items: list[Item], items: list[Item], goal: DoorSpec) -> Non
         if g.negated and g.kind in ("nth", "next", "door") and g.side is not None:
             goal.side = g.side
             return
+
+
+def _ordinal_the_last_confirms(counted: list[Item], texts: list[str]) -> Item | None:
+    """"the second door on the right after the lab, the last one at the end": a "last" said
+    in a clause after an ordinal describes that door; the ordinal (returned) still counts."""
+    last = counted[-1]
+    if last.kind != "last" or last.n or len(counted) < 2:
+        return None
+    nth = counted[-2]
+    clause = clause_numbers(texts)
+    if nth.kind != "nth" or not nth.n or nth.n < 1 or clause[nth.start] == clause[last.start]:
+        return None
+    return nth
 
 
 def _after_the_one_taken_back(g: Item, items: list[Item], goal: DoorSpec,

@@ -13,6 +13,9 @@ from .vocabulary import fold, join_apostrophes, noun_after
 from .walks import corridor_view
 from .words import NUMBER_WORDS, ORDINALS, Word, number_at
 
+# words a place may be named by that are far more often a pronoun ("IT", "US")
+PRONOUNS = frozenset({"it", "us", "we", "me", "you", "he", "she", "they", "them"})
+
 # where a place was named: start -> (end, rooms, kind)
 Mentions = dict[int, tuple[int, frozenset[str], str]]
 
@@ -96,8 +99,10 @@ class MapWords:
             i += 1
         return out
 
-    def mentions(self, texts: list[str]) -> Mentions:
-        """start -> (end, rooms, kind) of each name of a place in ``texts``."""
+    def mentions(self, texts: list[str], capitals: frozenset[str] | None = None) -> Mentions:
+        """start -> (end, rooms, kind) of each name of a place in ``texts``. ``capitals``: the
+        words the instruction typed in capitals, where known; a place named by a pronoun
+        ("IT") is then only that word in capitals ("it is the last one" names no place)."""
         out: Mentions = {}
         folded = [fold(t) for t in texts]
         i = 0
@@ -105,6 +110,9 @@ class MapWords:
             hit = None
             for size in range(min(self.longest_place, len(texts) - i), 0, -1):
                 key = tuple(folded[i:i + size])
+                if size == 1 and capitals is not None and key[0] in PRONOUNS and \
+                        key[0] not in capitals:
+                    continue
                 if key in self.places:
                     hit = (i + size, self.places[key], "place")
                     break
@@ -127,6 +135,9 @@ class MapWords:
             i += 1
         for mn in self.index.mentions(texts):
             if any(s <= mn.start < e[0] for s, e in out.items()):
+                continue
+            if mn.end - mn.start == 1 and capitals is not None and \
+                    texts[mn.start] in PRONOUNS and texts[mn.start] not in capitals:
                 continue
             if texts[mn.start] == "lobby" and mn.end - mn.start == 1 and \
                     not any(n.startswith("L-") for n in mn.nodes):

@@ -20,6 +20,8 @@ the sketch, with the clause-level readings of :mod:`.clauses` and the goal door 
 """
 from __future__ import annotations
 
+import re
+
 from ..maps.graph import Map
 from .assemble import assemble
 from .map_words import MapWords
@@ -42,7 +44,8 @@ class Reader:
         words = join_apostrophes(words)
         words = self.map_words.numbers_in_names(words)
         texts = [w.text for w in words]
-        sketch = assemble(scan_items(self.map_words, texts), texts, start)
+        capitals = frozenset(w.lower() for w in re.findall(r"\b[A-Z]{2,}\b", instruction))
+        sketch = assemble(scan_items(self.map_words, texts, capitals), texts, start)
         sketch.notes = notes
         return sketch
 

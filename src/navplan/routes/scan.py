@@ -17,18 +17,21 @@ from .vocabulary import (AFTER_WORDS, AT_WORDS, BEFORE_WORDS, BREAKS, CORNER_WOR
 from .words import SIDES
 
 
-def scan_items(map_words: MapWords, texts: list[str]) -> list[Item]:
-    """The items of ``texts`` (the regularised words of one instruction) on a map."""
-    return counted_turns(Scanner(map_words, texts).scan(), texts)
+def scan_items(map_words: MapWords, texts: list[str],
+               capitals: frozenset[str] | None = None) -> list[Item]:
+    """The items of ``texts`` (the regularised words of one instruction) on a map;
+    ``capitals``: the words the instruction typed in capitals (see :meth:`MapWords.mentions`)."""
+    return counted_turns(Scanner(map_words, texts, capitals).scan(), texts)
 
 
 class Scanner:
     """One instruction's scan: its words, the map's names found in them, the items so far."""
 
-    def __init__(self, map_words: MapWords, texts: list[str]):
+    def __init__(self, map_words: MapWords, texts: list[str],
+                 capitals: frozenset[str] | None = None):
         self.map_words = map_words
         self.texts = texts
-        self.names = map_words.mentions(texts)
+        self.names = map_words.mentions(texts, capitals)
         self.items: list[Item] = []
 
     def scan(self) -> list[Item]:
@@ -235,7 +238,8 @@ class Scanner:
         """"left out of 131, right at the crossroads": a clause that opens with "right at" a
         crossing or a corner turns there ("it's right at the end" stays "immediately")."""
         texts = self.texts
-        if self.nxt(i) != "at" or (i > 0 and texts[i - 1] not in BREAKS | {"then", "and"}):
+        if self.nxt(i) != "at" or (i > 0 and
+                                   texts[i - 1] not in BREAKS | {"then", "and", "again"}):
             return False
         j = i + 2
         while j < len(texts) and texts[j] in ("the", "a", "next", "first", "big", "main"):
