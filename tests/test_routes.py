@@ -602,3 +602,9 @@ def test_walked_to_the_main_corridor_then_a_turn_is_no_exit_side(floor_maps):
         s = read_route(said, m, "O-101")
         assert s.exit is None and [t.direction for t in s.turns] == ["right"], (said,
                                                                               s.describe())
+
+
+def test_a_bay_is_an_open_area_crossed(floor_maps):
+    s = read_route("out to the right, straight through the bay, then the second door on the right",
+                   floor_maps("kingsmead-fire-station"), "O-514")
+    assert s.turns and s.turns[0].hall and s.turns[0].direction == "straight", s.describe()

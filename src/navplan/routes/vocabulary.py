@@ -25,7 +25,7 @@ SIDE_CORRIDOR_NOUNS = frozenset({"corridor", "corridors", "hallway", "hallways",
 JUNCTION_NOUNS = frozenset({"intersection", "intersections", "junction", "crossing",
                             "crossroads", "crossroad", "cross", "four-way", "t"})
 OPEN_AREAS = frozenset({"lobby", "atrium", "foyer", "plaza", "concourse", "area", "space",
-                        "commons", "hall", "lounge", "rotunda", "vestibule"})
+                        "commons", "hall", "lounge", "rotunda", "vestibule", "bay"})
 # what an open area is named by its use: "the day area", "the waiting area"
 USE_AREAS = frozenset({"waiting", "seating", "reception", "day", "common", "dining", "play",
                        "social", "study"})
