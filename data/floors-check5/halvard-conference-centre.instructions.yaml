@@ -2,16 +2,16 @@ map: halvard-conference-centre.map.yaml
 instructions:
   - id: conf-01
     start: R-301
-    instruction: From registration turn left. The coffee point is the third door on your left.
+    instruction: "From registration turn left, walk past two doors on your left, and the coffee point is the third."
     plan: ool cf cf cf iol
     goal: K-301
-    kinds: [ordinals, names, simple]
+    kinds: [cardinals, ordinals, names, simple]
   - id: conf-02
     start: O-301
     instruction: Where is the Rowan room, please?
     plan: oor cf cf cf cf rt cf cf cf lt cf cf cf ior
     goal: O-324
-    kinds: [goal-only, polite, names]
+    kinds: [goal-only, polite, turns, side-corridors, names]
   - id: conf-03
     start: O-309
     instruction: Out of the Ash room turn left, go straight across the main corridor, and breakout 6 is the first door on your right.
@@ -20,10 +20,10 @@ instructions:
     kinds: [turns, side-corridors, ordinals, names]
   - id: conf-04
     start: O-305
-    instruction: The prayer room's the door facing the speakers' lounge.
+    instruction: "The prayer room is in front of the speakers' lounge, you only cross."
     plan: oio
     goal: R-303
-    kinds: [across, names, simple]
+    kinds: [non-native, across, names, simple]
   - id: conf-05
     start: B-301
     instruction: Come out of the gents and go right. At the crossroads turn left, follow the corridor round to the right, and the venue manager is the fourth door on your right, right at the end.
@@ -32,16 +32,16 @@ instructions:
     kinds: [high-ordinals, ordinals, turns, side-corridors, dead-end, last, names]
   - id: conf-06
     start: O-304
-    instruction: "leave business centre turn right, go straight over the crossroads and it's the door on the left by the clock"
+    instruction: "leave business centre turn left, oh no sorry, right, go straight over the crossroads and it's the door on the left by the clock"
     plan: oor cf cf cf iol
     goal: O-306
-    kinds: [landmarks, side-corridors, names, lowercase]
+    kinds: [landmarks, side-corridors, correction, names, lowercase]
   - id: conf-07
-    start: R-309
+    start: O-301
     instruction: registration?
-    plan: oor cf cf cf cf rt cf cf cf lt cf cf cf cf ior
+    plan: oio
     goal: R-301
-    kinds: [goal-only, terse, names, lowercase]
+    kinds: [goal-only, terse, across, names, lowercase]
   - id: conf-08
     start: O-311
     instruction: Exit the Oak room to the left, no, to the right, and turn left round the corner. The Elm room is the second door on the right.
@@ -68,22 +68,22 @@ instructions:
     kinds: [spoken, long, turns, side-corridors, ordinals, named-anchor, names, lowercase]
   - id: conf-12
     start: O-302
-    instruction: Leave the organisers' office to the left and don't turn off at the crossroads. Walk past three doors on your right; room 307 is the fourth.
+    instruction: "Leave the organisers' office to the left and don't turn off at the crossroads. Walk past three doors on your right; room 307 is the fourth, by the clock."
     plan: ool cf cf cf cf cf ior
     goal: O-307
-    kinds: [negation, cardinals, high-ordinals, ordinals, side-corridors, names]
+    kinds: [negation, cardinals, high-ordinals, ordinals, side-corridors, landmarks, names]
   - id: conf-13
     start: O-318
-    instruction: "breakout 5: L out, L at the corner, all the way to the end, on your L"
+    instruction: "breakout 5: L out, L at the corner, all the way to the end, on your L (not the R one)"
     plan: ool cf cf lt cf cf cf cf iol
     goal: R-309
-    kinds: [terse, dead-end, last, turns, names]
+    kinds: [terse, dead-end, last, turns, negation, names]
   - id: conf-14
     start: O-316
-    instruction: Turn left out of breakout 4; it's the first door on your left after the printer.
+    instruction: "Turn left out of breakout 4; it's the next door on your left after the printer."
     plan: ool cf cf iol
     goal: O-312
-    kinds: [landmarks, ordinals, names]
+    kinds: [landmarks, next, names]
   - id: conf-15
     start: R-306
     instruction: Would you be so kind as to walk me to the business centre? Out of the exhibition hall to the left, straight over the crossroads, and I believe it's the fourth door on the left.
@@ -92,10 +92,10 @@ instructions:
     kinds: [polite, high-ordinals, ordinals, side-corridors, names]
   - id: conf-16
     start: O-312
-    instruction: "turn left out of maple, left round the corner, go past the toilets and ash is the next door on your left"
+    instruction: "er turn left out of maple, then left round the corner, go past the toilets and ash is like the next door on your left"
     plan: ool cf lt cf cf iol
     goal: O-309
-    kinds: [next, named-anchor, turns, names, lowercase]
+    kinds: [spoken, next, named-anchor, turns, names, lowercase]
   - id: conf-17
     start: R-304
     instruction: "OK, from the green room: come out and go left, back down the main corridor towards the entrance. At the crossroads turn left, no wait, right, into the west wing with the Elm and Ash rooms. Go round the bend to the right at the end of it, and then count the doors on your left: the quiet room is the fourth, at the very end, facing the venue manager."
@@ -122,10 +122,10 @@ instructions:
     kinds: [goal-only, typos, names, terse, lowercase]
   - id: conf-21
     start: O-307
-    instruction: Go right out of 307 and walk past the green room; the exhibition hall is the next door on your right, at the dead end.
+    instruction: "You go right from 307 and you pass the green room, exhibition hall is the next door of right, at the end where is closed."
     plan: oor cf cf ior
     goal: R-306
-    kinds: [next, named-anchor, dead-end, names]
+    kinds: [non-native, next, named-anchor, dead-end, names]
   - id: conf-22
     start: K-303
     instruction: Leave the banqueting kitchen to the left, turn right at the corner and go straight across the main corridor at the crossroads. Pass one door on your left, the Elm room, and go into the next one.
@@ -140,7 +140,7 @@ instructions:
     kinds: [long, polite, typos, turns, side-corridors, ordinals, named-anchor, names, lowercase]
   - id: conf-24
     start: O-314
-    instruction: "from breakout 2 go right, the venue manager is the door after breakout 4 on your right, not the quiet room"
+    instruction: "from breakout 2 go right, the venue manager is the door at the dead end on your right, after breakout 4, not the quiet room"
     plan: oor cf cf ior
     goal: O-317
-    kinds: [negation, named-anchor, names, lowercase]
+    kinds: [negation, named-anchor, dead-end, names, lowercase]

@@ -5,19 +5,19 @@ instructions:
     instruction: "time office -> R out, 3rd L = canteen"
     plan: oor cf cf cf iol
     goal: K-901
-    kinds: [terse, ordinals, names, lowercase]
+    kinds: [terse, ordinals, names]
   - id: bsmt-02
     start: O-901
     instruction: "Hi, I'm the new night porter and I've got a bag of towels for the laundry. Could you tell me how to get there from security, please?"
     plan: ool cf cf cf cf cf rt cf iol
     goal: R-905
-    kinds: [goal-only, polite, names]
+    kinds: [goal-only, polite, turns, names]
   - id: bsmt-03
     start: R-901
-    instruction: "come out of the locker room and turn left, follow the corridor round the corner to the right, and the linen store is the second door on your left"
+    instruction: "so er come out of the locker room and turn left, follow the corridor round the corner to the right, and the linen store is, um, the second door on your left"
     plan: ool cf cf cf cf rt cf cf iol
     goal: R-906
-    kinds: [turns, ordinals, names, lowercase]
+    kinds: [spoken, turns, ordinals, names, lowercase]
   - id: bsmt-04
     start: K-901
     instruction: The uniform room is right across the corridor from the canteen, just go straight over.
@@ -26,10 +26,10 @@ instructions:
     kinds: [across, names, simple]
   - id: bsmt-05
     start: O-907
-    instruction: Leave the chief engineer's office and turn right. Walk past the little corridor on your left and take the next door on your left, that's the pastry kitchen.
+    instruction: "Leave the chief engineer's office and turn right. Walk past the little corridor on your left and take the next door on your left, the pastry kitchen, by the fridge."
     plan: oor cf cf cf iol
     goal: K-902
-    kinds: [side-corridors, next, names]
+    kinds: [side-corridors, next, landmarks, names]
   - id: bsmt-06
     start: R-904
     instruction: "Out of the training room go right and round the corner. At the bottom turn left at the next corner, then pass four doors on your right and go in the fifth one."
@@ -38,13 +38,13 @@ instructions:
     kinds: [cardinals, high-ordinals, ordinals, turns, side-corridors, names]
   - id: bsmt-07
     start: O-911
-    instruction: Turn right out of receiving and walk to the dead end; goods inward is the door on your left there.
+    instruction: "Turn right out of receiving and walk to the dead end; goods inward is the door on your left there, not the one on your right."
     plan: oor cf cf iol
     goal: O-912
-    kinds: [dead-end, names]
+    kinds: [dead-end, negation, names]
   - id: bsmt-08
     start: R-912
-    instruction: "leave the cold store and turn left, sorry, right I mean, go up to the corner and turn left, and the dry store is the first door on your right"
+    instruction: "leave the cold store and turn left, sorry, right i mean, go up to the corner and turn left, and the dry store is the first door on your right"
     plan: oor cf lt cf ior
     goal: R-910
     kinds: [correction, turns, ordinals, names, lowercase]
@@ -56,7 +56,7 @@ instructions:
     kinds: [named-anchor, typos, turns, ordinals, names]
   - id: bsmt-10
     start: O-909
-    instruction: "ok so you're in the head chef's office, right, come out and turn left, um, and you're only going a couple of steps, there's a little corridor going off on your right, opposite the print room, take that one, and payroll is the first door on your right, if you get to the toilet at the end you've gone too far"
+    instruction: "ok so you're in the head chef's office, right, come out and turn left, um, and it's only a step, there's a little corridor going off on your right, opposite the print room, take that one, and payroll is the first door on your right, if you get to the toilet at the end you've gone too far"
     plan: ool cf rt cf ior
     goal: O-915
     kinds: [spoken, side-corridors, turns, ordinals, names, lowercase, long]
@@ -65,19 +65,19 @@ instructions:
     instruction: "wheres the staff canteen from here"
     plan: oor cf cf lt cf cf cf cf cf cf rt cf cf cf cf lt cf cf ior
     goal: K-901
-    kinds: [goal-only, names, lowercase, typos]
+    kinds: [goal-only, turns, side-corridors, names, lowercase, typos]
   - id: bsmt-12
     start: O-905
-    instruction: Out of housekeeping turn right. Not the first door on your left, the one after it.
+    instruction: "Out of housekeeping you turn right. Is not first door of left, is the door after."
     plan: oor cf cf iol
     goal: O-906
-    kinds: [negation, ordinals, names]
+    kinds: [non-native, negation, ordinals, names]
   - id: bsmt-13
     start: R-905
-    instruction: Come out of the laundry and go left; the sewing room is the door by the table on your right.
+    instruction: "Come out of the laundry and go right, wait, no, left; the sewing room is the door by the table on your right."
     plan: ool cf cf ior
     goal: R-907
-    kinds: [landmarks, names]
+    kinds: [landmarks, correction, names]
   - id: bsmt-14
     start: R-908
     instruction: "exit boiler room, turn left, first door on the left after the fridge"
@@ -92,10 +92,10 @@ instructions:
     kinds: [non-native, turns, ordinals, names]
   - id: bsmt-16
     start: O-901
-    instruction: Go out of security and turn left. The duty manager is the fourth door on the left, the last one before the corner.
+    instruction: "Go out of security and turn left. Pass three doors on your left; the duty manager is the fourth, the last one before the corner."
     plan: ool cf cf cf cf iol
     goal: O-904
-    kinds: [high-ordinals, ordinals, last, names]
+    kinds: [cardinals, high-ordinals, ordinals, last, names]
   - id: bsmt-17
     start: O-914
     instruction: Would you be kind enough to take these invoices over to payroll? It's the door just opposite accounts. Thank you so much.
@@ -113,19 +113,19 @@ instructions:
     instruction: "ok from goods in you want to trun right and go all the way up to the corner, turn left there and keep going past the print room and teh boiler room right to the end were it bends, go right, up past the laundry to the next bend, turn left and the womens lockers are the door on your left just after HR, second last before the end"
     plan: oor cf cf cf cf lt cf cf cf cf cf cf rt cf cf cf cf lt cf cf cf cf iol
     goal: R-902
-    kinds: [long, typos, turns, side-corridors, named-anchor, last, names, lowercase]
+    kinds: [long, ordinals, typos, turns, side-corridors, named-anchor, last, names]
   - id: bsmt-20
     start: K-903
     instruction: cold store pls
     plan: oor cf rt cf iol
     goal: R-912
-    kinds: [goal-only, terse, polite, names, lowercase]
+    kinds: [goal-only, terse, polite, turns, names, lowercase]
   - id: bsmt-21
     start: R-906
-    instruction: Come out of the linen store, go left and round the corner. Pass two doors on your left, and the next door on the left is the pastry kitchen.
+    instruction: "Could you please come out of the linen store, go left and round the corner? Pass two doors on your left, and the next door on the left is the pastry kitchen."
     plan: ool cf cf lt cf cf cf cf iol
     goal: K-902
-    kinds: [cardinals, next, side-corridors, turns, names]
+    kinds: [polite, cardinals, next, side-corridors, turns, names]
   - id: bsmt-22
     start: R-914
     instruction: "right yeah so come out the waste room, turn right and just go to the very end, it's the one on your right"
@@ -134,10 +134,10 @@ instructions:
     kinds: [spoken, dead-end, last, names, lowercase]
   - id: bsmt-23
     start: R-903
-    instruction: "Leave the uniform room and turn left, no, right, sorry. Follow the corridor round to the right, all the way down to the next corner and turn left there. The dry store is the fourth door on your left, the corridor opening doesn't count as a door."
+    instruction: "Leave the uniform room and turn left, no, right, sorry. Follow the corridor round to the right, all the way down to the next corner and turn left there. The dry store is the fourth door on your left, the corridor opening doesn't count as a door. It's directly opposite the butchery, and if you reach the next corner you've gone too far."
     plan: oor cf cf rt cf cf cf cf lt cf cf cf cf cf iol
     goal: R-910
-    kinds: [correction, high-ordinals, ordinals, turns, side-corridors, names]
+    kinds: [long, correction, high-ordinals, ordinals, turns, side-corridors, names]
   - id: bsmt-24
     start: B-901
     instruction: "hr is straight across from the loos"
