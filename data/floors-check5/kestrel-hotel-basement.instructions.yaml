@@ -56,7 +56,7 @@ instructions:
     kinds: [named-anchor, typos, turns, ordinals, names]
   - id: bsmt-10
     start: O-909
-    instruction: "ok so you're in the head chef's office, right, come out and turn left, um, and it's only a step, there's a little corridor going off on your right, opposite the print room, take that one, and payroll is the first door on your right, if you get to the toilet at the end you've gone too far"
+    instruction: "ok so you're in the head chef's office, right, come out and turn left, um, and it's only a step, there's a little corridor going off on your right, opposite the print room, take that one, and payroll is the first door on your right, if you get to the toilet at the end you've gone a bit too far, ok"
     plan: ool cf rt cf ior
     goal: O-915
     kinds: [spoken, side-corridors, turns, ordinals, names, lowercase, long]
