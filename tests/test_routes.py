@@ -608,3 +608,30 @@ def test_a_bay_is_an_open_area_crossed(floor_maps):
     s = read_route("out to the right, straight through the bay, then the second door on the right",
                    floor_maps("kingsmead-fire-station"), "O-514")
     assert s.turns and s.turns[0].hall and s.turns[0].direction == "straight", s.describe()
+
+
+def test_shops_passed_are_doors_counted(floor_maps):
+    s = read_route("go left, walk past 3 shops on your left and it's the next one",
+                   floor_maps("north-wing"), "O-101")
+    assert s.goal.nth == 4 and s.goal.side == 0, s.describe()
+
+
+def test_the_door_under_a_landmark_is_at_it(floor_maps):
+    s = read_route("go right, the door under the clock", floor_maps("north-wing"), "O-102")
+    assert s.goal.relation == "at" and s.goal.anchor.landmark == "clock", s.describe()
+
+
+def test_the_side_of_a_place_said_not_to_be_the_goal_is_not_the_goals(floor_maps):
+    s = read_route("left out of 101, down to the end, and the kitchen is on the right, not the "
+                   "bathroom on the left", floor_maps("north-wing"), "O-101")
+    assert s.goal.side == 1 and s.goal.rooms == frozenset({"K-12"}), s.describe()
+
+
+def test_a_place_counted_or_passed_in_apposition_or_overshot_is_not_the_goal(floor_maps):
+    m = floor_maps("north-wing")
+    for said in ("take me to the kitchen: go left, the third door on the right, counting 102",
+                 "go left, pass one door on your right, office 102, and the kitchen is the next",
+                 "go left and the kitchen is the second door on your right; if you get to the "
+                 "toilet you've gone too far"):
+        s = read_route(said, m, "O-101")
+        assert s.goal.rooms == frozenset({"K-12"}), (said, s.describe())

@@ -64,6 +64,14 @@ def _role(items: list[Item], k: int, texts: list[str], start: str | None) -> str
     prev = items[k - 1] if k > 0 else None
     if prev is not None and prev.kind == "relation" and prev.end >= it.start - 2:
         return "anchor"
+    if before and before[-1] in ("counting", "including"):
+        return "anchor"         # "the third door on the right, counting duty free"
+    said = next((o for o in reversed(items[:k]) if o.kind != "taken-side"), None)
+    if said is not None and said.kind == "count" and "," in texts[said.end:it.start] and \
+            it.start - said.end <= 6:
+        return "anchor"         # "pass one door on your left, the Elm room, and ...": that door
+    if overshoots(texts, it.start, it.end):
+        return "anchor"         # "if you see registration you've overshot it"
     if prev is not None and prev.kind == "across" and prev.end >= it.start - 3:
         return "anchor"
     if before and before[-1] in ("past", "passing", "pass"):
@@ -323,6 +331,20 @@ class _Assembly:
         sk.unread = [self.texts[it.start] for it in self.items if it.kind in ("side",)
                      and it.extra.get("unplaced")]
         return sk
+
+
+def overshoots(texts: list[str], start: int, end: int) -> bool:
+    """Whether the place at ``texts[start:end]`` is said as where the walk has gone too far:
+    "if you get to the toilet at the end you've gone a bit too far", "if you see registration
+    you've overshot it"."""
+    clause_start = start
+    while clause_start > 0 and texts[clause_start - 1] not in (",", ".", ";", "!", "?"):
+        clause_start -= 1
+    if "if" not in texts[clause_start:start]:
+        return False
+    rest = texts[end:end + 12]
+    return "overshot" in rest or "far" in rest and "too" in rest or \
+        any(rest[j:j + 2] == ["gone", "past"] for j in range(len(rest)))
 
 
 def it_gap(a: Item, b: Item) -> int:

@@ -33,6 +33,10 @@ def mark_negations(items: list[Item], clause: list[int]) -> None:
             other.negated = True
             if other.kind in ("turn", "turn_nth", "nth", "side", "next", "name", "door",
                               "last"):
+                j = items.index(other) + 1
+                if other.kind == "name" and j < len(items) and items[j].kind == "side" and \
+                        items[j].start - other.end <= 3:
+                    items[j].negated = True     # "not the freight office on the left"
                 break
 
 
@@ -86,13 +90,15 @@ def attach_sides(items: list[Item], texts: list[str], clause: list[int]) -> None
             it.extra["straight"] = True         # "cross the waiting area straight"
         if it.kind == "straight":
             # "straight through the intersection", "straight across the hall"
-            for other in items[k + 1:k + 3]:
+            for other in items[k + 1:k + 4]:
                 if other.kind == "junction":
                     other.extra["straight"] = True
                     break
                 if other.kind == "hall":
                     other.extra["straight"] = True
                     break
+                if other.kind not in ("across", "corridor"):
+                    break   # "straight across the main corridor at the crossroads" reads on
     _mark_goal_sides(items, texts, clause)
 
 

@@ -14,7 +14,8 @@ BREAKS = frozenset(".,;:!?()-")              # clause boundaries
 # what a door is called: the room kinds (and their plurals) and these
 DOOR_NOUNS = frozenset({"door", "doors", "doorway", "doorways", "entrance", "entrances",
                         "entry", "one", "ones", "opening", "openings", "suite", "suites",
-                        "ward", "wards", "classroom", "classrooms", "destination"}
+                        "ward", "wards", "classroom", "classrooms", "shop", "shops", "unit",
+                        "units", "destination"}
                        | set(ROOM_KINDS) | {k + "s" for k in ROOM_KINDS})
 CORRIDOR_NOUNS = frozenset({"corridor", "corridors", "hallway", "hallways", "hall", "halls",
                             "passage", "passages", "passageway", "turning", "turnings",
@@ -42,7 +43,8 @@ LAST_WORDS = frozenset({"last", "final", "furthest", "farthest", "far"})
 NEXT_WORDS = frozenset({"next", "following"})
 AFTER_WORDS = frozenset({"after", "past", "beyond", "behind", "passed"})
 BEFORE_WORDS = frozenset({"before"})
-AT_WORDS = frozenset({"by", "beside", "near", "at", "alongside", "with", "nearest"})
+AT_WORDS = frozenset({"by", "beside", "near", "at", "alongside", "with", "nearest", "under",
+                      "beneath", "below"})
 SKIPPABLE = frozenset({"on", "to", "your", "the", "my", "a", "an", "hand", "side", "of",
                        "in", "it", "its", "is", "will", "be", "there", "towards", "toward",
                        "you", "should", "see", "find", "wall", "handside", "sides", "that",
