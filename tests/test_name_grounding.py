@@ -160,7 +160,7 @@ def test_the_name_codes_fast_path_is_the_same_function(glove):
     """The fused encoding adds the codes' common row once per map and the rest only where a
     code is not 0; the straightforward formulation adds every row to every triplet."""
     from conftest import batch_of, build
-    from navplan.model.translator import set_fused
+    from reference_model import reference_formulation
     for arch in ("multihead", "baseline"):
         for score in (("dot", "bilinear") if arch == "baseline" else ("dot",)):
             ds, model = build(glove, model=arch, names=True, attention_score=score)
@@ -171,8 +171,8 @@ def test_the_name_codes_fast_path_is_the_same_function(glove):
             model.eval()
             with torch.no_grad():
                 fast = model(batch)
-                set_fused(model, False)
-                slow = model(batch)
+                with reference_formulation(model):
+                    slow = model(batch)
             assert torch.allclose(fast, slow, atol=1e-5), (arch, score)
 
 

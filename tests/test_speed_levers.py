@@ -1,5 +1,6 @@
 """The speed levers change how the model computes, not what: each is checked against the
-straightforward formulation it replaced."""
+straightforward formulation it replaced (the whole of it: tests/reference_model.py)."""
+import pytest
 import torch
 from torch import nn
 from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
@@ -7,6 +8,7 @@ from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
 from navplan.cache import IdentityCache
 from navplan.model.encoders import BiGRU, reverse_padded
 from navplan.model.layers import Dropout
+from reference_model import reference_formulation
 
 
 def test_bigru_equals_packed_bidirectional_gru():
@@ -110,17 +112,22 @@ def _assert_same(a, b, atol=1e-5):
         assert torch.allclose(x, y, atol=atol), (x - y).abs().max()
 
 
+def _reference_and_fused(module, inputs, out_fn):
+    """:func:`_grads` of ``module`` the reference way (tests/reference_model.py), then as the
+    package computes it."""
+    with reference_formulation(module):
+        reference = _grads(module, inputs, out_fn)
+    return reference, _grads(module, inputs, out_fn)
+
+
 def test_fused_bigru_equals_nn_gru_values_and_gradients():
-    """GRULayer (hand-written backward, padding never computed) against nn.GRU on padded
-    chunks: the outputs, final states and every gradient agree."""
+    """GRULayer (hand-written backward, padding never computed) against nn.GRU on packed
+    sequences: the outputs, final states and every gradient agree."""
     torch.manual_seed(0)
     gru = BiGRU(5, 7)
     lens = torch.tensor([6, 1, 4, 6, 2, 3])
     x = torch.randn(6, 8, 5, requires_grad=True)        # padded beyond the longest, too
-    results = []
-    for fused in (False, True):
-        gru.fused = fused
-        results.append(_grads(gru, [x], lambda: gru(x, lens)))
+    results = _reference_and_fused(gru, [x], lambda: gru(x, lens))
     _assert_same(*results)
     out = results[1][0][0]
     assert out.shape == (6, 8, 14) and torch.equal(out[1, 1:], torch.zeros(7, 14))
@@ -142,27 +149,24 @@ def test_fused_decoder_equals_the_step_loop_values_and_gradients():
     def run():
         logits = dec(x0, inputs, (h0, torch.zeros(B, 8)), context, mask)
         return [logits.masked_fill(torch.isinf(logits), 0.0)]
-    results = []
-    for fused in (False, True):
-        dec.fused = fused
-        results.append(_grads(dec, [x0, inputs, h0, context], run))
-    _assert_same(*results)
+    _assert_same(*_reference_and_fused(dec, [x0, inputs, h0, context], run))
     assert torch.isinf(dec(x0, inputs, (h0, torch.zeros(B, 8)), context, mask)[..., 0]).all()
 
 
-def test_fused_model_trains_like_the_reference(tmp_path):
-    """The whole translator, fused or not, gives the same loss and gradients (dropout 0)."""
+@pytest.mark.parametrize("fusion_chunk", [64, 2])
+def test_fused_model_trains_like_the_reference(tmp_path, monkeypatch, fusion_chunk):
+    """The whole translator gives the reference formulation's loss and gradients (dropout 0),
+    with its fusion over the whole batch and in length chunks (of two examples here)."""
     from conftest import batch_of, build, write_glove
-    from navplan.model.translator import set_fused
+    from navplan.model import translator
+    monkeypatch.setattr(translator, "FUSION_CHUNK", fusion_chunk)
     glove = write_glove(tmp_path / "g.txt")
     for kind in ("baseline", "multihead"):
         ds, model = build(glove, kind, dropout=0.0)
         batch = batch_of(ds, model, [0, 1, 2, 3, 4, 5])
-        results = []
-        for fused in (False, True):
-            set_fused(model.train(), fused)
-            results.append(_grads(model, [], lambda: [model(batch).clamp(min=-1e4)]))
-        _assert_same(*results)
+        model.train()
+        _assert_same(*_reference_and_fused(model, [],
+                                           lambda: [model(batch).clamp(min=-1e4)]))
 
 
 def test_fusion_in_length_chunks_trains_like_the_whole_batch(tmp_path, monkeypatch):

@@ -158,7 +158,6 @@ def test_bench_functions_on_tiny_data(glove):
     assert r["steps"] == 2 and r["examples"] == 4 and r["batches_per_epoch"] == 3
     assert r["examples_per_s"] > 0 and r["seconds_per_epoch"] > 0
     assert r["gflop_per_step_fwd_bwd"] > 0 and r["achieved_gflops"] > 0
-    assert r["reference"]["seconds_per_step_mean"] > 0 and r["speedup"] > 0  # both paths ran
     from navplan.bench import PROFILE_PARTS, profile_train
     prof = profile_train(ds, tiny_config(glove, batch_size=2), steps=1)
     assert set(prof["parts_seconds"]) >= {p for p, _ in PROFILE_PARTS}

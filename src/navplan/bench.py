@@ -35,7 +35,6 @@ from .data.batch import example_items, make_batch
 from .data.dataset import Dataset
 from .decode import DecodeSpec, decode, encode
 from .evaluate import predict
-from .model.translator import set_fused
 from .model.factory import build_vocabs, new_model
 from .train import DistInfo, batch_items, bucketed_batches, train_step
 
@@ -91,75 +90,54 @@ def _set_threads(threads: int | None) -> None:
 # -------------------------------------------------------------------------------- train
 
 def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops: bool = True,
-                warmup: int = 1, compare: bool = True, levers: bool = True) -> dict:
-    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches.
-
-    ``compare``: also time the reference path (every exact speed lever off, see
-    :func:`set_fused`) in the same run, a second model of the same seed, the two taking turns
-    on each batch (which goes first alternates), so both see the same batches and the same
-    machine load; ``speedup`` is the reference's time over the new one's."""
+                warmup: int = 1) -> dict:
+    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches."""
     _set_threads(config.threads)
     train_ex = dataset.examples["train"]
     maps = dataset.maps
     vocabs = build_vocabs(dataset, config)
-    variants = [True, False] if compare else [levers]
-    # the reference is today's code: no exact lever, and none of the near-exact switches
-    reference = config.replace(bf16=False, max_words=0)
-    models = {f: set_fused(new_model(config if f else reference, vocabs, quiet=True), f)
-              for f in variants}
-    main = variants[0]
-    optimizers = {f: torch.optim.Adam(m.parameters(), lr=config.lr) for f, m in models.items()}
+    model = new_model(config, vocabs, quiet=True)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     all_batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = all_batches[:warmup + steps]
     if len(chosen) <= warmup:
         raise ValueError(f"only {len(all_batches)} batches; need more than {warmup}")
     cache = IdentityCache()
     single = DistInfo()
-    step_s = {f: [] for f in variants}
-    batch_s, n_examples, flops = [], [], []
+    step_s: list[float] = []
+    batch_s: list[float] = []
+    n_examples: list[int] = []
+    flops: list[int] = []
     for i, idx in enumerate(chosen):
         t0 = time.perf_counter()
         batch = make_batch(batch_items(train_ex, maps, idx), vocabs, cache)
         t1 = time.perf_counter()
         tokens = sum(len(train_ex[j].behaviors) + 1 for j in idx)
-        for f in (variants if i % 2 == 0 else variants[::-1]):
-            t2 = time.perf_counter()
-            train_step(models[f], models[f], optimizers[f], batch, config, single, tokens)
-            step_s[f].append(t1 - t0 + time.perf_counter() - t2)   # batching counts for both
+        train_step(model, model, optimizer, batch, config, single, tokens)
         if i < warmup:
-            for f in variants:
-                step_s[f].pop()
             continue
+        step_s.append(time.perf_counter() - t0)     # batching included, as training pays it
         batch_s.append(t1 - t0)
         n_examples.append(len(idx))
         if count_flops:  # untimed: the counter's bookkeeping would distort the step's time
-            flops.append(count_step_flops(models[main], batch))
-
-    def figures(times):
-        total = sum(times)
-        ex_per_s = sum(n_examples) / total
-        return {"seconds_per_step_mean": total / len(times),
-                "seconds_per_step_median": statistics.median(times),
-                "make_batch_share": sum(batch_s) / total,
-                "examples_per_s": ex_per_s, "seconds_per_epoch": len(train_ex) / ex_per_s}
+            flops.append(count_step_flops(model, batch))
+    total = sum(step_s)
+    ex_per_s = sum(n_examples) / total
     result = {
-        "model": config.model, "steps": len(step_s[main]), "batch_size": config.batch_size,
+        "model": config.model, "steps": len(step_s), "batch_size": config.batch_size,
         "examples": sum(n_examples), "batches_per_epoch": len(all_batches),
-        "train_examples": len(train_ex), "levers": main, **figures(step_s[main]),
-        "params": sum(p.numel() for p in models[main].parameters() if p.requires_grad),
+        "train_examples": len(train_ex),
+        "seconds_per_step_mean": total / len(step_s),
+        "seconds_per_step_median": statistics.median(step_s),
+        "make_batch_share": sum(batch_s) / total,
+        "examples_per_s": ex_per_s, "seconds_per_epoch": len(train_ex) / ex_per_s,
+        "params": sum(p.numel() for p in model.parameters() if p.requires_grad),
     }
-    if compare:
-        result["reference"] = figures(step_s[False])
-        result["speedup"] = sum(step_s[False]) / sum(step_s[main])
-        # per batch, the two paths ran back to back: the median of those ratios resists the
-        # bursts of other processes' load better than the ratio of the sums
-        result["speedup_median"] = statistics.median(
-            r / n for r, n in zip(step_s[False], step_s[main]))
     if flops:
         result["gflop_per_step_fwd_bwd"] = sum(flops) / len(flops) / 1e9
         # achieved: counted fwd+bwd work over the whole step's wall time (batching and the
         # optimizer included, as training pays for them)
-        result["achieved_gflops"] = sum(flops) / sum(step_s[main]) / 1e9
+        result["achieved_gflops"] = sum(flops) / total / 1e9
     return result
 
 
@@ -388,7 +366,7 @@ PROFILE_PARTS = [
 
 
 def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: int = 1,
-                  fused: bool = True, ops: bool = True) -> dict:
+                  ops: bool = True) -> dict:
     """Where a training step's time goes: mean seconds per step of each part of
     :data:`PROFILE_PARTS`, timed with perf_counter marks on the real batches of epoch 1 (the
     same batches as :func:`bench_train`), plus, from one extra step under ``torch.profiler``,
@@ -399,7 +377,6 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     maps = dataset.maps
     vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=True)
-    set_fused(model, fused)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     chosen = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = chosen[:warmup + steps + (1 if ops else 0)]
@@ -438,7 +415,7 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     if unclaimed:
         parts["other"] = unclaimed / n
     wall = sum(walls) / n
-    return {"model": config.model, "steps": n, "batch_size": config.batch_size, "fused": fused,
+    return {"model": config.model, "steps": n, "batch_size": config.batch_size,
             "seconds_per_step": wall, "parts_seconds": parts,
             "examples_per_s": sum(n_examples) / sum(walls),
             "seconds_per_epoch": len(train_ex) * sum(walls) / sum(n_examples),

@@ -31,9 +31,6 @@ class Decoder(nn.Module):
         self.combine = nn.Linear(2 * hidden, hidden)
         self.out = nn.Linear(hidden, n_behaviors)
         self.dropout = Dropout(dropout)
-        # True: teacher forcing with gradients runs the recurrence as one AttentiveGRU node
-        # (recurrence.py) and the rest over all steps at once; False: step() in a loop.
-        self.fused = True
         self.bf16 = False   # Config.bf16: combine and output layers in bfloat16 when training
         self.products = WeightProducts()    # the decode step's output bias, once per model
 
@@ -100,8 +97,10 @@ class Decoder(nn.Module):
     def forward(self, x0, inputs, state, context, context_mask, sample=None):
         """Teacher-forced logits (B, L, n_behaviors): ``x0`` (B, h) is the first input, ``inputs``
         (B, L - 1, h) the embeddings of the gold behaviors fed at the later steps. ``sample``
-        (scheduled sampling, see :func:`step_loop`) replaces some of them by the model's own."""
-        if sample is not None or not (self.fused and torch.is_grad_enabled()):
+        (scheduled sampling, see :func:`step_loop`) replaces some of them by the model's own.
+        With gradients and no sampling (training), the recurrence runs as one AttentiveGRU
+        node (recurrence.py) and the rest over all steps at once; otherwise step() in a loop."""
+        if sample is not None or not torch.is_grad_enabled():
             return step_loop(self, x0, inputs, state, context, context_mask, sample)
         hid = x0.shape[-1]
         cell = self.cell

@@ -43,18 +43,17 @@ class BiGRU(nn.Module):
         super().__init__()
         self.forward_gru = nn.GRU(input_size, hidden, batch_first=True)
         self.backward_gru = nn.GRU(input_size, hidden, batch_first=True)
-        # True: when gradients are wanted, run the recurrences of recurrence.py (the same
-        # function with a hand-written backward); False: nn.GRU as below (the reference).
-        self.fused = True
         self.bf16 = False   # Config.bf16: the input projections in bfloat16 when training
 
     def forward(self, x: torch.Tensor, lens: torch.Tensor, chunk: int = 64):
         """Outputs (B, T, 2h), zero at padding, and both directions' final states (B, 2h).
 
-        Sequences are run in chunks of similar length (each trimmed to its own longest), so a
-        batch whose lengths vary wildly does not pay for its longest sequence everywhere.
+        With gradients (training) both directions are recurrence.py's GRU layer, whose
+        backward is written by hand (:meth:`_run_fused`); without them, nn.GRU's kernel over
+        chunks of similar length (each trimmed to its own longest), so a batch whose lengths
+        vary wildly does not pay for its longest sequence everywhere.
         """
-        if self.fused and torch.is_grad_enabled():
+        if torch.is_grad_enabled():
             return self._run_fused(x, lens)
         B, T = x.shape[:2]
         if B <= chunk:

@@ -32,29 +32,20 @@ class SoftAttention(nn.Module):
         if bilinear:   # TensorFlow's default initializer, as their tf.get_variable had
             nn.init.xavier_uniform_(self.bilinear.weight)
         self.read_dropout = Dropout(dropout if bilinear else 0.0)
-        self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
 
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
                 extra=None):
-        """``extra``: see :func:`extra_rows`."""
+        """``extra``: see :func:`add_code_rows`."""
         w = self.bilinear.weight.t() if self.bilinear is not None else None
-        if self.fused:
-            if extra is not None:    # the codes' common row once per map, the rest sparsely
-                graph_maps = graph_maps + extra[1][0]
-            if w is not None:   # G W, once per map: (G W) U^T = G W U^T
-                graph_maps = graph_maps @ w
-            graph = torch.index_select(graph_maps, 0, graph_of)         # (B, M, 2h)
-            if extra is not None:
-                add_code_rows(graph, extra, w)
-            scores = torch.baddbmm(mask_bias(instruction_mask, graph.dtype).unsqueeze(1), graph,
-                                   instruction.transpose(1, 2))          # (B, M, T)
-        else:
-            graph = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + \
-                extra_rows(extra)
-            if w is not None:
-                graph = graph @ w
-            scores = torch.bmm(graph, instruction.transpose(1, 2))
-            scores = scores.masked_fill(~instruction_mask.unsqueeze(1), float("-inf"))
+        if extra is not None:    # the codes' common row once per map, the rest sparsely
+            graph_maps = graph_maps + extra[1][0]
+        if w is not None:   # G W, once per map: (G W) U^T = G W U^T
+            graph_maps = graph_maps @ w
+        graph = torch.index_select(graph_maps, 0, graph_of)             # (B, M, 2h)
+        if extra is not None:
+            add_code_rows(graph, extra, w)
+        scores = torch.baddbmm(mask_bias(instruction_mask, graph.dtype).unsqueeze(1), graph,
+                               instruction.transpose(1, 2))              # (B, M, T)
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
         read = self.read_dropout(torch.bmm(weights, instruction))
         return (read if project is None else project(read)), weights.unsqueeze(1)
@@ -75,7 +66,6 @@ class MultiHeadFusion(nn.Module):
         self.key_value = nn.Linear(dim, 2 * dim)
         self.out = nn.Linear(dim, dim)
         self.dropout = nn.Dropout(dropout) if dropout else nn.Identity()
-        self.fused = True   # the exact speed levers of this file (see mask_bias); False: without
         self.products = WeightProducts()   # the folded projections, once per model at inference
 
     def _split(self, x):                        # (N, L, dim) -> (N, heads, L, head_dim)
@@ -90,36 +80,30 @@ class MultiHeadFusion(nn.Module):
     def forward(self, graph_maps, graph_of, instruction, instruction_mask, project=None,
                 extra=None, queries=None):
         """``extra``: what each example adds to its triplets' encodings before they query, see
-        :func:`extra_rows`; ``queries``: :meth:`map_queries` of the maps where made already
+        :func:`add_code_rows`; ``queries``: :meth:`map_queries` of the maps where made already
         (a map the caller keeps them for). ``project``: an nn.Linear applied to the result. The output projection and it are
         two linear maps in a row, so they are folded into one matrix before touching the
         (B, M, ...) rows: P(W r + b) + c = (P W) r + (P b + c), the same function and
-        gradients for a third of the work on the largest tensors of a training step; with the
-        speed levers on, that matrix also moves inside the read (see below)."""
+        gradients for a third of the work on the largest tensors of a training step; that
+        matrix also moves inside the read (see below)."""
         k, v = self.key_value(instruction).chunk(2, dim=-1)
         k, v = self._split(k), self._split(v)                            # (B, H, T, d)
-        if self.fused:
-            # scaled once per map's queries, not per (example, triplet, word) score;
-            # query(G + e) = query(G) + W_q e: the codes' common row e_0 once per map, the
-            # rows that differ from it per example (a few of a map's triplets are named)
-            if queries is None:
-                base = graph_maps if extra is None else graph_maps + extra[1][0]
-                queries = self.map_queries(base)
-            q = torch.index_select(queries, 0, graph_of)                 # (B, H, M, d)
-            if extra is not None:
-                scaled = self.products.get(
-                    "scaled query", (self.query.weight,),
-                    lambda: self.query.weight.t() / math.sqrt(self.head_dim))
-                add_code_rows(q, extra, scaled, heads=self.heads)
-            B, H, M, d = q.shape
-            bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
-            scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
-                                   k.reshape(B * H, -1, d).transpose(1, 2)).view(B, H, M, -1)
-        else:
-            g = graph_maps[graph_of] if extra is None else graph_maps[graph_of] + extra_rows(extra)
-            q = self._split(self.query(g))
-            scores = q @ k.transpose(-1, -2) / math.sqrt(self.head_dim)  # (B, H, M, T)
-            scores = scores.masked_fill(~instruction_mask[:, None, None, :], float("-inf"))
+        # scaled once per map's queries, not per (example, triplet, word) score;
+        # query(G + e) = query(G) + W_q e: the codes' common row e_0 once per map, the
+        # rows that differ from it per example (a few of a map's triplets are named)
+        if queries is None:
+            base = graph_maps if extra is None else graph_maps + extra[1][0]
+            queries = self.map_queries(base)
+        q = torch.index_select(queries, 0, graph_of)                 # (B, H, M, d)
+        if extra is not None:
+            scaled = self.products.get(
+                "scaled query", (self.query.weight,),
+                lambda: self.query.weight.t() / math.sqrt(self.head_dim))
+            add_code_rows(q, extra, scaled, heads=self.heads)
+        B, H, M, d = q.shape
+        bias = mask_bias(instruction_mask, q.dtype).repeat_interleave(H, 0).unsqueeze(1)
+        scores = torch.baddbmm(bias, q.reshape(B * H, M, d),
+                               k.reshape(B * H, -1, d).transpose(1, 2)).view(B, H, M, -1)
         weights = torch.softmax(scores, dim=-1, dtype=torch.float32)  # (float32 under bf16, too)
         out_w, out_b = self.out.weight, self.out.bias
         if project is not None:
@@ -128,38 +112,25 @@ class MultiHeadFusion(nn.Module):
                     () if project.bias is None else (project.bias,)),
                 lambda: (project.weight @ out_w, project.weight @ out_b
                          + (project.bias if project.bias is not None else 0)))
-        if self.fused:
-            # Project the values before reading them: sum_h W_h (a_h V_h) = sum_h a_h (V_h W_h^T),
-            # i.e. one (M x H*T) @ (H*T x out) product per example. Per (example, triplet) that
-            # is H*T*out multiply-adds instead of H*T*d + dim*out: less wherever an
-            # instruction is shorter than dim*out / (H*(out - d)) tokens (128 at the paper's
-            # sizes; the values are projected per word, not per triplet).
-            B, H, M, T = weights.shape
-            vp = v @ out_w.view(out_w.shape[0], H, self.head_dim).permute(1, 2, 0)  # (B,H,T,o)
-            a = self.dropout(weights).to(vp.dtype).transpose(1, 2).reshape(B, M, H * T)
-            return torch.baddbmm(out_b, a, vp.reshape(B, H * T, -1)), weights
-        read = self.dropout(weights) @ v                                 # (B, H, M, d)
-        b, h, m, d = read.shape
-        read = read.transpose(1, 2).reshape(b, m, h * d)
-        return nn.functional.linear(read, out_w, out_b), weights
-
-
-def extra_rows(extra, weight: torch.Tensor | None = None) -> torch.Tensor:
-    """``extra`` = (codes (B, M), table (K, dim)): each example's additions to its triplet
-    encodings as rows of a small table (Config.names: 9 triplet codes), (B, M, dim), times
-    ``weight`` (dim, out) where given. The table is projected, not the (B, M) rows: the same
-    function for K rows of work instead of B * M."""
-    codes, table = extra
-    return nn.functional.embedding(codes, table if weight is None else table @ weight)
+        # Project the values before reading them: sum_h W_h (a_h V_h) = sum_h a_h (V_h W_h^T),
+        # i.e. one (M x H*T) @ (H*T x out) product per example. Per (example, triplet) that
+        # is H*T*out multiply-adds instead of H*T*d + dim*out: less wherever an
+        # instruction is shorter than dim*out / (H*(out - d)) tokens (128 at the paper's
+        # sizes; the values are projected per word, not per triplet).
+        B, H, M, T = weights.shape
+        vp = v @ out_w.view(out_w.shape[0], H, self.head_dim).permute(1, 2, 0)  # (B,H,T,o)
+        a = self.dropout(weights).to(vp.dtype).transpose(1, 2).reshape(B, M, H * T)
+        return torch.baddbmm(out_b, a, vp.reshape(B, H * T, -1)), weights
 
 
 def add_code_rows(x: torch.Tensor, extra, weight: torch.Tensor | None = None,
                   heads: int | None = None) -> None:
     """Add to ``x`` (B, M, out), or (B, heads, M, out / heads) with ``heads``, what the rows of
-    ``extra`` = (codes, table) add beyond the table's row 0, times ``weight`` where given: in
+    ``extra`` = (codes (B, M), table (K, dim): each example's additions to its triplet
+    encodings, Config.names) add beyond the table's row 0, times ``weight`` where given: in
     place, at the (example, triplet) pairs whose code is not 0. With row 0 already added once
-    per map, ``x`` is then what :func:`extra_rows` would have made it, for the work of the few
-    named triplets rather than every one."""
+    per map, ``x`` is then what adding every triplet's row of the table (times ``weight``)
+    would have made it, for the work of the few named triplets rather than every one."""
     codes, table = extra
     b, j = torch.nonzero(codes, as_tuple=True)
     if not len(b):

@@ -23,7 +23,7 @@ from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder, chunk_bounds
-from .fusion import add_code_rows, extra_rows, make_fusion
+from .fusion import add_code_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
@@ -97,7 +97,6 @@ class Translator(nn.Module):
             # mean context row (h) of the triplets leaving where the walk is -> decoder input
             self.location_proj = nn.Linear(h, h)
         self.sampling_prob = 0.0   # scheduled sampling's rate now; the training loop sets it
-        self.fused = True  # exact speed levers on (see set_fused)
         self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
             config.bf16
 
@@ -141,7 +140,7 @@ class Translator(nn.Module):
         if self.names:
             word_codes, triplet_codes = name_codes(batch, self.config.name_landmarks)
             word_names = self.name_words(word_codes[:, :words.shape[1]])
-            named = (triplet_codes, self.name_triplets.weight)             # see extra_rows
+            named = (triplet_codes, self.name_triplets.weight)             # see add_code_rows
         U, u_final = self.instruction_encoder(words, word_lens, word_names)
         U = self.dropout(U)
         T = words.shape[1]
@@ -191,7 +190,7 @@ class Translator(nn.Module):
         then starts from its words): the graph half of the FC layer and the fusion's scaled
         queries, as the same products of the same (1, M, 2h) rows make them. None elsewhere
         (training, a batch of several maps or padded rows: made per batch, as before)."""
-        if cache is None or self.training or torch.is_grad_enabled() or not self.fused \
+        if cache is None or self.training or torch.is_grad_enabled() \
                 or batch.graph_maps is None or len(batch.graph_maps) != 1 \
                 or not hasattr(self.fusion, "map_queries") \
                 or batch.triplet_lens.tolist() != [G_maps.shape[1]]:
@@ -212,29 +211,23 @@ class Translator(nn.Module):
         example's instruction; and the fusion's attention weights (B, heads, M, T) or None.
         ``kept``: the map's own products (:meth:`_map_products`), None: made here."""
         with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
-            if self.fused and self.training and torch.is_grad_enabled() \
-                    and U.shape[0] > FUSION_CHUNK:
+            if self.training and torch.is_grad_enabled() and U.shape[0] > FUSION_CHUNK:
                 reduced_read, weights = self._fuse_by_length(G_maps, graph_of, U,
                                                              word_lens, word_mask, named)
             else:
                 reduced_read, weights = self.fusion(
                     G_maps, graph_of, U, word_mask, project=self.reduce_read, extra=named,
                     **({} if kept is None else {"queries": kept["queries"]}))
-            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
-            if self.fused:  # index_select: its backward is much cheaper than indexing's
-                if kept is None:
-                    base = G_maps if named is None else G_maps + named[1][0]
-                    graph_half = self.reduce_graph(base)
-                else:
-                    graph_half = kept["reduced graph"]
-                reduced_graph = torch.index_select(graph_half, 0, graph_of)
-                fused = reduced_graph + reduced_read
-                if named is not None:   # e_0 once per map above, the rest where codes differ
-                    add_code_rows(fused, named, self.reduce_graph.weight.t())
+            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it);
+            # index_select: its backward is much cheaper than indexing's
+            if kept is None:
+                base = G_maps if named is None else G_maps + named[1][0]
+                graph_half = self.reduce_graph(base)
             else:
-                fused = self.reduce_graph(G_maps)[graph_of] + reduced_read
-                if named is not None:
-                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
+                graph_half = kept["reduced graph"]
+            fused = torch.index_select(graph_half, 0, graph_of) + reduced_read
+            if named is not None:   # e_0 once per map above, the rest where codes differ
+                add_code_rows(fused, named, self.reduce_graph.weight.t())
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
         return context, weights
@@ -486,12 +479,3 @@ def sampling_probability(step: int) -> float:
     from 0 (0 for the first 100 steps, 0.01 for the next 100, ... 0.5 after 6,900)."""
     return 1.0 - 0.99 ** (step // 100)
 
-
-def set_fused(model: nn.Module, fused: bool) -> nn.Module:
-    """Switch the exact speed levers (fused recurrences, see encoders.py and decoder.py) on or
-    off in every part of ``model`` that has them; off is the straightforward formulation they
-    replaced, which `navplan bench train` times beside them and the tests compare them with."""
-    for m in model.modules():
-        if hasattr(m, "fused"):
-            m.fused = fused
-    return model

@@ -2,7 +2,7 @@
 the machine's matmul peak) and translation latency / throughput, on the real data.
 
     navplan bench train [--arch baseline|multihead|both] [--steps N] [--threads K] [--json FILE]
-                        [--levers compare|on|off] [--profile] [Config flags]
+                        [--profile] [Config flags]
     navplan bench translate [--model CKPT] [--threads K] [--json FILE]
 
 Each prints the machine (cores, torch threads, torch version, load average), the config and the
@@ -32,10 +32,6 @@ def register(sub) -> None:
                    help="architecture(s) to time (default both)")
     t.add_argument("--steps", type=positive_int, default=5, help="timed steps per model (default 5)")
     t.add_argument("--no-flops", action="store_true", help="skip the FLOP count (faster)")
-    t.add_argument("--levers", choices=("compare", "on", "off"), default="compare",
-                   help="the exact speed levers: 'compare' (default) times the code with them "
-                        "and without them (the reference path) in the same run, taking turns "
-                        "on each batch, and prints the ratio; 'on' / 'off' time one path")
     t.add_argument("--profile", action="store_true",
                    help="instead: where a step's time goes, part by part (encoders, fusion, "
                         "decoder, loss, backward of each, optimizer, batching, Python)")
@@ -112,20 +108,9 @@ def run_train(args) -> int:
               f"{', bf16' if config.bf16 else ''}"
               f"{f', max {config.max_words} words' if config.max_words else ''}; "
               f"{args.steps} timed steps after 1 warm-up")
-        r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops,
-                        compare=args.levers == "compare", levers=args.levers != "off")
+        r = bench_train(dataset, config, args.steps, count_flops=not args.no_flops)
         r["config"] = config.to_dict()
         results.append(r)
-        if "reference" in r:
-            ref = r["reference"]
-            print(f"  reference path (exact speed levers off), same run and batches: "
-                  f"{ref['examples_per_s']:.1f} examples/s, {ref['seconds_per_step_mean']:.2f} "
-                  f"s/step => {ref['seconds_per_epoch']:.1f} s/epoch")
-            print(f"  speed levers on: {r['speedup']:.2f}x the reference (epoch time "
-                  f"x{1 / r['speedup']:.2f}; median of the per-batch ratios "
-                  f"{r['speedup_median']:.2f}x); below, the levers-on figures")
-        elif args.levers == "off":
-            print("  reference path only (exact speed levers off)")
         print(f"  {r['examples_per_s']:.1f} examples/s, {r['seconds_per_step_mean']:.2f} s/step "
               f"(median {r['seconds_per_step_median']:.2f}), batching "
               f"{100 * r['make_batch_share']:.1f}% of it")
@@ -148,12 +133,12 @@ def _run_profile(args, dataset, configs, info, warning) -> int:
     results = []
     for config in configs:
         name = config.model
-        r = profile_train(dataset, config, args.steps, fused=args.levers != "off")
+        r = profile_train(dataset, config, args.steps)
         r["config"] = config.to_dict()
         results.append(r)
         wall = r["seconds_per_step"]
-        print(f"\n{name}: batch {config.batch_size}, hidden {config.hidden}, exact speed levers "
-              f"{'on' if r['fused'] else 'off'}; mean of {r['steps']} steps after 1 warm-up: "
+        print(f"\n{name}: batch {config.batch_size}, hidden {config.hidden}; mean of "
+              f"{r['steps']} steps after 1 warm-up: "
               f"{wall:.3f} s/step => {r['seconds_per_epoch']:.1f} s/epoch")
         print(f"  {'part':<44} {'ms/step':>8} {'share':>6}")
         for part, sec in r["parts_seconds"].items():
