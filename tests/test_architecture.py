@@ -442,13 +442,10 @@ def test_the_architecture_page_names_each_type_of_the_map_model_where_it_lives()
         assert cls in {n.name for n in tree.body if isinstance(n, ast.ClassDef)}, (cls, module)
 
 
-# ------------------------------------------------------------------ the short folders stay readable
+# ------------------------------------------------------------------ every module stays readable
 
 MODULE_LINES = 600      # one concept a module: a file a newcomer reads in one sitting
 FUNCTION_LINES = 80     # a longer function is split into named steps
-# the folders held to these limits (docs/architecture.md: one module a map format, one
-# concept a module of the data stage, of the route reader and of the apps)
-SHORT_FOLDERS = ("maps", "data", "routes", "apps")
 
 
 def too_long(path: Path) -> list[str]:
@@ -468,14 +465,14 @@ def too_long(path: Path) -> list[str]:
     return long
 
 
-def test_every_module_and_function_of_the_short_folders_stays_short():
-    """No module of SHORT_FOLDERS (maps/, data/, routes/, apps/) over MODULE_LINES lines, no
-    function there over FUNCTION_LINES."""
+def test_every_module_and_function_of_the_package_stays_short():
+    """No module of src/navplan over MODULE_LINES lines, no function there over
+    FUNCTION_LINES; the message names each one that is, with its length."""
     long = []
-    for folder in SHORT_FOLDERS:
-        for path in sorted((PACKAGE / folder).rglob("*.py")):
-            long += too_long(path)
-    assert long == []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        long += too_long(path)
+    assert long == [], ("over the length rule (MODULE_LINES, FUNCTION_LINES): split them into "
+                        "named steps: " + "; ".join(long))
 
 
 def test_the_length_rule_sees_long_modules_and_nested_functions(tmp_path):

@@ -150,6 +150,118 @@ def percentile(xs: list[float], q: float) -> float:
     return float(np.percentile(xs, q))
 
 
+class _Translating:
+    """What :func:`bench_translate` times, per model: its plan (masked greedy, with its own
+    batch and graph-encoding caches, as the service keeps them), the answer a user gets (a
+    :class:`~navplan.api.Navigator`) and the same answer by the separate passes the one
+    decode loop replaced (greedy, beam, then the teacher-forced read-back:
+    ``Navigator.one_pass`` off)."""
+
+    def __init__(self, models: list, ckpts: tuple, maps):
+        from .api import Navigator      # the serving layer: only where its answer is timed
+        self.models, self.maps, self.spec = models, maps, DecodeSpec(MASKED)
+        self.navs = [Navigator(m, c) for m, c in zip(models, ckpts)]
+        self.separate = [nav.fork() for nav in self.navs]
+        for nav in self.separate:
+            nav.one_pass = False
+        for m in models:
+            m.eval()
+        self.caches = [IdentityCache() for _ in models]
+        # per-map graph encodings, as the Navigator and the service keep them
+        self.graph_caches = [IdentityCache() for _ in models]
+
+    def plan(self, k: int, ex) -> None:
+        m = self.models[k]
+        batch = make_batch(example_items([ex], self.maps), m.vocabs, self.caches[k])
+        decode(m, batch, self.spec, memory=encode(m, batch, self.graph_caches[k]))
+
+    def answer(self, k: int, ex, separate: bool = False) -> None:
+        (item,) = example_items([ex], self.maps)
+        nav = (self.separate if separate else self.navs)[k]
+        nav.run([nav.prepare(" ".join(item.tokens), item.map, item.start)])
+
+    def warm_up(self, examples) -> None:
+        with torch.inference_mode():
+            for ex in examples:
+                for k in range(len(self.models)):
+                    self.plan(k, ex)
+                    self.answer(k, ex)
+                    self.answer(k, ex, separate=True)
+
+    def time_singles(self, examples) -> list[dict[str, list[float]]]:
+        """Per model, the seconds of each instruction's plan (wall and CPU), answer (wall and
+        CPU) and separate-passes answer (wall), the models taking turns instruction by
+        instruction."""
+        times: list[dict[str, list[float]]] = [
+            {"wall": [], "cpu": [], "answer_wall": [], "answer_cpu": [], "separate_wall": []}
+            for _ in self.models]
+        for ex in examples:
+            for k, t in enumerate(times):
+                t0, c0 = time.perf_counter(), time.process_time()
+                with torch.inference_mode():
+                    self.plan(k, ex)
+                t["wall"].append(time.perf_counter() - t0)
+                t["cpu"].append(time.process_time() - c0)
+                t0, c0 = time.perf_counter(), time.process_time()
+                self.answer(k, ex)
+                t["answer_wall"].append(time.perf_counter() - t0)
+                t["answer_cpu"].append(time.process_time() - c0)
+                t0 = time.perf_counter()
+                self.answer(k, ex, separate=True)
+                t["separate_wall"].append(time.perf_counter() - t0)
+        return times
+
+    def time_batched(self, examples, batch_size: int, rounds: int) -> tuple[list, list]:
+        """Per model, the best (wall, CPU) seconds of ``rounds`` predictions of every example
+        in batches, the models taking turns round by round; and each model's last plans."""
+        batched: list[list[tuple[float, float]]] = [[] for _ in self.models]
+        plans: list = [None] * len(self.models)
+        for _ in range(rounds):
+            for k, m in enumerate(self.models):
+                t0, c0 = time.perf_counter(), time.process_time()
+                plans[k] = predict(m, examples, self.maps, self.spec, batch_size=batch_size,
+                                   cache=self.caches[k])
+                batched[k].append((time.perf_counter() - t0, time.process_time() - c0))
+        return [min(b) for b in batched], plans
+
+
+def _translate_figures(split: str, t: dict[str, list[float]], best: tuple[float, float],
+                       plans, n_batched: int, batch_size: int) -> dict:
+    """One model's figures of :func:`bench_translate` from its timings ``t``
+    (:meth:`_Translating.time_singles`) and its best batched (wall, CPU) seconds."""
+    wall = t["wall"]
+    batched_s, batched_cpu = best
+    return {
+        "split": split, "decoder": "masked greedy", "single_n": len(wall),
+        "graph_cache": "per-map graph encodings cached across single requests (as the "
+                       "service)",
+        "latency_ms_p50": percentile(wall, 50) * 1e3,
+        "latency_ms_p99": percentile(wall, 99) * 1e3,
+        "latency_ms_mean": statistics.fmean(wall) * 1e3,
+        "cpu_ms_p50": percentile(t["cpu"], 50) * 1e3,
+        "single_instructions_per_s": len(wall) / sum(wall),
+        # the answer every interface returns: the default decoder, alternatives,
+        # confidence, the plan in words and its poses
+        "answer_decoder": DEFAULT_DECODER,
+        "answer_latency_ms_p50": percentile(t["answer_wall"], 50) * 1e3,
+        "answer_latency_ms_p99": percentile(t["answer_wall"], 99) * 1e3,
+        "answer_cpu_ms_p50": percentile(t["answer_cpu"], 50) * 1e3,
+        # the same answer by the separate passes it replaced, interleaved with it
+        "answer_separate_passes_latency_ms_p50": percentile(t["separate_wall"], 50) * 1e3,
+        "answer_separate_passes_latency_ms_p99": percentile(t["separate_wall"], 99) * 1e3,
+        "batched_n": n_batched, "batch_size": batch_size, "batched_seconds": batched_s,
+        "batched_cpu_seconds": batched_cpu,
+        "batched_instructions_per_s": n_batched / batched_s,
+        # decoding time grows with plan length: an untrained model's plans may be longer
+        "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans),
+    }
+
+
+# the figures whose ratio (this model's over the other's) bench_translate reports with --against
+RATIO_FIGURES = ("latency_ms_p50", "cpu_ms_p50", "batched_seconds", "batched_cpu_seconds",
+                 "answer_latency_ms_p50", "answer_cpu_ms_p50")
+
+
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,
                     batch_size: int = 256, warmup: int = 5, against=None,
                     rounds: int = 2, ckpt: dict | None = None,
@@ -163,100 +275,20 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     by instruction and batch by batch, so both meet the same machine; the result then has its
     figures under ``against`` and their ratios under ``ratio`` (this model's time over the
     other's). Batched figures are the best of ``rounds``."""
-    from .api import Navigator      # the serving layer: only where its answer is timed
-    spec = DecodeSpec(MASKED)
     models = [model] if against is None else [model, against]
-    navs = [Navigator(m, c) for m, c in zip(models, (ckpt, against_ckpt))]
-    # the same answer from the separate passes the one decode loop replaced (greedy, beam,
-    # then the teacher-forced read-back: Navigator.one_pass), timed beside it
-    separate = [nav.fork() for nav in navs]
-    for nav in separate:
-        nav.one_pass = False
-    for m in models:
-        m.eval()
+    run = _Translating(models, (ckpt, against_ckpt), dataset.maps)
     examples = dataset.examples[split]
-    maps = dataset.maps
-    caches = [IdentityCache() for _ in models]
-    # per-map graph encodings, as the Navigator and the service keep them
-    graph_caches = [IdentityCache() for _ in models]
     singles = examples[:n_single]
-
-    def translate_one(k, ex):
-        m = models[k]
-        batch = make_batch(example_items([ex], maps), m.vocabs, caches[k])
-        decode(m, batch, spec, memory=encode(m, batch, graph_caches[k]))
-
-    def answer_one(k, ex, by=navs):
-        (item,) = example_items([ex], maps)
-        nav = by[k]
-        nav.run([nav.prepare(" ".join(item.tokens), item.map, item.start)])
-
-    with torch.inference_mode():
-        for ex in singles[:warmup]:
-            for k in range(len(models)):
-                translate_one(k, ex)
-                answer_one(k, ex)
-                answer_one(k, ex, separate)
-    wall = [[] for _ in models]
-    cpu = [[] for _ in models]
-    answer_wall = [[] for _ in models]
-    answer_cpu = [[] for _ in models]
-    separate_wall = [[] for _ in models]
-    for ex in singles:
-        for k in range(len(models)):
-            t0, c0 = time.perf_counter(), time.process_time()
-            with torch.inference_mode():
-                translate_one(k, ex)
-            wall[k].append(time.perf_counter() - t0)
-            cpu[k].append(time.process_time() - c0)
-            t0, c0 = time.perf_counter(), time.process_time()
-            answer_one(k, ex)
-            answer_wall[k].append(time.perf_counter() - t0)
-            answer_cpu[k].append(time.process_time() - c0)
-            t0 = time.perf_counter()
-            answer_one(k, ex, separate)
-            separate_wall[k].append(time.perf_counter() - t0)
-    batched = [[] for _ in models]
-    plans = [None] * len(models)
-    for _ in range(rounds):
-        for k, m in enumerate(models):
-            t0, c0 = time.perf_counter(), time.process_time()
-            plans[k] = predict(m, examples, maps, spec, batch_size=batch_size, cache=caches[k])
-            batched[k].append((time.perf_counter() - t0, time.process_time() - c0))
-    results = []
-    for k in range(len(models)):
-        batched_s, batched_cpu = min(batched[k])
-        results.append({
-            "split": split, "decoder": "masked greedy", "single_n": len(wall[k]),
-            "graph_cache": "per-map graph encodings cached across single requests (as the "
-                           "service)",
-            "latency_ms_p50": percentile(wall[k], 50) * 1e3,
-            "latency_ms_p99": percentile(wall[k], 99) * 1e3,
-            "latency_ms_mean": statistics.fmean(wall[k]) * 1e3,
-            "cpu_ms_p50": percentile(cpu[k], 50) * 1e3,
-            "single_instructions_per_s": len(wall[k]) / sum(wall[k]),
-            # the answer every interface returns: the default decoder, alternatives,
-            # confidence, the plan in words and its poses
-            "answer_decoder": DEFAULT_DECODER,
-            "answer_latency_ms_p50": percentile(answer_wall[k], 50) * 1e3,
-            "answer_latency_ms_p99": percentile(answer_wall[k], 99) * 1e3,
-            "answer_cpu_ms_p50": percentile(answer_cpu[k], 50) * 1e3,
-            # the same answer by the separate passes it replaced, interleaved with it
-            "answer_separate_passes_latency_ms_p50": percentile(separate_wall[k], 50) * 1e3,
-            "answer_separate_passes_latency_ms_p99": percentile(separate_wall[k], 99) * 1e3,
-            "batched_n": len(examples), "batch_size": batch_size, "batched_seconds": batched_s,
-            "batched_cpu_seconds": batched_cpu,
-            "batched_instructions_per_s": len(examples) / batched_s,
-            # decoding time grows with plan length: an untrained model's plans may be longer
-            "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans[k]),
-        })
+    run.warm_up(singles[:warmup])
+    times = run.time_singles(singles)
+    best, plans = run.time_batched(examples, batch_size, rounds)
+    results = [_translate_figures(split, times[k], best[k], plans[k], len(examples), batch_size)
+               for k in range(len(models))]
     out = results[0]
     if against is not None:
         other = results[1]
         out["against"] = other
-        out["ratio"] = {key: out[key] / other[key] for key in
-                        ("latency_ms_p50", "cpu_ms_p50", "batched_seconds",
-                         "batched_cpu_seconds", "answer_latency_ms_p50", "answer_cpu_ms_p50")}
+        out["ratio"] = {key: out[key] / other[key] for key in RATIO_FIGURES}
     return out
 
 
