@@ -14,6 +14,7 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Mapping
 
 from .domain import GRAPH_MODES, MODELS, PROTOCOLS  # noqa: F401  (the domain's words)
 from .errors import NavplanError
@@ -121,7 +122,7 @@ CONFIG_GROUPS = {
 def flag_of(cls, name: str) -> str:
     """The command-line flag of a field of ``cls``: ``--arch`` for Config.model, else
     ``--<name with dashes>``."""
-    meta = {f.name: f.metadata for f in dataclasses.fields(cls)}.get(name, {})
+    meta: Mapping = {f.name: f.metadata for f in dataclasses.fields(cls)}.get(name, {})
     return meta.get("flag") or "--" + name.replace("_", "-")
 
 
@@ -252,7 +253,7 @@ class Config:
             if f.type == "float" and isinstance(v, int) and not isinstance(v, bool):
                 v = float(v)
                 setattr(self, f.name, v)
-            why = value_problem(f.type, meta, v)
+            why = value_problem(str(f.type), meta, v)     # (a string: postponed annotations)
             if why:
                 bad(f.name, why)
         if self.attention_score != "dot" and self.model != "baseline":
@@ -371,12 +372,13 @@ def field_problem(cls, name: str, v) -> str | None:
     :func:`option` field of Config or DecodeSpec), or None: the one check of a setting's type
     and range, which the dataclass runs on itself and the ROS node on a parameter set."""
     f = _field(cls, name)
-    return value_problem(f.type, f.metadata, v)
+    return value_problem(str(f.type), f.metadata, v)
 
 
 def field_expected(cls, name: str) -> str:
     """What a value of the field ``name`` of ``cls`` must be, in words ("an integer between 1
     and 32", "a number >= 0 and <= 10", "true or false")."""
     f = _field(cls, name)
-    kind = {"int": "an integer", "float": "a number", "bool": "true or false"}.get(f.type, "text")
+    kind = {"int": "an integer", "float": "a number", "bool": "true or false"}.get(str(f.type),
+                                                                                 "text")
     return f"{kind} {f.metadata['range']}" if f.metadata.get("range") else kind

@@ -14,7 +14,7 @@ import shutil
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import BinaryIO, Callable, Iterable, Iterator, Union
+from typing import BinaryIO, Callable, Iterable, Iterator, Union, cast
 
 from .errors import NavplanError
 
@@ -102,7 +102,7 @@ def _stage(path: Path, content: Content) -> str:
             elif isinstance(content, (bytes, bytearray, memoryview)):
                 f.write(content)
             else:
-                content(f)
+                content(cast(BinaryIO, f))  # (a BinaryIO to the writer: _Recording is one)
             f.raw.flush()
             os.fsync(fd)
     except OSError as e:

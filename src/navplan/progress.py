@@ -21,7 +21,8 @@ def steps_bar(total: int | None, desc: str, unit: str = "step"):
 # ------------------------------------------------------------------ stages of one long step
 
 STAGE_DELAY = 3.0     # seconds before a stage line is drawn: a small map's check draws nothing
-_current = contextvars.ContextVar("navplan_stages", default=None)
+_current: contextvars.ContextVar[_Stages | None] = contextvars.ContextVar("navplan_stages",
+                                                                         default=None)
 
 
 class _Stages:

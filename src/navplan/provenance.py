@@ -122,7 +122,7 @@ def machine_info() -> dict:
     try:
         usable = len(os.sched_getaffinity(0))
     except AttributeError:  # not Linux
-        usable = os.cpu_count()
+        usable = os.cpu_count() or 1
     load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
     return {"cpu": platform.processor() or platform.machine(), "cpu_model": cpu_model(),
             "cores": os.cpu_count(),

@@ -167,10 +167,14 @@ def known_attributes(attributes: Sequence[str], vocab: Vocab) -> list[int]:
 
 class Item(Protocol):
     """What :func:`make_batch` reads of an example: a :class:`BatchItem`, or a request the API
-    has checked (``navplan.request.Prepared``: no plan yet)."""
-    tokens: Sequence[str]
-    map: Map
-    start: str
+    has checked (``navplan.request.Prepared``: no plan yet). Read only (properties), so a
+    NamedTuple's fields meet it."""
+    @property
+    def tokens(self) -> Sequence[str]: ...
+    @property
+    def map(self) -> Map: ...
+    @property
+    def start(self) -> str: ...
 
 
 class BatchItem(NamedTuple):
@@ -204,8 +208,9 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
     graph_maps: list[Map] = []
     graph_of = torch.zeros(B, dtype=torch.long)
     start = torch.zeros(B, dtype=torch.long)
-    has_targets = all(b is not None for b in plans)
-    L = max(len(b) for b in plans) + 1 if has_targets else 0
+    gold = [b for b in plans if b is not None]
+    has_targets = len(gold) == len(plans)
+    L = max(len(b) for b in gold) + 1 if has_targets else 0
     targets = torch.zeros(B, L, dtype=torch.long) if has_targets else None
     word_ids = [vocabs.word_ids(it.tokens) for it in items]
     words = torch.tensor([ids + [0] * (T - len(ids)) for ids in word_ids], dtype=torch.long
@@ -220,7 +225,7 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
             graph_maps.append(m)
         graph_of[i] = graph_index[key]
         start[i] = encodings[graph_index[key]].node_ids.get(s, vocabs.nodes.index(s))
-        if has_targets:
+        if targets is not None and behaviors is not None:
             t = vocabs.behaviors.encode(behaviors) + [vocabs.eos]
             targets[i, :len(t)] = torch.tensor(t)
     G = len(encodings)
@@ -259,6 +264,8 @@ def name_codes(batch: Batch, landmarks: bool = False) -> tuple[torch.Tensor, tor
     M = batch.triplets.shape[1]
     words = torch.zeros(B, T, dtype=torch.long)
     triplets = torch.zeros(B, M, dtype=torch.long)
+    if batch.tokens is None:
+        raise ValueError("name_codes reads the batch's tokens: this batch was made without them")
     for i, (m, tokens, start) in enumerate(zip(batch.encoded_maps(), batch.tokens,
                                                 batch.start_nodes)):
         mentions = name_index(m).mentions(tokens)

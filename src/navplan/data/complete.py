@@ -113,7 +113,7 @@ def counterfactual(ex: Example, graph: Map, rng: random.Random, known=(),
     floor = Floor.from_doc(doc)
     names = floor.names(rng, known=known, avoid_numbers=words.numbers)
     plan = _Plan(floor, walk, words, rng, names, guard)
-    edits = Counter()
+    edits: Counter[str] = Counter()
     if fill_counted:
         edits["counted"] = plan.counted_doors(before[0] if before else None,
                                               fill_across="across" in transforms)
@@ -127,7 +127,8 @@ def counterfactual(ex: Example, graph: Map, rng: random.Random, known=(),
     count = goal_count(after)
     if guard and not edits["counted"] and count != before:
         return None
-    if guard and edits["counted"] and words.goal_n is not None and count[0] != words.goal_n:
+    if guard and edits["counted"] and words.goal_n is not None and (
+            count is None or count[0] != words.goal_n):
         return None
     return Result(Map(m.triplets, name=graph.name), edits)
 

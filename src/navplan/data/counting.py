@@ -227,9 +227,9 @@ def writer_rates(examples, maps=None) -> dict:
     The generated instructions (navplan.data.generate) count with these rates."""
     docs: dict = {}
     n = agree = 0
-    room = Counter()
-    turn = Counter()
-    off = Counter()
+    room: Counter[int] = Counter()
+    turn: Counter[int] = Counter()
+    off: Counter[int] = Counter()
     for ex in examples:
         g = example_graph(ex, maps)
         if id(g) not in docs:
@@ -249,7 +249,10 @@ def writer_rates(examples, maps=None) -> dict:
         counted = st.slots[1:] if st.after_room else st.slots
         if not all(doors_on(lay, st.corridor, s, side) for s in counted):
             continue
-        count = goal_count(w)[0]
+        goal = goal_count(w)
+        if goal is None:
+            continue
+        count = goal[0]
         n += 1
         agree += count == o.n
         at_entry = bool(doors_on(lay, st.corridor, st.slots[0], side)) and len(st.slots) > 1

@@ -284,7 +284,8 @@ def load_dataset(data: str | os.PathLike | None = None, splits=SPLITS, *,
                                                   name=ex.map_id)
                 ex.graph = parsed[gl]
                 maps.setdefault(ex.map_id, ex.graph)
-        manifest = {"graphs": "original", "data_dir": str(root.resolve()), "splits": present}
+        manifest: dict = {"graphs": "original", "data_dir": str(root.resolve()),
+                          "splits": present}
     else:
         # Every split's plans describe the maps; which of them build which example's graph is
         # the protocol's business (rebuild.py). Rebuilt graphs are cached as .graph files.

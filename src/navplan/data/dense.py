@@ -80,7 +80,7 @@ def densify(m: Map, mode: str = "sides", rename: bool = False,
             doors.append((name, left_of, right_of))
     if not doors:
         return m
-    names: dict[str, str] = {}
+    phantom_names: dict[str, str] = {}
     if rename:
         extra: dict[str, list[str]] = defaultdict(list)
         for room, left_of, right_of in doors:
@@ -89,10 +89,10 @@ def densify(m: Map, mode: str = "sides", rename: bool = False,
                     extra[pos].append(room)
         for pos, rooms in extra.items():
             parts = pos.split()
-            names[pos] = " ".join(parts[:-1] + rooms + parts[-1:])
+            phantom_names[pos] = " ".join(parts[:-1] + rooms + parts[-1:])
 
     def rn(node):
-        return names.get(node, node)
+        return phantom_names.get(node, node)
 
     triplets = [Triplet(rn(t.src), t.behavior, rn(t.dst), t.attributes) for t in m.triplets]
     for room, left_of, right_of in doors:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import copy
 import random
 from dataclasses import dataclass, field
+from typing import Sequence
 
 from ..domain import HEADING_UNIT, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map
@@ -54,7 +55,7 @@ class Names:
     def fresh(self, prefix: str) -> str:
         known = sorted(self.known.get(prefix, ()))
         top = known[-1] + 1 if known else 0
-        tries = [] if self.rng.random() < self.unseen else [known]
+        tries: list[Sequence[int]] = [] if self.rng.random() < self.unseen else [known]
         tries += [range(top, max(top + 1, self.beyond)), range(self.beyond * 10)]
         for numbers in tries:
             free = self._free(prefix, numbers)
@@ -176,7 +177,7 @@ class Floor:
         """A hall at ``c`` slot ``s`` (an end) with new corridors leaving it: ``(direction,
         length, name)`` each; every pair of the corridors at the hall meets there (as a
         layout map's ``halls: [[C-1@end, C-2@0, C-3@0]]`` says). The names of those placed."""
-        placed = []
+        placed: list[tuple[int, int, str]] = []
         for direction, length, name in exits:
             if self._clear(c, s, direction, length, more=placed):
                 placed.append((direction, length, name))

@@ -124,6 +124,7 @@ def _said_walk(w: LayoutWalk, floor: Floor, names: RoomNames, aim: str, register
            for kind, _, _ in floor.layout.junctions_at(st.corridor, x)):
         return None        # a hall passed on the way: "cross the hall" would be read there
     for st in stretches[:-1]:
+        assert st.exit is not None      # every stretch but the last ends in a turn or a hall
         clause = turn_clause(floor, st, st.exit, rng, digits, meant)
         if clause is None:
             return None

@@ -48,8 +48,8 @@ def form_floor(rng: random.Random, known=(), settings: Settings = FORM_SETTINGS,
     floor.landmarks = {slot: (key,) for slot, key in zip(slots, keys)}
     rooms = sorted(floor.layout.rooms)
     named = rng.sample(rooms, min(len(PLACE_NAMES), round(PLACE_SHARE * len(rooms))))
-    places = {pname: (room, None) for pname, room in
-              zip(rng.sample(PLACE_NAMES, len(named)), named)}
+    places: dict[str, tuple[str, int | None]] = {
+        pname: (room, None) for pname, room in zip(rng.sample(PLACE_NAMES, len(named)), named)}
     doc = LayoutDoc(floor.layout, dict(floor.kinds), dict(floor.landmarks), places=places)
     m = layout_map(doc)
     m.layout = doc
@@ -61,7 +61,9 @@ class RoomNames:
     room has it ("the kitchen"), its kind and number ("office 12")."""
 
     def __init__(self, floor: Floor, m: Map):
-        self.place = {room: pname for pname, (room, _) in m.layout.places.items()}
+        doc = m.layout
+        assert isinstance(doc, LayoutDoc)       # form_floor's maps carry their layout document
+        self.place = {room: pname for pname, (room, _) in doc.places.items()}
         kinds: dict[str, list[str]] = {}
         for room, kind in floor.kinds.items():
             kinds.setdefault(kind, []).append(room)

@@ -153,7 +153,7 @@ def _attach_all(floor: Floor, c: str, s: int, headings: list[int], length: int,
                 names: Names) -> list[str]:
     """Corridors leaving ``c`` slot ``s`` on each heading; corridors meeting at one point all
     meet each other (a tee's two arms go straight on into each other)."""
-    made = []
+    made: list[str] = []
     for h in headings:
         if h in floor.ways_out(c, s):
             continue
@@ -202,9 +202,11 @@ def shortest_plans(m: Map, start: str) -> dict[str, list[str]]:
             continue
         bs = []
         x = node
-        while back[x] is not None:
-            x, b = back[x]
+        step = back[x]
+        while step is not None:
+            x, b = step
             bs.append(b)
+            step = back[x]
         out[node] = bs[::-1]
     return out
 
@@ -309,7 +311,7 @@ def plan_moves(w: LayoutWalk, floor: Floor, rng: random.Random, bank: PhraseBank
             passed = [s for s in run_st.slots[:-1] if (run_st.corridor, s) in floor.landmarks] \
                 if run_st else []
             need = set()
-            if passed and rng.random() < 0.5:
+            if passed and run_st is not None and rng.random() < 0.5:
                 fill["landmark"] = floor.landmarks[(run_st.corridor, passed[-1])][0]
                 tags.add("landmark")
                 need = {"landmark"}

@@ -92,7 +92,8 @@ def with_landmarks(m: Map, placed: dict[str, tuple[str, ...]]) -> Map:
         return m
     triplets = []
     for t in m.triplets:
-        words = placed.get(slot_of(t.dst), ()) if t.behavior == FOLLOW else ()
+        slot = slot_of(t.dst) if t.behavior == FOLLOW else None
+        words = placed.get(slot, ()) if slot is not None else ()
         extra = tuple(w for w in words if w not in t.attributes)
         triplets.append(Triplet(t.src, t.behavior, t.dst, t.attributes + extra) if extra else t)
     return Map(triplets, name=m.name)

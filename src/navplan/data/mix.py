@@ -72,11 +72,15 @@ class CompleteFloors:
         n_cf, n_gen, n_forms = self.sizes()
         out = counterfactual_examples(self.train, self.maps, seed, n_cf, self.known)
         if n_gen:
+            assert self.bank is not None        # a generated base has its phrase bank
             out += take(generated_examples(seed, self.bank, self.known), n_gen)
         if self.rename:   # each has a map of its own: renaming costs nothing more to encode
             rng = random.Random(seed)
-            out = [renamed_example(ex, ex.graph, random_renaming(ex.graph, self.pool, rng))
-                   if rng.random() < self.rename else ex for ex in out]
+
+            def renamed(ex):
+                assert ex.graph is not None     # (these examples carry their own maps)
+                return renamed_example(ex, ex.graph, random_renaming(ex.graph, self.pool, rng))
+            out = [renamed(ex) if rng.random() < self.rename else ex for ex in out]
         if n_forms:
             out += [f.example for f in take_forms(form_examples(seed + FORMS_SEED, self.known),
                                                   n_forms)]

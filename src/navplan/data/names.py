@@ -110,13 +110,13 @@ class NameIndex:
             self._add((kind,), place)
         for name, (target, slot) in (getattr(layout_doc, "places", {}) or {}).items():
             if slot is None:        # a named room; named slots are landmarks, see below
-                toks = tuple(tokenize(name))
-                self._add(("place", toks), target)
-                if "-" in toks[1:-1]:
+                words = tuple(tokenize(name))
+                self._add(("place", words), target)
+                if "-" in words[1:-1]:
                     # "x-ray" is typed "xray" and "x ray" too, "goods-in office" "goodsin"
                     # never, so only a hyphen between two words is taken out or joined
-                    self._add(("place", tuple(t for t in toks if t != "-")), target)
-                    self._add(("place", _joined(toks)), target)
+                    self._add(("place", tuple(t for t in words if t != "-")), target)
+                    self._add(("place", _joined(words)), target)
         self.place_words = {k[1] for k in self.keys if k[0] == "place"}
         self._longest_place = max((len(w) for w in self.place_words), default=0)
 
@@ -154,9 +154,9 @@ class NameIndex:
                 j = i + 1
                 while kind and j < n and j - i <= 2 and tokens[j] in _FILLERS:
                     j += 1
-                if (kind or letter) and j < n and tokens[j].isdigit():
+                k = kind or letter
+                if k and j < n and tokens[j].isdigit():
                     number, end = tokens[j], j + 1
-                    k = kind or letter
                     # a letter after the number where the map has such a name: "lab 3 b"
                     if end < n and len(tokens[end]) == 1 and tokens[end].isalpha() and \
                             self._number_match(k, number + tokens[end]):

@@ -6,7 +6,8 @@ from __future__ import annotations
 def big_layout(rooms: int = 5000, per_corridor: int = 100) -> dict:
     """A legitimate layout map of ``rooms`` offices, two doors a slot on a chain of corridors;
     names past the dataset's ranges, so a model's check warns once a name."""
-    corridors, k, c = {}, 0, 0
+    corridors: dict[str, dict] = {}
+    k = c = 0
     while k < rooms:
         c += 1
         slots = []

@@ -50,6 +50,11 @@ class Storey:
     def map(self) -> Map:
         return self.doc.to_map()
 
+    @property
+    def rooms(self) -> list[str]:
+        """The rooms of its layout (every storey of a building is a layout map)."""
+        return [] if self.doc.layout is None else list(self.doc.layout.kinds)
+
 
 @dataclass
 class BuildingWalk:
@@ -91,7 +96,7 @@ class Building:
         (it is on several)."""
         levels = self.levels_of(node)
         if not levels:
-            rooms = sorted((r for s in self.storeys.values() for r in s.doc.layout.kinds),
+            rooms = sorted((r for s in self.storeys.values() for r in s.rooms),
                            key=natural_key)
             shown = ", ".join(rooms[:16]) + (" ..." if len(rooms) > 16 else "")
             raise NavplanError(f"start node is not on any storey of building {self.name or '?'}"
@@ -124,7 +129,7 @@ class Building:
             for f in w.frontiers[1:]:
                 out.nodes.append(next(iter(f)))
                 out.levels.append(level)
-            if not w.executable:
+            if w.failed_at is not None:     # (not executable)
                 out.failed_at = begun + w.failed_at
                 return out
             if link is None:
@@ -144,7 +149,7 @@ class Building:
                  ) -> list[tuple[int, str, list[str]]]:
         """The single-storey segments of a plan that walks: (level, start, behaviors) each."""
         w = self.walk(start, steps, level)
-        if not w.executable:
+        if w.failed_at is not None:     # (not executable)
             raise NavplanError(f"the plan cannot be walked from {start}: step "
                                f"{w.failed_at + 1} ({steps[w.failed_at]})")
         out, begun = [], 0
@@ -187,7 +192,7 @@ def route_across(b: Building, start: str, to: str, walk_on: dict | None = None,
         if not isinstance(to, str) or not to.strip():
             raise misses[0]                  # no destination at all: said as on one storey
         if len(misses) == len(b.storeys):
-            rooms = ", ".join(sorted((r for s in b.storeys.values() for r in s.doc.layout.kinds
+            rooms = ", ".join(sorted((r for s in b.storeys.values() for r in s.rooms
                                       if r not in b.links), key=natural_key)[:16])
             raise NavplanError(f"no place {' '.join(to.split())!r} on any storey of building "
                                f"{b.name or '?'} (its rooms: {rooms}; its storeys: "
@@ -213,7 +218,8 @@ def _fewest_steps(b: Building, start: str, level: int, goal_level: int, targets,
     links = [lk for lk in b.links.values() if lk.id not in closed_links
              and (by is None or lk.kind == by)]
     tie = itertools.count()
-    queue = [((0, 0), next(tie), level, start, [])]
+    queue: list[tuple[tuple[int, int], int, int, str, list[str]]] = [
+        ((0, 0), next(tie), level, start, [])]
     done = set()
     while queue:
         cost, _, lv, node, steps = heapq.heappop(queue)
@@ -280,7 +286,7 @@ def building_closures(b: Building, tokens, start: str | None = None) -> Building
         if isinstance(t, str) and t in b.links:
             links.add(t)
             continue
-        first_error = None
+        first_error: NavplanError | None = None
         for lv, s in b.storeys.items():
             try:
                 parse_closures([t], s.map)
@@ -290,6 +296,7 @@ def building_closures(b: Building, tokens, start: str | None = None) -> Building
             by_level.setdefault(lv, []).append(t)
             break
         else:
+            assert first_error is not None      # every storey (there is one at least) refused it
             raise NavplanError(f"{first_error.message} (nor on any other storey of building "
                                f"{b.name or '?'})", token=first_error.token) from None
     start_level = b.level_of(start) if start is not None else None

@@ -28,7 +28,7 @@ from typing import Iterable, Sequence
 from ..domain import ACROSS, HALL_BEHAVIORS
 from ..errors import NavplanError
 from .graph import Map, natural_key
-from .poses import geometry_of
+from .poses import Geometry, geometry_of
 
 MAX_CLOSURES = 200          # closures of one request (a floor's every corridor and door is fewer)
 MAX_TOKEN_CHARS = 200       # characters of one token (names are as long at most)
@@ -149,6 +149,13 @@ class _Reader:
             self.rooms = set(self.geo.doors)
             self.places = {n.lower(): (n, where) for n, where in self.geo.doc.places.items()}
 
+    @property
+    def layout_geo(self) -> Geometry:
+        """The map's geometry, where the readers of slots and halls run (read() sends a
+        map without one to _node)."""
+        assert self.geo is not None
+        return self.geo
+
     def read(self, token: str) -> Closure:
         if not token:
             raise NavplanError("a closure is empty (expected a room, corridor, slots or "
@@ -237,7 +244,7 @@ class _Reader:
         positions = {n for s in range(a, b + 1) for n in self.at.get((c, s), ())}
         steps = set(self._touching(positions))
         # crossing the corridor from door to door (oio) at a closed slot crosses it too
-        shut_doors = {d.room for d in self.geo.doors.values()
+        shut_doors = {d.room for d in self.layout_geo.doors.values()
                       if d.corridor == c and a <= d.slot <= b}
         steps |= {(t.src, t.behavior, t.dst) for t in self.m.triplets
                   if t.behavior == ACROSS and (t.src in shut_doors or t.dst in shut_doors)}
@@ -261,7 +268,7 @@ class _Reader:
         s = self._slot_of(c, match["a"], token)
         points = self._hall_points(c, s)
         if not points:
-            halls = sorted({f"hall:{j.a}@{j.a_slot}" for j in self.geo.doc.layout.junctions
+            halls = sorted({f"hall:{j.a}@{j.a_slot}" for j in self.layout_geo.doc.layout.junctions
                             if j.kind == "hall"}, key=natural_key)
             raise NavplanError(f"no hall at {c}@{s} on map {self.name} (its halls: "
                                f"{', '.join(halls) or 'none'})", token=token)
@@ -274,7 +281,7 @@ class _Reader:
     def _hall_points(self, c: str, s: int) -> set[tuple[str, int]]:
         """Every corridor slot joined across the hall at (c, s): the hall's entries."""
         edges: dict[tuple[str, int], set[tuple[str, int]]] = {}
-        for j in self.geo.doc.layout.junctions:
+        for j in self.layout_geo.doc.layout.junctions:
             if j.kind == "hall":
                 a, b = (j.a, j.a_slot), (j.b, j.b_slot)
                 edges.setdefault(a, set()).add(b)

@@ -236,6 +236,8 @@ def _storey_layout(sobj: dict, name: str, links: list[Link]) -> dict:
         return layout
     level = sobj["level"]
     layout["corridors"] = corridors = copy.deepcopy(layout.get("corridors"))
+    if not isinstance(corridors, dict):
+        return layout       # the layout's check says what is wrong with it
     rooms = copy.deepcopy(layout.get("rooms"))
     places = layout.get("places")
     if places is None:
@@ -275,6 +277,8 @@ def _unique_ids(docs: dict[int, MapDoc], storeys, links, ck: Problems) -> None:
                              ("storeys", i, key, node), token=str(node))
     for i, doc in sorted(docs.items()):
         lay = doc.layout
+        if lay is None:
+            continue
         ids = [(r, "rooms") for r in lay.kinds if r not in links] + \
             [(c, "corridors") for c in lay.layout.corridors]
         for node, key in ids:

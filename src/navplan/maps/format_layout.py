@@ -164,7 +164,7 @@ def parse_layout_obj(obj: dict, ck: Problems) -> LayoutDoc | None:
     observed = _turns(obj.get("turns"), corridors, ck)
     frame = parse_frame(obj.get("frame"), ck)
     places = parse_places(obj.get("places"), kinds, corridors, slots, ck)
-    listed = obj.get("rooms") if isinstance(obj.get("rooms"), dict) else {}
+    listed = obj["rooms"] if isinstance(obj.get("rooms"), dict) else {}
     check_ids([(r, ("rooms", r) if r in listed else door_at.get(r, (0, 0, ("rooms",)))[2])
                for r in kinds] + [(c, ("corridors", c)) for c in corridors]
               + [(p, ("places", p)) for p in places], ck)
@@ -360,7 +360,7 @@ def _end(value, corridors, slots, path, ck):
 
 def _junctions(value, key, kind, corridors, slots, ck) -> list[tuple]:
     """[(kind, a, a_slot, b, b_slot, turn or None, path)]"""
-    out = []
+    out: list[tuple] = []
     if value is None:
         return out
     if not isinstance(value, list):

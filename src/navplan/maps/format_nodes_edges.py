@@ -42,17 +42,16 @@ def check_nodes_edges(obj: Any, ck: Problems, vocabs=None) -> MapDoc:
             if isinstance(nid, str):
                 doc.node_index.setdefault(nid, i)
     # index of each kept edge in the document, for locations
-    edge_index = []
+    found: list[int] = []
     if isinstance(obj, dict) and isinstance(obj.get("edges"), list):
         kept = iter(doc.edges)
         nxt = next(kept, None)
         for i, e in enumerate(obj["edges"]):
             if nxt is not None and isinstance(e, dict) and e.get("from") == nxt.src and \
                     e.get("to") == nxt.dst and e.get("behavior") == nxt.behavior:
-                edge_index.append(i)
+                found.append(i)
                 nxt = next(kept, None)
-    if len(edge_index) != len(doc.edges):
-        edge_index = None
+    edge_index = found if len(found) == len(doc.edges) else None
     check_graph(doc, ck, edge_index, vocabs)
     return doc
 
@@ -169,7 +168,7 @@ def _edge_from_obj(e: Any, where: tuple, declared: dict, ck: Problems) -> Triple
     for key in e:
         if key not in ("from", "to", "behavior", "landmarks"):
             ck.warning("unknown key ignored", where + (key,), token=str(key))
-    return Triplet(e["from"], b, e["to"], tuple(lms)) if ok else None
+    return Triplet(e["from"], b, e["to"], tuple(lms)) if ok and isinstance(b, str) else None
 
 
 def _landmarks_from_obj(lms: Any, where: tuple, ck: Problems) -> tuple[list, bool]:

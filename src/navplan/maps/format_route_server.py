@@ -37,7 +37,7 @@ from __future__ import annotations
 import copy
 import json
 import math
-from typing import Any
+from typing import Any, TypeGuard
 
 from ..domain import ROOM_KINDS
 from ..errors import NavplanError
@@ -78,9 +78,9 @@ def route_graph(doc, frame_id: str = "map") -> dict:
     for name, (c, s) in doc.places.items():
         for n in ([c] if s is None else [n for n, w in geo.where.items() if w[:2] == (c, s)]):
             places_at.setdefault(n, []).append(name)
-    features = []
+    features: list[dict[str, Any]] = []
     for n, i in sorted(geo.ids.items(), key=lambda kv: kv[1]):
-        p = geo.pose(n)
+        p = geo.pose_of(n)
         meta: dict[str, Any] = {"name": n, "kind": doc.kinds.get(n, "corridor"),
                                 "yaw": round(p.yaw, 6)}
         if n in places_at:
@@ -130,7 +130,7 @@ def storey_route_graphs(building) -> dict[int, dict]:
     return out
 
 
-def _uint(v) -> bool:
+def _uint(v) -> TypeGuard[int]:
     return isinstance(v, int) and not isinstance(v, bool) and v >= 0
 
 
@@ -156,7 +156,9 @@ def check_route_graph(obj) -> list[tuple[str, str]]:
     feats = obj.get("features")
     if not isinstance(feats, list):
         return [("features", "'features' must be a list of Feature objects")]
-    nodes, edges, ids = {}, [], {}
+    nodes: dict = {}
+    edges: list = []
+    ids: dict = {}
     for i, f in enumerate(feats):
         path = f"features[{i}]"
         if not isinstance(f, dict) or f.get("type") != "Feature":

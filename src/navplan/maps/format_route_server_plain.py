@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import NoReturn
 
 from ..domain import NODE_KINDS, ROOM_KINDS, node_kind
 from ..errors import NavplanError
@@ -54,7 +55,7 @@ def doc_from_plain_route_graph(obj, file: str | None = None):
     from its door; a corridor position at its point, facing its heading (both headings of a
     point share its id, as the file has one node there). Raises NavplanError where no corridor
     or room is left."""
-    def fail(msg, path=""):
+    def fail(msg, path="") -> NoReturn:
         raise NavplanError(f"{path + ': ' if path else ''}{msg}", file=file)
 
     pts, meta_of, edges = _features(obj["features"])
@@ -64,7 +65,8 @@ def doc_from_plain_route_graph(obj, file: str | None = None):
     if not rooms:
         notes.append("no node says it is a room (metadata.kind office, room, kitchen, bathroom "
                      "or lab, or a metadata.name such as O-3): plans have no room to end in")
-    names, taken = {}, set()
+    names: dict[int, str] = {}
+    taken: set[str] = set()
     for i in rooms:
         names[i] = _room_name(meta_of[i], kind[i], taken)
         taken.add(names[i])
@@ -119,7 +121,7 @@ def _node_kinds(meta_of: dict[int, dict]) -> dict[int, str]:
     kind: dict[int, str] = {}
     for i, meta in meta_of.items():
         k = meta.get("kind")
-        name = meta.get("name") if isinstance(meta.get("name"), str) else ""
+        name = meta["name"] if isinstance(meta.get("name"), str) else ""
         if isinstance(k, str) and k in ROOM_KINDS:
             kind[i] = k
         elif node_kind(name) in ROOM_KINDS and not isinstance(k, str):
@@ -237,16 +239,18 @@ def _doors(rooms, edges, slot_of, corridors, local, names, notes: list[str]):
 def _layout_obj(obj, file, names, kind, kept, corridors, sides, slot_of, pts, turn) -> dict:
     """The layout document the graph's geometry gives (its notes added by the caller)."""
     cname = {k: f"C-{k}" for k in range(len(corridors))}
+    corridors_obj: dict[str, dict] = {}
+    junctions: list[list[str]] = []
     layout_obj = {"name": str(obj.get("name") or (file and Path(file).stem) or "route-graph"),
-                  "rooms": {names[r]: kind[r] for r in kept}, "corridors": {}, "junctions": []}
+                  "rooms": {names[r]: kind[r] for r in kept}, "corridors": corridors_obj,
+                  "junctions": junctions}
     for k, (axis, members) in enumerate(corridors):
-        layout_obj["corridors"][cname[k]] = {
+        corridors_obj[cname[k]] = {
             "direction": "E" if axis == 0 else "N",
             "slots": [dict(sides.get((k, sl), {})) for sl in range(len(members))]}
     for i, at in sorted(slot_of.items()):
         if len(at) == 2:
-            layout_obj["junctions"].append([f"{cname[at[0][0]]}@{at[0][1]}",
-                                            f"{cname[at[1][0]]}@{at[1][1]}"])
+            junctions.append([f"{cname[at[0][0]]}@{at[0][1]}", f"{cname[at[1][0]]}@{at[1][1]}"])
     spacing = sorted(math.dist(pts[m[j]], pts[m[j + 1]]) for _, m in corridors
                      for j in range(len(m) - 1))
     first = corridors[0][1][0]

@@ -155,7 +155,7 @@ class Layout:
             for d in self.doors:
                 index[(d.corridor, d.slot)].append(d)
             self._doors_index = {k: sorted(v, key=lambda d: d.side) for k, v in index.items()}
-            self._doors_key = key
+            self._doors_key: tuple[int, int] | None = key
         return list(self._doors_index.get((corridor, slot), ()))
 
     def junctions_at(self, corridor: str, slot: int) -> list[tuple[str, str, int]]:
@@ -171,7 +171,7 @@ class Layout:
                 index[(j.a, j.a_slot)].append((j.kind, j.b, j.b_slot))
                 index[(j.b, j.b_slot)].append((j.kind, j.a, j.a_slot))
             self._junctions_index = dict(index)
-            self._junctions_key = key
+            self._junctions_key: tuple[int, int] | None = key
         return list(self._junctions_index.get((corridor, slot), ()))
 
     def summary(self) -> dict:
@@ -265,7 +265,7 @@ def _equations(run_refs, turn_refs, unknowns: _Unknowns):
         v, f = sign_of(r)
         for e, b in ((r.entry, r.entry_behavior), (r.exit, r.exit_behavior)):
             if e.kind == "door":
-                side = DOOR_SIDES.get(b)
+                side = DOOR_SIDES[b]
                 equations.append(((1 << unknowns.door_var(e)) | (1 << v), side ^ f, refs,
                                   f"door {e.other} on {e.corridor} ({b})"))
     kinds_of_pair: dict = defaultdict(set)
@@ -451,7 +451,7 @@ def _doors_and_junctions(layout, events, position, door_var, system) -> None:
                     f"{seen_doors[key]} and {e.other}", []))
             seen_doors[key] = e.other
             layout.doors.append(Door(e.other, e.corridor, position[e], side))
-    pairs = {}
+    pairs: dict[tuple[str, str, str], dict[str, int]] = {}
     for e in events:
         if e.kind != "door":
             a, b = sorted((e.corridor, e.other), key=natural_key)

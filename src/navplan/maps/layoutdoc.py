@@ -71,7 +71,8 @@ def layout_triplets(doc: LayoutDoc) -> list[Triplet]:
     if not doc.landmarks:
         return trips
     where = {name: (c, s) for (c, s, _), name in position_names(doc.layout).items()}
-    return [Triplet(t.src, t.behavior, t.dst, doc.landmarks.get(where.get(t.dst), ()))
+    return [Triplet(t.src, t.behavior, t.dst,
+                    doc.landmarks.get(where[t.dst], ()) if t.dst in where else ())
             if t.behavior == FOLLOW else t for t in trips]
 
 
@@ -88,8 +89,8 @@ def _not_layout(msg, token=None):
 def layout_doc_from_map(m: Map) -> LayoutDoc:
     """Read a position graph back into a layout document; raises NavplanError where the graph
     says something a layout cannot (then it stays a graph-only map)."""
-    pos = {n: CorridorPosition.parse(n) for n in m.nodes}
-    pos = {n: p for n, p in pos.items() if p is not None}
+    parsed = {n: CorridorPosition.parse(n) for n in m.nodes}
+    pos = {n: p for n, p in parsed.items() if p is not None}
     if not pos:
         _not_layout("no corridor positions (C-1 nt ... N)")
     corridors, slot_of = _corridor_rows(m, pos)

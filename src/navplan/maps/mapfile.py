@@ -69,7 +69,7 @@ def _check_document(fmt: str):
 
 
 def check_obj(obj: Any, *, file: str | None = None, find_line=None, vocabs=None
-              ) -> tuple[MapDoc, list[Problem]]:
+              ) -> tuple[MapDoc | None, list[Problem]]:
     """Check a map document already parsed (e.g. a request body): (document, problems)."""
     ck = Problems(file, find_line)
     if is_building_obj(obj):
@@ -161,12 +161,19 @@ def _raise_first(problems: list[Problem]):
         raise e
 
 
+def _checked(doc: MapDoc | None, problems: list[Problem], what: str) -> MapDoc:
+    """A check's document, its first error raised (a check without a document reports one)."""
+    _raise_first(problems)
+    if doc is None:
+        raise NavplanError(f"{what}: not a map document")
+    return doc
+
+
 def load_doc(path: str | Path, fmt: str | None = None) -> MapDoc:
     path = Path(path)
     with stages(f"loading {path.name}"), gc_paused():
         doc, problems = _format(format_of(path, fmt)).check(read_text(path), str(path))
-    _raise_first(problems)
-    doc = doc.name_if_unnamed(path.stem)
+    doc = _checked(doc, problems, str(path)).name_if_unnamed(path.stem)
     if doc.building is not None and len(doc.building.storeys) == 1:
         return next(iter(doc.building.storeys.values())).doc     # one storey: its map
     return doc
@@ -192,8 +199,7 @@ def load_building(path: str | Path, fmt: str | None = None) -> Map | Building:
 def building_from_obj(obj: Any, *, source: str | None = None) -> Map | Building:
     """:func:`load_building` for an inline map document."""
     with gc_paused():
-        doc, problems = check_obj(obj, file=source)
-        _raise_first(problems)
+        doc = _checked(*check_obj(obj, file=source), source or "the map")
         if doc.building is not None and len(doc.building.storeys) > 1:
             return doc.building
         return doc.to_map()
@@ -202,9 +208,7 @@ def building_from_obj(obj: Any, *, source: str | None = None) -> Map | Building:
 def map_from_obj(obj: Any, *, source: str | None = None) -> Map:
     """An inline map document (the map-file JSON shape) -> :class:`Map`; errors raise."""
     with gc_paused():
-        doc, problems = check_obj(obj, file=source)
-        _raise_first(problems)
-        return doc.to_map()
+        return _checked(*check_obj(obj, file=source), source or "the map").to_map()
 
 
 def dump_doc(doc: MapDoc, fmt: str) -> str:

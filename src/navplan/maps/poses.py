@@ -39,7 +39,7 @@ from ..errors import NavplanError
 from .frame import Frame, place_target
 from .graph import natural_key
 from .layout import Layout, position_names
-from .layoutdoc import is_position_graph, layout_doc_from_map
+from .layoutdoc import LayoutDoc, is_position_graph, layout_doc_from_map
 
 GROUP_GAP = 2.5       # slots between corridor groups that no junction ties together
 DECIMALS = 4          # poses in answers: 0.1 mm, 1e-4 rad
@@ -123,7 +123,7 @@ def layout_grid(lay) -> dict[str, tuple[float, float]]:
 class Geometry:
     """Where every node of a layout map stands: in the layout (slot units, x east, y north,
     what the drawings scale) and in the map frame (metres, what a robot is sent)."""
-    doc: object                                   # a layoutdoc.LayoutDoc
+    doc: LayoutDoc
     grid: dict = field(init=False)
     where: dict = field(init=False)               # position name -> (corridor, slot, heading)
     doors: dict = field(init=False)               # room -> Door
@@ -205,10 +205,17 @@ class Geometry:
         lp = self.layout_pose(node)
         return None if lp is None else self.to_map(*lp)
 
+    def pose_of(self, node: str) -> Pose:
+        """:meth:`pose` of a node the geometry places (one of ``ids``: every node of its map)."""
+        p = self.pose(node)
+        if p is None:
+            raise NavplanError(f"node {node!r} has no pose on this map")
+        return p
+
     def place_pose(self, name: str) -> Pose:
         c, s = self.doc.places[name]
         if s is None:
-            return self.pose(c)
+            return self.pose_of(c)
         return self.to_map(*self.slot_xy(c, s), self.doc.layout.corridors[c].direction)
 
     def places(self) -> dict[str, dict]:
@@ -218,7 +225,7 @@ class Geometry:
 
     @cached_property
     def _bounds(self) -> tuple[float, float, float, float]:
-        pts = [self.pose(n) for n in self.ids]
+        pts = [self.pose_of(n) for n in self.ids]
         xs, ys = [p.x for p in pts], [p.y for p in pts]
         return min(xs), max(xs), min(ys), max(ys)
 
@@ -245,8 +252,8 @@ def geometry_of(m) -> Geometry | None:
     """The geometry of a Map: the layout document it was loaded from (with its frame and
     places), or for a position graph without one (a .graph line, a dataset map) the layout read
     back from it with the default frame; None for a map without geometry. Kept on the map."""
-    cached = getattr(m, "_geometry", False)
-    if cached is not False:
+    cached: Geometry | None | bool = getattr(m, "_geometry", False)
+    if not isinstance(cached, bool):
         return cached
     doc = getattr(m, "layout", None)
     if doc is None:
@@ -282,7 +289,7 @@ def plan_poses(m, nodes) -> tuple[list[dict] | None, list[int] | None, list[dict
         # graph's start that only its own, left-out, plan reached)
         if not isinstance(n, str) or n not in geo.ids:
             return None, None, []
-        p = geo.pose(n)
+        p = geo.pose_of(n)
         poses.append({"node": n, "id": geo.ids[n], **p.to_dict()})
         route.append(geo.ids[n])
     places = [{**pl, **geo.place_pose(pl["name"]).to_dict()} for pl in geo.plan_places(nodes)]
@@ -361,9 +368,9 @@ def locate(m, pose) -> dict:
         raise NavplanError("a start pose needs a map with geometry (a layout map, "
                            "docs/maps.md); on a graph map give the start node")
     x, y, yaw = float(pose["x"]), float(pose["y"]), float(pose["yaw"])
-    best, best_d = None, math.inf
+    best, best_d = "", math.inf
     for n in geo.ids:
-        p = geo.pose(n)
+        p = geo.pose_of(n)
         d = math.hypot(p.x - x, p.y - y)
         if d < best_d - 1e-9:
             best, best_d = n, d
@@ -376,13 +383,13 @@ def locate(m, pose) -> dict:
             f"y {y0:.1f}..{y1:.1f} m (is the pose in this map's frame?)")
     how = "in room"
     if best in geo.where:
-        here = geo.pose(best)
+        here = geo.pose_of(best)
         # every heading standing on this point (a junction: both corridors')
-        same = [n for n in geo.where if math.hypot(geo.pose(n).x - here.x,
-                                                   geo.pose(n).y - here.y) < 1e-6]
-        best = min(same, key=lambda n: (abs(_wrap(geo.pose(n).yaw - yaw)),
+        same = [n for n in geo.where if math.hypot(geo.pose_of(n).x - here.x,
+                                                   geo.pose_of(n).y - here.y) < 1e-6]
+        best = min(same, key=lambda n: (abs(_wrap(geo.pose_of(n).yaw - yaw)),
                                         natural_key(n)))
-        h = geo.pose(best)
+        h = geo.pose_of(best)
         # how far the robot is past the slot's centre, along its heading (< 0: short of it)
         ahead = (x - h.x) * math.cos(h.yaw) + (y - h.y) * math.sin(h.yaw)
         near = AT_SLOT * geo.frame.slot_m
@@ -390,6 +397,6 @@ def locate(m, pose) -> dict:
         onward = m.outgoing(best).get("cf", [])
         if ahead > near and len(onward) == 1:
             best = onward[0]
-    p = geo.pose(best)
+    p = geo.pose_of(best)
     return {"x": x, "y": y, "yaw": yaw, "node": best,
             "distance_m": round(math.hypot(p.x - x, p.y - y), 3), "how": how}

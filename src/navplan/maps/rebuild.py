@@ -39,7 +39,7 @@ def evidence(plan: Sequence[str], mode: str) -> set:
     if mode == "coarse":
         return trips
     runs = plan_runs(plan)
-    items = set(runs)
+    items: set = set(runs)
     items.update(("turn", a, b) for a, b in zip(runs, runs[1:]))
     items.update(t for t in trips if t[1] == ACROSS)
     return items
@@ -69,7 +69,7 @@ def rebuild_graphs(examples: dict, mode: str, protocol: str) -> tuple[dict[str, 
     conflicts: dict[str, list] = {}
     for m in sorted(by_map, key=natural_key):
         full[m], conflicts[m] = build(mode, m, by_map[m])
-    info = {"conflicts": sum(len(c) for c in conflicts.values())}
+    info: dict[str, int | str] = {"conflicts": sum(len(c) for c in conflicts.values())}
     if protocol == "all-plans":
         for exs in examples.values():
             for ex in exs:

@@ -61,7 +61,8 @@ def destinations(m: Map, to: str) -> tuple[list[str], str]:
                 if s is None:
                     return [c], f"place {name} ({c})"
                 geo = geometry_of(m)
-                at = sorted((n for n, w in geo.where.items() if w[:2] == (c, s)), key=natural_key)
+                where = {} if geo is None else geo.where     # (a layout map has geometry)
+                at = sorted((n for n, w in where.items() if w[:2] == (c, s)), key=natural_key)
                 return at, f"place {name} ({c}@{s})"
     words = low.split()
     if len(words) > 1 and words[0] in ARTICLES:    # "the kitchen", as a person asks for it
@@ -101,7 +102,7 @@ def shortest_plan(m: Map, start: str, targets) -> list[str] | None:
     first = frozenset([start])
     if first <= goal:
         return []
-    seen = {first: None}
+    seen: dict[frozenset[str], tuple[frozenset[str], str] | None] = {first: None}
     queue = deque([first])
     while queue and len(seen) < MAX_STATES:
         here = queue.popleft()
@@ -112,9 +113,11 @@ def shortest_plan(m: Map, start: str, targets) -> list[str] | None:
             seen[nxt] = (here, b)
             if nxt <= goal:
                 plan = []
-                while seen[nxt] is not None:
-                    nxt, b = seen[nxt]
+                step = seen[nxt]
+                while step is not None:
+                    nxt, b = step
                     plan.append(b)
+                    step = seen[nxt]
                 return plan[::-1]
             queue.append(nxt)
     return None

@@ -247,7 +247,9 @@ def _line_finder(text: str, root=_UNSET):
                                                                yaml.SequenceNode)):
             line = node.start_mark.line + 1
         return line
-    find.root = root    # for duplicate_keys: composing a big file once is seconds
+    # for duplicate_keys: composing a big file once is seconds (an attribute of the function,
+    # which mypy does not model)
+    find.root = root    # type: ignore[attr-defined]
     return find
 
 

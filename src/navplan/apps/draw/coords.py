@@ -33,5 +33,5 @@ def node_xy(m, *, frame: str = "layout", unit: float = 1.0, lane: float = 0.0,
         else:
             pos = {n: geo.point(n, unit, lane) for n in m.nodes}
         if all(p is not None for p in pos.values()):
-            return pos
+            return {n: p for n, p in pos.items() if p is not None}
     return {n: (x * bare_scale, y * bare_scale) for n, (x, y) in layout(m).items()}
