@@ -101,6 +101,13 @@ class Batch:
     def __len__(self):
         return self.words.shape[0]
 
+    @property
+    def gold(self) -> torch.Tensor:
+        """``targets``, where a plan is needed (training, scoring): an error where none is."""
+        if self.targets is None:
+            raise ValueError("this batch has no plans: it was made to decode, not to train")
+        return self.targets
+
     def encoded_maps(self) -> list[Map]:
         """Per example, the map whose triplets the encoder read: ``maps`` may have been swapped
         for the decoder's mask since (evaluate's ``mask_map``), ``graph_maps`` are not."""

@@ -10,7 +10,7 @@ A walk with nowhere to go (an empty frontier, a dead end) reads a row of zeros.
 """
 from __future__ import annotations
 
-from typing import Iterable, NamedTuple, Sequence
+from typing import Collection, Iterable, NamedTuple, Sequence
 
 import torch
 
@@ -24,7 +24,8 @@ def _spread(row: torch.Tensor, m: Map, frontier) -> None:
         row[rows] = 1.0 / len(rows)
 
 
-def weights_at(walks: Iterable[tuple[Map, frozenset]], width: int, device=None) -> torch.Tensor:
+def weights_at(walks: Iterable[tuple[Map, Collection[str]]], width: int, device=None
+               ) -> torch.Tensor:
     """(walks, width) weights, each row 1/k at the k triplets leaving that walk's frontier
     (``walks``: (map, frontier) pairs; ``width``: the batch's padded triplet count). Written
     with one indexed assignment for the whole batch (a decoder asks at every step)."""
@@ -45,7 +46,8 @@ class SparseWeights(NamedTuple):
     n: int
 
 
-def sparse_weights_at(walks: Iterable[tuple[Map, frozenset]], device=None) -> SparseWeights:
+def sparse_weights_at(walks: Iterable[tuple[Map, Collection[str]]], device=None
+                      ) -> SparseWeights:
     """:func:`weights_at`'s weights as (walk, triplet, weight) triples."""
     rows, cols, vals = [], [], []
     n = 0

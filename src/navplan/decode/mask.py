@@ -50,7 +50,8 @@ def _rows(maps, frontiers, vocabs, step: int, require_room: bool, eos_any_step: 
     change them): a decode asks at every step for the same few frontiers of one map."""
     beh, eos = vocabs.behaviors, vocabs.eos
     rows = []
-    m_before = per_frontier = None
+    m_before = None
+    per_frontier: dict = {}
     for m, frontier in zip(maps, frontiers):
         if m is not m_before:      # a batch's walks come map by map: one lookup each
             m_before = m

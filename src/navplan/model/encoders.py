@@ -87,10 +87,12 @@ class BiGRU(nn.Module):
             if backward is None:
                 backward = piece.new_empty(length, piece.shape[-1])
             backward[i:j] = piece[0].flip(0)
+        assert state is not None and backward is not None     # (bounds: one piece at least)
         backward_final, state = state[0], None
         for i, j in bounds:
             piece, state = self.forward_gru(inputs(i, j), state)
             emit(i, j, torch.cat([piece[0], backward[i:j]], dim=-1))
+        assert state is not None
         return torch.cat([state[0], backward_final], dim=-1)
 
     def _run_fused(self, x, lens):
@@ -146,6 +148,9 @@ class InstructionEncoder(nn.Module):
     ``n_trained``: only the first n words came from the training instructions (Config.vocab =
     "glove" appends every other GloVe word, all of which have vectors), so only they need a
     trainable row for the case GloVe lacks them."""
+
+    glove: torch.Tensor     # a buffer (frozen) or a parameter
+    found: torch.Tensor     # a buffer
 
     def __init__(self, glove: torch.Tensor, found: torch.Tensor, hidden: int, dropout: float,
                  freeze_glove: bool = True, n_trained: int = 0):

@@ -29,7 +29,7 @@ class SoftAttention(nn.Module):
     def __init__(self, dim: int, bilinear: bool = False, dropout: float = 0.0):
         super().__init__()
         self.bilinear = nn.Linear(dim, dim, bias=False) if bilinear else None
-        if bilinear:   # TensorFlow's default initializer, as their tf.get_variable had
+        if self.bilinear is not None:   # TensorFlow's default initializer, as their code had
             nn.init.xavier_uniform_(self.bilinear.weight)
         self.read_dropout = Dropout(dropout if bilinear else 0.0)
 

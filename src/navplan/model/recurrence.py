@@ -127,7 +127,9 @@ def gru_layer(x, lens_sorted: list[int], gru: torch.nn.GRU, reverse: bool, bf16:
     first; returns outputs (B, T, h) and final states (B, h). ``bf16``: the input projection
     (one large product, outside the recurrence) in bfloat16."""
     with torch.autocast(x.device.type, dtype=torch.bfloat16, enabled=bf16):
-        gi = torch.nn.functional.linear(x, gru.weight_ih_l0, gru.bias_ih_l0).float()
+        # (nn.GRU's per-layer weights are attributes torch's stubs do not declare)
+        gi = torch.nn.functional.linear(x, gru.weight_ih_l0, gru.bias_ih_l0  # type: ignore[arg-type]
+                                        ).float()
     counts = active_counts(lens_sorted, x.shape[1])
     lens = torch.tensor(lens_sorted, device=x.device)
     return GRULayer.apply(gi, gru.weight_hh_l0, gru.bias_hh_l0, counts, reverse, lens)

@@ -53,6 +53,8 @@ class Memory:
 
 
 class Translator(nn.Module):
+    walk_offsets: torch.Tensor      # a buffer, with Config.walk_counters
+
     def __init__(self, config: Config, vocabs: Vocabs, glove: torch.Tensor, glove_found: torch.Tensor):
         super().__init__()
         h = config.hidden
@@ -70,6 +72,7 @@ class Translator(nn.Module):
         self.reduce_read = nn.Linear(2 * h, h)
         self.init_state = nn.Linear(2 * h, h)        # instruction summary -> decoder's first state
         self.dropout = Dropout(config.dropout)
+        self.decoder: Decoder | ZangDecoder
         if config.decoder == "zang":
             self.decoder = ZangDecoder(len(vocabs.behaviors), len(vocabs.nodes), h, config.dropout)
         else:
@@ -326,6 +329,7 @@ class Translator(nn.Module):
         if self.walk_counters and walk is not None:
             x = x + self.walk_input(walk)
         if self.location_input and where is not None:
+            assert memory is not None       # (the location read reads its context)
             if isinstance(where, SparseWeights):
                 # a decoder's step: the context projected once per plan, and each walk reads
                 # the few rows it leaves by (the same sum the dense product makes)
@@ -409,18 +413,18 @@ class Translator(nn.Module):
     def gold_plans(self, batch: Batch) -> list[list[str]]:
         """Each example's target behaviors (past <pad> and <eos>)."""
         itos, eos = self.vocabs.behaviors.itos, self.vocabs.eos
-        return [[itos[b] for b in row if b > eos] for row in batch.targets.tolist()]
+        return [[itos[b] for b in row if b > eos] for row in batch.gold.tolist()]
 
     def gold_walk(self, batch: Batch) -> torch.Tensor:
         """(B, L, len(WALK_FEATURES)) counters along each gold plan, row t after t behaviors
         (teacher forcing reads rows 1..L-1; row 0 is the start, read in encode)."""
-        L = batch.targets.shape[1]
+        L = batch.gold.shape[1]
         out = torch.zeros(len(batch), L, len(WALK_FEATURES), dtype=torch.long)
         for i, (m, s, behaviors) in enumerate(zip(batch.maps, batch.start_nodes,
                                                   self.gold_plans(batch))):
             feats = gold_features(m, s, behaviors)
             out[i, :len(feats)] = torch.tensor(feats, dtype=torch.long)
-        return out.to(batch.targets.device)
+        return out.to(batch.gold.device)
 
     def forward(self, batch: Batch) -> torch.Tensor:
         """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``; with scheduled
@@ -440,10 +444,10 @@ class Translator(nn.Module):
         where = None
         if self.location_input:
             where = gold_location_weights(batch.encoded_maps(), batch.start_nodes,
-                                          self.gold_plans(batch), batch.targets.shape[1],
+                                          self.gold_plans(batch), batch.gold.shape[1],
                                           memory.context.shape[1],
                                           memory.context.device)[:, 1:]
-        inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
+        inputs = self.embed_behaviors(batch.gold[:, :-1], walk, where,   # previous gold
                                       memory)
         return self.decoder(memory.start, inputs, memory.state, memory.context,
                             memory.context_mask, sample=sample)
