@@ -31,7 +31,9 @@ class Hypothesis(NamedTuple):
     behaviors: list[str]
     frontier: frozenset        # the nodes the robot may be at after them
     log_prob: float            # -inf: a slot without a hypothesis (_DEAD)
-    count: WalkCount           # what the walk has passed (Config.walk_counters)
+    # what the walk has passed (Config.walk_counters); the field shadows tuple.count, which
+    # nothing calls on a Hypothesis
+    count: WalkCount  # type: ignore[assignment]
     read: float = 0.0          # its read-back score so far, where the loop hands one (search.py)
 
 
@@ -103,11 +105,11 @@ class BeamSearch:
         # each kept extension's read-back score, gathered with the same indices
         top_read = (read.view(B, K * V).gather(1, top_idx).tolist() if read is not None
                     else None)
-        top_lp, top_idx = top_lp.tolist(), top_idx.tolist()   # one copy off the device
+        lps, idxs = top_lp.tolist(), top_idx.tolist()   # one copy off the device
         eos, itos, alpha = self.vocabs.eos, self.vocabs.behaviors.itos, self.alpha
         for i in range(B):
             kept: list[Extension] = []
-            for j, (lp, idx) in enumerate(zip(top_lp[i], top_idx[i])):
+            for j, (lp, idx) in enumerate(zip(lps[i], idxs[i])):
                 if lp == -math.inf or len(kept) == K:
                     break
                 k, v = divmod(idx, V)
@@ -129,7 +131,8 @@ class BeamSearch:
             if kept and len(self.finished[i]) >= self.keep and (alpha == 0 or self.max_len):
                 done = heapq.nlargest(self.keep, (f.score for f in self.finished[i]))[-1]
                 best = kept[0].hypothesis.log_prob
-                if done >= (best / self.max_len ** alpha if alpha else best):
+                # (alpha: max_len is set, the condition above says)
+                if done >= (best / (self.max_len or 1) ** alpha if alpha else best):
                     kept = []
             origin += [i * K + e.origin for e in kept] + [i * K] * (K - len(kept))
             chosen += [e.behavior_id for e in kept] + [0] * (K - len(kept))

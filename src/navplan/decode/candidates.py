@@ -64,6 +64,7 @@ class ForcedSearch:
         for j in live:
             self.reads[j] += got[j]
             t = self.targets[j]
+            assert t is not None        # (live rows have a plan)
             if step + 1 < len(t):
                 self.frontiers[j] = self.maps[j].step(self.frontiers[j], self.itos[t[step]])
             else:
@@ -94,7 +95,8 @@ class CandidateSearch:
     shares_context = True
 
     def __init__(self, beam: BeamSearch, forced: ForcedSearch, max_len: int):
-        self.parts = [GreedySearch(MapMask()), beam, forced]
+        self.greedy = GreedySearch(MapMask())
+        self.parts: list[GreedySearch | BeamSearch | ForcedSearch] = [self.greedy, beam, forced]
         self.widths = [1, beam.width, forced.width]
         self.width = sum(self.widths)
         self.max_len = max_len
@@ -148,7 +150,7 @@ class CandidateSearch:
 
     def plans(self) -> list[Plan]:
         """The greedy plans (the beam's and the forced scores: read from the parts)."""
-        return self.parts[0].plans()
+        return self.greedy.plans()
 
     def walk_counters(self):
         return None    # the one-pass loop is for models without walk counters (see below)

@@ -105,8 +105,8 @@ class Ensemble:
                 idx = torch.arange(len(batch), device=mem.context.device).repeat_interleave(repeat)
                 mem = Memory(mem.context if share else mem.context[idx],
                              mem.context_mask if share else mem.context_mask[idx],
-                             tuple(s[idx] for s in mem.state), mem.start[idx],
-                             mem.fusion_weights[:0])
+                             (mem.state[0][idx], mem.state[1][idx]), mem.start[idx],
+                             None if mem.fusion_weights is None else mem.fusion_weights[:0])
             states.append(MemberState(mem, mem.start, mem.state))
         return states
 

@@ -27,7 +27,7 @@ from pathlib import Path
 from ..domain import ACROSS, DOOR_ENTRIES
 from ..errors import NavplanError
 from ..paths import RERANK_WEIGHTS
-from ..routes.score import PARTS
+from ..routes.score import PARTS, Fit
 from ..routes.search import RouteSearch, search_routes
 from .plan import Plan
 
@@ -99,7 +99,7 @@ class Candidate:
     route_rank: int | None = None
     lp: float = 0.0                      # the model's teacher-forced log-probability
     steps: int = 1                       # behaviors + <eos>
-    fit: object | None = None            # routes.score.Fit, None where not a listed walk
+    fit: Fit | None = None               # None where not a listed walk
     read: bool = False                   # lp is its read-back score (gather_candidates)
     features: list[float] = field(default_factory=list)
 
@@ -199,13 +199,13 @@ def gather_candidates(models, batch, memories, greedy_plans: list[Plan],
             if lp is not None:
                 known.setdefault(id(c), lp)      # the first kept, as a candidate's ranks are
         out.append(list(cands.values()))
-    for cands in out:
-        for c in cands:
+    for listed in out:
+        for c in listed:
             if id(c) in known:
                 c.lp, c.steps, c.read = known[id(c)], len(c.behaviors) + 1, True
     _read_back(models, batch, memories, [[c for c in cs if not c.read] for cs in out])
-    for cands, search in zip(out, searches):
-        _features(cands, search)
+    for listed, search in zip(out, searches):
+        _features(listed, search)
     return out
 
 

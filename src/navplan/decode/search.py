@@ -79,6 +79,7 @@ def search(models, batch: Batch, strategy: SearchStrategy, max_len: int | None =
             ensemble.reorder(states, order)
         walks = None
         if locating:   # a strategy's frontiers come ``width`` per example, in example order
+            assert encoded is not None
             walks = [(encoded[j // strategy.width], f)
                      for j, f in enumerate(strategy.frontiers_now())]
         ensemble.feed(states, chosen, strategy.walk_counters(), walks)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NoReturn
 
 from ..errors import NavplanError
 from ..maps.building import Building, building_closures, route_across
@@ -41,7 +42,7 @@ def load_building_set(path: str | Path) -> BuildingSet:
     file = str(path)
     obj, line_of = parse_text(read_text(path), "yaml", file)
 
-    def fail(msg, where=(), token=None):
+    def fail(msg, where=(), token=None) -> NoReturn:
         raise NavplanError(msg, file=file, line=line_of(where) if where else None, token=token)
 
     if not isinstance(obj, dict) or not isinstance(obj.get("map"), str):
@@ -58,7 +59,7 @@ def load_building_set(path: str | Path) -> BuildingSet:
                 fail(f"each of '{key}' has a start and a plan", where)
             plan = raw["plan"].split()
             walk = b.walk(raw["start"], plan)
-            if not walk.executable:
+            if walk.failed_at is not None:      # (not executable)
                 fail(f"the gold plan cannot be walked: step {walk.failed_at + 1} "
                      f"({plan[walk.failed_at]}) from {walk.nodes[-1]}", where + ("plan",))
             if raw.get("goal") is not None and walk.end_nodes != [raw["goal"]]:

@@ -26,7 +26,7 @@ import re
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
+from typing import NoReturn, Sequence
 
 from ..domain import BEHAVIOR_SET, ROOM_KINDS
 from ..errors import NavplanError
@@ -104,7 +104,7 @@ def load_floor(path: str | Path) -> Floor:
     fmt = "json" if path.suffix == ".json" else "yaml"
     obj, line_of = parse_text(text, fmt, file)
 
-    def fail(msg, where=(), token=None):
+    def fail(msg, where=(), token=None) -> NoReturn:
         raise NavplanError(msg, file=file, line=line_of(tuple(where)) if where else None,
                            token=token)
 
@@ -142,7 +142,7 @@ def _item(raw, i: int, building: str, m: Map, rooms: set, file: str, line_of) ->
     at = ("instructions", i)
     line = line_of(at) or 0
 
-    def fail(msg, key=None, token=None):
+    def fail(msg, key=None, token=None) -> NoReturn:
         raise NavplanError(msg, file=file, line=line_of(at + (key,)) if key else line,
                            token=token)
 
@@ -166,7 +166,7 @@ def _item(raw, i: int, building: str, m: Map, rooms: set, file: str, line_of) ->
                                               for k in kinds):
         fail("'kinds' must be a list of lower-case words, e.g. [ordinals, turns]", "kinds")
     walk = m.walk(start, behaviors)
-    if not walk.executable:
+    if walk.failed_at is not None:      # (not executable)
         fail(f"the plan cannot be walked on the map: behavior {walk.failed_at + 1} "
              f"({behaviors[walk.failed_at]}) leads nowhere from there", "plan",
              behaviors[walk.failed_at])
