@@ -108,6 +108,7 @@ def _name_anchors(items: list[Item], texts: list[str], clause: list[int],
                                    kind=it.extra["kind"] if not it.extra["rooms"] else None,
                                    side=it.side))
         elif it.kind == "landmark":
+            assert it.anchor is not None        # (a landmark item carries its anchor)
             if it.side is not None:
                 it.anchor = dataclasses.replace(it.anchor, side=it.side)
             said_last = (k, it.anchor)

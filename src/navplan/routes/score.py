@@ -18,6 +18,7 @@ side at a slot past X's.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Sequence
 
 from ..domain import DOOR_ENTRIES, DOOR_EXITS, HALL_BEHAVIORS, TURNS
 from .sketch import ACROSS_EXIT, Anchor, Sketch, TurnSpec
@@ -178,7 +179,7 @@ def walk_cost(sketch: Sketch, walk: Walk, view: CorridorView, cache: dict | None
     # the exit
     if sketch.exit == ACROSS_EXIT:
         parts["exit"] = 0.0 if across else COST["exit_across"]
-    elif sketch.exit is not None:
+    elif isinstance(sketch.exit, int):
         want = ("ool", "oor")[sketch.exit]
         parts["exit"] = 0.0 if walk.exit == want else (COST["exit_across"] if across
                                                          else COST["exit_side"])
@@ -228,7 +229,7 @@ def _goal_cost(goal, run: Run, side: int, anchors, view) -> tuple[float, float]:
     stops = run.stops
     g = len(stops) - 1
     count_cost = anchor_cost = 0.0
-    start = _counting_start(run)
+    start: int | None = _counting_start(run)
     if goal.anchor is not None and goal.relation is not None:
         slots = anchors(goal.anchor)
         if not slots:
@@ -258,11 +259,11 @@ def _goal_cost(goal, run: Run, side: int, anchors, view) -> tuple[float, float]:
                 anchor_cost = COST["relation"]
         elif goal.relation == "before":
             ahead = _ahead(stops[g], view)
-            later = [i for i, s in enumerate(ahead) if s.slot in slots]
-            if not later:
+            anchored = [i for i, s in enumerate(ahead) if s.slot in slots]
+            if not anchored:
                 anchor_cost = COST["relation"]
             else:
-                between = ahead[:later[0]]
+                between = ahead[:anchored[0]]
                 if any(s.doors[side] for s in between):
                     anchor_cost = COST["relation"]
         elif goal.relation == "across":
@@ -306,7 +307,7 @@ def _ahead(stop, view) -> list:
     return out
 
 
-def ranked_walks(sketch: Sketch, walks: list[Walk], view: CorridorView
+def ranked_walks(sketch: Sketch, walks: Sequence[Walk], view: CorridorView
                  ) -> list[tuple[Walk, Fit]]:
     """``walks`` with their fits, cheapest first (ties: fewer behaviors, then map order)."""
     cache: dict = {}

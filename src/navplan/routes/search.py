@@ -10,6 +10,7 @@ against the learnt model's.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Sequence
 
 from ..errors import NavplanError
 from ..maps.graph import Map
@@ -17,7 +18,7 @@ from ..maps.route import route_to
 from .reader import read_route
 from .score import Fit, ranked_walks
 from .sketch import Sketch
-from .walks import corridor_view, walks_from
+from .walks import Walk, corridor_view, walks_from
 
 MAX_TURNS = 3            # turns and hall crossings a walk may make (gold within: 99.9% of dev)
 CANDIDATES = 5           # the cheapest walks handed on to the reranker
@@ -61,12 +62,12 @@ def search_routes(instruction: str, m: Map, start: str, k: int = CANDIDATES
     one passes), and the walks through a closure are dropped."""
     closed = m if getattr(m, "closures", None) is not None else None
     if closed is not None:
-        m = closed.open_map
+        m = closed.open_map  # type: ignore[attr-defined]  # (set on it by Closures.closed_map)
     view = corridor_view(m)
     if view is None or (start not in view.exits and start not in view.stops):
         return None
     sketch = read_route(instruction, m, start)
-    walks = walks_from(view, start, max_turns=MAX_TURNS)
+    walks: Sequence[Walk] = walks_from(view, start, max_turns=MAX_TURNS)
     if closed is not None:
         walks = [w for w in walks if closed.walk(start, w.behaviors).executable]
     ranked = ranked_walks(sketch, walks, view)

@@ -129,7 +129,7 @@ class Sketch:
             return out
         if self.exit == ACROSS_EXIT:
             out.append("the room across")
-        elif self.exit is not None:
+        elif isinstance(self.exit, int):
             out.append(f"exit to the {SIDE_NAMES[self.exit]}")
         for i, t in enumerate(self.turns):
             out += [f"pass {a}" for j, a in self.passes if j == i]

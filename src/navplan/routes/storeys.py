@@ -83,7 +83,7 @@ def split_at_storey_change(instruction: str, b: Building, level: int) -> StoreyC
             break
         if hit is not None:
             break
-    if hit is None:
+    if hit is None or to is None:
         return _ride_only(instruction, b, level)
     before = _DANGLING_BEFORE.sub("", instruction[:hit.start()])
     after = _DANGLING_AFTER.sub("", instruction[hit.end():])
@@ -108,8 +108,8 @@ def _ride_only(instruction: str, b: Building, level: int) -> StoreyChange | None
                            f"but does not say to which storey (building {b.name or '?'} has "
                            f"{b.describe_storeys()})", token=m.group(0))
     # the way to the link may go on after its name ("take the lift on your left, then ...")
-    cut = _RIDE_END.search(instruction, m.end())
-    cut = cut.start() if cut else len(instruction)
+    ride_end = _RIDE_END.search(instruction, m.end())
+    cut = ride_end.start() if ride_end else len(instruction)
     after = _DANGLING_AFTER.sub("", re.sub(r"^\s*then\b", "", instruction[cut:]))
     return StoreyChange(instruction[:cut].strip(), after.strip(), others[0],
                         LINK_WORDS[m.group("kind").lower()], m.group(0))

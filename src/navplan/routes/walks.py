@@ -68,8 +68,8 @@ class CorridorView:
 def corridor_view(m: Map) -> CorridorView | None:
     """The map's :class:`CorridorView`, made once per map; None where the map has no corridor
     positions (a graph map: nothing to count)."""
-    cached = getattr(m, "_corridor_view", False)
-    if cached is not False:
+    cached: CorridorView | None | bool = getattr(m, "_corridor_view", False)
+    if not isinstance(cached, bool):
         return cached
     view = _build(m)
     object.__setattr__(m, "_corridor_view", view)
@@ -77,8 +77,8 @@ def corridor_view(m: Map) -> CorridorView | None:
 
 
 def _build(m: Map) -> CorridorView | None:
-    positions = {n: CorridorPosition.parse(n) for n in m.nodes}
-    positions = {n: p for n, p in positions.items() if p is not None}
+    parsed = {n: CorridorPosition.parse(n) for n in m.nodes}
+    positions = {n: p for n, p in parsed.items() if p is not None}
     if not positions:
         return None
     slot_landmarks: dict[str, set[str]] = {}
@@ -87,10 +87,12 @@ def _build(m: Map) -> CorridorView | None:
             keys = {landmark_key(w) for a in t.attributes for w in a.replace("-", " ").split()}
             slot_landmarks.setdefault(positions[t.dst].slot, set()).update(keys)
     doc = getattr(m, "layout", None)
-    stops, exits, door_slots = {}, {}, {}
+    stops: dict[str, Stop] = {}
+    exits: dict = {}
+    door_slots: dict[str, set[str]] = {}
     for n, p in positions.items():
         out = m.outgoing(n)
-        doors = [None, None]
+        doors: list[str | None] = [None, None]
         for b, side in DOOR_ENTRIES.items():
             if out.get(b):
                 doors[side] = out[b][0]

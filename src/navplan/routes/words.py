@@ -181,7 +181,8 @@ def number_at(words: list[str], i: int) -> tuple[int, int] | None:
     """(value, end) of a number said in words from ``words[i]``: ``twelve`` 12, ``twenty
     two`` 22, ``three twelve`` 312, ``two oh four`` 204, ``four hundred and six`` 406; a
     run of digits as said ("one oh six") is read digit by digit. None where none starts."""
-    j, parts = i, []
+    j = i
+    parts: list[int] = []
     while j < len(words) and words[j] in NUMBER_WORDS:
         w = words[j]
         if w == "hundred":
@@ -263,7 +264,7 @@ def regularize(instruction: str, protected: frozenset[str] = frozenset(),
 
 
 def _drop_fillers(words: list[Word]) -> list[Word]:
-    out = []
+    out: list[Word] = []
     for k, w in enumerate(words):
         if w.text in FILLERS:
             # "like" and "so" are words too: "looks like", "so that"; as fillers they stand
@@ -355,7 +356,7 @@ def _take_back(words: list[Word]) -> tuple[list[Word], list[str]]:
             if sort and kind_of_word(texts[j]) == sort and j not in drop:
                 before = j
                 break
-        if before is None:
+        if before is None or nxt is None:   # (a word before has the kind of the word at nxt)
             i += 1
             continue
         notes.append(f"took {texts[before]!r} back for {texts[nxt]!r}")
