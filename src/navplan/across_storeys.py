@@ -89,8 +89,9 @@ def plan_answer(b: Building, start: str, steps: list[str], *, instruction: str, 
             words.append(said)
         node_at += len(behaviors) + 1
         step_at += len(behaviors)
-        if step_at < len(steps):                 # the link step after it
-            kind, to = parse_link_step(steps[step_at])
+        link = parse_link_step(steps[step_at]) if step_at < len(steps) else None
+        if link is not None:                     # the link step after it
+            kind, to = link
             words.append(f"Take the {kind} to the {b.storey_named(to)}.")
             step_at += 1
     ends = walk.end_nodes
@@ -116,6 +117,8 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
     located = None
     if level is None:
         start, level, located = start_of(b, start, start_pose)
+    if start is None:
+        raise NavplanError("a start is needed: a start node, or a start pose on a layout map")
     closures = building_closures(b, closed, start if start not in b.links else None)
 
     def on(lv, text, at):
@@ -153,7 +156,8 @@ def translate_across(nav, b: Building, instruction: str, start: str | None, *,
         behaviors = second.behaviors
         if meant is not None:
             behaviors = _around(b, closures, change.level, link, second)
-            warnings.append(f"the plan goes around {meant} to {node_name(second.end)}")
+            warnings.append(f"the plan goes around {meant} to "
+                            f"{node_name(second.end) if second.end else 'its end'}")
         steps += behaviors
         warnings += second.warnings
         confidence *= second.confidence
@@ -208,7 +212,7 @@ def _first_part(nav, b: Building, level: int, start: str, change, closures, on):
                            token=change.said)
     words = on(level, change.before, start) if _has_words(change.before) else None
     ended = words.end if words is not None and words.executable else None
-    if ended in {lk.id for lk in usable}:
+    if words is not None and ended in {lk.id for lk in usable}:
         # "take the lift" says where the part ends, though not as a room is entered
         words.warnings = [w for w in words.warnings if w != NO_ENDING_WORD]
         return ended, words, None

@@ -60,8 +60,8 @@ def _node_number(node: str) -> str | None:
 def attention_statistics(model, examples, maps, batch_size: int = 128) -> dict:
     model.eval()
     heads = model.fusion.heads
-    strongest = [Counter() for _ in range(heads)]
-    mass = [Counter() for _ in range(heads)]
+    strongest: list[Counter[str]] = [Counter() for _ in range(heads)]
+    mass: list[Counter[str]] = [Counter() for _ in range(heads)]
     own_number = [0] * heads
     with_number = 0
     triplets_seen = 0

@@ -33,7 +33,7 @@ from __future__ import annotations
 import dataclasses
 import threading
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Sequence, cast
 
 from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
                            check_alternatives, other_candidates, weigh, weigh_reranked)
@@ -367,7 +367,9 @@ class Navigator:
             raise NavplanError("translate_many takes a list of (instruction, map, start) "
                                f"triples, not a {type(items).__name__}")
         loaded: dict = {}
-        prepared, slots, out = [], [], []
+        prepared: list[Prepared] = []
+        slots: list[int] = []
+        out: list[Result | NavplanError | None] = []    # None: a slot run() fills
         for i, item in enumerate(items):
             try:
                 if isinstance(item, (str, bytes)) or not isinstance(item, Sequence) \
@@ -451,6 +453,7 @@ class Navigator:
         """The answer to ``p`` whose words' plan (``words``) runs into a closure, from the
         plan decoded on the map without the closed steps (``around``)."""
         closures = p.closures
+        assert closures is not None         # (only answers on a map with closures come here)
         hit = closures.crossed(p.start, words.behaviors)
         goal = words.end if words.executable and words.end_room is not None else None
         if goal is None or around.end_nodes == [goal]:
@@ -518,7 +521,8 @@ class Navigator:
             # each plan's read-back score: the routes decoder's plans carry theirs (a candidate
             # read back, decode/rerank.py), the others are read back here
             if self.one_pass and all(p.read_back is not None for p in plans):
-                scores = [(p.read_back, len(p.behaviors) + 1) for p in plans]
+                # (every plan has its read-back score: the condition above)
+                scores = [(cast(float, p.read_back), len(p.behaviors) + 1) for p in plans]
             else:
                 scores = [(float(sum(st)), len(st))
                           for st in plan_step_log_probs(self.model, batch, plans, memory)]
@@ -526,7 +530,8 @@ class Navigator:
             # decoder has weighed its own (each plan's reading lists them with their
             # probabilities), so only a plan without a reading needs a second search
             if all(p.reading is not None for p in plans):
-                others, other_scores = [[] for _ in plans], [[] for _ in plans]
+                others: list[list] = [[] for _ in plans]
+                other_scores: list[list] = [[] for _ in plans]
             else:
                 others, other_scores = other_candidates(self.model, batch,
                                                         self.decode_spec("beam"), plans, memory)
@@ -561,9 +566,9 @@ class Navigator:
                 results[-1].warnings += reading_warnings(plan.reading)
             r = results[-1]
             if plan.reading is not None:
-                margin = r.reading.pop("clarify_margin", None)
+                margin = plan.reading.pop("clarify_margin", None)   # (r.reading is plan.reading)
                 r.confidence, r.alternatives, r.clarify = weigh_reranked(
-                    self.calibration, p.map, p.start, r.reading.pop("candidates"), k,
+                    self.calibration, p.map, p.start, plan.reading.pop("candidates"), k,
                     margin)
             else:
                 r.confidence, r.alternatives, r.clarify = weigh(

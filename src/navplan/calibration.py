@@ -286,11 +286,17 @@ def fit(samples: list[Sample], decoder: str, split: str = "dev") -> tuple[Calibr
 
 # --------------------------------------------------------------------------- a split
 
+def _step_confidence(s: Sample) -> float:
+    if s.step_confidence is None:
+        raise ValueError("a sample without its per-step confidence cannot be scored uncalibrated")
+    return s.step_confidence
+
+
 def figures(cal: Calibration | None, samples: list[Sample]) -> dict:
     """Of one split under ``cal``: ECE, accuracy, mean confidence, the reliability table and
     the clarify rule's figures at ``cal.margin``. ``cal`` None: the per-step geometric mean
     (what answers called confidence before calibration), no clarify."""
-    conf = [cal.probabilities(s.log_probs)[0] if cal is not None else s.step_confidence
+    conf = [cal.probabilities(s.log_probs)[0] if cal is not None else _step_confidence(s)
             for s in samples]
     y = [s.correct[0] for s in samples]
     if cal is None:
@@ -307,7 +313,7 @@ def figures(cal: Calibration | None, samples: list[Sample]) -> dict:
             "clarify_curve": [clarify_scores(cases, m / 100) for m in range(5, 55, 5)]}
 
 
-def picture(rows_by_split: dict[str, dict[str, list[dict]]], path) -> None:
+def picture(rows_by_split: dict[str, dict[str, dict]], path) -> None:
     """Reliability diagrams, one panel a split: accuracy against confidence per bin, raw
     shares and calibrated, the diagonal perfect calibration, bar widths the bins' counts."""
     # the pictures' library, loaded only to draw one

@@ -109,7 +109,7 @@ def _examples_digest(examples, maps) -> str:
     h = hashlib.sha256()
     for ex in examples:
         h.update(repr((ex.map_id, ex.start, ex.goal, ex.tokens, ex.behaviors)).encode())
-    graphs = {}
+    graphs: dict = {}
     for ex in examples:
         graphs.setdefault(id(example_graph(ex, maps)), example_graph(ex, maps))
     for g in graphs.values():

@@ -33,7 +33,7 @@ from .devices import resolve_device, set_threads
 from .errors import NavplanError
 from .files import write_atomic
 from .model.factory import build_vocabs, new_model
-from .model.translator import GROWN_TABLES, grown_table, sampling_probability
+from .model.translator import GROWN_TABLES, Translator, grown_table, sampling_probability
 from .provenance import command_line, git_commit, utc_now
 
 
@@ -61,7 +61,7 @@ def bucketed_batches(examples: list[Example], maps, batch_size: int, seed: int, 
         return (len(example_graph(ex, maps).triplets) // 32, len(ex.tokens))
 
     window = batch_size * window_batches
-    chunks = []
+    chunks: list = []
     for w in range(0, len(order), window):
         part = sorted(order[w:w + window], key=key)
         chunks.extend(part[b:b + batch_size] for b in range(0, len(part), batch_size))
@@ -145,7 +145,7 @@ class EpochSetup:
     """What every epoch of a run steps with: the model (and ``ddp_model``, DDP around it where
     there are several ranks), its optimizer, the training examples with their maps and
     vocabularies, the config and the ranks."""
-    model: nn.Module
+    model: Translator
     ddp_model: nn.Module
     optimizer: torch.optim.Optimizer
     examples: list[Example]
