@@ -87,7 +87,8 @@ def read_examples(path: str | Path = EXAMPLE_INSTRUCTIONS) -> list[tuple[int, st
     for ln in read_instruction_file(path):
         if ln.error is None and ln.start is None:
             ln.error = "expected START<TAB>instruction"
-        if ln.error is not None:
-            raise NavplanError(ln.error, file=str(path), line=ln.lineno)
+        if ln.error is not None or ln.start is None or ln.text is None:
+            raise NavplanError(ln.error or "expected START<TAB>instruction", file=str(path),
+                               line=ln.lineno)
         out.append((ln.lineno, ln.start, ln.text))
     return out

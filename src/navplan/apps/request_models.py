@@ -41,7 +41,7 @@ def _value_type(field: RequestField):
     if field.kind == Kind.TOKENS:
         return list[Annotated[str, Field(max_length=field.item_length)]]
     if field.kind == Kind.CHOICE:
-        return Literal[field.choices]  # type: ignore[valid-type]
+        return Literal[field.choices]
     return {Kind.TEXT: str, Kind.MAP_NAME: str, Kind.MAP: Union[str, InlineMap],
             Kind.INTEGER: int, Kind.NUMBER: float, Kind.BOOLEAN: bool, Kind.POSE: StartPose,
             Kind.ANY: Any}[field.kind]
@@ -82,5 +82,6 @@ def request_model(name: str, fields, descriptions: dict[str, str] | None = None
     """A strict pydantic model of the request ``fields``, in their order; ``descriptions``: an
     interface's own words for some of them."""
     said = descriptions or {}
-    return create_model(name, __config__=STRICT, **{
+    # (fields given at run time: pydantic's overloads of create_model cannot see them)
+    return create_model(name, __config__=STRICT, **{  # type: ignore[call-overload]
         f.name: (field_type(f, said.get(f.name)), default_of(f)) for f in fields})

@@ -9,6 +9,7 @@ A problem is an *error* (the map cannot be used: a load raises the first one as 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 from ..errors import NavplanError, printable, token_note
 
@@ -18,7 +19,7 @@ SHOWN_PATH = 120   # characters of a JSON path a one-line problem repeats (names
 
 @dataclass
 class Problem:
-    severity: str                # "error" or "warning"
+    severity: Literal["error", "warning"]
     message: str
     path: str = ""               # JSON path inside the document, e.g. edges[3].behavior
     file: str | None = None
@@ -68,7 +69,8 @@ class Problems:
         self.find_line = find_line or (lambda path: None)
         self.problems: list[Problem] = []
 
-    def add(self, severity: str, message: str, path=(), token=None, line=None) -> None:
+    def add(self, severity: Literal["error", "warning"], message: str, path=(), token=None,
+            line=None) -> None:
         if line is None and path:
             line = self.find_line(tuple(path))
         self.problems.append(Problem(severity, message, path_str(tuple(path)), self.file,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import sys
 import threading
+from typing import Sequence
 from collections import Counter, defaultdict
 
 from ...data.dataset import SPLIT_TITLES, load_dataset
@@ -27,7 +28,7 @@ def register(sub) -> None:
     r.set_defaults(func=report)
 
 
-def _quantile(xs: list[float], q: float) -> float:
+def _quantile(xs: Sequence[float], q: float) -> float:
     """Linear interpolation between order statistics (numpy's default), without numpy."""
     s = sorted(xs)
     pos = (len(s) - 1) * q

@@ -51,6 +51,7 @@ def run(args) -> int:
             draw_map(m, d / "map.png", start=start, predicted=r.behaviors,
                      title=f"{text!r} from {start}")
             att = nav.translate(text, m, start, attention=True).attention
+            assert att is not None      # (asked for)
             draw_attention(att, d, path_edges(m, start, r.behaviors))
             write_attention_data(att, d / "attention.json")
             print(f"pictures: {d}/")

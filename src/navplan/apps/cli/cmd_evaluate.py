@@ -170,7 +170,8 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
     out = {"command": " ".join(command), "commit": git_commit(),
            "date": utc_now(),
            "model": repo_path(nav.path),
-           "model_sha256": hashlib.sha256(Path(nav.path).read_bytes()).hexdigest(),
+           "model_sha256": hashlib.sha256(Path(nav.path).read_bytes()).hexdigest()
+           if nav.path else None,
            "model_epoch": nav.ckpt.get("epoch"), "decoder": decoder,
            "decoder_settings": spec.settings(), "floors": repo_path(where),
            "buildings": [{"name": f.name, "map": repo_path(f.map_file),
@@ -222,8 +223,8 @@ def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> 
         goal = [n is not None and n[-1] == g[-1] for n, g in zip(nodes, gold)]
     scores = score(preds, [g[1::2] for g in gold], goal)
 
-    for e in problems[:MAX_REPORTED]:
-        print(f"{e}", file=sys.stderr)
+    for problem in problems[:MAX_REPORTED]:
+        print(f"{problem}", file=sys.stderr)
     if len(problems) > MAX_REPORTED:
         print(f"... and {len(problems) - MAX_REPORTED} more unparsable lines", file=sys.stderr)
 

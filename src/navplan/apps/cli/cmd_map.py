@@ -130,7 +130,9 @@ def run_convert(args) -> int:
 def export_layout(data, map_id: str):
     """The layout document of a dataset map, rebuilt from the plans of every split."""
     root = find_data_dir(data)
-    plans, ids, used = [], set(), []
+    plans: list = []
+    ids: set[str] = set()
+    used: list = []
     for split in SPLITS:
         if not (root / f"{split}.answer").is_file():
             continue
@@ -159,10 +161,11 @@ def run_export(args) -> int:
             raise NavplanError("export writes a layout map: OUT must be .yaml, .yml or .json",
                                file=args.output)
         check_new_output(args.output, args.force)
-    doc = MapDoc.from_layout(export_layout(args.data, args.map_id))
+    ldoc = export_layout(args.data, args.map_id)
+    doc = MapDoc.from_layout(ldoc)
     if args.output:
         save_map(doc, args.output)
-        lay = doc.layout.layout
+        lay = ldoc.layout
         print(f"wrote {args.output} ({len(lay.corridors)} corridors, {len(lay.doors)} doors, "
               f"{len(lay.junctions)} junctions)")
     else:

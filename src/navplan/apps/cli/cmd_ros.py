@@ -33,9 +33,10 @@ def add_parameter_arg(p: argparse.ArgumentParser, param: NodeParameter) -> None:
         p.add_argument(param.flag, dest=param.name, action="store_true", default=None,
                        help=param.described())
         return
+    typed = {"type": range_int(param.range, param.name)} if param.range else {}
     p.add_argument(param.flag, dest=param.name, default=param.default if param.choices else None,
                    metavar=param.metavar, choices=param.choices, help=param.described(),
-                   type=range_int(param.range, param.name) if param.range else None)
+                   **typed)
 
 
 def run(args) -> int:

@@ -161,7 +161,9 @@ def run(args) -> int:
     # process: uvicorn ends it by re-raising the signal). The guard's protocol closes a kept-
     # open connection --header-timeout after its last answer, before uvicorn's keep-alive.
     config = uvicorn.Config(app, log_level=args.log_level, timeout_keep_alive=30,
-                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S, http=guard.protocol())
+                            # (uvicorn annotates int; it waits with asyncio, which takes a float)
+                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S,  # type: ignore[arg-type]
+                            http=guard.protocol())
     install_log_limits()   # after uvicorn.Config: it sets up uvicorn's loggers
     print(f"navplan: serving {nav.path} on http://{args.host}:{args.port} "
           f"(maps: {', '.join(maps) or 'none'}; docs at /docs)", file=sys.stderr, flush=True)

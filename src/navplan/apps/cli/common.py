@@ -110,7 +110,7 @@ def beam_settings(args) -> dict:
 # argparse types for options that are not Config fields (those are checked by Config.validate).
 # A bad value is reported by argparse: usage, then "argument --x: ...", exit 2.
 
-def _int_in(lo: int, hi: int | None, what: str):
+def _int_in(lo: float, hi: float | None, what: str):
     def parse(text: str) -> int:
         try:
             v = int(text)
@@ -297,7 +297,7 @@ def write_whole(text: str) -> None:
         sys.stdout.flush()
         return
     data = memoryview(text.encode(sys.stdout.encoding or "utf-8", sys.stdout.errors or "strict"))
-    pending = []
+    pending: list[int] = []     # the SIGINT that came while writing
 
     def later(signum, frame):
         if pending:

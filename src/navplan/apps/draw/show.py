@@ -378,8 +378,9 @@ def storey_closures(b, closed) -> dict:
     for level, storey in b.storeys.items():
         items = list(read.per_level[level].items) if level in read.per_level else []
         links = [lk for lk in sorted(read.links) if level in b.links[lk].at]
-        if links:
-            items += parse_closures(links, storey.map).items
+        closed_links = parse_closures(links, storey.map) if links else None
+        if closed_links is not None:
+            items += closed_links.items
         if items:
             out[level] = Closures(tuple(items), storey.map)
     return out

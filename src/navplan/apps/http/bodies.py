@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+from typing import Any, Sequence
 
 from fastapi import Request
 from fastapi.responses import JSONResponse
@@ -151,7 +152,7 @@ def not_json_content_type(value: str | None) -> str | None:
     return media
 
 
-def body_not_parsed(errors: list[dict]) -> str | None:
+def body_not_parsed(errors: Sequence[Any]) -> str | None:
     """The 400 detail where FastAPI's validation errors say the body is no JSON at all (it
     reports that as a 422 "JSON decode error" at ``body.<character>``), else None."""
     for e in errors:

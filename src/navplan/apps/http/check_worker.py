@@ -85,7 +85,8 @@ def _serve(conn, vocabs, memory_bytes: int) -> None:
         except (EOFError, OSError):   # the server is gone
             return
         try:
-            answer = ("ok", json.dumps(check_upload(text, filename, vocabs)).encode())
+            answer: tuple[str, str | bytes] = (
+                "ok", json.dumps(check_upload(text, filename, vocabs)).encode())
         except MemoryError:
             answer = ("memory", f"the map check ran out of the server's memory budget "
                                 f"({memory_bytes >> 20} MB); run `navplan map check FILE` on "

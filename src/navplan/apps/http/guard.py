@@ -19,6 +19,7 @@ descriptors. Here:
 """
 from __future__ import annotations
 
+import asyncio
 import ipaddress
 import json
 import logging
@@ -96,6 +97,7 @@ class GuardedH11Protocol(H11Protocol):
     answer and stops at the next byte, so half a head held a connection forever."""
 
     guard: ConnectionGuard   # set by ConnectionGuard.protocol()
+    _head_deadline: asyncio.TimerHandle | None
 
     def connection_made(self, transport) -> None:
         self._head_deadline = None

@@ -82,6 +82,7 @@ class LaneProcess(WorkerProcess):
                 self.close()
                 self.start()
                 self.stopped += 1
+                assert self.budget_s is not None    # (only a budget times out)
                 raise LaneBudgetExceeded(self.budget_s, triplets) from None
             except (EOFError, OSError):     # the worker died (out of memory, killed)
                 self.close()
@@ -129,7 +130,7 @@ def answer_one(nav, req: dict) -> tuple[str, object]:
     from ...api import DEFAULT_ALTERNATIVES, plan_json, route
     from ...maps.mapfile import map_from_obj
     try:
-        unknown = set(req) - _FIELDS.get(req.get("task"), set())
+        unknown = set(req) - _FIELDS.get(str(req.get("task")), set())
         if unknown:    # a field this worker would drop: say so, never answer without it
             raise RuntimeError(f"the large-map worker does not read {sorted(unknown)}")
         m = map_from_obj(req["map"], source="map")

@@ -104,11 +104,12 @@ def _response_model() -> type[BaseModel]:
                                  "building of several storeys also link steps KIND:LEVEL "
                                  "(lift:1: ride the lift to level 1) between the storeys' "
                                  "segments"),
-        "poses": (list[either(NodePoseOnStorey, NodePose)] | None,
+        # (either() makes an Annotated union at run time, which mypy cannot read as a type)
+        "poses": (list[either(NodePoseOnStorey, NodePose)] | None,  # type: ignore[misc]
                   "per node of the walk its pose in the map frame (layout maps only); on a "
                   "building each with its storey's level"),
         "route": (list[int] | None, "the walk's node ids in the map's Route Server graph"),
-        "places": (list[either(PlacePoseOnStorey, PlacePose)],
+        "places": (list[either(PlacePoseOnStorey, PlacePose)],  # type: ignore[misc]
                    "the map's named places the walk passes (on a building with their level)"),
         "poses_note": (str | None, "why there are no poses, where there are none"),
         "in_words": (str, "the plan in words, step by step (for a person to check it)"),
@@ -141,7 +142,7 @@ class LaneBudgetResponse(ErrorResponse):
     triplets: int = Field(description="the map's size: about how many triplets it makes")
 
 
-ERROR_RESPONSES = {
+ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
     400: {"model": ErrorResponse, "description": "the body could not be parsed at all"},
     503: {"model": ErrorResponse, "description": "the server was told to stop while working on "
                                                  "the request"},

@@ -126,7 +126,7 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
                large_triplets: int = LARGE_TRIPLETS, check_budget_s: float = CHECK_BUDGET_S,
                warm_lane: bool = False, body_timeout_s: float | None = None,
                allowed_hosts: list[str] | None = None,
-               large_timeout_s: float | None = LARGE_TIMEOUT_S) -> FastAPI:
+               large_timeout_s: float | None = LARGE_TIMEOUT_S) -> FastAPI | BodyLimit | HostCheck:
     """The app around an already loaded :class:`~navplan.api.Navigator` and named maps.
     Inline maps of more than ``large_triplets`` triplets (estimated) are read and decoded in
     a process of their own (navplan.apps.http.lane_worker), started with the app where
@@ -179,11 +179,12 @@ def create_app(navigator, maps: dict | None = None, *, max_body: int = MAX_BODY,
     app.state.unless_stopping = lambda aw: unless_stopping(planner.stopping, aw)
     add_error_handlers(app)
     add_routes(app, planner)
+    served: FastAPI | BodyLimit | HostCheck = app
     if max_body or body_timeout_s is not None:
-        app = BodyLimit(app, max_body or None, body_timeout_s)
+        served = BodyLimit(served, max_body or None, body_timeout_s)
     if allowed_hosts is not None:   # outermost: a request for another name reads nothing
-        app = HostCheck(app, allowed_hosts)
-    return app
+        served = HostCheck(served, allowed_hosts)
+    return served
 
 
 def add_error_handlers(app: FastAPI) -> None:
@@ -242,12 +243,13 @@ def add_routes(app: FastAPI, planner: "Planner") -> None:
 
     add_web_routes(app, navigator, maps)
 
+    # (the request models are made at run time by create_model: mypy cannot read them as types)
     @app.post("/translate", response_model=TranslateResponse, responses=ERROR_RESPONSES)
-    async def translate(req: TranslateRequest):
+    async def translate(req: TranslateRequest):  # type: ignore[valid-type]
         return await planner.translate(req)
 
     @app.post("/route", response_model=TranslateResponse, responses=ERROR_RESPONSES)
-    async def route_to(req: RouteRequest):
+    async def route_to(req: RouteRequest):  # type: ignore[valid-type]
         """The shortest executable plan to a named place, without an instruction (no model
         runs): the answer of /translate, decoder "route"."""
         return await planner.route(req)

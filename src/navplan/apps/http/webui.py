@@ -288,11 +288,12 @@ def add_web_routes(app, navigator, maps: dict) -> None:
         except CheckBudgetExceeded as e:
             return JSONResponse(status_code=422, content={"detail": str(e)})
 
+    # (ClosuresRequest is made at run time by create_model: mypy cannot read it as a type)
     @app.post("/maps/closures", include_in_schema=False)
-    async def closures(req: ClosuresRequest):
-        if isinstance(req.map, str) and req.map not in maps:
+    async def closures(req: ClosuresRequest):  # type: ignore[valid-type]
+        if isinstance(req.map, str) and req.map not in maps:  # type: ignore[attr-defined]
             return JSONResponse(status_code=404, content={
-                "detail": f"no map named {req.map!r} (registered: {', '.join(sorted(maps)) or 'none'})"})
+                "detail": f"no map named {req.map!r} (registered: {', '.join(sorted(maps)) or 'none'})"})  # type: ignore[attr-defined]
 
         def marks():
             m = maps[req.map] if isinstance(req.map, str) else building_from_obj(req.map,

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import asyncio
 import multiprocessing
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
 
 
 class WorkerProcess:
@@ -16,8 +18,8 @@ class WorkerProcess:
 
     def __init__(self, target, name: str):
         self._target, self._name = target, name
-        self._proc = None
-        self._conn = None
+        self._proc: BaseProcess | None = None
+        self._conn: Connection | None = None
         self._lock: asyncio.Lock | None = None
 
     def worker_args(self) -> tuple:
@@ -29,9 +31,10 @@ class WorkerProcess:
         if self._proc is None:
             ctx = multiprocessing.get_context("spawn")   # no fork of a threaded server
             self._conn, child = ctx.Pipe()
-            self._proc = ctx.Process(target=self._target, args=(child, *self.worker_args()),
-                                     name=self._name, daemon=True)
-            self._proc.start()
+            self._proc = proc = ctx.Process(target=self._target,
+                                            args=(child, *self.worker_args()),
+                                            name=self._name, daemon=True)
+            proc.start()
             child.close()
 
     def close(self) -> None:
@@ -39,7 +42,8 @@ class WorkerProcess:
         if self._proc is not None:
             self._proc.kill()
             self._proc.join(1)
-            self._conn.close()
+            if self._conn is not None:
+                self._conn.close()
         self._proc = self._conn = None
 
     def turn(self) -> asyncio.Lock:
@@ -55,6 +59,7 @@ class WorkerProcess:
         reader on the pipe says when the answer is there, so that a request past its budget
         leaves no thread blocked on it."""
         conn = self._conn
+        assert conn is not None     # (started: the caller holds the turn after start())
         loop = asyncio.get_running_loop()
         ready = loop.create_future()
 
@@ -63,7 +68,11 @@ class WorkerProcess:
             await ready
             return await asyncio.to_thread(conn.recv)
         fd = conn.fileno()
-        loop.add_reader(fd, lambda: ready.done() or ready.set_result(None))
+
+        def wake() -> None:
+            if not ready.done():
+                ready.set_result(None)
+        loop.add_reader(fd, wake)
         try:
             return await asyncio.wait_for(send_and_receive(), budget_s)
         finally:

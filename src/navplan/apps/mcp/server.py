@@ -53,7 +53,8 @@ MAX_MAP_TEXT = 1_000_000        # characters of a map document check_map reads
 # The answer's schema: one key per key of plan_json's answer (api.answer_types), so the tool
 # answers what `translate --json`, POST /translate and ~/plan answer. The nested values keep
 # the API's plain types here (the HTTP service's OpenAPI schema spells them out).
-Answer = create_model("Answer", __config__=ConfigDict(extra="forbid"),
+# (fields given at run time: pydantic's overloads of create_model cannot see them)
+Answer = create_model("Answer", __config__=ConfigDict(extra="forbid"),  # type: ignore[call-overload]
                       **{name: (tp, Field(..., description=doc))
                          for name, (tp, doc) in answer_types().items()})
 
@@ -103,7 +104,9 @@ class PlanWords(BaseModel):
     end_room: str | None
 
 
-# The tools' arguments: the request every interface takes (navplan.apps.request_schema)
+# The tools' arguments: the request every interface takes (navplan.apps.request_schema). Made
+# at run time from the schema, so mypy cannot read them as types: the tools' signatures silence
+# its valid-type error.
 MapName = field_type(REGISTERED_MAP)
 StartNode = field_type(START)
 StartPoseArg = field_type(START_POSE)
@@ -156,9 +159,9 @@ def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
                              "its calibrated confidence (the chance it is exactly right), the "
                              "alternatives, a clarify question where the best two are close, "
                              "and on layout maps the poses to send a robot.")
-    def translate(instruction: Instruction, map: MapName, start: StartNode = None,
-                  start_pose: StartPoseArg = None, decoder: Decoder = DEFAULT_DECODER,
-                  alternatives: Alternatives = None, closed: Closed = None) -> Answer:
+    def translate(instruction: Instruction, map: MapName, start: StartNode = None,  # type: ignore[valid-type]
+                  start_pose: StartPoseArg = None, decoder: Decoder = DEFAULT_DECODER,  # type: ignore[valid-type]
+                  alternatives: Alternatives = None, closed: Closed = None) -> Answer:  # type: ignore[valid-type]
         m = the_map(map)
         try:
             r = navigator.translate(instruction, m, start, decoder,
@@ -172,8 +175,8 @@ def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
     @server.tool(description="The shortest executable plan from a start to a place, without an "
                              "instruction: a room (O-3), a named place of the map (reception), "
                              "'office 3', or a kind of room (kitchen: the nearest).")
-    def route(map: MapName, to: To, start: StartNode = None, start_pose: StartPoseArg = None,
-              closed: Closed = None) -> Answer:
+    def route(map: MapName, to: To, start: StartNode = None, start_pose: StartPoseArg = None,  # type: ignore[valid-type]
+              closed: Closed = None) -> Answer:  # type: ignore[valid-type]
         m = the_map(map)
         try:
             r = navigator.route(m, to, start,
@@ -187,7 +190,7 @@ def add_plan_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
                              "the map and where it ends. On a building of several storeys the "
                              "plan may hold link steps (lift:1); level: the start's storey where "
                              "the start is a lift or stairs.")
-    def describe_plan(map: MapName, start: Annotated[str, Field(max_length=NAME_CHARS)],
+    def describe_plan(map: MapName, start: Annotated[str, Field(max_length=NAME_CHARS)],  # type: ignore[valid-type]
                       behaviors: Annotated[list[Behavior], Field(max_length=MAX_TOKENS)],
                       level: Level = None) -> PlanWords:
         m = the_map(map)
@@ -231,12 +234,13 @@ def add_map_tools(server: MCPServer, navigator: Navigator, the_map) -> None:
     @server.tool(description="A map's rooms (with kind and, on a layout map, pose) and its named "
                              "places: what a person may name as a destination. On a building "
                              "of several storeys, one storey's (level), poses in its frame.")
-    def list_places(map: MapName, level: Level = None) -> PlacesAnswer:
+    def list_places(map: MapName, level: Level = None) -> PlacesAnswer:  # type: ignore[valid-type]
         m = storey_of(the_map(map), map, level)
         geo = geometry_of(m)
         rooms = []
         for r, kind in sorted(room_kinds(m).items(), key=lambda kv: natural_key(kv[0])):
-            p = geo.pose(r).to_dict() if geo is not None and geo.pose(r) is not None else {}
+            pose = geo.pose(r) if geo is not None else None
+            p = pose.to_dict() if pose is not None else {}
             rooms.append(Room(id=r, kind=kind, x=p.get("x"), y=p.get("y"), yaw=p.get("yaw")))
         poses = geo.places() if geo is not None else {}
         places = [Place(name=n, target=t, x=poses.get(n, {}).get("x"),
@@ -325,7 +329,9 @@ async def serve_streams(server: MCPServer, lines) -> None:
     """Serve ``server`` over the SDK's stdio transport, reading ``lines`` (an async iterable
     of text lines) through :class:`CheckedLines`; standard output is the SDK's own."""
     checked = CheckedLines(lines)
-    async with stdio_server(stdin=checked) as (read_stream, write_stream):
+    # (CheckedLines reads as the SDK's AsyncFile does: the lines it iterates)
+    async with stdio_server(stdin=checked) as (  # type: ignore[arg-type]
+            read_stream, write_stream):
         checked.write_stream = write_stream
         checked.ready.set()
         low = server._lowlevel_server

@@ -366,6 +366,7 @@ class NavplanNode(Node):
             try:
                 answers, last = self.translate_jobs(jobs)
                 for a in answers:
+                    assert a is not None        # (translate_jobs answers every job)
                     self._publish_answer(a)
                 if last is not None:
                     self._publish_markers(last)
@@ -375,7 +376,7 @@ class NavplanNode(Node):
             if stop:
                 return
 
-    def translate_jobs(self, jobs: list[_Job]) -> tuple[list[dict], Any]:
+    def translate_jobs(self, jobs: list[_Job]) -> tuple[list[dict | None], Any]:
         """Answers in the order the instructions came, and the last plan (for the markers)."""
         answers: list[dict | None] = [None] * len(jobs)
         groups: dict[str, list] = {}
@@ -387,10 +388,10 @@ class NavplanNode(Node):
                 if job.error and req.start_pose is job.start_pose and req.start == job.start:
                     raise NavplanError(job.error)     # the lookup this request relied on
                 if req.to is not None:                # a route: no model runs
-                    answers[i] = plan_json(self.map.name, route(
+                    answers[i] = answer = plan_json(self.map.name, route(
                         self.map, req.to, req.start, start_pose=req.start_pose,
                         closed=job.closed))
-                    self._route_answered(answers[i], req)
+                    self._route_answered(answer, req)
                     continue
                 if isinstance(self.map, Building):    # each part on its storey, one by one
                     answers[i], r = self._translate_across(req, job)

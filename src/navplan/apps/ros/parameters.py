@@ -77,7 +77,7 @@ class NodeParameter:
     @classmethod
     def of(cls, f: dataclasses.Field, default=dataclasses.MISSING, help: str | None = None
            ) -> "NodeParameter":
-        return cls(f.name, f.type, help or f.metadata["help"],
+        return cls(f.name, str(f.type), help or f.metadata["help"],
                    f.default if default is dataclasses.MISSING else default, f.metadata)
 
     choices = property(lambda self: self.meta.get("choices"))

@@ -100,7 +100,8 @@ def problem_of(m, answer: dict) -> str | None:
     for i, run in enumerate(runs):
         geo = geometry_of(m.storeys[run[0]["level"]].map)
         ends = answer.get("end_nodes", []) if i == len(runs) - 1 else [run[-1]["node"]]
-        problem = check_plan_poses(run, ends, True, geo.bounds(), geo.doors)
+        problem = check_plan_poses(run, ends, True, geo.bounds() if geo else None,
+                                   geo.doors if geo else ())
         if problem is not None:
             return f"on level {run[0]['level']}: {problem}"
     return None
