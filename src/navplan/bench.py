@@ -35,7 +35,6 @@ from .data.batch import example_items, make_batch
 from .data.dataset import Dataset
 from .decode import DecodeSpec, decode, encode
 from .evaluate import predict
-from .model.translator import set_fused
 from .model.factory import build_vocabs, new_model
 from .train import DistInfo, batch_items, bucketed_batches, train_step
 
@@ -91,75 +90,54 @@ def _set_threads(threads: int | None) -> None:
 # -------------------------------------------------------------------------------- train
 
 def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops: bool = True,
-                warmup: int = 1, compare: bool = True, levers: bool = True) -> dict:
-    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches.
-
-    ``compare``: also time the reference path (every exact speed lever off, see
-    :func:`set_fused`) in the same run, a second model of the same seed, the two taking turns
-    on each batch (which goes first alternates), so both see the same batches and the same
-    machine load; ``speedup`` is the reference's time over the new one's."""
+                warmup: int = 1) -> dict:
+    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches."""
     _set_threads(config.threads)
     train_ex = dataset.examples["train"]
     maps = dataset.maps
     vocabs = build_vocabs(dataset, config)
-    variants = [True, False] if compare else [levers]
-    # the reference is today's code: no exact lever, and none of the near-exact switches
-    reference = config.replace(bf16=False, max_words=0)
-    models = {f: set_fused(new_model(config if f else reference, vocabs, quiet=True), f)
-              for f in variants}
-    main = variants[0]
-    optimizers = {f: torch.optim.Adam(m.parameters(), lr=config.lr) for f, m in models.items()}
+    model = new_model(config, vocabs, quiet=True)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     all_batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = all_batches[:warmup + steps]
     if len(chosen) <= warmup:
         raise ValueError(f"only {len(all_batches)} batches; need more than {warmup}")
     cache = IdentityCache()
     single = DistInfo()
-    step_s = {f: [] for f in variants}
-    batch_s, n_examples, flops = [], [], []
+    step_s: list[float] = []
+    batch_s: list[float] = []
+    n_examples: list[int] = []
+    flops: list[int] = []
     for i, idx in enumerate(chosen):
         t0 = time.perf_counter()
         batch = make_batch(batch_items(train_ex, maps, idx), vocabs, cache)
         t1 = time.perf_counter()
         tokens = sum(len(train_ex[j].behaviors) + 1 for j in idx)
-        for f in (variants if i % 2 == 0 else variants[::-1]):
-            t2 = time.perf_counter()
-            train_step(models[f], models[f], optimizers[f], batch, config, single, tokens)
-            step_s[f].append(t1 - t0 + time.perf_counter() - t2)   # batching counts for both
+        train_step(model, model, optimizer, batch, config, single, tokens)
         if i < warmup:
-            for f in variants:
-                step_s[f].pop()
             continue
+        step_s.append(time.perf_counter() - t0)     # batching included, as training pays it
         batch_s.append(t1 - t0)
         n_examples.append(len(idx))
         if count_flops:  # untimed: the counter's bookkeeping would distort the step's time
-            flops.append(count_step_flops(models[main], batch))
-
-    def figures(times):
-        total = sum(times)
-        ex_per_s = sum(n_examples) / total
-        return {"seconds_per_step_mean": total / len(times),
-                "seconds_per_step_median": statistics.median(times),
-                "make_batch_share": sum(batch_s) / total,
-                "examples_per_s": ex_per_s, "seconds_per_epoch": len(train_ex) / ex_per_s}
+            flops.append(count_step_flops(model, batch))
+    total = sum(step_s)
+    ex_per_s = sum(n_examples) / total
     result = {
-        "model": config.model, "steps": len(step_s[main]), "batch_size": config.batch_size,
+        "model": config.model, "steps": len(step_s), "batch_size": config.batch_size,
         "examples": sum(n_examples), "batches_per_epoch": len(all_batches),
-        "train_examples": len(train_ex), "levers": main, **figures(step_s[main]),
-        "params": sum(p.numel() for p in models[main].parameters() if p.requires_grad),
+        "train_examples": len(train_ex),
+        "seconds_per_step_mean": total / len(step_s),
+        "seconds_per_step_median": statistics.median(step_s),
+        "make_batch_share": sum(batch_s) / total,
+        "examples_per_s": ex_per_s, "seconds_per_epoch": len(train_ex) / ex_per_s,
+        "params": sum(p.numel() for p in model.parameters() if p.requires_grad),
     }
-    if compare:
-        result["reference"] = figures(step_s[False])
-        result["speedup"] = sum(step_s[False]) / sum(step_s[main])
-        # per batch, the two paths ran back to back: the median of those ratios resists the
-        # bursts of other processes' load better than the ratio of the sums
-        result["speedup_median"] = statistics.median(
-            r / n for r, n in zip(step_s[False], step_s[main]))
     if flops:
         result["gflop_per_step_fwd_bwd"] = sum(flops) / len(flops) / 1e9
         # achieved: counted fwd+bwd work over the whole step's wall time (batching and the
         # optimizer included, as training pays for them)
-        result["achieved_gflops"] = sum(flops) / sum(step_s[main]) / 1e9
+        result["achieved_gflops"] = sum(flops) / total / 1e9
     return result
 
 
@@ -170,6 +148,118 @@ def percentile(xs: list[float], q: float) -> float:
     if len(xs) == 0:
         raise ValueError("a percentile of no timings: nothing was measured")
     return float(np.percentile(xs, q))
+
+
+class _Translating:
+    """What :func:`bench_translate` times, per model: its plan (masked greedy, with its own
+    batch and graph-encoding caches, as the service keeps them), the answer a user gets (a
+    :class:`~navplan.api.Navigator`) and the same answer by the separate passes the one
+    decode loop replaced (greedy, beam, then the teacher-forced read-back:
+    ``Navigator.one_pass`` off)."""
+
+    def __init__(self, models: list, ckpts: tuple, maps):
+        from .api import Navigator      # the serving layer: only where its answer is timed
+        self.models, self.maps, self.spec = models, maps, DecodeSpec(MASKED)
+        self.navs = [Navigator(m, c) for m, c in zip(models, ckpts)]
+        self.separate = [nav.fork() for nav in self.navs]
+        for nav in self.separate:
+            nav.one_pass = False
+        for m in models:
+            m.eval()
+        self.caches = [IdentityCache() for _ in models]
+        # per-map graph encodings, as the Navigator and the service keep them
+        self.graph_caches = [IdentityCache() for _ in models]
+
+    def plan(self, k: int, ex) -> None:
+        m = self.models[k]
+        batch = make_batch(example_items([ex], self.maps), m.vocabs, self.caches[k])
+        decode(m, batch, self.spec, memory=encode(m, batch, self.graph_caches[k]))
+
+    def answer(self, k: int, ex, separate: bool = False) -> None:
+        (item,) = example_items([ex], self.maps)
+        nav = (self.separate if separate else self.navs)[k]
+        nav.run([nav.prepare(" ".join(item.tokens), item.map, item.start)])
+
+    def warm_up(self, examples) -> None:
+        with torch.inference_mode():
+            for ex in examples:
+                for k in range(len(self.models)):
+                    self.plan(k, ex)
+                    self.answer(k, ex)
+                    self.answer(k, ex, separate=True)
+
+    def time_singles(self, examples) -> list[dict[str, list[float]]]:
+        """Per model, the seconds of each instruction's plan (wall and CPU), answer (wall and
+        CPU) and separate-passes answer (wall), the models taking turns instruction by
+        instruction."""
+        times: list[dict[str, list[float]]] = [
+            {"wall": [], "cpu": [], "answer_wall": [], "answer_cpu": [], "separate_wall": []}
+            for _ in self.models]
+        for ex in examples:
+            for k, t in enumerate(times):
+                t0, c0 = time.perf_counter(), time.process_time()
+                with torch.inference_mode():
+                    self.plan(k, ex)
+                t["wall"].append(time.perf_counter() - t0)
+                t["cpu"].append(time.process_time() - c0)
+                t0, c0 = time.perf_counter(), time.process_time()
+                self.answer(k, ex)
+                t["answer_wall"].append(time.perf_counter() - t0)
+                t["answer_cpu"].append(time.process_time() - c0)
+                t0 = time.perf_counter()
+                self.answer(k, ex, separate=True)
+                t["separate_wall"].append(time.perf_counter() - t0)
+        return times
+
+    def time_batched(self, examples, batch_size: int, rounds: int) -> tuple[list, list]:
+        """Per model, the best (wall, CPU) seconds of ``rounds`` predictions of every example
+        in batches, the models taking turns round by round; and each model's last plans."""
+        batched: list[list[tuple[float, float]]] = [[] for _ in self.models]
+        plans: list = [None] * len(self.models)
+        for _ in range(rounds):
+            for k, m in enumerate(self.models):
+                t0, c0 = time.perf_counter(), time.process_time()
+                plans[k] = predict(m, examples, self.maps, self.spec, batch_size=batch_size,
+                                   cache=self.caches[k])
+                batched[k].append((time.perf_counter() - t0, time.process_time() - c0))
+        return [min(b) for b in batched], plans
+
+
+def _translate_figures(split: str, t: dict[str, list[float]], best: tuple[float, float],
+                       plans, n_batched: int, batch_size: int) -> dict:
+    """One model's figures of :func:`bench_translate` from its timings ``t``
+    (:meth:`_Translating.time_singles`) and its best batched (wall, CPU) seconds."""
+    wall = t["wall"]
+    batched_s, batched_cpu = best
+    return {
+        "split": split, "decoder": "masked greedy", "single_n": len(wall),
+        "graph_cache": "per-map graph encodings cached across single requests (as the "
+                       "service)",
+        "latency_ms_p50": percentile(wall, 50) * 1e3,
+        "latency_ms_p99": percentile(wall, 99) * 1e3,
+        "latency_ms_mean": statistics.fmean(wall) * 1e3,
+        "cpu_ms_p50": percentile(t["cpu"], 50) * 1e3,
+        "single_instructions_per_s": len(wall) / sum(wall),
+        # the answer every interface returns: the default decoder, alternatives,
+        # confidence, the plan in words and its poses
+        "answer_decoder": DEFAULT_DECODER,
+        "answer_latency_ms_p50": percentile(t["answer_wall"], 50) * 1e3,
+        "answer_latency_ms_p99": percentile(t["answer_wall"], 99) * 1e3,
+        "answer_cpu_ms_p50": percentile(t["answer_cpu"], 50) * 1e3,
+        # the same answer by the separate passes it replaced, interleaved with it
+        "answer_separate_passes_latency_ms_p50": percentile(t["separate_wall"], 50) * 1e3,
+        "answer_separate_passes_latency_ms_p99": percentile(t["separate_wall"], 99) * 1e3,
+        "batched_n": n_batched, "batch_size": batch_size, "batched_seconds": batched_s,
+        "batched_cpu_seconds": batched_cpu,
+        "batched_instructions_per_s": n_batched / batched_s,
+        # decoding time grows with plan length: an untrained model's plans may be longer
+        "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans),
+    }
+
+
+# the figures whose ratio (this model's over the other's) bench_translate reports with --against
+RATIO_FIGURES = ("latency_ms_p50", "cpu_ms_p50", "batched_seconds", "batched_cpu_seconds",
+                 "answer_latency_ms_p50", "answer_cpu_ms_p50")
 
 
 def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: int = 200,
@@ -185,100 +275,20 @@ def bench_translate(dataset: Dataset, model, *, split: str = "test", n_single: i
     by instruction and batch by batch, so both meet the same machine; the result then has its
     figures under ``against`` and their ratios under ``ratio`` (this model's time over the
     other's). Batched figures are the best of ``rounds``."""
-    from .api import Navigator      # the serving layer: only where its answer is timed
-    spec = DecodeSpec(MASKED)
     models = [model] if against is None else [model, against]
-    navs = [Navigator(m, c) for m, c in zip(models, (ckpt, against_ckpt))]
-    # the same answer from the separate passes the one decode loop replaced (greedy, beam,
-    # then the teacher-forced read-back: Navigator.one_pass), timed beside it
-    separate = [nav.fork() for nav in navs]
-    for nav in separate:
-        nav.one_pass = False
-    for m in models:
-        m.eval()
+    run = _Translating(models, (ckpt, against_ckpt), dataset.maps)
     examples = dataset.examples[split]
-    maps = dataset.maps
-    caches = [IdentityCache() for _ in models]
-    # per-map graph encodings, as the Navigator and the service keep them
-    graph_caches = [IdentityCache() for _ in models]
     singles = examples[:n_single]
-
-    def translate_one(k, ex):
-        m = models[k]
-        batch = make_batch(example_items([ex], maps), m.vocabs, caches[k])
-        decode(m, batch, spec, memory=encode(m, batch, graph_caches[k]))
-
-    def answer_one(k, ex, by=navs):
-        (item,) = example_items([ex], maps)
-        nav = by[k]
-        nav.run([nav.prepare(" ".join(item.tokens), item.map, item.start)])
-
-    with torch.inference_mode():
-        for ex in singles[:warmup]:
-            for k in range(len(models)):
-                translate_one(k, ex)
-                answer_one(k, ex)
-                answer_one(k, ex, separate)
-    wall = [[] for _ in models]
-    cpu = [[] for _ in models]
-    answer_wall = [[] for _ in models]
-    answer_cpu = [[] for _ in models]
-    separate_wall = [[] for _ in models]
-    for ex in singles:
-        for k in range(len(models)):
-            t0, c0 = time.perf_counter(), time.process_time()
-            with torch.inference_mode():
-                translate_one(k, ex)
-            wall[k].append(time.perf_counter() - t0)
-            cpu[k].append(time.process_time() - c0)
-            t0, c0 = time.perf_counter(), time.process_time()
-            answer_one(k, ex)
-            answer_wall[k].append(time.perf_counter() - t0)
-            answer_cpu[k].append(time.process_time() - c0)
-            t0 = time.perf_counter()
-            answer_one(k, ex, separate)
-            separate_wall[k].append(time.perf_counter() - t0)
-    batched = [[] for _ in models]
-    plans = [None] * len(models)
-    for _ in range(rounds):
-        for k, m in enumerate(models):
-            t0, c0 = time.perf_counter(), time.process_time()
-            plans[k] = predict(m, examples, maps, spec, batch_size=batch_size, cache=caches[k])
-            batched[k].append((time.perf_counter() - t0, time.process_time() - c0))
-    results = []
-    for k in range(len(models)):
-        batched_s, batched_cpu = min(batched[k])
-        results.append({
-            "split": split, "decoder": "masked greedy", "single_n": len(wall[k]),
-            "graph_cache": "per-map graph encodings cached across single requests (as the "
-                           "service)",
-            "latency_ms_p50": percentile(wall[k], 50) * 1e3,
-            "latency_ms_p99": percentile(wall[k], 99) * 1e3,
-            "latency_ms_mean": statistics.fmean(wall[k]) * 1e3,
-            "cpu_ms_p50": percentile(cpu[k], 50) * 1e3,
-            "single_instructions_per_s": len(wall[k]) / sum(wall[k]),
-            # the answer every interface returns: the default decoder, alternatives,
-            # confidence, the plan in words and its poses
-            "answer_decoder": DEFAULT_DECODER,
-            "answer_latency_ms_p50": percentile(answer_wall[k], 50) * 1e3,
-            "answer_latency_ms_p99": percentile(answer_wall[k], 99) * 1e3,
-            "answer_cpu_ms_p50": percentile(answer_cpu[k], 50) * 1e3,
-            # the same answer by the separate passes it replaced, interleaved with it
-            "answer_separate_passes_latency_ms_p50": percentile(separate_wall[k], 50) * 1e3,
-            "answer_separate_passes_latency_ms_p99": percentile(separate_wall[k], 99) * 1e3,
-            "batched_n": len(examples), "batch_size": batch_size, "batched_seconds": batched_s,
-            "batched_cpu_seconds": batched_cpu,
-            "batched_instructions_per_s": len(examples) / batched_s,
-            # decoding time grows with plan length: an untrained model's plans may be longer
-            "mean_plan_length": statistics.fmean(len(p.behaviors) for p in plans[k]),
-        })
+    run.warm_up(singles[:warmup])
+    times = run.time_singles(singles)
+    best, plans = run.time_batched(examples, batch_size, rounds)
+    results = [_translate_figures(split, times[k], best[k], plans[k], len(examples), batch_size)
+               for k in range(len(models))]
     out = results[0]
     if against is not None:
         other = results[1]
         out["against"] = other
-        out["ratio"] = {key: out[key] / other[key] for key in
-                        ("latency_ms_p50", "cpu_ms_p50", "batched_seconds",
-                         "batched_cpu_seconds", "answer_latency_ms_p50", "answer_cpu_ms_p50")}
+        out["ratio"] = {key: out[key] / other[key] for key in RATIO_FIGURES}
     return out
 
 
@@ -388,7 +398,7 @@ PROFILE_PARTS = [
 
 
 def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: int = 1,
-                  fused: bool = True, ops: bool = True) -> dict:
+                  ops: bool = True) -> dict:
     """Where a training step's time goes: mean seconds per step of each part of
     :data:`PROFILE_PARTS`, timed with perf_counter marks on the real batches of epoch 1 (the
     same batches as :func:`bench_train`), plus, from one extra step under ``torch.profiler``,
@@ -399,7 +409,6 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     maps = dataset.maps
     vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=True)
-    set_fused(model, fused)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     chosen = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
     chosen = chosen[:warmup + steps + (1 if ops else 0)]
@@ -438,7 +447,7 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     if unclaimed:
         parts["other"] = unclaimed / n
     wall = sum(walls) / n
-    return {"model": config.model, "steps": n, "batch_size": config.batch_size, "fused": fused,
+    return {"model": config.model, "steps": n, "batch_size": config.batch_size,
             "seconds_per_step": wall, "parts_seconds": parts,
             "examples_per_s": sum(n_examples) / sum(walls),
             "seconds_per_epoch": len(train_ex) * sum(walls) / sum(n_examples),

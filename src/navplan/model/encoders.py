@@ -43,18 +43,17 @@ class BiGRU(nn.Module):
         super().__init__()
         self.forward_gru = nn.GRU(input_size, hidden, batch_first=True)
         self.backward_gru = nn.GRU(input_size, hidden, batch_first=True)
-        # True: when gradients are wanted, run the recurrences of recurrence.py (the same
-        # function with a hand-written backward); False: nn.GRU as below (the reference).
-        self.fused = True
         self.bf16 = False   # Config.bf16: the input projections in bfloat16 when training
 
     def forward(self, x: torch.Tensor, lens: torch.Tensor, chunk: int = 64):
         """Outputs (B, T, 2h), zero at padding, and both directions' final states (B, 2h).
 
-        Sequences are run in chunks of similar length (each trimmed to its own longest), so a
-        batch whose lengths vary wildly does not pay for its longest sequence everywhere.
+        With gradients (training) both directions are recurrence.py's GRU layer, whose
+        backward is written by hand (:meth:`_run_fused`); without them, nn.GRU's kernel over
+        chunks of similar length (each trimmed to its own longest), so a batch whose lengths
+        vary wildly does not pay for its longest sequence everywhere.
         """
-        if self.fused and torch.is_grad_enabled():
+        if torch.is_grad_enabled():
             return self._run_fused(x, lens)
         B, T = x.shape[:2]
         if B <= chunk:
@@ -88,10 +87,12 @@ class BiGRU(nn.Module):
             if backward is None:
                 backward = piece.new_empty(length, piece.shape[-1])
             backward[i:j] = piece[0].flip(0)
+        assert state is not None and backward is not None     # (bounds: one piece at least)
         backward_final, state = state[0], None
         for i, j in bounds:
             piece, state = self.forward_gru(inputs(i, j), state)
             emit(i, j, torch.cat([piece[0], backward[i:j]], dim=-1))
+        assert state is not None
         return torch.cat([state[0], backward_final], dim=-1)
 
     def _run_fused(self, x, lens):
@@ -147,6 +148,9 @@ class InstructionEncoder(nn.Module):
     ``n_trained``: only the first n words came from the training instructions (Config.vocab =
     "glove" appends every other GloVe word, all of which have vectors), so only they need a
     trainable row for the case GloVe lacks them."""
+
+    glove: torch.Tensor     # a buffer (frozen) or a parameter
+    found: torch.Tensor     # a buffer
 
     def __init__(self, glove: torch.Tensor, found: torch.Tensor, hidden: int, dropout: float,
                  freeze_glove: bool = True, n_trained: int = 0):

@@ -23,7 +23,7 @@ from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
 from .decoder import Decoder, ZangDecoder
 from .encoders import GraphEncoder, InstructionEncoder, chunk_bounds
-from .fusion import add_code_rows, extra_rows, make_fusion
+from .fusion import add_code_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)
@@ -53,6 +53,8 @@ class Memory:
 
 
 class Translator(nn.Module):
+    walk_offsets: torch.Tensor      # a buffer, with Config.walk_counters
+
     def __init__(self, config: Config, vocabs: Vocabs, glove: torch.Tensor, glove_found: torch.Tensor):
         super().__init__()
         h = config.hidden
@@ -70,6 +72,7 @@ class Translator(nn.Module):
         self.reduce_read = nn.Linear(2 * h, h)
         self.init_state = nn.Linear(2 * h, h)        # instruction summary -> decoder's first state
         self.dropout = Dropout(config.dropout)
+        self.decoder: Decoder | ZangDecoder
         if config.decoder == "zang":
             self.decoder = ZangDecoder(len(vocabs.behaviors), len(vocabs.nodes), h, config.dropout)
         else:
@@ -97,7 +100,6 @@ class Translator(nn.Module):
             # mean context row (h) of the triplets leaving where the walk is -> decoder input
             self.location_proj = nn.Linear(h, h)
         self.sampling_prob = 0.0   # scheduled sampling's rate now; the training loop sets it
-        self.fused = True  # exact speed levers on (see set_fused)
         self.decoder.bf16 = self.instruction_encoder.gru.bf16 = self.graph_encoder.gru.bf16 = \
             config.bf16
 
@@ -141,7 +143,7 @@ class Translator(nn.Module):
         if self.names:
             word_codes, triplet_codes = name_codes(batch, self.config.name_landmarks)
             word_names = self.name_words(word_codes[:, :words.shape[1]])
-            named = (triplet_codes, self.name_triplets.weight)             # see extra_rows
+            named = (triplet_codes, self.name_triplets.weight)             # see add_code_rows
         U, u_final = self.instruction_encoder(words, word_lens, word_names)
         U = self.dropout(U)
         T = words.shape[1]
@@ -191,7 +193,7 @@ class Translator(nn.Module):
         then starts from its words): the graph half of the FC layer and the fusion's scaled
         queries, as the same products of the same (1, M, 2h) rows make them. None elsewhere
         (training, a batch of several maps or padded rows: made per batch, as before)."""
-        if cache is None or self.training or torch.is_grad_enabled() or not self.fused \
+        if cache is None or self.training or torch.is_grad_enabled() \
                 or batch.graph_maps is None or len(batch.graph_maps) != 1 \
                 or not hasattr(self.fusion, "map_queries") \
                 or batch.triplet_lens.tolist() != [G_maps.shape[1]]:
@@ -212,29 +214,23 @@ class Translator(nn.Module):
         example's instruction; and the fusion's attention weights (B, heads, M, T) or None.
         ``kept``: the map's own products (:meth:`_map_products`), None: made here."""
         with bf16_autocast(self.config.bf16 and self.training and torch.is_grad_enabled(), U):
-            if self.fused and self.training and torch.is_grad_enabled() \
-                    and U.shape[0] > FUSION_CHUNK:
+            if self.training and torch.is_grad_enabled() and U.shape[0] > FUSION_CHUNK:
                 reduced_read, weights = self._fuse_by_length(G_maps, graph_of, U,
                                                              word_lens, word_mask, named)
             else:
                 reduced_read, weights = self.fusion(
                     G_maps, graph_of, U, word_mask, project=self.reduce_read, extra=named,
                     **({} if kept is None else {"queries": kept["queries"]}))
-            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it)
-            if self.fused:  # index_select: its backward is much cheaper than indexing's
-                if kept is None:
-                    base = G_maps if named is None else G_maps + named[1][0]
-                    graph_half = self.reduce_graph(base)
-                else:
-                    graph_half = kept["reduced graph"]
-                reduced_graph = torch.index_select(graph_half, 0, graph_of)
-                fused = reduced_graph + reduced_read
-                if named is not None:   # e_0 once per map above, the rest where codes differ
-                    add_code_rows(fused, named, self.reduce_graph.weight.t())
+            # with names, W_g (G + e) = W_g G + W_g e (as the fusion's queries read it);
+            # index_select: its backward is much cheaper than indexing's
+            if kept is None:
+                base = G_maps if named is None else G_maps + named[1][0]
+                graph_half = self.reduce_graph(base)
             else:
-                fused = self.reduce_graph(G_maps)[graph_of] + reduced_read
-                if named is not None:
-                    fused = fused + extra_rows(named, self.reduce_graph.weight.t())
+                graph_half = kept["reduced graph"]
+            fused = torch.index_select(graph_half, 0, graph_of) + reduced_read
+            if named is not None:   # e_0 once per map above, the rest where codes differ
+                add_code_rows(fused, named, self.reduce_graph.weight.t())
             context = (torch.relu(fused) if self.config.context_activation == "relu"
                        else torch.tanh(fused)).float()
         return context, weights
@@ -333,6 +329,7 @@ class Translator(nn.Module):
         if self.walk_counters and walk is not None:
             x = x + self.walk_input(walk)
         if self.location_input and where is not None:
+            assert memory is not None       # (the location read reads its context)
             if isinstance(where, SparseWeights):
                 # a decoder's step: the context projected once per plan, and each walk reads
                 # the few rows it leaves by (the same sum the dense product makes)
@@ -416,18 +413,18 @@ class Translator(nn.Module):
     def gold_plans(self, batch: Batch) -> list[list[str]]:
         """Each example's target behaviors (past <pad> and <eos>)."""
         itos, eos = self.vocabs.behaviors.itos, self.vocabs.eos
-        return [[itos[b] for b in row if b > eos] for row in batch.targets.tolist()]
+        return [[itos[b] for b in row if b > eos] for row in batch.gold.tolist()]
 
     def gold_walk(self, batch: Batch) -> torch.Tensor:
         """(B, L, len(WALK_FEATURES)) counters along each gold plan, row t after t behaviors
         (teacher forcing reads rows 1..L-1; row 0 is the start, read in encode)."""
-        L = batch.targets.shape[1]
+        L = batch.gold.shape[1]
         out = torch.zeros(len(batch), L, len(WALK_FEATURES), dtype=torch.long)
         for i, (m, s, behaviors) in enumerate(zip(batch.maps, batch.start_nodes,
                                                   self.gold_plans(batch))):
             feats = gold_features(m, s, behaviors)
             out[i, :len(feats)] = torch.tensor(feats, dtype=torch.long)
-        return out.to(batch.targets.device)
+        return out.to(batch.gold.device)
 
     def forward(self, batch: Batch) -> torch.Tensor:
         """Teacher-forced logits (B, L, n_behaviors) for ``batch.targets``; with scheduled
@@ -447,10 +444,10 @@ class Translator(nn.Module):
         where = None
         if self.location_input:
             where = gold_location_weights(batch.encoded_maps(), batch.start_nodes,
-                                          self.gold_plans(batch), batch.targets.shape[1],
+                                          self.gold_plans(batch), batch.gold.shape[1],
                                           memory.context.shape[1],
                                           memory.context.device)[:, 1:]
-        inputs = self.embed_behaviors(batch.targets[:, :-1], walk, where,   # previous gold
+        inputs = self.embed_behaviors(batch.gold[:, :-1], walk, where,   # previous gold
                                       memory)
         return self.decoder(memory.start, inputs, memory.state, memory.context,
                             memory.context_mask, sample=sample)
@@ -486,12 +483,3 @@ def sampling_probability(step: int) -> float:
     from 0 (0 for the first 100 steps, 0.01 for the next 100, ... 0.5 after 6,900)."""
     return 1.0 - 0.99 ** (step // 100)
 
-
-def set_fused(model: nn.Module, fused: bool) -> nn.Module:
-    """Switch the exact speed levers (fused recurrences, see encoders.py and decoder.py) on or
-    off in every part of ``model`` that has them; off is the straightforward formulation they
-    replaced, which `navplan bench train` times beside them and the tests compare them with."""
-    for m in model.modules():
-        if hasattr(m, "fused"):
-            m.fused = fused
-    return model
