@@ -137,6 +137,9 @@ class BeamSearch:
             any_live |= bool(kept)
         if not any_live:
             return None
+        # as ints too (candidates.py's loop of one example reads them): each slot's origin
+        # within the beam's rows, and the behavior it feeds
+        self.origins, self.chosen_ids = origin, chosen
         fed = torch.tensor([origin, chosen], dtype=torch.long, device=device)  # one tensor
         return fed[0], fed[1]
 

@@ -61,6 +61,9 @@ class ForcedSearch:
         if not live:
             return None
         got = read.gather(1, self.read_ids[:, step:step + 1])[:, 0].tolist()
+        # each row's fed id, as ints too (CandidateSearch's loop of one example reads them)
+        self.chosen_ids = [t[step] if t is not None and step + 1 < len(t) else 0
+                           for t in self.targets]
         for j in live:
             self.reads[j] += got[j]
             t = self.targets[j]
@@ -102,7 +105,9 @@ class CandidateSearch:
     def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
         B, W = len(batch), self.width
         for p in self.parts:
-            p.start(batch, vocabs, device, follow_walks)
+            # every part follows its walks on the map (the masks, the forced plans); no walk
+            # counters: the one loop runs for models that read none (one_pass_applies)
+            p.start(batch, vocabs, device, follow_walks=False)
         self.live = [w > 0 for w in self.widths]     # (no route candidates: no forced rows)
         self.B, self.V = B, len(vocabs.behaviors)
         # each part's rows within the loop's: example i's rows are i*W + offset + k
@@ -115,6 +120,15 @@ class CandidateSearch:
         self.beam_rows = rows[:, o:o + w].reshape(-1)
         self.rows = rows.view(-1)
         self.idle = [torch.zeros(B, w, dtype=torch.long, device=device) for w in self.widths]
+        self.device = device
+        # One example (a user's request): the loop runs only its rows that still walk (the
+        # greedy walk until <eos>, the beam's real hypotheses, a forced plan until its end),
+        # ``physical`` the logical rows it runs, in order; at the first step every row is the
+        # same start, so only those that begin a walk are run (search.py: first_rows)
+        self.physical = None
+        if B == 1:
+            self.physical = self._walking(0)
+            self.first_rows = torch.tensor(self.physical, dtype=torch.long, device=device)
 
     def _part(self, x, k):
         o, w = self.offsets[k], self.widths[k]
@@ -122,7 +136,24 @@ class CandidateSearch:
             return x[o:o + w]
         return x.view(self.B, self.width, -1)[:, o:o + w].reshape(self.B * w, -1)
 
+    def _walking(self, step: int) -> list[int]:
+        """The logical rows (one example's) that walk at step ``step``: what the parts still
+        read, as :meth:`advance` hands them their rows."""
+        rows = []
+        if self.live[0] and step < self.max_len and not self.parts[0].done[0]:
+            rows.append(0)
+        beam, o = self.parts[1], self.offsets[1]
+        if self.live[1] and step < self.max_len:
+            rows += [o + k for k, h in enumerate(beam.hyps[0]) if h.log_prob > float("-inf")]
+        forced, o = self.parts[2], self.offsets[2]
+        if self.live[2]:
+            rows += [o + j for j, t in enumerate(forced.targets)
+                     if t is not None and step < len(t)]
+        return rows
+
     def advance(self, logp, step: int, read=None):
+        if self.physical is not None:
+            return self._advance_one(logp, step, read)
         B = self.B
         chosen, reordered = [], None
         for k, part in enumerate(self.parts):
@@ -146,6 +177,41 @@ class CandidateSearch:
             order[self.beam_rows] = self.beam_rows[reordered]
         return order, torch.cat(chosen, dim=1).view(-1)
 
+    def _advance_one(self, logp, step: int, read):
+        """:meth:`advance` for one example whose loop runs only the rows that walk: the step's
+        rows are put back in their logical places (a row not run is read by no part: a
+        finished walk, or a beam slot without a hypothesis, whose base score is -inf), the
+        parts advance as they do in a batch, and the rows that walk next are handed on, each
+        from the row it grew from."""
+        W, physical = self.width, self.physical
+        if len(physical) < W:
+            where = self.first_rows if step == 0 else self.physical_t
+            logp = logp.new_zeros(W, logp.shape[1]).index_copy_(0, where, logp)
+            read = read.new_zeros(W, read.shape[1]).index_copy_(0, where, read)
+        origin = list(range(W))           # each logical row's row of the step before
+        chosen = [0] * W
+        for k, part in enumerate(self.parts):
+            if not self.live[k] or (k < 2 and step >= self.max_len):
+                self.live[k] = False
+                continue
+            o, w = self.offsets[k], self.widths[k]
+            if part.advance(logp[o:o + w], step, read[o:o + w]) is None:
+                self.live[k] = False
+                continue
+            chosen[o:o + w] = part.chosen_ids
+            if k == 1:
+                origin[o:o + w] = [o + j for j in part.origins]
+        walking = self._walking(step + 1)
+        if not walking:
+            return None
+        before = {r: i for i, r in enumerate(physical)}
+        order = [before[origin[r]] for r in walking]
+        self.physical = walking
+        fed = torch.tensor([order, [chosen[r] for r in walking]], dtype=torch.long,
+                           device=self.device)
+        self.physical_t = torch.tensor(walking, dtype=torch.long, device=self.device)
+        return fed[0], fed[1]
+
     def plans(self) -> list[Plan]:
         """The greedy plans (the beam's and the forced scores: read from the parts)."""
         return self.parts[0].plans()
@@ -155,6 +221,9 @@ class CandidateSearch:
 
     def frontiers_now(self):
         per = [p.frontiers_now() for p in self.parts]
+        if self.physical is not None:      # the rows the loop runs
+            every = [f for fr in per for f in fr]
+            return [every[r] for r in self.physical]
         return [f for i in range(self.B)
                 for fr, w in zip(per, self.widths) for f in fr[i * w:(i + 1) * w]]
 

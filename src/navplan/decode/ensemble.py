@@ -134,6 +134,13 @@ class Ensemble:
         for s in states:
             s.state = tuple(t[order] for t in s.state)
 
+    def keep_rows(self, states: list[MemberState], rows: torch.Tensor) -> None:
+        """Keep only the hypotheses ``rows`` names, their states and next inputs, before the
+        first step (every row then holds the same start)."""
+        for s in states:
+            s.state = tuple(t[rows] for t in s.state)
+            s.x = s.x[rows]
+
     def feed(self, states: list[MemberState], chosen: torch.Tensor, walk=None,
              walks=None) -> None:
         """The next inputs: the ``chosen`` behaviors and, to the members that read them, the

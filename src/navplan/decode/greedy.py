@@ -52,7 +52,9 @@ class GreedySearch:
         itos, eos = self.vocabs.behaviors.itos, self.vocabs.eos
         # walks are followed where masked, or (unmasked too) to count what they pass
         follow = self.mask is not None or self.counting
-        for i, (b_id, lp) in enumerate(zip(best.tolist(), best_lp.tolist())):
+        # each walk's choice, also as ints (candidates.py's loop of one example reads them)
+        self.chosen_ids = best.tolist()
+        for i, (b_id, lp) in enumerate(zip(self.chosen_ids, best_lp.tolist())):
             if self.done[i]:
                 continue
             plan = self._plans[i]

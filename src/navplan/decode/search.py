@@ -65,6 +65,9 @@ def search(models, batch: Batch, strategy: SearchStrategy, max_len: int | None =
     encoded = batch.encoded_maps() if locating else None
     strategy.start(batch, ensemble.vocabs, states[0].memory.context.device,
                    ensemble.counting or locating)
+    first = getattr(strategy, "first_rows", None)
+    if first is not None:   # a strategy that runs only some of its rows from the start
+        ensemble.keep_rows(states, first)
     reads = getattr(strategy, "reads_back", False)
     for step in range(max_len):
         if reads:
