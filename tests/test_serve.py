@@ -338,6 +338,48 @@ def test_the_service_socket_sends_without_nagles_delay():
         sock.close()
 
 
+def test_each_read_of_a_connection_is_acknowledged_at_once(monkeypatch):
+    """TCP_QUICKACK asked at every read and after every answer: a client that writes a POST's
+    head and body apart with Nagle on (http.client, requests) waits for the head's ACK before
+    it sends the body, and the kernel's delayed ACK made that ~40 ms of every request on a
+    kept-open connection."""
+    import socket
+    from navplan.apps.http import guard
+    if not hasattr(socket, "TCP_QUICKACK"):
+        pytest.skip("TCP_QUICKACK is Linux's")
+    asked = []
+
+    class Sock:
+        def setsockopt(self, level, option, value):
+            asked.append((level, option, value))
+
+    class Transport:
+        def get_extra_info(self, name):
+            return Sock() if name == "socket" else None
+
+    guard.quick_ack(Transport())
+    assert asked == [(socket.IPPROTO_TCP, socket.TCP_QUICKACK, 1)]
+    # the protocol asks at each read and after each answer
+    called = []
+    monkeypatch.setattr(guard, "quick_ack", called.append)
+    monkeypatch.setattr(guard.H11Protocol, "data_received", lambda self, data: None)
+    monkeypatch.setattr(guard.H11Protocol, "on_response_complete", lambda self: None)
+    proto = guard.GuardedH11Protocol.__new__(guard.GuardedH11Protocol)
+    proto.transport, proto.cycle = Transport(), None
+    proto._in_request = lambda: True
+    proto.data_received(b"POST / HTTP/1.1\r\n")
+    assert called == [proto.transport]
+    proto.transport.is_closing = lambda: True
+    proto.on_response_complete()
+    assert called == [proto.transport] * 2
+    # a socket that refuses (a Unix socket, or one just closed) is no error
+    class Refusing(Sock):
+        def setsockopt(self, *a):
+            raise OSError("not a TCP socket")
+    monkeypatch.undo()
+    guard.quick_ack(type("T", (), {"get_extra_info": lambda self, n: Refusing()})())
+
+
 @pytest.mark.parametrize("content_type", ["text/plain", "application/x-www-form-urlencoded",
                                           "multipart/form-data; boundary=x"])
 def test_a_body_said_to_be_no_json_is_415(server, content_type):

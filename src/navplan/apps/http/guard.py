@@ -22,6 +22,7 @@ from __future__ import annotations
 import ipaddress
 import json
 import logging
+import socket
 import threading
 import time
 from collections import OrderedDict
@@ -89,6 +90,24 @@ class ConnectionGuard:
         self.idle.pop(conn, None)
 
 
+# Linux only: acknowledge what came at once (the kernel leaves quick-ack mode by itself, so it
+# is asked again at each read)
+_QUICKACK = getattr(socket, "TCP_QUICKACK", None)
+
+
+def quick_ack(transport) -> None:
+    """Acknowledge the bytes just read now, not after the kernel's delayed-ACK wait: a client
+    that sends a request's head and its body in two writes with Nagle on (Python's
+    http.client, and so requests, do) holds the body back until the head is acknowledged,
+    and on a kept-open connection that wait was ~40 ms of every POST."""
+    sock = transport.get_extra_info("socket") if _QUICKACK is not None else None
+    if sock is not None:
+        try:
+            sock.setsockopt(socket.IPPROTO_TCP, _QUICKACK, 1)
+        except OSError:      # not a TCP socket (a Unix one), or already closed
+            pass
+
+
 class GuardedH11Protocol(H11Protocol):
     """uvicorn's h11 protocol with a request-head deadline and :class:`ConnectionGuard`'s
     limit. The deadline is armed when the connection opens and after each answer, and only a
@@ -112,6 +131,7 @@ class GuardedH11Protocol(H11Protocol):
     def data_received(self, data: bytes) -> None:
         if data and not self._in_request():
             self._head_begun = True
+        quick_ack(self.transport)
         super().data_received(data)
 
     def handle_events(self) -> None:
@@ -122,6 +142,7 @@ class GuardedH11Protocol(H11Protocol):
             self.guard.busy(self)
 
     def on_response_complete(self) -> None:
+        quick_ack(self.transport)   # before the next request's head: acknowledged on arrival
         super().on_response_complete()   # may start a pipelined request (handle_events)
         if not self.transport.is_closing() and not self._in_request():
             self._arm_head_deadline()
