@@ -75,3 +75,36 @@ def test_the_loop_keeps_each_candidates_read_back_score(both):
         for p, lp in zip(plans, kept):
             st = plan_step_log_probs(new.model, batch, [p], memory)[0]
             assert lp == pytest.approx(float(sum(st)), abs=1e-5)
+
+
+def test_one_requests_loop_runs_one_row_per_distinct_walk(both, monkeypatch):
+    """One request's loop runs a row per distinct walk among its rows that still walk (rows
+    that took the same behaviors share a state): one row at the first step, then fewer than
+    the 1 + beam + route candidates of a batch's example, as many as their distinct walks."""
+    import torch
+    from navplan.data.batch import make_batch
+    from navplan.decode import encode
+    from navplan.decode import candidates as cand
+    from navplan.decode.ensemble import Ensemble
+    from navplan.decode.rerank import route_plans, route_searches
+    eq = _script()
+    new, _ = both
+    _, text, m, start = eq.requests(every=1, dev=0)[5]
+    batch = make_batch([new.prepare(text, m, start)], new.vocabs)
+    rows, walks = [], []
+    real = cand.CandidateSearch._advance_one
+
+    def counted(self, logp, step, read):
+        rows.append(logp.shape[0])
+        walks.append(len({self.walks[r] for r in range(self.width) if self.runs[r] >= 0}))
+        return real(self, logp, step, read)
+
+    monkeypatch.setattr(cand.CandidateSearch, "_advance_one", counted)
+    with torch.inference_mode():
+        memory = encode(new.model, batch)
+        forced = route_plans(route_searches(batch))
+        cand.candidates_in_one_pass(Ensemble.of(new.model), batch, [memory], forced, 5, 5,
+                                    1.0, False)
+    width = 1 + 5 + len(forced[0])
+    assert rows[0] == 1 and rows == walks, (rows, walks)
+    assert max(rows) < width and sum(rows) < width * len(rows) / 2, (rows, width)

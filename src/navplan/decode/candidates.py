@@ -121,19 +121,23 @@ class CandidateSearch:
         self.rows = rows.view(-1)
         self.idle = [torch.zeros(B, w, dtype=torch.long, device=device) for w in self.widths]
         self.device = device
-        # One example (a user's request): the loop runs only its rows that still walk (the
-        # greedy walk until <eos>, the beam's real hypotheses, a forced plan until its end),
-        # ``physical`` the logical rows it runs, in order; at the first step every row is the
-        # same start, so only those that begin a walk are run (search.py: first_rows)
-        self.physical = None
+        # One example (a user's request): the loop runs one row per distinct walk among the
+        # rows that still walk (the greedy walk until <eos>, the beam's real hypotheses, a
+        # forced plan until its end). Rows that took the same behaviors so far have the same
+        # state and input, so they share one: at the first step every row is the start, and
+        # the greedy walk, the beam's best and the route candidates mostly begin alike.
+        # ``walks``: each logical row's behavior ids so far; ``runs``: each logical row's
+        # row in the step's (the rows that walk), -1 for one that walks no more.
+        self.walks = None
         if B == 1:
-            self.physical = self._walking(0)
-            self.first_rows = torch.tensor(self.physical, dtype=torch.long, device=device)
+            self.walks = [()] * W
+            self.runs = [0 if r in set(self._walking(0)) else -1 for r in range(W)]
+            self.first_rows = torch.zeros(1, dtype=torch.long, device=device)
+            self.runs_t = torch.tensor([max(r, 0) for r in self.runs], dtype=torch.long,
+                                       device=device)
 
     def _part(self, x, k):
         o, w = self.offsets[k], self.widths[k]
-        if self.B == 1:       # one example (a user's request): its rows are a slice
-            return x[o:o + w]
         return x.view(self.B, self.width, -1)[:, o:o + w].reshape(self.B * w, -1)
 
     def _walking(self, step: int) -> list[int]:
@@ -152,7 +156,7 @@ class CandidateSearch:
         return rows
 
     def advance(self, logp, step: int, read=None):
-        if self.physical is not None:
+        if self.walks is not None:
             return self._advance_one(logp, step, read)
         B = self.B
         chosen, reordered = [], None
@@ -178,17 +182,15 @@ class CandidateSearch:
         return order, torch.cat(chosen, dim=1).view(-1)
 
     def _advance_one(self, logp, step: int, read):
-        """:meth:`advance` for one example whose loop runs only the rows that walk: the step's
-        rows are put back in their logical places (a row not run is read by no part: a
-        finished walk, or a beam slot without a hypothesis, whose base score is -inf), the
-        parts advance as they do in a batch, and the rows that walk next are handed on, each
-        from the row it grew from."""
-        W, physical = self.width, self.physical
-        if len(physical) < W:
-            where = self.first_rows if step == 0 else self.physical_t
-            logp = logp.new_zeros(W, logp.shape[1]).index_copy_(0, where, logp)
-            read = read.new_zeros(W, read.shape[1]).index_copy_(0, where, read)
-        origin = list(range(W))           # each logical row's row of the step before
+        """:meth:`advance` for one example whose loop runs one row per distinct walk: the
+        step's rows are handed to the logical rows that share them (a row that walks no more
+        is read by no part: a finished walk, or a beam slot without a hypothesis, whose base
+        score is -inf), the parts advance as they do in a batch, and the walks they take next
+        are handed on, each distinct one from the row it grew from."""
+        W = self.width
+        logp = logp.index_select(0, self.runs_t)
+        read = read.index_select(0, self.runs_t)
+        origin = list(range(W))           # each logical row's logical row of the step before
         chosen = [0] * W
         for k, part in enumerate(self.parts):
             if not self.live[k] or (k < 2 and step >= self.max_len):
@@ -204,13 +206,24 @@ class CandidateSearch:
         walking = self._walking(step + 1)
         if not walking:
             return None
-        before = {r: i for i, r in enumerate(physical)}
-        order = [before[origin[r]] for r in walking]
-        self.physical = walking
-        fed = torch.tensor([order, [chosen[r] for r in walking]], dtype=torch.long,
-                           device=self.device)
-        self.physical_t = torch.tensor(walking, dtype=torch.long, device=self.device)
-        return fed[0], fed[1]
+        walks, runs = list(self.walks), [-1] * W
+        row_of: dict[tuple, int] = {}      # a walk -> its row in the next step
+        order, fed = [], []
+        for r in walking:
+            parent = origin[r]
+            walk = walks[r] = self.walks[parent] + (chosen[r],)
+            row = row_of.get(walk)
+            if row is None:
+                row = row_of[walk] = len(order)
+                order.append(self.runs[parent])
+                fed.append(chosen[r])
+            runs[r] = row
+        self.walks, self.runs = walks, runs
+        n, pad = len(order), [0] * (W - len(order))
+        t = torch.tensor([order + pad, fed + pad, [max(r, 0) for r in runs]],
+                         dtype=torch.long, device=self.device)      # one tensor a step
+        self.runs_t = t[2]
+        return t[0, :n], t[1, :n]
 
     def plans(self) -> list[Plan]:
         """The greedy plans (the beam's and the forced scores: read from the parts)."""
@@ -221,9 +234,13 @@ class CandidateSearch:
 
     def frontiers_now(self):
         per = [p.frontiers_now() for p in self.parts]
-        if self.physical is not None:      # the rows the loop runs
+        if self.walks is not None:      # the rows the loop runs, one per distinct walk
             every = [f for fr in per for f in fr]
-            return [every[r] for r in self.physical]
+            rows = {}
+            for r, row in enumerate(self.runs):
+                if row >= 0:
+                    rows.setdefault(row, every[r])
+            return [rows[i] for i in range(len(rows))]
         return [f for i in range(self.B)
                 for fr, w in zip(per, self.widths) for f in fr[i * w:(i + 1) * w]]
 
