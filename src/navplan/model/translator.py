@@ -17,7 +17,8 @@ from .layers import Dropout, bf16_autocast
 from ..cache import IdentityCache
 from ..config import Config
 from ..data.batch import Batch, Vocabs, name_codes
-from ..data.location import (SparseWeights, gold_weights as gold_location_weights,
+from ..data.location import (NODE_READS_TRIPLETS, SparseWeights, node_weights,
+                             gold_weights as gold_location_weights,
                              sparse_weights_at, weights_at as location_weights)
 from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
@@ -355,7 +356,7 @@ class Translator(nn.Module):
         the same products summed in the same order), and reused at every later step and by
         every row that stands there."""
         if memory.location_reads is None:
-            memory.location_reads = ({}, memory.context.new_empty(0, memory.context.shape[-1]))
+            memory.location_reads = self._node_reads(memory, walks)
         where, table = memory.location_reads
         k = len(walks) // memory.context.shape[0]
         keys = [(j // k, frontier) for j, (_, frontier) in enumerate(walks)]
@@ -375,6 +376,23 @@ class Translator(nn.Module):
         read = table.index_select(0, torch.tensor([where[key] for key in keys],
                                                   dtype=torch.long, device=table.device))
         return self.decoder.embed(ids) + read + self.location_proj.bias
+
+    def _node_reads(self, memory: Memory, walks) -> tuple[dict, torch.Tensor]:
+        """:meth:`embed_walks`' reads before a decode's first step: none, or where one example
+        decodes on a small map (NODE_READS_TRIPLETS), each of its nodes' (the frontiers most
+        walks stand on), all in one product as each would be made alone (the same rows summed
+        in the same order: the same bits)."""
+        h = memory.context.shape[-1]
+        M = memory.context.shape[1]
+        if memory.context.shape[0] != 1 or M > NODE_READS_TRIPLETS or not walks:
+            return {}, memory.context.new_empty(0, h)
+        rows, sparse = node_weights(walks[0][0])
+        device = memory.context.device
+        cols = sparse.cols.to(device)
+        picked = self._location_rows(memory, torch.zeros_like(cols), cols) \
+            * sparse.vals.to(device)[:, None]
+        read = picked.new_zeros(sparse.n, h).index_add_(0, sparse.rows.to(device), picked)
+        return {(0, f): i for f, i in rows.items()}, read
 
     def _location_rows(self, memory: Memory, examples: torch.Tensor, cols: torch.Tensor):
         """Rows ``cols`` of examples ``examples`` of C times the location projection, (n, h).
