@@ -36,6 +36,7 @@ class Decoder(nn.Module):
         self.fused = True
         self.bf16 = False   # Config.bf16: combine and output layers in bfloat16 when training
         self.products = WeightProducts()    # the decode step's output bias, once per model
+        self._padding = None    # (a decode's context mask, where its scores are filled)
 
     def embed(self, ids):
         return self.behavior(ids)
@@ -86,7 +87,14 @@ class Decoder(nn.Module):
                            cell.weight_hh, cell.bias_ih, cell.bias_hh)
         n = context.shape[0]                # (n, B / n, h) queries: B / n rows an example
         scores = torch.bmm(F.linear(h, self.attn.weight).view(n, -1, h.shape[-1]), context_t)
-        scores = scores.masked_fill(~context_mask.unsqueeze(1), float("-inf"))
+        # the padding to fill, made once a decode (its mask is the same tensor every step);
+        # none where nothing is padded (one example), so nothing to fill
+        fill = self._padding
+        if fill is None or fill[0] is not context_mask:
+            fill = self._padding = (context_mask, None if bool(context_mask.all())
+                                    else ~context_mask.unsqueeze(1))
+        if fill[1] is not None:
+            scores = scores.masked_fill(fill[1], float("-inf"))
         weights = torch.softmax(scores, dim=-1)
         read = torch.bmm(weights, context).view(h.shape)
         combined = torch.tanh(F.linear(torch.cat([h, read], dim=-1), self.combine.weight,
