@@ -40,7 +40,6 @@ GRAPH_CACHE_BYTES = 512 << 20
 BATCH_CACHE_BYTES = 256 << 20
 MASK_ROWS_BYTES = 256 << 20
 MAP_CHECKS_BYTES = 64 << 20
-NODE_WEIGHTS_BYTES = 64 << 20    # each small map's nodes as location weights (data/location)
 
 
 class IdentityCache:

@@ -14,7 +14,6 @@ from typing import Iterable, NamedTuple, Sequence
 
 import torch
 
-from ..cache import NODE_WEIGHTS_BYTES, IdentityCache
 from ..maps.graph import Map
 
 
@@ -65,18 +64,22 @@ def sparse_weights_at(walks: Iterable[tuple[Map, frozenset]], device=None) -> Sp
 # maps up to this many triplets have every node's read made at a decode's first step (a few
 # rows of products each, where a bigger map's decode reads only the few nodes it walks)
 NODE_READS_TRIPLETS = 1024
-_NODE_WEIGHTS = IdentityCache(max_bytes=NODE_WEIGHTS_BYTES)
 
 
 def node_weights(m: Map) -> tuple[dict[frozenset, int], SparseWeights]:
     """Every node of ``m`` as a frontier of its own: (frontier -> its row, the rows'
-    :func:`sparse_weights_at`), made once a map (a decode on a known map reads the rows of
-    the nodes its walks reach from them)."""
-    def make(m):
+    :func:`sparse_weights_at`), made once a map and kept on it, as its steps are (a decode on
+    a known map reads the rows of the nodes its walks reach from them)."""
+    kept = getattr(m, "_node_weights", None)
+    if kept is None:
         frontiers = [frozenset([n]) for n in m.nodes]
-        return ({f: i for i, f in enumerate(frontiers)},
+        kept = ({f: i for i, f in enumerate(frontiers)},
                 sparse_weights_at((m, f) for f in frontiers))
-    return _NODE_WEIGHTS.get_or_make(m, make)
+        try:
+            m._node_weights = kept      # one store: atomic for two threads
+        except AttributeError:          # a map type that keeps nothing: made each time
+            pass
+    return kept
 
 
 def gold_weights(maps: Sequence[Map], starts: Sequence[str], plans: Sequence[Sequence[str]],
