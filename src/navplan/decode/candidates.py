@@ -61,6 +61,9 @@ class ForcedSearch:
         if not live:
             return None
         got = read.gather(1, self.read_ids[:, step:step + 1])[:, 0].tolist()
+        # each row's fed id, as ints too (CandidateSearch's loop of one example reads them)
+        self.chosen_ids = [t[step] if t is not None and step + 1 < len(t) else 0
+                           for t in self.targets]
         for j in live:
             self.reads[j] += got[j]
             t = self.targets[j]
@@ -104,7 +107,9 @@ class CandidateSearch:
     def start(self, batch: Batch, vocabs, device, follow_walks: bool) -> None:
         B, W = len(batch), self.width
         for p in self.parts:
-            p.start(batch, vocabs, device, follow_walks)
+            # every part follows its walks on the map (the masks, the forced plans); no walk
+            # counters: the one loop runs for models that read none (one_pass_applies)
+            p.start(batch, vocabs, device, follow_walks=False)
         self.live = [w > 0 for w in self.widths]     # (no route candidates: no forced rows)
         self.B, self.V = B, len(vocabs.behaviors)
         # each part's rows within the loop's: example i's rows are i*W + offset + k
@@ -117,14 +122,44 @@ class CandidateSearch:
         self.beam_rows = rows[:, o:o + w].reshape(-1)
         self.rows = rows.view(-1)
         self.idle = [torch.zeros(B, w, dtype=torch.long, device=device) for w in self.widths]
+        self.device = device
+        # One example (a user's request): the loop runs one row per distinct walk among the
+        # rows that still walk (the greedy walk until <eos>, the beam's real hypotheses, a
+        # forced plan until its end). Rows that took the same behaviors so far have the same
+        # state and input, so they share one: at the first step every row is the start, and
+        # the greedy walk, the beam's best and the route candidates mostly begin alike.
+        # ``walks``: each logical row's behavior ids so far; ``runs``: each logical row's
+        # row in the step's (the rows that walk), -1 for one that walks no more.
+        self.walks = None
+        if B == 1:
+            self.walks = [()] * W
+            self.runs = [0 if r in set(self._walking(0)) else -1 for r in range(W)]
+            self.first_rows = torch.zeros(1, dtype=torch.long, device=device)
+            self.runs_t = torch.tensor([max(r, 0) for r in self.runs], dtype=torch.long,
+                                       device=device)
 
     def _part(self, x, k):
         o, w = self.offsets[k], self.widths[k]
-        if self.B == 1:       # one example (a user's request): its rows are a slice
-            return x[o:o + w]
         return x.view(self.B, self.width, -1)[:, o:o + w].reshape(self.B * w, -1)
 
+    def _walking(self, step: int) -> list[int]:
+        """The logical rows (one example's) that walk at step ``step``: what the parts still
+        read, as :meth:`advance` hands them their rows."""
+        rows = []
+        if self.live[0] and step < self.max_len and not self.parts[0].done[0]:
+            rows.append(0)
+        beam, o = self.parts[1], self.offsets[1]
+        if self.live[1] and step < self.max_len:
+            rows += [o + k for k, h in enumerate(beam.hyps[0]) if h.log_prob > float("-inf")]
+        forced, o = self.parts[2], self.offsets[2]
+        if self.live[2]:
+            rows += [o + j for j, t in enumerate(forced.targets)
+                     if t is not None and step < len(t)]
+        return rows
+
     def advance(self, logp, step: int, read=None):
+        if self.walks is not None:
+            return self._advance_one(logp, step, read)
         B = self.B
         chosen, reordered = [], None
         for k, part in enumerate(self.parts):
@@ -148,6 +183,50 @@ class CandidateSearch:
             order[self.beam_rows] = self.beam_rows[reordered]
         return order, torch.cat(chosen, dim=1).view(-1)
 
+    def _advance_one(self, logp, step: int, read):
+        """:meth:`advance` for one example whose loop runs one row per distinct walk: the
+        step's rows are handed to the logical rows that share them (a row that walks no more
+        is read by no part: a finished walk, or a beam slot without a hypothesis, whose base
+        score is -inf), the parts advance as they do in a batch, and the walks they take next
+        are handed on, each distinct one from the row it grew from."""
+        W = self.width
+        logp = logp.index_select(0, self.runs_t)
+        read = read.index_select(0, self.runs_t)
+        origin = list(range(W))           # each logical row's logical row of the step before
+        chosen = [0] * W
+        for k, part in enumerate(self.parts):
+            if not self.live[k] or (k < 2 and step >= self.max_len):
+                self.live[k] = False
+                continue
+            o, w = self.offsets[k], self.widths[k]
+            if part.advance(logp[o:o + w], step, read[o:o + w]) is None:
+                self.live[k] = False
+                continue
+            chosen[o:o + w] = part.chosen_ids
+            if k == 1:
+                origin[o:o + w] = [o + j for j in part.origins]
+        walking = self._walking(step + 1)
+        if not walking:
+            return None
+        walks, runs = list(self.walks), [-1] * W
+        row_of: dict[tuple, int] = {}      # a walk -> its row in the next step
+        order, fed = [], []
+        for r in walking:
+            parent = origin[r]
+            walk = walks[r] = self.walks[parent] + (chosen[r],)
+            row = row_of.get(walk)
+            if row is None:
+                row = row_of[walk] = len(order)
+                order.append(self.runs[parent])
+                fed.append(chosen[r])
+            runs[r] = row
+        self.walks, self.runs = walks, runs
+        n, pad = len(order), [0] * (W - len(order))
+        t = torch.tensor([order + pad, fed + pad, [max(r, 0) for r in runs]],
+                         dtype=torch.long, device=self.device)      # one tensor a step
+        self.runs_t = t[2]
+        return t[0, :n], t[1, :n]
+
     def plans(self) -> list[Plan]:
         """The greedy plans (the beam's and the forced scores: read from the parts)."""
         return self.greedy.plans()
@@ -157,6 +236,13 @@ class CandidateSearch:
 
     def frontiers_now(self):
         per = [p.frontiers_now() for p in self.parts]
+        if self.walks is not None:      # the rows the loop runs, one per distinct walk
+            every = [f for fr in per for f in fr]
+            rows = {}
+            for r, row in enumerate(self.runs):
+                if row >= 0:
+                    rows.setdefault(row, every[r])
+            return [rows[i] for i in range(len(rows))]
         return [f for i in range(self.B)
                 for fr, w in zip(per, self.widths) for f in fr[i * w:(i + 1) * w]]
 
