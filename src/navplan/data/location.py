@@ -78,7 +78,7 @@ def node_weights(m: Map) -> tuple[dict[frozenset, int], SparseWeights]:
         kept = ({f: i for i, f in enumerate(frontiers)},
                 sparse_weights_at((m, f) for f in frontiers))
         try:
-            m._node_weights = kept      # one store: atomic for two threads
+            m.__dict__["_node_weights"] = kept     # one store: atomic for two threads
         except AttributeError:          # a map type that keeps nothing: made each time
             pass
     return kept

@@ -98,7 +98,7 @@ class CandidateSearch:
     shares_context = True
 
     def __init__(self, beam: BeamSearch, forced: ForcedSearch, max_len: int):
-        self.greedy = GreedySearch(MapMask())
+        self.greedy, self.beam, self.forced = GreedySearch(MapMask()), beam, forced
         self.parts: list[GreedySearch | BeamSearch | ForcedSearch] = [self.greedy, beam, forced]
         self.widths = [1, beam.width, forced.width]
         self.width = sum(self.widths)
@@ -130,7 +130,7 @@ class CandidateSearch:
         # the greedy walk, the beam's best and the route candidates mostly begin alike.
         # ``walks``: each logical row's behavior ids so far; ``runs``: each logical row's
         # row in the step's (the rows that walk), -1 for one that walks no more.
-        self.walks = None
+        self.walks: list[tuple[int, ...]] | None = None
         if B == 1:
             self.walks = [()] * W
             self.runs = [0 if r in set(self._walking(0)) else -1 for r in range(W)]
@@ -146,14 +146,15 @@ class CandidateSearch:
         """The logical rows (one example's) that walk at step ``step``: what the parts still
         read, as :meth:`advance` hands them their rows."""
         rows = []
-        if self.live[0] and step < self.max_len and not self.parts[0].done[0]:
+        if self.live[0] and step < self.max_len and not self.greedy.done[0]:
             rows.append(0)
-        beam, o = self.parts[1], self.offsets[1]
+        o = self.offsets[1]
         if self.live[1] and step < self.max_len:
-            rows += [o + k for k, h in enumerate(beam.hyps[0]) if h.log_prob > float("-inf")]
-        forced, o = self.parts[2], self.offsets[2]
+            rows += [o + k for k, h in enumerate(self.beam.hyps[0])
+                     if h.log_prob > float("-inf")]
+        o = self.offsets[2]
         if self.live[2]:
-            rows += [o + j for j, t in enumerate(forced.targets)
+            rows += [o + j for j, t in enumerate(self.forced.targets)
                      if t is not None and step < len(t)]
         return rows
 
@@ -204,16 +205,19 @@ class CandidateSearch:
                 continue
             chosen[o:o + w] = part.chosen_ids
             if k == 1:
-                origin[o:o + w] = [o + j for j in part.origins]
+                origin[o:o + w] = [o + j for j in self.beam.origins]
         walking = self._walking(step + 1)
         if not walking:
             return None
-        walks, runs = list(self.walks), [-1] * W
+        before = self.walks
+        assert before is not None           # set in start for one example
+        walks, runs = list(before), [-1] * W
         row_of: dict[tuple, int] = {}      # a walk -> its row in the next step
-        order, fed = [], []
+        order: list[int] = []
+        fed: list[int] = []
         for r in walking:
             parent = origin[r]
-            walk = walks[r] = self.walks[parent] + (chosen[r],)
+            walk = walks[r] = before[parent] + (chosen[r],)
             row = row_of.get(walk)
             if row is None:
                 row = row_of[walk] = len(order)
