@@ -30,8 +30,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from navplan.files import write_atomic
-from navplan.provenance import git_commit, today
+from navplan.core.files import write_atomic
+from navplan.core.provenance import git_commit, today
 
 CONFIGS = Path("configs/ablation")
 RUNS = Path("runs/ablation")

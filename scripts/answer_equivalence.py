@@ -102,7 +102,7 @@ def main(argv=None) -> int:
     if args.write or args.against:
         return against_written(args)
     from navplan.api import Navigator
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     new = Navigator.load(threads=args.threads)
     old = new.fork()
     old.one_pass = False
@@ -141,7 +141,7 @@ def against_written(args) -> int:
     each; --against: the same answers compared with such a file, request by request."""
     import json
     from navplan.api import Navigator
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     nav = Navigator.load(threads=args.threads)
     items = requests(args.every, args.dev, args.data, nav.model.config)
     answers, prepared = {}, []

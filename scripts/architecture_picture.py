@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 from test_architecture import imports, modules, room_of  # noqa: E402
 
-from navplan.files import write_atomic  # noqa: E402
+from navplan.core.files import write_atomic  # noqa: E402
 
 # (x, y) of each room: stages bottom-up, the apps on top; the CLI starts the others
 PLACE = {"base": (2, 0), "maps": (2, 1), "data": (2, 2), "model": (2, 3), "decode": (2, 4),

@@ -15,8 +15,8 @@ import time
 
 import torch
 
-from navplan.cache import IdentityCache
-from navplan.config import Config
+from navplan.core.cache import IdentityCache
+from navplan.core.config import Config
 from navplan.data.batch import make_batch
 from navplan.data.dataset import dataset_for
 from navplan.model import translator

@@ -25,9 +25,9 @@ from pathlib import Path
 
 from local_server import free_port, stop
 
-from navplan.files import write_atomic
-from navplan.paths import EXAMPLES
-from navplan.provenance import command_line, git_commit, machine_info, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.paths import EXAMPLES
+from navplan.core.provenance import command_line, git_commit, machine_info, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
 

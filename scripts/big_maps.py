@@ -22,9 +22,9 @@ import threading
 import time
 from pathlib import Path
 
-from navplan.files import write_atomic
+from navplan.core.files import write_atomic
 from navplan.maps.big import big_layout_yaml
-from navplan.provenance import command_line, git_commit, machine_info
+from navplan.core.provenance import command_line, git_commit, machine_info
 
 ROOT = Path(__file__).resolve().parents[1]
 INSTRUCTION = "go out of the office, turn left and enter the second door on your right"

@@ -23,8 +23,8 @@ from pathlib import Path
 
 import torch
 
-from navplan.config import DECODERS
-from navplan.files import write_atomic
+from navplan.core.config import DECODERS
+from navplan.core.files import write_atomic
 from navplan.report import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent

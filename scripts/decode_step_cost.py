@@ -41,9 +41,9 @@ def main(argv=None) -> int:
     import torch
     from navplan.api import Navigator
     from navplan.decode import ensemble as ens_module
-    from navplan.files import write_atomic
+    from navplan.core.files import write_atomic
     from navplan.floors.devset import load_floors
-    from navplan.provenance import command_line, git_commit, machine_info, utc_now
+    from navplan.core.provenance import command_line, git_commit, machine_info, utc_now
     nav = Navigator.load(threads=1)
     items = [(it.instruction, fl.map, it.start) for fl in load_floors(HERE / "data" / "floors")
              for it in fl.items][:args.requests]

@@ -27,11 +27,11 @@ import torch
 from navplan.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.dense import densify
-from navplan.cache import IdentityCache
+from navplan.core.cache import IdentityCache
 from navplan.decode import DecodeSpec
 from navplan.evaluate import evaluate_examples
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, today
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, today
 
 VARIANTS = ("sparse", "mask-sides", "mask-slots", "graph-sides")
 

@@ -23,11 +23,11 @@ from pathlib import Path
 
 from navplan.api import Navigator
 from navplan.data.dataset import dataset_for
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.evaluate import predict, write_predictions
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors, score_floors
 from navplan.metrics import paired_gap, score
-from navplan.provenance import (command_line, git_commit, machine_info, repo_path, torch_info,
+from navplan.core.provenance import (command_line, git_commit, machine_info, repo_path, torch_info,
                                  utc_now)
 from navplan.routes.search import search_routes
 

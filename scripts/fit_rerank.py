@@ -53,8 +53,8 @@ from navplan.decode.rerank import (CONFIDENCE_FEATURES, FEATURES, MODEL_CANDIDAT
                                    confidence_features, destination_probabilities,
                                    gather_candidates, route_searches)
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors
-from navplan.paths import RERANK_WEIGHTS
-from navplan.provenance import command_line, git_commit, repo_path, utc_now, worktree_dirty
+from navplan.core.paths import RERANK_WEIGHTS
+from navplan.core.provenance import command_line, git_commit, repo_path, utc_now, worktree_dirty
 from navplan.request import instruction_tokens
 
 L2S = (0.001, 0.01, 0.1, 1.0)

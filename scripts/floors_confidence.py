@@ -17,10 +17,10 @@ from pathlib import Path
 from fit_rerank import with_intervals    # the same figures as the reranker's own report
 
 from navplan.api import Navigator
-from navplan.errors import NavplanError
-from navplan.files import write_atomic
+from navplan.core.errors import NavplanError
+from navplan.core.files import write_atomic
 from navplan.floors.devset import load_floors
-from navplan.provenance import command_line, git_commit, repo_path, utc_now
+from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
 
 
 def main(argv=None) -> int:

@@ -25,7 +25,7 @@ import json
 import re
 from collections import Counter
 
-from navplan.provenance import command_line
+from navplan.core.provenance import command_line
 
 ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "third": 3, "3rd": 3,
             "fourth": 4, "4th": 4, "fifth": 5, "5th": 5}

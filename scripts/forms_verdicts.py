@@ -28,11 +28,11 @@ from pathlib import Path
 from navplan.api import Navigator
 from navplan.data.dataset import dataset_for
 from navplan.evaluate import predict
-from navplan.files import write_atomic
+from navplan.core.files import write_atomic
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors
 from navplan.metrics import paired_gap
-from navplan.paths import BUNDLED_MODEL
-from navplan.provenance import command_line, git_commit, repo_path, utc_now
+from navplan.core.paths import BUNDLED_MODEL
+from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
 ARMS = ("forms", "control")

@@ -28,8 +28,8 @@ from collections import defaultdict
 from pathlib import Path
 
 from navplan.data.forms import FORMS, REGISTERS, Meant, form_examples, take_forms
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, utc_now
 from navplan.routes.search import search_routes
 
 OUT = Path("results/generator-readback.json")

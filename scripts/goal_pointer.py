@@ -36,14 +36,14 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from navplan.config import Config
+from navplan.core.config import Config
 from navplan.data.dataset import dataset_for
 from navplan.data.dense import densify
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, today
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, today
 from navplan.metrics import edit_distance, score as score_plans
 from navplan.data.glove import load_glove
-from navplan.domain import BEHAVIORS, ROOM_KINDS, node_kind
+from navplan.core.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.data.walk_counters import FEATURES, gold_features
 
 MAX_WALKS_PER_ROOM = 4   # rooms with several shortest walks keep a few (88% have one)

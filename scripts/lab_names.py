@@ -23,10 +23,10 @@ from navplan.api import default_model_path
 from navplan.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.names import renamed_example, name_index
-from navplan.domain import KIND_WORDS
+from navplan.core.domain import KIND_WORDS
 from navplan.evaluate import evaluate_examples
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, utc_now
 import navplan.maps.graph as G
 torch.set_num_threads(1)
 dec = sys.argv[1] if len(sys.argv) > 1 else "masked"

@@ -22,8 +22,8 @@ import shutil
 import sys
 from pathlib import Path
 
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, utc_now
 from navplan.report import render_table
 from navplan.reproduce import summarize
 

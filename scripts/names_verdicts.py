@@ -27,9 +27,9 @@ import json
 import sys
 from pathlib import Path
 
-from navplan.files import write_atomic
+from navplan.core.files import write_atomic
 from navplan.metrics import paired_gap
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.provenance import command_line, git_commit, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
 NAMES = ROOT / "results" / "names"

@@ -16,7 +16,7 @@ import argparse
 import json
 import sys
 
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.metrics import paired_gap
 
 

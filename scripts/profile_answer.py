@@ -81,7 +81,7 @@ def worker(args) -> int:
     from navplan.api import Navigator
     from navplan.data.batch import example_items
     from navplan.data.dataset import dataset_for
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     from navplan.floors.devset import load_floors
     nav = Navigator.load(threads=1)
     ds = dataset_for(nav.model.config, args.data)
@@ -189,8 +189,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.worker:
         return worker(args)
-    from navplan.files import write_atomic
-    from navplan.provenance import command_line, git_commit, machine_info, utc_now
+    from navplan.core.files import write_atomic
+    from navplan.core.provenance import command_line, git_commit, machine_info, utc_now
     srcs = {"this checkout": str(HERE / "src")}
     if args.against_src:
         srcs["against"] = str(Path(args.against_src).resolve())

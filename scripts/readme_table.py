@@ -15,7 +15,7 @@ import re
 import sys
 from pathlib import Path
 
-from navplan.files import write_atomic
+from navplan.core.files import write_atomic
 
 DEFAULT_TABLE = "results/layout-final/table.md"
 MARKER = re.compile(r"^<!-- begin (?P<table>\S+) \(scripts/readme_table\.py\) -->$", re.M)

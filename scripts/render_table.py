@@ -11,7 +11,7 @@ import json
 import sys
 from pathlib import Path
 
-from navplan.files import write_atomic
+from navplan.core.files import write_atomic
 from navplan.report import render_table
 
 

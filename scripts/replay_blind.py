@@ -23,8 +23,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, utc_now
 
 ROOT = Path(__file__).resolve().parents[1]
 

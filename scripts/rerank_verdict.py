@@ -16,8 +16,8 @@ from pathlib import Path
 
 from fit_rerank import BLIND_ANSWERS, NewBuildings, held_out, load_blind
 
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, utc_now
 
 
 def parse_setting(text: str) -> dict:

@@ -19,7 +19,7 @@ from navplan.checkpoint import load_checkpoint
 from navplan.data.batch import example_items
 from navplan.data.dataset import dataset_for
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors
-from navplan.paths import BUNDLED_MODEL
+from navplan.core.paths import BUNDLED_MODEL
 from navplan.routes.search import search_routes
 
 

@@ -22,7 +22,7 @@ HERE = Path(__file__).resolve().parent
 def answers(floors: str) -> list[str]:
     """Every answer of the floors as one JSON line (or the error), in order."""
     from navplan.api import Navigator, plan_json, route
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     from navplan.floors.devset import load_floors
     nav = Navigator.load(threads=1)
     out = []
@@ -47,8 +47,8 @@ def main() -> int:
     if args.dump:
         Path(args.dump).write_text("\n".join(answers(args.floors)) + "\n")
         return 0
-    from navplan.files import write_atomic
-    from navplan.provenance import command_line, git_commit, repo_path, utc_now
+    from navplan.core.files import write_atomic
+    from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
     sides = {}
     for name, src in (("old", args.against_src), ("new", str(HERE.parent / "src"))):
         dump = Path(f"/tmp/single-storey-{os.getpid()}-{name}.jsonl")

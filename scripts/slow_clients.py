@@ -34,7 +34,7 @@ from pathlib import Path
 
 from local_server import free_port, stop
 
-from navplan.provenance import command_line, git_commit, machine_info, utc_now
+from navplan.core.provenance import command_line, git_commit, machine_info, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent
 GOAL_S = 1.0
@@ -119,7 +119,7 @@ def figures(xs: list[float | None]) -> dict:
 
 
 def machine() -> dict:
-    """navplan.provenance's machine record, with the open-file limit the connections meet."""
+    """navplan.core.provenance's machine record, with the open-file limit the connections meet."""
     return {**machine_info(), "platform": platform.platform(),
             "open_file_limit": resource.getrlimit(resource.RLIMIT_NOFILE)[0]}
 

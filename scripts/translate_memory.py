@@ -28,8 +28,8 @@ from navplan.maps.big import big_layout_yaml
 from navplan.maps.mapfile import load_map
 from navplan.model import decoder, encoders, translator
 from navplan import decode
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, machine_info
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, machine_info
 
 INSTRUCTION = "go out of the office, turn left and enter the second door on your right"
 LINES: list[str] = []

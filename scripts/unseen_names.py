@@ -30,8 +30,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
-from navplan.files import write_atomic  # noqa: E402
-from navplan.provenance import command_line, git_commit  # noqa: E402
+from navplan.core.files import write_atomic  # noqa: E402
+from navplan.core.provenance import command_line, git_commit  # noqa: E402
 
 NAME = re.compile(r"^([A-Z])-(\d+)$")
 

@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 import torch
 
-from navplan.config import Config
+from navplan.core.config import Config
 from navplan.data.batch import make_batch
 from navplan.data.dataset import Dataset, Example
 from navplan.maps.graph import Map, Triplet
@@ -197,7 +197,7 @@ WORDS = ("go out of the office and turn left right walk down corridor enter room
 def tiny_checkpoint(path: Path, model: str = "multihead", seed: int = 0) -> Path:
     """A random-weight checkpoint whose vocabulary knows the example map (fast; no GloVe)."""
     from navplan.checkpoint import model_state, save_atomic
-    from navplan.config import Config
+    from navplan.core.config import Config
     from navplan.data.batch import Vocabs
     from navplan.maps.mapfile import load_map
     from navplan.model.translator import Translator

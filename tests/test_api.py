@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 import torch
 
 from navplan.api import MAX_TOKENS, Navigator, Result
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 
 from conftest import EXAMPLES, run_threads, tiny_checkpoint
 
@@ -246,7 +246,7 @@ def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hol
     """The service's two lanes (a navigator and its fork) and the ROS worker share caches; with
     more maps than a cache holds, every lookup meets evictions from other threads. Each
     answer must still be the one a lone thread gets."""
-    from navplan.cache import IdentityCache
+    from navplan.core.cache import IdentityCache
     from navplan.decode import mask
     doc = json.loads((EXAMPLES / "floor.json").read_text())
     texts = ["go out of the office and turn left", "walk down the corridor then turn right",
@@ -287,7 +287,7 @@ def test_one_navigator_from_many_threads_on_more_inline_maps_than_its_caches_hol
 def test_digits_and_punctuation_alone_are_refused(nav, floor, text):
     """Numbers and punctuation say which door only beside a word: alone ("[1,2,3]", "1 2 3")
     they got a confident plan (0.993) to a room nobody named."""
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     with pytest.raises(NavplanError, match="no word of the instruction is known|is empty"):
         nav.prepare(text, floor, "O-0")
 
@@ -302,6 +302,6 @@ def test_a_plan_from_too_few_words_is_flagged_a_guess(nav, floor, text, guess):
 
 
 def test_a_start_that_is_not_text_says_so(nav, floor):
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     with pytest.raises(NavplanError, match="the start node must be text, a node id such as O-0, not the int 3"):
         nav.translate("go out and turn left", floor, 3)

@@ -179,7 +179,7 @@ def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
     assert rooms == set(ALLOWED)               # every room exists and no module is unplaced
     assert room_of("navplan.apps.http.webui") == "http"
     assert room_of("navplan.apps.instructions") == "apps"
-    assert room_of("navplan.domain") == "base" and room_of("navplan.api") == "pipeline"
+    assert room_of("navplan.core.domain") == "base" and room_of("navplan.api") == "pipeline"
     assert "ros" not in ALLOWED["http"] and "http" not in ALLOWED["ros"]
     assert not any(ALLOWED[s] & {"apps", "cli", "http", "ros", "draw"}
                    for s in ("base", "maps", "data", "model", "decode", "pipeline"))
@@ -398,11 +398,11 @@ def _literals(tree):
 
 
 def test_each_list_of_domain_words_is_spelled_out_in_one_file():
-    from navplan.config import DECODERS
-    from navplan.domain import BEHAVIOR_MEANINGS, BEHAVIORS, HEADINGS, KINDS
-    owner = {"room kinds": "navplan/domain.py", "behaviors": "navplan/domain.py",
-             "headings": "navplan/domain.py", "heading vectors": "navplan/domain.py",
-             "decoders": "navplan/config.py"}
+    from navplan.core.config import DECODERS
+    from navplan.core.domain import BEHAVIOR_MEANINGS, BEHAVIORS, HEADINGS, KINDS
+    owner = {"room kinds": "navplan/core/domain.py", "behaviors": "navplan/core/domain.py",
+             "headings": "navplan/core/domain.py", "heading vectors": "navplan/core/domain.py",
+             "decoders": "navplan/core/config.py"}
     found = []
     for _, _, path in modules():
         rel = path.relative_to(SRC).as_posix()

@@ -1,4 +1,4 @@
-"""A failed write loses nothing: every file navplan writes goes through navplan.files (a
+"""A failed write loses nothing: every file navplan writes goes through navplan.core.files (a
 temporary file in the same folder, fsync, rename), so a full disk leaves the old file whole and
 no partial one; `show --out` refuses a folder with files in it unless --force, writes all its
 files or none, and replaces a symlink in the folder rather than follow it out.
@@ -19,8 +19,8 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from navplan.errors import NavplanError
-from navplan.files import staged_folder, write_all_atomic, write_atomic
+from navplan.core.errors import NavplanError
+from navplan.core.files import staged_folder, write_all_atomic, write_atomic
 from conftest import EXAMPLES, tiny_checkpoint
 
 FLOOR = str(EXAMPLES / "floor.json")
@@ -179,8 +179,8 @@ def test_show_refuses_a_folder_with_files_unless_forced(tmp_path, capsys, monkey
 # ------------------------------------------------------------------------ the other writers
 
 def failing_disk(monkeypatch):
-    """Every write through navplan.files fails as on a full disk."""
-    import navplan.files as files
+    """Every write through navplan.core.files fails as on a full disk."""
+    import navplan.core.files as files
     real = files._Recording.write
 
     def write(self, data):

@@ -8,8 +8,8 @@ import os
 import pytest
 
 from navplan.apps.instructions import read_instruction_file
-from navplan.errors import NavplanError
-from navplan.files import MAX_INPUT_BYTES, read_bounded
+from navplan.core.errors import NavplanError
+from navplan.core.files import MAX_INPUT_BYTES, read_bounded
 from navplan.maps.mapfile import load_map
 
 

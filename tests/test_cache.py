@@ -4,7 +4,7 @@ import gc
 import pytest
 
 from conftest import run_threads
-from navplan.cache import IdentityCache
+from navplan.core.cache import IdentityCache
 
 
 class Thing:

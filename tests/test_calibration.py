@@ -12,7 +12,7 @@ import pytest
 from navplan.api import MAX_ALTERNATIVES, Navigator
 from navplan.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
                                  fit, fit_isotonic, fit_temperature, reliability, shares)
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 
 from conftest import EXAMPLES, tiny_checkpoint, write_tiny
 
@@ -151,7 +151,7 @@ def test_listed_probabilities_never_add_past_one():
     from navplan.alternatives import weigh
     from navplan.calibration import Calibration
     from navplan.maps.mapfile import load_map
-    from navplan.paths import EXAMPLE_FLOOR
+    from navplan.core.paths import EXAMPLE_FLOOR
     m = load_map(EXAMPLE_FLOOR)
     # a map that lifts every share: 0 -> 0.3, 1 -> 1
     cal = Calibration("isotonic", knots_x=[0.0, 1.0], knots_y=[0.3, 1.0], margin=0.2)

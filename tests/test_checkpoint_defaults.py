@@ -18,7 +18,7 @@ from navplan.api import Navigator
 from navplan.apps import cli
 from navplan.apps.http.serve import create_app
 from navplan.decode import DecodeSpec
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 
 ROOT = Path(__file__).resolve().parent.parent
 # the reproduction the bundled model was taken from (scripts/bundle_model.py --results)
@@ -81,7 +81,7 @@ def test_evaluate_model_scores_on_the_graphs_training_logged(glove, tmp_path, mo
 
 
 def test_dataset_for_follows_the_config_and_names_both_sides(tmp_path, monkeypatch):
-    from navplan.config import Config
+    from navplan.core.config import Config
     from navplan.data.dataset import dataset_for
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     data = write_tiny(tmp_path / "data")
@@ -101,7 +101,7 @@ def test_dataset_for_follows_the_config_and_names_both_sides(tmp_path, monkeypat
 
 def test_bench_translate_times_a_checkpoint_on_its_own_graphs(tmp_path, monkeypatch):
     import navplan.data.dataset as dataset_module
-    from navplan.config import Config
+    from navplan.core.config import Config
     seen = []
 
     def record_and_stop(data=None, **kw):
@@ -119,7 +119,7 @@ def test_bench_translate_times_a_checkpoint_on_its_own_graphs(tmp_path, monkeypa
 # ----------------------------------------------------------- item 2: decoder settings
 
 def test_resolve_takes_given_then_recorded_then_default_settings():
-    from navplan.config import DEFAULT_ALPHA, DEFAULT_BEAM
+    from navplan.core.config import DEFAULT_ALPHA, DEFAULT_BEAM
     recorded = {"beam": 3, "alpha": 1.0}
     assert DecodeSpec.resolve("beam", recorded) == DecodeSpec("beam", beam=3, alpha=1.0)
     assert DecodeSpec.resolve("beam", recorded, beam=7, alpha=None) == \
@@ -322,7 +322,7 @@ def test_beam_bounds_are_one_rule_everywhere(beam, alpha):
     import argparse
     from navplan.apps.cli.common import add_beam_args
     from navplan.decode.dispatch import ALPHAS, BEAM_WIDTHS
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     ok = BEAM_WIDTHS.problem(beam) is None and ALPHAS.problem(alpha) is None
     try:
         DecodeSpec("beam", beam=beam, alpha=alpha)
@@ -363,7 +363,7 @@ def test_extreme_beam_flags_are_one_line(tmp_path, flags):
 
 
 def test_extreme_beam_settings_in_the_api_are_navplan_errors(tmp_path):
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     nav = Navigator.load(tiny_checkpoint(tmp_path / "t.pt"))
     for kw in ({"alpha": 1e308}, {"beam": 10**6}, {"alpha": 500}):
         with pytest.raises(NavplanError):

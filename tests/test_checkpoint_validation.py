@@ -15,7 +15,7 @@ import torch
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from navplan.api import Navigator
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from conftest import EXAMPLES, tiny_checkpoint
 
 FLOOR = str(EXAMPLES / "floor.json")
@@ -133,8 +133,8 @@ def test_config_is_grouped_by_concept_and_old_flat_configs_still_load(tmp_path):
     import dataclasses
     import json
     from navplan.checkpoint import load_checkpoint
-    from navplan.config import CONFIG_GROUPS, Config
-    from navplan.paths import BUNDLED_MODEL
+    from navplan.core.config import CONFIG_GROUPS, Config
+    from navplan.core.paths import BUNDLED_MODEL
     assert {f.metadata["group"] for f in dataclasses.fields(Config)} == set(CONFIG_GROUPS)
     c = Config(hidden=64, lr=0.01, graphs="coarse", vocab="glove", names=True)
     grouped = c.grouped()

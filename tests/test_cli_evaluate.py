@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from navplan.apps import cli
-from navplan.domain import BEHAVIORS
+from navplan.core.domain import BEHAVIORS
 
 # Only the commands under test: keeps these tests independent of other commands' imports.
 MODULES = ["navplan.apps.cli.cmd_data", "navplan.apps.cli.cmd_evaluate"]

@@ -18,8 +18,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from navplan.apps.cli import build_parser, main
-from navplan.config import Config
-from navplan.errors import NavplanError
+from navplan.core.config import Config
+from navplan.core.errors import NavplanError
 from conftest import EXAMPLES, run_cli, tiny_checkpoint, tiny_dataset, write_glove
 
 FLOOR = str(EXAMPLES / "floor.json")
@@ -348,7 +348,7 @@ def test_non_utf8_instruction_is_refused_alike(tiny_ck, monkeypatch):
 
 def test_train_help_lists_every_config_field_with_its_range_or_choices(capsys):
     import dataclasses
-    from navplan.config import flag_of
+    from navplan.core.config import flag_of
     with pytest.raises(SystemExit):
         main(["train", "--help"])
     text = " ".join(capsys.readouterr().out.split())   # argparse wraps lines anywhere

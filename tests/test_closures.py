@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from navplan.api import BUNDLED_MODEL, Navigator, plan_json, route
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.maps.closures import parse_closures
 from navplan.maps.graph import parse_graph_line
 from navplan.maps.mapfile import load_map

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.maps.confusables import invisible, mixed_scripts, skeleton
 from navplan.maps.mapfile import check_map, check_obj, load_map
 

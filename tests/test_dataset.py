@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from navplan.data.dataset import SPLITS, find_data_dir, load_dataset, parse_answer, parse_mapname
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 
 from conftest import write_tiny
 

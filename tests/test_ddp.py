@@ -23,7 +23,7 @@ def _worker(rank, world, port, cfg_dict, out_dirs, dump_dir, errors):
                           MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port))
         torch.set_num_threads(1)
         import navplan.train as train_mod
-        from navplan.config import Config
+        from navplan.core.config import Config
         models = []
         real_new_model = train_mod.new_model
 

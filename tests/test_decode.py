@@ -70,7 +70,7 @@ def test_map_mask_rows_are_kept_per_behavior_vocabulary():
     share the rows the first one cached for the same map."""
     from types import SimpleNamespace
 
-    from navplan.domain import BEHAVIORS
+    from navplan.core.domain import BEHAVIORS
     from navplan.maps.graph import Map, Triplet
     from navplan.data.vocab import EOS, PAD, Vocab
     from navplan.decode.mask import allowed_rows

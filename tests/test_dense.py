@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 
 from navplan.data.dense import densify
-from navplan.domain import node_kind
+from navplan.core.domain import node_kind
 from navplan.maps.graph import Map, Triplet
 from navplan.maps.layout import Corridor, Door, Layout, position_graph
 

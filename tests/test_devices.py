@@ -1,4 +1,4 @@
-"""--device (navplan.devices): cpu and auto work everywhere, and a CUDA that is not there is a
+"""--device (navplan.core.devices): cpu and auto work everywhere, and a CUDA that is not there is a
 one-line error, never a traceback. The machines that run these tests have no GPU; where one
 is, auto takes it and the plans must still be the CPU's."""
 from __future__ import annotations
@@ -11,8 +11,8 @@ import pytest
 import torch
 
 from navplan.apps.cli import main
-from navplan.devices import DEVICES, device_of, resolve_device
-from navplan.errors import NavplanError
+from navplan.core.devices import DEVICES, device_of, resolve_device
+from navplan.core.errors import NavplanError
 
 from conftest import EXAMPLES, tiny_checkpoint, tiny_dataset, write_glove
 

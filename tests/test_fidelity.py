@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import torch
 
-from navplan.config import Config
+from navplan.core.config import Config
 from navplan.data.batch import Vocabs
 from navplan.data.tokenize import lemmatize
 from navplan.decode.greedy import greedy_decode
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.model.decoder import ZangDecoder
 from navplan.model.fusion import SoftAttention
 from navplan.model.translator import Translator, sampling_probability

@@ -13,8 +13,8 @@ from unittest import mock
 import pytest
 
 from conftest import tiny_checkpoint
-from navplan.domain import ROOM_KINDS
-from navplan.errors import NavplanError
+from navplan.core.domain import ROOM_KINDS
+from navplan.core.errors import NavplanError
 from navplan.floors import (DEFAULT_FLOORS, Prediction, evaluate_floors, format_scores,
                             load_floor, load_floors, score_floors)
 from navplan.maps.mapfile import check_map, load_doc

@@ -11,9 +11,9 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
-from navplan.domain import BEHAVIORS
+from navplan.core.domain import BEHAVIORS
 from navplan.maps.graph import parse_graph_line
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.metrics import plan_behaviors
 
 FUZZ = settings(max_examples=120, deadline=None,

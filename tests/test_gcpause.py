@@ -1,10 +1,10 @@
-"""The cyclic collector paused while a big map's objects are built (navplan.gcpause)."""
+"""The cyclic collector paused while a big map's objects are built (navplan.core.gcpause)."""
 from __future__ import annotations
 
 import gc
 import threading
 
-from navplan.gcpause import gc_paused
+from navplan.core.gcpause import gc_paused
 
 
 def test_the_collector_is_off_inside_and_back_on_after_the_last_pause():
@@ -56,7 +56,7 @@ def test_an_error_inside_ends_the_pause():
 def test_a_load_for_good_is_built_unwatched_and_then_frozen():
     """loading_for_good: the collector off inside, back on after, and what the process held
     then moved out of its sight (gc.freeze); an error inside leaves it on, nothing frozen."""
-    from navplan.gcpause import loading_for_good
+    from navplan.core.gcpause import loading_for_good
     frozen = gc.get_freeze_count()
     try:
         with loading_for_good():

@@ -162,7 +162,7 @@ def test_encoder_reads_a_compound_node_as_the_sum_of_its_parts():
 def test_batches_of_graphs_with_different_part_counts_share_encodings():
     """A map's part tensor is cached with its own width, so a later batch whose widest node
     has fewer parts than an earlier batch's reuses it (it once failed there)."""
-    from navplan.cache import IdentityCache
+    from navplan.core.cache import IdentityCache
     from navplan.data.batch import BatchItem, Vocabs, make_batch
     wide = position_graph(layout_of(FLOOR))              # junction slots: 3 parts after the name
     narrow = parse_graph_line("O-1 ool C-1 nt O-1 N ; C-1 nt O-1 N iol O-1")

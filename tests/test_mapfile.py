@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from navplan.maps.mapfile import check_map, load_doc, load_map, map_from_obj, save_map
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
 
@@ -274,7 +274,7 @@ def test_the_problems_of_the_maps_we_ship_are_the_recorded_ones(tmp_path, monkey
     from navplan.checkpoint import read_checkpoint
     from navplan.data.batch import Vocabs
     from navplan.maps.big import big_layout_yaml
-    from navplan.paths import BUNDLED_MODEL
+    from navplan.core.paths import BUNDLED_MODEL
     root = Path(__file__).resolve().parents[1]
     monkeypatch.chdir(root)     # the record names the files relative to the repository
     want = json.loads((root / "tests" / "data" / "map-problems.json").read_text())

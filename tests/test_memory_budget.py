@@ -1,5 +1,5 @@
 """The service's memory is bounded by bytes: inline maps are new objects each request, and the
-caches that keep each map's encodings (navplan.cache: IdentityCache with max_bytes) drop the
+caches that keep each map's encodings (navplan.core.cache: IdentityCache with max_bytes) drop the
 old ones once their byte budget is full, so posting big maps again and again leaves the
 process's memory where it settled. Bounded by a count of 1,024 maps, the same 880 KB map
 posted 8 times grew the server by 230 MB a post (1.72 -> 3.69 GB)."""
@@ -12,7 +12,7 @@ import sys
 import textwrap
 from pathlib import Path
 
-from navplan.cache import IdentityCache, approx_bytes
+from navplan.core.cache import IdentityCache, approx_bytes
 from conftest import tiny_checkpoint
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,7 +1,7 @@
 """Metrics on hand-worked cases (behavior sequences; start and goal nodes excluded)."""
 import pytest
 
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.metrics import edit_distance, f1, paired_gap, plan_behaviors, score
 
 

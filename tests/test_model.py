@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from navplan.data.batch import BatchItem, make_batch
-from navplan.domain import BEHAVIORS
+from navplan.core.domain import BEHAVIORS
 from navplan.maps.graph import Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.decode.greedy import greedy_decode
@@ -273,7 +273,7 @@ def test_a_big_map_encoded_in_chunks_is_encoded_the_same(glove, kind, names, mon
     decoder reads is equal, bit for bit, to the one encoded whole, and so are the plans and
     their step probabilities (with location_input, the location projection a chunk at a
     time too)."""
-    from navplan.cache import IdentityCache
+    from navplan.core.cache import IdentityCache
     import navplan.model.encoders as encoders
     import navplan.model.translator as translator
     ds, model = build(glove, kind, names=names, location_input=names)

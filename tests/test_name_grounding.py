@@ -145,7 +145,7 @@ def test_a_model_that_reads_names_stops_at_the_named_room_on_ids_it_never_saw(gl
 
 def test_a_room_the_map_lacks_is_said_but_an_unnamed_hall_is_not():
     from navplan.api import Navigator
-    from navplan.paths import EXAMPLE_FLOOR
+    from navplan.core.paths import EXAMPLE_FLOOR
     nav = Navigator.load()
     r = nav.translate("Exit the office, cross hall 0 and turn left. Office 27 is on your left.",
                       str(EXAMPLE_FLOOR), "O-0")

@@ -5,7 +5,7 @@ import tomllib
 from pathlib import Path
 
 import navplan
-from navplan.config import DECODERS
+from navplan.core.config import DECODERS
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -14,7 +14,7 @@ from fastapi.testclient import TestClient
 from navplan.api import Navigator, route
 from navplan.apps.cli import main
 from navplan.apps.http.serve import create_app
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.maps.mapfile import load_map, map_from_obj
 from navplan.maps.poses import geometry_of, locate
 

@@ -11,7 +11,7 @@ class Terminal(io.StringIO):
 
 
 def test_a_bar_is_drawn_on_a_terminal_and_silent_off_one(monkeypatch):
-    from navplan.progress import steps_bar
+    from navplan.core.progress import steps_bar
     monkeypatch.setattr(sys, "stderr", io.StringIO())
     with steps_bar(3, "evaluate") as bar:
         bar.update(3)
@@ -27,7 +27,7 @@ def test_a_long_check_names_its_stages_on_a_terminal_only(monkeypatch, tmp_path)
     names the stage under way (drawn by a thread, so a long stage still shows), and nothing is
     written off a terminal or before the delay."""
     import threading
-    import navplan.progress as progress
+    import navplan.core.progress as progress
     from navplan.maps.big import big_layout_yaml
     from navplan.maps.mapfile import check_map, load_map
     f = tmp_path / "big.yaml"

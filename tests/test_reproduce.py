@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from navplan.apps.cli import main
-from navplan.config import Config
+from navplan.core.config import Config
 from navplan.reproduce import Reproduction, run_reproduction
 from conftest import write_glove, write_tiny
 
@@ -149,7 +149,7 @@ def test_results_written_since_the_commit_do_not_make_a_record_dirty(tmp_path):
     """A chain of evaluation steps writes results one after another in one checkout: those do
     not change the code that ran, any other tracked file does."""
     import subprocess
-    from navplan.provenance import worktree_dirty
+    from navplan.core.provenance import worktree_dirty
 
     def git(*args):
         subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
@@ -168,7 +168,7 @@ def test_results_written_since_the_commit_do_not_make_a_record_dirty(tmp_path):
 
 
 def test_results_files_record_paths_that_do_not_name_the_machine():
-    from navplan.provenance import recorded_manifest, repo_path
+    from navplan.core.provenance import recorded_manifest, repo_path
     root = Path(__file__).resolve().parents[1]
     assert repo_path(root / "data" / "floors") == "data/floors"
     assert repo_path(root.parent / "shared" / "zang2018") == "../shared/zang2018"

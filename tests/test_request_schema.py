@@ -14,7 +14,7 @@ from navplan.apps.cli import main
 from navplan.apps.request_schema import (ALPHA, ALTERNATIVES, BEAM, CLOSED, DECODER, MESSAGE,
                                          NAME_CHARS, ROUTE, START, START_POSE, TO, TRANSLATE,
                                          field_problem, names, start_problem, unknown_keys)
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 
 from conftest import EXAMPLES
 

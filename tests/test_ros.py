@@ -41,7 +41,7 @@ from navplan.api import BUNDLED_MODEL, Navigator, as_map, plan_json  # noqa: E40
 from navplan.apps.ros.node import NavplanNode, node_xy, path_problem  # noqa: E402
 from navplan.maps.poses import geometry_of  # noqa: E402
 from navplan.apps.draw.show import path_edges  # noqa: E402
-from navplan.config import DEFAULT_DECODER  # noqa: E402
+from navplan.core.config import DEFAULT_DECODER  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = ROOT / "src" / "navplan" / "examples" / "floor.json"
@@ -386,7 +386,7 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
     ({"map": str(FLOOR), "alpha": 1e308}, "alpha must be a number >= 0 and <= 10"),
 ])
 def test_bad_parameters_stop_the_start_with_the_reason(ros_env, kw, reason):
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     ctx = Context()
     rclpy.init(context=ctx, domain_id=ros_env["process"],
                signal_handler_options=SignalHandlerOptions.NO)

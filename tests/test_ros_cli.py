@@ -45,7 +45,7 @@ def test_the_node_parameters_are_config_options():
     """Declared as config.option fields (NodeParameters), checked by config's one rule."""
     import dataclasses
     from navplan.apps.ros.parameters import PARAMETERS, NodeParameters
-    from navplan.config import ALPHAS, field_problem
+    from navplan.core.config import ALPHAS, field_problem
     assert [p.name for p in PARAMETERS] == [f.name for f in dataclasses.fields(NodeParameters)]
     assert field_problem(NodeParameters, "alternatives", 99) == "must be between 1 and 6"
     by_name = {p.name: p for p in PARAMETERS}

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from navplan.api import Navigator, route
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.maps import format_route_server as route_server
 from navplan.maps.format_route_server_plain import doc_from_plain_route_graph
 from navplan.maps.mapfile import check_map, load_doc, load_map, save_map

@@ -150,7 +150,7 @@ def test_show_refuses_a_5000_room_map_at_once(tmp_path, capsys, monkeypatch):
 def test_show_api_refuses_a_map_too_big_before_translating(tmp_path, monkeypatch):
     from conftest import big_layout
     from navplan.apps.draw import show as show_mod
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
 
     class NoTranslation:
         def translate(self, *args, **kwargs):

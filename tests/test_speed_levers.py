@@ -5,7 +5,7 @@ import torch
 from torch import nn
 from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
 
-from navplan.cache import IdentityCache
+from navplan.core.cache import IdentityCache
 from navplan.model.encoders import BiGRU, reverse_padded
 from navplan.model.layers import Dropout
 from reference_model import reference_formulation
@@ -397,7 +397,7 @@ def test_a_maps_walks_and_node_aliases_are_made_once():
     """The route search lists a map's walks from a start once (the same walks as
     enumerate_walks); a map's node aliases are made once per vocabulary."""
     from navplan.maps.graph import declared_kinds, map_node_aliases, node_aliases
-    from navplan.paths import EXAMPLES
+    from navplan.core.paths import EXAMPLES
     from navplan.request import as_map
     from navplan.routes.walks import corridor_view, enumerate_walks, walks_from
     m = as_map(str(EXAMPLES / "floor.json"))

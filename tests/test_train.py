@@ -10,7 +10,7 @@ import torch
 
 import navplan.train as train_mod
 from navplan.checkpoint import load_checkpoint, save_atomic
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
 from navplan.evaluate import evaluate_examples
 from navplan.train import bucketed_batches, train
 
@@ -151,7 +151,7 @@ def test_foreign_and_torn_checkpoints_are_navplan_errors(glove, tmp_path):
 def test_bench_functions_on_tiny_data(glove):
     """`navplan bench`'s measuring functions run and report sane figures (tiny data/model)."""
     from navplan.bench import bench_train, bench_translate, percentile
-    from navplan.provenance import machine_info
+    from navplan.core.provenance import machine_info
     from navplan.model.factory import build_vocabs, new_model
     ds = tiny_dataset()
     r = bench_train(ds, tiny_config(glove, batch_size=2), steps=2)
@@ -205,7 +205,7 @@ def test_a_run_may_start_from_a_trained_checkpoint(tmp_path, glove):
     checkpoint of another shape."""
     import pytest
     import torch
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     from navplan.train import train
     ds = tiny_dataset()
     first = train(ds, tiny_config(glove, epochs=20), tmp_path / "a", progress=False)

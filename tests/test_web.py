@@ -122,7 +122,7 @@ def test_any_map_name_reaches_its_drawing(client, floor, name):
 def test_a_map_name_that_cannot_be_in_a_url_is_refused_at_start(floor, name):
     from navplan.apps.cli import main
     from navplan.apps.http.serve import create_app
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     with pytest.raises(NavplanError, match="a map name must be text other than"):
         create_app(object(), {name: floor})
     if name.strip():

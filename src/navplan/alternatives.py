@@ -10,9 +10,9 @@ every decoder. :class:`navplan.api.Navigator` calls these for every batch it tra
 from __future__ import annotations
 
 from .calibration import CANDIDATES, Calibration
-from .config import Range
+from .core.config import Range
 from .describe import clarify_question, plan_in_words
-from .errors import NavplanError
+from .core.errors import NavplanError
 from .maps.graph import Map, node_name
 
 DEFAULT_ALTERNATIVES = 3

@@ -17,11 +17,11 @@ import numpy as np
 
 import torch
 
-from .cache import IdentityCache
+from .core.cache import IdentityCache
 from .data.batch import example_items, make_batch
 from .data.dataset import example_graph
-from .domain import KINDS
-from .files import write_atomic
+from .core.domain import KINDS
+from .core.files import write_atomic
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",

@@ -23,7 +23,7 @@ one says so.
 
 ``translate_many`` decodes many instructions as batches. Every bad input (an unknown start
 node, an empty or overlong instruction, a map without triplets, a broken map file) raises
-:class:`~navplan.errors.NavplanError` with a message that says what to fix; so does an
+:class:`~navplan.core.errors.NavplanError` with a message that says what to fix; so does an
 instruction that is not UTF-8 text or has no word the model knows (nothing to translate).
 ``translate_many(..., errors="return")`` instead puts each bad item's error in its place and
 translates the others.
@@ -39,21 +39,21 @@ from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES,
                            check_alternatives, other_candidates, weigh, weigh_reranked)
 from .across_storeys import building_route, translate_across
 from .answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
-from .cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, MAP_CHECKS_BYTES, IdentityCache
+from .core.cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, MAP_CHECKS_BYTES, IdentityCache
 from .calibration import Calibration
-from .config import DEFAULT_DECODER, ROUTES
+from .core.config import DEFAULT_DECODER, ROUTES
 from .data.names import name_index, node_places
 from .data.tokenize import shown as shown_token
 from .describe import plan_in_words
-from .domain import ROOM_KINDS
-from .errors import NavplanError
-from .gcpause import loading_for_good
+from .core.domain import ROOM_KINDS
+from .core.errors import NavplanError
+from .core.gcpause import loading_for_good
 from .maps.building import Building
 from .maps.closures import CLOSURE_HELP, Closures, parse_closures
 from .maps.graph import map_node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to, shortest_plan
-from .paths import BUNDLED_MODEL
+from .core.paths import BUNDLED_MODEL
 from .routes.search import search_routes
 from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
                       START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, as_map_or_building,
@@ -192,15 +192,15 @@ class Navigator:
     def load(cls, path: str | Path | None = None, threads: int | None = None,
              device: str | None = None) -> "Navigator":
         """Load a checkpoint (default: the bundled model) once, onto ``device`` (cpu, cuda,
-        auto or cuda:N; default cpu, see navplan.devices). ``threads``: torch's thread count
-        (navplan.devices.set_threads; None leaves it)."""
+        auto or cuda:N; default cpu, see navplan.core.devices). ``threads``: torch's thread count
+        (navplan.core.devices.set_threads; None leaves it)."""
         # torch's imports and the model's objects, without the collector walking them at
-        # every collection meanwhile and after (navplan.gcpause: 0.4 s of a start, and a
+        # every collection meanwhile and after (navplan.core.gcpause: 0.4 s of a start, and a
         # half-second pause every few hundred answers)
         with loading_for_good():
             # checkpoint and devices load torch: only where a model is loaded
             from .checkpoint import load_checkpoint
-            from .devices import resolve_device, set_threads
+            from .core.devices import resolve_device, set_threads
             set_threads(threads)
             target = resolve_device(device)   # before the load: a missing GPU is said first
             path = Path(path) if path else default_model_path()
@@ -210,7 +210,7 @@ class Navigator:
 
     @property
     def device(self):
-        from .devices import device_of    # devices loads torch: only for a loaded model
+        from .core.devices import device_of    # devices loads torch: only for a loaded model
         return device_of(self.model)
 
     @property

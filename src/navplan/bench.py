@@ -29,8 +29,8 @@ import torch
 from torch.profiler import ProfilerActivity, profile
 from torch.utils.flop_counter import FlopCounterMode
 
-from .cache import IdentityCache
-from .config import DEFAULT_DECODER, MASKED, Config
+from .core.cache import IdentityCache
+from .core.config import DEFAULT_DECODER, MASKED, Config
 from .data.batch import example_items, make_batch
 from .data.dataset import Dataset
 from .decode import DecodeSpec, decode, encode

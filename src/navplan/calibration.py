@@ -26,8 +26,8 @@ import math
 import random
 from dataclasses import asdict, dataclass, field
 
-from .errors import NavplanError
-from .files import write_atomic
+from .core.errors import NavplanError
+from .core.files import write_atomic
 
 CANDIDATES = 5          # beam candidates scored beside the chosen plan (and the most k lists)
 METHODS = ("none", "temperature", "isotonic")
@@ -336,7 +336,7 @@ def picture(rows_by_split: dict[str, dict[str, dict]], path) -> None:
         ax.legend(loc="upper left", fontsize=8)
     axes[0][0].set_ylabel("exact match (accuracy of the bin)")
     fig.tight_layout()
-    try:    # atomic, as every file navplan writes (navplan.files)
+    try:    # atomic, as every file navplan writes (navplan.core.files)
         write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=110))
     finally:
         plt.close(fig)

@@ -1,6 +1,6 @@
 """Checkpoints hold everything needed to use or resume a model: weights, config, vocabularies,
 the data manifest (original or rebuilt graphs) and, for resuming, optimizer and RNG state.
-Writes are atomic (navplan.files: temp file, fsync, rename) so a killed run or a full disk never
+Writes are atomic (navplan.core.files: temp file, fsync, rename) so a killed run or a full disk never
 leaves a torn checkpoint."""
 from __future__ import annotations
 
@@ -8,14 +8,14 @@ from pathlib import Path
 
 import torch
 
-from .config import Config
+from .core.config import Config
 from .data.batch import _VOCAB_FIELDS, Vocabs
 from .data.vocab import EOS, PAD
 from .decode import DecodeSpec
 from .decode.dispatch import BEAM_SETTINGS
-from .domain import BEHAVIORS
-from .errors import NavplanError
-from .files import write_atomic
+from .core.domain import BEHAVIORS
+from .core.errors import NavplanError
+from .core.files import write_atomic
 from .model.translator import Translator
 
 

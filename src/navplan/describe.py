@@ -13,7 +13,7 @@ On a graph map without geometry a corridor is one node, and the words say less.
 """
 from __future__ import annotations
 
-from .domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, NODE_KINDS,
+from .core.domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, NODE_KINDS,
                      ROOM_KINDS, STRAIGHT, TURN_BEHAVIORS, TURNS, node_kind)
 from .maps.graph import place_kind
 from .maps.position import CorridorPosition, is_position
@@ -21,7 +21,7 @@ from .maps.position import CorridorPosition, is_position
 NUMBERS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
 ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
             "ninth", "tenth"]
-# The side each door or turn behavior goes to, in words, read from navplan.domain (doors: side
+# The side each door or turn behavior goes to, in words, read from navplan.core.domain (doors: side
 # 0 left, 1 right; turns: +1 a quarter turn to the left, -1 to the right, 0 straight on).
 SIDE = {**{b: ("left", "right")[s] for b, s in DOOR_SIDES.items()},
         **{b: {1: "left", -1: "right"}[t] for b, t in TURNS.items() if t}}

@@ -6,15 +6,15 @@ import hashlib
 import json
 from pathlib import Path
 
-from .cache import IdentityCache
-from .config import DEFAULT_DECODER
+from .core.cache import IdentityCache
+from .core.config import DEFAULT_DECODER
 from .data.batch import example_items, make_batch
 from .data.dataset import example_graph
 from .decode import DecodeSpec, Ensemble, Plan, decode
-from .devices import device_of
-from .files import write_atomic
+from .core.devices import device_of
+from .core.files import write_atomic
 from .metrics import goal_reached, score
-from .progress import steps_bar
+from .core.progress import steps_bar
 
 
 def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,
@@ -24,7 +24,7 @@ def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, bat
     decoded in batches sorted by length (less padding). ``mask_map(graph) -> graph``: the map
     the decoders walk in place of the one the model encodes (scripts/dense_maps.py: a mask
     that may enter doors the encoder never saw). ``progress``: a name for a progress bar on
-    standard error (navplan.progress: silent off a terminal), for commands that run minutes."""
+    standard error (navplan.core.progress: silent off a terminal), for commands that run minutes."""
     spec = DecodeSpec.of(spec)
     order = sorted(range(len(examples)), key=lambda i: len(examples[i].tokens))
     plans: list[Plan | None] = [None] * len(examples)

@@ -12,8 +12,8 @@ from typing import Sequence
 import numpy as np
 
 from .data.dataset import example_graph, parse_answer
-from .domain import BEHAVIOR_SET
-from .errors import NavplanError
+from .core.domain import BEHAVIOR_SET
+from .core.errors import NavplanError
 
 
 def edit_distance(a: Sequence[str], b: Sequence[str]) -> int:

@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .config import DECODERS, MASKED_ZANG, Config
+from .core.config import DECODERS, MASKED_ZANG, Config
 from .data.dataset import SPLIT_TITLES
 from .decode import DecodeSpec
-from .files import write_atomic
+from .core.files import write_atomic
 
 # ------------------------------------------------------------------ the paper's layout
 

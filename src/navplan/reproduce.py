@@ -15,7 +15,7 @@ Beam settings are tuned on dev only; the test splits are only ever evaluated. Ev
 cached under ``<runs>/eval-cache`` (navplan.evaluate.EvaluationCache: keyed by commit,
 checkpoint and examples; clean trees only), so a reproduction run again, or split over
 processes with ``--models``, decodes nothing twice. This module runs the reproduction and
-computes its figures; navplan.report renders them (table.md and the plots) and navplan.provenance
+computes its figures; navplan.report renders them (table.md and the plots) and navplan.core.provenance
 says what made them.
 """
 from __future__ import annotations
@@ -28,14 +28,14 @@ from pathlib import Path
 
 from .analysis import attention_statistics, plot_attention_classes, render_attention
 from .checkpoint import load_checkpoint, read_checkpoint
-from .config import BEAM, DECODERS, MODELS, Config
+from .core.config import BEAM, DECODERS, MODELS, Config
 from .data.dataset import SPLIT_TITLES, dataset_for
 from .decode import DecodeSpec, Ensemble
-from .errors import NavplanError
+from .core.errors import NavplanError
 from .evaluate import EvaluationCache, write_predictions
-from .files import write_atomic
+from .core.files import write_atomic
 from .metrics import paired_gap
-from .provenance import git_commit, recorded_manifest, torch_info, utc_now
+from .core.provenance import git_commit, recorded_manifest, torch_info, utc_now
 from .report import (COLUMNS, ENSEMBLE_DECODERS, TEST_SPLITS, heads_of, plot_bars, plot_curves,
                      render_table)
 from .train import log, train

@@ -14,8 +14,8 @@ from pathlib import Path
 
 from .data.names import name_index, node_places
 from .data.tokenize import shown as shown_token, tokenize
-from .domain import ACROSS, DOOR_ENTRIES
-from .errors import NavplanError
+from .core.domain import ACROSS, DOOR_ENTRIES
+from .core.errors import NavplanError
 from .maps.graph import Map
 from .maps.closures import Closures
 from .maps.building import Building

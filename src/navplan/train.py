@@ -21,20 +21,20 @@ import torch
 import torch.distributed as dist
 from torch import nn
 
-from .cache import IdentityCache
+from .core.cache import IdentityCache
 from .checkpoint import load_checkpoint, model_state, save_atomic
-from .config import Config
+from .core.config import Config
 from .data.batch import BatchItem, Vocabs, example_items, make_batch
 from .data.dataset import Dataset, Example, example_graph
 from .data.dense import densify_examples
 from .data.mix import CompleteFloors
 from .data.landmarks import add_landmarks
-from .devices import resolve_device, set_threads
-from .errors import NavplanError
-from .files import write_atomic
+from .core.devices import resolve_device, set_threads
+from .core.errors import NavplanError
+from .core.files import write_atomic
 from .model.factory import build_vocabs, new_model
 from .model.translator import GROWN_TABLES, Translator, grown_table, sampling_probability
-from .provenance import command_line, git_commit, utc_now
+from .core.provenance import command_line, git_commit, utc_now
 
 
 def log(msg: str) -> None:
@@ -188,7 +188,7 @@ def train(dataset: Dataset, config: Config, out_dir: str | Path, *, resume: bool
           max_steps: int | None = None, device: str | None = None,
           init_from: str | Path | None = None) -> Path:
     """Train and return the path of the best checkpoint (by dev M@0). ``device``: cpu, cuda or
-    auto (navplan.devices; default cpu); under torchrun on CUDA each rank takes the GPU of
+    auto (navplan.core.devices; default cpu); under torchrun on CUDA each rank takes the GPU of
     its LOCAL_RANK. Not part of the config: a run may resume on another device.
     ``init_from``: a trained checkpoint whose weights the new run starts from (fine-tuning,
     e.g. with complete floors mixed in: ``config`` may differ in what it trains on, not in

@@ -17,9 +17,9 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import NavplanError
-from ..files import read_bounded
-from ..paths import EXAMPLE_INSTRUCTIONS
+from ..core.errors import NavplanError
+from ..core.files import read_bounded
+from ..core.paths import EXAMPLE_INSTRUCTIONS
 
 
 @dataclass

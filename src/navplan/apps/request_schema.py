@@ -15,9 +15,9 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from ..alternatives import ALTERNATIVES as PLANS_LISTED, DEFAULT_ALTERNATIVES
-from ..config import ALPHAS, BEAM_WIDTHS, DECODERS, DEFAULT_DECODER, Range
+from ..core.config import ALPHAS, BEAM_WIDTHS, DECODERS, DEFAULT_DECODER, Range
 from ..data.tokenize import shown as shown_token
-from ..domain import BEHAVIORS, KINDS
+from ..core.domain import BEHAVIORS, KINDS
 from ..maps.closures import CLOSURE_HELP, MAX_CLOSURES, MAX_TOKEN_CHARS
 from ..maps.poses import pose_problem
 from ..request import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS

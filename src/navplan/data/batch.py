@@ -11,9 +11,9 @@ from typing import NamedTuple, Protocol, Sequence
 
 import torch
 
-from ..cache import IdentityCache
-from ..gcpause import gc_paused
-from ..domain import BEHAVIORS
+from ..core.cache import IdentityCache
+from ..core.gcpause import gc_paused
+from ..core.domain import BEHAVIORS
 from ..maps.graph import Map, map_node_aliases, node_parts
 from .dataset import Example, example_graph
 from .landmarks import landmark_key
@@ -126,7 +126,7 @@ class Batch:
 
 
 def map_encoding(m: Map, vocabs: Vocabs) -> "MapEncoding":
-    with gc_paused():    # a few lists a triplet, none of them garbage (see navplan.gcpause)
+    with gc_paused():    # a few lists a triplet, none of them garbage (see navplan.core.gcpause)
         return MapEncoding(m, vocabs)
 
 
@@ -204,7 +204,7 @@ def make_batch(items: Sequence[Item], vocabs: Vocabs, cache: IdentityCache | Non
                device=None) -> Batch:
     """``items``: :class:`BatchItem` (or :class:`Item`) each; the targets where every one has
     its ``behaviors``. ``cache``: each map's :class:`MapEncoding`, kept across batches by the
-    caller (one vocabulary per cache). ``device``: the model's (``navplan.devices.device_of``);
+    caller (one vocabulary per cache). ``device``: the model's (``navplan.core.devices.device_of``);
     the tensors are built on the CPU and moved there once, here."""
     cache = IdentityCache() if cache is None else cache
     B = len(items)

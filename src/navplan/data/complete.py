@@ -37,10 +37,10 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..domain import ENTER_RIGHT, TURN_LEFT
+from ..core.domain import ENTER_RIGHT, TURN_LEFT
 from ..maps.graph import Map, node_parts
 from ..maps.layoutdoc import layout_doc_from_map
-from ..errors import NavplanError
+from ..core.errors import NavplanError
 from .counting import (LayoutWalk, goal_count, goal_ordinal, mentions_end, ordinals, relative,
                        walk_layout)
 from .dataset import Example, example_graph

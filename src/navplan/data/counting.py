@@ -16,7 +16,7 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import ACROSS, DOOR_EXITS, DOOR_SIDES, FOLLOW, ROOM_KINDS
+from ..core.domain import ACROSS, DOOR_EXITS, DOOR_SIDES, FOLLOW, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
 from ..maps.layoutdoc import layout_doc_from_map
 from .dataset import example_graph

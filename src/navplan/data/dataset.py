@@ -15,9 +15,9 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
-from ..errors import NavplanError
-from ..files import write_atomic
+from ..core.domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
+from ..core.errors import NavplanError
+from ..core.files import write_atomic
 from ..maps.graph import Map, parse_graph_line
 from ..maps.layout import start_first as reorganize
 from .landmarks import add_landmarks
@@ -218,7 +218,7 @@ def cache_dir() -> Path:
 def dataset_for(config, data: str | os.PathLike | None = None, splits=SPLITS, *,
                 graphs: str | None = None, protocol: str | None = None, force: bool = False,
                 write_cache: bool = True, landmark_evidence: str | None = None) -> Dataset:
-    """The dataset a model of ``config`` (a :class:`~navplan.config.Config`: a run's, or a
+    """The dataset a model of ``config`` (a :class:`~navplan.core.config.Config`: a run's, or a
     checkpoint's ``model.config``) is trained and scored on: its graphs, protocol and
     ``start_first``. Every command that trains or scores a model loads its data here, so a
     coarse or start-first checkpoint is never scored on other graphs by accident.

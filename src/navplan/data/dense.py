@@ -18,7 +18,7 @@ A slot is the pair of positions ``C-1 nt <places> N`` / ``... S`` (one name, two
 headings); a door on the left of one heading is on the right of the other, and is entered with
 ``iol`` / ``ior`` and left with ``ool`` / ``oor`` as :func:`navplan.maps.layout.position_graph`
 writes real doors. The new rooms are named ``R-x1``, ``R-x2``, ... (kind "room", see
-:data:`navplan.domain.NODE_KINDS`); with ``rename`` the positions also list them among
+:data:`navplan.core.domain.NODE_KINDS`); with ``rename`` the positions also list them among
 their places, as a map drawn with every door would.
 """
 from __future__ import annotations
@@ -28,7 +28,7 @@ from collections import defaultdict
 from typing import Iterable, Sequence
 
 from .dataset import example_graph
-from ..domain import ENTER_LEFT, ENTER_RIGHT, HEADINGS, ROOM_KINDS, TURN_BEHAVIORS, node_kind
+from ..core.domain import ENTER_LEFT, ENTER_RIGHT, HEADINGS, ROOM_KINDS, TURN_BEHAVIORS, node_kind
 from ..maps.graph import Map, Triplet, natural_key
 from ..maps.layout import slot_of
 

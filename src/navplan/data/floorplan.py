@@ -17,7 +17,7 @@ import random
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..domain import HEADING_UNIT, NODE_KINDS, ROOM_KINDS
+from ..core.domain import HEADING_UNIT, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map
 from ..maps.layout import Corridor, Door, Junction, Layout
 from ..maps.layoutdoc import LayoutDoc, layout_map

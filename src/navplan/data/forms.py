@@ -54,7 +54,7 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Iterator
 
-from ..domain import ACROSS
+from ..core.domain import ACROSS
 from ..maps.graph import Map
 from .counting import LayoutWalk, walk_layout
 from .dataset import Example

@@ -9,7 +9,7 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, field
 
-from ..domain import ACROSS, DOOR_EXITS, HALL_BEHAVIORS, STRAIGHT, TURN_LEFT, TURNS
+from ..core.domain import ACROSS, DOOR_EXITS, HALL_BEHAVIORS, STRAIGHT, TURN_LEFT, TURNS
 from .counting import ORDINAL_WORDS, LayoutWalk, Stretch
 from .floorplan import Floor
 from .forms_floors import RoomNames, at_end, is_junction, opens

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import random
 
-from ..domain import BARE_KINDS, KIND_WORDS, node_kind
+from ..core.domain import BARE_KINDS, KIND_WORDS, node_kind
 from ..maps.graph import Map
 from ..maps.layoutdoc import LayoutDoc, layout_map
 from .counting import Stretch

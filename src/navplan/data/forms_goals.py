@@ -8,7 +8,7 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass
 
-from ..domain import DOOR_SIDES
+from ..core.domain import DOOR_SIDES
 from .counting import LayoutWalk, Stretch, doors_on, goal_count
 from .floorplan import Floor
 from .forms_clauses import SIDES, Say, cardinal_word, ordinal_word

@@ -30,7 +30,7 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Iterator
 
-from ..domain import DOOR_SIDES
+from ..core.domain import DOOR_SIDES
 from ..maps.graph import Map
 from ..maps.layout import Corridor, Junction, Layout
 from ..maps.position import is_position

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import NavplanError
+from ..core.errors import NavplanError
 
 
 def load_glove(source: str, words: list[str]) -> tuple[np.ndarray, np.ndarray]:

@@ -24,7 +24,7 @@ import math
 from collections import Counter, defaultdict
 from typing import Iterable, Sequence
 
-from ..domain import DOOR_ENTRIES, FOLLOW
+from ..core.domain import DOOR_ENTRIES, FOLLOW
 from ..maps.graph import Map, Triplet
 from ..maps.layout import slot_of
 from ..maps.rebuild import EVAL_SPLITS, TRAIN_POOL

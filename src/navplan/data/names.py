@@ -22,7 +22,7 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
+from ..core.domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map, Triplet, declared_kinds
 from ..maps.position import CorridorPosition
 from .landmarks import landmark_key

@@ -28,7 +28,7 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, ROOM_KINDS,
+from ..core.domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, ROOM_KINDS,
                       TURNS, node_kind)
 from .counting import ORDINAL_WORDS, ordinals, relative
 from .landmarks import landmark_words

@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..domain import ENTER_LEFT, ENTER_RIGHT, FOLLOW, TURN_BEHAVIORS
+from ..core.domain import ENTER_LEFT, ENTER_RIGHT, FOLLOW, TURN_BEHAVIORS
 from ..maps.graph import Map
 
 CAP = 4

@@ -3,7 +3,7 @@
 Callers use :func:`decode` with a :class:`DecodeSpec` (dispatch.py), for a model or an
 :class:`Ensemble` (ensemble.py). search.py is the one decode loop; greedy.py and beam.py its
 strategies, mask.py the map mask they are given as a constraint, plan.py what they return."""
-from ..config import DECODERS  # noqa: F401
+from ..core.config import DECODERS  # noqa: F401
 from .dispatch import DecodeSpec, decode, encode, nbest  # noqa: F401
 from .plan import Plan  # noqa: F401
 

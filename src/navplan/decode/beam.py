@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 import torch
 
-from ..config import DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_REQUIRE_ROOM
+from ..core.config import DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_REQUIRE_ROOM
 from ..data.batch import Batch
 from ..data.walk_counters import WalkCount
 from .ensemble import Ensemble

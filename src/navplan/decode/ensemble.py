@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import torch
 
-from ..cache import IdentityCache
+from ..core.cache import IdentityCache
 from ..data.location import sparse_weights_at, weights_at as location_weights
 from ..model.translator import Memory
 
@@ -56,7 +56,7 @@ class Ensemble:
         return len(self.models)
 
     def parameters(self):
-        """Every member's weights (navplan.devices.device_of reads where they are)."""
+        """Every member's weights (navplan.core.devices.device_of reads where they are)."""
         return itertools.chain.from_iterable(m.parameters() for m in self.models)
 
     @property

@@ -14,7 +14,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from ..data.names import goal_named
-from ..domain import DOOR_ENTRIES, FOLLOW
+from ..core.domain import DOOR_ENTRIES, FOLLOW
 from ..maps.graph import Map
 from .plan import Plan
 

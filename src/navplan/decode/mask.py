@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import torch
 
-from ..cache import MASK_ROWS_BYTES, IdentityCache, approx_bytes
-from ..domain import ROOM_KINDS, node_kind
+from ..core.cache import MASK_ROWS_BYTES, IdentityCache, approx_bytes
+from ..core.domain import ROOM_KINDS, node_kind
 from ..maps.graph import place_kind
 
 

@@ -9,7 +9,7 @@ candidate is read back by the model (its teacher-forced log-probability, as
 :mod:`navplan.decode.score` reads any plan) and weighed by the sketch (its cost, part by part);
 a conditional logit over those features picks one. Its weights are fitted on dev, the
 dataset's and the floors', by ``scripts/fit_rerank.py`` (cross-validated there), and ship with
-the package (:data:`navplan.paths.RERANK_WEIGHTS`).
+the package (:data:`navplan.core.paths.RERANK_WEIGHTS`).
 
 On a map without corridor positions (a graph map) there is nothing to count on: the answer
 is the most probable of the model's own candidates (its masked greedy plan and its beam's) that
@@ -24,9 +24,9 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..domain import ACROSS, DOOR_ENTRIES
-from ..errors import NavplanError
-from ..paths import RERANK_WEIGHTS
+from ..core.domain import ACROSS, DOOR_ENTRIES
+from ..core.errors import NavplanError
+from ..core.paths import RERANK_WEIGHTS
 from ..routes.score import PARTS, Fit
 from ..routes.search import RouteSearch, search_routes
 from .plan import Plan

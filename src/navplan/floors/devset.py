@@ -15,7 +15,7 @@ Each building is a layout map (docs/maps.md) and an instruction file next to it,
 
 :func:`load_floors` reads every instruction file of a directory (or one file) and checks each
 gold plan on its map: executable from the start, ending in exactly one room, and that room the
-``goal`` where one is given. Every problem is a :class:`~navplan.errors.NavplanError` naming the
+``goal`` where one is given. Every problem is a :class:`~navplan.core.errors.NavplanError` naming the
 file and the line. :func:`evaluate_floors` translates every instruction with a
 :class:`~navplan.api.Navigator` and :func:`score_floors` scores the plans: exact match (M@0),
 goal reached, M@1, F1 and ED, overall, per building and per kind.
@@ -28,8 +28,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NoReturn, Sequence
 
-from ..domain import BEHAVIOR_SET, ROOM_KINDS
-from ..errors import NavplanError
+from ..core.domain import BEHAVIOR_SET, ROOM_KINDS
+from ..core.errors import NavplanError
 from ..maps.graph import Map
 from ..maps.mapfile import load_doc
 from ..maps.yaml_loader import parse_text, read_text

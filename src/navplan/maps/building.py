@@ -6,7 +6,7 @@ to a named place.
 A link is entered through a door like a room, on every storey it serves, so it is a room node
 of each of those storeys' maps (the same id on each: every other node id is unique across the
 building). A plan across storeys is single-storey segments joined by *link steps*
-(:func:`navplan.domain.link_step`, ``lift:1``): a segment ends by entering the link on its
+(:func:`navplan.core.domain.link_step`, ``lift:1``): a segment ends by entering the link on its
 storey, the link step rides it to another level, and the next segment starts inside the link on
 that storey (its first step leaves it, as from a room).
 """
@@ -17,8 +17,8 @@ import itertools
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..domain import LINK_KINDS, link_step, parse_link_step
-from ..errors import NavplanError
+from ..core.domain import LINK_KINDS, link_step, parse_link_step
+from ..core.errors import NavplanError
 from .closures import parse_closures
 from .graph import Map, natural_key
 from .mapdoc import MapDoc

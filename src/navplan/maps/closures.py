@@ -17,7 +17,7 @@ Every closure is the set of the map's steps ``(node, behavior, node)`` it closes
 :meth:`Closures.closed_map` is the map without them, which the decoders' mask and the shortest
 route read (so every plan they make avoids the closures), and :meth:`Closures.crossed` says
 which closures a plan runs into. A token that names nothing on the map, or a slot outside its
-corridor, is a :class:`~navplan.errors.NavplanError` naming the token, never ignored.
+corridor, is a :class:`~navplan.core.errors.NavplanError` naming the token, never ignored.
 """
 from __future__ import annotations
 
@@ -25,8 +25,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import ACROSS, HALL_BEHAVIORS
-from ..errors import NavplanError
+from ..core.domain import ACROSS, HALL_BEHAVIORS
+from ..core.errors import NavplanError
 from .graph import Map, natural_key
 from .poses import Geometry, geometry_of
 

@@ -28,7 +28,7 @@ import copy
 import re
 from typing import Any
 
-from ..domain import LINK_KINDS
+from ..core.domain import LINK_KINDS
 from .building import Building, Link, Storey
 from .format_layout import check_layout
 from .mapdoc import MapDoc

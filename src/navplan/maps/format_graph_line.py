@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..domain import HEADINGS
-from ..errors import NavplanError
+from ..core.domain import HEADINGS
+from ..core.errors import NavplanError
 from .confusables import check_ids
 from .format_layout import check_layout_doc
 from .format_nodes_edges import check_graph

@@ -33,9 +33,9 @@ import re
 from collections import defaultdict, deque
 from typing import Any
 
-from ..domain import (HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS, TURN_BEHAVIORS,
+from ..core.domain import (HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS, TURN_BEHAVIORS,
                       node_kind)
-from ..progress import stage
+from ..core.progress import stage
 from .confusables import check_ids, lookalike_chars, skeleton
 from .frame import parse_frame
 from .graph import Map, natural_key, node_aliases, node_name, node_parts, unknown_names_message

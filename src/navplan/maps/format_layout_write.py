@@ -9,8 +9,8 @@ import json
 import re
 from collections import defaultdict
 
-from ..domain import HEADINGS
-from ..errors import NavplanError
+from ..core.domain import HEADINGS
+from ..core.errors import NavplanError
 from .frame import place_target
 from .graph import natural_key
 from .layout import SIDES, Junction, Layout, position_names, position_triplets

@@ -4,7 +4,7 @@
      "nodes": [{"id": "O-1", "kind": "office"}, {"id": "C-1", "kind": "corridor"}, ...],
      "edges": [{"from": "O-1", "behavior": "ool", "to": "C-1", "landmarks": ["window"]}, ...]}
 
-``kind`` is one of :data:`~navplan.domain.KINDS` (it may be left out where the id's prefix says
+``kind`` is one of :data:`~navplan.core.domain.KINDS` (it may be left out where the id's prefix says
 it: ``O-`` office, ``C-`` corridor, ...). ``landmarks`` is optional; landmarks become the
 triplet's attributes, as the parenthesised tokens of Zang et al.'s ``.graph`` lines do.
 
@@ -22,7 +22,7 @@ from typing import Any
 
 import yaml
 
-from ..domain import BEHAVIOR_SET, BEHAVIORS, KINDS, node_kind
+from ..core.domain import BEHAVIOR_SET, BEHAVIORS, KINDS, node_kind
 from .confusables import check_ids
 from .graph import Triplet, node_aliases, unknown_names_message
 from .mapdoc import MapDoc

@@ -39,8 +39,8 @@ import json
 import math
 from typing import Any, TypeGuard
 
-from ..domain import ROOM_KINDS
-from ..errors import NavplanError
+from ..core.domain import ROOM_KINDS
+from ..core.errors import NavplanError
 from . import confusables
 from .format_layout import check_layout_doc, parse_places
 from .format_route_server_plain import doc_from_plain_route_graph

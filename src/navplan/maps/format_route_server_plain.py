@@ -10,8 +10,8 @@ import math
 from pathlib import Path
 from typing import NoReturn
 
-from ..domain import NODE_KINDS, ROOM_KINDS, node_kind
-from ..errors import NavplanError
+from ..core.domain import NODE_KINDS, ROOM_KINDS, node_kind
+from ..core.errors import NavplanError
 from .format_layout import parse_layout_obj
 from .layout import position_names
 from .poses import _wrap

@@ -20,8 +20,8 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS
-from ..errors import NavplanError
+from ..core.domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS
+from ..core.errors import NavplanError
 from .position import NEXT_TO
 
 

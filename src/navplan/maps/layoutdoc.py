@@ -19,9 +19,9 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass, field
 
-from ..domain import (ACROSS, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS,
+from ..core.domain import (ACROSS, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS,
                       ROOM_KINDS, TURN_BEHAVIORS, node_kind)
-from ..errors import NavplanError
+from ..core.errors import NavplanError
 from .format_layout_write import layout_obj
 from .frame import Frame
 from .graph import Map, Triplet, natural_key

@@ -4,8 +4,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..domain import KINDS, node_kind
-from ..errors import NavplanError
+from ..core.domain import KINDS, node_kind
+from ..core.errors import NavplanError
 from .graph import Map, Triplet
 from .layoutdoc import LayoutDoc
 

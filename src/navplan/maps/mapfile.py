@@ -12,7 +12,7 @@ a layout has) is a *layout* map, :mod:`navplan.maps.format_layout`; one with ``n
 of every JSON and YAML file goes through the hardened loader, :mod:`navplan.maps.yaml_loader`.
 
 :func:`load_map` is strict: anything :func:`check_map` calls an *error* raises
-:class:`~navplan.errors.NavplanError`, naming the file, the line where it can be found and the
+:class:`~navplan.core.errors.NavplanError`, naming the file, the line where it can be found and the
 JSON path (``edges[3].behavior``). Warnings (ambiguous steps, isolated or unreachable nodes,
 nodes a model does not know) never stop a load. Every check reports into one
 :class:`~navplan.maps.problems.Problems` collector.
@@ -27,11 +27,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from ..domain import KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all__)
-from ..errors import NavplanError
-from ..files import write_atomic
-from ..gcpause import gc_paused
-from ..progress import stage, stages
+from ..core.domain import KINDS, NODE_KINDS  # noqa: F401  (KINDS, NODE_KINDS: __all__)
+from ..core.errors import NavplanError
+from ..core.files import write_atomic
+from ..core.gcpause import gc_paused
+from ..core.progress import stage, stages
 from .building import Building
 from .format_building import check_building, is_building_obj
 from .format_graph_line import check_graph_file, dump_graph_file
@@ -226,7 +226,7 @@ def save_map(m: Map | MapDoc, path: str | Path, fmt: str | None = None) -> None:
     path = Path(path)
     fmt = format_of(path, fmt)
     doc = m if isinstance(m, MapDoc) else MapDoc.from_map(m)
-    # atomic: a full disk leaves the file it would replace whole (navplan.files)
+    # atomic: a full disk leaves the file it would replace whole (navplan.core.files)
     write_atomic(path, dump_doc(doc, fmt))
 
 

@@ -34,8 +34,8 @@ from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from functools import cached_property
 
-from ..domain import HEADING_UNIT
-from ..errors import NavplanError
+from ..core.domain import HEADING_UNIT
+from ..core.errors import NavplanError
 from .frame import Frame, place_target
 from .graph import natural_key
 from .layout import Layout, position_names

@@ -12,7 +12,7 @@ import functools
 import re
 from dataclasses import dataclass
 
-from ..domain import BEHAVIOR_SET, HEADINGS
+from ..core.domain import BEHAVIOR_SET, HEADINGS
 
 NEXT_TO = "nt"      # the word between a position's corridor and its places
 MAX_NAME_CHARS = 200   # of a room, corridor or node id (a request's start node has as many)

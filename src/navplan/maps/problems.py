@@ -4,14 +4,14 @@ format_layout.py, frames and places in frame.py, .graph lines in format_graph_li
 Server graphs in format_route_server.py).
 
 A problem is an *error* (the map cannot be used: a load raises the first one as a
-:class:`~navplan.errors.NavplanError`) or a *warning* (it can, but something looks wrong).
+:class:`~navplan.core.errors.NavplanError`) or a *warning* (it can, but something looks wrong).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Literal
 
-from ..errors import NavplanError, printable, token_note
+from ..core.errors import NavplanError, printable, token_note
 
 
 SHOWN_PATH = 120   # characters of a JSON path a one-line problem repeats (names can be long)

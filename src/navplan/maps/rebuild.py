@@ -1,13 +1,13 @@
 """Which plans build which example's graph, when the original ``.graph`` files are absent.
 
-Two ways to rebuild a map from plans (``mode``, one of :data:`navplan.domain.GRAPH_MODES`):
+Two ways to rebuild a map from plans (``mode``, one of :data:`navplan.core.domain.GRAPH_MODES`):
 
 - ``coarse``: the union of the triplets the plans traverse (one node per corridor, ``cf`` a
   self-loop), :func:`navplan.maps.graph.rebuild_maps`;
 - ``layout``: corridor geometry reconstructed from the plans, as position-aware graphs,
   :mod:`navplan.maps.layout`.
 
-Two protocols (``protocol``, :data:`navplan.domain.PROTOCOLS`):
+Two protocols (``protocol``, :data:`navplan.core.domain.PROTOCOLS`):
 
 - ``all-plans``: one graph a map from the plans of every split (what earlier results used; a
   test example's own plan helps build its graph, so it is labelled as such);
@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from typing import Sequence
 
-from ..domain import ACROSS
+from ..core.domain import ACROSS
 from .graph import Map, natural_key, rebuild_maps
 from .layout import plan_runs, position_graph, reconstruct
 

@@ -16,8 +16,8 @@ from __future__ import annotations
 
 from collections import deque
 
-from ..domain import BEHAVIORS, KIND_WORDS, ROOM_KINDS
-from ..errors import NavplanError
+from ..core.domain import BEHAVIORS, KIND_WORDS, ROOM_KINDS
+from ..core.errors import NavplanError
 from .graph import Map, natural_key, place_kind
 from .poses import geometry_of
 

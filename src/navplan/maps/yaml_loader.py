@@ -20,8 +20,8 @@ from pathlib import Path
 
 import yaml
 
-from ..errors import NavplanError
-from ..files import read_bounded
+from ..core.errors import NavplanError
+from ..core.files import read_bounded
 from .position import MAX_NAME_CHARS
 
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
@@ -31,7 +31,7 @@ MAX_ALIAS_NODES = 10_000
 
 
 def read_text(path: Path) -> str:
-    """A map file's text: bounded in size (navplan.files), UTF-8; a file that cannot be read
+    """A map file's text: bounded in size (navplan.core.files), UTF-8; a file that cannot be read
     raises NavplanError naming it."""
     try:
         with open(path, "rb") as f:

@@ -9,7 +9,7 @@ import sys
 
 import torch
 
-from ..config import Config
+from ..core.config import Config
 from ..data.batch import Vocabs
 from ..data.dataset import Dataset, example_graph
 from ..data.glove import glove_words, load_glove

@@ -14,8 +14,8 @@ from torch import nn
 
 from .layers import Dropout, bf16_autocast
 
-from ..cache import IdentityCache
-from ..config import Config
+from ..core.cache import IdentityCache
+from ..core.config import Config
 from ..data.batch import Batch, Vocabs, name_codes
 from ..data.location import (NODE_READS_TRIPLETS, SparseWeights, node_weights,
                              gold_weights as gold_location_weights,

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from ..domain import ROOM_KINDS
+from ..core.domain import ROOM_KINDS
 from .clauses import (attach_sides, clause_numbers, describes_corridor, is_subject,
                       mark_negations, refers_back, walked_to)
 from .goal import goal_door

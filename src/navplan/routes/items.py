@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..domain import KIND_WORDS
+from ..core.domain import KIND_WORDS
 from .map_words import Mentions
 from .sketch import Anchor
 from .vocabulary import (BREAKS, CORRIDOR_NOUNS, DOOR_NOUNS, LAST_WORDS, OPEN_AREAS,

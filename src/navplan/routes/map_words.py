@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from ..data.landmarks import landmark_key
 from ..data.names import LETTER_KINDS, name_index
-from ..domain import KIND_WORDS, ROOM_KINDS
+from ..core.domain import KIND_WORDS, ROOM_KINDS
 from ..maps.graph import Map
 from .vocabulary import fold, join_apostrophes, noun_after
 from .walks import corridor_view

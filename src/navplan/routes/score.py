@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..domain import DOOR_ENTRIES, DOOR_EXITS, HALL_BEHAVIORS, TURNS
+from ..core.domain import DOOR_ENTRIES, DOOR_EXITS, HALL_BEHAVIORS, TURNS
 from .sketch import ACROSS_EXIT, Anchor, Sketch, TurnSpec
 from .walks import CorridorView, Run, Walk
 

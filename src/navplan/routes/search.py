@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..errors import NavplanError
+from ..core.errors import NavplanError
 from ..maps.graph import Map
 from ..maps.route import route_to
 from .reader import read_route

@@ -18,8 +18,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..domain import LINK_KINDS
-from ..errors import NavplanError
+from ..core.domain import LINK_KINDS
+from ..core.errors import NavplanError
 from ..maps.building import Building
 from .words import ORDINALS, UNITS
 

@@ -7,7 +7,7 @@ before any of this are :mod:`navplan.routes.words`'.
 """
 from __future__ import annotations
 
-from ..domain import ROOM_KINDS
+from ..core.domain import ROOM_KINDS
 from .words import COUNT_WORDS, Word
 
 BREAKS = frozenset(".,;:!?()-")              # clause boundaries

@@ -20,7 +20,7 @@ import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
 
-from ..domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS)
+from ..core.domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS)
 from ..maps.graph import Map
 from ..maps.position import CorridorPosition
 from ..data.landmarks import landmark_key

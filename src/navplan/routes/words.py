@@ -13,7 +13,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-from ..errors import NavplanError
+from ..core.errors import NavplanError
 
 from ..data.tokenize import ORDINAL_SUFFIXES, tokenize
 

@@ -11,7 +11,7 @@ import argparse
 import importlib
 import sys
 
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ... import __version__
 
 # One module per command family, named after the command it registers (cmd_translate:

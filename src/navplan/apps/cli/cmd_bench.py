@@ -13,9 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 
-from ...config import MODELS
-from ...files import write_atomic
-from ...provenance import command_line, git_commit, machine_info, utc_now
+from ...core.config import MODELS
+from ...core.files import write_atomic
+from ...core.provenance import command_line, git_commit, machine_info, utc_now
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
     writable_file
@@ -66,7 +66,7 @@ def _start(args):
     if args.json:   # before the minutes of timing, not after them
         writable_file(args.json, "--json")
     from ...bench import load_warning
-    from ...devices import set_threads
+    from ...core.devices import set_threads
     set_threads(args.threads)
     info = machine_info()
     print(f"machine: {info['cpu']}, {info['cores']} cores ({info['usable_cores']} usable), "
@@ -87,7 +87,7 @@ def _write_json(path, result) -> None:
 def run_train(args) -> int:
     from ...bench import bench_train, matmul_peak
     from ...data.dataset import dataset_for
-    from ...errors import NavplanError
+    from ...core.errors import NavplanError
     if args.steps < 1:
         raise NavplanError("--steps must be at least 1")
     configs = [config_from_args(args, model=name) for name in
@@ -155,9 +155,9 @@ def _run_profile(args, dataset, configs, info, warning) -> int:
 
 def run_translate(args) -> int:
     from ...bench import bench_translate
-    from ...config import Config
+    from ...core.config import Config
     from ...data.dataset import dataset_for
-    from ...errors import NavplanError
+    from ...core.errors import NavplanError
     from ...model.factory import build_vocabs, new_model
     info, warning = _start(args)
     ckpt = None

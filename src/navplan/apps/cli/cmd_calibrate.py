@@ -15,9 +15,9 @@ import shlex
 import sys
 from pathlib import Path
 
-from ...config import DECODERS, DEFAULT_DECODER, MASKED
-from ...errors import NavplanError
-from ...files import write_all_atomic
+from ...core.config import DECODERS, DEFAULT_DECODER, MASKED
+from ...core.errors import NavplanError
+from ...core.files import write_all_atomic
 from .common import add_data_arg, add_device_arg, threads_int, writable_file
 
 TEST_SPLITS = {"test": "Test-Repeated", "test_diff_maps": "Test-New"}
@@ -51,7 +51,7 @@ def run(args) -> int:
     from ...calibration import CANDIDATES, Calibration, fit, figures, picture
     from ...checkpoint import read_checkpoint, save_atomic
     from ...data.dataset import dataset_for
-    from ...provenance import git_commit
+    from ...core.provenance import git_commit
 
     model = Path(args.model) if args.model else default_model_path()
     out = Path(args.out)
@@ -107,7 +107,7 @@ def run(args) -> int:
                 "calibration": {k: v for k, v in cal.to_dict().items()
                                 if k not in ("knots_x", "knots_y")},
                 "splits": tables}
-        # both or neither, each atomic (navplan.files): a table without its figures misleads
+        # both or neither, each atomic (navplan.core.files): a table without its figures misleads
         write_all_atomic([(report.with_name(report.name + ".json"),
                            json.dumps(info, indent=1) + "\n"),
                           (report.with_name(report.name + ".md"), markdown(info))])

@@ -9,7 +9,7 @@ from typing import Sequence
 from collections import Counter, defaultdict
 
 from ...data.dataset import SPLIT_TITLES, load_dataset
-from ...domain import TURN_BEHAVIORS
+from ...core.domain import TURN_BEHAVIORS
 from ...maps.layout import reconstruct
 from .common import add_data_arg
 

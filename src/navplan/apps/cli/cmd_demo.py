@@ -7,7 +7,7 @@ from pathlib import Path
 from ...api import Navigator
 from ...floors import load_floors
 from ...maps.mapfile import load_map
-from ...paths import EXAMPLE_FLOOR, EXAMPLE_GOLD
+from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_GOLD
 from ..draw.show import draw_attention, draw_map, path_edges, write_attention_data
 from ..instructions import read_examples
 from .cmd_translate import format_result

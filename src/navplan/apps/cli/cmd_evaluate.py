@@ -25,11 +25,11 @@ import json
 import sys
 from pathlib import Path
 
-from ...config import DECODERS, DEFAULT_DECODER, MASKED
+from ...core.config import DECODERS, DEFAULT_DECODER, MASKED
 from ...data.dataset import SPLITS, parse_answer, read_lines
-from ...errors import NavplanError
-from ...files import write_atomic
-from ...provenance import git_commit, repo_path, utc_now
+from ...core.errors import NavplanError
+from ...core.files import write_atomic
+from ...core.provenance import git_commit, repo_path, utc_now
 from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
                      beam_settings, writable_dir)
 
@@ -107,7 +107,7 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     from ...checkpoint import decode_settings, load_checkpoint
     from ...data.dataset import dataset_for
     from ...decode import DecodeSpec
-    from ...devices import resolve_device
+    from ...core.devices import resolve_device
     from ...evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
@@ -186,7 +186,7 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
           f"instructions; model {nav.path}, decoder {decoder}{f' ({shown})' if shown else ''}")
     print(format_scores(result))
     if results:
-        write_atomic(results, json.dumps(out, indent=2) + "\n")   # navplan.files: atomic
+        write_atomic(results, json.dumps(out, indent=2) + "\n")   # navplan.core.files: atomic
         print(f"results: {results}")
     return 0
 

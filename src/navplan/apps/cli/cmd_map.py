@@ -7,14 +7,14 @@ import sys
 from pathlib import Path
 
 from ...data.dataset import SPLITS, find_data_dir, load_split
-from ...errors import NavplanError
-from ...files import write_atomic
+from ...core.errors import NavplanError
+from ...core.files import write_atomic
 from ...maps.graph import natural_key
 from ...maps.layout import reconstruct
 from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
 from ...maps.format_route_server import check_route_graph, storey_route_graphs
 from ...maps.layoutdoc import layout_doc_from_layout
-from ...paths import BUNDLED_MODEL
+from ...core.paths import BUNDLED_MODEL
 from .common import writable_file
 
 

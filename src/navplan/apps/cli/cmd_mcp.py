@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import importlib.util
 
-from ...errors import NavplanError
-from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
+from ...core.errors import NavplanError
+from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
 from .common import add_device_arg, threads_int
 from .cmd_serve import parse_map_args
 

@@ -5,7 +5,7 @@ import argparse
 import shlex
 import sys
 
-from ...config import DECODERS, MODELS
+from ...core.config import DECODERS, MODELS
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, positive_int, seed_int, writable_dir
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ..ros.parameters import PARAMETERS, NodeParameter
 from .common import add_beam_args, beam_settings, range_int, threads_int
 

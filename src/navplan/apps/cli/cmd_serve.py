@@ -5,9 +5,9 @@ import socket
 import sys
 
 from ...api import Navigator
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ...maps.mapfile import load_building, load_map
-from ...paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
+from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
 from ..http.lane_worker import LARGE_TIMEOUT_S   # no fastapi nor uvicorn there: cheap
 
 from .common import (add_bundled_model_arg, add_device_arg, body_bytes_int, host_names_arg,

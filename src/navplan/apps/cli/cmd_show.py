@@ -6,8 +6,8 @@ from __future__ import annotations
 import sys
 
 from ...api import Navigator, instruction_tokens
-from ...config import DECODERS, DEFAULT_DECODER
-from ...errors import NavplanError
+from ...core.config import DECODERS, DEFAULT_DECODER
+from ...core.errors import NavplanError
 from ...maps.building import Building, building_closures
 from ...maps.closures import parse_closures
 from ...maps.mapfile import load_building

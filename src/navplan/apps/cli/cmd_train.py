@@ -10,9 +10,9 @@ from .common import add_data_arg, add_dataclass_args, add_device_arg, positive_i
 
 
 def add_config_args(p, exclude=()) -> None:
-    """--config and one flag per Config field (navplan.config.Config, its help text and range),
+    """--config and one flag per Config field (navplan.core.config.Config, its help text and range),
     less the ``exclude``d fields a command sets itself."""
-    from ...config import CONFIG_GROUPS, Config
+    from ...core.config import CONFIG_GROUPS, Config
     p.add_argument("--config", metavar="JSON",
                    help="a JSON file of Config fields, flat or by group ({\"network\": "
                         "{\"hidden\": 64}}); each flag below overrides it and the paper's value")
@@ -24,7 +24,7 @@ def add_config_args(p, exclude=()) -> None:
 
 def given_config(args, **fixed) -> dict:
     """The Config fields this command line sets: --config file, then flags (None: not given)."""
-    from ...config import Config
+    from ...core.config import Config
     d = Config.read_file(args.config) if getattr(args, "config", None) else {}
     d.update({f.name: v for f in dataclasses.fields(Config)
               if (v := getattr(args, f.name, None)) is not None})
@@ -33,10 +33,10 @@ def given_config(args, **fixed) -> dict:
 
 
 def config_from_args(args, **fixed):
-    """Config from defaults, --config and flags, validated once by Config (navplan.config);
+    """Config from defaults, --config and flags, validated once by Config (navplan.core.config);
     an error names the flag or the config file the bad value came from."""
-    from ...config import Config, flag_of
-    from ...errors import NavplanError
+    from ...core.config import Config, flag_of
+    from ...core.errors import NavplanError
     d = given_config(args, **fixed)
     try:
         config = Config.from_dict(d)
@@ -91,7 +91,7 @@ RESUMABLE = ("epochs", "patience", "threads")
 
 def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
     """Refuse to overwrite a run without --force, and to resume one with flags it contradicts."""
-    from ...errors import NavplanError
+    from ...core.errors import NavplanError
     held = [f for f in RUN_FILES if (out / f).exists()]
     if resume and force:
         raise NavplanError("--resume and --force contradict each other: --resume continues "
@@ -120,9 +120,9 @@ def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
 
 
 def run(args) -> int:
-    from ...errors import NavplanError
+    from ...core.errors import NavplanError
     config = config_from_args(args)
-    from ...devices import resolve_device
+    from ...core.devices import resolve_device
     resolve_device(args.device)   # a missing GPU is said before the data is read
     out = Path(args.out or f"runs/{config.model}-s{config.seed}")
     main_rank = os.environ.get("RANK", "0") == "0"  # under torchrun only rank 0 reports

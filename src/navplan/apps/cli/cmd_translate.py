@@ -8,13 +8,13 @@ import sys
 from pathlib import Path
 
 from ...api import DEFAULT_ALTERNATIVES, Navigator, instruction_tokens, plan_json
-from ...config import DECODERS, DEFAULT_DECODER
+from ...core.config import DECODERS, DEFAULT_DECODER
 from ...data.tokenize import shown
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ...maps.closures import parse_closures
 from ...maps.building import Building, building_closures
 from ...maps.mapfile import load_building
-from ...progress import stage, stages
+from ...core.progress import stage, stages
 from ..instructions import read_instruction_file
 from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
                      alternatives_int, beam_settings, check_start_args, threads_int,

@@ -10,8 +10,8 @@ import tempfile
 import threading
 from pathlib import Path
 
-from ...config import GRAPH_MODES, PROTOCOLS, THREADS, Range, flag_of
-from ...errors import NavplanError
+from ...core.config import GRAPH_MODES, PROTOCOLS, THREADS, Range, flag_of
+from ...core.errors import NavplanError
 from ...maps.closures import CLOSURE_HELP
 
 
@@ -21,8 +21,8 @@ def add_data_arg(p: argparse.ArgumentParser) -> None:
 
 
 def add_device_arg(p: argparse.ArgumentParser) -> None:
-    """--device for the commands that run a model (navplan.devices)."""
-    from ...devices import DEFAULT_DEVICE, DEVICES    # torch: only for a command that runs a model
+    """--device for the commands that run a model (navplan.core.devices)."""
+    from ...core.devices import DEFAULT_DEVICE, DEVICES    # torch: only for a command that runs a model
     p.add_argument("--device", choices=DEVICES, default=DEFAULT_DEVICE,
                    help=f"where the model runs: cpu, cuda, or auto (CUDA when present); "
                         f"default {DEFAULT_DEVICE}")

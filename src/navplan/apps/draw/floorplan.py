@@ -13,8 +13,8 @@ import textwrap
 from collections import defaultdict
 from pathlib import Path
 
-from ...files import write_atomic
-from ...domain import FOLLOW, HEADING_UNIT as UNIT, ROOM_KINDS
+from ...core.files import write_atomic
+from ...core.domain import FOLLOW, HEADING_UNIT as UNIT, ROOM_KINDS
 from ...maps.poses import Geometry, geometry_of
 from ...maps.poses import place_corridors
 
@@ -469,7 +469,7 @@ def save_figure(fig, out_path) -> Path:
     import matplotlib.pyplot as plt   # matplotlib only where a picture is drawn (the page reads this module for its layout)
     fig.tight_layout(pad=0.4)      # a thin margin; the size stays the figure's
     out_path = Path(out_path)
-    try:   # atomic (navplan.files): a full disk leaves no half-drawn picture
+    try:   # atomic (navplan.core.files): a full disk leaves no half-drawn picture
         return write_atomic(out_path, lambda f: fig.savefig(f, format=out_path.suffix[1:] or
                                                             "png"))
     finally:

@@ -19,16 +19,16 @@ from pathlib import Path
 import numpy as np
 
 from ...api import as_map
-from ...config import DEFAULT_DECODER
-from ...domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
-from ...errors import NavplanError
-from ...files import staged_folder, write_atomic
+from ...core.config import DEFAULT_DECODER
+from ...core.domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
+from ...core.errors import NavplanError
+from ...core.files import staged_folder, write_atomic
 from ...maps.building import building_closures
 from ...maps.closures import Closures, parse_closures
 from ...maps.graph import natural_key
 from ...maps.position import is_position
 from . import floorplan
-from ...progress import steps_bar
+from ...core.progress import steps_bar
 from .floorplan import (CLOSED_COLOR, CLOSED_MARK, GOLD_COLOR, PRED_COLOR, draw_floorplan,
                         layout_of_map, save_figure)
 

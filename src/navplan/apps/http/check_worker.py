@@ -15,7 +15,7 @@ import signal
 import traceback
 from types import SimpleNamespace
 
-from ...errors import CheckBudgetExceeded
+from ...core.errors import CheckBudgetExceeded
 from .worker import WorkerProcess
 
 CHECK_BUDGET_S = 60.0           # one check, upload to answer (a 5,000-room floor: ~15 s)

@@ -19,7 +19,7 @@ import asyncio
 import signal
 import traceback
 
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from .worker import WorkerProcess
 
 LARGE_TIMEOUT_S = 60.0   # one request's budget in the lane, from when the lane takes it up

@@ -28,7 +28,7 @@ Errors, each a JSON body ``{"detail": "<one line>"}`` (422s from validation add 
 all (not JSON, empty, nested past the parser) -> 400; an unknown registered map name -> 404; a body over
 ``max_body`` bytes -> 413; a body not all in within ``body_timeout_s`` -> 408 (and a Host
 header that is not one of ``allowed_hosts`` -> 400); a body that breaks the schema, or a
-:class:`~navplan.errors.NavplanError` (unknown start node, an instruction with no word the
+:class:`~navplan.core.errors.NavplanError` (unknown start node, an instruction with no word the
 model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422
 (types are strict: no "yes" for true); a request in flight when the server is told to stop
 (SIGTERM, SIGINT) -> 503, so that the server stops at once instead of waiting on it; a request
@@ -56,7 +56,7 @@ from fastapi_offline import FastAPIOffline
 from ... import __version__
 from ...api import (DEFAULT_ALTERNATIVES, as_map_or_building, instruction_tokens, plan_json,
                     route)
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ...maps.building import Building
 from ...maps.mapfile import building_from_obj
 from ..request_models import request_model

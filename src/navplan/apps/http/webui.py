@@ -15,7 +15,7 @@
                                closures are drawn (navplan.apps.draw.floorplan.closure_shapes):
                                crosses, hatched corridor stretches, closed nodes of a graph map
     GET  /examples             the bundled example instructions (examples/instructions.txt)
-    GET  /behaviors            what each behavior means, in words (navplan.domain): the page
+    GET  /behaviors            what each behavior means, in words (navplan.core.domain): the page
                                says it beside each step
 
 The page is plain HTML, CSS and JavaScript shipped as package data: no build step, nothing
@@ -41,15 +41,15 @@ from fastapi.staticfiles import StaticFiles
 
 # PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
 # (labelled circles)
-from ...domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
-from ...errors import CheckBudgetExceeded, NavplanError
+from ...core.domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
+from ...core.errors import CheckBudgetExceeded, NavplanError
 from ...maps.graph import place_kind
 from ...maps.building import Building, building_closures
 from ...maps.closures import parse_closures
 from ...maps.mapfile import building_from_obj, check_text, format_of
 from ...maps.yaml_loader import parse_text
 from ...maps.problems import Problem, errors_of
-from ...paths import EXAMPLE_MAP_NAME, WEB_DIR
+from ...core.paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
 from ..draw.floorplan import SLOT, Plan, closure_shapes, layout_of_map
 from ..draw.show import storey_closures

@@ -34,10 +34,10 @@ from ...across_storeys import plan_answer
 from ...api import (DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types,
                     as_map_or_building, plan_json)
 from ...answer import ROUTE_DECODER
-from ...config import DEFAULT_DECODER
+from ...core.config import DEFAULT_DECODER
 from ...describe import plan_in_words
-from ...domain import BEHAVIORS, LINK_KINDS
-from ...errors import NavplanError
+from ...core.domain import BEHAVIORS, LINK_KINDS
+from ...core.errors import NavplanError
 from ...maps.building import Building
 from ...maps.graph import natural_key, node_name
 from ...maps.mapfile import FORMATS, check_text

@@ -10,7 +10,7 @@ from std_msgs.msg import ColorRGBA
 from geometry_msgs.msg import Point
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ...domain import node_kind
+from ...core.domain import node_kind
 from ..draw import coords
 from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
 

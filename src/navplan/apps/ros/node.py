@@ -95,9 +95,9 @@ from visualization_msgs.msg import MarkerArray
 
 from ...api import MAX_ALTERNATIVES, Navigator, as_map_or_building, plan_json, route
 from ...data.tokenize import shown as shown_token
-from ...config import BEAM
+from ...core.config import BEAM
 from ...decode.dispatch import BEAM_SETTINGS
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ...maps.building import Building
 from .parameters import PARAMETERS, NodeParameter, beam_parameters, closed_tokens
 from .markers import node_xy  # noqa: F401  (imported from here: the markers' coordinates)

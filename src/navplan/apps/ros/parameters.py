@@ -16,15 +16,15 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 from ...alternatives import ALTERNATIVES, DEFAULT_ALTERNATIVES
-from ...config import DECODERS, DEFAULT_DECODER, option, value_problem
+from ...core.config import DECODERS, DEFAULT_DECODER, option, value_problem
 from ...decode.dispatch import BEAM_SETTINGS, DecodeSpec
-from ...devices import DEFAULT_DEVICE, DEVICES
+from ...core.devices import DEFAULT_DEVICE, DEVICES
 from ...maps.closures import CLOSURE_HELP
 
 
 def parameter(default, help: str, *, read_only: bool = False, metavar: str | None = None,
               default_text: str | None = None, **option_args):
-    """A field of :class:`NodeParameters`: :func:`navplan.config.option`'s field (``help``,
+    """A field of :class:`NodeParameters`: :func:`navplan.core.config.option`'s field (``help``,
     ``choices``, ``range``) and what a ROS parameter adds: ``read_only`` (read once at start:
     the model, the map), the flag's ``metavar`` and ``default_text``, how the help says the
     default where not as it is."""

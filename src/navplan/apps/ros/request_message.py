@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...api import DEFAULT_ALTERNATIVES, MAX_CHARS
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ..request_schema import MESSAGE, field_problem, start_problem, unknown_keys
 
 # characters; longer messages are refused before parsing: an instruction's own limit and room

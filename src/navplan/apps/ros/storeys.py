@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from types import SimpleNamespace
 
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ...maps.building import Building, building_closures
 from ...maps.closures import parse_closures
 from ...maps.poses import check_plan_poses, geometry_of, locate

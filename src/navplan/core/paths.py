@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parent
+PACKAGE = Path(__file__).resolve().parent.parent     # src/navplan (this file is in core/)
 BUNDLED_MODEL = PACKAGE / "bundled" / "multihead.pt"      # the model a command uses by default
 # the routes decoder's weights, fitted on dev for the bundled model (scripts/fit_rerank.py)
 RERANK_WEIGHTS = PACKAGE / "bundled" / "rerank.json"

@@ -57,7 +57,7 @@ def repo_path(path) -> str:
     on: relative to the repository where it lies inside it; a run directory elsewhere (another
     checkout's) from its ``runs/`` on; one beside the repository (the dataset in
     ``../shared/zang2018``) as ``../...``; else as given."""
-    root = _HERE.parents[1]                      # src/navplan -> the repository
+    root = _HERE.parents[2]                      # src/navplan/core -> the repository
     p = Path(path)
     if not p.is_absolute():
         p = Path.cwd() / p
