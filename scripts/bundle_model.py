@@ -57,7 +57,7 @@ def main() -> int:
     results = json.loads(Path(args.results).read_text())
     figures = results["figures"][run_name]
     chosen = figures["beam_settings"]
-    # the settings its beam rows were decoded with (navplan.checkpoint.decode_settings reads them)
+    # the settings its beam rows were decoded with (navplan.translate.checkpoint.decode_settings reads them)
     small["decoding"] = {k: chosen[k] for k in ("beam", "alpha", "require_room")}
     small["decoding_source"] = (f"{args.results}: figures.{run_name}.beam_settings, chosen on "
                                 f"dev M@0 ({chosen['dev_M@0']:.2f}) by `navplan reproduce` at "

@@ -75,7 +75,7 @@ def run(items: list[str], epochs: int, threads: int) -> int:
 def landmark_summaries(runs: dict) -> dict:
     """{"NAME seed S": summary} of the runs whose data carried rebuilt landmarks (the summary
     sits in each checkpoint's manifest)."""
-    from navplan.checkpoint import read_checkpoint   # torch: only when a table is made
+    from navplan.translate.checkpoint import read_checkpoint   # torch: only when a table is made
     out = {}
     for name, seed in runs:
         best = RUNS / f"{name}-s{seed}" / "best.pt"

@@ -24,7 +24,7 @@ import sys
 
 import torch
 
-from navplan.checkpoint import load_checkpoint
+from navplan.translate.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.dense import densify
 from navplan.core.cache import IdentityCache

@@ -20,7 +20,7 @@ import time
 
 import torch
 from navplan.api import default_model_path
-from navplan.checkpoint import load_checkpoint
+from navplan.translate.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.names import renamed_example, name_index
 from navplan.core.domain import KIND_WORDS

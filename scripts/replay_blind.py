@@ -37,7 +37,7 @@ from fit_rerank import collect, answer
 from navplan.api import Navigator
 from navplan.decode.rerank import FEATURES, RerankWeights
 from navplan.floors.devset import load_floors
-from navplan.request import instruction_tokens
+from navplan.translate.request import instruction_tokens
 floors = sys.argv[1]
 nav = Navigator.load(None, threads=1)
 items = [{"id": it.id, "tokens": instruction_tokens(it.instruction), "map": fl.map,

@@ -15,7 +15,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from navplan.checkpoint import load_checkpoint
+from navplan.translate.checkpoint import load_checkpoint
 from navplan.data.batch import example_items
 from navplan.data.dataset import dataset_for
 from navplan.floors.devset import DEFAULT_FLOORS, load_floors

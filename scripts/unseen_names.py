@@ -89,7 +89,7 @@ def main(argv=None) -> int:
 
     import torch
     from navplan.api import default_model_path
-    from navplan.checkpoint import load_checkpoint
+    from navplan.translate.checkpoint import load_checkpoint
     from navplan.data.dataset import dataset_for, example_graph
     from navplan.data.names import renamed_example
     from navplan.evaluate import evaluate_examples

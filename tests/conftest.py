@@ -196,7 +196,7 @@ WORDS = ("go out of the office and turn left right walk down corridor enter room
 
 def tiny_checkpoint(path: Path, model: str = "multihead", seed: int = 0) -> Path:
     """A random-weight checkpoint whose vocabulary knows the example map (fast; no GloVe)."""
-    from navplan.checkpoint import model_state, save_atomic
+    from navplan.translate.checkpoint import model_state, save_atomic
     from navplan.core.config import Config
     from navplan.data.batch import Vocabs
     from navplan.maps.mapfile import load_map

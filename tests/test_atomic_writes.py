@@ -193,7 +193,7 @@ def failing_disk(monkeypatch):
 @pytest.mark.parametrize("writer", ["checkpoint", "predictions", "map", "cache entry"])
 def test_every_writer_keeps_the_old_file_on_a_full_disk(tmp_path, monkeypatch, writer):
     import torch
-    from navplan.checkpoint import save_atomic
+    from navplan.translate.checkpoint import save_atomic
     from navplan.decode import Plan
     from navplan.evaluate import write_predictions
     from navplan.maps.mapfile import load_map, save_map

@@ -1,4 +1,4 @@
-"""What ``confidence`` means (navplan.calibration): the fitting on synthetic samples whose
+"""What ``confidence`` means (navplan.translate.calibration): the fitting on synthetic samples whose
 right answer is known, the record in a checkpoint, the answers that read it, and
 `navplan calibrate` end to end on a tiny dataset."""
 from __future__ import annotations
@@ -10,7 +10,7 @@ import random
 import pytest
 
 from navplan.api import MAX_ALTERNATIVES, Navigator
-from navplan.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
+from navplan.translate.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
                                  fit, fit_isotonic, fit_temperature, reliability, shares)
 from navplan.core.errors import NavplanError
 
@@ -148,8 +148,8 @@ def test_listed_probabilities_never_add_past_one():
     and clarify is still asked on the calibrated chances."""
     from types import SimpleNamespace
 
-    from navplan.alternatives import weigh
-    from navplan.calibration import Calibration
+    from navplan.translate.alternatives import weigh
+    from navplan.translate.calibration import Calibration
     from navplan.maps.mapfile import load_map
     from navplan.core.paths import EXAMPLE_FLOOR
     m = load_map(EXAMPLE_FLOOR)

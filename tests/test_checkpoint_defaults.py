@@ -242,7 +242,7 @@ def test_bundled_model_beam_defaults_give_the_committed_beam_plans(bundled_on_te
     assert [" ".join(r.behaviors) for r in results] == [committed[e.index] for e in exs]
     # "beam" means the card's settings, not the generic ones (for this model the two may give
     # the same plans on these examples, so the settings themselves are compared)
-    from navplan.checkpoint import decode_settings
+    from navplan.translate.checkpoint import decode_settings
     spec = nav.decode_spec("beam")
     assert {k: getattr(spec, k) for k in ("beam", "alpha", "require_room")} == \
         decode_settings(nav.ckpt)
@@ -262,7 +262,7 @@ def test_translate_cli_beam_without_flags_gives_the_committed_plans(bundled_on_t
 
 def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
     results = json.loads((BUNDLED_FROM / "results.json").read_text())
-    from navplan.checkpoint import decode_settings, read_checkpoint
+    from navplan.translate.checkpoint import decode_settings, read_checkpoint
     from navplan.api import BUNDLED_MODEL
     ckpt = read_checkpoint(BUNDLED_MODEL)
     chosen = results["figures"][f"multihead-s{ckpt['config']['seed']}"]["beam_settings"]

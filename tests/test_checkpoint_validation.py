@@ -132,7 +132,7 @@ def test_config_is_grouped_by_concept_and_old_flat_configs_still_load(tmp_path):
     groups and from the flat dict every checkpoint records (the bundled one included)."""
     import dataclasses
     import json
-    from navplan.checkpoint import load_checkpoint
+    from navplan.translate.checkpoint import load_checkpoint
     from navplan.core.config import CONFIG_GROUPS, Config
     from navplan.core.paths import BUNDLED_MODEL
     assert {f.metadata["group"] for f in dataclasses.fields(Config)} == set(CONFIG_GROUPS)

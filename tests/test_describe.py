@@ -1,10 +1,10 @@
-"""The plan in words (navplan.describe): what a person reads to check a plan."""
+"""The plan in words (navplan.translate.describe): what a person reads to check a plan."""
 from __future__ import annotations
 
 import pytest
 
 from conftest import EXAMPLES
-from navplan.describe import describe_plan, plan_in_words
+from navplan.translate.describe import describe_plan, plan_in_words
 
 
 @pytest.fixture(scope="module")

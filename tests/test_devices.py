@@ -102,7 +102,7 @@ def train_cli(tmp_path, monkeypatch):
 
 
 def test_train_on_cpu_and_auto(train_cli, tmp_path):
-    from navplan.checkpoint import load_checkpoint
+    from navplan.translate.checkpoint import load_checkpoint
     weights = {}
     for device in ("cpu", "auto"):
         out = tmp_path / device

@@ -162,7 +162,7 @@ def test_zang_decoder_learns_the_tiny_set(glove, tmp_path):
     ds = tiny_dataset()
     cfg = tiny_config(glove, decoder="zang", epochs=60, lr=2e-2, patience=0)
     best = train(ds, cfg, tmp_path / "run", progress=False)
-    from navplan.checkpoint import load_checkpoint
+    from navplan.translate.checkpoint import load_checkpoint
     model = load_checkpoint(best)[0]
     plans = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False), masked=False)
     gold = [ex.behaviors for ex in ds.examples["train"]]

@@ -271,7 +271,7 @@ def test_the_problems_of_the_maps_we_ship_are_the_recorded_ones(tmp_path, monkey
     (tests/data/map-problems.json, recorded with the earlier code): the same problems, lines
     and triplets."""
     import hashlib
-    from navplan.checkpoint import read_checkpoint
+    from navplan.translate.checkpoint import read_checkpoint
     from navplan.data.batch import Vocabs
     from navplan.maps.big import big_layout_yaml
     from navplan.core.paths import BUNDLED_MODEL

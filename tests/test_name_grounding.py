@@ -223,7 +223,7 @@ def test_an_unk_room_is_said_on_an_answer_only_where_it_matters(tmp_path):
     said = [w for w in nav.translate("go out of the office and turn left", m, "O-1",
                                      decoder="masked").warnings if "O-99" in w]
     assert said == []       # 6 steps at most (max_decode_len): O-99 is 8 away
-    from navplan.request import UNKNOWN_NAMES, unknown_names_warning
+    from navplan.translate.request import UNKNOWN_NAMES, unknown_names_warning
     named = nav.translate("go out of the office and turn left to office 99", m, "O-1",
                           decoder="masked")
     assert [w for w in named.warnings if "O-99" in w] == [

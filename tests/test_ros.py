@@ -347,7 +347,7 @@ def test_beam_parameters_default_to_the_checkpoints_and_steer_the_beam(at_start,
     node, client = at_start
     P = Parameter
     # the bundled model's dev-chosen settings (its checkpoint's ``decoding``)
-    from navplan.checkpoint import decode_settings
+    from navplan.translate.checkpoint import decode_settings
     chosen = decode_settings(api.ckpt)
     assert [node.get_parameter(n).value for n in ("beam", "alpha", "require_room")] == \
         [chosen["beam"], chosen["alpha"], chosen["require_room"]]

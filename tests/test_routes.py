@@ -260,7 +260,7 @@ def test_on_a_graph_map_a_runaway_walk_is_not_the_plan():
 
 def test_a_plan_that_enters_no_room_is_flagged_not_to_act_on():
     from types import SimpleNamespace
-    from navplan.request import plan_warnings
+    from navplan.translate.request import plan_warnings
     p = SimpleNamespace(known_words=frozenset({"go", "office", "enter", "door"}),
                         tokens=["go", "out", "and", "enter", "the", "door"], start="O-1")
     walk = SimpleNamespace(executable=True, end_nodes={"C-0"})

@@ -398,7 +398,7 @@ def test_a_maps_walks_and_node_aliases_are_made_once():
     enumerate_walks); a map's node aliases are made once per vocabulary."""
     from navplan.maps.graph import declared_kinds, map_node_aliases, node_aliases
     from navplan.core.paths import EXAMPLES
-    from navplan.request import as_map
+    from navplan.translate.request import as_map
     from navplan.routes.walks import corridor_view, enumerate_walks, walks_from
     m = as_map(str(EXAMPLES / "floor.json"))
     view = corridor_view(m)

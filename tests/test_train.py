@@ -9,7 +9,7 @@ import pytest
 import torch
 
 import navplan.train as train_mod
-from navplan.checkpoint import load_checkpoint, save_atomic
+from navplan.translate.checkpoint import load_checkpoint, save_atomic
 from navplan.core.errors import NavplanError
 from navplan.evaluate import evaluate_examples
 from navplan.train import bucketed_batches, train

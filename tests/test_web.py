@@ -260,7 +260,7 @@ def walking_checkpoint(path: Path) -> Path:
     behaviors: something to step through, not a single step."""
     import torch
 
-    from navplan.checkpoint import load_checkpoint, model_state, save_atomic
+    from navplan.translate.checkpoint import load_checkpoint, model_state, save_atomic
     net, ckpt = load_checkpoint(tiny_checkpoint(path))
     behaviors = net.vocabs.behaviors
     eos = list(getattr(behaviors, "itos", behaviors)).index("<eos>")

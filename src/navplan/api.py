@@ -35,16 +35,16 @@ import threading
 from pathlib import Path
 from typing import Any, Sequence, cast
 
-from .alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
+from .translate.alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
                            check_alternatives, other_candidates, weigh, weigh_reranked)
-from .across_storeys import building_route, translate_across
-from .answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
+from .translate.across_storeys import building_route, translate_across
+from .translate.answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
 from .core.cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, MAP_CHECKS_BYTES, IdentityCache
-from .calibration import Calibration
+from .translate.calibration import Calibration
 from .core.config import DEFAULT_DECODER, ROUTES
 from .data.names import name_index, node_places
 from .data.tokenize import shown as shown_token
-from .describe import plan_in_words
+from .translate.describe import plan_in_words
 from .core.domain import ROOM_KINDS
 from .core.errors import NavplanError
 from .core.gcpause import loading_for_good
@@ -55,12 +55,12 @@ from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to, shortest_plan
 from .core.paths import BUNDLED_MODEL
 from .routes.search import search_routes
-from .request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
+from .translate.request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
                       START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, as_map_or_building,
                       instruction_tokens, plan_warnings, resolve_start, unknown_names_warning)
 
 # What every app imports from here, a request's and an answer's pieces among them (their
-# homes: navplan.request, navplan.answer, navplan.alternatives).
+# homes: navplan.translate.request, navplan.translate.answer, navplan.translate.alternatives).
 __all__ = ["ALTERNATIVES", "CLOSURE_HELP", "DEFAULT_ALTERNATIVES", "MAX_ALTERNATIVES", "MAX_CHARS",
            "MAX_TOKENS", "MAX_WORD_CHARS", "BUNDLED_MODEL", "Navigator", "Prepared", "Result",
            "answer_types", "as_map", "attention_dict", "check_alternatives", "default_model_path",
@@ -86,7 +86,7 @@ def route(map, to: str, start: str | None = None, *, start_pose: dict | None = N
     ``"route"``; ``warnings`` say which room a kind of room was read as. ``closed``: closures
     the plan avoids (:mod:`navplan.maps.closures`); a warning names those the shortest plan
     without them would have gone through, and a NavplanError says where none gets there.
-    On a building of several storeys, across them (:mod:`navplan.across_storeys`)."""
+    On a building of several storeys, across them (:mod:`navplan.translate.across_storeys`)."""
     m = as_map_or_building(map)
     if isinstance(m, Building):     # several storeys: crossing by lifts and stairs
         return building_route(m, to, start, start_pose, closed)
@@ -166,7 +166,7 @@ class Navigator:
         self.path = path
         self.vocabs = model.vocabs
         self._lock = threading.Lock()
-        from .checkpoint import decode_settings    # checkpoint loads torch: not at import
+        from .translate.checkpoint import decode_settings    # checkpoint loads torch: not at import
         # beam settings the checkpoint's own figures were measured with (chosen on dev)
         self.decoding = decode_settings(self.ckpt)
         # what confidence means and when to ask (fitted on dev by `navplan calibrate`)
@@ -199,7 +199,7 @@ class Navigator:
         # half-second pause every few hundred answers)
         with loading_for_good():
             # checkpoint and devices load torch: only where a model is loaded
-            from .checkpoint import load_checkpoint
+            from .translate.checkpoint import load_checkpoint
             from .core.devices import resolve_device, set_threads
             set_threads(threads)
             target = resolve_device(device)   # before the load: a missing GPU is said first
@@ -333,7 +333,7 @@ class Navigator:
         map); ``alternatives``: how many plans the answer lists, the plan first; ``closed``:
         closures every plan avoids (``["C-2@3-5", "O-4"]``, :mod:`navplan.maps.closures`).
         On a building of several storeys, each part of the words on its storey
-        (:func:`navplan.across_storeys.translate_across`)."""
+        (:func:`navplan.translate.across_storeys.translate_across`)."""
         map = as_map_or_building(map)
         if isinstance(map, Building):   # several storeys: each part on its storey's map
             return translate_across(self, map, instruction, start, decoder=decoder,
@@ -526,7 +526,7 @@ class Navigator:
             else:
                 scores = [(float(sum(st)), len(st))
                           for st in plan_step_log_probs(self.model, batch, plans, memory)]
-            # the candidates the confidence is read from (navplan.alternatives); the routes
+            # the candidates the confidence is read from (navplan.translate.alternatives); the routes
             # decoder has weighed its own (each plan's reading lists them with their
             # probabilities), so only a plan without a reading needs a second search
             if all(p.reading is not None for p in plans):

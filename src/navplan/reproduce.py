@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .analysis import attention_statistics, plot_attention_classes, render_attention
-from .checkpoint import load_checkpoint, read_checkpoint
+from .translate.checkpoint import load_checkpoint, read_checkpoint
 from .core.config import BEAM, DECODERS, MODELS, Config
 from .data.dataset import SPLIT_TITLES, dataset_for
 from .decode import DecodeSpec, Ensemble

@@ -22,7 +22,7 @@ import torch.distributed as dist
 from torch import nn
 
 from .core.cache import IdentityCache
-from .checkpoint import load_checkpoint, model_state, save_atomic
+from .translate.checkpoint import load_checkpoint, model_state, save_atomic
 from .core.config import Config
 from .data.batch import BatchItem, Vocabs, example_items, make_batch
 from .data.dataset import Dataset, Example, example_graph

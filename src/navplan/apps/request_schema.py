@@ -14,14 +14,14 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
-from ..alternatives import ALTERNATIVES as PLANS_LISTED, DEFAULT_ALTERNATIVES
+from ..translate.alternatives import ALTERNATIVES as PLANS_LISTED, DEFAULT_ALTERNATIVES
 from ..core.config import ALPHAS, BEAM_WIDTHS, DECODERS, DEFAULT_DECODER, Range
 from ..data.tokenize import shown as shown_token
 from ..core.domain import BEHAVIORS, KINDS
 from ..maps.closures import CLOSURE_HELP, MAX_CLOSURES, MAX_TOKEN_CHARS
 from ..maps.poses import pose_problem
-from ..request import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS
-from ..request import start_problem as request_start_problem   # the rule's one home
+from ..translate.request import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS
+from ..translate.request import start_problem as request_start_problem   # the rule's one home
 
 NAME_CHARS = 200            # characters of a node's, a place's or a registered map's name
 
@@ -195,7 +195,7 @@ def unknown_keys(obj: dict, fields) -> str | None:
 
 def start_problem(start, start_pose, spelled: dict[str, str] | None = None, *,
                   needed: bool = True) -> str | None:
-    """The start's rule (navplan.request.start_problem, which the Navigator holds to as well)
+    """The start's rule (navplan.translate.request.start_problem, which the Navigator holds to as well)
     with the fields spelled as the JSON keys, or as ``spelled`` says (the CLI's flags)."""
     keys = {START.name: f'"{START.name}"', START_POSE.name: f'"{START_POSE.name}"'}
     return request_start_problem(start, start_pose, spelled or keys, needed=needed)

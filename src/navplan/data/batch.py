@@ -174,7 +174,7 @@ def known_attributes(attributes: Sequence[str], vocab: Vocab) -> list[int]:
 
 class Item(Protocol):
     """What :func:`make_batch` reads of an example: a :class:`BatchItem`, or a request the API
-    has checked (``navplan.request.Prepared``: no plan yet). Read only (properties), so a
+    has checked (``navplan.translate.request.Prepared``: no plan yet). Read only (properties), so a
     NamedTuple's fields meet it."""
     @property
     def tokens(self) -> Sequence[str]: ...

@@ -72,7 +72,7 @@ class DecodeSpec:
                 **settings) -> "DecodeSpec":
         """The spec a request asks for: ``decoder`` (a name or a spec), the beam ``settings``
         it gives (None: not given) and, for the rest, ``defaults`` (a checkpoint's dev-chosen
-        beam settings, :func:`navplan.checkpoint.decode_settings`). Beam settings given for
+        beam settings, :func:`navplan.translate.checkpoint.decode_settings`). Beam settings given for
         a decoder that does not read them are an error, not silently ignored."""
         given = {k: v for k, v in settings.items() if v is not None}
         unknown = sorted(set(given) - set(BEAM_SETTINGS))

@@ -1,7 +1,7 @@
 """A fresh model for a dataset: vocabularies from its train split, GloVe vectors, the Translator.
 
 Training and the benchmarks build models here; a trained one comes back from a checkpoint
-(navplan.checkpoint.load_checkpoint).
+(navplan.translate.checkpoint.load_checkpoint).
 """
 from __future__ import annotations
 

@@ -5,7 +5,7 @@ floor", "down the stairs to the ground floor", "second floor", "upstairs".
 the words before it (the way to the link on the start storey, "take the lift" included, as it
 names where that part ends), the storey it leads to and by what kind of link where the words
 say, and the words after it (the way on the new storey, from inside the link). Each part is
-then translated as a single-storey instruction (navplan.across_storeys).
+then translated as a single-storey instruction (navplan.translate.across_storeys).
 
 A storey is named by its own name in the map ("ground floor", "x-ray floor"), by an ordinal
 floor ("second floor", "2nd floor": that level, 0 the ground floor), by "level 2" / "floor 2",

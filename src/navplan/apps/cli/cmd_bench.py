@@ -162,7 +162,7 @@ def run_translate(args) -> int:
     info, warning = _start(args)
     ckpt = None
     if args.model:
-        from ...checkpoint import load_checkpoint
+        from ...translate.checkpoint import load_checkpoint
         model, ckpt = load_checkpoint(args.model)
         config = model.config
     else:
@@ -185,7 +185,7 @@ def run_translate(args) -> int:
     print(f"data: {dataset.root} ({dataset.graph_label}), split {args.split}")
     against = against_ckpt = None
     if args.against:
-        from ...checkpoint import load_checkpoint
+        from ...translate.checkpoint import load_checkpoint
         against, against_ckpt = load_checkpoint(args.against)
     r = bench_translate(dataset, model, split=args.split, n_single=args.n, against=against,
                         ckpt=ckpt, against_ckpt=against_ckpt)

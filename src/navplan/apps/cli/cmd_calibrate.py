@@ -1,5 +1,5 @@
 """`navplan calibrate --model CKPT --out CKPT2`: fit what ``confidence`` means on dev and store
-it in a checkpoint (navplan.calibration), with its reliability on dev and the test splits.
+it in a checkpoint (navplan.translate.calibration), with its reliability on dev and the test splits.
 
 The dev split is translated through the same Navigator every interface calls; the method
 (temperature, or temperature then isotonic) is the one with the lower 5-fold cross-validated
@@ -48,8 +48,8 @@ def register(sub) -> None:
 def run(args) -> int:
     # the model's code (torch: seconds) only once the arguments are read
     from ...api import Navigator, default_model_path
-    from ...calibration import CANDIDATES, Calibration, fit, figures, picture
-    from ...checkpoint import read_checkpoint, save_atomic
+    from ...translate.calibration import CANDIDATES, Calibration, fit, figures, picture
+    from ...translate.checkpoint import read_checkpoint, save_atomic
     from ...data.dataset import dataset_for
     from ...core.provenance import git_commit
 
@@ -171,7 +171,7 @@ def samples_of(nav, examples, maps, decoder: str, batch_size: int = 64) -> list:
     interface takes, and read each answer's candidates back as calibration Samples."""
     # the model's code (torch), loaded only once a command needs it, as in run()
     from ...api import MAX_ALTERNATIVES, Prepared
-    from ...calibration import Sample
+    from ...translate.calibration import Sample
     from ...data.dataset import example_graph
     prepared = [Prepared(ex.instruction, list(ex.tokens), example_graph(ex, maps), ex.start, [])
                 for ex in examples]

@@ -104,7 +104,7 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     ``protocol`` that contradict them need ``force_graphs``), beam ``settings`` not given being
     the checkpoint's; write ``<out>/<model>-<decoder>-<split>`` .txt (the plans) and .json
     (the scores), print the scores."""
-    from ...checkpoint import decode_settings, load_checkpoint
+    from ...translate.checkpoint import decode_settings, load_checkpoint
     from ...data.dataset import dataset_for
     from ...decode import DecodeSpec
     from ...core.devices import resolve_device

@@ -75,7 +75,7 @@ def run_check(args) -> int:
     # one (one summary line for all the names it has never seen, see docs/maps.md).
     model = args.model or (BUNDLED_MODEL if BUNDLED_MODEL.is_file() else None)
     if model:
-        from ...checkpoint import read_checkpoint    # torch: only where a model is read
+        from ...translate.checkpoint import read_checkpoint    # torch: only where a model is read
         from ...data.batch import Vocabs
         vocabs = Vocabs.from_dict(read_checkpoint(model)["vocabs"])
     problems = check_map(args.file, vocabs)

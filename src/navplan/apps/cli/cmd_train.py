@@ -108,7 +108,7 @@ def check_run_dir(out: Path, resume: bool, force: bool, given: dict) -> None:
                 if not out.is_dir() else "holds no last.pt")
         raise NavplanError(f"--resume: run directory {out} {what}, so there is no run to "
                            f"continue; check --out, or start a new run without --resume")
-    from ...checkpoint import load_checkpoint
+    from ...translate.checkpoint import load_checkpoint
     run_cfg = load_checkpoint(last)[0].config
     asked = run_cfg.replace(**{k: v for k, v in given.items() if k not in RESUMABLE})
     diffs = run_cfg.differences(asked, [k for k in given if k not in RESUMABLE])

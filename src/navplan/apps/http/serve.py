@@ -11,7 +11,7 @@
                       "closed": [...]} -> the shortest executable plan there, as /translate
                       answers (no model runs)
                       On a building of several storeys (registered or inline) both answer
-                      across storeys (navplan.across_storeys): link steps in the behaviors,
+                      across storeys (navplan.translate.across_storeys): link steps in the behaviors,
                       each pose with its level; a start pose {x, y, yaw, level}.
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
@@ -321,7 +321,7 @@ class Planner:
 
     async def translate_across(self, req, b: Building, pose, spec):
         """A translation on a building of several storeys: each part of the words on its
-        storey's map (navplan.across_storeys), in a thread of its own (the parts are decoded
+        storey's map (navplan.translate.across_storeys), in a thread of its own (the parts are decoded
         one after another, not in the batches)."""
         def answer():
             return plan_json(b.name, self.navigator.translate(

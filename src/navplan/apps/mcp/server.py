@@ -30,12 +30,12 @@ from mcp.types import INVALID_REQUEST, PARSE_ERROR, ErrorData, JSONRPCError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from ... import __version__
-from ...across_storeys import plan_answer
+from ...translate.across_storeys import plan_answer
 from ...api import (DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types,
                     as_map_or_building, plan_json)
-from ...answer import ROUTE_DECODER
+from ...translate.answer import ROUTE_DECODER
 from ...core.config import DEFAULT_DECODER
-from ...describe import plan_in_words
+from ...translate.describe import plan_in_words
 from ...core.domain import BEHAVIORS, LINK_KINDS
 from ...core.errors import NavplanError
 from ...maps.building import Building

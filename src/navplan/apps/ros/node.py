@@ -244,7 +244,7 @@ class NavplanNode(Node):
             except NavplanError as e:
                 return f"parameter closed: {e}"
             return None
-        # the choices and bounds every interface has (decode.dispatch, navplan.alternatives)
+        # the choices and bounds every interface has (decode.dispatch, navplan.translate.alternatives)
         param = self._declared.get(name)
         return param.problem(value) if param is not None else None
 

@@ -15,7 +15,7 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from ...alternatives import ALTERNATIVES, DEFAULT_ALTERNATIVES
+from ...translate.alternatives import ALTERNATIVES, DEFAULT_ALTERNATIVES
 from ...core.config import DECODERS, DEFAULT_DECODER, option, value_problem
 from ...decode.dispatch import BEAM_SETTINGS, DecodeSpec
 from ...core.devices import DEFAULT_DEVICE, DEVICES

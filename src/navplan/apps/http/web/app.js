@@ -818,7 +818,7 @@ function showResult(r) {
   const parts = [r.start];
   r.behaviors.forEach((b, i) => parts.push(b, i + 1 < r.nodes.length ? nodeStr(r.nodes[i + 1]) : "?"));
   $("plan-line").textContent = parts.join(" ");
-  $("plan-words").textContent = r.in_words;     // worded by the server (navplan.describe)
+  $("plan-words").textContent = r.in_words;     // worded by the server (navplan.translate.describe)
   let end;
   if (!r.executable) {
     const at = r.failed_at;

@@ -26,8 +26,8 @@ import math
 import random
 from dataclasses import asdict, dataclass, field
 
-from .core.errors import NavplanError
-from .core.files import write_atomic
+from ..core.errors import NavplanError
+from ..core.files import write_atomic
 
 CANDIDATES = 5          # beam candidates scored beside the chosen plan (and the most k lists)
 METHODS = ("none", "temperature", "isotonic")

@@ -3,7 +3,7 @@ walk, its poses, how sure it is), :func:`plan_json` (the JSON of `navplan transl
 HTTP service and the ROS node), :func:`answer_types` (what the service's response model is built
 from) and :func:`attention_dict` (the attention weights an answer may carry).
 
-Only the shape of an answer: :mod:`navplan.api` fills it, :mod:`navplan.alternatives` says how
+Only the shape of an answer: :mod:`navplan.api` fills it, :mod:`navplan.translate.alternatives` says how
 sure it is.
 """
 from __future__ import annotations
@@ -13,8 +13,8 @@ import typing
 from dataclasses import dataclass, field
 from typing import Any
 
-from .data.tokenize import shown as shown_token
-from .maps.graph import node_name
+from ..data.tokenize import shown as shown_token
+from ..maps.graph import node_name
 
 
 ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, not decoded
@@ -23,7 +23,7 @@ ROUTE_DECODER = "route"     # Result.decoder of a route: searched on the map, no
 @dataclass
 class Result:
     """One translation. ``confidence`` is the chance that the plan is exactly right, as the
-    checkpoint's calibration (navplan.calibration, fitted on dev by ``navplan calibrate``) reads
+    checkpoint's calibration (navplan.translate.calibration, fitted on dev by ``navplan calibrate``) reads
     the plan's share of probability among its candidates; a checkpoint without a calibration
     gives the raw share. ``alternatives`` lists the plan and the next best distinct executable
     plans (the plan first), each with its end and its own such probability; ``clarify`` asks
@@ -60,7 +60,7 @@ class Result:
     route: list[int] | None = None
     places: list[dict] = field(default_factory=list)
     poses_note: str | None = None
-    # The plan in words, step by step (navplan.describe): "Leave office 12 and turn left; ..."
+    # The plan in words, step by step (navplan.translate.describe): "Leave office 12 and turn left; ..."
     in_words: str = ""
     step_confidence: float = 0.0     # per-step geometric-mean probability (see above)
     # The plan and the next best distinct executable plans, the plan first: {behaviors,

@@ -1,19 +1,19 @@
 """How sure an answer is: the other plans a model finds for the same request, what the
-calibration (:mod:`navplan.calibration`) makes of their probabilities, the answer's
+calibration (:mod:`navplan.translate.calibration`) makes of their probabilities, the answer's
 ``alternatives`` (the plan and the next best distinct executable plans) and its ``clarify``
 question where the best two are close (docs/confidence.md).
 
 The candidates are the same beam search whatever the decoder (the checkpoint's beam settings,
-:data:`~navplan.calibration.CANDIDATES` wide), so the same plan gets the same confidence from
+:data:`~navplan.translate.calibration.CANDIDATES` wide), so the same plan gets the same confidence from
 every decoder. :class:`navplan.api.Navigator` calls these for every batch it translates.
 """
 from __future__ import annotations
 
 from .calibration import CANDIDATES, Calibration
-from .core.config import Range
+from ..core.config import Range
 from .describe import clarify_question, plan_in_words
-from .core.errors import NavplanError
-from .maps.graph import Map, node_name
+from ..core.errors import NavplanError
+from ..maps.graph import Map, node_name
 
 DEFAULT_ALTERNATIVES = 3
 MAX_ALTERNATIVES = CANDIDATES + 1    # the plan and every candidate the confidence reads
@@ -41,9 +41,9 @@ def alternative(m: Map, start: str, behaviors, probability: float, log_prob: flo
 
 def other_candidates(model, batch, beam_spec, plans, memory) -> tuple[list, list[list[float]]]:
     """Per example of ``batch``, the candidates of a ``beam_spec`` search
-    :data:`~navplan.calibration.CANDIDATES` wide that are not its chosen plan (of ``plans``),
+    :data:`~navplan.translate.calibration.CANDIDATES` wide that are not its chosen plan (of ``plans``),
     and their total log-probabilities read back as the chosen plan's are."""
-    from .decode import nbest     # decode loads torch: only where a model is run
+    from ..decode import nbest     # decode loads torch: only where a model is run
     others = [[c for c in cs if c.behaviors != p.behaviors] for cs, p in
               zip(nbest(model, batch, beam_spec, CANDIDATES, memory=memory), plans)]
     return others, _score_others(model, batch, plans, others, memory)
@@ -56,7 +56,7 @@ def _score_others(model, batch, plans, others, memory) -> list[list[float]]:
     each batched one's 6.5, copying the encoding's rows)."""
     # torch, and the decoder's scoring that loads it: only where a model is run
     import torch
-    from .decode.score import plan_step_log_probs
+    from ..decode.score import plan_step_log_probs
     out: list[list[float]] = [[] for _ in plans]
     for r in range(max(map(len, others), default=0)):
         ranked = [o[r] if r < len(o) else p for o, p in zip(others, plans)]

@@ -1,7 +1,7 @@
 """Answers on a building of several storeys (navplan.maps.building): the shortest plan to a
 place on any storey (:func:`building_route`) and an instruction translated across storeys
 (:func:`translate_across`), each an answer of the shape every interface sends
-(:class:`~navplan.answer.Result`).
+(:class:`~navplan.translate.answer.Result`).
 
 A plan across storeys is single-storey segments joined by link steps (``lift:1``); its nodes
 are each segment's walk, the link's node once on each side of the step, and each pose says
@@ -15,14 +15,14 @@ from __future__ import annotations
 
 from .answer import ROUTE_DECODER, Result
 from .describe import plan_in_words
-from .core.domain import link_step, parse_link_step
-from .core.errors import NavplanError
-from .maps.building import Building, building_closures, link_order, route_across
-from .maps.graph import node_name
-from .maps.poses import locate, plan_poses
-from .maps.route import shortest_plan
+from ..core.domain import link_step, parse_link_step
+from ..core.errors import NavplanError
+from ..maps.building import Building, building_closures, link_order, route_across
+from ..maps.graph import node_name
+from ..maps.poses import locate, plan_poses
+from ..maps.route import shortest_plan
 from .request import NO_ENDING_WORD
-from .routes.storeys import split_at_storey_change
+from ..routes.storeys import split_at_storey_change
 
 
 def building_route(b: Building, to: str, start: str | None, start_pose=None,
