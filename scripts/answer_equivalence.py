@@ -73,7 +73,7 @@ def largest_gaps(pairs) -> dict:
 def requests(every: int, dev: int, data=None, model_config=None) -> list[tuple[str, str, object, str]]:
     """(id, instruction, map, start): every ``every``-th floors dev item and the first ``dev``
     of the dataset's dev split (on the bundled model's graphs)."""
-    from navplan.floors.devset import load_floors
+    from navplan.experiments.floors.devset import load_floors
     out = [(it.id, it.instruction, fl.map, it.start) for fl in load_floors()
            for it in fl.items][::every]
     if dev:

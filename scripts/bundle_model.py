@@ -25,7 +25,7 @@ import torch
 
 from navplan.core.config import DECODERS
 from navplan.core.files import write_atomic
-from navplan.report import settings_label
+from navplan.experiments.report import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent
 BUNDLED = ROOT / "src" / "navplan" / "bundled"

@@ -42,7 +42,7 @@ def main(argv=None) -> int:
     from navplan.api import Navigator
     from navplan.decode import ensemble as ens_module
     from navplan.core.files import write_atomic
-    from navplan.floors.devset import load_floors
+    from navplan.experiments.floors.devset import load_floors
     from navplan.core.provenance import command_line, git_commit, machine_info, utc_now
     nav = Navigator.load(threads=1)
     items = [(it.instruction, fl.map, it.start) for fl in load_floors(HERE / "data" / "floors")

@@ -29,7 +29,7 @@ from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.dense import densify
 from navplan.core.cache import IdentityCache
 from navplan.decode import DecodeSpec
-from navplan.evaluate import evaluate_examples
+from navplan.experiments.evaluate import evaluate_examples
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, today
 

@@ -52,7 +52,7 @@ from navplan.translate.calibration import choose_margin, clarify_scores
 from navplan.decode.rerank import (CONFIDENCE_FEATURES, FEATURES, MODEL_CANDIDATES, calibrated,
                                    confidence_features, destination_probabilities,
                                    gather_candidates, route_searches)
-from navplan.floors.devset import DEFAULT_FLOORS, load_floors
+from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors
 from navplan.core.paths import RERANK_WEIGHTS
 from navplan.core.provenance import command_line, git_commit, repo_path, utc_now, worktree_dirty
 from navplan.translate.request import instruction_tokens

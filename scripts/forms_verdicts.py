@@ -12,7 +12,7 @@ differ only in the forms examples (configs/forms/forms-ft.json, configs/forms/co
 
 Each arm's best checkpoint (selected on the dataset's dev M@0, as every run) is scored on the
 dataset's dev split (layout rebuilt, leak-free graphs) and on the floors dev set (data/floors);
-each row of the verdict is navplan.metrics.paired_gap (per-example scores averaged over seeds,
+each row of the verdict is navplan.experiments.metrics.paired_gap (per-example scores averaged over seeds,
 a 95% paired bootstrap over examples, a sign-flip p-value). The bundled model, where both
 start, is scored beside them. Test splits are never read. Writes results/forms-ft/verdicts.json
 and .md.
@@ -27,10 +27,10 @@ from pathlib import Path
 
 from navplan.api import Navigator
 from navplan.data.dataset import dataset_for
-from navplan.evaluate import predict
+from navplan.experiments.evaluate import predict
 from navplan.core.files import write_atomic
-from navplan.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors
-from navplan.metrics import paired_gap
+from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors
+from navplan.experiments.metrics import paired_gap
 from navplan.core.paths import BUNDLED_MODEL
 from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
 

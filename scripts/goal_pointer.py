@@ -19,7 +19,7 @@ selected on dev M@0 (exact match), nothing else is read.
       [--dense] [--predictions DIR] [--json FILE]
 
 ``evaluate`` decodes splits with a saved (best-dev) scorer: the pointer as a decoder beside
-masked greedy and beam, scored like them (navplan.metrics.score); ``--dense`` on the graphs
+masked greedy and beam, scored like them (navplan.experiments.metrics.score); ``--dense`` on the graphs
 with a phantom door on every empty slot side, in the graph (scripts/dense_maps.py's
 graph-sides: a map drawn with every door).
 """
@@ -41,7 +41,7 @@ from navplan.data.dataset import dataset_for
 from navplan.data.dense import densify
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, today
-from navplan.metrics import edit_distance, score as score_plans
+from navplan.experiments.metrics import edit_distance, score as score_plans
 from navplan.data.glove import load_glove
 from navplan.core.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.data.walk_counters import FEATURES, gold_features

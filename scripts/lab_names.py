@@ -24,7 +24,7 @@ from navplan.translate.checkpoint import load_checkpoint
 from navplan.data.dataset import dataset_for, example_graph
 from navplan.data.names import renamed_example, name_index
 from navplan.core.domain import KIND_WORDS
-from navplan.evaluate import evaluate_examples
+from navplan.experiments.evaluate import evaluate_examples
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, utc_now
 import navplan.maps.graph as G

@@ -19,9 +19,9 @@ from pathlib import Path
 
 from navplan.api import Navigator
 from navplan.data.dataset import dataset_for
-from navplan.evaluate import predict
+from navplan.experiments.evaluate import predict
 from navplan.core.files import write_atomic
-from navplan.metrics import paired_gap, score
+from navplan.experiments.metrics import paired_gap, score
 from navplan.core.provenance import command_line, git_commit, machine_info, repo_path, utc_now
 
 SPLIT_NAMES = {"dev": "dev", "test": "Test-Repeated", "test_diff_maps": "Test-New"}

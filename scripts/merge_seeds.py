@@ -8,7 +8,7 @@ Both results.json files must be the same experiment: the same graphs, data manif
 decoders, config (the seed aside) and compared files; their seeds must not overlap. The merged
 file keeps each run's and each figure's record as its own reproduction wrote it, computes the
 mean and std over all seeds with the function `navplan reproduce` uses
-(navplan.reproduce.summarize), records both sources (command, commit, date) under
+(navplan.experiments.reproduce.summarize), records both sources (command, commit, date) under
 ``merged_from`` and this command, commit and date at the top, copies the second directory's
 prediction files beside the first's, and renders table.md again. Nothing is re-decoded: every
 figure is the one its reproduction measured (and `navplan evaluate --pred` recomputes it from
@@ -24,8 +24,8 @@ from pathlib import Path
 
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, utc_now
-from navplan.report import render_table
-from navplan.reproduce import summarize
+from navplan.experiments.report import render_table
+from navplan.experiments.reproduce import summarize
 
 SAME = ("graphs", "graph_tag", "data_manifest", "beam_grid", "compare")
 

@@ -3,7 +3,7 @@
 Reads only committed files (dev prediction files of results/names and results/names-phase1,
 the hand-written floors' JSON of
 `navplan evaluate --floors --json`) and writes results/names/verdicts.md and .json. Each row is
-navplan.metrics.paired_gap (a system's per-example score is its mean over seeds, then a 95%
+navplan.experiments.metrics.paired_gap (a system's per-example score is its mean over seeds, then a 95%
 paired bootstrap over examples and a sign-flip p-value), as scripts/paired_test.py computes it:
 
 - names and location input (phase 1, 30 epochs) against the reference runs of the same 30
@@ -28,7 +28,7 @@ import sys
 from pathlib import Path
 
 from navplan.core.files import write_atomic
-from navplan.metrics import paired_gap
+from navplan.experiments.metrics import paired_gap
 from navplan.core.provenance import command_line, git_commit, utc_now
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,7 +1,7 @@
 """Is one system's exact match above another's by more than noise, from prediction files alone?
 
 `navplan reproduce` runs this test when it trains both models itself; this script runs the same
-test (navplan.metrics.paired_gap: each system's per-example score is its mean over seeds, then a
+test (navplan.experiments.metrics.paired_gap: each system's per-example score is its mean over seeds, then a
 95% paired bootstrap over examples and a paired sign-flip p-value) on committed prediction files,
 e.g. the 60-epoch multi-head seeds of results/layout-final against the 30-epoch baseline seeds of
 results/layout-dev-chosen, which were not retrained.
@@ -17,7 +17,7 @@ import json
 import sys
 
 from navplan.core.errors import NavplanError
-from navplan.metrics import paired_gap
+from navplan.experiments.metrics import paired_gap
 
 
 def exact(gold_path: str, pred_path: str) -> list[float]:

@@ -82,7 +82,7 @@ def worker(args) -> int:
     from navplan.data.batch import example_items
     from navplan.data.dataset import dataset_for
     from navplan.core.errors import NavplanError
-    from navplan.floors.devset import load_floors
+    from navplan.experiments.floors.devset import load_floors
     nav = Navigator.load(threads=1)
     ds = dataset_for(nav.model.config, args.data)
     regimes = {

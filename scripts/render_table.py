@@ -3,7 +3,7 @@
     python scripts/render_table.py results/layout
 
 The figures, command and commit are the ones results.json recorded; only the wording of the
-table can change (use it after a change of navplan.report.render_table, never to edit numbers).
+table can change (use it after a change of navplan.experiments.report.render_table, never to edit numbers).
 """
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from navplan.core.files import write_atomic
-from navplan.report import render_table
+from navplan.experiments.report import render_table
 
 
 def main(argv=None) -> int:

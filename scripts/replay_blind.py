@@ -36,7 +36,7 @@ sys.path.insert(0, "scripts")
 from fit_rerank import collect, answer
 from navplan.api import Navigator
 from navplan.decode.rerank import FEATURES, RerankWeights
-from navplan.floors.devset import load_floors
+from navplan.experiments.floors.devset import load_floors
 from navplan.translate.request import instruction_tokens
 floors = sys.argv[1]
 nav = Navigator.load(None, threads=1)

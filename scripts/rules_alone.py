@@ -18,7 +18,7 @@ from pathlib import Path
 from navplan.translate.checkpoint import load_checkpoint
 from navplan.data.batch import example_items
 from navplan.data.dataset import dataset_for
-from navplan.floors.devset import DEFAULT_FLOORS, load_floors
+from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors
 from navplan.core.paths import BUNDLED_MODEL
 from navplan.routes.search import search_routes
 

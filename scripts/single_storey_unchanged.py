@@ -23,7 +23,7 @@ def answers(floors: str) -> list[str]:
     """Every answer of the floors as one JSON line (or the error), in order."""
     from navplan.api import Navigator, plan_json, route
     from navplan.core.errors import NavplanError
-    from navplan.floors.devset import load_floors
+    from navplan.experiments.floors.devset import load_floors
     nav = Navigator.load(threads=1)
     out = []
     for f in load_floors(floors):

@@ -27,7 +27,7 @@ tune() { train configs/names/names-location-both.json runs/names-ft $1 $2 $FT \
 control() { train configs/names/names-location.json runs/names-more $1 $2 $FT \
                 runs/names/layout/$1-s$2/best.pt; }
 # the landmarks lever: phase 2 with landmarks read as names (Config.landmarks, name_landmarks);
-# its tables grow from phase 1's checkpoint, starting from its function (navplan.train.start_from)
+# its tables grow from phase 1's checkpoint, starting from its function (navplan.experiments.train.start_from)
 landmarks() { train configs/names/names-location-landmarks-both.json runs/names-lm $1 $2 $FT \
                   runs/names/layout/$1-s$2/best.pt; }
 ( base multihead 1; tune multihead 1; base multihead 3; tune multihead 3; landmarks multihead 2

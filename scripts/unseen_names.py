@@ -92,7 +92,7 @@ def main(argv=None) -> int:
     from navplan.translate.checkpoint import load_checkpoint
     from navplan.data.dataset import dataset_for, example_graph
     from navplan.data.names import renamed_example
-    from navplan.evaluate import evaluate_examples
+    from navplan.experiments.evaluate import evaluate_examples
     torch.set_num_threads(1)
     model_path = args.model or default_model_path()
     model, ckpt = load_checkpoint(model_path)

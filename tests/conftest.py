@@ -28,7 +28,7 @@ from navplan.data.dataset import Dataset, Example
 from navplan.maps.graph import Map, Triplet
 from navplan.data.tokenize import tokenize
 from navplan.model.factory import build_vocabs, new_model
-from navplan.train import batch_items
+from navplan.experiments.train import batch_items
 
 # ------------------------------------------------------------------------- the tiny world
 

@@ -194,7 +194,7 @@ def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
 # ------------------------------------------------------------------ the pipeline's order
 
 def pipeline_floor(module: str) -> int | None:
-    """The floor of a pipeline module (navplan.floors.devset: the floors package's), None for
+    """The floor of a pipeline module (navplan.experiments.floors.devset: the floors package's), None for
     the package itself (navplan/__init__.py) and for a module on no floor."""
     parts = module.split(".")
     if len(parts) == 1:

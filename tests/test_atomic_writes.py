@@ -195,7 +195,7 @@ def test_every_writer_keeps_the_old_file_on_a_full_disk(tmp_path, monkeypatch, w
     import torch
     from navplan.translate.checkpoint import save_atomic
     from navplan.decode import Plan
-    from navplan.evaluate import write_predictions
+    from navplan.experiments.evaluate import write_predictions
     from navplan.maps.mapfile import load_map, save_map
     target = tmp_path / {"checkpoint": "best.pt", "predictions": "dev.txt", "map": "m.yaml",
                          "cache entry": "entry.json"}[writer]

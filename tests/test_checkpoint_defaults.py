@@ -272,7 +272,7 @@ def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
 # ----------------------------------------------------------- item 6: "best" is chosen on dev
 
 def test_best_decoder_is_chosen_on_dev_not_on_a_test_split():
-    from navplan.report import best_on_dev, render_table
+    from navplan.experiments.report import best_on_dev, render_table
 
     def cell(dev, rep, new):
         return {s: {"M@0": [v, 0.5]} for s, v in (("dev", dev), ("test", rep),

@@ -201,7 +201,7 @@ def test_config_switches():
 @pytest.mark.parametrize("kind", ["counterfactual", "both"])
 def test_a_tiny_model_trains_with_complete_floors_mixed_in(glove, tmp_path, kind):
     from navplan.data.mix import CompleteFloors
-    from navplan.train import train
+    from navplan.experiments.train import train
     # a tiny world on layout maps: generated walks, relabelled as the train and dev splits
     exs = take(generated_examples(5, bank(), walks_per_floor=3), 6)
     train_ex = [Example("train", i, e.instruction, e.tokens, e.map_id, e.start, e.goal, e.plan,
@@ -222,7 +222,7 @@ def test_a_tiny_model_trains_with_complete_floors_mixed_in(glove, tmp_path, kind
 
 def test_digit_ordinals_are_read_though_the_tokenizer_splits_them():
     from navplan.data.counting import ordinals
-    from navplan.analysis import word_class
+    from navplan.experiments.analysis import word_class
     toks = tokenize("Take the 3rd door on the left, then the second door on the right")
     assert toks[2:4] == ["3", "rd"]          # why the pair must be joined back
     found = ordinals(toks)

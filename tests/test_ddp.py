@@ -17,12 +17,12 @@ TIMEOUT_S = 90   # a hang (ranks disagreeing on a collective) fails the test ins
 
 
 def _worker(rank, world, port, cfg_dict, out_dirs, dump_dir, errors):
-    """One rank: the environment torchrun would give it, then navplan.train.train()."""
+    """One rank: the environment torchrun would give it, then navplan.experiments.train.train()."""
     try:
         os.environ.update(RANK=str(rank), LOCAL_RANK=str(rank), WORLD_SIZE=str(world),
                           MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port))
         torch.set_num_threads(1)
-        import navplan.train as train_mod
+        import navplan.experiments.train as train_mod
         from navplan.core.config import Config
         models = []
         real_new_model = train_mod.new_model
@@ -63,7 +63,7 @@ def run_ranks(world, cfg, out_dirs, dump_dir):
 
 
 def test_two_ranks_match_one_process(glove, tmp_path, kind="multihead"):
-    from navplan.train import train
+    from navplan.experiments.train import train
     # 6 examples, global batch 4: batches of 4 and 2, so each rank gets 2 and 1 examples.
     cfg = tiny_config(glove, model=kind, dropout=0.0, batch_size=4, epochs=3, threads=1)
     train(tiny_dataset(), cfg, tmp_path / "single", progress=False)

@@ -70,7 +70,7 @@ def test_the_demos_instructions_have_plans_written_by_hand():
     """The demo says which of its plans are right: its gold file holds every instruction of
     instructions.txt (and only those), each plan executable to its goal on the floor."""
     from navplan.apps.instructions import read_examples
-    from navplan.floors import load_floors
+    from navplan.experiments.floors import load_floors
     from navplan.core.paths import EXAMPLE_GOLD
     items = [it for floor in load_floors(EXAMPLE_GOLD) for it in floor.items]
     assert sorted((it.start, it.instruction) for it in items) == \

@@ -20,7 +20,7 @@ from navplan.model.decoder import ZangDecoder
 from navplan.model.fusion import SoftAttention
 from navplan.model.translator import Translator, sampling_probability
 from navplan.model.factory import build_vocabs, new_model
-from navplan.train import train
+from navplan.experiments.train import train
 
 from conftest import GLOVE_WORDS, batch_of, tiny_config, tiny_dataset
 
@@ -211,7 +211,7 @@ def test_training_sets_the_rate_by_optimizer_steps(glove, tmp_path, monkeypatch)
             seen.append(self.sampling_prob)
         return real(self, batch)
     monkeypatch.setattr(Translator, "forward", spy)
-    monkeypatch.setattr("navplan.train.sampling_probability", lambda step: step / 100)
+    monkeypatch.setattr("navplan.experiments.train.sampling_probability", lambda step: step / 100)
     ds = tiny_dataset(dev=False)
     train(ds, tiny_config(glove, scheduled_sampling=True, epochs=3, batch_size=2), tmp_path / "r",
           progress=False)

@@ -183,7 +183,7 @@ def test_the_mix_draws_forms_examples_beside_the_existing_mix():
 
 
 def test_a_tiny_model_trains_on_forms(glove, tmp_path):
-    from navplan.train import train
+    from navplan.experiments.train import train
     ds, _ = _tiny_world()
     cfg = tiny_config(glove, hidden=8, heads=2, batch_size=4, epochs=1, names=True,
                       complete_floors="forms", complete_ratio=1.0)

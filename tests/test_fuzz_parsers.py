@@ -14,7 +14,7 @@ from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_m
 from navplan.core.domain import BEHAVIORS
 from navplan.maps.graph import parse_graph_line
 from navplan.core.errors import NavplanError
-from navplan.metrics import plan_behaviors
+from navplan.experiments.metrics import plan_behaviors
 
 FUZZ = settings(max_examples=120, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])

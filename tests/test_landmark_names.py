@@ -90,7 +90,7 @@ def test_grown_tables_begin_neutral():
 def test_a_run_with_the_lever_starts_from_a_checkpoint_without_it(tmp_path, glove):
     """--init-from a names model: the landmark codes' rows begin as the codes they extend, so
     the new run's first dev score is the checkpoint's, and the run records the grown tables."""
-    from navplan.train import train
+    from navplan.experiments.train import train
     ds = tiny_dataset()
     first = train(ds, tiny_config(glove, epochs=10, names=True), tmp_path / "a", progress=False)
     trained = torch.load(first, weights_only=False)

@@ -2,7 +2,7 @@
 import pytest
 
 from navplan.core.errors import NavplanError
-from navplan.metrics import edit_distance, f1, paired_gap, plan_behaviors, score
+from navplan.experiments.metrics import edit_distance, f1, paired_gap, plan_behaviors, score
 
 
 @pytest.mark.parametrize("a, b, d", [

@@ -7,13 +7,13 @@ import pytest
 
 from navplan.apps.cli import main
 from navplan.core.config import Config
-from navplan.reproduce import Reproduction, run_reproduction
+from navplan.experiments.reproduce import Reproduction, run_reproduction
 from conftest import write_glove, write_tiny
 
 
 def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypatch, capsys):
-    import navplan.evaluate as ev
-    import navplan.reproduce as rp
+    import navplan.experiments.evaluate as ev
+    import navplan.experiments.reproduce as rp
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(rp, "git_commit", lambda: "0" * 40)  # a clean tree: evaluations are cached
     data = write_tiny(tmp_path / "data")
@@ -73,7 +73,7 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
 
 
 def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp_path, monkeypatch):
-    import navplan.evaluate as ev
+    import navplan.experiments.evaluate as ev
     from navplan.data.dataset import load_dataset
     from navplan.decode import DecodeSpec, Plan
 
@@ -113,7 +113,7 @@ def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp
 
 
 def test_rows_name_the_settings_that_differ_from_the_defaults():
-    from navplan.report import settings_label
+    from navplan.experiments.report import settings_label
     assert settings_label(Config().to_dict()) == ""
     # seeds, epochs and graphs are named elsewhere in a row or the table, not as settings
     assert settings_label(Config(seed=3, epochs=30, graphs="coarse").to_dict()) == ""

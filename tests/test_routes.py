@@ -348,7 +348,7 @@ def test_a_hall_crossed_with_no_way_out_said_is_crossed_straight():
 
 @pytest.fixture(scope="module")
 def floor_maps():
-    from navplan.floors.devset import DEFAULT_FLOORS
+    from navplan.experiments.floors.devset import DEFAULT_FLOORS
     return lambda name: load_map(DEFAULT_FLOORS / f"{name}.map.yaml")
 
 

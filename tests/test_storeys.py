@@ -10,7 +10,7 @@ import pytest
 from navplan.api import Navigator, route
 from navplan.core.domain import BEHAVIOR_SET, BEHAVIORS, link_step, parse_link_step
 from navplan.core.errors import NavplanError
-from navplan.floors.buildings import load_building_set, measure
+from navplan.experiments.floors.buildings import load_building_set, measure
 from navplan.maps.building import Building, building_closures, route_across
 from navplan.maps.mapfile import check_map, load_building, load_map
 from navplan.core.paths import BUNDLED_MODEL

@@ -8,11 +8,11 @@ import csv
 import pytest
 import torch
 
-import navplan.train as train_mod
+import navplan.experiments.train as train_mod
 from navplan.translate.checkpoint import load_checkpoint, save_atomic
 from navplan.core.errors import NavplanError
-from navplan.evaluate import evaluate_examples
-from navplan.train import bucketed_batches, train
+from navplan.experiments.evaluate import evaluate_examples
+from navplan.experiments.train import bucketed_batches, train
 
 from conftest import tiny_config, tiny_dataset
 
@@ -150,7 +150,7 @@ def test_foreign_and_torn_checkpoints_are_navplan_errors(glove, tmp_path):
 
 def test_bench_functions_on_tiny_data(glove):
     """`navplan bench`'s measuring functions run and report sane figures (tiny data/model)."""
-    from navplan.bench import bench_train, bench_translate, percentile
+    from navplan.experiments.bench import bench_train, bench_translate, percentile
     from navplan.core.provenance import machine_info
     from navplan.model.factory import build_vocabs, new_model
     ds = tiny_dataset()
@@ -158,7 +158,7 @@ def test_bench_functions_on_tiny_data(glove):
     assert r["steps"] == 2 and r["examples"] == 4 and r["batches_per_epoch"] == 3
     assert r["examples_per_s"] > 0 and r["seconds_per_epoch"] > 0
     assert r["gflop_per_step_fwd_bwd"] > 0 and r["achieved_gflops"] > 0
-    from navplan.bench import PROFILE_PARTS, profile_train
+    from navplan.experiments.bench import PROFILE_PARTS, profile_train
     prof = profile_train(ds, tiny_config(glove, batch_size=2), steps=1)
     assert set(prof["parts_seconds"]) >= {p for p, _ in PROFILE_PARTS}
     assert 0 < sum(prof["parts_seconds"].values()) <= prof["seconds_per_step"] * 1.01
@@ -206,7 +206,7 @@ def test_a_run_may_start_from_a_trained_checkpoint(tmp_path, glove):
     import pytest
     import torch
     from navplan.core.errors import NavplanError
-    from navplan.train import train
+    from navplan.experiments.train import train
     ds = tiny_dataset()
     first = train(ds, tiny_config(glove, epochs=20), tmp_path / "a", progress=False)
     trained = torch.load(first, weights_only=False)

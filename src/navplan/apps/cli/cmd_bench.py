@@ -65,7 +65,7 @@ def _common(p) -> None:
 def _start(args):
     if args.json:   # before the minutes of timing, not after them
         writable_file(args.json, "--json")
-    from ...bench import load_warning
+    from ...experiments.bench import load_warning
     from ...core.devices import set_threads
     set_threads(args.threads)
     info = machine_info()
@@ -85,7 +85,7 @@ def _write_json(path, result) -> None:
 
 
 def run_train(args) -> int:
-    from ...bench import bench_train, matmul_peak
+    from ...experiments.bench import bench_train, matmul_peak
     from ...data.dataset import dataset_for
     from ...core.errors import NavplanError
     if args.steps < 1:
@@ -129,7 +129,7 @@ def run_train(args) -> int:
 
 
 def _run_profile(args, dataset, configs, info, warning) -> int:
-    from ...bench import profile_train
+    from ...experiments.bench import profile_train
     results = []
     for config in configs:
         name = config.model
@@ -154,7 +154,7 @@ def _run_profile(args, dataset, configs, info, warning) -> int:
 
 
 def run_translate(args) -> int:
-    from ...bench import bench_translate
+    from ...experiments.bench import bench_translate
     from ...core.config import Config
     from ...data.dataset import dataset_for
     from ...core.errors import NavplanError

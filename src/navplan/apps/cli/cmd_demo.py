@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ...api import Navigator
-from ...floors import load_floors
+from ...experiments.floors import load_floors
 from ...maps.mapfile import load_map
 from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_GOLD
 from ..draw.show import draw_attention, draw_map, path_edges, write_attention_data

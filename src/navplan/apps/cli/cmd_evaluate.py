@@ -108,7 +108,7 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     from ...data.dataset import dataset_for
     from ...decode import DecodeSpec
     from ...core.devices import resolve_device
-    from ...evaluate import evaluate_examples, write_predictions
+    from ...experiments.evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
@@ -149,7 +149,7 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
     import hashlib
 
     from ...api import Navigator
-    from ...floors import DEFAULT_FLOORS, evaluate_floors as run_floors, format_scores, load_floors
+    from ...experiments.floors import DEFAULT_FLOORS, evaluate_floors as run_floors, format_scores, load_floors
     from .common import writable_file
 
     where = Path(floors_dir) if floors_dir else DEFAULT_FLOORS
@@ -192,7 +192,7 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
 
 
 def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> int:
-    from ...metrics import plan_behaviors, score
+    from ...experiments.metrics import plan_behaviors, score
 
     # Gold is ground truth: a bad gold line is fatal, not a scoring failure.
     gold = [parse_answer(l, file=gold_path, lineno=i) for i, l in

@@ -51,7 +51,7 @@ def model_epochs(text: str) -> tuple[str, int]:
 
 
 def run(args) -> int:
-    from ...reproduce import Reproduction, load_comparison, run_reproduction
+    from ...experiments.reproduce import Reproduction, load_comparison, run_reproduction
     config = config_from_args(args)
     # Every input and output is checked before hours of training: the runs, the results
     # directory (results/<graphs> when not given) and the earlier results to compare with.

@@ -130,7 +130,7 @@ def run(args) -> int:
     writable_dir(out, "--out")
     # torch is imported only now: every argument is checked within a second, not after its 5 s
     from ...data.dataset import dataset_for
-    from ...train import log, train
+    from ...experiments.train import log, train
     dataset = dataset_for(config, args.data)
     if main_rank:
         log(f"data: {dataset.root} ({dataset.graph_label}); run directory {out}")

@@ -28,15 +28,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NoReturn, Sequence
 
-from ..core.domain import BEHAVIOR_SET, ROOM_KINDS
-from ..core.errors import NavplanError
-from ..maps.graph import Map
-from ..maps.mapfile import load_doc
-from ..maps.yaml_loader import parse_text, read_text
+from ...core.domain import BEHAVIOR_SET, ROOM_KINDS
+from ...core.errors import NavplanError
+from ...maps.graph import Map
+from ...maps.mapfile import load_doc
+from ...maps.yaml_loader import parse_text, read_text
 from ..metrics import score
 
-# data/floors/ of a source checkout (src/navplan/floors/devset.py -> the repository root)
-DEFAULT_FLOORS = Path(__file__).resolve().parents[3] / "data" / "floors"
+# data/floors/ of a source checkout (src/navplan/experiments/floors/devset.py -> the repository root)
+DEFAULT_FLOORS = Path(__file__).resolve().parents[4] / "data" / "floors"
 SUFFIXES = (".instructions.yaml", ".instructions.yml", ".instructions.json")
 ITEM_KEYS = ("id", "start", "instruction", "plan", "goal", "kinds")
 _TAG = re.compile(r"^[a-z0-9][a-z0-9-]*$")

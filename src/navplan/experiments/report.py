@@ -2,19 +2,19 @@
 in the paper's layout, the published rows beside ours, then the significance, goal, training
 and beam-settings sections), ``curves.png`` and ``bars.png``.
 
-Everything here reads a results dict (results.json: navplan.reproduce writes it) and nothing
+Everything here reads a results dict (results.json: navplan.experiments.reproduce writes it) and nothing
 else, so a table can be rendered again from a results.json with today's wording
 (scripts/render_table.py). The paper's layout is defined here, once: its published rows, its
-columns and its two test splits, which navplan.reproduce evaluates.
+columns and its two test splits, which navplan.experiments.reproduce evaluates.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .core.config import DECODERS, MASKED_ZANG, Config
-from .data.dataset import SPLIT_TITLES
-from .decode import DecodeSpec
-from .core.files import write_atomic
+from ..core.config import DECODERS, MASKED_ZANG, Config
+from ..data.dataset import SPLIT_TITLES
+from ..decode import DecodeSpec
+from ..core.files import write_atomic
 
 # ------------------------------------------------------------------ the paper's layout
 

@@ -29,13 +29,13 @@ import torch
 from torch.profiler import ProfilerActivity, profile
 from torch.utils.flop_counter import FlopCounterMode
 
-from .core.cache import IdentityCache
-from .core.config import DEFAULT_DECODER, MASKED, Config
-from .data.batch import example_items, make_batch
-from .data.dataset import Dataset
-from .decode import DecodeSpec, decode, encode
+from ..core.cache import IdentityCache
+from ..core.config import DEFAULT_DECODER, MASKED, Config
+from ..data.batch import example_items, make_batch
+from ..data.dataset import Dataset
+from ..decode import DecodeSpec, decode, encode
 from .evaluate import predict
-from .model.factory import build_vocabs, new_model
+from ..model.factory import build_vocabs, new_model
 from .train import DistInfo, batch_items, bucketed_batches, train_step
 
 
@@ -158,7 +158,7 @@ class _Translating:
     ``Navigator.one_pass`` off)."""
 
     def __init__(self, models: list, ckpts: tuple, maps):
-        from .api import Navigator      # the serving layer: only where its answer is timed
+        from ..api import Navigator      # the serving layer: only where its answer is timed
         self.models, self.maps, self.spec = models, maps, DecodeSpec(MASKED)
         self.navs = [Navigator(m, c) for m, c in zip(models, ckpts)]
         self.separate = [nav.fork() for nav in self.navs]

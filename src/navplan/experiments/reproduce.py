@@ -12,10 +12,10 @@ Test-Repeated and Test-New, and writes into ``results/``:
 - ``curves.png`` (training loss and dev M@0 per epoch) and ``bars.png`` (M@0/M@1/M@2).
 
 Beam settings are tuned on dev only; the test splits are only ever evaluated. Evaluations are
-cached under ``<runs>/eval-cache`` (navplan.evaluate.EvaluationCache: keyed by commit,
+cached under ``<runs>/eval-cache`` (navplan.experiments.evaluate.EvaluationCache: keyed by commit,
 checkpoint and examples; clean trees only), so a reproduction run again, or split over
 processes with ``--models``, decodes nothing twice. This module runs the reproduction and
-computes its figures; navplan.report renders them (table.md and the plots) and navplan.core.provenance
+computes its figures; navplan.experiments.report renders them (table.md and the plots) and navplan.core.provenance
 says what made them.
 """
 from __future__ import annotations
@@ -27,15 +27,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .analysis import attention_statistics, plot_attention_classes, render_attention
-from .translate.checkpoint import load_checkpoint, read_checkpoint
-from .core.config import BEAM, DECODERS, MODELS, Config
-from .data.dataset import SPLIT_TITLES, dataset_for
-from .decode import DecodeSpec, Ensemble
-from .core.errors import NavplanError
+from ..translate.checkpoint import load_checkpoint, read_checkpoint
+from ..core.config import BEAM, DECODERS, MODELS, Config
+from ..data.dataset import SPLIT_TITLES, dataset_for
+from ..decode import DecodeSpec, Ensemble
+from ..core.errors import NavplanError
 from .evaluate import EvaluationCache, write_predictions
-from .core.files import write_atomic
+from ..core.files import write_atomic
 from .metrics import paired_gap
-from .core.provenance import git_commit, recorded_manifest, torch_info, utc_now
+from ..core.provenance import git_commit, recorded_manifest, torch_info, utc_now
 from .report import (COLUMNS, ENSEMBLE_DECODERS, TEST_SPLITS, heads_of, plot_bars, plot_curves,
                      render_table)
 from .train import log, train
@@ -187,7 +187,7 @@ def system_spec(model, decoder: str, evaluate, dev, figures: dict, sys_name: str
 
 
 def write_outputs(results: dict, out: Path, models, seeds, decoders) -> None:
-    """results.json, and what navplan.report makes of it: table.md, curves.png, bars.png."""
+    """results.json, and what navplan.experiments.report makes of it: table.md, curves.png, bars.png."""
     write_atomic(out / "results.json", json.dumps(results, indent=2) + "\n")
     write_atomic(out / "table.md", render_table(results, models, seeds, decoders))
     plot_curves(results, out / "curves.png")

@@ -17,11 +17,11 @@ import numpy as np
 
 import torch
 
-from .core.cache import IdentityCache
-from .data.batch import example_items, make_batch
-from .data.dataset import example_graph
-from .core.domain import KINDS
-from .core.files import write_atomic
+from ..core.cache import IdentityCache
+from ..data.batch import example_items, make_batch
+from ..data.dataset import example_graph
+from ..core.domain import KINDS
+from ..core.files import write_atomic
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",
@@ -113,7 +113,7 @@ def attention_statistics(model, examples, maps, batch_size: int = 128) -> dict:
 def render_attention(stats: dict, title: str) -> str:
     lines = [f"## What each attention head reads ({title})", "",
              f"{stats['triplets']} (example, triplet) pairs. Word classes: " + ", ".join(CLASSES)
-             + " (see navplan/analysis.py for the word lists).", "",
+             + " (see navplan/experiments/analysis.py for the word lists).", "",
              "Share of triplets whose strongest word is of each class, % (base rate: share of "
              "instruction tokens):", "",
              "| head | " + " | ".join(CLASSES) + " | own node number |",

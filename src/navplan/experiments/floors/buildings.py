@@ -23,10 +23,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NoReturn
 
-from ..core.errors import NavplanError
-from ..maps.building import Building, building_closures, route_across
-from ..maps.mapfile import load_building
-from ..maps.yaml_loader import parse_text, read_text
+from ...core.errors import NavplanError
+from ...maps.building import Building, building_closures, route_across
+from ...maps.mapfile import load_building
+from ...maps.yaml_loader import parse_text, read_text
 
 
 @dataclass
