@@ -5,7 +5,7 @@ from the source by the same code that enforces the rules (tests/test_architectur
 
 An arrow runs from a room to a room it imports; its width grows with the number of imports.
 Every arrow points down the picture: that is the rule the test checks. Every room reads the
-base room (the domain's words, errors, paths, config): those arrows are left out."""
+core room (the domain's words, errors, paths, config): those arrows are left out."""
 from __future__ import annotations
 
 import sys
@@ -25,14 +25,17 @@ from test_architecture import imports, modules, room_of  # noqa: E402
 from navplan.core.files import write_atomic  # noqa: E402
 
 # (x, y) of each room: stages bottom-up, the apps on top; the CLI starts the others
-PLACE = {"base": (2, 0), "maps": (2, 1), "data": (2, 2), "model": (2, 3), "decode": (2, 4),
-         "pipeline": (2, 5), "apps": (0.6, 6.2), "draw": (2, 6.2), "http": (0.75, 7.4),
-         "ros": (2.2, 7.4), "mcp": (3.65, 7.4), "cli": (2, 8.6), "routes": (3.5, 3.0)}
-WHAT = {"base": "domain, config, errors,\npaths, cache, devices",
+PLACE = {"core": (2, 0), "maps": (2, 1), "data": (2, 2), "model": (2, 3), "decode": (2, 4),
+         "translate": (2, 5), "api": (2, 6), "experiments": (3.5, 6.8),
+         "apps": (0.6, 7.6), "draw": (2, 7.6), "http": (0.75, 8.8),
+         "ros": (2.2, 8.8), "mcp": (3.65, 8.8), "cli": (2, 10.0), "routes": (3.5, 3.0)}
+WHAT = {"core": "domain, config, errors,\npaths, cache, devices",
         "maps": "graphs, walks, formats, layout,\nrebuild, user maps, poses",
         "data": "dataset, tokens, vocabularies,\nlandmarks, batches",
         "model": "encoders, fusion, decoder", "decode": "greedy, beam, the map mask",
-        "pipeline": "api, train, evaluate,\nmetrics, reproduce, bench",
+        "translate": "request, answer, checkpoint,\nalternatives, calibration",
+        "api": "api.py: the Navigator",
+        "experiments": "train, evaluate, metrics,\nfloors, reproduce, bench",
         "apps": "apps/*.py: instruction\nfiles, the request schema", "draw": "apps/draw: coordinates,\nfloor plan, pictures",
         "http": "apps/http: service, page", "ros": "apps/ros: the ROS 2 node",
         "mcp": "apps/mcp: the agents' server",
@@ -47,14 +50,14 @@ def room_edges() -> Counter:
         for _, name in imports(module, is_pkg, path):
             if name.startswith("navplan.") and path.name != "__main__.py":
                 b = room_of(name)
-                if a != b and b != "base":       # every room reads base: not drawn
+                if a != b and b != "core":       # every room reads core: not drawn
                     edges[(a, b)] += 1
     return edges
 
 
 def main(out: str = str(ROOT / "docs" / "images" / "architecture.png")) -> None:
     edges = room_edges()
-    fig, ax = plt.subplots(figsize=(8.5, 10), dpi=100)
+    fig, ax = plt.subplots(figsize=(8.5, 11.5), dpi=100)
     w, h = 1.25, 0.62
     for (a, b), n in sorted(edges.items()):
         (xa, ya), (xb, yb) = PLACE[a], PLACE[b]
@@ -77,13 +80,13 @@ def main(out: str = str(ROOT / "docs" / "images" / "architecture.png")) -> None:
         ax.text(x, y - 0.14, WHAT[room], ha="center", va="center", fontsize=7, zorder=3,
                 color="#333333")
     ax.set_xlim(-0.4, 4.45)
-    ax.set_ylim(-0.6, 9.2)
+    ax.set_ylim(-0.6, 10.6)
     ax.set_axis_off()
     ax.set_title("navplan: the rooms and their imports (an arrow: imports; all point down;\n"
-                 "every room reads base, not drawn)", fontsize=10)
+                 "every room reads core, not drawn)", fontsize=10)
     fig.tight_layout()
     write_atomic(out, lambda f: fig.savefig(f, format="png"))
-    print(f"wrote {out} ({sum(edges.values())} imports between rooms above base, "
+    print(f"wrote {out} ({sum(edges.values())} imports between rooms above core, "
           f"{len(edges)} arrows)")
 
 

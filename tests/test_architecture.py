@@ -14,53 +14,71 @@ from pathlib import Path
 SRC = Path(__file__).resolve().parent.parent / "src"
 PACKAGE = SRC / "navplan"
 
-# navplan's own modules that are neither a stage nor an app: the words, errors, paths and the
-# few settings every stage reads
-BASE = {"domain", "errors", "paths", "files", "cache", "devices", "config", "progress",
-        "gcpause"}
+# The package's root holds at most this many modules (__init__.py and api.py, the public
+# entry, among them): every other module lives in the folder of its layer, so the folder list
+# shows the pipeline.
+ROOT_MODULES = 8
+
+# The rooms of the pipeline, bottom up: core/ (the words, errors, paths and the few settings
+# every layer reads), the stages (maps -> data -> model -> decode, routes beside decode),
+# translate/ (what a translation is), api.py (the Navigator), experiments/ (models made and
+# measured). "pipeline" is the three on top, which PIPELINE_FLOORS orders module by module.
+STAGES = {"core", "maps", "data", "model", "decode", "routes"}
+PIPELINE = {"translate", "api", "experiments"}
 
 # room -> the rooms it may import (its own always)
 ALLOWED = {
-    "base": set(),
-    "maps": {"base"},
-    "data": {"base", "maps"},
-    "model": {"base", "maps", "data"},
-    "decode": {"base", "maps", "data", "model", "routes"},
+    "core": set(),
+    "maps": {"core"},
+    "data": {"core", "maps"},
+    "model": {"core", "maps", "data"},
+    "decode": {"core", "maps", "data", "model", "routes"},
     # the route reader and the search over a map's walks: words and maps, no model
-    "routes": {"base", "maps", "data"},
-    # navplan's top-level pipeline modules: api, train, evaluate, metrics, reproduce, ...
-    "pipeline": {"base", "maps", "data", "model", "decode", "routes"},
+    "routes": {"core", "maps", "data"},
+    # a request checked, a checkpoint read, an answer's shape, its alternatives, ...
+    "translate": STAGES,
+    # navplan/api.py (the Navigator) and navplan/__init__.py
+    "api": STAGES | {"translate"},
+    # train, evaluate, metrics, reproduce, report, bench, analysis, the floors dev set
+    "experiments": STAGES | {"translate", "api"},
     # navplan/apps/*.py: what every interface shares (the instruction-file format)
-    "apps": {"base", "maps", "data", "pipeline"},
-    "draw": {"base", "maps", "data", "pipeline", "apps"},
-    "http": {"base", "maps", "data", "model", "decode", "routes", "pipeline", "apps", "draw"},
-    "ros": {"base", "maps", "data", "model", "decode", "routes", "pipeline", "apps", "draw"},
-    "mcp": {"base", "maps", "data", "pipeline", "apps"},
+    "apps": {"core", "maps", "data"} | PIPELINE,
+    "draw": {"core", "maps", "data", "apps"} | PIPELINE,
+    "http": STAGES | PIPELINE | {"apps", "draw"},
+    "ros": STAGES | PIPELINE | {"apps", "draw"},
+    "mcp": {"core", "maps", "data", "apps"} | PIPELINE,
     # the `navplan` command starts every interface: `navplan serve`, `navplan ros`, `navplan show`
-    "cli": {"base", "maps", "data", "model", "decode", "routes", "pipeline", "apps", "draw",
-            "http", "ros", "mcp"},
+    "cli": STAGES | PIPELINE | {"apps", "draw", "http", "ros", "mcp"},
 }
 # a package's `python -m` entry point may start the CLI (python -m navplan.apps.ros)
 ENTRY_POINT_MAY = {"cli"}
 
-# The pipeline room's floors, bottom up (docs/architecture.md lists the same): a module imports
-# only modules on the floors below its own, never one beside or above it. A name is a module
-# directly in navplan/ or a package there (floors/).
+# The pipeline's floors, bottom up (docs/architecture.md lists the same): a module of
+# translate/, api.py or experiments/ imports only modules on the floors below its own, never
+# one beside or above it. A name is a module's path under navplan/ or a package's
+# (experiments.floors: the floors dev set's modules).
 PIPELINE_FLOORS = [
-    # what the rest reads: scores, checkpoints, a plan in words, what made a
-    # result, the report of a reproduction (table.md, its figures), attention statistics, what
-    # confidence means, a request checked and the shape of an answer
-    {"metrics", "checkpoint", "describe", "provenance", "report", "analysis",
-     "calibration", "request", "answer"},
-    # a model's plans for examples and their scores; how sure an answer is (its alternatives)
-    {"evaluate", "floors", "alternatives", "across_storeys"},
-    {"train", "api"},                # a model made; a model used (what every app calls)
-    {"bench", "reproduce"},          # the experiments: they train, evaluate and report
+    # what an answer reads: what confidence means, a request checked, the shape of an answer,
+    # a plan in words, a checkpoint read (the model and its decode settings)
+    {"translate.calibration", "translate.request", "translate.answer", "translate.describe",
+     "translate.checkpoint"},
+    # how sure an answer is (its alternatives); answers across the storeys of a building
+    {"translate.alternatives", "translate.across_storeys"},
+    {"api"},                          # a model used: the Navigator, what every app calls
+    # what the experiments read: scores, the report of a reproduction (table.md, its
+    # figures), attention statistics
+    {"experiments.metrics", "experiments.report", "experiments.analysis"},
+    # a model's plans for examples and their scores (and the cache of those a commit made)
+    {"experiments.evaluate", "experiments.floors"},
+    {"experiments.train"},            # a model made
+    # the experiments: they train, evaluate and report
+    {"experiments.bench", "experiments.reproduce"},
 ]
 
 # heavy optional libraries -> the rooms that may import them
 FOREIGN = {
-    "matplotlib": {"draw", "pipeline"},        # the pictures; the reports' figures (reproduce)
+    # the pictures; the reports' figures (reproduce) and the calibration's
+    "matplotlib": {"draw", "translate", "experiments"},
     "fastapi": {"http"}, "fastapi_offline": {"http"},
     # the service's and the MCP tools' models; in the apps room only the request schema's
     # pydantic form (PYDANTIC_IN_APPS), which the ROS node never imports
@@ -77,15 +95,14 @@ PYDANTIC_IN_APPS = {"navplan.apps.request_models"}
 
 def room_of(module: str) -> str:
     parts = module.split(".")
-    if len(parts) == 1:
-        return "pipeline"                      # navplan/__init__.py
+    if len(parts) == 1 or parts[1] == "api" or not (
+            (PACKAGE / parts[1]).is_dir() or (PACKAGE / f"{parts[1]}.py").is_file()):
+        return "api"            # navplan/__init__.py and its names (__version__), navplan/api.py
     if parts[1] == "apps":
         if len(parts) >= 4 or (len(parts) == 3 and (PACKAGE / "apps" / parts[2]).is_dir()):
             return parts[2]                    # cli, http, ros, draw
         return "apps"
-    if parts[1] in ("maps", "data", "model", "decode", "routes"):
-        return parts[1]
-    return "base" if parts[1] in BASE else "pipeline"
+    return parts[1]        # the layer's folder (a module left at the root is in no room)
 
 
 def modules():
@@ -179,10 +196,14 @@ def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
     assert rooms == set(ALLOWED)               # every room exists and no module is unplaced
     assert room_of("navplan.apps.http.webui") == "http"
     assert room_of("navplan.apps.instructions") == "apps"
-    assert room_of("navplan.core.domain") == "base" and room_of("navplan.api") == "pipeline"
+    assert room_of("navplan.core.domain") == "core" and room_of("navplan.api") == "api"
+    assert room_of("navplan.experiments.floors.devset") == "experiments"
+    assert room_of("navplan.__version__") == "api"
     assert "ros" not in ALLOWED["http"] and "http" not in ALLOWED["ros"]
     assert not any(ALLOWED[s] & {"apps", "cli", "http", "ros", "draw"}
-                   for s in ("base", "maps", "data", "model", "decode", "pipeline"))
+                   for s in ("core", "maps", "data", "model", "decode", "translate", "api",
+                             "experiments"))
+    assert not ALLOWED["translate"] & {"api", "experiments"} and "experiments" not in ALLOWED["api"]
     # the parser reads relative imports as the package does
     f = tmp_path / "m.py"
     f.write_text("from ..http import webui\nfrom ...maps.graph import Map\nimport rclpy\n")
@@ -191,21 +212,39 @@ def test_the_rule_sees_the_rooms_and_catches_a_wrong_way(tmp_path):
     assert [room_of(n) for n in got[:2]] == ["http", "maps"]
 
 
+def test_the_package_root_holds_few_modules_and_every_folder_is_a_room():
+    """At most ROOT_MODULES modules at src/navplan/ (the rest in their layers' folders), and
+    every package folder there is a room of ALLOWED (apps/: its rooms)."""
+    root = sorted(p.name for p in PACKAGE.glob("*.py"))
+    assert len(root) <= ROOT_MODULES, (f"{len(root)} modules at src/navplan/ ({', '.join(root)}):"
+                                       f" at most {ROOT_MODULES}; move one into its layer")
+    folders = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
+    assert folders - {"apps"} <= set(ALLOWED), sorted(folders - set(ALLOWED))
+
+
 # ------------------------------------------------------------------ the pipeline's order
 
+PIPELINE_PACKAGES = {"navplan", "navplan.translate", "navplan.experiments"}   # on no floor
+
+
+def floor_name(module: str) -> str | None:
+    """The name PIPELINE_FLOORS gives a pipeline module (navplan.experiments.floors.devset:
+    the floors package's, experiments.floors), None for a module it does not name."""
+    rest = module.removeprefix("navplan.")
+    return next((n for f in PIPELINE_FLOORS for n in f if rest == n or rest.startswith(n + ".")),
+                None)
+
+
 def pipeline_floor(module: str) -> int | None:
-    """The floor of a pipeline module (navplan.experiments.floors.devset: the floors package's), None for
-    the package itself (navplan/__init__.py) and for a module on no floor."""
-    parts = module.split(".")
-    if len(parts) == 1:
-        return None
-    return next((i for i, f in enumerate(PIPELINE_FLOORS) if parts[1] in f), None)
+    """The floor of a pipeline module, None for one on no floor."""
+    name = floor_name(module)
+    return next((i for i, f in enumerate(PIPELINE_FLOORS) if name in f), None)
 
 
 def _pipeline_violations():
     out = []
     for module, is_pkg, path in modules():
-        if room_of(module) != "pipeline" or module == "navplan":
+        if room_of(module) not in PIPELINE or module in PIPELINE_PACKAGES:
             continue
         here = pipeline_floor(module)
         if here is None:
@@ -213,8 +252,8 @@ def _pipeline_violations():
             continue
         for line, name in imports(module, is_pkg, path):
             target = resolve(name)
-            if (target is None or target == "navplan" or room_of(target) != "pipeline"
-                    or target.split(".")[1] == module.split(".")[1]):   # floors/ inside itself
+            if (target is None or target in PIPELINE_PACKAGES or room_of(target) not in PIPELINE
+                    or floor_name(target) == floor_name(module)):   # floors/ inside itself
                 continue
             there = pipeline_floor(target)
             if there is not None and there >= here:
@@ -225,12 +264,16 @@ def _pipeline_violations():
 
 def test_the_pipeline_runs_one_way():
     assert _pipeline_violations() == []
-    floor = {name: i for i, f in enumerate(PIPELINE_FLOORS) for name in f}
+    floor = {name.split(".")[-1]: i for i, f in enumerate(PIPELINE_FLOORS) for name in f}
     assert floor["train"] < floor["reproduce"] and floor["evaluate"] < floor["reproduce"]
-    assert floor["provenance"] < min(floor[m] for m in ("train", "reproduce", "bench"))
     assert floor["report"] < floor["reproduce"]
     assert max(floor[m] for m in ("request", "answer", "alternatives")) < floor["api"]
+    assert floor["api"] < min(floor[m] for m in ("metrics", "evaluate", "train", "bench"))
     assert sum(len(f) for f in PIPELINE_FLOORS) == len(floor)   # a name on one floor only
+    # every name is a module or a package of translate/ or experiments/, or api.py
+    for name in set().union(*PIPELINE_FLOORS):
+        path = PACKAGE.joinpath(*name.split("."))
+        assert path.with_suffix(".py").is_file() or (path / "__init__.py").is_file(), name
 
 
 def test_the_architecture_page_lists_the_pipeline_floors_the_test_holds():
@@ -241,7 +284,7 @@ def test_the_architecture_page_lists_the_pipeline_floors_the_test_holds():
     for row in section.splitlines()[2:]:                 # after the head and the rule
         number, names = row.split("|")[1:3]
         floors[int(number)] = {n.strip(" `").removesuffix(".py").removesuffix("/")
-                               for n in names.split(",")}
+                               .replace("/", ".") for n in names.split(",")}
     assert floors == {i + 1: f for i, f in enumerate(PIPELINE_FLOORS)}
 
 
