@@ -19,9 +19,9 @@ from navplan.core.cache import IdentityCache
 from navplan.core.config import Config
 from navplan.data.batch import make_batch
 from navplan.data.dataset import dataset_for
+from navplan.experiments.train import DistInfo, batch_items, bucketed_batches, train_step
 from navplan.model import translator
 from navplan.model.factory import build_vocabs, new_model
-from navplan.experiments.train import DistInfo, batch_items, bucketed_batches, train_step
 
 
 def main() -> None:

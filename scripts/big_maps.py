@@ -23,8 +23,8 @@ import time
 from pathlib import Path
 
 from navplan.core.files import write_atomic
-from navplan.maps.big import big_layout_yaml
 from navplan.core.provenance import command_line, git_commit, machine_info
+from navplan.maps.big import big_layout_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 INSTRUCTION = "go out of the office, turn left and enter the second door on your right"

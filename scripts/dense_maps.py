@@ -24,14 +24,14 @@ import sys
 
 import torch
 
-from navplan.translate.checkpoint import load_checkpoint
-from navplan.data.dataset import dataset_for, example_graph
-from navplan.data.dense import densify
 from navplan.core.cache import IdentityCache
-from navplan.decode import DecodeSpec
-from navplan.experiments.evaluate import evaluate_examples
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, today
+from navplan.data.dataset import dataset_for, example_graph
+from navplan.data.dense import densify
+from navplan.decode import DecodeSpec
+from navplan.experiments.evaluate import evaluate_examples
+from navplan.translate.checkpoint import load_checkpoint
 
 VARIANTS = ("sparse", "mask-sides", "mask-slots", "graph-sides")
 

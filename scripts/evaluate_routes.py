@@ -22,13 +22,14 @@ from collections import Counter
 from pathlib import Path
 
 from navplan.api import Navigator
-from navplan.data.dataset import dataset_for
 from navplan.core.errors import NavplanError
-from navplan.experiments.evaluate import predict, write_predictions
-from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors, score_floors
-from navplan.experiments.metrics import paired_gap, score
 from navplan.core.provenance import (command_line, git_commit, machine_info, repo_path, torch_info,
-                                 utc_now)
+                                     utc_now)
+from navplan.data.dataset import dataset_for
+from navplan.experiments.evaluate import predict, write_predictions
+from navplan.experiments.floors.devset import (DEFAULT_FLOORS, load_floors, predict_floors,
+                                               score_floors)
+from navplan.experiments.metrics import paired_gap, score
 from navplan.routes.search import search_routes
 
 DECODERS = ("masked", "routes")

@@ -44,17 +44,17 @@ from pathlib import Path
 import torch
 
 from navplan.api import Navigator
+from navplan.core.paths import RERANK_WEIGHTS
+from navplan.core.provenance import command_line, git_commit, repo_path, utc_now, worktree_dirty
 from navplan.data.batch import BatchItem, example_items, make_batch
 from navplan.data.dataset import dataset_for
 from navplan.decode import encode
 from navplan.decode.dispatch import beam_nbest, greedy_decode
-from navplan.translate.calibration import choose_margin, clarify_scores
 from navplan.decode.rerank import (CONFIDENCE_FEATURES, FEATURES, MODEL_CANDIDATES, calibrated,
                                    confidence_features, destination_probabilities,
                                    gather_candidates, route_searches)
 from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors
-from navplan.core.paths import RERANK_WEIGHTS
-from navplan.core.provenance import command_line, git_commit, repo_path, utc_now, worktree_dirty
+from navplan.translate.calibration import choose_margin, clarify_scores
 from navplan.translate.request import instruction_tokens
 
 L2S = (0.001, 0.01, 0.1, 1.0)

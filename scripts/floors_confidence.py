@@ -19,8 +19,8 @@ from fit_rerank import with_intervals    # the same figures as the reranker's ow
 from navplan.api import Navigator
 from navplan.core.errors import NavplanError
 from navplan.core.files import write_atomic
-from navplan.experiments.floors.devset import load_floors
 from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
+from navplan.experiments.floors.devset import load_floors
 
 
 def main(argv=None) -> int:

@@ -26,13 +26,13 @@ import sys
 from pathlib import Path
 
 from navplan.api import Navigator
-from navplan.data.dataset import dataset_for
-from navplan.experiments.evaluate import predict
 from navplan.core.files import write_atomic
-from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors
-from navplan.experiments.metrics import paired_gap
 from navplan.core.paths import BUNDLED_MODEL
 from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
+from navplan.data.dataset import dataset_for
+from navplan.experiments.evaluate import predict
+from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors, predict_floors
+from navplan.experiments.metrics import paired_gap
 
 ROOT = Path(__file__).resolve().parent.parent
 ARMS = ("forms", "control")

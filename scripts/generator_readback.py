@@ -27,9 +27,9 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
-from navplan.data.forms import FORMS, REGISTERS, Meant, form_examples, take_forms
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, utc_now
+from navplan.data.forms import FORMS, REGISTERS, Meant, form_examples, take_forms
 from navplan.routes.search import search_routes
 
 OUT = Path("results/generator-readback.json")

@@ -37,14 +37,14 @@ import torch
 from torch import nn
 
 from navplan.core.config import Config
-from navplan.data.dataset import dataset_for
-from navplan.data.dense import densify
+from navplan.core.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, today
-from navplan.experiments.metrics import edit_distance, score as score_plans
+from navplan.data.dataset import dataset_for
+from navplan.data.dense import densify
 from navplan.data.glove import load_glove
-from navplan.core.domain import BEHAVIORS, ROOM_KINDS, node_kind
 from navplan.data.walk_counters import FEATURES, gold_features
+from navplan.experiments.metrics import edit_distance, score as score_plans
 
 MAX_WALKS_PER_ROOM = 4   # rooms with several shortest walks keep a few (88% have one)
 NEGATIVES = 11           # training keeps the gold walk and this many others: the nearest first

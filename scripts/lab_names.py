@@ -20,13 +20,13 @@ import time
 
 import torch
 from navplan.api import default_model_path
-from navplan.translate.checkpoint import load_checkpoint
-from navplan.data.dataset import dataset_for, example_graph
-from navplan.data.names import renamed_example, name_index
 from navplan.core.domain import KIND_WORDS
-from navplan.experiments.evaluate import evaluate_examples
 from navplan.core.files import write_atomic
 from navplan.core.provenance import command_line, git_commit, utc_now
+from navplan.data.dataset import dataset_for, example_graph
+from navplan.data.names import renamed_example, name_index
+from navplan.experiments.evaluate import evaluate_examples
+from navplan.translate.checkpoint import load_checkpoint
 import navplan.maps.graph as G
 torch.set_num_threads(1)
 dec = sys.argv[1] if len(sys.argv) > 1 else "masked"

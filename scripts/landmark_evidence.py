@@ -18,11 +18,11 @@ import sys
 from pathlib import Path
 
 from navplan.api import Navigator
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, machine_info, repo_path, utc_now
 from navplan.data.dataset import dataset_for
 from navplan.experiments.evaluate import predict
-from navplan.core.files import write_atomic
 from navplan.experiments.metrics import paired_gap, score
-from navplan.core.provenance import command_line, git_commit, machine_info, repo_path, utc_now
 
 SPLIT_NAMES = {"dev": "dev", "test": "Test-Repeated", "test_diff_maps": "Test-New"}
 DECODERS = ("masked", "routes")

@@ -28,8 +28,8 @@ import sys
 from pathlib import Path
 
 from navplan.core.files import write_atomic
-from navplan.experiments.metrics import paired_gap
 from navplan.core.provenance import command_line, git_commit, utc_now
+from navplan.experiments.metrics import paired_gap
 
 ROOT = Path(__file__).resolve().parent.parent
 NAMES = ROOT / "results" / "names"

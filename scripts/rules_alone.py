@@ -15,12 +15,12 @@ import argparse
 import sys
 from pathlib import Path
 
-from navplan.translate.checkpoint import load_checkpoint
+from navplan.core.paths import BUNDLED_MODEL
 from navplan.data.batch import example_items
 from navplan.data.dataset import dataset_for
 from navplan.experiments.floors.devset import DEFAULT_FLOORS, load_floors
-from navplan.core.paths import BUNDLED_MODEL
 from navplan.routes.search import search_routes
+from navplan.translate.checkpoint import load_checkpoint
 
 
 def top_walk(instruction: str, m, start: str) -> list[str]:

@@ -13,8 +13,8 @@ from pathlib import Path
 
 from navplan.api import Navigator
 from navplan.core.files import write_atomic
-from navplan.experiments.floors.buildings import load_building_set, measure
 from navplan.core.provenance import command_line, git_commit, repo_path, utc_now
+from navplan.experiments.floors.buildings import load_building_set, measure
 
 path = Path(sys.argv[1] if len(sys.argv) > 1 else "data/buildings/clinic.instructions.yaml")
 bset = load_building_set(path)

@@ -23,13 +23,13 @@ import time
 import torch
 
 from navplan import api
+from navplan import decode
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, machine_info
 from navplan.data import batch as batch_module
 from navplan.maps.big import big_layout_yaml
 from navplan.maps.mapfile import load_map
 from navplan.model import decoder, encoders, translator
-from navplan import decode
-from navplan.core.files import write_atomic
-from navplan.core.provenance import command_line, git_commit, machine_info
 
 INSTRUCTION = "go out of the office, turn left and enter the second door on your right"
 LINES: list[str] = []

@@ -25,10 +25,10 @@ import torch
 from navplan.core.config import Config
 from navplan.data.batch import make_batch
 from navplan.data.dataset import Dataset, Example
-from navplan.maps.graph import Map, Triplet
 from navplan.data.tokenize import tokenize
-from navplan.model.factory import build_vocabs, new_model
 from navplan.experiments.train import batch_items
+from navplan.maps.graph import Map, Triplet
+from navplan.model.factory import build_vocabs, new_model
 
 # ------------------------------------------------------------------------- the tiny world
 

@@ -10,9 +10,9 @@ import random
 import pytest
 
 from navplan.api import MAX_ALTERNATIVES, Navigator
-from navplan.translate.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
-                                 fit, fit_isotonic, fit_temperature, reliability, shares)
 from navplan.core.errors import NavplanError
+from navplan.translate.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
+                                           fit, fit_isotonic, fit_temperature, reliability, shares)
 
 from conftest import EXAMPLES, tiny_checkpoint, write_tiny
 

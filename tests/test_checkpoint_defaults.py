@@ -17,8 +17,8 @@ from conftest import EXAMPLES, tiny_checkpoint, write_tiny
 from navplan.api import Navigator
 from navplan.apps import cli
 from navplan.apps.http.serve import create_app
-from navplan.decode import DecodeSpec
 from navplan.core.errors import NavplanError
+from navplan.decode import DecodeSpec
 
 ROOT = Path(__file__).resolve().parent.parent
 # the reproduction the bundled model was taken from (scripts/bundle_model.py --results)

@@ -8,14 +8,14 @@ from pathlib import Path
 import pytest
 
 from navplan.core.config import Config
+from navplan.core.domain import ROOM_KINDS, node_kind
+from navplan.core.errors import NavplanError
 from navplan.data.complete import TRANSFORMS, Words, counterfactual, counterfactual_examples
 from navplan.data.counting import goal_count, goal_ordinal, walk_layout, writer_rates
 from navplan.data.dataset import Dataset, Example
 from navplan.data.generate import WRITER_RATES, generated_examples, take
 from navplan.data.phrases import PhraseBank, align
 from navplan.data.tokenize import tokenize
-from navplan.core.domain import ROOM_KINDS, node_kind
-from navplan.core.errors import NavplanError
 from navplan.maps.layout import Corridor, Door, Junction, Layout, position_graph
 from navplan.maps.layoutdoc import layout_doc_from_map
 

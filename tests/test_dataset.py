@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from navplan.data.dataset import SPLITS, find_data_dir, load_dataset, parse_answer, parse_mapname
 from navplan.core.errors import NavplanError
+from navplan.data.dataset import SPLITS, find_data_dir, load_dataset, parse_answer, parse_mapname
 
 from conftest import write_tiny
 

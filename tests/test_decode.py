@@ -5,10 +5,10 @@ import pytest
 import torch
 
 from navplan.data.batch import BatchItem, Vocabs, make_batch
-from navplan.maps.graph import Map, Triplet
 from navplan.decode.beam import beam_decode
 from navplan.decode.greedy import greedy_decode
 from navplan.decode.mask import allowed_rows
+from navplan.maps.graph import Map, Triplet
 
 from conftest import build
 

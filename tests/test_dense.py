@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import pytest
 
-from navplan.data.dense import densify
 from navplan.core.domain import node_kind
+from navplan.data.dense import densify
 from navplan.maps.graph import Map, Triplet
 from navplan.maps.layout import Corridor, Door, Layout, position_graph
 

@@ -12,15 +12,15 @@ import pytest
 import torch
 
 from navplan.core.config import Config
+from navplan.core.errors import NavplanError
 from navplan.data.batch import Vocabs
 from navplan.data.tokenize import lemmatize
 from navplan.decode.greedy import greedy_decode
-from navplan.core.errors import NavplanError
+from navplan.experiments.train import train
 from navplan.model.decoder import ZangDecoder
+from navplan.model.factory import build_vocabs, new_model
 from navplan.model.fusion import SoftAttention
 from navplan.model.translator import Translator, sampling_probability
-from navplan.model.factory import build_vocabs, new_model
-from navplan.experiments.train import train
 
 from conftest import GLOVE_WORDS, batch_of, tiny_config, tiny_dataset
 

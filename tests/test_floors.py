@@ -16,7 +16,7 @@ from conftest import tiny_checkpoint
 from navplan.core.domain import ROOM_KINDS
 from navplan.core.errors import NavplanError
 from navplan.experiments.floors import (DEFAULT_FLOORS, Prediction, evaluate_floors, format_scores,
-                            load_floor, load_floors, score_floors)
+                                        load_floor, load_floors, score_floors)
 from navplan.maps.mapfile import check_map, load_doc
 from navplan.maps.problems import errors_of
 

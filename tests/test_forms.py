@@ -8,13 +8,13 @@ from pathlib import Path
 import pytest
 
 from navplan.core.config import Config
+from navplan.core.domain import DOOR_EXITS, DOOR_SIDES
+from navplan.core.errors import NavplanError
 from navplan.data.counting import goal_count, walk_layout
 from navplan.data.dataset import Dataset, Example
 from navplan.data.floorplan import Floor
 from navplan.data.forms import FORMS, REGISTERS, _shortest_count, form_examples, take_forms
 from navplan.data.landmarks import landmark_key
-from navplan.core.domain import DOOR_EXITS, DOOR_SIDES
-from navplan.core.errors import NavplanError
 
 from conftest import tiny_config
 

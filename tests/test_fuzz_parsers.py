@@ -10,11 +10,11 @@ from conftest import alias_bomb
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
 from navplan.core.domain import BEHAVIORS
-from navplan.maps.graph import parse_graph_line
 from navplan.core.errors import NavplanError
+from navplan.data.dataset import load_dataset, load_split, parse_answer, parse_mapname
 from navplan.experiments.metrics import plan_behaviors
+from navplan.maps.graph import parse_graph_line
 
 FUZZ = settings(max_examples=120, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])

@@ -4,9 +4,9 @@ import random
 import pytest
 
 from navplan.core.domain import BEHAVIORS
+from navplan.core.errors import NavplanError
 from navplan.maps.graph import (Map, Triplet, format_graph_line, natural_key, parse_graph_line,
                                 rebuild_maps)
-from navplan.core.errors import NavplanError
 
 
 def test_parse_simple_line_with_trailing_semicolon():

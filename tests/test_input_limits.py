@@ -16,8 +16,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from navplan.api import MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, Navigator
-from navplan.data.tokenize import TYPO_FIXES, _PRE_FIXES, _TOKEN, normalize, tokenize
 from navplan.core.errors import NavplanError
+from navplan.data.tokenize import TYPO_FIXES, _PRE_FIXES, _TOKEN, normalize, tokenize
 from conftest import EXAMPLES, tiny_checkpoint
 
 FLOOR = str(EXAMPLES / "floor.json")

@@ -12,13 +12,13 @@ import torch
 
 from conftest import overfit, tiny_config, tiny_dataset
 from navplan.core.config import Config
+from navplan.core.errors import NavplanError
 from navplan.data.batch import BatchItem, Vocabs, known_attributes, make_batch, name_codes
 from navplan.data.landmarks import landmark_key
 from navplan.data.names import LANDMARK_WORD, N_TRIPLET_CODES, landmark_mentions
 from navplan.data.tokenize import tokenize
 from navplan.data.vocab import Vocab
 from navplan.decode.dispatch import decode
-from navplan.core.errors import NavplanError
 from navplan.maps.graph import Map, Triplet
 from navplan.model.factory import new_model
 from navplan.model.translator import grown_table

@@ -2,10 +2,10 @@
 leak-free protocol, on small hand-written floors."""
 import torch
 
+from navplan.data.dataset import Example
 from navplan.maps.graph import node_name, node_parts, parse_graph_line
 from navplan.maps.layout import plan_runs, position_graph, reconstruct, start_first
 from navplan.maps.rebuild import rebuild_graphs
-from navplan.data.dataset import Example
 
 # One floor: corridor C-1 runs east over three slots. O-1 (north) and O-2 (south) face each
 # other at its west end, O-3 is on the north side two slots on; at that slot corridor C-2 leaves

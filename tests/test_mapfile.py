@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from navplan.maps.mapfile import check_map, load_doc, load_map, map_from_obj, save_map
 from navplan.core.errors import NavplanError
+from navplan.maps.mapfile import check_map, load_doc, load_map, map_from_obj, save_map
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
 

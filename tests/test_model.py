@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 import torch
 
-from navplan.data.batch import BatchItem, make_batch
 from navplan.core.domain import BEHAVIORS
-from navplan.maps.graph import Map, Triplet
+from navplan.data.batch import BatchItem, make_batch
 from navplan.data.tokenize import tokenize
 from navplan.decode.greedy import greedy_decode
+from navplan.maps.graph import Map, Triplet
 from navplan.model.factory import build_vocabs, new_model
 from navplan.model.fusion import MultiHeadFusion, SoftAttention
 

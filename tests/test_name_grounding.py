@@ -10,13 +10,12 @@ import torch
 
 from conftest import overfit, tiny_config
 from navplan.data.batch import BatchItem, Vocabs, make_batch, name_codes
-from navplan.maps.graph import node_aliases
-from navplan.data.names import (LAST_NAMED, NAMED, goal_named, name_index, triplet_codes,
-                                word_codes)
+from navplan.data.names import LAST_NAMED, NAMED, goal_named, name_index, triplet_codes, word_codes
 from navplan.data.tokenize import tokenize
 from navplan.data.vocab import Vocab
 from navplan.decode.dispatch import decode
 from navplan.decode.goal import retarget
+from navplan.maps.graph import node_aliases
 from navplan.maps.graph import Map, Triplet
 from navplan.model.factory import new_model
 

@@ -10,13 +10,13 @@ import pytest
 
 from conftest import tiny_checkpoint
 from navplan.api import Navigator
+from navplan.core.errors import NavplanError
+from navplan.core.paths import EXAMPLES
 from navplan.decode.plan import Plan
 from navplan.decode.rerank import (FEATURES, Candidate, RerankWeights, _most_probable_entering,
                                    choose)
-from navplan.core.errors import NavplanError
 from navplan.maps.mapfile import load_map
 from navplan.maps.route import route_to
-from navplan.core.paths import EXAMPLES
 from navplan.routes.reader import read_route
 from navplan.routes.search import search_routes
 from navplan.routes.walks import corridor_view, enumerate_walks

@@ -10,10 +10,10 @@ import pytest
 from navplan.api import Navigator, route
 from navplan.core.domain import BEHAVIOR_SET, BEHAVIORS, link_step, parse_link_step
 from navplan.core.errors import NavplanError
+from navplan.core.paths import BUNDLED_MODEL
 from navplan.experiments.floors.buildings import load_building_set, measure
 from navplan.maps.building import Building, building_closures, route_across
 from navplan.maps.mapfile import check_map, load_building, load_map
-from navplan.core.paths import BUNDLED_MODEL
 from navplan.routes.storeys import split_at_storey_change
 
 ROOT = Path(__file__).resolve().parent.parent

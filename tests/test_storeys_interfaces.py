@@ -10,8 +10,8 @@ import pytest
 from fastapi.testclient import TestClient
 
 from navplan.api import Navigator, plan_json, route
-from navplan.maps.mapfile import load_building
 from navplan.core.paths import BUNDLED_MODEL
+from navplan.maps.mapfile import load_building
 
 ROOT = Path(__file__).resolve().parent.parent
 CLINIC = ROOT / "data" / "buildings" / "clinic.map.yaml"

@@ -9,10 +9,10 @@ import pytest
 import torch
 
 import navplan.experiments.train as train_mod
-from navplan.translate.checkpoint import load_checkpoint, save_atomic
 from navplan.core.errors import NavplanError
 from navplan.experiments.evaluate import evaluate_examples
 from navplan.experiments.train import bucketed_batches, train
+from navplan.translate.checkpoint import load_checkpoint, save_atomic
 
 from conftest import tiny_config, tiny_dataset
 

@@ -9,8 +9,8 @@ from types import SimpleNamespace
 
 import pytest
 
-from navplan.maps.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map
 from navplan.core.errors import NavplanError
+from navplan.maps.mapfile import check_map, dump_doc, load_doc, load_map, map_from_obj, save_map
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "src" / "navplan" / "examples"
 DATA = Path("/work/shared/zang2018")

@@ -35,29 +35,31 @@ import threading
 from pathlib import Path
 from typing import Any, Sequence, cast
 
-from .translate.alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES, alternative,
-                           check_alternatives, other_candidates, weigh, weigh_reranked)
-from .translate.across_storeys import building_route, translate_across
-from .translate.answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
 from .core.cache import BATCH_CACHE_BYTES, GRAPH_CACHE_BYTES, MAP_CHECKS_BYTES, IdentityCache
-from .translate.calibration import Calibration
 from .core.config import DEFAULT_DECODER, ROUTES
-from .data.names import name_index, node_places
-from .data.tokenize import shown as shown_token
-from .translate.describe import plan_in_words
 from .core.domain import ROOM_KINDS
 from .core.errors import NavplanError
 from .core.gcpause import loading_for_good
+from .core.paths import BUNDLED_MODEL
+from .data.names import name_index, node_places
+from .data.tokenize import shown as shown_token
 from .maps.building import Building
 from .maps.closures import CLOSURE_HELP, Closures, parse_closures
 from .maps.graph import map_node_aliases, node_name, node_parts
 from .maps.poses import NO_GEOMETRY, plan_poses
 from .maps.route import route_to, shortest_plan
-from .core.paths import BUNDLED_MODEL
 from .routes.search import search_routes
-from .translate.request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS, MIN_KNOWN_WORDS,
-                      START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map, as_map_or_building,
-                      instruction_tokens, plan_warnings, resolve_start, unknown_names_warning)
+from .translate.across_storeys import building_route, translate_across
+from .translate.alternatives import (ALTERNATIVES, DEFAULT_ALTERNATIVES, MAX_ALTERNATIVES,
+                                     alternative, check_alternatives, other_candidates, weigh,
+                                     weigh_reranked)
+from .translate.answer import ROUTE_DECODER, Result, answer_types, attention_dict, plan_json
+from .translate.calibration import Calibration
+from .translate.describe import plan_in_words
+from .translate.request import (FUNCTION_WORDS, MAX_CHARS, MAX_TOKENS, MAX_WORD_CHARS,
+                                MIN_KNOWN_WORDS, START_IN_CORRIDOR, UNKNOWN_NAMES, Prepared, as_map,
+                                as_map_or_building, instruction_tokens, plan_warnings,
+                                resolve_start, unknown_names_warning)
 
 # What every app imports from here, a request's and an answer's pieces among them (their
 # homes: navplan.translate.request, navplan.translate.answer, navplan.translate.alternatives).

@@ -11,16 +11,16 @@ from typing import NamedTuple, Protocol, Sequence
 
 import torch
 
-from ..core.cache import IdentityCache
-from ..core.gcpause import gc_paused
-from ..core.domain import BEHAVIORS
-from ..maps.graph import Map, map_node_aliases, node_parts
 from .dataset import Example, example_graph
 from .landmarks import landmark_key
 from .names import (LANDMARK_WORD, N_TRIPLET_CODES, OTHER_WORD, landmark_mentions, name_index,
                     triplet_codes, word_codes)
 from .tokenize import lemmatize
 from .vocab import EOS, PAD, Vocab
+from ..core.cache import IdentityCache
+from ..core.domain import BEHAVIORS
+from ..core.gcpause import gc_paused
+from ..maps.graph import Map, map_node_aliases, node_parts
 
 _VOCAB_FIELDS = ("words", "nodes", "behaviors", "attributes")
 

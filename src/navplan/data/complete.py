@@ -37,14 +37,14 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..core.domain import ENTER_RIGHT, TURN_LEFT
-from ..maps.graph import Map, node_parts
-from ..maps.layoutdoc import layout_doc_from_map
-from ..core.errors import NavplanError
 from .counting import (LayoutWalk, goal_count, goal_ordinal, mentions_end, ordinals, relative,
                        walk_layout)
 from .dataset import Example, example_graph
 from .floorplan import Floor, Names
+from ..core.domain import ENTER_RIGHT, TURN_LEFT
+from ..core.errors import NavplanError
+from ..maps.graph import Map, node_parts
+from ..maps.layoutdoc import layout_doc_from_map
 
 TRANSFORMS = ("across", "past_goal", "extend", "side", "hall", "dead_end")
 _CARDINALS = {"one", "two", "three", "four", "five", "six", "2", "3", "4", "5", "6"}

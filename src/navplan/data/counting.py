@@ -16,11 +16,11 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Sequence
 
+from .dataset import example_graph
+from .tokenize import ORDINAL_SUFFIXES
 from ..core.domain import ACROSS, DOOR_EXITS, DOOR_SIDES, FOLLOW, ROOM_KINDS
 from ..maps.layout import Layout, position_graph, position_names
 from ..maps.layoutdoc import layout_doc_from_map
-from .dataset import example_graph
-from .tokenize import ORDINAL_SUFFIXES
 
 SIDE_WORDS = ("left", "right")      # index = a side of the walk's heading, as in DOOR_SIDES
 ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",

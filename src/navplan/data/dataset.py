@@ -15,14 +15,14 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .landmarks import add_landmarks
+from .tokenize import tokenize
 from ..core.domain import BEHAVIOR_SET, GRAPH_MODES, PROTOCOLS
 from ..core.errors import NavplanError
 from ..core.files import write_atomic
 from ..maps.graph import Map, parse_graph_line
 from ..maps.layout import start_first as reorganize
-from .landmarks import add_landmarks
 from ..maps.rebuild import VERSION as REBUILD_VERSION, rebuild_graphs
-from .tokenize import tokenize
 
 SPLITS = ("train", "dev", "test", "test_diff_maps")
 SPLIT_TITLES = {"train": "train", "dev": "dev", "test": "Test-Repeated",

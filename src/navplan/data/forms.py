@@ -54,8 +54,6 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Iterator
 
-from ..core.domain import ACROSS
-from ..maps.graph import Map
 from .counting import LayoutWalk, walk_layout
 from .dataset import Example
 from .floorplan import Floor
@@ -65,6 +63,8 @@ from .forms_goals import goal_options
 from .forms_registers import REGISTERS, render
 from .generate import MAX_BEHAVIORS, Settings, shortest_plans
 from .tokenize import tokenize
+from ..core.domain import ACROSS
+from ..maps.graph import Map
 
 __all__ = ["FORMS", "GOAL_FORMS", "REGISTERS", "ROUTE_FORMS", "FormExample", "Meant",
            "form_examples", "take_forms"]

@@ -9,10 +9,10 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, field
 
-from ..core.domain import ACROSS, DOOR_EXITS, HALL_BEHAVIORS, STRAIGHT, TURN_LEFT, TURNS
 from .counting import ORDINAL_WORDS, LayoutWalk, Stretch
 from .floorplan import Floor
 from .forms_floors import RoomNames, at_end, is_junction, opens
+from ..core.domain import ACROSS, DOOR_EXITS, HALL_BEHAVIORS, STRAIGHT, TURN_LEFT, TURNS
 
 SIDES = ("left", "right")
 WAYS = {1: "left", -1: "right", 0: "straight"}     # a turn's quarter turns (domain.TURNS)

@@ -7,12 +7,12 @@ from __future__ import annotations
 
 import random
 
-from ..core.domain import BARE_KINDS, KIND_WORDS, node_kind
-from ..maps.graph import Map
-from ..maps.layoutdoc import LayoutDoc, layout_map
 from .counting import Stretch
 from .floorplan import Floor
 from .generate import Settings, building
+from ..core.domain import BARE_KINDS, KIND_WORDS, node_kind
+from ..maps.graph import Map
+from ..maps.layoutdoc import LayoutDoc, layout_map
 
 # Corridors long enough for a tenth door; more landmarks, some rooms named by words.
 FORM_SETTINGS = Settings(corridors=(2, 6), length=(3, 11), landmark=0.2)

@@ -8,12 +8,12 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass
 
-from ..core.domain import DOOR_SIDES
 from .counting import LayoutWalk, Stretch, doors_on, goal_count
 from .floorplan import Floor
 from .forms_clauses import SIDES, Say, cardinal_word, ordinal_word
 from .forms_floors import USER_LANDMARKS, RoomNames, at_end
 from .landmarks import landmark_key
+from ..core.domain import DOOR_SIDES
 
 # form -> (its words, what they mean: Meant's fields)
 Options = dict[str, tuple[Say, dict]]

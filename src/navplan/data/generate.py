@@ -30,16 +30,16 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Iterator
 
-from ..core.domain import DOOR_SIDES
-from ..maps.graph import Map
-from ..maps.layout import Corridor, Junction, Layout
-from ..maps.position import is_position
 from .counting import ORDINAL_WORDS, LayoutWalk, doors_on, walk_layout
 from .dataset import Example
 from .floorplan import Floor, Names
 from .landmarks import LANDMARKS
 from .phrases import PhraseBank, moves
 from .tokenize import tokenize
+from ..core.domain import DOOR_SIDES
+from ..maps.graph import Map
+from ..maps.layout import Corridor, Junction, Layout
+from ..maps.position import is_position
 
 # writer_rates(train) on the leak-free layout graphs (scripts/complete_floors.py prints them
 # again; tests/test_complete_floors.py checks these against train where the data is present)

@@ -22,11 +22,11 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Sequence
 
+from .landmarks import landmark_key
+from .tokenize import tokenize
 from ..core.domain import BARE_KINDS, KIND_WORDS, NODE_KINDS, ROOM_KINDS
 from ..maps.graph import Map, Triplet, declared_kinds
 from ..maps.position import CorridorPosition
-from .landmarks import landmark_key
-from .tokenize import tokenize
 
 # a kind's id letter written as a word before a number ("o-10" tokenizes as "o 10")
 LETTER_KINDS = {p.lower(): kind for p, kind in NODE_KINDS.items()}

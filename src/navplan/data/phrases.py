@@ -28,11 +28,11 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..core.domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, ROOM_KINDS,
-                      TURNS, node_kind)
 from .counting import ORDINAL_WORDS, ordinals, relative
 from .landmarks import landmark_words
 from .tokenize import tokenize
+from ..core.domain import (DOOR_ENTRIES, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, ROOM_KINDS,
+                           TURNS, node_kind)
 
 MOVES = ("exit", "across", "run", "turn", "straight", "hall", "enter")
 _SPLIT = re.compile(r"\s*(?:[.;!?]+|,|\bthen\b|\band then\b)\s*")

@@ -18,13 +18,13 @@ from typing import NamedTuple
 
 import torch
 
-from ..core.config import DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_REQUIRE_ROOM
-from ..data.batch import Batch
-from ..data.walk_counters import WalkCount
 from .ensemble import Ensemble
 from .mask import MapMask
 from .plan import Plan
 from .search import search, walk_counter_tensor
+from ..core.config import DEFAULT_ALPHA, DEFAULT_BEAM, DEFAULT_REQUIRE_ROOM
+from ..data.batch import Batch
+from ..data.walk_counters import WalkCount
 
 class Hypothesis(NamedTuple):
     """A live walk of the beam."""

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from ..core.cache import IdentityCache
 # BEAM_WIDTHS, ALPHAS: beam search's bounds, config's (every interface reads them there)
 from ..core.config import (ALPHAS, BEAM, BEAM_WIDTHS, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM,
-                      DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG,
-                      ROUTES, field_expected, field_problem, option)
+                           DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG,
+                           ROUTES, field_expected, field_problem, option)
 from ..core.errors import NavplanError
 from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
 from .plan import Plan

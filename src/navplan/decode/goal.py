@@ -13,10 +13,10 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ..data.names import goal_named
-from ..core.domain import DOOR_ENTRIES, FOLLOW
-from ..maps.graph import Map
 from .plan import Plan
+from ..core.domain import DOOR_ENTRIES, FOLLOW
+from ..data.names import goal_named
+from ..maps.graph import Map
 
 ENTRIES = frozenset({*DOOR_ENTRIES, "oio"})
 MAX_EXTRA_CF = 12   # how much further than the decoder's run the rule looks for the door

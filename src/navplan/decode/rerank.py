@@ -24,12 +24,12 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .plan import Plan
 from ..core.domain import ACROSS, DOOR_ENTRIES
 from ..core.errors import NavplanError
 from ..core.paths import RERANK_WEIGHTS
 from ..routes.score import PARTS, Fit
 from ..routes.search import RouteSearch, search_routes
-from .plan import Plan
 
 MODEL_CANDIDATES = 5       # the model's beam search's best plans weighed
 ROUTE_CANDIDATES = 5       # the route search's cheapest walks weighed

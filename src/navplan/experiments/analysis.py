@@ -18,10 +18,10 @@ import numpy as np
 import torch
 
 from ..core.cache import IdentityCache
-from ..data.batch import example_items, make_batch
-from ..data.dataset import example_graph
 from ..core.domain import KINDS
 from ..core.files import write_atomic
+from ..data.batch import example_items, make_batch
+from ..data.dataset import example_graph
 
 DIRECTION = {"left", "right", "straight", "turn", "ahead", "forward", "back", "around", "across",
              "opposite", "continue", "follow", "through", "end", "exit", "enter", "out", "into",

@@ -29,14 +29,14 @@ import torch
 from torch.profiler import ProfilerActivity, profile
 from torch.utils.flop_counter import FlopCounterMode
 
+from .evaluate import predict
+from .train import DistInfo, batch_items, bucketed_batches, train_step
 from ..core.cache import IdentityCache
 from ..core.config import DEFAULT_DECODER, MASKED, Config
 from ..data.batch import example_items, make_batch
 from ..data.dataset import Dataset
 from ..decode import DecodeSpec, decode, encode
-from .evaluate import predict
 from ..model.factory import build_vocabs, new_model
-from .train import DistInfo, batch_items, bucketed_batches, train_step
 
 
 # ------------------------------------------------------------------------------ machine

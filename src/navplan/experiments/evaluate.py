@@ -6,15 +6,15 @@ import hashlib
 import json
 from pathlib import Path
 
+from .metrics import goal_reached, score
 from ..core.cache import IdentityCache
 from ..core.config import DEFAULT_DECODER
+from ..core.devices import device_of
+from ..core.files import write_atomic
+from ..core.progress import steps_bar
 from ..data.batch import example_items, make_batch
 from ..data.dataset import example_graph
 from ..decode import DecodeSpec, Ensemble, Plan, decode
-from ..core.devices import device_of
-from ..core.files import write_atomic
-from .metrics import goal_reached, score
-from ..core.progress import steps_bar
 
 
 def predict(model, examples, maps, spec: DecodeSpec | str = DEFAULT_DECODER, batch_size: int = 256,

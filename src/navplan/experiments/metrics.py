@@ -11,9 +11,9 @@ from typing import Sequence
 
 import numpy as np
 
-from ..data.dataset import example_graph, parse_answer
 from ..core.domain import BEHAVIOR_SET
 from ..core.errors import NavplanError
+from ..data.dataset import example_graph, parse_answer
 
 
 def edit_distance(a: Sequence[str], b: Sequence[str]) -> int:

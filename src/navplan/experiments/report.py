@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.config import DECODERS, MASKED_ZANG, Config
+from ..core.files import write_atomic
 from ..data.dataset import SPLIT_TITLES
 from ..decode import DecodeSpec
-from ..core.files import write_atomic
 
 # ------------------------------------------------------------------ the paper's layout
 

@@ -27,18 +27,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .analysis import attention_statistics, plot_attention_classes, render_attention
-from ..translate.checkpoint import load_checkpoint, read_checkpoint
-from ..core.config import BEAM, DECODERS, MODELS, Config
-from ..data.dataset import SPLIT_TITLES, dataset_for
-from ..decode import DecodeSpec, Ensemble
-from ..core.errors import NavplanError
 from .evaluate import EvaluationCache, write_predictions
-from ..core.files import write_atomic
 from .metrics import paired_gap
-from ..core.provenance import git_commit, recorded_manifest, torch_info, utc_now
 from .report import (COLUMNS, ENSEMBLE_DECODERS, TEST_SPLITS, heads_of, plot_bars, plot_curves,
                      render_table)
 from .train import log, train
+from ..core.config import BEAM, DECODERS, MODELS, Config
+from ..core.errors import NavplanError
+from ..core.files import write_atomic
+from ..core.provenance import git_commit, recorded_manifest, torch_info, utc_now
+from ..data.dataset import SPLIT_TITLES, dataset_for
+from ..decode import DecodeSpec, Ensemble
+from ..translate.checkpoint import load_checkpoint, read_checkpoint
 
 # Width and length normalisation only, never require_room (why: results/NOTES.md).
 BEAM_GRID = [DecodeSpec("beam", beam=b, alpha=a) for b in (3, 5) for a in (0.0, 1.0)]

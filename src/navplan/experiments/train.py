@@ -22,19 +22,19 @@ import torch.distributed as dist
 from torch import nn
 
 from ..core.cache import IdentityCache
-from ..translate.checkpoint import load_checkpoint, model_state, save_atomic
 from ..core.config import Config
-from ..data.batch import BatchItem, Vocabs, example_items, make_batch
-from ..data.dataset import Dataset, Example, example_graph
-from ..data.dense import densify_examples
-from ..data.mix import CompleteFloors
-from ..data.landmarks import add_landmarks
 from ..core.devices import resolve_device, set_threads
 from ..core.errors import NavplanError
 from ..core.files import write_atomic
+from ..core.provenance import command_line, git_commit, utc_now
+from ..data.batch import BatchItem, Vocabs, example_items, make_batch
+from ..data.dataset import Dataset, Example, example_graph
+from ..data.dense import densify_examples
+from ..data.landmarks import add_landmarks
+from ..data.mix import CompleteFloors
 from ..model.factory import build_vocabs, new_model
 from ..model.translator import GROWN_TABLES, Translator, grown_table, sampling_probability
-from ..core.provenance import command_line, git_commit, utc_now
+from ..translate.checkpoint import load_checkpoint, model_state, save_atomic
 
 
 def log(msg: str) -> None:

@@ -17,12 +17,12 @@ import itertools
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..core.domain import LINK_KINDS, link_step, parse_link_step
-from ..core.errors import NavplanError
 from .closures import parse_closures
 from .graph import Map, natural_key
 from .mapdoc import MapDoc
 from .route import destinations, shortest_plan
+from ..core.domain import LINK_KINDS, link_step, parse_link_step
+from ..core.errors import NavplanError
 
 
 @dataclass(frozen=True)

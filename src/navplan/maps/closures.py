@@ -25,10 +25,10 @@ import re
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..core.domain import ACROSS, HALL_BEHAVIORS
-from ..core.errors import NavplanError
 from .graph import Map, natural_key
 from .poses import Geometry, geometry_of
+from ..core.domain import ACROSS, HALL_BEHAVIORS
+from ..core.errors import NavplanError
 
 MAX_CLOSURES = 200          # closures of one request (a floor's every corridor and door is fewer)
 MAX_TOKEN_CHARS = 200       # characters of one token (names are as long at most)

@@ -28,12 +28,12 @@ import copy
 import re
 from typing import Any
 
-from ..core.domain import LINK_KINDS
 from .building import Building, Link, Storey
 from .format_layout import check_layout
 from .mapdoc import MapDoc
 from .position import bad_name
 from .problems import Problems
+from ..core.domain import LINK_KINDS
 
 BUILDING_KEYS = ("name", "storeys", "links", "notes")
 STOREY_KEYS = ("level", "name")        # a storey's own keys; the rest are a layout map's

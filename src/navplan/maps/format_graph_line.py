@@ -9,8 +9,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..core.domain import HEADINGS
-from ..core.errors import NavplanError
 from .confusables import check_ids
 from .format_layout import check_layout_doc
 from .format_nodes_edges import check_graph
@@ -18,6 +16,8 @@ from .graph import Map, node_parts, parse_graph_line
 from .layoutdoc import is_position_graph, layout_doc_from_map
 from .mapdoc import MapDoc
 from .problems import Problem, Problems
+from ..core.domain import HEADINGS
+from ..core.errors import NavplanError
 
 
 def check_graph_file(text: str, file: str | None, vocabs=None

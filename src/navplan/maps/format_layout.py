@@ -33,9 +33,6 @@ import re
 from collections import defaultdict, deque
 from typing import Any
 
-from ..core.domain import (HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS, TURN_BEHAVIORS,
-                      node_kind)
-from ..core.progress import stage
 from .confusables import check_ids, lookalike_chars, skeleton
 from .frame import parse_frame
 from .graph import Map, natural_key, node_aliases, node_name, node_parts, unknown_names_message
@@ -45,6 +42,8 @@ from .mapdoc import MapDoc
 from .poses import place_corridors
 from .position import ONE_WORD, CorridorPosition, bad_name
 from .problems import Problems
+from ..core.domain import HEADING_WORDS, HEADINGS, NODE_KINDS, ROOM_KINDS, TURN_BEHAVIORS, node_kind
+from ..core.progress import stage
 
 # a wall (or a corridor's direction) by its heading letter or word -> the heading's index
 WALLS = {**{h: i for i, h in enumerate(HEADINGS)}, **{w: i for i, w in enumerate(HEADING_WORDS)}}

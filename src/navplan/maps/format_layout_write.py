@@ -9,11 +9,11 @@ import json
 import re
 from collections import defaultdict
 
-from ..core.domain import HEADINGS
-from ..core.errors import NavplanError
 from .frame import place_target
 from .graph import natural_key
 from .layout import SIDES, Junction, Layout, position_names, position_triplets
+from ..core.domain import HEADINGS
+from ..core.errors import NavplanError
 
 
 def layout_obj(doc) -> dict:

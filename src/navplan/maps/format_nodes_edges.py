@@ -22,12 +22,12 @@ from typing import Any
 
 import yaml
 
-from ..core.domain import BEHAVIOR_SET, BEHAVIORS, KINDS, node_kind
 from .confusables import check_ids
 from .graph import Triplet, node_aliases, unknown_names_message
 from .mapdoc import MapDoc
 from .position import MAX_NAME_CHARS
 from .problems import Problems
+from ..core.domain import BEHAVIOR_SET, BEHAVIORS, KINDS, node_kind
 
 _BAD_TOKEN = re.compile(r"[\s;()]")
 

@@ -39,8 +39,6 @@ import json
 import math
 from typing import Any, TypeGuard
 
-from ..core.domain import ROOM_KINDS
-from ..core.errors import NavplanError
 from . import confusables
 from .format_layout import check_layout_doc, parse_places
 from .format_route_server_plain import doc_from_plain_route_graph
@@ -51,6 +49,8 @@ from .mapdoc import MapDoc
 from .poses import Geometry
 from .problems import Problem, Problems, errors_of
 from .yaml_loader import parse_text
+from ..core.domain import ROOM_KINDS
+from ..core.errors import NavplanError
 
 FORMAT = "nav2-route"
 MAX_ID = 65_535      # the Route Server's node and edge ids are uint16

@@ -10,13 +10,13 @@ import math
 from pathlib import Path
 from typing import NoReturn
 
-from ..core.domain import NODE_KINDS, ROOM_KINDS, node_kind
-from ..core.errors import NavplanError
 from .format_layout import parse_layout_obj
 from .layout import position_names
 from .poses import _wrap
 from .position import bad_name
 from .problems import Problems, errors_of
+from ..core.domain import NODE_KINDS, ROOM_KINDS, node_kind
+from ..core.errors import NavplanError
 
 ANGLE_TOL_DEG = 20.0  # an edge this close to a compass heading runs along it
 

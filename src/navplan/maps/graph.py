@@ -20,9 +20,9 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
+from .position import NEXT_TO
 from ..core.domain import BEHAVIOR_SET, BEHAVIORS, NODE_KINDS
 from ..core.errors import NavplanError
-from .position import NEXT_TO
 
 
 def natural_key(node: str):

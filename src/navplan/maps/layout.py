@@ -34,10 +34,10 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from ..core.domain import ACROSS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, TURN_OF, TURNS
 from .graph import Map, Triplet, natural_key
 from .position import CorridorPosition
 from .solvers import GF2, UnionFind
+from ..core.domain import ACROSS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS, TURN_OF, TURNS
 
 
 def is_corridor(node: str) -> bool:

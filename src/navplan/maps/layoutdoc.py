@@ -19,14 +19,14 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass, field
 
-from ..core.domain import (ACROSS, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS,
-                      ROOM_KINDS, TURN_BEHAVIORS, node_kind)
-from ..core.errors import NavplanError
 from .format_layout_write import layout_obj
 from .frame import Frame
 from .graph import Map, Triplet, natural_key
 from .layout import Corridor, Door, Junction, Layout, position_names, position_triplets
 from .position import CorridorPosition, is_position
+from ..core.domain import (ACROSS, DOOR_BEHAVIORS, DOOR_EXITS, DOOR_SIDES, FOLLOW, HALL_BEHAVIORS,
+                           ROOM_KINDS, TURN_BEHAVIORS, node_kind)
+from ..core.errors import NavplanError
 
 
 @dataclass

@@ -4,10 +4,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..core.domain import KINDS, node_kind
-from ..core.errors import NavplanError
 from .graph import Map, Triplet
 from .layoutdoc import LayoutDoc
+from ..core.domain import KINDS, node_kind
+from ..core.errors import NavplanError
 
 
 @dataclass

@@ -34,12 +34,12 @@ from collections import defaultdict, deque
 from dataclasses import dataclass, field
 from functools import cached_property
 
-from ..core.domain import HEADING_UNIT
-from ..core.errors import NavplanError
 from .frame import Frame, place_target
 from .graph import natural_key
 from .layout import Layout, position_names
 from .layoutdoc import LayoutDoc, is_position_graph, layout_doc_from_map
+from ..core.domain import HEADING_UNIT
+from ..core.errors import NavplanError
 
 GROUP_GAP = 2.5       # slots between corridor groups that no junction ties together
 DECIMALS = 4          # poses in answers: 0.1 mm, 1e-4 rad

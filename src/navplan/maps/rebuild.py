@@ -24,9 +24,9 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from typing import Sequence
 
-from ..core.domain import ACROSS
 from .graph import Map, natural_key, rebuild_maps
 from .layout import plan_runs, position_graph, reconstruct
+from ..core.domain import ACROSS
 
 VERSION = 1    # of the rebuild rules; part of the cache key, so a change rebuilds the cache
 EVAL_SPLITS = ("dev", "test", "test_diff_maps")

@@ -16,10 +16,10 @@ from __future__ import annotations
 
 from collections import deque
 
-from ..core.domain import BEHAVIORS, KIND_WORDS, ROOM_KINDS
-from ..core.errors import NavplanError
 from .graph import Map, natural_key, place_kind
 from .poses import geometry_of
+from ..core.domain import BEHAVIORS, KIND_WORDS, ROOM_KINDS
+from ..core.errors import NavplanError
 
 ARTICLES = frozenset({"the", "a", "an"})
 MAX_STATES = 200_000     # frontiers searched before giving up (a graph map's may multiply)

@@ -20,9 +20,9 @@ from pathlib import Path
 
 import yaml
 
+from .position import MAX_NAME_CHARS
 from ..core.errors import NavplanError
 from ..core.files import read_bounded
-from .position import MAX_NAME_CHARS
 
 MAX_DEPTH = 4   # map -> edges -> edge -> landmarks: deeper documents are never maps
 # Nodes that YAML aliases (*name) may add to a document when expanded: plenty for reusing a

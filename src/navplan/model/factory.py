@@ -9,11 +9,11 @@ import sys
 
 import torch
 
+from .translator import Translator
 from ..core.config import Config
 from ..data.batch import Vocabs
 from ..data.dataset import Dataset, example_graph
 from ..data.glove import glove_words, load_glove
-from .translator import Translator
 
 
 def build_vocabs(dataset: Dataset, config: Config | None = None) -> Vocabs:

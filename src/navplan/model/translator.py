@@ -14,17 +14,17 @@ from torch import nn
 
 from .layers import Dropout, bf16_autocast
 
+from .decoder import Decoder, ZangDecoder
+from .encoders import GraphEncoder, InstructionEncoder, chunk_bounds
+from .fusion import add_code_rows, make_fusion
 from ..core.cache import IdentityCache
 from ..core.config import Config
 from ..data.batch import Batch, Vocabs, name_codes
 from ..data.location import (NODE_READS_TRIPLETS, SparseWeights, node_weights,
-                             gold_weights as gold_location_weights,
-                             sparse_weights_at, weights_at as location_weights)
+                             gold_weights as gold_location_weights, sparse_weights_at,
+                             weights_at as location_weights)
 from ..data.names import code_counts
 from ..data.walk_counters import FEATURES as WALK_FEATURES, WalkCount, gold_features
-from .decoder import Decoder, ZangDecoder
-from .encoders import GraphEncoder, InstructionEncoder, chunk_bounds
-from .fusion import add_code_rows, make_fusion
 
 
 FUSION_CHUNK = 64   # examples a length chunk of the training fusion holds (see _fuse_by_length)

@@ -7,13 +7,13 @@ from __future__ import annotations
 
 import dataclasses
 
-from ..core.domain import ROOM_KINDS
-from .clauses import (attach_sides, clause_numbers, describes_corridor, is_subject,
-                      mark_negations, refers_back, walked_to)
+from .clauses import (attach_sides, clause_numbers, describes_corridor, is_subject, mark_negations,
+                      refers_back, walked_to)
 from .goal import goal_door
 from .items import Item
 from .sketch import ACROSS_EXIT, Anchor, DoorSpec, Sketch, TurnSpec
 from .vocabulary import START_CUES
+from ..core.domain import ROOM_KINDS
 
 # the items that say the walk moves: without one, a named room is a request to go there
 MOVEMENT = ("turn", "turn_nth", "side", "nth", "next", "last", "count", "end", "corner", "hall",

@@ -7,13 +7,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..core.domain import KIND_WORDS
 from .map_words import Mentions
 from .sketch import Anchor
 from .vocabulary import (BREAKS, CORRIDOR_NOUNS, DOOR_NOUNS, LAST_WORDS, OPEN_AREAS,
                          SIDE_CORRIDOR_NOUNS, SKIPPABLE, USE_AREAS, count_value, fold,
                          is_number_word, noun_after)
 from .words import SIDES
+from ..core.domain import KIND_WORDS
 
 
 @dataclass

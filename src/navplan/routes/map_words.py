@@ -5,13 +5,13 @@ they are.
 """
 from __future__ import annotations
 
-from ..data.landmarks import landmark_key
-from ..data.names import LETTER_KINDS, name_index
-from ..core.domain import KIND_WORDS, ROOM_KINDS
-from ..maps.graph import Map
 from .vocabulary import fold, join_apostrophes, noun_after
 from .walks import corridor_view
 from .words import NUMBER_WORDS, ORDINALS, Word, number_at
+from ..core.domain import KIND_WORDS, ROOM_KINDS
+from ..data.landmarks import landmark_key
+from ..data.names import LETTER_KINDS, name_index
+from ..maps.graph import Map
 
 # words a place may be named by that are far more often a pronoun ("IT", "US")
 PRONOUNS = frozenset({"it", "us", "we", "me", "you", "he", "she", "they", "them"})

@@ -20,9 +20,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..core.domain import DOOR_ENTRIES, DOOR_EXITS, HALL_BEHAVIORS, TURNS
 from .sketch import ACROSS_EXIT, Anchor, Sketch, TurnSpec
 from .walks import CorridorView, Run, Walk
+from ..core.domain import DOOR_ENTRIES, DOOR_EXITS, HALL_BEHAVIORS, TURNS
 
 # a turn's quarter turns (domain.TURNS) as the words say its way
 TURN_DIRECTION = {1: "left", -1: "right", 0: "straight"}

@@ -12,13 +12,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from ..core.errors import NavplanError
-from ..maps.graph import Map
-from ..maps.route import route_to
 from .reader import read_route
 from .score import Fit, ranked_walks
 from .sketch import Sketch
 from .walks import Walk, corridor_view, walks_from
+from ..core.errors import NavplanError
+from ..maps.graph import Map
+from ..maps.route import route_to
 
 MAX_TURNS = 3            # turns and hall crossings a walk may make (gold within: 99.9% of dev)
 CANDIDATES = 5           # the cheapest walks handed on to the reranker

@@ -18,10 +18,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from .words import ORDINALS, UNITS
 from ..core.domain import LINK_KINDS
 from ..core.errors import NavplanError
 from ..maps.building import Building
-from .words import ORDINALS, UNITS
 
 # the words that name a kind of link (domain.LINK_KINDS)
 LINK_WORDS = {"lift": "lift", "lifts": "lift", "elevator": "lift", "elevators": "lift",

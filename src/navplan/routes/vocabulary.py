@@ -7,8 +7,8 @@ before any of this are :mod:`navplan.routes.words`'.
 """
 from __future__ import annotations
 
-from ..core.domain import ROOM_KINDS
 from .words import COUNT_WORDS, Word
+from ..core.domain import ROOM_KINDS
 
 BREAKS = frozenset(".,;:!?()-")              # clause boundaries
 # what a door is called: the room kinds (and their plurals) and these

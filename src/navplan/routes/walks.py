@@ -20,10 +20,10 @@ import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
 
-from ..core.domain import (ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS)
+from ..core.domain import ACROSS, DOOR_ENTRIES, DOOR_EXITS, FOLLOW, TURN_BEHAVIORS
+from ..data.landmarks import landmark_key
 from ..maps.graph import Map
 from ..maps.position import CorridorPosition
-from ..data.landmarks import landmark_key
 
 ENTER_BY_SIDE = {side: b for b, side in DOOR_ENTRIES.items()}     # 0 -> iol, 1 -> ior
 MAX_BEHAVIORS = 40          # longest walk weighed (the dataset's longest plan: 22)

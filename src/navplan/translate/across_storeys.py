@@ -15,13 +15,13 @@ from __future__ import annotations
 
 from .answer import ROUTE_DECODER, Result
 from .describe import plan_in_words
+from .request import NO_ENDING_WORD
 from ..core.domain import link_step, parse_link_step
 from ..core.errors import NavplanError
 from ..maps.building import Building, building_closures, link_order, route_across
 from ..maps.graph import node_name
 from ..maps.poses import locate, plan_poses
 from ..maps.route import shortest_plan
-from .request import NO_ENDING_WORD
 from ..routes.storeys import split_at_storey_change
 
 

@@ -10,8 +10,8 @@ every decoder. :class:`navplan.api.Navigator` calls these for every batch it tra
 from __future__ import annotations
 
 from .calibration import CANDIDATES, Calibration
-from ..core.config import Range
 from .describe import clarify_question, plan_in_words
+from ..core.config import Range
 from ..core.errors import NavplanError
 from ..maps.graph import Map, node_name
 

@@ -9,13 +9,13 @@ from pathlib import Path
 import torch
 
 from ..core.config import Config
+from ..core.domain import BEHAVIORS
+from ..core.errors import NavplanError
+from ..core.files import write_atomic
 from ..data.batch import _VOCAB_FIELDS, Vocabs
 from ..data.vocab import EOS, PAD
 from ..decode import DecodeSpec
 from ..decode.dispatch import BEAM_SETTINGS
-from ..core.domain import BEHAVIORS
-from ..core.errors import NavplanError
-from ..core.files import write_atomic
 from ..model.translator import Translator
 
 

@@ -13,8 +13,8 @@ On a graph map without geometry a corridor is one node, and the words say less.
 """
 from __future__ import annotations
 
-from ..core.domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS, NODE_KINDS,
-                     ROOM_KINDS, STRAIGHT, TURN_BEHAVIORS, TURNS, node_kind)
+from ..core.domain import (ACROSS, DOOR_SIDES, ENTER_LEFT, ENTER_RIGHT, FOLLOW, HALL_BEHAVIORS,
+                           NODE_KINDS, ROOM_KINDS, STRAIGHT, TURN_BEHAVIORS, TURNS, node_kind)
 from ..maps.graph import place_kind
 from ..maps.position import CorridorPosition, is_position
 

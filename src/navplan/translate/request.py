@@ -12,13 +12,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..data.names import name_index, node_places
-from ..data.tokenize import shown as shown_token, tokenize
 from ..core.domain import ACROSS, DOOR_ENTRIES
 from ..core.errors import NavplanError
-from ..maps.graph import Map
-from ..maps.closures import Closures
+from ..data.names import name_index, node_places
+from ..data.tokenize import shown as shown_token, tokenize
 from ..maps.building import Building
+from ..maps.closures import Closures
+from ..maps.graph import Map
 from ..maps.mapfile import building_from_obj, load_building, load_map, map_from_obj
 from ..maps.poses import locate
 

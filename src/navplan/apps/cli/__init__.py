@@ -11,8 +11,8 @@ import argparse
 import importlib
 import sys
 
-from ...core.errors import NavplanError
 from ... import __version__
+from ...core.errors import NavplanError
 
 # One module per command family, named after the command it registers (cmd_translate:
 # `navplan translate`); add yours here.

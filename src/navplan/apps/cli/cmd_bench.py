@@ -13,12 +13,11 @@ from __future__ import annotations
 import argparse
 import json
 
+from .cmd_train import add_config_args, config_from_args
+from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, writable_file
 from ...core.config import MODELS
 from ...core.files import write_atomic
 from ...core.provenance import command_line, git_commit, machine_info, utc_now
-from .cmd_train import add_config_args, config_from_args
-from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
-    writable_file
 
 
 def register(sub) -> None:

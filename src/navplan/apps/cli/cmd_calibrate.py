@@ -15,10 +15,10 @@ import shlex
 import sys
 from pathlib import Path
 
+from .common import add_data_arg, add_device_arg, threads_int, writable_file
 from ...core.config import DECODERS, DEFAULT_DECODER, MASKED
 from ...core.errors import NavplanError
 from ...core.files import write_all_atomic
-from .common import add_data_arg, add_device_arg, threads_int, writable_file
 
 TEST_SPLITS = {"test": "Test-Repeated", "test_diff_maps": "Test-New"}
 

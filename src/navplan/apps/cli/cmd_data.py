@@ -8,10 +8,10 @@ import threading
 from typing import Sequence
 from collections import Counter, defaultdict
 
-from ...data.dataset import SPLIT_TITLES, load_dataset
-from ...core.domain import TURN_BEHAVIORS
-from ...maps.layout import reconstruct
 from .common import add_data_arg
+from ...core.domain import TURN_BEHAVIORS
+from ...data.dataset import SPLIT_TITLES, load_dataset
+from ...maps.layout import reconstruct
 
 
 def register(sub) -> None:

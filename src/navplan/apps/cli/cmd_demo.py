@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ...api import Navigator
-from ...experiments.floors import load_floors
-from ...maps.mapfile import load_map
-from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_GOLD
-from ..draw.show import draw_attention, draw_map, path_edges, write_attention_data
-from ..instructions import read_examples
 from .cmd_translate import format_result
 from .common import add_bundled_model_arg, add_device_arg, threads_int, writable_dir
+from ..draw.show import draw_attention, draw_map, path_edges, write_attention_data
+from ..instructions import read_examples
+from ...api import Navigator
+from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_GOLD
+from ...experiments.floors import load_floors
+from ...maps.mapfile import load_map
 
 
 def register(sub) -> None:

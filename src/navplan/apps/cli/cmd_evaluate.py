@@ -25,13 +25,13 @@ import json
 import sys
 from pathlib import Path
 
+from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
+                     beam_settings, writable_dir)
 from ...core.config import DECODERS, DEFAULT_DECODER, MASKED
-from ...data.dataset import SPLITS, parse_answer, read_lines
 from ...core.errors import NavplanError
 from ...core.files import write_atomic
 from ...core.provenance import git_commit, repo_path, utc_now
-from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
-                     beam_settings, writable_dir)
+from ...data.dataset import SPLITS, parse_answer, read_lines
 
 MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
 

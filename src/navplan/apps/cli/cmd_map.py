@@ -6,16 +6,16 @@ import json
 import sys
 from pathlib import Path
 
-from ...data.dataset import SPLITS, find_data_dir, load_split
+from .common import writable_file
 from ...core.errors import NavplanError
 from ...core.files import write_atomic
+from ...core.paths import BUNDLED_MODEL
+from ...data.dataset import SPLITS, find_data_dir, load_split
+from ...maps.format_route_server import check_route_graph, storey_route_graphs
 from ...maps.graph import natural_key
 from ...maps.layout import reconstruct
-from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
-from ...maps.format_route_server import check_route_graph, storey_route_graphs
 from ...maps.layoutdoc import layout_doc_from_layout
-from ...core.paths import BUNDLED_MODEL
-from .common import writable_file
+from ...maps.mapfile import SUFFIXES, MapDoc, check_map, dump_doc, format_of, load_doc, save_map
 
 
 def register(sub) -> None:

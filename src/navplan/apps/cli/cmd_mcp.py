@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import importlib.util
 
+from .cmd_serve import parse_map_args
+from .common import add_device_arg, threads_int
 from ...core.errors import NavplanError
 from ...core.paths import EXAMPLE_FLOOR, EXAMPLE_MAP_NAME
-from .common import add_device_arg, threads_int
-from .cmd_serve import parse_map_args
 
 
 def register(sub) -> None:

@@ -5,9 +5,9 @@ import argparse
 import shlex
 import sys
 
-from ...core.config import DECODERS, MODELS
 from .cmd_train import add_config_args, config_from_args
 from .common import add_data_arg, positive_int, seed_int, writable_dir
+from ...core.config import DECODERS, MODELS
 
 
 def register(sub) -> None:

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import argparse
 
-from ...core.errors import NavplanError
-from ..ros.parameters import PARAMETERS, NodeParameter
 from .common import add_beam_args, beam_settings, range_int, threads_int
+from ..ros.parameters import PARAMETERS, NodeParameter
+from ...core.errors import NavplanError
 
 INSTALL_HINT = "pip install -e '.[ros]' (rclpy and the messages as wheels from the package index)"
 

@@ -5,15 +5,15 @@ from __future__ import annotations
 
 import sys
 
+from .cmd_translate import format_result
+from .common import add_bundled_model_arg, add_closed_arg, add_device_arg, empty_dir, threads_int
+from ..draw.show import check_drawable, show, show_building
 from ...api import Navigator, instruction_tokens
 from ...core.config import DECODERS, DEFAULT_DECODER
 from ...core.errors import NavplanError
 from ...maps.building import Building, building_closures
 from ...maps.closures import parse_closures
 from ...maps.mapfile import load_building
-from ..draw.show import check_drawable, show, show_building
-from .cmd_translate import format_result
-from .common import add_bundled_model_arg, add_closed_arg, add_device_arg, empty_dir, threads_int
 
 
 def register(sub) -> None:

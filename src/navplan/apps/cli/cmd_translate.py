@@ -7,18 +7,17 @@ import json
 import sys
 from pathlib import Path
 
+from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
+                     alternatives_int, beam_settings, check_start_args, threads_int, write_whole)
+from ..instructions import read_instruction_file
 from ...api import DEFAULT_ALTERNATIVES, Navigator, instruction_tokens, plan_json
 from ...core.config import DECODERS, DEFAULT_DECODER
-from ...data.tokenize import shown
 from ...core.errors import NavplanError
-from ...maps.closures import parse_closures
-from ...maps.building import Building, building_closures
-from ...maps.mapfile import load_building
 from ...core.progress import stage, stages
-from ..instructions import read_instruction_file
-from .common import (add_beam_args, add_closed_arg, add_device_arg, add_start_args,
-                     alternatives_int, beam_settings, check_start_args, threads_int,
-                     write_whole)
+from ...data.tokenize import shown
+from ...maps.building import Building, building_closures
+from ...maps.closures import parse_closures
+from ...maps.mapfile import load_building
 
 
 FILE_CHUNK = 64   # --file lines decoded (and then printed) together: one batch

@@ -13,8 +13,8 @@ import textwrap
 from collections import defaultdict
 from pathlib import Path
 
-from ...core.files import write_atomic
 from ...core.domain import FOLLOW, HEADING_UNIT as UNIT, ROOM_KINDS
+from ...core.files import write_atomic
 from ...maps.poses import Geometry, geometry_of
 from ...maps.poses import place_corridors
 

@@ -18,19 +18,19 @@ from pathlib import Path
 
 import numpy as np
 
+from . import floorplan
+from .floorplan import (CLOSED_COLOR, CLOSED_MARK, GOLD_COLOR, PRED_COLOR, draw_floorplan,
+                        layout_of_map, save_figure)
 from ...api import as_map
 from ...core.config import DEFAULT_DECODER
 from ...core.domain import BEHAVIOR_SET, PASSAGE_KINDS, node_kind
 from ...core.errors import NavplanError
 from ...core.files import staged_folder, write_atomic
+from ...core.progress import steps_bar
 from ...maps.building import building_closures
 from ...maps.closures import Closures, parse_closures
 from ...maps.graph import natural_key
 from ...maps.position import is_position
-from . import floorplan
-from ...core.progress import steps_bar
-from .floorplan import (CLOSED_COLOR, CLOSED_MARK, GOLD_COLOR, PRED_COLOR, draw_floorplan,
-                        layout_of_map, save_figure)
 
 # The floor plan's room colours, plus the places a node-and-edge drawing also shows as nodes.
 KIND_COLORS = {**floorplan.KIND_COLORS, "corridor": "#dddddd", "hall": "#bbbbbb",

@@ -15,8 +15,8 @@ import signal
 import traceback
 from types import SimpleNamespace
 
-from ...core.errors import CheckBudgetExceeded
 from .worker import WorkerProcess
+from ...core.errors import CheckBudgetExceeded
 
 CHECK_BUDGET_S = 60.0           # one check, upload to answer (a 5,000-room floor: ~15 s)
 CHECK_MEMORY_BYTES = 2 << 30    # the worker's address space (it needs ~100 MB for 5,000 rooms)

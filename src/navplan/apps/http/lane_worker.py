@@ -19,8 +19,8 @@ import asyncio
 import signal
 import traceback
 
-from ...core.errors import NavplanError
 from .worker import WorkerProcess
+from ...core.errors import NavplanError
 
 LARGE_TIMEOUT_S = 60.0   # one request's budget in the lane, from when the lane takes it up
 

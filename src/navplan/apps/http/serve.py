@@ -53,14 +53,6 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from fastapi_offline import FastAPIOffline
 
-from ... import __version__
-from ...api import (DEFAULT_ALTERNATIVES, as_map_or_building, instruction_tokens, plan_json,
-                    route)
-from ...core.errors import NavplanError
-from ...maps.building import Building
-from ...maps.mapfile import building_from_obj
-from ..request_models import request_model
-from ..request_schema import ROUTE, TRANSLATE
 from .batcher import LARGE_TRIPLETS, MAX_ATTENTION, Batcher
 from .bodies import MAX_BODY, BodyLimit, StrictJSONRoute, body_not_parsed
 from .check_worker import CHECK_BUDGET_S, MapChecker
@@ -69,6 +61,13 @@ from .lane_worker import LARGE_TIMEOUT_S, LaneBudgetExceeded, LaneProcess
 from .responses import ERROR_RESPONSES, TranslateResponse
 from .stopping import ServerStopping, tell_on_signal, unless_stopping
 from .webui import add_web_routes
+from ..request_models import request_model
+from ..request_schema import ROUTE, TRANSLATE
+from ... import __version__
+from ...api import DEFAULT_ALTERNATIVES, as_map_or_building, instruction_tokens, plan_json, route
+from ...core.errors import NavplanError
+from ...maps.building import Building
+from ...maps.mapfile import building_from_obj
 
 # The request bodies: the request every interface takes (navplan.apps.request_schema), strict
 TranslateRequest = request_model("TranslateRequest", TRANSLATE)

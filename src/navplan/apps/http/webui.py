@@ -41,21 +41,21 @@ from fastapi.staticfiles import StaticFiles
 
 # PASSAGE_KINDS are drawn as places one walks along (squares), the rest as rooms one enters
 # (labelled circles)
-from ...core.domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
-from ...core.errors import CheckBudgetExceeded, NavplanError
-from ...maps.graph import place_kind
-from ...maps.building import Building, building_closures
-from ...maps.closures import parse_closures
-from ...maps.mapfile import building_from_obj, check_text, format_of
-from ...maps.yaml_loader import parse_text
-from ...maps.problems import Problem, errors_of
-from ...core.paths import EXAMPLE_MAP_NAME, WEB_DIR
 from ..draw import coords
 from ..draw.floorplan import SLOT, Plan, closure_shapes, layout_of_map
 from ..draw.show import storey_closures
+from ..instructions import read_examples
 from ..request_models import request_model
 from ..request_schema import CLOSED, MAP
-from ..instructions import read_examples
+from ...core.domain import BEHAVIOR_MEANINGS, PASSAGE_KINDS
+from ...core.errors import CheckBudgetExceeded, NavplanError
+from ...core.paths import EXAMPLE_MAP_NAME, WEB_DIR
+from ...maps.building import Building, building_closures
+from ...maps.closures import parse_closures
+from ...maps.graph import place_kind
+from ...maps.mapfile import building_from_obj, check_text, format_of
+from ...maps.problems import Problem, errors_of
+from ...maps.yaml_loader import parse_text
 
 
 # A room's box on the page, in floor-plan units (a slot is floorplan.SLOT = 1.5): wider and

@@ -29,13 +29,13 @@ from mcp.shared.message import SessionMessage
 from mcp.types import INVALID_REQUEST, PARSE_ERROR, ErrorData, JSONRPCError
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
+from ..request_models import field_type
+from ..request_schema import (ALTERNATIVES, CLOSED, DECODER, INSTRUCTION, NAME_CHARS,
+                              REGISTERED_MAP, START, START_POSE, TO)
 from ... import __version__
-from ...translate.across_storeys import plan_answer
-from ...api import (DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types,
-                    as_map_or_building, plan_json)
-from ...translate.answer import ROUTE_DECODER
+from ...api import (DEFAULT_ALTERNATIVES, MAX_TOKENS, Navigator, answer_types, as_map_or_building,
+                    plan_json)
 from ...core.config import DEFAULT_DECODER
-from ...translate.describe import plan_in_words
 from ...core.domain import BEHAVIORS, LINK_KINDS
 from ...core.errors import NavplanError
 from ...maps.building import Building
@@ -43,9 +43,9 @@ from ...maps.graph import natural_key, node_name
 from ...maps.mapfile import FORMATS, check_text
 from ...maps.poses import geometry_of
 from ...maps.route import named_places, room_kinds
-from ..request_models import field_type
-from ..request_schema import (ALTERNATIVES, CLOSED, DECODER, INSTRUCTION, NAME_CHARS,
-                              REGISTERED_MAP, START, START_POSE, TO)
+from ...translate.across_storeys import plan_answer
+from ...translate.answer import ROUTE_DECODER
+from ...translate.describe import plan_in_words
 
 MAX_MAP_TEXT = 1_000_000        # characters of a map document check_map reads
 

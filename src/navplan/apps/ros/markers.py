@@ -10,9 +10,9 @@ from std_msgs.msg import ColorRGBA
 from geometry_msgs.msg import Point
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ...core.domain import node_kind
 from ..draw import coords
 from ..draw.show import KIND_COLORS, PRED_COLOR, path_edges
+from ...core.domain import node_kind
 
 MAP_SCALE_M = 20.0          # a graph map's drawing (unit square) in the marker frame, in metres
 

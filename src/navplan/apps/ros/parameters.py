@@ -15,11 +15,11 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from ...translate.alternatives import ALTERNATIVES, DEFAULT_ALTERNATIVES
 from ...core.config import DECODERS, DEFAULT_DECODER, option, value_problem
-from ...decode.dispatch import BEAM_SETTINGS, DecodeSpec
 from ...core.devices import DEFAULT_DEVICE, DEVICES
+from ...decode.dispatch import BEAM_SETTINGS, DecodeSpec
 from ...maps.closures import CLOSURE_HELP
+from ...translate.alternatives import ALTERNATIVES, DEFAULT_ALTERNATIVES
 
 
 def parameter(default, help: str, *, read_only: bool = False, metavar: str | None = None,

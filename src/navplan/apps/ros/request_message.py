@@ -7,9 +7,9 @@ import json
 from dataclasses import dataclass
 from typing import Any
 
+from ..request_schema import MESSAGE, field_problem, start_problem, unknown_keys
 from ...api import DEFAULT_ALTERNATIVES, MAX_CHARS
 from ...core.errors import NavplanError
-from ..request_schema import MESSAGE, field_problem, start_problem, unknown_keys
 
 # characters; longer messages are refused before parsing: an instruction's own limit and room
 # for the JSON around it (start, id)

@@ -14,12 +14,12 @@ from __future__ import annotations
 
 from types import SimpleNamespace
 
+from .markers import node_xy, plan_markers
+from .pose_messages import path_msgs, path_problem
 from ...core.errors import NavplanError
 from ...maps.building import Building, building_closures
 from ...maps.closures import parse_closures
 from ...maps.poses import check_plan_poses, geometry_of, locate
-from .markers import node_xy, plan_markers
-from .pose_messages import path_msgs, path_problem
 
 
 def level_frame(frame_id: str, level: int) -> str:

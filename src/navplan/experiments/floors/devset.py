@@ -28,12 +28,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NoReturn, Sequence
 
+from ..metrics import score
 from ...core.domain import BEHAVIOR_SET, ROOM_KINDS
 from ...core.errors import NavplanError
 from ...maps.graph import Map
 from ...maps.mapfile import load_doc
 from ...maps.yaml_loader import parse_text, read_text
-from ..metrics import score
 
 # data/floors/ of a source checkout (src/navplan/experiments/floors/devset.py -> the repository root)
 DEFAULT_FLOORS = Path(__file__).resolve().parents[4] / "data" / "floors"
