@@ -73,7 +73,7 @@ def largest_gaps(pairs) -> dict:
 def requests(every: int, dev: int, data=None, model_config=None) -> list[tuple[str, str, object, str]]:
     """(id, instruction, map, start): every ``every``-th floors dev item and the first ``dev``
     of the dataset's dev split (on the bundled model's graphs)."""
-    from navplan.floors.devset import load_floors
+    from navplan.experiments.floors.devset import load_floors
     out = [(it.id, it.instruction, fl.map, it.start) for fl in load_floors()
            for it in fl.items][::every]
     if dev:
@@ -102,7 +102,7 @@ def main(argv=None) -> int:
     if args.write or args.against:
         return against_written(args)
     from navplan.api import Navigator
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     new = Navigator.load(threads=args.threads)
     old = new.fork()
     old.one_pass = False
@@ -141,7 +141,7 @@ def against_written(args) -> int:
     each; --against: the same answers compared with such a file, request by request."""
     import json
     from navplan.api import Navigator
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     nav = Navigator.load(threads=args.threads)
     items = requests(args.every, args.dev, args.data, nav.model.config)
     answers, prepared = {}, []

@@ -15,13 +15,13 @@ import time
 
 import torch
 
-from navplan.cache import IdentityCache
-from navplan.config import Config
+from navplan.core.cache import IdentityCache
+from navplan.core.config import Config
 from navplan.data.batch import make_batch
 from navplan.data.dataset import dataset_for
+from navplan.experiments.train import DistInfo, batch_items, bucketed_batches, train_step
 from navplan.model import translator
 from navplan.model.factory import build_vocabs, new_model
-from navplan.train import DistInfo, batch_items, bucketed_batches, train_step
 
 
 def main() -> None:

@@ -23,9 +23,9 @@ from pathlib import Path
 
 import torch
 
-from navplan.config import DECODERS
-from navplan.files import write_atomic
-from navplan.report import settings_label
+from navplan.core.config import DECODERS
+from navplan.core.files import write_atomic
+from navplan.experiments.report import settings_label
 
 ROOT = Path(__file__).resolve().parent.parent
 BUNDLED = ROOT / "src" / "navplan" / "bundled"
@@ -57,7 +57,7 @@ def main() -> int:
     results = json.loads(Path(args.results).read_text())
     figures = results["figures"][run_name]
     chosen = figures["beam_settings"]
-    # the settings its beam rows were decoded with (navplan.checkpoint.decode_settings reads them)
+    # the settings its beam rows were decoded with (navplan.translate.checkpoint.decode_settings reads them)
     small["decoding"] = {k: chosen[k] for k in ("beam", "alpha", "require_room")}
     small["decoding_source"] = (f"{args.results}: figures.{run_name}.beam_settings, chosen on "
                                 f"dev M@0 ({chosen['dev_M@0']:.2f}) by `navplan reproduce` at "

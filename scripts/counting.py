@@ -20,8 +20,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from navplan.files import write_atomic
-from navplan.provenance import git_commit, today
+from navplan.core.files import write_atomic
+from navplan.core.provenance import git_commit, today
 
 CONFIGS = Path("configs/counting")
 RUNS = Path("runs/counting")
@@ -75,7 +75,7 @@ def run(items: list[str], epochs: int, threads: int) -> int:
 def landmark_summaries(runs: dict) -> dict:
     """{"NAME seed S": summary} of the runs whose data carried rebuilt landmarks (the summary
     sits in each checkpoint's manifest)."""
-    from navplan.checkpoint import read_checkpoint   # torch: only when a table is made
+    from navplan.translate.checkpoint import read_checkpoint   # torch: only when a table is made
     out = {}
     for name, seed in runs:
         best = RUNS / f"{name}-s{seed}" / "best.pt"

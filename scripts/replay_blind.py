@@ -23,8 +23,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from navplan.files import write_atomic
-from navplan.provenance import command_line, git_commit, utc_now
+from navplan.core.files import write_atomic
+from navplan.core.provenance import command_line, git_commit, utc_now
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -36,8 +36,8 @@ sys.path.insert(0, "scripts")
 from fit_rerank import collect, answer
 from navplan.api import Navigator
 from navplan.decode.rerank import FEATURES, RerankWeights
-from navplan.floors.devset import load_floors
-from navplan.request import instruction_tokens
+from navplan.experiments.floors.devset import load_floors
+from navplan.translate.request import instruction_tokens
 floors = sys.argv[1]
 nav = Navigator.load(None, threads=1)
 items = [{"id": it.id, "tokens": instruction_tokens(it.instruction), "map": fl.map,

@@ -30,8 +30,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
-from navplan.files import write_atomic  # noqa: E402
-from navplan.provenance import command_line, git_commit  # noqa: E402
+from navplan.core.files import write_atomic  # noqa: E402
+from navplan.core.provenance import command_line, git_commit  # noqa: E402
 
 NAME = re.compile(r"^([A-Z])-(\d+)$")
 
@@ -89,10 +89,10 @@ def main(argv=None) -> int:
 
     import torch
     from navplan.api import default_model_path
-    from navplan.checkpoint import load_checkpoint
+    from navplan.translate.checkpoint import load_checkpoint
     from navplan.data.dataset import dataset_for, example_graph
     from navplan.data.names import renamed_example
-    from navplan.evaluate import evaluate_examples
+    from navplan.experiments.evaluate import evaluate_examples
     torch.set_num_threads(1)
     model_path = args.model or default_model_path()
     model, ckpt = load_checkpoint(model_path)

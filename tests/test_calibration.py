@@ -1,4 +1,4 @@
-"""What ``confidence`` means (navplan.calibration): the fitting on synthetic samples whose
+"""What ``confidence`` means (navplan.translate.calibration): the fitting on synthetic samples whose
 right answer is known, the record in a checkpoint, the answers that read it, and
 `navplan calibrate` end to end on a tiny dataset."""
 from __future__ import annotations
@@ -10,9 +10,9 @@ import random
 import pytest
 
 from navplan.api import MAX_ALTERNATIVES, Navigator
-from navplan.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
-                                 fit, fit_isotonic, fit_temperature, reliability, shares)
-from navplan.errors import NavplanError
+from navplan.core.errors import NavplanError
+from navplan.translate.calibration import (Calibration, Sample, choose_margin, clarify_cases, ece,
+                                           fit, fit_isotonic, fit_temperature, reliability, shares)
 
 from conftest import EXAMPLES, tiny_checkpoint, write_tiny
 
@@ -148,10 +148,10 @@ def test_listed_probabilities_never_add_past_one():
     and clarify is still asked on the calibrated chances."""
     from types import SimpleNamespace
 
-    from navplan.alternatives import weigh
-    from navplan.calibration import Calibration
+    from navplan.translate.alternatives import weigh
+    from navplan.translate.calibration import Calibration
     from navplan.maps.mapfile import load_map
-    from navplan.paths import EXAMPLE_FLOOR
+    from navplan.core.paths import EXAMPLE_FLOOR
     m = load_map(EXAMPLE_FLOOR)
     # a map that lifts every share: 0 -> 0.3, 1 -> 1
     cal = Calibration("isotonic", knots_x=[0.0, 1.0], knots_y=[0.3, 1.0], margin=0.2)

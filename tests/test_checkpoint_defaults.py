@@ -17,8 +17,8 @@ from conftest import EXAMPLES, tiny_checkpoint, write_tiny
 from navplan.api import Navigator
 from navplan.apps import cli
 from navplan.apps.http.serve import create_app
+from navplan.core.errors import NavplanError
 from navplan.decode import DecodeSpec
-from navplan.errors import NavplanError
 
 ROOT = Path(__file__).resolve().parent.parent
 # the reproduction the bundled model was taken from (scripts/bundle_model.py --results)
@@ -81,7 +81,7 @@ def test_evaluate_model_scores_on_the_graphs_training_logged(glove, tmp_path, mo
 
 
 def test_dataset_for_follows_the_config_and_names_both_sides(tmp_path, monkeypatch):
-    from navplan.config import Config
+    from navplan.core.config import Config
     from navplan.data.dataset import dataset_for
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     data = write_tiny(tmp_path / "data")
@@ -101,7 +101,7 @@ def test_dataset_for_follows_the_config_and_names_both_sides(tmp_path, monkeypat
 
 def test_bench_translate_times_a_checkpoint_on_its_own_graphs(tmp_path, monkeypatch):
     import navplan.data.dataset as dataset_module
-    from navplan.config import Config
+    from navplan.core.config import Config
     seen = []
 
     def record_and_stop(data=None, **kw):
@@ -119,7 +119,7 @@ def test_bench_translate_times_a_checkpoint_on_its_own_graphs(tmp_path, monkeypa
 # ----------------------------------------------------------- item 2: decoder settings
 
 def test_resolve_takes_given_then_recorded_then_default_settings():
-    from navplan.config import DEFAULT_ALPHA, DEFAULT_BEAM
+    from navplan.core.config import DEFAULT_ALPHA, DEFAULT_BEAM
     recorded = {"beam": 3, "alpha": 1.0}
     assert DecodeSpec.resolve("beam", recorded) == DecodeSpec("beam", beam=3, alpha=1.0)
     assert DecodeSpec.resolve("beam", recorded, beam=7, alpha=None) == \
@@ -242,7 +242,7 @@ def test_bundled_model_beam_defaults_give_the_committed_beam_plans(bundled_on_te
     assert [" ".join(r.behaviors) for r in results] == [committed[e.index] for e in exs]
     # "beam" means the card's settings, not the generic ones (for this model the two may give
     # the same plans on these examples, so the settings themselves are compared)
-    from navplan.checkpoint import decode_settings
+    from navplan.translate.checkpoint import decode_settings
     spec = nav.decode_spec("beam")
     assert {k: getattr(spec, k) for k in ("beam", "alpha", "require_room")} == \
         decode_settings(nav.ckpt)
@@ -262,7 +262,7 @@ def test_translate_cli_beam_without_flags_gives_the_committed_plans(bundled_on_t
 
 def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
     results = json.loads((BUNDLED_FROM / "results.json").read_text())
-    from navplan.checkpoint import decode_settings, read_checkpoint
+    from navplan.translate.checkpoint import decode_settings, read_checkpoint
     from navplan.api import BUNDLED_MODEL
     ckpt = read_checkpoint(BUNDLED_MODEL)
     chosen = results["figures"][f"multihead-s{ckpt['config']['seed']}"]["beam_settings"]
@@ -272,7 +272,7 @@ def test_bundled_checkpoint_records_the_dev_chosen_settings_of_its_run():
 # ----------------------------------------------------------- item 6: "best" is chosen on dev
 
 def test_best_decoder_is_chosen_on_dev_not_on_a_test_split():
-    from navplan.report import best_on_dev, render_table
+    from navplan.experiments.report import best_on_dev, render_table
 
     def cell(dev, rep, new):
         return {s: {"M@0": [v, 0.5]} for s, v in (("dev", dev), ("test", rep),
@@ -322,7 +322,7 @@ def test_beam_bounds_are_one_rule_everywhere(beam, alpha):
     import argparse
     from navplan.apps.cli.common import add_beam_args
     from navplan.decode.dispatch import ALPHAS, BEAM_WIDTHS
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     ok = BEAM_WIDTHS.problem(beam) is None and ALPHAS.problem(alpha) is None
     try:
         DecodeSpec("beam", beam=beam, alpha=alpha)
@@ -363,7 +363,7 @@ def test_extreme_beam_flags_are_one_line(tmp_path, flags):
 
 
 def test_extreme_beam_settings_in_the_api_are_navplan_errors(tmp_path):
-    from navplan.errors import NavplanError
+    from navplan.core.errors import NavplanError
     nav = Navigator.load(tiny_checkpoint(tmp_path / "t.pt"))
     for kw in ({"alpha": 1e308}, {"beam": 10**6}, {"alpha": 500}):
         with pytest.raises(NavplanError):

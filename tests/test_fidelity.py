@@ -11,16 +11,16 @@ import numpy as np
 import pytest
 import torch
 
-from navplan.config import Config
+from navplan.core.config import Config
+from navplan.core.errors import NavplanError
 from navplan.data.batch import Vocabs
 from navplan.data.tokenize import lemmatize
 from navplan.decode.greedy import greedy_decode
-from navplan.errors import NavplanError
+from navplan.experiments.train import train
 from navplan.model.decoder import ZangDecoder
+from navplan.model.factory import build_vocabs, new_model
 from navplan.model.fusion import SoftAttention
 from navplan.model.translator import Translator, sampling_probability
-from navplan.model.factory import build_vocabs, new_model
-from navplan.train import train
 
 from conftest import GLOVE_WORDS, batch_of, tiny_config, tiny_dataset
 
@@ -162,7 +162,7 @@ def test_zang_decoder_learns_the_tiny_set(glove, tmp_path):
     ds = tiny_dataset()
     cfg = tiny_config(glove, decoder="zang", epochs=60, lr=2e-2, patience=0)
     best = train(ds, cfg, tmp_path / "run", progress=False)
-    from navplan.checkpoint import load_checkpoint
+    from navplan.translate.checkpoint import load_checkpoint
     model = load_checkpoint(best)[0]
     plans = greedy_decode(model, batch_of(ds, model, range(6), with_targets=False), masked=False)
     gold = [ex.behaviors for ex in ds.examples["train"]]
@@ -211,7 +211,7 @@ def test_training_sets_the_rate_by_optimizer_steps(glove, tmp_path, monkeypatch)
             seen.append(self.sampling_prob)
         return real(self, batch)
     monkeypatch.setattr(Translator, "forward", spy)
-    monkeypatch.setattr("navplan.train.sampling_probability", lambda step: step / 100)
+    monkeypatch.setattr("navplan.experiments.train.sampling_probability", lambda step: step / 100)
     ds = tiny_dataset(dev=False)
     train(ds, tiny_config(glove, scheduled_sampling=True, epochs=3, batch_size=2), tmp_path / "r",
           progress=False)

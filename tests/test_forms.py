@@ -7,14 +7,14 @@ from pathlib import Path
 
 import pytest
 
-from navplan.config import Config
+from navplan.core.config import Config
+from navplan.core.domain import DOOR_EXITS, DOOR_SIDES
+from navplan.core.errors import NavplanError
 from navplan.data.counting import goal_count, walk_layout
 from navplan.data.dataset import Dataset, Example
 from navplan.data.floorplan import Floor
 from navplan.data.forms import FORMS, REGISTERS, _shortest_count, form_examples, take_forms
 from navplan.data.landmarks import landmark_key
-from navplan.domain import DOOR_EXITS, DOOR_SIDES
-from navplan.errors import NavplanError
 
 from conftest import tiny_config
 
@@ -183,7 +183,7 @@ def test_the_mix_draws_forms_examples_beside_the_existing_mix():
 
 
 def test_a_tiny_model_trains_on_forms(glove, tmp_path):
-    from navplan.train import train
+    from navplan.experiments.train import train
     ds, _ = _tiny_world()
     cfg = tiny_config(glove, hidden=8, heads=2, batch_size=4, epochs=1, names=True,
                       complete_floors="forms", complete_ratio=1.0)

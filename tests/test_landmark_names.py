@@ -11,14 +11,14 @@ import pytest
 import torch
 
 from conftest import overfit, tiny_config, tiny_dataset
-from navplan.config import Config
+from navplan.core.config import Config
+from navplan.core.errors import NavplanError
 from navplan.data.batch import BatchItem, Vocabs, known_attributes, make_batch, name_codes
 from navplan.data.landmarks import landmark_key
 from navplan.data.names import LANDMARK_WORD, N_TRIPLET_CODES, landmark_mentions
 from navplan.data.tokenize import tokenize
 from navplan.data.vocab import Vocab
 from navplan.decode.dispatch import decode
-from navplan.errors import NavplanError
 from navplan.maps.graph import Map, Triplet
 from navplan.model.factory import new_model
 from navplan.model.translator import grown_table
@@ -90,7 +90,7 @@ def test_grown_tables_begin_neutral():
 def test_a_run_with_the_lever_starts_from_a_checkpoint_without_it(tmp_path, glove):
     """--init-from a names model: the landmark codes' rows begin as the codes they extend, so
     the new run's first dev score is the checkpoint's, and the run records the grown tables."""
-    from navplan.train import train
+    from navplan.experiments.train import train
     ds = tiny_dataset()
     first = train(ds, tiny_config(glove, epochs=10, names=True), tmp_path / "a", progress=False)
     trained = torch.load(first, weights_only=False)

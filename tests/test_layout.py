@@ -2,10 +2,10 @@
 leak-free protocol, on small hand-written floors."""
 import torch
 
+from navplan.data.dataset import Example
 from navplan.maps.graph import node_name, node_parts, parse_graph_line
 from navplan.maps.layout import plan_runs, position_graph, reconstruct, start_first
 from navplan.maps.rebuild import rebuild_graphs
-from navplan.data.dataset import Example
 
 # One floor: corridor C-1 runs east over three slots. O-1 (north) and O-2 (south) face each
 # other at its west end, O-3 is on the north side two slots on; at that slot corridor C-2 leaves
@@ -162,7 +162,7 @@ def test_encoder_reads_a_compound_node_as_the_sum_of_its_parts():
 def test_batches_of_graphs_with_different_part_counts_share_encodings():
     """A map's part tensor is cached with its own width, so a later batch whose widest node
     has fewer parts than an earlier batch's reuses it (it once failed there)."""
-    from navplan.cache import IdentityCache
+    from navplan.core.cache import IdentityCache
     from navplan.data.batch import BatchItem, Vocabs, make_batch
     wide = position_graph(layout_of(FLOOR))              # junction slots: 3 parts after the name
     narrow = parse_graph_line("O-1 ool C-1 nt O-1 N ; C-1 nt O-1 N iol O-1")

@@ -10,13 +10,12 @@ import torch
 
 from conftest import overfit, tiny_config
 from navplan.data.batch import BatchItem, Vocabs, make_batch, name_codes
-from navplan.maps.graph import node_aliases
-from navplan.data.names import (LAST_NAMED, NAMED, goal_named, name_index, triplet_codes,
-                                word_codes)
+from navplan.data.names import LAST_NAMED, NAMED, goal_named, name_index, triplet_codes, word_codes
 from navplan.data.tokenize import tokenize
 from navplan.data.vocab import Vocab
 from navplan.decode.dispatch import decode
 from navplan.decode.goal import retarget
+from navplan.maps.graph import node_aliases
 from navplan.maps.graph import Map, Triplet
 from navplan.model.factory import new_model
 
@@ -145,7 +144,7 @@ def test_a_model_that_reads_names_stops_at_the_named_room_on_ids_it_never_saw(gl
 
 def test_a_room_the_map_lacks_is_said_but_an_unnamed_hall_is_not():
     from navplan.api import Navigator
-    from navplan.paths import EXAMPLE_FLOOR
+    from navplan.core.paths import EXAMPLE_FLOOR
     nav = Navigator.load()
     r = nav.translate("Exit the office, cross hall 0 and turn left. Office 27 is on your left.",
                       str(EXAMPLE_FLOOR), "O-0")
@@ -223,7 +222,7 @@ def test_an_unk_room_is_said_on_an_answer_only_where_it_matters(tmp_path):
     said = [w for w in nav.translate("go out of the office and turn left", m, "O-1",
                                      decoder="masked").warnings if "O-99" in w]
     assert said == []       # 6 steps at most (max_decode_len): O-99 is 8 away
-    from navplan.request import UNKNOWN_NAMES, unknown_names_warning
+    from navplan.translate.request import UNKNOWN_NAMES, unknown_names_warning
     named = nav.translate("go out of the office and turn left to office 99", m, "O-1",
                           decoder="masked")
     assert [w for w in named.warnings if "O-99" in w] == [

@@ -6,14 +6,14 @@ from pathlib import Path
 import pytest
 
 from navplan.apps.cli import main
-from navplan.config import Config
-from navplan.reproduce import Reproduction, run_reproduction
+from navplan.core.config import Config
+from navplan.experiments.reproduce import Reproduction, run_reproduction
 from conftest import write_glove, write_tiny
 
 
 def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypatch, capsys):
-    import navplan.evaluate as ev
-    import navplan.reproduce as rp
+    import navplan.experiments.evaluate as ev
+    import navplan.experiments.reproduce as rp
     monkeypatch.setenv("NAVPLAN_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(rp, "git_commit", lambda: "0" * 40)  # a clean tree: evaluations are cached
     data = write_tiny(tmp_path / "data")
@@ -73,7 +73,7 @@ def test_reproduce_writes_table_results_predictions_and_plots(tmp_path, monkeypa
 
 
 def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp_path, monkeypatch):
-    import navplan.evaluate as ev
+    import navplan.experiments.evaluate as ev
     from navplan.data.dataset import load_dataset
     from navplan.decode import DecodeSpec, Plan
 
@@ -113,7 +113,7 @@ def test_evaluation_cache_reuses_only_what_the_same_code_and_checkpoint_made(tmp
 
 
 def test_rows_name_the_settings_that_differ_from_the_defaults():
-    from navplan.report import settings_label
+    from navplan.experiments.report import settings_label
     assert settings_label(Config().to_dict()) == ""
     # seeds, epochs and graphs are named elsewhere in a row or the table, not as settings
     assert settings_label(Config(seed=3, epochs=30, graphs="coarse").to_dict()) == ""
@@ -149,7 +149,7 @@ def test_results_written_since_the_commit_do_not_make_a_record_dirty(tmp_path):
     """A chain of evaluation steps writes results one after another in one checkout: those do
     not change the code that ran, any other tracked file does."""
     import subprocess
-    from navplan.provenance import worktree_dirty
+    from navplan.core.provenance import worktree_dirty
 
     def git(*args):
         subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
@@ -168,7 +168,7 @@ def test_results_written_since_the_commit_do_not_make_a_record_dirty(tmp_path):
 
 
 def test_results_files_record_paths_that_do_not_name_the_machine():
-    from navplan.provenance import recorded_manifest, repo_path
+    from navplan.core.provenance import recorded_manifest, repo_path
     root = Path(__file__).resolve().parents[1]
     assert repo_path(root / "data" / "floors") == "data/floors"
     assert repo_path(root.parent / "shared" / "zang2018") == "../shared/zang2018"

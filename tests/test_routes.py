@@ -10,13 +10,13 @@ import pytest
 
 from conftest import tiny_checkpoint
 from navplan.api import Navigator
+from navplan.core.errors import NavplanError
+from navplan.core.paths import EXAMPLES
 from navplan.decode.plan import Plan
 from navplan.decode.rerank import (FEATURES, Candidate, RerankWeights, _most_probable_entering,
                                    choose)
-from navplan.errors import NavplanError
 from navplan.maps.mapfile import load_map
 from navplan.maps.route import route_to
-from navplan.paths import EXAMPLES
 from navplan.routes.reader import read_route
 from navplan.routes.search import search_routes
 from navplan.routes.walks import corridor_view, enumerate_walks
@@ -260,7 +260,7 @@ def test_on_a_graph_map_a_runaway_walk_is_not_the_plan():
 
 def test_a_plan_that_enters_no_room_is_flagged_not_to_act_on():
     from types import SimpleNamespace
-    from navplan.request import plan_warnings
+    from navplan.translate.request import plan_warnings
     p = SimpleNamespace(known_words=frozenset({"go", "office", "enter", "door"}),
                         tokens=["go", "out", "and", "enter", "the", "door"], start="O-1")
     walk = SimpleNamespace(executable=True, end_nodes={"C-0"})
@@ -348,7 +348,7 @@ def test_a_hall_crossed_with_no_way_out_said_is_crossed_straight():
 
 @pytest.fixture(scope="module")
 def floor_maps():
-    from navplan.floors.devset import DEFAULT_FLOORS
+    from navplan.experiments.floors.devset import DEFAULT_FLOORS
     return lambda name: load_map(DEFAULT_FLOORS / f"{name}.map.yaml")
 
 

@@ -9,12 +9,12 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-from ..cache import IdentityCache
+from ..core.cache import IdentityCache
 # BEAM_WIDTHS, ALPHAS: beam search's bounds, config's (every interface reads them there)
-from ..config import (ALPHAS, BEAM, BEAM_WIDTHS, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM,
-                      DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG,
-                      ROUTES, field_expected, field_problem, option)
-from ..errors import NavplanError
+from ..core.config import (ALPHAS, BEAM, BEAM_WIDTHS, DECODERS, DEFAULT_ALPHA, DEFAULT_BEAM,
+                           DEFAULT_DECODER, DEFAULT_REQUIRE_ROOM, GREEDY, MASKED_NAMES, MASKED_ZANG,
+                           ROUTES, field_expected, field_problem, option)
+from ..core.errors import NavplanError
 from .goal import apply_goal_names   # no torch: the rule reads names and walks the map
 from .plan import Plan
 
@@ -72,7 +72,7 @@ class DecodeSpec:
                 **settings) -> "DecodeSpec":
         """The spec a request asks for: ``decoder`` (a name or a spec), the beam ``settings``
         it gives (None: not given) and, for the rest, ``defaults`` (a checkpoint's dev-chosen
-        beam settings, :func:`navplan.checkpoint.decode_settings`). Beam settings given for
+        beam settings, :func:`navplan.translate.checkpoint.decode_settings`). Beam settings given for
         a decoder that does not read them are an error, not silently ignored."""
         given = {k: v for k, v in settings.items() if v is not None}
         unknown = sorted(set(given) - set(BEAM_SETTINGS))

@@ -1,7 +1,7 @@
 """A fresh model for a dataset: vocabularies from its train split, GloVe vectors, the Translator.
 
 Training and the benchmarks build models here; a trained one comes back from a checkpoint
-(navplan.checkpoint.load_checkpoint).
+(navplan.translate.checkpoint.load_checkpoint).
 """
 from __future__ import annotations
 
@@ -9,11 +9,11 @@ import sys
 
 import torch
 
-from ..config import Config
+from .translator import Translator
+from ..core.config import Config
 from ..data.batch import Vocabs
 from ..data.dataset import Dataset, example_graph
 from ..data.glove import glove_words, load_glove
-from .translator import Translator
 
 
 def build_vocabs(dataset: Dataset, config: Config | None = None) -> Vocabs:

@@ -13,12 +13,11 @@ from __future__ import annotations
 import argparse
 import json
 
-from ...config import MODELS
-from ...files import write_atomic
-from ...provenance import command_line, git_commit, machine_info, utc_now
 from .cmd_train import add_config_args, config_from_args
-from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, \
-    writable_file
+from .common import add_data_arg, add_graphs_override_args, positive_int, threads_int, writable_file
+from ...core.config import MODELS
+from ...core.files import write_atomic
+from ...core.provenance import command_line, git_commit, machine_info, utc_now
 
 
 def register(sub) -> None:
@@ -65,8 +64,8 @@ def _common(p) -> None:
 def _start(args):
     if args.json:   # before the minutes of timing, not after them
         writable_file(args.json, "--json")
-    from ...bench import load_warning
-    from ...devices import set_threads
+    from ...experiments.bench import load_warning
+    from ...core.devices import set_threads
     set_threads(args.threads)
     info = machine_info()
     print(f"machine: {info['cpu']}, {info['cores']} cores ({info['usable_cores']} usable), "
@@ -85,9 +84,9 @@ def _write_json(path, result) -> None:
 
 
 def run_train(args) -> int:
-    from ...bench import bench_train, matmul_peak
+    from ...experiments.bench import bench_train, matmul_peak
     from ...data.dataset import dataset_for
-    from ...errors import NavplanError
+    from ...core.errors import NavplanError
     if args.steps < 1:
         raise NavplanError("--steps must be at least 1")
     configs = [config_from_args(args, model=name) for name in
@@ -129,7 +128,7 @@ def run_train(args) -> int:
 
 
 def _run_profile(args, dataset, configs, info, warning) -> int:
-    from ...bench import profile_train
+    from ...experiments.bench import profile_train
     results = []
     for config in configs:
         name = config.model
@@ -154,15 +153,15 @@ def _run_profile(args, dataset, configs, info, warning) -> int:
 
 
 def run_translate(args) -> int:
-    from ...bench import bench_translate
-    from ...config import Config
+    from ...experiments.bench import bench_translate
+    from ...core.config import Config
     from ...data.dataset import dataset_for
-    from ...errors import NavplanError
+    from ...core.errors import NavplanError
     from ...model.factory import build_vocabs, new_model
     info, warning = _start(args)
     ckpt = None
     if args.model:
-        from ...checkpoint import load_checkpoint
+        from ...translate.checkpoint import load_checkpoint
         model, ckpt = load_checkpoint(args.model)
         config = model.config
     else:
@@ -185,7 +184,7 @@ def run_translate(args) -> int:
     print(f"data: {dataset.root} ({dataset.graph_label}), split {args.split}")
     against = against_ckpt = None
     if args.against:
-        from ...checkpoint import load_checkpoint
+        from ...translate.checkpoint import load_checkpoint
         against, against_ckpt = load_checkpoint(args.against)
     r = bench_translate(dataset, model, split=args.split, n_single=args.n, against=against,
                         ckpt=ckpt, against_ckpt=against_ckpt)

@@ -1,5 +1,5 @@
 """`navplan calibrate --model CKPT --out CKPT2`: fit what ``confidence`` means on dev and store
-it in a checkpoint (navplan.calibration), with its reliability on dev and the test splits.
+it in a checkpoint (navplan.translate.calibration), with its reliability on dev and the test splits.
 
 The dev split is translated through the same Navigator every interface calls; the method
 (temperature, or temperature then isotonic) is the one with the lower 5-fold cross-validated
@@ -15,10 +15,10 @@ import shlex
 import sys
 from pathlib import Path
 
-from ...config import DECODERS, DEFAULT_DECODER, MASKED
-from ...errors import NavplanError
-from ...files import write_all_atomic
 from .common import add_data_arg, add_device_arg, threads_int, writable_file
+from ...core.config import DECODERS, DEFAULT_DECODER, MASKED
+from ...core.errors import NavplanError
+from ...core.files import write_all_atomic
 
 TEST_SPLITS = {"test": "Test-Repeated", "test_diff_maps": "Test-New"}
 
@@ -48,10 +48,10 @@ def register(sub) -> None:
 def run(args) -> int:
     # the model's code (torch: seconds) only once the arguments are read
     from ...api import Navigator, default_model_path
-    from ...calibration import CANDIDATES, Calibration, fit, figures, picture
-    from ...checkpoint import read_checkpoint, save_atomic
+    from ...translate.calibration import CANDIDATES, Calibration, fit, figures, picture
+    from ...translate.checkpoint import read_checkpoint, save_atomic
     from ...data.dataset import dataset_for
-    from ...provenance import git_commit
+    from ...core.provenance import git_commit
 
     model = Path(args.model) if args.model else default_model_path()
     out = Path(args.out)
@@ -107,7 +107,7 @@ def run(args) -> int:
                 "calibration": {k: v for k, v in cal.to_dict().items()
                                 if k not in ("knots_x", "knots_y")},
                 "splits": tables}
-        # both or neither, each atomic (navplan.files): a table without its figures misleads
+        # both or neither, each atomic (navplan.core.files): a table without its figures misleads
         write_all_atomic([(report.with_name(report.name + ".json"),
                            json.dumps(info, indent=1) + "\n"),
                           (report.with_name(report.name + ".md"), markdown(info))])
@@ -171,7 +171,7 @@ def samples_of(nav, examples, maps, decoder: str, batch_size: int = 64) -> list:
     interface takes, and read each answer's candidates back as calibration Samples."""
     # the model's code (torch), loaded only once a command needs it, as in run()
     from ...api import MAX_ALTERNATIVES, Prepared
-    from ...calibration import Sample
+    from ...translate.calibration import Sample
     from ...data.dataset import example_graph
     prepared = [Prepared(ex.instruction, list(ex.tokens), example_graph(ex, maps), ex.start, [])
                 for ex in examples]

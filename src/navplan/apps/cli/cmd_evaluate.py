@@ -25,13 +25,13 @@ import json
 import sys
 from pathlib import Path
 
-from ...config import DECODERS, DEFAULT_DECODER, MASKED
-from ...data.dataset import SPLITS, parse_answer, read_lines
-from ...errors import NavplanError
-from ...files import write_atomic
-from ...provenance import git_commit, repo_path, utc_now
 from .common import (add_beam_args, add_data_arg, add_device_arg, add_graphs_override_args,
                      beam_settings, writable_dir)
+from ...core.config import DECODERS, DEFAULT_DECODER, MASKED
+from ...core.errors import NavplanError
+from ...core.files import write_atomic
+from ...core.provenance import git_commit, repo_path, utc_now
+from ...data.dataset import SPLITS, parse_answer, read_lines
 
 MAX_REPORTED = 50  # problems printed one a line; the rest are counted, so a bad file stays readable
 
@@ -104,11 +104,11 @@ def evaluate_model(model_path: str, split: str, *, data=None, decoder: str = DEF
     ``protocol`` that contradict them need ``force_graphs``), beam ``settings`` not given being
     the checkpoint's; write ``<out>/<model>-<decoder>-<split>`` .txt (the plans) and .json
     (the scores), print the scores."""
-    from ...checkpoint import decode_settings, load_checkpoint
+    from ...translate.checkpoint import decode_settings, load_checkpoint
     from ...data.dataset import dataset_for
     from ...decode import DecodeSpec
-    from ...devices import resolve_device
-    from ...evaluate import evaluate_examples, write_predictions
+    from ...core.devices import resolve_device
+    from ...experiments.evaluate import evaluate_examples, write_predictions
 
     if split not in SPLITS:
         raise NavplanError(f"unknown split {split!r} (one of {', '.join(SPLITS)})")
@@ -149,7 +149,7 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
     import hashlib
 
     from ...api import Navigator
-    from ...floors import DEFAULT_FLOORS, evaluate_floors as run_floors, format_scores, load_floors
+    from ...experiments.floors import DEFAULT_FLOORS, evaluate_floors as run_floors, format_scores, load_floors
     from .common import writable_file
 
     where = Path(floors_dir) if floors_dir else DEFAULT_FLOORS
@@ -186,13 +186,13 @@ def evaluate_floors(floors_dir: str | None, model_path: str | None, *,
           f"instructions; model {nav.path}, decoder {decoder}{f' ({shown})' if shown else ''}")
     print(format_scores(result))
     if results:
-        write_atomic(results, json.dumps(out, indent=2) + "\n")   # navplan.files: atomic
+        write_atomic(results, json.dumps(out, indent=2) + "\n")   # navplan.core.files: atomic
         print(f"results: {results}")
     return 0
 
 
 def evaluate_files(gold_path: str, pred_path: str, *, as_json: bool = False) -> int:
-    from ...metrics import plan_behaviors, score
+    from ...experiments.metrics import plan_behaviors, score
 
     # Gold is ground truth: a bad gold line is fatal, not a scoring failure.
     gold = [parse_answer(l, file=gold_path, lineno=i) for i, l in

@@ -11,7 +11,7 @@
                       "closed": [...]} -> the shortest executable plan there, as /translate
                       answers (no model runs)
                       On a building of several storeys (registered or inline) both answer
-                      across storeys (navplan.across_storeys): link steps in the behaviors,
+                      across storeys (navplan.translate.across_storeys): link steps in the behaviors,
                       each pose with its level; a start pose {x, y, yaw, level}.
     GET  /healthz    liveness and what model is loaded
     GET  /maps       the registered map names
@@ -28,7 +28,7 @@ Errors, each a JSON body ``{"detail": "<one line>"}`` (422s from validation add 
 all (not JSON, empty, nested past the parser) -> 400; an unknown registered map name -> 404; a body over
 ``max_body`` bytes -> 413; a body not all in within ``body_timeout_s`` -> 408 (and a Host
 header that is not one of ``allowed_hosts`` -> 400); a body that breaks the schema, or a
-:class:`~navplan.errors.NavplanError` (unknown start node, an instruction with no word the
+:class:`~navplan.core.errors.NavplanError` (unknown start node, an instruction with no word the
 model knows, a map whose edges name undeclared nodes: what no JSON schema can say) -> 422
 (types are strict: no "yes" for true); a request in flight when the server is told to stop
 (SIGTERM, SIGINT) -> 503, so that the server stops at once instead of waiting on it; a request
@@ -53,14 +53,6 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from fastapi_offline import FastAPIOffline
 
-from ... import __version__
-from ...api import (DEFAULT_ALTERNATIVES, as_map_or_building, instruction_tokens, plan_json,
-                    route)
-from ...errors import NavplanError
-from ...maps.building import Building
-from ...maps.mapfile import building_from_obj
-from ..request_models import request_model
-from ..request_schema import ROUTE, TRANSLATE
 from .batcher import LARGE_TRIPLETS, MAX_ATTENTION, Batcher
 from .bodies import MAX_BODY, BodyLimit, StrictJSONRoute, body_not_parsed
 from .check_worker import CHECK_BUDGET_S, MapChecker
@@ -69,6 +61,13 @@ from .lane_worker import LARGE_TIMEOUT_S, LaneBudgetExceeded, LaneProcess
 from .responses import ERROR_RESPONSES, TranslateResponse
 from .stopping import ServerStopping, tell_on_signal, unless_stopping
 from .webui import add_web_routes
+from ..request_models import request_model
+from ..request_schema import ROUTE, TRANSLATE
+from ... import __version__
+from ...api import DEFAULT_ALTERNATIVES, as_map_or_building, instruction_tokens, plan_json, route
+from ...core.errors import NavplanError
+from ...maps.building import Building
+from ...maps.mapfile import building_from_obj
 
 # The request bodies: the request every interface takes (navplan.apps.request_schema), strict
 TranslateRequest = request_model("TranslateRequest", TRANSLATE)
@@ -321,7 +320,7 @@ class Planner:
 
     async def translate_across(self, req, b: Building, pose, spec):
         """A translation on a building of several storeys: each part of the words on its
-        storey's map (navplan.across_storeys), in a thread of its own (the parts are decoded
+        storey's map (navplan.translate.across_storeys), in a thread of its own (the parts are decoded
         one after another, not in the batches)."""
         def answer():
             return plan_json(b.name, self.navigator.translate(

@@ -95,9 +95,9 @@ from visualization_msgs.msg import MarkerArray
 
 from ...api import MAX_ALTERNATIVES, Navigator, as_map_or_building, plan_json, route
 from ...data.tokenize import shown as shown_token
-from ...config import BEAM
+from ...core.config import BEAM
 from ...decode.dispatch import BEAM_SETTINGS
-from ...errors import NavplanError
+from ...core.errors import NavplanError
 from ...maps.building import Building
 from .parameters import PARAMETERS, NodeParameter, beam_parameters, closed_tokens
 from .markers import node_xy  # noqa: F401  (imported from here: the markers' coordinates)
@@ -244,7 +244,7 @@ class NavplanNode(Node):
             except NavplanError as e:
                 return f"parameter closed: {e}"
             return None
-        # the choices and bounds every interface has (decode.dispatch, navplan.alternatives)
+        # the choices and bounds every interface has (decode.dispatch, navplan.translate.alternatives)
         param = self._declared.get(name)
         return param.problem(value) if param is not None else None
 
