@@ -104,6 +104,20 @@ def build(glove, model="multihead", **kw):
     return ds, new_model(cfg, vocabs, quiet=True)
 
 
+def location_read_case(glove):
+    """A model that reads where its walk is (location_input), in eval mode, a four-step map
+    and three frontiers on it (a corridor slot, a room, two nodes at once): what the tests of
+    the decoder's location reads read."""
+    from navplan.maps.graph import Map, Triplet
+    _, model = build(glove, location_input=True)
+    model.eval()
+    m = Map([Triplet("O-0", "ool", "C-1 nt O-0 E"), Triplet("C-1 nt O-0 E", "cf", "C-1 nt O-1 E"),
+             Triplet("C-1 nt O-1 E", "iol", "O-1"), Triplet("C-1 nt O-1 E", "cf", "C-1 nt O-2 E")])
+    frontiers = (frozenset({"C-1 nt O-1 E"}), frozenset({"O-1"}),
+                 frozenset({"O-0", "C-1 nt O-0 E"}))
+    return model, m, frontiers
+
+
 def batch_of(ds, model, idx, with_targets=True):
     exs = ds.examples["train"]
     return make_batch(batch_items(exs, ds.maps, idx, with_targets), model.vocabs)

@@ -7,15 +7,9 @@ def test_one_examples_node_reads_are_made_at_the_first_step_and_equal_the_sparse
     """Decoding one example on a small map, Translator.embed_walks makes every node's
     location read at its first call, in one product, and they are the sparse weights' reads
     bit for bit; a frontier of several nodes is still read when first met."""
-    from conftest import build
+    from conftest import location_read_case
     from navplan.data.location import sparse_weights_at
-    from navplan.maps.graph import Map, Triplet
-    _, model = build(glove, location_input=True)
-    model.eval()
-    m = Map([Triplet("O-0", "ool", "C-1 nt O-0 E"), Triplet("C-1 nt O-0 E", "cf", "C-1 nt O-1 E"),
-             Triplet("C-1 nt O-1 E", "iol", "O-1"), Triplet("C-1 nt O-1 E", "cf", "C-1 nt O-2 E")])
-    here, room, both = (frozenset({"C-1 nt O-1 E"}), frozenset({"O-1"}),
-                        frozenset({"O-0", "C-1 nt O-0 E"}))
+    model, m, (here, room, both) = location_read_case(glove)
     h = model.config.hidden
 
     class Mem:      # one example's context, its rows sharing it

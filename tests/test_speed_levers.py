@@ -260,15 +260,10 @@ def test_landmark_attributes_embedded_where_there_are_some_equal_the_dense_mean(
 
 def test_a_decoders_location_read_from_the_rows_a_walk_leaves_equals_the_dense_product(glove):
     """embed_behaviors with SparseWeights (a decoder's step) is the dense weights' product."""
-    from conftest import build
+    from conftest import location_read_case
     from navplan.data.location import SparseWeights, sparse_weights_at, weights_at
-    from navplan.maps.graph import Map, Triplet
-    _, model = build(glove, location_input=True)
-    model.eval()
-    m = Map([Triplet("O-0", "ool", "C-1 nt O-0 E"), Triplet("C-1 nt O-0 E", "cf", "C-1 nt O-1 E"),
-             Triplet("C-1 nt O-1 E", "iol", "O-1"), Triplet("C-1 nt O-1 E", "cf", "C-1 nt O-2 E")])
-    walks = [(m, frozenset({"C-1 nt O-1 E"})), (m, frozenset({"O-1"})),
-             (m, frozenset({"O-0", "C-1 nt O-0 E"}))]
+    model, m, frontiers = location_read_case(glove)
+    walks = [(m, f) for f in frontiers]
     h = model.config.hidden
 
     class Mem:
@@ -360,15 +355,9 @@ def test_a_decodes_location_reads_are_made_once_per_place_and_equal_the_sparse_r
     """Translator.embed_walks reads each (context row, frontier) once a decode: the same
     inputs as the sparse weights' read, to the bit, and no projected row read again for a
     place already read."""
-    from conftest import build
+    from conftest import location_read_case
     from navplan.data.location import sparse_weights_at
-    from navplan.maps.graph import Map, Triplet
-    _, model = build(glove, location_input=True)
-    model.eval()
-    m = Map([Triplet("O-0", "ool", "C-1 nt O-0 E"), Triplet("C-1 nt O-0 E", "cf", "C-1 nt O-1 E"),
-             Triplet("C-1 nt O-1 E", "iol", "O-1"), Triplet("C-1 nt O-1 E", "cf", "C-1 nt O-2 E")])
-    here, room, both = (frozenset({"C-1 nt O-1 E"}), frozenset({"O-1"}),
-                        frozenset({"O-0", "C-1 nt O-0 E"}))
+    model, m, (here, room, both) = location_read_case(glove)
     h = model.config.hidden
 
     class Mem:      # two examples' contexts, two rows (walks) each

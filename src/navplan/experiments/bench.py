@@ -89,16 +89,22 @@ def _set_threads(threads: int | None) -> None:
 
 # -------------------------------------------------------------------------------- train
 
-def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops: bool = True,
-                warmup: int = 1) -> dict:
-    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches."""
+def _training_setup(dataset: Dataset, config: Config):
+    """What a timed training step needs, as training makes it: the threads set, the train
+    split and its maps, the vocabularies, a new model, its optimizer and epoch 1's batches."""
     _set_threads(config.threads)
-    train_ex = dataset.examples["train"]
-    maps = dataset.maps
+    train_ex, maps = dataset.examples["train"], dataset.maps
     vocabs = build_vocabs(dataset, config)
     model = new_model(config, vocabs, quiet=True)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-    all_batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
+    batches = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
+    return train_ex, maps, vocabs, model, optimizer, batches
+
+
+def bench_train(dataset: Dataset, config: Config, steps: int = 5, *, count_flops: bool = True,
+                warmup: int = 1) -> dict:
+    """Time ``steps`` training steps of ``config.model`` on the real bucketed batches."""
+    train_ex, maps, vocabs, model, optimizer, all_batches = _training_setup(dataset, config)
     chosen = all_batches[:warmup + steps]
     if len(chosen) <= warmup:
         raise ValueError(f"only {len(all_batches)} batches; need more than {warmup}")
@@ -404,13 +410,7 @@ def profile_train(dataset: Dataset, config: Config, steps: int = 5, *, warmup: i
     same batches as :func:`bench_train`), plus, from one extra step under ``torch.profiler``,
     how much of the step ran inside ATen kernels and how many operators it dispatched (the
     rest is Python and autograd bookkeeping)."""
-    _set_threads(config.threads)
-    train_ex = dataset.examples["train"]
-    maps = dataset.maps
-    vocabs = build_vocabs(dataset, config)
-    model = new_model(config, vocabs, quiet=True)
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-    chosen = bucketed_batches(train_ex, maps, config.batch_size, config.seed, epoch=1)
+    train_ex, maps, vocabs, model, optimizer, chosen = _training_setup(dataset, config)
     chosen = chosen[:warmup + steps + (1 if ops else 0)]
     cache = IdentityCache()
     totals: dict[str, float] = {}
